@@ -1,0 +1,21 @@
+#pragma once
+// One function per `fur` subcommand; each returns the process exit code and
+// throws UsageError or fur::Error for main() to report.
+
+#include "arguments.hpp"
+
+namespace furcli {
+
+int renderCommand(Arguments& args);
+int validateCommand(Arguments& args);
+int exportCommand(Arguments& args);
+int infoCommand(Arguments& args);
+int textureCommand(Arguments& args);
+
+extern const char* const kRenderHelp;
+extern const char* const kValidateHelp;
+extern const char* const kExportHelp;
+extern const char* const kInfoHelp;
+extern const char* const kTextureHelp;
+
+} // namespace furcli

@@ -1,0 +1,23 @@
+#pragma once
+// glTF 2.0 (.gltf with external or embedded buffers, .glb) to one Mesh.
+
+#include <fur/mesh.hpp>
+
+#include <string>
+#include <vector>
+
+namespace fur {
+
+struct ImportedMesh {
+    Mesh mesh;
+    std::vector<std::string> warnings;
+    std::vector<std::string> attributes; // e.g. "POSITION", "NORMAL (generated)", "TEXCOORD_0", "COLOR_0 as length"
+    std::size_t primitiveCount = 0;
+};
+
+// The default scene (or scene 0, or every root node when there is no scene)
+// flattened with its node transforms. Throws fur::Error naming the file and
+// the reason for any bad input; never decodes images.
+ImportedMesh importGltf(const std::string& path);
+
+} // namespace fur

@@ -1,0 +1,33 @@
+#pragma once
+// A CPU-side image: what loaders and generators produce, what the renderer
+// uploads and what a framebuffer read-back returns.
+
+#include <cstddef>
+#include <vector>
+
+namespace fur {
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    int channels = 0;          // 1 (mask), 4 (RGBA); loaders may return 1..4 before conversion
+    std::vector<float> pixels; // row-major, top row first, channels interleaved
+    // True when the source held values that 8 bits cannot (float/half/16-bit
+    // files, values outside [0,1]); the renderer then uploads a float texture.
+    // False means every value is an exact k/255, so 8-bit upload is lossless.
+    bool highDynamicRange = false;
+
+    Image() = default;
+    Image(int w, int h, int c) : width(w), height(h), channels(c), pixels(std::size_t(w) * h * c, 0.0f) {}
+
+    bool empty() const { return width <= 0 || height <= 0 || channels <= 0; }
+    std::size_t index(int x, int y, int c = 0) const { return (std::size_t(y) * width + x) * channels + c; }
+    float& at(int x, int y, int c = 0) { return pixels[index(x, y, c)]; }
+    float at(int x, int y, int c = 0) const { return pixels[index(x, y, c)]; }
+};
+
+// Rounds every value to the nearest k/255 (clamped to [0,1]) and clears
+// highDynamicRange: what an 8-bit texture or PNG will hold.
+void quantizeTo8Bit(Image& image);
+
+} // namespace fur

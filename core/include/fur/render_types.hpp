@@ -1,0 +1,42 @@
+#pragma once
+// What the caller hands the renderer each frame, and what it gets back.
+
+#include <fur/camera.hpp>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstddef>
+#include <string>
+
+namespace fur {
+
+// A framebuffer owned by the caller (Qt's defaultFramebufferObject(), an
+// offscreen FBO, 0 for the default framebuffer) and the viewport in it.
+struct RenderTarget {
+    unsigned int framebuffer = 0;
+    int x = 0;
+    int y = 0;
+    int width = 0;
+    int height = 0;
+};
+
+struct FrameParams {
+    Camera camera = demoCamera();
+    glm::dmat4 model{1.0};      // e.g. turntable(yaw); may mirror
+    double timeSeconds = 0.0;   // drives the wind only; kept in double
+    int shellCount = 0;         // 0: the preset's authored count; otherwise drawn count M
+    glm::dvec4 background{0.3, 0.3, 0.3, 1.0};
+    bool clear = true;          // clear colour and depth first
+};
+
+struct FrameStats {
+    int shellsAuthored = 0;     // N
+    int shellsDrawn = 0;        // M
+    std::size_t triangles = 0;  // base + all shells
+    int drawCalls = 0;
+    int instancedDrawCalls = 0;
+    std::string variant;        // shader features in use, e.g. "wind+correction"
+};
+
+} // namespace fur

@@ -1,0 +1,64 @@
+#pragma once
+// The shell fur renderer: one render path for the editor, the CLI and the
+// tests. It draws into the framebuffer it is handed and restores the GL state
+// it changed. Needs a current OpenGL 3.3+ core context for its whole life
+// (construction, every call and destruction).
+
+#include <fur/material_textures.hpp>
+#include <fur/mesh.hpp>
+#include <fur/preset.hpp>
+#include <fur/render_types.hpp>
+
+#include <memory>
+#include <string>
+
+namespace fur {
+
+class Renderer {
+public:
+    // Throws fur::Error when the context is older than OpenGL 3.3 or the
+    // shaders do not compile.
+    Renderer();
+    ~Renderer();
+    Renderer(Renderer&&) noexcept;
+    Renderer& operator=(Renderer&&) noexcept;
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Uploads the mesh (positions relative to its bounds centre, so far-away
+    // meshes keep their precision). Throws fur::Error for an invalid mesh.
+    void setMesh(const Mesh& mesh);
+    // Uploads the textures; empty images become 1x1 neutral textures.
+    void setTextures(const MaterialTextures& textures);
+    // Parameters only: no upload. Mipmaps follow preset.textures.mipmaps.
+    void setPreset(const Preset& preset);
+
+    const Preset& preset() const;
+    Bounds meshBounds() const;
+    // The mesh bounds grown by the longest the fur can get (shell length,
+    // length factors, sway and bend amplitude): for framing and clip planes.
+    Bounds furBounds() const;
+
+    FrameStats render(const FrameParams& params, const RenderTarget& target);
+
+    // "vendor renderer version" of the current context.
+    static std::string contextDescription();
+
+    // Draws the shells one instance per draw call instead of one instanced
+    // draw (for the benchmark's comparison; the image must be identical).
+    void setSeparateShellDraws(bool separate);
+
+    // How many uploads have happened (mesh, texture): tests check that a
+    // parameter change uploads nothing.
+    struct UploadCounts {
+        int meshes = 0;
+        int textures = 0;
+    };
+    UploadCounts uploadCounts() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace fur

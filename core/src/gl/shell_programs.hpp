@@ -1,0 +1,43 @@
+#pragma once
+// The fur shader in its feature variants, each compiled the first time it is
+// needed and kept: no wind maths when the wind is off, no length lookups
+// without a length source, no opacity-correction pow when M = N.
+
+#include "gl_handle.hpp"
+
+#include <map>
+#include <string>
+
+namespace fur::gl {
+
+struct ShellFeatures {
+    bool shells = false;
+    bool wind = false;
+    bool lengthVertex = false;
+    bool lengthTexture = false;
+    bool opacityCorrection = false;
+
+    unsigned key() const;
+    std::string describe() const; // e.g. "shells+wind+correction"
+};
+
+struct ShellProgram {
+    Program program;
+    GLint modelViewProjection = -1, uvScale = -1, uvOffset = -1;
+    GLint rampCount = -1, rampMode = -1, rampPosition = -1, rampColour = -1;
+    GLint shellSpacing = -1, shellCount = -1, firstShell = -1, lengthScale = -1;
+    GLint phase = -1, waveScale = -1, stiffness = -1, bend = -1;
+    GLint opacityExponent = -1;
+};
+
+class ShellPrograms {
+public:
+    // Compiles on first use; throws fur::Error with the driver's log.
+    const ShellProgram& get(const ShellFeatures& features);
+    std::size_t compiledCount() const { return m_programs.size(); }
+
+private:
+    std::map<unsigned, ShellProgram> m_programs;
+};
+
+} // namespace fur::gl

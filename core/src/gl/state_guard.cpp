@@ -1,0 +1,75 @@
+#include "state_guard.hpp"
+
+namespace fur::gl {
+
+StateGuard::StateGuard()
+{
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &m_drawFramebuffer);
+    glGetIntegerv(GL_VIEWPORT, m_viewport);
+    m_blend = glIsEnabled(GL_BLEND);
+    glGetIntegerv(GL_BLEND_SRC_RGB, &m_blendSrcRgb);
+    glGetIntegerv(GL_BLEND_DST_RGB, &m_blendDstRgb);
+    glGetIntegerv(GL_BLEND_SRC_ALPHA, &m_blendSrcAlpha);
+    glGetIntegerv(GL_BLEND_DST_ALPHA, &m_blendDstAlpha);
+    glGetIntegerv(GL_BLEND_EQUATION_RGB, &m_blendEquationRgb);
+    glGetIntegerv(GL_BLEND_EQUATION_ALPHA, &m_blendEquationAlpha);
+    m_depthTest = glIsEnabled(GL_DEPTH_TEST);
+    glGetIntegerv(GL_DEPTH_FUNC, &m_depthFunc);
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &m_depthMask);
+    m_cullFace = glIsEnabled(GL_CULL_FACE);
+    glGetIntegerv(GL_CULL_FACE_MODE, &m_cullFaceMode);
+    glGetIntegerv(GL_FRONT_FACE, &m_frontFace);
+    m_scissorTest = glIsEnabled(GL_SCISSOR_TEST);
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, m_clearColour);
+    glGetFloatv(GL_DEPTH_CLEAR_VALUE, &m_clearDepth);
+    glGetIntegerv(GL_CURRENT_PROGRAM, &m_program);
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &m_vertexArray);
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &m_activeTexture);
+    for (int i = 0; i < kTextureUnits; ++i) {
+        glActiveTexture(GLenum(GL_TEXTURE0 + i));
+        glGetIntegerv(GL_TEXTURE_BINDING_2D, &m_textures[i]);
+        glGetIntegerv(GL_SAMPLER_BINDING, &m_samplers[i]);
+    }
+    glActiveTexture(GLenum(m_activeTexture));
+}
+
+namespace {
+
+void setEnabled(GLenum cap, GLboolean on)
+{
+    if (on)
+        glEnable(cap);
+    else
+        glDisable(cap);
+}
+
+} // namespace
+
+StateGuard::~StateGuard()
+{
+    for (int i = 0; i < kTextureUnits; ++i) {
+        glActiveTexture(GLenum(GL_TEXTURE0 + i));
+        glBindTexture(GL_TEXTURE_2D, GLuint(m_textures[i]));
+        glBindSampler(GLuint(i), GLuint(m_samplers[i]));
+    }
+    glActiveTexture(GLenum(m_activeTexture));
+    glBindVertexArray(GLuint(m_vertexArray));
+    glUseProgram(GLuint(m_program));
+    glClearDepth(m_clearDepth);
+    glClearColor(m_clearColour[0], m_clearColour[1], m_clearColour[2], m_clearColour[3]);
+    setEnabled(GL_SCISSOR_TEST, m_scissorTest);
+    glFrontFace(GLenum(m_frontFace));
+    glCullFace(GLenum(m_cullFaceMode));
+    setEnabled(GL_CULL_FACE, m_cullFace);
+    glDepthMask(m_depthMask);
+    glDepthFunc(GLenum(m_depthFunc));
+    setEnabled(GL_DEPTH_TEST, m_depthTest);
+    glBlendEquationSeparate(GLenum(m_blendEquationRgb), GLenum(m_blendEquationAlpha));
+    glBlendFuncSeparate(GLenum(m_blendSrcRgb), GLenum(m_blendDstRgb), GLenum(m_blendSrcAlpha),
+                        GLenum(m_blendDstAlpha));
+    setEnabled(GL_BLEND, m_blend);
+    glViewport(m_viewport[0], m_viewport[1], m_viewport[2], m_viewport[3]);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(m_drawFramebuffer));
+}
+
+} // namespace fur::gl

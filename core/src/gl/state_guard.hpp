@@ -1,0 +1,41 @@
+#pragma once
+// Saves the GL state the renderer touches and restores it on scope exit, so
+// drawing into a caller's framebuffer (Qt's, say) leaves the caller's state
+// as it was.
+
+#include <epoxy/gl.h>
+
+namespace fur::gl {
+
+class StateGuard {
+public:
+    StateGuard();
+    ~StateGuard();
+    StateGuard(const StateGuard&) = delete;
+    StateGuard& operator=(const StateGuard&) = delete;
+
+    static constexpr int kTextureUnits = 3;
+
+private:
+    GLint m_drawFramebuffer = 0;
+    GLint m_viewport[4] = {};
+    GLboolean m_blend = GL_FALSE;
+    GLint m_blendSrcRgb = 0, m_blendDstRgb = 0, m_blendSrcAlpha = 0, m_blendDstAlpha = 0;
+    GLint m_blendEquationRgb = 0, m_blendEquationAlpha = 0;
+    GLboolean m_depthTest = GL_FALSE;
+    GLint m_depthFunc = 0;
+    GLboolean m_depthMask = GL_TRUE;
+    GLboolean m_cullFace = GL_FALSE;
+    GLint m_cullFaceMode = 0;
+    GLint m_frontFace = 0;
+    GLboolean m_scissorTest = GL_FALSE;
+    GLfloat m_clearColour[4] = {};
+    GLfloat m_clearDepth = 1.0f;
+    GLint m_program = 0;
+    GLint m_vertexArray = 0;
+    GLint m_activeTexture = 0;
+    GLint m_textures[kTextureUnits] = {};
+    GLint m_samplers[kTextureUnits] = {};
+};
+
+} // namespace fur::gl

@@ -1,0 +1,331 @@
+#include <fur/error.hpp>
+#include <fur/image_io.hpp>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <new>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace fur {
+
+namespace {
+
+// The most float values one load may hold before any downscale: a 16384² RGBA
+// image, 4 GiB. Checked against the file's header before a pixel is read, so a
+// corrupt or hostile header cannot make us allocate (or even try) more.
+constexpr std::uint64_t kMaxLoadedValues = std::uint64_t(16384) * 16384 * 4;
+constexpr int kMaxChannels = 4;
+
+[[noreturn]] void fail(const std::string& path, const std::string& reason)
+{
+    throw Error::at(path, "", reason);
+}
+
+// OIIO returns an empty string when the plugin forgot to set one; an error
+// message must still say something.
+std::string orUnknown(std::string message)
+{
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+        message.pop_back();
+    return message.empty() ? std::string("unknown error") : message;
+}
+
+void checkFileExists(const std::string& path)
+{
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (!std::filesystem::exists(status))
+        fail(path, "file does not exist");
+    if (std::filesystem::is_directory(status))
+        fail(path, "is a directory, not an image file");
+}
+
+bool isEightBit(const OIIO::ImageSpec& spec)
+{
+    if (spec.format != OIIO::TypeDesc::UINT8)
+        return false;
+    return std::all_of(spec.channelformats.begin(), spec.channelformats.end(),
+                       [](OIIO::TypeDesc t) { return t == OIIO::TypeDesc::UINT8; });
+}
+
+void checkDimensions(const std::string& path, const OIIO::ImageSpec& spec, int keptChannels)
+{
+    if (spec.deep)
+        fail(path, "deep images are not supported");
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        fail(path, "invalid image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                       " with " + std::to_string(spec.nchannels) + " channels");
+    if (spec.depth > 1)
+        fail(path, "volume images (depth " + std::to_string(spec.depth) + ") are not supported");
+    const std::uint64_t values = std::uint64_t(spec.width) * std::uint64_t(spec.height) * keptChannels;
+    if (values > kMaxLoadedValues)
+        fail(path, "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                       " is too large (at most 16384x16384 RGBA values can be loaded)");
+}
+
+Image downscale(const Image& source, int maxSize)
+{
+    const int longest = std::max(source.width, source.height);
+    const double ratio = double(maxSize) / longest;
+    const int width = std::max(1, int(std::lround(source.width * ratio)));
+    const int height = std::max(1, int(std::lround(source.height * ratio)));
+
+    const OIIO::ImageSpec sourceSpec(source.width, source.height, source.channels, OIIO::TypeDesc::FLOAT);
+    const OIIO::ImageBuf sourceBuf(sourceSpec, const_cast<float*>(source.pixels.data()));
+    OIIO::ImageBuf targetBuf(OIIO::ImageSpec(width, height, source.channels, OIIO::TypeDesc::FLOAT));
+    // A box filter widened by the reduction averages areas: no negative lobes,
+    // so a mask or a colour never rings outside the range of its source values.
+    if (!OIIO::ImageBufAlgo::resize(targetBuf, sourceBuf, "box"))
+        throw Error("downscale failed: " + orUnknown(targetBuf.geterror()));
+
+    Image target(width, height, source.channels);
+    target.highDynamicRange = source.highDynamicRange;
+    targetBuf.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, target.pixels.data());
+    return target;
+}
+
+float rec709Luminance(float r, float g, float b)
+{
+    return 0.2126f * r + 0.7152f * g + 0.0722f * b;
+}
+
+bool hasAlpha(const Image& image)
+{
+    return image.channels == 2 || image.channels == 4;
+}
+
+bool alphaIsConstantOne(const Image& image)
+{
+    const int alpha = image.channels - 1;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            if (image.at(x, y, alpha) != 1.0f)
+                return false;
+    return true;
+}
+
+// Writes `pixels` (laid out as `channels` per pixel, of `dataType`) as `fileType`.
+void writeWithOutput(OIIO::ImageOutput& output, const std::string& path, int width, int height, int channels,
+                     OIIO::TypeDesc fileType, OIIO::TypeDesc dataType, const void* pixels)
+{
+    OIIO::ImageSpec spec(width, height, channels, fileType);
+    if (channels == 2 || channels == 4) {
+        spec.alpha_channel = channels - 1;
+        // Our alpha is straight, as in the file formats; without this OIIO's PNG
+        // writer would divide colour by alpha on the way out.
+        spec.attribute("oiio:UnassociatedAlpha", 1);
+    }
+    if (!output.open(path, spec))
+        fail(path, "cannot write image: " + orUnknown(output.geterror()));
+    if (!output.write_image(dataType, pixels)) {
+        const std::string reason = orUnknown(output.geterror());
+        output.close();
+        fail(path, "cannot write image: " + reason);
+    }
+    if (!output.close())
+        fail(path, "cannot write image: " + orUnknown(output.geterror()));
+}
+
+void checkWritable(const Image& image, const std::string& path)
+{
+    if (image.empty())
+        fail(path, "cannot write an empty image");
+    if (image.channels > kMaxChannels)
+        fail(path, "cannot write " + std::to_string(image.channels) + " channels (at most 4)");
+    if (image.pixels.size() != std::size_t(image.width) * image.height * image.channels)
+        fail(path, "image holds " + std::to_string(image.pixels.size()) + " values, not width*height*channels");
+}
+
+// Re-lays pixels out for formats that cannot store the channel layout as is.
+std::vector<float> remapChannels(const Image& image, int targetChannels)
+{
+    std::vector<float> out(std::size_t(image.width) * image.height * targetChannels);
+    const bool sourceGrey = image.channels <= 2;
+    const int sourceAlpha = hasAlpha(image) ? image.channels - 1 : -1;
+    std::size_t o = 0;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            for (int c = 0; c < targetChannels; ++c) {
+                const bool alphaSlot = (targetChannels == 2 || targetChannels == 4) && c == targetChannels - 1;
+                if (alphaSlot)
+                    out[o++] = sourceAlpha >= 0 ? image.at(x, y, sourceAlpha) : 1.0f;
+                else
+                    out[o++] = image.at(x, y, sourceGrey ? 0 : std::min(c, 2));
+            }
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+LoadedImage loadImage(const std::string& path, int maxSize)
+{
+    if (maxSize < 1)
+        fail(path, "maximum image size " + std::to_string(maxSize) + " must be at least 1");
+    checkFileExists(path);
+
+    // Straight (unassociated) alpha as stored: a mask or diffuse alpha must not
+    // be multiplied into the colour channels by the reader.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto input = OIIO::ImageInput::open(path, &config);
+    if (!input)
+        fail(path, "cannot read image: " + orUnknown(OIIO::geterror()));
+
+    const OIIO::ImageSpec spec = input->spec();
+    const int channels = std::min(spec.nchannels, kMaxChannels);
+    checkDimensions(path, spec, channels);
+
+    LoadedImage loaded;
+    if (spec.nchannels > kMaxChannels)
+        loaded.warnings.push_back(path + ": " + std::to_string(spec.nchannels) + " channels, only the first " +
+                                  std::to_string(kMaxChannels) + " are used");
+    try {
+        loaded.image = Image(spec.width, spec.height, channels);
+    } catch (const std::bad_alloc&) {
+        fail(path, "not enough memory for a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                       " image");
+    }
+    loaded.image.highDynamicRange = !isEightBit(spec);
+    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, loaded.image.pixels.data())) {
+        const std::string reason = orUnknown(input->geterror());
+        input->close();
+        fail(path, "cannot read pixels: " + reason);
+    }
+    input->close();
+
+    if (std::max(spec.width, spec.height) > maxSize) {
+        try {
+            loaded.image = downscale(loaded.image, maxSize);
+        } catch (const Error& error) {
+            fail(path, error.what());
+        }
+        loaded.warnings.push_back(path + ": downscaled from " + std::to_string(spec.width) + "x" +
+                                  std::to_string(spec.height) + " to " + std::to_string(loaded.image.width) + "x" +
+                                  std::to_string(loaded.image.height) + " to fit the maximum size " +
+                                  std::to_string(maxSize));
+    }
+    // Also after a downscale: averaging 8-bit levels gives values between them,
+    // and highDynamicRange == false promises exact k/255.
+    if (!loaded.image.highDynamicRange)
+        quantizeTo8Bit(loaded.image);
+    return loaded;
+}
+
+LoadedImage loadDiffuseMap(const std::string& path, int maxSize)
+{
+    LoadedImage loaded = loadImage(path, maxSize);
+    if (loaded.image.channels != 4) {
+        Image rgba(loaded.image.width, loaded.image.height, 4);
+        rgba.highDynamicRange = loaded.image.highDynamicRange;
+        rgba.pixels = remapChannels(loaded.image, 4);
+        loaded.image = std::move(rgba);
+    }
+    return loaded;
+}
+
+LoadedImage loadMaskMap(const std::string& path, MaskChannel channel, int maxSize)
+{
+    LoadedImage loaded = loadImage(path, maxSize);
+    const Image& source = loaded.image;
+    const bool grey = source.channels <= 2;
+
+    if (channel == MaskChannel::Auto)
+        channel = hasAlpha(source) && !alphaIsConstantOne(source) ? MaskChannel::Alpha : MaskChannel::Red;
+
+    Image mask(source.width, source.height, 1);
+    mask.highDynamicRange = source.highDynamicRange;
+    for (int y = 0; y < source.height; ++y) {
+        for (int x = 0; x < source.width; ++x) {
+            float value = 1.0f;
+            switch (channel) {
+            case MaskChannel::Auto: // resolved above
+            case MaskChannel::Red:
+                value = source.at(x, y, 0);
+                break;
+            case MaskChannel::Green:
+                value = source.at(x, y, grey ? 0 : 1);
+                break;
+            case MaskChannel::Blue:
+                value = source.at(x, y, grey ? 0 : 2);
+                break;
+            case MaskChannel::Alpha:
+                value = hasAlpha(source) ? source.at(x, y, source.channels - 1) : 1.0f;
+                break;
+            case MaskChannel::Luminance:
+                value = grey ? source.at(x, y, 0)
+                             : rec709Luminance(source.at(x, y, 0), source.at(x, y, 1), source.at(x, y, 2));
+                break;
+            }
+            mask.at(x, y) = value;
+        }
+    }
+    // A weighted sum of 8-bit levels is no longer a level; round it back so the
+    // mask keeps the 8-bit contract (it is what an 8-bit grey file would hold).
+    if (!mask.highDynamicRange)
+        quantizeTo8Bit(mask);
+    loaded.image = std::move(mask);
+    return loaded;
+}
+
+void writePng(const Image& image, const std::string& path)
+{
+    checkWritable(image, path);
+    // Created by format name, so the file is a PNG whatever its extension says.
+    auto output = OIIO::ImageOutput::create("png");
+    if (!output)
+        fail(path, "cannot write image: " + orUnknown(OIIO::geterror()));
+    // Rounded here rather than by OIIO so the bytes are exactly what quantizeTo8Bit
+    // promises (including NaN -> 0).
+    Image levels = image;
+    quantizeTo8Bit(levels);
+    std::vector<std::uint8_t> bytes(levels.pixels.size());
+    std::transform(levels.pixels.begin(), levels.pixels.end(), bytes.begin(),
+                   [](float v) { return std::uint8_t(std::lround(v * 255.0f)); });
+    writeWithOutput(*output, path, image.width, image.height, image.channels, OIIO::TypeDesc::UINT8,
+                    OIIO::TypeDesc::UINT8, bytes.data());
+}
+
+void writeImage(const Image& image, const std::string& path)
+{
+    checkWritable(image, path);
+    auto output = OIIO::ImageOutput::create(path);
+    if (!output)
+        fail(path, "no image writer for this file extension: " + orUnknown(OIIO::geterror()));
+    const std::string format = output->format_name();
+
+    OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
+    if (format == "openexr" || format == "hdr" || format == "tiff")
+        type = OIIO::TypeDesc::FLOAT;
+    else if (format == "png" && image.highDynamicRange)
+        type = OIIO::TypeDesc::UINT16; // more than 8 bits survive, the best PNG can do
+
+    int channels = image.channels;
+    if (format == "hdr")
+        channels = 3; // RGBE holds exactly RGB
+    else if (!output->supports("alpha") && hasAlpha(image))
+        channels -= 1;
+    else if (format == "bmp" && channels == 2)
+        channels = 4; // BMP has no grey+alpha layout
+
+    std::vector<float> data = channels == image.channels ? image.pixels : remapChannels(image, channels);
+    if (type != OIIO::TypeDesc::FLOAT) {
+        // Integer files clamp anyway; doing it here also turns NaN into 0 instead
+        // of whatever a float -> integer cast of NaN happens to give.
+        for (float& v : data)
+            v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+    }
+    writeWithOutput(*output, path, image.width, image.height, channels, type, OIIO::TypeDesc::FLOAT, data.data());
+}
+
+} // namespace fur

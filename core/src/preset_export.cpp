@@ -1,0 +1,80 @@
+#include <fur/error.hpp>
+#include <fur/image_io.hpp>
+#include <fur/preset_export.hpp>
+#include <fur/preset_io.hpp>
+
+#include <cctype>
+#include <filesystem>
+
+namespace fur {
+
+namespace fs = std::filesystem;
+
+std::string fileSafeName(const std::string& name)
+{
+    std::string out;
+    for (unsigned char c : name) {
+        if (std::isalnum(c))
+            out += char(std::tolower(c));
+        else if (!out.empty() && out.back() != '-')
+            out += '-';
+    }
+    while (!out.empty() && out.back() == '-')
+        out.pop_back();
+    return out.empty() ? "preset" : out;
+}
+
+namespace {
+
+void exportSlot(TextureSlot& slot, TextureUse use, const std::string& role, const std::string& presetPath,
+                const fs::path& outDir, ExportResult& result)
+{
+    if (slot.kind == TextureSlot::Kind::None)
+        return;
+    fs::path written;
+    if (slot.kind == TextureSlot::Kind::Generator) {
+        written = outDir / (role + ".png");
+        Image image = generateTexture(slot.generator);
+        if (use == TextureUse::Mask && image.channels > 1) { // masks are read from .r
+            Image mask(image.width, image.height, 1);
+            for (int y = 0; y < image.height; ++y)
+                for (int x = 0; x < image.width; ++x)
+                    mask.at(x, y) = image.at(x, y, 0);
+            image = std::move(mask);
+        }
+        writePng(image, written.string());
+        slot = TextureSlot::fromFile(written.filename().string());
+        slot.channel = MaskChannel::Red;
+    } else {
+        const fs::path source = resolvePresetRelativePath(slot.file, presetPath);
+        written = outDir / (role + source.extension().string());
+        std::error_code ec;
+        fs::copy_file(source, written, fs::copy_options::overwrite_existing, ec);
+        if (ec)
+            throw Error::at(source.string(), "export", "cannot copy to " + written.string() + ": " + ec.message());
+        slot.file = written.filename().string();
+    }
+    result.files.push_back(written.string());
+}
+
+} // namespace
+
+ExportResult exportPresetBundle(const Preset& preset, const std::string& presetPath, const std::string& outDir)
+{
+    ExportResult result;
+    std::error_code ec;
+    fs::create_directories(outDir, ec);
+    if (ec)
+        throw Error::at(outDir, "export", "cannot create the folder: " + ec.message());
+    Preset resolved = preset;
+    exportSlot(resolved.textures.diffuse, TextureUse::Diffuse, "diffuse", presetPath, outDir, result);
+    exportSlot(resolved.textures.alpha, TextureUse::Mask, "alpha", presetPath, outDir, result);
+    exportSlot(resolved.textures.length, TextureUse::Mask, "length", presetPath, outDir, result);
+    const fs::path json = fs::path(outDir) / (fileSafeName(preset.name) + ".json");
+    savePresetFile(resolved, json.string());
+    result.presetFile = json.string();
+    result.files.push_back(json.string());
+    return result;
+}
+
+} // namespace fur

@@ -1,0 +1,100 @@
+#version 330 core
+// Shell fur vertex shader (the original WebGL 2 demo's maths, DESIGN.md §3).
+// Variant defines, inserted after #version by the renderer:
+//   FUR_SHELLS         the shell pass (otherwise the base mesh pass)
+//   FUR_WIND           the demo's sway and the directional bend
+//   FUR_LENGTH_VERTEX  per-vertex length factors from attribute 3
+//   FUR_LENGTH_TEXTURE length factors from the length map at the vertex UV
+
+layout(location = 0) in vec3 aPosition; // relative to the mesh's bounds centre
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aUv;
+layout(location = 3) in float aLength;
+
+uniform mat4 uModelViewProjection; // composed in double, eye-relative, then rounded
+uniform vec2 uUvScale;
+uniform vec2 uUvOffset;
+
+// Colour ramp: stops sorted by position on the CPU.
+const int kMaxStops = 16;
+uniform int uRampCount;
+uniform int uRampMode; // 0 linear, 1 constant, 2 smooth
+uniform float uRampPosition[kMaxStops];
+uniform vec4 uRampColour[kMaxStops];
+
+#ifdef FUR_SHELLS
+uniform float uShellSpacing; // thickness * N / M: the authored fur length over M shells
+uniform float uShellCount;   // M, the shells drawn
+uniform int uFirstShell;     // added to gl_InstanceID (0 for the single instanced draw)
+uniform float uLengthScale;
+#ifdef FUR_WIND
+uniform float uPhase;        // 2 pi * wave time in [0,1), wrapped on the CPU in double
+uniform float uWaveScale;    // wave scale with the gust applied
+uniform float uStiffness;
+uniform vec3 uBend;          // wind direction * strength * gust, model space
+#endif
+#ifdef FUR_LENGTH_TEXTURE
+uniform sampler2D uLengthMap;
+#endif
+#endif
+
+out vec2 vUv;
+out vec4 vColour;
+
+vec4 sampleRamp(float t)
+{
+    if (t < uRampPosition[0])
+        return uRampColour[0];
+    int last = uRampCount - 1;
+    if (t >= uRampPosition[last])
+        return uRampColour[last];
+    // First stop above t; coincident stops are skipped as on the CPU.
+    int b = 1;
+    while (b < last && !(t < uRampPosition[b]))
+        ++b;
+    int a = b - 1;
+    if (uRampMode == 1)
+        return uRampColour[a];
+    float f = (t - uRampPosition[a]) / (uRampPosition[b] - uRampPosition[a]);
+    if (uRampMode == 2)
+        f = f * f * (3.0 - 2.0 * f);
+    return mix(uRampColour[a], uRampColour[b], f);
+}
+
+// pow(h, s) with pow(0, 0) = 1: GLSL leaves pow(0, 0) undefined.
+float heightWeight(float h, float s)
+{
+    return s > 0.0 ? pow(h, s) : 1.0;
+}
+
+void main()
+{
+    vUv = aUv * uUvScale + uUvOffset;
+#ifdef FUR_SHELLS
+    float shell = float(gl_InstanceID + uFirstShell);
+    float hairLength = uLengthScale;
+#ifdef FUR_LENGTH_VERTEX
+    hairLength *= aLength;
+#endif
+#ifdef FUR_LENGTH_TEXTURE
+    hairLength *= textureLod(uLengthMap, vUv, 0.0).r;
+#endif
+    float f = (shell + 1.0) * uShellSpacing * hairLength;
+    float layerCoeff = shell / uShellCount;
+    vec3 vertex = aPosition + aNormal * f;
+#ifdef FUR_WIND
+    float weight = heightWeight(layerCoeff, uStiffness) * hairLength;
+    float waveFinal = uWaveScale * weight;
+    vec3 p = aPosition;
+    vertex.x += sin(uPhase + (p.x + p.y + p.z) * 0.1376) * waveFinal;
+    vertex.y += cos(uPhase + (p.x - p.y + p.z) * 0.3726) * waveFinal;
+    vertex.z += sin(uPhase + (p.x + p.y - p.z) * 0.2546) * waveFinal;
+    vertex += uBend * weight;
+#endif
+    vColour = sampleRamp(layerCoeff);
+    gl_Position = uModelViewProjection * vec4(vertex, 1.0);
+#else
+    vColour = sampleRamp(0.0);
+    gl_Position = uModelViewProjection * vec4(aPosition, 1.0);
+#endif
+}

@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests that need no GL context.
+file(GLOB FUR_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(fur_core_tests ${FUR_CORE_TEST_SOURCES})
+target_link_libraries(fur_core_tests PRIVATE fur_core fur_warnings GTest::gtest_main GTest::gmock PkgConfig::OIIO
+    TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+target_compile_definitions(fur_core_tests PRIVATE FUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(fur_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+# Tests on a surfaceless EGL context (no display needed).
+file(GLOB FUR_GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
+if(FUR_GL_TEST_SOURCES)
+    add_executable(fur_gl_tests ${FUR_GL_TEST_SOURCES})
+    target_link_libraries(fur_gl_tests PRIVATE fur_core fur_warnings GTest::gtest_main GTest::gmock PkgConfig::EPOXY)
+    target_compile_definitions(fur_gl_tests PRIVATE FUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(fur_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+endif()
+
+# The command-line tool, driven as a user would.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+    add_subdirectory(cli)
+endif()

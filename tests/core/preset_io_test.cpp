@@ -1,0 +1,301 @@
+#include "test_support.hpp"
+
+#include <fur/builtin_presets.hpp>
+#include <fur/error.hpp>
+#include <fur/preset_io.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <sys/stat.h>
+
+using testing::AllOf;
+using testing::HasSubstr;
+
+namespace {
+
+std::string leopardText()
+{
+    return furtest::readFile(std::string(FUR_SOURCE_DIR) + "/presets/leopard.json");
+}
+
+// The leopard preset with one JSON value replaced (by JSON pointer).
+std::string withValue(const std::string& pointer, const nlohmann::json& value)
+{
+    nlohmann::ordered_json doc = nlohmann::ordered_json::parse(leopardText());
+    doc[nlohmann::ordered_json::json_pointer(pointer)] = value;
+    return doc.dump(2);
+}
+
+std::string withoutKey(const std::string& parent, const std::string& key)
+{
+    nlohmann::ordered_json doc = nlohmann::ordered_json::parse(leopardText());
+    doc[nlohmann::ordered_json::json_pointer(parent)].erase(key);
+    return doc.dump(2);
+}
+
+std::string errorOf(const std::string& text, const std::string& source = "test.json")
+{
+    try {
+        fur::parsePreset(text, source);
+    } catch (const fur::Error& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "expected the preset to be rejected";
+    return {};
+}
+
+} // namespace
+
+TEST(BuiltinPresets, AreTheDemosFiveInOrder)
+{
+    const auto& all = fur::builtinPresets();
+    ASSERT_EQ(all.size(), 5u);
+    const char* names[] = {"Leopard", "Cow", "Chick", "Timber Wolf", "Moss"};
+    for (int i = 0; i < 5; ++i)
+        EXPECT_EQ(all[std::size_t(i)].name, names[i]);
+}
+
+TEST(BuiltinPresets, CarryTheDemosExactNumbers)
+{
+    struct Row {
+        const char* id;
+        int layers;
+        double thickness, waveScale;
+        glm::dvec4 start, end;
+    };
+    const Row rows[] = {
+        {"leopard", 20, 0.15, 0.5, {0.6, 0.6, 0.6, 1.0}, {1.0, 1.0, 1.0, 0.0}},
+        {"cow", 10, 0.15, 0.2, {0.7, 0.7, 0.7, 1.0}, {1.0, 1.0, 1.0, 0.0}},
+        {"chick", 13, 0.13, 0.12, {1.15, 1.15, 1.15, 1.0}, {0.95, 0.95, 0.95, 0.2}},
+        {"timber-wolf", 20, 0.15, 0.3, {0.0, 0.0, 0.0, 1.0}, {1.0, 1.0, 1.0, 0.0}},
+        {"moss", 7, 0.13, 0.0, {0.2, 0.2, 0.2, 1.0}, {1.0, 1.0, 1.0, 0.8}},
+    };
+    for (const Row& r : rows) {
+        SCOPED_TRACE(r.id);
+        const auto p = fur::findBuiltinPreset(r.id);
+        ASSERT_TRUE(p.has_value());
+        EXPECT_EQ(p->shells.layers, r.layers);
+        EXPECT_EQ(p->shells.thickness, r.thickness);
+        EXPECT_EQ(p->wind.waveScale, r.waveScale);
+        EXPECT_EQ(p->wind.stiffness, 2.75);
+        EXPECT_EQ(p->wind.wavePeriod, 1.5);
+        EXPECT_EQ(p->wind.gustPeriod, 8.31);
+        EXPECT_EQ(p->wind.gustDepth, 0.6);
+        EXPECT_EQ(p->wind.strength, 0.0);
+        EXPECT_EQ(p->ramp, fur::ColourRamp::twoStop(r.start, r.end));
+        EXPECT_EQ(p->textures.diffuse.kind, fur::TextureSlot::Kind::Generator);
+        EXPECT_EQ(p->textures.alpha.kind, fur::TextureSlot::Kind::Generator);
+        EXPECT_FALSE(p->textures.mipmaps);
+    }
+}
+
+TEST(BuiltinPresets, RoundTripByteForByte)
+{
+    for (const fur::BuiltinPreset& b : fur::builtinPresets()) {
+        SCOPED_TRACE(b.id);
+        const fur::Preset p = fur::parsePreset(b.json, b.id);
+        EXPECT_EQ(fur::presetToJson(p), b.json);
+        EXPECT_EQ(fur::parsePreset(fur::presetToJson(p), "again"), p);
+    }
+}
+
+TEST(BuiltinPresets, LookUpByIdOrNameIgnoringCase)
+{
+    EXPECT_TRUE(fur::findBuiltinPreset("Timber Wolf").has_value());
+    EXPECT_TRUE(fur::findBuiltinPreset("timber-wolf").has_value());
+    EXPECT_TRUE(fur::findBuiltinPreset("LEOPARD").has_value());
+    EXPECT_FALSE(fur::findBuiltinPreset("zebra").has_value());
+    EXPECT_EQ(fur::defaultPreset().name, "Leopard");
+}
+
+TEST(PresetJson, EveryFieldRoundTrips)
+{
+    fur::Preset p = fur::defaultPreset();
+    p.name = "Everything";
+    p.shells = {57, 0.031, false};
+    p.ramp = {{{0.0, {0.1, 0.2, 0.3, 1.0}}, {0.4, {2.5, 1.0, 0.5, 0.7}}, {1.0, {1.0, 1.0, 1.0, 0.0}}},
+              fur::RampInterpolation::Smooth};
+    p.textures.diffuse = fur::TextureSlot::fromFile("textures/fur diffuse.png");
+    p.textures.alpha.generator.numbers["uneven"] = 0.0;
+    p.textures.length = fur::TextureSlot::fromFile("len.exr");
+    p.textures.length.channel = fur::MaskChannel::Luminance;
+    p.textures.uvScale = {2.0, 3.5};
+    p.textures.uvOffset = {0.25, -0.5};
+    p.textures.mipmaps = true;
+    p.wind = {1.25, 1.5, 2.0, 9.5, 0.3, {0.0, 1.0, 0.5}, 0.8, 1.7};
+    p.length = {fur::LengthSource::Texture, 1.3};
+    p.lod = {true, 6, 0.75};
+    const std::string text = fur::presetToJson(p);
+    const fur::Preset back = fur::parsePreset(text, "everything.json");
+    EXPECT_EQ(back, p);
+    EXPECT_EQ(fur::presetToJson(back), text);
+}
+
+TEST(PresetJson, NegativeLayersNameThePathAndTheRange)
+{
+    const std::string e = errorOf(withValue("/shells/layers", -3), "presets/bad.json");
+    EXPECT_THAT(e, AllOf(HasSubstr("presets/bad.json"), HasSubstr("/shells/layers"), HasSubstr("-3"),
+                         HasSubstr("[1, 256]")));
+}
+
+TEST(PresetJson, AStringWhereANumberBelongs)
+{
+    const std::string e = errorOf(withValue("/shells/thickness", "thick"));
+    EXPECT_THAT(e, AllOf(HasSubstr("/shells/thickness"), HasSubstr("expected a number"), HasSubstr("string"),
+                         HasSubstr("\"thick\"")));
+}
+
+TEST(PresetJson, ANonIntegerLayerCount)
+{
+    EXPECT_THAT(errorOf(withValue("/shells/layers", 2.5)), AllOf(HasSubstr("/shells/layers"), HasSubstr("integer")));
+}
+
+TEST(PresetJson, OutOfRangeValuesEverywhere)
+{
+    struct Case {
+        const char* pointer;
+        nlohmann::json value;
+        const char* expected;
+    };
+    const Case cases[] = {
+        {"/shells/thickness", 0.0, "outside the allowed range"},
+        {"/wind/stiffness", 17.0, "[0, 16]"},
+        {"/wind/gustDepth", 1.5, "[0, 1]"},
+        {"/wind/wavePeriod", 0.0, "outside"},
+        {"/colour/stops/1/position", 1.5, "/colour/stops/1/position"},
+        {"/colour/stops/0/rgba/2", 100.0, "/colour/stops/0/rgba/2"},
+        {"/textures/uvScale/0", 0.0, "/textures/uvScale/0"},
+        {"/lod/minShells", 0, "/lod/minShells"},
+        {"/textures/alpha/size", 1, "/textures/alpha/size"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.pointer);
+        EXPECT_THAT(errorOf(withValue(c.pointer, c.value)), AllOf(HasSubstr(c.pointer), HasSubstr(c.expected)));
+    }
+}
+
+TEST(PresetJson, WrongTypesAndChoices)
+{
+    EXPECT_THAT(errorOf(withValue("/shells/opacityCorrection", 1)),
+                AllOf(HasSubstr("/shells/opacityCorrection"), HasSubstr("true or false")));
+    EXPECT_THAT(errorOf(withValue("/colour/interpolation", "cubic")),
+                AllOf(HasSubstr("/colour/interpolation"), HasSubstr("\"cubic\""), HasSubstr("\"linear\"")));
+    EXPECT_THAT(errorOf(withValue("/length/source", "hair")), HasSubstr("/length/source"));
+    EXPECT_THAT(errorOf(withValue("/wind/direction", nlohmann::json::array({1, 2}))),
+                AllOf(HasSubstr("/wind/direction"), HasSubstr("array of 3 numbers")));
+    EXPECT_THAT(errorOf(withValue("/colour/stops", nlohmann::json::array())), HasSubstr("/colour/stops"));
+    EXPECT_THAT(errorOf(withValue("/textures/diffuse", 5)), HasSubstr("/textures/diffuse"));
+}
+
+TEST(PresetJson, UnknownGeneratorAndParameter)
+{
+    EXPECT_THAT(errorOf(withValue("/textures/diffuse/generator", "zebra")),
+                AllOf(HasSubstr("/textures/diffuse/generator"), HasSubstr("zebra"), HasSubstr("leopard")));
+    EXPECT_THAT(errorOf(withValue("/textures/alpha/params/bogus", 1.0)),
+                AllOf(HasSubstr("/textures/alpha/params/bogus"), HasSubstr("bogus")));
+}
+
+TEST(PresetJson, MissingAndUnknownKeys)
+{
+    EXPECT_THAT(errorOf(withoutKey("/shells", "layers")), AllOf(HasSubstr("/shells"), HasSubstr("'layers'")));
+    EXPECT_THAT(errorOf(withValue("/shells/layrs", 3)), AllOf(HasSubstr("/shells/layrs"), HasSubstr("unknown key")));
+}
+
+TEST(PresetJson, FormatAndVersion)
+{
+    EXPECT_THAT(errorOf(withValue("/format", "something-else")), AllOf(HasSubstr("/format"), HasSubstr("fur-studio-preset")));
+    EXPECT_THAT(errorOf(withValue("/version", 2)),
+                AllOf(HasSubstr("/version"), HasSubstr("version 2 is not supported"), HasSubstr("version 1")));
+    EXPECT_THAT(errorOf(withValue("/version", "1")), HasSubstr("/version"));
+}
+
+TEST(PresetJson, SyntaxErrorsGiveLineAndColumn)
+{
+    const std::string e = errorOf("{\n  \"format\": \"fur-studio-preset\",\n  \"version\": 1,,\n}", "broken.json");
+    EXPECT_THAT(e, AllOf(HasSubstr("broken.json"), HasSubstr("line 3"), HasSubstr("column 16"), HasSubstr("syntax")));
+    EXPECT_THAT(errorOf("", "empty.json"), AllOf(HasSubstr("empty.json"), HasSubstr("line 1")));
+}
+
+TEST(PresetJson, StrengthNeedsADirection)
+{
+    std::string text = withValue("/wind/strength", 1.0);
+    nlohmann::ordered_json doc = nlohmann::ordered_json::parse(text);
+    doc["wind"]["direction"] = {0.0, 0.0, 0.0};
+    EXPECT_THAT(errorOf(doc.dump()), HasSubstr("/wind/direction"));
+}
+
+TEST(PresetFile, MissingFileIsNamed)
+{
+    try {
+        fur::loadPresetFile("/nonexistent/fur.json");
+        FAIL();
+    } catch (const fur::Error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("/nonexistent/fur.json"));
+    }
+}
+
+TEST(PresetFile, SaveThenLoad)
+{
+    furtest::TempDir dir;
+    const fur::Preset p = *fur::findBuiltinPreset("chick");
+    fur::savePresetFile(p, dir.file("chick.json"));
+    EXPECT_EQ(fur::loadPresetFile(dir.file("chick.json")), p);
+    // No temporary files left behind.
+    int entries = 0;
+    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path()))
+        ++entries;
+    EXPECT_EQ(entries, 1);
+}
+
+TEST(PresetFile, AFailedSaveLeavesTheOldFileIntact)
+{
+    if (::geteuid() == 0)
+        GTEST_SKIP() << "root ignores folder permissions; the failure below cannot be provoked";
+    furtest::TempDir dir;
+    const std::string path = dir.file("keep.json");
+    const fur::Preset old = *fur::findBuiltinPreset("cow");
+    fur::savePresetFile(old, path);
+    const std::string before = furtest::readFile(path);
+    ::chmod(dir.path().c_str(), 0555); // no new files in the folder
+    fur::Preset changed = old;
+    changed.name = "Changed";
+    EXPECT_THROW(fur::savePresetFile(changed, path), fur::Error);
+    ::chmod(dir.path().c_str(), 0755);
+    EXPECT_EQ(furtest::readFile(path), before);
+}
+
+TEST(PresetFile, AFailedSaveIntoAMissingFolderNamesTheFile)
+{
+    try {
+        fur::savePresetFile(fur::defaultPreset(), "/nonexistent-folder/x.json");
+        FAIL();
+    } catch (const fur::Error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("/nonexistent-folder/x.json"));
+    }
+}
+
+TEST(PresetFile, ReplacingAFileThatIsADirectoryFailsCleanly)
+{
+    // A failure at the rename step (works as root too): the target is a folder.
+    furtest::TempDir dir;
+    std::filesystem::create_directory(dir.path() / "taken.json");
+    std::filesystem::create_directory(dir.path() / "taken.json" / "child");
+    EXPECT_THROW(fur::savePresetFile(fur::defaultPreset(), dir.file("taken.json")), fur::Error);
+    int entries = 0;
+    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path()))
+        ++entries;
+    EXPECT_EQ(entries, 1) << "the temporary file must be removed";
+}
+
+TEST(PresetFile, TexturePathsAreRelativeToThePresetFile)
+{
+    EXPECT_EQ(fur::resolvePresetRelativePath("tex/a.png", "/home/u/presets/x.json"), "/home/u/presets/tex/a.png");
+    EXPECT_EQ(fur::resolvePresetRelativePath("../a.png", "/home/u/presets/x.json"), "/home/u/a.png");
+    EXPECT_EQ(fur::resolvePresetRelativePath("/abs/a.png", "/home/u/presets/x.json"), "/abs/a.png");
+    EXPECT_EQ(fur::makePresetRelativePath("/home/u/presets/tex/a.png", "/home/u/presets/x.json"), "tex/a.png");
+    EXPECT_EQ(fur::makePresetRelativePath("/home/u/a.png", "/home/u/presets/x.json"), "../a.png");
+}

@@ -1,0 +1,114 @@
+#include <fur/builtin_presets.hpp>
+#include <fur/camera.hpp>
+#include <fur/shell_model.hpp>
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/constants.hpp>
+
+TEST(ShellModel, AuthoredCountIsTheDemo)
+{
+    const fur::Preset leopard = fur::defaultPreset();
+    const fur::ShellFrame f = fur::shellFrame(leopard, 0.0, 0);
+    EXPECT_EQ(f.authored, 20);
+    EXPECT_EQ(f.drawn, 20);
+    EXPECT_DOUBLE_EQ(f.spacing, 0.15);
+    EXPECT_FALSE(f.opacityCorrected);
+    EXPECT_EQ(f.opacityExponent, 1.0);
+    EXPECT_TRUE(f.wind);
+}
+
+TEST(ShellModel, FewerShellsKeepTheFurLengthAndCorrectOpacity)
+{
+    const fur::Preset leopard = fur::defaultPreset();
+    const fur::ShellFrame f = fur::shellFrame(leopard, 0.0, 5);
+    EXPECT_EQ(f.drawn, 5);
+    EXPECT_DOUBLE_EQ(f.spacing * f.drawn, 0.15 * 20);
+    EXPECT_TRUE(f.opacityCorrected);
+    EXPECT_DOUBLE_EQ(f.opacityExponent, 4.0);
+    fur::Preset off = leopard;
+    off.shells.opacityCorrection = false;
+    EXPECT_FALSE(fur::shellFrame(off, 0.0, 5).opacityCorrected);
+}
+
+TEST(ShellModel, GustRunsBetweenTheDemosLimits)
+{
+    const fur::WindSettings w;
+    double lo = 1e9, hi = -1e9;
+    for (int i = 0; i < 1000; ++i) {
+        const double g = fur::gustFactor(w, 8.31 * i / 1000.0);
+        lo = std::min(lo, g);
+        hi = std::max(hi, g);
+    }
+    EXPECT_NEAR(lo, 0.4, 1e-4);
+    EXPECT_NEAR(hi, 1.0, 1e-4);
+    // The demo's formula at a quarter period: 0.4 + 0.6 * (sin(pi/2)/2 + 0.5) = 1.
+    EXPECT_NEAR(fur::gustFactor(w, 8.31 / 4), 1.0, 1e-12);
+}
+
+TEST(ShellModel, PhaseWrapsInDoubleForLongSessions)
+{
+    // t and t + k periods give the same phase, even for huge k.
+    const double period = 1.5;
+    for (double k : {1.0, 1e3, 1e6, 1e8}) {
+        const double a = fur::wrappedPhase(0.3, period);
+        const double b = fur::wrappedPhase(0.3 + k * period, period);
+        EXPECT_NEAR(a, b, 1e-6) << k;
+    }
+    for (double t : {-5.0, 0.0, 1.4999999999, 1e12})
+        EXPECT_TRUE(fur::wrappedPhase(t, period) >= 0.0 && fur::wrappedPhase(t, period) < 1.0) << t;
+    EXPECT_EQ(fur::wrappedPhase(1.0, 0.0), 0.0);
+}
+
+TEST(ShellModel, StillWindIsNoWind)
+{
+    fur::Preset moss = *fur::findBuiltinPreset("moss");
+    EXPECT_FALSE(fur::shellFrame(moss, 3.0, 0).wind);
+    moss.wind.strength = 1.0;
+    const fur::ShellFrame f = fur::shellFrame(moss, 0.0, 0);
+    EXPECT_TRUE(f.wind);
+    EXPECT_NEAR(glm::length(f.bend), fur::gustFactor(moss.wind, 0.0), 1e-12);
+}
+
+TEST(Camera, DemoCameraFigures)
+{
+    const fur::Camera c = fur::demoCamera();
+    EXPECT_EQ(c.eye, glm::dvec3(190, 0, 270));
+    EXPECT_EQ(c.fovYDegrees, 15.0);
+    EXPECT_EQ(c.nearPlane, 20.0);
+    EXPECT_EQ(c.farPlane, 1000.0);
+}
+
+TEST(Camera, FramingKeepsTheBoundsInViewAtAnyScale)
+{
+    for (double scale : {0.01, 1.0, 10000.0}) {
+        SCOPED_TRACE(scale);
+        fur::Bounds b{glm::dvec3(-scale) + 3.0 * scale, glm::dvec3(scale) + 3.0 * scale};
+        fur::OrbitCamera orbit;
+        orbit.frame(b, 16.0 / 9.0);
+        const fur::Camera cam = orbit.toCamera(b);
+        const glm::dmat4 vp = cam.projection(16.0 / 9.0) * cam.view();
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::dvec3 p((corner & 1) ? b.max.x : b.min.x, (corner & 2) ? b.max.y : b.min.y,
+                               (corner & 4) ? b.max.z : b.min.z);
+            const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
+            const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+            EXPECT_LT(std::abs(ndc.x), 1.0);
+            EXPECT_LT(std::abs(ndc.y), 1.0);
+            EXPECT_GT(ndc.z, -1.0);
+            EXPECT_LT(ndc.z, 1.0);
+        }
+        EXPECT_LT(cam.farPlane / cam.nearPlane, 1e4 + 1);
+    }
+}
+
+TEST(Camera, OrbitPitchStaysBelowThePoles)
+{
+    fur::OrbitCamera o;
+    o.orbit(0.0, 10.0);
+    EXPECT_LT(o.pitch, glm::half_pi<double>());
+    o.orbit(0.0, -20.0);
+    EXPECT_GT(o.pitch, -glm::half_pi<double>());
+    o.zoom(-1.0);
+    EXPECT_GT(o.distance, 0.0);
+}
