@@ -102,9 +102,9 @@ GeneratorInfo mossClumpsInfo()
     info.params = {
         numberParam("clumps", 20, 2, 128, "clumps across the texture (rounded to a whole number)"),
         numberParam("clumpSize", 0.75, 0.2, 1.5, "clump radius relative to the clump spacing"),
-        numberParam("heightVariation", 0.6, 0, 1, "how much clump heights differ"),
+        numberParam("heightVariation", 0.5, 0, 1, "how much clump heights differ"),
         numberParam("clustering", 0.5, 0, 1, "how strongly clumps gather into patches with bare gaps"),
-        numberParam("grain", 0.45, 0, 1, "fine per-strand variation inside a clump"),
+        numberParam("grain", 0.35, 0, 1, "fine per-strand variation inside a clump"),
     };
     return info;
 }
@@ -140,8 +140,10 @@ Image generateMossClumps(const GeneratorInput& input)
             const float dome = clumpField.height(u, v);
             const float patch = smoothstep(-0.25f, 0.25f, patchRow[x] + 0.35f * (1.0f - clustering));
             const float presence = lerp(1.0f, patch, clustering);
-            const float lumpy = 0.85f + 0.15f * lumpRow[x];
-            const float strand = lerp(1.0f, texelNoise(grainSeed, x, y), grain);
+            const float lumpy = 0.92f + 0.08f * lumpRow[x];
+            // Most sprigs reach near the clump's top, a few fall short.
+            const float shortfall = texelNoise(grainSeed, x, y);
+            const float strand = 1.0f - grain * shortfall * shortfall;
             image.at(x, y) = clamp01(dome * presence * lumpy * strand);
         }
     }
@@ -175,8 +177,8 @@ float MossClumps::height(float u, float v) const
         const float d2 = (dx * dx + dy * dy) * m_inverseRadiusSquared[f.index];
         if (d2 >= 1.0f)
             return;
-        const float shape = 1.0f - d2;
-        dome = std::max(dome, m_height[f.index] * shape * (2.0f - shape)); // rounded top, soft foot
+        // 1 - d^4: a flat, cushion-like top and a steep edge, as moss clumps grow.
+        dome = std::max(dome, m_height[f.index] * (1.0f - d2 * d2));
     });
     return dome;
 }

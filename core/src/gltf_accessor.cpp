@@ -16,7 +16,7 @@ static_assert(std::endian::native == std::endian::little, "the glTF reader assum
 
 // Accessors without a bufferView are zeros (plus sparse values): their count is
 // not bounded by any buffer, so it gets a fixed ceiling instead.
-constexpr std::size_t kMaxCountWithoutBufferView = std::size_t(1) << 24;
+constexpr std::size_t kMaxCountWithoutBufferView = std::size_t(1) << 22;
 
 class Reader {
 public:
@@ -38,18 +38,19 @@ public:
     {
         const auto& views = m_model.bufferViews;
         if (view < 0 || static_cast<std::size_t>(view) >= views.size())
-            fail(std::string(role) + " bufferView " + std::to_string(view) + " is out of range (the file has " +
-                 std::to_string(views.size()) + " bufferViews)");
+            fail(std::string(role) + " bufferView " + std::to_string(view) +
+                 " is out of range (the file has " + std::to_string(views.size()) + " bufferViews)");
         const tinygltf::BufferView& bv = views[static_cast<std::size_t>(view)];
         const std::string name = "bufferView " + std::to_string(view);
         if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m_model.buffers.size())
-            fail(name + " refers to buffer " + std::to_string(bv.buffer) + ", which is out of range (the file has " +
-                 std::to_string(m_model.buffers.size()) + " buffers)");
+            fail(name + " refers to buffer " + std::to_string(bv.buffer) +
+                 ", which is out of range (the file has " + std::to_string(m_model.buffers.size()) +
+                 " buffers)");
         const std::vector<unsigned char>& data = m_model.buffers[static_cast<std::size_t>(bv.buffer)].data;
         if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
-            fail(name + " (offset " + std::to_string(bv.byteOffset) + ", length " + std::to_string(bv.byteLength) +
-                 ") reaches past the end of buffer " + std::to_string(bv.buffer) + " (" +
-                 std::to_string(data.size()) + " bytes)");
+            fail(name + " (offset " + std::to_string(bv.byteOffset) + ", length " +
+                 std::to_string(bv.byteLength) + ") reaches past the end of buffer " +
+                 std::to_string(bv.buffer) + " (" + std::to_string(data.size()) + " bytes)");
         return {data.data() + bv.byteOffset, bv.byteLength};
     }
 
@@ -207,8 +208,9 @@ Layout checkLayout(const Reader& r, std::size_t elementSize)
         const std::span<const unsigned char> view = r.viewBytes(a.bufferView, "its");
         const std::size_t declared = r.viewStride(a.bufferView);
         if (declared != 0 && declared < elementSize)
-            r.fail("byteStride " + std::to_string(declared) + " of bufferView " + std::to_string(a.bufferView) +
-                   " is smaller than the element size " + std::to_string(elementSize));
+            r.fail("byteStride " + std::to_string(declared) + " of bufferView " +
+                   std::to_string(a.bufferView) + " is smaller than the element size " +
+                   std::to_string(elementSize));
         l.stride = declared != 0 ? declared : elementSize;
         if (!fits(a.byteOffset, a.count, l.stride, elementSize, view.size()))
             r.fail("count " + std::to_string(a.count) + " of " + std::to_string(elementSize) +
@@ -230,7 +232,8 @@ Layout checkLayout(const Reader& r, std::size_t elementSize)
     l.sparseIndexType = s.indices.componentType;
     const std::size_t indexSize = componentSize(l.sparseIndexType);
     if (indexSize == 0 || l.sparseIndexType == TINYGLTF_COMPONENT_TYPE_BYTE ||
-        l.sparseIndexType == TINYGLTF_COMPONENT_TYPE_SHORT || l.sparseIndexType == TINYGLTF_COMPONENT_TYPE_FLOAT)
+        l.sparseIndexType == TINYGLTF_COMPONENT_TYPE_SHORT ||
+        l.sparseIndexType == TINYGLTF_COMPONENT_TYPE_FLOAT)
         r.fail("sparse indices have component type " + std::to_string(l.sparseIndexType) +
                " (need unsigned byte, short or int)");
     const std::span<const unsigned char> indices = r.viewBytes(s.indices.bufferView, "sparse indices");

@@ -4,6 +4,7 @@
 
 #include "gltf_accessor.hpp"
 #include "gltf_model.hpp"
+#include "gltf_scene.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -17,151 +18,14 @@
 namespace fur {
 namespace {
 
+using gltf::Instance;
+using gltf::named;
+
 // Ceilings on what one import may produce; a small file can instance a mesh
 // many times, so the accessor bounds checks alone do not bound the output.
-constexpr std::size_t kMaxVertices = std::size_t(1) << 26;
-constexpr std::size_t kMaxIndices = std::size_t(3) << 26;
+constexpr std::size_t kMaxVertices = std::size_t(1) << 24;
+constexpr std::size_t kMaxIndices = std::size_t(3) << 25;
 constexpr std::uint32_t kUnused = std::numeric_limits<std::uint32_t>::max();
-
-std::string named(const char* kind, std::size_t index, const std::string& name)
-{
-    std::string s = std::string(kind) + " " + std::to_string(index);
-    if (!name.empty())
-        s += " '" + name + "'";
-    return s;
-}
-
-bool allFinite(const std::vector<double>& values)
-{
-    for (const double v : values)
-        if (!std::isfinite(v))
-            return false;
-    return true;
-}
-
-glm::dmat3 rotationMatrix(const std::vector<double>& q, const std::string& path, const std::string& place)
-{
-    const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (!(len > 1e-12))
-        throw Error::at(path, place, "rotation quaternion has zero length");
-    // Exporters write unit quaternions to ~7 digits; renormalising keeps the
-    // rotation a rotation rather than a slight scale.
-    const double x = q[0] / len, y = q[1] / len, z = q[2] / len, w = q[3] / len;
-    glm::dmat3 m;
-    m[0] = {1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)};
-    m[1] = {2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)};
-    m[2] = {2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)};
-    return m;
-}
-
-glm::dmat4 localMatrix(const tinygltf::Node& node, const std::string& path, const std::string& place)
-{
-    auto expectSize = [&](const std::vector<double>& v, std::size_t n, const char* what) {
-        if (!v.empty() && v.size() != n)
-            throw Error::at(path, place,
-                            std::string(what) + " has " + std::to_string(v.size()) + " values, not " +
-                                std::to_string(n));
-        if (!allFinite(v))
-            throw Error::at(path, place, std::string(what) + " is not finite");
-    };
-    glm::dmat4 m(1.0);
-    if (!node.matrix.empty()) {
-        expectSize(node.matrix, 16, "matrix");
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r)
-                m[c][r] = node.matrix[std::size_t(c * 4 + r)]; // glTF matrices are column-major
-        return m;
-    }
-    expectSize(node.translation, 3, "translation");
-    expectSize(node.rotation, 4, "rotation");
-    expectSize(node.scale, 3, "scale");
-    if (!node.rotation.empty())
-        m = glm::dmat4(rotationMatrix(node.rotation, path, place));
-    if (!node.scale.empty())
-        for (int c = 0; c < 3; ++c)
-            m[c] *= node.scale[std::size_t(c)];
-    if (!node.translation.empty())
-        m[3] = glm::dvec4(node.translation[0], node.translation[1], node.translation[2], 1.0);
-    return m; // T * R * S
-}
-
-struct Instance {
-    int node;
-    int mesh;
-    glm::dmat4 world;
-};
-
-std::vector<int> sceneRoots(const tinygltf::Model& model, const std::string& path)
-{
-    if (model.defaultScene != -1 || !model.scenes.empty()) {
-        const int scene = model.defaultScene != -1 ? model.defaultScene : 0;
-        if (scene < 0 || static_cast<std::size_t>(scene) >= model.scenes.size())
-            throw Error::at(path, "", "default scene " + std::to_string(scene) + " is out of range (the file has " +
-                                          std::to_string(model.scenes.size()) + " scenes)");
-        return model.scenes[static_cast<std::size_t>(scene)].nodes;
-    }
-    // No scene at all: every node that is nobody's child.
-    std::vector<char> isChild(model.nodes.size(), 0);
-    for (const tinygltf::Node& node : model.nodes)
-        for (const int child : node.children)
-            isChild[static_cast<std::size_t>(child)] = 1; // range checked by the caller
-    std::vector<int> roots;
-    for (std::size_t i = 0; i < model.nodes.size(); ++i)
-        if (!isChild[i])
-            roots.push_back(int(i));
-    return roots;
-}
-
-// The scene's node tree, depth first with an explicit stack (a chain of a
-// million nodes must not overflow the call stack), accumulating in double.
-std::vector<Instance> flattenScene(const tinygltf::Model& model, const std::string& path)
-{
-    const std::size_t nodeCount = model.nodes.size();
-    auto checkNode = [&](int index, const std::string& where) {
-        if (index < 0 || static_cast<std::size_t>(index) >= nodeCount)
-            throw Error::at(path, where,
-                            "node " + std::to_string(index) + " is out of range (the file has " +
-                                std::to_string(nodeCount) + " nodes)");
-    };
-    for (std::size_t i = 0; i < nodeCount; ++i)
-        for (const int child : model.nodes[i].children)
-            checkNode(child, named("node", i, model.nodes[i].name) + " children");
-    const std::vector<int> roots = sceneRoots(model, path);
-    for (const int root : roots)
-        checkNode(root, "scene nodes");
-
-    struct Pending {
-        int node;
-        glm::dmat4 parent;
-    };
-    std::vector<Pending> stack;
-    for (auto it = roots.rbegin(); it != roots.rend(); ++it)
-        stack.push_back({*it, glm::dmat4(1.0)});
-    std::vector<char> visited(nodeCount, 0);
-    std::vector<Instance> instances;
-    while (!stack.empty()) {
-        const Pending item = stack.back();
-        stack.pop_back();
-        const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(item.node)];
-        const std::string place = named("node", std::size_t(item.node), node.name);
-        // A node reached twice would also be instanced twice per path: a
-        // small file could then expand exponentially (or forever, in a cycle).
-        if (visited[static_cast<std::size_t>(item.node)])
-            throw Error::at(path, place, "is reached twice: the node hierarchy must be a tree");
-        visited[static_cast<std::size_t>(item.node)] = 1;
-        const glm::dmat4 world = item.parent * localMatrix(node, path, place);
-        if (node.mesh != -1) {
-            if (node.mesh < 0 || static_cast<std::size_t>(node.mesh) >= model.meshes.size())
-                throw Error::at(path, place,
-                                "mesh " + std::to_string(node.mesh) + " is out of range (the file has " +
-                                    std::to_string(model.meshes.size()) + " meshes)");
-            instances.push_back({item.node, node.mesh, world});
-        }
-        for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
-            stack.push_back({*it, world});
-    }
-    return instances;
-}
 
 // Triangle list (indices into the primitive's vertices) for a triangle mode,
 // with the winding the glTF spec defines for strips and fans. Strips and fans
@@ -204,15 +68,16 @@ public:
         const double det = glm::determinant(linear);
         if (!(std::abs(det) > 1e-300) || !std::isfinite(det)) {
             // Zero scale is how exporters hide a node; it has no surface to grow fur on.
-            m_warnings.push_back(named("node", std::size_t(instance.node),
-                                       m_model.nodes[std::size_t(instance.node)].name) +
-                                 " has a singular transform (zero scale): its mesh is skipped");
+            m_warnings.push_back(
+                named("node", std::size_t(instance.node), m_model.nodes[std::size_t(instance.node)].name) +
+                " has a singular transform (zero scale): its mesh is skipped");
             return;
         }
         const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
             addPrimitive(mesh.primitives[p],
-                         named("mesh", std::size_t(instance.mesh), mesh.name) + " primitive " + std::to_string(p),
+                         named("mesh", std::size_t(instance.mesh), mesh.name) + " primitive " +
+                             std::to_string(p),
                          instance.world, normalMatrix, det < 0.0);
     }
 
@@ -261,15 +126,16 @@ void Builder::addPrimitive(const tinygltf::Primitive& primitive, const std::stri
     const std::size_t count = positions.count;
 
     // Every other attribute must describe the same vertices.
-    auto read = [&](const char* name, std::initializer_list<int> types) -> std::optional<gltf::FloatAccessor> {
+    auto read = [&](const char* name,
+                    std::initializer_list<int> types) -> std::optional<gltf::FloatAccessor> {
         const std::optional<int> index = attribute(primitive, name);
         if (!index)
             return std::nullopt;
         gltf::FloatAccessor a = gltf::readFloatAccessor(m_model, *index, types, m_path, place + " " + name);
         if (a.count != count)
             throw Error::at(m_path, place,
-                            std::string(name) + " has " + std::to_string(a.count) + " elements but POSITION has " +
-                                std::to_string(count));
+                            std::string(name) + " has " + std::to_string(a.count) +
+                                " elements but POSITION has " + std::to_string(count));
         return a;
     };
     const std::optional<gltf::FloatAccessor> normals = read("NORMAL", {TINYGLTF_TYPE_VEC3});
@@ -318,9 +184,11 @@ void Builder::addPrimitive(const tinygltf::Primitive& primitive, const std::stri
     for (const std::uint32_t v : used) {
         const float* p = &positions.values[std::size_t(v) * 3];
         const glm::dvec3 world3 = glm::dvec3(world * glm::dvec4(p[0], p[1], p[2], 1.0));
-        if (!(std::abs(world3.x) <= kFloatMax && std::abs(world3.y) <= kFloatMax && std::abs(world3.z) <= kFloatMax))
+        if (!(std::abs(world3.x) <= kFloatMax && std::abs(world3.y) <= kFloatMax &&
+              std::abs(world3.z) <= kFloatMax))
             throw Error::at(m_path, place,
-                            "POSITION element " + std::to_string(v) + " is out of float range after the node transform");
+                            "POSITION element " + std::to_string(v) +
+                                " is out of float range after the node transform");
         m_mesh.positions.emplace_back(world3);
 
         glm::vec3 n(0.0f, 0.0f, 1.0f);
@@ -338,12 +206,14 @@ void Builder::addPrimitive(const tinygltf::Primitive& primitive, const std::stri
         m_mesh.normals.push_back(n);
         m_normalKnown.push_back(known);
 
-        m_mesh.uvs.push_back(uvs ? glm::vec2(uvs->values[std::size_t(v) * 2], uvs->values[std::size_t(v) * 2 + 1])
-                                 : glm::vec2(0.0f));
+        m_mesh.uvs.push_back(
+            uvs ? glm::vec2(uvs->values[std::size_t(v) * 2], uvs->values[std::size_t(v) * 2 + 1])
+                : glm::vec2(0.0f));
         m_uvKnown.push_back(uvs.has_value());
 
-        // COLOR_0's red channel (not luminance): painting a length mask in one
-        // channel is what artists do, and red is the channel every tool shows.
+        // COLOR_0 gives its red channel, not luminance: a length mask is
+        // painted into one channel, and a luminance mix would let the other
+        // channels (often left at white or used for other masks) leak in.
         float f = length ? length->values[std::size_t(v) * std::size_t(length->components)] : 1.0f;
         if (f < 0.0f) {
             f = 0.0f;
@@ -378,7 +248,8 @@ ImportedMesh Builder::finish()
                              " point/line primitive(s), fur needs triangles (first: " + m_firstSkipped + ")");
     if (m_mesh.indices.empty())
         throw Error::at(m_path, "",
-                        m_skipped > 0 ? "no triangles to import (only points and lines)" : "no triangles to import");
+                        m_skipped > 0 ? "no triangles to import (only points and lines)"
+                                      : "no triangles to import");
     if (m_morphTargets)
         m_warnings.push_back("morph targets ignored: the base shape is imported");
 
@@ -405,7 +276,8 @@ ImportedMesh Builder::finish()
     else
         out.attributes.push_back("NORMAL (generated for " + coverage(m_withNormals, m_primitives) + ")");
     if (m_badNormals > 0)
-        m_warnings.push_back(std::to_string(m_badNormals) + " zero-length or degenerate normals replaced by generated ones");
+        m_warnings.push_back(std::to_string(m_badNormals) +
+                             " zero-length or degenerate normals replaced by generated ones");
 
     if (m_withUvs < m_primitives) {
         const std::vector<glm::vec2> given = m_mesh.uvs;
@@ -449,7 +321,7 @@ ImportedMesh Builder::finish()
 ImportedMesh importGltf(const std::string& path)
 {
     gltf::LoadedModel loaded = gltf::loadModel(path);
-    const std::vector<Instance> instances = flattenScene(loaded.model, path);
+    const std::vector<Instance> instances = gltf::flattenScene(loaded.model, path);
     Builder builder(loaded.model, path);
     for (const Instance& instance : instances)
         builder.addInstance(instance);

@@ -32,9 +32,9 @@ constexpr std::uint32_t kChunkBin = 0x004E4942;  // "BIN\0"
 // textures, samplers, materials, animations, skins, cameras, lights) is not
 // used by the fur preview, and dropping it means tinygltf never opens an
 // image file or fails on a broken texture.
-constexpr std::string_view kGeometryKeys[] = {"asset",  "scene",       "scenes",  "nodes",
-                                              "meshes", "accessors",   "buffers", "bufferViews",
-                                              "extensionsUsed", "extensionsRequired"};
+constexpr std::string_view kGeometryKeys[] = {
+    "asset",     "scene",   "scenes",      "nodes",          "meshes",
+    "accessors", "buffers", "bufferViews", "extensionsUsed", "extensionsRequired"};
 
 // Extensions that store geometry somewhere we do not read.
 constexpr std::string_view kUnsupportedGeometryExtensions[] = {
@@ -64,7 +64,8 @@ std::vector<unsigned char> readFile(const std::string& path)
     std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
     in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     if (static_cast<std::uintmax_t>(in.gcount()) != size)
-        fail(path, "read error: got " + std::to_string(in.gcount()) + " of " + std::to_string(size) + " bytes");
+        fail(path,
+             "read error: got " + std::to_string(in.gcount()) + " of " + std::to_string(size) + " bytes");
     return bytes;
 }
 
@@ -98,8 +99,8 @@ Parts splitGlb(std::span<const unsigned char> bytes, const std::string& path)
         fail(path, "GLB version " + std::to_string(version) + " is not supported (only glTF 2.0)");
     const std::uint32_t length = readU32(bytes.data() + 8);
     if (length > bytes.size())
-        fail(path, "truncated GLB: the header says " + std::to_string(length) + " bytes but the file has " +
-                       have);
+        fail(path,
+             "truncated GLB: the header says " + std::to_string(length) + " bytes but the file has " + have);
     Parts parts;
     parts.binary = true;
     bool haveJson = false;
@@ -191,7 +192,8 @@ std::vector<std::string> keepGeometry(nlohmann::json& doc, const std::string& pa
             if (!name.is_string() || !contains(kUnsupportedGeometryExtensions, name.get<std::string>()))
                 continue;
             if (required)
-                fail(path, "geometry needs extension " + name.get<std::string>() + ", which is not supported");
+                fail(path,
+                     "geometry needs extension " + name.get<std::string>() + ", which is not supported");
             warnings.push_back("extension " + name.get<std::string>() +
                                " is not supported: its uncompressed fallback is imported");
         }

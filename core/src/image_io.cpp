@@ -30,13 +30,24 @@ constexpr int kMaxChannels = 4;
     throw Error::at(path, "", reason);
 }
 
-// OIIO returns an empty string when the plugin forgot to set one; an error
-// message must still say something.
-std::string orUnknown(std::string message)
+// OIIO's text may span lines (one per library layer) or, when a plugin forgot
+// to set it, be empty; an error message must be one line that says something.
+std::string orUnknown(const std::string& message)
 {
-    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
-        message.pop_back();
-    return message.empty() ? std::string("unknown error") : message;
+    std::string line;
+    std::size_t start = 0;
+    while (start <= message.size()) {
+        std::size_t end = message.find('\n', start);
+        if (end == std::string::npos)
+            end = message.size();
+        std::string part = message.substr(start, end - start);
+        while (!part.empty() && (part.back() == ' ' || part.back() == '\r'))
+            part.pop_back();
+        if (!part.empty())
+            line += (line.empty() ? "" : "; ") + part;
+        start = end + 1;
+    }
+    return line.empty() ? std::string("unknown error") : line;
 }
 
 void checkFileExists(const std::string& path)
@@ -197,7 +208,11 @@ LoadedImage loadImage(const std::string& path, int maxSize)
                        " image");
     }
     loaded.image.highDynamicRange = !isEightBit(spec);
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, loaded.image.pixels.data())) {
+    const bool read = input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, loaded.image.pixels.data());
+    // Some readers report damage (libjpeg's "premature end of file") but still
+    // return the image padded with grey; a texture that is partly made up is
+    // still a corrupt file.
+    if (!read || input->has_error()) {
         const std::string reason = orUnknown(input->geterror());
         input->close();
         fail(path, "cannot read pixels: " + reason);

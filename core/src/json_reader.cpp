@@ -42,10 +42,12 @@ nlohmann::json parse(std::string_view text, std::string_view source)
     try {
         return nlohmann::json::parse(text.begin(), text.end());
     } catch (const nlohmann::json::parse_error& e) {
-        // e.what() repeats the position in bytes; keep only the reason after "error: ".
+        // e.what() is "[json.exception...] parse error at line L, column C: reason";
+        // keep the reason, the position comes from the byte offset below.
         std::string reason = e.what();
-        if (const auto pos = reason.find("error: "); pos != std::string::npos)
-            reason = reason.substr(pos + 7);
+        if (const auto column = reason.find("column "); column != std::string::npos)
+            if (const auto colon = reason.find(": ", column); colon != std::string::npos)
+                reason = reason.substr(colon + 2);
         throw Error::at(source, lineAndColumn(text, e.byte), "JSON syntax error: " + reason);
     }
 }

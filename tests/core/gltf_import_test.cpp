@@ -52,7 +52,10 @@ void writeBytes(const std::string& path, const void* data, std::size_t size)
     out.write(static_cast<const char*>(data), std::streamsize(size));
 }
 
-void writeText(const std::string& path, const std::string& text) { writeBytes(path, text.data(), text.size()); }
+void writeText(const std::string& path, const std::string& text)
+{
+    writeBytes(path, text.data(), text.size());
+}
 
 void appendU32(std::vector<unsigned char>& out, std::uint32_t v)
 {
@@ -72,8 +75,7 @@ struct Gltf {
         doc[key].push_back(std::move(value));
         return int(doc[key].size()) - 1;
     }
-    template <class T>
-    int view(const std::vector<T>& data, int stride = 0)
+    template <class T> int view(const std::vector<T>& data, int stride = 0)
     {
         bin.resize((bin.size() + 3) / 4 * 4);
         json v = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", data.size() * sizeof(T)}};
@@ -83,9 +85,11 @@ struct Gltf {
         bin.insert(bin.end(), p, p + data.size() * sizeof(T));
         return push("bufferViews", v);
     }
-    int accessor(int bufferView, int componentType, std::size_t count, const char* type, bool normalized = false)
+    int accessor(int bufferView, int componentType, std::size_t count, const char* type,
+                 bool normalized = false)
     {
-        json a = {{"bufferView", bufferView}, {"componentType", componentType}, {"count", count}, {"type", type}};
+        json a = {
+            {"bufferView", bufferView}, {"componentType", componentType}, {"count", count}, {"type", type}};
         if (normalized)
             a["normalized"] = true;
         return push("accessors", a);
@@ -94,8 +98,7 @@ struct Gltf {
     {
         return accessor(view(data), kFloat, data.size() / components, type);
     }
-    template <class T>
-    int indices(const std::vector<T>& data, int componentType)
+    template <class T> int indices(const std::vector<T>& data, int componentType)
     {
         return accessor(view(data), componentType, data.size(), "SCALAR");
     }
@@ -156,7 +159,8 @@ const std::vector<std::uint16_t> kQuadIndices = {0, 1, 2, 0, 2, 3};
 
 json quadPrimitive(Gltf& g, bool normals = true, bool uvs = true)
 {
-    json p = {{"attributes", {{"POSITION", g.floats(kQuad, "VEC3", 3)}}}, {"indices", g.indices(kQuadIndices, kUShort)}};
+    json p = {{"attributes", {{"POSITION", g.floats(kQuad, "VEC3", 3)}}},
+              {"indices", g.indices(kQuadIndices, kUShort)}};
     if (normals)
         p["attributes"]["NORMAL"] = g.floats(kQuadNormals, "VEC3", 3);
     if (uvs)
@@ -164,7 +168,10 @@ json quadPrimitive(Gltf& g, bool normals = true, bool uvs = true)
     return p;
 }
 
-glm::vec3 corner(const fur::Mesh& m, std::size_t triangle, int c) { return m.positions[m.indices[triangle * 3 + c]]; }
+glm::vec3 corner(const fur::Mesh& m, std::size_t triangle, int c)
+{
+    return m.positions[m.indices[triangle * 3 + c]];
+}
 
 glm::vec3 faceNormal(const fur::Mesh& m, std::size_t t)
 {
@@ -240,7 +247,8 @@ tinygltf::Model quadModel()
     };
     tinygltf::Primitive prim;
     prim.attributes["POSITION"] = add(kQuad.data(), kQuad.size() * 4, kFloat, 4, TINYGLTF_TYPE_VEC3);
-    prim.attributes["NORMAL"] = add(kQuadNormals.data(), kQuadNormals.size() * 4, kFloat, 4, TINYGLTF_TYPE_VEC3);
+    prim.attributes["NORMAL"] =
+        add(kQuadNormals.data(), kQuadNormals.size() * 4, kFloat, 4, TINYGLTF_TYPE_VEC3);
     prim.attributes["TEXCOORD_0"] = add(kQuadUvs.data(), kQuadUvs.size() * 4, kFloat, 4, TINYGLTF_TYPE_VEC2);
     prim.indices = add(kQuadIndices.data(), kQuadIndices.size() * 2, kUShort, 6, TINYGLTF_TYPE_SCALAR);
     prim.mode = TINYGLTF_MODE_TRIANGLES;
@@ -276,7 +284,7 @@ TEST_F(GltfImport, ReadsTinygltfWriterOutputEmbeddedExternalAndBinary)
         EXPECT_EQ(im.mesh.triangleCount(), 2u);
         EXPECT_EQ(im.primitiveCount, 1u);
         EXPECT_THAT(im.attributes, testing::ElementsAre("POSITION", "NORMAL", "TEXCOORD_0"));
-        EXPECT_THAT(im.warnings, testing::IsEmpty());
+        EXPECT_EQ(im.warnings, std::vector<std::string>{});
         EXPECT_FALSE(im.mesh.hasLengthFactors());
         const fur::Bounds b = im.mesh.bounds();
         EXPECT_EQ(b.min, glm::dvec3(5, 0, 0));
@@ -321,7 +329,8 @@ TEST_F(GltfImport, ReadsNonIndexedTriangles)
     EXPECT_EQ(im.mesh.vertexCount(), 6u);
     ASSERT_EQ(im.mesh.triangleCount(), 2u);
     for (std::size_t k = 0; k < 6; ++k)
-        EXPECT_EQ(im.mesh.positions[im.mesh.indices[k]], glm::vec3(soup[k * 3], soup[k * 3 + 1], soup[k * 3 + 2]));
+        EXPECT_EQ(im.mesh.positions[im.mesh.indices[k]],
+                  glm::vec3(soup[k * 3], soup[k * 3 + 1], soup[k * 3 + 2]));
 }
 
 TEST_F(GltfImport, ConvertsStripsAndFansKeepingTheWinding)
@@ -378,15 +387,17 @@ TEST_F(GltfImport, AppliesSparseAccessors)
     json p = quadPrimitive(g);
     // Corner 2 of the quad moved to (3, 4, 0) by a sparse substitution.
     json& position = g.doc["accessors"][p["attributes"]["POSITION"].get<int>()];
-    position["sparse"] = {{"count", 1},
-                          {"indices", {{"bufferView", g.view(std::vector<std::uint16_t>{2, 0})}, {"componentType", kUShort}}},
-                          {"values", {{"bufferView", g.view(std::vector<float>{3, 4, 0})}}}};
+    position["sparse"] = {
+        {"count", 1},
+        {"indices", {{"bufferView", g.view(std::vector<std::uint16_t>{2, 0})}, {"componentType", kUShort}}},
+        {"values", {{"bufferView", g.view(std::vector<float>{3, 4, 0})}}}};
     // A sparse accessor without a bufferView: zeros except where substituted.
     const int uvs = g.accessor(-1, kFloat, 4, "VEC2");
     g.doc["accessors"][uvs].erase("bufferView");
     g.doc["accessors"][uvs]["sparse"] = {
         {"count", 2},
-        {"indices", {{"bufferView", g.view(std::vector<std::uint8_t>{1, 3, 0, 0})}, {"componentType", kUByte}}},
+        {"indices",
+         {{"bufferView", g.view(std::vector<std::uint8_t>{1, 3, 0, 0})}, {"componentType", kUByte}}},
         {"values", {{"bufferView", g.view(std::vector<float>{0.5f, 0.25f, 0.75f, 1.0f})}}}};
     p["attributes"]["TEXCOORD_0"] = uvs;
     g.meshNode(p);
@@ -407,9 +418,10 @@ TEST_F(GltfImport, FlattensNestedNodeTransforms)
     const std::vector<float> tri = {1, 0, 0, 0, 1, 0, 1, 0, 1};
     const float s = 1.0f / std::sqrt(2.0f);
     const std::vector<float> nrm = {s, s, 0, s, s, 0, s, s, 0};
-    const int mesh = g.push("meshes", {{"primitives", {{{"attributes",
-                                                          {{"POSITION", g.floats(tri, "VEC3", 3)},
-                                                           {"NORMAL", g.floats(nrm, "VEC3", 3)}}}}}}});
+    const int mesh = g.push(
+        "meshes", {{"primitives",
+                    {{{"attributes",
+                       {{"POSITION", g.floats(tri, "VEC3", 3)}, {"NORMAL", g.floats(nrm, "VEC3", 3)}}}}}}});
     const double h = std::sqrt(0.5);
     // root: translate (10, 0, 0), rotate 90 degrees about Z; child: scale x by 2;
     // grandchild: matrix translating by (0, 0, 3).
@@ -562,7 +574,8 @@ TEST_F(GltfImport, PicksTheDefaultSceneOrEveryRootNode)
     Gltf g;
     const json p = quadPrimitive(g);
     const int mesh = g.push("meshes", {{"primitives", json::array({p})}});
-    g.doc["nodes"] = {{{"mesh", mesh}}, {{"mesh", mesh}, {"translation", {0, 0, 7}}, {"children", {2}}}, {{"mesh", mesh}}};
+    g.doc["nodes"] = {
+        {{"mesh", mesh}}, {{"mesh", mesh}, {"translation", {0, 0, 7}}, {"children", {2}}}, {{"mesh", mesh}}};
     g.doc["scenes"] = {{{"nodes", {0}}}, {{"nodes", {1}}}};
     g.doc["scene"] = 1;
     fur::ImportedMesh im = fur::importGltf(g.write(file("scenes.gltf")));
@@ -617,7 +630,8 @@ TEST_F(GltfImport, RejectsOutOfRangeIndices)
         const char* reason;
     };
     const Case cases[] = {
-        {"buffer.gltf", [](json& d) { d["bufferViews"][0]["buffer"] = 5; }, "buffer 5, which is out of range"},
+        {"buffer.gltf", [](json& d) { d["bufferViews"][0]["buffer"] = 5; },
+         "buffer 5, which is out of range"},
         {"view.gltf", [](json& d) { d["accessors"][0]["bufferView"] = 7; }, "bufferView 7 is out of range"},
         {"accessor.gltf", [](json& d) { d["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 42; },
          "accessor 42"},
@@ -665,16 +679,18 @@ TEST_F(GltfImport, RejectsIndicesBeyondTheVertexCount)
     g.meshNode(p);
     expectError(g.write(file("index.gltf")), "index value 4 at position 2 is beyond the vertex count 4");
     g.doc["meshes"][0]["primitives"][0].erase("indices");
-    const json sparse = {{"count", 1},
-                         {"indices", {{"bufferView", g.view(std::vector<std::uint32_t>{4})}, {"componentType", kUInt}}},
-                         {"values", {{"bufferView", g.view(std::vector<float>{0, 0, 0})}}}};
+    const json sparse = {
+        {"count", 1},
+        {"indices", {{"bufferView", g.view(std::vector<std::uint32_t>{4})}, {"componentType", kUInt}}},
+        {"values", {{"bufferView", g.view(std::vector<float>{0, 0, 0})}}}};
     g.doc["accessors"][0]["sparse"] = sparse;
     expectError(g.write(file("sparse.gltf")), "sparse index 4");
 }
 
 TEST_F(GltfImport, RejectsNonFinitePositions)
 {
-    for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    for (const float bad :
+         {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
         Gltf g;
         std::vector<float> pos = kQuad;
         pos[4] = bad;
@@ -697,7 +713,8 @@ TEST_F(GltfImport, RejectsAbsurdCountsBeforeAllocating)
 {
     Gltf g;
     g.meshNode(quadPrimitive(g));
-    for (const std::uint64_t count : {std::uint64_t(4000000000u), std::uint64_t(1) << 62, ~std::uint64_t(0)}) {
+    for (const std::uint64_t count :
+         {std::uint64_t(4000000000u), std::uint64_t(1) << 62, ~std::uint64_t(0)}) {
         SCOPED_TRACE(count);
         g.doc["accessors"][0]["count"] = count; // far more than the 48 bytes there
         expectError(g.write(file("huge.gltf")), "reads past the end");

@@ -1,0 +1,217 @@
+// The fur command-line tool, run as a user would run it.
+
+#include "test_support.hpp"
+
+#include <fur/image_io.hpp>
+#include <fur/preset_io.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <sys/wait.h>
+
+using testing::HasSubstr;
+
+namespace {
+
+struct CliRun {
+    int exitCode = -1;
+    std::string output; // stdout and stderr together
+};
+
+CliRun runFur(const std::string& arguments, const std::filesystem::path& workingDir)
+{
+    const std::string command = "cd '" + workingDir.string() + "' && '" FUR_CLI "' " + arguments + " 2>&1";
+    CliRun r;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (!pipe)
+        return r;
+    std::array<char, 4096> buffer{};
+    while (std::fgets(buffer.data(), int(buffer.size()), pipe))
+        r.output += buffer.data();
+    const int status = ::pclose(pipe);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+std::string presetFile(const char* id)
+{
+    return std::string(FUR_SOURCE_DIR) + "/presets/" + id + ".json";
+}
+
+// Fraction of pixels that differ from the background grey 0.3.
+double coverage(const fur::Image& im)
+{
+    std::size_t n = 0;
+    for (int y = 0; y < im.height; ++y)
+        for (int x = 0; x < im.width; ++x)
+            n += std::abs(im.at(x, y, 0) - 0.3f) + std::abs(im.at(x, y, 1) - 0.3f) > 0.02f;
+    return double(n) / (double(im.width) * im.height);
+}
+
+// A small glTF (a tetrahedron-like pyramid, embedded buffer) 3 units wide
+// and far from the origin, so automatic framing is needed to see it.
+void writePyramidGltf(const std::string& path)
+{
+    // 4 positions (float3) then 12 indices (u16), base64 of the raw bytes.
+    const float positions[] = {1000, 1000, 0, 1003, 1000, 0, 1000, 1003, 0, 1001, 1001, 3};
+    const std::uint16_t indices[] = {0, 2, 1, 0, 1, 3, 1, 2, 3, 2, 0, 3};
+    std::string bytes(reinterpret_cast<const char*>(positions), sizeof positions);
+    bytes.append(reinterpret_cast<const char*>(indices), sizeof indices);
+    static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string b64;
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        const unsigned v = unsigned((unsigned char)bytes[i]) << 16 |
+                           (i + 1 < bytes.size() ? unsigned((unsigned char)bytes[i + 1]) << 8 : 0u) |
+                           (i + 2 < bytes.size() ? unsigned((unsigned char)bytes[i + 2]) : 0u);
+        b64 += alphabet[(v >> 18) & 63];
+        b64 += alphabet[(v >> 12) & 63];
+        b64 += i + 1 < bytes.size() ? alphabet[(v >> 6) & 63] : '=';
+        b64 += i + 2 < bytes.size() ? alphabet[v & 63] : '=';
+    }
+    furtest::writeFile(path, R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[1000,1000,0],"max":[1003,1003,3]},
+{"bufferView":1,"componentType":5123,"count":12,"type":"SCALAR"}],
+"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":24}],
+"buffers":[{"byteLength":72,"uri":"data:application/octet-stream;base64,)" +
+                               b64 + R"("}]})");
+}
+
+} // namespace
+
+TEST(Cli, RenderWithNoArgumentsWritesTheDefaultLeopard)
+{
+    furtest::TempDir dir;
+    const CliRun r = runFur("", dir.path());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const fur::Image im = fur::loadImage(dir.file("fur.png")).image;
+    EXPECT_EQ(im.width, 1280);
+    EXPECT_EQ(im.height, 720);
+    EXPECT_GT(coverage(im), 0.15);
+    EXPECT_LT(coverage(im), 0.6);
+    // The centre is fur on the cube: leopard's warm tan, not the grey background.
+    EXPECT_GT(im.at(640, 360, 0), im.at(640, 360, 2) + 0.1f);
+}
+
+TEST(Cli, RendersMossOnAnImportedMeshFramedAutomatically)
+{
+    furtest::TempDir dir;
+    writePyramidGltf(dir.file("pyramid.gltf"));
+    const CliRun r = runFur("render --mesh pyramid.gltf --preset '" + presetFile("moss") + "' --size 320x240 --stats --out m.png",
+                      dir.path());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("7 drawn / 7 authored"));
+    EXPECT_THAT(r.output, HasSubstr("1 instanced"));
+    EXPECT_THAT(r.output, HasSubstr("warning")) << "missing UVs are generated with a warning";
+    const fur::Image im = fur::loadImage(dir.file("m.png")).image;
+    EXPECT_GT(coverage(im), 0.05) << "the framed mesh fills part of the view";
+    EXPECT_LT(coverage(im), 0.9);
+}
+
+TEST(Cli, RenderOptionsAreChecked)
+{
+    furtest::TempDir dir;
+    EXPECT_EQ(runFur("render --size 0x10", dir.path()).exitCode, 2);
+    EXPECT_EQ(runFur("render --shells 0", dir.path()).exitCode, 2);
+    EXPECT_EQ(runFur("render --camera sideways", dir.path()).exitCode, 2);
+    EXPECT_EQ(runFur("render --bogus", dir.path()).exitCode, 2);
+    const CliRun missing = runFur("render --mesh nothere.glb", dir.path());
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_THAT(missing.output, HasSubstr("nothere.glb"));
+    const CliRun preset = runFur("render --preset zebra", dir.path());
+    EXPECT_EQ(preset.exitCode, 1);
+    EXPECT_THAT(preset.output, HasSubstr("leopard"));
+    EXPECT_EQ(runFur("nonsense", dir.path()).exitCode, 2);
+    EXPECT_THAT(runFur("render --help", dir.path()).output, HasSubstr("--shells N"));
+}
+
+TEST(Cli, ShellCountAndTextureOverrides)
+{
+    furtest::TempDir dir;
+    ASSERT_EQ(runFur("texture strands --seed 9 --size 64 --param uneven=0 --out mask.png", dir.path()).exitCode, 0);
+    const CliRun r = runFur("render --size 160x90 --shells 5 --alpha mask.png --stats --out o.png", dir.path());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("5 drawn / 20 authored"));
+    EXPECT_THAT(r.output, HasSubstr("correction"));
+}
+
+TEST(Cli, ValidateReportsEachProblemOnItsOwnLine)
+{
+    furtest::TempDir dir;
+    std::string bad = furtest::readFile(presetFile("leopard"));
+    bad.replace(bad.find("\"layers\": 20"), 12, "\"layers\": -3");
+    furtest::writeFile(dir.file("bad.json"), bad);
+    furtest::writeFile(dir.file("syntax.json"), "{ \"format\": ");
+    const CliRun good = runFur("validate '" + presetFile("leopard") + "' '" + presetFile("moss") + "'", dir.path());
+    EXPECT_EQ(good.exitCode, 0) << good.output;
+    const CliRun r = runFur("validate bad.json syntax.json '" + presetFile("cow") + "'", dir.path());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_THAT(r.output, HasSubstr("bad.json: /shells/layers: -3 is outside the allowed range [1, 256]"));
+    EXPECT_THAT(r.output, HasSubstr("syntax.json: line 1"));
+    EXPECT_THAT(r.output, HasSubstr("cow.json: valid"));
+}
+
+TEST(Cli, ValidateLoadsTheTextureFilesAPresetNames)
+{
+    furtest::TempDir dir;
+    fur::Preset p = fur::parsePreset(furtest::readFile(presetFile("leopard")), "leopard");
+    p.textures.diffuse = fur::TextureSlot::fromFile("missing.png");
+    fur::savePresetFile(p, dir.file("p.json"));
+    const CliRun r = runFur("validate p.json", dir.path());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_THAT(r.output, HasSubstr("missing.png"));
+}
+
+TEST(Cli, ExportWritesABundleThatRendersTheSame)
+{
+    furtest::TempDir dir;
+    const CliRun r = runFur("export timber-wolf --out bundle", dir.path());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string json = dir.file("bundle/timber-wolf.json");
+    const fur::Preset exported = fur::loadPresetFile(json);
+    EXPECT_EQ(exported.textures.diffuse.kind, fur::TextureSlot::Kind::File);
+    EXPECT_EQ(exported.textures.diffuse.file, "diffuse.png");
+    EXPECT_EQ(exported.textures.alpha.file, "alpha.png");
+    EXPECT_TRUE(std::filesystem::exists(dir.file("bundle/diffuse.png")));
+    EXPECT_TRUE(std::filesystem::exists(dir.file("bundle/alpha.png")));
+    // The bundle looks exactly like the built-in it came from.
+    ASSERT_EQ(runFur("render --preset timber-wolf --size 200x120 --out a.png", dir.path()).exitCode, 0);
+    ASSERT_EQ(runFur("render --preset bundle/timber-wolf.json --size 200x120 --out b.png", dir.path()).exitCode, 0);
+    EXPECT_EQ(fur::loadImage(dir.file("a.png")).image.pixels, fur::loadImage(dir.file("b.png")).image.pixels);
+}
+
+TEST(Cli, InfoDescribesMeshesAndRejectsBadOnes)
+{
+    furtest::TempDir dir;
+    const CliRun box = runFur("info box", dir.path());
+    ASSERT_EQ(box.exitCode, 0) << box.output;
+    EXPECT_THAT(box.output, HasSubstr("vertices:   726"));
+    EXPECT_THAT(box.output, HasSubstr("triangles:  1200"));
+    writePyramidGltf(dir.file("pyramid.gltf"));
+    const CliRun pyramid = runFur("info pyramid.gltf", dir.path());
+    ASSERT_EQ(pyramid.exitCode, 0) << pyramid.output;
+    EXPECT_THAT(pyramid.output, HasSubstr("triangles:  4"));
+    EXPECT_THAT(pyramid.output, HasSubstr("(1000, 1000, 0) .. (1003, 1003, 3)"));
+    furtest::writeFile(dir.file("broken.glb"), "glTF\x02\x00\x00\x00garbage");
+    const CliRun broken = runFur("info broken.glb", dir.path());
+    EXPECT_NE(broken.exitCode, 0);
+    EXPECT_THAT(broken.output, HasSubstr("broken.glb"));
+}
+
+TEST(Cli, TextureIsDeterministicForASeed)
+{
+    furtest::TempDir dir;
+    ASSERT_EQ(runFur("texture leopard --seed 4 --size 64 --out a.png", dir.path()).exitCode, 0);
+    ASSERT_EQ(runFur("texture leopard --seed 4 --size 64 --out b.png", dir.path()).exitCode, 0);
+    ASSERT_EQ(runFur("texture leopard --seed 5 --size 64 --out c.png", dir.path()).exitCode, 0);
+    const auto a = fur::loadImage(dir.file("a.png")).image;
+    EXPECT_EQ(a.width, 64);
+    EXPECT_EQ(a.pixels, fur::loadImage(dir.file("b.png")).image.pixels);
+    EXPECT_NE(a.pixels, fur::loadImage(dir.file("c.png")).image.pixels);
+    EXPECT_EQ(runFur("texture zebra --out z.png", dir.path()).exitCode, 2);
+    EXPECT_THAT(runFur("texture --list", dir.path()).output, HasSubstr("strands"));
+}
