@@ -15,6 +15,8 @@ if(FUR_GL_TEST_SOURCES)
     add_executable(fur_gl_tests ${FUR_GL_TEST_SOURCES})
     target_link_libraries(fur_gl_tests PRIVATE fur_core fur_warnings GTest::gtest_main GTest::gmock PkgConfig::EPOXY)
     target_compile_definitions(fur_gl_tests PRIVATE FUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    # White-box access to the GL layer (shader errors) for these tests only.
+    target_include_directories(fur_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
     gtest_discover_tests(fur_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
 endif()
 

@@ -76,12 +76,13 @@ int renderCommand(Arguments& args)
     const fur::ImportedMesh mesh = fur::loadMeshByNameOrFile(meshArg);
     for (const std::string& w : mesh.warnings)
         std::cerr << "warning: " << meshArg << ": " << w << "\n";
-    fur::MaterialTextures textures = fur::loadMaterialTextures(source.preset.textures, source.path);
-    for (const std::string& w : textures.warnings)
-        std::cerr << "warning: " << w << "\n";
 
     fur::OffscreenContext context;
     fur::Renderer renderer;
+    fur::MaterialTextures textures =
+        fur::loadMaterialTextures(source.preset.textures, source.path, fur::Renderer::maxTextureSize());
+    for (const std::string& w : textures.warnings)
+        std::cerr << "warning: " << w << "\n";
     renderer.setPreset(source.preset);
     renderer.setMesh(mesh.mesh);
     renderer.setTextures(textures);

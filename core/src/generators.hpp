@@ -51,6 +51,33 @@ GeneratorParam numberParam(std::string name, double defaultValue, double minValu
                            std::string description);
 GeneratorParam colourParam(std::string name, std::array<double, 3> defaultColour, std::string description);
 
+// Colour helpers of the diffuse generators.
+using Colour = std::array<float, 3>;
+
+inline Colour mix(const Colour& a, const Colour& b, float t)
+{
+    return {noise::lerp(a[0], b[0], t), noise::lerp(a[1], b[1], t), noise::lerp(a[2], b[2], t)};
+}
+
+inline Colour scaled(const Colour& c, float k)
+{
+    return {c[0] * k, c[1] * k, c[2] * k};
+}
+
+// Writes an opaque RGBA texel, clamped to what a texture holds.
+inline void setRgb(Image& image, int x, int y, const Colour& c)
+{
+    for (int i = 0; i < 3; ++i)
+        image.at(x, y, i) = noise::clamp01(c[i]);
+    image.at(x, y, 3) = 1.0f;
+}
+
+// Brightness of one hair against its neighbours: 1 +- amount/2.
+inline float hairGrain(std::uint64_t seed, int x, int y, float amount)
+{
+    return 1.0f + amount * (noise::texelNoise(seed, x, y) - 0.5f);
+}
+
 // Moss clumps shared by the mossClumps mask and the moss pattern, so that with
 // the same seed and clump count the light clump tops of the diffuse map sit on
 // the tall clumps of the mask.

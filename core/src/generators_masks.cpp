@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace fur {
 
@@ -128,15 +127,13 @@ Image generateMossClumps(const GeneratorInput& input)
     const std::uint64_t grainSeed = deriveSeed(seed, 4);
 
     Image image(size, size, 1);
-    std::vector<float> patchRow(static_cast<std::size_t>(size));
-    std::vector<float> lumpRow(static_cast<std::size_t>(size));
-    const float inverseSize = 1.0f / float(size);
+    Row patchRow(size), lumpRow(size);
     for (int y = 0; y < size; ++y) {
-        const float v = (float(y) + 0.5f) * inverseSize;
+        const float v = texelCentre(y, size);
         patches.sampleRow(v, size, patchRow.data());
         lumps.sampleRow(v, size, lumpRow.data());
         for (int x = 0; x < size; ++x) {
-            const float u = (float(x) + 0.5f) * inverseSize;
+            const float u = texelCentre(x, size);
             const float dome = clumpField.height(u, v);
             const float patch = smoothstep(-0.25f, 0.25f, patchRow[x] + 0.35f * (1.0f - clustering));
             const float presence = lerp(1.0f, patch, clustering);

@@ -15,44 +15,6 @@ namespace fur {
 namespace {
 
 using namespace noise;
-using Colour = std::array<float, 3>;
-
-Colour mix(const Colour& a, const Colour& b, float t)
-{
-    return {lerp(a[0], b[0], t), lerp(a[1], b[1], t), lerp(a[2], b[2], t)};
-}
-
-Colour scaled(const Colour& c, float k)
-{
-    return {c[0] * k, c[1] * k, c[2] * k};
-}
-
-void setRgb(Image& image, int x, int y, const Colour& c)
-{
-    for (int i = 0; i < 3; ++i)
-        image.at(x, y, i) = clamp01(c[i]);
-    image.at(x, y, 3) = 1.0f;
-}
-
-float texelCentre(int i, int size)
-{
-    return (float(i) + 0.5f) / float(size);
-}
-
-// Brightness of one hair against its neighbours: 1 +- amount/2.
-float hairGrain(std::uint64_t seed, int x, int y, float amount)
-{
-    return 1.0f + amount * (texelNoise(seed, x, y) - 0.5f);
-}
-
-// One texture row of a field, refilled per row: rows share the per-row noise work.
-struct Row {
-    explicit Row(int size) : values(std::size_t(size)) {}
-    float operator[](int x) const { return values[std::size_t(x)]; }
-    float* data() { return values.data(); }
-    std::vector<float> values;
-};
-
 GeneratorParam grainParam(double defaultValue)
 {
     return numberParam("grain", defaultValue, 0, 0.5, "per-hair brightness variation");
@@ -64,7 +26,8 @@ GeneratorInfo leopardInfo()
 {
     GeneratorInfo info;
     info.name = "leopard";
-    info.description = "Golden-tan coat with broken dark rosette rings around darker centres, and small spots";
+    info.description =
+        "Golden-tan coat with broken dark rosette rings around darker centres, and small spots";
     info.params = {
         numberParam("scale", 6, 2, 32, "rosettes across the texture (rounded to a whole number)"),
         numberParam("rosetteSize", 1, 0.4, 1.6, "rosette size relative to their spacing"),
@@ -81,7 +44,7 @@ GeneratorInfo leopardInfo()
 }
 
 struct Rosette {
-    float radius;    // of the ring's centre line, in cell units
+    float radius; // of the ring's centre line, in cell units
     float inverseRadiusSquared;
     float stretch;   // x / y aspect, so rosettes are not all round
     float midCosine; // cos(pi / gapCount): the closeness to a gap halfway between two
@@ -95,7 +58,10 @@ struct Rosette {
 constexpr float kSpacing[3][5][2] = {
     {{1, 0}, {-0.5f, 0.8660254f}, {-0.5f, -0.8660254f}, {0, 0}, {0, 0}},
     {{1, 0}, {0, 1}, {-1, 0}, {0, -1}, {0, 0}},
-    {{1, 0}, {0.30901699f, 0.95105652f}, {-0.80901699f, 0.58778525f}, {-0.80901699f, -0.58778525f},
+    {{1, 0},
+     {0.30901699f, 0.95105652f},
+     {-0.80901699f, 0.58778525f},
+     {-0.80901699f, -0.58778525f},
      {0.30901699f, -0.95105652f}},
 };
 
@@ -114,15 +80,7 @@ std::vector<Rosette> makeRosettes(int count, std::uint64_t seed, float size, flo
         r.opening = irregularity * random.uniform(0.35f, 0.75f);
         float ax = 0.0f;
         float ay = 0.0f;
-        float lengthSquared = 0.0f;
-        do {
-            ax = random.uniform(-1.0f, 1.0f);
-            ay = random.uniform(-1.0f, 1.0f);
-            lengthSquared = ax * ax + ay * ay;
-        } while (lengthSquared > 1.0f || lengthSquared < 1e-4f);
-        const float inverse = 1.0f / std::sqrt(lengthSquared);
-        ax *= inverse;
-        ay *= inverse;
+        randomUnitVector(random, ax, ay);
         const auto& spacing = kSpacing[r.gapCount - 3];
         for (int k = 0; k < r.gapCount; ++k) {
             r.gaps[k][0] = ax * spacing[k][0] - ay * spacing[k][1];
@@ -167,7 +125,8 @@ void addRosette(RosetteSample& out, const Rosette& r, float dx, float dy, float 
     const float localHalf = halfWidth * taper * (2.0f - taper); // pieces stay thick, ends round off
     const float offCentre = std::abs(d - r.radius);
     // The last factor fades a vanishing piece out instead of leaving a hairline.
-    const float band = (1.0f - smoothstep(localHalf - edge, localHalf + edge, offCentre)) * clamp01(localHalf / edge);
+    const float band =
+        (1.0f - smoothstep(localHalf - edge, localHalf + edge, offCentre)) * clamp01(localHalf / edge);
     out.ring = std::max(out.ring, band);
 }
 
@@ -239,7 +198,8 @@ Image generateLeopard(const GeneratorInput& input)
 
             const PeriodicCells::Nearest n = small.nearest(wu, wv);
             const float radius = spotRadius[n.index];
-            const float spot = radius > 0.0f ? 1.0f - smoothstep(radius - 2.0f * edge, radius + 2.0f * edge, n.f1) : 0.0f;
+            const float spot =
+                radius > 0.0f ? 1.0f - smoothstep(radius - 2.0f * edge, radius + 2.0f * edge, n.f1) : 0.0f;
 
             Colour c = scaled(base, 1.0f + variation * toneRow[x]);
             c = mix(c, centreColour, rosette.centre);
@@ -297,13 +257,15 @@ Image generateCow(const GeneratorInput& input)
         warpY.sampleRow(v, size, warpYRow.data());
         for (int x = 0; x < size; ++x) {
             const float u = texelCentre(x, size);
-            field[std::size_t(y) * size + x] = shape.sample(u + warpAmount * warpXRow[x], v + warpAmount * warpYRow[x]);
+            field[std::size_t(y) * size + x] =
+                shape.sample(u + warpAmount * warpXRow[x], v + warpAmount * warpYRow[x]);
         }
     }
     // The threshold is the field's own quantile, so coverage means exactly the
     // black share whatever the seed's noise happens to look like.
     std::vector<float> sorted = field;
-    const std::size_t rank = std::min(sorted.size() - 1, std::size_t((1.0f - input.number("coverage")) * sorted.size()));
+    const std::size_t rank =
+        std::min(sorted.size() - 1, std::size_t((1.0f - input.number("coverage")) * sorted.size()));
     std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(rank), sorted.end());
     const float threshold = sorted[rank];
     const float edge = 0.002f + 0.025f * softness;
@@ -313,7 +275,8 @@ Image generateCow(const GeneratorInput& input)
     for (int y = 0; y < size; ++y) {
         tone.sampleRow(texelCentre(y, size), size, toneRow.data());
         for (int x = 0; x < size; ++x) {
-            const float patch = smoothstep(threshold - edge, threshold + edge, field[std::size_t(y) * size + x]);
+            const float patch =
+                smoothstep(threshold - edge, threshold + edge, field[std::size_t(y) * size + x]);
             const Colour c = scaled(mix(white, black, patch), 1.0f + variation * toneRow[x]);
             setRgb(image, x, y, scaled(c, hairGrain(grainSeed, x, y, grain)));
         }

@@ -153,7 +153,8 @@ void checkWritable(const Image& image, const std::string& path)
     if (image.channels > kMaxChannels)
         fail(path, "cannot write " + std::to_string(image.channels) + " channels (at most 4)");
     if (image.pixels.size() != std::size_t(image.width) * image.height * image.channels)
-        fail(path, "image holds " + std::to_string(image.pixels.size()) + " values, not width*height*channels");
+        fail(path,
+             "image holds " + std::to_string(image.pixels.size()) + " values, not width*height*channels");
 }
 
 // Re-lays pixels out for formats that cannot store the channel layout as is.
@@ -166,7 +167,8 @@ std::vector<float> remapChannels(const Image& image, int targetChannels)
     for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {
             for (int c = 0; c < targetChannels; ++c) {
-                const bool alphaSlot = (targetChannels == 2 || targetChannels == 4) && c == targetChannels - 1;
+                const bool alphaSlot =
+                    (targetChannels == 2 || targetChannels == 4) && c == targetChannels - 1;
                 if (alphaSlot)
                     out[o++] = sourceAlpha >= 0 ? image.at(x, y, sourceAlpha) : 1.0f;
                 else
@@ -199,13 +201,13 @@ LoadedImage loadImage(const std::string& path, int maxSize)
 
     LoadedImage loaded;
     if (spec.nchannels > kMaxChannels)
-        loaded.warnings.push_back(path + ": " + std::to_string(spec.nchannels) + " channels, only the first " +
-                                  std::to_string(kMaxChannels) + " are used");
+        loaded.warnings.push_back(path + ": " + std::to_string(spec.nchannels) +
+                                  " channels, only the first " + std::to_string(kMaxChannels) + " are used");
     try {
         loaded.image = Image(spec.width, spec.height, channels);
     } catch (const std::bad_alloc&) {
-        fail(path, "not enough memory for a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                       " image");
+        fail(path, "not enough memory for a " + std::to_string(spec.width) + "x" +
+                       std::to_string(spec.height) + " image");
     }
     loaded.image.highDynamicRange = !isEightBit(spec);
     const bool read = input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, loaded.image.pixels.data());
@@ -226,8 +228,8 @@ LoadedImage loadImage(const std::string& path, int maxSize)
             fail(path, error.what());
         }
         loaded.warnings.push_back(path + ": downscaled from " + std::to_string(spec.width) + "x" +
-                                  std::to_string(spec.height) + " to " + std::to_string(loaded.image.width) + "x" +
-                                  std::to_string(loaded.image.height) + " to fit the maximum size " +
+                                  std::to_string(spec.height) + " to " + std::to_string(loaded.image.width) +
+                                  "x" + std::to_string(loaded.image.height) + " to fit the maximum size " +
                                   std::to_string(maxSize));
     }
     // Also after a downscale: averaging 8-bit levels gives values between them,
@@ -340,7 +342,8 @@ void writeImage(const Image& image, const std::string& path)
         for (float& v : data)
             v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
     }
-    writeWithOutput(*output, path, image.width, image.height, channels, type, OIIO::TypeDesc::FLOAT, data.data());
+    writeWithOutput(*output, path, image.width, image.height, channels, type, OIIO::TypeDesc::FLOAT,
+                    data.data());
 }
 
 } // namespace fur

@@ -22,21 +22,8 @@ PeriodicNoise::PeriodicNoise(int periodX, int periodY, std::uint64_t seed)
 {
     m_gradients.resize(std::size_t(m_periodX) * m_periodY * 2);
     Random random(seed);
-    for (std::size_t i = 0; i < m_gradients.size(); i += 2) {
-        // Rejection sampling in the unit disc, then normalising, gives uniform
-        // directions with nothing but sqrt: no sin/cos whose bits vary by libm.
-        float gx = 0.0f;
-        float gy = 0.0f;
-        float lengthSquared = 0.0f;
-        do {
-            gx = random.uniform(-1.0f, 1.0f);
-            gy = random.uniform(-1.0f, 1.0f);
-            lengthSquared = gx * gx + gy * gy;
-        } while (lengthSquared > 1.0f || lengthSquared < 1e-4f);
-        const float inverseLength = 1.0f / std::sqrt(lengthSquared);
-        m_gradients[i] = gx * inverseLength;
-        m_gradients[i + 1] = gy * inverseLength;
-    }
+    for (std::size_t i = 0; i < m_gradients.size(); i += 2)
+        randomUnitVector(random, m_gradients[i], m_gradients[i + 1]);
 }
 
 float PeriodicNoise::sample(float u, float v) const

@@ -61,6 +61,28 @@ private:
     std::uint64_t m_state;
 };
 
+// A uniformly distributed direction by rejection sampling in the unit disc:
+// only sqrt, so no sin/cos whose last bits vary by libm.
+inline void randomUnitVector(Random& random, float& x, float& y)
+{
+    float lengthSquared = 0.0f;
+    do {
+        x = random.uniform(-1.0f, 1.0f);
+        y = random.uniform(-1.0f, 1.0f);
+        lengthSquared = x * x + y * y;
+    } while (lengthSquared > 1.0f || lengthSquared < 1e-4f);
+    const float inverseLength = 1.0f / std::sqrt(lengthSquared);
+    x *= inverseLength;
+    y *= inverseLength;
+}
+
+// Texel i of a size-wide texture samples the torus at its centre, so texel
+// 0 and texel size-1 are neighbours exactly as any other two are.
+inline float texelCentre(int i, int size)
+{
+    return (float(i) + 0.5f) / float(size);
+}
+
 inline int wrapIndex(int i, int period)
 {
     if (unsigned(i) < unsigned(period))
@@ -98,6 +120,14 @@ inline float texelNoise(std::uint64_t seed, int x, int y)
 {
     return unitFloat(hash2(seed, std::uint32_t(x), std::uint32_t(y)));
 }
+
+// One texture row of a field, refilled per row by the row samplers below.
+struct Row {
+    explicit Row(int size) : values(static_cast<std::size_t>(size)) {}
+    float operator[](int x) const { return values[std::size_t(x)]; }
+    float* data() { return values.data(); }
+    std::vector<float> values;
+};
 
 // Gradient (Perlin-style) noise with periodX x periodY lattice cells over the
 // unit square; different periods give stretched, streaky noise. Result in [-1, 1].
@@ -162,8 +192,7 @@ public:
 
     // Calls visit(dx, dy, feature) for the features of the 3x3 cells around
     // (u, v); dx, dy run from the sample to the feature, in cell units.
-    template <class Visit>
-    void forEachNeighbour(float u, float v, Visit&& visit) const
+    template <class Visit> void forEachNeighbour(float u, float v, Visit&& visit) const
     {
         const float px = u * float(m_period);
         const float py = v * float(m_period);

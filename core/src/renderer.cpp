@@ -165,6 +165,13 @@ std::string Renderer::contextDescription()
     return str(GL_VENDOR) + " " + str(GL_RENDERER) + " " + str(GL_VERSION);
 }
 
+int Renderer::maxTextureSize()
+{
+    GLint size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &size);
+    return size;
+}
+
 FrameStats Renderer::render(const FrameParams& params, const RenderTarget& target)
 {
     Impl& d = *m_impl;

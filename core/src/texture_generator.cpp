@@ -71,15 +71,16 @@ const GeneratorParam* findParam(const GeneratorInfo& info, std::string_view name
     throw Error::at("generator '" + spec.name + "'", "", reason);
 }
 
-const GeneratorParam& checkedParam(const GeneratorSpec& spec, const GeneratorInfo& info, const std::string& name,
-                                   GeneratorParam::Kind kind)
+const GeneratorParam& checkedParam(const GeneratorSpec& spec, const GeneratorInfo& info,
+                                   const std::string& name, GeneratorParam::Kind kind)
 {
     const GeneratorParam* param = findParam(info, name);
     if (!param)
         reject(spec, "unknown parameter '" + name + "' (parameters: " + parameterList(info) + ")");
     if (param->kind != kind)
         reject(spec, "parameter '" + name + "' is a " +
-                         (param->kind == GeneratorParam::Kind::Colour ? "colour, not a number" : "number, not a colour"));
+                         (param->kind == GeneratorParam::Kind::Colour ? "colour, not a number"
+                                                                      : "number, not a colour"));
     return *param;
 }
 
@@ -114,8 +115,8 @@ const GeneratorParam& GeneratorInput::param(std::string_view name, GeneratorPara
 {
     const GeneratorParam* found = findParam(m_info, name);
     if (!found || found->kind != kind)
-        throw std::logic_error("generator '" + m_info.name + "' reads undeclared parameter '" + std::string(name) +
-                               "'");
+        throw std::logic_error("generator '" + m_info.name + "' reads undeclared parameter '" +
+                               std::string(name) + "'");
     return *found;
 }
 
@@ -168,13 +169,14 @@ void validateGeneratorSpec(const GeneratorSpec& spec)
         reject(spec, "unknown generator (known: " + known + ")");
     }
     if (spec.size < kMinGeneratedSize || spec.size > kMaxGeneratedSize)
-        reject(spec, "size " + std::to_string(spec.size) + " is outside [" + std::to_string(kMinGeneratedSize) +
-                         ", " + std::to_string(kMaxGeneratedSize) + "]");
+        reject(spec, "size " + std::to_string(spec.size) + " is outside [" +
+                         std::to_string(kMinGeneratedSize) + ", " + std::to_string(kMaxGeneratedSize) + "]");
 
     for (const auto& [name, value] : spec.numbers) {
         const GeneratorParam& param = checkedParam(spec, *info, name, GeneratorParam::Kind::Number);
         if (!inRange(value, param))
-            reject(spec, "parameter '" + name + "' = " + formatNumber(value) + " is outside " + rangeText(param));
+            reject(spec,
+                   "parameter '" + name + "' = " + formatNumber(value) + " is outside " + rangeText(param));
     }
     static constexpr const char* kChannelNames[3] = {"red", "green", "blue"};
     for (const auto& [name, value] : spec.colours) {

@@ -86,8 +86,8 @@ struct FormatCase {
     std::string extension;
     OIIO::TypeDesc type;
     int channels;
-    float tolerance;         // absolute, or relative for half/float (see check)
-    bool highDynamicRange;   // what loadImage must report
+    float tolerance;       // absolute, or relative for half/float (see check)
+    bool highDynamicRange; // what loadImage must report
 };
 
 std::string caseName(const ::testing::TestParamInfo<FormatCase>& info)
@@ -157,7 +157,8 @@ TEST_F(ImageIoTest, LoadsJpegGreyAndRgb)
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x)
                 for (int c = 0; c < channels; ++c)
-                    values[(std::size_t(y) * size + x) * channels + c] = float(x + y + 4 * c) / float(2 * size + 8);
+                    values[(std::size_t(y) * size + x) * channels + c] =
+                        float(x + y + 4 * c) / float(2 * size + 8);
         const std::string file = path("smooth" + std::to_string(channels) + ".jpg");
         writeWithOiio(file, size, size, channels, OIIO::TypeDesc::UINT8, values);
         const fur::Image image = fur::loadImage(file).image;
@@ -231,14 +232,12 @@ TEST_F(ImageIoTest, MaskChannelSelection)
     const float r = 51 / 255.0f, g = 102 / 255.0f, b = 153 / 255.0f, a = 204 / 255.0f;
     const float lum = float(int((0.2126f * r + 0.7152f * g + 0.0722f * b) * 255.0f + 0.5f)) / 255.0f;
     const std::vector<MaskCase> cases = {
-        {1, M::Auto, r},  {1, M::Red, r},   {1, M::Green, r},  {1, M::Blue, r},       {1, M::Alpha, 1.0f},
-        {1, M::Luminance, r},
-        {2, M::Auto, a},  {2, M::Red, r},   {2, M::Green, r},  {2, M::Blue, r},       {2, M::Alpha, a},
-        {2, M::Luminance, r},
-        {3, M::Auto, r},  {3, M::Red, r},   {3, M::Green, g},  {3, M::Blue, b},       {3, M::Alpha, 1.0f},
-        {3, M::Luminance, lum},
-        {4, M::Auto, a},  {4, M::Red, r},   {4, M::Green, g},  {4, M::Blue, b},       {4, M::Alpha, a},
-        {4, M::Luminance, lum},
+        {1, M::Auto, r},     {1, M::Red, r},         {1, M::Green, r}, {1, M::Blue, r},
+        {1, M::Alpha, 1.0f}, {1, M::Luminance, r},   {2, M::Auto, a},  {2, M::Red, r},
+        {2, M::Green, r},    {2, M::Blue, r},        {2, M::Alpha, a}, {2, M::Luminance, r},
+        {3, M::Auto, r},     {3, M::Red, r},         {3, M::Green, g}, {3, M::Blue, b},
+        {3, M::Alpha, 1.0f}, {3, M::Luminance, lum}, {4, M::Auto, a},  {4, M::Red, r},
+        {4, M::Green, g},    {4, M::Blue, b},        {4, M::Alpha, a}, {4, M::Luminance, lum},
     };
     for (int channels = 1; channels <= 4; ++channels)
         writePixelFile(path("mask" + std::to_string(channels) + ".png"), channels);
@@ -399,7 +398,8 @@ TEST_F(ImageIoTest, TruncatedFilesAreRejected)
         writeBytes(file, bytes.substr(0, bytes.size() / 3));
         const std::string message = loadError(file);
         EXPECT_THAT(message, HasSubstr(file)) << extension;
-        EXPECT_THAT(message, ::testing::AnyOf(HasSubstr("cannot read image: "), HasSubstr("cannot read pixels: ")))
+        EXPECT_THAT(message,
+                    ::testing::AnyOf(HasSubstr("cannot read image: "), HasSubstr("cannot read pixels: ")))
             << extension;
         EXPECT_THAT(message, ::testing::Not(HasSubstr("unknown error"))) << extension << ": " << message;
     }
@@ -415,7 +415,8 @@ TEST_F(ImageIoTest, AbsurdDimensionsAreRejectedBeforeReading)
     std::string ihdr = bigEndian(100000) + bigEndian(100000) + std::string("\x08\x02\x00\x00\x00", 5);
     // libpng reads the header up to the first IDAT, so one must follow.
     const std::string idat("\x78\x01\x01\x00\x00\xff\xff\x00\x00\x00\x01", 11);
-    writeBytes(png, "\x89PNG\r\n\x1a\n" + pngChunk("IHDR", ihdr) + pngChunk("IDAT", idat) + pngChunk("IEND", ""));
+    writeBytes(png,
+               "\x89PNG\r\n\x1a\n" + pngChunk("IHDR", ihdr) + pngChunk("IDAT", idat) + pngChunk("IEND", ""));
     const std::string message = loadError(png);
     EXPECT_THAT(message, HasSubstr(png));
     EXPECT_THAT(message, HasSubstr("too large"));

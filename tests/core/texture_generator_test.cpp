@@ -166,7 +166,8 @@ TEST_P(EveryGenerator, ShapeAndEightBitLevelsAtSeveralSizes)
         EXPECT_FALSE(image.highDynamicRange);
         for (std::size_t i = 0; i < image.pixels.size(); ++i) {
             const float v = image.pixels[i];
-            ASSERT_EQ(v, float(int(v * 255.0f + 0.5f)) / 255.0f) << info.name << " size " << size << " value " << i;
+            ASSERT_EQ(v, float(int(v * 255.0f + 0.5f)) / 255.0f)
+                << info.name << " size " << size << " value " << i;
             if (channels == 4 && i % 4 == 3) {
                 ASSERT_EQ(v, 1.0f) << "alpha";
             }
@@ -254,8 +255,8 @@ TEST(TextureGeneratorTiling, MeasureDetectsASeam)
 // --- masks ----------------------------------------------------------------------
 
 struct Coverage {
-    double zeros = 0;  // share of texels that are 0
-    double high = 0;   // share above 0.75
+    double zeros = 0; // share of texels that are 0
+    double high = 0;  // share above 0.75
     double mean = 0;
     std::size_t levels = 0; // distinct values
 };
@@ -422,7 +423,8 @@ TEST(DiffusePattern, MossTopsLineUpWithMossClumps)
         }
     }
     const double cov = sumDM / n - sumD / n * sumM / n;
-    const double correlation = cov / std::sqrt((sumDD / n - sumD * sumD / (n * n)) * (sumMM / n - sumM * sumM / (n * n)));
+    const double correlation =
+        cov / std::sqrt((sumDD / n - sumD * sumD / (n * n)) * (sumMM / n - sumM * sumM / (n * n)));
     EXPECT_GT(correlation, 0.3);
 }
 

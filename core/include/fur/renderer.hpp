@@ -43,6 +43,9 @@ public:
 
     // "vendor renderer version" of the current context.
     static std::string contextDescription();
+    // GL_MAX_TEXTURE_SIZE of the current context: pass it to the texture
+    // loaders so larger images are downscaled (with a warning) before upload.
+    static int maxTextureSize();
 
     // Draws the shells one instance per draw call instead of one instanced
     // draw (for the benchmark's comparison; the image must be identical).
