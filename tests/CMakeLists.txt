@@ -20,6 +20,8 @@ if(FUR_GL_TEST_SOURCES)
     gtest_discover_tests(fur_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
 endif()
 
+add_subdirectory(bench)
+
 # The command-line tool, driven as a user would.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
     add_subdirectory(cli)

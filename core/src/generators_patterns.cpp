@@ -15,6 +15,7 @@ namespace fur {
 namespace {
 
 using namespace noise;
+
 GeneratorParam grainParam(double defaultValue)
 {
     return numberParam("grain", defaultValue, 0, 0.5, "per-hair brightness variation");

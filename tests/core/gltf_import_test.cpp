@@ -547,6 +547,26 @@ TEST_F(GltfImport, SkipsPointsAndLinesWithAWarning)
     EXPECT_THAT(im.warnings, Contains(AllOf(HasSubstr("skipped 2 point/line"), HasSubstr("mesh 1"))));
 }
 
+TEST_F(GltfImport, WarnsAboutWhatItDropsOrRepairs)
+{
+    Gltf g;
+    json p = quadPrimitive(g, false);
+    p["attributes"]["NORMAL"] = g.floats({0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 1}, "VEC3", 3); // one zero normal
+    p["attributes"]["_FURLENGTH"] = g.floats({1, -2, 1, 1}, "SCALAR", 1);
+    p["targets"] = {{{"POSITION", 0}}};
+    g.meshNode(p);
+    g.meshNode(quadPrimitive(g), {{"scale", {1, 0, 1}}}); // hidden by zero scale
+    const fur::ImportedMesh im = fur::importGltf(g.write(file("repairs.gltf")));
+    EXPECT_EQ(im.primitiveCount, 1u);
+    EXPECT_THAT(im.warnings, Contains(HasSubstr("singular transform")));
+    EXPECT_THAT(im.warnings, Contains(HasSubstr("morph targets ignored")));
+    EXPECT_THAT(im.warnings, Contains(HasSubstr("1 negative length factors clamped to 0")));
+    EXPECT_THAT(im.warnings, Contains(HasSubstr("1 zero-length or degenerate normals replaced")));
+    ASSERT_EQ(im.mesh.vertexCount(), 4u);
+    EXPECT_EQ(im.mesh.lengthFactors[1], 0.0f);
+    expectNear(im.mesh.normals[1], {0, 0, 1});
+}
+
 TEST_F(GltfImport, BrokenImagesDoNotStopTheGeometry)
 {
     Gltf g;

@@ -12,7 +12,6 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -302,12 +301,11 @@ TEST_F(ImageIoTest, DownscalesLargeImagesWithAWarning)
 
 TEST_F(ImageIoTest, DownscaleKeepsFloatValues)
 {
-    const std::string file = path("large.exr");
-    writeWithOiio(file, 4, 4, 1, OIIO::TypeDesc::FLOAT, std::vector<float>(16, 3.0f));
-    const fur::LoadedImage loaded = fur::loadImage(file, 2);
-    EXPECT_TRUE(loaded.image.highDynamicRange);
-    ASSERT_EQ(loaded.image.pixels.size(), 4u);
-    for (float v : loaded.image.pixels)
+    writeWithOiio(path("large.exr"), 4, 4, 1, OIIO::TypeDesc::FLOAT, std::vector<float>(16, 3.0f));
+    const fur::Image image = fur::loadImage(path("large.exr"), 2).image;
+    EXPECT_TRUE(image.highDynamicRange);
+    EXPECT_EQ(image.pixels.size(), 4u);
+    for (float v : image.pixels)
         EXPECT_NEAR(v, 3.0f, 1e-5f);
 }
 
@@ -342,27 +340,6 @@ std::string readBytes(const std::string& file)
 {
     std::ifstream in(file, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::uint32_t crc32(const std::string& data)
-{
-    std::uint32_t crc = 0xFFFFFFFFu;
-    for (unsigned char byte : data) {
-        crc ^= byte;
-        for (int k = 0; k < 8; ++k)
-            crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
-    }
-    return ~crc;
-}
-
-std::string bigEndian(std::uint32_t v)
-{
-    return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
-}
-
-std::string pngChunk(const std::string& type, const std::string& data)
-{
-    return bigEndian(std::uint32_t(data.size())) + type + data + bigEndian(crc32(type + data));
 }
 
 TEST_F(ImageIoTest, MissingFileNamesTheFile)
@@ -411,15 +388,12 @@ TEST_F(ImageIoTest, AbsurdDimensionsAreRejectedBeforeReading)
     writeBytes(ppm, "P6\n100000 100000\n255\n");
     EXPECT_THAT(loadError(ppm), HasSubstr("image size 100000x100000 is too large"));
 
-    const std::string png = path("huge.png");
-    std::string ihdr = bigEndian(100000) + bigEndian(100000) + std::string("\x08\x02\x00\x00\x00", 5);
-    // libpng reads the header up to the first IDAT, so one must follow.
-    const std::string idat("\x78\x01\x01\x00\x00\xff\xff\x00\x00\x00\x01", 11);
-    writeBytes(png,
-               "\x89PNG\r\n\x1a\n" + pngChunk("IHDR", ihdr) + pngChunk("IDAT", idat) + pngChunk("IEND", ""));
-    const std::string message = loadError(png);
-    EXPECT_THAT(message, HasSubstr(png));
-    EXPECT_THAT(message, HasSubstr("too large"));
+    // A binary header too: an 18-byte TGA header of a 65535x65535 RGB image.
+    const std::string tga = path("huge.tga");
+    writeBytes(tga, std::string("\0\0\x02\0\0\0\0\0\0\0\0\0\xff\xff\xff\xff\x18\0", 18));
+    const std::string message = loadError(tga);
+    EXPECT_THAT(message, HasSubstr(tga));
+    EXPECT_THAT(message, HasSubstr("image size 65535x65535 is too large"));
 }
 
 TEST_F(ImageIoTest, RejectsAnInvalidMaximumSize)

@@ -74,35 +74,25 @@ using Program = Handle<deleteProgram>;
 using Shader = Handle<deleteShader>;
 using Query = Handle<deleteQuery>;
 
-inline Buffer createBuffer()
+// glGen* returns one new name through a pointer; every create function is
+// that call wrapped in its owner.
+template <class H, void (*Gen)(GLsizei, GLuint*)> H generate()
 {
     GLuint n = 0;
-    glGenBuffers(1, &n);
-    return Buffer(n);
+    Gen(1, &n);
+    return H(n);
 }
-inline VertexArray createVertexArray()
-{
-    GLuint n = 0;
-    glGenVertexArrays(1, &n);
-    return VertexArray(n);
-}
-inline Texture createTexture()
-{
-    GLuint n = 0;
-    glGenTextures(1, &n);
-    return Texture(n);
-}
-inline Framebuffer createFramebuffer()
-{
-    GLuint n = 0;
-    glGenFramebuffers(1, &n);
-    return Framebuffer(n);
-}
-inline Renderbuffer createRenderbuffer()
-{
-    GLuint n = 0;
-    glGenRenderbuffers(1, &n);
-    return Renderbuffer(n);
-}
+
+inline void genBuffer(GLsizei c, GLuint* n) { glGenBuffers(c, n); }
+inline void genVertexArray(GLsizei c, GLuint* n) { glGenVertexArrays(c, n); }
+inline void genTexture(GLsizei c, GLuint* n) { glGenTextures(c, n); }
+inline void genFramebuffer(GLsizei c, GLuint* n) { glGenFramebuffers(c, n); }
+inline void genRenderbuffer(GLsizei c, GLuint* n) { glGenRenderbuffers(c, n); }
+
+inline Buffer createBuffer() { return generate<Buffer, genBuffer>(); }
+inline VertexArray createVertexArray() { return generate<VertexArray, genVertexArray>(); }
+inline Texture createTexture() { return generate<Texture, genTexture>(); }
+inline Framebuffer createFramebuffer() { return generate<Framebuffer, genFramebuffer>(); }
+inline Renderbuffer createRenderbuffer() { return generate<Renderbuffer, genRenderbuffer>(); }
 
 } // namespace fur::gl

@@ -23,6 +23,22 @@ std::string withDefines(std::string_view source, const std::vector<std::string>&
     return text;
 }
 
+// The driver's log of a shader or program object.
+template <void (*GetIv)(GLuint, GLenum, GLint*), void (*GetLog)(GLuint, GLsizei, GLsizei*, GLchar*)>
+std::string infoLog(GLuint object)
+{
+    GLint length = 0;
+    GetIv(object, GL_INFO_LOG_LENGTH, &length);
+    std::string log(std::size_t(std::max(length, 1)), '\0');
+    GetLog(object, length, nullptr, log.data());
+    return log.c_str();
+}
+
+void getShaderiv(GLuint o, GLenum e, GLint* v) { glGetShaderiv(o, e, v); }
+void getShaderLog(GLuint o, GLsizei n, GLsizei* l, GLchar* t) { glGetShaderInfoLog(o, n, l, t); }
+void getProgramiv(GLuint o, GLenum e, GLint* v) { glGetProgramiv(o, e, v); }
+void getProgramLog(GLuint o, GLsizei n, GLsizei* l, GLchar* t) { glGetProgramInfoLog(o, n, l, t); }
+
 Shader compile(std::string_view name, GLenum stage, const std::string& source)
 {
     Shader shader(glCreateShader(stage));
@@ -31,14 +47,9 @@ Shader compile(std::string_view name, GLenum stage, const std::string& source)
     glCompileShader(shader.id());
     GLint ok = GL_FALSE;
     glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
-    if (ok != GL_TRUE) {
-        GLint length = 0;
-        glGetShaderiv(shader.id(), GL_INFO_LOG_LENGTH, &length);
-        std::string log(std::size_t(std::max(length, 1)), '\0');
-        glGetShaderInfoLog(shader.id(), length, nullptr, log.data());
-        throw Error::at(std::string(name) + (stage == GL_VERTEX_SHADER ? " (vertex)" : " (fragment)"),
-                        "compile", log.c_str());
-    }
+    if (ok != GL_TRUE)
+        throw Error::at(std::string(name) + (stage == GL_VERTEX_SHADER ? " (vertex)" : " (fragment)"), "compile",
+                        infoLog<getShaderiv, getShaderLog>(shader.id()));
     return shader;
 }
 
@@ -55,13 +66,8 @@ Program buildProgram(std::string_view name, std::string_view vertexSource, std::
     glLinkProgram(program.id());
     GLint ok = GL_FALSE;
     glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
-    if (ok != GL_TRUE) {
-        GLint length = 0;
-        glGetProgramiv(program.id(), GL_INFO_LOG_LENGTH, &length);
-        std::string log(std::size_t(std::max(length, 1)), '\0');
-        glGetProgramInfoLog(program.id(), length, nullptr, log.data());
-        throw Error::at(name, "link", log.c_str());
-    }
+    if (ok != GL_TRUE)
+        throw Error::at(name, "link", infoLog<getProgramiv, getProgramLog>(program.id()));
     glDetachShader(program.id(), vs.id());
     glDetachShader(program.id(), fs.id());
     return program;
