@@ -14,3 +14,6 @@ target_link_libraries(fur_core
     PRIVATE fur_warnings PkgConfig::OIIO TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
             PkgConfig::EPOXY PkgConfig::EGL Threads::Threads)
 add_dependencies(fur_core fur_embedded_shaders)
+# Procedural textures must give the same bytes on every machine: no fused
+# multiply-add contraction that some targets would apply and others not.
+target_compile_options(fur_core PRIVATE -ffp-contract=off)
