@@ -26,3 +26,7 @@ add_subdirectory(bench)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
     add_subdirectory(cli)
 endif()
+
+# Source formatting follows the committed .clang-format.
+add_test(NAME clang_format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
+set_tests_properties(clang_format_check PROPERTIES LABELS style)

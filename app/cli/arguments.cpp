@@ -93,8 +93,8 @@ std::vector<double> parseList(const std::string& text, std::size_t count, const 
     while (std::getline(s, item, ','))
         values.push_back(parseNumber(item, what));
     if (values.size() != count)
-        throw UsageError(what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text +
-                         "'");
+        throw UsageError(what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" +
+                         text + "'");
     return values;
 }
 

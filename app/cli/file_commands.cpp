@@ -35,7 +35,8 @@ Prints vertex and triangle counts, bounds, attributes and warnings of a glTF
 Exits non-zero with the reason when the file cannot be read.
 )";
 
-const char* const kTextureHelp = R"(usage: fur texture GENERATOR [--seed N] [--size S] [--param NAME=VALUE]... --out FILE.png
+const char* const kTextureHelp =
+    R"(usage: fur texture GENERATOR [--seed N] [--size S] [--param NAME=VALUE]... --out FILE.png
        fur texture --list
 
 Writes a procedural texture. Colour parameters take R,G,B. --list shows every
@@ -52,7 +53,8 @@ int validateCommand(Arguments& args)
         try {
             const fur::Preset preset = fur::loadPresetFile(file);
             // Texture files are part of a valid preset: load them too.
-            for (const auto* slot : {&preset.textures.diffuse, &preset.textures.alpha, &preset.textures.length}) {
+            for (const auto* slot :
+                 {&preset.textures.diffuse, &preset.textures.alpha, &preset.textures.length}) {
                 if (slot->kind == fur::TextureSlot::Kind::File) {
                     const std::string path = fur::resolvePresetRelativePath(slot->file, file);
                     try {
@@ -97,8 +99,8 @@ int infoCommand(Arguments& args)
               << "  vertices:   " << m.mesh.vertexCount() << "\n"
               << "  triangles:  " << m.mesh.triangleCount() << "\n"
               << "  primitives: " << m.primitiveCount << "\n"
-              << "  bounds:     (" << b.min.x << ", " << b.min.y << ", " << b.min.z << ") .. (" << b.max.x << ", "
-              << b.max.y << ", " << b.max.z << ")\n"
+              << "  bounds:     (" << b.min.x << ", " << b.min.y << ", " << b.min.z << ") .. (" << b.max.x
+              << ", " << b.max.y << ", " << b.max.z << ")\n"
               << "  size:       " << b.size().x << " x " << b.size().y << " x " << b.size().z << "\n"
               << "  attributes:";
     for (const std::string& a : m.attributes)
@@ -114,8 +116,8 @@ namespace {
 void listGenerators()
 {
     for (const fur::GeneratorInfo& g : fur::textureGenerators()) {
-        std::cout << g.name << " (" << (g.use == fur::TextureUse::Diffuse ? "diffuse" : "mask") << "): "
-                  << g.description << "\n";
+        std::cout << g.name << " (" << (g.use == fur::TextureUse::Diffuse ? "diffuse" : "mask")
+                  << "): " << g.description << "\n";
         for (const fur::GeneratorParam& p : g.params) {
             std::cout << "    " << p.name << " = ";
             if (p.kind == fur::GeneratorParam::Kind::Number)
@@ -165,7 +167,8 @@ int textureCommand(Arguments& args)
             const auto c = parseList(value, 3, "--param " + name);
             spec.colours[name] = {c[0], c[1], c[2]};
         } else {
-            spec.numbers[name] = parseNumber(value, "--param " + name); // unknown names: validate reports them
+            spec.numbers[name] =
+                parseNumber(value, "--param " + name); // unknown names: validate reports them
         }
     }
     fur::validateGeneratorSpec(spec);

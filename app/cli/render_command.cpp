@@ -70,7 +70,8 @@ int renderCommand(Arguments& args)
 
     fur::PresetSource source = fur::loadPresetByNameOrFile(presetArg);
     if (diffuse)
-        source.preset.textures.diffuse = fur::TextureSlot::fromFile(std::filesystem::absolute(*diffuse).string());
+        source.preset.textures.diffuse =
+            fur::TextureSlot::fromFile(std::filesystem::absolute(*diffuse).string());
     if (alpha)
         source.preset.textures.alpha = fur::TextureSlot::fromFile(std::filesystem::absolute(*alpha).string());
     const fur::ImportedMesh mesh = fur::loadMeshByNameOrFile(meshArg);
@@ -101,7 +102,8 @@ int renderCommand(Arguments& args)
     fur::Bounds furBounds;
     const fur::Bounds meshFur = renderer.furBounds();
     for (int corner = 0; corner < 8; ++corner) {
-        const glm::dvec3 c((corner & 1) ? meshFur.max.x : meshFur.min.x, (corner & 2) ? meshFur.max.y : meshFur.min.y,
+        const glm::dvec3 c((corner & 1) ? meshFur.max.x : meshFur.min.x,
+                           (corner & 2) ? meshFur.max.y : meshFur.min.y,
                            (corner & 4) ? meshFur.max.z : meshFur.min.z);
         furBounds.extend(glm::dvec3(frame.model * glm::dvec4(c, 1.0)));
     }
@@ -112,7 +114,8 @@ int renderCommand(Arguments& args)
         frame.camera.eye = {e[0], e[1], e[2]};
         frame.camera.target = {t[0], t[1], t[2]};
         frame.camera.up = {0.0, 0.0, 1.0};
-        if (std::abs(glm::dot(glm::normalize(frame.camera.target - frame.camera.eye), frame.camera.up)) > 0.999)
+        if (std::abs(glm::dot(glm::normalize(frame.camera.target - frame.camera.eye), frame.camera.up)) >
+            0.999)
             frame.camera.up = {0.0, 1.0, 0.0};
         frame.camera.fovYDegrees = fov ? parseNumber(*fov, "--fov") : 30.0;
         fur::fitClipPlanes(frame.camera, furBounds);
@@ -136,14 +139,17 @@ int renderCommand(Arguments& args)
     const fur::FrameStats stats =
         renderer.render(frame, {framebuffer.framebuffer(), 0, 0, framebuffer.width(), framebuffer.height()});
     const fur::Image image = framebuffer.read();
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     fur::writePng(image, out);
     if (printStats) {
-        std::cout << "renderer:   " << fur::Renderer::contextDescription() << " (EGL " << context.platform() << ")\n"
+        std::cout << "renderer:   " << fur::Renderer::contextDescription() << " (EGL " << context.platform()
+                  << ")\n"
                   << "preset:     " << source.preset.name << "\n"
                   << "mesh:       " << meshArg << " (" << mesh.mesh.vertexCount() << " vertices, "
                   << mesh.mesh.triangleCount() << " triangles)\n"
-                  << "shells:     " << stats.shellsDrawn << " drawn / " << stats.shellsAuthored << " authored\n"
+                  << "shells:     " << stats.shellsDrawn << " drawn / " << stats.shellsAuthored
+                  << " authored\n"
                   << "triangles:  " << stats.triangles << "\n"
                   << "draw calls: " << stats.drawCalls << " (" << stats.instancedDrawCalls << " instanced)\n"
                   << "variant:    " << stats.variant << "\n"

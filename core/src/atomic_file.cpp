@@ -50,7 +50,7 @@ void writeFileAtomically(const std::string& path, std::string_view content)
         left -= std::size_t(n);
     }
     // Keep the permissions an existing file had (mkstemp creates 0600).
-    struct stat st{};
+    struct stat st {};
     const mode_t mode = ::stat(path.c_str(), &st) == 0 ? (st.st_mode & 07777) : mode_t(0644);
     if (::fchmod(fd, mode) != 0)
         failWith(systemReason("cannot set permissions"));

@@ -21,7 +21,9 @@ nlohmann::json parse(std::string_view text, std::string_view source);
 class Node {
 public:
     Node(const nlohmann::json& value, std::string path, std::string_view source)
-        : m_value(&value), m_path(std::move(path)), m_source(source) {}
+        : m_value(&value), m_path(std::move(path)), m_source(source)
+    {
+    }
 
     const nlohmann::json& value() const { return *m_value; }
     const std::string& path() const { return m_path; }
@@ -30,12 +32,12 @@ public:
     // Object access. `allowed` lists every key the object may have; anything
     // else is reported (typos in hand-written presets must not pass silently).
     void expectObject(std::initializer_list<std::string_view> allowed) const;
-    Node child(std::string_view key) const;          // required key
+    Node child(std::string_view key) const; // required key
     bool has(std::string_view key) const;
     Node element(std::size_t index) const;
-    std::size_t arraySize() const;                   // throws unless an array
+    std::size_t arraySize() const; // throws unless an array
 
-    double number(Range range) const;                // finite, within range
+    double number(Range range) const; // finite, within range
     int integer(int min, int max) const;
     std::uint64_t unsignedInteger() const;
     bool boolean() const;

@@ -18,14 +18,15 @@ Image convertChannels(Image image, int channels)
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x)
             for (int c = 0; c < channels; ++c)
-                out.at(x, y, c) = channels == 4 && c == 3 ? 1.0f : image.at(x, y, image.channels == 1 ? 0 : c);
+                out.at(x, y, c) =
+                    channels == 4 && c == 3 ? 1.0f : image.at(x, y, image.channels == 1 ? 0 : c);
     return out;
 }
 
 } // namespace
 
-Image loadSlot(const TextureSlot& slot, TextureUse use, const std::string& presetPath, const std::string& slotName,
-               std::vector<std::string>* warnings, int maxSize)
+Image loadSlot(const TextureSlot& slot, TextureUse use, const std::string& presetPath,
+               const std::string& slotName, std::vector<std::string>* warnings, int maxSize)
 {
     switch (slot.kind) {
     case TextureSlot::Kind::None:
@@ -39,8 +40,8 @@ Image loadSlot(const TextureSlot& slot, TextureUse use, const std::string& prese
     case TextureSlot::Kind::File: {
         const std::string path = resolvePresetRelativePath(slot.file, presetPath);
         try {
-            LoadedImage loaded =
-                use == TextureUse::Diffuse ? loadDiffuseMap(path, maxSize) : loadMaskMap(path, slot.channel, maxSize);
+            LoadedImage loaded = use == TextureUse::Diffuse ? loadDiffuseMap(path, maxSize)
+                                                            : loadMaskMap(path, slot.channel, maxSize);
             if (warnings)
                 for (const std::string& w : loaded.warnings)
                     warnings->push_back(slotName + ": " + w);
@@ -53,12 +54,15 @@ Image loadSlot(const TextureSlot& slot, TextureUse use, const std::string& prese
     return {};
 }
 
-MaterialTextures loadMaterialTextures(const TextureSettings& textures, const std::string& presetPath, int maxSize)
+MaterialTextures loadMaterialTextures(const TextureSettings& textures, const std::string& presetPath,
+                                      int maxSize)
 {
     MaterialTextures m;
-    m.diffuse = loadSlot(textures.diffuse, TextureUse::Diffuse, presetPath, "/textures/diffuse", &m.warnings, maxSize);
+    m.diffuse = loadSlot(textures.diffuse, TextureUse::Diffuse, presetPath, "/textures/diffuse", &m.warnings,
+                         maxSize);
     m.alpha = loadSlot(textures.alpha, TextureUse::Mask, presetPath, "/textures/alpha", &m.warnings, maxSize);
-    m.length = loadSlot(textures.length, TextureUse::Mask, presetPath, "/textures/length", &m.warnings, maxSize);
+    m.length =
+        loadSlot(textures.length, TextureUse::Mask, presetPath, "/textures/length", &m.warnings, maxSize);
     return m;
 }
 

@@ -90,7 +90,8 @@ void generateBoxUvs(Mesh& mesh)
     mesh.uvs.resize(mesh.positions.size());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
         const glm::dvec3 p = (glm::dvec3(mesh.positions[i]) - b.min) / scale;
-        const glm::dvec3 n = i < mesh.normals.size() ? glm::abs(glm::dvec3(mesh.normals[i])) : glm::dvec3(0, 0, 1);
+        const glm::dvec3 n =
+            i < mesh.normals.size() ? glm::abs(glm::dvec3(mesh.normals[i])) : glm::dvec3(0, 0, 1);
         glm::dvec2 uv;
         if (n.x >= n.y && n.x >= n.z)
             uv = {p.y, p.z};
@@ -104,7 +105,10 @@ void generateBoxUvs(Mesh& mesh)
 
 namespace {
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const glm::vec3& v)
+{
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 } // namespace
 
@@ -134,7 +138,8 @@ void validateMesh(const Mesh& mesh, std::string_view source)
             fail("normal " + std::to_string(i) + " is not finite");
         if (!std::isfinite(mesh.uvs[i].x) || !std::isfinite(mesh.uvs[i].y))
             fail("UV " + std::to_string(i) + " is not finite");
-        if (!mesh.lengthFactors.empty() && !(mesh.lengthFactors[i] >= 0.0f && std::isfinite(mesh.lengthFactors[i])))
+        if (!mesh.lengthFactors.empty() &&
+            !(mesh.lengthFactors[i] >= 0.0f && std::isfinite(mesh.lengthFactors[i])))
             fail("length factor " + std::to_string(i) + " = " + std::to_string(mesh.lengthFactors[i]) +
                  " is not a finite value >= 0");
     }

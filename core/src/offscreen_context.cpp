@@ -60,26 +60,33 @@ OffscreenContext::OffscreenContext() : m_impl(std::make_unique<Impl>())
     if (m_impl->display == EGL_NO_DISPLAY)
         tryDisplay(eglGetDisplay(EGL_DEFAULT_DISPLAY), "default");
     if (m_impl->display == EGL_NO_DISPLAY)
-        throw Error::at("EGL", "display", "no EGL display could be initialised (tried " + tried + "): " +
-                                              eglErrorName(eglGetError()));
+        throw Error::at("EGL", "display",
+                        "no EGL display could be initialised (tried " + tried +
+                            "): " + eglErrorName(eglGetError()));
 
     if (!eglBindAPI(EGL_OPENGL_API))
-        throw Error::at("EGL", "eglBindAPI", "desktop OpenGL is not available: " + eglErrorName(eglGetError()));
+        throw Error::at("EGL", "eglBindAPI",
+                        "desktop OpenGL is not available: " + eglErrorName(eglGetError()));
     const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
                                        EGL_NONE};
     EGLConfig config = nullptr;
     EGLint configCount = 0;
     // Surfaceless contexts need no config; use one when there is one.
     eglChooseConfig(m_impl->display, configAttributes, &config, 1, &configCount);
-    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                        3,
+                                        EGL_CONTEXT_MINOR_VERSION,
+                                        3,
+                                        EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                         EGL_NONE};
     m_impl->context = eglCreateContext(m_impl->display, configCount > 0 ? config : EGL_NO_CONFIG_KHR,
                                        EGL_NO_CONTEXT, contextAttributes);
     if (m_impl->context == EGL_NO_CONTEXT) {
         const EGLint e = eglGetError();
         eglTerminate(m_impl->display);
-        throw Error::at("EGL", m_impl->platform, "cannot create an OpenGL 3.3 core context: " + eglErrorName(e));
+        throw Error::at("EGL", m_impl->platform,
+                        "cannot create an OpenGL 3.3 core context: " + eglErrorName(e));
     }
     makeCurrent();
 }

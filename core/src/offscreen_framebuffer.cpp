@@ -26,7 +26,8 @@ void checkComplete(const char* which)
 
 } // namespace
 
-OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples) : m_impl(std::make_unique<Impl>())
+OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples)
+    : m_impl(std::make_unique<Impl>())
 {
     GLint maxSize = 0, maxSamples = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
@@ -62,7 +63,8 @@ OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples) :
         storage(d.resolveColour, GL_RGBA8, 0);
         d.resolveFbo = gl::createFramebuffer();
         glBindFramebuffer(GL_FRAMEBUFFER, d.resolveFbo.id());
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, d.resolveColour.id());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                  d.resolveColour.id());
         checkComplete("resolve");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));

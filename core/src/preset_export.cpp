@@ -51,7 +51,8 @@ void exportSlot(TextureSlot& slot, TextureUse use, const std::string& role, cons
         std::error_code ec;
         fs::copy_file(source, written, fs::copy_options::overwrite_existing, ec);
         if (ec)
-            throw Error::at(source.string(), "export", "cannot copy to " + written.string() + ": " + ec.message());
+            throw Error::at(source.string(), "export",
+                            "cannot copy to " + written.string() + ": " + ec.message());
         slot.file = written.filename().string();
     }
     result.files.push_back(written.string());
@@ -59,7 +60,8 @@ void exportSlot(TextureSlot& slot, TextureUse use, const std::string& role, cons
 
 } // namespace
 
-ExportResult exportPresetBundle(const Preset& preset, const std::string& presetPath, const std::string& outDir)
+ExportResult exportPresetBundle(const Preset& preset, const std::string& presetPath,
+                                const std::string& outDir)
 {
     ExportResult result;
     std::error_code ec;

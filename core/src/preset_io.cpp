@@ -21,7 +21,8 @@ constexpr std::array<std::string_view, 3> kInterpolations = {"linear", "constant
 constexpr std::array<std::string_view, 3> kLengthSources = {"none", "vertex", "texture"};
 constexpr std::array<std::string_view, 6> kChannels = {"auto", "red", "green", "blue", "alpha", "luminance"};
 
-template <std::size_t N> std::string_view nameOf(const std::array<std::string_view, N>& names, std::size_t index)
+template <std::size_t N>
+std::string_view nameOf(const std::array<std::string_view, N>& names, std::size_t index)
 {
     return names.at(index);
 }
@@ -59,8 +60,9 @@ GeneratorSpec readGenerator(const Node& n)
                 std::string names;
                 for (const GeneratorParam& gp : info->params)
                     names += (names.empty() ? "" : ", ") + gp.name;
-                params.child(item.key()).fail("generator \"" + spec.name + "\" has no parameter '" + item.key() +
-                                              "' (parameters: " + names + ")");
+                params.child(item.key())
+                    .fail("generator \"" + spec.name + "\" has no parameter '" + item.key() +
+                          "' (parameters: " + names + ")");
             }
             const Range range{it->minValue, it->maxValue};
             if (it->kind == GeneratorParam::Kind::Number) {
@@ -151,8 +153,8 @@ Preset readPreset(const Node& root)
     p.textures.mipmaps = tex.child("mipmaps").boolean();
 
     const Node wind = root.child("wind");
-    wind.expectObject({"waveScale", "stiffness", "wavePeriod", "gustPeriod", "gustDepth", "direction", "strength",
-                       "speed"});
+    wind.expectObject({"waveScale", "stiffness", "wavePeriod", "gustPeriod", "gustDepth", "direction",
+                       "strength", "speed"});
     p.wind.waveScale = wind.child("waveScale").number(limits::kWaveScale);
     p.wind.stiffness = wind.child("stiffness").number(limits::kStiffness);
     p.wind.wavePeriod = wind.child("wavePeriod").number(limits::kPeriod);
@@ -237,9 +239,12 @@ Json writePreset(const Preset& p)
           {"direction", {w.direction.x, w.direction.y, w.direction.z}},
           {"strength", w.strength},
           {"speed", w.speed}}},
-        {"length", {{"source", nameOf(kLengthSources, std::size_t(p.length.source))}, {"scale", p.length.scale}}},
+        {"length",
+         {{"source", nameOf(kLengthSources, std::size_t(p.length.source))}, {"scale", p.length.scale}}},
         {"lod",
-         {{"enabled", p.lod.enabled}, {"minShells", p.lod.minShells}, {"shellsPerPixel", p.lod.shellsPerPixel}}},
+         {{"enabled", p.lod.enabled},
+          {"minShells", p.lod.minShells},
+          {"shellsPerPixel", p.lod.shellsPerPixel}}},
     };
 }
 

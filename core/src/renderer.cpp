@@ -96,7 +96,8 @@ Renderer::Renderer() : m_impl(std::make_unique<Impl>())
 {
     if (!epoxy_is_desktop_gl() || epoxy_gl_version() < 33)
         throw Error::at("renderer", "OpenGL context",
-                        "OpenGL 3.3 core or newer is required, the current context is " + contextDescription());
+                        "OpenGL 3.3 core or newer is required, the current context is " +
+                            contextDescription());
     // Fail early (at start-up, not mid-frame) if the shaders do not build.
     m_impl->programs.get({});
     m_impl->programs.get({true, false, false, false, false});
@@ -142,7 +143,8 @@ Bounds Renderer::meshBounds() const
 
 Bounds Renderer::furBounds() const
 {
-    const double reach = maxFurReach(m_impl->preset) * m_impl->preset.length.scale * m_impl->lengthFactorBound();
+    const double reach =
+        maxFurReach(m_impl->preset) * m_impl->preset.length.scale * m_impl->lengthFactorBound();
     return meshBounds().grown(reach);
 }
 

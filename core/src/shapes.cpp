@@ -50,8 +50,9 @@ Mesh makeRoundedBox(double halfSize, double edgeRadius, int segments)
     const int n = int(grid.size()) - 1;
     // Each face: outward normal axis, and u, v axes with u x v = normal.
     const glm::dvec3 faces[6][3] = {
-        {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},  {{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}}, {{0, 1, 0}, {-1, 0, 0}, {0, 0, 1}},
-        {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}, {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},   {{0, 0, -1}, {1, 0, 0}, {0, -1, 0}},
+        {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},  {{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}},
+        {{0, 1, 0}, {-1, 0, 0}, {0, 0, 1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+        {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {1, 0, 0}, {0, -1, 0}},
     };
     for (const auto& f : faces) {
         const auto base = std::uint32_t(mesh.positions.size());
@@ -85,7 +86,10 @@ Mesh makeUvSphere(double radius, int slices, int stacks)
             const double phi = glm::two_pi<double>() * i / slices;
             // The poles exactly on the axis, so their copies share one position.
             const double ring = (j == 0 || j == stacks) ? 0.0 : std::cos(theta);
-            const glm::dvec3 n(ring * std::cos(phi), ring * std::sin(phi), j == 0 ? -1.0 : j == stacks ? 1.0 : std::sin(theta));
+            const glm::dvec3 n(ring * std::cos(phi), ring * std::sin(phi),
+                               j == 0        ? -1.0
+                               : j == stacks ? 1.0
+                                             : std::sin(theta));
             mesh.positions.emplace_back(n * radius);
             mesh.normals.emplace_back(n);
             mesh.uvs.emplace_back(float(double(i) / slices), float(double(j) / stacks));

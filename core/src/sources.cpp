@@ -19,7 +19,8 @@ PresetSource loadPresetByNameOrFile(const std::string& nameOrPath)
             std::string names;
             for (const BuiltinPreset& b : builtinPresets())
                 names += (names.empty() ? "" : ", ") + b.id;
-            throw Error::at(nameOrPath, "", "no such preset file or built-in preset (built-in: " + names + ")");
+            throw Error::at(nameOrPath, "",
+                            "no such preset file or built-in preset (built-in: " + names + ")");
         }
     }
     return {loadPresetFile(nameOrPath), nameOrPath};

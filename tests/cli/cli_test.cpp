@@ -72,13 +72,14 @@ void writePyramidGltf(const std::string& path)
         b64 += i + 1 < bytes.size() ? alphabet[(v >> 6) & 63] : '=';
         b64 += i + 2 < bytes.size() ? alphabet[v & 63] : '=';
     }
-    furtest::writeFile(path, R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+    furtest::writeFile(path,
+                       R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
 "meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],
 "accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[1000,1000,0],"max":[1003,1003,3]},
 {"bufferView":1,"componentType":5123,"count":12,"type":"SCALAR"}],
 "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":24}],
 "buffers":[{"byteLength":72,"uri":"data:application/octet-stream;base64,)" +
-                               b64 + R"("}]})");
+                           b64 + R"("}]})");
 }
 
 } // namespace
@@ -101,8 +102,9 @@ TEST(Cli, RendersMossOnAnImportedMeshFramedAutomatically)
 {
     furtest::TempDir dir;
     writePyramidGltf(dir.file("pyramid.gltf"));
-    const CliRun r = runFur("render --mesh pyramid.gltf --preset '" + presetFile("moss") + "' --size 320x240 --stats --out m.png",
-                      dir.path());
+    const CliRun r = runFur("render --mesh pyramid.gltf --preset '" + presetFile("moss") +
+                                "' --size 320x240 --stats --out m.png",
+                            dir.path());
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_THAT(r.output, HasSubstr("7 drawn / 7 authored"));
     EXPECT_THAT(r.output, HasSubstr("1 instanced"));
@@ -132,8 +134,10 @@ TEST(Cli, RenderOptionsAreChecked)
 TEST(Cli, ShellCountAndTextureOverrides)
 {
     furtest::TempDir dir;
-    ASSERT_EQ(runFur("texture strands --seed 9 --size 64 --param uneven=0 --out mask.png", dir.path()).exitCode, 0);
-    const CliRun r = runFur("render --size 160x90 --shells 5 --alpha mask.png --stats --out o.png", dir.path());
+    ASSERT_EQ(
+        runFur("texture strands --seed 9 --size 64 --param uneven=0 --out mask.png", dir.path()).exitCode, 0);
+    const CliRun r =
+        runFur("render --size 160x90 --shells 5 --alpha mask.png --stats --out o.png", dir.path());
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_THAT(r.output, HasSubstr("5 drawn / 20 authored"));
     EXPECT_THAT(r.output, HasSubstr("correction"));
@@ -146,7 +150,8 @@ TEST(Cli, ValidateReportsEachProblemOnItsOwnLine)
     bad.replace(bad.find("\"layers\": 20"), 12, "\"layers\": -3");
     furtest::writeFile(dir.file("bad.json"), bad);
     furtest::writeFile(dir.file("syntax.json"), "{ \"format\": ");
-    const CliRun good = runFur("validate '" + presetFile("leopard") + "' '" + presetFile("moss") + "'", dir.path());
+    const CliRun good =
+        runFur("validate '" + presetFile("leopard") + "' '" + presetFile("moss") + "'", dir.path());
     EXPECT_EQ(good.exitCode, 0) << good.output;
     const CliRun r = runFur("validate bad.json syntax.json '" + presetFile("cow") + "'", dir.path());
     EXPECT_EQ(r.exitCode, 1);
@@ -180,7 +185,8 @@ TEST(Cli, ExportWritesABundleThatRendersTheSame)
     EXPECT_TRUE(std::filesystem::exists(dir.file("bundle/alpha.png")));
     // The bundle looks exactly like the built-in it came from.
     ASSERT_EQ(runFur("render --preset timber-wolf --size 200x120 --out a.png", dir.path()).exitCode, 0);
-    ASSERT_EQ(runFur("render --preset bundle/timber-wolf.json --size 200x120 --out b.png", dir.path()).exitCode, 0);
+    ASSERT_EQ(
+        runFur("render --preset bundle/timber-wolf.json --size 200x120 --out b.png", dir.path()).exitCode, 0);
     EXPECT_EQ(fur::loadImage(dir.file("a.png")).image.pixels, fur::loadImage(dir.file("b.png")).image.pixels);
 }
 

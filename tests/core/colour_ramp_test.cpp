@@ -63,8 +63,9 @@ TEST(ColourRamp, UnsortedStopsSampleAsSorted)
 TEST(ColourRamp, CoincidentStopsJumpDeterministically)
 {
     // Two stops at 0.5: below takes the first, at or above takes the last.
-    const ColourRamp ramp{{{0.0, glm::dvec4(0.0)}, {0.5, glm::dvec4(0.4)}, {0.5, glm::dvec4(0.8)}, {1.0, glm::dvec4(1.0)}},
-                          RampInterpolation::Linear};
+    const ColourRamp ramp{
+        {{0.0, glm::dvec4(0.0)}, {0.5, glm::dvec4(0.4)}, {0.5, glm::dvec4(0.8)}, {1.0, glm::dvec4(1.0)}},
+        RampInterpolation::Linear};
     expectColour(ramp.sample(0.25), glm::dvec4(0.2));
     expectColour(ramp.sample(0.5), glm::dvec4(0.8));
     expectColour(ramp.sample(0.75), glm::dvec4(0.9));

@@ -151,7 +151,8 @@ TEST(PresetJson, AStringWhereANumberBelongs)
 
 TEST(PresetJson, ANonIntegerLayerCount)
 {
-    EXPECT_THAT(errorOf(withValue("/shells/layers", 2.5)), AllOf(HasSubstr("/shells/layers"), HasSubstr("integer")));
+    EXPECT_THAT(errorOf(withValue("/shells/layers", 2.5)),
+                AllOf(HasSubstr("/shells/layers"), HasSubstr("integer")));
 }
 
 TEST(PresetJson, OutOfRangeValuesEverywhere)
@@ -174,7 +175,8 @@ TEST(PresetJson, OutOfRangeValuesEverywhere)
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.pointer);
-        EXPECT_THAT(errorOf(withValue(c.pointer, c.value)), AllOf(HasSubstr(c.pointer), HasSubstr(c.expected)));
+        EXPECT_THAT(errorOf(withValue(c.pointer, c.value)),
+                    AllOf(HasSubstr(c.pointer), HasSubstr(c.expected)));
     }
 }
 
@@ -202,21 +204,26 @@ TEST(PresetJson, UnknownGeneratorAndParameter)
 TEST(PresetJson, MissingAndUnknownKeys)
 {
     EXPECT_THAT(errorOf(withoutKey("/shells", "layers")), AllOf(HasSubstr("/shells"), HasSubstr("'layers'")));
-    EXPECT_THAT(errorOf(withValue("/shells/layrs", 3)), AllOf(HasSubstr("/shells/layrs"), HasSubstr("unknown key")));
+    EXPECT_THAT(errorOf(withValue("/shells/layrs", 3)),
+                AllOf(HasSubstr("/shells/layrs"), HasSubstr("unknown key")));
 }
 
 TEST(PresetJson, FormatAndVersion)
 {
-    EXPECT_THAT(errorOf(withValue("/format", "something-else")), AllOf(HasSubstr("/format"), HasSubstr("fur-studio-preset")));
-    EXPECT_THAT(errorOf(withValue("/version", 2)),
-                AllOf(HasSubstr("/version"), HasSubstr("version 2 is not supported"), HasSubstr("version 1")));
+    EXPECT_THAT(errorOf(withValue("/format", "something-else")),
+                AllOf(HasSubstr("/format"), HasSubstr("fur-studio-preset")));
+    EXPECT_THAT(
+        errorOf(withValue("/version", 2)),
+        AllOf(HasSubstr("/version"), HasSubstr("version 2 is not supported"), HasSubstr("version 1")));
     EXPECT_THAT(errorOf(withValue("/version", "1")), HasSubstr("/version"));
 }
 
 TEST(PresetJson, SyntaxErrorsGiveLineAndColumn)
 {
-    const std::string e = errorOf("{\n  \"format\": \"fur-studio-preset\",\n  \"version\": 1,,\n}", "broken.json");
-    EXPECT_THAT(e, AllOf(HasSubstr("broken.json"), HasSubstr("line 3"), HasSubstr("column 16"), HasSubstr("syntax")));
+    const std::string e =
+        errorOf("{\n  \"format\": \"fur-studio-preset\",\n  \"version\": 1,,\n}", "broken.json");
+    EXPECT_THAT(
+        e, AllOf(HasSubstr("broken.json"), HasSubstr("line 3"), HasSubstr("column 16"), HasSubstr("syntax")));
     EXPECT_THAT(errorOf("", "empty.json"), AllOf(HasSubstr("empty.json"), HasSubstr("line 1")));
 }
 
@@ -293,9 +300,11 @@ TEST(PresetFile, ReplacingAFileThatIsADirectoryFailsCleanly)
 
 TEST(PresetFile, TexturePathsAreRelativeToThePresetFile)
 {
-    EXPECT_EQ(fur::resolvePresetRelativePath("tex/a.png", "/home/u/presets/x.json"), "/home/u/presets/tex/a.png");
+    EXPECT_EQ(fur::resolvePresetRelativePath("tex/a.png", "/home/u/presets/x.json"),
+              "/home/u/presets/tex/a.png");
     EXPECT_EQ(fur::resolvePresetRelativePath("../a.png", "/home/u/presets/x.json"), "/home/u/a.png");
     EXPECT_EQ(fur::resolvePresetRelativePath("/abs/a.png", "/home/u/presets/x.json"), "/abs/a.png");
-    EXPECT_EQ(fur::makePresetRelativePath("/home/u/presets/tex/a.png", "/home/u/presets/x.json"), "tex/a.png");
+    EXPECT_EQ(fur::makePresetRelativePath("/home/u/presets/tex/a.png", "/home/u/presets/x.json"),
+              "tex/a.png");
     EXPECT_EQ(fur::makePresetRelativePath("/home/u/a.png", "/home/u/presets/x.json"), "../a.png");
 }

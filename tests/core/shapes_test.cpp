@@ -18,7 +18,8 @@ void expectOutwardWinding(const fur::Mesh& m)
         const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
                         c = m.positions[m.indices[t + 2]];
         const glm::vec3 face = glm::cross(b - a, c - a);
-        const glm::vec3 n = m.normals[m.indices[t]] + m.normals[m.indices[t + 1]] + m.normals[m.indices[t + 2]];
+        const glm::vec3 n =
+            m.normals[m.indices[t]] + m.normals[m.indices[t + 1]] + m.normals[m.indices[t + 2]];
         if (glm::dot(face, n) <= 0.0f)
             ++wrong;
     }

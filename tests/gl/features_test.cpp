@@ -131,7 +131,8 @@ TEST_F(GlTest, MultisampledFramebufferResolves)
 TEST_F(GlTest, ShaderErrorsNameTheShaderAndCarryTheLog)
 {
     try {
-        fur::gl::buildProgram("broken test shader", "#version 330 core\nvoid main() { gl_Position = vec4(1.0) }\n",
+        fur::gl::buildProgram("broken test shader",
+                              "#version 330 core\nvoid main() { gl_Position = vec4(1.0) }\n",
                               "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
         FAIL() << "a broken shader compiled";
     } catch (const fur::Error& e) {

@@ -159,8 +159,8 @@ TEST_F(GlTest, StillWindGivesIdenticalFramesAtAnyTime)
 TEST_F(GlTest, WindMovesTheFurAndRepeatsWithItsPeriod)
 {
     fur::Preset p = fur::defaultPreset();
-    p.wind.waveScale = 2.0;   // large enough to see at 320x180
-    p.wind.gustPeriod = 3.0;  // two wave periods: both repeat every 3 s
+    p.wind.waveScale = 2.0;  // large enough to see at 320x180
+    p.wind.gustPeriod = 3.0; // two wave periods: both repeat every 3 s
     load(p);
     const fur::Image a = render(demoFrame(0.4));
     const fur::Image b = render(demoFrame(0.9));
@@ -328,7 +328,8 @@ TEST_F(GlTest, MirroredModelStillShowsTheOutside)
     // the cube is as opaque as before.
     const double a = furtest::meanChannel(normal, 3), b = furtest::meanChannel(mirrored, 3);
     EXPECT_NEAR(a, b, 1e-6);
-    EXPECT_GT(furtest::fractionInside(furtest::opacityFrom(render(onBackground(f, 0.0)), render(onBackground(f, 1.0))),
-                                      0.98, 1.0),
-              0.1);
+    EXPECT_GT(
+        furtest::fractionInside(
+            furtest::opacityFrom(render(onBackground(f, 0.0)), render(onBackground(f, 1.0))), 0.98, 1.0),
+        0.1);
 }

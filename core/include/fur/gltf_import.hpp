@@ -11,7 +11,8 @@ namespace fur {
 struct ImportedMesh {
     Mesh mesh;
     std::vector<std::string> warnings;
-    std::vector<std::string> attributes; // e.g. "POSITION", "NORMAL (generated)", "TEXCOORD_0", "COLOR_0 as length"
+    std::vector<std::string>
+        attributes; // e.g. "POSITION", "NORMAL (generated)", "TEXCOORD_0", "COLOR_0 as length"
     // Triangle primitives imported, counted per node instance: a mesh used
     // by two nodes counts twice.
     std::size_t primitiveCount = 0;

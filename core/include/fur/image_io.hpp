@@ -11,8 +11,8 @@ namespace fur {
 
 // Which channel of a file becomes the strand mask.
 enum class MaskChannel {
-    Auto,      // 1-3 channels: the first (red, as the original demo reads .r); with an
-               // alpha channel (2 or 4 channels) that is not constant 1: the alpha
+    Auto, // 1-3 channels: the first (red, as the original demo reads .r); with an
+          // alpha channel (2 or 4 channels) that is not constant 1: the alpha
     Red,
     Green,
     Blue,
@@ -34,7 +34,8 @@ LoadedImage loadImage(const std::string& path, int maxSize = 16384);
 // RGBA: grey → (g,g,g,1), grey+alpha → (g,g,g,a), RGB → (r,g,b,1).
 LoadedImage loadDiffuseMap(const std::string& path, int maxSize = 16384);
 // One channel chosen by `channel`.
-LoadedImage loadMaskMap(const std::string& path, MaskChannel channel = MaskChannel::Auto, int maxSize = 16384);
+LoadedImage loadMaskMap(const std::string& path, MaskChannel channel = MaskChannel::Auto,
+                        int maxSize = 16384);
 
 // Writes 8-bit PNG (values clamped to [0,1], rounded); 1, 3 or 4 channels.
 // Throws fur::Error naming the file when it cannot be written.

@@ -20,7 +20,8 @@ struct MaterialTextures {
 // Throws fur::Error naming the slot ("/textures/alpha") and the file or
 // generator on failure. `presetPath` resolves relative file paths.
 Image loadSlot(const TextureSlot& slot, TextureUse use, const std::string& presetPath,
-               const std::string& slotName, std::vector<std::string>* warnings = nullptr, int maxSize = 16384);
+               const std::string& slotName, std::vector<std::string>* warnings = nullptr,
+               int maxSize = 16384);
 MaterialTextures loadMaterialTextures(const TextureSettings& textures, const std::string& presetPath,
                                       int maxSize = 16384);
 

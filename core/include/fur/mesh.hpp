@@ -16,9 +16,9 @@ namespace fur {
 
 struct Mesh {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;    // unit length, one per position
-    std::vector<glm::vec2> uvs;        // one per position
-    std::vector<float> lengthFactors;  // empty, or one per position (fur length multiplier >= 0)
+    std::vector<glm::vec3> normals;     // unit length, one per position
+    std::vector<glm::vec2> uvs;         // one per position
+    std::vector<float> lengthFactors;   // empty, or one per position (fur length multiplier >= 0)
     std::vector<std::uint32_t> indices; // triangles, counter-clockwise front faces
 
     std::size_t vertexCount() const { return positions.size(); }

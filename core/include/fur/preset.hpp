@@ -34,8 +34,14 @@ struct TextureSlot {
     MaskChannel channel = MaskChannel::Auto; // for alpha and length maps read from files
 
     bool operator==(const TextureSlot&) const = default;
-    static TextureSlot fromFile(std::string path) { return {Kind::File, std::move(path), {}, MaskChannel::Auto}; }
-    static TextureSlot fromGenerator(GeneratorSpec spec) { return {Kind::Generator, {}, std::move(spec), MaskChannel::Auto}; }
+    static TextureSlot fromFile(std::string path)
+    {
+        return {Kind::File, std::move(path), {}, MaskChannel::Auto};
+    }
+    static TextureSlot fromGenerator(GeneratorSpec spec)
+    {
+        return {Kind::Generator, {}, std::move(spec), MaskChannel::Auto};
+    }
 };
 
 struct TextureSettings {
@@ -50,14 +56,14 @@ struct TextureSettings {
 };
 
 struct WindSettings {
-    double waveScale = 0.5;   // amplitude of the original demo's per-vertex sway
-    double stiffness = 2.75;  // sway and bend weighted by pow(layerCoeff, stiffness)
-    double wavePeriod = 1.5;  // seconds per sway cycle
-    double gustPeriod = 8.31; // seconds per gust cycle
-    double gustDepth = 0.6;   // sway scale runs between 1 - depth and 1 (demo: 0.4 .. 1.0)
+    double waveScale = 0.5;              // amplitude of the original demo's per-vertex sway
+    double stiffness = 2.75;             // sway and bend weighted by pow(layerCoeff, stiffness)
+    double wavePeriod = 1.5;             // seconds per sway cycle
+    double gustPeriod = 8.31;            // seconds per gust cycle
+    double gustDepth = 0.6;              // sway scale runs between 1 - depth and 1 (demo: 0.4 .. 1.0)
     glm::dvec3 direction{1.0, 0.0, 0.0}; // directional wind, model space (normalised when used)
-    double strength = 0.0;    // bend along direction at the tips, mesh units; 0 = off
-    double speed = 1.0;       // animation speed multiplier
+    double strength = 0.0;               // bend along direction at the tips, mesh units; 0 = off
+    double speed = 1.0;                  // animation speed multiplier
 
     bool operator==(const WindSettings&) const = default;
     // True when neither the sway nor the directional wind moves anything.
@@ -78,9 +84,9 @@ struct LengthSettings {
 };
 
 struct LodSettings {
-    bool enabled = false;          // off: always draw the authored count (exact parity)
-    int minShells = 4;             // never fewer shells than this (nor more than authored)
-    double shellsPerPixel = 1.0;   // shells per pixel of projected fur depth
+    bool enabled = false;        // off: always draw the authored count (exact parity)
+    int minShells = 4;           // never fewer shells than this (nor more than authored)
+    double shellsPerPixel = 1.0; // shells per pixel of projected fur depth
 
     bool operator==(const LodSettings&) const = default;
 };

@@ -10,8 +10,8 @@
 namespace fur {
 
 struct ExportResult {
-    std::string presetFile;             // the written JSON
-    std::vector<std::string> files;     // every file written, the JSON included
+    std::string presetFile;         // the written JSON
+    std::vector<std::string> files; // every file written, the JSON included
     std::vector<std::string> warnings;
 };
 
@@ -20,7 +20,8 @@ struct ExportResult {
 // with their own format; the JSON's slots then name those files. Creates
 // outDir if needed. `presetPath` resolves the preset's relative file slots.
 // Throws fur::Error naming the file that failed.
-ExportResult exportPresetBundle(const Preset& preset, const std::string& presetPath, const std::string& outDir);
+ExportResult exportPresetBundle(const Preset& preset, const std::string& presetPath,
+                                const std::string& outDir);
 
 // "Timber Wolf" -> "timber-wolf": lower case, runs of other characters as '-'.
 std::string fileSafeName(const std::string& name);

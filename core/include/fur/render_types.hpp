@@ -23,20 +23,20 @@ struct RenderTarget {
 
 struct FrameParams {
     Camera camera = demoCamera();
-    glm::dmat4 model{1.0};      // e.g. turntable(yaw); may mirror
-    double timeSeconds = 0.0;   // drives the wind only; kept in double
-    int shellCount = 0;         // 0: the preset's authored count; otherwise drawn count M
+    glm::dmat4 model{1.0};    // e.g. turntable(yaw); may mirror
+    double timeSeconds = 0.0; // drives the wind only; kept in double
+    int shellCount = 0;       // 0: the preset's authored count; otherwise drawn count M
     glm::dvec4 background{0.3, 0.3, 0.3, 1.0};
-    bool clear = true;          // clear colour and depth first
+    bool clear = true; // clear colour and depth first
 };
 
 struct FrameStats {
-    int shellsAuthored = 0;     // N
-    int shellsDrawn = 0;        // M
-    std::size_t triangles = 0;  // base + all shells
+    int shellsAuthored = 0;    // N
+    int shellsDrawn = 0;       // M
+    std::size_t triangles = 0; // base + all shells
     int drawCalls = 0;
     int instancedDrawCalls = 0;
-    std::string variant;        // shader features in use, e.g. "wind+correction"
+    std::string variant; // shader features in use, e.g. "wind+correction"
 };
 
 } // namespace fur

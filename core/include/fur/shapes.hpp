@@ -17,7 +17,8 @@ namespace fur {
 Mesh makeRoundedBox(double halfSize = 25.0, double edgeRadius = 5.0, int segments = 10);
 Mesh makeUvSphere(double radius = 25.0, int slices = 48, int stacks = 24);
 // Around the Z axis.
-Mesh makeTorus(double majorRadius = 20.0, double minorRadius = 8.0, int majorSegments = 64, int minorSegments = 24);
+Mesh makeTorus(double majorRadius = 20.0, double minorRadius = 8.0, int majorSegments = 64,
+               int minorSegments = 24);
 // In the XY plane facing +Z, spanning -halfSize..halfSize.
 Mesh makePlane(double halfSize = 25.0, int subdivisions = 16);
 

@@ -19,9 +19,9 @@ struct GeneratorParam {
     enum class Kind { Number, Colour };
     std::string name;
     Kind kind = Kind::Number;
-    double defaultValue = 0.0;                  // Number
-    double minValue = 0.0;                      // Number (and each Colour channel)
-    double maxValue = 1.0;                      // Number (and each Colour channel)
+    double defaultValue = 0.0;                    // Number
+    double minValue = 0.0;                        // Number (and each Colour channel)
+    double maxValue = 1.0;                        // Number (and each Colour channel)
     std::array<double, 3> defaultColour{0, 0, 0}; // Colour, linear RGB
     std::string description;
 };

@@ -23,7 +23,9 @@ public:
     Handle(const Handle&) = delete;
     Handle& operator=(const Handle&) = delete;
     Handle(Handle&& other) noexcept
-        : m_name(std::exchange(other.m_name, 0)), m_owned(std::exchange(other.m_owned, false)) {}
+        : m_name(std::exchange(other.m_name, 0)), m_owned(std::exchange(other.m_owned, false))
+    {
+    }
     Handle& operator=(Handle&& other) noexcept
     {
         if (this != &other) {
@@ -56,14 +58,38 @@ private:
     bool m_owned = false;
 };
 
-inline void deleteBuffer(GLuint n) { glDeleteBuffers(1, &n); }
-inline void deleteVertexArray(GLuint n) { glDeleteVertexArrays(1, &n); }
-inline void deleteTexture(GLuint n) { glDeleteTextures(1, &n); }
-inline void deleteFramebuffer(GLuint n) { glDeleteFramebuffers(1, &n); }
-inline void deleteRenderbuffer(GLuint n) { glDeleteRenderbuffers(1, &n); }
-inline void deleteProgram(GLuint n) { glDeleteProgram(n); }
-inline void deleteShader(GLuint n) { glDeleteShader(n); }
-inline void deleteQuery(GLuint n) { glDeleteQueries(1, &n); }
+inline void deleteBuffer(GLuint n)
+{
+    glDeleteBuffers(1, &n);
+}
+inline void deleteVertexArray(GLuint n)
+{
+    glDeleteVertexArrays(1, &n);
+}
+inline void deleteTexture(GLuint n)
+{
+    glDeleteTextures(1, &n);
+}
+inline void deleteFramebuffer(GLuint n)
+{
+    glDeleteFramebuffers(1, &n);
+}
+inline void deleteRenderbuffer(GLuint n)
+{
+    glDeleteRenderbuffers(1, &n);
+}
+inline void deleteProgram(GLuint n)
+{
+    glDeleteProgram(n);
+}
+inline void deleteShader(GLuint n)
+{
+    glDeleteShader(n);
+}
+inline void deleteQuery(GLuint n)
+{
+    glDeleteQueries(1, &n);
+}
 
 using Buffer = Handle<deleteBuffer>;
 using VertexArray = Handle<deleteVertexArray>;
@@ -83,16 +109,46 @@ template <class H, void (*Gen)(GLsizei, GLuint*)> H generate()
     return H(n);
 }
 
-inline void genBuffer(GLsizei c, GLuint* n) { glGenBuffers(c, n); }
-inline void genVertexArray(GLsizei c, GLuint* n) { glGenVertexArrays(c, n); }
-inline void genTexture(GLsizei c, GLuint* n) { glGenTextures(c, n); }
-inline void genFramebuffer(GLsizei c, GLuint* n) { glGenFramebuffers(c, n); }
-inline void genRenderbuffer(GLsizei c, GLuint* n) { glGenRenderbuffers(c, n); }
+inline void genBuffer(GLsizei c, GLuint* n)
+{
+    glGenBuffers(c, n);
+}
+inline void genVertexArray(GLsizei c, GLuint* n)
+{
+    glGenVertexArrays(c, n);
+}
+inline void genTexture(GLsizei c, GLuint* n)
+{
+    glGenTextures(c, n);
+}
+inline void genFramebuffer(GLsizei c, GLuint* n)
+{
+    glGenFramebuffers(c, n);
+}
+inline void genRenderbuffer(GLsizei c, GLuint* n)
+{
+    glGenRenderbuffers(c, n);
+}
 
-inline Buffer createBuffer() { return generate<Buffer, genBuffer>(); }
-inline VertexArray createVertexArray() { return generate<VertexArray, genVertexArray>(); }
-inline Texture createTexture() { return generate<Texture, genTexture>(); }
-inline Framebuffer createFramebuffer() { return generate<Framebuffer, genFramebuffer>(); }
-inline Renderbuffer createRenderbuffer() { return generate<Renderbuffer, genRenderbuffer>(); }
+inline Buffer createBuffer()
+{
+    return generate<Buffer, genBuffer>();
+}
+inline VertexArray createVertexArray()
+{
+    return generate<VertexArray, genVertexArray>();
+}
+inline Texture createTexture()
+{
+    return generate<Texture, genTexture>();
+}
+inline Framebuffer createFramebuffer()
+{
+    return generate<Framebuffer, genFramebuffer>();
+}
+inline Renderbuffer createRenderbuffer()
+{
+    return generate<Renderbuffer, genRenderbuffer>();
+}
 
 } // namespace fur::gl

@@ -23,8 +23,8 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.bounds = mesh.bounds();
     g.origin = g.bounds.empty() ? glm::dvec3(0.0) : g.bounds.centre();
     g.hasLengthFactors = mesh.hasLengthFactors();
-    g.maxLengthFactor = g.hasLengthFactors ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end())
-                                           : 1.0f;
+    g.maxLengthFactor =
+        g.hasLengthFactors ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end()) : 1.0f;
     std::vector<Vertex> vertices(mesh.vertexCount());
     for (std::size_t i = 0; i < vertices.size(); ++i) {
         const glm::vec3 p(glm::dvec3(mesh.positions[i]) - g.origin);
@@ -38,7 +38,8 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.indices = createBuffer();
     glBindVertexArray(g.vertexArray.id());
     glBindBuffer(GL_ARRAY_BUFFER, g.vertices.id());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
+                 GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices.id());
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
                  mesh.indices.data(), GL_STATIC_DRAW);

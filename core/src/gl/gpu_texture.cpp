@@ -60,7 +60,8 @@ Texture uploadTexture(const Image& image, bool mipmaps, const float fallback[4])
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 1, 1, 0, GL_RGBA, GL_FLOAT, fallback);
     } else {
         if (image.width > maxSize || image.height > maxSize)
-            throw Error::at("texture upload", std::to_string(image.width) + "x" + std::to_string(image.height),
+            throw Error::at("texture upload",
+                            std::to_string(image.width) + "x" + std::to_string(image.height),
                             "larger than this GL's limit of " + std::to_string(maxSize));
         const GLenum format = formatFor(image.channels);
         // Rows go in as stored, the top row first at v = 0: what WebGL does

@@ -34,10 +34,22 @@ std::string infoLog(GLuint object)
     return log.c_str();
 }
 
-void getShaderiv(GLuint o, GLenum e, GLint* v) { glGetShaderiv(o, e, v); }
-void getShaderLog(GLuint o, GLsizei n, GLsizei* l, GLchar* t) { glGetShaderInfoLog(o, n, l, t); }
-void getProgramiv(GLuint o, GLenum e, GLint* v) { glGetProgramiv(o, e, v); }
-void getProgramLog(GLuint o, GLsizei n, GLsizei* l, GLchar* t) { glGetProgramInfoLog(o, n, l, t); }
+void getShaderiv(GLuint o, GLenum e, GLint* v)
+{
+    glGetShaderiv(o, e, v);
+}
+void getShaderLog(GLuint o, GLsizei n, GLsizei* l, GLchar* t)
+{
+    glGetShaderInfoLog(o, n, l, t);
+}
+void getProgramiv(GLuint o, GLenum e, GLint* v)
+{
+    glGetProgramiv(o, e, v);
+}
+void getProgramLog(GLuint o, GLsizei n, GLsizei* l, GLchar* t)
+{
+    glGetProgramInfoLog(o, n, l, t);
+}
 
 Shader compile(std::string_view name, GLenum stage, const std::string& source)
 {
@@ -48,8 +60,8 @@ Shader compile(std::string_view name, GLenum stage, const std::string& source)
     GLint ok = GL_FALSE;
     glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
     if (ok != GL_TRUE)
-        throw Error::at(std::string(name) + (stage == GL_VERTEX_SHADER ? " (vertex)" : " (fragment)"), "compile",
-                        infoLog<getShaderiv, getShaderLog>(shader.id()));
+        throw Error::at(std::string(name) + (stage == GL_VERTEX_SHADER ? " (vertex)" : " (fragment)"),
+                        "compile", infoLog<getShaderiv, getShaderLog>(shader.id()));
     return shader;
 }
 

@@ -8,8 +8,8 @@ namespace fur::gl {
 
 unsigned ShellFeatures::key() const
 {
-    return unsigned(shells) | unsigned(wind) << 1 | unsigned(lengthVertex) << 2 | unsigned(lengthTexture) << 3 |
-           unsigned(opacityCorrection) << 4;
+    return unsigned(shells) | unsigned(wind) << 1 | unsigned(lengthVertex) << 2 |
+           unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4;
 }
 
 std::string ShellFeatures::describe() const
