@@ -123,6 +123,10 @@ int renderCommand(Arguments& args)
         frame.camera = fur::demoCamera();
         if (fov)
             frame.camera.fovYDegrees = parseNumber(*fov, "--fov");
+        // The demo's near 20 / far 1000 suit its box; other meshes get planes
+        // from their own bounds (DESIGN.md §8).
+        if (meshArg != "box")
+            fur::fitClipPlanes(frame.camera, furBounds);
     } else {
         fur::OrbitCamera orbit;
         orbit.yaw = orbitYaw;

@@ -46,9 +46,13 @@ struct Renderer::Impl {
     void uploadTextures(const MaterialTextures& t)
     {
         const bool mip = preset.textures.mipmaps;
-        diffuse = gl::uploadTexture(t.diffuse, mip, kWhite);
-        alpha = gl::uploadTexture(t.alpha, mip, kWhite);
-        length = gl::uploadTexture(t.length, mip, kWhite);
+        // All three or none: a failed upload leaves the previous set in place.
+        gl::Texture newDiffuse = gl::uploadTexture(t.diffuse, mip, kWhite);
+        gl::Texture newAlpha = gl::uploadTexture(t.alpha, mip, kWhite);
+        gl::Texture newLength = gl::uploadTexture(t.length, mip, kWhite);
+        diffuse = std::move(newDiffuse);
+        alpha = std::move(newAlpha);
+        length = std::move(newLength);
         hasLengthTexture = !t.length.empty();
         maxLengthTexture = maxValue(t.length);
         texturesMipmapped = mip;
@@ -99,6 +103,7 @@ Renderer::Renderer() : m_impl(std::make_unique<Impl>())
                         "OpenGL 3.3 core or newer is required, the current context is " +
                             contextDescription());
     // Fail early (at start-up, not mid-frame) if the shaders do not build.
+    const gl::StateGuard guard;
     m_impl->programs.get({});
     m_impl->programs.get({true, false, false, false, false});
     m_impl->uploadTextures({});
@@ -112,12 +117,14 @@ Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 void Renderer::setMesh(const Mesh& mesh)
 {
     validateMesh(mesh, "renderer mesh");
+    const gl::StateGuard guard; // may run inside a host's paint call
     m_impl->mesh = gl::GpuMesh::upload(mesh);
     ++m_impl->uploads.meshes;
 }
 
 void Renderer::setTextures(const MaterialTextures& textures)
 {
+    const gl::StateGuard guard;
     m_impl->uploadTextures(textures);
 }
 
@@ -125,6 +132,7 @@ void Renderer::setPreset(const Preset& preset)
 {
     m_impl->preset = preset;
     if (preset.textures.mipmaps != m_impl->texturesMipmapped) {
+        const gl::StateGuard guard;
         for (const gl::Texture* t : {&m_impl->diffuse, &m_impl->alpha, &m_impl->length})
             gl::setMipmapped(*t, preset.textures.mipmaps);
         m_impl->texturesMipmapped = preset.textures.mipmaps;

@@ -165,3 +165,15 @@ TEST_F(GlTest, ContextIsCoreProfile33OrNewer)
     EXPECT_THAT(d, testing::HasSubstr("Core Profile"));
     EXPECT_EQ(s_context->platform(), "surfaceless");
 }
+
+TEST_F(GlTest, AFailedTextureUploadKeepsThePreviousSet)
+{
+    const fur::Preset p = stillLeopard();
+    load(p);
+    const fur::Image before = render(frameOn(0.3));
+    fur::MaterialTextures t;
+    t.diffuse = fur::Image(8, 8, 4); // black: would change the picture
+    t.alpha = fur::Image(fur::Renderer::maxTextureSize() + 1, 1, 1);
+    EXPECT_THROW(m_renderer->setTextures(t), fur::Error);
+    EXPECT_EQ(furtest::maxAbsDifference(before, render(frameOn(0.3))), 0.0);
+}

@@ -223,8 +223,21 @@ TEST_F(GlTest, LeavesTheCallersGlStateAsItWas)
     glClearColor(0.1f, 0.2f, 0.3f, 0.4f);
     glActiveTexture(GL_TEXTURE1);
 
+    glScissor(7, 8, 9, 10);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 8);
+
+    // Uploads may run inside a host's paint call too.
+    m_renderer->setMesh(fur::makeRoundedBox());
+    m_renderer->setTextures(fur::loadMaterialTextures(fur::defaultPreset().textures, ""));
     fur::OffscreenFramebuffer ours(64, 64);
+    glBindFramebuffer(GL_FRAMEBUFFER, callers.framebuffer());
     m_renderer->render(demoFrame(), {ours.framebuffer(), 0, 0, 64, 64});
+    GLint scissor[4] = {}, unpack = 0;
+    glGetIntegerv(GL_SCISSOR_BOX, scissor);
+    glGetIntegerv(GL_UNPACK_ALIGNMENT, &unpack);
+    EXPECT_EQ(scissor[0], 7);
+    EXPECT_EQ(scissor[3], 10);
+    EXPECT_EQ(unpack, 8);
 
     GLint fbo = 0, viewport[4] = {}, src = 0, dst = 0, cull = 0, active = 0, program = -1;
     GLboolean depthMask = GL_TRUE;

@@ -20,6 +20,10 @@ StateGuard::StateGuard()
     glGetIntegerv(GL_CULL_FACE_MODE, &m_cullFaceMode);
     glGetIntegerv(GL_FRONT_FACE, &m_frontFace);
     m_scissorTest = glIsEnabled(GL_SCISSOR_TEST);
+    glGetIntegerv(GL_SCISSOR_BOX, m_scissorBox);
+    glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &m_arrayBuffer);
+    glGetIntegerv(GL_UNPACK_ALIGNMENT, &m_unpackAlignment);
+    glGetIntegerv(GL_UNPACK_ROW_LENGTH, &m_unpackRowLength);
     glGetFloatv(GL_COLOR_CLEAR_VALUE, m_clearColour);
     glGetFloatv(GL_DEPTH_CLEAR_VALUE, &m_clearDepth);
     glGetIntegerv(GL_CURRENT_PROGRAM, &m_program);
@@ -54,10 +58,14 @@ StateGuard::~StateGuard()
     }
     glActiveTexture(GLenum(m_activeTexture));
     glBindVertexArray(GLuint(m_vertexArray));
+    glBindBuffer(GL_ARRAY_BUFFER, GLuint(m_arrayBuffer));
     glUseProgram(GLuint(m_program));
     glClearDepth(m_clearDepth);
     glClearColor(m_clearColour[0], m_clearColour[1], m_clearColour[2], m_clearColour[3]);
     setEnabled(GL_SCISSOR_TEST, m_scissorTest);
+    glScissor(m_scissorBox[0], m_scissorBox[1], m_scissorBox[2], m_scissorBox[3]);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, m_unpackRowLength);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, m_unpackAlignment);
     glFrontFace(GLenum(m_frontFace));
     glCullFace(GLenum(m_cullFaceMode));
     setEnabled(GL_CULL_FACE, m_cullFace);

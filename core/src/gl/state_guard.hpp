@@ -29,6 +29,10 @@ private:
     GLint m_cullFaceMode = 0;
     GLint m_frontFace = 0;
     GLboolean m_scissorTest = GL_FALSE;
+    GLint m_scissorBox[4] = {};
+    GLint m_arrayBuffer = 0;
+    GLint m_unpackAlignment = 4;
+    GLint m_unpackRowLength = 0;
     GLfloat m_clearColour[4] = {};
     GLfloat m_clearDepth = 1.0f;
     GLint m_program = 0;
