@@ -1,5 +1,6 @@
 #include <fur/error.hpp>
 #include <fur/image_io.hpp>
+#include <fur/material_textures.hpp>
 #include <fur/preset_export.hpp>
 #include <fur/preset_io.hpp>
 
@@ -34,14 +35,8 @@ void exportSlot(TextureSlot& slot, TextureUse use, const std::string& role, cons
     fs::path written;
     if (slot.kind == TextureSlot::Kind::Generator) {
         written = outDir / (role + ".png");
-        Image image = generateTexture(slot.generator);
-        if (use == TextureUse::Mask && image.channels > 1) { // masks are read from .r
-            Image mask(image.width, image.height, 1);
-            for (int y = 0; y < image.height; ++y)
-                for (int x = 0; x < image.width; ++x)
-                    mask.at(x, y) = image.at(x, y, 0);
-            image = std::move(mask);
-        }
+        // The image exactly as the renderer gets it (masks as one channel).
+        const Image image = loadSlot(slot, use, presetPath, "/textures/" + role);
         writePng(image, written.string());
         slot = TextureSlot::fromFile(written.filename().string());
         slot.channel = MaskChannel::Red;
