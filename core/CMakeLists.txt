@@ -17,3 +17,8 @@ add_dependencies(fur_core fur_embedded_shaders)
 # Procedural textures must give the same bytes on every machine: no fused
 # multiply-add contraction that some targets would apply and others not.
 target_compile_options(fur_core PRIVATE -ffp-contract=off)
+
+# The CPU reference renderer is the oracle in every accuracy test: optimise it
+# even in debug builds, or those tests take minutes instead of seconds.
+file(GLOB FUR_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/reference_*.cpp)
+set_source_files_properties(${FUR_REFERENCE_SOURCES} PROPERTIES COMPILE_OPTIONS "-O2")

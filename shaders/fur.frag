@@ -28,5 +28,7 @@ void main()
     colour.a = 1.0 - pow(1.0 - a, uOpacityExponent);
 #endif
 #endif
-    fragColour = colour;
+    // What an 8-bit target does to blend inputs anyway; done here so a float
+    // target (the benchmark's many-shell reference) blends the same values.
+    fragColour = clamp(colour, 0.0, 1.0);
 }

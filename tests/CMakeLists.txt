@@ -7,6 +7,8 @@ add_executable(fur_core_tests ${FUR_CORE_TEST_SOURCES})
 target_link_libraries(fur_core_tests PRIVATE fur_core fur_warnings GTest::gtest_main GTest::gmock PkgConfig::OIIO
     TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 target_compile_definitions(fur_core_tests PRIVATE FUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# White-box access to private core pieces (the reference rasteriser's fill rule).
+target_include_directories(fur_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 gtest_discover_tests(fur_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 # Tests on a surfaceless EGL context (no display needed).

@@ -20,6 +20,8 @@ commands:
   export     write a preset as a portable bundle (JSON + textures)
   info       describe a mesh (glTF or built-in shape)
   texture    write a procedural texture
+  diff       compare two images (RMSE, PSNR, SSIM)
+  bench      run time against error for the built-in presets
 
 `fur COMMAND --help` describes each command. With no command, `fur` renders
 the Leopard preset on the rounded box with the original demo's camera to fur.png.
@@ -37,6 +39,8 @@ const Command kCommands[] = {
     {"export", furcli::exportCommand, &furcli::kExportHelp},
     {"info", furcli::infoCommand, &furcli::kInfoHelp},
     {"texture", furcli::textureCommand, &furcli::kTextureHelp},
+    {"diff", furcli::diffCommand, &furcli::kDiffHelp},
+    {"bench", furcli::benchCommand, &furcli::kBenchHelp},
 };
 
 } // namespace

@@ -11,6 +11,7 @@ namespace fur {
 
 struct OffscreenFramebuffer::Impl {
     int width = 0, height = 0, samples = 0;
+    ColourFormat format = ColourFormat::Rgba8;
     gl::Framebuffer drawFbo, resolveFbo;
     gl::Renderbuffer colour, depth, resolveColour;
 };
@@ -26,7 +27,7 @@ void checkComplete(const char* which)
 
 } // namespace
 
-OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples)
+OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples, ColourFormat format)
     : m_impl(std::make_unique<Impl>())
 {
     GLint maxSize = 0, maxSamples = 0;
@@ -39,19 +40,21 @@ OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples)
     d.width = width;
     d.height = height;
     d.samples = samples > 1 ? std::min(samples, int(maxSamples)) : 0;
+    d.format = format;
+    const GLenum colourFormat = format == ColourFormat::Rgba16F ? GL_RGBA16F : GL_RGBA8;
 
     GLint previous = 0;
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
-    const auto storage = [&](const gl::Renderbuffer& rb, GLenum format, int s) {
+    const auto storage = [&](const gl::Renderbuffer& rb, GLenum internalFormat, int s) {
         glBindRenderbuffer(GL_RENDERBUFFER, rb.id());
         if (s > 1)
-            glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, format, width, height);
+            glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, internalFormat, width, height);
         else
-            glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+            glRenderbufferStorage(GL_RENDERBUFFER, internalFormat, width, height);
     };
     d.colour = gl::createRenderbuffer();
     d.depth = gl::createRenderbuffer();
-    storage(d.colour, GL_RGBA8, d.samples);
+    storage(d.colour, colourFormat, d.samples);
     storage(d.depth, GL_DEPTH_COMPONENT24, d.samples);
     d.drawFbo = gl::createFramebuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, d.drawFbo.id());
@@ -60,7 +63,7 @@ OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples)
     checkComplete("draw");
     if (d.samples > 1) {
         d.resolveColour = gl::createRenderbuffer();
-        storage(d.resolveColour, GL_RGBA8, 0);
+        storage(d.resolveColour, colourFormat, 0);
         d.resolveFbo = gl::createFramebuffer();
         glBindFramebuffer(GL_FRAMEBUFFER, d.resolveFbo.id());
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
@@ -102,18 +105,26 @@ Image OffscreenFramebuffer::read() const
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    std::vector<std::uint8_t> bytes(std::size_t(d.width) * d.height * 4);
-    glReadPixels(0, 0, d.width, d.height, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+    std::vector<float> values(std::size_t(d.width) * d.height * 4);
+    if (d.format == ColourFormat::Rgba16F) {
+        glReadPixels(0, 0, d.width, d.height, GL_RGBA, GL_FLOAT, values.data());
+    } else {
+        // Bytes, then exact k/255: no driver float conversion in between.
+        std::vector<std::uint8_t> bytes(values.size());
+        glReadPixels(0, 0, d.width, d.height, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+        for (std::size_t i = 0; i < bytes.size(); ++i)
+            values[i] = float(bytes[i]) / 255.0f;
+    }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previousRead));
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previousDraw));
 
     // GL's first row is the bottom one; images go top row first.
     Image image(d.width, d.height, 4);
-    for (int y = 0; y < d.height; ++y) {
-        const std::uint8_t* row = bytes.data() + std::size_t(d.height - 1 - y) * d.width * 4;
-        for (int i = 0; i < d.width * 4; ++i)
-            image.pixels[std::size_t(y) * d.width * 4 + i] = float(row[i]) / 255.0f;
-    }
+    image.highDynamicRange = d.format == ColourFormat::Rgba16F;
+    const std::size_t rowValues = std::size_t(d.width) * 4;
+    for (int y = 0; y < d.height; ++y)
+        std::copy_n(values.begin() + long(std::size_t(d.height - 1 - y) * rowValues), rowValues,
+                    image.pixels.begin() + long(std::size_t(y) * rowValues));
     return image;
 }
 

@@ -41,6 +41,8 @@ struct Renderer::Impl {
     bool texturesMipmapped = false;
     gl::ShellPrograms programs;
     bool separateDraws = false;
+    bool countFragments = false;
+    gl::Query fragmentQuery;
     UploadCounts uploads;
 
     void uploadTextures(const MaterialTextures& t)
@@ -154,6 +156,21 @@ Bounds Renderer::furBounds() const
     const double reach =
         maxFurReach(m_impl->preset) * m_impl->preset.length.scale * m_impl->lengthFactorBound();
     return meshBounds().grown(reach);
+}
+
+void Renderer::setCountShellFragments(bool count)
+{
+    m_impl->countFragments = count;
+    if (count && !m_impl->fragmentQuery) {
+        GLuint q = 0;
+        glGenQueries(1, &q);
+        m_impl->fragmentQuery = gl::Query(q);
+    }
+}
+
+void Renderer::finish()
+{
+    glFinish();
 }
 
 void Renderer::setSeparateShellDraws(bool separate)
@@ -270,6 +287,8 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
     glEnable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    if (d.countFragments)
+        glBeginQuery(GL_SAMPLES_PASSED, d.fragmentQuery.id());
     if (d.separateDraws) {
         for (int i = 0; i < frame.drawn; ++i) {
             glUniform1i(shell.firstShell, i);
@@ -280,6 +299,12 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
         glDrawElementsInstanced(GL_TRIANGLES, d.mesh->indexCount, GL_UNSIGNED_INT, nullptr, frame.drawn);
         ++stats.drawCalls;
         ++stats.instancedDrawCalls;
+    }
+    if (d.countFragments) {
+        glEndQuery(GL_SAMPLES_PASSED);
+        GLuint64 samples = 0;
+        glGetQueryObjectui64v(d.fragmentQuery.id(), GL_QUERY_RESULT, &samples);
+        stats.shellFragments = static_cast<long long>(samples);
     }
     stats.triangles += std::size_t(d.mesh->indexCount / 3) * std::size_t(frame.drawn);
     stats.variant = features.describe();

@@ -9,8 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <sys/wait.h>
 
 using testing::HasSubstr;
@@ -220,4 +222,65 @@ TEST(Cli, TextureIsDeterministicForASeed)
     EXPECT_NE(a.pixels, fur::loadImage(dir.file("c.png")).image.pixels);
     EXPECT_EQ(runFur("texture zebra --out z.png", dir.path()).exitCode, 2);
     EXPECT_THAT(runFur("texture --list", dir.path()).output, HasSubstr("strands"));
+}
+
+TEST(Cli, BenchQuickWritesTableCsvAndPlot)
+{
+    furtest::TempDir dir;
+    const CliRun r = runFur("bench --quick --frames 1 --out results", dir.path());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("[1/"));
+    const std::string csv = furtest::readFile(dir.file("results/results.csv"));
+    std::istringstream lines(csv);
+    std::string header;
+    std::getline(lines, header);
+    EXPECT_EQ(
+        header,
+        "preset,distance,fur_depth_px,shells,authored,median_ms,min_ms,max_ms,rmse,psnr_db,ssim,psnr_cpu_db");
+    int rows = 0, authored = 0;
+    for (std::string line; std::getline(lines, line); ++rows) {
+        std::vector<std::string> cells;
+        std::stringstream s(line);
+        for (std::string c; std::getline(s, c, ',');)
+            cells.push_back(c);
+        if (cells.size() == 11)
+            cells.push_back(""); // empty last column
+        ASSERT_EQ(cells.size(), 12u) << line;
+        for (int i : {2, 5, 6, 7, 8, 9, 10}) {
+            const double v = std::stod(cells[std::size_t(i)]);
+            EXPECT_TRUE(std::isfinite(v)) << line;
+            EXPECT_GE(v, 0.0) << line;
+        }
+        if (cells[4] == "1") {
+            ++authored;
+            EXPECT_GT(std::stod(cells[11]), 30.0) << "GPU against the CPU reference: " << line;
+        }
+    }
+    // Leopard and Moss, three distances, shell counts 4/16/64 plus the authored count.
+    EXPECT_EQ(rows, 2 * 3 * 4);
+    EXPECT_EQ(authored, 6);
+    const std::string md = furtest::readFile(dir.file("results/results.md"));
+    EXPECT_THAT(md, HasSubstr("llvmpipe"));
+    EXPECT_THAT(md, HasSubstr("| yes |")) << "one draw per shell gives the same image";
+    const fur::Image plot = fur::loadImage(dir.file("results/time-vs-error.png")).image;
+    EXPECT_GT(plot.width, 100);
+}
+
+TEST(Cli, DiffPrintsTheMetrics)
+{
+    furtest::TempDir dir;
+    ASSERT_EQ(runFur("texture leopard --seed 1 --size 32 --out a.png", dir.path()).exitCode, 0);
+    ASSERT_EQ(runFur("texture leopard --seed 2 --size 32 --out b.png", dir.path()).exitCode, 0);
+    ASSERT_EQ(runFur("texture leopard --seed 2 --size 16 --out small.png", dir.path()).exitCode, 0);
+    const CliRun same = runFur("diff a.png a.png", dir.path());
+    EXPECT_EQ(same.exitCode, 0) << same.output;
+    EXPECT_THAT(same.output, HasSubstr("psnr: inf dB"));
+    const CliRun other = runFur("diff a.png b.png --out d.png --scale 4", dir.path());
+    EXPECT_EQ(other.exitCode, 0) << other.output;
+    EXPECT_THAT(other.output, HasSubstr("ssim:"));
+    EXPECT_TRUE(std::filesystem::exists(dir.file("d.png")));
+    const CliRun sizes = runFur("diff a.png small.png", dir.path());
+    EXPECT_EQ(sizes.exitCode, 1);
+    EXPECT_THAT(sizes.output, HasSubstr("32x32"));
+    EXPECT_EQ(runFur("diff a.png missing.png", dir.path()).exitCode, 1);
 }

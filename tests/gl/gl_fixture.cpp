@@ -31,9 +31,10 @@ void GlTest::load(const fur::Preset& preset, const fur::Mesh& mesh)
     m_renderer->setTextures(fur::loadMaterialTextures(preset.textures, ""));
 }
 
-fur::Image GlTest::render(const fur::FrameParams& params, int width, int height, fur::FrameStats* stats)
+fur::Image GlTest::render(const fur::FrameParams& params, int width, int height, fur::FrameStats* stats,
+                          fur::ColourFormat format)
 {
-    fur::OffscreenFramebuffer fb(width, height);
+    fur::OffscreenFramebuffer fb(width, height, 0, format);
     const fur::FrameStats s = m_renderer->render(params, {fb.framebuffer(), 0, 0, width, height});
     if (stats)
         *stats = s;

@@ -26,7 +26,7 @@ protected:
     void load(const fur::Preset& preset, const fur::Mesh& mesh = fur::makeRoundedBox());
     // Renders one frame into a fresh w x h framebuffer and reads it back.
     fur::Image render(const fur::FrameParams& params, int width = 320, int height = 180,
-                      fur::FrameStats* stats = nullptr);
+                      fur::FrameStats* stats = nullptr, fur::ColourFormat format = fur::ColourFormat::Rgba8);
 
     // Saves the image to the test output folder for a person to look at
     // when a comparison fails; returns the path.

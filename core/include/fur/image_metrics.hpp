@@ -7,9 +7,10 @@
 namespace fur {
 
 struct ImageDifference {
-    double rmse = 0.0;    // root mean square error over the compared channels, values in [0,1] units
-    double psnr = 0.0;    // 20 log10(1 / rmse) dB; +infinity for identical images
-    double ssim = 1.0;    // mean structural similarity of the luminance (Wang et al. 2004, 11x11 Gaussian, sigma 1.5)
+    double rmse = 0.0; // root mean square error over the compared channels, values in [0,1] units
+    double psnr = 0.0; // 20 log10(1 / rmse) dB; +infinity for identical images
+    double ssim =
+        1.0; // mean structural similarity of the luminance (Wang et al. 2004, 11x11 Gaussian, sigma 1.5)
     double maxAbs = 0.0;  // largest absolute channel difference
     double meanAbs = 0.0; // mean absolute channel difference
 };

@@ -30,11 +30,16 @@ private:
     std::unique_ptr<Impl> m_impl;
 };
 
+enum class ColourFormat {
+    Rgba8,   // what a window shows; each blend rounds to 1/255
+    Rgba16F, // half float: many faint blended shells accumulate without rounding away
+};
+
 class OffscreenFramebuffer {
 public:
-    // RGBA8 colour and 24-bit depth; with samples > 1 a multisampled
+    // Colour in `format` and 24-bit depth; with samples > 1 a multisampled
     // framebuffer that read() resolves. Needs a current context.
-    OffscreenFramebuffer(int width, int height, int samples = 0);
+    OffscreenFramebuffer(int width, int height, int samples = 0, ColourFormat format = ColourFormat::Rgba8);
     ~OffscreenFramebuffer();
     OffscreenFramebuffer(OffscreenFramebuffer&&) noexcept;
     OffscreenFramebuffer& operator=(OffscreenFramebuffer&&) noexcept;
@@ -42,7 +47,8 @@ public:
     unsigned int framebuffer() const; // the one to draw into
     int width() const;
     int height() const;
-    // 4-channel image, top row first, values k/255. Waits for the GPU.
+    // 4-channel image, top row first: values k/255 for Rgba8, floats (with
+    // highDynamicRange set) for Rgba16F. Waits for the GPU.
     Image read() const;
 
 private:

@@ -36,7 +36,8 @@ struct FrameStats {
     std::size_t triangles = 0; // base + all shells
     int drawCalls = 0;
     int instancedDrawCalls = 0;
-    std::string variant; // shader features in use, e.g. "wind+correction"
+    std::string variant;           // shader features in use, e.g. "wind+correction"
+    long long shellFragments = -1; // samples the shells wrote; -1 unless counting was asked for
 };
 
 } // namespace fur

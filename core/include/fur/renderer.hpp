@@ -51,6 +51,12 @@ public:
     // draw (for the benchmark's comparison; the image must be identical).
     void setSeparateShellDraws(bool separate);
 
+    // Counts the samples the shell pass writes (an occlusion query, read back
+    // at the end of the frame, so it stalls the pipeline): FrameStats::shellFragments.
+    void setCountShellFragments(bool count);
+    // Waits until the GPU has finished every command (for timing).
+    static void finish();
+
     // How many uploads have happened (mesh, texture): tests check that a
     // parameter change uploads nothing.
     struct UploadCounts {

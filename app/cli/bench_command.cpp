@@ -1,0 +1,260 @@
+// fur bench: run time against error for every built-in preset (DESIGN.md §6).
+
+#include "bench_report.hpp"
+#include "commands.hpp"
+
+#include <fur/builtin_presets.hpp>
+#include <fur/error.hpp>
+#include <fur/fill_rate.hpp>
+#include <fur/image_metrics.hpp>
+#include <fur/material_textures.hpp>
+#include <fur/offscreen.hpp>
+#include <fur/reference_renderer.hpp>
+#include <fur/renderer.hpp>
+#include <fur/shapes.hpp>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace furcli {
+
+const char* const kBenchHelp =
+    R"(usage: fur bench --out DIR [--quick] [--size WxH] [--frames N] [--presets a,b,...]
+
+For each built-in preset on the rounded box, at three camera distances (fur depth
+on screen large, medium, small), renders with fixed shell counts 2..128 (opacity
+corrected) and the authored count, times each (median of N frames after a
+warm-up, each finished with glFinish) and measures its error against a
+256-shell render of the same view blended in half float (RMSE, PSNR, SSIM), and
+the authored count
+against the CPU reference renderer. Also: one instanced draw against one draw
+per shell (the images must be identical) and the shell pass's time per
+fragment against a plain blended textured fill (the fill-rate ceiling).
+
+Writes DIR/results.csv, DIR/results.md and DIR/time-vs-error.png.
+  --quick          Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames
+  --size WxH       default 1280x720
+  --frames N       timed frames per row (default 9)
+  --presets LIST   built-in ids, comma-separated (default all five)
+)";
+
+namespace {
+
+struct Distance {
+    const char* name;
+    double factor; // times the original demo's eye distance
+};
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+std::vector<std::string> splitList(const std::string& text)
+{
+    std::vector<std::string> out;
+    std::stringstream s(text);
+    std::string item;
+    while (std::getline(s, item, ','))
+        if (!item.empty())
+            out.push_back(item);
+    return out;
+}
+
+// The fur's depth on screen at the nearest point of its bounds, in pixels.
+double furDepthPixels(const fur::Preset& preset, const fur::Camera& camera, const fur::Bounds& bounds,
+                      int height)
+{
+    const glm::dvec3 nearest = glm::clamp(camera.eye, bounds.min, bounds.max);
+    const double distance = std::max(glm::length(nearest - camera.eye), 1e-9);
+    const double length = preset.shells.thickness * preset.shells.layers;
+    return length * height / (2.0 * distance * std::tan(glm::radians(camera.fovYDegrees) * 0.5));
+}
+
+class Bench {
+public:
+    Bench(int width, int height, int frames)
+        : m_width(width), m_height(height), m_frames(frames), m_fb(width, height),
+          m_referenceFb(width, height, 0, fur::ColourFormat::Rgba16F)
+    {
+    }
+
+    fur::Renderer& renderer() { return m_renderer; }
+
+    // Median frame time in milliseconds (and the spread), the last frame's image.
+    fur::Image timed(const fur::FrameParams& params, BenchRow& row)
+    {
+        std::vector<double> ms;
+        render(params); // warm-up: shader variant, caches
+        for (int i = 0; i < m_frames; ++i) {
+            fur::Renderer::finish();
+            const auto start = std::chrono::steady_clock::now();
+            render(params);
+            fur::Renderer::finish();
+            ms.push_back(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+        row.medianMs = median(ms);
+        row.minMs = *std::min_element(ms.begin(), ms.end());
+        row.maxMs = *std::max_element(ms.begin(), ms.end());
+        return m_fb.read();
+    }
+
+    fur::FrameStats render(const fur::FrameParams& params)
+    {
+        return m_renderer.render(params, {m_fb.framebuffer(), 0, 0, m_width, m_height});
+    }
+    // The limit the shell sampling converges to, blended in half float so
+    // 256 faint shells are not rounded to 1/255 each.
+    fur::Image referenceImage(const fur::FrameParams& params)
+    {
+        m_renderer.render(params, {m_referenceFb.framebuffer(), 0, 0, m_width, m_height});
+        return m_referenceFb.read();
+    }
+    unsigned int framebuffer() const { return m_fb.framebuffer(); }
+
+private:
+    int m_width, m_height, m_frames;
+    fur::OffscreenContext m_context;
+    fur::Renderer m_renderer;
+    fur::OffscreenFramebuffer m_fb;
+    fur::OffscreenFramebuffer m_referenceFb;
+};
+
+} // namespace
+
+int benchCommand(Arguments& args)
+{
+    const auto out = args.option("--out");
+    const bool quick = args.flag("--quick");
+    const auto [width, height] =
+        parseSize(args.option("--size").value_or(quick ? "640x360" : "1280x720"), "--size");
+    const int frames = parseInteger(args.option("--frames").value_or(quick ? "3" : "9"), "--frames");
+    std::vector<std::string> presets = splitList(args.option("--presets").value_or(""));
+    if (!args.positionals().empty())
+        throw UsageError("unexpected argument " + args.positionals().front());
+    if (!out)
+        throw UsageError("--out DIR is required");
+    if (frames < 1 || frames > 1000)
+        throw UsageError("--frames must be 1..1000");
+    if (presets.empty()) {
+        if (quick)
+            presets = {"leopard", "moss"};
+        else
+            for (const fur::BuiltinPreset& b : fur::builtinPresets())
+                presets.push_back(b.id);
+    }
+    const std::vector<int> fixedCounts =
+        quick ? std::vector<int>{4, 16, 64} : std::vector<int>{2, 4, 8, 16, 32, 64, 128};
+    const Distance distances[] = {{"near", 0.6}, {"medium", 2.0}, {"far", 6.0}};
+    constexpr int kReferenceShells = 256;
+
+    Bench bench(width, height, frames);
+    BenchReport report;
+    report.renderer = fur::Renderer::contextDescription();
+    report.width = width;
+    report.height = height;
+    report.frames = frames;
+    const fur::Mesh mesh = fur::makeRoundedBox();
+    bench.renderer().setMesh(mesh);
+
+    const std::size_t total = presets.size() * 3 * (fixedCounts.size() + 1);
+    std::size_t done = 0;
+    for (const std::string& id : presets) {
+        const auto preset = fur::findBuiltinPreset(id);
+        if (!preset)
+            throw UsageError("no built-in preset '" + id + "'");
+        const fur::MaterialTextures textures = fur::loadMaterialTextures(preset->textures, "");
+        bench.renderer().setPreset(*preset);
+        bench.renderer().setTextures(textures);
+        const fur::Bounds furBounds = bench.renderer().furBounds();
+
+        for (const Distance& d : distances) {
+            fur::FrameParams frame;
+            frame.camera = fur::demoCamera();
+            frame.camera.eye *= d.factor;
+            fur::fitClipPlanes(frame.camera, furBounds);
+            frame.model = fur::turntable(0.5);
+            frame.timeSeconds = 0.3;
+            const double depthPx = furDepthPixels(*preset, frame.camera, furBounds, height);
+
+            fur::FrameParams refFrame = frame;
+            refFrame.shellCount = kReferenceShells;
+            const fur::Image reference = bench.referenceImage(refFrame);
+
+            std::vector<int> counts = fixedCounts;
+            counts.push_back(preset->shells.layers);
+            std::sort(counts.begin(), counts.end());
+            counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+            for (int count : counts) {
+                BenchRow row;
+                row.preset = preset->name;
+                row.distance = d.name;
+                row.furDepthPixels = depthPx;
+                row.shells = count;
+                row.authored = count == preset->shells.layers;
+                frame.shellCount = count;
+                const fur::Image image = bench.timed(frame, row);
+                const fur::ImageDifference diff = fur::compareImages(image, reference);
+                row.rmse = diff.rmse;
+                row.psnr = diff.psnr;
+                row.ssim = diff.ssim;
+                if (row.authored) {
+                    const fur::Image cpu =
+                        fur::renderReference(*preset, mesh, textures, frame, width, height);
+                    row.psnrCpu = fur::compareImages(image, cpu).psnr;
+                }
+                report.rows.push_back(row);
+                ++done;
+                std::cerr << "[" << done << "/" << total << "] " << row.preset << " " << row.distance << " "
+                          << count << " shells: " << row.medianMs << " ms, " << row.psnr << " dB\n";
+            }
+        }
+
+        // One instanced draw against one draw per shell, at the authored count, near.
+        fur::FrameParams frame;
+        frame.camera = fur::demoCamera();
+        frame.camera.eye *= distances[0].factor;
+        fur::fitClipPlanes(frame.camera, furBounds);
+        frame.model = fur::turntable(0.5);
+        frame.timeSeconds = 0.3;
+        DrawComparison draws;
+        draws.preset = preset->name;
+        draws.shells = preset->shells.layers;
+        BenchRow instanced, separate;
+        const fur::Image a = bench.timed(frame, instanced);
+        bench.renderer().setSeparateShellDraws(true);
+        const fur::Image b = bench.timed(frame, separate);
+        bench.renderer().setSeparateShellDraws(false);
+        draws.instancedMs = instanced.medianMs;
+        draws.separateMs = separate.medianMs;
+        draws.identical = a.pixels == b.pixels;
+        if (!draws.identical)
+            throw fur::Error::at("fur bench", preset->name,
+                                 "one draw per shell gave a different image than one instanced draw");
+
+        // The shell pass per fragment against the machine's blended fill.
+        bench.renderer().setCountShellFragments(true);
+        const long long fragments = bench.render(frame).shellFragments;
+        bench.renderer().setCountShellFragments(false);
+        draws.shellFragments = fragments;
+        const fur::FillRate fill =
+            fur::measureBlendedFill(bench.framebuffer(), width, height, fragments, frames);
+        draws.fillNsPerFragment = fill.secondsPerFragment * 1e9;
+        draws.frameNsPerFragment = instanced.medianMs * 1e6 / double(std::max(1LL, fragments));
+        report.draws.push_back(draws);
+    }
+    const std::vector<std::string> written = writeBenchReport(report, *out);
+    for (const std::string& f : written)
+        std::cout << "wrote " << f << "\n";
+    return 0;
+}
+
+} // namespace furcli

@@ -1,0 +1,123 @@
+#include "bench_report.hpp"
+
+#include "plot.hpp"
+
+#include <fur/atomic_file.hpp>
+#include <fur/error.hpp>
+#include <fur/image_io.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+namespace furcli {
+
+namespace {
+
+std::string number(double v, int precision)
+{
+    if (std::isinf(v))
+        return v > 0 ? "inf" : "-inf";
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(precision) << v;
+    return s.str();
+}
+
+std::string csv(const BenchReport& r)
+{
+    std::ostringstream s;
+    s << "preset,distance,fur_depth_px,shells,authored,median_ms,min_ms,max_ms,rmse,psnr_db,ssim,psnr_cpu_"
+         "db\n";
+    for (const BenchRow& row : r.rows)
+        s << row.preset << "," << row.distance << "," << number(row.furDepthPixels, 2) << "," << row.shells
+          << "," << (row.authored ? 1 : 0) << "," << number(row.medianMs, 3) << "," << number(row.minMs, 3)
+          << "," << number(row.maxMs, 3) << "," << number(row.rmse, 6) << "," << number(row.psnr, 2) << ","
+          << number(row.ssim, 5) << "," << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << "\n";
+    return s.str();
+}
+
+std::string markdown(const BenchReport& r)
+{
+    std::ostringstream s;
+    s << "# fur bench\n\nRenderer: " << r.renderer << "  \n"
+      << r.width << "x" << r.height << ", median of " << r.frames
+      << " frames after a warm-up, each finished with glFinish. Frames render into RGBA8; error is against "
+      << "a 256-shell render of the same view (opacity corrected) blended in half float, the limit the "
+         "shells "
+      << "converge to; `cpu` is the authored count against the CPU reference (both RGBA8).\n\n"
+      << "| preset | distance | fur depth (px) | shells | median ms (min-max) | RMSE | PSNR dB | SSIM | cpu "
+         "PSNR dB |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
+    for (const BenchRow& row : r.rows)
+        s << "| " << row.preset << " | " << row.distance << " | " << number(row.furDepthPixels, 1) << " | "
+          << row.shells << (row.authored ? " (authored)" : "") << " | " << number(row.medianMs, 2) << " ("
+          << number(row.minMs, 2) << "-" << number(row.maxMs, 2) << ") | " << number(row.rmse, 5) << " | "
+          << number(row.psnr, 2) << " | " << number(row.ssim, 4) << " | "
+          << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << " |\n";
+    s << "\n## One instanced draw against one draw per shell; fill-rate ceiling\n\n"
+      << "| preset | shells | instanced ms | separate draws ms | identical | shell fragments | frame "
+         "ns/fragment "
+         "| blended fill ns/fragment | ratio |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const DrawComparison& d : r.draws)
+        s << "| " << d.preset << " | " << d.shells << " | " << number(d.instancedMs, 2) << " | "
+          << number(d.separateMs, 2) << " | " << (d.identical ? "yes" : "NO") << " | " << d.shellFragments
+          << " | " << number(d.frameNsPerFragment, 2) << " | " << number(d.fillNsPerFragment, 2) << " | "
+          << number(d.frameNsPerFragment / std::max(d.fillNsPerFragment, 1e-12), 2) << " |\n";
+    return s.str();
+}
+
+fur::Image plot(const BenchReport& r)
+{
+    static const std::array<float, 3> kColours[] = {{0.85f, 0.45f, 0.05f}, {0.1f, 0.1f, 0.1f},
+                                                    {0.9f, 0.75f, 0.0f},   {0.45f, 0.45f, 0.6f},
+                                                    {0.2f, 0.6f, 0.1f},    {0.7f, 0.1f, 0.5f}};
+    std::map<std::string, std::size_t> presetIndex;
+    std::vector<PlotSeries> series;
+    std::map<std::string, std::size_t> seriesIndex;
+    for (const BenchRow& row : r.rows) {
+        const std::size_t p = presetIndex.try_emplace(row.preset, presetIndex.size()).first->second;
+        const std::string name = row.preset + " " + row.distance;
+        auto [it, added] = seriesIndex.try_emplace(name, series.size());
+        if (added) {
+            PlotSeries s;
+            s.name = name;
+            s.colour = kColours[p % std::size(kColours)];
+            // Distances in lighter shades of the preset's colour.
+            const float lighten = row.distance == "near" ? 0.0f : row.distance == "medium" ? 0.35f : 0.6f;
+            for (float& c : s.colour)
+                c = c + (1.0f - c) * lighten;
+            series.push_back(s);
+        }
+        series[it->second].points.push_back({row.medianMs, row.psnr, std::to_string(row.shells)});
+    }
+    PlotAxes axes;
+    axes.title =
+        "Frame time against error (" + std::to_string(r.width) + "x" + std::to_string(r.height) + ")";
+    axes.xLabel = "median frame time (ms)";
+    axes.yLabel = "PSNR vs 256 shells (dB)";
+    axes.logX = true;
+    return plotSeries(series, axes, 1200, 800);
+}
+
+} // namespace
+
+std::vector<std::string> writeBenchReport(const BenchReport& report, const std::string& folder)
+{
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec)
+        throw fur::Error::at(folder, "fur bench", "cannot create the folder: " + ec.message());
+    const std::string csvPath = (std::filesystem::path(folder) / "results.csv").string();
+    const std::string mdPath = (std::filesystem::path(folder) / "results.md").string();
+    const std::string pngPath = (std::filesystem::path(folder) / "time-vs-error.png").string();
+    fur::writeFileAtomically(csvPath, csv(report));
+    fur::writeFileAtomically(mdPath, markdown(report));
+    fur::writePng(plot(report), pngPath);
+    return {csvPath, mdPath, pngPath};
+}
+
+} // namespace furcli

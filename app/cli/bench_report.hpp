@@ -1,0 +1,41 @@
+#pragma once
+// What fur bench measured, and how it is written: CSV, Markdown and a plot.
+
+#include <string>
+#include <vector>
+
+namespace furcli {
+
+struct BenchRow {
+    std::string preset;
+    std::string distance;
+    double furDepthPixels = 0.0; // the fur's length on screen at its nearest point
+    int shells = 0;
+    bool authored = false;
+    double medianMs = 0.0, minMs = 0.0, maxMs = 0.0;
+    double rmse = 0.0, psnr = 0.0, ssim = 0.0; // against the 256-shell render of the same view
+    double psnrCpu = -1.0;                     // against the CPU reference; authored rows only, else < 0
+};
+
+struct DrawComparison {
+    std::string preset;
+    int shells = 0;
+    double instancedMs = 0.0, separateMs = 0.0;
+    bool identical = false;
+    long long shellFragments = 0;
+    double frameNsPerFragment = 0.0; // whole frame time / shell fragments
+    double fillNsPerFragment = 0.0;  // plain blended textured fill
+};
+
+struct BenchReport {
+    std::string renderer;
+    int width = 0, height = 0, frames = 0;
+    std::vector<BenchRow> rows;
+    std::vector<DrawComparison> draws;
+};
+
+// Writes results.csv, results.md and time-vs-error.png into `folder`
+// (created if needed); returns the paths written.
+std::vector<std::string> writeBenchReport(const BenchReport& report, const std::string& folder);
+
+} // namespace furcli

@@ -1,0 +1,114 @@
+#pragma once
+// Triangle clipping, setup and rasterization for the CPU reference renderer:
+// the fixed-function part of the GL pipeline, written out plainly.
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace fur::reference {
+
+// What the vertex stage hands on: the clip-space position and the attributes
+// the fragment stage interpolates.
+struct ClipVertex {
+    glm::dvec4 position;
+    glm::dvec2 uv;
+    glm::dvec4 colour;
+};
+
+// A triangle after clipping, the perspective divide and the viewport
+// transform, its vertices in counter-clockwise order in window space so that
+// every edge function is positive inside.
+struct ScreenTriangle {
+    glm::dvec2 window[3]; // GL window coordinates: pixels, y up
+    double depth[3];      // window depth, (z_ndc + 1) / 2
+    double invW[3];       // 1 / w_clip, for perspective-correct attributes
+    glm::dvec2 uvOverW[3];
+    glm::dvec4 colourOverW[3];
+    int xMin, xMax, yMin, yMax; // pixels whose centres the bounding box holds, inside the viewport
+};
+
+struct FaceCulling {
+    bool cullBack = false;
+    bool frontClockwise = false; // glFrontFace(GL_CW): the mirrored model
+};
+
+// Clips the triangle against the near plane (z >= -w) in clip space
+// (Sutherland-Hodgman, attributes interpolated linearly in clip space),
+// projects it into a width x height viewport and appends the 0, 1 or 2
+// triangles left after dropping degenerate, off-screen and culled ones.
+void setupTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int width, int height,
+                   const FaceCulling& culling, std::vector<ScreenTriangle>& out);
+
+// The edge function of a -> b at p: positive when p lies to the left. The
+// endpoints are taken in a fixed order, so the neighbour that walks a shared
+// edge the other way gets exactly the negated value: no sample on the edge
+// can be claimed by both triangles or by neither.
+inline double edgeFunction(glm::dvec2 a, glm::dvec2 b, const glm::dvec2& p)
+{
+    const bool swapped = b.x < a.x || (b.x == a.x && b.y < a.y);
+    if (swapped)
+        std::swap(a, b);
+    const double e = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+    return swapped ? -e : e;
+}
+
+// Top-left fill rule for a counter-clockwise triangle with y up: a sample
+// exactly on an edge belongs to the triangle when the edge is a left edge
+// (walked downwards) or a top edge (horizontal, walked towards -x).
+inline bool ownsEdge(const glm::dvec2& a, const glm::dvec2& b)
+{
+    const double dy = b.y - a.y;
+    return dy < 0.0 || (dy == 0.0 && b.x < a.x);
+}
+
+struct Fragment {
+    int x = 0;
+    int y = 0;          // GL row, 0 at the bottom
+    double depth = 0.0; // interpolated linearly in window space
+    glm::dvec2 uv;      // perspective-correct
+    glm::dvec4 colour;  // perspective-correct
+};
+
+// Calls shade(fragment) for every pixel centre (x + 0.5, y + 0.5) in rows
+// [rowBegin, rowEnd) that the triangle covers, row by row, left to right.
+template <class Shade> void rasterize(const ScreenTriangle& t, int rowBegin, int rowEnd, Shade&& shade)
+{
+    const glm::dvec2& v0 = t.window[0];
+    const glm::dvec2& v1 = t.window[1];
+    const glm::dvec2& v2 = t.window[2];
+    // Edge k is opposite vertex k, so its function is vertex k's weight.
+    const bool owns0 = ownsEdge(v1, v2);
+    const bool owns1 = ownsEdge(v2, v0);
+    const bool owns2 = ownsEdge(v0, v1);
+    const auto inside = [](double e, bool owns) { return e > 0.0 || (e == 0.0 && owns); };
+    const int y0 = std::max(t.yMin, rowBegin);
+    const int y1 = std::min(t.yMax, rowEnd - 1);
+    for (int y = y0; y <= y1; ++y) {
+        for (int x = t.xMin; x <= t.xMax; ++x) {
+            const glm::dvec2 p(x + 0.5, y + 0.5);
+            const double e0 = edgeFunction(v1, v2, p);
+            const double e1 = edgeFunction(v2, v0, p);
+            const double e2 = edgeFunction(v0, v1, p);
+            if (!inside(e0, owns0) || !inside(e1, owns1) || !inside(e2, owns2))
+                continue;
+            const double sum = e0 + e1 + e2;
+            const double l0 = e0 / sum;
+            const double l1 = e1 / sum;
+            const double l2 = e2 / sum;
+            Fragment f;
+            f.x = x;
+            f.y = y;
+            f.depth = l0 * t.depth[0] + l1 * t.depth[1] + l2 * t.depth[2];
+            const double invW = l0 * t.invW[0] + l1 * t.invW[1] + l2 * t.invW[2];
+            f.uv = (l0 * t.uvOverW[0] + l1 * t.uvOverW[1] + l2 * t.uvOverW[2]) / invW;
+            f.colour = (l0 * t.colourOverW[0] + l1 * t.colourOverW[1] + l2 * t.colourOverW[2]) / invW;
+            shade(f);
+        }
+    }
+}
+
+} // namespace fur::reference

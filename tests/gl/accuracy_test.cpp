@@ -1,0 +1,124 @@
+// The GPU path against the CPU reference renderer, and convergence of the
+// shell sampling (DESIGN.md §6).
+
+#include "gl_fixture.hpp"
+
+#include <fur/image_metrics.hpp>
+#include <fur/reference_renderer.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <iostream>
+
+using furtest::GlTest;
+
+namespace {
+
+// The threshold, and why: both paths draw the same triangles at pixel
+// centres, but the GPU rounds differently: llvmpipe rounds the source colour
+// and alpha to 8 bits before blending and each product separately (the main
+// gap), snaps vertices to sub-pixel fixed point and filters 8-bit textures
+// with 8-bit weights. Measured on llvmpipe (Mesa 22.3, 256x256): 44.8 dB
+// (leopard, box, close) to 56.6 dB (moss, sphere). A wrong formula (ramp,
+// phase, blend, shell offset) costs far more: 15-30 dB. 42 dB keeps ~3 dB of
+// room for other drivers' rounding.
+constexpr double kMinPsnrDb = 42.0;
+
+struct View {
+    const char* name;
+    double yaw;
+    double time;
+    double distance; // times the demo's eye distance
+};
+
+constexpr View kViews[] = {
+    {"demo", 0.0, 0.0, 1.0},
+    {"turned", 0.9, 0.37, 1.0},
+    {"close", 2.2, 5.1, 0.7},
+};
+
+} // namespace
+
+class ReferenceMatch : public GlTest,
+                       public ::testing::WithParamInterface<std::tuple<std::string, std::string>> {};
+
+TEST_P(ReferenceMatch, GpuEqualsTheCpuReference)
+{
+    const auto& [presetId, shape] = GetParam();
+    const fur::Preset preset = *fur::findBuiltinPreset(presetId);
+    const fur::Mesh mesh = *fur::makeBuiltinShape(shape);
+    load(preset, mesh);
+    const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+    for (const View& v : kViews) {
+        SCOPED_TRACE(v.name);
+        fur::FrameParams f;
+        f.camera = fur::demoCamera();
+        f.camera.eye *= v.distance;
+        f.model = fur::turntable(v.yaw);
+        f.timeSeconds = v.time;
+        const fur::Image gpu = render(f, 256, 256);
+        const fur::Image cpu = fur::renderReference(preset, mesh, textures, f, 256, 256);
+        const fur::ImageDifference d = fur::compareImages(gpu, cpu);
+        RecordProperty(std::string(v.name) + "_psnr", std::to_string(d.psnr));
+        std::cout << "[ psnr     ] " << presetId << " " << shape << " " << v.name << ": " << d.psnr
+                  << " dB, ssim " << d.ssim << "\n";
+        if (d.psnr < kMinPsnrDb) {
+            save(gpu, "ref-" + presetId + "-" + shape + "-" + v.name + "-gpu");
+            save(cpu, "ref-" + presetId + "-" + shape + "-" + v.name + "-cpu");
+            save(fur::differenceImage(gpu, cpu, 8.0),
+                 "ref-" + presetId + "-" + shape + "-" + v.name + "-diff");
+        }
+        EXPECT_GE(d.psnr, kMinPsnrDb);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBuiltins, ReferenceMatch,
+                         ::testing::Combine(::testing::Values("leopard", "cow", "chick", "timber-wolf",
+                                                              "moss"),
+                                            ::testing::Values("box", "sphere")),
+                         [](const auto& paramInfo) {
+                             std::string s =
+                                 std::get<0>(paramInfo.param) + "_" + std::get<1>(paramInfo.param);
+                             std::replace(s.begin(), s.end(), '-', '_');
+                             return s;
+                         });
+
+class Convergence : public GlTest, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(Convergence, CorrectedErrorFallsAsTheShellCountGrows)
+{
+    // The model converges: M corrected shells approach 256 as M grows.
+    // Both are blended in half float: an 8-bit target rounds each faint
+    // shell's contribution to 1/255, a bias that grows with M (measured: in
+    // RGBA8 the error is least near 16-32 shells, then rises again; see
+    // docs/benchmarks.md). Tolerance: 0.3 dB between neighbours.
+    const fur::Preset preset = *fur::findBuiltinPreset(GetParam());
+    load(preset);
+    fur::FrameParams f;
+    f.camera = fur::demoCamera();
+    f.model = fur::turntable(0.5);
+    f.timeSeconds = 0.3;
+    f.shellCount = 256;
+    const fur::Image reference = render(f, 320, 180, nullptr, fur::ColourFormat::Rgba16F);
+    double previous = 0.0, first = 0.0;
+    for (int m : {2, 4, 8, 16, 32, 64, 128}) {
+        f.shellCount = m;
+        const double psnr =
+            fur::compareImages(render(f, 320, 180, nullptr, fur::ColourFormat::Rgba16F), reference).psnr;
+        std::cout << "[ converge ] " << GetParam() << " " << m << " shells: " << psnr << " dB\n";
+        EXPECT_GT(psnr, previous - 0.3) << m << " shells";
+        if (m == 2)
+            first = psnr;
+        previous = std::max(previous, psnr);
+    }
+    EXPECT_GT(previous, first + 6.0) << "many shells are much closer to the limit than 2";
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBuiltins, Convergence,
+                         ::testing::Values("leopard", "cow", "chick", "timber-wolf", "moss"),
+                         [](const auto& paramInfo) {
+                             std::string s = paramInfo.param;
+                             std::replace(s.begin(), s.end(), '-', '_');
+                             return s;
+                         });
