@@ -31,8 +31,9 @@ For each built-in preset on the rounded box, at three camera distances (fur dept
 on screen large, medium, small), renders with fixed shell counts 2..128 (opacity
 corrected) and the authored count, times each (median of N frames after a
 warm-up, each finished with glFinish) and measures its error against a
-256-shell render of the same view blended in half float (RMSE, PSNR, SSIM), and
-the authored count
+256-shell render of the same view blended in half float (RMSE, PSNR, SSIM), the
+preset's adaptive shell count (its LOD rule) against the authored one, and the
+authored count
 against the CPU reference renderer. Also: one instanced draw against one draw
 per shell (the images must be identical) and the shell pass's time per
 fragment against a plain blended textured fill (the fill-rate ceiling).
@@ -165,7 +166,7 @@ int benchCommand(Arguments& args)
     const fur::Mesh mesh = fur::makeRoundedBox();
     bench.renderer().setMesh(mesh);
 
-    const std::size_t total = presets.size() * 3 * (fixedCounts.size() + 1);
+    const std::size_t total = presets.size() * 3 * (fixedCounts.size() + 2);
     std::size_t done = 0;
     for (const std::string& id : presets) {
         const auto preset = fur::findBuiltinPreset(id);
@@ -215,6 +216,29 @@ int benchCommand(Arguments& args)
                 ++done;
                 std::cerr << "[" << done << "/" << total << "] " << row.preset << " " << row.distance << " "
                           << count << " shells: " << row.medianMs << " ms, " << row.psnr << " dB\n";
+            }
+            // The preset's LOD rule (as `fur render --shells auto`).
+            {
+                fur::Preset adaptive = *preset;
+                adaptive.lod.enabled = true;
+                bench.renderer().setPreset(adaptive);
+                BenchRow row;
+                row.preset = preset->name;
+                row.distance = d.name;
+                row.furDepthPixels = depthPx;
+                row.adaptive = true;
+                frame.shellCount = 0;
+                row.shells = bench.render(frame).shellCount;
+                const fur::ImageDifference diff = fur::compareImages(bench.timed(frame, row), reference);
+                row.rmse = diff.rmse;
+                row.psnr = diff.psnr;
+                row.ssim = diff.ssim;
+                report.rows.push_back(row);
+                bench.renderer().setPreset(*preset);
+                ++done;
+                std::cerr << "[" << done << "/" << total << "] " << row.preset << " " << row.distance
+                          << " auto (" << row.shells << " shells): " << row.medianMs << " ms, " << row.psnr
+                          << " dB\n";
             }
         }
 

@@ -30,13 +30,15 @@ std::string number(double v, int precision)
 std::string csv(const BenchReport& r)
 {
     std::ostringstream s;
-    s << "preset,distance,fur_depth_px,shells,authored,median_ms,min_ms,max_ms,rmse,psnr_db,ssim,psnr_cpu_"
+    s << "preset,distance,fur_depth_px,shells,authored,adaptive,median_ms,min_ms,max_ms,rmse,psnr_db,ssim,"
+         "psnr_cpu_"
          "db\n";
     for (const BenchRow& row : r.rows)
         s << row.preset << "," << row.distance << "," << number(row.furDepthPixels, 2) << "," << row.shells
-          << "," << (row.authored ? 1 : 0) << "," << number(row.medianMs, 3) << "," << number(row.minMs, 3)
-          << "," << number(row.maxMs, 3) << "," << number(row.rmse, 6) << "," << number(row.psnr, 2) << ","
-          << number(row.ssim, 5) << "," << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << "\n";
+          << "," << (row.authored ? 1 : 0) << "," << (row.adaptive ? 1 : 0) << "," << number(row.medianMs, 3)
+          << "," << number(row.minMs, 3) << "," << number(row.maxMs, 3) << "," << number(row.rmse, 6) << ","
+          << number(row.psnr, 2) << "," << number(row.ssim, 5) << ","
+          << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << "\n";
     return s.str();
 }
 
@@ -54,10 +56,26 @@ std::string markdown(const BenchReport& r)
       << "|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRow& row : r.rows)
         s << "| " << row.preset << " | " << row.distance << " | " << number(row.furDepthPixels, 1) << " | "
-          << row.shells << (row.authored ? " (authored)" : "") << " | " << number(row.medianMs, 2) << " ("
-          << number(row.minMs, 2) << "-" << number(row.maxMs, 2) << ") | " << number(row.rmse, 5) << " | "
-          << number(row.psnr, 2) << " | " << number(row.ssim, 4) << " | "
-          << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << " |\n";
+          << row.shells
+          << (row.adaptive   ? " (auto)"
+              : row.authored ? " (authored)"
+                             : "")
+          << " | " << number(row.medianMs, 2) << " (" << number(row.minMs, 2) << "-" << number(row.maxMs, 2)
+          << ") | " << number(row.rmse, 5) << " | " << number(row.psnr, 2) << " | " << number(row.ssim, 4)
+          << " | " << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << " |\n";
+    s << "\n## The adaptive shell count against the authored count\n\n"
+      << "| preset | distance | fur depth (px) | auto shells | speed-up | PSNR cost dB "
+         "|\n|---|---|---|---|---|---|\n";
+    for (const BenchRow& a : r.rows) {
+        if (!a.adaptive)
+            continue;
+        for (const BenchRow& n : r.rows)
+            if (n.authored && !n.adaptive && n.preset == a.preset && n.distance == a.distance)
+                s << "| " << a.preset << " | " << a.distance << " | " << number(a.furDepthPixels, 1) << " | "
+                  << a.shells << " of " << n.shells << " | "
+                  << number(n.medianMs / std::max(a.medianMs, 1e-9), 2) << "x | "
+                  << number(n.psnr - a.psnr, 2) << " |\n";
+    }
     s << "\n## One instanced draw against one draw per shell; fill-rate ceiling\n\n"
       << "| preset | shells | instanced ms | separate draws ms | identical | shell fragments | frame "
          "ns/fragment "
@@ -92,7 +110,8 @@ fur::Image plot(const BenchReport& r)
                 c = c + (1.0f - c) * lighten;
             series.push_back(s);
         }
-        series[it->second].points.push_back({row.medianMs, row.psnr, std::to_string(row.shells)});
+        series[it->second].points.push_back(
+            {row.medianMs, row.psnr, row.adaptive ? "auto" : std::to_string(row.shells)});
     }
     PlotAxes axes;
     axes.title =

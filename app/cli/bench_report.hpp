@@ -12,6 +12,7 @@ struct BenchRow {
     double furDepthPixels = 0.0; // the fur's length on screen at its nearest point
     int shells = 0;
     bool authored = false;
+    bool adaptive = false; // the preset's LOD rule chose `shells`
     double medianMs = 0.0, minMs = 0.0, maxMs = 0.0;
     double rmse = 0.0, psnr = 0.0, ssim = 0.0; // against the 256-shell render of the same view
     double psnrCpu = -1.0;                     // against the CPU reference; authored rows only, else < 0

@@ -32,7 +32,8 @@ Renders a preset on a mesh into a PNG, headless (EGL, no display needed).
                          a camera of your own (near/far fitted to the mesh)
   --orbit-yaw RAD --orbit-pitch RAD
                          direction of the orbit camera (default 0.6, 0.5)
-  --shells N             draw N shells instead of the authored count
+  --shells N|auto        draw N shells instead of the authored count; auto: as many as the
+                         fur's depth on screen needs (the preset's LOD settings)
   --diffuse IMAGE        use this file for the diffuse slot
   --alpha IMAGE          use this file for the alpha (strand mask) slot
   --background R,G,B     clear colour (default 0.3,0.3,0.3)
@@ -93,10 +94,14 @@ int renderCommand(Arguments& args)
     frame.model = fur::turntable(yaw);
     frame.timeSeconds = time;
     frame.background = {background[0], background[1], background[2], 1.0};
-    if (shells) {
+    if (shells && *shells == "auto") {
+        // The preset's LOD rule, even when the preset itself keeps the authored count.
+        source.preset.lod.enabled = true;
+        renderer.setPreset(source.preset);
+    } else if (shells) {
         frame.shellCount = parseInteger(*shells, "--shells");
         if (frame.shellCount < 1 || frame.shellCount > fur::limits::kMaxLayers)
-            throw UsageError("--shells must be 1.." + std::to_string(fur::limits::kMaxLayers));
+            throw UsageError("--shells must be 1.." + std::to_string(fur::limits::kMaxLayers) + " or auto");
     }
     // The fur's reach (sway included) must stay inside the clip planes.
     fur::Bounds furBounds;
@@ -152,8 +157,11 @@ int renderCommand(Arguments& args)
                   << "preset:     " << source.preset.name << "\n"
                   << "mesh:       " << meshArg << " (" << mesh.mesh.vertexCount() << " vertices, "
                   << mesh.mesh.triangleCount() << " triangles)\n"
-                  << "shells:     " << stats.shellsDrawn << " drawn / " << stats.shellsAuthored
-                  << " authored\n"
+                  << "shells:     " << stats.shellsDrawn << " drawn / " << stats.shellsAuthored << " authored"
+                  << " (sampled with " << stats.shellCount << (stats.adaptive ? ", adaptive" : "") << "; "
+                  << stats.shellsTrimmed << " trimmed as invisible)\n"
+                  << "fur depth:  " << stats.furDepthPixels << " px on screen\n"
+                  << "culled:     " << (stats.culled ? "yes, the fur is outside the view" : "no") << "\n"
                   << "triangles:  " << stats.triangles << "\n"
                   << "draw calls: " << stats.drawCalls << " (" << stats.instancedDrawCalls << " instanced)\n"
                   << "variant:    " << stats.variant << "\n"

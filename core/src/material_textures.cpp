@@ -3,6 +3,9 @@
 #include <fur/material_textures.hpp>
 #include <fur/preset_io.hpp>
 
+#include <cstdio>
+#include <filesystem>
+
 namespace fur {
 
 namespace {
@@ -63,6 +66,72 @@ MaterialTextures loadMaterialTextures(const TextureSettings& textures, const std
     m.alpha = loadSlot(textures.alpha, TextureUse::Mask, presetPath, "/textures/alpha", &m.warnings, maxSize);
     m.length =
         loadSlot(textures.length, TextureUse::Mask, presetPath, "/textures/length", &m.warnings, maxSize);
+    return m;
+}
+
+} // namespace fur
+
+namespace fur {
+
+namespace {
+
+std::string exact(double v)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return buffer;
+}
+
+// Everything that decides a slot's image, as one string.
+std::string cacheKey(const TextureSlot& slot, TextureUse use, const std::string& presetPath, int maxSize)
+{
+    std::string key = std::to_string(int(use)) + "|" + std::to_string(maxSize) + "|";
+    if (slot.kind == TextureSlot::Kind::Generator) {
+        const GeneratorSpec& g = slot.generator;
+        key += "gen|" + g.name + "|" + std::to_string(g.seed) + "|" + std::to_string(g.size);
+        for (const auto& [k, v] : g.numbers)
+            key += "|" + k + "=" + exact(v);
+        for (const auto& [k, c] : g.colours)
+            key += "|" + k + "=" + exact(c[0]) + "," + exact(c[1]) + "," + exact(c[2]);
+    } else if (slot.kind == TextureSlot::Kind::File) {
+        const std::string path = resolvePresetRelativePath(slot.file, presetPath);
+        std::error_code ec;
+        const auto time = std::filesystem::last_write_time(path, ec).time_since_epoch().count();
+        const auto size = std::filesystem::file_size(path, ec);
+        key += "file|" + path + "|" + std::to_string(int(slot.channel)) + "|" + std::to_string(time) + "|" +
+               std::to_string(ec ? 0 : size);
+    } else {
+        key += "none";
+    }
+    return key;
+}
+
+} // namespace
+
+Image TextureCache::load(const TextureSlot& slot, TextureUse use, const std::string& presetPath,
+                         const std::string& slotName, std::vector<std::string>* warnings, int maxSize)
+{
+    const std::string key = cacheKey(slot, use, presetPath, maxSize);
+    auto it = m_entries.find(key);
+    if (it == m_entries.end()) {
+        Entry e;
+        e.image = loadSlot(slot, use, presetPath, slotName, &e.warnings, maxSize); // throws: nothing cached
+        ++m_misses;
+        it = m_entries.emplace(key, std::move(e)).first;
+    }
+    if (warnings)
+        warnings->insert(warnings->end(), it->second.warnings.begin(), it->second.warnings.end());
+    return it->second.image;
+}
+
+MaterialTextures TextureCache::loadMaterial(const TextureSettings& textures, const std::string& presetPath,
+                                            int maxSize)
+{
+    MaterialTextures m;
+    m.diffuse =
+        load(textures.diffuse, TextureUse::Diffuse, presetPath, "/textures/diffuse", &m.warnings, maxSize);
+    m.alpha = load(textures.alpha, TextureUse::Mask, presetPath, "/textures/alpha", &m.warnings, maxSize);
+    m.length = load(textures.length, TextureUse::Mask, presetPath, "/textures/length", &m.warnings, maxSize);
     return m;
 }
 

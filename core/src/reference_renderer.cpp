@@ -8,6 +8,7 @@
 
 #include <fur/reference_renderer.hpp>
 #include <fur/shell_model.hpp>
+#include <fur/shell_plan.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
@@ -233,12 +234,23 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     const Texture diffuse(textures.diffuse);
     const Texture alpha(textures.alpha);
     const Texture lengthMap(textures.length);
-    const ShellFrame frame = shellFrame(preset, params.timeSeconds, params.shellCount);
+    const Bounds meshBounds = mesh.bounds();
+    const double meshMaxLength = mesh.hasLengthFactors()
+                                     ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end())
+                                     : 1.0;
+    // The same decisions as the GPU renderer: shell count, trimming, culling.
+    const ShellPlan plan =
+        planShells(preset, params, meshBounds,
+                   contentMaxima(preset, textureMaxima(textures.diffuse, textures.alpha, textures.length),
+                                 mesh.hasLengthFactors(), meshMaxLength),
+                   width, height);
+    if (plan.culled)
+        return toImage(fb);
+    const ShellFrame frame = shellFrame(preset, params.timeSeconds, plan.drawn);
     const bool lengthFromVertex = preset.length.source == LengthSource::Vertex && mesh.hasLengthFactors();
     const bool lengthFromTexture = preset.length.source == LengthSource::Texture && !textures.length.empty();
 
-    const Bounds bounds = mesh.bounds();
-    const glm::dvec3 origin = bounds.empty() ? glm::dvec3(0.0) : bounds.centre();
+    const glm::dvec3 origin = meshBounds.empty() ? glm::dvec3(0.0) : meshBounds.centre();
     const glm::dmat4 model = params.model * glm::translate(glm::dmat4(1.0), origin);
     const glm::dmat4 mvp =
         params.camera.projection(double(width) / double(height)) * params.camera.view() * model;
@@ -264,7 +276,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     pass.shell = true;
     pass.opacityCorrected = frame.opacityCorrected;
     pass.opacityExponent = frame.opacityExponent;
-    for (int shell = 0; shell < frame.drawn; ++shell) {
+    for (int shell = 0; shell < plan.instances; ++shell) {
         const glm::dvec4 colour = preset.ramp.sample(shell / frame.layerDivisor);
         parallelSlices(vertexCount, threads, [&](int, std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i)

@@ -3,9 +3,11 @@
 #include "gl/shell_programs.hpp"
 #include "gl/state_guard.hpp"
 
+#include <fur/content_hash.hpp>
 #include <fur/error.hpp>
 #include <fur/renderer.hpp>
 #include <fur/shell_model.hpp>
+#include <fur/shell_plan.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -19,59 +21,67 @@ namespace {
 
 constexpr float kWhite[4] = {1.0f, 1.0f, 1.0f, 1.0f};
 
-float maxValue(const Image& image)
-{
-    if (image.empty())
-        return 1.0f;
-    float m = 0.0f;
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x)
-            m = std::max(m, image.at(x, y, 0));
-    return m;
-}
-
 } // namespace
 
 struct Renderer::Impl {
     Preset preset;
     std::optional<gl::GpuMesh> mesh;
     gl::Texture diffuse, alpha, length;
-    bool hasLengthTexture = false;
-    float maxLengthTexture = 1.0f;
+    std::uint64_t meshHash = 0;
+    std::uint64_t textureHashes[3] = {0, 0, 0};
+    bool texturesUploaded = false;
+    // Bumped whenever something that shapes the image changes; the last
+    // frame remembers the revision, parameters and target it was drawn with.
+    std::uint64_t revision = 1;
+    struct LastFrame {
+        std::uint64_t revision = 0;
+        FrameParams params;
+        RenderTarget target;
+    };
+    std::optional<LastFrame> lastFrame;
+    TextureMaxima textureMax;
     bool texturesMipmapped = false;
     gl::ShellPrograms programs;
     bool separateDraws = false;
     bool countFragments = false;
+    bool skipInvisible = true;
     gl::Query fragmentQuery;
     UploadCounts uploads;
 
     void uploadTextures(const MaterialTextures& t)
     {
         const bool mip = preset.textures.mipmaps;
-        // All three or none: a failed upload leaves the previous set in place.
-        gl::Texture newDiffuse = gl::uploadTexture(t.diffuse, mip, kWhite);
-        gl::Texture newAlpha = gl::uploadTexture(t.alpha, mip, kWhite);
-        gl::Texture newLength = gl::uploadTexture(t.length, mip, kWhite);
-        diffuse = std::move(newDiffuse);
-        alpha = std::move(newAlpha);
-        length = std::move(newLength);
-        hasLengthTexture = !t.length.empty();
-        maxLengthTexture = maxValue(t.length);
+        const Image* images[3] = {&t.diffuse, &t.alpha, &t.length};
+        gl::Texture* slots[3] = {&diffuse, &alpha, &length};
+        std::uint64_t hashes[3];
+        // Upload every changed one first: a failure leaves the previous set.
+        std::optional<gl::Texture> fresh[3];
+        for (int i = 0; i < 3; ++i) {
+            hashes[i] = contentHash(*images[i]);
+            if (!texturesUploaded || hashes[i] != textureHashes[i])
+                fresh[i] = gl::uploadTexture(*images[i], mip, kWhite);
+        }
+        bool changed = false;
+        for (int i = 0; i < 3; ++i) {
+            if (fresh[i]) {
+                *slots[i] = std::move(*fresh[i]);
+                textureHashes[i] = hashes[i];
+                ++uploads.textures;
+                changed = true;
+            }
+        }
+        if (changed) {
+            textureMax = textureMaxima(t.diffuse, t.alpha, t.length);
+            ++revision;
+        }
         texturesMipmapped = mip;
-        uploads.textures += 3;
+        texturesUploaded = true;
     }
 
-    float lengthFactorBound() const
+    ContentMaxima maxima() const
     {
-        switch (preset.length.source) {
-        case LengthSource::Vertex:
-            return mesh && mesh->hasLengthFactors ? mesh->maxLengthFactor : 1.0f;
-        case LengthSource::Texture:
-            return hasLengthTexture ? maxLengthTexture : 1.0f;
-        case LengthSource::None:
-            break;
-        }
-        return 1.0f;
+        return contentMaxima(preset, textureMax, mesh && mesh->hasLengthFactors,
+                             mesh ? mesh->maxLengthFactor : 1.0);
     }
 
     void setCommonUniforms(const gl::ShellProgram& p, const glm::mat4& mvp) const
@@ -119,9 +129,14 @@ Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 void Renderer::setMesh(const Mesh& mesh)
 {
     validateMesh(mesh, "renderer mesh");
+    const std::uint64_t hash = contentHash(mesh);
+    if (m_impl->mesh && hash == m_impl->meshHash)
+        return;                 // already on the GPU
     const gl::StateGuard guard; // may run inside a host's paint call
     m_impl->mesh = gl::GpuMesh::upload(mesh);
+    m_impl->meshHash = hash;
     ++m_impl->uploads.meshes;
+    ++m_impl->revision;
 }
 
 void Renderer::setTextures(const MaterialTextures& textures)
@@ -132,7 +147,10 @@ void Renderer::setTextures(const MaterialTextures& textures)
 
 void Renderer::setPreset(const Preset& preset)
 {
+    if (preset == m_impl->preset)
+        return;
     m_impl->preset = preset;
+    ++m_impl->revision;
     if (preset.textures.mipmaps != m_impl->texturesMipmapped) {
         const gl::StateGuard guard;
         for (const gl::Texture* t : {&m_impl->diffuse, &m_impl->alpha, &m_impl->length})
@@ -153,9 +171,12 @@ Bounds Renderer::meshBounds() const
 
 Bounds Renderer::furBounds() const
 {
-    const double reach =
-        maxFurReach(m_impl->preset) * m_impl->preset.length.scale * m_impl->lengthFactorBound();
-    return meshBounds().grown(reach);
+    return fur::furBounds(m_impl->preset, meshBounds(), m_impl->maxima().length);
+}
+
+void Renderer::setSkipInvisible(bool skip)
+{
+    m_impl->skipInvisible = skip;
 }
 
 void Renderer::setCountShellFragments(bool count)
@@ -199,9 +220,22 @@ int Renderer::maxTextureSize()
     return size;
 }
 
+bool Renderer::frameWouldChange(const FrameParams& params, const RenderTarget& target) const
+{
+    const Impl& d = *m_impl;
+    if (!d.lastFrame || d.lastFrame->revision != d.revision || !(d.lastFrame->target == target))
+        return true;
+    FrameParams a = params, b = d.lastFrame->params;
+    // The time moves nothing while the wind is still.
+    if (d.preset.wind.still())
+        a.timeSeconds = b.timeSeconds = 0.0;
+    return !(a == b);
+}
+
 FrameStats Renderer::render(const FrameParams& params, const RenderTarget& target)
 {
     Impl& d = *m_impl;
+    d.lastFrame = Impl::LastFrame{d.revision, params, target};
     FrameStats stats;
     const gl::StateGuard guard;
 
@@ -222,9 +256,21 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
         return stats;
 
     const Preset& preset = d.preset;
-    const ShellFrame frame = shellFrame(preset, params.timeSeconds, params.shellCount);
+    ShellPlan plan = planShells(preset, params, d.mesh->bounds, d.maxima(), target.width, target.height);
+    if (!d.skipInvisible) {
+        plan.culled = false;
+        plan.instances = plan.drawn;
+    }
+    const ShellFrame frame = shellFrame(preset, params.timeSeconds, plan.drawn);
     stats.shellsAuthored = frame.authored;
-    stats.shellsDrawn = frame.drawn;
+    stats.shellCount = frame.drawn;
+    stats.shellsDrawn = plan.instances;
+    stats.shellsTrimmed = plan.culled ? 0 : frame.drawn - plan.instances;
+    stats.adaptive = plan.adaptive;
+    stats.culled = plan.culled;
+    stats.furDepthPixels = plan.furDepthPixels;
+    if (plan.culled)
+        return stats; // nothing of the fur or its mesh is in view
 
     // Model, view and projection composed in double; the mesh's own origin
     // is folded in here so the float matrix only carries eye-relative values.
@@ -266,7 +312,7 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
     features.shells = true;
     features.wind = frame.wind;
     features.lengthVertex = preset.length.source == LengthSource::Vertex && d.mesh->hasLengthFactors;
-    features.lengthTexture = preset.length.source == LengthSource::Texture && d.hasLengthTexture;
+    features.lengthTexture = preset.length.source == LengthSource::Texture && d.textureMax.hasLengthMap;
     features.opacityCorrection = frame.opacityCorrected;
     const gl::ShellProgram& shell = d.programs.get(features);
     glUseProgram(shell.program.id());
@@ -289,14 +335,16 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     if (d.countFragments)
         glBeginQuery(GL_SAMPLES_PASSED, d.fragmentQuery.id());
-    if (d.separateDraws) {
-        for (int i = 0; i < frame.drawn; ++i) {
+    if (plan.instances == 0) {
+        // Every shell trimmed: nothing to draw.
+    } else if (d.separateDraws) {
+        for (int i = 0; i < plan.instances; ++i) {
             glUniform1i(shell.firstShell, i);
             glDrawElements(GL_TRIANGLES, d.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
             ++stats.drawCalls;
         }
     } else {
-        glDrawElementsInstanced(GL_TRIANGLES, d.mesh->indexCount, GL_UNSIGNED_INT, nullptr, frame.drawn);
+        glDrawElementsInstanced(GL_TRIANGLES, d.mesh->indexCount, GL_UNSIGNED_INT, nullptr, plan.instances);
         ++stats.drawCalls;
         ++stats.instancedDrawCalls;
     }
@@ -306,7 +354,7 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
         glGetQueryObjectui64v(d.fragmentQuery.id(), GL_QUERY_RESULT, &samples);
         stats.shellFragments = static_cast<long long>(samples);
     }
-    stats.triangles += std::size_t(d.mesh->indexCount / 3) * std::size_t(frame.drawn);
+    stats.triangles += std::size_t(d.mesh->indexCount / 3) * std::size_t(plan.instances);
     stats.variant = features.describe();
     return stats;
 }

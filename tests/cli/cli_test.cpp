@@ -234,34 +234,37 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     std::istringstream lines(csv);
     std::string header;
     std::getline(lines, header);
-    EXPECT_EQ(
-        header,
-        "preset,distance,fur_depth_px,shells,authored,median_ms,min_ms,max_ms,rmse,psnr_db,ssim,psnr_cpu_db");
-    int rows = 0, authored = 0;
+    EXPECT_EQ(header,
+              "preset,distance,fur_depth_px,shells,authored,adaptive,median_ms,min_ms,max_ms,rmse,psnr_db,"
+              "ssim,psnr_cpu_db");
+    int rows = 0, authored = 0, adaptive = 0;
     for (std::string line; std::getline(lines, line); ++rows) {
         std::vector<std::string> cells;
         std::stringstream s(line);
         for (std::string c; std::getline(s, c, ',');)
             cells.push_back(c);
-        if (cells.size() == 11)
+        if (cells.size() == 12)
             cells.push_back(""); // empty last column
-        ASSERT_EQ(cells.size(), 12u) << line;
-        for (int i : {2, 5, 6, 7, 8, 9, 10}) {
+        ASSERT_EQ(cells.size(), 13u) << line;
+        for (int i : {2, 6, 7, 8, 9, 10, 11}) {
             const double v = std::stod(cells[std::size_t(i)]);
             EXPECT_TRUE(std::isfinite(v)) << line;
             EXPECT_GE(v, 0.0) << line;
         }
         if (cells[4] == "1") {
             ++authored;
-            EXPECT_GT(std::stod(cells[11]), 30.0) << "GPU against the CPU reference: " << line;
+            EXPECT_GT(std::stod(cells[12]), 30.0) << "GPU against the CPU reference: " << line;
         }
+        adaptive += cells[5] == "1";
     }
-    // Leopard and Moss, three distances, shell counts 4/16/64 plus the authored count.
-    EXPECT_EQ(rows, 2 * 3 * 4);
+    // Leopard and Moss, three distances, shell counts 4/16/64, the authored count and the adaptive one.
+    EXPECT_EQ(rows, 2 * 3 * 5);
     EXPECT_EQ(authored, 6);
+    EXPECT_EQ(adaptive, 6);
     const std::string md = furtest::readFile(dir.file("results/results.md"));
     EXPECT_THAT(md, HasSubstr("llvmpipe"));
     EXPECT_THAT(md, HasSubstr("| yes |")) << "one draw per shell gives the same image";
+    EXPECT_THAT(md, HasSubstr("adaptive shell count against the authored count"));
     const fur::Image plot = fur::loadImage(dir.file("results/time-vs-error.png")).image;
     EXPECT_GT(plot.width, 100);
 }

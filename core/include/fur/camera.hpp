@@ -19,6 +19,7 @@ struct Camera {
 
     glm::dmat4 view() const;
     glm::dmat4 projection(double aspect) const;
+    bool operator==(const Camera&) const = default;
 };
 
 // The original demo's camera: eye (190, 0, 270), target 0, up +Z, 15°

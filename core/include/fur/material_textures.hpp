@@ -5,6 +5,7 @@
 #include <fur/image.hpp>
 #include <fur/preset.hpp>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,28 @@ Image loadSlot(const TextureSlot& slot, TextureUse use, const std::string& prese
                int maxSize = 16384);
 MaterialTextures loadMaterialTextures(const TextureSettings& textures, const std::string& presetPath,
                                       int maxSize = 16384);
+
+// Keeps what loadSlot made, so a procedural texture is generated again only
+// when its parameters change and a file is read again only when its path,
+// size or modification time changes (a slider elsewhere in the preset costs
+// nothing). Not thread-safe.
+class TextureCache {
+public:
+    Image load(const TextureSlot& slot, TextureUse use, const std::string& presetPath,
+               const std::string& slotName, std::vector<std::string>* warnings = nullptr,
+               int maxSize = 16384);
+    MaterialTextures loadMaterial(const TextureSettings& textures, const std::string& presetPath,
+                                  int maxSize = 16384);
+    int misses() const { return m_misses; } // how many loads did real work
+    void clear() { m_entries.clear(); }
+
+private:
+    struct Entry {
+        Image image;
+        std::vector<std::string> warnings;
+    };
+    std::map<std::string, Entry> m_entries;
+    int m_misses = 0;
+};
 
 } // namespace fur

@@ -84,9 +84,10 @@ struct LengthSettings {
 };
 
 struct LodSettings {
-    bool enabled = false;        // off: always draw the authored count (exact parity)
-    int minShells = 4;           // never fewer shells than this (nor more than authored)
-    double shellsPerPixel = 1.0; // shells per pixel of projected fur depth
+    bool enabled = false; // off: always draw the authored count (exact parity)
+    int minShells = 4;    // never fewer shells than this (nor more than authored)
+    double shellsPerPixel =
+        6.0; // shells per pixel of projected fur depth (chosen from fur bench, docs/benchmarks.md)
 
     bool operator==(const LodSettings&) const = default;
 };

@@ -19,21 +19,30 @@ struct RenderTarget {
     int y = 0;
     int width = 0;
     int height = 0;
+
+    bool operator==(const RenderTarget&) const = default;
 };
 
 struct FrameParams {
     Camera camera = demoCamera();
     glm::dmat4 model{1.0};    // e.g. turntable(yaw); may mirror
     double timeSeconds = 0.0; // drives the wind only; kept in double
-    int shellCount = 0;       // 0: the preset's authored count; otherwise drawn count M
+    int shellCount = 0;       // 0: the authored count, or the LOD rule's when the preset enables it; else M
     glm::dvec4 background{0.3, 0.3, 0.3, 1.0};
     bool clear = true; // clear colour and depth first
+
+    bool operator==(const FrameParams&) const = default;
 };
 
 struct FrameStats {
-    int shellsAuthored = 0;    // N
-    int shellsDrawn = 0;       // M
-    std::size_t triangles = 0; // base + all shells
+    int shellsAuthored = 0;      // N
+    int shellCount = 0;          // M: the sampling of the fur (authored, overridden or adaptive)
+    int shellsDrawn = 0;         // instances drawn: M less the trimmed ones
+    int shellsTrimmed = 0;       // trailing shells that cannot show (alpha 0 everywhere)
+    bool adaptive = false;       // M came from the preset's LOD rule
+    bool culled = false;         // the fur was outside the view: nothing drawn
+    double furDepthPixels = 0.0; // the fur's length on screen at its nearest point
+    std::size_t triangles = 0;   // base + all shells
     int drawCalls = 0;
     int instancedDrawCalls = 0;
     std::string variant;           // shader features in use, e.g. "wind+correction"

@@ -26,9 +26,11 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     // Uploads the mesh (positions relative to its bounds centre, so far-away
-    // meshes keep their precision). Throws fur::Error for an invalid mesh.
+    // meshes keep their precision) unless it has the content already on the
+    // GPU. Throws fur::Error for an invalid mesh.
     void setMesh(const Mesh& mesh);
-    // Uploads the textures; empty images become 1x1 neutral textures.
+    // Uploads the textures whose content changed; empty images become 1x1
+    // neutral textures.
     void setTextures(const MaterialTextures& textures);
     // Parameters only: no upload. Mipmaps follow preset.textures.mipmaps.
     void setPreset(const Preset& preset);
@@ -41,6 +43,12 @@ public:
 
     FrameStats render(const FrameParams& params, const RenderTarget& target);
 
+    // Whether rendering `params` into `target` now would give a different
+    // image than the last render(): false when nothing changed since (mesh,
+    // textures, preset, camera, target...) and nothing animates (the time
+    // only matters while the wind blows). Callers skip idle frames with it.
+    bool frameWouldChange(const FrameParams& params, const RenderTarget& target) const;
+
     // "vendor renderer version" of the current context.
     static std::string contextDescription();
     // GL_MAX_TEXTURE_SIZE of the current context: pass it to the texture
@@ -50,6 +58,11 @@ public:
     // Draws the shells one instance per draw call instead of one instanced
     // draw (for the benchmark's comparison; the image must be identical).
     void setSeparateShellDraws(bool separate);
+
+    // Trimming of invisible shells and culling of fur outside the view are
+    // on by default; off draws everything, to measure what skipping saves
+    // (the image is the same either way).
+    void setSkipInvisible(bool skip);
 
     // Counts the samples the shell pass writes (an occlusion query, read back
     // at the end of the frame, so it stalls the pipeline): FrameStats::shellFragments.

@@ -1,0 +1,155 @@
+#include <fur/builtin_presets.hpp>
+#include <fur/material_textures.hpp>
+#include <fur/shell_plan.hpp>
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace {
+
+const fur::Bounds kBox{glm::dvec3(-25.0), glm::dvec3(25.0)};
+
+fur::FrameParams demoAt(double distanceFactor)
+{
+    fur::FrameParams p;
+    p.camera = fur::demoCamera();
+    p.camera.eye *= distanceFactor;
+    return p;
+}
+
+fur::Preset withLod(fur::Preset p)
+{
+    p.lod.enabled = true;
+    return p;
+}
+
+} // namespace
+
+TEST(ShellPlan, AdaptiveCountIsBoundedAndMonotone)
+{
+    fur::LodSettings lod;
+    lod.minShells = 4;
+    lod.shellsPerPixel = 2.0;
+    int previous = 0;
+    for (double depth = 0.0; depth < 40.0; depth += 0.25) {
+        const int m = fur::adaptiveShellCount(lod, 20, depth);
+        EXPECT_GE(m, 4);
+        EXPECT_LE(m, 20);
+        EXPECT_GE(m, previous);
+        previous = m;
+    }
+    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, 3.0), 6);
+    EXPECT_EQ(fur::adaptiveShellCount(lod, 3, 0.0), 3) << "never more than authored, even below the minimum";
+    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, std::nan("")), 20);
+}
+
+TEST(ShellPlan, FewerShellsFartherAwayAndOnSmallerViewports)
+{
+    const fur::Preset p = withLod(fur::defaultPreset());
+    const fur::ContentMaxima maxima;
+    int previous = 1 << 30;
+    for (double f : {0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 128.0}) {
+        const fur::ShellPlan plan = fur::planShells(p, demoAt(f), kBox, maxima, 1280, 720);
+        EXPECT_TRUE(plan.adaptive);
+        EXPECT_LE(plan.drawn, previous) << f;
+        previous = plan.drawn;
+    }
+    EXPECT_EQ(previous, p.lod.minShells) << "far enough away, the minimum";
+    previous = 1 << 30;
+    for (int h : {2160, 720, 240, 60, 16}) {
+        const fur::ShellPlan plan = fur::planShells(p, demoAt(4.0), kBox, maxima, h * 16 / 9, h);
+        EXPECT_LE(plan.drawn, previous) << h;
+        previous = plan.drawn;
+    }
+}
+
+TEST(ShellPlan, LodOffOrAnOverrideGiveExactCounts)
+{
+    const fur::Preset p = fur::defaultPreset();
+    ASSERT_FALSE(p.lod.enabled) << "built-in presets keep the demo's exact count";
+    const fur::ContentMaxima maxima;
+    for (double f : {0.5, 8.0, 64.0})
+        EXPECT_EQ(fur::planShells(p, demoAt(f), kBox, maxima, 320, 180).drawn, 20);
+    fur::FrameParams params = demoAt(64.0);
+    params.shellCount = 33;
+    EXPECT_EQ(fur::planShells(withLod(p), params, kBox, maxima, 320, 180).drawn, 33);
+}
+
+TEST(ShellPlan, TrailingInvisibleShellsAreTrimmed)
+{
+    fur::Preset p = fur::defaultPreset();
+    p.ramp = {{{0.0, {1, 1, 1, 1}}, {0.5, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 0}}},
+              fur::RampInterpolation::Linear};
+    const fur::ContentMaxima maxima;
+    // Shell i has alpha > 0 while i / 20 < 0.5: shells 0..9.
+    EXPECT_EQ(fur::visibleShellCount(p, 20, maxima), 10);
+    EXPECT_EQ(fur::visibleShellCount(fur::defaultPreset(), 20, maxima), 20) << "the demo's ramp ends at 1";
+    fur::ContentMaxima noMask;
+    noMask.mask = 0.0;
+    EXPECT_EQ(fur::visibleShellCount(fur::defaultPreset(), 20, noMask), 0);
+    fur::ContentMaxima noLength;
+    noLength.length = 0.0;
+    EXPECT_EQ(fur::visibleShellCount(fur::defaultPreset(), 20, noLength), 0);
+    // An invisible shell in the middle still writes depth: it is kept.
+    p.ramp = {{{0.0, {1, 1, 1, 1}}, {0.3, {1, 1, 1, 0}}, {0.6, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 1}}},
+              fur::RampInterpolation::Linear};
+    EXPECT_EQ(fur::visibleShellCount(p, 20, maxima), 20);
+}
+
+TEST(ShellPlan, MaximaFollowTheLengthSource)
+{
+    fur::Image mask(2, 1, 1);
+    mask.pixels = {0.25f, 0.5f};
+    fur::Image length(1, 1, 1);
+    length.pixels = {0.0f};
+    const fur::TextureMaxima t = fur::textureMaxima({}, mask, length);
+    EXPECT_EQ(t.mask, 0.5);
+    EXPECT_EQ(t.diffuseAlpha, 1.0);
+    fur::Preset p = fur::defaultPreset();
+    EXPECT_EQ(fur::contentMaxima(p, t, true, 3.0).length, 1.0);
+    p.length.source = fur::LengthSource::Vertex;
+    EXPECT_EQ(fur::contentMaxima(p, t, true, 3.0).length, 3.0);
+    p.length.source = fur::LengthSource::Texture;
+    EXPECT_EQ(fur::contentMaxima(p, t, true, 3.0).length, 0.0);
+}
+
+TEST(ShellPlan, FurBehindOrBesideTheCameraIsCulled)
+{
+    const fur::Preset p = fur::defaultPreset();
+    const fur::ContentMaxima maxima;
+    EXPECT_FALSE(fur::planShells(p, demoAt(1.0), kBox, maxima, 320, 180).culled);
+    fur::FrameParams behind = demoAt(1.0);
+    behind.camera.target = behind.camera.eye * 2.0; // looking away from the box
+    const fur::ShellPlan plan = fur::planShells(p, behind, kBox, maxima, 320, 180);
+    EXPECT_TRUE(plan.culled);
+    EXPECT_EQ(plan.instances, 0);
+    fur::FrameParams beside = demoAt(1.0);
+    beside.model = glm::translate(glm::dmat4(1.0), glm::dvec3(0.0, 400.0, 0.0));
+    EXPECT_TRUE(fur::planShells(p, beside, kBox, maxima, 320, 180).culled);
+    // The eye inside the fur's bounds is never culled.
+    fur::FrameParams inside = demoAt(1.0);
+    inside.camera.eye = glm::dvec3(0.0, 0.0, 26.0);
+    inside.camera.nearPlane = 0.1;
+    EXPECT_FALSE(fur::planShells(p, inside, kBox, maxima, 320, 180).culled);
+}
+
+TEST(TextureCache, GeneratesOnlyWhenParametersChange)
+{
+    fur::TextureCache cache;
+    fur::TextureSettings t = fur::defaultPreset().textures;
+    const fur::MaterialTextures a = cache.loadMaterial(t, "");
+    EXPECT_EQ(cache.misses(), 3);
+    const fur::MaterialTextures b = cache.loadMaterial(t, "");
+    EXPECT_EQ(cache.misses(), 3) << "nothing changed, nothing generated";
+    EXPECT_EQ(a.diffuse.pixels, b.diffuse.pixels);
+    t.alpha.generator.seed += 1;
+    cache.loadMaterial(t, "");
+    EXPECT_EQ(cache.misses(), 4) << "only the changed slot";
+    t.alpha.generator.numbers["density"] = 0.3000001;
+    cache.loadMaterial(t, "");
+    EXPECT_EQ(cache.misses(), 5) << "a tiny parameter change is still a change";
+}
