@@ -111,7 +111,8 @@ std::string cacheKey(const TextureSlot& slot, TextureUse use, const std::string&
 Image TextureCache::load(const TextureSlot& slot, TextureUse use, const std::string& presetPath,
                          const std::string& slotName, std::vector<std::string>* warnings, int maxSize)
 {
-    const std::string key = cacheKey(slot, use, presetPath, maxSize);
+    // The slot name is part of the key: the cached warnings carry it.
+    const std::string key = slotName + "|" + cacheKey(slot, use, presetPath, maxSize);
     auto it = m_entries.find(key);
     if (it == m_entries.end()) {
         Entry e;

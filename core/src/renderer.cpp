@@ -13,6 +13,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <exception>
 #include <optional>
 
 namespace fur {
@@ -235,7 +236,19 @@ bool Renderer::frameWouldChange(const FrameParams& params, const RenderTarget& t
 FrameStats Renderer::render(const FrameParams& params, const RenderTarget& target)
 {
     Impl& d = *m_impl;
-    d.lastFrame = Impl::LastFrame{d.revision, params, target};
+    // Remember the frame only once it was drawn: after a throw (a shader
+    // variant that fails to compile) the next frame must be tried again.
+    struct RecordOnSuccess {
+        Impl& d;
+        const FrameParams& params;
+        const RenderTarget& target;
+        int exceptions = std::uncaught_exceptions();
+        ~RecordOnSuccess()
+        {
+            if (std::uncaught_exceptions() == exceptions)
+                d.lastFrame = Impl::LastFrame{d.revision, params, target};
+        }
+    } record{d, params, target};
     FrameStats stats;
     const gl::StateGuard guard;
 

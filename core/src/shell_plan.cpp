@@ -2,11 +2,13 @@
 #include <fur/shell_plan.hpp>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace fur {
 
@@ -103,10 +105,17 @@ double projectedFurDepthPixels(const Camera& camera, const Bounds& worldBounds, 
 {
     if (worldBounds.empty() || viewportHeight <= 0)
         return 0.0;
+    // The nearest view depth of the bounds (what perspective divides by),
+    // never nearer than the near plane: inside the bounds, no reduction.
+    const glm::dmat4 view = camera.view();
+    double depth = std::numeric_limits<double>::infinity();
+    for (const glm::dvec3& c : corners(worldBounds))
+        depth = std::min(depth, -(view * glm::dvec4(c, 1.0)).z);
     const glm::dvec3 nearest = glm::clamp(camera.eye, worldBounds.min, worldBounds.max);
-    // Inside the bounds the fur can be arbitrarily close: no reduction.
-    const double distance = std::max(glm::length(nearest - camera.eye), camera.nearPlane);
-    const double viewHeight = 2.0 * distance * std::tan(glm::radians(camera.fovYDegrees) * 0.5);
+    if (nearest == camera.eye)
+        depth = camera.nearPlane;
+    depth = std::max(depth, camera.nearPlane);
+    const double viewHeight = 2.0 * depth * std::tan(glm::radians(camera.fovYDegrees) * 0.5);
     return furLength * viewportHeight / viewHeight;
 }
 
@@ -121,8 +130,10 @@ int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixe
 
 int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxima)
 {
-    if (!(maxima.diffuseAlpha > 0.0) || !(maxima.mask > 0.0) || !(maxima.length * preset.length.scale > 0.0))
-        return 0; // no shell can have alpha, or all collapse onto the base (hidden by depth LESS)
+    // Zero-length fur is not invisible: on an open mesh seen from behind
+    // there is no base face to hide the collapsed shells.
+    if (!(maxima.diffuseAlpha > 0.0) || !(maxima.mask > 0.0))
+        return 0; // no shell can have alpha
     int last = -1;
     for (int i = 0; i < drawn; ++i)
         if (preset.ramp.sample(double(i) / drawn).a > 0.0)
@@ -138,7 +149,10 @@ ShellPlan planShells(const Preset& preset, const FrameParams& params, const Boun
     const Bounds world = transformBounds(furBounds(preset, meshBounds, maxima.length), params.model);
     const double aspect = viewportHeight > 0 ? double(viewportWidth) / viewportHeight : 1.0;
     plan.culled = outsideFrustum(world, params.camera.projection(aspect) * params.camera.view());
-    const double furLength = preset.shells.thickness * authored * preset.length.scale * maxima.length;
+    // Fur length in world units: the model matrix may scale.
+    const glm::dmat3 linear(params.model);
+    const double scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
+    const double furLength = preset.shells.thickness * authored * preset.length.scale * maxima.length * scale;
     plan.furDepthPixels = projectedFurDepthPixels(params.camera, world, furLength, viewportHeight);
     if (params.shellCount > 0) {
         plan.drawn = std::clamp(params.shellCount, 1, limits::kMaxLayers);

@@ -93,7 +93,8 @@ TEST(ShellPlan, TrailingInvisibleShellsAreTrimmed)
     EXPECT_EQ(fur::visibleShellCount(fur::defaultPreset(), 20, noMask), 0);
     fur::ContentMaxima noLength;
     noLength.length = 0.0;
-    EXPECT_EQ(fur::visibleShellCount(fur::defaultPreset(), 20, noLength), 0);
+    EXPECT_EQ(fur::visibleShellCount(fur::defaultPreset(), 20, noLength), 20)
+        << "collapsed shells still show on an open mesh seen from behind";
     // An invisible shell in the middle still writes depth: it is kept.
     p.ramp = {{{0.0, {1, 1, 1, 1}}, {0.3, {1, 1, 1, 0}}, {0.6, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 1}}},
               fur::RampInterpolation::Linear};
@@ -152,4 +153,21 @@ TEST(TextureCache, GeneratesOnlyWhenParametersChange)
     t.alpha.generator.numbers["density"] = 0.3000001;
     cache.loadMaterial(t, "");
     EXPECT_EQ(cache.misses(), 5) << "a tiny parameter change is still a change";
+}
+
+TEST(ShellPlan, FurDepthFollowsViewDepthAndModelScale)
+{
+    const fur::Camera cam = fur::demoCamera();
+    const double d = fur::projectedFurDepthPixels(cam, kBox, 3.0, 720);
+    EXPECT_GT(d, 0.0);
+    EXPECT_NEAR(fur::projectedFurDepthPixels(cam, kBox, 6.0, 720), 2.0 * d, 1e-9);
+    fur::Preset p = fur::defaultPreset();
+    p.lod.enabled = true;
+    fur::FrameParams f = demoAt(8.0);
+    const fur::ShellPlan plain = fur::planShells(p, f, kBox, {}, 1280, 720);
+    // Scaling the model by 2 about the box centre doubles the fur's length on screen
+    // (the box grows too, so it also comes nearer: at least double).
+    f.model = glm::scale(glm::dmat4(1.0), glm::dvec3(2.0));
+    const fur::ShellPlan scaled = fur::planShells(p, f, kBox, {}, 1280, 720);
+    EXPECT_GE(scaled.furDepthPixels, 2.0 * plain.furDepthPixels);
 }

@@ -54,8 +54,8 @@ Bounds transformBounds(const Bounds& bounds, const glm::dmat4& m);
 // clip plane of `viewProjection` (conservative: false whenever unsure).
 bool outsideFrustum(const Bounds& worldBounds, const glm::dmat4& viewProjection);
 
-// The full fur length (authored length x scale x largest factor) as it would
-// appear on screen at the nearest point of the world-space bounds, in pixels.
+// The full fur length (world units) as it would appear on screen at the
+// nearest view depth of the world-space bounds, in pixels.
 double projectedFurDepthPixels(const Camera& camera, const Bounds& worldBounds, double furLength,
                                int viewportHeight);
 
@@ -64,8 +64,10 @@ double projectedFurDepthPixels(const Camera& camera, const Bounds& worldBounds, 
 int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixels);
 
 // Shells 0..instances-1 can show; the trailing ones have alpha 0 for every
-// texel (ramp alpha <= 0 at their height, or no alpha/mask/length at all).
-// Interior invisible shells are kept: they still write depth.
+// texel (ramp alpha <= 0 at their height, or no diffuse alpha or mask at
+// all). Interior invisible shells are kept: they still write depth. Trailing
+// ones write depth too, which only matters to a caller that draws more into
+// the same depth buffer afterwards (Renderer::setSkipInvisible(false) then).
 int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxima);
 
 ShellPlan planShells(const Preset& preset, const FrameParams& params, const Bounds& meshBounds,
