@@ -74,14 +74,10 @@ TEST_P(ReferenceMatch, GpuEqualsTheCpuReference)
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBuiltins, ReferenceMatch,
-                         ::testing::Combine(::testing::Values("leopard", "cow", "chick", "timber-wolf",
-                                                              "moss"),
-                                            ::testing::Values("box", "sphere")),
+                         ::testing::Combine(furtest::kBuiltinPresetIds, ::testing::Values("box", "sphere")),
                          [](const auto& paramInfo) {
-                             std::string s =
-                                 std::get<0>(paramInfo.param) + "_" + std::get<1>(paramInfo.param);
-                             std::replace(s.begin(), s.end(), '-', '_');
-                             return s;
+                             return furtest::testNamePart(std::get<0>(paramInfo.param)) + "_" +
+                                    std::get<1>(paramInfo.param);
                          });
 
 class Convergence : public GlTest, public ::testing::WithParamInterface<std::string> {};
@@ -115,10 +111,4 @@ TEST_P(Convergence, CorrectedErrorFallsAsTheShellCountGrows)
     EXPECT_GT(previous, first + 6.0) << "many shells are much closer to the limit than 2";
 }
 
-INSTANTIATE_TEST_SUITE_P(AllBuiltins, Convergence,
-                         ::testing::Values("leopard", "cow", "chick", "timber-wolf", "moss"),
-                         [](const auto& paramInfo) {
-                             std::string s = paramInfo.param;
-                             std::replace(s.begin(), s.end(), '-', '_');
-                             return s;
-                         });
+INSTANTIATE_TEST_SUITE_P(AllBuiltins, Convergence, furtest::kBuiltinPresetIds, furtest::PresetIdName());

@@ -50,6 +50,12 @@ std::string GlTest::save(const fur::Image& image, const std::string& name)
     return path;
 }
 
+std::string testNamePart(std::string id)
+{
+    std::replace(id.begin(), id.end(), '-', '_');
+    return id;
+}
+
 double maxAbsDifference(const fur::Image& a, const fur::Image& b)
 {
     if (a.width != b.width || a.height != b.height || a.channels != b.channels)

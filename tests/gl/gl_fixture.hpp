@@ -36,6 +36,18 @@ protected:
     std::unique_ptr<fur::Renderer> m_renderer;
 };
 
+// Every built-in preset id, for parameterised tests.
+inline const auto kBuiltinPresetIds = ::testing::Values("leopard", "cow", "chick", "timber-wolf", "moss");
+// A preset id as a test-name part ("timber-wolf" -> "timber_wolf").
+std::string testNamePart(std::string id);
+// Names a test by its preset id parameter.
+struct PresetIdName {
+    std::string operator()(const ::testing::TestParamInfo<std::string>& info) const
+    {
+        return testNamePart(info.param);
+    }
+};
+
 // Image measures used by the GL tests.
 double maxAbsDifference(const fur::Image& a, const fur::Image& b);
 double meanChannel(const fur::Image& image, int channel);

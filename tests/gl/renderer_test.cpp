@@ -91,13 +91,8 @@ TEST_P(BuiltinPresetRender, RootsAreDarkerThanTips)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllBuiltins, BuiltinPresetRender,
-                         ::testing::Values("leopard", "cow", "chick", "timber-wolf", "moss"),
-                         [](const auto& paramInfo) {
-                             std::string s = paramInfo.param;
-                             std::replace(s.begin(), s.end(), '-', '_');
-                             return s;
-                         });
+INSTANTIATE_TEST_SUITE_P(AllBuiltins, BuiltinPresetRender, furtest::kBuiltinPresetIds,
+                         furtest::PresetIdName());
 
 TEST_F(GlTest, PresetColoursLookLikeTheirNames)
 {
