@@ -32,3 +32,8 @@ endif()
 # Source formatting follows the committed .clang-format.
 add_test(NAME clang_format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
 set_tests_properties(clang_format_check PROPERTIES LABELS style)
+
+# The Qt editor, driven through its window under Xvfb.
+if(TARGET furstudio_editor)
+    add_subdirectory(editor)
+endif()

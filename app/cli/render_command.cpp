@@ -104,14 +104,7 @@ int renderCommand(Arguments& args)
             throw UsageError("--shells must be 1.." + std::to_string(fur::limits::kMaxLayers) + " or auto");
     }
     // The fur's reach (sway included) must stay inside the clip planes.
-    fur::Bounds furBounds;
-    const fur::Bounds meshFur = renderer.furBounds();
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::dvec3 c((corner & 1) ? meshFur.max.x : meshFur.min.x,
-                           (corner & 2) ? meshFur.max.y : meshFur.min.y,
-                           (corner & 4) ? meshFur.max.z : meshFur.min.z);
-        furBounds.extend(glm::dvec3(frame.model * glm::dvec4(c, 1.0)));
-    }
+    const fur::Bounds furBounds = renderer.furBounds().transformed(frame.model);
     const bool useDemoCamera = cameraKind ? *cameraKind == "demo" : meshArg == "box";
     if (eye) {
         const auto e = parseList(*eye, 3, "--eye");

@@ -293,6 +293,17 @@ std::string makePresetRelativePath(const std::string& absoluteFile, const std::s
     return rel.empty() ? absoluteFile : rel.generic_string();
 }
 
+Preset rebasePresetFiles(Preset preset, const std::string& fromPresetPath, const std::string& toPresetPath)
+{
+    for (TextureSlot* slot : {&preset.textures.diffuse, &preset.textures.alpha, &preset.textures.length}) {
+        if (slot->kind != TextureSlot::Kind::File || std::filesystem::path(slot->file).is_absolute())
+            continue;
+        slot->file =
+            makePresetRelativePath(resolvePresetRelativePath(slot->file, fromPresetPath), toPresetPath);
+    }
+    return preset;
+}
+
 } // namespace fur
 
 namespace fur {

@@ -61,22 +61,11 @@ std::array<glm::dvec3, 8> corners(const Bounds& b)
 {
     std::array<glm::dvec3, 8> c;
     for (int i = 0; i < 8; ++i)
-        c[std::size_t(i)] = {(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
-                             (i & 4) ? b.max.z : b.min.z};
+        c[std::size_t(i)] = b.corner(i);
     return c;
 }
 
 } // namespace
-
-Bounds transformBounds(const Bounds& bounds, const glm::dmat4& m)
-{
-    Bounds out;
-    if (bounds.empty())
-        return out;
-    for (const glm::dvec3& c : corners(bounds))
-        out.extend(glm::dvec3(m * glm::dvec4(c, 1.0)));
-    return out;
-}
 
 bool outsideFrustum(const Bounds& worldBounds, const glm::dmat4& viewProjection)
 {
@@ -146,7 +135,7 @@ ShellPlan planShells(const Preset& preset, const FrameParams& params, const Boun
 {
     ShellPlan plan;
     const int authored = std::clamp(preset.shells.layers, limits::kMinLayers, limits::kMaxLayers);
-    const Bounds world = transformBounds(furBounds(preset, meshBounds, maxima.length), params.model);
+    const Bounds world = furBounds(preset, meshBounds, maxima.length).transformed(params.model);
     const double aspect = viewportHeight > 0 ? double(viewportWidth) / viewportHeight : 1.0;
     plan.culled = outsideFrustum(world, params.camera.projection(aspect) * params.camera.view());
     // Fur length in world units: the model matrix may scale.

@@ -308,3 +308,20 @@ TEST(PresetFile, TexturePathsAreRelativeToThePresetFile)
               "tex/a.png");
     EXPECT_EQ(fur::makePresetRelativePath("/home/u/a.png", "/home/u/presets/x.json"), "../a.png");
 }
+
+TEST(PresetFile, SaveAsElsewhereKeepsNamingTheSameFiles)
+{
+    fur::Preset p;
+    p.textures.diffuse = fur::TextureSlot::fromFile("tex/fur.png");
+    p.textures.alpha = fur::TextureSlot::fromFile("/abs/mask.png");
+    p.textures.length = fur::TextureSlot::fromGenerator({"strands", 3, 64, {}, {}});
+    const fur::Preset moved =
+        fur::rebasePresetFiles(p, "/home/u/presets/x.json", "/home/u/other/deep/y.json");
+    EXPECT_EQ(moved.textures.diffuse.file, "../../presets/tex/fur.png");
+    EXPECT_EQ(fur::resolvePresetRelativePath(moved.textures.diffuse.file, "/home/u/other/deep/y.json"),
+              "/home/u/presets/tex/fur.png");
+    EXPECT_EQ(moved.textures.alpha, p.textures.alpha);
+    EXPECT_EQ(moved.textures.length, p.textures.length);
+    // Same folder: nothing changes.
+    EXPECT_EQ(fur::rebasePresetFiles(p, "/home/u/presets/x.json", "/home/u/presets/z.json"), p);
+}

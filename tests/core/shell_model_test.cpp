@@ -89,8 +89,7 @@ TEST(Camera, FramingKeepsTheBoundsInViewAtAnyScale)
         const fur::Camera cam = orbit.toCamera(b);
         const glm::dmat4 vp = cam.projection(16.0 / 9.0) * cam.view();
         for (int corner = 0; corner < 8; ++corner) {
-            const glm::dvec3 p((corner & 1) ? b.max.x : b.min.x, (corner & 2) ? b.max.y : b.min.y,
-                               (corner & 4) ? b.max.z : b.min.z);
+            const glm::dvec3 p = b.corner(corner);
             const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
             const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
             EXPECT_LT(std::abs(ndc.x), 1.0);

@@ -2,6 +2,7 @@
 // Axis-aligned bounds in double: framing, near/far planes and culling are
 // computed from these, so meshes of 0.01 or 10,000 units behave alike.
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <limits>
 
@@ -20,6 +21,11 @@ struct Bounds {
     double radius() const;
     // Grown by d on every side (fur length around a mesh).
     Bounds grown(double d) const;
+    // Corner i of the box (bit 0: x, bit 1: y, bit 2: z; set = max).
+    glm::dvec3 corner(int i) const;
+    // The bounds of the eight corners moved by `m` (e.g. the model's turn),
+    // so what encloses the mesh still encloses it after the transform.
+    Bounds transformed(const glm::dmat4& m) const;
 };
 
 } // namespace fur

@@ -31,4 +31,9 @@ std::string resolvePresetRelativePath(const std::string& file, const std::string
 // The inverse, for saving: `absoluteFile` relative to the preset's folder.
 std::string makePresetRelativePath(const std::string& absoluteFile, const std::string& presetPath);
 
+// The preset with its file slots rewritten so that, saved at `toPresetPath`,
+// they name the same files they named at `fromPresetPath` (Save As into
+// another folder). Absolute paths stay absolute; generator slots are untouched.
+Preset rebasePresetFiles(Preset preset, const std::string& fromPresetPath, const std::string& toPresetPath);
+
 } // namespace fur

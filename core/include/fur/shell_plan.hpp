@@ -47,9 +47,6 @@ struct ShellPlan {
 // sway, bend), in model space.
 Bounds furBounds(const Preset& preset, const Bounds& meshBounds, double maxLengthFactor);
 
-// The axis-aligned bounds of `bounds` transformed by `m`.
-Bounds transformBounds(const Bounds& bounds, const glm::dmat4& m);
-
 // True when every corner of `worldBounds` lies outside one and the same
 // clip plane of `viewProjection` (conservative: false whenever unsure).
 bool outsideFrustum(const Bounds& worldBounds, const glm::dmat4& viewProjection);

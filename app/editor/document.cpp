@@ -1,0 +1,64 @@
+#include "document.hpp"
+
+#include "preset_edit_command.hpp"
+
+#include <QFileInfo>
+
+namespace furstudio {
+
+Document::Document(QObject* parent) : QObject(parent)
+{
+    connect(&m_undo, &QUndoStack::cleanChanged, this, [this] { emit modifiedChanged(isModified()); });
+}
+
+QString Document::displayName() const
+{
+    if (!m_path.isEmpty())
+        return QFileInfo(m_path).fileName();
+    return tr("Untitled (%1)").arg(QString::fromStdString(m_preset.name));
+}
+
+void Document::edit(const fur::Preset& next, const QString& description, const QString& key, bool continuing)
+{
+    if (next == m_preset && !continuing)
+        return;
+    m_undo.push(new PresetEditCommand(*this, m_preset, next, description, key, continuing));
+}
+
+void Document::reset(const fur::Preset& preset, const QString& path, bool recovered)
+{
+    m_undo.clear();
+    m_preset = preset;
+    const bool pathDiffers = path != m_path;
+    m_path = path;
+    setRecovered(recovered);
+    if (pathDiffers)
+        emit pathChanged();
+    emit presetChanged();
+}
+
+void Document::markSaved(const QString& path)
+{
+    const bool pathDiffers = path != m_path;
+    m_path = path;
+    m_undo.setClean();
+    setRecovered(false);
+    if (pathDiffers)
+        emit pathChanged();
+}
+
+void Document::setFromHistory(const fur::Preset& preset)
+{
+    m_preset = preset;
+    emit presetChanged();
+}
+
+void Document::setRecovered(bool recovered)
+{
+    const bool before = isModified();
+    m_recovered = recovered;
+    if (before != isModified())
+        emit modifiedChanged(isModified());
+}
+
+} // namespace furstudio

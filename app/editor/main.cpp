@@ -1,0 +1,111 @@
+// furstudio: the fur material editor.
+//   furstudio [PRESET] [--mesh MESH]
+// PRESET is a built-in preset's name or a preset file, MESH a built-in shape
+// or a .gltf/.glb file. --screenshot and --measure-frames run without user
+// input (docs/editor.md): they make the README's screenshot and the
+// measured frame times.
+#include "main_window.hpp"
+#include "preset_library.hpp"
+#include "prompter.hpp"
+#include "viewport.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+namespace {
+
+// Renders `frames` animated frames with the viewport at `size`, then prints
+// the median, fastest and slowest frame time.
+void measureFrames(furstudio::MainWindow& window, int frames, QSize size)
+{
+    furstudio::Viewport* viewport = window.viewport();
+    viewport->setFixedSize(size);
+    std::vector<double> times;
+    QObject::connect(
+        viewport, &furstudio::Viewport::frameRendered, &window, [&window, viewport, &times, frames] {
+            times.push_back(viewport->lastFrameMilliseconds());
+            if (int(times.size()) == frames + 5) { // the first frames warm caches and compile shaders
+                std::vector<double> t(times.begin() + 5, times.end());
+                std::sort(t.begin(), t.end());
+                const auto& s = viewport->lastStats();
+                std::printf("viewport %dx%d, %s, shells %d/%d, %zu triangles\n", viewport->width(),
+                            viewport->height(), qPrintable(viewport->rendererDescription()), s.shellsDrawn,
+                            s.shellsAuthored, s.triangles);
+                std::printf("frame time over %d frames: median %.1f ms, min %.1f ms, max %.1f ms\n", frames,
+                            t[t.size() / 2], t.front(), t.back());
+                window.document().undoStack()->setClean();
+                QApplication::quit();
+            }
+        });
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    furstudio::setDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("FurStudio");
+    QApplication::setApplicationName("Fur Studio");
+    QApplication::setApplicationVersion("0.1.0");
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription("Fur Studio: shell fur and moss material editor");
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument("preset", "A built-in preset (e.g. leopard) or a preset file.", "[preset]");
+    const QCommandLineOption meshOption(
+        "mesh", "A built-in shape (box, sphere, torus, plane) or a .gltf/.glb file.", "mesh");
+    const QCommandLineOption screenshotOption("screenshot", "Save a picture of the whole window and quit.",
+                                              "png");
+    const QCommandLineOption measureOption("measure-frames", "Time N frames of the viewport and quit.", "N");
+    const QCommandLineOption sizeOption(
+        "viewport-size", "Viewport size for --measure-frames (default 1280x720).", "WxH", "1280x720");
+    const QCommandLineOption pausedOption("paused", "Start with the animation off.");
+    parser.addOptions({meshOption, screenshotOption, measureOption, sizeOption, pausedOption});
+    parser.process(app);
+
+    furstudio::DialogPrompter prompter;
+    furstudio::MainWindow window(prompter, {});
+    const bool unattended = parser.isSet(screenshotOption) || parser.isSet(measureOption);
+    if (!parser.positionalArguments().isEmpty() && !window.openPreset(parser.positionalArguments().front()))
+        return 1;
+    if (parser.isSet(meshOption) && !window.importMesh(parser.value(meshOption)))
+        return 1;
+    if (parser.isSet(pausedOption))
+        window.action("animate")->setChecked(false);
+    window.show();
+    if (!unattended)
+        QTimer::singleShot(0, &window, &furstudio::MainWindow::offerRecovery);
+
+    if (parser.isSet(screenshotOption)) {
+        const QString path = parser.value(screenshotOption);
+        // Wait for the thumbnails and a few frames of the animation.
+        auto* poll = new QTimer(&window);
+        QObject::connect(poll, &QTimer::timeout, &window, [&window, path, poll] {
+            if (window.viewport()->framesRendered() < 10 || !window.library()->thumbnailsDone())
+                return;
+            poll->stop();
+            const bool ok = window.grab().save(path);
+            std::printf("%s %s\n", ok ? "wrote" : "could not write", qPrintable(path));
+            QApplication::exit(ok ? 0 : 1);
+        });
+        poll->start(100);
+    }
+    if (parser.isSet(measureOption)) {
+        const QStringList wh = parser.value(sizeOption).split('x');
+        const QSize size(wh.value(0).toInt(), wh.value(1).toInt());
+        const int frames = parser.value(measureOption).toInt();
+        if (frames <= 0 || size.isEmpty()) {
+            std::fprintf(stderr, "furstudio: --measure-frames needs N > 0 and --viewport-size WxH\n");
+            return 2;
+        }
+        measureFrames(window, frames, size);
+    }
+    return app.exec();
+}

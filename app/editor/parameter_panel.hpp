@@ -1,0 +1,81 @@
+#pragma once
+// The parameter dock: a control for every preset value, grouped (Shells,
+// Colour, Textures, Wind, Length, Quality), ranges from fur::limits. Each
+// control reports a whole new preset; the window validates and applies it.
+#include <fur/material_textures.hpp>
+#include <fur/preset.hpp>
+
+#include <QScrollArea>
+#include <QString>
+#include <functional>
+#include <map>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QFormLayout;
+class QLineEdit;
+class QVBoxLayout;
+
+namespace furstudio {
+
+struct NumberSpec;
+class NumberControl;
+class Prompter;
+class RampEditor;
+class TextureSlotEditor;
+
+class ParameterPanel : public QScrollArea {
+    Q_OBJECT
+public:
+    explicit ParameterPanel(Prompter& prompter, QWidget* parent = nullptr);
+
+    // Shows `preset` in every control without reporting edits.
+    void showPreset(const fur::Preset& preset, const QString& presetPath);
+    // The images the renderer got, for the texture thumbnails (only when they changed).
+    void showTextures(const fur::MaterialTextures& textures);
+    void setAnimating(bool on);
+
+    // Controls by key, e.g. "shells.layers", "textures.mipmaps" (tests drive them).
+    NumberControl* number(const QString& key) const;
+    QCheckBox* checkBox(const QString& key) const;
+    QComboBox* comboBox(const QString& key) const;
+    TextureSlotEditor* slotEditor(const QString& key) const;
+    RampEditor* rampEditor() const { return m_ramp; }
+    QCheckBox* animateBox() const { return m_animate; }
+    QStringList numberKeys() const;
+
+signals:
+    void presetEdited(const fur::Preset& preset, const QString& description, const QString& key,
+                      bool continuing);
+    void animationToggled(bool on);
+
+private:
+    using Getter = std::function<double(const fur::Preset&)>;
+    using Setter = std::function<void(fur::Preset&, double)>;
+    QFormLayout* addGroup(const QString& title);
+    void addNumber(QFormLayout* form, const QString& key, const QString& label, const NumberSpec& spec,
+                   Getter get, Setter set);
+    void addCheck(QFormLayout* form, const QString& key, const QString& label,
+                  std::function<bool(const fur::Preset&)> get, std::function<void(fur::Preset&, bool)> set);
+    void addSlot(QFormLayout* form, const QString& key, const QString& label, fur::TextureUse use,
+                 fur::TextureSlot fur::TextureSettings::*member);
+    void emitEdit(const fur::Preset& next, const QString& label, const QString& key, bool continuing);
+
+    Prompter& m_prompter;
+    QVBoxLayout* m_layout;
+    fur::Preset m_preset;
+    QString m_presetPath;
+    std::map<QString, QImage> m_thumbnails;
+    std::vector<std::function<void(const fur::Preset&)>> m_refreshers;
+    std::map<QString, NumberControl*> m_numbers;
+    std::map<QString, QCheckBox*> m_checks;
+    std::map<QString, QComboBox*> m_combos;
+    std::map<QString, TextureSlotEditor*> m_slots;
+    std::map<QString, fur::TextureSlot fur::TextureSettings::*> m_slotMembers;
+    RampEditor* m_ramp = nullptr;
+    QCheckBox* m_animate = nullptr;
+    QLineEdit* m_name = nullptr;
+};
+
+} // namespace furstudio

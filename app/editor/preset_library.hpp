@@ -1,0 +1,52 @@
+#pragma once
+// The preset library dock: the built-in presets and the user's presets from
+// a folder, each with a thumbnail rendered by the viewport's renderer.
+// Double-click (or Enter) asks the window to open one.
+#include <fur/preset.hpp>
+
+#include <QFileSystemWatcher>
+#include <QTimer>
+#include <QWidget>
+#include <functional>
+
+class QLabel;
+class QListWidget;
+class QListWidgetItem;
+
+namespace furstudio {
+
+class PresetLibrary : public QWidget {
+    Q_OBJECT
+public:
+    // Renders a thumbnail of a preset (whose relative files resolve against
+    // `presetPath`); an empty image means "not now".
+    using ThumbnailRenderer = std::function<QImage(const fur::Preset& preset, const QString& presetPath)>;
+
+    explicit PresetLibrary(QWidget* parent = nullptr);
+
+    void setThumbnailRenderer(ThumbnailRenderer renderer);
+    void setUserFolder(const QString& folder);
+    const QString& userFolder() const { return m_folder; }
+    QListWidget* list() const { return m_list; }
+    void refresh();
+    // True once every listed preset has its thumbnail.
+    bool thumbnailsDone() const { return m_pending.isEmpty(); }
+
+signals:
+    void builtinRequested(const QString& id);
+    void fileRequested(const QString& path);
+    void chooseFolderRequested();
+
+private:
+    void renderNextThumbnail();
+
+    QListWidget* m_list;
+    QLabel* m_folderLabel;
+    QString m_folder;
+    QFileSystemWatcher m_watcher;
+    ThumbnailRenderer m_render;
+    QList<QListWidgetItem*> m_pending;
+    QTimer m_thumbnailTimer;
+};
+
+} // namespace furstudio

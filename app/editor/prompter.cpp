@@ -1,0 +1,56 @@
+#include "prompter.hpp"
+
+#include <QColorDialog>
+#include <QFileDialog>
+#include <QMessageBox>
+
+namespace furstudio {
+
+void DialogPrompter::showError(QWidget* parent, const QString& title, const QString& message)
+{
+    QMessageBox::critical(parent, title, message);
+}
+
+SaveChoice DialogPrompter::askToSave(QWidget* parent, const QString& documentName)
+{
+    const auto answer = QMessageBox::warning(
+        parent, QObject::tr("Unsaved changes"),
+        QObject::tr("%1 has unsaved changes. Save them first?").arg(documentName),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return SaveChoice::Save;
+    return answer == QMessageBox::Discard ? SaveChoice::Discard : SaveChoice::Cancel;
+}
+
+bool DialogPrompter::askToRestore(QWidget* parent, const QString& description)
+{
+    return QMessageBox::question(parent, QObject::tr("Recover unsaved work"), description,
+                                 QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+}
+
+QString DialogPrompter::openFile(QWidget* parent, const QString& caption, const QString& filter)
+{
+    return QFileDialog::getOpenFileName(parent, caption, QString(), filter);
+}
+
+QString DialogPrompter::saveFile(QWidget* parent, const QString& caption, const QString& suggestion,
+                                 const QString& filter)
+{
+    return QFileDialog::getSaveFileName(parent, caption, suggestion, filter);
+}
+
+QString DialogPrompter::chooseFolder(QWidget* parent, const QString& caption, const QString& start)
+{
+    return QFileDialog::getExistingDirectory(parent, caption, start);
+}
+
+std::optional<QColor> DialogPrompter::chooseColour(QWidget* parent, const QColor& initial)
+{
+    const QColor c =
+        QColorDialog::getColor(initial, parent, QObject::tr("Stop colour"), QColorDialog::ShowAlphaChannel);
+    if (!c.isValid())
+        return std::nullopt;
+    return c;
+}
+
+} // namespace furstudio

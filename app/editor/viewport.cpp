@@ -1,0 +1,339 @@
+#include "viewport.hpp"
+
+#include "qimage_conversion.hpp"
+
+#include <fur/error.hpp>
+#include <fur/offscreen.hpp>
+#include <fur/shapes.hpp>
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace furstudio {
+
+void setDefaultSurfaceFormat()
+{
+    QSurfaceFormat format;
+    format.setRenderableType(QSurfaceFormat::OpenGL);
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setStencilBufferSize(8);
+    QSurfaceFormat::setDefaultFormat(format);
+}
+
+Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent)
+{
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(320, 240);
+    m_mesh = fur::makeRoundedBox();
+    m_meshBounds = m_mesh.bounds();
+    // Frames are paced by this timer only while something animates; each
+    // tick asks the renderer whether the frame would differ before drawing.
+    m_tickTimer.setInterval(15);
+    connect(&m_tickTimer, &QTimer::timeout, this, &Viewport::tick);
+    m_clock.start();
+    m_tickTimer.start();
+}
+
+Viewport::~Viewport()
+{
+    // QOpenGLWidget's own destructor destroys the context later, when this
+    // object is no longer a Viewport: nothing may call back into it then.
+    if (QOpenGLContext* c = context())
+        disconnect(c, nullptr, this, nullptr);
+    releaseGl();
+}
+
+void Viewport::releaseGl()
+{
+    if (!m_renderer && !m_thumbnailRenderer)
+        return;
+    // The renderer deletes its GL objects, so its context must be current.
+    makeCurrent();
+    m_thumbnailRenderer.reset();
+    m_renderer.reset();
+    doneCurrent();
+    m_presetDirty = m_texturesDirty = m_meshDirty = true;
+}
+
+void Viewport::setPreset(const fur::Preset& preset)
+{
+    m_preset = preset;
+    m_presetDirty = true;
+    update();
+}
+
+void Viewport::setTextures(const fur::MaterialTextures& textures)
+{
+    m_textures = textures;
+    m_texturesDirty = true;
+    update();
+}
+
+void Viewport::setMesh(const fur::Mesh& mesh, bool demoBox)
+{
+    m_mesh = mesh;
+    m_meshBounds = mesh.bounds();
+    m_meshIsDemoBox = demoBox;
+    m_meshDirty = true;
+    if (demoBox)
+        resetCamera();
+    else
+        frameMesh();
+    update();
+}
+
+void Viewport::setAnimating(bool on)
+{
+    if (on == m_animating)
+        return;
+    m_timeBase = timeSeconds();
+    m_animating = on;
+    m_clock.restart();
+    if (on)
+        m_tickTimer.start();
+    else
+        m_tickTimer.stop();
+    update();
+}
+
+void Viewport::setTurntable(bool on)
+{
+    m_turntable = on;
+    update();
+}
+
+void Viewport::setBackground(const QColor& colour)
+{
+    m_background = colour;
+    update();
+}
+
+double Viewport::timeSeconds() const
+{
+    return m_animating ? m_timeBase + double(m_clock.nsecsElapsed()) * 1e-9 : m_timeBase;
+}
+
+void Viewport::setTimeSeconds(double seconds)
+{
+    m_timeBase = seconds;
+    m_clock.restart();
+    update();
+}
+
+void Viewport::frameMesh()
+{
+    m_mode = CameraMode::Orbit;
+    m_frameOnNextPaint = true;
+    update();
+}
+
+void Viewport::resetCamera()
+{
+    m_mode = CameraMode::Demo;
+    m_frameOnNextPaint = false;
+    update();
+}
+
+void Viewport::useOrbitCamera()
+{
+    if (m_mode == CameraMode::Orbit)
+        return;
+    // Continue from exactly where the demo camera looks.
+    const fur::Camera demo = fur::demoCamera();
+    const glm::dvec3 d = demo.eye - demo.target;
+    const double distance = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    m_orbit.target = demo.target;
+    m_orbit.distance = distance;
+    m_orbit.yaw = std::atan2(d.y, d.x);
+    m_orbit.pitch = std::asin(d.z / distance);
+    m_orbit.fovYDegrees = demo.fovYDegrees;
+    m_mode = CameraMode::Orbit;
+}
+
+fur::Bounds Viewport::worldFurBounds(const glm::dmat4& model) const
+{
+    const fur::Bounds local = m_renderer && !m_meshDirty ? m_renderer->furBounds() : m_meshBounds;
+    return local.transformed(model);
+}
+
+glm::dmat4 Viewport::modelMatrix() const
+{
+    if (!m_turntable)
+        return glm::dmat4(1.0);
+    const glm::dvec3 c = m_meshBounds.centre();
+    return glm::translate(glm::dmat4(1.0), c) * fur::turntable(timeSeconds() * fur::kDemoTurnRate) *
+           glm::translate(glm::dmat4(1.0), -c);
+}
+
+fur::FrameParams Viewport::frameParams() const
+{
+    fur::FrameParams params;
+    params.timeSeconds = timeSeconds();
+    params.model = modelMatrix();
+    params.background = {m_background.redF(), m_background.greenF(), m_background.blueF(), 1.0};
+    if (m_mode == CameraMode::Demo) {
+        params.camera = fur::demoCamera();
+        // The demo's near 20 / far 1000 suit its box; other meshes get planes
+        // from their own bounds (DESIGN.md §8).
+        if (!m_meshIsDemoBox)
+            fur::fitClipPlanes(params.camera, worldFurBounds(params.model));
+    } else {
+        params.camera = m_orbit.toCamera(worldFurBounds(params.model));
+    }
+    return params;
+}
+
+fur::RenderTarget Viewport::renderTarget() const
+{
+    const qreal ratio = devicePixelRatioF();
+    return {defaultFramebufferObject(), 0, 0, int(std::lround(width() * ratio)),
+            int(std::lround(height() * ratio))};
+}
+
+void Viewport::initializeGL()
+{
+    // Qt destroys the context when the widget moves to another window; the
+    // renderer's GL objects go with it and are made again.
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::releaseGl, Qt::UniqueConnection);
+    try {
+        m_renderer.emplace();
+        m_description = QString::fromStdString(fur::Renderer::contextDescription());
+        m_maxTextureSize = fur::Renderer::maxTextureSize();
+    } catch (const std::exception& e) {
+        m_renderer.reset();
+        reportError(tr("OpenGL: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+void Viewport::paintGL()
+{
+    if (!m_renderer)
+        return;
+    try {
+        QElapsedTimer timer;
+        timer.start();
+        if (m_meshDirty) {
+            m_renderer->setMesh(m_mesh);
+            m_meshDirty = false;
+        }
+        if (m_presetDirty) {
+            m_renderer->setPreset(m_preset);
+            m_presetDirty = false;
+        }
+        if (m_texturesDirty) {
+            m_renderer->setTextures(m_textures);
+            m_texturesDirty = false;
+        }
+        const fur::RenderTarget target = renderTarget();
+        if (m_frameOnNextPaint && target.height > 0) {
+            m_orbit.frame(worldFurBounds(modelMatrix()), double(target.width) / target.height);
+            m_frameOnNextPaint = false;
+        }
+        m_stats = m_renderer->render(frameParams(), target);
+        // Waiting for the GPU makes the frame time honest (and costs little:
+        // the compositor needs the finished image anyway).
+        fur::Renderer::finish();
+        m_frameMs = double(timer.nsecsElapsed()) * 1e-6;
+        ++m_frames;
+        emit frameRendered();
+    } catch (const std::exception& e) {
+        reportError(QString::fromUtf8(e.what()));
+    }
+}
+
+void Viewport::tick()
+{
+    if (!isVisible())
+        return;
+    if (!m_renderer || m_presetDirty || m_texturesDirty || m_meshDirty || m_frameOnNextPaint ||
+        m_renderer->frameWouldChange(frameParams(), renderTarget()))
+        update();
+}
+
+void Viewport::reportError(const QString& message)
+{
+    // Queued: the receiver may open a dialog, which must not happen inside paintGL.
+    QMetaObject::invokeMethod(
+        this, [this, message] { emit renderError(message); }, Qt::QueuedConnection);
+}
+
+QImage Viewport::renderThumbnail(const fur::Preset& preset, const fur::MaterialTextures& textures, int size)
+{
+    if (!m_renderer || size <= 0)
+        return {};
+    makeCurrent();
+    QImage image;
+    try {
+        if (!m_thumbnailRenderer) {
+            m_thumbnailRenderer.emplace();
+            m_thumbnailRenderer->setMesh(fur::makeRoundedBox());
+        }
+        m_thumbnailRenderer->setPreset(preset);
+        m_thumbnailRenderer->setTextures(textures);
+        fur::OffscreenFramebuffer framebuffer(size, size, 4);
+        fur::FrameParams params;
+        params.model = fur::turntable(0.6);
+        params.background = {m_background.redF(), m_background.greenF(), m_background.blueF(), 1.0};
+        fur::OrbitCamera orbit;
+        orbit.yaw = 0.0;
+        orbit.pitch = 0.7;
+        const fur::Bounds bounds = m_thumbnailRenderer->furBounds().transformed(params.model);
+        orbit.frame(bounds, 1.0);
+        params.camera = orbit.toCamera(bounds);
+        m_thumbnailRenderer->render(params, {framebuffer.framebuffer(), 0, 0, size, size});
+        image = toQImage(framebuffer.read());
+    } catch (const std::exception& e) {
+        reportError(QString::fromUtf8(e.what()));
+    }
+    doneCurrent();
+    return image;
+}
+
+void Viewport::mousePressEvent(QMouseEvent* event)
+{
+    m_dragButton = event->button();
+    if (m_dragButton == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))
+        m_dragButton = Qt::MiddleButton;
+    m_lastMouse = event->position().toPoint();
+    event->accept();
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* event)
+{
+    const QPoint pos = event->position().toPoint();
+    const QPoint delta = pos - m_lastMouse;
+    m_lastMouse = pos;
+    if (m_dragButton == Qt::NoButton || delta.isNull())
+        return;
+    useOrbitCamera();
+    const double h = std::max(height(), 1);
+    if (m_dragButton == Qt::LeftButton)
+        m_orbit.orbit(-delta.x() * 0.01, delta.y() * 0.01);
+    else if (m_dragButton == Qt::MiddleButton)
+        m_orbit.pan(-delta.x() / h, delta.y() / h);
+    m_frameOnNextPaint = false;
+    update();
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* event)
+{
+    m_dragButton = Qt::NoButton;
+    event->accept();
+}
+
+void Viewport::wheelEvent(QWheelEvent* event)
+{
+    useOrbitCamera();
+    m_orbit.zoom(std::pow(0.85, event->angleDelta().y() / 120.0));
+    m_frameOnNextPaint = false;
+    update();
+    event->accept();
+}
+
+} // namespace furstudio

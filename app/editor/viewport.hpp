@@ -1,0 +1,128 @@
+#pragma once
+// The live viewport: a QOpenGLWidget that hands its framebuffer to
+// fur::Renderer (the one render path) and owns nothing GL beyond that.
+// It redraws only when something changed or the scene animates.
+#include <fur/camera.hpp>
+#include <fur/material_textures.hpp>
+#include <fur/mesh.hpp>
+#include <fur/preset.hpp>
+#include <fur/render_types.hpp>
+#include <fur/renderer.hpp>
+
+#include <QColor>
+#include <QElapsedTimer>
+#include <QOpenGLWidget>
+#include <QPoint>
+#include <QTimer>
+#include <optional>
+#include <vector>
+
+namespace furstudio {
+
+// OpenGL 3.3 core with depth: call before QApplication exists.
+void setDefaultSurfaceFormat();
+
+class Viewport : public QOpenGLWidget {
+    Q_OBJECT
+public:
+    enum class CameraMode {
+        Demo,  // the original demo's camera (eye 190,0,270; 15 degrees)
+        Orbit, // mouse-driven orbit, pan and zoom
+    };
+
+    explicit Viewport(QWidget* parent = nullptr);
+    ~Viewport() override;
+
+    void setPreset(const fur::Preset& preset);
+    void setTextures(const fur::MaterialTextures& textures);
+    // `demoBox`: the built-in rounded box, seen by the demo camera with the
+    // demo's own clip planes; any other mesh is framed by the orbit camera.
+    void setMesh(const fur::Mesh& mesh, bool demoBox);
+
+    // Animation drives the wind and the turntable; paused, the clock stops.
+    void setAnimating(bool on);
+    bool animating() const { return m_animating; }
+    void setTurntable(bool on);
+    bool turntable() const { return m_turntable; }
+    void setBackground(const QColor& colour);
+    QColor background() const { return m_background; }
+    // The animation clock in seconds (tests pause it at a known time).
+    double timeSeconds() const;
+    void setTimeSeconds(double seconds);
+
+    void frameMesh();   // orbit camera around the fur's bounds
+    void resetCamera(); // back to the demo camera
+    CameraMode cameraMode() const { return m_mode; }
+    const fur::OrbitCamera& orbitCamera() const { return m_orbit; }
+
+    // The preset on the built-in box, square, framed; empty before the GL
+    // context exists or on failure.
+    QImage renderThumbnail(const fur::Preset& preset, const fur::MaterialTextures& textures, int size);
+
+    bool hasRenderer() const { return m_renderer.has_value(); }
+    const fur::FrameStats& lastStats() const { return m_stats; }
+    double lastFrameMilliseconds() const { return m_frameMs; }
+    long long framesRendered() const { return m_frames; }
+    QString rendererDescription() const { return m_description; }
+    int maxTextureSize() const { return m_maxTextureSize; }
+
+signals:
+    void frameRendered();
+    // GL context or shader failure, mesh rejected by the renderer.
+    void renderError(const QString& message);
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+
+private:
+    void releaseGl();
+    void tick();
+    void useOrbitCamera();
+    // The model's turn about the mesh's own centre (the demo's box sits at
+    // the origin, so it turns exactly as in the demo).
+    glm::dmat4 modelMatrix() const;
+    fur::FrameParams frameParams() const;
+    fur::RenderTarget renderTarget() const;
+    fur::Bounds worldFurBounds(const glm::dmat4& model) const;
+    void reportError(const QString& message);
+
+    std::optional<fur::Renderer> m_renderer;
+    std::optional<fur::Renderer> m_thumbnailRenderer;
+    QString m_description;
+    int m_maxTextureSize = 16384;
+
+    // What the renderer has to take on the next paint.
+    fur::Preset m_preset;
+    fur::MaterialTextures m_textures;
+    fur::Mesh m_mesh;
+    fur::Bounds m_meshBounds; // cached: computing it walks every vertex
+    bool m_meshIsDemoBox = true;
+    bool m_presetDirty = true;
+    bool m_texturesDirty = true;
+    bool m_meshDirty = true;
+    bool m_frameOnNextPaint = false;
+
+    CameraMode m_mode = CameraMode::Demo;
+    fur::OrbitCamera m_orbit;
+    QColor m_background{77, 77, 77};
+
+    bool m_animating = true;
+    bool m_turntable = true;
+    double m_timeBase = 0.0; // seconds shown when the clock last (re)started
+    QElapsedTimer m_clock;
+    QTimer m_tickTimer;
+
+    Qt::MouseButton m_dragButton = Qt::NoButton;
+    QPoint m_lastMouse;
+
+    fur::FrameStats m_stats;
+    double m_frameMs = 0.0;
+    long long m_frames = 0;
+};
+
+} // namespace furstudio

@@ -1,0 +1,13 @@
+# Editor tests: QtTest in a real window. Qt's offscreen platform has no
+# OpenGL here, so they run on the xcb platform under xvfb-run.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+
+file(GLOB FUR_EDITOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+add_executable(furstudio_editor_tests ${FUR_EDITOR_TEST_SOURCES})
+set_target_properties(furstudio_editor_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(furstudio_editor_tests PRIVATE furstudio_editor Qt6::Test fur_warnings)
+
+add_test(NAME editor_tests
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:furstudio_editor_tests>)
+set_tests_properties(editor_tests PROPERTIES LABELS editor ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 900)

@@ -1,0 +1,261 @@
+// Every kind of control in the parameter dock: moving it changes the preset
+// and the image, undo restores both exactly, redo reapplies.
+#include "editor_fixture.hpp"
+
+#include "number_control.hpp"
+#include "parameter_panel.hpp"
+#include "ramp_bar.hpp"
+#include "ramp_editor.hpp"
+#include "texture_slot_editor.hpp"
+#include "viewport.hpp"
+
+#include <fur/image_io.hpp>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTest>
+#include <functional>
+
+class ControlTest : public QObject {
+    Q_OBJECT
+    EditorFixture f;
+
+    furstudio::ParameterPanel& panel() { return *f.window().panel(); }
+
+    // Runs `change`, which must make exactly one undo step that alters the
+    // preset (checked by `changed`) and the image; then undo and redo.
+    void checkUndoableChange(const std::function<void()>& change,
+                             const std::function<bool(const fur::Preset&)>& changed)
+    {
+        QUndoStack& undo = *f.document().undoStack();
+        const fur::Preset before = f.document().preset();
+        const QImage beforeImage = f.frame();
+        const int steps = undo.count();
+        const bool wasModified = f.document().isModified();
+        change();
+        QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
+        QCOMPARE(undo.count(), steps + 1);
+        QVERIFY(changed(f.document().preset()));
+        QVERIFY(f.document().isModified());
+        const fur::Preset after = f.document().preset();
+        const QImage afterImage = f.frame();
+        QVERIFY2(afterImage != beforeImage, "the image must change");
+        undo.undo();
+        QVERIFY(f.document().preset() == before);
+        QCOMPARE(f.frame(), beforeImage);
+        QCOMPARE(f.document().isModified(), wasModified);
+        undo.redo();
+        QVERIFY(f.document().preset() == after);
+        QCOMPARE(f.frame(), afterImage);
+    }
+
+private slots:
+    void init()
+    {
+        QVERIFY(f.open());
+        f.freeze();
+    }
+    void cleanup() { f.close(); }
+
+    void sliderDragIsOneUndoStep()
+    {
+        QSlider* slider = panel().number("shells.layers")->slider();
+        checkUndoableChange(
+            [&] {
+                slider->setSliderDown(true);
+                for (int position = 300; position <= 600; position += 50)
+                    slider->setValue(position);
+                slider->setSliderDown(false);
+            },
+            [](const fur::Preset& p) { return p.shells.layers == 77; });
+        QCOMPARE(panel().number("shells.layers")->spinBox()->value(), 77.0);
+    }
+
+    void spinBoxEdit()
+    {
+        checkUndoableChange([&] { panel().number("shells.thickness")->spinBox()->setValue(0.4); },
+                            [](const fur::Preset& p) { return p.shells.thickness == 0.4; });
+    }
+
+    void windStrengthAndDirection()
+    {
+        checkUndoableChange([&] { panel().number("wind.strength")->spinBox()->setValue(4.0); },
+                            [](const fur::Preset& p) { return p.wind.strength == 4.0; });
+        checkUndoableChange([&] { panel().number("wind.azimuth")->spinBox()->setValue(90.0); },
+                            [](const fur::Preset& p) {
+                                return std::abs(p.wind.direction.x) < 1e-12 &&
+                                       std::abs(p.wind.direction.y - 1.0) < 1e-12 &&
+                                       p.wind.direction.z == 0.0;
+                            });
+    }
+
+    void checkBoxToggle()
+    {
+        checkUndoableChange([&] { panel().checkBox("textures.mipmaps")->click(); },
+                            [](const fur::Preset& p) { return p.textures.mipmaps; });
+    }
+
+    void comboBoxChoice()
+    {
+        QComboBox* box = panel().rampEditor()->interpolationBox();
+        checkUndoableChange(
+            [&] { box->setCurrentIndex(box->findText("Constant")); },
+            [](const fur::Preset& p) { return p.ramp.interpolation == fur::RampInterpolation::Constant; });
+    }
+
+    void rampStopValueAboveOne()
+    {
+        furstudio::RampEditor* ramp = panel().rampEditor();
+        ramp->bar()->selectStop(0);
+        checkUndoableChange([&] { ramp->channelBox(0)->setValue(2.5); },
+                            [](const fur::Preset& p) { return p.ramp.stops[0].rgba.r == 2.5; });
+    }
+
+    void rampBarAddsDragsAndDeletesStops()
+    {
+        furstudio::RampBar* bar = panel().rampEditor()->bar();
+        const int y = bar->height() / 2;
+        const int stops = int(f.document().preset().ramp.stops.size());
+        checkUndoableChange(
+            [&] { QTest::mouseClick(bar, Qt::LeftButton, Qt::NoModifier, QPoint(bar->xAt(0.5), y)); },
+            [&](const fur::Preset& p) { return int(p.ramp.stops.size()) == stops + 1; });
+        // Drag the new stop's handle: one step however many moves.
+        const int newStop = stops;
+        bar->selectStop(newStop);
+        const int handleY = bar->height() - 4;
+        checkUndoableChange(
+            [&] {
+                QTest::mousePress(bar, Qt::LeftButton, Qt::NoModifier, QPoint(bar->xAt(0.5), handleY));
+                for (double t = 0.5; t >= 0.2; t -= 0.05)
+                    QTest::mouseMove(bar, QPoint(bar->xAt(t), handleY));
+                QTest::mouseRelease(bar, Qt::LeftButton, Qt::NoModifier, QPoint(bar->xAt(0.2), handleY));
+            },
+            [&](const fur::Preset& p) {
+                return std::abs(p.ramp.stops[std::size_t(newStop)].position - 0.2) < 0.01;
+            });
+        // A colour from the dialog (scripted), alpha included.
+        f.prompter().colours.enqueue(QColor(255, 0, 0, 128));
+        checkUndoableChange(
+            [&] { QTest::mouseDClick(bar, Qt::LeftButton, Qt::NoModifier, QPoint(bar->xAt(0.2), handleY)); },
+            [&](const fur::Preset& p) {
+                const glm::dvec4 c = p.ramp.stops[std::size_t(newStop)].rgba;
+                return c.r == 1.0 && c.g == 0.0 && std::abs(c.a - 128.0 / 255.0) < 1e-6;
+            });
+        checkUndoableChange(
+            [&] {
+                bar->setFocus();
+                QTest::keyClick(bar, Qt::Key_Delete);
+            },
+            [&](const fur::Preset& p) { return int(p.ramp.stops.size()) == stops; });
+    }
+
+    void textureGeneratorSeedAndKind()
+    {
+        furstudio::TextureSlotEditor* diffuse = panel().slotEditor("textures.diffuse");
+        checkUndoableChange([&] { diffuse->seedBox()->setValue(7); },
+                            [](const fur::Preset& p) { return p.textures.diffuse.generator.seed == 7; });
+        // Generator -> none: white fur.
+        QComboBox* kind = diffuse->kindBox();
+        checkUndoableChange(
+            [&] {
+                kind->setCurrentIndex(kind->findText("None"));
+                emit kind->activated(kind->currentIndex());
+            },
+            [](const fur::Preset& p) { return p.textures.diffuse.kind == fur::TextureSlot::Kind::None; });
+    }
+
+    void textureFilePickedAndReloadedWhenItChanges()
+    {
+        // A red 8x8 diffuse map, picked through the slot's file dialog.
+        const QString file = f.path("diffuse.png");
+        fur::Image red(8, 8, 4);
+        for (std::size_t i = 0; i < red.pixels.size(); i += 4)
+            red.pixels[i] = red.pixels[i + 3] = 1.0f;
+        fur::writePng(red, file.toStdString());
+        furstudio::TextureSlotEditor* diffuse = panel().slotEditor("textures.diffuse");
+        f.prompter().files.enqueue(file);
+        checkUndoableChange(
+            [&] {
+                QComboBox* kind = diffuse->kindBox();
+                kind->setCurrentIndex(kind->findText("File"));
+                emit kind->activated(kind->currentIndex());
+            },
+            [&](const fur::Preset& p) {
+                return p.textures.diffuse.kind == fur::TextureSlot::Kind::File &&
+                       QString::fromStdString(p.textures.diffuse.file) == file;
+            });
+        const QColor redFur = meanFurColour(f.frame(), f.window().viewport()->background());
+        QVERIFY2(redFur.red() > 2 * redFur.blue(), qPrintable(redFur.name()));
+
+        // Rewritten on disk (blue): the viewport follows without an edit.
+        const int steps = f.document().undoStack()->count();
+        QTest::qWait(50);
+        fur::Image blue(8, 8, 4);
+        for (std::size_t i = 0; i < blue.pixels.size(); i += 4)
+            blue.pixels[i + 2] = blue.pixels[i + 3] = 1.0f;
+        fur::writePng(blue, file.toStdString());
+        QTRY_VERIFY_WITH_TIMEOUT(meanFurColour(f.frame(), f.window().viewport()->background()).blue() >
+                                     2 * meanFurColour(f.frame(), f.window().viewport()->background()).red(),
+                                 10000);
+        QCOMPARE(f.document().undoStack()->count(), steps);
+    }
+
+    void badImageIsReportedAndChangesNothing()
+    {
+        const QString file = f.path("broken.png");
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write("\x89PNG\r\n\x1a\n not really a png");
+        out.close();
+        const fur::Preset before = f.document().preset();
+        const QImage image = f.frame();
+        panel().slotEditor("textures.alpha")->chooseFile(file);
+        QCOMPARE(f.prompter().errors.size(), 1);
+        QVERIFY2(f.prompter().errors.front().contains("broken.png"), qPrintable(f.prompter().errors.front()));
+        QVERIFY(f.document().preset() == before);
+        QCOMPARE(f.document().undoStack()->count(), 0);
+        QCOMPARE(f.frame(), image);
+        QCOMPARE(panel().slotEditor("textures.alpha")->kindBox()->currentText(), QString("Generator"));
+    }
+
+    void editBreakingAFileRuleIsRefused()
+    {
+        // A length texture source needs a length texture: refused like a bad file.
+        QComboBox* source = panel().comboBox("length.source");
+        const fur::Preset before = f.document().preset();
+        source->setCurrentIndex(source->findData(int(fur::LengthSource::Texture)));
+        emit source->activated(source->currentIndex());
+        QCOMPARE(f.prompter().errors.size(), 1);
+        QVERIFY2(f.prompter().errors.front().contains("/length/source"),
+                 qPrintable(f.prompter().errors.front()));
+        QVERIFY(f.document().preset() == before);
+        QCOMPARE(source->currentData().toInt(), int(fur::LengthSource::None));
+    }
+
+    void everyNumberControlReachesThePreset()
+    {
+        // Each slider/spin pair changes the preset (the value it shows is the preset's).
+        for (const QString& key : panel().numberKeys()) {
+            furstudio::NumberControl* control = panel().number(key);
+            QDoubleSpinBox* spin = control->spinBox();
+            const fur::Preset before = f.document().preset();
+            const double target = spin->value() == spin->maximum() ? spin->value() - spin->singleStep()
+                                                                   : spin->value() + spin->singleStep();
+            spin->setValue(target);
+            QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(key + ": " + f.prompter().errors.join('\n')));
+            QVERIFY2(!(f.document().preset() == before), qPrintable(key));
+            QCOMPARE(control->value(), spin->value());
+        }
+    }
+};
+
+int runControlTests(int argc, char** argv)
+{
+    ControlTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "control_test.moc"

@@ -1,0 +1,43 @@
+#pragma once
+// One editor window per test: a fresh temporary folder for recovery files
+// and user presets, scripted answers to every prompt, and helpers to look
+// at what the viewport drew.
+#include "scripted_prompter.hpp"
+
+#include "main_window.hpp"
+
+#include <QImage>
+#include <QTemporaryDir>
+#include <glm/vec3.hpp>
+#include <memory>
+
+class EditorFixture {
+public:
+    // Creates and shows the window with a new folder and a prompter that
+    // has answered nothing yet; false when no frame appeared in time.
+    bool open();
+    // Animation off at t = 0 and no turntable: every frame is then the same
+    // until something changes.
+    void freeze();
+    void close();
+
+    furstudio::MainWindow& window() { return *m_window; }
+    furstudio::Document& document() { return m_window->document(); }
+    ScriptedPrompter& prompter() { return m_prompter; }
+    QString path(const QString& name) const { return m_dir->filePath(name); }
+    // Renders a frame now and returns it.
+    QImage frame();
+
+private:
+    std::unique_ptr<QTemporaryDir> m_dir;
+    ScriptedPrompter m_prompter;
+    std::unique_ptr<furstudio::MainWindow> m_window;
+};
+
+// Fraction of pixels that differ from `background` by more than 8 levels.
+double coverage(const QImage& image, const QColor& background);
+// Mean colour of the pixels that are not background.
+QColor meanFurColour(const QImage& image, const QColor& background);
+// A two-triangle square facing +Z, `halfSize` around `centre`, with normals
+// and UVs, as a .gltf with an embedded buffer.
+void writeSquareGltf(const QString& path, const glm::dvec3& centre, double halfSize);

@@ -1,0 +1,253 @@
+// Files through the window's actions: save, open, export, recent files,
+// drops, the unsaved-changes prompt, bad files and crash recovery.
+#include "editor_fixture.hpp"
+
+#include "number_control.hpp"
+#include "parameter_panel.hpp"
+#include "preset_library.hpp"
+#include "viewport.hpp"
+
+#include <fur/builtin_presets.hpp>
+#include <fur/material_textures.hpp>
+#include <fur/preset_io.hpp>
+
+#include <QAction>
+#include <QDoubleSpinBox>
+#include <QDropEvent>
+#include <QFile>
+#include <QListWidget>
+#include <QMimeData>
+#include <QTest>
+#include <QUrl>
+
+class FileTest : public QObject {
+    Q_OBJECT
+    EditorFixture f;
+
+    void editLayers(int layers)
+    {
+        f.window().panel()->number("shells.layers")->spinBox()->setValue(layers);
+        QCOMPARE(f.document().preset().shells.layers, layers);
+    }
+
+private slots:
+    void init()
+    {
+        QVERIFY(f.open());
+        f.freeze();
+    }
+    void cleanup() { f.close(); }
+
+    void saveAsThenOpenRoundTrips()
+    {
+        editLayers(33);
+        QVERIFY(f.window().isWindowModified());
+        const QString file = f.path("mine/thick.json");
+        f.prompter().files.enqueue(file);
+        f.window().action("saveAs")->trigger();
+        QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
+        QVERIFY(QFile::exists(file));
+        QVERIFY(fur::loadPresetFile(file.toStdString()) == f.document().preset());
+        QCOMPARE(f.document().path(), file);
+        QVERIFY(!f.document().isModified());
+        QVERIFY(!f.window().isWindowModified());
+        QVERIFY(f.window().windowTitle().startsWith("thick.json"));
+        QCOMPARE(f.window().recentFiles().value(0), file);
+
+        // Edit, then open the saved file again, throwing the edit away.
+        const fur::Preset saved = f.document().preset();
+        editLayers(40);
+        QVERIFY(f.window().isWindowModified());
+        f.prompter().files.enqueue(file);
+        f.prompter().saveChoices.enqueue(furstudio::SaveChoice::Discard);
+        f.window().action("open")->trigger();
+        QCOMPARE(f.prompter().saveQuestions, 1);
+        QVERIFY(f.document().preset() == saved);
+        QVERIFY(!f.document().isModified());
+        QCOMPARE(f.document().undoStack()->count(), 0);
+
+        // Save (no dialog) writes the same path.
+        editLayers(41);
+        f.window().action("save")->trigger();
+        QCOMPARE(fur::loadPresetFile(file.toStdString()).shells.layers, 41);
+        QVERIFY(!f.document().isModified());
+    }
+
+    void saveAsElsewhereKeepsTextureFiles()
+    {
+        // A preset with a file texture next to it, saved into another folder:
+        // the texture is still found from there.
+        const QString texture = f.path("a/tex.png");
+        QDir().mkpath(f.path("a"));
+        fur::Image img(4, 4, 4);
+        std::fill(img.pixels.begin(), img.pixels.end(), 1.0f);
+        fur::writePng(img, texture.toStdString());
+        fur::Preset p = fur::defaultPreset();
+        p.textures.diffuse = fur::TextureSlot::fromFile("tex.png");
+        fur::savePresetFile(p, f.path("a/p.json").toStdString());
+        QVERIFY(f.window().openPreset(f.path("a/p.json")));
+        QVERIFY(f.window().saveAs(f.path("b/c/q.json")));
+        const fur::Preset moved = fur::loadPresetFile(f.path("b/c/q.json").toStdString());
+        QCOMPARE(QString::fromStdString(moved.textures.diffuse.file), QString("../../a/tex.png"));
+        QVERIFY(f.prompter().errors.isEmpty());
+        fur::loadMaterialTextures(moved.textures, f.path("b/c/q.json").toStdString()); // throws if lost
+    }
+
+    void exportWritesALoadableBundle()
+    {
+        const QString folder = f.path("bundle");
+        f.prompter().files.enqueue(folder);
+        f.window().action("export")->trigger();
+        QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
+        const QString json = folder + "/leopard.json";
+        QVERIFY(QFile::exists(json));
+        const fur::Preset exported = fur::loadPresetFile(json.toStdString());
+        QVERIFY(exported.textures.diffuse.kind == fur::TextureSlot::Kind::File);
+        const fur::MaterialTextures textures =
+            fur::loadMaterialTextures(exported.textures, json.toStdString());
+        QVERIFY(!textures.diffuse.empty() && !textures.alpha.empty());
+        // Opening the bundle shows the same fur as the built-in it came from.
+        const QImage builtin = f.frame();
+        QVERIFY(f.window().openPreset(json));
+        QCOMPARE(f.frame(), builtin);
+    }
+
+    void badPresetIsReportedAndChangesNothing()
+    {
+        editLayers(30);
+        const QImage image = f.frame();
+        const fur::Preset before = f.document().preset();
+        const QString bad = f.path("bad.json");
+        QFile out(bad);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(fur::presetToJson(fur::defaultPreset()).replace(0, 1, "[").c_str());
+        out.close();
+        f.prompter().files.enqueue(bad);
+        f.window().action("open")->trigger();
+        QCOMPARE(f.prompter().errors.size(), 1);
+        QVERIFY2(f.prompter().errors.front().contains("bad.json"), qPrintable(f.prompter().errors.front()));
+        QCOMPARE(f.prompter().saveQuestions, 0); // checked before asking anything
+        QVERIFY(f.document().preset() == before);
+        QVERIFY(f.document().isModified());
+        QCOMPARE(f.document().undoStack()->count(), 1);
+        QCOMPARE(f.frame(), image);
+
+        // Out of range: the message names the JSON path and the range.
+        fur::Preset wild = fur::defaultPreset();
+        std::string text = fur::presetToJson(wild);
+        const auto at = text.find("\"layers\": 20");
+        QVERIFY(at != std::string::npos);
+        text.replace(at, 12, "\"layers\": 9999");
+        QFile range(f.path("range.json"));
+        QVERIFY(range.open(QIODevice::WriteOnly));
+        range.write(text.c_str());
+        range.close();
+        QVERIFY(!f.window().openPreset(f.path("range.json")));
+        QVERIFY2(f.prompter().errors.back().contains("/shells/layers"),
+                 qPrintable(f.prompter().errors.back()));
+        QVERIFY(f.document().preset() == before);
+    }
+
+    void unsavedChangesAskFirst()
+    {
+        editLayers(25);
+        f.prompter().saveChoices.enqueue(furstudio::SaveChoice::Cancel);
+        f.window().action("new.cow")->trigger();
+        QCOMPARE(f.prompter().saveQuestions, 1);
+        QCOMPARE(QString::fromStdString(f.document().preset().name), QString("Leopard"));
+        QVERIFY(f.document().isModified());
+
+        // Save: asks for a file, writes it, then goes on.
+        const QString file = f.path("kept.json");
+        f.prompter().saveChoices.enqueue(furstudio::SaveChoice::Save);
+        f.prompter().files.enqueue(file);
+        f.window().action("new.cow")->trigger();
+        QCOMPARE(f.prompter().saveQuestions, 2);
+        QCOMPARE(fur::loadPresetFile(file.toStdString()).shells.layers, 25);
+        QCOMPARE(QString::fromStdString(f.document().preset().name), QString("Cow"));
+        QVERIFY(!f.document().isModified());
+
+        // Closing the window asks too, and Cancel keeps it open.
+        editLayers(26);
+        f.prompter().saveChoices.enqueue(furstudio::SaveChoice::Cancel);
+        QVERIFY(!f.window().close());
+        QVERIFY(f.window().isVisible());
+        QCOMPARE(f.prompter().saveQuestions, 3);
+    }
+
+    void libraryDoubleClickOpensAPresetWithThumbnails()
+    {
+        QTRY_VERIFY_WITH_TIMEOUT(f.window().library()->thumbnailsDone(), 30000);
+        QListWidget* list = f.window().library()->list();
+        QCOMPARE(list->count(), int(fur::builtinPresets().size()));
+        for (int i = 0; i < list->count(); ++i)
+            QVERIFY(!list->item(i)->icon().isNull());
+        const QList<QListWidgetItem*> moss = list->findItems("Moss", Qt::MatchExactly);
+        QCOMPARE(moss.size(), 1);
+        emit list->itemActivated(moss.front());
+        QCOMPARE(QString::fromStdString(f.document().preset().name), QString("Moss"));
+
+        // A preset saved into the user folder shows up in the library.
+        QVERIFY(f.window().saveAs(f.path("presets/my moss.json")));
+        QTRY_VERIFY_WITH_TIMEOUT(list->findItems("my moss", Qt::MatchExactly).size() == 1, 10000);
+    }
+
+    void droppedFilesOpen()
+    {
+        const QString preset = f.path("dropped.json");
+        fur::savePresetFile(*fur::findBuiltinPreset("chick"), preset.toStdString());
+        auto drop = [&](const QString& file) {
+            QMimeData data;
+            data.setUrls({QUrl::fromLocalFile(file)});
+            QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(&f.window(), &enter);
+            QVERIFY(enter.isAccepted());
+            QDropEvent dropEvent(QPointF(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(&f.window(), &dropEvent);
+        };
+        drop(preset);
+        QTRY_COMPARE(QString::fromStdString(f.document().preset().name), QString("Chick"));
+        const QString mesh = f.path("dropped.gltf");
+        writeSquareGltf(mesh, glm::dvec3(0.0), 20.0);
+        drop(mesh);
+        QTRY_COMPARE(f.window().meshSource(), QFileInfo(mesh).absoluteFilePath());
+    }
+
+    void autosaveIsOfferedAfterACrash()
+    {
+        editLayers(55);
+        f.window().autosaveNow();
+        const fur::Preset edited = f.document().preset();
+        // The first window "crashes": it is destroyed without closing, so
+        // the recovery file stays. A new window offers it.
+        // Same folders as the first window.
+        furstudio::MainWindow::Options options;
+        options.recoveryFolder = f.path("recovery");
+        options.userPresetFolder = f.path("presets");
+        ScriptedPrompter prompter;
+        prompter.restoreAnswer = true;
+        furstudio::MainWindow restored(prompter, options);
+        restored.offerRecovery();
+        QCOMPARE(prompter.restoreQuestions, 1);
+        QVERIFY(restored.document().preset() == edited);
+        QVERIFY(restored.document().isModified());
+
+        // Declined: the file is gone and not offered again.
+        ScriptedPrompter declining;
+        furstudio::MainWindow again(declining, options);
+        again.offerRecovery();
+        QCOMPARE(declining.restoreQuestions, 1);
+        ScriptedPrompter third;
+        furstudio::MainWindow last(third, options);
+        last.offerRecovery();
+        QCOMPARE(third.restoreQuestions, 0);
+    }
+};
+
+int runFileTests(int argc, char** argv)
+{
+    FileTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "file_test.moc"

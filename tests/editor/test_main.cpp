@@ -1,0 +1,26 @@
+// Runs every editor test class in one QApplication (one X connection, one
+// GL driver load). Settings and standard paths are isolated test ones.
+#include "viewport.hpp"
+
+#include <QApplication>
+#include <QSettings>
+#include <QStandardPaths>
+
+int runViewportTests(int argc, char** argv);
+int runControlTests(int argc, char** argv);
+int runFileTests(int argc, char** argv);
+
+int main(int argc, char** argv)
+{
+    furstudio::setDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    QStandardPaths::setTestModeEnabled(true);
+    QApplication::setOrganizationName("FurStudioTests");
+    QApplication::setApplicationName("furstudio_editor_tests");
+    QSettings().clear();
+    int failures = 0;
+    failures += runViewportTests(argc, argv);
+    failures += runControlTests(argc, argv);
+    failures += runFileTests(argc, argv);
+    return failures == 0 ? 0 : 1;
+}

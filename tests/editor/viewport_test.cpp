@@ -1,0 +1,179 @@
+// The viewport inside the window: what it shows at start, camera controls,
+// mesh import framing, screenshots, and that an idle editor draws nothing.
+#include "editor_fixture.hpp"
+
+#include "parameter_panel.hpp"
+#include "viewport.hpp"
+
+#include <fur/preset.hpp>
+
+#include <QAction>
+#include <QLabel>
+#include <QStatusBar>
+#include <QTest>
+
+class ViewportTest : public QObject {
+    Q_OBJECT
+    EditorFixture f;
+
+private slots:
+    void init() { QVERIFY(f.open()); }
+    void cleanup() { f.close(); }
+
+    void startsOnAnimatedLeopardFurWithTheDemoCamera()
+    {
+        furstudio::Viewport* v = f.window().viewport();
+        QCOMPARE(QString::fromStdString(f.document().preset().name), QString("Leopard"));
+        QCOMPARE(f.window().meshSource(), QString("box"));
+        QVERIFY(v->animating());
+        QVERIFY(v->turntable());
+        QVERIFY(v->cameraMode() == furstudio::Viewport::CameraMode::Demo);
+        // Animating: frames keep coming by themselves.
+        const long long frames = v->framesRendered();
+        QTRY_VERIFY_WITH_TIMEOUT(v->framesRendered() >= frames + 3, 20000);
+
+        const QImage image = f.frame();
+        const double covered = coverage(image, v->background());
+        QVERIFY2(covered > 0.25 && covered < 0.95, qPrintable(QString::number(covered)));
+        // Leopard fur is warm: more red than blue.
+        const QColor mean = meanFurColour(image, v->background());
+        QVERIFY2(mean.red() > mean.blue() + 20, qPrintable(mean.name()));
+        // The status bar reports the frame.
+        const fur::FrameStats& s = v->lastStats();
+        QCOMPARE(s.shellsAuthored, 20);
+        QCOMPARE(s.shellsDrawn, 20);
+        QCOMPARE(s.instancedDrawCalls, 1);
+        QStringList labels;
+        for (QLabel* label : f.window().statusBar()->findChildren<QLabel*>())
+            labels << label->text();
+        QVERIFY2(labels.join(' ').contains("shells 20 / 20"), qPrintable(labels.join(" | ")));
+        QVERIFY2(labels.join(' ').contains("25,200 triangles"), qPrintable(labels.join(" | ")));
+        QVERIFY(!v->rendererDescription().isEmpty());
+    }
+
+    void idleEditorDrawsNoFrames()
+    {
+        furstudio::Viewport* v = f.window().viewport();
+        f.freeze();
+        f.frame();
+        QTest::qWait(200); // let pending updates land
+        const long long frames = v->framesRendered();
+        QTest::qWait(800);
+        QCOMPARE(v->framesRendered(), frames);
+    }
+
+    void animationWithNothingMovingDrawsNoFrames()
+    {
+        // The clock runs, but with the wind still and no turntable the frame
+        // cannot change: the renderer says so and nothing is drawn.
+        furstudio::Viewport* v = f.window().viewport();
+        f.window().action("turntable")->setChecked(false);
+        fur::Preset still = f.document().preset();
+        still.wind.waveScale = 0.0;
+        still.wind.strength = 0.0;
+        QVERIFY(f.window().applyEdit(still, "still", "test.still", false));
+        QVERIFY(v->animating());
+        QTest::qWait(300);
+        const long long frames = v->framesRendered();
+        QTest::qWait(800);
+        QCOMPARE(v->framesRendered(), frames);
+        // Wind again: frames again.
+        QVERIFY(f.document().undoStack()->canUndo());
+        f.document().undoStack()->undo();
+        QTRY_VERIFY_WITH_TIMEOUT(v->framesRendered() >= frames + 3, 20000);
+    }
+
+    void mouseOrbitsZoomsAndKeysFrameAndReset()
+    {
+        furstudio::Viewport* v = f.window().viewport();
+        f.freeze();
+        const QImage demo = f.frame();
+        const QPoint centre = v->rect().center();
+        QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, centre);
+        QTest::mouseMove(v, centre + QPoint(60, 20));
+        QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, centre + QPoint(60, 20));
+        QVERIFY(v->cameraMode() == furstudio::Viewport::CameraMode::Orbit);
+        const QImage orbited = f.frame();
+        QVERIFY(orbited != demo);
+
+        const double distance = v->orbitCamera().distance;
+        QWheelEvent wheel(QPointF(centre), v->mapToGlobal(QPointF(centre)), QPoint(), QPoint(0, 120),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(v, &wheel);
+        QVERIFY(v->orbitCamera().distance < distance);
+
+        f.window().action("resetCamera")->trigger();
+        QVERIFY(v->cameraMode() == furstudio::Viewport::CameraMode::Demo);
+        QCOMPARE(f.frame(), demo);
+
+        f.window().action("frame")->trigger();
+        f.frame();
+        QVERIFY(v->cameraMode() == furstudio::Viewport::CameraMode::Orbit);
+        const glm::dvec3 target = v->orbitCamera().target;
+        QVERIFY(std::abs(target.x) < 1e-9 && std::abs(target.y) < 1e-9 && std::abs(target.z) < 1e-9);
+    }
+
+    void importedGltfMeshIsFramed()
+    {
+        furstudio::Viewport* v = f.window().viewport();
+        f.freeze();
+        const QString file = f.path("square.gltf");
+        const glm::dvec3 centre(1000.0, 500.0, 20.0);
+        writeSquareGltf(file, centre, 10.0);
+        QVERIFY(f.window().importMesh(file));
+        QVERIFY(f.prompter().errors.isEmpty());
+        const QImage image = f.frame();
+        QVERIFY(v->cameraMode() == furstudio::Viewport::CameraMode::Orbit);
+        const glm::dvec3 target = v->orbitCamera().target;
+        // The fur bounds grow evenly around the square: the same centre.
+        QVERIFY2(std::abs(target.x - centre.x) < 1e-6 && std::abs(target.y - centre.y) < 1e-6,
+                 qPrintable(QString("%1 %2").arg(target.x).arg(target.y)));
+        QVERIFY(std::abs(target.z - centre.z) < 5.0);
+        const double covered = coverage(image, v->background());
+        QVERIFY2(covered > 0.05, qPrintable(QString::number(covered)));
+        QCOMPARE(v->lastStats().culled, false);
+        QCOMPARE(f.window().meshSource(), QFileInfo(file).absoluteFilePath());
+
+        // A built-in shape from the menu.
+        f.window().action("mesh.sphere")->trigger();
+        QCOMPARE(f.window().meshSource(), QString("sphere"));
+        QVERIFY(f.window().action("mesh.sphere")->isChecked());
+        QVERIFY(!f.window().action("mesh.box")->isChecked());
+    }
+
+    void badMeshKeepsTheCurrentOne()
+    {
+        f.freeze();
+        const QImage before = f.frame();
+        const QString file = f.path("broken.gltf");
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(R"({"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":7}}]}]})");
+        out.close();
+        QVERIFY(!f.window().importMesh(file));
+        QCOMPARE(f.prompter().errors.size(), 1);
+        QVERIFY2(f.prompter().errors.front().contains("broken.gltf"),
+                 qPrintable(f.prompter().errors.front()));
+        QCOMPARE(f.window().meshSource(), QString("box"));
+        QCOMPARE(f.frame(), before);
+    }
+
+    void screenshotActionWritesTheViewport()
+    {
+        f.freeze();
+        const QString file = f.path("shot.png");
+        f.prompter().files.enqueue(file);
+        f.window().action("screenshot")->trigger();
+        const QImage written(file);
+        QVERIFY(!written.isNull());
+        QCOMPARE(written.convertToFormat(QImage::Format_RGBA8888), f.frame());
+    }
+};
+
+int runViewportTests(int argc, char** argv)
+{
+    ViewportTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "viewport_test.moc"
