@@ -10,12 +10,21 @@ option(FUR_BUILD_TESTS "Build the tests" ON)
 option(FUR_BUILD_EDITOR "Build the Qt editor" ON)
 option(FUR_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" OFF)
 option(FUR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FUR_FUZZ "Build the libFuzzer targets only (needs clang; the fuzz preset)" OFF)
 
 # Warnings for project targets only (third-party headers come in as SYSTEM).
 add_library(fur_warnings INTERFACE)
 target_compile_options(fur_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null)
 if(FUR_WARNINGS_AS_ERRORS)
     target_compile_options(fur_warnings INTERFACE -Werror)
+endif()
+
+if(FUR_FUZZ)
+    # Coverage for libFuzzer and the sanitizers on every project target; the
+    # fuzz targets add -fsanitize=fuzzer (libFuzzer's main) when linking.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
 endif()
 
 if(FUR_SANITIZE)
@@ -36,6 +45,11 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(shaders)
 add_subdirectory(core)
+if(FUR_FUZZ)
+    enable_testing()
+    add_subdirectory(tests/fuzz)
+    return()
+endif()
 add_subdirectory(app)
 
 if(FUR_BUILD_TESTS)

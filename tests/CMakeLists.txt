@@ -37,3 +37,12 @@ set_tests_properties(clang_format_check PROPERTIES LABELS style)
 if(TARGET furstudio_editor)
     add_subdirectory(editor)
 endif()
+
+# Numerical stress tests (GL, with the CPU reference where it applies): long
+# sessions, far from the origin, degenerate geometry, extreme parameters,
+# float textures. Each prints "[stress] case: figure" (docs/stress.md).
+file(GLOB FUR_STRESS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stress/*.cpp)
+add_executable(fur_stress_tests ${FUR_STRESS_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/gl/gl_fixture.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/core/test_support.cpp)
+target_link_libraries(fur_stress_tests PRIVATE fur_core fur_warnings GTest::gtest_main GTest::gmock PkgConfig::EPOXY)
+gtest_discover_tests(fur_stress_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stress)

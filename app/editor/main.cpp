@@ -15,6 +15,7 @@
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 namespace {
@@ -25,12 +26,13 @@ void measureFrames(furstudio::MainWindow& window, int frames, QSize size)
 {
     furstudio::Viewport* viewport = window.viewport();
     viewport->setFixedSize(size);
-    std::vector<double> times;
+    // Outlives this function: the frames arrive from the event loop.
+    auto times = std::make_shared<std::vector<double>>();
     QObject::connect(
-        viewport, &furstudio::Viewport::frameRendered, &window, [&window, viewport, &times, frames] {
-            times.push_back(viewport->lastFrameMilliseconds());
-            if (int(times.size()) == frames + 5) { // the first frames warm caches and compile shaders
-                std::vector<double> t(times.begin() + 5, times.end());
+        viewport, &furstudio::Viewport::frameRendered, &window, [&window, viewport, times, frames] {
+            times->push_back(viewport->lastFrameMilliseconds());
+            if (int(times->size()) == frames + 5) { // the first frames warm caches and compile shaders
+                std::vector<double> t(times->begin() + 5, times->end());
                 std::sort(t.begin(), t.end());
                 const auto& s = viewport->lastStats();
                 std::printf("viewport %dx%d, %s, shells %d/%d, %zu triangles\n", viewport->width(),
@@ -39,7 +41,8 @@ void measureFrames(furstudio::MainWindow& window, int frames, QSize size)
                 std::printf("frame time over %d frames: median %.1f ms, min %.1f ms, max %.1f ms\n", frames,
                             t[t.size() / 2], t.front(), t.back());
                 window.document().undoStack()->setClean();
-                QApplication::quit();
+                std::fflush(stdout);
+                QApplication::exit(0);
             }
         });
 }

@@ -179,6 +179,28 @@ std::vector<float> remapChannels(const Image& image, int targetChannels)
     return out;
 }
 
+// Float files can hold what no texture should: NaN becomes 0 and an
+// infinity the largest half float, +-65504 (so a texel times a ramp value of
+// 0 is 0, not NaN). Values outside [0, 1] otherwise stay: a diffuse map may
+// brighten, the output is clamped. The rule is documented in image_io.hpp.
+void makeTexelsFinite(Image& image, const std::string& path, std::vector<std::string>& warnings)
+{
+    constexpr float kLargest = 65504.0f;
+    std::size_t nan = 0, infinite = 0;
+    for (float& v : image.pixels) {
+        if (std::isnan(v)) {
+            v = 0.0f;
+            ++nan;
+        } else if (std::isinf(v)) {
+            v = v > 0.0f ? kLargest : -kLargest;
+            ++infinite;
+        }
+    }
+    if (nan + infinite > 0)
+        warnings.push_back(path + ": " + std::to_string(nan) + " NaN values set to 0, " +
+                           std::to_string(infinite) + " infinite values set to +-65504");
+}
+
 } // namespace
 
 LoadedImage loadImage(const std::string& path, int maxSize)
@@ -220,6 +242,8 @@ LoadedImage loadImage(const std::string& path, int maxSize)
         fail(path, "cannot read pixels: " + reason);
     }
     input->close();
+    if (loaded.image.highDynamicRange)
+        makeTexelsFinite(loaded.image, path, loaded.warnings);
 
     if (std::max(spec.width, spec.height) > maxSize) {
         try {
@@ -287,6 +311,15 @@ LoadedImage loadMaskMap(const std::string& path, MaskChannel channel, int maxSiz
             mask.at(x, y) = value;
         }
     }
+    // A mask is a coverage or a length factor: never below 0.
+    std::size_t negative = 0;
+    for (float& v : mask.pixels)
+        if (v < 0.0f) {
+            v = 0.0f;
+            ++negative;
+        }
+    if (negative > 0)
+        loaded.warnings.push_back(path + ": " + std::to_string(negative) + " negative mask values set to 0");
     // A weighted sum of 8-bit levels is no longer a level; round it back so the
     // mask keeps the 8-bit contract (it is what an 8-bit grey file would hold).
     if (!mask.highDynamicRange)

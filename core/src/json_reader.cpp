@@ -49,6 +49,13 @@ nlohmann::json parse(std::string_view text, std::string_view source)
             if (const auto colon = reason.find(": ", column); colon != std::string::npos)
                 reason = reason.substr(colon + 2);
         throw Error::at(source, lineAndColumn(text, e.byte), "JSON syntax error: " + reason);
+    } catch (const nlohmann::json::exception& e) {
+        // Not a syntax error but still unreadable, e.g. out_of_range 406 for
+        // a number too large for a double ("1e400"); found by the fuzzer.
+        std::string reason = e.what();
+        if (const auto bracket = reason.find("] "); bracket != std::string::npos)
+            reason = reason.substr(bracket + 2);
+        throw Error::at(source, "", "JSON: " + reason);
     }
 }
 

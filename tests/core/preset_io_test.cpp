@@ -227,6 +227,13 @@ TEST(PresetJson, SyntaxErrorsGiveLineAndColumn)
     EXPECT_THAT(errorOf("", "empty.json"), AllOf(HasSubstr("empty.json"), HasSubstr("line 1")));
 }
 
+TEST(PresetJson, NumbersBeyondADoubleAreAnErrorNotACrash)
+{
+    // Found by fuzz_preset: nlohmann throws out_of_range, not parse_error, here.
+    const std::string e = errorOf("{\"format\": 3E333333333}", "huge.json");
+    EXPECT_THAT(e, AllOf(HasSubstr("huge.json"), HasSubstr("number overflow")));
+}
+
 TEST(PresetJson, StrengthNeedsADirection)
 {
     std::string text = withValue("/wind/strength", 1.0);

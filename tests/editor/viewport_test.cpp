@@ -158,6 +158,14 @@ private slots:
         QCOMPARE(f.frame(), before);
     }
 
+    void quitClosesACleanWindowWithoutAsking()
+    {
+        f.window().action("quit")->trigger();
+        QVERIFY(!f.window().isVisible());
+        QCOMPARE(f.prompter().saveQuestions, 0);
+        QTest::qWait(300); // events after the close must find nothing dangling
+    }
+
     void screenshotActionWritesTheViewport()
     {
         f.freeze();

@@ -28,12 +28,17 @@ struct LoadedImage {
 // The file as stored: 1..4 channels (extra channels dropped with a warning),
 // float values; highDynamicRange when the file is not 8-bit. Images larger
 // than maxSize on a side are downscaled (aspect kept) with a warning.
+// Float files (EXR, HDR, float TIFF): NaN becomes 0 and +-infinity +-65504,
+// with a warning giving the counts; other values, above 1 or negative, stay
+// (a diffuse map may brighten; the renderer clamps its output).
 // Throws fur::Error naming the file for a missing, unreadable or corrupt file.
 LoadedImage loadImage(const std::string& path, int maxSize = 16384);
 
 // RGBA: grey → (g,g,g,1), grey+alpha → (g,g,g,a), RGB → (r,g,b,1).
 LoadedImage loadDiffuseMap(const std::string& path, int maxSize = 16384);
-// One channel chosen by `channel`.
+// One channel chosen by `channel`; negative values become 0 (with a
+// warning), values above 1 stay (alpha is clamped in the shader, a length
+// factor above 1 means longer fur).
 LoadedImage loadMaskMap(const std::string& path, MaskChannel channel = MaskChannel::Auto,
                         int maxSize = 16384);
 
