@@ -46,3 +46,15 @@ add_executable(fur_stress_tests ${FUR_STRESS_TEST_SOURCES} ${CMAKE_CURRENT_SOURC
     ${CMAKE_CURRENT_SOURCE_DIR}/core/test_support.cpp)
 target_link_libraries(fur_stress_tests PRIVATE fur_core fur_warnings GTest::gtest_main GTest::gmock PkgConfig::EPOXY)
 gtest_discover_tests(fur_stress_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stress)
+
+# Under the sanitizers: leak checking catches a leak in project code even
+# with the GL stack's own leaks suppressed.
+if(FUR_SANITIZE)
+    add_executable(fur_leak_canary sanitizers/leak_canary.cpp)
+    target_link_libraries(fur_leak_canary PRIVATE fur_core fur_warnings)
+    add_test(NAME leak_canary COMMAND fur_leak_canary)
+    # Exactly the canary's 256 bytes: Mesa's leaks suppressed, the project's caught.
+    set_tests_properties(leak_canary PROPERTIES LABELS sanitizers
+        PASS_REGULAR_EXPRESSION "SUMMARY: AddressSanitizer: 256 byte\\(s\\) leaked in 1 allocation"
+        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
+endif()

@@ -1,3 +1,5 @@
+#include "gl/driver_pin.hpp"
+
 #include <fur/error.hpp>
 #include <fur/offscreen.hpp>
 
@@ -89,6 +91,7 @@ OffscreenContext::OffscreenContext() : m_impl(std::make_unique<Impl>())
                         "cannot create an OpenGL 3.3 core context: " + eglErrorName(e));
     }
     makeCurrent();
+    gl::keepDriverLoadedUnderSanitizers();
 }
 
 OffscreenContext::~OffscreenContext()

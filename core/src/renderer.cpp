@@ -1,3 +1,4 @@
+#include "gl/driver_pin.hpp"
 #include "gl/gpu_mesh.hpp"
 #include "gl/gpu_texture.hpp"
 #include "gl/shell_programs.hpp"
@@ -115,6 +116,7 @@ Renderer::Renderer() : m_impl(std::make_unique<Impl>())
         throw Error::at("renderer", "OpenGL context",
                         "OpenGL 3.3 core or newer is required, the current context is " +
                             contextDescription());
+    gl::keepDriverLoadedUnderSanitizers();
     // Fail early (at start-up, not mid-frame) if the shaders do not build.
     const gl::StateGuard guard;
     m_impl->programs.get({});

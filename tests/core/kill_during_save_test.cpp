@@ -26,21 +26,38 @@ TEST(DataSafety, KillingASaveLeavesTheOldOrTheNewPreset)
     fur::savePresetFile(a, path);
 
     std::mt19937 random(12345);
-    std::uniform_int_distribution<int> delayMicroseconds(200, 20000);
+    std::uniform_int_distribution<int> savesBeforeKill(1, 4);
+    std::uniform_int_distribution<int> delayMicroseconds(0, 3000);
     int sawA = 0, sawB = 0;
     constexpr int kRounds = 40;
     for (int round = 0; round < kRounds; ++round) {
+        // The child reports each finished save through a pipe, so the kill
+        // lands a random time after a random number of saves however fast
+        // or slow this machine is at the moment.
+        int pipeEnds[2];
+        ASSERT_EQ(::pipe(pipeEnds), 0);
         const pid_t child = ::fork();
         ASSERT_GE(child, 0);
         if (child == 0) {
+            ::close(pipeEnds[0]);
             // Saves alternate between the two presets until killed.
-            for (unsigned i = 0;; ++i)
+            for (unsigned i = 0;; ++i) {
                 fur::savePresetFile(i % 2 ? a : b, path);
+                const char done = 'x';
+                if (::write(pipeEnds[1], &done, 1) != 1)
+                    ::_exit(3);
+            }
+        }
+        ::close(pipeEnds[1]);
+        for (int saves = savesBeforeKill(random); saves > 0; --saves) {
+            char done = 0;
+            ASSERT_EQ(::read(pipeEnds[0], &done, 1), 1) << "the child stopped saving";
         }
         std::this_thread::sleep_for(std::chrono::microseconds(delayMicroseconds(random)));
         ASSERT_EQ(::kill(child, SIGKILL), 0);
         int status = 0;
         ASSERT_EQ(::waitpid(child, &status, 0), child);
+        ::close(pipeEnds[0]);
         ASSERT_TRUE(WIFSIGNALED(status)) << "the child must have died of the signal, not returned";
 
         const fur::Preset onDisk = fur::loadPresetFile(path); // throws on a truncated or mixed file

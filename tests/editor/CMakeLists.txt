@@ -1,5 +1,6 @@
 # Editor tests: QtTest in a real window. Qt's offscreen platform has no
-# OpenGL here, so they run on the xcb platform under xvfb-run.
+# OpenGL here, so they run on the xcb platform under xvfb-run. No gdb stack
+# dump on a crash: under ASan, gdb attaching takes minutes.
 find_package(Qt6 REQUIRED COMPONENTS Test)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 
@@ -10,4 +11,4 @@ target_link_libraries(furstudio_editor_tests PRIVATE furstudio_editor Qt6::Test 
 
 add_test(NAME editor_tests
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:furstudio_editor_tests>)
-set_tests_properties(editor_tests PROPERTIES LABELS editor ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 900)
+set_tests_properties(editor_tests PROPERTIES LABELS editor ENVIRONMENT "QT_QPA_PLATFORM=xcb;QTEST_DISABLE_STACK_DUMP=1" TIMEOUT 900)

@@ -94,19 +94,18 @@ TEST_F(Extreme, CoincidentStopsAndValuesFarAboveOne)
                     {1.0, {0.0, 0.0, 1.0, 0.0}}};
     const fur::Image coincident = draw(p);
     expectFiniteUnit(coincident, "three stops at 0.5");
-    // Far above 1: the brightest the validator allows, clamped in the output.
-    fur::Preset bright = p;
-    for (fur::ColourStop& s : bright.ramp.stops)
-        s.rgba = {fur::limits::kColourValue.max, fur::limits::kColourValue.max, fur::limits::kColourValue.max,
-                  s.rgba.a};
-    const fur::Image white = draw(bright);
+    // Every stop at the brightest (and the darkest) value the validator
+    // allows, alpha kept: clamped in the output.
+    const auto allStopsAt = [&p](double value) {
+        fur::Preset q = p;
+        for (fur::ColourStop& s : q.ramp.stops)
+            s.rgba = {value, value, value, s.rgba.a};
+        return q;
+    };
+    const fur::Image white = draw(allStopsAt(fur::limits::kColourValue.max));
     expectFiniteUnit(white, "ramp values 16");
     EXPECT_GT(furtest::meanChannel(white, 0), furtest::meanChannel(coincident, 0));
-    fur::Preset dark = p;
-    for (fur::ColourStop& s : dark.ramp.stops)
-        s.rgba = {fur::limits::kColourValue.min, fur::limits::kColourValue.min, fur::limits::kColourValue.min,
-                  s.rgba.a};
-    const fur::Image black = draw(dark);
+    const fur::Image black = draw(allStopsAt(fur::limits::kColourValue.min));
     expectFiniteUnit(black, "ramp values -16");
     furtest::report("coincident ramp stops; ramp values 16 and -16",
                     "finite, in [0,1]; mean red " + std::to_string(furtest::meanChannel(black, 0)) + " / " +
