@@ -24,6 +24,15 @@
 
 namespace furstudio {
 
+namespace {
+// Whether two texture settings name the same images (UV tiling, offset and
+// mipmaps are uniforms and sampler state: no load).
+bool sameTextureSources(const fur::TextureSettings& a, const fur::TextureSettings& b)
+{
+    return a.diffuse == b.diffuse && a.alpha == b.alpha && a.length == b.length;
+}
+} // namespace
+
 MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
     : QMainWindow(parent), m_prompter(prompter), m_options(std::move(options)),
       m_recovery(m_options.recoveryFolder)
@@ -243,7 +252,9 @@ bool MainWindow::applyEdit(const fur::Preset& preset, const QString& description
         // The same rules as a preset file (ranges, choices, and the ones
         // across fields), so the editor can never save what it cannot load.
         fur::parsePreset(fur::presetToJson(preset), m_document.displayName().toStdString());
-        loadTextures(preset, m_document.path());
+        // The images must load too; a slider elsewhere in the preset keeps them.
+        if (!sameTextureSources(preset.textures, m_document.preset().textures))
+            loadTextures(preset, m_document.path());
     } catch (const std::exception& e) {
         showError(tr("Cannot apply %1").arg(description), QString::fromUtf8(e.what()));
         m_panel->showPreset(m_document.preset(), m_document.path()); // the controls go back
@@ -256,10 +267,8 @@ bool MainWindow::applyEdit(const fur::Preset& preset, const QString& description
 void MainWindow::documentChanged()
 {
     const fur::Preset& preset = m_document.preset();
-    const bool slotsChanged = !m_texturesValid || m_texturesPath != m_document.path() ||
-                              !(preset.textures.diffuse == m_texturesFor.diffuse) ||
-                              !(preset.textures.alpha == m_texturesFor.alpha) ||
-                              !(preset.textures.length == m_texturesFor.length);
+    const bool slotsChanged = !m_texturesFor || m_texturesPath != m_document.path() ||
+                              !sameTextureSources(preset.textures, *m_texturesFor);
     m_panel->showPreset(preset, m_document.path());
     if (slotsChanged)
         reloadTextures();
@@ -275,7 +284,6 @@ void MainWindow::reloadTextures()
         m_textures = loadTextures(preset, m_document.path());
         m_texturesFor = preset.textures;
         m_texturesPath = m_document.path();
-        m_texturesValid = true;
     } catch (const std::exception& e) {
         // E.g. a texture file deleted since: keep drawing the last good images.
         statusBar()->showMessage(QString::fromUtf8(e.what()), 10000);

@@ -13,6 +13,7 @@
 #include <QMainWindow>
 #include <QTimer>
 #include <map>
+#include <optional>
 
 class QLabel;
 class QMenu;
@@ -73,7 +74,9 @@ private:
     void createDocks();
     QAction* addAction(const QString& name, const QString& text, const QKeySequence& shortcut = {});
     bool maybeSave();
-    bool writePreset(const QString& path);
+    // Writes `preset` to `path` atomically; on success the recovery file goes
+    // and the path becomes a recent file. The caller updates the document.
+    bool writePreset(const fur::Preset& preset, const QString& path);
     void documentChanged();
     void updateTitle();
     void updateStatus();
@@ -101,9 +104,8 @@ private:
 
     fur::TextureCache m_textureCache;
     fur::MaterialTextures m_textures;
-    fur::TextureSettings m_texturesFor; // what m_textures was made from
+    std::optional<fur::TextureSettings> m_texturesFor; // what m_textures was made from
     QString m_texturesPath;
-    bool m_texturesValid = false;
     QFileSystemWatcher m_textureWatcher;
     QString m_meshSource = QStringLiteral("box");
     QString m_lastRenderError;

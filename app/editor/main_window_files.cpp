@@ -111,15 +111,14 @@ bool MainWindow::importMesh(const QString& shapeOrPath)
     return true;
 }
 
-bool MainWindow::writePreset(const QString& path)
+bool MainWindow::writePreset(const fur::Preset& preset, const QString& path)
 {
     try {
-        fur::savePresetFile(m_document.preset(), path.toStdString());
+        fur::savePresetFile(preset, path.toStdString());
     } catch (const std::exception& e) {
         showError(tr("Cannot save preset"), QString::fromUtf8(e.what()));
         return false;
     }
-    m_document.markSaved(path);
     m_recovery.remove();
     addRecentFile(path);
     statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
@@ -130,7 +129,10 @@ bool MainWindow::save()
 {
     if (m_document.path().isEmpty())
         return saveAs();
-    return writePreset(m_document.path());
+    if (!writePreset(m_document.preset(), m_document.path()))
+        return false;
+    m_document.markSaved(m_document.path());
+    return true;
 }
 
 bool MainWindow::saveAs(const QString& requested)
@@ -151,18 +153,12 @@ bool MainWindow::saveAs(const QString& requested)
     // Relative texture paths must still name the same files from the new folder.
     const fur::Preset rebased =
         fur::rebasePresetFiles(m_document.preset(), m_document.path().toStdString(), path.toStdString());
-    if (rebased == m_document.preset())
-        return writePreset(path);
-    try {
-        fur::savePresetFile(rebased, path.toStdString());
-    } catch (const std::exception& e) {
-        showError(tr("Cannot save preset"), QString::fromUtf8(e.what()));
+    if (!writePreset(rebased, path))
         return false;
-    }
-    // The history holds paths relative to the old folder; it starts again.
-    m_document.reset(rebased, path);
-    m_recovery.remove();
-    addRecentFile(path);
+    if (rebased == m_document.preset())
+        m_document.markSaved(path);
+    else
+        m_document.reset(rebased, path); // the history holds paths relative to the old folder
     return true;
 }
 

@@ -70,7 +70,7 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
         fur::Preset p = m_preset;
         p.name = m_name->text().toStdString();
         if (p.name != m_preset.name)
-            emitEdit(p, tr("Name"), QStringLiteral("name"), false);
+            emit presetEdited(p, tr("Name"), QStringLiteral("name"), false);
     });
     m_refreshers.push_back([this](const fur::Preset& p) {
         const QSignalBlocker block(m_name);
@@ -99,7 +99,7 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
     connect(m_ramp, &RampEditor::rampEdited, this, [this](const fur::ColourRamp& ramp, bool continuing) {
         fur::Preset p = m_preset;
         p.ramp = ramp;
-        emitEdit(p, tr("Colour ramp"), QStringLiteral("ramp"), continuing);
+        emit presetEdited(p, tr("Colour ramp"), QStringLiteral("ramp"), continuing);
     });
     m_refreshers.push_back([this](const fur::Preset& p) { m_ramp->setRamp(p.ramp); });
 
@@ -189,7 +189,7 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
     connect(source, &QComboBox::activated, this, [this, source] {
         fur::Preset p = m_preset;
         p.length.source = fur::LengthSource(source->currentData().toInt());
-        emitEdit(p, tr("Length source"), QStringLiteral("length.source"), false);
+        emit presetEdited(p, tr("Length source"), QStringLiteral("length.source"), false);
     });
     m_refreshers.push_back([source](const fur::Preset& p) {
         const QSignalBlocker block(source);
@@ -236,7 +236,7 @@ void ParameterPanel::addNumber(QFormLayout* form, const QString& key, const QStr
     connect(control, &NumberControl::edited, this, [this, key, label, set](double v, bool continuing) {
         fur::Preset p = m_preset;
         set(p, v);
-        emitEdit(p, label, key, continuing);
+        emit presetEdited(p, label, key, continuing);
     });
     m_refreshers.push_back([control, get](const fur::Preset& p) { control->setValue(get(p)); });
 }
@@ -251,7 +251,7 @@ void ParameterPanel::addCheck(QFormLayout* form, const QString& key, const QStri
     connect(box, &QCheckBox::toggled, this, [this, key, label, set](bool on) {
         fur::Preset p = m_preset;
         set(p, on);
-        emitEdit(p, label, key, false);
+        emit presetEdited(p, label, key, false);
     });
     m_refreshers.push_back([box, get](const fur::Preset& p) {
         const QSignalBlocker block(box);
@@ -274,17 +274,11 @@ void ParameterPanel::addSlot(QFormLayout* form, const QString& key, const QStrin
             [this, key, label, member](const fur::TextureSlot& slot, bool continuing) {
                 fur::Preset p = m_preset;
                 p.textures.*member = slot;
-                emitEdit(p, tr("%1 texture").arg(label), key, continuing);
+                emit presetEdited(p, tr("%1 texture").arg(label), key, continuing);
             });
     m_refreshers.push_back([this, editor, key, member](const fur::Preset& p) {
         editor->setSlot(p.textures.*member, m_thumbnails[key], m_presetPath);
     });
-}
-
-void ParameterPanel::emitEdit(const fur::Preset& next, const QString& label, const QString& key,
-                              bool continuing)
-{
-    emit presetEdited(next, label, key, continuing);
 }
 
 void ParameterPanel::showPreset(const fur::Preset& preset, const QString& presetPath)
@@ -297,9 +291,17 @@ void ParameterPanel::showPreset(const fur::Preset& preset, const QString& preset
 
 void ParameterPanel::showTextures(const fur::MaterialTextures& textures)
 {
-    m_thumbnails["textures.diffuse"] = toQImage(textures.diffuse);
-    m_thumbnails["textures.alpha"] = toQImage(textures.alpha);
-    m_thumbnails["textures.length"] = toQImage(textures.length);
+    // Scaled once here, not at every edit that refreshes the slot editors.
+    const auto thumbnail = [](const fur::Image& image) {
+        const QImage full = toQImage(image);
+        return full.isNull()
+                   ? full
+                   : full.scaled(TextureSlotEditor::kThumbnailSize, TextureSlotEditor::kThumbnailSize,
+                                 Qt::KeepAspectRatio, Qt::SmoothTransformation);
+    };
+    m_thumbnails["textures.diffuse"] = thumbnail(textures.diffuse);
+    m_thumbnails["textures.alpha"] = thumbnail(textures.alpha);
+    m_thumbnails["textures.length"] = thumbnail(textures.length);
     for (const auto& [key, editor] : m_slots)
         editor->setSlot(m_preset.textures.*m_slotMembers[key], m_thumbnails[key], m_presetPath);
 }

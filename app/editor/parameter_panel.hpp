@@ -60,7 +60,6 @@ private:
                   std::function<bool(const fur::Preset&)> get, std::function<void(fur::Preset&, bool)> set);
     void addSlot(QFormLayout* form, const QString& key, const QString& label, fur::TextureUse use,
                  fur::TextureSlot fur::TextureSettings::*member);
-    void emitEdit(const fur::Preset& next, const QString& label, const QString& key, bool continuing);
 
     Prompter& m_prompter;
     QVBoxLayout* m_layout;

@@ -24,7 +24,6 @@
 namespace furstudio {
 
 namespace {
-constexpr int kThumbnailSize = 64;
 
 QString swatchStyle(const std::array<double, 3>& c)
 {
@@ -173,8 +172,7 @@ void TextureSlotEditor::setSlot(const fur::TextureSlot& slot, const QImage& thum
     if (thumbnail.isNull())
         m_thumbnail->setText(tr("none"));
     else
-        m_thumbnail->setPixmap(QPixmap::fromImage(
-            thumbnail.scaled(kThumbnailSize, kThumbnailSize, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
+        m_thumbnail->setPixmap(QPixmap::fromImage(thumbnail));
     showSlot();
 }
 

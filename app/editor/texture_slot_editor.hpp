@@ -28,10 +28,12 @@ public:
                       QWidget* parent = nullptr);
 
     // The slot as the preset has it, the image the renderer got for it (for
-    // the thumbnail) and the preset file's path (chosen files are stored
+    // the thumbnail, at most kThumbnailSize) and the preset file's path (chosen files are stored
     // relative to it once the preset has been saved).
     void setSlot(const fur::TextureSlot& slot, const QImage& thumbnail, const QString& presetPath);
     const fur::TextureSlot& slot() const { return m_slot; }
+
+    static constexpr int kThumbnailSize = 64; // pixels, square
 
     // The file formats the image loader reads, for file dialogs.
     static QString imageFilter();

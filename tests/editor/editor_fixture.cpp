@@ -43,27 +43,19 @@ QImage EditorFixture::frame()
     return m_window->viewport()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888);
 }
 
-double coverage(const QImage& image, const QColor& background)
-{
-    const QImage rgba = image.convertToFormat(QImage::Format_RGBA8888);
-    long long covered = 0;
-    for (int y = 0; y < rgba.height(); ++y) {
-        const uchar* row = rgba.constScanLine(y);
-        for (int x = 0; x < rgba.width(); ++x) {
-            const uchar* p = row + 4 * x;
-            if (std::abs(p[0] - background.red()) > 8 || std::abs(p[1] - background.green()) > 8 ||
-                std::abs(p[2] - background.blue()) > 8)
-                ++covered;
-        }
-    }
-    return double(covered) / (double(rgba.width()) * rgba.height());
-}
-
-QColor meanFurColour(const QImage& image, const QColor& background)
-{
-    const QImage rgba = image.convertToFormat(QImage::Format_RGBA8888);
+namespace {
+// The pixels that differ from `background` by more than 8 levels in a channel.
+struct FurPixels {
+    long long count = 0;
+    long long total = 0;
     double sum[3] = {0, 0, 0};
-    long long n = 0;
+};
+
+FurPixels furPixels(const QImage& image, const QColor& background)
+{
+    const QImage rgba = image.convertToFormat(QImage::Format_RGBA8888);
+    FurPixels fur;
+    fur.total = (long long)rgba.width() * rgba.height();
     for (int y = 0; y < rgba.height(); ++y) {
         const uchar* row = rgba.constScanLine(y);
         for (int x = 0; x < rgba.width(); ++x) {
@@ -71,14 +63,27 @@ QColor meanFurColour(const QImage& image, const QColor& background)
             if (std::abs(p[0] - background.red()) > 8 || std::abs(p[1] - background.green()) > 8 ||
                 std::abs(p[2] - background.blue()) > 8) {
                 for (int c = 0; c < 3; ++c)
-                    sum[c] += p[c];
-                ++n;
+                    fur.sum[c] += p[c];
+                ++fur.count;
             }
         }
     }
-    if (n == 0)
+    return fur;
+}
+} // namespace
+
+double coverage(const QImage& image, const QColor& background)
+{
+    const FurPixels fur = furPixels(image, background);
+    return double(fur.count) / double(fur.total);
+}
+
+QColor meanFurColour(const QImage& image, const QColor& background)
+{
+    const FurPixels fur = furPixels(image, background);
+    if (fur.count == 0)
         return {};
-    return QColor(int(sum[0] / n), int(sum[1] / n), int(sum[2] / n));
+    return QColor(int(fur.sum[0] / fur.count), int(fur.sum[1] / fur.count), int(fur.sum[2] / fur.count));
 }
 
 void writeSquareGltf(const QString& path, const glm::dvec3& centre, double halfSize)

@@ -8,20 +8,11 @@
 
 namespace {
 
-class FarAndScaled : public furtest::GlTest {
-protected:
-    static fur::Preset windy()
-    {
-        fur::Preset p = fur::defaultPreset();
-        p.wind.strength = 1.0;
-        p.wind.direction = {0.0, 1.0, 0.0};
-        return p;
-    }
-};
+class FarAndScaled : public furtest::GlTest {};
 
 TEST_F(FarAndScaled, MeshAndCameraMovedTogetherGiveTheOriginImage)
 {
-    const fur::Preset p = windy();
+    const fur::Preset p = furtest::withDirectionalWind();
     load(p);
     fur::FrameParams origin;
     origin.timeSeconds = 0.8; // wind mid-sway: a phase drift would show
@@ -49,7 +40,7 @@ TEST_F(FarAndScaled, MeshAndCameraMovedTogetherGiveTheOriginImage)
 TEST_F(FarAndScaled, TinyAndHugeMeshesFramedAutomaticallyLookTheSame)
 {
     const auto scaled = [](double s) {
-        fur::Preset p = windy();
+        fur::Preset p = furtest::withDirectionalWind();
         p.shells.thickness *= s;
         // The demo's sway takes its phase from the vertex position in mesh
         // units, so it is not scale-invariant by design; the directional

@@ -15,12 +15,10 @@ protected:
     // T + t have the same wave and gust phase.
     static fur::Preset windyPreset()
     {
-        fur::Preset p = fur::defaultPreset();
+        fur::Preset p = furtest::withDirectionalWind();
         p.wind.waveScale = 2.0;
         p.wind.wavePeriod = 2.0;
         p.wind.gustPeriod = 8.0;
-        p.wind.strength = 1.0;
-        p.wind.direction = {0.0, 1.0, 0.0};
         return p;
     }
     static fur::FrameParams at(double t)

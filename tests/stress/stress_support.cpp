@@ -7,6 +7,14 @@
 
 namespace furtest {
 
+fur::Preset withDirectionalWind()
+{
+    fur::Preset p = fur::defaultPreset();
+    p.wind.strength = 1.0;
+    p.wind.direction = {0.0, 1.0, 0.0};
+    return p;
+}
+
 fur::FrameParams framedView(const fur::Bounds& bounds, double aspect, double timeSeconds)
 {
     fur::FrameParams params;

@@ -11,6 +11,9 @@
 
 namespace furtest {
 
+// The default preset (Leopard) with the directional wind on: 1 unit of
+// bend along +Y at the tips.
+fur::Preset withDirectionalWind();
 // The orbit camera framing `bounds` (yaw 0.5, pitch 0.6) for a width/height view.
 fur::FrameParams framedView(const fur::Bounds& bounds, double aspect, double timeSeconds = 0.0);
 // Non-finite values in the image.
