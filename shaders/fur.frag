@@ -1,7 +1,8 @@
 #version 330 core
 // Shell fur fragment shader: diffuse times the ramp colour, alpha masked by
-// the strand map (the original demo's .r), optionally opacity-corrected.
-// Variant defines: FUR_SHELLS, FUR_OPACITY_CORRECTION.
+// the strand map (the original demo's .r), optionally opacity-corrected; or,
+// for a drawn shell standing for several authored ones, their composite.
+// Variant defines: FUR_SHELLS, FUR_OPACITY_CORRECTION, FUR_SHELL_GROUPS.
 
 in vec2 vUv;
 in vec4 vColour;
@@ -12,15 +13,60 @@ uniform sampler2D uAlphaMap;
 #ifdef FUR_OPACITY_CORRECTION
 uniform float uOpacityExponent; // N / M
 #endif
+#ifdef FUR_SHELL_GROUPS
+// M < N shells: this fragment composites the authored shells
+// [vGroupBegin, vGroupEnd) as the N shell draw would blend them here, each
+// read where the view ray meets it: the shells' texture positions move
+// along vGroupSpan (window pixels to the innermost) through the UV
+// derivatives (core/include/fur/shell_groups.hpp).
+// A uniform block: 256 vec4 fit its guaranteed 16 KB, and on llvmpipe an
+// indexed block read costs far less than a texelFetch from a float texture.
+layout(std140) uniform ShellColours {
+    vec4 uShellColour[256]; // the ramp at j / N for authored shell j (limits::kMaxLayers)
+};
+flat in int vGroupBegin;
+flat in int vGroupEnd;
+noperspective in vec2 vGroupSpan;
+#endif
 #endif
 
 out vec4 fragColour;
 
+#ifdef FUR_SHELL_GROUPS
+vec4 shellGroup()
+{
+    vec2 du = dFdx(vUv);
+    vec2 dv = dFdy(vUv);
+    vec2 step = vec2(0.0);
+    if (vGroupEnd - vGroupBegin > 1)
+        step = (du * vGroupSpan.x + dv * vGroupSpan.y) / float(vGroupEnd - 1 - vGroupBegin);
+    vec3 premultiplied = vec3(0.0);
+    float alpha = 0.0;
+    // Inner first, as instances are drawn. Shell j lies (end - 1 - j) steps
+    // in: what it shows here is the texel that many steps back along the span.
+    // The loop's bounds are flat, the same for a whole primitive and so for
+    // every 2x2 quad: texture()'s implicit derivatives stay defined (and
+    // cost less than textureGrad on llvmpipe).
+    for (int j = vGroupBegin; j < vGroupEnd; ++j) {
+        vec2 uv = vUv - step * float(vGroupEnd - 1 - j);
+        vec4 c = clamp(texture(uDiffuse, uv) * uShellColour[j], 0.0, 1.0);
+        float a = clamp(c.a * texture(uAlphaMap, uv).r, 0.0, 1.0);
+        premultiplied = c.rgb * a + premultiplied * (1.0 - a);
+        alpha = a + alpha * (1.0 - a);
+    }
+    return vec4(alpha > 0.0 ? premultiplied / alpha : vec3(0.0), alpha);
+}
+#endif
+
 void main()
 {
+#ifdef FUR_SHELL_GROUPS
+    vec4 colour = shellGroup();
+#else
     vec4 colour = texture(uDiffuse, vUv) * vColour;
 #ifdef FUR_SHELLS
     colour.a *= texture(uAlphaMap, vUv).r;
+#endif
 #ifdef FUR_OPACITY_CORRECTION
     // M shells drawn for N authored keep the look of N: 1 - (1 - a)^(N/M).
     // a is clamped first, so a = 1 gives pow(0, k > 0) = 0, never NaN.

@@ -5,6 +5,8 @@
 //   FUR_WIND           the demo's sway and the directional bend
 //   FUR_LENGTH_VERTEX  per-vertex length factors from attribute 3
 //   FUR_LENGTH_TEXTURE length factors from the length map at the vertex UV
+//   FUR_SHELL_GROUPS   M < N: each drawn shell stands for a group of the
+//                      authored shells, composited in the fragment shader
 
 layout(location = 0) in vec3 aPosition; // relative to the mesh's bounds centre
 layout(location = 1) in vec3 aNormal;
@@ -40,6 +42,14 @@ uniform sampler2D uLengthMap;
 
 out vec2 vUv;
 out vec4 vColour;
+#ifdef FUR_SHELL_GROUPS
+uniform int uAuthored;          // N
+uniform float uAuthoredSpacing; // thickness: authored shell j lies (j + 1) x it out
+uniform vec2 uViewportHalf;     // viewport size / 2 in pixels
+flat out int vGroupBegin;       // the authored shells this drawn shell stands for
+flat out int vGroupEnd;
+noperspective out vec2 vGroupSpan; // window pixels from this shell to the group's innermost
+#endif
 
 vec4 sampleRamp(float t)
 {
@@ -67,20 +77,11 @@ float heightWeight(float h, float s)
     return s > 0.0 ? pow(h, s) : 1.0;
 }
 
-void main()
-{
-    vUv = aUv * uUvScale + uUvOffset;
 #ifdef FUR_SHELLS
-    float shell = float(gl_InstanceID + uFirstShell);
-    float hairLength = uLengthScale;
-#ifdef FUR_LENGTH_VERTEX
-    hairLength *= aLength;
-#endif
-#ifdef FUR_LENGTH_TEXTURE
-    hairLength *= textureLod(uLengthMap, vUv, 0.0).r;
-#endif
-    float f = (shell + 1.0) * uShellSpacing * hairLength;
-    float layerCoeff = shell / uShellCount;
+// A shell vertex f along the normal (mesh units), swayed and bent for its
+// height coefficient.
+vec3 shellPosition(float f, float layerCoeff, float hairLength)
+{
     vec3 vertex = aPosition + aNormal * f;
 #ifdef FUR_WIND
     float weight = heightWeight(layerCoeff, uStiffness) * hairLength;
@@ -91,8 +92,49 @@ void main()
     vertex.z += sin(uPhase + (p.x + p.y - p.z) * 0.2546) * waveFinal;
     vertex += uBend * weight;
 #endif
-    vColour = sampleRamp(layerCoeff);
+    return vertex;
+}
+#endif
+
+void main()
+{
+    vUv = aUv * uUvScale + uUvOffset;
+#ifdef FUR_SHELLS
+    int shellIndex = gl_InstanceID + uFirstShell;
+    float shell = float(shellIndex);
+    float hairLength = uLengthScale;
+#ifdef FUR_LENGTH_VERTEX
+    hairLength *= aLength;
+#endif
+#ifdef FUR_LENGTH_TEXTURE
+    hairLength *= textureLod(uLengthMap, vUv, 0.0).r;
+#endif
+#ifdef FUR_SHELL_GROUPS
+    // Drawn shell k stands for authored shells [begin, end): it lies where
+    // the outermost of them does; the fragment shader walks the others
+    // along the span to the innermost one (shell_groups.hpp).
+    int drawn = int(uShellCount);
+    int begin = (shellIndex * uAuthored + drawn - 1) / drawn;
+    int end = ((shellIndex + 1) * uAuthored + drawn - 1) / drawn;
+    float authored = float(uAuthored);
+    float spacing = uAuthoredSpacing * hairLength;
+    vec3 vertex = shellPosition(float(end) * spacing, float(end - 1) / authored, hairLength);
+    vec3 inner = shellPosition(float(begin + 1) * spacing, float(begin) / authored, hairLength);
     gl_Position = uModelViewProjection * vec4(vertex, 1.0);
+    vec4 innerClip = uModelViewProjection * vec4(inner, 1.0);
+    // The span in window pixels; zero where either end is behind the eye.
+    vGroupSpan = gl_Position.w > 0.0 && innerClip.w > 0.0
+                     ? (innerClip.xy / innerClip.w - gl_Position.xy / gl_Position.w) * uViewportHalf
+                     : vec2(0.0);
+    vGroupBegin = begin;
+    vGroupEnd = end;
+    vColour = vec4(1.0);
+#else
+    float f = (shell + 1.0) * uShellSpacing * hairLength;
+    float layerCoeff = shell / uShellCount;
+    vColour = sampleRamp(layerCoeff);
+    gl_Position = uModelViewProjection * vec4(shellPosition(f, layerCoeff, hairLength), 1.0);
+#endif
 #else
     vColour = sampleRamp(0.0);
     gl_Position = uModelViewProjection * vec4(aPosition, 1.0);

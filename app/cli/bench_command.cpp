@@ -29,14 +29,16 @@ const char* const kBenchHelp =
 
 For each built-in preset on the rounded box, at three camera distances (fur depth
 on screen large, medium, small), renders with fixed shell counts 2..128 (opacity
-corrected) and the authored count, times each (median of N frames after a
-warm-up, each finished with glFinish) and measures its error against a
-256-shell render of the same view blended in half float (RMSE, PSNR, SSIM), the
-preset's adaptive shell count (its LOD rule) against the authored one, and the
-authored count
-against the CPU reference renderer. Also: one instanced draw against one draw
-per shell (the images must be identical) and the shell pass's time per
-fragment against a plain blended textured fill (the fill-rate ceiling).
+corrected; fewer than authored are grouped), half the authored count and the
+authored count, times each (median of N frames after a warm-up, each finished
+with glFinish) and measures its error against a 256-shell render of the same
+view blended in half float (RMSE, PSNR, SSIM); the preset's adaptive shell
+count (its LOD rule) against the authored one; the authored count against the
+CPU reference renderer; and the view's floor (the frame without shells and
+with one uncorrected shell: the most any shell count can gain). Also: one
+instanced draw against one draw per shell (the images must be identical) and
+the shell pass's time per fragment against a plain blended textured fill (the
+fill-rate ceiling).
 
 Writes DIR/results.csv, DIR/results.md and DIR/time-vs-error.png.
   --quick          Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames
@@ -129,6 +131,37 @@ private:
     fur::OffscreenFramebuffer m_referenceFb;
 };
 
+// The view's floor: the frame with every shell trimmed (a ramp that is
+// transparent everywhere: clear and base mesh only) and with one shell
+// without opacity correction, timed like the other rows.
+FrameFloor frameFloor(Bench& bench, const fur::Preset& preset, const std::string& distance,
+                      fur::FrameParams frame, const std::vector<BenchRow>& rows)
+{
+    FrameFloor floor;
+    floor.preset = preset.name;
+    floor.distance = distance;
+    for (const BenchRow& row : rows)
+        if (row.authored && !row.adaptive && row.preset == preset.name && row.distance == distance)
+            floor.authoredMs = row.medianMs;
+    BenchRow timing;
+    fur::Preset bare = preset;
+    glm::dvec4 root = preset.ramp.sample(0.0); // the base mesh keeps its colour
+    root.a = 0.0;
+    bare.ramp.stops = {{0.0, root}};
+    bench.renderer().setPreset(bare);
+    frame.shellCount = 0;
+    bench.timed(frame, timing);
+    floor.noShellsMs = timing.medianMs;
+    fur::Preset plain = preset;
+    plain.shells.opacityCorrection = false;
+    bench.renderer().setPreset(plain);
+    frame.shellCount = 1;
+    bench.timed(frame, timing);
+    floor.oneShellMs = timing.medianMs;
+    bench.renderer().setPreset(preset);
+    return floor;
+}
+
 } // namespace
 
 int benchCommand(Arguments& args)
@@ -166,7 +199,7 @@ int benchCommand(Arguments& args)
     const fur::Mesh mesh = fur::makeRoundedBox();
     bench.renderer().setMesh(mesh);
 
-    const std::size_t total = presets.size() * 3 * (fixedCounts.size() + 2);
+    const std::size_t total = presets.size() * 3 * (fixedCounts.size() + 5);
     std::size_t done = 0;
     for (const std::string& id : presets) {
         const auto preset = fur::findBuiltinPreset(id);
@@ -192,6 +225,8 @@ int benchCommand(Arguments& args)
 
             std::vector<int> counts = fixedCounts;
             counts.push_back(preset->shells.layers);
+            // Half the authored count: the most the LOD rule ever draws grouped.
+            counts.push_back(std::max(1, preset->shells.layers / 2));
             std::sort(counts.begin(), counts.end());
             counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
             for (int count : counts) {
@@ -240,6 +275,8 @@ int benchCommand(Arguments& args)
                           << " auto (" << row.shells << " shells): " << row.medianMs << " ms, " << row.psnr
                           << " dB\n";
             }
+            report.floors.push_back(frameFloor(bench, *preset, d.name, frame, report.rows));
+            done += 2;
         }
 
         // One instanced draw against one draw per shell, at the authored count, near.

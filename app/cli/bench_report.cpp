@@ -76,6 +76,16 @@ std::string markdown(const BenchReport& r)
                   << number(n.medianMs / std::max(a.medianMs, 1e-9), 2) << "x | "
                   << number(n.psnr - a.psnr, 2) << " |\n";
     }
+    s << "\n## The frame's floor: what any shell count could gain\n\n"
+      << "The authored count's frame against the same frame without shells (clear and base mesh) and "
+         "with one uncorrected shell (the cheapest frame that draws fur); authored / one shell is the "
+         "largest speed-up any shell count can give in that view.\n\n"
+      << "| preset | distance | authored ms | no shells ms | one shell ms | largest speed-up |\n"
+      << "|---|---|---|---|---|---|\n";
+    for (const FrameFloor& f : r.floors)
+        s << "| " << f.preset << " | " << f.distance << " | " << number(f.authoredMs, 2) << " | "
+          << number(f.noShellsMs, 2) << " | " << number(f.oneShellMs, 2) << " | "
+          << number(f.authoredMs / std::max(f.oneShellMs, 1e-9), 2) << "x |\n";
     s << "\n## One instanced draw against one draw per shell; fill-rate ceiling\n\n"
       << "| preset | shells | instanced ms | separate draws ms | identical | shell fragments | frame "
          "ns/fragment "

@@ -28,11 +28,23 @@ struct DrawComparison {
     double fillNsPerFragment = 0.0;  // plain blended textured fill
 };
 
+// What no shell count can go below in one view: the frame without any
+// shell (clear and base mesh) and with one uncorrected shell, the cheapest
+// frame that draws fur at all.
+struct FrameFloor {
+    std::string preset;
+    std::string distance;
+    double authoredMs = 0.0;
+    double noShellsMs = 0.0;
+    double oneShellMs = 0.0;
+};
+
 struct BenchReport {
     std::string renderer;
     int width = 0, height = 0, frames = 0;
     std::vector<BenchRow> rows;
     std::vector<DrawComparison> draws;
+    std::vector<FrameFloor> floors;
 };
 
 // Writes results.csv, results.md and time-vs-error.png into `folder`

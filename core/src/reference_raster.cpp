@@ -26,6 +26,7 @@ ClipVertex intersectNear(const ClipVertex& inside, const ClipVertex& outside)
     v.position = inside.position + (outside.position - inside.position) * t;
     v.uv = inside.uv + (outside.uv - inside.uv) * t;
     v.colour = inside.colour + (outside.colour - inside.colour) * t;
+    v.span = inside.span + (outside.span - inside.span) * t;
     return v;
 }
 
@@ -55,6 +56,7 @@ struct Projected {
     double invW;
     glm::dvec2 uvOverW;
     glm::dvec4 colourOverW;
+    glm::dvec2 span;
 };
 
 Projected project(const ClipVertex& v, int width, int height)
@@ -67,6 +69,7 @@ Projected project(const ClipVertex& v, int width, int height)
     p.invW = invW;
     p.uvOverW = v.uv * invW;
     p.colourOverW = v.colour * invW;
+    p.span = v.span;
     return p;
 }
 
@@ -99,6 +102,7 @@ void emitTriangle(const Projected& a, const Projected& b, const Projected& c, in
         t.invW[i] = v[i]->invW;
         t.uvOverW[i] = v[i]->uvOverW;
         t.colourOverW[i] = v[i]->colourOverW;
+        t.span[i] = v[i]->span;
         minX = std::min(minX, v[i]->window.x);
         maxX = std::max(maxX, v[i]->window.x);
         minY = std::min(minY, v[i]->window.y);

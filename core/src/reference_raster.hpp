@@ -3,6 +3,7 @@
 // the fixed-function part of the GL pipeline, written out plainly.
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include <algorithm>
@@ -17,6 +18,7 @@ struct ClipVertex {
     glm::dvec4 position;
     glm::dvec2 uv;
     glm::dvec4 colour;
+    glm::dvec2 span{0.0}; // interpolated without perspective (GLSL noperspective)
 };
 
 // A triangle after clipping, the perspective divide and the viewport
@@ -28,6 +30,7 @@ struct ScreenTriangle {
     double invW[3];       // 1 / w_clip, for perspective-correct attributes
     glm::dvec2 uvOverW[3];
     glm::dvec4 colourOverW[3];
+    glm::dvec2 span[3];
     int xMin, xMax, yMin, yMax; // pixels whose centres the bounding box holds, inside the viewport
 };
 
@@ -71,6 +74,9 @@ struct Fragment {
     double depth = 0.0; // interpolated linearly in window space
     glm::dvec2 uv;      // perspective-correct
     glm::dvec4 colour;  // perspective-correct
+    glm::dvec2 span;    // linear in window space
+    glm::dvec2 uvDx;    // d uv / d x and d uv / d y at the pixel centre (GLSL dFdx, dFdy)
+    glm::dvec2 uvDy;
 };
 
 // Calls shade(fragment) for every pixel centre (x + 0.5, y + 0.5) in rows
@@ -85,6 +91,16 @@ template <class Shade> void rasterize(const ScreenTriangle& t, int rowBegin, int
     const bool owns1 = ownsEdge(v2, v0);
     const bool owns2 = ownsEdge(v0, v1);
     const auto inside = [](double e, bool owns) { return e > 0.0 || (e == 0.0 && owns); };
+    // The barycentric weights are linear in the window position; their
+    // steps per pixel give the UV derivatives (the quotient rule on
+    // uv = sum(l uv/w) / sum(l / w)).
+    const double area = edgeFunction(v1, v2, v0);
+    const glm::dvec3 ldx = glm::dvec3(v1.y - v2.y, v2.y - v0.y, v0.y - v1.y) / area;
+    const glm::dvec3 ldy = glm::dvec3(v2.x - v1.x, v0.x - v2.x, v1.x - v0.x) / area;
+    const glm::dvec2 uvwDx = ldx.x * t.uvOverW[0] + ldx.y * t.uvOverW[1] + ldx.z * t.uvOverW[2];
+    const glm::dvec2 uvwDy = ldy.x * t.uvOverW[0] + ldy.y * t.uvOverW[1] + ldy.z * t.uvOverW[2];
+    const double invWDx = ldx.x * t.invW[0] + ldx.y * t.invW[1] + ldx.z * t.invW[2];
+    const double invWDy = ldy.x * t.invW[0] + ldy.y * t.invW[1] + ldy.z * t.invW[2];
     const int y0 = std::max(t.yMin, rowBegin);
     const int y1 = std::min(t.yMax, rowEnd - 1);
     for (int y = y0; y <= y1; ++y) {
@@ -106,6 +122,9 @@ template <class Shade> void rasterize(const ScreenTriangle& t, int rowBegin, int
             const double invW = l0 * t.invW[0] + l1 * t.invW[1] + l2 * t.invW[2];
             f.uv = (l0 * t.uvOverW[0] + l1 * t.uvOverW[1] + l2 * t.uvOverW[2]) / invW;
             f.colour = (l0 * t.colourOverW[0] + l1 * t.colourOverW[1] + l2 * t.colourOverW[2]) / invW;
+            f.span = l0 * t.span[0] + l1 * t.span[1] + l2 * t.span[2];
+            f.uvDx = (uvwDx - f.uv * invWDx) / invW;
+            f.uvDy = (uvwDy - f.uv * invWDy) / invW;
             shade(f);
         }
     }

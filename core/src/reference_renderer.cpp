@@ -7,6 +7,7 @@
 #include "reference_sampling.hpp"
 
 #include <fur/reference_renderer.hpp>
+#include <fur/shell_groups.hpp>
 #include <fur/shell_model.hpp>
 #include <fur/shell_plan.hpp>
 
@@ -115,14 +116,13 @@ double heightWeight(double h, double stiffness)
     return stiffness > 0.0 ? std::pow(h, stiffness) : 1.0;
 }
 
-// fur.vert's shell branch for shell `shell` of frame.drawn, vertex i.
-ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const ShellFrame& frame,
-                       double stiffness, const glm::dvec4& colour, const glm::dmat4& mvp)
+// fur.vert's shellPosition(): vertex i moved f along its normal, swayed and
+// bent for the height coefficient.
+glm::dvec3 shellPosition(const VertexInputs& in, std::size_t i, double f, double layerCoeff,
+                         const ShellFrame& frame, double stiffness)
 {
     const glm::dvec3& p = in.positions[i];
     const double hairLength = in.hairLength[i];
-    const double f = (shell + 1.0) * frame.spacing * hairLength;
-    const double layerCoeff = shell / frame.layerDivisor;
     glm::dvec3 vertex = p + in.normals[i] * f;
     if (frame.wind) {
         const double weight = heightWeight(layerCoeff, stiffness) * hairLength;
@@ -132,7 +132,36 @@ ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const S
         vertex.z += std::sin(frame.phase + (p.x + p.y - p.z) * 0.2546) * waveFinal;
         vertex += frame.bend * weight;
     }
+    return vertex;
+}
+
+// fur.vert's shell branch for shell `shell` of frame.drawn, vertex i.
+ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const ShellFrame& frame,
+                       double stiffness, const glm::dvec4& colour, const glm::dmat4& mvp)
+{
+    const double f = (shell + 1.0) * frame.spacing * in.hairLength[i];
+    const glm::dvec3 vertex = shellPosition(in, i, f, shell / frame.layerDivisor, frame, stiffness);
     return {mvp * glm::dvec4(vertex, 1.0), in.uvs[i], colour};
+}
+
+// fur.vert's FUR_SHELL_GROUPS branch: drawn shell `shell` where the
+// outermost shell of its group lies, with the window-space span to the
+// innermost one.
+ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell, const ShellFrame& frame,
+                              const Preset& preset, const glm::dmat4& mvp, const glm::dvec2& viewportHalf)
+{
+    const int begin = shellGroupBegin(shell, frame.authored, frame.drawn);
+    const int end = shellGroupBegin(shell + 1, frame.authored, frame.drawn);
+    const double spacing = preset.shells.thickness * in.hairLength[i];
+    const double n = frame.authored;
+    const glm::dvec3 outer = shellPosition(in, i, end * spacing, (end - 1) / n, frame, preset.wind.stiffness);
+    const glm::dvec3 inner =
+        shellPosition(in, i, (begin + 1) * spacing, begin / n, frame, preset.wind.stiffness);
+    ClipVertex v{mvp * glm::dvec4(outer, 1.0), in.uvs[i], glm::dvec4(1.0)};
+    const glm::dvec4 innerClip = mvp * glm::dvec4(inner, 1.0);
+    if (v.position.w > 0.0 && innerClip.w > 0.0)
+        v.span = (glm::dvec2(innerClip) / innerClip.w - glm::dvec2(v.position) / v.position.w) * viewportHalf;
+    return v;
 }
 
 // The fragment stage plus the per-sample operations after it (depth test,
@@ -143,8 +172,33 @@ struct PassState {
     bool shell = false;             // mask, opacity correction, blending
     bool opacityCorrected = false;
     double opacityExponent = 1.0;
+    // Fewer shells than authored: the authored shells' colours and the
+    // drawn shell's group of them (fur/shell_groups.hpp).
+    const std::vector<glm::dvec4>* authoredColours = nullptr;
+    int groupBegin = 0;
+    int groupEnd = 0;
     bool quantize = true;
 };
+
+// fur.frag's shellGroup(): the group's shells composited inner first, each
+// read where the view ray meets it, as straight colour and alpha.
+glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
+{
+    glm::dvec2 step(0.0);
+    if (pass.groupEnd - pass.groupBegin > 1)
+        step = (f.uvDx * f.span.x + f.uvDy * f.span.y) / double(pass.groupEnd - 1 - pass.groupBegin);
+    glm::dvec3 premultiplied(0.0);
+    double alpha = 0.0;
+    for (int j = pass.groupBegin; j < pass.groupEnd; ++j) {
+        const glm::dvec2 uv = f.uv - step * double(pass.groupEnd - 1 - j);
+        const glm::dvec4 c =
+            glm::clamp(pass.diffuse->sample(uv) * (*pass.authoredColours)[std::size_t(j)], 0.0, 1.0);
+        const double a = std::clamp(c.a * pass.alpha->sample(uv).r, 0.0, 1.0);
+        premultiplied = glm::dvec3(c) * a + premultiplied * (1.0 - a);
+        alpha = a + alpha * (1.0 - a);
+    }
+    return {alpha > 0.0 ? premultiplied / alpha : glm::dvec3(0.0), alpha};
+}
 
 void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
 {
@@ -156,12 +210,14 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
     if (!(f.depth < fb.depth[at])) // GL_LESS
         return;
     fb.depth[at] = f.depth; // depth write is on in both passes, whatever the alpha
-    glm::dvec4 c = pass.diffuse->sample(f.uv) * f.colour;
+    glm::dvec4 c =
+        pass.shell && pass.authoredColours ? shellGroup(pass, f) : pass.diffuse->sample(f.uv) * f.colour;
     if (!pass.shell) {
         fb.colour[at] = stored(c, pass.quantize); // blending off
         return;
     }
-    c.a *= pass.alpha->sample(f.uv).r;
+    if (!pass.authoredColours)
+        c.a *= pass.alpha->sample(f.uv).r;
     if (pass.opacityCorrected) {
         const double a = std::clamp(c.a, 0.0, 1.0);
         c.a = 1.0 - std::pow(1.0 - a, pass.opacityExponent);
@@ -274,13 +330,25 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     // Shells, innermost first, each one a complete draw before the next as
     // instances are in GL: no culling, blended, depth LESS with writes on.
     pass.shell = true;
-    pass.opacityCorrected = frame.opacityCorrected;
+    pass.opacityCorrected = frame.opacityCorrected && !frame.grouped;
     pass.opacityExponent = frame.opacityExponent;
+    std::vector<glm::dvec4> authoredColours;
+    if (frame.grouped) {
+        const std::vector<float> rgba = authoredShellColours(preset.ramp, frame.authored);
+        for (std::size_t j = 0; j + 3 < rgba.size(); j += 4)
+            authoredColours.emplace_back(rgba[j], rgba[j + 1], rgba[j + 2], rgba[j + 3]);
+        pass.authoredColours = &authoredColours;
+    }
+    const glm::dvec2 viewportHalf(width * 0.5, height * 0.5);
     for (int shell = 0; shell < plan.instances; ++shell) {
         const glm::dvec4 colour = preset.ramp.sample(shell / frame.layerDivisor);
+        pass.groupBegin = shellGroupBegin(shell, frame.authored, frame.drawn);
+        pass.groupEnd = shellGroupBegin(shell + 1, frame.authored, frame.drawn);
         parallelSlices(vertexCount, threads, [&](int, std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i)
-                clip[i] = shellVertex(in, i, shell, frame, preset.wind.stiffness, colour, mvp);
+                clip[i] = frame.grouped
+                              ? groupedShellVertex(in, i, shell, frame, preset, mvp, viewportHalf)
+                              : shellVertex(in, i, shell, frame, preset.wind.stiffness, colour, mvp);
         });
         drawTriangles(clip, mesh.indices, FaceCulling{false, mirrored}, pass, fb, threads);
     }

@@ -7,6 +7,7 @@
 #include <fur/content_hash.hpp>
 #include <fur/error.hpp>
 #include <fur/renderer.hpp>
+#include <fur/shell_groups.hpp>
 #include <fur/shell_model.hpp>
 #include <fur/shell_plan.hpp>
 
@@ -49,6 +50,27 @@ struct Renderer::Impl {
     bool skipInvisible = true;
     gl::Query fragmentQuery;
     UploadCounts uploads;
+    // The authored shells' ramp colours for grouped frames (fewer shells
+    // than authored), a uniform block, and what they were made from:
+    // uploaded again only when the ramp or the authored count change.
+    std::optional<std::pair<ColourRamp, int>> shellColoursKey;
+    gl::Buffer shellColours;
+
+    void prepareShellColours(int authored)
+    {
+        if (shellColoursKey && shellColoursKey->first == preset.ramp && shellColoursKey->second == authored)
+            return;
+        // std140 vec4[kMaxLayers]: tightly packed RGBA floats, the rest zero.
+        std::vector<float> block = authoredShellColours(preset.ramp, authored);
+        block.resize(std::size_t(limits::kMaxLayers) * 4, 0.0f);
+        if (!shellColours)
+            shellColours = gl::createBuffer();
+        glBindBuffer(GL_UNIFORM_BUFFER, shellColours.id());
+        glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.size() * sizeof(float)), block.data(),
+                     GL_DYNAMIC_DRAW);
+        shellColoursKey.emplace(preset.ramp, authored);
+        ++uploads.shellColours;
+    }
 
     void uploadTextures(const MaterialTextures& t)
     {
@@ -328,7 +350,12 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
     features.wind = frame.wind;
     features.lengthVertex = preset.length.source == LengthSource::Vertex && d.mesh->hasLengthFactors;
     features.lengthTexture = preset.length.source == LengthSource::Texture && d.textureMax.hasLengthMap;
-    features.opacityCorrection = frame.opacityCorrected;
+    features.opacityCorrection = frame.opacityCorrected && !frame.grouped;
+    features.shellGroups = frame.grouped;
+    if (features.shellGroups && plan.instances > 0) {
+        d.prepareShellColours(frame.authored);
+        glBindBufferBase(GL_UNIFORM_BUFFER, gl::kShellColoursBinding, d.shellColours.id());
+    }
     const gl::ShellProgram& shell = d.programs.get(features);
     glUseProgram(shell.program.id());
     d.setCommonUniforms(shell, mvp);
@@ -344,6 +371,11 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
     }
     if (features.opacityCorrection)
         glUniform1f(shell.opacityExponent, float(frame.opacityExponent));
+    if (features.shellGroups) {
+        glUniform1i(shell.authored, frame.authored);
+        glUniform1f(shell.authoredSpacing, float(preset.shells.thickness));
+        glUniform2f(shell.viewportHalf, float(target.width) * 0.5f, float(target.height) * 0.5f);
+    }
     glDisable(GL_CULL_FACE);
     glEnable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);

@@ -35,6 +35,7 @@ ShellFrame shellFrame(const Preset& preset, double timeSeconds, int shellCount)
     f.spacing = preset.shells.thickness * f.authored / f.drawn;
     f.opacityCorrected = preset.shells.opacityCorrection && f.drawn != f.authored;
     f.opacityExponent = f.opacityCorrected ? double(f.authored) / f.drawn : 1.0;
+    f.grouped = f.opacityCorrected && f.drawn < f.authored;
 
     const WindSettings& w = preset.wind;
     f.wind = !w.still();

@@ -1,3 +1,4 @@
+#include <fur/shell_groups.hpp>
 #include <fur/shell_model.hpp>
 #include <fur/shell_plan.hpp>
 
@@ -114,7 +115,12 @@ int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixe
     if (!std::isfinite(furDepthPixels))
         return authored;
     const double wanted = std::ceil(std::max(furDepthPixels, 0.0) * lod.shellsPerPixel);
-    return int(std::clamp(wanted, double(lowest), double(authored)));
+    const int drawn = int(std::clamp(wanted, double(lowest), double(authored)));
+    // Fewer shells are grouped, and a group still reads the textures once
+    // per authored shell, at most of a whole shell's cost on llvmpipe:
+    // measured, M grouped shells are no faster than the authored N from
+    // M > N / 2 on (docs/benchmarks.md), so there the authored count is drawn.
+    return 2 * drawn > authored ? authored : drawn;
 }
 
 int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxima)
@@ -123,10 +129,20 @@ int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxi
     // there is no base face to hide the collapsed shells.
     if (!(maxima.diffuseAlpha > 0.0) || !(maxima.mask > 0.0))
         return 0; // no shell can have alpha
+    // A grouped shell shows what any shell of its group would (shell_groups.hpp).
+    const ShellFrame frame = shellFrame(preset, 0.0, drawn);
     int last = -1;
-    for (int i = 0; i < drawn; ++i)
-        if (preset.ramp.sample(double(i) / drawn).a > 0.0)
-            last = i;
+    for (int i = 0; i < drawn; ++i) {
+        if (!frame.grouped) {
+            if (preset.ramp.sample(double(i) / drawn).a > 0.0)
+                last = i;
+            continue;
+        }
+        const int end = shellGroupBegin(i + 1, frame.authored, drawn);
+        for (int j = shellGroupBegin(i, frame.authored, drawn); j < end; ++j)
+            if (preset.ramp.sample(double(j) / frame.authored).a > 0.0)
+                last = i;
+    }
     return last + 1;
 }
 

@@ -142,7 +142,7 @@ TEST(Cli, ShellCountAndTextureOverrides)
         runFur("render --size 160x90 --shells 5 --alpha mask.png --stats --out o.png", dir.path());
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_THAT(r.output, HasSubstr("5 drawn / 20 authored"));
-    EXPECT_THAT(r.output, HasSubstr("correction"));
+    EXPECT_THAT(r.output, HasSubstr("groups")) << "fewer shells than authored composite their groups";
 }
 
 TEST(Cli, ValidateReportsEachProblemOnItsOwnLine)
@@ -257,14 +257,23 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
         }
         adaptive += cells[5] == "1";
     }
-    // Leopard and Moss, three distances, shell counts 4/16/64, the authored count and the adaptive one.
-    EXPECT_EQ(rows, 2 * 3 * 5);
+    // Leopard and Moss, three distances, shell counts 4/16/64, half the authored count, the
+    // authored count and the adaptive one.
+    EXPECT_EQ(rows, 2 * 3 * 6);
     EXPECT_EQ(authored, 6);
     EXPECT_EQ(adaptive, 6);
     const std::string md = furtest::readFile(dir.file("results/results.md"));
     EXPECT_THAT(md, HasSubstr("llvmpipe"));
     EXPECT_THAT(md, HasSubstr("| yes |")) << "one draw per shell gives the same image";
     EXPECT_THAT(md, HasSubstr("adaptive shell count against the authored count"));
+    // The frame's floor: one row per preset and distance, each with its speed-up bound.
+    const std::size_t floorAt = md.find("| largest speed-up |");
+    ASSERT_NE(floorAt, std::string::npos);
+    const std::string floors = md.substr(floorAt, md.find("\n## ", floorAt) - floorAt);
+    int floorRows = 0;
+    for (std::size_t at = floors.find("x |\n"); at != std::string::npos; at = floors.find("x |\n", at + 1))
+        ++floorRows;
+    EXPECT_EQ(floorRows, 2 * 3) << floors;
     const fur::Image plot = fur::loadImage(dir.file("results/time-vs-error.png")).image;
     EXPECT_GT(plot.width, 100);
 }

@@ -146,21 +146,50 @@ TEST(ReferenceRenderer, OpacityCorrectionFollowsTheFormula)
     fur::MaterialTextures textures;
     textures.alpha = solid(1, {0.6f});
     fur::FrameParams params = lookAlongZ();
-    params.shellCount = 2; // M = 2
+    params.shellCount = 8; // M = 8: more shells than authored, each fainter
     const fur::Mesh plane = quad({-50, -50, 0}, {100, 0, 0}, {0, 100, 0});
     const fur::Image image = fur::renderReference(preset, plane, textures, params, kSize, kSize, exact());
 
-    // Shell 0 has the base colour; shell 1 (layerCoeff 1/2) is purple with
-    // alpha 1 - (1 - 0.6)^(4/2) = 0.84.
-    const double a = 1.0 - std::pow(1.0 - 0.6, 4.0 / 2.0);
-    const glm::dvec4 expected = blend({1.0, 0.0, 0.0, 1.0}, {0.5, 0.0, 0.5, a});
-    EXPECT_NEAR(expected.r, 0.58, 1e-12);
+    // Shell i (layerCoeff i / 8) has alpha 1 - (1 - 0.6)^(4/8) = 0.3675.
+    const double a = 1.0 - std::pow(1.0 - 0.6, 4.0 / 8.0);
+    EXPECT_NEAR(a, 0.3675, 1e-4);
+    glm::dvec4 expected{1.0, 0.0, 0.0, 1.0};
+    for (int i = 0; i < 8; ++i)
+        expected = blend(expected, glm::dvec4(glm::dvec3(ramp.sample(i / 8.0)), a));
     expectUniform(image, expected);
 
     fur::Preset uncorrected = preset;
     uncorrected.shells.opacityCorrection = false;
-    expectUniform(fur::renderReference(uncorrected, plane, textures, params, kSize, kSize, exact()),
-                  blend({1.0, 0.0, 0.0, 1.0}, {0.5, 0.0, 0.5, 0.6}));
+    glm::dvec4 plain{1.0, 0.0, 0.0, 1.0};
+    for (int i = 0; i < 8; ++i)
+        plain = blend(plain, glm::dvec4(glm::dvec3(ramp.sample(i / 8.0)), 0.6));
+    expectUniform(fur::renderReference(uncorrected, plane, textures, params, kSize, kSize, exact()), plain);
+}
+
+TEST(ReferenceRenderer, GroupedShellsBlendLikeTheAuthoredOnes)
+{
+    const fur::ColourRamp ramp = fur::ColourRamp::twoStop({1.0, 0.0, 0.0, 1.0}, {0.0, 0.0, 1.0, 0.2});
+    const fur::Preset preset = stillPreset(4, ramp); // N = 4
+    fur::MaterialTextures textures;
+    textures.alpha = solid(1, {0.6f});
+    fur::FrameParams params = lookAlongZ();
+    const fur::Mesh plane = quad({-50, -50, 0}, {100, 0, 0}, {0, 100, 0});
+
+    // The 4 authored shells one over the other: ramp j / 4, alpha 0.6 x its alpha.
+    glm::dvec4 authored{1.0, 0.0, 0.0, 1.0};
+    for (int j = 0; j < 4; ++j) {
+        const glm::dvec4 c = ramp.sample(j / 4.0);
+        authored = blend(authored, glm::dvec4(glm::dvec3(c), 0.6 * c.a));
+    }
+    expectUniform(fur::renderReference(preset, plane, textures, params, kSize, kSize, exact()), authored);
+    // 2 drawn shells stand for shells 0-1 and 2-3: compositing each pair and
+    // blending the pairs is the same as blending the four, face-on.
+    params.shellCount = 2;
+    expectUniform(fur::renderReference(preset, plane, textures, params, kSize, kSize, exact()), authored);
+    params.shellCount = 1;
+    expectUniform(fur::renderReference(preset, plane, textures, params, kSize, kSize, exact()), authored);
+    params.shellCount = 3; // groups of 2, 1 and 1
+    expectUniform(fur::renderReference(preset, plane, textures, params, kSize, kSize, exact()), authored);
 }
 
 TEST(ReferenceRenderer, SamplesBilinearlyWithRepeatAndRowZeroAtVZero)

@@ -1,8 +1,12 @@
 #include <fur/builtin_presets.hpp>
 #include <fur/camera.hpp>
+#include <fur/shell_groups.hpp>
 #include <fur/shell_model.hpp>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
 
 #include <glm/gtc/constants.hpp>
 
@@ -29,6 +33,51 @@ TEST(ShellModel, FewerShellsKeepTheFurLengthAndCorrectOpacity)
     fur::Preset off = leopard;
     off.shells.opacityCorrection = false;
     EXPECT_FALSE(fur::shellFrame(off, 0.0, 5).opacityCorrected);
+}
+
+TEST(ShellModel, FewerShellsThanAuthoredAreGrouped)
+{
+    const fur::Preset leopard = fur::defaultPreset(); // N = 20
+    EXPECT_TRUE(fur::shellFrame(leopard, 0.0, 1).grouped);
+    EXPECT_TRUE(fur::shellFrame(leopard, 0.0, 5).grouped);
+    EXPECT_TRUE(fur::shellFrame(leopard, 0.0, 19).grouped);
+    EXPECT_FALSE(fur::shellFrame(leopard, 0.0, 20).grouped);
+    EXPECT_FALSE(fur::shellFrame(leopard, 0.0, 40).grouped) << "more shells than authored: the power";
+    EXPECT_TRUE(fur::shellFrame(leopard, 0.0, 40).opacityCorrected);
+    fur::Preset off = leopard;
+    off.shells.opacityCorrection = false;
+    EXPECT_FALSE(fur::shellFrame(off, 0.0, 5).grouped);
+}
+
+TEST(ShellGroups, GroupsPartitionTheAuthoredShellsEvenly)
+{
+    for (int n = 1; n <= 64; ++n) {
+        for (int m = 1; m <= n; ++m) {
+            SCOPED_TRACE(std::to_string(m) + " of " + std::to_string(n));
+            EXPECT_EQ(fur::shellGroupBegin(0, n, m), 0);
+            EXPECT_EQ(fur::shellGroupBegin(m, n, m), n);
+            int smallest = n, largest = 0;
+            for (int k = 0; k < m; ++k) {
+                const int size = fur::shellGroupBegin(k + 1, n, m) - fur::shellGroupBegin(k, n, m);
+                smallest = std::min(smallest, size);
+                largest = std::max(largest, size);
+            }
+            EXPECT_GE(smallest, 1);
+            EXPECT_LE(largest - smallest, 1);
+        }
+    }
+    EXPECT_EQ(fur::shellGroupBegin(1, 20, 3), 7); // ceil(20 / 3)
+    EXPECT_EQ(fur::shellGroupBegin(2, 20, 3), 14);
+}
+
+TEST(ShellGroups, AuthoredColoursAreTheRampAtEachAuthoredHeight)
+{
+    const fur::ColourRamp ramp = fur::ColourRamp::twoStop({0.0, 0.2, 0.4, 1.0}, {1.0, 0.6, 0.4, 0.0});
+    const std::vector<float> rgba = fur::authoredShellColours(ramp, 8);
+    ASSERT_EQ(rgba.size(), 32u);
+    for (int j = 0; j < 8; ++j)
+        for (int c = 0; c < 4; ++c)
+            EXPECT_FLOAT_EQ(rgba[std::size_t(j * 4 + c)], float(ramp.sample(j / 8.0)[c]));
 }
 
 TEST(ShellModel, GustRunsBetweenTheDemosLimits)

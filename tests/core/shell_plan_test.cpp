@@ -43,6 +43,8 @@ TEST(ShellPlan, AdaptiveCountIsBoundedAndMonotone)
         previous = m;
     }
     EXPECT_EQ(fur::adaptiveShellCount(lod, 20, 3.0), 6);
+    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, 5.0), 10) << "half the authored count is grouped";
+    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, 5.25), 20) << "more than half: the authored count";
     EXPECT_EQ(fur::adaptiveShellCount(lod, 3, 0.0), 3) << "never more than authored, even below the minimum";
     EXPECT_EQ(fur::adaptiveShellCount(lod, 20, std::nan("")), 20);
 }
@@ -95,6 +97,15 @@ TEST(ShellPlan, TrailingInvisibleShellsAreTrimmed)
     noLength.length = 0.0;
     EXPECT_EQ(fur::visibleShellCount(fur::defaultPreset(), 20, noLength), 20)
         << "collapsed shells still show on an open mesh seen from behind";
+    // 5 drawn of 20 stand for groups of 4 authored shells: shells 8..11 are
+    // drawn shell 2, which shows through its shells 8 and 9.
+    EXPECT_EQ(fur::visibleShellCount(p, 5, maxima), 3);
+    // 15 of 20: groups begin at ceil(4k / 3), drawn shell 6 holds shells 8 and 9.
+    EXPECT_EQ(fur::visibleShellCount(p, 15, maxima), 7);
+    fur::Preset uncorrected = p;
+    uncorrected.shells.opacityCorrection = false;
+    // Not grouped: shell i has alpha > 0 while i / 15 < 0.5.
+    EXPECT_EQ(fur::visibleShellCount(uncorrected, 15, maxima), 8);
     // An invisible shell in the middle still writes depth: it is kept.
     p.ramp = {{{0.0, {1, 1, 1, 1}}, {0.3, {1, 1, 1, 0}}, {0.6, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 1}}},
               fur::RampInterpolation::Linear};

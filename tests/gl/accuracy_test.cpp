@@ -112,3 +112,68 @@ TEST_P(Convergence, CorrectedErrorFallsAsTheShellCountGrows)
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBuiltins, Convergence, furtest::kBuiltinPresetIds, furtest::PresetIdName());
+
+// Fewer shells than half the authored count composite their groups of
+// authored shells (fur/shell_groups.hpp): the reference renderer follows
+// the same texture walk with analytic UV derivatives where the GPU takes
+// its 2x2 differences, inside the same threshold.
+class GroupedReferenceMatch : public GlTest,
+                              public ::testing::WithParamInterface<std::tuple<std::string, int>> {};
+
+TEST_P(GroupedReferenceMatch, GroupedShellsEqualTheCpuReference)
+{
+    const auto& [presetId, shells] = GetParam();
+    const fur::Preset preset = *fur::findBuiltinPreset(presetId);
+    const fur::Mesh mesh = fur::makeRoundedBox();
+    load(preset, mesh);
+    const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+    for (const View& v : kViews) {
+        SCOPED_TRACE(v.name);
+        fur::FrameParams f;
+        f.camera = fur::demoCamera();
+        f.camera.eye *= v.distance;
+        f.model = fur::turntable(v.yaw);
+        f.timeSeconds = v.time;
+        f.shellCount = shells;
+        fur::FrameStats stats;
+        const fur::Image gpu = render(f, 256, 256, &stats);
+        EXPECT_NE(stats.variant.find("+groups"), std::string::npos) << stats.variant;
+        const fur::Image cpu = fur::renderReference(preset, mesh, textures, f, 256, 256);
+        const double psnr = fur::compareImages(gpu, cpu).psnr;
+        std::cout << "[ psnr     ] " << presetId << " " << shells << " grouped shells " << v.name << ": "
+                  << psnr << " dB\n";
+        EXPECT_GE(psnr, kMinPsnrDb);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(FewShells, GroupedReferenceMatch,
+                         ::testing::Values(std::make_tuple("leopard", 4), std::make_tuple("leopard", 7),
+                                           std::make_tuple("moss", 3), std::make_tuple("chick", 1)),
+                         [](const auto& paramInfo) {
+                             return furtest::testNamePart(std::get<0>(paramInfo.param)) + "_" +
+                                    std::to_string(std::get<1>(paramInfo.param));
+                         });
+
+TEST_F(GlTest, GroupedShellsKeepTheAuthoredLook)
+{
+    // Leopard, 5 shells for its 20, the demo's view from 4x its distance
+    // (fur 3.2 px deep at 640x360). Grouped, the 5 read the texels the 20
+    // would (one read per authored shell) and composite them as the 20
+    // blend; what is left is the outline, where the outermost shell covers
+    // pixels its inner shells do not reach, and the 8-bit rounding per
+    // group instead of per shell. Measured on llvmpipe: 52.5 dB; the power
+    // correction alone (the model before groups) gave 42.0 dB in this view.
+    const fur::Preset preset = fur::defaultPreset();
+    load(preset);
+    fur::FrameParams f;
+    f.camera = fur::demoCamera();
+    f.camera.eye *= 4.0;
+    fur::fitClipPlanes(f.camera, m_renderer->furBounds());
+    f.model = fur::turntable(0.5);
+    f.timeSeconds = 0.3;
+    const fur::Image authored = render(f, 640, 360);
+    f.shellCount = 5;
+    const double psnr = fur::compareImages(render(f, 640, 360), authored).psnr;
+    std::cout << "[ grouped  ] 5 grouped shells against the authored 20: " << psnr << " dB\n";
+    EXPECT_GE(psnr, 48.0);
+}

@@ -154,9 +154,12 @@ TEST_F(GlTest, ShaderVariantsAreCompiledOnceAndCached)
     fur::FrameParams f = frameOn(0.3);
     f.shellCount = 7;
     render(f, 32, 32, &b);
-    EXPECT_EQ(b.variant, "shells+wind+correction");
+    EXPECT_EQ(b.variant, "shells+wind+groups") << "fewer shells than authored composite their groups";
     render(f, 32, 32, &c);
     EXPECT_EQ(c.variant, b.variant);
+    f.shellCount = 40;
+    render(f, 32, 32, &c);
+    EXPECT_EQ(c.variant, "shells+wind+correction") << "more shells than authored: the power alone";
 }
 
 TEST_F(GlTest, ContextIsCoreProfile33OrNewer)

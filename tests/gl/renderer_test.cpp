@@ -289,6 +289,22 @@ TEST_F(GlTest, ParameterChangesUploadNothing)
     const auto after = m_renderer->uploadCounts();
     EXPECT_EQ(after.meshes, before.meshes);
     EXPECT_EQ(after.textures, before.textures);
+    EXPECT_EQ(after.shellColours, before.shellColours) << "the authored count draws no groups";
+
+    // Grouped frames (fewer shells than authored) upload the authored
+    // shells' colours once per ramp, not once per frame.
+    fur::FrameParams few = demoFrame();
+    few.shellCount = 6;
+    render(few, 32, 32);
+    render(few, 32, 32);
+    few.shellCount = 9;
+    render(few, 32, 32);
+    EXPECT_EQ(m_renderer->uploadCounts().shellColours, after.shellColours + 1);
+    p.ramp.stops[1].rgba = {0.0, 1.0, 0.0, 0.0};
+    m_renderer->setPreset(p);
+    render(few, 32, 32);
+    EXPECT_EQ(m_renderer->uploadCounts().shellColours, after.shellColours + 2);
+    EXPECT_EQ(m_renderer->uploadCounts().textures, before.textures);
 }
 
 TEST_F(GlTest, ImportedStyleMeshesFarFromTheOriginKeepTheirShape)

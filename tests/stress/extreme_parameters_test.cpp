@@ -5,6 +5,9 @@
 
 #include <fur/reference_renderer.hpp>
 
+#include <string>
+#include <utility>
+
 namespace {
 
 class Extreme : public furtest::GlTest {
@@ -61,25 +64,33 @@ TEST_F(Extreme, StiffnessZeroAndAlphaOneWithOpacityCorrection)
     p.wind.stiffness = 0.0; // pow(0, 0) for the innermost shell
     p.wind.waveScale = 2.0;
     expectFiniteUnit(draw(p), "stiffness 0");
-    // Alpha exactly 1 everywhere, corrected for 7 of 20 shells: 1 - (1 - 1)^(20/7) = 1, no NaN.
+    // Alpha exactly 1 everywhere, drawn with more shells than authored (the
+    // power: 1 - (1 - 1)^(20/40) = 1 - pow(0, 0.5), no NaN) and with fewer
+    // (7 grouped shells compositing alpha-1 shells).
     p.ramp = fur::ColourRamp::twoStop({0.5, 0.3, 0.1, 1.0}, {0.9, 0.8, 0.6, 1.0});
     p.shells.opacityCorrection = true;
-    const fur::Image corrected = draw(p, 7);
-    expectFiniteUnit(corrected, "alpha 1, M = 7 of N = 20");
-    EXPECT_EQ(m_stats.variant.find("correction") != std::string::npos, true) << m_stats.variant;
-    // Matches the CPU reference (which does the same maths in double).
-    load(p);
-    fur::FrameParams f;
-    f.model = fur::turntable(0.4);
-    f.timeSeconds = 0.6;
-    f.shellCount = 7;
-    const fur::Image gpu = render(f, 160, 90);
-    const fur::Image cpu =
-        fur::renderReference(p, fur::makeRoundedBox(), fur::loadMaterialTextures(p.textures, ""), f, 160, 90);
-    const double db = furtest::psnr(gpu, cpu);
-    furtest::report("stiffness 0; alpha 1 with opacity correction at 7 of 20 shells",
-                    "finite; GPU vs reference " + furtest::decibels(db));
-    EXPECT_GE(db, 40.0);
+    std::string figures;
+    for (const auto& [shells, variant] : {std::pair{40, "+correction"}, std::pair{7, "+groups"}}) {
+        SCOPED_TRACE(shells);
+        const fur::Image corrected = draw(p, shells);
+        expectFiniteUnit(corrected, "alpha 1, M = " + std::to_string(shells) + " of N = 20");
+        EXPECT_NE(m_stats.variant.find(variant), std::string::npos) << m_stats.variant;
+        // Matches the CPU reference (which does the same maths in double).
+        load(p);
+        fur::FrameParams f;
+        f.model = fur::turntable(0.4);
+        f.timeSeconds = 0.6;
+        f.shellCount = shells;
+        const fur::Image gpu = render(f, 160, 90);
+        const fur::Image cpu = fur::renderReference(p, fur::makeRoundedBox(),
+                                                    fur::loadMaterialTextures(p.textures, ""), f, 160, 90);
+        const double db = furtest::psnr(gpu, cpu);
+        figures +=
+            (figures.empty() ? "" : ", ") + std::to_string(shells) + " shells " + furtest::decibels(db);
+        EXPECT_GE(db, 40.0);
+    }
+    furtest::report("stiffness 0; alpha 1 with opacity correction at 40 and 7 of 20 shells",
+                    "finite; GPU vs reference " + figures);
 }
 
 TEST_F(Extreme, CoincidentStopsAndValuesFarAboveOne)

@@ -87,7 +87,7 @@ struct LodSettings {
     bool enabled = false; // off: always draw the authored count (exact parity)
     int minShells = 4;    // never fewer shells than this (nor more than authored)
     double shellsPerPixel =
-        6.0; // shells per pixel of projected fur depth (chosen from fur bench, docs/benchmarks.md)
+        4.0; // shells per pixel of projected fur depth (chosen from fur bench, docs/benchmarks.md)
 
     bool operator==(const LodSettings&) const = default;
 };

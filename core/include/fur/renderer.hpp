@@ -75,6 +75,9 @@ public:
     struct UploadCounts {
         int meshes = 0;
         int textures = 0;
+        // The authored shells' colours that fewer drawn shells composite
+        // (fur/shell_groups.hpp): one per change of ramp or authored count.
+        int shellColours = 0;
     };
     UploadCounts uploadCounts() const;
 

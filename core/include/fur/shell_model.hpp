@@ -10,12 +10,15 @@
 namespace fur {
 
 struct ShellFrame {
-    int authored = 0;             // N
-    int drawn = 0;                // M
-    double spacing = 0.0;         // thickness * N / M
-    double layerDivisor = 0.0;    // M: layerCoeff = i / M
-    double opacityExponent = 1.0; // N / M (1 when correction is off or M = N)
-    bool opacityCorrected = false;
+    int authored = 0;              // N
+    int drawn = 0;                 // M
+    double spacing = 0.0;          // thickness * N / M
+    double layerDivisor = 0.0;     // M: layerCoeff = i / M
+    double opacityExponent = 1.0;  // N / M (1 when correction is off or M = N)
+    bool opacityCorrected = false; // M != N with the preset's opacity correction on
+    // M < N corrected: each drawn shell composites its group of authored
+    // shells (fur/shell_groups.hpp) instead of alpha^(N/M) alone.
+    bool grouped = false;
     double phase = 0.0;        // 2 pi * wave time, wave time in [0, 1)
     double waveScaleNow = 0.0; // waveScale with the gust applied
     glm::dvec3 bend{0.0};      // normalised direction * strength * gust

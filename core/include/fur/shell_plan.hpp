@@ -57,12 +57,15 @@ double projectedFurDepthPixels(const Camera& camera, const Bounds& worldBounds, 
                                int viewportHeight);
 
 // The LOD rule: ceil(shellsPerPixel x fur depth), at least min(minShells,
-// authored), at most authored. Monotone in the depth.
+// authored), at most authored; and the authored count where that is more
+// than half of it (fewer grouped shells would not be faster). Monotone in
+// the depth.
 int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixels);
 
 // Shells 0..instances-1 can show; the trailing ones have alpha 0 for every
-// texel (ramp alpha <= 0 at their height, or no diffuse alpha or mask at
-// all). Interior invisible shells are kept: they still write depth. Trailing
+// texel (ramp alpha <= 0 at their height, or at every height of their group
+// when fewer shells stand for the authored ones, or no diffuse alpha or mask
+// at all). Interior invisible shells are kept: they still write depth. Trailing
 // ones write depth too, which only matters to a caller that draws more into
 // the same depth buffer afterwards (Renderer::setSkipInvisible(false) then).
 int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxima);

@@ -9,7 +9,7 @@ namespace fur::gl {
 unsigned ShellFeatures::key() const
 {
     return unsigned(shells) | unsigned(wind) << 1 | unsigned(lengthVertex) << 2 |
-           unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4;
+           unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5;
 }
 
 std::string ShellFeatures::describe() const
@@ -23,6 +23,8 @@ std::string ShellFeatures::describe() const
         s += "+length-map";
     if (opacityCorrection)
         s += "+correction";
+    if (shellGroups)
+        s += "+groups";
     return s;
 }
 
@@ -43,6 +45,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_LENGTH_TEXTURE");
     if (f.opacityCorrection)
         defines.push_back("FUR_OPACITY_CORRECTION");
+    if (f.shellGroups)
+        defines.push_back("FUR_SHELL_GROUPS");
 
     ShellProgram p;
     p.program = buildProgram("fur shader [" + f.describe() + "]", embeddedShaderSource("fur.vert"),
@@ -65,6 +69,9 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.stiffness = loc("uStiffness");
     p.bend = loc("uBend");
     p.opacityExponent = loc("uOpacityExponent");
+    p.authored = loc("uAuthored");
+    p.authoredSpacing = loc("uAuthoredSpacing");
+    p.viewportHalf = loc("uViewportHalf");
     // Samplers never change units: set them once, leaving the caller's
     // program bound (this may run outside a frame, e.g. at construction).
     GLint previous = 0;
@@ -73,6 +80,9 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     glUniform1i(loc("uDiffuse"), 0);
     glUniform1i(loc("uAlphaMap"), 1);
     glUniform1i(loc("uLengthMap"), 2);
+    const GLuint block = glGetUniformBlockIndex(id, "ShellColours");
+    if (block != GL_INVALID_INDEX)
+        glUniformBlockBinding(id, block, kShellColoursBinding);
     glUseProgram(GLuint(previous));
     return m_programs.emplace(f.key(), std::move(p)).first->second;
 }

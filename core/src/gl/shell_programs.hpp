@@ -1,7 +1,8 @@
 #pragma once
 // The fur shader in its feature variants, each compiled the first time it is
 // needed and kept: no wind maths when the wind is off, no length lookups
-// without a length source, no opacity-correction pow when M = N.
+// without a length source, no opacity-correction pow when M = N, one shell per group of
+// authored ones when fewer are drawn.
 
 #include "gl_handle.hpp"
 
@@ -10,12 +11,16 @@
 
 namespace fur::gl {
 
+// The uniform block binding point of fur.frag's ShellColours block.
+constexpr GLuint kShellColoursBinding = 0;
+
 struct ShellFeatures {
     bool shells = false;
     bool wind = false;
     bool lengthVertex = false;
     bool lengthTexture = false;
-    bool opacityCorrection = false;
+    bool opacityCorrection = false; // M > N: alpha^(N/M)
+    bool shellGroups = false;       // M < N: each drawn shell composites its group of authored ones
 
     unsigned key() const;
     std::string describe() const; // e.g. "shells+wind+correction"
@@ -28,6 +33,7 @@ struct ShellProgram {
     GLint shellSpacing = -1, shellCount = -1, firstShell = -1, lengthScale = -1;
     GLint phase = -1, waveScale = -1, stiffness = -1, bend = -1;
     GLint opacityExponent = -1;
+    GLint authored = -1, authoredSpacing = -1, viewportHalf = -1;
 };
 
 class ShellPrograms {

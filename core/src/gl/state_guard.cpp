@@ -22,6 +22,10 @@ StateGuard::StateGuard()
     m_scissorTest = glIsEnabled(GL_SCISSOR_TEST);
     glGetIntegerv(GL_SCISSOR_BOX, m_scissorBox);
     glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &m_arrayBuffer);
+    glGetIntegerv(GL_UNIFORM_BUFFER_BINDING, &m_uniformBuffer);
+    glGetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, 0, &m_uniformBuffer0);
+    glGetInteger64i_v(GL_UNIFORM_BUFFER_START, 0, &m_uniformBuffer0Start);
+    glGetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, 0, &m_uniformBuffer0Size);
     glGetIntegerv(GL_UNPACK_ALIGNMENT, &m_unpackAlignment);
     glGetIntegerv(GL_UNPACK_ROW_LENGTH, &m_unpackRowLength);
     glGetFloatv(GL_COLOR_CLEAR_VALUE, m_clearColour);
@@ -59,6 +63,13 @@ StateGuard::~StateGuard()
     glActiveTexture(GLenum(m_activeTexture));
     glBindVertexArray(GLuint(m_vertexArray));
     glBindBuffer(GL_ARRAY_BUFFER, GLuint(m_arrayBuffer));
+    // Size 0 means the whole buffer was bound (glBindBufferBase).
+    if (m_uniformBuffer0 != 0 && m_uniformBuffer0Size > 0)
+        glBindBufferRange(GL_UNIFORM_BUFFER, 0, GLuint(m_uniformBuffer0), GLintptr(m_uniformBuffer0Start),
+                          GLsizeiptr(m_uniformBuffer0Size));
+    else
+        glBindBufferBase(GL_UNIFORM_BUFFER, 0, GLuint(m_uniformBuffer0));
+    glBindBuffer(GL_UNIFORM_BUFFER, GLuint(m_uniformBuffer));
     glUseProgram(GLuint(m_program));
     glClearDepth(m_clearDepth);
     glClearColor(m_clearColour[0], m_clearColour[1], m_clearColour[2], m_clearColour[3]);

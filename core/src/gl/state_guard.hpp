@@ -14,7 +14,7 @@ public:
     StateGuard(const StateGuard&) = delete;
     StateGuard& operator=(const StateGuard&) = delete;
 
-    static constexpr int kTextureUnits = 3;
+    static constexpr int kTextureUnits = 3; // diffuse, alpha, length
 
 private:
     GLint m_drawFramebuffer = 0;
@@ -31,6 +31,11 @@ private:
     GLboolean m_scissorTest = GL_FALSE;
     GLint m_scissorBox[4] = {};
     GLint m_arrayBuffer = 0;
+    // Uniform block binding 0 (the shell colours) and the generic binding.
+    GLint m_uniformBuffer = 0;
+    GLint m_uniformBuffer0 = 0;
+    GLint64 m_uniformBuffer0Start = 0;
+    GLint64 m_uniformBuffer0Size = 0;
     GLint m_unpackAlignment = 4;
     GLint m_unpackRowLength = 0;
     GLfloat m_clearColour[4] = {};
