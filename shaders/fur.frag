@@ -35,11 +35,11 @@ out vec4 fragColour;
 #ifdef FUR_SHELL_GROUPS
 vec4 shellGroup()
 {
-    vec2 du = dFdx(vUv);
-    vec2 dv = dFdy(vUv);
-    vec2 step = vec2(0.0);
+    vec2 uvDx = dFdx(vUv);
+    vec2 uvDy = dFdy(vUv);
+    vec2 uvStep = vec2(0.0);
     if (vGroupEnd - vGroupBegin > 1)
-        step = (du * vGroupSpan.x + dv * vGroupSpan.y) / float(vGroupEnd - 1 - vGroupBegin);
+        uvStep = (uvDx * vGroupSpan.x + uvDy * vGroupSpan.y) / float(vGroupEnd - 1 - vGroupBegin);
     vec3 premultiplied = vec3(0.0);
     float alpha = 0.0;
     // Inner first, as instances are drawn. Shell j lies (end - 1 - j) steps
@@ -48,10 +48,12 @@ vec4 shellGroup()
     // every 2x2 quad: texture()'s implicit derivatives stay defined (and
     // cost less than textureGrad on llvmpipe).
     for (int j = vGroupBegin; j < vGroupEnd; ++j) {
-        vec2 uv = vUv - step * float(vGroupEnd - 1 - j);
-        vec4 c = clamp(texture(uDiffuse, uv) * uShellColour[j], 0.0, 1.0);
+        vec2 uv = vUv - uvStep * float(vGroupEnd - 1 - j);
+        // As one authored shell's fragment: diffuse * ramp, alpha times the
+        // mask, each clamped only at the end.
+        vec4 c = texture(uDiffuse, uv) * uShellColour[j];
         float a = clamp(c.a * texture(uAlphaMap, uv).r, 0.0, 1.0);
-        premultiplied = c.rgb * a + premultiplied * (1.0 - a);
+        premultiplied = clamp(c.rgb, 0.0, 1.0) * a + premultiplied * (1.0 - a);
         alpha = a + alpha * (1.0 - a);
     }
     return vec4(alpha > 0.0 ? premultiplied / alpha : vec3(0.0), alpha);

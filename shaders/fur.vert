@@ -101,7 +101,6 @@ void main()
     vUv = aUv * uUvScale + uUvOffset;
 #ifdef FUR_SHELLS
     int shellIndex = gl_InstanceID + uFirstShell;
-    float shell = float(shellIndex);
     float hairLength = uLengthScale;
 #ifdef FUR_LENGTH_VERTEX
     hairLength *= aLength;
@@ -130,6 +129,7 @@ void main()
     vGroupEnd = end;
     vColour = vec4(1.0);
 #else
+    float shell = float(shellIndex);
     float f = (shell + 1.0) * uShellSpacing * hairLength;
     float layerCoeff = shell / uShellCount;
     vColour = sampleRamp(layerCoeff);

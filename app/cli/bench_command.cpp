@@ -40,7 +40,7 @@ instanced draw against one draw per shell (the images must be identical) and
 the shell pass's time per fragment against a plain blended textured fill (the
 fill-rate ceiling).
 
-Writes DIR/results.csv, DIR/results.md and DIR/time-vs-error.png.
+Writes DIR/results.csv, DIR/floors.csv, DIR/results.md and DIR/time-vs-error.png.
   --quick          Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames
   --size WxH       default 1280x720
   --frames N       timed frames per row (default 9)
@@ -69,16 +69,6 @@ std::vector<std::string> splitList(const std::string& text)
         if (!item.empty())
             out.push_back(item);
     return out;
-}
-
-// The fur's depth on screen at the nearest point of its bounds, in pixels.
-double furDepthPixels(const fur::Preset& preset, const fur::Camera& camera, const fur::Bounds& bounds,
-                      int height)
-{
-    const glm::dvec3 nearest = glm::clamp(camera.eye, bounds.min, bounds.max);
-    const double distance = std::max(glm::length(nearest - camera.eye), 1e-9);
-    const double length = preset.shells.thickness * preset.shells.layers;
-    return length * height / (2.0 * distance * std::tan(glm::radians(camera.fovYDegrees) * 0.5));
 }
 
 class Bench {
@@ -199,12 +189,25 @@ int benchCommand(Arguments& args)
     const fur::Mesh mesh = fur::makeRoundedBox();
     bench.renderer().setMesh(mesh);
 
-    const std::size_t total = presets.size() * 3 * (fixedCounts.size() + 5);
-    std::size_t done = 0;
+    // The fixed counts, the authored count and half of it, each once.
+    const auto countsFor = [&](int authored) {
+        std::vector<int> counts = fixedCounts;
+        counts.push_back(authored);
+        counts.push_back(std::max(1, authored / 2)); // the most the LOD rule ever draws grouped
+        std::sort(counts.begin(), counts.end());
+        counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+        return counts;
+    };
+    std::size_t total = 0;
     for (const std::string& id : presets) {
         const auto preset = fur::findBuiltinPreset(id);
         if (!preset)
             throw UsageError("no built-in preset '" + id + "'");
+        total += 3 * (countsFor(preset->shells.layers).size() + 3); // + adaptive row, two floor rows
+    }
+    std::size_t done = 0;
+    for (const std::string& id : presets) {
+        const auto preset = fur::findBuiltinPreset(id); // every id was checked above
         const fur::MaterialTextures textures = fur::loadMaterialTextures(preset->textures, "");
         bench.renderer().setPreset(*preset);
         bench.renderer().setTextures(textures);
@@ -217,19 +220,15 @@ int benchCommand(Arguments& args)
             fur::fitClipPlanes(frame.camera, furBounds);
             frame.model = fur::turntable(0.5);
             frame.timeSeconds = 0.3;
-            const double depthPx = furDepthPixels(*preset, frame.camera, furBounds, height);
+            // The fur's depth on screen as the LOD rule measures it.
+            frame.shellCount = 0;
+            const double depthPx = bench.render(frame).furDepthPixels;
 
             fur::FrameParams refFrame = frame;
             refFrame.shellCount = kReferenceShells;
             const fur::Image reference = bench.referenceImage(refFrame);
 
-            std::vector<int> counts = fixedCounts;
-            counts.push_back(preset->shells.layers);
-            // Half the authored count: the most the LOD rule ever draws grouped.
-            counts.push_back(std::max(1, preset->shells.layers / 2));
-            std::sort(counts.begin(), counts.end());
-            counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
-            for (int count : counts) {
+            for (int count : countsFor(preset->shells.layers)) {
                 BenchRow row;
                 row.preset = preset->name;
                 row.distance = d.name;

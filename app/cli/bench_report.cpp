@@ -98,6 +98,16 @@ std::string markdown(const BenchReport& r)
     return s.str();
 }
 
+std::string floorsCsv(const BenchReport& r)
+{
+    std::ostringstream s;
+    s << "preset,distance,authored_ms,no_shells_ms,one_shell_ms\n";
+    for (const FrameFloor& f : r.floors)
+        s << f.preset << "," << f.distance << "," << number(f.authoredMs, 3) << "," << number(f.noShellsMs, 3)
+          << "," << number(f.oneShellMs, 3) << "\n";
+    return s.str();
+}
+
 fur::Image plot(const BenchReport& r)
 {
     static const std::array<float, 3> kColours[] = {{0.85f, 0.45f, 0.05f}, {0.1f, 0.1f, 0.1f},
@@ -143,10 +153,12 @@ std::vector<std::string> writeBenchReport(const BenchReport& report, const std::
     const std::string csvPath = (std::filesystem::path(folder) / "results.csv").string();
     const std::string mdPath = (std::filesystem::path(folder) / "results.md").string();
     const std::string pngPath = (std::filesystem::path(folder) / "time-vs-error.png").string();
+    const std::string floorsPath = (std::filesystem::path(folder) / "floors.csv").string();
     fur::writeFileAtomically(csvPath, csv(report));
+    fur::writeFileAtomically(floorsPath, floorsCsv(report));
     fur::writeFileAtomically(mdPath, markdown(report));
     fur::writePng(plot(report), pngPath);
-    return {csvPath, mdPath, pngPath};
+    return {csvPath, floorsPath, mdPath, pngPath};
 }
 
 } // namespace furcli

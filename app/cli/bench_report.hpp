@@ -47,7 +47,7 @@ struct BenchReport {
     std::vector<FrameFloor> floors;
 };
 
-// Writes results.csv, results.md and time-vs-error.png into `folder`
+// Writes results.csv, floors.csv, results.md and time-vs-error.png into `folder`
 // (created if needed); returns the paths written.
 std::vector<std::string> writeBenchReport(const BenchReport& report, const std::string& folder);
 

@@ -40,7 +40,9 @@ struct FaceCulling {
 };
 
 // Clips the triangle against the near plane (z >= -w) in clip space
-// (Sutherland-Hodgman, attributes interpolated linearly in clip space),
+// (Sutherland-Hodgman, attributes interpolated linearly in clip space; for
+// the noperspective span GL asks for a window-space parameter instead, which
+// only differs for fur that crosses the near plane),
 // projects it into a width x height viewport and appends the 0, 1 or 2
 // triangles left after dropping degenerate, off-screen and culled ones.
 void setupTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int width, int height,

@@ -191,10 +191,9 @@ glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
     double alpha = 0.0;
     for (int j = pass.groupBegin; j < pass.groupEnd; ++j) {
         const glm::dvec2 uv = f.uv - step * double(pass.groupEnd - 1 - j);
-        const glm::dvec4 c =
-            glm::clamp(pass.diffuse->sample(uv) * (*pass.authoredColours)[std::size_t(j)], 0.0, 1.0);
+        const glm::dvec4 c = pass.diffuse->sample(uv) * (*pass.authoredColours)[std::size_t(j)];
         const double a = std::clamp(c.a * pass.alpha->sample(uv).r, 0.0, 1.0);
-        premultiplied = glm::dvec3(c) * a + premultiplied * (1.0 - a);
+        premultiplied = glm::clamp(glm::dvec3(c), 0.0, 1.0) * a + premultiplied * (1.0 - a);
         alpha = a + alpha * (1.0 - a);
     }
     return {alpha > 0.0 ? premultiplied / alpha : glm::dvec3(0.0), alpha};

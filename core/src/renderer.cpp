@@ -56,6 +56,8 @@ struct Renderer::Impl {
     std::optional<std::pair<ColourRamp, int>> shellColoursKey;
     gl::Buffer shellColours;
 
+    static_assert(limits::kMaxLayers == 256, "fur.frag's ShellColours block holds vec4 uShellColour[256]");
+
     void prepareShellColours(int authored)
     {
         if (shellColoursKey && shellColoursKey->first == preset.ramp && shellColoursKey->second == authored)

@@ -109,18 +109,19 @@ double projectedFurDepthPixels(const Camera& camera, const Bounds& worldBounds, 
     return furLength * viewportHeight / viewHeight;
 }
 
-int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixels)
+int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixels, bool grouped)
 {
     const int lowest = std::clamp(lod.minShells, 1, authored);
     if (!std::isfinite(furDepthPixels))
         return authored;
     const double wanted = std::ceil(std::max(furDepthPixels, 0.0) * lod.shellsPerPixel);
     const int drawn = int(std::clamp(wanted, double(lowest), double(authored)));
-    // Fewer shells are grouped, and a group still reads the textures once
-    // per authored shell, at most of a whole shell's cost on llvmpipe:
-    // measured, M grouped shells are no faster than the authored N from
-    // M > N / 2 on (docs/benchmarks.md), so there the authored count is drawn.
-    return 2 * drawn > authored ? authored : drawn;
+    // A grouped shell still reads the textures once per authored shell: in
+    // fur bench the gain of more than N / 2 grouped shells over the authored
+    // N was within the timing noise or below it (docs/benchmarks.md), so
+    // there the authored count is drawn. Plain (uncorrected) shells save
+    // their whole cost and are not capped.
+    return grouped && 2 * drawn > authored ? authored : drawn;
 }
 
 int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxima)
@@ -162,7 +163,8 @@ ShellPlan planShells(const Preset& preset, const FrameParams& params, const Boun
     if (params.shellCount > 0) {
         plan.drawn = std::clamp(params.shellCount, 1, limits::kMaxLayers);
     } else if (preset.lod.enabled) {
-        plan.drawn = adaptiveShellCount(preset.lod, authored, plan.furDepthPixels);
+        plan.drawn =
+            adaptiveShellCount(preset.lod, authored, plan.furDepthPixels, preset.shells.opacityCorrection);
         plan.adaptive = true;
     } else {
         plan.drawn = authored;

@@ -266,14 +266,24 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     EXPECT_THAT(md, HasSubstr("llvmpipe"));
     EXPECT_THAT(md, HasSubstr("| yes |")) << "one draw per shell gives the same image";
     EXPECT_THAT(md, HasSubstr("adaptive shell count against the authored count"));
-    // The frame's floor: one row per preset and distance, each with its speed-up bound.
-    const std::size_t floorAt = md.find("| largest speed-up |");
-    ASSERT_NE(floorAt, std::string::npos);
-    const std::string floors = md.substr(floorAt, md.find("\n## ", floorAt) - floorAt);
+    EXPECT_THAT(md, HasSubstr("| largest speed-up |"));
+    // The frame's floor: one row per preset and distance, every time finite and positive.
+    std::istringstream floorLines(furtest::readFile(dir.file("results/floors.csv")));
+    std::getline(floorLines, header);
+    EXPECT_EQ(header, "preset,distance,authored_ms,no_shells_ms,one_shell_ms");
     int floorRows = 0;
-    for (std::size_t at = floors.find("x |\n"); at != std::string::npos; at = floors.find("x |\n", at + 1))
-        ++floorRows;
-    EXPECT_EQ(floorRows, 2 * 3) << floors;
+    for (std::string line; std::getline(floorLines, line); ++floorRows) {
+        std::vector<std::string> cells;
+        std::stringstream s(line);
+        for (std::string c; std::getline(s, c, ',');)
+            cells.push_back(c);
+        ASSERT_EQ(cells.size(), 5u) << line;
+        for (int i : {2, 3, 4}) {
+            const double v = std::stod(cells[std::size_t(i)]);
+            EXPECT_TRUE(std::isfinite(v) && v > 0.0) << line;
+        }
+    }
+    EXPECT_EQ(floorRows, 2 * 3);
     const fur::Image plot = fur::loadImage(dir.file("results/time-vs-error.png")).image;
     EXPECT_GT(plot.width, 100);
 }

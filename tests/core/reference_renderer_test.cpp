@@ -168,28 +168,41 @@ TEST(ReferenceRenderer, OpacityCorrectionFollowsTheFormula)
 
 TEST(ReferenceRenderer, GroupedShellsBlendLikeTheAuthoredOnes)
 {
-    const fur::ColourRamp ramp = fur::ColourRamp::twoStop({1.0, 0.0, 0.0, 1.0}, {0.0, 0.0, 1.0, 0.2});
+    // Ramp alpha from 2 (legal: values reach 16) down to 0.2: the mask of
+    // 0.4 (102/255, exact in 8 bits) gives alphas 0.8 .. 0.08, clamped only
+    // after the mask as one authored shell's fragment is.
+    const fur::ColourRamp ramp = fur::ColourRamp::twoStop({1.0, 0.0, 0.0, 2.0}, {0.0, 0.0, 1.0, 0.2});
     const fur::Preset preset = stillPreset(4, ramp); // N = 4
     fur::MaterialTextures textures;
-    textures.alpha = solid(1, {0.6f});
+    textures.alpha = solid(1, {0.4f});
     fur::FrameParams params = lookAlongZ();
     const fur::Mesh plane = quad({-50, -50, 0}, {100, 0, 0}, {0, 100, 0});
 
-    // The 4 authored shells one over the other: ramp j / 4, alpha 0.6 x its alpha.
+    // The 4 authored shells one over the other: ramp j / 4, alpha 0.4 x its alpha.
     glm::dvec4 authored{1.0, 0.0, 0.0, 1.0};
     for (int j = 0; j < 4; ++j) {
         const glm::dvec4 c = ramp.sample(j / 4.0);
-        authored = blend(authored, glm::dvec4(glm::dvec3(c), 0.6 * c.a));
+        authored = blend(authored, glm::dvec4(glm::dvec3(c), 0.4 * c.a));
     }
     expectUniform(fur::renderReference(preset, plane, textures, params, kSize, kSize, exact()), authored);
     // 2 drawn shells stand for shells 0-1 and 2-3: compositing each pair and
     // blending the pairs is the same as blending the four, face-on.
+    for (int m : {1, 2, 3}) { // groups of 4; of 2; of 2, 1 and 1
+        SCOPED_TRACE(m);
+        params.shellCount = m;
+        expectUniform(fur::renderReference(preset, plane, textures, params, kSize, kSize, exact()), authored);
+    }
+
+    // Uncorrected, 2 shells are 2 plain shells at heights 0 and 1/2.
+    fur::Preset uncorrected = preset;
+    uncorrected.shells.opacityCorrection = false;
     params.shellCount = 2;
-    expectUniform(fur::renderReference(preset, plane, textures, params, kSize, kSize, exact()), authored);
-    params.shellCount = 1;
-    expectUniform(fur::renderReference(preset, plane, textures, params, kSize, kSize, exact()), authored);
-    params.shellCount = 3; // groups of 2, 1 and 1
-    expectUniform(fur::renderReference(preset, plane, textures, params, kSize, kSize, exact()), authored);
+    glm::dvec4 plain{1.0, 0.0, 0.0, 1.0};
+    for (int i = 0; i < 2; ++i) {
+        const glm::dvec4 c = ramp.sample(i / 2.0);
+        plain = blend(plain, glm::dvec4(glm::dvec3(c), 0.4 * c.a));
+    }
+    expectUniform(fur::renderReference(uncorrected, plane, textures, params, kSize, kSize, exact()), plain);
 }
 
 TEST(ReferenceRenderer, SamplesBilinearlyWithRepeatAndRowZeroAtVZero)

@@ -36,17 +36,26 @@ TEST(ShellPlan, AdaptiveCountIsBoundedAndMonotone)
     lod.shellsPerPixel = 2.0;
     int previous = 0;
     for (double depth = 0.0; depth < 40.0; depth += 0.25) {
-        const int m = fur::adaptiveShellCount(lod, 20, depth);
+        const int m = fur::adaptiveShellCount(lod, 20, depth, true);
         EXPECT_GE(m, 4);
         EXPECT_LE(m, 20);
         EXPECT_GE(m, previous);
         previous = m;
     }
-    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, 3.0), 6);
-    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, 5.0), 10) << "half the authored count is grouped";
-    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, 5.25), 20) << "more than half: the authored count";
-    EXPECT_EQ(fur::adaptiveShellCount(lod, 3, 0.0), 3) << "never more than authored, even below the minimum";
-    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, std::nan("")), 20);
+    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, 3.0, true), 6);
+    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, 5.0, true), 10) << "half the authored count, grouped";
+    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, 5.25, true), 20) << "more than half: the authored count";
+    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, 5.25, false), 11) << "plain shells are not capped";
+    EXPECT_EQ(fur::adaptiveShellCount(lod, 3, 0.0, true), 3)
+        << "never more than authored, even below the minimum";
+    EXPECT_EQ(fur::adaptiveShellCount(lod, 20, std::nan(""), true), 20);
+    // Monotone without the cap too.
+    int plainPrevious = 0;
+    for (double depth = 0.0; depth < 40.0; depth += 0.25) {
+        const int m = fur::adaptiveShellCount(lod, 20, depth, false);
+        EXPECT_GE(m, plainPrevious);
+        plainPrevious = m;
+    }
 }
 
 TEST(ShellPlan, FewerShellsFartherAwayAndOnSmallerViewports)

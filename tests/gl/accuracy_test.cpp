@@ -38,6 +38,17 @@ constexpr View kViews[] = {
     {"close", 2.2, 5.1, 0.7},
 };
 
+fur::FrameParams viewFrame(const View& v, int shellCount = 0)
+{
+    fur::FrameParams f;
+    f.camera = fur::demoCamera();
+    f.camera.eye *= v.distance;
+    f.model = fur::turntable(v.yaw);
+    f.timeSeconds = v.time;
+    f.shellCount = shellCount;
+    return f;
+}
+
 } // namespace
 
 class ReferenceMatch : public GlTest,
@@ -52,11 +63,7 @@ TEST_P(ReferenceMatch, GpuEqualsTheCpuReference)
     const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
     for (const View& v : kViews) {
         SCOPED_TRACE(v.name);
-        fur::FrameParams f;
-        f.camera = fur::demoCamera();
-        f.camera.eye *= v.distance;
-        f.model = fur::turntable(v.yaw);
-        f.timeSeconds = v.time;
+        const fur::FrameParams f = viewFrame(v);
         const fur::Image gpu = render(f, 256, 256);
         const fur::Image cpu = fur::renderReference(preset, mesh, textures, f, 256, 256);
         const fur::ImageDifference d = fur::compareImages(gpu, cpu);
@@ -84,11 +91,13 @@ class Convergence : public GlTest, public ::testing::WithParamInterface<std::str
 
 TEST_P(Convergence, CorrectedErrorFallsAsTheShellCountGrows)
 {
-    // The model converges: M corrected shells approach 256 as M grows.
-    // Both are blended in half float: an 8-bit target rounds each faint
-    // shell's contribution to 1/255, a bias that grows with M (measured: in
-    // RGBA8 the error is least near 16-32 shells, then rises again; see
-    // docs/benchmarks.md). Tolerance: 0.3 dB between neighbours.
+    // The model converges: M corrected shells approach 256 as M grows, below
+    // the authored count grouped (each drawn shell composites its authored
+    // ones), above it with the power. Both are blended in half float: an
+    // 8-bit target rounds each faint shell's contribution to 1/255, a bias
+    // that grows with M (measured: in RGBA8 the error is least near 16-64
+    // shells, then rises again; see docs/benchmarks.md). Tolerance: 0.3 dB
+    // between neighbours.
     const fur::Preset preset = *fur::findBuiltinPreset(GetParam());
     load(preset);
     fur::FrameParams f;
@@ -129,12 +138,7 @@ TEST_P(GroupedReferenceMatch, GroupedShellsEqualTheCpuReference)
     const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
     for (const View& v : kViews) {
         SCOPED_TRACE(v.name);
-        fur::FrameParams f;
-        f.camera = fur::demoCamera();
-        f.camera.eye *= v.distance;
-        f.model = fur::turntable(v.yaw);
-        f.timeSeconds = v.time;
-        f.shellCount = shells;
+        const fur::FrameParams f = viewFrame(v, shells);
         fur::FrameStats stats;
         const fur::Image gpu = render(f, 256, 256, &stats);
         EXPECT_NE(stats.variant.find("+groups"), std::string::npos) << stats.variant;
@@ -176,4 +180,67 @@ TEST_F(GlTest, GroupedShellsKeepTheAuthoredLook)
     const double psnr = fur::compareImages(render(f, 640, 360), authored).psnr;
     std::cout << "[ grouped  ] 5 grouped shells against the authored 20: " << psnr << " dB\n";
     EXPECT_GE(psnr, 48.0);
+}
+
+namespace {
+
+// Stripes across v, `period` texels wide, as a 64 x 64 image: `on` and
+// `off` alternate (every channel).
+fur::Image stripes(int channels, int period, std::vector<float> on, std::vector<float> off)
+{
+    fur::Image image(64, 64, channels);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            for (int c = 0; c < channels; ++c)
+                image.at(x, y, c) = ((y / period) % 2 == 0 ? on : off)[std::size_t(c)];
+    return image;
+}
+
+} // namespace
+
+TEST_F(GlTest, GroupedShellsFollowTheParallax)
+{
+    // A plane seen at about 50 degrees from its normal with fur 1.6 units
+    // long (16 shells: about 7 texels of parallax from root to tip) over
+    // diffuse and mask stripes across the view: each authored shell shows
+    // the stripes shifted. 4 grouped shells have to read every authored
+    // shell's texels where the view ray meets it. Measured on llvmpipe,
+    // 192x192, 4 grouped shells against the 16 authored ones: 35.0 dB; with
+    // the shift's sign flipped in fur.frag 16.6 dB, without the shift 21.4 dB.
+    fur::Preset p = fur::defaultPreset();
+    p.shells.layers = 16;
+    p.shells.thickness = 0.1;
+    p.wind.waveScale = 0.0;
+    p.wind.strength = 0.0;
+    p.ramp = fur::ColourRamp::twoStop({1.0, 1.0, 1.0, 0.6}, {1.0, 1.0, 1.0, 0.3});
+    fur::MaterialTextures textures;
+    textures.diffuse = stripes(4, 5, {1.0f, 0.2f, 0.1f, 1.0f}, {0.1f, 0.3f, 1.0f, 1.0f});
+    textures.alpha = stripes(1, 3, {1.0f}, {0.0f});
+    const fur::Mesh plane = fur::makePlane(10.0, 8);
+    load(p, plane);
+    m_renderer->setTextures(textures);
+    fur::FrameParams f;
+    f.camera.eye = {0.0, -22.0, 18.0};
+    f.camera.target = {0.0, 0.0, 2.0};
+    f.camera.up = {0.0, 0.0, 1.0};
+    f.camera.fovYDegrees = 40.0;
+    fur::fitClipPlanes(f.camera, m_renderer->furBounds());
+    const fur::Image authored = render(f, 192, 192);
+    f.shellCount = 4;
+    fur::FrameStats stats;
+    const fur::Image grouped = render(f, 192, 192, &stats);
+    ASSERT_NE(stats.variant.find("+groups"), std::string::npos) << stats.variant;
+    const double psnr = fur::compareImages(grouped, authored).psnr;
+    std::cout << "[ grouped  ] parallax: 4 grouped shells against the authored 16: " << psnr << " dB\n";
+    if (psnr < 30.0) {
+        save(authored, "parallax-authored");
+        save(grouped, "parallax-grouped");
+        save(fur::differenceImage(grouped, authored, 4.0), "parallax-diff");
+    }
+    EXPECT_GE(psnr, 30.0);
+    // The CPU reference walks the same texels.
+    const double cpu =
+        fur::compareImages(grouped, fur::renderReference(p, plane, textures, f, 192, 192)).psnr;
+    std::cout << "[ grouped  ] parallax: GPU against the CPU reference: " << cpu << " dB\n";
+    EXPECT_GE(cpu, kMinPsnrDb);
 }

@@ -220,6 +220,14 @@ TEST_F(GlTest, LeavesTheCallersGlStateAsItWas)
 
     glScissor(7, 8, 9, 10);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 8);
+    // A host's uniform buffers: a range at binding 0 (where the grouped
+    // shells' colours go) and another buffer on the generic binding.
+    GLuint hostBuffers[2] = {};
+    glGenBuffers(2, hostBuffers);
+    glBindBuffer(GL_UNIFORM_BUFFER, hostBuffers[0]);
+    glBufferData(GL_UNIFORM_BUFFER, 1024, nullptr, GL_STATIC_DRAW);
+    glBindBufferRange(GL_UNIFORM_BUFFER, 0, hostBuffers[0], 256, 512);
+    glBindBuffer(GL_UNIFORM_BUFFER, hostBuffers[1]);
 
     // Uploads may run inside a host's paint call too.
     m_renderer->setMesh(fur::makeRoundedBox());
@@ -227,6 +235,20 @@ TEST_F(GlTest, LeavesTheCallersGlStateAsItWas)
     fur::OffscreenFramebuffer ours(64, 64);
     glBindFramebuffer(GL_FRAMEBUFFER, callers.framebuffer());
     m_renderer->render(demoFrame(), {ours.framebuffer(), 0, 0, 64, 64});
+    fur::FrameParams grouped = demoFrame();
+    grouped.shellCount = 5; // binds the shell colours' uniform block
+    m_renderer->render(grouped, {ours.framebuffer(), 0, 0, 64, 64});
+    GLint uniformGeneric = 0, uniform0 = 0;
+    GLint64 uniform0Start = 0, uniform0Size = 0;
+    glGetIntegerv(GL_UNIFORM_BUFFER_BINDING, &uniformGeneric);
+    glGetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, 0, &uniform0);
+    glGetInteger64i_v(GL_UNIFORM_BUFFER_START, 0, &uniform0Start);
+    glGetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, 0, &uniform0Size);
+    EXPECT_EQ(GLuint(uniformGeneric), hostBuffers[1]);
+    EXPECT_EQ(GLuint(uniform0), hostBuffers[0]);
+    EXPECT_EQ(uniform0Start, 256);
+    EXPECT_EQ(uniform0Size, 512);
+    glDeleteBuffers(2, hostBuffers);
     GLint scissor[4] = {}, unpack = 0;
     glGetIntegerv(GL_SCISSOR_BOX, scissor);
     glGetIntegerv(GL_UNPACK_ALIGNMENT, &unpack);

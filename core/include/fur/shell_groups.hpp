@@ -12,11 +12,12 @@
 // derivatives; so the skipped shells cost texture reads but no triangles,
 // rasterisation, depth tests or blending of their own.
 //
-// With a ramp that is constant over a group and no parallax (face-on fur)
-// this is 1 - (1 - a)^(N/M), the plain opacity correction; the differences
-// to the N shell draw left are the parallax's linearisation within a
-// group, the depth test between groups and one 8-bit rounding per group
-// instead of per shell.
+// With a ramp that is constant over a group of g shells and no parallax
+// (face-on fur) this is 1 - (1 - a)^g, the plain opacity correction (g =
+// N / M when M divides N); the differences to the N shell draw left are the
+// parallax's linearisation within a group, the outline (the outermost
+// shell covers pixels its inner shells do not reach), the depth test
+// between groups and one 8-bit rounding per group instead of per shell.
 
 #include <fur/colour_ramp.hpp>
 

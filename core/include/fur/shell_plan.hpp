@@ -57,10 +57,10 @@ double projectedFurDepthPixels(const Camera& camera, const Bounds& worldBounds, 
                                int viewportHeight);
 
 // The LOD rule: ceil(shellsPerPixel x fur depth), at least min(minShells,
-// authored), at most authored; and the authored count where that is more
-// than half of it (fewer grouped shells would not be faster). Monotone in
-// the depth.
-int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixels);
+// authored), at most authored. When fewer shells are grouped (opacity
+// correction on), the authored count wherever that is more than half of it:
+// more grouped shells than that were not faster. Monotone in the depth.
+int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixels, bool grouped);
 
 // Shells 0..instances-1 can show; the trailing ones have alpha 0 for every
 // texel (ramp alpha <= 0 at their height, or at every height of their group

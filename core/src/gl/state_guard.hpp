@@ -31,7 +31,8 @@ private:
     GLboolean m_scissorTest = GL_FALSE;
     GLint m_scissorBox[4] = {};
     GLint m_arrayBuffer = 0;
-    // Uniform block binding 0 (the shell colours) and the generic binding.
+    // Uniform block binding 0 (kShellColoursBinding, the shell colours) and
+    // the generic uniform buffer binding.
     GLint m_uniformBuffer = 0;
     GLint m_uniformBuffer0 = 0;
     GLint64 m_uniformBuffer0Start = 0;
