@@ -209,14 +209,17 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
     if (!(f.depth < fb.depth[at])) // GL_LESS
         return;
     fb.depth[at] = f.depth; // depth write is on in both passes, whatever the alpha
-    glm::dvec4 c =
-        pass.shell && pass.authoredColours ? shellGroup(pass, f) : pass.diffuse->sample(f.uv) * f.colour;
     if (!pass.shell) {
-        fb.colour[at] = stored(c, pass.quantize); // blending off
+        fb.colour[at] = stored(pass.diffuse->sample(f.uv) * f.colour, pass.quantize); // blending off
         return;
     }
-    if (!pass.authoredColours)
+    glm::dvec4 c;
+    if (pass.authoredColours) {
+        c = shellGroup(pass, f);
+    } else {
+        c = pass.diffuse->sample(f.uv) * f.colour;
         c.a *= pass.alpha->sample(f.uv).r;
+    }
     if (pass.opacityCorrected) {
         const double a = std::clamp(c.a, 0.0, 1.0);
         c.a = 1.0 - std::pow(1.0 - a, pass.opacityExponent);
@@ -329,7 +332,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     // Shells, innermost first, each one a complete draw before the next as
     // instances are in GL: no culling, blended, depth LESS with writes on.
     pass.shell = true;
-    pass.opacityCorrected = frame.opacityCorrected && !frame.grouped;
+    pass.opacityCorrected = frame.powerCorrected();
     pass.opacityExponent = frame.opacityExponent;
     std::vector<glm::dvec4> authoredColours;
     if (frame.grouped) {

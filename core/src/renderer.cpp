@@ -352,7 +352,7 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
     features.wind = frame.wind;
     features.lengthVertex = preset.length.source == LengthSource::Vertex && d.mesh->hasLengthFactors;
     features.lengthTexture = preset.length.source == LengthSource::Texture && d.textureMax.hasLengthMap;
-    features.opacityCorrection = frame.opacityCorrected && !frame.grouped;
+    features.opacityCorrection = frame.powerCorrected();
     features.shellGroups = frame.grouped;
     if (features.shellGroups && plan.instances > 0) {
         d.prepareShellColours(frame.authored);

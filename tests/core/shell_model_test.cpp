@@ -44,6 +44,8 @@ TEST(ShellModel, FewerShellsThanAuthoredAreGrouped)
     EXPECT_FALSE(fur::shellFrame(leopard, 0.0, 20).grouped);
     EXPECT_FALSE(fur::shellFrame(leopard, 0.0, 40).grouped) << "more shells than authored: the power";
     EXPECT_TRUE(fur::shellFrame(leopard, 0.0, 40).opacityCorrected);
+    EXPECT_TRUE(fur::shellFrame(leopard, 0.0, 40).powerCorrected());
+    EXPECT_FALSE(fur::shellFrame(leopard, 0.0, 5).powerCorrected()) << "grouped instead";
     fur::Preset off = leopard;
     off.shells.opacityCorrection = false;
     EXPECT_FALSE(fur::shellFrame(off, 0.0, 5).grouped);

@@ -19,6 +19,9 @@ struct ShellFrame {
     // M < N corrected: each drawn shell composites its group of authored
     // shells (fur/shell_groups.hpp) instead of alpha^(N/M) alone.
     bool grouped = false;
+
+    // Whether fragments take alpha^(N/M): corrected and not grouped (M > N).
+    bool powerCorrected() const { return opacityCorrected && !grouped; }
     double phase = 0.0;        // 2 pi * wave time, wave time in [0, 1)
     double waveScaleNow = 0.0; // waveScale with the gust applied
     glm::dvec3 bend{0.0};      // normalised direction * strength * gust
