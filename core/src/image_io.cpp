@@ -1,8 +1,8 @@
+#include "area_downscale.hpp"
+
 #include <fur/error.hpp>
 #include <fur/image_io.hpp>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -13,16 +13,26 @@
 #include <new>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 namespace fur {
 
 namespace {
 
-// The most float values one load may hold before any downscale: a 16384² RGBA
-// image, 4 GiB. Checked against the file's header before a pixel is read, so a
-// corrupt or hostile header cannot make us allocate (or even try) more.
-constexpr std::uint64_t kMaxLoadedValues = std::uint64_t(16384) * 16384 * 4;
+// What a file's header may claim, checked before a pixel is read, so that a
+// corrupt or hostile header cannot make us (or OpenImageIO's readers, some of
+// which decode a whole image or strip at once) allocate more: at most 65536
+// pixels on a side, and at most 2 GiB for the whole image as the file stores
+// it (a 16384x16384 RGBA image of 8 or 16 bits, or 16384x8192 of floats).
+constexpr int kMaxSide = 65536;
+constexpr std::uint64_t kMaxDecodedBytes = std::uint64_t(2) << 30;
+// Pixels are read a band of rows at a time, about this many bytes (as floats
+// or as stored, whichever is more), so that a downscaled load holds the band
+// and the texture it makes, never the whole source. A tiled file's band is a
+// row of tiles; one larger than kMaxTiledBandBytes is refused.
+constexpr std::uint64_t kBandBytes = std::uint64_t(16) << 20;
+constexpr std::uint64_t kMaxTiledBandBytes = std::uint64_t(256) << 20;
 constexpr int kMaxChannels = 4;
 
 [[noreturn]] void fail(const std::string& path, const std::string& reason)
@@ -68,40 +78,29 @@ bool isEightBit(const OIIO::ImageSpec& spec)
                        [](OIIO::TypeDesc t) { return t == OIIO::TypeDesc::UINT8; });
 }
 
-void checkDimensions(const std::string& path, const OIIO::ImageSpec& spec, int keptChannels)
+std::string sizeText(const OIIO::ImageSpec& spec)
+{
+    return std::to_string(spec.width) + "x" + std::to_string(spec.height);
+}
+
+void checkDimensions(const std::string& path, const OIIO::ImageSpec& spec)
 {
     if (spec.deep)
         fail(path, "deep images are not supported");
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        fail(path, "invalid image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                       " with " + std::to_string(spec.nchannels) + " channels");
+        fail(path, "invalid image size " + sizeText(spec) + " with " + std::to_string(spec.nchannels) +
+                       " channels");
     if (spec.depth > 1)
         fail(path, "volume images (depth " + std::to_string(spec.depth) + ") are not supported");
-    const std::uint64_t values = std::uint64_t(spec.width) * std::uint64_t(spec.height) * keptChannels;
-    if (values > kMaxLoadedValues)
-        fail(path, "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                       " is too large (at most 16384x16384 RGBA values can be loaded)");
-}
-
-Image downscale(const Image& source, int maxSize)
-{
-    const int longest = std::max(source.width, source.height);
-    const double ratio = double(maxSize) / longest;
-    const int width = std::max(1, int(std::lround(source.width * ratio)));
-    const int height = std::max(1, int(std::lround(source.height * ratio)));
-
-    const OIIO::ImageSpec sourceSpec(source.width, source.height, source.channels, OIIO::TypeDesc::FLOAT);
-    const OIIO::ImageBuf sourceBuf(sourceSpec, const_cast<float*>(source.pixels.data()));
-    OIIO::ImageBuf targetBuf(OIIO::ImageSpec(width, height, source.channels, OIIO::TypeDesc::FLOAT));
-    // A box filter widened by the reduction averages areas: no negative lobes,
-    // so a mask or a colour never rings outside the range of its source values.
-    if (!OIIO::ImageBufAlgo::resize(targetBuf, sourceBuf, "box"))
-        throw Error("downscale failed: " + orUnknown(targetBuf.geterror()));
-
-    Image target(width, height, source.channels);
-    target.highDynamicRange = source.highDynamicRange;
-    targetBuf.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, target.pixels.data());
-    return target;
+    if (spec.width > kMaxSide || spec.height > kMaxSide)
+        fail(path, "image size " + sizeText(spec) + " is too large (at most " + std::to_string(kMaxSide) +
+                       " pixels on a side can be loaded)");
+    const std::uint64_t bytes = spec.image_bytes(/*native=*/true);
+    if (bytes > kMaxDecodedBytes)
+        fail(path, "image size " + sizeText(spec) + " is too large: its " + std::to_string(spec.nchannels) +
+                       " channels of " + spec.format.c_str() + " decode to " + std::to_string(bytes >> 20) +
+                       " MiB, more than the " + std::to_string(kMaxDecodedBytes >> 20) +
+                       " MiB one image may take");
 }
 
 float rec709Luminance(float r, float g, float b)
@@ -183,22 +182,75 @@ std::vector<float> remapChannels(const Image& image, int targetChannels)
 // infinity the largest half float, +-65504 (so a texel times a ramp value of
 // 0 is 0, not NaN). Values outside [0, 1] otherwise stay: a diffuse map may
 // brighten, the output is clamped. The rule is documented in image_io.hpp.
-void makeTexelsFinite(Image& image, const std::string& path, std::vector<std::string>& warnings)
+// Applied to each band as read, before a downscale could spread a NaN.
+struct NonFiniteCounts {
+    std::size_t nan = 0;
+    std::size_t infinite = 0;
+};
+
+void makeTexelsFinite(float* values, std::size_t count, NonFiniteCounts& counts)
 {
     constexpr float kLargest = 65504.0f;
-    std::size_t nan = 0, infinite = 0;
-    for (float& v : image.pixels) {
+    for (std::size_t i = 0; i < count; ++i) {
+        float& v = values[i];
         if (std::isnan(v)) {
             v = 0.0f;
-            ++nan;
+            ++counts.nan;
         } else if (std::isinf(v)) {
             v = v > 0.0f ? kLargest : -kLargest;
-            ++infinite;
+            ++counts.infinite;
         }
     }
-    if (nan + infinite > 0)
-        warnings.push_back(path + ": " + std::to_string(nan) + " NaN values set to 0, " +
-                           std::to_string(infinite) + " infinite values set to +-65504");
+}
+
+// How many rows one read takes: a row of tiles for a tiled file (the reader
+// cannot split a tile), else as many rows as fit kBandBytes, at least one.
+int bandRows(const std::string& path, const OIIO::ImageSpec& spec, int channels)
+{
+    const std::uint64_t rowBytes =
+        std::uint64_t(spec.width) *
+        std::max<std::uint64_t>(std::uint64_t(channels) * sizeof(float), spec.pixel_bytes(/*native=*/true));
+    if (spec.tile_width > 0) {
+        const int rows = std::min(std::max(spec.tile_height, 1), spec.height);
+        if (rowBytes * std::uint64_t(rows) > kMaxTiledBandBytes)
+            fail(path, "tiles of " + std::to_string(spec.tile_width) + "x" +
+                           std::to_string(spec.tile_height) + " in a " + sizeText(spec) +
+                           " image are too large to read (at most " +
+                           std::to_string(kMaxTiledBandBytes >> 20) + " MiB for a row of tiles)");
+        return rows;
+    }
+    return int(std::clamp<std::uint64_t>(kBandBytes / rowBytes, 1, std::uint64_t(spec.height)));
+}
+
+// Reads the first `channels` channels as floats, band by band, handing each
+// band to `take(values, firstRow, rows)`.
+template <class Take>
+void readInBands(OIIO::ImageInput& input, const std::string& path, const OIIO::ImageSpec& spec, int channels,
+                 Take&& take)
+{
+    const int band = bandRows(path, spec, channels);
+    std::vector<float> values;
+    try {
+        values.resize(std::size_t(band) * spec.width * channels);
+    } catch (const std::bad_alloc&) {
+        fail(path,
+             "not enough memory to read " + std::to_string(band) + " rows of a " + sizeText(spec) + " image");
+    }
+    for (int row = 0; row < spec.height; row += band) {
+        const int rows = std::min(band, spec.height - row);
+        const int y = spec.y + row;
+        const bool read = spec.tile_width > 0 ? input.read_tiles(0, 0, spec.x, spec.x + spec.width, y,
+                                                                 y + rows, spec.z, spec.z + 1, 0, channels,
+                                                                 OIIO::TypeDesc::FLOAT, values.data())
+                                              : input.read_scanlines(0, 0, y, y + rows, spec.z, 0, channels,
+                                                                     OIIO::TypeDesc::FLOAT, values.data());
+        // Some readers report damage (libjpeg's "premature end of file") but
+        // still return the rows padded with grey; a texture that is partly
+        // made up is still a corrupt file.
+        if (!read || input.has_error())
+            fail(path, "cannot read pixels: " + orUnknown(input.geterror()));
+        take(values.data(), row, rows);
+    }
 }
 
 } // namespace
@@ -218,47 +270,62 @@ LoadedImage loadImage(const std::string& path, int maxSize)
         fail(path, "cannot read image: " + orUnknown(OIIO::geterror()));
 
     const OIIO::ImageSpec spec = input->spec();
+    checkDimensions(path, spec);
     const int channels = std::min(spec.nchannels, kMaxChannels);
-    checkDimensions(path, spec, channels);
 
     LoadedImage loaded;
     if (spec.nchannels > kMaxChannels)
         loaded.warnings.push_back(path + ": " + std::to_string(spec.nchannels) +
                                   " channels, only the first " + std::to_string(kMaxChannels) + " are used");
+    const bool highDynamicRange = !isEightBit(spec);
+    NonFiniteCounts nonFinite;
+    const auto clean = [&](float* values, int rows) {
+        if (highDynamicRange)
+            makeTexelsFinite(values, std::size_t(rows) * spec.width * channels, nonFinite);
+    };
+
+    const bool shrink = std::max(spec.width, spec.height) > maxSize;
     try {
-        loaded.image = Image(spec.width, spec.height, channels);
+        if (shrink) {
+            const double ratio = double(maxSize) / std::max(spec.width, spec.height);
+            const int width = std::max(1, int(std::lround(spec.width * ratio)));
+            const int height = std::max(1, int(std::lround(spec.height * ratio)));
+            AreaDownscale downscale(spec.width, spec.height, channels, width, height);
+            readInBands(*input, path, spec, channels, [&](float* values, int, int rows) {
+                clean(values, rows);
+                downscale.addRows(values, rows);
+            });
+            loaded.image = downscale.finish();
+        } else {
+            // Reserved, not filled: the pages are touched only as bands are
+            // read, so a header claiming more than the file holds costs
+            // address space, not memory.
+            std::vector<float> pixels;
+            pixels.reserve(std::size_t(spec.width) * spec.height * channels);
+            readInBands(*input, path, spec, channels, [&](float* values, int, int rows) {
+                clean(values, rows);
+                pixels.insert(pixels.end(), values, values + std::size_t(rows) * spec.width * channels);
+            });
+            loaded.image.width = spec.width;
+            loaded.image.height = spec.height;
+            loaded.image.channels = channels;
+            loaded.image.pixels = std::move(pixels);
+        }
     } catch (const std::bad_alloc&) {
-        fail(path, "not enough memory for a " + std::to_string(spec.width) + "x" +
-                       std::to_string(spec.height) + " image");
-    }
-    loaded.image.highDynamicRange = !isEightBit(spec);
-    const bool read = input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, loaded.image.pixels.data());
-    // Some readers report damage (libjpeg's "premature end of file") but still
-    // return the image padded with grey; a texture that is partly made up is
-    // still a corrupt file.
-    if (!read || input->has_error()) {
-        const std::string reason = orUnknown(input->geterror());
-        input->close();
-        fail(path, "cannot read pixels: " + reason);
+        fail(path, "not enough memory for a " + sizeText(spec) + " image");
     }
     input->close();
-    if (loaded.image.highDynamicRange)
-        makeTexelsFinite(loaded.image, path, loaded.warnings);
-
-    if (std::max(spec.width, spec.height) > maxSize) {
-        try {
-            loaded.image = downscale(loaded.image, maxSize);
-        } catch (const Error& error) {
-            fail(path, error.what());
-        }
-        loaded.warnings.push_back(path + ": downscaled from " + std::to_string(spec.width) + "x" +
-                                  std::to_string(spec.height) + " to " + std::to_string(loaded.image.width) +
-                                  "x" + std::to_string(loaded.image.height) + " to fit the maximum size " +
-                                  std::to_string(maxSize));
-    }
+    loaded.image.highDynamicRange = highDynamicRange;
+    if (nonFinite.nan + nonFinite.infinite > 0)
+        loaded.warnings.push_back(path + ": " + std::to_string(nonFinite.nan) + " NaN values set to 0, " +
+                                  std::to_string(nonFinite.infinite) + " infinite values set to +-65504");
+    if (shrink)
+        loaded.warnings.push_back(
+            path + ": downscaled from " + sizeText(spec) + " to " + std::to_string(loaded.image.width) + "x" +
+            std::to_string(loaded.image.height) + " to fit the maximum size " + std::to_string(maxSize));
     // Also after a downscale: averaging 8-bit levels gives values between them,
     // and highDynamicRange == false promises exact k/255.
-    if (!loaded.image.highDynamicRange)
+    if (!highDynamicRange)
         quantizeTo8Bit(loaded.image);
     return loaded;
 }

@@ -9,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -66,6 +67,17 @@ bool isEightBitLevel(float v)
 
 // A pattern whose every value is representable in the type, so lossless
 // formats must give it back exactly (or within the type's rounding).
+// Writes float RGBA with OIIO in a layout given by `shape` (tiles, a data
+// window away from the origin), the layouts the banded reader must handle.
+void writeShaped(const std::string& file, OIIO::ImageSpec shape, const std::vector<float>& values)
+{
+    auto out = OIIO::ImageOutput::create(file);
+    ASSERT_TRUE(out) << OIIO::geterror();
+    ASSERT_TRUE(out->open(file, shape)) << out->geterror();
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data())) << out->geterror();
+    ASSERT_TRUE(out->close()) << out->geterror();
+}
+
 std::vector<float> pattern(int width, int height, int channels, OIIO::TypeDesc type)
 {
     std::vector<float> values(std::size_t(width) * height * channels);
@@ -309,6 +321,69 @@ TEST_F(ImageIoTest, DownscaleKeepsFloatValues)
         EXPECT_NEAR(v, 3.0f, 1e-5f);
 }
 
+TEST_F(ImageIoTest, TiledFilesAndOffsetDataWindowsLoadWhole)
+{
+    // 40x24 in 16x16 tiles: two rows of tiles, the last column and row of
+    // tiles partly outside the image; read a row of tiles at a time.
+    const int width = 40, height = 24, channels = 4;
+    std::vector<float> values(std::size_t(width) * height * channels);
+    for (std::size_t i = 0; i < values.size(); ++i)
+        values[i] = float((i * 13) % 97) / 96.0f;
+    OIIO::ImageSpec tiled(width, height, channels, OIIO::TypeDesc::FLOAT);
+    tiled.tile_width = tiled.tile_height = 16;
+    OIIO::ImageSpec offset(width, height, channels, OIIO::TypeDesc::FLOAT);
+    offset.x = 5; // the data window starts at (5, 3) of a larger display window
+    offset.y = 3;
+    offset.full_width = 64;
+    offset.full_height = 32;
+    OIIO::ImageSpec plain(width, height, channels, OIIO::TypeDesc::FLOAT);
+    writeShaped(path("tiled.tif"), tiled, values);
+    writeShaped(path("tiled.exr"), tiled, values);
+    writeShaped(path("offset.exr"), offset, values);
+    writeShaped(path("plain.exr"), plain, values);
+
+    const fur::Image smaller = fur::loadImage(path("plain.exr"), 20).image;
+    for (const char* name : {"tiled.tif", "tiled.exr", "offset.exr"}) {
+        const fur::LoadedImage loaded = fur::loadImage(path(name));
+        EXPECT_TRUE(loaded.warnings.empty()) << name;
+        EXPECT_EQ(loaded.image.width, width) << name;
+        EXPECT_EQ(loaded.image.height, height) << name;
+        EXPECT_EQ(loaded.image.pixels, values) << name;
+        // Downscaled while read: the same as from the plain scanline file.
+        EXPECT_EQ(fur::loadImage(path(name), 20).image.pixels, smaller.pixels) << name;
+    }
+}
+
+TEST_F(ImageIoTest, ImagesTallerThanOneBandLoadWhole)
+{
+    // 16384 grey pixels wide: a band of 16 MiB of floats is 256 rows, so 300
+    // rows take two reads.
+    const int width = 16384, height = 300;
+    std::vector<float> values(std::size_t(width) * height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            values[std::size_t(y) * width + x] = float((x / 128 + y) % 256) / 255.0f;
+    const std::string file = path("wide.png");
+    writeWithOiio(file, width, height, 1, OIIO::TypeDesc::UINT8, values);
+
+    const fur::LoadedImage whole = fur::loadImage(file, width);
+    EXPECT_TRUE(whole.warnings.empty());
+    EXPECT_EQ(whole.image.pixels, values);
+
+    // Downscaled 128 times: 128x2, each target pixel the mean of a block of
+    // 128 columns (one value) and 150 rows, both blocks across the band edge.
+    const fur::LoadedImage small = fur::loadImage(file, 128);
+    ASSERT_EQ(small.image.width, 128);
+    ASSERT_EQ(small.image.height, 2);
+    for (int r = 0; r < 2; ++r)
+        for (int x = 0; x < 128; ++x) {
+            double mean = 0.0;
+            for (int y = 150 * r; y < 150 * (r + 1); ++y)
+                mean += values[std::size_t(y) * width + x * 128] / 150.0;
+            EXPECT_NEAR(small.image.at(x, r), std::round(mean * 255.0) / 255.0, 1e-6) << x << "," << r;
+        }
+}
+
 TEST_F(ImageIoTest, ExtraChannelsAreDroppedWithAWarning)
 {
     const std::string file = path("five.exr");
@@ -386,7 +461,15 @@ TEST_F(ImageIoTest, AbsurdDimensionsAreRejectedBeforeReading)
 {
     const std::string ppm = path("huge.ppm");
     writeBytes(ppm, "P6\n100000 100000\n255\n");
-    EXPECT_THAT(loadError(ppm), HasSubstr("image size 100000x100000 is too large"));
+    EXPECT_THAT(loadError(ppm),
+                HasSubstr("image size 100000x100000 is too large (at most 65536 pixels on a side"));
+
+    // Within the side limit, but 2.5 GiB as stored.
+    const std::string big = path("big.ppm");
+    writeBytes(big, "P6\n30000 30000\n255\n");
+    EXPECT_THAT(loadError(big),
+                HasSubstr("image size 30000x30000 is too large: its 3 channels of uint8 decode "
+                          "to 2574 MiB, more than the 2048 MiB one image may take"));
 
     // A binary header too: an 18-byte TGA header of a 65535x65535 RGB image.
     const std::string tga = path("huge.tga");
@@ -394,6 +477,48 @@ TEST_F(ImageIoTest, AbsurdDimensionsAreRejectedBeforeReading)
     const std::string message = loadError(tga);
     EXPECT_THAT(message, HasSubstr(tga));
     EXPECT_THAT(message, HasSubstr("image size 65535x65535 is too large"));
+
+    // What the image fuzzer found: a BMP 16776968 pixels wide and 8 high,
+    // once within the old area limit; OIIO's reader then asked for 16 GiB.
+    std::string bmp("BM\x36\x01\0\0\0\0\0\0\x36\0\0\0\x28\0\0\0", 18);
+    bmp += std::string("\x08\xff\xff\x00\x08\0\0\0\x01\0\x20\0", 12); // width, height, planes, 32 bits
+    bmp += std::string(24, '\0');
+    writeBytes(path("wide.bmp"), bmp);
+    EXPECT_THAT(loadError(path("wide.bmp")), HasSubstr("image size 16776968x8 is too large"));
+}
+
+long peakResidentKiB()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss;
+}
+
+TEST_F(ImageIoTest, AHeaderClaimingMoreThanTheFileHoldsCostsNoMemory)
+{
+    // A 16384x16384 RGBA BMP header (1 GiB as stored, within the limits)
+    // followed by one row of pixels. The load fails at the second row, and
+    // on the way it holds no more than a band of rows: before, it filled a
+    // 4 GiB float image first. The peak is the process's, so it can only
+    // rise; ctest runs each test in its own process.
+    std::string bmp("BM\x36\0\0\0\0\0\0\0\x36\0\0\0\x28\0\0\0", 18);
+    bmp += std::string("\0\x40\0\0\0\x40\0\0\x01\0\x20\0", 12);
+    bmp += std::string(24, '\0');
+    bmp += std::string(16384 * 4, '\x7f');
+    const std::string file = path("claims.bmp");
+    writeBytes(file, bmp);
+
+    const long before = peakResidentKiB();
+    for (int maxSize : {64, 16384}) {
+        try {
+            fur::loadImage(file, maxSize);
+            ADD_FAILURE() << "a truncated file loaded at maximum size " << maxSize;
+        } catch (const fur::Error& error) {
+            EXPECT_THAT(error.what(), HasSubstr("cannot read pixels")) << maxSize;
+        }
+    }
+    const long grownMiB = (peakResidentKiB() - before) / 1024;
+    EXPECT_LT(grownMiB, 512) << "peak resident memory grew by " << grownMiB << " MiB";
 }
 
 TEST_F(ImageIoTest, RejectsAnInvalidMaximumSize)

@@ -4,6 +4,9 @@
 # a sanitizer report or an abort fails the test and leaves the input in
 # build/fuzz/artifacts/.
 set(FUR_FUZZ_SECONDS 60 CACHE STRING "How long ctest runs each fuzz target")
+# Fixed, so that a failing run replays the same inputs; 0 lets libFuzzer pick
+# a new seed each run (a wider search, not a reproducible gate).
+set(FUR_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed for the ctest fuzz runs (0: random)")
 
 add_library(fur_fuzz_input STATIC file_input.cpp)
 target_link_libraries(fur_fuzz_input PRIVATE fur_warnings)
@@ -31,7 +34,7 @@ set_tests_properties(fuzz_seeds PROPERTIES FIXTURES_SETUP fuzz_seeds LABELS fuzz
 foreach(kind preset gltf glb image)
     file(MAKE_DIRECTORY ${corpus}/${kind} ${artifacts})
     add_test(NAME fuzz_${kind}
-             COMMAND $<TARGET_FILE:fuzz_${kind}> -max_total_time=${FUR_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=4096
+             COMMAND $<TARGET_FILE:fuzz_${kind}> -max_total_time=${FUR_FUZZ_SECONDS} -seed=${FUR_FUZZ_SEED} -timeout=10 -rss_limit_mb=4096
                      -max_len=65536 -print_final_stats=1 -artifact_prefix=${artifacts}/${kind}-
                      ${corpus}/${kind} ${seeds}/${kind})
     # Leaks are checked; only third-party frames are suppressed (full

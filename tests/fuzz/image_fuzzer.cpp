@@ -19,8 +19,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const char* suffix = kSuffixes[data[0] % std::size(kSuffixes)];
     const std::string path = furfuzz::writeInput(data + 1, size - 1, suffix);
     try {
-        // 512: large enough for every seed, small enough that a header
-        // claiming a huge image is refused before its pixels are read.
+        // 512: large enough for every seed; anything larger is downscaled
+        // while it is read, so a header claiming a huge image costs a band
+        // of rows and a 512-pixel texture, not the image it claims.
         const fur::LoadedImage diffuse = fur::loadDiffuseMap(path, 512);
         if (diffuse.image.channels != 4)
             std::abort();
