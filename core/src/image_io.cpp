@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <new>
 #include <string>
@@ -78,9 +79,27 @@ bool isEightBit(const OIIO::ImageSpec& spec)
                        [](OIIO::TypeDesc t) { return t == OIIO::TypeDesc::UINT8; });
 }
 
+// Rounded up, so a size just over a limit never reads as the limit itself.
+std::uint64_t mebibytesUp(std::uint64_t bytes)
+{
+    return (bytes + (std::uint64_t(1) << 20) - 1) >> 20;
+}
+
+std::string sizeText(std::int64_t width, std::int64_t height)
+{
+    return std::to_string(width) + "x" + std::to_string(height);
+}
+
 std::string sizeText(const OIIO::ImageSpec& spec)
 {
-    return std::to_string(spec.width) + "x" + std::to_string(spec.height);
+    return sizeText(spec.width, spec.height);
+}
+
+void checkSides(const std::string& path, std::int64_t width, std::int64_t height)
+{
+    if (width > kMaxSide || height > kMaxSide)
+        fail(path, "image size " + sizeText(width, height) + " is too large (at most " +
+                       std::to_string(kMaxSide) + " pixels on a side can be loaded)");
 }
 
 void checkDimensions(const std::string& path, const OIIO::ImageSpec& spec)
@@ -92,15 +111,13 @@ void checkDimensions(const std::string& path, const OIIO::ImageSpec& spec)
                        " channels");
     if (spec.depth > 1)
         fail(path, "volume images (depth " + std::to_string(spec.depth) + ") are not supported");
-    if (spec.width > kMaxSide || spec.height > kMaxSide)
-        fail(path, "image size " + sizeText(spec) + " is too large (at most " + std::to_string(kMaxSide) +
-                       " pixels on a side can be loaded)");
+    checkSides(path, spec.width, spec.height);
     const std::uint64_t bytes = spec.image_bytes(/*native=*/true);
     if (bytes > kMaxDecodedBytes)
         fail(path, "image size " + sizeText(spec) + " is too large: its " + std::to_string(spec.nchannels) +
-                       " channels of " + spec.format.c_str() + " decode to " + std::to_string(bytes >> 20) +
-                       " MiB, more than the " + std::to_string(kMaxDecodedBytes >> 20) +
-                       " MiB one image may take");
+                       " channels of " + spec.format.c_str() + " decode to " +
+                       std::to_string(mebibytesUp(bytes)) + " MiB, more than the " +
+                       std::to_string(kMaxDecodedBytes >> 20) + " MiB one image may take");
 }
 
 float rec709Luminance(float r, float g, float b)
@@ -178,6 +195,41 @@ std::vector<float> remapChannels(const Image& image, int targetChannels)
     return out;
 }
 
+// OpenImageIO 2.4's BMP reader decodes a run-length-encoded image whole
+// (width x height bytes) while it opens the file, before its size reaches
+// us; and OIIO picks a reader by content when the name's reader refuses the
+// file. So any file that starts like a BMP has its header checked first, by
+// the rule checkDimensions applies to every other image after opening.
+void checkBmpHeaderBeforeOpening(const std::string& path)
+{
+    unsigned char header[30] = {};
+    std::ifstream file(path, std::ios::binary);
+    if (!file.read(reinterpret_cast<char*>(header), sizeof header) || header[0] != 'B' || header[1] != 'M')
+        return; // not a BMP, or too short to be one: OIIO says what is wrong
+    const auto u16 = [&](int at) { return std::uint32_t(header[at]) | std::uint32_t(header[at + 1]) << 8; };
+    const auto u32 = [&](int at) { return u16(at) | u16(at + 2) << 16; };
+    const std::uint32_t infoSize = u32(14);
+    std::int64_t width = 0, height = 0;
+    std::uint32_t bitsPerPixel = 0;
+    if (infoSize == 12) { // OS/2 1.x: 16-bit sizes
+        width = u16(18);
+        height = u16(20);
+        bitsPerPixel = u16(24);
+    } else {
+        width = std::int32_t(u32(18));
+        height = std::int32_t(u32(22));
+        bitsPerPixel = u16(28);
+    }
+    height = height < 0 ? -height : height; // negative: stored top row first
+    if (width <= 0 || height <= 0)
+        fail(path, "invalid image size " + sizeText(width, height) + " in the BMP header");
+    checkSides(path, width, height);
+    // As OIIO describes it: RGBA for 32 bits a pixel, else RGB (or grey for
+    // an all-grey palette, which this bound also covers).
+    checkDimensions(
+        path, OIIO::ImageSpec(int(width), int(height), bitsPerPixel == 32 ? 4 : 3, OIIO::TypeDesc::UINT8));
+}
+
 // Float files can hold what no texture should: NaN becomes 0 and an
 // infinity the largest half float, +-65504 (so a texel times a ramp value of
 // 0 is 0, not NaN). Values outside [0, 1] otherwise stay: a diffuse map may
@@ -207,18 +259,22 @@ void makeTexelsFinite(float* values, std::size_t count, NonFiniteCounts& counts)
 // cannot split a tile), else as many rows as fit kBandBytes, at least one.
 int bandRows(const std::string& path, const OIIO::ImageSpec& spec, int channels)
 {
-    const std::uint64_t rowBytes =
-        std::uint64_t(spec.width) *
+    const std::uint64_t pixelBytes =
         std::max<std::uint64_t>(std::uint64_t(channels) * sizeof(float), spec.pixel_bytes(/*native=*/true));
     if (spec.tile_width > 0) {
-        const int rows = std::min(std::max(spec.tile_height, 1), spec.height);
-        if (rowBytes * std::uint64_t(rows) > kMaxTiledBandBytes)
+        // The reader decodes whole tiles, also where the last ones overhang
+        // the image: what a row of them takes is what the header claims.
+        const std::uint64_t tileWidth = std::uint64_t(spec.tile_width);
+        const std::uint64_t tileHeight = std::uint64_t(std::max(spec.tile_height, 1));
+        const std::uint64_t across = (std::uint64_t(spec.width) + tileWidth - 1) / tileWidth;
+        if (across * tileWidth * tileHeight * pixelBytes > kMaxTiledBandBytes)
             fail(path, "tiles of " + std::to_string(spec.tile_width) + "x" +
                            std::to_string(spec.tile_height) + " in a " + sizeText(spec) +
                            " image are too large to read (at most " +
                            std::to_string(kMaxTiledBandBytes >> 20) + " MiB for a row of tiles)");
-        return rows;
+        return int(std::min<std::uint64_t>(tileHeight, std::uint64_t(spec.height)));
     }
+    const std::uint64_t rowBytes = std::uint64_t(spec.width) * pixelBytes;
     return int(std::clamp<std::uint64_t>(kBandBytes / rowBytes, 1, std::uint64_t(spec.height)));
 }
 
@@ -263,6 +319,7 @@ LoadedImage loadImage(const std::string& path, int maxSize)
 
     // Straight (unassociated) alpha as stored: a mask or diffuse alpha must not
     // be multiplied into the colour channels by the reader.
+    checkBmpHeaderBeforeOpening(path);
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
     auto input = OIIO::ImageInput::open(path, &config);

@@ -65,8 +65,6 @@ bool isEightBitLevel(float v)
     return v == float(int(v * 255.0f + 0.5f)) / 255.0f;
 }
 
-// A pattern whose every value is representable in the type, so lossless
-// formats must give it back exactly (or within the type's rounding).
 // Writes float RGBA with OIIO in a layout given by `shape` (tiles, a data
 // window away from the origin), the layouts the banded reader must handle.
 void writeShaped(const std::string& file, OIIO::ImageSpec shape, const std::vector<float>& values)
@@ -78,6 +76,8 @@ void writeShaped(const std::string& file, OIIO::ImageSpec shape, const std::vect
     ASSERT_TRUE(out->close()) << out->geterror();
 }
 
+// A pattern whose every value is representable in the type, so lossless
+// formats must give it back exactly (or within the type's rounding).
 std::vector<float> pattern(int width, int height, int channels, OIIO::TypeDesc type)
 {
     std::vector<float> values(std::size_t(width) * height * channels);
@@ -336,14 +336,17 @@ TEST_F(ImageIoTest, TiledFilesAndOffsetDataWindowsLoadWhole)
     offset.y = 3;
     offset.full_width = 64;
     offset.full_height = 32;
+    OIIO::ImageSpec tiledOffset = offset;
+    tiledOffset.tile_width = tiledOffset.tile_height = 16;
     OIIO::ImageSpec plain(width, height, channels, OIIO::TypeDesc::FLOAT);
     writeShaped(path("tiled.tif"), tiled, values);
     writeShaped(path("tiled.exr"), tiled, values);
     writeShaped(path("offset.exr"), offset, values);
+    writeShaped(path("tiled-offset.exr"), tiledOffset, values);
     writeShaped(path("plain.exr"), plain, values);
 
     const fur::Image smaller = fur::loadImage(path("plain.exr"), 20).image;
-    for (const char* name : {"tiled.tif", "tiled.exr", "offset.exr"}) {
+    for (const char* name : {"tiled.tif", "tiled.exr", "offset.exr", "tiled-offset.exr"}) {
         const fur::LoadedImage loaded = fur::loadImage(path(name));
         EXPECT_TRUE(loaded.warnings.empty()) << name;
         EXPECT_EQ(loaded.image.width, width) << name;
@@ -356,9 +359,9 @@ TEST_F(ImageIoTest, TiledFilesAndOffsetDataWindowsLoadWhole)
 
 TEST_F(ImageIoTest, ImagesTallerThanOneBandLoadWhole)
 {
-    // 16384 grey pixels wide: a band of 16 MiB of floats is 256 rows, so 300
+    // 16384 grey pixels wide: a band of 16 MiB of floats is 256 rows, so 302
     // rows take two reads.
-    const int width = 16384, height = 300;
+    const int width = 16384, height = 302;
     std::vector<float> values(std::size_t(width) * height);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
@@ -371,16 +374,19 @@ TEST_F(ImageIoTest, ImagesTallerThanOneBandLoadWhole)
     EXPECT_EQ(whole.image.pixels, values);
 
     // Downscaled 128 times: 128x2, each target pixel the mean of a block of
-    // 128 columns (one value) and 150 rows, both blocks across the band edge.
+    // 128 columns (one value) and 151 rows; the second block of rows spans
+    // the band edge at row 256. An odd count of whole levels never averages
+    // to exactly half a level, so the rounding back to 8 bits has no ties.
     const fur::LoadedImage small = fur::loadImage(file, 128);
     ASSERT_EQ(small.image.width, 128);
     ASSERT_EQ(small.image.height, 2);
     for (int r = 0; r < 2; ++r)
         for (int x = 0; x < 128; ++x) {
-            double mean = 0.0;
-            for (int y = 150 * r; y < 150 * (r + 1); ++y)
-                mean += values[std::size_t(y) * width + x * 128] / 150.0;
-            EXPECT_NEAR(small.image.at(x, r), std::round(mean * 255.0) / 255.0, 1e-6) << x << "," << r;
+            int levels = 0;
+            for (int y = 151 * r; y < 151 * (r + 1); ++y)
+                levels += (x + y) % 256;
+            const float expected = float(std::lround(levels / 151.0)) / 255.0f;
+            EXPECT_EQ(small.image.at(x, r), expected) << x << "," << r;
         }
 }
 
@@ -469,7 +475,7 @@ TEST_F(ImageIoTest, AbsurdDimensionsAreRejectedBeforeReading)
     writeBytes(big, "P6\n30000 30000\n255\n");
     EXPECT_THAT(loadError(big),
                 HasSubstr("image size 30000x30000 is too large: its 3 channels of uint8 decode "
-                          "to 2574 MiB, more than the 2048 MiB one image may take"));
+                          "to 2575 MiB, more than the 2048 MiB one image may take"));
 
     // A binary header too: an 18-byte TGA header of a 65535x65535 RGB image.
     const std::string tga = path("huge.tga");
@@ -485,6 +491,37 @@ TEST_F(ImageIoTest, AbsurdDimensionsAreRejectedBeforeReading)
     bmp += std::string(24, '\0');
     writeBytes(path("wide.bmp"), bmp);
     EXPECT_THAT(loadError(path("wide.bmp")), HasSubstr("image size 16776968x8 is too large"));
+
+    // OIIO 2.4 decodes a run-length-encoded BMP whole while opening it (it
+    // took 900 MB for this header), so a BMP's header is checked first.
+    std::string rle("BM\0\0\0\0\0\0\0\0\x36\x04\0\0\x28\0\0\0", 18);
+    rle += std::string("\x30\x75\0\0\x30\x75\0\0\x01\0\x08\0\x01\0\0\0", 16); // 30000x30000, 8 bits, RLE8
+    rle += std::string(20, '\0') + std::string(1024, '\0');                   // palette
+    writeBytes(path("rle.bmp"), rle);
+    EXPECT_THAT(loadError(path("rle.bmp")), HasSubstr("image size 30000x30000 is too large: its 3 channels"));
+    std::string negative = rle;
+    negative.replace(18, 4, std::string("\xfb\xff\xff\xff", 4)); // width -5
+    writeBytes(path("negative.bmp"), negative);
+    EXPECT_THAT(loadError(path("negative.bmp")), HasSubstr("invalid image size -5x30000 in the BMP header"));
+}
+
+TEST_F(ImageIoTest, TilesLargerThanTheLimitAreRejectedBeforeReading)
+{
+    // An EXR of 16x16 pixels whose header claims tiles of 8192x8192 float
+    // RGBA: 1 GiB that the reader would decode for the first tile (OpenEXR
+    // itself refuses 16384x16384).
+    const int size = 16;
+    OIIO::ImageSpec tiled(size, size, 4, OIIO::TypeDesc::FLOAT);
+    tiled.tile_width = tiled.tile_height = 16;
+    writeShaped(path("small-tiles.exr"), tiled, std::vector<float>(std::size_t(size) * size * 4, 0.5f));
+    std::string bytes = readBytes(path("small-tiles.exr"));
+    const std::string attribute("tiles\0tiledesc\0\x09\0\0\0", 19);
+    const std::size_t at = bytes.find(attribute);
+    ASSERT_NE(at, std::string::npos);
+    bytes.replace(at + attribute.size(), 8, std::string("\0\x20\0\0\0\x20\0\0", 8)); // 8192, 8192
+    writeBytes(path("huge-tiles.exr"), bytes);
+    EXPECT_THAT(loadError(path("huge-tiles.exr")),
+                HasSubstr("tiles of 8192x8192 in a 16x16 image are too large"));
 }
 
 long peakResidentKiB()
@@ -497,12 +534,12 @@ long peakResidentKiB()
 TEST_F(ImageIoTest, AHeaderClaimingMoreThanTheFileHoldsCostsNoMemory)
 {
     // A 16384x16384 RGBA BMP header (1 GiB as stored, within the limits)
-    // followed by one row of pixels. The load fails at the second row, and
-    // on the way it holds no more than a band of rows: before, it filled a
-    // 4 GiB float image first. The peak is the process's, so it can only
-    // rise; ctest runs each test in its own process. Measured: 67 MiB, and
-    // 568 MiB under AddressSanitizer, whose shadow of the 4 GiB reserved for
-    // the full-size load is an eighth of it; the old loader grew by 1984 MiB.
+    // followed by one row of pixels. Stored bottom row first, so the first
+    // read already seeks past the end and fails; the load holds no more than
+    // a band of rows on the way, where before it filled a 4 GiB float image. The peak is the process's, so it
+    // can only rise; ctest runs each test in its own process. Measured: 67 MiB, and 568 MiB under
+    // AddressSanitizer, whose shadow of the 4 GiB reserved for the full-size load is an eighth of it; the old
+    // loader grew by 1984 MiB.
     std::string bmp("BM\x36\0\0\0\0\0\0\0\x36\0\0\0\x28\0\0\0", 18);
     bmp += std::string("\0\x40\0\0\0\x40\0\0\x01\0\x20\0", 12);
     bmp += std::string(24, '\0');
@@ -516,7 +553,11 @@ TEST_F(ImageIoTest, AHeaderClaimingMoreThanTheFileHoldsCostsNoMemory)
             fur::loadImage(file, maxSize);
             ADD_FAILURE() << "a truncated file loaded at maximum size " << maxSize;
         } catch (const fur::Error& error) {
-            EXPECT_THAT(error.what(), HasSubstr("cannot read pixels")) << maxSize;
+            // Where the system refuses to overcommit, the full-size
+            // load's reserve fails instead: no memory used either.
+            EXPECT_THAT(error.what(),
+                        ::testing::AnyOf(HasSubstr("cannot read pixels"), HasSubstr("not enough memory")))
+                << maxSize;
         }
     }
     const long grownMiB = (peakResidentKiB() - before) / 1024;

@@ -29,9 +29,12 @@ struct LoadedImage {
 // float values; highDynamicRange when the file is not 8-bit. Images larger
 // than maxSize on a side are downscaled (aspect kept, each texel the area
 // mean of the source it covers) with a warning, band by band as they are
-// read: such a load holds about 16 MiB of rows and the result, never the
-// whole source. A header claiming more than 65536 pixels on a side, or more
-// than 2 GiB as the file stores the image, is refused before a pixel is read.
+// read: the loader holds a band (about 16 MiB of rows, or a row of tiles of
+// at most 256 MiB) and the result, never the whole source as floats; some of
+// OpenImageIO's readers (TGA, interlaced PNG, run-length-encoded BMP) still
+// decode the whole image as stored. A header claiming more than 65536 pixels
+// on a side, or more than 2 GiB as the file stores the image, is refused
+// before a pixel is read (a BMP's before OpenImageIO opens it).
 // Float files (EXR, HDR, float TIFF): NaN becomes 0 and +-infinity +-65504,
 // with a warning giving the counts; other values, above 1 or negative, stay
 // (a diffuse map may brighten; the renderer clamps its output).
