@@ -1,4 +1,5 @@
 #include "gltf_model.hpp"
+#include "little_endian.hpp"
 
 #include <fur/error.hpp>
 
@@ -67,12 +68,6 @@ std::vector<unsigned char> readFile(const std::string& path)
         fail(path,
              "read error: got " + std::to_string(in.gcount()) + " of " + std::to_string(size) + " bytes");
     return bytes;
-}
-
-std::uint32_t readU32(const unsigned char* p)
-{
-    return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
-           std::uint32_t(p[3]) << 24;
 }
 
 void appendU32(std::vector<unsigned char>& out, std::uint32_t v)

@@ -1,4 +1,5 @@
 #include "area_downscale.hpp"
+#include "little_endian.hpp"
 
 #include <fur/error.hpp>
 #include <fur/image_io.hpp>
@@ -206,24 +207,22 @@ void checkBmpHeaderBeforeOpening(const std::string& path)
     std::ifstream file(path, std::ios::binary);
     if (!file.read(reinterpret_cast<char*>(header), sizeof header) || header[0] != 'B' || header[1] != 'M')
         return; // not a BMP, or too short to be one: OIIO says what is wrong
-    const auto u16 = [&](int at) { return std::uint32_t(header[at]) | std::uint32_t(header[at + 1]) << 8; };
-    const auto u32 = [&](int at) { return u16(at) | u16(at + 2) << 16; };
-    const std::uint32_t infoSize = u32(14);
+    const std::uint32_t infoSize = readU32(header + 14);
     std::int64_t width = 0, height = 0;
     std::uint32_t bitsPerPixel = 0;
     if (infoSize == 12) { // OS/2 1.x: 16-bit sizes
-        width = u16(18);
-        height = u16(20);
-        bitsPerPixel = u16(24);
+        width = readU16(header + 18);
+        height = readU16(header + 20);
+        bitsPerPixel = readU16(header + 24);
     } else {
-        width = std::int32_t(u32(18));
-        height = std::int32_t(u32(22));
-        bitsPerPixel = u16(28);
+        width = std::int32_t(readU32(header + 18));
+        height = std::int32_t(readU32(header + 22));
+        bitsPerPixel = readU16(header + 28);
     }
-    height = height < 0 ? -height : height; // negative: stored top row first
+    height = height < 0 ? -height : height; // negative: stored top row first (-2^31 becomes 2^31)
     if (width <= 0 || height <= 0)
         fail(path, "invalid image size " + sizeText(width, height) + " in the BMP header");
-    checkSides(path, width, height);
+    checkSides(path, width, height); // before the sizes become ints below
     // As OIIO describes it: RGBA for 32 bits a pixel, else RGB (or grey for
     // an all-grey palette, which this bound also covers).
     checkDimensions(
@@ -279,19 +278,13 @@ int bandRows(const std::string& path, const OIIO::ImageSpec& spec, int channels)
 }
 
 // Reads the first `channels` channels as floats, band by band, handing each
-// band to `take(values, firstRow, rows)`.
+// band's rows, in order, to `take(values, rows)`.
 template <class Take>
 void readInBands(OIIO::ImageInput& input, const std::string& path, const OIIO::ImageSpec& spec, int channels,
                  Take&& take)
 {
     const int band = bandRows(path, spec, channels);
-    std::vector<float> values;
-    try {
-        values.resize(std::size_t(band) * spec.width * channels);
-    } catch (const std::bad_alloc&) {
-        fail(path,
-             "not enough memory to read " + std::to_string(band) + " rows of a " + sizeText(spec) + " image");
-    }
+    std::vector<float> values(std::size_t(band) * spec.width * channels);
     for (int row = 0; row < spec.height; row += band) {
         const int rows = std::min(band, spec.height - row);
         const int y = spec.y + row;
@@ -305,7 +298,7 @@ void readInBands(OIIO::ImageInput& input, const std::string& path, const OIIO::I
         // made up is still a corrupt file.
         if (!read || input.has_error())
             fail(path, "cannot read pixels: " + orUnknown(input.geterror()));
-        take(values.data(), row, rows);
+        take(values.data(), rows);
     }
 }
 
@@ -348,7 +341,7 @@ LoadedImage loadImage(const std::string& path, int maxSize)
             const int width = std::max(1, int(std::lround(spec.width * ratio)));
             const int height = std::max(1, int(std::lround(spec.height * ratio)));
             AreaDownscale downscale(spec.width, spec.height, channels, width, height);
-            readInBands(*input, path, spec, channels, [&](float* values, int, int rows) {
+            readInBands(*input, path, spec, channels, [&](float* values, int rows) {
                 clean(values, rows);
                 downscale.addRows(values, rows);
             });
@@ -359,7 +352,7 @@ LoadedImage loadImage(const std::string& path, int maxSize)
             // address space, not memory.
             std::vector<float> pixels;
             pixels.reserve(std::size_t(spec.width) * spec.height * channels);
-            readInBands(*input, path, spec, channels, [&](float* values, int, int rows) {
+            readInBands(*input, path, spec, channels, [&](float* values, int rows) {
                 clean(values, rows);
                 pixels.insert(pixels.end(), values, values + std::size_t(rows) * spec.width * channels);
             });
