@@ -12,6 +12,14 @@ option(FUR_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" OFF)
 option(FUR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FUR_FUZZ "Build the libFuzzer targets only (needs clang; the fuzz preset)" OFF)
 
+# ccache, where installed (scripts/install-deps does), makes a rebuild of
+# unchanged sources in a fresh build folder nearly free.
+find_program(FUR_CCACHE ccache)
+if(FUR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+    set(CMAKE_C_COMPILER_LAUNCHER ${FUR_CCACHE})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${FUR_CCACHE})
+endif()
+
 # Warnings for project targets only (third-party headers come in as SYSTEM).
 add_library(fur_warnings INTERFACE)
 target_compile_options(fur_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null)
@@ -41,9 +49,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_package(Threads REQUIRED)
 
+include(cmake/FurEmbed.cmake)
 add_subdirectory(shaders)
+add_subdirectory(presets)
 add_subdirectory(core)
 if(FUR_FUZZ)
     enable_testing()

@@ -1,11 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# What several test binaries share (a temporary folder, the EGL fixture, the
+# stress figures), included as <furtest/...>.
+add_subdirectory(support)
+
 # Tests that need no GL context.
 file(GLOB FUR_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(fur_core_tests ${FUR_CORE_TEST_SOURCES})
-target_link_libraries(fur_core_tests PRIVATE fur_core fur_warnings GTest::gtest_main GTest::gmock PkgConfig::OIIO
-    TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+target_link_libraries(fur_core_tests PRIVATE fur_core fur_test_support fur_warnings GTest::gtest_main GTest::gmock
+    PkgConfig::OIIO TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 target_compile_definitions(fur_core_tests PRIVATE FUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # White-box access to private core pieces (the reference rasteriser's fill rule).
 target_include_directories(fur_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
@@ -15,8 +19,8 @@ gtest_discover_tests(fur_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 file(GLOB FUR_GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
 if(FUR_GL_TEST_SOURCES)
     add_executable(fur_gl_tests ${FUR_GL_TEST_SOURCES})
-    target_link_libraries(fur_gl_tests PRIVATE fur_core fur_warnings GTest::gtest_main GTest::gmock PkgConfig::EPOXY)
-    target_compile_definitions(fur_gl_tests PRIVATE FUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(fur_gl_tests PRIVATE fur_core fur_test_support fur_warnings GTest::gtest_main GTest::gmock
+        PkgConfig::EPOXY)
     # White-box access to the GL layer (shader errors) for these tests only.
     target_include_directories(fur_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
     gtest_discover_tests(fur_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
@@ -42,9 +46,9 @@ endif()
 # sessions, far from the origin, degenerate geometry, extreme parameters,
 # float textures. Each prints "[stress] case: figure" (docs/stress.md).
 file(GLOB FUR_STRESS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stress/*.cpp)
-add_executable(fur_stress_tests ${FUR_STRESS_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/gl/gl_fixture.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/core/test_support.cpp)
-target_link_libraries(fur_stress_tests PRIVATE fur_core fur_warnings GTest::gtest_main GTest::gmock PkgConfig::EPOXY)
+add_executable(fur_stress_tests ${FUR_STRESS_TEST_SOURCES})
+target_link_libraries(fur_stress_tests PRIVATE fur_core fur_test_support fur_warnings GTest::gtest_main GTest::gmock
+    PkgConfig::EPOXY)
 gtest_discover_tests(fur_stress_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stress)
 
 # Under the sanitizers: leak checking catches a leak in project code even

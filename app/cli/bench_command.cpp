@@ -3,15 +3,15 @@
 #include "bench_report.hpp"
 #include "commands.hpp"
 
-#include <fur/builtin_presets.hpp>
-#include <fur/error.hpp>
-#include <fur/fill_rate.hpp>
-#include <fur/image_metrics.hpp>
-#include <fur/material_textures.hpp>
-#include <fur/offscreen.hpp>
-#include <fur/reference_renderer.hpp>
-#include <fur/renderer.hpp>
-#include <fur/shapes.hpp>
+#include <fur/base/error.hpp>
+#include <fur/image/image_metrics.hpp>
+#include <fur/mesh/shapes.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/reference/reference_renderer.hpp>
+#include <fur/render/fill_rate.hpp>
+#include <fur/render/offscreen.hpp>
+#include <fur/render/renderer.hpp>
+#include <fur/texture/material_textures.hpp>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>

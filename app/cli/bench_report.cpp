@@ -2,9 +2,9 @@
 
 #include "plot.hpp"
 
-#include <fur/atomic_file.hpp>
-#include <fur/error.hpp>
-#include <fur/image_io.hpp>
+#include <fur/base/atomic_file.hpp>
+#include <fur/base/error.hpp>
+#include <fur/image/image_io.hpp>
 
 #include <algorithm>
 #include <array>

@@ -3,9 +3,9 @@
 
 #include "commands.hpp"
 
-#include <fur/error.hpp>
-#include <fur/image_io.hpp>
-#include <fur/image_metrics.hpp>
+#include <fur/base/error.hpp>
+#include <fur/image/image_io.hpp>
+#include <fur/image/image_metrics.hpp>
 
 #include <cmath>
 #include <iostream>

@@ -3,12 +3,12 @@
 
 #include "commands.hpp"
 
-#include <fur/error.hpp>
-#include <fur/image_io.hpp>
-#include <fur/preset_export.hpp>
-#include <fur/preset_io.hpp>
-#include <fur/sources.hpp>
-#include <fur/texture_generator.hpp>
+#include <fur/base/error.hpp>
+#include <fur/image/image_io.hpp>
+#include <fur/preset/preset_export.hpp>
+#include <fur/preset/preset_io.hpp>
+#include <fur/preset/sources.hpp>
+#include <fur/texture/texture_generator.hpp>
 
 #include <iostream>
 

@@ -2,7 +2,7 @@
 
 #include "commands.hpp"
 
-#include <fur/error.hpp>
+#include <fur/base/error.hpp>
 
 #include <cstring>
 #include <iostream>

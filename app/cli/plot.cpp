@@ -2,7 +2,7 @@
 
 #include "plot_font.hpp"
 
-#include <fur/error.hpp>
+#include <fur/base/error.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // A small scatter/line plot rendered straight into an image, so that
 // `fur bench` can show frame time against error without a plotting library.
 
-#include <fur/image.hpp>
+#include <fur/image/image.hpp>
 
 #include <array>
 #include <string>

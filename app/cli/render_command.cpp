@@ -1,12 +1,12 @@
 #include "commands.hpp"
 
-#include <fur/builtin_presets.hpp>
-#include <fur/error.hpp>
-#include <fur/image_io.hpp>
-#include <fur/material_textures.hpp>
-#include <fur/offscreen.hpp>
-#include <fur/renderer.hpp>
-#include <fur/sources.hpp>
+#include <fur/base/error.hpp>
+#include <fur/image/image_io.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/preset/sources.hpp>
+#include <fur/render/offscreen.hpp>
+#include <fur/render/renderer.hpp>
+#include <fur/texture/material_textures.hpp>
 
 #include <glm/geometric.hpp>
 

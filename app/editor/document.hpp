@@ -2,7 +2,7 @@
 // The open preset: its value, the file it belongs to, and its edit history.
 // Every change goes through here so undo, the modified mark and autosave
 // see the same thing.
-#include <fur/preset.hpp>
+#include <fur/preset/preset.hpp>
 
 #include <QObject>
 #include <QString>

@@ -7,9 +7,9 @@
 #include "prompter.hpp"
 #include "viewport.hpp"
 
-#include <fur/builtin_presets.hpp>
-#include <fur/preset_io.hpp>
-#include <fur/shapes.hpp>
+#include <fur/mesh/shapes.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/preset/preset_io.hpp>
 
 #include <QAction>
 #include <QApplication>

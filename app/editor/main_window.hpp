@@ -7,7 +7,7 @@
 #include "document.hpp"
 #include "recovery_file.hpp"
 
-#include <fur/material_textures.hpp>
+#include <fur/texture/texture_cache.hpp>
 
 #include <QFileSystemWatcher>
 #include <QMainWindow>

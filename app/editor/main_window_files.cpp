@@ -8,11 +8,11 @@
 #include "texture_slot_editor.hpp"
 #include "viewport.hpp"
 
-#include <fur/builtin_presets.hpp>
-#include <fur/preset_export.hpp>
-#include <fur/preset_io.hpp>
-#include <fur/shapes.hpp>
-#include <fur/sources.hpp>
+#include <fur/mesh/shapes.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/preset/preset_export.hpp>
+#include <fur/preset/preset_io.hpp>
+#include <fur/preset/sources.hpp>
 
 #include <QAction>
 #include <QCloseEvent>

@@ -1,7 +1,7 @@
 #pragma once
 // One undoable preset change: the value before and after. Consecutive steps
 // of one slider drag merge into a single command.
-#include <fur/preset.hpp>
+#include <fur/preset/preset.hpp>
 
 #include <QString>
 #include <QUndoCommand>

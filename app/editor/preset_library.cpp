@@ -1,7 +1,7 @@
 #include "preset_library.hpp"
 
-#include <fur/builtin_presets.hpp>
-#include <fur/preset_io.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/preset/preset_io.hpp>
 
 #include <QDir>
 #include <QHBoxLayout>

@@ -2,7 +2,7 @@
 // The preset library dock: the built-in presets and the user's presets from
 // a folder, each with a thumbnail rendered by the viewport's renderer.
 // Double-click (or Enter) asks the window to open one.
-#include <fur/preset.hpp>
+#include <fur/preset/preset.hpp>
 
 #include <QFileSystemWatcher>
 #include <QTimer>

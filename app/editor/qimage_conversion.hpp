@@ -1,6 +1,6 @@
 #pragma once
 // fur::Image (floats, top row first) to QImage for thumbnails and screenshots.
-#include <fur/image.hpp>
+#include <fur/image/image.hpp>
 
 #include <QImage>
 

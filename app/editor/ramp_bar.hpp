@@ -2,7 +2,7 @@
 // The colour ramp as a gradient over a checkerboard (so alpha shows), with a
 // handle per stop: click the bar to add a stop, drag a handle to move it,
 // double-click a handle for its colour, Delete removes the selected stop.
-#include <fur/colour_ramp.hpp>
+#include <fur/preset/colour_ramp.hpp>
 
 #include <QWidget>
 

@@ -3,7 +3,7 @@
 #include "prompter.hpp"
 #include "ramp_bar.hpp"
 
-#include <fur/preset.hpp>
+#include <fur/preset/preset.hpp>
 
 #include <QComboBox>
 #include <QCoreApplication>

@@ -2,7 +2,7 @@
 // The colour ramp editor: the gradient bar, the interpolation, and numeric
 // fields for the selected stop (values above 1 brighten, so they are allowed
 // here even though a colour dialog cannot show them).
-#include <fur/colour_ramp.hpp>
+#include <fur/preset/colour_ramp.hpp>
 
 #include <QWidget>
 #include <array>

@@ -1,7 +1,7 @@
 #include "recovery_file.hpp"
 
-#include <fur/atomic_file.hpp>
-#include <fur/preset_io.hpp>
+#include <fur/base/atomic_file.hpp>
+#include <fur/preset/preset_io.hpp>
 
 #include <QDir>
 #include <QFile>

@@ -2,7 +2,7 @@
 // Autosave for crash recovery: the open document's preset, written
 // atomically beside a note of the file it belongs to. Removed on a clean
 // exit; found on the next start, it means the last session ended abruptly.
-#include <fur/preset.hpp>
+#include <fur/preset/preset.hpp>
 
 #include <QString>
 #include <optional>

@@ -3,7 +3,7 @@
 #include "number_control.hpp"
 #include "prompter.hpp"
 
-#include <fur/preset_io.hpp>
+#include <fur/preset/preset_io.hpp>
 
 #include <QComboBox>
 #include <QDragEnterEvent>

@@ -3,7 +3,7 @@
 // renderer gets, the kind (none, file, generator), a file picker with
 // drag-and-drop, the mask channel, and a generator with its seed, size and
 // parameters.
-#include <fur/preset.hpp>
+#include <fur/preset/preset.hpp>
 
 #include <QWidget>
 #include <vector>

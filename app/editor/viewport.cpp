@@ -2,9 +2,9 @@
 
 #include "qimage_conversion.hpp"
 
-#include <fur/error.hpp>
-#include <fur/offscreen.hpp>
-#include <fur/shapes.hpp>
+#include <fur/base/error.hpp>
+#include <fur/mesh/shapes.hpp>
+#include <fur/render/offscreen.hpp>
 
 #include <QMouseEvent>
 #include <QOpenGLContext>

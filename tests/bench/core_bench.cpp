@@ -2,10 +2,10 @@
 // parsing. (Texture generation is in texture_generator_bench.cpp, which also
 // holds main(); these register statically.)
 
-#include <fur/builtin_presets.hpp>
-#include <fur/gltf_import.hpp>
-#include <fur/mesh.hpp>
-#include <fur/preset_io.hpp>
+#include <fur/mesh/gltf_import.hpp>
+#include <fur/mesh/mesh.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/preset/preset_io.hpp>
 
 #include <benchmark/benchmark.h>
 

@@ -3,7 +3,7 @@
 // texture, single-threaded. Measured here rather than asserted in a timed
 // test, because a loaded CI machine would make such a test flaky.
 
-#include <fur/texture_generator.hpp>
+#include <fur/texture/texture_generator.hpp>
 
 #include <benchmark/benchmark.h>
 

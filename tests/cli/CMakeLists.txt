@@ -1,6 +1,5 @@
-add_executable(fur_cli_tests cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/core/test_support.cpp)
-target_include_directories(fur_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
-target_link_libraries(fur_cli_tests PRIVATE fur_core fur_warnings GTest::gtest_main GTest::gmock)
+add_executable(fur_cli_tests cli_test.cpp)
+target_link_libraries(fur_cli_tests PRIVATE fur_core fur_test_support fur_warnings GTest::gtest_main GTest::gmock)
 target_compile_definitions(fur_cli_tests PRIVATE FUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FUR_CLI="$<TARGET_FILE:fur>")
 add_dependencies(fur_cli_tests fur)
 gtest_discover_tests(fur_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

@@ -1,9 +1,9 @@
 // The fur command-line tool, run as a user would run it.
 
-#include "test_support.hpp"
+#include <furtest/test_support.hpp>
 
-#include <fur/image_io.hpp>
-#include <fur/preset_io.hpp>
+#include <fur/image/image_io.hpp>
+#include <fur/preset/preset_io.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

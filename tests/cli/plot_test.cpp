@@ -4,7 +4,7 @@
 #include "plot.hpp"
 #include "plot_font.hpp"
 
-#include <fur/error.hpp>
+#include <fur/base/error.hpp>
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 // with: exact block means, the mean kept at any ratio, and the same result
 // however the rows arrive in bands.
 
-#include "area_downscale.hpp"
+#include "image/area_downscale.hpp"
 
-#include <fur/error.hpp>
+#include <fur/base/error.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include <fur/bounds.hpp>
+#include <fur/mesh/bounds.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>

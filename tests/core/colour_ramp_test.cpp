@@ -1,4 +1,4 @@
-#include <fur/colour_ramp.hpp>
+#include <fur/preset/colour_ramp.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // glTF import: every case is written by the test itself into a temporary
 // directory, either with tinygltf's writer or as hand-made JSON + binary.
 
-#include <fur/error.hpp>
-#include <fur/gltf_import.hpp>
+#include <fur/base/error.hpp>
+#include <fur/mesh/gltf_import.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

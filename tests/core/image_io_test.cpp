@@ -1,8 +1,8 @@
 // Image files through OpenImageIO: every format, channel count and bit depth
 // the texture slots accept, written here with OIIO itself and loaded back.
 
-#include <fur/error.hpp>
-#include <fur/image_io.hpp>
+#include <fur/base/error.hpp>
+#include <fur/image/image_io.hpp>
 
 #include <OpenImageIO/imageio.h>
 

@@ -1,8 +1,8 @@
 // Image metrics: the figures the accuracy tests and `fur bench` judge renders
 // by, checked against values worked out by hand.
 
-#include <fur/error.hpp>
-#include <fur/image_metrics.hpp>
+#include <fur/base/error.hpp>
+#include <fur/image/image_metrics.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

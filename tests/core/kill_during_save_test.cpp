@@ -1,10 +1,10 @@
 // Data safety: a process killed (SIGKILL, no chance to clean up) while it
 // saves a preset over and over leaves the file either the old or the new
 // complete preset, never a mix or a truncated one.
-#include "test_support.hpp"
+#include <furtest/test_support.hpp>
 
-#include <fur/builtin_presets.hpp>
-#include <fur/preset_io.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/preset/preset_io.hpp>
 
 #include <gtest/gtest.h>
 

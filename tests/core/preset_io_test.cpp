@@ -1,8 +1,8 @@
-#include "test_support.hpp"
+#include <furtest/test_support.hpp>
 
-#include <fur/builtin_presets.hpp>
-#include <fur/error.hpp>
-#include <fur/preset_io.hpp>
+#include <fur/base/error.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/preset/preset_io.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -232,6 +232,37 @@ TEST(PresetJson, NumbersBeyondADoubleAreAnErrorNotACrash)
     // Found by fuzz_preset: nlohmann throws out_of_range, not parse_error, here.
     const std::string e = errorOf("{\"format\": 3E333333333}", "huge.json");
     EXPECT_THAT(e, AllOf(HasSubstr("huge.json"), HasSubstr("number overflow")));
+}
+
+TEST(PresetJson, DeepNestingIsRefusedBeforeAnythingRecurses)
+{
+    // 100,000 nested arrays crashed `fur validate` and the editor (exit 139):
+    // the error message's dump() of the value recursed once per level.
+    const std::string arrays = std::string(100000, '[') + std::string(100000, ']');
+    EXPECT_THAT(errorOf(arrays, "deep.json"),
+                AllOf(HasSubstr("deep.json"), HasSubstr("line 1, column 129"), HasSubstr("deeper than 128")));
+    std::string objects;
+    for (int i = 0; i < 50000; ++i)
+        objects += "{\"a\":";
+    objects += "1" + std::string(50000, '}');
+    EXPECT_THAT(errorOf(objects, "objects.json"),
+                AllOf(HasSubstr("objects.json"), HasSubstr("deeper than 128")));
+    // Brackets inside strings are not nesting; 128 levels are allowed.
+    EXPECT_THAT(errorOf("[\"" + std::string(1000, '[') + "\"]"), HasSubstr("expected an object"));
+    EXPECT_THAT(errorOf(std::string(128, '[') + std::string(128, ']')), HasSubstr("expected an object"));
+}
+
+TEST(PresetJson, ErrorMessagesQuoteABoundedExcerpt)
+{
+    // A value of 200,000 elements is quoted by its first characters only.
+    nlohmann::json big = nlohmann::json::array();
+    for (int i = 0; i < 200000; ++i)
+        big.push_back(i);
+    const std::string e = errorOf(withValue("/shells/layers", big));
+    EXPECT_THAT(e, AllOf(HasSubstr("/shells/layers"), HasSubstr("array [0,1,2,3"), HasSubstr("...")));
+    EXPECT_LT(e.size(), 300u);
+    const std::string s = errorOf(withValue("/shells/layers", std::string(100000, 'x')));
+    EXPECT_LT(s.size(), 300u);
 }
 
 TEST(PresetJson, StrengthNeedsADirection)

@@ -1,13 +1,13 @@
 // The CPU reference renderer against cases whose answer is known in closed
 // form, plus the rasterizer's fill rule checked directly.
 
-#include "reference_raster.hpp"
+#include "reference/reference_raster.hpp"
 
-#include <fur/builtin_presets.hpp>
-#include <fur/camera.hpp>
-#include <fur/material_textures.hpp>
-#include <fur/reference_renderer.hpp>
-#include <fur/shapes.hpp>
+#include <fur/mesh/shapes.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/reference/reference_renderer.hpp>
+#include <fur/render/camera.hpp>
+#include <fur/texture/material_textures.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include <fur/error.hpp>
-#include <fur/mesh.hpp>
-#include <fur/shapes.hpp>
+#include <fur/base/error.hpp>
+#include <fur/mesh/mesh.hpp>
+#include <fur/mesh/shapes.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-#include <fur/builtin_presets.hpp>
-#include <fur/camera.hpp>
-#include <fur/shell_groups.hpp>
-#include <fur/shell_model.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/render/camera.hpp>
+#include <fur/render/shell_groups.hpp>
+#include <fur/render/shell_model.hpp>
 
 #include <gtest/gtest.h>
 

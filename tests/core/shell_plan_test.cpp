@@ -1,6 +1,6 @@
-#include <fur/builtin_presets.hpp>
-#include <fur/material_textures.hpp>
-#include <fur/shell_plan.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/render/shell_plan.hpp>
+#include <fur/texture/material_textures.hpp>
 
 #include <gtest/gtest.h>
 
@@ -156,23 +156,6 @@ TEST(ShellPlan, FurBehindOrBesideTheCameraIsCulled)
     inside.camera.eye = glm::dvec3(0.0, 0.0, 26.0);
     inside.camera.nearPlane = 0.1;
     EXPECT_FALSE(fur::planShells(p, inside, kBox, maxima, 320, 180).culled);
-}
-
-TEST(TextureCache, GeneratesOnlyWhenParametersChange)
-{
-    fur::TextureCache cache;
-    fur::TextureSettings t = fur::defaultPreset().textures;
-    const fur::MaterialTextures a = cache.loadMaterial(t, "");
-    EXPECT_EQ(cache.misses(), 3);
-    const fur::MaterialTextures b = cache.loadMaterial(t, "");
-    EXPECT_EQ(cache.misses(), 3) << "nothing changed, nothing generated";
-    EXPECT_EQ(a.diffuse.pixels, b.diffuse.pixels);
-    t.alpha.generator.seed += 1;
-    cache.loadMaterial(t, "");
-    EXPECT_EQ(cache.misses(), 4) << "only the changed slot";
-    t.alpha.generator.numbers["density"] = 0.3000001;
-    cache.loadMaterial(t, "");
-    EXPECT_EQ(cache.misses(), 5) << "a tiny parameter change is still a change";
 }
 
 TEST(ShellPlan, FurDepthFollowsViewDepthAndModelScale)

@@ -2,8 +2,8 @@
 // messages, determinism, 8-bit exactness, tiling, and that each default looks
 // like the original demo's texture it stands in for.
 
-#include <fur/error.hpp>
-#include <fur/texture_generator.hpp>
+#include <fur/base/error.hpp>
+#include <fur/texture/texture_generator.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -9,7 +9,7 @@
 #include "texture_slot_editor.hpp"
 #include "viewport.hpp"
 
-#include <fur/image_io.hpp>
+#include <fur/image/image_io.hpp>
 
 #include <QCheckBox>
 #include <QComboBox>

@@ -5,7 +5,7 @@
 #include "parameter_panel.hpp"
 #include "viewport.hpp"
 
-#include <fur/preset.hpp>
+#include <fur/preset/preset.hpp>
 
 #include <QAction>
 #include <QLabel>

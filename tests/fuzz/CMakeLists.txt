@@ -35,7 +35,7 @@ foreach(kind preset gltf glb image)
     file(MAKE_DIRECTORY ${corpus}/${kind} ${artifacts})
     add_test(NAME fuzz_${kind}
              COMMAND $<TARGET_FILE:fuzz_${kind}> -max_total_time=${FUR_FUZZ_SECONDS} -seed=${FUR_FUZZ_SEED} -timeout=10 -rss_limit_mb=4096
-                     -max_len=65536 -print_final_stats=1 -artifact_prefix=${artifacts}/${kind}-
+                     -max_len=1048576 -print_final_stats=1 -artifact_prefix=${artifacts}/${kind}-
                      ${corpus}/${kind} ${seeds}/${kind})
     # Leaks are checked; only third-party frames are suppressed (full
     # stacks, so the suppressions can see the library that allocated).

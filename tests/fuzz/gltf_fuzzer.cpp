@@ -3,9 +3,9 @@
 // be a mesh validateMesh accepts; bad input must throw fur::Error.
 #include "file_input.hpp"
 
-#include <fur/error.hpp>
-#include <fur/gltf_import.hpp>
-#include <fur/mesh.hpp>
+#include <fur/base/error.hpp>
+#include <fur/mesh/gltf_import.hpp>
+#include <fur/mesh/mesh.hpp>
 
 #include <cstdint>
 

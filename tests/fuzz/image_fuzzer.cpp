@@ -4,8 +4,8 @@
 // image must be finite with the channel count asked for.
 #include "file_input.hpp"
 
-#include <fur/error.hpp>
-#include <fur/image_io.hpp>
+#include <fur/base/error.hpp>
+#include <fur/image/image_io.hpp>
 
 #include <cmath>
 #include <cstdint>

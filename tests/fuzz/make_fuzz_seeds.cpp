@@ -1,14 +1,15 @@
 // Writes the fuzzers' seed corpora, made by the project itself:
-//   <out>/preset  every built-in preset, and one with every field set
+//   <out>/preset  every built-in preset, one with every field set, and
+//                 nesting 100,000 levels deep (arrays; objects in a value)
 //   <out>/gltf    small meshes as .gltf (embedded buffers), u16 and u32 indices, COLOR_0
-//   <out>/glb     the same as .glb
+//   <out>/glb     the same as .glb; .gltf also a document nested 100,000 deep
 //   <out>/image   a generated texture in every format the image target picks
 //                 (first byte = the extension index, as image_fuzzer reads it)
-#include <fur/builtin_presets.hpp>
-#include <fur/image_io.hpp>
-#include <fur/preset_io.hpp>
-#include <fur/shapes.hpp>
-#include <fur/texture_generator.hpp>
+#include <fur/image/image_io.hpp>
+#include <fur/mesh/shapes.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/preset/preset_io.hpp>
+#include <fur/texture/texture_generator.hpp>
 
 #include <tiny_gltf.h>
 
@@ -135,6 +136,17 @@ int main(int argc, char** argv)
     full.ramp.interpolation = fur::RampInterpolation::Smooth;
     full.ramp.stops.push_back({0.5, {2.0, 0.1, 0.1, 0.5}});
     writeBytes(out / "preset" / "every-field.json", fur::presetToJson(full));
+    // Nesting deep enough to overflow a recursive reader (about 200 KB; the
+    // fuzz runs take inputs up to 1 MiB).
+    const std::string deepArrays = std::string(100000, '[') + std::string(100000, ']');
+    writeBytes(out / "preset" / "deep-arrays.json", deepArrays);
+    std::string deepObjects = "{\"format\": ";
+    for (int i = 0; i < 100000; ++i)
+        deepObjects += "{\"a\":";
+    deepObjects += "0" + std::string(100001, '}');
+    writeBytes(out / "preset" / "deep-objects.json", deepObjects);
+    writeBytes(out / "gltf" / "deep-extras.gltf",
+               "{\"asset\": {\"version\": \"2.0\"}, \"extras\": " + deepArrays + "}");
 
     tinygltf::TinyGLTF writer;
     int n = 0;

@@ -1,8 +1,8 @@
 // libFuzzer target: the preset parser. Any bytes either parse into a preset
 // that writes and re-parses to itself, or throw fur::Error; nothing else
 // (crash, hang, other exception, sanitizer report) is allowed.
-#include <fur/error.hpp>
-#include <fur/preset_io.hpp>
+#include <fur/base/error.hpp>
+#include <fur/preset/preset_io.hpp>
 
 #include <cstdint>
 #include <cstdlib>

@@ -1,10 +1,10 @@
 // The GPU path against the CPU reference renderer, and convergence of the
 // shell sampling (DESIGN.md §6).
 
-#include "gl_fixture.hpp"
+#include <furtest/gl_fixture.hpp>
 
-#include <fur/image_metrics.hpp>
-#include <fur/reference_renderer.hpp>
+#include <fur/image/image_metrics.hpp>
+#include <fur/reference/reference_renderer.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -1,10 +1,10 @@
 // Features beyond the original demo, and the renderer's error reporting.
 
-#include "gl_fixture.hpp"
+#include <furtest/gl_fixture.hpp>
 
-#include "gl/shader_program.hpp"
+#include "render/gl/shader_program.hpp"
 
-#include <fur/error.hpp>
+#include <fur/base/error.hpp>
 
 #include <gmock/gmock.h>
 

@@ -1,7 +1,7 @@
-#include "gl_fixture.hpp"
+#include <furtest/gl_fixture.hpp>
 
-#include <fur/error.hpp>
-#include <fur/shell_model.hpp>
+#include <fur/base/error.hpp>
+#include <fur/render/shell_model.hpp>
 
 #include <epoxy/gl.h>
 

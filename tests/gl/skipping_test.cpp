@@ -1,10 +1,10 @@
 // Work a scene does not need is skipped (DESIGN.md §7), and skipping never
 // changes the picture.
 
-#include "gl_fixture.hpp"
+#include <furtest/gl_fixture.hpp>
 
-#include <fur/image_metrics.hpp>
-#include <fur/reference_renderer.hpp>
+#include <fur/image/image_metrics.hpp>
+#include <fur/reference/reference_renderer.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 

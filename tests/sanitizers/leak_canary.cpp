@@ -2,10 +2,10 @@
 // frame on the GL stack (so Mesa's own leaks are suppressed as usual), then
 // leaks an allocation of its own. Under LeakSanitizer with the project's
 // suppressions it must fail reporting exactly that leak, which ctest checks.
-#include <fur/builtin_presets.hpp>
-#include <fur/offscreen.hpp>
-#include <fur/renderer.hpp>
-#include <fur/shapes.hpp>
+#include <fur/mesh/shapes.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/render/offscreen.hpp>
+#include <fur/render/renderer.hpp>
 
 #include <cstdio>
 

@@ -2,9 +2,9 @@
 // and NaN normals, a single triangle, a million triangles. Each is either
 // rendered with every output value finite (a half-float target, which can
 // hold NaN) or rejected with a message naming what is wrong.
-#include "stress_support.hpp"
+#include <furtest/stress_support.hpp>
 
-#include <fur/error.hpp>
+#include <fur/base/error.hpp>
 #include <gmock/gmock.h>
 
 #include <chrono>

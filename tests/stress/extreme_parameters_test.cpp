@@ -1,9 +1,9 @@
 // Parameters at the edges of what the preset validator allows: every
 // output value finite (half-float target), inside [0, 1] (the shader clamps),
 // and the look the parameter asks for.
-#include "stress_support.hpp"
+#include <furtest/stress_support.hpp>
 
-#include <fur/reference_renderer.hpp>
+#include <fur/reference/reference_renderer.hpp>
 
 #include <string>
 #include <utility>

@@ -2,7 +2,7 @@
 // Positions are uploaded relative to the mesh centre and the camera is
 // composed eye-relative in double (DESIGN.md §8); clip planes follow the
 // bounds, so 1e-3-unit and 1e4-unit meshes both render.
-#include "stress_support.hpp"
+#include <furtest/stress_support.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -2,12 +2,12 @@
 // infinities follow one documented rule (fur/image_io.hpp): NaN -> 0,
 // +-infinity -> +-65504, masks never below 0, everything else kept; the
 // renders stay finite and match the CPU reference.
-#include "stress_support.hpp"
+#include <furtest/stress_support.hpp>
 
-#include "../core/test_support.hpp"
+#include <furtest/test_support.hpp>
 
-#include <fur/image_io.hpp>
-#include <fur/reference_renderer.hpp>
+#include <fur/image/image_io.hpp>
+#include <fur/reference/reference_renderer.hpp>
 
 #include <cmath>
 #include <limits>

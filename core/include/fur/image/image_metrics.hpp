@@ -1,0 +1,27 @@
+#pragma once
+// How far apart two images are: the figures the accuracy tests and the
+// benchmark report.
+
+#include <fur/image/image.hpp>
+
+namespace fur {
+
+struct ImageDifference {
+    double rmse = 0.0; // root mean square error over the compared channels, values in [0,1] units
+    double psnr = 0.0; // 20 log10(1 / rmse) dB; +infinity for identical images
+    double ssim =
+        1.0; // mean structural similarity of the luminance (Wang et al. 2004, 11x11 Gaussian, sigma 1.5)
+    double maxAbs = 0.0;  // largest absolute channel difference
+    double meanAbs = 0.0; // mean absolute channel difference
+};
+
+// Compares the first `channels` channels (3: RGB, alpha ignored) of two
+// images of the same size. Throws fur::Error when sizes or channel counts
+// differ.
+ImageDifference compareImages(const Image& a, const Image& b, int channels = 3);
+
+// |a - b| * scale per RGB channel (clamped to [0,1]), alpha 1: for a person
+// to see where two renders differ.
+Image differenceImage(const Image& a, const Image& b, double scale = 1.0);
+
+} // namespace fur

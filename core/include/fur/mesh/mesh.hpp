@@ -1,0 +1,46 @@
+#pragma once
+// The triangle mesh the fur grows on: what built-in shapes and the glTF
+// importer produce and what the renderer uploads.
+
+#include <fur/mesh/bounds.hpp>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace fur {
+
+struct Mesh {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;     // unit length, one per position
+    std::vector<glm::vec2> uvs;         // one per position
+    std::vector<float> lengthFactors;   // empty, or one per position (fur length multiplier >= 0)
+    std::vector<std::uint32_t> indices; // triangles, counter-clockwise front faces
+
+    std::size_t vertexCount() const { return positions.size(); }
+    std::size_t triangleCount() const { return indices.size() / 3; }
+    bool hasLengthFactors() const { return !lengthFactors.empty(); }
+    Bounds bounds() const;
+};
+
+enum class NormalWeighting { Area, Angle };
+
+// Smooth vertex normals: each face contributes to every vertex that shares
+// its corner's position (so split UV seams stay smooth), weighted by face area
+// or corner angle. Degenerate faces contribute nothing; a vertex with no
+// usable face gets +Z rather than NaN.
+void generateNormals(Mesh& mesh, NormalWeighting weighting = NormalWeighting::Angle);
+
+// Box-projected UVs from the dominant normal axis, scaled by the bounds.
+void generateBoxUvs(Mesh& mesh);
+
+// Throws fur::Error naming `source` when attribute sizes disagree, an index
+// is out of range, the index count is not a multiple of 3, there is no
+// triangle, or a position/normal/uv/length is not finite.
+void validateMesh(const Mesh& mesh, std::string_view source);
+
+} // namespace fur

@@ -1,0 +1,129 @@
+#pragma once
+// A fur material: everything a preset file carries. The defaults reproduce
+// the original WebGL 2 demo's formulas (DESIGN.md §3); everything beyond it
+// (§4) is neutral by default so parity holds.
+
+#include <fur/image/image_io.hpp>
+#include <fur/preset/colour_ramp.hpp>
+#include <fur/texture/texture_generator.hpp>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <string>
+
+namespace fur {
+
+struct ShellSettings {
+    int layers = 20;               // authored shell count N
+    double thickness = 0.15;       // distance between shells, mesh units
+    bool opacityCorrection = true; // alpha' = 1 - (1 - a)^(N/M) when M shells are drawn
+
+    bool operator==(const ShellSettings&) const = default;
+};
+
+// A texture slot is either a file (stored relative to the preset file) or a
+// procedural generator; an empty slot means "none" (white diffuse, opaque mask,
+// unit length).
+struct TextureSlot {
+    enum class Kind { None, File, Generator };
+    Kind kind = Kind::None;
+    std::string file; // as written in the preset: relative to the preset's folder, or absolute
+    GeneratorSpec generator;
+    MaskChannel channel = MaskChannel::Auto; // for alpha and length maps read from files
+
+    bool operator==(const TextureSlot&) const = default;
+    static TextureSlot fromFile(std::string path)
+    {
+        return {Kind::File, std::move(path), {}, MaskChannel::Auto};
+    }
+    static TextureSlot fromGenerator(GeneratorSpec spec)
+    {
+        return {Kind::Generator, {}, std::move(spec), MaskChannel::Auto};
+    }
+};
+
+struct TextureSettings {
+    TextureSlot diffuse;
+    TextureSlot alpha;  // strand mask
+    TextureSlot length; // length map, used when LengthSettings::source is Texture
+    glm::dvec2 uvScale{1.0};
+    glm::dvec2 uvOffset{0.0};
+    bool mipmaps = false; // the original demo: linear filtering, no mipmaps
+
+    bool operator==(const TextureSettings&) const = default;
+};
+
+struct WindSettings {
+    double waveScale = 0.5;              // amplitude of the original demo's per-vertex sway
+    double stiffness = 2.75;             // sway and bend weighted by pow(layerCoeff, stiffness)
+    double wavePeriod = 1.5;             // seconds per sway cycle
+    double gustPeriod = 8.31;            // seconds per gust cycle
+    double gustDepth = 0.6;              // sway scale runs between 1 - depth and 1 (demo: 0.4 .. 1.0)
+    glm::dvec3 direction{1.0, 0.0, 0.0}; // directional wind, model space (normalised when used)
+    double strength = 0.0;               // bend along direction at the tips, mesh units; 0 = off
+    double speed = 1.0;                  // animation speed multiplier
+
+    bool operator==(const WindSettings&) const = default;
+    // True when neither the sway nor the directional wind moves anything.
+    bool still() const { return waveScale == 0.0 && strength == 0.0; }
+};
+
+enum class LengthSource {
+    None,    // every hair has the full length
+    Vertex,  // the mesh's per-vertex length factors (glTF COLOR_0 or _FURLENGTH)
+    Texture, // the length texture slot, sampled at each vertex's UV
+};
+
+struct LengthSettings {
+    LengthSource source = LengthSource::None;
+    double scale = 1.0; // multiplies every length factor
+
+    bool operator==(const LengthSettings&) const = default;
+};
+
+struct LodSettings {
+    bool enabled = false; // off: always draw the authored count (exact parity)
+    int minShells = 4;    // never fewer shells than this (nor more than authored)
+    double shellsPerPixel =
+        4.0; // shells per pixel of projected fur depth (chosen from fur bench, docs/benchmarks.md)
+
+    bool operator==(const LodSettings&) const = default;
+};
+
+struct Preset {
+    std::string name = "Untitled";
+    ShellSettings shells;
+    ColourRamp ramp = ColourRamp::twoStop({0.0, 0.0, 0.0, 1.0}, {1.0, 1.0, 1.0, 0.0});
+    TextureSettings textures;
+    WindSettings wind;
+    LengthSettings length;
+    LodSettings lod;
+
+    bool operator==(const Preset&) const = default;
+};
+
+// Allowed ranges, shared by the JSON validator and the editor's controls.
+struct Range {
+    double min;
+    double max;
+};
+namespace limits {
+constexpr int kMinLayers = 1;
+constexpr int kMaxLayers = 256;
+constexpr Range kThickness{1e-6, 1e4};
+constexpr Range kColourValue{-16.0, 16.0};
+constexpr Range kUvScale{1e-3, 1e3};
+constexpr Range kUvOffset{-1e3, 1e3};
+constexpr Range kWaveScale{0.0, 1e4};
+constexpr Range kStiffness{0.0, 16.0};
+constexpr Range kPeriod{1e-3, 1e5};
+constexpr Range kGustDepth{0.0, 1.0};
+constexpr Range kWindStrength{0.0, 1e4};
+constexpr Range kSpeed{0.0, 100.0};
+constexpr Range kLengthScale{0.0, 100.0};
+constexpr Range kShellsPerPixel{0.01, 16.0};
+} // namespace limits
+
+} // namespace fur

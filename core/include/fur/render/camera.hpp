@@ -1,0 +1,59 @@
+#pragma once
+// Cameras in double precision: the renderer composes view and model in
+// double and makes them eye-relative before anything becomes float.
+
+#include <fur/mesh/bounds.hpp>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace fur {
+
+struct Camera {
+    glm::dvec3 eye{0.0, 0.0, 1.0};
+    glm::dvec3 target{0.0};
+    glm::dvec3 up{0.0, 0.0, 1.0};
+    double fovYDegrees = 30.0;
+    double nearPlane = 0.1;
+    double farPlane = 100.0;
+
+    glm::dmat4 view() const;
+    glm::dmat4 projection(double aspect) const;
+    bool operator==(const Camera&) const = default;
+};
+
+// The original demo's camera: eye (190, 0, 270), target 0, up +Z, 15°
+// vertical field of view, near 20, far 1000.
+Camera demoCamera();
+
+// Near and far planes that enclose `bounds` seen from `eye`, with a margin,
+// keeping far/near under ~1e4 so depth stays precise. For meshes from 0.01 to
+// 10,000 units.
+void fitClipPlanes(Camera& camera, const Bounds& bounds);
+
+// Yaw about +Z, pitch above the XY plane, at a distance from the target.
+struct OrbitCamera {
+    double yaw = 0.0;   // radians
+    double pitch = 0.5; // radians, kept inside (-pi/2, pi/2)
+    double distance = 100.0;
+    glm::dvec3 target{0.0};
+    double fovYDegrees = 30.0;
+
+    // The camera, with clip planes fitted to `bounds`.
+    Camera toCamera(const Bounds& bounds) const;
+    // Target the bounds' centre and back off so the bounding sphere fills
+    // the view (both vertically and horizontally for `aspect`).
+    void frame(const Bounds& bounds, double aspect);
+    void orbit(double deltaYaw, double deltaPitch);
+    // Moves the target in the view plane, by fractions of the view height.
+    void pan(double dx, double dy);
+    // Multiplies the distance (factor > 0).
+    void zoom(double factor);
+};
+
+// The model's turn: rotation about +Z by `yaw` radians (the demo turns at
+// 1/12 rad per second).
+glm::dmat4 turntable(double yaw);
+constexpr double kDemoTurnRate = 1.0 / 12.0;
+
+} // namespace fur

@@ -1,0 +1,52 @@
+#pragma once
+// What the caller hands the renderer each frame, and what it gets back.
+
+#include <fur/render/camera.hpp>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstddef>
+#include <string>
+
+namespace fur {
+
+// A framebuffer owned by the caller (Qt's defaultFramebufferObject(), an
+// offscreen FBO, 0 for the default framebuffer) and the viewport in it.
+struct RenderTarget {
+    unsigned int framebuffer = 0;
+    int x = 0;
+    int y = 0;
+    int width = 0;
+    int height = 0;
+
+    bool operator==(const RenderTarget&) const = default;
+};
+
+struct FrameParams {
+    Camera camera = demoCamera();
+    glm::dmat4 model{1.0};    // e.g. turntable(yaw); may mirror
+    double timeSeconds = 0.0; // drives the wind only; kept in double
+    int shellCount = 0;       // 0: the authored count, or the LOD rule's when the preset enables it; else M
+    glm::dvec4 background{0.3, 0.3, 0.3, 1.0};
+    bool clear = true; // clear colour and depth first
+
+    bool operator==(const FrameParams&) const = default;
+};
+
+struct FrameStats {
+    int shellsAuthored = 0;      // N
+    int shellCount = 0;          // M: the sampling of the fur (authored, overridden or adaptive)
+    int shellsDrawn = 0;         // instances drawn: M less the trimmed ones
+    int shellsTrimmed = 0;       // trailing shells that cannot show (alpha 0 everywhere)
+    bool adaptive = false;       // M came from the preset's LOD rule
+    bool culled = false;         // the fur was outside the view: nothing drawn
+    double furDepthPixels = 0.0; // the fur's length on screen at its nearest point
+    std::size_t triangles = 0;   // base + all shells
+    int drawCalls = 0;
+    int instancedDrawCalls = 0;
+    std::string variant;           // shader features in use, e.g. "wind+correction"
+    long long shellFragments = -1; // samples the shells wrote; -1 unless counting was asked for
+};
+
+} // namespace fur

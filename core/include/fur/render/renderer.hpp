@@ -1,0 +1,89 @@
+#pragma once
+// The shell fur renderer: one render path for the editor, the CLI and the
+// tests. It draws into the framebuffer it is handed and restores the GL state
+// it changed. Needs a current OpenGL 3.3+ core context for its whole life
+// (construction, every call and destruction).
+
+#include <fur/mesh/mesh.hpp>
+#include <fur/preset/preset.hpp>
+#include <fur/render/render_types.hpp>
+#include <fur/texture/material_textures.hpp>
+
+#include <memory>
+#include <string>
+
+namespace fur {
+
+class Renderer {
+public:
+    // Throws fur::Error when the context is older than OpenGL 3.3 or the
+    // shaders do not compile.
+    Renderer();
+    ~Renderer();
+    Renderer(Renderer&&) noexcept;
+    Renderer& operator=(Renderer&&) noexcept;
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Uploads the mesh (positions relative to its bounds centre, so far-away
+    // meshes keep their precision) unless it has the content already on the
+    // GPU. Throws fur::Error for an invalid mesh.
+    void setMesh(const Mesh& mesh);
+    // Uploads the textures whose content changed; empty images become 1x1
+    // neutral textures.
+    void setTextures(const MaterialTextures& textures);
+    // Parameters only: no upload. Mipmaps follow preset.textures.mipmaps.
+    void setPreset(const Preset& preset);
+
+    const Preset& preset() const;
+    Bounds meshBounds() const;
+    // The mesh bounds grown by the longest the fur can get (shell length,
+    // length factors, sway and bend amplitude): for framing and clip planes.
+    Bounds furBounds() const;
+
+    FrameStats render(const FrameParams& params, const RenderTarget& target);
+
+    // Whether rendering `params` into `target` now would give a different
+    // image than the last render(): false when nothing changed since (mesh,
+    // textures, preset, camera, target...) and nothing animates (the time
+    // only matters while the wind blows). Callers skip idle frames with it.
+    bool frameWouldChange(const FrameParams& params, const RenderTarget& target) const;
+
+    // "vendor renderer version" of the current context.
+    static std::string contextDescription();
+    // GL_MAX_TEXTURE_SIZE of the current context: pass it to the texture
+    // loaders so larger images are downscaled (with a warning) before upload.
+    static int maxTextureSize();
+
+    // Draws the shells one instance per draw call instead of one instanced
+    // draw (for the benchmark's comparison; the image must be identical).
+    void setSeparateShellDraws(bool separate);
+
+    // Trimming of invisible shells and culling of fur outside the view are
+    // on by default; off draws everything, to measure what skipping saves
+    // (the image is the same either way).
+    void setSkipInvisible(bool skip);
+
+    // Counts the samples the shell pass writes (an occlusion query, read back
+    // at the end of the frame, so it stalls the pipeline): FrameStats::shellFragments.
+    void setCountShellFragments(bool count);
+    // Waits until the GPU has finished every command (for timing).
+    static void finish();
+
+    // How many uploads have happened (mesh, texture): tests check that a
+    // parameter change uploads nothing.
+    struct UploadCounts {
+        int meshes = 0;
+        int textures = 0;
+        // The authored shells' colours that fewer drawn shells composite
+        // (fur/shell_groups.hpp): one per change of ramp or authored count.
+        int shellColours = 0;
+    };
+    UploadCounts uploadCounts() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace fur

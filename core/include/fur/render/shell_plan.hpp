@@ -1,0 +1,76 @@
+#pragma once
+// What a frame needs drawn, decided once for the GPU renderer and the CPU
+// reference alike (DESIGN.md §7): how many shells (authored, overridden or
+// adaptive), how many of them can show at all, and whether the fur is in
+// view.
+
+#include <fur/image/image.hpp>
+#include <fur/mesh/bounds.hpp>
+#include <fur/preset/preset.hpp>
+#include <fur/render/camera.hpp>
+#include <fur/render/render_types.hpp>
+
+#include <glm/mat4x4.hpp>
+
+namespace fur {
+
+// The largest values the textures and length factors reach: a shell whose
+// alpha is zero wherever they are at their largest cannot show.
+struct ContentMaxima {
+    double diffuseAlpha = 1.0; // of the diffuse map (1 when there is none)
+    double mask = 1.0;         // of the strand mask (1 when there is none)
+    double length = 1.0;       // length factor in use (vertex factors or length map), before length.scale
+};
+
+// The largest value of each texture, measured once when textures change.
+struct TextureMaxima {
+    double diffuseAlpha = 1.0;
+    double mask = 1.0;
+    double lengthMap = 1.0;
+    bool hasLengthMap = false;
+};
+TextureMaxima textureMaxima(const Image& diffuse, const Image& mask, const Image& lengthMap);
+
+// What the preset's length source makes of the maxima.
+ContentMaxima contentMaxima(const Preset& preset, const TextureMaxima& textures, bool meshHasLengthFactors,
+                            double meshMaxLengthFactor);
+
+struct ShellPlan {
+    int drawn = 0;               // M: the layer divisor and the shells' spacing follow it
+    int instances = 0;           // shells actually drawn: M less the trailing shells that cannot show
+    bool culled = false;         // the fur's bounds are outside the view: nothing is drawn
+    bool adaptive = false;       // M came from the LOD rule
+    double furDepthPixels = 0.0; // the fur's length on screen at its nearest point
+};
+
+// The mesh bounds grown by the furthest the fur can reach (shell length,
+// sway, bend), in model space.
+Bounds furBounds(const Preset& preset, const Bounds& meshBounds, double maxLengthFactor);
+
+// True when every corner of `worldBounds` lies outside one and the same
+// clip plane of `viewProjection` (conservative: false whenever unsure).
+bool outsideFrustum(const Bounds& worldBounds, const glm::dmat4& viewProjection);
+
+// The full fur length (world units) as it would appear on screen at the
+// nearest view depth of the world-space bounds, in pixels.
+double projectedFurDepthPixels(const Camera& camera, const Bounds& worldBounds, double furLength,
+                               int viewportHeight);
+
+// The LOD rule: ceil(shellsPerPixel x fur depth), at least min(minShells,
+// authored), at most authored. When fewer shells are grouped (opacity
+// correction on), the authored count wherever that is more than half of it:
+// more grouped shells than that were not faster. Monotone in the depth.
+int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixels, bool grouped);
+
+// Shells 0..instances-1 can show; the trailing ones have alpha 0 for every
+// texel (ramp alpha <= 0 at their height, or at every height of their group
+// when fewer shells stand for the authored ones, or no diffuse alpha or mask
+// at all). Interior invisible shells are kept: they still write depth. Trailing
+// ones write depth too, which only matters to a caller that draws more into
+// the same depth buffer afterwards (Renderer::setSkipInvisible(false) then).
+int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxima);
+
+ShellPlan planShells(const Preset& preset, const FrameParams& params, const Bounds& meshBounds,
+                     const ContentMaxima& maxima, int viewportWidth, int viewportHeight);
+
+} // namespace fur

@@ -1,0 +1,148 @@
+#include <fur/base/error.hpp>
+#include <fur/mesh/mesh.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+namespace fur {
+
+Bounds Mesh::bounds() const
+{
+    Bounds b;
+    for (const glm::vec3& p : positions)
+        b.extend(glm::dvec3(p));
+    return b;
+}
+
+namespace {
+
+// Corners that share a position get one normal, so a UV seam (vertices split
+// only for their UVs) shades smoothly. Positions are compared exactly: the
+// seam duplicates are bit-identical copies.
+std::vector<std::uint32_t> positionGroups(const Mesh& mesh)
+{
+    struct Less {
+        bool operator()(const glm::vec3& a, const glm::vec3& b) const
+        {
+            if (a.x != b.x)
+                return a.x < b.x;
+            if (a.y != b.y)
+                return a.y < b.y;
+            return a.z < b.z;
+        }
+    };
+    std::map<glm::vec3, std::uint32_t, Less> first;
+    std::vector<std::uint32_t> group(mesh.positions.size());
+    for (std::uint32_t i = 0; i < mesh.positions.size(); ++i)
+        group[i] = first.try_emplace(mesh.positions[i], i).first->second;
+    return group;
+}
+
+double cornerAngle(const glm::dvec3& at, const glm::dvec3& a, const glm::dvec3& b)
+{
+    const glm::dvec3 u = a - at;
+    const glm::dvec3 v = b - at;
+    const double lu = glm::length(u);
+    const double lv = glm::length(v);
+    if (lu <= 0.0 || lv <= 0.0)
+        return 0.0;
+    return std::acos(std::clamp(glm::dot(u, v) / (lu * lv), -1.0, 1.0));
+}
+
+} // namespace
+
+void generateNormals(Mesh& mesh, NormalWeighting weighting)
+{
+    const std::vector<std::uint32_t> group = positionGroups(mesh);
+    std::vector<glm::dvec3> sum(mesh.positions.size(), glm::dvec3(0.0));
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const std::uint32_t idx[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+        const glm::dvec3 p[3] = {mesh.positions[idx[0]], mesh.positions[idx[1]], mesh.positions[idx[2]]};
+        const glm::dvec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
+        const double twiceArea = glm::length(cross);
+        if (!(twiceArea > 0.0) || !std::isfinite(twiceArea))
+            continue; // degenerate: no direction to contribute
+        const glm::dvec3 faceNormal = cross / twiceArea;
+        for (int c = 0; c < 3; ++c) {
+            const double w = weighting == NormalWeighting::Area
+                                 ? twiceArea
+                                 : cornerAngle(p[c], p[(c + 1) % 3], p[(c + 2) % 3]);
+            sum[group[idx[c]]] += faceNormal * w;
+        }
+    }
+    mesh.normals.resize(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::dvec3 n = sum[group[i]];
+        const double len = glm::length(n);
+        mesh.normals[i] = len > 1e-300 ? glm::vec3(n / len) : glm::vec3(0.0f, 0.0f, 1.0f);
+    }
+}
+
+void generateBoxUvs(Mesh& mesh)
+{
+    const Bounds b = mesh.bounds();
+    const glm::dvec3 size = b.empty() ? glm::dvec3(1.0) : glm::max(b.size(), glm::dvec3(1e-30));
+    const double scale = std::max({size.x, size.y, size.z});
+    mesh.uvs.resize(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::dvec3 p = (glm::dvec3(mesh.positions[i]) - b.min) / scale;
+        const glm::dvec3 n =
+            i < mesh.normals.size() ? glm::abs(glm::dvec3(mesh.normals[i])) : glm::dvec3(0, 0, 1);
+        glm::dvec2 uv;
+        if (n.x >= n.y && n.x >= n.z)
+            uv = {p.y, p.z};
+        else if (n.y >= n.z)
+            uv = {p.x, p.z};
+        else
+            uv = {p.x, p.y};
+        mesh.uvs[i] = glm::vec2(uv);
+    }
+}
+
+namespace {
+
+bool finite(const glm::vec3& v)
+{
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+} // namespace
+
+void validateMesh(const Mesh& mesh, std::string_view source)
+{
+    const std::size_t n = mesh.positions.size();
+    auto fail = [&](const std::string& reason) { throw Error::at(source, "mesh", reason); };
+    if (mesh.normals.size() != n)
+        fail(std::to_string(mesh.normals.size()) + " normals for " + std::to_string(n) + " positions");
+    if (mesh.uvs.size() != n)
+        fail(std::to_string(mesh.uvs.size()) + " UVs for " + std::to_string(n) + " positions");
+    if (!mesh.lengthFactors.empty() && mesh.lengthFactors.size() != n)
+        fail(std::to_string(mesh.lengthFactors.size()) + " length factors for " + std::to_string(n) +
+             " positions");
+    if (mesh.indices.size() % 3 != 0)
+        fail("index count " + std::to_string(mesh.indices.size()) + " is not a multiple of 3");
+    if (mesh.indices.empty())
+        fail("no triangles");
+    for (std::size_t i = 0; i < mesh.indices.size(); ++i)
+        if (mesh.indices[i] >= n)
+            fail("index " + std::to_string(i) + " = " + std::to_string(mesh.indices[i]) +
+                 " is beyond the vertex count " + std::to_string(n));
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!finite(mesh.positions[i]))
+            fail("position " + std::to_string(i) + " is not finite");
+        if (!finite(mesh.normals[i]))
+            fail("normal " + std::to_string(i) + " is not finite");
+        if (!std::isfinite(mesh.uvs[i].x) || !std::isfinite(mesh.uvs[i].y))
+            fail("UV " + std::to_string(i) + " is not finite");
+        if (!mesh.lengthFactors.empty() &&
+            !(mesh.lengthFactors[i] >= 0.0f && std::isfinite(mesh.lengthFactors[i])))
+            fail("length factor " + std::to_string(i) + " = " + std::to_string(mesh.lengthFactors[i]) +
+                 " is not a finite value >= 0");
+    }
+}
+
+} // namespace fur

@@ -1,0 +1,77 @@
+#include <fur/base/error.hpp>
+#include <fur/image/image_io.hpp>
+#include <fur/preset/preset_export.hpp>
+#include <fur/preset/preset_io.hpp>
+#include <fur/texture/material_textures.hpp>
+
+#include <cctype>
+#include <filesystem>
+
+namespace fur {
+
+namespace fs = std::filesystem;
+
+std::string fileSafeName(const std::string& name)
+{
+    std::string out;
+    for (unsigned char c : name) {
+        if (std::isalnum(c))
+            out += char(std::tolower(c));
+        else if (!out.empty() && out.back() != '-')
+            out += '-';
+    }
+    while (!out.empty() && out.back() == '-')
+        out.pop_back();
+    return out.empty() ? "preset" : out;
+}
+
+namespace {
+
+void exportSlot(TextureSlot& slot, TextureUse use, const std::string& role, const std::string& presetPath,
+                const fs::path& outDir, ExportResult& result)
+{
+    if (slot.kind == TextureSlot::Kind::None)
+        return;
+    fs::path written;
+    if (slot.kind == TextureSlot::Kind::Generator) {
+        written = outDir / (role + ".png");
+        // The image exactly as the renderer gets it (masks as one channel).
+        const Image image = loadSlot(slot, use, presetPath, "/textures/" + role);
+        writePng(image, written.string());
+        slot = TextureSlot::fromFile(written.filename().string());
+        slot.channel = MaskChannel::Red;
+    } else {
+        const fs::path source = resolvePresetRelativePath(slot.file, presetPath);
+        written = outDir / (role + source.extension().string());
+        std::error_code ec;
+        fs::copy_file(source, written, fs::copy_options::overwrite_existing, ec);
+        if (ec)
+            throw Error::at(source.string(), "export",
+                            "cannot copy to " + written.string() + ": " + ec.message());
+        slot.file = written.filename().string();
+    }
+    result.files.push_back(written.string());
+}
+
+} // namespace
+
+ExportResult exportPresetBundle(const Preset& preset, const std::string& presetPath,
+                                const std::string& outDir)
+{
+    ExportResult result;
+    std::error_code ec;
+    fs::create_directories(outDir, ec);
+    if (ec)
+        throw Error::at(outDir, "export", "cannot create the folder: " + ec.message());
+    Preset resolved = preset;
+    exportSlot(resolved.textures.diffuse, TextureUse::Diffuse, "diffuse", presetPath, outDir, result);
+    exportSlot(resolved.textures.alpha, TextureUse::Mask, "alpha", presetPath, outDir, result);
+    exportSlot(resolved.textures.length, TextureUse::Mask, "length", presetPath, outDir, result);
+    const fs::path json = fs::path(outDir) / (fileSafeName(preset.name) + ".json");
+    savePresetFile(resolved, json.string());
+    result.presetFile = json.string();
+    result.files.push_back(json.string());
+    return result;
+}
+
+} // namespace fur

@@ -1,0 +1,316 @@
+#include "preset/json_reader.hpp"
+
+#include <fur/base/atomic_file.hpp>
+#include <fur/base/error.hpp>
+#include <fur/preset/preset_io.hpp>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fur {
+
+using Json = nlohmann::ordered_json; // keeps keys in the order a person reads a preset in
+using json::Node;
+
+namespace {
+
+constexpr std::array<std::string_view, 3> kInterpolations = {"linear", "constant", "smooth"};
+constexpr std::array<std::string_view, 3> kLengthSources = {"none", "vertex", "texture"};
+constexpr std::array<std::string_view, 6> kChannels = {"auto", "red", "green", "blue", "alpha", "luminance"};
+
+template <std::size_t N>
+std::string_view nameOf(const std::array<std::string_view, N>& names, std::size_t index)
+{
+    return names.at(index);
+}
+
+// ---- reading -------------------------------------------------------------
+
+glm::dvec2 readVec2(const Node& n, Range r)
+{
+    const auto v = n.numbers(2, r);
+    return {v[0], v[1]};
+}
+
+GeneratorSpec readGenerator(const Node& n)
+{
+    GeneratorSpec spec;
+    spec.name = n.child("generator").string();
+    const GeneratorInfo* info = findGenerator(spec.name);
+    if (!info) {
+        std::string names;
+        for (const GeneratorInfo& g : textureGenerators())
+            names += (names.empty() ? "" : ", ") + g.name;
+        n.child("generator").fail("unknown generator \"" + spec.name + "\" (known: " + names + ")");
+    }
+    spec.seed = n.child("seed").unsignedInteger();
+    spec.size = n.child("size").integer(kMinGeneratedSize, kMaxGeneratedSize);
+    if (n.has("params")) {
+        const Node params = n.child("params");
+        if (!params.value().is_object())
+            params.fail("expected an object of generator parameters, got " + json::describe(params.value()));
+        for (const auto& item : params.value().items()) {
+            const Node p(item.value(), params.path() + "/" + item.key(), "");
+            const auto it = std::find_if(info->params.begin(), info->params.end(),
+                                         [&](const GeneratorParam& gp) { return gp.name == item.key(); });
+            if (it == info->params.end()) {
+                std::string names;
+                for (const GeneratorParam& gp : info->params)
+                    names += (names.empty() ? "" : ", ") + gp.name;
+                params.child(item.key())
+                    .fail("generator \"" + spec.name + "\" has no parameter '" + item.key() +
+                          "' (parameters: " + names + ")");
+            }
+            const Range range{it->minValue, it->maxValue};
+            if (it->kind == GeneratorParam::Kind::Number) {
+                spec.numbers[item.key()] = params.child(item.key()).number(range);
+            } else {
+                const auto c = params.child(item.key()).numbers(3, range);
+                spec.colours[item.key()] = {c[0], c[1], c[2]};
+            }
+        }
+    }
+    try {
+        validateGeneratorSpec(spec);
+    } catch (const Error& e) {
+        n.fail(e.what());
+    }
+    return spec;
+}
+
+TextureSlot readSlot(const Node& n)
+{
+    if (n.isNull())
+        return {};
+    if (n.has("file")) {
+        n.expectObject({"file", "channel"});
+        TextureSlot slot = TextureSlot::fromFile(n.child("file").string());
+        if (slot.file.empty())
+            n.child("file").fail("the file path is empty");
+        if (n.has("channel"))
+            slot.channel = static_cast<MaskChannel>(n.child("channel").choice(kChannels));
+        return slot;
+    }
+    if (n.has("generator")) {
+        n.expectObject({"generator", "seed", "size", "params"});
+        return TextureSlot::fromGenerator(readGenerator(n));
+    }
+    n.fail("expected null, {\"file\": ...} or {\"generator\": ...}, got " + json::describe(n.value()));
+}
+
+ColourRamp readRamp(const Node& n)
+{
+    n.expectObject({"interpolation", "stops"});
+    ColourRamp ramp;
+    ramp.interpolation = static_cast<RampInterpolation>(n.child("interpolation").choice(kInterpolations));
+    const Node stops = n.child("stops");
+    const std::size_t count = stops.arraySize();
+    if (count < 1 || count > std::size_t(kMaxRampStops))
+        stops.fail(std::to_string(count) + " stops; a ramp has 1 to " + std::to_string(kMaxRampStops));
+    for (std::size_t i = 0; i < count; ++i) {
+        const Node s = stops.element(i);
+        s.expectObject({"position", "rgba"});
+        const auto c = s.child("rgba").numbers(4, limits::kColourValue);
+        ramp.stops.push_back({s.child("position").number({0.0, 1.0}), {c[0], c[1], c[2], c[3]}});
+    }
+    return ramp;
+}
+
+Preset readPreset(const Node& root)
+{
+    root.expectObject({"format", "version", "name", "shells", "colour", "textures", "wind", "length", "lod"});
+    if (root.child("format").string() != kPresetFormat)
+        root.child("format").fail("expected \"" + std::string(kPresetFormat) + "\", got " +
+                                  json::describe(root.child("format").value()));
+    const Node version = root.child("version");
+    if (!version.value().is_number_integer())
+        version.fail("expected an integer version, got " + json::describe(version.value()));
+    if (version.value().get<long long>() != kPresetVersion)
+        version.fail("version " + version.value().dump() + " is not supported (this build reads version " +
+                     std::to_string(kPresetVersion) + "; a newer Fur Studio may read it)");
+
+    Preset p;
+    p.name = root.child("name").string();
+
+    const Node shells = root.child("shells");
+    shells.expectObject({"layers", "thickness", "opacityCorrection"});
+    p.shells.layers = shells.child("layers").integer(limits::kMinLayers, limits::kMaxLayers);
+    p.shells.thickness = shells.child("thickness").number(limits::kThickness);
+    p.shells.opacityCorrection = shells.child("opacityCorrection").boolean();
+
+    p.ramp = readRamp(root.child("colour"));
+
+    const Node tex = root.child("textures");
+    tex.expectObject({"diffuse", "alpha", "length", "uvScale", "uvOffset", "mipmaps"});
+    p.textures.diffuse = readSlot(tex.child("diffuse"));
+    p.textures.alpha = readSlot(tex.child("alpha"));
+    p.textures.length = readSlot(tex.child("length"));
+    p.textures.uvScale = readVec2(tex.child("uvScale"), limits::kUvScale);
+    p.textures.uvOffset = readVec2(tex.child("uvOffset"), limits::kUvOffset);
+    p.textures.mipmaps = tex.child("mipmaps").boolean();
+
+    const Node wind = root.child("wind");
+    wind.expectObject({"waveScale", "stiffness", "wavePeriod", "gustPeriod", "gustDepth", "direction",
+                       "strength", "speed"});
+    p.wind.waveScale = wind.child("waveScale").number(limits::kWaveScale);
+    p.wind.stiffness = wind.child("stiffness").number(limits::kStiffness);
+    p.wind.wavePeriod = wind.child("wavePeriod").number(limits::kPeriod);
+    p.wind.gustPeriod = wind.child("gustPeriod").number(limits::kPeriod);
+    p.wind.gustDepth = wind.child("gustDepth").number(limits::kGustDepth);
+    const auto d = wind.child("direction").numbers(3, {-1e6, 1e6});
+    p.wind.direction = {d[0], d[1], d[2]};
+    p.wind.strength = wind.child("strength").number(limits::kWindStrength);
+    if (p.wind.strength > 0.0 && p.wind.direction == glm::dvec3(0.0))
+        wind.child("direction").fail("a zero direction with strength > 0 has no direction to blow in");
+    p.wind.speed = wind.child("speed").number(limits::kSpeed);
+
+    const Node length = root.child("length");
+    length.expectObject({"source", "scale"});
+    p.length.source = static_cast<LengthSource>(length.child("source").choice(kLengthSources));
+    p.length.scale = length.child("scale").number(limits::kLengthScale);
+    if (p.length.source == LengthSource::Texture && p.textures.length.kind == TextureSlot::Kind::None)
+        length.child("source").fail("\"texture\" needs a texture in /textures/length");
+
+    const Node lod = root.child("lod");
+    lod.expectObject({"enabled", "minShells", "shellsPerPixel"});
+    p.lod.enabled = lod.child("enabled").boolean();
+    p.lod.minShells = lod.child("minShells").integer(limits::kMinLayers, limits::kMaxLayers);
+    p.lod.shellsPerPixel = lod.child("shellsPerPixel").number(limits::kShellsPerPixel);
+    return p;
+}
+
+// ---- writing -------------------------------------------------------------
+
+Json writeSlot(const TextureSlot& slot)
+{
+    switch (slot.kind) {
+    case TextureSlot::Kind::None:
+        return nullptr;
+    case TextureSlot::Kind::File:
+        return {{"file", slot.file}, {"channel", nameOf(kChannels, std::size_t(slot.channel))}};
+    case TextureSlot::Kind::Generator: {
+        Json params = Json::object();
+        for (const auto& [k, v] : slot.generator.numbers)
+            params[k] = v;
+        for (const auto& [k, c] : slot.generator.colours)
+            params[k] = {c[0], c[1], c[2]};
+        return {{"generator", slot.generator.name},
+                {"seed", slot.generator.seed},
+                {"size", slot.generator.size},
+                {"params", params}};
+    }
+    }
+    return nullptr;
+}
+
+Json writePreset(const Preset& p)
+{
+    Json stops = Json::array();
+    for (const ColourStop& s : p.ramp.stops)
+        stops.push_back({{"position", s.position}, {"rgba", {s.rgba.r, s.rgba.g, s.rgba.b, s.rgba.a}}});
+    const auto& t = p.textures;
+    const auto& w = p.wind;
+    return {
+        {"format", kPresetFormat},
+        {"version", kPresetVersion},
+        {"name", p.name},
+        {"shells",
+         {{"layers", p.shells.layers},
+          {"thickness", p.shells.thickness},
+          {"opacityCorrection", p.shells.opacityCorrection}}},
+        {"colour",
+         {{"interpolation", nameOf(kInterpolations, std::size_t(p.ramp.interpolation))}, {"stops", stops}}},
+        {"textures",
+         {{"diffuse", writeSlot(t.diffuse)},
+          {"alpha", writeSlot(t.alpha)},
+          {"length", writeSlot(t.length)},
+          {"uvScale", {t.uvScale.x, t.uvScale.y}},
+          {"uvOffset", {t.uvOffset.x, t.uvOffset.y}},
+          {"mipmaps", t.mipmaps}}},
+        {"wind",
+         {{"waveScale", w.waveScale},
+          {"stiffness", w.stiffness},
+          {"wavePeriod", w.wavePeriod},
+          {"gustPeriod", w.gustPeriod},
+          {"gustDepth", w.gustDepth},
+          {"direction", {w.direction.x, w.direction.y, w.direction.z}},
+          {"strength", w.strength},
+          {"speed", w.speed}}},
+        {"length",
+         {{"source", nameOf(kLengthSources, std::size_t(p.length.source))}, {"scale", p.length.scale}}},
+        {"lod",
+         {{"enabled", p.lod.enabled},
+          {"minShells", p.lod.minShells},
+          {"shellsPerPixel", p.lod.shellsPerPixel}}},
+    };
+}
+
+std::string readWholeFile(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw Error::at(path, "", "cannot open the preset file for reading");
+    std::ostringstream s;
+    s << in.rdbuf();
+    if (in.bad())
+        throw Error::at(path, "", "read error");
+    return s.str();
+}
+
+} // namespace
+
+Preset parsePreset(std::string_view jsonText, std::string_view source)
+{
+    const nlohmann::json doc = json::parse(jsonText, source);
+    return readPreset(Node(doc, "", source));
+}
+
+std::string presetToJson(const Preset& preset)
+{
+    return writePreset(preset).dump(2) + "\n";
+}
+
+Preset loadPresetFile(const std::string& path)
+{
+    return parsePreset(readWholeFile(path), path);
+}
+
+std::string resolvePresetRelativePath(const std::string& file, const std::string& presetPath)
+{
+    const std::filesystem::path f(file);
+    if (f.is_absolute())
+        return f.lexically_normal().string();
+    return (std::filesystem::path(presetPath).parent_path() / f).lexically_normal().string();
+}
+
+std::string makePresetRelativePath(const std::string& absoluteFile, const std::string& presetPath)
+{
+    const std::filesystem::path base = std::filesystem::absolute(presetPath).parent_path();
+    const std::filesystem::path rel = std::filesystem::absolute(absoluteFile).lexically_relative(base);
+    return rel.empty() ? absoluteFile : rel.generic_string();
+}
+
+Preset rebasePresetFiles(Preset preset, const std::string& fromPresetPath, const std::string& toPresetPath)
+{
+    for (TextureSlot* slot : {&preset.textures.diffuse, &preset.textures.alpha, &preset.textures.length}) {
+        if (slot->kind != TextureSlot::Kind::File || std::filesystem::path(slot->file).is_absolute())
+            continue;
+        slot->file =
+            makePresetRelativePath(resolvePresetRelativePath(slot->file, fromPresetPath), toPresetPath);
+    }
+    return preset;
+}
+
+} // namespace fur
+
+namespace fur {
+
+void savePresetFile(const Preset& preset, const std::string& path)
+{
+    writeFileAtomically(path, presetToJson(preset));
+}
+
+} // namespace fur

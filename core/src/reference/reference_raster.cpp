@@ -1,0 +1,154 @@
+#include "reference/reference_raster.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <cmath>
+
+namespace fur::reference {
+
+namespace {
+
+// Signed distance-like value of a clip-space point from the near plane
+// z = -w: inside (kept) where it is >= 0.
+double nearDistance(const ClipVertex& v)
+{
+    return v.position.z + v.position.w;
+}
+
+// The point where the edge inside -> outside crosses the near plane. Always
+// interpolated from the inside end, so the two triangles that share a
+// clipped edge compute the same new vertex.
+ClipVertex intersectNear(const ClipVertex& inside, const ClipVertex& outside)
+{
+    const double di = nearDistance(inside);
+    const double t = di / (di - nearDistance(outside));
+    ClipVertex v;
+    v.position = inside.position + (outside.position - inside.position) * t;
+    v.uv = inside.uv + (outside.uv - inside.uv) * t;
+    v.colour = inside.colour + (outside.colour - inside.colour) * t;
+    v.span = inside.span + (outside.span - inside.span) * t;
+    return v;
+}
+
+// Sutherland-Hodgman against the one plane: a triangle becomes a polygon of
+// 0, 3 or 4 vertices. Returns the vertex count.
+int clipNear(const ClipVertex (&in)[3], ClipVertex (&out)[4])
+{
+    int count = 0;
+    for (int i = 0; i < 3; ++i) {
+        const ClipVertex& cur = in[i];
+        const ClipVertex& next = in[(i + 1) % 3];
+        const bool curIn = nearDistance(cur) >= 0.0;
+        const bool nextIn = nearDistance(next) >= 0.0;
+        if (curIn)
+            out[count++] = cur;
+        if (curIn && !nextIn)
+            out[count++] = intersectNear(cur, next);
+        else if (!curIn && nextIn)
+            out[count++] = intersectNear(next, cur);
+    }
+    return count;
+}
+
+struct Projected {
+    glm::dvec2 window;
+    double depth;
+    double invW;
+    glm::dvec2 uvOverW;
+    glm::dvec4 colourOverW;
+    glm::dvec2 span;
+};
+
+Projected project(const ClipVertex& v, int width, int height)
+{
+    const double invW = 1.0 / v.position.w;
+    const glm::dvec3 ndc = glm::dvec3(v.position) * invW;
+    Projected p;
+    p.window = glm::dvec2((ndc.x + 1.0) * 0.5 * width, (ndc.y + 1.0) * 0.5 * height);
+    p.depth = (ndc.z + 1.0) * 0.5;
+    p.invW = invW;
+    p.uvOverW = v.uv * invW;
+    p.colourOverW = v.colour * invW;
+    p.span = v.span;
+    return p;
+}
+
+bool finite(const Projected& p)
+{
+    return std::isfinite(p.window.x) && std::isfinite(p.window.y) && std::isfinite(p.depth) &&
+           std::isfinite(p.invW);
+}
+
+void emitTriangle(const Projected& a, const Projected& b, const Projected& c, int width, int height,
+                  const FaceCulling& culling, std::vector<ScreenTriangle>& out)
+{
+    // Twice the signed area; positive when counter-clockwise in window space.
+    const double area = edgeFunction(a.window, b.window, c.window);
+    if (!(area != 0.0) || !std::isfinite(area))
+        return; // degenerate (or non-finite): GL rasterizes no sample of it
+    const bool counterClockwise = area > 0.0;
+    const bool front = culling.frontClockwise ? !counterClockwise : counterClockwise;
+    if (culling.cullBack && !front)
+        return;
+
+    const Projected* v[3] = {&a, &b, &c};
+    if (!counterClockwise)
+        std::swap(v[1], v[2]);
+    ScreenTriangle t;
+    double minX = v[0]->window.x, maxX = minX, minY = v[0]->window.y, maxY = minY;
+    for (int i = 0; i < 3; ++i) {
+        t.window[i] = v[i]->window;
+        t.depth[i] = v[i]->depth;
+        t.invW[i] = v[i]->invW;
+        t.uvOverW[i] = v[i]->uvOverW;
+        t.colourOverW[i] = v[i]->colourOverW;
+        t.span[i] = v[i]->span;
+        minX = std::min(minX, v[i]->window.x);
+        maxX = std::max(maxX, v[i]->window.x);
+        minY = std::min(minY, v[i]->window.y);
+        maxY = std::max(maxY, v[i]->window.y);
+    }
+    // Pixel centres x + 0.5 inside [minX, maxX]; clamped in double first so
+    // that coordinates far off-screen do not overflow int.
+    const auto first = [](double lo, int size) {
+        return int(std::clamp(std::ceil(lo - 0.5), 0.0, double(size)));
+    };
+    const auto last = [](double hi, int size) {
+        return int(std::clamp(std::floor(hi - 0.5), -1.0, double(size - 1)));
+    };
+    t.xMin = first(minX, width);
+    t.xMax = last(maxX, width);
+    t.yMin = first(minY, height);
+    t.yMax = last(maxY, height);
+    if (t.xMin > t.xMax || t.yMin > t.yMax)
+        return;
+    out.push_back(t);
+}
+
+} // namespace
+
+void setupTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int width, int height,
+                   const FaceCulling& culling, std::vector<ScreenTriangle>& out)
+{
+    const ClipVertex in[3] = {a, b, c};
+    ClipVertex polygon[4];
+    const int count = clipNear(in, polygon);
+    if (count < 3)
+        return;
+    Projected p[4];
+    for (int i = 0; i < count; ++i) {
+        // Kept vertices have z >= -w; with a perspective projection that
+        // means w > 0, but a degenerate camera could still give w = 0.
+        if (!(polygon[i].position.w > 0.0))
+            return;
+        p[i] = project(polygon[i], width, height);
+        if (!finite(p[i]))
+            return;
+    }
+    // The clipped polygon is convex: a fan from its first vertex keeps the
+    // original winding in every piece.
+    for (int i = 1; i + 1 < count; ++i)
+        emitTriangle(p[0], p[i], p[i + 1], width, height, culling, out);
+}
+
+} // namespace fur::reference

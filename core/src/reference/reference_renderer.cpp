@@ -1,0 +1,360 @@
+// The CPU reference renderer. It follows the GPU renderer step by step
+// (renderer.cpp, shaders/fur.vert, shaders/fur.frag, gl/gpu_mesh.cpp): the
+// same shell frame, vertex maths, fragment maths, blending, depth test and
+// culling, in double precision.
+
+#include "reference/reference_raster.hpp"
+#include "reference/reference_sampling.hpp"
+
+#include <fur/reference/reference_renderer.hpp>
+#include <fur/render/shell_groups.hpp>
+#include <fur/render/shell_model.hpp>
+#include <fur/render/shell_plan.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <thread>
+#include <vector>
+
+namespace fur {
+
+namespace {
+
+using reference::ClipVertex;
+using reference::FaceCulling;
+using reference::Fragment;
+using reference::ScreenTriangle;
+using reference::Texture;
+
+// How many slices parallelSlices() makes of `count` items for `threads`.
+int sliceCount(std::size_t count, int threads)
+{
+    return int(
+        std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1, std::max<std::size_t>(count, 1)));
+}
+
+// Runs fn(slice, begin, end) over sliceCount(count, threads) contiguous
+// slices of [0, count), each on its own thread (slice 0 on the calling one),
+// and waits for all.
+template <class Fn> void parallelSlices(std::size_t count, int threads, const Fn& fn)
+{
+    const int parts = sliceCount(count, threads);
+    const auto begin = [&](int k) { return count * std::size_t(k) / std::size_t(parts); };
+    std::vector<std::thread> workers;
+    workers.reserve(std::size_t(parts - 1));
+    for (int k = 1; k < parts; ++k)
+        workers.emplace_back([&fn, k, b = begin(k), e = begin(k + 1)] { fn(k, b, e); });
+    fn(0, begin(0), begin(1));
+    for (std::thread& t : workers)
+        t.join();
+}
+
+// What an RGBA8 colour attachment keeps of a value: clamped to [0,1] and,
+// when quantizing, rounded to the nearest k/255.
+double stored(double v, bool quantize)
+{
+    const double c = std::clamp(v, 0.0, 1.0);
+    return quantize ? std::nearbyint(c * 255.0) / 255.0 : c;
+}
+
+glm::dvec4 stored(const glm::dvec4& v, bool quantize)
+{
+    return {stored(v.r, quantize), stored(v.g, quantize), stored(v.b, quantize), stored(v.a, quantize)};
+}
+
+// Colour and depth, rows bottom-up as GL stores them.
+struct Framebuffer {
+    int width = 0;
+    int height = 0;
+    std::vector<glm::dvec4> colour;
+    std::vector<double> depth;
+
+    std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width) + std::size_t(x); }
+};
+
+// The mesh as gpu_mesh.cpp uploads it plus the per-vertex inputs of the
+// shell pass that do not depend on the shell index.
+struct VertexInputs {
+    std::vector<glm::dvec3> positions; // relative to the bounds centre
+    std::vector<glm::dvec3> normals;
+    std::vector<glm::dvec2> uvs;    // tiled: uv * uvScale + uvOffset
+    std::vector<double> hairLength; // length scale * vertex factor * length map
+};
+
+VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const glm::dvec3& origin,
+                             const Texture& lengthMap, bool lengthFromVertex, bool lengthFromTexture)
+{
+    VertexInputs in;
+    const std::size_t n = mesh.vertexCount();
+    in.positions.resize(n);
+    in.normals.resize(n);
+    in.uvs.resize(n);
+    in.hairLength.resize(n);
+    const glm::dvec2 scale = preset.textures.uvScale;
+    const glm::dvec2 offset = preset.textures.uvOffset;
+    for (std::size_t i = 0; i < n; ++i) {
+        in.positions[i] = glm::dvec3(mesh.positions[i]) - origin;
+        in.normals[i] = glm::dvec3(mesh.normals[i]);
+        in.uvs[i] = glm::dvec2(mesh.uvs[i]) * scale + offset;
+        double length = preset.length.scale;
+        if (lengthFromVertex)
+            length *= double(mesh.lengthFactors[i]);
+        if (lengthFromTexture)
+            length *= lengthMap.sample(in.uvs[i]).r;
+        in.hairLength[i] = length;
+    }
+    return in;
+}
+
+// pow(h, s) with pow(0, 0) = 1, as the shader's heightWeight().
+double heightWeight(double h, double stiffness)
+{
+    return stiffness > 0.0 ? std::pow(h, stiffness) : 1.0;
+}
+
+// fur.vert's shellPosition(): vertex i moved f along its normal, swayed and
+// bent for the height coefficient.
+glm::dvec3 shellPosition(const VertexInputs& in, std::size_t i, double f, double layerCoeff,
+                         const ShellFrame& frame, double stiffness)
+{
+    const glm::dvec3& p = in.positions[i];
+    const double hairLength = in.hairLength[i];
+    glm::dvec3 vertex = p + in.normals[i] * f;
+    if (frame.wind) {
+        const double weight = heightWeight(layerCoeff, stiffness) * hairLength;
+        const double waveFinal = frame.waveScaleNow * weight;
+        vertex.x += std::sin(frame.phase + (p.x + p.y + p.z) * 0.1376) * waveFinal;
+        vertex.y += std::cos(frame.phase + (p.x - p.y + p.z) * 0.3726) * waveFinal;
+        vertex.z += std::sin(frame.phase + (p.x + p.y - p.z) * 0.2546) * waveFinal;
+        vertex += frame.bend * weight;
+    }
+    return vertex;
+}
+
+// fur.vert's shell branch for shell `shell` of frame.drawn, vertex i.
+ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const ShellFrame& frame,
+                       double stiffness, const glm::dvec4& colour, const glm::dmat4& mvp)
+{
+    const double f = (shell + 1.0) * frame.spacing * in.hairLength[i];
+    const glm::dvec3 vertex = shellPosition(in, i, f, shell / frame.layerDivisor, frame, stiffness);
+    return {mvp * glm::dvec4(vertex, 1.0), in.uvs[i], colour};
+}
+
+// fur.vert's FUR_SHELL_GROUPS branch: drawn shell `shell` where the
+// outermost shell of its group lies, with the window-space span to the
+// innermost one.
+ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell, const ShellFrame& frame,
+                              const Preset& preset, const glm::dmat4& mvp, const glm::dvec2& viewportHalf)
+{
+    const int begin = shellGroupBegin(shell, frame.authored, frame.drawn);
+    const int end = shellGroupBegin(shell + 1, frame.authored, frame.drawn);
+    const double spacing = preset.shells.thickness * in.hairLength[i];
+    const double n = frame.authored;
+    const glm::dvec3 outer = shellPosition(in, i, end * spacing, (end - 1) / n, frame, preset.wind.stiffness);
+    const glm::dvec3 inner =
+        shellPosition(in, i, (begin + 1) * spacing, begin / n, frame, preset.wind.stiffness);
+    ClipVertex v{mvp * glm::dvec4(outer, 1.0), in.uvs[i], glm::dvec4(1.0)};
+    const glm::dvec4 innerClip = mvp * glm::dvec4(inner, 1.0);
+    if (v.position.w > 0.0 && innerClip.w > 0.0)
+        v.span = (glm::dvec2(innerClip) / innerClip.w - glm::dvec2(v.position) / v.position.w) * viewportHalf;
+    return v;
+}
+
+// The fragment stage plus the per-sample operations after it (depth test,
+// blending, the RGBA8 store) for one pass.
+struct PassState {
+    const Texture* diffuse = nullptr;
+    const Texture* alpha = nullptr; // shell pass only
+    bool shell = false;             // mask, opacity correction, blending
+    bool opacityCorrected = false;
+    double opacityExponent = 1.0;
+    // Fewer shells than authored: the authored shells' colours and the
+    // drawn shell's group of them (fur/shell_groups.hpp).
+    const std::vector<glm::dvec4>* authoredColours = nullptr;
+    int groupBegin = 0;
+    int groupEnd = 0;
+    bool quantize = true;
+};
+
+// fur.frag's shellGroup(): the group's shells composited inner first, each
+// read where the view ray meets it, as straight colour and alpha.
+glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
+{
+    glm::dvec2 step(0.0);
+    if (pass.groupEnd - pass.groupBegin > 1)
+        step = (f.uvDx * f.span.x + f.uvDy * f.span.y) / double(pass.groupEnd - 1 - pass.groupBegin);
+    glm::dvec3 premultiplied(0.0);
+    double alpha = 0.0;
+    for (int j = pass.groupBegin; j < pass.groupEnd; ++j) {
+        const glm::dvec2 uv = f.uv - step * double(pass.groupEnd - 1 - j);
+        const glm::dvec4 c = pass.diffuse->sample(uv) * (*pass.authoredColours)[std::size_t(j)];
+        const double a = std::clamp(c.a * pass.alpha->sample(uv).r, 0.0, 1.0);
+        premultiplied = glm::clamp(glm::dvec3(c), 0.0, 1.0) * a + premultiplied * (1.0 - a);
+        alpha = a + alpha * (1.0 - a);
+    }
+    return {alpha > 0.0 ? premultiplied / alpha : glm::dvec3(0.0), alpha};
+}
+
+void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
+{
+    // Depth clipping: GL clips at the far plane (and the near one, done
+    // geometrically); dropping samples outside [0,1] covers the same pixels.
+    if (!(f.depth >= 0.0 && f.depth <= 1.0))
+        return;
+    const std::size_t at = fb.index(f.x, f.y);
+    if (!(f.depth < fb.depth[at])) // GL_LESS
+        return;
+    fb.depth[at] = f.depth; // depth write is on in both passes, whatever the alpha
+    if (!pass.shell) {
+        fb.colour[at] = stored(pass.diffuse->sample(f.uv) * f.colour, pass.quantize); // blending off
+        return;
+    }
+    glm::dvec4 c;
+    if (pass.authoredColours) {
+        c = shellGroup(pass, f);
+    } else {
+        c = pass.diffuse->sample(f.uv) * f.colour;
+        c.a *= pass.alpha->sample(f.uv).r;
+    }
+    if (pass.opacityCorrected) {
+        const double a = std::clamp(c.a, 0.0, 1.0);
+        c.a = 1.0 - std::pow(1.0 - a, pass.opacityExponent);
+    }
+    // glBlendFuncSeparate(SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ZERO, ONE) on a
+    // fixed-point target: source and factors are clamped first, the
+    // destination alpha is kept.
+    const double sa = std::clamp(c.a, 0.0, 1.0);
+    glm::dvec4& dst = fb.colour[at];
+    for (int k = 0; k < 3; ++k)
+        dst[k] = stored(std::clamp(c[k], 0.0, 1.0) * sa + dst[k] * (1.0 - sa), pass.quantize);
+}
+
+// One draw call: triangles set up in parallel slices (kept in index order),
+// then rasterized in horizontal bands, each band walking every triangle in
+// draw order, so the order of writes to any one pixel is the GL order and
+// the image does not depend on the thread count.
+void drawTriangles(const std::vector<ClipVertex>& vertices, const std::vector<std::uint32_t>& indices,
+                   const FaceCulling& culling, const PassState& pass, Framebuffer& fb, int threads)
+{
+    const std::size_t triangleCount = indices.size() / 3;
+    std::vector<std::vector<ScreenTriangle>> slices(std::size_t(sliceCount(triangleCount, threads)));
+    parallelSlices(triangleCount, threads, [&](int slice, std::size_t begin, std::size_t end) {
+        std::vector<ScreenTriangle>& out = slices[std::size_t(slice)];
+        for (std::size_t t = begin; t < end; ++t)
+            reference::setupTriangle(vertices[indices[3 * t]], vertices[indices[3 * t + 1]],
+                                     vertices[indices[3 * t + 2]], fb.width, fb.height, culling, out);
+    });
+    parallelSlices(std::size_t(fb.height), threads, [&](int, std::size_t rowBegin, std::size_t rowEnd) {
+        for (const std::vector<ScreenTriangle>& slice : slices)
+            for (const ScreenTriangle& t : slice)
+                reference::rasterize(t, int(rowBegin), int(rowEnd),
+                                     [&](const Fragment& f) { shadeFragment(pass, f, fb); });
+    });
+}
+
+Image toImage(const Framebuffer& fb)
+{
+    Image image(fb.width, fb.height, 4);
+    for (int y = 0; y < fb.height; ++y) {
+        const int glRow = fb.height - 1 - y; // GL's rows are bottom-up
+        for (int x = 0; x < fb.width; ++x)
+            for (int c = 0; c < 4; ++c)
+                image.at(x, y, c) = float(fb.colour[fb.index(x, glRow)][c]);
+    }
+    return image;
+}
+
+} // namespace
+
+Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialTextures& textures,
+                      const FrameParams& params, int width, int height, const ReferenceOptions& options)
+{
+    if (width <= 0 || height <= 0)
+        return Image{};
+    validateMesh(mesh, "reference renderer mesh");
+    const int threads =
+        options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+
+    Framebuffer fb;
+    fb.width = width;
+    fb.height = height;
+    const std::size_t pixels = std::size_t(width) * std::size_t(height);
+    // Without a clear the GPU keeps what the target held; a fresh reference
+    // target holds transparent black at the far depth.
+    fb.colour.assign(pixels,
+                     params.clear ? stored(params.background, options.quantizeFramebuffer) : glm::dvec4(0.0));
+    fb.depth.assign(pixels, 1.0);
+
+    const Texture diffuse(textures.diffuse);
+    const Texture alpha(textures.alpha);
+    const Texture lengthMap(textures.length);
+    const Bounds meshBounds = mesh.bounds();
+    const double meshMaxLength = mesh.hasLengthFactors()
+                                     ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end())
+                                     : 1.0;
+    // The same decisions as the GPU renderer: shell count, trimming, culling.
+    const ShellPlan plan =
+        planShells(preset, params, meshBounds,
+                   contentMaxima(preset, textureMaxima(textures.diffuse, textures.alpha, textures.length),
+                                 mesh.hasLengthFactors(), meshMaxLength),
+                   width, height);
+    if (plan.culled)
+        return toImage(fb);
+    const ShellFrame frame = shellFrame(preset, params.timeSeconds, plan.drawn);
+    const bool lengthFromVertex = preset.length.source == LengthSource::Vertex && mesh.hasLengthFactors();
+    const bool lengthFromTexture = preset.length.source == LengthSource::Texture && !textures.length.empty();
+
+    const glm::dvec3 origin = meshBounds.empty() ? glm::dvec3(0.0) : meshBounds.centre();
+    const glm::dmat4 model = params.model * glm::translate(glm::dmat4(1.0), origin);
+    const glm::dmat4 mvp =
+        params.camera.projection(double(width) / double(height)) * params.camera.view() * model;
+    const bool mirrored = glm::determinant(glm::dmat3(params.model)) < 0.0;
+    const VertexInputs in =
+        prepareVertices(preset, mesh, origin, lengthMap, lengthFromVertex, lengthFromTexture);
+    const std::size_t vertexCount = in.positions.size();
+    std::vector<ClipVertex> clip(vertexCount);
+
+    PassState pass;
+    pass.diffuse = &diffuse;
+    pass.alpha = &alpha;
+    pass.quantize = options.quantizeFramebuffer;
+
+    // Base mesh: diffuse * ramp(0), blending off, back faces culled.
+    const glm::dvec4 baseColour = preset.ramp.sample(0.0);
+    for (std::size_t i = 0; i < vertexCount; ++i)
+        clip[i] = {mvp * glm::dvec4(in.positions[i], 1.0), in.uvs[i], baseColour};
+    drawTriangles(clip, mesh.indices, FaceCulling{true, mirrored}, pass, fb, threads);
+
+    // Shells, innermost first, each one a complete draw before the next as
+    // instances are in GL: no culling, blended, depth LESS with writes on.
+    pass.shell = true;
+    pass.opacityCorrected = frame.powerCorrected();
+    pass.opacityExponent = frame.opacityExponent;
+    std::vector<glm::dvec4> authoredColours;
+    if (frame.grouped) {
+        const std::vector<float> rgba = authoredShellColours(preset.ramp, frame.authored);
+        for (std::size_t j = 0; j + 3 < rgba.size(); j += 4)
+            authoredColours.emplace_back(rgba[j], rgba[j + 1], rgba[j + 2], rgba[j + 3]);
+        pass.authoredColours = &authoredColours;
+    }
+    const glm::dvec2 viewportHalf(width * 0.5, height * 0.5);
+    for (int shell = 0; shell < plan.instances; ++shell) {
+        const glm::dvec4 colour = preset.ramp.sample(shell / frame.layerDivisor);
+        pass.groupBegin = shellGroupBegin(shell, frame.authored, frame.drawn);
+        pass.groupEnd = shellGroupBegin(shell + 1, frame.authored, frame.drawn);
+        parallelSlices(vertexCount, threads, [&](int, std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i)
+                clip[i] = frame.grouped
+                              ? groupedShellVertex(in, i, shell, frame, preset, mvp, viewportHalf)
+                              : shellVertex(in, i, shell, frame, preset.wind.stiffness, colour, mvp);
+        });
+        drawTriangles(clip, mesh.indices, FaceCulling{false, mirrored}, pass, fb, threads);
+    }
+    return toImage(fb);
+}
+
+} // namespace fur

@@ -1,0 +1,37 @@
+#pragma once
+// Texture sampling for the CPU reference renderer, matching what the GPU
+// renderer's textures do (gl/gpu_texture.cpp): the same channel expansion
+// and 8-bit rounding at upload, bilinear filtering with REPEAT at level 0.
+
+#include <fur/image/image.hpp>
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include <vector>
+
+namespace fur::reference {
+
+class Texture {
+public:
+    // The image as the GPU holds it after upload: 1 channel reads (r, r, r, 1)
+    // (the mask swizzle), 2 channels (r, g, 0, 1), 3 channels (r, g, b, 1);
+    // images that are not high dynamic range are clamped and rounded to k/255
+    // as the RGBA8 upload does; an empty image is one white texel.
+    explicit Texture(const Image& image);
+
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    // Row y is the image's row y (top row first), which sits at v = 0.
+    const glm::dvec4& texel(int x, int y) const { return m_texels[std::size_t(y) * m_width + x]; }
+
+    // GL_LINEAR with GL_REPEAT on both axes: texel centres at (i + 0.5) / size.
+    glm::dvec4 sample(const glm::dvec2& uv) const;
+
+private:
+    int m_width = 1;
+    int m_height = 1;
+    std::vector<glm::dvec4> m_texels;
+};
+
+} // namespace fur::reference

@@ -1,0 +1,94 @@
+#include "gpu_texture.hpp"
+
+#include <fur/base/error.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace fur::gl {
+
+namespace {
+
+GLenum formatFor(int channels)
+{
+    switch (channels) {
+    case 1:
+        return GL_RED;
+    case 2:
+        return GL_RG;
+    case 3:
+        return GL_RGB;
+    default:
+        return GL_RGBA;
+    }
+}
+
+GLenum internalFormatFor(int channels, bool hdr)
+{
+    switch (channels) {
+    case 1:
+        return hdr ? GL_R32F : GL_R8;
+    case 2:
+        return hdr ? GL_RG32F : GL_RG8;
+    case 3:
+        return hdr ? GL_RGB32F : GL_RGB8;
+    default:
+        return hdr ? GL_RGBA32F : GL_RGBA8;
+    }
+}
+
+} // namespace
+
+void setMipmapped(const Texture& texture, bool mipmaps)
+{
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    if (mipmaps)
+        glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+}
+
+Texture uploadTexture(const Image& image, bool mipmaps, const float fallback[4])
+{
+    Texture texture = createTexture();
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+    if (image.empty()) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 1, 1, 0, GL_RGBA, GL_FLOAT, fallback);
+    } else {
+        if (image.width > maxSize || image.height > maxSize)
+            throw Error::at("texture upload",
+                            std::to_string(image.width) + "x" + std::to_string(image.height),
+                            "larger than this GL's limit of " + std::to_string(maxSize));
+        const GLenum format = formatFor(image.channels);
+        // Rows go in as stored, the top row first at v = 0: what WebGL does
+        // without UNPACK_FLIP_Y, and glTF's UV convention.
+        if (image.highDynamicRange) {
+            glTexImage2D(GL_TEXTURE_2D, 0, GLint(internalFormatFor(image.channels, true)), image.width,
+                         image.height, 0, format, GL_FLOAT, image.pixels.data());
+        } else {
+            std::vector<std::uint8_t> bytes(image.pixels.size());
+            for (std::size_t i = 0; i < bytes.size(); ++i) {
+                const float v = image.pixels[i];
+                bytes[i] = std::uint8_t(std::lround(std::fmin(std::fmax(v, 0.0f), 1.0f) * 255.0f));
+            }
+            glTexImage2D(GL_TEXTURE_2D, 0, GLint(internalFormatFor(image.channels, false)), image.width,
+                         image.height, 0, format, GL_UNSIGNED_BYTE, bytes.data());
+        }
+        if (image.channels == 1) {
+            // A mask reads as grey everywhere (r = g = b), alpha 1.
+            const GLint swizzle[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
+            glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+        }
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    setMipmapped(texture, mipmaps);
+    return texture;
+}
+
+} // namespace fur::gl

@@ -1,0 +1,411 @@
+#include "render/gl/driver_pin.hpp"
+#include "render/gl/gpu_mesh.hpp"
+#include "render/gl/gpu_texture.hpp"
+#include "render/gl/shell_programs.hpp"
+#include "render/gl/state_guard.hpp"
+
+#include <fur/base/error.hpp>
+#include <fur/render/content_hash.hpp>
+#include <fur/render/renderer.hpp>
+#include <fur/render/shell_groups.hpp>
+#include <fur/render/shell_model.hpp>
+#include <fur/render/shell_plan.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <exception>
+#include <optional>
+
+namespace fur {
+
+namespace {
+
+constexpr float kWhite[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+
+} // namespace
+
+struct Renderer::Impl {
+    Preset preset;
+    std::optional<gl::GpuMesh> mesh;
+    gl::Texture diffuse, alpha, length;
+    std::uint64_t meshHash = 0;
+    std::uint64_t textureHashes[3] = {0, 0, 0};
+    bool texturesUploaded = false;
+    // Bumped whenever something that shapes the image changes; the last
+    // frame remembers the revision, parameters and target it was drawn with.
+    std::uint64_t revision = 1;
+    struct LastFrame {
+        std::uint64_t revision = 0;
+        FrameParams params;
+        RenderTarget target;
+    };
+    std::optional<LastFrame> lastFrame;
+    TextureMaxima textureMax;
+    bool texturesMipmapped = false;
+    gl::ShellPrograms programs;
+    bool separateDraws = false;
+    bool countFragments = false;
+    bool skipInvisible = true;
+    gl::Query fragmentQuery;
+    UploadCounts uploads;
+    // The authored shells' ramp colours for grouped frames (fewer shells
+    // than authored), a uniform block, and what they were made from:
+    // uploaded again only when the ramp or the authored count change.
+    std::optional<std::pair<ColourRamp, int>> shellColoursKey;
+    gl::Buffer shellColours;
+
+    static_assert(limits::kMaxLayers == 256, "fur.frag's ShellColours block holds vec4 uShellColour[256]");
+
+    void prepareShellColours(int authored)
+    {
+        if (shellColoursKey && shellColoursKey->first == preset.ramp && shellColoursKey->second == authored)
+            return;
+        // std140 vec4[kMaxLayers]: tightly packed RGBA floats, the rest zero.
+        std::vector<float> block = authoredShellColours(preset.ramp, authored);
+        block.resize(std::size_t(limits::kMaxLayers) * 4, 0.0f);
+        if (!shellColours)
+            shellColours = gl::createBuffer();
+        glBindBuffer(GL_UNIFORM_BUFFER, shellColours.id());
+        glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.size() * sizeof(float)), block.data(),
+                     GL_DYNAMIC_DRAW);
+        shellColoursKey.emplace(preset.ramp, authored);
+        ++uploads.shellColours;
+    }
+
+    void uploadTextures(const MaterialTextures& t)
+    {
+        const bool mip = preset.textures.mipmaps;
+        const Image* images[3] = {&t.diffuse, &t.alpha, &t.length};
+        gl::Texture* slots[3] = {&diffuse, &alpha, &length};
+        std::uint64_t hashes[3];
+        // Upload every changed one first: a failure leaves the previous set.
+        std::optional<gl::Texture> fresh[3];
+        for (int i = 0; i < 3; ++i) {
+            hashes[i] = contentHash(*images[i]);
+            if (!texturesUploaded || hashes[i] != textureHashes[i])
+                fresh[i] = gl::uploadTexture(*images[i], mip, kWhite);
+        }
+        bool changed = false;
+        for (int i = 0; i < 3; ++i) {
+            if (fresh[i]) {
+                *slots[i] = std::move(*fresh[i]);
+                textureHashes[i] = hashes[i];
+                ++uploads.textures;
+                changed = true;
+            }
+        }
+        if (changed) {
+            textureMax = textureMaxima(t.diffuse, t.alpha, t.length);
+            ++revision;
+        }
+        texturesMipmapped = mip;
+        texturesUploaded = true;
+    }
+
+    ContentMaxima maxima() const
+    {
+        return contentMaxima(preset, textureMax, mesh && mesh->hasLengthFactors,
+                             mesh ? mesh->maxLengthFactor : 1.0);
+    }
+
+    void setCommonUniforms(const gl::ShellProgram& p, const glm::mat4& mvp) const
+    {
+        glUniformMatrix4fv(p.modelViewProjection, 1, GL_FALSE, glm::value_ptr(mvp));
+        glUniform2f(p.uvScale, float(preset.textures.uvScale.x), float(preset.textures.uvScale.y));
+        glUniform2f(p.uvOffset, float(preset.textures.uvOffset.x), float(preset.textures.uvOffset.y));
+        const std::vector<ColourStop> stops = preset.ramp.sortedStops();
+        const int count = std::clamp(int(stops.size()), 0, kMaxRampStops);
+        float positions[kMaxRampStops] = {};
+        float colours[kMaxRampStops * 4] = {};
+        for (int i = 0; i < count; ++i) {
+            positions[i] = float(stops[std::size_t(i)].position);
+            for (int c = 0; c < 4; ++c)
+                colours[i * 4 + c] = float(stops[std::size_t(i)].rgba[c]);
+        }
+        if (count == 0) { // no stops: white, as ColourRamp::sample
+            std::fill(colours, colours + 4, 1.0f);
+        }
+        glUniform1i(p.rampCount, std::max(count, 1));
+        glUniform1i(p.rampMode, int(preset.ramp.interpolation));
+        glUniform1fv(p.rampPosition, kMaxRampStops, positions);
+        glUniform4fv(p.rampColour, kMaxRampStops, colours);
+    }
+};
+
+Renderer::Renderer() : m_impl(std::make_unique<Impl>())
+{
+    if (!epoxy_is_desktop_gl() || epoxy_gl_version() < 33)
+        throw Error::at("renderer", "OpenGL context",
+                        "OpenGL 3.3 core or newer is required, the current context is " +
+                            contextDescription());
+    gl::keepDriverLoadedUnderSanitizers();
+    // Fail early (at start-up, not mid-frame) if the shaders do not build.
+    const gl::StateGuard guard;
+    m_impl->programs.get({});
+    m_impl->programs.get({true, false, false, false, false});
+    m_impl->uploadTextures({});
+    m_impl->uploads = {};
+}
+
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+void Renderer::setMesh(const Mesh& mesh)
+{
+    validateMesh(mesh, "renderer mesh");
+    const std::uint64_t hash = contentHash(mesh);
+    if (m_impl->mesh && hash == m_impl->meshHash)
+        return;                 // already on the GPU
+    const gl::StateGuard guard; // may run inside a host's paint call
+    m_impl->mesh = gl::GpuMesh::upload(mesh);
+    m_impl->meshHash = hash;
+    ++m_impl->uploads.meshes;
+    ++m_impl->revision;
+}
+
+void Renderer::setTextures(const MaterialTextures& textures)
+{
+    const gl::StateGuard guard;
+    m_impl->uploadTextures(textures);
+}
+
+void Renderer::setPreset(const Preset& preset)
+{
+    if (preset == m_impl->preset)
+        return;
+    m_impl->preset = preset;
+    ++m_impl->revision;
+    if (preset.textures.mipmaps != m_impl->texturesMipmapped) {
+        const gl::StateGuard guard;
+        for (const gl::Texture* t : {&m_impl->diffuse, &m_impl->alpha, &m_impl->length})
+            gl::setMipmapped(*t, preset.textures.mipmaps);
+        m_impl->texturesMipmapped = preset.textures.mipmaps;
+    }
+}
+
+const Preset& Renderer::preset() const
+{
+    return m_impl->preset;
+}
+
+Bounds Renderer::meshBounds() const
+{
+    return m_impl->mesh ? m_impl->mesh->bounds : Bounds{};
+}
+
+Bounds Renderer::furBounds() const
+{
+    return fur::furBounds(m_impl->preset, meshBounds(), m_impl->maxima().length);
+}
+
+void Renderer::setSkipInvisible(bool skip)
+{
+    m_impl->skipInvisible = skip;
+}
+
+void Renderer::setCountShellFragments(bool count)
+{
+    m_impl->countFragments = count;
+    if (count && !m_impl->fragmentQuery) {
+        GLuint q = 0;
+        glGenQueries(1, &q);
+        m_impl->fragmentQuery = gl::Query(q);
+    }
+}
+
+void Renderer::finish()
+{
+    glFinish();
+}
+
+void Renderer::setSeparateShellDraws(bool separate)
+{
+    m_impl->separateDraws = separate;
+}
+
+Renderer::UploadCounts Renderer::uploadCounts() const
+{
+    return m_impl->uploads;
+}
+
+std::string Renderer::contextDescription()
+{
+    const auto str = [](GLenum e) {
+        const auto* s = reinterpret_cast<const char*>(glGetString(e));
+        return std::string(s ? s : "?");
+    };
+    return str(GL_VENDOR) + " " + str(GL_RENDERER) + " " + str(GL_VERSION);
+}
+
+int Renderer::maxTextureSize()
+{
+    GLint size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &size);
+    return size;
+}
+
+bool Renderer::frameWouldChange(const FrameParams& params, const RenderTarget& target) const
+{
+    const Impl& d = *m_impl;
+    if (!d.lastFrame || d.lastFrame->revision != d.revision || !(d.lastFrame->target == target))
+        return true;
+    FrameParams a = params, b = d.lastFrame->params;
+    // The time moves nothing while the wind is still.
+    if (d.preset.wind.still())
+        a.timeSeconds = b.timeSeconds = 0.0;
+    return !(a == b);
+}
+
+FrameStats Renderer::render(const FrameParams& params, const RenderTarget& target)
+{
+    Impl& d = *m_impl;
+    // Remember the frame only once it was drawn: after a throw (a shader
+    // variant that fails to compile) the next frame must be tried again.
+    struct RecordOnSuccess {
+        Impl& d;
+        const FrameParams& params;
+        const RenderTarget& target;
+        int exceptions = std::uncaught_exceptions();
+        ~RecordOnSuccess()
+        {
+            if (std::uncaught_exceptions() == exceptions)
+                d.lastFrame = Impl::LastFrame{d.revision, params, target};
+        }
+    } record{d, params, target};
+    FrameStats stats;
+    const gl::StateGuard guard;
+
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+    glViewport(target.x, target.y, target.width, target.height);
+    if (params.clear) {
+        // Scissor so a viewport inside a larger framebuffer clears only itself.
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(target.x, target.y, target.width, target.height);
+        glClearColor(float(params.background.r), float(params.background.g), float(params.background.b),
+                     float(params.background.a));
+        glClearDepth(1.0);
+        glDepthMask(GL_TRUE);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+    }
+    if (!d.mesh || target.width <= 0 || target.height <= 0)
+        return stats;
+
+    const Preset& preset = d.preset;
+    ShellPlan plan = planShells(preset, params, d.mesh->bounds, d.maxima(), target.width, target.height);
+    if (!d.skipInvisible) {
+        plan.culled = false;
+        plan.instances = plan.drawn;
+    }
+    const ShellFrame frame = shellFrame(preset, params.timeSeconds, plan.drawn);
+    stats.shellsAuthored = frame.authored;
+    stats.shellCount = frame.drawn;
+    stats.shellsDrawn = plan.instances;
+    stats.shellsTrimmed = plan.culled ? 0 : frame.drawn - plan.instances;
+    stats.adaptive = plan.adaptive;
+    stats.culled = plan.culled;
+    stats.furDepthPixels = plan.furDepthPixels;
+    if (plan.culled)
+        return stats; // nothing of the fur or its mesh is in view
+
+    // Model, view and projection composed in double; the mesh's own origin
+    // is folded in here so the float matrix only carries eye-relative values.
+    const glm::dmat4 model = params.model * glm::translate(glm::dmat4(1.0), d.mesh->origin);
+    const double aspect = double(target.width) / double(target.height);
+    const glm::mat4 mvp(params.camera.projection(aspect) * params.camera.view() * model);
+    const bool mirrored = glm::determinant(glm::dmat3(params.model)) < 0.0;
+
+    glBindVertexArray(d.mesh->vertexArray.id());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, d.diffuse.id());
+    glBindSampler(0, 0);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, d.alpha.id());
+    glBindSampler(1, 0);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, d.length.id());
+    glBindSampler(2, 0);
+
+    // Base mesh: diffuse * ramp(0), depth write on, back faces culled.
+    const gl::ShellProgram& base = d.programs.get({});
+    glUseProgram(base.program.id());
+    d.setCommonUniforms(base, mvp);
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(mirrored ? GL_CW : GL_CCW);
+    glDrawElements(GL_TRIANGLES, d.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+    stats.drawCalls = 1;
+    stats.triangles = std::size_t(d.mesh->indexCount / 3);
+
+    // Shells: every one in one instanced draw, instance 0 innermost, blended
+    // with the demo's glBlendFuncSeparate, culling off, depth LESS with
+    // depth write left on, no sorting.
+    gl::ShellFeatures features;
+    features.shells = true;
+    features.wind = frame.wind;
+    features.lengthVertex = preset.length.source == LengthSource::Vertex && d.mesh->hasLengthFactors;
+    features.lengthTexture = preset.length.source == LengthSource::Texture && d.textureMax.hasLengthMap;
+    features.opacityCorrection = frame.powerCorrected();
+    features.shellGroups = frame.grouped;
+    if (features.shellGroups && plan.instances > 0) {
+        d.prepareShellColours(frame.authored);
+        glBindBufferBase(GL_UNIFORM_BUFFER, gl::kShellColoursBinding, d.shellColours.id());
+    }
+    const gl::ShellProgram& shell = d.programs.get(features);
+    glUseProgram(shell.program.id());
+    d.setCommonUniforms(shell, mvp);
+    glUniform1f(shell.shellSpacing, float(frame.spacing));
+    glUniform1f(shell.shellCount, float(frame.layerDivisor));
+    glUniform1i(shell.firstShell, 0);
+    glUniform1f(shell.lengthScale, float(preset.length.scale));
+    if (features.wind) {
+        glUniform1f(shell.phase, float(frame.phase));
+        glUniform1f(shell.waveScale, float(frame.waveScaleNow));
+        glUniform1f(shell.stiffness, float(preset.wind.stiffness));
+        glUniform3f(shell.bend, float(frame.bend.x), float(frame.bend.y), float(frame.bend.z));
+    }
+    if (features.opacityCorrection)
+        glUniform1f(shell.opacityExponent, float(frame.opacityExponent));
+    if (features.shellGroups) {
+        glUniform1i(shell.authored, frame.authored);
+        glUniform1f(shell.authoredSpacing, float(preset.shells.thickness));
+        glUniform2f(shell.viewportHalf, float(target.width) * 0.5f, float(target.height) * 0.5f);
+    }
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    if (d.countFragments)
+        glBeginQuery(GL_SAMPLES_PASSED, d.fragmentQuery.id());
+    if (plan.instances == 0) {
+        // Every shell trimmed: nothing to draw.
+    } else if (d.separateDraws) {
+        for (int i = 0; i < plan.instances; ++i) {
+            glUniform1i(shell.firstShell, i);
+            glDrawElements(GL_TRIANGLES, d.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+            ++stats.drawCalls;
+        }
+    } else {
+        glDrawElementsInstanced(GL_TRIANGLES, d.mesh->indexCount, GL_UNSIGNED_INT, nullptr, plan.instances);
+        ++stats.drawCalls;
+        ++stats.instancedDrawCalls;
+    }
+    if (d.countFragments) {
+        glEndQuery(GL_SAMPLES_PASSED);
+        GLuint64 samples = 0;
+        glGetQueryObjectui64v(d.fragmentQuery.id(), GL_QUERY_RESULT, &samples);
+        stats.shellFragments = static_cast<long long>(samples);
+    }
+    stats.triangles += std::size_t(d.mesh->indexCount / 3) * std::size_t(plan.instances);
+    stats.variant = features.describe();
+    return stats;
+}
+
+} // namespace fur

@@ -1,0 +1,176 @@
+#include <fur/render/shell_groups.hpp>
+#include <fur/render/shell_model.hpp>
+#include <fur/render/shell_plan.hpp>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace fur {
+
+namespace {
+
+double channelMax(const Image& image, int channel, double none)
+{
+    if (image.empty() || channel >= image.channels)
+        return none;
+    double m = 0.0;
+    for (std::size_t i = std::size_t(channel); i < image.pixels.size(); i += std::size_t(image.channels))
+        m = std::max(m, double(image.pixels[i]));
+    return m;
+}
+
+} // namespace
+
+TextureMaxima textureMaxima(const Image& diffuse, const Image& mask, const Image& lengthMap)
+{
+    TextureMaxima t;
+    // Sampling is clamped to the texture's own values (bilinear weights sum to 1).
+    t.diffuseAlpha = channelMax(diffuse, 3, 1.0);
+    t.mask = channelMax(mask, 0, 1.0);
+    t.lengthMap = channelMax(lengthMap, 0, 1.0);
+    t.hasLengthMap = !lengthMap.empty();
+    return t;
+}
+
+ContentMaxima contentMaxima(const Preset& preset, const TextureMaxima& textures, bool meshHasLengthFactors,
+                            double meshMaxLengthFactor)
+{
+    ContentMaxima m;
+    m.diffuseAlpha = textures.diffuseAlpha;
+    m.mask = textures.mask;
+    if (preset.length.source == LengthSource::Vertex && meshHasLengthFactors)
+        m.length = meshMaxLengthFactor;
+    else if (preset.length.source == LengthSource::Texture && textures.hasLengthMap)
+        m.length = textures.lengthMap;
+    return m;
+}
+
+Bounds furBounds(const Preset& preset, const Bounds& meshBounds, double maxLengthFactor)
+{
+    return meshBounds.grown(maxFurReach(preset) * preset.length.scale * std::max(maxLengthFactor, 0.0));
+}
+
+namespace {
+
+std::array<glm::dvec3, 8> corners(const Bounds& b)
+{
+    std::array<glm::dvec3, 8> c;
+    for (int i = 0; i < 8; ++i)
+        c[std::size_t(i)] = b.corner(i);
+    return c;
+}
+
+} // namespace
+
+bool outsideFrustum(const Bounds& worldBounds, const glm::dmat4& viewProjection)
+{
+    if (worldBounds.empty())
+        return true;
+    std::array<glm::dvec4, 8> clip;
+    const auto c = corners(worldBounds);
+    for (std::size_t i = 0; i < 8; ++i)
+        clip[i] = viewProjection * glm::dvec4(c[i], 1.0);
+    // The six planes w ± x >= 0, w ± y >= 0, w ± z >= 0 hold for anything
+    // inside; homogeneous, so corners behind the eye (w < 0) need no care.
+    for (int axis = 0; axis < 3; ++axis) {
+        for (double sign : {1.0, -1.0}) {
+            bool allOutside = true;
+            for (const glm::dvec4& p : clip)
+                allOutside = allOutside && p.w + sign * p[axis] < 0.0;
+            if (allOutside)
+                return true;
+        }
+    }
+    return false;
+}
+
+double projectedFurDepthPixels(const Camera& camera, const Bounds& worldBounds, double furLength,
+                               int viewportHeight)
+{
+    if (worldBounds.empty() || viewportHeight <= 0)
+        return 0.0;
+    // The nearest view depth of the bounds (what perspective divides by),
+    // never nearer than the near plane: inside the bounds, no reduction.
+    const glm::dmat4 view = camera.view();
+    double depth = std::numeric_limits<double>::infinity();
+    for (const glm::dvec3& c : corners(worldBounds))
+        depth = std::min(depth, -(view * glm::dvec4(c, 1.0)).z);
+    const glm::dvec3 nearest = glm::clamp(camera.eye, worldBounds.min, worldBounds.max);
+    if (nearest == camera.eye)
+        depth = camera.nearPlane;
+    depth = std::max(depth, camera.nearPlane);
+    const double viewHeight = 2.0 * depth * std::tan(glm::radians(camera.fovYDegrees) * 0.5);
+    return furLength * viewportHeight / viewHeight;
+}
+
+int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixels, bool grouped)
+{
+    const int lowest = std::clamp(lod.minShells, 1, authored);
+    if (!std::isfinite(furDepthPixels))
+        return authored;
+    const double wanted = std::ceil(std::max(furDepthPixels, 0.0) * lod.shellsPerPixel);
+    const int drawn = int(std::clamp(wanted, double(lowest), double(authored)));
+    // A grouped shell still reads the textures once per authored shell: in
+    // fur bench the gain of more than N / 2 grouped shells over the authored
+    // N was within the timing noise or below it (docs/benchmarks.md), so
+    // there the authored count is drawn. Plain (uncorrected) shells save
+    // their whole cost and are not capped.
+    return grouped && 2 * drawn > authored ? authored : drawn;
+}
+
+int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxima)
+{
+    // Zero-length fur is not invisible: on an open mesh seen from behind
+    // there is no base face to hide the collapsed shells.
+    if (!(maxima.diffuseAlpha > 0.0) || !(maxima.mask > 0.0))
+        return 0; // no shell can have alpha
+    // A grouped shell shows what any shell of its group would (shell_groups.hpp).
+    const ShellFrame frame = shellFrame(preset, 0.0, drawn);
+    int last = -1;
+    for (int i = 0; i < drawn; ++i) {
+        if (!frame.grouped) {
+            if (preset.ramp.sample(double(i) / drawn).a > 0.0)
+                last = i;
+            continue;
+        }
+        const int end = shellGroupBegin(i + 1, frame.authored, drawn);
+        for (int j = shellGroupBegin(i, frame.authored, drawn); j < end; ++j)
+            if (preset.ramp.sample(double(j) / frame.authored).a > 0.0)
+                last = i;
+    }
+    return last + 1;
+}
+
+ShellPlan planShells(const Preset& preset, const FrameParams& params, const Bounds& meshBounds,
+                     const ContentMaxima& maxima, int viewportWidth, int viewportHeight)
+{
+    ShellPlan plan;
+    const int authored = std::clamp(preset.shells.layers, limits::kMinLayers, limits::kMaxLayers);
+    const Bounds world = furBounds(preset, meshBounds, maxima.length).transformed(params.model);
+    const double aspect = viewportHeight > 0 ? double(viewportWidth) / viewportHeight : 1.0;
+    plan.culled = outsideFrustum(world, params.camera.projection(aspect) * params.camera.view());
+    // Fur length in world units: the model matrix may scale.
+    const glm::dmat3 linear(params.model);
+    const double scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
+    const double furLength = preset.shells.thickness * authored * preset.length.scale * maxima.length * scale;
+    plan.furDepthPixels = projectedFurDepthPixels(params.camera, world, furLength, viewportHeight);
+    if (params.shellCount > 0) {
+        plan.drawn = std::clamp(params.shellCount, 1, limits::kMaxLayers);
+    } else if (preset.lod.enabled) {
+        plan.drawn =
+            adaptiveShellCount(preset.lod, authored, plan.furDepthPixels, preset.shells.opacityCorrection);
+        plan.adaptive = true;
+    } else {
+        plan.drawn = authored;
+    }
+    plan.instances = plan.culled ? 0 : visibleShellCount(preset, plan.drawn, maxima);
+    return plan;
+}
+
+} // namespace fur

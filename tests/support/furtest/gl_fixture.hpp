@@ -1,0 +1,60 @@
+#pragma once
+// The one fixture every GL test derives from: a surfaceless EGL context made
+// once per test program, and a renderer set up with a preset and a mesh.
+
+#include <fur/image/image.hpp>
+#include <fur/mesh/shapes.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/render/offscreen.hpp>
+#include <fur/render/renderer.hpp>
+#include <fur/texture/material_textures.hpp>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+namespace furtest {
+
+class GlTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite();
+    static void TearDownTestSuite();
+    void SetUp() override;
+
+    // Sets preset, textures and mesh on the renderer.
+    void load(const fur::Preset& preset, const fur::Mesh& mesh = fur::makeRoundedBox());
+    // Renders one frame into a fresh w x h framebuffer and reads it back.
+    fur::Image render(const fur::FrameParams& params, int width = 320, int height = 180,
+                      fur::FrameStats* stats = nullptr, fur::ColourFormat format = fur::ColourFormat::Rgba8);
+
+    // Saves the image to the test output folder for a person to look at
+    // when a comparison fails; returns the path.
+    static std::string save(const fur::Image& image, const std::string& name);
+
+    static std::unique_ptr<fur::OffscreenContext> s_context;
+    std::unique_ptr<fur::Renderer> m_renderer;
+};
+
+// Every built-in preset id, for parameterised tests.
+inline const auto kBuiltinPresetIds = ::testing::Values("leopard", "cow", "chick", "timber-wolf", "moss");
+// A preset id as a test-name part ("timber-wolf" -> "timber_wolf").
+std::string testNamePart(std::string id);
+// Names a test by its preset id parameter.
+struct PresetIdName {
+    std::string operator()(const ::testing::TestParamInfo<std::string>& info) const
+    {
+        return testNamePart(info.param);
+    }
+};
+
+// Image measures used by the GL tests.
+double maxAbsDifference(const fur::Image& a, const fur::Image& b);
+double meanChannel(const fur::Image& image, int channel);
+// Per-pixel opacity from two renders over black and white backgrounds:
+// 1 - (onWhite - onBlack), averaged over RGB.
+fur::Image opacityFrom(const fur::Image& onBlack, const fur::Image& onWhite);
+double mean(const fur::Image& single);
+double fractionInside(const fur::Image& single, double lo, double hi);
+
+} // namespace furtest

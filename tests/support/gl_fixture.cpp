@@ -1,0 +1,104 @@
+#include <furtest/gl_fixture.hpp>
+
+#include <fur/image/image_io.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace furtest {
+
+std::unique_ptr<fur::OffscreenContext> GlTest::s_context;
+
+void GlTest::SetUpTestSuite()
+{
+    if (!s_context)
+        s_context = std::make_unique<fur::OffscreenContext>();
+}
+
+void GlTest::TearDownTestSuite() {}
+
+void GlTest::SetUp()
+{
+    s_context->makeCurrent();
+    m_renderer = std::make_unique<fur::Renderer>();
+}
+
+void GlTest::load(const fur::Preset& preset, const fur::Mesh& mesh)
+{
+    m_renderer->setPreset(preset);
+    m_renderer->setMesh(mesh);
+    m_renderer->setTextures(fur::loadMaterialTextures(preset.textures, ""));
+}
+
+fur::Image GlTest::render(const fur::FrameParams& params, int width, int height, fur::FrameStats* stats,
+                          fur::ColourFormat format)
+{
+    fur::OffscreenFramebuffer fb(width, height, 0, format);
+    const fur::FrameStats s = m_renderer->render(params, {fb.framebuffer(), 0, 0, width, height});
+    if (stats)
+        *stats = s;
+    return fb.read();
+}
+
+std::string GlTest::save(const fur::Image& image, const std::string& name)
+{
+    const auto dir = std::filesystem::temp_directory_path() / "fur-gl-test-output";
+    std::filesystem::create_directories(dir);
+    const std::string path = (dir / (name + ".png")).string();
+    fur::writePng(image, path);
+    return path;
+}
+
+std::string testNamePart(std::string id)
+{
+    std::replace(id.begin(), id.end(), '-', '_');
+    return id;
+}
+
+double maxAbsDifference(const fur::Image& a, const fur::Image& b)
+{
+    if (a.width != b.width || a.height != b.height || a.channels != b.channels)
+        return 1e9;
+    double m = 0.0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+        m = std::max(m, double(std::abs(a.pixels[i] - b.pixels[i])));
+    return m;
+}
+
+double meanChannel(const fur::Image& image, int channel)
+{
+    double s = 0.0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            s += image.at(x, y, channel);
+    return s / (double(image.width) * image.height);
+}
+
+fur::Image opacityFrom(const fur::Image& onBlack, const fur::Image& onWhite)
+{
+    fur::Image out(onBlack.width, onBlack.height, 1);
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) {
+            double d = 0.0;
+            for (int c = 0; c < 3; ++c)
+                d += onWhite.at(x, y, c) - onBlack.at(x, y, c);
+            out.at(x, y) = float(std::clamp(1.0 - d / 3.0, 0.0, 1.0));
+        }
+    return out;
+}
+
+double mean(const fur::Image& single)
+{
+    return meanChannel(single, 0);
+}
+
+double fractionInside(const fur::Image& single, double lo, double hi)
+{
+    std::size_t n = 0;
+    for (float v : single.pixels)
+        n += v >= lo && v <= hi;
+    return double(n) / double(single.pixels.size());
+}
+
+} // namespace furtest
