@@ -162,6 +162,16 @@ TEST(Cli, ValidateReportsEachProblemOnItsOwnLine)
     EXPECT_THAT(r.output, HasSubstr("cow.json: valid"));
 }
 
+TEST(Cli, ValidateRefusesDeepNestingWithoutCrashing)
+{
+    // 100,000 nested arrays (200 KB) once made `fur validate` exit 139.
+    furtest::TempDir dir;
+    furtest::writeFile(dir.file("deep.json"), std::string(100000, '[') + std::string(100000, ']'));
+    const CliRun r = runFur("validate deep.json", dir.path());
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("deep.json: line 1, column 129: JSON nested deeper than 128 levels"));
+}
+
 TEST(Cli, ValidateLoadsTheTextureFilesAPresetNames)
 {
     furtest::TempDir dir;

@@ -539,7 +539,7 @@ TEST_F(ImageIoTest, AHeaderClaimingMoreThanTheFileHoldsCostsNoMemory)
     // a band of rows on the way, where before it filled a 4 GiB float image. The peak is the process's, so it
     // can only rise; ctest runs each test in its own process. Measured: 67 MiB, and 568 MiB under
     // AddressSanitizer, whose shadow of the 4 GiB reserved for the full-size load is an eighth of it; the old
-    // loader grew by 1984 MiB.
+    // loader grew by 1984 MiB. One limit for both (1024) let a normal build grow 15x unnoticed.
     std::string bmp("BM\x36\0\0\0\0\0\0\0\x36\0\0\0\x28\0\0\0", 18);
     bmp += std::string("\0\x40\0\0\0\x40\0\0\x01\0\x20\0", 12);
     bmp += std::string(24, '\0');
@@ -561,7 +561,13 @@ TEST_F(ImageIoTest, AHeaderClaimingMoreThanTheFileHoldsCostsNoMemory)
         }
     }
     const long grownMiB = (peakResidentKiB() - before) / 1024;
-    EXPECT_LT(grownMiB, 1024) << "peak resident memory grew by " << grownMiB << " MiB";
+    // About 4x what each build measured, so a 15x regression fails both.
+#if defined(__SANITIZE_ADDRESS__)
+    constexpr long kLimitMiB = 1024 + 512; // ASan's shadow of the reserve
+#else
+    constexpr long kLimitMiB = 256;
+#endif
+    EXPECT_LT(grownMiB, kLimitMiB) << "peak resident memory grew by " << grownMiB << " MiB";
 }
 
 TEST_F(ImageIoTest, RejectsAnInvalidMaximumSize)

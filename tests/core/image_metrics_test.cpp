@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -234,3 +235,31 @@ TEST(ImageMetrics, DifferenceOfMaskIsGrey)
 }
 
 } // namespace
+
+TEST(ImageMetrics, SsimOfFlatImagesIsItsClosedForm)
+{
+    // No variance and no covariance: SSIM = (2 mx my + C1) / (mx^2 + my^2 + C1)
+    // = (2 0.2 0.6 + 1e-4) / (0.04 + 0.36 + 1e-4) = 0.60009997500625.
+    fur::Image a(9, 7, 1), b(9, 7, 1);
+    std::fill(a.pixels.begin(), a.pixels.end(), 0.2f);
+    std::fill(b.pixels.begin(), b.pixels.end(), 0.6f);
+    // The floats 0.2f and 0.6f are not 0.2 and 0.6: 1e-8 covers them.
+    EXPECT_NEAR(fur::compareImages(a, b, 1).ssim, 0.60009997500625, 1e-7);
+}
+
+TEST(ImageMetrics, SsimOfAToneCurvedPatternMatchesAnIndependentComputation)
+{
+    // a = ((3x + 5y) mod 7) / 6 on 12x10, b = 0.25 + 0.5 a^2. Expected value
+    // from a separate script that sums the 11x11 Gaussian window (sigma 1.5,
+    // edges clamped) directly in 2D instead of in two 1D passes, in double:
+    // 0.7804478758891157. The pattern's values k/6 are not floats exactly.
+    fur::Image a(12, 10, 1), b(12, 10, 1);
+    for (int y = 0; y < 10; ++y) {
+        for (int x = 0; x < 12; ++x) {
+            const double v = ((3 * x + 5 * y) % 7) / 6.0;
+            a.at(x, y) = float(v);
+            b.at(x, y) = float(0.25 + 0.5 * v * v);
+        }
+    }
+    EXPECT_NEAR(fur::compareImages(a, b, 1).ssim, 0.7804478758891157, 1e-6);
+}

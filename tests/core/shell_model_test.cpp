@@ -82,6 +82,17 @@ TEST(ShellGroups, AuthoredColoursAreTheRampAtEachAuthoredHeight)
             EXPECT_FLOAT_EQ(rgba[std::size_t(j * 4 + c)], float(ramp.sample(j / 8.0)[c]));
 }
 
+TEST(ShellModel, DemoWindAtAGivenTimePinned)
+{
+    // Worked by hand from the original demo's formulas (DESIGN.md §3) for
+    // t = 0.4 s: phase = 2 pi 0.4 / 1.5, gust = 0.4 + 0.6 (sin(2 pi 0.4 / 8.31) / 2 + 0.5).
+    const fur::ShellFrame f = fur::shellFrame(*fur::findBuiltinPreset("leopard"), 0.4, 0);
+    EXPECT_NEAR(f.phase, 1.67551608191456, 1e-12);
+    EXPECT_NEAR(f.waveScaleNow, 0.5 * 0.78935502522767, 1e-12);
+    EXPECT_DOUBLE_EQ(f.spacing, 0.15);
+    EXPECT_DOUBLE_EQ(f.layerDivisor, 20.0);
+}
+
 TEST(ShellModel, GustRunsBetweenTheDemosLimits)
 {
     const fur::WindSettings w;

@@ -146,6 +146,18 @@ private slots:
         QVERIFY2(f.prompter().errors.back().contains("/shells/layers"),
                  qPrintable(f.prompter().errors.back()));
         QVERIFY(f.document().preset() == before);
+
+        // Nested 100,000 deep: once a crash, now one error naming the depth.
+        QFile deep(f.path("deep.json"));
+        QVERIFY(deep.open(QIODevice::WriteOnly));
+        deep.write(QByteArray(100000, '[') + QByteArray(100000, ']'));
+        deep.close();
+        QVERIFY(!f.window().openPreset(f.path("deep.json")));
+        QVERIFY2(f.prompter().errors.back().contains("deep.json") &&
+                     f.prompter().errors.back().contains("deeper than 128 levels"),
+                 qPrintable(f.prompter().errors.back()));
+        QVERIFY(f.document().preset() == before);
+        QCOMPARE(f.frame(), image);
     }
 
     void unsavedChangesAskFirst()

@@ -87,6 +87,29 @@ INSTANTIATE_TEST_SUITE_P(AllBuiltins, ReferenceMatch,
                                     std::get<1>(paramInfo.param);
                          });
 
+TEST_F(GlTest, StrongWindSwaysAsTheReferenceSways)
+{
+    // At the demo's amplitude a sway constant off by 3 % (0.3626 for 0.3726)
+    // still gave 43.5 dB: the sway moves the tips by half a unit at most.
+    // Ten times the amplitude, and every shell swaying fully (stiffness 0),
+    // makes the wind's constants, phase and gust decide most of the image.
+    fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    preset.wind.waveScale = 5.0;
+    preset.wind.stiffness = 0.0;
+    const fur::Mesh mesh = fur::makeRoundedBox();
+    load(preset, mesh);
+    const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+    for (const double t : {0.4, 3.3}) {
+        fur::FrameParams f = viewFrame(kViews[1]);
+        f.timeSeconds = t;
+        const fur::Image gpu = render(f, 256, 256);
+        const fur::ImageDifference d =
+            fur::compareImages(gpu, fur::renderReference(preset, mesh, textures, f, 256, 256));
+        std::cout << "[ psnr     ] strong wind at " << t << " s: " << d.psnr << " dB\n";
+        EXPECT_GE(d.psnr, kMinPsnrDb) << t;
+    }
+}
+
 class Convergence : public GlTest, public ::testing::WithParamInterface<std::string> {};
 
 TEST_P(Convergence, CorrectedErrorFallsAsTheShellCountGrows)

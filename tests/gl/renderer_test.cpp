@@ -1,6 +1,8 @@
 #include <furtest/gl_fixture.hpp>
 
 #include <fur/base/error.hpp>
+#include <fur/image/image_metrics.hpp>
+#include <fur/reference/reference_renderer.hpp>
 #include <fur/render/shell_model.hpp>
 
 #include <epoxy/gl.h>
@@ -358,9 +360,11 @@ TEST_F(GlTest, SingleLayerAndStiffnessZeroAreFinite)
     p.wind.stiffness = 0.0; // pow(0, 0)
     p.ramp.stops[0].rgba.a = 1.0;
     load(p);
-    const fur::Image im = render(demoFrame(0.2));
+    // A half-float target: an 8-bit one could hold neither NaN nor values
+    // outside [0, 1], whatever the shader wrote.
+    const fur::Image im = render(demoFrame(0.2), 320, 180, nullptr, fur::ColourFormat::Rgba16F);
     for (float v : im.pixels)
-        ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
+        ASSERT_TRUE(v >= 0.0f && v <= 1.0f) << v; // false for NaN too
 }
 
 TEST_F(GlTest, MirroredModelStillShowsTheOutside)
@@ -370,10 +374,14 @@ TEST_F(GlTest, MirroredModelStillShowsTheOutside)
     fur::FrameParams f = demoFrame(0.0, 0.0);
     f.model = glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, -1.0, 1.0)); // the box is symmetric
     const fur::Image mirrored = render(f);
-    // Back-face culling with the winding flipped: the front faces remain, so
-    // the cube is as opaque as before.
-    const double a = furtest::meanChannel(normal, 3), b = furtest::meanChannel(mirrored, 3);
-    EXPECT_NEAR(a, b, 1e-6);
+    // Back-face culling with the winding flipped: the front faces remain. Had
+    // the front faces been culled, the base would show the far faces'
+    // texture through the fur, which the reference (its own culling) does not.
+    const fur::Preset preset = fur::defaultPreset();
+    const fur::Image reference = fur::renderReference(
+        preset, fur::makeRoundedBox(), fur::loadMaterialTextures(preset.textures, ""), f, 320, 180);
+    EXPECT_GE(fur::compareImages(mirrored, reference).psnr, 42.0);
+    EXPECT_LT(fur::compareImages(normal, mirrored).psnr, 30.0) << "the mirror is seen: the test can tell";
     EXPECT_GT(
         furtest::fractionInside(
             furtest::opacityFrom(render(onBackground(f, 0.0)), render(onBackground(f, 1.0))), 0.98, 1.0),

@@ -55,7 +55,9 @@ TEST_F(FarAndScaled, TinyAndHugeMeshesFramedAutomaticallyLookTheSame)
     const auto renderScaled = [&](double s) {
         auto [preset, mesh] = scaled(s);
         load(preset, mesh);
-        return render(furtest::framedView(m_renderer->furBounds(), 16.0 / 9.0, 0.8), 320, 180);
+        // Half float, so that a NaN or infinity could show at all.
+        return render(furtest::framedView(m_renderer->furBounds(), 16.0 / 9.0, 0.8), 320, 180, nullptr,
+                      fur::ColourFormat::Rgba16F);
     };
     const fur::Image unit = renderScaled(1.0);
     for (double s : {1e-3, 1e4}) {

@@ -1,14 +1,16 @@
-// The CPU reference renderer. It follows the GPU renderer step by step
+// The CPU reference renderer. It draws what the GPU renderer draws
 // (renderer.cpp, shaders/fur.vert, shaders/fur.frag, gl/gpu_mesh.cpp): the
-// same shell frame, vertex maths, fragment maths, blending, depth test and
-// culling, in double precision.
+// same vertex maths, fragment maths, blending, depth test and face culling,
+// in double precision. Which shells exist, where they lie and how their
+// alpha is corrected it derives by its own code (reference_shells.hpp); it
+// draws every shell, so the GPU renderer's trimming and frustum culling are
+// checked by comparing the two rather than shared.
 
 #include "reference/reference_raster.hpp"
 #include "reference/reference_sampling.hpp"
+#include "reference/reference_shells.hpp"
 
 #include <fur/reference/reference_renderer.hpp>
-#include <fur/render/shell_groups.hpp>
-#include <fur/render/shell_model.hpp>
 #include <fur/render/shell_plan.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -18,6 +20,7 @@
 #include <cmath>
 #include <cstddef>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 namespace fur {
@@ -110,55 +113,36 @@ VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const glm::
     return in;
 }
 
-// pow(h, s) with pow(0, 0) = 1, as the shader's heightWeight().
-double heightWeight(double h, double stiffness)
+// fur.vert's shell branch: drawn shell `shell` of the set, vertex i.
+ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const reference::ShellSet& shells,
+                       const reference::WindState& wind, const Preset& preset, const glm::dvec4& colour,
+                       const glm::dmat4& mvp)
 {
-    return stiffness > 0.0 ? std::pow(h, stiffness) : 1.0;
-}
-
-// fur.vert's shellPosition(): vertex i moved f along its normal, swayed and
-// bent for the height coefficient.
-glm::dvec3 shellPosition(const VertexInputs& in, std::size_t i, double f, double layerCoeff,
-                         const ShellFrame& frame, double stiffness)
-{
-    const glm::dvec3& p = in.positions[i];
-    const double hairLength = in.hairLength[i];
-    glm::dvec3 vertex = p + in.normals[i] * f;
-    if (frame.wind) {
-        const double weight = heightWeight(layerCoeff, stiffness) * hairLength;
-        const double waveFinal = frame.waveScaleNow * weight;
-        vertex.x += std::sin(frame.phase + (p.x + p.y + p.z) * 0.1376) * waveFinal;
-        vertex.y += std::cos(frame.phase + (p.x - p.y + p.z) * 0.3726) * waveFinal;
-        vertex.z += std::sin(frame.phase + (p.x + p.y - p.z) * 0.2546) * waveFinal;
-        vertex += frame.bend * weight;
-    }
-    return vertex;
-}
-
-// fur.vert's shell branch for shell `shell` of frame.drawn, vertex i.
-ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const ShellFrame& frame,
-                       double stiffness, const glm::dvec4& colour, const glm::dmat4& mvp)
-{
-    const double f = (shell + 1.0) * frame.spacing * in.hairLength[i];
-    const glm::dvec3 vertex = shellPosition(in, i, f, shell / frame.layerDivisor, frame, stiffness);
-    return {mvp * glm::dvec4(vertex, 1.0), in.uvs[i], colour};
+    const double length = in.hairLength[i];
+    const glm::dvec3 v = reference::shellPoint(in.positions[i], in.normals[i], length,
+                                               shells.offset(shell, preset.shells.thickness) * length,
+                                               shells.layerCoefficient(shell), wind, preset.wind.stiffness);
+    return {mvp * glm::dvec4(v, 1.0), in.uvs[i], colour};
 }
 
 // fur.vert's FUR_SHELL_GROUPS branch: drawn shell `shell` where the
-// outermost shell of its group lies, with the window-space span to the
-// innermost one.
-ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell, const ShellFrame& frame,
+// outermost authored shell of its group lies, with the window-space span to
+// the innermost one. Authored shell j lies at (j + 1) x thickness with the
+// coefficient j / N, as in the demo.
+ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell,
+                              const reference::ShellSet& shells, const reference::WindState& wind,
                               const Preset& preset, const glm::dmat4& mvp, const glm::dvec2& viewportHalf)
 {
-    const int begin = shellGroupBegin(shell, frame.authored, frame.drawn);
-    const int end = shellGroupBegin(shell + 1, frame.authored, frame.drawn);
-    const double spacing = preset.shells.thickness * in.hairLength[i];
-    const double n = frame.authored;
-    const glm::dvec3 outer = shellPosition(in, i, end * spacing, (end - 1) / n, frame, preset.wind.stiffness);
-    const glm::dvec3 inner =
-        shellPosition(in, i, (begin + 1) * spacing, begin / n, frame, preset.wind.stiffness);
-    ClipVertex v{mvp * glm::dvec4(outer, 1.0), in.uvs[i], glm::dvec4(1.0)};
-    const glm::dvec4 innerClip = mvp * glm::dvec4(inner, 1.0);
+    const auto [first, last] = shells.groups[std::size_t(shell)];
+    const double length = in.hairLength[i];
+    const double n = shells.authored;
+    const auto authoredPoint = [&](int j) {
+        return reference::shellPoint(in.positions[i], in.normals[i], length,
+                                     (j + 1) * preset.shells.thickness * length, j / n, wind,
+                                     preset.wind.stiffness);
+    };
+    ClipVertex v{mvp * glm::dvec4(authoredPoint(last), 1.0), in.uvs[i], glm::dvec4(1.0)};
+    const glm::dvec4 innerClip = mvp * glm::dvec4(authoredPoint(first), 1.0);
     if (v.position.w > 0.0 && innerClip.w > 0.0)
         v.span = (glm::dvec2(innerClip) / innerClip.w - glm::dvec2(v.position) / v.position.w) * viewportHalf;
     return v;
@@ -172,11 +156,11 @@ struct PassState {
     bool shell = false;             // mask, opacity correction, blending
     bool opacityCorrected = false;
     double opacityExponent = 1.0;
-    // Fewer shells than authored: the authored shells' colours and the
-    // drawn shell's group of them (fur/shell_groups.hpp).
+    // Fewer shells than authored: the ramp at each authored shell's height
+    // j / N and the drawn shell's group of them, [groupFirst, groupLast].
     const std::vector<glm::dvec4>* authoredColours = nullptr;
-    int groupBegin = 0;
-    int groupEnd = 0;
+    int groupFirst = 0;
+    int groupLast = 0;
     bool quantize = true;
 };
 
@@ -184,13 +168,15 @@ struct PassState {
 // read where the view ray meets it, as straight colour and alpha.
 glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
 {
+    // The span runs from the outermost shell (this fragment) to the
+    // innermost one; shell j is (last - j) steps of it inward.
     glm::dvec2 step(0.0);
-    if (pass.groupEnd - pass.groupBegin > 1)
-        step = (f.uvDx * f.span.x + f.uvDy * f.span.y) / double(pass.groupEnd - 1 - pass.groupBegin);
+    if (pass.groupLast > pass.groupFirst)
+        step = (f.uvDx * f.span.x + f.uvDy * f.span.y) / double(pass.groupLast - pass.groupFirst);
     glm::dvec3 premultiplied(0.0);
     double alpha = 0.0;
-    for (int j = pass.groupBegin; j < pass.groupEnd; ++j) {
-        const glm::dvec2 uv = f.uv - step * double(pass.groupEnd - 1 - j);
+    for (int j = pass.groupFirst; j <= pass.groupLast; ++j) {
+        const glm::dvec2 uv = f.uv - step * double(pass.groupLast - j);
         const glm::dvec4 c = pass.diffuse->sample(uv) * (*pass.authoredColours)[std::size_t(j)];
         const double a = std::clamp(c.a * pass.alpha->sample(uv).r, 0.0, 1.0);
         premultiplied = glm::clamp(glm::dvec3(c), 0.0, 1.0) * a + premultiplied * (1.0 - a);
@@ -293,18 +279,23 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     const Texture alpha(textures.alpha);
     const Texture lengthMap(textures.length);
     const Bounds meshBounds = mesh.bounds();
-    const double meshMaxLength = mesh.hasLengthFactors()
-                                     ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end())
-                                     : 1.0;
-    // The same decisions as the GPU renderer: shell count, trimming, culling.
-    const ShellPlan plan =
-        planShells(preset, params, meshBounds,
-                   contentMaxima(preset, textureMaxima(textures.diffuse, textures.alpha, textures.length),
-                                 mesh.hasLengthFactors(), meshMaxLength),
-                   width, height);
-    if (plan.culled)
-        return toImage(fb);
-    const ShellFrame frame = shellFrame(preset, params.timeSeconds, plan.drawn);
+    // The shell count: an override, the authored count, or the LOD rule's
+    // (a sampling policy the renderer and the reference share; its rule is
+    // tested against hand-worked counts in shell_plan_test.cpp).
+    int drawn = params.shellCount > 0 ? params.shellCount : preset.shells.layers;
+    if (params.shellCount <= 0 && preset.lod.enabled) {
+        const double meshMaxLength =
+            mesh.hasLengthFactors() ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end())
+                                    : 1.0;
+        drawn =
+            planShells(preset, params, meshBounds,
+                       contentMaxima(preset, textureMaxima(textures.diffuse, textures.alpha, textures.length),
+                                     mesh.hasLengthFactors(), meshMaxLength),
+                       width, height)
+                .drawn;
+    }
+    const reference::ShellSet shells = reference::shellSet(preset, drawn);
+    const reference::WindState wind = reference::windAt(preset.wind, params.timeSeconds);
     const bool lengthFromVertex = preset.length.source == LengthSource::Vertex && mesh.hasLengthFactors();
     const bool lengthFromTexture = preset.length.source == LengthSource::Texture && !textures.length.empty();
 
@@ -332,25 +323,24 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     // Shells, innermost first, each one a complete draw before the next as
     // instances are in GL: no culling, blended, depth LESS with writes on.
     pass.shell = true;
-    pass.opacityCorrected = frame.powerCorrected();
-    pass.opacityExponent = frame.opacityExponent;
+    pass.opacityCorrected = shells.alpha == reference::ShellAlpha::Power;
+    pass.opacityExponent = shells.exponent;
     std::vector<glm::dvec4> authoredColours;
-    if (frame.grouped) {
-        const std::vector<float> rgba = authoredShellColours(preset.ramp, frame.authored);
-        for (std::size_t j = 0; j + 3 < rgba.size(); j += 4)
-            authoredColours.emplace_back(rgba[j], rgba[j + 1], rgba[j + 2], rgba[j + 3]);
+    const bool grouped = shells.alpha == reference::ShellAlpha::Groups;
+    if (grouped) {
+        for (int j = 0; j < shells.authored; ++j)
+            authoredColours.push_back(preset.ramp.sample(double(j) / shells.authored));
         pass.authoredColours = &authoredColours;
     }
     const glm::dvec2 viewportHalf(width * 0.5, height * 0.5);
-    for (int shell = 0; shell < plan.instances; ++shell) {
-        const glm::dvec4 colour = preset.ramp.sample(shell / frame.layerDivisor);
-        pass.groupBegin = shellGroupBegin(shell, frame.authored, frame.drawn);
-        pass.groupEnd = shellGroupBegin(shell + 1, frame.authored, frame.drawn);
+    for (int shell = 0; shell < shells.drawn; ++shell) {
+        const glm::dvec4 colour = preset.ramp.sample(shells.layerCoefficient(shell));
+        if (grouped)
+            std::tie(pass.groupFirst, pass.groupLast) = shells.groups[std::size_t(shell)];
         parallelSlices(vertexCount, threads, [&](int, std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i)
-                clip[i] = frame.grouped
-                              ? groupedShellVertex(in, i, shell, frame, preset, mvp, viewportHalf)
-                              : shellVertex(in, i, shell, frame, preset.wind.stiffness, colour, mvp);
+                clip[i] = grouped ? groupedShellVertex(in, i, shell, shells, wind, preset, mvp, viewportHalf)
+                                  : shellVertex(in, i, shell, shells, wind, preset, colour, mvp);
         });
         drawTriangles(clip, mesh.indices, FaceCulling{false, mirrored}, pass, fb, threads);
     }
