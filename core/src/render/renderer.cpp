@@ -1,3 +1,4 @@
+#include "render/float_blend_target.hpp"
 #include "render/gl/driver_pin.hpp"
 #include "render/gl/gpu_mesh.hpp"
 #include "render/gl/gpu_texture.hpp"
@@ -55,6 +56,7 @@ struct Renderer::Impl {
     // uploaded again only when the ramp or the authored count change.
     std::optional<std::pair<ColourRamp, int>> shellColoursKey;
     gl::Buffer shellColours;
+    FloatBlendTarget floatTarget; // BlendPrecision::Float frames blend here
 
     static_assert(limits::kMaxLayers == 256, "fur.frag's ShellColours block holds vec4 uShellColour[256]");
 
@@ -261,6 +263,18 @@ bool Renderer::frameWouldChange(const FrameParams& params, const RenderTarget& t
 
 FrameStats Renderer::render(const FrameParams& params, const RenderTarget& target)
 {
+    const gl::StateGuard guard;
+    if (params.precision == BlendPrecision::Target || target.width <= 0 || target.height <= 0)
+        return renderInto(params, target, target);
+    const RenderTarget blend = m_impl->floatTarget.begin(target, !params.clear);
+    const FrameStats stats = renderInto(params, blend, target);
+    m_impl->floatTarget.resolveInto(target);
+    return stats;
+}
+
+FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& target,
+                                const RenderTarget& callerTarget)
+{
     Impl& d = *m_impl;
     // Remember the frame only once it was drawn: after a throw (a shader
     // variant that fails to compile) the next frame must be tried again.
@@ -274,9 +288,8 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
             if (std::uncaught_exceptions() == exceptions)
                 d.lastFrame = Impl::LastFrame{d.revision, params, target};
         }
-    } record{d, params, target};
+    } record{d, params, callerTarget};
     FrameStats stats;
-    const gl::StateGuard guard;
 
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
     glViewport(target.x, target.y, target.width, target.height);

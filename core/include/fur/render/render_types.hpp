@@ -23,6 +23,13 @@ struct RenderTarget {
     bool operator==(const RenderTarget&) const = default;
 };
 
+// Where the shells blend. Target: in the caller's framebuffer, as the
+// original demo (an 8-bit target rounds each blend to 1/255, so the error
+// against the converged fur rises again above 16-64 shells). Float: in a
+// half-float target of the renderer's own, resolved into the caller's with
+// ordered dithering: the error falls with every shell added.
+enum class BlendPrecision { Target, Float };
+
 struct FrameParams {
     Camera camera = demoCamera();
     glm::dmat4 model{1.0};    // e.g. turntable(yaw); may mirror
@@ -30,6 +37,7 @@ struct FrameParams {
     int shellCount = 0;       // 0: the authored count, or the LOD rule's when the preset enables it; else M
     glm::dvec4 background{0.3, 0.3, 0.3, 1.0};
     bool clear = true; // clear colour and depth first
+    BlendPrecision precision = BlendPrecision::Target;
 
     bool operator==(const FrameParams&) const = default;
 };

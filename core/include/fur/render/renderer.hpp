@@ -82,6 +82,11 @@ public:
     UploadCounts uploadCounts() const;
 
 private:
+    // Draws the frame into `target` (the caller's, or the float blend
+    // target); `callerTarget` is what the frame is remembered by.
+    FrameStats renderInto(const FrameParams& params, const RenderTarget& target,
+                          const RenderTarget& callerTarget);
+
     struct Impl;
     std::unique_ptr<Impl> m_impl;
 };
