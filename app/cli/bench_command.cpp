@@ -20,32 +20,9 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <sstream>
+#include <memory>
 
 namespace furcli {
-
-const char* const kBenchHelp =
-    R"(usage: fur bench --out DIR [--quick] [--size WxH] [--frames N] [--presets a,b,...]
-
-For each built-in preset on the rounded box, at three camera distances (fur depth
-on screen large, medium, small), renders with fixed shell counts 2..128 (opacity
-corrected; fewer than authored are grouped), half the authored count and the
-authored count, times each (median of N frames after a warm-up, each finished
-with glFinish) and measures its error against a 256-shell render of the same
-view blended in half float (RMSE, PSNR, SSIM); the preset's adaptive shell
-count (its LOD rule) against the authored one; the authored count against the
-CPU reference renderer; and the view's floor (the frame without shells and
-with one uncorrected shell: the most any shell count can gain). Also: one
-instanced draw against one draw per shell (the images must be identical) and
-the shell pass's time per fragment against a plain blended textured fill (the
-fill-rate ceiling).
-
-Writes DIR/results.csv, DIR/floors.csv, DIR/results.md and DIR/time-vs-error.png.
-  --quick          Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames
-  --size WxH       default 1280x720
-  --frames N       timed frames per row (default 9)
-  --presets LIST   built-in ids, comma-separated (default all five)
-)";
 
 namespace {
 
@@ -58,17 +35,6 @@ double median(std::vector<double> v)
 {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
-}
-
-std::vector<std::string> splitList(const std::string& text)
-{
-    std::vector<std::string> out;
-    std::stringstream s(text);
-    std::string item;
-    while (std::getline(s, item, ','))
-        if (!item.empty())
-            out.push_back(item);
-    return out;
 }
 
 class Bench {
@@ -99,6 +65,7 @@ public:
         row.maxMs = *std::max_element(ms.begin(), ms.end());
         return m_fb.read();
     }
+    fur::Image read() const { return m_fb.read(); }
 
     fur::FrameStats render(const fur::FrameParams& params)
     {
@@ -152,22 +119,23 @@ FrameFloor frameFloor(Bench& bench, const fur::Preset& preset, const std::string
     return floor;
 }
 
-} // namespace
+struct BenchOptions {
+    std::string out;
+    bool quick = false;
+    std::string size; // default by --quick
+    int frames = 0;   // default by --quick
+    std::vector<std::string> presets;
+};
 
-int benchCommand(Arguments& args)
+int bench(const BenchOptions& o)
 {
-    const auto out = args.option("--out");
-    const bool quick = args.flag("--quick");
-    const auto [width, height] =
-        parseSize(args.option("--size").value_or(quick ? "640x360" : "1280x720"), "--size");
-    const int frames = parseInteger(args.option("--frames").value_or(quick ? "3" : "9"), "--frames");
-    std::vector<std::string> presets = splitList(args.option("--presets").value_or(""));
-    if (!args.positionals().empty())
-        throw UsageError("unexpected argument " + args.positionals().front());
-    if (!out)
-        throw UsageError("--out DIR is required");
-    if (frames < 1 || frames > 1000)
-        throw UsageError("--frames must be 1..1000");
+    const bool quick = o.quick;
+    const auto [width, height] = parseSize(!o.size.empty() ? o.size
+                                           : quick         ? "640x360"
+                                                           : "1280x720",
+                                           "--size");
+    const int frames = o.frames > 0 ? o.frames : quick ? 3 : 9;
+    std::vector<std::string> presets = o.presets;
     if (presets.empty()) {
         if (quick)
             presets = {"leopard", "moss"};
@@ -241,6 +209,12 @@ int benchCommand(Arguments& args)
                 row.rmse = diff.rmse;
                 row.psnr = diff.psnr;
                 row.ssim = diff.ssim;
+                {
+                    fur::FrameParams floatFrame = frame;
+                    floatFrame.precision = fur::BlendPrecision::Float;
+                    bench.render(floatFrame);
+                    row.psnrFloat = fur::compareImages(bench.read(), reference).psnr;
+                }
                 if (row.authored) {
                     const fur::Image cpu =
                         fur::renderReference(*preset, mesh, textures, frame, width, height);
@@ -311,10 +285,39 @@ int benchCommand(Arguments& args)
         draws.frameNsPerFragment = instanced.medianMs * 1e6 / double(std::max(1LL, fragments));
         report.draws.push_back(draws);
     }
-    const std::vector<std::string> written = writeBenchReport(report, *out);
+    const std::vector<std::string> written = writeBenchReport(report, o.out);
     for (const std::string& f : written)
         std::cout << "wrote " << f << "\n";
     return 0;
+}
+
+} // namespace
+
+Command addBenchCommand(CLI::App& fur)
+{
+    auto o = std::make_shared<BenchOptions>();
+    CLI::App* app = fur.add_subcommand("bench", "run time against error for the built-in presets");
+    app->footer(R"(For each built-in preset on the rounded box, at three camera distances (fur depth on
+screen large, medium, small), renders with fixed shell counts 2..128 (opacity corrected;
+fewer than authored are grouped), half the authored count and the authored count, times
+each (median of N frames after a warm-up, each finished with glFinish) and measures its
+error against a 256-shell render of the same view blended in half float (RMSE, PSNR,
+SSIM), both as the 8-bit target blends and with float blending (--precision float); the
+preset's adaptive shell count (its LOD rule) against the authored one; the authored count
+against the CPU reference renderer; and the view's floor (the frame without shells and
+with one uncorrected shell: the most any shell count can gain). Also: one instanced draw
+against one draw per shell (the images must be identical) and the shell pass's time per
+fragment against a plain blended textured fill (the fill-rate ceiling).
+
+Writes DIR/results.csv, DIR/floors.csv, DIR/results.md and DIR/time-vs-error.png.)");
+    app->add_option("--out", o->out, "results folder")->required()->type_name("DIR");
+    app->add_flag("--quick", o->quick, "Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames");
+    app->add_option("--size", o->size, "image size (default 1280x720)")->check(sizeCheck())->type_name("WxH");
+    app->add_option("--frames", o->frames, "timed frames per row (default 9)")->check(CLI::Range(1, 1000));
+    app->add_option("--presets", o->presets, "built-in ids (default all five)")
+        ->delimiter(',')
+        ->type_name("LIST");
+    return {app, [o] { return bench(*o); }};
 }
 
 } // namespace furcli

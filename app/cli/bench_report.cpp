@@ -31,14 +31,14 @@ std::string csv(const BenchReport& r)
 {
     std::ostringstream s;
     s << "preset,distance,fur_depth_px,shells,authored,adaptive,median_ms,min_ms,max_ms,rmse,psnr_db,ssim,"
-         "psnr_cpu_"
-         "db\n";
+         "psnr_cpu_db,psnr_float_db\n";
     for (const BenchRow& row : r.rows)
         s << row.preset << "," << row.distance << "," << number(row.furDepthPixels, 2) << "," << row.shells
           << "," << (row.authored ? 1 : 0) << "," << (row.adaptive ? 1 : 0) << "," << number(row.medianMs, 3)
           << "," << number(row.minMs, 3) << "," << number(row.maxMs, 3) << "," << number(row.rmse, 6) << ","
           << number(row.psnr, 2) << "," << number(row.ssim, 5) << ","
-          << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << "\n";
+          << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << ","
+          << (row.adaptive ? "" : number(row.psnrFloat, 2)) << "\n";
     return s.str();
 }
 
@@ -50,10 +50,12 @@ std::string markdown(const BenchReport& r)
       << " frames after a warm-up, each finished with glFinish. Frames render into RGBA8; error is against "
       << "a 256-shell render of the same view (opacity corrected) blended in half float, the limit the "
          "shells "
-      << "converge to; `cpu` is the authored count against the CPU reference (both RGBA8).\n\n"
-      << "| preset | distance | fur depth (px) | shells | median ms (min-max) | RMSE | PSNR dB | SSIM | cpu "
-         "PSNR dB |\n"
-      << "|---|---|---|---|---|---|---|---|---|\n";
+      << "converge to; `float` is the same frame blended in half float and resolved with dithering "
+         "(`--precision float`); `cpu` is the authored count against the CPU reference (both RGBA8).\n\n"
+      << "| preset | distance | fur depth (px) | shells | median ms (min-max) | RMSE | PSNR dB | SSIM | "
+         "float "
+         "PSNR dB | cpu PSNR dB |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRow& row : r.rows)
         s << "| " << row.preset << " | " << row.distance << " | " << number(row.furDepthPixels, 1) << " | "
           << row.shells
@@ -62,7 +64,8 @@ std::string markdown(const BenchReport& r)
                              : "")
           << " | " << number(row.medianMs, 2) << " (" << number(row.minMs, 2) << "-" << number(row.maxMs, 2)
           << ") | " << number(row.rmse, 5) << " | " << number(row.psnr, 2) << " | " << number(row.ssim, 4)
-          << " | " << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << " |\n";
+          << " | " << (row.adaptive ? "" : number(row.psnrFloat, 2)) << " | "
+          << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << " |\n";
     s << "\n## The adaptive shell count against the authored count\n\n"
       << "| preset | distance | fur depth (px) | auto shells | speed-up | PSNR cost dB "
          "|\n|---|---|---|---|---|---|\n";

@@ -16,6 +16,8 @@ struct BenchRow {
     double medianMs = 0.0, minMs = 0.0, maxMs = 0.0;
     double rmse = 0.0, psnr = 0.0, ssim = 0.0; // against the 256-shell render of the same view
     double psnrCpu = -1.0;                     // against the CPU reference; authored rows only, else < 0
+    double psnrFloat =
+        0.0; // the same frame blended in half float (BlendPrecision::Float), against the 256 shells
 };
 
 struct DrawComparison {

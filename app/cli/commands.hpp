@@ -1,25 +1,19 @@
 #pragma once
-// One function per `fur` subcommand; each returns the process exit code and
-// throws UsageError or fur::Error for main() to report.
+// One function per `fur` subcommand: each adds its CLI11 definition to `fur`
+// and returns what runs it. A run returns the exit code and throws
+// UsageError or fur::Error for main() to report.
 
-#include "arguments.hpp"
+#include "cli_options.hpp"
 
 namespace furcli {
 
-int renderCommand(Arguments& args);
-int validateCommand(Arguments& args);
-int exportCommand(Arguments& args);
-int infoCommand(Arguments& args);
-int textureCommand(Arguments& args);
-int diffCommand(Arguments& args);
-int benchCommand(Arguments& args);
-
-extern const char* const kRenderHelp;
-extern const char* const kValidateHelp;
-extern const char* const kExportHelp;
-extern const char* const kInfoHelp;
-extern const char* const kTextureHelp;
-extern const char* const kDiffHelp;
-extern const char* const kBenchHelp;
+Command addRenderCommand(CLI::App& fur);
+Command addCheckCommand(CLI::App& fur);
+Command addValidateCommand(CLI::App& fur);
+Command addExportCommand(CLI::App& fur);
+Command addInfoCommand(CLI::App& fur);
+Command addTextureCommand(CLI::App& fur);
+Command addDiffCommand(CLI::App& fur);
+Command addBenchCommand(CLI::App& fur);
 
 } // namespace furcli

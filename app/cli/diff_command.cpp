@@ -9,26 +9,13 @@
 
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace furcli {
-
-const char* const kDiffHelp = R"(usage: fur diff A.png B.png [--out DIFF.png] [--scale S] [--alpha]
-
-Compares two images of the same size and prints, one per line:
-  rmse:  root mean square error (values in [0,1] units)
-  psnr:  peak signal-to-noise ratio in dB, "inf" when the images are identical
-  ssim:  mean structural similarity of the luminance (1 = identical)
-  max:   largest absolute channel difference
-  mean:  mean absolute channel difference
-Only RGB is compared unless --alpha is given. Grey and RGB files count as
-opaque RGBA. --out writes |A - B| * S per channel (S defaults to 1) as a PNG.
-Exit code 0 when the images were compared, whether or not they differ; 1 when
-a file cannot be read or the sizes differ.
-)";
 
 namespace {
 
@@ -49,24 +36,17 @@ std::string fixed(double value, int decimals)
     return s.str();
 }
 
-} // namespace
-
-int diffCommand(Arguments& args)
-{
-    const auto out = args.option("--out");
-    const auto scaleText = args.option("--scale");
-    const bool alpha = args.flag("--alpha");
-    const std::vector<std::string> files = args.positionals();
-    if (files.size() != 2)
-        throw UsageError("expected two images");
+struct DiffOptions {
+    std::vector<std::string> files;
+    std::string out;
     double scale = 1.0;
-    if (scaleText) {
-        if (!out)
-            throw UsageError("--scale applies to the --out image; give --out DIFF.png too");
-        scale = parseNumber(*scaleText, "--scale");
-        if (!(scale > 0.0) || !std::isfinite(scale))
-            throw UsageError("--scale: must be a positive number, got '" + *scaleText + "'");
-    }
+    bool alpha = false;
+};
+
+int diff(const DiffOptions& o)
+{
+    const std::vector<std::string>& files = o.files;
+    const bool alpha = o.alpha;
 
     const fur::Image a = loadForDiff(files[0]);
     const fur::Image b = loadForDiff(files[1]);
@@ -82,11 +62,37 @@ int diffCommand(Arguments& args)
               << "ssim: " << fixed(d.ssim, 6) << "\n"
               << "max: " << fixed(d.maxAbs, 6) << "\n"
               << "mean: " << fixed(d.meanAbs, 6) << "\n";
-    if (out) {
-        fur::writePng(fur::differenceImage(a, b, scale), *out);
-        std::cout << "wrote " << *out << "\n";
+    if (!o.out.empty()) {
+        fur::writePng(fur::differenceImage(a, b, o.scale), o.out);
+        std::cout << "wrote " << o.out << "\n";
     }
     return 0;
+}
+
+} // namespace
+
+Command addDiffCommand(CLI::App& fur)
+{
+    auto o = std::make_shared<DiffOptions>();
+    CLI::App* app = fur.add_subcommand("diff", "compare two images (RMSE, PSNR, SSIM)");
+    app->footer(R"(Compares two images of the same size and prints, one per line:
+  rmse:  root mean square error (values in [0,1] units)
+  psnr:  peak signal-to-noise ratio in dB, "inf" when the images are identical
+  ssim:  mean structural similarity of the luminance (1 = identical)
+  max:   largest absolute channel difference
+  mean:  mean absolute channel difference
+Only RGB is compared unless --alpha is given. Grey and RGB files count as opaque RGBA.
+Exit code 0 when the images were compared, whether or not they differ; 1 when a file
+cannot be read or the sizes differ.)");
+    app->add_option("images", o->files, "the two images")->required()->expected(2)->type_name("A.png B.png");
+    CLI::Option* out =
+        app->add_option("--out", o->out, "write |A - B| x SCALE per channel as a PNG")->type_name("DIFF.png");
+    app->add_option("--scale", o->scale, "how much --out amplifies the difference")
+        ->check(CLI::PositiveNumber & finiteCheck())
+        ->needs(out)
+        ->capture_default_str();
+    app->add_flag("--alpha", o->alpha, "compare alpha too");
+    return {app, [o] { return diff(*o); }};
 }
 
 } // namespace furcli

@@ -10,44 +10,17 @@
 #include <fur/preset/sources.hpp>
 #include <fur/texture/texture_generator.hpp>
 
+#include <cmath>
+#include <cstdint>
 #include <iostream>
+#include <memory>
 
 namespace furcli {
 
-const char* const kValidateHelp = R"(usage: fur validate FILE...
+namespace {
 
-Checks each preset file: JSON syntax, format and version, every value's type
-and range, generator names and parameters, and that texture files it names
-exist and load. Prints one line per problem; exit code 0 only if all are valid.
-)";
-
-const char* const kExportHelp = R"(usage: fur export PRESET --out DIR
-
-Writes the preset (a file or a built-in name) as a portable bundle in DIR: the
-preset JSON with every value resolved, generated textures baked to PNG and
-texture files copied beside it.
-)";
-
-const char* const kInfoHelp = R"(usage: fur info MESH
-
-Prints vertex and triangle counts, bounds, attributes and warnings of a glTF
-2.0 file (.gltf or .glb) or a built-in shape (box, sphere, torus, plane).
-Exits non-zero with the reason when the file cannot be read.
-)";
-
-const char* const kTextureHelp =
-    R"(usage: fur texture GENERATOR [--seed N] [--size S] [--param NAME=VALUE]... --out FILE.png
-       fur texture --list
-
-Writes a procedural texture. Colour parameters take R,G,B. --list shows every
-generator with its parameters, defaults and ranges.
-)";
-
-int validateCommand(Arguments& args)
+int validate(const std::vector<std::string>& files)
 {
-    const std::vector<std::string> files = args.positionals();
-    if (files.empty())
-        throw UsageError("no preset file given");
     int invalid = 0;
     for (const std::string& file : files) {
         try {
@@ -73,29 +46,20 @@ int validateCommand(Arguments& args)
     return invalid == 0 ? 0 : 1;
 }
 
-int exportCommand(Arguments& args)
+int exportBundle(const std::string& preset, const std::string& out)
 {
-    const auto out = args.option("--out");
-    const std::vector<std::string> rest = args.positionals();
-    if (rest.size() != 1)
-        throw UsageError("expected one preset");
-    if (!out)
-        throw UsageError("--out DIR is required");
-    const fur::PresetSource source = fur::loadPresetByNameOrFile(rest[0]);
-    const fur::ExportResult result = fur::exportPresetBundle(source.preset, source.path, *out);
+    const fur::PresetSource source = fur::loadPresetByNameOrFile(preset);
+    const fur::ExportResult result = fur::exportPresetBundle(source.preset, source.path, out);
     for (const std::string& f : result.files)
         std::cout << "wrote " << f << "\n";
     return 0;
 }
 
-int infoCommand(Arguments& args)
+int info(const std::string& mesh)
 {
-    const std::vector<std::string> rest = args.positionals();
-    if (rest.size() != 1)
-        throw UsageError("expected one mesh");
-    const fur::ImportedMesh m = fur::loadMeshByNameOrFile(rest[0]);
+    const fur::ImportedMesh m = fur::loadMeshByNameOrFile(mesh);
     const fur::Bounds b = m.mesh.bounds();
-    std::cout << rest[0] << "\n"
+    std::cout << mesh << "\n"
               << "  vertices:   " << m.mesh.vertexCount() << "\n"
               << "  triangles:  " << m.mesh.triangleCount() << "\n"
               << "  primitives: " << m.primitiveCount << "\n"
@@ -110,8 +74,6 @@ int infoCommand(Arguments& args)
         std::cout << "  warning: " << w << "\n";
     return 0;
 }
-
-namespace {
 
 void listGenerators()
 {
@@ -129,32 +91,33 @@ void listGenerators()
     }
 }
 
-} // namespace
+struct TextureOptions {
+    std::string generator;
+    std::uint64_t seed = 1;
+    int size = 256;
+    std::vector<std::string> params;
+    std::string out;
+    bool list = false;
+};
 
-int textureCommand(Arguments& args)
+int texture(const TextureOptions& o)
 {
-    if (args.flag("--list")) {
+    if (o.list) {
         listGenerators();
         return 0;
     }
-    fur::GeneratorSpec spec;
-    const std::string seed = args.option("--seed").value_or("1");
-    if (seed.empty() || seed.find_first_not_of("0123456789") != std::string::npos || seed.size() > 19)
-        throw UsageError("--seed: '" + seed + "' is not a non-negative integer");
-    spec.seed = std::stoull(seed);
-    spec.size = parseInteger(args.option("--size").value_or("256"), "--size");
-    const std::vector<std::string> params = args.options("--param");
-    const auto out = args.option("--out");
-    const std::vector<std::string> rest = args.positionals();
-    if (rest.size() != 1)
+    if (o.generator.empty())
         throw UsageError("expected one generator name (fur texture --list shows them)");
-    if (!out)
+    if (o.out.empty())
         throw UsageError("--out FILE.png is required");
-    spec.name = rest[0];
+    fur::GeneratorSpec spec;
+    spec.seed = o.seed;
+    spec.size = o.size;
+    spec.name = o.generator;
     const fur::GeneratorInfo* info = fur::findGenerator(spec.name);
     if (!info)
         throw UsageError("unknown generator '" + spec.name + "' (fur texture --list shows them)");
-    for (const std::string& p : params) {
+    for (const std::string& p : o.params) {
         const auto eq = p.find('=');
         if (eq == std::string::npos)
             throw UsageError("--param expects NAME=VALUE, got '" + p + "'");
@@ -164,18 +127,78 @@ int textureCommand(Arguments& args)
             if (gp.name == name)
                 param = &gp;
         if (param && param->kind == fur::GeneratorParam::Kind::Colour) {
-            const auto c = parseList(value, 3, "--param " + name);
+            std::vector<double> c;
+            if (!CLI::detail::lexical_conversion<std::vector<double>, std::vector<double>>(
+                    CLI::detail::split(value, ','), c) ||
+                c.size() != 3)
+                throw UsageError("--param " + name + ": expected R,G,B, got '" + value + "'");
             spec.colours[name] = {c[0], c[1], c[2]};
         } else {
-            spec.numbers[name] =
-                parseNumber(value, "--param " + name); // unknown names: validate reports them
+            double v = 0.0; // unknown names: validateGeneratorSpec reports them
+            if (!CLI::detail::lexical_cast(value, v) || !std::isfinite(v))
+                throw UsageError("--param " + name + ": '" + value + "' is not a number");
+            spec.numbers[name] = v;
         }
     }
     fur::validateGeneratorSpec(spec);
-    fur::writePng(fur::generateTexture(spec), *out);
-    std::cout << "wrote " << *out << " (" << spec.name << ", seed " << spec.seed << ", " << spec.size << "x"
+    fur::writePng(fur::generateTexture(spec), o.out);
+    std::cout << "wrote " << o.out << " (" << spec.name << ", seed " << spec.seed << ", " << spec.size << "x"
               << spec.size << ")\n";
     return 0;
+}
+
+} // namespace
+
+Command addValidateCommand(CLI::App& fur)
+{
+    auto files = std::make_shared<std::vector<std::string>>();
+    CLI::App* app = fur.add_subcommand("validate", "check preset files");
+    app->footer("Checks each preset file: JSON syntax, format and version, every value's type and range, "
+                "generator names and parameters, and that texture files it names exist and load. Prints "
+                "one line per problem; exit code 0 only if all are valid.");
+    app->add_option("files", *files, "preset files")->required()->type_name("FILE");
+    return {app, [files] { return validate(*files); }};
+}
+
+Command addExportCommand(CLI::App& fur)
+{
+    auto preset = std::make_shared<std::string>();
+    auto out = std::make_shared<std::string>();
+    CLI::App* app = fur.add_subcommand("export", "write a preset as a portable bundle (JSON + textures)");
+    app->footer("Writes the preset (a file or a built-in name) as a portable bundle in DIR: the preset "
+                "JSON with every value resolved, generated textures baked to PNG and texture files "
+                "copied beside it.");
+    app->add_option("preset", *preset, "preset file or built-in name")->required()->type_name("PRESET");
+    app->add_option("--out", *out, "bundle folder")->required()->type_name("DIR");
+    return {app, [preset, out] { return exportBundle(*preset, *out); }};
+}
+
+Command addInfoCommand(CLI::App& fur)
+{
+    auto mesh = std::make_shared<std::string>();
+    CLI::App* app = fur.add_subcommand("info", "describe a mesh (glTF or built-in shape)");
+    app->footer("Prints vertex and triangle counts, bounds, attributes and warnings of a glTF 2.0 file "
+                "(.gltf or .glb) or a built-in shape (box, sphere, torus, plane). Exits non-zero with "
+                "the reason when the file cannot be read.");
+    app->add_option("mesh", *mesh, "glTF file or built-in shape")->required()->type_name("MESH");
+    return {app, [mesh] { return info(*mesh); }};
+}
+
+Command addTextureCommand(CLI::App& fur)
+{
+    auto o = std::make_shared<TextureOptions>();
+    CLI::App* app = fur.add_subcommand("texture", "write a procedural texture");
+    app->footer("Writes a procedural texture. Colour parameters take R,G,B. --list shows every generator "
+                "with its parameters, defaults and ranges.");
+    app->add_option("generator", o->generator, "generator name (see --list)")->type_name("GENERATOR");
+    app->add_option("--seed", o->seed, "random seed")->capture_default_str();
+    app->add_option("--size", o->size, "width and height in pixels")->capture_default_str();
+    app->add_option("--param", o->params, "a generator parameter; repeatable")
+        ->type_name("NAME=VALUE")
+        ->allow_extra_args(false);
+    app->add_option("--out", o->out, "output PNG")->type_name("FILE.png");
+    app->add_flag("--list", o->list, "list the generators and their parameters");
+    return {app, [o] { return texture(*o); }};
 }
 
 } // namespace furcli

@@ -1,167 +1,275 @@
+// render: one frame of a preset on a mesh to a PNG, on the GPU (headless
+// EGL) or with the CPU reference renderer.
+
 #include "commands.hpp"
 
 #include <fur/base/error.hpp>
 #include <fur/image/image_io.hpp>
-#include <fur/preset/builtin_presets.hpp>
 #include <fur/preset/sources.hpp>
+#include <fur/reference/reference_renderer.hpp>
 #include <fur/render/offscreen.hpp>
 #include <fur/render/renderer.hpp>
+#include <fur/render/shell_plan.hpp>
 #include <fur/texture/material_textures.hpp>
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 namespace furcli {
 
-const char* const kRenderHelp = R"(usage: fur render [OPTIONS]
+namespace {
 
-Renders a preset on a mesh into a PNG, headless (EGL, no display needed).
+struct RenderOptions {
+    std::string preset = "leopard";
+    std::string mesh = "box";
+    std::string size = "1280x720";
+    double time = 0.0;
+    double yaw = 0.0;
+    std::string camera; // empty: demo for the box, orbit otherwise
+    std::vector<double> eye, target;
+    double fov = 0.0;
+    double orbitYaw = 0.6, orbitPitch = 0.5;
+    std::string shells;
+    std::string diffuse, alpha;
+    std::vector<double> background{0.3, 0.3, 0.3};
+    int samples = 0;
+    std::string precision = "8bit";
+    bool reference = false;
+    bool stats = false;
+    std::string out = "fur.png";
+    CLI::Option* fovOption = nullptr;
+};
 
-  --preset FILE|NAME     preset file or built-in (leopard, cow, chick, timber-wolf, moss);
-                         default leopard
-  --mesh FILE|SHAPE      .gltf/.glb file or box, sphere, torus, plane; default box
-  --size WxH             image size; default 1280x720
-  --time SECONDS         animation time for the wind (default 0)
-  --yaw RADIANS          the model's turn about +Z (default 0)
-  --camera demo|orbit    demo: the original demo's fixed camera (default for the box);
-                         orbit: frames the mesh automatically (default for other meshes)
-  --eye X,Y,Z --target X,Y,Z --fov DEG
-                         a camera of your own (near/far fitted to the mesh)
-  --orbit-yaw RAD --orbit-pitch RAD
-                         direction of the orbit camera (default 0.6, 0.5)
-  --shells N|auto        draw N shells instead of the authored count; auto: as many as the
-                         fur's depth on screen needs (the preset's LOD settings)
-  --diffuse IMAGE        use this file for the diffuse slot
-  --alpha IMAGE          use this file for the alpha (strand mask) slot
-  --background R,G,B     clear colour (default 0.3,0.3,0.3)
-  --samples N            multisampling (default 0: none, as the original demo's parity)
-  --stats                print frame statistics
-  --out FILE.png         output (default fur.png)
-)";
-
-int renderCommand(Arguments& args)
+// What the renderer's furBounds() gives, from the same public pieces, so
+// that --reference frames the mesh without a GL context.
+fur::Bounds furBoundsOf(const fur::Preset& preset, const fur::Mesh& mesh, const fur::MaterialTextures& t)
 {
-    const std::string presetArg = args.option("--preset").value_or("leopard");
-    const std::string meshArg = args.option("--mesh").value_or("box");
-    const auto [width, height] = parseSize(args.option("--size").value_or("1280x720"), "--size");
-    const double time = parseNumber(args.option("--time").value_or("0"), "--time");
-    const double yaw = parseNumber(args.option("--yaw").value_or("0"), "--yaw");
-    const auto cameraKind = args.option("--camera");
-    const auto eye = args.option("--eye");
-    const auto target = args.option("--target");
-    const auto fov = args.option("--fov");
-    const double orbitYaw = parseNumber(args.option("--orbit-yaw").value_or("0.6"), "--orbit-yaw");
-    const double orbitPitch = parseNumber(args.option("--orbit-pitch").value_or("0.5"), "--orbit-pitch");
-    const auto shells = args.option("--shells");
-    const auto diffuse = args.option("--diffuse");
-    const auto alpha = args.option("--alpha");
-    const auto background = parseList(args.option("--background").value_or("0.3,0.3,0.3"), 3, "--background");
-    const int samples = parseInteger(args.option("--samples").value_or("0"), "--samples");
-    const bool printStats = args.flag("--stats");
-    const std::string out = args.option("--out").value_or("fur.png");
-    if (!args.positionals().empty())
-        throw UsageError("unexpected argument " + args.positionals().front());
-    if (cameraKind && *cameraKind != "demo" && *cameraKind != "orbit")
-        throw UsageError("--camera must be demo or orbit, got '" + *cameraKind + "'");
-    if (eye.has_value() != target.has_value())
-        throw UsageError("--eye and --target go together");
+    const double maxFactor = mesh.hasLengthFactors()
+                                 ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end())
+                                 : 1.0;
+    const fur::ContentMaxima maxima = fur::contentMaxima(
+        preset, fur::textureMaxima(t.diffuse, t.alpha, t.length), mesh.hasLengthFactors(), maxFactor);
+    return fur::furBounds(preset, mesh.bounds(), maxima.length);
+}
 
-    fur::PresetSource source = fur::loadPresetByNameOrFile(presetArg);
-    if (diffuse)
-        source.preset.textures.diffuse =
-            fur::TextureSlot::fromFile(std::filesystem::absolute(*diffuse).string());
-    if (alpha)
-        source.preset.textures.alpha = fur::TextureSlot::fromFile(std::filesystem::absolute(*alpha).string());
-    const fur::ImportedMesh mesh = fur::loadMeshByNameOrFile(meshArg);
-    for (const std::string& w : mesh.warnings)
-        std::cerr << "warning: " << meshArg << ": " << w << "\n";
-
-    fur::OffscreenContext context;
-    fur::Renderer renderer;
-    fur::MaterialTextures textures =
-        fur::loadMaterialTextures(source.preset.textures, source.path, fur::Renderer::maxTextureSize());
-    for (const std::string& w : textures.warnings)
-        std::cerr << "warning: " << w << "\n";
-    renderer.setPreset(source.preset);
-    renderer.setMesh(mesh.mesh);
-    renderer.setTextures(textures);
-    fur::OffscreenFramebuffer framebuffer(width, height, samples);
-
-    fur::FrameParams frame;
-    frame.model = fur::turntable(yaw);
-    frame.timeSeconds = time;
-    frame.background = {background[0], background[1], background[2], 1.0};
-    if (shells && *shells == "auto") {
-        // The preset's LOD rule, even when the preset itself keeps the authored count.
-        source.preset.lod.enabled = true;
-        renderer.setPreset(source.preset);
-    } else if (shells) {
-        frame.shellCount = parseInteger(*shells, "--shells");
-        if (frame.shellCount < 1 || frame.shellCount > fur::limits::kMaxLayers)
-            throw UsageError("--shells must be 1.." + std::to_string(fur::limits::kMaxLayers) + " or auto");
+fur::Camera cameraFor(const RenderOptions& o, const fur::Bounds& furBounds, double aspect)
+{
+    const bool fov = o.fovOption->count() > 0;
+    if (!o.eye.empty()) {
+        fur::Camera camera;
+        camera.eye = {o.eye[0], o.eye[1], o.eye[2]};
+        camera.target = {o.target[0], o.target[1], o.target[2]};
+        camera.up = {0.0, 0.0, 1.0};
+        if (std::abs(glm::dot(glm::normalize(camera.target - camera.eye), camera.up)) > 0.999)
+            camera.up = {0.0, 1.0, 0.0};
+        camera.fovYDegrees = fov ? o.fov : 30.0;
+        fur::fitClipPlanes(camera, furBounds);
+        return camera;
     }
-    // The fur's reach (sway included) must stay inside the clip planes.
-    const fur::Bounds furBounds = renderer.furBounds().transformed(frame.model);
-    const bool useDemoCamera = cameraKind ? *cameraKind == "demo" : meshArg == "box";
-    if (eye) {
-        const auto e = parseList(*eye, 3, "--eye");
-        const auto t = parseList(*target, 3, "--target");
-        frame.camera.eye = {e[0], e[1], e[2]};
-        frame.camera.target = {t[0], t[1], t[2]};
-        frame.camera.up = {0.0, 0.0, 1.0};
-        if (std::abs(glm::dot(glm::normalize(frame.camera.target - frame.camera.eye), frame.camera.up)) >
-            0.999)
-            frame.camera.up = {0.0, 1.0, 0.0};
-        frame.camera.fovYDegrees = fov ? parseNumber(*fov, "--fov") : 30.0;
-        fur::fitClipPlanes(frame.camera, furBounds);
-    } else if (useDemoCamera) {
-        frame.camera = fur::demoCamera();
+    if (o.camera.empty() ? o.mesh == "box" : o.camera == "demo") {
+        fur::Camera camera = fur::demoCamera();
         if (fov)
-            frame.camera.fovYDegrees = parseNumber(*fov, "--fov");
+            camera.fovYDegrees = o.fov;
         // The demo's near 20 / far 1000 suit its box; other meshes get planes
         // from their own bounds (DESIGN.md §8).
-        if (meshArg != "box")
-            fur::fitClipPlanes(frame.camera, furBounds);
-    } else {
-        fur::OrbitCamera orbit;
-        orbit.yaw = orbitYaw;
-        orbit.pitch = orbitPitch;
-        if (fov)
-            orbit.fovYDegrees = parseNumber(*fov, "--fov");
-        orbit.frame(furBounds, double(width) / height);
-        frame.camera = orbit.toCamera(furBounds);
+        if (o.mesh != "box")
+            fur::fitClipPlanes(camera, furBounds);
+        return camera;
     }
-    if (frame.camera.fovYDegrees <= 0.0 || frame.camera.fovYDegrees >= 180.0)
-        throw UsageError("--fov must be between 0 and 180 degrees");
+    fur::OrbitCamera orbit;
+    orbit.yaw = o.orbitYaw;
+    orbit.pitch = o.orbitPitch;
+    if (fov)
+        orbit.fovYDegrees = o.fov;
+    orbit.frame(furBounds, aspect);
+    return orbit.toCamera(furBounds);
+}
 
-    const auto start = std::chrono::steady_clock::now();
-    const fur::FrameStats stats =
-        renderer.render(frame, {framebuffer.framebuffer(), 0, 0, framebuffer.width(), framebuffer.height()});
-    const fur::Image image = framebuffer.read();
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    fur::writePng(image, out);
-    if (printStats) {
-        std::cout << "renderer:   " << fur::Renderer::contextDescription() << " (EGL " << context.platform()
-                  << ")\n"
-                  << "preset:     " << source.preset.name << "\n"
-                  << "mesh:       " << meshArg << " (" << mesh.mesh.vertexCount() << " vertices, "
-                  << mesh.mesh.triangleCount() << " triangles)\n"
-                  << "shells:     " << stats.shellsDrawn << " drawn / " << stats.shellsAuthored << " authored"
+void printStats(const fur::FrameStats& stats, const fur::Preset& preset, const RenderOptions& o,
+                const fur::Mesh& mesh, double ms, const std::string& renderer)
+{
+    std::cout << "renderer:   " << renderer << "\n"
+              << "preset:     " << preset.name << "\n"
+              << "mesh:       " << o.mesh << " (" << mesh.vertexCount() << " vertices, "
+              << mesh.triangleCount() << " triangles)\n";
+    if (!o.reference)
+        std::cout << "shells:     " << stats.shellsDrawn << " drawn / " << stats.shellsAuthored << " authored"
                   << " (sampled with " << stats.shellCount << (stats.adaptive ? ", adaptive" : "") << "; "
                   << stats.shellsTrimmed << " trimmed as invisible)\n"
                   << "fur depth:  " << stats.furDepthPixels << " px on screen\n"
                   << "culled:     " << (stats.culled ? "yes, the fur is outside the view" : "no") << "\n"
                   << "triangles:  " << stats.triangles << "\n"
                   << "draw calls: " << stats.drawCalls << " (" << stats.instancedDrawCalls << " instanced)\n"
-                  << "variant:    " << stats.variant << "\n"
-                  << "frame:      " << ms << " ms (first frame, includes read-back)\n";
+                  << "variant:    " << stats.variant << "\n";
+    std::cout << "frame:      " << ms << " ms (first frame, includes read-back)\n";
+}
+
+int run(RenderOptions& o)
+{
+    const auto [width, height] = parseSize(o.size, "--size");
+    const bool floatBlend = o.precision == "float";
+    if (o.reference && o.samples > 0)
+        throw UsageError("--reference draws without multisampling: leave --samples at 0");
+
+    fur::PresetSource source = fur::loadPresetByNameOrFile(o.preset);
+    if (!o.diffuse.empty())
+        source.preset.textures.diffuse =
+            fur::TextureSlot::fromFile(std::filesystem::absolute(o.diffuse).string());
+    if (!o.alpha.empty())
+        source.preset.textures.alpha =
+            fur::TextureSlot::fromFile(std::filesystem::absolute(o.alpha).string());
+    const fur::ImportedMesh mesh = fur::loadMeshByNameOrFile(o.mesh);
+    for (const std::string& w : mesh.warnings)
+        std::cerr << "warning: " << o.mesh << ": " << w << "\n";
+
+    fur::FrameParams frame;
+    frame.model = fur::turntable(o.yaw);
+    frame.timeSeconds = o.time;
+    frame.background = {o.background[0], o.background[1], o.background[2], 1.0};
+    frame.precision = floatBlend ? fur::BlendPrecision::Float : fur::BlendPrecision::Target;
+    if (o.shells == "auto")
+        source.preset.lod.enabled = true; // the preset's LOD rule, even where the preset keeps its count
+    else if (!o.shells.empty())
+        frame.shellCount = std::stoi(o.shells); // checked by the option
+
+    // The GL context first: its texture size limit decides how textures load.
+    std::unique_ptr<fur::OffscreenContext> context;
+    if (!o.reference)
+        context = std::make_unique<fur::OffscreenContext>();
+    const fur::MaterialTextures textures = fur::loadMaterialTextures(
+        source.preset.textures, source.path, o.reference ? 16384 : fur::Renderer::maxTextureSize());
+    for (const std::string& w : textures.warnings)
+        std::cerr << "warning: " << w << "\n";
+    // The fur's reach (sway included) must stay inside the clip planes.
+    const fur::Bounds furBounds = furBoundsOf(source.preset, mesh.mesh, textures).transformed(frame.model);
+    frame.camera = cameraFor(o, furBounds, double(width) / height);
+
+    const auto start = std::chrono::steady_clock::now();
+    fur::Image image;
+    fur::FrameStats stats;
+    std::string rendererName;
+    if (o.reference) {
+        std::cerr << "rendering with the CPU reference renderer (double precision, all cores; much slower "
+                     "than the GPU)\n";
+        fur::ReferenceOptions options;
+        options.quantizeFramebuffer = !floatBlend;
+        image = fur::renderReference(source.preset, mesh.mesh, textures, frame, width, height, options);
+        if (floatBlend)
+            fur::ditherTo8Bit(image); // as the GPU resolves its float target
+        rendererName = "CPU reference renderer";
+    } else {
+        fur::Renderer renderer;
+        renderer.setPreset(source.preset);
+        renderer.setMesh(mesh.mesh);
+        renderer.setTextures(textures);
+        fur::OffscreenFramebuffer framebuffer(width, height, o.samples);
+        stats = renderer.render(frame, {framebuffer.framebuffer(), 0, 0, width, height});
+        image = framebuffer.read();
+        rendererName = fur::Renderer::contextDescription() + " (EGL " + context->platform() + ")";
     }
-    std::cout << "wrote " << out << " (" << width << "x" << height << ")\n";
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    fur::writePng(image, o.out);
+    if (o.stats)
+        printStats(stats, source.preset, o, mesh.mesh, ms, rendererName);
+    std::cout << "wrote " << o.out << " (" << width << "x" << height << ")\n";
     return 0;
+}
+
+} // namespace
+
+Command addRenderCommand(CLI::App& fur)
+{
+    auto o = std::make_shared<RenderOptions>();
+    CLI::App* app = fur.add_subcommand("render", "render a preset on a mesh to a PNG (the default command)");
+    app->footer("Renders a preset on a mesh into a PNG, headless (EGL, no display needed).");
+    app->add_option("--preset", o->preset, "preset file or built-in (leopard, cow, chick, timber-wolf, moss)")
+        ->type_name("FILE|NAME")
+        ->capture_default_str();
+    app->add_option("--mesh", o->mesh, ".gltf/.glb file or box, sphere, torus, plane")
+        ->type_name("FILE|SHAPE")
+        ->capture_default_str();
+    app->add_option("--size", o->size, "image size")
+        ->check(sizeCheck())
+        ->type_name("WxH")
+        ->capture_default_str();
+    app->add_option("--time", o->time, "animation time for the wind, seconds")
+        ->check(finiteCheck())
+        ->type_name("SECONDS")
+        ->capture_default_str();
+    app->add_option("--yaw", o->yaw, "the model's turn about +Z, radians")
+        ->check(finiteCheck())
+        ->type_name("RADIANS")
+        ->capture_default_str();
+    app->add_option("--camera", o->camera,
+                    "demo: the original demo's fixed camera (default for the box); orbit: frames the mesh "
+                    "(default for other meshes)")
+        ->check(CLI::IsMember({"demo", "orbit"}));
+    CLI::Option* eye =
+        app->add_option("--eye", o->eye, "a camera of your own: eye position (near/far fitted)")
+            ->expected(3)
+            ->delimiter(',')
+            ->check(finiteCheck())
+            ->type_name("X,Y,Z");
+    CLI::Option* target = app->add_option("--target", o->target, "the point the --eye camera looks at")
+                              ->expected(3)
+                              ->delimiter(',')
+                              ->check(finiteCheck())
+                              ->type_name("X,Y,Z");
+    eye->needs(target);
+    target->needs(eye);
+    o->fovOption =
+        app->add_option("--fov", o->fov, "vertical field of view in degrees (default: the camera's)")
+            ->check(CLI::Range(0.01, 179.99))
+            ->type_name("DEG");
+    app->add_option("--orbit-yaw", o->orbitYaw, "direction of the orbit camera, radians")
+        ->check(finiteCheck())
+        ->type_name("RAD")
+        ->capture_default_str();
+    app->add_option("--orbit-pitch", o->orbitPitch, "elevation of the orbit camera, radians")
+        ->check(finiteCheck())
+        ->type_name("RAD")
+        ->capture_default_str();
+    app->add_option("--shells", o->shells,
+                    "draw N shells instead of the authored count (1..256); auto: as many as the fur's depth "
+                    "on screen needs (the preset's LOD settings)")
+        ->type_name("N|auto")
+        ->check(CLI::Validator(
+            [](std::string& s) -> std::string {
+                if (s == "auto")
+                    return {};
+                return CLI::Range(1, 256)(s).empty() ? std::string()
+                                                     : "must be 1..256 or auto, got '" + s + "'";
+            },
+            ""));
+    app->add_option("--diffuse", o->diffuse, "use this file for the diffuse slot")->type_name("IMAGE");
+    app->add_option("--alpha", o->alpha, "use this file for the alpha (strand mask) slot")
+        ->type_name("IMAGE");
+    app->add_option("--background", o->background, "clear colour")
+        ->expected(3)
+        ->delimiter(',')
+        ->check(finiteCheck())
+        ->type_name("R,G,B")
+        ->default_str("0.3,0.3,0.3");
+    app->add_option("--samples", o->samples, "multisampling (0: none, as the original demo's parity)")
+        ->check(CLI::Range(0, 64))
+        ->capture_default_str();
+    app->add_option("--precision", o->precision,
+                    "8bit: shells blend in the 8-bit target (the demo); float: in half float, resolved with "
+                    "ordered dithering (faint shells are not rounded away)")
+        ->check(CLI::IsMember({"8bit", "float"}))
+        ->capture_default_str();
+    app->add_flag("--reference", o->reference,
+                  "render with the CPU reference renderer (the tests' oracle) instead of the GPU; same "
+                  "options, no --samples, much slower");
+    app->add_flag("--stats", o->stats, "print frame statistics");
+    app->add_option("--out", o->out, "output PNG")->type_name("FILE.png")->capture_default_str();
+    return {app, [o] { return run(*o); }};
 }
 
 } // namespace furcli

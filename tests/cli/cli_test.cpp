@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 
 using testing::HasSubstr;
+using testing::Not;
 
 namespace {
 
@@ -133,6 +134,86 @@ TEST(Cli, RenderOptionsAreChecked)
     EXPECT_THAT(runFur("render --help", dir.path()).output, HasSubstr("--shells N"));
 }
 
+TEST(Cli, UnknownAndMalformedFlagsAreNamed)
+{
+    furtest::TempDir dir;
+    const CliRun unknown = runFur("render --bogus", dir.path());
+    EXPECT_EQ(unknown.exitCode, 2);
+    EXPECT_THAT(unknown.output, HasSubstr("--bogus"));
+    const CliRun size = runFur("render --size 12by9", dir.path());
+    EXPECT_EQ(size.exitCode, 2);
+    EXPECT_THAT(size.output, AllOf(HasSubstr("--size"), HasSubstr("12by9")));
+    const CliRun eye = runFur("render --eye 1,2 --target 0,0,0", dir.path());
+    EXPECT_EQ(eye.exitCode, 2);
+    EXPECT_THAT(eye.output, HasSubstr("--eye"));
+    const CliRun alone = runFur("render --eye 100,0,0", dir.path());
+    EXPECT_EQ(alone.exitCode, 2);
+    EXPECT_THAT(alone.output, HasSubstr("--target"));
+    const CliRun time = runFur("render --time nan", dir.path());
+    EXPECT_EQ(time.exitCode, 2);
+    EXPECT_THAT(time.output, AllOf(HasSubstr("--time"), HasSubstr("nan")));
+    const CliRun scale = runFur("diff a.png b.png --scale 2", dir.path());
+    EXPECT_EQ(scale.exitCode, 2);
+    EXPECT_THAT(scale.output, AllOf(HasSubstr("--scale"), HasSubstr("--out")));
+}
+
+TEST(Cli, HelpListsExactlyTheOptionsThatParse)
+{
+    // Help and parsing have one definition (CLI11): every option the help
+    // names is accepted, one it does not name is not.
+    furtest::TempDir dir;
+    const std::string help = runFur("render --help", dir.path()).output;
+    for (const char* option :
+         {"--preset",     "--mesh",    "--size",      "--time",        "--yaw",    "--camera",  "--eye",
+          "--target",     "--fov",     "--orbit-yaw", "--orbit-pitch", "--shells", "--diffuse", "--alpha",
+          "--background", "--samples", "--precision", "--reference",   "--stats",  "--out"})
+        EXPECT_THAT(help, HasSubstr(std::string(option) + " ")) << option;
+    EXPECT_EQ(runFur("render --size 32x18 --precision float --samples 2 --out p.png", dir.path()).exitCode,
+              0);
+    EXPECT_THAT(help, Not(HasSubstr("--quick")));
+    EXPECT_EQ(runFur("render --quick", dir.path()).exitCode, 2);
+}
+
+TEST(Cli, ReferenceRenderMatchesTheGpuRender)
+{
+    furtest::TempDir dir;
+    const CliRun gpu = runFur("render --preset cow --size 160x90 --time 0.4 --out gpu.png", dir.path());
+    ASSERT_EQ(gpu.exitCode, 0) << gpu.output;
+    const CliRun cpu =
+        runFur("render --preset cow --size 160x90 --time 0.4 --reference --stats --out cpu.png", dir.path());
+    ASSERT_EQ(cpu.exitCode, 0) << cpu.output;
+    EXPECT_THAT(cpu.output, AllOf(HasSubstr("CPU reference renderer"), HasSubstr("slower")));
+    const CliRun diff = runFur("diff gpu.png cpu.png", dir.path());
+    ASSERT_EQ(diff.exitCode, 0) << diff.output;
+    const auto at = diff.output.find("psnr: ");
+    ASSERT_NE(at, std::string::npos) << diff.output;
+    EXPECT_GE(std::stod(diff.output.substr(at + 6)), 42.0) << diff.output;
+    EXPECT_EQ(runFur("render --reference --samples 4", dir.path()).exitCode, 2);
+    // Float blending: the reference dithers its double-precision frame as the GPU resolves its half-float
+    // one.
+    ASSERT_EQ(runFur("render --preset cow --size 160x90 --precision float --out gf.png", dir.path()).exitCode,
+              0);
+    ASSERT_EQ(
+        runFur("render --preset cow --size 160x90 --precision float --reference --out cf.png", dir.path())
+            .exitCode,
+        0);
+    const CliRun floats = runFur("diff gf.png cf.png", dir.path());
+    EXPECT_GE(std::stod(floats.output.substr(floats.output.find("psnr: ") + 6)), 42.0) << floats.output;
+}
+
+TEST(Cli, CheckPassesOnThisMachineAndFailsAnImpossibleThreshold)
+{
+    furtest::TempDir dir;
+    const CliRun ok = runFur("check --size 96x96 --presets leopard,moss", dir.path());
+    EXPECT_EQ(ok.exitCode, 0) << ok.output;
+    EXPECT_THAT(ok.output,
+                AllOf(HasSubstr("Leopard"), HasSubstr("Moss"), HasSubstr("ok"), HasSubstr("42 dB")));
+    const CliRun strict = runFur("check --size 96x96 --presets moss --threshold 150", dir.path());
+    EXPECT_EQ(strict.exitCode, 1) << strict.output;
+    EXPECT_THAT(strict.output, HasSubstr("BELOW THE THRESHOLD"));
+    EXPECT_EQ(runFur("check --presets zebra", dir.path()).exitCode, 2);
+}
+
 TEST(Cli, ShellCountAndTextureOverrides)
 {
     furtest::TempDir dir;
@@ -246,16 +327,16 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     std::getline(lines, header);
     EXPECT_EQ(header,
               "preset,distance,fur_depth_px,shells,authored,adaptive,median_ms,min_ms,max_ms,rmse,psnr_db,"
-              "ssim,psnr_cpu_db");
-    int rows = 0, authored = 0, adaptive = 0;
+              "ssim,psnr_cpu_db,psnr_float_db");
+    int rows = 0, authored = 0, adaptive = 0, floatBetterAt64 = 0;
     for (std::string line; std::getline(lines, line); ++rows) {
         std::vector<std::string> cells;
         std::stringstream s(line);
         for (std::string c; std::getline(s, c, ',');)
             cells.push_back(c);
-        if (cells.size() == 12)
-            cells.push_back(""); // empty last column
-        ASSERT_EQ(cells.size(), 13u) << line;
+        if (cells.size() == 13)
+            cells.push_back(""); // empty last column (the adaptive rows)
+        ASSERT_EQ(cells.size(), 14u) << line;
         for (int i : {2, 6, 7, 8, 9, 10, 11}) {
             const double v = std::stod(cells[std::size_t(i)]);
             EXPECT_TRUE(std::isfinite(v)) << line;
@@ -266,7 +347,13 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
             EXPECT_GT(std::stod(cells[12]), 30.0) << "GPU against the CPU reference: " << line;
         }
         adaptive += cells[5] == "1";
+        if (cells[5] != "1") {
+            EXPECT_GT(std::stod(cells[13]), 25.0) << "float blending against 256 shells: " << line;
+            // 64 faint shells each rounded to 1/255 lose to the same shells blended in half float.
+            floatBetterAt64 += cells[3] == "64" && std::stod(cells[13]) > std::stod(cells[10]);
+        }
     }
+    EXPECT_EQ(floatBetterAt64, 2 * 3);
     // Leopard and Moss, three distances, shell counts 4/16/64, half the authored count, the
     // authored count and the adaptive one.
     EXPECT_EQ(rows, 2 * 3 * 6);

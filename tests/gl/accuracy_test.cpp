@@ -15,15 +15,8 @@ using furtest::GlTest;
 
 namespace {
 
-// The threshold, and why: both paths draw the same triangles at pixel
-// centres, but the GPU rounds differently: llvmpipe rounds the source colour
-// and alpha to 8 bits before blending and each product separately (the main
-// gap), snaps vertices to sub-pixel fixed point and filters 8-bit textures
-// with 8-bit weights. Measured on llvmpipe (Mesa 22.3, 256x256): 44.8 dB
-// (leopard, box, close) to 56.6 dB (moss, sphere). A wrong formula (ramp,
-// phase, blend, shell offset) costs far more: 15-30 dB. 42 dB keeps ~3 dB of
-// room for other drivers' rounding.
-constexpr double kMinPsnrDb = 42.0;
+// The threshold and why: fur/reference/reference_renderer.hpp.
+constexpr double kMinPsnrDb = fur::kReferenceMatchDb;
 
 struct View {
     const char* name;

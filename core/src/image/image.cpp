@@ -1,6 +1,8 @@
 #include <fur/image/image.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace fur {
 
@@ -20,7 +22,34 @@ const std::array<float, 256>& levels()
     return table;
 }
 
+// The Bayer index of (x, y) in 0..63, as shaders/dither.frag builds it.
+int bayer8(int x, int y)
+{
+    x &= 7;
+    y &= 7;
+    const int xy = x ^ y;
+    return ((xy & 1) << 5) | ((x & 1) << 4) | ((xy & 2) << 2) | ((x & 2) << 1) | ((xy & 4) >> 1) |
+           ((x & 4) >> 2);
+}
+
 } // namespace
+
+void ditherTo8Bit(Image& image)
+{
+    const std::array<float, 256>& table = levels();
+    for (int y = 0; y < image.height; ++y) {
+        const int glRow = image.height - 1 - y; // the image is top row first
+        for (int x = 0; x < image.width; ++x) {
+            const float threshold = (float(bayer8(x, glRow)) + 0.5f) / 64.0f;
+            for (int c = 0; c < image.channels; ++c) {
+                float& value = image.at(x, y, c);
+                const float clamped = value > 0.0f ? (value < 1.0f ? value : 1.0f) : 0.0f; // NaN -> 0
+                value = table[std::size_t(std::min(255.0f, std::floor(clamped * 255.0f + threshold)))];
+            }
+        }
+    }
+    image.highDynamicRange = false;
+}
 
 void quantizeTo8Bit(Image& image)
 {

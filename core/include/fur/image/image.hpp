@@ -30,4 +30,10 @@ struct Image {
 // highDynamicRange: what an 8-bit texture or PNG will hold.
 void quantizeTo8Bit(Image& image);
 
+// Quantizes to k/255 with the 8x8 ordered dither of the float blend target's
+// resolve (shaders/dither.frag): v becomes floor(255 v + t) / 255 with t the
+// Bayer threshold of the pixel, counted from the bottom row as GL counts, so a
+// CPU-rendered float image dithers exactly as the GPU's does.
+void ditherTo8Bit(Image& image);
+
 } // namespace fur

@@ -14,6 +14,17 @@
 
 namespace fur {
 
+// How close the GPU path must come to the reference, as tested (tests/gl,
+// accuracy_test.cpp) and checked by `fur check`: both draw the same
+// triangles at pixel centres, but the GPU rounds differently (llvmpipe rounds
+// source colour and alpha to 8 bits before blending and each product
+// separately, snaps vertices to sub-pixel fixed point, filters 8-bit
+// textures with 8-bit weights). Measured on llvmpipe (Mesa 22.3, 256x256):
+// 44.8 dB (leopard, box, close) to 56.6 dB (moss, sphere); a wrong formula
+// (ramp, phase, blend, shell offset) costs 15-30 dB. 42 dB keeps about 3 dB
+// of room for other drivers' rounding.
+inline constexpr double kReferenceMatchDb = 42.0;
+
 struct ReferenceOptions {
     int threads = 0; // 0: std::thread::hardware_concurrency()
     // Round every framebuffer write to k/255, as an RGBA8 target stores it
