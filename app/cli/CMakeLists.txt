@@ -1,4 +1,11 @@
 find_package(CLI11 REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# The bench plot (Cairo), a library of its own so tests/cli can check it.
+add_library(fur_plot STATIC plot.cpp)
+target_include_directories(fur_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fur_plot PUBLIC fur_core PRIVATE fur_warnings PkgConfig::CAIRO)
+
 add_executable(fur main.cpp cli_options.cpp render_command.cpp check_command.cpp file_commands.cpp diff_command.cpp
-                   bench_command.cpp bench_report.cpp plot.cpp plot_font.cpp)
-target_link_libraries(fur PRIVATE fur_core fur_warnings CLI11::CLI11)
+                   bench_command.cpp bench_report.cpp)
+target_link_libraries(fur PRIVATE fur_core fur_plot fur_warnings CLI11::CLI11)

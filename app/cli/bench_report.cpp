@@ -111,38 +111,45 @@ std::string floorsCsv(const BenchReport& r)
     return s.str();
 }
 
+// One panel per preset; in each, a line per distance through the shell
+// counts (labelled), frame time against error on axes every panel shares.
 fur::Image plot(const BenchReport& r)
 {
-    static const std::array<float, 3> kColours[] = {{0.85f, 0.45f, 0.05f}, {0.1f, 0.1f, 0.1f},
-                                                    {0.9f, 0.75f, 0.0f},   {0.45f, 0.45f, 0.6f},
-                                                    {0.2f, 0.6f, 0.1f},    {0.7f, 0.1f, 0.5f}};
-    std::map<std::string, std::size_t> presetIndex;
-    std::vector<PlotSeries> series;
-    std::map<std::string, std::size_t> seriesIndex;
+    const std::map<std::string, std::array<float, 3>> kDistanceColours = {
+        {"near", {0.80f, 0.33f, 0.0f}}, {"medium", {0.0f, 0.45f, 0.70f}}, {"far", {0.0f, 0.62f, 0.45f}}};
+    std::vector<PlotPanel> panels;
+    std::map<std::string, std::size_t> panelIndex;
     for (const BenchRow& row : r.rows) {
-        const std::size_t p = presetIndex.try_emplace(row.preset, presetIndex.size()).first->second;
-        const std::string name = row.preset + " " + row.distance;
-        auto [it, added] = seriesIndex.try_emplace(name, series.size());
-        if (added) {
-            PlotSeries s;
-            s.name = name;
-            s.colour = kColours[p % std::size(kColours)];
-            // Distances in lighter shades of the preset's colour.
-            const float lighten = row.distance == "near" ? 0.0f : row.distance == "medium" ? 0.35f : 0.6f;
-            for (float& c : s.colour)
-                c = c + (1.0f - c) * lighten;
-            series.push_back(s);
+        auto [it, added] = panelIndex.try_emplace(row.preset, panels.size());
+        if (added)
+            panels.push_back({row.preset, {}});
+        std::vector<PlotSeries>& series = panels[it->second].series;
+        auto s = std::find_if(series.begin(), series.end(),
+                              [&](const PlotSeries& x) { return x.name == row.distance; });
+        if (s == series.end()) {
+            PlotSeries fresh;
+            fresh.name = row.distance;
+            const auto colour = kDistanceColours.find(row.distance);
+            if (colour != kDistanceColours.end())
+                fresh.colour = colour->second;
+            series.push_back(fresh);
+            s = series.end() - 1;
         }
-        series[it->second].points.push_back(
-            {row.medianMs, row.psnr, row.adaptive ? "auto" : std::to_string(row.shells)});
+        if (!row.adaptive) // the adaptive row repeats one of the counts
+            s->points.push_back({row.medianMs, row.psnr, std::to_string(row.shells)});
     }
+    for (PlotPanel& panel : panels)
+        for (PlotSeries& s : panel.series)
+            std::sort(s.points.begin(), s.points.end(), [](const PlotPoint& a, const PlotPoint& b) {
+                return std::stoi(a.label) < std::stoi(b.label);
+            });
     PlotAxes axes;
-    axes.title =
-        "Frame time against error (" + std::to_string(r.width) + "x" + std::to_string(r.height) + ")";
+    axes.title = "Frame time against error, " + std::to_string(r.width) + "x" + std::to_string(r.height) +
+                 " (labels: shells drawn)";
     axes.xLabel = "median frame time (ms)";
-    axes.yLabel = "PSNR vs 256 shells (dB)";
+    axes.yLabel = "PSNR against 256 shells (dB)";
     axes.logX = true;
-    return plotSeries(series, axes, 1200, 800);
+    return plotPanels(panels, axes, 1200, 800).image;
 }
 
 } // namespace

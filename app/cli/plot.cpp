@@ -1,462 +1,358 @@
 #include "plot.hpp"
 
-#include "plot_font.hpp"
-
 #include <fur/base/error.hpp>
+
+#include <cairo.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
-#include <string>
-#include <string_view>
+#include <memory>
+#include <set>
 #include <utility>
 
 namespace furcli {
 
 namespace {
 
+constexpr const char* kFont = "DejaVu Sans";
+constexpr double kMarkerRadius = 3.5;
+constexpr double kLabelGap = 3.0;
+
 using Colour = std::array<float, 3>;
 
-constexpr Colour kInk{0.1f, 0.1f, 0.1f};
-constexpr Colour kFrame{0.35f, 0.35f, 0.35f};
-constexpr Colour kGrid{0.9f, 0.9f, 0.9f};
-constexpr Colour kWhite{1.0f, 1.0f, 1.0f};
-
-constexpr int kTextScale = 2; // 5x7 glyphs are too small to read unscaled
-constexpr int kTitleScale = 3;
-constexpr int kTickLength = 6;
-constexpr int kGap = 8;
-constexpr double kLineWidth = 2.0;
-constexpr double kMarkerRadius = 4.0;
-constexpr std::size_t kMaxLegendChars = 28;
-constexpr int kSwatch = 28; // legend line length
-
-int textWidth(std::string_view s, int scale)
-{
-    return s.empty() ? 0 : int(s.size()) * (kGlyphWidth + 1) * scale - scale;
-}
-
-int textHeight(int scale)
-{
-    return kGlyphHeight * scale;
-}
-
-class Canvas {
-public:
-    Canvas(int width, int height) : m_image(width, height, 4)
-    {
-        std::fill(m_image.pixels.begin(), m_image.pixels.end(), 1.0f);
-    }
-
-    void blend(int x, int y, const Colour& c, double coverage)
-    {
-        if (x < 0 || y < 0 || x >= m_image.width || y >= m_image.height || !(coverage > 0.0))
-            return;
-        const float a = float(std::min(coverage, 1.0));
-        for (int k = 0; k < 3; ++k) {
-            float& p = m_image.at(x, y, k);
-            p += (c[std::size_t(k)] - p) * a;
-        }
-    }
-
-    // Half-open [x0, x1) x [y0, y1).
-    void fillRect(int x0, int y0, int x1, int y1, const Colour& c)
-    {
-        for (int y = std::max(y0, 0); y < std::min(y1, m_image.height); ++y)
-            for (int x = std::max(x0, 0); x < std::min(x1, m_image.width); ++x)
-                blend(x, y, c, 1.0);
-    }
-
-    // Anti-aliased through the distance from each pixel centre to the segment:
-    // simple, and round caps make consecutive segments join without gaps.
-    void line(double x0, double y0, double x1, double y1, double width, const Colour& c)
-    {
-        const double r = width / 2.0;
-        const double dx = x1 - x0, dy = y1 - y0, len2 = dx * dx + dy * dy;
-        forEachPixelNear(std::min(x0, x1) - r, std::min(y0, y1) - r, std::max(x0, x1) + r,
-                         std::max(y0, y1) + r, [&](int x, int y) {
-                             const double px = x + 0.5, py = y + 0.5;
-                             const double t =
-                                 len2 > 0.0 ? std::clamp(((px - x0) * dx + (py - y0) * dy) / len2, 0.0, 1.0)
-                                            : 0.0;
-                             const double dist = std::hypot(px - (x0 + t * dx), py - (y0 + t * dy));
-                             blend(x, y, c, r + 0.5 - dist);
-                         });
-    }
-
-    void disc(double cx, double cy, double r, const Colour& c)
-    {
-        forEachPixelNear(cx - r, cy - r, cx + r, cy + r, [&](int x, int y) {
-            blend(x, y, c, r + 0.5 - std::hypot(x + 0.5 - cx, y + 0.5 - cy));
-        });
-    }
-
-    // (x, y) is the top-left corner of the text.
-    void text(int x, int y, std::string_view s, int scale, const Colour& c)
-    {
-        forEachGlyphBlock(s, scale, [&](int along, int down) {
-            fillRect(x + along, y + down, x + along + scale, y + down + scale, c);
-        });
-    }
-
-    // Reads bottom to top (a y-axis label); (x, y) is the top-left corner of
-    // the rotated box, textHeight wide and textWidth tall.
-    void textUp(int x, int y, std::string_view s, int scale, const Colour& c)
-    {
-        const int boxHeight = textWidth(s, scale);
-        forEachGlyphBlock(s, scale, [&](int along, int down) {
-            const int bx = x + down, by = y + boxHeight - along - scale;
-            fillRect(bx, by, bx + scale, by + scale, c);
-        });
-    }
-
-    // A white outline first keeps labels readable where they cross lines.
-    void haloText(int x, int y, std::string_view s, int scale, const Colour& c)
-    {
-        for (int oy = -1; oy <= 1; ++oy)
-            for (int ox = -1; ox <= 1; ++ox)
-                if (ox != 0 || oy != 0)
-                    text(x + ox, y + oy, s, scale, kWhite);
-        text(x, y, s, scale, c);
-    }
-
-    fur::Image take() { return std::move(m_image); }
-
-private:
-    template <class F> void forEachPixelNear(double x0, double y0, double x1, double y1, F&& f)
-    {
-        // Clamped first, so a far-off coordinate costs nothing.
-        const int ix0 = int(std::clamp(std::floor(x0) - 1.0, 0.0, double(m_image.width)));
-        const int iy0 = int(std::clamp(std::floor(y0) - 1.0, 0.0, double(m_image.height)));
-        const int ix1 = int(std::clamp(std::ceil(x1) + 1.0, 0.0, double(m_image.width)));
-        const int iy1 = int(std::clamp(std::ceil(y1) + 1.0, 0.0, double(m_image.height)));
-        for (int y = iy0; y < iy1; ++y)
-            for (int x = ix0; x < ix1; ++x)
-                f(x, y);
-    }
-
-    template <class F> static void forEachGlyphBlock(std::string_view s, int scale, F&& f)
-    {
-        for (std::size_t i = 0; i < s.size(); ++i) {
-            const auto& rows = glyphRows(s[i]);
-            for (int gy = 0; gy < kGlyphHeight; ++gy)
-                for (int gx = 0; gx < kGlyphWidth; ++gx)
-                    if (rows[std::size_t(gy)] & (1u << (kGlyphWidth - 1 - gx)))
-                        f((int(i) * (kGlyphWidth + 1) + gx) * scale, gy * scale);
-        }
-    }
-
-    fur::Image m_image;
+struct Range {
+    double min = 0.0, max = 1.0;
 };
 
-struct Tick {
-    double at = 0.0;   // in axis space (log10 of the value on a log axis)
-    std::string label; // empty: a minor tick
-};
-
-struct Axis {
-    double lo = 0.0, hi = 1.0; // axis space
-    bool log = false;
-    std::vector<Tick> ticks;
-
-    double fraction(double value) const { return ((log ? std::log10(value) : value) - lo) / (hi - lo); }
-};
-
-std::string formatFixed(double value, int decimals)
-{
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-    return buffer;
-}
-
-// 1, 2 or 5 times a power of ten, so that tick labels are round numbers.
-double niceStep(double span, int targetTicks)
-{
-    const double raw = span / std::max(targetTicks, 1);
-    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-    const double f = raw / magnitude;
-    return (f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0) * magnitude;
-}
-
-Axis linearAxis(double min, double max, int targetTicks)
-{
-    if (!(max > min)) {
-        const double pad = min == 0.0 ? 1.0 : std::abs(min) * 0.1;
-        min -= pad;
-        max += pad;
-    }
-    // A little room so that extreme points do not sit on the frame.
-    const double pad = (max - min) * 0.04;
-    min -= pad;
-    max += pad;
-    Axis axis;
-    const double step = niceStep(max - min, targetTicks);
-    const double count = (std::ceil(max / step) - std::floor(min / step));
-    if (!std::isfinite(step) || !(step > 0.0) || !std::isfinite(count) || count > 1000.0 ||
-        std::max(std::abs(min), std::abs(max)) / step > 1e15) {
-        // Ranges near the limits of double: no round numbers, but still a plot.
-        axis.lo = min;
-        axis.hi = max;
-        axis.ticks = {{min, formatFixed(min, 3)}, {max, formatFixed(max, 3)}};
-        return axis;
-    }
-    const int decimals = std::max(0, int(std::ceil(-std::log10(step) - 1e-9)));
-    const long long first = (long long)std::floor(min / step), last = (long long)std::ceil(max / step);
-    axis.lo = double(first) * step;
-    axis.hi = double(last) * step;
-    for (long long k = first; k <= last; ++k)
-        axis.ticks.push_back({double(k) * step, formatFixed(double(k) * step, decimals)});
-    return axis;
-}
-
-std::string formatPowerMultiple(int mantissa, int exponent)
-{
-    if (exponent >= -4 && exponent <= 6)
-        return formatFixed(mantissa * std::pow(10.0, exponent), std::max(0, -exponent));
-    return std::to_string(mantissa) + "e" + std::to_string(exponent);
-}
-
-// Labelled ticks at powers of ten; over narrower ranges also at 2 and 5 times
-// them, or at every multiple, so that more than one value is named. As on the
-// linear axis the range widens to the nearest labelled ticks.
-Axis logAxis(double min, double max)
-{
-    double lmin = std::log10(min), lmax = std::log10(max);
-    if (!(lmax - lmin > 1e-9)) { // a single value: a factor of 1.4 either side
-        lmin -= 0.15;
-        lmax += 0.15;
-    }
-    const double pad = (lmax - lmin) * 0.04;
-    lmin -= pad;
-    lmax += pad;
-    const double span = lmax - lmin;
-    const int first = int(std::floor(lmin)), last = int(std::ceil(lmax));
-    const int decades = last - first;
-    const int every = std::max(1, decades / 10); // at most about ten labelled decades
-    const bool minors = decades <= 6;
-    const auto labelled = [&](int m, int e) {
-        if (m == 1)
-            return (e - first) % every == 0;
-        return span <= 1.0 || (span <= 2.5 && (m == 2 || m == 5));
-    };
-    Axis axis;
-    axis.log = true;
-    axis.lo = first;
-    axis.hi = last;
-    if (minors) {
-        for (int e = first; e <= last; ++e) {
-            for (int m = 1; m <= 9; ++m) {
-                const double at = e + std::log10(double(m));
-                if (!labelled(m, e))
-                    continue;
-                if (at <= lmin + 1e-12)
-                    axis.lo = std::max(axis.lo, at);
-                if (at >= lmax - 1e-12)
-                    axis.hi = std::min(axis.hi, at);
-            }
-        }
-    }
-    for (int e = first; e <= last; ++e) {
-        for (int m = 1; m <= (minors ? 9 : 1); ++m) {
-            const double at = e + std::log10(double(m));
-            if (at < axis.lo - 1e-9 || at > axis.hi + 1e-9)
-                continue;
-            axis.ticks.push_back({at, labelled(m, e) ? formatPowerMultiple(m, e) : std::string()});
-        }
-    }
-    return axis;
-}
-
-bool drawable(const PlotPoint& p, bool logX)
+bool placeable(const PlotPoint& p, bool logX)
 {
     return std::isfinite(p.x) && std::isfinite(p.y) && (!logX || p.x > 0.0);
 }
 
-Colour sanitised(const Colour& c)
+// Round steps of 1, 2 or 5 times a power of ten, about `count` across.
+double niceStep(double span, int count)
 {
-    Colour out{};
-    for (std::size_t k = 0; k < 3; ++k)
-        out[k] = std::isfinite(c[k]) ? std::clamp(c[k], 0.0f, 1.0f) : 0.0f;
+    const double raw = span / std::max(count, 1);
+    const double power = std::pow(10.0, std::floor(std::log10(raw)));
+    for (double m : {1.0, 2.0, 5.0})
+        if (raw <= m * power)
+            return m * power;
+    return 10.0 * power;
+}
+
+// The data's range widened to tick values; a fixed end stays as given.
+Range axisRange(const std::vector<PlotPanel>& panels, bool x, bool log, double fixedMin, double fixedMax)
+{
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const PlotPanel& panel : panels)
+        for (const PlotSeries& s : panel.series)
+            for (const PlotPoint& p : s.points)
+                if (placeable(p, log && x)) {
+                    const double v = x ? (log ? std::log10(p.x) : p.x) : p.y;
+                    lo = std::min(lo, v);
+                    hi = std::max(hi, v);
+                }
+    if (!(lo <= hi)) { // no data
+        lo = 0.0;
+        hi = 1.0;
+    }
+    if (hi - lo < 1e-9) {
+        lo -= 0.5;
+        hi += 0.5;
+    }
+    if (log) {
+        lo = std::floor(lo * 2.0) / 2.0; // half decades
+        hi = std::ceil(hi * 2.0) / 2.0;
+    } else {
+        const double step = niceStep(hi - lo, 5);
+        lo = std::floor(lo / step) * step;
+        hi = std::ceil(hi / step) * step;
+    }
+    Range r{log ? std::pow(10.0, lo) : lo, log ? std::pow(10.0, hi) : hi};
+    if (std::isfinite(fixedMin))
+        r.min = fixedMin;
+    if (std::isfinite(fixedMax))
+        r.max = fixedMax;
+    if (!(r.max > r.min))
+        r.max = r.min + 1.0;
+    return r;
+}
+
+std::vector<double> ticks(const Range& r, bool log)
+{
+    std::vector<double> out;
+    if (log) {
+        const double decades = std::log10(r.max) - std::log10(r.min);
+        const std::vector<double> multiples =
+            decades <= 2.0 ? std::vector<double>{1, 2, 5} : std::vector<double>{1};
+        for (double e = std::floor(std::log10(r.min)); e <= std::ceil(std::log10(r.max)); e += 1.0)
+            for (double m : multiples) {
+                const double v = m * std::pow(10.0, e);
+                if (v >= r.min * (1 - 1e-9) && v <= r.max * (1 + 1e-9))
+                    out.push_back(v);
+            }
+        return out;
+    }
+    const double step = niceStep(r.max - r.min, 5);
+    for (double v = std::ceil(r.min / step - 1e-9) * step; v <= r.max + step * 1e-9; v += step)
+        out.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
     return out;
 }
 
-std::string legendName(const std::string& name, std::size_t maxChars)
+std::string tickText(double v)
 {
-    return name.size() <= maxChars ? name : name.substr(0, maxChars - 3) + "...";
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", v);
+    return buffer;
+}
+
+class Painter {
+public:
+    explicit Painter(cairo_t* cr) : m_cr(cr) {}
+    void colour(const Colour& c, double alpha = 1.0) { cairo_set_source_rgba(m_cr, c[0], c[1], c[2], alpha); }
+    void font(double size, bool bold = false)
+    {
+        cairo_select_font_face(m_cr, kFont, CAIRO_FONT_SLANT_NORMAL,
+                               bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+        cairo_set_font_size(m_cr, size);
+    }
+    // The text's box when its left end of the baseline is at (0, 0).
+    PlotRect extent(const std::string& text) const
+    {
+        cairo_text_extents_t e;
+        cairo_text_extents(m_cr, text.c_str(), &e);
+        return {e.x_bearing, e.y_bearing, e.width, e.height};
+    }
+    // Draws text with its box's top-left corner at (x, y); returns the box.
+    PlotRect text(const std::string& text, double x, double y)
+    {
+        const PlotRect e = extent(text);
+        cairo_move_to(m_cr, x - e.x, y - e.y);
+        cairo_show_text(m_cr, text.c_str());
+        return {x, y, e.width, e.height};
+    }
+    void line(double x0, double y0, double x1, double y1, double width)
+    {
+        cairo_set_line_width(m_cr, width);
+        cairo_move_to(m_cr, x0, y0);
+        cairo_line_to(m_cr, x1, y1);
+        cairo_stroke(m_cr);
+    }
+    cairo_t* context() const { return m_cr; }
+
+private:
+    cairo_t* m_cr;
+};
+
+struct Mapping {
+    PlotRect area;
+    Range x, y;
+    bool logX = false;
+    double px(double v) const
+    {
+        const double t = logX ? (std::log10(v) - std::log10(x.min)) / (std::log10(x.max) - std::log10(x.min))
+                              : (v - x.min) / (x.max - x.min);
+        return area.x + t * area.width;
+    }
+    double py(double v) const { return area.y + (y.max - v) / (y.max - y.min) * area.height; }
+};
+
+// Label boxes tried around a marker, in order: right, left, above, below
+// (each a little up or down first).
+std::vector<PlotRect> labelCandidates(double x, double y, const PlotRect& size)
+{
+    const double w = size.width, h = size.height, r = kMarkerRadius + kLabelGap;
+    return {
+        {x + r, y - h - 1.0, w, h}, {x + r, y + 1.0, w, h},       {x - r - w, y - h - 1.0, w, h},
+        {x - r - w, y + 1.0, w, h}, {x - w / 2, y - r - h, w, h}, {x - w / 2, y + r, w, h},
+    };
+}
+
+bool inside(const PlotRect& inner, const PlotRect& outer)
+{
+    return inner.x >= outer.x && inner.y >= outer.y && inner.x + inner.width <= outer.x + outer.width &&
+           inner.y + inner.height <= outer.y + outer.height;
+}
+
+void drawPanel(Painter& p, const PlotPanel& panel, const Mapping& m, bool tickLabelsX, bool tickLabelsY,
+               const std::vector<double>& xTicks, const std::vector<double>& yTicks,
+               std::vector<PlotRect>& labels)
+{
+    cairo_t* cr = p.context();
+    const PlotRect& a = m.area;
+    const Colour grid{0.9f, 0.9f, 0.9f}, frame{0.35f, 0.35f, 0.35f}, ink{0.1f, 0.1f, 0.1f};
+    p.colour(grid);
+    for (double t : xTicks)
+        p.line(m.px(t), a.y, m.px(t), a.y + a.height, 1.0);
+    for (double t : yTicks)
+        p.line(a.x, m.py(t), a.x + a.width, m.py(t), 1.0);
+    p.colour(frame);
+    cairo_set_line_width(cr, 1.0);
+    cairo_rectangle(cr, a.x, a.y, a.width, a.height);
+    cairo_stroke(cr);
+    p.font(11.0);
+    p.colour(ink);
+    if (tickLabelsX)
+        for (double t : xTicks) {
+            const std::string s = tickText(t);
+            const PlotRect e = p.extent(s);
+            p.text(s, m.px(t) - e.width / 2, a.y + a.height + 5.0);
+        }
+    if (tickLabelsY)
+        for (double t : yTicks) {
+            const std::string s = tickText(t);
+            const PlotRect e = p.extent(s);
+            p.text(s, a.x - e.width - 5.0, m.py(t) - e.height / 2);
+        }
+    p.font(12.0, true);
+    p.text(panel.title, a.x + 6.0, a.y + 6.0);
+
+    // Lines and markers inside the data area only.
+    cairo_save(cr);
+    cairo_rectangle(cr, a.x, a.y, a.width, a.height);
+    cairo_clip(cr);
+    std::vector<PlotRect> taken;
+    for (const PlotSeries& s : panel.series) {
+        p.colour(s.colour);
+        cairo_set_line_width(cr, 2.0);
+        bool started = false;
+        for (const PlotPoint& pt : s.points) {
+            if (!placeable(pt, m.logX))
+                continue;
+            if (s.connect && started)
+                cairo_line_to(cr, m.px(pt.x), m.py(pt.y));
+            else
+                cairo_move_to(cr, m.px(pt.x), m.py(pt.y));
+            started = true;
+        }
+        cairo_stroke(cr);
+        for (const PlotPoint& pt : s.points) {
+            if (!placeable(pt, m.logX))
+                continue;
+            cairo_arc(cr, m.px(pt.x), m.py(pt.y), kMarkerRadius, 0.0, 2.0 * M_PI);
+            cairo_fill(cr);
+            taken.push_back({m.px(pt.x) - kMarkerRadius, m.py(pt.y) - kMarkerRadius, 2 * kMarkerRadius,
+                             2 * kMarkerRadius});
+        }
+    }
+    cairo_restore(cr);
+    // The panel's title is taken too.
+    p.font(12.0, true);
+    const PlotRect titleBox = p.extent(panel.title);
+    taken.push_back({a.x + 6.0, a.y + 6.0, titleBox.width, titleBox.height});
+
+    p.font(10.0);
+    for (const PlotSeries& s : panel.series) {
+        for (const PlotPoint& pt : s.points) {
+            if (pt.label.empty() || !placeable(pt, m.logX))
+                continue;
+            const PlotRect size = p.extent(pt.label);
+            for (const PlotRect& c : labelCandidates(m.px(pt.x), m.py(pt.y), size)) {
+                if (!inside(c, a) ||
+                    std::any_of(taken.begin(), taken.end(), [&](const PlotRect& t) { return t.overlaps(c); }))
+                    continue;
+                p.colour({s.colour[0] * 0.6f, s.colour[1] * 0.6f, s.colour[2] * 0.6f});
+                p.text(pt.label, c.x, c.y);
+                taken.push_back(c);
+                labels.push_back(c);
+                break;
+            }
+        }
+    }
 }
 
 } // namespace
 
-fur::Image plotSeries(const std::vector<PlotSeries>& series, const PlotAxes& axes, int width, int height)
+Plot plotPanels(const std::vector<PlotPanel>& panels, const PlotAxes& axes, int width, int height)
 {
     if (width < 1 || height < 1)
-        throw fur::Error::at("plotSeries", "",
-                             "image size " + std::to_string(width) + "x" + std::to_string(height) +
-                                 " is not at least 1x1");
+        throw fur::Error::at("plot", std::to_string(width) + "x" + std::to_string(height),
+                             "the size must be at least 1x1");
+    std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
+        cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height), &cairo_surface_destroy);
+    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()), &cairo_destroy);
+    if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
+        throw fur::Error::at("plot", "cairo", cairo_status_to_string(cairo_status(cr.get())));
+    cairo_set_source_rgb(cr.get(), 1.0, 1.0, 1.0);
+    cairo_paint(cr.get());
+    Painter p(cr.get());
 
-    double xMin = INFINITY, xMax = -INFINITY, yMin = INFINITY, yMax = -INFINITY;
-    for (const PlotSeries& s : series)
-        for (const PlotPoint& p : s.points)
-            if (drawable(p, axes.logX)) {
-                xMin = std::min(xMin, p.x);
-                xMax = std::max(xMax, p.x);
-                yMin = std::min(yMin, p.y);
-                yMax = std::max(yMax, p.y);
-            }
-    if (xMin > xMax) { // nothing to place: empty axes over a neutral range
-        xMin = 1.0;
-        xMax = 10.0;
-        yMin = 0.0;
-        yMax = 1.0;
-    }
-    const Axis xAxis = axes.logX ? logAxis(xMin, xMax) : linearAxis(xMin, xMax, std::max(2, width / 110));
-    const Axis yAxis = linearAxis(yMin, yMax, std::max(2, height / 70));
+    Plot plot;
+    const Range xr = axisRange(panels, true, axes.logX, axes.xMin, axes.xMax);
+    const Range yr = axisRange(panels, false, false, axes.yMin, axes.yMax);
+    plot.layout.xMin = xr.min;
+    plot.layout.xMax = xr.max;
+    plot.layout.yMin = yr.min;
+    plot.layout.yMax = yr.max;
+    const std::vector<double> xTicks = ticks(xr, axes.logX), yTicks = ticks(yr, false);
 
-    // Margins follow from what goes in them.
-    const int lineHeight = textHeight(kTextScale);
-    int yTickWidth = 0;
-    for (const Tick& t : yAxis.ticks)
-        yTickWidth = std::max(yTickWidth, textWidth(t.label, kTextScale));
-    // The legend may take up to a third of the width; longer names are cut.
-    const int legendChars = (width / 3 - 6 * kGap - kSwatch) / ((kGlyphWidth + 1) * kTextScale);
-    const std::size_t maxLegendChars = std::size_t(std::clamp(legendChars, 4, int(kMaxLegendChars)));
-    int legendNameWidth = 0;
-    bool anyLegend = false;
-    for (const PlotSeries& s : series)
-        if (!s.name.empty()) {
-            anyLegend = true;
-            legendNameWidth =
-                std::max(legendNameWidth, textWidth(legendName(s.name, maxLegendChars), kTextScale));
-        }
-    const int left =
-        2 * kGap + (axes.yLabel.empty() ? 0 : lineHeight + kGap) + yTickWidth + kGap + kTickLength;
-    const int right = anyLegend ? 3 * kGap + kSwatch + kGap + legendNameWidth + 2 * kGap : 4 * kGap;
-    const int top = axes.title.empty() ? 3 * kGap : 2 * kGap + textHeight(kTitleScale) + 2 * kGap;
-    const int bottom =
-        kTickLength + kGap + lineHeight + kGap + (axes.xLabel.empty() ? 0 : lineHeight + kGap) + kGap;
-    const int plotW = std::max(1, width - left - right), plotH = std::max(1, height - top - bottom);
-    const auto toX = [&](double axisValue) {
-        return left + (axisValue - xAxis.lo) / (xAxis.hi - xAxis.lo) * plotW;
-    };
-    const auto toY = [&](double value) {
-        return top + plotH - (value - yAxis.lo) / (yAxis.hi - yAxis.lo) * plotH;
-    };
-
-    Canvas canvas(width, height);
-
-    // Grid, frame and ticks.
-    for (const Tick& t : xAxis.ticks) {
-        const int x = int(std::lround(toX(t.at)));
-        if (!t.label.empty())
-            canvas.fillRect(x, top, x + 1, top + plotH, kGrid);
-        const int length = t.label.empty() ? kTickLength / 2 : kTickLength;
-        canvas.fillRect(x, top + plotH, x + 1, top + plotH + length, kFrame);
-    }
-    for (const Tick& t : yAxis.ticks) {
-        const int y = int(std::lround(toY(t.at)));
-        canvas.fillRect(left, y, left + plotW, y + 1, kGrid);
-        canvas.fillRect(left - kTickLength, y, left, y + 1, kFrame);
-    }
-    canvas.fillRect(left, top, left + plotW, top + 1, kFrame);
-    canvas.fillRect(left, top + plotH, left + plotW + 1, top + plotH + 1, kFrame);
-    canvas.fillRect(left, top, left + 1, top + plotH, kFrame);
-    canvas.fillRect(left + plotW, top, left + plotW + 1, top + plotH, kFrame);
-
-    // Tick labels; on a crowded x axis a label that would touch the previous one is left out.
-    const int xLabelTop = top + plotH + kTickLength + kGap;
-    int previousEnd = std::numeric_limits<int>::min() / 2;
-    for (const Tick& t : xAxis.ticks) {
-        if (t.label.empty())
-            continue;
-        const int w = textWidth(t.label, kTextScale);
-        const int x = int(std::lround(toX(t.at))) - w / 2;
-        if (x < previousEnd + kGap)
-            continue;
-        canvas.text(x, xLabelTop, t.label, kTextScale, kInk);
-        previousEnd = x + w;
-    }
-    for (const Tick& t : yAxis.ticks) {
-        const int w = textWidth(t.label, kTextScale);
-        canvas.text(left - kTickLength - kGap - w, int(std::lround(toY(t.at))) - lineHeight / 2, t.label,
-                    kTextScale, kInk);
-    }
-
-    // Title and axis labels.
-    if (!axes.title.empty())
-        canvas.text((width - textWidth(axes.title, kTitleScale)) / 2, 2 * kGap, axes.title, kTitleScale,
-                    kInk);
-    if (!axes.xLabel.empty())
-        canvas.text(left + (plotW - textWidth(axes.xLabel, kTextScale)) / 2, xLabelTop + lineHeight + kGap,
-                    axes.xLabel, kTextScale, kInk);
-    if (!axes.yLabel.empty())
-        canvas.textUp(2 * kGap, top + (plotH - textWidth(axes.yLabel, kTextScale)) / 2, axes.yLabel,
-                      kTextScale, kInk);
-
-    // Data: every line first, then markers, then labels, so that nothing
-    // drawn later hides a marker or a label.
-    const auto place = [&](const PlotPoint& p) {
-        return std::pair<double, double>{toX(axes.logX ? std::log10(p.x) : p.x), toY(p.y)};
-    };
-    for (const PlotSeries& s : series) {
-        if (!s.connect)
-            continue;
-        const Colour c = sanitised(s.colour);
-        const PlotPoint* previous = nullptr;
-        for (const PlotPoint& p : s.points) {
-            if (!drawable(p, axes.logX))
+    // Title on top, the legend under it, the axis labels at the bottom and left.
+    const Colour ink{0.1f, 0.1f, 0.1f};
+    p.colour(ink);
+    p.font(16.0, true);
+    const PlotRect titleBox = p.text(axes.title, 12.0, 10.0);
+    double top = titleBox.y + std::max(titleBox.height, 16.0) + 10.0;
+    p.font(12.0);
+    double legendX = 12.0;
+    std::set<std::string> named;
+    for (const PlotPanel& panel : panels)
+        for (const PlotSeries& s : panel.series) {
+            if (s.name.empty() || !named.insert(s.name).second)
                 continue;
-            if (previous) {
-                const auto [x0, y0] = place(*previous);
-                const auto [x1, y1] = place(p);
-                canvas.line(x0, y0, x1, y1, kLineWidth, c);
-            }
-            previous = &p;
+            p.colour(s.colour);
+            p.line(legendX, top + 7.0, legendX + 22.0, top + 7.0, 3.0);
+            p.colour(ink);
+            legendX += 28.0 + p.text(s.name, legendX + 28.0, top).width + 18.0;
         }
-    }
-    for (const PlotSeries& s : series) {
-        const Colour c = sanitised(s.colour);
-        for (const PlotPoint& p : s.points) {
-            if (!drawable(p, axes.logX))
-                continue;
-            const auto [x, y] = place(p);
-            canvas.disc(x, y, kMarkerRadius + 1.5, kWhite);
-            canvas.disc(x, y, kMarkerRadius, c);
-        }
-    }
-    for (const PlotSeries& s : series) {
-        const Colour c = sanitised(s.colour);
-        const Colour dark{c[0] * 0.6f, c[1] * 0.6f, c[2] * 0.6f}; // a label reads better darker than its line
-        for (const PlotPoint& p : s.points) {
-            if (p.label.empty() || !drawable(p, axes.logX))
-                continue;
-            const auto [x, y] = place(p);
-            const int w = textWidth(p.label, kTextScale);
-            int lx = int(std::lround(x + kMarkerRadius + 4.0));
-            if (lx + w > left + plotW - 2)
-                lx = int(std::lround(x - kMarkerRadius - 4.0)) - w;
-            const int ly = std::max(top + 2, int(std::lround(y - kMarkerRadius)) - lineHeight);
-            canvas.haloText(lx, ly, p.label, kTextScale, dark);
-        }
+    if (!named.empty())
+        top += 24.0;
+    p.font(13.0);
+    const PlotRect xLabel = p.extent(axes.xLabel);
+    p.text(axes.xLabel, (width - xLabel.width) / 2, height - xLabel.height - 8.0);
+    const PlotRect yLabel = p.extent(axes.yLabel);
+    cairo_save(cr.get());
+    cairo_translate(cr.get(), 10.0, (top + height) / 2 + yLabel.width / 2);
+    cairo_rotate(cr.get(), -M_PI / 2);
+    p.text(axes.yLabel, 0.0, 0.0);
+    cairo_restore(cr.get());
+
+    const int count = std::max<int>(1, int(panels.size()));
+    const int columns = int(std::ceil(std::sqrt(double(count))));
+    const int rows = (count + columns - 1) / columns;
+    const double left = 70.0, right = 16.0, bottom = 54.0, gap = 14.0;
+    const double cellW = (width - left - right - gap * (columns - 1)) / columns;
+    const double cellH = (height - top - bottom - gap * (rows - 1)) / rows;
+    for (int i = 0; i < int(panels.size()); ++i) {
+        const int row = i / columns, column = i % columns;
+        Mapping m;
+        m.area = {left + column * (cellW + gap), top + row * (cellH + gap), std::max(cellW, 1.0),
+                  std::max(cellH, 1.0)};
+        m.x = xr;
+        m.y = yr;
+        m.logX = axes.logX;
+        // Tick labels on the outer panels: the bottom one of each column, the left column.
+        const bool bottomOfColumn = i + columns >= int(panels.size());
+        drawPanel(p, panels[std::size_t(i)], m, bottomOfColumn, column == 0, xTicks, yTicks,
+                  plot.layout.labels);
+        plot.layout.panels.push_back(m.area);
     }
 
-    // Legend, beside the plot so that it never covers data.
-    const int legendX = left + plotW + 3 * kGap;
-    int rowY = top + kGap;
-    for (const PlotSeries& s : series) {
-        if (s.name.empty())
-            continue;
-        if (rowY + lineHeight > height)
-            break;
-        const Colour c = sanitised(s.colour);
-        const double midY = rowY + lineHeight / 2.0;
-        if (s.connect)
-            canvas.line(legendX, midY, legendX + kSwatch, midY, kLineWidth, c);
-        canvas.disc(legendX + kSwatch / 2.0, midY, kMarkerRadius, c);
-        canvas.text(legendX + kSwatch + kGap, rowY, legendName(s.name, maxLegendChars), kTextScale, kInk);
-        rowY += lineHeight + kGap + 2;
+    cairo_surface_flush(surface.get());
+    const unsigned char* data = cairo_image_surface_get_data(surface.get());
+    const int stride = cairo_image_surface_get_stride(surface.get());
+    plot.image = fur::Image(width, height, 4);
+    for (int y = 0; y < height; ++y) {
+        const auto* row = reinterpret_cast<const std::uint32_t*>(data + std::ptrdiff_t(y) * stride);
+        for (int x = 0; x < width; ++x) {
+            const std::uint32_t argb = row[x]; // opaque: premultiplied is plain
+            plot.image.at(x, y, 0) = float((argb >> 16) & 0xff) / 255.0f;
+            plot.image.at(x, y, 1) = float((argb >> 8) & 0xff) / 255.0f;
+            plot.image.at(x, y, 2) = float(argb & 0xff) / 255.0f;
+            plot.image.at(x, y, 3) = 1.0f;
+        }
     }
-    return canvas.take();
+    return plot;
 }
 
 } // namespace furcli

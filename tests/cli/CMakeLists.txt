@@ -4,8 +4,7 @@ target_compile_definitions(fur_cli_tests PRIVATE FUR_SOURCE_DIR="${PROJECT_SOURC
 add_dependencies(fur_cli_tests fur)
 gtest_discover_tests(fur_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
-# The plot writer fur bench uses (app code, compiled in directly).
-add_executable(fur_plot_tests plot_test.cpp ${PROJECT_SOURCE_DIR}/app/cli/plot.cpp ${PROJECT_SOURCE_DIR}/app/cli/plot_font.cpp)
-target_include_directories(fur_plot_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
-target_link_libraries(fur_plot_tests PRIVATE fur_core fur_warnings GTest::gtest_main GTest::gmock)
+# The plot fur bench draws (app/cli's fur_plot).
+add_executable(fur_plot_tests plot_test.cpp)
+target_link_libraries(fur_plot_tests PRIVATE fur_plot fur_warnings GTest::gtest_main GTest::gmock)
 gtest_discover_tests(fur_plot_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
