@@ -1,6 +1,31 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# fur_gtest(TARGET LABEL SHARDS [SLOW PATTERN]): registers a GoogleTest
+# binary twice over. Each case on its own, labelled LABEL (LABEL-slow for the
+# cases PATTERN matches), to run by name: ctest --preset dev-cases -R Name.
+# And SHARDS processes that split the cases between them
+# (GTEST_TOTAL_SHARDS), labelled LABEL-shard: what scripts/test runs, since
+# starting a process costs 0.4 s here (OpenImageIO's libraries), more than
+# most cases take (231 core cases: 134 s as processes, 11 s as one). One
+# label per test, so that `-L core` finds all three kinds.
+function(fur_gtest target label shards)
+    cmake_parse_arguments(ARG "" "SLOW" "" ${ARGN})
+    if(ARG_SLOW)
+        gtest_discover_tests(${target} TEST_FILTER "-${ARG_SLOW}" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+        gtest_discover_tests(${target} TEST_FILTER "${ARG_SLOW}" DISCOVERY_TIMEOUT 60
+                             PROPERTIES LABELS ${label}-slow)
+    else()
+        gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+    endif()
+    math(EXPR last "${shards} - 1")
+    foreach(i RANGE ${last})
+        add_test(NAME ${target}.shard${i}of${shards} COMMAND ${target})
+        set_tests_properties(${target}.shard${i}of${shards} PROPERTIES LABELS ${label}-shard
+            ENVIRONMENT "GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${i}")
+    endforeach()
+endfunction()
+
 # What several test binaries share (a temporary folder, the EGL fixture, the
 # stress figures), included as <furtest/...>.
 add_subdirectory(support)
@@ -13,7 +38,7 @@ target_link_libraries(fur_core_tests PRIVATE fur_core fur_test_support fur_warni
 target_compile_definitions(fur_core_tests PRIVATE FUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # White-box access to private core pieces (the reference rasteriser's fill rule).
 target_include_directories(fur_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
-gtest_discover_tests(fur_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+fur_gtest(fur_core_tests core 3 SLOW "TextureCache.AThousandSeedEditsStayUnderTheBound")
 
 # Tests on a surfaceless EGL context (no display needed).
 file(GLOB FUR_GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
@@ -23,7 +48,7 @@ if(FUR_GL_TEST_SOURCES)
         PkgConfig::EPOXY)
     # White-box access to the GL layer (shader errors) for these tests only.
     target_include_directories(fur_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
-    gtest_discover_tests(fur_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+    fur_gtest(fur_gl_tests gl 4 SLOW "*Convergence*")
 endif()
 
 add_subdirectory(bench)
@@ -49,7 +74,11 @@ file(GLOB FUR_STRESS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_executable(fur_stress_tests ${FUR_STRESS_TEST_SOURCES})
 target_link_libraries(fur_stress_tests PRIVATE fur_core fur_test_support fur_warnings GTest::gtest_main GTest::gmock
     PkgConfig::EPOXY)
-gtest_discover_tests(fur_stress_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stress)
+fur_gtest(fur_stress_tests stress 2 SLOW "Degenerate.AMillionTrianglesRenderFinite")
+
+# The fuzz targets replaying their seed corpora once (libFuzzer runs them in
+# the fuzz preset, scripts/test --full).
+add_subdirectory(fuzz)
 
 # Under the sanitizers: leak checking catches a leak in project code even
 # with the GL stack's own leaks suppressed.
