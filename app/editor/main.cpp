@@ -1,5 +1,5 @@
 // furstudio: the fur material editor.
-//   furstudio [PRESET] [--mesh MESH]
+//   furstudio [PRESET | --preset PRESET] [--mesh MESH]
 // PRESET is a built-in preset's name or a preset file, MESH a built-in shape
 // or a .gltf/.glb file. --screenshot and --measure-frames run without user
 // input (docs/editor.md): they make the README's screenshot and the
@@ -40,7 +40,7 @@ void measureFrames(furstudio::MainWindow& window, int frames, QSize size)
                             s.shellsAuthored, s.triangles);
                 std::printf("frame time over %d frames: median %.1f ms, min %.1f ms, max %.1f ms\n", frames,
                             t[t.size() / 2], t.front(), t.back());
-                window.document().undoStack()->setClean();
+                window.controller().document().undoStack()->setClean();
                 std::fflush(stdout);
                 QApplication::exit(0);
             }
@@ -62,6 +62,8 @@ int main(int argc, char* argv[])
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addPositionalArgument("preset", "A built-in preset (e.g. leopard) or a preset file.", "[preset]");
+    // The same spelling as `fur render --preset`, so one command line serves both.
+    const QCommandLineOption presetOption("preset", "The same as the positional PRESET.", "preset");
     const QCommandLineOption meshOption(
         "mesh", "A built-in shape (box, sphere, torus, plane) or a .gltf/.glb file.", "mesh");
     const QCommandLineOption screenshotOption("screenshot", "Save a picture of the whole window and quit.",
@@ -70,21 +72,37 @@ int main(int argc, char* argv[])
     const QCommandLineOption sizeOption(
         "viewport-size", "Viewport size for --measure-frames (default 1280x720).", "WxH", "1280x720");
     const QCommandLineOption pausedOption("paused", "Start with the animation off.");
-    parser.addOptions({meshOption, screenshotOption, measureOption, sizeOption, pausedOption});
+    const QCommandLineOption multisampleOption("multisampling",
+                                               "Multisampling on or off (default: remembered, or "
+                                               "on where it costs under 1.3x a frame).",
+                                               "on|off");
+    parser.addOptions({presetOption, meshOption, screenshotOption, measureOption, sizeOption, pausedOption,
+                       multisampleOption});
     parser.process(app);
 
     furstudio::DialogPrompter prompter;
     furstudio::MainWindow window(prompter, {});
     const bool unattended = parser.isSet(screenshotOption) || parser.isSet(measureOption);
-    if (!parser.positionalArguments().isEmpty() && !window.openPreset(parser.positionalArguments().front()))
+    const QString preset = parser.isSet(presetOption)               ? parser.value(presetOption)
+                           : parser.positionalArguments().isEmpty() ? QString()
+                                                                    : parser.positionalArguments().front();
+    if (!preset.isEmpty() && !window.controller().openPreset(preset))
         return 1;
-    if (parser.isSet(meshOption) && !window.importMesh(parser.value(meshOption)))
+    if (parser.isSet(meshOption) && !window.controller().importMesh(parser.value(meshOption)))
         return 1;
+    if (parser.isSet(multisampleOption)) {
+        const QString v = parser.value(multisampleOption);
+        if (v != "on" && v != "off") {
+            std::fprintf(stderr, "furstudio: --multisampling takes on or off, not %s\n", qPrintable(v));
+            return 2;
+        }
+        window.viewport()->setMultisampling(v == "on"); // for this run; the View menu remembers a choice
+    }
     if (parser.isSet(pausedOption))
         window.action("animate")->setChecked(false);
     window.show();
     if (!unattended)
-        QTimer::singleShot(0, &window, &furstudio::MainWindow::offerRecovery);
+        QTimer::singleShot(0, &window, [&window] { window.controller().offerRecovery(); });
 
     if (parser.isSet(screenshotOption)) {
         const QString path = parser.value(screenshotOption);

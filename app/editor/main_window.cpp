@@ -1,5 +1,3 @@
-// The window's construction, menus, docks and status bar; the file actions
-// are in main_window_files.cpp.
 #include "main_window.hpp"
 
 #include "parameter_panel.hpp"
@@ -9,35 +7,42 @@
 
 #include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
-#include <fur/preset/preset_io.hpp>
 
 #include <QAction>
-#include <QApplication>
+#include <QCloseEvent>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLocale>
 #include <QMenuBar>
+#include <QMimeData>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTimer>
 #include <QUndoView>
 
 namespace furstudio {
 
 namespace {
-// Whether two texture settings name the same images (UV tiling, offset and
-// mipmaps are uniforms and sampler state: no load).
-bool sameTextureSources(const fur::TextureSettings& a, const fur::TextureSettings& b)
+
+bool isMeshFile(const QString& path)
 {
-    return a.diffuse == b.diffuse && a.alpha == b.alpha && a.length == b.length;
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == "gltf" || suffix == "glb";
 }
+
 } // namespace
 
 MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
-    : QMainWindow(parent), m_prompter(prompter), m_options(std::move(options)),
-      m_recovery(m_options.recoveryFolder)
+    : QMainWindow(parent), m_prompter(prompter), m_options(std::move(options))
 {
     setAcceptDrops(true);
+    m_controller = std::make_unique<DocumentController>(
+        m_prompter, this, DocumentController::Options{m_options.recoveryFolder, m_options.autosaveSeconds},
+        [this] { return m_library->userFolder(); });
     m_viewport = new Viewport(this);
     setCentralWidget(m_viewport);
     createDocks();
@@ -51,10 +56,7 @@ MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
     for (QLabel* label : {m_frameLabel, m_shellLabel, m_triangleLabel, m_rendererLabel})
         statusBar()->addPermanentWidget(label);
 
-    connect(&m_document, &Document::presetChanged, this, &MainWindow::documentChanged);
-    connect(&m_document, &Document::pathChanged, this, &MainWindow::updateTitle);
-    connect(&m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
-    connect(m_panel, &ParameterPanel::presetEdited, this, &MainWindow::applyEdit);
+    connectController();
     connect(m_panel, &ParameterPanel::animationToggled, this, [this](bool on) {
         m_viewport->setAnimating(on);
         m_actions["animate"]->setChecked(on);
@@ -67,18 +69,47 @@ MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
         m_lastRenderError = message;
         showError(tr("Rendering failed"), message);
     });
-    connect(&m_textureWatcher, &QFileSystemWatcher::fileChanged, this, &MainWindow::textureFileChanged);
-
-    m_autosaveTimer.setInterval(std::max(m_options.autosaveSeconds, 1) * 1000);
-    connect(&m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosaveNow);
-    m_autosaveTimer.start();
 
     // The embedded default: Leopard on the rounded box, the demo's camera, animating.
-    m_document.reset(fur::defaultPreset(), QString());
+    m_controller->document().reset(fur::defaultPreset(), QString());
     resize(1500, 900);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The document's undo stack reports "clean" as it is destroyed; the
+    // title need not follow any more.
+    m_controller->document().disconnect(this);
+}
+
+void MainWindow::connectController()
+{
+    DocumentController& c = *m_controller;
+    Document& document = c.document();
+    connect(&document, &Document::presetChanged, this, &MainWindow::documentChanged);
+    connect(&document, &Document::pathChanged, this, &MainWindow::updateTitle);
+    connect(&document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_panel, &ParameterPanel::presetEdited, &c, &DocumentController::applyEdit);
+    connect(&c, &DocumentController::editRefused, this, [this] {
+        m_panel->showPreset(m_controller->document().preset(), m_controller->document().path());
+    });
+    connect(&c, &DocumentController::texturesChanged, this, [this](const fur::MaterialTextures& textures) {
+        m_viewport->setTextures(textures);
+        m_panel->showTextures(textures);
+    });
+    connect(&c, &DocumentController::meshImported, this,
+            [this](const fur::Mesh& mesh, const QString& source) {
+                m_viewport->setMesh(mesh, source == "box");
+                for (const std::string& shape : fur::builtinShapeNames())
+                    m_actions["mesh." + QString::fromStdString(shape)]->setChecked(
+                        QString::fromStdString(shape) == source);
+            });
+    connect(&c, &DocumentController::recentFilesChanged, this, &MainWindow::updateRecentMenu);
+    connect(&c, &DocumentController::message, this,
+            [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); });
+    connect(m_viewport, &Viewport::glReady, this,
+            [this] { m_controller->setMaxTextureSize(m_viewport->maxTextureSize()); });
+}
 
 QAction* MainWindow::addAction(const QString& name, const QString& text, const QKeySequence& shortcut)
 {
@@ -97,44 +128,44 @@ QAction* MainWindow::action(const QString& name) const
 
 void MainWindow::createActions()
 {
+    DocumentController* c = m_controller.get();
     for (const fur::BuiltinPreset& b : fur::builtinPresets()) {
         const QString id = QString::fromStdString(b.id);
-        connect(addAction("new." + id, QString::fromStdString(b.name)), &QAction::triggered, this,
-                [this, id] { newFromBuiltin(id); });
+        connect(addAction("new." + id, QString::fromStdString(b.name)), &QAction::triggered, c,
+                [c, id] { c->newFromBuiltin(id); });
     }
     m_actions["new.leopard"]->setShortcut(QKeySequence::New);
     connect(addAction("open", tr("&Open Preset…"), QKeySequence::Open), &QAction::triggered, this, [this] {
         const QString path = m_prompter.openFile(this, tr("Open Preset"), tr("Fur presets (*.json)"));
         if (!path.isEmpty())
-            openPreset(path);
+            m_controller->openPreset(path);
     });
-    connect(addAction("save", tr("&Save"), QKeySequence::Save), &QAction::triggered, this,
-            [this] { save(); });
-    connect(addAction("saveAs", tr("Save &As…"), QKeySequence::SaveAs), &QAction::triggered, this,
-            [this] { saveAs(); });
+    connect(addAction("save", tr("&Save"), QKeySequence::Save), &QAction::triggered, c, [c] { c->save(); });
+    connect(addAction("saveAs", tr("Save &As…"), QKeySequence::SaveAs), &QAction::triggered, c,
+            [c] { c->saveAs(); });
     connect(addAction("export", tr("&Export Preset JSON…"), QKeySequence(tr("Ctrl+E"))), &QAction::triggered,
-            this, [this] { exportBundle(); });
+            c, [c] { c->exportBundle(); });
     connect(addAction("importMesh", tr("&Import Mesh…"), QKeySequence(tr("Ctrl+I"))), &QAction::triggered,
             this, [this] {
                 const QString path =
                     m_prompter.openFile(this, tr("Import Mesh"), tr("glTF 2.0 (*.gltf *.glb)"));
                 if (!path.isEmpty())
-                    importMesh(path);
+                    m_controller->importMesh(path);
             });
     for (const std::string& shape : fur::builtinShapeNames()) {
         const QString name = QString::fromStdString(shape);
         QAction* a = addAction("mesh." + name, name.left(1).toUpper() + name.mid(1));
         a->setCheckable(true);
-        connect(a, &QAction::triggered, this, [this, name] { importMesh(name); });
+        connect(a, &QAction::triggered, c, [c, name] { c->importMesh(name); });
     }
     connect(addAction("screenshot", tr("Save Scree&nshot…"), QKeySequence(tr("Ctrl+P"))), &QAction::triggered,
             this, [this] { saveScreenshot(); });
     connect(addAction("quit", tr("&Quit"), QKeySequence::Quit), &QAction::triggered, this, &QWidget::close);
 
-    QAction* undo = m_document.undoStack()->createUndoAction(this, tr("&Undo"));
+    QAction* undo = c->document().undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     m_actions["undo"] = undo;
-    QAction* redo = m_document.undoStack()->createRedoAction(this, tr("&Redo"));
+    QAction* redo = c->document().undoStack()->createRedoAction(this, tr("&Redo"));
     redo->setShortcut(QKeySequence::Redo);
     m_actions["redo"] = redo;
 
@@ -154,8 +185,38 @@ void MainWindow::createActions()
     connect(addAction("resetCamera", tr("&Demo Camera"), QKeySequence(Qt::Key_Home)), &QAction::triggered,
             m_viewport, &Viewport::resetCamera);
     connect(addAction("background", tr("&Background Colour…")), &QAction::triggered, this, [this] {
-        if (const auto c = m_prompter.chooseColour(this, m_viewport->background()))
-            m_viewport->setBackground(*c);
+        if (const auto colour = m_prompter.chooseColour(this, m_viewport->background()))
+            m_viewport->setBackground(*colour);
+    });
+
+    // Multisampling: the user's choice once made (remembered); until then
+    // on where the viewport measured it to cost under 1.3x a frame.
+    QAction* multisampling = addAction("multisampling", tr("&Multisampling (%1x)").arg(Viewport::kSamples));
+    multisampling->setCheckable(true);
+    const QVariant chosen = QSettings().value("viewport/multisampling");
+    if (chosen.isValid()) {
+        multisampling->setChecked(chosen.toBool());
+        m_viewport->setMultisampling(chosen.toBool());
+    }
+    connect(m_viewport, &Viewport::multisamplingDecided, this, [this, multisampling](bool on, double cost) {
+        QSignalBlocker block(multisampling);
+        multisampling->setChecked(on);
+        statusBar()->showMessage(tr("Multisampling %1: it costs %2x a frame on this GL")
+                                     .arg(on ? tr("on") : tr("off"))
+                                     .arg(cost, 0, 'f', 2),
+                                 10000);
+    });
+    connect(multisampling, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue("viewport/multisampling", on);
+        m_viewport->setMultisampling(on);
+    });
+    QAction* floatBlending = addAction("floatBlending", tr("&Float Blending (dithered)"));
+    floatBlending->setCheckable(true);
+    floatBlending->setChecked(QSettings().value("viewport/floatBlending", false).toBool());
+    m_viewport->setFloatBlending(floatBlending->isChecked());
+    connect(floatBlending, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue("viewport/floatBlending", on);
+        m_viewport->setFloatBlending(on);
     });
 }
 
@@ -194,6 +255,9 @@ void MainWindow::createMenus()
     view->addAction(m_actions["resetCamera"]);
     view->addAction(m_actions["background"]);
     view->addSeparator();
+    view->addAction(m_actions["multisampling"]);
+    view->addAction(m_actions["floatBlending"]);
+    view->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         view->addAction(dock->toggleViewAction());
     m_actions["mesh.box"]->setChecked(true);
@@ -221,10 +285,11 @@ void MainWindow::createDocks()
     m_library->setThumbnailRenderer([this](const fur::Preset& preset, const QString& path) -> QImage {
         if (!m_viewport->hasRenderer())
             return {};
-        return m_viewport->renderThumbnail(preset, loadTextures(preset, path), 88);
+        return m_viewport->renderThumbnail(preset, m_controller->loadTextures(preset, path), 88);
     });
-    connect(m_library, &PresetLibrary::builtinRequested, this, &MainWindow::newFromBuiltin);
-    connect(m_library, &PresetLibrary::fileRequested, this, &MainWindow::openPreset);
+    connect(m_library, &PresetLibrary::builtinRequested, m_controller.get(),
+            &DocumentController::newFromBuiltin);
+    connect(m_library, &PresetLibrary::fileRequested, m_controller.get(), &DocumentController::openPreset);
     connect(m_library, &PresetLibrary::chooseFolderRequested, this, [this] {
         const QString chosen = m_prompter.chooseFolder(this, tr("Preset folder"), m_library->userFolder());
         if (chosen.isEmpty())
@@ -235,70 +300,23 @@ void MainWindow::createDocks()
 
     auto* history = new QDockWidget(tr("History"), this);
     history->setObjectName("history");
-    history->setWidget(new QUndoView(m_document.undoStack(), history));
+    history->setWidget(new QUndoView(m_controller->document().undoStack(), history));
     addDockWidget(Qt::LeftDockWidgetArea, history);
-}
-
-fur::MaterialTextures MainWindow::loadTextures(const fur::Preset& preset, const QString& presetPath)
-{
-    return m_textureCache.loadMaterial(preset.textures, presetPath.toStdString(),
-                                       m_viewport->maxTextureSize());
-}
-
-bool MainWindow::applyEdit(const fur::Preset& preset, const QString& description, const QString& key,
-                           bool continuing)
-{
-    try {
-        // The same rules as a preset file (ranges, choices, and the ones
-        // across fields), so the editor can never save what it cannot load.
-        fur::parsePreset(fur::presetToJson(preset), m_document.displayName().toStdString());
-        // The images must load too; a slider elsewhere in the preset keeps them.
-        if (!sameTextureSources(preset.textures, m_document.preset().textures))
-            loadTextures(preset, m_document.path());
-    } catch (const std::exception& e) {
-        showError(tr("Cannot apply %1").arg(description), QString::fromUtf8(e.what()));
-        m_panel->showPreset(m_document.preset(), m_document.path()); // the controls go back
-        return false;
-    }
-    m_document.edit(preset, description, key, continuing);
-    return true;
 }
 
 void MainWindow::documentChanged()
 {
-    const fur::Preset& preset = m_document.preset();
-    const bool slotsChanged = !m_texturesFor || m_texturesPath != m_document.path() ||
-                              !sameTextureSources(preset.textures, *m_texturesFor);
-    m_panel->showPreset(preset, m_document.path());
-    if (slotsChanged)
-        reloadTextures();
-    m_viewport->setPreset(preset);
-    watchTextureFiles();
+    const Document& document = m_controller->document();
+    m_panel->showPreset(document.preset(), document.path());
+    m_viewport->setPreset(document.preset());
     updateTitle();
-}
-
-void MainWindow::reloadTextures()
-{
-    const fur::Preset& preset = m_document.preset();
-    try {
-        m_textures = loadTextures(preset, m_document.path());
-        m_texturesFor = preset.textures;
-        m_texturesPath = m_document.path();
-    } catch (const std::exception& e) {
-        // E.g. a texture file deleted since: keep drawing the last good images.
-        statusBar()->showMessage(QString::fromUtf8(e.what()), 10000);
-        return;
-    }
-    for (const std::string& w : m_textures.warnings)
-        statusBar()->showMessage(QString::fromStdString(w), 10000);
-    m_viewport->setTextures(m_textures);
-    m_panel->showTextures(m_textures);
 }
 
 void MainWindow::updateTitle()
 {
-    setWindowTitle(tr("%1[*] — Fur Studio").arg(m_document.displayName()));
-    setWindowModified(m_document.isModified());
+    Document& document = m_controller->document();
+    setWindowTitle(tr("%1[*] — Fur Studio").arg(document.displayName()));
+    setWindowModified(document.isModified());
 }
 
 void MainWindow::updateStatus()
@@ -316,10 +334,70 @@ void MainWindow::updateStatus()
     m_rendererLabel->setText(m_viewport->rendererDescription());
 }
 
+void MainWindow::updateRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList files = m_controller->recentFiles();
+    for (const QString& file : files)
+        connect(m_recentMenu->addAction(QFileInfo(file).fileName()), &QAction::triggered, m_controller.get(),
+                [this, file] { m_controller->openPreset(file); });
+    m_recentMenu->setEnabled(!files.isEmpty());
+}
+
 void MainWindow::showError(const QString& title, const QString& message)
 {
     statusBar()->showMessage(message, 10000);
     m_prompter.showError(this, title, message);
+}
+
+bool MainWindow::saveScreenshot(const QString& requested)
+{
+    QString path = requested;
+    if (path.isEmpty()) {
+        path = m_prompter.saveFile(this, tr("Save Screenshot"), "fur.png", tr("PNG images (*.png)"));
+        if (path.isEmpty())
+            return false;
+    }
+    const QImage image = m_viewport->grabFramebuffer();
+    if (image.isNull() || !image.save(path)) {
+        showError(tr("Cannot save screenshot"), tr("%1: the image could not be written").arg(path));
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+    return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!m_controller->maybeSave()) {
+        event->ignore();
+        return;
+    }
+    m_controller->closed();
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() != 1 || !urls.front().isLocalFile())
+        return;
+    const QString path = urls.front().toLocalFile();
+    if (isMeshFile(path) || QFileInfo(path).suffix().toLower() == "json")
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QString path = event->mimeData()->urls().front().toLocalFile();
+    event->acceptProposedAction();
+    // Act after the drop returns: a dialog inside the drag loop misbehaves.
+    QTimer::singleShot(0, this, [this, path] {
+        if (isMeshFile(path))
+            m_controller->importMesh(path);
+        else
+            m_controller->openPreset(path);
+    });
 }
 
 } // namespace furstudio

@@ -8,8 +8,10 @@
 
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QSettings>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -56,6 +58,7 @@ void Viewport::releaseGl()
     // The renderer deletes its GL objects, so its context must be current.
     makeCurrent();
     m_thumbnailRenderer.reset();
+    m_msaa.reset();
     m_renderer.reset();
     doneCurrent();
     m_presetDirty = m_texturesDirty = m_meshDirty = true;
@@ -105,6 +108,18 @@ void Viewport::setAnimating(bool on)
 void Viewport::setTurntable(bool on)
 {
     m_turntable = on;
+    update();
+}
+
+void Viewport::setMultisampling(bool on)
+{
+    m_multisampling = on;
+    update();
+}
+
+void Viewport::setFloatBlending(bool on)
+{
+    m_floatBlending = on;
     update();
 }
 
@@ -177,6 +192,7 @@ fur::FrameParams Viewport::frameParams() const
     params.timeSeconds = timeSeconds();
     params.model = modelMatrix();
     params.background = {m_background.redF(), m_background.greenF(), m_background.blueF(), 1.0};
+    params.precision = m_floatBlending ? fur::BlendPrecision::Float : fur::BlendPrecision::Target;
     if (m_mode == CameraMode::Demo) {
         params.camera = fur::demoCamera();
         // The demo's near 20 / far 1000 suit its box; other meshes get planes
@@ -196,6 +212,46 @@ fur::RenderTarget Viewport::renderTarget() const
             int(std::lround(height() * ratio))};
 }
 
+fur::RenderTarget Viewport::drawTarget() const
+{
+    if (m_msaa)
+        return {m_msaa->framebuffer(), 0, 0, m_msaa->width(), m_msaa->height()};
+    return renderTarget();
+}
+
+void Viewport::prepareMultisampling(const fur::RenderTarget& target)
+{
+    if (!multisampling() || target.width <= 0 || target.height <= 0) {
+        m_msaa.reset();
+        return;
+    }
+    if (!m_msaa || m_msaa->width() != target.width || m_msaa->height() != target.height)
+        m_msaa.emplace(target.width, target.height, kSamples);
+}
+
+double Viewport::measureMultisampleCost(const fur::RenderTarget& target)
+{
+    // Three frames each way at the viewport's size, median, GL finished.
+    const fur::FrameParams params = frameParams();
+    const auto median = [&](fur::OffscreenFramebuffer& fb) {
+        std::vector<double> ms;
+        for (int i = 0; i < 4; ++i) {
+            QElapsedTimer t;
+            t.start();
+            m_renderer->render(params, {fb.framebuffer(), 0, 0, fb.width(), fb.height()});
+            fur::Renderer::finish();
+            if (i > 0) // the first compiles and warms caches
+                ms.push_back(double(t.nsecsElapsed()));
+        }
+        std::sort(ms.begin(), ms.end());
+        return ms[ms.size() / 2];
+    };
+    fur::OffscreenFramebuffer plain(target.width, target.height),
+        multi(target.width, target.height, kSamples);
+    const double ratio = median(multi) / std::max(median(plain), 1.0);
+    return ratio;
+}
+
 void Viewport::initializeGL()
 {
     // Qt destroys the context when the widget moves to another window; the
@@ -205,6 +261,7 @@ void Viewport::initializeGL()
         m_renderer.emplace();
         m_description = QString::fromStdString(fur::Renderer::contextDescription());
         m_maxTextureSize = fur::Renderer::maxTextureSize();
+        emit glReady();
     } catch (const std::exception& e) {
         m_renderer.reset();
         reportError(tr("OpenGL: %1").arg(QString::fromUtf8(e.what())));
@@ -235,7 +292,21 @@ void Viewport::paintGL()
             m_orbit.frame(worldFurBounds(modelMatrix()), double(target.width) / target.height);
             m_frameOnNextPaint = false;
         }
-        m_stats = m_renderer->render(frameParams(), target);
+        if (!m_multisampling && target.width > 0 && target.height > 0) {
+            // Measured once per GL (the renderer string names it), then remembered.
+            const QString key = "viewport/multisampleCost/" + QString(m_description).replace('/', '_');
+            QSettings settings;
+            const double cost =
+                settings.contains(key) ? settings.value(key).toDouble() : measureMultisampleCost(target);
+            settings.setValue(key, cost);
+            m_multisampling = cost < kMultisampleCostLimit;
+            emit multisamplingDecided(*m_multisampling, cost);
+            timer.restart();
+        }
+        prepareMultisampling(target);
+        m_stats = m_renderer->render(frameParams(), drawTarget());
+        if (m_msaa)
+            m_msaa->resolveInto(target);
         // Waiting for the GPU makes the frame time honest (and costs little:
         // the compositor needs the finished image anyway).
         fur::Renderer::finish();
@@ -252,7 +323,7 @@ void Viewport::tick()
     if (!isVisible())
         return;
     if (!m_renderer || m_presetDirty || m_texturesDirty || m_meshDirty || m_frameOnNextPaint ||
-        m_renderer->frameWouldChange(frameParams(), renderTarget()))
+        m_renderer->frameWouldChange(frameParams(), drawTarget()) || bool(m_msaa) != multisampling())
         update();
 }
 

@@ -5,6 +5,7 @@
 #include <fur/mesh/mesh.hpp>
 #include <fur/preset/preset.hpp>
 #include <fur/render/camera.hpp>
+#include <fur/render/offscreen.hpp>
 #include <fur/render/render_types.hpp>
 #include <fur/render/renderer.hpp>
 #include <fur/texture/material_textures.hpp>
@@ -30,6 +31,12 @@ public:
         Orbit, // mouse-driven orbit, pan and zoom
     };
 
+    static constexpr int kSamples = 4; // multisampling, when on
+    // Multisampling is off by default where it costs more than this: the
+    // ratio of a multisampled frame's time to a plain one, measured once on
+    // the running GL at the first frame (multisamplingDecided).
+    static constexpr double kMultisampleCostLimit = 1.3;
+
     explicit Viewport(QWidget* parent = nullptr);
     ~Viewport() override;
 
@@ -44,6 +51,15 @@ public:
     bool animating() const { return m_animating; }
     void setTurntable(bool on);
     bool turntable() const { return m_turntable; }
+    // On: frames draw into a kSamples-times multisampled framebuffer of the
+    // core's and are resolved into the widget's (the original demo's canvas
+    // is multisampled: WebGL's default antialias). Calling this settles the
+    // choice; until then the first frame measures the cost and decides.
+    void setMultisampling(bool on);
+    bool multisampling() const { return m_multisampling.value_or(false); }
+    // Shells blend in half float and resolve with dithering (fur::BlendPrecision::Float).
+    void setFloatBlending(bool on);
+    bool floatBlending() const { return m_floatBlending; }
     void setBackground(const QColor& colour);
     QColor background() const { return m_background; }
     // The animation clock in seconds (tests pause it at a known time).
@@ -68,6 +84,10 @@ public:
 
 signals:
     void frameRendered();
+    // The GL context exists and the renderer was made (maxTextureSize is known).
+    void glReady();
+    // The first frame's measurement: multisampling costs `cost` times a frame.
+    void multisamplingDecided(bool on, double cost);
     // GL context or shader failure, mesh rejected by the renderer.
     void renderError(const QString& message);
 
@@ -87,12 +107,18 @@ private:
     // the origin, so it turns exactly as in the demo).
     glm::dmat4 modelMatrix() const;
     fur::FrameParams frameParams() const;
-    fur::RenderTarget renderTarget() const;
+    fur::RenderTarget renderTarget() const; // the widget's framebuffer
+    fur::RenderTarget drawTarget() const;   // where the renderer draws: renderTarget() or m_msaa
+    void prepareMultisampling(const fur::RenderTarget& target);
+    double measureMultisampleCost(const fur::RenderTarget& target);
     fur::Bounds worldFurBounds(const glm::dmat4& model) const;
     void reportError(const QString& message);
 
     std::optional<fur::Renderer> m_renderer;
     std::optional<fur::Renderer> m_thumbnailRenderer;
+    std::optional<fur::OffscreenFramebuffer> m_msaa; // while multisampling
+    std::optional<bool> m_multisampling;             // empty: measure at the first frame
+    bool m_floatBlending = false;
     QString m_description;
     int m_maxTextureSize = 16384;
 

@@ -22,7 +22,7 @@ public:
     void close();
 
     furstudio::MainWindow& window() { return *m_window; }
-    furstudio::Document& document() { return m_window->document(); }
+    furstudio::Document& document() { return m_window->controller().document(); }
     ScriptedPrompter& prompter() { return m_prompter; }
     QString path(const QString& name) const { return m_dir->filePath(name); }
     // Renders a frame now and returns it.

@@ -52,7 +52,7 @@ private slots:
         QVERIFY(!f.document().isModified());
         QVERIFY(!f.window().isWindowModified());
         QVERIFY(f.window().windowTitle().startsWith("thick.json"));
-        QCOMPARE(f.window().recentFiles().value(0), file);
+        QCOMPARE(f.window().controller().recentFiles().value(0), file);
 
         // Edit, then open the saved file again, throwing the edit away.
         const fur::Preset saved = f.document().preset();
@@ -85,8 +85,8 @@ private slots:
         fur::Preset p = fur::defaultPreset();
         p.textures.diffuse = fur::TextureSlot::fromFile("tex.png");
         fur::savePresetFile(p, f.path("a/p.json").toStdString());
-        QVERIFY(f.window().openPreset(f.path("a/p.json")));
-        QVERIFY(f.window().saveAs(f.path("b/c/q.json")));
+        QVERIFY(f.window().controller().openPreset(f.path("a/p.json")));
+        QVERIFY(f.window().controller().saveAs(f.path("b/c/q.json")));
         const fur::Preset moved = fur::loadPresetFile(f.path("b/c/q.json").toStdString());
         QCOMPARE(QString::fromStdString(moved.textures.diffuse.file), QString("../../a/tex.png"));
         QVERIFY(f.prompter().errors.isEmpty());
@@ -108,7 +108,7 @@ private slots:
         QVERIFY(!textures.diffuse.empty() && !textures.alpha.empty());
         // Opening the bundle shows the same fur as the built-in it came from.
         const QImage builtin = f.frame();
-        QVERIFY(f.window().openPreset(json));
+        QVERIFY(f.window().controller().openPreset(json));
         QCOMPARE(f.frame(), builtin);
     }
 
@@ -142,7 +142,7 @@ private slots:
         QVERIFY(range.open(QIODevice::WriteOnly));
         range.write(text.c_str());
         range.close();
-        QVERIFY(!f.window().openPreset(f.path("range.json")));
+        QVERIFY(!f.window().controller().openPreset(f.path("range.json")));
         QVERIFY2(f.prompter().errors.back().contains("/shells/layers"),
                  qPrintable(f.prompter().errors.back()));
         QVERIFY(f.document().preset() == before);
@@ -152,7 +152,7 @@ private slots:
         QVERIFY(deep.open(QIODevice::WriteOnly));
         deep.write(QByteArray(100000, '[') + QByteArray(100000, ']'));
         deep.close();
-        QVERIFY(!f.window().openPreset(f.path("deep.json")));
+        QVERIFY(!f.window().controller().openPreset(f.path("deep.json")));
         QVERIFY2(f.prompter().errors.back().contains("deep.json") &&
                      f.prompter().errors.back().contains("deeper than 128 levels"),
                  qPrintable(f.prompter().errors.back()));
@@ -200,7 +200,7 @@ private slots:
         QCOMPARE(QString::fromStdString(f.document().preset().name), QString("Moss"));
 
         // A preset saved into the user folder shows up in the library.
-        QVERIFY(f.window().saveAs(f.path("presets/my moss.json")));
+        QVERIFY(f.window().controller().saveAs(f.path("presets/my moss.json")));
         QTRY_VERIFY_WITH_TIMEOUT(list->findItems("my moss", Qt::MatchExactly).size() == 1, 10000);
     }
 
@@ -222,13 +222,13 @@ private slots:
         const QString mesh = f.path("dropped.gltf");
         writeSquareGltf(mesh, glm::dvec3(0.0), 20.0);
         drop(mesh);
-        QTRY_COMPARE(f.window().meshSource(), QFileInfo(mesh).absoluteFilePath());
+        QTRY_COMPARE(f.window().controller().meshSource(), QFileInfo(mesh).absoluteFilePath());
     }
 
     void autosaveIsOfferedAfterACrash()
     {
         editLayers(55);
-        f.window().autosaveNow();
+        f.window().controller().autosaveNow();
         const fur::Preset edited = f.document().preset();
         // The first window "crashes": it is destroyed without closing, so
         // the recovery file stays. A new window offers it.
@@ -239,19 +239,19 @@ private slots:
         ScriptedPrompter prompter;
         prompter.restoreAnswer = true;
         furstudio::MainWindow restored(prompter, options);
-        restored.offerRecovery();
+        restored.controller().offerRecovery();
         QCOMPARE(prompter.restoreQuestions, 1);
-        QVERIFY(restored.document().preset() == edited);
-        QVERIFY(restored.document().isModified());
+        QVERIFY(restored.controller().document().preset() == edited);
+        QVERIFY(restored.controller().document().isModified());
 
         // Declined: the file is gone and not offered again.
         ScriptedPrompter declining;
         furstudio::MainWindow again(declining, options);
-        again.offerRecovery();
+        again.controller().offerRecovery();
         QCOMPARE(declining.restoreQuestions, 1);
         ScriptedPrompter third;
         furstudio::MainWindow last(third, options);
-        last.offerRecovery();
+        last.controller().offerRecovery();
         QCOMPARE(third.restoreQuestions, 0);
     }
 };

@@ -9,6 +9,7 @@
 
 #include <QAction>
 #include <QLabel>
+#include <QSettings>
 #include <QStatusBar>
 #include <QTest>
 
@@ -24,7 +25,7 @@ private slots:
     {
         furstudio::Viewport* v = f.window().viewport();
         QCOMPARE(QString::fromStdString(f.document().preset().name), QString("Leopard"));
-        QCOMPARE(f.window().meshSource(), QString("box"));
+        QCOMPARE(f.window().controller().meshSource(), QString("box"));
         QVERIFY(v->animating());
         QVERIFY(v->turntable());
         QVERIFY(v->cameraMode() == furstudio::Viewport::CameraMode::Demo);
@@ -71,7 +72,7 @@ private slots:
         fur::Preset still = f.document().preset();
         still.wind.waveScale = 0.0;
         still.wind.strength = 0.0;
-        QVERIFY(f.window().applyEdit(still, "still", "test.still", false));
+        QVERIFY(f.window().controller().applyEdit(still, "still", "test.still", false));
         QVERIFY(v->animating());
         QTest::qWait(300);
         const long long frames = v->framesRendered();
@@ -120,7 +121,7 @@ private slots:
         const QString file = f.path("square.gltf");
         const glm::dvec3 centre(1000.0, 500.0, 20.0);
         writeSquareGltf(file, centre, 10.0);
-        QVERIFY(f.window().importMesh(file));
+        QVERIFY(f.window().controller().importMesh(file));
         QVERIFY(f.prompter().errors.isEmpty());
         const QImage image = f.frame();
         QVERIFY(v->cameraMode() == furstudio::Viewport::CameraMode::Orbit);
@@ -132,11 +133,11 @@ private slots:
         const double covered = coverage(image, v->background());
         QVERIFY2(covered > 0.05, qPrintable(QString::number(covered)));
         QCOMPARE(v->lastStats().culled, false);
-        QCOMPARE(f.window().meshSource(), QFileInfo(file).absoluteFilePath());
+        QCOMPARE(f.window().controller().meshSource(), QFileInfo(file).absoluteFilePath());
 
         // A built-in shape from the menu.
         f.window().action("mesh.sphere")->trigger();
-        QCOMPARE(f.window().meshSource(), QString("sphere"));
+        QCOMPARE(f.window().controller().meshSource(), QString("sphere"));
         QVERIFY(f.window().action("mesh.sphere")->isChecked());
         QVERIFY(!f.window().action("mesh.box")->isChecked());
     }
@@ -150,11 +151,11 @@ private slots:
         QVERIFY(out.open(QIODevice::WriteOnly));
         out.write(R"({"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":7}}]}]})");
         out.close();
-        QVERIFY(!f.window().importMesh(file));
+        QVERIFY(!f.window().controller().importMesh(file));
         QCOMPARE(f.prompter().errors.size(), 1);
         QVERIFY2(f.prompter().errors.front().contains("broken.gltf"),
                  qPrintable(f.prompter().errors.front()));
-        QCOMPARE(f.window().meshSource(), QString("box"));
+        QCOMPARE(f.window().controller().meshSource(), QString("box"));
         QCOMPARE(f.frame(), before);
     }
 
@@ -175,6 +176,73 @@ private slots:
         const QImage written(file);
         QVERIFY(!written.isNull());
         QCOMPARE(written.convertToFormat(QImage::Format_RGBA8888), f.frame());
+    }
+
+    void multisamplingFollowsTheMeasuredCostThenTheUsersChoice()
+    {
+        furstudio::Viewport* v = f.window().viewport();
+        QAction* multisampling = f.window().action("multisampling");
+        // The first frame on this GL measured the cost and remembered it.
+        QSettings settings;
+        settings.beginGroup("viewport/multisampleCost");
+        const QStringList keys = settings.childKeys();
+        QCOMPARE(keys.size(), 1);
+        const double cost = settings.value(keys.front()).toDouble();
+        settings.endGroup();
+        QVERIFY2(cost > 0.5 && cost < 50.0, qPrintable(QString::number(cost)));
+        QCOMPARE(v->multisampling(), cost < furstudio::Viewport::kMultisampleCostLimit);
+        QCOMPARE(multisampling->isChecked(), v->multisampling());
+
+        // A cost over the limit turns it off in a new window, one under turns it on.
+        for (const double stored : {2.0, 1.1}) {
+            settings.setValue("viewport/multisampleCost/" + keys.front(), stored);
+            f.close();
+            QVERIFY(f.open());
+            QCOMPARE(f.window().viewport()->multisampling(), stored < 1.3);
+            QCOMPARE(f.window().action("multisampling")->isChecked(), stored < 1.3);
+        }
+
+        // The user's choice: edges antialiased, the same fur, and remembered.
+        f.freeze();
+        f.window().action("multisampling")->setChecked(false);
+        const QImage plain = f.frame();
+        f.window().action("multisampling")->setChecked(true);
+        QVERIFY(f.window().viewport()->multisampling());
+        const QImage smooth = f.frame();
+        QVERIFY(plain != smooth);
+        const QColor bg = f.window().viewport()->background();
+        QVERIFY(std::abs(coverage(plain, bg) - coverage(smooth, bg)) < 0.02);
+        QCOMPARE(QSettings().value("viewport/multisampling").toBool(), true);
+        settings.setValue("viewport/multisampleCost/" + keys.front(), 5.0); // would say off
+        f.close();
+        QVERIFY(f.open());
+        QVERIFY2(f.window().viewport()->multisampling(), "the user's choice wins over the measurement");
+        QSettings().remove("viewport/multisampling");
+    }
+
+    void floatBlendingIsAViewSettingRemembered()
+    {
+        f.freeze();
+        f.window().action("multisampling")->setChecked(false);
+        const QImage eightBit = f.frame();
+        f.window().action("floatBlending")->setChecked(true);
+        QVERIFY(f.window().viewport()->floatBlending());
+        const QImage dithered = f.frame();
+        QVERIFY(eightBit != dithered);
+        // The same fur within a couple of levels: only the rounding moved.
+        double sum = 0.0;
+        for (int y = 0; y < eightBit.height(); ++y)
+            for (int x = 0; x < eightBit.width(); ++x)
+                sum += std::abs(qRed(eightBit.pixel(x, y)) - qRed(dithered.pixel(x, y)));
+        const double meanLevels = sum / (double(eightBit.width()) * eightBit.height());
+        QVERIFY2(meanLevels < 2.0, qPrintable(QString::number(meanLevels)));
+        QCOMPARE(f.document().undoStack()->count(), 0); // a view setting, not an edit
+        f.close();
+        QVERIFY(f.open());
+        QVERIFY(f.window().viewport()->floatBlending());
+        QVERIFY(f.window().action("floatBlending")->isChecked());
+        f.window().action("floatBlending")->setChecked(false);
+        QSettings().remove("viewport/multisampling");
     }
 };
 

@@ -128,4 +128,26 @@ Image OffscreenFramebuffer::read() const
     return image;
 }
 
+void OffscreenFramebuffer::resolveInto(const RenderTarget& target) const
+{
+    const Impl& d = *m_impl;
+    if (target.width != d.width || target.height != d.height)
+        throw Error::at("offscreen framebuffer", std::to_string(d.width) + "x" + std::to_string(d.height),
+                        "cannot resolve into a " + std::to_string(target.width) + "x" +
+                            std::to_string(target.height) + " viewport");
+    GLint previousRead = 0, previousDraw = 0;
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previousDraw);
+    const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, d.drawFbo.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+    glBlitFramebuffer(0, 0, d.width, d.height, target.x, target.y, target.x + target.width,
+                      target.y + target.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (scissor)
+        glEnable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previousRead));
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previousDraw));
+}
+
 } // namespace fur

@@ -4,6 +4,7 @@
 // tests use these; the editor hands the renderer Qt's framebuffer instead.
 
 #include <fur/image/image.hpp>
+#include <fur/render/render_types.hpp>
 
 #include <memory>
 #include <string>
@@ -50,6 +51,10 @@ public:
     // 4-channel image, top row first: values k/255 for Rgba8, floats (with
     // highDynamicRange set) for Rgba16F. Waits for the GPU.
     Image read() const;
+    // Copies the colour into `target`'s viewport (same size), averaging the
+    // samples of a multisampled framebuffer: how a window shows a frame drawn
+    // here. The caller's framebuffer bindings are kept.
+    void resolveInto(const RenderTarget& target) const;
 
 private:
     struct Impl;

@@ -1,47 +1,60 @@
-// The window's file actions: presets, meshes, export, screenshots, recent
-// files, drag-and-drop, texture file watching and crash recovery.
-#include "main_window.hpp"
+#include "document_controller.hpp"
 
-#include "parameter_panel.hpp"
-#include "preset_library.hpp"
 #include "prompter.hpp"
-#include "texture_slot_editor.hpp"
-#include "viewport.hpp"
 
-#include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/preset/preset_export.hpp>
 #include <fur/preset/preset_io.hpp>
 #include <fur/preset/sources.hpp>
 
-#include <QAction>
-#include <QCloseEvent>
 #include <QDir>
-#include <QDragEnterEvent>
-#include <QDropEvent>
 #include <QFileInfo>
-#include <QMenu>
-#include <QMimeData>
 #include <QSettings>
-#include <QStatusBar>
 
 namespace furstudio {
 
 namespace {
+
 constexpr int kMaxRecentFiles = 8;
 
-bool isMeshFile(const QString& path)
+// Whether two texture settings name the same images (UV tiling, offset and
+// mipmaps are uniforms and sampler state: no load).
+bool sameTextureSources(const fur::TextureSettings& a, const fur::TextureSettings& b)
 {
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    return suffix == "gltf" || suffix == "glb";
+    return a.diffuse == b.diffuse && a.alpha == b.alpha && a.length == b.length;
 }
+
 } // namespace
 
-bool MainWindow::maybeSave()
+DocumentController::DocumentController(Prompter& prompter, QWidget* dialogParent, Options options,
+                                       std::function<QString()> saveFolder)
+    : m_prompter(prompter), m_dialogParent(dialogParent), m_options(std::move(options)),
+      m_saveFolder(std::move(saveFolder)), m_recovery(m_options.recoveryFolder)
+{
+    connect(&m_document, &Document::presetChanged, this, &DocumentController::presetChanged);
+    connect(&m_textureWatcher, &QFileSystemWatcher::fileChanged, this,
+            &DocumentController::textureFileChanged);
+    m_autosaveTimer.setInterval(std::max(m_options.autosaveSeconds, 1) * 1000);
+    connect(&m_autosaveTimer, &QTimer::timeout, this, &DocumentController::autosaveNow);
+    m_autosaveTimer.start();
+}
+
+void DocumentController::showError(const QString& title, const QString& message)
+{
+    emit this->message(message, 10000);
+    m_prompter.showError(m_dialogParent, title, message);
+}
+
+fur::MaterialTextures DocumentController::loadTextures(const fur::Preset& preset, const QString& presetPath)
+{
+    return m_textureCache.loadMaterial(preset.textures, presetPath.toStdString(), m_maxTextureSize);
+}
+
+bool DocumentController::maybeSave()
 {
     if (!m_document.isModified())
         return true;
-    switch (m_prompter.askToSave(this, m_document.displayName())) {
+    switch (m_prompter.askToSave(m_dialogParent, m_document.displayName())) {
     case SaveChoice::Save:
         return save();
     case SaveChoice::Discard:
@@ -52,7 +65,12 @@ bool MainWindow::maybeSave()
     return false;
 }
 
-bool MainWindow::openPreset(const QString& builtinOrPath)
+void DocumentController::closed()
+{
+    m_recovery.remove();
+}
+
+bool DocumentController::openPreset(const QString& builtinOrPath)
 {
     fur::PresetSource source;
     try {
@@ -70,11 +88,11 @@ bool MainWindow::openPreset(const QString& builtinOrPath)
     m_document.reset(source.preset, path);
     if (!path.isEmpty())
         addRecentFile(path);
-    statusBar()->showMessage(tr("Opened %1").arg(m_document.displayName()), 5000);
+    emit message(tr("Opened %1").arg(m_document.displayName()), 5000);
     return true;
 }
 
-bool MainWindow::newFromBuiltin(const QString& id)
+bool DocumentController::newFromBuiltin(const QString& id)
 {
     const auto preset = fur::findBuiltinPreset(id.toStdString());
     if (!preset) {
@@ -87,7 +105,7 @@ bool MainWindow::newFromBuiltin(const QString& id)
     return true;
 }
 
-bool MainWindow::importMesh(const QString& shapeOrPath)
+bool DocumentController::importMesh(const QString& shapeOrPath)
 {
     fur::ImportedMesh imported;
     try {
@@ -98,20 +116,17 @@ bool MainWindow::importMesh(const QString& shapeOrPath)
     }
     const bool builtin = fur::isBuiltinShapeName(shapeOrPath.toStdString());
     m_meshSource = builtin ? shapeOrPath : QFileInfo(shapeOrPath).absoluteFilePath();
-    m_viewport->setMesh(imported.mesh, shapeOrPath == "box");
-    for (const std::string& shape : fur::builtinShapeNames())
-        m_actions["mesh." + QString::fromStdString(shape)]->setChecked(QString::fromStdString(shape) ==
-                                                                       shapeOrPath);
-    QString message = tr("Mesh %1: %2 triangles")
-                          .arg(QFileInfo(shapeOrPath).fileName())
-                          .arg(imported.mesh.indices.size() / 3);
+    emit meshImported(imported.mesh, shapeOrPath);
+    QString text = tr("Mesh %1: %2 triangles")
+                       .arg(QFileInfo(shapeOrPath).fileName())
+                       .arg(imported.mesh.indices.size() / 3);
     for (const std::string& w : imported.warnings)
-        message += " · " + QString::fromStdString(w);
-    statusBar()->showMessage(message, 10000);
+        text += " · " + QString::fromStdString(w);
+    emit message(text, 10000);
     return true;
 }
 
-bool MainWindow::writePreset(const fur::Preset& preset, const QString& path)
+bool DocumentController::writePreset(const fur::Preset& preset, const QString& path)
 {
     try {
         fur::savePresetFile(preset, path.toStdString());
@@ -121,11 +136,11 @@ bool MainWindow::writePreset(const fur::Preset& preset, const QString& path)
     }
     m_recovery.remove();
     addRecentFile(path);
-    statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+    emit message(tr("Saved %1").arg(path), 5000);
     return true;
 }
 
-bool MainWindow::save()
+bool DocumentController::save()
 {
     if (m_document.path().isEmpty())
         return saveAs();
@@ -135,14 +150,15 @@ bool MainWindow::save()
     return true;
 }
 
-bool MainWindow::saveAs(const QString& requested)
+bool DocumentController::saveAs(const QString& requested)
 {
     QString path = requested;
     if (path.isEmpty()) {
         const QString suggestion =
-            QDir(m_library->userFolder())
+            QDir(m_saveFolder())
                 .filePath(QString::fromStdString(fur::fileSafeName(m_document.preset().name)) + ".json");
-        path = m_prompter.saveFile(this, tr("Save Preset As"), suggestion, tr("Fur presets (*.json)"));
+        path =
+            m_prompter.saveFile(m_dialogParent, tr("Save Preset As"), suggestion, tr("Fur presets (*.json)"));
         if (path.isEmpty())
             return false;
     }
@@ -162,21 +178,21 @@ bool MainWindow::saveAs(const QString& requested)
     return true;
 }
 
-bool MainWindow::exportBundle(const QString& requested)
+bool DocumentController::exportBundle(const QString& requested)
 {
     QString folder = requested;
     if (folder.isEmpty()) {
-        folder = m_prompter.chooseFolder(this, tr("Export preset bundle to"), QDir::homePath());
+        folder = m_prompter.chooseFolder(m_dialogParent, tr("Export preset bundle to"), QDir::homePath());
         if (folder.isEmpty())
             return false;
     }
     try {
         const fur::ExportResult result = fur::exportPresetBundle(
             m_document.preset(), m_document.path().toStdString(), folder.toStdString());
-        statusBar()->showMessage(tr("Exported %1 (%2 files)")
-                                     .arg(QString::fromStdString(result.presetFile))
-                                     .arg(result.files.size()),
-                                 10000);
+        emit message(tr("Exported %1 (%2 files)")
+                         .arg(QString::fromStdString(result.presetFile))
+                         .arg(result.files.size()),
+                     10000);
     } catch (const std::exception& e) {
         showError(tr("Cannot export preset"), QString::fromUtf8(e.what()));
         return false;
@@ -184,29 +200,57 @@ bool MainWindow::exportBundle(const QString& requested)
     return true;
 }
 
-bool MainWindow::saveScreenshot(const QString& requested)
+bool DocumentController::applyEdit(const fur::Preset& preset, const QString& description, const QString& key,
+                                   bool continuing)
 {
-    QString path = requested;
-    if (path.isEmpty()) {
-        path = m_prompter.saveFile(this, tr("Save Screenshot"), "fur.png", tr("PNG images (*.png)"));
-        if (path.isEmpty())
-            return false;
-    }
-    const QImage image = m_viewport->grabFramebuffer();
-    if (image.isNull() || !image.save(path)) {
-        showError(tr("Cannot save screenshot"), tr("%1: the image could not be written").arg(path));
+    try {
+        // The same rules as a preset file (ranges, choices, and the ones
+        // across fields), so the editor can never save what it cannot load.
+        fur::parsePreset(fur::presetToJson(preset), m_document.displayName().toStdString());
+        // The images must load too; a slider elsewhere in the preset keeps them.
+        if (!sameTextureSources(preset.textures, m_document.preset().textures))
+            loadTextures(preset, m_document.path());
+    } catch (const std::exception& e) {
+        showError(tr("Cannot apply %1").arg(description), QString::fromUtf8(e.what()));
+        emit editRefused();
         return false;
     }
-    statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+    m_document.edit(preset, description, key, continuing);
     return true;
 }
 
-QStringList MainWindow::recentFiles() const
+void DocumentController::presetChanged()
+{
+    const fur::Preset& preset = m_document.preset();
+    if (!m_texturesFor || m_texturesPath != m_document.path() ||
+        !sameTextureSources(preset.textures, *m_texturesFor))
+        reloadTextures();
+    watchTextureFiles();
+}
+
+void DocumentController::reloadTextures()
+{
+    const fur::Preset& preset = m_document.preset();
+    try {
+        m_textures = loadTextures(preset, m_document.path());
+        m_texturesFor = preset.textures;
+        m_texturesPath = m_document.path();
+    } catch (const std::exception& e) {
+        // E.g. a texture file deleted since: keep drawing the last good images.
+        emit message(QString::fromUtf8(e.what()), 10000);
+        return;
+    }
+    for (const std::string& w : m_textures.warnings)
+        emit message(QString::fromStdString(w), 10000);
+    emit texturesChanged(m_textures);
+}
+
+QStringList DocumentController::recentFiles() const
 {
     return QSettings().value("recentFiles").toStringList();
 }
 
-void MainWindow::addRecentFile(const QString& path)
+void DocumentController::addRecentFile(const QString& path)
 {
     QStringList files = recentFiles();
     files.removeAll(path);
@@ -214,20 +258,10 @@ void MainWindow::addRecentFile(const QString& path)
     while (files.size() > kMaxRecentFiles)
         files.removeLast();
     QSettings().setValue("recentFiles", files);
-    updateRecentMenu();
+    emit recentFilesChanged();
 }
 
-void MainWindow::updateRecentMenu()
-{
-    m_recentMenu->clear();
-    const QStringList files = recentFiles();
-    for (const QString& file : files)
-        connect(m_recentMenu->addAction(QFileInfo(file).fileName()), &QAction::triggered, this,
-                [this, file] { openPreset(file); });
-    m_recentMenu->setEnabled(!files.isEmpty());
-}
-
-void MainWindow::watchTextureFiles()
+void DocumentController::watchTextureFiles()
 {
     QStringList wanted;
     const fur::TextureSettings& t = m_document.preset().textures;
@@ -244,7 +278,7 @@ void MainWindow::watchTextureFiles()
             m_textureWatcher.addPath(file);
 }
 
-void MainWindow::textureFileChanged(const QString& path)
+void DocumentController::textureFileChanged(const QString& path)
 {
     // Many programs save by writing a new file and renaming it over the old
     // one, which ends the watch: watch the path again once it is back.
@@ -255,7 +289,7 @@ void MainWindow::textureFileChanged(const QString& path)
     });
 }
 
-void MainWindow::autosaveNow()
+void DocumentController::autosaveNow()
 {
     try {
         if (m_document.isModified())
@@ -263,11 +297,11 @@ void MainWindow::autosaveNow()
         else
             m_recovery.remove();
     } catch (const std::exception& e) {
-        statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromUtf8(e.what())), 10000);
+        emit message(tr("Autosave failed: %1").arg(QString::fromUtf8(e.what())), 10000);
     }
 }
 
-void MainWindow::offerRecovery()
+void DocumentController::offerRecovery()
 {
     std::optional<RecoveredDocument> recovered;
     try {
@@ -282,45 +316,13 @@ void MainWindow::offerRecovery()
     const QString what = recovered->originalPath.isEmpty() ? QString::fromStdString(recovered->preset.name)
                                                            : recovered->originalPath;
     if (m_prompter.askToRestore(
-            this, tr("Fur Studio did not close normally. Restore the unsaved changes to %1?").arg(what))) {
+            m_dialogParent,
+            tr("Fur Studio did not close normally. Restore the unsaved changes to %1?").arg(what))) {
         m_document.reset(recovered->preset, recovered->originalPath, true);
-        statusBar()->showMessage(tr("Restored unsaved changes to %1").arg(what), 10000);
+        emit message(tr("Restored unsaved changes to %1").arg(what), 10000);
     } else {
         m_recovery.remove();
     }
-}
-
-void MainWindow::closeEvent(QCloseEvent* event)
-{
-    if (!maybeSave()) {
-        event->ignore();
-        return;
-    }
-    m_recovery.remove();
-    event->accept();
-}
-
-void MainWindow::dragEnterEvent(QDragEnterEvent* event)
-{
-    const QList<QUrl> urls = event->mimeData()->urls();
-    if (urls.size() != 1 || !urls.front().isLocalFile())
-        return;
-    const QString path = urls.front().toLocalFile();
-    if (isMeshFile(path) || QFileInfo(path).suffix().toLower() == "json")
-        event->acceptProposedAction();
-}
-
-void MainWindow::dropEvent(QDropEvent* event)
-{
-    const QString path = event->mimeData()->urls().front().toLocalFile();
-    event->acceptProposedAction();
-    // Act after the drop returns: a dialog inside the drag loop misbehaves.
-    QTimer::singleShot(0, this, [this, path] {
-        if (isMeshFile(path))
-            importMesh(path);
-        else
-            openPreset(path);
-    });
 }
 
 } // namespace furstudio

@@ -1,0 +1,104 @@
+#pragma once
+// What the editor does with files, apart from how it shows them: open and
+// save presets (atomically), export bundles, import meshes, recent files,
+// the textures a preset names (loaded through a bounded cache, files watched
+// and reloaded when they change), crash recovery and autosave. Every load is
+// checked completely before anything changes, so a bad file leaves the
+// document, the mesh and the textures as they were. The window lays out the
+// widgets and forwards its actions here; questions and errors go through
+// the Prompter.
+#include "document.hpp"
+#include "recovery_file.hpp"
+
+#include <fur/mesh/mesh.hpp>
+#include <fur/texture/texture_cache.hpp>
+
+#include <QFileSystemWatcher>
+#include <QObject>
+#include <QTimer>
+#include <functional>
+#include <optional>
+
+class QWidget;
+
+namespace furstudio {
+
+class Prompter;
+
+class DocumentController : public QObject {
+    Q_OBJECT
+public:
+    struct Options {
+        QString recoveryFolder; // empty: the application data folder
+        int autosaveSeconds = 30;
+    };
+
+    // `dialogParent` parents the prompts; `saveFolder` suggests where Save As
+    // puts a new preset (the library's folder).
+    DocumentController(Prompter& prompter, QWidget* dialogParent, Options options,
+                       std::function<QString()> saveFolder);
+
+    // Each returns false after showing an error (or when the user cancels),
+    // with nothing changed.
+    bool openPreset(const QString& builtinOrPath); // a built-in's id or name, or a preset file
+    bool newFromBuiltin(const QString& id);
+    bool importMesh(const QString& shapeOrPath); // "box", "sphere", ... or a .gltf/.glb
+    bool save();
+    bool saveAs(const QString& path = {});
+    bool exportBundle(const QString& folder = {});
+    // The one way a parameter changes: validated like a preset file, its
+    // textures loaded, then one undo step.
+    bool applyEdit(const fur::Preset& preset, const QString& description, const QString& key,
+                   bool continuing);
+    // Unsaved changes: asks to save them; false when the user cancels.
+    bool maybeSave();
+    // On a clean close: no recovery file is left.
+    void closed();
+    // Asks whether to restore the autosave a crashed session left.
+    void offerRecovery();
+    void autosaveNow();
+
+    Document& document() { return m_document; }
+    const QString& meshSource() const { return m_meshSource; }
+    const fur::MaterialTextures& textures() const { return m_textures; }
+    QStringList recentFiles() const;
+    // A preset's textures through the cache, downscaled to what the GL takes.
+    fur::MaterialTextures loadTextures(const fur::Preset& preset, const QString& presetPath);
+    void setMaxTextureSize(int size) { m_maxTextureSize = size; }
+
+signals:
+    void texturesChanged(const fur::MaterialTextures& textures);
+    void meshImported(const fur::Mesh& mesh, const QString& shapeOrPath);
+    // An edit was refused: the controls show the document's preset again.
+    void editRefused();
+    void recentFilesChanged();
+    void message(const QString& text, int milliseconds);
+
+private:
+    // Writes `preset` to `path` atomically; on success the recovery file goes
+    // and the path becomes a recent file. The caller updates the document.
+    bool writePreset(const fur::Preset& preset, const QString& path);
+    void presetChanged();
+    void reloadTextures();
+    void textureFileChanged(const QString& path);
+    void watchTextureFiles();
+    void addRecentFile(const QString& path);
+    void showError(const QString& title, const QString& message);
+
+    Prompter& m_prompter;
+    QWidget* m_dialogParent;
+    Options m_options;
+    std::function<QString()> m_saveFolder;
+    Document m_document;
+    RecoveryFile m_recovery;
+    fur::TextureCache m_textureCache;
+    fur::MaterialTextures m_textures;
+    std::optional<fur::TextureSettings> m_texturesFor; // what m_textures was made from
+    QString m_texturesPath;
+    QFileSystemWatcher m_textureWatcher;
+    QString m_meshSource = QStringLiteral("box");
+    QTimer m_autosaveTimer;
+    int m_maxTextureSize = 16384;
+};
+
+} // namespace furstudio
