@@ -5,13 +5,13 @@
 
 #include <fur/base/error.hpp>
 #include <fur/image/image_metrics.hpp>
+#include <fur/material/material_textures.hpp>
 #include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/fill_rate.hpp>
 #include <fur/render/offscreen.hpp>
 #include <fur/render/renderer.hpp>
-#include <fur/texture/material_textures.hpp>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>

@@ -5,9 +5,9 @@
 
 #include <fur/base/error.hpp>
 #include <fur/image/image_io.hpp>
-#include <fur/preset/preset_export.hpp>
+#include <fur/material/preset_export.hpp>
 #include <fur/preset/preset_io.hpp>
-#include <fur/preset/sources.hpp>
+#include <fur/sources/sources.hpp>
 #include <fur/texture/texture_generator.hpp>
 
 #include <cmath>

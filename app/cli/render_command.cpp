@@ -5,12 +5,12 @@
 
 #include <fur/base/error.hpp>
 #include <fur/image/image_io.hpp>
-#include <fur/preset/sources.hpp>
+#include <fur/material/material_textures.hpp>
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/offscreen.hpp>
 #include <fur/render/renderer.hpp>
 #include <fur/render/shell_plan.hpp>
-#include <fur/texture/material_textures.hpp>
+#include <fur/sources/sources.hpp>
 
 #include <glm/geometric.hpp>
 

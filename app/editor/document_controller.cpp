@@ -2,10 +2,10 @@
 
 #include "prompter.hpp"
 
+#include <fur/material/preset_export.hpp>
 #include <fur/preset/builtin_presets.hpp>
-#include <fur/preset/preset_export.hpp>
 #include <fur/preset/preset_io.hpp>
-#include <fur/preset/sources.hpp>
+#include <fur/sources/sources.hpp>
 
 #include <QDir>
 #include <QFileInfo>

@@ -10,8 +10,8 @@
 #include "document.hpp"
 #include "recovery_file.hpp"
 
+#include <fur/material/texture_cache.hpp>
 #include <fur/mesh/mesh.hpp>
-#include <fur/texture/texture_cache.hpp>
 
 #include <QFileSystemWatcher>
 #include <QObject>

@@ -2,8 +2,8 @@
 // The parameter dock: a control for every preset value, grouped (Shells,
 // Colour, Textures, Wind, Length, Quality), ranges from fur::limits. Each
 // control reports a whole new preset; the window validates and applies it.
+#include <fur/material/material_textures.hpp>
 #include <fur/preset/preset.hpp>
-#include <fur/texture/material_textures.hpp>
 
 #include <QScrollArea>
 #include <QString>

@@ -2,13 +2,13 @@
 // The live viewport: a QOpenGLWidget that hands its framebuffer to
 // fur::Renderer (the one render path) and owns nothing GL beyond that.
 // It redraws only when something changed or the scene animates.
+#include <fur/material/material_textures.hpp>
 #include <fur/mesh/mesh.hpp>
 #include <fur/preset/preset.hpp>
 #include <fur/render/camera.hpp>
 #include <fur/render/offscreen.hpp>
 #include <fur/render/render_types.hpp>
 #include <fur/render/renderer.hpp>
-#include <fur/texture/material_textures.hpp>
 
 #include <QColor>
 #include <QElapsedTimer>

@@ -288,7 +288,8 @@ TEST(Cli, InfoDescribesMeshesAndRejectsBadOnes)
     furtest::TempDir dir;
     const CliRun box = runFur("info box", dir.path());
     ASSERT_EQ(box.exitCode, 0) << box.output;
-    EXPECT_THAT(box.output, HasSubstr("vertices:   726"));
+    // Six faces of 10 x 10 quads, 11 x 11 vertices each (shapes_test.cpp says why not the demo's 720).
+    EXPECT_THAT(box.output, HasSubstr("vertices:   " + std::to_string(6 * 11 * 11)));
     EXPECT_THAT(box.output, HasSubstr("triangles:  1200"));
     writePyramidGltf(dir.file("pyramid.gltf"));
     const CliRun pyramid = runFur("info pyramid.gltf", dir.path());

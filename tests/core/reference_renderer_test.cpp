@@ -3,11 +3,11 @@
 
 #include "reference/reference_raster.hpp"
 
+#include <fur/material/material_textures.hpp>
 #include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/camera.hpp>
-#include <fur/texture/material_textures.hpp>
 
 #include <gtest/gtest.h>
 

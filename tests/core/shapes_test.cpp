@@ -48,9 +48,16 @@ TEST(Shapes, RoundedBoxMatchesTheDemosCube)
         EXPECT_NEAR(b.min[a], -25.0, 1e-5);
         EXPECT_NEAR(b.max[a], 25.0, 1e-5);
     }
-    // Same scale as the original's 720 vertices / 1200 triangles.
-    EXPECT_EQ(box.triangleCount(), 1200u);
-    EXPECT_EQ(box.vertexCount(), 726u);
+    // Six faces, each its own grid of 10 x 10 quads (UVs 0..1 per face, so
+    // no vertex is shared between faces): 6 x 10 x 10 x 2 = 1200 triangles,
+    // the original's count, and 6 x 11 x 11 = 726 vertices. The original's
+    // 720 cannot be six such grids: a x b quads with 2ab = 200 triangles and
+    // (a + 1)(b + 1) = 120 vertices per face needs a + b = 19 and ab = 100,
+    // which no real a, b satisfy; its box shares or drops vertices along
+    // some seams (docs/architecture.md, "The built-in meshes").
+    constexpr int quads = 10;
+    EXPECT_EQ(box.triangleCount(), std::size_t(6 * quads * quads * 2));
+    EXPECT_EQ(box.vertexCount(), std::size_t(6 * (quads + 1) * (quads + 1)));
     expectUnitNormalsAndUvsInRange(box);
     expectOutwardWinding(box);
     // Per-face UVs 0..1: every face has its corners at (0,0) and (1,1).

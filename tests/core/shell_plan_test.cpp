@@ -1,6 +1,6 @@
+#include <fur/material/material_textures.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/render/shell_plan.hpp>
-#include <fur/texture/material_textures.hpp>
 
 #include <gtest/gtest.h>
 

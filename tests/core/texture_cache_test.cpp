@@ -1,8 +1,8 @@
 #include <furtest/test_support.hpp>
 
 #include <fur/image/image_io.hpp>
+#include <fur/material/texture_cache.hpp>
 #include <fur/preset/builtin_presets.hpp>
-#include <fur/texture/texture_cache.hpp>
 
 #include <gtest/gtest.h>
 

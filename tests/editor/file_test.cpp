@@ -7,9 +7,9 @@
 #include "preset_library.hpp"
 #include "viewport.hpp"
 
+#include <fur/material/material_textures.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/preset/preset_io.hpp>
-#include <fur/texture/material_textures.hpp>
 
 #include <QAction>
 #include <QDoubleSpinBox>

@@ -1,6 +1,6 @@
 #include "mesh/gltf_model.hpp"
+#include "base/json_reader.hpp"
 #include "base/little_endian.hpp"
-#include "preset/json_reader.hpp"
 
 #include <fur/base/error.hpp>
 

@@ -1,4 +1,4 @@
-#include "preset/json_reader.hpp"
+#include "base/json_reader.hpp"
 
 #include <fur/base/atomic_file.hpp>
 #include <fur/base/error.hpp>

@@ -3,11 +3,11 @@
 // once per test program, and a renderer set up with a preset and a mesh.
 
 #include <fur/image/image.hpp>
+#include <fur/material/material_textures.hpp>
 #include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/render/offscreen.hpp>
 #include <fur/render/renderer.hpp>
-#include <fur/texture/material_textures.hpp>
 
 #include <gtest/gtest.h>
 

@@ -3,6 +3,7 @@
 // the original WebGL 2 demo's formulas (DESIGN.md §3); everything beyond it
 // (§4) is neutral by default so parity holds.
 
+#include <fur/base/range.hpp>
 #include <fur/image/image_io.hpp>
 #include <fur/preset/colour_ramp.hpp>
 #include <fur/texture/texture_generator.hpp>
@@ -105,10 +106,6 @@ struct Preset {
 };
 
 // Allowed ranges, shared by the JSON validator and the editor's controls.
-struct Range {
-    double min;
-    double max;
-};
 namespace limits {
 constexpr int kMinLayers = 1;
 constexpr int kMaxLayers = 256;

@@ -7,10 +7,10 @@
 // its own) and the preset's colour ramp. It draws every shell: trimming and
 // frustum culling are the renderer's savings and must not change the image.
 
+#include <fur/material/material_textures.hpp>
 #include <fur/mesh/mesh.hpp>
 #include <fur/preset/preset.hpp>
 #include <fur/render/render_types.hpp>
-#include <fur/texture/material_textures.hpp>
 
 namespace fur {
 

@@ -4,10 +4,10 @@
 // it changed. Needs a current OpenGL 3.3+ core context for its whole life
 // (construction, every call and destruction).
 
+#include <fur/material/material_textures.hpp>
 #include <fur/mesh/mesh.hpp>
 #include <fur/preset/preset.hpp>
 #include <fur/render/render_types.hpp>
-#include <fur/texture/material_textures.hpp>
 
 #include <memory>
 #include <string>

@@ -2,7 +2,7 @@
 // Typed, path-aware access to a parsed JSON document: every failure becomes
 // one fur::Error naming the source, the JSON pointer, the value and the rule.
 
-#include <fur/preset/preset.hpp>
+#include <fur/base/range.hpp>
 
 #include <nlohmann/json.hpp>
 

@@ -9,7 +9,7 @@
 // generators) are kept in 8 bits, a quarter of their float size. Not
 // thread-safe.
 
-#include <fur/texture/material_textures.hpp>
+#include <fur/material/material_textures.hpp>
 
 #include <cstddef>
 #include <cstdint>

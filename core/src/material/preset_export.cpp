@@ -1,8 +1,8 @@
 #include <fur/base/error.hpp>
 #include <fur/image/image_io.hpp>
-#include <fur/preset/preset_export.hpp>
+#include <fur/material/material_textures.hpp>
+#include <fur/material/preset_export.hpp>
 #include <fur/preset/preset_io.hpp>
-#include <fur/texture/material_textures.hpp>
 
 #include <cctype>
 #include <filesystem>

@@ -2,7 +2,7 @@
 #include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/preset/preset_io.hpp>
-#include <fur/preset/sources.hpp>
+#include <fur/sources/sources.hpp>
 
 #include <algorithm>
 #include <filesystem>

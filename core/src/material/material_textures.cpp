@@ -1,7 +1,7 @@
 #include <fur/base/error.hpp>
 #include <fur/image/image_io.hpp>
+#include <fur/material/material_textures.hpp>
 #include <fur/preset/preset_io.hpp>
-#include <fur/texture/material_textures.hpp>
 
 namespace fur {
 

@@ -1,5 +1,5 @@
+#include <fur/material/texture_cache.hpp>
 #include <fur/preset/preset_io.hpp>
-#include <fur/texture/texture_cache.hpp>
 
 #include <cmath>
 #include <cstdio>
