@@ -14,6 +14,8 @@
 #include <filesystem>
 #include <sstream>
 #include <sys/wait.h>
+#include <utility>
+#include <vector>
 
 using testing::HasSubstr;
 using testing::Not;
@@ -137,24 +139,21 @@ TEST(Cli, RenderOptionsAreChecked)
 TEST(Cli, UnknownAndMalformedFlagsAreNamed)
 {
     furtest::TempDir dir;
-    const CliRun unknown = runFur("render --bogus", dir.path());
-    EXPECT_EQ(unknown.exitCode, 2);
-    EXPECT_THAT(unknown.output, HasSubstr("--bogus"));
-    const CliRun size = runFur("render --size 12by9", dir.path());
-    EXPECT_EQ(size.exitCode, 2);
-    EXPECT_THAT(size.output, AllOf(HasSubstr("--size"), HasSubstr("12by9")));
-    const CliRun eye = runFur("render --eye 1,2 --target 0,0,0", dir.path());
-    EXPECT_EQ(eye.exitCode, 2);
-    EXPECT_THAT(eye.output, HasSubstr("--eye"));
-    const CliRun alone = runFur("render --eye 100,0,0", dir.path());
-    EXPECT_EQ(alone.exitCode, 2);
-    EXPECT_THAT(alone.output, HasSubstr("--target"));
-    const CliRun time = runFur("render --time nan", dir.path());
-    EXPECT_EQ(time.exitCode, 2);
-    EXPECT_THAT(time.output, AllOf(HasSubstr("--time"), HasSubstr("nan")));
-    const CliRun scale = runFur("diff a.png b.png --scale 2", dir.path());
-    EXPECT_EQ(scale.exitCode, 2);
-    EXPECT_THAT(scale.output, AllOf(HasSubstr("--scale"), HasSubstr("--out")));
+    // Each command line is a usage error (exit 2) whose message names every word given.
+    const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+        {"render --bogus", {"--bogus"}},
+        {"render --size 12by9", {"--size", "12by9"}},
+        {"render --eye 1,2 --target 0,0,0", {"--eye"}},
+        {"render --eye 100,0,0", {"--target"}},
+        {"render --time nan", {"--time", "nan"}},
+        {"diff a.png b.png --scale 2", {"--scale", "--out"}},
+    };
+    for (const auto& [arguments, named] : cases) {
+        const CliRun r = runFur(arguments, dir.path());
+        EXPECT_EQ(r.exitCode, 2) << arguments;
+        for (const std::string& word : named)
+            EXPECT_THAT(r.output, HasSubstr(word)) << arguments;
+    }
 }
 
 TEST(Cli, HelpListsExactlyTheOptionsThatParse)

@@ -129,5 +129,11 @@ TEST(TextureCache, AThousandSeedEditsStayUnderTheBound)
     EXPECT_EQ(cache.misses(), 1020);
     EXPECT_LE(most, limit);
     EXPECT_EQ(cache.size(), 16u);
+#if defined(__SANITIZE_ADDRESS__)
+    // ASan holds freed blocks in its quarantine (256 MiB by default), so the
+    // resident set says nothing about what the cache keeps; bytes() above does.
+    (void)grown;
+#else
     EXPECT_LT(grown, std::size_t(32) << 20) << "resident memory grew by " << (grown >> 20) << " MiB";
+#endif
 }
