@@ -49,12 +49,7 @@ struct RenderOptions {
 // that --reference frames the mesh without a GL context.
 fur::Bounds furBoundsOf(const fur::Preset& preset, const fur::Mesh& mesh, const fur::MaterialTextures& t)
 {
-    const double maxFactor = mesh.hasLengthFactors()
-                                 ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end())
-                                 : 1.0;
-    const fur::ContentMaxima maxima = fur::contentMaxima(
-        preset, fur::textureMaxima(t.diffuse, t.alpha, t.length), mesh.hasLengthFactors(), maxFactor);
-    return fur::furBounds(preset, mesh.bounds(), maxima.length);
+    return fur::furBounds(preset, mesh.bounds(), fur::contentMaxima(preset, mesh, t).length);
 }
 
 fur::Camera cameraFor(const RenderOptions& o, const fur::Bounds& furBounds, double aspect)

@@ -284,15 +284,8 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     // tested against hand-worked counts in shell_plan_test.cpp).
     int drawn = params.shellCount > 0 ? params.shellCount : preset.shells.layers;
     if (params.shellCount <= 0 && preset.lod.enabled) {
-        const double meshMaxLength =
-            mesh.hasLengthFactors() ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end())
-                                    : 1.0;
-        drawn =
-            planShells(preset, params, meshBounds,
-                       contentMaxima(preset, textureMaxima(textures.diffuse, textures.alpha, textures.length),
-                                     mesh.hasLengthFactors(), meshMaxLength),
-                       width, height)
-                .drawn;
+        drawn = planShells(preset, params, meshBounds, contentMaxima(preset, mesh, textures), width, height)
+                    .drawn;
     }
     const reference::ShellSet shells = reference::shellSet(preset, drawn);
     const reference::WindState wind = reference::windAt(preset.wind, params.timeSeconds);

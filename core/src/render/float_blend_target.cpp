@@ -1,5 +1,6 @@
 #include "render/float_blend_target.hpp"
 
+#include "render/gl/framebuffer_status.hpp"
 #include "render/gl/shader_program.hpp"
 
 #include <fur/base/error.hpp>
@@ -7,13 +8,6 @@
 namespace fur {
 
 namespace {
-
-void checkComplete(const char* which)
-{
-    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw Error::at("float blend target", which, "incomplete, status 0x" + std::to_string(status));
-}
 
 int framebufferSamples(GLuint framebuffer)
 {
@@ -55,7 +49,7 @@ void FloatBlendTarget::allocate(int width, int height, int samples)
         glBindFramebuffer(GL_FRAMEBUFFER, m_drawFbo.id());
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_msColour.id());
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_depth.id());
-        checkComplete("multisampled");
+        gl::checkFramebufferComplete("float blend target", "multisampled");
     } else {
         glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_depth.id());
@@ -63,7 +57,7 @@ void FloatBlendTarget::allocate(int width, int height, int samples)
         m_drawFbo.reset();
     }
     glBindFramebuffer(GL_FRAMEBUFFER, m_floatFbo.id());
-    checkComplete("float");
+    gl::checkFramebufferComplete("float blend target", "float");
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
     m_width = width;
     m_height = height;

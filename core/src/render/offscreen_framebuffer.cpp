@@ -1,3 +1,4 @@
+#include "render/gl/framebuffer_status.hpp"
 #include "render/gl/gl_handle.hpp"
 
 #include <fur/base/error.hpp>
@@ -15,17 +16,6 @@ struct OffscreenFramebuffer::Impl {
     gl::Framebuffer drawFbo, resolveFbo;
     gl::Renderbuffer colour, depth, resolveColour;
 };
-
-namespace {
-
-void checkComplete(const char* which)
-{
-    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw Error::at("offscreen framebuffer", which, "incomplete, status 0x" + std::to_string(status));
-}
-
-} // namespace
 
 OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples, ColourFormat format)
     : m_impl(std::make_unique<Impl>())
@@ -60,7 +50,7 @@ OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples, C
     glBindFramebuffer(GL_FRAMEBUFFER, d.drawFbo.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, d.colour.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d.depth.id());
-    checkComplete("draw");
+    gl::checkFramebufferComplete("offscreen framebuffer", "draw");
     if (d.samples > 1) {
         d.resolveColour = gl::createRenderbuffer();
         storage(d.resolveColour, colourFormat, 0);
@@ -68,7 +58,7 @@ OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples, C
         glBindFramebuffer(GL_FRAMEBUFFER, d.resolveFbo.id());
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                   d.resolveColour.id());
-        checkComplete("resolve");
+        gl::checkFramebufferComplete("offscreen framebuffer", "resolve");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
 }

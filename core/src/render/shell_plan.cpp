@@ -51,6 +51,15 @@ ContentMaxima contentMaxima(const Preset& preset, const TextureMaxima& textures,
     return m;
 }
 
+ContentMaxima contentMaxima(const Preset& preset, const Mesh& mesh, const MaterialTextures& textures)
+{
+    const double maxFactor = mesh.hasLengthFactors()
+                                 ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end())
+                                 : 1.0;
+    return contentMaxima(preset, textureMaxima(textures.diffuse, textures.alpha, textures.length),
+                         mesh.hasLengthFactors(), maxFactor);
+}
+
 Bounds furBounds(const Preset& preset, const Bounds& meshBounds, double maxLengthFactor)
 {
     return meshBounds.grown(maxFurReach(preset) * preset.length.scale * std::max(maxLengthFactor, 0.0));

@@ -5,7 +5,9 @@
 // view.
 
 #include <fur/image/image.hpp>
+#include <fur/material/material_textures.hpp>
 #include <fur/mesh/bounds.hpp>
+#include <fur/mesh/mesh.hpp>
 #include <fur/preset/preset.hpp>
 #include <fur/render/camera.hpp>
 #include <fur/render/render_types.hpp>
@@ -34,6 +36,9 @@ TextureMaxima textureMaxima(const Image& diffuse, const Image& mask, const Image
 // What the preset's length source makes of the maxima.
 ContentMaxima contentMaxima(const Preset& preset, const TextureMaxima& textures, bool meshHasLengthFactors,
                             double meshMaxLengthFactor);
+// The same, measured from a mesh and its textures on the CPU (the renderer
+// measures what it uploaded): for callers without a renderer.
+ContentMaxima contentMaxima(const Preset& preset, const Mesh& mesh, const MaterialTextures& textures);
 
 struct ShellPlan {
     int drawn = 0;               // M: the layer divisor and the shells' spacing follow it
