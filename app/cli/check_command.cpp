@@ -27,15 +27,6 @@ struct CheckOptions {
     double threshold = fur::kReferenceMatchDb;
 };
 
-struct View {
-    const char* name;
-    double yaw;
-    double time;
-    double distance; // times the demo's eye distance
-};
-// The views the accuracy tests use (tests/gl/accuracy_test.cpp).
-constexpr View kViews[] = {{"demo", 0.0, 0.0, 1.0}, {"turned", 0.9, 0.37, 1.0}, {"close", 2.2, 5.1, 0.7}};
-
 int run(const CheckOptions& o)
 {
     const auto [width, height] = parseSize(o.size, "--size");
@@ -55,9 +46,9 @@ int run(const CheckOptions& o)
     fur::Renderer renderer;
     fur::OffscreenFramebuffer framebuffer(width, height);
     std::cout << "GPU: " << fur::Renderer::contextDescription() << "\n"
-              << "Each preset on the rounded box and the sphere in " << std::size(kViews) << " views at "
-              << width << "x" << height << ", GPU against the CPU reference; the lowest PSNR must reach "
-              << o.threshold << " dB.\n\n";
+              << "Each preset on the rounded box and the sphere in " << std::size(fur::kReferenceViews)
+              << " views at " << width << "x" << height
+              << ", GPU against the CPU reference; the lowest PSNR must reach " << o.threshold << " dB.\n\n";
     int failed = 0;
     for (const fur::Preset& preset : presets) {
         const fur::MaterialTextures textures =
@@ -69,12 +60,8 @@ int run(const CheckOptions& o)
         for (const char* shape : {"box", "sphere"}) {
             const fur::Mesh mesh = *fur::makeBuiltinShape(shape);
             renderer.setMesh(mesh);
-            for (const View& v : kViews) {
-                fur::FrameParams f;
-                f.camera = fur::demoCamera();
-                f.camera.eye *= v.distance;
-                f.model = fur::turntable(v.yaw);
-                f.timeSeconds = v.time;
+            for (const fur::ReferenceView& v : fur::kReferenceViews) {
+                const fur::FrameParams f = fur::referenceViewFrame(v);
                 renderer.render(f, {framebuffer.framebuffer(), 0, 0, width, height});
                 const double psnr =
                     fur::compareImages(framebuffer.read(),

@@ -18,30 +18,6 @@ namespace {
 // The threshold and why: fur/reference/reference_renderer.hpp.
 constexpr double kMinPsnrDb = fur::kReferenceMatchDb;
 
-struct View {
-    const char* name;
-    double yaw;
-    double time;
-    double distance; // times the demo's eye distance
-};
-
-constexpr View kViews[] = {
-    {"demo", 0.0, 0.0, 1.0},
-    {"turned", 0.9, 0.37, 1.0},
-    {"close", 2.2, 5.1, 0.7},
-};
-
-fur::FrameParams viewFrame(const View& v, int shellCount = 0)
-{
-    fur::FrameParams f;
-    f.camera = fur::demoCamera();
-    f.camera.eye *= v.distance;
-    f.model = fur::turntable(v.yaw);
-    f.timeSeconds = v.time;
-    f.shellCount = shellCount;
-    return f;
-}
-
 } // namespace
 
 class ReferenceMatch : public GlTest,
@@ -54,9 +30,9 @@ TEST_P(ReferenceMatch, GpuEqualsTheCpuReference)
     const fur::Mesh mesh = *fur::makeBuiltinShape(shape);
     load(preset, mesh);
     const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
-    for (const View& v : kViews) {
+    for (const fur::ReferenceView& v : fur::kReferenceViews) {
         SCOPED_TRACE(v.name);
-        const fur::FrameParams f = viewFrame(v);
+        const fur::FrameParams f = fur::referenceViewFrame(v);
         const fur::Image gpu = render(f, 256, 256);
         const fur::Image cpu = fur::renderReference(preset, mesh, textures, f, 256, 256);
         const fur::ImageDifference d = fur::compareImages(gpu, cpu);
@@ -93,7 +69,7 @@ TEST_F(GlTest, StrongWindSwaysAsTheReferenceSways)
     load(preset, mesh);
     const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
     for (const double t : {0.4, 3.3}) {
-        fur::FrameParams f = viewFrame(kViews[1]);
+        fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
         f.timeSeconds = t;
         const fur::Image gpu = render(f, 256, 256);
         const fur::ImageDifference d =
@@ -152,9 +128,9 @@ TEST_P(GroupedReferenceMatch, GroupedShellsEqualTheCpuReference)
     const fur::Mesh mesh = fur::makeRoundedBox();
     load(preset, mesh);
     const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
-    for (const View& v : kViews) {
+    for (const fur::ReferenceView& v : fur::kReferenceViews) {
         SCOPED_TRACE(v.name);
-        const fur::FrameParams f = viewFrame(v, shells);
+        const fur::FrameParams f = fur::referenceViewFrame(v, shells);
         fur::FrameStats stats;
         const fur::Image gpu = render(f, 256, 256, &stats);
         EXPECT_NE(stats.variant.find("+groups"), std::string::npos) << stats.variant;

@@ -256,6 +256,17 @@ Image toImage(const Framebuffer& fb)
 
 } // namespace
 
+FrameParams referenceViewFrame(const ReferenceView& view, int shellCount)
+{
+    FrameParams f;
+    f.camera = demoCamera();
+    f.camera.eye *= view.distance;
+    f.model = turntable(view.yaw);
+    f.timeSeconds = view.time;
+    f.shellCount = shellCount;
+    return f;
+}
+
 Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialTextures& textures,
                       const FrameParams& params, int width, int height, const ReferenceOptions& options)
 {

@@ -25,6 +25,23 @@ namespace fur {
 // of room for other drivers' rounding.
 inline constexpr double kReferenceMatchDb = 42.0;
 
+// The views that threshold was measured in: the demo camera's direction at
+// `distance` times its eye distance, the model turned `yaw` about +Z, the
+// wind at `time`. The accuracy tests and `fur check` both use these.
+struct ReferenceView {
+    const char* name;
+    double yaw;
+    double time;
+    double distance;
+};
+inline constexpr ReferenceView kReferenceViews[] = {
+    {"demo", 0.0, 0.0, 1.0},
+    {"turned", 0.9, 0.37, 1.0},
+    {"close", 2.2, 5.1, 0.7},
+};
+// The frame of a reference view; `shellCount` as FrameParams::shellCount.
+FrameParams referenceViewFrame(const ReferenceView& view, int shellCount = 0);
+
 struct ReferenceOptions {
     int threads = 0; // 0: std::thread::hardware_concurrency()
     // Round every framebuffer write to k/255, as an RGBA8 target stores it
