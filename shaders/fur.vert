@@ -7,6 +7,9 @@
 //   FUR_LENGTH_TEXTURE length factors from the length map at the vertex UV
 //   FUR_SHELL_GROUPS   M < N: each drawn shell stands for a group of the
 //                      authored shells, composited in the fragment shader
+//   FUR_LIT            the hair shading model under the stage's lights
+//                      (docs/shading.md): world-space normal, strand tangent,
+//                      direction to the eye and SH ambient for the fragment
 
 layout(location = 0) in vec3 aPosition; // relative to the mesh's bounds centre
 layout(location = 1) in vec3 aNormal;
@@ -42,6 +45,41 @@ uniform sampler2D uLengthMap;
 
 out vec2 vUv;
 out vec4 vColour;
+#ifdef FUR_LIT
+uniform mat3 uModelLinear;   // the model matrix's linear part: model directions to world
+uniform mat3 uNormalMatrix;  // its inverse transpose: model normals to world
+uniform vec3 uEyeFromOrigin; // the eye minus the mesh origin, world space (composed in double)
+uniform vec3 uAmbientSH[9];  // irradiance / pi, bands 0-2 (fur/lighting/spherical_harmonics.hpp)
+out vec3 vNormal;
+out vec3 vTangent;
+out vec3 vToEye;
+out vec3 vAmbient;
+flat out float vHeight; // h in [0, 1): the shell's layer coefficient (0 on the base mesh)
+
+// sum c_i Y_i(n): the real SH basis, bands 0-2.
+vec3 ambientAt(vec3 n)
+{
+    return uAmbientSH[0] * 0.282094791773878 +
+           (uAmbientSH[1] * n.y + uAmbientSH[2] * n.z + uAmbientSH[3] * n.x) * 0.488602511902920 +
+           (uAmbientSH[4] * (n.x * n.y) + uAmbientSH[5] * (n.y * n.z) + uAmbientSH[7] * (n.x * n.z)) *
+               1.092548430592079 +
+           uAmbientSH[6] * (0.315391565252520 * (3.0 * n.z * n.z - 1.0)) +
+           uAmbientSH[8] * (0.546274215296040 * (n.x * n.x - n.y * n.y));
+}
+
+// Lighting's inputs for a vertex at `position` (relative to the mesh
+// origin, model space) whose strand runs along `tangent` (model space).
+void passLighting(vec3 position, vec3 tangent, float height)
+{
+    vec3 n = uNormalMatrix * aNormal;
+    float nn = dot(n, n);
+    vAmbient = ambientAt(nn > 1e-20 ? n * inversesqrt(nn) : vec3(0.0, 0.0, 1.0));
+    vNormal = n;
+    vTangent = uModelLinear * tangent;
+    vToEye = uEyeFromOrigin - uModelLinear * position;
+    vHeight = height;
+}
+#endif
 #ifdef FUR_SHELL_GROUPS
 uniform int uAuthored;          // N
 uniform float uAuthoredSpacing; // thickness: authored shell j lies (j + 1) x it out
@@ -78,6 +116,19 @@ float heightWeight(float h, float s)
 }
 
 #ifdef FUR_SHELLS
+#ifdef FUR_WIND
+// The wind's displacement per unit of bend weight: the demo's sway and the
+// directional bend.
+vec3 windOffset()
+{
+    vec3 p = aPosition;
+    return vec3(sin(uPhase + (p.x + p.y + p.z) * 0.1376), cos(uPhase + (p.x - p.y + p.z) * 0.3726),
+                sin(uPhase + (p.x + p.y - p.z) * 0.2546)) *
+               uWaveScale +
+           uBend;
+}
+#endif
+
 // A shell vertex f along the normal (mesh units), swayed and bent for its
 // height coefficient.
 vec3 shellPosition(float f, float layerCoeff, float hairLength)
@@ -94,6 +145,26 @@ vec3 shellPosition(float f, float layerCoeff, float hairLength)
 #endif
     return vertex;
 }
+
+#ifdef FUR_LIT
+// The strand's direction at height h: d shellPosition / dh, where the
+// normal offset grows by furLength over h in [0, 1] and the bend by
+// hairLength d(h^k)/dh. For k < 1 that derivative is infinite at the root,
+// so the whole is scaled by h^(1 - k) there (a direction; its length does
+// not matter).
+vec3 strandTangent(float h, float hairLength, float furLength)
+{
+    vec3 t = aNormal * furLength;
+#ifdef FUR_WIND
+    float k = uStiffness;
+    if (k >= 1.0)
+        t += windOffset() * (hairLength * k * heightWeight(h, k - 1.0));
+    else if (k > 0.0)
+        t = t * heightWeight(h, 1.0 - k) + windOffset() * (hairLength * k);
+#endif
+    return t;
+}
+#endif
 #endif
 
 void main()
@@ -128,15 +199,28 @@ void main()
     vGroupBegin = begin;
     vGroupEnd = end;
     vColour = vec4(1.0);
+#ifdef FUR_LIT
+    // Lit once per fragment where the drawn shell lies (docs/shading.md).
+    float outerHeight = float(end - 1) / authored;
+    passLighting(vertex, strandTangent(outerHeight, hairLength, authored * spacing), outerHeight);
+#endif
 #else
     float shell = float(shellIndex);
     float f = (shell + 1.0) * uShellSpacing * hairLength;
     float layerCoeff = shell / uShellCount;
     vColour = sampleRamp(layerCoeff);
-    gl_Position = uModelViewProjection * vec4(shellPosition(f, layerCoeff, hairLength), 1.0);
+    vec3 vertex = shellPosition(f, layerCoeff, hairLength);
+    gl_Position = uModelViewProjection * vec4(vertex, 1.0);
+#ifdef FUR_LIT
+    passLighting(vertex, strandTangent(layerCoeff, hairLength, uShellCount * uShellSpacing * hairLength),
+                 layerCoeff);
+#endif
 #endif
 #else
     vColour = sampleRamp(0.0);
     gl_Position = uModelViewProjection * vec4(aPosition, 1.0);
+#ifdef FUR_LIT
+    passLighting(aPosition, aNormal, 0.0);
+#endif
 #endif
 }

@@ -2,6 +2,7 @@
 // EGL) or with the CPU reference renderer.
 
 #include "commands.hpp"
+#include "stage_options.hpp"
 
 #include <fur/base/error.hpp>
 #include <fur/image/image_io.hpp>
@@ -42,6 +43,7 @@ struct RenderOptions {
     bool reference = false;
     bool stats = false;
     std::string out = "fur.png";
+    StageOptions stage;
     CLI::Option* fovOption = nullptr;
 };
 
@@ -127,6 +129,7 @@ int run(RenderOptions& o)
     frame.timeSeconds = o.time;
     frame.background = {o.background[0], o.background[1], o.background[2], 1.0};
     frame.precision = floatBlend ? fur::BlendPrecision::Float : fur::BlendPrecision::Target;
+    frame.stage = o.stage.build();
     if (o.shells == "auto")
         source.preset.lod.enabled = true; // the preset's LOD rule, even where the preset keeps its count
     else if (!o.shells.empty())
@@ -262,6 +265,7 @@ Command addRenderCommand(CLI::App& fur)
     app->add_flag("--reference", o->reference,
                   "render with the CPU reference renderer (the tests' oracle) instead of the GPU; same "
                   "options, no --samples, much slower");
+    addStageOptions(*app, o->stage);
     app->add_flag("--stats", o->stats, "print frame statistics");
     app->add_option("--out", o->out, "output PNG")->type_name("FILE.png")->capture_default_str();
     return {app, [o] { return run(*o); }};

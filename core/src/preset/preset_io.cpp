@@ -20,6 +20,8 @@ namespace {
 constexpr std::array<std::string_view, 3> kInterpolations = {"linear", "constant", "smooth"};
 constexpr std::array<std::string_view, 3> kLengthSources = {"none", "vertex", "texture"};
 constexpr std::array<std::string_view, 6> kChannels = {"auto", "red", "green", "blue", "alpha", "luminance"};
+constexpr std::array<std::string_view, 2> kShadingModels = {"unlit", "hair"};
+constexpr std::array<std::string_view, 3> kSpecularMasks = {"none", "strand", "noise"};
 
 template <std::size_t N>
 std::string_view nameOf(const std::array<std::string_view, N>& names, std::size_t index)
@@ -101,6 +103,52 @@ TextureSlot readSlot(const Node& n)
     n.fail("expected null, {\"file\": ...} or {\"generator\": ...}, got " + json::describe(n.value()));
 }
 
+glm::dvec3 readColour(const Node& n)
+{
+    const auto c = n.numbers(3, limits::kShadingColour);
+    return {c[0], c[1], c[2]};
+}
+
+SpecularLobe readLobe(const Node& n)
+{
+    n.expectObject({"colour", "strength", "exponent", "shift"});
+    return {readColour(n.child("colour")), n.child("strength").number(limits::kLobeStrength),
+            n.child("exponent").number(limits::kLobeExponent), n.child("shift").number(limits::kLobeShift)};
+}
+
+// "unlit" takes no parameters; "hair" needs every one (docs/shading.md).
+ShadingSettings readShading(const Node& n)
+{
+    ShadingSettings s;
+    s.model = static_cast<ShadingModel>(n.child("model").choice(kShadingModels));
+    if (s.model == ShadingModel::Unlit) {
+        n.expectObject({"model"});
+        return s;
+    }
+    n.expectObject(
+        {"model", "normalBlend", "wrap", "primary", "secondary", "secondaryMask", "rim", "occlusion"});
+    s.normalBlend = n.child("normalBlend").number(limits::kUnitInterval);
+    s.wrap = n.child("wrap").number(limits::kUnitInterval);
+    s.primary = readLobe(n.child("primary"));
+    s.secondary = readLobe(n.child("secondary"));
+    const Node mask = n.child("secondaryMask");
+    mask.expectObject({"source", "scale", "seed"});
+    s.secondaryMask = static_cast<SpecularMask>(mask.child("source").choice(kSpecularMasks));
+    s.maskScale = mask.child("scale").number(limits::kMaskScale);
+    s.maskSeed = unsigned(mask.child("seed").integer(0, 1 << 30));
+    const Node rim = n.child("rim");
+    rim.expectObject({"colour", "strength", "power", "focus"});
+    s.rimColour = readColour(rim.child("colour"));
+    s.rimStrength = rim.child("strength").number(limits::kLobeStrength);
+    s.rimPower = rim.child("power").number(limits::kRimPower);
+    s.rimFocus = rim.child("focus").number(limits::kRimPower);
+    const Node occlusion = n.child("occlusion");
+    occlusion.expectObject({"amount", "curve"});
+    s.occlusion = occlusion.child("amount").number(limits::kUnitInterval);
+    s.occlusionCurve = occlusion.child("curve").number(limits::kOcclusionCurve);
+    return s;
+}
+
 ColourRamp readRamp(const Node& n)
 {
     n.expectObject({"interpolation", "stops"});
@@ -121,7 +169,8 @@ ColourRamp readRamp(const Node& n)
 
 Preset readPreset(const Node& root)
 {
-    root.expectObject({"format", "version", "name", "shells", "colour", "textures", "wind", "length", "lod"});
+    root.expectObject(
+        {"format", "version", "name", "shells", "colour", "textures", "wind", "length", "lod", "shading"});
     if (root.child("format").string() != kPresetFormat)
         root.child("format").fail("expected \"" + std::string(kPresetFormat) + "\", got " +
                                   json::describe(root.child("format").value()));
@@ -179,6 +228,10 @@ Preset readPreset(const Node& root)
     p.lod.enabled = lod.child("enabled").boolean();
     p.lod.minShells = lod.child("minShells").integer(limits::kMinLayers, limits::kMaxLayers);
     p.lod.shellsPerPixel = lod.child("shellsPerPixel").number(limits::kShellsPerPixel);
+
+    // Older presets have no shading block: they are unlit, as the demo.
+    if (root.has("shading"))
+        p.shading = readShading(root.child("shading"));
     return p;
 }
 
@@ -206,6 +259,40 @@ Json writeSlot(const TextureSlot& slot)
     return nullptr;
 }
 
+Json writeColour(const glm::dvec3& c)
+{
+    return {c.r, c.g, c.b};
+}
+
+Json writeLobe(const SpecularLobe& l)
+{
+    return {{"colour", writeColour(l.colour)},
+            {"strength", l.strength},
+            {"exponent", l.exponent},
+            {"shift", l.shift}};
+}
+
+Json writeShading(const ShadingSettings& s)
+{
+    if (!s.lit())
+        return {{"model", nameOf(kShadingModels, std::size_t(s.model))}};
+    return {{"model", nameOf(kShadingModels, std::size_t(s.model))},
+            {"normalBlend", s.normalBlend},
+            {"wrap", s.wrap},
+            {"primary", writeLobe(s.primary)},
+            {"secondary", writeLobe(s.secondary)},
+            {"secondaryMask",
+             {{"source", nameOf(kSpecularMasks, std::size_t(s.secondaryMask))},
+              {"scale", s.maskScale},
+              {"seed", s.maskSeed}}},
+            {"rim",
+             {{"colour", writeColour(s.rimColour)},
+              {"strength", s.rimStrength},
+              {"power", s.rimPower},
+              {"focus", s.rimFocus}}},
+            {"occlusion", {{"amount", s.occlusion}, {"curve", s.occlusionCurve}}}};
+}
+
 Json writePreset(const Preset& p)
 {
     Json stops = Json::array();
@@ -213,7 +300,7 @@ Json writePreset(const Preset& p)
         stops.push_back({{"position", s.position}, {"rgba", {s.rgba.r, s.rgba.g, s.rgba.b, s.rgba.a}}});
     const auto& t = p.textures;
     const auto& w = p.wind;
-    return {
+    Json out = {
         {"format", kPresetFormat},
         {"version", kPresetVersion},
         {"name", p.name},
@@ -246,6 +333,10 @@ Json writePreset(const Preset& p)
           {"minShells", p.lod.minShells},
           {"shellsPerPixel", p.lod.shellsPerPixel}}},
     };
+    // Unlit presets keep the demo's file: no shading block.
+    if (p.shading.lit())
+        out["shading"] = writeShading(p.shading);
+    return out;
 }
 
 std::string readWholeFile(const std::string& path)

@@ -27,6 +27,7 @@ ClipVertex intersectNear(const ClipVertex& inside, const ClipVertex& outside)
     v.uv = inside.uv + (outside.uv - inside.uv) * t;
     v.colour = inside.colour + (outside.colour - inside.colour) * t;
     v.span = inside.span + (outside.span - inside.span) * t;
+    v.lit = inside.lit + (outside.lit - inside.lit) * t;
     return v;
 }
 
@@ -57,6 +58,7 @@ struct Projected {
     glm::dvec2 uvOverW;
     glm::dvec4 colourOverW;
     glm::dvec2 span;
+    LitVaryings litOverW;
 };
 
 Projected project(const ClipVertex& v, int width, int height)
@@ -70,6 +72,7 @@ Projected project(const ClipVertex& v, int width, int height)
     p.uvOverW = v.uv * invW;
     p.colourOverW = v.colour * invW;
     p.span = v.span;
+    p.litOverW = v.lit * invW;
     return p;
 }
 
@@ -103,6 +106,7 @@ void emitTriangle(const Projected& a, const Projected& b, const Projected& c, in
         t.uvOverW[i] = v[i]->uvOverW;
         t.colourOverW[i] = v[i]->colourOverW;
         t.span[i] = v[i]->span;
+        t.litOverW[i] = v[i]->litOverW;
         minX = std::min(minX, v[i]->window.x);
         maxX = std::max(maxX, v[i]->window.x);
         minY = std::min(minY, v[i]->window.y);

@@ -12,6 +12,25 @@
 
 namespace fur::reference {
 
+// The lit variant's inputs to the fragment stage (world space,
+// perspective-correct like every smooth GLSL varying).
+struct LitVaryings {
+    glm::dvec3 normal{0.0};
+    glm::dvec3 tangent{0.0};
+    glm::dvec3 toEye{0.0};
+    glm::dvec3 ambient{0.0};
+
+    LitVaryings operator+(const LitVaryings& o) const
+    {
+        return {normal + o.normal, tangent + o.tangent, toEye + o.toEye, ambient + o.ambient};
+    }
+    LitVaryings operator-(const LitVaryings& o) const
+    {
+        return {normal - o.normal, tangent - o.tangent, toEye - o.toEye, ambient - o.ambient};
+    }
+    LitVaryings operator*(double k) const { return {normal * k, tangent * k, toEye * k, ambient * k}; }
+};
+
 // What the vertex stage hands on: the clip-space position and the attributes
 // the fragment stage interpolates.
 struct ClipVertex {
@@ -19,6 +38,7 @@ struct ClipVertex {
     glm::dvec2 uv;
     glm::dvec4 colour;
     glm::dvec2 span{0.0}; // interpolated without perspective (GLSL noperspective)
+    LitVaryings lit;
 };
 
 // A triangle after clipping, the perspective divide and the viewport
@@ -31,6 +51,7 @@ struct ScreenTriangle {
     glm::dvec2 uvOverW[3];
     glm::dvec4 colourOverW[3];
     glm::dvec2 span[3];
+    LitVaryings litOverW[3];
     int xMin, xMax, yMin, yMax; // pixels whose centres the bounding box holds, inside the viewport
 };
 
@@ -79,6 +100,7 @@ struct Fragment {
     glm::dvec2 span;    // linear in window space
     glm::dvec2 uvDx;    // d uv / d x and d uv / d y at the pixel centre (GLSL dFdx, dFdy)
     glm::dvec2 uvDy;
+    LitVaryings lit; // perspective-correct
 };
 
 // Calls shade(fragment) for every pixel centre (x + 0.5, y + 0.5) in rows
@@ -125,6 +147,7 @@ template <class Shade> void rasterize(const ScreenTriangle& t, int rowBegin, int
             f.uv = (l0 * t.uvOverW[0] + l1 * t.uvOverW[1] + l2 * t.uvOverW[2]) / invW;
             f.colour = (l0 * t.colourOverW[0] + l1 * t.colourOverW[1] + l2 * t.colourOverW[2]) / invW;
             f.span = l0 * t.span[0] + l1 * t.span[1] + l2 * t.span[2];
+            f.lit = (t.litOverW[0] * l0 + t.litOverW[1] * l1 + t.litOverW[2] * l2) * (1.0 / invW);
             f.uvDx = (uvwDx - f.uv * invWDx) / invW;
             f.uvDy = (uvwDy - f.uv * invWDy) / invW;
             shade(f);

@@ -6,6 +6,7 @@
 // draws every shell, so the GPU renderer's trimming and frustum culling are
 // checked by comparing the two rather than shared.
 
+#include "reference/reference_lighting.hpp"
 #include "reference/reference_raster.hpp"
 #include "reference/reference_sampling.hpp"
 #include "reference/reference_shells.hpp"
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <thread>
 #include <tuple>
 #include <vector>
@@ -113,16 +115,36 @@ VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const glm::
     return in;
 }
 
+// The lit varyings of a shell vertex at `point` whose strand is at layer
+// coefficient h, for a set of `drawn` shells spaced `spacing` (x length) apart.
+reference::LitVaryings shellLighting(const reference::LitFrame& lit, const VertexInputs& in, std::size_t i,
+                                     const glm::dvec3& point, double h, double furLength, double offsetAtZero,
+                                     const reference::WindState& wind, const Preset& preset)
+{
+    const glm::dvec3 tangent =
+        reference::strandTangent(in.positions[i], in.normals[i], in.hairLength[i], furLength, offsetAtZero, h,
+                                 wind, preset.wind.stiffness);
+    return lit.varyings(point, in.normals[i], tangent);
+}
+
 // fur.vert's shell branch: drawn shell `shell` of the set, vertex i.
 ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const reference::ShellSet& shells,
                        const reference::WindState& wind, const Preset& preset, const glm::dvec4& colour,
-                       const glm::dmat4& mvp)
+                       const glm::dmat4& mvp, const reference::LitFrame* lit)
 {
     const double length = in.hairLength[i];
+    const double h = shells.layerCoefficient(shell);
     const glm::dvec3 v = reference::shellPoint(in.positions[i], in.normals[i], length,
-                                               shells.offset(shell, preset.shells.thickness) * length,
-                                               shells.layerCoefficient(shell), wind, preset.wind.stiffness);
-    return {mvp * glm::dvec4(v, 1.0), in.uvs[i], colour};
+                                               shells.offset(shell, preset.shells.thickness) * length, h,
+                                               wind, preset.wind.stiffness);
+    ClipVertex out{mvp * glm::dvec4(v, 1.0), in.uvs[i], colour, glm::dvec2(0.0), {}};
+    if (lit) {
+        // Shell k lies at (k + 1) x the spacing: the offset at h = 0 is one
+        // spacing, and it grows by drawn spacings over h in [0, 1].
+        const double spacing = shells.offset(0, preset.shells.thickness) * length;
+        out.lit = shellLighting(*lit, in, i, v, h, spacing * shells.drawn, spacing, wind, preset);
+    }
+    return out;
 }
 
 // fur.vert's FUR_SHELL_GROUPS branch: drawn shell `shell` where the
@@ -131,7 +153,8 @@ ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const r
 // coefficient j / N, as in the demo.
 ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell,
                               const reference::ShellSet& shells, const reference::WindState& wind,
-                              const Preset& preset, const glm::dmat4& mvp, const glm::dvec2& viewportHalf)
+                              const Preset& preset, const glm::dmat4& mvp, const glm::dvec2& viewportHalf,
+                              const reference::LitFrame* lit)
 {
     const auto [first, last] = shells.groups[std::size_t(shell)];
     const double length = in.hairLength[i];
@@ -141,10 +164,15 @@ ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell,
                                      (j + 1) * preset.shells.thickness * length, j / n, wind,
                                      preset.wind.stiffness);
     };
-    ClipVertex v{mvp * glm::dvec4(authoredPoint(last), 1.0), in.uvs[i], glm::dvec4(1.0)};
+    ClipVertex v{mvp * glm::dvec4(authoredPoint(last), 1.0), in.uvs[i], glm::dvec4(1.0), glm::dvec2(0.0), {}};
     const glm::dvec4 innerClip = mvp * glm::dvec4(authoredPoint(first), 1.0);
     if (v.position.w > 0.0 && innerClip.w > 0.0)
         v.span = (glm::dvec2(innerClip) / innerClip.w - glm::dvec2(v.position) / v.position.w) * viewportHalf;
+    if (lit) {
+        // Lit once, where the outermost shell of the group lies.
+        const double spacing = preset.shells.thickness * length;
+        v.lit = shellLighting(*lit, in, i, authoredPoint(last), last / n, spacing * n, spacing, wind, preset);
+    }
     return v;
 }
 
@@ -162,7 +190,25 @@ struct PassState {
     int groupFirst = 0;
     int groupLast = 0;
     bool quantize = true;
+    // Lit presets: the stage and shading for this frame, the drawn shell's
+    // layer coefficient (0 for the base mesh).
+    const reference::LitFrame* lit = nullptr;
+    double height = 0.0;
 };
+
+// The secondary lobe's mask at a fragment (docs/shading.md).
+double secondaryMask(const PassState& pass, const glm::dvec2& uv)
+{
+    switch (pass.lit->shading.secondaryMask) {
+    case SpecularMask::None:
+        return 1.0;
+    case SpecularMask::Strand:
+        return pass.alpha->sample(uv).r;
+    case SpecularMask::Noise:
+        return reference::noiseMask(uv, pass.lit->shading.maskScale, pass.lit->shading.maskSeed);
+    }
+    return 1.0;
+}
 
 // fur.frag's shellGroup(): the group's shells composited inner first, each
 // read where the view ray meets it, as straight colour and alpha.
@@ -175,9 +221,15 @@ glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
         step = (f.uvDx * f.span.x + f.uvDy * f.span.y) / double(pass.groupLast - pass.groupFirst);
     glm::dvec3 premultiplied(0.0);
     double alpha = 0.0;
+    reference::StrandLight light;
+    if (pass.lit)
+        light = reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv));
+    const double authored = double(pass.authoredColours->size());
     for (int j = pass.groupFirst; j <= pass.groupLast; ++j) {
         const glm::dvec2 uv = f.uv - step * double(pass.groupLast - j);
-        const glm::dvec4 c = pass.diffuse->sample(uv) * (*pass.authoredColours)[std::size_t(j)];
+        glm::dvec4 c = pass.diffuse->sample(uv) * (*pass.authoredColours)[std::size_t(j)];
+        if (pass.lit)
+            c = glm::dvec4(reference::litStrand(*pass.lit, glm::dvec3(c), light, f.lit, j / authored), c.a);
         const double a = std::clamp(c.a * pass.alpha->sample(uv).r, 0.0, 1.0);
         premultiplied = glm::clamp(glm::dvec3(c), 0.0, 1.0) * a + premultiplied * (1.0 - a);
         alpha = a + alpha * (1.0 - a);
@@ -196,7 +248,10 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
         return;
     fb.depth[at] = f.depth; // depth write is on in both passes, whatever the alpha
     if (!pass.shell) {
-        fb.colour[at] = stored(pass.diffuse->sample(f.uv) * f.colour, pass.quantize); // blending off
+        glm::dvec4 c = pass.diffuse->sample(f.uv) * f.colour;
+        if (pass.lit)
+            c = glm::dvec4(reference::litBase(*pass.lit, glm::dvec3(c), f.lit), c.a);
+        fb.colour[at] = stored(c, pass.quantize); // blending off
         return;
     }
     glm::dvec4 c;
@@ -205,6 +260,11 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
     } else {
         c = pass.diffuse->sample(f.uv) * f.colour;
         c.a *= pass.alpha->sample(f.uv).r;
+        if (pass.lit) {
+            const reference::StrandLight light =
+                reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv));
+            c = glm::dvec4(reference::litStrand(*pass.lit, glm::dvec3(c), light, f.lit, pass.height), c.a);
+        }
     }
     if (pass.opacityCorrected) {
         const double a = std::clamp(c.a, 0.0, 1.0);
@@ -317,11 +377,18 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     pass.diffuse = &diffuse;
     pass.alpha = &alpha;
     pass.quantize = options.quantizeFramebuffer;
+    std::optional<reference::LitFrame> lit;
+    if (preset.shading.lit())
+        lit = reference::litFrame(params.stage, preset.shading, params.camera, model);
+    pass.lit = lit ? &*lit : nullptr;
 
-    // Base mesh: diffuse * ramp(0), blending off, back faces culled.
+    // Base mesh: diffuse * ramp(0) (lit: by Lambert), blending off, back faces culled.
     const glm::dvec4 baseColour = preset.ramp.sample(0.0);
-    for (std::size_t i = 0; i < vertexCount; ++i)
-        clip[i] = {mvp * glm::dvec4(in.positions[i], 1.0), in.uvs[i], baseColour};
+    for (std::size_t i = 0; i < vertexCount; ++i) {
+        clip[i] = {mvp * glm::dvec4(in.positions[i], 1.0), in.uvs[i], baseColour, glm::dvec2(0.0), {}};
+        if (lit)
+            clip[i].lit = lit->varyings(in.positions[i], in.normals[i], in.normals[i]);
+    }
     drawTriangles(clip, mesh.indices, FaceCulling{true, mirrored}, pass, fb, threads);
 
     // Shells, innermost first, each one a complete draw before the next as
@@ -341,10 +408,12 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         const glm::dvec4 colour = preset.ramp.sample(shells.layerCoefficient(shell));
         if (grouped)
             std::tie(pass.groupFirst, pass.groupLast) = shells.groups[std::size_t(shell)];
+        pass.height = shells.layerCoefficient(shell);
         parallelSlices(vertexCount, threads, [&](int, std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i)
-                clip[i] = grouped ? groupedShellVertex(in, i, shell, shells, wind, preset, mvp, viewportHalf)
-                                  : shellVertex(in, i, shell, shells, wind, preset, colour, mvp);
+                clip[i] = grouped ? groupedShellVertex(in, i, shell, shells, wind, preset, mvp, viewportHalf,
+                                                       pass.lit)
+                                  : shellVertex(in, i, shell, shells, wind, preset, colour, mvp, pass.lit);
         });
         drawTriangles(clip, mesh.indices, FaceCulling{false, mirrored}, pass, fb, threads);
     }

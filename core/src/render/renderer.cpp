@@ -16,6 +16,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <optional>
 
@@ -110,6 +111,65 @@ struct Renderer::Impl {
     {
         return contentMaxima(preset, textureMax, mesh && mesh->hasLengthFactors,
                              mesh ? mesh->maxLengthFactor : 1.0);
+    }
+
+    // The stage and the shading block as uniforms of a lit program: light
+    // directions in world space for this camera, the model's linear part
+    // and the eye relative to the mesh origin composed in double.
+    void setLightingUniforms(const gl::ShellProgram& p, const FrameParams& params,
+                             const glm::dmat4& model) const
+    {
+        const glm::dmat3 linear(model);
+        const double det = glm::determinant(linear);
+        const glm::dmat3 normalMatrix =
+            std::abs(det) > 1e-300 ? glm::transpose(glm::inverse(linear)) : linear;
+        const glm::dvec3 origin(model[3]);
+        const glm::mat3 linearF(linear), normalF(normalMatrix);
+        glUniformMatrix3fv(p.modelLinear, 1, GL_FALSE, glm::value_ptr(linearF));
+        glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalF));
+        const glm::vec3 eye(params.camera.eye - origin);
+        glUniform3f(p.eyeFromOrigin, eye.x, eye.y, eye.z);
+        const IrradianceSH sh = params.stage.ambient.irradiance();
+        float ambient[27];
+        for (int i = 0; i < 9; ++i)
+            for (int c = 0; c < 3; ++c)
+                ambient[i * 3 + c] = float(sh.coefficients[std::size_t(i)][c]);
+        glUniform3fv(p.ambientSH, 9, ambient);
+        float directions[kMaxStageLights * 3] = {};
+        float radiance[kMaxStageLights * 3] = {};
+        const int lights = std::min(int(params.stage.lights.size()), kMaxStageLights);
+        for (int i = 0; i < lights; ++i) {
+            const DirectionalLight& light = params.stage.lights[std::size_t(i)];
+            const glm::dvec3 l =
+                lightDirection(light, params.camera.eye, params.camera.target, params.camera.up);
+            const glm::dvec3 e = light.colour * light.intensity;
+            for (int c = 0; c < 3; ++c) {
+                directions[i * 3 + c] = float(l[c]);
+                radiance[i * 3 + c] = float(e[c]);
+            }
+        }
+        glUniform1i(p.lightCount, lights);
+        glUniform3fv(p.lightDirection, kMaxStageLights, directions);
+        glUniform3fv(p.lightRadiance, kMaxStageLights, radiance);
+        const ShadingSettings& s = preset.shading;
+        glUniform1f(p.occlusion, float(s.occlusion));
+        glUniform1f(p.occlusionCurve, float(s.occlusionCurve));
+        glUniform1f(p.normalBlend, float(s.normalBlend));
+        glUniform1f(p.wrap, float(s.wrap));
+        const auto lobe = [](GLint colour, GLint exponent, GLint shift, const SpecularLobe& l) {
+            const glm::vec3 c(l.colour * l.strength);
+            glUniform3f(colour, c.r, c.g, c.b);
+            glUniform1f(exponent, float(l.exponent));
+            glUniform1f(shift, float(l.shift));
+        };
+        lobe(p.primaryColour, p.primaryExponent, p.primaryShift, s.primary);
+        lobe(p.secondaryColour, p.secondaryExponent, p.secondaryShift, s.secondary);
+        const glm::vec3 rim(s.rimColour * s.rimStrength);
+        glUniform3f(p.rimColour, rim.r, rim.g, rim.b);
+        glUniform1f(p.rimPower, float(s.rimPower));
+        glUniform1f(p.rimFocus, float(s.rimFocus));
+        glUniform1f(p.maskScale, float(s.maskScale));
+        glUniform1ui(p.maskSeed, s.maskSeed);
     }
 
     void setCommonUniforms(const gl::ShellProgram& p, const glm::mat4& mvp) const
@@ -258,6 +318,9 @@ bool Renderer::frameWouldChange(const FrameParams& params, const RenderTarget& t
     // The time moves nothing while the wind is still.
     if (d.preset.wind.still())
         a.timeSeconds = b.timeSeconds = 0.0;
+    // The stage lights only lit presets.
+    if (!d.preset.shading.lit())
+        a.stage = b.stage = Stage{};
     return !(a == b);
 }
 
@@ -342,10 +405,16 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     glBindTexture(GL_TEXTURE_2D, d.length.id());
     glBindSampler(2, 0);
 
-    // Base mesh: diffuse * ramp(0), depth write on, back faces culled.
-    const gl::ShellProgram& base = d.programs.get({});
+    // Base mesh: diffuse * ramp(0) (lit: by Lambert), depth write on, back
+    // faces culled.
+    const bool lit = preset.shading.lit();
+    gl::ShellFeatures baseFeatures;
+    baseFeatures.lit = lit;
+    const gl::ShellProgram& base = d.programs.get(baseFeatures);
     glUseProgram(base.program.id());
     d.setCommonUniforms(base, mvp);
+    if (lit)
+        d.setLightingUniforms(base, params, model);
     glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -367,6 +436,9 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     features.lengthTexture = preset.length.source == LengthSource::Texture && d.textureMax.hasLengthMap;
     features.opacityCorrection = frame.powerCorrected();
     features.shellGroups = frame.grouped;
+    features.lit = lit;
+    features.maskStrand = lit && preset.shading.secondaryMask == SpecularMask::Strand;
+    features.maskNoise = lit && preset.shading.secondaryMask == SpecularMask::Noise;
     if (features.shellGroups && plan.instances > 0) {
         d.prepareShellColours(frame.authored);
         glBindBufferBase(GL_UNIFORM_BUFFER, gl::kShellColoursBinding, d.shellColours.id());
@@ -374,6 +446,8 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const gl::ShellProgram& shell = d.programs.get(features);
     glUseProgram(shell.program.id());
     d.setCommonUniforms(shell, mvp);
+    if (lit)
+        d.setLightingUniforms(shell, params, model);
     glUniform1f(shell.shellSpacing, float(frame.spacing));
     glUniform1f(shell.shellCount, float(frame.layerDivisor));
     glUniform1i(shell.firstShell, 0);

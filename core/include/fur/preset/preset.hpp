@@ -6,6 +6,7 @@
 #include <fur/base/range.hpp>
 #include <fur/image/image_io.hpp>
 #include <fur/preset/colour_ramp.hpp>
+#include <fur/preset/shading.hpp>
 #include <fur/texture/texture_generator.hpp>
 
 #include <glm/vec2.hpp>
@@ -101,6 +102,7 @@ struct Preset {
     WindSettings wind;
     LengthSettings length;
     LodSettings lod;
+    ShadingSettings shading; // unlit unless the file has a "shading" block
 
     bool operator==(const Preset&) const = default;
 };

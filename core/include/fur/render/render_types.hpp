@@ -1,6 +1,7 @@
 #pragma once
 // What the caller hands the renderer each frame, and what it gets back.
 
+#include <fur/lighting/stage.hpp>
 #include <fur/render/camera.hpp>
 
 #include <glm/mat4x4.hpp>
@@ -38,6 +39,9 @@ struct FrameParams {
     glm::dvec4 background{0.3, 0.3, 0.3, 1.0};
     bool clear = true; // clear colour and depth first
     BlendPrecision precision = BlendPrecision::Target;
+    // The lights and ambient of lit presets (ShadingModel::Hair); unlit
+    // presets ignore it (their image is the same under any stage).
+    Stage stage = defaultStage();
 
     bool operator==(const FrameParams&) const = default;
 };

@@ -9,7 +9,8 @@ namespace fur::gl {
 unsigned ShellFeatures::key() const
 {
     return unsigned(shells) | unsigned(wind) << 1 | unsigned(lengthVertex) << 2 |
-           unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5;
+           unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5 |
+           unsigned(lit) << 6 | unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8;
 }
 
 std::string ShellFeatures::describe() const
@@ -25,6 +26,12 @@ std::string ShellFeatures::describe() const
         s += "+correction";
     if (shellGroups)
         s += "+groups";
+    if (lit)
+        s += "+lit";
+    if (maskStrand)
+        s += "+strand-mask";
+    if (maskNoise)
+        s += "+noise-mask";
     return s;
 }
 
@@ -47,6 +54,12 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_OPACITY_CORRECTION");
     if (f.shellGroups)
         defines.push_back("FUR_SHELL_GROUPS");
+    if (f.lit)
+        defines.push_back("FUR_LIT");
+    if (f.maskStrand)
+        defines.push_back("FUR_MASK_STRAND");
+    if (f.maskNoise)
+        defines.push_back("FUR_MASK_NOISE");
 
     ShellProgram p;
     p.program = buildProgram("fur shader [" + f.describe() + "]", embeddedShaderSource("fur.vert"),
@@ -72,6 +85,28 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.authored = loc("uAuthored");
     p.authoredSpacing = loc("uAuthoredSpacing");
     p.viewportHalf = loc("uViewportHalf");
+    p.modelLinear = loc("uModelLinear");
+    p.normalMatrix = loc("uNormalMatrix");
+    p.eyeFromOrigin = loc("uEyeFromOrigin");
+    p.ambientSH = loc("uAmbientSH");
+    p.lightCount = loc("uLightCount");
+    p.lightDirection = loc("uLightDirection");
+    p.lightRadiance = loc("uLightRadiance");
+    p.occlusion = loc("uOcclusion");
+    p.occlusionCurve = loc("uOcclusionCurve");
+    p.normalBlend = loc("uNormalBlend");
+    p.wrap = loc("uWrap");
+    p.primaryColour = loc("uPrimaryColour");
+    p.primaryExponent = loc("uPrimaryExponent");
+    p.primaryShift = loc("uPrimaryShift");
+    p.secondaryColour = loc("uSecondaryColour");
+    p.secondaryExponent = loc("uSecondaryExponent");
+    p.secondaryShift = loc("uSecondaryShift");
+    p.rimColour = loc("uRimColour");
+    p.rimPower = loc("uRimPower");
+    p.rimFocus = loc("uRimFocus");
+    p.maskScale = loc("uMaskScale");
+    p.maskSeed = loc("uMaskSeed");
     // Samplers never change units: set them once, leaving the caller's
     // program bound (this may run outside a frame, e.g. at construction).
     GLint previous = 0;

@@ -21,6 +21,9 @@ struct ShellFeatures {
     bool lengthTexture = false;
     bool opacityCorrection = false; // M > N: alpha^(N/M)
     bool shellGroups = false;       // M < N: each drawn shell composites its group of authored ones
+    bool lit = false;               // the hair model (shells) or Lambert (base) under the stage
+    bool maskStrand = false;        // lit: the secondary lobe masked by the strand mask
+    bool maskNoise = false;         // lit: ... or by value noise
 
     unsigned key() const;
     std::string describe() const; // e.g. "shells+wind+correction"
@@ -34,6 +37,13 @@ struct ShellProgram {
     GLint phase = -1, waveScale = -1, stiffness = -1, bend = -1;
     GLint opacityExponent = -1;
     GLint authored = -1, authoredSpacing = -1, viewportHalf = -1;
+    // FUR_LIT
+    GLint modelLinear = -1, normalMatrix = -1, eyeFromOrigin = -1, ambientSH = -1;
+    GLint lightCount = -1, lightDirection = -1, lightRadiance = -1, occlusion = -1, occlusionCurve = -1;
+    GLint normalBlend = -1, wrap = -1;
+    GLint primaryColour = -1, primaryExponent = -1, primaryShift = -1;
+    GLint secondaryColour = -1, secondaryExponent = -1, secondaryShift = -1;
+    GLint rimColour = -1, rimPower = -1, rimFocus = -1, maskScale = -1, maskSeed = -1;
 };
 
 class ShellPrograms {

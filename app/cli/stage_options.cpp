@@ -1,0 +1,55 @@
+#include "stage_options.hpp"
+
+#include <fur/base/error.hpp>
+#include <fur/lighting/stage_io.hpp>
+
+#include <filesystem>
+#include <iostream>
+
+namespace furcli {
+
+fur::Stage StageOptions::build() const
+{
+    std::vector<std::string> warnings;
+    fur::Stage stage = stageFile.empty() ? fur::defaultStage() : fur::loadStageFile(stageFile, &warnings);
+    if (!lights.empty()) {
+        if (lights.size() > std::size_t(fur::kMaxStageLights))
+            throw fur::Error::at("--light", "",
+                                 std::to_string(lights.size()) + " lights given; a stage has at most " +
+                                     std::to_string(fur::kMaxStageLights));
+        stage.lights.clear();
+        for (const std::string& l : lights)
+            stage.lights.push_back(fur::parseLightFlag(l));
+    }
+    if (!environment.empty()) {
+        fur::LoadedEnvironment env = fur::loadEnvironment(environment);
+        warnings.insert(warnings.end(), env.warnings.begin(), env.warnings.end());
+        stage.ambient = {};
+        stage.ambient.kind = fur::AmbientKind::Environment;
+        stage.ambient.environmentFile = std::filesystem::absolute(environment).string();
+        stage.ambient.environment = env.irradiance;
+    }
+    for (const std::string& w : warnings)
+        std::cerr << "warning: " << w << "\n";
+    return stage;
+}
+
+void addStageOptions(CLI::App& app, StageOptions& o)
+{
+    app.add_option(
+           "--stage", o.stageFile,
+           "light stage file (lights and ambient, docs/shading.md); default: key, fill and rim lights "
+           "fixed to the camera under a soft hemisphere. Lights only presets with \"shading\": hair")
+        ->type_name("FILE");
+    app.add_option("--light", o.lights,
+                   "a directional light fixed to the world, degrees: azimuth about +Z from +X, elevation; "
+                   "repeat for up to 4; replaces the stage's lights")
+        ->type_name("AZ,EL,INTENSITY[,R,G,B]")
+        ->take_all()
+        ->allow_extra_args(false);
+    app.add_option("--environment", o.environment,
+                   "equirectangular HDR/EXR image as the ambient light (9 SH coefficients of its irradiance)")
+        ->type_name("FILE.hdr");
+}
+
+} // namespace furcli

@@ -1,0 +1,27 @@
+#pragma once
+// The light stage flags of `fur render` and `fur bench`: --stage FILE, then
+// --light (repeatable: replaces the file's or the default lights) and
+// --environment (replaces the ambient). docs/cli.md, docs/shading.md.
+
+#include <CLI/CLI.hpp>
+
+#include <fur/lighting/stage.hpp>
+
+#include <string>
+#include <vector>
+
+namespace furcli {
+
+struct StageOptions {
+    std::string stageFile;
+    std::vector<std::string> lights;
+    std::string environment;
+
+    // The default stage with the flags applied; warnings go to stderr.
+    // Throws fur::Error for a bad file or flag.
+    fur::Stage build() const;
+};
+
+void addStageOptions(CLI::App& app, StageOptions& options);
+
+} // namespace furcli

@@ -1,0 +1,80 @@
+#pragma once
+// The light stage the fur is previewed under: up to four directional lights
+// and an ambient term. It belongs to the preview (the editor's session, a
+// stage file, the CLI's flags), never to a preset (docs/shading.md).
+
+#include <fur/base/range.hpp>
+#include <fur/lighting/spherical_harmonics.hpp>
+
+#include <glm/vec3.hpp>
+
+#include <string>
+#include <vector>
+
+namespace fur {
+
+enum class LightSpace {
+    World,  // fixed in the scene: the model turns under it
+    Camera, // fixed to the view: it orbits with the camera
+};
+
+struct DirectionalLight {
+    // Where the light comes from. World: azimuth about +Z from +X (the
+    // demo camera's side) towards +Y, elevation above the XY plane. Camera:
+    // azimuth from the eye towards the view's right, elevation towards the
+    // view's up; (0, 0) is a light at the eye.
+    double azimuthDegrees = 0.0;
+    double elevationDegrees = 45.0;
+    glm::dvec3 colour{1.0};
+    double intensity = 1.0;
+    LightSpace space = LightSpace::Camera;
+
+    bool operator==(const DirectionalLight&) const = default;
+};
+
+enum class AmbientKind {
+    None,
+    Hemisphere,  // mix(ground, sky, (1 + n.up) / 2)
+    Environment, // an equirectangular HDR/EXR image as 9 SH coefficients
+};
+
+struct Ambient {
+    AmbientKind kind = AmbientKind::None;
+    glm::dvec3 sky{0.0};
+    glm::dvec3 ground{0.0};
+    std::string environmentFile; // as written in the stage file (relative to it) or absolute
+    IrradianceSH environment;    // the file's irradiance (computed when it is read)
+    double intensity = 1.0;
+
+    bool operator==(const Ambient&) const = default;
+    // The ambient as SH: the hemisphere converted exactly, the
+    // environment's coefficients, zero for none; times the intensity.
+    IrradianceSH irradiance() const;
+};
+
+inline constexpr int kMaxStageLights = 4;
+
+struct Stage {
+    std::vector<DirectionalLight> lights; // at most kMaxStageLights
+    Ambient ambient;
+
+    bool operator==(const Stage&) const = default;
+};
+
+// Key light from the upper front left, fill from the right, rim from
+// behind, all fixed to the camera; a soft hemisphere.
+Stage defaultStage();
+
+// The unit vector towards the light, in world space, for a view from `eye`
+// towards `target` with `up` (a camera's; lighting sits below rendering).
+glm::dvec3 lightDirection(const DirectionalLight& light, const glm::dvec3& eye, const glm::dvec3& target,
+                          const glm::dvec3& up);
+
+namespace limits {
+constexpr Range kLightAngle{-360.0, 360.0};
+constexpr Range kLightElevation{-90.0, 90.0};
+constexpr Range kLightIntensity{0.0, 100.0};
+constexpr Range kLightColour{0.0, 16.0};
+} // namespace limits
+
+} // namespace fur

@@ -1,0 +1,218 @@
+#include "base/json_reader.hpp"
+
+#include <fur/base/atomic_file.hpp>
+#include <fur/base/error.hpp>
+#include <fur/image/image_io.hpp>
+#include <fur/lighting/stage_io.hpp>
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fur {
+
+using Json = nlohmann::ordered_json;
+using json::Node;
+
+namespace {
+
+constexpr std::array<std::string_view, 2> kSpaces = {"world", "camera"};
+constexpr std::array<std::string_view, 3> kAmbientKinds = {"none", "hemisphere", "environment"};
+
+glm::dvec3 readColour(const Node& n)
+{
+    const auto c = n.numbers(3, limits::kLightColour);
+    return {c[0], c[1], c[2]};
+}
+
+Json writeColour(const glm::dvec3& c)
+{
+    return {c.r, c.g, c.b};
+}
+
+std::string resolve(const std::string& file, const std::string& baseDirectory)
+{
+    const std::filesystem::path f(file);
+    if (f.is_absolute() || baseDirectory.empty())
+        return f.lexically_normal().string();
+    return (std::filesystem::path(baseDirectory) / f).lexically_normal().string();
+}
+
+Stage readStage(const Node& root, const std::string& baseDirectory, std::vector<std::string>* warnings)
+{
+    root.expectObject({"format", "version", "lights", "ambient"});
+    if (root.child("format").string() != kStageFormat)
+        root.child("format").fail("expected \"" + std::string(kStageFormat) + "\", got " +
+                                  json::describe(root.child("format").value()));
+    if (root.child("version").integer(0, 1 << 30) != kStageVersion)
+        root.child("version").fail("version " + root.child("version").value().dump() +
+                                   " is not supported (this build reads version " +
+                                   std::to_string(kStageVersion) + ")");
+    Stage stage;
+    const Node lights = root.child("lights");
+    const std::size_t count = lights.arraySize();
+    if (count > std::size_t(kMaxStageLights))
+        lights.fail(std::to_string(count) + " lights; a stage has 0 to " + std::to_string(kMaxStageLights));
+    for (std::size_t i = 0; i < count; ++i) {
+        const Node l = lights.element(i);
+        l.expectObject({"azimuth", "elevation", "colour", "intensity", "space"});
+        DirectionalLight light;
+        light.azimuthDegrees = l.child("azimuth").number(limits::kLightAngle);
+        light.elevationDegrees = l.child("elevation").number(limits::kLightElevation);
+        light.colour = readColour(l.child("colour"));
+        light.intensity = l.child("intensity").number(limits::kLightIntensity);
+        light.space = static_cast<LightSpace>(l.child("space").choice(kSpaces));
+        stage.lights.push_back(light);
+    }
+    const Node a = root.child("ambient");
+    Ambient& ambient = stage.ambient;
+    ambient.kind = static_cast<AmbientKind>(a.child("type").choice(kAmbientKinds));
+    switch (ambient.kind) {
+    case AmbientKind::None:
+        a.expectObject({"type"});
+        ambient.intensity = 1.0;
+        break;
+    case AmbientKind::Hemisphere:
+        a.expectObject({"type", "sky", "ground", "intensity"});
+        ambient.sky = readColour(a.child("sky"));
+        ambient.ground = readColour(a.child("ground"));
+        ambient.intensity = a.child("intensity").number(limits::kLightIntensity);
+        break;
+    case AmbientKind::Environment: {
+        a.expectObject({"type", "file", "intensity"});
+        ambient.environmentFile = a.child("file").string();
+        if (ambient.environmentFile.empty())
+            a.child("file").fail("the file path is empty");
+        ambient.intensity = a.child("intensity").number(limits::kLightIntensity);
+        LoadedEnvironment env = loadEnvironment(resolve(ambient.environmentFile, baseDirectory));
+        ambient.environment = env.irradiance;
+        if (warnings)
+            warnings->insert(warnings->end(), env.warnings.begin(), env.warnings.end());
+        break;
+    }
+    }
+    return stage;
+}
+
+std::string readWholeFile(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw Error::at(path, "", "cannot open the stage file for reading");
+    std::ostringstream s;
+    s << in.rdbuf();
+    if (in.bad())
+        throw Error::at(path, "", "read error");
+    return s.str();
+}
+
+} // namespace
+
+LoadedEnvironment loadEnvironment(const std::string& path)
+{
+    LoadedImage loaded = loadImage(path, kEnvironmentProjectionSize);
+    const Image& image = loaded.image;
+    if (image.width != 2 * image.height && std::abs(image.width - 2 * image.height) > 1)
+        throw Error::at(path, "environment",
+                        "expected an equirectangular image twice as wide as tall, got " +
+                            std::to_string(image.width) + "x" + std::to_string(image.height));
+    // Radiance below 0 has no meaning; loadImage already made every texel finite.
+    Image radiance = image;
+    long long negative = 0;
+    for (float& v : radiance.pixels)
+        if (v < 0.0f) {
+            v = 0.0f;
+            ++negative;
+        }
+    LoadedEnvironment env;
+    env.warnings = std::move(loaded.warnings);
+    if (negative > 0)
+        env.warnings.push_back(path + ": " + std::to_string(negative) + " negative values set to 0");
+    env.irradiance = irradianceFromEquirectangular(radiance);
+    return env;
+}
+
+Stage parseStage(std::string_view jsonText, std::string_view source, const std::string& baseDirectory,
+                 std::vector<std::string>* warnings)
+{
+    const nlohmann::json doc = json::parse(jsonText, source);
+    return readStage(Node(doc, "", source), baseDirectory, warnings);
+}
+
+Stage loadStageFile(const std::string& path, std::vector<std::string>* warnings)
+{
+    return parseStage(readWholeFile(path), path, std::filesystem::path(path).parent_path().string(),
+                      warnings);
+}
+
+std::string stageToJson(const Stage& stage)
+{
+    Json lights = Json::array();
+    for (const DirectionalLight& l : stage.lights)
+        lights.push_back({{"azimuth", l.azimuthDegrees},
+                          {"elevation", l.elevationDegrees},
+                          {"colour", writeColour(l.colour)},
+                          {"intensity", l.intensity},
+                          {"space", kSpaces.at(std::size_t(l.space))}});
+    const Ambient& a = stage.ambient;
+    Json ambient = {{"type", kAmbientKinds.at(std::size_t(a.kind))}};
+    if (a.kind == AmbientKind::Hemisphere) {
+        ambient["sky"] = writeColour(a.sky);
+        ambient["ground"] = writeColour(a.ground);
+        ambient["intensity"] = a.intensity;
+    } else if (a.kind == AmbientKind::Environment) {
+        ambient["file"] = a.environmentFile;
+        ambient["intensity"] = a.intensity;
+    }
+    const Json doc = {
+        {"format", kStageFormat}, {"version", kStageVersion}, {"lights", lights}, {"ambient", ambient}};
+    return doc.dump(2) + "\n";
+}
+
+void saveStageFile(const Stage& stage, const std::string& path)
+{
+    writeFileAtomically(path, stageToJson(stage));
+}
+
+DirectionalLight parseLightFlag(std::string_view text, std::string_view flag)
+{
+    std::vector<double> values;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        const std::string_view part = text.substr(start, comma - start);
+        double v = 0.0;
+        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+        if (part.empty() || ec != std::errc() || end != part.data() + part.size() || !std::isfinite(v))
+            throw Error::at(flag, std::string(text),
+                            "expected AZIMUTH,ELEVATION,INTENSITY[,R,G,B] (numbers), \"" + std::string(part) +
+                                "\" is not a number");
+        values.push_back(v);
+        start = comma + 1;
+    }
+    if (values.size() != 3 && values.size() != 6)
+        throw Error::at(flag, std::string(text),
+                        "expected AZIMUTH,ELEVATION,INTENSITY[,R,G,B]: 3 or 6 numbers, got " +
+                            std::to_string(values.size()));
+    const auto check = [&](double v, Range r, const char* what) {
+        if (v < r.min || v > r.max)
+            throw Error::at(flag, std::string(text),
+                            std::string(what) + " " + std::to_string(v) + " is outside " +
+                                json::formatRange(r));
+        return v;
+    };
+    DirectionalLight light;
+    light.space = LightSpace::World;
+    light.azimuthDegrees = check(values[0], limits::kLightAngle, "azimuth");
+    light.elevationDegrees = check(values[1], limits::kLightElevation, "elevation");
+    light.intensity = check(values[2], limits::kLightIntensity, "intensity");
+    if (values.size() == 6)
+        for (int c = 0; c < 3; ++c)
+            light.colour[c] = check(values[std::size_t(3 + c)], limits::kLightColour, "colour");
+    return light;
+}
+
+} // namespace fur

@@ -1,0 +1,174 @@
+#include "reference/reference_lighting.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace fur::reference {
+
+namespace {
+
+glm::dvec3 normalizedOr(const glm::dvec3& v, const glm::dvec3& fallback)
+{
+    const double l = glm::dot(v, v);
+    return l > 1e-20 ? v / std::sqrt(l) : fallback;
+}
+
+// x^e for x >= 0 with 0^0 = 1.
+double power(double x, double e)
+{
+    if (e <= 0.0)
+        return 1.0;
+    return x > 0.0 ? std::pow(x, e) : 0.0;
+}
+
+double smoothstep(double edge0, double edge1, double x)
+{
+    const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
+    return t * t * (3.0 - 2.0 * t);
+}
+
+double lobe(const glm::dvec3& shiftedTangent, const glm::dvec3& h, double exponent)
+{
+    const double th = glm::dot(shiftedTangent, h);
+    const double sine = std::sqrt(std::max(1.0 - th * th, 0.0));
+    return smoothstep(-1.0, 0.0, th) * power(sine, exponent);
+}
+
+std::uint32_t latticeHash(std::int32_t x, std::int32_t y, std::uint32_t seed)
+{
+    std::uint32_t h = std::uint32_t(x) * 0x8da6b343u ^ std::uint32_t(y) * 0xd8163841u ^ seed * 0xcb1ab31fu;
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    return h;
+}
+
+double latticeValue(std::int32_t x, std::int32_t y, std::uint32_t seed)
+{
+    return double(latticeHash(x, y, seed) >> 8) / 16777216.0;
+}
+
+} // namespace
+
+glm::dvec3 LitFrame::ambientAt(const glm::dvec3& n) const
+{
+    switch (ambient.kind) {
+    case AmbientKind::None:
+        return glm::dvec3(0.0);
+    case AmbientKind::Hemisphere:
+        return glm::mix(ambient.ground, ambient.sky, (1.0 + glm::dot(n, kWorldUp)) * 0.5) * ambient.intensity;
+    case AmbientKind::Environment:
+        return ambient.environment.evaluate(n) * ambient.intensity;
+    }
+    return glm::dvec3(0.0);
+}
+
+LitVaryings LitFrame::varyings(const glm::dvec3& position, const glm::dvec3& normal,
+                               const glm::dvec3& tangent) const
+{
+    LitVaryings v;
+    v.normal = normalMatrix * normal;
+    v.tangent = linear * tangent;
+    v.toEye = eyeFromOrigin - linear * position;
+    v.ambient = ambientAt(normalizedOr(v.normal, kWorldUp));
+    return v;
+}
+
+LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Camera& camera,
+                  const glm::dmat4& model)
+{
+    LitFrame f;
+    for (std::size_t i = 0; i < stage.lights.size() && i < std::size_t(kMaxStageLights); ++i) {
+        const DirectionalLight& l = stage.lights[i];
+        f.lights.push_back({lightDirection(l, camera.eye, camera.target, camera.up), l.colour * l.intensity});
+    }
+    f.ambient = stage.ambient;
+    f.shading = shading;
+    f.linear = glm::dmat3(model);
+    f.normalMatrix =
+        std::abs(glm::determinant(f.linear)) > 1e-300 ? glm::inverseTranspose(f.linear) : f.linear;
+    f.eyeFromOrigin = camera.eye - glm::dvec3(model * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+    return f;
+}
+
+glm::dvec3 strandTangent(const glm::dvec3& p, const glm::dvec3& normal, double hairLength, double furLength,
+                         double offsetAtZero, double h, const WindState& wind, double stiffness)
+{
+    const auto at = [&](double x) {
+        return shellPoint(p, normal, hairLength, offsetAtZero + furLength * x, x, wind, stiffness);
+    };
+    constexpr double kStep = 1e-4;
+    if (h < kStep)
+        return (at(h + kStep) - at(h)) / kStep;
+    return (at(h + kStep) - at(h - kStep)) / (2.0 * kStep);
+}
+
+double noiseMask(const glm::dvec2& uv, double scale, unsigned seed)
+{
+    const glm::dvec2 q = uv * scale;
+    const glm::dvec2 cell = glm::floor(q);
+    glm::dvec2 f = q - cell;
+    f = f * f * (3.0 - 2.0 * f);
+    const auto x = std::int32_t(cell.x), y = std::int32_t(cell.y);
+    const double a = glm::mix(latticeValue(x, y, seed), latticeValue(x + 1, y, seed), f.x);
+    const double b = glm::mix(latticeValue(x, y + 1, seed), latticeValue(x + 1, y + 1, seed), f.x);
+    return glm::mix(a, b, f.y);
+}
+
+StrandLight lightStrand(const LitFrame& frame, const LitVaryings& v, double mask)
+{
+    const ShadingSettings& s = frame.shading;
+    const glm::dvec3 n = normalizedOr(v.normal, kWorldUp);
+    const glm::dvec3 t = normalizedOr(v.tangent, n);
+    const glm::dvec3 view = normalizedOr(v.toEye, n);
+    const glm::dvec3 primaryT = normalizedOr(t + s.primary.shift * n, t);
+    const glm::dvec3 secondaryT = normalizedOr(t + s.secondary.shift * n, t);
+    const double rimView = power(1.0 - std::abs(glm::dot(n, view)), s.rimPower);
+    StrandLight out;
+    for (const StageLight& light : frame.lights) {
+        const glm::dvec3& l = light.direction;
+        const double tl = glm::dot(t, l);
+        const double kajiyaKay = std::sqrt(std::max(1.0 - tl * tl, 0.0));
+        const double wrapped = std::clamp((glm::dot(n, l) + s.wrap) / (1.0 + s.wrap), 0.0, 1.0);
+        out.diffuse += light.radiance * (kajiyaKay + (wrapped - kajiyaKay) * s.normalBlend);
+        const glm::dvec3 h = normalizedOr(l + view, n);
+        out.specular +=
+            light.radiance * (s.primary.strength * lobe(primaryT, h, s.primary.exponent)) * s.primary.colour;
+        out.tinted += light.radiance *
+                      (s.secondary.strength * lobe(secondaryT, h, s.secondary.exponent) * mask) *
+                      s.secondary.colour;
+        out.specular += light.radiance *
+                        (s.rimStrength * rimView * power(std::max(-glm::dot(l, view), 0.0), s.rimFocus)) *
+                        s.rimColour;
+    }
+    return out;
+}
+
+double occlusionAt(const ShadingSettings& s, double h)
+{
+    return 1.0 - s.occlusion * power(1.0 - h, s.occlusionCurve);
+}
+
+glm::dvec3 litStrand(const LitFrame& frame, const glm::dvec3& albedo, const StrandLight& light,
+                     const LitVaryings& v, double h)
+{
+    return occlusionAt(frame.shading, h) *
+           (albedo * (light.diffuse + v.ambient + light.tinted) + light.specular);
+}
+
+glm::dvec3 litBase(const LitFrame& frame, const glm::dvec3& albedo, const LitVaryings& v)
+{
+    const glm::dvec3 n = normalizedOr(v.normal, kWorldUp);
+    glm::dvec3 direct(0.0);
+    for (const StageLight& light : frame.lights)
+        direct += light.radiance * std::max(glm::dot(n, light.direction), 0.0);
+    return occlusionAt(frame.shading, 0.0) * albedo * (direct + v.ambient);
+}
+
+} // namespace fur::reference

@@ -1,0 +1,75 @@
+#pragma once
+// The hair shading model and the stage for the CPU reference renderer, in
+// double, written from docs/shading.md by its own code: the ambient of a
+// hemisphere from its sky/ground mix (the GPU gets it as SH), the strand
+// tangent by a finite difference of the shell position (the GPU's is
+// analytic), the lobes, rim, occlusion and noise mask as the document states.
+
+#include "reference/reference_raster.hpp"
+#include "reference/reference_shells.hpp"
+
+#include <fur/lighting/stage.hpp>
+#include <fur/preset/shading.hpp>
+#include <fur/render/camera.hpp>
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+
+#include <vector>
+
+namespace fur::reference {
+
+struct StageLight {
+    glm::dvec3 direction; // world, unit, towards the light
+    glm::dvec3 radiance;  // colour x intensity
+};
+
+// The stage resolved for one frame: lights in world space for the camera,
+// the model's linear part, its normal matrix, the eye from the mesh origin.
+struct LitFrame {
+    std::vector<StageLight> lights;
+    Ambient ambient;
+    ShadingSettings shading;
+    glm::dmat3 linear{1.0};
+    glm::dmat3 normalMatrix{1.0};
+    glm::dvec3 eyeFromOrigin{0.0};
+
+    // The ambient light (radiance reflected by a white Lambertian surface)
+    // for a world-space unit normal.
+    glm::dvec3 ambientAt(const glm::dvec3& n) const;
+    // The varyings of a vertex: `position` and `tangent` in model space
+    // relative to the mesh origin, `normal` the mesh's.
+    LitVaryings varyings(const glm::dvec3& position, const glm::dvec3& normal,
+                         const glm::dvec3& tangent) const;
+};
+
+LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Camera& camera,
+                  const glm::dmat4& model);
+
+// The strand direction at layer coefficient h: the derivative of shellPoint
+// along the fur, by a central difference of width 1e-4 in h (one-sided at
+// the root); `furLength` is the normal offset over h in [0, 1] and
+// `offsetAtZero` the offset at h = 0.
+glm::dvec3 strandTangent(const glm::dvec3& p, const glm::dvec3& normal, double hairLength, double furLength,
+                         double offsetAtZero, double h, const WindState& wind, double stiffness);
+
+// The secondary lobe's mask from the noise, at a tiled UV.
+double noiseMask(const glm::dvec2& uv, double scale, unsigned seed);
+
+// What the lights give a strand fragment before albedo and occlusion.
+struct StrandLight {
+    glm::dvec3 diffuse{0.0};
+    glm::dvec3 tinted{0.0};
+    glm::dvec3 specular{0.0};
+};
+StrandLight lightStrand(const LitFrame& frame, const LitVaryings& v, double mask);
+
+double occlusionAt(const ShadingSettings& s, double h);
+
+// occlusion (albedo (diffuse + ambient + tinted) + specular)
+glm::dvec3 litStrand(const LitFrame& frame, const glm::dvec3& albedo, const StrandLight& light,
+                     const LitVaryings& v, double h);
+// The base mesh: occlusion at the root x albedo x (Lambert + ambient).
+glm::dvec3 litBase(const LitFrame& frame, const glm::dvec3& albedo, const LitVaryings& v);
+
+} // namespace fur::reference
