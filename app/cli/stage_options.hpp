@@ -1,5 +1,5 @@
 #pragma once
-// The light stage flags of `fur render` and `fur bench`: --stage FILE, then
+// The light stage flags of `fur render`: --stage FILE, then
 // --light (repeatable: replaces the file's or the default lights) and
 // --environment (replaces the ambient). docs/cli.md, docs/shading.md.
 

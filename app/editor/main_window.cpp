@@ -1,9 +1,12 @@
 #include "main_window.hpp"
 
+#include "lighting_panel.hpp"
 #include "parameter_panel.hpp"
 #include "preset_library.hpp"
 #include "prompter.hpp"
 #include "viewport.hpp"
+
+#include <fur/lighting/stage_io.hpp>
 
 #include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
@@ -270,6 +273,37 @@ void MainWindow::createDocks()
     parameters->setObjectName("parameters");
     parameters->setWidget(m_panel);
     addDockWidget(Qt::RightDockWidgetArea, parameters);
+
+    // The stage is the preview's, not the document's: remembered between
+    // runs in the settings, never saved into a preset.
+    m_lighting = new LightingPanel(m_prompter, this);
+    auto* lighting = new QDockWidget(tr("Lighting"), this);
+    lighting->setObjectName("lighting");
+    lighting->setWidget(m_lighting);
+    addDockWidget(Qt::RightDockWidgetArea, lighting);
+    tabifyDockWidget(parameters, lighting);
+    parameters->raise();
+    const QString savedStage = QSettings().value("viewport/stage").toString();
+    if (!savedStage.isEmpty()) {
+        try {
+            m_lighting->showStage(fur::parseStage(savedStage.toStdString(), "saved stage (settings)", ""));
+        } catch (const std::exception& e) {
+            statusBar()->showMessage(tr("The saved light stage could not be read, using the default: %1")
+                                         .arg(QString::fromUtf8(e.what())));
+        }
+    }
+    m_viewport->setStage(m_lighting->stage());
+    const auto stageEdited = [this](const fur::Stage& stage) {
+        m_viewport->setStage(stage);
+        QSettings().setValue("viewport/stage", QString::fromStdString(fur::stageToJson(stage)));
+    };
+    connect(m_lighting, &LightingPanel::stageChanged, this, stageEdited);
+    connect(m_viewport, &Viewport::stageDragged, this, [this, stageEdited](const fur::Stage& stage) {
+        m_lighting->showStage(stage);
+        stageEdited(stage);
+    });
+    connect(m_lighting, &LightingPanel::loadFailed, this,
+            [this](const QString& message) { m_prompter.showError(this, tr("Environment image"), message); });
 
     m_library = new PresetLibrary(this);
     auto* library = new QDockWidget(tr("Presets"), this);

@@ -14,6 +14,7 @@ class QMenu;
 
 namespace furstudio {
 
+class LightingPanel;
 class ParameterPanel;
 class PresetLibrary;
 class Prompter;
@@ -36,6 +37,7 @@ public:
     DocumentController& controller() { return *m_controller; }
     Viewport* viewport() const { return m_viewport; }
     ParameterPanel* panel() const { return m_panel; }
+    LightingPanel* lighting() const { return m_lighting; }
     PresetLibrary* library() const { return m_library; }
     QAction* action(const QString& name) const; // "open", "save", "undo", "mesh.sphere", ...
 
@@ -63,6 +65,7 @@ private:
     std::unique_ptr<DocumentController> m_controller;
     Viewport* m_viewport = nullptr;
     ParameterPanel* m_panel = nullptr;
+    LightingPanel* m_lighting = nullptr;
     PresetLibrary* m_library = nullptr;
     std::map<QString, QAction*> m_actions;
     QMenu* m_recentMenu = nullptr;

@@ -1,5 +1,6 @@
 #include "parameter_panel.hpp"
 
+#include "colour_button.hpp"
 #include "number_control.hpp"
 #include "qimage_conversion.hpp"
 #include "ramp_editor.hpp"
@@ -179,26 +180,19 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
 
     // Length
     QFormLayout* length = addGroup(tr("Length"));
-    auto* source = new QComboBox(this);
-    source->addItem(tr("Uniform"), int(fur::LengthSource::None));
-    source->addItem(tr("Mesh vertices"), int(fur::LengthSource::Vertex));
-    source->addItem(tr("Length texture"), int(fur::LengthSource::Texture));
-    source->setToolTip(tr("Where the per-area fur length comes from"));
-    length->addRow(tr("Source"), source);
-    m_combos["length.source"] = source;
-    connect(source, &QComboBox::activated, this, [this, source] {
-        fur::Preset p = m_preset;
-        p.length.source = fur::LengthSource(source->currentData().toInt());
-        emit presetEdited(p, tr("Length source"), QStringLiteral("length.source"), false);
-    });
-    m_refreshers.push_back([source](const fur::Preset& p) {
-        const QSignalBlocker block(source);
-        source->setCurrentIndex(source->findData(int(p.length.source)));
-    });
+    addChoice(
+        length, "length.source", tr("Source"), tr("Where the per-area fur length comes from"),
+        {{tr("Uniform"), int(fur::LengthSource::None)},
+         {tr("Mesh vertices"), int(fur::LengthSource::Vertex)},
+         {tr("Length texture"), int(fur::LengthSource::Texture)}},
+        [](const fur::Preset& p) { return int(p.length.source); },
+        [](fur::Preset& p, int v) { p.length.source = fur::LengthSource(v); });
     addNumber(
         length, "length.scale", tr("Length scale"), spec(fur::limits::kLengthScale, 0.0, 3.0, 3),
         [](const fur::Preset& p) { return p.length.scale; },
         [](fur::Preset& p, double v) { p.length.scale = v; });
+
+    addShadingGroup();
 
     // Quality
     QFormLayout* quality = addGroup(tr("Quality"));
@@ -216,6 +210,137 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
         [](const fur::Preset& p) { return p.lod.shellsPerPixel; },
         [](fur::Preset& p, double v) { p.lod.shellsPerPixel = v; });
     m_layout->addStretch();
+}
+
+// The preset's shading (docs/shading.md): the model and, for hair, every
+// term. The stage that lights it is the Lighting dock's.
+void ParameterPanel::addShadingGroup()
+{
+    using fur::Preset;
+    namespace lim = fur::limits;
+    QFormLayout* form = addGroup(tr("Shading"));
+    addChoice(
+        form, "shading.model", tr("Model"),
+        tr("Unlit: the original demo's diffuse × ramp. Hair: lit by the stage in the Lighting dock"),
+        {{tr("Unlit"), int(fur::ShadingModel::Unlit)}, {tr("Hair"), int(fur::ShadingModel::Hair)}},
+        [](const Preset& p) { return int(p.shading.model); },
+        [](Preset& p, int v) { p.shading.model = fur::ShadingModel(v); });
+    addNumber(
+        form, "shading.normalBlend", tr("Surface diffuse"), spec(lim::kUnitInterval, 0.0, 1.0, 3),
+        [](const Preset& p) { return p.shading.normalBlend; },
+        [](Preset& p, double v) { p.shading.normalBlend = v; });
+    addNumber(
+        form, "shading.wrap", tr("Wrap"), spec(lim::kUnitInterval, 0.0, 1.0, 3),
+        [](const Preset& p) { return p.shading.wrap; }, [](Preset& p, double v) { p.shading.wrap = v; });
+    const auto lobe = [&](const QString& prefix, const QString& name,
+                          fur::SpecularLobe fur::ShadingSettings::*member) {
+        addColour(
+            form, prefix + ".colour", name + tr(" colour"),
+            [member](const Preset& p) { return (p.shading.*member).colour; },
+            [member](Preset& p, const glm::dvec3& c) { (p.shading.*member).colour = c; });
+        addNumber(
+            form, prefix + ".strength", name + tr(" strength"), spec(lim::kLobeStrength, 0.0, 2.0, 3),
+            [member](const Preset& p) { return (p.shading.*member).strength; },
+            [member](Preset& p, double v) { (p.shading.*member).strength = v; });
+        addNumber(
+            form, prefix + ".exponent", name + tr(" exponent"),
+            spec(lim::kLobeExponent, 1.0, 1024.0, 1, true),
+            [member](const Preset& p) { return (p.shading.*member).exponent; },
+            [member](Preset& p, double v) { (p.shading.*member).exponent = v; });
+        addNumber(
+            form, prefix + ".shift", name + tr(" shift"), spec(lim::kLobeShift, -0.5, 0.5, 3),
+            [member](const Preset& p) { return (p.shading.*member).shift; },
+            [member](Preset& p, double v) { (p.shading.*member).shift = v; });
+    };
+    lobe("shading.primary", tr("Primary"), &fur::ShadingSettings::primary);
+    lobe("shading.secondary", tr("Secondary"), &fur::ShadingSettings::secondary);
+    addChoice(
+        form, "shading.secondaryMask", tr("Secondary mask"), tr("What breaks up the secondary highlight"),
+        {{tr("None"), int(fur::SpecularMask::None)},
+         {tr("Strand mask"), int(fur::SpecularMask::Strand)},
+         {tr("Noise"), int(fur::SpecularMask::Noise)}},
+        [](const Preset& p) { return int(p.shading.secondaryMask); },
+        [](Preset& p, int v) { p.shading.secondaryMask = fur::SpecularMask(v); });
+    addNumber(
+        form, "shading.maskScale", tr("Noise scale"), spec(lim::kMaskScale, 0.5, 128.0, 2, true),
+        [](const Preset& p) { return p.shading.maskScale; },
+        [](Preset& p, double v) { p.shading.maskScale = v; });
+    addColour(
+        form, "shading.rimColour", tr("Rim colour"), [](const Preset& p) { return p.shading.rimColour; },
+        [](Preset& p, const glm::dvec3& c) { p.shading.rimColour = c; });
+    addNumber(
+        form, "shading.rimStrength", tr("Rim strength"), spec(lim::kLobeStrength, 0.0, 2.0, 3),
+        [](const Preset& p) { return p.shading.rimStrength; },
+        [](Preset& p, double v) { p.shading.rimStrength = v; });
+    addNumber(
+        form, "shading.rimPower", tr("Rim power"), spec(lim::kRimPower, 0.0, 8.0, 2),
+        [](const Preset& p) { return p.shading.rimPower; },
+        [](Preset& p, double v) { p.shading.rimPower = v; });
+    addNumber(
+        form, "shading.rimFocus", tr("Rim focus"), spec(lim::kRimPower, 0.0, 8.0, 2),
+        [](const Preset& p) { return p.shading.rimFocus; },
+        [](Preset& p, double v) { p.shading.rimFocus = v; });
+    addNumber(
+        form, "shading.occlusion", tr("Occlusion"), spec(lim::kUnitInterval, 0.0, 1.0, 3),
+        [](const Preset& p) { return p.shading.occlusion; },
+        [](Preset& p, double v) { p.shading.occlusion = v; });
+    addNumber(
+        form, "shading.occlusionCurve", tr("Occlusion curve"), spec(lim::kOcclusionCurve, 0.1, 8.0, 2, true),
+        [](const Preset& p) { return p.shading.occlusionCurve; },
+        [](Preset& p, double v) { p.shading.occlusionCurve = v; });
+    // The hair terms mean nothing to an unlit preset: shown, but disabled.
+    m_refreshers.push_back([this](const Preset& p) {
+        for (const auto& [key, control] : m_numbers)
+            if (key.startsWith(QLatin1String("shading.")))
+                control->setEnabled(p.shading.lit());
+        for (const auto& [key, button] : m_colours)
+            if (key.startsWith(QLatin1String("shading.")))
+                button->setEnabled(p.shading.lit());
+        m_combos.at(QStringLiteral("shading.secondaryMask"))->setEnabled(p.shading.lit());
+    });
+}
+
+void ParameterPanel::addChoice(QFormLayout* form, const QString& key, const QString& label,
+                               const QString& toolTip, const std::vector<std::pair<QString, int>>& items,
+                               std::function<int(const fur::Preset&)> get,
+                               std::function<void(fur::Preset&, int)> set)
+{
+    auto* box = new QComboBox(this);
+    for (const auto& [text, value] : items)
+        box->addItem(text, value);
+    box->setToolTip(toolTip);
+    form->addRow(label, box);
+    m_combos[key] = box;
+    connect(box, &QComboBox::activated, this, [this, box, key, label, set] {
+        fur::Preset p = m_preset;
+        set(p, box->currentData().toInt());
+        emit presetEdited(p, label, key, false);
+    });
+    m_refreshers.push_back([box, get](const fur::Preset& p) {
+        const QSignalBlocker block(box);
+        box->setCurrentIndex(box->findData(get(p)));
+    });
+}
+
+void ParameterPanel::addColour(QFormLayout* form, const QString& key, const QString& label,
+                               std::function<glm::dvec3(const fur::Preset&)> get,
+                               std::function<void(fur::Preset&, const glm::dvec3&)> set)
+{
+    auto* button = new ColourButton(m_prompter, this);
+    form->addRow(label, button);
+    m_colours[key] = button;
+    connect(button, &ColourButton::colourChosen, this, [this, key, label, set](const glm::dvec3& c) {
+        fur::Preset p = m_preset;
+        set(p, c);
+        emit presetEdited(p, label, key, false);
+    });
+    m_refreshers.push_back([button, get](const fur::Preset& p) { button->setColour(get(p)); });
+}
+
+ColourButton* ParameterPanel::colourButton(const QString& key) const
+{
+    const auto it = m_colours.find(key);
+    return it == m_colours.end() ? nullptr : it->second;
 }
 
 QFormLayout* ParameterPanel::addGroup(const QString& title)

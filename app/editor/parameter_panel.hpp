@@ -1,6 +1,6 @@
 #pragma once
 // The parameter dock: a control for every preset value, grouped (Shells,
-// Colour, Textures, Wind, Length, Quality), ranges from fur::limits. Each
+// Colour, Textures, Wind, Length, Shading, Quality), ranges from fur::limits. Each
 // control reports a whole new preset; the window validates and applies it.
 #include <fur/material/material_textures.hpp>
 #include <fur/preset/preset.hpp>
@@ -20,6 +20,7 @@ class QVBoxLayout;
 namespace furstudio {
 
 struct NumberSpec;
+class ColourButton;
 class NumberControl;
 class Prompter;
 class RampEditor;
@@ -41,6 +42,7 @@ public:
     QCheckBox* checkBox(const QString& key) const;
     QComboBox* comboBox(const QString& key) const;
     TextureSlotEditor* slotEditor(const QString& key) const;
+    ColourButton* colourButton(const QString& key) const;
     RampEditor* rampEditor() const { return m_ramp; }
     QCheckBox* animateBox() const { return m_animate; }
     QStringList numberKeys() const;
@@ -58,6 +60,14 @@ private:
                    Getter get, Setter set);
     void addCheck(QFormLayout* form, const QString& key, const QString& label,
                   std::function<bool(const fur::Preset&)> get, std::function<void(fur::Preset&, bool)> set);
+    // A combo box of (label, value) items for an enum-like value.
+    void addChoice(QFormLayout* form, const QString& key, const QString& label, const QString& toolTip,
+                   const std::vector<std::pair<QString, int>>& items,
+                   std::function<int(const fur::Preset&)> get, std::function<void(fur::Preset&, int)> set);
+    void addColour(QFormLayout* form, const QString& key, const QString& label,
+                   std::function<glm::dvec3(const fur::Preset&)> get,
+                   std::function<void(fur::Preset&, const glm::dvec3&)> set);
+    void addShadingGroup();
     void addSlot(QFormLayout* form, const QString& key, const QString& label, fur::TextureUse use,
                  fur::TextureSlot fur::TextureSettings::*member);
 
@@ -71,6 +81,7 @@ private:
     std::map<QString, QCheckBox*> m_checks;
     std::map<QString, QComboBox*> m_combos;
     std::map<QString, TextureSlotEditor*> m_slots;
+    std::map<QString, ColourButton*> m_colours;
     std::map<QString, fur::TextureSlot fur::TextureSettings::*> m_slotMembers;
     RampEditor* m_ramp = nullptr;
     QCheckBox* m_animate = nullptr;

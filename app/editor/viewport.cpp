@@ -193,6 +193,7 @@ fur::FrameParams Viewport::frameParams() const
     params.model = modelMatrix();
     params.background = {m_background.redF(), m_background.greenF(), m_background.blueF(), 1.0};
     params.precision = m_floatBlending ? fur::BlendPrecision::Float : fur::BlendPrecision::Target;
+    params.stage = m_stage;
     if (m_mode == CameraMode::Demo) {
         params.camera = fur::demoCamera();
         // The demo's near 20 / far 1000 suit its box; other meshes get planes
@@ -366,11 +367,21 @@ QImage Viewport::renderThumbnail(const fur::Preset& preset, const fur::MaterialT
     return image;
 }
 
+void Viewport::setStage(const fur::Stage& stage)
+{
+    if (stage == m_stage)
+        return;
+    m_stage = stage;
+    update(); // paintGL skips the frame when the preset is unlit (frameWouldChange)
+}
+
 void Viewport::mousePressEvent(QMouseEvent* event)
 {
     m_dragButton = event->button();
     if (m_dragButton == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))
         m_dragButton = Qt::MiddleButton;
+    else if (m_dragButton == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier))
+        m_dragButton = Qt::RightButton; // turns the key light
     m_lastMouse = event->position().toPoint();
     event->accept();
 }
@@ -382,6 +393,18 @@ void Viewport::mouseMoveEvent(QMouseEvent* event)
     m_lastMouse = pos;
     if (m_dragButton == Qt::NoButton || delta.isNull())
         return;
+    if (m_dragButton == Qt::RightButton) {
+        // The first light follows the drag: right turns it right (camera
+        // lights) or about +Z (world), up raises it; half a degree a pixel.
+        if (m_stage.lights.empty())
+            return;
+        fur::DirectionalLight& key = m_stage.lights.front();
+        key.azimuthDegrees = std::remainder(key.azimuthDegrees + delta.x() * 0.5, 360.0);
+        key.elevationDegrees = std::clamp(key.elevationDegrees - delta.y() * 0.5, -90.0, 90.0);
+        emit stageDragged(m_stage);
+        update();
+        return;
+    }
     useOrbitCamera();
     const double h = std::max(height(), 1);
     if (m_dragButton == Qt::LeftButton)

@@ -62,6 +62,9 @@ public:
     bool floatBlending() const { return m_floatBlending; }
     void setBackground(const QColor& colour);
     QColor background() const { return m_background; }
+    // The light stage lit presets are drawn under (unlit ones ignore it).
+    void setStage(const fur::Stage& stage);
+    const fur::Stage& stage() const { return m_stage; }
     // The animation clock in seconds (tests pause it at a known time).
     double timeSeconds() const;
     void setTimeSeconds(double seconds);
@@ -88,6 +91,8 @@ signals:
     void glReady();
     // The first frame's measurement: multisampling costs `cost` times a frame.
     void multisamplingDecided(bool on, double cost);
+    // Ctrl-drag turned the first light (azimuth and elevation).
+    void stageDragged(const fur::Stage& stage);
     // GL context or shader failure, mesh rejected by the renderer.
     void renderError(const QString& message);
 
@@ -136,6 +141,7 @@ private:
     CameraMode m_mode = CameraMode::Demo;
     fur::OrbitCamera m_orbit;
     QColor m_background{77, 77, 77};
+    fur::Stage m_stage = fur::defaultStage();
 
     bool m_animating = true;
     bool m_turntable = true;

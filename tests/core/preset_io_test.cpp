@@ -50,13 +50,81 @@ std::string errorOf(const std::string& text, const std::string& source = "test.j
 
 } // namespace
 
-TEST(BuiltinPresets, AreTheDemosFiveInOrder)
+TEST(BuiltinPresets, AreTheDemosFiveInOrderThenTheLitOnes)
 {
     const auto& all = fur::builtinPresets();
-    ASSERT_EQ(all.size(), 5u);
-    const char* names[] = {"Leopard", "Cow", "Chick", "Timber Wolf", "Moss"};
-    for (int i = 0; i < 5; ++i)
+    ASSERT_EQ(all.size(), 8u);
+    const char* names[] = {"Leopard", "Cow",      "Chick",     "Timber Wolf",
+                           "Moss",    "Lit Moss", "Silky Fur", "Velvet Plush"};
+    for (int i = 0; i < 8; ++i) {
         EXPECT_EQ(all[std::size_t(i)].name, names[i]);
+        // The demo's five stay unlit (parity); the others are lit.
+        EXPECT_EQ(fur::parsePreset(all[std::size_t(i)].json, "builtin").shading.lit(), i >= 5) << names[i];
+    }
+}
+
+TEST(PresetJson, APresetWithoutShadingIsUnlitAndWrittenWithoutIt)
+{
+    const fur::Preset p = fur::parsePreset(leopardText(), "leopard.json");
+    EXPECT_EQ(p.shading, fur::ShadingSettings{});
+    EXPECT_EQ(p.shading.model, fur::ShadingModel::Unlit);
+    EXPECT_EQ(fur::presetToJson(p), leopardText());
+    EXPECT_EQ(fur::presetToJson(p).find("shading"), std::string::npos);
+    // An explicit unlit block takes no parameters.
+    EXPECT_EQ(fur::parsePreset(withValue("/shading", {{"model", "unlit"}}), "x").shading.model,
+              fur::ShadingModel::Unlit);
+    EXPECT_THAT(errorOf(withValue("/shading", {{"model", "unlit"}, {"wrap", 0.5}})), HasSubstr("/shading"));
+}
+
+TEST(PresetJson, EveryShadingFieldRoundTrips)
+{
+    fur::Preset p = fur::defaultPreset();
+    fur::ShadingSettings& s = p.shading;
+    s.model = fur::ShadingModel::Hair;
+    s.normalBlend = 0.125;
+    s.wrap = 0.75;
+    s.primary = {{0.9, 0.8, 0.7}, 1.5, 200.0, 0.2};
+    s.secondary = {{0.5, 0.4, 0.3}, 0.6, 12.0, -0.35};
+    s.secondaryMask = fur::SpecularMask::Noise;
+    s.maskScale = 7.5;
+    s.maskSeed = 99;
+    s.rimColour = {0.2, 0.3, 1.0};
+    s.rimStrength = 2.0;
+    s.rimPower = 4.5;
+    s.rimFocus = 0.5;
+    s.occlusion = 0.9;
+    s.occlusionCurve = 3.0;
+    const std::string text = fur::presetToJson(p);
+    const fur::Preset back = fur::parsePreset(text, "lit.json");
+    EXPECT_EQ(back, p);
+    EXPECT_EQ(fur::presetToJson(back), text);
+}
+
+TEST(PresetJson, BadShadingValuesNameThePathAndTheRange)
+{
+    const nlohmann::json silk =
+        nlohmann::json::parse(fur::builtinPresets()[6].json)["shading"]; // Silky Fur's block
+    ASSERT_EQ(silk["model"], "hair");
+    const auto withShading = [&](const std::string& pointer, const nlohmann::json& value) {
+        nlohmann::json block = silk;
+        block[nlohmann::json::json_pointer(pointer)] = value;
+        return withValue("/shading", block);
+    };
+    EXPECT_THAT(errorOf(withShading("/model", "phong")),
+                AllOf(HasSubstr("/shading/model"), HasSubstr("\"phong\""), HasSubstr("\"hair\"")));
+    EXPECT_THAT(errorOf(withShading("/normalBlend", 1.5)),
+                AllOf(HasSubstr("/shading/normalBlend"), HasSubstr("1.5"), HasSubstr("[0, 1]")));
+    EXPECT_THAT(errorOf(withShading("/primary/exponent", 0.5)), HasSubstr("/shading/primary/exponent"));
+    EXPECT_THAT(errorOf(withShading("/secondary/shift", -2.0)),
+                AllOf(HasSubstr("/shading/secondary/shift"), HasSubstr("[-1, 1]")));
+    EXPECT_THAT(errorOf(withShading("/secondaryMask/source", "stripes")),
+                HasSubstr("/shading/secondaryMask/source"));
+    EXPECT_THAT(errorOf(withShading("/rim/colour", nlohmann::json::array({1, 1}))),
+                HasSubstr("/shading/rim/colour"));
+    EXPECT_THAT(errorOf(withShading("/occlusion/curve", 0.0)), HasSubstr("/shading/occlusion/curve"));
+    nlohmann::json missing = silk;
+    missing.erase("rim");
+    EXPECT_THAT(errorOf(withValue("/shading", missing)), AllOf(HasSubstr("/shading"), HasSubstr("rim")));
 }
 
 TEST(BuiltinPresets, CarryTheDemosExactNumbers)

@@ -103,6 +103,12 @@ glm::dvec3 strandTangent(const glm::dvec3& p, const glm::dvec3& normal, double h
     const auto at = [&](double x) {
         return shellPoint(p, normal, hairLength, offsetAtZero + furLength * x, x, wind, stiffness);
     };
+    // For 0 < k < 1 the bend's derivative h^(k-1) is infinite at the root,
+    // where the strand leaves along the bend: its direction is the bend per
+    // unit weight, the difference of the coefficients 1 and 0 at one height.
+    if (h == 0.0 && stiffness > 0.0 && stiffness < 1.0 && wind.moving)
+        return shellPoint(p, normal, hairLength, offsetAtZero, 1.0, wind, stiffness) -
+               shellPoint(p, normal, hairLength, offsetAtZero, 0.0, wind, stiffness);
     constexpr double kStep = 1e-4;
     if (h < kStep)
         return (at(h + kStep) - at(h)) / kStep;

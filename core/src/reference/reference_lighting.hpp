@@ -48,7 +48,8 @@ LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Came
 
 // The strand direction at layer coefficient h: the derivative of shellPoint
 // along the fur, by a central difference of width 1e-4 in h (one-sided at
-// the root); `furLength` is the normal offset over h in [0, 1] and
+// the root; at the root itself, for stiffness 0 < k < 1, the limit: the
+// bend's direction); `furLength` is the normal offset over h in [0, 1] and
 // `offsetAtZero` the offset at h = 0.
 glm::dvec3 strandTangent(const glm::dvec3& p, const glm::dvec3& normal, double hairLength, double furLength,
                          double offsetAtZero, double h, const WindState& wind, double stiffness);

@@ -36,8 +36,10 @@ protected:
     std::unique_ptr<fur::Renderer> m_renderer;
 };
 
-// Every built-in preset id, for parameterised tests.
+// The five demo presets' ids (unlit, the original demo's), for parameterised tests.
 inline const auto kBuiltinPresetIds = ::testing::Values("leopard", "cow", "chick", "timber-wolf", "moss");
+// The built-in presets lit by the hair model.
+inline const auto kLitPresetIds = ::testing::Values("silky-fur", "velvet-plush", "lit-moss");
 // A preset id as a test-name part ("timber-wolf" -> "timber_wolf").
 std::string testNamePart(std::string id);
 // Names a test by its preset id parameter.

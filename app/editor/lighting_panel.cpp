@@ -1,0 +1,300 @@
+#include "lighting_panel.hpp"
+
+#include "colour_button.hpp"
+#include "number_control.hpp"
+#include "prompter.hpp"
+#include "qimage_conversion.hpp"
+
+#include <fur/image/image_io.hpp>
+#include <fur/lighting/stage_io.hpp>
+
+#include <QComboBox>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace furstudio {
+
+namespace {
+
+NumberSpec angleSpec(fur::Range r)
+{
+    return {r.min, r.max, std::max(r.min, -180.0), std::min(r.max, 180.0), 1, false, QStringLiteral("°")};
+}
+
+// An HDR image shown as a thumbnail: x / (1 + x) per channel, so highlights
+// above 1 keep their shape instead of clipping.
+QImage environmentPreview(const std::string& path)
+{
+    fur::Image image = fur::loadImage(path, 256).image;
+    fur::Image rgba(image.width, image.height, 4);
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                const float v = std::max(image.at(x, y, image.channels >= 3 ? c : 0), 0.0f);
+                rgba.at(x, y, c) = v / (1.0f + v);
+            }
+            rgba.at(x, y, 3) = 1.0f;
+        }
+    return toQImage(rgba);
+}
+
+QString lightLabel(const fur::DirectionalLight& l, int index)
+{
+    return QObject::tr("Light %1: %2°, %3°, ×%4 (%5)")
+        .arg(index + 1)
+        .arg(l.azimuthDegrees, 0, 'f', 0)
+        .arg(l.elevationDegrees, 0, 'f', 0)
+        .arg(l.intensity, 0, 'g', 3)
+        .arg(l.space == fur::LightSpace::Camera ? QObject::tr("camera") : QObject::tr("world"));
+}
+
+} // namespace
+
+LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(parent), m_prompter(prompter)
+{
+    auto* layout = new QVBoxLayout(this);
+
+    auto* lights = new QGroupBox(tr("Lights"), this);
+    auto* lightsLayout = new QVBoxLayout(lights);
+    m_list = new QListWidget(lights);
+    m_list->setMaximumHeight(100);
+    lightsLayout->addWidget(m_list);
+    auto* buttons = new QHBoxLayout;
+    m_add = new QPushButton(tr("Add"), lights);
+    m_remove = new QPushButton(tr("Remove"), lights);
+    buttons->addWidget(m_add);
+    buttons->addWidget(m_remove);
+    lightsLayout->addLayout(buttons);
+    m_lightControls = new QWidget(lights);
+    auto* form = new QFormLayout(m_lightControls);
+    form->setContentsMargins(0, 0, 0, 0);
+    m_azimuth = new NumberControl(angleSpec(fur::limits::kLightAngle), m_lightControls);
+    m_elevation = new NumberControl(angleSpec(fur::limits::kLightElevation), m_lightControls);
+    m_intensity = new NumberControl(
+        {fur::limits::kLightIntensity.min, fur::limits::kLightIntensity.max, 0.0, 4.0, 3, false, {}},
+        m_lightControls);
+    m_lightColour = new ColourButton(prompter, m_lightControls);
+    m_space = new QComboBox(m_lightControls);
+    m_space->addItem(tr("Camera"), int(fur::LightSpace::Camera));
+    m_space->addItem(tr("World"), int(fur::LightSpace::World));
+    m_space->setToolTip(tr("Camera: the light orbits with the view. World: the model turns under it"));
+    m_azimuth->setToolTip(tr("Camera: from the eye towards the view's right. World: about +Z from +X. "
+                             "Ctrl-drag in the viewport turns the first light"));
+    form->addRow(tr("Azimuth"), m_azimuth);
+    form->addRow(tr("Elevation"), m_elevation);
+    form->addRow(tr("Intensity"), m_intensity);
+    form->addRow(tr("Colour"), m_lightColour);
+    form->addRow(tr("Fixed to"), m_space);
+    lightsLayout->addWidget(m_lightControls);
+    layout->addWidget(lights);
+
+    auto* ambient = new QGroupBox(tr("Ambient"), this);
+    auto* ambientForm = new QFormLayout(ambient);
+    m_ambient = new QComboBox(ambient);
+    m_ambient->addItem(tr("None"), int(fur::AmbientKind::None));
+    m_ambient->addItem(tr("Hemisphere"), int(fur::AmbientKind::Hemisphere));
+    m_ambient->addItem(tr("Environment"), int(fur::AmbientKind::Environment));
+    m_sky = new ColourButton(prompter, ambient);
+    m_ground = new ColourButton(prompter, ambient);
+    m_ambientIntensity = new NumberControl(
+        {fur::limits::kLightIntensity.min, fur::limits::kLightIntensity.max, 0.0, 4.0, 3, false, {}},
+        ambient);
+    m_environmentButton = new QPushButton(tr("Choose HDR…"), ambient);
+    m_environmentThumbnail = new QLabel(ambient);
+    m_environmentThumbnail->setMinimumHeight(64);
+    ambientForm->addRow(tr("Type"), m_ambient);
+    ambientForm->addRow(tr("Sky"), m_sky);
+    ambientForm->addRow(tr("Ground"), m_ground);
+    ambientForm->addRow(tr("Intensity"), m_ambientIntensity);
+    ambientForm->addRow(tr("Environment"), m_environmentButton);
+    ambientForm->addRow(m_environmentThumbnail);
+    layout->addWidget(ambient);
+    layout->addStretch();
+
+    const auto editLight = [this](auto change) {
+        const int i = selectedLight();
+        if (i < 0)
+            return;
+        fur::Stage s = m_stage;
+        change(s.lights[std::size_t(i)]);
+        edited(s);
+    };
+    connect(m_list, &QListWidget::currentRowChanged, this, [this] { refresh(); });
+    connect(m_add, &QPushButton::clicked, this, [this] {
+        if (int(m_stage.lights.size()) >= fur::kMaxStageLights)
+            return;
+        fur::Stage s = m_stage;
+        s.lights.push_back({30.0, 30.0, glm::dvec3(1.0), 0.5, fur::LightSpace::Camera});
+        edited(s);
+        m_list->setCurrentRow(int(s.lights.size()) - 1);
+    });
+    connect(m_remove, &QPushButton::clicked, this, [this] {
+        const int i = selectedLight();
+        if (i < 0)
+            return;
+        fur::Stage s = m_stage;
+        s.lights.erase(s.lights.begin() + i);
+        edited(s);
+    });
+    connect(m_azimuth, &NumberControl::edited, this, [editLight](double v, bool) {
+        editLight([v](fur::DirectionalLight& l) { l.azimuthDegrees = v; });
+    });
+    connect(m_elevation, &NumberControl::edited, this, [editLight](double v, bool) {
+        editLight([v](fur::DirectionalLight& l) { l.elevationDegrees = v; });
+    });
+    connect(m_intensity, &NumberControl::edited, this,
+            [editLight](double v, bool) { editLight([v](fur::DirectionalLight& l) { l.intensity = v; }); });
+    connect(m_lightColour, &ColourButton::colourChosen, this,
+            [editLight](const glm::dvec3& c) { editLight([c](fur::DirectionalLight& l) { l.colour = c; }); });
+    connect(m_space, &QComboBox::activated, this, [this, editLight] {
+        const auto space = fur::LightSpace(m_space->currentData().toInt());
+        editLight([space](fur::DirectionalLight& l) { l.space = space; });
+    });
+    connect(m_ambient, &QComboBox::activated, this, [this] {
+        const auto kind = fur::AmbientKind(m_ambient->currentData().toInt());
+        if (kind == fur::AmbientKind::Environment && m_stage.ambient.environmentFile.empty()) {
+            chooseEnvironment(); // nothing to show until a file is chosen
+            return;
+        }
+        fur::Stage s = m_stage;
+        s.ambient.kind = kind;
+        if (kind == fur::AmbientKind::Hemisphere && s.ambient.sky == glm::dvec3(0.0) &&
+            s.ambient.ground == glm::dvec3(0.0))
+            s.ambient = fur::defaultStage().ambient;
+        edited(s);
+    });
+    connect(m_sky, &ColourButton::colourChosen, this, [this](const glm::dvec3& c) {
+        fur::Stage s = m_stage;
+        s.ambient.sky = c;
+        edited(s);
+    });
+    connect(m_ground, &ColourButton::colourChosen, this, [this](const glm::dvec3& c) {
+        fur::Stage s = m_stage;
+        s.ambient.ground = c;
+        edited(s);
+    });
+    connect(m_ambientIntensity, &NumberControl::edited, this, [this](double v, bool) {
+        fur::Stage s = m_stage;
+        s.ambient.intensity = v;
+        edited(s);
+    });
+    connect(m_environmentButton, &QPushButton::clicked, this, &LightingPanel::chooseEnvironment);
+
+    showStage(fur::defaultStage());
+}
+
+void LightingPanel::chooseEnvironment()
+{
+    const QString file = m_prompter.openFile(this, tr("Environment image"),
+                                             tr("HDR images (*.hdr *.exr *.tif *.tiff);;All files (*)"));
+    if (file.isEmpty()) {
+        refresh(); // the combo box goes back to what the stage has
+        return;
+    }
+    try {
+        const std::string path = QFileInfo(file).absoluteFilePath().toStdString();
+        const fur::LoadedEnvironment env = fur::loadEnvironment(path);
+        fur::Stage s = m_stage;
+        s.ambient.kind = fur::AmbientKind::Environment;
+        s.ambient.environmentFile = path;
+        s.ambient.environment = env.irradiance;
+        m_environmentThumbnail->setPixmap(
+            QPixmap::fromImage(environmentPreview(path)).scaledToWidth(200, Qt::SmoothTransformation));
+        edited(s);
+    } catch (const std::exception& e) {
+        refresh();
+        emit loadFailed(QString::fromUtf8(e.what()));
+    }
+}
+
+int LightingPanel::selectedLight() const
+{
+    const int row = m_list->currentRow();
+    return row >= 0 && row < int(m_stage.lights.size()) ? row : -1;
+}
+
+NumberControl* LightingPanel::number(const QString& key) const
+{
+    if (key == QLatin1String("azimuth"))
+        return m_azimuth;
+    if (key == QLatin1String("elevation"))
+        return m_elevation;
+    if (key == QLatin1String("intensity"))
+        return m_intensity;
+    if (key == QLatin1String("ambientIntensity"))
+        return m_ambientIntensity;
+    return nullptr;
+}
+
+void LightingPanel::edited(const fur::Stage& stage)
+{
+    if (stage == m_stage)
+        return;
+    showStage(stage);
+    emit stageChanged(m_stage);
+}
+
+void LightingPanel::showStage(const fur::Stage& stage)
+{
+    const bool environmentChanged = stage.ambient.environmentFile != m_stage.ambient.environmentFile;
+    m_stage = stage;
+    if (environmentChanged) {
+        m_environmentThumbnail->clear();
+        if (!stage.ambient.environmentFile.empty()) {
+            try {
+                m_environmentThumbnail->setPixmap(
+                    QPixmap::fromImage(environmentPreview(stage.ambient.environmentFile))
+                        .scaledToWidth(200, Qt::SmoothTransformation));
+            } catch (const std::exception&) {
+                m_environmentThumbnail->setText(tr("(cannot read the environment image)"));
+            }
+        }
+    }
+    refresh();
+}
+
+void LightingPanel::refresh()
+{
+    const QSignalBlocker blockList(m_list);
+    const int row = std::clamp(m_list->currentRow(), 0, std::max(int(m_stage.lights.size()) - 1, 0));
+    m_list->clear();
+    for (std::size_t i = 0; i < m_stage.lights.size(); ++i)
+        m_list->addItem(lightLabel(m_stage.lights[i], int(i)));
+    if (!m_stage.lights.empty())
+        m_list->setCurrentRow(row);
+    const int i = selectedLight();
+    m_lightControls->setEnabled(i >= 0);
+    m_remove->setEnabled(i >= 0);
+    m_add->setEnabled(int(m_stage.lights.size()) < fur::kMaxStageLights);
+    if (i >= 0) {
+        const fur::DirectionalLight& l = m_stage.lights[std::size_t(i)];
+        m_azimuth->setValue(l.azimuthDegrees);
+        m_elevation->setValue(l.elevationDegrees);
+        m_intensity->setValue(l.intensity);
+        m_lightColour->setColour(l.colour);
+        const QSignalBlocker block(m_space);
+        m_space->setCurrentIndex(m_space->findData(int(l.space)));
+    }
+    const fur::Ambient& a = m_stage.ambient;
+    {
+        const QSignalBlocker block(m_ambient);
+        m_ambient->setCurrentIndex(m_ambient->findData(int(a.kind)));
+    }
+    m_sky->setColour(a.sky);
+    m_ground->setColour(a.ground);
+    m_sky->setEnabled(a.kind == fur::AmbientKind::Hemisphere);
+    m_ground->setEnabled(a.kind == fur::AmbientKind::Hemisphere);
+    m_ambientIntensity->setValue(a.intensity);
+    m_ambientIntensity->setEnabled(a.kind != fur::AmbientKind::None);
+}
+
+} // namespace furstudio

@@ -1,0 +1,73 @@
+#pragma once
+// The Lighting dock: the preview's light stage (fur/lighting/stage.hpp),
+// not part of any preset. Lights (add, remove, azimuth, elevation, colour,
+// intensity, fixed to the world or the camera) and the ambient (none, a
+// hemisphere, an HDR environment with a thumbnail). Every change reports
+// the whole new stage; the window remembers it between runs.
+#include <fur/lighting/stage.hpp>
+
+#include <QWidget>
+
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+
+namespace furstudio {
+
+class ColourButton;
+class NumberControl;
+class Prompter;
+
+class LightingPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit LightingPanel(Prompter& prompter, QWidget* parent = nullptr);
+
+    const fur::Stage& stage() const { return m_stage; }
+    // Shows `stage` without reporting it.
+    void showStage(const fur::Stage& stage);
+    int selectedLight() const;
+
+    // For the tests: the controls by name ("azimuth", "elevation",
+    // "intensity", "ambientIntensity"), buttons and lists.
+    NumberControl* number(const QString& key) const;
+    QPushButton* addButton() const { return m_add; }
+    QPushButton* removeButton() const { return m_remove; }
+    QPushButton* environmentButton() const { return m_environmentButton; }
+    QComboBox* ambientBox() const { return m_ambient; }
+    QComboBox* spaceBox() const { return m_space; }
+    QListWidget* lightList() const { return m_list; }
+    ColourButton* lightColour() const { return m_lightColour; }
+    QLabel* environmentThumbnail() const { return m_environmentThumbnail; }
+
+signals:
+    void stageChanged(const fur::Stage& stage);
+    // An environment image could not be read (the stage is unchanged).
+    void loadFailed(const QString& message);
+
+private:
+    void edited(const fur::Stage& stage);
+    void refresh();
+    void chooseEnvironment();
+
+    Prompter& m_prompter;
+    fur::Stage m_stage;
+    QListWidget* m_list = nullptr;
+    QPushButton* m_add = nullptr;
+    QPushButton* m_remove = nullptr;
+    NumberControl* m_azimuth = nullptr;
+    NumberControl* m_elevation = nullptr;
+    NumberControl* m_intensity = nullptr;
+    ColourButton* m_lightColour = nullptr;
+    QComboBox* m_space = nullptr;
+    QComboBox* m_ambient = nullptr;
+    ColourButton* m_sky = nullptr;
+    ColourButton* m_ground = nullptr;
+    NumberControl* m_ambientIntensity = nullptr;
+    QPushButton* m_environmentButton = nullptr;
+    QLabel* m_environmentThumbnail = nullptr;
+    QWidget* m_lightControls = nullptr;
+};
+
+} // namespace furstudio

@@ -1,0 +1,258 @@
+// The stage: SH irradiance worked by hand, light directions, stage files,
+// the --light flag and environment images (docs/shading.md).
+
+#include <furtest/test_support.hpp>
+
+#include <fur/base/error.hpp>
+#include <fur/image/image_io.hpp>
+#include <fur/lighting/stage_io.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+using ::testing::HasSubstr;
+
+namespace {
+
+// Unit directions spread over the sphere, the poles and axes included.
+std::vector<glm::dvec3> testDirections()
+{
+    std::vector<glm::dvec3> d = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (int i = 0; i < 20; ++i) {
+        const double z = -0.95 + 0.1 * i;
+        const double phi = 2.4 * i;
+        const double r = std::sqrt(1.0 - z * z);
+        d.push_back({r * std::cos(phi), r * std::sin(phi), z});
+    }
+    return d;
+}
+
+// An equirectangular image whose texel radiance is f(direction).
+template <class F> fur::Image equirectangular(int width, F f)
+{
+    fur::Image image(width, width / 2, 3);
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const glm::dvec3 rgb =
+                f(fur::equirectangularDirection((x + 0.5) / image.width, (y + 0.5) / image.height));
+            for (int c = 0; c < 3; ++c)
+                image.at(x, y, c) = float(rgb[c]);
+        }
+    image.highDynamicRange = true;
+    return image;
+}
+
+void expectNear(const glm::dvec3& a, const glm::dvec3& b, double tolerance)
+{
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(a[c], b[c], tolerance) << c;
+}
+
+} // namespace
+
+TEST(SphericalHarmonics, AConstantEnvironmentGivesThatConstant)
+{
+    const glm::dvec3 c(0.3, 1.7, 4.0);
+    // Band 0 is exact (the solid angles are normalised to 4 pi); bands 1-2
+    // of a constant are 0 up to the texel quadrature, which a 128 x 64 map
+    // leaves at about 5e-4 of the value at the poles.
+    const fur::IrradianceSH sh =
+        fur::irradianceFromEquirectangular(equirectangular(128, [&](auto) { return c; }));
+    for (const glm::dvec3& n : testDirections())
+        expectNear(sh.evaluate(n), c, 1e-3 * 4.0);
+}
+
+TEST(SphericalHarmonics, ALinearEnvironmentIsConvolvedByTheCosineLobe)
+{
+    // Radiance 1 + z: the constant reflects as 1; for L = w.z a Lambertian
+    // surface facing n gets (1/pi) int (w.z) max(n.w, 0) dw = (2/3) n.z
+    // (the band-1 factor A_1 / pi). Band 1 holds it exactly: only the
+    // texel quadrature errs.
+    const fur::IrradianceSH sh = fur::irradianceFromEquirectangular(
+        equirectangular(256, [](const glm::dvec3& w) { return glm::dvec3(1.0 + w.z); }));
+    for (const glm::dvec3& n : testDirections())
+        expectNear(sh.evaluate(n), glm::dvec3(1.0 + 2.0 / 3.0 * n.z), 2e-4);
+}
+
+TEST(SphericalHarmonics, ABrightSkyLightsUpwardFacesMore)
+{
+    // Radiance 1 above the horizon and 0 below: irradiance / pi at +Z is
+    // (1/pi) int_hemisphere cos = 1 exactly, at -Z 0, at the horizon 1/2.
+    // Nine coefficients approximate the step: Ramamoorthi and Hanrahan give
+    // under 10 % error for such a sky.
+    const fur::IrradianceSH sh = fur::irradianceFromEquirectangular(
+        equirectangular(256, [](const glm::dvec3& w) { return glm::dvec3(w.z > 0.0 ? 1.0 : 0.0); }));
+    EXPECT_NEAR(sh.evaluate({0, 0, 1}).r, 1.0, 0.1);
+    EXPECT_NEAR(sh.evaluate({0, 0, -1}).r, 0.0, 0.1);
+    EXPECT_NEAR(sh.evaluate({1, 0, 0}).r, 0.5, 0.02);
+    EXPECT_NEAR(sh.evaluate({0, -1, 0}).r, 0.5, 0.02);
+}
+
+TEST(SphericalHarmonics, TheHemisphereIsExactlyItsSkyGroundMix)
+{
+    const glm::dvec3 sky(0.4, 0.5, 0.9), ground(0.3, 0.2, 0.1);
+    const fur::IrradianceSH sh = fur::irradianceFromHemisphere(sky, ground);
+    for (const glm::dvec3& n : testDirections())
+        expectNear(sh.evaluate(n), glm::mix(ground, sky, (1.0 + n.z) / 2.0), 1e-12);
+}
+
+TEST(SphericalHarmonics, TheEquirectangularMapIsZUpFromPlusX)
+{
+    expectNear(fur::equirectangularDirection(0.0, 0.5), {1, 0, 0}, 1e-12);
+    expectNear(fur::equirectangularDirection(0.25, 0.5), {0, 1, 0}, 1e-12);
+    expectNear(fur::equirectangularDirection(0.3, 0.0), {0, 0, 1}, 1e-12);
+    expectNear(fur::equirectangularDirection(0.8, 1.0), {0, 0, -1}, 1e-12);
+}
+
+TEST(LightDirection, WorldAndCameraFramesAsDocumented)
+{
+    using fur::DirectionalLight;
+    using fur::LightSpace;
+    const glm::dvec3 eye(190, 0, 270), target(0.0), up(0, 0, 1); // the demo camera
+    const auto dir = [&](double az, double el, LightSpace space) {
+        return fur::lightDirection({az, el, glm::dvec3(1.0), 1.0, space}, eye, target, up);
+    };
+    expectNear(dir(0, 0, LightSpace::World), {1, 0, 0}, 1e-12);
+    expectNear(dir(90, 0, LightSpace::World), {0, 1, 0}, 1e-12);
+    expectNear(dir(17, 90, LightSpace::World), {0, 0, 1}, 1e-12);
+    // Camera (0, 0) is a light at the eye; azimuth 90 the view's right,
+    // elevation 90 its up; 180 from behind the model.
+    const glm::dvec3 back = glm::normalize(eye - target);
+    expectNear(dir(0, 0, LightSpace::Camera), back, 1e-12);
+    expectNear(dir(180, 0, LightSpace::Camera), -back, 1e-12);
+    // Looking down the -X side from +X, the right is -Y... worked out: the
+    // view's right is up x back normalised, here (0, 1, 0) x back.
+    const glm::dvec3 right = glm::normalize(glm::cross(up, back));
+    EXPECT_NEAR(right.y, 1.0, 1e-12); // eye on +X looking at the origin: +Y is to the right
+    expectNear(dir(90, 0, LightSpace::Camera), right, 1e-12);
+    expectNear(dir(0, 90, LightSpace::Camera), glm::cross(back, right), 1e-12);
+}
+
+TEST(StageFile, RoundTripsAndReadsTheDefault)
+{
+    const fur::Stage stage = fur::defaultStage();
+    ASSERT_EQ(stage.lights.size(), 3u);
+    const std::string text = fur::stageToJson(stage);
+    EXPECT_EQ(fur::parseStage(text, "default", ""), stage);
+    EXPECT_EQ(fur::stageToJson(fur::parseStage(text, "default", "")), text);
+}
+
+TEST(StageFile, AnEnvironmentIsReadRelativeToTheStageFile)
+{
+    furtest::TempDir dir;
+    fur::writeImage(equirectangular(128, [](auto) { return glm::dvec3(0.5, 0.25, 2.0); }),
+                    dir.file("sky.exr"));
+    furtest::writeFile(dir.file("stage.json"),
+                       R"({"format": "fur-studio-stage", "version": 1, "lights": [],
+                           "ambient": {"type": "environment", "file": "sky.exr", "intensity": 2}})");
+    const fur::Stage stage = fur::loadStageFile(dir.file("stage.json"));
+    EXPECT_EQ(stage.ambient.kind, fur::AmbientKind::Environment);
+    // The constant environment's value times the intensity (quadrature: see above).
+    expectNear(stage.ambient.irradiance().evaluate({0, 0, 1}), {1.0, 0.5, 4.0}, 4e-3);
+    // Writing it keeps the file as written (relative), not the coefficients.
+    EXPECT_THAT(fur::stageToJson(stage), HasSubstr("\"file\": \"sky.exr\""));
+}
+
+TEST(StageFile, BadInputNamesTheFileAndThePlace)
+{
+    const auto failure = [](const std::string& text) {
+        try {
+            fur::parseStage(text, "bad.json", "/nonexistent");
+        } catch (const fur::Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("(no error)");
+    };
+    const std::string head = R"({"format": "fur-studio-stage", "version": 1, )";
+    const std::string light =
+        R"({"azimuth": 0, "elevation": 10, "colour": [1, 1, 1], "intensity": 1, "space": "world"})";
+    EXPECT_THAT(failure(head + R"("lights": [)" + light + "," + light + "," + light + "," + light + "," +
+                        light + R"(], "ambient": {"type": "none"}})"),
+                HasSubstr("5 lights; a stage has 0 to 4"));
+    EXPECT_THAT(
+        failure(head + R"("lights": [{"azimuth": 0, "elevation": 95, "colour": [1, 1, 1], "intensity": 1,
+                        "space": "world"}], "ambient": {"type": "none"}})"),
+        HasSubstr("/lights/0/elevation"));
+    EXPECT_THAT(
+        failure(head + R"("lights": [{"azimuth": 0, "elevation": 5, "colour": [1, 1, 1], "intensity": 1,
+                        "space": "table"}], "ambient": {"type": "none"}})"),
+        HasSubstr("/lights/0/space"));
+    EXPECT_THAT(failure(head + R"("lights": [], "ambient": {"type": "environment", "file": "missing.hdr",
+                        "intensity": 1}})"),
+                HasSubstr("missing.hdr"));
+    EXPECT_THAT(failure(head + R"("lights": [], "ambient": {"type": "sun"}})"), HasSubstr("/ambient/type"));
+    EXPECT_THAT(
+        failure(R"({"format": "fur-studio-stage", "version": 7, "lights": [], "ambient": {"type": "none"}})"),
+        HasSubstr("version 7"));
+    EXPECT_THAT(
+        failure(
+            R"({"format": "fur-studio-preset", "version": 1, "lights": [], "ambient": {"type": "none"}})"),
+        HasSubstr("/format"));
+    EXPECT_THAT(failure("{\"lights\": [" + std::string(1000, '[')), HasSubstr("nested deeper"));
+    EXPECT_THAT(failure("{"), HasSubstr("bad.json"));
+}
+
+TEST(Environment, NonFiniteTexelsFollowTheFloatTextureRule)
+{
+    // NaN becomes 0 and +infinity 65504 (loadImage's rule), negative
+    // radiance 0; the irradiance stays finite and each is reported.
+    furtest::TempDir dir;
+    fur::Image image = equirectangular(32, [](auto) { return glm::dvec3(1.0); });
+    image.at(3, 3, 0) = std::numeric_limits<float>::quiet_NaN();
+    image.at(4, 3, 1) = std::numeric_limits<float>::infinity();
+    image.at(5, 3, 2) = -5.0f;
+    fur::writeImage(image, dir.file("odd.exr"));
+    const fur::LoadedEnvironment env = fur::loadEnvironment(dir.file("odd.exr"));
+    for (const glm::dvec3& c : env.irradiance.coefficients)
+        for (int k = 0; k < 3; ++k)
+            EXPECT_TRUE(std::isfinite(c[k]));
+    ASSERT_EQ(env.warnings.size(), 2u);
+    EXPECT_THAT(env.warnings[0], HasSubstr("1 NaN values set to 0"));
+    EXPECT_THAT(env.warnings[1], HasSubstr("1 negative values set to 0"));
+    // The infinite texel (65504 over one texel's solid angle) dominates green.
+    EXPECT_GT(env.irradiance.evaluate({0, 0, 1}).g, 10.0);
+}
+
+TEST(Environment, AnImageThatIsNotEquirectangularIsRefused)
+{
+    furtest::TempDir dir;
+    fur::writeImage(fur::Image(40, 40, 3), dir.file("square.exr"));
+    try {
+        fur::loadEnvironment(dir.file("square.exr"));
+        FAIL() << "no error";
+    } catch (const fur::Error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("square.exr"));
+        EXPECT_THAT(e.what(), HasSubstr("twice as wide as tall, got 40x40"));
+    }
+}
+
+TEST(LightFlag, ParsesAndRefuses)
+{
+    const fur::DirectionalLight l = fur::parseLightFlag("30,45,2");
+    EXPECT_EQ(l.azimuthDegrees, 30.0);
+    EXPECT_EQ(l.elevationDegrees, 45.0);
+    EXPECT_EQ(l.intensity, 2.0);
+    EXPECT_EQ(l.colour, glm::dvec3(1.0));
+    EXPECT_EQ(l.space, fur::LightSpace::World);
+    EXPECT_EQ(fur::parseLightFlag("0,0,1,0.5,0.25,1").colour, glm::dvec3(0.5, 0.25, 1.0));
+    const auto failure = [](const char* text) {
+        try {
+            fur::parseLightFlag(text);
+        } catch (const fur::Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("(no error)");
+    };
+    EXPECT_THAT(failure("30,45"), HasSubstr("3 or 6 numbers, got 2"));
+    EXPECT_THAT(failure("30,,1"), HasSubstr("\"\" is not a number"));
+    EXPECT_THAT(failure("30,95,1"), HasSubstr("elevation"));
+    EXPECT_THAT(failure("30,45,nan"), HasSubstr("not a number"));
+    EXPECT_THAT(failure("30,45,1,1,1"), HasSubstr("got 5"));
+    EXPECT_THAT(failure("30,45,-1"), HasSubstr("intensity"));
+}

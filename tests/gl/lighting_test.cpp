@@ -1,0 +1,192 @@
+// Lit fur on the GPU against the CPU reference (docs/shading.md), and what
+// the stage must not touch: unlit presets.
+
+#include <furtest/gl_fixture.hpp>
+
+#include <fur/image/image_metrics.hpp>
+#include <fur/lighting/stage.hpp>
+#include <fur/reference/reference_renderer.hpp>
+
+#include <iostream>
+
+using furtest::GlTest;
+
+namespace {
+
+// A second stage unlike the default: two world-fixed coloured lights, one
+// low behind the model (the rim), and a tinted hemisphere.
+fur::Stage secondStage()
+{
+    fur::Stage s;
+    s.lights = {{35.0, 20.0, {1.0, 0.8, 0.6}, 1.4, fur::LightSpace::World},
+                {200.0, 5.0, {0.5, 0.7, 1.0}, 1.0, fur::LightSpace::World}};
+    s.ambient.kind = fur::AmbientKind::Hemisphere;
+    s.ambient.sky = {0.1, 0.15, 0.3};
+    s.ambient.ground = {0.25, 0.15, 0.05};
+    return s;
+}
+
+} // namespace
+
+class LitReferenceMatch : public GlTest,
+                          public ::testing::WithParamInterface<std::tuple<std::string, std::string>> {};
+
+TEST_P(LitReferenceMatch, GpuEqualsTheCpuReferenceUnderTwoStages)
+{
+    const auto& [presetId, shape] = GetParam();
+    const fur::Preset preset = *fur::findBuiltinPreset(presetId);
+    ASSERT_TRUE(preset.shading.lit());
+    const fur::Mesh mesh = *fur::makeBuiltinShape(shape);
+    load(preset, mesh);
+    const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+    const std::pair<const char*, fur::Stage> stages[] = {{"default", fur::defaultStage()},
+                                                         {"second", secondStage()}};
+    for (const auto& [stageName, stage] : stages) {
+        for (const fur::ReferenceView& v : fur::kReferenceViews) {
+            SCOPED_TRACE(std::string(stageName) + " " + v.name);
+            fur::FrameParams f = fur::referenceViewFrame(v);
+            f.stage = stage;
+            fur::FrameStats stats;
+            const fur::Image gpu = render(f, 256, 256, &stats);
+            EXPECT_NE(stats.variant.find("+lit"), std::string::npos) << stats.variant;
+            const fur::Image cpu = fur::renderReference(preset, mesh, textures, f, 256, 256);
+            const fur::ImageDifference d = fur::compareImages(gpu, cpu);
+            std::cout << "[ psnr     ] " << presetId << " " << shape << " " << stageName << " " << v.name
+                      << ": " << d.psnr << " dB\n";
+            if (d.psnr < fur::kReferenceMatchDb) {
+                const std::string name = "lit-" + presetId + "-" + shape + "-" + stageName + "-" + v.name;
+                save(gpu, name + "-gpu");
+                save(cpu, name + "-cpu");
+                save(fur::differenceImage(gpu, cpu, 8.0), name + "-diff");
+            }
+            EXPECT_GE(d.psnr, fur::kReferenceMatchDb);
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(LitBuiltins, LitReferenceMatch,
+                         ::testing::Combine(furtest::kLitPresetIds, ::testing::Values("box", "sphere")),
+                         [](const auto& paramInfo) {
+                             return furtest::testNamePart(std::get<0>(paramInfo.param)) + "_" +
+                                    std::get<1>(paramInfo.param);
+                         });
+
+namespace {
+
+// Leopard lit with every term switched on, so that each one decides part of
+// the image: strong lobes, rim and occlusion.
+fur::Preset litLeopard()
+{
+    fur::Preset p = *fur::findBuiltinPreset("leopard");
+    p.shading = fur::findBuiltinPreset("silky-fur")->shading;
+    p.shading.rimStrength = 1.0;
+    p.shading.primary.strength = 1.0;
+    p.shading.secondary.strength = 0.8;
+    return p;
+}
+
+} // namespace
+
+class LitFeatures : public GlTest {
+protected:
+    // GPU against reference for `preset` on `mesh` in frame `f`.
+    double compare(const fur::Preset& preset, const fur::Mesh& mesh, const fur::FrameParams& f,
+                   const std::string& name)
+    {
+        load(preset, mesh);
+        const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+        const fur::Image gpu = render(f, 256, 256);
+        const fur::Image cpu = fur::renderReference(preset, mesh, textures, f, 256, 256);
+        const double psnr = fur::compareImages(gpu, cpu).psnr;
+        std::cout << "[ psnr     ] " << name << ": " << psnr << " dB\n";
+        if (psnr < fur::kReferenceMatchDb) {
+            save(gpu, "lit-" + name + "-gpu");
+            save(cpu, "lit-" + name + "-cpu");
+        }
+        return psnr;
+    }
+};
+
+TEST_F(LitFeatures, NoiseMaskStrongWindAndFewerShellsMatchTheReference)
+{
+    const fur::Mesh sphere = fur::makeUvSphere();
+    fur::Preset p = litLeopard();
+    p.shading.secondaryMask = fur::SpecularMask::Noise;
+    p.shading.maskScale = 6.0;
+    EXPECT_GE(compare(p, sphere, fur::referenceViewFrame(fur::kReferenceViews[1]), "noise-mask"),
+              fur::kReferenceMatchDb);
+
+    // Ten times the sway and every shell swaying fully: the strand tangent
+    // leans with the wind, and the highlights with it.
+    fur::Preset windy = litLeopard();
+    windy.wind.waveScale = 5.0;
+    windy.wind.stiffness = 0.0;
+    EXPECT_GE(compare(windy, sphere, fur::referenceViewFrame(fur::kReferenceViews[2]), "strong-wind"),
+              fur::kReferenceMatchDb);
+    windy.wind.stiffness = 0.5; // k < 1: the tangent's root case
+    EXPECT_GE(compare(windy, sphere, fur::referenceViewFrame(fur::kReferenceViews[2]), "soft-stiffness"),
+              fur::kReferenceMatchDb);
+
+    // Fewer shells than authored: groups lit once at their outermost shell,
+    // occluded per authored shell.
+    EXPECT_GE(compare(litLeopard(), sphere, fur::referenceViewFrame(fur::kReferenceViews[0], 5), "groups"),
+              fur::kReferenceMatchDb);
+    // More shells than authored: the opacity correction under light.
+    EXPECT_GE(
+        compare(litLeopard(), sphere, fur::referenceViewFrame(fur::kReferenceViews[0], 40), "corrected"),
+        fur::kReferenceMatchDb);
+}
+
+TEST_F(LitFeatures, AMirroredTurnedModelIsLitAsTheReferenceLightsIt)
+{
+    // The normal matrix and the world-fixed lights under a model matrix that
+    // mirrors, scales unevenly and turns.
+    fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    f.model =
+        fur::turntable(0.7) * glm::dmat4(glm::dvec4(-1.0, 0.0, 0.0, 0.0), glm::dvec4(0.0, 1.3, 0.0, 0.0),
+                                         glm::dvec4(0.0, 0.0, 0.8, 0.0), glm::dvec4(0.0, 0.0, 0.0, 1.0));
+    f.stage = secondStage();
+    EXPECT_GE(compare(litLeopard(), fur::makeUvSphere(), f, "mirrored"), fur::kReferenceMatchDb);
+}
+
+TEST_F(GlTest, AnUnlitPresetIgnoresTheStageAndCompilesNoLighting)
+{
+    // The five demo presets keep the demo's image: the stage must not reach
+    // them, and their shader has no lighting code (no "+lit" variant).
+    const fur::Preset leopard = *fur::findBuiltinPreset("leopard");
+    load(leopard, fur::makeUvSphere());
+    fur::FrameParams a = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    fur::FrameParams b = a;
+    b.stage = secondStage();
+    fur::FrameParams none = a;
+    none.stage = fur::Stage{};
+    fur::FrameStats stats;
+    const fur::Image imageA = render(a, 200, 200, &stats);
+    EXPECT_EQ(stats.variant.find("lit"), std::string::npos) << stats.variant;
+    EXPECT_EQ(furtest::maxAbsDifference(imageA, render(b, 200, 200)), 0.0);
+    EXPECT_EQ(furtest::maxAbsDifference(imageA, render(none, 200, 200)), 0.0);
+}
+
+TEST_F(GlTest, LightingChangesWithTheStageAndTheLightDirection)
+{
+    // Lit Moss reads as a surface (normalBlend 1: wrapped Lambert of N):
+    // under a light from the camera it is brighter than under the same
+    // light from behind the model, and black with no light. (Pure
+    // Kajiya-Kay fur would not be: sin(T, L) is 0 for strands pointing at
+    // the light, 1 for strands across it on either side of the body.)
+    const fur::Preset moss = *fur::findBuiltinPreset("lit-moss");
+    load(moss, fur::makeUvSphere());
+    fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[0]);
+    f.background = {0.0, 0.0, 0.0, 1.0};
+    f.stage = fur::Stage{};
+    f.stage.lights = {{0.0, 0.0, {1.0, 1.0, 1.0}, 1.0, fur::LightSpace::Camera}};
+    const fur::Image front = render(f, 128, 128);
+    f.stage.lights[0].azimuthDegrees = 180.0;
+    const fur::Image behind = render(f, 128, 128);
+    f.stage.lights.clear();
+    const fur::Image dark = render(f, 128, 128);
+    const double lumFront = furtest::meanChannel(front, 0) + furtest::meanChannel(front, 1);
+    const double lumBehind = furtest::meanChannel(behind, 0) + furtest::meanChannel(behind, 1);
+    EXPECT_GT(lumFront, 2.0 * lumBehind);
+    EXPECT_LT(furtest::meanChannel(dark, 0), 1.0 / 255.0); // no light, no ambient: black fur on black
+}
