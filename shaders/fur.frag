@@ -3,8 +3,9 @@
 // the strand map (the original demo's .r), optionally opacity-corrected; or,
 // for a drawn shell standing for several authored ones, their composite.
 // Variant defines: FUR_SHELLS, FUR_OPACITY_CORRECTION, FUR_SHELL_GROUPS,
-// FUR_LIT (the hair model, docs/shading.md) with FUR_MASK_STRAND or
-// FUR_MASK_NOISE for its secondary lobe's mask.
+// FUR_LIT (the hair model, docs/shading.md: the specular lobes per
+// fragment, the rest per vertex in fur.vert) with FUR_LIGHTS and
+// FUR_MASK_STRAND or FUR_MASK_NOISE for its secondary lobe's mask.
 
 in vec2 vUv;
 in vec4 vColour;
@@ -38,23 +39,26 @@ noperspective in vec2 vGroupSpan;
 out vec4 fragColour;
 
 #ifdef FUR_LIT
+#ifndef FUR_LIGHTS
+#define FUR_LIGHTS 0
+#endif
+in vec3 vDiffuse;
+flat in float vOcclusion;
+
+#ifdef FUR_SHELLS
 const int kMaxLights = 4;
-uniform int uLightCount;
-uniform vec3 uLightDirection[kMaxLights]; // world space, unit, towards the light
-uniform vec3 uLightRadiance[kMaxLights];  // colour x intensity
+uniform vec3 uLightRadiance[kMaxLights]; // colour x intensity
+uniform vec3 uPrimaryColour;              // colour x strength
+uniform float uPrimaryExponent;
+uniform vec3 uSecondaryColour;
+uniform float uSecondaryExponent;
+in vec4 vPrimaryCos; // T'.H per light, interpolated (fur.vert)
+in vec4 vSecondaryCos;
+in vec3 vRim;
+#ifdef FUR_SHELL_GROUPS
 uniform float uOcclusion;
 uniform float uOcclusionCurve;
-in vec3 vNormal;
-in vec3 vTangent;
-in vec3 vToEye;
-in vec3 vAmbient;
-flat in float vHeight;
-
-vec3 safeNormalize(vec3 v, vec3 fallback)
-{
-    float l = dot(v, v);
-    return l > 1e-20 ? v * inversesqrt(l) : fallback;
-}
+#endif
 
 // x^e for x >= 0 with 0^0 = 1 (GLSL leaves pow(0, e) undefined).
 float powNonNegative(float x, float e)
@@ -62,24 +66,6 @@ float powNonNegative(float x, float e)
     return e > 0.0 ? (x > 0.0 ? pow(x, e) : 0.0) : 1.0;
 }
 
-// Light and ambient darken towards the root: 1 - occlusion (1 - h)^curve.
-float occlusionAt(float h)
-{
-    return 1.0 - uOcclusion * powNonNegative(1.0 - h, uOcclusionCurve);
-}
-
-#ifdef FUR_SHELLS
-uniform float uNormalBlend;
-uniform float uWrap;
-uniform vec3 uPrimaryColour; // colour x strength
-uniform float uPrimaryExponent;
-uniform float uPrimaryShift;
-uniform vec3 uSecondaryColour;
-uniform float uSecondaryExponent;
-uniform float uSecondaryShift;
-uniform vec3 uRimColour; // colour x strength
-uniform float uRimPower;
-uniform float uRimFocus;
 #ifdef FUR_MASK_NOISE
 uniform float uMaskScale;
 uniform uint uMaskSeed;
@@ -110,51 +96,36 @@ float maskNoise(vec2 uv)
 }
 #endif
 
-// A Scheuermann lobe: smoothstep(-1, 0, T'.H) sin(T', H)^e, with
-// sin^e = (1 - (T'.H)^2)^(e/2).
-float specularLobe(vec3 shifted, vec3 h, float exponent)
+// A Scheuermann lobe of th = T'.H: smoothstep(-1, 0, th) sin(T', H)^e,
+// with sin^e = (1 - th^2)^(e/2).
+float specularLobe(float th, float exponent)
 {
-    float th = dot(shifted, h);
     return smoothstep(-1.0, 0.0, th) * powNonNegative(max(1.0 - th * th, 0.0), 0.5 * exponent);
 }
 
 // What the stage's lights give a strand fragment, before the albedo and
-// the occlusion: colour = occlusion (albedo (diffuse + ambient + tinted) + specular).
+// the occlusion: colour = occlusion (albedo (diffuse + tinted) + specular).
 struct StrandLight {
-    vec3 diffuse;
+    vec3 diffuse;  // diffuse and ambient (per vertex)
     vec3 tinted;   // the secondary lobe: multiplied by the albedo
-    vec3 specular; // the primary lobe and the rim: in the light's colour
+    vec3 specular; // the primary lobe in the light's colour, and the rim
 };
 
 StrandLight lightStrand(float mask)
 {
-    vec3 n = safeNormalize(vNormal, vec3(0.0, 0.0, 1.0));
-    vec3 t = safeNormalize(vTangent, n);
-    vec3 v = safeNormalize(vToEye, n);
-    vec3 primaryT = safeNormalize(t + uPrimaryShift * n, t);
-    vec3 secondaryT = safeNormalize(t + uSecondaryShift * n, t);
-    float rimView = powNonNegative(1.0 - abs(dot(n, v)), uRimPower);
-    vec3 diffuse = vec3(0.0), primary = vec3(0.0), secondary = vec3(0.0), rim = vec3(0.0);
-    for (int i = 0; i < uLightCount; ++i) {
-        vec3 l = uLightDirection[i];
-        vec3 e = uLightRadiance[i];
-        float tl = dot(t, l);
-        float kajiyaKay = sqrt(max(1.0 - tl * tl, 0.0));
-        float wrapped = clamp((dot(n, l) + uWrap) / (1.0 + uWrap), 0.0, 1.0);
-        diffuse += e * mix(kajiyaKay, wrapped, uNormalBlend);
-        vec3 h = safeNormalize(l + v, n);
-        primary += e * specularLobe(primaryT, h, uPrimaryExponent);
-        secondary += e * specularLobe(secondaryT, h, uSecondaryExponent);
-        rim += e * powNonNegative(max(-dot(l, v), 0.0), uRimFocus);
+    vec3 primary = vec3(0.0), secondary = vec3(0.0);
+    for (int i = 0; i < FUR_LIGHTS; ++i) {
+        primary += uLightRadiance[i] * specularLobe(vPrimaryCos[i], uPrimaryExponent);
+        secondary += uLightRadiance[i] * specularLobe(vSecondaryCos[i], uSecondaryExponent);
     }
-    return StrandLight(diffuse, secondary * uSecondaryColour * mask,
-                       primary * uPrimaryColour + rim * (rimView * uRimColour));
+    return StrandLight(vDiffuse, secondary * uSecondaryColour * mask, primary * uPrimaryColour + vRim);
 }
 
-float secondaryMask()
+// The secondary lobe's mask; `strand` is the strand mask already read here.
+float secondaryMask(float strand)
 {
 #if defined(FUR_MASK_STRAND)
-    return texture(uAlphaMap, vUv).r;
+    return strand;
 #elif defined(FUR_MASK_NOISE)
     return maskNoise(vUv);
 #else
@@ -162,19 +133,9 @@ float secondaryMask()
 #endif
 }
 
-vec3 litStrand(vec3 albedo, StrandLight light, float h)
+vec3 litStrand(vec3 albedo, StrandLight light, float occlusion)
 {
-    return occlusionAt(h) * (albedo * (light.diffuse + vAmbient + light.tinted) + light.specular);
-}
-#else
-// The base mesh: Lambert of its own colour, occluded as the root.
-vec3 litBase(vec3 albedo)
-{
-    vec3 n = safeNormalize(vNormal, vec3(0.0, 0.0, 1.0));
-    vec3 direct = vec3(0.0);
-    for (int i = 0; i < uLightCount; ++i)
-        direct += uLightRadiance[i] * max(dot(n, uLightDirection[i]), 0.0);
-    return occlusionAt(0.0) * albedo * (direct + vAmbient);
+    return occlusion * (albedo * (light.diffuse + light.tinted) + light.specular);
 }
 #endif
 #endif
@@ -190,7 +151,7 @@ vec4 shellGroup()
     vec3 premultiplied = vec3(0.0);
     float alpha = 0.0;
 #ifdef FUR_LIT
-    StrandLight light = lightStrand(secondaryMask());
+    StrandLight light = lightStrand(secondaryMask(texture(uAlphaMap, vUv).r));
 #endif
     // Inner first, as instances are drawn. Shell j lies (end - 1 - j) steps
     // in: what it shows here is the texel that many steps back along the span.
@@ -203,7 +164,9 @@ vec4 shellGroup()
         // mask, each clamped only at the end.
         vec4 c = texture(uDiffuse, uv) * uShellColour[j];
 #ifdef FUR_LIT
-        c.rgb = litStrand(c.rgb, light, float(j) / float(uAuthored));
+        // Each authored shell occluded at its own height j / N.
+        float occlusion = 1.0 - uOcclusion * powNonNegative(1.0 - float(j) / float(uAuthored), uOcclusionCurve);
+        c.rgb = litStrand(c.rgb, light, occlusion);
 #endif
         float a = clamp(c.a * texture(uAlphaMap, uv).r, 0.0, 1.0);
         premultiplied = clamp(c.rgb, 0.0, 1.0) * a + premultiplied * (1.0 - a);
@@ -220,12 +183,14 @@ void main()
 #else
     vec4 colour = texture(uDiffuse, vUv) * vColour;
 #ifdef FUR_SHELLS
-    colour.a *= texture(uAlphaMap, vUv).r;
+    float strand = texture(uAlphaMap, vUv).r;
+    colour.a *= strand;
 #ifdef FUR_LIT
-    colour.rgb = litStrand(colour.rgb, lightStrand(secondaryMask()), vHeight);
+    colour.rgb = litStrand(colour.rgb, lightStrand(secondaryMask(strand)), vOcclusion);
 #endif
 #elif defined(FUR_LIT)
-    colour.rgb = litBase(colour.rgb);
+    // The base mesh: Lambert of its own colour, occluded as the root.
+    colour.rgb *= vOcclusion * vDiffuse;
 #endif
 #ifdef FUR_OPACITY_CORRECTION
     // M shells drawn for N authored keep the look of N: 1 - (1 - a)^(N/M).

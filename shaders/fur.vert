@@ -8,8 +8,9 @@
 //   FUR_SHELL_GROUPS   M < N: each drawn shell stands for a group of the
 //                      authored shells, composited in the fragment shader
 //   FUR_LIT            the hair shading model under the stage's lights
-//                      (docs/shading.md): world-space normal, strand tangent,
-//                      direction to the eye and SH ambient for the fragment
+//                      (docs/shading.md): diffuse, ambient, rim and the
+//                      lobes' shifted tangents per vertex; FUR_LIGHTS the
+//                      stage's light count
 
 layout(location = 0) in vec3 aPosition; // relative to the mesh's bounds centre
 layout(location = 1) in vec3 aNormal;
@@ -46,15 +47,49 @@ uniform sampler2D uLengthMap;
 out vec2 vUv;
 out vec4 vColour;
 #ifdef FUR_LIT
+#ifndef FUR_LIGHTS
+#define FUR_LIGHTS 0 // the stage's light count, a variant: no loop over absent lights
+#endif
+const int kMaxLights = 4;
 uniform mat3 uModelLinear;   // the model matrix's linear part: model directions to world
 uniform mat3 uNormalMatrix;  // its inverse transpose: model normals to world
 uniform vec3 uEyeFromOrigin; // the eye minus the mesh origin, world space (composed in double)
 uniform vec3 uAmbientSH[9];  // irradiance / pi, bands 0-2 (fur/lighting/spherical_harmonics.hpp)
-out vec3 vNormal;
-out vec3 vTangent;
-out vec3 vToEye;
-out vec3 vAmbient;
-flat out float vHeight; // h in [0, 1): the shell's layer coefficient (0 on the base mesh)
+uniform vec3 uLightDirection[kMaxLights]; // world space, unit, towards the light
+uniform vec3 uLightRadiance[kMaxLights];  // colour x intensity
+uniform float uOcclusion;
+uniform float uOcclusionCurve;
+// Light that multiplies the albedo: strands' diffuse (base: Lambert) plus
+// the ambient, per vertex (docs/shading.md, "Where each term is evaluated").
+out vec3 vDiffuse;
+flat out float vOcclusion; // 1 - occlusion (1 - h)^curve for the drawn shell (base: h = 0)
+#ifdef FUR_SHELLS
+uniform float uNormalBlend;
+uniform float uWrap;
+uniform float uPrimaryShift;
+uniform float uSecondaryShift;
+uniform vec3 uRimColour; // colour x strength
+uniform float uRimPower;
+uniform float uRimFocus;
+// T'.H per light for each lobe, T' = normalize(T + shift N) and
+// H = normalize(L + V): smooth across a triangle, so interpolated; the
+// sharp part of a lobe, the power, is taken per fragment.
+out vec4 vPrimaryCos;
+out vec4 vSecondaryCos;
+out vec3 vRim; // the rim term, per vertex
+#endif
+
+vec3 safeNormalize(vec3 v, vec3 fallback)
+{
+    float l = dot(v, v);
+    return l > 1e-20 ? v * inversesqrt(l) : fallback;
+}
+
+// x^e for x >= 0 with 0^0 = 1 (GLSL leaves pow(0, e) undefined).
+float powNonNegative(float x, float e)
+{
+    return e > 0.0 ? (x > 0.0 ? pow(x, e) : 0.0) : 1.0;
+}
 
 // sum c_i Y_i(n): the real SH basis, bands 0-2.
 vec3 ambientAt(vec3 n)
@@ -67,17 +102,39 @@ vec3 ambientAt(vec3 n)
            uAmbientSH[8] * (0.546274215296040 * (n.x * n.x - n.y * n.y));
 }
 
-// Lighting's inputs for a vertex at `position` (relative to the mesh
-// origin, model space) whose strand runs along `tangent` (model space).
+// The per-vertex part of the lighting for a vertex at `position` (relative
+// to the mesh origin, model space) whose strand runs along `tangent` (model
+// space) at height h.
 void passLighting(vec3 position, vec3 tangent, float height)
 {
-    vec3 n = uNormalMatrix * aNormal;
-    float nn = dot(n, n);
-    vAmbient = ambientAt(nn > 1e-20 ? n * inversesqrt(nn) : vec3(0.0, 0.0, 1.0));
-    vNormal = n;
-    vTangent = uModelLinear * tangent;
-    vToEye = uEyeFromOrigin - uModelLinear * position;
-    vHeight = height;
+    vec3 n = safeNormalize(uNormalMatrix * aNormal, vec3(0.0, 0.0, 1.0));
+    vOcclusion = 1.0 - uOcclusion * powNonNegative(1.0 - height, uOcclusionCurve);
+    vec3 light = vec3(0.0);
+#ifdef FUR_SHELLS
+    vec3 t = safeNormalize(uModelLinear * tangent, n);
+    vec3 v = safeNormalize(uEyeFromOrigin - uModelLinear * position, n);
+    vec3 primaryT = safeNormalize(t + uPrimaryShift * n, t);
+    vec3 secondaryT = safeNormalize(t + uSecondaryShift * n, t);
+    vec3 rim = vec3(0.0);
+    vPrimaryCos = vec4(0.0);
+    vSecondaryCos = vec4(0.0);
+    for (int i = 0; i < FUR_LIGHTS; ++i) {
+        vec3 l = uLightDirection[i];
+        float tl = dot(t, l);
+        float kajiyaKay = sqrt(max(1.0 - tl * tl, 0.0));
+        float wrapped = clamp((dot(n, l) + uWrap) / (1.0 + uWrap), 0.0, 1.0);
+        light += uLightRadiance[i] * mix(kajiyaKay, wrapped, uNormalBlend);
+        rim += uLightRadiance[i] * powNonNegative(max(-dot(l, v), 0.0), uRimFocus);
+        vec3 h = safeNormalize(l + v, n);
+        vPrimaryCos[i] = dot(primaryT, h);
+        vSecondaryCos[i] = dot(secondaryT, h);
+    }
+    vRim = rim * uRimColour * powNonNegative(1.0 - abs(dot(n, v)), uRimPower);
+#else
+    for (int i = 0; i < FUR_LIGHTS; ++i)
+        light += uLightRadiance[i] * max(dot(n, uLightDirection[i]), 0.0);
+#endif
+    vDiffuse = light + ambientAt(n);
 }
 #endif
 #ifdef FUR_SHELL_GROUPS

@@ -119,6 +119,46 @@ FrameFloor frameFloor(Bench& bench, const fur::Preset& preset, const std::string
     return floor;
 }
 
+// The preset lit and unlit at its authored count in one view under
+// `frame.stage` (LitComparison).
+LitComparison litComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
+                            fur::FrameParams frame, const fur::Mesh& mesh, int width, int height)
+{
+    LitComparison c;
+    c.preset = preset.name;
+    c.distance = distance;
+    c.shells = preset.shells.layers;
+    c.lights = int(frame.stage.lights.size());
+    fur::Preset lit = preset;
+    c.shading = preset.name;
+    if (!lit.shading.lit()) {
+        lit.shading = fur::findBuiltinPreset("silky-fur")->shading;
+        c.shading = "Silky Fur";
+    }
+    fur::Preset unlit = preset;
+    unlit.shading.model = fur::ShadingModel::Unlit;
+    frame.shellCount = 0;
+    BenchRow timing;
+    // Alternated, so that a slow spell of the machine does not fall on one side.
+    std::vector<double> unlitMs, litMs;
+    fur::Image litImage;
+    for (int round = 0; round < 3; ++round) {
+        bench.renderer().setPreset(unlit);
+        bench.timed(frame, timing);
+        unlitMs.push_back(timing.medianMs);
+        bench.renderer().setPreset(lit);
+        litImage = bench.timed(frame, timing);
+        litMs.push_back(timing.medianMs);
+    }
+    c.unlitMs = median(unlitMs);
+    c.litMs = median(litMs);
+    const fur::MaterialTextures textures = fur::loadMaterialTextures(lit.textures, "");
+    c.psnrCpu =
+        fur::compareImages(litImage, fur::renderReference(lit, mesh, textures, frame, width, height)).psnr;
+    bench.renderer().setPreset(preset);
+    return c;
+}
+
 struct BenchOptions {
     std::string out;
     bool quick = false;
@@ -171,7 +211,7 @@ int bench(const BenchOptions& o)
         const auto preset = fur::findBuiltinPreset(id);
         if (!preset)
             throw UsageError("no built-in preset '" + id + "'");
-        total += 3 * (countsFor(preset->shells.layers).size() + 3); // + adaptive row, two floor rows
+        total += 3 * (countsFor(preset->shells.layers).size() + 4); // + adaptive row, two floor rows, lit
     }
     std::size_t done = 0;
     for (const std::string& id : presets) {
@@ -250,6 +290,12 @@ int bench(const BenchOptions& o)
             }
             report.floors.push_back(frameFloor(bench, *preset, d.name, frame, report.rows));
             done += 2;
+            // Under the default stage, and under its key light alone.
+            report.lit.push_back(litComparison(bench, *preset, d.name, frame, mesh, width, height));
+            fur::FrameParams keyOnly = frame;
+            keyOnly.stage.lights.resize(1);
+            report.lit.push_back(litComparison(bench, *preset, d.name, keyOnly, mesh, width, height));
+            ++done;
         }
 
         // One instanced draw against one draw per shell, at the authored count, near.

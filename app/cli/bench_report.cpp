@@ -89,6 +89,17 @@ std::string markdown(const BenchReport& r)
         s << "| " << f.preset << " | " << f.distance << " | " << number(f.authoredMs, 2) << " | "
           << number(f.noShellsMs, 2) << " | " << number(f.oneShellMs, 2) << " | "
           << number(f.authoredMs / std::max(f.oneShellMs, 1e-9), 2) << "x |\n";
+    s << "\n## Lit against unlit\n\n"
+      << "The preset at its authored count under the default stage (key, fill and rim lights, a "
+         "hemisphere; 3 lights) and under its key light and hemisphere alone (1 light), lit by its own "
+         "shading block or, for an unlit preset, Silky Fur's; against the same frame unlit. `cpu` is the "
+         "lit frame against the CPU reference.\n\n"
+      << "| preset | distance | shading | shells | lights | unlit ms | lit ms | lit / unlit | cpu PSNR dB |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
+    for (const LitComparison& l : r.lit)
+        s << "| " << l.preset << " | " << l.distance << " | " << l.shading << " | " << l.shells << " | "
+          << l.lights << " | " << number(l.unlitMs, 2) << " | " << number(l.litMs, 2) << " | "
+          << number(l.litMs / std::max(l.unlitMs, 1e-9), 2) << "x | " << number(l.psnrCpu, 2) << " |\n";
     s << "\n## One instanced draw against one draw per shell; fill-rate ceiling\n\n"
       << "| preset | shells | instanced ms | separate draws ms | identical | shell fragments | frame "
          "ns/fragment "
@@ -98,6 +109,17 @@ std::string markdown(const BenchReport& r)
           << number(d.separateMs, 2) << " | " << (d.identical ? "yes" : "NO") << " | " << d.shellFragments
           << " | " << number(d.frameNsPerFragment, 2) << " | " << number(d.fillNsPerFragment, 2) << " | "
           << number(d.frameNsPerFragment / std::max(d.fillNsPerFragment, 1e-12), 2) << " |\n";
+    return s.str();
+}
+
+std::string litCsv(const BenchReport& r)
+{
+    std::ostringstream s;
+    s << "preset,distance,shading,shells,lights,unlit_ms,lit_ms,ratio,psnr_cpu_db\n";
+    for (const LitComparison& l : r.lit)
+        s << l.preset << "," << l.distance << "," << l.shading << "," << l.shells << "," << l.lights << ","
+          << number(l.unlitMs, 3) << "," << number(l.litMs, 3) << ","
+          << number(l.litMs / std::max(l.unlitMs, 1e-9), 3) << "," << number(l.psnrCpu, 2) << "\n";
     return s.str();
 }
 
@@ -164,11 +186,13 @@ std::vector<std::string> writeBenchReport(const BenchReport& report, const std::
     const std::string mdPath = (std::filesystem::path(folder) / "results.md").string();
     const std::string pngPath = (std::filesystem::path(folder) / "time-vs-error.png").string();
     const std::string floorsPath = (std::filesystem::path(folder) / "floors.csv").string();
+    const std::string litPath = (std::filesystem::path(folder) / "lit.csv").string();
     fur::writeFileAtomically(csvPath, csv(report));
     fur::writeFileAtomically(floorsPath, floorsCsv(report));
+    fur::writeFileAtomically(litPath, litCsv(report));
     fur::writeFileAtomically(mdPath, markdown(report));
     fur::writePng(plot(report), pngPath);
-    return {csvPath, floorsPath, mdPath, pngPath};
+    return {csvPath, floorsPath, litPath, mdPath, pngPath};
 }
 
 } // namespace furcli

@@ -41,15 +41,29 @@ struct FrameFloor {
     double oneShellMs = 0.0;
 };
 
+// The hair shading's cost: the preset at its authored count lit (its own
+// shading, or for an unlit preset Silky Fur's shading block) under the
+// default stage against the same frame unlit.
+struct LitComparison {
+    std::string preset;
+    std::string distance;
+    std::string shading; // whose shading block lit it
+    int shells = 0;
+    int lights = 0;
+    double unlitMs = 0.0, litMs = 0.0;
+    double psnrCpu = 0.0; // the lit frame against the CPU reference
+};
+
 struct BenchReport {
     std::string renderer;
     int width = 0, height = 0, frames = 0;
     std::vector<BenchRow> rows;
     std::vector<DrawComparison> draws;
     std::vector<FrameFloor> floors;
+    std::vector<LitComparison> lit;
 };
 
-// Writes results.csv, floors.csv, results.md and time-vs-error.png into `folder`
+// Writes results.csv, floors.csv, lit.csv, results.md and time-vs-error.png into `folder`
 // (created if needed); returns the paths written.
 std::vector<std::string> writeBenchReport(const BenchReport& report, const std::string& folder);
 

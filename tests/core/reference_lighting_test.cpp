@@ -32,13 +32,14 @@ LitFrame oneLight(const glm::dvec3& l)
     return f;
 }
 
-LitVaryings at(const glm::dvec3& n, const glm::dvec3& t, const glm::dvec3& v)
+// One vertex at the mesh origin with normal n and strand tangent t, seen
+// from direction v (the eye at any distance: only the direction counts).
+// The model matrix is the identity. At a vertex the per-vertex terms are
+// exact, so what the fragment gets is the formula's value there.
+LitVaryings at(LitFrame& f, const glm::dvec3& n, const glm::dvec3& t, const glm::dvec3& v)
 {
-    LitVaryings x;
-    x.normal = n;
-    x.tangent = t;
-    x.toEye = v * 10.0; // any length: only the direction counts
-    return x;
+    f.eyeFromOrigin = v * 10.0;
+    return f.strandVaryings(glm::dvec3(0.0), n, t);
 }
 
 // The light that makes the half vector `h` for the view `v`: L = 2 (h.v) h - v.
@@ -64,7 +65,7 @@ TEST(HairShading, ALobePeaksWhereTheShiftedTangentIsPerpendicularToH)
         const glm::dvec3 view = glm::normalize(v - glm::dot(v, h) * h) * std::sin(0.4) + h * std::cos(0.4);
         LitFrame f = oneLight(lightFor(h, view));
         f.shading.primary = {{1.0, 1.0, 1.0}, 1.0, 64.0, shift};
-        return fur::reference::lightStrand(f, at(n, t, view), 1.0).specular.r;
+        return fur::reference::lightStrand(f, at(f, n, t, view), 1.0).specular.r;
     };
     EXPECT_NEAR(glm::dot(shifted, glm::dvec3(std::sin(peak), 0.0, std::cos(peak))), 0.0, 1e-12);
     // At the peak smoothstep(-1, 0, 0) = 1 and sin = 1: the lobe's strength.
@@ -89,16 +90,16 @@ TEST(HairShading, KajiyaKayDiffuseDependsOnlyOnTheAngleToTheTangent)
         const glm::dvec3 l = std::cos(angle) * t + std::sin(angle) * (std::cos(phi) * u + std::sin(phi) * w);
         LitFrame f = oneLight(l);
         f.shading.normalBlend = 0.0; // pure Kajiya-Kay
-        const double d = fur::reference::lightStrand(f, at(n, t, n), 1.0).diffuse.r;
+        const double d = fur::reference::lightStrand(f, at(f, n, t, n), 1.0).diffuse.r;
         EXPECT_NEAR(d, std::sin(angle), 1e-12) << k;
     }
     // normalBlend 1: the wrapped Lambert of N, (N.L + w) / (1 + w), clamped.
     LitFrame f = oneLight({0.0, 0.0, -1.0}); // from below
     f.shading.normalBlend = 1.0;
     f.shading.wrap = 0.5;
-    EXPECT_NEAR(fur::reference::lightStrand(f, at(n, glm::dvec3(1, 0, 0), n), 1.0).diffuse.r, 0.0, 1e-12);
+    EXPECT_NEAR(fur::reference::lightStrand(f, at(f, n, glm::dvec3(1, 0, 0), n), 1.0).diffuse.r, 0.0, 1e-12);
     f.lights[0].direction = glm::normalize(glm::dvec3(1.0, 0.0, 0.0)); // grazing: N.L = 0
-    EXPECT_NEAR(fur::reference::lightStrand(f, at(n, glm::dvec3(0, 1, 0), n), 1.0).diffuse.r, 0.5 / 1.5,
+    EXPECT_NEAR(fur::reference::lightStrand(f, at(f, n, glm::dvec3(0, 1, 0), n), 1.0).diffuse.r, 0.5 / 1.5,
                 1e-12);
 }
 
@@ -111,17 +112,17 @@ TEST(HairShading, TheRimVanishesForALightBehindTheCameraAndPeaksBehindTheModel)
     f.shading.rimColour = {1.0, 0.5, 0.25};
     f.shading.rimPower = 3.0;
     f.shading.rimFocus = 2.0;
-    EXPECT_EQ(fur::reference::lightStrand(f, at(n, t, v), 1.0).specular, glm::dvec3(0.0));
+    EXPECT_EQ(fur::reference::lightStrand(f, at(f, n, t, v), 1.0).specular, glm::dvec3(0.0));
     // From straight behind (L = -V) at a grazing view (N.V = 0): strength x colour.
     const glm::dvec3 grazing(0.0, 1.0, 0.0);
     f.lights[0].direction = -grazing;
-    const glm::dvec3 rim = fur::reference::lightStrand(f, at(n, t, grazing), 1.0).specular;
+    const glm::dvec3 rim = fur::reference::lightStrand(f, at(f, n, t, grazing), 1.0).specular;
     EXPECT_NEAR(rim.r, 2.0, 1e-12);
     EXPECT_NEAR(rim.g, 1.0, 1e-12);
     EXPECT_NEAR(rim.b, 0.5, 1e-12);
     // Facing the viewer (N.V = 1) no rim: pow(1 - 1, 3) = 0.
     f.lights[0].direction = -n;
-    EXPECT_EQ(fur::reference::lightStrand(f, at(n, t, n), 1.0).specular, glm::dvec3(0.0));
+    EXPECT_EQ(fur::reference::lightStrand(f, at(f, n, t, n), 1.0).specular, glm::dvec3(0.0));
 }
 
 TEST(HairShading, OcclusionDarkensTowardsTheRootByItsCurve)
@@ -142,13 +143,13 @@ TEST(HairShading, TheSecondaryLobeIsTintedByTheAlbedoAndMasked)
     f.shading.wrap = 0.0;
     f.shading.secondary = {{1.0, 1.0, 1.0}, 1.0, 8.0, 0.0};
     // Light and eye along N: H = N, T'.H = 0, the lobe is 1.
-    const fur::reference::StrandLight half = fur::reference::lightStrand(f, at(n, t, n), 0.5);
+    const fur::reference::StrandLight half = fur::reference::lightStrand(f, at(f, n, t, n), 0.5);
     EXPECT_NEAR(half.tinted.r, 0.5, 1e-12);
     const glm::dvec3 albedo(0.2, 0.4, 0.8);
-    // occlusion 0: albedo (diffuse 1 + ambient 0 + tinted 0.5) + specular 0.
-    const glm::dvec3 c = fur::reference::litStrand(f, albedo, half, at(n, t, n), 0.3);
-    EXPECT_NEAR(c.r, 0.3, 1e-12);
-    EXPECT_NEAR(c.b, 1.2, 1e-12);
+    // An occlusion factor of 0.5: 0.5 (albedo (diffuse 1 + ambient 0 + tinted 0.5) + specular 0).
+    const glm::dvec3 c = fur::reference::litStrand(albedo, half, 0.5);
+    EXPECT_NEAR(c.r, 0.5 * 0.2 * 1.5, 1e-12);
+    EXPECT_NEAR(c.b, 0.5 * 0.8 * 1.5, 1e-12);
 }
 
 TEST(HairShading, TheStrandTangentIsTheNormalPlusTheBendsDerivative)

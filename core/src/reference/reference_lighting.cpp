@@ -31,9 +31,9 @@ double smoothstep(double edge0, double edge1, double x)
     return t * t * (3.0 - 2.0 * t);
 }
 
-double lobe(const glm::dvec3& shiftedTangent, const glm::dvec3& h, double exponent)
+// A lobe of th = T'.H.
+double lobe(double th, double exponent)
 {
-    const double th = glm::dot(shiftedTangent, h);
     const double sine = std::sqrt(std::max(1.0 - th * th, 0.0));
     return smoothstep(-1.0, 0.0, th) * power(sine, exponent);
 }
@@ -69,15 +69,42 @@ glm::dvec3 LitFrame::ambientAt(const glm::dvec3& n) const
     return glm::dvec3(0.0);
 }
 
-LitVaryings LitFrame::varyings(const glm::dvec3& position, const glm::dvec3& normal,
-                               const glm::dvec3& tangent) const
+LitVaryings LitFrame::strandVaryings(const glm::dvec3& position, const glm::dvec3& normal,
+                                     const glm::dvec3& tangent) const
 {
-    LitVaryings v;
-    v.normal = normalMatrix * normal;
-    v.tangent = linear * tangent;
-    v.toEye = eyeFromOrigin - linear * position;
-    v.ambient = ambientAt(normalizedOr(v.normal, kWorldUp));
-    return v;
+    const ShadingSettings& s = shading;
+    const glm::dvec3 n = normalizedOr(normalMatrix * normal, kWorldUp);
+    const glm::dvec3 t = normalizedOr(linear * tangent, n);
+    LitVaryings out;
+    const glm::dvec3 view = normalizedOr(eyeFromOrigin - linear * position, n);
+    const glm::dvec3 primaryT = normalizedOr(t + s.primary.shift * n, t);
+    const glm::dvec3 secondaryT = normalizedOr(t + s.secondary.shift * n, t);
+    glm::dvec3 rim(0.0);
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const StageLight& light = lights[i];
+        const glm::dvec3& l = light.direction;
+        const double tl = glm::dot(t, l);
+        const double kajiyaKay = std::sqrt(std::max(1.0 - tl * tl, 0.0));
+        const double wrapped = std::clamp((glm::dot(n, l) + s.wrap) / (1.0 + s.wrap), 0.0, 1.0);
+        out.diffuse += light.radiance * (kajiyaKay + (wrapped - kajiyaKay) * s.normalBlend);
+        rim += light.radiance * power(std::max(-glm::dot(l, view), 0.0), s.rimFocus);
+        const glm::dvec3 h = normalizedOr(l + view, n);
+        out.primaryCos[int(i)] = glm::dot(primaryT, h);
+        out.secondaryCos[int(i)] = glm::dot(secondaryT, h);
+    }
+    out.diffuse += ambientAt(n);
+    out.rim = rim * s.rimColour * (s.rimStrength * power(1.0 - std::abs(glm::dot(n, view)), s.rimPower));
+    return out;
+}
+
+LitVaryings LitFrame::baseVaryings(const glm::dvec3& normal) const
+{
+    const glm::dvec3 n = normalizedOr(normalMatrix * normal, kWorldUp);
+    LitVaryings out;
+    for (const StageLight& light : lights)
+        out.diffuse += light.radiance * std::max(glm::dot(n, light.direction), 0.0);
+    out.diffuse += ambientAt(n);
+    return out;
 }
 
 LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Camera& camera,
@@ -130,28 +157,16 @@ double noiseMask(const glm::dvec2& uv, double scale, unsigned seed)
 StrandLight lightStrand(const LitFrame& frame, const LitVaryings& v, double mask)
 {
     const ShadingSettings& s = frame.shading;
-    const glm::dvec3 n = normalizedOr(v.normal, kWorldUp);
-    const glm::dvec3 t = normalizedOr(v.tangent, n);
-    const glm::dvec3 view = normalizedOr(v.toEye, n);
-    const glm::dvec3 primaryT = normalizedOr(t + s.primary.shift * n, t);
-    const glm::dvec3 secondaryT = normalizedOr(t + s.secondary.shift * n, t);
-    const double rimView = power(1.0 - std::abs(glm::dot(n, view)), s.rimPower);
     StrandLight out;
-    for (const StageLight& light : frame.lights) {
-        const glm::dvec3& l = light.direction;
-        const double tl = glm::dot(t, l);
-        const double kajiyaKay = std::sqrt(std::max(1.0 - tl * tl, 0.0));
-        const double wrapped = std::clamp((glm::dot(n, l) + s.wrap) / (1.0 + s.wrap), 0.0, 1.0);
-        out.diffuse += light.radiance * (kajiyaKay + (wrapped - kajiyaKay) * s.normalBlend);
-        const glm::dvec3 h = normalizedOr(l + view, n);
-        out.specular +=
-            light.radiance * (s.primary.strength * lobe(primaryT, h, s.primary.exponent)) * s.primary.colour;
-        out.tinted += light.radiance *
-                      (s.secondary.strength * lobe(secondaryT, h, s.secondary.exponent) * mask) *
+    out.diffuse = v.diffuse;
+    out.specular = v.rim;
+    for (std::size_t i = 0; i < frame.lights.size(); ++i) {
+        const glm::dvec3& radiance = frame.lights[i].radiance;
+        out.specular += radiance * (s.primary.strength * lobe(v.primaryCos[int(i)], s.primary.exponent)) *
+                        s.primary.colour;
+        out.tinted += radiance *
+                      (s.secondary.strength * lobe(v.secondaryCos[int(i)], s.secondary.exponent) * mask) *
                       s.secondary.colour;
-        out.specular += light.radiance *
-                        (s.rimStrength * rimView * power(std::max(-glm::dot(l, view), 0.0), s.rimFocus)) *
-                        s.rimColour;
     }
     return out;
 }
@@ -161,20 +176,9 @@ double occlusionAt(const ShadingSettings& s, double h)
     return 1.0 - s.occlusion * power(1.0 - h, s.occlusionCurve);
 }
 
-glm::dvec3 litStrand(const LitFrame& frame, const glm::dvec3& albedo, const StrandLight& light,
-                     const LitVaryings& v, double h)
+glm::dvec3 litStrand(const glm::dvec3& albedo, const StrandLight& light, double occlusion)
 {
-    return occlusionAt(frame.shading, h) *
-           (albedo * (light.diffuse + v.ambient + light.tinted) + light.specular);
-}
-
-glm::dvec3 litBase(const LitFrame& frame, const glm::dvec3& albedo, const LitVaryings& v)
-{
-    const glm::dvec3 n = normalizedOr(v.normal, kWorldUp);
-    glm::dvec3 direct(0.0);
-    for (const StageLight& light : frame.lights)
-        direct += light.radiance * std::max(glm::dot(n, light.direction), 0.0);
-    return occlusionAt(frame.shading, 0.0) * albedo * (direct + v.ambient);
+    return occlusion * (albedo * (light.diffuse + light.tinted) + light.specular);
 }
 
 } // namespace fur::reference

@@ -37,10 +37,13 @@ struct LitFrame {
     // The ambient light (radiance reflected by a white Lambertian surface)
     // for a world-space unit normal.
     glm::dvec3 ambientAt(const glm::dvec3& n) const;
-    // The varyings of a vertex: `position` and `tangent` in model space
-    // relative to the mesh origin, `normal` the mesh's.
-    LitVaryings varyings(const glm::dvec3& position, const glm::dvec3& normal,
-                         const glm::dvec3& tangent) const;
+    // The varyings of a shell vertex: `position` and `tangent` in model
+    // space relative to the mesh origin, `normal` the mesh's. The diffuse,
+    // ambient and rim terms are evaluated here, per vertex, as fur.vert does.
+    LitVaryings strandVaryings(const glm::dvec3& position, const glm::dvec3& normal,
+                               const glm::dvec3& tangent) const;
+    // The base mesh's: Lambert plus ambient.
+    LitVaryings baseVaryings(const glm::dvec3& normal) const;
 };
 
 LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Camera& camera,
@@ -57,7 +60,8 @@ glm::dvec3 strandTangent(const glm::dvec3& p, const glm::dvec3& normal, double h
 // The secondary lobe's mask from the noise, at a tiled UV.
 double noiseMask(const glm::dvec2& uv, double scale, unsigned seed);
 
-// What the lights give a strand fragment before albedo and occlusion.
+// What the lights give a strand fragment before albedo and occlusion: the
+// lobes per fragment, the interpolated diffuse (with ambient) and rim.
 struct StrandLight {
     glm::dvec3 diffuse{0.0};
     glm::dvec3 tinted{0.0};
@@ -67,10 +71,7 @@ StrandLight lightStrand(const LitFrame& frame, const LitVaryings& v, double mask
 
 double occlusionAt(const ShadingSettings& s, double h);
 
-// occlusion (albedo (diffuse + ambient + tinted) + specular)
-glm::dvec3 litStrand(const LitFrame& frame, const glm::dvec3& albedo, const StrandLight& light,
-                     const LitVaryings& v, double h);
-// The base mesh: occlusion at the root x albedo x (Lambert + ambient).
-glm::dvec3 litBase(const LitFrame& frame, const glm::dvec3& albedo, const LitVaryings& v);
+// occlusion (albedo (diffuse + tinted) + specular)
+glm::dvec3 litStrand(const glm::dvec3& albedo, const StrandLight& light, double occlusion);
 
 } // namespace fur::reference

@@ -12,23 +12,21 @@
 
 namespace fur::reference {
 
-// The lit variant's inputs to the fragment stage (world space,
-// perspective-correct like every smooth GLSL varying).
+// The lit variant's inputs to the fragment stage (perspective-correct like
+// every smooth GLSL varying): each lobe's T'.H per light, and the
+// per-vertex light terms.
 struct LitVaryings {
-    glm::dvec3 normal{0.0};
-    glm::dvec3 tangent{0.0};
-    glm::dvec3 toEye{0.0};
-    glm::dvec3 ambient{0.0};
+    glm::dvec4 primaryCos{0.0};
+    glm::dvec4 secondaryCos{0.0};
+    glm::dvec3 diffuse{0.0}; // diffuse (base: Lambert) plus ambient
+    glm::dvec3 rim{0.0};
 
     LitVaryings operator+(const LitVaryings& o) const
     {
-        return {normal + o.normal, tangent + o.tangent, toEye + o.toEye, ambient + o.ambient};
+        return {primaryCos + o.primaryCos, secondaryCos + o.secondaryCos, diffuse + o.diffuse, rim + o.rim};
     }
-    LitVaryings operator-(const LitVaryings& o) const
-    {
-        return {normal - o.normal, tangent - o.tangent, toEye - o.toEye, ambient - o.ambient};
-    }
-    LitVaryings operator*(double k) const { return {normal * k, tangent * k, toEye * k, ambient * k}; }
+    LitVaryings operator-(const LitVaryings& o) const { return *this + o * -1.0; }
+    LitVaryings operator*(double k) const { return {primaryCos * k, secondaryCos * k, diffuse * k, rim * k}; }
 };
 
 // What the vertex stage hands on: the clip-space position and the attributes

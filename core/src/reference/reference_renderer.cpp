@@ -124,7 +124,7 @@ reference::LitVaryings shellLighting(const reference::LitFrame& lit, const Verte
     const glm::dvec3 tangent =
         reference::strandTangent(in.positions[i], in.normals[i], in.hairLength[i], furLength, offsetAtZero, h,
                                  wind, preset.wind.stiffness);
-    return lit.varyings(point, in.normals[i], tangent);
+    return lit.strandVaryings(point, in.normals[i], tangent);
 }
 
 // fur.vert's shell branch: drawn shell `shell` of the set, vertex i.
@@ -229,7 +229,9 @@ glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
         const glm::dvec2 uv = f.uv - step * double(pass.groupLast - j);
         glm::dvec4 c = pass.diffuse->sample(uv) * (*pass.authoredColours)[std::size_t(j)];
         if (pass.lit)
-            c = glm::dvec4(reference::litStrand(*pass.lit, glm::dvec3(c), light, f.lit, j / authored), c.a);
+            c = glm::dvec4(reference::litStrand(glm::dvec3(c), light,
+                                                reference::occlusionAt(pass.lit->shading, j / authored)),
+                           c.a);
         const double a = std::clamp(c.a * pass.alpha->sample(uv).r, 0.0, 1.0);
         premultiplied = glm::clamp(glm::dvec3(c), 0.0, 1.0) * a + premultiplied * (1.0 - a);
         alpha = a + alpha * (1.0 - a);
@@ -250,7 +252,8 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
     if (!pass.shell) {
         glm::dvec4 c = pass.diffuse->sample(f.uv) * f.colour;
         if (pass.lit)
-            c = glm::dvec4(reference::litBase(*pass.lit, glm::dvec3(c), f.lit), c.a);
+            c = glm::dvec4(glm::dvec3(c) * f.lit.diffuse * reference::occlusionAt(pass.lit->shading, 0.0),
+                           c.a);
         fb.colour[at] = stored(c, pass.quantize); // blending off
         return;
     }
@@ -263,7 +266,9 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
         if (pass.lit) {
             const reference::StrandLight light =
                 reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv));
-            c = glm::dvec4(reference::litStrand(*pass.lit, glm::dvec3(c), light, f.lit, pass.height), c.a);
+            c = glm::dvec4(reference::litStrand(glm::dvec3(c), light,
+                                                reference::occlusionAt(pass.lit->shading, pass.height)),
+                           c.a);
         }
     }
     if (pass.opacityCorrected) {
@@ -387,7 +392,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     for (std::size_t i = 0; i < vertexCount; ++i) {
         clip[i] = {mvp * glm::dvec4(in.positions[i], 1.0), in.uvs[i], baseColour, glm::dvec2(0.0), {}};
         if (lit)
-            clip[i].lit = lit->varyings(in.positions[i], in.normals[i], in.normals[i]);
+            clip[i].lit = lit->baseVaryings(in.normals[i]);
     }
     drawTriangles(clip, mesh.indices, FaceCulling{true, mirrored}, pass, fb, threads);
 

@@ -148,7 +148,6 @@ struct Renderer::Impl {
                 radiance[i * 3 + c] = float(e[c]);
             }
         }
-        glUniform1i(p.lightCount, lights);
         glUniform3fv(p.lightDirection, kMaxStageLights, directions);
         glUniform3fv(p.lightRadiance, kMaxStageLights, radiance);
         const ShadingSettings& s = preset.shading;
@@ -410,6 +409,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const bool lit = preset.shading.lit();
     gl::ShellFeatures baseFeatures;
     baseFeatures.lit = lit;
+    baseFeatures.lights = lit ? std::min(int(params.stage.lights.size()), kMaxStageLights) : 0;
     const gl::ShellProgram& base = d.programs.get(baseFeatures);
     glUseProgram(base.program.id());
     d.setCommonUniforms(base, mvp);
@@ -437,6 +437,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     features.opacityCorrection = frame.powerCorrected();
     features.shellGroups = frame.grouped;
     features.lit = lit;
+    features.lights = baseFeatures.lights;
     features.maskStrand = lit && preset.shading.secondaryMask == SpecularMask::Strand;
     features.maskNoise = lit && preset.shading.secondaryMask == SpecularMask::Noise;
     if (features.shellGroups && plan.instances > 0) {

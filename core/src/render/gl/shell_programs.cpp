@@ -27,7 +27,7 @@ std::string ShellFeatures::describe() const
     if (shellGroups)
         s += "+groups";
     if (lit)
-        s += "+lit";
+        s += "+lit" + std::to_string(lights);
     if (maskStrand)
         s += "+strand-mask";
     if (maskNoise)
@@ -54,8 +54,10 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_OPACITY_CORRECTION");
     if (f.shellGroups)
         defines.push_back("FUR_SHELL_GROUPS");
-    if (f.lit)
+    if (f.lit) {
         defines.push_back("FUR_LIT");
+        defines.push_back("FUR_LIGHTS " + std::to_string(f.lights));
+    }
     if (f.maskStrand)
         defines.push_back("FUR_MASK_STRAND");
     if (f.maskNoise)
@@ -89,7 +91,6 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.normalMatrix = loc("uNormalMatrix");
     p.eyeFromOrigin = loc("uEyeFromOrigin");
     p.ambientSH = loc("uAmbientSH");
-    p.lightCount = loc("uLightCount");
     p.lightDirection = loc("uLightDirection");
     p.lightRadiance = loc("uLightRadiance");
     p.occlusion = loc("uOcclusion");

@@ -24,6 +24,7 @@ struct ShellFeatures {
     bool lit = false;               // the hair model (shells) or Lambert (base) under the stage
     bool maskStrand = false;        // lit: the secondary lobe masked by the strand mask
     bool maskNoise = false;         // lit: ... or by value noise
+    int lights = 0;                 // lit: the stage's directional lights, 0..4 (a loop of constant length)
 
     unsigned key() const;
     std::string describe() const; // e.g. "shells+wind+correction"
@@ -39,7 +40,7 @@ struct ShellProgram {
     GLint authored = -1, authoredSpacing = -1, viewportHalf = -1;
     // FUR_LIT
     GLint modelLinear = -1, normalMatrix = -1, eyeFromOrigin = -1, ambientSH = -1;
-    GLint lightCount = -1, lightDirection = -1, lightRadiance = -1, occlusion = -1, occlusionCurve = -1;
+    GLint lightDirection = -1, lightRadiance = -1, occlusion = -1, occlusionCurve = -1;
     GLint normalBlend = -1, wrap = -1;
     GLint primaryColour = -1, primaryExponent = -1, primaryShift = -1;
     GLint secondaryColour = -1, secondaryExponent = -1, secondaryShift = -1;
