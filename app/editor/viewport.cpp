@@ -372,7 +372,8 @@ void Viewport::setStage(const fur::Stage& stage)
     if (stage == m_stage)
         return;
     m_stage = stage;
-    update(); // paintGL skips the frame when the preset is unlit (frameWouldChange)
+    if (m_preset.shading.lit()) // the stage does not reach an unlit preset's image
+        update();
 }
 
 void Viewport::mousePressEvent(QMouseEvent* event)

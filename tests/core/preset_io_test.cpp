@@ -70,10 +70,17 @@ TEST(PresetJson, APresetWithoutShadingIsUnlitAndWrittenWithoutIt)
     EXPECT_EQ(p.shading.model, fur::ShadingModel::Unlit);
     EXPECT_EQ(fur::presetToJson(p), leopardText());
     EXPECT_EQ(fur::presetToJson(p).find("shading"), std::string::npos);
-    // An explicit unlit block takes no parameters.
-    EXPECT_EQ(fur::parsePreset(withValue("/shading", {{"model", "unlit"}}), "x").shading.model,
-              fur::ShadingModel::Unlit);
-    EXPECT_THAT(errorOf(withValue("/shading", {{"model", "unlit"}, {"wrap", 0.5}})), HasSubstr("/shading"));
+    // An explicit unlit block: the model alone (the defaults), or every
+    // parameter, which an unlit preset keeps for when it is lit again.
+    EXPECT_EQ(fur::parsePreset(withValue("/shading", {{"model", "unlit"}}), "x").shading, fur::ShadingSettings{});
+    EXPECT_THAT(errorOf(withValue("/shading", {{"model", "unlit"}, {"wrap", 0.5}})),
+                AllOf(HasSubstr("/shading"), HasSubstr("normalBlend")));
+    fur::Preset kept = p;
+    kept.shading = fur::findBuiltinPreset("silky-fur")->shading;
+    kept.shading.model = fur::ShadingModel::Unlit;
+    const std::string keptText = fur::presetToJson(kept);
+    EXPECT_EQ(fur::parsePreset(keptText, "kept.json"), kept);
+    EXPECT_EQ(fur::presetToJson(fur::parsePreset(keptText, "kept.json")), keptText);
 }
 
 TEST(PresetJson, EveryShadingFieldRoundTrips)

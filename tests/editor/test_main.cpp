@@ -9,6 +9,7 @@
 int runViewportTests(int argc, char** argv);
 int runControlTests(int argc, char** argv);
 int runFileTests(int argc, char** argv);
+int runLightingTests(int argc, char** argv);
 
 int main(int argc, char** argv)
 {
@@ -22,5 +23,6 @@ int main(int argc, char** argv)
     failures += runViewportTests(argc, argv);
     failures += runControlTests(argc, argv);
     failures += runFileTests(argc, argv);
+    failures += runLightingTests(argc, argv);
     return failures == 0 ? 0 : 1;
 }

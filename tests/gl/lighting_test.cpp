@@ -7,6 +7,7 @@
 #include <fur/lighting/stage.hpp>
 #include <fur/reference/reference_renderer.hpp>
 
+#include <algorithm>
 #include <iostream>
 
 using furtest::GlTest;
@@ -147,6 +148,34 @@ TEST_F(LitFeatures, AMirroredTurnedModelIsLitAsTheReferenceLightsIt)
                                          glm::dvec4(0.0, 0.0, 0.8, 0.0), glm::dvec4(0.0, 0.0, 0.0, 1.0));
     f.stage = secondStage();
     EXPECT_GE(compare(litLeopard(), fur::makeUvSphere(), f, "mirrored"), fur::kReferenceMatchDb);
+}
+
+TEST_F(LitFeatures, AnEnvironmentsNineCoefficientsLightAsInTheReference)
+{
+    // Radiance with every SH band-1 and band-2 term in it, each channel a
+    // different mix, and no lights: the ambient decides the image. The GPU
+    // evaluates the basis in GLSL, the reference in C++
+    // (IrradianceSH::evaluate): a coefficient in the wrong slot shows.
+    fur::Image env(128, 64, 3);
+    for (int y = 0; y < env.height; ++y)
+        for (int x = 0; x < env.width; ++x) {
+            const glm::dvec3 d = fur::equirectangularDirection((x + 0.5) / env.width, (y + 0.5) / env.height);
+            const glm::dvec3 rgb(1.0 + 0.6 * d.x + 3.0 * d.x * d.y, 1.0 + 0.6 * d.y + 3.0 * d.y * d.z,
+                                 1.0 + 0.6 * d.z + 3.0 * d.x * d.z + 2.0 * (d.x * d.x - d.y * d.y) +
+                                     1.0 * (3.0 * d.z * d.z - 1.0));
+            for (int c = 0; c < 3; ++c)
+                env.at(x, y, c) = float(std::max(rgb[c], 0.0) * 0.5);
+        }
+    fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    f.stage = fur::Stage{};
+    f.stage.ambient.kind = fur::AmbientKind::Environment;
+    f.stage.ambient.environment = fur::irradianceFromEquirectangular(env);
+    f.stage.ambient.intensity = 1.5;
+    fur::Preset p = litLeopard();
+    p.shading.occlusion = 0.2;
+    EXPECT_GE(compare(p, fur::makeUvSphere(), f, "environment"), fur::kReferenceMatchDb);
+    f.model = fur::turntable(2.0);
+    EXPECT_GE(compare(p, fur::makeUvSphere(), f, "environment-turned"), fur::kReferenceMatchDb);
 }
 
 TEST_F(GlTest, AnUnlitPresetIgnoresTheStageAndCompilesNoLighting)

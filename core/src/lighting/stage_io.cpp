@@ -70,29 +70,28 @@ Stage readStage(const Node& root, const std::string& baseDirectory, std::vector<
     const Node a = root.child("ambient");
     Ambient& ambient = stage.ambient;
     ambient.kind = static_cast<AmbientKind>(a.child("type").choice(kAmbientKinds));
-    switch (ambient.kind) {
-    case AmbientKind::None:
-        a.expectObject({"type"});
-        ambient.intensity = 1.0;
-        break;
-    case AmbientKind::Hemisphere:
+    // The hemisphere needs its colours; the other kinds may keep them (the
+    // editor does, for when the hemisphere is chosen again).
+    const bool hemisphere = ambient.kind == AmbientKind::Hemisphere;
+    const bool environment = ambient.kind == AmbientKind::Environment;
+    if (environment)
+        a.expectObject({"type", "file", "intensity", "sky", "ground"});
+    else
         a.expectObject({"type", "sky", "ground", "intensity"});
+    if (hemisphere || a.has("sky"))
         ambient.sky = readColour(a.child("sky"));
+    if (hemisphere || a.has("ground"))
         ambient.ground = readColour(a.child("ground"));
+    if (ambient.kind != AmbientKind::None || a.has("intensity"))
         ambient.intensity = a.child("intensity").number(limits::kLightIntensity);
-        break;
-    case AmbientKind::Environment: {
-        a.expectObject({"type", "file", "intensity"});
+    if (environment) {
         ambient.environmentFile = a.child("file").string();
         if (ambient.environmentFile.empty())
             a.child("file").fail("the file path is empty");
-        ambient.intensity = a.child("intensity").number(limits::kLightIntensity);
         LoadedEnvironment env = loadEnvironment(resolve(ambient.environmentFile, baseDirectory));
         ambient.environment = env.irradiance;
         if (warnings)
             warnings->insert(warnings->end(), env.warnings.begin(), env.warnings.end());
-        break;
-    }
     }
     return stage;
 }
@@ -159,14 +158,11 @@ std::string stageToJson(const Stage& stage)
                           {"space", kSpaces.at(std::size_t(l.space))}});
     const Ambient& a = stage.ambient;
     Json ambient = {{"type", kAmbientKinds.at(std::size_t(a.kind))}};
-    if (a.kind == AmbientKind::Hemisphere) {
-        ambient["sky"] = writeColour(a.sky);
-        ambient["ground"] = writeColour(a.ground);
-        ambient["intensity"] = a.intensity;
-    } else if (a.kind == AmbientKind::Environment) {
+    if (a.kind == AmbientKind::Environment)
         ambient["file"] = a.environmentFile;
-        ambient["intensity"] = a.intensity;
-    }
+    ambient["sky"] = writeColour(a.sky);
+    ambient["ground"] = writeColour(a.ground);
+    ambient["intensity"] = a.intensity;
     const Json doc = {
         {"format", kStageFormat}, {"version", kStageVersion}, {"lights", lights}, {"ambient", ambient}};
     return doc.dump(2) + "\n";

@@ -116,15 +116,14 @@ SpecularLobe readLobe(const Node& n)
             n.child("exponent").number(limits::kLobeExponent), n.child("shift").number(limits::kLobeShift)};
 }
 
-// "unlit" takes no parameters; "hair" needs every one (docs/shading.md).
+// "hair" needs every parameter (docs/shading.md); "unlit" either none (the
+// defaults) or every one (an author's hair settings kept while unlit).
 ShadingSettings readShading(const Node& n)
 {
     ShadingSettings s;
     s.model = static_cast<ShadingModel>(n.child("model").choice(kShadingModels));
-    if (s.model == ShadingModel::Unlit) {
-        n.expectObject({"model"});
+    if (s.model == ShadingModel::Unlit && n.value().is_object() && n.value().size() == 1)
         return s;
-    }
     n.expectObject(
         {"model", "normalBlend", "wrap", "primary", "secondary", "secondaryMask", "rim", "occlusion"});
     s.normalBlend = n.child("normalBlend").number(limits::kUnitInterval);
@@ -274,8 +273,6 @@ Json writeLobe(const SpecularLobe& l)
 
 Json writeShading(const ShadingSettings& s)
 {
-    if (!s.lit())
-        return {{"model", nameOf(kShadingModels, std::size_t(s.model))}};
     return {{"model", nameOf(kShadingModels, std::size_t(s.model))},
             {"normalBlend", s.normalBlend},
             {"wrap", s.wrap},
@@ -333,8 +330,9 @@ Json writePreset(const Preset& p)
           {"minShells", p.lod.minShells},
           {"shellsPerPixel", p.lod.shellsPerPixel}}},
     };
-    // Unlit presets keep the demo's file: no shading block.
-    if (p.shading.lit())
+    // Unlit presets with the default parameters keep the demo's file: no
+    // shading block.
+    if (!(p.shading == ShadingSettings{}))
         out["shading"] = writeShading(p.shading);
     return out;
 }

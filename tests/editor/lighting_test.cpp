@@ -1,0 +1,210 @@
+// Lit fur in the editor: the Shading group's controls with undo, the
+// Lighting dock (lights, ambient, environment), Ctrl-drag on the key light,
+// and the stage remembered between runs but never part of the document.
+#include "editor_fixture.hpp"
+
+#include "colour_button.hpp"
+#include "lighting_panel.hpp"
+#include "number_control.hpp"
+#include "parameter_panel.hpp"
+#include "viewport.hpp"
+
+#include <fur/image/image_io.hpp>
+#include <fur/lighting/stage_io.hpp>
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QListWidget>
+#include <QMouseEvent>
+#include <QPushButton>
+#include <QSettings>
+#include <QTest>
+#include <functional>
+
+class LightingTest : public QObject {
+    Q_OBJECT
+    EditorFixture f;
+
+    furstudio::ParameterPanel& panel() { return *f.window().panel(); }
+    furstudio::LightingPanel& lighting() { return *f.window().lighting(); }
+
+    // `change` makes one undo step that `changed` sees and that changes the
+    // image; undo restores preset and image exactly.
+    void checkUndoable(const std::function<void()>& change,
+                       const std::function<bool(const fur::Preset&)>& changed)
+    {
+        QUndoStack& undo = *f.document().undoStack();
+        const fur::Preset before = f.document().preset();
+        const QImage beforeImage = f.frame();
+        const int steps = undo.index();
+        change();
+        QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
+        QCOMPARE(undo.index(), steps + 1);
+        QVERIFY(changed(f.document().preset()));
+        QVERIFY2(f.frame() != beforeImage, "the image must change");
+        undo.undo();
+        QVERIFY(f.document().preset() == before);
+        QCOMPARE(f.frame(), beforeImage);
+    }
+
+    static void choose(QComboBox* box, const QString& text)
+    {
+        const int i = box->findText(text);
+        QVERIFY2(i >= 0, qPrintable(text));
+        box->setCurrentIndex(i);
+        emit box->activated(i); // as a click does
+    }
+
+private slots:
+    void init()
+    {
+        QSettings().remove("viewport/stage");
+        QVERIFY(f.open());
+        f.freeze();
+        QVERIFY(f.window().controller().newFromBuiltin("silky-fur"));
+    }
+    void cleanup() { f.close(); }
+
+    void theShadingModelAndItsValuesAreUndoable()
+    {
+        QVERIFY(f.document().preset().shading.lit());
+        checkUndoable([&] { choose(panel().comboBox("shading.model"), "Unlit"); },
+                      [](const fur::Preset& p) { return p.shading.model == fur::ShadingModel::Unlit; });
+        furstudio::NumberControl* strength = panel().number("shading.primary.strength");
+        QVERIFY(strength && strength->isEnabled());
+        checkUndoable([&] { strength->spinBox()->setValue(1.5); },
+                      [](const fur::Preset& p) { return p.shading.primary.strength == 1.5; });
+        checkUndoable([&] { panel().number("shading.occlusion")->spinBox()->setValue(0.0); },
+                      [](const fur::Preset& p) { return p.shading.occlusion == 0.0; });
+        checkUndoable(
+            [&] { choose(panel().comboBox("shading.secondaryMask"), "Noise"); },
+            [](const fur::Preset& p) { return p.shading.secondaryMask == fur::SpecularMask::Noise; });
+        f.prompter().colours.enqueue(QColor(255, 0, 0));
+        checkUndoable([&] { panel().colourButton("shading.rimColour")->click(); },
+                      [](const fur::Preset& p) { return p.shading.rimColour == glm::dvec3(1.0, 0.0, 0.0); });
+    }
+
+    void anUnlitPresetDisablesTheHairControlsAndIgnoresTheStage()
+    {
+        QVERIFY(f.window().controller().newFromBuiltin("leopard"));
+        QVERIFY(!panel().number("shading.primary.strength")->isEnabled());
+        QVERIFY(panel().comboBox("shading.model")->isEnabled());
+        const QImage before = f.frame();
+        QTest::qWait(200); // let pending updates land
+        const long long frames = f.window().viewport()->framesRendered();
+        lighting().number("azimuth")->spinBox()->setValue(120.0);
+        QCOMPARE(f.window().viewport()->stage().lights[0].azimuthDegrees, 120.0);
+        QTest::qWait(100);
+        // Nothing to redraw: the stage does not reach an unlit preset.
+        QCOMPARE(f.window().viewport()->framesRendered(), frames);
+        QCOMPARE(f.frame(), before);
+    }
+
+    void theLightingDockChangesTheImageAndIsRemembered()
+    {
+        QCOMPARE(lighting().stage(), fur::defaultStage());
+        const QImage before = f.frame();
+        lighting().lightList()->setCurrentRow(0);
+        lighting().number("azimuth")->spinBox()->setValue(100.0);
+        QCOMPARE(f.window().viewport()->stage().lights[0].azimuthDegrees, 100.0);
+        const QImage turned = f.frame();
+        QVERIFY(turned != before);
+        // The stage is not the document's: no undo step, nothing modified.
+        QCOMPARE(f.document().undoStack()->count(), 0);
+        QVERIFY(!f.document().isModified());
+
+        lighting().addButton()->click();
+        QCOMPARE(lighting().stage().lights.size(), 4u);
+        QVERIFY(!lighting().addButton()->isEnabled()); // at most four
+        lighting().lightList()->setCurrentRow(3);
+        lighting().number("intensity")->spinBox()->setValue(2.5);
+        QCOMPARE(lighting().stage().lights[3].intensity, 2.5);
+        f.prompter().colours.enqueue(QColor(0, 0, 255));
+        lighting().lightColour()->click();
+        QCOMPARE(lighting().stage().lights[3].colour, glm::dvec3(0.0, 0.0, 1.0));
+        choose(lighting().spaceBox(), "World");
+        QCOMPARE(lighting().stage().lights[3].space, fur::LightSpace::World);
+        lighting().removeButton()->click();
+        QCOMPARE(lighting().stage().lights.size(), 3u);
+        choose(lighting().ambientBox(), "None");
+        QCOMPARE(lighting().stage().ambient.kind, fur::AmbientKind::None);
+        const fur::Stage edited = lighting().stage();
+        QCOMPARE(f.window().viewport()->stage(), edited);
+
+        // A new window (the next run) starts under the same stage.
+        QCOMPARE(QSettings().value("viewport/stage").toString().toStdString(), fur::stageToJson(edited));
+        f.close();
+        QVERIFY(f.open());
+        QCOMPARE(f.window().lighting()->stage(), edited);
+        QCOMPARE(f.window().viewport()->stage(), edited);
+    }
+
+    void ctrlDragTurnsTheKeyLight()
+    {
+        furstudio::Viewport* viewport = f.window().viewport();
+        const fur::DirectionalLight key = viewport->stage().lights[0];
+        const fur::OrbitCamera orbit = viewport->orbitCamera();
+        const QPoint start(200, 200);
+        QTest::mousePress(viewport, Qt::LeftButton, Qt::ControlModifier, start);
+        QMouseEvent move(QEvent::MouseMove, QPointF(start + QPoint(40, -20)),
+                         viewport->mapToGlobal(QPointF(start + QPoint(40, -20))), Qt::LeftButton,
+                         Qt::LeftButton, Qt::ControlModifier);
+        QApplication::sendEvent(viewport, &move);
+        QTest::mouseRelease(viewport, Qt::LeftButton, Qt::ControlModifier, start + QPoint(40, -20));
+        // Half a degree a pixel: right by 40 turns it 20 degrees, up by 20 raises it 10.
+        const fur::DirectionalLight turned = viewport->stage().lights[0];
+        QCOMPARE(turned.azimuthDegrees, key.azimuthDegrees + 20.0);
+        QCOMPARE(turned.elevationDegrees, key.elevationDegrees + 10.0);
+        QCOMPARE(lighting().stage(), viewport->stage());
+        QCOMPARE(lighting().number("azimuth")->value(), turned.azimuthDegrees);
+        // The camera did not move.
+        QCOMPARE(viewport->orbitCamera().yaw, orbit.yaw);
+        QCOMPARE(viewport->orbitCamera().pitch, orbit.pitch);
+    }
+
+    void anEnvironmentIsPickedAndABadOneChangesNothing()
+    {
+        fur::Image sky(64, 32, 3);
+        for (int y = 0; y < sky.height; ++y)
+            for (int x = 0; x < sky.width; ++x)
+                for (int c = 0; c < 3; ++c)
+                    sky.at(x, y, c) = y < 16 ? 2.0f : 0.1f;
+        fur::writeImage(sky, f.path("sky.exr").toStdString());
+        const QImage before = f.frame();
+        f.prompter().files.enqueue(f.path("sky.exr"));
+        lighting().environmentButton()->click();
+        QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
+        const fur::Stage withSky = lighting().stage();
+        QCOMPARE(withSky.ambient.kind, fur::AmbientKind::Environment);
+        QVERIFY(withSky.ambient.environment.coefficients[0].r > 0.5);
+        QVERIFY(lighting().environmentThumbnail()->pixmap().width() > 0);
+        QVERIFY(f.frame() != before);
+
+        writeText(f.path("broken.hdr"), "#?RADIANCE\nnot an image\n");
+        f.prompter().files.enqueue(f.path("broken.hdr"));
+        lighting().environmentButton()->click();
+        QCOMPARE(f.prompter().errors.size(), 1);
+        QVERIFY2(f.prompter().errors[0].contains("broken.hdr"), qPrintable(f.prompter().errors[0]));
+        QCOMPARE(lighting().stage(), withSky);
+        QCOMPARE(f.window().viewport()->stage(), withSky);
+    }
+
+private:
+    static void writeText(const QString& path, const QByteArray& text)
+    {
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(text);
+    }
+};
+
+int runLightingTests(int argc, char** argv)
+{
+    LightingTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "lighting_test.moc"
