@@ -3,6 +3,7 @@
 #include <furtest/test_support.hpp>
 
 #include <fur/image/image_io.hpp>
+#include <fur/preset/builtin_presets.hpp>
 #include <fur/preset/preset_io.hpp>
 
 #include <gmock/gmock.h>
@@ -402,4 +403,66 @@ TEST(Cli, DiffPrintsTheMetrics)
     EXPECT_EQ(sizes.exitCode, 1);
     EXPECT_THAT(sizes.output, HasSubstr("32x32"));
     EXPECT_EQ(runFur("diff a.png missing.png", dir.path()).exitCode, 1);
+}
+
+TEST(Cli, StageFlagsLightALitPresetAndBadOnesAreNamed)
+{
+    furtest::TempDir dir;
+    const auto render = [&](const std::string& flags, const std::string& out) {
+        const CliRun r = runFur(
+            "render --preset silky-fur --mesh sphere --size 96x96 " + flags + " --out " + out, dir.path());
+        EXPECT_EQ(r.exitCode, 0) << r.output;
+        return fur::loadImage(dir.file(out)).image;
+    };
+    const fur::Image standard = render("", "default.png");
+    // One light from the camera's side against one from behind.
+    const fur::Image front = render("--light 0,20,1.5", "front.png");
+    const fur::Image back = render("--light 180,20,1.5", "back.png");
+    EXPECT_NE(front.pixels, standard.pixels);
+    EXPECT_NE(front.pixels, back.pixels);
+    // A stage file gives the same image as the same lights on the command line.
+    furtest::writeFile(dir.file("stage.json"), R"({"format": "fur-studio-stage", "version": 1,
+        "lights": [{"azimuth": 0, "elevation": 20, "colour": [1, 1, 1], "intensity": 1.5, "space": "world"}],
+        "ambient": {"type": "hemisphere", "sky": [0.36, 0.4, 0.46], "ground": [0.2, 0.18, 0.16], "intensity": 1}})");
+    EXPECT_EQ(render("--stage stage.json", "file.png").pixels, front.pixels);
+    // An environment replaces the ambient.
+    fur::Image sky(32, 16, 3);
+    for (float& v : sky.pixels)
+        v = 3.0f;
+    fur::writeImage(sky, dir.file("sky.exr"));
+    EXPECT_NE(render("--stage stage.json --environment sky.exr", "env.png").pixels, front.pixels);
+    // An unlit preset does not see the stage.
+    ASSERT_EQ(runFur("render --preset moss --size 96x96 --out m1.png", dir.path()).exitCode, 0);
+    ASSERT_EQ(runFur("render --preset moss --size 96x96 --light 180,20,3 --out m2.png", dir.path()).exitCode,
+              0);
+    EXPECT_EQ(fur::loadImage(dir.file("m1.png")).image.pixels,
+              fur::loadImage(dir.file("m2.png")).image.pixels);
+
+    const CliRun badLight = runFur("render --light 0,95,1 --out x.png", dir.path());
+    EXPECT_EQ(badLight.exitCode, 1);
+    EXPECT_THAT(badLight.output, AllOf(HasSubstr("--light"), HasSubstr("elevation")));
+    const CliRun five =
+        runFur("render --light 0,0,1 --light 1,0,1 --light 2,0,1 --light 3,0,1 --light 4,0,1", dir.path());
+    EXPECT_EQ(five.exitCode, 1);
+    EXPECT_THAT(five.output, HasSubstr("at most 4"));
+    furtest::writeFile(dir.file("bad-stage.json"),
+                       R"({"format": "fur-studio-stage", "version": 1, "lights": [],
+        "ambient": {"type": "environment", "file": "nothere.hdr", "intensity": 1}})");
+    const CliRun missing = runFur("render --stage bad-stage.json", dir.path());
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_THAT(missing.output, HasSubstr("nothere.hdr"));
+    const CliRun notAnImage = runFur("render --environment stage.json", dir.path());
+    EXPECT_EQ(notAnImage.exitCode, 1);
+    EXPECT_THAT(notAnImage.output, HasSubstr("stage.json"));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("x.png")));
+}
+
+TEST(Cli, ExportCarriesTheShadingBlock)
+{
+    furtest::TempDir dir;
+    const CliRun r = runFur("export velvet-plush --out bundle", dir.path());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const fur::Preset exported = fur::loadPresetFile(dir.file("bundle/velvet-plush.json"));
+    EXPECT_EQ(exported.shading, fur::findBuiltinPreset("velvet-plush")->shading);
+    EXPECT_THAT(furtest::readFile(dir.file("bundle/velvet-plush.json")), HasSubstr("\"shading\""));
 }

@@ -1,11 +1,13 @@
 // Writes the fuzzers' seed corpora, made by the project itself:
 //   <out>/preset  every built-in preset, one with every field set, and
 //                 nesting 100,000 levels deep (arrays; objects in a value)
+//   <out>/stage   stage files: the default, four lights, an environment, deep nesting
 //   <out>/gltf    small meshes as .gltf (embedded buffers), u16 and u32 indices, COLOR_0
 //   <out>/glb     the same as .glb; .gltf also a document nested 100,000 deep
 //   <out>/image   a generated texture in every format the image target picks
 //                 (first byte = the extension index, as image_fuzzer reads it)
 #include <fur/image/image_io.hpp>
+#include <fur/lighting/stage_io.hpp>
 #include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/preset/preset_io.hpp>
@@ -123,7 +125,7 @@ int main(int argc, char** argv)
         return 2;
     }
     const fs::path out = argv[1];
-    for (const char* sub : {"preset", "gltf", "glb", "image"})
+    for (const char* sub : {"preset", "stage", "gltf", "glb", "image"})
         fs::create_directories(out / sub);
 
     for (const fur::BuiltinPreset& b : fur::builtinPresets())
@@ -145,6 +147,15 @@ int main(int argc, char** argv)
         deepObjects += "{\"a\":";
     deepObjects += "0" + std::string(100001, '}');
     writeBytes(out / "preset" / "deep-objects.json", deepObjects);
+    fur::Stage stage = fur::defaultStage();
+    writeBytes(out / "stage" / "default.json", fur::stageToJson(stage));
+    stage.lights.push_back({200.0, -10.0, {0.5, 0.25, 2.0}, 3.0, fur::LightSpace::World});
+    stage.ambient.kind = fur::AmbientKind::None;
+    writeBytes(out / "stage" / "four-lights.json", fur::stageToJson(stage));
+    stage.ambient.kind = fur::AmbientKind::Environment;
+    stage.ambient.environmentFile = "missing.hdr";
+    writeBytes(out / "stage" / "environment.json", fur::stageToJson(stage));
+    writeBytes(out / "stage" / "deep-arrays.json", deepArrays);
     writeBytes(out / "gltf" / "deep-extras.gltf",
                "{\"asset\": {\"version\": \"2.0\"}, \"extras\": " + deepArrays + "}");
 

@@ -112,6 +112,11 @@ std::string readWholeFile(const std::string& path)
 
 LoadedEnvironment loadEnvironment(const std::string& path)
 {
+    // A device or a folder is no image (and /dev/zero would never end).
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw Error::at(path, "environment",
+                        std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
     LoadedImage loaded = loadImage(path, kEnvironmentProjectionSize);
     const Image& image = loaded.image;
     if (image.width != 2 * image.height && std::abs(image.width - 2 * image.height) > 1)
