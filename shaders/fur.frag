@@ -4,8 +4,8 @@
 // for a drawn shell standing for several authored ones, their composite.
 // Variant defines: FUR_SHELLS, FUR_OPACITY_CORRECTION, FUR_SHELL_GROUPS,
 // FUR_LIT (the hair model, docs/shading.md: the specular lobes per
-// fragment, the rest per vertex in fur.vert) with FUR_LIGHTS and
-// FUR_MASK_STRAND or FUR_MASK_NOISE for its secondary lobe's mask.
+// fragment, the rest per vertex in fur.vert) with FUR_LIGHTS, FUR_LOBES,
+// FUR_RIM and FUR_MASK_STRAND or FUR_MASK_NOISE for its secondary lobe's mask.
 
 in vec2 vUv;
 in vec4 vColour;
@@ -52,9 +52,24 @@ uniform vec3 uPrimaryColour;              // colour x strength
 uniform float uPrimaryExponent;
 uniform vec3 uSecondaryColour;
 uniform float uSecondaryExponent;
-in vec4 vPrimaryCos; // T'.H per light, interpolated (fur.vert)
-in vec4 vSecondaryCos;
+#if defined(FUR_LOBES) && FUR_LIGHTS > 0
+in vec4 vLobeCosA; // per light, the two lobes' T'.H, interpolated (fur.vert)
+#if FUR_LIGHTS > 2
+in vec4 vLobeCosB;
+#endif
+
+vec2 lobeCos(int light)
+{
+#if FUR_LIGHTS > 2
+    if (light >= 2)
+        return light == 2 ? vLobeCosB.xy : vLobeCosB.zw;
+#endif
+    return light == 0 ? vLobeCosA.xy : vLobeCosA.zw;
+}
+#endif
+#ifdef FUR_RIM
 in vec3 vRim;
+#endif
 #ifdef FUR_SHELL_GROUPS
 uniform float uOcclusion;
 uniform float uOcclusionCurve;
@@ -114,11 +129,18 @@ struct StrandLight {
 StrandLight lightStrand(float mask)
 {
     vec3 primary = vec3(0.0), secondary = vec3(0.0);
+#if defined(FUR_LOBES) && FUR_LIGHTS > 0
     for (int i = 0; i < FUR_LIGHTS; ++i) {
-        primary += uLightRadiance[i] * specularLobe(vPrimaryCos[i], uPrimaryExponent);
-        secondary += uLightRadiance[i] * specularLobe(vSecondaryCos[i], uSecondaryExponent);
+        vec2 c = lobeCos(i);
+        primary += uLightRadiance[i] * specularLobe(c.x, uPrimaryExponent);
+        secondary += uLightRadiance[i] * specularLobe(c.y, uSecondaryExponent);
     }
-    return StrandLight(vDiffuse, secondary * uSecondaryColour * mask, primary * uPrimaryColour + vRim);
+#endif
+    vec3 specular = primary * uPrimaryColour;
+#ifdef FUR_RIM
+    specular += vRim;
+#endif
+    return StrandLight(vDiffuse, secondary * uSecondaryColour * mask, specular);
 }
 
 // The secondary lobe's mask; `strand` is the strand mask already read here.

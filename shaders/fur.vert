@@ -9,8 +9,9 @@
 //                      authored shells, composited in the fragment shader
 //   FUR_LIT            the hair shading model under the stage's lights
 //                      (docs/shading.md): diffuse, ambient, rim and the
-//                      lobes' shifted tangents per vertex; FUR_LIGHTS the
-//                      stage's light count
+//                      lobes' cosines per vertex; FUR_LIGHTS the stage's
+//                      light count, FUR_LOBES and FUR_RIM when those terms
+//                      are on (a strength above 0)
 
 layout(location = 0) in vec3 aPosition; // relative to the mesh's bounds centre
 layout(location = 1) in vec3 aNormal;
@@ -71,12 +72,34 @@ uniform float uSecondaryShift;
 uniform vec3 uRimColour; // colour x strength
 uniform float uRimPower;
 uniform float uRimFocus;
-// T'.H per light for each lobe, T' = normalize(T + shift N) and
-// H = normalize(L + V): smooth across a triangle, so interpolated; the
-// sharp part of a lobe, the power, is taken per fragment.
-out vec4 vPrimaryCos;
-out vec4 vSecondaryCos;
+#if defined(FUR_LOBES) && FUR_LIGHTS > 0
+// Per light, T'.H of the primary and the secondary lobe, T' = normalize(T
+// + shift N) and H = normalize(L + V): smooth across a triangle, so
+// interpolated; the sharp part of a lobe, the power, is taken per fragment.
+// Two lights to a vec4 (plain vectors: llvmpipe interpolates an array of
+// varyings far more slowly).
+out vec4 vLobeCosA; // lights 0 and 1
+#if FUR_LIGHTS > 2
+out vec4 vLobeCosB; // lights 2 and 3
+#endif
+
+void setLobeCos(int light, vec2 c)
+{
+    if (light == 0)
+        vLobeCosA.xy = c;
+    else if (light == 1)
+        vLobeCosA.zw = c;
+#if FUR_LIGHTS > 2
+    else if (light == 2)
+        vLobeCosB.xy = c;
+    else
+        vLobeCosB.zw = c;
+#endif
+}
+#endif
+#ifdef FUR_RIM
 out vec3 vRim; // the rim term, per vertex
+#endif
 #endif
 
 vec3 safeNormalize(vec3 v, vec3 fallback)
@@ -116,20 +139,29 @@ void passLighting(vec3 position, vec3 tangent, float height)
     vec3 primaryT = safeNormalize(t + uPrimaryShift * n, t);
     vec3 secondaryT = safeNormalize(t + uSecondaryShift * n, t);
     vec3 rim = vec3(0.0);
-    vPrimaryCos = vec4(0.0);
-    vSecondaryCos = vec4(0.0);
+#if defined(FUR_LOBES) && FUR_LIGHTS > 0
+    vLobeCosA = vec4(0.0);
+#if FUR_LIGHTS > 2
+    vLobeCosB = vec4(0.0);
+#endif
+#endif
     for (int i = 0; i < FUR_LIGHTS; ++i) {
         vec3 l = uLightDirection[i];
         float tl = dot(t, l);
         float kajiyaKay = sqrt(max(1.0 - tl * tl, 0.0));
         float wrapped = clamp((dot(n, l) + uWrap) / (1.0 + uWrap), 0.0, 1.0);
         light += uLightRadiance[i] * mix(kajiyaKay, wrapped, uNormalBlend);
+#ifdef FUR_RIM
         rim += uLightRadiance[i] * powNonNegative(max(-dot(l, v), 0.0), uRimFocus);
+#endif
+#if defined(FUR_LOBES) && FUR_LIGHTS > 0
         vec3 h = safeNormalize(l + v, n);
-        vPrimaryCos[i] = dot(primaryT, h);
-        vSecondaryCos[i] = dot(secondaryT, h);
+        setLobeCos(i, vec2(dot(primaryT, h), dot(secondaryT, h)));
+#endif
     }
+#ifdef FUR_RIM
     vRim = rim * uRimColour * powNonNegative(1.0 - abs(dot(n, v)), uRimPower);
+#endif
 #else
     for (int i = 0; i < FUR_LIGHTS; ++i)
         light += uLightRadiance[i] * max(dot(n, uLightDirection[i]), 0.0);

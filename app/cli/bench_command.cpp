@@ -290,11 +290,13 @@ int bench(const BenchOptions& o)
             }
             report.floors.push_back(frameFloor(bench, *preset, d.name, frame, report.rows));
             done += 2;
-            // Under the default stage, and under its key light alone.
+            // Under the default stage, its key light alone, and its ambient alone.
             report.lit.push_back(litComparison(bench, *preset, d.name, frame, mesh, width, height));
-            fur::FrameParams keyOnly = frame;
-            keyOnly.stage.lights.resize(1);
-            report.lit.push_back(litComparison(bench, *preset, d.name, keyOnly, mesh, width, height));
+            fur::FrameParams fewer = frame;
+            fewer.stage.lights.resize(1);
+            report.lit.push_back(litComparison(bench, *preset, d.name, fewer, mesh, width, height));
+            fewer.stage.lights.clear();
+            report.lit.push_back(litComparison(bench, *preset, d.name, fewer, mesh, width, height));
             ++done;
         }
 

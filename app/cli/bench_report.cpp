@@ -91,7 +91,8 @@ std::string markdown(const BenchReport& r)
           << number(f.authoredMs / std::max(f.oneShellMs, 1e-9), 2) << "x |\n";
     s << "\n## Lit against unlit\n\n"
       << "The preset at its authored count under the default stage (key, fill and rim lights, a "
-         "hemisphere; 3 lights) and under its key light and hemisphere alone (1 light), lit by its own "
+         "hemisphere; 3 lights), under its key light and hemisphere alone (1 light) and under the "
+         "hemisphere alone (0 lights), lit by its own "
          "shading block or, for an unlit preset, Silky Fur's; against the same frame unlit. `cpu` is the "
          "lit frame against the CPU reference.\n\n"
       << "| preset | distance | shading | shells | lights | unlit ms | lit ms | lit / unlit | cpu PSNR dB |\n"

@@ -219,3 +219,60 @@ TEST_F(GlTest, LightingChangesWithTheStageAndTheLightDirection)
     EXPECT_GT(lumFront, 2.0 * lumBehind);
     EXPECT_LT(furtest::meanChannel(dark, 0), 1.0 / 255.0); // no light, no ambient: black fur on black
 }
+
+TEST_F(GlTest, LitTermsSwitchedOffCompileAway)
+{
+    // A feature is a variant: Lit Moss has no lobes and no rim, so its
+    // shells compile neither; Silky Fur has both; no lights, no light loop.
+    fur::FrameStats stats;
+    load(*fur::findBuiltinPreset("lit-moss"), fur::makeUvSphere());
+    render(fur::referenceViewFrame(fur::kReferenceViews[0]), 64, 64, &stats);
+    EXPECT_NE(stats.variant.find("+lit3"), std::string::npos) << stats.variant;
+    EXPECT_EQ(stats.variant.find("+lobes"), std::string::npos) << stats.variant;
+    EXPECT_EQ(stats.variant.find("+rim"), std::string::npos) << stats.variant;
+    load(*fur::findBuiltinPreset("silky-fur"), fur::makeUvSphere());
+    render(fur::referenceViewFrame(fur::kReferenceViews[0]), 64, 64, &stats);
+    EXPECT_NE(stats.variant.find("+lit3+lobes+rim+strand-mask"), std::string::npos) << stats.variant;
+    fur::FrameParams dark = fur::referenceViewFrame(fur::kReferenceViews[0]);
+    dark.stage.lights.clear();
+    render(dark, 64, 64, &stats);
+    EXPECT_NE(stats.variant.find("+lit0"), std::string::npos) << stats.variant;
+    EXPECT_EQ(stats.variant.find("+lobes"), std::string::npos) << stats.variant;
+}
+
+TEST_F(LitFeatures, OneRendererFollowsEveryChangeOfVariant)
+{
+    // One renderer through stages of 1, 4, 0 and 3 lights and shading with
+    // and without lobes and rim, in an order where a program kept from a
+    // previous frame would draw the wrong terms: every frame as the
+    // reference draws it.
+    const fur::Mesh sphere = fur::makeUvSphere();
+    fur::Preset lit = litLeopard();
+    load(lit, sphere);
+    const fur::MaterialTextures textures = fur::loadMaterialTextures(lit.textures, "");
+    fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    const auto check = [&](const fur::Preset& p, const std::string& name) {
+        m_renderer->setPreset(p);
+        const fur::Image gpu = render(f, 128, 128);
+        const double psnr =
+            fur::compareImages(gpu, fur::renderReference(p, sphere, textures, f, 128, 128)).psnr;
+        std::cout << "[ psnr     ] " << name << ": " << psnr << " dB\n";
+        EXPECT_GE(psnr, fur::kReferenceMatchDb) << name;
+    };
+    const fur::Stage standard = fur::defaultStage();
+    f.stage = standard;
+    f.stage.lights.resize(1);
+    check(lit, "1 light");
+    f.stage.lights = standard.lights;
+    f.stage.lights.push_back({90.0, -30.0, {0.3, 1.0, 0.3}, 1.0, fur::LightSpace::World});
+    check(lit, "4 lights");
+    f.stage.lights.clear();
+    check(lit, "no light");
+    f.stage = standard;
+    check(lit, "3 lights");
+    fur::Preset flat = lit;
+    flat.shading.primary.strength = flat.shading.secondary.strength = 0.0;
+    flat.shading.rimStrength = 0.0;
+    check(flat, "no lobes, no rim");
+    check(lit, "lobes and rim again");
+}

@@ -438,8 +438,13 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     features.shellGroups = frame.grouped;
     features.lit = lit;
     features.lights = baseFeatures.lights;
-    features.maskStrand = lit && preset.shading.secondaryMask == SpecularMask::Strand;
-    features.maskNoise = lit && preset.shading.secondaryMask == SpecularMask::Noise;
+    // Terms switched off (strength 0) and absent lights compile away.
+    const ShadingSettings& shading = preset.shading;
+    features.lobes =
+        lit && features.lights > 0 && (shading.primary.strength > 0.0 || shading.secondary.strength > 0.0);
+    features.rim = lit && features.lights > 0 && shading.rimStrength > 0.0;
+    features.maskStrand = features.lobes && shading.secondaryMask == SpecularMask::Strand;
+    features.maskNoise = features.lobes && shading.secondaryMask == SpecularMask::Noise;
     if (features.shellGroups && plan.instances > 0) {
         d.prepareShellColours(frame.authored);
         glBindBufferBase(GL_UNIFORM_BUFFER, gl::kShellColoursBinding, d.shellColours.id());

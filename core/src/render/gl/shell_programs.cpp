@@ -10,7 +10,8 @@ unsigned ShellFeatures::key() const
 {
     return unsigned(shells) | unsigned(wind) << 1 | unsigned(lengthVertex) << 2 |
            unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5 |
-           unsigned(lit) << 6 | unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8;
+           unsigned(lit) << 6 | unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8 | unsigned(lights) << 9 |
+           unsigned(lobes) << 12 | unsigned(rim) << 13;
 }
 
 std::string ShellFeatures::describe() const
@@ -28,6 +29,10 @@ std::string ShellFeatures::describe() const
         s += "+groups";
     if (lit)
         s += "+lit" + std::to_string(lights);
+    if (lobes)
+        s += "+lobes";
+    if (rim)
+        s += "+rim";
     if (maskStrand)
         s += "+strand-mask";
     if (maskNoise)
@@ -58,6 +63,10 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_LIT");
         defines.push_back("FUR_LIGHTS " + std::to_string(f.lights));
     }
+    if (f.lobes)
+        defines.push_back("FUR_LOBES");
+    if (f.rim)
+        defines.push_back("FUR_RIM");
     if (f.maskStrand)
         defines.push_back("FUR_MASK_STRAND");
     if (f.maskNoise)

@@ -25,8 +25,10 @@ struct ShellFeatures {
     bool maskStrand = false;        // lit: the secondary lobe masked by the strand mask
     bool maskNoise = false;         // lit: ... or by value noise
     int lights = 0;                 // lit: the stage's directional lights, 0..4 (a loop of constant length)
+    bool lobes = false;             // lit shells: a specular lobe has a strength above 0
+    bool rim = false;               // lit shells: the rim has a strength above 0
 
-    unsigned key() const;
+    unsigned key() const;         // every field above, distinct per combination (lights: 3 bits)
     std::string describe() const; // e.g. "shells+wind+correction"
 };
 
