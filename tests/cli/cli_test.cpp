@@ -43,6 +43,15 @@ CliRun runFur(const std::string& arguments, const std::filesystem::path& working
     return r;
 }
 
+// Runs `arguments`, which must fail with `exitCode` and say `text`.
+void expectFailure(const std::string& arguments, const std::filesystem::path& dir, int exitCode,
+                   const std::string& text)
+{
+    const CliRun r = runFur(arguments, dir);
+    EXPECT_EQ(r.exitCode, exitCode) << arguments;
+    EXPECT_THAT(r.output, HasSubstr(text)) << arguments;
+}
+
 std::string presetFile(const char* id)
 {
     return std::string(FUR_SOURCE_DIR) + "/presets/" + id + ".json";
@@ -127,12 +136,8 @@ TEST(Cli, RenderOptionsAreChecked)
     EXPECT_EQ(runFur("render --shells 0", dir.path()).exitCode, 2);
     EXPECT_EQ(runFur("render --camera sideways", dir.path()).exitCode, 2);
     EXPECT_EQ(runFur("render --bogus", dir.path()).exitCode, 2);
-    const CliRun missing = runFur("render --mesh nothere.glb", dir.path());
-    EXPECT_EQ(missing.exitCode, 1);
-    EXPECT_THAT(missing.output, HasSubstr("nothere.glb"));
-    const CliRun preset = runFur("render --preset zebra", dir.path());
-    EXPECT_EQ(preset.exitCode, 1);
-    EXPECT_THAT(preset.output, HasSubstr("leopard"));
+    expectFailure("render --mesh nothere.glb", dir.path(), 1, "nothere.glb");
+    expectFailure("render --preset zebra", dir.path(), 1, "leopard");
     EXPECT_EQ(runFur("nonsense", dir.path()).exitCode, 2);
     EXPECT_THAT(runFur("render --help", dir.path()).output, HasSubstr("--shells N"));
 }
@@ -438,22 +443,15 @@ TEST(Cli, StageFlagsLightALitPresetAndBadOnesAreNamed)
     EXPECT_EQ(fur::loadImage(dir.file("m1.png")).image.pixels,
               fur::loadImage(dir.file("m2.png")).image.pixels);
 
-    const CliRun badLight = runFur("render --light 0,95,1 --out x.png", dir.path());
-    EXPECT_EQ(badLight.exitCode, 1);
-    EXPECT_THAT(badLight.output, AllOf(HasSubstr("--light"), HasSubstr("elevation")));
-    const CliRun five =
-        runFur("render --light 0,0,1 --light 1,0,1 --light 2,0,1 --light 3,0,1 --light 4,0,1", dir.path());
-    EXPECT_EQ(five.exitCode, 1);
-    EXPECT_THAT(five.output, HasSubstr("at most 4"));
+    expectFailure("render --light 0,95,1 --out x.png", dir.path(), 1, "--light");
+    expectFailure("render --light 0,95,1 --out x.png", dir.path(), 1, "elevation");
+    expectFailure("render --light 0,0,1 --light 1,0,1 --light 2,0,1 --light 3,0,1 --light 4,0,1", dir.path(),
+                  1, "at most 4");
     furtest::writeFile(dir.file("bad-stage.json"),
                        R"({"format": "fur-studio-stage", "version": 1, "lights": [],
         "ambient": {"type": "environment", "file": "nothere.hdr", "intensity": 1}})");
-    const CliRun missing = runFur("render --stage bad-stage.json", dir.path());
-    EXPECT_EQ(missing.exitCode, 1);
-    EXPECT_THAT(missing.output, HasSubstr("nothere.hdr"));
-    const CliRun notAnImage = runFur("render --environment stage.json", dir.path());
-    EXPECT_EQ(notAnImage.exitCode, 1);
-    EXPECT_THAT(notAnImage.output, HasSubstr("stage.json"));
+    expectFailure("render --stage bad-stage.json", dir.path(), 1, "nothere.hdr");
+    expectFailure("render --environment stage.json", dir.path(), 1, "stage.json");
     EXPECT_FALSE(std::filesystem::exists(dir.file("x.png")));
 }
 

@@ -25,31 +25,10 @@ class ControlTest : public QObject {
 
     furstudio::ParameterPanel& panel() { return *f.window().panel(); }
 
-    // Runs `change`, which must make exactly one undo step that alters the
-    // preset (checked by `changed`) and the image; then undo and redo.
     void checkUndoableChange(const std::function<void()>& change,
                              const std::function<bool(const fur::Preset&)>& changed)
     {
-        QUndoStack& undo = *f.document().undoStack();
-        const fur::Preset before = f.document().preset();
-        const QImage beforeImage = f.frame();
-        const int steps = undo.count();
-        const bool wasModified = f.document().isModified();
-        change();
-        QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
-        QCOMPARE(undo.count(), steps + 1);
-        QVERIFY(changed(f.document().preset()));
-        QVERIFY(f.document().isModified());
-        const fur::Preset after = f.document().preset();
-        const QImage afterImage = f.frame();
-        QVERIFY2(afterImage != beforeImage, "the image must change");
-        undo.undo();
-        QVERIFY(f.document().preset() == before);
-        QCOMPARE(f.frame(), beforeImage);
-        QCOMPARE(f.document().isModified(), wasModified);
-        undo.redo();
-        QVERIFY(f.document().preset() == after);
-        QCOMPARE(f.frame(), afterImage);
+        ::checkUndoableChange(f, change, changed);
     }
 
 private slots:

@@ -6,8 +6,34 @@
 #include <QByteArray>
 #include <QFile>
 #include <QTest>
+#include <QUndoStack>
 #include <cstring>
 #include <vector>
+
+void checkUndoableChange(EditorFixture& f, const std::function<void()>& change,
+                         const std::function<bool(const fur::Preset&)>& changed)
+{
+    QUndoStack& undo = *f.document().undoStack();
+    const fur::Preset before = f.document().preset();
+    const QImage beforeImage = f.frame();
+    const int steps = undo.index(); // count() keeps undone steps until the next push
+    const bool wasModified = f.document().isModified();
+    change();
+    QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
+    QCOMPARE(undo.index(), steps + 1);
+    QVERIFY(changed(f.document().preset()));
+    QVERIFY(f.document().isModified());
+    const fur::Preset after = f.document().preset();
+    const QImage afterImage = f.frame();
+    QVERIFY2(afterImage != beforeImage, "the image must change");
+    undo.undo();
+    QVERIFY(f.document().preset() == before);
+    QCOMPARE(f.frame(), beforeImage);
+    QCOMPARE(f.document().isModified(), wasModified);
+    undo.redo();
+    QVERIFY(f.document().preset() == after);
+    QCOMPARE(f.frame(), afterImage);
+}
 
 bool EditorFixture::open()
 {

@@ -8,6 +8,7 @@
 
 #include <QImage>
 #include <QTemporaryDir>
+#include <functional>
 #include <glm/vec3.hpp>
 #include <memory>
 
@@ -33,6 +34,13 @@ private:
     ScriptedPrompter m_prompter;
     std::unique_ptr<furstudio::MainWindow> m_window;
 };
+
+// Runs `change`, which must make exactly one undo step that alters the
+// preset (checked by `changed`) and the image and marks the document
+// modified; then undo restores preset, image and modified state exactly and
+// redo reapplies them.
+void checkUndoableChange(EditorFixture& f, const std::function<void()>& change,
+                         const std::function<bool(const fur::Preset&)>& changed);
 
 // Fraction of pixels that differ from `background` by more than 8 levels.
 double coverage(const QImage& image, const QColor& background);

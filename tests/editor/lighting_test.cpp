@@ -31,23 +31,10 @@ class LightingTest : public QObject {
     furstudio::ParameterPanel& panel() { return *f.window().panel(); }
     furstudio::LightingPanel& lighting() { return *f.window().lighting(); }
 
-    // `change` makes one undo step that `changed` sees and that changes the
-    // image; undo restores preset and image exactly.
     void checkUndoable(const std::function<void()>& change,
                        const std::function<bool(const fur::Preset&)>& changed)
     {
-        QUndoStack& undo = *f.document().undoStack();
-        const fur::Preset before = f.document().preset();
-        const QImage beforeImage = f.frame();
-        const int steps = undo.index();
-        change();
-        QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
-        QCOMPARE(undo.index(), steps + 1);
-        QVERIFY(changed(f.document().preset()));
-        QVERIFY2(f.frame() != beforeImage, "the image must change");
-        undo.undo();
-        QVERIFY(f.document().preset() == before);
-        QCOMPARE(f.frame(), beforeImage);
+        checkUndoableChange(f, change, changed);
     }
 
     static void choose(QComboBox* box, const QString& text)

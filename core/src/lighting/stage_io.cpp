@@ -1,4 +1,5 @@
 #include "base/json_reader.hpp"
+#include "base/text_file.hpp"
 
 #include <fur/base/atomic_file.hpp>
 #include <fur/base/error.hpp>
@@ -9,8 +10,6 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace fur {
 
@@ -96,18 +95,6 @@ Stage readStage(const Node& root, const std::string& baseDirectory, std::vector<
     return stage;
 }
 
-std::string readWholeFile(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw Error::at(path, "", "cannot open the stage file for reading");
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (in.bad())
-        throw Error::at(path, "", "read error");
-    return s.str();
-}
-
 } // namespace
 
 LoadedEnvironment loadEnvironment(const std::string& path)
@@ -148,8 +135,8 @@ Stage parseStage(std::string_view jsonText, std::string_view source, const std::
 
 Stage loadStageFile(const std::string& path, std::vector<std::string>* warnings)
 {
-    return parseStage(readWholeFile(path), path, std::filesystem::path(path).parent_path().string(),
-                      warnings);
+    return parseStage(readTextFile(path, "stage file"), path,
+                      std::filesystem::path(path).parent_path().string(), warnings);
 }
 
 std::string stageToJson(const Stage& stage)

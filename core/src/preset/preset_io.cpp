@@ -1,4 +1,5 @@
 #include "base/json_reader.hpp"
+#include "base/text_file.hpp"
 
 #include <fur/base/atomic_file.hpp>
 #include <fur/base/error.hpp>
@@ -7,8 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace fur {
 
@@ -337,18 +336,6 @@ Json writePreset(const Preset& p)
     return out;
 }
 
-std::string readWholeFile(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw Error::at(path, "", "cannot open the preset file for reading");
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (in.bad())
-        throw Error::at(path, "", "read error");
-    return s.str();
-}
-
 } // namespace
 
 Preset parsePreset(std::string_view jsonText, std::string_view source)
@@ -364,7 +351,7 @@ std::string presetToJson(const Preset& preset)
 
 Preset loadPresetFile(const std::string& path)
 {
-    return parsePreset(readWholeFile(path), path);
+    return parsePreset(readTextFile(path, "preset file"), path);
 }
 
 std::string resolvePresetRelativePath(const std::string& file, const std::string& presetPath)
