@@ -72,7 +72,8 @@ TEST(PresetJson, APresetWithoutShadingIsUnlitAndWrittenWithoutIt)
     EXPECT_EQ(fur::presetToJson(p).find("shading"), std::string::npos);
     // An explicit unlit block: the model alone (the defaults), or every
     // parameter, which an unlit preset keeps for when it is lit again.
-    EXPECT_EQ(fur::parsePreset(withValue("/shading", {{"model", "unlit"}}), "x").shading, fur::ShadingSettings{});
+    EXPECT_EQ(fur::parsePreset(withValue("/shading", {{"model", "unlit"}}), "x").shading,
+              fur::ShadingSettings{});
     EXPECT_THAT(errorOf(withValue("/shading", {{"model", "unlit"}, {"wrap", 0.5}})),
                 AllOf(HasSubstr("/shading"), HasSubstr("normalBlend")));
     fur::Preset kept = p;

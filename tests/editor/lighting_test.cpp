@@ -58,8 +58,6 @@ private slots:
     void theShadingModelAndItsValuesAreUndoable()
     {
         QVERIFY(f.document().preset().shading.lit());
-        checkUndoable([&] { choose(panel().comboBox("shading.model"), "Unlit"); },
-                      [](const fur::Preset& p) { return p.shading.model == fur::ShadingModel::Unlit; });
         furstudio::NumberControl* strength = panel().number("shading.primary.strength");
         QVERIFY(strength && strength->isEnabled());
         checkUndoable([&] { strength->spinBox()->setValue(1.5); },
@@ -72,6 +70,10 @@ private slots:
         f.prompter().colours.enqueue(QColor(255, 0, 0));
         checkUndoable([&] { panel().colourButton("shading.rimColour")->click(); },
                       [](const fur::Preset& p) { return p.shading.rimColour == glm::dvec3(1.0, 0.0, 0.0); });
+        // Last: redo leaves the preset unlit, and its hair controls disabled.
+        checkUndoable([&] { choose(panel().comboBox("shading.model"), "Unlit"); },
+                      [](const fur::Preset& p) { return p.shading.model == fur::ShadingModel::Unlit; });
+        QVERIFY(!panel().number("shading.primary.strength")->isEnabled());
     }
 
     void anUnlitPresetDisablesTheHairControlsAndIgnoresTheStage()
