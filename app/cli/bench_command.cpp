@@ -355,14 +355,17 @@ preset's adaptive shell count (its LOD rule) against the authored one; the autho
 against the CPU reference renderer; and the view's floor (the frame without shells and
 with one uncorrected shell: the most any shell count can gain). Also: one instanced draw
 against one draw per shell (the images must be identical) and the shell pass's time per
-fragment against a plain blended textured fill (the fill-rate ceiling).
+fragment against a plain blended textured fill (the fill-rate ceiling); and each preset lit
+against unlit at its authored count under the default light stage, its key light alone and
+its ambient alone (an unlit preset lit by Silky Fur's shading block).
 
-Writes DIR/results.csv, DIR/floors.csv, DIR/results.md and DIR/time-vs-error.png.)");
+Writes DIR/results.csv, DIR/floors.csv, DIR/lit.csv, DIR/results.md and
+DIR/time-vs-error.png.)");
     app->add_option("--out", o->out, "results folder")->required()->type_name("DIR");
     app->add_flag("--quick", o->quick, "Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames");
     app->add_option("--size", o->size, "image size (default 1280x720)")->check(sizeCheck())->type_name("WxH");
     app->add_option("--frames", o->frames, "timed frames per row (default 9)")->check(CLI::Range(1, 1000));
-    app->add_option("--presets", o->presets, "built-in ids (default all five)")
+    app->add_option("--presets", o->presets, "built-in ids (default all eight)")
         ->delimiter(',')
         ->type_name("LIST");
     return {app, [o] { return bench(*o); }};

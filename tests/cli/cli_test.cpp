@@ -416,7 +416,7 @@ TEST(Cli, StageFlagsLightALitPresetAndBadOnesAreNamed)
     const auto render = [&](const std::string& flags, const std::string& out) {
         const CliRun r = runFur(
             "render --preset silky-fur --mesh sphere --size 96x96 " + flags + " --out " + out, dir.path());
-        EXPECT_EQ(r.exitCode, 0) << r.output;
+        EXPECT_EQ(r.exitCode, 0) << flags << ": " << r.output;
         return fur::loadImage(dir.file(out)).image;
     };
     const fur::Image standard = render("", "default.png");

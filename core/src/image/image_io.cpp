@@ -302,10 +302,23 @@ void readInBands(OIIO::ImageInput& input, const std::string& path, const OIIO::I
     }
 }
 
+// OpenEXR decodes on a pool of worker threads that lives until the process
+// exits; our reads go band by band and gain little from it, and a process
+// that read an EXR and then exited made LeakSanitizer's exit-time scan crash
+// in 5 of 6 runs of Cli.StageFlagsLightALitPresetAndBadOnesAreNamed under
+// ASan ("Tracer caught signal 11"; none of 7 with no pool). -1: no pool,
+// decoding in the calling thread. Set once, before the first image is opened.
+void configureImageLibrary()
+{
+    static const bool configured = [] { return OIIO::attribute("exr_threads", -1); }();
+    (void)configured;
+}
+
 } // namespace
 
 LoadedImage loadImage(const std::string& path, int maxSize)
 {
+    configureImageLibrary();
     if (maxSize < 1)
         fail(path, "maximum image size " + std::to_string(maxSize) + " must be at least 1");
     checkFileExists(path);
@@ -465,6 +478,7 @@ void writePng(const Image& image, const std::string& path)
 
 void writeImage(const Image& image, const std::string& path)
 {
+    configureImageLibrary();
     checkWritable(image, path);
     auto output = OIIO::ImageOutput::create(path);
     if (!output)
