@@ -47,6 +47,13 @@ uniform sampler2D uLengthMap;
 
 out vec2 vUv;
 out vec4 vColour;
+
+// pow(h, s) for h >= 0 with pow(0, 0) = 1: GLSL leaves pow(0, 0) undefined.
+// The bend's weight at height h, and the lighting's powers of [0, 1] values.
+float heightWeight(float h, float s)
+{
+    return s > 0.0 ? pow(h, s) : 1.0;
+}
 #ifdef FUR_LIT
 #ifndef FUR_LIGHTS
 #define FUR_LIGHTS 0 // the stage's light count, a variant: no loop over absent lights
@@ -108,12 +115,6 @@ vec3 safeNormalize(vec3 v, vec3 fallback)
     return l > 1e-20 ? v * inversesqrt(l) : fallback;
 }
 
-// x^e for x >= 0 with 0^0 = 1 (GLSL leaves pow(0, e) undefined).
-float powNonNegative(float x, float e)
-{
-    return e > 0.0 ? (x > 0.0 ? pow(x, e) : 0.0) : 1.0;
-}
-
 // sum c_i Y_i(n): the real SH basis, bands 0-2.
 vec3 ambientAt(vec3 n)
 {
@@ -131,7 +132,7 @@ vec3 ambientAt(vec3 n)
 void passLighting(vec3 position, vec3 tangent, float height)
 {
     vec3 n = safeNormalize(uNormalMatrix * aNormal, vec3(0.0, 0.0, 1.0));
-    vOcclusion = 1.0 - uOcclusion * powNonNegative(1.0 - height, uOcclusionCurve);
+    vOcclusion = 1.0 - uOcclusion * heightWeight(1.0 - height, uOcclusionCurve);
     vec3 light = vec3(0.0);
 #ifdef FUR_SHELLS
     vec3 t = safeNormalize(uModelLinear * tangent, n);
@@ -152,7 +153,7 @@ void passLighting(vec3 position, vec3 tangent, float height)
         float wrapped = clamp((dot(n, l) + uWrap) / (1.0 + uWrap), 0.0, 1.0);
         light += uLightRadiance[i] * mix(kajiyaKay, wrapped, uNormalBlend);
 #ifdef FUR_RIM
-        rim += uLightRadiance[i] * powNonNegative(max(-dot(l, v), 0.0), uRimFocus);
+        rim += uLightRadiance[i] * heightWeight(max(-dot(l, v), 0.0), uRimFocus);
 #endif
 #if defined(FUR_LOBES) && FUR_LIGHTS > 0
         vec3 h = safeNormalize(l + v, n);
@@ -160,7 +161,7 @@ void passLighting(vec3 position, vec3 tangent, float height)
 #endif
     }
 #ifdef FUR_RIM
-    vRim = rim * uRimColour * powNonNegative(1.0 - abs(dot(n, v)), uRimPower);
+    vRim = rim * uRimColour * heightWeight(max(1.0 - abs(dot(n, v)), 0.0), uRimPower);
 #endif
 #else
     for (int i = 0; i < FUR_LIGHTS; ++i)
@@ -198,11 +199,6 @@ vec4 sampleRamp(float t)
     return mix(uRampColour[a], uRampColour[b], f);
 }
 
-// pow(h, s) with pow(0, 0) = 1: GLSL leaves pow(0, 0) undefined.
-float heightWeight(float h, float s)
-{
-    return s > 0.0 ? pow(h, s) : 1.0;
-}
 
 #ifdef FUR_SHELLS
 #ifdef FUR_WIND

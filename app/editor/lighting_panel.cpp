@@ -172,21 +172,17 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
             s.ambient = fur::defaultStage().ambient;
         edited(s);
     });
-    connect(m_sky, &ColourButton::colourChosen, this, [this](const glm::dvec3& c) {
+    const auto editAmbient = [this](auto change) {
         fur::Stage s = m_stage;
-        s.ambient.sky = c;
+        change(s.ambient);
         edited(s);
-    });
-    connect(m_ground, &ColourButton::colourChosen, this, [this](const glm::dvec3& c) {
-        fur::Stage s = m_stage;
-        s.ambient.ground = c;
-        edited(s);
-    });
-    connect(m_ambientIntensity, &NumberControl::edited, this, [this](double v, bool) {
-        fur::Stage s = m_stage;
-        s.ambient.intensity = v;
-        edited(s);
-    });
+    };
+    connect(m_sky, &ColourButton::colourChosen, this,
+            [editAmbient](const glm::dvec3& c) { editAmbient([c](fur::Ambient& a) { a.sky = c; }); });
+    connect(m_ground, &ColourButton::colourChosen, this,
+            [editAmbient](const glm::dvec3& c) { editAmbient([c](fur::Ambient& a) { a.ground = c; }); });
+    connect(m_ambientIntensity, &NumberControl::edited, this,
+            [editAmbient](double v, bool) { editAmbient([v](fur::Ambient& a) { a.intensity = v; }); });
     connect(m_environmentButton, &QPushButton::clicked, this, &LightingPanel::chooseEnvironment);
 
     showStage(fur::defaultStage());

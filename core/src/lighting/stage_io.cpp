@@ -1,4 +1,5 @@
 #include "base/json_reader.hpp"
+#include "base/paths.hpp"
 #include "base/text_file.hpp"
 
 #include <fur/base/atomic_file.hpp>
@@ -30,14 +31,6 @@ glm::dvec3 readColour(const Node& n)
 Json writeColour(const glm::dvec3& c)
 {
     return {c.r, c.g, c.b};
-}
-
-std::string resolve(const std::string& file, const std::string& baseDirectory)
-{
-    const std::filesystem::path f(file);
-    if (f.is_absolute() || baseDirectory.empty())
-        return f.lexically_normal().string();
-    return (std::filesystem::path(baseDirectory) / f).lexically_normal().string();
 }
 
 Stage readStage(const Node& root, const std::string& baseDirectory, std::vector<std::string>* warnings)
@@ -87,7 +80,7 @@ Stage readStage(const Node& root, const std::string& baseDirectory, std::vector<
         ambient.environmentFile = a.child("file").string();
         if (ambient.environmentFile.empty())
             a.child("file").fail("the file path is empty");
-        LoadedEnvironment env = loadEnvironment(resolve(ambient.environmentFile, baseDirectory));
+        LoadedEnvironment env = loadEnvironment(resolveRelativeTo(ambient.environmentFile, baseDirectory));
         ambient.environment = env.irradiance;
         if (warnings)
             warnings->insert(warnings->end(), env.warnings.begin(), env.warnings.end());

@@ -1,4 +1,5 @@
 #include "base/json_reader.hpp"
+#include "base/paths.hpp"
 #include "base/text_file.hpp"
 
 #include <fur/base/atomic_file.hpp>
@@ -356,10 +357,7 @@ Preset loadPresetFile(const std::string& path)
 
 std::string resolvePresetRelativePath(const std::string& file, const std::string& presetPath)
 {
-    const std::filesystem::path f(file);
-    if (f.is_absolute())
-        return f.lexically_normal().string();
-    return (std::filesystem::path(presetPath).parent_path() / f).lexically_normal().string();
+    return resolveRelativeTo(file, std::filesystem::path(presetPath).parent_path().string());
 }
 
 std::string makePresetRelativePath(const std::string& absoluteFile, const std::string& presetPath)

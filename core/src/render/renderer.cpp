@@ -113,30 +113,30 @@ struct Renderer::Impl {
                              mesh ? mesh->maxLengthFactor : 1.0);
     }
 
-    // The stage and the shading block as uniforms of a lit program: light
-    // directions in world space for this camera, the model's linear part
-    // and the eye relative to the mesh origin composed in double.
-    void setLightingUniforms(const gl::ShellProgram& p, const FrameParams& params,
-                             const glm::dmat4& model) const
-    {
-        const glm::dmat3 linear(model);
-        const double det = glm::determinant(linear);
-        const glm::dmat3 normalMatrix =
-            std::abs(det) > 1e-300 ? glm::transpose(glm::inverse(linear)) : linear;
-        const glm::dvec3 origin(model[3]);
-        const glm::mat3 linearF(linear), normalF(normalMatrix);
-        glUniformMatrix3fv(p.modelLinear, 1, GL_FALSE, glm::value_ptr(linearF));
-        glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalF));
-        const glm::vec3 eye(params.camera.eye - origin);
-        glUniform3f(p.eyeFromOrigin, eye.x, eye.y, eye.z);
-        const IrradianceSH sh = params.stage.ambient.irradiance();
-        float ambient[27];
-        for (int i = 0; i < 9; ++i)
-            for (int c = 0; c < 3; ++c)
-                ambient[i * 3 + c] = float(sh.coefficients[std::size_t(i)][c]);
-        glUniform3fv(p.ambientSH, 9, ambient);
+    // The stage and the shading block as a lit program's uniform values:
+    // light directions in world space for this camera, the model's linear
+    // part and the eye relative to the mesh origin, composed in double once
+    // a frame for the base and the shell programs.
+    struct LightingUniforms {
+        glm::mat3 linear{1.0f}, normalMatrix{1.0f};
+        glm::vec3 eyeFromOrigin{0.0f};
+        float ambient[27] = {};
         float directions[kMaxStageLights * 3] = {};
         float radiance[kMaxStageLights * 3] = {};
+    };
+
+    static LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& model)
+    {
+        LightingUniforms u;
+        const glm::dmat3 linear(model);
+        const double det = glm::determinant(linear);
+        u.linear = glm::mat3(linear);
+        u.normalMatrix = glm::mat3(std::abs(det) > 1e-300 ? glm::transpose(glm::inverse(linear)) : linear);
+        u.eyeFromOrigin = glm::vec3(params.camera.eye - glm::dvec3(model[3]));
+        const IrradianceSH sh = params.stage.ambient.irradiance();
+        for (int i = 0; i < 9; ++i)
+            for (int c = 0; c < 3; ++c)
+                u.ambient[i * 3 + c] = float(sh.coefficients[std::size_t(i)][c]);
         const int lights = std::min(int(params.stage.lights.size()), kMaxStageLights);
         for (int i = 0; i < lights; ++i) {
             const DirectionalLight& light = params.stage.lights[std::size_t(i)];
@@ -144,12 +144,21 @@ struct Renderer::Impl {
                 lightDirection(light, params.camera.eye, params.camera.target, params.camera.up);
             const glm::dvec3 e = light.colour * light.intensity;
             for (int c = 0; c < 3; ++c) {
-                directions[i * 3 + c] = float(l[c]);
-                radiance[i * 3 + c] = float(e[c]);
+                u.directions[i * 3 + c] = float(l[c]);
+                u.radiance[i * 3 + c] = float(e[c]);
             }
         }
-        glUniform3fv(p.lightDirection, kMaxStageLights, directions);
-        glUniform3fv(p.lightRadiance, kMaxStageLights, radiance);
+        return u;
+    }
+
+    void setLightingUniforms(const gl::ShellProgram& p, const LightingUniforms& u) const
+    {
+        glUniformMatrix3fv(p.modelLinear, 1, GL_FALSE, glm::value_ptr(u.linear));
+        glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(u.normalMatrix));
+        glUniform3f(p.eyeFromOrigin, u.eyeFromOrigin.x, u.eyeFromOrigin.y, u.eyeFromOrigin.z);
+        glUniform3fv(p.ambientSH, 9, u.ambient);
+        glUniform3fv(p.lightDirection, kMaxStageLights, u.directions);
+        glUniform3fv(p.lightRadiance, kMaxStageLights, u.radiance);
         const ShadingSettings& s = preset.shading;
         glUniform1f(p.occlusion, float(s.occlusion));
         glUniform1f(p.occlusionCurve, float(s.occlusionCurve));
@@ -407,6 +416,8 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     // Base mesh: diffuse * ramp(0) (lit: by Lambert), depth write on, back
     // faces culled.
     const bool lit = preset.shading.lit();
+    const std::optional<Impl::LightingUniforms> lighting =
+        lit ? std::optional(Impl::lightingUniforms(params, model)) : std::nullopt;
     gl::ShellFeatures baseFeatures;
     baseFeatures.lit = lit;
     baseFeatures.lights = lit ? std::min(int(params.stage.lights.size()), kMaxStageLights) : 0;
@@ -414,7 +425,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     glUseProgram(base.program.id());
     d.setCommonUniforms(base, mvp);
     if (lit)
-        d.setLightingUniforms(base, params, model);
+        d.setLightingUniforms(base, *lighting);
     glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -453,7 +464,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     glUseProgram(shell.program.id());
     d.setCommonUniforms(shell, mvp);
     if (lit)
-        d.setLightingUniforms(shell, params, model);
+        d.setLightingUniforms(shell, *lighting);
     glUniform1f(shell.shellSpacing, float(frame.spacing));
     glUniform1f(shell.shellCount, float(frame.layerDivisor));
     glUniform1i(shell.firstShell, 0);
