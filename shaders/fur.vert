@@ -12,11 +12,34 @@
 //                      lobes' cosines per vertex; FUR_LIGHTS the stage's
 //                      light count, FUR_LOBES and FUR_RIM when those terms
 //                      are on (a strength above 0)
+//   FUR_SKIN           the pose's palette skins positions and normals
+//                      (attributes 4-7, buffer texture uPalette)
+//   FUR_MORPH          the pose's morph weights add target deltas first
+//                      (attribute 8, buffer textures uMorphDeltas/Weights)
 
 layout(location = 0) in vec3 aPosition; // relative to the mesh's bounds centre
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv;
 layout(location = 3) in float aLength;
+#ifdef FUR_SKIN
+layout(location = 4) in uvec4 aJoints0; // palette entries
+layout(location = 5) in uvec4 aJoints1;
+layout(location = 6) in vec4 aWeights0; // sum 1 over both, or all 0: not skinned
+layout(location = 7) in vec4 aWeights1;
+// Per entry six texels: the rows of its 3x4 transform (mesh origin to mesh
+// origin, composed in double), then the rows of its normal matrix.
+uniform samplerBuffer uPalette;
+#endif
+#ifdef FUR_MORPH
+layout(location = 8) in uvec3 aMorph; // first delta, first weight, count
+uniform samplerBuffer uMorphDeltas;   // per delta two texels: position, normal
+uniform samplerBuffer uMorphWeights;
+#endif
+
+// The vertex in this pose (as stored without FUR_SKIN/FUR_MORPH): every
+// use of the position and normal below reads these.
+vec3 gPosition;
+vec3 gNormal;
 
 uniform mat4 uModelViewProjection; // composed in double, eye-relative, then rounded
 uniform vec2 uUvScale;
@@ -47,6 +70,12 @@ uniform sampler2D uLengthMap;
 
 out vec2 vUv;
 out vec4 vColour;
+
+vec3 safeNormalize(vec3 v, vec3 fallback)
+{
+    float l = dot(v, v);
+    return l > 1e-20 ? v * inversesqrt(l) : fallback;
+}
 
 // pow(h, s) for h >= 0 with pow(0, 0) = 1: GLSL leaves pow(0, 0) undefined.
 // The bend's weight at height h, and the lighting's powers of [0, 1] values.
@@ -109,12 +138,6 @@ out vec3 vRim; // the rim term, per vertex
 #endif
 #endif
 
-vec3 safeNormalize(vec3 v, vec3 fallback)
-{
-    float l = dot(v, v);
-    return l > 1e-20 ? v * inversesqrt(l) : fallback;
-}
-
 // sum c_i Y_i(n): the real SH basis, bands 0-2.
 vec3 ambientAt(vec3 n)
 {
@@ -131,7 +154,7 @@ vec3 ambientAt(vec3 n)
 // space) at height h.
 void passLighting(vec3 position, vec3 tangent, float height)
 {
-    vec3 n = safeNormalize(uNormalMatrix * aNormal, vec3(0.0, 0.0, 1.0));
+    vec3 n = safeNormalize(uNormalMatrix * gNormal, vec3(0.0, 0.0, 1.0));
     vOcclusion = 1.0 - uOcclusion * heightWeight(1.0 - height, uOcclusionCurve);
     vec3 light = vec3(0.0);
 #ifdef FUR_SHELLS
@@ -179,6 +202,61 @@ flat out int vGroupEnd;
 noperspective out vec2 vGroupSpan; // window pixels from this shell to the group's innermost
 #endif
 
+
+#ifdef FUR_SKIN
+void addInfluence(inout vec3 p, inout vec3 n, uint entry, float weight, vec3 position, vec3 normal)
+{
+    if (weight <= 0.0)
+        return;
+    int t = int(entry) * 6;
+    vec4 p4 = vec4(position, 1.0);
+    p += weight * vec3(dot(texelFetch(uPalette, t), p4), dot(texelFetch(uPalette, t + 1), p4),
+                       dot(texelFetch(uPalette, t + 2), p4));
+    n += weight * vec3(dot(texelFetch(uPalette, t + 3).xyz, normal), dot(texelFetch(uPalette, t + 4).xyz, normal),
+                       dot(texelFetch(uPalette, t + 5).xyz, normal));
+}
+#endif
+
+// Morph targets first (in bound space), then skinning (glTF §3.7.3).
+void deform()
+{
+    vec3 p = aPosition;
+    vec3 n = aNormal;
+#ifdef FUR_MORPH
+    for (uint k = 0u; k < aMorph.z; ++k) {
+        float w = texelFetch(uMorphWeights, int(aMorph.y + k)).r;
+        if (w != 0.0) {
+            int d = int(aMorph.x + k) * 2;
+            p += w * texelFetch(uMorphDeltas, d).xyz;
+            n += w * texelFetch(uMorphDeltas, d + 1).xyz;
+        }
+    }
+#endif
+#ifdef FUR_SKIN
+    // A vertex with no weight is not skinned: it stays as it is.
+    if (dot(aWeights0, vec4(1.0)) + dot(aWeights1, vec4(1.0)) > 0.0) {
+        vec3 sp = vec3(0.0);
+        vec3 sn = vec3(0.0);
+        addInfluence(sp, sn, aJoints0.x, aWeights0.x, p, n);
+        addInfluence(sp, sn, aJoints0.y, aWeights0.y, p, n);
+        addInfluence(sp, sn, aJoints0.z, aWeights0.z, p, n);
+        addInfluence(sp, sn, aJoints0.w, aWeights0.w, p, n);
+        addInfluence(sp, sn, aJoints1.x, aWeights1.x, p, n);
+        addInfluence(sp, sn, aJoints1.y, aWeights1.y, p, n);
+        addInfluence(sp, sn, aJoints1.z, aWeights1.z, p, n);
+        addInfluence(sp, sn, aJoints1.w, aWeights1.w, p, n);
+        p = sp;
+        n = sn;
+    }
+#endif
+    gPosition = p;
+#if defined(FUR_SKIN) || defined(FUR_MORPH)
+    gNormal = safeNormalize(n, aNormal);
+#else
+    gNormal = n; // stored unit length: a static mesh draws exactly as before poses existed
+#endif
+}
+
 vec4 sampleRamp(float t)
 {
     if (t < uRampPosition[0])
@@ -206,7 +284,7 @@ vec4 sampleRamp(float t)
 // directional bend.
 vec3 windOffset()
 {
-    vec3 p = aPosition;
+    vec3 p = gPosition;
     return vec3(sin(uPhase + (p.x + p.y + p.z) * 0.1376), cos(uPhase + (p.x - p.y + p.z) * 0.3726),
                 sin(uPhase + (p.x + p.y - p.z) * 0.2546)) *
                uWaveScale +
@@ -218,11 +296,11 @@ vec3 windOffset()
 // height coefficient.
 vec3 shellPosition(float f, float layerCoeff, float hairLength)
 {
-    vec3 vertex = aPosition + aNormal * f;
+    vec3 vertex = gPosition + gNormal * f;
 #ifdef FUR_WIND
     float weight = heightWeight(layerCoeff, uStiffness) * hairLength;
     float waveFinal = uWaveScale * weight;
-    vec3 p = aPosition;
+    vec3 p = gPosition;
     vertex.x += sin(uPhase + (p.x + p.y + p.z) * 0.1376) * waveFinal;
     vertex.y += cos(uPhase + (p.x - p.y + p.z) * 0.3726) * waveFinal;
     vertex.z += sin(uPhase + (p.x + p.y - p.z) * 0.2546) * waveFinal;
@@ -239,7 +317,7 @@ vec3 shellPosition(float f, float layerCoeff, float hairLength)
 // not matter).
 vec3 strandTangent(float h, float hairLength, float furLength)
 {
-    vec3 t = aNormal * furLength;
+    vec3 t = gNormal * furLength;
 #ifdef FUR_WIND
     float k = uStiffness;
     if (k >= 1.0)
@@ -254,6 +332,7 @@ vec3 strandTangent(float h, float hairLength, float furLength)
 
 void main()
 {
+    deform();
     vUv = aUv * uUvScale + uUvOffset;
 #ifdef FUR_SHELLS
     int shellIndex = gl_InstanceID + uFirstShell;
@@ -303,9 +382,9 @@ void main()
 #endif
 #else
     vColour = sampleRamp(0.0);
-    gl_Position = uModelViewProjection * vec4(aPosition, 1.0);
+    gl_Position = uModelViewProjection * vec4(gPosition, 1.0);
 #ifdef FUR_LIT
-    passLighting(aPosition, aNormal, 0.0);
+    passLighting(gPosition, gNormal, 0.0);
 #endif
 #endif
 }

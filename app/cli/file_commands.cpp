@@ -55,6 +55,50 @@ int exportBundle(const std::string& preset, const std::string& out)
     return 0;
 }
 
+std::string quoted(const std::string& name)
+{
+    return name.empty() ? "(unnamed)" : "'" + name + "'";
+}
+
+// Parts, skins, clips and morph targets of an imported scene.
+void printScene(const fur::ImportedMesh& m)
+{
+    if (!m.parts.empty()) {
+        std::cout << "  parts:      " << m.parts.size() << " (node / mesh / materials)\n";
+        for (const fur::ImportedPart& part : m.parts) {
+            std::cout << "    " << quoted(part.node) << " / " << quoted(part.mesh) << " /";
+            for (const std::string& material : part.materials)
+                std::cout << " " << quoted(material);
+            if (part.skin >= 0)
+                std::cout << "; skin " << part.skin;
+            if (part.morphTargets > 0)
+                std::cout << "; " << part.morphTargets << " morph targets";
+            std::cout << "\n";
+        }
+    }
+    for (std::size_t i = 0; i < m.skins.size(); ++i)
+        std::cout << "  skin " << i << ":     " << quoted(m.skins[i].name) << ", " << m.skins[i].joints
+                  << " joints\n";
+    if (m.mesh.deformation.morphed())
+        std::cout << "  morph:      " << m.mesh.deformation.morphWeightCount << " weights\n";
+    for (std::size_t i = 0; i < m.rig.clips.size(); ++i) {
+        const fur::AnimationClip& clip = m.rig.clips[i];
+        std::cout << "  clip " << i << ":     " << quoted(clip.name) << ", " << clip.duration << " s, "
+                  << clip.channels.size() << " channels (";
+        const char* names[] = {"translation", "rotation", "scale", "weights"};
+        int counts[4] = {};
+        for (const fur::AnimationChannel& c : clip.channels)
+            ++counts[int(c.property)];
+        bool first = true;
+        for (int k = 0; k < 4; ++k)
+            if (counts[k] > 0) {
+                std::cout << (first ? "" : ", ") << counts[k] << " " << names[k];
+                first = false;
+            }
+        std::cout << ")\n";
+    }
+}
+
 int info(const std::string& mesh)
 {
     const fur::ImportedMesh m = fur::loadMeshByNameOrFile(mesh);
@@ -70,6 +114,9 @@ int info(const std::string& mesh)
     for (const std::string& a : m.attributes)
         std::cout << " " << a << (&a == &m.attributes.back() ? "" : ",");
     std::cout << "\n  length:     " << (m.mesh.hasLengthFactors() ? "per-vertex factors" : "none") << "\n";
+    const glm::vec3 up = m.mesh.up;
+    std::cout << "  up axis:    " << (up.y > 0.5f ? "+Y" : up.z > 0.5f ? "+Z" : "other") << "\n";
+    printScene(m);
     for (const std::string& w : m.warnings)
         std::cout << "  warning: " << w << "\n";
     return 0;

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace furcli {
 
@@ -44,26 +45,48 @@ struct RenderOptions {
     bool stats = false;
     std::string out = "fur.png";
     StageOptions stage;
+    std::string animation; // a clip's name or index; empty: the rest pose
     CLI::Option* fovOption = nullptr;
 };
 
-// What the renderer's furBounds() gives, from the same public pieces, so
-// that --reference frames the mesh without a GL context.
-fur::Bounds furBoundsOf(const fur::Preset& preset, const fur::Mesh& mesh, const fur::MaterialTextures& t)
+// What the renderer's furBounds() gives, from the same public pieces, for
+// the mesh in `pose`, so that --reference frames it without a GL context.
+fur::Bounds furBoundsOf(const fur::Preset& preset, const fur::Mesh& mesh, const fur::Pose& pose,
+                        const fur::MaterialTextures& t)
 {
-    return fur::furBounds(preset, mesh.bounds(), fur::contentMaxima(preset, mesh, t).length);
+    return fur::furBounds(preset, fur::DeformationBounds(mesh).at(pose),
+                          fur::contentMaxima(preset, mesh, t).length);
 }
 
-fur::Camera cameraFor(const RenderOptions& o, const fur::Bounds& furBounds, double aspect)
+// The pose at --time of the --animation clip (the rest pose without one).
+fur::Pose poseFor(const RenderOptions& o, const fur::ImportedMesh& mesh)
+{
+    int clip = -1;
+    if (!o.animation.empty()) {
+        const std::optional<int> found = mesh.rig.findClip(o.animation);
+        if (!found) {
+            std::string names;
+            for (std::size_t i = 0; i < mesh.rig.clips.size(); ++i)
+                names += (i ? ", " : "") + std::to_string(i) + " '" + mesh.rig.clips[i].name + "'";
+            throw UsageError("--animation " + o.animation + ": " + o.mesh +
+                             (names.empty() ? " has no animations" : " has " + names));
+        }
+        clip = *found;
+    }
+    return mesh.rig.pose(clip, o.time);
+}
+
+fur::Camera cameraFor(const RenderOptions& o, const fur::Bounds& furBounds, double aspect,
+                      const glm::dvec3& up)
 {
     const bool fov = o.fovOption->count() > 0;
     if (!o.eye.empty()) {
         fur::Camera camera;
         camera.eye = {o.eye[0], o.eye[1], o.eye[2]};
         camera.target = {o.target[0], o.target[1], o.target[2]};
-        camera.up = {0.0, 0.0, 1.0};
+        camera.up = up;
         if (std::abs(glm::dot(glm::normalize(camera.target - camera.eye), camera.up)) > 0.999)
-            camera.up = {0.0, 1.0, 0.0};
+            camera.up = fur::orbitBasis(up).side;
         camera.fovYDegrees = fov ? o.fov : 30.0;
         fur::fitClipPlanes(camera, furBounds);
         return camera;
@@ -79,6 +102,7 @@ fur::Camera cameraFor(const RenderOptions& o, const fur::Bounds& furBounds, doub
         return camera;
     }
     fur::OrbitCamera orbit;
+    orbit.up = up;
     orbit.yaw = o.orbitYaw;
     orbit.pitch = o.orbitPitch;
     if (fov)
@@ -125,8 +149,10 @@ int run(RenderOptions& o)
         std::cerr << "warning: " << o.mesh << ": " << w << "\n";
 
     fur::FrameParams frame;
-    frame.model = fur::turntable(o.yaw);
+    const glm::dvec3 up(mesh.mesh.up);
+    frame.model = fur::turntable(o.yaw, up);
     frame.timeSeconds = o.time;
+    frame.pose = poseFor(o, mesh);
     frame.background = {o.background[0], o.background[1], o.background[2], 1.0};
     frame.precision = floatBlend ? fur::BlendPrecision::Float : fur::BlendPrecision::Target;
     frame.stage = o.stage.build();
@@ -144,8 +170,9 @@ int run(RenderOptions& o)
     for (const std::string& w : textures.warnings)
         std::cerr << "warning: " << w << "\n";
     // The fur's reach (sway included) must stay inside the clip planes.
-    const fur::Bounds furBounds = furBoundsOf(source.preset, mesh.mesh, textures).transformed(frame.model);
-    frame.camera = cameraFor(o, furBounds, double(width) / height);
+    const fur::Bounds furBounds =
+        furBoundsOf(source.preset, mesh.mesh, frame.pose, textures).transformed(frame.model);
+    frame.camera = cameraFor(o, furBounds, double(width) / height, up);
 
     const auto start = std::chrono::steady_clock::now();
     fur::Image image;
@@ -196,11 +223,15 @@ Command addRenderCommand(CLI::App& fur)
         ->check(sizeCheck())
         ->type_name("WxH")
         ->capture_default_str();
-    app->add_option("--time", o->time, "animation time for the wind, seconds")
+    app->add_option("--time", o->time, "time for the wind and the --animation clip, seconds")
         ->check(finiteCheck())
         ->type_name("SECONDS")
         ->capture_default_str();
-    app->add_option("--yaw", o->yaw, "the model's turn about +Z, radians")
+    app->add_option("--animation", o->animation,
+                    "pose the mesh by this glTF animation clip at --time (looped; fur info lists the clips)")
+        ->type_name("NAME|INDEX");
+    app->add_option("--yaw", o->yaw,
+                    "the model's turn about its up axis (+Z for shapes, +Y for glTF), radians")
         ->check(finiteCheck())
         ->type_name("RADIANS")
         ->capture_default_str();

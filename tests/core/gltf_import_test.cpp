@@ -4,6 +4,8 @@
 #include <fur/base/error.hpp>
 #include <fur/mesh/gltf_import.hpp>
 
+#include "furtest/gltf_writer.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -30,126 +32,16 @@ using testing::AllOf;
 using testing::Contains;
 using testing::HasSubstr;
 
-constexpr int kByte = 5120, kUByte = 5121, kShort = 5122, kUShort = 5123, kUInt = 5125, kFloat = 5126;
-constexpr int kPoints = 0, kLines = 1, kStrip = 5, kFan = 6;
-
-std::string base64(const std::vector<unsigned char>& in)
-{
-    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (std::size_t i = 0; i < in.size(); i += 3) {
-        const std::uint32_t n = std::uint32_t(in[i]) << 16 | (i + 1 < in.size() ? in[i + 1] << 8 : 0) |
-                                (i + 2 < in.size() ? in[i + 2] : 0);
-        for (std::size_t k = 0; k < 4; ++k)
-            out += i + k <= in.size() ? digits[(n >> (18 - 6 * k)) & 63] : '=';
-    }
-    return out;
-}
-
-void writeBytes(const std::string& path, const void* data, std::size_t size)
-{
-    std::ofstream out(path, std::ios::binary);
-    out.write(static_cast<const char*>(data), std::streamsize(size));
-}
+using namespace furtest::gltf_constants;
+using furtest::base64;
+using furtest::Gltf;
+using furtest::Storage;
+using furtest::writeBytes;
 
 void writeText(const std::string& path, const std::string& text)
 {
     writeBytes(path, text.data(), text.size());
 }
-
-void appendU32(std::vector<unsigned char>& out, std::uint32_t v)
-{
-    for (int i = 0; i < 4; ++i)
-        out.push_back(static_cast<unsigned char>(v >> (8 * i)));
-}
-
-enum class Storage { Embedded, External, Glb };
-
-// A hand-made glTF document with one binary buffer.
-struct Gltf {
-    json doc = {{"asset", {{"version", "2.0"}}}};
-    std::vector<unsigned char> bin;
-
-    int push(const char* key, json value)
-    {
-        doc[key].push_back(std::move(value));
-        return int(doc[key].size()) - 1;
-    }
-    template <class T> int view(const std::vector<T>& data, int stride = 0)
-    {
-        bin.resize((bin.size() + 3) / 4 * 4);
-        json v = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", data.size() * sizeof(T)}};
-        if (stride != 0)
-            v["byteStride"] = stride;
-        const auto* p = reinterpret_cast<const unsigned char*>(data.data());
-        bin.insert(bin.end(), p, p + data.size() * sizeof(T));
-        return push("bufferViews", v);
-    }
-    int accessor(int bufferView, int componentType, std::size_t count, const char* type,
-                 bool normalized = false)
-    {
-        json a = {
-            {"bufferView", bufferView}, {"componentType", componentType}, {"count", count}, {"type", type}};
-        if (normalized)
-            a["normalized"] = true;
-        return push("accessors", a);
-    }
-    int floats(const std::vector<float>& data, const char* type, std::size_t components)
-    {
-        return accessor(view(data), kFloat, data.size() / components, type);
-    }
-    template <class T> int indices(const std::vector<T>& data, int componentType)
-    {
-        return accessor(view(data), componentType, data.size(), "SCALAR");
-    }
-    // A node showing a one-primitive mesh, as a root of scene 0.
-    int meshNode(json primitive, json node = json::object())
-    {
-        node["mesh"] = push("meshes", {{"primitives", json::array({std::move(primitive)})}});
-        const int n = push("nodes", node);
-        doc["scene"] = 0;
-        doc["scenes"][0]["nodes"].push_back(n);
-        return n;
-    }
-
-    std::string write(const std::string& path, Storage storage = Storage::Embedded) const
-    {
-        json d = doc;
-        if (!bin.empty() && !d.contains("buffers")) {
-            json buffer = {{"byteLength", bin.size()}};
-            if (storage == Storage::Embedded) {
-                buffer["uri"] = "data:application/octet-stream;base64," + base64(bin);
-            } else if (storage == Storage::External) {
-                const std::string name = fs::path(path).stem().string() + ".bin";
-                writeBytes((fs::path(path).parent_path() / name).string(), bin.data(), bin.size());
-                buffer["uri"] = name;
-            }
-            d["buffers"] = json::array({buffer});
-        }
-        if (storage != Storage::Glb) {
-            writeText(path, d.dump(1));
-            return path;
-        }
-        std::string text = d.dump();
-        text.resize((text.size() + 3) / 4 * 4, ' ');
-        std::vector<unsigned char> chunk = bin;
-        chunk.resize((chunk.size() + 3) / 4 * 4, 0);
-        std::vector<unsigned char> glb;
-        appendU32(glb, 0x46546C67);
-        appendU32(glb, 2);
-        appendU32(glb, std::uint32_t(12 + 8 + text.size() + (chunk.empty() ? 0 : 8 + chunk.size())));
-        appendU32(glb, std::uint32_t(text.size()));
-        appendU32(glb, 0x4E4F534A);
-        glb.insert(glb.end(), text.begin(), text.end());
-        if (!chunk.empty()) {
-            appendU32(glb, std::uint32_t(chunk.size()));
-            appendU32(glb, 0x004E4942);
-            glb.insert(glb.end(), chunk.begin(), chunk.end());
-        }
-        writeBytes(path, glb.data(), glb.size());
-        return path;
-    }
-};
 
 // Unit square in z = 0, counter-clockwise seen from +Z.
 const std::vector<float> kQuad = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
@@ -559,7 +451,6 @@ TEST_F(GltfImport, WarnsAboutWhatItDropsOrRepairs)
     const fur::ImportedMesh im = fur::importGltf(g.write(file("repairs.gltf")));
     EXPECT_EQ(im.primitiveCount, 1u);
     EXPECT_THAT(im.warnings, Contains(HasSubstr("singular transform")));
-    EXPECT_THAT(im.warnings, Contains(HasSubstr("morph targets ignored")));
     EXPECT_THAT(im.warnings, Contains(HasSubstr("1 negative length factors clamped to 0")));
     EXPECT_THAT(im.warnings, Contains(HasSubstr("1 zero-length or degenerate normals replaced")));
     ASSERT_EQ(im.mesh.vertexCount(), 4u);

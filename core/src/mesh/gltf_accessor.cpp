@@ -93,9 +93,14 @@ int componentCount(int type)
     case TINYGLTF_TYPE_VEC3:
         return 3;
     case TINYGLTF_TYPE_VEC4:
+    case TINYGLTF_TYPE_MAT2:
         return 4;
+    case TINYGLTF_TYPE_MAT3:
+        return 9;
+    case TINYGLTF_TYPE_MAT4:
+        return 16;
     default:
-        return 0; // matrices are not vertex data
+        return 0;
     }
 }
 
@@ -292,6 +297,11 @@ FloatAccessor readFloatAccessor(const tinygltf::Model& model, int index, std::in
         r.fail("component type " + std::to_string(componentType) +
                " is not allowed for vertex data (need float, byte, unsigned byte, short or unsigned short)");
     const int components = componentCount(a.type);
+    // Integer matrices pad their columns to 4 bytes (glTF §3.6.2.4); only
+    // float ones (inverse bind matrices) are read, which have no padding.
+    if ((a.type == TINYGLTF_TYPE_MAT2 || a.type == TINYGLTF_TYPE_MAT3 || a.type == TINYGLTF_TYPE_MAT4) &&
+        componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+        r.fail("matrices must be float here");
     const Layout l = checkLayout(r, size * std::size_t(components));
 
     FloatAccessor out;

@@ -4,6 +4,7 @@
 
 #include "mesh/gltf_accessor.hpp"
 #include "mesh/gltf_model.hpp"
+#include "mesh/gltf_rig.hpp"
 #include "mesh/gltf_scene.hpp"
 
 #include <glm/geometric.hpp>
@@ -13,6 +14,8 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <numeric>
 #include <optional>
 
 namespace fur {
@@ -57,39 +60,65 @@ std::optional<int> attribute(const tinygltf::Primitive& primitive, const char* n
     return it->second;
 }
 
+// Where a primitive's vertices are stored and what moves them.
+struct Placement {
+    enum class Kind {
+        Baked,   // static: the node's world transform applied at import
+        Skinned, // bound space; JOINTS/WEIGHTS into the skin's palette entries
+        Rigid,   // the node's own space; one palette entry, the node's world transform
+    };
+    Kind kind = Kind::Baked;
+    glm::dmat4 transform{1.0}; // applied to positions at import
+    glm::dmat3 normalMatrix{1.0};
+    bool mirrored = false;
+    // Skinned: where the node places the primitive if its skin cannot be
+    // used (the rest pose, as a static part); nullopt when that is singular.
+    std::optional<std::pair<glm::dmat4, glm::dmat3>> unskinned;
+    std::size_t entry = 0;                 // Rigid: the palette entry
+    gltf::SkinPalette skin;                // Skinned
+    const MorphWeightSet* morph = nullptr; // the instance's morph weights, if its mesh has targets
+};
+
+// The influences of one primitive's vertices, or why they cannot be used.
+struct PrimitiveSkin {
+    std::vector<SkinInfluences> influences; // per primitive vertex
+    std::string problem;                    // non-empty: the primitive stays in the rest pose
+};
+
 class Builder {
 public:
-    Builder(const tinygltf::Model& model, const std::string& path) : m_model(model), m_path(path) {}
-
-    void addInstance(const Instance& instance)
+    Builder(const tinygltf::Model& model, const std::string& path, const gltf::SceneTree& tree,
+            std::vector<std::string> materialNames)
+        : m_model(model), m_path(path), m_tree(tree), m_materialNames(std::move(materialNames))
     {
-        const tinygltf::Mesh& mesh = m_model.meshes[static_cast<std::size_t>(instance.mesh)];
-        const glm::dmat3 linear(instance.world);
-        const double det = glm::determinant(linear);
-        if (!(std::abs(det) > 1e-300) || !std::isfinite(det)) {
-            // Zero scale is how exporters hide a node; it has no surface to grow fur on.
-            m_warnings.push_back(
-                named("node", std::size_t(instance.node), m_model.nodes[std::size_t(instance.node)].name) +
-                " has a singular transform (zero scale): its mesh is skipped");
-            return;
-        }
-        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
-        for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
-            addPrimitive(mesh.primitives[p],
-                         named("mesh", std::size_t(instance.mesh), mesh.name) + " primitive " +
-                             std::to_string(p),
-                         instance.world, normalMatrix, det < 0.0);
+        m_rig.nodes = tree.nodes;
+        m_rig.clips = gltf::readClips(model, tree, path, m_warnings);
+        m_moving = gltf::movingNodes(tree, m_rig.clips);
     }
 
+    void addInstance(const Instance& instance);
     ImportedMesh finish();
 
 private:
-    void addPrimitive(const tinygltf::Primitive& primitive, const std::string& place, const glm::dmat4& world,
-                      const glm::dmat3& normalMatrix, bool mirrored);
+    void addPrimitive(const tinygltf::Primitive& primitive, const std::string& place, Placement placement);
+    PrimitiveSkin readInfluences(const tinygltf::Primitive& primitive, const std::string& place,
+                                 std::size_t count, const gltf::SkinPalette& skin);
+    std::optional<gltf::SkinPalette> skinPalette(int skin);
+    const MorphWeightSet* morphWeights(const tinygltf::Node& node, int rigNode, const tinygltf::Mesh& mesh);
 
     const tinygltf::Model& m_model;
     const std::string& m_path;
+    const gltf::SceneTree& m_tree;
+    std::vector<std::string> m_materialNames;
+    Rig m_rig;
+    std::vector<char> m_moving;                              // per rig node
+    std::map<int, std::optional<gltf::SkinPalette>> m_skins; // per glTF skin, read once
+    std::map<int, std::size_t> m_rigidEntries;               // per rig node
+    std::vector<ImportedPart> m_parts;
     Mesh m_mesh;
+    std::vector<SkinInfluences> m_influences; // per vertex (all weights 0 where not skinned)
+    std::vector<MorphRange> m_morphs;         // per vertex
+    bool m_deforms = false;
     std::vector<char> m_normalKnown; // per vertex: the file gave a usable normal
     std::vector<char> m_uvKnown;     // per vertex: the file gave a UV
     std::vector<std::string> m_warnings;
@@ -102,11 +131,172 @@ private:
     std::string m_firstSkipped;
     std::size_t m_badNormals = 0;
     std::size_t m_negativeLengths = 0;
-    bool m_morphTargets = false;
 };
 
+std::optional<gltf::SkinPalette> Builder::skinPalette(int skin)
+{
+    const auto found = m_skins.find(skin);
+    if (found != m_skins.end())
+        return found->second;
+    std::optional<gltf::SkinPalette> palette =
+        gltf::readSkin(m_model, skin, m_tree, m_rig.palette, m_path, m_warnings);
+    m_skins.emplace(skin, palette);
+    return palette;
+}
+
+const MorphWeightSet* Builder::morphWeights(const tinygltf::Node& node, int rigNode,
+                                            const tinygltf::Mesh& mesh)
+{
+    std::size_t targets = 0;
+    for (const tinygltf::Primitive& p : mesh.primitives)
+        targets = std::max(targets, p.targets.size());
+    if (targets == 0)
+        return nullptr;
+    MorphWeightSet set;
+    set.node = rigNode;
+    set.first = m_rig.morphWeightCount();
+    // The node's weights override the mesh's (glTF §3.7.2.2); neither: 0.
+    const std::vector<double>& given = !node.weights.empty() ? node.weights : mesh.weights;
+    set.defaults.assign(targets, 0.0);
+    if (!given.empty() && given.size() != targets)
+        m_warnings.push_back(named("node", std::size_t(m_tree.gltfIndex[std::size_t(rigNode)]), node.name) +
+                             " has " + std::to_string(given.size()) + " morph weights for " +
+                             std::to_string(targets) + " targets: the missing ones are 0");
+    for (std::size_t k = 0; k < std::min(targets, given.size()); ++k)
+        set.defaults[k] = std::isfinite(given[k]) ? given[k] : 0.0;
+    m_rig.morphSets.push_back(std::move(set));
+    return &m_rig.morphSets.back();
+}
+
+void Builder::addInstance(const Instance& instance)
+{
+    const tinygltf::Mesh& mesh = m_model.meshes[static_cast<std::size_t>(instance.mesh)];
+    const tinygltf::Node& node = m_model.nodes[std::size_t(instance.node)];
+    const int rigNode = m_tree.rigIndex[std::size_t(instance.node)];
+    const std::string nodeName = named("node", std::size_t(instance.node), node.name);
+
+    ImportedPart part;
+    part.node = node.name;
+    part.mesh = mesh.name;
+    for (const tinygltf::Primitive& p : mesh.primitives)
+        part.materials.push_back(p.material >= 0 && std::size_t(p.material) < m_materialNames.size()
+                                     ? m_materialNames[std::size_t(p.material)]
+                                     : std::string());
+
+    Placement baked;
+    baked.transform = instance.world;
+    const glm::dmat3 linear(instance.world);
+    const double det = glm::determinant(linear);
+    const bool singular = !(std::abs(det) > 1e-300) || !std::isfinite(det);
+    if (!singular)
+        baked.normalMatrix = glm::transpose(glm::inverse(linear));
+    baked.mirrored = det < 0.0;
+
+    // glTF: a skinned mesh's own node transform is ignored, the joints place
+    // it; an animated node's parts move with a palette entry of their own.
+    std::optional<gltf::SkinPalette> skin;
+    if (node.skin != -1)
+        skin = skinPalette(node.skin);
+    Placement placement = baked;
+    if (skin) {
+        placement = Placement{};
+        placement.kind = Placement::Kind::Skinned;
+        placement.skin = *skin;
+        placement.mirrored = false; // the joints place it; a mirroring pose is not looked for
+        if (!singular)
+            placement.unskinned.emplace(baked.transform, baked.normalMatrix);
+        part.skin = node.skin;
+    } else if (m_moving[std::size_t(rigNode)]) {
+        placement = Placement{};
+        placement.kind = Placement::Kind::Rigid;
+        placement.mirrored = baked.mirrored;
+        const auto found = m_rigidEntries.find(rigNode);
+        if (found != m_rigidEntries.end()) {
+            placement.entry = found->second;
+        } else {
+            placement.entry = m_rig.palette.size();
+            m_rig.palette.push_back({rigNode, glm::dmat4(1.0)});
+            m_rigidEntries.emplace(rigNode, placement.entry);
+        }
+    } else if (singular) {
+        // Zero scale is how exporters hide a node; it has no surface to grow fur on.
+        m_warnings.push_back(nodeName + " has a singular transform (zero scale): its mesh is skipped");
+        return;
+    }
+    placement.morph = morphWeights(node, rigNode, mesh);
+    part.morphTargets = placement.morph ? placement.morph->defaults.size() : 0;
+    m_parts.push_back(std::move(part));
+
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+        const std::string place =
+            named("mesh", std::size_t(instance.mesh), mesh.name) + " primitive " + std::to_string(p);
+        addPrimitive(mesh.primitives[p], place, placement);
+    }
+}
+
+PrimitiveSkin Builder::readInfluences(const tinygltf::Primitive& primitive, const std::string& place,
+                                      std::size_t count, const gltf::SkinPalette& skin)
+{
+    PrimitiveSkin out;
+    out.influences.resize(count);
+    for (int set = 0; set < 2; ++set) {
+        const std::string joints = "JOINTS_" + std::to_string(set);
+        const std::string weights = "WEIGHTS_" + std::to_string(set);
+        const std::optional<int> j = attribute(primitive, joints.c_str());
+        const std::optional<int> w = attribute(primitive, weights.c_str());
+        if (!j && !w)
+            continue;
+        if (!j || !w) {
+            out.problem = "has " + (j ? joints : weights) + " without " + (j ? weights : joints);
+            return out;
+        }
+        const gltf::FloatAccessor ja =
+            gltf::readFloatAccessor(m_model, *j, {TINYGLTF_TYPE_VEC4}, m_path, place + " " + joints);
+        const gltf::FloatAccessor wa =
+            gltf::readFloatAccessor(m_model, *w, {TINYGLTF_TYPE_VEC4}, m_path, place + " " + weights);
+        if (ja.count != count || wa.count != count)
+            throw Error::at(m_path, place,
+                            joints + "/" + weights + " have " + std::to_string(ja.count) + "/" +
+                                std::to_string(wa.count) + " elements but POSITION has " +
+                                std::to_string(count));
+        for (std::size_t v = 0; v < count; ++v)
+            for (int k = 0; k < 4; ++k) {
+                const float weight = wa.values[v * 4 + std::size_t(k)];
+                const float joint = ja.values[v * 4 + std::size_t(k)];
+                const std::size_t slot = std::size_t(set * 4 + k);
+                if (!(weight >= 0.0f)) {
+                    out.problem = "has a negative weight at vertex " + std::to_string(v);
+                    return out;
+                }
+                if (weight == 0.0f)
+                    continue;
+                if (!(joint >= 0.0f && joint == std::floor(joint) && double(joint) < double(skin.joints))) {
+                    out.problem = "has joint index " + std::to_string(joint) + " at vertex " +
+                                  std::to_string(v) + ", past the skin's " + std::to_string(skin.joints) +
+                                  " joints";
+                    return out;
+                }
+                out.influences[v].joints[slot] = std::uint16_t(skin.first + std::size_t(joint));
+                out.influences[v].weights[slot] = weight;
+            }
+    }
+    // Weights are meant to sum to 1; quantised ones miss by a little, so
+    // every vertex is renormalised. A vertex with none cannot be placed.
+    for (std::size_t v = 0; v < count; ++v) {
+        SkinInfluences& in = out.influences[v];
+        const double sum = std::accumulate(in.weights.begin(), in.weights.end(), 0.0);
+        if (!(sum > 1e-12)) {
+            out.problem = "has weights that sum to 0 at vertex " + std::to_string(v);
+            return out;
+        }
+        for (float& w : in.weights)
+            w = float(w / sum);
+    }
+    return out;
+}
+
 void Builder::addPrimitive(const tinygltf::Primitive& primitive, const std::string& place,
-                           const glm::dmat4& world, const glm::dmat3& normalMatrix, bool mirrored)
+                           Placement placement)
 {
     const int mode = primitive.mode;
     if (mode >= TINYGLTF_MODE_POINTS && mode <= TINYGLTF_MODE_LINE_STRIP) {
@@ -146,6 +336,51 @@ void Builder::addPrimitive(const tinygltf::Primitive& primitive, const std::stri
     if (lengthFromColour)
         length = read("COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4});
 
+    PrimitiveSkin skin;
+    if (placement.kind == Placement::Kind::Skinned) {
+        if (!attribute(primitive, "JOINTS_0") && !attribute(primitive, "JOINTS_1"))
+            skin.problem = "has no JOINTS_0/WEIGHTS_0";
+        else
+            skin = readInfluences(primitive, place, count, placement.skin);
+        if (!skin.problem.empty()) {
+            if (!placement.unskinned) {
+                m_warnings.push_back(place + " " + skin.problem +
+                                     " and its node's transform is singular: skipped");
+                return;
+            }
+            // The rest pose of an unusable skin: placed by its node, static.
+            m_warnings.push_back(place + " " + skin.problem + ": it stays in the rest pose, unskinned");
+            placement.kind = Placement::Kind::Baked;
+            placement.transform = placement.unskinned->first;
+            placement.normalMatrix = placement.unskinned->second;
+            placement.mirrored = glm::determinant(glm::dmat3(placement.transform)) < 0.0;
+        }
+    }
+
+    // Morph targets: POSITION and NORMAL deltas per target.
+    std::vector<std::optional<gltf::FloatAccessor>> targetPositions, targetNormals;
+    if (placement.morph)
+        for (std::size_t t = 0; t < primitive.targets.size(); ++t) {
+            const std::map<std::string, int>& target = primitive.targets[t];
+            auto readTarget = [&](const char* name) -> std::optional<gltf::FloatAccessor> {
+                const auto it = target.find(name);
+                if (it == target.end())
+                    return std::nullopt;
+                gltf::FloatAccessor a =
+                    gltf::readFloatAccessor(m_model, it->second, {TINYGLTF_TYPE_VEC3}, m_path,
+                                            place + " target " + std::to_string(t) + " " + name);
+                if (a.count != count)
+                    throw Error::at(m_path, place,
+                                    "target " + std::to_string(t) + " " + name + " has " +
+                                        std::to_string(a.count) + " elements but POSITION has " +
+                                        std::to_string(count));
+                return a;
+            };
+            targetPositions.push_back(readTarget("POSITION"));
+            targetNormals.push_back(readTarget("NORMAL"));
+        }
+    const std::size_t targetCount = targetPositions.size();
+
     std::vector<std::uint32_t> corners;
     if (primitive.indices != -1) {
         corners = gltf::readIndexAccessor(m_model, primitive.indices, count, m_path, place + " indices");
@@ -162,8 +397,8 @@ void Builder::addPrimitive(const tinygltf::Primitive& primitive, const std::stri
         m_warnings.push_back(place + " has no complete triangle: skipped");
         return;
     }
-    if (!primitive.targets.empty())
-        m_morphTargets = true;
+    if (!primitive.targets.empty() && !placement.morph)
+        m_warnings.push_back(place + " has morph targets its mesh does not list: ignored");
 
     // Only the vertices the triangles use: primitives often share one big
     // vertex buffer, and unused vertices would only widen the bounds.
@@ -181,6 +416,10 @@ void Builder::addPrimitive(const tinygltf::Primitive& primitive, const std::stri
                             std::to_string(kMaxIndices / 3) + " triangles");
 
     constexpr double kFloatMax = std::numeric_limits<float>::max();
+    const glm::dmat4& world = placement.transform;
+    const glm::dmat3 deltaMatrix(world);
+    const glm::dmat3& normalMatrix = placement.normalMatrix;
+    const bool mirrored = placement.mirrored;
     for (const std::uint32_t v : used) {
         const float* p = &positions.values[std::size_t(v) * 3];
         const glm::dvec3 world3 = glm::dvec3(world * glm::dvec4(p[0], p[1], p[2], 1.0));
@@ -220,7 +459,35 @@ void Builder::addPrimitive(const tinygltf::Primitive& primitive, const std::stri
             ++m_negativeLengths;
         }
         m_mesh.lengthFactors.push_back(f);
+
+        SkinInfluences influence;
+        if (placement.kind == Placement::Kind::Skinned) {
+            influence = skin.influences[v];
+        } else if (placement.kind == Placement::Kind::Rigid) {
+            influence.joints[0] = std::uint16_t(placement.entry);
+            influence.weights[0] = 1.0f;
+        }
+        m_influences.push_back(influence);
+
+        MorphRange morph;
+        if (placement.morph) {
+            morph.firstDelta = std::uint32_t(m_mesh.deformation.positionDeltas.size());
+            morph.firstWeight = std::uint32_t(placement.morph->first);
+            morph.count = std::uint32_t(targetCount);
+            for (std::size_t t = 0; t < targetCount; ++t) {
+                const auto delta = [&](const std::optional<gltf::FloatAccessor>& a, const glm::dmat3& m) {
+                    if (!a)
+                        return glm::vec3(0.0f);
+                    const float* d = &a->values[std::size_t(v) * 3];
+                    return glm::vec3(m * glm::dvec3(d[0], d[1], d[2]));
+                };
+                m_mesh.deformation.positionDeltas.push_back(delta(targetPositions[t], deltaMatrix));
+                m_mesh.deformation.normalDeltas.push_back(delta(targetNormals[t], normalMatrix));
+            }
+        }
+        m_morphs.push_back(morph);
     }
+    m_deforms |= placement.kind != Placement::Kind::Baked || placement.morph != nullptr;
     // A mirroring transform turns counter-clockwise into clockwise; swapping
     // two corners keeps the front faces front.
     for (std::size_t t = 0; t < triangles.size(); t += 3) {
@@ -250,9 +517,6 @@ ImportedMesh Builder::finish()
         throw Error::at(m_path, "",
                         m_skipped > 0 ? "no triangles to import (only points and lines)"
                                       : "no triangles to import");
-    if (m_morphTargets)
-        m_warnings.push_back("morph targets ignored: the base shape is imported");
-
     ImportedMesh out;
     out.primitiveCount = m_primitives;
     out.attributes.push_back("POSITION");
@@ -310,8 +574,34 @@ ImportedMesh Builder::finish()
             m_warnings.push_back(std::to_string(m_negativeLengths) + " negative length factors clamped to 0");
     }
 
+    if (m_rig.palette.size() > 65535)
+        throw Error::at(m_path, "",
+                        "the scene's skins and animated nodes need " + std::to_string(m_rig.palette.size()) +
+                            " transforms (at most 65535)");
+    MeshDeformation& d = m_mesh.deformation;
+    bool skinned = false;
+    for (const SkinInfluences& in : m_influences)
+        skinned |= in.weights[0] > 0.0f;
+    if (m_deforms && skinned) {
+        d.influences = std::move(m_influences);
+        d.paletteSize = m_rig.palette.size();
+        out.attributes.push_back("JOINTS/WEIGHTS (" + std::to_string(d.paletteSize) + " transforms)");
+    } else {
+        m_rig.palette.clear(); // nothing is moved by one
+    }
+    if (!d.positionDeltas.empty() || !m_rig.morphSets.empty()) {
+        d.morphs = std::move(m_morphs);
+        d.morphWeightCount = m_rig.morphWeightCount();
+        out.attributes.push_back("morph targets (" + std::to_string(d.morphWeightCount) + " weights)");
+    }
+    m_mesh.up = {0.0f, 1.0f, 0.0f}; // glTF is +Y up
+
     validateMesh(m_mesh, m_path);
     out.mesh = std::move(m_mesh);
+    out.rig = std::move(m_rig);
+    out.parts = std::move(m_parts);
+    for (std::size_t i = 0; i < m_model.skins.size(); ++i)
+        out.skins.push_back({m_model.skins[i].name, m_model.skins[i].joints.size()});
     out.warnings = std::move(m_warnings);
     return out;
 }
@@ -321,9 +611,9 @@ ImportedMesh Builder::finish()
 ImportedMesh importGltf(const std::string& path)
 {
     gltf::LoadedModel loaded = gltf::loadModel(path);
-    const std::vector<Instance> instances = gltf::flattenScene(loaded.model, path);
-    Builder builder(loaded.model, path);
-    for (const Instance& instance : instances)
+    const gltf::SceneTree tree = gltf::flattenScene(loaded.model, path);
+    Builder builder(loaded.model, path, tree, std::move(loaded.materialNames));
+    for (const Instance& instance : tree.instances)
         builder.addInstance(instance);
     ImportedMesh out = builder.finish();
     out.warnings.insert(out.warnings.begin(), loaded.warnings.begin(), loaded.warnings.end());

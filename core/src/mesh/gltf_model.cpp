@@ -28,12 +28,13 @@ constexpr std::uint32_t kChunkJson = 0x4E4F534A; // "JSON"
 constexpr std::uint32_t kChunkBin = 0x004E4942;  // "BIN\0"
 
 // Only these top-level properties reach tinygltf; everything else (images,
-// textures, samplers, materials, animations, skins, cameras, lights) is not
-// used by the fur preview, and dropping it means tinygltf never opens an
-// image file or fails on a broken texture.
+// textures, samplers, materials, cameras, lights) is not used by the fur
+// preview, and dropping it means tinygltf never opens an image file or fails
+// on a broken texture. Material names are read from the JSON first.
 constexpr std::string_view kGeometryKeys[] = {
-    "asset",     "scene",   "scenes",      "nodes",          "meshes",
-    "accessors", "buffers", "bufferViews", "extensionsUsed", "extensionsRequired"};
+    "asset",     "scene",     "scenes",      "nodes",          "meshes",
+    "accessors", "buffers",   "bufferViews", "extensionsUsed", "extensionsRequired",
+    "skins",     "animations"};
 
 // Extensions that store geometry somewhere we do not read.
 constexpr std::string_view kUnsupportedGeometryExtensions[] = {
@@ -138,6 +139,18 @@ std::size_t arraySize(const nlohmann::json& doc, const char* key)
     return it != doc.end() && it->is_array() ? it->size() : 0;
 }
 
+// Material names (empty where a material has none or is not an object).
+std::vector<std::string> materialNames(const nlohmann::json& doc)
+{
+    std::vector<std::string> names(arraySize(doc, "materials"));
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const nlohmann::json& m = doc["materials"][i];
+        if (m.is_object() && m.contains("name") && m["name"].is_string())
+            names[i] = m["name"].get<std::string>();
+    }
+    return names;
+}
+
 // Checks the version and extensions, and strips the document down to geometry.
 std::vector<std::string> keepGeometry(nlohmann::json& doc, const std::string& path)
 {
@@ -167,11 +180,6 @@ std::vector<std::string> keepGeometry(nlohmann::json& doc, const std::string& pa
                                " is not supported: its uncompressed fallback is imported");
         }
     }
-    if (const std::size_t n = arraySize(doc, "animations"))
-        warnings.push_back(std::to_string(n) + " animation(s) ignored: the rest pose is imported");
-    if (const std::size_t n = arraySize(doc, "skins"))
-        warnings.push_back(std::to_string(n) + " skin(s) ignored: skinned meshes are imported unskinned");
-
     for (auto it = doc.begin(); it != doc.end();) {
         if (contains(kGeometryKeys, it.key()))
             ++it;
@@ -252,6 +260,7 @@ LoadedModel loadModel(const std::string& path)
         fail(path, std::string("bad JSON: ") + e.what());
     }
     LoadedModel loaded;
+    loaded.materialNames = materialNames(doc);
     loaded.warnings = keepGeometry(doc, path);
     const std::string json = doc.dump();
 

@@ -18,10 +18,11 @@ namespace fur::gltf {
 struct LoadedModel {
     tinygltf::Model model;
     std::vector<std::string> warnings;
+    std::vector<std::string> materialNames; // per glTF material, "" where unnamed
 };
 
 // Reads `path` (.gltf with embedded or external buffers, or .glb), checks the
-// container and JSON, removes images, textures, materials, animations, skins
+// container and JSON, removes images, textures, materials (their names kept)
 // and cameras before tinygltf sees them (so they are never read or decoded,
 // and a broken one cannot fail the geometry), then lets tinygltf load buffers
 // and parse the rest. Throws fur::Error naming `path` and the reason.

@@ -17,14 +17,19 @@ bool allFinite(const std::vector<double>& values)
     return true;
 }
 
-glm::dmat3 rotationMatrix(const std::vector<double>& q, const std::string& path, const std::string& place)
+glm::dquat unitQuaternion(const std::vector<double>& q, const std::string& path, const std::string& place)
 {
     const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (!(len > 1e-12))
         throw Error::at(path, place, "rotation quaternion has zero length");
     // Exporters write unit quaternions to ~7 digits; renormalising keeps the
     // rotation a rotation rather than a slight scale.
-    const double x = q[0] / len, y = q[1] / len, z = q[2] / len, w = q[3] / len;
+    return glm::dquat(q[3] / len, q[0] / len, q[1] / len, q[2] / len);
+}
+
+glm::dmat3 rotationMatrix(const glm::dquat& q)
+{
+    const double x = q.x, y = q.y, z = q.z, w = q.w;
     glm::dmat3 m;
     m[0] = {1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)};
     m[1] = {2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)};
@@ -32,7 +37,8 @@ glm::dmat3 rotationMatrix(const std::vector<double>& q, const std::string& path,
     return m;
 }
 
-glm::dmat4 localMatrix(const tinygltf::Node& node, const std::string& path, const std::string& place)
+// The node's rest transform as a rig node (name and parent left to the caller).
+RigNode restTransform(const tinygltf::Node& node, const std::string& path, const std::string& place)
 {
     auto expectSize = [&](const std::vector<double>& v, std::size_t n, const char* what) {
         if (!v.empty() && v.size() != n)
@@ -42,24 +48,36 @@ glm::dmat4 localMatrix(const tinygltf::Node& node, const std::string& path, cons
         if (!allFinite(v))
             throw Error::at(path, place, std::string(what) + " is not finite");
     };
-    glm::dmat4 m(1.0);
+    RigNode rest;
     if (!node.matrix.empty()) {
         expectSize(node.matrix, 16, "matrix");
+        glm::dmat4 m(1.0);
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 4; ++r)
                 m[c][r] = node.matrix[std::size_t(c * 4 + r)]; // glTF matrices are column-major
-        return m;
+        rest.matrix = m;
+        return rest;
     }
     expectSize(node.translation, 3, "translation");
     expectSize(node.rotation, 4, "rotation");
     expectSize(node.scale, 3, "scale");
     if (!node.rotation.empty())
-        m = glm::dmat4(rotationMatrix(node.rotation, path, place));
+        rest.rotation = unitQuaternion(node.rotation, path, place);
     if (!node.scale.empty())
-        for (int c = 0; c < 3; ++c)
-            m[c] *= node.scale[std::size_t(c)];
+        rest.scale = {node.scale[0], node.scale[1], node.scale[2]};
     if (!node.translation.empty())
-        m[3] = glm::dvec4(node.translation[0], node.translation[1], node.translation[2], 1.0);
+        rest.translation = {node.translation[0], node.translation[1], node.translation[2]};
+    return rest;
+}
+
+glm::dmat4 localMatrix(const RigNode& rest)
+{
+    if (rest.matrix)
+        return *rest.matrix;
+    glm::dmat4 m(rotationMatrix(rest.rotation));
+    for (int c = 0; c < 3; ++c)
+        m[c] *= rest.scale[c];
+    m[3] = glm::dvec4(rest.translation, 1.0);
     return m; // T * R * S
 }
 
@@ -97,7 +115,7 @@ std::string named(const char* kind, std::size_t index, const std::string& name)
 
 // The scene's node tree, depth first with an explicit stack (a chain of a
 // million nodes must not overflow the call stack), accumulating in double.
-std::vector<Instance> flattenScene(const tinygltf::Model& model, const std::string& path)
+SceneTree flattenScene(const tinygltf::Model& model, const std::string& path)
 {
     const std::size_t nodeCount = model.nodes.size();
     auto checkNode = [&](int index, const std::string& where) {
@@ -116,12 +134,15 @@ std::vector<Instance> flattenScene(const tinygltf::Model& model, const std::stri
     struct Pending {
         int node;
         glm::dmat4 parent;
+        int parentRig;
     };
     std::vector<Pending> stack;
     for (auto it = roots.rbegin(); it != roots.rend(); ++it)
-        stack.push_back({*it, glm::dmat4(1.0)});
+        stack.push_back({*it, glm::dmat4(1.0), -1});
     std::vector<char> visited(nodeCount, 0);
-    std::vector<Instance> instances;
+    SceneTree tree;
+    tree.rigIndex.assign(nodeCount, -1);
+    std::vector<Instance>& instances = tree.instances;
     while (!stack.empty()) {
         const Pending item = stack.back();
         stack.pop_back();
@@ -132,7 +153,14 @@ std::vector<Instance> flattenScene(const tinygltf::Model& model, const std::stri
         if (visited[static_cast<std::size_t>(item.node)])
             throw Error::at(path, place, "is reached twice: the node hierarchy must be a tree");
         visited[static_cast<std::size_t>(item.node)] = 1;
-        const glm::dmat4 world = item.parent * localMatrix(node, path, place);
+        RigNode rest = restTransform(node, path, place);
+        rest.name = node.name;
+        rest.parent = item.parentRig;
+        const glm::dmat4 world = item.parent * localMatrix(rest);
+        const int rigIndex = int(tree.nodes.size());
+        tree.rigIndex[std::size_t(item.node)] = rigIndex;
+        tree.gltfIndex.push_back(item.node);
+        tree.nodes.push_back(std::move(rest));
         if (node.mesh != -1) {
             if (node.mesh < 0 || static_cast<std::size_t>(node.mesh) >= model.meshes.size())
                 throw Error::at(path, place,
@@ -141,9 +169,9 @@ std::vector<Instance> flattenScene(const tinygltf::Model& model, const std::stri
             instances.push_back({item.node, node.mesh, world});
         }
         for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
-            stack.push_back({*it, world});
+            stack.push_back({*it, world, rigIndex});
     }
-    return instances;
+    return tree;
 }
 
 } // namespace fur::gltf

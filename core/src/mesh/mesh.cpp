@@ -110,6 +110,38 @@ bool finite(const glm::vec3& v)
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+template <class Fail> void validateDeformation(const MeshDeformation& d, std::size_t n, const Fail& fail)
+{
+    if (!d.influences.empty() && d.influences.size() != n)
+        fail(std::to_string(d.influences.size()) + " skin influences for " + std::to_string(n) +
+             " positions");
+    for (std::size_t i = 0; i < d.influences.size(); ++i)
+        for (int k = 0; k < kMaxInfluences; ++k) {
+            const float w = d.influences[i].weights[std::size_t(k)];
+            if (!(w >= 0.0f && std::isfinite(w)))
+                fail("skin weight " + std::to_string(k) + " of vertex " + std::to_string(i) +
+                     " is not a finite value >= 0");
+            if (w > 0.0f && d.influences[i].joints[std::size_t(k)] >= d.paletteSize)
+                fail("vertex " + std::to_string(i) + " is skinned to palette entry " +
+                     std::to_string(d.influences[i].joints[std::size_t(k)]) + " of " +
+                     std::to_string(d.paletteSize));
+        }
+    if (!d.morphs.empty() && d.morphs.size() != n)
+        fail(std::to_string(d.morphs.size()) + " morph ranges for " + std::to_string(n) + " positions");
+    if (d.positionDeltas.size() != d.normalDeltas.size())
+        fail(std::to_string(d.positionDeltas.size()) + " morph position deltas but " +
+             std::to_string(d.normalDeltas.size()) + " normal deltas");
+    for (std::size_t i = 0; i < d.morphs.size(); ++i) {
+        const MorphRange& r = d.morphs[i];
+        if (std::size_t(r.firstDelta) + r.count > d.positionDeltas.size() ||
+            std::size_t(r.firstWeight) + r.count > d.morphWeightCount)
+            fail("the morph range of vertex " + std::to_string(i) + " is beyond the deltas or weights");
+    }
+    for (std::size_t i = 0; i < d.positionDeltas.size(); ++i)
+        if (!finite(d.positionDeltas[i]) || !finite(d.normalDeltas[i]))
+            fail("morph delta " + std::to_string(i) + " is not finite");
+}
+
 } // namespace
 
 void validateMesh(const Mesh& mesh, std::string_view source)
@@ -143,6 +175,9 @@ void validateMesh(const Mesh& mesh, std::string_view source)
             fail("length factor " + std::to_string(i) + " = " + std::to_string(mesh.lengthFactors[i]) +
                  " is not a finite value >= 0");
     }
+    if (!(finite(mesh.up) && std::abs(glm::length(mesh.up) - 1.0f) < 1e-3f))
+        fail("the up axis is not a unit vector");
+    validateDeformation(mesh.deformation, n, fail);
 }
 
 } // namespace fur

@@ -6,6 +6,7 @@
 // draws every shell, so the GPU renderer's trimming and frustum culling are
 // checked by comparing the two rather than shared.
 
+#include "reference/reference_deformation.hpp"
 #include "reference/reference_lighting.hpp"
 #include "reference/reference_raster.hpp"
 #include "reference/reference_sampling.hpp"
@@ -90,8 +91,9 @@ struct VertexInputs {
     std::vector<double> hairLength; // length scale * vertex factor * length map
 };
 
-VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const glm::dvec3& origin,
-                             const Texture& lengthMap, bool lengthFromVertex, bool lengthFromTexture)
+VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const reference::PosedVertices* posed,
+                             const glm::dvec3& origin, const Texture& lengthMap, bool lengthFromVertex,
+                             bool lengthFromTexture)
 {
     VertexInputs in;
     const std::size_t n = mesh.vertexCount();
@@ -102,8 +104,8 @@ VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const glm::
     const glm::dvec2 scale = preset.textures.uvScale;
     const glm::dvec2 offset = preset.textures.uvOffset;
     for (std::size_t i = 0; i < n; ++i) {
-        in.positions[i] = glm::dvec3(mesh.positions[i]) - origin;
-        in.normals[i] = glm::dvec3(mesh.normals[i]);
+        in.positions[i] = (posed ? posed->positions[i] : glm::dvec3(mesh.positions[i])) - origin;
+        in.normals[i] = posed ? posed->normals[i] : glm::dvec3(mesh.normals[i]);
         in.uvs[i] = glm::dvec2(mesh.uvs[i]) * scale + offset;
         double length = preset.length.scale;
         if (lengthFromVertex)
@@ -354,7 +356,15 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     const Texture diffuse(textures.diffuse);
     const Texture alpha(textures.alpha);
     const Texture lengthMap(textures.length);
-    const Bounds meshBounds = mesh.bounds();
+    validatePose(mesh, params.pose, "reference renderer");
+    // The pose moves the vertices, by the reference's own skinning; the
+    // origin stays the stored mesh's centre, as the GPU's upload keeps it.
+    const bool posed = !params.pose.empty() && mesh.deformation.any();
+    std::optional<reference::PosedVertices> posedVertices;
+    if (posed)
+        posedVertices = reference::poseVertices(mesh, params.pose);
+    const Bounds storedBounds = mesh.bounds();
+    const Bounds meshBounds = posed ? DeformationBounds(mesh).at(params.pose) : storedBounds;
     // The shell count: an override, the authored count, or the LOD rule's
     // (a sampling policy the renderer and the reference share; its rule is
     // tested against hand-worked counts in shell_plan_test.cpp).
@@ -368,13 +378,13 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     const bool lengthFromVertex = preset.length.source == LengthSource::Vertex && mesh.hasLengthFactors();
     const bool lengthFromTexture = preset.length.source == LengthSource::Texture && !textures.length.empty();
 
-    const glm::dvec3 origin = meshBounds.empty() ? glm::dvec3(0.0) : meshBounds.centre();
+    const glm::dvec3 origin = storedBounds.empty() ? glm::dvec3(0.0) : storedBounds.centre();
     const glm::dmat4 model = params.model * glm::translate(glm::dmat4(1.0), origin);
     const glm::dmat4 mvp =
         params.camera.projection(double(width) / double(height)) * params.camera.view() * model;
     const bool mirrored = glm::determinant(glm::dmat3(params.model)) < 0.0;
-    const VertexInputs in =
-        prepareVertices(preset, mesh, origin, lengthMap, lengthFromVertex, lengthFromTexture);
+    const VertexInputs in = prepareVertices(preset, mesh, posedVertices ? &*posedVertices : nullptr, origin,
+                                            lengthMap, lengthFromVertex, lengthFromTexture);
     const std::size_t vertexCount = in.positions.size();
     std::vector<ClipVertex> clip(vertexCount);
 

@@ -37,14 +37,37 @@ void fitClipPlanes(Camera& camera, const Bounds& bounds)
     camera.farPlane = farPlane;
 }
 
+OrbitBasis orbitBasis(const glm::dvec3& upAxis)
+{
+    const double len = glm::length(upAxis);
+    const glm::dvec3 up = len > 1e-12 && std::isfinite(len) ? upAxis / len : glm::dvec3(0.0, 0.0, 1.0);
+    if (std::abs(up.z) > 0.999)
+        return {{1.0, 0.0, 0.0}, {0.0, up.z > 0.0 ? 1.0 : -1.0, 0.0}, up};
+    if (std::abs(up.y) > 0.999)
+        return {{0.0, 0.0, up.y > 0.0 ? 1.0 : -1.0}, {1.0, 0.0, 0.0}, up};
+    const glm::dvec3 side = glm::normalize(glm::cross(up, glm::dvec3(1.0, 0.0, 0.0)));
+    return {glm::cross(side, up), side, up};
+}
+
+namespace {
+
+// Unit direction from the target to the eye.
+glm::dvec3 orbitDirection(const OrbitCamera& o)
+{
+    const OrbitBasis b = orbitBasis(o.up);
+    const double cp = std::cos(o.pitch);
+    return (b.forward * std::cos(o.yaw) + b.side * std::sin(o.yaw)) * cp + b.up * std::sin(o.pitch);
+}
+
+} // namespace
+
 Camera OrbitCamera::toCamera(const Bounds& bounds) const
 {
-    const double cp = std::cos(pitch);
-    const glm::dvec3 dir(cp * std::cos(yaw), cp * std::sin(yaw), std::sin(pitch));
+    const glm::dvec3 dir = orbitDirection(*this);
     Camera c;
     c.target = target;
     c.eye = target + dir * distance;
-    c.up = {0.0, 0.0, 1.0};
+    c.up = orbitBasis(up).up;
     c.fovYDegrees = fovYDegrees;
     fitClipPlanes(c, bounds);
     return c;
@@ -70,9 +93,8 @@ void OrbitCamera::orbit(double deltaYaw, double deltaPitch)
 
 void OrbitCamera::pan(double dx, double dy)
 {
-    const double cp = std::cos(pitch);
-    const glm::dvec3 dir(cp * std::cos(yaw), cp * std::sin(yaw), std::sin(pitch));
-    const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0, 0, 1), dir));
+    const glm::dvec3 dir = orbitDirection(*this);
+    const glm::dvec3 right = glm::normalize(glm::cross(orbitBasis(up).up, dir));
     const glm::dvec3 upv = glm::cross(dir, right);
     const double viewHeight = 2.0 * distance * std::tan(glm::radians(fovYDegrees) * 0.5);
     target += (-right * dx + upv * dy) * viewHeight;
@@ -84,9 +106,9 @@ void OrbitCamera::zoom(double factor)
         distance = std::clamp(distance * factor, 1e-6, 1e9);
 }
 
-glm::dmat4 turntable(double yaw)
+glm::dmat4 turntable(double yaw, const glm::dvec3& up)
 {
-    return glm::rotate(glm::dmat4(1.0), yaw, glm::dvec3(0.0, 0.0, 1.0));
+    return glm::rotate(glm::dmat4(1.0), yaw, orbitBasis(up).up);
 }
 
 } // namespace fur

@@ -37,6 +37,16 @@ std::uint64_t contentHash(const Mesh& mesh)
     h.vector(mesh.uvs);
     h.vector(mesh.lengthFactors);
     h.vector(mesh.indices);
+    const MeshDeformation& d = mesh.deformation;
+    static_assert(sizeof(SkinInfluences) == 48 && sizeof(MorphRange) == 12, "hashed as bytes: no padding");
+    h.vector(d.influences);
+    h.value(std::uint64_t(d.paletteSize));
+    h.vector(d.morphs);
+    h.vector(d.positionDeltas);
+    h.vector(d.normalDeltas);
+    h.value(std::uint64_t(d.morphWeightCount));
+    // The up axis changes no upload but does change what the mesh is.
+    h.vector(std::vector<glm::vec3>{mesh.up});
     return h.digest();
 }
 

@@ -379,7 +379,18 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         return stats;
 
     const Preset& preset = d.preset;
-    ShellPlan plan = planShells(preset, params, d.mesh->bounds, d.maxima(), target.width, target.height);
+    gl::GpuMesh& mesh = *d.mesh;
+    const bool posed = !params.pose.empty() && (mesh.skinned || mesh.morphed);
+    if (posed && ((mesh.skinned && params.pose.palette.size() != mesh.paletteSize) ||
+                  (mesh.morphed && params.pose.morphWeights.size() != mesh.morphWeightCount)))
+        throw Error::at("renderer", "pose",
+                        std::to_string(params.pose.palette.size()) + " palette transforms and " +
+                            std::to_string(params.pose.morphWeights.size()) +
+                            " morph weights for a mesh with " + std::to_string(mesh.paletteSize) + " and " +
+                            std::to_string(mesh.morphWeightCount));
+    // The posed mesh's bounds decide culling and the LOD's shell count.
+    const Bounds bounds = posed ? mesh.deformationBounds.at(params.pose) : mesh.bounds;
+    ShellPlan plan = planShells(preset, params, bounds, d.maxima(), target.width, target.height);
     if (!d.skipInvisible) {
         plan.culled = false;
         plan.instances = plan.drawn;
@@ -412,6 +423,22 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, d.length.id());
     glBindSampler(2, 0);
+    const bool skin = posed && mesh.skinned;
+    const bool morph = posed && mesh.morphed;
+    if (posed) {
+        mesh.uploadPose(params.pose); // the palette and weights only: the mesh stays on the GPU
+        const auto bindBuffer = [](GLuint unit, const gl::Texture& t) {
+            glActiveTexture(GL_TEXTURE0 + unit);
+            glBindTexture(GL_TEXTURE_BUFFER, t.id());
+        };
+        if (skin)
+            bindBuffer(gl::kPaletteUnit, mesh.paletteTexture);
+        if (morph) {
+            bindBuffer(gl::kMorphDeltaUnit, mesh.morphDeltaTexture);
+            bindBuffer(gl::kMorphWeightUnit, mesh.morphWeightTexture);
+        }
+        glActiveTexture(GL_TEXTURE0);
+    }
 
     // Base mesh: diffuse * ramp(0) (lit: by Lambert), depth write on, back
     // faces culled.
@@ -421,6 +448,8 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     gl::ShellFeatures baseFeatures;
     baseFeatures.lit = lit;
     baseFeatures.lights = lit ? std::min(int(params.stage.lights.size()), kMaxStageLights) : 0;
+    baseFeatures.skin = skin;
+    baseFeatures.morph = morph;
     const gl::ShellProgram& base = d.programs.get(baseFeatures);
     glUseProgram(base.program.id());
     d.setCommonUniforms(base, mvp);
@@ -449,6 +478,8 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     features.shellGroups = frame.grouped;
     features.lit = lit;
     features.lights = baseFeatures.lights;
+    features.skin = skin;
+    features.morph = morph;
     // Terms switched off (strength 0) and absent lights compile away.
     const ShadingSettings& shading = preset.shading;
     features.lobes =

@@ -3,6 +3,7 @@
 // importer produce and what the renderer uploads.
 
 #include <fur/mesh/bounds.hpp>
+#include <fur/mesh/deformation.hpp>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -20,6 +21,12 @@ struct Mesh {
     std::vector<glm::vec2> uvs;         // one per position
     std::vector<float> lengthFactors;   // empty, or one per position (fur length multiplier >= 0)
     std::vector<std::uint32_t> indices; // triangles, counter-clockwise front faces
+    // How the mesh bends and morphs with a Pose (empty: a static mesh).
+    // Skinned and morphed vertices are stored as bound, before any pose.
+    MeshDeformation deformation;
+    // The mesh's up axis, unit: the orbit camera, the turntable and --yaw
+    // turn about it (+Z for the built-in shapes, the demo's; +Y for glTF).
+    glm::vec3 up{0.0f, 0.0f, 1.0f};
 
     std::size_t vertexCount() const { return positions.size(); }
     std::size_t triangleCount() const { return indices.size() / 3; }
@@ -40,7 +47,8 @@ void generateBoxUvs(Mesh& mesh);
 
 // Throws fur::Error naming `source` when attribute sizes disagree, an index
 // is out of range, the index count is not a multiple of 3, there is no
-// triangle, or a position/normal/uv/length is not finite.
+// triangle, a position/normal/uv/length is not finite, or the deformation
+// data does not fit the mesh (fur/mesh/deformation.hpp).
 void validateMesh(const Mesh& mesh, std::string_view source);
 
 } // namespace fur

@@ -31,13 +31,24 @@ Camera demoCamera();
 // 10,000 units.
 void fitClipPlanes(Camera& camera, const Bounds& bounds);
 
-// Yaw about +Z, pitch above the XY plane, at a distance from the target.
+// The directions an orbit's yaw 0 and yaw pi/2 look from, for a mesh's up
+// axis: +X and +Y about +Z (the demo's), +Z and +X about +Y (glTF: yaw 0
+// looks at a model's front); any other axis gets a perpendicular pair.
+// Right-handed: forward x side = up.
+struct OrbitBasis {
+    glm::dvec3 forward, side, up;
+};
+OrbitBasis orbitBasis(const glm::dvec3& up);
+
+// Yaw about the up axis, pitch above the plane across it, at a distance
+// from the target.
 struct OrbitCamera {
     double yaw = 0.0;   // radians
     double pitch = 0.5; // radians, kept inside (-pi/2, pi/2)
     double distance = 100.0;
     glm::dvec3 target{0.0};
     double fovYDegrees = 30.0;
+    glm::dvec3 up{0.0, 0.0, 1.0}; // the mesh's up axis (Mesh::up), unit
 
     // The camera, with clip planes fitted to `bounds`.
     Camera toCamera(const Bounds& bounds) const;
@@ -51,9 +62,9 @@ struct OrbitCamera {
     void zoom(double factor);
 };
 
-// The model's turn: rotation about +Z by `yaw` radians (the demo turns at
-// 1/12 rad per second).
-glm::dmat4 turntable(double yaw);
+// The model's turn: rotation about `up` (the mesh's up axis; the demo's +Z
+// by default) by `yaw` radians (the demo turns at 1/12 rad per second).
+glm::dmat4 turntable(double yaw, const glm::dvec3& up = {0.0, 0.0, 1.0});
 constexpr double kDemoTurnRate = 1.0 / 12.0;
 
 } // namespace fur

@@ -2,6 +2,7 @@
 // What the caller hands the renderer each frame, and what it gets back.
 
 #include <fur/lighting/stage.hpp>
+#include <fur/mesh/pose.hpp>
 #include <fur/render/camera.hpp>
 
 #include <glm/mat4x4.hpp>
@@ -42,6 +43,9 @@ struct FrameParams {
     // The lights and ambient of lit presets (ShadingModel::Hair); unlit
     // presets ignore it (their image is the same under any stage).
     Stage stage = defaultStage();
+    // A deforming mesh's skin palette and morph weights (Rig::pose); empty:
+    // the mesh as stored. Must fit the mesh (fur/mesh/pose.hpp).
+    Pose pose;
 
     bool operator==(const FrameParams&) const = default;
 };

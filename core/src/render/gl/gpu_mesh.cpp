@@ -1,7 +1,12 @@
 #include "gpu_mesh.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
+
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace fur::gl {
@@ -14,6 +19,80 @@ struct Vertex {
     float uv[2];
     float length;
 };
+
+// Attributes 4-8 of a deforming mesh.
+struct DeformationVertex {
+    std::uint16_t joints[8];
+    float weights[8];
+    std::uint32_t morph[3]; // first delta, first weight, count
+};
+
+// `data` into `buffer` and `texture` (created on first use) as a buffer
+// texture of `format`.
+void fillBufferTexture(Buffer& buffer, Texture& texture, const std::vector<float>& data, GLenum format)
+{
+    if (!buffer)
+        buffer = createBuffer();
+    if (!texture)
+        texture = createTexture();
+    glBindBuffer(GL_TEXTURE_BUFFER, buffer.id());
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
+    glBindTexture(GL_TEXTURE_BUFFER, texture.id());
+    glTexBuffer(GL_TEXTURE_BUFFER, format, buffer.id());
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+void uploadDeformation(GpuMesh& g, const Mesh& mesh)
+{
+    const MeshDeformation& d = mesh.deformation;
+    g.skinned = d.skinned();
+    g.morphed = d.morphed();
+    g.paletteSize = d.paletteSize;
+    g.morphWeightCount = d.morphWeightCount;
+    if (!d.any())
+        return;
+    std::vector<DeformationVertex> vertices(mesh.vertexCount());
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+        DeformationVertex& v = vertices[i];
+        v = {};
+        if (g.skinned)
+            for (int k = 0; k < kMaxInfluences; ++k) {
+                v.joints[k] = d.influences[i].joints[std::size_t(k)];
+                v.weights[k] = d.influences[i].weights[std::size_t(k)];
+            }
+        if (g.morphed)
+            v.morph[0] = d.morphs[i].firstDelta, v.morph[1] = d.morphs[i].firstWeight,
+            v.morph[2] = d.morphs[i].count;
+    }
+    g.deformation = createBuffer();
+    glBindBuffer(GL_ARRAY_BUFFER, g.deformation.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(DeformationVertex)), vertices.data(),
+                 GL_STATIC_DRAW);
+    const auto offset = [](std::size_t o) { return reinterpret_cast<const void*>(o); };
+    const GLsizei stride = sizeof(DeformationVertex);
+    for (GLuint set = 0; set < 2; ++set) {
+        glEnableVertexAttribArray(4 + set);
+        glVertexAttribIPointer(4 + set, 4, GL_UNSIGNED_SHORT, stride,
+                               offset(offsetof(DeformationVertex, joints) + set * 4 * sizeof(std::uint16_t)));
+        glEnableVertexAttribArray(6 + set);
+        glVertexAttribPointer(6 + set, 4, GL_FLOAT, GL_FALSE, stride,
+                              offset(offsetof(DeformationVertex, weights) + set * 4 * sizeof(float)));
+    }
+    glEnableVertexAttribArray(8);
+    glVertexAttribIPointer(8, 3, GL_UNSIGNED_INT, stride, offset(offsetof(DeformationVertex, morph)));
+    if (g.morphed) {
+        std::vector<float> deltas;
+        deltas.reserve(d.positionDeltas.size() * 8 + 8);
+        for (std::size_t i = 0; i < d.positionDeltas.size(); ++i) {
+            const glm::vec3 p = d.positionDeltas[i], n = d.normalDeltas[i];
+            deltas.insert(deltas.end(), {p.x, p.y, p.z, 0.0f, n.x, n.y, n.z, 0.0f});
+        }
+        if (deltas.empty())
+            deltas.assign(8, 0.0f); // a buffer texture needs storage
+        fillBufferTexture(g.morphDeltas, g.morphDeltaTexture, deltas, GL_RGBA32F);
+    }
+}
 
 } // namespace
 
@@ -52,10 +131,46 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     attribute(1, 3, offsetof(Vertex, normal));
     attribute(2, 2, offsetof(Vertex, uv));
     attribute(3, 1, offsetof(Vertex, length));
+    uploadDeformation(g, mesh);
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     g.indexCount = GLsizei(mesh.indices.size());
+    g.deformationBounds = DeformationBounds(mesh);
     return g;
+}
+
+void GpuMesh::uploadPose(const Pose& pose)
+{
+    if (pose.empty())
+        return;
+    if (skinned) {
+        // Per entry: T(-origin) * P * T(origin) as three rows, then the rows
+        // of the inverse transpose of P's linear part (for normals).
+        std::vector<float> texels;
+        texels.reserve(pose.palette.size() * 24);
+        const glm::dmat4 toOrigin = glm::translate(glm::dmat4(1.0), origin);
+        const glm::dmat4 fromOrigin = glm::translate(glm::dmat4(1.0), -origin);
+        for (const glm::dmat4& p : pose.palette) {
+            const glm::dmat4 m = fromOrigin * p * toOrigin;
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 4; ++c)
+                    texels.push_back(float(m[c][r]));
+            const glm::dmat3 linear(p);
+            const double det = glm::determinant(linear);
+            const glm::dmat3 n = std::abs(det) > 1e-300 ? glm::transpose(glm::inverse(linear)) : linear;
+            for (int r = 0; r < 3; ++r) {
+                for (int c = 0; c < 3; ++c)
+                    texels.push_back(float(n[c][r]));
+                texels.push_back(0.0f);
+            }
+        }
+        fillBufferTexture(palette, paletteTexture, texels, GL_RGBA32F);
+    }
+    if (morphed) {
+        const std::vector<float> weights(pose.morphWeights.begin(), pose.morphWeights.end());
+        fillBufferTexture(morphWeights, morphWeightTexture,
+                          weights.empty() ? std::vector<float>{0.0f} : weights, GL_R32F);
+    }
 }
 
 } // namespace fur::gl

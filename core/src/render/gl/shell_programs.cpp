@@ -11,7 +11,7 @@ unsigned ShellFeatures::key() const
     return unsigned(shells) | unsigned(wind) << 1 | unsigned(lengthVertex) << 2 |
            unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5 |
            unsigned(lit) << 6 | unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8 | unsigned(lights) << 9 |
-           unsigned(lobes) << 12 | unsigned(rim) << 13;
+           unsigned(lobes) << 12 | unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15;
 }
 
 std::string ShellFeatures::describe() const
@@ -37,6 +37,10 @@ std::string ShellFeatures::describe() const
         s += "+strand-mask";
     if (maskNoise)
         s += "+noise-mask";
+    if (skin)
+        s += "+skin";
+    if (morph)
+        s += "+morph";
     return s;
 }
 
@@ -71,6 +75,10 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_MASK_STRAND");
     if (f.maskNoise)
         defines.push_back("FUR_MASK_NOISE");
+    if (f.skin)
+        defines.push_back("FUR_SKIN");
+    if (f.morph)
+        defines.push_back("FUR_MORPH");
 
     ShellProgram p;
     p.program = buildProgram("fur shader [" + f.describe() + "]", embeddedShaderSource("fur.vert"),
@@ -125,6 +133,9 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     glUniform1i(loc("uDiffuse"), 0);
     glUniform1i(loc("uAlphaMap"), 1);
     glUniform1i(loc("uLengthMap"), 2);
+    glUniform1i(loc("uPalette"), GLint(kPaletteUnit));
+    glUniform1i(loc("uMorphDeltas"), GLint(kMorphDeltaUnit));
+    glUniform1i(loc("uMorphWeights"), GLint(kMorphWeightUnit));
     const GLuint block = glGetUniformBlockIndex(id, "ShellColours");
     if (block != GL_INVALID_INDEX)
         glUniformBlockBinding(id, block, kShellColoursBinding);

@@ -13,6 +13,11 @@ namespace fur::gl {
 
 // The uniform block binding point of fur.frag's ShellColours block.
 constexpr GLuint kShellColoursBinding = 0;
+// Texture units of fur.vert's buffer textures (units 0-2: diffuse, strand
+// mask, length map).
+constexpr GLuint kPaletteUnit = 4;
+constexpr GLuint kMorphDeltaUnit = 5;
+constexpr GLuint kMorphWeightUnit = 6;
 
 struct ShellFeatures {
     bool shells = false;
@@ -27,6 +32,8 @@ struct ShellFeatures {
     int lights = 0;                 // lit: the stage's directional lights, 0..4 (a loop of constant length)
     bool lobes = false;             // lit shells: a specular lobe has a strength above 0
     bool rim = false;               // lit shells: the rim has a strength above 0
+    bool skin = false;              // the pose's palette moves the vertices (fur/mesh/deformation.hpp)
+    bool morph = false;             // the pose's morph weights add target deltas
 
     unsigned key() const;         // every field above, distinct per combination (lights: 3 bits)
     std::string describe() const; // e.g. "shells+wind+correction"

@@ -38,6 +38,11 @@ StateGuard::StateGuard()
         glGetIntegerv(GL_TEXTURE_BINDING_2D, &m_textures[i]);
         glGetIntegerv(GL_SAMPLER_BINDING, &m_samplers[i]);
     }
+    for (int i = 0; i < kBufferTextureUnits; ++i) {
+        glActiveTexture(GLenum(GL_TEXTURE0 + kBufferTextureFirst + i));
+        glGetIntegerv(GL_TEXTURE_BINDING_BUFFER, &m_bufferTextures[i]);
+    }
+    glGetIntegerv(GL_TEXTURE_BUFFER_BINDING, &m_textureBuffer);
     glActiveTexture(GLenum(m_activeTexture));
 }
 
@@ -60,6 +65,11 @@ StateGuard::~StateGuard()
         glBindTexture(GL_TEXTURE_2D, GLuint(m_textures[i]));
         glBindSampler(GLuint(i), GLuint(m_samplers[i]));
     }
+    for (int i = 0; i < kBufferTextureUnits; ++i) {
+        glActiveTexture(GLenum(GL_TEXTURE0 + kBufferTextureFirst + i));
+        glBindTexture(GL_TEXTURE_BUFFER, GLuint(m_bufferTextures[i]));
+    }
+    glBindBuffer(GL_TEXTURE_BUFFER, GLuint(m_textureBuffer));
     glActiveTexture(GLenum(m_activeTexture));
     glBindVertexArray(GLuint(m_vertexArray));
     glBindBuffer(GL_ARRAY_BUFFER, GLuint(m_arrayBuffer));

@@ -46,6 +46,11 @@ private:
     GLint m_activeTexture = 0;
     GLint m_textures[kTextureUnits] = {};
     GLint m_samplers[kTextureUnits] = {};
+    // Units 4-6: the deformation's buffer textures (shell_programs.hpp), and
+    // the buffer-texture buffer binding the pose upload uses.
+    static constexpr int kBufferTextureFirst = 4, kBufferTextureUnits = 3;
+    GLint m_bufferTextures[kBufferTextureUnits] = {};
+    GLint m_textureBuffer = 0;
 };
 
 } // namespace fur::gl

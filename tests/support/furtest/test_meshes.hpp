@@ -1,0 +1,42 @@
+#pragma once
+// glTF test scenes the tests write themselves (DESIGN.md: test meshes are
+// written by the tests), with their layouts stated so that expectations can
+// be worked by hand. All are glTF's +Y up, in metres.
+
+#include <string>
+
+namespace furtest {
+
+// A tube of radius 0.25 from y = 0 to y = 2 (17 rings of 16 vertices,
+// UVs (segment / 16, ring / 16)), skinned to two joints: "Root" at the
+// origin and its child "Elbow" at (0, 1, 0). Joint 1's weight is
+// smoothstep(0.75, 1.25, y), joint 0 has the rest: vertices above y = 1.25
+// follow the elbow alone. The mesh node "Body" carries a transform (scale
+// 0.0254, 90 degrees about X) that glTF says to ignore for a skinned mesh.
+// Clips:
+//   0 "Bend": Elbow rotation LINEAR, keys 0, 1, 2 s: identity, 90 degrees
+//     about +Z, identity.
+//   1 "Sway": Root rotation CUBICSPLINE, keys 0, 1 s: identity and 30
+//     degrees about +Z, every in/out tangent (0, 0, 0.2, 0) (x y z w).
+//   2 "Hop": Root translation STEP, keys 0, 0.5, 1 s: 0, (0, 0.5, 0), 0.
+struct CylinderOptions {
+    int jointComponent = 5121;  // JOINTS_0: unsigned byte, unsigned short or float
+    int weightComponent = 5126; // WEIGHTS_0: float, or normalised unsigned byte / short
+    bool secondSet = false;     // put joint 1's weight in JOINTS_1/WEIGHTS_1 instead
+    int extraJoints = 0;        // unused joint nodes listed first in the skin (the real ones follow)
+};
+std::string writeBendingCylinder(const std::string& path, const CylinderOptions& options = {});
+
+// A 2 x 2 plane in y = 0 (9 x 9 vertices, normal +Y, UVs across it) with 8
+// morph targets: target k raises a bump of height 0.4 around (0.6 cos(k pi/4),
+// 0.6 sin(k pi/4)) in x, z (a Gaussian of radius 0.35), with its normal
+// delta. The mesh's default weights are 0.5 for target 0 and 0 for the
+// rest. Clip 0 "Ripple" animates all eight weights LINEAR at 0, 1, 2 s:
+// key j gives target k the weight ((k + j) mod 3) / 2.
+std::string writeMorphingPlane(const std::string& path);
+
+// A box 1 wide (x), 3 tall (y), 1 deep (z), centred on the origin, with
+// face normals and UVs: a tall Y-up mesh.
+std::string writeTallBox(const std::string& path);
+
+} // namespace furtest
