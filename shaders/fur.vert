@@ -42,6 +42,7 @@ vec3 gPosition;
 vec3 gNormal;
 
 uniform mat4 uModelViewProjection; // composed in double, eye-relative, then rounded
+uniform float uMeshToFur;          // 1 / FrameParams::furScale: mesh units to preset units
 uniform vec2 uUvScale;
 uniform vec2 uUvOffset;
 
@@ -249,7 +250,7 @@ void deform()
         n = sn;
     }
 #endif
-    gPosition = p;
+    gPosition = p * uMeshToFur; // exact for a scale of 1
 #if defined(FUR_SKIN) || defined(FUR_MORPH)
     gNormal = safeNormalize(n, aNormal);
 #else

@@ -8,6 +8,7 @@
 #include <fur/image/image_io.hpp>
 #include <fur/material/material_textures.hpp>
 #include <fur/reference/reference_renderer.hpp>
+#include <fur/render/fur_scale.hpp>
 #include <fur/render/offscreen.hpp>
 #include <fur/render/renderer.hpp>
 #include <fur/render/shell_plan.hpp>
@@ -46,16 +47,17 @@ struct RenderOptions {
     std::string out = "fur.png";
     StageOptions stage;
     std::string animation; // a clip's name or index; empty: the rest pose
+    std::string furScale;  // fit, real or a number; empty: the mesh's default
     CLI::Option* fovOption = nullptr;
 };
 
 // What the renderer's furBounds() gives, from the same public pieces, for
 // the mesh in `pose`, so that --reference frames it without a GL context.
 fur::Bounds furBoundsOf(const fur::Preset& preset, const fur::Mesh& mesh, const fur::Pose& pose,
-                        const fur::MaterialTextures& t)
+                        double furScale, const fur::MaterialTextures& t)
 {
     return fur::furBounds(preset, fur::DeformationBounds(mesh).at(pose),
-                          fur::contentMaxima(preset, mesh, t).length);
+                          fur::contentMaxima(preset, mesh, t).length, furScale);
 }
 
 // The pose at --time of the --animation clip (the rest pose without one).
@@ -112,12 +114,13 @@ fur::Camera cameraFor(const RenderOptions& o, const fur::Bounds& furBounds, doub
 }
 
 void printStats(const fur::FrameStats& stats, const fur::Preset& preset, const RenderOptions& o,
-                const fur::Mesh& mesh, double ms, const std::string& renderer)
+                const fur::Mesh& mesh, const fur::FrameParams& frame, double ms, const std::string& renderer)
 {
     std::cout << "renderer:   " << renderer << "\n"
               << "preset:     " << preset.name << "\n"
               << "mesh:       " << o.mesh << " (" << mesh.vertexCount() << " vertices, "
-              << mesh.triangleCount() << " triangles)\n";
+              << mesh.triangleCount() << " triangles)\n"
+              << "fur scale:  " << frame.furScale << " mesh units per preset unit (1 cm)\n";
     if (!o.reference)
         std::cout << "shells:     " << stats.shellsDrawn << " drawn / " << stats.shellsAuthored << " authored"
                   << " (sampled with " << stats.shellCount << (stats.adaptive ? ", adaptive" : "") << "; "
@@ -153,6 +156,9 @@ int run(RenderOptions& o)
     frame.model = fur::turntable(o.yaw, up);
     frame.timeSeconds = o.time;
     frame.pose = poseFor(o, mesh);
+    const fur::FurScale scale =
+        o.furScale.empty() ? fur::defaultFurScale(mesh.mesh) : *fur::parseFurScale(o.furScale);
+    frame.furScale = scale.resolve(mesh.mesh);
     frame.background = {o.background[0], o.background[1], o.background[2], 1.0};
     frame.precision = floatBlend ? fur::BlendPrecision::Float : fur::BlendPrecision::Target;
     frame.stage = o.stage.build();
@@ -171,7 +177,7 @@ int run(RenderOptions& o)
         std::cerr << "warning: " << w << "\n";
     // The fur's reach (sway included) must stay inside the clip planes.
     const fur::Bounds furBounds =
-        furBoundsOf(source.preset, mesh.mesh, frame.pose, textures).transformed(frame.model);
+        furBoundsOf(source.preset, mesh.mesh, frame.pose, frame.furScale, textures).transformed(frame.model);
     frame.camera = cameraFor(o, furBounds, double(width) / height, up);
 
     const auto start = std::chrono::steady_clock::now();
@@ -201,7 +207,7 @@ int run(RenderOptions& o)
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     fur::writePng(image, o.out);
     if (o.stats)
-        printStats(stats, source.preset, o, mesh.mesh, ms, rendererName);
+        printStats(stats, source.preset, o, mesh.mesh, frame, ms, rendererName);
     std::cout << "wrote " << o.out << " (" << width << "x" << height << ")\n";
     return 0;
 }
@@ -230,6 +236,17 @@ Command addRenderCommand(CLI::App& fur)
     app->add_option("--animation", o->animation,
                     "pose the mesh by this glTF animation clip at --time (looped; fur info lists the clips)")
         ->type_name("NAME|INDEX");
+    app->add_option("--fur-scale", o->furScale,
+                    "mesh units per preset unit (a centimetre): fit sizes the fur as on the demo box by the "
+                    "mesh's bounding sphere (default for files), real uses the file's units (glTF: metres; "
+                    "default for the built-in shapes: 1)")
+        ->type_name("fit|real|N")
+        ->check(CLI::Validator(
+            [](std::string& s) -> std::string {
+                return fur::parseFurScale(s) ? std::string()
+                                             : "must be fit, real or a number > 0, got '" + s + "'";
+            },
+            ""));
     app->add_option("--yaw", o->yaw,
                     "the model's turn about its up axis (+Z for shapes, +Y for glTF), radians")
         ->check(finiteCheck())

@@ -6,6 +6,8 @@
 #include <fur/mesh/gltf_import.hpp>
 #include <fur/mesh/pose.hpp>
 #include <fur/mesh/rig.hpp>
+#include <fur/mesh/shapes.hpp>
+#include <fur/render/fur_scale.hpp>
 
 #include "furtest/gltf_writer.hpp"
 #include "furtest/test_meshes.hpp"
@@ -389,4 +391,28 @@ TEST_F(Rig, APoseThatDoesNotFitTheMeshIsRejected)
     pose.palette[0][3][1] = std::nan("");
     EXPECT_THROW(fur::validatePose(im.mesh, pose, "test"), fur::Error);
     EXPECT_NO_THROW(fur::validatePose(im.mesh, fur::Pose{}, "test"));
+}
+
+TEST(FurScale, FitIsOneOnTheDemoBoxAndRealSizeReadsTheUnit)
+{
+    const fur::Mesh box = fur::makeRoundedBox();
+    EXPECT_NEAR(fur::FurScale{}.resolve(box), 1.0, 1e-12);
+    // The built-in shapes are in preset units: real size is 1, and their default.
+    EXPECT_EQ(fur::defaultFurScale(box).mode, fur::FurScale::Mode::RealSize);
+    EXPECT_DOUBLE_EQ(fur::defaultFurScale(box).resolve(box), 1.0);
+    // A glTF mesh is in metres: a preset unit (1 cm) is 0.01 of its units.
+    fur::Mesh metres = box;
+    metres.unitMetres = 1.0;
+    EXPECT_DOUBLE_EQ((fur::FurScale{fur::FurScale::Mode::RealSize, 1.0}).resolve(metres), 0.01);
+    EXPECT_EQ(fur::defaultFurScale(metres).mode, fur::FurScale::Mode::Fit);
+    // Fit follows the bounding sphere: a mesh half the size gets half the scale.
+    for (glm::vec3& p : metres.positions)
+        p *= 0.5f;
+    EXPECT_NEAR(fur::FurScale{}.resolve(metres), 0.5, 1e-6);
+    EXPECT_EQ(fur::parseFurScale("fit")->mode, fur::FurScale::Mode::Fit);
+    EXPECT_EQ(fur::parseFurScale("real")->mode, fur::FurScale::Mode::RealSize);
+    EXPECT_DOUBLE_EQ(fur::parseFurScale("0.25")->value, 0.25);
+    for (const char* bad : {"", "0", "-1", "inf", "nan", "2x", "big"})
+        EXPECT_FALSE(fur::parseFurScale(bad)) << bad;
+    EXPECT_EQ(fur::toString(*fur::parseFurScale("0.25")), "0.25");
 }

@@ -594,7 +594,8 @@ ImportedMesh Builder::finish()
         d.morphWeightCount = m_rig.morphWeightCount();
         out.attributes.push_back("morph targets (" + std::to_string(d.morphWeightCount) + " weights)");
     }
-    m_mesh.up = {0.0f, 1.0f, 0.0f}; // glTF is +Y up
+    m_mesh.up = {0.0f, 1.0f, 0.0f}; // glTF is +Y up and in metres
+    m_mesh.unitMetres = 1.0;
 
     validateMesh(m_mesh, m_path);
     out.mesh = std::move(m_mesh);

@@ -177,6 +177,8 @@ void validateMesh(const Mesh& mesh, std::string_view source)
     }
     if (!(finite(mesh.up) && std::abs(glm::length(mesh.up) - 1.0f) < 1e-3f))
         fail("the up axis is not a unit vector");
+    if (!(mesh.unitMetres > 0.0 && std::isfinite(mesh.unitMetres)))
+        fail("the unit length " + std::to_string(mesh.unitMetres) + " m is not a finite value > 0");
     validateDeformation(mesh.deformation, n, fail);
 }
 

@@ -12,6 +12,7 @@
 #include "reference/reference_sampling.hpp"
 #include "reference/reference_shells.hpp"
 
+#include <fur/base/error.hpp>
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/shell_plan.hpp>
 
@@ -92,8 +93,8 @@ struct VertexInputs {
 };
 
 VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const reference::PosedVertices* posed,
-                             const glm::dvec3& origin, const Texture& lengthMap, bool lengthFromVertex,
-                             bool lengthFromTexture)
+                             const glm::dvec3& origin, double furScale, const Texture& lengthMap,
+                             bool lengthFromVertex, bool lengthFromTexture)
 {
     VertexInputs in;
     const std::size_t n = mesh.vertexCount();
@@ -104,7 +105,7 @@ VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const refer
     const glm::dvec2 scale = preset.textures.uvScale;
     const glm::dvec2 offset = preset.textures.uvOffset;
     for (std::size_t i = 0; i < n; ++i) {
-        in.positions[i] = (posed ? posed->positions[i] : glm::dvec3(mesh.positions[i])) - origin;
+        in.positions[i] = ((posed ? posed->positions[i] : glm::dvec3(mesh.positions[i])) - origin) / furScale;
         in.normals[i] = posed ? posed->normals[i] : glm::dvec3(mesh.normals[i]);
         in.uvs[i] = glm::dvec2(mesh.uvs[i]) * scale + offset;
         double length = preset.length.scale;
@@ -379,12 +380,19 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     const bool lengthFromTexture = preset.length.source == LengthSource::Texture && !textures.length.empty();
 
     const glm::dvec3 origin = storedBounds.empty() ? glm::dvec3(0.0) : storedBounds.centre();
-    const glm::dmat4 model = params.model * glm::translate(glm::dmat4(1.0), origin);
+    // In preset units: the mesh scaled by 1 / furScale, the model matrix
+    // scaling back (fur/render/fur_scale.hpp).
+    const double furScale = params.furScale;
+    if (!(furScale > 0.0 && std::isfinite(furScale)))
+        throw Error::at("reference renderer", "fur scale",
+                        std::to_string(furScale) + " is not a finite value > 0");
+    const glm::dmat4 model = params.model * glm::translate(glm::dmat4(1.0), origin) *
+                             glm::scale(glm::dmat4(1.0), glm::dvec3(furScale));
     const glm::dmat4 mvp =
         params.camera.projection(double(width) / double(height)) * params.camera.view() * model;
     const bool mirrored = glm::determinant(glm::dmat3(params.model)) < 0.0;
     const VertexInputs in = prepareVertices(preset, mesh, posedVertices ? &*posedVertices : nullptr, origin,
-                                            lengthMap, lengthFromVertex, lengthFromTexture);
+                                            furScale, lengthMap, lengthFromVertex, lengthFromTexture);
     const std::size_t vertexCount = in.positions.size();
     std::vector<ClipVertex> clip(vertexCount);
 

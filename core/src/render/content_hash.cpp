@@ -47,6 +47,7 @@ std::uint64_t contentHash(const Mesh& mesh)
     h.value(std::uint64_t(d.morphWeightCount));
     // The up axis changes no upload but does change what the mesh is.
     h.vector(std::vector<glm::vec3>{mesh.up});
+    h.vector(std::vector<double>{mesh.unitMetres});
     return h.digest();
 }
 

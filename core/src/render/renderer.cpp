@@ -268,7 +268,15 @@ Bounds Renderer::meshBounds() const
 
 Bounds Renderer::furBounds() const
 {
-    return fur::furBounds(m_impl->preset, meshBounds(), m_impl->maxima().length);
+    return furBounds({}, 1.0);
+}
+
+Bounds Renderer::furBounds(const Pose& pose, double furScale) const
+{
+    if (!m_impl->mesh)
+        return {};
+    return fur::furBounds(m_impl->preset, m_impl->mesh->deformationBounds.at(pose), m_impl->maxima().length,
+                          furScale);
 }
 
 void Renderer::setSkipInvisible(bool skip)
@@ -388,6 +396,9 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
                             std::to_string(params.pose.morphWeights.size()) +
                             " morph weights for a mesh with " + std::to_string(mesh.paletteSize) + " and " +
                             std::to_string(mesh.morphWeightCount));
+    if (!(params.furScale > 0.0 && std::isfinite(params.furScale)))
+        throw Error::at("renderer", "fur scale",
+                        std::to_string(params.furScale) + " is not a finite value > 0");
     // The posed mesh's bounds decide culling and the LOD's shell count.
     const Bounds bounds = posed ? mesh.deformationBounds.at(params.pose) : mesh.bounds;
     ShellPlan plan = planShells(preset, params, bounds, d.maxima(), target.width, target.height);
@@ -408,7 +419,10 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
 
     // Model, view and projection composed in double; the mesh's own origin
     // is folded in here so the float matrix only carries eye-relative values.
-    const glm::dmat4 model = params.model * glm::translate(glm::dmat4(1.0), d.mesh->origin);
+    // The fur is grown in preset units: the mesh is taken there by
+    // 1 / furScale in fur.vert and brought back by the model matrix.
+    const glm::dmat4 model = params.model * glm::translate(glm::dmat4(1.0), d.mesh->origin) *
+                             glm::scale(glm::dmat4(1.0), glm::dvec3(params.furScale));
     const double aspect = double(target.width) / double(target.height);
     const glm::mat4 mvp(params.camera.projection(aspect) * params.camera.view() * model);
     const bool mirrored = glm::determinant(glm::dmat3(params.model)) < 0.0;
@@ -453,6 +467,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const gl::ShellProgram& base = d.programs.get(baseFeatures);
     glUseProgram(base.program.id());
     d.setCommonUniforms(base, mvp);
+    glUniform1f(base.meshToFur, float(1.0 / params.furScale));
     if (lit)
         d.setLightingUniforms(base, *lighting);
     glDisable(GL_BLEND);
@@ -494,6 +509,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const gl::ShellProgram& shell = d.programs.get(features);
     glUseProgram(shell.program.id());
     d.setCommonUniforms(shell, mvp);
+    glUniform1f(shell.meshToFur, float(1.0 / params.furScale));
     if (lit)
         d.setLightingUniforms(shell, *lighting);
     glUniform1f(shell.shellSpacing, float(frame.spacing));

@@ -60,9 +60,10 @@ ContentMaxima contentMaxima(const Preset& preset, const Mesh& mesh, const Materi
                          mesh.hasLengthFactors(), maxFactor);
 }
 
-Bounds furBounds(const Preset& preset, const Bounds& meshBounds, double maxLengthFactor)
+Bounds furBounds(const Preset& preset, const Bounds& meshBounds, double maxLengthFactor, double furScale)
 {
-    return meshBounds.grown(maxFurReach(preset) * preset.length.scale * std::max(maxLengthFactor, 0.0));
+    return meshBounds.grown(maxFurReach(preset) * preset.length.scale * std::max(maxLengthFactor, 0.0) *
+                            furScale);
 }
 
 namespace {
@@ -161,13 +162,15 @@ ShellPlan planShells(const Preset& preset, const FrameParams& params, const Boun
 {
     ShellPlan plan;
     const int authored = std::clamp(preset.shells.layers, limits::kMinLayers, limits::kMaxLayers);
-    const Bounds world = furBounds(preset, meshBounds, maxima.length).transformed(params.model);
+    const Bounds world =
+        furBounds(preset, meshBounds, maxima.length, params.furScale).transformed(params.model);
     const double aspect = viewportHeight > 0 ? double(viewportWidth) / viewportHeight : 1.0;
     plan.culled = outsideFrustum(world, params.camera.projection(aspect) * params.camera.view());
     // Fur length in world units: the model matrix may scale.
     const glm::dmat3 linear(params.model);
     const double scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
-    const double furLength = preset.shells.thickness * authored * preset.length.scale * maxima.length * scale;
+    const double furLength =
+        preset.shells.thickness * authored * preset.length.scale * maxima.length * params.furScale * scale;
     plan.furDepthPixels = projectedFurDepthPixels(params.camera, world, furLength, viewportHeight);
     if (params.shellCount > 0) {
         plan.drawn = std::clamp(params.shellCount, 1, limits::kMaxLayers);

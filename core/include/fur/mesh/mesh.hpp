@@ -27,6 +27,10 @@ struct Mesh {
     // The mesh's up axis, unit: the orbit camera, the turntable and --yaw
     // turn about it (+Z for the built-in shapes, the demo's; +Y for glTF).
     glm::vec3 up{0.0f, 0.0f, 1.0f};
+    // The length of one unit of `positions` in metres, where the file says
+    // (glTF: 1, the metre); the built-in shapes are in the demo's units,
+    // which fur/render/fur_scale.hpp defines as centimetres.
+    double unitMetres = 0.01;
 
     std::size_t vertexCount() const { return positions.size(); }
     std::size_t triangleCount() const { return indices.size() / 3; }

@@ -43,6 +43,10 @@ struct FrameParams {
     // The lights and ambient of lit presets (ShadingModel::Hair); unlit
     // presets ignore it (their image is the same under any stage).
     Stage stage = defaultStage();
+    // Mesh units per preset length unit (fur/render/fur_scale.hpp): the
+    // fur's lengths, bends and wind are the preset's times this. 1: the
+    // preset's numbers in the mesh's units, as the demo.
+    double furScale = 1.0;
     // A deforming mesh's skin palette and morph weights (Rig::pose); empty:
     // the mesh as stored. Must fit the mesh (fur/mesh/pose.hpp).
     Pose pose;

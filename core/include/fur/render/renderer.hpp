@@ -40,6 +40,8 @@ public:
     // The mesh bounds grown by the longest the fur can get (shell length,
     // length factors, sway and bend amplitude): for framing and clip planes.
     Bounds furBounds() const;
+    // ... of the mesh in `pose` with the fur at `furScale` (FrameParams').
+    Bounds furBounds(const Pose& pose, double furScale) const;
 
     FrameStats render(const FrameParams& params, const RenderTarget& target);
 

@@ -49,8 +49,9 @@ struct ShellPlan {
 };
 
 // The mesh bounds grown by the furthest the fur can reach (shell length,
-// sway, bend), in model space.
-Bounds furBounds(const Preset& preset, const Bounds& meshBounds, double maxLengthFactor);
+// sway, bend, times `furScale`: FrameParams::furScale), in model space.
+Bounds furBounds(const Preset& preset, const Bounds& meshBounds, double maxLengthFactor,
+                 double furScale = 1.0);
 
 // True when every corner of `worldBounds` lies outside one and the same
 // clip plane of `viewProjection` (conservative: false whenever unsure).

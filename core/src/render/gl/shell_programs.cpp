@@ -88,6 +88,7 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.modelViewProjection = loc("uModelViewProjection");
     p.uvScale = loc("uUvScale");
     p.uvOffset = loc("uUvOffset");
+    p.meshToFur = loc("uMeshToFur");
     p.rampCount = loc("uRampCount");
     p.rampMode = loc("uRampMode");
     p.rampPosition = loc("uRampPosition");

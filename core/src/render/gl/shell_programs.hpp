@@ -41,7 +41,7 @@ struct ShellFeatures {
 
 struct ShellProgram {
     Program program;
-    GLint modelViewProjection = -1, uvScale = -1, uvOffset = -1;
+    GLint modelViewProjection = -1, uvScale = -1, uvOffset = -1, meshToFur = -1;
     GLint rampCount = -1, rampMode = -1, rampPosition = -1, rampColour = -1;
     GLint shellSpacing = -1, shellCount = -1, firstShell = -1, lengthScale = -1;
     GLint phase = -1, waveScale = -1, stiffness = -1, bend = -1;
