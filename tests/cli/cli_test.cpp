@@ -1,5 +1,6 @@
 // The fur command-line tool, run as a user would run it.
 
+#include <furtest/test_meshes.hpp>
 #include <furtest/test_support.hpp>
 
 #include <fur/image/image_io.hpp>
@@ -463,4 +464,61 @@ TEST(Cli, ExportCarriesTheShadingBlock)
     const fur::Preset exported = fur::loadPresetFile(dir.file("bundle/velvet-plush.json"));
     EXPECT_EQ(exported.shading, fur::findBuiltinPreset("velvet-plush")->shading);
     EXPECT_THAT(furtest::readFile(dir.file("bundle/velvet-plush.json")), HasSubstr("\"shading\""));
+}
+
+TEST(Cli, RendersAnyFrameOfAnAnimatedMeshAndListsItsRig)
+{
+    furtest::TempDir dir;
+    furtest::writeBendingCylinder(dir.file("tube.gltf"));
+    const CliRun info = runFur("info tube.gltf", dir.path());
+    ASSERT_EQ(info.exitCode, 0) << info.output;
+    EXPECT_THAT(info.output, HasSubstr("up axis:    +Y"));
+    EXPECT_THAT(info.output, HasSubstr("'Body' / 'Tube' / (unnamed); skin 0"));
+    EXPECT_THAT(info.output, HasSubstr("skin 0:     'Rig', 2 joints"));
+    EXPECT_THAT(info.output, HasSubstr("clip 0:     'Bend', 2 s, 1 channels (1 rotation)"));
+    EXPECT_THAT(info.output, HasSubstr("clip 2:     'Hop', 1 s, 1 channels (1 translation)"));
+    furtest::writeMorphingPlane(dir.file("plane.gltf"));
+    const CliRun plane = runFur("info plane.gltf", dir.path());
+    EXPECT_THAT(plane.output, HasSubstr("8 morph targets"));
+    EXPECT_THAT(plane.output, HasSubstr("clip 0:     'Ripple', 2 s, 1 channels (1 weights)"));
+
+    // Two frames of the bend, by name and by index: the fur moves with it.
+    const CliRun rest =
+        runFur("render --mesh tube.gltf --size 96x96 --animation Bend --time 0 --out rest.png "
+               "--stats",
+               dir.path());
+    ASSERT_EQ(rest.exitCode, 0) << rest.output;
+    EXPECT_THAT(rest.output, HasSubstr("+skin"));
+    ASSERT_EQ(runFur("render --mesh tube.gltf --size 96x96 --animation 0 --time 1 --out bent.png", dir.path())
+                  .exitCode,
+              0);
+    const fur::Image a = fur::loadImage(dir.file("rest.png")).image;
+    const fur::Image b = fur::loadImage(dir.file("bent.png")).image;
+    EXPECT_GT(coverage(a), 0.05);
+    EXPECT_NE(a.pixels, b.pixels);
+    // Without --animation the same time is the rest pose (only the wind moves).
+    ASSERT_EQ(runFur("render --mesh tube.gltf --size 96x96 --time 1 --out still.png", dir.path()).exitCode,
+              0);
+    const fur::Image still = fur::loadImage(dir.file("still.png")).image;
+    EXPECT_NEAR(coverage(still), coverage(a), 0.03);
+    EXPECT_NE(still.pixels, b.pixels);
+    expectFailure("render --mesh tube.gltf --animation Walk", dir.path(), 2, "0 'Bend', 1 'Sway', 2 'Hop'");
+    expectFailure("render --mesh box --animation 0", dir.path(), 2, "has no animations");
+}
+
+TEST(Cli, FurScaleFitsTheMeshOrTakesItsUnits)
+{
+    furtest::TempDir dir;
+    furtest::writeTallBox(dir.file("tower.gltf"));
+    const CliRun fit = runFur("render --mesh tower.gltf --size 64x64 --stats --out fit.png", dir.path());
+    ASSERT_EQ(fit.exitCode, 0) << fit.output;
+    // Fit: the tower's bounding sphere (radius sqrt(11) / 2) over the demo box's (25 sqrt 3).
+    EXPECT_THAT(fit.output, HasSubstr("fur scale:  0.0382"));
+    const CliRun real =
+        runFur("render --mesh tower.gltf --size 64x64 --stats --fur-scale real --out real.png", dir.path());
+    EXPECT_THAT(real.output, HasSubstr("fur scale:  0.01 "));
+    const CliRun box = runFur("render --size 64x64 --stats --out box.png", dir.path());
+    EXPECT_THAT(box.output, HasSubstr("fur scale:  1 "));
+    expectFailure("render --mesh tower.gltf --fur-scale 0", dir.path(), 2, "fit, real or a number > 0");
+    expectFailure("render --mesh tower.gltf --fur-scale huge", dir.path(), 2, "fit, real or a number > 0");
 }
