@@ -116,7 +116,7 @@ bool DocumentController::importMesh(const QString& shapeOrPath)
     }
     const bool builtin = fur::isBuiltinShapeName(shapeOrPath.toStdString());
     m_meshSource = builtin ? shapeOrPath : QFileInfo(shapeOrPath).absoluteFilePath();
-    emit meshImported(imported.mesh, shapeOrPath);
+    emit meshImported(imported, shapeOrPath);
     QString text = tr("Mesh %1: %2 triangles")
                        .arg(QFileInfo(shapeOrPath).fileName())
                        .arg(imported.mesh.indices.size() / 3);

@@ -11,7 +11,7 @@
 #include "recovery_file.hpp"
 
 #include <fur/material/texture_cache.hpp>
-#include <fur/mesh/mesh.hpp>
+#include <fur/mesh/gltf_import.hpp>
 
 #include <QFileSystemWatcher>
 #include <QObject>
@@ -68,7 +68,7 @@ public:
 
 signals:
     void texturesChanged(const fur::MaterialTextures& textures);
-    void meshImported(const fur::Mesh& mesh, const QString& shapeOrPath);
+    void meshImported(const fur::ImportedMesh& mesh, const QString& shapeOrPath);
     // An edit was refused: the controls show the document's preset again.
     void editRefused();
     void recentFilesChanged();

@@ -4,6 +4,7 @@
 #include "parameter_panel.hpp"
 #include "preset_library.hpp"
 #include "prompter.hpp"
+#include "scene_bar.hpp"
 #include "viewport.hpp"
 
 #include <fur/lighting/stage_io.hpp>
@@ -25,6 +26,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTimer>
+#include <QToolBar>
 #include <QUndoView>
 
 namespace furstudio {
@@ -48,6 +50,12 @@ MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
         [this] { return m_library->userFolder(); });
     m_viewport = new Viewport(this);
     setCentralWidget(m_viewport);
+    // Under the viewport: the timeline and the fur scale of the preview.
+    m_sceneBar = new SceneBar(*m_viewport, this);
+    QToolBar* scene = new QToolBar(tr("Scene"), this);
+    scene->setObjectName("scene");
+    scene->addWidget(m_sceneBar);
+    addToolBar(Qt::BottomToolBarArea, scene);
     createDocks();
     createActions();
     createMenus();
@@ -101,8 +109,9 @@ void MainWindow::connectController()
         m_panel->showTextures(textures);
     });
     connect(&c, &DocumentController::meshImported, this,
-            [this](const fur::Mesh& mesh, const QString& source) {
+            [this](const fur::ImportedMesh& mesh, const QString& source) {
                 m_viewport->setMesh(mesh, source == "box");
+                m_sceneBar->showMesh(m_controller->meshSource());
                 for (const std::string& shape : fur::builtinShapeNames())
                     m_actions["mesh." + QString::fromStdString(shape)]->setChecked(
                         QString::fromStdString(shape) == source);

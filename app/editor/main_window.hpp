@@ -15,6 +15,7 @@ class QMenu;
 namespace furstudio {
 
 class LightingPanel;
+class SceneBar;
 class ParameterPanel;
 class PresetLibrary;
 class Prompter;
@@ -38,6 +39,7 @@ public:
     Viewport* viewport() const { return m_viewport; }
     ParameterPanel* panel() const { return m_panel; }
     LightingPanel* lighting() const { return m_lighting; }
+    SceneBar* sceneBar() const { return m_sceneBar; }
     PresetLibrary* library() const { return m_library; }
     QAction* action(const QString& name) const; // "open", "save", "undo", "mesh.sphere", ...
 
@@ -66,6 +68,7 @@ private:
     Viewport* m_viewport = nullptr;
     ParameterPanel* m_panel = nullptr;
     LightingPanel* m_lighting = nullptr;
+    SceneBar* m_sceneBar = nullptr;
     PresetLibrary* m_library = nullptr;
     std::map<QString, QAction*> m_actions;
     QMenu* m_recentMenu = nullptr;

@@ -78,17 +78,112 @@ void Viewport::setTextures(const fur::MaterialTextures& textures)
     update();
 }
 
-void Viewport::setMesh(const fur::Mesh& mesh, bool demoBox)
+void Viewport::setMesh(const fur::ImportedMesh& mesh, bool demoBox)
 {
-    m_mesh = mesh;
-    m_meshBounds = mesh.bounds();
+    m_mesh = mesh.mesh;
+    m_meshBounds = m_mesh.bounds();
+    m_rig = mesh.rig;
     m_meshIsDemoBox = demoBox;
     m_meshDirty = true;
+    m_orbit.up = glm::dvec3(m_mesh.up);
+    m_clip = -1;
+    m_clipPlaying = false;
+    m_clipBase = 0.0;
+    m_furScale = fur::defaultFurScale(m_mesh);
+    m_furScaleValue = m_furScale.resolve(m_mesh);
+    updateTicking();
     if (demoBox)
         resetCamera();
     else
         frameMesh();
     update();
+}
+
+void Viewport::setFurScale(const fur::FurScale& scale)
+{
+    m_furScale = scale;
+    m_furScaleValue = scale.resolve(m_mesh);
+    update();
+}
+
+void Viewport::setClip(int clip)
+{
+    m_clip = clip >= 0 && std::size_t(clip) < m_rig.clips.size() ? clip : -1;
+    m_clipBase = 0.0;
+    m_clipClock.restart();
+    if (m_clip < 0)
+        m_clipPlaying = false;
+    updateTicking();
+    emit clipTimeChanged(0.0);
+    update();
+}
+
+void Viewport::setClipPlaying(bool on)
+{
+    on = on && m_clip >= 0;
+    if (on == m_clipPlaying)
+        return;
+    m_clipBase = clipTime();
+    // Play at the end of a held clip starts it again.
+    if (on && !m_clipLoop && m_clipBase >= m_rig.clips[std::size_t(m_clip)].duration)
+        m_clipBase = 0.0;
+    m_clipPlaying = on;
+    m_clipClock.restart();
+    updateTicking();
+    update();
+}
+
+void Viewport::setClipTime(double seconds)
+{
+    m_clipBase = std::isfinite(seconds) ? std::max(seconds, 0.0) : 0.0;
+    m_clipClock.restart();
+    emit clipTimeChanged(clipTime());
+    update();
+}
+
+double Viewport::clipTime() const
+{
+    if (m_clip < 0)
+        return 0.0;
+    const double duration = m_rig.clips[std::size_t(m_clip)].duration;
+    double t = m_clipBase;
+    if (m_clipPlaying)
+        t += double(m_clipClock.nsecsElapsed()) * 1e-9 * m_clipSpeed;
+    if (m_clipLoop)
+        return m_rig.wrappedTime(m_clip, t);
+    return std::min(t, duration);
+}
+
+void Viewport::setClipSpeed(double speed)
+{
+    m_clipBase = clipTime();
+    m_clipClock.restart();
+    m_clipSpeed = std::isfinite(speed) ? std::clamp(speed, 0.0, 100.0) : 1.0;
+}
+
+void Viewport::setClipLoop(bool loop)
+{
+    m_clipBase = clipTime();
+    m_clipClock.restart();
+    m_clipLoop = loop;
+    update();
+}
+
+void Viewport::updateTicking()
+{
+    if (m_animating || m_clipPlaying)
+        m_tickTimer.start();
+    else
+        m_tickTimer.stop();
+}
+
+fur::Pose Viewport::currentPose() const
+{
+    if (!m_rig.deforms())
+        return {};
+    if (m_clip < 0)
+        return m_rig.pose(-1, 0.0);
+    return m_rig.pose(m_clip, clipTime(), m_clipLoop ? fur::Rig::Playback::Loop : fur::Rig::Playback::Hold);
 }
 
 void Viewport::setAnimating(bool on)
@@ -98,10 +193,7 @@ void Viewport::setAnimating(bool on)
     m_timeBase = timeSeconds();
     m_animating = on;
     m_clock.restart();
-    if (on)
-        m_tickTimer.start();
-    else
-        m_tickTimer.stop();
+    updateTicking();
     update();
 }
 
@@ -168,12 +260,14 @@ void Viewport::useOrbitCamera()
     m_orbit.yaw = std::atan2(d.y, d.x);
     m_orbit.pitch = std::asin(d.z / distance);
     m_orbit.fovYDegrees = demo.fovYDegrees;
+    m_orbit.up = {0.0, 0.0, 1.0}; // the demo camera's
     m_mode = CameraMode::Orbit;
 }
 
 fur::Bounds Viewport::worldFurBounds(const glm::dmat4& model) const
 {
-    const fur::Bounds local = m_renderer && !m_meshDirty ? m_renderer->furBounds() : m_meshBounds;
+    const fur::Bounds local =
+        m_renderer && !m_meshDirty ? m_renderer->furBounds(currentPose(), m_furScaleValue) : m_meshBounds;
     return local.transformed(model);
 }
 
@@ -182,7 +276,8 @@ glm::dmat4 Viewport::modelMatrix() const
     if (!m_turntable)
         return glm::dmat4(1.0);
     const glm::dvec3 c = m_meshBounds.centre();
-    return glm::translate(glm::dmat4(1.0), c) * fur::turntable(timeSeconds() * fur::kDemoTurnRate) *
+    return glm::translate(glm::dmat4(1.0), c) *
+           fur::turntable(timeSeconds() * fur::kDemoTurnRate, glm::dvec3(m_mesh.up)) *
            glm::translate(glm::dmat4(1.0), -c);
 }
 
@@ -194,6 +289,8 @@ fur::FrameParams Viewport::frameParams() const
     params.background = {m_background.redF(), m_background.greenF(), m_background.blueF(), 1.0};
     params.precision = m_floatBlending ? fur::BlendPrecision::Float : fur::BlendPrecision::Target;
     params.stage = m_stage;
+    params.pose = currentPose();
+    params.furScale = m_furScaleValue;
     if (m_mode == CameraMode::Demo) {
         params.camera = fur::demoCamera();
         // The demo's near 20 / far 1000 suit its box; other meshes get planes
@@ -323,6 +420,16 @@ void Viewport::tick()
 {
     if (!isVisible())
         return;
+    if (m_clipPlaying) {
+        // The timeline follows the clock whether or not the pose changes
+        // (a held step key draws nothing new).
+        const double t = clipTime();
+        emit clipTimeChanged(t);
+        if (!m_clipLoop && t >= m_rig.clips[std::size_t(m_clip)].duration) {
+            setClipPlaying(false);
+            emit clipPlayingChanged(false);
+        }
+    }
     if (!m_renderer || m_presetDirty || m_texturesDirty || m_meshDirty || m_frameOnNextPaint ||
         m_renderer->frameWouldChange(frameParams(), drawTarget()) || bool(m_msaa) != multisampling())
         update();

@@ -3,9 +3,12 @@
 // fur::Renderer (the one render path) and owns nothing GL beyond that.
 // It redraws only when something changed or the scene animates.
 #include <fur/material/material_textures.hpp>
+#include <fur/mesh/gltf_import.hpp>
 #include <fur/mesh/mesh.hpp>
+#include <fur/mesh/rig.hpp>
 #include <fur/preset/preset.hpp>
 #include <fur/render/camera.hpp>
+#include <fur/render/fur_scale.hpp>
 #include <fur/render/offscreen.hpp>
 #include <fur/render/render_types.hpp>
 #include <fur/render/renderer.hpp>
@@ -43,8 +46,29 @@ public:
     void setPreset(const fur::Preset& preset);
     void setTextures(const fur::MaterialTextures& textures);
     // `demoBox`: the built-in rounded box, seen by the demo camera with the
-    // demo's own clip planes; any other mesh is framed by the orbit camera.
-    void setMesh(const fur::Mesh& mesh, bool demoBox);
+    // demo's own clip planes; any other mesh is framed by the orbit camera,
+    // upright about its up axis, in its rest pose. The clip goes back to none.
+    void setMesh(const fur::ImportedMesh& mesh, bool demoBox);
+    const fur::Rig& rig() const { return m_rig; }
+
+    // The timeline: the rig's clip that poses the mesh (-1: the rest pose),
+    // its clock (seconds into the clip, run at `speed` while playing, looped
+    // or held at the end) apart from the wind's.
+    void setClip(int clip);
+    int clip() const { return m_clip; }
+    void setClipPlaying(bool on);
+    bool clipPlaying() const { return m_clipPlaying; }
+    void setClipTime(double seconds);
+    double clipTime() const; // in [0, duration]
+    void setClipSpeed(double speed);
+    double clipSpeed() const { return m_clipSpeed; }
+    void setClipLoop(bool loop);
+    bool clipLoop() const { return m_clipLoop; }
+
+    // Mesh units per preset unit for the current mesh (fur/render/fur_scale.hpp).
+    void setFurScale(const fur::FurScale& scale);
+    const fur::FurScale& furScaleSetting() const { return m_furScale; }
+    double furScale() const { return m_furScaleValue; }
 
     // Animation drives the wind and the turntable; paused, the clock stops.
     void setAnimating(bool on);
@@ -73,6 +97,8 @@ public:
     void resetCamera(); // back to the demo camera
     CameraMode cameraMode() const { return m_mode; }
     const fur::OrbitCamera& orbitCamera() const { return m_orbit; }
+    // What the next frame draws: camera, model, time, pose, fur scale.
+    fur::FrameParams frameParams() const;
 
     // The preset on the built-in box, square, framed; empty before the GL
     // context exists or on failure.
@@ -91,6 +117,10 @@ signals:
     void glReady();
     // The first frame's measurement: multisampling costs `cost` times a frame.
     void multisamplingDecided(bool on, double cost);
+    // The clip clock moved (while playing, once a frame) or was set.
+    void clipTimeChanged(double seconds);
+    // Playback stopped by itself at the end of a clip that does not loop.
+    void clipPlayingChanged(bool playing);
     // Ctrl-drag turned the first light (azimuth and elevation).
     void stageDragged(const fur::Stage& stage);
     // GL context or shader failure, mesh rejected by the renderer.
@@ -108,10 +138,11 @@ private:
     void releaseGl();
     void tick();
     void useOrbitCamera();
+    void updateTicking();
+    fur::Pose currentPose() const;
     // The model's turn about the mesh's own centre (the demo's box sits at
     // the origin, so it turns exactly as in the demo).
     glm::dmat4 modelMatrix() const;
-    fur::FrameParams frameParams() const;
     fur::RenderTarget renderTarget() const; // the widget's framebuffer
     fur::RenderTarget drawTarget() const;   // where the renderer draws: renderTarget() or m_msaa
     void prepareMultisampling(const fur::RenderTarget& target);
@@ -132,6 +163,9 @@ private:
     fur::MaterialTextures m_textures;
     fur::Mesh m_mesh;
     fur::Bounds m_meshBounds; // cached: computing it walks every vertex
+    fur::Rig m_rig;
+    fur::FurScale m_furScale = fur::defaultFurScale(m_mesh);
+    double m_furScaleValue = 1.0;
     bool m_meshIsDemoBox = true;
     bool m_presetDirty = true;
     bool m_texturesDirty = true;
@@ -148,6 +182,13 @@ private:
     double m_timeBase = 0.0; // seconds shown when the clock last (re)started
     QElapsedTimer m_clock;
     QTimer m_tickTimer;
+
+    int m_clip = -1;
+    bool m_clipPlaying = false;
+    bool m_clipLoop = true;
+    double m_clipSpeed = 1.0;
+    double m_clipBase = 0.0; // clip seconds when its clock last (re)started
+    QElapsedTimer m_clipClock;
 
     Qt::MouseButton m_dragButton = Qt::NoButton;
     QPoint m_lastMouse;

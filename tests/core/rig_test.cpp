@@ -218,6 +218,13 @@ TEST_F(Rig, StepHoldsEachKeyUntilTheNext)
     EXPECT_DOUBLE_EQ(rootHeight(0.49), 0.0);
     EXPECT_NEAR(rootHeight(0.5), 0.5, 1e-7);
     EXPECT_NEAR(rootHeight(0.99), 0.5, 1e-7);
+    // Held rather than looped, the end is the last key (looped it is the first).
+    EXPECT_DOUBLE_EQ(im.rig.worldTransforms(hop, 1.0, fur::Rig::Playback::Hold)[1][3].y, 0.0);
+    EXPECT_NEAR(im.rig.worldTransforms(hop, 1.5, fur::Rig::Playback::Hold)[1][3].y, 0.0, 1e-12);
+    const int bend = *im.rig.findClip("Bend");
+    // Bend's last key is the identity again: held at 2 s the elbow is straight.
+    EXPECT_NEAR(im.rig.pose(bend, 2.0, fur::Rig::Playback::Hold).palette[1][0][0], 1.0, 1e-12);
+    EXPECT_NE(im.rig.pose(bend, 1.0, fur::Rig::Playback::Hold), im.rig.pose(bend, 0.0));
     // The elbow is the root's child: it hops with it.
     EXPECT_NEAR(im.rig.worldTransforms(hop, 0.75)[2][3].y, 1.5, 1e-7);
 }

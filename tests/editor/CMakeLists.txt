@@ -7,7 +7,7 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 file(GLOB FUR_EDITOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 add_executable(furstudio_editor_tests ${FUR_EDITOR_TEST_SOURCES})
 set_target_properties(furstudio_editor_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(furstudio_editor_tests PRIVATE furstudio_editor Qt6::Test fur_warnings)
+target_link_libraries(furstudio_editor_tests PRIVATE furstudio_editor fur_test_support Qt6::Test fur_warnings)
 
 add_test(NAME editor_tests
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:furstudio_editor_tests>)

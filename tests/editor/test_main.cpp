@@ -10,6 +10,7 @@ int runViewportTests(int argc, char** argv);
 int runControlTests(int argc, char** argv);
 int runFileTests(int argc, char** argv);
 int runLightingTests(int argc, char** argv);
+int runSceneTests(int argc, char** argv);
 
 int main(int argc, char** argv)
 {
@@ -24,5 +25,6 @@ int main(int argc, char** argv)
     failures += runControlTests(argc, argv);
     failures += runFileTests(argc, argv);
     failures += runLightingTests(argc, argv);
+    failures += runSceneTests(argc, argv);
     return failures == 0 ? 0 : 1;
 }

@@ -134,7 +134,15 @@ double Rig::wrappedTime(int clip, double time) const
     return t < duration ? std::max(t, 0.0) : 0.0; // rounding can land on the end itself
 }
 
-std::vector<glm::dmat4> Rig::worldTransforms(int clip, double time) const
+double Rig::clipTime(int clip, double time, Playback playback) const
+{
+    if (playback == Playback::Loop)
+        return wrappedTime(clip, time);
+    const double duration = clips[std::size_t(clip)].duration;
+    return std::isfinite(time) ? std::clamp(time, 0.0, duration) : 0.0;
+}
+
+std::vector<glm::dmat4> Rig::worldTransforms(int clip, double time, Playback playback) const
 {
     std::vector<glm::dvec3> translation(nodes.size()), scale(nodes.size());
     std::vector<glm::dquat> rotation(nodes.size());
@@ -144,7 +152,7 @@ std::vector<glm::dmat4> Rig::worldTransforms(int clip, double time) const
         scale[i] = nodes[i].scale;
     }
     if (clip >= 0 && std::size_t(clip) < clips.size()) {
-        const double t = wrappedTime(clip, time);
+        const double t = clipTime(clip, time, playback);
         for (const AnimationChannel& channel : clips[std::size_t(clip)].channels) {
             const std::size_t n = std::size_t(channel.node);
             if (n >= nodes.size() || channel.property == AnimatedProperty::Weights)
@@ -168,12 +176,12 @@ std::vector<glm::dmat4> Rig::worldTransforms(int clip, double time) const
     return world;
 }
 
-Pose Rig::pose(int clip, double time) const
+Pose Rig::pose(int clip, double time, Playback playback) const
 {
     Pose pose;
     if (!deforms())
         return pose;
-    const std::vector<glm::dmat4> world = worldTransforms(clip, time);
+    const std::vector<glm::dmat4> world = worldTransforms(clip, time, playback);
     pose.palette.reserve(palette.size());
     for (const PaletteEntry& entry : palette)
         pose.palette.push_back(world[std::size_t(entry.node)] * entry.inverseBind);
@@ -182,7 +190,7 @@ Pose Rig::pose(int clip, double time) const
         std::copy(set.defaults.begin(), set.defaults.end(),
                   pose.morphWeights.begin() + std::ptrdiff_t(set.first));
     if (clip >= 0 && std::size_t(clip) < clips.size()) {
-        const double t = wrappedTime(clip, time);
+        const double t = clipTime(clip, time, playback);
         for (const AnimationChannel& channel : clips[std::size_t(clip)].channels) {
             if (channel.property != AnimatedProperty::Weights)
                 continue;

@@ -83,11 +83,17 @@ struct Rig {
     // `time` wrapped into the clip's [0, duration) in double (0 for a clip of
     // no duration): a preview running for days loops exactly.
     double wrappedTime(int clip, double time) const;
-    // The pose at `time` into clip `clip` (wrapped), or the rest pose for
-    // clip -1 (every node as the file places it, the default weights).
-    Pose pose(int clip, double time) const;
+    // How a time beyond the clip is read: looped (wrapped into [0,
+    // duration)), or held (clamped to [0, duration]: the end is the last key).
+    enum class Playback { Loop, Hold };
+    // The pose at `time` into clip `clip`, or the rest pose for clip -1
+    // (every node as the file places it, the default weights).
+    Pose pose(int clip, double time, Playback playback = Playback::Loop) const;
     // World transforms of every node for that pose (parents first).
-    std::vector<glm::dmat4> worldTransforms(int clip, double time) const;
+    std::vector<glm::dmat4> worldTransforms(int clip, double time, Playback playback = Playback::Loop) const;
+
+private:
+    double clipTime(int clip, double time, Playback playback) const;
 };
 
 } // namespace fur

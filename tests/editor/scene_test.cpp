@@ -1,0 +1,146 @@
+// The preview scene under the viewport: an animated glTF mesh stands
+// upright, its clips play with the fur (timeline: clip, play/pause, scrub,
+// speed, loop), and the fur scale fits the mesh, is editable and is
+// remembered per mesh (never written into the preset).
+#include "editor_fixture.hpp"
+
+#include "scene_bar.hpp"
+#include "viewport.hpp"
+
+#include <furtest/test_meshes.hpp>
+
+#include <fur/mesh/gltf_import.hpp>
+#include <fur/render/fur_scale.hpp>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QSettings>
+#include <QSlider>
+#include <QTest>
+#include <QToolButton>
+
+class SceneTest : public QObject {
+    Q_OBJECT
+    EditorFixture f;
+
+    furstudio::SceneBar& bar() { return *f.window().sceneBar(); }
+    furstudio::Viewport& viewport() { return *f.window().viewport(); }
+
+    QString importTube()
+    {
+        const QString file = f.path("tube.gltf");
+        furtest::writeBendingCylinder(file.toStdString());
+        if (!f.window().controller().importMesh(file))
+            return {};
+        return file;
+    }
+
+private slots:
+    void init() { QVERIFY(f.open()); }
+    void cleanup() { f.close(); }
+
+    void anAnimatedMeshListsItsClipsAndStandsUpright()
+    {
+        f.freeze();
+        QVERIFY(!bar().clipChooser()->isEnabled()); // the box has no animation
+        QVERIFY(!bar().playButton()->isEnabled());
+        QVERIFY(!importTube().isEmpty());
+        QCOMPARE(bar().clipChooser()->count(), 4);
+        QCOMPARE(bar().clipChooser()->itemText(0), QString("Rest pose"));
+        QCOMPARE(bar().clipChooser()->itemText(1), QString("Bend"));
+        QCOMPARE(bar().clipChooser()->itemText(3), QString("Hop"));
+        QVERIFY(viewport().orbitCamera().up == glm::dvec3(0.0, 1.0, 0.0));
+        // In the rest pose the frame carries the rig's rest palette.
+        QCOMPARE(viewport().frameParams().pose, viewport().rig().pose(-1, 0.0));
+        const QImage image = f.frame();
+        QVERIFY2(coverage(image, viewport().background()) > 0.02,
+                 qPrintable(QString::number(coverage(image, viewport().background()))));
+    }
+
+    void scrubbingPosesTheMeshAndTheFurFollows()
+    {
+        f.freeze();
+        QVERIFY(!importTube().isEmpty());
+        const QImage rest = f.frame();
+        bar().clipChooser()->setCurrentIndex(1); // Bend
+        QVERIFY(bar().scrubber()->isEnabled());
+        bar().scrubber()->setValue(furstudio::SceneBar::kScrubSteps / 2); // 1 s of 2: fully bent
+        QCOMPARE(viewport().clipTime(), 1.0);
+        QCOMPARE(viewport().frameParams().pose, viewport().rig().pose(0, 1.0));
+        const QImage bent = f.frame();
+        QVERIFY(bent != rest);
+        QVERIFY(!viewport().clipPlaying()); // scrubbing does not start playback
+        // Back to the rest pose: the first image again.
+        bar().clipChooser()->setCurrentIndex(0);
+        QCOMPARE(f.frame(), rest);
+    }
+
+    void playPausesAndLoopsOrHoldsAtTheEnd()
+    {
+        f.freeze();
+        QVERIFY(!importTube().isEmpty());
+        bar().clipChooser()->setCurrentIndex(3); // Hop: 1 s
+        bar().speedBox()->setValue(4.0);
+        QTest::mouseClick(bar().playButton(), Qt::LeftButton);
+        QVERIFY(viewport().clipPlaying());
+        // It plays though the wind's clock is frozen: frames keep coming.
+        const long long frames = viewport().framesRendered();
+        QTRY_VERIFY_WITH_TIMEOUT(viewport().framesRendered() >= frames + 3, 20000);
+        QTest::mouseClick(bar().playButton(), Qt::LeftButton);
+        QVERIFY(!viewport().clipPlaying());
+        const double paused = viewport().clipTime();
+        QTest::qWait(300);
+        QCOMPARE(viewport().clipTime(), paused);
+        // Looping: the time stays inside the clip however long it plays.
+        QVERIFY(paused >= 0.0 && paused < 1.0);
+        // Not looping: it stops at the end by itself and holds there.
+        bar().loopBox()->setChecked(false);
+        QTest::mouseClick(bar().playButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(!viewport().clipPlaying(), 20000);
+        QVERIFY(!bar().playButton()->isChecked());
+        QCOMPARE(viewport().clipTime(), 1.0);
+        QCOMPARE(bar().scrubber()->value(), furstudio::SceneBar::kScrubSteps);
+    }
+
+    void furScaleFitsIsEditableAndIsRememberedPerMesh()
+    {
+        f.freeze();
+        QCOMPARE(viewport().furScale(), 1.0); // the box: the demo's own units
+        QCOMPARE(bar().furScaleMode()->currentData().toInt(), int(fur::FurScale::Mode::RealSize));
+        const QString file = importTube();
+        QVERIFY(!file.isEmpty());
+        const fur::ImportedMesh im = fur::importGltf(file.toStdString());
+        const double fit = fur::FurScale{}.resolve(im.mesh);
+        QCOMPARE(viewport().furScale(), fit);
+        QCOMPARE(bar().furScaleMode()->currentData().toInt(), int(fur::FurScale::Mode::Fit));
+        QCOMPARE(viewport().frameParams().furScale, fit);
+        const QImage fitted = f.frame();
+        // Real size: a glTF metre, a preset centimetre.
+        bar().furScaleMode()->setCurrentIndex(
+            bar().furScaleMode()->findData(int(fur::FurScale::Mode::RealSize)));
+        QCOMPARE(viewport().furScale(), 0.01);
+        QCOMPARE(bar().furScaleValue()->value(), 0.01);
+        QVERIFY(f.frame() != fitted);
+        // A value typed in makes the scale custom.
+        bar().furScaleValue()->setValue(0.02);
+        QMetaObject::invokeMethod(bar().furScaleValue(), "editingFinished");
+        QCOMPARE(viewport().furScale(), 0.02);
+        QCOMPARE(bar().furScaleMode()->currentData().toInt(), int(fur::FurScale::Mode::Value));
+        // The preset is untouched.
+        QVERIFY(!f.document().isModified());
+        // Another mesh and back: this mesh's scale comes back.
+        f.window().controller().importMesh("sphere");
+        QCOMPARE(viewport().furScale(), 1.0);
+        QVERIFY(f.window().controller().importMesh(file));
+        QCOMPARE(viewport().furScale(), 0.02);
+    }
+};
+
+int runSceneTests(int argc, char** argv)
+{
+    SceneTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "scene_test.moc"
