@@ -14,6 +14,7 @@
 #include <fur/render/renderer.hpp>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
@@ -166,6 +167,76 @@ struct BenchOptions {
     int frames = 0;   // default by --quick
     std::vector<std::string> presets;
 };
+
+// A UV sphere of about 10k triangles skinned to two palette entries: weight
+// on entry 1 rises smoothly across the equator (z from -0.3 r to 0.3 r).
+fur::Mesh skinnedSphere()
+{
+    fur::Mesh mesh = fur::makeUvSphere(25.0, 72, 70);
+    fur::MeshDeformation& d = mesh.deformation;
+    d.paletteSize = 2;
+    d.influences.resize(mesh.vertexCount());
+    for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
+        const double t = std::clamp((mesh.positions[v].z / 25.0 + 0.3) / 0.6, 0.0, 1.0);
+        const double w = t * t * (3.0 - 2.0 * t);
+        d.influences[v].joints = {0, 1};
+        d.influences[v].weights = {float(1.0 - w), float(w)};
+    }
+    return mesh;
+}
+
+// The skinned sphere posed against the same shape baked into a static mesh.
+SkinComparison skinComparison(Bench& bench, const fur::Preset& preset, const fur::FrameParams& view,
+                              int width, int height)
+{
+    const fur::Mesh skinned = skinnedSphere();
+    fur::Pose pose;
+    pose.palette = {glm::dmat4(1.0),
+                    glm::rotate(glm::dmat4(1.0), glm::radians(30.0), glm::dvec3(1.0, 0.0, 0.0))};
+    fur::Mesh baked = skinned;
+    baked.deformation = {};
+    for (std::size_t v = 0; v < baked.vertexCount(); ++v) {
+        glm::dvec3 p(0.0);
+        glm::dvec3 n(0.0);
+        for (int k = 0; k < 2; ++k) {
+            const double w = skinned.deformation.influences[v].weights[std::size_t(k)];
+            p += w *
+                 glm::dvec3(pose.palette[std::size_t(k)] * glm::dvec4(glm::dvec3(skinned.positions[v]), 1.0));
+            n += w * (glm::dmat3(pose.palette[std::size_t(k)]) * glm::dvec3(skinned.normals[v]));
+        }
+        baked.positions[v] = glm::vec3(p);
+        baked.normals[v] = glm::vec3(glm::normalize(n));
+    }
+    SkinComparison c;
+    c.preset = preset.name;
+    c.triangles = skinned.triangleCount();
+    c.shells = preset.shells.layers;
+    fur::FrameParams frame = view;
+    frame.shellCount = 0;
+    bench.renderer().setPreset(preset);
+    const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+    bench.renderer().setTextures(textures);
+    // Alternated, so a drift of the machine's speed falls on both.
+    std::vector<double> staticMs, skinnedMs;
+    fur::Image skinnedImage;
+    for (int round = 0; round < 3; ++round) {
+        BenchRow timing;
+        bench.renderer().setMesh(baked);
+        frame.pose = {};
+        bench.timed(frame, timing);
+        staticMs.push_back(timing.medianMs);
+        bench.renderer().setMesh(skinned);
+        frame.pose = pose;
+        skinnedImage = bench.timed(frame, timing);
+        skinnedMs.push_back(timing.medianMs);
+    }
+    c.staticMs = median(staticMs);
+    c.skinnedMs = median(skinnedMs);
+    c.psnrCpu = fur::compareImages(skinnedImage,
+                                   fur::renderReference(preset, skinned, textures, frame, width, height))
+                    .psnr;
+    return c;
+}
 
 int bench(const BenchOptions& o)
 {
@@ -333,6 +404,20 @@ int bench(const BenchOptions& o)
         draws.frameNsPerFragment = instanced.medianMs * 1e6 / double(std::max(1LL, fragments));
         report.draws.push_back(draws);
     }
+    // Skinning's cost on the first preset, near.
+    {
+        const auto preset = fur::findBuiltinPreset(presets.front());
+        fur::FrameParams frame;
+        frame.camera = fur::demoCamera();
+        frame.camera.eye *= distances[0].factor;
+        fur::fitClipPlanes(frame.camera, fur::makeUvSphere().bounds().grown(10.0));
+        frame.model = fur::turntable(0.5);
+        frame.timeSeconds = 0.3;
+        report.skins.push_back(skinComparison(bench, *preset, frame, width, height));
+        std::cerr << "skinned against static (" << report.skins.back().triangles
+                  << " triangles): " << report.skins.back().skinnedMs << " / " << report.skins.back().staticMs
+                  << " ms\n";
+    }
     const std::vector<std::string> written = writeBenchReport(report, o.out);
     for (const std::string& f : written)
         std::cout << "wrote " << f << "\n";
@@ -357,9 +442,10 @@ with one uncorrected shell: the most any shell count can gain). Also: one instan
 against one draw per shell (the images must be identical) and the shell pass's time per
 fragment against a plain blended textured fill (the fill-rate ceiling); and each preset lit
 against unlit at its authored count under the default light stage, its key light alone and
-its ambient alone (an unlit preset lit by Silky Fur's shading block).
+its ambient alone (an unlit preset lit by Silky Fur's shading block); and the first
+preset on a 10k-triangle sphere skinned to two transforms against the same shape static.
 
-Writes DIR/results.csv, DIR/floors.csv, DIR/lit.csv, DIR/results.md and
+Writes DIR/results.csv, DIR/floors.csv, DIR/lit.csv, DIR/skin.csv, DIR/results.md and
 DIR/time-vs-error.png.)");
     app->add_option("--out", o->out, "results folder")->required()->type_name("DIR");
     app->add_flag("--quick", o->quick, "Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames");

@@ -101,6 +101,15 @@ std::string markdown(const BenchReport& r)
         s << "| " << l.preset << " | " << l.distance << " | " << l.shading << " | " << l.shells << " | "
           << l.lights << " | " << number(l.unlitMs, 2) << " | " << number(l.litMs, 2) << " | "
           << number(l.litMs / std::max(l.unlitMs, 1e-9), 2) << "x | " << number(l.psnrCpu, 2) << " |\n";
+    s << "\n## Skinned against static\n\n"
+      << "A sphere of about 10k triangles skinned to two transforms (its upper half turned 30 degrees) "
+         "against the same shape stored static; `cpu` is the skinned frame against the CPU reference.\n\n"
+      << "| preset | triangles | shells | static ms | skinned ms | skinned / static | cpu PSNR dB |\n"
+      << "|---|---|---|---|---|---|---|\n";
+    for (const SkinComparison& k : r.skins)
+        s << "| " << k.preset << " | " << k.triangles << " | " << k.shells << " | " << number(k.staticMs, 2)
+          << " | " << number(k.skinnedMs, 2) << " | " << number(k.skinnedMs / std::max(k.staticMs, 1e-9), 2)
+          << "x | " << number(k.psnrCpu, 2) << " |\n";
     s << "\n## One instanced draw against one draw per shell; fill-rate ceiling\n\n"
       << "| preset | shells | instanced ms | separate draws ms | identical | shell fragments | frame "
          "ns/fragment "
@@ -121,6 +130,17 @@ std::string litCsv(const BenchReport& r)
         s << l.preset << "," << l.distance << "," << l.shading << "," << l.shells << "," << l.lights << ","
           << number(l.unlitMs, 3) << "," << number(l.litMs, 3) << ","
           << number(l.litMs / std::max(l.unlitMs, 1e-9), 3) << "," << number(l.psnrCpu, 2) << "\n";
+    return s.str();
+}
+
+std::string skinCsv(const BenchReport& r)
+{
+    std::ostringstream s;
+    s << "preset,triangles,shells,static_ms,skinned_ms,ratio,psnr_cpu_db\n";
+    for (const SkinComparison& k : r.skins)
+        s << k.preset << "," << k.triangles << "," << k.shells << "," << number(k.staticMs, 3) << ","
+          << number(k.skinnedMs, 3) << "," << number(k.skinnedMs / std::max(k.staticMs, 1e-9), 3) << ","
+          << number(k.psnrCpu, 2) << "\n";
     return s.str();
 }
 
@@ -191,9 +211,11 @@ std::vector<std::string> writeBenchReport(const BenchReport& report, const std::
     fur::writeFileAtomically(csvPath, csv(report));
     fur::writeFileAtomically(floorsPath, floorsCsv(report));
     fur::writeFileAtomically(litPath, litCsv(report));
+    const std::string skinPath = (std::filesystem::path(folder) / "skin.csv").string();
+    fur::writeFileAtomically(skinPath, skinCsv(report));
     fur::writeFileAtomically(mdPath, markdown(report));
     fur::writePng(plot(report), pngPath);
-    return {csvPath, floorsPath, litPath, mdPath, pngPath};
+    return {csvPath, floorsPath, litPath, skinPath, mdPath, pngPath};
 }
 
 } // namespace furcli

@@ -1,6 +1,7 @@
 #pragma once
 // What fur bench measured, and how it is written: CSV, Markdown and a plot.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,17 @@ struct LitComparison {
     double psnrCpu = 0.0; // the lit frame against the CPU reference
 };
 
+// Skinning's cost: one preset at its authored count on a mesh of about
+// 10k triangles skinned to two palette entries (its upper half bent),
+// against the same mesh static in the same bent shape.
+struct SkinComparison {
+    std::string preset;
+    std::size_t triangles = 0;
+    int shells = 0;
+    double staticMs = 0.0, skinnedMs = 0.0;
+    double psnrCpu = 0.0; // the skinned frame against the CPU reference
+};
+
 struct BenchReport {
     std::string renderer;
     int width = 0, height = 0, frames = 0;
@@ -61,9 +73,10 @@ struct BenchReport {
     std::vector<DrawComparison> draws;
     std::vector<FrameFloor> floors;
     std::vector<LitComparison> lit;
+    std::vector<SkinComparison> skins;
 };
 
-// Writes results.csv, floors.csv, lit.csv, results.md and time-vs-error.png into `folder`
+// Writes results.csv, floors.csv, lit.csv, skin.csv, results.md and time-vs-error.png into `folder`
 // (created if needed); returns the paths written.
 std::vector<std::string> writeBenchReport(const BenchReport& report, const std::string& folder);
 

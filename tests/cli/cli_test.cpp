@@ -388,6 +388,22 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
         }
     }
     EXPECT_EQ(floorRows, 2 * 3);
+    // Skinning's cost: one row, the skinned frame matching the reference.
+    std::istringstream skinLines(furtest::readFile(dir.file("results/skin.csv")));
+    std::getline(skinLines, header);
+    EXPECT_EQ(header, "preset,triangles,shells,static_ms,skinned_ms,ratio,psnr_cpu_db");
+    std::string skinRow;
+    ASSERT_TRUE(std::getline(skinLines, skinRow));
+    std::vector<std::string> skinCells;
+    std::stringstream skinCellStream(skinRow);
+    for (std::string c; std::getline(skinCellStream, c, ',');)
+        skinCells.push_back(c);
+    ASSERT_EQ(skinCells.size(), 7u) << skinRow;
+    EXPECT_GT(std::stoi(skinCells[1]), 9000) << skinRow;
+    EXPECT_GT(std::stod(skinCells[3]), 0.0) << skinRow;
+    EXPECT_GT(std::stod(skinCells[4]), 0.0) << skinRow;
+    EXPECT_GT(std::stod(skinCells[6]), 42.0) << "skinned GPU against the CPU reference: " << skinRow;
+    EXPECT_THAT(md, HasSubstr("## Skinned against static"));
     const fur::Image plot = fur::loadImage(dir.file("results/time-vs-error.png")).image;
     EXPECT_GT(plot.width, 100);
 }
