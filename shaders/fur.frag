@@ -5,7 +5,8 @@
 // Variant defines: FUR_SHELLS, FUR_OPACITY_CORRECTION, FUR_SHELL_GROUPS,
 // FUR_LIT (the hair model, docs/shading.md: the specular lobes per
 // fragment, the rest per vertex in fur.vert) with FUR_LIGHTS, FUR_LOBES,
-// FUR_RIM and FUR_MASK_STRAND or FUR_MASK_NOISE for its secondary lobe's mask.
+// FUR_RIM and FUR_MASK_STRAND or FUR_MASK_NOISE for its secondary lobe's mask;
+// FUR_BARE for a part without fur (its material's colour, lit).
 
 in vec2 vUv;
 in vec4 vColour;
@@ -203,7 +204,11 @@ void main()
 #ifdef FUR_SHELL_GROUPS
     vec4 colour = shellGroup();
 #else
+#ifdef FUR_BARE
+    vec4 colour = vColour; // no fur here: the material's colour, not the fur's diffuse
+#else
     vec4 colour = texture(uDiffuse, vUv) * vColour;
+#endif
 #ifdef FUR_SHELLS
     float strand = texture(uAlphaMap, vUv).r;
     colour.a *= strand;

@@ -16,6 +16,8 @@
 //                      (attributes 4-7, buffer texture uPalette)
 //   FUR_MORPH          the pose's morph weights add target deltas first
 //                      (attribute 8, buffer textures uMorphDeltas/Weights)
+//   FUR_BARE           (base pass, with FUR_LIT) a part without fur: its
+//                      material's base colour, Lambert and ambient lit
 
 layout(location = 0) in vec3 aPosition; // relative to the mesh's bounds centre
 layout(location = 1) in vec3 aNormal;
@@ -43,6 +45,9 @@ vec3 gNormal;
 
 uniform mat4 uModelViewProjection; // composed in double, eye-relative, then rounded
 uniform float uMeshToFur;          // 1 / FrameParams::furScale: mesh units to preset units
+#ifdef FUR_BARE
+uniform vec4 uBareColour; // the material's base colour factor
+#endif
 uniform vec2 uUvScale;
 uniform vec2 uUvOffset;
 
@@ -382,7 +387,11 @@ void main()
 #endif
 #endif
 #else
+#ifdef FUR_BARE
+    vColour = uBareColour;
+#else
     vColour = sampleRamp(0.0);
+#endif
     gl_Position = uModelViewProjection * vec4(gPosition, 1.0);
 #ifdef FUR_LIT
     passLighting(gPosition, gNormal, 0.0);

@@ -242,9 +242,50 @@ std::string writeMorphingPlane(const std::string& path)
     return g.write(path);
 }
 
+namespace {
+
+// The tall box's primitive (positions, normals, UVs, indices) in `g`.
+json tallBoxPrimitive(Gltf& g);
+
+} // namespace
+
 std::string writeTallBox(const std::string& path)
 {
     Gltf g;
+    g.meshNode(tallBoxPrimitive(g), {{"name", "Tower"}});
+    return g.write(path);
+}
+
+std::string writeTowerOnGround(const std::string& path)
+{
+    Gltf g;
+    json tower = tallBoxPrimitive(g);
+    tower["material"] = g.push("materials", {{"name", "Coat"}});
+    const int towerMesh = g.push("meshes", {{"name", "TowerMesh"}, {"primitives", json::array({tower})}});
+    const std::vector<float> ground = {-2, -1.5f, -2, -2, -1.5f, 2, 2, -1.5f, 2, 2, -1.5f, -2};
+    const std::vector<float> up = {0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0};
+    const std::vector<float> uvs = {0, 0, 0, 1, 1, 1, 1, 0};
+    json plane = {
+        {"attributes",
+         {{"POSITION", g.floats(ground, "VEC3", 3)},
+          {"NORMAL", g.floats(up, "VEC3", 3)},
+          {"TEXCOORD_0", g.floats(uvs, "VEC2", 2)}}},
+        {"indices", g.indices(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3}, kUShort)},
+        {"material",
+         g.push("materials",
+                {{"name", "Floor"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.5, 0.3, 1.0}}}}})}};
+    const int planeMesh = g.push("meshes", {{"name", "Disc"}, {"primitives", json::array({plane})}});
+    g.push("nodes", {{"name", "Tower"}, {"mesh", towerMesh}});
+    g.push("nodes", {{"name", "Ground"}, {"mesh", planeMesh}});
+    g.doc["scene"] = 0;
+    g.doc["scenes"] = json::array({{{"nodes", {0, 1}}}});
+    return g.write(path);
+}
+
+namespace {
+
+json tallBoxPrimitive(Gltf& g)
+{
     const glm::dvec3 half(0.5, 1.5, 0.5);
     std::vector<float> positions, normals, uvs;
     std::vector<std::uint16_t> indices;
@@ -263,13 +304,13 @@ std::string writeTallBox(const std::string& path)
             indices.insert(indices.end(), {base, std::uint16_t(base + 1), std::uint16_t(base + 2), base,
                                            std::uint16_t(base + 2), std::uint16_t(base + 3)});
         }
-    g.meshNode({{"attributes",
-                 {{"POSITION", g.floats(positions, "VEC3", 3)},
-                  {"NORMAL", g.floats(normals, "VEC3", 3)},
-                  {"TEXCOORD_0", g.floats(uvs, "VEC2", 2)}}},
-                {"indices", g.indices(indices, kUShort)}},
-               {{"name", "Tower"}});
-    return g.write(path);
+    return {{"attributes",
+             {{"POSITION", g.floats(positions, "VEC3", 3)},
+              {"NORMAL", g.floats(normals, "VEC3", 3)},
+              {"TEXCOORD_0", g.floats(uvs, "VEC2", 2)}}},
+            {"indices", g.indices(indices, kUShort)}};
 }
+
+} // namespace
 
 } // namespace furtest

@@ -88,9 +88,10 @@ struct PrimitiveSkin {
 class Builder {
 public:
     Builder(const tinygltf::Model& model, const std::string& path, const gltf::SceneTree& tree,
-            std::vector<std::string> materialNames)
-        : m_model(model), m_path(path), m_tree(tree), m_materialNames(std::move(materialNames))
+            std::vector<MeshMaterial> materials)
+        : m_model(model), m_path(path), m_tree(tree)
     {
+        m_mesh.materials = std::move(materials);
         m_rig.nodes = tree.nodes;
         m_rig.clips = gltf::readClips(model, tree, path, m_warnings);
         m_moving = gltf::movingNodes(tree, m_rig.clips);
@@ -109,7 +110,6 @@ private:
     const tinygltf::Model& m_model;
     const std::string& m_path;
     const gltf::SceneTree& m_tree;
-    std::vector<std::string> m_materialNames;
     Rig m_rig;
     std::vector<char> m_moving;                              // per rig node
     std::map<int, std::optional<gltf::SkinPalette>> m_skins; // per glTF skin, read once
@@ -179,8 +179,8 @@ void Builder::addInstance(const Instance& instance)
     part.node = node.name;
     part.mesh = mesh.name;
     for (const tinygltf::Primitive& p : mesh.primitives)
-        part.materials.push_back(p.material >= 0 && std::size_t(p.material) < m_materialNames.size()
-                                     ? m_materialNames[std::size_t(p.material)]
+        part.materials.push_back(p.material >= 0 && std::size_t(p.material) < m_mesh.materials.size()
+                                     ? m_mesh.materials[std::size_t(p.material)].name
                                      : std::string());
 
     Placement baked;
@@ -230,7 +230,18 @@ void Builder::addInstance(const Instance& instance)
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
         const std::string place =
             named("mesh", std::size_t(instance.mesh), mesh.name) + " primitive " + std::to_string(p);
+        const std::size_t firstIndex = m_mesh.indices.size();
         addPrimitive(mesh.primitives[p], place, placement);
+        if (m_mesh.indices.size() == firstIndex)
+            continue; // skipped
+        MeshPart meshPart;
+        meshPart.firstIndex = std::uint32_t(firstIndex);
+        meshPart.indexCount = std::uint32_t(m_mesh.indices.size() - firstIndex);
+        const int material = mesh.primitives[p].material;
+        meshPart.material = material >= 0 && std::size_t(material) < m_mesh.materials.size() ? material : -1;
+        meshPart.node = node.name;
+        meshPart.mesh = mesh.name;
+        m_mesh.parts.push_back(std::move(meshPart));
     }
 }
 
@@ -613,7 +624,7 @@ ImportedMesh importGltf(const std::string& path)
 {
     gltf::LoadedModel loaded = gltf::loadModel(path);
     const gltf::SceneTree tree = gltf::flattenScene(loaded.model, path);
-    Builder builder(loaded.model, path, tree, std::move(loaded.materialNames));
+    Builder builder(loaded.model, path, tree, std::move(loaded.materials));
     for (const Instance& instance : tree.instances)
         builder.addInstance(instance);
     ImportedMesh out = builder.finish();

@@ -139,16 +139,35 @@ std::size_t arraySize(const nlohmann::json& doc, const char* key)
     return it != doc.end() && it->is_array() ? it->size() : 0;
 }
 
-// Material names (empty where a material has none or is not an object).
-std::vector<std::string> materialNames(const nlohmann::json& doc)
+// Material names and base colour factors; a factor that is not four finite
+// numbers in [0, 1] is white, with a warning.
+std::vector<MeshMaterial> readMaterials(const nlohmann::json& doc, std::vector<std::string>& warnings)
 {
-    std::vector<std::string> names(arraySize(doc, "materials"));
-    for (std::size_t i = 0; i < names.size(); ++i) {
+    std::vector<MeshMaterial> materials(arraySize(doc, "materials"));
+    for (std::size_t i = 0; i < materials.size(); ++i) {
         const nlohmann::json& m = doc["materials"][i];
-        if (m.is_object() && m.contains("name") && m["name"].is_string())
-            names[i] = m["name"].get<std::string>();
+        if (!m.is_object())
+            continue;
+        if (m.contains("name") && m["name"].is_string())
+            materials[i].name = m["name"].get<std::string>();
+        const auto pbr = m.find("pbrMetallicRoughness");
+        if (pbr == m.end() || !pbr->is_object() || !pbr->contains("baseColorFactor"))
+            continue;
+        const nlohmann::json& f = (*pbr)["baseColorFactor"];
+        bool ok = f.is_array() && f.size() == 4;
+        glm::dvec4 colour(1.0);
+        for (std::size_t c = 0; ok && c < 4; ++c) {
+            ok = f[c].is_number() && f[c].get<double>() >= 0.0 && f[c].get<double>() <= 1.0;
+            if (ok)
+                colour[int(c)] = f[c].get<double>();
+        }
+        if (ok)
+            materials[i].baseColour = colour;
+        else
+            warnings.push_back("material " + std::to_string(i) +
+                               " has a baseColorFactor that is not four numbers in [0, 1]: white is used");
     }
-    return names;
+    return materials;
 }
 
 // Checks the version and extensions, and strips the document down to geometry.
@@ -260,8 +279,9 @@ LoadedModel loadModel(const std::string& path)
         fail(path, std::string("bad JSON: ") + e.what());
     }
     LoadedModel loaded;
-    loaded.materialNames = materialNames(doc);
-    loaded.warnings = keepGeometry(doc, path);
+    loaded.materials = readMaterials(doc, loaded.warnings);
+    const std::vector<std::string> dropped = keepGeometry(doc, path);
+    loaded.warnings.insert(loaded.warnings.end(), dropped.begin(), dropped.end());
     const std::string json = doc.dump();
 
     std::string baseDir = std::filesystem::path(path).parent_path().string();

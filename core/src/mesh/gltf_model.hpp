@@ -10,6 +10,8 @@
 #include <tiny_gltf.h>
 #pragma GCC diagnostic pop
 
+#include <fur/mesh/mesh.hpp>
+
 #include <string>
 #include <vector>
 
@@ -18,12 +20,13 @@ namespace fur::gltf {
 struct LoadedModel {
     tinygltf::Model model;
     std::vector<std::string> warnings;
-    std::vector<std::string> materialNames; // per glTF material, "" where unnamed
+    // Per glTF material: its name ("" where unnamed) and base colour factor.
+    std::vector<MeshMaterial> materials;
 };
 
 // Reads `path` (.gltf with embedded or external buffers, or .glb), checks the
-// container and JSON, removes images, textures, materials (their names kept)
-// and cameras before tinygltf sees them (so they are never read or decoded,
+// container and JSON, removes images, textures, materials (their names and
+// base colours kept) and cameras before tinygltf sees them (so they are never read or decoded,
 // and a broken one cannot fail the geometry), then lets tinygltf load buffers
 // and parse the rest. Throws fur::Error naming `path` and the reason.
 LoadedModel loadModel(const std::string& path);

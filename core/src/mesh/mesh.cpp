@@ -180,6 +180,14 @@ void validateMesh(const Mesh& mesh, std::string_view source)
     if (!(mesh.unitMetres > 0.0 && std::isfinite(mesh.unitMetres)))
         fail("the unit length " + std::to_string(mesh.unitMetres) + " m is not a finite value > 0");
     validateDeformation(mesh.deformation, n, fail);
+    for (std::size_t i = 0; i < mesh.parts.size(); ++i) {
+        const MeshPart& part = mesh.parts[i];
+        if (std::size_t(part.firstIndex) + part.indexCount > mesh.indices.size() || part.indexCount % 3 != 0)
+            fail("part " + std::to_string(i) + " is not a run of whole triangles in the index list");
+        if (part.material < -1 || part.material >= int(mesh.materials.size()))
+            fail("part " + std::to_string(i) + " refers to material " + std::to_string(part.material) +
+                 " of " + std::to_string(mesh.materials.size()));
+    }
 }
 
 } // namespace fur

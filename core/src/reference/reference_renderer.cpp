@@ -60,6 +60,23 @@ template <class Fn> void parallelSlices(std::size_t count, int threads, const Fn
         t.join();
 }
 
+// A part's triangles appended to `out`.
+void appendPart(std::vector<std::uint32_t>& out, const Mesh& mesh, const MeshPart& part)
+{
+    out.insert(out.end(), mesh.indices.begin() + part.firstIndex,
+               mesh.indices.begin() + part.firstIndex + part.indexCount);
+}
+
+void validateBareParts(const Mesh& mesh, const std::vector<std::uint32_t>& bare)
+{
+    for (std::size_t i = 0; i < bare.size(); ++i)
+        if (bare[i] >= mesh.parts.size() || (i > 0 && bare[i] <= bare[i - 1]))
+            throw Error::at("reference renderer", "bare parts",
+                            "part " + std::to_string(bare[i]) +
+                                " is out of range or out of order (the mesh has " +
+                                std::to_string(mesh.parts.size()) + " parts)");
+}
+
 // What an RGBA8 colour attachment keeps of a value: clamped to [0,1] and,
 // when quantizing, rounded to the nearest k/255.
 double stored(double v, bool quantize)
@@ -197,6 +214,9 @@ struct PassState {
     // layer coefficient (0 for the base mesh).
     const reference::LitFrame* lit = nullptr;
     double height = 0.0;
+    // A part without fur: its material's colour (the vertex colour) times
+    // the stage's Lambert and ambient, no texture, no occlusion.
+    bool bare = false;
 };
 
 // The secondary lobe's mask at a fragment (docs/shading.md).
@@ -252,6 +272,10 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
     if (!(f.depth < fb.depth[at])) // GL_LESS
         return;
     fb.depth[at] = f.depth; // depth write is on in both passes, whatever the alpha
+    if (pass.bare) {
+        fb.colour[at] = stored(glm::dvec4(glm::dvec3(f.colour) * f.lit.diffuse, f.colour.a), pass.quantize);
+        return;
+    }
     if (!pass.shell) {
         glm::dvec4 c = pass.diffuse->sample(f.uv) * f.colour;
         if (pass.lit)
@@ -412,7 +436,38 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         if (lit)
             clip[i].lit = lit->baseVaryings(in.normals[i]);
     }
-    drawTriangles(clip, mesh.indices, FaceCulling{true, mirrored}, pass, fb, threads);
+    // Fur only on the parts not listed bare; those draw in their material's
+    // colour under the stage, with the reference's own Lambert.
+    validateBareParts(mesh, params.bareParts);
+    std::vector<std::uint32_t> furred;
+    if (params.bareParts.empty()) {
+        furred = mesh.indices;
+    } else {
+        for (std::size_t p = 0; p < mesh.parts.size(); ++p)
+            if (!std::binary_search(params.bareParts.begin(), params.bareParts.end(), std::uint32_t(p)))
+                appendPart(furred, mesh, mesh.parts[p]);
+    }
+    drawTriangles(clip, furred, FaceCulling{true, mirrored}, pass, fb, threads);
+    if (!params.bareParts.empty()) {
+        ShadingSettings matte;
+        matte.occlusion = 0.0;
+        const reference::LitFrame stageLight = reference::litFrame(params.stage, matte, params.camera, model);
+        PassState barePass = pass;
+        barePass.bare = true;
+        std::vector<ClipVertex> bareClip = clip;
+        for (const std::uint32_t p : params.bareParts) {
+            const MeshPart& part = mesh.parts[p];
+            const glm::dvec4 colour =
+                part.material >= 0 ? mesh.materials[std::size_t(part.material)].baseColour : glm::dvec4(1.0);
+            std::vector<std::uint32_t> triangles;
+            appendPart(triangles, mesh, part);
+            for (const std::uint32_t v : triangles) {
+                bareClip[v].colour = colour;
+                bareClip[v].lit = stageLight.baseVaryings(in.normals[v]);
+            }
+            drawTriangles(bareClip, triangles, FaceCulling{true, mirrored}, barePass, fb, threads);
+        }
+    }
 
     // Shells, innermost first, each one a complete draw before the next as
     // instances are in GL: no culling, blended, depth LESS with writes on.
@@ -438,7 +493,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                                                        pass.lit)
                                   : shellVertex(in, i, shell, shells, wind, preset, colour, mvp, pass.lit);
         });
-        drawTriangles(clip, mesh.indices, FaceCulling{false, mirrored}, pass, fb, threads);
+        drawTriangles(clip, furred, FaceCulling{false, mirrored}, pass, fb, threads);
     }
     return toImage(fb);
 }

@@ -48,6 +48,17 @@ std::uint64_t contentHash(const Mesh& mesh)
     // The up axis changes no upload but does change what the mesh is.
     h.vector(std::vector<glm::vec3>{mesh.up});
     h.vector(std::vector<double>{mesh.unitMetres});
+    for (const MeshPart& part : mesh.parts) {
+        h.value(part.firstIndex);
+        h.value(part.indexCount);
+        h.value(std::uint64_t(std::int64_t(part.material)));
+        h.vector(std::vector<char>(part.node.begin(), part.node.end()));
+        h.vector(std::vector<char>(part.mesh.begin(), part.mesh.end()));
+    }
+    for (const MeshMaterial& m : mesh.materials) {
+        h.vector(std::vector<char>(m.name.begin(), m.name.end()));
+        h.vector(std::vector<double>{m.baseColour.r, m.baseColour.g, m.baseColour.b, m.baseColour.a});
+    }
     return h.digest();
 }
 

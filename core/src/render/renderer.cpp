@@ -334,8 +334,8 @@ bool Renderer::frameWouldChange(const FrameParams& params, const RenderTarget& t
     // The time moves nothing while the wind is still.
     if (d.preset.wind.still())
         a.timeSeconds = b.timeSeconds = 0.0;
-    // The stage lights only lit presets.
-    if (!d.preset.shading.lit())
+    // The stage lights only lit presets and parts without fur.
+    if (!d.preset.shading.lit() && params.bareParts.empty() && b.bareParts.empty())
         a.stage = b.stage = Stage{};
     return !(a == b);
 }
@@ -457,8 +457,13 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     // Base mesh: diffuse * ramp(0) (lit: by Lambert), depth write on, back
     // faces culled.
     const bool lit = preset.shading.lit();
+    // Parts without fur: the index buffer arranged with the furred
+    // triangles first (uploaded only when the choice changes).
+    if (mesh.arrangeParts(params.bareParts))
+        ++d.uploads.partArrangements;
+    const bool bare = !mesh.bareRanges.empty();
     const std::optional<Impl::LightingUniforms> lighting =
-        lit ? std::optional(Impl::lightingUniforms(params, model)) : std::nullopt;
+        lit || bare ? std::optional(Impl::lightingUniforms(params, model)) : std::nullopt;
     gl::ShellFeatures baseFeatures;
     baseFeatures.lit = lit;
     baseFeatures.lights = lit ? std::min(int(params.stage.lights.size()), kMaxStageLights) : 0;
@@ -477,9 +482,31 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(mirrored ? GL_CW : GL_CCW);
-    glDrawElements(GL_TRIANGLES, d.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
-    stats.drawCalls = 1;
-    stats.triangles = std::size_t(d.mesh->indexCount / 3);
+    if (mesh.furIndexCount > 0) {
+        glDrawElements(GL_TRIANGLES, mesh.furIndexCount, GL_UNSIGNED_INT, nullptr);
+        ++stats.drawCalls;
+    }
+    stats.triangles = std::size_t(mesh.indexCount / 3);
+    if (bare) {
+        // Lambert and ambient under the stage whatever the fur's shading;
+        // the root's occlusion is the fur's, not theirs.
+        gl::ShellFeatures bareFeatures = baseFeatures;
+        bareFeatures.lit = true;
+        bareFeatures.bare = true;
+        bareFeatures.lights = std::min(int(params.stage.lights.size()), kMaxStageLights);
+        const gl::ShellProgram& program = d.programs.get(bareFeatures);
+        glUseProgram(program.program.id());
+        d.setCommonUniforms(program, mvp);
+        glUniform1f(program.meshToFur, float(1.0 / params.furScale));
+        d.setLightingUniforms(program, *lighting);
+        glUniform1f(program.occlusion, 0.0f);
+        for (const gl::GpuMesh::BareRange& range : mesh.bareRanges) {
+            glUniform4f(program.bareColour, range.colour.r, range.colour.g, range.colour.b, range.colour.a);
+            glDrawElements(GL_TRIANGLES, range.count, GL_UNSIGNED_INT,
+                           reinterpret_cast<const void*>(std::size_t(range.first) * sizeof(std::uint32_t)));
+            ++stats.drawCalls;
+        }
+    }
 
     // Shells: every one in one instanced draw, instance 0 innermost, blended
     // with the demo's glBlendFuncSeparate, culling off, depth LESS with
@@ -535,16 +562,16 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     if (d.countFragments)
         glBeginQuery(GL_SAMPLES_PASSED, d.fragmentQuery.id());
-    if (plan.instances == 0) {
-        // Every shell trimmed: nothing to draw.
+    if (plan.instances == 0 || mesh.furIndexCount == 0) {
+        // Every shell trimmed, or no part has fur: nothing to draw.
     } else if (d.separateDraws) {
         for (int i = 0; i < plan.instances; ++i) {
             glUniform1i(shell.firstShell, i);
-            glDrawElements(GL_TRIANGLES, d.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+            glDrawElements(GL_TRIANGLES, mesh.furIndexCount, GL_UNSIGNED_INT, nullptr);
             ++stats.drawCalls;
         }
     } else {
-        glDrawElementsInstanced(GL_TRIANGLES, d.mesh->indexCount, GL_UNSIGNED_INT, nullptr, plan.instances);
+        glDrawElementsInstanced(GL_TRIANGLES, mesh.furIndexCount, GL_UNSIGNED_INT, nullptr, plan.instances);
         ++stats.drawCalls;
         ++stats.instancedDrawCalls;
     }
@@ -554,7 +581,8 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         glGetQueryObjectui64v(d.fragmentQuery.id(), GL_QUERY_RESULT, &samples);
         stats.shellFragments = static_cast<long long>(samples);
     }
-    stats.triangles += std::size_t(d.mesh->indexCount / 3) * std::size_t(plan.instances);
+    stats.triangles +=
+        std::size_t(mesh.furIndexCount / 3) * std::size_t(mesh.furIndexCount > 0 ? plan.instances : 0);
     stats.variant = features.describe();
     return stats;
 }

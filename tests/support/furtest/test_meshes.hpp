@@ -39,4 +39,10 @@ std::string writeMorphingPlane(const std::string& path);
 // face normals and UVs: a tall Y-up mesh.
 std::string writeTallBox(const std::string& path);
 
+// The tall box (node "Tower", mesh "TowerMesh", material "Coat", white)
+// standing on a ground plane 4 x 4 at y = -1.5 (node "Ground", mesh
+// "Disc", material "Floor" with base colour (0.2, 0.5, 0.3, 1)): a
+// character exported with the floor it stands on.
+std::string writeTowerOnGround(const std::string& path);
+
 } // namespace furtest

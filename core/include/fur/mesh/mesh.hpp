@@ -7,13 +7,37 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
 namespace fur {
+
+// A glTF material as the preview draws a part without fur: its base colour
+// (linear RGBA, glTF's baseColorFactor), lit by the stage.
+struct MeshMaterial {
+    std::string name;
+    glm::dvec4 baseColour{1.0};
+
+    bool operator==(const MeshMaterial&) const = default;
+};
+
+// One drawn primitive of one scene node: a run of triangles in
+// Mesh::indices and what the file calls it, so fur can be switched off by
+// node, mesh or material name (fur/mesh/fur_parts.hpp).
+struct MeshPart {
+    std::uint32_t firstIndex = 0; // into Mesh::indices
+    std::uint32_t indexCount = 0;
+    int material = -1; // into Mesh::materials; -1: glTF's default material (white)
+    std::string node;
+    std::string mesh;
+
+    bool operator==(const MeshPart&) const = default;
+};
 
 struct Mesh {
     std::vector<glm::vec3> positions;
@@ -21,6 +45,9 @@ struct Mesh {
     std::vector<glm::vec2> uvs;         // one per position
     std::vector<float> lengthFactors;   // empty, or one per position (fur length multiplier >= 0)
     std::vector<std::uint32_t> indices; // triangles, counter-clockwise front faces
+    // The file's parts (empty: one part, the whole mesh) and materials.
+    std::vector<MeshPart> parts;
+    std::vector<MeshMaterial> materials;
     // How the mesh bends and morphs with a Pose (empty: a static mesh).
     // Skinned and morphed vertices are stored as bound, before any pose.
     MeshDeformation deformation;

@@ -9,7 +9,9 @@
 #include <glm/vec4.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace fur {
 
@@ -47,6 +49,9 @@ struct FrameParams {
     // fur's lengths, bends and wind are the preset's times this. 1: the
     // preset's numbers in the mesh's units, as the demo.
     double furScale = 1.0;
+    // The mesh's parts without fur (fur/mesh/fur_parts.hpp), sorted: drawn
+    // in their material's base colour under the stage. Empty: fur on all.
+    std::vector<std::uint32_t> bareParts;
     // A deforming mesh's skin palette and morph weights (Rig::pose); empty:
     // the mesh as stored. Must fit the mesh (fur/mesh/pose.hpp).
     Pose pose;

@@ -80,6 +80,9 @@ public:
         // The authored shells' colours that fewer drawn shells composite
         // (fur/shell_groups.hpp): one per change of ramp or authored count.
         int shellColours = 0;
+        // The index buffer arranged for another choice of parts without
+        // fur (FrameParams::bareParts): one per change of that choice.
+        int partArrangements = 0;
     };
     UploadCounts uploadCounts() const;
 

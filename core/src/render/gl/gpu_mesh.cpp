@@ -1,5 +1,7 @@
 #include "gpu_mesh.hpp"
 
+#include <fur/base/error.hpp>
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
@@ -135,8 +137,62 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     g.indexCount = GLsizei(mesh.indices.size());
+    g.furIndexCount = g.indexCount;
     g.deformationBounds = DeformationBounds(mesh);
+    if (!mesh.parts.empty()) {
+        g.storedIndices = mesh.indices;
+        g.parts = mesh.parts;
+        g.materials = mesh.materials;
+    }
     return g;
+}
+
+bool GpuMesh::arrangeParts(const std::vector<std::uint32_t>& bare)
+{
+    if (bare == bareParts)
+        return false;
+    for (std::size_t i = 0; i < bare.size(); ++i)
+        if (bare[i] >= parts.size() || (i > 0 && bare[i] <= bare[i - 1]))
+            throw Error::at("renderer", "bare parts",
+                            "part " + std::to_string(bare[i]) +
+                                " is out of range or out of order (the mesh has " +
+                                std::to_string(parts.size()) + " parts)");
+    std::vector<std::uint32_t> arranged;
+    bareRanges.clear();
+    if (bare.empty()) {
+        arranged = storedIndices; // the file's order: a frame as if parts did not exist
+        furIndexCount = indexCount;
+    } else {
+        arranged.reserve(storedIndices.size());
+        std::vector<char> isBare(parts.size(), 0);
+        for (const std::uint32_t p : bare)
+            isBare[p] = 1;
+        const auto append = [&](const MeshPart& part) {
+            arranged.insert(arranged.end(), storedIndices.begin() + part.firstIndex,
+                            storedIndices.begin() + part.firstIndex + part.indexCount);
+        };
+        for (std::size_t p = 0; p < parts.size(); ++p)
+            if (!isBare[p])
+                append(parts[p]);
+        furIndexCount = GLsizei(arranged.size());
+        // One draw per material among the bare parts (-1: glTF's default, white).
+        for (int material = -1; material < int(materials.size()); ++material) {
+            const GLsizei first = GLsizei(arranged.size());
+            for (std::size_t p = 0; p < parts.size(); ++p)
+                if (isBare[p] && parts[p].material == material)
+                    append(parts[p]);
+            if (GLsizei(arranged.size()) > first)
+                bareRanges.push_back({first, GLsizei(arranged.size()) - first,
+                                      material >= 0 ? glm::vec4(materials[std::size_t(material)].baseColour)
+                                                    : glm::vec4(1.0f)});
+        }
+    }
+    glBindVertexArray(vertexArray.id());
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, GLsizeiptr(arranged.size() * sizeof(std::uint32_t)),
+                    arranged.data());
+    bareParts = bare;
+    return true;
 }
 
 void GpuMesh::uploadPose(const Pose& pose)

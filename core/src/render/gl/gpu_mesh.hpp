@@ -10,6 +10,10 @@
 #include <fur/mesh/pose.hpp>
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <vector>
 
 namespace fur::gl {
 
@@ -37,6 +41,25 @@ struct GpuMesh {
     Buffer morphWeights;
     Texture morphWeightTexture;
     DeformationBounds deformationBounds;
+
+    // Fur on some parts only: the index buffer reordered so the furred
+    // triangles come first (the shells and the fur's base draw them), then
+    // the bare parts' triangles by material. Kept on the CPU to reorder.
+    struct BareRange {
+        GLsizei first = 0; // in indices
+        GLsizei count = 0;
+        glm::vec4 colour{1.0f};
+    };
+    std::vector<std::uint32_t> storedIndices;
+    std::vector<MeshPart> parts;
+    std::vector<MeshMaterial> materials;
+    std::vector<std::uint32_t> bareParts; // as arranged now
+    GLsizei furIndexCount = 0;
+    std::vector<BareRange> bareRanges;
+    // Arranges the index buffer for `bare` (sorted part indices); returns
+    // whether it had to upload. Leaves the mesh's vertex array bound.
+    // Throws fur::Error for a part out of range.
+    bool arrangeParts(const std::vector<std::uint32_t>& bare);
 
     // The pose into the palette and weight buffer textures (composed in
     // double relative to `origin`, then rounded); a no-op for an empty pose.

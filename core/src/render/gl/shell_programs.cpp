@@ -11,7 +11,8 @@ unsigned ShellFeatures::key() const
     return unsigned(shells) | unsigned(wind) << 1 | unsigned(lengthVertex) << 2 |
            unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5 |
            unsigned(lit) << 6 | unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8 | unsigned(lights) << 9 |
-           unsigned(lobes) << 12 | unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15;
+           unsigned(lobes) << 12 | unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15 |
+           unsigned(bare) << 16;
 }
 
 std::string ShellFeatures::describe() const
@@ -41,6 +42,8 @@ std::string ShellFeatures::describe() const
         s += "+skin";
     if (morph)
         s += "+morph";
+    if (bare)
+        s += "+bare";
     return s;
 }
 
@@ -79,6 +82,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_SKIN");
     if (f.morph)
         defines.push_back("FUR_MORPH");
+    if (f.bare)
+        defines.push_back("FUR_BARE");
 
     ShellProgram p;
     p.program = buildProgram("fur shader [" + f.describe() + "]", embeddedShaderSource("fur.vert"),
@@ -89,6 +94,7 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.uvScale = loc("uUvScale");
     p.uvOffset = loc("uUvOffset");
     p.meshToFur = loc("uMeshToFur");
+    p.bareColour = loc("uBareColour");
     p.rampCount = loc("uRampCount");
     p.rampMode = loc("uRampMode");
     p.rampPosition = loc("uRampPosition");

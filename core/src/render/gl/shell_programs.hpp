@@ -34,6 +34,7 @@ struct ShellFeatures {
     bool rim = false;               // lit shells: the rim has a strength above 0
     bool skin = false;              // the pose's palette moves the vertices (fur/mesh/deformation.hpp)
     bool morph = false;             // the pose's morph weights add target deltas
+    bool bare = false;              // base pass of a part without fur: its material's colour, lit
 
     unsigned key() const;         // every field above, distinct per combination (lights: 3 bits)
     std::string describe() const; // e.g. "shells+wind+correction"
@@ -41,7 +42,7 @@ struct ShellFeatures {
 
 struct ShellProgram {
     Program program;
-    GLint modelViewProjection = -1, uvScale = -1, uvOffset = -1, meshToFur = -1;
+    GLint modelViewProjection = -1, uvScale = -1, uvOffset = -1, meshToFur = -1, bareColour = -1;
     GLint rampCount = -1, rampMode = -1, rampPosition = -1, rampColour = -1;
     GLint shellSpacing = -1, shellCount = -1, firstShell = -1, lengthScale = -1;
     GLint phase = -1, waveScale = -1, stiffness = -1, bend = -1;
