@@ -7,6 +7,7 @@
 #include <fur/base/error.hpp>
 #include <fur/image/image_io.hpp>
 #include <fur/material/material_textures.hpp>
+#include <fur/mesh/fur_parts.hpp>
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/fur_scale.hpp>
 #include <fur/render/offscreen.hpp>
@@ -46,8 +47,9 @@ struct RenderOptions {
     bool stats = false;
     std::string out = "fur.png";
     StageOptions stage;
-    std::string animation; // a clip's name or index; empty: the rest pose
-    std::string furScale;  // fit, real or a number; empty: the mesh's default
+    std::string animation;                  // a clip's name or index; empty: the rest pose
+    std::string furScale;                   // fit, real or a number; empty: the mesh's default
+    std::vector<std::string> furOn, furOff; // node, mesh or material names
     CLI::Option* fovOption = nullptr;
 };
 
@@ -121,6 +123,9 @@ void printStats(const fur::FrameStats& stats, const fur::Preset& preset, const R
               << "mesh:       " << o.mesh << " (" << mesh.vertexCount() << " vertices, "
               << mesh.triangleCount() << " triangles)\n"
               << "fur scale:  " << frame.furScale << " mesh units per preset unit (1 cm)\n";
+    if (!mesh.parts.empty())
+        std::cout << "parts:      " << frame.bareParts.size() << " of " << mesh.parts.size()
+                  << " without fur\n";
     if (!o.reference)
         std::cout << "shells:     " << stats.shellsDrawn << " drawn / " << stats.shellsAuthored << " authored"
                   << " (sampled with " << stats.shellCount << (stats.adaptive ? ", adaptive" : "") << "; "
@@ -159,6 +164,11 @@ int run(RenderOptions& o)
     const fur::FurScale scale =
         o.furScale.empty() ? fur::defaultFurScale(mesh.mesh) : *fur::parseFurScale(o.furScale);
     frame.furScale = scale.resolve(mesh.mesh);
+    try {
+        frame.bareParts = fur::bareParts(mesh.mesh, o.furOn, o.furOff);
+    } catch (const fur::Error& e) {
+        throw UsageError(e.what());
+    }
     frame.background = {o.background[0], o.background[1], o.background[2], 1.0};
     frame.precision = floatBlend ? fur::BlendPrecision::Float : fur::BlendPrecision::Target;
     frame.stage = o.stage.build();
@@ -247,6 +257,15 @@ Command addRenderCommand(CLI::App& fur)
                                              : "must be fit, real or a number > 0, got '" + s + "'";
             },
             ""));
+    app->add_option(
+           "--fur-on", o->furOn,
+           "grow fur only on the parts with these node, mesh or material names (fur info lists them); "
+           "the others show their material's base colour")
+        ->delimiter(',')
+        ->type_name("NAME,...");
+    app->add_option("--fur-off", o->furOff, "no fur on the parts with these node, mesh or material names")
+        ->delimiter(',')
+        ->type_name("NAME,...");
     app->add_option("--yaw", o->yaw,
                     "the model's turn about its up axis (+Z for shapes, +Y for glTF), radians")
         ->check(finiteCheck())

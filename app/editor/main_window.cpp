@@ -1,6 +1,7 @@
 #include "main_window.hpp"
 
 #include "lighting_panel.hpp"
+#include "outline_panel.hpp"
 #include "parameter_panel.hpp"
 #include "preset_library.hpp"
 #include "prompter.hpp"
@@ -32,6 +33,11 @@
 namespace furstudio {
 
 namespace {
+
+QString barePartsKey(QString meshSource)
+{
+    return "viewport/bareParts/" + meshSource.replace('/', '|');
+}
 
 bool isMeshFile(const QString& path)
 {
@@ -112,6 +118,12 @@ void MainWindow::connectController()
             [this](const fur::ImportedMesh& mesh, const QString& source) {
                 m_viewport->setMesh(mesh, source == "box");
                 m_sceneBar->showMesh(m_controller->meshSource());
+                // The parts without fur remembered for this mesh, by index.
+                std::vector<std::uint32_t> bare;
+                for (const QVariant& v : QSettings().value(barePartsKey(m_controller->meshSource())).toList())
+                    bare.push_back(std::uint32_t(v.toUInt()));
+                m_viewport->setBareParts(bare);
+                m_outline->showMesh(mesh.mesh, m_viewport->bareParts());
                 for (const std::string& shape : fur::builtinShapeNames())
                     m_actions["mesh." + QString::fromStdString(shape)]->setChecked(
                         QString::fromStdString(shape) == source);
@@ -292,6 +304,21 @@ void MainWindow::createDocks()
     addDockWidget(Qt::RightDockWidgetArea, lighting);
     tabifyDockWidget(parameters, lighting);
     parameters->raise();
+    m_outline = new OutlinePanel(this);
+    auto* outline = new QDockWidget(tr("Outline"), this);
+    outline->setObjectName("outline");
+    outline->setWidget(m_outline);
+    addDockWidget(Qt::RightDockWidgetArea, outline);
+    tabifyDockWidget(lighting, outline);
+    parameters->raise();
+    m_outline->showMesh(fur::makeRoundedBox(), {});
+    connect(m_outline, &OutlinePanel::barePartsChanged, this, [this](const std::vector<std::uint32_t>& bare) {
+        m_viewport->setBareParts(bare);
+        QVariantList list;
+        for (const std::uint32_t p : bare)
+            list << QVariant::fromValue(p);
+        QSettings().setValue(barePartsKey(m_controller->meshSource()), list);
+    });
     const QString savedStage = QSettings().value("viewport/stage").toString();
     if (!savedStage.isEmpty()) {
         try {

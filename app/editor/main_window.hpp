@@ -16,6 +16,7 @@ namespace furstudio {
 
 class LightingPanel;
 class SceneBar;
+class OutlinePanel;
 class ParameterPanel;
 class PresetLibrary;
 class Prompter;
@@ -40,6 +41,7 @@ public:
     ParameterPanel* panel() const { return m_panel; }
     LightingPanel* lighting() const { return m_lighting; }
     SceneBar* sceneBar() const { return m_sceneBar; }
+    OutlinePanel* outline() const { return m_outline; }
     PresetLibrary* library() const { return m_library; }
     QAction* action(const QString& name) const; // "open", "save", "undo", "mesh.sphere", ...
 
@@ -69,6 +71,7 @@ private:
     ParameterPanel* m_panel = nullptr;
     LightingPanel* m_lighting = nullptr;
     SceneBar* m_sceneBar = nullptr;
+    OutlinePanel* m_outline = nullptr;
     PresetLibrary* m_library = nullptr;
     std::map<QString, QAction*> m_actions;
     QMenu* m_recentMenu = nullptr;

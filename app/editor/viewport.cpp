@@ -83,6 +83,7 @@ void Viewport::setMesh(const fur::ImportedMesh& mesh, bool demoBox)
     m_mesh = mesh.mesh;
     m_meshBounds = m_mesh.bounds();
     m_rig = mesh.rig;
+    m_bareParts.clear();
     m_meshIsDemoBox = demoBox;
     m_meshDirty = true;
     m_orbit.up = glm::dvec3(m_mesh.up);
@@ -96,6 +97,18 @@ void Viewport::setMesh(const fur::ImportedMesh& mesh, bool demoBox)
         resetCamera();
     else
         frameMesh();
+    update();
+}
+
+void Viewport::setBareParts(const std::vector<std::uint32_t>& bare)
+{
+    std::vector<std::uint32_t> sorted;
+    for (const std::uint32_t p : bare)
+        if (p < m_mesh.parts.size())
+            sorted.push_back(p);
+    std::sort(sorted.begin(), sorted.end());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    m_bareParts = std::move(sorted);
     update();
 }
 
@@ -290,6 +303,7 @@ fur::FrameParams Viewport::frameParams() const
     params.precision = m_floatBlending ? fur::BlendPrecision::Float : fur::BlendPrecision::Target;
     params.stage = m_stage;
     params.pose = currentPose();
+    params.bareParts = m_bareParts;
     params.furScale = m_furScaleValue;
     if (m_mode == CameraMode::Demo) {
         params.camera = fur::demoCamera();

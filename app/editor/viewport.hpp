@@ -65,6 +65,10 @@ public:
     void setClipLoop(bool loop);
     bool clipLoop() const { return m_clipLoop; }
 
+    // The current mesh's parts without fur (FrameParams::bareParts), sorted.
+    void setBareParts(const std::vector<std::uint32_t>& bare);
+    const std::vector<std::uint32_t>& bareParts() const { return m_bareParts; }
+
     // Mesh units per preset unit for the current mesh (fur/render/fur_scale.hpp).
     void setFurScale(const fur::FurScale& scale);
     const fur::FurScale& furScaleSetting() const { return m_furScale; }
@@ -164,6 +168,7 @@ private:
     fur::Mesh m_mesh;
     fur::Bounds m_meshBounds; // cached: computing it walks every vertex
     fur::Rig m_rig;
+    std::vector<std::uint32_t> m_bareParts;
     fur::FurScale m_furScale = fur::defaultFurScale(m_mesh);
     double m_furScaleValue = 1.0;
     bool m_meshIsDemoBox = true;

@@ -538,3 +538,26 @@ TEST(Cli, FurScaleFitsTheMeshOrTakesItsUnits)
     expectFailure("render --mesh tower.gltf --fur-scale 0", dir.path(), 2, "fit, real or a number > 0");
     expectFailure("render --mesh tower.gltf --fur-scale huge", dir.path(), 2, "fit, real or a number > 0");
 }
+
+TEST(Cli, FurOnAndOffChooseThePartsByName)
+{
+    furtest::TempDir dir;
+    furtest::writeTowerOnGround(dir.file("scene.gltf"));
+    const CliRun info = runFur("info scene.gltf", dir.path());
+    EXPECT_THAT(info.output, HasSubstr("'Ground' / 'Disc' / 'Floor'"));
+    ASSERT_EQ(runFur("render --mesh scene.gltf --size 96x96 --out all.png", dir.path()).exitCode, 0);
+    const CliRun off =
+        runFur("render --mesh scene.gltf --size 96x96 --fur-off Floor --stats --out off.png", dir.path());
+    ASSERT_EQ(off.exitCode, 0) << off.output;
+    EXPECT_THAT(off.output, HasSubstr("parts:      1 of 2 without fur"));
+    EXPECT_THAT(off.output, HasSubstr("draw calls: 3 (1 instanced)")); // fur's base, the floor, the shells
+    ASSERT_EQ(
+        runFur("render --mesh scene.gltf --size 96x96 --fur-on Tower --out on.png", dir.path()).exitCode, 0);
+    const fur::Image all = fur::loadImage(dir.file("all.png")).image;
+    const fur::Image offImage = fur::loadImage(dir.file("off.png")).image;
+    EXPECT_NE(all.pixels, offImage.pixels);
+    // Fur on the tower only is fur off the floor: the same parts.
+    EXPECT_EQ(fur::loadImage(dir.file("on.png")).image.pixels, offImage.pixels);
+    expectFailure("render --mesh scene.gltf --fur-off Grass", dir.path(), 2, "'Floor'");
+    expectFailure("render --mesh box --fur-on Box", dir.path(), 2, "no named parts");
+}

@@ -1,9 +1,11 @@
 // The preview scene under the viewport: an animated glTF mesh stands
 // upright, its clips play with the fur (timeline: clip, play/pause, scrub,
-// speed, loop), and the fur scale fits the mesh, is editable and is
-// remembered per mesh (never written into the preset).
+// speed, loop), the fur scale fits the mesh, is editable and is
+// remembered per mesh, and the Outline switches fur off a part (neither is
+// written into the preset).
 #include "editor_fixture.hpp"
 
+#include "outline_panel.hpp"
 #include "scene_bar.hpp"
 #include "viewport.hpp"
 
@@ -19,6 +21,7 @@
 #include <QSlider>
 #include <QTest>
 #include <QToolButton>
+#include <QTreeWidget>
 
 class SceneTest : public QObject {
     Q_OBJECT
@@ -134,6 +137,35 @@ private slots:
         QCOMPARE(viewport().furScale(), 1.0);
         QVERIFY(f.window().controller().importMesh(file));
         QCOMPARE(viewport().furScale(), 0.02);
+    }
+
+    void outlineSwitchesFurOffAPartAndRemembersIt()
+    {
+        f.freeze();
+        const QString file = f.path("scene.gltf");
+        furtest::writeTowerOnGround(file.toStdString());
+        QVERIFY(f.window().controller().importMesh(file));
+        QTreeWidget* tree = f.window().outline()->tree();
+        QCOMPARE(tree->topLevelItemCount(), 2);
+        QCOMPARE(tree->topLevelItem(1)->text(0), QString("Ground"));
+        QCOMPARE(tree->topLevelItem(1)->text(1), QString("Disc"));
+        QCOMPARE(tree->topLevelItem(1)->text(2), QString("Floor"));
+        QCOMPARE(tree->topLevelItem(1)->checkState(0), Qt::Checked);
+        const QImage allFur = f.frame();
+        tree->topLevelItem(1)->setCheckState(0, Qt::Unchecked);
+        QCOMPARE(viewport().bareParts(), (std::vector<std::uint32_t>{1}));
+        QCOMPARE(viewport().frameParams().bareParts, (std::vector<std::uint32_t>{1}));
+        const QImage bare = f.frame();
+        QVERIFY(bare != allFur);
+        QVERIFY(!f.document().isModified()); // the preview's choice, not the preset's
+        // Another mesh and back: the choice comes back with the mesh.
+        f.window().controller().importMesh("sphere");
+        QVERIFY(viewport().bareParts().empty());
+        QCOMPARE(tree->topLevelItemCount(), 1); // a built-in shape: fur on all of it
+        QVERIFY(f.window().controller().importMesh(file));
+        QCOMPARE(viewport().bareParts(), (std::vector<std::uint32_t>{1}));
+        QCOMPARE(tree->topLevelItem(1)->checkState(0), Qt::Unchecked);
+        QCOMPARE(f.frame(), bare);
     }
 };
 

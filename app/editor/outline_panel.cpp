@@ -1,0 +1,68 @@
+#include "outline_panel.hpp"
+
+#include <QHeaderView>
+#include <QSignalBlocker>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+namespace furstudio {
+
+namespace {
+
+QString orUnnamed(const std::string& name)
+{
+    return name.empty() ? QObject::tr("(unnamed)") : QString::fromStdString(name);
+}
+
+} // namespace
+
+OutlinePanel::OutlinePanel(QWidget* parent) : QWidget(parent)
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    m_tree = new QTreeWidget(this);
+    m_tree->setObjectName("outline");
+    m_tree->setColumnCount(3);
+    m_tree->setHeaderLabels({tr("Node (fur)"), tr("Mesh"), tr("Material")});
+    m_tree->setRootIsDecorated(false);
+    m_tree->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_tree->setToolTip(tr("Untick a part to take its fur off: it then shows its material's base colour"));
+    layout->addWidget(m_tree);
+    connect(m_tree, &QTreeWidget::itemChanged, this, [this] { emit barePartsChanged(bareParts()); });
+}
+
+void OutlinePanel::showMesh(const fur::Mesh& mesh, const std::vector<std::uint32_t>& bare)
+{
+    const QSignalBlocker block(m_tree);
+    m_tree->clear();
+    for (std::size_t i = 0; i < mesh.parts.size(); ++i) {
+        const fur::MeshPart& part = mesh.parts[i];
+        auto* item = new QTreeWidgetItem(m_tree);
+        item->setText(0, orUnnamed(part.node));
+        item->setText(1, orUnnamed(part.mesh));
+        item->setText(2, part.material >= 0 ? orUnnamed(mesh.materials[std::size_t(part.material)].name)
+                                            : tr("(default)"));
+        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+        const bool isBare = std::find(bare.begin(), bare.end(), std::uint32_t(i)) != bare.end();
+        item->setCheckState(0, isBare ? Qt::Unchecked : Qt::Checked);
+        item->setData(0, Qt::UserRole, int(i));
+    }
+    if (mesh.parts.empty()) {
+        auto* item = new QTreeWidgetItem(m_tree);
+        item->setText(0, tr("Built-in shape: fur on all of it"));
+        item->setFlags(Qt::ItemIsEnabled);
+    }
+}
+
+std::vector<std::uint32_t> OutlinePanel::bareParts() const
+{
+    std::vector<std::uint32_t> bare;
+    for (int i = 0; i < m_tree->topLevelItemCount(); ++i) {
+        const QTreeWidgetItem* item = m_tree->topLevelItem(i);
+        if ((item->flags() & Qt::ItemIsUserCheckable) && item->checkState(0) == Qt::Unchecked)
+            bare.push_back(std::uint32_t(item->data(0, Qt::UserRole).toInt()));
+    }
+    return bare;
+}
+
+} // namespace furstudio
