@@ -16,6 +16,8 @@
 //                      (attributes 4-7, buffer texture uPalette)
 //   FUR_MORPH          the pose's morph weights add target deltas first
 //                      (attribute 8, buffer textures uMorphDeltas/Weights)
+//   FUR_MOTION         (shells, with FUR_SKIN or FUR_MORPH) strands bend
+//                      against the surface's motion from the past pose
 //   FUR_BARE           (base pass, with FUR_LIT) a part without fur: its
 //                      material's base colour, Lambert and ambient lit
 
@@ -66,8 +68,17 @@ uniform float uLengthScale;
 #ifdef FUR_WIND
 uniform float uPhase;        // 2 pi * wave time in [0,1), wrapped on the CPU in double
 uniform float uWaveScale;    // wave scale with the gust applied
-uniform float uStiffness;
 uniform vec3 uBend;          // wind direction * strength * gust, model space
+#endif
+#if defined(FUR_WIND) || defined(FUR_MOTION)
+uniform float uStiffness;    // the bends' weight: pow(h, stiffness)
+#endif
+#ifdef FUR_MOTION
+uniform float uMotionScale;   // -strength / the sample interval: displacement to bend
+uniform float uMotionMaxBend; // preset units
+uniform int uPaletteSize;     // the past pose's entries follow the current pose's
+uniform int uMorphWeightCount; // ... and its weights the current weights
+vec3 gMotionBend;             // the strand's lag behind the surface, preset units
 #endif
 #ifdef FUR_LENGTH_TEXTURE
 uniform sampler2D uLengthMap;
@@ -210,11 +221,12 @@ noperspective out vec2 vGroupSpan; // window pixels from this shell to the group
 
 
 #ifdef FUR_SKIN
-void addInfluence(inout vec3 p, inout vec3 n, uint entry, float weight, vec3 position, vec3 normal)
+void addInfluence(inout vec3 p, inout vec3 n, uint entry, float weight, vec3 position, vec3 normal,
+                  int paletteBase)
 {
     if (weight <= 0.0)
         return;
-    int t = int(entry) * 6;
+    int t = (int(entry) + paletteBase) * 6;
     vec4 p4 = vec4(position, 1.0);
     p += weight * vec3(dot(texelFetch(uPalette, t), p4), dot(texelFetch(uPalette, t + 1), p4),
                        dot(texelFetch(uPalette, t + 2), p4));
@@ -223,14 +235,16 @@ void addInfluence(inout vec3 p, inout vec3 n, uint entry, float weight, vec3 pos
 }
 #endif
 
-// Morph targets first (in bound space), then skinning (glTF §3.7.3).
-void deform()
+// The vertex in one pose: morph targets first (in bound space), then
+// skinning (glTF §3.7.3); that pose's palette starts at entry
+// `paletteBase` and its weights at `weightBase` (0 for the current pose).
+void posed(int paletteBase, int weightBase, out vec3 p, out vec3 n)
 {
-    vec3 p = aPosition;
-    vec3 n = aNormal;
+    p = aPosition;
+    n = aNormal;
 #ifdef FUR_MORPH
     for (uint k = 0u; k < aMorph.z; ++k) {
-        float w = texelFetch(uMorphWeights, int(aMorph.y + k)).r;
+        float w = texelFetch(uMorphWeights, int(aMorph.y + k) + weightBase).r;
         if (w != 0.0) {
             int d = int(aMorph.x + k) * 2;
             p += w * texelFetch(uMorphDeltas, d).xyz;
@@ -243,17 +257,32 @@ void deform()
     if (dot(aWeights0, vec4(1.0)) + dot(aWeights1, vec4(1.0)) > 0.0) {
         vec3 sp = vec3(0.0);
         vec3 sn = vec3(0.0);
-        addInfluence(sp, sn, aJoints0.x, aWeights0.x, p, n);
-        addInfluence(sp, sn, aJoints0.y, aWeights0.y, p, n);
-        addInfluence(sp, sn, aJoints0.z, aWeights0.z, p, n);
-        addInfluence(sp, sn, aJoints0.w, aWeights0.w, p, n);
-        addInfluence(sp, sn, aJoints1.x, aWeights1.x, p, n);
-        addInfluence(sp, sn, aJoints1.y, aWeights1.y, p, n);
-        addInfluence(sp, sn, aJoints1.z, aWeights1.z, p, n);
-        addInfluence(sp, sn, aJoints1.w, aWeights1.w, p, n);
+        addInfluence(sp, sn, aJoints0.x, aWeights0.x, p, n, paletteBase);
+        addInfluence(sp, sn, aJoints0.y, aWeights0.y, p, n, paletteBase);
+        addInfluence(sp, sn, aJoints0.z, aWeights0.z, p, n, paletteBase);
+        addInfluence(sp, sn, aJoints0.w, aWeights0.w, p, n, paletteBase);
+        addInfluence(sp, sn, aJoints1.x, aWeights1.x, p, n, paletteBase);
+        addInfluence(sp, sn, aJoints1.y, aWeights1.y, p, n, paletteBase);
+        addInfluence(sp, sn, aJoints1.z, aWeights1.z, p, n, paletteBase);
+        addInfluence(sp, sn, aJoints1.w, aWeights1.w, p, n, paletteBase);
         p = sp;
         n = sn;
     }
+#endif
+}
+
+void deform()
+{
+    vec3 p, n;
+    posed(0, 0, p, n);
+#ifdef FUR_MOTION
+    // The surface's displacement over the sample interval, in preset units,
+    // turned into a bend against it and limited in length.
+    vec3 pastP, pastN;
+    posed(uPaletteSize, uMorphWeightCount, pastP, pastN);
+    vec3 bend = (p - pastP) * (uMeshToFur * uMotionScale);
+    float bendLength = length(bend);
+    gMotionBend = bendLength > uMotionMaxBend ? bend * (uMotionMaxBend / bendLength) : bend;
 #endif
     gPosition = p * uMeshToFur; // exact for a scale of 1
 #if defined(FUR_SKIN) || defined(FUR_MORPH)
@@ -312,6 +341,9 @@ vec3 shellPosition(float f, float layerCoeff, float hairLength)
     vertex.z += sin(uPhase + (p.x + p.y - p.z) * 0.2546) * waveFinal;
     vertex += uBend * weight;
 #endif
+#ifdef FUR_MOTION
+    vertex += gMotionBend * (heightWeight(layerCoeff, uStiffness) * hairLength);
+#endif
     return vertex;
 }
 
@@ -324,12 +356,20 @@ vec3 shellPosition(float f, float layerCoeff, float hairLength)
 vec3 strandTangent(float h, float hairLength, float furLength)
 {
     vec3 t = gNormal * furLength;
+#if defined(FUR_WIND) || defined(FUR_MOTION)
+    // The bends per unit of weight: wind and motion share the stiffness.
+    vec3 bend = vec3(0.0);
 #ifdef FUR_WIND
+    bend += windOffset();
+#endif
+#ifdef FUR_MOTION
+    bend += gMotionBend;
+#endif
     float k = uStiffness;
     if (k >= 1.0)
-        t += windOffset() * (hairLength * k * heightWeight(h, k - 1.0));
+        t += bend * (hairLength * k * heightWeight(h, k - 1.0));
     else if (k > 0.0)
-        t = t * heightWeight(h, 1.0 - k) + windOffset() * (hairLength * k);
+        t = t * heightWeight(h, 1.0 - k) + bend * (hairLength * k);
 #endif
     return t;
 }

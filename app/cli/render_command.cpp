@@ -11,6 +11,7 @@
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/fur_scale.hpp>
 #include <fur/render/offscreen.hpp>
+#include <fur/render/posed_frame.hpp>
 #include <fur/render/renderer.hpp>
 #include <fur/render/shell_plan.hpp>
 #include <fur/sources/sources.hpp>
@@ -62,8 +63,8 @@ fur::Bounds furBoundsOf(const fur::Preset& preset, const fur::Mesh& mesh, const 
                           fur::contentMaxima(preset, mesh, t).length, furScale);
 }
 
-// The pose at --time of the --animation clip (the rest pose without one).
-fur::Pose poseFor(const RenderOptions& o, const fur::ImportedMesh& mesh)
+// The --animation clip's index (-1: none, the rest pose).
+int clipFor(const RenderOptions& o, const fur::ImportedMesh& mesh)
 {
     int clip = -1;
     if (!o.animation.empty()) {
@@ -77,7 +78,7 @@ fur::Pose poseFor(const RenderOptions& o, const fur::ImportedMesh& mesh)
         }
         clip = *found;
     }
-    return mesh.rig.pose(clip, o.time);
+    return clip;
 }
 
 fur::Camera cameraFor(const RenderOptions& o, const fur::Bounds& furBounds, double aspect,
@@ -160,7 +161,7 @@ int run(RenderOptions& o)
     const glm::dvec3 up(mesh.mesh.up);
     frame.model = fur::turntable(o.yaw, up);
     frame.timeSeconds = o.time;
-    frame.pose = poseFor(o, mesh);
+    fur::poseFrame(frame, mesh.rig, clipFor(o, mesh), o.time, source.preset);
     const fur::FurScale scale =
         o.furScale.empty() ? fur::defaultFurScale(mesh.mesh) : *fur::parseFurScale(o.furScale);
     frame.furScale = scale.resolve(mesh.mesh);

@@ -178,6 +178,17 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
         [](const fur::Preset& p) { return p.wind.speed; },
         [](fur::Preset& p, double v) { p.wind.speed = v; });
 
+    // Motion: strands lag behind an animated mesh's own movement.
+    QFormLayout* motion = addGroup(tr("Motion"));
+    addNumber(
+        motion, "motion.strength", tr("Lag"), spec(fur::limits::kMotionStrength, 0.0, 0.5, 3, false, " s"),
+        [](const fur::Preset& p) { return p.motion.strength; },
+        [](fur::Preset& p, double v) { p.motion.strength = v; });
+    addNumber(
+        motion, "motion.maxBend", tr("Maximum bend"), spec(fur::limits::kMotionMaxBend, 0.0, 20.0, 3),
+        [](const fur::Preset& p) { return p.motion.maxBend; },
+        [](fur::Preset& p, double v) { p.motion.maxBend = v; });
+
     // Length
     QFormLayout* length = addGroup(tr("Length"));
     addChoice(

@@ -5,6 +5,7 @@
 #include <fur/base/error.hpp>
 #include <fur/mesh/shapes.hpp>
 #include <fur/render/offscreen.hpp>
+#include <fur/render/posed_frame.hpp>
 
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -302,7 +303,8 @@ fur::FrameParams Viewport::frameParams() const
     params.background = {m_background.redF(), m_background.greenF(), m_background.blueF(), 1.0};
     params.precision = m_floatBlending ? fur::BlendPrecision::Float : fur::BlendPrecision::Target;
     params.stage = m_stage;
-    params.pose = currentPose();
+    fur::poseFrame(params, m_rig, m_clip, clipTime(), m_preset,
+                   m_clipLoop ? fur::Rig::Playback::Loop : fur::Rig::Playback::Hold);
     params.bareParts = m_bareParts;
     params.furScale = m_furScaleValue;
     if (m_mode == CameraMode::Demo) {

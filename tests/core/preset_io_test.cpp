@@ -439,3 +439,20 @@ TEST(PresetFile, SaveAsElsewhereKeepsNamingTheSameFiles)
     // Same folder: nothing changes.
     EXPECT_EQ(fur::rebasePresetFiles(p, "/home/u/presets/x.json", "/home/u/presets/z.json"), p);
 }
+
+TEST(PresetJson, TheMotionBlockIsOptionalRoundTripsAndChecksItsRanges)
+{
+    const fur::Preset p = fur::parsePreset(leopardText(), "leopard.json");
+    EXPECT_FALSE(p.motion.on());
+    EXPECT_EQ(fur::presetToJson(p).find("motion"), std::string::npos);
+    fur::Preset moving = p;
+    moving.motion = {0.04, 6.5};
+    const std::string text = fur::presetToJson(moving);
+    EXPECT_NE(text.find("\"motion\""), std::string::npos);
+    EXPECT_EQ(fur::parsePreset(text, "moving.json"), moving);
+    EXPECT_THAT(errorOf(withValue("/motion", {{"strength", 20.0}, {"maxBend", 1.0}})),
+                AllOf(HasSubstr("/motion/strength"), HasSubstr("10")));
+    EXPECT_THAT(errorOf(withValue("/motion", {{"strength", 0.1}})), HasSubstr("maxBend"));
+    EXPECT_THAT(errorOf(withValue("/motion", {{"strength", 0.1}, {"maxBend", 1.0}, {"spring", 2}})),
+                HasSubstr("spring"));
+}

@@ -168,8 +168,8 @@ ColourRamp readRamp(const Node& n)
 
 Preset readPreset(const Node& root)
 {
-    root.expectObject(
-        {"format", "version", "name", "shells", "colour", "textures", "wind", "length", "lod", "shading"});
+    root.expectObject({"format", "version", "name", "shells", "colour", "textures", "wind", "length", "lod",
+                       "shading", "motion"});
     if (root.child("format").string() != kPresetFormat)
         root.child("format").fail("expected \"" + std::string(kPresetFormat) + "\", got " +
                                   json::describe(root.child("format").value()));
@@ -231,6 +231,12 @@ Preset readPreset(const Node& root)
     // Older presets have no shading block: they are unlit, as the demo.
     if (root.has("shading"))
         p.shading = readShading(root.child("shading"));
+    if (root.has("motion")) {
+        const Node motion = root.child("motion");
+        motion.expectObject({"strength", "maxBend"});
+        p.motion.strength = motion.child("strength").number(limits::kMotionStrength);
+        p.motion.maxBend = motion.child("maxBend").number(limits::kMotionMaxBend);
+    }
     return p;
 }
 
@@ -334,6 +340,8 @@ Json writePreset(const Preset& p)
     // shading block.
     if (!(p.shading == ShadingSettings{}))
         out["shading"] = writeShading(p.shading);
+    if (!(p.motion == MotionSettings{}))
+        out["motion"] = {{"strength", p.motion.strength}, {"maxBend", p.motion.maxBend}};
     return out;
 }
 

@@ -107,7 +107,21 @@ struct VertexInputs {
     std::vector<glm::dvec3> normals;
     std::vector<glm::dvec2> uvs;    // tiled: uv * uvScale + uvOffset
     std::vector<double> hairLength; // length scale * vertex factor * length map
+    // The motion bend per vertex (preset units), empty when it is off.
+    std::vector<glm::dvec3> motionBend;
 };
+
+// The wind as vertex i feels it: the frame's, with the vertex's motion bend
+// added to the directional bend (both weighted by height alike).
+reference::WindState vertexWind(const VertexInputs& in, std::size_t i, const reference::WindState& frameWind)
+{
+    if (in.motionBend.empty())
+        return frameWind;
+    reference::WindState w = frameWind;
+    w.bend += in.motionBend[i];
+    w.moving = w.moving || in.motionBend[i] != glm::dvec3(0.0);
+    return w;
+}
 
 VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const reference::PosedVertices* posed,
                              const glm::dvec3& origin, double furScale, const Texture& lengthMap,
@@ -149,9 +163,10 @@ reference::LitVaryings shellLighting(const reference::LitFrame& lit, const Verte
 
 // fur.vert's shell branch: drawn shell `shell` of the set, vertex i.
 ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const reference::ShellSet& shells,
-                       const reference::WindState& wind, const Preset& preset, const glm::dvec4& colour,
+                       const reference::WindState& frameWind, const Preset& preset, const glm::dvec4& colour,
                        const glm::dmat4& mvp, const reference::LitFrame* lit)
 {
+    const reference::WindState wind = vertexWind(in, i, frameWind);
     const double length = in.hairLength[i];
     const double h = shells.layerCoefficient(shell);
     const glm::dvec3 v = reference::shellPoint(in.positions[i], in.normals[i], length,
@@ -172,10 +187,11 @@ ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const r
 // the innermost one. Authored shell j lies at (j + 1) x thickness with the
 // coefficient j / N, as in the demo.
 ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell,
-                              const reference::ShellSet& shells, const reference::WindState& wind,
+                              const reference::ShellSet& shells, const reference::WindState& frameWind,
                               const Preset& preset, const glm::dmat4& mvp, const glm::dvec2& viewportHalf,
                               const reference::LitFrame* lit)
 {
+    const reference::WindState wind = vertexWind(in, i, frameWind);
     const auto [first, last] = shells.groups[std::size_t(shell)];
     const double length = in.hairLength[i];
     const double n = shells.authored;
@@ -415,8 +431,26 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     const glm::dmat4 mvp =
         params.camera.projection(double(width) / double(height)) * params.camera.view() * model;
     const bool mirrored = glm::determinant(glm::dmat3(params.model)) < 0.0;
-    const VertexInputs in = prepareVertices(preset, mesh, posedVertices ? &*posedVertices : nullptr, origin,
-                                            furScale, lengthMap, lengthFromVertex, lengthFromTexture);
+    VertexInputs in = prepareVertices(preset, mesh, posedVertices ? &*posedVertices : nullptr, origin,
+                                      furScale, lengthMap, lengthFromVertex, lengthFromTexture);
+    // The motion bend, by the reference's own skinning of the past pose:
+    // -strength x the displacement over the interval / the interval, in
+    // preset units, at most maxBend long.
+    const bool motion = posed && preset.motion.on() && !params.pastPose.empty() &&
+                        params.pastPose.palette.size() == params.pose.palette.size() &&
+                        params.pastPose.morphWeights.size() == params.pose.morphWeights.size();
+    if (motion) {
+        const reference::PosedVertices past = reference::poseVertices(mesh, params.pastPose);
+        in.motionBend.resize(in.positions.size());
+        for (std::size_t i = 0; i < in.positions.size(); ++i) {
+            const glm::dvec3 displacement = (posedVertices->positions[i] - past.positions[i]) / furScale;
+            glm::dvec3 bend = -preset.motion.strength / kMotionSampleSeconds * displacement;
+            const double length = glm::length(bend);
+            if (length > preset.motion.maxBend)
+                bend *= preset.motion.maxBend / length;
+            in.motionBend[i] = bend;
+        }
+    }
     const std::size_t vertexCount = in.positions.size();
     std::vector<ClipVertex> clip(vertexCount);
 

@@ -439,8 +439,13 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     glBindSampler(2, 0);
     const bool skin = posed && mesh.skinned;
     const bool morph = posed && mesh.morphed;
+    // The motion bend needs the pose a moment ago, of the same shape.
+    const bool motion =
+        posed && preset.motion.on() && params.pastPose.palette.size() == params.pose.palette.size() &&
+        params.pastPose.morphWeights.size() == params.pose.morphWeights.size() && !params.pastPose.empty();
     if (posed) {
-        mesh.uploadPose(params.pose); // the palette and weights only: the mesh stays on the GPU
+        // The palette and weights only: the mesh stays on the GPU.
+        mesh.uploadPose(params.pose, motion ? &params.pastPose : nullptr);
         const auto bindBuffer = [](GLuint unit, const gl::Texture& t) {
             glActiveTexture(GL_TEXTURE0 + unit);
             glBindTexture(GL_TEXTURE_BUFFER, t.id());
@@ -522,6 +527,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     features.lights = baseFeatures.lights;
     features.skin = skin;
     features.morph = morph;
+    features.motion = motion;
     // Terms switched off (strength 0) and absent lights compile away.
     const ShadingSettings& shading = preset.shading;
     features.lobes =
@@ -548,6 +554,13 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         glUniform1f(shell.waveScale, float(frame.waveScaleNow));
         glUniform1f(shell.stiffness, float(preset.wind.stiffness));
         glUniform3f(shell.bend, float(frame.bend.x), float(frame.bend.y), float(frame.bend.z));
+    }
+    if (features.motion) {
+        glUniform1f(shell.stiffness, float(preset.wind.stiffness));
+        glUniform1f(shell.motionScale, float(-preset.motion.strength / kMotionSampleSeconds));
+        glUniform1f(shell.motionMaxBend, float(preset.motion.maxBend));
+        glUniform1i(shell.paletteSize, GLint(mesh.paletteSize));
+        glUniform1i(shell.morphWeightCount, GLint(mesh.morphWeightCount));
     }
     if (features.opacityCorrection)
         glUniform1f(shell.opacityExponent, float(frame.opacityExponent));

@@ -72,6 +72,21 @@ struct WindSettings {
     bool still() const { return waveScale == 0.0 && strength == 0.0; }
 };
 
+// Strands lag behind the surface's own motion (an animated mesh): a bend
+// of -strength x the surface velocity (preset units per second), at most
+// maxBend long, weighted by height with the wind's stiffness. Evaluated
+// from the pose now and kMotionSampleSeconds before, so a frame depends
+// only on its time (docs/meshes.md).
+struct MotionSettings {
+    double strength = 0.0; // seconds: the bend is this times the speed; 0 = off
+    double maxBend = 10.0; // preset units
+
+    bool operator==(const MotionSettings&) const = default;
+    bool on() const { return strength > 0.0 && maxBend > 0.0; }
+};
+// The interval the surface velocity is taken over: one frame at 30 Hz.
+inline constexpr double kMotionSampleSeconds = 1.0 / 30.0;
+
 enum class LengthSource {
     None,    // every hair has the full length
     Vertex,  // the mesh's per-vertex length factors (glTF COLOR_0 or _FURLENGTH)
@@ -103,6 +118,7 @@ struct Preset {
     LengthSettings length;
     LodSettings lod;
     ShadingSettings shading; // unlit unless the file has a "shading" block
+    MotionSettings motion;   // off unless the file has a "motion" block
 
     bool operator==(const Preset&) const = default;
 };
@@ -123,6 +139,8 @@ constexpr Range kWindStrength{0.0, 1e4};
 constexpr Range kSpeed{0.0, 100.0};
 constexpr Range kLengthScale{0.0, 100.0};
 constexpr Range kShellsPerPixel{0.01, 16.0};
+constexpr Range kMotionStrength{0.0, 10.0};
+constexpr Range kMotionMaxBend{0.0, 1e4};
 } // namespace limits
 
 } // namespace fur

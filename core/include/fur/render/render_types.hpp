@@ -55,6 +55,9 @@ struct FrameParams {
     // A deforming mesh's skin palette and morph weights (Rig::pose); empty:
     // the mesh as stored. Must fit the mesh (fur/mesh/pose.hpp).
     Pose pose;
+    // The pose kMotionSampleSeconds (preset.hpp) before `pose`, for the
+    // preset's motion bend; empty: no motion bend (fur/render/posed_frame.hpp).
+    Pose pastPose;
 
     bool operator==(const FrameParams&) const = default;
 };

@@ -195,7 +195,7 @@ bool GpuMesh::arrangeParts(const std::vector<std::uint32_t>& bare)
     return true;
 }
 
-void GpuMesh::uploadPose(const Pose& pose)
+void GpuMesh::uploadPose(const Pose& pose, const Pose* past)
 {
     if (pose.empty())
         return;
@@ -203,29 +203,37 @@ void GpuMesh::uploadPose(const Pose& pose)
         // Per entry: T(-origin) * P * T(origin) as three rows, then the rows
         // of the inverse transpose of P's linear part (for normals).
         std::vector<float> texels;
-        texels.reserve(pose.palette.size() * 24);
+        texels.reserve(pose.palette.size() * 24 * (past ? 2 : 1));
         const glm::dmat4 toOrigin = glm::translate(glm::dmat4(1.0), origin);
         const glm::dmat4 fromOrigin = glm::translate(glm::dmat4(1.0), -origin);
-        for (const glm::dmat4& p : pose.palette) {
-            const glm::dmat4 m = fromOrigin * p * toOrigin;
-            for (int r = 0; r < 3; ++r)
-                for (int c = 0; c < 4; ++c)
-                    texels.push_back(float(m[c][r]));
-            const glm::dmat3 linear(p);
-            const double det = glm::determinant(linear);
-            const glm::dmat3 n = std::abs(det) > 1e-300 ? glm::transpose(glm::inverse(linear)) : linear;
-            for (int r = 0; r < 3; ++r) {
-                for (int c = 0; c < 3; ++c)
-                    texels.push_back(float(n[c][r]));
-                texels.push_back(0.0f);
+        const auto add = [&](const Pose& q) {
+            for (const glm::dmat4& p : q.palette) {
+                const glm::dmat4 m = fromOrigin * p * toOrigin;
+                for (int r = 0; r < 3; ++r)
+                    for (int c = 0; c < 4; ++c)
+                        texels.push_back(float(m[c][r]));
+                const glm::dmat3 linear(p);
+                const double det = glm::determinant(linear);
+                const glm::dmat3 n = std::abs(det) > 1e-300 ? glm::transpose(glm::inverse(linear)) : linear;
+                for (int r = 0; r < 3; ++r) {
+                    for (int c = 0; c < 3; ++c)
+                        texels.push_back(float(n[c][r]));
+                    texels.push_back(0.0f);
+                }
             }
-        }
+        };
+        add(pose);
+        if (past)
+            add(*past);
         fillBufferTexture(palette, paletteTexture, texels, GL_RGBA32F);
     }
     if (morphed) {
-        const std::vector<float> weights(pose.morphWeights.begin(), pose.morphWeights.end());
-        fillBufferTexture(morphWeights, morphWeightTexture,
-                          weights.empty() ? std::vector<float>{0.0f} : weights, GL_R32F);
+        std::vector<float> weights(pose.morphWeights.begin(), pose.morphWeights.end());
+        if (past)
+            weights.insert(weights.end(), past->morphWeights.begin(), past->morphWeights.end());
+        if (weights.empty())
+            weights.push_back(0.0f); // a buffer texture needs storage
+        fillBufferTexture(morphWeights, morphWeightTexture, weights, GL_R32F);
     }
 }
 

@@ -62,8 +62,9 @@ struct GpuMesh {
     bool arrangeParts(const std::vector<std::uint32_t>& bare);
 
     // The pose into the palette and weight buffer textures (composed in
-    // double relative to `origin`, then rounded); a no-op for an empty pose.
-    void uploadPose(const Pose& pose);
+    // double relative to `origin`, then rounded), followed by `past` when
+    // there is one (the motion bend's); a no-op for an empty pose.
+    void uploadPose(const Pose& pose, const Pose* past = nullptr);
 
     static GpuMesh upload(const Mesh& mesh);
 };

@@ -12,7 +12,7 @@ unsigned ShellFeatures::key() const
            unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5 |
            unsigned(lit) << 6 | unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8 | unsigned(lights) << 9 |
            unsigned(lobes) << 12 | unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15 |
-           unsigned(bare) << 16;
+           unsigned(bare) << 16 | unsigned(motion) << 17;
 }
 
 std::string ShellFeatures::describe() const
@@ -44,6 +44,8 @@ std::string ShellFeatures::describe() const
         s += "+morph";
     if (bare)
         s += "+bare";
+    if (motion)
+        s += "+motion";
     return s;
 }
 
@@ -84,6 +86,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_MORPH");
     if (f.bare)
         defines.push_back("FUR_BARE");
+    if (f.motion)
+        defines.push_back("FUR_MOTION");
 
     ShellProgram p;
     p.program = buildProgram("fur shader [" + f.describe() + "]", embeddedShaderSource("fur.vert"),
@@ -107,6 +111,10 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.waveScale = loc("uWaveScale");
     p.stiffness = loc("uStiffness");
     p.bend = loc("uBend");
+    p.motionScale = loc("uMotionScale");
+    p.motionMaxBend = loc("uMotionMaxBend");
+    p.paletteSize = loc("uPaletteSize");
+    p.morphWeightCount = loc("uMorphWeightCount");
     p.opacityExponent = loc("uOpacityExponent");
     p.authored = loc("uAuthored");
     p.authoredSpacing = loc("uAuthoredSpacing");

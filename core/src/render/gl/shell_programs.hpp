@@ -35,6 +35,7 @@ struct ShellFeatures {
     bool skin = false;              // the pose's palette moves the vertices (fur/mesh/deformation.hpp)
     bool morph = false;             // the pose's morph weights add target deltas
     bool bare = false;              // base pass of a part without fur: its material's colour, lit
+    bool motion = false;            // shells of a posed mesh: the bend against the surface's motion
 
     unsigned key() const;         // every field above, distinct per combination (lights: 3 bits)
     std::string describe() const; // e.g. "shells+wind+correction"
@@ -46,6 +47,7 @@ struct ShellProgram {
     GLint rampCount = -1, rampMode = -1, rampPosition = -1, rampColour = -1;
     GLint shellSpacing = -1, shellCount = -1, firstShell = -1, lengthScale = -1;
     GLint phase = -1, waveScale = -1, stiffness = -1, bend = -1;
+    GLint motionScale = -1, motionMaxBend = -1, paletteSize = -1, morphWeightCount = -1;
     GLint opacityExponent = -1;
     GLint authored = -1, authoredSpacing = -1, viewportHalf = -1;
     // FUR_LIT
