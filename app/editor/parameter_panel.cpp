@@ -80,14 +80,36 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
 
     // Shells
     QFormLayout* shells = addGroup(tr("Shells"));
+    // Length and sampling apart: the length is layers x thickness (the
+    // file keeps the demo's two numbers); the shell count is how finely it
+    // is drawn; the authored layers are the ramp's steps. Each keeps the
+    // fur's length.
     addNumber(
-        shells, "shells.layers", tr("Layers"), spec(kLayerRange, 1, 128, 0),
+        shells, "shells.length", tr("Fur length"),
+        spec({fur::limits::kThickness.min, fur::limits::kThickness.max}, 0.05, 40.0, 4, true),
+        [](const fur::Preset& p) { return p.shells.length(); },
+        [](fur::Preset& p, double v) {
+            p.shells.thickness =
+                std::clamp(v / p.shells.layers, fur::limits::kThickness.min, fur::limits::kThickness.max);
+        });
+    addNumber(
+        shells, "shells.count", tr("Shells drawn"), spec(kLayerRange, 1, 128, 0),
+        [](const fur::Preset& p) { return p.shells.count > 0 ? p.shells.count : p.shells.layers; },
+        [](fur::Preset& p, double v) {
+            const int count = int(std::lround(v));
+            p.shells.count = count == p.shells.layers ? 0 : count;
+        });
+    addNumber(
+        shells, "shells.layers", tr("Authored layers"), spec(kLayerRange, 1, 128, 0),
         [](const fur::Preset& p) { return p.shells.layers; },
-        [](fur::Preset& p, double v) { p.shells.layers = int(std::lround(v)); });
-    addNumber(
-        shells, "shells.thickness", tr("Thickness"), spec(fur::limits::kThickness, 0.01, 2.0, 6, true),
-        [](const fur::Preset& p) { return p.shells.thickness; },
-        [](fur::Preset& p, double v) { p.shells.thickness = v; });
+        [](fur::Preset& p, double v) {
+            const double length = p.shells.length();
+            p.shells.layers = int(std::lround(v));
+            p.shells.thickness = std::clamp(length / p.shells.layers, fur::limits::kThickness.min,
+                                            fur::limits::kThickness.max);
+            if (p.shells.count == p.shells.layers)
+                p.shells.count = 0;
+        });
     addCheck(
         shells, "shells.opacityCorrection", tr("Opacity correction"),
         [](const fur::Preset& p) { return p.shells.opacityCorrection; },

@@ -456,3 +456,17 @@ TEST(PresetJson, TheMotionBlockIsOptionalRoundTripsAndChecksItsRanges)
     EXPECT_THAT(errorOf(withValue("/motion", {{"strength", 0.1}, {"maxBend", 1.0}, {"spring", 2}})),
                 HasSubstr("spring"));
 }
+
+TEST(PresetJson, TheDrawnShellCountIsWrittenOnlyWhenSet)
+{
+    const fur::Preset p = fur::parsePreset(leopardText(), "leopard.json");
+    EXPECT_EQ(p.shells.count, 0);
+    EXPECT_EQ(fur::presetToJson(p), leopardText());
+    fur::Preset finer = p;
+    finer.shells.count = 75;
+    const std::string text = fur::presetToJson(finer);
+    EXPECT_NE(text.find("\"count\": 75"), std::string::npos);
+    EXPECT_EQ(fur::parsePreset(text, "finer.json"), finer);
+    EXPECT_THAT(errorOf(withValue("/shells/count", 300)),
+                AllOf(HasSubstr("/shells/count"), HasSubstr("256")));
+}

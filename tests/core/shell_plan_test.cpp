@@ -1,5 +1,6 @@
 #include <fur/material/material_textures.hpp>
 #include <fur/preset/builtin_presets.hpp>
+#include <fur/render/shell_model.hpp>
 #include <fur/render/shell_plan.hpp>
 
 #include <gtest/gtest.h>
@@ -173,4 +174,20 @@ TEST(ShellPlan, FurDepthFollowsViewDepthAndModelScale)
     f.model = glm::scale(glm::dmat4(1.0), glm::dvec3(2.0));
     const fur::ShellPlan scaled = fur::planShells(p, f, kBox, {}, 1280, 720);
     EXPECT_GE(scaled.furDepthPixels, 2.0 * plain.furDepthPixels);
+}
+
+TEST(ShellPlan, ThePresetsDrawnCountSamplesTheSameFur)
+{
+    fur::Preset p;
+    p.shells.count = 64;
+    const fur::ContentMaxima maxima;
+    // The preset's count, over the LOD rule; an override over both.
+    p.lod.enabled = true;
+    EXPECT_EQ(fur::planShells(p, demoAt(1.0), kBox, maxima, 320, 180).drawn, 64);
+    fur::FrameParams overridden = demoAt(1.0);
+    overridden.shellCount = 8;
+    EXPECT_EQ(fur::planShells(p, overridden, kBox, maxima, 320, 180).drawn, 8);
+    // The fur's length is the authored one whatever is drawn.
+    const fur::ShellFrame drawn64 = fur::shellFrame(p, 0.0, 64);
+    EXPECT_NEAR(drawn64.spacing * 64, p.shells.length(), 1e-12);
 }

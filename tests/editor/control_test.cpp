@@ -55,8 +55,41 @@ private slots:
 
     void spinBoxEdit()
     {
-        checkUndoableChange([&] { panel().number("shells.thickness")->spinBox()->setValue(0.4); },
-                            [](const fur::Preset& p) { return p.shells.thickness == 0.4; });
+        // Fur length 5 over Leopard's 20 layers: the thickness follows, the layers stay.
+        checkUndoableChange([&] { panel().number("shells.length")->spinBox()->setValue(5.0); },
+                            [](const fur::Preset& p) {
+                                return std::abs(p.shells.thickness - 0.25) < 1e-12 && p.shells.layers == 20;
+                            });
+    }
+
+    void shellCountAndLayersKeepTheFurLength()
+    {
+        const QImage before = f.frame();
+        // Leopard drawn with 75 shells: the file keeps 20 layers of 0.15.
+        checkUndoableChange([&] { panel().number("shells.count")->spinBox()->setValue(75); },
+                            [](const fur::Preset& p) {
+                                return p.shells.count == 75 && p.shells.layers == 20 &&
+                                       p.shells.thickness == 0.15;
+                            });
+        panel().number("shells.count")->spinBox()->setValue(75);
+        QCOMPARE(f.window().viewport()->lastStats().shellsAuthored, 20);
+        f.frame();
+        QCOMPARE(f.window().viewport()->lastStats().shellCount, 75);
+        // The same fur, sampled finer: close to the authored image, not 4x longer.
+        const QImage finer = f.frame();
+        QVERIFY(finer != before);
+        const double covered = coverage(finer, f.window().viewport()->background());
+        const double coveredBefore = coverage(before, f.window().viewport()->background());
+        QVERIFY2(std::abs(covered - coveredBefore) < 0.03,
+                 qPrintable(QString("%1 against %2").arg(covered).arg(coveredBefore)));
+        // Authored layers 40 halve the thickness: still 3 units of fur.
+        panel().number("shells.layers")->spinBox()->setValue(40);
+        QCOMPARE(f.document().preset().shells.layers, 40);
+        QVERIFY(std::abs(f.document().preset().shells.length() - 3.0) < 1e-9);
+        QCOMPARE(f.document().preset().shells.count, 75);
+        // Drawing the authored count again clears the override (the file as the demo's).
+        panel().number("shells.count")->spinBox()->setValue(40);
+        QCOMPARE(f.document().preset().shells.count, 0);
     }
 
     void windStrengthAndDirection()

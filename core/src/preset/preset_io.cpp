@@ -184,10 +184,12 @@ Preset readPreset(const Node& root)
     p.name = root.child("name").string();
 
     const Node shells = root.child("shells");
-    shells.expectObject({"layers", "thickness", "opacityCorrection"});
+    shells.expectObject({"layers", "thickness", "opacityCorrection", "count"});
     p.shells.layers = shells.child("layers").integer(limits::kMinLayers, limits::kMaxLayers);
     p.shells.thickness = shells.child("thickness").number(limits::kThickness);
     p.shells.opacityCorrection = shells.child("opacityCorrection").boolean();
+    if (shells.has("count"))
+        p.shells.count = shells.child("count").integer(0, limits::kMaxLayers);
 
     p.ramp = readRamp(root.child("colour"));
 
@@ -338,6 +340,8 @@ Json writePreset(const Preset& p)
     };
     // Unlit presets with the default parameters keep the demo's file: no
     // shading block.
+    if (p.shells.count > 0) // written only when set: the demo's files stay as they were
+        out["shells"]["count"] = p.shells.count;
     if (!(p.shading == ShadingSettings{}))
         out["shading"] = writeShading(p.shading);
     if (!(p.motion == MotionSettings{}))

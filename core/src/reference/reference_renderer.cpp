@@ -409,8 +409,12 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     // The shell count: an override, the authored count, or the LOD rule's
     // (a sampling policy the renderer and the reference share; its rule is
     // tested against hand-worked counts in shell_plan_test.cpp).
-    int drawn = params.shellCount > 0 ? params.shellCount : preset.shells.layers;
-    if (params.shellCount <= 0 && preset.lod.enabled) {
+    // The override, else the preset's own drawn count, else the authored one
+    // (or the LOD rule's).
+    int drawn = params.shellCount > 0     ? params.shellCount
+                : preset.shells.count > 0 ? preset.shells.count
+                                          : preset.shells.layers;
+    if (params.shellCount <= 0 && preset.shells.count <= 0 && preset.lod.enabled) {
         drawn = planShells(preset, params, meshBounds, contentMaxima(preset, mesh, textures), width, height)
                     .drawn;
     }

@@ -174,6 +174,8 @@ ShellPlan planShells(const Preset& preset, const FrameParams& params, const Boun
     plan.furDepthPixels = projectedFurDepthPixels(params.camera, world, furLength, viewportHeight);
     if (params.shellCount > 0) {
         plan.drawn = std::clamp(params.shellCount, 1, limits::kMaxLayers);
+    } else if (preset.shells.count > 0) {
+        plan.drawn = std::clamp(preset.shells.count, 1, limits::kMaxLayers);
     } else if (preset.lod.enabled) {
         plan.drawn =
             adaptiveShellCount(preset.lod, authored, plan.furDepthPixels, preset.shells.opacityCorrection);

@@ -21,6 +21,12 @@ struct ShellSettings {
     int layers = 20;               // authored shell count N
     double thickness = 0.15;       // distance between shells, mesh units
     bool opacityCorrection = true; // alpha' = 1 - (1 - a)^(N/M) when M shells are drawn
+    // Shells drawn (M) for the N authored: 0 draws N (or the LOD rule's
+    // count). The fur's length (layers x thickness) and look stay; only the
+    // sampling changes, as fur render --shells does (an override wins).
+    int count = 0;
+
+    double length() const { return layers * thickness; }
 
     bool operator==(const ShellSettings&) const = default;
 };
