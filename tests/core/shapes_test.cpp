@@ -7,6 +7,10 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
+#include <iostream>
+#include <limits>
+
 namespace {
 
 // Every triangle's geometric normal agrees with its vertex normals: the
@@ -180,4 +184,68 @@ TEST(Mesh, BoxUvsCoverTheBounds)
         EXPECT_GE(uv.y, -1e-6f);
         EXPECT_LE(uv.y, 1.0f + 1e-6f);
     }
+}
+
+namespace {
+
+// Over every triangle, the largest and smallest rate at which UVs change
+// along the surface (the singular values of d uv / d surface): how many
+// texture repeats a unit of surface shows, its fastest and slowest way.
+std::pair<double, double> uvRateRange(const fur::Mesh& m)
+{
+    double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+    for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+        const glm::dvec3 p0(m.positions[m.indices[t]]), p1(m.positions[m.indices[t + 1]]),
+            p2(m.positions[m.indices[t + 2]]);
+        const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
+        if (glm::length(n) < 1e-9)
+            continue;
+        const glm::dvec3 e1 = glm::normalize(p1 - p0), e2 = glm::normalize(glm::cross(n, e1));
+        const glm::dmat2 q(glm::dot(p1 - p0, e1), glm::dot(p1 - p0, e2), glm::dot(p2 - p0, e1),
+                           glm::dot(p2 - p0, e2));
+        const glm::dvec2 u0(m.uvs[m.indices[t]]);
+        const glm::dmat2 u(glm::dvec2(m.uvs[m.indices[t + 1]]) - u0,
+                           glm::dvec2(m.uvs[m.indices[t + 2]]) - u0);
+        const glm::dmat2 j = u * glm::inverse(q);
+        // Singular values of a 2x2 from its Frobenius norm and determinant.
+        const double f = j[0][0] * j[0][0] + j[0][1] * j[0][1] + j[1][0] * j[1][0] + j[1][1] * j[1][1];
+        const double det = std::abs(glm::determinant(j));
+        const double root = std::sqrt(std::max(f * f / 4.0 - det * det, 0.0));
+        hi = std::max(hi, std::sqrt(f / 2.0 + root));
+        lo = std::min(lo, std::sqrt(std::max(f / 2.0 - root, 0.0)));
+    }
+    return {lo, hi};
+}
+
+} // namespace
+
+TEST(Mesh, BoxUvsKeepATexturesFrequencyWithinSqrt3AcrossASphere)
+{
+    // Per face: the pattern's rate varies from 1 (a face along an axis
+    // plane, seen straight) to 1/sqrt 3 (across a face equally inclined to
+    // all three axes), over the bounds' size.
+    fur::Mesh sphere = fur::makeUvSphere(25.0, 48, 24);
+    const std::size_t vertices = sphere.vertexCount();
+    fur::generateBoxUvs(sphere);
+    const auto [lo, hi] = uvRateRange(sphere);
+    std::cout << "[ uv rate  ] per face: " << lo * 50.0 << " .. " << hi * 50.0 << " repeats per bounds size ("
+              << hi / lo << "x)\n";
+    EXPECT_LE(hi / lo, std::sqrt(3.0) * (1.0 + 1e-6));
+    EXPECT_NEAR(hi * 50.0, 1.0, 1e-4);         // float positions
+    EXPECT_GT(sphere.vertexCount(), vertices); // split at the seams
+    fur::validateMesh(sphere, "sphere");
+
+    // Projecting each vertex by its own normal instead smears the triangles
+    // whose corners chose different axes: a rate near 0 along the streak.
+    fur::Mesh smeared = fur::makeUvSphere(25.0, 48, 24);
+    for (std::size_t i = 0; i < smeared.vertexCount(); ++i) {
+        const glm::dvec3 p = (glm::dvec3(smeared.positions[i]) + 25.0) / 50.0;
+        const glm::dvec3 n = glm::abs(glm::dvec3(smeared.normals[i]));
+        smeared.uvs[i] = n.x >= n.y && n.x >= n.z ? glm::vec2(p.y, p.z)
+                         : n.y >= n.z             ? glm::vec2(p.x, p.z)
+                                                  : glm::vec2(p.x, p.y);
+    }
+    const auto [smearLo, smearHi] = uvRateRange(smeared);
+    std::cout << "[ uv rate  ] per vertex: " << smearHi / smearLo << "x\n";
+    EXPECT_GT(smearHi / smearLo, 10.0);
 }

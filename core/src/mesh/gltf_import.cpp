@@ -555,13 +555,17 @@ ImportedMesh Builder::finish()
                              " zero-length or degenerate normals replaced by generated ones");
 
     if (m_withUvs < m_primitives) {
-        const std::vector<glm::vec2> given = m_mesh.uvs;
-        generateBoxUvs(m_mesh);
-        for (std::size_t i = 0; i < given.size(); ++i)
-            if (m_uvKnown[i])
-                m_mesh.uvs[i] = given[i];
+        // Per face, splitting vertices at the seams: the per-vertex data
+        // travels with the mesh while it is split.
+        m_mesh.deformation.influences = std::move(m_influences);
+        m_mesh.deformation.morphs = std::move(m_morphs);
+        generateBoxUvs(m_mesh, &m_uvKnown);
+        m_influences = std::move(m_mesh.deformation.influences);
+        m_morphs = std::move(m_mesh.deformation.morphs);
+        m_mesh.deformation.influences.clear();
+        m_mesh.deformation.morphs.clear();
         m_warnings.push_back("TEXCOORD_0 missing in " + coverage(m_withUvs, m_primitives) +
-                             ": box-projected UVs generated, textures may stretch or seam");
+                             ": box-projected UVs generated per face (seams where faces turn)");
     }
     if (m_withUvs == m_primitives)
         out.attributes.push_back("TEXCOORD_0");

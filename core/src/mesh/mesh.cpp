@@ -4,7 +4,9 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -82,24 +84,58 @@ void generateNormals(Mesh& mesh, NormalWeighting weighting)
     }
 }
 
-void generateBoxUvs(Mesh& mesh)
+void generateBoxUvs(Mesh& mesh, const std::vector<char>* known)
 {
     const Bounds b = mesh.bounds();
     const glm::dvec3 size = b.empty() ? glm::dvec3(1.0) : glm::max(b.size(), glm::dvec3(1e-30));
+    // One scale for every axis: the texture's size on the surface does not
+    // depend on which axis a face chose.
     const double scale = std::max({size.x, size.y, size.z});
-    mesh.uvs.resize(mesh.positions.size());
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-        const glm::dvec3 p = (glm::dvec3(mesh.positions[i]) - b.min) / scale;
-        const glm::dvec3 n =
-            i < mesh.normals.size() ? glm::abs(glm::dvec3(mesh.normals[i])) : glm::dvec3(0, 0, 1);
-        glm::dvec2 uv;
-        if (n.x >= n.y && n.x >= n.z)
-            uv = {p.y, p.z};
-        else if (n.y >= n.z)
-            uv = {p.x, p.z};
-        else
-            uv = {p.x, p.y};
-        mesh.uvs[i] = glm::vec2(uv);
+    const std::size_t stored = mesh.positions.size();
+    mesh.uvs.resize(stored);
+    const auto project = [&](std::size_t v, int axis) {
+        const glm::dvec3 p = (glm::dvec3(mesh.positions[v]) - b.min) / scale;
+        return axis == 0 ? glm::vec2(p.y, p.z) : axis == 1 ? glm::vec2(p.x, p.z) : glm::vec2(p.x, p.y);
+    };
+    // The vertex standing for (stored vertex, axis); a vertex that two axes
+    // need is split, every attribute copied (a seam, never a smear).
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::array<std::uint32_t, 3>> copies(stored, {kNone, kNone, kNone});
+    std::vector<char> used(stored, 0);
+    MeshDeformation& d = mesh.deformation;
+    const auto copyOf = [&](std::uint32_t v) {
+        const auto n = std::uint32_t(mesh.positions.size());
+        mesh.positions.push_back(mesh.positions[v]);
+        mesh.normals.push_back(mesh.normals[v]);
+        mesh.uvs.push_back(mesh.uvs[v]);
+        if (!mesh.lengthFactors.empty())
+            mesh.lengthFactors.push_back(mesh.lengthFactors[v]);
+        if (!d.influences.empty())
+            d.influences.push_back(d.influences[v]);
+        if (!d.morphs.empty())
+            d.morphs.push_back(d.morphs[v]); // the same deltas
+        return n;
+    };
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const std::uint32_t c[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+        if (known && (*known)[c[0]] && (*known)[c[1]] && (*known)[c[2]])
+            continue;
+        const glm::dvec3 p0(mesh.positions[c[0]]), p1(mesh.positions[c[1]]), p2(mesh.positions[c[2]]);
+        glm::dvec3 n = glm::abs(glm::cross(p1 - p0, p2 - p0));
+        if (!(n.x + n.y + n.z > 0.0)) // degenerate: the corners' normals decide
+            n = glm::abs(glm::dvec3(mesh.normals[c[0]]) + glm::dvec3(mesh.normals[c[1]]) +
+                         glm::dvec3(mesh.normals[c[2]]));
+        const int axis = n.x >= n.y && n.x >= n.z ? 0 : n.y >= n.z ? 1 : 2;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = c[k];
+            std::uint32_t& copy = copies[v][std::size_t(axis)];
+            if (copy == kNone) {
+                copy = used[v] ? copyOf(v) : v;
+                used[v] = 1;
+                mesh.uvs[copy] = project(v, axis);
+            }
+            mesh.indices[t + std::size_t(k)] = copy;
+        }
     }
 }
 

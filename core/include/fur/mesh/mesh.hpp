@@ -73,8 +73,14 @@ enum class NormalWeighting { Area, Angle };
 // usable face gets +Z rather than NaN.
 void generateNormals(Mesh& mesh, NormalWeighting weighting = NormalWeighting::Angle);
 
-// Box-projected UVs from the dominant normal axis, scaled by the bounds.
-void generateBoxUvs(Mesh& mesh);
+// Box-projected UVs per face: each triangle takes the axis its face normal
+// is closest to, every axis the same scale (the bounds' largest side), and
+// a vertex shared by faces that chose different axes is split (all its
+// attributes copied): seams, never the smear of corners projected along
+// different axes. A texture's frequency on the surface then varies by at
+// most sqrt 3 (a face equally inclined to the three axes). Triangles whose
+// corners are all `known` keep their UVs.
+void generateBoxUvs(Mesh& mesh, const std::vector<char>* known = nullptr);
 
 // Throws fur::Error naming `source` when attribute sizes disagree, an index
 // is out of range, the index count is not a multiple of 3, there is no
