@@ -5,9 +5,13 @@
 // input (docs/editor.md): they make the README's screenshot and the
 // measured frame times.
 #include "main_window.hpp"
+#include "outline_panel.hpp"
 #include "preset_library.hpp"
 #include "prompter.hpp"
+#include "scene_bar.hpp"
 #include "viewport.hpp"
+
+#include <fur/mesh/fur_parts.hpp>
 
 #include <QAction>
 #include <QApplication>
@@ -16,6 +20,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace {
@@ -76,8 +81,14 @@ int main(int argc, char* argv[])
                                                "Multisampling on or off (default: remembered, or "
                                                "on where it costs under 1.3x a frame).",
                                                "on|off");
+    // As fur render spells them: a clip at a time, fur off some parts.
+    const QCommandLineOption animationOption(
+        "animation", "Pose the mesh by this glTF clip (name or index), paused at --time.", "clip");
+    const QCommandLineOption timeOption("time", "The clip's time in seconds (default 0).", "seconds", "0");
+    const QCommandLineOption furOffOption(
+        "fur-off", "No fur on the parts with these node, mesh or material names.", "names");
     parser.addOptions({presetOption, meshOption, screenshotOption, measureOption, sizeOption, pausedOption,
-                       multisampleOption});
+                       multisampleOption, animationOption, timeOption, furOffOption});
     parser.process(app);
 
     furstudio::DialogPrompter prompter;
@@ -90,6 +101,31 @@ int main(int argc, char* argv[])
         return 1;
     if (parser.isSet(meshOption) && !window.controller().importMesh(parser.value(meshOption)))
         return 1;
+    if (parser.isSet(animationOption)) {
+        const std::optional<int> clip =
+            window.viewport()->rig().findClip(parser.value(animationOption).toStdString());
+        if (!clip) {
+            std::fprintf(stderr, "furstudio: the mesh has no animation '%s'\n",
+                         qPrintable(parser.value(animationOption)));
+            return 2;
+        }
+        window.sceneBar()->showClip(*clip, parser.value(timeOption).toDouble());
+    }
+    if (parser.isSet(furOffOption)) {
+        try {
+            const std::vector<std::uint32_t> bare = fur::bareParts(window.viewport()->mesh(), {}, [&] {
+                std::vector<std::string> names;
+                for (const QString& n : parser.value(furOffOption).split(','))
+                    names.push_back(n.toStdString());
+                return names;
+            }());
+            window.outline()->showMesh(window.viewport()->mesh(), bare);
+            window.viewport()->setBareParts(bare);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "furstudio: %s\n", e.what());
+            return 2;
+        }
+    }
     if (parser.isSet(multisampleOption)) {
         const QString v = parser.value(multisampleOption);
         if (v != "on" && v != "off") {
@@ -109,8 +145,10 @@ int main(int argc, char* argv[])
         // Wait for the thumbnails and a few frames of the animation.
         auto* poll = new QTimer(&window);
         QObject::connect(poll, &QTimer::timeout, &window, [&window, path, poll] {
-            if (window.viewport()->framesRendered() < 10 || !window.library()->thumbnailsDone())
+            if (window.viewport()->framesRendered() < 10 || !window.library()->thumbnailsDone()) {
+                window.viewport()->update(); // a paused scene draws only when asked
                 return;
+            }
             poll->stop();
             const bool ok = window.grab().save(path);
             std::printf("%s %s\n", ok ? "wrote" : "could not write", qPrintable(path));

@@ -133,6 +133,12 @@ void SceneBar::showMesh(const QString& source)
     showScale();
 }
 
+void SceneBar::showClip(int clip, double seconds)
+{
+    m_clip->setCurrentIndex(clip + 1);
+    m_viewport.setClipTime(seconds);
+}
+
 void SceneBar::clipChosen(int index)
 {
     m_viewport.setClip(index - 1);

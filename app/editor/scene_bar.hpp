@@ -26,6 +26,9 @@ public:
     // the fur scale remembered for `source` (or the mesh's default) applied.
     void showMesh(const QString& source);
 
+    // Chooses clip `clip` (-1: the rest pose), paused at `seconds`.
+    void showClip(int clip, double seconds);
+
     QComboBox* clipChooser() const { return m_clip; }
     QToolButton* playButton() const { return m_play; }
     QSlider* scrubber() const { return m_scrub; }

@@ -50,6 +50,7 @@ public:
     // upright about its up axis, in its rest pose. The clip goes back to none.
     void setMesh(const fur::ImportedMesh& mesh, bool demoBox);
     const fur::Rig& rig() const { return m_rig; }
+    const fur::Mesh& mesh() const { return m_mesh; }
 
     // The timeline: the rig's clip that poses the mesh (-1: the rest pose),
     // its clock (seconds into the clip, run at `speed` while playing, looped
