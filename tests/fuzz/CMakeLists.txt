@@ -9,7 +9,7 @@ add_library(fur_fuzz_input STATIC file_input.cpp)
 target_link_libraries(fur_fuzz_input PRIVATE fur_warnings)
 
 add_executable(fur_fuzz_seeds make_fuzz_seeds.cpp)
-target_link_libraries(fur_fuzz_seeds PRIVATE fur_core TinyGLTF::TinyGLTF fur_warnings)
+target_link_libraries(fur_fuzz_seeds PRIVATE fur_core fur_test_support TinyGLTF::TinyGLTF fur_warnings)
 set(seeds ${CMAKE_BINARY_DIR}/fuzz-seeds)
 set(kinds preset stage gltf glb image)
 set(sources_preset preset_fuzzer.cpp)

@@ -6,6 +6,8 @@
 #include <fur/base/error.hpp>
 #include <fur/mesh/gltf_import.hpp>
 #include <fur/mesh/mesh.hpp>
+#include <fur/mesh/pose.hpp>
+#include <fur/mesh/rig.hpp>
 
 #include <cstdint>
 
@@ -21,6 +23,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         const fur::ImportedMesh imported = fur::importGltf(path);
         fur::validateMesh(imported.mesh, path); // what import returns is always renderable
+        // And every pose it can give fits the mesh: the rest pose and each
+        // clip at its start, inside and past its end, looped and held.
+        const fur::DeformationBounds bounds(imported.mesh);
+        const auto check = [&](const fur::Pose& pose) {
+            if (imported.mesh.deformation.any())
+                fur::validatePose(imported.mesh, pose, path.c_str());
+            bounds.at(pose);
+        };
+        check(imported.rig.pose(-1, 0.0));
+        for (std::size_t c = 0; c < imported.rig.clips.size() && c < 8; ++c)
+            for (const double t : {0.0, 0.37, 1e9})
+                for (const auto playback : {fur::Rig::Playback::Loop, fur::Rig::Playback::Hold})
+                    check(imported.rig.pose(int(c), t * imported.rig.clips[c].duration, playback));
     } catch (const fur::Error&) {
     }
     return 0;

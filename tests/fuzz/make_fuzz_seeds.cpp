@@ -2,7 +2,8 @@
 //   <out>/preset  every built-in preset, one with every field set, and
 //                 nesting 100,000 levels deep (arrays; objects in a value)
 //   <out>/stage   stage files: the default, four lights, an environment, deep nesting
-//   <out>/gltf    small meshes as .gltf (embedded buffers), u16 and u32 indices, COLOR_0
+//   <out>/gltf    small meshes as .gltf (embedded buffers), u16 and u32 indices, COLOR_0;
+//                 a skinned, animated tube, a morphing plane, a scene of named parts
 //   <out>/glb     the same as .glb; .gltf also a document nested 100,000 deep
 //   <out>/image   a generated texture in every format the image target picks
 //                 (first byte = the extension index, as image_fuzzer reads it)
@@ -14,6 +15,8 @@
 #include <fur/texture/texture_generator.hpp>
 
 #include <tiny_gltf.h>
+
+#include "furtest/test_meshes.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -171,6 +174,13 @@ int main(int argc, char** argv)
                                         true);
         }
     }
+
+    // Skins (two joint sets, 302 joints), clips of every interpolation,
+    // morph targets and named parts with materials (tests/support's scenes).
+    furtest::writeBendingCylinder((out / "gltf" / "skinned.gltf").string());
+    furtest::writeBendingCylinder((out / "gltf" / "skinned-set1.gltf").string(), {5123, 5123, true, 300});
+    furtest::writeMorphingPlane((out / "gltf" / "morphing.gltf").string());
+    furtest::writeTowerOnGround((out / "gltf" / "parts.gltf").string());
 
     const char* suffixes[] = {".png", ".jpg", ".tga", ".bmp", ".tif", ".exr", ".hdr"}; // image_fuzzer's order
     fur::GeneratorSpec spec;
