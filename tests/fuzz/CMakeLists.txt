@@ -8,8 +8,12 @@
 add_library(fur_fuzz_input STATIC file_input.cpp)
 target_link_libraries(fur_fuzz_input PRIVATE fur_warnings)
 
-add_executable(fur_fuzz_seeds make_fuzz_seeds.cpp)
-target_link_libraries(fur_fuzz_seeds PRIVATE fur_core fur_test_support TinyGLTF::TinyGLTF fur_warnings)
+# The seeds include the test scenes (tests/support's glTF writer), compiled in
+# here: the fuzz preset builds no test support library.
+add_executable(fur_fuzz_seeds make_fuzz_seeds.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_meshes.cpp
+                              ${PROJECT_SOURCE_DIR}/tests/support/gltf_writer.cpp)
+target_include_directories(fur_fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(fur_fuzz_seeds PRIVATE fur_core TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json fur_warnings)
 set(seeds ${CMAKE_BINARY_DIR}/fuzz-seeds)
 set(kinds preset stage gltf glb image)
 set(sources_preset preset_fuzzer.cpp)
