@@ -34,11 +34,6 @@ namespace furstudio {
 
 namespace {
 
-QString barePartsKey(QString meshSource)
-{
-    return "viewport/bareParts/" + meshSource.replace('/', '|');
-}
-
 bool isMeshFile(const QString& path)
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
@@ -114,20 +109,22 @@ void MainWindow::connectController()
         m_viewport->setTextures(textures);
         m_panel->showTextures(textures);
     });
-    connect(&c, &DocumentController::meshImported, this,
-            [this](const fur::ImportedMesh& mesh, const QString& source) {
-                m_viewport->setMesh(mesh, source == "box");
-                m_sceneBar->showMesh(m_controller->meshSource());
-                // The parts without fur remembered for this mesh, by index.
-                std::vector<std::uint32_t> bare;
-                for (const QVariant& v : QSettings().value(barePartsKey(m_controller->meshSource())).toList())
-                    bare.push_back(std::uint32_t(v.toUInt()));
-                m_viewport->setBareParts(bare);
-                m_outline->showMesh(mesh.mesh, m_viewport->bareParts());
-                for (const std::string& shape : fur::builtinShapeNames())
-                    m_actions["mesh." + QString::fromStdString(shape)]->setChecked(
-                        QString::fromStdString(shape) == source);
-            });
+    connect(
+        &c, &DocumentController::meshImported, this,
+        [this](const fur::ImportedMesh& mesh, const QString& source) {
+            m_viewport->setMesh(mesh, source == "box");
+            m_sceneBar->showMesh(m_controller->meshSource());
+            // The parts without fur remembered for this mesh, by index.
+            std::vector<std::uint32_t> bare;
+            for (const QVariant& v :
+                 QSettings().value(SceneBar::settingsKey("bareParts", m_controller->meshSource())).toList())
+                bare.push_back(std::uint32_t(v.toUInt()));
+            m_viewport->setBareParts(bare);
+            m_outline->showMesh(mesh.mesh, m_viewport->bareParts());
+            for (const std::string& shape : fur::builtinShapeNames())
+                m_actions["mesh." + QString::fromStdString(shape)]->setChecked(
+                    QString::fromStdString(shape) == source);
+        });
     connect(&c, &DocumentController::recentFilesChanged, this, &MainWindow::updateRecentMenu);
     connect(&c, &DocumentController::message, this,
             [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); });
@@ -317,7 +314,7 @@ void MainWindow::createDocks()
         QVariantList list;
         for (const std::uint32_t p : bare)
             list << QVariant::fromValue(p);
-        QSettings().setValue(barePartsKey(m_controller->meshSource()), list);
+        QSettings().setValue(SceneBar::settingsKey("bareParts", m_controller->meshSource()), list);
     });
     const QString savedStage = QSettings().value("viewport/stage").toString();
     if (!savedStage.isEmpty()) {

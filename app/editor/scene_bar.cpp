@@ -14,15 +14,10 @@
 
 namespace furstudio {
 
-namespace {
-
-QString settingsKey(const QString& source)
+QString SceneBar::settingsKey(const QString& setting, QString meshSource)
 {
-    QString key = source;
-    return "viewport/furScale/" + key.replace('/', '|');
+    return "viewport/" + setting + "/" + meshSource.replace('/', '|');
 }
-
-} // namespace
 
 SceneBar::SceneBar(Viewport& viewport, QWidget* parent) : QWidget(parent), m_viewport(viewport)
 {
@@ -127,7 +122,7 @@ void SceneBar::showMesh(const QString& source)
         m_clip->setEnabled(!rig.clips.empty());
     }
     clipChosen(0);
-    const QString saved = QSettings().value(settingsKey(source)).toString();
+    const QString saved = QSettings().value(settingsKey("furScale", source)).toString();
     if (const std::optional<fur::FurScale> scale = fur::parseFurScale(saved.toStdString()))
         m_viewport.setFurScale(*scale);
     showScale();
@@ -172,7 +167,7 @@ void SceneBar::showClipTime(double seconds)
 
 void SceneBar::scaleEdited()
 {
-    QSettings().setValue(settingsKey(m_source),
+    QSettings().setValue(settingsKey("furScale", m_source),
                          QString::fromStdString(fur::toString(m_viewport.furScaleSetting())));
     showScale();
 }

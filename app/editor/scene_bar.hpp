@@ -38,6 +38,9 @@ public:
     QDoubleSpinBox* furScaleValue() const { return m_scaleValue; }
 
     static constexpr int kScrubSteps = 1000;
+    // The settings key of a per-mesh preview setting ("furScale",
+    // "bareParts") for the mesh `meshSource` (a shape name or a file path).
+    static QString settingsKey(const QString& setting, QString meshSource);
 
 private:
     void clipChosen(int index);

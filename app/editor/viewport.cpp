@@ -191,15 +191,6 @@ void Viewport::updateTicking()
         m_tickTimer.stop();
 }
 
-fur::Pose Viewport::currentPose() const
-{
-    if (!m_rig.deforms())
-        return {};
-    if (m_clip < 0)
-        return m_rig.pose(-1, 0.0);
-    return m_rig.pose(m_clip, clipTime(), m_clipLoop ? fur::Rig::Playback::Loop : fur::Rig::Playback::Hold);
-}
-
 void Viewport::setAnimating(bool on)
 {
     if (on == m_animating)
@@ -278,10 +269,10 @@ void Viewport::useOrbitCamera()
     m_mode = CameraMode::Orbit;
 }
 
-fur::Bounds Viewport::worldFurBounds(const glm::dmat4& model) const
+fur::Bounds Viewport::worldFurBounds(const glm::dmat4& model, const fur::Pose& pose) const
 {
     const fur::Bounds local =
-        m_renderer && !m_meshDirty ? m_renderer->furBounds(currentPose(), m_furScaleValue) : m_meshBounds;
+        m_renderer && !m_meshDirty ? m_renderer->furBounds(pose, m_furScaleValue) : m_meshBounds;
     return local.transformed(model);
 }
 
@@ -312,9 +303,9 @@ fur::FrameParams Viewport::frameParams() const
         // The demo's near 20 / far 1000 suit its box; other meshes get planes
         // from their own bounds (DESIGN.md §8).
         if (!m_meshIsDemoBox)
-            fur::fitClipPlanes(params.camera, worldFurBounds(params.model));
+            fur::fitClipPlanes(params.camera, worldFurBounds(params.model, params.pose));
     } else {
-        params.camera = m_orbit.toCamera(worldFurBounds(params.model));
+        params.camera = m_orbit.toCamera(worldFurBounds(params.model, params.pose));
     }
     return params;
 }
@@ -403,7 +394,8 @@ void Viewport::paintGL()
         }
         const fur::RenderTarget target = renderTarget();
         if (m_frameOnNextPaint && target.height > 0) {
-            m_orbit.frame(worldFurBounds(modelMatrix()), double(target.width) / target.height);
+            const fur::FrameParams framed = frameParams();
+            m_orbit.frame(worldFurBounds(framed.model, framed.pose), double(target.width) / target.height);
             m_frameOnNextPaint = false;
         }
         if (!m_multisampling && target.width > 0 && target.height > 0) {

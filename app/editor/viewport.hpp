@@ -144,7 +144,6 @@ private:
     void tick();
     void useOrbitCamera();
     void updateTicking();
-    fur::Pose currentPose() const;
     // The model's turn about the mesh's own centre (the demo's box sits at
     // the origin, so it turns exactly as in the demo).
     glm::dmat4 modelMatrix() const;
@@ -152,7 +151,8 @@ private:
     fur::RenderTarget drawTarget() const;   // where the renderer draws: renderTarget() or m_msaa
     void prepareMultisampling(const fur::RenderTarget& target);
     double measureMultisampleCost(const fur::RenderTarget& target);
-    fur::Bounds worldFurBounds(const glm::dmat4& model) const;
+    // The fur's bounds with the mesh in `pose`, carried by `model`.
+    fur::Bounds worldFurBounds(const glm::dmat4& model, const fur::Pose& pose) const;
     void reportError(const QString& message);
 
     std::optional<fur::Renderer> m_renderer;
