@@ -23,16 +23,8 @@ namespace {
 
 fur::FrameParams view(const fur::Preset& preset, const fur::Mesh& mesh)
 {
-    fur::FrameParams f;
-    f.furScale = fur::FurScale{}.resolve(mesh);
-    const fur::Bounds bounds = fur::furBounds(preset, mesh.bounds(), 1.0, f.furScale);
-    fur::OrbitCamera orbit;
-    orbit.up = glm::dvec3(mesh.up);
-    orbit.yaw = 0.6;
-    orbit.pitch = 0.5;
-    orbit.frame(bounds, 1.0);
-    f.camera = orbit.toCamera(bounds);
-    return f;
+    return furtest::orbitFramed(preset, mesh.bounds(), glm::dvec3(mesh.up), fur::FurScale{}.resolve(mesh),
+                                0.6, 0.5);
 }
 
 class FurParts : public GlTest {

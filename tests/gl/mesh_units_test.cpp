@@ -43,16 +43,7 @@ std::pair<int, int> extent(const fur::Image& image, const glm::dvec4& background
 fur::FrameParams orbitView(const fur::Preset& preset, const fur::Mesh& mesh, const glm::dvec3& up,
                            double furScale, double aspect)
 {
-    fur::FrameParams f;
-    f.furScale = furScale;
-    const fur::Bounds bounds = fur::furBounds(preset, mesh.bounds(), 1.0, furScale);
-    fur::OrbitCamera orbit;
-    orbit.up = up;
-    orbit.yaw = 0.6;
-    orbit.pitch = 0.5;
-    orbit.frame(bounds, aspect);
-    f.camera = orbit.toCamera(bounds);
-    return f;
+    return furtest::orbitFramed(preset, mesh.bounds(), up, furScale, 0.6, 0.5, aspect);
 }
 
 // The tall box's glTF written with every position times `scale` (a node

@@ -38,16 +38,10 @@ fur::Preset scaledPreset(const std::string& id, double size)
 fur::FrameParams framed(const fur::Preset& preset, const fur::ImportedMesh& im, const fur::Pose& pose,
                         double time, double yaw, double pitch = 0.35)
 {
-    fur::FrameParams f;
+    fur::FrameParams f = furtest::orbitFramed(preset, fur::DeformationBounds(im.mesh).at(pose),
+                                              glm::dvec3(im.mesh.up), 1.0, yaw, pitch);
     f.pose = pose;
     f.timeSeconds = time;
-    const fur::Bounds bounds = fur::furBounds(preset, fur::DeformationBounds(im.mesh).at(pose), 1.0);
-    fur::OrbitCamera orbit;
-    orbit.up = glm::dvec3(im.mesh.up);
-    orbit.yaw = yaw;
-    orbit.pitch = pitch;
-    orbit.frame(bounds, 1.0);
-    f.camera = orbit.toCamera(bounds);
     return f;
 }
 

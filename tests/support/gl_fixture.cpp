@@ -1,6 +1,7 @@
 #include <furtest/gl_fixture.hpp>
 
 #include <fur/image/image_io.hpp>
+#include <fur/render/shell_plan.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -48,6 +49,21 @@ std::string GlTest::save(const fur::Image& image, const std::string& name)
     const std::string path = (dir / (name + ".png")).string();
     fur::writePng(image, path);
     return path;
+}
+
+fur::FrameParams orbitFramed(const fur::Preset& preset, const fur::Bounds& meshBounds, const glm::dvec3& up,
+                             double furScale, double yaw, double pitch, double aspect)
+{
+    fur::FrameParams f;
+    f.furScale = furScale;
+    const fur::Bounds bounds = fur::furBounds(preset, meshBounds, 1.0, furScale);
+    fur::OrbitCamera orbit;
+    orbit.up = up;
+    orbit.yaw = yaw;
+    orbit.pitch = pitch;
+    orbit.frame(bounds, aspect);
+    f.camera = orbit.toCamera(bounds);
+    return f;
 }
 
 std::string testNamePart(std::string id)

@@ -50,6 +50,12 @@ struct PresetIdName {
     }
 };
 
+// The orbit camera about `up` at `yaw`, `pitch` framing `meshBounds` grown
+// by the preset's fur at `furScale` (as fur render frames a mesh); the frame
+// carries that fur scale.
+fur::FrameParams orbitFramed(const fur::Preset& preset, const fur::Bounds& meshBounds, const glm::dvec3& up,
+                             double furScale, double yaw, double pitch, double aspect = 1.0);
+
 // Image measures used by the GL tests.
 double maxAbsDifference(const fur::Image& a, const fur::Image& b);
 double meanChannel(const fur::Image& image, int channel);
