@@ -1,9 +1,11 @@
 // libFuzzer target: the glTF importer through its .gltf (JSON) entry point,
 // or its .glb (binary) one when built with FUR_FUZZ_GLB. A valid result must
-// be a mesh validateMesh accepts; bad input must throw fur::Error.
+// be a mesh validateMesh accepts, and its materials' images decode or throw;
+// bad input must throw fur::Error.
 #include "file_input.hpp"
 
 #include <fur/base/error.hpp>
+#include <fur/material/base_colours.hpp>
 #include <fur/mesh/gltf_import.hpp>
 #include <fur/mesh/mesh.hpp>
 #include <fur/mesh/pose.hpp>
@@ -36,6 +38,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             for (const double t : {0.0, 0.37, 1e9})
                 for (const auto playback : {fur::Rig::Playback::Loop, fur::Rig::Playback::Hold})
                     check(imported.rig.pose(int(c), t * imported.rig.clips[c].duration, playback));
+        // The materials' images, decoded as a frame showing them would
+        // (small: the size rule downscales), each failure a fur::Error.
+        try {
+            fur::loadBaseColours(imported.mesh, std::vector<char>(imported.mesh.materials.size(), 1), 64);
+        } catch (const fur::Error&) {
+        }
     } catch (const fur::Error&) {
     }
     return 0;

@@ -181,6 +181,9 @@ int main(int argc, char** argv)
     furtest::writeBendingCylinder((out / "gltf" / "skinned-set1.gltf").string(), {5123, 5123, true, 300});
     furtest::writeMorphingPlane((out / "gltf" / "morphing.gltf").string());
     furtest::writeTowerOnGround((out / "gltf" / "parts.gltf").string());
+    furtest::writeTexturedTowerOnGround((out / "gltf" / "textured.gltf").string(),
+                                        furtest::Storage::Embedded);
+    furtest::writeTexturedTowerOnGround((out / "glb" / "textured.glb").string(), furtest::Storage::Glb);
 
     const char* suffixes[] = {".png", ".jpg", ".tga", ".bmp", ".tif", ".exr", ".hdr"}; // image_fuzzer's order
     fur::GeneratorSpec spec;

@@ -4,9 +4,14 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <fur/image/image_io.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <vector>
 
 namespace furtest {
@@ -256,7 +261,78 @@ std::string writeTallBox(const std::string& path)
     return g.write(path);
 }
 
+namespace {
+
+// The tower-on-ground document, materials 0 "Coat" and 1 "Floor".
+Gltf towerOnGround();
+
+// `image` as PNG bytes (written beside `path` and read back).
+std::vector<unsigned char> pngBytes(const fur::Image& image, const std::string& path)
+{
+    const std::string file = path + ".texture.png";
+    fur::writePng(image, file);
+    std::ifstream in(file, std::ios::binary);
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::filesystem::remove(file);
+    return bytes;
+}
+
+fur::Image checker(int size, const std::array<int, 3>& a, const std::array<int, 3>& b)
+{
+    fur::Image image(size, size, 3);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            for (int c = 0; c < 3; ++c)
+                image.at(x, y, c) = float(((x + y) % 2 == 0 ? a : b)[std::size_t(c)]) / 255.0f;
+    return image;
+}
+
+} // namespace
+
+fur::Image coatTexture()
+{
+    return checker(4, kCoatTexelA, kCoatTexelB);
+}
+
+fur::Image floorTexture()
+{
+    return checker(2, kFloorTexelA, kFloorTexelB);
+}
+
+std::string writeTexturedTowerOnGround(const std::string& path, Storage storage, FloorImage floor)
+{
+    Gltf g = towerOnGround();
+    const std::vector<unsigned char> coat = pngBytes(coatTexture(), path);
+    g.bin.resize((g.bin.size() + 3) / 4 * 4);
+    const int coatView =
+        g.push("bufferViews", {{"buffer", 0}, {"byteOffset", g.bin.size()}, {"byteLength", coat.size()}});
+    g.bin.insert(g.bin.end(), coat.begin(), coat.end());
+    g.push("images", {{"bufferView", coatView}, {"mimeType", "image/png"}, {"name", "coat"}});
+    const std::vector<unsigned char> floorPng = pngBytes(floorTexture(), path);
+    if (floor == FloorImage::DataUri) {
+        g.push("images", {{"uri", "data:image/png;base64," + base64(floorPng)}, {"name", "floor"}});
+    } else {
+        const std::filesystem::path beside = std::filesystem::path(path).parent_path() / "floor tex.png";
+        writeBytes(beside.string(), floorPng.data(), floorPng.size());
+        g.push("images", {{"uri", "floor%20tex.png"}, {"name", "floor"}});
+    }
+    g.push("textures", {{"source", 0}});
+    g.push("textures", {{"source", 1}});
+    g.doc["materials"][0]["pbrMetallicRoughness"] = {{"baseColorTexture", {{"index", 0}}}};
+    g.doc["materials"][1]["pbrMetallicRoughness"] = {
+        {"baseColorFactor", {kFloorFactor[0], kFloorFactor[1], kFloorFactor[2], kFloorFactor[3]}},
+        {"baseColorTexture", {{"index", 1}, {"texCoord", 0}}}};
+    return g.write(path, storage);
+}
+
 std::string writeTowerOnGround(const std::string& path)
+{
+    return towerOnGround().write(path);
+}
+
+namespace {
+
+Gltf towerOnGround()
 {
     Gltf g;
     json tower = tallBoxPrimitive(g);
@@ -279,10 +355,8 @@ std::string writeTowerOnGround(const std::string& path)
     g.push("nodes", {{"name", "Ground"}, {"mesh", planeMesh}});
     g.doc["scene"] = 0;
     g.doc["scenes"] = json::array({{{"nodes", {0, 1}}}});
-    return g.write(path);
+    return g;
 }
-
-namespace {
 
 json tallBoxPrimitive(Gltf& g)
 {

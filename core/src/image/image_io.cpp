@@ -4,6 +4,7 @@
 #include <fur/base/error.hpp>
 #include <fur/image/image_io.hpp>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <memory>
 #include <new>
+#include <span>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -314,24 +316,10 @@ void configureImageLibrary()
     (void)configured;
 }
 
-} // namespace
-
-LoadedImage loadImage(const std::string& path, int maxSize)
+// The opened image read as loadImage documents; `path` names it in messages.
+LoadedImage readOpened(OIIO::ImageInput& opened, const std::string& path, int maxSize)
 {
-    configureImageLibrary();
-    if (maxSize < 1)
-        fail(path, "maximum image size " + std::to_string(maxSize) + " must be at least 1");
-    checkFileExists(path);
-
-    // Straight (unassociated) alpha as stored: a mask or diffuse alpha must not
-    // be multiplied into the colour channels by the reader.
-    checkBmpHeaderBeforeOpening(path);
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto input = OIIO::ImageInput::open(path, &config);
-    if (!input)
-        fail(path, "cannot read image: " + orUnknown(OIIO::geterror()));
-
+    OIIO::ImageInput* input = &opened;
     const OIIO::ImageSpec spec = input->spec();
     checkDimensions(path, spec);
     const int channels = std::min(spec.nchannels, kMaxChannels);
@@ -393,9 +381,23 @@ LoadedImage loadImage(const std::string& path, int maxSize)
     return loaded;
 }
 
-LoadedImage loadDiffuseMap(const std::string& path, int maxSize)
+// Straight (unassociated) alpha as stored: a mask or diffuse alpha must not
+// be multiplied into the colour channels by the reader.
+OIIO::ImageSpec readerConfig()
 {
-    LoadedImage loaded = loadImage(path, maxSize);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    return config;
+}
+
+void checkMaxSize(const std::string& path, int maxSize)
+{
+    if (maxSize < 1)
+        fail(path, "maximum image size " + std::to_string(maxSize) + " must be at least 1");
+}
+
+LoadedImage toDiffuse(LoadedImage loaded)
+{
     if (loaded.image.channels != 4) {
         Image rgba(loaded.image.width, loaded.image.height, 4);
         rgba.highDynamicRange = loaded.image.highDynamicRange;
@@ -403,6 +405,57 @@ LoadedImage loadDiffuseMap(const std::string& path, int maxSize)
         loaded.image = std::move(rgba);
     }
     return loaded;
+}
+
+} // namespace
+
+LoadedImage loadImage(const std::string& path, int maxSize)
+{
+    configureImageLibrary();
+    checkMaxSize(path, maxSize);
+    checkFileExists(path);
+    checkBmpHeaderBeforeOpening(path);
+    const OIIO::ImageSpec config = readerConfig();
+    auto input = OIIO::ImageInput::open(path, &config);
+    if (!input)
+        fail(path, "cannot read image: " + orUnknown(OIIO::geterror()));
+    return readOpened(*input, path, maxSize);
+}
+
+LoadedImage loadImageFromMemory(std::span<const unsigned char> bytes, const std::string& name, int maxSize)
+{
+    configureImageLibrary();
+    checkMaxSize(name, maxSize);
+    // The formats glTF stores (image/png, image/jpeg), told by their first bytes.
+    const auto startsWith = [&](std::initializer_list<unsigned char> magic) {
+        return bytes.size() >= magic.size() && std::equal(magic.begin(), magic.end(), bytes.begin());
+    };
+    const char* extension = startsWith({0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'}) ? ".png"
+                            : startsWith({0xFF, 0xD8, 0xFF})                          ? ".jpg"
+                                                                                      : nullptr;
+    if (!extension)
+        fail(name, bytes.empty() ? "no image bytes" : "the bytes are neither a PNG nor a JPEG image");
+    // OIIO reads through a proxy with the given name, choosing the reader by
+    // its extension: the name only has to end right.
+    OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+    OIIO::Filesystem::IOProxy* proxyPointer = &proxy;
+    OIIO::ImageSpec config = readerConfig();
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxyPointer);
+    auto input = OIIO::ImageInput::open(std::string("memory") + extension, &config);
+    if (!input)
+        fail(name, "cannot read image: " + orUnknown(OIIO::geterror()));
+    return readOpened(*input, name, maxSize);
+}
+
+LoadedImage loadDiffuseMap(const std::string& path, int maxSize)
+{
+    return toDiffuse(loadImage(path, maxSize));
+}
+
+LoadedImage loadDiffuseMapFromMemory(std::span<const unsigned char> bytes, const std::string& name,
+                                     int maxSize)
+{
+    return toDiffuse(loadImageFromMemory(bytes, name, maxSize));
 }
 
 LoadedImage loadMaskMap(const std::string& path, MaskChannel channel, int maxSize)

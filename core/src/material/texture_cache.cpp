@@ -1,9 +1,12 @@
+#include <fur/material/base_colours.hpp>
 #include <fur/material/texture_cache.hpp>
 #include <fur/preset/preset_io.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+
+#include <xxhash.h>
 
 namespace fur {
 
@@ -35,7 +38,7 @@ std::string cacheKey(const TextureSlot& slot, TextureUse use, const std::string&
         key += "file|" + path + "|" + std::to_string(int(slot.channel)) + "|" + std::to_string(time) + "|" +
                std::to_string(ec ? 0 : size);
     } else {
-        key += "none";
+        key += "none"; // also Kind::Mesh: the slot's own image is empty
     }
     return key;
 }
@@ -102,14 +105,53 @@ Image TextureCache::load(const TextureSlot& slot, TextureUse use, const std::str
                          const std::string& slotName, std::vector<std::string>* warnings, int maxSize)
 {
     // The slot name is part of the key: the cached warnings carry it.
-    const std::string key = slotName + "|" + cacheKey(slot, use, presetPath, maxSize);
+    return cached(slotName + "|" + cacheKey(slot, use, presetPath, maxSize), warnings,
+                  [&](std::vector<std::string>& entryWarnings) {
+                      return loadSlot(slot, use, presetPath, slotName, &entryWarnings, maxSize);
+                  });
+}
+
+std::vector<Image> TextureCache::loadBaseColours(const Mesh& mesh, const std::vector<char>& inUse,
+                                                 int maxSize, std::vector<std::string>* warnings)
+{
+    std::vector<Image> colours;
+    for (std::size_t m = 0; m < mesh.materials.size(); ++m) {
+        const MeshMaterial& material = mesh.materials[m];
+        if (material.baseColourImage < 0 || m >= inUse.size() || !inUse[m]) {
+            colours.push_back(baseColourTexel(material));
+            continue;
+        }
+        const MeshImage& image = mesh.images[std::size_t(material.baseColourImage)];
+        // A file by its path, size and time; bytes by their hash.
+        std::string key = "mesh image|" + image.label + "|" + std::to_string(maxSize) + "|";
+        if (!image.path.empty()) {
+            std::error_code ec;
+            const auto time = std::filesystem::last_write_time(image.path, ec).time_since_epoch().count();
+            const auto size = std::filesystem::file_size(image.path, ec);
+            key += "file|" + image.path + "|" + std::to_string(time) + "|" + std::to_string(ec ? 0 : size);
+        } else if (image.bytes) {
+            key += "bytes|" + std::to_string(image.bytes->size()) + "|" +
+                   std::to_string(XXH3_64bits(image.bytes->data(), image.bytes->size()));
+        }
+        const Image decoded = cached(key, warnings, [&](std::vector<std::string>& entryWarnings) {
+            LoadedImage loaded = loadMeshImage(image, maxSize);
+            entryWarnings = std::move(loaded.warnings);
+            return std::move(loaded.image);
+        });
+        colours.push_back(tintedBaseColour(decoded, material));
+    }
+    return colours;
+}
+
+template <class Make>
+Image TextureCache::cached(const std::string& key, std::vector<std::string>* warnings, Make&& make)
+{
     auto it = m_entries.find(key);
     if (it != m_entries.end()) {
         m_recent.splice(m_recent.begin(), m_recent, it->second.recent);
     } else {
         Entry e;
-        const Image image =
-            loadSlot(slot, use, presetPath, slotName, &e.warnings, maxSize); // throws: nothing kept
+        const Image image = make(e.warnings); // throws: nothing kept
         ++m_misses;
         e.stored = Stored::from(image);
         m_bytes += e.stored.byteSize();

@@ -88,10 +88,11 @@ struct PrimitiveSkin {
 class Builder {
 public:
     Builder(const tinygltf::Model& model, const std::string& path, const gltf::SceneTree& tree,
-            std::vector<MeshMaterial> materials)
+            std::vector<MeshMaterial> materials, std::vector<MeshImage> images)
         : m_model(model), m_path(path), m_tree(tree)
     {
         m_mesh.materials = std::move(materials);
+        m_mesh.images = std::move(images);
         m_rig.nodes = tree.nodes;
         m_rig.clips = gltf::readClips(model, tree, path, m_warnings);
         m_moving = gltf::movingNodes(tree, m_rig.clips);
@@ -628,7 +629,7 @@ ImportedMesh importGltf(const std::string& path)
 {
     gltf::LoadedModel loaded = gltf::loadModel(path);
     const gltf::SceneTree tree = gltf::flattenScene(loaded.model, path);
-    Builder builder(loaded.model, path, tree, std::move(loaded.materials));
+    Builder builder(loaded.model, path, tree, std::move(loaded.materials), std::move(loaded.images));
     for (const Instance& instance : tree.instances)
         builder.addInstance(instance);
     ImportedMesh out = builder.finish();

@@ -1,6 +1,7 @@
 #include "mesh/gltf_model.hpp"
 #include "base/json_reader.hpp"
 #include "base/little_endian.hpp"
+#include "mesh/gltf_materials.hpp"
 
 #include <fur/base/error.hpp>
 
@@ -30,7 +31,8 @@ constexpr std::uint32_t kChunkBin = 0x004E4942;  // "BIN\0"
 // Only these top-level properties reach tinygltf; everything else (images,
 // textures, samplers, materials, cameras, lights) is not used by the fur
 // preview, and dropping it means tinygltf never opens an image file or fails
-// on a broken texture. Material names are read from the JSON first.
+// on a broken texture. Materials and their base colour images are read from
+// the JSON first (gltf_materials.hpp).
 constexpr std::string_view kGeometryKeys[] = {
     "asset",     "scene",     "scenes",      "nodes",          "meshes",
     "accessors", "buffers",   "bufferViews", "extensionsUsed", "extensionsRequired",
@@ -131,43 +133,6 @@ Parts splitGlb(std::span<const unsigned char> bytes, const std::string& path)
 bool contains(std::span<const std::string_view> list, std::string_view s)
 {
     return std::find(list.begin(), list.end(), s) != list.end();
-}
-
-std::size_t arraySize(const nlohmann::json& doc, const char* key)
-{
-    const auto it = doc.find(key);
-    return it != doc.end() && it->is_array() ? it->size() : 0;
-}
-
-// Material names and base colour factors; a factor that is not four finite
-// numbers in [0, 1] is white, with a warning.
-std::vector<MeshMaterial> readMaterials(const nlohmann::json& doc, std::vector<std::string>& warnings)
-{
-    std::vector<MeshMaterial> materials(arraySize(doc, "materials"));
-    for (std::size_t i = 0; i < materials.size(); ++i) {
-        const nlohmann::json& m = doc["materials"][i];
-        if (!m.is_object())
-            continue;
-        if (m.contains("name") && m["name"].is_string())
-            materials[i].name = m["name"].get<std::string>();
-        const auto pbr = m.find("pbrMetallicRoughness");
-        if (pbr == m.end() || !pbr->is_object() || !pbr->contains("baseColorFactor"))
-            continue;
-        const nlohmann::json& f = (*pbr)["baseColorFactor"];
-        bool ok = f.is_array() && f.size() == 4;
-        glm::dvec4 colour(1.0);
-        for (std::size_t c = 0; ok && c < 4; ++c) {
-            ok = f[c].is_number() && f[c].get<double>() >= 0.0 && f[c].get<double>() <= 1.0;
-            if (ok)
-                colour[int(c)] = f[c].get<double>();
-        }
-        if (ok)
-            materials[i].baseColour = colour;
-        else
-            warnings.push_back("material " + std::to_string(i) +
-                               " has a baseColorFactor that is not four numbers in [0, 1]: white is used");
-    }
-    return materials;
 }
 
 // Checks the version and extensions, and strips the document down to geometry.
@@ -279,7 +244,7 @@ LoadedModel loadModel(const std::string& path)
         fail(path, std::string("bad JSON: ") + e.what());
     }
     LoadedModel loaded;
-    loaded.materials = readMaterials(doc, loaded.warnings);
+    MaterialsRead materials = readMaterials(doc, path, loaded.warnings);
     const std::vector<std::string> dropped = keepGeometry(doc, path);
     loaded.warnings.insert(loaded.warnings.end(), dropped.begin(), dropped.end());
     const std::string json = doc.dump();
@@ -315,6 +280,9 @@ LoadedModel loadModel(const std::string& path)
     // non-integer index: lossy, so the user hears about them.
     appendLines(loaded.warnings, err);
     appendLines(loaded.warnings, warn);
+    attachBufferViewImages(materials, loaded.model, loaded.warnings);
+    loaded.materials = std::move(materials.materials);
+    loaded.images = std::move(materials.images);
     return loaded;
 }
 

@@ -224,6 +224,21 @@ void validateMesh(const Mesh& mesh, std::string_view source)
             fail("part " + std::to_string(i) + " refers to material " + std::to_string(part.material) +
                  " of " + std::to_string(mesh.materials.size()));
     }
+    for (std::size_t i = 0; i < mesh.materials.size(); ++i) {
+        const int image = mesh.materials[i].baseColourImage;
+        if (image < -1 || image >= int(mesh.images.size()))
+            fail("material " + std::to_string(i) + " refers to image " + std::to_string(image) + " of " +
+                 std::to_string(mesh.images.size()));
+    }
+    for (std::size_t i = 0; i < mesh.images.size(); ++i)
+        if (mesh.images[i].path.empty() && !mesh.images[i].bytes)
+            fail("image " + std::to_string(i) + " has neither a file nor bytes");
+}
+
+bool MeshImage::operator==(const MeshImage& other) const
+{
+    const bool sameBytes = bytes == other.bytes || (bytes && other.bytes && *bytes == *other.bytes);
+    return label == other.label && path == other.path && mimeType == other.mimeType && sameBytes;
 }
 
 } // namespace fur

@@ -58,6 +58,11 @@ std::uint64_t contentHash(const Mesh& mesh)
     for (const MeshMaterial& m : mesh.materials) {
         h.vector(std::vector<char>(m.name.begin(), m.name.end()));
         h.vector(std::vector<double>{m.baseColour.r, m.baseColour.g, m.baseColour.b, m.baseColour.a});
+        h.value(std::uint64_t(std::int64_t(m.baseColourImage)));
+    }
+    for (const MeshImage& image : mesh.images) {
+        h.vector(std::vector<char>(image.path.begin(), image.path.end()));
+        h.vector(image.bytes ? *image.bytes : std::vector<unsigned char>{});
     }
     return h.digest();
 }

@@ -3,6 +3,11 @@
 // written by the tests), with their layouts stated so that expectations can
 // be worked by hand. All are glTF's +Y up, in metres.
 
+#include "furtest/gltf_writer.hpp"
+
+#include <fur/image/image.hpp>
+
+#include <array>
 #include <string>
 
 namespace furtest {
@@ -44,5 +49,20 @@ std::string writeTallBox(const std::string& path);
 // "Disc", material "Floor" with base colour (0.2, 0.5, 0.3, 1)): a
 // character exported with the floor it stands on.
 std::string writeTowerOnGround(const std::string& path);
+
+// The same with base colour textures (PNG): the Coat a 4 x 4 checker of
+// kCoatTexelA and B (texel (0, 0) is A) at factor 1, stored in a buffer view;
+// the Floor a 2 x 2 checker of kFloorTexelA and B at factor kFloorFactor,
+// stored as a data URI or as the file "floor tex.png" beside the glTF (its
+// URI "floor%20tex.png"). The tower's UVs span each face once, the
+// ground's (0, 0) to (1, 1).
+enum class FloorImage { DataUri, FileBeside };
+inline constexpr std::array<int, 3> kCoatTexelA{230, 120, 40}, kCoatTexelB{240, 220, 180};
+inline constexpr std::array<int, 3> kFloorTexelA{40, 60, 200}, kFloorTexelB{250, 250, 250};
+inline constexpr std::array<double, 4> kFloorFactor{0.5, 1.0, 1.0, 1.0};
+std::string writeTexturedTowerOnGround(const std::string& path, Storage storage = Storage::Glb,
+                                       FloorImage floor = FloorImage::DataUri);
+fur::Image coatTexture();  // the Coat's texture as written (RGB)
+fur::Image floorTexture(); // the Floor's
 
 } // namespace furtest

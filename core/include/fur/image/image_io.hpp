@@ -4,6 +4,7 @@
 
 #include <fur/image/image.hpp>
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -41,8 +42,15 @@ struct LoadedImage {
 // Throws fur::Error naming the file for a missing, unreadable or corrupt file.
 LoadedImage loadImage(const std::string& path, int maxSize = 16384);
 
+// The same from encoded bytes in memory (a glTF's embedded image): PNG or
+// JPEG, told by their first bytes; `name` names the image in messages.
+LoadedImage loadImageFromMemory(std::span<const unsigned char> bytes, const std::string& name,
+                                int maxSize = 16384);
+
 // RGBA: grey → (g,g,g,1), grey+alpha → (g,g,g,a), RGB → (r,g,b,1).
 LoadedImage loadDiffuseMap(const std::string& path, int maxSize = 16384);
+LoadedImage loadDiffuseMapFromMemory(std::span<const unsigned char> bytes, const std::string& name,
+                                     int maxSize = 16384);
 // One channel chosen by `channel`; negative values become 0 (with a
 // warning), values above 1 stay (alpha is clamped in the shader, a length
 // factor above 1 means longer fur).

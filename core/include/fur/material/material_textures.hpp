@@ -14,6 +14,10 @@ struct MaterialTextures {
     Image diffuse; // RGBA, or empty (white)
     Image alpha;   // 1 channel, or empty (opaque)
     Image length;  // 1 channel, or empty (unit length)
+    // Per Mesh::materials entry its colour (fur/material/base_colours.hpp):
+    // what parts without fur and a diffuse slot of source "mesh" draw. A
+    // material past the end takes its factor alone.
+    std::vector<Image> baseColours;
     std::vector<std::string> warnings;
 };
 

@@ -10,6 +10,7 @@
 // thread-safe.
 
 #include <fur/material/material_textures.hpp>
+#include <fur/mesh/mesh.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -32,6 +33,11 @@ public:
                int maxSize = 16384);
     MaterialTextures loadMaterial(const TextureSettings& textures, const std::string& presetPath,
                                   int maxSize = 16384);
+    // A mesh's base colours as fur::loadBaseColours makes them
+    // (fur/material/base_colours.hpp), each texture decoded once while its
+    // file or bytes stay the same.
+    std::vector<Image> loadBaseColours(const Mesh& mesh, const std::vector<char>& inUse, int maxSize = 16384,
+                                       std::vector<std::string>* warnings = nullptr);
 
     int misses() const { return m_misses; }       // how many loads did real work
     std::size_t bytes() const { return m_bytes; } // what the kept images take
@@ -59,6 +65,9 @@ private:
         std::list<std::string>::iterator recent; // its place in m_recent
     };
 
+    // The image under `key`, made by make(warnings) when not kept.
+    template <class Make>
+    Image cached(const std::string& key, std::vector<std::string>* warnings, Make&& make);
     void evictBeyondLimit(const std::string& keep);
 
     std::unordered_map<std::string, Entry> m_entries;

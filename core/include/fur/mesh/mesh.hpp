@@ -11,17 +11,34 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace fur {
 
-// A glTF material as the preview draws a part without fur: its base colour
-// (linear RGBA, glTF's baseColorFactor), lit by the stage.
+// An image a glTF material's base colour names, kept as the file stores it
+// and decoded only when a frame shows it (fur/material/base_colours.hpp):
+// the encoded bytes (a GLB's buffer view, a data URI) or a file beside the
+// .gltf.
+struct MeshImage {
+    std::string label; // "<file>: image 2 \"skin\"", for messages
+    std::string path;  // a file (resolved against the glTF's folder), or ""
+    std::shared_ptr<const std::vector<unsigned char>> bytes; // or the encoded bytes
+    std::string mimeType;                                    // as the file says, may be ""
+
+    bool operator==(const MeshImage& other) const;
+};
+
+// A glTF material as the preview draws it: its base colour (glTF's
+// baseColorFactor, RGBA) times its base colour texture where it has one
+// (an index into Mesh::images, read with TEXCOORD_0), lit by the stage, on
+// parts without fur and, with a diffuse slot of source "mesh", under fur.
 struct MeshMaterial {
     std::string name;
     glm::dvec4 baseColour{1.0};
+    int baseColourImage = -1; // into Mesh::images; -1: none
 
     bool operator==(const MeshMaterial&) const = default;
 };
@@ -48,6 +65,7 @@ struct Mesh {
     // The file's parts (empty: one part, the whole mesh) and materials.
     std::vector<MeshPart> parts;
     std::vector<MeshMaterial> materials;
+    std::vector<MeshImage> images;
     // How the mesh bends and morphs with a Pose (empty: a static mesh).
     // Skinned and morphed vertices are stored as bound, before any pose.
     MeshDeformation deformation;
@@ -84,7 +102,8 @@ void generateBoxUvs(Mesh& mesh, const std::vector<char>* known = nullptr);
 
 // Throws fur::Error naming `source` when attribute sizes disagree, an index
 // is out of range, the index count is not a multiple of 3, there is no
-// triangle, a position/normal/uv/length is not finite, or the deformation
+// triangle, a material names an image that is not there or an image has
+// neither path nor bytes, a position/normal/uv/length is not finite, or the deformation
 // data does not fit the mesh (fur/mesh/deformation.hpp).
 void validateMesh(const Mesh& mesh, std::string_view source);
 

@@ -1,0 +1,77 @@
+#include <fur/base/error.hpp>
+#include <fur/image/image_io.hpp>
+#include <fur/material/base_colours.hpp>
+
+#include <algorithm>
+#include <optional>
+
+namespace fur {
+
+std::vector<char> baseColoursInUse(const Mesh& mesh, const Preset& preset,
+                                   const std::vector<std::uint32_t>& bareParts)
+{
+    std::vector<char> inUse(mesh.materials.size(), 0);
+    const bool underFur = preset.textures.diffuse.kind == TextureSlot::Kind::Mesh;
+    for (std::size_t p = 0; p < mesh.parts.size(); ++p) {
+        const int material = mesh.parts[p].material;
+        if (material < 0 || std::size_t(material) >= inUse.size())
+            continue;
+        const bool bare = std::binary_search(bareParts.begin(), bareParts.end(), std::uint32_t(p));
+        if (bare || underFur)
+            inUse[std::size_t(material)] = 1;
+    }
+    return inUse;
+}
+
+Image baseColourTexel(const MeshMaterial& material)
+{
+    Image texel(1, 1, 4);
+    for (int c = 0; c < 4; ++c)
+        texel.pixels[std::size_t(c)] = float(material.baseColour[c]);
+    quantizeTo8Bit(texel);
+    return texel;
+}
+
+Image tintedBaseColour(const Image& decoded, const MeshMaterial& material)
+{
+    Image tinted = decoded;
+    for (std::size_t i = 0; i < tinted.pixels.size(); ++i)
+        tinted.pixels[i] = float(double(tinted.pixels[i]) * material.baseColour[int(i % 4)]);
+    if (!tinted.highDynamicRange)
+        quantizeTo8Bit(tinted);
+    return tinted;
+}
+
+LoadedImage loadMeshImage(const MeshImage& image, int maxSize)
+{
+    if (!image.path.empty())
+        return loadDiffuseMap(image.path, maxSize);
+    if (!image.bytes)
+        throw Error::at(image.label, "", "the image has neither a file nor bytes");
+    return loadDiffuseMapFromMemory(*image.bytes, image.label, maxSize);
+}
+
+std::vector<Image> loadBaseColours(const Mesh& mesh, const std::vector<char>& inUse, int maxSize,
+                                   std::vector<std::string>* warnings)
+{
+    std::vector<Image> colours;
+    std::vector<std::optional<LoadedImage>> decoded(mesh.images.size());
+    for (std::size_t m = 0; m < mesh.materials.size(); ++m) {
+        const MeshMaterial& material = mesh.materials[m];
+        const int image = material.baseColourImage;
+        if (image < 0 || m >= inUse.size() || !inUse[m]) {
+            colours.push_back(baseColourTexel(material));
+            continue;
+        }
+        std::optional<LoadedImage>& loaded = decoded[std::size_t(image)];
+        if (!loaded) {
+            loaded = loadMeshImage(mesh.images[std::size_t(image)], maxSize);
+            if (warnings)
+                warnings->insert(warnings->end(), loaded->warnings.begin(), loaded->warnings.end());
+        }
+        colours.push_back(tintedBaseColour(loaded->image, material));
+    }
+    return colours;
+}
+
+} // namespace fur
