@@ -6,12 +6,29 @@
 // FUR_LIT (the hair model, docs/shading.md: the specular lobes per
 // fragment, the rest per vertex in fur.vert) with FUR_LIGHTS, FUR_LOBES,
 // FUR_RIM and FUR_MASK_STRAND or FUR_MASK_NOISE for its secondary lobe's mask;
-// FUR_BARE for a part without fur (its material's colour, lit).
+// FUR_BARE for a part without fur (its material's colour, lit);
+// FUR_MESH_COLOUR when uDiffuse is a mesh material's base colour (the
+// diffuse slot's source "mesh", and every bare part): read with the mesh's
+// own UVs, not the preset's tiling.
 
 in vec2 vUv;
 in vec4 vColour;
 
 uniform sampler2D uDiffuse;
+#ifdef FUR_MESH_COLOUR
+// The preset's tiling undone: mesh UV = uv * uMeshUvScale + uMeshUvOffset.
+uniform vec2 uMeshUvScale;
+uniform vec2 uMeshUvOffset;
+vec4 diffuseAt(vec2 uv)
+{
+    return texture(uDiffuse, uv * uMeshUvScale + uMeshUvOffset);
+}
+#else
+vec4 diffuseAt(vec2 uv)
+{
+    return texture(uDiffuse, uv);
+}
+#endif
 #ifdef FUR_SHELLS
 uniform sampler2D uAlphaMap;
 #ifdef FUR_OPACITY_CORRECTION
@@ -185,7 +202,7 @@ vec4 shellGroup()
         vec2 uv = vUv - uvStep * float(vGroupEnd - 1 - j);
         // As one authored shell's fragment: diffuse * ramp, alpha times the
         // mask, each clamped only at the end.
-        vec4 c = texture(uDiffuse, uv) * uShellColour[j];
+        vec4 c = diffuseAt(uv) * uShellColour[j];
 #ifdef FUR_LIT
         // Each authored shell occluded at its own height j / N.
         float occlusion = 1.0 - uOcclusion * powNonNegative(1.0 - float(j) / float(uAuthored), uOcclusionCurve);
@@ -204,11 +221,8 @@ void main()
 #ifdef FUR_SHELL_GROUPS
     vec4 colour = shellGroup();
 #else
-#ifdef FUR_BARE
-    vec4 colour = vColour; // no fur here: the material's colour, not the fur's diffuse
-#else
-    vec4 colour = texture(uDiffuse, vUv) * vColour;
-#endif
+    // A bare part's vColour is white: its material's colour is uDiffuse.
+    vec4 colour = diffuseAt(vUv) * vColour;
 #ifdef FUR_SHELLS
     float strand = texture(uAlphaMap, vUv).r;
     colour.a *= strand;

@@ -19,7 +19,8 @@
 //   FUR_MOTION         (shells, with FUR_SKIN or FUR_MORPH) strands bend
 //                      against the surface's motion from the past pose
 //   FUR_BARE           (base pass, with FUR_LIT) a part without fur: its
-//                      material's base colour, Lambert and ambient lit
+//                      material's base colour (uDiffuse, FUR_MESH_COLOUR in
+//                      fur.frag), Lambert and ambient lit
 
 layout(location = 0) in vec3 aPosition; // relative to the mesh's bounds centre
 layout(location = 1) in vec3 aNormal;
@@ -47,9 +48,6 @@ vec3 gNormal;
 
 uniform mat4 uModelViewProjection; // composed in double, eye-relative, then rounded
 uniform float uMeshToFur;          // 1 / FrameParams::furScale: mesh units to preset units
-#ifdef FUR_BARE
-uniform vec4 uBareColour; // the material's base colour factor
-#endif
 uniform vec2 uUvScale;
 uniform vec2 uUvOffset;
 
@@ -428,7 +426,7 @@ void main()
 #endif
 #else
 #ifdef FUR_BARE
-    vColour = uBareColour;
+    vColour = vec4(1.0); // the material's colour is the texture (fur.frag)
 #else
     vColour = sampleRamp(0.0);
 #endif

@@ -10,6 +10,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -560,4 +562,35 @@ TEST(Cli, FurOnAndOffChooseThePartsByName)
     EXPECT_EQ(fur::loadImage(dir.file("on.png")).image.pixels, offImage.pixels);
     expectFailure("render --mesh scene.gltf --fur-off Grass", dir.path(), 2, "'Floor'");
     expectFailure("render --mesh box --fur-on Box", dir.path(), 2, "no named parts");
+}
+
+TEST(Cli, BarePartsAndAMeshSourceShowTheMaterialsTexturesDecodedOnlyWhenShown)
+{
+    furtest::TempDir dir;
+    furtest::writeTexturedTowerOnGround(dir.file("scene.gltf"), furtest::Storage::Embedded,
+                                        furtest::FloorImage::FileBeside);
+    const CliRun info = runFur("info scene.gltf", dir.path());
+    EXPECT_THAT(info.output, HasSubstr("material 1: 'Floor', base colour 0.5 1 1 1 x texture"));
+    EXPECT_THAT(info.output, HasSubstr("floor tex.png"));
+    EXPECT_THAT(info.output, HasSubstr("material 0: 'Coat', base colour 1 1 1 1 x texture (embedded"));
+    const CliRun bare =
+        runFur("render --mesh scene.gltf --size 96x96 --fur-off Floor --out textured.png", dir.path());
+    ASSERT_EQ(bare.exitCode, 0) << bare.output;
+    // A preset whose fur takes the mesh's colour: both parts' textures.
+    nlohmann::ordered_json preset = nlohmann::ordered_json::parse(furtest::readFile(presetFile("leopard")));
+    preset["textures"]["diffuse"] = {{"source", "mesh"}};
+    furtest::writeFile(dir.file("mesh-colour.json"), preset.dump(2));
+    const CliRun meshColour = runFur(
+        "render --mesh scene.gltf --preset mesh-colour.json --size 96x96 --out coloured.png", dir.path());
+    ASSERT_EQ(meshColour.exitCode, 0) << meshColour.output;
+    EXPECT_NE(fur::loadImage(dir.file("coloured.png")).image.pixels,
+              fur::loadImage(dir.file("textured.png")).image.pixels);
+    // A broken floor image: fine while nothing shows it, an error naming it
+    // when the bare floor or the mesh-coloured fur does.
+    furtest::writeFile(dir.file("floor tex.png"), "not an image");
+    EXPECT_EQ(runFur("render --mesh scene.gltf --size 96x96 --out fur.png", dir.path()).exitCode, 0);
+    expectFailure("render --mesh scene.gltf --size 96x96 --fur-off Floor --out broken.png", dir.path(), 1,
+                  "floor tex.png");
+    expectFailure("render --mesh scene.gltf --preset mesh-colour.json --size 96x96 --out broken.png",
+                  dir.path(), 1, "floor tex.png");
 }

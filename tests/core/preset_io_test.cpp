@@ -1,6 +1,7 @@
 #include <furtest/test_support.hpp>
 
 #include <fur/base/error.hpp>
+#include <fur/material/material_textures.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/preset/preset_io.hpp>
 
@@ -469,4 +470,22 @@ TEST(PresetJson, TheDrawnShellCountIsWrittenOnlyWhenSet)
     EXPECT_EQ(fur::parsePreset(text, "finer.json"), finer);
     EXPECT_THAT(errorOf(withValue("/shells/count", 300)),
                 AllOf(HasSubstr("/shells/count"), HasSubstr("256")));
+}
+
+TEST(PresetJson, TheDiffuseSlotCanTakeTheMeshsOwnColourAndOnlyIt)
+{
+    const nlohmann::json mesh = {{"source", "mesh"}};
+    const fur::Preset p = fur::parsePreset(withValue("/textures/diffuse", mesh), "mesh.json");
+    EXPECT_EQ(p.textures.diffuse, fur::TextureSlot::fromMesh());
+    const std::string text = fur::presetToJson(p);
+    EXPECT_NE(text.find("\"source\": \"mesh\""), std::string::npos);
+    EXPECT_EQ(fur::parsePreset(text, "again.json"), p);
+    // The slot's own image is empty: the renderer takes the mesh's colours.
+    EXPECT_TRUE(fur::loadSlot(p.textures.diffuse, fur::TextureUse::Diffuse, "", "/textures/diffuse").empty());
+    EXPECT_THAT(errorOf(withValue("/textures/alpha", mesh)),
+                AllOf(HasSubstr("/textures/alpha/source"), HasSubstr("only the diffuse slot")));
+    EXPECT_THAT(errorOf(withValue("/textures/diffuse", {{"source", "vertex"}})),
+                AllOf(HasSubstr("/textures/diffuse/source"), HasSubstr("\"mesh\"")));
+    EXPECT_THAT(errorOf(withValue("/textures/diffuse", {{"source", "mesh"}, {"file", "a.png"}})),
+                HasSubstr("/textures/diffuse"));
 }

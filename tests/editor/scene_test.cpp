@@ -6,7 +6,9 @@
 #include "editor_fixture.hpp"
 
 #include "outline_panel.hpp"
+#include "parameter_panel.hpp"
 #include "scene_bar.hpp"
+#include "texture_slot_editor.hpp"
 #include "viewport.hpp"
 
 #include <furtest/test_meshes.hpp>
@@ -166,6 +168,37 @@ private slots:
         QCOMPARE(viewport().bareParts(), (std::vector<std::uint32_t>{1}));
         QCOMPARE(tree->topLevelItem(1)->checkState(0), Qt::Unchecked);
         QCOMPARE(f.frame(), bare);
+    }
+
+    void theDiffuseSlotTakesTheMeshsOwnColourAndBarePartsShowTheirTexture()
+    {
+        f.freeze();
+        const QString file = f.path("textured.glb");
+        furtest::writeTexturedTowerOnGround(file.toStdString());
+        QVERIFY(f.window().controller().importMesh(file));
+        const QColor leopard = meanFurColour(f.frame(), viewport().background());
+        // "Mesh colour": the Coat's orange and cream checker colours the fur.
+        furstudio::TextureSlotEditor* diffuse = f.window().panel()->slotEditor("textures.diffuse");
+        QComboBox* kind = diffuse->kindBox();
+        QVERIFY(kind->findText("Mesh colour") >= 0);
+        QCOMPARE(f.window().panel()->slotEditor("textures.alpha")->kindBox()->findText("Mesh colour"), -1);
+        checkUndoableChange(
+            f,
+            [&] {
+                kind->setCurrentIndex(kind->findText("Mesh colour"));
+                emit kind->activated(kind->currentIndex());
+            },
+            [](const fur::Preset& p) { return p.textures.diffuse.kind == fur::TextureSlot::Kind::Mesh; });
+        const QColor coloured = meanFurColour(f.frame(), viewport().background());
+        QVERIFY2(coloured != leopard, qPrintable(coloured.name() + " " + leopard.name()));
+        // The floor bare: its blue checker (tinted by half red), not its fur.
+        QTreeWidget* tree = f.window().outline()->tree();
+        const QImage furred = f.frame();
+        const int steps = f.document().undoStack()->count();
+        tree->topLevelItem(1)->setCheckState(0, Qt::Unchecked);
+        const QImage bare = f.frame();
+        QVERIFY(bare != furred);
+        QCOMPARE(f.document().undoStack()->count(), steps); // the preview's choice, not an edit
     }
 };
 

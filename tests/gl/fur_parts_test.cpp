@@ -8,6 +8,7 @@
 
 #include <fur/base/error.hpp>
 #include <fur/image/image_metrics.hpp>
+#include <fur/material/base_colours.hpp>
 #include <fur/mesh/fur_parts.hpp>
 #include <fur/mesh/gltf_import.hpp>
 #include <fur/reference/reference_renderer.hpp>
@@ -94,4 +95,124 @@ TEST_F(FurParts, TheChoiceArrangesTheIndicesOnceAndNoPartMeansNoShells)
     // A part that does not exist is refused.
     f.bareParts = {2};
     EXPECT_THROW(render(f, 64, 64), fur::Error);
+}
+
+namespace {
+
+// The preset's textures with the mesh's colours the frame shows.
+fur::MaterialTextures withBaseColours(const fur::Preset& preset, const fur::Mesh& mesh,
+                                      const std::vector<std::uint32_t>& bare)
+{
+    fur::MaterialTextures t = fur::loadMaterialTextures(preset.textures, "");
+    t.baseColours = fur::loadBaseColours(mesh, fur::baseColoursInUse(mesh, preset, bare));
+    return t;
+}
+
+} // namespace
+
+TEST_F(FurParts, ABarePartShowsItsTextureTintedByItsFactorAsTheReferenceDoes)
+{
+    const fur::ImportedMesh im =
+        fur::importGltf(furtest::writeTexturedTowerOnGround(m_dir.file("scene.glb")));
+    const fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    load(preset, im.mesh);
+    fur::FrameParams f = view(preset, im.mesh);
+    f.bareParts = fur::bareParts(im.mesh, {}, {"Floor"});
+    const fur::Image factorOnly = render(f, 200, 200); // no colours handed over: the factors alone
+    const fur::MaterialTextures textures = withBaseColours(preset, im.mesh, f.bareParts);
+    m_renderer->setTextures(textures);
+    const fur::Image gpu = render(f, 200, 200);
+    const fur::Image cpu = fur::renderReference(preset, im.mesh, textures, f, 200, 200);
+    const double psnr = fur::compareImages(gpu, cpu).psnr;
+    std::cout << "[ psnr     ] a textured bare floor: " << psnr << " dB\n";
+    if (psnr < fur::kReferenceMatchDb || std::getenv("FUR_SAVE_TEST_IMAGES")) {
+        save(gpu, "parts-textured-floor-gpu");
+        save(cpu, "parts-textured-floor-cpu");
+    }
+    EXPECT_GE(psnr, fur::kReferenceMatchDb);
+    // The checker shows: the floor is no longer one colour, and the
+    // reference without the texture (a mistake the test must catch) is far off.
+    EXPECT_GT(furtest::maxAbsDifference(gpu, factorOnly), 0.3);
+    const fur::Image cpuFactorOnly =
+        fur::renderReference(preset, im.mesh, fur::loadMaterialTextures(preset.textures, ""), f, 200, 200);
+    const double wrong = fur::compareImages(gpu, cpuFactorOnly).psnr;
+    std::cout << "[ psnr     ] against the reference without the texture: " << wrong << " dB\n";
+    EXPECT_LT(wrong, 30.0);
+}
+
+TEST_F(FurParts, ADiffuseSlotOfSourceMeshColoursEachPartsFurWithItsOwnMaterial)
+{
+    const fur::ImportedMesh im =
+        fur::importGltf(furtest::writeTexturedTowerOnGround(m_dir.file("scene.glb")));
+    fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    preset.textures.diffuse = fur::TextureSlot::fromMesh();
+    // A tiling of the strand mask that the mesh's colour must not follow.
+    preset.textures.uvScale = {3.0, 2.0};
+    preset.textures.uvOffset = {0.25, 0.5};
+    const fur::MaterialTextures textures = withBaseColours(preset, im.mesh, {});
+    for (const int shells : {0, 6}) { // the authored count, and grouped shells
+        SCOPED_TRACE(shells);
+        load(preset, im.mesh);
+        m_renderer->setTextures(textures);
+        fur::FrameParams f = view(preset, im.mesh);
+        f.shellCount = shells;
+        fur::FrameStats stats;
+        const fur::Image gpu = render(f, 200, 200, &stats);
+        EXPECT_EQ(stats.instancedDrawCalls, 2); // one per material: the Coat's fur, then the Floor's
+        const fur::Image cpu = fur::renderReference(preset, im.mesh, textures, f, 200, 200);
+        const double psnr = fur::compareImages(gpu, cpu).psnr;
+        std::cout << "[ psnr     ] fur coloured by the mesh, " << shells << " shells: " << psnr << " dB\n";
+        if (psnr < fur::kReferenceMatchDb || std::getenv("FUR_SAVE_TEST_IMAGES")) {
+            save(gpu, "parts-mesh-colour-gpu-" + std::to_string(shells));
+            save(cpu, "parts-mesh-colour-cpu-" + std::to_string(shells));
+        }
+        EXPECT_GE(psnr, fur::kReferenceMatchDb);
+        // Read with the preset's tiling (the mistake FUR_MESH_COLOUR undoes)
+        // or with one material's colour for both: far off.
+        fur::Preset tiled = preset;
+        tiled.textures.diffuse = fur::TextureSlot{}; // the image below as the preset's own diffuse
+        fur::MaterialTextures coatEverywhere = textures;
+        coatEverywhere.diffuse = textures.baseColours[0];
+        coatEverywhere.baseColours.clear();
+        const double wrongTiling =
+            fur::compareImages(gpu, fur::renderReference(tiled, im.mesh, coatEverywhere, f, 200, 200)).psnr;
+        std::cout << "[ psnr     ] against the Coat's colour tiled on every part: " << wrongTiling << " dB\n";
+        EXPECT_LT(wrongTiling, 32.0);
+    }
+}
+
+TEST_F(FurParts, OnAMeshWithoutMaterialsTheMeshSourceIsWhiteAsAnEmptySlot)
+{
+    fur::Preset plain = *fur::findBuiltinPreset("cow");
+    plain.textures.diffuse = {};
+    fur::Preset meshColour = plain;
+    meshColour.textures.diffuse = fur::TextureSlot::fromMesh();
+    load(plain);
+    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    const fur::Image a = render(f, 160, 120);
+    load(meshColour);
+    fur::FrameStats stats;
+    const fur::Image b = render(f, 160, 120, &stats);
+    EXPECT_EQ(furtest::maxAbsDifference(a, b), 0.0);
+    EXPECT_NE(stats.variant.find("mesh-colour"), std::string::npos);
+}
+
+TEST_F(FurParts, TheMeshsColoursUploadOnceAndNotAgainPerFrame)
+{
+    const fur::ImportedMesh im =
+        fur::importGltf(furtest::writeTexturedTowerOnGround(m_dir.file("scene.glb")));
+    fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    preset.textures.diffuse = fur::TextureSlot::fromMesh();
+    load(preset, im.mesh);
+    const fur::MaterialTextures textures = withBaseColours(preset, im.mesh, {});
+    const int before = m_renderer->uploadCounts().textures;
+    m_renderer->setTextures(textures);
+    EXPECT_EQ(m_renderer->uploadCounts().textures, before + 2);
+    fur::FrameParams f = view(preset, im.mesh);
+    for (int i = 0; i < 3; ++i) {
+        f.timeSeconds = 0.2 * i;
+        m_renderer->setTextures(textures);
+        render(f, 64, 64);
+    }
+    EXPECT_EQ(m_renderer->uploadCounts().textures, before + 2);
 }

@@ -30,6 +30,7 @@ Image loadSlot(const TextureSlot& slot, TextureUse use, const std::string& prese
 {
     switch (slot.kind) {
     case TextureSlot::Kind::None:
+    case TextureSlot::Kind::Mesh: // the mesh's base colours (base_colours.hpp), not an image of the preset's
         return {};
     case TextureSlot::Kind::Generator:
         try {

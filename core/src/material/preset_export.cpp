@@ -30,7 +30,8 @@ namespace {
 void exportSlot(TextureSlot& slot, TextureUse use, const std::string& role, const std::string& presetPath,
                 const fs::path& outDir, ExportResult& result)
 {
-    if (slot.kind == TextureSlot::Kind::None)
+    // The mesh's own colour stays the mesh's: there is no image to write.
+    if (slot.kind == TextureSlot::Kind::None || slot.kind == TextureSlot::Kind::Mesh)
         return;
     fs::path written;
     if (slot.kind == TextureSlot::Kind::Generator) {

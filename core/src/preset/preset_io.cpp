@@ -83,10 +83,20 @@ GeneratorSpec readGenerator(const Node& n)
     return spec;
 }
 
-TextureSlot readSlot(const Node& n)
+TextureSlot readSlot(const Node& n, bool meshAllowed = false)
 {
     if (n.isNull())
         return {};
+    if (n.has("source")) {
+        n.expectObject({"source"});
+        const Node source = n.child("source");
+        if (source.string() != "mesh")
+            source.fail("expected \"mesh\" (the furred part's own base colour), got " +
+                        json::describe(source.value()));
+        if (!meshAllowed)
+            source.fail("\"mesh\" colours fur: only the diffuse slot can take it");
+        return TextureSlot::fromMesh();
+    }
     if (n.has("file")) {
         n.expectObject({"file", "channel"});
         TextureSlot slot = TextureSlot::fromFile(n.child("file").string());
@@ -100,7 +110,9 @@ TextureSlot readSlot(const Node& n)
         n.expectObject({"generator", "seed", "size", "params"});
         return TextureSlot::fromGenerator(readGenerator(n));
     }
-    n.fail("expected null, {\"file\": ...} or {\"generator\": ...}, got " + json::describe(n.value()));
+    n.fail(std::string("expected null, {\"file\": ...}") +
+           (meshAllowed ? ", {\"generator\": ...} or {\"source\": \"mesh\"}" : " or {\"generator\": ...}") +
+           ", got " + json::describe(n.value()));
 }
 
 glm::dvec3 readColour(const Node& n)
@@ -195,7 +207,7 @@ Preset readPreset(const Node& root)
 
     const Node tex = root.child("textures");
     tex.expectObject({"diffuse", "alpha", "length", "uvScale", "uvOffset", "mipmaps"});
-    p.textures.diffuse = readSlot(tex.child("diffuse"));
+    p.textures.diffuse = readSlot(tex.child("diffuse"), /*meshAllowed=*/true);
     p.textures.alpha = readSlot(tex.child("alpha"));
     p.textures.length = readSlot(tex.child("length"));
     p.textures.uvScale = readVec2(tex.child("uvScale"), limits::kUvScale);
@@ -249,6 +261,8 @@ Json writeSlot(const TextureSlot& slot)
     switch (slot.kind) {
     case TextureSlot::Kind::None:
         return nullptr;
+    case TextureSlot::Kind::Mesh:
+        return {{"source", "mesh"}};
     case TextureSlot::Kind::File:
         return {{"file", slot.file}, {"channel", nameOf(kChannels, std::size_t(slot.channel))}};
     case TextureSlot::Kind::Generator: {

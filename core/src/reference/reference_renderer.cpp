@@ -13,6 +13,7 @@
 #include "reference/reference_shells.hpp"
 
 #include <fur/base/error.hpp>
+#include <fur/material/base_colours.hpp>
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/shell_plan.hpp>
 
@@ -230,10 +231,20 @@ struct PassState {
     // layer coefficient (0 for the base mesh).
     const reference::LitFrame* lit = nullptr;
     double height = 0.0;
-    // A part without fur: its material's colour (the vertex colour) times
-    // the stage's Lambert and ambient, no texture, no occlusion.
+    // A part without fur: its material's colour (`diffuse`, at the mesh's
+    // UV) times the stage's Lambert and ambient, no occlusion.
     bool bare = false;
+    // `diffuse` is a material's colour, read at the mesh's own UV: the
+    // fragment's tiled UV with the preset's tiling undone.
+    bool meshColour = false;
+    glm::dvec2 uvScale{1.0};
+    glm::dvec2 uvOffset{0.0};
 };
+
+glm::dvec4 diffuseAt(const PassState& pass, const glm::dvec2& uv)
+{
+    return pass.diffuse->sample(pass.meshColour ? (uv - pass.uvOffset) / pass.uvScale : uv);
+}
 
 // The secondary lobe's mask at a fragment (docs/shading.md).
 double secondaryMask(const PassState& pass, const glm::dvec2& uv)
@@ -266,7 +277,7 @@ glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
     const double authored = double(pass.authoredColours->size());
     for (int j = pass.groupFirst; j <= pass.groupLast; ++j) {
         const glm::dvec2 uv = f.uv - step * double(pass.groupLast - j);
-        glm::dvec4 c = pass.diffuse->sample(uv) * (*pass.authoredColours)[std::size_t(j)];
+        glm::dvec4 c = diffuseAt(pass, uv) * (*pass.authoredColours)[std::size_t(j)];
         if (pass.lit)
             c = glm::dvec4(reference::litStrand(glm::dvec3(c), light,
                                                 reference::occlusionAt(pass.lit->shading, j / authored)),
@@ -289,11 +300,12 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
         return;
     fb.depth[at] = f.depth; // depth write is on in both passes, whatever the alpha
     if (pass.bare) {
-        fb.colour[at] = stored(glm::dvec4(glm::dvec3(f.colour) * f.lit.diffuse, f.colour.a), pass.quantize);
+        const glm::dvec4 c = diffuseAt(pass, f.uv);
+        fb.colour[at] = stored(glm::dvec4(glm::dvec3(c) * f.lit.diffuse, c.a), pass.quantize);
         return;
     }
     if (!pass.shell) {
-        glm::dvec4 c = pass.diffuse->sample(f.uv) * f.colour;
+        glm::dvec4 c = diffuseAt(pass, f.uv) * f.colour;
         if (pass.lit)
             c = glm::dvec4(glm::dvec3(c) * f.lit.diffuse * reference::occlusionAt(pass.lit->shading, 0.0),
                            c.a);
@@ -304,7 +316,7 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
     if (pass.authoredColours) {
         c = shellGroup(pass, f);
     } else {
-        c = pass.diffuse->sample(f.uv) * f.colour;
+        c = diffuseAt(pass, f.uv) * f.colour;
         c.a *= pass.alpha->sample(f.uv).r;
         if (pass.lit) {
             const reference::StrandLight light =
@@ -474,35 +486,67 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         if (lit)
             clip[i].lit = lit->baseVaryings(in.normals[i]);
     }
-    // Fur only on the parts not listed bare; those draw in their material's
-    // colour under the stage, with the reference's own Lambert.
+    // Each material's colour: MaterialTextures::baseColours, the factor
+    // alone past their end, white for glTF's default material.
+    std::vector<Texture> materialColours;
+    for (std::size_t m = 0; m < mesh.materials.size(); ++m)
+        materialColours.emplace_back(m < textures.baseColours.size() ? textures.baseColours[m]
+                                                                     : baseColourTexel(mesh.materials[m]));
+    const Texture white{Image{}};
+    const auto colourOf = [&](int material) {
+        return material < 0 ? &white : &materialColours[std::size_t(material)];
+    };
+    // Fur only on the parts not listed bare, in the file's order. With a
+    // diffuse slot of source "mesh" it is drawn in runs of one material,
+    // each run complete (base, then every shell) before the next, with that
+    // material's colour; otherwise as one run with the preset's diffuse.
     validateBareParts(mesh, params.bareParts);
-    std::vector<std::uint32_t> furred;
+    struct Run {
+        int material = -1;
+        std::vector<std::uint32_t> indices;
+    };
+    std::vector<Run> runs;
+    const auto addTriangles = [&](int material, std::size_t first, std::size_t count) {
+        if (runs.empty() || runs.back().material != material)
+            runs.push_back({material, {}});
+        runs.back().indices.insert(runs.back().indices.end(), mesh.indices.begin() + std::ptrdiff_t(first),
+                                   mesh.indices.begin() + std::ptrdiff_t(first + count));
+    };
+    const bool meshColour = preset.textures.diffuse.kind == TextureSlot::Kind::Mesh;
     if (params.bareParts.empty()) {
-        furred = mesh.indices;
+        std::vector<int> materialOf(mesh.triangleCount(), -1);
+        for (const MeshPart& part : mesh.parts)
+            std::fill_n(materialOf.begin() + part.firstIndex / 3, part.indexCount / 3, part.material);
+        for (std::size_t t = 0; t < materialOf.size(); ++t)
+            addTriangles(meshColour ? materialOf[t] : -1, t * 3, 3);
     } else {
         for (std::size_t p = 0; p < mesh.parts.size(); ++p)
             if (!std::binary_search(params.bareParts.begin(), params.bareParts.end(), std::uint32_t(p)))
-                appendPart(furred, mesh, mesh.parts[p]);
+                addTriangles(meshColour ? mesh.parts[p].material : -1, mesh.parts[p].firstIndex,
+                             mesh.parts[p].indexCount);
     }
-    drawTriangles(clip, furred, FaceCulling{true, mirrored}, pass, fb, threads);
+    pass.meshColour = meshColour;
+    pass.uvScale = preset.textures.uvScale;
+    pass.uvOffset = preset.textures.uvOffset;
+    for (const Run& run : runs) {
+        pass.diffuse = meshColour ? colourOf(run.material) : &diffuse;
+        drawTriangles(clip, run.indices, FaceCulling{true, mirrored}, pass, fb, threads);
+    }
     if (!params.bareParts.empty()) {
         ShadingSettings matte;
         matte.occlusion = 0.0;
         const reference::LitFrame stageLight = reference::litFrame(params.stage, matte, params.camera, model);
         PassState barePass = pass;
         barePass.bare = true;
+        barePass.meshColour = true;
         std::vector<ClipVertex> bareClip = clip;
         for (const std::uint32_t p : params.bareParts) {
             const MeshPart& part = mesh.parts[p];
-            const glm::dvec4 colour =
-                part.material >= 0 ? mesh.materials[std::size_t(part.material)].baseColour : glm::dvec4(1.0);
+            barePass.diffuse = colourOf(part.material);
             std::vector<std::uint32_t> triangles;
             appendPart(triangles, mesh, part);
-            for (const std::uint32_t v : triangles) {
-                bareClip[v].colour = colour;
+            for (const std::uint32_t v : triangles)
                 bareClip[v].lit = stageLight.baseVaryings(in.normals[v]);
-            }
             drawTriangles(bareClip, triangles, FaceCulling{true, mirrored}, barePass, fb, threads);
         }
     }
@@ -520,19 +564,22 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         pass.authoredColours = &authoredColours;
     }
     const glm::dvec2 viewportHalf(width * 0.5, height * 0.5);
-    for (int shell = 0; shell < shells.drawn; ++shell) {
-        const glm::dvec4 colour = preset.ramp.sample(shells.layerCoefficient(shell));
-        if (grouped)
-            std::tie(pass.groupFirst, pass.groupLast) = shells.groups[std::size_t(shell)];
-        pass.height = shells.layerCoefficient(shell);
-        parallelSlices(vertexCount, threads, [&](int, std::size_t begin, std::size_t end) {
-            for (std::size_t i = begin; i < end; ++i)
-                clip[i] = grouped ? groupedShellVertex(in, i, shell, shells, wind, preset, mvp, viewportHalf,
+    for (const Run& run : runs)
+        for (int shell = 0; shell < shells.drawn; ++shell) {
+            const glm::dvec4 colour = preset.ramp.sample(shells.layerCoefficient(shell));
+            if (grouped)
+                std::tie(pass.groupFirst, pass.groupLast) = shells.groups[std::size_t(shell)];
+            pass.height = shells.layerCoefficient(shell);
+            parallelSlices(vertexCount, threads, [&](int, std::size_t begin, std::size_t end) {
+                for (std::size_t i = begin; i < end; ++i)
+                    clip[i] = grouped
+                                  ? groupedShellVertex(in, i, shell, shells, wind, preset, mvp, viewportHalf,
                                                        pass.lit)
                                   : shellVertex(in, i, shell, shells, wind, preset, colour, mvp, pass.lit);
-        });
-        drawTriangles(clip, furred, FaceCulling{false, mirrored}, pass, fb, threads);
-    }
+            });
+            pass.diffuse = meshColour ? colourOf(run.material) : &diffuse;
+            drawTriangles(clip, run.indices, FaceCulling{false, mirrored}, pass, fb, threads);
+        }
     return toImage(fb);
 }
 

@@ -6,6 +6,7 @@
 #include "render/gl/state_guard.hpp"
 
 #include <fur/base/error.hpp>
+#include <fur/material/base_colours.hpp>
 #include <fur/render/content_hash.hpp>
 #include <fur/render/renderer.hpp>
 #include <fur/render/shell_groups.hpp>
@@ -32,6 +33,12 @@ struct Renderer::Impl {
     Preset preset;
     std::optional<gl::GpuMesh> mesh;
     gl::Texture diffuse, alpha, length;
+    // The mesh's material colours (MaterialTextures::baseColours), and for
+    // materials past their end the factor alone (made with the mesh).
+    std::vector<gl::Texture> baseColours;
+    std::vector<std::uint64_t> baseColourHashes;
+    std::vector<gl::Texture> factorTexels;
+    gl::Texture white; // glTF's default material
     std::uint64_t meshHash = 0;
     std::uint64_t textureHashes[3] = {0, 0, 0};
     bool texturesUploaded = false;
@@ -99,12 +106,41 @@ struct Renderer::Impl {
                 changed = true;
             }
         }
+        // The mesh's colours: the same rule, one texture per material.
+        std::vector<std::optional<gl::Texture>> freshColours(t.baseColours.size());
+        std::vector<std::uint64_t> colourHashes(t.baseColours.size());
+        for (std::size_t i = 0; i < t.baseColours.size(); ++i) {
+            colourHashes[i] = contentHash(t.baseColours[i]);
+            if (i >= baseColours.size() || colourHashes[i] != baseColourHashes[i])
+                freshColours[i] = gl::uploadTexture(t.baseColours[i], mip, kWhite);
+        }
+        baseColours.resize(t.baseColours.size());
+        for (std::size_t i = 0; i < t.baseColours.size(); ++i)
+            if (freshColours[i]) {
+                baseColours[i] = std::move(*freshColours[i]);
+                ++uploads.textures;
+                changed = true;
+            }
+        if (baseColourHashes.size() != colourHashes.size())
+            changed = true;
+        baseColourHashes = std::move(colourHashes);
         if (changed) {
             textureMax = textureMaxima(t.diffuse, t.alpha, t.length);
             ++revision;
         }
         texturesMipmapped = mip;
         texturesUploaded = true;
+    }
+
+    // What unit 0 holds for a material's colour.
+    GLuint materialColour(int material) const
+    {
+        if (material < 0)
+            return white.id();
+        if (std::size_t(material) < baseColours.size())
+            return baseColours[std::size_t(material)].id();
+        return std::size_t(material) < factorTexels.size() ? factorTexels[std::size_t(material)].id()
+                                                           : white.id();
     }
 
     ContentMaxima maxima() const
@@ -185,6 +221,13 @@ struct Renderer::Impl {
         glUniformMatrix4fv(p.modelViewProjection, 1, GL_FALSE, glm::value_ptr(mvp));
         glUniform2f(p.uvScale, float(preset.textures.uvScale.x), float(preset.textures.uvScale.y));
         glUniform2f(p.uvOffset, float(preset.textures.uvOffset.x), float(preset.textures.uvOffset.y));
+        if (p.meshUvScale >= 0) {
+            // The tiling undone in double: mesh UV = (uv - offset) / scale.
+            const glm::dvec2 scale = 1.0 / preset.textures.uvScale;
+            const glm::dvec2 offset = -preset.textures.uvOffset * scale;
+            glUniform2f(p.meshUvScale, float(scale.x), float(scale.y));
+            glUniform2f(p.meshUvOffset, float(offset.x), float(offset.y));
+        }
         const std::vector<ColourStop> stops = preset.ramp.sortedStops();
         const int count = std::clamp(int(stops.size()), 0, kMaxRampStops);
         float positions[kMaxRampStops] = {};
@@ -216,6 +259,7 @@ Renderer::Renderer() : m_impl(std::make_unique<Impl>())
     m_impl->programs.get({});
     m_impl->programs.get({true, false, false, false, false});
     m_impl->uploadTextures({});
+    m_impl->white = gl::uploadTexture({}, false, kWhite);
     m_impl->uploads = {};
 }
 
@@ -231,6 +275,10 @@ void Renderer::setMesh(const Mesh& mesh)
         return;                 // already on the GPU
     const gl::StateGuard guard; // may run inside a host's paint call
     m_impl->mesh = gl::GpuMesh::upload(mesh);
+    m_impl->factorTexels.clear();
+    for (const MeshMaterial& material : mesh.materials)
+        m_impl->factorTexels.push_back(
+            gl::uploadTexture(baseColourTexel(material), m_impl->preset.textures.mipmaps, kWhite));
     m_impl->meshHash = hash;
     ++m_impl->uploads.meshes;
     ++m_impl->revision;
@@ -252,6 +300,9 @@ void Renderer::setPreset(const Preset& preset)
         const gl::StateGuard guard;
         for (const gl::Texture* t : {&m_impl->diffuse, &m_impl->alpha, &m_impl->length})
             gl::setMipmapped(*t, preset.textures.mipmaps);
+        for (const std::vector<gl::Texture>* list : {&m_impl->baseColours, &m_impl->factorTexels})
+            for (const gl::Texture& t : *list)
+                gl::setMipmapped(t, preset.textures.mipmaps);
         m_impl->texturesMipmapped = preset.textures.mipmaps;
     }
 }
@@ -469,7 +520,26 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const bool bare = !mesh.bareRanges.empty();
     const std::optional<Impl::LightingUniforms> lighting =
         lit || bare ? std::optional(Impl::lightingUniforms(params, model)) : std::nullopt;
+    // A diffuse slot of source "mesh": each run of one material's furred
+    // triangles with that material's colour (its own draws, shells and
+    // all); otherwise one run, the preset's diffuse.
+    const bool meshColour = preset.textures.diffuse.kind == TextureSlot::Kind::Mesh;
+    std::vector<gl::GpuMesh::MaterialRange> furRuns;
+    if (meshColour)
+        furRuns = mesh.furRanges;
+    else if (mesh.furIndexCount > 0)
+        furRuns.push_back({0, mesh.furIndexCount, -1});
+    const auto bindRun = [&](const gl::GpuMesh::MaterialRange& run) {
+        if (meshColour) {
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, d.materialColour(run.material));
+        }
+    };
+    const auto at = [](const gl::GpuMesh::MaterialRange& run) {
+        return reinterpret_cast<const void*>(std::size_t(run.first) * sizeof(std::uint32_t));
+    };
     gl::ShellFeatures baseFeatures;
+    baseFeatures.meshColour = meshColour;
     baseFeatures.lit = lit;
     baseFeatures.lights = lit ? std::min(int(params.stage.lights.size()), kMaxStageLights) : 0;
     baseFeatures.skin = skin;
@@ -487,8 +557,9 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(mirrored ? GL_CW : GL_CCW);
-    if (mesh.furIndexCount > 0) {
-        glDrawElements(GL_TRIANGLES, mesh.furIndexCount, GL_UNSIGNED_INT, nullptr);
+    for (const gl::GpuMesh::MaterialRange& run : furRuns) {
+        bindRun(run);
+        glDrawElements(GL_TRIANGLES, run.count, GL_UNSIGNED_INT, at(run));
         ++stats.drawCalls;
     }
     stats.triangles = std::size_t(mesh.indexCount / 3);
@@ -505,11 +576,15 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         glUniform1f(program.meshToFur, float(1.0 / params.furScale));
         d.setLightingUniforms(program, *lighting);
         glUniform1f(program.occlusion, 0.0f);
-        for (const gl::GpuMesh::BareRange& range : mesh.bareRanges) {
-            glUniform4f(program.bareColour, range.colour.r, range.colour.g, range.colour.b, range.colour.a);
-            glDrawElements(GL_TRIANGLES, range.count, GL_UNSIGNED_INT,
-                           reinterpret_cast<const void*>(std::size_t(range.first) * sizeof(std::uint32_t)));
+        for (const gl::GpuMesh::MaterialRange& range : mesh.bareRanges) {
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, d.materialColour(range.material));
+            glDrawElements(GL_TRIANGLES, range.count, GL_UNSIGNED_INT, at(range));
             ++stats.drawCalls;
+        }
+        if (!meshColour) { // the shells read the preset's diffuse again
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, d.diffuse.id());
         }
     }
 
@@ -518,6 +593,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     // depth write left on, no sorting.
     gl::ShellFeatures features;
     features.shells = true;
+    features.meshColour = meshColour;
     features.wind = frame.wind;
     features.lengthVertex = preset.length.source == LengthSource::Vertex && d.mesh->hasLengthFactors;
     features.lengthTexture = preset.length.source == LengthSource::Texture && d.textureMax.hasLengthMap;
@@ -575,18 +651,20 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     if (d.countFragments)
         glBeginQuery(GL_SAMPLES_PASSED, d.fragmentQuery.id());
-    if (plan.instances == 0 || mesh.furIndexCount == 0) {
-        // Every shell trimmed, or no part has fur: nothing to draw.
-    } else if (d.separateDraws) {
-        for (int i = 0; i < plan.instances; ++i) {
-            glUniform1i(shell.firstShell, i);
-            glDrawElements(GL_TRIANGLES, mesh.furIndexCount, GL_UNSIGNED_INT, nullptr);
+    // Every shell trimmed, or no part has fur: nothing to draw.
+    for (const gl::GpuMesh::MaterialRange& run : plan.instances > 0 ? furRuns : decltype(furRuns){}) {
+        bindRun(run);
+        if (d.separateDraws) {
+            for (int i = 0; i < plan.instances; ++i) {
+                glUniform1i(shell.firstShell, i);
+                glDrawElements(GL_TRIANGLES, run.count, GL_UNSIGNED_INT, at(run));
+                ++stats.drawCalls;
+            }
+        } else {
+            glDrawElementsInstanced(GL_TRIANGLES, run.count, GL_UNSIGNED_INT, at(run), plan.instances);
             ++stats.drawCalls;
+            ++stats.instancedDrawCalls;
         }
-    } else {
-        glDrawElementsInstanced(GL_TRIANGLES, mesh.furIndexCount, GL_UNSIGNED_INT, nullptr, plan.instances);
-        ++stats.drawCalls;
-        ++stats.instancedDrawCalls;
     }
     if (d.countFragments) {
         glEndQuery(GL_SAMPLES_PASSED);

@@ -17,7 +17,8 @@ struct ExportResult {
 
 // Writes <outDir>/<file-safe name>.json and its textures: generated slots are
 // baked to PNG (diffuse.png, alpha.png, length.png), file slots are copied
-// with their own format; the JSON's slots then name those files. Creates
+// with their own format; the JSON's slots then name those files ({"source":
+// "mesh"} stays: the mesh brings that colour). Creates
 // outDir if needed. `presetPath` resolves the preset's relative file slots.
 // Throws fur::Error naming the file that failed.
 ExportResult exportPresetBundle(const Preset& preset, const std::string& presetPath,

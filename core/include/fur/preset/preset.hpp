@@ -33,9 +33,12 @@ struct ShellSettings {
 
 // A texture slot is either a file (stored relative to the preset file) or a
 // procedural generator; an empty slot means "none" (white diffuse, opaque mask,
-// unit length).
+// unit length). The diffuse slot can also take the mesh's own colour
+// (Kind::Mesh, {"source": "mesh"}): each furred part's material base colour
+// (factor times texture, fur/material/base_colours.hpp); on a mesh without
+// materials (the built-in shapes) that is white, as an empty slot.
 struct TextureSlot {
-    enum class Kind { None, File, Generator };
+    enum class Kind { None, File, Generator, Mesh };
     Kind kind = Kind::None;
     std::string file; // as written in the preset: relative to the preset's folder, or absolute
     GeneratorSpec generator;
@@ -50,6 +53,7 @@ struct TextureSlot {
     {
         return {Kind::Generator, {}, std::move(spec), MaskChannel::Auto};
     }
+    static TextureSlot fromMesh() { return {Kind::Mesh, {}, {}, MaskChannel::Auto}; }
 };
 
 struct TextureSettings {

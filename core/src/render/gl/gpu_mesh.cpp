@@ -139,11 +139,10 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.indexCount = GLsizei(mesh.indices.size());
     g.furIndexCount = g.indexCount;
     g.deformationBounds = DeformationBounds(mesh);
-    if (!mesh.parts.empty()) {
-        g.storedIndices = mesh.indices;
-        g.parts = mesh.parts;
-        g.materials = mesh.materials;
-    }
+    g.storedIndices = mesh.indices;
+    g.parts = mesh.parts;
+    g.materials = mesh.materials;
+    g.arrangement({}); // the file's order, as uploaded: only the ranges are new
     return g;
 }
 
@@ -157,42 +156,65 @@ bool GpuMesh::arrangeParts(const std::vector<std::uint32_t>& bare)
                             "part " + std::to_string(bare[i]) +
                                 " is out of range or out of order (the mesh has " +
                                 std::to_string(parts.size()) + " parts)");
-    std::vector<std::uint32_t> arranged;
-    bareRanges.clear();
-    if (bare.empty()) {
-        arranged = storedIndices; // the file's order: a frame as if parts did not exist
-        furIndexCount = indexCount;
-    } else {
-        arranged.reserve(storedIndices.size());
-        std::vector<char> isBare(parts.size(), 0);
-        for (const std::uint32_t p : bare)
-            isBare[p] = 1;
-        const auto append = [&](const MeshPart& part) {
-            arranged.insert(arranged.end(), storedIndices.begin() + part.firstIndex,
-                            storedIndices.begin() + part.firstIndex + part.indexCount);
-        };
-        for (std::size_t p = 0; p < parts.size(); ++p)
-            if (!isBare[p])
-                append(parts[p]);
-        furIndexCount = GLsizei(arranged.size());
-        // One draw per material among the bare parts (-1: glTF's default, white).
-        for (int material = -1; material < int(materials.size()); ++material) {
-            const GLsizei first = GLsizei(arranged.size());
-            for (std::size_t p = 0; p < parts.size(); ++p)
-                if (isBare[p] && parts[p].material == material)
-                    append(parts[p]);
-            if (GLsizei(arranged.size()) > first)
-                bareRanges.push_back({first, GLsizei(arranged.size()) - first,
-                                      material >= 0 ? glm::vec4(materials[std::size_t(material)].baseColour)
-                                                    : glm::vec4(1.0f)});
-        }
-    }
+    const std::vector<std::uint32_t> arranged = arrangement(bare);
     glBindVertexArray(vertexArray.id());
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
     glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, GLsizeiptr(arranged.size() * sizeof(std::uint32_t)),
                     arranged.data());
     bareParts = bare;
     return true;
+}
+
+std::vector<std::uint32_t> GpuMesh::arrangement(const std::vector<std::uint32_t>& bare)
+{
+    std::vector<std::uint32_t> arranged;
+    furRanges.clear();
+    bareRanges.clear();
+    // Appends a run of triangles of `material`, joining the last range when
+    // it has the same material (the file's order is kept).
+    const auto append = [&](std::vector<MaterialRange>& ranges, std::uint32_t first, std::uint32_t count,
+                            int material) {
+        if (count == 0)
+            return;
+        if (!ranges.empty() && ranges.back().material == material &&
+            ranges.back().first + ranges.back().count == GLsizei(arranged.size()))
+            ranges.back().count += GLsizei(count);
+        else
+            ranges.push_back({GLsizei(arranged.size()), GLsizei(count), material});
+        arranged.insert(arranged.end(), storedIndices.begin() + first, storedIndices.begin() + first + count);
+    };
+    if (parts.empty()) {
+        arranged = storedIndices;
+        if (indexCount > 0)
+            furRanges.push_back({0, indexCount, -1});
+        furIndexCount = indexCount;
+        return arranged;
+    }
+    if (bare.empty()) {
+        // The file's order: a frame as if parts did not exist; the furred
+        // ranges say which material each run of it has.
+        std::vector<int> materialOf(storedIndices.size() / 3, -1);
+        for (const MeshPart& part : parts)
+            for (std::uint32_t t = part.firstIndex / 3; t < (part.firstIndex + part.indexCount) / 3; ++t)
+                materialOf[t] = part.material;
+        for (std::size_t t = 0; t < materialOf.size(); ++t)
+            append(furRanges, std::uint32_t(t * 3), 3, materialOf[t]);
+        furIndexCount = indexCount;
+        return arranged;
+    }
+    std::vector<char> isBare(parts.size(), 0);
+    for (const std::uint32_t p : bare)
+        isBare[p] = 1;
+    for (std::size_t p = 0; p < parts.size(); ++p)
+        if (!isBare[p])
+            append(furRanges, parts[p].firstIndex, parts[p].indexCount, parts[p].material);
+    furIndexCount = GLsizei(arranged.size());
+    // One draw per material among the bare parts (-1: glTF's default, white).
+    for (int material = -1; material < int(materials.size()); ++material)
+        for (std::size_t p = 0; p < parts.size(); ++p)
+            if (isBare[p] && parts[p].material == material)
+                append(bareRanges, parts[p].firstIndex, parts[p].indexCount, material);
+    return arranged;
 }
 
 void GpuMesh::uploadPose(const Pose& pose, const Pose* past)

@@ -44,18 +44,21 @@ struct GpuMesh {
 
     // Fur on some parts only: the index buffer reordered so the furred
     // triangles come first (the shells and the fur's base draw them), then
-    // the bare parts' triangles by material. Kept on the CPU to reorder.
-    struct BareRange {
+    // the bare parts' triangles by material. Each is split into runs of one
+    // material (in the file's order for the fur), so a diffuse slot of
+    // source "mesh" and the bare parts bind each material's colour.
+    struct MaterialRange {
         GLsizei first = 0; // in indices
         GLsizei count = 0;
-        glm::vec4 colour{1.0f};
+        int material = -1; // into materials; -1: glTF's default (white)
     };
-    std::vector<std::uint32_t> storedIndices;
+    std::vector<std::uint32_t> storedIndices; // kept on the CPU to reorder
     std::vector<MeshPart> parts;
     std::vector<MeshMaterial> materials;
     std::vector<std::uint32_t> bareParts; // as arranged now
     GLsizei furIndexCount = 0;
-    std::vector<BareRange> bareRanges;
+    std::vector<MaterialRange> furRanges;
+    std::vector<MaterialRange> bareRanges;
     // Arranges the index buffer for `bare` (sorted part indices); returns
     // whether it had to upload. Leaves the mesh's vertex array bound.
     // Throws fur::Error for a part out of range.
@@ -67,6 +70,10 @@ struct GpuMesh {
     void uploadPose(const Pose& pose, const Pose* past = nullptr);
 
     static GpuMesh upload(const Mesh& mesh);
+
+private:
+    // The indices in the order for `bare`, setting the ranges.
+    std::vector<std::uint32_t> arrangement(const std::vector<std::uint32_t>& bare);
 };
 
 } // namespace fur::gl

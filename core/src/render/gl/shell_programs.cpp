@@ -12,7 +12,7 @@ unsigned ShellFeatures::key() const
            unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5 |
            unsigned(lit) << 6 | unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8 | unsigned(lights) << 9 |
            unsigned(lobes) << 12 | unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15 |
-           unsigned(bare) << 16 | unsigned(motion) << 17;
+           unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18;
 }
 
 std::string ShellFeatures::describe() const
@@ -46,6 +46,8 @@ std::string ShellFeatures::describe() const
         s += "+bare";
     if (motion)
         s += "+motion";
+    if (meshColour)
+        s += "+mesh-colour";
     return s;
 }
 
@@ -88,6 +90,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_BARE");
     if (f.motion)
         defines.push_back("FUR_MOTION");
+    if (f.meshColour || f.bare)
+        defines.push_back("FUR_MESH_COLOUR");
 
     ShellProgram p;
     p.program = buildProgram("fur shader [" + f.describe() + "]", embeddedShaderSource("fur.vert"),
@@ -98,7 +102,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.uvScale = loc("uUvScale");
     p.uvOffset = loc("uUvOffset");
     p.meshToFur = loc("uMeshToFur");
-    p.bareColour = loc("uBareColour");
+    p.meshUvScale = loc("uMeshUvScale");
+    p.meshUvOffset = loc("uMeshUvOffset");
     p.rampCount = loc("uRampCount");
     p.rampMode = loc("uRampMode");
     p.rampPosition = loc("uRampPosition");

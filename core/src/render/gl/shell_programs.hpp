@@ -36,6 +36,8 @@ struct ShellFeatures {
     bool morph = false;             // the pose's morph weights add target deltas
     bool bare = false;              // base pass of a part without fur: its material's colour, lit
     bool motion = false;            // shells of a posed mesh: the bend against the surface's motion
+    bool meshColour =
+        false; // uDiffuse is a material's base colour, read with the mesh's UVs (bare implies it)
 
     unsigned key() const;         // every field above, distinct per combination (lights: 3 bits)
     std::string describe() const; // e.g. "shells+wind+correction"
@@ -43,7 +45,8 @@ struct ShellFeatures {
 
 struct ShellProgram {
     Program program;
-    GLint modelViewProjection = -1, uvScale = -1, uvOffset = -1, meshToFur = -1, bareColour = -1;
+    GLint modelViewProjection = -1, uvScale = -1, uvOffset = -1, meshToFur = -1, meshUvScale = -1,
+          meshUvOffset = -1;
     GLint rampCount = -1, rampMode = -1, rampPosition = -1, rampColour = -1;
     GLint shellSpacing = -1, shellCount = -1, firstShell = -1, lengthScale = -1;
     GLint phase = -1, waveScale = -1, stiffness = -1, bend = -1;
