@@ -76,6 +76,19 @@ void printScene(const fur::ImportedMesh& m)
             std::cout << "\n";
         }
     }
+    for (std::size_t i = 0; i < m.mesh.materials.size(); ++i) {
+        const fur::MeshMaterial& material = m.mesh.materials[i];
+        std::cout << "  material " << i << ": " << quoted(material.name) << ", base colour "
+                  << material.baseColour.r << " " << material.baseColour.g << " " << material.baseColour.b
+                  << " " << material.baseColour.a;
+        if (material.baseColourImage >= 0) {
+            const fur::MeshImage& image = m.mesh.images[std::size_t(material.baseColourImage)];
+            std::cout << " x texture "
+                      << (image.path.empty() ? "(embedded, " + std::to_string(image.bytes->size()) + " bytes)"
+                                             : image.path);
+        }
+        std::cout << "\n";
+    }
     for (std::size_t i = 0; i < m.skins.size(); ++i)
         std::cout << "  skin " << i << ":     " << quoted(m.skins[i].name) << ", " << m.skins[i].joints
                   << " joints\n";

@@ -6,6 +6,7 @@
 
 #include <fur/base/error.hpp>
 #include <fur/image/image_io.hpp>
+#include <fur/material/base_colours.hpp>
 #include <fur/material/material_textures.hpp>
 #include <fur/mesh/fur_parts.hpp>
 #include <fur/reference/reference_renderer.hpp>
@@ -182,8 +183,13 @@ int run(RenderOptions& o)
     std::unique_ptr<fur::OffscreenContext> context;
     if (!o.reference)
         context = std::make_unique<fur::OffscreenContext>();
-    const fur::MaterialTextures textures = fur::loadMaterialTextures(
-        source.preset.textures, source.path, o.reference ? 16384 : fur::Renderer::maxTextureSize());
+    const int maxTextureSize = o.reference ? 16384 : fur::Renderer::maxTextureSize();
+    fur::MaterialTextures textures =
+        fur::loadMaterialTextures(source.preset.textures, source.path, maxTextureSize);
+    // The mesh's own colours, decoded only where this frame shows them.
+    textures.baseColours =
+        fur::loadBaseColours(mesh.mesh, fur::baseColoursInUse(mesh.mesh, source.preset, frame.bareParts),
+                             maxTextureSize, &textures.warnings);
     for (const std::string& w : textures.warnings)
         std::cerr << "warning: " << w << "\n";
     // The fur's reach (sway included) must stay inside the clip planes.

@@ -74,6 +74,8 @@ MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
         m_actions["animate"]->setChecked(on);
     });
     connect(m_viewport, &Viewport::frameRendered, this, &MainWindow::updateStatus);
+    connect(m_viewport, &Viewport::notice, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 10000); });
     connect(m_viewport, &Viewport::renderError, this, [this](const QString& message) {
         // A failure that repeats every frame is reported once.
         if (message == m_lastRenderError)

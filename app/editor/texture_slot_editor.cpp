@@ -61,6 +61,14 @@ TextureSlotEditor::TextureSlotEditor(const QString& slotName, fur::TextureUse us
     m_kind->addItem(tr("None"), int(fur::TextureSlot::Kind::None));
     m_kind->addItem(tr("File"), int(fur::TextureSlot::Kind::File));
     m_kind->addItem(tr("Generator"), int(fur::TextureSlot::Kind::Generator));
+    if (use == fur::TextureUse::Diffuse) {
+        // Each furred part's own material colour (white on the built-in shapes).
+        m_kind->addItem(tr("Mesh colour"), int(fur::TextureSlot::Kind::Mesh));
+        m_kind->setItemData(m_kind->count() - 1,
+                            tr("Each furred part's glTF base colour (factor times texture); white on the "
+                               "built-in shapes"),
+                            Qt::ToolTipRole);
+    }
     auto* clear = new QPushButton(tr("Clear"), this);
 
     auto* top = new QGridLayout;
@@ -117,6 +125,8 @@ TextureSlotEditor::TextureSlotEditor(const QString& slotName, fur::TextureUse us
             edit({});
         else if (kind == fur::TextureSlot::Kind::Generator)
             edit(fur::TextureSlot::fromGenerator(defaultGenerator()));
+        else if (kind == fur::TextureSlot::Kind::Mesh)
+            edit(fur::TextureSlot::fromMesh());
         else {
             const QString path = m_prompter.openFile(this, tr("%1 texture").arg(m_slotName), imageFilter());
             if (!path.isEmpty())

@@ -1,6 +1,7 @@
 #pragma once
 // One texture slot (diffuse, alpha or length): a thumbnail of what the
-// renderer gets, the kind (none, file, generator), a file picker with
+// renderer gets, the kind (none, file, generator; for the diffuse also the
+// mesh's own colour), a file picker with
 // drag-and-drop, the mask channel, and a generator with its seed, size and
 // parameters.
 #include <fur/preset/preset.hpp>

@@ -3,6 +3,7 @@
 #include "qimage_conversion.hpp"
 
 #include <fur/base/error.hpp>
+#include <fur/material/base_colours.hpp>
 #include <fur/mesh/shapes.hpp>
 #include <fur/render/offscreen.hpp>
 #include <fur/render/posed_frame.hpp>
@@ -85,6 +86,7 @@ void Viewport::setMesh(const fur::ImportedMesh& mesh, bool demoBox)
     m_meshBounds = m_mesh.bounds();
     m_rig = mesh.rig;
     m_bareParts.clear();
+    m_baseColoursInUse.reset();
     m_meshIsDemoBox = demoBox;
     m_meshDirty = true;
     m_orbit.up = glm::dvec3(m_mesh.up);
@@ -388,7 +390,9 @@ void Viewport::paintGL()
             m_renderer->setPreset(m_preset);
             m_presetDirty = false;
         }
+        refreshBaseColours();
         if (m_texturesDirty) {
+            m_textures.baseColours = m_baseColours;
             m_renderer->setTextures(m_textures);
             m_texturesDirty = false;
         }
@@ -441,6 +445,28 @@ void Viewport::tick()
     if (!m_renderer || m_presetDirty || m_texturesDirty || m_meshDirty || m_frameOnNextPaint ||
         m_renderer->frameWouldChange(frameParams(), drawTarget()) || bool(m_msaa) != multisampling())
         update();
+}
+
+void Viewport::refreshBaseColours()
+{
+    const std::vector<char> inUse = fur::baseColoursInUse(m_mesh, m_preset, m_bareParts);
+    if (m_baseColoursInUse && *m_baseColoursInUse == inUse)
+        return;
+    m_baseColoursInUse = inUse;
+    m_texturesDirty = true;
+    try {
+        std::vector<std::string> warnings;
+        m_baseColours = m_baseColourCache.loadBaseColours(m_mesh, inUse, m_maxTextureSize, &warnings);
+        for (const std::string& w : warnings) {
+            const QString text = QString::fromStdString(w);
+            QMetaObject::invokeMethod(
+                this, [this, text] { emit notice(text); }, Qt::QueuedConnection);
+        }
+    } catch (const fur::Error& e) {
+        // A broken image: the factors alone, and the reason shown.
+        m_baseColours = m_baseColourCache.loadBaseColours(m_mesh, {}, m_maxTextureSize);
+        reportError(QString::fromUtf8(e.what()));
+    }
 }
 
 void Viewport::reportError(const QString& message)

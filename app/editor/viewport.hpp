@@ -3,6 +3,7 @@
 // fur::Renderer (the one render path) and owns nothing GL beyond that.
 // It redraws only when something changed or the scene animates.
 #include <fur/material/material_textures.hpp>
+#include <fur/material/texture_cache.hpp>
 #include <fur/mesh/gltf_import.hpp>
 #include <fur/mesh/mesh.hpp>
 #include <fur/mesh/rig.hpp>
@@ -130,6 +131,9 @@ signals:
     void stageDragged(const fur::Stage& stage);
     // GL context or shader failure, mesh rejected by the renderer.
     void renderError(const QString& message);
+    // Something the author should know that is not a failure (an image of
+    // the mesh downscaled to fit).
+    void notice(const QString& message);
 
 protected:
     void initializeGL() override;
@@ -147,6 +151,10 @@ private:
     // The model's turn about the mesh's own centre (the demo's box sits at
     // the origin, so it turns exactly as in the demo).
     glm::dmat4 modelMatrix() const;
+    // The mesh's material colours the frame shows (bare parts, a diffuse
+    // slot of source "mesh"), decoded again only when the mesh or that
+    // choice changes; handed to the renderer with the preset's textures.
+    void refreshBaseColours();
     fur::RenderTarget renderTarget() const; // the widget's framebuffer
     fur::RenderTarget drawTarget() const;   // where the renderer draws: renderTarget() or m_msaa
     void prepareMultisampling(const fur::RenderTarget& target);
@@ -170,6 +178,9 @@ private:
     fur::Bounds m_meshBounds; // cached: computing it walks every vertex
     fur::Rig m_rig;
     std::vector<std::uint32_t> m_bareParts;
+    fur::TextureCache m_baseColourCache;
+    std::optional<std::vector<char>> m_baseColoursInUse; // empty: to be loaded
+    std::vector<fur::Image> m_baseColours;
     fur::FurScale m_furScale = fur::defaultFurScale(m_mesh);
     double m_furScaleValue = 1.0;
     bool m_meshIsDemoBox = true;
