@@ -175,7 +175,8 @@ TEST_F(GltfImport, ReadsTinygltfWriterOutputEmbeddedExternalAndBinary)
         EXPECT_EQ(im.mesh.vertexCount(), 4u);
         EXPECT_EQ(im.mesh.triangleCount(), 2u);
         EXPECT_EQ(im.primitiveCount, 1u);
-        EXPECT_THAT(im.attributes, testing::ElementsAre("POSITION", "NORMAL", "TEXCOORD_0"));
+        EXPECT_THAT(im.attributes,
+                    testing::ElementsAre("POSITION", "NORMAL", "TEXCOORD_0", "TANGENT (generated)"));
         EXPECT_EQ(im.warnings, std::vector<std::string>{});
         EXPECT_FALSE(im.mesh.hasLengthFactors());
         const fur::Bounds b = im.mesh.bounds();

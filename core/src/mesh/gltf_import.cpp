@@ -120,8 +120,10 @@ private:
     std::vector<SkinInfluences> m_influences; // per vertex (all weights 0 where not skinned)
     std::vector<MorphRange> m_morphs;         // per vertex
     bool m_deforms = false;
-    std::vector<char> m_normalKnown; // per vertex: the file gave a usable normal
-    std::vector<char> m_uvKnown;     // per vertex: the file gave a UV
+    std::vector<char> m_normalKnown;  // per vertex: the file gave a usable normal
+    std::vector<char> m_uvKnown;      // per vertex: the file gave a UV
+    std::vector<char> m_tangentKnown; // per vertex: the file gave a usable tangent (and a UV)
+    std::size_t m_withTangents = 0;
     std::vector<std::string> m_warnings;
     std::size_t m_primitives = 0;
     std::size_t m_withNormals = 0;
@@ -342,6 +344,7 @@ void Builder::addPrimitive(const tinygltf::Primitive& primitive, const std::stri
     };
     const std::optional<gltf::FloatAccessor> normals = read("NORMAL", {TINYGLTF_TYPE_VEC3});
     const std::optional<gltf::FloatAccessor> uvs = read("TEXCOORD_0", {TINYGLTF_TYPE_VEC2});
+    const std::optional<gltf::FloatAccessor> tangents = read("TANGENT", {TINYGLTF_TYPE_VEC4});
     // _FURLENGTH is made for the purpose, so it wins over the colour.
     std::optional<gltf::FloatAccessor> length = read("_FURLENGTH", {TINYGLTF_TYPE_SCALAR});
     const bool lengthFromColour = !length && attribute(primitive, "COLOR_0");
@@ -462,6 +465,22 @@ void Builder::addPrimitive(const tinygltf::Primitive& primitive, const std::stri
                 : glm::vec2(0.0f));
         m_uvKnown.push_back(uvs.has_value());
 
+        // A tangent goes with the surface (the linear part, not the normal
+        // matrix); a mirroring transform flips its handedness.
+        glm::vec4 tangent(1.0f, 0.0f, 0.0f, 1.0f);
+        bool tangentKnown = false;
+        if (tangents && uvs) {
+            const float* q = &tangents->values[std::size_t(v) * 4];
+            glm::dvec3 t = deltaMatrix * glm::dvec3(q[0], q[1], q[2]);
+            t -= glm::dvec3(n) * glm::dot(glm::dvec3(n), t);
+            const double len = glm::length(t);
+            tangentKnown = known && len > 1e-12 && std::isfinite(len) && std::isfinite(q[3]);
+            if (tangentKnown)
+                tangent = glm::vec4(glm::vec3(t / len), (q[3] < 0.0f) != mirrored ? -1.0f : 1.0f);
+        }
+        m_mesh.tangents.push_back(tangent);
+        m_tangentKnown.push_back(tangentKnown);
+
         // COLOR_0 gives its red channel, not luminance: a length mask is
         // painted into one channel, and a luminance mix would let the other
         // channels (often left at white or used for other masks) leak in.
@@ -511,6 +530,7 @@ void Builder::addPrimitive(const tinygltf::Primitive& primitive, const std::stri
     ++m_primitives;
     m_withNormals += normals.has_value();
     m_withUvs += uvs.has_value();
+    m_withTangents += tangents && uvs;
     m_withFurLength += length && !lengthFromColour;
     m_withColourLength += lengthFromColour;
 }
@@ -568,12 +588,23 @@ ImportedMesh Builder::finish()
         m_warnings.push_back("TEXCOORD_0 missing in " + coverage(m_withUvs, m_primitives) +
                              ": box-projected UVs generated per face (seams where faces turn)");
     }
+    // Tangents where the file gave none (or gave them for UVs it did not
+    // have), from the UVs as they are now; split vertices are new, and their
+    // UVs generated, so theirs are made too.
+    m_tangentKnown.resize(m_mesh.positions.size(), 0);
+    generateTangents(m_mesh, &m_tangentKnown);
     if (m_withUvs == m_primitives)
         out.attributes.push_back("TEXCOORD_0");
     else if (m_withUvs == 0)
         out.attributes.push_back("TEXCOORD_0 (generated)");
     else
         out.attributes.push_back("TEXCOORD_0 (generated for " + coverage(m_withUvs, m_primitives) + ")");
+    if (m_withTangents == m_primitives)
+        out.attributes.push_back("TANGENT");
+    else if (m_withTangents == 0)
+        out.attributes.push_back("TANGENT (generated)");
+    else
+        out.attributes.push_back("TANGENT (generated for " + coverage(m_withTangents, m_primitives) + ")");
 
     const std::size_t withLength = m_withFurLength + m_withColourLength;
     if (withLength == 0) {

@@ -35,6 +35,7 @@ std::uint64_t contentHash(const Mesh& mesh)
     h.vector(mesh.positions);
     h.vector(mesh.normals);
     h.vector(mesh.uvs);
+    h.vector(mesh.tangents);
     h.vector(mesh.lengthFactors);
     h.vector(mesh.indices);
     const MeshDeformation& d = mesh.deformation;

@@ -58,8 +58,12 @@ struct MeshPart {
 
 struct Mesh {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;     // unit length, one per position
-    std::vector<glm::vec2> uvs;         // one per position
+    std::vector<glm::vec3> normals; // unit length, one per position
+    std::vector<glm::vec2> uvs;     // one per position
+    // Tangent frames (glTF TANGENT): xyz the unit tangent along +u, w the
+    // handedness, +1 or -1: bitangent = w cross(normal, tangent). Empty, or
+    // one per position; tangentFrames() makes them from the UVs when empty.
+    std::vector<glm::vec4> tangents;
     std::vector<float> lengthFactors;   // empty, or one per position (fur length multiplier >= 0)
     std::vector<std::uint32_t> indices; // triangles, counter-clockwise front faces
     // The file's parts (empty: one part, the whole mesh) and materials.
@@ -100,10 +104,23 @@ void generateNormals(Mesh& mesh, NormalWeighting weighting = NormalWeighting::An
 // corners are all `known` keep their UVs.
 void generateBoxUvs(Mesh& mesh, const std::vector<char>* known = nullptr);
 
+// Per-vertex tangent frames from the UVs: each triangle's du direction
+// (dp/du) and dv direction, weighted by its corner angle, summed per vertex
+// (not across UV seams: a mirrored island keeps its own), the tangent made
+// orthogonal to the normal (Gram-Schmidt) and the handedness the sign of
+// dot(cross(normal, tangent), dp/dv). A vertex whose triangles have no UV
+// area gets a tangent perpendicular to its normal (the axis least along it,
+// made orthogonal) and handedness +1. Vertices with `known` set keep theirs.
+// Not MikkTSpace: the two agree inside UV islands, not always on seams.
+void generateTangents(Mesh& mesh, const std::vector<char>* known = nullptr);
+// The mesh's tangents, or generated ones when it has none.
+std::vector<glm::vec4> tangentFrames(const Mesh& mesh);
+
 // Throws fur::Error naming `source` when attribute sizes disagree, an index
 // is out of range, the index count is not a multiple of 3, there is no
 // triangle, a material names an image that is not there or an image has
-// neither path nor bytes, a position/normal/uv/length is not finite, or the deformation
+// neither path nor bytes, a position/normal/uv/length is not finite, a
+// tangent is not unit length with handedness +-1, or the deformation
 // data does not fit the mesh (fur/mesh/deformation.hpp).
 void validateMesh(const Mesh& mesh, std::string_view source);
 
