@@ -26,8 +26,8 @@ int validate(const std::vector<std::string>& files)
         try {
             const fur::Preset preset = fur::loadPresetFile(file);
             // Texture files are part of a valid preset: load them too.
-            for (const auto* slot :
-                 {&preset.textures.diffuse, &preset.textures.alpha, &preset.textures.length}) {
+            for (const auto* slot : {&preset.textures.diffuse, &preset.textures.alpha,
+                                     &preset.textures.length, &preset.textures.direction}) {
                 if (slot->kind == fur::TextureSlot::Kind::File) {
                     const std::string path = fur::resolvePresetRelativePath(slot->file, file);
                     try {
@@ -138,7 +138,10 @@ int info(const std::string& mesh)
 void listGenerators()
 {
     for (const fur::GeneratorInfo& g : fur::textureGenerators()) {
-        std::cout << g.name << " (" << (g.use == fur::TextureUse::Diffuse ? "diffuse" : "mask")
+        std::cout << g.name << " ("
+                  << (g.use == fur::TextureUse::Diffuse ? "diffuse"
+                      : g.use == fur::TextureUse::Mask  ? "mask"
+                                                        : "direction")
                   << "): " << g.description << "\n";
         for (const fur::GeneratorParam& p : g.params) {
             std::cout << "    " << p.name << " = ";
@@ -201,7 +204,7 @@ int texture(const TextureOptions& o)
         }
     }
     fur::validateGeneratorSpec(spec);
-    fur::writePng(fur::generateTexture(spec), o.out);
+    fur::writePng(fur::redGreenAsRgb(fur::generateTexture(spec)), o.out); // a direction map as RGB
     std::cout << "wrote " << o.out << " (" << spec.name << ", seed " << spec.seed << ", " << spec.size << "x"
               << spec.size << ")\n";
     return 0;

@@ -41,16 +41,16 @@ TEST(TextureCache, GeneratesOnlyWhenParametersChange)
     fur::TextureCache cache;
     fur::TextureSettings t = fur::defaultPreset().textures;
     const fur::MaterialTextures a = cache.loadMaterial(t, "");
-    EXPECT_EQ(cache.misses(), 3);
+    EXPECT_EQ(cache.misses(), 4); // diffuse, alpha, length, direction (the last two empty)
     const fur::MaterialTextures b = cache.loadMaterial(t, "");
-    EXPECT_EQ(cache.misses(), 3) << "nothing changed, nothing generated";
+    EXPECT_EQ(cache.misses(), 4) << "nothing changed, nothing generated";
     EXPECT_EQ(a.diffuse.pixels, b.diffuse.pixels);
     t.alpha.generator.seed += 1;
     cache.loadMaterial(t, "");
-    EXPECT_EQ(cache.misses(), 4) << "only the changed slot";
+    EXPECT_EQ(cache.misses(), 5) << "only the changed slot";
     t.alpha.generator.numbers["density"] = 0.3000001;
     cache.loadMaterial(t, "");
-    EXPECT_EQ(cache.misses(), 5) << "a tiny parameter change is still a change";
+    EXPECT_EQ(cache.misses(), 6) << "a tiny parameter change is still a change";
 }
 
 TEST(TextureCache, KeepsEightBitImagesInEightBitsAndGivesBackTheSameValues)

@@ -67,7 +67,8 @@ Mean meanColour(const fur::Image& image)
 TEST(TextureGeneratorRegistry, ListsEveryGeneratorInAStableOrder)
 {
     EXPECT_EQ(generatorNames(),
-              (std::vector<std::string>{"leopard", "cow", "chick", "wolf", "moss", "strands", "mossClumps"}));
+              (std::vector<std::string>{"leopard", "cow", "chick", "wolf", "moss", "strands", "mossClumps",
+                                        "combed", "swirl", "parting"}));
     EXPECT_EQ(fur::findGenerator("strands")->use, fur::TextureUse::Mask);
     EXPECT_EQ(fur::findGenerator("mossClumps")->use, fur::TextureUse::Mask);
     EXPECT_EQ(fur::findGenerator("leopard")->use, fur::TextureUse::Diffuse);
@@ -156,7 +157,9 @@ class EveryGenerator : public ::testing::TestWithParam<std::string> {};
 TEST_P(EveryGenerator, ShapeAndEightBitLevelsAtSeveralSizes)
 {
     const fur::GeneratorInfo& info = *fur::findGenerator(GetParam());
-    const int channels = info.use == fur::TextureUse::Mask ? 1 : 4;
+    const int channels = info.use == fur::TextureUse::Mask        ? 1
+                         : info.use == fur::TextureUse::Direction ? 2
+                                                                  : 4;
     for (int size : {fur::kMinGeneratedSize, 5, 17, 64, 256}) {
         const fur::Image image = fur::generateTexture(spec(info.name, size));
         ASSERT_EQ(image.width, size);

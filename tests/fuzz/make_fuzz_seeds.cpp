@@ -140,6 +140,10 @@ int main(int argc, char** argv)
     full.lod.enabled = true;
     full.ramp.interpolation = fur::RampInterpolation::Smooth;
     full.ramp.stops.push_back({0.5, {2.0, 0.1, 0.1, 0.5}});
+    full.motion = {0.05, 4.0};
+    full.groom = {0.6, 2.0, 0.3, {0.0, -1.0, 0.0}};
+    full.textures.direction = fur::TextureSlot::fromGenerator({"swirl", 3, 64, {{"scale", 4.0}}, {}});
+    full.textures.diffuse = fur::TextureSlot::fromMesh();
     writeBytes(out / "preset" / "every-field.json", fur::presetToJson(full));
     // Nesting deep enough to overflow a recursive reader (about 200 KB; the
     // fuzz runs take inputs up to 1 MiB).

@@ -62,4 +62,17 @@ void quantizeTo8Bit(Image& image)
     image.highDynamicRange = false;
 }
 
+Image redGreenAsRgb(const Image& image)
+{
+    if (image.channels != 2)
+        return image;
+    Image rgb(image.width, image.height, 3);
+    rgb.highDynamicRange = image.highDynamicRange;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            for (int c = 0; c < 2; ++c)
+                rgb.at(x, y, c) = image.at(x, y, c);
+    return rgb;
+}
+
 } // namespace fur

@@ -23,6 +23,38 @@ Image convertChannels(Image image, int channels)
     return out;
 }
 
+// A direction map keeps red and green (the tangent-space vector); one
+// channel has no direction in it.
+Image directionChannels(Image image)
+{
+    if (image.channels < 2)
+        throw Error("a direction map needs two channels (red along the tangent, green along the bitangent), "
+                    "the image has " +
+                    std::to_string(image.channels));
+    if (image.channels == 2)
+        return image;
+    Image out(image.width, image.height, 2);
+    out.highDynamicRange = image.highDynamicRange;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            for (int c = 0; c < 2; ++c)
+                out.at(x, y, c) = image.at(x, y, c);
+    return out;
+}
+
+Image forUse(Image image, TextureUse use)
+{
+    switch (use) {
+    case TextureUse::Diffuse:
+        return convertChannels(std::move(image), 4);
+    case TextureUse::Mask:
+        return convertChannels(std::move(image), 1);
+    case TextureUse::Direction:
+        return directionChannels(std::move(image));
+    }
+    return image;
+}
+
 } // namespace
 
 Image loadSlot(const TextureSlot& slot, TextureUse use, const std::string& presetPath,
@@ -34,7 +66,7 @@ Image loadSlot(const TextureSlot& slot, TextureUse use, const std::string& prese
         return {};
     case TextureSlot::Kind::Generator:
         try {
-            return convertChannels(generateTexture(slot.generator), use == TextureUse::Diffuse ? 4 : 1);
+            return forUse(generateTexture(slot.generator), use);
         } catch (const Error& e) {
             throw Error::at(presetPath, slotName, e.what());
         }
@@ -42,7 +74,10 @@ Image loadSlot(const TextureSlot& slot, TextureUse use, const std::string& prese
         const std::string path = resolvePresetRelativePath(slot.file, presetPath);
         try {
             LoadedImage loaded = use == TextureUse::Diffuse ? loadDiffuseMap(path, maxSize)
-                                                            : loadMaskMap(path, slot.channel, maxSize);
+                                 : use == TextureUse::Mask  ? loadMaskMap(path, slot.channel, maxSize)
+                                                            : loadImage(path, maxSize);
+            if (use == TextureUse::Direction)
+                loaded.image = directionChannels(std::move(loaded.image));
             if (warnings)
                 for (const std::string& w : loaded.warnings)
                     warnings->push_back(slotName + ": " + w);
@@ -64,6 +99,8 @@ MaterialTextures loadMaterialTextures(const TextureSettings& textures, const std
     m.alpha = loadSlot(textures.alpha, TextureUse::Mask, presetPath, "/textures/alpha", &m.warnings, maxSize);
     m.length =
         loadSlot(textures.length, TextureUse::Mask, presetPath, "/textures/length", &m.warnings, maxSize);
+    m.direction = loadSlot(textures.direction, TextureUse::Direction, presetPath, "/textures/direction",
+                           &m.warnings, maxSize);
     return m;
 }
 

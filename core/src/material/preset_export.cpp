@@ -36,9 +36,9 @@ void exportSlot(TextureSlot& slot, TextureUse use, const std::string& role, cons
     fs::path written;
     if (slot.kind == TextureSlot::Kind::Generator) {
         written = outDir / (role + ".png");
-        // The image exactly as the renderer gets it (masks as one channel).
-        const Image image = loadSlot(slot, use, presetPath, "/textures/" + role);
-        writePng(image, written.string());
+        // The image exactly as the renderer gets it (masks as one channel; a
+        // direction map's red and green, blue 0: PNG has no two-channel colour).
+        writePng(redGreenAsRgb(loadSlot(slot, use, presetPath, "/textures/" + role)), written.string());
         slot = TextureSlot::fromFile(written.filename().string());
         slot.channel = MaskChannel::Red;
     } else {
@@ -68,6 +68,7 @@ ExportResult exportPresetBundle(const Preset& preset, const std::string& presetP
     exportSlot(resolved.textures.diffuse, TextureUse::Diffuse, "diffuse", presetPath, outDir, result);
     exportSlot(resolved.textures.alpha, TextureUse::Mask, "alpha", presetPath, outDir, result);
     exportSlot(resolved.textures.length, TextureUse::Mask, "length", presetPath, outDir, result);
+    exportSlot(resolved.textures.direction, TextureUse::Direction, "direction", presetPath, outDir, result);
     const fs::path json = fs::path(outDir) / (fileSafeName(preset.name) + ".json");
     savePresetFile(resolved, json.string());
     result.presetFile = json.string();

@@ -181,7 +181,7 @@ ColourRamp readRamp(const Node& n)
 Preset readPreset(const Node& root)
 {
     root.expectObject({"format", "version", "name", "shells", "colour", "textures", "wind", "length", "lod",
-                       "shading", "motion"});
+                       "shading", "motion", "groom"});
     if (root.child("format").string() != kPresetFormat)
         root.child("format").fail("expected \"" + std::string(kPresetFormat) + "\", got " +
                                   json::describe(root.child("format").value()));
@@ -206,10 +206,12 @@ Preset readPreset(const Node& root)
     p.ramp = readRamp(root.child("colour"));
 
     const Node tex = root.child("textures");
-    tex.expectObject({"diffuse", "alpha", "length", "uvScale", "uvOffset", "mipmaps"});
+    tex.expectObject({"diffuse", "alpha", "length", "direction", "uvScale", "uvOffset", "mipmaps"});
     p.textures.diffuse = readSlot(tex.child("diffuse"), /*meshAllowed=*/true);
     p.textures.alpha = readSlot(tex.child("alpha"));
     p.textures.length = readSlot(tex.child("length"));
+    if (tex.has("direction"))
+        p.textures.direction = readSlot(tex.child("direction"));
     p.textures.uvScale = readVec2(tex.child("uvScale"), limits::kUvScale);
     p.textures.uvOffset = readVec2(tex.child("uvOffset"), limits::kUvOffset);
     p.textures.mipmaps = tex.child("mipmaps").boolean();
@@ -245,6 +247,20 @@ Preset readPreset(const Node& root)
     // Older presets have no shading block: they are unlit, as the demo.
     if (root.has("shading"))
         p.shading = readShading(root.child("shading"));
+    if (root.has("groom")) {
+        const Node groom = root.child("groom");
+        groom.expectObject({"strength", "profile", "gravity", "gravityDirection"});
+        p.groom.strength = groom.child("strength").number(limits::kGroomStrength);
+        p.groom.profile = groom.child("profile").number(limits::kGroomProfile);
+        p.groom.gravity = groom.child("gravity").number(limits::kGravity);
+        if (groom.has("gravityDirection") && !groom.child("gravityDirection").isNull()) {
+            const auto g = groom.child("gravityDirection").numbers(3, {-1e6, 1e6});
+            p.groom.gravityDirection = {g[0], g[1], g[2]};
+            if (p.groom.gravityDirection == glm::dvec3(0.0))
+                groom.child("gravityDirection")
+                    .fail("a direction needs a length: use null for the mesh's down");
+        }
+    }
     if (root.has("motion")) {
         const Node motion = root.child("motion");
         motion.expectObject({"strength", "maxBend"});
@@ -360,6 +376,15 @@ Json writePreset(const Preset& p)
         out["shading"] = writeShading(p.shading);
     if (!(p.motion == MotionSettings{}))
         out["motion"] = {{"strength", p.motion.strength}, {"maxBend", p.motion.maxBend}};
+    if (t.direction.kind != TextureSlot::Kind::None)
+        out["textures"]["direction"] = writeSlot(t.direction);
+    if (!(p.groom == GroomSettings{})) {
+        const glm::dvec3& g = p.groom.gravityDirection;
+        out["groom"] = {{"strength", p.groom.strength},
+                        {"profile", p.groom.profile},
+                        {"gravity", p.groom.gravity},
+                        {"gravityDirection", g == glm::dvec3(0.0) ? Json(nullptr) : Json{g.x, g.y, g.z}}};
+    }
     return out;
 }
 
@@ -395,7 +420,8 @@ std::string makePresetRelativePath(const std::string& absoluteFile, const std::s
 
 Preset rebasePresetFiles(Preset preset, const std::string& fromPresetPath, const std::string& toPresetPath)
 {
-    for (TextureSlot* slot : {&preset.textures.diffuse, &preset.textures.alpha, &preset.textures.length}) {
+    for (TextureSlot* slot : {&preset.textures.diffuse, &preset.textures.alpha, &preset.textures.length,
+                              &preset.textures.direction}) {
         if (slot->kind != TextureSlot::Kind::File || std::filesystem::path(slot->file).is_absolute())
             continue;
         slot->file =

@@ -1,7 +1,8 @@
 #pragma once
 // Private: the generator functions behind fur/texture_generator.hpp, grouped
 // by file (strand masks in generators_masks.cpp, diffuse patterns in
-// generators_patterns.cpp) and collected into one registry.
+// generators_patterns.cpp, direction maps in generators_direction.cpp) and
+// collected into one registry.
 
 #include <fur/texture/texture_generator.hpp>
 
@@ -45,6 +46,7 @@ struct GeneratorEntry {
 // Each returns its file's generators in their registry order.
 std::vector<GeneratorEntry> maskGeneratorEntries();
 std::vector<GeneratorEntry> patternGeneratorEntries();
+std::vector<GeneratorEntry> directionGeneratorEntries(); // generators_direction.cpp
 
 // Helpers shared by the generator files.
 GeneratorParam numberParam(std::string name, double defaultValue, double minValue, double maxValue,

@@ -18,6 +18,8 @@ const std::vector<GeneratorEntry>& entries()
         std::vector<GeneratorEntry> list = patternGeneratorEntries();
         for (GeneratorEntry& entry : maskGeneratorEntries())
             list.push_back(std::move(entry));
+        for (GeneratorEntry& entry : directionGeneratorEntries())
+            list.push_back(std::move(entry));
         return list;
     }();
     return all;

@@ -26,6 +26,11 @@ struct Image {
     float at(int x, int y, int c = 0) const { return pixels[index(x, y, c)]; }
 };
 
+// A two-channel image (a direction map: red, green) as RGB with blue 0: how
+// it is written to PNG, which has no two-channel colour (two channels there
+// are grey and alpha). Other images are returned as they are.
+Image redGreenAsRgb(const Image& image);
+
 // Rounds every value to the nearest k/255 (clamped to [0,1]) and clears
 // highDynamicRange: what an 8-bit texture or PNG will hold.
 void quantizeTo8Bit(Image& image);

@@ -11,9 +11,10 @@
 namespace fur {
 
 struct MaterialTextures {
-    Image diffuse; // RGBA, or empty (white)
-    Image alpha;   // 1 channel, or empty (opaque)
-    Image length;  // 1 channel, or empty (unit length)
+    Image diffuse;   // RGBA, or empty (white)
+    Image alpha;     // 1 channel, or empty (opaque)
+    Image length;    // 1 channel, or empty (unit length)
+    Image direction; // 2 channels (red, green), or empty (no combing)
     // Per Mesh::materials entry its colour (fur/material/base_colours.hpp):
     // what parts without fur and a diffuse slot of source "mesh" draw. A
     // material past the end takes its factor alone.

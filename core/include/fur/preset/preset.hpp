@@ -60,6 +60,10 @@ struct TextureSettings {
     TextureSlot diffuse;
     TextureSlot alpha;  // strand mask
     TextureSlot length; // length map, used when LengthSettings::source is Texture
+    // Strand direction (grooming, GroomSettings): a tangent-space flow map
+    // read with the mesh's own UVs, red along +T (the UV's u), green along
+    // +B (v), 0.5 = no bend; written only when set.
+    TextureSlot direction;
     glm::dvec2 uvScale{1.0};
     glm::dvec2 uvOffset{0.0};
     bool mipmaps = false; // the original demo: linear filtering, no mipmaps
@@ -97,6 +101,25 @@ struct MotionSettings {
 // The interval the surface velocity is taken over: one frame at 30 Hz.
 inline constexpr double kMotionSampleSeconds = 1.0 / 30.0;
 
+// Grooming (docs/grooming.md): a strand is a curve of unit direction
+// integrated from its root, so bends keep its length. Its direction at
+// height h in [0, 1] starts as the normal, turns towards the direction map's
+// vector m (in the tangent plane) by strength x |m| x 90 degrees x h^profile,
+// then towards gravity by gravity x h^stiffness (the wind's) of the angle
+// left to it; the motion bend and the wind's displacement follow, as before.
+struct GroomSettings {
+    double strength = 0.0; // the direction map's bend at the tip: 1 = a full-length vector turns 90 degrees
+    double profile = 1.0;  // how the bend grows with height: angle ~ h^profile
+    double gravity = 0.0;  // the fraction of the way to hanging along gravityDirection, at the tip
+    // World space, normalised when used; (0, 0, 0): the mesh's up axis reversed.
+    glm::dvec3 gravityDirection{0.0};
+
+    bool operator==(const GroomSettings&) const = default;
+    bool combs() const { return strength > 0.0; }
+    bool hangs() const { return gravity > 0.0; }
+    bool on() const { return combs() || hangs(); }
+};
+
 enum class LengthSource {
     None,    // every hair has the full length
     Vertex,  // the mesh's per-vertex length factors (glTF COLOR_0 or _FURLENGTH)
@@ -129,6 +152,7 @@ struct Preset {
     LodSettings lod;
     ShadingSettings shading; // unlit unless the file has a "shading" block
     MotionSettings motion;   // off unless the file has a "motion" block
+    GroomSettings groom;     // off unless the file has a "groom" block
 
     bool operator==(const Preset&) const = default;
 };
@@ -151,6 +175,9 @@ constexpr Range kLengthScale{0.0, 100.0};
 constexpr Range kShellsPerPixel{0.01, 16.0};
 constexpr Range kMotionStrength{0.0, 10.0};
 constexpr Range kMotionMaxBend{0.0, 1e4};
+constexpr Range kGroomStrength{0.0, 1.0};
+constexpr Range kGroomProfile{0.25, 4.0};
+constexpr Range kGravity{0.0, 1.0};
 } // namespace limits
 
 } // namespace fur

@@ -13,7 +13,9 @@
 
 namespace fur {
 
-enum class TextureUse { Diffuse, Mask };
+// What a slot's image feeds: RGBA colour, a one-channel mask (strands,
+// length), or a two-channel (red, green) direction map.
+enum class TextureUse { Diffuse, Mask, Direction };
 
 struct GeneratorParam {
     enum class Kind { Number, Colour };
@@ -59,7 +61,8 @@ const GeneratorInfo* findGenerator(std::string_view name);
 void validateGeneratorSpec(const GeneratorSpec& spec);
 
 // The same spec always gives the same bytes. Diffuse generators return
-// 4-channel RGBA (alpha 1), masks return 1 channel; values are exact k/255
+// 4-channel RGBA (alpha 1), masks return 1 channel, direction maps 2 (red,
+// green: a tangent-space vector, 0.5 = none); values are exact k/255
 // (highDynamicRange false). Every output tiles: column 0 continues column
 // size-1 and row 0 continues row size-1.
 Image generateTexture(const GeneratorSpec& spec);
