@@ -18,6 +18,8 @@
 //                      (attribute 8, buffer textures uMorphDeltas/Weights)
 //   FUR_MOTION         (shells, with FUR_SKIN or FUR_MORPH) strands bend
 //                      against the surface's motion from the past pose
+//   FUR_GROOM          (shells) the direction map and gravity bend the
+//                      strand, its length kept (attribute 9, uDirectionMap)
 //   FUR_BARE           (base pass, with FUR_LIT) a part without fur: its
 //                      material's base colour (uDiffuse, FUR_MESH_COLOUR in
 //                      fur.frag), Lambert and ambient lit
@@ -68,8 +70,22 @@ uniform float uPhase;        // 2 pi * wave time in [0,1), wrapped on the CPU in
 uniform float uWaveScale;    // wave scale with the gust applied
 uniform vec3 uBend;          // wind direction * strength * gust, model space
 #endif
-#if defined(FUR_WIND) || defined(FUR_MOTION)
+#if defined(FUR_WIND) || defined(FUR_MOTION) || defined(FUR_GROOM)
 uniform float uStiffness;    // the bends' weight: pow(h, stiffness)
+#endif
+#ifdef FUR_GROOM
+// Grooming (docs/grooming.md): the strand is a curve of unit direction
+// integrated from the root, so bends keep its length.
+layout(location = 9) in vec4 aTangent; // xyz along +u, w the handedness
+uniform sampler2D uDirectionMap;       // red along +T, green along +B, 0.5 = none; the mesh's UVs
+uniform float uGroomAngle;             // strength x pi / 2: a full-length vector's turn at the tip
+uniform float uGroomProfile;           // the turn grows as h^profile
+uniform vec3 uGravity;                 // unit, the model's (mesh) space
+uniform float uGravityStrength;        // the fraction of the way to it at the tip
+const int kGroomSteps = 8;             // midpoint rule over the strand
+vec3 gTangent;                         // posed, orthogonal to gNormal
+vec3 gGroomDirection;                  // the map's direction in the tangent plane (unit)
+float gGroomTip;                       // the turn at the tip, radians
 #endif
 #ifdef FUR_MOTION
 uniform float uMotionScale;   // -strength / the sample interval: displacement to bend
@@ -269,6 +285,26 @@ void posed(int paletteBase, int weightBase, out vec3 p, out vec3 n)
 #endif
 }
 
+#if defined(FUR_GROOM) && defined(FUR_SKIN)
+// The tangent goes with the surface: the palette's linear part.
+vec3 skinnedTangent(vec3 t)
+{
+    if (dot(aWeights0, vec4(1.0)) + dot(aWeights1, vec4(1.0)) <= 0.0)
+        return t;
+    vec3 sum = vec3(0.0);
+    uvec4 j[2] = uvec4[2](aJoints0, aJoints1);
+    vec4 w[2] = vec4[2](aWeights0, aWeights1);
+    for (int s = 0; s < 2; ++s)
+        for (int k = 0; k < 4; ++k)
+            if (w[s][k] > 0.0) {
+                int e = int(j[s][k]) * 6;
+                sum += w[s][k] * vec3(dot(texelFetch(uPalette, e).xyz, t), dot(texelFetch(uPalette, e + 1).xyz, t),
+                                      dot(texelFetch(uPalette, e + 2).xyz, t));
+            }
+    return sum;
+}
+#endif
+
 void deform()
 {
     vec3 p, n;
@@ -287,6 +323,21 @@ void deform()
     gNormal = safeNormalize(n, aNormal);
 #else
     gNormal = n; // stored unit length: a static mesh draws exactly as before poses existed
+#endif
+#ifdef FUR_GROOM
+    vec3 t = aTangent.xyz;
+#ifdef FUR_SKIN
+    t = skinnedTangent(t);
+#endif
+    // Orthogonal to the posed normal (morph targets move normals, not
+    // tangents; Gram-Schmidt puts it back in the tangent plane).
+    vec3 fallback = abs(gNormal.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
+    gTangent = safeNormalize(t - gNormal * dot(gNormal, t), safeNormalize(cross(gNormal, cross(fallback, gNormal)), fallback));
+    vec3 bitangent = cross(gNormal, gTangent) * (aTangent.w < 0.0 ? -1.0 : 1.0);
+    vec2 m = textureLod(uDirectionMap, aUv, 0.0).rg * 2.0 - 1.0;
+    float magnitude = min(length(m), 1.0);
+    gGroomDirection = magnitude > 0.0 ? normalize(m.x * gTangent + m.y * bitangent) : gTangent;
+    gGroomTip = uGroomAngle * magnitude;
 #endif
 }
 
@@ -325,11 +376,48 @@ vec3 windOffset()
 }
 #endif
 
-// A shell vertex f along the normal (mesh units), swayed and bent for its
-// height coefficient.
-vec3 shellPosition(float f, float layerCoeff, float hairLength)
+#ifdef FUR_GROOM
+// The strand's unit direction at height s (fraction of its length): the
+// normal turned towards the map's direction by gGroomTip s^profile, then
+// towards gravity by strength s^stiffness of the angle left to it.
+vec3 strandDirection(float s)
 {
+    float a = gGroomTip * heightWeight(s, uGroomProfile);
+    vec3 d = cos(a) * gNormal + sin(a) * gGroomDirection;
+    float pull = uGravityStrength * heightWeight(s, uStiffness);
+    if (pull > 0.0) {
+        float c = clamp(dot(d, uGravity), -1.0, 1.0);
+        // Towards gravity in the plane of d and gravity; straight against it,
+        // the plane is undefined: the strand falls over its tangent.
+        vec3 towards = safeNormalize(uGravity - d * c, gTangent);
+        float turn = pull * acos(c);
+        d = cos(turn) * d + sin(turn) * towards;
+    }
+    return d;
+}
+
+// The root-to-point offset at fraction u of a strand furLength long: the
+// integral of its direction (midpoint rule), so its length is kept.
+vec3 groomedOffset(float u, float furLength)
+{
+    vec3 sum = vec3(0.0);
+    for (int k = 0; k < kGroomSteps; ++k)
+        sum += strandDirection((float(k) + 0.5) / float(kGroomSteps) * u);
+    return sum * (u * furLength / float(kGroomSteps));
+}
+#endif
+
+// A shell vertex f along the strand (mesh units; along the normal when not
+// groomed) of a strand furLength long, swayed and bent for its height
+// coefficient.
+vec3 shellPosition(float f, float layerCoeff, float hairLength, float furLength)
+{
+#ifdef FUR_GROOM
+    // A strand of length 0 (a length map's 0) stays at its root.
+    vec3 vertex = gPosition + (furLength > 0.0 ? groomedOffset(f / furLength, furLength) : vec3(0.0));
+#else
     vec3 vertex = gPosition + gNormal * f;
+#endif
 #ifdef FUR_WIND
     float weight = heightWeight(layerCoeff, uStiffness) * hairLength;
     float waveFinal = uWaveScale * weight;
@@ -347,13 +435,18 @@ vec3 shellPosition(float f, float layerCoeff, float hairLength)
 
 #ifdef FUR_LIT
 // The strand's direction at height h: d shellPosition / dh, where the
-// normal offset grows by furLength over h in [0, 1] and the bend by
+// normal offset (groomed: the strand's direction at the shell's fraction u
+// of its length) grows by furLength over h in [0, 1] and the bend by
 // hairLength d(h^k)/dh. For k < 1 that derivative is infinite at the root,
 // so the whole is scaled by h^(1 - k) there (a direction; its length does
 // not matter).
-vec3 strandTangent(float h, float hairLength, float furLength)
+vec3 strandTangent(float h, float u, float hairLength, float furLength)
 {
+#ifdef FUR_GROOM
+    vec3 t = strandDirection(u) * furLength; // u: the shell's fraction of the strand
+#else
     vec3 t = gNormal * furLength;
+#endif
 #if defined(FUR_WIND) || defined(FUR_MOTION)
     // The bends per unit of weight: wind and motion share the stiffness.
     vec3 bend = vec3(0.0);
@@ -396,8 +489,9 @@ void main()
     int end = ((shellIndex + 1) * uAuthored + drawn - 1) / drawn;
     float authored = float(uAuthored);
     float spacing = uAuthoredSpacing * hairLength;
-    vec3 vertex = shellPosition(float(end) * spacing, float(end - 1) / authored, hairLength);
-    vec3 inner = shellPosition(float(begin + 1) * spacing, float(begin) / authored, hairLength);
+    float furLength = authored * spacing;
+    vec3 vertex = shellPosition(float(end) * spacing, float(end - 1) / authored, hairLength, furLength);
+    vec3 inner = shellPosition(float(begin + 1) * spacing, float(begin) / authored, hairLength, furLength);
     gl_Position = uModelViewProjection * vec4(vertex, 1.0);
     vec4 innerClip = uModelViewProjection * vec4(inner, 1.0);
     // The span in window pixels; zero where either end is behind the eye.
@@ -410,17 +504,19 @@ void main()
 #ifdef FUR_LIT
     // Lit once per fragment where the drawn shell lies (docs/shading.md).
     float outerHeight = float(end - 1) / authored;
-    passLighting(vertex, strandTangent(outerHeight, hairLength, authored * spacing), outerHeight);
+    passLighting(vertex, strandTangent(outerHeight, float(end) / authored, hairLength, furLength), outerHeight);
 #endif
 #else
     float shell = float(shellIndex);
     float f = (shell + 1.0) * uShellSpacing * hairLength;
     float layerCoeff = shell / uShellCount;
     vColour = sampleRamp(layerCoeff);
-    vec3 vertex = shellPosition(f, layerCoeff, hairLength);
+    vec3 vertex = shellPosition(f, layerCoeff, hairLength, uShellCount * uShellSpacing * hairLength);
     gl_Position = uModelViewProjection * vec4(vertex, 1.0);
 #ifdef FUR_LIT
-    passLighting(vertex, strandTangent(layerCoeff, hairLength, uShellCount * uShellSpacing * hairLength),
+    passLighting(vertex,
+                 strandTangent(layerCoeff, (shell + 1.0) / uShellCount, hairLength,
+                               uShellCount * uShellSpacing * hairLength),
                  layerCoeff);
 #endif
 #endif

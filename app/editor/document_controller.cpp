@@ -21,7 +21,7 @@ constexpr int kMaxRecentFiles = 8;
 // mipmaps are uniforms and sampler state: no load).
 bool sameTextureSources(const fur::TextureSettings& a, const fur::TextureSettings& b)
 {
-    return a.diffuse == b.diffuse && a.alpha == b.alpha && a.length == b.length;
+    return a.diffuse == b.diffuse && a.alpha == b.alpha && a.length == b.length && a.direction == b.direction;
 }
 
 } // namespace
@@ -265,7 +265,7 @@ void DocumentController::watchTextureFiles()
 {
     QStringList wanted;
     const fur::TextureSettings& t = m_document.preset().textures;
-    for (const fur::TextureSlot* slot : {&t.diffuse, &t.alpha, &t.length})
+    for (const fur::TextureSlot* slot : {&t.diffuse, &t.alpha, &t.length, &t.direction})
         if (slot->kind == fur::TextureSlot::Kind::File)
             wanted << QString::fromStdString(
                 fur::resolvePresetRelativePath(slot->file, m_document.path().toStdString()));

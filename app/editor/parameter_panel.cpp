@@ -14,6 +14,7 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 #include <cmath>
+#include <fur/image/image.hpp>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -210,6 +211,40 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
         motion, "motion.maxBend", tr("Maximum bend"), spec(fur::limits::kMotionMaxBend, 0.0, 20.0, 3),
         [](const fur::Preset& p) { return p.motion.maxBend; },
         [](fur::Preset& p, double v) { p.motion.maxBend = v; });
+
+    // Grooming: the direction map's comb and gravity (docs/grooming.md).
+    QFormLayout* groom = addGroup(tr("Grooming"));
+    addSlot(groom, "textures.direction", tr("Direction"), fur::TextureUse::Direction,
+            &fur::TextureSettings::direction);
+    addNumber(
+        groom, "groom.strength", tr("Comb strength"), spec(fur::limits::kGroomStrength, 0.0, 1.0, 3),
+        [](const fur::Preset& p) { return p.groom.strength; },
+        [](fur::Preset& p, double v) { p.groom.strength = v; });
+    addNumber(
+        groom, "groom.profile", tr("Comb profile"), spec(fur::limits::kGroomProfile, 0.25, 4.0, 3, true),
+        [](const fur::Preset& p) { return p.groom.profile; },
+        [](fur::Preset& p, double v) { p.groom.profile = v; });
+    addNumber(
+        groom, "groom.gravity", tr("Gravity"), spec(fur::limits::kGravity, 0.0, 1.0, 3),
+        [](const fur::Preset& p) { return p.groom.gravity; },
+        [](fur::Preset& p, double v) { p.groom.gravity = v; });
+    addCheck(
+        groom, "groom.meshDown", tr("Gravity along the mesh's down"),
+        [](const fur::Preset& p) { return p.groom.gravityDirection == glm::dvec3(0.0); },
+        // Off: glTF's down (-Y) to start from, editable below.
+        [](fur::Preset& p, bool v) {
+            p.groom.gravityDirection = v ? glm::dvec3(0.0) : glm::dvec3(0.0, -1.0, 0.0);
+        });
+    const char* axes[3] = {"X", "Y", "Z"};
+    for (int axis = 0; axis < 3; ++axis)
+        addNumber(
+            groom, QString("groom.gravityDirection.%1").arg(QChar('x' + axis)),
+            tr("Gravity %1 (world)").arg(axes[axis]), spec({-1.0, 1.0}, -1.0, 1.0, 3),
+            [axis](const fur::Preset& p) { return p.groom.gravityDirection[axis]; },
+            [axis](fur::Preset& p, double v) {
+                // All three at 0 is the mesh's down again.
+                p.groom.gravityDirection[axis] = v;
+            });
 
     // Length
     QFormLayout* length = addGroup(tr("Length"));
@@ -460,6 +495,8 @@ void ParameterPanel::showTextures(const fur::MaterialTextures& textures)
     m_thumbnails["textures.diffuse"] = thumbnail(textures.diffuse);
     m_thumbnails["textures.alpha"] = thumbnail(textures.alpha);
     m_thumbnails["textures.length"] = thumbnail(textures.length);
+    // A direction map as red and green (blue 0), 0.5 each where it does not bend.
+    m_thumbnails["textures.direction"] = thumbnail(fur::redGreenAsRgb(textures.direction));
     for (const auto& [key, editor] : m_slots)
         editor->setSlot(m_preset.textures.*m_slotMembers[key], m_thumbnails[key], m_presetPath);
 }

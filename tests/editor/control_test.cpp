@@ -110,6 +110,28 @@ private slots:
                             [](const fur::Preset& p) { return p.textures.mipmaps; });
     }
 
+    void groomingControlsCombAndHangTheFur()
+    {
+        // Gravity hangs Leopard's fur on the demo box (its down, -Z).
+        checkUndoableChange([&] { panel().number("groom.gravity")->spinBox()->setValue(0.7); },
+                            [](const fur::Preset& p) { return p.groom.gravity == 0.7; });
+        // Off the mesh's down: glTF's (-Y), sideways on the Z-up box.
+        checkUndoableChange(
+            [&] { panel().checkBox("groom.meshDown")->click(); },
+            [](const fur::Preset& p) { return p.groom.gravityDirection == glm::dvec3(0, -1, 0); });
+        // A direction map from its own generators only, then the comb bends along it.
+        furstudio::TextureSlotEditor* direction = panel().slotEditor("textures.direction");
+        QComboBox* kind = direction->kindBox();
+        kind->setCurrentIndex(kind->findText("Generator"));
+        emit kind->activated(kind->currentIndex());
+        QCOMPARE(f.document().preset().textures.direction.generator.name, std::string("combed"));
+        QVERIFY(direction->generatorBox()->findText("swirl") >= 0);
+        QCOMPARE(direction->generatorBox()->findText("strands"), -1);
+        QCOMPARE(direction->kindBox()->findText("Mesh colour"), -1);
+        checkUndoableChange([&] { panel().number("groom.strength")->spinBox()->setValue(0.8); },
+                            [](const fur::Preset& p) { return p.groom.strength == 0.8; });
+    }
+
     void comboBoxChoice()
     {
         QComboBox* box = panel().rampEditor()->interpolationBox();

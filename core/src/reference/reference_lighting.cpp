@@ -125,17 +125,18 @@ LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Came
 }
 
 glm::dvec3 strandTangent(const glm::dvec3& p, const glm::dvec3& normal, double hairLength, double furLength,
-                         double offsetAtZero, double h, const WindState& wind, double stiffness)
+                         double offsetAtZero, double h, const WindState& wind, double stiffness,
+                         const StrandShape* shape)
 {
     const auto at = [&](double x) {
-        return shellPoint(p, normal, hairLength, offsetAtZero + furLength * x, x, wind, stiffness);
+        return shellPoint(p, normal, hairLength, offsetAtZero + furLength * x, x, wind, stiffness, shape);
     };
     // For 0 < k < 1 the bend's derivative h^(k-1) is infinite at the root,
     // where the strand leaves along the bend: its direction is the bend per
     // unit weight, the difference of the coefficients 1 and 0 at one height.
     if (h == 0.0 && stiffness > 0.0 && stiffness < 1.0 && wind.moving)
-        return shellPoint(p, normal, hairLength, offsetAtZero, 1.0, wind, stiffness) -
-               shellPoint(p, normal, hairLength, offsetAtZero, 0.0, wind, stiffness);
+        return shellPoint(p, normal, hairLength, offsetAtZero, 1.0, wind, stiffness, shape) -
+               shellPoint(p, normal, hairLength, offsetAtZero, 0.0, wind, stiffness, shape);
     constexpr double kStep = 1e-4;
     if (h < kStep)
         return (at(h + kStep) - at(h)) / kStep;

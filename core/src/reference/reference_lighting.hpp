@@ -55,7 +55,8 @@ LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Came
 // bend's direction); `furLength` is the normal offset over h in [0, 1] and
 // `offsetAtZero` the offset at h = 0.
 glm::dvec3 strandTangent(const glm::dvec3& p, const glm::dvec3& normal, double hairLength, double furLength,
-                         double offsetAtZero, double h, const WindState& wind, double stiffness);
+                         double offsetAtZero, double h, const WindState& wind, double stiffness,
+                         const StrandShape* shape = nullptr);
 
 // The secondary lobe's mask from the noise, at a tiled UV.
 double noiseMask(const glm::dvec2& uv, double scale, unsigned seed);

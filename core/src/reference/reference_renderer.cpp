@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <numbers>
 #include <optional>
 #include <thread>
 #include <tuple>
@@ -110,6 +111,9 @@ struct VertexInputs {
     std::vector<double> hairLength; // length scale * vertex factor * length map
     // The motion bend per vertex (preset units), empty when it is off.
     std::vector<glm::dvec3> motionBend;
+    // Groomed strands per vertex, empty when grooming is off.
+    std::vector<reference::StrandShape> shapes;
+    const reference::StrandShape* shape(std::size_t i) const { return shapes.empty() ? nullptr : &shapes[i]; }
 };
 
 // The wind as vertex i feels it: the frame's, with the vertex's motion bend
@@ -158,7 +162,7 @@ reference::LitVaryings shellLighting(const reference::LitFrame& lit, const Verte
 {
     const glm::dvec3 tangent =
         reference::strandTangent(in.positions[i], in.normals[i], in.hairLength[i], furLength, offsetAtZero, h,
-                                 wind, preset.wind.stiffness);
+                                 wind, preset.wind.stiffness, in.shape(i));
     return lit.strandVaryings(point, in.normals[i], tangent);
 }
 
@@ -172,7 +176,7 @@ ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const r
     const double h = shells.layerCoefficient(shell);
     const glm::dvec3 v = reference::shellPoint(in.positions[i], in.normals[i], length,
                                                shells.offset(shell, preset.shells.thickness) * length, h,
-                                               wind, preset.wind.stiffness);
+                                               wind, preset.wind.stiffness, in.shape(i));
     ClipVertex out{mvp * glm::dvec4(v, 1.0), in.uvs[i], colour, glm::dvec2(0.0), {}};
     if (lit) {
         // Shell k lies at (k + 1) x the spacing: the offset at h = 0 is one
@@ -199,7 +203,7 @@ ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell,
     const auto authoredPoint = [&](int j) {
         return reference::shellPoint(in.positions[i], in.normals[i], length,
                                      (j + 1) * preset.shells.thickness * length, j / n, wind,
-                                     preset.wind.stiffness);
+                                     preset.wind.stiffness, in.shape(i));
     };
     ClipVertex v{mvp * glm::dvec4(authoredPoint(last), 1.0), in.uvs[i], glm::dvec4(1.0), glm::dvec2(0.0), {}};
     const glm::dvec4 innerClip = mvp * glm::dvec4(authoredPoint(first), 1.0);
@@ -413,9 +417,12 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     // The pose moves the vertices, by the reference's own skinning; the
     // origin stays the stored mesh's centre, as the GPU's upload keeps it.
     const bool posed = !params.pose.empty() && mesh.deformation.any();
+    // Tangent frames: the mesh's, or made from its UVs (the rule all share).
+    const std::vector<glm::vec4> tangents =
+        preset.groom.on() ? tangentFrames(mesh) : std::vector<glm::vec4>{};
     std::optional<reference::PosedVertices> posedVertices;
     if (posed)
-        posedVertices = reference::poseVertices(mesh, params.pose);
+        posedVertices = reference::poseVertices(mesh, params.pose, preset.groom.on() ? &tangents : nullptr);
     const Bounds storedBounds = mesh.bounds();
     const Bounds meshBounds = posed ? DeformationBounds(mesh).at(params.pose) : storedBounds;
     // The shell count: an override, the authored count, or the LOD rule's
@@ -449,6 +456,13 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     const bool mirrored = glm::determinant(glm::dmat3(params.model)) < 0.0;
     VertexInputs in = prepareVertices(preset, mesh, posedVertices ? &*posedVertices : nullptr, origin,
                                       furScale, lengthMap, lengthFromVertex, lengthFromTexture);
+    // Grooming: each vertex's strand from its posed frame, the direction
+    // map at its mesh UV (no bend without a map) and gravity, a world
+    // direction (the mesh's down by default) taken into the mesh's space.
+    if (preset.groom.on())
+        in.shapes =
+            reference::strandShapes(preset, mesh, textures.direction, model, in.normals, tangents,
+                                    posedVertices ? &posedVertices->tangents : nullptr, in.hairLength);
     // The motion bend, by the reference's own skinning of the past pose:
     // -strength x the displacement over the interval / the interval, in
     // preset units, at most maxBend long.

@@ -1,4 +1,8 @@
 #include "reference/reference_shells.hpp"
+#include "reference/reference_sampling.hpp"
+
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include <glm/geometric.hpp>
 
@@ -70,10 +74,84 @@ WindState windAt(const WindSettings& wind, double timeSeconds)
     return w;
 }
 
-glm::dvec3 shellPoint(const glm::dvec3& p, const glm::dvec3& normal, double hairLength, double height,
-                      double layerCoefficient, const WindState& wind, double stiffness)
+glm::dvec3 StrandShape::direction(double s) const
 {
-    glm::dvec3 v = p + normal * height;
+    const auto power = [](double x, double k) { return k > 0.0 ? std::pow(x, k) : 1.0; };
+    const double a = tipAngle * power(s, profile);
+    glm::dvec3 d = std::cos(a) * normal + std::sin(a) * combDirection;
+    const double pull = gravityStrength * power(s, stiffness);
+    if (pull > 0.0) {
+        const double c = std::clamp(glm::dot(d, gravity), -1.0, 1.0);
+        const glm::dvec3 across = gravity - d * c;
+        const double acrossLength = glm::length(across);
+        const glm::dvec3 towards = acrossLength > 1e-10 ? across / acrossLength : tangent;
+        const double turn = pull * std::acos(c);
+        d = std::cos(turn) * d + std::sin(turn) * towards;
+    }
+    return d;
+}
+
+glm::dvec3 StrandShape::offset(double u) const
+{
+    // Five-point Gauss-Legendre on each of 16 equal pieces of [0, u].
+    static constexpr double nodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                        0.9061798459386640};
+    static constexpr double weights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                          0.4786286704993665, 0.2369268850561891};
+    constexpr int pieces = 16;
+    const double h = u / pieces;
+    glm::dvec3 sum(0.0);
+    for (int k = 0; k < pieces; ++k)
+        for (int i = 0; i < 5; ++i)
+            sum += weights[i] * direction(h * (k + 0.5 + 0.5 * nodes[i]));
+    return sum * (0.5 * h * length);
+}
+
+std::vector<StrandShape> strandShapes(const Preset& preset, const Mesh& mesh, const Image& directionMap,
+                                      const glm::dmat4& model, const std::vector<glm::dvec3>& normals,
+                                      const std::vector<glm::vec4>& tangents,
+                                      const std::vector<glm::dvec3>* posedTangents,
+                                      const std::vector<double>& hairLength)
+{
+    const GroomSettings& groom = preset.groom;
+    const Texture map(directionMap);
+    const bool combs = groom.combs() && !directionMap.empty();
+    const glm::dvec3 world = groom.gravityDirection == glm::dvec3(0.0)
+                                 ? -glm::dvec3(mesh.up)
+                                 : glm::normalize(groom.gravityDirection);
+    const glm::dmat3 linear(model);
+    const glm::dvec3 gravity =
+        std::abs(glm::determinant(linear)) > 1e-300 ? glm::normalize(glm::inverse(linear) * world) : world;
+    std::vector<StrandShape> shapes(normals.size());
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+        StrandShape& s = shapes[i];
+        s.normal = normals[i];
+        const glm::dvec3 t = posedTangents ? (*posedTangents)[i] : glm::dvec3(tangents[i]);
+        const glm::dvec3 inPlane = t - s.normal * glm::dot(s.normal, t);
+        s.tangent = glm::length(inPlane) > 1e-12 ? glm::normalize(inPlane) : glm::dvec3(tangents[i]);
+        const glm::dvec3 bitangent = glm::cross(s.normal, s.tangent) * (tangents[i].w < 0.0f ? -1.0 : 1.0);
+        if (combs) {
+            const glm::dvec2 m = glm::dvec2(map.sample(glm::dvec2(mesh.uvs[i]))) * 2.0 - 1.0;
+            const double magnitude = std::min(glm::length(m), 1.0);
+            s.combDirection = magnitude > 0.0 ? glm::normalize(m.x * s.tangent + m.y * bitangent) : s.tangent;
+            s.tipAngle = groom.strength * std::numbers::pi / 2.0 * magnitude;
+        }
+        s.profile = groom.profile;
+        s.gravity = gravity;
+        s.gravityStrength = groom.gravity;
+        s.stiffness = preset.wind.stiffness;
+        s.length = preset.shells.layers * preset.shells.thickness * hairLength[i];
+    }
+    return shapes;
+}
+
+glm::dvec3 shellPoint(const glm::dvec3& p, const glm::dvec3& normal, double hairLength, double height,
+                      double layerCoefficient, const WindState& wind, double stiffness,
+                      const StrandShape* shape)
+{
+    glm::dvec3 v = !shape                ? p + normal * height
+                   : shape->length > 0.0 ? p + shape->offset(height / shape->length)
+                                         : p; // a strand of length 0 stays at its root
     if (!wind.moving)
         return v;
     // pow(0, 0) is 1 here as in the shader: a stiffness of 0 sways every shell fully.

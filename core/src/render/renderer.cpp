@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <numbers>
 #include <optional>
 
 namespace fur {
@@ -26,13 +27,14 @@ namespace fur {
 namespace {
 
 constexpr float kWhite[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+constexpr float kNoDirection[4] = {0.5f, 0.5f, 0.0f, 1.0f}; // a direction map's "no bend"
 
 } // namespace
 
 struct Renderer::Impl {
     Preset preset;
     std::optional<gl::GpuMesh> mesh;
-    gl::Texture diffuse, alpha, length;
+    gl::Texture diffuse, alpha, length, direction;
     // The mesh's material colours (MaterialTextures::baseColours), and for
     // materials past their end the factor alone (made with the mesh).
     std::vector<gl::Texture> baseColours;
@@ -40,7 +42,8 @@ struct Renderer::Impl {
     std::vector<gl::Texture> factorTexels;
     gl::Texture white; // glTF's default material
     std::uint64_t meshHash = 0;
-    std::uint64_t textureHashes[3] = {0, 0, 0};
+    std::uint64_t textureHashes[4] = {0, 0, 0, 0};
+    bool hasDirectionMap = false;
     bool texturesUploaded = false;
     // Bumped whenever something that shapes the image changes; the last
     // frame remembers the revision, parameters and target it was drawn with.
@@ -87,18 +90,20 @@ struct Renderer::Impl {
     void uploadTextures(const MaterialTextures& t)
     {
         const bool mip = preset.textures.mipmaps;
-        const Image* images[3] = {&t.diffuse, &t.alpha, &t.length};
-        gl::Texture* slots[3] = {&diffuse, &alpha, &length};
-        std::uint64_t hashes[3];
+        const Image* images[4] = {&t.diffuse, &t.alpha, &t.length, &t.direction};
+        gl::Texture* slots[4] = {&diffuse, &alpha, &length, &direction};
+        const float* fallbacks[4] = {kWhite, kWhite, kWhite, kNoDirection};
+        std::uint64_t hashes[4];
         // Upload every changed one first: a failure leaves the previous set.
-        std::optional<gl::Texture> fresh[3];
-        for (int i = 0; i < 3; ++i) {
+        std::optional<gl::Texture> fresh[4];
+        for (int i = 0; i < 4; ++i) {
             hashes[i] = contentHash(*images[i]);
             if (!texturesUploaded || hashes[i] != textureHashes[i])
-                fresh[i] = gl::uploadTexture(*images[i], mip, kWhite);
+                fresh[i] = gl::uploadTexture(*images[i], mip, fallbacks[i]);
         }
+        hasDirectionMap = !t.direction.empty();
         bool changed = false;
-        for (int i = 0; i < 3; ++i) {
+        for (int i = 0; i < 4; ++i) {
             if (fresh[i]) {
                 *slots[i] = std::move(*fresh[i]);
                 textureHashes[i] = hashes[i];
@@ -298,7 +303,7 @@ void Renderer::setPreset(const Preset& preset)
     ++m_impl->revision;
     if (preset.textures.mipmaps != m_impl->texturesMipmapped) {
         const gl::StateGuard guard;
-        for (const gl::Texture* t : {&m_impl->diffuse, &m_impl->alpha, &m_impl->length})
+        for (const gl::Texture* t : {&m_impl->diffuse, &m_impl->alpha, &m_impl->length, &m_impl->direction})
             gl::setMipmapped(*t, preset.textures.mipmaps);
         for (const std::vector<gl::Texture>* list : {&m_impl->baseColours, &m_impl->factorTexels})
             for (const gl::Texture& t : *list)
@@ -488,6 +493,9 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, d.length.id());
     glBindSampler(2, 0);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, d.direction.id());
+    glBindSampler(3, 0);
     const bool skin = posed && mesh.skinned;
     const bool morph = posed && mesh.morphed;
     // The motion bend needs the pose a moment ago, of the same shape.
@@ -604,6 +612,10 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     features.skin = skin;
     features.morph = morph;
     features.motion = motion;
+    // Grooming: gravity, or the direction map's bend where there is a map.
+    const GroomSettings& groom = preset.groom;
+    const bool combs = groom.combs() && d.hasDirectionMap;
+    features.groom = combs || groom.hangs();
     // Terms switched off (strength 0) and absent lights compile away.
     const ShadingSettings& shading = preset.shading;
     features.lobes =
@@ -637,6 +649,22 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         glUniform1f(shell.motionMaxBend, float(preset.motion.maxBend));
         glUniform1i(shell.paletteSize, GLint(mesh.paletteSize));
         glUniform1i(shell.morphWeightCount, GLint(mesh.morphWeightCount));
+    }
+    if (features.groom) {
+        glUniform1f(shell.stiffness, float(preset.wind.stiffness));
+        glUniform1f(shell.groomAngle, float(combs ? groom.strength * std::numbers::pi / 2.0 : 0.0));
+        glUniform1f(shell.groomProfile, float(groom.profile));
+        // Gravity is a world direction (the mesh's down by default), taken
+        // into the mesh's space through the model matrix: fur hangs down as
+        // the model turns.
+        const glm::dvec3 world =
+            groom.gravityDirection == glm::dvec3(0.0) ? -mesh.up : glm::normalize(groom.gravityDirection);
+        const glm::dmat3 linear(model);
+        const glm::dvec3 local = std::abs(glm::determinant(linear)) > 1e-300
+                                     ? glm::normalize(glm::inverse(linear) * world)
+                                     : world;
+        glUniform3f(shell.gravity, float(local.x), float(local.y), float(local.z));
+        glUniform1f(shell.gravityStrength, float(groom.gravity));
     }
     if (features.opacityCorrection)
         glUniform1f(shell.opacityExponent, float(frame.opacityExponent));

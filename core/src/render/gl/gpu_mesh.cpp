@@ -103,6 +103,7 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     GpuMesh g;
     g.bounds = mesh.bounds();
     g.origin = g.bounds.empty() ? glm::dvec3(0.0) : g.bounds.centre();
+    g.up = glm::dvec3(mesh.up);
     g.hasLengthFactors = mesh.hasLengthFactors();
     g.maxLengthFactor =
         g.hasLengthFactors ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end()) : 1.0f;
@@ -134,6 +135,15 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     attribute(2, 2, offsetof(Vertex, uv));
     attribute(3, 1, offsetof(Vertex, length));
     uploadDeformation(g, mesh);
+    // Tangent frames (attribute 9) in their own buffer: only the grooming
+    // variant reads them, so the others fetch nothing more.
+    const std::vector<glm::vec4> tangents = tangentFrames(mesh);
+    g.tangents = createBuffer();
+    glBindBuffer(GL_ARRAY_BUFFER, g.tangents.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(tangents.size() * sizeof(glm::vec4)), tangents.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(9);
+    glVertexAttribPointer(9, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     g.indexCount = GLsizei(mesh.indices.size());

@@ -24,6 +24,7 @@ struct GpuMesh {
     GLsizei indexCount = 0;
     glm::dvec3 origin{0.0}; // subtracted from every position before upload
     Bounds bounds;
+    glm::dvec3 up{0.0, 0.0, 1.0}; // the mesh's up axis: gravity's default is against it
     bool hasLengthFactors = false;
     float maxLengthFactor = 1.0f;
     // Deformation (fur/mesh/deformation.hpp): attributes 4-8 in their own
@@ -33,6 +34,7 @@ struct GpuMesh {
     bool morphed = false;
     std::size_t paletteSize = 0;
     std::size_t morphWeightCount = 0;
+    Buffer tangents; // attribute 9: xyz and handedness (fur/mesh/mesh.hpp)
     Buffer deformation;
     Buffer morphDeltas;
     Texture morphDeltaTexture;

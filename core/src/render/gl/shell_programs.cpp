@@ -12,7 +12,7 @@ unsigned ShellFeatures::key() const
            unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5 |
            unsigned(lit) << 6 | unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8 | unsigned(lights) << 9 |
            unsigned(lobes) << 12 | unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15 |
-           unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18;
+           unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18 | unsigned(groom) << 19;
 }
 
 std::string ShellFeatures::describe() const
@@ -48,6 +48,8 @@ std::string ShellFeatures::describe() const
         s += "+motion";
     if (meshColour)
         s += "+mesh-colour";
+    if (groom)
+        s += "+groom";
     return s;
 }
 
@@ -90,6 +92,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_BARE");
     if (f.motion)
         defines.push_back("FUR_MOTION");
+    if (f.groom)
+        defines.push_back("FUR_GROOM");
     if (f.meshColour || f.bare)
         defines.push_back("FUR_MESH_COLOUR");
 
@@ -121,6 +125,10 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.paletteSize = loc("uPaletteSize");
     p.morphWeightCount = loc("uMorphWeightCount");
     p.opacityExponent = loc("uOpacityExponent");
+    p.groomAngle = loc("uGroomAngle");
+    p.groomProfile = loc("uGroomProfile");
+    p.gravity = loc("uGravity");
+    p.gravityStrength = loc("uGravityStrength");
     p.authored = loc("uAuthored");
     p.authoredSpacing = loc("uAuthoredSpacing");
     p.viewportHalf = loc("uViewportHalf");
@@ -153,6 +161,7 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     glUniform1i(loc("uDiffuse"), 0);
     glUniform1i(loc("uAlphaMap"), 1);
     glUniform1i(loc("uLengthMap"), 2);
+    glUniform1i(loc("uDirectionMap"), 3);
     glUniform1i(loc("uPalette"), GLint(kPaletteUnit));
     glUniform1i(loc("uMorphDeltas"), GLint(kMorphDeltaUnit));
     glUniform1i(loc("uMorphWeights"), GLint(kMorphWeightUnit));

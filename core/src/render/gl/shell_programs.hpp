@@ -13,8 +13,8 @@ namespace fur::gl {
 
 // The uniform block binding point of fur.frag's ShellColours block.
 constexpr GLuint kShellColoursBinding = 0;
-// Texture units of fur.vert's buffer textures (units 0-2: diffuse, strand
-// mask, length map).
+// Texture units of fur.vert's buffer textures (units 0-3: diffuse, strand
+// mask, length map, direction map).
 constexpr GLuint kPaletteUnit = 4;
 constexpr GLuint kMorphDeltaUnit = 5;
 constexpr GLuint kMorphWeightUnit = 6;
@@ -36,8 +36,9 @@ struct ShellFeatures {
     bool morph = false;             // the pose's morph weights add target deltas
     bool bare = false;              // base pass of a part without fur: its material's colour, lit
     bool motion = false;            // shells of a posed mesh: the bend against the surface's motion
-    bool meshColour =
-        false; // uDiffuse is a material's base colour, read with the mesh's UVs (bare implies it)
+    // uDiffuse is a material's base colour, read with the mesh's UVs (bare implies it).
+    bool meshColour = false;
+    bool groom = false; // shells: the direction map and gravity bend the strand (length kept)
 
     unsigned key() const;         // every field above, distinct per combination (lights: 3 bits)
     std::string describe() const; // e.g. "shells+wind+correction"
@@ -52,6 +53,7 @@ struct ShellProgram {
     GLint phase = -1, waveScale = -1, stiffness = -1, bend = -1;
     GLint motionScale = -1, motionMaxBend = -1, paletteSize = -1, morphWeightCount = -1;
     GLint opacityExponent = -1;
+    GLint groomAngle = -1, groomProfile = -1, gravity = -1, gravityStrength = -1;
     GLint authored = -1, authoredSpacing = -1, viewportHalf = -1;
     // FUR_LIT
     GLint modelLinear = -1, normalMatrix = -1, eyeFromOrigin = -1, ambientSH = -1;

@@ -14,7 +14,7 @@ public:
     StateGuard(const StateGuard&) = delete;
     StateGuard& operator=(const StateGuard&) = delete;
 
-    static constexpr int kTextureUnits = 3; // diffuse, alpha, length
+    static constexpr int kTextureUnits = 4; // diffuse, alpha, length, direction
 
 private:
     GLint m_drawFramebuffer = 0;

@@ -1,0 +1,169 @@
+// Grooming on the GPU (fur.vert's FUR_GROOM: the direction map, gravity,
+// the strand integrated so it keeps its length) against the CPU reference's
+// own strand geometry, with each part on its own and with the wind, the
+// hair shading, grouped shells and a skinned, animated mesh; and what a
+// preset without grooming pays: nothing.
+
+#include <furtest/gl_fixture.hpp>
+#include <furtest/test_meshes.hpp>
+#include <furtest/test_support.hpp>
+
+#include <fur/image/image_metrics.hpp>
+#include <fur/mesh/gltf_import.hpp>
+#include <fur/reference/reference_renderer.hpp>
+#include <fur/render/posed_frame.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstdlib>
+#include <iostream>
+#include <map>
+
+using furtest::GlTest;
+
+namespace {
+
+fur::TextureSlot directionGenerator(const std::string& name, std::map<std::string, double> numbers = {})
+{
+    return fur::TextureSlot::fromGenerator({name, 5, 128, std::move(numbers), {}});
+}
+
+class Grooming : public GlTest {
+protected:
+    // GPU and reference of one frame at 256 x 256; returns the PSNR and
+    // saves both when it is under the threshold.
+    double compare(const fur::Preset& preset, const fur::Mesh& mesh, const fur::FrameParams& f,
+                   const std::string& name, fur::FrameStats* stats = nullptr)
+    {
+        load(preset, mesh);
+        const fur::Image gpu = render(f, 256, 256, stats);
+        const fur::Image cpu =
+            fur::renderReference(preset, mesh, fur::loadMaterialTextures(preset.textures, ""), f, 256, 256);
+        const double psnr = fur::compareImages(gpu, cpu).psnr;
+        std::cout << "[ psnr     ] " << name << ": " << psnr << " dB\n";
+        if (psnr < fur::kReferenceMatchDb || std::getenv("FUR_SAVE_TEST_IMAGES")) {
+            save(gpu, "groom-" + name + "-gpu");
+            save(cpu, "groom-" + name + "-cpu");
+        }
+        return psnr;
+    }
+    furtest::TempDir m_dir;
+};
+
+} // namespace
+
+TEST_F(Grooming, ACombedLeopardMatchesTheReferenceAndDiffersFromAnUncombedOne)
+{
+    fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    preset.textures.direction = directionGenerator("combed", {{"angle", 30.0}});
+    preset.groom.strength = 0.9;
+    const fur::Mesh box = fur::makeRoundedBox();
+    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    fur::FrameStats stats;
+    EXPECT_GE(compare(preset, box, f, "combed", &stats), fur::kReferenceMatchDb);
+    EXPECT_NE(stats.variant.find("+groom"), std::string::npos);
+    // The reference without the comb: the bend must show.
+    fur::Preset straight = preset;
+    straight.groom.strength = 0.0;
+    const fur::Image gpu = render(f, 256, 256);
+    const double uncombed =
+        fur::compareImages(gpu, fur::renderReference(straight, box,
+                                                     fur::loadMaterialTextures(straight.textures, ""), f, 256,
+                                                     256))
+            .psnr;
+    std::cout << "[ psnr     ] against the uncombed reference: " << uncombed << " dB\n";
+    EXPECT_LT(uncombed, 35.0);
+    // Profile 3 (the bend late, near the tips) and grouped shells.
+    preset.groom.profile = 3.0;
+    EXPECT_GE(compare(preset, box, f, "combed-profile-3"), fur::kReferenceMatchDb);
+    fur::FrameParams grouped = f;
+    grouped.shellCount = 6;
+    EXPECT_GE(compare(preset, box, grouped, "combed-grouped"), fur::kReferenceMatchDb);
+}
+
+TEST_F(Grooming, ASwirlUnderTheHairModelLightsTheBentStrandsAsTheReferenceDoes)
+{
+    fur::Preset preset = *fur::findBuiltinPreset("silky-fur");
+    preset.textures.direction = directionGenerator("swirl", {{"scale", 4.0}});
+    preset.groom.strength = 1.0;
+    preset.groom.profile = 0.5;
+    const fur::Mesh sphere = fur::makeUvSphere();
+    for (const fur::ReferenceView& view : fur::kReferenceViews) {
+        SCOPED_TRACE(view.name);
+        EXPECT_GE(compare(preset, sphere, fur::referenceViewFrame(view), std::string("swirl-") + view.name),
+                  fur::kReferenceMatchDb);
+    }
+}
+
+TEST_F(Grooming, GravityHangsTheWolfsFurInTheWorldAsTheModelTurnsInTheWind)
+{
+    fur::Preset preset = *fur::findBuiltinPreset("timber-wolf");
+    preset.groom.gravity = 0.85;
+    const fur::Mesh sphere = fur::makeUvSphere();
+    fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[0]);
+    for (const double yaw : {0.0, 1.3}) {
+        SCOPED_TRACE(yaw);
+        f.model = fur::turntable(yaw);
+        f.timeSeconds = 0.37 + yaw;
+        EXPECT_GE(compare(preset, sphere, f, "gravity-" + std::to_string(int(yaw * 10))),
+                  fur::kReferenceMatchDb);
+    }
+    // Tipped onto its side: gravity stays the world's, so the image is not
+    // the upright one turned.
+    f.model = glm::rotate(glm::dmat4(1.0), 1.2, glm::dvec3(1.0, 0.0, 0.0));
+    EXPECT_GE(compare(preset, sphere, f, "gravity-tipped"), fur::kReferenceMatchDb);
+    // And a gravity of its own, sideways, with a comb.
+    preset.groom.gravityDirection = {1.0, 0.0, 0.0};
+    preset.textures.direction = directionGenerator("parting", {{"axis", 1.0}});
+    preset.groom.strength = 0.6;
+    EXPECT_GE(compare(preset, sphere, f, "gravity-sideways-parting"), fur::kReferenceMatchDb);
+}
+
+TEST_F(Grooming, ASkinnedAnimatedMeshCarriesItsCombAndHangsAsItMoves)
+{
+    // The bending tube: its tangents are skinned with it (fur.vert's
+    // palette rows), gravity is the world's down (-Y, glTF's up reversed).
+    const fur::ImportedMesh im = fur::importGltf(furtest::writeBendingCylinder(m_dir.file("tube.gltf")));
+    fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    preset.shells.thickness *= 0.02; // the demo's fur on a 2 m tube
+    preset.wind.waveScale *= 0.02;
+    preset.textures.direction = directionGenerator("combed", {{"angle", 90.0}});
+    preset.groom.strength = 0.8;
+    preset.groom.gravity = 0.5;
+    for (const double time : {0.0, 0.6, 1.3}) {
+        SCOPED_TRACE(time);
+        const fur::Pose pose = im.rig.pose(0, time);
+        fur::FrameParams f = furtest::orbitFramed(preset, fur::DeformationBounds(im.mesh).at(pose),
+                                                  glm::dvec3(im.mesh.up), 1.0, 0.7, 0.3);
+        f.pose = pose;
+        f.timeSeconds = time;
+        fur::FrameStats stats;
+        EXPECT_GE(compare(preset, im.mesh, f, "skinned-" + std::to_string(int(time * 10)), &stats),
+                  fur::kReferenceMatchDb);
+        EXPECT_NE(stats.variant.find("+skin"), std::string::npos);
+        EXPECT_NE(stats.variant.find("+groom"), std::string::npos);
+    }
+}
+
+TEST_F(Grooming, APresetThatGroomsNothingDrawsTheUngroomedImageWithoutTheVariant)
+{
+    // A comb strength without a direction map, and no gravity: nothing bends.
+    fur::Preset preset = *fur::findBuiltinPreset("cow");
+    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    load(preset);
+    const fur::Image plain = render(f, 160, 120);
+    preset.groom.strength = 1.0;
+    load(preset);
+    fur::FrameStats stats;
+    const fur::Image combedWithoutMap = render(f, 160, 120, &stats);
+    EXPECT_EQ(stats.variant.find("+groom"), std::string::npos);
+    EXPECT_EQ(furtest::maxAbsDifference(plain, combedWithoutMap), 0.0);
+    // A flat map (every texel 0.5, 0.5): the variant, and the same image
+    // within the rounding of the integration (the strand's midpoint sum of
+    // unit normals is the normal times the length, up to float rounding).
+    preset.textures.direction = directionGenerator("combed", {{"magnitude", 0.0}, {"jitter", 0.0}});
+    load(preset);
+    const fur::Image flat = render(f, 160, 120, &stats);
+    EXPECT_NE(stats.variant.find("+groom"), std::string::npos);
+    EXPECT_GE(fur::compareImages(flat, plain).psnr, 50.0);
+}
