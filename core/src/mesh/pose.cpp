@@ -80,4 +80,56 @@ Bounds DeformationBounds::at(const Pose& pose) const
     return out;
 }
 
+PosedSurface poseSurface(const Mesh& mesh, const Pose& pose)
+{
+    validatePose(mesh, pose, "posed surface");
+    const MeshDeformation& d = mesh.deformation;
+    const std::vector<glm::vec4> stored = tangentFrames(mesh);
+    PosedSurface out;
+    const std::size_t n = mesh.vertexCount();
+    out.positions.resize(n);
+    out.normals.resize(n);
+    out.tangents.resize(n);
+    std::vector<glm::dmat3> inverseTransposes;
+    for (const glm::dmat4& m : pose.palette) {
+        const glm::dmat3 linear(m);
+        inverseTransposes.push_back(
+            std::abs(glm::determinant(linear)) > 1e-300 ? glm::transpose(glm::inverse(linear)) : linear);
+    }
+    for (std::size_t v = 0; v < n; ++v) {
+        glm::dvec3 p(mesh.positions[v]), normal(mesh.normals[v]), tangent(stored[v]);
+        if (d.morphed() && !pose.morphWeights.empty())
+            for (std::uint32_t k = 0; k < d.morphs[v].count; ++k) {
+                const double w = pose.morphWeights[d.morphs[v].firstWeight + k];
+                p += w * glm::dvec3(d.positionDeltas[d.morphs[v].firstDelta + k]);
+                normal += w * glm::dvec3(d.normalDeltas[d.morphs[v].firstDelta + k]);
+            }
+        if (d.skinned() && !pose.palette.empty()) {
+            glm::dvec3 sp(0.0), sn(0.0), st(0.0);
+            double total = 0.0;
+            for (int k = 0; k < kMaxInfluences; ++k) {
+                const double w = d.influences[v].weights[std::size_t(k)];
+                if (!(w > 0.0))
+                    continue;
+                const std::size_t entry = d.influences[v].joints[std::size_t(k)];
+                sp += w * glm::dvec3(pose.palette[entry] * glm::dvec4(p, 1.0));
+                sn += w * (inverseTransposes[entry] * normal);
+                st += w * (glm::dmat3(pose.palette[entry]) * tangent);
+                total += w;
+            }
+            if (total > 0.0)
+                p = sp, normal = sn, tangent = st;
+        }
+        const double length = glm::length(normal);
+        normal = length > 1e-300 ? normal / length : glm::dvec3(mesh.normals[v]);
+        glm::dvec3 inPlane = tangent - normal * glm::dot(normal, tangent);
+        const double inPlaneLength = glm::length(inPlane);
+        inPlane = inPlaneLength > 1e-12 ? inPlane / inPlaneLength : glm::dvec3(stored[v]);
+        out.positions[v] = p;
+        out.normals[v] = normal;
+        out.tangents[v] = glm::vec4(glm::vec3(inPlane), stored[v].w);
+    }
+    return out;
+}
+
 } // namespace fur

@@ -8,6 +8,7 @@
 #include <fur/mesh/bounds.hpp>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
 
 #include <vector>
 
@@ -30,6 +31,20 @@ struct Pose {
 // deformation (palette and weight counts; every value finite). An empty
 // pose fits any mesh: the mesh is drawn as stored (its bound shape).
 void validatePose(const Mesh& mesh, const Pose& pose, const char* source);
+
+// The mesh's vertices in `pose`, as the renderer draws them: morph deltas
+// (bound space), then linear blend skinning, positions by the palette,
+// normals (renormalised) by its inverse transpose and tangents by its linear
+// part, made orthogonal to the posed normal (handedness kept). For CPU work
+// on the posed surface: the comb brush picks and paints on it. (The
+// reference renderer poses by its own code, the oracle's.) An empty pose
+// gives the stored vertices, with tangentFrames().
+struct PosedSurface {
+    std::vector<glm::dvec3> positions;
+    std::vector<glm::dvec3> normals;
+    std::vector<glm::vec4> tangents;
+};
+PosedSurface poseSurface(const Mesh& mesh, const Pose& pose);
 
 // Bounds that enclose the mesh in every pose's shape without visiting the
 // vertices: per palette entry, the bound-space box of the vertices it moves
