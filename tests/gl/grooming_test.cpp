@@ -167,3 +167,50 @@ TEST_F(Grooming, APresetThatGroomsNothingDrawsTheUngroomedImageWithoutTheVariant
     EXPECT_NE(stats.variant.find("+groom"), std::string::npos);
     EXPECT_GE(fur::compareImages(flat, plain).psnr, 50.0);
 }
+
+TEST_F(Grooming, APaintedRectangleGoesUpAloneAndDrawsAsTheWholeMapWould)
+{
+    // A float map (as the brush paints), 64 x 64, combed towards +u.
+    fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    preset.groom.strength = 1.0;
+    fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+    textures.direction = fur::Image(64, 64, 2);
+    for (std::size_t i = 0; i < textures.direction.pixels.size(); i += 2) {
+        textures.direction.pixels[i] = 0.8f;
+        textures.direction.pixels[i + 1] = 0.5f;
+    }
+    textures.direction.highDynamicRange = true;
+    load(preset);
+    m_renderer->setTextures(textures);
+    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[0]);
+    const fur::Image before = render(f, 200, 150);
+    // Paint a rectangle towards +v, as a stroke would.
+    fur::Image painted = textures.direction;
+    for (int y = 10; y < 40; ++y)
+        for (int x = 20; x < 52; ++x) {
+            painted.at(x, y, 0) = 0.5f;
+            painted.at(x, y, 1) = 0.95f;
+        }
+    const fur::Renderer::UploadCounts counts = m_renderer->uploadCounts();
+    ASSERT_TRUE(m_renderer->updateDirectionMap(painted, 20, 10, 32, 30));
+    EXPECT_EQ(m_renderer->uploadCounts().textures, counts.textures); // no whole upload
+    EXPECT_EQ(m_renderer->uploadCounts().regions, counts.regions + 1);
+    const fur::Image afterRegion = render(f, 200, 150);
+    EXPECT_GT(furtest::maxAbsDifference(afterRegion, before), 0.1);
+    // The same map handed over whole: nothing more goes up, the same image.
+    fur::MaterialTextures again = textures;
+    again.direction = painted;
+    m_renderer->setTextures(again);
+    EXPECT_EQ(m_renderer->uploadCounts().textures, counts.textures);
+    // A renderer given the painted map whole draws the same pixels.
+    fur::Renderer fresh;
+    fresh.setPreset(preset);
+    fresh.setMesh(fur::makeRoundedBox());
+    fresh.setTextures(again);
+    fur::OffscreenFramebuffer target(200, 150);
+    fresh.render(f, {target.framebuffer(), 0, 0, 200, 150});
+    EXPECT_EQ(furtest::maxAbsDifference(target.read(), afterRegion), 0.0);
+    // A map of another size is not written in place.
+    EXPECT_FALSE(m_renderer->updateDirectionMap(fur::Image(32, 32, 2), 0, 0, 8, 8));
+    EXPECT_FALSE(m_renderer->updateDirectionMap(painted, 60, 60, 8, 8));
+}

@@ -1,6 +1,7 @@
 #include "base/little_endian.hpp"
 #include "image/area_downscale.hpp"
 
+#include <fur/base/atomic_file.hpp>
 #include <fur/base/error.hpp>
 #include <fur/image/image_io.hpp>
 
@@ -527,6 +528,32 @@ void writePng(const Image& image, const std::string& path)
                    [](float v) { return std::uint8_t(std::lround(v * 255.0f)); });
     writeWithOutput(*output, path, image.width, image.height, image.channels, OIIO::TypeDesc::UINT8,
                     OIIO::TypeDesc::UINT8, bytes.data());
+}
+
+void writePng16(const Image& image, const std::string& path)
+{
+    const Image rgb = redGreenAsRgb(image);
+    checkWritable(rgb, path);
+    std::vector<std::uint16_t> levels(rgb.pixels.size());
+    std::transform(rgb.pixels.begin(), rgb.pixels.end(), levels.begin(), [](float v) {
+        return std::uint16_t(std::lround(std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) * 65535.0f : 0.0f));
+    });
+    // Encoded in memory, then written as a whole.
+    std::vector<unsigned char> encoded;
+    {
+        OIIO::Filesystem::IOVecOutput proxy(encoded);
+        auto output = OIIO::ImageOutput::create("png");
+        if (!output)
+            fail(path, "cannot write image: " + orUnknown(OIIO::geterror()));
+        const OIIO::ImageSpec spec(rgb.width, rgb.height, rgb.channels, OIIO::TypeDesc::UINT16);
+        if (!output->supports("ioproxy") || !output->set_ioproxy(&proxy))
+            fail(path, "the PNG writer cannot write to memory");
+        if (!output->open(path, spec) || !output->write_image(OIIO::TypeDesc::UINT16, levels.data()) ||
+            !output->close())
+            fail(path, "cannot write image: " + orUnknown(output->geterror()));
+    }
+    writeFileAtomically(path,
+                        std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()));
 }
 
 void writeImage(const Image& image, const std::string& path)

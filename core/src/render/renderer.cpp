@@ -44,6 +44,7 @@ struct Renderer::Impl {
     std::uint64_t meshHash = 0;
     std::uint64_t textureHashes[4] = {0, 0, 0, 0};
     bool hasDirectionMap = false;
+    int directionWidth = 0, directionHeight = 0, directionChannels = 0; // as uploaded
     bool texturesUploaded = false;
     // Bumped whenever something that shapes the image changes; the last
     // frame remembers the revision, parameters and target it was drawn with.
@@ -102,6 +103,11 @@ struct Renderer::Impl {
                 fresh[i] = gl::uploadTexture(*images[i], mip, fallbacks[i]);
         }
         hasDirectionMap = !t.direction.empty();
+        if (fresh[3]) {
+            directionWidth = t.direction.width;
+            directionHeight = t.direction.height;
+            directionChannels = t.direction.channels;
+        }
         bool changed = false;
         for (int i = 0; i < 4; ++i) {
             if (fresh[i]) {
@@ -293,6 +299,23 @@ void Renderer::setTextures(const MaterialTextures& textures)
 {
     const gl::StateGuard guard;
     m_impl->uploadTextures(textures);
+}
+
+bool Renderer::updateDirectionMap(const Image& map, int x, int y, int width, int height)
+{
+    Impl& d = *m_impl;
+    if (map.empty() || map.width != d.directionWidth || map.height != d.directionHeight ||
+        map.channels != d.directionChannels || x < 0 || y < 0 || width <= 0 || height <= 0 ||
+        x + width > map.width || y + height > map.height)
+        return false;
+    const gl::StateGuard guard;
+    gl::updateTextureRegion(d.direction, map, x, y, width, height, d.texturesMipmapped);
+    // The map as it now is is what the GPU holds: handing it over again
+    // uploads nothing.
+    d.textureHashes[3] = contentHash(map);
+    ++d.uploads.regions;
+    ++d.revision;
+    return true;
 }
 
 void Renderer::setPreset(const Preset& preset)

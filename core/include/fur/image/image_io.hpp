@@ -60,6 +60,12 @@ LoadedImage loadMaskMap(const std::string& path, MaskChannel channel = MaskChann
 // Writes 8-bit PNG (values clamped to [0,1], rounded); 1, 3 or 4 channels.
 // Throws fur::Error naming the file when it cannot be written.
 void writePng(const Image& image, const std::string& path);
+// A 16-bit PNG (values clamped to [0,1], rounded to k/65535; 1, 3 or 4
+// channels, a two-channel direction map as RGB with blue 0), written
+// atomically (fur/base/atomic_file.hpp): a reader sees the old file or the
+// whole new one, never half of it. What painted maps are saved as. Throws
+// fur::Error naming the file.
+void writePng16(const Image& image, const std::string& path);
 // Any format OIIO writes, chosen by extension; float formats keep values.
 void writeImage(const Image& image, const std::string& path);
 

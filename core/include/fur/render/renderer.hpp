@@ -32,6 +32,13 @@ public:
     // Uploads the textures whose content changed; empty images become 1x1
     // neutral textures.
     void setTextures(const MaterialTextures& textures);
+    // The direction map painted in place (the comb brush): writes the
+    // rectangle [x, x + width) x [y, y + height) of `map`, the whole map as
+    // it now is, into the GPU's direction texture without uploading the rest
+    // (UploadCounts::regions). Returns false, changing nothing, when the
+    // texture there is not a map of that size and channel count or the
+    // rectangle is not inside it: hand the map over with setTextures then.
+    bool updateDirectionMap(const Image& map, int x, int y, int width, int height);
     // Parameters only: no upload. Mipmaps follow preset.textures.mipmaps.
     void setPreset(const Preset& preset);
 
@@ -83,6 +90,8 @@ public:
         // The index buffer arranged for another choice of parts without
         // fur (FrameParams::bareParts): one per change of that choice.
         int partArrangements = 0;
+        // Rectangles of a painted map written in place (updateDirectionMap).
+        int regions = 0;
     };
     UploadCounts uploadCounts() const;
 

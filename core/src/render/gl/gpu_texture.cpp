@@ -48,6 +48,19 @@ void setMipmapped(const Texture& texture, bool mipmaps)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
 }
 
+void updateTextureRegion(const Texture& texture, const Image& image, int x, int y, int width, int height,
+                         bool mipmaps)
+{
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, image.width);
+    const float* first = image.pixels.data() + image.index(x, y);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, x, y, width, height, formatFor(image.channels), GL_FLOAT, first);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    if (mipmaps)
+        glGenerateMipmap(GL_TEXTURE_2D);
+}
+
 Texture uploadTexture(const Image& image, bool mipmaps, const float fallback[4])
 {
     Texture texture = createTexture();

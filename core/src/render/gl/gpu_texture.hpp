@@ -11,6 +11,12 @@ namespace fur::gl {
 
 // `fallback` is the colour of the 1x1 texture used for an empty image.
 Texture uploadTexture(const Image& image, bool mipmaps, const float fallback[4]);
+// Writes the rectangle [x, x + width) x [y, y + height) of `image` into
+// `texture`, which holds an image of its size and channel count (the values
+// go as floats; GL stores them in the texture's format), and regenerates
+// the mipmaps when `mipmaps`.
+void updateTextureRegion(const Texture& texture, const Image& image, int x, int y, int width, int height,
+                         bool mipmaps);
 // Switches filtering of an uploaded texture between mipmapped and not.
 void setMipmapped(const Texture& texture, bool mipmaps);
 
