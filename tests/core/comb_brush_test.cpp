@@ -193,16 +193,7 @@ TEST(CombBrush, AStrokeOverAUvSeamPaintsBothSidesInTheirOwnFrames)
     // one at u in [0, 0.5] running with +X, the right one at u in [0.5, 1]
     // mirrored (u falls as x grows), so the seam's two sides sit at u = 0.5
     // and u = 1 of the map.
-    fur::Mesh m;
-    const auto quad = [&](float x0, float x1, float u0, float u1) {
-        const auto base = std::uint32_t(m.positions.size());
-        m.positions.insert(m.positions.end(), {{x0, 0, 0}, {x1, 0, 0}, {x1, 1, 0}, {x0, 1, 0}});
-        m.uvs.insert(m.uvs.end(), {{u0, 0}, {u1, 0}, {u1, 1}, {u0, 1}});
-        m.normals.insert(m.normals.end(), 4, {0, 0, 1});
-        m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-    };
-    quad(-1.0f, 0.0f, 0.0f, 0.5f);
-    quad(0.0f, 1.0f, 1.0f, 0.5f);
+    fur::Mesh m = furtest::mirroredUvQuads();
     fur::generateTangents(m);
     const fur::BrushSurface surface(m);
     fur::Image map = flatMap(32);

@@ -16,6 +16,7 @@
 #include <fur/texture/texture_generator.hpp>
 
 #include "furtest/gltf_writer.hpp"
+#include "furtest/test_meshes.hpp"
 #include "furtest/test_support.hpp"
 
 #include <gmock/gmock.h>
@@ -201,18 +202,9 @@ TEST(Groom, BentStrandsKeepTheirLength)
 
 TEST(Groom, GeneratedTangentsFollowUAndKeepAMirroredIslandsHandedness)
 {
-    // Two quads side by side in z = 0, normal +Z; the right one's u runs +X,
-    // the left one's is mirrored (u runs -X), v runs +Y on both.
-    fur::Mesh m;
-    const auto quad = [&](float x0, float x1, float u0, float u1) {
-        const auto base = std::uint32_t(m.positions.size());
-        m.positions.insert(m.positions.end(), {{x0, 0, 0}, {x1, 0, 0}, {x1, 1, 0}, {x0, 1, 0}});
-        m.uvs.insert(m.uvs.end(), {{u0, 0}, {u1, 0}, {u1, 1}, {u0, 1}});
-        m.normals.insert(m.normals.end(), 4, {0, 0, 1});
-        m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-    };
-    quad(0.0f, 1.0f, 0.0f, 1.0f);  // right: u along +X
-    quad(-1.0f, 0.0f, 1.0f, 0.0f); // left, mirrored: u along -X
+    // The left quad's u runs with +X, the right one's is mirrored (u runs
+    // -X); v runs +Y on both.
+    fur::Mesh m = furtest::mirroredUvQuads();
     fur::generateTangents(m);
     fur::validateMesh(m, "test");
     for (int v = 0; v < 4; ++v) {
@@ -292,27 +284,26 @@ TEST(Groom, DirectionGeneratorsPointWhereTheirParametersSay)
     EXPECT_GT(vectorAt(part, 5, 24).y, 0.99);
     EXPECT_LT(vectorAt(part, 5, 7).y, -0.99);
     EXPECT_NEAR(vectorAt(part, 5, 24).x, 0.0, 0.01);
+    // Summed |divergence| and |curl| of a map's field, by central differences (wrapping).
+    const auto divergenceAndCurl = [&](const fur::Image& map) {
+        double divergence = 0.0, curl = 0.0;
+        const int n = map.width;
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const glm::dvec2 r = vectorAt(map, (x + 1) % n, y), l = vectorAt(map, (x + n - 1) % n, y);
+                const glm::dvec2 u = vectorAt(map, x, (y + 1) % n), d = vectorAt(map, x, (y + n - 1) % n);
+                divergence += std::abs((r.x - l.x) + (u.y - d.y));
+                curl += std::abs((r.y - l.y) - (u.x - d.x));
+            }
+        return std::pair{divergence, curl};
+    };
     // A swirl has no sinks: its divergence is small against its curl.
-    const fur::Image swirl = fur::generateTexture({"swirl", 3, 128, {}, {}});
-    double divergence = 0.0, curl = 0.0;
-    for (int y = 0; y < 128; ++y)
-        for (int x = 0; x < 128; ++x) {
-            const glm::dvec2 r = vectorAt(swirl, (x + 1) % 128, y), l = vectorAt(swirl, (x + 127) % 128, y);
-            const glm::dvec2 u = vectorAt(swirl, x, (y + 1) % 128), d = vectorAt(swirl, x, (y + 127) % 128);
-            divergence += std::abs((r.x - l.x) + (u.y - d.y));
-            curl += std::abs((r.y - l.y) - (u.x - d.x));
-        }
-    EXPECT_LT(divergence, 0.5 * curl) << divergence << " " << curl;
+    const auto [swirlDivergence, swirlCurl] =
+        divergenceAndCurl(fur::generateTexture({"swirl", 3, 128, {}, {}}));
+    EXPECT_LT(swirlDivergence, 0.5 * swirlCurl) << swirlDivergence << " " << swirlCurl;
     // The parting's combing is all divergence (away from the line), for contrast.
-    double partDiv = 0.0, partCurl = 0.0;
-    for (int y = 0; y < 64; ++y)
-        for (int x = 0; x < 64; ++x) {
-            const glm::dvec2 r = vectorAt(part, (x + 1) % 64, y), l = vectorAt(part, (x + 63) % 64, y);
-            const glm::dvec2 u = vectorAt(part, x, (y + 1) % 64), d = vectorAt(part, x, (y + 63) % 64);
-            partDiv += std::abs((r.x - l.x) + (u.y - d.y));
-            partCurl += std::abs((r.y - l.y) - (u.x - d.x));
-        }
-    EXPECT_GT(partDiv, 2.0 * partCurl);
+    const auto [partingDivergence, partingCurl] = divergenceAndCurl(part);
+    EXPECT_GT(partingDivergence, 2.0 * partingCurl);
 }
 
 TEST(Groom, ADirectionFileNeedsTwoChannelsAndKeepsRedAndGreen)

@@ -30,22 +30,12 @@ fur::TextureSlot directionGenerator(const std::string& name, std::map<std::strin
 
 class Grooming : public GlTest {
 protected:
-    // GPU and reference of one frame at 256 x 256; returns the PSNR and
-    // saves both when it is under the threshold.
+    // The preset loaded on the mesh, then the GPU against the reference.
     double compare(const fur::Preset& preset, const fur::Mesh& mesh, const fur::FrameParams& f,
                    const std::string& name, fur::FrameStats* stats = nullptr)
     {
         load(preset, mesh);
-        const fur::Image gpu = render(f, 256, 256, stats);
-        const fur::Image cpu =
-            fur::renderReference(preset, mesh, fur::loadMaterialTextures(preset.textures, ""), f, 256, 256);
-        const double psnr = fur::compareImages(gpu, cpu).psnr;
-        std::cout << "[ psnr     ] " << name << ": " << psnr << " dB\n";
-        if (psnr < fur::kReferenceMatchDb || std::getenv("FUR_SAVE_TEST_IMAGES")) {
-            save(gpu, "groom-" + name + "-gpu");
-            save(cpu, "groom-" + name + "-cpu");
-        }
-        return psnr;
+        return compareWithReference(preset, mesh, f, "groom-" + name, stats);
     }
     furtest::TempDir m_dir;
 };

@@ -47,21 +47,10 @@ fur::FrameParams framed(const fur::Preset& preset, const fur::ImportedMesh& im, 
 
 class Skinning : public GlTest {
 protected:
-    // GPU and reference of one frame; returns the PSNR and saves both when
-    // it is under the threshold.
     double compare(const fur::Preset& preset, const fur::Mesh& mesh, const fur::FrameParams& f,
                    const std::string& name, fur::FrameStats* stats = nullptr)
     {
-        const fur::Image gpu = render(f, 256, 256, stats);
-        const fur::Image cpu =
-            fur::renderReference(preset, mesh, fur::loadMaterialTextures(preset.textures, ""), f, 256, 256);
-        const double psnr = fur::compareImages(gpu, cpu).psnr;
-        std::cout << "[ psnr     ] " << name << ": " << psnr << " dB\n";
-        if (psnr < fur::kReferenceMatchDb || std::getenv("FUR_SAVE_TEST_IMAGES")) {
-            save(gpu, name + "-gpu");
-            save(cpu, name + "-cpu");
-        }
-        return psnr;
+        return compareWithReference(preset, mesh, f, name, stats);
     }
 
     furtest::TempDir m_dir;

@@ -1,11 +1,15 @@
 #include <furtest/gl_fixture.hpp>
 
 #include <fur/image/image_io.hpp>
+#include <fur/image/image_metrics.hpp>
+#include <fur/reference/reference_renderer.hpp>
 #include <fur/render/shell_plan.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
 
 namespace furtest {
 
@@ -40,6 +44,22 @@ fur::Image GlTest::render(const fur::FrameParams& params, int width, int height,
     if (stats)
         *stats = s;
     return fb.read();
+}
+
+double GlTest::compareWithReference(const fur::Preset& preset, const fur::Mesh& mesh,
+                                    const fur::FrameParams& frame, const std::string& name,
+                                    fur::FrameStats* stats, int size)
+{
+    const fur::Image gpu = render(frame, size, size, stats);
+    const fur::Image cpu =
+        fur::renderReference(preset, mesh, fur::loadMaterialTextures(preset.textures, ""), frame, size, size);
+    const double psnr = fur::compareImages(gpu, cpu).psnr;
+    std::cout << "[ psnr     ] " << name << ": " << psnr << " dB\n";
+    if (psnr < fur::kReferenceMatchDb || std::getenv("FUR_SAVE_TEST_IMAGES")) {
+        save(gpu, name + "-gpu");
+        save(cpu, name + "-cpu");
+    }
+    return psnr;
 }
 
 std::string GlTest::save(const fur::Image& image, const std::string& name)

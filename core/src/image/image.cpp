@@ -62,17 +62,21 @@ void quantizeTo8Bit(Image& image)
     image.highDynamicRange = false;
 }
 
-Image redGreenAsRgb(const Image& image)
+Image keepChannels(const Image& image, int channels)
 {
-    if (image.channels != 2)
-        return image;
-    Image rgb(image.width, image.height, 3);
-    rgb.highDynamicRange = image.highDynamicRange;
+    Image out(image.width, image.height, channels);
+    out.highDynamicRange = image.highDynamicRange;
+    const int kept = std::min(channels, image.channels);
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x)
-            for (int c = 0; c < 2; ++c)
-                rgb.at(x, y, c) = image.at(x, y, c);
-    return rgb;
+            for (int c = 0; c < kept; ++c)
+                out.at(x, y, c) = image.at(x, y, c);
+    return out;
+}
+
+Image redGreenAsRgb(const Image& image)
+{
+    return image.channels == 2 ? keepChannels(image, 3) : image;
 }
 
 } // namespace fur

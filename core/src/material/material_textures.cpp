@@ -31,15 +31,7 @@ Image directionChannels(Image image)
         throw Error("a direction map needs two channels (red along the tangent, green along the bitangent), "
                     "the image has " +
                     std::to_string(image.channels));
-    if (image.channels == 2)
-        return image;
-    Image out(image.width, image.height, 2);
-    out.highDynamicRange = image.highDynamicRange;
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x)
-            for (int c = 0; c < 2; ++c)
-                out.at(x, y, c) = image.at(x, y, c);
-    return out;
+    return image.channels == 2 ? image : keepChannels(image, 2);
 }
 
 Image forUse(Image image, TextureUse use)

@@ -28,6 +28,14 @@ protected:
     fur::Image render(const fur::FrameParams& params, int width = 320, int height = 180,
                       fur::FrameStats* stats = nullptr, fur::ColourFormat format = fur::ColourFormat::Rgba8);
 
+    // One frame on the GPU (the renderer as loaded) and by the CPU reference
+    // (`preset` on `mesh` with its textures), size x size; prints the PSNR
+    // as "[ psnr ] name: ..." and saves both images (name-gpu, name-cpu)
+    // when it is under kReferenceMatchDb or FUR_SAVE_TEST_IMAGES is set.
+    double compareWithReference(const fur::Preset& preset, const fur::Mesh& mesh,
+                                const fur::FrameParams& frame, const std::string& name,
+                                fur::FrameStats* stats = nullptr, int size = 256);
+
     // Saves the image to the test output folder for a person to look at
     // when a comparison fails; returns the path.
     static std::string save(const fur::Image& image, const std::string& name);

@@ -6,6 +6,7 @@
 #include "furtest/gltf_writer.hpp"
 
 #include <fur/image/image.hpp>
+#include <fur/mesh/mesh.hpp>
 
 #include <array>
 #include <string>
@@ -62,7 +63,14 @@ inline constexpr std::array<int, 3> kFloorTexelA{40, 60, 200}, kFloorTexelB{250,
 inline constexpr std::array<double, 4> kFloorFactor{0.5, 1.0, 1.0, 1.0};
 std::string writeTexturedTowerOnGround(const std::string& path, Storage storage = Storage::Glb,
                                        FloorImage floor = FloorImage::DataUri);
-fur::Image coatTexture();  // the Coat's texture as written (RGB)
+fur::Image coatTexture(); // the Coat's texture as written (RGB)
+
+// Two unit quads in z = 0 (normal +Z) meeting at x = 0, y in [0, 1], in two
+// UV islands: the left one (vertices 0-3, x in [-1, 0]) at u in [0, 0.5]
+// running with +X, the right one (vertices 4-7, x in [0, 1]) at u in
+// [0.5, 1] mirrored (u falls as x grows); v runs with +Y on both. No
+// tangents: tests make them.
+fur::Mesh mirroredUvQuads();
 fur::Image floorTexture(); // the Floor's
 
 } // namespace furtest

@@ -26,6 +26,10 @@ struct Image {
     float at(int x, int y, int c = 0) const { return pixels[index(x, y, c)]; }
 };
 
+// The image with `channels` channels: the first ones copied, any beyond
+// the image's own 0.
+Image keepChannels(const Image& image, int channels);
+
 // A two-channel image (a direction map: red, green) as RGB with blue 0: how
 // it is written to PNG, which has no two-channel colour (two channels there
 // are grey and alpha). Other images are returned as they are.
