@@ -143,7 +143,6 @@ MapPatch CombBrush::dab(Image& map, const BrushSurface& surface, const glm::dvec
             continue; // no UV area: no texel
         const glm::dvec2 lo = glm::min(glm::min(uv[0], uv[1]), uv[2]),
                          hi = glm::max(glm::max(uv[0], uv[1]), uv[2]);
-        // The triangle's dp/du and dp/dv: its tangent frame where the mesh has none to offer.
         for (int j = int(std::floor(lo.y - 0.5)); j <= int(std::ceil(hi.y - 0.5)); ++j)
             for (int i = int(std::floor(lo.x - 0.5)); i <= int(std::ceil(hi.x - 0.5)); ++i) {
                 const glm::dvec2 p(i + 0.5, j + 0.5); // texel centre, in texels (unwrapped)

@@ -51,27 +51,36 @@ LoadedImage loadMeshImage(const MeshImage& image, int maxSize)
     return loadDiffuseMapFromMemory(*image.bytes, image.label, maxSize);
 }
 
-std::vector<Image> loadBaseColours(const Mesh& mesh, const std::vector<char>& inUse, int maxSize,
-                                   std::vector<std::string>* warnings)
+std::vector<Image> baseColours(const Mesh& mesh, const std::vector<char>& inUse,
+                               const std::function<Image(const MeshImage&)>& decode)
 {
     std::vector<Image> colours;
-    std::vector<std::optional<LoadedImage>> decoded(mesh.images.size());
     for (std::size_t m = 0; m < mesh.materials.size(); ++m) {
         const MeshMaterial& material = mesh.materials[m];
         const int image = material.baseColourImage;
-        if (image < 0 || m >= inUse.size() || !inUse[m]) {
+        if (image < 0 || m >= inUse.size() || !inUse[m])
             colours.push_back(baseColourTexel(material));
-            continue;
-        }
-        std::optional<LoadedImage>& loaded = decoded[std::size_t(image)];
-        if (!loaded) {
-            loaded = loadMeshImage(mesh.images[std::size_t(image)], maxSize);
-            if (warnings)
-                warnings->insert(warnings->end(), loaded->warnings.begin(), loaded->warnings.end());
-        }
-        colours.push_back(tintedBaseColour(loaded->image, material));
+        else
+            colours.push_back(tintedBaseColour(decode(mesh.images[std::size_t(image)]), material));
     }
     return colours;
+}
+
+std::vector<Image> loadBaseColours(const Mesh& mesh, const std::vector<char>& inUse, int maxSize,
+                                   std::vector<std::string>* warnings)
+{
+    // Each image decoded once, however many materials share it.
+    std::vector<std::optional<Image>> decoded(mesh.images.size());
+    return baseColours(mesh, inUse, [&](const MeshImage& image) {
+        std::optional<Image>& kept = decoded[std::size_t(&image - mesh.images.data())];
+        if (!kept) {
+            LoadedImage loaded = loadMeshImage(image, maxSize);
+            if (warnings)
+                warnings->insert(warnings->end(), loaded.warnings.begin(), loaded.warnings.end());
+            kept = std::move(loaded.image);
+        }
+        return *kept;
+    });
 }
 
 } // namespace fur

@@ -19,6 +19,15 @@ std::string exact(double v)
     return buffer;
 }
 
+// A file as it is now: its path, modification time and size.
+std::string fileKey(const std::string& path)
+{
+    std::error_code ec;
+    const auto time = std::filesystem::last_write_time(path, ec).time_since_epoch().count();
+    const auto size = std::filesystem::file_size(path, ec);
+    return "file|" + path + "|" + std::to_string(time) + "|" + std::to_string(ec ? 0 : size);
+}
+
 // Everything that decides a slot's image, as one string.
 std::string cacheKey(const TextureSlot& slot, TextureUse use, const std::string& presetPath, int maxSize)
 {
@@ -31,12 +40,8 @@ std::string cacheKey(const TextureSlot& slot, TextureUse use, const std::string&
         for (const auto& [k, c] : g.colours)
             key += "|" + k + "=" + exact(c[0]) + "," + exact(c[1]) + "," + exact(c[2]);
     } else if (slot.kind == TextureSlot::Kind::File) {
-        const std::string path = resolvePresetRelativePath(slot.file, presetPath);
-        std::error_code ec;
-        const auto time = std::filesystem::last_write_time(path, ec).time_since_epoch().count();
-        const auto size = std::filesystem::file_size(path, ec);
-        key += "file|" + path + "|" + std::to_string(int(slot.channel)) + "|" + std::to_string(time) + "|" +
-               std::to_string(ec ? 0 : size);
+        key += fileKey(resolvePresetRelativePath(slot.file, presetPath)) + "|" +
+               std::to_string(int(slot.channel));
     } else {
         key += "none"; // also Kind::Mesh: the slot's own image is empty
     }
@@ -114,33 +119,20 @@ Image TextureCache::load(const TextureSlot& slot, TextureUse use, const std::str
 std::vector<Image> TextureCache::loadBaseColours(const Mesh& mesh, const std::vector<char>& inUse,
                                                  int maxSize, std::vector<std::string>* warnings)
 {
-    std::vector<Image> colours;
-    for (std::size_t m = 0; m < mesh.materials.size(); ++m) {
-        const MeshMaterial& material = mesh.materials[m];
-        if (material.baseColourImage < 0 || m >= inUse.size() || !inUse[m]) {
-            colours.push_back(baseColourTexel(material));
-            continue;
-        }
-        const MeshImage& image = mesh.images[std::size_t(material.baseColourImage)];
+    return baseColours(mesh, inUse, [&](const MeshImage& image) {
         // A file by its path, size and time; bytes by their hash.
         std::string key = "mesh image|" + image.label + "|" + std::to_string(maxSize) + "|";
-        if (!image.path.empty()) {
-            std::error_code ec;
-            const auto time = std::filesystem::last_write_time(image.path, ec).time_since_epoch().count();
-            const auto size = std::filesystem::file_size(image.path, ec);
-            key += "file|" + image.path + "|" + std::to_string(time) + "|" + std::to_string(ec ? 0 : size);
-        } else if (image.bytes) {
+        if (!image.path.empty())
+            key += fileKey(image.path);
+        else if (image.bytes)
             key += "bytes|" + std::to_string(image.bytes->size()) + "|" +
                    std::to_string(XXH3_64bits(image.bytes->data(), image.bytes->size()));
-        }
-        const Image decoded = cached(key, warnings, [&](std::vector<std::string>& entryWarnings) {
+        return cached(key, warnings, [&](std::vector<std::string>& entryWarnings) {
             LoadedImage loaded = loadMeshImage(image, maxSize);
             entryWarnings = std::move(loaded.warnings);
             return std::move(loaded.image);
         });
-        colours.push_back(tintedBaseColour(decoded, material));
-    }
-    return colours;
+    });
 }
 
 template <class Make>

@@ -11,6 +11,7 @@
 #include <fur/preset/preset.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,12 @@ Image tintedBaseColour(const Image& decoded, const MeshMaterial& material);
 // file (any format OpenImageIO reads). Throws fur::Error naming the image's
 // label for a missing, corrupt or oversized image.
 LoadedImage loadMeshImage(const MeshImage& image, int maxSize = 16384);
+
+// Every material's colour, `decode` giving the decoded texture (RGBA) of a
+// material `inUse` that has one, the factor texel for the rest: the rule
+// loadBaseColours and the texture cache share.
+std::vector<Image> baseColours(const Mesh& mesh, const std::vector<char>& inUse,
+                               const std::function<Image(const MeshImage&)>& decode);
 
 // Every material's colour: tinted textures for the materials `inUse` that
 // have one, the factor texel for the rest. Warnings (downscaled, ...) carry
