@@ -5,6 +5,7 @@
 //   FUR_WIND           the demo's sway and the directional bend
 //   FUR_LENGTH_VERTEX  per-vertex length factors from attribute 3
 //   FUR_LENGTH_TEXTURE length factors from the length map at the vertex UV
+//   FUR_LENGTH_MESH_UV ... at the mesh's own UV, not the tiled one (a painted map)
 //   FUR_SHELL_GROUPS   M < N: each drawn shell stands for a group of the
 //                      authored shells, composited in the fragment shader
 //   FUR_LIT            the hair shading model under the stage's lights
@@ -478,7 +479,11 @@ void main()
     hairLength *= aLength;
 #endif
 #ifdef FUR_LENGTH_TEXTURE
+#ifdef FUR_LENGTH_MESH_UV
+    hairLength *= textureLod(uLengthMap, aUv, 0.0).r; // a painted map: one value per place
+#else
     hairLength *= textureLod(uLengthMap, vUv, 0.0).r;
+#endif
 #endif
 #ifdef FUR_SHELL_GROUPS
     // Drawn shell k stands for authored shells [begin, end): it lies where

@@ -255,6 +255,13 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
          {tr("Length texture"), int(fur::LengthSource::Texture)}},
         [](const fur::Preset& p) { return int(p.length.source); },
         [](fur::Preset& p, int v) { p.length.source = fur::LengthSource(v); });
+    addChoice(
+        length, "length.mapSpace", tr("Map UVs"),
+        tr("How the length texture is read: tiled like the strand mask, or once over the mesh's own UVs "
+           "(a painted map)"),
+        {{tr("Tiled"), int(fur::LengthMapSpace::Tiled)}, {tr("Mesh"), int(fur::LengthMapSpace::Mesh)}},
+        [](const fur::Preset& p) { return int(p.length.mapSpace); },
+        [](fur::Preset& p, int v) { p.length.mapSpace = fur::LengthMapSpace(v); });
     addNumber(
         length, "length.scale", tr("Length scale"), spec(fur::limits::kLengthScale, 0.0, 3.0, 3),
         [](const fur::Preset& p) { return p.length.scale; },

@@ -204,7 +204,7 @@ TEST(PresetJson, EveryFieldRoundTrips)
     p.textures.uvOffset = {0.25, -0.5};
     p.textures.mipmaps = true;
     p.wind = {1.25, 1.5, 2.0, 9.5, 0.3, {0.0, 1.0, 0.5}, 0.8, 1.7};
-    p.length = {fur::LengthSource::Texture, 1.3};
+    p.length = {fur::LengthSource::Texture, 1.3, fur::LengthMapSpace::Mesh};
     p.lod = {true, 6, 0.75};
     const std::string text = fur::presetToJson(p);
     const fur::Preset back = fur::parsePreset(text, "everything.json");
@@ -488,4 +488,14 @@ TEST(PresetJson, TheDiffuseSlotCanTakeTheMeshsOwnColourAndOnlyIt)
                 AllOf(HasSubstr("/textures/diffuse/source"), HasSubstr("\"mesh\"")));
     EXPECT_THAT(errorOf(withValue("/textures/diffuse", {{"source", "mesh"}, {"file", "a.png"}})),
                 HasSubstr("/textures/diffuse"));
+}
+
+TEST(PresetJson, TheLengthMapSpaceIsWrittenOnlyWhenItIsTheMesh)
+{
+    fur::Preset p = fur::defaultPreset();
+    EXPECT_THAT(fur::presetToJson(p), testing::Not(HasSubstr("mapSpace")));
+    p.length.mapSpace = fur::LengthMapSpace::Mesh;
+    EXPECT_THAT(fur::presetToJson(p), HasSubstr("\"mapSpace\": \"mesh\""));
+    EXPECT_THAT(errorOf(withValue("/length/mapSpace", "uv")),
+                AllOf(HasSubstr("/length/mapSpace"), HasSubstr("tiled"), HasSubstr("mesh")));
 }

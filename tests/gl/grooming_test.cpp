@@ -182,7 +182,8 @@ TEST_F(Grooming, APaintedRectangleGoesUpAloneAndDrawsAsTheWholeMapWould)
             painted.at(x, y, 1) = 0.95f;
         }
     const fur::Renderer::UploadCounts counts = m_renderer->uploadCounts();
-    ASSERT_TRUE(m_renderer->updateDirectionMap(painted, 20, 10, 32, 30));
+    ASSERT_TRUE(
+        m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Direction, painted, 20, 10, 32, 30));
     EXPECT_EQ(m_renderer->uploadCounts().textures, counts.textures); // no whole upload
     EXPECT_EQ(m_renderer->uploadCounts().regions, counts.regions + 1);
     const fur::Image afterRegion = render(f, 200, 150);
@@ -201,6 +202,77 @@ TEST_F(Grooming, APaintedRectangleGoesUpAloneAndDrawsAsTheWholeMapWould)
     fresh.render(f, {target.framebuffer(), 0, 0, 200, 150});
     EXPECT_EQ(furtest::maxAbsDifference(target.read(), afterRegion), 0.0);
     // A map of another size is not written in place.
-    EXPECT_FALSE(m_renderer->updateDirectionMap(fur::Image(32, 32, 2), 0, 0, 8, 8));
-    EXPECT_FALSE(m_renderer->updateDirectionMap(painted, 60, 60, 8, 8));
+    EXPECT_FALSE(m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Direction, fur::Image(32, 32, 2),
+                                              0, 0, 8, 8));
+    EXPECT_FALSE(m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Direction, painted, 60, 60, 8, 8));
+}
+
+TEST_F(Grooming, APaintedLengthMapIsReadWithTheMeshUvsAndMatchesTheReference)
+{
+    // A ramp along u, 0.2 at the left edge to 1 at the right: with the
+    // preset's tiling of 3 the tiled reading repeats it three times across
+    // the box, the mesh reading runs it once.
+    fur::Image ramp(64, 8, 1);
+    for (int y = 0; y < ramp.height; ++y)
+        for (int x = 0; x < ramp.width; ++x)
+            ramp.at(x, y, 0) = float(0.2 + 0.8 * (x + 0.5) / ramp.width);
+    const std::string file = m_dir.file("painted-length.png");
+    fur::writePng16(ramp, file);
+    fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    preset.textures.length = fur::TextureSlot::fromFile(file);
+    preset.textures.uvScale = {3.0, 3.0};
+    preset.length.source = fur::LengthSource::Texture;
+    preset.length.mapSpace = fur::LengthMapSpace::Mesh;
+    const fur::Mesh box = fur::makeRoundedBox();
+    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    fur::FrameStats stats;
+    EXPECT_GE(compare(preset, box, f, "length-mesh-uv", &stats), fur::kReferenceMatchDb);
+    EXPECT_NE(stats.variant.find("length-map(mesh-uv)"), std::string::npos) << stats.variant;
+    const fur::Image meshUv = render(f, 256, 256);
+    // The tiled reading is another image, and matches its own reference.
+    preset.length.mapSpace = fur::LengthMapSpace::Tiled;
+    EXPECT_GE(compare(preset, box, f, "length-tiled", &stats), fur::kReferenceMatchDb);
+    EXPECT_EQ(stats.variant.find("mesh-uv"), std::string::npos) << stats.variant;
+    EXPECT_LT(fur::compareImages(meshUv, render(f, 256, 256)).psnr, 35.0);
+}
+
+TEST_F(Grooming, APaintedLengthRectangleGoesUpInPlaceAndMovesTheBound)
+{
+    fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    preset.length.source = fur::LengthSource::Texture;
+    preset.length.mapSpace = fur::LengthMapSpace::Mesh;
+    fur::Image half(64, 64, 1);
+    std::fill(half.pixels.begin(), half.pixels.end(), 0.5f);
+    preset.textures.length = fur::TextureSlot::fromFile(m_dir.file("half-length.png"));
+    fur::writePng16(half, preset.textures.length.file);
+    load(preset);
+    fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+    ASSERT_EQ(textures.length.width, 64);
+    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[0]);
+    const fur::Image before = render(f, 200, 150);
+    const double reachBefore = m_renderer->furBounds().size().x;
+    fur::Image painted = textures.length;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 16; x < 48; ++x)
+            painted.at(x, y, 0) = 1.0f; // lengthened to full
+    const fur::Renderer::UploadCounts counts = m_renderer->uploadCounts();
+    ASSERT_TRUE(m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Length, painted, 16, 0, 32, 64));
+    EXPECT_EQ(m_renderer->uploadCounts().textures, counts.textures);
+    EXPECT_EQ(m_renderer->uploadCounts().regions, counts.regions + 1);
+    const fur::Image afterRegion = render(f, 200, 150);
+    EXPECT_GT(furtest::maxAbsDifference(afterRegion, before), 0.1);
+    // The longer fur reaches further: the bound the shell plan culls with follows.
+    EXPECT_GT(m_renderer->furBounds().size().x, reachBefore);
+    // The same pixels as a renderer handed the painted map whole.
+    fur::MaterialTextures again = textures;
+    again.length = painted;
+    fur::Renderer fresh;
+    fresh.setPreset(preset);
+    fresh.setMesh(fur::makeRoundedBox());
+    fresh.setTextures(again);
+    fur::OffscreenFramebuffer target(200, 150);
+    fresh.render(f, {target.framebuffer(), 0, 0, 200, 150});
+    EXPECT_EQ(furtest::maxAbsDifference(target.read(), afterRegion), 0.0);
+    EXPECT_FALSE(m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Length, fur::Image(64, 64, 2), 0,
+                                              0, 8, 8)); // a direction-sized map is not a length map
 }

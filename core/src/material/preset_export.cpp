@@ -28,13 +28,17 @@ std::string fileSafeName(const std::string& name)
 namespace {
 
 void exportSlot(TextureSlot& slot, TextureUse use, const std::string& role, const std::string& presetPath,
-                const fs::path& outDir, ExportResult& result)
+                const fs::path& outDir, ExportResult& result, const Image* unsaved = nullptr)
 {
     // The mesh's own colour stays the mesh's: there is no image to write.
     if (slot.kind == TextureSlot::Kind::None || slot.kind == TextureSlot::Kind::Mesh)
         return;
     fs::path written;
-    if (slot.kind == TextureSlot::Kind::Generator) {
+    if (unsaved && slot.kind == TextureSlot::Kind::File) {
+        written = outDir / (role + ".png");
+        writePng16(*unsaved, written.string());
+        slot.file = written.filename().string();
+    } else if (slot.kind == TextureSlot::Kind::Generator) {
         written = outDir / (role + ".png");
         // The image exactly as the renderer gets it (masks as one channel; a
         // direction map's red and green, blue 0: PNG has no two-channel colour).
@@ -57,7 +61,7 @@ void exportSlot(TextureSlot& slot, TextureUse use, const std::string& role, cons
 } // namespace
 
 ExportResult exportPresetBundle(const Preset& preset, const std::string& presetPath,
-                                const std::string& outDir)
+                                const std::string& outDir, const UnsavedSlotImages& unsaved)
 {
     ExportResult result;
     std::error_code ec;
@@ -67,8 +71,10 @@ ExportResult exportPresetBundle(const Preset& preset, const std::string& presetP
     Preset resolved = preset;
     exportSlot(resolved.textures.diffuse, TextureUse::Diffuse, "diffuse", presetPath, outDir, result);
     exportSlot(resolved.textures.alpha, TextureUse::Mask, "alpha", presetPath, outDir, result);
-    exportSlot(resolved.textures.length, TextureUse::Mask, "length", presetPath, outDir, result);
-    exportSlot(resolved.textures.direction, TextureUse::Direction, "direction", presetPath, outDir, result);
+    exportSlot(resolved.textures.length, TextureUse::Mask, "length", presetPath, outDir, result,
+               unsaved.length);
+    exportSlot(resolved.textures.direction, TextureUse::Direction, "direction", presetPath, outDir, result,
+               unsaved.direction);
     const fs::path json = fs::path(outDir) / (fileSafeName(preset.name) + ".json");
     savePresetFile(resolved, json.string());
     result.presetFile = json.string();

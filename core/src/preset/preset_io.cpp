@@ -19,6 +19,7 @@ namespace {
 
 constexpr std::array<std::string_view, 3> kInterpolations = {"linear", "constant", "smooth"};
 constexpr std::array<std::string_view, 3> kLengthSources = {"none", "vertex", "texture"};
+constexpr std::array<std::string_view, 2> kLengthMapSpaces = {"tiled", "mesh"};
 constexpr std::array<std::string_view, 6> kChannels = {"auto", "red", "green", "blue", "alpha", "luminance"};
 constexpr std::array<std::string_view, 2> kShadingModels = {"unlit", "hair"};
 constexpr std::array<std::string_view, 3> kSpecularMasks = {"none", "strand", "noise"};
@@ -232,9 +233,11 @@ Preset readPreset(const Node& root)
     p.wind.speed = wind.child("speed").number(limits::kSpeed);
 
     const Node length = root.child("length");
-    length.expectObject({"source", "scale"});
+    length.expectObject({"source", "scale", "mapSpace"});
     p.length.source = static_cast<LengthSource>(length.child("source").choice(kLengthSources));
     p.length.scale = length.child("scale").number(limits::kLengthScale);
+    if (length.has("mapSpace"))
+        p.length.mapSpace = static_cast<LengthMapSpace>(length.child("mapSpace").choice(kLengthMapSpaces));
     if (p.length.source == LengthSource::Texture && p.textures.length.kind == TextureSlot::Kind::None)
         length.child("source").fail("\"texture\" needs a texture in /textures/length");
 
@@ -378,6 +381,8 @@ Json writePreset(const Preset& p)
         out["motion"] = {{"strength", p.motion.strength}, {"maxBend", p.motion.maxBend}};
     if (t.direction.kind != TextureSlot::Kind::None)
         out["textures"]["direction"] = writeSlot(t.direction);
+    if (p.length.mapSpace != LengthMapSpace::Tiled)
+        out["length"]["mapSpace"] = nameOf(kLengthMapSpaces, std::size_t(p.length.mapSpace));
     if (!(p.groom == GroomSettings{})) {
         const glm::dvec3& g = p.groom.gravityDirection;
         out["groom"] = {{"strength", p.groom.strength},

@@ -148,7 +148,10 @@ VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const refer
         if (lengthFromVertex)
             length *= double(mesh.lengthFactors[i]);
         if (lengthFromTexture)
-            length *= lengthMap.sample(in.uvs[i]).r;
+            length *= lengthMap
+                          .sample(preset.length.mapSpace == LengthMapSpace::Mesh ? glm::dvec2(mesh.uvs[i])
+                                                                                 : in.uvs[i])
+                          .r;
         in.hairLength[i] = length;
     }
     return in;

@@ -43,8 +43,11 @@ struct Renderer::Impl {
     gl::Texture white; // glTF's default material
     std::uint64_t meshHash = 0;
     std::uint64_t textureHashes[4] = {0, 0, 0, 0};
-    bool hasDirectionMap = false;
-    int directionWidth = 0, directionHeight = 0, directionChannels = 0; // as uploaded
+    // Each slot's image as uploaded (0 x 0 for an empty slot's neutral texel).
+    struct UploadedSize {
+        int width = 0, height = 0, channels = 0;
+    };
+    UploadedSize uploadedSizes[4];
     bool texturesUploaded = false;
     // Bumped whenever something that shapes the image changes; the last
     // frame remembers the revision, parameters and target it was drawn with.
@@ -102,16 +105,11 @@ struct Renderer::Impl {
             if (!texturesUploaded || hashes[i] != textureHashes[i])
                 fresh[i] = gl::uploadTexture(*images[i], mip, fallbacks[i]);
         }
-        hasDirectionMap = !t.direction.empty();
-        if (fresh[3]) {
-            directionWidth = t.direction.width;
-            directionHeight = t.direction.height;
-            directionChannels = t.direction.channels;
-        }
         bool changed = false;
         for (int i = 0; i < 4; ++i) {
             if (fresh[i]) {
                 *slots[i] = std::move(*fresh[i]);
+                uploadedSizes[i] = {images[i]->width, images[i]->height, images[i]->channels};
                 textureHashes[i] = hashes[i];
                 ++uploads.textures;
                 changed = true;
@@ -301,18 +299,24 @@ void Renderer::setTextures(const MaterialTextures& textures)
     m_impl->uploadTextures(textures);
 }
 
-bool Renderer::updateDirectionMap(const Image& map, int x, int y, int width, int height)
+bool Renderer::updatePaintedMap(PaintableMap which, const Image& map, int x, int y, int width, int height)
 {
     Impl& d = *m_impl;
-    if (map.empty() || map.width != d.directionWidth || map.height != d.directionHeight ||
-        map.channels != d.directionChannels || x < 0 || y < 0 || width <= 0 || height <= 0 ||
+    const int slot = which == PaintableMap::Length ? 2 : 3; // as in uploadTextures
+    const Impl::UploadedSize& size = d.uploadedSizes[slot];
+    if (map.empty() || map.width != size.width || map.height != size.height ||
+        map.channels != size.channels || x < 0 || y < 0 || width <= 0 || height <= 0 ||
         x + width > map.width || y + height > map.height)
         return false;
     const gl::StateGuard guard;
-    gl::updateTextureRegion(d.direction, map, x, y, width, height, d.texturesMipmapped);
+    gl::updateTextureRegion(which == PaintableMap::Length ? d.length : d.direction, map, x, y, width, height,
+                            d.texturesMipmapped);
     // The map as it now is is what the GPU holds: handing it over again
     // uploads nothing.
-    d.textureHashes[3] = contentHash(map);
+    d.textureHashes[slot] = contentHash(map);
+    // A lengthened map may reach further: the shell plan's bound follows.
+    if (which == PaintableMap::Length)
+        d.textureMax.lengthMap = textureMaxima(Image(), Image(), map).lengthMap;
     ++d.uploads.regions;
     ++d.revision;
     return true;
@@ -628,6 +632,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     features.wind = frame.wind;
     features.lengthVertex = preset.length.source == LengthSource::Vertex && d.mesh->hasLengthFactors;
     features.lengthTexture = preset.length.source == LengthSource::Texture && d.textureMax.hasLengthMap;
+    features.lengthMeshUv = features.lengthTexture && preset.length.mapSpace == LengthMapSpace::Mesh;
     features.opacityCorrection = frame.powerCorrected();
     features.shellGroups = frame.grouped;
     features.lit = lit;
@@ -637,7 +642,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     features.motion = motion;
     // Grooming: gravity, or the direction map's bend where there is a map.
     const GroomSettings& groom = preset.groom;
-    const bool combs = groom.combs() && d.hasDirectionMap;
+    const bool combs = groom.combs() && d.uploadedSizes[3].width > 0;
     features.groom = combs || groom.hangs();
     // Terms switched off (strength 0) and absent lights compile away.
     const ShadingSettings& shading = preset.shading;

@@ -126,9 +126,16 @@ enum class LengthSource {
     Texture, // the length texture slot, sampled at each vertex's UV
 };
 
+// Which UVs read the length map.
+enum class LengthMapSpace {
+    Tiled, // the preset's uvScale/uvOffset, like the strand mask (a repeating pattern)
+    Mesh,  // the mesh's own UVs, like the direction map: one value per place (a painted map)
+};
+
 struct LengthSettings {
     LengthSource source = LengthSource::None;
-    double scale = 1.0; // multiplies every length factor
+    double scale = 1.0;                              // multiplies every length factor
+    LengthMapSpace mapSpace = LengthMapSpace::Tiled; // written only when Mesh
 
     bool operator==(const LengthSettings&) const = default;
 };

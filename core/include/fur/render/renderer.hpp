@@ -32,13 +32,15 @@ public:
     // Uploads the textures whose content changed; empty images become 1x1
     // neutral textures.
     void setTextures(const MaterialTextures& textures);
-    // The direction map painted in place (the comb brush): writes the
-    // rectangle [x, x + width) x [y, y + height) of `map`, the whole map as
-    // it now is, into the GPU's direction texture without uploading the rest
+    // The maps a brush paints (fur/groom/comb_brush.hpp).
+    enum class PaintableMap { Length, Direction };
+    // A painted map written in place: the rectangle [x, x + width) x
+    // [y, y + height) of `map`, the whole map as it now is, goes into the
+    // GPU's length or direction texture without the rest being uploaded
     // (UploadCounts::regions). Returns false, changing nothing, when the
     // texture there is not a map of that size and channel count or the
     // rectangle is not inside it: hand the map over with setTextures then.
-    bool updateDirectionMap(const Image& map, int x, int y, int width, int height);
+    bool updatePaintedMap(PaintableMap which, const Image& map, int x, int y, int width, int height);
     // Parameters only: no upload. Mipmaps follow preset.textures.mipmaps.
     void setPreset(const Preset& preset);
 
@@ -90,7 +92,7 @@ public:
         // The index buffer arranged for another choice of parts without
         // fur (FrameParams::bareParts): one per change of that choice.
         int partArrangements = 0;
-        // Rectangles of a painted map written in place (updateDirectionMap).
+        // Rectangles of a painted map written in place (updatePaintedMap).
         int regions = 0;
     };
     UploadCounts uploadCounts() const;

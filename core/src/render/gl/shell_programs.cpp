@@ -12,7 +12,8 @@ unsigned ShellFeatures::key() const
            unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5 |
            unsigned(lit) << 6 | unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8 | unsigned(lights) << 9 |
            unsigned(lobes) << 12 | unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15 |
-           unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18 | unsigned(groom) << 19;
+           unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18 |
+           unsigned(groom) << 19 | unsigned(lengthMeshUv) << 20;
 }
 
 std::string ShellFeatures::describe() const
@@ -23,7 +24,7 @@ std::string ShellFeatures::describe() const
     if (lengthVertex)
         s += "+vertex-length";
     if (lengthTexture)
-        s += "+length-map";
+        s += lengthMeshUv ? "+length-map(mesh-uv)" : "+length-map";
     if (opacityCorrection)
         s += "+correction";
     if (shellGroups)
@@ -68,6 +69,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_LENGTH_VERTEX");
     if (f.lengthTexture)
         defines.push_back("FUR_LENGTH_TEXTURE");
+    if (f.lengthTexture && f.lengthMeshUv)
+        defines.push_back("FUR_LENGTH_MESH_UV");
     if (f.opacityCorrection)
         defines.push_back("FUR_OPACITY_CORRECTION");
     if (f.shellGroups)

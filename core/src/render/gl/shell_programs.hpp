@@ -24,6 +24,7 @@ struct ShellFeatures {
     bool wind = false;
     bool lengthVertex = false;
     bool lengthTexture = false;
+    bool lengthMeshUv = false;      // lengthTexture: read with the mesh's own UVs (LengthMapSpace::Mesh)
     bool opacityCorrection = false; // M > N: alpha^(N/M)
     bool shellGroups = false;       // M < N: each drawn shell composites its group of authored ones
     bool lit = false;               // the hair model (shells) or Lambert (base) under the stage
