@@ -335,7 +335,13 @@ void deform()
     vec3 fallback = abs(gNormal.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
     gTangent = safeNormalize(t - gNormal * dot(gNormal, t), safeNormalize(cross(gNormal, cross(fallback, gNormal)), fallback));
     vec3 bitangent = cross(gNormal, gTangent) * (aTangent.w < 0.0 ? -1.0 : 1.0);
+    // Within 1.5/255 of 0.5 is no bend: 8-bit files cannot hold 0.5 (128 is
+    // 0.502) nor 16-bit ones exactly, and a strand straight against gravity
+    // falls whichever way the least bend tilts it. Beyond, the band shrinks
+    // each component continuously (docs/grooming.md).
     vec2 m = textureLod(uDirectionMap, aUv, 0.0).rg * 2.0 - 1.0;
+    const float kNeutral = 1.5 / 255.0;
+    m = sign(m) * max(abs(m) - kNeutral, 0.0) / (1.0 - kNeutral);
     float magnitude = min(length(m), 1.0);
     gGroomDirection = magnitude > 0.0 ? normalize(m.x * gTangent + m.y * bitangent) : gTangent;
     gGroomTip = uGroomAngle * magnitude;

@@ -276,3 +276,48 @@ TEST_F(Grooming, APaintedLengthRectangleGoesUpInPlaceAndMovesTheBound)
     EXPECT_FALSE(m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Length, fur::Image(64, 64, 2), 0,
                                               0, 8, 8)); // a direction-sized map is not a length map
 }
+
+TEST_F(Grooming, ANeutralTexelFromAFileIsNoBendEvenStraightAgainstGravity)
+{
+    // The box's top points straight against the mesh's down: there the
+    // least tilt decides where the fur falls. 8-bit 128 and 16-bit 32768
+    // are not 0.5; both must draw as 0.5 exactly does.
+    fur::Preset preset = *fur::findBuiltinPreset("timber-wolf");
+    preset.groom.strength = 1.0;
+    preset.groom.gravity = 0.8;
+    preset.textures.direction = fur::TextureSlot::fromFile("neutral.png"); // the images are handed over
+    fur::TextureSettings undirected = preset.textures;
+    undirected.direction = {};
+    fur::MaterialTextures textures = fur::loadMaterialTextures(undirected, "");
+    const auto filled = [](float v) {
+        fur::Image map(64, 64, 2);
+        std::fill(map.pixels.begin(), map.pixels.end(), v);
+        map.highDynamicRange = true;
+        return map;
+    };
+    fur::Preset withoutMap = preset;
+    withoutMap.textures.direction = {};
+    load(withoutMap);
+    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[0]);
+    const fur::Image exact = [&] {
+        textures.direction = filled(0.5f);
+        m_renderer->setPreset(preset);
+        m_renderer->setTextures(textures);
+        return render(f, 200, 150);
+    }();
+    for (const float stored : {128.0f / 255.0f, 127.0f / 255.0f, 32768.0f / 65535.0f, 32767.0f / 65535.0f}) {
+        textures.direction = filled(stored);
+        m_renderer->setTextures(textures);
+        EXPECT_EQ(furtest::maxAbsDifference(render(f, 200, 150), exact), 0.0) << stored;
+    }
+    // Two 8-bit steps off is a bend, and the reference draws what the GPU does.
+    textures.direction = filled(130.0f / 255.0f);
+    m_renderer->setTextures(textures);
+    const fur::Image bent = render(f, 256, 256);
+    EXPECT_GT(furtest::maxAbsDifference(render(f, 200, 150), exact), 0.05);
+    const double psnr =
+        fur::compareImages(bent, fur::renderReference(preset, fur::makeRoundedBox(), textures, f, 256, 256))
+            .psnr;
+    std::cout << "[ psnr     ] groom-two-steps-off-neutral: " << psnr << " dB\n";
+    EXPECT_GE(psnr, fur::kReferenceMatchDb);
+}

@@ -131,7 +131,13 @@ std::vector<StrandShape> strandShapes(const Preset& preset, const Mesh& mesh, co
         s.tangent = glm::length(inPlane) > 1e-12 ? glm::normalize(inPlane) : glm::dvec3(tangents[i]);
         const glm::dvec3 bitangent = glm::cross(s.normal, s.tangent) * (tangents[i].w < 0.0f ? -1.0 : 1.0);
         if (combs) {
-            const glm::dvec2 m = glm::dvec2(map.sample(glm::dvec2(mesh.uvs[i]))) * 2.0 - 1.0;
+            // The neutral band about 0.5 (docs/grooming.md: 1.5/255 a component).
+            const glm::dvec2 raw = glm::dvec2(map.sample(glm::dvec2(mesh.uvs[i]))) * 2.0 - 1.0;
+            constexpr double kNeutral = 1.5 / 255.0;
+            const auto shrink = [](double c) {
+                return std::copysign(std::max(std::abs(c) - kNeutral, 0.0) / (1.0 - kNeutral), c);
+            };
+            const glm::dvec2 m(shrink(raw.x), shrink(raw.y));
             const double magnitude = std::min(glm::length(m), 1.0);
             s.combDirection = magnitude > 0.0 ? glm::normalize(m.x * s.tangent + m.y * bitangent) : s.tangent;
             s.tipAngle = groom.strength * std::numbers::pi / 2.0 * magnitude;
