@@ -25,9 +25,11 @@ void Document::edit(const fur::Preset& next, const QString& description, const Q
     m_undo.push(new PresetEditCommand(*this, m_preset, next, description, key, continuing));
 }
 
-void Document::reset(const fur::Preset& preset, const QString& path, bool recovered)
+void Document::reset(const fur::Preset& preset, const QString& path, bool recovered,
+                     std::vector<std::shared_ptr<PaintedMap>> keep)
 {
     m_undo.clear();
+    m_painted = std::move(keep);
     m_preset = preset;
     const bool pathDiffers = path != m_path;
     m_path = path;
@@ -51,6 +53,25 @@ void Document::setFromHistory(const fur::Preset& preset)
 {
     m_preset = preset;
     emit presetChanged();
+}
+
+std::shared_ptr<PaintedMap> Document::paintedMap(PaintableMap which) const
+{
+    return findPaintedMap(m_painted, m_preset, which);
+}
+
+std::vector<std::shared_ptr<PaintedMap>> Document::paintedMapsInUse() const
+{
+    std::vector<std::shared_ptr<PaintedMap>> maps;
+    for (const PaintableMap which : {PaintableMap::Length, PaintableMap::Direction})
+        if (std::shared_ptr<PaintedMap> map = paintedMap(which))
+            maps.push_back(std::move(map));
+    return maps;
+}
+
+void Document::addPaintedMap(std::shared_ptr<PaintedMap> map)
+{
+    m_painted.push_back(std::move(map));
 }
 
 void Document::setRecovered(bool recovered)

@@ -2,11 +2,16 @@
 // The open preset: its value, the file it belongs to, and its edit history.
 // Every change goes through here so undo, the modified mark and autosave
 // see the same thing.
+#include "painted_map.hpp"
+
 #include <fur/preset/preset.hpp>
 
 #include <QObject>
+#include <QRect>
 #include <QString>
 #include <QUndoStack>
+#include <memory>
+#include <vector>
 
 namespace furstudio {
 
@@ -28,17 +33,30 @@ public:
     void edit(const fur::Preset& next, const QString& description, const QString& key, bool continuing);
     // A new document (New, Open): the history starts again. `recovered`
     // marks it modified although nothing was edited yet (crash recovery).
-    void reset(const fur::Preset& preset, const QString& path, bool recovered = false);
+    // The painted maps go, but for `keep` (Save As carries them over).
+    void reset(const fur::Preset& preset, const QString& path, bool recovered = false,
+               std::vector<std::shared_ptr<PaintedMap>> keep = {});
     // After the preset was written to `path`.
     void markSaved(const QString& path);
 
     // Used by the undo commands only.
     void setFromHistory(const fur::Preset& preset);
 
+    // The maps painted in this document (painted_map.hpp), in memory. The
+    // one the preset's slot names now, or null.
+    std::shared_ptr<PaintedMap> paintedMap(PaintableMap which) const;
+    const std::vector<std::shared_ptr<PaintedMap>>& paintedMaps() const { return m_painted; }
+    // Every map the preset's slots name now (what Save writes).
+    std::vector<std::shared_ptr<PaintedMap>> paintedMapsInUse() const;
+    void addPaintedMap(std::shared_ptr<PaintedMap> map);
+    // The brush and the stroke commands changed `region` of `map`'s texels.
+    void notifyPainted(const PaintedMap& map, const QRect& region) { emit painted(map, region); }
+
 signals:
     void presetChanged(); // edit, undo, redo or reset
     void pathChanged();
     void modifiedChanged(bool modified);
+    void painted(const PaintedMap& map, const QRect& region);
 
 private:
     void setRecovered(bool recovered);
@@ -46,6 +64,7 @@ private:
     fur::Preset m_preset;
     QString m_path;
     QUndoStack m_undo;
+    std::vector<std::shared_ptr<PaintedMap>> m_painted;
     bool m_recovered = false;
 };
 

@@ -2,6 +2,7 @@
 
 #include "prompter.hpp"
 
+#include <fur/image/image_io.hpp>
 #include <fur/material/preset_export.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/preset/preset_io.hpp>
@@ -48,6 +49,48 @@ void DocumentController::showError(const QString& title, const QString& message)
 fur::MaterialTextures DocumentController::loadTextures(const fur::Preset& preset, const QString& presetPath)
 {
     return m_textureCache.loadMaterial(preset.textures, presetPath.toStdString(), m_maxTextureSize);
+}
+
+fur::MaterialTextures DocumentController::loadDocumentTextures(const fur::Preset& preset)
+{
+    const auto& maps = m_document.paintedMaps();
+    const std::shared_ptr<PaintedMap> length = findPaintedMap(maps, preset, PaintableMap::Length);
+    const std::shared_ptr<PaintedMap> direction = findPaintedMap(maps, preset, PaintableMap::Direction);
+    fur::Preset unpainted = preset;
+    if (length)
+        unpainted.textures.length = {};
+    if (direction)
+        unpainted.textures.direction = {};
+    fur::MaterialTextures textures = loadTextures(unpainted, m_document.path());
+    if (length)
+        textures.length = length->image;
+    if (direction)
+        textures.direction = direction->image;
+    return textures;
+}
+
+std::shared_ptr<PaintedMap>
+DocumentController::beginPainting(PaintableMap which, std::optional<PaintStrokeCommand::PresetChange>& change)
+{
+    change.reset();
+    if (std::shared_ptr<PaintedMap> map = m_document.paintedMap(which))
+        return map;
+    const fur::Preset& preset = m_document.preset();
+    const fur::Image& shown = which == PaintableMap::Length ? m_textures.length : m_textures.direction;
+    auto map = std::make_shared<PaintedMap>();
+    map->which = which;
+    map->file = paintedFileName(m_document.path(), preset, which);
+    map->image = startingMap(preset, which, shown);
+    m_document.addPaintedMap(map);
+    change = PaintStrokeCommand::PresetChange{preset, withPaintedMap(preset, which, map->file)};
+    m_document.setFromHistory(change->after);
+    return map;
+}
+
+void DocumentController::abandonPainting(const std::optional<PaintStrokeCommand::PresetChange>& change)
+{
+    if (change)
+        m_document.setFromHistory(change->before);
 }
 
 bool DocumentController::maybeSave()
@@ -126,9 +169,13 @@ bool DocumentController::importMesh(const QString& shapeOrPath)
     return true;
 }
 
-bool DocumentController::writePreset(const fur::Preset& preset, const QString& path)
+bool DocumentController::writePreset(const fur::Preset& preset, const QString& path,
+                                     const std::vector<std::shared_ptr<PaintedMap>>& painted)
 {
     try {
+        // The maps first: a preset on disk never names a map that is not.
+        for (const std::shared_ptr<PaintedMap>& map : painted)
+            fur::writePng16(map->image, fur::resolvePresetRelativePath(map->file, path.toStdString()));
         fur::savePresetFile(preset, path.toStdString());
     } catch (const std::exception& e) {
         showError(tr("Cannot save preset"), QString::fromUtf8(e.what()));
@@ -144,7 +191,7 @@ bool DocumentController::save()
 {
     if (m_document.path().isEmpty())
         return saveAs();
-    if (!writePreset(m_document.preset(), m_document.path()))
+    if (!writePreset(m_document.preset(), m_document.path(), m_document.paintedMapsInUse()))
         return false;
     m_document.markSaved(m_document.path());
     return true;
@@ -166,15 +213,23 @@ bool DocumentController::saveAs(const QString& requested)
         path += ".json";
     path = QFileInfo(path).absoluteFilePath();
     QDir().mkpath(QFileInfo(path).absolutePath());
-    // Relative texture paths must still name the same files from the new folder.
-    const fur::Preset rebased =
+    // Relative texture paths must still name the same files from the new
+    // folder; painted maps go with the preset, named after it.
+    fur::Preset rebased =
         fur::rebasePresetFiles(m_document.preset(), m_document.path().toStdString(), path.toStdString());
-    if (!writePreset(rebased, path))
+    std::vector<std::shared_ptr<PaintedMap>> painted;
+    for (const std::shared_ptr<PaintedMap>& map : m_document.paintedMapsInUse()) {
+        auto moved = std::make_shared<PaintedMap>(*map);
+        moved->file = paintedFileName(path, rebased, map->which);
+        paintedSlot(rebased, map->which).file = moved->file;
+        painted.push_back(std::move(moved));
+    }
+    if (!writePreset(rebased, path, painted))
         return false;
     if (rebased == m_document.preset())
-        m_document.markSaved(path);
+        m_document.markSaved(path); // the same names: the maps and the history stay
     else
-        m_document.reset(rebased, path); // the history holds paths relative to the old folder
+        m_document.reset(rebased, path, false, painted); // the history holds the old paths
     return true;
 }
 
@@ -187,8 +242,14 @@ bool DocumentController::exportBundle(const QString& requested)
             return false;
     }
     try {
+        // Painted maps as they are now, saved or not.
+        fur::UnsavedSlotImages unsaved;
+        if (const auto length = m_document.paintedMap(PaintableMap::Length))
+            unsaved.length = &length->image;
+        if (const auto direction = m_document.paintedMap(PaintableMap::Direction))
+            unsaved.direction = &direction->image;
         const fur::ExportResult result = fur::exportPresetBundle(
-            m_document.preset(), m_document.path().toStdString(), folder.toStdString());
+            m_document.preset(), m_document.path().toStdString(), folder.toStdString(), unsaved);
         emit message(tr("Exported %1 (%2 files)")
                          .arg(QString::fromStdString(result.presetFile))
                          .arg(result.files.size()),
@@ -209,7 +270,7 @@ bool DocumentController::applyEdit(const fur::Preset& preset, const QString& des
         fur::parsePreset(fur::presetToJson(preset), m_document.displayName().toStdString());
         // The images must load too; a slider elsewhere in the preset keeps them.
         if (!sameTextureSources(preset.textures, m_document.preset().textures))
-            loadTextures(preset, m_document.path());
+            loadDocumentTextures(preset);
     } catch (const std::exception& e) {
         showError(tr("Cannot apply %1").arg(description), QString::fromUtf8(e.what()));
         emit editRefused();
@@ -232,7 +293,7 @@ void DocumentController::reloadTextures()
 {
     const fur::Preset& preset = m_document.preset();
     try {
-        m_textures = loadTextures(preset, m_document.path());
+        m_textures = loadDocumentTextures(preset);
         m_texturesFor = preset.textures;
         m_texturesPath = m_document.path();
     } catch (const std::exception& e) {
@@ -265,7 +326,13 @@ void DocumentController::watchTextureFiles()
 {
     QStringList wanted;
     const fur::TextureSettings& t = m_document.preset().textures;
-    for (const fur::TextureSlot* slot : {&t.diffuse, &t.alpha, &t.length, &t.direction})
+    // A painted map is the document's own, in memory: its file is what Save writes.
+    std::vector<const fur::TextureSlot*> onDisk = {&t.diffuse, &t.alpha};
+    if (!m_document.paintedMap(PaintableMap::Length))
+        onDisk.push_back(&t.length);
+    if (!m_document.paintedMap(PaintableMap::Direction))
+        onDisk.push_back(&t.direction);
+    for (const fur::TextureSlot* slot : onDisk)
         if (slot->kind == fur::TextureSlot::Kind::File)
             wanted << QString::fromStdString(
                 fur::resolvePresetRelativePath(slot->file, m_document.path().toStdString()));
@@ -293,7 +360,7 @@ void DocumentController::autosaveNow()
 {
     try {
         if (m_document.isModified())
-            m_recovery.save(m_document.preset(), m_document.path());
+            m_recovery.save(m_document.preset(), m_document.path(), m_document.paintedMapsInUse());
         else
             m_recovery.remove();
     } catch (const std::exception& e) {
@@ -318,7 +385,7 @@ void DocumentController::offerRecovery()
     if (m_prompter.askToRestore(
             m_dialogParent,
             tr("Fur Studio did not close normally. Restore the unsaved changes to %1?").arg(what))) {
-        m_document.reset(recovered->preset, recovered->originalPath, true);
+        m_document.reset(recovered->preset, recovered->originalPath, true, recovered->painted);
         emit message(tr("Restored unsaved changes to %1").arg(what), 10000);
     } else {
         m_recovery.remove();

@@ -8,6 +8,7 @@
 // widgets and forwards its actions here; questions and errors go through
 // the Prompter.
 #include "document.hpp"
+#include "paint_stroke_command.hpp"
 #include "recovery_file.hpp"
 
 #include <fur/material/texture_cache.hpp>
@@ -64,6 +65,18 @@ public:
     QStringList recentFiles() const;
     // A preset's textures through the cache, downscaled to what the GL takes.
     fur::MaterialTextures loadTextures(const fur::Preset& preset, const QString& presetPath);
+    // ... a version of the document's preset (`preset`, e.g. an edit of it):
+    // the slots that name one of its painted maps take that map.
+    fur::MaterialTextures loadDocumentTextures(const fur::Preset& preset);
+
+    // The map a stroke paints into: the one the preset's slot names, or a
+    // new one holding what the slot shows now, which the slot is then made
+    // to name (painted_map.hpp) — that preset change is returned in
+    // `change`, to be part of the stroke's undo step.
+    std::shared_ptr<PaintedMap> beginPainting(PaintableMap which,
+                                              std::optional<PaintStrokeCommand::PresetChange>& change);
+    // A stroke that changed nothing: the slot goes back as it was.
+    void abandonPainting(const std::optional<PaintStrokeCommand::PresetChange>& change);
     void setMaxTextureSize(int size) { m_maxTextureSize = size; }
 
 signals:
@@ -75,9 +88,11 @@ signals:
     void message(const QString& text, int milliseconds);
 
 private:
-    // Writes `preset` to `path` atomically; on success the recovery file goes
-    // and the path becomes a recent file. The caller updates the document.
-    bool writePreset(const fur::Preset& preset, const QString& path);
+    // Writes the painted maps `preset` names beside `path`, then `preset` to
+    // `path`, each atomically; on success the recovery file goes and the path
+    // becomes a recent file. The caller updates the document.
+    bool writePreset(const fur::Preset& preset, const QString& path,
+                     const std::vector<std::shared_ptr<PaintedMap>>& painted);
     void presetChanged();
     void reloadTextures();
     void textureFileChanged(const QString& path);

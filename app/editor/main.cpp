@@ -4,11 +4,13 @@
 // or a .gltf/.glb file. --screenshot and --measure-frames run without user
 // input (docs/editor.md): they make the README's screenshot and the
 // measured frame times.
+#include "brush_tool.hpp"
 #include "main_window.hpp"
 #include "outline_panel.hpp"
 #include "preset_library.hpp"
 #include "prompter.hpp"
 #include "scene_bar.hpp"
+#include "scripted_stroke.hpp"
 #include "viewport.hpp"
 
 #include <fur/mesh/fur_parts.hpp>
@@ -87,8 +89,16 @@ int main(int argc, char* argv[])
     const QCommandLineOption timeOption("time", "The clip's time in seconds (default 0).", "seconds", "0");
     const QCommandLineOption furOffOption(
         "fur-off", "No fur on the parts with these node, mesh or material names.", "names");
+    const QCommandLineOption strokeOption(
+        "paint-stroke",
+        "Paint a brush stroke before --screenshot: MODE:RADIUS:X,Y;X,Y;... (comb, smooth-direction, "
+        "lengthen, shorten, cut, smooth-length; the radius in per cent of the mesh's size; points as "
+        "fractions of the viewport). Repeat for more strokes.",
+        "stroke");
+    const QCommandLineOption turntableOption("no-turntable", "Start with the turntable off.");
     parser.addOptions({presetOption, meshOption, screenshotOption, measureOption, sizeOption, pausedOption,
-                       multisampleOption, animationOption, timeOption, furOffOption});
+                       multisampleOption, animationOption, timeOption, furOffOption, strokeOption,
+                       turntableOption});
     parser.process(app);
 
     furstudio::DialogPrompter prompter;
@@ -136,6 +146,20 @@ int main(int argc, char* argv[])
     }
     if (parser.isSet(pausedOption))
         window.action("animate")->setChecked(false);
+    if (parser.isSet(turntableOption))
+        window.action("turntable")->setChecked(false);
+    std::vector<furstudio::ScriptedStroke> strokes;
+    for (const QString& text : parser.values(strokeOption)) {
+        QString error;
+        const auto stroke = furstudio::parseScriptedStroke(text, &error);
+        if (!stroke) {
+            std::fprintf(stderr, "furstudio: %s\n", qPrintable(error));
+            return 2;
+        }
+        strokes.push_back(*stroke);
+    }
+    if (!strokes.empty())
+        window.action("paint")->setChecked(true);
     window.show();
     if (!unattended)
         QTimer::singleShot(0, &window, [&window] { window.controller().offerRecovery(); });
@@ -144,7 +168,13 @@ int main(int argc, char* argv[])
         const QString path = parser.value(screenshotOption);
         // Wait for the thumbnails and a few frames of the animation.
         auto* poll = new QTimer(&window);
-        QObject::connect(poll, &QTimer::timeout, &window, [&window, path, poll] {
+        QObject::connect(poll, &QTimer::timeout, &window, [&window, path, poll, strokes]() mutable {
+            // The strokes once the viewport has its size and a frame drawn.
+            if (!strokes.empty() && window.viewport()->framesRendered() > 0) {
+                for (const furstudio::ScriptedStroke& stroke : strokes)
+                    furstudio::playScriptedStroke(stroke, *window.brush(), *window.viewport());
+                strokes.clear();
+            }
             if (window.viewport()->framesRendered() < 10 || !window.library()->thumbnailsDone()) {
                 window.viewport()->update(); // a paused scene draws only when asked
                 return;

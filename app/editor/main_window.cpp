@@ -1,5 +1,7 @@
 #include "main_window.hpp"
 
+#include "brush_bar.hpp"
+#include "brush_tool.hpp"
 #include "lighting_panel.hpp"
 #include "outline_panel.hpp"
 #include "parameter_panel.hpp"
@@ -57,9 +59,19 @@ MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
     scene->setObjectName("scene");
     scene->addWidget(m_sceneBar);
     addToolBar(Qt::BottomToolBarArea, scene);
+    // Over the viewport: the brush (paint mode and its settings).
+    m_brush = new BrushTool(*m_controller, *m_viewport, this);
+    m_brushBar = new BrushBar(this);
+    m_brush->setSettings(m_brushBar->settings());
+    connect(m_brushBar, &BrushBar::settingsChanged, m_brush, &BrushTool::setSettings);
     createDocks();
     createActions();
     createMenus();
+    QToolBar* brush = new QToolBar(tr("Brush"), this);
+    brush->setObjectName("brush");
+    brush->addAction(m_actions["paint"]);
+    brush->addWidget(m_brushBar);
+    addToolBar(Qt::TopToolBarArea, brush);
 
     m_frameLabel = new QLabel(this);
     m_shellLabel = new QLabel(this);
@@ -127,6 +139,20 @@ void MainWindow::connectController()
                 m_actions["mesh." + QString::fromStdString(shape)]->setChecked(
                     QString::fromStdString(shape) == source);
         });
+    // A stroke, its undo and redo: the texels it changed go to the GPU in
+    // place; the slot's thumbnail follows once painting pauses.
+    m_thumbnailRefresh = new QTimer(this);
+    m_thumbnailRefresh->setSingleShot(true);
+    m_thumbnailRefresh->setInterval(250);
+    connect(m_thumbnailRefresh, &QTimer::timeout, this, [this] {
+        m_panel->showTextures(m_controller->loadDocumentTextures(m_controller->document().preset()));
+    });
+    connect(&document, &Document::painted, this, [this](const PaintedMap& map, const QRect& region) {
+        if (m_controller->document().paintedMap(map.which).get() != &map)
+            return; // not what the slot shows now
+        m_viewport->updatePaintedRegion(map.which, map.image, region);
+        m_thumbnailRefresh->start();
+    });
     connect(&c, &DocumentController::recentFilesChanged, this, &MainWindow::updateRecentMenu);
     connect(&c, &DocumentController::message, this,
             [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); });
@@ -203,6 +229,18 @@ void MainWindow::createActions()
     turntable->setCheckable(true);
     turntable->setChecked(true);
     connect(turntable, &QAction::toggled, m_viewport, &Viewport::setTurntable);
+    // Paint mode: the left button paints with the brush. A turning model
+    // would slide under it, so the turntable stops.
+    QAction* paint = addAction("paint", tr("&Paint"), QKeySequence(Qt::Key_B));
+    paint->setCheckable(true);
+    paint->setToolTip(tr("Paint with the brush: drag on the mesh (Alt+drag orbits)"));
+    connect(paint, &QAction::toggled, this, [this, turntable](bool on) {
+        m_viewport->setPaintMode(on);
+        if (on && turntable->isChecked()) {
+            turntable->setChecked(false);
+            statusBar()->showMessage(tr("Paint mode: the turntable stopped"), 5000);
+        }
+    });
     connect(addAction("frame", tr("&Frame Mesh"), QKeySequence(Qt::Key_F)), &QAction::triggered, m_viewport,
             &Viewport::frameMesh);
     connect(addAction("resetCamera", tr("&Demo Camera"), QKeySequence(Qt::Key_Home)), &QAction::triggered,
@@ -272,6 +310,7 @@ void MainWindow::createMenus()
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(m_actions["animate"]);
+    view->addAction(m_actions["paint"]);
     view->addAction(m_actions["turntable"]);
     view->addSeparator();
     view->addAction(m_actions["frame"]);

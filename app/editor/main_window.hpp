@@ -11,9 +11,12 @@
 
 class QLabel;
 class QMenu;
+class QTimer;
 
 namespace furstudio {
 
+class BrushBar;
+class BrushTool;
 class LightingPanel;
 class SceneBar;
 class OutlinePanel;
@@ -40,6 +43,8 @@ public:
     Viewport* viewport() const { return m_viewport; }
     ParameterPanel* panel() const { return m_panel; }
     LightingPanel* lighting() const { return m_lighting; }
+    BrushBar* brushBar() const { return m_brushBar; }
+    BrushTool* brush() const { return m_brush; }
     SceneBar* sceneBar() const { return m_sceneBar; }
     OutlinePanel* outline() const { return m_outline; }
     PresetLibrary* library() const { return m_library; }
@@ -70,6 +75,9 @@ private:
     Viewport* m_viewport = nullptr;
     ParameterPanel* m_panel = nullptr;
     LightingPanel* m_lighting = nullptr;
+    BrushBar* m_brushBar = nullptr;
+    BrushTool* m_brush = nullptr;
+    QTimer* m_thumbnailRefresh = nullptr; // painted maps' thumbnails, once painting pauses
     SceneBar* m_sceneBar = nullptr;
     OutlinePanel* m_outline = nullptr;
     PresetLibrary* m_library = nullptr;

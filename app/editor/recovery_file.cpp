@@ -1,11 +1,13 @@
 #include "recovery_file.hpp"
 
 #include <fur/base/atomic_file.hpp>
+#include <fur/image/image_io.hpp>
 #include <fur/preset/preset_io.hpp>
 
 #include <QDir>
 #include <QFile>
 #include <QStandardPaths>
+#include <algorithm>
 
 namespace furstudio {
 
@@ -25,9 +27,24 @@ static QString sourceNotePath(const QString& folder)
     return QDir(folder).filePath(QStringLiteral("recovery-source.txt"));
 }
 
-void RecoveryFile::save(const fur::Preset& preset, const QString& originalPath)
+static QString paintedMapPath(const QString& folder, PaintableMap which)
+{
+    return QDir(folder).filePath(QStringLiteral("recovery-%1.png").arg(paintedSlotName(which)));
+}
+
+void RecoveryFile::save(const fur::Preset& preset, const QString& originalPath,
+                        const std::vector<std::shared_ptr<PaintedMap>>& painted)
 {
     QDir().mkpath(m_folder);
+    // The maps before the preset that names them.
+    for (const PaintableMap which : {PaintableMap::Length, PaintableMap::Direction}) {
+        const auto map = std::find_if(painted.begin(), painted.end(),
+                                      [which](const auto& m) { return m->which == which; });
+        if (map == painted.end())
+            QFile::remove(paintedMapPath(m_folder, which));
+        else
+            fur::writePng16((*map)->image, paintedMapPath(m_folder, which).toStdString());
+    }
     // The note first: a crash between the two writes leaves a preset with
     // the older note, never a note without a preset.
     fur::writeFileAtomically(sourceNotePath(m_folder).toStdString(), originalPath.toStdString());
@@ -43,6 +60,19 @@ std::optional<RecoveredDocument> RecoveryFile::load() const
     QFile note(sourceNotePath(m_folder));
     if (note.open(QIODevice::ReadOnly))
         doc.originalPath = QString::fromUtf8(note.readAll());
+    for (const PaintableMap which : {PaintableMap::Length, PaintableMap::Direction}) {
+        const QString file = paintedMapPath(m_folder, which);
+        const fur::TextureSlot& slot = paintedSlot(doc.preset, which);
+        if (!QFile::exists(file) || slot.kind != fur::TextureSlot::Kind::File)
+            continue;
+        auto map = std::make_shared<PaintedMap>();
+        map->which = which;
+        map->file = slot.file;
+        map->image = fur::keepChannels(fur::loadImage(file.toStdString()).image,
+                                       which == PaintableMap::Length ? 1 : 2);
+        map->image.highDynamicRange = true;
+        doc.painted.push_back(std::move(map));
+    }
     return doc;
 }
 
@@ -55,6 +85,8 @@ void RecoveryFile::remove()
 {
     QFile::remove(presetPath());
     QFile::remove(sourceNotePath(m_folder));
+    for (const PaintableMap which : {PaintableMap::Length, PaintableMap::Direction})
+        QFile::remove(paintedMapPath(m_folder, which));
 }
 
 } // namespace furstudio

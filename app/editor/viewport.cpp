@@ -10,6 +10,7 @@
 
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QPainter>
 #include <QSettings>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
@@ -18,6 +19,40 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace furstudio {
+
+namespace {
+
+// Draws the brush's outline over the viewport's frame. A child widget, not
+// painting into the GL frame: the frame stays the core's alone.
+class OutlineOverlay : public QWidget {
+public:
+    explicit OutlineOverlay(Viewport* viewport) : QWidget(viewport), m_viewport(viewport)
+    {
+        setAttribute(Qt::WA_TransparentForMouseEvents);
+        setAttribute(Qt::WA_NoSystemBackground);
+        setAttribute(Qt::WA_TranslucentBackground);
+    }
+
+protected:
+    void paintEvent(QPaintEvent*) override
+    {
+        const QPolygonF& outline = m_viewport->brushOutline();
+        if (outline.size() < 2)
+            return;
+        QPainter painter(this);
+        painter.setRenderHint(QPainter::Antialiasing);
+        // Dark under light: visible on pale and on dark fur.
+        painter.setPen(QPen(QColor(0, 0, 0, 160), 3.0));
+        painter.drawPolygon(outline);
+        painter.setPen(QPen(QColor(255, 255, 255, 230), 1.25));
+        painter.drawPolygon(outline);
+    }
+
+private:
+    Viewport* m_viewport;
+};
+
+} // namespace
 
 void setDefaultSurfaceFormat()
 {
@@ -36,6 +71,8 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent)
     setMinimumSize(320, 240);
     m_mesh = fur::makeRoundedBox();
     m_meshBounds = m_mesh.bounds();
+    m_outlineOverlay = new OutlineOverlay(this);
+    m_outlineOverlay->hide();
     // Frames are paced by this timer only while something animates; each
     // tick asks the renderer whether the frame would differ before drawing.
     m_tickTimer.setInterval(15);
@@ -84,6 +121,7 @@ void Viewport::setMesh(const fur::ImportedMesh& mesh, bool demoBox)
 {
     m_mesh = mesh.mesh;
     m_meshBounds = m_mesh.bounds();
+    ++m_meshRevision;
     m_rig = mesh.rig;
     m_bareParts.clear();
     m_baseColoursInUse.reset();
@@ -312,6 +350,71 @@ fur::FrameParams Viewport::frameParams() const
     return params;
 }
 
+void Viewport::setPaintMode(bool on)
+{
+    m_paintMode = on;
+    m_painting = false;
+    setMouseTracking(on);
+    if (!on)
+        setBrushOutline({});
+}
+
+Viewport::Ray Viewport::meshRay(const QPointF& point) const
+{
+    const fur::FrameParams params = frameParams();
+    const double w = std::max(width(), 1), h = std::max(height(), 1);
+    const glm::dmat4 toMesh =
+        glm::inverse(params.camera.projection(w / h) * params.camera.view() * params.model);
+    // Through the pixel's centre, from the near plane to the far one.
+    const double x = 2.0 * point.x() / w - 1.0, y = 1.0 - 2.0 * point.y() / h;
+    const glm::dvec4 nearPoint = toMesh * glm::dvec4(x, y, -1.0, 1.0);
+    const glm::dvec4 farPoint = toMesh * glm::dvec4(x, y, 1.0, 1.0);
+    const glm::dvec3 a = glm::dvec3(nearPoint) / nearPoint.w, b = glm::dvec3(farPoint) / farPoint.w;
+    return {a, b - a};
+}
+
+std::optional<QPointF> Viewport::widgetPoint(const glm::dvec3& meshPoint) const
+{
+    const fur::FrameParams params = frameParams();
+    const double w = std::max(width(), 1), h = std::max(height(), 1);
+    const glm::dvec4 clip =
+        params.camera.projection(w / h) * params.camera.view() * params.model * glm::dvec4(meshPoint, 1.0);
+    if (!(clip.w > 0.0))
+        return std::nullopt;
+    return QPointF((clip.x / clip.w + 1.0) * 0.5 * w, (1.0 - clip.y / clip.w) * 0.5 * h);
+}
+
+void Viewport::setBrushOutline(const QPolygonF& outline)
+{
+    if (outline == m_brushOutline)
+        return;
+    m_brushOutline = outline;
+    m_outlineOverlay->setGeometry(rect());
+    m_outlineOverlay->setVisible(!outline.isEmpty());
+    m_outlineOverlay->raise();
+    m_outlineOverlay->update();
+}
+
+void Viewport::updatePaintedRegion(fur::Renderer::PaintableMap which, const fur::Image& map,
+                                   const QRect& region)
+{
+    fur::Image& shown =
+        which == fur::Renderer::PaintableMap::Length ? m_textures.length : m_textures.direction;
+    const QRect inside = region.intersected(QRect(0, 0, map.width, map.height));
+    if (shown.width != map.width || shown.height != map.height || shown.channels != map.channels) {
+        shown = map; // not what the renderer has: the whole map goes up
+        m_texturesDirty = true;
+    } else if (!inside.isEmpty()) {
+        for (int y = inside.top(); y <= inside.bottom(); ++y)
+            std::copy_n(map.pixels.begin() + std::ptrdiff_t(map.index(inside.left(), y)),
+                        std::size_t(inside.width()) * std::size_t(map.channels),
+                        shown.pixels.begin() + std::ptrdiff_t(shown.index(inside.left(), y)));
+        shown.highDynamicRange = map.highDynamicRange;
+        m_paintedRegions.push_back({which, inside});
+    }
+    update();
+}
+
 fur::RenderTarget Viewport::renderTarget() const
 {
     const qreal ratio = devicePixelRatioF();
@@ -391,6 +494,15 @@ void Viewport::paintGL()
             m_presetDirty = false;
         }
         refreshBaseColours();
+        if (!m_texturesDirty)
+            for (const PaintedRegion& p : m_paintedRegions) {
+                const fur::Image& map =
+                    p.which == fur::Renderer::PaintableMap::Length ? m_textures.length : m_textures.direction;
+                if (!m_renderer->updatePaintedMap(p.which, map, p.region.x(), p.region.y(), p.region.width(),
+                                                  p.region.height()))
+                    m_texturesDirty = true; // the GPU holds another image: hand the whole over
+            }
+        m_paintedRegions.clear();
         if (m_texturesDirty) {
             m_textures.baseColours = m_baseColours;
             m_renderer->setTextures(m_textures);
@@ -519,6 +631,14 @@ void Viewport::setStage(const fur::Stage& stage)
 
 void Viewport::mousePressEvent(QMouseEvent* event)
 {
+    // Paint mode: a plain left press paints; with Alt it orbits as usual.
+    if (m_paintMode && event->button() == Qt::LeftButton &&
+        !(event->modifiers() & (Qt::AltModifier | Qt::ShiftModifier | Qt::ControlModifier))) {
+        m_painting = true;
+        emit paintPressed(event->position());
+        event->accept();
+        return;
+    }
     m_dragButton = event->button();
     if (m_dragButton == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))
         m_dragButton = Qt::MiddleButton;
@@ -530,6 +650,14 @@ void Viewport::mousePressEvent(QMouseEvent* event)
 
 void Viewport::mouseMoveEvent(QMouseEvent* event)
 {
+    if (m_painting) {
+        emit paintDragged(event->position());
+        return;
+    }
+    if (m_paintMode && m_dragButton == Qt::NoButton) {
+        emit pointerMoved(event->position());
+        return;
+    }
     const QPoint pos = event->position().toPoint();
     const QPoint delta = pos - m_lastMouse;
     m_lastMouse = pos;
@@ -559,8 +687,21 @@ void Viewport::mouseMoveEvent(QMouseEvent* event)
 
 void Viewport::mouseReleaseEvent(QMouseEvent* event)
 {
+    if (m_painting && event->button() == Qt::LeftButton) {
+        m_painting = false;
+        emit paintReleased();
+        event->accept();
+        return;
+    }
     m_dragButton = Qt::NoButton;
     event->accept();
+}
+
+void Viewport::leaveEvent(QEvent* event)
+{
+    if (m_paintMode)
+        emit pointerLeft();
+    QOpenGLWidget::leaveEvent(event);
 }
 
 void Viewport::wheelEvent(QWheelEvent* event)

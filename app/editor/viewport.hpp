@@ -18,6 +18,8 @@
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QPolygonF>
+#include <QRect>
 #include <QTimer>
 #include <optional>
 #include <vector>
@@ -106,11 +108,38 @@ public:
     // What the next frame draws: camera, model, time, pose, fur scale.
     fur::FrameParams frameParams() const;
 
+    // Paint mode (the brush, brush_tool.hpp): the left button paints instead
+    // of orbiting (Alt+left still orbits, Shift+left pans, Ctrl+left turns
+    // the light); the viewport reports where, the brush does the rest.
+    void setPaintMode(bool on);
+    bool paintMode() const { return m_paintMode; }
+    struct Ray {
+        glm::dvec3 origin{0.0}, direction{0.0, 0.0, -1.0};
+    };
+    // The ray from the eye through a point of the widget, in the mesh's own
+    // space (the model's turn undone): where the posed vertices are.
+    Ray meshRay(const QPointF& point) const;
+    // Where a point of the mesh's space shows in the widget; none behind the eye.
+    std::optional<QPointF> widgetPoint(const glm::dvec3& meshPoint) const;
+    // The brush's outline in widget coordinates, drawn over the frame (empty: none).
+    void setBrushOutline(const QPolygonF& outline);
+    const QPolygonF& brushOutline() const { return m_brushOutline; }
+    // `region` of a painted map changed: the renderer writes it in place
+    // (Renderer::updatePaintedMap) at the next frame, not the whole map.
+    void updatePaintedRegion(fur::Renderer::PaintableMap which, const fur::Image& map, const QRect& region);
+    // Bumped by every setMesh: what a brush's surface was built from.
+    int meshRevision() const { return m_meshRevision; }
+
     // The preset on the built-in box, square, framed; empty before the GL
     // context exists or on failure.
     QImage renderThumbnail(const fur::Preset& preset, const fur::MaterialTextures& textures, int size);
 
     bool hasRenderer() const { return m_renderer.has_value(); }
+    // What the viewport's renderer has uploaded so far (zeros before the GL exists).
+    fur::Renderer::UploadCounts uploadCounts() const
+    {
+        return m_renderer ? m_renderer->uploadCounts() : fur::Renderer::UploadCounts{};
+    }
     const fur::FrameStats& lastStats() const { return m_stats; }
     double lastFrameMilliseconds() const { return m_frameMs; }
     long long framesRendered() const { return m_frames; }
@@ -134,6 +163,13 @@ signals:
     // Something the author should know that is not a failure (an image of
     // the mesh downscaled to fit).
     void notice(const QString& message);
+    // Paint mode: the left button went down, moved and came up at these
+    // widget points; the pointer moved with no button down; it left.
+    void paintPressed(const QPointF& point);
+    void paintDragged(const QPointF& point);
+    void paintReleased();
+    void pointerMoved(const QPointF& point);
+    void pointerLeft();
 
 protected:
     void initializeGL() override;
@@ -142,6 +178,7 @@ protected:
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
+    void leaveEvent(QEvent* event) override;
 
 private:
     void releaseGl();
@@ -209,6 +246,16 @@ private:
 
     Qt::MouseButton m_dragButton = Qt::NoButton;
     QPoint m_lastMouse;
+    bool m_paintMode = false;
+    bool m_painting = false; // a stroke's button is down
+    QPolygonF m_brushOutline;
+    QWidget* m_outlineOverlay = nullptr;
+    int m_meshRevision = 0;
+    struct PaintedRegion {
+        fur::Renderer::PaintableMap which;
+        QRect region;
+    };
+    std::vector<PaintedRegion> m_paintedRegions; // to write in place at the next paint
 
     fur::FrameStats m_stats;
     double m_frameMs = 0.0;

@@ -8,6 +8,9 @@ file(GLOB FUR_EDITOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_executable(furstudio_editor_tests ${FUR_EDITOR_TEST_SOURCES})
 set_target_properties(furstudio_editor_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(furstudio_editor_tests PRIVATE furstudio_editor fur_test_support Qt6::Test fur_warnings)
+# The painting tests render a saved preset with the command-line tool too.
+target_compile_definitions(furstudio_editor_tests PRIVATE FUR_CLI="$<TARGET_FILE:fur>")
+add_dependencies(furstudio_editor_tests fur)
 
 add_test(NAME editor_tests
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:furstudio_editor_tests>)

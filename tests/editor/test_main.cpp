@@ -11,6 +11,7 @@ int runControlTests(int argc, char** argv);
 int runFileTests(int argc, char** argv);
 int runLightingTests(int argc, char** argv);
 int runSceneTests(int argc, char** argv);
+int runPaintTests(int argc, char** argv);
 
 int main(int argc, char** argv)
 {
@@ -26,5 +27,6 @@ int main(int argc, char** argv)
     failures += runFileTests(argc, argv);
     failures += runLightingTests(argc, argv);
     failures += runSceneTests(argc, argv);
+    failures += runPaintTests(argc, argv);
     return failures == 0 ? 0 : 1;
 }

@@ -1,0 +1,123 @@
+#include "brush_bar.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSettings>
+#include <QSignalBlocker>
+#include <algorithm>
+
+namespace furstudio {
+
+namespace {
+
+QDoubleSpinBox* spinBox(QWidget* parent, const QString& name, double min, double max, double step,
+                        const QString& suffix, const QString& tip)
+{
+    auto* box = new QDoubleSpinBox(parent);
+    box->setObjectName(name);
+    box->setRange(min, max);
+    box->setSingleStep(step);
+    box->setDecimals(1);
+    box->setSuffix(suffix);
+    box->setToolTip(tip);
+    box->setKeyboardTracking(false);
+    return box;
+}
+
+} // namespace
+
+BrushBar::BrushBar(QWidget* parent) : QWidget(parent)
+{
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(4, 0, 4, 0);
+    m_mode = new QComboBox(this);
+    m_mode->setObjectName("brush.mode");
+    for (const BrushTool::Mode mode : BrushTool::kModes)
+        m_mode->addItem(BrushTool::nameOf(mode), int(mode));
+    m_mode->setToolTip(tr("Comb along the drag (the direction map), smooth it, or lengthen, shorten, cut "
+                          "and smooth the fur's length (the length map)"));
+    // Percentages on screen, fractions in the settings.
+    m_radius = spinBox(this, "brush.radius", 0.1, 100.0, 1.0, tr(" %"),
+                       tr("The brush's radius, a share of the mesh's size"));
+    m_strength = spinBox(this, "brush.strength", 0.0, 100.0, 5.0, tr(" %"),
+                         tr("How far each dab goes towards its target"));
+    m_falloff = spinBox(this, "brush.falloff", 0.0, 100.0, 5.0, tr(" %"),
+                        tr("0: a hard edge; 100: fading all the way from the centre"));
+    m_mirror = new QCheckBox(tr("X mirror"), this);
+    m_mirror->setObjectName("brush.mirrorX");
+    m_mirror->setToolTip(tr("Paint the mirror image across the mesh's centre plane (x) too"));
+    layout->addWidget(new QLabel(tr("Brush"), this));
+    layout->addWidget(m_mode);
+    layout->addWidget(new QLabel(tr("Radius"), this));
+    layout->addWidget(m_radius);
+    layout->addWidget(new QLabel(tr("Strength"), this));
+    layout->addWidget(m_strength);
+    layout->addWidget(new QLabel(tr("Falloff"), this));
+    layout->addWidget(m_falloff);
+    layout->addWidget(m_mirror);
+    showSettings(savedSettings());
+    connect(m_mode, &QComboBox::currentIndexChanged, this, &BrushBar::changed);
+    for (QDoubleSpinBox* box : {m_radius, m_strength, m_falloff})
+        connect(box, &QDoubleSpinBox::valueChanged, this, &BrushBar::changed);
+    connect(m_mirror, &QCheckBox::toggled, this, &BrushBar::changed);
+}
+
+BrushTool::Settings BrushBar::settings() const
+{
+    BrushTool::Settings s;
+    s.mode = BrushTool::Mode(m_mode->currentData().toInt());
+    s.radius = m_radius->value() / 100.0;
+    s.strength = m_strength->value() / 100.0;
+    s.falloff = m_falloff->value() / 100.0;
+    s.mirrorX = m_mirror->isChecked();
+    return s;
+}
+
+void BrushBar::showSettings(const BrushTool::Settings& s)
+{
+    const QSignalBlocker blocks[] = {QSignalBlocker(m_mode), QSignalBlocker(m_radius),
+                                     QSignalBlocker(m_strength), QSignalBlocker(m_falloff),
+                                     QSignalBlocker(m_mirror)};
+    m_mode->setCurrentIndex(std::max(m_mode->findData(int(s.mode)), 0));
+    m_radius->setValue(s.radius * 100.0);
+    m_strength->setValue(s.strength * 100.0);
+    m_falloff->setValue(s.falloff * 100.0);
+    m_mirror->setChecked(s.mirrorX);
+}
+
+void BrushBar::changed()
+{
+    const BrushTool::Settings s = settings();
+    saveSettings(s);
+    emit settingsChanged(s);
+}
+
+BrushTool::Settings BrushBar::savedSettings()
+{
+    const QSettings settings;
+    BrushTool::Settings s;
+    s.mode = BrushTool::Mode(settings.value("brush/mode", int(s.mode)).toInt());
+    if (std::find(std::begin(BrushTool::kModes), std::end(BrushTool::kModes), s.mode) ==
+        std::end(BrushTool::kModes))
+        s.mode = BrushTool::Mode::Comb;
+    s.radius = settings.value("brush/radius", s.radius).toDouble();
+    s.strength = settings.value("brush/strength", s.strength).toDouble();
+    s.falloff = settings.value("brush/falloff", s.falloff).toDouble();
+    s.mirrorX = settings.value("brush/mirrorX", s.mirrorX).toBool();
+    return s;
+}
+
+void BrushBar::saveSettings(const BrushTool::Settings& s)
+{
+    QSettings settings;
+    settings.setValue("brush/mode", int(s.mode));
+    settings.setValue("brush/radius", s.radius);
+    settings.setValue("brush/strength", s.strength);
+    settings.setValue("brush/falloff", s.falloff);
+    settings.setValue("brush/mirrorX", s.mirrorX);
+}
+
+} // namespace furstudio

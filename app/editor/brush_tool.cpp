@@ -1,0 +1,249 @@
+#include "brush_tool.hpp"
+
+#include "document_controller.hpp"
+#include "viewport.hpp"
+
+#include <QPolygonF>
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+
+namespace furstudio {
+
+namespace {
+
+constexpr double kSpacing = 0.25; // dabs apart along a drag, in radii
+constexpr int kMaxDabsPerMove = 64;
+constexpr int kOutlinePoints = 48;
+
+QRect rectOf(const fur::MapPatch& patch)
+{
+    return patch.empty() ? QRect() : QRect(patch.x, patch.y, patch.width, patch.height);
+}
+
+} // namespace
+
+PaintableMap BrushTool::mapOf(Mode mode)
+{
+    return mode == Mode::Comb || mode == Mode::SmoothDirection ? PaintableMap::Direction
+                                                               : PaintableMap::Length;
+}
+
+fur::BrushMode BrushTool::brushModeOf(Mode mode)
+{
+    switch (mode) {
+    case Mode::Comb:
+        return fur::BrushMode::Comb;
+    case Mode::Lengthen:
+        return fur::BrushMode::Lengthen;
+    case Mode::Shorten:
+        return fur::BrushMode::Shorten;
+    case Mode::Cut:
+        return fur::BrushMode::Cut;
+    case Mode::SmoothDirection:
+    case Mode::SmoothLength:
+        break;
+    }
+    return fur::BrushMode::Smooth;
+}
+
+QString BrushTool::nameOf(Mode mode)
+{
+    switch (mode) {
+    case Mode::Comb:
+        return tr("Comb");
+    case Mode::SmoothDirection:
+        return tr("Smooth direction");
+    case Mode::Lengthen:
+        return tr("Lengthen");
+    case Mode::Shorten:
+        return tr("Shorten");
+    case Mode::Cut:
+        return tr("Cut");
+    case Mode::SmoothLength:
+        break;
+    }
+    return tr("Smooth length");
+}
+
+BrushTool::BrushTool(DocumentController& controller, Viewport& viewport, QObject* parent)
+    : QObject(parent), m_controller(controller), m_viewport(viewport)
+{
+    connect(&viewport, &Viewport::paintPressed, this, &BrushTool::press);
+    connect(&viewport, &Viewport::paintDragged, this, &BrushTool::drag);
+    connect(&viewport, &Viewport::paintReleased, this, &BrushTool::release);
+    connect(&viewport, &Viewport::pointerMoved, this, &BrushTool::hover);
+    connect(&viewport, &Viewport::pointerLeft, this, &BrushTool::leave);
+}
+
+void BrushTool::setSettings(const Settings& settings)
+{
+    m_settings = settings;
+    m_settings.radius = std::clamp(std::isfinite(settings.radius) ? settings.radius : 0.1, 1e-4, 1.0);
+    m_settings.strength = std::clamp(std::isfinite(settings.strength) ? settings.strength : 0.5, 0.0, 1.0);
+    m_settings.falloff = std::clamp(std::isfinite(settings.falloff) ? settings.falloff : 0.5, 0.0, 1.0);
+}
+
+BrushTool::Surface& BrushTool::surface()
+{
+    // Built again only for another mesh or pose: a still mesh is picked on
+    // one hierarchy for the whole session.
+    const fur::Pose pose = m_viewport.frameParams().pose;
+    if (!m_surface.brush || m_surface.meshRevision != m_viewport.meshRevision() ||
+        !(m_surface.pose == pose)) {
+        const fur::Mesh& mesh = m_viewport.mesh();
+        m_surface.brush = pose.empty() ? std::make_unique<fur::BrushSurface>(mesh)
+                                       : std::make_unique<fur::BrushSurface>(mesh, pose);
+        m_surface.meshRevision = m_viewport.meshRevision();
+        m_surface.pose = pose;
+        m_surface.bounds = fur::Bounds();
+        for (const glm::dvec3& p : m_surface.brush->picker().positions())
+            m_surface.bounds.extend(p);
+    }
+    return m_surface;
+}
+
+double BrushTool::radiusInMeshUnits()
+{
+    return m_settings.radius * glm::length(surface().bounds.size());
+}
+
+std::optional<BrushTool::Hit> BrushTool::pick(const QPointF& point)
+{
+    const Viewport::Ray ray = m_viewport.meshRay(point);
+    const fur::BrushSurface& brush = *surface().brush;
+    const std::optional<fur::PickHit> hit = brush.picker().pick(ray.origin, ray.direction, 1.0);
+    if (!hit)
+        return std::nullopt;
+    return Hit{hit->position, -glm::normalize(ray.direction), brush.normalAt(*hit)};
+}
+
+void BrushTool::press(const QPointF& point)
+{
+    m_stroke.emplace();
+    m_stroke->lastPoint = point;
+    drag(point);
+}
+
+void BrushTool::drag(const QPointF& point)
+{
+    if (!m_stroke)
+        return;
+    const double spacing = kSpacing * radiusInMeshUnits();
+    const std::optional<Hit> target = pick(point);
+    // Steps along the pointer's path, so a fast drag leaves no gaps: by the
+    // distance on the surface when both ends are on it, else by pixels.
+    int steps = 1;
+    const QPointF screen = point - m_stroke->lastPoint;
+    if (target && m_stroke->lastDab)
+        steps = int(std::ceil(glm::length(target->position - *m_stroke->lastDab) / spacing));
+    else if (m_stroke->lastDab)
+        steps = int(std::ceil(std::hypot(screen.x(), screen.y()) / 4.0));
+    steps = std::clamp(steps, 1, kMaxDabsPerMove);
+    QRect written; // by this move's dabs
+    for (int k = 1; k <= steps; ++k) {
+        const std::optional<Hit> hit =
+            k == steps ? target : pick(m_stroke->lastPoint + screen * (double(k) / steps));
+        if (!hit) {
+            m_stroke->lastDab.reset(); // off the mesh: the next hit starts afresh
+            continue;
+        }
+        if (!m_stroke->lastDab) {
+            m_stroke->lastDab = hit->position;
+            if (m_settings.mode != Mode::Comb) // a comb needs a direction to comb along
+                written |= dab(*hit, glm::dvec3(0.0));
+            continue;
+        }
+        const glm::dvec3 moved = hit->position - *m_stroke->lastDab;
+        if (k < steps && glm::length(moved) < spacing)
+            continue;
+        written |= dab(*hit, moved);
+        m_stroke->lastDab = hit->position;
+    }
+    m_stroke->lastPoint = point;
+    showOutline(target);
+    m_stroke->changed |= written;
+    if (!written.isEmpty())
+        m_controller.document().notifyPainted(*m_stroke->map, written);
+}
+
+QRect BrushTool::dab(const Hit& hit, const glm::dvec3& drag)
+{
+    Stroke& stroke = *m_stroke;
+    if (!stroke.map) {
+        stroke.map = m_controller.beginPainting(mapOf(m_settings.mode), stroke.presetChange);
+        stroke.before = stroke.map->image;
+    }
+    fur::BrushSettings brush;
+    brush.mode = brushModeOf(m_settings.mode);
+    brush.radius = radiusInMeshUnits();
+    brush.strength = m_settings.strength;
+    brush.falloff = m_settings.falloff;
+    const Surface& s = surface();
+    QRect written =
+        rectOf(fur::CombBrush::dab(stroke.map->image, *s.brush, hit.position, hit.facing, drag, brush));
+    if (m_settings.mirrorX) {
+        const double c = s.bounds.centre().x;
+        const auto mirror = [c](glm::dvec3 p) { return glm::dvec3(2.0 * c - p.x, p.y, p.z); };
+        const auto flip = [](glm::dvec3 v) { return glm::dvec3(-v.x, v.y, v.z); };
+        written |= rectOf(fur::CombBrush::dab(stroke.map->image, *s.brush, mirror(hit.position),
+                                              flip(hit.facing), flip(drag), brush));
+    }
+    return written;
+}
+
+void BrushTool::release()
+{
+    if (!m_stroke)
+        return;
+    Stroke stroke = std::move(*m_stroke);
+    m_stroke.reset();
+    if (!stroke.map)
+        return emit strokeFinished(false); // never met the mesh
+    const QRect r = stroke.changed;
+    fur::MapPatch before = fur::snapshot(stroke.before, r.x(), r.y(), r.width(), r.height());
+    fur::MapPatch after = fur::snapshot(stroke.map->image, r.x(), r.y(), r.width(), r.height());
+    if (r.isEmpty() || before.before == after.before) { // e.g. lengthening full-length fur
+        m_controller.abandonPainting(stroke.presetChange);
+        return emit strokeFinished(false);
+    }
+    m_controller.document().undoStack()->push(
+        new PaintStrokeCommand(m_controller.document(), stroke.map, std::move(before), std::move(after),
+                               std::move(stroke.presetChange), tr("%1 stroke").arg(nameOf(m_settings.mode))));
+    emit strokeFinished(true);
+}
+
+void BrushTool::hover(const QPointF& point)
+{
+    if (!m_stroke)
+        showOutline(pick(point));
+}
+
+void BrushTool::leave()
+{
+    if (!m_stroke)
+        m_viewport.setBrushOutline({});
+}
+
+void BrushTool::showOutline(const std::optional<Hit>& hit)
+{
+    if (!hit) {
+        m_viewport.setBrushOutline({});
+        return;
+    }
+    // A circle of the radius in the surface's tangent plane at the hit.
+    const glm::dvec3 n = glm::normalize(hit->normal);
+    const glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 a = glm::normalize(glm::cross(n, helper)), b = glm::cross(n, a);
+    const double r = radiusInMeshUnits();
+    QPolygonF outline;
+    for (int i = 0; i < kOutlinePoints; ++i) {
+        const double t = 2.0 * glm::pi<double>() * i / kOutlinePoints;
+        if (const auto p = m_viewport.widgetPoint(hit->position + r * (std::cos(t) * a + std::sin(t) * b)))
+            outline << *p;
+    }
+    m_viewport.setBrushOutline(outline);
+}
+
+} // namespace furstudio

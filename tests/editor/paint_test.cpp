@@ -1,0 +1,453 @@
+// The brush in the viewport (docs/grooming.md, "Painting in the editor"):
+// strokes comb the direction map and cut the length map where the mesh is
+// under the cursor, each stroke one undo step restoring the map's bytes
+// exactly, painted rectangles written to the GPU in place, the outline on
+// the surface, X mirror, and painted maps saved beside the preset, exported,
+// reopened and rendered by the command-line tool as the editor shows them.
+#include "editor_fixture.hpp"
+
+#include "brush_bar.hpp"
+#include "brush_tool.hpp"
+#include "number_control.hpp"
+#include "parameter_panel.hpp"
+#include "scripted_stroke.hpp"
+#include "viewport.hpp"
+
+#include <fur/image/image_io.hpp>
+#include <fur/image/image_metrics.hpp>
+#include <fur/material/material_textures.hpp>
+#include <fur/mesh/mesh_picker.hpp>
+#include <fur/preset/preset_io.hpp>
+
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QProcess>
+#include <QTest>
+#include <QUndoStack>
+#include <cmath>
+
+using furstudio::BrushTool;
+using furstudio::PaintableMap;
+
+namespace {
+
+// Texels that differ between two maps of one size.
+int changedTexels(const fur::Image& a, const fur::Image& b)
+{
+    int n = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x)
+            for (int c = 0; c < a.channels; ++c)
+                if (a.at(x, y, c) != b.at(x, y, c)) {
+                    ++n;
+                    break;
+                }
+    return n;
+}
+
+double largestDifference(const fur::Image& a, const fur::Image& b)
+{
+    double d = 0.0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+        d = std::max(d, double(std::abs(a.pixels[i] - b.pixels[i])));
+    return d;
+}
+
+fur::Image toImage(const QImage& q)
+{
+    const QImage rgba = q.convertToFormat(QImage::Format_RGBA8888);
+    fur::Image image(rgba.width(), rgba.height(), 4);
+    for (int y = 0; y < rgba.height(); ++y)
+        for (int x = 0; x < rgba.width(); ++x) {
+            const QRgb p = rgba.pixel(x, y);
+            image.at(x, y, 0) = float(qRed(p) / 255.0);
+            image.at(x, y, 1) = float(qGreen(p) / 255.0);
+            image.at(x, y, 2) = float(qBlue(p) / 255.0);
+            image.at(x, y, 3) = 1.0f;
+        }
+    return image;
+}
+
+} // namespace
+
+class PaintTest : public QObject {
+    Q_OBJECT
+    EditorFixture f;
+
+    furstudio::Viewport& viewport() { return *f.window().viewport(); }
+    BrushTool& brush() { return *f.window().brush(); }
+
+    // Whether the ray under a widget point meets the shown (rest) mesh,
+    // by a picker of the test's own.
+    bool onMesh(const QPointF& point)
+    {
+        const fur::Mesh& mesh = viewport().mesh();
+        std::vector<glm::dvec3> positions(mesh.positions.begin(), mesh.positions.end());
+        const fur::MeshPicker picker(positions, mesh.indices);
+        const furstudio::Viewport::Ray ray = viewport().meshRay(point);
+        return picker.pick(ray.origin, ray.direction, 1.0).has_value();
+    }
+    QPointF centre() { return QPointF(viewport().width() / 2.0, viewport().height() / 2.0); }
+    void stroke(const QPointF& from, const QPointF& to, int steps = 12)
+    {
+        brush().press(from);
+        for (int i = 1; i <= steps; ++i)
+            brush().drag(from + (to - from) * (double(i) / steps));
+        brush().release();
+    }
+    void useBrush(BrushTool::Mode mode, double radius, double strength, bool mirror = false)
+    {
+        furstudio::BrushBar& bar = *f.window().brushBar();
+        bar.modeBox()->setCurrentIndex(bar.modeBox()->findData(int(mode)));
+        bar.radiusBox()->setValue(radius * 100.0);
+        bar.strengthBox()->setValue(strength * 100.0);
+        bar.falloffBox()->setValue(30.0);
+        bar.mirrorBox()->setChecked(mirror);
+        QCOMPARE(brush().settings().mode, mode);
+        QCOMPARE(brush().settings().mirrorX, mirror);
+        QVERIFY(std::abs(brush().settings().radius - radius) < 1e-9);
+    }
+    const fur::Image& painted(PaintableMap which)
+    {
+        static const fur::Image none;
+        const auto map = f.document().paintedMap(which);
+        return map ? map->image : none;
+    }
+
+    // The preset on the box as `fur render` draws it at the viewport's
+    // camera, time and background.
+    fur::Image renderedByCli(const QString& preset, const QSize& size)
+    {
+        const QString out = f.path(QString("cli-%1.png").arg(++m_cliRuns));
+        const QColor background = viewport().background();
+        QProcess cli;
+        cli.start(
+            FUR_CLI,
+            {"render", "--preset", preset, "--mesh", "box", "--size",
+             QString("%1x%2").arg(size.width()).arg(size.height()), "--time", "0", "--background",
+             QString("%1,%2,%3").arg(background.redF()).arg(background.greenF()).arg(background.blueF()),
+             "--out", out});
+        if (!cli.waitForFinished(180000) || cli.exitCode() != 0) {
+            qWarning() << "fur render failed:" << cli.readAllStandardError();
+            return {};
+        }
+        return fur::keepChannels(fur::loadImage(out.toStdString()).image, 4);
+    }
+    int m_cliRuns = 0;
+private slots:
+    void init()
+    {
+        QVERIFY(f.open());
+        f.freeze();
+        f.window().action("multisampling")->setChecked(false); // the command line's parity frame
+        f.window().action("paint")->setChecked(true);
+        QVERIFY(viewport().paintMode());
+        QVERIFY(onMesh(centre()));
+    }
+    void cleanup() { f.close(); }
+
+    void aCombStrokeIsOneUndoStepThatRestoresTheBytesExactly()
+    {
+        useBrush(BrushTool::Mode::Comb, 0.12, 1.0);
+        QUndoStack& undo = *f.document().undoStack();
+        const fur::Preset before = f.document().preset();
+        const QImage beforeFrame = f.frame();
+        const QPointF from = centre() - QPointF(40, 0), to = centre() + QPointF(40, 0);
+        QVERIFY(onMesh(from) && onMesh(to));
+        stroke(from, to);
+        QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
+        QCOMPARE(undo.index(), 1);
+        QCOMPARE(undo.text(0), QString("Comb stroke"));
+        QVERIFY(f.document().isModified());
+        // The slot names the painted map, the file it will be saved as;
+        // Leopard combed nothing, so the comb is turned up to be seen.
+        const fur::Preset& after = f.document().preset();
+        QCOMPARE(after.textures.direction.kind, fur::TextureSlot::Kind::File);
+        QCOMPARE(QString::fromStdString(after.textures.direction.file), QString("leopard-direction.png"));
+        QCOMPARE(after.groom.strength, 1.0);
+        const fur::Image stroked = painted(PaintableMap::Direction);
+        QCOMPARE(stroked.width, furstudio::kPaintedMapSize);
+        QCOMPARE(stroked.channels, 2);
+        fur::Image neutral(stroked.width, stroked.height, 2);
+        std::fill(neutral.pixels.begin(), neutral.pixels.end(), 0.5f);
+        const int touched = changedTexels(stroked, neutral);
+        QVERIFY2(touched > 500, qPrintable(QString::number(touched)));
+        QVERIFY2(touched < stroked.width * stroked.height / 4, qPrintable(QString::number(touched)));
+        const QImage afterFrame = f.frame();
+        QVERIFY(afterFrame != beforeFrame);
+
+        // A second stroke on the same map: no preset change, the texels go
+        // to the GPU in place, not the whole map.
+        const fur::Renderer::UploadCounts counts = viewport().uploadCounts();
+        stroke(centre() + QPointF(0, -30), centre() + QPointF(0, 30));
+        QCOMPARE(undo.index(), 2);
+        f.frame();
+        QCOMPARE(viewport().uploadCounts().textures, counts.textures);
+        QVERIFY(viewport().uploadCounts().regions > counts.regions);
+        const fur::Image twice = painted(PaintableMap::Direction);
+        QVERIFY(changedTexels(twice, stroked) > 0);
+
+        undo.undo();
+        QCOMPARE(changedTexels(painted(PaintableMap::Direction), stroked), 0);
+        QCOMPARE(f.frame(), afterFrame);
+        undo.undo();
+        QVERIFY(f.document().preset() == before);
+        QCOMPARE(f.frame(), beforeFrame);
+        QVERIFY(!f.document().isModified());
+        undo.redo();
+        QCOMPARE(changedTexels(painted(PaintableMap::Direction), stroked), 0);
+        QCOMPARE(f.frame(), afterFrame);
+        undo.redo();
+        QCOMPARE(changedTexels(painted(PaintableMap::Direction), twice), 0);
+        // What the GPU holds after strokes written in place, undone and
+        // redone, is the map: the same frame as the whole map handed over.
+        const QImage inPlace = f.frame();
+        viewport().setTextures(f.window().controller().loadDocumentTextures(f.document().preset()));
+        QCOMPARE(f.frame(), inPlace);
+    }
+
+    void theMouseInPaintModePaintsAndAltOrbits()
+    {
+        useBrush(BrushTool::Mode::Comb, 0.1, 0.8);
+        const QPoint c = centre().toPoint();
+        QTest::mousePress(&viewport(), Qt::LeftButton, {}, c - QPoint(30, 0));
+        for (int dx = -25; dx <= 30; dx += 5)
+            QTest::mouseMove(&viewport(), c + QPoint(dx, 0));
+        QTest::mouseRelease(&viewport(), Qt::LeftButton, {}, c + QPoint(30, 0));
+        QCOMPARE(f.document().undoStack()->index(), 1);
+        QCOMPARE(viewport().cameraMode(), furstudio::Viewport::CameraMode::Demo); // no orbit
+        // Alt+drag orbits and paints nothing.
+        QTest::mousePress(&viewport(), Qt::LeftButton, Qt::AltModifier, c);
+        QTest::mouseMove(&viewport(), c + QPoint(40, 10));
+        QTest::mouseRelease(&viewport(), Qt::LeftButton, Qt::AltModifier, c + QPoint(40, 10));
+        QCOMPARE(f.document().undoStack()->index(), 1);
+        QCOMPARE(viewport().cameraMode(), furstudio::Viewport::CameraMode::Orbit);
+        // Paint mode off: a plain drag orbits.
+        f.window().action("paint")->setChecked(false);
+        QVERIFY(viewport().brushOutline().isEmpty());
+    }
+
+    void aStrokeOffTheMeshChangesNothing()
+    {
+        useBrush(BrushTool::Mode::Cut, 0.1, 1.0);
+        const QPointF corner(5, 5);
+        QVERIFY(!onMesh(corner));
+        const fur::Preset before = f.document().preset();
+        stroke(corner, corner + QPointF(30, 0));
+        QCOMPARE(f.document().undoStack()->index(), 0);
+        QVERIFY(f.document().preset() == before);
+        QVERIFY(!f.document().paintedMap(PaintableMap::Length));
+        QVERIFY(!f.document().isModified());
+    }
+
+    void theOutlineFollowsTheSurfaceUnderTheCursor()
+    {
+        useBrush(BrushTool::Mode::Comb, 0.1, 0.5);
+        brush().hover(centre());
+        const QPolygonF outline = viewport().brushOutline();
+        QCOMPARE(outline.size(), 48);
+        // Around the cursor, and as wide as the radius seen from here.
+        QPointF mean(0, 0);
+        for (const QPointF& p : outline)
+            mean += p / double(outline.size());
+        QVERIFY2(std::hypot(mean.x() - centre().x(), mean.y() - centre().y()) < 6.0,
+                 qPrintable(QString("%1,%2").arg(mean.x()).arg(mean.y())));
+        const QRectF box = outline.boundingRect();
+        QVERIFY2(box.width() > 20 && box.width() < viewport().width() / 2.0,
+                 qPrintable(QString::number(box.width())));
+        // A bigger brush, a bigger circle; off the mesh, none.
+        f.window().brushBar()->radiusBox()->setValue(20.0);
+        brush().hover(centre());
+        QVERIFY(viewport().brushOutline().boundingRect().width() > box.width() * 1.5);
+        brush().hover(QPointF(5, 5));
+        QVERIFY(viewport().brushOutline().isEmpty());
+    }
+
+    void theXMirrorPaintsTheOtherSideToo()
+    {
+        // On the sphere (the box's faces share their UVs): the mirror image
+        // is on the other side of the plane x = 0, painted as much.
+        QVERIFY(f.window().controller().importMesh("sphere"));
+        f.frame();
+        QVERIFY(onMesh(centre()));
+        useBrush(BrushTool::Mode::Shorten, 0.08, 1.0);
+        const QPointF from = centre() + QPointF(-20, 25), to = centre() + QPointF(20, 25);
+        QVERIFY(onMesh(from) && onMesh(to));
+        stroke(from, to);
+        fur::Image full(painted(PaintableMap::Length).width, painted(PaintableMap::Length).height, 1);
+        std::fill(full.pixels.begin(), full.pixels.end(), 1.0f);
+        const int one = changedTexels(painted(PaintableMap::Length), full);
+        QVERIFY(one > 100);
+        f.document().undoStack()->undo();
+        useBrush(BrushTool::Mode::Shorten, 0.08, 1.0, true);
+        stroke(from, to);
+        const int both = changedTexels(painted(PaintableMap::Length), full);
+        QVERIFY2(both > one * 1.7 && both < one * 2.3, qPrintable(QString("%1 %2").arg(one).arg(both)));
+    }
+
+    void aCutIsSavedBesideThePresetReopenedAndRenderedByTheCommandLine()
+    {
+        useBrush(BrushTool::Mode::Cut, 0.15, 1.0);
+        const QColor background = viewport().background();
+        const double furBefore = coverage(f.frame(), background);
+        stroke(centre() - QPointF(50, 0), centre() + QPointF(50, 0));
+        const fur::Preset& cut = f.document().preset();
+        QCOMPARE(cut.length.source, fur::LengthSource::Texture);
+        QCOMPARE(cut.length.mapSpace, fur::LengthMapSpace::Mesh);
+        QVERIFY(coverage(f.frame(), background) < furBefore); // a bald stripe
+        const QImage shown = f.frame();
+
+        const QString json = f.path("cut/wolf.json");
+        QVERIFY(f.window().controller().saveAs(json));
+        QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
+        QVERIFY(!f.document().isModified());
+        QCOMPARE(QString::fromStdString(f.document().preset().textures.length.file),
+                 QString("wolf-length.png"));
+        QVERIFY(QFile::exists(f.path("cut/wolf-length.png")));
+        // The file holds the map to 16 bits.
+        const fur::Preset saved = fur::loadPresetFile(json.toStdString());
+        const fur::MaterialTextures loaded = fur::loadMaterialTextures(saved.textures, json.toStdString());
+        QVERIFY(largestDifference(loaded.length, painted(PaintableMap::Length)) <= 0.5 / 65535.0 + 1e-7);
+
+        // Painting on after the save, then Save: the file follows.
+        stroke(centre() + QPointF(0, -40), centre() + QPointF(0, 40));
+        QVERIFY(f.document().isModified());
+        QVERIFY(f.window().controller().save());
+        const fur::MaterialTextures again =
+            fur::loadMaterialTextures(fur::loadPresetFile(json.toStdString()).textures, json.toStdString());
+        QVERIFY(largestDifference(again.length, painted(PaintableMap::Length)) <= 0.5 / 65535.0 + 1e-7);
+        const QImage painted2 = f.frame();
+        QVERIFY(painted2 != shown);
+
+        // Reopened from disk: the same picture.
+        QVERIFY(f.window().controller().openPreset(json));
+        QVERIFY(!f.document().paintedMap(PaintableMap::Length)); // read from the file now
+        const QImage reopened = f.frame();
+        QVERIFY2(fur::compareImages(toImage(reopened), toImage(painted2)).psnr > 50.0, "reopened");
+
+        // The command-line tool, same size, camera, time and background.
+        const double psnr = fur::compareImages(toImage(reopened), renderedByCli(json, reopened.size())).psnr;
+        QVERIFY2(psnr > 45.0, qPrintable(QString::number(psnr)));
+    }
+
+    void aCombedSwirlOnTheWolfHangingUnderGravityIsSavedReopenedExportedAndRenderedTheSame()
+    {
+        // The walk-through: Timber Wolf's long fur hung under
+        // gravity with the panel, combed into a swirl with the brush.
+        QVERIFY(f.window().controller().newFromBuiltin("timber-wolf"));
+        f.window().panel()->number("groom.gravity")->spinBox()->setValue(0.8);
+        QCOMPARE(f.document().preset().groom.gravity, 0.8);
+        useBrush(BrushTool::Mode::Comb, 0.1, 0.8);
+        const QPointF c = centre();
+        std::vector<QPointF> swirl;
+        for (int i = 0; i <= 24; ++i) {
+            const double t = i / 24.0 * 1.75 * 2.0 * 3.14159265358979, r = 25.0 + 35.0 * i / 24.0;
+            swirl.push_back(c + QPointF(r * std::cos(t), r * std::sin(t)));
+        }
+        brush().press(swirl.front());
+        for (const QPointF& p : swirl)
+            brush().drag(p);
+        brush().release();
+        QCOMPARE(f.document().undoStack()->index(), 2); // gravity, then the stroke
+        const QImage shown = f.frame();
+
+        const QString json = f.path("wolf/hanging-wolf.json");
+        QVERIFY(f.window().controller().saveAs(json));
+        QVERIFY(QFile::exists(f.path("wolf/hanging-wolf-direction.png")));
+        QVERIFY(f.window().controller().openPreset(json));
+        QVERIFY2(fur::compareImages(toImage(f.frame()), toImage(shown)).psnr > 50.0, "reopened");
+        QVERIFY(f.window().controller().exportBundle(f.path("wolf-bundle")));
+        for (const QString& preset : {json, f.path("wolf-bundle/timber-wolf.json")}) {
+            const double psnr = fur::compareImages(toImage(shown), renderedByCli(preset, shown.size())).psnr;
+            QVERIFY2(psnr > 45.0, qPrintable(preset + ": " + QString::number(psnr)));
+        }
+    }
+
+    void exportBakesThePaintedMapsAsTheyAre()
+    {
+        useBrush(BrushTool::Mode::Comb, 0.12, 1.0);
+        stroke(centre() - QPointF(40, 10), centre() + QPointF(40, 10));
+        useBrush(BrushTool::Mode::Lengthen, 0.12, 1.0); // full length already: changes nothing
+        stroke(centre(), centre() + QPointF(10, 0));
+        QVERIFY(!f.document().paintedMap(PaintableMap::Length));
+        QCOMPARE(f.document().undoStack()->index(), 1);
+        const QString folder = f.path("bundle");
+        QVERIFY(f.window().controller().exportBundle(folder)); // unsaved: the map is only in memory
+        const QString json = folder + "/leopard.json";
+        const fur::Preset exported = fur::loadPresetFile(json.toStdString());
+        QCOMPARE(QString::fromStdString(exported.textures.direction.file), QString("direction.png"));
+        const fur::MaterialTextures textures =
+            fur::loadMaterialTextures(exported.textures, json.toStdString());
+        QVERIFY(largestDifference(textures.direction, painted(PaintableMap::Direction)) <=
+                0.5 / 65535.0 + 1e-7);
+        // The bundle opened shows the fur as combed here.
+        const QImage shown = f.frame();
+        f.prompter().saveChoices.enqueue(furstudio::SaveChoice::Discard);
+        QVERIFY(f.window().controller().openPreset(json));
+        QVERIFY2(fur::compareImages(toImage(f.frame()), toImage(shown)).psnr > 50.0, "exported");
+    }
+
+    void anAutosaveAfterACrashBringsThePaintedMapBack()
+    {
+        useBrush(BrushTool::Mode::Comb, 0.12, 1.0);
+        stroke(centre() - QPointF(40, 0), centre() + QPointF(40, 0));
+        f.window().controller().autosaveNow();
+        QVERIFY(QFile::exists(f.path("recovery/recovery-direction.png")));
+        // A second window on the same folders, as after a crash.
+        furstudio::MainWindow::Options options;
+        options.recoveryFolder = f.path("recovery");
+        options.userPresetFolder = f.path("presets");
+        ScriptedPrompter prompter;
+        prompter.restoreAnswer = true;
+        furstudio::MainWindow restored(prompter, options);
+        restored.controller().offerRecovery();
+        QVERIFY2(prompter.errors.isEmpty(), qPrintable(prompter.errors.join('\n')));
+        const auto map = restored.controller().document().paintedMap(PaintableMap::Direction);
+        QVERIFY(map);
+        QVERIFY(largestDifference(map->image, painted(PaintableMap::Direction)) <= 0.5 / 65535.0 + 1e-7);
+        QVERIFY(restored.controller().textures().direction.width == map->image.width);
+    }
+
+    void aWrittenStrokeIsReadOrRefusedWithTheReason()
+    {
+        QString error;
+        const auto stroke = furstudio::parseScriptedStroke("smooth-length:12.5:0.1,0.2;0.9,0.8", &error);
+        QVERIFY2(stroke, qPrintable(error));
+        QCOMPARE(stroke->mode, BrushTool::Mode::SmoothLength);
+        QCOMPARE(stroke->radius, 0.125);
+        QCOMPARE(int(stroke->points.size()), 2);
+        QCOMPARE(stroke->points[1], QPointF(0.9, 0.8));
+        for (const char* bad : {"comb:10", "brush:10:0.5,0.5", "comb:0:0.5,0.5", "comb:10:0.5",
+                                "comb:10:1.5,0.5", "comb:10:"}) {
+            error.clear();
+            QVERIFY2(!furstudio::parseScriptedStroke(bad, &error), bad);
+            QVERIFY2(error.contains(bad), qPrintable(error));
+        }
+        // Played, it paints as a stroke by hand does: one undo step.
+        const auto played = furstudio::parseScriptedStroke("cut:10:0.4,0.5;0.6,0.5", &error);
+        QVERIFY(played);
+        furstudio::playScriptedStroke(*played, brush(), viewport());
+        QCOMPARE(f.document().undoStack()->index(), 1);
+        QCOMPARE(f.document().preset().length.source, fur::LengthSource::Texture);
+        QVERIFY(!viewport().brushOutline().isEmpty());
+    }
+    void theBrushBarRemembersItsSettings()
+    {
+        useBrush(BrushTool::Mode::SmoothLength, 0.07, 0.25, true);
+        const BrushTool::Settings saved = furstudio::BrushBar::savedSettings();
+        QCOMPARE(saved, brush().settings());
+        QCOMPARE(saved.mode, BrushTool::Mode::SmoothLength);
+        QVERIFY(std::abs(saved.strength - 0.25) < 1e-9);
+    }
+};
+
+int runPaintTests(int argc, char** argv)
+{
+    PaintTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "paint_test.moc"
