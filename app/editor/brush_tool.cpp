@@ -67,6 +67,25 @@ QString BrushTool::nameOf(Mode mode)
     return tr("Smooth length");
 }
 
+QString BrushTool::keyOf(Mode mode)
+{
+    switch (mode) {
+    case Mode::Comb:
+        return "comb";
+    case Mode::SmoothDirection:
+        return "smooth-direction";
+    case Mode::Lengthen:
+        return "lengthen";
+    case Mode::Shorten:
+        return "shorten";
+    case Mode::Cut:
+        return "cut";
+    case Mode::SmoothLength:
+        break;
+    }
+    return "smooth-length";
+}
+
 BrushTool::BrushTool(DocumentController& controller, Viewport& viewport, QObject* parent)
     : QObject(parent), m_controller(controller), m_viewport(viewport)
 {
@@ -75,6 +94,13 @@ BrushTool::BrushTool(DocumentController& controller, Viewport& viewport, QObject
     connect(&viewport, &Viewport::paintReleased, this, &BrushTool::release);
     connect(&viewport, &Viewport::pointerMoved, this, &BrushTool::hover);
     connect(&viewport, &Viewport::pointerLeft, this, &BrushTool::leave);
+    // A document replaced under a stroke (Open, New): the stroke was the old one's.
+    connect(&controller.document(), &Document::aboutToReset, this, [this] {
+        if (m_stroke) {
+            m_stroke.reset();
+            emit strokeFinished(false);
+        }
+    });
 }
 
 void BrushTool::setSettings(const Settings& settings)
@@ -93,6 +119,8 @@ BrushTool::Surface& BrushTool::surface()
     if (!m_surface.brush || m_surface.meshRevision != m_viewport.meshRevision() ||
         !(m_surface.pose == pose)) {
         const fur::Mesh& mesh = m_viewport.mesh();
+        if (m_surface.meshRevision != m_viewport.meshRevision())
+            m_surface.mirrorX = mesh.bounds().centre().x; // the rest pose's, whatever the pose
         m_surface.brush = pose.empty() ? std::make_unique<fur::BrushSurface>(mesh)
                                        : std::make_unique<fur::BrushSurface>(mesh, pose);
         m_surface.meshRevision = m_viewport.meshRevision();
@@ -104,25 +132,33 @@ BrushTool::Surface& BrushTool::surface()
     return m_surface;
 }
 
-double BrushTool::radiusInMeshUnits()
+double BrushTool::radiusOn(const Surface& surface, const Settings& settings) const
 {
-    return m_settings.radius * glm::length(surface().bounds.size());
+    return settings.radius * glm::length(surface.bounds.size());
 }
 
-std::optional<BrushTool::Hit> BrushTool::pick(const QPointF& point)
+double BrushTool::radiusInMeshUnits()
+{
+    return radiusOn(surface(), m_settings);
+}
+
+std::optional<BrushTool::Hit> BrushTool::pick(const Surface& surface, const QPointF& point) const
 {
     const Viewport::Ray ray = m_viewport.meshRay(point);
-    const fur::BrushSurface& brush = *surface().brush;
-    const std::optional<fur::PickHit> hit = brush.picker().pick(ray.origin, ray.direction, 1.0);
+    const std::optional<fur::PickHit> hit = surface.brush->picker().pick(ray.origin, ray.direction, 1.0);
     if (!hit)
         return std::nullopt;
-    return Hit{hit->position, -glm::normalize(ray.direction), brush.normalAt(*hit)};
+    return Hit{hit->position, -glm::normalize(ray.direction), surface.brush->normalAt(*hit)};
 }
 
 void BrushTool::press(const QPointF& point)
 {
+    if (m_stroke)
+        release(); // one whose release never came (a dialog took it)
     m_stroke.emplace();
+    m_stroke->settings = m_settings;
     m_stroke->lastPoint = point;
+    emit strokeStarted();
     drag(point);
 }
 
@@ -130,8 +166,9 @@ void BrushTool::drag(const QPointF& point)
 {
     if (!m_stroke)
         return;
-    const double spacing = kSpacing * radiusInMeshUnits();
-    const std::optional<Hit> target = pick(point);
+    const Surface& s = surface(); // one pose for the whole move
+    const double spacing = kSpacing * radiusOn(s, m_stroke->settings);
+    const std::optional<Hit> target = pick(s, point);
     // Steps along the pointer's path, so a fast drag leaves no gaps: by the
     // distance on the surface when both ends are on it, else by pixels.
     int steps = 1;
@@ -144,21 +181,21 @@ void BrushTool::drag(const QPointF& point)
     QRect written; // by this move's dabs
     for (int k = 1; k <= steps; ++k) {
         const std::optional<Hit> hit =
-            k == steps ? target : pick(m_stroke->lastPoint + screen * (double(k) / steps));
+            k == steps ? target : pick(s, m_stroke->lastPoint + screen * (double(k) / steps));
         if (!hit) {
             m_stroke->lastDab.reset(); // off the mesh: the next hit starts afresh
             continue;
         }
         if (!m_stroke->lastDab) {
             m_stroke->lastDab = hit->position;
-            if (m_settings.mode != Mode::Comb) // a comb needs a direction to comb along
-                written |= dab(*hit, glm::dvec3(0.0));
+            if (m_stroke->settings.mode != Mode::Comb) // a comb needs a direction to comb along
+                written |= dab(s, *hit, glm::dvec3(0.0));
             continue;
         }
         const glm::dvec3 moved = hit->position - *m_stroke->lastDab;
         if (k < steps && glm::length(moved) < spacing)
             continue;
-        written |= dab(*hit, moved);
+        written |= dab(s, *hit, moved);
         m_stroke->lastDab = hit->position;
     }
     m_stroke->lastPoint = point;
@@ -168,23 +205,22 @@ void BrushTool::drag(const QPointF& point)
         m_controller.document().notifyPainted(*m_stroke->map, written);
 }
 
-QRect BrushTool::dab(const Hit& hit, const glm::dvec3& drag)
+QRect BrushTool::dab(const Surface& s, const Hit& hit, const glm::dvec3& drag)
 {
     Stroke& stroke = *m_stroke;
     if (!stroke.map) {
-        stroke.map = m_controller.beginPainting(mapOf(m_settings.mode), stroke.presetChange);
+        stroke.map = m_controller.beginPainting(mapOf(stroke.settings.mode), stroke.presetChange);
         stroke.before = stroke.map->image;
     }
     fur::BrushSettings brush;
-    brush.mode = brushModeOf(m_settings.mode);
-    brush.radius = radiusInMeshUnits();
-    brush.strength = m_settings.strength;
-    brush.falloff = m_settings.falloff;
-    const Surface& s = surface();
+    brush.mode = brushModeOf(stroke.settings.mode);
+    brush.radius = radiusOn(s, stroke.settings);
+    brush.strength = stroke.settings.strength;
+    brush.falloff = stroke.settings.falloff;
     QRect written =
         rectOf(fur::CombBrush::dab(stroke.map->image, *s.brush, hit.position, hit.facing, drag, brush));
-    if (m_settings.mirrorX) {
-        const double c = s.bounds.centre().x;
+    if (stroke.settings.mirrorX) {
+        const double c = s.mirrorX;
         const auto mirror = [c](glm::dvec3 p) { return glm::dvec3(2.0 * c - p.x, p.y, p.z); };
         const auto flip = [](glm::dvec3 v) { return glm::dvec3(-v.x, v.y, v.z); };
         written |= rectOf(fur::CombBrush::dab(stroke.map->image, *s.brush, mirror(hit.position),
@@ -201,23 +237,21 @@ void BrushTool::release()
     m_stroke.reset();
     if (!stroke.map)
         return emit strokeFinished(false); // never met the mesh
-    const QRect r = stroke.changed;
-    fur::MapPatch before = fur::snapshot(stroke.before, r.x(), r.y(), r.width(), r.height());
-    fur::MapPatch after = fur::snapshot(stroke.map->image, r.x(), r.y(), r.width(), r.height());
-    if (r.isEmpty() || before.before == after.before) { // e.g. lengthening full-length fur
-        m_controller.abandonPainting(stroke.presetChange);
+    std::unique_ptr<PaintStrokeCommand> command = PaintStrokeCommand::fromStroke(
+        m_controller.document(), stroke.map, stroke.before, stroke.changed, stroke.presetChange,
+        tr("%1 stroke").arg(nameOf(stroke.settings.mode)));
+    if (!command) { // no value changed, e.g. lengthening full-length fur
+        m_controller.abandonPainting(stroke.map, stroke.presetChange);
         return emit strokeFinished(false);
     }
-    m_controller.document().undoStack()->push(
-        new PaintStrokeCommand(m_controller.document(), stroke.map, std::move(before), std::move(after),
-                               std::move(stroke.presetChange), tr("%1 stroke").arg(nameOf(m_settings.mode))));
+    m_controller.document().undoStack()->push(command.release());
     emit strokeFinished(true);
 }
 
 void BrushTool::hover(const QPointF& point)
 {
     if (!m_stroke)
-        showOutline(pick(point));
+        showOutline(pick(surface(), point));
 }
 
 void BrushTool::leave()
@@ -236,7 +270,7 @@ void BrushTool::showOutline(const std::optional<Hit>& hit)
     const glm::dvec3 n = glm::normalize(hit->normal);
     const glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     const glm::dvec3 a = glm::normalize(glm::cross(n, helper)), b = glm::cross(n, a);
-    const double r = radiusInMeshUnits();
+    const double r = radiusOn(surface(), m_stroke ? m_stroke->settings : m_settings);
     QPolygonF outline;
     for (int i = 0; i < kOutlinePoints; ++i) {
         const double t = 2.0 * glm::pi<double>() * i / kOutlinePoints;

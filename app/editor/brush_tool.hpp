@@ -34,7 +34,8 @@ public:
                                       Mode::Cut,  Mode::SmoothLength};
     static PaintableMap mapOf(Mode mode);
     static fur::BrushMode brushModeOf(Mode mode);
-    static QString nameOf(Mode mode); // "Comb", "Smooth direction", ...
+    static QString nameOf(Mode mode); // "Comb", "Smooth direction", ... (translated)
+    static QString keyOf(Mode mode);  // "comb", "smooth-direction", ... (for command lines)
 
     struct Settings {
         Mode mode = Mode::Comb;
@@ -62,6 +63,7 @@ public:
     void leave();
 
 signals:
+    void strokeStarted();
     // A stroke ended; `changed`: it made an undo step.
     void strokeFinished(bool changed);
 
@@ -69,7 +71,8 @@ private:
     struct Surface {
         int meshRevision = -1;
         fur::Pose pose;
-        fur::Bounds bounds;
+        fur::Bounds bounds;   // as posed: the radius's scale
+        double mirrorX = 0.0; // the rest pose's centre: the mirror plane
         std::unique_ptr<fur::BrushSurface> brush;
     };
     struct Hit {
@@ -78,6 +81,7 @@ private:
         glm::dvec3 normal{0.0};
     };
     struct Stroke {
+        Settings settings;               // as the stroke began: a change in the bar waits for the next
         std::shared_ptr<PaintedMap> map; // null until the stroke first meets the mesh
         std::optional<PaintStrokeCommand::PresetChange> presetChange;
         fur::Image before; // the map as the stroke found it
@@ -87,10 +91,11 @@ private:
     };
 
     Surface& surface(); // the viewport's mesh in its current pose
-    std::optional<Hit> pick(const QPointF& point);
+    std::optional<Hit> pick(const Surface& surface, const QPointF& point) const;
+    double radiusOn(const Surface& surface, const Settings& settings) const;
     // A dab at `hit` (and its mirror image), moved by `drag` since the
     // last; returns the texels' rectangle it wrote.
-    QRect dab(const Hit& hit, const glm::dvec3& drag);
+    QRect dab(const Surface& surface, const Hit& hit, const glm::dvec3& drag);
     void showOutline(const std::optional<Hit>& hit);
 
     DocumentController& m_controller;

@@ -3,6 +3,7 @@
 #include "preset_edit_command.hpp"
 
 #include <QFileInfo>
+#include <algorithm>
 
 namespace furstudio {
 
@@ -28,8 +29,10 @@ void Document::edit(const fur::Preset& next, const QString& description, const Q
 void Document::reset(const fur::Preset& preset, const QString& path, bool recovered,
                      std::vector<std::shared_ptr<PaintedMap>> keep)
 {
+    emit aboutToReset();
     m_undo.clear();
     m_painted = std::move(keep);
+    ++m_paintedRevision;
     m_preset = preset;
     const bool pathDiffers = path != m_path;
     m_path = path;
@@ -72,6 +75,16 @@ std::vector<std::shared_ptr<PaintedMap>> Document::paintedMapsInUse() const
 void Document::addPaintedMap(std::shared_ptr<PaintedMap> map)
 {
     m_painted.push_back(std::move(map));
+    ++m_paintedRevision;
+}
+
+void Document::removePaintedMap(const std::shared_ptr<PaintedMap>& map)
+{
+    const auto it = std::find(m_painted.begin(), m_painted.end(), map);
+    if (it == m_painted.end())
+        return;
+    m_painted.erase(it);
+    ++m_paintedRevision;
 }
 
 void Document::setRecovered(bool recovered)

@@ -49,10 +49,15 @@ public:
     // Every map the preset's slots name now (what Save writes).
     std::vector<std::shared_ptr<PaintedMap>> paintedMapsInUse() const;
     void addPaintedMap(std::shared_ptr<PaintedMap> map);
+    void removePaintedMap(const std::shared_ptr<PaintedMap>& map);
+    // Bumped whenever the set of painted maps changes (reset, add, remove):
+    // the images a slot's file stands for may have changed with it.
+    int paintedRevision() const { return m_paintedRevision; }
     // The brush and the stroke commands changed `region` of `map`'s texels.
     void notifyPainted(const PaintedMap& map, const QRect& region) { emit painted(map, region); }
 
 signals:
+    void aboutToReset();  // New, Open, recovery: the document is about to be replaced
     void presetChanged(); // edit, undo, redo or reset
     void pathChanged();
     void modifiedChanged(bool modified);
@@ -65,6 +70,7 @@ private:
     QString m_path;
     QUndoStack m_undo;
     std::vector<std::shared_ptr<PaintedMap>> m_painted;
+    int m_paintedRevision = 0;
     bool m_recovered = false;
 };
 

@@ -79,18 +79,31 @@ DocumentController::beginPainting(PaintableMap which, std::optional<PaintStrokeC
     const fur::Image& shown = which == PaintableMap::Length ? m_textures.length : m_textures.direction;
     auto map = std::make_shared<PaintedMap>();
     map->which = which;
-    map->file = paintedFileName(m_document.path(), preset, which);
-    map->image = startingMap(preset, which, shown);
+    // A name no other map of this document has: undo can bring back a slot
+    // that names an earlier map, and the name must find that one.
+    const std::string base = paintedFileName(m_document.path(), preset, which);
+    map->file = base;
+    for (int n = 2; std::any_of(m_document.paintedMaps().begin(), m_document.paintedMaps().end(),
+                                [&](const auto& m) { return m->file == map->file; });
+         ++n)
+        map->file = base.substr(0, base.size() - 4) + "-" + std::to_string(n) + ".png";
+    map->image = startingMap(preset, which, shown, m_maxTextureSize);
+    if (which == PaintableMap::Length && preset.length.source == fur::LengthSource::Vertex)
+        emit message(tr("The painted length map replaces the mesh's per-vertex lengths (Length ▸ Source)"),
+                     10000);
     m_document.addPaintedMap(map);
     change = PaintStrokeCommand::PresetChange{preset, withPaintedMap(preset, which, map->file)};
     m_document.setFromHistory(change->after);
     return map;
 }
 
-void DocumentController::abandonPainting(const std::optional<PaintStrokeCommand::PresetChange>& change)
+void DocumentController::abandonPainting(const std::shared_ptr<PaintedMap>& map,
+                                         const std::optional<PaintStrokeCommand::PresetChange>& change)
 {
-    if (change)
-        m_document.setFromHistory(change->before);
+    if (!change)
+        return; // the map was there before the stroke
+    m_document.setFromHistory(change->before);
+    m_document.removePaintedMap(map);
 }
 
 bool DocumentController::maybeSave()
@@ -284,6 +297,7 @@ void DocumentController::presetChanged()
 {
     const fur::Preset& preset = m_document.preset();
     if (!m_texturesFor || m_texturesPath != m_document.path() ||
+        m_texturesPaintedRevision != m_document.paintedRevision() ||
         !sameTextureSources(preset.textures, *m_texturesFor))
         reloadTextures();
     watchTextureFiles();
@@ -296,6 +310,7 @@ void DocumentController::reloadTextures()
         m_textures = loadDocumentTextures(preset);
         m_texturesFor = preset.textures;
         m_texturesPath = m_document.path();
+        m_texturesPaintedRevision = m_document.paintedRevision();
     } catch (const std::exception& e) {
         // E.g. a texture file deleted since: keep drawing the last good images.
         emit message(QString::fromUtf8(e.what()), 10000);

@@ -75,8 +75,10 @@ public:
     // `change`, to be part of the stroke's undo step.
     std::shared_ptr<PaintedMap> beginPainting(PaintableMap which,
                                               std::optional<PaintStrokeCommand::PresetChange>& change);
-    // A stroke that changed nothing: the slot goes back as it was.
-    void abandonPainting(const std::optional<PaintStrokeCommand::PresetChange>& change);
+    // A stroke that changed nothing: the slot goes back as it was, and a map
+    // made for it goes.
+    void abandonPainting(const std::shared_ptr<PaintedMap>& map,
+                         const std::optional<PaintStrokeCommand::PresetChange>& change);
     void setMaxTextureSize(int size) { m_maxTextureSize = size; }
 
 signals:
@@ -110,6 +112,7 @@ private:
     fur::MaterialTextures m_textures;
     std::optional<fur::TextureSettings> m_texturesFor; // what m_textures was made from
     QString m_texturesPath;
+    int m_texturesPaintedRevision = -1;
     QFileSystemWatcher m_textureWatcher;
     QString m_meshSource = QStringLiteral("box");
     QTimer m_autosaveTimer;

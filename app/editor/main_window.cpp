@@ -64,6 +64,19 @@ MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
     m_brushBar = new BrushBar(this);
     m_brush->setSettings(m_brushBar->settings());
     connect(m_brushBar, &BrushBar::settingsChanged, m_brush, &BrushTool::setSettings);
+    // No undo, redo or file action in the middle of a stroke: the stroke's
+    // own step comes at its end, and must find the document it began on.
+    connect(m_brush, &BrushTool::strokeStarted, this, [this] {
+        for (const char* name : {"undo", "redo", "open", "save", "saveAs", "export", "importMesh"})
+            m_actions[name]->setEnabled(false);
+    });
+    connect(m_brush, &BrushTool::strokeFinished, this, [this] {
+        QUndoStack* undo = m_controller->document().undoStack();
+        m_actions["undo"]->setEnabled(undo->canUndo());
+        m_actions["redo"]->setEnabled(undo->canRedo());
+        for (const char* name : {"open", "save", "saveAs", "export", "importMesh"})
+            m_actions[name]->setEnabled(true);
+    });
     createDocks();
     createActions();
     createMenus();

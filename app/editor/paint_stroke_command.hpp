@@ -1,15 +1,20 @@
 #pragma once
-// One brush stroke as one undo step: the painted map's rectangle before and
-// after the stroke (written back exactly), and, for the first stroke on a
-// slot, the preset change that made the slot name the painted map.
+// One brush stroke as one undo step: the texels it changed with their
+// values before and after (written back exactly), and, for the first stroke
+// on a slot, the preset change that made the slot name the painted map and
+// the map itself, which undo takes out of the document and redo puts back.
+// Only changed texels are kept: a stroke costs memory by what it painted,
+// not by the rectangle around it.
 #include "painted_map.hpp"
 
-#include <fur/groom/comb_brush.hpp>
 #include <fur/preset/preset.hpp>
 
+#include <QRect>
 #include <QUndoCommand>
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace furstudio {
 
@@ -20,21 +25,30 @@ public:
     struct PresetChange {
         fur::Preset before, after;
     };
-    // The stroke has been painted already: the first redo (QUndoStack::push)
-    // changes nothing.
-    PaintStrokeCommand(Document& document, std::shared_ptr<PaintedMap> map, fur::MapPatch before,
-                       fur::MapPatch after, std::optional<PresetChange> presetChange, const QString& text);
+    // The stroke as painted (the map holds its result; `before` is the map
+    // as the stroke found it, `region` every texel it may have written).
+    // Null when no value changed. The first redo (QUndoStack::push) changes
+    // nothing.
+    static std::unique_ptr<PaintStrokeCommand> fromStroke(Document& document, std::shared_ptr<PaintedMap> map,
+                                                          const fur::Image& before, const QRect& region,
+                                                          std::optional<PresetChange> presetChange,
+                                                          const QString& text);
 
     void undo() override;
     void redo() override;
+    int texelCount() const { return int(m_texels.size()); }
 
 private:
-    void write(const fur::MapPatch& patch);
+    PaintStrokeCommand(Document& document, std::shared_ptr<PaintedMap> map,
+                       std::optional<PresetChange> presetChange, const QString& text);
+    void write(const std::vector<float>& values);
 
     Document& m_document;
     std::shared_ptr<PaintedMap> m_map;
-    fur::MapPatch m_before, m_after;
     std::optional<PresetChange> m_presetChange;
+    std::vector<std::uint32_t> m_texels;  // y * width + x
+    std::vector<float> m_before, m_after; // channels per texel
+    QRect m_region;                       // around m_texels
     bool m_applied = true;
 };
 

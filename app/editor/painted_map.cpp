@@ -82,18 +82,19 @@ fur::Preset withPaintedMap(const fur::Preset& preset, PaintableMap which, const 
     return p;
 }
 
-fur::Image startingMap(const fur::Preset& preset, PaintableMap which, const fur::Image& shown)
+fur::Image startingMap(const fur::Preset& preset, PaintableMap which, const fur::Image& shown, int maxSize)
 {
+    const int fresh = std::min(kPaintedMapSize, std::max(maxSize, 1));
     if (which == PaintableMap::Direction) {
         if (shown.empty())
-            return filled(kPaintedMapSize, kPaintedMapSize, 2, 0.5f);
+            return filled(fresh, fresh, 2, 0.5f);
         fur::Image map = fur::keepChannels(shown, 2);
         map.highDynamicRange = true;
         return map;
     }
     const bool used = preset.length.source == fur::LengthSource::Texture && !shown.empty();
     if (!used)
-        return filled(kPaintedMapSize, kPaintedMapSize, 1, 1.0f);
+        return filled(fresh, fresh, 1, 1.0f);
     if (preset.length.mapSpace == fur::LengthMapSpace::Mesh) {
         fur::Image map = fur::keepChannels(shown, 1);
         map.highDynamicRange = true;
@@ -103,8 +104,8 @@ fur::Image startingMap(const fur::Preset& preset, PaintableMap which, const fur:
     // puts there, at the finer of the two resolutions.
     const glm::dvec2 scale = preset.textures.uvScale, offset = preset.textures.uvOffset;
     const int size = std::clamp(
-        int(std::ceil(std::max(shown.width * std::abs(scale.x), shown.height * std::abs(scale.y)))),
-        kPaintedMapSize, 4096);
+        int(std::ceil(std::max(shown.width * std::abs(scale.x), shown.height * std::abs(scale.y)))), fresh,
+        std::max(std::min(4096, maxSize), fresh));
     fur::Image map = filled(size, size, 1, 1.0f);
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x)

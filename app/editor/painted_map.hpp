@@ -52,6 +52,8 @@ fur::Preset withPaintedMap(const fur::Preset& preset, PaintableMap which, const 
 // is resampled once over the mesh's UV space, and one the preset does not
 // use (another length source) gives way to full length. Without an image,
 // no bend (0.5, 0.5) or full length (1), kPaintedMapSize square.
-fur::Image startingMap(const fur::Preset& preset, PaintableMap which, const fur::Image& shown);
+// Never larger than `maxSize` a side (the GL's texture limit).
+fur::Image startingMap(const fur::Preset& preset, PaintableMap which, const fur::Image& shown,
+                       int maxSize = 16384);
 
 } // namespace furstudio

@@ -32,6 +32,14 @@ static QString paintedMapPath(const QString& folder, PaintableMap which)
     return QDir(folder).filePath(QStringLiteral("recovery-%1.png").arg(paintedSlotName(which)));
 }
 
+// The name the map had in its preset's slot: a map is adopted only by a
+// slot of that name (a crash between the map and the preset leaves an
+// older preset, whose slot may name another file).
+static QString paintedNamePath(const QString& folder, PaintableMap which)
+{
+    return QDir(folder).filePath(QStringLiteral("recovery-%1.txt").arg(paintedSlotName(which)));
+}
+
 void RecoveryFile::save(const fur::Preset& preset, const QString& originalPath,
                         const std::vector<std::shared_ptr<PaintedMap>>& painted)
 {
@@ -40,10 +48,13 @@ void RecoveryFile::save(const fur::Preset& preset, const QString& originalPath,
     for (const PaintableMap which : {PaintableMap::Length, PaintableMap::Direction}) {
         const auto map = std::find_if(painted.begin(), painted.end(),
                                       [which](const auto& m) { return m->which == which; });
-        if (map == painted.end())
+        if (map == painted.end()) {
+            QFile::remove(paintedNamePath(m_folder, which));
             QFile::remove(paintedMapPath(m_folder, which));
-        else
+        } else {
+            fur::writeFileAtomically(paintedNamePath(m_folder, which).toStdString(), (*map)->file);
             fur::writePng16((*map)->image, paintedMapPath(m_folder, which).toStdString());
+        }
     }
     // The note first: a crash between the two writes leaves a preset with
     // the older note, never a note without a preset.
@@ -63,7 +74,9 @@ std::optional<RecoveredDocument> RecoveryFile::load() const
     for (const PaintableMap which : {PaintableMap::Length, PaintableMap::Direction}) {
         const QString file = paintedMapPath(m_folder, which);
         const fur::TextureSlot& slot = paintedSlot(doc.preset, which);
-        if (!QFile::exists(file) || slot.kind != fur::TextureSlot::Kind::File)
+        QFile name(paintedNamePath(m_folder, which));
+        if (!QFile::exists(file) || slot.kind != fur::TextureSlot::Kind::File ||
+            !name.open(QIODevice::ReadOnly) || name.readAll().toStdString() != slot.file)
             continue;
         auto map = std::make_shared<PaintedMap>();
         map->which = which;
@@ -85,8 +98,10 @@ void RecoveryFile::remove()
 {
     QFile::remove(presetPath());
     QFile::remove(sourceNotePath(m_folder));
-    for (const PaintableMap which : {PaintableMap::Length, PaintableMap::Direction})
+    for (const PaintableMap which : {PaintableMap::Length, PaintableMap::Direction}) {
         QFile::remove(paintedMapPath(m_folder, which));
+        QFile::remove(paintedNamePath(m_folder, which));
+    }
 }
 
 } // namespace furstudio

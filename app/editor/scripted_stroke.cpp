@@ -21,7 +21,7 @@ std::optional<ScriptedStroke> parseScriptedStroke(const QString& text, QString* 
     ScriptedStroke stroke;
     bool known = false;
     for (const BrushTool::Mode mode : BrushTool::kModes)
-        if (BrushTool::nameOf(mode).toLower().replace(' ', '-') == parts[0].trimmed()) {
+        if (BrushTool::keyOf(mode) == parts[0].trimmed()) {
             stroke.mode = mode;
             known = true;
         }

@@ -20,7 +20,7 @@ struct ScriptedStroke {
     std::vector<QPointF> points; // fractions of the viewport's width and height
 };
 
-// Mode names as in the tool bar, lower case with '-' for spaces ("smooth-length").
+// Mode names as BrushTool::keyOf spells them ("comb", "smooth-length").
 // Nothing, with `error` set, for text that is not a stroke.
 std::optional<ScriptedStroke> parseScriptedStroke(const QString& text, QString* error);
 

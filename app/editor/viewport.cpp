@@ -3,6 +3,7 @@
 #include "qimage_conversion.hpp"
 
 #include <fur/base/error.hpp>
+#include <fur/groom/comb_brush.hpp>
 #include <fur/material/base_colours.hpp>
 #include <fur/mesh/shapes.hpp>
 #include <fur/render/offscreen.hpp>
@@ -352,6 +353,10 @@ fur::FrameParams Viewport::frameParams() const
 
 void Viewport::setPaintMode(bool on)
 {
+    if (m_painting && !on) {
+        m_painting = false;
+        emit paintReleased(); // the stroke ends where it is
+    }
     m_paintMode = on;
     m_painting = false;
     setMouseTracking(on);
@@ -405,10 +410,7 @@ void Viewport::updatePaintedRegion(fur::Renderer::PaintableMap which, const fur:
         shown = map; // not what the renderer has: the whole map goes up
         m_texturesDirty = true;
     } else if (!inside.isEmpty()) {
-        for (int y = inside.top(); y <= inside.bottom(); ++y)
-            std::copy_n(map.pixels.begin() + std::ptrdiff_t(map.index(inside.left(), y)),
-                        std::size_t(inside.width()) * std::size_t(map.channels),
-                        shown.pixels.begin() + std::ptrdiff_t(shown.index(inside.left(), y)));
+        fur::restore(shown, fur::snapshot(map, inside.x(), inside.y(), inside.width(), inside.height()));
         shown.highDynamicRange = map.highDynamicRange;
         m_paintedRegions.push_back({which, inside});
     }

@@ -114,7 +114,9 @@ TEST(Groom, TheDirectionMapTurnsTheStrandTowardsPlusTOnAPlane)
         EXPECT_NEAR(tip.x, length * 2.0 / kPi, 1e-6 * length);
         EXPECT_NEAR(tip.z, length * 2.0 / kPi, 1e-6 * length);
     }
-    // +v (green 1) along +Y, half a vector (red 0.75) half the turn.
+    // +v (green 1) along +Y; half a vector (red 0.75) half the turn, less
+    // the neutral band of 1.5/255 a component (docs/grooming.md); a texel
+    // within the band no turn at all.
     EXPECT_NEAR(fur::reference::strandShapes(preset, plane, constantMap(0.5, 1.0), glm::dmat4(1.0), normals,
                                              tangents, nullptr, hair)[0]
                     .combDirection.y,
@@ -122,7 +124,11 @@ TEST(Groom, TheDirectionMapTurnsTheStrandTowardsPlusTOnAPlane)
     EXPECT_NEAR(fur::reference::strandShapes(preset, plane, constantMap(0.75, 0.5), glm::dmat4(1.0), normals,
                                              tangents, nullptr, hair)[0]
                     .tipAngle,
-                kPi / 4.0, 1e-6);
+                kPi / 2.0 * (0.5 - 1.5 / 255.0) / (1.0 - 1.5 / 255.0), 1e-6);
+    EXPECT_EQ(fur::reference::strandShapes(preset, plane, constantMap(128.0 / 255.0, 127.0 / 255.0),
+                                           glm::dmat4(1.0), normals, tangents, nullptr, hair)[0]
+                  .tipAngle,
+              0.0);
     // No map, no comb: straight up.
     const auto unmapped = fur::reference::strandShapes(preset, plane, fur::Image{}, glm::dmat4(1.0), normals,
                                                        tangents, nullptr, hair);

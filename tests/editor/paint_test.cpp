@@ -434,6 +434,77 @@ private slots:
         QCOMPARE(f.document().preset().length.source, fur::LengthSource::Texture);
         QVERIFY(!viewport().brushOutline().isEmpty());
     }
+    void undoAcrossASlotChangeBringsBackTheMapThatSlotNamed()
+    {
+        useBrush(BrushTool::Mode::Comb, 0.12, 1.0);
+        stroke(centre() - QPointF(40, 0), centre() + QPointF(40, 0));
+        const auto first = f.document().paintedMap(PaintableMap::Direction);
+        const fur::Image firstImage = first->image;
+        const QImage firstFrame = f.frame();
+        // The slot changed to a generator, then painted again: a new map,
+        // under another name.
+        fur::Preset generated = f.document().preset();
+        generated.textures.direction =
+            fur::TextureSlot::fromGenerator({"combed", 3, 64, {{"angle", 90.0}}, {}});
+        QVERIFY(f.window().controller().applyEdit(generated, "direction", "textures.direction", false));
+        stroke(centre() + QPointF(0, -40), centre() + QPointF(0, 40));
+        const auto second = f.document().paintedMap(PaintableMap::Direction);
+        QVERIFY(second && second != first);
+        QCOMPARE(QString::fromStdString(second->file), QString("leopard-direction-2.png"));
+        QCOMPARE(second->image.width, 64); // the generator's image, painted on
+        QUndoStack& undo = *f.document().undoStack();
+        undo.undo(); // the second stroke, and the map it made
+        QCOMPARE(f.document().preset().textures.direction.kind, fur::TextureSlot::Kind::Generator);
+        QVERIFY(!f.document().paintedMap(PaintableMap::Direction));
+        undo.undo(); // the slot change: the first map is back, as it was
+        QVERIFY(f.document().paintedMap(PaintableMap::Direction) == first);
+        QCOMPARE(changedTexels(first->image, firstImage), 0);
+        QCOMPARE(f.frame(), firstFrame);
+        undo.redo();
+        undo.redo();
+        QVERIFY(f.document().paintedMap(PaintableMap::Direction) == second);
+    }
+
+    void aModeChangeMidStrokeWaitsForTheNextStrokeAndUndoWaitsForItsEnd()
+    {
+        useBrush(BrushTool::Mode::Comb, 0.12, 1.0);
+        brush().press(centre() - QPointF(40, 0));
+        brush().drag(centre() - QPointF(20, 0));
+        QVERIFY(!f.window().action("undo")->isEnabled());
+        QVERIFY(!f.window().action("open")->isEnabled());
+        f.window().brushBar()->modeBox()->setCurrentIndex(
+            f.window().brushBar()->modeBox()->findData(int(BrushTool::Mode::Cut)));
+        brush().drag(centre() + QPointF(20, 0));
+        brush().drag(centre() + QPointF(40, 0));
+        brush().release();
+        QCOMPARE(f.document().undoStack()->index(), 1);
+        QCOMPARE(f.document().undoStack()->text(0), QString("Comb stroke"));
+        QVERIFY(!f.document().paintedMap(PaintableMap::Length));
+        QVERIFY(f.window().action("undo")->isEnabled());
+        QVERIFY(f.window().action("open")->isEnabled());
+        // Paint mode switched off mid-stroke ends the stroke there.
+        QTest::mousePress(&viewport(), Qt::LeftButton, {}, centre().toPoint());
+        QTest::mouseMove(&viewport(), centre().toPoint() + QPoint(0, 30));
+        f.window().action("paint")->setChecked(false);
+        QVERIFY(!brush().stroking());
+        QCOMPARE(f.document().undoStack()->index(), 2);
+        QCOMPARE(f.document().undoStack()->text(1), QString("Cut stroke"));
+    }
+
+    void reopeningTheFileShowsTheFileNotTheDiscardedStrokes()
+    {
+        const QString json = f.path("kept/leopard.json");
+        QVERIFY(f.window().controller().saveAs(json));
+        const QImage saved = f.frame();
+        useBrush(BrushTool::Mode::Comb, 0.12, 1.0);
+        stroke(centre() - QPointF(40, 0), centre() + QPointF(40, 0));
+        QVERIFY(f.frame() != saved);
+        f.prompter().saveChoices.enqueue(furstudio::SaveChoice::Discard);
+        QVERIFY(f.window().controller().openPreset(json));
+        QVERIFY(!f.document().paintedMap(PaintableMap::Direction));
+        QCOMPARE(f.frame(), saved);
+    }
+
     void theBrushBarRemembersItsSettings()
     {
         useBrush(BrushTool::Mode::SmoothLength, 0.07, 0.25, true);

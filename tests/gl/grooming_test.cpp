@@ -205,6 +205,10 @@ TEST_F(Grooming, APaintedRectangleGoesUpAloneAndDrawsAsTheWholeMapWould)
     EXPECT_FALSE(m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Direction, fur::Image(32, 32, 2),
                                               0, 0, 8, 8));
     EXPECT_FALSE(m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Direction, painted, 60, 60, 8, 8));
+    // Nor one of another precision: the texture holds floats, not bytes.
+    fur::Image eightBit = painted;
+    eightBit.highDynamicRange = false;
+    EXPECT_FALSE(m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Direction, eightBit, 0, 0, 8, 8));
 }
 
 TEST_F(Grooming, APaintedLengthMapIsReadWithTheMeshUvsAndMatchesTheReference)

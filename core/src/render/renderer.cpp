@@ -46,6 +46,7 @@ struct Renderer::Impl {
     // Each slot's image as uploaded (0 x 0 for an empty slot's neutral texel).
     struct UploadedSize {
         int width = 0, height = 0, channels = 0;
+        bool highDynamicRange = false; // a float texture, not 8-bit
     };
     UploadedSize uploadedSizes[4];
     bool texturesUploaded = false;
@@ -109,7 +110,8 @@ struct Renderer::Impl {
         for (int i = 0; i < 4; ++i) {
             if (fresh[i]) {
                 *slots[i] = std::move(*fresh[i]);
-                uploadedSizes[i] = {images[i]->width, images[i]->height, images[i]->channels};
+                uploadedSizes[i] = {images[i]->width, images[i]->height, images[i]->channels,
+                                    images[i]->highDynamicRange};
                 textureHashes[i] = hashes[i];
                 ++uploads.textures;
                 changed = true;
@@ -305,8 +307,8 @@ bool Renderer::updatePaintedMap(PaintableMap which, const Image& map, int x, int
     const int slot = which == PaintableMap::Length ? 2 : 3; // as in uploadTextures
     const Impl::UploadedSize& size = d.uploadedSizes[slot];
     if (map.empty() || map.width != size.width || map.height != size.height ||
-        map.channels != size.channels || x < 0 || y < 0 || width <= 0 || height <= 0 ||
-        x + width > map.width || y + height > map.height)
+        map.channels != size.channels || map.highDynamicRange != size.highDynamicRange || x < 0 || y < 0 ||
+        width <= 0 || height <= 0 || x + width > map.width || y + height > map.height)
         return false;
     const gl::StateGuard guard;
     gl::updateTextureRegion(which == PaintableMap::Length ? d.length : d.direction, map, x, y, width, height,

@@ -39,7 +39,9 @@ public:
     // GPU's length or direction texture without the rest being uploaded
     // (UploadCounts::regions). Returns false, changing nothing, when the
     // texture there is not a map of that size and channel count or the
-    // rectangle is not inside it: hand the map over with setTextures then.
+    // rectangle is not inside it, or the map's precision is not the
+    // texture's (highDynamicRange: float, else 8-bit): hand the map over
+    // with setTextures then.
     bool updatePaintedMap(PaintableMap which, const Image& map, int x, int y, int width, int height);
     // Parameters only: no upload. Mipmaps follow preset.textures.mipmaps.
     void setPreset(const Preset& preset);
