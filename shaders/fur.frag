@@ -9,7 +9,8 @@
 // FUR_BARE for a part without fur (its material's colour, lit);
 // FUR_MESH_COLOUR when uDiffuse is a mesh material's base colour (the
 // diffuse slot's source "mesh", and every bare part): read with the mesh's
-// own UVs, not the preset's tiling.
+// own UVs, not the preset's tiling; FUR_STRAND_SHAPE for shaped strands
+// (taper, length variation, density, curl, clumping: docs/strand-shape.md).
 
 in vec2 vUv;
 in vec4 vColour;
@@ -55,6 +56,81 @@ noperspective in vec2 vGroupSpan;
 #endif
 
 out vec4 fragColour;
+
+#if defined(FUR_SHELLS) && (defined(FUR_STRAND_SHAPE) || (defined(FUR_LIT) && defined(FUR_MASK_NOISE)))
+// Value noise in [0, 1): lattice hashes blended by smoothstep weights (the
+// reference's reference::noiseMask, and the lit mask's noise).
+float latticeNoise(ivec2 cell, uint seed)
+{
+    uint h = uint(cell.x) * 0x8da6b343u ^ uint(cell.y) * 0xd8163841u ^ seed * 0xcb1ab31fu;
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    return float(h >> 8) * (1.0 / 16777216.0);
+}
+float valueNoise(vec2 p, uint seed)
+{
+    vec2 cellFloor = floor(p);
+    vec2 f = p - cellFloor;
+    f = f * f * (3.0 - 2.0 * f);
+    ivec2 c = ivec2(cellFloor);
+    float a = mix(latticeNoise(c, seed), latticeNoise(c + ivec2(1, 0), seed), f.x);
+    float b = mix(latticeNoise(c + ivec2(0, 1), seed), latticeNoise(c + ivec2(1, 1), seed), f.x);
+    return mix(a, b, f.y);
+}
+#endif
+
+
+#if defined(FUR_SHELLS) && defined(FUR_STRAND_SHAPE)
+uniform float uStrandDensity;
+uniform vec2 uTaper; // thickness at the root, at the tip
+uniform float uLengthVariation;
+uniform vec2 uCurl; // radius in mask texels, turns over the fur's length
+uniform float uClumping;
+uniform float uClumps; // clumps across a tile of the mask
+#ifndef FUR_SHELL_GROUPS
+flat in float vHeight; // the drawn shell's height in [0, 1)
+#endif
+
+// The strand mask's coverage at `uv` (the tiled UV) on a shell of height h;
+// `footprint` is how many mask texels a pixel spans there (the filter's
+// width). The same steps as reference_strands.cpp.
+float shapedStrand(vec2 uv, float h, float footprint)
+{
+    vec2 size = vec2(textureSize(uAlphaMap, 0));
+    vec2 s = uv * uStrandDensity;
+    // Clumping: a strand rooted at p lies at centre + (p - centre)(1 - c h).
+    float squeeze = max(1.0 - uClumping * h, 0.05);
+    if (uClumping > 0.0) {
+        vec2 centre = (floor(s * uClumps) + 0.5) / uClumps;
+        s = centre + (s - centre) / squeeze;
+    }
+    // Curl: the cross-section goes round a circle from the root, each
+    // lock at its own phase (smooth noise, 4 cells a tile).
+    if (uCurl.x > 0.0) {
+        float start = 6.2831853 * valueNoise(s * 4.0, 0x5eedu);
+        float turn = start + 6.2831853 * uCurl.y * h;
+        s -= uCurl.x / size * (vec2(cos(turn), sin(turn)) - vec2(cos(start), sin(start)));
+    }
+    vec4 t = texture(uAlphaMap, s);
+    float end = 1.0 - uLengthVariation * t.g; // where this strand stops
+    if (h >= end)
+        return 0.0;
+    float thickness = mix(uTaper.x, uTaper.y, h / end);
+    float threshold = 1.0 - thickness;
+    float w = clamp(0.25 * footprint / squeeze, 1.0 / 64.0, 0.5);
+    return t.r * smoothstep(threshold - w, threshold + w, t.r);
+}
+
+// Mask texels a pixel spans at vUv (the larger of the two axes).
+float strandFootprint()
+{
+    vec2 size = vec2(textureSize(uAlphaMap, 0)) * uStrandDensity;
+    return max(length(dFdx(vUv) * size), length(dFdy(vUv) * size));
+}
+#endif
 
 #ifdef FUR_LIT
 #ifndef FUR_LIGHTS
@@ -103,29 +179,9 @@ float powNonNegative(float x, float e)
 uniform float uMaskScale;
 uniform uint uMaskSeed;
 
-// A lattice value in [0, 1) from an integer hash of the cell and the seed.
-float latticeValue(ivec2 cell)
-{
-    uint h = uint(cell.x) * 0x8da6b343u ^ uint(cell.y) * 0xd8163841u ^ uMaskSeed * 0xcb1ab31fu;
-    h ^= h >> 16;
-    h *= 0x7feb352du;
-    h ^= h >> 15;
-    h *= 0x846ca68bu;
-    h ^= h >> 16;
-    return float(h >> 8) * (1.0 / 16777216.0);
-}
-
-// Value noise: lattice values blended with smoothstep weights.
 float maskNoise(vec2 uv)
 {
-    vec2 p = uv * uMaskScale;
-    vec2 cellFloor = floor(p);
-    vec2 f = p - cellFloor;
-    f = f * f * (3.0 - 2.0 * f);
-    ivec2 c = ivec2(cellFloor);
-    float a = mix(latticeValue(c), latticeValue(c + ivec2(1, 0)), f.x);
-    float b = mix(latticeValue(c + ivec2(0, 1)), latticeValue(c + ivec2(1, 1)), f.x);
-    return mix(a, b, f.y);
+    return valueNoise(uv * uMaskScale, uMaskSeed);
 }
 #endif
 
@@ -181,8 +237,14 @@ vec3 litStrand(vec3 albedo, StrandLight light, float occlusion)
 #endif
 
 #ifdef FUR_SHELL_GROUPS
+#if defined(FUR_STRAND_SHAPE) && !defined(FUR_LIT)
+uniform int uAuthored; // N: authored shell j lies at height j / N
+#endif
 vec4 shellGroup()
 {
+#ifdef FUR_STRAND_SHAPE
+    float footprint = strandFootprint();
+#endif
     vec2 uvDx = dFdx(vUv);
     vec2 uvDy = dFdy(vUv);
     vec2 uvStep = vec2(0.0);
@@ -208,7 +270,11 @@ vec4 shellGroup()
         float occlusion = 1.0 - uOcclusion * powNonNegative(1.0 - float(j) / float(uAuthored), uOcclusionCurve);
         c.rgb = litStrand(c.rgb, light, occlusion);
 #endif
+#ifdef FUR_STRAND_SHAPE
+        float a = clamp(c.a * shapedStrand(uv, float(j) / float(uAuthored), footprint), 0.0, 1.0);
+#else
         float a = clamp(c.a * texture(uAlphaMap, uv).r, 0.0, 1.0);
+#endif
         premultiplied = clamp(c.rgb, 0.0, 1.0) * a + premultiplied * (1.0 - a);
         alpha = a + alpha * (1.0 - a);
     }
@@ -225,7 +291,11 @@ void main()
     vec4 colour = diffuseAt(vUv) * vColour;
 #ifdef FUR_SHELLS
     float strand = texture(uAlphaMap, vUv).r;
+#ifdef FUR_STRAND_SHAPE
+    colour.a *= shapedStrand(vUv, vHeight, strandFootprint());
+#else
     colour.a *= strand;
+#endif
 #ifdef FUR_LIT
     colour.rgb = litStrand(colour.rgb, lightStrand(secondaryMask(strand)), vOcclusion);
 #endif

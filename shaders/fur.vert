@@ -102,6 +102,9 @@ uniform sampler2D uLengthMap;
 
 out vec2 vUv;
 out vec4 vColour;
+#if defined(FUR_SHELLS) && defined(FUR_STRAND_SHAPE) && !defined(FUR_SHELL_GROUPS)
+flat out float vHeight; // the shell's height, for the strand's shape (fur.frag)
+#endif
 
 vec3 safeNormalize(vec3 v, vec3 fallback)
 {
@@ -522,6 +525,9 @@ void main()
     float f = (shell + 1.0) * uShellSpacing * hairLength;
     float layerCoeff = shell / uShellCount;
     vColour = sampleRamp(layerCoeff);
+#ifdef FUR_STRAND_SHAPE
+    vHeight = layerCoeff;
+#endif
     vec3 vertex = shellPosition(f, layerCoeff, hairLength, uShellCount * uShellSpacing * hairLength);
     gl_Position = uModelViewProjection * vec4(vertex, 1.0);
 #ifdef FUR_LIT

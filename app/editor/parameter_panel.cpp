@@ -246,6 +246,40 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
                 p.groom.gravityDirection[axis] = v;
             });
 
+    // Strand shape (docs/strand-shape.md): all at their defaults, the
+    // demo's flat mask.
+    QFormLayout* strand = addGroup(tr("Strand shape"));
+    struct StrandNumber {
+        const char* key;
+        QString label;
+        NumberSpec spec;
+        double fur::StrandSettings::*field;
+    };
+    const StrandNumber strandNumbers[] = {
+        {"strand.rootThickness", tr("Root thickness"), spec(fur::limits::kStrandThickness, 0.05, 1.0, 3),
+         &fur::StrandSettings::rootThickness},
+        {"strand.tipThickness", tr("Tip thickness"), spec(fur::limits::kStrandThickness, 0.05, 1.0, 3),
+         &fur::StrandSettings::tipThickness},
+        {"strand.lengthVariation", tr("Length variation"), spec(fur::limits::kLengthVariation, 0.0, 1.0, 3),
+         &fur::StrandSettings::lengthVariation},
+        {"strand.density", tr("Strand density"), spec(fur::limits::kStrandDensity, 0.25, 8.0, 3, true),
+         &fur::StrandSettings::density},
+        {"strand.curlRadius", tr("Curl radius"),
+         spec(fur::limits::kCurlRadius, 0.0, 8.0, 2, false, tr(" texels")), &fur::StrandSettings::curlRadius},
+        {"strand.curlTurns", tr("Curl turns"), spec(fur::limits::kCurlTurns, 0.0, 6.0, 2),
+         &fur::StrandSettings::curlTurns},
+        {"strand.clumping", tr("Clumping"), spec(fur::limits::kClumping, 0.0, 1.0, 3),
+         &fur::StrandSettings::clumping},
+        {"strand.clumps", tr("Clumps across"), spec(fur::limits::kClumps, 1.0, 64.0, 1, true),
+         &fur::StrandSettings::clumps},
+    };
+    for (const StrandNumber& n : strandNumbers) {
+        const auto field = n.field;
+        addNumber(
+            strand, n.key, n.label, n.spec, [field](const fur::Preset& p) { return p.strand.*field; },
+            [field](fur::Preset& p, double v) { p.strand.*field = v; });
+    }
+
     // Length
     QFormLayout* length = addGroup(tr("Length"));
     addChoice(
@@ -500,7 +534,9 @@ void ParameterPanel::showTextures(const fur::MaterialTextures& textures)
                                  Qt::KeepAspectRatio, Qt::SmoothTransformation);
     };
     m_thumbnails["textures.diffuse"] = thumbnail(textures.diffuse);
-    m_thumbnails["textures.alpha"] = thumbnail(textures.alpha);
+    // The strand mask's profile (red); its random channels are not a picture.
+    m_thumbnails["textures.alpha"] =
+        thumbnail(textures.alpha.channels > 1 ? fur::keepChannels(textures.alpha, 1) : textures.alpha);
     m_thumbnails["textures.length"] = thumbnail(textures.length);
     // A direction map as red and green (blue 0), 0.5 each where it does not bend.
     m_thumbnails["textures.direction"] = thumbnail(fur::redGreenAsRgb(textures.direction));

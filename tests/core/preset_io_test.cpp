@@ -54,10 +54,10 @@ std::string errorOf(const std::string& text, const std::string& source = "test.j
 TEST(BuiltinPresets, AreTheDemosFiveInOrderThenTheLitOnes)
 {
     const auto& all = fur::builtinPresets();
-    ASSERT_EQ(all.size(), 8u);
-    const char* names[] = {"Leopard", "Cow",      "Chick",     "Timber Wolf",
-                           "Moss",    "Lit Moss", "Silky Fur", "Velvet Plush"};
-    for (int i = 0; i < 8; ++i) {
+    ASSERT_EQ(all.size(), 10u);
+    const char* names[] = {"Leopard",    "Cow",      "Chick",      "Timber Wolf", "Moss",
+                           "Curly Wool", "Lit Moss", "Shaggy Fur", "Silky Fur",   "Velvet Plush"};
+    for (int i = 0; i < 10; ++i) {
         EXPECT_EQ(all[std::size_t(i)].name, names[i]);
         // The demo's five stay unlit (parity); the others are lit.
         EXPECT_EQ(fur::parsePreset(all[std::size_t(i)].json, "builtin").shading.lit(), i >= 5) << names[i];

@@ -157,7 +157,10 @@ class EveryGenerator : public ::testing::TestWithParam<std::string> {};
 TEST_P(EveryGenerator, ShapeAndEightBitLevelsAtSeveralSizes)
 {
     const fur::GeneratorInfo& info = *fur::findGenerator(GetParam());
-    const int channels = info.use == fur::TextureUse::Mask        ? 1
+    // Masks have one channel but the strands generator, which adds the
+    // strand shape's two random channels (docs/strand-shape.md).
+    const int channels = info.name == "strands"                   ? 3
+                         : info.use == fur::TextureUse::Mask      ? 1
                          : info.use == fur::TextureUse::Direction ? 2
                                                                   : 4;
     for (int size : {fur::kMinGeneratedSize, 5, 17, 64, 256}) {
@@ -268,8 +271,10 @@ Coverage coverage(const fur::Image& mask)
 {
     Coverage c;
     std::set<float> distinct;
-    const double n = double(mask.pixels.size());
-    for (float v : mask.pixels) {
+    // The profile (red): the strands generator's other channels are random values.
+    const double n = double(mask.pixels.size() / std::size_t(mask.channels));
+    for (std::size_t i = 0; i < mask.pixels.size(); i += std::size_t(mask.channels)) {
+        const float v = mask.pixels[i];
         c.zeros += (v == 0.0f) / n;
         c.high += (v > 0.75f) / n;
         c.mean += v / n;
@@ -296,8 +301,8 @@ TEST(StrandMask, EvenStrandsAreFullLength)
     even.numbers["uneven"] = 0;
     even.numbers["softness"] = 0;
     const fur::Image image = fur::generateTexture(even);
-    for (float v : image.pixels)
-        ASSERT_TRUE(v == 0.0f || v == 1.0f) << v;
+    for (std::size_t i = 0; i < image.pixels.size(); i += std::size_t(image.channels))
+        ASSERT_TRUE(image.pixels[i] == 0.0f || image.pixels[i] == 1.0f) << image.pixels[i];
     const Coverage c = coverage(image);
     EXPECT_GT(c.high, 0.2);
 

@@ -269,6 +269,17 @@ private slots:
         QCOMPARE(source->currentData().toInt(), int(fur::LengthSource::None));
     }
 
+    void aStrandShapeControlChangesTheImageWithUndo()
+    {
+        // Tapered tips on Leopard: the shaped variant's image, undone exactly.
+        checkUndoableChange(
+            [&] { panel().number("strand.tipThickness")->spinBox()->setValue(0.25); },
+            [](const fur::Preset& p) { return p.strand.tipThickness == 0.25 && p.strand.shaped(); });
+        f.frame(); // redone: the shaped variant draws
+        QVERIFY2(f.window().viewport()->lastStats().variant.find("strand-shape") != std::string::npos,
+                 f.window().viewport()->lastStats().variant.c_str());
+    }
+
     void everyNumberControlReachesThePreset()
     {
         // Each slider/spin pair changes the preset (the value it shows is the preset's).

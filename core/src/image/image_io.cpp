@@ -467,6 +467,13 @@ LoadedImage loadMaskMap(const std::string& path, MaskChannel channel, int maxSiz
 
     if (channel == MaskChannel::Auto)
         channel = hasAlpha(source) && !alphaIsConstantOne(source) ? MaskChannel::Alpha : MaskChannel::Red;
+    if (channel == MaskChannel::Strand) {
+        // The channels as stored (grey files: one), never below 0.
+        loaded.image = source.channels == 1 ? source : keepChannels(source, 3);
+        for (float& v : loaded.image.pixels)
+            v = std::max(v, 0.0f);
+        return loaded;
+    }
 
     Image mask(source.width, source.height, 1);
     mask.highDynamicRange = source.highDynamicRange;
@@ -474,7 +481,8 @@ LoadedImage loadMaskMap(const std::string& path, MaskChannel channel, int maxSiz
         for (int x = 0; x < source.width; ++x) {
             float value = 1.0f;
             switch (channel) {
-            case MaskChannel::Auto: // resolved above
+            case MaskChannel::Auto:   // resolved above
+            case MaskChannel::Strand: // returned above
             case MaskChannel::Red:
                 value = source.at(x, y, 0);
                 break;

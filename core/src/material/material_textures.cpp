@@ -43,6 +43,10 @@ Image forUse(Image image, TextureUse use)
         return convertChannels(std::move(image), 1);
     case TextureUse::Direction:
         return directionChannels(std::move(image));
+    case TextureUse::Strand:
+        // The profile and the strand's random values (a pattern's colour as
+        // it is; a grey mask stays one channel).
+        return image.channels <= 3 && image.channels != 2 ? image : keepChannels(std::move(image), 3);
     }
     return image;
 }
@@ -66,8 +70,9 @@ Image loadSlot(const TextureSlot& slot, TextureUse use, const std::string& prese
         const std::string path = resolvePresetRelativePath(slot.file, presetPath);
         try {
             LoadedImage loaded = use == TextureUse::Diffuse ? loadDiffuseMap(path, maxSize)
-                                 : use == TextureUse::Mask  ? loadMaskMap(path, slot.channel, maxSize)
-                                                            : loadImage(path, maxSize);
+                                 : use == TextureUse::Mask || use == TextureUse::Strand
+                                     ? loadMaskMap(path, slot.channel, maxSize)
+                                     : loadImage(path, maxSize);
             if (use == TextureUse::Direction)
                 loaded.image = directionChannels(std::move(loaded.image));
             if (warnings)
@@ -88,7 +93,8 @@ MaterialTextures loadMaterialTextures(const TextureSettings& textures, const std
     MaterialTextures m;
     m.diffuse = loadSlot(textures.diffuse, TextureUse::Diffuse, presetPath, "/textures/diffuse", &m.warnings,
                          maxSize);
-    m.alpha = loadSlot(textures.alpha, TextureUse::Mask, presetPath, "/textures/alpha", &m.warnings, maxSize);
+    m.alpha =
+        loadSlot(textures.alpha, TextureUse::Strand, presetPath, "/textures/alpha", &m.warnings, maxSize);
     m.length =
         loadSlot(textures.length, TextureUse::Mask, presetPath, "/textures/length", &m.warnings, maxSize);
     m.direction = loadSlot(textures.direction, TextureUse::Direction, presetPath, "/textures/direction",

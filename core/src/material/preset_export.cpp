@@ -42,9 +42,12 @@ void exportSlot(TextureSlot& slot, TextureUse use, const std::string& role, cons
         written = outDir / (role + ".png");
         // The image exactly as the renderer gets it (masks as one channel; a
         // direction map's red and green, blue 0: PNG has no two-channel colour).
-        writePng(redGreenAsRgb(loadSlot(slot, use, presetPath, "/textures/" + role)), written.string());
+        const Image image = loadSlot(slot, use, presetPath, "/textures/" + role);
+        writePng(redGreenAsRgb(image), written.string());
         slot = TextureSlot::fromFile(written.filename().string());
-        slot.channel = MaskChannel::Red;
+        // A strand mask's three channels are read back as three.
+        slot.channel =
+            use == TextureUse::Strand && image.channels == 3 ? MaskChannel::Strand : MaskChannel::Red;
     } else {
         const fs::path source = resolvePresetRelativePath(slot.file, presetPath);
         written = outDir / (role + source.extension().string());
@@ -70,7 +73,7 @@ ExportResult exportPresetBundle(const Preset& preset, const std::string& presetP
         throw Error::at(outDir, "export", "cannot create the folder: " + ec.message());
     Preset resolved = preset;
     exportSlot(resolved.textures.diffuse, TextureUse::Diffuse, "diffuse", presetPath, outDir, result);
-    exportSlot(resolved.textures.alpha, TextureUse::Mask, "alpha", presetPath, outDir, result);
+    exportSlot(resolved.textures.alpha, TextureUse::Strand, "alpha", presetPath, outDir, result);
     exportSlot(resolved.textures.length, TextureUse::Mask, "length", presetPath, outDir, result,
                unsaved.length);
     exportSlot(resolved.textures.direction, TextureUse::Direction, "direction", presetPath, outDir, result,

@@ -163,7 +163,7 @@ MaterialTextures TextureCache::loadMaterial(const TextureSettings& textures, con
     MaterialTextures m;
     m.diffuse =
         load(textures.diffuse, TextureUse::Diffuse, presetPath, "/textures/diffuse", &m.warnings, maxSize);
-    m.alpha = load(textures.alpha, TextureUse::Mask, presetPath, "/textures/alpha", &m.warnings, maxSize);
+    m.alpha = load(textures.alpha, TextureUse::Strand, presetPath, "/textures/alpha", &m.warnings, maxSize);
     m.length = load(textures.length, TextureUse::Mask, presetPath, "/textures/length", &m.warnings, maxSize);
     m.direction = load(textures.direction, TextureUse::Direction, presetPath, "/textures/direction",
                        &m.warnings, maxSize);

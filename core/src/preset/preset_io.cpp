@@ -20,7 +20,8 @@ namespace {
 constexpr std::array<std::string_view, 3> kInterpolations = {"linear", "constant", "smooth"};
 constexpr std::array<std::string_view, 3> kLengthSources = {"none", "vertex", "texture"};
 constexpr std::array<std::string_view, 2> kLengthMapSpaces = {"tiled", "mesh"};
-constexpr std::array<std::string_view, 6> kChannels = {"auto", "red", "green", "blue", "alpha", "luminance"};
+constexpr std::array<std::string_view, 7> kChannels = {"auto",  "red",       "green", "blue",
+                                                       "alpha", "luminance", "strand"};
 constexpr std::array<std::string_view, 2> kShadingModels = {"unlit", "hair"};
 constexpr std::array<std::string_view, 3> kSpecularMasks = {"none", "strand", "noise"};
 
@@ -182,7 +183,7 @@ ColourRamp readRamp(const Node& n)
 Preset readPreset(const Node& root)
 {
     root.expectObject({"format", "version", "name", "shells", "colour", "textures", "wind", "length", "lod",
-                       "shading", "motion", "groom"});
+                       "shading", "motion", "groom", "strand"});
     if (root.child("format").string() != kPresetFormat)
         root.child("format").fail("expected \"" + std::string(kPresetFormat) + "\", got " +
                                   json::describe(root.child("format").value()));
@@ -263,6 +264,25 @@ Preset readPreset(const Node& root)
                 groom.child("gravityDirection")
                     .fail("a direction needs a length: use null for the mesh's down");
         }
+    }
+    if (root.has("strand")) {
+        const Node strand = root.child("strand");
+        strand.expectObject({"rootThickness", "tipThickness", "lengthVariation", "density", "curlRadius",
+                             "curlTurns", "clumping", "clumps"});
+        StrandSettings& s = p.strand;
+        // Each value optional: what is left out stays as the demo draws it.
+        const auto read = [&](const char* key, const Range& range, double& value) {
+            if (strand.has(key))
+                value = strand.child(key).number(range);
+        };
+        read("rootThickness", limits::kStrandThickness, s.rootThickness);
+        read("tipThickness", limits::kStrandThickness, s.tipThickness);
+        read("lengthVariation", limits::kLengthVariation, s.lengthVariation);
+        read("density", limits::kStrandDensity, s.density);
+        read("curlRadius", limits::kCurlRadius, s.curlRadius);
+        read("curlTurns", limits::kCurlTurns, s.curlTurns);
+        read("clumping", limits::kClumping, s.clumping);
+        read("clumps", limits::kClumps, s.clumps);
     }
     if (root.has("motion")) {
         const Node motion = root.child("motion");
@@ -381,6 +401,17 @@ Json writePreset(const Preset& p)
         out["motion"] = {{"strength", p.motion.strength}, {"maxBend", p.motion.maxBend}};
     if (t.direction.kind != TextureSlot::Kind::None)
         out["textures"]["direction"] = writeSlot(t.direction);
+    if (p.strand.shaped()) {
+        const StrandSettings& s = p.strand;
+        out["strand"] = {{"rootThickness", s.rootThickness},
+                         {"tipThickness", s.tipThickness},
+                         {"lengthVariation", s.lengthVariation},
+                         {"density", s.density},
+                         {"curlRadius", s.curlRadius},
+                         {"curlTurns", s.curlTurns},
+                         {"clumping", s.clumping},
+                         {"clumps", s.clumps}};
+    }
     if (p.length.mapSpace != LengthMapSpace::Tiled)
         out["length"]["mapSpace"] = nameOf(kLengthMapSpaces, std::size_t(p.length.mapSpace));
     if (!(p.groom == GroomSettings{})) {

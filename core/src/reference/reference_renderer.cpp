@@ -11,6 +11,7 @@
 #include "reference/reference_raster.hpp"
 #include "reference/reference_sampling.hpp"
 #include "reference/reference_shells.hpp"
+#include "reference/reference_strands.hpp"
 
 #include <fur/base/error.hpp>
 #include <fur/material/base_colours.hpp>
@@ -224,8 +225,9 @@ ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell,
 // blending, the RGBA8 store) for one pass.
 struct PassState {
     const Texture* diffuse = nullptr;
-    const Texture* alpha = nullptr; // shell pass only
-    bool shell = false;             // mask, opacity correction, blending
+    const Texture* alpha = nullptr;         // shell pass only
+    bool shell = false;                     // mask, opacity correction, blending
+    const StrandSettings* strand = nullptr; // shaped strands (docs/strand-shape.md), else the mask's red
     bool opacityCorrected = false;
     double opacityExponent = 1.0;
     // Fewer shells than authored: the ramp at each authored shell's height
@@ -282,6 +284,8 @@ glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
     if (pass.lit)
         light = reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv));
     const double authored = double(pass.authoredColours->size());
+    const double footprint =
+        pass.strand ? reference::strandFootprint(*pass.strand, *pass.alpha, f.uvDx, f.uvDy) : 0.0;
     for (int j = pass.groupFirst; j <= pass.groupLast; ++j) {
         const glm::dvec2 uv = f.uv - step * double(pass.groupLast - j);
         glm::dvec4 c = diffuseAt(pass, uv) * (*pass.authoredColours)[std::size_t(j)];
@@ -289,7 +293,10 @@ glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
             c = glm::dvec4(reference::litStrand(glm::dvec3(c), light,
                                                 reference::occlusionAt(pass.lit->shading, j / authored)),
                            c.a);
-        const double a = std::clamp(c.a * pass.alpha->sample(uv).r, 0.0, 1.0);
+        const double strand =
+            pass.strand ? reference::shapedStrand(*pass.strand, *pass.alpha, uv, j / authored, footprint)
+                        : pass.alpha->sample(uv).r;
+        const double a = std::clamp(c.a * strand, 0.0, 1.0);
         premultiplied = glm::clamp(glm::dvec3(c), 0.0, 1.0) * a + premultiplied * (1.0 - a);
         alpha = a + alpha * (1.0 - a);
     }
@@ -324,7 +331,10 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
         c = shellGroup(pass, f);
     } else {
         c = diffuseAt(pass, f.uv) * f.colour;
-        c.a *= pass.alpha->sample(f.uv).r;
+        c.a *= pass.strand ? reference::shapedStrand(
+                                 *pass.strand, *pass.alpha, f.uv, pass.height,
+                                 reference::strandFootprint(*pass.strand, *pass.alpha, f.uvDx, f.uvDy))
+                           : pass.alpha->sample(f.uv).r;
         if (pass.lit) {
             const reference::StrandLight light =
                 reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv));
@@ -490,6 +500,8 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     PassState pass;
     pass.diffuse = &diffuse;
     pass.alpha = &alpha;
+    if (preset.strand.shaped())
+        pass.strand = &preset.strand;
     pass.quantize = options.quantizeFramebuffer;
     std::optional<reference::LitFrame> lit;
     if (preset.shading.lit())

@@ -646,6 +646,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const GroomSettings& groom = preset.groom;
     const bool combs = groom.combs() && d.uploadedSizes[3].width > 0;
     features.groom = combs || groom.hangs();
+    features.strandShape = preset.strand.shaped();
     // Terms switched off (strength 0) and absent lights compile away.
     const ShadingSettings& shading = preset.shading;
     features.lobes =
@@ -679,6 +680,15 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         glUniform1f(shell.motionMaxBend, float(preset.motion.maxBend));
         glUniform1i(shell.paletteSize, GLint(mesh.paletteSize));
         glUniform1i(shell.morphWeightCount, GLint(mesh.morphWeightCount));
+    }
+    if (features.strandShape) {
+        const StrandSettings& s = preset.strand;
+        glUniform1f(shell.strandDensity, float(s.density));
+        glUniform2f(shell.taper, float(s.rootThickness), float(s.tipThickness));
+        glUniform1f(shell.lengthVariation, float(s.lengthVariation));
+        glUniform2f(shell.curl, float(s.curlRadius), float(s.curlTurns));
+        glUniform1f(shell.clumping, float(s.clumping));
+        glUniform1f(shell.clumps, float(s.clumps));
     }
     if (features.groom) {
         glUniform1f(shell.stiffness, float(preset.wind.stiffness));

@@ -1,6 +1,8 @@
 // Strand masks: what the alpha map of the original demo holds. A texel's
 // value is how far up the shells its strand reaches (alpha is multiplied into
-// every layer), so a lower value reads as a shorter strand.
+// every layer), so a lower value reads as a shorter strand. The strands
+// generator adds the strand shape's channels (docs/strand-shape.md): green a
+// random value per strand, blue another (k/255 both); red is as it always was.
 
 #include "texture/generators.hpp"
 #include "texture/procedural_noise.hpp"
@@ -57,7 +59,7 @@ Image generateStrands(const GeneratorInput& input)
     const int cells = std::clamp(int(std::lround(std::sqrt(strands))), 1, size);
     const float cellSize = float(size) / float(cells);
 
-    Image image(size, size, 1);
+    Image image(size, size, 3);
     const float radiusSquared = radius * radius;
     const float softStart = radius * (1.0f - softness);
     const float softStartSquared = softStart * softStart;
@@ -71,6 +73,10 @@ Image generateStrands(const GeneratorInput& input)
             const float offsetY = 0.5f + jitter * (unitFloat(splitmix64(h)) - 0.5f);
             // Uniform in [1 - uneven, 1]: even strands all reach the top shell.
             const float length = 1.0f - uneven * unitFloat(splitmix64(h ^ 0x5851F42D4C957F2Dull));
+            // The strand's own random values, as 8-bit levels.
+            const float random =
+                std::round(255.0f * unitFloat(splitmix64(h ^ 0x2545F4914F6CDD1Dull))) / 255.0f;
+            const float id = std::round(255.0f * unitFloat(splitmix64(h ^ 0x9E3779B97F4A7C15ull))) / 255.0f;
             const float centreX = (float(cx) + offsetX) * cellSize;
             const float centreY = (float(cy) + offsetY) * cellSize;
             const int x0 = int(std::floor(centreX)) - reach;
@@ -82,9 +88,14 @@ Image generateStrands(const GeneratorInput& input)
                     const float dx = float(x) + 0.5f - centreX;
                     const float value =
                         length * strandProfile(dx * dx + dy * dy, radiusSquared, softStartSquared);
-                    // Splatting with wrapped indices is what makes the mask tile.
-                    float& texel = image.at(wrapIndex(x, size), wrappedY);
-                    texel = std::max(texel, value);
+                    // Splatting with wrapped indices is what makes the mask
+                    // tile; the strand that reaches highest owns the texel.
+                    const int wrappedX = wrapIndex(x, size);
+                    if (value > image.at(wrappedX, wrappedY, 0)) {
+                        image.at(wrappedX, wrappedY, 0) = value;
+                        image.at(wrappedX, wrappedY, 1) = random;
+                        image.at(wrappedX, wrappedY, 2) = id;
+                    }
                 }
             }
         }

@@ -19,6 +19,7 @@ enum class MaskChannel {
     Blue,
     Alpha,     // 1.0 when the file has no alpha
     Luminance, // Rec. 709 weights of RGB (the grey value for 1-2 channel files)
+    Strand,    // red, green and blue as stored: a strand mask's channels (docs/strand-shape.md)
 };
 
 struct LoadedImage {

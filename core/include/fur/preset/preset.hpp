@@ -120,6 +120,25 @@ struct GroomSettings {
     bool on() const { return combs() || hangs(); }
 };
 
+// The strands' shape (docs/strand-shape.md): what a shell fragment covers
+// at its height h, from the strand mask's channels (R the cross-section's
+// profile, 1 at a strand's centre; G a random value per strand; B a second
+// one). The default changes nothing: the mask's red is the alpha, as in the
+// original demo. Written only when set.
+struct StrandSettings {
+    double rootThickness = 1.0;   // taper: the share of the profile covered at the root, (0, 1]
+    double tipThickness = 1.0;    // ... at the strand's own tip
+    double lengthVariation = 0.0; // strands end at height 1 - lengthVariation x G
+    double density = 1.0;         // the mask tiles this many times finer than the diffuse
+    double curlRadius = 0.0;      // curl: the cross-section moves on a circle of this radius (mask texels)
+    double curlTurns = 0.0;       // ... this many times round over the fur's length
+    double clumping = 0.0;        // strands drawn towards their clump's centre: 1 meets it at the tip
+    double clumps = 8.0;          // clumps across one tile of the mask
+
+    bool operator==(const StrandSettings&) const = default;
+    bool shaped() const { return !(*this == StrandSettings{}); }
+};
+
 enum class LengthSource {
     None,    // every hair has the full length
     Vertex,  // the mesh's per-vertex length factors (glTF COLOR_0 or _FURLENGTH)
@@ -160,6 +179,7 @@ struct Preset {
     ShadingSettings shading; // unlit unless the file has a "shading" block
     MotionSettings motion;   // off unless the file has a "motion" block
     GroomSettings groom;     // off unless the file has a "groom" block
+    StrandSettings strand;   // the demo's flat mask unless the file has a "strand" block
 
     bool operator==(const Preset&) const = default;
 };
@@ -185,6 +205,13 @@ constexpr Range kMotionMaxBend{0.0, 1e4};
 constexpr Range kGroomStrength{0.0, 1.0};
 constexpr Range kGroomProfile{0.25, 4.0};
 constexpr Range kGravity{0.0, 1.0};
+constexpr Range kStrandThickness{0.01, 1.0};
+constexpr Range kLengthVariation{0.0, 1.0};
+constexpr Range kStrandDensity{0.125, 16.0};
+constexpr Range kCurlRadius{0.0, 16.0};
+constexpr Range kCurlTurns{0.0, 16.0};
+constexpr Range kClumping{0.0, 1.0};
+constexpr Range kClumps{1.0, 128.0};
 } // namespace limits
 
 } // namespace fur

@@ -15,7 +15,9 @@ namespace fur {
 
 // What a slot's image feeds: RGBA colour, a one-channel mask (strands,
 // length), or a two-channel (red, green) direction map.
-enum class TextureUse { Diffuse, Mask, Direction };
+// Mask: one channel (a length map). Strand: the alpha slot's strand mask,
+// its red the profile and up to two more channels kept (docs/strand-shape.md).
+enum class TextureUse { Diffuse, Mask, Direction, Strand };
 
 struct GeneratorParam {
     enum class Kind { Number, Colour };

@@ -13,7 +13,7 @@ unsigned ShellFeatures::key() const
            unsigned(lit) << 6 | unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8 | unsigned(lights) << 9 |
            unsigned(lobes) << 12 | unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15 |
            unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18 |
-           unsigned(groom) << 19 | unsigned(lengthMeshUv) << 20;
+           unsigned(groom) << 19 | unsigned(lengthMeshUv) << 20 | unsigned(strandShape) << 21;
 }
 
 std::string ShellFeatures::describe() const
@@ -51,6 +51,8 @@ std::string ShellFeatures::describe() const
         s += "+mesh-colour";
     if (groom)
         s += "+groom";
+    if (strandShape)
+        s += "+strand-shape";
     return s;
 }
 
@@ -97,6 +99,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_MOTION");
     if (f.groom)
         defines.push_back("FUR_GROOM");
+    if (f.strandShape)
+        defines.push_back("FUR_STRAND_SHAPE");
     if (f.meshColour || f.bare)
         defines.push_back("FUR_MESH_COLOUR");
 
@@ -132,6 +136,12 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.groomProfile = loc("uGroomProfile");
     p.gravity = loc("uGravity");
     p.gravityStrength = loc("uGravityStrength");
+    p.strandDensity = loc("uStrandDensity");
+    p.taper = loc("uTaper");
+    p.lengthVariation = loc("uLengthVariation");
+    p.curl = loc("uCurl");
+    p.clumping = loc("uClumping");
+    p.clumps = loc("uClumps");
     p.authored = loc("uAuthored");
     p.authoredSpacing = loc("uAuthoredSpacing");
     p.viewportHalf = loc("uViewportHalf");

@@ -39,7 +39,8 @@ struct ShellFeatures {
     bool motion = false;            // shells of a posed mesh: the bend against the surface's motion
     // uDiffuse is a material's base colour, read with the mesh's UVs (bare implies it).
     bool meshColour = false;
-    bool groom = false; // shells: the direction map and gravity bend the strand (length kept)
+    bool groom = false;       // shells: the direction map and gravity bend the strand (length kept)
+    bool strandShape = false; // shells: taper, length variation, density, curl, clumping (StrandSettings)
 
     unsigned key() const;         // every field above, distinct per combination (lights: 3 bits)
     std::string describe() const; // e.g. "shells+wind+correction"
@@ -55,6 +56,7 @@ struct ShellProgram {
     GLint motionScale = -1, motionMaxBend = -1, paletteSize = -1, morphWeightCount = -1;
     GLint opacityExponent = -1;
     GLint groomAngle = -1, groomProfile = -1, gravity = -1, gravityStrength = -1;
+    GLint strandDensity = -1, taper = -1, lengthVariation = -1, curl = -1, clumping = -1, clumps = -1;
     GLint authored = -1, authoredSpacing = -1, viewportHalf = -1;
     // FUR_LIT
     GLint modelLinear = -1, normalMatrix = -1, eyeFromOrigin = -1, ambientSH = -1;

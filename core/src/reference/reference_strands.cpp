@@ -1,0 +1,60 @@
+#include "reference/reference_strands.hpp"
+#include "reference/reference_lighting.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace fur::reference {
+
+namespace {
+
+constexpr unsigned kCurlSeed = 0x5eed; // fur.frag's curl phase noise
+constexpr double kCurlCells = 4.0;     // noise cells across a tile of the mask
+
+double smoothstep(double edge0, double edge1, double x)
+{
+    const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
+    return t * t * (3.0 - 2.0 * t);
+}
+
+} // namespace
+
+double strandFootprint(const StrandSettings& shape, const Texture& mask, const glm::dvec2& uvDx,
+                       const glm::dvec2& uvDy)
+{
+    const glm::dvec2 size = glm::dvec2(mask.width(), mask.height()) * shape.density;
+    return std::max(glm::length(uvDx * size), glm::length(uvDy * size));
+}
+
+double shapedStrand(const StrandSettings& shape, const Texture& mask, const glm::dvec2& uv, double h,
+                    double footprint)
+{
+    constexpr double kTau = 2.0 * std::numbers::pi;
+    glm::dvec2 s = uv * shape.density;
+    const double squeeze = std::max(1.0 - shape.clumping * h, 0.05);
+    if (shape.clumping > 0.0) {
+        // The clump's centre; a root at p is at centre + (p - centre) squeeze.
+        const glm::dvec2 centre = (glm::floor(s * shape.clumps) + 0.5) / shape.clumps;
+        s = centre + (s - centre) / squeeze;
+    }
+    if (shape.curlRadius > 0.0) {
+        const double start = kTau * noiseMask(s, kCurlCells, kCurlSeed);
+        const double turn = start + kTau * shape.curlTurns * h;
+        const glm::dvec2 texel(1.0 / mask.width(), 1.0 / mask.height());
+        s -= shape.curlRadius * texel *
+             (glm::dvec2(std::cos(turn), std::sin(turn)) - glm::dvec2(std::cos(start), std::sin(start)));
+    }
+    const glm::dvec4 t = mask.sample(s);
+    const double end = 1.0 - shape.lengthVariation * t.g;
+    if (h >= end)
+        return 0.0;
+    const double thickness = shape.rootThickness + (shape.tipThickness - shape.rootThickness) * (h / end);
+    const double threshold = 1.0 - thickness;
+    const double w = std::clamp(0.25 * footprint / squeeze, 1.0 / 64.0, 0.5);
+    return t.r * smoothstep(threshold - w, threshold + w, t.r);
+}
+
+} // namespace fur::reference

@@ -1,0 +1,26 @@
+#pragma once
+// The strand's shape for the CPU reference (docs/strand-shape.md): what a
+// shell fragment of height h covers, from the strand mask's channels, by
+// the reference's own code (fur.frag's shapedStrand is the GPU's).
+
+#include "reference/reference_sampling.hpp"
+
+#include <fur/preset/preset.hpp>
+
+#include <glm/vec2.hpp>
+
+namespace fur::reference {
+
+// Mask texels one pixel spans at a fragment whose UV changes by uvDx, uvDy
+// per pixel (the larger axis), at the shape's density.
+double strandFootprint(const StrandSettings& shape, const Texture& mask, const glm::dvec2& uvDx,
+                       const glm::dvec2& uvDy);
+
+// The coverage at the tiled UV `uv` on a shell of height h in [0, 1): the
+// mask read where the strand rooted under it has moved (clumping, curl),
+// nothing above the strand's end (length variation), the profile above the
+// taper's threshold (a smoothstep as wide as a quarter of the footprint).
+double shapedStrand(const StrandSettings& shape, const Texture& mask, const glm::dvec2& uv, double h,
+                    double footprint);
+
+} // namespace fur::reference
