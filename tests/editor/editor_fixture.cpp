@@ -59,6 +59,16 @@ void EditorFixture::freeze()
     m_window->viewport()->setTimeSeconds(0.0);
 }
 
+std::unique_ptr<furstudio::MainWindow> EditorFixture::windowAfterCrash(ScriptedPrompter& prompter)
+{
+    furstudio::MainWindow::Options options;
+    options.recoveryFolder = path("recovery");
+    options.userPresetFolder = path("presets");
+    auto window = std::make_unique<furstudio::MainWindow>(prompter, options);
+    window->controller().offerRecovery();
+    return window;
+}
+
 void EditorFixture::close()
 {
     m_window.reset();

@@ -28,6 +28,10 @@ public:
     QString path(const QString& name) const { return m_dir->filePath(name); }
     // Renders a frame now and returns it.
     QImage frame();
+    // A second window on this one's folders, as the next start after a
+    // crash would open, that has been offered the recovery file (answered
+    // by `prompter`).
+    std::unique_ptr<furstudio::MainWindow> windowAfterCrash(ScriptedPrompter& prompter);
 
 private:
     std::unique_ptr<QTemporaryDir> m_dir;

@@ -231,27 +231,20 @@ private slots:
         f.window().controller().autosaveNow();
         const fur::Preset edited = f.document().preset();
         // The first window "crashes": it is destroyed without closing, so
-        // the recovery file stays. A new window offers it.
-        // Same folders as the first window.
-        furstudio::MainWindow::Options options;
-        options.recoveryFolder = f.path("recovery");
-        options.userPresetFolder = f.path("presets");
+        // the recovery file stays. A new window on the same folders offers it.
         ScriptedPrompter prompter;
         prompter.restoreAnswer = true;
-        furstudio::MainWindow restored(prompter, options);
-        restored.controller().offerRecovery();
+        const auto restored = f.windowAfterCrash(prompter);
         QCOMPARE(prompter.restoreQuestions, 1);
-        QVERIFY(restored.controller().document().preset() == edited);
-        QVERIFY(restored.controller().document().isModified());
+        QVERIFY(restored->controller().document().preset() == edited);
+        QVERIFY(restored->controller().document().isModified());
 
         // Declined: the file is gone and not offered again.
         ScriptedPrompter declining;
-        furstudio::MainWindow again(declining, options);
-        again.controller().offerRecovery();
+        const auto again = f.windowAfterCrash(declining);
         QCOMPARE(declining.restoreQuestions, 1);
         ScriptedPrompter third;
-        furstudio::MainWindow last(third, options);
-        last.controller().offerRecovery();
+        const auto last = f.windowAfterCrash(third);
         QCOMPARE(third.restoreQuestions, 0);
     }
 };

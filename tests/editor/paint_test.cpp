@@ -397,18 +397,14 @@ private slots:
         f.window().controller().autosaveNow();
         QVERIFY(QFile::exists(f.path("recovery/recovery-direction.png")));
         // A second window on the same folders, as after a crash.
-        furstudio::MainWindow::Options options;
-        options.recoveryFolder = f.path("recovery");
-        options.userPresetFolder = f.path("presets");
         ScriptedPrompter prompter;
         prompter.restoreAnswer = true;
-        furstudio::MainWindow restored(prompter, options);
-        restored.controller().offerRecovery();
+        const auto restored = f.windowAfterCrash(prompter);
         QVERIFY2(prompter.errors.isEmpty(), qPrintable(prompter.errors.join('\n')));
-        const auto map = restored.controller().document().paintedMap(PaintableMap::Direction);
+        const auto map = restored->controller().document().paintedMap(PaintableMap::Direction);
         QVERIFY(map);
         QVERIFY(largestDifference(map->image, painted(PaintableMap::Direction)) <= 0.5 / 65535.0 + 1e-7);
-        QVERIFY(restored.controller().textures().direction.width == map->image.width);
+        QVERIFY(restored->controller().textures().direction.width == map->image.width);
     }
 
     void aWrittenStrokeIsReadOrRefusedWithTheReason()

@@ -30,6 +30,18 @@ fur::TextureSlot directionGenerator(const std::string& name, std::map<std::strin
 
 class Grooming : public GlTest {
 protected:
+    // What a fresh renderer given `textures` whole draws (the box, 200 x 150).
+    static fur::Image drawnWhole(const fur::Preset& preset, const fur::MaterialTextures& textures,
+                                 const fur::FrameParams& f)
+    {
+        fur::Renderer fresh;
+        fresh.setPreset(preset);
+        fresh.setMesh(fur::makeRoundedBox());
+        fresh.setTextures(textures);
+        fur::OffscreenFramebuffer target(200, 150);
+        fresh.render(f, {target.framebuffer(), 0, 0, 200, 150});
+        return target.read();
+    }
     // The preset loaded on the mesh, then the GPU against the reference.
     double compare(const fur::Preset& preset, const fur::Mesh& mesh, const fur::FrameParams& f,
                    const std::string& name, fur::FrameStats* stats = nullptr)
@@ -194,13 +206,7 @@ TEST_F(Grooming, APaintedRectangleGoesUpAloneAndDrawsAsTheWholeMapWould)
     m_renderer->setTextures(again);
     EXPECT_EQ(m_renderer->uploadCounts().textures, counts.textures);
     // A renderer given the painted map whole draws the same pixels.
-    fur::Renderer fresh;
-    fresh.setPreset(preset);
-    fresh.setMesh(fur::makeRoundedBox());
-    fresh.setTextures(again);
-    fur::OffscreenFramebuffer target(200, 150);
-    fresh.render(f, {target.framebuffer(), 0, 0, 200, 150});
-    EXPECT_EQ(furtest::maxAbsDifference(target.read(), afterRegion), 0.0);
+    EXPECT_EQ(furtest::maxAbsDifference(drawnWhole(preset, again, f), afterRegion), 0.0);
     // A map of another size is not written in place.
     EXPECT_FALSE(m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Direction, fur::Image(32, 32, 2),
                                               0, 0, 8, 8));
@@ -270,13 +276,7 @@ TEST_F(Grooming, APaintedLengthRectangleGoesUpInPlaceAndMovesTheBound)
     // The same pixels as a renderer handed the painted map whole.
     fur::MaterialTextures again = textures;
     again.length = painted;
-    fur::Renderer fresh;
-    fresh.setPreset(preset);
-    fresh.setMesh(fur::makeRoundedBox());
-    fresh.setTextures(again);
-    fur::OffscreenFramebuffer target(200, 150);
-    fresh.render(f, {target.framebuffer(), 0, 0, 200, 150});
-    EXPECT_EQ(furtest::maxAbsDifference(target.read(), afterRegion), 0.0);
+    EXPECT_EQ(furtest::maxAbsDifference(drawnWhole(preset, again, f), afterRegion), 0.0);
     EXPECT_FALSE(m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Length, fur::Image(64, 64, 2), 0,
                                               0, 8, 8)); // a direction-sized map is not a length map
 }
