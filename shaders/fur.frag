@@ -106,6 +106,10 @@ float shapedStrand(vec2 uv, float h, float footprint)
     if (uClumping > 0.0) {
         vec2 centre = (floor(s * uClumps) + 0.5) / uClumps;
         s = centre + (s - centre) / squeeze;
+        // A root outside the clump's cell is another clump's strand.
+        vec2 fromCentre = abs(s - centre) * uClumps;
+        if (max(fromCentre.x, fromCentre.y) > 0.5)
+            return 0.0;
     }
     // Curl: the cross-section goes round a circle from the root, each
     // lock at its own phase (smooth noise, 4 cells a tile).
@@ -120,6 +124,8 @@ float shapedStrand(vec2 uv, float h, float footprint)
         return 0.0;
     float thickness = mix(uTaper.x, uTaper.y, h / end);
     float threshold = 1.0 - thickness;
+    if (threshold <= 0.0)
+        return t.r; // the whole profile: the demo's alpha
     float w = clamp(0.25 * footprint / squeeze, 1.0 / 64.0, 0.5);
     return t.r * smoothstep(threshold - w, threshold + w, t.r);
 }

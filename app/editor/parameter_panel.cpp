@@ -132,6 +132,17 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
     addSlot(textures, "textures.diffuse", tr("Diffuse"), fur::TextureUse::Diffuse,
             &fur::TextureSettings::diffuse);
     addSlot(textures, "textures.alpha", tr("Alpha"), fur::TextureUse::Mask, &fur::TextureSettings::alpha);
+    // Which of the strand mask's channels the alpha thumbnail shows (a view,
+    // not the preset's: no undo step; docs/strand-shape.md).
+    auto* maskView = new QComboBox(this);
+    maskView->setObjectName("textures.alpha.view");
+    maskView->addItem(tr("Profile (red)"), 0);
+    maskView->addItem(tr("Strand random (green)"), 1);
+    maskView->addItem(tr("Strand id (blue)"), 2);
+    maskView->setToolTip(tr("The strand mask's channel the thumbnail shows"));
+    textures->addRow(tr("Alpha shows"), maskView);
+    m_combos["textures.alpha.view"] = maskView;
+    connect(maskView, &QComboBox::currentIndexChanged, this, [this] { showTextures(m_textures); });
     addSlot(textures, "textures.length", tr("Length"), fur::TextureUse::Mask, &fur::TextureSettings::length);
     addNumber(
         textures, "textures.uvScale.u", tr("UV tiling U"), spec(fur::limits::kUvScale, 0.1, 16.0, 3, true),
@@ -497,6 +508,8 @@ void ParameterPanel::addSlot(QFormLayout* form, const QString& key, const QStrin
                              fur::TextureSlot fur::TextureSettings::*member)
 {
     auto* editor = new TextureSlotEditor(label, use, m_prompter, this);
+    if (key == "textures.alpha")
+        editor->offerStrandChannel();
     auto* box = new QGroupBox(label, this);
     auto* layout = new QVBoxLayout(box);
     layout->setContentsMargins(4, 4, 4, 4);
@@ -534,9 +547,11 @@ void ParameterPanel::showTextures(const fur::MaterialTextures& textures)
                                  Qt::KeepAspectRatio, Qt::SmoothTransformation);
     };
     m_thumbnails["textures.diffuse"] = thumbnail(textures.diffuse);
-    // The strand mask's profile (red); its random channels are not a picture.
-    m_thumbnails["textures.alpha"] =
-        thumbnail(textures.alpha.channels > 1 ? fur::keepChannels(textures.alpha, 1) : textures.alpha);
+    // One of the strand mask's channels, grey (a one-channel mask has its red alone).
+    m_textures = textures;
+    const int channel = std::min(m_combos["textures.alpha.view"]->currentData().toInt(),
+                                 std::max(textures.alpha.channels - 1, 0));
+    m_thumbnails["textures.alpha"] = thumbnail(fur::channelAsGrey(textures.alpha, channel));
     m_thumbnails["textures.length"] = thumbnail(textures.length);
     // A direction map as red and green (blue 0), 0.5 each where it does not bend.
     m_thumbnails["textures.direction"] = thumbnail(fur::redGreenAsRgb(textures.direction));

@@ -80,6 +80,7 @@ private:
     std::map<QString, NumberControl*> m_numbers;
     std::map<QString, QCheckBox*> m_checks;
     std::map<QString, QComboBox*> m_combos;
+    fur::MaterialTextures m_textures; // as last shown: the thumbnails are made from it
     std::map<QString, TextureSlotEditor*> m_slots;
     std::map<QString, ColourButton*> m_colours;
     std::map<QString, fur::TextureSlot fur::TextureSettings::*> m_slotMembers;

@@ -44,6 +44,12 @@ bool TextureSlotEditor::isImageFile(const QString& path)
     return extensions.contains(QFileInfo(path).suffix().toLower());
 }
 
+void TextureSlotEditor::offerStrandChannel()
+{
+    const QSignalBlocker block(m_channel);
+    m_channel->addItem(tr("Strand (red, green, blue)"), int(fur::MaskChannel::Strand));
+}
+
 TextureSlotEditor::TextureSlotEditor(const QString& slotName, fur::TextureUse use, Prompter& prompter,
                                      QWidget* parent)
     : QWidget(parent), m_slotName(slotName), m_use(use), m_prompter(prompter), m_thumbnail(new QLabel(this)),
@@ -91,6 +97,7 @@ TextureSlotEditor::TextureSlotEditor(const QString& slotName, fur::TextureUse us
         {"Alpha", fur::MaskChannel::Alpha}, {"Luminance", fur::MaskChannel::Luminance}};
     for (const auto& [name, channel] : channels)
         m_channel->addItem(tr(name), int(channel));
+
     if (use == fur::TextureUse::Mask)
         fileLayout->addRow(tr("Channel"), m_channel);
     else

@@ -32,6 +32,9 @@ public:
     // the thumbnail, at most kThumbnailSize) and the preset file's path (chosen files are stored
     // relative to it once the preset has been saved).
     void setSlot(const fur::TextureSlot& slot, const QImage& thumbnail, const QString& presetPath);
+    // The alpha slot: a file's red, green and blue as the strand mask's
+    // channels (docs/strand-shape.md) among the channel choices.
+    void offerStrandChannel();
     const fur::TextureSlot& slot() const { return m_slot; }
 
     static constexpr int kThumbnailSize = 64; // pixels, square

@@ -365,8 +365,9 @@ TEST(Groom, ThePresetsGroomBlockIsOptionalRoundTripsAndChecksItsRanges)
     EXPECT_THAT(errorOf("\"strength\": 0.7", "\"strength\": 1.5"), HasSubstr("/groom/strength"));
     EXPECT_THAT(errorOf("\"profile\": 2.0", "\"profile\": 0.1"), HasSubstr("/groom/profile"));
     EXPECT_THAT(errorOf("\"gravity\": 0.4", "\"gravity\": -0.1"), HasSubstr("/groom/gravity"));
-    // A one-channel mask is no direction: refused when loaded.
+    // A mask is no direction: refused when loaded (the strands generator's
+    // random channels are the strand shape's, not a vector).
     fur::Preset masked = p;
-    masked.textures.direction = fur::TextureSlot::fromGenerator({"mossClumps", 1, 64, {}, {}});
+    masked.textures.direction = fur::TextureSlot::fromGenerator({"strands", 1, 64, {}, {}});
     EXPECT_THROW(fur::loadMaterialTextures(masked.textures, ""), fur::Error);
 }

@@ -98,6 +98,10 @@ TEST(StrandShape, TaperCoversLessOfTheProfileTowardsTheTip)
     EXPECT_NEAR(at(0.75, 2.0), r * smoothstep(0.1, 1.1, r), 1e-12);
     EXPECT_NEAR(at(0.75, 2.0), 0.3, 1e-6);
     EXPECT_GT(at(0.8, 2.0), 0.1);
+    // Where the thickness is 1 the whole profile counts, however wide the
+    // band: a faint rim (0.1, under a band of 0.5) is the demo's alpha.
+    const fur::reference::Texture faint(constantMask(0.1, 0.0));
+    EXPECT_EQ(fur::reference::shapedStrand(shape, faint, {0.3, 0.7}, 0.0, 2.0), double(0.1f));
 }
 
 TEST(StrandShape, LengthVariationEndsEachStrandAtItsOwnHeight)
@@ -145,6 +149,16 @@ TEST(StrandShape, DensityTilesTheMaskFinerAndCurlAndClumpingMoveTheStrand)
     const glm::dvec2 centre(0.375, 0.625);
     const glm::dvec2 expected = centre + (root - centre) * (1.0 - 0.8 * 0.5);
     EXPECT_NEAR(glm::length(peakOf(clumped, mask, 0.5) - expected), 0.0, 1.5 / 256.0);
+    // A clump holds only its own strands: near its cell's edge, high up,
+    // nothing (the strands there have drawn in); at the root, the mask.
+    fur::StrandSettings full;
+    full.clumping = 1.0;
+    full.clumps = 4.0;
+    const fur::reference::Texture covered(constantMask(0.7, 0.0));
+    const glm::dvec2 nearEdge(0.49, 0.3); // its cell is [0.25, 0.5) x [0.25, 0.5)
+    EXPECT_EQ(fur::reference::shapedStrand(full, covered, nearEdge, 0.9, 0.05), 0.0);
+    EXPECT_EQ(fur::reference::shapedStrand(full, covered, glm::dvec2(0.375, 0.375), 0.9, 0.05), double(0.7f));
+    EXPECT_EQ(fur::reference::shapedStrand(full, covered, nearEdge, 0.0, 0.05), double(0.7f));
 }
 
 TEST(StrandShape, TheStrandsGeneratorGivesEachStrandItsOwnRandomValues)
@@ -191,6 +205,15 @@ TEST(StrandShape, ThePresetsStrandBlockRoundTripsAndIsWrittenOnlyWhenSet)
     const fur::Preset partial = fur::parsePreset(doc.dump(), "partial.json");
     EXPECT_EQ(partial.strand.tipThickness, 0.3);
     EXPECT_EQ(partial.strand.rootThickness, 1.0);
+    // "strand" is the alpha slot's channel: a length map has one.
+    nlohmann::json lengthDoc = doc;
+    lengthDoc["textures"]["length"] = {{"file", "len.png"}, {"channel", "strand"}};
+    try {
+        fur::parsePreset(lengthDoc.dump(), "length.json");
+        FAIL() << "a strand channel on the length slot accepted";
+    } catch (const fur::Error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("/textures/length/channel"));
+    }
     doc["strand"] = {{"clumping", 1.5}};
     try {
         fur::parsePreset(doc.dump(), "bad.json");

@@ -74,6 +74,18 @@ Image keepChannels(const Image& image, int channels)
     return out;
 }
 
+Image channelAsGrey(const Image& image, int channel)
+{
+    if (image.empty() || channel < 0 || channel >= image.channels)
+        return image.empty() ? Image() : keepChannels(image, 1);
+    Image out(image.width, image.height, 1);
+    out.highDynamicRange = image.highDynamicRange;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            out.at(x, y) = image.at(x, y, channel);
+    return out;
+}
+
 Image redGreenAsRgb(const Image& image)
 {
     return image.channels == 2 ? keepChannels(image, 3) : image;

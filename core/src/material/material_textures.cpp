@@ -2,6 +2,7 @@
 #include <fur/image/image_io.hpp>
 #include <fur/material/material_textures.hpp>
 #include <fur/preset/preset_io.hpp>
+#include <fur/texture/texture_generator.hpp>
 
 namespace fur {
 
@@ -62,7 +63,14 @@ Image loadSlot(const TextureSlot& slot, TextureUse use, const std::string& prese
         return {};
     case TextureSlot::Kind::Generator:
         try {
-            return forUse(generateTexture(slot.generator), use);
+            Image image = generateTexture(slot.generator);
+            // A mask generator's extra channels are the strand shape's (the
+            // strands generator's random values): any other slot reads its
+            // profile alone, grey, as before they existed.
+            const GeneratorInfo* info = findGenerator(slot.generator.name);
+            if (info && info->use == TextureUse::Mask && use != TextureUse::Strand && image.channels > 1)
+                image = channelAsGrey(image, 0);
+            return forUse(std::move(image), use);
         } catch (const Error& e) {
             throw Error::at(presetPath, slotName, e.what());
         }

@@ -212,6 +212,9 @@ Preset readPreset(const Node& root)
     p.textures.diffuse = readSlot(tex.child("diffuse"), /*meshAllowed=*/true);
     p.textures.alpha = readSlot(tex.child("alpha"));
     p.textures.length = readSlot(tex.child("length"));
+    if (p.textures.length.channel == MaskChannel::Strand)
+        tex.child("length").child("channel").fail(
+            "\"strand\" is the alpha slot's: a length map is one channel");
     if (tex.has("direction"))
         p.textures.direction = readSlot(tex.child("direction"));
     p.textures.uvScale = readVec2(tex.child("uvScale"), limits::kUvScale);

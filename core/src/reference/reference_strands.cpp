@@ -39,6 +39,10 @@ double shapedStrand(const StrandSettings& shape, const Texture& mask, const glm:
         // The clump's centre; a root at p is at centre + (p - centre) squeeze.
         const glm::dvec2 centre = (glm::floor(s * shape.clumps) + 0.5) / shape.clumps;
         s = centre + (s - centre) / squeeze;
+        // A root outside the clump's cell belongs to another clump.
+        const glm::dvec2 fromCentre = glm::abs(s - centre) * shape.clumps;
+        if (std::max(fromCentre.x, fromCentre.y) > 0.5)
+            return 0.0;
     }
     if (shape.curlRadius > 0.0) {
         const double start = kTau * noiseMask(s, kCurlCells, kCurlSeed);
@@ -53,6 +57,8 @@ double shapedStrand(const StrandSettings& shape, const Texture& mask, const glm:
         return 0.0;
     const double thickness = shape.rootThickness + (shape.tipThickness - shape.rootThickness) * (h / end);
     const double threshold = 1.0 - thickness;
+    if (threshold <= 0.0)
+        return t.r; // the whole profile: the demo's alpha
     const double w = std::clamp(0.25 * footprint / squeeze, 1.0 / 64.0, 0.5);
     return t.r * smoothstep(threshold - w, threshold + w, t.r);
 }

@@ -18,8 +18,10 @@ double strandFootprint(const StrandSettings& shape, const Texture& mask, const g
 
 // The coverage at the tiled UV `uv` on a shell of height h in [0, 1): the
 // mask read where the strand rooted under it has moved (clumping, curl),
-// nothing above the strand's end (length variation), the profile above the
-// taper's threshold (a smoothstep as wide as a quarter of the footprint).
+// nothing above the strand's end (length variation), nothing from a root
+// outside the fragment's clump, the profile above the taper's threshold (a
+// smoothstep as wide as a quarter of the footprint; the whole profile where
+// the thickness is 1).
 double shapedStrand(const StrandSettings& shape, const Texture& mask, const glm::dvec2& uv, double h,
                     double footprint);
 

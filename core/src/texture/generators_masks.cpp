@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace fur {
 
@@ -60,6 +62,10 @@ Image generateStrands(const GeneratorInput& input)
     const float cellSize = float(size) / float(cells);
 
     Image image(size, size, 3);
+    // Green and blue belong to the nearest strand over its whole reach, not
+    // only where its profile is above 0: filtering at a rim then blends a
+    // strand's values with its own, never with an empty 0.
+    std::vector<float> nearest(std::size_t(size) * size, std::numeric_limits<float>::infinity());
     const float radiusSquared = radius * radius;
     const float softStart = radius * (1.0f - softness);
     const float softStartSquared = softStart * softStart;
@@ -91,8 +97,10 @@ Image generateStrands(const GeneratorInput& input)
                     // Splatting with wrapped indices is what makes the mask
                     // tile; the strand that reaches highest owns the texel.
                     const int wrappedX = wrapIndex(x, size);
-                    if (value > image.at(wrappedX, wrappedY, 0)) {
-                        image.at(wrappedX, wrappedY, 0) = value;
+                    image.at(wrappedX, wrappedY, 0) = std::max(image.at(wrappedX, wrappedY, 0), value);
+                    float& closest = nearest[std::size_t(wrappedY) * size + wrappedX];
+                    if (dx * dx + dy * dy < closest) {
+                        closest = dx * dx + dy * dy;
                         image.at(wrappedX, wrappedY, 1) = random;
                         image.at(wrappedX, wrappedY, 2) = id;
                     }

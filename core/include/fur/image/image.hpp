@@ -30,6 +30,10 @@ struct Image {
 // the image's own 0.
 Image keepChannels(const Image& image, int channels);
 
+// Channel `channel` of the image alone, as a one-channel image (empty in,
+// empty out): one channel of a strand mask to look at.
+Image channelAsGrey(const Image& image, int channel);
+
 // A two-channel image (a direction map: red, green) as RGB with blue 0: how
 // it is written to PNG, which has no two-channel colour (two channels there
 // are grey and alpha). Other images are returned as they are.
