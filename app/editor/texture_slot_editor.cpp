@@ -44,6 +44,11 @@ bool TextureSlotEditor::isImageFile(const QString& path)
     return extensions.contains(QFileInfo(path).suffix().toLower());
 }
 
+QImage TextureSlotEditor::thumbnail() const
+{
+    return m_thumbnail->pixmap().toImage();
+}
+
 void TextureSlotEditor::offerStrandChannel()
 {
     const QSignalBlocker block(m_channel);

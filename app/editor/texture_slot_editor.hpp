@@ -35,6 +35,7 @@ public:
     // The alpha slot: a file's red, green and blue as the strand mask's
     // channels (docs/strand-shape.md) among the channel choices.
     void offerStrandChannel();
+    QImage thumbnail() const; // as shown
     const fur::TextureSlot& slot() const { return m_slot; }
 
     static constexpr int kThumbnailSize = 64; // pixels, square

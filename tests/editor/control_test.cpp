@@ -280,6 +280,32 @@ private slots:
                  f.window().viewport()->lastStats().variant.c_str());
     }
 
+    void theAlphaThumbnailShowsOneStrandChannelAtATime()
+    {
+        // Leopard's strands mask: the profile, then each strand's random
+        // value (another picture), then back; the preset does not change.
+        QComboBox* view = panel().comboBox("textures.alpha.view");
+        furstudio::TextureSlotEditor* alpha = panel().slotEditor("textures.alpha");
+        const QImage profile = alpha->thumbnail();
+        QVERIFY(!profile.isNull());
+        const int steps = f.document().undoStack()->count();
+        view->setCurrentIndex(1);
+        const QImage random = alpha->thumbnail();
+        QVERIFY(random != profile);
+        QCOMPARE(f.document().undoStack()->count(), steps);
+        view->setCurrentIndex(0);
+        QCOMPARE(alpha->thumbnail(), profile);
+        // The strand channel is offered for files in the alpha slot only.
+        const auto offersStrand = [](const furstudio::TextureSlotEditor* editor) {
+            for (const QComboBox* box : editor->findChildren<QComboBox*>())
+                if (box->findText("Strand (red, green, blue)") >= 0)
+                    return true;
+            return false;
+        };
+        QVERIFY(offersStrand(alpha));
+        QVERIFY(!offersStrand(panel().slotEditor("textures.length")));
+    }
+
     void everyNumberControlReachesThePreset()
     {
         // Each slider/spin pair changes the preset (the value it shows is the preset's).
