@@ -10,7 +10,15 @@
 // FUR_MESH_COLOUR when uDiffuse is a mesh material's base colour (the
 // diffuse slot's source "mesh", and every bare part): read with the mesh's
 // own UVs, not the preset's tiling; FUR_STRAND_SHAPE for shaped strands
-// (taper, length variation, density, curl, clumping: docs/strand-shape.md).
+// (taper, length variation, density, curl, clumping: docs/strand-shape.md);
+// FUR_FINS for the fin pass: the strands beside a mesh edge seen from the
+// side, faded towards the surface's face-on views (docs/strand-shape.md).
+
+#ifdef FUR_FINS
+#define FUR_PER_SHELL smooth // as in fur.vert
+#else
+#define FUR_PER_SHELL flat
+#endif
 
 in vec2 vUv;
 in vec4 vColour;
@@ -57,6 +65,10 @@ noperspective in vec2 vGroupSpan;
 
 out vec4 fragColour;
 
+#if defined(FUR_SHELLS) && (defined(FUR_FINS) || (defined(FUR_STRAND_SHAPE) && !defined(FUR_SHELL_GROUPS)))
+FUR_PER_SHELL in float vHeight; // the drawn shell's height in [0, 1), a fin's in [0, 1]
+#endif
+
 #if defined(FUR_SHELLS) && (defined(FUR_STRAND_SHAPE) || (defined(FUR_LIT) && defined(FUR_MASK_NOISE)))
 // Value noise in [0, 1): lattice hashes blended by smoothstep weights (the
 // reference's reference::noiseMask, and the lit mask's noise).
@@ -90,9 +102,6 @@ uniform float uLengthVariation;
 uniform vec2 uCurl; // radius in mask texels, turns over the fur's length
 uniform float uClumping;
 uniform float uClumps; // clumps across a tile of the mask
-#ifndef FUR_SHELL_GROUPS
-flat in float vHeight; // the drawn shell's height in [0, 1)
-#endif
 
 // The strand mask's coverage at `uv` (the tiled UV) on a shell of height h;
 // `footprint` is how many mask texels a pixel spans there (the filter's
@@ -138,12 +147,52 @@ float strandFootprint()
 }
 #endif
 
+#ifdef FUR_FINS
+const int kFinDepth = 8; // mask texels through the fur beside the edge
+// A fin fragment whose alpha cannot reach this (its side view at most 1)
+// is not drawn: it changes no 8-bit value, and most of a mesh's fins face
+// the view and fade to nothing.
+const float kFinCutoff = 1.0 / 1024.0;
+uniform float uFinStrength;
+in float vFinFade;
+
+// What a fin shows at vUv and its height: the strands on the mask within
+// kFinDepth / 2 texels either side of the fin's edge, seen from the side,
+// as 1 - the light through them all. On a fin the UV changes only along
+// its edge, so the larger of its derivatives gives the edge's direction.
+float finSideView(vec2 uvDx, vec2 uvDy)
+{
+#ifdef FUR_STRAND_SHAPE
+    vec2 size = vec2(textureSize(uAlphaMap, 0)) * uStrandDensity;
+    float footprint = max(length(uvDx * size), length(uvDy * size)); // strandFootprint(), before the discard
+#else
+    vec2 size = vec2(textureSize(uAlphaMap, 0));
+#endif
+    vec2 dx = uvDx * size;
+    vec2 dy = uvDy * size;
+    vec2 along = dot(dx, dx) >= dot(dy, dy) ? dx : dy;
+    float l = length(along);
+    vec2 across = l > 0.0 ? vec2(-along.y, along.x) / (l * size) : vec2(1.0, 0.0) / size;
+    float clear = 1.0;
+    for (int k = 0; k < kFinDepth; ++k) {
+        vec2 uv = vUv + across * (float(k) - 0.5 * float(kFinDepth - 1));
+#ifdef FUR_STRAND_SHAPE
+        float c = shapedStrand(uv, vHeight, footprint);
+#else
+        float c = texture(uAlphaMap, uv).r;
+#endif
+        clear *= 1.0 - clamp(c, 0.0, 1.0);
+    }
+    return 1.0 - clear;
+}
+#endif
+
 #ifdef FUR_LIT
 #ifndef FUR_LIGHTS
 #define FUR_LIGHTS 0
 #endif
 in vec3 vDiffuse;
-flat in float vOcclusion;
+FUR_PER_SHELL in float vOcclusion;
 
 #ifdef FUR_SHELLS
 const int kMaxLights = 4;
@@ -297,7 +346,14 @@ void main()
     vec4 colour = diffuseAt(vUv) * vColour;
 #ifdef FUR_SHELLS
     float strand = texture(uAlphaMap, vUv).r;
-#ifdef FUR_STRAND_SHAPE
+#if defined(FUR_FINS)
+    // Derivatives first: after a discard they are the quad's no longer.
+    vec2 finDx = dFdx(vUv), finDy = dFdy(vUv);
+    colour.a *= uFinStrength * vFinFade;
+    if (colour.a < kFinCutoff)
+        discard;
+    colour.a *= finSideView(finDx, finDy);
+#elif defined(FUR_STRAND_SHAPE)
     colour.a *= shapedStrand(vUv, vHeight, strandFootprint());
 #else
     colour.a *= strand;

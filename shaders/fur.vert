@@ -24,6 +24,16 @@
 //   FUR_BARE           (base pass, with FUR_LIT) a part without fur: its
 //                      material's base colour (uDiffuse, FUR_MESH_COLOUR in
 //                      fur.frag), Lambert and ambient lit
+//   FUR_FINS           (with FUR_SHELLS, never FUR_SHELL_GROUPS) the fin
+//                      pass: vertices from uFinTipFirst on are copies standing
+//                      at a fin's tip (gl/gpu_fins.hpp), each corner placed
+//                      as a shell at height 0 or 1, faded by (1 - |N.V|)^fade
+
+#ifdef FUR_FINS
+#define FUR_PER_SHELL smooth // a fin spans every height: the per-shell values vary on it
+#else
+#define FUR_PER_SHELL flat
+#endif
 
 layout(location = 0) in vec3 aPosition; // relative to the mesh's bounds centre
 layout(location = 1) in vec3 aNormal;
@@ -102,8 +112,18 @@ uniform sampler2D uLengthMap;
 
 out vec2 vUv;
 out vec4 vColour;
-#if defined(FUR_SHELLS) && defined(FUR_STRAND_SHAPE) && !defined(FUR_SHELL_GROUPS)
-flat out float vHeight; // the shell's height, for the strand's shape (fur.frag)
+#if defined(FUR_SHELLS) && (defined(FUR_FINS) || (defined(FUR_STRAND_SHAPE) && !defined(FUR_SHELL_GROUPS)))
+FUR_PER_SHELL out float vHeight; // the shell's height, for the strand's shape (fur.frag)
+#endif
+#ifdef FUR_FINS
+uniform int uFinTipFirst; // the first tip vertex: the mesh's vertex count
+uniform float uFinFade;   // the exponent on 1 - |N.V|
+out float vFinFade;
+#ifndef FUR_LIT
+uniform mat3 uModelLinear;   // as in the lit variant below: the view direction for the fade
+uniform mat3 uNormalMatrix;
+uniform vec3 uEyeFromOrigin;
+#endif
 #endif
 
 vec3 safeNormalize(vec3 v, vec3 fallback)
@@ -134,7 +154,7 @@ uniform float uOcclusionCurve;
 // Light that multiplies the albedo: strands' diffuse (base: Lambert) plus
 // the ambient, per vertex (docs/shading.md, "Where each term is evaluated").
 out vec3 vDiffuse;
-flat out float vOcclusion; // 1 - occlusion (1 - h)^curve for the drawn shell (base: h = 0)
+FUR_PER_SHELL out float vOcclusion; // 1 - occlusion (1 - h)^curve for the drawn shell (base: h = 0)
 #ifdef FUR_SHELLS
 uniform float uNormalBlend;
 uniform float uWrap;
@@ -494,7 +514,23 @@ void main()
     hairLength *= textureLod(uLengthMap, vUv, 0.0).r;
 #endif
 #endif
-#ifdef FUR_SHELL_GROUPS
+#if defined(FUR_FINS)
+    // A fin's corner: the vertex at the root, its copy at the tip, each
+    // where a shell of that height would put it (the fur's full length).
+    float height = gl_VertexID >= uFinTipFirst ? 1.0 : 0.0;
+    float furLength = uShellCount * uShellSpacing * hairLength;
+    vColour = sampleRamp(height);
+    vHeight = height;
+    vec3 vertex = shellPosition(height * furLength, height, hairLength, furLength);
+    gl_Position = uModelViewProjection * vec4(vertex, 1.0);
+    // Root and tip fade alike: by the surface's normal at the root.
+    vec3 n = safeNormalize(uNormalMatrix * gNormal, vec3(0.0, 0.0, 1.0));
+    vec3 v = safeNormalize(uEyeFromOrigin - uModelLinear * gPosition, n);
+    vFinFade = heightWeight(max(1.0 - abs(dot(n, v)), 0.0), uFinFade);
+#ifdef FUR_LIT
+    passLighting(vertex, strandTangent(height, height, hairLength, furLength), height);
+#endif
+#elif defined(FUR_SHELL_GROUPS)
     // Drawn shell k stands for authored shells [begin, end): it lies where
     // the outermost of them does; the fragment shader walks the others
     // along the span to the innermost one (shell_groups.hpp).

@@ -154,6 +154,60 @@ ImageDifference compareImages(const Image& a, const Image& b, int channels)
     return d;
 }
 
+std::vector<unsigned char> differingPixels(const Image& a, const Image& b, double threshold, int channels)
+{
+    checkComparable(a, b, "differingPixels");
+    if (channels < 1 || channels > a.channels)
+        throw Error::at("differingPixels", "",
+                        "cannot compare " + std::to_string(channels) + " channels of " + sizeText(a) +
+                            " images");
+    std::vector<unsigned char> region(std::size_t(a.width) * std::size_t(a.height), 0);
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x)
+            for (int c = 0; c < channels; ++c)
+                if (!(std::abs(double(a.at(x, y, c)) - double(b.at(x, y, c))) <= threshold))
+                    region[std::size_t(y) * std::size_t(a.width) + std::size_t(x)] = 1;
+    return region;
+}
+
+ImageDifference compareImagesWithin(const Image& a, const Image& b, const std::vector<unsigned char>& region,
+                                    int channels)
+{
+    checkComparable(a, b, "compareImagesWithin");
+    if (channels < 1 || channels > a.channels)
+        throw Error::at("compareImagesWithin", "",
+                        "cannot compare " + std::to_string(channels) + " channels of " + sizeText(a) +
+                            " images");
+    if (region.size() != std::size_t(a.width) * std::size_t(a.height))
+        throw Error::at("compareImagesWithin", "",
+                        "the region has " + std::to_string(region.size()) + " pixels, the images " +
+                            std::to_string(std::size_t(a.width) * std::size_t(a.height)));
+    double squares = 0.0, sum = 0.0, largest = 0.0;
+    std::size_t values = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            if (!region[std::size_t(y) * std::size_t(a.width) + std::size_t(x)])
+                continue;
+            for (int c = 0; c < channels; ++c) {
+                const double d = std::abs(double(a.at(x, y, c)) - double(b.at(x, y, c)));
+                squares += d * d;
+                sum += d;
+                largest = std::max(largest, d);
+                ++values;
+            }
+        }
+    ImageDifference d;
+    if (values == 0) {
+        d.psnr = std::numeric_limits<double>::infinity();
+        return d;
+    }
+    d.rmse = std::sqrt(squares / double(values));
+    d.meanAbs = sum / double(values);
+    d.maxAbs = largest;
+    d.psnr = d.rmse > 0.0 ? 20.0 * std::log10(1.0 / d.rmse) : std::numeric_limits<double>::infinity();
+    return d;
+}
+
 Image differenceImage(const Image& a, const Image& b, double scale)
 {
     checkComparable(a, b, "differenceImage");

@@ -183,7 +183,7 @@ ColourRamp readRamp(const Node& n)
 Preset readPreset(const Node& root)
 {
     root.expectObject({"format", "version", "name", "shells", "colour", "textures", "wind", "length", "lod",
-                       "shading", "motion", "groom", "strand"});
+                       "shading", "motion", "groom", "strand", "fins"});
     if (root.child("format").string() != kPresetFormat)
         root.child("format").fail("expected \"" + std::string(kPresetFormat) + "\", got " +
                                   json::describe(root.child("format").value()));
@@ -286,6 +286,13 @@ Preset readPreset(const Node& root)
         read("curlTurns", limits::kCurlTurns, s.curlTurns);
         read("clumping", limits::kClumping, s.clumping);
         read("clumps", limits::kClumps, s.clumps);
+    }
+    if (root.has("fins")) {
+        const Node fins = root.child("fins");
+        fins.expectObject({"strength", "fade"});
+        p.fins.strength = fins.child("strength").number(limits::kFinStrength);
+        if (fins.has("fade"))
+            p.fins.fade = fins.child("fade").number(limits::kFinFade);
     }
     if (root.has("motion")) {
         const Node motion = root.child("motion");
@@ -415,6 +422,8 @@ Json writePreset(const Preset& p)
                          {"clumping", s.clumping},
                          {"clumps", s.clumps}};
     }
+    if (!(p.fins == FinSettings{}))
+        out["fins"] = {{"strength", p.fins.strength}, {"fade", p.fins.fade}};
     if (p.length.mapSpace != LengthMapSpace::Tiled)
         out["length"]["mapSpace"] = nameOf(kLengthMapSpaces, std::size_t(p.length.mapSpace));
     if (!(p.groom == GroomSettings{})) {

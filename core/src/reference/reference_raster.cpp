@@ -28,6 +28,7 @@ ClipVertex intersectNear(const ClipVertex& inside, const ClipVertex& outside)
     v.colour = inside.colour + (outside.colour - inside.colour) * t;
     v.span = inside.span + (outside.span - inside.span) * t;
     v.lit = inside.lit + (outside.lit - inside.lit) * t;
+    v.fin = inside.fin + (outside.fin - inside.fin) * t;
     return v;
 }
 
@@ -59,6 +60,7 @@ struct Projected {
     glm::dvec4 colourOverW;
     glm::dvec2 span;
     LitVaryings litOverW;
+    glm::dvec3 finOverW;
 };
 
 Projected project(const ClipVertex& v, int width, int height)
@@ -73,6 +75,7 @@ Projected project(const ClipVertex& v, int width, int height)
     p.colourOverW = v.colour * invW;
     p.span = v.span;
     p.litOverW = v.lit * invW;
+    p.finOverW = v.fin * invW;
     return p;
 }
 
@@ -107,6 +110,7 @@ void emitTriangle(const Projected& a, const Projected& b, const Projected& c, in
         t.colourOverW[i] = v[i]->colourOverW;
         t.span[i] = v[i]->span;
         t.litOverW[i] = v[i]->litOverW;
+        t.finOverW[i] = v[i]->finOverW;
         minX = std::min(minX, v[i]->window.x);
         maxX = std::max(maxX, v[i]->window.x);
         minY = std::min(minY, v[i]->window.y);

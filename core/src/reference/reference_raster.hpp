@@ -37,6 +37,8 @@ struct ClipVertex {
     glm::dvec4 colour;
     glm::dvec2 span{0.0}; // interpolated without perspective (GLSL noperspective)
     LitVaryings lit;
+    glm::dvec3 fin{0.0}; // a fin's height, fade and 1 - occlusion (perspective-correct: fur.vert's vHeight,
+                         // vFinFade, vOcclusion)
 };
 
 // A triangle after clipping, the perspective divide and the viewport
@@ -50,6 +52,7 @@ struct ScreenTriangle {
     glm::dvec4 colourOverW[3];
     glm::dvec2 span[3];
     LitVaryings litOverW[3];
+    glm::dvec3 finOverW[3];
     int xMin, xMax, yMin, yMax; // pixels whose centres the bounding box holds, inside the viewport
 };
 
@@ -99,6 +102,7 @@ struct Fragment {
     glm::dvec2 uvDx;    // d uv / d x and d uv / d y at the pixel centre (GLSL dFdx, dFdy)
     glm::dvec2 uvDy;
     LitVaryings lit; // perspective-correct
+    glm::dvec3 fin;  // perspective-correct
 };
 
 // Calls shade(fragment) for every pixel centre (x + 0.5, y + 0.5) in rows
@@ -146,6 +150,7 @@ template <class Shade> void rasterize(const ScreenTriangle& t, int rowBegin, int
             f.colour = (l0 * t.colourOverW[0] + l1 * t.colourOverW[1] + l2 * t.colourOverW[2]) / invW;
             f.span = l0 * t.span[0] + l1 * t.span[1] + l2 * t.span[2];
             f.lit = (t.litOverW[0] * l0 + t.litOverW[1] * l1 + t.litOverW[2] * l2) * (1.0 / invW);
+            f.fin = (l0 * t.finOverW[0] + l1 * t.finOverW[1] + l2 * t.finOverW[2]) / invW;
             f.uvDx = (uvwDx - f.uv * invWDx) / invW;
             f.uvDy = (uvwDy - f.uv * invWDy) / invW;
             shade(f);

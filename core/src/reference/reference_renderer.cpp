@@ -7,6 +7,7 @@
 // checked by comparing the two rather than shared.
 
 #include "reference/reference_deformation.hpp"
+#include "reference/reference_fins.hpp"
 #include "reference/reference_lighting.hpp"
 #include "reference/reference_raster.hpp"
 #include "reference/reference_sampling.hpp"
@@ -248,6 +249,10 @@ struct PassState {
     bool meshColour = false;
     glm::dvec2 uvScale{1.0};
     glm::dvec2 uvOffset{0.0};
+    // The fin pass (FinSettings): depth tested, not written; the alpha the
+    // strands beside the edge seen from the side, times strength and fade.
+    bool fin = false;
+    double finStrength = 0.0;
 };
 
 glm::dvec4 diffuseAt(const PassState& pass, const glm::dvec2& uv)
@@ -312,7 +317,24 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
     const std::size_t at = fb.index(f.x, f.y);
     if (!(f.depth < fb.depth[at])) // GL_LESS
         return;
-    fb.depth[at] = f.depth; // depth write is on in both passes, whatever the alpha
+    if (pass.fin) {
+        glm::dvec4 c = diffuseAt(pass, f.uv) * f.colour;
+        c.a *= pass.finStrength * f.fin.y;
+        if (c.a < reference::kFinCutoff)
+            return;
+        c.a *= reference::finSideView(pass.strand, *pass.alpha, f.uv, f.uvDx, f.uvDy, f.fin.x);
+        if (pass.lit)
+            c = glm::dvec4(reference::litStrand(
+                               glm::dvec3(c),
+                               reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv)), f.fin.z),
+                           c.a);
+        const double sa = std::clamp(c.a, 0.0, 1.0);
+        glm::dvec4& dst = fb.colour[at];
+        for (int k = 0; k < 3; ++k)
+            dst[k] = stored(std::clamp(c[k], 0.0, 1.0) * sa + dst[k] * (1.0 - sa), pass.quantize);
+        return; // no depth write
+    }
+    fb.depth[at] = f.depth; // depth write is on in the other passes, whatever the alpha
     if (pass.bare) {
         const glm::dvec4 c = diffuseAt(pass, f.uv);
         fb.colour[at] = stored(glm::dvec4(glm::dvec3(c) * f.lit.diffuse, c.a), pass.quantize);
@@ -577,6 +599,54 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
             for (const std::uint32_t v : triangles)
                 bareClip[v].lit = stageLight.baseVaryings(in.normals[v]);
             drawTriangles(bareClip, triangles, FaceCulling{true, mirrored}, barePass, fb, threads);
+        }
+    }
+
+    // Fins, before the shells: a quad on each edge of the furred triangles
+    // (each edge once, in its first run) from the vertex at its root to the
+    // vertex where a shell of height 1 would put it, blended, no culling,
+    // depth LESS without writes.
+    if (preset.fins.on()) {
+        const double furLengthPerHair = preset.shells.thickness * shells.authored;
+        const glm::dmat3 linear(model);
+        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
+        std::vector<ClipVertex> finClip(2 * vertexCount);
+        for (std::size_t i = 0; i < vertexCount; ++i) {
+            const reference::WindState vw = vertexWind(in, i, wind);
+            const double length = in.hairLength[i];
+            const double furLength = furLengthPerHair * length;
+            const glm::dvec3 root = in.positions[i];
+            const glm::dvec3 n = glm::normalize(normalMatrix * in.normals[i]);
+            const glm::dvec3 v =
+                glm::normalize(params.camera.eye - glm::dvec3(model * glm::dvec4(root, 1.0)));
+            const double fade = std::pow(std::max(1.0 - std::abs(glm::dot(n, v)), 0.0), preset.fins.fade);
+            for (int end = 0; end < 2; ++end) {
+                const double h = end;
+                const glm::dvec3 point = reference::shellPoint(root, in.normals[i], length, h * furLength, h,
+                                                               vw, preset.wind.stiffness, in.shape(i));
+                ClipVertex& c = finClip[i + std::size_t(end) * vertexCount];
+                c = {mvp * glm::dvec4(point, 1.0), in.uvs[i], preset.ramp.sample(h), glm::dvec2(0.0), {}};
+                c.fin = {h, fade, lit ? reference::occlusionAt(preset.shading, h) : 1.0};
+                if (lit)
+                    c.lit = lit->strandVaryings(point, in.normals[i],
+                                                reference::strandTangent(root, in.normals[i], length,
+                                                                         furLength, 0.0, h, vw,
+                                                                         preset.wind.stiffness, in.shape(i)));
+            }
+        }
+        PassState finPass = pass;
+        finPass.fin = true;
+        finPass.finStrength = preset.fins.strength;
+        reference::EdgeSet edges(mesh.positions);
+        for (const Run& run : runs) {
+            std::vector<std::array<std::uint32_t, 2>> runEdges;
+            edges.add(run.indices, runEdges);
+            std::vector<std::uint32_t> quads;
+            const auto tip = std::uint32_t(vertexCount);
+            for (const auto& [a, b] : runEdges)
+                quads.insert(quads.end(), {a, b, b + tip, a, b + tip, a + tip});
+            finPass.diffuse = meshColour ? colourOf(run.material) : &diffuse;
+            drawTriangles(finClip, quads, FaceCulling{false, mirrored}, finPass, fb, threads);
         }
     }
 

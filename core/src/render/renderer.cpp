@@ -1,5 +1,6 @@
 #include "render/float_blend_target.hpp"
 #include "render/gl/driver_pin.hpp"
+#include "render/gl/gpu_fins.hpp"
 #include "render/gl/gpu_mesh.hpp"
 #include "render/gl/gpu_texture.hpp"
 #include "render/gl/shell_programs.hpp"
@@ -34,6 +35,10 @@ constexpr float kNoDirection[4] = {0.5f, 0.5f, 0.0f, 1.0f}; // a direction map's
 struct Renderer::Impl {
     Preset preset;
     std::optional<gl::GpuMesh> mesh;
+    // The mesh as handed over, kept to make fins from on the first frame
+    // that has them (gl/gpu_fins.hpp); made then, not before.
+    std::optional<Mesh> finSource;
+    std::optional<gl::GpuFins> fins;
     gl::Texture diffuse, alpha, length, direction;
     // The mesh's material colours (MaterialTextures::baseColours), and for
     // materials past their end the factor alone (made with the mesh).
@@ -286,6 +291,8 @@ void Renderer::setMesh(const Mesh& mesh)
         return;                 // already on the GPU
     const gl::StateGuard guard; // may run inside a host's paint call
     m_impl->mesh = gl::GpuMesh::upload(mesh);
+    m_impl->fins.reset();
+    m_impl->finSource = mesh;
     m_impl->factorTexels.clear();
     for (const MeshMaterial& material : mesh.materials)
         m_impl->factorTexels.push_back(
@@ -531,20 +538,24 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const bool motion =
         posed && preset.motion.on() && params.pastPose.palette.size() == params.pose.palette.size() &&
         params.pastPose.morphWeights.size() == params.pose.morphWeights.size() && !params.pastPose.empty();
-    if (posed) {
-        // The palette and weights only: the mesh stays on the GPU.
-        mesh.uploadPose(params.pose, motion ? &params.pastPose : nullptr);
+    // A mesh's pose buffer textures on their units.
+    const auto bindPose = [&](const gl::GpuMesh& posedMesh) {
         const auto bindBuffer = [](GLuint unit, const gl::Texture& t) {
             glActiveTexture(GL_TEXTURE0 + unit);
             glBindTexture(GL_TEXTURE_BUFFER, t.id());
         };
         if (skin)
-            bindBuffer(gl::kPaletteUnit, mesh.paletteTexture);
+            bindBuffer(gl::kPaletteUnit, posedMesh.paletteTexture);
         if (morph) {
-            bindBuffer(gl::kMorphDeltaUnit, mesh.morphDeltaTexture);
-            bindBuffer(gl::kMorphWeightUnit, mesh.morphWeightTexture);
+            bindBuffer(gl::kMorphDeltaUnit, posedMesh.morphDeltaTexture);
+            bindBuffer(gl::kMorphWeightUnit, posedMesh.morphWeightTexture);
         }
         glActiveTexture(GL_TEXTURE0);
+    };
+    if (posed) {
+        // The palette and weights only: the mesh stays on the GPU.
+        mesh.uploadPose(params.pose, motion ? &params.pastPose : nullptr);
+        bindPose(mesh);
     }
 
     // Base mesh: diffuse * ramp(0) (lit: by Lambert), depth write on, back
@@ -555,8 +566,9 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     if (mesh.arrangeParts(params.bareParts))
         ++d.uploads.partArrangements;
     const bool bare = !mesh.bareRanges.empty();
+    // The fins' fade needs the eye and the normal matrix, lit or not.
     const std::optional<Impl::LightingUniforms> lighting =
-        lit || bare ? std::optional(Impl::lightingUniforms(params, model)) : std::nullopt;
+        lit || bare || preset.fins.on() ? std::optional(Impl::lightingUniforms(params, model)) : std::nullopt;
     // A diffuse slot of source "mesh": each run of one material's furred
     // triangles with that material's colour (its own draws, shells and
     // all); otherwise one run, the preset's diffuse.
@@ -658,54 +670,110 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         d.prepareShellColours(frame.authored);
         glBindBufferBase(GL_UNIFORM_BUFFER, gl::kShellColoursBinding, d.shellColours.id());
     }
+    // What the shell pass and the fin pass share: where a vertex goes at a
+    // height, and how it is shaded.
+    const auto setShellUniforms = [&](const gl::ShellProgram& shell) {
+        glUseProgram(shell.program.id());
+        d.setCommonUniforms(shell, mvp);
+        glUniform1f(shell.meshToFur, float(1.0 / params.furScale));
+        if (lighting)
+            d.setLightingUniforms(shell, *lighting);
+        glUniform1f(shell.shellSpacing, float(frame.spacing));
+        glUniform1f(shell.shellCount, float(frame.layerDivisor));
+        glUniform1i(shell.firstShell, 0);
+        glUniform1f(shell.lengthScale, float(preset.length.scale));
+        if (features.wind) {
+            glUniform1f(shell.phase, float(frame.phase));
+            glUniform1f(shell.waveScale, float(frame.waveScaleNow));
+            glUniform1f(shell.stiffness, float(preset.wind.stiffness));
+            glUniform3f(shell.bend, float(frame.bend.x), float(frame.bend.y), float(frame.bend.z));
+        }
+        if (features.motion) {
+            glUniform1f(shell.stiffness, float(preset.wind.stiffness));
+            glUniform1f(shell.motionScale, float(-preset.motion.strength / kMotionSampleSeconds));
+            glUniform1f(shell.motionMaxBend, float(preset.motion.maxBend));
+            glUniform1i(shell.paletteSize, GLint(mesh.paletteSize));
+            glUniform1i(shell.morphWeightCount, GLint(mesh.morphWeightCount));
+        }
+        if (features.strandShape) {
+            const StrandSettings& s = preset.strand;
+            glUniform1f(shell.strandDensity, float(s.density));
+            glUniform2f(shell.taper, float(s.rootThickness), float(s.tipThickness));
+            glUniform1f(shell.lengthVariation, float(s.lengthVariation));
+            glUniform2f(shell.curl, float(s.curlRadius), float(s.curlTurns));
+            glUniform1f(shell.clumping, float(s.clumping));
+            glUniform1f(shell.clumps, float(s.clumps));
+        }
+        if (features.groom) {
+            glUniform1f(shell.stiffness, float(preset.wind.stiffness));
+            glUniform1f(shell.groomAngle, float(combs ? groom.strength * std::numbers::pi / 2.0 : 0.0));
+            glUniform1f(shell.groomProfile, float(groom.profile));
+            // Gravity is a world direction (the mesh's down by default), taken
+            // into the mesh's space through the model matrix: fur hangs down as
+            // the model turns.
+            const glm::dvec3 world =
+                groom.gravityDirection == glm::dvec3(0.0) ? -mesh.up : glm::normalize(groom.gravityDirection);
+            const glm::dmat3 linear(model);
+            const glm::dvec3 local = std::abs(glm::determinant(linear)) > 1e-300
+                                         ? glm::normalize(glm::inverse(linear) * world)
+                                         : world;
+            glUniform3f(shell.gravity, float(local.x), float(local.y), float(local.z));
+            glUniform1f(shell.gravityStrength, float(groom.gravity));
+        }
+    };
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+
+    // Fins, before the shells: tested against the base mesh's depth and
+    // writing none, so the shells draw over them exactly as without fins
+    // (a shell in front of a fin blends over it).
+    if (preset.fins.on() && plan.instances > 0 && !furRuns.empty()) {
+        if (!d.fins) {
+            d.fins = gl::GpuFins::upload(*d.finSource);
+            ++d.uploads.finMeshes;
+        }
+        gl::GpuFins& fins = *d.fins;
+        if (fins.arrange(mesh))
+            ++d.uploads.finArrangements;
+        glBindVertexArray(fins.doubled.vertexArray.id());
+        if (posed) {
+            fins.doubled.uploadPose(params.pose, motion ? &params.pastPose : nullptr);
+            bindPose(fins.doubled);
+        }
+        gl::ShellFeatures finFeatures = features;
+        finFeatures.fins = true;
+        finFeatures.opacityCorrection = false;
+        finFeatures.shellGroups = false;
+        const gl::ShellProgram& program = d.programs.get(finFeatures);
+        setShellUniforms(program);
+        glUniform1i(program.finTipFirst, fins.tipFirst);
+        glUniform1f(program.finStrength, float(preset.fins.strength));
+        glUniform1f(program.finFade, float(preset.fins.fade));
+        glDepthMask(GL_FALSE);
+        std::vector<gl::GpuMesh::MaterialRange> finRuns;
+        if (meshColour)
+            finRuns = fins.ranges;
+        else
+            finRuns.push_back({0, fins.doubled.indexCount, -1});
+        for (const gl::GpuMesh::MaterialRange& run : finRuns) {
+            if (run.count == 0)
+                continue;
+            bindRun(run);
+            glDrawElements(GL_TRIANGLES, run.count, GL_UNSIGNED_INT, at(run));
+            ++stats.drawCalls;
+            ++stats.finDrawCalls;
+            stats.triangles += std::size_t(run.count / 3);
+        }
+        glDepthMask(GL_TRUE);
+        glBindVertexArray(mesh.vertexArray.id());
+        if (posed)
+            bindPose(mesh);
+    }
+
     const gl::ShellProgram& shell = d.programs.get(features);
-    glUseProgram(shell.program.id());
-    d.setCommonUniforms(shell, mvp);
-    glUniform1f(shell.meshToFur, float(1.0 / params.furScale));
-    if (lit)
-        d.setLightingUniforms(shell, *lighting);
-    glUniform1f(shell.shellSpacing, float(frame.spacing));
-    glUniform1f(shell.shellCount, float(frame.layerDivisor));
-    glUniform1i(shell.firstShell, 0);
-    glUniform1f(shell.lengthScale, float(preset.length.scale));
-    if (features.wind) {
-        glUniform1f(shell.phase, float(frame.phase));
-        glUniform1f(shell.waveScale, float(frame.waveScaleNow));
-        glUniform1f(shell.stiffness, float(preset.wind.stiffness));
-        glUniform3f(shell.bend, float(frame.bend.x), float(frame.bend.y), float(frame.bend.z));
-    }
-    if (features.motion) {
-        glUniform1f(shell.stiffness, float(preset.wind.stiffness));
-        glUniform1f(shell.motionScale, float(-preset.motion.strength / kMotionSampleSeconds));
-        glUniform1f(shell.motionMaxBend, float(preset.motion.maxBend));
-        glUniform1i(shell.paletteSize, GLint(mesh.paletteSize));
-        glUniform1i(shell.morphWeightCount, GLint(mesh.morphWeightCount));
-    }
-    if (features.strandShape) {
-        const StrandSettings& s = preset.strand;
-        glUniform1f(shell.strandDensity, float(s.density));
-        glUniform2f(shell.taper, float(s.rootThickness), float(s.tipThickness));
-        glUniform1f(shell.lengthVariation, float(s.lengthVariation));
-        glUniform2f(shell.curl, float(s.curlRadius), float(s.curlTurns));
-        glUniform1f(shell.clumping, float(s.clumping));
-        glUniform1f(shell.clumps, float(s.clumps));
-    }
-    if (features.groom) {
-        glUniform1f(shell.stiffness, float(preset.wind.stiffness));
-        glUniform1f(shell.groomAngle, float(combs ? groom.strength * std::numbers::pi / 2.0 : 0.0));
-        glUniform1f(shell.groomProfile, float(groom.profile));
-        // Gravity is a world direction (the mesh's down by default), taken
-        // into the mesh's space through the model matrix: fur hangs down as
-        // the model turns.
-        const glm::dvec3 world =
-            groom.gravityDirection == glm::dvec3(0.0) ? -mesh.up : glm::normalize(groom.gravityDirection);
-        const glm::dmat3 linear(model);
-        const glm::dvec3 local = std::abs(glm::determinant(linear)) > 1e-300
-                                     ? glm::normalize(glm::inverse(linear) * world)
-                                     : world;
-        glUniform3f(shell.gravity, float(local.x), float(local.y), float(local.z));
-        glUniform1f(shell.gravityStrength, float(groom.gravity));
-    }
+    setShellUniforms(shell);
     if (features.opacityCorrection)
         glUniform1f(shell.opacityExponent, float(frame.opacityExponent));
     if (features.shellGroups) {
@@ -713,10 +781,6 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         glUniform1f(shell.authoredSpacing, float(preset.shells.thickness));
         glUniform2f(shell.viewportHalf, float(target.width) * 0.5f, float(target.height) * 0.5f);
     }
-    glDisable(GL_CULL_FACE);
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     if (d.countFragments)
         glBeginQuery(GL_SAMPLES_PASSED, d.fragmentQuery.id());
     // Every shell trimmed, or no part has fur: nothing to draw.
@@ -742,7 +806,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     }
     stats.triangles +=
         std::size_t(mesh.furIndexCount / 3) * std::size_t(mesh.furIndexCount > 0 ? plan.instances : 0);
-    stats.variant = features.describe();
+    stats.variant = features.describe() + (stats.finDrawCalls > 0 ? "+fins" : "");
     return stats;
 }
 

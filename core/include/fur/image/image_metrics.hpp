@@ -20,6 +20,20 @@ struct ImageDifference {
 // differ.
 ImageDifference compareImages(const Image& a, const Image& b, int channels = 3);
 
+// Where two images of the same size differ: one value per pixel (row-major,
+// top row first), 1 where any of the first `channels` differs by more than
+// `threshold`, else 0. Throws as compareImages.
+std::vector<unsigned char> differingPixels(const Image& a, const Image& b, double threshold,
+                                           int channels = 3);
+
+// compareImages over the pixels `region` marks (non-zero; one per pixel, as
+// differingPixels gives them): RMSE, PSNR, largest and mean difference of
+// the first `channels`; SSIM stays 1 (a window measure, not defined on a
+// scatter of pixels). An empty region differs nowhere (PSNR +infinity).
+// Throws as compareImages, and when `region` has another pixel count.
+ImageDifference compareImagesWithin(const Image& a, const Image& b, const std::vector<unsigned char>& region,
+                                    int channels = 3);
+
 // |a - b| * scale per RGB channel (clamped to [0,1]), alpha 1: for a person
 // to see where two renders differ.
 Image differenceImage(const Image& a, const Image& b, double scale = 1.0);

@@ -139,6 +139,19 @@ struct StrandSettings {
     bool shaped() const { return !(*this == StrandSettings{}); }
 };
 
+// Fins (docs/strand-shape.md, "Fins"): a quad on each of the fur's mesh
+// edges, rising from the edge along the strands to the fur's length, that
+// shows the strands near the edge seen from the side. It fades in as the
+// surface turns edge-on, by (1 - |N.V|)^fade, so it shows only near
+// silhouettes, where shells are seen as separate slices.
+struct FinSettings {
+    double strength = 0.0; // the fins' opacity at a silhouette; 0: no fins (the demo)
+    double fade = 4.0;     // the exponent on 1 - |N.V|: higher keeps fins closer to the silhouette
+
+    bool operator==(const FinSettings&) const = default;
+    bool on() const { return strength > 0.0; }
+};
+
 enum class LengthSource {
     None,    // every hair has the full length
     Vertex,  // the mesh's per-vertex length factors (glTF COLOR_0 or _FURLENGTH)
@@ -180,6 +193,7 @@ struct Preset {
     MotionSettings motion;   // off unless the file has a "motion" block
     GroomSettings groom;     // off unless the file has a "groom" block
     StrandSettings strand;   // the demo's flat mask unless the file has a "strand" block
+    FinSettings fins;        // none unless the file has a "fins" block
 
     bool operator==(const Preset&) const = default;
 };
@@ -212,6 +226,8 @@ constexpr Range kCurlRadius{0.0, 16.0};
 constexpr Range kCurlTurns{0.0, 16.0};
 constexpr Range kClumping{0.0, 1.0};
 constexpr Range kClumps{1.0, 128.0};
+constexpr Range kFinStrength{0.0, 1.0};
+constexpr Range kFinFade{0.5, 32.0};
 } // namespace limits
 
 } // namespace fur

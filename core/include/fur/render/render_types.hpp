@@ -70,9 +70,10 @@ struct FrameStats {
     bool adaptive = false;       // M came from the preset's LOD rule
     bool culled = false;         // the fur was outside the view: nothing drawn
     double furDepthPixels = 0.0; // the fur's length on screen at its nearest point
-    std::size_t triangles = 0;   // base + all shells
+    std::size_t triangles = 0;   // base + all shells + fins
     int drawCalls = 0;
     int instancedDrawCalls = 0;
+    int finDrawCalls = 0;          // the fin pass's (FinSettings): one, or one per material run
     std::string variant;           // shader features in use, e.g. "wind+correction"
     long long shellFragments = -1; // samples the shells wrote; -1 unless counting was asked for
 };

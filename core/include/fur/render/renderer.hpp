@@ -96,6 +96,10 @@ public:
         int partArrangements = 0;
         // Rectangles of a painted map written in place (updatePaintedMap).
         int regions = 0;
+        // The fins' doubled vertices (once per mesh, on its first frame
+        // with fins) and their triangles (once per arrangement of parts).
+        int finMeshes = 0;
+        int finArrangements = 0;
     };
     UploadCounts uploadCounts() const;
 

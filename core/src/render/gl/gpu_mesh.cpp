@@ -152,7 +152,7 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.storedIndices = mesh.indices;
     g.parts = mesh.parts;
     g.materials = mesh.materials;
-    g.arrangement({}); // the file's order, as uploaded: only the ranges are new
+    g.arrangedIndices = g.arrangement({}); // the file's order, as uploaded: only the ranges are new
     return g;
 }
 
@@ -166,11 +166,11 @@ bool GpuMesh::arrangeParts(const std::vector<std::uint32_t>& bare)
                             "part " + std::to_string(bare[i]) +
                                 " is out of range or out of order (the mesh has " +
                                 std::to_string(parts.size()) + " parts)");
-    const std::vector<std::uint32_t> arranged = arrangement(bare);
+    arrangedIndices = arrangement(bare);
     glBindVertexArray(vertexArray.id());
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
-    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, GLsizeiptr(arranged.size() * sizeof(std::uint32_t)),
-                    arranged.data());
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, GLsizeiptr(arrangedIndices.size() * sizeof(std::uint32_t)),
+                    arrangedIndices.data());
     bareParts = bare;
     return true;
 }

@@ -57,7 +57,8 @@ struct GpuMesh {
     std::vector<std::uint32_t> storedIndices; // kept on the CPU to reorder
     std::vector<MeshPart> parts;
     std::vector<MeshMaterial> materials;
-    std::vector<std::uint32_t> bareParts; // as arranged now
+    std::vector<std::uint32_t> bareParts;       // as arranged now
+    std::vector<std::uint32_t> arrangedIndices; // the index buffer as arranged now (the fins' edges)
     GLsizei furIndexCount = 0;
     std::vector<MaterialRange> furRanges;
     std::vector<MaterialRange> bareRanges;

@@ -13,7 +13,8 @@ unsigned ShellFeatures::key() const
            unsigned(lit) << 6 | unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8 | unsigned(lights) << 9 |
            unsigned(lobes) << 12 | unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15 |
            unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18 |
-           unsigned(groom) << 19 | unsigned(lengthMeshUv) << 20 | unsigned(strandShape) << 21;
+           unsigned(groom) << 19 | unsigned(lengthMeshUv) << 20 | unsigned(strandShape) << 21 |
+           unsigned(fins) << 22;
 }
 
 std::string ShellFeatures::describe() const
@@ -53,6 +54,8 @@ std::string ShellFeatures::describe() const
         s += "+groom";
     if (strandShape)
         s += "+strand-shape";
+    if (fins)
+        s += "+fins";
     return s;
 }
 
@@ -101,6 +104,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_GROOM");
     if (f.strandShape)
         defines.push_back("FUR_STRAND_SHAPE");
+    if (f.fins)
+        defines.push_back("FUR_FINS");
     if (f.meshColour || f.bare)
         defines.push_back("FUR_MESH_COLOUR");
 
@@ -145,6 +150,9 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.authored = loc("uAuthored");
     p.authoredSpacing = loc("uAuthoredSpacing");
     p.viewportHalf = loc("uViewportHalf");
+    p.finTipFirst = loc("uFinTipFirst");
+    p.finStrength = loc("uFinStrength");
+    p.finFade = loc("uFinFade");
     p.modelLinear = loc("uModelLinear");
     p.normalMatrix = loc("uNormalMatrix");
     p.eyeFromOrigin = loc("uEyeFromOrigin");

@@ -41,6 +41,7 @@ struct ShellFeatures {
     bool meshColour = false;
     bool groom = false;       // shells: the direction map and gravity bend the strand (length kept)
     bool strandShape = false; // shells: taper, length variation, density, curl, clumping (StrandSettings)
+    bool fins = false; // (with shells) the fin pass: quads on the mesh's edges (FinSettings, gpu_fins.hpp)
 
     unsigned key() const;         // every field above, distinct per combination (lights: 3 bits)
     std::string describe() const; // e.g. "shells+wind+correction"
@@ -58,6 +59,7 @@ struct ShellProgram {
     GLint groomAngle = -1, groomProfile = -1, gravity = -1, gravityStrength = -1;
     GLint strandDensity = -1, taper = -1, lengthVariation = -1, curl = -1, clumping = -1, clumps = -1;
     GLint authored = -1, authoredSpacing = -1, viewportHalf = -1;
+    GLint finTipFirst = -1, finStrength = -1, finFade = -1;
     // FUR_LIT
     GLint modelLinear = -1, normalMatrix = -1, eyeFromOrigin = -1, ambientSH = -1;
     GLint lightDirection = -1, lightRadiance = -1, occlusion = -1, occlusionCurve = -1;
