@@ -27,6 +27,10 @@ namespace furcli {
 
 namespace {
 
+// The converged fur every error is measured against: this many shells,
+// opacity corrected, blended in half float.
+constexpr int kReferenceShells = 256;
+
 struct Distance {
     const char* name;
     double factor; // times the original demo's eye distance
@@ -160,6 +164,56 @@ LitComparison litComparison(Bench& bench, const fur::Preset& preset, const std::
     return c;
 }
 
+// The preset at its authored count with and without fins in one view
+// (FinComparison).
+FinComparison finComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
+                            fur::FrameParams frame, const fur::Mesh& mesh, int width, int height)
+{
+    fur::Preset without = preset;
+    without.fins = {};
+    fur::Preset with = preset;
+    if (!with.fins.on())
+        with.fins = {0.5, 4.0}; // the bench's fins for a preset without its own
+    FinComparison c;
+    c.preset = preset.name;
+    c.distance = distance;
+    c.shells = preset.shells.layers;
+    c.strength = with.fins.strength;
+    c.fade = with.fins.fade;
+    frame.shellCount = 0;
+    BenchRow timing;
+    std::vector<double> withoutMs, withMs;
+    fur::Image withoutImage, withImage;
+    for (int round = 0; round < 3; ++round) { // alternated, as the lit comparison
+        bench.renderer().setPreset(without);
+        withoutImage = bench.timed(frame, timing);
+        withoutMs.push_back(timing.medianMs);
+        bench.renderer().setPreset(with);
+        withImage = bench.timed(frame, timing);
+        withMs.push_back(timing.medianMs);
+    }
+    c.withoutMs = median(withoutMs);
+    c.withMs = median(withMs);
+    fur::FrameParams convergedFrame = frame;
+    convergedFrame.shellCount = kReferenceShells;
+    const fur::Image convergedWithFins = bench.referenceImage(convergedFrame); // `with` is set
+    bench.renderer().setPreset(without);
+    const fur::Image converged = bench.referenceImage(convergedFrame);
+    const std::vector<unsigned char> band = fur::differingPixels(withImage, withoutImage, 0.5 / 255.0);
+    std::size_t inBand = 0;
+    for (const unsigned char b : band)
+        inBand += b;
+    c.bandShare = double(inBand) / double(band.size());
+    c.psnrWithout = fur::compareImagesWithin(withoutImage, converged, band).psnr;
+    c.psnrWith = fur::compareImagesWithin(withImage, converged, band).psnr;
+    c.psnrWithToFins = fur::compareImagesWithin(withImage, convergedWithFins, band).psnr;
+    const fur::MaterialTextures textures = fur::loadMaterialTextures(with.textures, "");
+    c.psnrCpu =
+        fur::compareImages(withImage, fur::renderReference(with, mesh, textures, frame, width, height)).psnr;
+    bench.renderer().setPreset(preset);
+    return c;
+}
+
 struct BenchOptions {
     std::string out;
     bool quick = false;
@@ -257,7 +311,6 @@ int bench(const BenchOptions& o)
     const std::vector<int> fixedCounts =
         quick ? std::vector<int>{4, 16, 64} : std::vector<int>{2, 4, 8, 16, 32, 64, 128};
     const Distance distances[] = {{"near", 0.6}, {"medium", 2.0}, {"far", 6.0}};
-    constexpr int kReferenceShells = 256;
 
     Bench bench(width, height, frames);
     BenchReport report;
@@ -368,6 +421,10 @@ int bench(const BenchOptions& o)
             report.lit.push_back(litComparison(bench, *preset, d.name, fewer, mesh, width, height));
             fewer.stage.lights.clear();
             report.lit.push_back(litComparison(bench, *preset, d.name, fewer, mesh, width, height));
+            report.fins.push_back(finComparison(bench, *preset, d.name, frame, mesh, width, height));
+            std::cerr << "fins, " << preset->name << " " << d.name << ": band "
+                      << report.fins.back().bandShare * 100.0 << "%, " << report.fins.back().psnrWithout
+                      << " dB without, " << report.fins.back().psnrWith << " dB with\n";
             ++done;
         }
 
@@ -443,9 +500,11 @@ against one draw per shell (the images must be identical) and the shell pass's t
 fragment against a plain blended textured fill (the fill-rate ceiling); and each preset lit
 against unlit at its authored count under the default light stage, its key light alone and
 its ambient alone (an unlit preset lit by Silky Fur's shading block); and the first
-preset on a 10k-triangle sphere skinned to two transforms against the same shape static.
+preset on a 10k-triangle sphere skinned to two transforms against the same shape static;
+and each preset with and without fins (its own, or strength 0.5 fade 4) in the silhouette band
+(the pixels the fins change), against 256 shells without and with the same fins.
 
-Writes DIR/results.csv, DIR/floors.csv, DIR/lit.csv, DIR/skin.csv, DIR/results.md and
+Writes DIR/results.csv, DIR/floors.csv, DIR/lit.csv, DIR/skin.csv, DIR/fins.csv, DIR/results.md and
 DIR/time-vs-error.png.)");
     app->add_option("--out", o->out, "results folder")->required()->type_name("DIR");
     app->add_flag("--quick", o->quick, "Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames");

@@ -110,6 +110,21 @@ std::string markdown(const BenchReport& r)
         s << "| " << k.preset << " | " << k.triangles << " | " << k.shells << " | " << number(k.staticMs, 2)
           << " | " << number(k.skinnedMs, 2) << " | " << number(k.skinnedMs / std::max(k.staticMs, 1e-9), 2)
           << "x | " << number(k.psnrCpu, 2) << " |\n";
+    s << "\n## Fins in the silhouette band\n\n"
+      << "Each preset at its authored count with and without fins (its own, or strength 0.5 and fade 4 "
+         "for a preset without), in the band where the fins change any pixel (its share of the frame); "
+         "PSNR there against the 256-shell frame without fins and with the same fins; `cpu` is the frame "
+         "with fins against the CPU reference.\n\n"
+      << "| preset | distance | shells | strength | fade | band | PSNR without | PSNR with | PSNR with, "
+         "against 256 with fins | ms without | ms with | with / without | cpu PSNR dB |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const FinComparison& f : r.fins)
+        s << "| " << f.preset << " | " << f.distance << " | " << f.shells << " | " << number(f.strength, 2)
+          << " | " << number(f.fade, 1) << " | " << number(f.bandShare * 100.0, 1) << "% | "
+          << number(f.psnrWithout, 2) << " | " << number(f.psnrWith, 2) << " | "
+          << number(f.psnrWithToFins, 2) << " | " << number(f.withoutMs, 2) << " | " << number(f.withMs, 2)
+          << " | " << number(f.withMs / std::max(f.withoutMs, 1e-9), 2) << "x | " << number(f.psnrCpu, 2)
+          << " |\n";
     s << "\n## One instanced draw against one draw per shell; fill-rate ceiling\n\n"
       << "| preset | shells | instanced ms | separate draws ms | identical | shell fragments | frame "
          "ns/fragment "
@@ -141,6 +156,20 @@ std::string skinCsv(const BenchReport& r)
         s << k.preset << "," << k.triangles << "," << k.shells << "," << number(k.staticMs, 3) << ","
           << number(k.skinnedMs, 3) << "," << number(k.skinnedMs / std::max(k.staticMs, 1e-9), 3) << ","
           << number(k.psnrCpu, 2) << "\n";
+    return s.str();
+}
+
+std::string finsCsv(const BenchReport& r)
+{
+    std::ostringstream s;
+    s << "preset,distance,shells,strength,fade,band_share,psnr_without_db,psnr_with_db,psnr_with_to_fins_db,"
+         "without_ms,with_ms,ratio,psnr_cpu_db\n";
+    for (const FinComparison& f : r.fins)
+        s << f.preset << "," << f.distance << "," << f.shells << "," << number(f.strength, 3) << ","
+          << number(f.fade, 3) << "," << number(f.bandShare, 5) << "," << number(f.psnrWithout, 2) << ","
+          << number(f.psnrWith, 2) << "," << number(f.psnrWithToFins, 2) << "," << number(f.withoutMs, 3)
+          << "," << number(f.withMs, 3) << "," << number(f.withMs / std::max(f.withoutMs, 1e-9), 3) << ","
+          << number(f.psnrCpu, 2) << "\n";
     return s.str();
 }
 
@@ -213,9 +242,11 @@ std::vector<std::string> writeBenchReport(const BenchReport& report, const std::
     fur::writeFileAtomically(litPath, litCsv(report));
     const std::string skinPath = (std::filesystem::path(folder) / "skin.csv").string();
     fur::writeFileAtomically(skinPath, skinCsv(report));
+    const std::string finsPath = (std::filesystem::path(folder) / "fins.csv").string();
+    fur::writeFileAtomically(finsPath, finsCsv(report));
     fur::writeFileAtomically(mdPath, markdown(report));
     fur::writePng(plot(report), pngPath);
-    return {csvPath, floorsPath, litPath, skinPath, mdPath, pngPath};
+    return {csvPath, floorsPath, litPath, skinPath, finsPath, mdPath, pngPath};
 }
 
 } // namespace furcli

@@ -66,6 +66,23 @@ struct SkinComparison {
     double psnrCpu = 0.0; // the skinned frame against the CPU reference
 };
 
+// Fins' effect where they draw: the preset at its authored count with and
+// without fins (its own, or the bench's for a preset without), in the
+// silhouette band, the pixels the fins change; errors against the 256-shell
+// frame of the view without fins and with the same fins.
+struct FinComparison {
+    std::string preset;
+    std::string distance;
+    int shells = 0;
+    double strength = 0.0, fade = 0.0;
+    double bandShare = 0.0;      // of the frame's pixels
+    double psnrWithout = 0.0;    // band, no fins, against 256 shells
+    double psnrWith = 0.0;       // band, fins, against 256 shells
+    double psnrWithToFins = 0.0; // band, fins, against 256 shells with the same fins
+    double withoutMs = 0.0, withMs = 0.0;
+    double psnrCpu = 0.0; // the frame with fins against the CPU reference
+};
+
 struct BenchReport {
     std::string renderer;
     int width = 0, height = 0, frames = 0;
@@ -74,9 +91,10 @@ struct BenchReport {
     std::vector<FrameFloor> floors;
     std::vector<LitComparison> lit;
     std::vector<SkinComparison> skins;
+    std::vector<FinComparison> fins;
 };
 
-// Writes results.csv, floors.csv, lit.csv, skin.csv, results.md and time-vs-error.png into `folder`
+// Writes results.csv, floors.csv, lit.csv, skin.csv, fins.csv, results.md and time-vs-error.png into `folder`
 // (created if needed); returns the paths written.
 std::vector<std::string> writeBenchReport(const BenchReport& report, const std::string& folder);
 

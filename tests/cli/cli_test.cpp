@@ -406,6 +406,32 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     EXPECT_GT(std::stod(skinCells[4]), 0.0) << skinRow;
     EXPECT_GT(std::stod(skinCells[6]), 42.0) << "skinned GPU against the CPU reference: " << skinRow;
     EXPECT_THAT(md, HasSubstr("## Skinned against static"));
+    // Fins: one row per preset and distance; the band is where they changed
+    // pixels (some, not the whole frame), the frame with fins matches the
+    // reference, and the fin pass costs time.
+    std::istringstream finLines(furtest::readFile(dir.file("results/fins.csv")));
+    std::getline(finLines, header);
+    EXPECT_EQ(header, "preset,distance,shells,strength,fade,band_share,psnr_without_db,psnr_with_db,"
+                      "psnr_with_to_fins_db,without_ms,with_ms,ratio,psnr_cpu_db");
+    int finRows = 0;
+    for (std::string line; std::getline(finLines, line); ++finRows) {
+        std::vector<std::string> cells;
+        std::stringstream s(line);
+        for (std::string c; std::getline(s, c, ',');)
+            cells.push_back(c);
+        ASSERT_EQ(cells.size(), 13u) << line;
+        EXPECT_EQ(std::stod(cells[3]), 0.5) << "the bench's fins for a demo preset: " << line;
+        const double band = std::stod(cells[5]);
+        EXPECT_GT(band, 0.0) << line;
+        EXPECT_LT(band, 0.5) << line;
+        for (int i : {6, 7, 8})
+            EXPECT_GT(std::stod(cells[std::size_t(i)]), 15.0) << line;
+        EXPECT_GT(std::stod(cells[9]), 0.0) << line;
+        EXPECT_GT(std::stod(cells[10]), 0.0) << line;
+        EXPECT_GT(std::stod(cells[12]), 40.0) << "fins on the GPU against the CPU reference: " << line;
+    }
+    EXPECT_EQ(finRows, 2 * 3);
+    EXPECT_THAT(md, HasSubstr("## Fins in the silhouette band"));
     const fur::Image plot = fur::loadImage(dir.file("results/time-vs-error.png")).image;
     EXPECT_GT(plot.width, 100);
 }
