@@ -290,6 +290,14 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
             strand, n.key, n.label, n.spec, [field](const fur::Preset& p) { return p.strand.*field; },
             [field](fur::Preset& p, double v) { p.strand.*field = v; });
     }
+    // Fins: strength 0 is none (the demo).
+    addNumber(
+        strand, "fins.strength", tr("Fins"), spec(fur::limits::kFinStrength, 0.0, 1.0, 3),
+        [](const fur::Preset& p) { return p.fins.strength; },
+        [](fur::Preset& p, double v) { p.fins.strength = v; });
+    addNumber(
+        strand, "fins.fade", tr("Fin fade"), spec(fur::limits::kFinFade, 1.0, 16.0, 2, true),
+        [](const fur::Preset& p) { return p.fins.fade; }, [](fur::Preset& p, double v) { p.fins.fade = v; });
 
     // Length
     QFormLayout* length = addGroup(tr("Length"));

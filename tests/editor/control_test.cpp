@@ -280,6 +280,18 @@ private slots:
                  f.window().viewport()->lastStats().variant.c_str());
     }
 
+    void finControlsChangeTheImageWithUndo()
+    {
+        // Fins on Leopard: the fin pass draws (one draw), undone exactly;
+        // the fade is a step of its own.
+        checkUndoableChange([&] { panel().number("fins.strength")->spinBox()->setValue(0.8); },
+                            [](const fur::Preset& p) { return p.fins.strength == 0.8 && p.fins.on(); });
+        f.frame(); // redone: fins draw
+        QCOMPARE(f.window().viewport()->lastStats().finDrawCalls, 1);
+        checkUndoableChange([&] { panel().number("fins.fade")->spinBox()->setValue(2.0); },
+                            [](const fur::Preset& p) { return p.fins.fade == 2.0; });
+    }
+
     void theAlphaThumbnailShowsOneStrandChannelAtATime()
     {
         // Leopard's strands mask: the profile, then each strand's random
