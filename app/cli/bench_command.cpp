@@ -124,6 +124,32 @@ FrameFloor frameFloor(Bench& bench, const fur::Preset& preset, const std::string
     return floor;
 }
 
+// Two presets timed in turn, three rounds of each, so that a slow spell of
+// the machine does not fall on one side: each one's median and last image.
+struct Alternated {
+    double firstMs = 0.0, secondMs = 0.0;
+    fur::Image first, second;
+};
+
+Alternated alternated(Bench& bench, const fur::FrameParams& frame, const fur::Preset& first,
+                      const fur::Preset& second)
+{
+    BenchRow timing;
+    std::vector<double> firstMs, secondMs;
+    Alternated a;
+    for (int round = 0; round < 3; ++round) {
+        bench.renderer().setPreset(first);
+        a.first = bench.timed(frame, timing);
+        firstMs.push_back(timing.medianMs);
+        bench.renderer().setPreset(second);
+        a.second = bench.timed(frame, timing);
+        secondMs.push_back(timing.medianMs);
+    }
+    a.firstMs = median(firstMs);
+    a.secondMs = median(secondMs);
+    return a;
+}
+
 // The preset lit and unlit at its authored count in one view under
 // `frame.stage` (LitComparison).
 LitComparison litComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
@@ -143,20 +169,10 @@ LitComparison litComparison(Bench& bench, const fur::Preset& preset, const std::
     fur::Preset unlit = preset;
     unlit.shading.model = fur::ShadingModel::Unlit;
     frame.shellCount = 0;
-    BenchRow timing;
-    // Alternated, so that a slow spell of the machine does not fall on one side.
-    std::vector<double> unlitMs, litMs;
-    fur::Image litImage;
-    for (int round = 0; round < 3; ++round) {
-        bench.renderer().setPreset(unlit);
-        bench.timed(frame, timing);
-        unlitMs.push_back(timing.medianMs);
-        bench.renderer().setPreset(lit);
-        litImage = bench.timed(frame, timing);
-        litMs.push_back(timing.medianMs);
-    }
-    c.unlitMs = median(unlitMs);
-    c.litMs = median(litMs);
+    const Alternated timed = alternated(bench, frame, unlit, lit);
+    c.unlitMs = timed.firstMs;
+    c.litMs = timed.secondMs;
+    const fur::Image& litImage = timed.second;
     const fur::MaterialTextures textures = fur::loadMaterialTextures(lit.textures, "");
     c.psnrCpu =
         fur::compareImages(litImage, fur::renderReference(lit, mesh, textures, frame, width, height)).psnr;
@@ -181,19 +197,11 @@ FinComparison finComparison(Bench& bench, const fur::Preset& preset, const std::
     c.strength = with.fins.strength;
     c.fade = with.fins.fade;
     frame.shellCount = 0;
-    BenchRow timing;
-    std::vector<double> withoutMs, withMs;
-    fur::Image withoutImage, withImage;
-    for (int round = 0; round < 3; ++round) { // alternated, as the lit comparison
-        bench.renderer().setPreset(without);
-        withoutImage = bench.timed(frame, timing);
-        withoutMs.push_back(timing.medianMs);
-        bench.renderer().setPreset(with);
-        withImage = bench.timed(frame, timing);
-        withMs.push_back(timing.medianMs);
-    }
-    c.withoutMs = median(withoutMs);
-    c.withMs = median(withMs);
+    const Alternated timed = alternated(bench, frame, without, with);
+    c.withoutMs = timed.firstMs;
+    c.withMs = timed.secondMs;
+    const fur::Image& withoutImage = timed.first;
+    const fur::Image& withImage = timed.second;
     fur::FrameParams convergedFrame = frame;
     convergedFrame.shellCount = kReferenceShells;
     const fur::Image convergedWithFins = bench.referenceImage(convergedFrame); // `with` is set
