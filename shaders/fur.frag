@@ -150,8 +150,8 @@ float strandFootprint()
 #ifdef FUR_FINS
 const int kFinDepth = 8; // mask texels through the fur beside the edge
 // A fin fragment whose alpha cannot reach this (its side view at most 1)
-// is not drawn: it changes no 8-bit value, and most of a mesh's fins face
-// the view and fade to nothing.
+// draws nothing (alpha 0, not a discard: the reads' derivatives stay the
+// quad's): most of a mesh's fins face the view and fade to nothing.
 const float kFinCutoff = 1.0 / 1024.0;
 uniform float uFinStrength;
 in float vFinFade;
@@ -164,7 +164,7 @@ float finSideView(vec2 uvDx, vec2 uvDy)
 {
 #ifdef FUR_STRAND_SHAPE
     vec2 size = vec2(textureSize(uAlphaMap, 0)) * uStrandDensity;
-    float footprint = max(length(uvDx * size), length(uvDy * size)); // strandFootprint(), before the discard
+    float footprint = max(length(uvDx * size), length(uvDy * size)); // strandFootprint()
 #else
     vec2 size = vec2(textureSize(uAlphaMap, 0));
 #endif
@@ -347,12 +347,8 @@ void main()
 #ifdef FUR_SHELLS
     float strand = texture(uAlphaMap, vUv).r;
 #if defined(FUR_FINS)
-    // Derivatives first: after a discard they are the quad's no longer.
-    vec2 finDx = dFdx(vUv), finDy = dFdy(vUv);
     colour.a *= uFinStrength * vFinFade;
-    if (colour.a < kFinCutoff)
-        discard;
-    colour.a *= finSideView(finDx, finDy);
+    colour.a = colour.a < kFinCutoff ? 0.0 : colour.a * finSideView(dFdx(vUv), dFdy(vUv));
 #elif defined(FUR_STRAND_SHAPE)
     colour.a *= shapedStrand(vUv, vHeight, strandFootprint());
 #else

@@ -515,20 +515,24 @@ void main()
 #endif
 #endif
 #if defined(FUR_FINS)
-    // A fin's corner: the vertex at the root, its copy at the tip, each
-    // where a shell of that height would put it (the fur's full length).
+    // A fin's corner: the vertex at the root, its copy at the tip where the
+    // outermost shell puts it (the fur's full length, its coefficient
+    // (M - 1) / M), each placed as a shell there.
     float height = gl_VertexID >= uFinTipFirst ? 1.0 : 0.0;
+    float layer = height * (uShellCount - 1.0) / uShellCount;
     float furLength = uShellCount * uShellSpacing * hairLength;
-    vColour = sampleRamp(height);
-    vHeight = height;
-    vec3 vertex = shellPosition(height * furLength, height, hairLength, furLength);
+    vColour = sampleRamp(layer);
+    vHeight = layer;
+    vec3 vertex = shellPosition(height * furLength, layer, hairLength, furLength);
     gl_Position = uModelViewProjection * vec4(vertex, 1.0);
     // Root and tip fade alike: by the surface's normal at the root.
     vec3 n = safeNormalize(uNormalMatrix * gNormal, vec3(0.0, 0.0, 1.0));
     vec3 v = safeNormalize(uEyeFromOrigin - uModelLinear * gPosition, n);
     vFinFade = heightWeight(max(1.0 - abs(dot(n, v)), 0.0), uFinFade);
 #ifdef FUR_LIT
-    passLighting(vertex, strandTangent(height, height, hairLength, furLength), height);
+    // The offset grows by furLength M / (M - 1) over the coefficient.
+    passLighting(vertex, strandTangent(layer, height, hairLength, furLength * uShellCount / max(uShellCount - 1.0, 1.0)),
+                 layer);
 #endif
 #elif defined(FUR_SHELL_GROUPS)
     // Drawn shell k stands for authored shells [begin, end): it lies where

@@ -15,6 +15,7 @@
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/fur_scale.hpp>
+#include <fur/render/posed_frame.hpp>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -88,6 +89,37 @@ TEST_F(Fins, TheyFollowASkinnedMeshsPoseAsTheReferenceDoes)
     EXPECT_LT(fur::compareImages(posed, render(rest, 256, 256)).psnr, 35.0);
 }
 
+TEST_F(Fins, TheyFollowMorphTargetsAndTheMotionBendAsTheReferenceDoes)
+{
+    // The rippling plane from a low angle (its bumps' outlines), lit by
+    // Silky Fur, the strands lagging behind the motion.
+    const fur::ImportedMesh im = fur::importGltf(furtest::writeMorphingPlane(m_dir.file("plane.gltf")));
+    fur::Preset preset = withFins("silky-fur", 1.0);
+    preset.shells.thickness *= 2.0 / 50.0;
+    preset.motion = {0.5, 0.2};
+    fur::FrameParams f;
+    fur::poseFrame(f, im.rig, 0, 0.7, preset);
+    ASSERT_FALSE(f.pastPose.empty());
+    const fur::FrameParams view = furtest::orbitFramed(preset, fur::DeformationBounds(im.mesh).at(f.pose),
+                                                       glm::dvec3(im.mesh.up), 1.0, 0.4, 0.3);
+    f.camera = view.camera;
+    f.camera.fovYDegrees = 11.0; // the plane fills the frame
+    f.timeSeconds = 0.7;
+    fur::FrameStats stats;
+    EXPECT_GE(compare(preset, im.mesh, f, "morph-motion", &stats), fur::kReferenceMatchDb);
+    EXPECT_EQ(stats.finDrawCalls, 1);
+    EXPECT_NE(stats.variant.find("+morph"), std::string::npos) << stats.variant;
+    EXPECT_NE(stats.variant.find("+motion"), std::string::npos) << stats.variant;
+    // The fins are in that image: without them it is another.
+    const fur::Image finned = render(f, 256, 256);
+    fur::Preset without = preset;
+    without.fins = {};
+    m_renderer->setPreset(without);
+    const double apart = fur::compareImages(finned, render(f, 256, 256)).psnr;
+    std::cout << "[ psnr     ] the morphing plane with fins against without: " << apart << " dB\n";
+    EXPECT_LT(apart, 42.0);
+}
+
 TEST_F(Fins, OnlyFurredPartsHaveThemEachMaterialInItsOwnDraw)
 {
     const fur::ImportedMesh im =
@@ -116,6 +148,10 @@ TEST_F(Fins, OnlyFurredPartsHaveThemEachMaterialInItsOwnDraw)
     render(base, 64, 64);
     EXPECT_EQ(m_renderer->uploadCounts().finArrangements, 2);
     EXPECT_EQ(m_renderer->uploadCounts().finMeshes, 1);
+    // Another mesh: its own fins, made again.
+    m_renderer->setMesh(fur::makeRoundedBox());
+    render(fur::referenceViewFrame(fur::kReferenceViews[1]), 64, 64);
+    EXPECT_EQ(m_renderer->uploadCounts().finMeshes, 2);
     // The fur coloured by each part's material: a fin draw per material.
     preset.textures.diffuse = fur::TextureSlot::fromMesh();
     textures = fur::loadMaterialTextures(preset.textures, "");

@@ -21,20 +21,31 @@ EdgeSet::EdgeSet(const std::vector<glm::vec3>& positions) : m_welded(positions.s
         largest = std::max(largest, hi - lo);
     }
     const double eps = kWeldTolerance * largest;
-    // The vertices welded to none so far, by x: the candidates lie within
-    // eps of a vertex's x.
-    std::multimap<double, std::uint32_t> byX;
+    // The vertices welded to none so far, in boxes of side 2 eps: those
+    // within eps of a point lie in its box or the next ones.
+    const double side = eps > 0.0 ? 2.0 * eps : 1.0;
+    std::map<std::array<long long, 3>, std::vector<std::uint32_t>> boxes;
     for (std::uint32_t v = 0; v < positions.size(); ++v) {
         const glm::dvec3 p(positions[v]);
+        const std::array<long long, 3> box = {(long long)std::floor(p.x / side),
+                                              (long long)std::floor(p.y / side),
+                                              (long long)std::floor(p.z / side)};
         std::uint32_t found = v;
-        for (auto it = byX.lower_bound(p.x - eps); it != byX.end() && it->first <= p.x + eps; ++it) {
-            const glm::dvec3 q(positions[it->second]);
-            if (std::abs(q.y - p.y) <= eps && std::abs(q.z - p.z) <= eps && std::abs(q.x - p.x) <= eps &&
-                (found == v || it->second < found))
-                found = it->second;
-        }
+        for (long long i = -1; i <= 1; ++i)
+            for (long long j = -1; j <= 1; ++j)
+                for (long long k = -1; k <= 1; ++k) {
+                    const auto near = boxes.find({box[0] + i, box[1] + j, box[2] + k});
+                    if (near == boxes.end())
+                        continue;
+                    for (const std::uint32_t r : near->second) {
+                        const glm::dvec3 q(positions[r]);
+                        if (std::abs(q.x - p.x) <= eps && std::abs(q.y - p.y) <= eps &&
+                            std::abs(q.z - p.z) <= eps && (found == v || r < found))
+                            found = r;
+                    }
+                }
         if (found == v)
-            byX.emplace(p.x, v);
+            boxes[box].push_back(v);
         m_welded[v] = found;
     }
 }

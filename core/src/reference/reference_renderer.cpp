@@ -621,17 +621,19 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                 glm::normalize(params.camera.eye - glm::dvec3(model * glm::dvec4(root, 1.0)));
             const double fade = std::pow(std::max(1.0 - std::abs(glm::dot(n, v)), 0.0), preset.fins.fade);
             for (int end = 0; end < 2; ++end) {
-                const double h = end;
-                const glm::dvec3 point = reference::shellPoint(root, in.normals[i], length, h * furLength, h,
-                                                               vw, preset.wind.stiffness, in.shape(i));
+                // The root, and the tip where the outermost drawn shell lies.
+                const double h = end * (shells.drawn - 1.0) / shells.drawn;
+                const glm::dvec3 point = reference::shellPoint(root, in.normals[i], length, end * furLength,
+                                                               h, vw, preset.wind.stiffness, in.shape(i));
                 ClipVertex& c = finClip[i + std::size_t(end) * vertexCount];
                 c = {mvp * glm::dvec4(point, 1.0), in.uvs[i], preset.ramp.sample(h), glm::dvec2(0.0), {}};
                 c.fin = {h, fade, lit ? reference::occlusionAt(preset.shading, h) : 1.0};
                 if (lit)
-                    c.lit = lit->strandVaryings(point, in.normals[i],
-                                                reference::strandTangent(root, in.normals[i], length,
-                                                                         furLength, 0.0, h, vw,
-                                                                         preset.wind.stiffness, in.shape(i)));
+                    c.lit = lit->strandVaryings(
+                        point, in.normals[i],
+                        reference::strandTangent(root, in.normals[i], length,
+                                                 furLength * shells.drawn / std::max(shells.drawn - 1.0, 1.0),
+                                                 0.0, h, vw, preset.wind.stiffness, in.shape(i)));
             }
         }
         PassState finPass = pass;

@@ -35,9 +35,7 @@ constexpr float kNoDirection[4] = {0.5f, 0.5f, 0.0f, 1.0f}; // a direction map's
 struct Renderer::Impl {
     Preset preset;
     std::optional<gl::GpuMesh> mesh;
-    // The mesh as handed over, kept to make fins from on the first frame
-    // that has them (gl/gpu_fins.hpp); made then, not before.
-    std::optional<Mesh> finSource;
+    // Made from the mesh on the first frame with fins (gl/gpu_fins.hpp).
     std::optional<gl::GpuFins> fins;
     gl::Texture diffuse, alpha, length, direction;
     // The mesh's material colours (MaterialTextures::baseColours), and for
@@ -292,7 +290,6 @@ void Renderer::setMesh(const Mesh& mesh)
     const gl::StateGuard guard; // may run inside a host's paint call
     m_impl->mesh = gl::GpuMesh::upload(mesh);
     m_impl->fins.reset();
-    m_impl->finSource = mesh;
     m_impl->factorTexels.clear();
     for (const MeshMaterial& material : mesh.materials)
         m_impl->factorTexels.push_back(
@@ -538,24 +535,20 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const bool motion =
         posed && preset.motion.on() && params.pastPose.palette.size() == params.pose.palette.size() &&
         params.pastPose.morphWeights.size() == params.pose.morphWeights.size() && !params.pastPose.empty();
-    // A mesh's pose buffer textures on their units.
-    const auto bindPose = [&](const gl::GpuMesh& posedMesh) {
+    if (posed) {
+        // The palette and weights only: the mesh stays on the GPU.
+        mesh.uploadPose(params.pose, motion ? &params.pastPose : nullptr);
         const auto bindBuffer = [](GLuint unit, const gl::Texture& t) {
             glActiveTexture(GL_TEXTURE0 + unit);
             glBindTexture(GL_TEXTURE_BUFFER, t.id());
         };
         if (skin)
-            bindBuffer(gl::kPaletteUnit, posedMesh.paletteTexture);
+            bindBuffer(gl::kPaletteUnit, mesh.paletteTexture);
         if (morph) {
-            bindBuffer(gl::kMorphDeltaUnit, posedMesh.morphDeltaTexture);
-            bindBuffer(gl::kMorphWeightUnit, posedMesh.morphWeightTexture);
+            bindBuffer(gl::kMorphDeltaUnit, mesh.morphDeltaTexture);
+            bindBuffer(gl::kMorphWeightUnit, mesh.morphWeightTexture);
         }
         glActiveTexture(GL_TEXTURE0);
-    };
-    if (posed) {
-        // The palette and weights only: the mesh stays on the GPU.
-        mesh.uploadPose(params.pose, motion ? &params.pastPose : nullptr);
-        bindPose(mesh);
     }
 
     // Base mesh: diffuse * ramp(0) (lit: by Lambert), depth write on, back
@@ -729,19 +722,16 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     // Fins, before the shells: tested against the base mesh's depth and
     // writing none, so the shells draw over them exactly as without fins
     // (a shell in front of a fin blends over it).
-    if (preset.fins.on() && plan.instances > 0 && !furRuns.empty()) {
+    // The pose's buffer textures bound for the mesh serve the copies too.
+    if (preset.fins.on() && !furRuns.empty()) {
         if (!d.fins) {
-            d.fins = gl::GpuFins::upload(*d.finSource);
+            d.fins = gl::GpuFins::upload(mesh);
             ++d.uploads.finMeshes;
         }
         gl::GpuFins& fins = *d.fins;
         if (fins.arrange(mesh))
             ++d.uploads.finArrangements;
         glBindVertexArray(fins.doubled.vertexArray.id());
-        if (posed) {
-            fins.doubled.uploadPose(params.pose, motion ? &params.pastPose : nullptr);
-            bindPose(fins.doubled);
-        }
         gl::ShellFeatures finFeatures = features;
         finFeatures.fins = true;
         finFeatures.opacityCorrection = false;
@@ -756,7 +746,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         if (meshColour)
             finRuns = fins.ranges;
         else
-            finRuns.push_back({0, fins.doubled.indexCount, -1});
+            finRuns.push_back({0, fins.indexCount, -1});
         for (const gl::GpuMesh::MaterialRange& run : finRuns) {
             if (run.count == 0)
                 continue;
@@ -768,8 +758,6 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         }
         glDepthMask(GL_TRUE);
         glBindVertexArray(mesh.vertexArray.id());
-        if (posed)
-            bindPose(mesh);
     }
 
     const gl::ShellProgram& shell = d.programs.get(features);

@@ -6,36 +6,11 @@
 
 namespace fur::gl {
 
-namespace {
-
-template <class T> void appendCopy(std::vector<T>& v)
+GpuFins GpuFins::upload(const GpuMesh& mesh)
 {
-    const std::size_t n = v.size();
-    v.reserve(2 * n);
-    for (std::size_t i = 0; i < n; ++i)
-        v.push_back(v[i]);
-}
-
-} // namespace
-
-GpuFins GpuFins::upload(const Mesh& mesh)
-{
-    Mesh doubled = mesh;
-    // The tangents from the mesh's own triangles, not from the copy's (its
-    // tips belong to no triangle).
-    doubled.tangents = tangentFrames(mesh);
-    appendCopy(doubled.positions);
-    appendCopy(doubled.normals);
-    appendCopy(doubled.uvs);
-    appendCopy(doubled.tangents);
-    appendCopy(doubled.lengthFactors);
-    appendCopy(doubled.deformation.influences);
-    appendCopy(doubled.deformation.morphs); // the same deltas and weights
-    doubled.parts.clear();
     GpuFins f;
-    f.doubled = GpuMesh::upload(doubled);
-    f.tipFirst = GLint(mesh.vertexCount());
-    f.positions = mesh.positions;
+    f.doubled = mesh.doubled();
+    f.tipFirst = GLint(mesh.vertexCount);
     return f;
 }
 
@@ -44,7 +19,7 @@ bool GpuFins::arrange(const GpuMesh& mesh)
     if (arranged && bareParts == mesh.bareParts)
         return false;
     const std::span<const std::uint32_t> furred(mesh.arrangedIndices.data(), std::size_t(mesh.furIndexCount));
-    const std::vector<MeshEdge> edges = meshEdges(positions, furred);
+    const std::vector<MeshEdge> edges = meshEdges(mesh.positions, furred);
     const auto tip = std::uint32_t(tipFirst);
     std::vector<std::uint32_t> indices;
     indices.reserve(edges.size() * 6);
@@ -66,7 +41,7 @@ bool GpuFins::arrange(const GpuMesh& mesh)
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, doubled.indices.id());
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
                  GL_STATIC_DRAW);
-    doubled.indexCount = GLsizei(indices.size());
+    indexCount = GLsizei(indices.size());
     bareParts = mesh.bareParts;
     arranged = true;
     return true;

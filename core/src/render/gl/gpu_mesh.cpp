@@ -45,6 +45,61 @@ void fillBufferTexture(Buffer& buffer, Texture& texture, const std::vector<float
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 
+// Attributes 0-3 of the bound vertex array from `buffer` (Vertex records).
+void vertexAttributes(GLuint buffer)
+{
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    const auto attribute = [](GLuint location, GLint size, std::size_t offset) {
+        glEnableVertexAttribArray(location);
+        glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                              reinterpret_cast<const void*>(offset));
+    };
+    attribute(0, 3, offsetof(Vertex, position));
+    attribute(1, 3, offsetof(Vertex, normal));
+    attribute(2, 2, offsetof(Vertex, uv));
+    attribute(3, 1, offsetof(Vertex, length));
+}
+
+// Attributes 4-8 of the bound vertex array from `buffer` (DeformationVertex records).
+void deformationAttributes(GLuint buffer)
+{
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    const auto offset = [](std::size_t o) { return reinterpret_cast<const void*>(o); };
+    const GLsizei stride = sizeof(DeformationVertex);
+    for (GLuint set = 0; set < 2; ++set) {
+        glEnableVertexAttribArray(4 + set);
+        glVertexAttribIPointer(4 + set, 4, GL_UNSIGNED_SHORT, stride,
+                               offset(offsetof(DeformationVertex, joints) + set * 4 * sizeof(std::uint16_t)));
+        glEnableVertexAttribArray(6 + set);
+        glVertexAttribPointer(6 + set, 4, GL_FLOAT, GL_FALSE, stride,
+                              offset(offsetof(DeformationVertex, weights) + set * 4 * sizeof(float)));
+    }
+    glEnableVertexAttribArray(8);
+    glVertexAttribIPointer(8, 3, GL_UNSIGNED_INT, stride, offset(offsetof(DeformationVertex, morph)));
+}
+
+// Attribute 9 of the bound vertex array from `buffer` (xyz and handedness).
+void tangentAttribute(GLuint buffer)
+{
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glEnableVertexAttribArray(9);
+    glVertexAttribPointer(9, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+}
+
+// A buffer holding `source`'s first `bytes` twice, one copy after the other.
+Buffer twice(const Buffer& source, GLsizeiptr bytes)
+{
+    Buffer b = createBuffer();
+    glBindBuffer(GL_COPY_WRITE_BUFFER, b.id());
+    glBufferData(GL_COPY_WRITE_BUFFER, 2 * bytes, nullptr, GL_STATIC_DRAW);
+    glBindBuffer(GL_COPY_READ_BUFFER, source.id());
+    glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, 0, 0, bytes);
+    glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, 0, bytes, bytes);
+    glBindBuffer(GL_COPY_READ_BUFFER, 0);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+    return b;
+}
+
 void uploadDeformation(GpuMesh& g, const Mesh& mesh)
 {
     const MeshDeformation& d = mesh.deformation;
@@ -71,18 +126,7 @@ void uploadDeformation(GpuMesh& g, const Mesh& mesh)
     glBindBuffer(GL_ARRAY_BUFFER, g.deformation.id());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(DeformationVertex)), vertices.data(),
                  GL_STATIC_DRAW);
-    const auto offset = [](std::size_t o) { return reinterpret_cast<const void*>(o); };
-    const GLsizei stride = sizeof(DeformationVertex);
-    for (GLuint set = 0; set < 2; ++set) {
-        glEnableVertexAttribArray(4 + set);
-        glVertexAttribIPointer(4 + set, 4, GL_UNSIGNED_SHORT, stride,
-                               offset(offsetof(DeformationVertex, joints) + set * 4 * sizeof(std::uint16_t)));
-        glEnableVertexAttribArray(6 + set);
-        glVertexAttribPointer(6 + set, 4, GL_FLOAT, GL_FALSE, stride,
-                              offset(offsetof(DeformationVertex, weights) + set * 4 * sizeof(float)));
-    }
-    glEnableVertexAttribArray(8);
-    glVertexAttribIPointer(8, 3, GL_UNSIGNED_INT, stride, offset(offsetof(DeformationVertex, morph)));
+    deformationAttributes(g.deformation.id());
     if (g.morphed) {
         std::vector<float> deltas;
         deltas.reserve(d.positionDeltas.size() * 8 + 8);
@@ -125,15 +169,7 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices.id());
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
                  mesh.indices.data(), GL_STATIC_DRAW);
-    const auto attribute = [](GLuint location, GLint size, std::size_t offset) {
-        glEnableVertexAttribArray(location);
-        glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                              reinterpret_cast<const void*>(offset));
-    };
-    attribute(0, 3, offsetof(Vertex, position));
-    attribute(1, 3, offsetof(Vertex, normal));
-    attribute(2, 2, offsetof(Vertex, uv));
-    attribute(3, 1, offsetof(Vertex, length));
+    vertexAttributes(g.vertices.id());
     uploadDeformation(g, mesh);
     // Tangent frames (attribute 9) in their own buffer: only the grooming
     // variant reads them, so the others fetch nothing more.
@@ -142,18 +178,38 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     glBindBuffer(GL_ARRAY_BUFFER, g.tangents.id());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(tangents.size() * sizeof(glm::vec4)), tangents.data(),
                  GL_STATIC_DRAW);
-    glEnableVertexAttribArray(9);
-    glVertexAttribPointer(9, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+    tangentAttribute(g.tangents.id());
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     g.indexCount = GLsizei(mesh.indices.size());
     g.furIndexCount = g.indexCount;
     g.deformationBounds = DeformationBounds(mesh);
     g.storedIndices = mesh.indices;
+    g.positions = mesh.positions;
+    g.vertexCount = GLsizei(mesh.vertexCount());
     g.parts = mesh.parts;
     g.materials = mesh.materials;
     g.arrangedIndices = g.arrangement({}); // the file's order, as uploaded: only the ranges are new
     return g;
+}
+
+GpuMesh::Doubled GpuMesh::doubled() const
+{
+    Doubled d;
+    d.vertexArray = createVertexArray();
+    glBindVertexArray(d.vertexArray.id());
+    d.vertices = twice(vertices, GLsizeiptr(vertexCount) * GLsizeiptr(sizeof(Vertex)));
+    vertexAttributes(d.vertices.id());
+    if (deformation) {
+        d.deformation = twice(deformation, GLsizeiptr(vertexCount) * GLsizeiptr(sizeof(DeformationVertex)));
+        deformationAttributes(d.deformation.id());
+    }
+    d.tangents = twice(tangents, GLsizeiptr(vertexCount) * GLsizeiptr(sizeof(glm::vec4)));
+    tangentAttribute(d.tangents.id());
+    d.indices = createBuffer();
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d.indices.id());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    return d;
 }
 
 bool GpuMesh::arrangeParts(const std::vector<std::uint32_t>& bare)

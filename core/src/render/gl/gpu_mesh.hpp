@@ -22,7 +22,9 @@ struct GpuMesh {
     Buffer vertices;
     Buffer indices;
     GLsizei indexCount = 0;
-    glm::dvec3 origin{0.0}; // subtracted from every position before upload
+    GLsizei vertexCount = 0;
+    std::vector<glm::vec3> positions; // as the mesh stores them (where fins stand: their edges)
+    glm::dvec3 origin{0.0};           // subtracted from every position before upload
     Bounds bounds;
     glm::dvec3 up{0.0, 0.0, 1.0}; // the mesh's up axis: gravity's default is against it
     bool hasLengthFactors = false;
@@ -73,6 +75,17 @@ struct GpuMesh {
     void uploadPose(const Pose& pose, const Pose* past = nullptr);
 
     static GpuMesh upload(const Mesh& mesh);
+
+    // The vertices twice in a vertex array of their own, vertex i + n a
+    // copy of vertex i (n = vertexCount), copied on the GPU, with attributes
+    // as this mesh's, and an empty index buffer bound to it (the fins':
+    // gpu_fins.hpp). The pose's buffer textures serve the copies as well:
+    // their morph ranges are the originals'. Leaves its vertex array bound.
+    struct Doubled {
+        VertexArray vertexArray;
+        Buffer vertices, deformation, tangents, indices;
+    };
+    Doubled doubled() const;
 
 private:
     // The indices in the order for `bare`, setting the ranges.
