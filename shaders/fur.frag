@@ -12,7 +12,9 @@
 // own UVs, not the preset's tiling; FUR_STRAND_SHAPE for shaped strands
 // (taper, length variation, density, curl, clumping: docs/strand-shape.md);
 // FUR_FINS for the fin pass: the strands beside a mesh edge seen from the
-// side, faded towards the surface's face-on views (docs/strand-shape.md).
+// side, faded towards the surface's face-on views (docs/strand-shape.md);
+// FUR_PROBE_NO_DIFFUSE, FUR_PROBE_NO_MASK take a plain shell's reads out
+// (Renderer::ShellPassProbe: fur bench's account of a fragment's cost).
 
 #ifdef FUR_FINS
 #define FUR_PER_SHELL smooth // as in fur.vert
@@ -343,9 +345,17 @@ void main()
     vec4 colour = shellGroup();
 #else
     // A bare part's vColour is white: its material's colour is uDiffuse.
+#ifdef FUR_PROBE_NO_DIFFUSE
+    vec4 colour = vColour;
+#else
     vec4 colour = diffuseAt(vUv) * vColour;
+#endif
 #ifdef FUR_SHELLS
+#ifdef FUR_PROBE_NO_MASK
+    float strand = 0.5;
+#else
     float strand = texture(uAlphaMap, vUv).r;
+#endif
 #if defined(FUR_FINS)
     colour.a *= uFinStrength * vFinFade;
     colour.a = colour.a < kFinCutoff ? 0.0 : colour.a * finSideView(dFdx(vUv), dFdy(vUv));

@@ -222,6 +222,80 @@ FinComparison finComparison(Bench& bench, const fur::Preset& preset, const std::
     return c;
 }
 
+// Where a shell fragment's time goes (FragmentProbe): the frame with each
+// probe, timed in turn with the frame as drawn; `fillNs` is the plain
+// blended fill's time per fragment.
+std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& preset, fur::FrameParams frame,
+                                          double fillNs)
+{
+    using Probe = fur::Renderer::ShellPassProbe;
+    struct Case {
+        const char* name;
+        Probe probe;
+        bool mipmaps = false; // the preset's textures mipmapped (trilinear reads)
+    };
+    Probe noDiffuse, noReads, noDepth, noWind, culled, bare;
+    noDiffuse.noDiffuseRead = true;
+    noReads.noDiffuseRead = noReads.noMaskRead = true;
+    noDepth.noDepthTest = true;
+    noWind.noVertexWind = true;
+    culled.cullBackFaces = true;
+    bare = noReads;
+    bare.noDepthTest = bare.noVertexWind = true;
+    const Case cases[] = {{"as drawn", {}},
+                          {"no diffuse read", noDiffuse},
+                          {"no texture reads", noReads},
+                          {"no depth test", noDepth},
+                          {"no vertex wind", noWind},
+                          {"back faces culled", culled},
+                          {"mipmapped textures", {}, true},
+                          {"no reads, depth test or wind", bare}};
+    frame.shellCount = 0;
+    fur::Renderer& renderer = bench.renderer();
+    const auto set = [&](const Case& c) {
+        fur::Preset p = preset;
+        p.textures.mipmaps = p.textures.mipmaps || c.mipmaps;
+        renderer.setPreset(p);
+        renderer.setShellPassProbe(c.probe);
+    };
+    set(cases[0]);
+    BenchRow warm;
+    const fur::Image drawn = bench.timed(frame, warm);
+    std::vector<FragmentProbe> rows;
+    for (const Case& c : cases) {
+        FragmentProbe row;
+        row.preset = preset.name;
+        row.probe = c.name;
+        set(c);
+        renderer.setCountShellFragments(true);
+        row.fragments = bench.render(frame).shellFragments;
+        renderer.setCountShellFragments(false);
+        // Alternated with the frame as drawn, so a slow spell falls on both.
+        std::vector<double> probeMs, drawnMs;
+        fur::Image image;
+        BenchRow timing;
+        for (int round = 0; round < 3; ++round) {
+            set(cases[0]);
+            bench.timed(frame, timing);
+            drawnMs.push_back(timing.medianMs);
+            set(c);
+            image = bench.timed(frame, timing);
+            probeMs.push_back(timing.medianMs);
+        }
+        row.ms = median(probeMs);
+        row.drawnMs = median(drawnMs);
+        row.nsPerFragment = row.ms * 1e6 / double(std::max(1LL, row.fragments));
+        row.fillRatio = row.nsPerFragment / std::max(fillNs, 1e-12);
+        row.psnrToDrawn = fur::compareImages(image, drawn).psnr;
+        rows.push_back(row);
+        std::cerr << "probe, " << preset.name << " " << c.name << ": " << row.ms << " ms (as drawn "
+                  << row.drawnMs << "), " << row.fillRatio << "x the fill\n";
+    }
+    renderer.setShellPassProbe({});
+    renderer.setPreset(preset);
+    return rows;
+}
+
 struct BenchOptions {
     std::string out;
     bool quick = false;
@@ -468,6 +542,9 @@ int bench(const BenchOptions& o)
         draws.fillNsPerFragment = fill.secondsPerFragment * 1e9;
         draws.frameNsPerFragment = instanced.medianMs * 1e6 / double(std::max(1LL, fragments));
         report.draws.push_back(draws);
+        const std::vector<FragmentProbe> probes =
+            fragmentProbes(bench, *preset, frame, draws.fillNsPerFragment);
+        report.probes.insert(report.probes.end(), probes.begin(), probes.end());
     }
     // Skinning's cost on the first preset, near.
     {

@@ -125,6 +125,16 @@ std::string markdown(const BenchReport& r)
           << number(f.psnrWithToFins, 2) << " | " << number(f.withoutMs, 2) << " | " << number(f.withMs, 2)
           << " | " << number(f.withMs / std::max(f.withoutMs, 1e-9), 2) << "x | " << number(f.psnrCpu, 2)
           << " |\n";
+    s << "\n## Where a shell fragment's time goes\n\n"
+      << "Each preset's near frame at its authored count with one part of the shell pass taken out or "
+         "changed, timed in turn with the frame as drawn (its time beside it); per shell fragment written "
+         "against the plain blended textured fill; PSNR of the image against the frame as drawn.\n\n"
+      << "| preset | probe | ms | as drawn ms | shell fragments | ns/fragment | / fill | PSNR to drawn |\n"
+      << "|---|---|---|---|---|---|---|---|\n";
+    for (const FragmentProbe& p : r.probes)
+        s << "| " << p.preset << " | " << p.probe << " | " << number(p.ms, 2) << " | " << number(p.drawnMs, 2)
+          << " | " << p.fragments << " | " << number(p.nsPerFragment, 2) << " | " << number(p.fillRatio, 2)
+          << " | " << number(p.psnrToDrawn, 2) << " |\n";
     s << "\n## One instanced draw against one draw per shell; fill-rate ceiling\n\n"
       << "| preset | shells | instanced ms | separate draws ms | identical | shell fragments | frame "
          "ns/fragment "
@@ -170,6 +180,17 @@ std::string finsCsv(const BenchReport& r)
           << number(f.psnrWith, 2) << "," << number(f.psnrWithToFins, 2) << "," << number(f.withoutMs, 3)
           << "," << number(f.withMs, 3) << "," << number(f.withMs / std::max(f.withoutMs, 1e-9), 3) << ","
           << number(f.psnrCpu, 2) << "\n";
+    return s.str();
+}
+
+std::string probesCsv(const BenchReport& r)
+{
+    std::ostringstream s;
+    s << "preset,probe,ms,drawn_ms,shell_fragments,ns_per_fragment,fill_ratio,psnr_to_drawn_db\n";
+    for (const FragmentProbe& p : r.probes)
+        s << p.preset << "," << p.probe << "," << number(p.ms, 3) << "," << number(p.drawnMs, 3) << ","
+          << p.fragments << "," << number(p.nsPerFragment, 3) << "," << number(p.fillRatio, 3) << ","
+          << number(p.psnrToDrawn, 2) << "\n";
     return s.str();
 }
 
@@ -244,9 +265,11 @@ std::vector<std::string> writeBenchReport(const BenchReport& report, const std::
     fur::writeFileAtomically(skinPath, skinCsv(report));
     const std::string finsPath = (std::filesystem::path(folder) / "fins.csv").string();
     fur::writeFileAtomically(finsPath, finsCsv(report));
+    const std::string probesPath = (std::filesystem::path(folder) / "probes.csv").string();
+    fur::writeFileAtomically(probesPath, probesCsv(report));
     fur::writeFileAtomically(mdPath, markdown(report));
     fur::writePng(plot(report), pngPath);
-    return {csvPath, floorsPath, litPath, skinPath, finsPath, mdPath, pngPath};
+    return {csvPath, floorsPath, litPath, skinPath, finsPath, probesPath, mdPath, pngPath};
 }
 
 } // namespace furcli

@@ -83,6 +83,21 @@ struct FinComparison {
     double psnrCpu = 0.0; // the frame with fins against the CPU reference
 };
 
+// Where a shell fragment's time goes: the preset's near frame at its
+// authored count with one part of the shell pass taken out
+// (Renderer::ShellPassProbe) or changed, timed in turn with the frame as
+// drawn; per shell fragment (counted for that frame) against the plain
+// blended fill.
+struct FragmentProbe {
+    std::string preset;
+    std::string probe;
+    double ms = 0.0, drawnMs = 0.0; // median frame time, and the frame as drawn's in the same rounds
+    long long fragments = 0;        // shell samples written
+    double nsPerFragment = 0.0;     // frame time / shell fragments
+    double fillRatio = 0.0;         // nsPerFragment / the plain blended fill's
+    double psnrToDrawn = 0.0;       // the image against the frame as drawn
+};
+
 struct BenchReport {
     std::string renderer;
     int width = 0, height = 0, frames = 0;
@@ -92,10 +107,11 @@ struct BenchReport {
     std::vector<LitComparison> lit;
     std::vector<SkinComparison> skins;
     std::vector<FinComparison> fins;
+    std::vector<FragmentProbe> probes;
 };
 
-// Writes results.csv, floors.csv, lit.csv, skin.csv, fins.csv, results.md and time-vs-error.png into `folder`
-// (created if needed); returns the paths written.
+// Writes results.csv, floors.csv, lit.csv, skin.csv, fins.csv, probes.csv, results.md and time-vs-error.png
+// into `folder` (created if needed); returns the paths written.
 std::vector<std::string> writeBenchReport(const BenchReport& report, const std::string& folder);
 
 } // namespace furcli

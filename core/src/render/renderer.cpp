@@ -68,6 +68,7 @@ struct Renderer::Impl {
     bool separateDraws = false;
     bool countFragments = false;
     bool skipInvisible = true;
+    ShellPassProbe probe;
     gl::Query fragmentQuery;
     UploadCounts uploads;
     // The authored shells' ramp colours for grouped frames (fewer shells
@@ -373,6 +374,14 @@ void Renderer::setSkipInvisible(bool skip)
     m_impl->skipInvisible = skip;
 }
 
+void Renderer::setShellPassProbe(const ShellPassProbe& probe)
+{
+    if (probe == m_impl->probe)
+        return;
+    m_impl->probe = probe;
+    ++m_impl->revision;
+}
+
 void Renderer::setCountShellFragments(bool count)
 {
     m_impl->countFragments = count;
@@ -636,7 +645,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     gl::ShellFeatures features;
     features.shells = true;
     features.meshColour = meshColour;
-    features.wind = frame.wind;
+    features.wind = frame.wind && !d.probe.noVertexWind;
     features.lengthVertex = preset.length.source == LengthSource::Vertex && d.mesh->hasLengthFactors;
     features.lengthTexture = preset.length.source == LengthSource::Texture && d.textureMax.hasLengthMap;
     features.lengthMeshUv = features.lengthTexture && preset.length.mapSpace == LengthMapSpace::Mesh;
@@ -760,6 +769,10 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         glBindVertexArray(mesh.vertexArray.id());
     }
 
+    // The probe's reads out, on plain shells only.
+    const bool plainShells = !features.shellGroups && !features.lit && !features.strandShape;
+    features.probeNoDiffuse = d.probe.noDiffuseRead && plainShells;
+    features.probeNoMask = d.probe.noMaskRead && plainShells;
     const gl::ShellProgram& shell = d.programs.get(features);
     setShellUniforms(shell);
     if (features.opacityCorrection)
@@ -769,6 +782,10 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         glUniform1f(shell.authoredSpacing, float(preset.shells.thickness));
         glUniform2f(shell.viewportHalf, float(target.width) * 0.5f, float(target.height) * 0.5f);
     }
+    if (d.probe.cullBackFaces)
+        glEnable(GL_CULL_FACE); // glCullFace(GL_BACK) and the winding as for the base
+    if (d.probe.noDepthTest)
+        glDisable(GL_DEPTH_TEST);
     if (d.countFragments)
         glBeginQuery(GL_SAMPLES_PASSED, d.fragmentQuery.id());
     // Every shell trimmed, or no part has fur: nothing to draw.

@@ -77,6 +77,21 @@ public:
     // (the image is the same either way).
     void setSkipInvisible(bool skip);
 
+    // Where a shell fragment's time goes (fur bench, docs/benchmarks.md):
+    // each switch takes one part of the shell pass out, so the frame's time
+    // shows what that part costs. Diagnostics, not looks: all but
+    // cullBackFaces change the image everywhere. Off (the default) draws as
+    // always. The reads apply to plain shells (not grouped, lit or shaped).
+    struct ShellPassProbe {
+        bool noDiffuseRead = false; // the ramp's colour alone: no diffuse texture read
+        bool noMaskRead = false;    // alpha x 0.5 for the mask's red: no strand mask read
+        bool noDepthTest = false;   // shells neither tested against depth nor writing it
+        bool noVertexWind = false;  // the wind's vertex maths off (the shells stand still)
+        bool cullBackFaces = false; // shells of back-facing triangles not drawn
+        bool operator==(const ShellPassProbe&) const = default;
+    };
+    void setShellPassProbe(const ShellPassProbe& probe);
+
     // Counts the samples the shell pass writes (an occlusion query, read back
     // at the end of the frame, so it stalls the pipeline): FrameStats::shellFragments.
     void setCountShellFragments(bool count);

@@ -14,7 +14,7 @@ unsigned ShellFeatures::key() const
            unsigned(lobes) << 12 | unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15 |
            unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18 |
            unsigned(groom) << 19 | unsigned(lengthMeshUv) << 20 | unsigned(strandShape) << 21 |
-           unsigned(fins) << 22;
+           unsigned(fins) << 22 | unsigned(probeNoDiffuse) << 23 | unsigned(probeNoMask) << 24;
 }
 
 std::string ShellFeatures::describe() const
@@ -56,6 +56,10 @@ std::string ShellFeatures::describe() const
         s += "+strand-shape";
     if (fins)
         s += "+fins";
+    if (probeNoDiffuse)
+        s += "+probe-no-diffuse";
+    if (probeNoMask)
+        s += "+probe-no-mask";
     return s;
 }
 
@@ -106,6 +110,10 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_STRAND_SHAPE");
     if (f.fins)
         defines.push_back("FUR_FINS");
+    if (f.probeNoDiffuse)
+        defines.push_back("FUR_PROBE_NO_DIFFUSE");
+    if (f.probeNoMask)
+        defines.push_back("FUR_PROBE_NO_MASK");
     if (f.meshColour || f.bare)
         defines.push_back("FUR_MESH_COLOUR");
 

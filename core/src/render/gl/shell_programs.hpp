@@ -42,6 +42,9 @@ struct ShellFeatures {
     bool groom = false;       // shells: the direction map and gravity bend the strand (length kept)
     bool strandShape = false; // shells: taper, length variation, density, curl, clumping (StrandSettings)
     bool fins = false; // (with shells) the fin pass: quads on the mesh's edges (FinSettings, gpu_fins.hpp)
+    // Renderer::ShellPassProbe's reads taken out (plain shells only).
+    bool probeNoDiffuse = false;
+    bool probeNoMask = false;
 
     unsigned key() const;         // every field above, distinct per combination (lights: 3 bits)
     std::string describe() const; // e.g. "shells+wind+correction"
