@@ -249,7 +249,7 @@ std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& prese
                           {"no vertex wind", noWind},
                           {"back faces culled", culled},
                           {"mipmapped textures", {}, true},
-                          {"no reads, depth test or wind", bare}};
+                          {"no reads/depth test/wind", bare}};
     frame.shellCount = 0;
     fur::Renderer& renderer = bench.renderer();
     const auto set = [&](const Case& c) {

@@ -432,6 +432,30 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     }
     EXPECT_EQ(finRows, 2 * 3);
     EXPECT_THAT(md, HasSubstr("## Fins in the silhouette band"));
+    // Where a shell fragment's time goes: eight probes per preset, the frame
+    // as drawn first (its own image), each timed and counted.
+    std::istringstream probeLines(furtest::readFile(dir.file("results/probes.csv")));
+    std::getline(probeLines, header);
+    EXPECT_EQ(header, "preset,probe,ms,drawn_ms,shell_fragments,ns_per_fragment,fill_ratio,psnr_to_drawn_db");
+    int probeRows = 0;
+    for (std::string line; std::getline(probeLines, line); ++probeRows) {
+        std::vector<std::string> cells;
+        std::stringstream s(line);
+        for (std::string c; std::getline(s, c, ',');)
+            cells.push_back(c);
+        ASSERT_EQ(cells.size(), 8u) << line;
+        for (int i : {2, 3, 5, 6})
+            EXPECT_GT(std::stod(cells[std::size_t(i)]), 0.0) << line;
+        EXPECT_GT(std::stoll(cells[4]), 0) << line;
+        if (cells[1] == "as drawn") {
+            EXPECT_EQ(cells[7], "inf") << line;
+        }
+        if (cells[1] == "no texture reads") {
+            EXPECT_LT(std::stod(cells[7]), 40.0) << "the reads are gone from the image: " << line;
+        }
+    }
+    EXPECT_EQ(probeRows, 2 * 8);
+    EXPECT_THAT(md, HasSubstr("## Where a shell fragment's time goes"));
     const fur::Image plot = fur::loadImage(dir.file("results/time-vs-error.png")).image;
     EXPECT_GT(plot.width, 100);
 }

@@ -1,0 +1,91 @@
+// Renderer::ShellPassProbe, fur bench's account of a shell fragment's cost:
+// each switch takes out what it names (the variant says so), off draws the
+// pixels of before, and culling the shells of back-facing triangles on a
+// closed mesh changes only the outline's ring.
+
+#include <furtest/gl_fixture.hpp>
+#include <furtest/test_support.hpp>
+
+#include <fur/image/image_metrics.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/reference/reference_renderer.hpp>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <cmath>
+#include <iostream>
+
+using furtest::GlTest;
+
+namespace {
+
+class ShellProbe : public GlTest {};
+
+} // namespace
+
+TEST_F(ShellProbe, EachSwitchTakesOutWhatItNamesAndOffDrawsAsBefore)
+{
+    load(*fur::findBuiltinPreset("leopard"));
+    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    fur::FrameStats stats;
+    const fur::Image drawn = render(f, 128, 128, &stats);
+    EXPECT_NE(stats.variant.find("+wind"), std::string::npos) << stats.variant;
+    fur::Renderer::ShellPassProbe probe;
+    probe.noDiffuseRead = true;
+    m_renderer->setShellPassProbe(probe);
+    const fur::Image noDiffuse = render(f, 128, 128, &stats);
+    EXPECT_NE(stats.variant.find("+probe-no-diffuse"), std::string::npos) << stats.variant;
+    EXPECT_LT(fur::compareImages(noDiffuse, drawn).psnr, 30.0);
+    probe.noMaskRead = true;
+    probe.noVertexWind = true;
+    m_renderer->setShellPassProbe(probe);
+    render(f, 128, 128, &stats);
+    EXPECT_NE(stats.variant.find("+probe-no-mask"), std::string::npos) << stats.variant;
+    EXPECT_EQ(stats.variant.find("+wind"), std::string::npos) << stats.variant;
+    probe = {};
+    probe.noDepthTest = true;
+    m_renderer->setShellPassProbe(probe);
+    EXPECT_NE(render(f, 128, 128).pixels, drawn.pixels); // shells behind the box show
+    m_renderer->setShellPassProbe({});
+    EXPECT_EQ(render(f, 128, 128, &stats).pixels, drawn.pixels);
+    EXPECT_EQ(stats.variant.find("probe"), std::string::npos) << stats.variant;
+}
+
+TEST_F(ShellProbe, CullingBackFacingShellsChangesOnlyTheOutlinesRing)
+{
+    // A sphere straight ahead: the shells of its far side lie behind the
+    // near side's surface except where they stick out past the outline.
+    const fur::Mesh sphere = fur::makeUvSphere();
+    const fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    const fur::FrameParams f =
+        furtest::orbitFramed(preset, sphere.bounds(), glm::dvec3(sphere.up), 1.0, 0.0, 0.0);
+    const int size = 256;
+    load(preset, sphere);
+    m_renderer->setCountShellFragments(true);
+    fur::FrameStats all, culled;
+    const fur::Image drawn = render(f, size, size, &all);
+    fur::Renderer::ShellPassProbe probe;
+    probe.cullBackFaces = true;
+    m_renderer->setShellPassProbe(probe);
+    const fur::Image cut = render(f, size, size, &culled);
+    EXPECT_LT(culled.shellFragments, all.shellFragments);
+    const double distance = glm::length(f.camera.eye - f.camera.target);
+    const double radiusPx = size / 2.0 * std::tan(std::asin(25.0 / distance)) /
+                            std::tan(glm::radians(f.camera.fovYDegrees) / 2.0);
+    double inside = 0.0, total = 0.0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            double d = 0.0;
+            for (int c = 0; c < 3; ++c)
+                d += std::abs(double(cut.at(x, y, c)) - double(drawn.at(x, y, c)));
+            total += d;
+            if (std::hypot(x + 0.5 - size / 2.0, y + 0.5 - size / 2.0) < 0.9 * radiusPx)
+                inside += d;
+        }
+    std::cout << "[ probe    ] back faces culled: " << culled.shellFragments << " of " << all.shellFragments
+              << " shell fragments; difference inside 0.9 of the radius " << inside << " of " << total << "; "
+              << fur::compareImages(cut, drawn).psnr << " dB\n";
+    EXPECT_EQ(inside, 0.0);
+    EXPECT_GT(total, 0.0);
+}
