@@ -262,7 +262,11 @@ std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& prese
     BenchRow warm;
     const fur::Image drawn = bench.timed(frame, warm);
     std::vector<FragmentProbe> rows;
+    // The reads come out of plain shells only (not lit, shaped or grouped).
+    const bool plain = !preset.shading.lit() && !preset.strand.shaped();
     for (const Case& c : cases) {
+        if (!plain && (c.probe.noDiffuseRead || c.probe.noMaskRead))
+            continue;
         FragmentProbe row;
         row.preset = preset.name;
         row.probe = c.name;
