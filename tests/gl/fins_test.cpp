@@ -182,19 +182,8 @@ TEST_F(Fins, TheyShowOnlyNearTheSilhouette)
     EXPECT_EQ(stats.finDrawCalls, 0);
     load(with, sphere);
     const fur::Image finned = render(f, size, size);
-    const double distance = glm::length(f.camera.eye - f.camera.target);
-    const double radiusPx = size / 2.0 * std::tan(std::asin(25.0 / distance)) /
-                            std::tan(glm::radians(f.camera.fovYDegrees) / 2.0);
-    double inside = 0.0, total = 0.0;
-    for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) {
-            double d = 0.0;
-            for (int c = 0; c < 3; ++c)
-                d += std::abs(double(finned.at(x, y, c)) - double(plain.at(x, y, c)));
-            total += d;
-            if (std::hypot(x + 0.5 - size / 2.0, y + 0.5 - size / 2.0) < 0.6 * radiusPx)
-                inside += d;
-        }
+    const double radiusPx = furtest::sphereRadiusPixels(f, 25.0, size);
+    const auto [inside, total] = furtest::centredDifference(finned, plain, 0.6 * radiusPx);
     std::cout << "[ fins     ] difference inside 0.6 of the radius (" << radiusPx << " px): " << inside
               << " of " << total << "\n";
     EXPECT_GT(total, 50.0); // the ring is there

@@ -70,19 +70,8 @@ TEST_F(ShellProbe, CullingBackFacingShellsChangesOnlyTheOutlinesRing)
     m_renderer->setShellPassProbe(probe);
     const fur::Image cut = render(f, size, size, &culled);
     EXPECT_LT(culled.shellFragments, all.shellFragments);
-    const double distance = glm::length(f.camera.eye - f.camera.target);
-    const double radiusPx = size / 2.0 * std::tan(std::asin(25.0 / distance)) /
-                            std::tan(glm::radians(f.camera.fovYDegrees) / 2.0);
-    double inside = 0.0, total = 0.0;
-    for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) {
-            double d = 0.0;
-            for (int c = 0; c < 3; ++c)
-                d += std::abs(double(cut.at(x, y, c)) - double(drawn.at(x, y, c)));
-            total += d;
-            if (std::hypot(x + 0.5 - size / 2.0, y + 0.5 - size / 2.0) < 0.9 * radiusPx)
-                inside += d;
-        }
+    const auto [inside, total] =
+        furtest::centredDifference(cut, drawn, 0.9 * furtest::sphereRadiusPixels(f, 25.0, size));
     std::cout << "[ probe    ] back faces culled: " << culled.shellFragments << " of " << all.shellFragments
               << " shell fragments; difference inside 0.9 of the radius " << inside << " of " << total << "; "
               << fur::compareImages(cut, drawn).psnr << " dB\n";

@@ -5,6 +5,9 @@
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/shell_plan.hpp>
 
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -100,6 +103,28 @@ double maxAbsDifference(const fur::Image& a, const fur::Image& b)
     for (std::size_t i = 0; i < a.pixels.size(); ++i)
         m = std::max(m, double(std::abs(a.pixels[i] - b.pixels[i])));
     return m;
+}
+
+double sphereRadiusPixels(const fur::FrameParams& frame, double radius, int height)
+{
+    const double distance = glm::length(frame.camera.eye - frame.camera.target);
+    return height / 2.0 * std::tan(std::asin(radius / distance)) /
+           std::tan(glm::radians(frame.camera.fovYDegrees) / 2.0);
+}
+
+CentredDifference centredDifference(const fur::Image& a, const fur::Image& b, double radius)
+{
+    CentredDifference d;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            double sum = 0.0;
+            for (int c = 0; c < 3; ++c)
+                sum += std::abs(double(a.at(x, y, c)) - double(b.at(x, y, c)));
+            d.total += sum;
+            if (std::hypot(x + 0.5 - a.width / 2.0, y + 0.5 - a.height / 2.0) < radius)
+                d.inside += sum;
+        }
+    return d;
 }
 
 double meanChannel(const fur::Image& image, int channel)

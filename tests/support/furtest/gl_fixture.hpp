@@ -67,6 +67,16 @@ fur::FrameParams orbitFramed(const fur::Preset& preset, const fur::Bounds& meshB
 // Image measures used by the GL tests.
 double maxAbsDifference(const fur::Image& a, const fur::Image& b);
 double meanChannel(const fur::Image& image, int channel);
+// The radius in pixels of a sphere of `radius` centred on the camera's
+// target, in a frame `height` pixels high.
+double sphereRadiusPixels(const fur::FrameParams& frame, double radius, int height);
+// Two frames' summed RGB difference, and the part of it within `radius`
+// pixels of the frame's centre.
+struct CentredDifference {
+    double inside = 0.0;
+    double total = 0.0;
+};
+CentredDifference centredDifference(const fur::Image& a, const fur::Image& b, double radius);
 // Per-pixel opacity from two renders over black and white backgrounds:
 // 1 - (onWhite - onBlack), averaged over RGB.
 fur::Image opacityFrom(const fur::Image& onBlack, const fur::Image& onWhite);
