@@ -325,6 +325,10 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
     // Quality
     QFormLayout* quality = addGroup(tr("Quality"));
     addCheck(
+        quality, "shells.cullBackFaces", tr("Cull back-facing shells"),
+        [](const fur::Preset& p) { return p.shells.cullBackFaces; },
+        [](fur::Preset& p, bool v) { p.shells.cullBackFaces = v; });
+    addCheck(
         quality, "lod.enabled", tr("Adaptive shell count"),
         [](const fur::Preset& p) { return p.lod.enabled; },
         [](fur::Preset& p, bool v) { p.lod.enabled = v; });

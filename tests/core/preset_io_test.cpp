@@ -472,6 +472,18 @@ TEST(PresetJson, TheDrawnShellCountIsWrittenOnlyWhenSet)
                 AllOf(HasSubstr("/shells/count"), HasSubstr("256")));
 }
 
+TEST(PresetJson, CullingBackFacingShellsIsWrittenOnlyWhenOn)
+{
+    const fur::Preset p = fur::parsePreset(leopardText(), "leopard.json");
+    EXPECT_FALSE(p.shells.cullBackFaces);
+    fur::Preset culled = p;
+    culled.shells.cullBackFaces = true;
+    const std::string text = fur::presetToJson(culled);
+    EXPECT_NE(text.find("\"cullBackFaces\": true"), std::string::npos);
+    EXPECT_EQ(fur::parsePreset(text, "culled.json"), culled);
+    EXPECT_THAT(errorOf(withValue("/shells/cullBackFaces", 1)), HasSubstr("/shells/cullBackFaces"));
+}
+
 TEST(PresetJson, TheDiffuseSlotCanTakeTheMeshsOwnColourAndOnlyIt)
 {
     const nlohmann::json mesh = {{"source", "mesh"}};

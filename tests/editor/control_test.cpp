@@ -110,6 +110,13 @@ private slots:
                             [](const fur::Preset& p) { return p.textures.mipmaps; });
     }
 
+    void cullingBackFacingShellsIsAControlWithUndo()
+    {
+        // The demo box turned: its far side's shells past the outline go.
+        checkUndoableChange([&] { panel().checkBox("shells.cullBackFaces")->click(); },
+                            [](const fur::Preset& p) { return p.shells.cullBackFaces; });
+    }
+
     void groomingControlsCombAndHangTheFur()
     {
         // Gravity hangs Leopard's fur on the demo box (its down, -Z).

@@ -52,6 +52,33 @@ TEST_F(ShellProbe, EachSwitchTakesOutWhatItNamesAndOffDrawsAsBefore)
     EXPECT_EQ(stats.variant.find("probe"), std::string::npos) << stats.variant;
 }
 
+TEST_F(ShellProbe, ThePresetsCullingOfBackFacingShellsMatchesTheReference)
+{
+    // The preset's shells.cullBackFaces draws what the probe does, and the
+    // reference culls the same triangles by its own rasteriser.
+    fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    preset.shells.cullBackFaces = true;
+    for (const int view : {1, 2}) {
+        SCOPED_TRACE(view);
+        load(preset);
+        const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[view]);
+        EXPECT_GE(compareWithReference(preset, fur::makeRoundedBox(), f, "cull-" + std::to_string(view)),
+                  fur::kReferenceMatchDb);
+        const fur::Image culled = render(f, 128, 128);
+        load(*fur::findBuiltinPreset("leopard"));
+        fur::Renderer::ShellPassProbe probe;
+        probe.cullBackFaces = true;
+        m_renderer->setShellPassProbe(probe);
+        EXPECT_EQ(render(f, 128, 128).pixels, culled.pixels);
+    }
+    // Grouped shells are culled alike.
+    preset.shells.count = 6;
+    load(preset);
+    EXPECT_GE(compareWithReference(preset, fur::makeRoundedBox(),
+                                   fur::referenceViewFrame(fur::kReferenceViews[1]), "cull-grouped"),
+              fur::kReferenceMatchDb);
+}
+
 TEST_F(ShellProbe, CullingBackFacingShellsChangesOnlyTheOutlinesRing)
 {
     // A sphere straight ahead: the shells of its far side lie behind the

@@ -198,12 +198,14 @@ Preset readPreset(const Node& root)
     p.name = root.child("name").string();
 
     const Node shells = root.child("shells");
-    shells.expectObject({"layers", "thickness", "opacityCorrection", "count"});
+    shells.expectObject({"layers", "thickness", "opacityCorrection", "count", "cullBackFaces"});
     p.shells.layers = shells.child("layers").integer(limits::kMinLayers, limits::kMaxLayers);
     p.shells.thickness = shells.child("thickness").number(limits::kThickness);
     p.shells.opacityCorrection = shells.child("opacityCorrection").boolean();
     if (shells.has("count"))
         p.shells.count = shells.child("count").integer(0, limits::kMaxLayers);
+    if (shells.has("cullBackFaces"))
+        p.shells.cullBackFaces = shells.child("cullBackFaces").boolean();
 
     p.ramp = readRamp(root.child("colour"));
 
@@ -405,6 +407,8 @@ Json writePreset(const Preset& p)
     // shading block.
     if (p.shells.count > 0) // written only when set: the demo's files stay as they were
         out["shells"]["count"] = p.shells.count;
+    if (p.shells.cullBackFaces) // likewise
+        out["shells"]["cullBackFaces"] = true;
     if (!(p.shading == ShadingSettings{}))
         out["shading"] = writeShading(p.shading);
     if (!(p.motion == MotionSettings{}))

@@ -653,7 +653,8 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     }
 
     // Shells, innermost first, each one a complete draw before the next as
-    // instances are in GL: no culling, blended, depth LESS with writes on.
+    // instances are in GL: no culling (or back faces culled when the preset
+    // says), blended, depth LESS with writes on.
     pass.shell = true;
     pass.opacityCorrected = shells.alpha == reference::ShellAlpha::Power;
     pass.opacityExponent = shells.exponent;
@@ -679,7 +680,8 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                                   : shellVertex(in, i, shell, shells, wind, preset, colour, mvp, pass.lit);
             });
             pass.diffuse = meshColour ? colourOf(run.material) : &diffuse;
-            drawTriangles(clip, run.indices, FaceCulling{false, mirrored}, pass, fb, threads);
+            drawTriangles(clip, run.indices, FaceCulling{preset.shells.cullBackFaces, mirrored}, pass, fb,
+                          threads);
         }
     return toImage(fb);
 }

@@ -782,7 +782,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         glUniform1f(shell.authoredSpacing, float(preset.shells.thickness));
         glUniform2f(shell.viewportHalf, float(target.width) * 0.5f, float(target.height) * 0.5f);
     }
-    if (d.probe.cullBackFaces)
+    if (preset.shells.cullBackFaces || d.probe.cullBackFaces)
         glEnable(GL_CULL_FACE); // glCullFace(GL_BACK) and the winding as for the base
     if (d.probe.noDepthTest)
         glDisable(GL_DEPTH_TEST);

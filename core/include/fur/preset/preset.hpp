@@ -25,6 +25,11 @@ struct ShellSettings {
     // count). The fur's length (layers x thickness) and look stay; only the
     // sampling changes, as fur render --shells does (an override wins).
     int count = 0;
+    // The shells of back-facing triangles not drawn: on a closed mesh they
+    // lie behind its near side but for what reaches past the outline, so
+    // this is faster at an error there (docs/benchmarks.md, "Where a shell
+    // fragment's time goes"); on an open mesh its back shows bald.
+    bool cullBackFaces = false;
 
     double length() const { return layers * thickness; }
 
