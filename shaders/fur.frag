@@ -162,16 +162,16 @@ in float vFinFade;
 // kFinDepth / 2 texels either side of the fin's edge, seen from the side,
 // as 1 - the light through them all. On a fin the UV changes only along
 // its edge, so the larger of its derivatives gives the edge's direction.
-float finSideView(vec2 uvDx, vec2 uvDy)
+float finSideView()
 {
 #ifdef FUR_STRAND_SHAPE
     vec2 size = vec2(textureSize(uAlphaMap, 0)) * uStrandDensity;
-    float footprint = max(length(uvDx * size), length(uvDy * size)); // strandFootprint()
+    float footprint = strandFootprint();
 #else
     vec2 size = vec2(textureSize(uAlphaMap, 0));
 #endif
-    vec2 dx = uvDx * size;
-    vec2 dy = uvDy * size;
+    vec2 dx = dFdx(vUv) * size;
+    vec2 dy = dFdy(vUv) * size;
     vec2 along = dot(dx, dx) >= dot(dy, dy) ? dx : dy;
     float l = length(along);
     vec2 across = l > 0.0 ? vec2(-along.y, along.x) / (l * size) : vec2(1.0, 0.0) / size;
@@ -358,7 +358,7 @@ void main()
 #endif
 #if defined(FUR_FINS)
     colour.a *= uFinStrength * vFinFade;
-    colour.a = colour.a < kFinCutoff ? 0.0 : colour.a * finSideView(dFdx(vUv), dFdy(vUv));
+    colour.a = colour.a < kFinCutoff ? 0.0 : colour.a * finSideView();
 #elif defined(FUR_STRAND_SHAPE)
     colour.a *= shapedStrand(vUv, vHeight, strandFootprint());
 #else
