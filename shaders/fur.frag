@@ -13,6 +13,8 @@
 // (taper, length variation, density, curl, clumping: docs/strand-shape.md);
 // FUR_FINS for the fin pass: the strands beside a mesh edge seen from the
 // side, faded towards the surface's face-on views (docs/strand-shape.md);
+// FUR_PREFILTERED: M < N plain shells, each its group's prefiltered layer
+// (core/include/fur/render/prefiltered_shells.hpp): one read;
 // FUR_PROBE_NO_DIFFUSE, FUR_PROBE_NO_MASK take a plain shell's reads out
 // (Renderer::ShellPassProbe: fur bench's account of a fragment's cost).
 
@@ -63,6 +65,33 @@ uniform int uAuthored; // N: authored shell j lies at height j / N
 #endif
 noperspective in vec2 vGroupSpan;
 #endif
+#endif
+
+#ifdef FUR_PREFILTERED
+// Layer k: drawn shell k's group composited, premultiplied (shaders/prefilter.frag).
+uniform sampler2DArray uPrefiltered;
+flat in float vPrefilteredLayer;
+noperspective in vec2 vGroupSpan; // window pixels the group's shells spread over
+uniform float uSpanFilter;        // the filter's width per texel of that spread
+uniform bool uFootprintFilter;    // mipmaps on: never finer than the pixel's footprint
+
+// The layer read filtered over what the group's N shells would have read
+// here: their texels spread along the view's parallax, the span in window
+// pixels taken into the layer's texels through the UV derivatives. Face
+// on, no spread: level 0, exactly the group's composite where every shell
+// reads the same texel. With the preset's mipmaps each shell reads filtered
+// over the pixel's footprint too, so the level is never finer than that.
+vec4 prefilteredLayer()
+{
+    vec2 size = vec2(textureSize(uPrefiltered, 0).xy);
+    vec2 dx = dFdx(vUv) * size;
+    vec2 dy = dFdy(vUv) * size;
+    float spread = length(dx * vGroupSpan.x + dy * vGroupSpan.y) * uSpanFilter;
+    float footprint = uFootprintFilter ? max(length(dx), length(dy)) : 0.0;
+    float width = max(spread, footprint);
+    float lod = width > 0.0 ? log2(width) : -1.0;
+    return textureLod(uPrefiltered, vec3(vUv, vPrefilteredLayer), lod);
+}
 #endif
 
 out vec4 fragColour;
@@ -341,7 +370,10 @@ vec4 shellGroup()
 
 void main()
 {
-#ifdef FUR_SHELL_GROUPS
+#if defined(FUR_PREFILTERED)
+    vec4 layer = prefilteredLayer();
+    vec4 colour = vec4(layer.a > 0.0 ? layer.rgb / layer.a : vec3(0.0), layer.a);
+#elif defined(FUR_SHELL_GROUPS)
     vec4 colour = shellGroup();
 #else
     // A bare part's vColour is white: its material's colour is uDiffuse.

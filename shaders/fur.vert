@@ -8,6 +8,9 @@
 //   FUR_LENGTH_MESH_UV ... at the mesh's own UV, not the tiled one (a painted map)
 //   FUR_SHELL_GROUPS   M < N: each drawn shell stands for a group of the
 //                      authored shells, composited in the fragment shader
+//   FUR_PREFILTERED    M < N (instead of FUR_SHELL_GROUPS): each drawn shell
+//                      is its group's prefiltered layer, at the group's mean
+//                      height (fur/render/prefiltered_shells.hpp)
 //   FUR_LIT            the hair shading model under the stage's lights
 //                      (docs/shading.md): diffuse, ambient, rim and the
 //                      lobes' cosines per vertex; FUR_LIGHTS the stage's
@@ -248,13 +251,18 @@ void passLighting(vec3 position, vec3 tangent, float height)
     vDiffuse = light + ambientAt(n);
 }
 #endif
-#ifdef FUR_SHELL_GROUPS
+#if defined(FUR_SHELL_GROUPS) || defined(FUR_PREFILTERED)
 uniform int uAuthored;          // N
 uniform float uAuthoredSpacing; // thickness: authored shell j lies (j + 1) x it out
 uniform vec2 uViewportHalf;     // viewport size / 2 in pixels
+noperspective out vec2 vGroupSpan; // window pixels from the group's outermost shell to its innermost
+#endif
+#ifdef FUR_PREFILTERED
+flat out float vPrefilteredLayer; // the drawn shell: its layer of the 2D array
+#endif
+#ifdef FUR_SHELL_GROUPS
 flat out int vGroupBegin;       // the authored shells this drawn shell stands for
 flat out int vGroupEnd;
-noperspective out vec2 vGroupSpan; // window pixels from this shell to the group's innermost
 #endif
 
 
@@ -534,6 +542,30 @@ void main()
     passLighting(vertex, strandTangent(layer, height, hairLength, furLength * uShellCount / max(uShellCount - 1.0, 1.0)),
                  layer);
 #endif
+#elif defined(FUR_PREFILTERED)
+    // Drawn shell k is its group [begin, end) seen along the normal: placed
+    // at the group's mean height, as its authored shells j at (j + 1)
+    // spacings with the coefficient j / N average (the least parallax to
+    // any of them).
+    int drawn = int(uShellCount);
+    int begin = (shellIndex * uAuthored + drawn - 1) / drawn;
+    int end = ((shellIndex + 1) * uAuthored + drawn - 1) / drawn;
+    float authored = float(uAuthored);
+    float spacing = uAuthoredSpacing * hairLength;
+    float furLength = authored * spacing;
+    float mean = 0.5 * float(begin + end - 1); // the mean j
+    vec3 vertex = shellPosition((mean + 1.0) * spacing, mean / authored, hairLength, furLength);
+    gl_Position = uModelViewProjection * vec4(vertex, 1.0);
+    // The window span the group's authored shells cover (fur.frag reads
+    // the layer filtered over it).
+    vec4 outer = uModelViewProjection *
+                 vec4(shellPosition(float(end) * spacing, float(end - 1) / authored, hairLength, furLength), 1.0);
+    vec4 inner = uModelViewProjection *
+                 vec4(shellPosition(float(begin + 1) * spacing, float(begin) / authored, hairLength, furLength), 1.0);
+    vGroupSpan = outer.w > 0.0 && inner.w > 0.0 ? (inner.xy / inner.w - outer.xy / outer.w) * uViewportHalf
+                                                : vec2(0.0);
+    vPrefilteredLayer = float(shellIndex);
+    vColour = vec4(1.0);
 #elif defined(FUR_SHELL_GROUPS)
     // Drawn shell k stands for authored shells [begin, end): it lies where
     // the outermost of them does; the fragment shader walks the others

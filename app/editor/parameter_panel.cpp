@@ -341,6 +341,17 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
         spec(fur::limits::kShellsPerPixel, 0.1, 16.0, 3, true),
         [](const fur::Preset& p) { return p.lod.shellsPerPixel; },
         [](fur::Preset& p, double v) { p.lod.shellsPerPixel = v; });
+    // Far fur's prefiltered shells (docs/benchmarks.md): 0 turns them off.
+    addNumber(
+        quality, "lod.prefilterDepth", tr("Prefilter below (px)"),
+        spec(fur::limits::kPrefilterDepth, 0.0, 32.0, 2),
+        [](const fur::Preset& p) { return p.lod.prefilterDepth; },
+        [](fur::Preset& p, double v) { p.lod.prefilterDepth = v; });
+    addNumber(
+        quality, "lod.prefilterParallax", tr("Prefiltered px a shell"),
+        spec(fur::limits::kPrefilterParallax, 0.0, 16.0, 2),
+        [](const fur::Preset& p) { return p.lod.prefilterParallax; },
+        [](fur::Preset& p, double v) { p.lod.prefilterParallax = v; });
     m_layout->addStretch();
 }
 

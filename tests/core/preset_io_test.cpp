@@ -484,6 +484,22 @@ TEST(PresetJson, CullingBackFacingShellsIsWrittenOnlyWhenOn)
     EXPECT_THAT(errorOf(withValue("/shells/cullBackFaces", 1)), HasSubstr("/shells/cullBackFaces"));
 }
 
+TEST(PresetJson, ThePrefilteredShellsSettingsAreWrittenOnlyWhenChanged)
+{
+    const fur::Preset p = fur::parsePreset(leopardText(), "leopard.json");
+    EXPECT_EQ(p.lod.prefilterDepth, 4.5);
+    EXPECT_EQ(p.lod.prefilterParallax, 1.5);
+    EXPECT_EQ(fur::presetToJson(p).find("prefilter"), std::string::npos);
+    fur::Preset changed = p;
+    changed.lod.prefilterDepth = 0.0;
+    changed.lod.prefilterParallax = 2.25;
+    const std::string text = fur::presetToJson(changed);
+    EXPECT_NE(text.find("\"prefilterDepth\": 0"), std::string::npos);
+    EXPECT_EQ(fur::parsePreset(text, "changed.json"), changed);
+    EXPECT_THAT(errorOf(withValue("/lod/prefilterParallax", -1.0)), HasSubstr("/lod/prefilterParallax"));
+    EXPECT_THAT(errorOf(withValue("/lod/prefilterDepth", 5000.0)), HasSubstr("/lod/prefilterDepth"));
+}
+
 TEST(PresetJson, TheDiffuseSlotCanTakeTheMeshsOwnColourAndOnlyIt)
 {
     const nlohmann::json mesh = {{"source", "mesh"}};

@@ -1,5 +1,6 @@
 #include <fur/material/material_textures.hpp>
 #include <fur/preset/builtin_presets.hpp>
+#include <fur/render/prefiltered_shells.hpp>
 #include <fur/render/shell_model.hpp>
 #include <fur/render/shell_plan.hpp>
 
@@ -70,7 +71,11 @@ TEST(ShellPlan, FewerShellsFartherAwayAndOnSmallerViewports)
         EXPECT_LE(plan.drawn, previous) << f;
         previous = plan.drawn;
     }
-    EXPECT_EQ(previous, p.lod.minShells) << "far enough away, the minimum";
+    EXPECT_EQ(previous, 1) << "far enough away, one prefiltered shell";
+    fur::Preset viewRay = p;
+    viewRay.lod.prefilterDepth = 0.0; // the view-ray groups' rule alone
+    EXPECT_EQ(fur::planShells(viewRay, demoAt(128.0), kBox, maxima, 1280, 720).drawn, p.lod.minShells)
+        << "far enough away, the minimum";
     previous = 1 << 30;
     for (int h : {2160, 720, 240, 60, 16}) {
         const fur::ShellPlan plan = fur::planShells(p, demoAt(4.0), kBox, maxima, h * 16 / 9, h);
@@ -190,4 +195,79 @@ TEST(ShellPlan, ThePresetsDrawnCountSamplesTheSameFur)
     // The fur's length is the authored one whatever is drawn.
     const fur::ShellFrame drawn64 = fur::shellFrame(p, 0.0, 64);
     EXPECT_NEAR(drawn64.spacing * 64, p.shells.length(), 1e-12);
+}
+
+TEST(ShellPlan, PrefilteredCountsWorkedByHand)
+{
+    fur::LodSettings lod; // 4.5 px deep at most, 1.5 px a shell
+    ASSERT_EQ(lod.prefilterDepth, 4.5);
+    ASSERT_EQ(lod.prefilterParallax, 1.5);
+    EXPECT_EQ(fur::prefilteredShellCount(lod, 20, 0.0), 1);
+    EXPECT_EQ(fur::prefilteredShellCount(lod, 20, 1.5), 1);
+    EXPECT_EQ(fur::prefilteredShellCount(lod, 20, 1.51), 2);
+    EXPECT_EQ(fur::prefilteredShellCount(lod, 20, 4.24), 3); // Leopard in fur bench's far view
+    EXPECT_EQ(fur::prefilteredShellCount(lod, 20, 4.5), 3);
+    EXPECT_EQ(fur::prefilteredShellCount(lod, 20, 4.51), 0) << "deeper than prefilterDepth";
+    EXPECT_EQ(fur::prefilteredShellCount(lod, 3, 4.5), 0) << "ceil(4.5 / 1.5) = 3 is not fewer than 3";
+    EXPECT_EQ(fur::prefilteredShellCount(lod, 4, 4.5), 3);
+    EXPECT_EQ(fur::prefilteredShellCount(lod, 20, std::nan("")), 0);
+    fur::LodSettings off = lod;
+    off.prefilterParallax = 0.0;
+    EXPECT_EQ(fur::prefilteredShellCount(off, 20, 1.0), 0);
+}
+
+TEST(ShellPlan, TheLodChoiceIsMonotoneInTheFurDepth)
+{
+    // Every built-in preset with its rule on, and the rule's settings
+    // pushed about: the count never falls as the fur gets deeper, and once
+    // it is not prefiltered it never is again.
+    std::vector<fur::Preset> presets;
+    for (const fur::BuiltinPreset& b : fur::builtinPresets())
+        presets.push_back(withLod(*fur::findBuiltinPreset(b.id)));
+    fur::Preset sparse = presets.front();
+    sparse.lod.shellsPerPixel = 0.1; // the view-ray rule's count below the prefiltered one's
+    sparse.lod.prefilterParallax = 0.25;
+    sparse.lod.prefilterDepth = 40.0;
+    presets.push_back(sparse);
+    for (const fur::Preset& preset : presets) {
+        SCOPED_TRACE(preset.name);
+        fur::LodChoice previous{0, true};
+        bool anyPrefiltered = false;
+        for (double depth = 0.0; depth < 120.0; depth += 0.01) {
+            const fur::LodChoice c = fur::lodChoice(preset, depth);
+            ASSERT_GE(c.drawn, previous.drawn) << depth;
+            ASSERT_TRUE(previous.prefiltered || !c.prefiltered) << depth;
+            ASSERT_LE(c.drawn, preset.shells.layers);
+            ASSERT_GE(c.drawn, 1);
+            anyPrefiltered = anyPrefiltered || c.prefiltered;
+            previous = c;
+        }
+        EXPECT_EQ(anyPrefiltered, fur::prefilterable(preset));
+        EXPECT_EQ(previous.drawn, preset.shells.layers) << "deep fur: the authored count";
+    }
+}
+
+TEST(ShellPlan, OnlyPlainCorrectedPresetsArePrefiltered)
+{
+    const fur::Preset leopard = *fur::findBuiltinPreset("leopard");
+    EXPECT_TRUE(fur::prefilterable(leopard));
+    EXPECT_FALSE(fur::prefilterable(*fur::findBuiltinPreset("silky-fur"))) << "lit";
+    fur::Preset shaped = leopard;
+    shaped.strand.rootThickness = 0.5;
+    ASSERT_TRUE(shaped.strand.shaped());
+    EXPECT_FALSE(fur::prefilterable(shaped));
+    fur::Preset uncorrected = leopard;
+    uncorrected.shells.opacityCorrection = false;
+    EXPECT_FALSE(fur::prefilterable(uncorrected));
+    fur::Preset meshColour = leopard;
+    meshColour.textures.diffuse.kind = fur::TextureSlot::Kind::Mesh;
+    EXPECT_FALSE(fur::prefilterable(meshColour));
+    // An override asks for them; the plan grants it only where it can.
+    fur::FrameParams f = demoAt(6.0);
+    f.shellCount = 3;
+    f.prefiltered = true;
+    EXPECT_TRUE(fur::planShells(leopard, f, kBox, {}, 1280, 720).prefiltered);
+    EXPECT_FALSE(fur::planShells(uncorrected, f, kBox, {}, 1280, 720).prefiltered);
+    f.shellCount = leopard.shells.layers;
+    EXPECT_FALSE(fur::planShells(leopard, f, kBox, {}, 1280, 720).prefiltered) << "not fewer than authored";
 }

@@ -117,6 +117,20 @@ private slots:
                             [](const fur::Preset& p) { return p.shells.cullBackFaces; });
     }
 
+    void prefilteredShellControlsWithUndo()
+    {
+        // The rule on and prefiltering allowed at any depth: the editor's
+        // close view is deeper than 20 shells of 1.5 px, so the authored
+        // count is drawn until each shell may stand for 16 px.
+        panel().checkBox("lod.enabled")->click();
+        panel().number("lod.prefilterDepth")->spinBox()->setValue(1000.0);
+        QVERIFY(f.document().preset().lod.enabled);
+        checkUndoableChange([&] { panel().number("lod.prefilterParallax")->spinBox()->setValue(16.0); },
+                            [](const fur::Preset& p) { return p.lod.prefilterParallax == 16.0; });
+        checkUndoableChange([&] { panel().number("lod.prefilterDepth")->spinBox()->setValue(0.0); },
+                            [](const fur::Preset& p) { return p.lod.prefilterDepth == 0.0; });
+    }
+
     void groomingControlsCombAndHangTheFur()
     {
         // Gravity hangs Leopard's fur on the demo box (its down, -Z).

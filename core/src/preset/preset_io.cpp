@@ -248,10 +248,14 @@ Preset readPreset(const Node& root)
         length.child("source").fail("\"texture\" needs a texture in /textures/length");
 
     const Node lod = root.child("lod");
-    lod.expectObject({"enabled", "minShells", "shellsPerPixel"});
+    lod.expectObject({"enabled", "minShells", "shellsPerPixel", "prefilterDepth", "prefilterParallax"});
     p.lod.enabled = lod.child("enabled").boolean();
     p.lod.minShells = lod.child("minShells").integer(limits::kMinLayers, limits::kMaxLayers);
     p.lod.shellsPerPixel = lod.child("shellsPerPixel").number(limits::kShellsPerPixel);
+    if (lod.has("prefilterDepth"))
+        p.lod.prefilterDepth = lod.child("prefilterDepth").number(limits::kPrefilterDepth);
+    if (lod.has("prefilterParallax"))
+        p.lod.prefilterParallax = lod.child("prefilterParallax").number(limits::kPrefilterParallax);
 
     // Older presets have no shading block: they are unlit, as the demo.
     if (root.has("shading"))
@@ -409,6 +413,10 @@ Json writePreset(const Preset& p)
         out["shells"]["count"] = p.shells.count;
     if (p.shells.cullBackFaces) // likewise
         out["shells"]["cullBackFaces"] = true;
+    if (p.lod.prefilterDepth != LodSettings{}.prefilterDepth) // likewise
+        out["lod"]["prefilterDepth"] = p.lod.prefilterDepth;
+    if (p.lod.prefilterParallax != LodSettings{}.prefilterParallax)
+        out["lod"]["prefilterParallax"] = p.lod.prefilterParallax;
     if (!(p.shading == ShadingSettings{}))
         out["shading"] = writeShading(p.shading);
     if (!(p.motion == MotionSettings{}))

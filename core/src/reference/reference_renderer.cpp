@@ -9,6 +9,7 @@
 #include "reference/reference_deformation.hpp"
 #include "reference/reference_fins.hpp"
 #include "reference/reference_lighting.hpp"
+#include "reference/reference_prefiltered.hpp"
 #include "reference/reference_raster.hpp"
 #include "reference/reference_sampling.hpp"
 #include "reference/reference_shells.hpp"
@@ -17,6 +18,7 @@
 #include <fur/base/error.hpp>
 #include <fur/material/base_colours.hpp>
 #include <fur/reference/reference_renderer.hpp>
+#include <fur/render/prefiltered_shells.hpp>
 #include <fur/render/shell_plan.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -222,6 +224,34 @@ ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell,
     return v;
 }
 
+// fur.vert's FUR_PREFILTERED branch: drawn shell `shell` at its group's
+// mean height, the authored shells' (j + 1) x thickness and j / N
+// averaged, with the window span from its outermost shell to its innermost.
+ClipVertex prefilteredShellVertex(const VertexInputs& in, std::size_t i, int shell,
+                                  const reference::ShellSet& shells, const reference::WindState& frameWind,
+                                  const Preset& preset, const glm::dmat4& mvp, const glm::dvec2& viewportHalf)
+{
+    const reference::WindState wind = vertexWind(in, i, frameWind);
+    const auto [first, last] = shells.groups[std::size_t(shell)];
+    const double length = in.hairLength[i];
+    const auto pointAt = [&](double j) { // authored shell j, or between two
+        return reference::shellPoint(in.positions[i], in.normals[i], length,
+                                     (j + 1.0) * preset.shells.thickness * length, j / shells.authored, wind,
+                                     preset.wind.stiffness, in.shape(i));
+    };
+    ClipVertex v{mvp * glm::dvec4(pointAt(0.5 * (first + last)), 1.0),
+                 in.uvs[i],
+                 glm::dvec4(1.0),
+                 glm::dvec2(0.0),
+                 {}};
+    // The group's spread on screen, outermost to innermost.
+    const glm::dvec4 outer = mvp * glm::dvec4(pointAt(last), 1.0);
+    const glm::dvec4 inner = mvp * glm::dvec4(pointAt(first), 1.0);
+    if (outer.w > 0.0 && inner.w > 0.0)
+        v.span = (glm::dvec2(inner) / inner.w - glm::dvec2(outer) / outer.w) * viewportHalf;
+    return v;
+}
+
 // The fragment stage plus the per-sample operations after it (depth test,
 // blending, the RGBA8 store) for one pass.
 struct PassState {
@@ -236,6 +266,9 @@ struct PassState {
     const std::vector<glm::dvec4>* authoredColours = nullptr;
     int groupFirst = 0;
     int groupLast = 0;
+    // ... prefiltered: the drawn shell's layer (premultiplied) instead.
+    const reference::MipmappedTexture* prefilteredLayer = nullptr;
+    bool prefilterFootprint = false; // the preset's mipmaps on
     bool quantize = true;
     // Lit presets: the stage and shading for this frame, the drawn shell's
     // layer coefficient (0 for the base mesh).
@@ -349,7 +382,19 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
         return;
     }
     glm::dvec4 c;
-    if (pass.authoredColours) {
+    if (pass.prefilteredLayer) {
+        // Filtered over the group's spread in the layer's texels, and with
+        // mipmaps never finer than the pixel's footprint.
+        const reference::MipmappedTexture& t = *pass.prefilteredLayer;
+        const glm::dvec2 size(t.level(0).width(), t.level(0).height());
+        const double spread =
+            glm::length((f.uvDx * f.span.x + f.uvDy * f.span.y) * size) * kPrefilterSpanFilter;
+        const double footprint =
+            pass.prefilterFootprint ? std::max(glm::length(f.uvDx * size), glm::length(f.uvDy * size)) : 0.0;
+        const double width = std::max(spread, footprint);
+        const glm::dvec4 layer = t.sample(f.uv, width > 0.0 ? std::log2(width) : -1.0);
+        c = {layer.a > 0.0 ? glm::dvec3(layer) / layer.a : glm::dvec3(0.0), layer.a};
+    } else if (pass.authoredColours) {
         c = shellGroup(pass, f);
     } else {
         c = diffuseAt(pass, f.uv) * f.colour;
@@ -468,11 +513,18 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     int drawn = params.shellCount > 0     ? params.shellCount
                 : preset.shells.count > 0 ? preset.shells.count
                                           : preset.shells.layers;
-    if (params.shellCount <= 0 && preset.shells.count <= 0 && preset.lod.enabled) {
-        drawn = planShells(preset, params, meshBounds, contentMaxima(preset, mesh, textures), width, height)
-                    .drawn;
+    // Whether the groups are prefiltered is the same policy's choice
+    // (fur/render/prefiltered_shells.hpp); the layers are the reference's own.
+    bool prefiltered = false;
+    if ((params.shellCount <= 0 && preset.shells.count <= 0 && preset.lod.enabled) ||
+        (params.shellCount > 0 && params.prefiltered)) {
+        const ShellPlan plan =
+            planShells(preset, params, meshBounds, contentMaxima(preset, mesh, textures), width, height);
+        drawn = plan.drawn;
+        prefiltered = plan.prefiltered;
     }
     const reference::ShellSet shells = reference::shellSet(preset, drawn);
+    prefiltered = prefiltered && shells.alpha == reference::ShellAlpha::Groups;
     const reference::WindState wind = reference::windAt(preset.wind, params.timeSeconds);
     const bool lengthFromVertex = preset.length.source == LengthSource::Vertex && mesh.hasLengthFactors();
     const bool lengthFromTexture = preset.length.source == LengthSource::Texture && !textures.length.empty();
@@ -665,6 +717,11 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
             authoredColours.push_back(preset.ramp.sample(double(j) / shells.authored));
         pass.authoredColours = &authoredColours;
     }
+    // One run's diffuse: a mesh-coloured preset is never prefiltered.
+    pass.prefilterFootprint = preset.textures.mipmaps;
+    const std::vector<reference::MipmappedTexture> layers =
+        prefiltered ? reference::prefilteredLayers(textures.diffuse, textures.alpha, shells, authoredColours)
+                    : std::vector<reference::MipmappedTexture>{};
     const glm::dvec2 viewportHalf(width * 0.5, height * 0.5);
     for (const Run& run : runs)
         for (int shell = 0; shell < shells.drawn; ++shell) {
@@ -672,10 +729,13 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
             if (grouped)
                 std::tie(pass.groupFirst, pass.groupLast) = shells.groups[std::size_t(shell)];
             pass.height = shells.layerCoefficient(shell);
+            pass.prefilteredLayer = prefiltered ? &layers[std::size_t(shell)] : nullptr;
             parallelSlices(vertexCount, threads, [&](int, std::size_t begin, std::size_t end) {
                 for (std::size_t i = begin; i < end; ++i)
-                    clip[i] = grouped
-                                  ? groupedShellVertex(in, i, shell, shells, wind, preset, mvp, viewportHalf,
+                    clip[i] =
+                        prefiltered
+                            ? prefilteredShellVertex(in, i, shell, shells, wind, preset, mvp, viewportHalf)
+                        : grouped ? groupedShellVertex(in, i, shell, shells, wind, preset, mvp, viewportHalf,
                                                        pass.lit)
                                   : shellVertex(in, i, shell, shells, wind, preset, colour, mvp, pass.lit);
             });

@@ -67,4 +67,48 @@ glm::dvec4 Texture::sample(const glm::dvec2& uv) const
     return row0 * (1.0 - fy) + row1 * fy;
 }
 
+MipmappedTexture::MipmappedTexture(std::vector<Texture> levels) : m_levels(std::move(levels))
+{
+    if (m_levels.empty())
+        m_levels.emplace_back(Image{});
+}
+
+MipmappedTexture MipmappedTexture::boxFiltered(const Image& image)
+{
+    std::vector<Texture> levels;
+    levels.emplace_back(image);
+    while (levels.back().width() > 1 || levels.back().height() > 1) {
+        const Texture& above = levels.back();
+        const int w = std::max(above.width() / 2, 1), h = std::max(above.height() / 2, 1);
+        Image level(w, h, 4);
+        level.highDynamicRange = image.highDynamicRange;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                glm::dvec4 sum(0.0);
+                for (int dy = 0; dy < 2; ++dy)
+                    for (int dx = 0; dx < 2; ++dx)
+                        sum += above.texel(std::min(2 * x + dx, above.width() - 1),
+                                           std::min(2 * y + dy, above.height() - 1));
+                for (int c = 0; c < 4; ++c)
+                    level.at(x, y, c) = float(sum[c] * 0.25);
+            }
+        levels.emplace_back(level);
+    }
+    return MipmappedTexture(std::move(levels));
+}
+
+glm::dvec4 MipmappedTexture::sample(const glm::dvec2& uv, double lod) const
+{
+    if (!(lod > 0.0)) // also NaN
+        return m_levels.front().sample(uv);
+    const int last = levelCount() - 1;
+    const double d = std::min(lod, double(last));
+    const int lower = int(std::floor(d));
+    if (lower >= last)
+        return m_levels.back().sample(uv);
+    const double t = d - lower;
+    return m_levels[std::size_t(lower)].sample(uv) * (1.0 - t) +
+           m_levels[std::size_t(lower + 1)].sample(uv) * t;
+}
+
 } // namespace fur::reference

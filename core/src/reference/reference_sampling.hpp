@@ -34,4 +34,27 @@ private:
     std::vector<glm::dvec4> m_texels;
 };
 
+// A texture with a chain of levels, read as GL_LINEAR_MIPMAP_LINEAR with
+// GL_REPEAT reads it (only the prefiltered shells' layers and their
+// sources are read this way: the reference models no other mipmaps).
+class MipmappedTexture {
+public:
+    // Level i + 1 half the size of level i (at least 1), down to 1 x 1.
+    explicit MipmappedTexture(std::vector<Texture> levels);
+    // The image as uploaded, and below it each level the 2 x 2 mean of the
+    // one above (an odd size repeats its last column or row), stored as
+    // an 8-bit level stores it unless the image is high dynamic range:
+    // what glGenerateMipmap makes of it.
+    static MipmappedTexture boxFiltered(const Image& image);
+
+    int levelCount() const { return int(m_levels.size()); }
+    const Texture& level(int i) const { return m_levels[std::size_t(i)]; }
+    // At `lod` <= 0 level 0 bilinear (magnification), else the two levels
+    // about it (clamped to the last) bilinear, blended by its fraction.
+    glm::dvec4 sample(const glm::dvec2& uv, double lod) const;
+
+private:
+    std::vector<Texture> m_levels;
+};
+
 } // namespace fur::reference

@@ -3,12 +3,14 @@
 #include "render/gl/gpu_fins.hpp"
 #include "render/gl/gpu_mesh.hpp"
 #include "render/gl/gpu_texture.hpp"
+#include "render/gl/prefiltered_layers.hpp"
 #include "render/gl/shell_programs.hpp"
 #include "render/gl/state_guard.hpp"
 
 #include <fur/base/error.hpp>
 #include <fur/material/base_colours.hpp>
 #include <fur/render/content_hash.hpp>
+#include <fur/render/prefiltered_shells.hpp>
 #include <fur/render/renderer.hpp>
 #include <fur/render/shell_groups.hpp>
 #include <fur/render/shell_model.hpp>
@@ -76,6 +78,8 @@ struct Renderer::Impl {
     // uploaded again only when the ramp or the authored count change.
     std::optional<std::pair<ColourRamp, int>> shellColoursKey;
     gl::Buffer shellColours;
+    // Far fur's layers (fur/render/prefiltered_shells.hpp), per drawn count.
+    gl::PrefilteredLayers prefilteredLayers;
     FloatBlendTarget floatTarget; // BlendPrecision::Float frames blend here
 
     static_assert(limits::kMaxLayers == 256, "fur.frag's ShellColours block holds vec4 uShellColour[256]");
@@ -156,6 +160,28 @@ struct Renderer::Impl {
             return baseColours[std::size_t(material)].id();
         return std::size_t(material) < factorTexels.size() ? factorTexels[std::size_t(material)].id()
                                                            : white.id();
+    }
+
+    // Binds drawn shells' prefiltered layers on their unit, made first when
+    // the textures or the ramp changed or the count is new.
+    // Leaves the draw framebuffer and viewport unset when it made any.
+    void bindPrefilteredLayers(int authored, int drawn)
+    {
+        prepareShellColours(authored);
+        glBindBufferBase(GL_UNIFORM_BUFFER, gl::kShellColoursBinding, shellColours.id());
+        gl::PrefilterContent content;
+        content.diffuseHash = textureHashes[0];
+        content.maskHash = textureHashes[1];
+        content.width = std::max({uploadedSizes[0].width, uploadedSizes[1].width, 1});
+        content.height = std::max({uploadedSizes[0].height, uploadedSizes[1].height, 1});
+        content.colours = authoredShellColours(preset.ramp, authored);
+        bool made = false;
+        const gl::Texture& layers = prefilteredLayers.get(content, drawn, diffuse.id(), alpha.id(), made);
+        if (made)
+            ++uploads.prefilteredLayers;
+        glActiveTexture(GL_TEXTURE0 + gl::kPrefilteredUnit);
+        glBindTexture(GL_TEXTURE_2D_ARRAY, layers.id());
+        glActiveTexture(GL_TEXTURE0);
     }
 
     ContentMaxima maxima() const
@@ -510,10 +536,18 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     stats.shellsDrawn = plan.instances;
     stats.shellsTrimmed = plan.culled ? 0 : frame.drawn - plan.instances;
     stats.adaptive = plan.adaptive;
+    // Planned only for a prefilterable preset, so always with fewer shells grouped.
+    const bool prefiltered = plan.prefiltered && frame.grouped;
+    stats.prefiltered = prefiltered;
     stats.culled = plan.culled;
     stats.furDepthPixels = plan.furDepthPixels;
     if (plan.culled)
         return stats; // nothing of the fur or its mesh is in view
+    if (prefiltered && plan.instances > 0) {
+        d.bindPrefilteredLayers(frame.authored, frame.drawn);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+        glViewport(target.x, target.y, target.width, target.height);
+    }
 
     // Model, view and projection composed in double; the mesh's own origin
     // is folded in here so the float matrix only carries eye-relative values.
@@ -650,7 +684,8 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     features.lengthTexture = preset.length.source == LengthSource::Texture && d.textureMax.hasLengthMap;
     features.lengthMeshUv = features.lengthTexture && preset.length.mapSpace == LengthMapSpace::Mesh;
     features.opacityCorrection = frame.powerCorrected();
-    features.shellGroups = frame.grouped;
+    features.shellGroups = frame.grouped && !prefiltered;
+    features.prefiltered = prefiltered;
     features.lit = lit;
     features.lights = baseFeatures.lights;
     features.skin = skin;
@@ -745,6 +780,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         finFeatures.fins = true;
         finFeatures.opacityCorrection = false;
         finFeatures.shellGroups = false;
+        finFeatures.prefiltered = false;
         const gl::ShellProgram& program = d.programs.get(finFeatures);
         setShellUniforms(program);
         glUniform1i(program.finTipFirst, fins.tipFirst);
@@ -770,17 +806,22 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     }
 
     // The probe's reads out, on plain shells only.
-    const bool plainShells = !features.shellGroups && !features.lit && !features.strandShape;
+    const bool plainShells =
+        !features.shellGroups && !features.prefiltered && !features.lit && !features.strandShape;
     features.probeNoDiffuse = d.probe.noDiffuseRead && plainShells;
     features.probeNoMask = d.probe.noMaskRead && plainShells;
     const gl::ShellProgram& shell = d.programs.get(features);
     setShellUniforms(shell);
     if (features.opacityCorrection)
         glUniform1f(shell.opacityExponent, float(frame.opacityExponent));
-    if (features.shellGroups) {
+    if (features.shellGroups || features.prefiltered) {
         glUniform1i(shell.authored, frame.authored);
         glUniform1f(shell.authoredSpacing, float(preset.shells.thickness));
         glUniform2f(shell.viewportHalf, float(target.width) * 0.5f, float(target.height) * 0.5f);
+    }
+    if (features.prefiltered) {
+        glUniform1f(shell.spanFilter, float(kPrefilterSpanFilter));
+        glUniform1i(shell.footprintFilter, d.texturesMipmapped ? 1 : 0);
     }
     if (preset.shells.cullBackFaces || d.probe.cullBackFaces)
         glEnable(GL_CULL_FACE); // glCullFace(GL_BACK) and the winding as for the base

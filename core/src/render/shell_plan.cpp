@@ -1,3 +1,4 @@
+#include <fur/render/prefiltered_shells.hpp>
 #include <fur/render/shell_groups.hpp>
 #include <fur/render/shell_model.hpp>
 #include <fur/render/shell_plan.hpp>
@@ -134,6 +135,15 @@ int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixe
     return grouped && 2 * drawn > authored ? authored : drawn;
 }
 
+int prefilteredShellCount(const LodSettings& lod, int authored, double furDepthPixels)
+{
+    if (!(lod.prefilterParallax > 0.0) || !std::isfinite(furDepthPixels) ||
+        !(furDepthPixels <= lod.prefilterDepth))
+        return 0;
+    const double wanted = std::max(std::ceil(std::max(furDepthPixels, 0.0) / lod.prefilterParallax), 1.0);
+    return wanted < double(authored) ? int(wanted) : 0;
+}
+
 int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxima)
 {
     // Zero-length fur is not invisible: on an open mesh seen from behind
@@ -157,6 +167,17 @@ int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxi
     return last + 1;
 }
 
+LodChoice lodChoice(const Preset& preset, double furDepthPixels)
+{
+    const int authored = std::clamp(preset.shells.layers, limits::kMinLayers, limits::kMaxLayers);
+    if (prefilterable(preset) && preset.lod.prefilterParallax > 0.0 && preset.lod.prefilterDepth > 0.0) {
+        const int prefiltered = prefilteredShellCount(preset.lod, authored, furDepthPixels);
+        // Deeper fur than the prefiltered shells serve: the authored count.
+        return prefiltered > 0 ? LodChoice{prefiltered, true} : LodChoice{authored, false};
+    }
+    return {adaptiveShellCount(preset.lod, authored, furDepthPixels, preset.shells.opacityCorrection), false};
+}
+
 ShellPlan planShells(const Preset& preset, const FrameParams& params, const Bounds& meshBounds,
                      const ContentMaxima& maxima, int viewportWidth, int viewportHeight)
 {
@@ -172,13 +193,16 @@ ShellPlan planShells(const Preset& preset, const FrameParams& params, const Boun
     const double furLength =
         preset.shells.thickness * authored * preset.length.scale * maxima.length * params.furScale * scale;
     plan.furDepthPixels = projectedFurDepthPixels(params.camera, world, furLength, viewportHeight);
+    const bool canPrefilter = prefilterable(preset);
     if (params.shellCount > 0) {
         plan.drawn = std::clamp(params.shellCount, 1, limits::kMaxLayers);
+        plan.prefiltered = params.prefiltered && canPrefilter && plan.drawn < authored;
     } else if (preset.shells.count > 0) {
         plan.drawn = std::clamp(preset.shells.count, 1, limits::kMaxLayers);
     } else if (preset.lod.enabled) {
-        plan.drawn =
-            adaptiveShellCount(preset.lod, authored, plan.furDepthPixels, preset.shells.opacityCorrection);
+        const LodChoice choice = lodChoice(preset, plan.furDepthPixels);
+        plan.drawn = choice.drawn;
+        plan.prefiltered = choice.prefiltered;
         plan.adaptive = true;
     } else {
         plan.drawn = authored;

@@ -182,6 +182,14 @@ struct LodSettings {
     int minShells = 4;    // never fewer shells than this (nor more than authored)
     double shellsPerPixel =
         4.0; // shells per pixel of projected fur depth (chosen from fur bench, docs/benchmarks.md)
+    // Far fur: where a plain preset's fur is at most prefilterDepth pixels
+    // deep on screen, prefiltered shells (fur/render/prefiltered_shells.hpp),
+    // each standing for at most prefilterParallax pixels of that depth:
+    // ceil(fur depth / prefilterParallax) of them, while that is fewer than
+    // authored. Either 0: never (the view-ray groups). Chosen from fur bench
+    // (docs/benchmarks.md).
+    double prefilterDepth = 4.5;
+    double prefilterParallax = 1.5;
 
     bool operator==(const LodSettings&) const = default;
 };
@@ -219,6 +227,8 @@ constexpr Range kWindStrength{0.0, 1e4};
 constexpr Range kSpeed{0.0, 100.0};
 constexpr Range kLengthScale{0.0, 100.0};
 constexpr Range kShellsPerPixel{0.01, 16.0};
+constexpr Range kPrefilterDepth{0.0, 1024.0};
+constexpr Range kPrefilterParallax{0.0, 64.0};
 constexpr Range kMotionStrength{0.0, 10.0};
 constexpr Range kMotionMaxBend{0.0, 1e4};
 constexpr Range kGroomStrength{0.0, 1.0};

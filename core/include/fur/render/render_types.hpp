@@ -39,6 +39,10 @@ struct FrameParams {
     glm::dmat4 model{1.0};    // e.g. turntable(yaw); may mirror
     double timeSeconds = 0.0; // drives the wind only; kept in double
     int shellCount = 0;       // 0: the authored count, or the LOD rule's when the preset enables it; else M
+    // With shellCount below the authored count, for a prefilterable preset
+    // (fur/render/prefiltered_shells.hpp): prefiltered shells instead of the
+    // view-ray groups. The LOD rule chooses by itself.
+    bool prefiltered = false;
     glm::dvec4 background{0.3, 0.3, 0.3, 1.0};
     bool clear = true; // clear colour and depth first
     BlendPrecision precision = BlendPrecision::Target;
@@ -68,6 +72,7 @@ struct FrameStats {
     int shellsDrawn = 0;         // instances drawn: M less the trimmed ones
     int shellsTrimmed = 0;       // trailing shells that cannot show (alpha 0 everywhere)
     bool adaptive = false;       // M came from the preset's LOD rule
+    bool prefiltered = false;    // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
     bool culled = false;         // the fur was outside the view: nothing drawn
     double furDepthPixels = 0.0; // the fur's length on screen at its nearest point
     std::size_t triangles = 0;   // base + all shells + fins

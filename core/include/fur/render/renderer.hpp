@@ -115,6 +115,10 @@ public:
         // with fins) and their triangles (once per arrangement of parts).
         int finMeshes = 0;
         int finArrangements = 0;
+        // Prefiltered shells' arrays (fur/render/prefiltered_shells.hpp):
+        // one per drawn count, made again only when the diffuse, the mask,
+        // the ramp, the authored count or the mipmaps change.
+        int prefilteredLayers = 0;
     };
     UploadCounts uploadCounts() const;
 

@@ -45,6 +45,7 @@ struct ShellPlan {
     int instances = 0;           // shells actually drawn: M less the trailing shells that cannot show
     bool culled = false;         // the fur's bounds are outside the view: nothing is drawn
     bool adaptive = false;       // M came from the LOD rule
+    bool prefiltered = false;    // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
     double furDepthPixels = 0.0; // the fur's length on screen at its nearest point
 };
 
@@ -68,6 +69,18 @@ double projectedFurDepthPixels(const Camera& camera, const Bounds& worldBounds, 
 // more grouped shells than that were not faster. Monotone in the depth.
 int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixels, bool grouped);
 
+// The LOD rule's far fur, for a prefilterable preset: where the fur depth
+// is at most lod.prefilterDepth, ceil(fur depth / lod.prefilterParallax)
+// prefiltered shells (at least 1), so no drawn shell stands for more than
+// that many pixels of the fur's depth; 0 deeper, where that is not fewer
+// than authored, or with either setting 0. Where it gives way
+// the plan draws the authored count, so the choice is monotone in the
+// depth: a prefilterable preset's view-ray groups would only be drawn below
+// N / (2 shellsPerPixel) px (the cap above), inside the prefiltered range
+// for the defaults. Presets that cannot be prefiltered (or parallax 0) keep
+// adaptiveShellCount.
+int prefilteredShellCount(const LodSettings& lod, int authored, double furDepthPixels);
+
 // Shells 0..instances-1 can show; the trailing ones have alpha 0 for every
 // texel (ramp alpha <= 0 at their height, or at every height of their group
 // when fewer shells stand for the authored ones, or no diffuse alpha or mask
@@ -75,6 +88,16 @@ int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixe
 // ones write depth too, which only matters to a caller that draws more into
 // the same depth buffer afterwards (Renderer::setSkipInvisible(false) then).
 int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxima);
+
+// The LOD rule's whole choice at a fur depth for an adaptive preset: the
+// prefiltered count where the preset can be prefiltered and that applies,
+// else the authored count (prefilterable presets) or adaptiveShellCount.
+struct LodChoice {
+    int drawn = 0;
+    bool prefiltered = false;
+    bool operator==(const LodChoice&) const = default;
+};
+LodChoice lodChoice(const Preset& preset, double furDepthPixels);
 
 ShellPlan planShells(const Preset& preset, const FrameParams& params, const Bounds& meshBounds,
                      const ContentMaxima& maxima, int viewportWidth, int viewportHeight);

@@ -72,6 +72,10 @@ inline void deleteQuery(GLuint n)
 {
     glDeleteQueries(1, &n);
 }
+inline void deleteSampler(GLuint n)
+{
+    glDeleteSamplers(1, &n);
+}
 
 using Buffer = Handle<deleteBuffer>;
 using VertexArray = Handle<deleteVertexArray>;
@@ -81,6 +85,7 @@ using Renderbuffer = Handle<deleteRenderbuffer>;
 using Program = Handle<deleteProgram>;
 using Shader = Handle<deleteShader>;
 using Query = Handle<deleteQuery>;
+using Sampler = Handle<deleteSampler>;
 
 // glGen* returns one new name through a pointer; every create function is
 // that call wrapped in its owner.
@@ -123,6 +128,14 @@ inline VertexArray createVertexArray()
 inline Texture createTexture()
 {
     return generate<Texture, genTexture>();
+}
+inline void genSampler(GLsizei c, GLuint* n)
+{
+    glGenSamplers(c, n);
+}
+inline Sampler createSampler()
+{
+    return generate<Sampler, genSampler>();
 }
 inline Framebuffer createFramebuffer()
 {

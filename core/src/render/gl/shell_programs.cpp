@@ -14,7 +14,8 @@ unsigned ShellFeatures::key() const
            unsigned(lobes) << 12 | unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15 |
            unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18 |
            unsigned(groom) << 19 | unsigned(lengthMeshUv) << 20 | unsigned(strandShape) << 21 |
-           unsigned(fins) << 22 | unsigned(probeNoDiffuse) << 23 | unsigned(probeNoMask) << 24;
+           unsigned(fins) << 22 | unsigned(probeNoDiffuse) << 23 | unsigned(probeNoMask) << 24 |
+           unsigned(prefiltered) << 25;
 }
 
 std::string ShellFeatures::describe() const
@@ -30,6 +31,8 @@ std::string ShellFeatures::describe() const
         s += "+correction";
     if (shellGroups)
         s += "+groups";
+    if (prefiltered)
+        s += "+prefiltered";
     if (lit)
         s += "+lit" + std::to_string(lights);
     if (lobes)
@@ -84,6 +87,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_OPACITY_CORRECTION");
     if (f.shellGroups)
         defines.push_back("FUR_SHELL_GROUPS");
+    if (f.prefiltered)
+        defines.push_back("FUR_PREFILTERED");
     if (f.lit) {
         defines.push_back("FUR_LIT");
         defines.push_back("FUR_LIGHTS " + std::to_string(f.lights));
@@ -161,6 +166,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.finTipFirst = loc("uFinTipFirst");
     p.finStrength = loc("uFinStrength");
     p.finFade = loc("uFinFade");
+    p.spanFilter = loc("uSpanFilter");
+    p.footprintFilter = loc("uFootprintFilter");
     p.modelLinear = loc("uModelLinear");
     p.normalMatrix = loc("uNormalMatrix");
     p.eyeFromOrigin = loc("uEyeFromOrigin");
@@ -194,6 +201,7 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     glUniform1i(loc("uPalette"), GLint(kPaletteUnit));
     glUniform1i(loc("uMorphDeltas"), GLint(kMorphDeltaUnit));
     glUniform1i(loc("uMorphWeights"), GLint(kMorphWeightUnit));
+    glUniform1i(loc("uPrefiltered"), GLint(kPrefilteredUnit));
     const GLuint block = glGetUniformBlockIndex(id, "ShellColours");
     if (block != GL_INVALID_INDEX)
         glUniformBlockBinding(id, block, kShellColoursBinding);

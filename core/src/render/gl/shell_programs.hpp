@@ -18,6 +18,8 @@ constexpr GLuint kShellColoursBinding = 0;
 constexpr GLuint kPaletteUnit = 4;
 constexpr GLuint kMorphDeltaUnit = 5;
 constexpr GLuint kMorphWeightUnit = 6;
+// fur.frag's prefiltered shell layers (a 2D array; prefiltered_layers.hpp).
+constexpr GLuint kPrefilteredUnit = 7;
 
 struct ShellFeatures {
     bool shells = false;
@@ -27,6 +29,7 @@ struct ShellFeatures {
     bool lengthMeshUv = false;      // lengthTexture: read with the mesh's own UVs (LengthMapSpace::Mesh)
     bool opacityCorrection = false; // M > N: alpha^(N/M)
     bool shellGroups = false;       // M < N: each drawn shell composites its group of authored ones
+    bool prefiltered = false;       // M < N instead: each drawn shell reads its group's prefiltered layer
     bool lit = false;               // the hair model (shells) or Lambert (base) under the stage
     bool maskStrand = false;        // lit: the secondary lobe masked by the strand mask
     bool maskNoise = false;         // lit: ... or by value noise
@@ -63,6 +66,7 @@ struct ShellProgram {
     GLint strandDensity = -1, taper = -1, lengthVariation = -1, curl = -1, clumping = -1, clumps = -1;
     GLint authored = -1, authoredSpacing = -1, viewportHalf = -1;
     GLint finTipFirst = -1, finStrength = -1, finFade = -1;
+    GLint spanFilter = -1, footprintFilter = -1;
     // FUR_LIT
     GLint modelLinear = -1, normalMatrix = -1, eyeFromOrigin = -1, ambientSH = -1;
     GLint lightDirection = -1, lightRadiance = -1, occlusion = -1, occlusionCurve = -1;

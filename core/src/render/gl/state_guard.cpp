@@ -42,6 +42,8 @@ StateGuard::StateGuard()
         glActiveTexture(GLenum(GL_TEXTURE0 + kBufferTextureFirst + i));
         glGetIntegerv(GL_TEXTURE_BINDING_BUFFER, &m_bufferTextures[i]);
     }
+    glActiveTexture(GLenum(GL_TEXTURE0 + kArrayTextureUnit));
+    glGetIntegerv(GL_TEXTURE_BINDING_2D_ARRAY, &m_arrayTexture);
     glGetIntegerv(GL_TEXTURE_BUFFER_BINDING, &m_textureBuffer);
     glActiveTexture(GLenum(m_activeTexture));
 }
@@ -69,6 +71,8 @@ StateGuard::~StateGuard()
         glActiveTexture(GLenum(GL_TEXTURE0 + kBufferTextureFirst + i));
         glBindTexture(GL_TEXTURE_BUFFER, GLuint(m_bufferTextures[i]));
     }
+    glActiveTexture(GLenum(GL_TEXTURE0 + kArrayTextureUnit));
+    glBindTexture(GL_TEXTURE_2D_ARRAY, GLuint(m_arrayTexture));
     glBindBuffer(GL_TEXTURE_BUFFER, GLuint(m_textureBuffer));
     glActiveTexture(GLenum(m_activeTexture));
     glBindVertexArray(GLuint(m_vertexArray));

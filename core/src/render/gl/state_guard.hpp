@@ -51,6 +51,9 @@ private:
     static constexpr int kBufferTextureFirst = 4, kBufferTextureUnits = 3;
     GLint m_bufferTextures[kBufferTextureUnits] = {};
     GLint m_textureBuffer = 0;
+    // Unit 7: the prefiltered shells' 2D array (kPrefilteredUnit).
+    static constexpr int kArrayTextureUnit = 7;
+    GLint m_arrayTexture = 0;
 };
 
 } // namespace fur::gl
