@@ -11,6 +11,7 @@
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/fill_rate.hpp>
 #include <fur/render/offscreen.hpp>
+#include <fur/render/prefiltered_shells.hpp>
 #include <fur/render/renderer.hpp>
 
 #include <glm/geometric.hpp>
@@ -416,12 +417,25 @@ int bench(const BenchOptions& o)
         counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
         return counts;
     };
+    // Prefiltered shells at fixed counts below the authored one (the LOD
+    // rule's own choice is the adaptive row).
+    const std::vector<int> prefilteredCounts =
+        quick ? std::vector<int>{1, 3} : std::vector<int>{1, 2, 3, 4, 8};
+    const auto prefilteredFor = [&](const fur::Preset& preset) {
+        std::vector<int> counts;
+        if (fur::prefilterable(preset))
+            for (int m : prefilteredCounts)
+                if (m < preset.shells.layers)
+                    counts.push_back(m);
+        return counts;
+    };
     std::size_t total = 0;
     for (const std::string& id : presets) {
         const auto preset = fur::findBuiltinPreset(id);
         if (!preset)
             throw UsageError("no built-in preset '" + id + "'");
-        total += 3 * (countsFor(preset->shells.layers).size() + 4); // + adaptive row, two floor rows, lit
+        // + adaptive row, two floor rows, lit
+        total += 3 * (countsFor(preset->shells.layers).size() + prefilteredFor(*preset).size() + 4);
     }
     std::size_t done = 0;
     for (const std::string& id : presets) {
@@ -446,6 +460,7 @@ int bench(const BenchOptions& o)
             refFrame.shellCount = kReferenceShells;
             const fur::Image reference = bench.referenceImage(refFrame);
 
+            fur::Image authoredImage;
             for (int count : countsFor(preset->shells.layers)) {
                 BenchRow row;
                 row.preset = preset->name;
@@ -466,6 +481,7 @@ int bench(const BenchOptions& o)
                     row.psnrFloat = fur::compareImages(bench.read(), reference).psnr;
                 }
                 if (row.authored) {
+                    authoredImage = image;
                     const fur::Image cpu =
                         fur::renderReference(*preset, mesh, textures, frame, width, height);
                     row.psnrCpu = fur::compareImages(image, cpu).psnr;
@@ -474,6 +490,28 @@ int bench(const BenchOptions& o)
                 ++done;
                 std::cerr << "[" << done << "/" << total << "] " << row.preset << " " << row.distance << " "
                           << count << " shells: " << row.medianMs << " ms, " << row.psnr << " dB\n";
+            }
+            for (int count : prefilteredFor(*preset)) {
+                BenchRow row;
+                row.preset = preset->name;
+                row.distance = d.name;
+                row.furDepthPixels = depthPx;
+                row.shells = count;
+                row.prefiltered = true;
+                fur::FrameParams prefiltered = frame;
+                prefiltered.shellCount = count;
+                prefiltered.prefiltered = true;
+                const fur::Image image = bench.timed(prefiltered, row);
+                const fur::ImageDifference diff = fur::compareImages(image, reference);
+                row.rmse = diff.rmse;
+                row.psnr = diff.psnr;
+                row.ssim = diff.ssim;
+                row.psnrAuthored = fur::compareImages(image, authoredImage).psnr;
+                report.rows.push_back(row);
+                ++done;
+                std::cerr << "[" << done << "/" << total << "] " << row.preset << " " << row.distance << " "
+                          << count << " prefiltered: " << row.medianMs << " ms, " << row.psnr << " dB, "
+                          << row.psnrAuthored << " dB to the authored frame\n";
             }
             // The preset's LOD rule (as `fur render --shells auto`).
             {
@@ -486,17 +524,21 @@ int bench(const BenchOptions& o)
                 row.furDepthPixels = depthPx;
                 row.adaptive = true;
                 frame.shellCount = 0;
-                row.shells = bench.render(frame).shellCount;
-                const fur::ImageDifference diff = fur::compareImages(bench.timed(frame, row), reference);
+                const fur::FrameStats stats = bench.render(frame);
+                row.shells = stats.shellCount;
+                row.prefiltered = stats.prefiltered;
+                const fur::Image image = bench.timed(frame, row);
+                const fur::ImageDifference diff = fur::compareImages(image, reference);
                 row.rmse = diff.rmse;
                 row.psnr = diff.psnr;
                 row.ssim = diff.ssim;
+                row.psnrAuthored = fur::compareImages(image, authoredImage).psnr;
                 report.rows.push_back(row);
                 bench.renderer().setPreset(*preset);
                 ++done;
                 std::cerr << "[" << done << "/" << total << "] " << row.preset << " " << row.distance
-                          << " auto (" << row.shells << " shells): " << row.medianMs << " ms, " << row.psnr
-                          << " dB\n";
+                          << " auto (" << row.shells << (row.prefiltered ? " prefiltered" : "")
+                          << " shells): " << row.medianMs << " ms, " << row.psnr << " dB\n";
             }
             report.floors.push_back(frameFloor(bench, *preset, d.name, frame, report.rows));
             done += 2;
@@ -581,7 +623,9 @@ screen large, medium, small), renders with fixed shell counts 2..128 (opacity co
 fewer than authored are grouped), half the authored count and the authored count, times
 each (median of N frames after a warm-up, each finished with glFinish) and measures its
 error against a 256-shell render of the same view blended in half float (RMSE, PSNR,
-SSIM), both as the 8-bit target blends and with float blending (--precision float); the
+SSIM), both as the 8-bit target blends and with float blending (--precision float);
+prefiltered shells at 1, 2, 3, 4 and 8 (below the authored count, unlit unshaped presets),
+also against the authored count's frame (keeps the look: 45 dB against both); the
 preset's adaptive shell count (its LOD rule) against the authored one; the authored count
 against the CPU reference renderer; and the view's floor (the frame without shells and
 with one uncorrected shell: the most any shell count can gain). Also: one instanced draw

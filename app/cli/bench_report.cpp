@@ -31,14 +31,16 @@ std::string csv(const BenchReport& r)
 {
     std::ostringstream s;
     s << "preset,distance,fur_depth_px,shells,authored,adaptive,median_ms,min_ms,max_ms,rmse,psnr_db,ssim,"
-         "psnr_cpu_db,psnr_float_db\n";
+         "psnr_cpu_db,psnr_float_db,prefiltered,psnr_authored_db\n";
     for (const BenchRow& row : r.rows)
         s << row.preset << "," << row.distance << "," << number(row.furDepthPixels, 2) << "," << row.shells
           << "," << (row.authored ? 1 : 0) << "," << (row.adaptive ? 1 : 0) << "," << number(row.medianMs, 3)
           << "," << number(row.minMs, 3) << "," << number(row.maxMs, 3) << "," << number(row.rmse, 6) << ","
           << number(row.psnr, 2) << "," << number(row.ssim, 5) << ","
           << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << ","
-          << (row.adaptive ? "" : number(row.psnrFloat, 2)) << "\n";
+          << (row.adaptive || row.prefiltered ? "" : number(row.psnrFloat, 2)) << ","
+          << (row.prefiltered ? 1 : 0) << "," << (row.psnrAuthored >= 0 ? number(row.psnrAuthored, 2) : "")
+          << "\n";
     return s.str();
 }
 
@@ -58,26 +60,62 @@ std::string markdown(const BenchReport& r)
       << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRow& row : r.rows)
         s << "| " << row.preset << " | " << row.distance << " | " << number(row.furDepthPixels, 1) << " | "
-          << row.shells
+          << row.shells << (row.prefiltered ? " prefiltered" : "")
           << (row.adaptive   ? " (auto)"
               : row.authored ? " (authored)"
                              : "")
           << " | " << number(row.medianMs, 2) << " (" << number(row.minMs, 2) << "-" << number(row.maxMs, 2)
           << ") | " << number(row.rmse, 5) << " | " << number(row.psnr, 2) << " | " << number(row.ssim, 4)
-          << " | " << (row.adaptive ? "" : number(row.psnrFloat, 2)) << " | "
+          << " | " << (row.adaptive || row.prefiltered ? "" : number(row.psnrFloat, 2)) << " | "
           << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << " |\n";
-    s << "\n## The adaptive shell count against the authored count\n\n"
-      << "| preset | distance | fur depth (px) | auto shells | speed-up | PSNR cost dB "
-         "|\n|---|---|---|---|---|---|\n";
-    for (const BenchRow& a : r.rows) {
-        if (!a.adaptive)
-            continue;
+    const auto authoredOf = [&](const BenchRow& a) -> const BenchRow* {
         for (const BenchRow& n : r.rows)
             if (n.authored && !n.adaptive && n.preset == a.preset && n.distance == a.distance)
-                s << "| " << a.preset << " | " << a.distance << " | " << number(a.furDepthPixels, 1) << " | "
-                  << a.shells << " of " << n.shells << " | "
-                  << number(n.medianMs / std::max(a.medianMs, 1e-9), 2) << "x | "
-                  << number(n.psnr - a.psnr, 2) << " |\n";
+                return &n;
+        return nullptr;
+    };
+    const auto floorOf = [&](const BenchRow& a) -> const FrameFloor* {
+        for (const FrameFloor& f : r.floors)
+            if (f.preset == a.preset && f.distance == a.distance)
+                return &f;
+        return nullptr;
+    };
+    // The criterion (docs/benchmarks.md): 45 dB against the converged fur and
+    // against the authored count's frame.
+    const auto keepsTheLook = [](const BenchRow& a) {
+        return a.psnr >= kKeepsTheLookDb && a.psnrAuthored >= kKeepsTheLookDb ? "yes" : "no";
+    };
+    s << "\n## The adaptive shell count against the authored count\n\n"
+      << "The preset's LOD rule switched on. Keeps the look: at least " << number(kKeepsTheLookDb, 0)
+      << " dB against the converged fur and against the authored count's frame.\n\n"
+      << "| preset | distance | fur depth (px) | auto shells | speed-up | PSNR dB | PSNR cost dB | "
+         "PSNR to authored dB | keeps the look |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const BenchRow& a : r.rows) {
+        const BenchRow* n = a.adaptive ? authoredOf(a) : nullptr;
+        if (n)
+            s << "| " << a.preset << " | " << a.distance << " | " << number(a.furDepthPixels, 1) << " | "
+              << a.shells << " of " << n->shells << (a.prefiltered ? " prefiltered" : "") << " | "
+              << number(n->medianMs / std::max(a.medianMs, 1e-9), 2) << "x | " << number(a.psnr, 2) << " | "
+              << number(n->psnr - a.psnr, 2) << " | " << number(a.psnrAuthored, 2) << " | " << keepsTheLook(a)
+              << " |\n";
+    }
+    s << "\n## Prefiltered shells\n\n"
+      << "Each drawn shell one read of its group's composite (fur/render/prefiltered_shells.hpp), at "
+         "fixed counts in every view; the speed-up over the authored count, the frame against the "
+         "view's floor (one uncorrected shell), and the error against the converged fur and against the "
+         "authored count's frame.\n\n"
+      << "| preset | distance | fur depth (px) | shells | median ms | speed-up | / floor | PSNR dB | PSNR to "
+         "authored dB | keeps the look |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const BenchRow& a : r.rows) {
+        const BenchRow* n = a.prefiltered && !a.adaptive ? authoredOf(a) : nullptr;
+        const FrameFloor* f = n ? floorOf(a) : nullptr;
+        if (n)
+            s << "| " << a.preset << " | " << a.distance << " | " << number(a.furDepthPixels, 1) << " | "
+              << a.shells << " of " << n->shells << " | " << number(a.medianMs, 2) << " | "
+              << number(n->medianMs / std::max(a.medianMs, 1e-9), 2) << "x | "
+              << (f ? number(a.medianMs / std::max(f->oneShellMs, 1e-9), 2) + "x" : "") << " | "
+              << number(a.psnr, 2) << " | " << number(a.psnrAuthored, 2) << " | " << keepsTheLook(a)
+              << " |\n";
     }
     s << "\n## The frame's floor: what any shell count could gain\n\n"
       << "The authored count's frame against the same frame without shells (clear and base mesh) and "
@@ -217,14 +255,19 @@ fur::Image plot(const BenchReport& r)
         if (added)
             panels.push_back({row.preset, {}});
         std::vector<PlotSeries>& series = panels[it->second].series;
-        auto s = std::find_if(series.begin(), series.end(),
-                              [&](const PlotSeries& x) { return x.name == row.distance; });
+        // Prefiltered shells: a line of their own per distance, darker.
+        const std::string name = row.distance + (row.prefiltered ? " prefiltered" : "");
+        auto s =
+            std::find_if(series.begin(), series.end(), [&](const PlotSeries& x) { return x.name == name; });
         if (s == series.end()) {
             PlotSeries fresh;
-            fresh.name = row.distance;
+            fresh.name = name;
             const auto colour = kDistanceColours.find(row.distance);
             if (colour != kDistanceColours.end())
                 fresh.colour = colour->second;
+            if (row.prefiltered)
+                for (float& c : fresh.colour)
+                    c *= 0.55f;
             series.push_back(fresh);
             s = series.end() - 1;
         }

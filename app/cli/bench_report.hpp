@@ -7,18 +7,24 @@
 
 namespace furcli {
 
+// Keeps the look (issue 18, docs/benchmarks.md): PSNR at least this against
+// the converged fur and against the authored count's frame of the same view.
+inline constexpr double kKeepsTheLookDb = 45.0;
+
 struct BenchRow {
     std::string preset;
     std::string distance;
     double furDepthPixels = 0.0; // the fur's length on screen at its nearest point
     int shells = 0;
     bool authored = false;
-    bool adaptive = false; // the preset's LOD rule chose `shells`
+    bool adaptive = false;    // the preset's LOD rule chose `shells`
+    bool prefiltered = false; // prefiltered shells (fur/render/prefiltered_shells.hpp), forced or the rule's
     double medianMs = 0.0, minMs = 0.0, maxMs = 0.0;
     double rmse = 0.0, psnr = 0.0, ssim = 0.0; // against the 256-shell render of the same view
     double psnrCpu = -1.0;                     // against the CPU reference; authored rows only, else < 0
     double psnrFloat =
         0.0; // the same frame blended in half float (BlendPrecision::Float), against the 256 shells
+    double psnrAuthored = -1.0; // against the authored count's frame; prefiltered and adaptive rows, else < 0
 };
 
 struct DrawComparison {

@@ -336,16 +336,16 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     std::getline(lines, header);
     EXPECT_EQ(header,
               "preset,distance,fur_depth_px,shells,authored,adaptive,median_ms,min_ms,max_ms,rmse,psnr_db,"
-              "ssim,psnr_cpu_db,psnr_float_db");
-    int rows = 0, authored = 0, adaptive = 0, floatBetterAt64 = 0;
+              "ssim,psnr_cpu_db,psnr_float_db,prefiltered,psnr_authored_db");
+    int rows = 0, authored = 0, adaptive = 0, floatBetterAt64 = 0, prefiltered = 0, adaptivePrefiltered = 0;
     for (std::string line; std::getline(lines, line); ++rows) {
         std::vector<std::string> cells;
         std::stringstream s(line);
         for (std::string c; std::getline(s, c, ',');)
             cells.push_back(c);
-        if (cells.size() == 13)
-            cells.push_back(""); // empty last column (the adaptive rows)
-        ASSERT_EQ(cells.size(), 14u) << line;
+        if (cells.size() == 15)
+            cells.push_back(""); // an empty last column (rows other than prefiltered or adaptive ones)
+        ASSERT_EQ(cells.size(), 16u) << line;
         for (int i : {2, 6, 7, 8, 9, 10, 11}) {
             const double v = std::stod(cells[std::size_t(i)]);
             EXPECT_TRUE(std::isfinite(v)) << line;
@@ -356,7 +356,15 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
             EXPECT_GT(std::stod(cells[12]), 30.0) << "GPU against the CPU reference: " << line;
         }
         adaptive += cells[5] == "1";
-        if (cells[5] != "1") {
+        prefiltered += cells[14] == "1";
+        adaptivePrefiltered += cells[5] == "1" && cells[14] == "1";
+        if (cells[5] == "1" || cells[14] == "1") {
+            // One prefiltered shell near is far from the look; the rule's choice keeps it.
+            EXPECT_GT(std::stod(cells[15]), cells[5] == "1" ? 45.0 : 20.0)
+                << "against the authored frame: " << line;
+            EXPECT_EQ(cells[13], "") << "no float blending row: " << line;
+        } else {
+            EXPECT_EQ(cells[15], "") << line;
             EXPECT_GT(std::stod(cells[13]), 25.0) << "float blending against 256 shells: " << line;
             // 64 faint shells each rounded to 1/255 lose to the same shells blended in half float.
             floatBetterAt64 += cells[3] == "64" && std::stod(cells[13]) > std::stod(cells[10]);
@@ -364,14 +372,19 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     }
     EXPECT_EQ(floatBetterAt64, 2 * 3);
     // Leopard and Moss, three distances, shell counts 4/16/64, half the authored count, the
-    // authored count and the adaptive one.
-    EXPECT_EQ(rows, 2 * 3 * 6);
+    // authored count, 1 and 3 prefiltered shells and the adaptive one.
+    EXPECT_EQ(rows, 2 * 3 * 8);
     EXPECT_EQ(authored, 6);
     EXPECT_EQ(adaptive, 6);
+    EXPECT_EQ(prefiltered - adaptivePrefiltered, 2 * 3 * 2);
+    // At 640 x 360 the far view's fur is about 2 px deep: the rule prefilters it.
+    EXPECT_GE(adaptivePrefiltered, 2);
     const std::string md = furtest::readFile(dir.file("results/results.md"));
     EXPECT_THAT(md, HasSubstr("llvmpipe"));
     EXPECT_THAT(md, HasSubstr("| yes |")) << "one draw per shell gives the same image";
     EXPECT_THAT(md, HasSubstr("adaptive shell count against the authored count"));
+    EXPECT_THAT(md, HasSubstr("## Prefiltered shells"));
+    EXPECT_THAT(md, HasSubstr("| keeps the look |"));
     EXPECT_THAT(md, HasSubstr("| largest speed-up |"));
     // The frame's floor: one row per preset and distance, every time finite and positive.
     std::istringstream floorLines(furtest::readFile(dir.file("results/floors.csv")));
