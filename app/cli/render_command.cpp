@@ -41,6 +41,7 @@ struct RenderOptions {
     double fov = 0.0;
     double orbitYaw = 0.6, orbitPitch = 0.5;
     std::string shells;
+    bool prefiltered = false;
     std::string diffuse, alpha;
     std::vector<double> background{0.3, 0.3, 0.3};
     int samples = 0;
@@ -130,8 +131,9 @@ void printStats(const fur::FrameStats& stats, const fur::Preset& preset, const R
                   << " without fur\n";
     if (!o.reference)
         std::cout << "shells:     " << stats.shellsDrawn << " drawn / " << stats.shellsAuthored << " authored"
-                  << " (sampled with " << stats.shellCount << (stats.adaptive ? ", adaptive" : "") << "; "
-                  << stats.shellsTrimmed << " trimmed as invisible)\n"
+                  << " (sampled with " << stats.shellCount << (stats.adaptive ? ", adaptive" : "")
+                  << (stats.prefiltered ? ", prefiltered" : "") << "; " << stats.shellsTrimmed
+                  << " trimmed as invisible)\n"
                   << "fur depth:  " << stats.furDepthPixels << " px on screen\n"
                   << "culled:     " << (stats.culled ? "yes, the fur is outside the view" : "no") << "\n"
                   << "triangles:  " << stats.triangles << "\n"
@@ -178,6 +180,7 @@ int run(RenderOptions& o)
         source.preset.lod.enabled = true; // the preset's LOD rule, even where the preset keeps its count
     else if (!o.shells.empty())
         frame.shellCount = std::stoi(o.shells); // checked by the option
+    frame.prefiltered = o.prefiltered;
 
     // The GL context first: its texture size limit decides how textures load.
     std::unique_ptr<fur::OffscreenContext> context;
@@ -319,6 +322,10 @@ Command addRenderCommand(CLI::App& fur)
                                                      : "must be 1..256 or auto, got '" + s + "'";
             },
             ""));
+    app->add_flag("--prefiltered", o->prefiltered,
+                  "with --shells N below the authored count: prefiltered shells (one read each of its "
+                  "group's composite) instead of the view-ray groups; unlit unshaped presets only")
+        ->needs("--shells");
     app->add_option("--diffuse", o->diffuse, "use this file for the diffuse slot")->type_name("IMAGE");
     app->add_option("--alpha", o->alpha, "use this file for the alpha (strand mask) slot")
         ->type_name("IMAGE");
