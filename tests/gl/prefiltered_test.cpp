@@ -321,9 +321,10 @@ TEST_F(Prefiltered, LayersAreMadeOncePerCountAndAgainOnlyWhenTheirContentChanges
 TEST_F(Prefiltered, TheFarViewKeepsTheLook)
 {
     // The criterion in the bench's far view (the rounded box at 6x
-    // the demo distance, turned 0.5, t = 0.3 s) at 1280 x 720: the LOD rule
-    // draws prefiltered shells, within 45 dB of the converged fur (256
-    // shells blended in half float) and of the authored count's frame.
+    // the demo distance, turned 0.5, t = 0.3 s), here at 640 x 360 (fur
+    // bench measures it at 1280 x 720): the LOD rule draws prefiltered
+    // shells, at least 45 dB from the converged fur (256 shells blended in
+    // half float) and from the authored count's frame.
     for (const char* id : {"leopard", "cow", "chick", "timber-wolf", "moss"}) {
         SCOPED_TRACE(id);
         fur::Preset preset = *fur::findBuiltinPreset(id);
@@ -333,14 +334,14 @@ TEST_F(Prefiltered, TheFarViewKeepsTheLook)
         fur::fitClipPlanes(f.camera, m_renderer->furBounds());
         f.model = fur::turntable(0.5);
         f.timeSeconds = 0.3;
-        const fur::Image authored = render(f, 1280, 720);
+        const fur::Image authored = render(f, 640, 360);
         fur::FrameParams converged = f;
         converged.shellCount = 256;
-        const fur::Image limit = render(converged, 1280, 720, nullptr, fur::ColourFormat::Rgba16F);
+        const fur::Image limit = render(converged, 640, 360, nullptr, fur::ColourFormat::Rgba16F);
         preset.lod.enabled = true;
         m_renderer->setPreset(preset);
         fur::FrameStats stats;
-        const fur::Image far = render(f, 1280, 720, &stats);
+        const fur::Image far = render(f, 640, 360, &stats);
         EXPECT_TRUE(stats.prefiltered);
         EXPECT_LT(stats.shellCount, preset.shells.layers);
         const double toLimit = fur::compareImages(far, limit).psnr;
