@@ -460,20 +460,25 @@ int bench(const BenchOptions& o)
             refFrame.shellCount = kReferenceShells;
             const fur::Image reference = bench.referenceImage(refFrame);
 
-            fur::Image authoredImage;
-            for (int count : countsFor(preset->shells.layers)) {
-                BenchRow row;
+            // A row of this view: `params` timed, its last image against the converged fur.
+            const auto measured = [&](const fur::FrameParams& params, BenchRow& row) {
                 row.preset = preset->name;
                 row.distance = d.name;
                 row.furDepthPixels = depthPx;
-                row.shells = count;
-                row.authored = count == preset->shells.layers;
-                frame.shellCount = count;
-                const fur::Image image = bench.timed(frame, row);
+                const fur::Image image = bench.timed(params, row);
                 const fur::ImageDifference diff = fur::compareImages(image, reference);
                 row.rmse = diff.rmse;
                 row.psnr = diff.psnr;
                 row.ssim = diff.ssim;
+                return image;
+            };
+            fur::Image authoredImage;
+            for (int count : countsFor(preset->shells.layers)) {
+                BenchRow row;
+                row.shells = count;
+                row.authored = count == preset->shells.layers;
+                frame.shellCount = count;
+                const fur::Image image = measured(frame, row);
                 {
                     fur::FrameParams floatFrame = frame;
                     floatFrame.precision = fur::BlendPrecision::Float;
@@ -493,20 +498,12 @@ int bench(const BenchOptions& o)
             }
             for (int count : prefilteredFor(*preset)) {
                 BenchRow row;
-                row.preset = preset->name;
-                row.distance = d.name;
-                row.furDepthPixels = depthPx;
                 row.shells = count;
                 row.prefiltered = true;
                 fur::FrameParams prefiltered = frame;
                 prefiltered.shellCount = count;
                 prefiltered.prefiltered = true;
-                const fur::Image image = bench.timed(prefiltered, row);
-                const fur::ImageDifference diff = fur::compareImages(image, reference);
-                row.rmse = diff.rmse;
-                row.psnr = diff.psnr;
-                row.ssim = diff.ssim;
-                row.psnrAuthored = fur::compareImages(image, authoredImage).psnr;
+                row.psnrAuthored = fur::compareImages(measured(prefiltered, row), authoredImage).psnr;
                 report.rows.push_back(row);
                 ++done;
                 std::cerr << "[" << done << "/" << total << "] " << row.preset << " " << row.distance << " "
@@ -519,20 +516,12 @@ int bench(const BenchOptions& o)
                 adaptive.lod.enabled = true;
                 bench.renderer().setPreset(adaptive);
                 BenchRow row;
-                row.preset = preset->name;
-                row.distance = d.name;
-                row.furDepthPixels = depthPx;
                 row.adaptive = true;
                 frame.shellCount = 0;
                 const fur::FrameStats stats = bench.render(frame);
                 row.shells = stats.shellCount;
                 row.prefiltered = stats.prefiltered;
-                const fur::Image image = bench.timed(frame, row);
-                const fur::ImageDifference diff = fur::compareImages(image, reference);
-                row.rmse = diff.rmse;
-                row.psnr = diff.psnr;
-                row.ssim = diff.ssim;
-                row.psnrAuthored = fur::compareImages(image, authoredImage).psnr;
+                row.psnrAuthored = fur::compareImages(measured(frame, row), authoredImage).psnr;
                 report.rows.push_back(row);
                 bench.renderer().setPreset(*preset);
                 ++done;
