@@ -224,6 +224,9 @@ TEST(ShellPlan, TheLodChoiceIsMonotoneInTheFurDepth)
     std::vector<fur::Preset> presets;
     for (const fur::BuiltinPreset& b : fur::builtinPresets())
         presets.push_back(withLod(*fur::findBuiltinPreset(b.id)));
+    fur::Preset many = presets.front();
+    many.shells.layers = 64; // deeper than prefiltered: view-ray groups, not the authored count
+    presets.push_back(many);
     fur::Preset sparse = presets.front();
     sparse.lod.shellsPerPixel = 0.1; // the view-ray rule's count below the prefiltered one's
     sparse.lod.prefilterParallax = 0.25;
@@ -245,6 +248,17 @@ TEST(ShellPlan, TheLodChoiceIsMonotoneInTheFurDepth)
         EXPECT_EQ(anyPrefiltered, fur::prefilterable(preset));
         EXPECT_EQ(previous.drawn, preset.shells.layers) << "deep fur: the authored count";
     }
+    // Worked by hand: 64 layers at 6 px, past the 4.5 px of prefiltered
+    // shells: ceil(4 x 6) = 24 view-ray groups (not more than half of 64).
+    EXPECT_EQ(fur::lodChoice(many, 6.0), (fur::LodChoice{24, false}));
+    // Leopard's 20 there: 24 is more than half, so the authored count.
+    EXPECT_EQ(fur::lodChoice(presets.front(), 6.0), (fur::LodChoice{20, false}));
+    // Just past the limit the prefiltered count's most, 3, is the floor.
+    fur::Preset shallowRule = many;
+    shallowRule.lod.shellsPerPixel = 0.1;
+    shallowRule.lod.minShells = 1;
+    EXPECT_EQ(fur::lodChoice(shallowRule, 4.6), (fur::LodChoice{3, false}));
+    EXPECT_EQ(fur::lodChoice(shallowRule, 4.5), (fur::LodChoice{3, true}));
 }
 
 TEST(ShellPlan, OnlyPlainCorrectedPresetsArePrefiltered)

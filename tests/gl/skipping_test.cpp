@@ -3,6 +3,9 @@
 
 #include <furtest/gl_fixture.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include <fur/image/image_metrics.hpp>
 #include <fur/reference/reference_renderer.hpp>
 
@@ -75,8 +78,17 @@ TEST_F(GlTest, AdaptiveShellsFollowTheFursSizeOnScreen)
     EXPECT_TRUE(nearStats.adaptive);
     EXPECT_EQ(nearStats.shellsDrawn, 20) << "close up, the authored count";
     EXPECT_LT(farStats.shellsDrawn, 20);
-    EXPECT_GE(farStats.shellsDrawn, p.lod.minShells);
+    EXPECT_GE(farStats.shellsDrawn, 1);
+    EXPECT_TRUE(farStats.prefiltered) << "shallow fur: prefiltered shells, one per 1.5 px of depth";
+    EXPECT_EQ(farStats.shellCount, std::max(1, int(std::ceil(farStats.furDepthPixels / 1.5))));
     EXPECT_LT(farStats.furDepthPixels, nearStats.furDepthPixels);
+    // Without prefiltering, the view-ray groups: at least the minimum.
+    p.lod.prefilterDepth = 0.0;
+    m_renderer->setPreset(p);
+    render(far, 320, 180, &farStats);
+    EXPECT_FALSE(farStats.prefiltered);
+    EXPECT_LT(farStats.shellsDrawn, 20);
+    EXPECT_GE(farStats.shellsDrawn, p.lod.minShells);
 }
 
 TEST_F(GlTest, UnchangedContentIsNotUploadedAgain)

@@ -5,7 +5,13 @@
 // layers (level 0 the larger of the diffuse and the mask on each axis),
 // each texture read there trilinearly with that level's texel as the
 // footprint from its own box-filtered chain, stored premultiplied as an
-// RGBA8 level holds it, and read back trilinearly with REPEAT.
+// RGBA8 level holds it, and read back trilinearly with REPEAT. Always at
+// full size: the GPU halves the layers where one array would pass its
+// 64 MiB bound (gl/prefiltered_layers.hpp: a 4096² texture, or 2048² with
+// four or more drawn shells), and there the two differ. The mip chains
+// are 2 x 2 means (an odd size repeating its last texel), which is what
+// llvmpipe's glGenerateMipmap gives for the power-of-two textures tested;
+// other sizes and drivers may filter differently.
 #include "reference/reference_sampling.hpp"
 #include "reference/reference_shells.hpp"
 

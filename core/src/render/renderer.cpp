@@ -29,6 +29,9 @@ namespace fur {
 
 namespace {
 
+static_assert(gl::kPrefilteredUnit == GLuint(gl::StateGuard::kArrayTextureUnit),
+              "the state guard saves the unit the prefiltered layers are bound on");
+
 constexpr float kWhite[4] = {1.0f, 1.0f, 1.0f, 1.0f};
 constexpr float kNoDirection[4] = {0.5f, 0.5f, 0.0f, 1.0f}; // a direction map's "no bend"
 
@@ -181,6 +184,7 @@ struct Renderer::Impl {
             ++uploads.prefilteredLayers;
         glActiveTexture(GL_TEXTURE0 + gl::kPrefilteredUnit);
         glBindTexture(GL_TEXTURE_2D_ARRAY, layers.id());
+        glBindSampler(gl::kPrefilteredUnit, 0); // a host's sampler there would filter otherwise
         glActiveTexture(GL_TEXTURE0);
     }
 

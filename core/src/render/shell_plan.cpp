@@ -137,7 +137,7 @@ int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixe
 
 int prefilteredShellCount(const LodSettings& lod, int authored, double furDepthPixels)
 {
-    if (!(lod.prefilterParallax > 0.0) || !std::isfinite(furDepthPixels) ||
+    if (!(lod.prefilterParallax > 0.0) || !(lod.prefilterDepth > 0.0) || !std::isfinite(furDepthPixels) ||
         !(furDepthPixels <= lod.prefilterDepth))
         return 0;
     const double wanted = std::max(std::ceil(std::max(furDepthPixels, 0.0) / lod.prefilterParallax), 1.0);
@@ -170,12 +170,19 @@ int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxi
 LodChoice lodChoice(const Preset& preset, double furDepthPixels)
 {
     const int authored = std::clamp(preset.shells.layers, limits::kMinLayers, limits::kMaxLayers);
-    if (prefilterable(preset) && preset.lod.prefilterParallax > 0.0 && preset.lod.prefilterDepth > 0.0) {
-        const int prefiltered = prefilteredShellCount(preset.lod, authored, furDepthPixels);
-        // Deeper fur than the prefiltered shells serve: the authored count.
-        return prefiltered > 0 ? LodChoice{prefiltered, true} : LodChoice{authored, false};
+    const int viewRay =
+        adaptiveShellCount(preset.lod, authored, furDepthPixels, preset.shells.opacityCorrection);
+    const LodSettings& lod = preset.lod;
+    if (prefilterable(preset) && lod.prefilterParallax > 0.0 && lod.prefilterDepth > 0.0) {
+        const int prefiltered = prefilteredShellCount(lod, authored, furDepthPixels);
+        if (prefiltered > 0)
+            return {prefiltered, true};
+        // Deeper fur than the prefiltered shells serve: the view-ray rule,
+        // never fewer than the most prefiltered shells drawn shallower.
+        const double most = std::ceil(lod.prefilterDepth / lod.prefilterParallax);
+        return {std::max(viewRay, int(std::min(most, double(authored)))), false};
     }
-    return {adaptiveShellCount(preset.lod, authored, furDepthPixels, preset.shells.opacityCorrection), false};
+    return {viewRay, false};
 }
 
 ShellPlan planShells(const Preset& preset, const FrameParams& params, const Bounds& meshBounds,

@@ -179,7 +179,7 @@ struct LengthSettings {
 
 struct LodSettings {
     bool enabled = false; // off: always draw the authored count (exact parity)
-    int minShells = 4;    // never fewer shells than this (nor more than authored)
+    int minShells = 4;    // never fewer view-ray shells than this (nor more than authored)
     double shellsPerPixel =
         4.0; // shells per pixel of projected fur depth (chosen from fur bench, docs/benchmarks.md)
     // Far fur: where a plain preset's fur is at most prefilterDepth pixels

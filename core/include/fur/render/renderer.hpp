@@ -117,7 +117,7 @@ public:
         int finArrangements = 0;
         // Prefiltered shells' arrays (fur/render/prefiltered_shells.hpp):
         // one per drawn count, made again only when the diffuse, the mask,
-        // the ramp, the authored count or the mipmaps change.
+        // the ramp or the authored count change.
         int prefilteredLayers = 0;
     };
     UploadCounts uploadCounts() const;

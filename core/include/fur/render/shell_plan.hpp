@@ -73,12 +73,12 @@ int adaptiveShellCount(const LodSettings& lod, int authored, double furDepthPixe
 // is at most lod.prefilterDepth, ceil(fur depth / lod.prefilterParallax)
 // prefiltered shells (at least 1), so no drawn shell stands for more than
 // that many pixels of the fur's depth; 0 deeper, where that is not fewer
-// than authored, or with either setting 0. Where it gives way
-// the plan draws the authored count, so the choice is monotone in the
-// depth: a prefilterable preset's view-ray groups would only be drawn below
-// N / (2 shellsPerPixel) px (the cap above), inside the prefiltered range
-// for the defaults. Presets that cannot be prefiltered (or parallax 0) keep
-// adaptiveShellCount.
+// than authored, or with either setting 0. Where it gives way the plan
+// draws adaptiveShellCount's view-ray groups, but never fewer than the
+// most prefiltered shells the depth limit allows (ceil(prefilterDepth /
+// prefilterParallax)), so the choice is monotone in the depth; for the
+// defaults and N < 36 that is the authored count. Presets that
+// cannot be prefiltered (or either setting 0) keep adaptiveShellCount.
 int prefilteredShellCount(const LodSettings& lod, int authored, double furDepthPixels);
 
 // Shells 0..instances-1 can show; the trailing ones have alpha 0 for every

@@ -146,7 +146,7 @@ void PrefilteredLayers::make(Array& array, const PrefilterContent& content, GLui
             if (status != GL_FRAMEBUFFER_COMPLETE)
                 throw Error::at("prefiltered shells",
                                 "layer " + std::to_string(k) + " level " + std::to_string(level),
-                                "framebuffer incomplete, status 0x" + std::to_string(status));
+                                "framebuffer incomplete, status " + std::to_string(status));
             glViewport(0, 0, w, h);
             glUniform2f(m_levelSize, float(w), float(h));
             glDrawArrays(GL_TRIANGLES, 0, 3);

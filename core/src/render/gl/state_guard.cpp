@@ -44,6 +44,7 @@ StateGuard::StateGuard()
     }
     glActiveTexture(GLenum(GL_TEXTURE0 + kArrayTextureUnit));
     glGetIntegerv(GL_TEXTURE_BINDING_2D_ARRAY, &m_arrayTexture);
+    glGetIntegerv(GL_SAMPLER_BINDING, &m_arraySampler);
     glGetIntegerv(GL_TEXTURE_BUFFER_BINDING, &m_textureBuffer);
     glActiveTexture(GLenum(m_activeTexture));
 }
@@ -73,6 +74,7 @@ StateGuard::~StateGuard()
     }
     glActiveTexture(GLenum(GL_TEXTURE0 + kArrayTextureUnit));
     glBindTexture(GL_TEXTURE_2D_ARRAY, GLuint(m_arrayTexture));
+    glBindSampler(GLuint(kArrayTextureUnit), GLuint(m_arraySampler));
     glBindBuffer(GL_TEXTURE_BUFFER, GLuint(m_textureBuffer));
     glActiveTexture(GLenum(m_activeTexture));
     glBindVertexArray(GLuint(m_vertexArray));

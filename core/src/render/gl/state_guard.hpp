@@ -14,7 +14,8 @@ public:
     StateGuard(const StateGuard&) = delete;
     StateGuard& operator=(const StateGuard&) = delete;
 
-    static constexpr int kTextureUnits = 4; // diffuse, alpha, length, direction
+    static constexpr int kTextureUnits = 4;     // diffuse, alpha, length, direction
+    static constexpr int kArrayTextureUnit = 7; // the prefiltered shells' layers (kPrefilteredUnit)
 
 private:
     GLint m_drawFramebuffer = 0;
@@ -51,9 +52,9 @@ private:
     static constexpr int kBufferTextureFirst = 4, kBufferTextureUnits = 3;
     GLint m_bufferTextures[kBufferTextureUnits] = {};
     GLint m_textureBuffer = 0;
-    // Unit 7: the prefiltered shells' 2D array (kPrefilteredUnit).
-    static constexpr int kArrayTextureUnit = 7;
+    // Unit 7 (kArrayTextureUnit): the prefiltered shells' 2D array and its sampler.
     GLint m_arrayTexture = 0;
+    GLint m_arraySampler = 0;
 };
 
 } // namespace fur::gl
