@@ -505,6 +505,32 @@ vec3 strandTangent(float h, float u, float hairLength, float furLength)
 #endif
 #endif
 
+#if defined(FUR_SHELL_GROUPS) || defined(FUR_PREFILTERED)
+// First authored shell of drawn shell k's group: ceil(k N / M) (shell_groups.hpp).
+int groupBegin(int k)
+{
+    int drawn = int(uShellCount);
+    return (k * uAuthored + drawn - 1) / drawn;
+}
+
+// Authored shell j (or a height between two) as the demo places it:
+// (j + 1) x the authored spacing out, with the coefficient j / N.
+vec3 authoredShellPosition(float j, float hairLength)
+{
+    float authored = float(uAuthored);
+    float spacing = uAuthoredSpacing * hairLength;
+    return shellPosition((j + 1.0) * spacing, j / authored, hairLength, authored * spacing);
+}
+
+// Window pixels from clip position `outer` to `inner`; zero where either
+// is behind the eye.
+vec2 windowSpan(vec4 outer, vec4 inner)
+{
+    return outer.w > 0.0 && inner.w > 0.0 ? (inner.xy / inner.w - outer.xy / outer.w) * uViewportHalf
+                                          : vec2(0.0);
+}
+#endif
+
 void main()
 {
     deform();
@@ -547,50 +573,34 @@ void main()
     // at the group's mean height, as its authored shells j at (j + 1)
     // spacings with the coefficient j / N average (the least parallax to
     // any of them).
-    int drawn = int(uShellCount);
-    int begin = (shellIndex * uAuthored + drawn - 1) / drawn;
-    int end = ((shellIndex + 1) * uAuthored + drawn - 1) / drawn;
-    float authored = float(uAuthored);
-    float spacing = uAuthoredSpacing * hairLength;
-    float furLength = authored * spacing;
+    int begin = groupBegin(shellIndex);
+    int end = groupBegin(shellIndex + 1);
     float mean = 0.5 * float(begin + end - 1); // the mean j
-    vec3 vertex = shellPosition((mean + 1.0) * spacing, mean / authored, hairLength, furLength);
-    gl_Position = uModelViewProjection * vec4(vertex, 1.0);
+    gl_Position = uModelViewProjection * vec4(authoredShellPosition(mean, hairLength), 1.0);
     // The window span the group's authored shells cover (fur.frag reads
     // the layer filtered over it).
-    vec4 outer = uModelViewProjection *
-                 vec4(shellPosition(float(end) * spacing, float(end - 1) / authored, hairLength, furLength), 1.0);
-    vec4 inner = uModelViewProjection *
-                 vec4(shellPosition(float(begin + 1) * spacing, float(begin) / authored, hairLength, furLength), 1.0);
-    vGroupSpan = outer.w > 0.0 && inner.w > 0.0 ? (inner.xy / inner.w - outer.xy / outer.w) * uViewportHalf
-                                                : vec2(0.0);
+    vGroupSpan = windowSpan(uModelViewProjection * vec4(authoredShellPosition(float(end - 1), hairLength), 1.0),
+                            uModelViewProjection * vec4(authoredShellPosition(float(begin), hairLength), 1.0));
     vPrefilteredLayer = float(shellIndex);
     vColour = vec4(1.0);
 #elif defined(FUR_SHELL_GROUPS)
     // Drawn shell k stands for authored shells [begin, end): it lies where
     // the outermost of them does; the fragment shader walks the others
     // along the span to the innermost one (shell_groups.hpp).
-    int drawn = int(uShellCount);
-    int begin = (shellIndex * uAuthored + drawn - 1) / drawn;
-    int end = ((shellIndex + 1) * uAuthored + drawn - 1) / drawn;
-    float authored = float(uAuthored);
-    float spacing = uAuthoredSpacing * hairLength;
-    float furLength = authored * spacing;
-    vec3 vertex = shellPosition(float(end) * spacing, float(end - 1) / authored, hairLength, furLength);
-    vec3 inner = shellPosition(float(begin + 1) * spacing, float(begin) / authored, hairLength, furLength);
+    int begin = groupBegin(shellIndex);
+    int end = groupBegin(shellIndex + 1);
+    vec3 vertex = authoredShellPosition(float(end - 1), hairLength);
     gl_Position = uModelViewProjection * vec4(vertex, 1.0);
-    vec4 innerClip = uModelViewProjection * vec4(inner, 1.0);
-    // The span in window pixels; zero where either end is behind the eye.
-    vGroupSpan = gl_Position.w > 0.0 && innerClip.w > 0.0
-                     ? (innerClip.xy / innerClip.w - gl_Position.xy / gl_Position.w) * uViewportHalf
-                     : vec2(0.0);
+    vGroupSpan = windowSpan(gl_Position, uModelViewProjection * vec4(authoredShellPosition(float(begin), hairLength), 1.0));
     vGroupBegin = begin;
     vGroupEnd = end;
     vColour = vec4(1.0);
 #ifdef FUR_LIT
     // Lit once per fragment where the drawn shell lies (docs/shading.md).
+    float authored = float(uAuthored);
     float outerHeight = float(end - 1) / authored;
-    passLighting(vertex, strandTangent(outerHeight, float(end) / authored, hairLength, furLength), outerHeight);
+    passLighting(vertex, strandTangent(outerHeight, float(end) / authored, hairLength, authored * (uAuthoredSpacing * hairLength)),
+                 outerHeight);
 #endif
 #else
     float shell = float(shellIndex);

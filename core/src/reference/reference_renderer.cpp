@@ -194,6 +194,27 @@ ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const r
     return out;
 }
 
+// Authored shell j of the set (or a height between two) at vertex i:
+// (j + 1) x thickness out with the coefficient j / N, as in the demo.
+glm::dvec3 authoredShellPoint(const VertexInputs& in, std::size_t i, double j,
+                              const reference::ShellSet& shells, const reference::WindState& wind,
+                              const Preset& preset)
+{
+    const double length = in.hairLength[i];
+    return reference::shellPoint(in.positions[i], in.normals[i], length,
+                                 (j + 1.0) * preset.shells.thickness * length, j / shells.authored, wind,
+                                 preset.wind.stiffness, in.shape(i));
+}
+
+// Window pixels from clip position `outer` to `inner`; zero where either is
+// behind the eye.
+glm::dvec2 windowSpan(const glm::dvec4& outer, const glm::dvec4& inner, const glm::dvec2& viewportHalf)
+{
+    if (!(outer.w > 0.0 && inner.w > 0.0))
+        return glm::dvec2(0.0);
+    return (glm::dvec2(inner) / inner.w - glm::dvec2(outer) / outer.w) * viewportHalf;
+}
+
 // fur.vert's FUR_SHELL_GROUPS branch: drawn shell `shell` where the
 // outermost authored shell of its group lies, with the window-space span to
 // the innermost one. Authored shell j lies at (j + 1) x thickness with the
@@ -205,21 +226,16 @@ ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell,
 {
     const reference::WindState wind = vertexWind(in, i, frameWind);
     const auto [first, last] = shells.groups[std::size_t(shell)];
-    const double length = in.hairLength[i];
-    const double n = shells.authored;
-    const auto authoredPoint = [&](int j) {
-        return reference::shellPoint(in.positions[i], in.normals[i], length,
-                                     (j + 1) * preset.shells.thickness * length, j / n, wind,
-                                     preset.wind.stiffness, in.shape(i));
-    };
-    ClipVertex v{mvp * glm::dvec4(authoredPoint(last), 1.0), in.uvs[i], glm::dvec4(1.0), glm::dvec2(0.0), {}};
-    const glm::dvec4 innerClip = mvp * glm::dvec4(authoredPoint(first), 1.0);
-    if (v.position.w > 0.0 && innerClip.w > 0.0)
-        v.span = (glm::dvec2(innerClip) / innerClip.w - glm::dvec2(v.position) / v.position.w) * viewportHalf;
+    const glm::dvec3 outer = authoredShellPoint(in, i, last, shells, wind, preset);
+    ClipVertex v{mvp * glm::dvec4(outer, 1.0), in.uvs[i], glm::dvec4(1.0), glm::dvec2(0.0), {}};
+    v.span =
+        windowSpan(v.position, mvp * glm::dvec4(authoredShellPoint(in, i, first, shells, wind, preset), 1.0),
+                   viewportHalf);
     if (lit) {
         // Lit once, where the outermost shell of the group lies.
-        const double spacing = preset.shells.thickness * length;
-        v.lit = shellLighting(*lit, in, i, authoredPoint(last), last / n, spacing * n, spacing, wind, preset);
+        const double n = shells.authored;
+        const double spacing = preset.shells.thickness * in.hairLength[i];
+        v.lit = shellLighting(*lit, in, i, outer, last / n, spacing * n, spacing, wind, preset);
     }
     return v;
 }
@@ -233,22 +249,12 @@ ClipVertex prefilteredShellVertex(const VertexInputs& in, std::size_t i, int she
 {
     const reference::WindState wind = vertexWind(in, i, frameWind);
     const auto [first, last] = shells.groups[std::size_t(shell)];
-    const double length = in.hairLength[i];
-    const auto pointAt = [&](double j) { // authored shell j, or between two
-        return reference::shellPoint(in.positions[i], in.normals[i], length,
-                                     (j + 1.0) * preset.shells.thickness * length, j / shells.authored, wind,
-                                     preset.wind.stiffness, in.shape(i));
+    const auto clipAt = [&](double j) {
+        return mvp * glm::dvec4(authoredShellPoint(in, i, j, shells, wind, preset), 1.0);
     };
-    ClipVertex v{mvp * glm::dvec4(pointAt(0.5 * (first + last)), 1.0),
-                 in.uvs[i],
-                 glm::dvec4(1.0),
-                 glm::dvec2(0.0),
-                 {}};
+    ClipVertex v{clipAt(0.5 * (first + last)), in.uvs[i], glm::dvec4(1.0), glm::dvec2(0.0), {}};
     // The group's spread on screen, outermost to innermost.
-    const glm::dvec4 outer = mvp * glm::dvec4(pointAt(last), 1.0);
-    const glm::dvec4 inner = mvp * glm::dvec4(pointAt(first), 1.0);
-    if (outer.w > 0.0 && inner.w > 0.0)
-        v.span = (glm::dvec2(inner) / inner.w - glm::dvec2(outer) / outer.w) * viewportHalf;
+    v.span = windowSpan(clipAt(last), clipAt(first), viewportHalf);
     return v;
 }
 

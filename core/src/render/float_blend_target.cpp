@@ -97,7 +97,7 @@ void FloatBlendTarget::resolveInto(const RenderTarget& target)
         glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
     }
     if (!m_dither) {
-        m_dither = gl::buildProgram("dither resolve shader", gl::embeddedShaderSource("dither.vert"),
+        m_dither = gl::buildProgram("dither resolve shader", gl::embeddedShaderSource("viewport.vert"),
                                     gl::embeddedShaderSource("dither.frag"));
         m_empty = gl::createVertexArray();
     }

@@ -80,6 +80,7 @@ struct Renderer::Impl {
     // than authored), a uniform block, and what they were made from:
     // uploaded again only when the ramp or the authored count change.
     std::optional<std::pair<ColourRamp, int>> shellColoursKey;
+    std::vector<float> authoredColours; // what the block holds, unpadded (authoredShellColours)
     gl::Buffer shellColours;
     // Far fur's layers (fur/render/prefiltered_shells.hpp), per drawn count.
     gl::PrefilteredLayers prefilteredLayers;
@@ -92,7 +93,8 @@ struct Renderer::Impl {
         if (shellColoursKey && shellColoursKey->first == preset.ramp && shellColoursKey->second == authored)
             return;
         // std140 vec4[kMaxLayers]: tightly packed RGBA floats, the rest zero.
-        std::vector<float> block = authoredShellColours(preset.ramp, authored);
+        authoredColours = authoredShellColours(preset.ramp, authored);
+        std::vector<float> block = authoredColours;
         block.resize(std::size_t(limits::kMaxLayers) * 4, 0.0f);
         if (!shellColours)
             shellColours = gl::createBuffer();
@@ -177,7 +179,7 @@ struct Renderer::Impl {
         content.maskHash = textureHashes[1];
         content.width = std::max({uploadedSizes[0].width, uploadedSizes[1].width, 1});
         content.height = std::max({uploadedSizes[0].height, uploadedSizes[1].height, 1});
-        content.colours = authoredShellColours(preset.ramp, authored);
+        content.colours = authoredColours; // the ramp at j / N, made by prepareShellColours
         bool made = false;
         const gl::Texture& layers = prefilteredLayers.get(content, drawn, diffuse.id(), alpha.id(), made);
         if (made)

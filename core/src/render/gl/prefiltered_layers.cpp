@@ -82,7 +82,7 @@ const Texture& PrefilteredLayers::get(const PrefilterContent& content, int drawn
 void PrefilteredLayers::make(Array& array, const PrefilterContent& content, GLuint diffuse, GLuint mask)
 {
     if (!m_program) {
-        m_program = buildProgram("prefiltered shell layers", embeddedShaderSource("prefilter.vert"),
+        m_program = buildProgram("prefiltered shell layers", embeddedShaderSource("viewport.vert"),
                                  embeddedShaderSource("prefilter.frag"));
         const GLuint id = m_program.id();
         m_levelSize = glGetUniformLocation(id, "uLevelSize");

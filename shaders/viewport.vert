@@ -1,5 +1,6 @@
 #version 330 core
-// One triangle covering the viewport: the float target's resolve pass.
+// One triangle covering the viewport: the float target's resolve pass and
+// each level of a prefiltered shell layer (gl/prefiltered_layers.cpp).
 void main()
 {
     vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); // (0,0) (2,0) (0,2)
