@@ -16,7 +16,9 @@
 // FUR_PREFILTERED: M < N plain shells, each its group's prefiltered layer
 // (core/include/fur/render/prefiltered_shells.hpp): one read;
 // FUR_PROBE_NO_DIFFUSE, FUR_PROBE_NO_MASK take a plain shell's reads out
-// (Renderer::ShellPassProbe: fur bench's account of a fragment's cost).
+// (Renderer::ShellPassProbe: fur bench's account of a fragment's cost);
+// FUR_PACKED_MASK: uDiffuse holds the diffuse's RGB and the mask's red in
+// alpha (core/src/render/packed_shell_texels.hpp): one read for both.
 
 #ifdef FUR_FINS
 #define FUR_PER_SHELL smooth // as in fur.vert
@@ -44,6 +46,28 @@ vec4 diffuseAt(vec2 uv)
 #endif
 #ifdef FUR_SHELLS
 uniform sampler2D uAlphaMap;
+// A shell's colour texel and strand mask (its red) at uv.
+void shellTexels(vec2 uv, out vec4 diffuse, out float strand)
+{
+#ifdef FUR_PACKED_MASK
+    // Filtering is per channel over the same texel grid: the values the
+    // two textures give, from one read. The packed diffuse is opaque.
+    vec4 t = texture(uDiffuse, uv);
+    diffuse = vec4(t.rgb, 1.0);
+    strand = t.a;
+#else
+#ifdef FUR_PROBE_NO_DIFFUSE
+    diffuse = vec4(1.0);
+#else
+    diffuse = diffuseAt(uv);
+#endif
+#ifdef FUR_PROBE_NO_MASK
+    strand = 0.5;
+#else
+    strand = texture(uAlphaMap, uv).r;
+#endif
+#endif
+}
 #ifdef FUR_OPACITY_CORRECTION
 uniform float uOpacityExponent; // N / M
 #endif
@@ -350,7 +374,14 @@ vec4 shellGroup()
         vec2 uv = vUv - uvStep * float(vGroupEnd - 1 - j);
         // As one authored shell's fragment: diffuse * ramp, alpha times the
         // mask, each clamped only at the end.
+#ifdef FUR_STRAND_SHAPE
         vec4 c = diffuseAt(uv) * uShellColour[j];
+#else
+        vec4 texel;
+        float strand;
+        shellTexels(uv, texel, strand);
+        vec4 c = texel * uShellColour[j];
+#endif
 #ifdef FUR_LIT
         // Each authored shell occluded at its own height j / N.
         float occlusion = 1.0 - uOcclusion * powNonNegative(1.0 - float(j) / float(uAuthored), uOcclusionCurve);
@@ -359,7 +390,7 @@ vec4 shellGroup()
 #ifdef FUR_STRAND_SHAPE
         float a = clamp(c.a * shapedStrand(uv, float(j) / float(uAuthored), footprint), 0.0, 1.0);
 #else
-        float a = clamp(c.a * texture(uAlphaMap, uv).r, 0.0, 1.0);
+        float a = clamp(c.a * strand, 0.0, 1.0);
 #endif
         premultiplied = clamp(c.rgb, 0.0, 1.0) * a + premultiplied * (1.0 - a);
         alpha = a + alpha * (1.0 - a);
@@ -376,18 +407,11 @@ void main()
 #elif defined(FUR_SHELL_GROUPS)
     vec4 colour = shellGroup();
 #else
-    // A bare part's vColour is white: its material's colour is uDiffuse.
-#ifdef FUR_PROBE_NO_DIFFUSE
-    vec4 colour = vColour;
-#else
-    vec4 colour = diffuseAt(vUv) * vColour;
-#endif
 #ifdef FUR_SHELLS
-#ifdef FUR_PROBE_NO_MASK
-    float strand = 0.5;
-#else
-    float strand = texture(uAlphaMap, vUv).r;
-#endif
+    vec4 texel;
+    float strand;
+    shellTexels(vUv, texel, strand);
+    vec4 colour = texel * vColour;
 #if defined(FUR_FINS)
     colour.a *= uFinStrength * vFinFade;
     colour.a = colour.a < kFinCutoff ? 0.0 : colour.a * finSideView();
@@ -399,9 +423,13 @@ void main()
 #ifdef FUR_LIT
     colour.rgb = litStrand(colour.rgb, lightStrand(secondaryMask(strand)), vOcclusion);
 #endif
-#elif defined(FUR_LIT)
+#else
+    // A bare part's vColour is white: its material's colour is uDiffuse.
+    vec4 colour = diffuseAt(vUv) * vColour;
+#ifdef FUR_LIT
     // The base mesh: Lambert of its own colour, occluded as the root.
     colour.rgb *= vOcclusion * vDiffuse;
+#endif
 #endif
 #ifdef FUR_OPACITY_CORRECTION
     // M shells drawn for N authored keep the look of N: 1 - (1 - a)^(N/M).

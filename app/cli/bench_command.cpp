@@ -235,7 +235,8 @@ std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& prese
         Probe probe;
         bool mipmaps = false; // the preset's textures mipmapped (trilinear reads)
     };
-    Probe noDiffuse, noReads, noDepth, noWind, culled, bare;
+    Probe unpacked, noDiffuse, noReads, noDepth, noWind, culled, bare;
+    unpacked.unpackedReads = true;
     noDiffuse.noDiffuseRead = true;
     noReads.noDiffuseRead = noReads.noMaskRead = true;
     noDepth.noDepthTest = true;
@@ -244,6 +245,7 @@ std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& prese
     bare = noReads;
     bare.noDepthTest = bare.noVertexWind = true;
     const Case cases[] = {{"as drawn", {}},
+                          {"two reads (unpacked)", unpacked},
                           {"no diffuse read", noDiffuse},
                           {"no texture reads", noReads},
                           {"no depth test", noDepth},
@@ -266,7 +268,7 @@ std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& prese
     // The reads come out of plain shells only (not lit, shaped or grouped).
     const bool plain = !preset.shading.lit() && !preset.strand.shaped();
     for (const Case& c : cases) {
-        if (!plain && (c.probe.noDiffuseRead || c.probe.noMaskRead))
+        if (!plain && (c.probe.noDiffuseRead || c.probe.noMaskRead || c.probe.unpackedReads))
             continue;
         FragmentProbe row;
         row.preset = preset.name;

@@ -100,11 +100,13 @@ TEST_F(GlTest, UnchangedContentIsNotUploadedAgain)
     m_renderer->setTextures(fur::loadMaterialTextures(p.textures, ""));
     EXPECT_EQ(m_renderer->uploadCounts().meshes, before.meshes);
     EXPECT_EQ(m_renderer->uploadCounts().textures, before.textures);
-    // One changed slot uploads that slot only.
+    EXPECT_EQ(m_renderer->uploadCounts().packedTexels, before.packedTexels);
+    // One changed slot uploads that slot only, and the mask the packed texels with it.
     fur::MaterialTextures t = fur::loadMaterialTextures(p.textures, "");
     t.alpha.pixels[0] = 1.0f - t.alpha.pixels[0];
     m_renderer->setTextures(t);
     EXPECT_EQ(m_renderer->uploadCounts().textures, before.textures + 1);
+    EXPECT_EQ(m_renderer->uploadCounts().packedTexels, before.packedTexels + 1);
     m_renderer->setMesh(fur::makeUvSphere());
     EXPECT_EQ(m_renderer->uploadCounts().meshes, before.meshes + 1);
 }

@@ -6,6 +6,7 @@
 #include "render/gl/prefiltered_layers.hpp"
 #include "render/gl/shell_programs.hpp"
 #include "render/gl/state_guard.hpp"
+#include "render/packed_shell_texels.hpp"
 
 #include <fur/base/error.hpp>
 #include <fur/material/base_colours.hpp>
@@ -43,6 +44,10 @@ struct Renderer::Impl {
     // Made from the mesh on the first frame with fins (gl/gpu_fins.hpp).
     std::optional<gl::GpuFins> fins;
     gl::Texture diffuse, alpha, length, direction;
+    // The diffuse's RGB and the mask's red in one texture where that is
+    // exact (render/packed_shell_texels.hpp): plain shells read it once.
+    // Empty (id 0) otherwise.
+    gl::Texture packedTexels;
     // The mesh's material colours (MaterialTextures::baseColours), and for
     // materials past their end the factor alone (made with the mesh).
     std::vector<gl::Texture> baseColours;
@@ -119,7 +124,18 @@ struct Renderer::Impl {
             if (!texturesUploaded || hashes[i] != textureHashes[i])
                 fresh[i] = gl::uploadTexture(*images[i], mip, fallbacks[i]);
         }
+        // The packed texels follow the diffuse and the mask.
+        std::optional<gl::Texture> freshPacked;
+        if (fresh[0] || fresh[1]) {
+            const std::optional<Image> packed = packDiffuseAndMask(t.diffuse, t.alpha);
+            freshPacked = packed ? gl::uploadTexture(*packed, mip, kWhite) : gl::Texture();
+        }
         bool changed = false;
+        if (freshPacked) {
+            packedTexels = std::move(*freshPacked);
+            if (packedTexels)
+                ++uploads.packedTexels;
+        }
         for (int i = 0; i < 4; ++i) {
             if (fresh[i]) {
                 *slots[i] = std::move(*fresh[i]);
@@ -369,8 +385,10 @@ void Renderer::setPreset(const Preset& preset)
     ++m_impl->revision;
     if (preset.textures.mipmaps != m_impl->texturesMipmapped) {
         const gl::StateGuard guard;
-        for (const gl::Texture* t : {&m_impl->diffuse, &m_impl->alpha, &m_impl->length, &m_impl->direction})
-            gl::setMipmapped(*t, preset.textures.mipmaps);
+        for (const gl::Texture* t :
+             {&m_impl->diffuse, &m_impl->alpha, &m_impl->length, &m_impl->direction, &m_impl->packedTexels})
+            if (*t)
+                gl::setMipmapped(*t, preset.textures.mipmaps);
         for (const std::vector<gl::Texture>* list : {&m_impl->baseColours, &m_impl->factorTexels})
             for (const gl::Texture& t : *list)
                 gl::setMipmapped(t, preset.textures.mipmaps);
@@ -787,6 +805,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         finFeatures.opacityCorrection = false;
         finFeatures.shellGroups = false;
         finFeatures.prefiltered = false;
+        finFeatures.packedMask = false; // unit 0 holds the diffuse alone here
         const gl::ShellProgram& program = d.programs.get(finFeatures);
         setShellUniforms(program);
         glUniform1i(program.finTipFirst, fins.tipFirst);
@@ -816,6 +835,14 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         !features.shellGroups && !features.prefiltered && !features.lit && !features.strandShape;
     features.probeNoDiffuse = d.probe.noDiffuseRead && plainShells;
     features.probeNoMask = d.probe.noMaskRead && plainShells;
+    // One read for the diffuse and the mask where they pack (the preset's
+    // own diffuse, the mask read as it is), unless a probe asks for the two.
+    features.packedMask = d.packedTexels && !meshColour && !features.prefiltered && !features.strandShape &&
+                          !features.probeNoDiffuse && !features.probeNoMask && !d.probe.unpackedReads;
+    if (features.packedMask) {
+        glActiveTexture(GL_TEXTURE0); // the fins and the base read the diffuse alone
+        glBindTexture(GL_TEXTURE_2D, d.packedTexels.id());
+    }
     const gl::ShellProgram& shell = d.programs.get(features);
     setShellUniforms(shell);
     if (features.opacityCorrection)

@@ -88,6 +88,9 @@ public:
         bool noDepthTest = false;   // shells neither tested against depth nor writing it
         bool noVertexWind = false;  // the wind's vertex maths off (the shells stand still)
         bool cullBackFaces = false; // shells of back-facing triangles not drawn
+        // The diffuse and the mask read from their own textures even where
+        // one packed texture holds both (render/packed_shell_texels.hpp).
+        bool unpackedReads = false;
         bool operator==(const ShellPassProbe&) const = default;
     };
     void setShellPassProbe(const ShellPassProbe& probe);
@@ -119,6 +122,9 @@ public:
         // one per drawn count, made again only when the diffuse, the mask,
         // the ramp or the authored count change.
         int prefilteredLayers = 0;
+        // The diffuse and mask packed in one texture for plain shells'
+        // single read: made again when either changes, where they pack.
+        int packedTexels = 0;
     };
     UploadCounts uploadCounts() const;
 

@@ -15,7 +15,7 @@ unsigned ShellFeatures::key() const
            unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18 |
            unsigned(groom) << 19 | unsigned(lengthMeshUv) << 20 | unsigned(strandShape) << 21 |
            unsigned(fins) << 22 | unsigned(probeNoDiffuse) << 23 | unsigned(probeNoMask) << 24 |
-           unsigned(prefiltered) << 25;
+           unsigned(prefiltered) << 25 | unsigned(packedMask) << 26;
 }
 
 std::string ShellFeatures::describe() const
@@ -63,6 +63,8 @@ std::string ShellFeatures::describe() const
         s += "+probe-no-diffuse";
     if (probeNoMask)
         s += "+probe-no-mask";
+    if (packedMask)
+        s += "+packed";
     return s;
 }
 
@@ -119,6 +121,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_PROBE_NO_DIFFUSE");
     if (f.probeNoMask)
         defines.push_back("FUR_PROBE_NO_MASK");
+    if (f.packedMask)
+        defines.push_back("FUR_PACKED_MASK");
     if (f.meshColour || f.bare)
         defines.push_back("FUR_MESH_COLOUR");
 

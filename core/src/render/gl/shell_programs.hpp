@@ -48,6 +48,8 @@ struct ShellFeatures {
     // Renderer::ShellPassProbe's reads taken out (plain shells only).
     bool probeNoDiffuse = false;
     bool probeNoMask = false;
+    // uDiffuse holds the diffuse's RGB and the mask's red in alpha (one read; packed_shell_texels.hpp).
+    bool packedMask = false;
 
     unsigned key() const;         // every field above, distinct per combination (lights: 3 bits)
     std::string describe() const; // e.g. "shells+wind+correction"
