@@ -48,26 +48,14 @@ bool packed(const std::string& variant)
     return variant.find("+packed") != std::string::npos;
 }
 
-// Values k/255 from a seed, as an 8-bit texture holds them.
-fur::Image patterned(int width, int height, int channels, unsigned seed)
-{
-    fur::Image image(width, height, channels);
-    unsigned h = seed;
-    for (float& v : image.pixels) {
-        h = h * 1664525u + 1013904223u;
-        v = float((h >> 24) % 256u) / 255.0f;
-    }
-    return image;
-}
-
 } // namespace
 
 TEST(PackDiffuseAndMask, HoldsWhatEachTextureReadsAndRefusesWhatWouldChangeARead)
 {
-    fur::Image diffuse = patterned(3, 2, 4, 1u);
+    fur::Image diffuse = furtest::patternedImage(3, 2, 4, 1u);
     for (std::size_t i = 3; i < diffuse.pixels.size(); i += 4)
         diffuse.pixels[i] = 1.0f;
-    const fur::Image mask = patterned(3, 2, 1, 2u);
+    const fur::Image mask = furtest::patternedImage(3, 2, 1, 2u);
     const std::optional<fur::Image> p = fur::packDiffuseAndMask(diffuse, mask);
     ASSERT_TRUE(p);
     ASSERT_EQ(p->channels, 4);
@@ -82,9 +70,9 @@ TEST(PackDiffuseAndMask, HoldsWhatEachTextureReadsAndRefusesWhatWouldChangeARead
         }
     // GL reads a one-channel diffuse as grey, a two-channel one as (r, g, 0);
     // a mask's red is its first channel whatever it has.
-    const fur::Image grey = patterned(3, 2, 1, 3u);
-    const fur::Image rg = patterned(3, 2, 2, 4u);
-    const fur::Image rgbaMask = patterned(3, 2, 4, 5u);
+    const fur::Image grey = furtest::patternedImage(3, 2, 1, 3u);
+    const fur::Image rg = furtest::patternedImage(3, 2, 2, 4u);
+    const fur::Image rgbaMask = furtest::patternedImage(3, 2, 4, 5u);
     const std::optional<fur::Image> fromGrey = fur::packDiffuseAndMask(grey, rgbaMask);
     const std::optional<fur::Image> fromRg = fur::packDiffuseAndMask(rg, mask);
     ASSERT_TRUE(fromGrey && fromRg);
@@ -100,7 +88,7 @@ TEST(PackDiffuseAndMask, HoldsWhatEachTextureReadsAndRefusesWhatWouldChangeARead
     fur::Image translucent = diffuse;
     translucent.at(2, 1, 3) = 254.0f / 255.0f;
     EXPECT_FALSE(fur::packDiffuseAndMask(translucent, mask));
-    EXPECT_FALSE(fur::packDiffuseAndMask(diffuse, patterned(3, 3, 1, 2u))); // another size
+    EXPECT_FALSE(fur::packDiffuseAndMask(diffuse, furtest::patternedImage(3, 3, 1, 2u))); // another size
     fur::Image hdr = diffuse;
     hdr.highDynamicRange = true;
     EXPECT_FALSE(fur::packDiffuseAndMask(hdr, mask));
@@ -161,13 +149,13 @@ TEST_F(PackedTexels, WhereAReadWouldChangeTheShellsReadTwoTextures)
     EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
     // A mask of another size likewise.
     textures = original;
-    textures.alpha = patterned(128, 128, 1, 7u);
+    textures.alpha = furtest::patternedImage(128, 128, 1, 7u);
     m_renderer->setTextures(textures);
     p = renderBoth(f);
     EXPECT_FALSE(packed(p.drawnVariant)) << p.drawnVariant;
     // A new mask of the diffuse's size packs again, and the packed texture
     // is the new one's: the same pixels as the two textures.
-    textures.alpha = patterned(textures.diffuse.width, textures.diffuse.height, 1, 8u);
+    textures.alpha = furtest::patternedImage(textures.diffuse.width, textures.diffuse.height, 1, 8u);
     m_renderer->setTextures(textures);
     p = renderBoth(f);
     EXPECT_TRUE(packed(p.drawnVariant)) << p.drawnVariant;

@@ -31,19 +31,6 @@ namespace {
 
 class Prefiltered : public GlTest {};
 
-// A deterministic image of `channels` with values spread over [0, 1]
-// (8-bit exact, so the upload keeps them).
-fur::Image patterned(int width, int height, int channels, unsigned seed)
-{
-    fur::Image image(width, height, channels);
-    unsigned h = seed;
-    for (float& v : image.pixels) {
-        h = h * 1664525u + 1013904223u;
-        v = float((h >> 24) % 256u) / 255.0f;
-    }
-    return image;
-}
-
 // A ramp whose colour and alpha change over the fur's height.
 fur::ColourRamp changingRamp()
 {
@@ -127,8 +114,8 @@ TEST_F(Prefiltered, EachLayerIsItsGroupsCompositeAtEveryTexel)
     // diffuse under a 32 x 16 mask: the layers take the mask's size and read
     // the diffuse between its texels (bilinear, as a shell would).
     const fur::Preset preset = groupedPreset(10);
-    const fur::Image diffuse = patterned(16, 8, 4, 7u);
-    const fur::Image mask = patterned(32, 16, 1, 11u);
+    const fur::Image diffuse = furtest::patternedImage(16, 8, 4, 7u);
+    const fur::Image mask = furtest::patternedImage(32, 16, 1, 11u);
     for (const int drawn : {1, 3, 7}) {
         SCOPED_TRACE(drawn);
         fur::gl::PrefilteredLayers cache;
@@ -173,8 +160,8 @@ TEST_F(Prefiltered, EachMipLevelCompositesTheTexturesOwnLevel)
     // the composite of box-filtered textures, and the two differ measurably
     // here. The same whether the preset mipmaps its textures or not.
     const fur::Preset preset = groupedPreset(8);
-    const fur::Image diffuse = patterned(32, 32, 4, 3u);
-    const fur::Image mask = patterned(32, 32, 1, 5u);
+    const fur::Image diffuse = furtest::patternedImage(32, 32, 4, 3u);
+    const fur::Image mask = furtest::patternedImage(32, 32, 1, 5u);
     for (const bool presetMipmaps : {false, true}) {
         SCOPED_TRACE(presetMipmaps);
         fur::gl::PrefilteredLayers cache;
@@ -304,7 +291,7 @@ TEST_F(Prefiltered, LayersAreMadeOncePerCountAndAgainOnlyWhenTheirContentChanges
     EXPECT_EQ(made(), 3);
     // A new strand mask: made again; the same mask handed over again: not.
     fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
-    textures.alpha = patterned(64, 64, 1, 9u);
+    textures.alpha = furtest::patternedImage(64, 64, 1, 9u);
     m_renderer->setTextures(textures);
     render(f, 64, 64);
     EXPECT_EQ(made(), 4);
