@@ -265,10 +265,13 @@ std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& prese
     BenchRow warm;
     const fur::Image drawn = bench.timed(frame, warm);
     std::vector<FragmentProbe> rows;
-    // The reads come out of plain shells only (not lit, shaped or grouped).
+    // The reads come out of plain shells only (not lit, shaped or grouped);
+    // the packed read is lit shells' too, never shaped ones'.
     const bool plain = !preset.shading.lit() && !preset.strand.shaped();
     for (const Case& c : cases) {
-        if (!plain && (c.probe.noDiffuseRead || c.probe.noMaskRead || c.probe.unpackedReads))
+        if (!plain && (c.probe.noDiffuseRead || c.probe.noMaskRead))
+            continue;
+        if (preset.strand.shaped() && c.probe.unpackedReads)
             continue;
         FragmentProbe row;
         row.preset = preset.name;

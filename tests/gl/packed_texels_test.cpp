@@ -1,12 +1,16 @@
-// One read for a plain shell's diffuse and strand mask
-// (core/src/render/packed_shell_texels.hpp): the packed image holds what GL
-// reads from each texture; where it applies the frame is the two reads'
-// frame to the last byte (every built-in preset, drawn and fewer shells,
-// mipmapped or not), and where it would change a read (a translucent
-// diffuse, a mask of another size, strands shaped) the shells read the two
-// textures as before.
+// One read for a shell's diffuse and strand mask
+// (core/src/render/packed_shell_texels.hpp): where it applies the frame is
+// the two reads' frame to the last byte on this machine's GL (every
+// built-in preset, drawn, fewer and more shells, mipmapped at the upload or
+// switched after it, fins beside it, diffuse images of one to four
+// channels), and where it would change a read (a translucent diffuse, a
+// mask of another size) or save none (shaped strands) the shells read the
+// two textures as before. Byte-exact holds where the driver filters and
+// mipmaps every 8-bit format alike per channel (Mesa's llvmpipe here); a
+// driver that did not would show here first.
 
 #include <furtest/gl_fixture.hpp>
+#include <furtest/test_support.hpp>
 
 #include "render/packed_shell_texels.hpp"
 
@@ -50,86 +54,83 @@ bool packed(const std::string& variant)
 
 } // namespace
 
-TEST(PackDiffuseAndMask, HoldsWhatEachTextureReadsAndRefusesWhatWouldChangeARead)
-{
-    fur::Image diffuse = furtest::patternedImage(3, 2, 4, 1u);
-    for (std::size_t i = 3; i < diffuse.pixels.size(); i += 4)
-        diffuse.pixels[i] = 1.0f;
-    const fur::Image mask = furtest::patternedImage(3, 2, 1, 2u);
-    const std::optional<fur::Image> p = fur::packDiffuseAndMask(diffuse, mask);
-    ASSERT_TRUE(p);
-    ASSERT_EQ(p->channels, 4);
-    ASSERT_EQ(p->width, 3);
-    ASSERT_EQ(p->height, 2);
-    EXPECT_FALSE(p->highDynamicRange);
-    for (int y = 0; y < 2; ++y)
-        for (int x = 0; x < 3; ++x) {
-            for (int c = 0; c < 3; ++c)
-                EXPECT_EQ(p->at(x, y, c), diffuse.at(x, y, c));
-            EXPECT_EQ(p->at(x, y, 3), mask.at(x, y));
-        }
-    // GL reads a one-channel diffuse as grey, a two-channel one as (r, g, 0);
-    // a mask's red is its first channel whatever it has.
-    const fur::Image grey = furtest::patternedImage(3, 2, 1, 3u);
-    const fur::Image rg = furtest::patternedImage(3, 2, 2, 4u);
-    const fur::Image rgbaMask = furtest::patternedImage(3, 2, 4, 5u);
-    const std::optional<fur::Image> fromGrey = fur::packDiffuseAndMask(grey, rgbaMask);
-    const std::optional<fur::Image> fromRg = fur::packDiffuseAndMask(rg, mask);
-    ASSERT_TRUE(fromGrey && fromRg);
-    EXPECT_EQ(fromGrey->at(2, 1, 0), grey.at(2, 1));
-    EXPECT_EQ(fromGrey->at(2, 1, 1), grey.at(2, 1));
-    EXPECT_EQ(fromGrey->at(2, 1, 2), grey.at(2, 1));
-    EXPECT_EQ(fromGrey->at(2, 1, 3), rgbaMask.at(2, 1, 0));
-    EXPECT_EQ(fromRg->at(1, 0, 0), rg.at(1, 0, 0));
-    EXPECT_EQ(fromRg->at(1, 0, 1), rg.at(1, 0, 1));
-    EXPECT_EQ(fromRg->at(1, 0, 2), 0.0f);
-    // One texel not quite opaque: the shell's alpha is diffuse alpha x mask,
-    // and filtered products are not products of filtered values.
-    fur::Image translucent = diffuse;
-    translucent.at(2, 1, 3) = 254.0f / 255.0f;
-    EXPECT_FALSE(fur::packDiffuseAndMask(translucent, mask));
-    EXPECT_FALSE(fur::packDiffuseAndMask(diffuse, furtest::patternedImage(3, 3, 1, 2u))); // another size
-    fur::Image hdr = diffuse;
-    hdr.highDynamicRange = true;
-    EXPECT_FALSE(fur::packDiffuseAndMask(hdr, mask));
-    fur::Image hdrMask = mask;
-    hdrMask.highDynamicRange = true;
-    EXPECT_FALSE(fur::packDiffuseAndMask(diffuse, hdrMask));
-    EXPECT_FALSE(fur::packDiffuseAndMask(diffuse, fur::Image()));
-    EXPECT_FALSE(fur::packDiffuseAndMask(fur::Image(), mask));
-}
-
 TEST_F(PackedTexels, EveryBuiltinPresetDrawsTheTwoReadsPixels)
 {
     for (const fur::BuiltinPreset& builtin : fur::builtinPresets()) {
         SCOPED_TRACE(builtin.id);
         fur::Preset preset = *fur::findBuiltinPreset(builtin.id);
-        load(preset);
-        bool anyPacked = false;
-        for (const bool mipmaps : {false, true}) {
-            preset.textures.mipmaps = mipmaps;
-            m_renderer->setPreset(preset); // toggled after the upload: the packed texture follows
-            for (const fur::ReferenceView& view : fur::kReferenceViews)
-                for (const int shells : {0, 3}) { // authored; fewer, grouped
-                    SCOPED_TRACE(std::string(view.name) + " shells " + std::to_string(shells) +
-                                 (mipmaps ? " mipmapped" : ""));
-                    const Pair p = renderBoth(fur::referenceViewFrame(view, shells));
-                    EXPECT_FALSE(packed(p.unpackedVariant)) << p.unpackedVariant;
-                    EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
-                    // Shaped strands read the mask's green and elsewhere: never packed.
-                    if (preset.strand.shaped()) {
-                        EXPECT_FALSE(packed(p.drawnVariant)) << p.drawnVariant;
-                    }
-                    anyPacked = anyPacked || packed(p.drawnVariant);
-                }
-        }
+        // Packed where the textures pack and the strands are not shaped:
+        // every frame, plain, lit, grouped and corrected alike.
+        const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+        const bool packs =
+            fur::packDiffuseAndMask(textures.diffuse, textures.alpha).has_value() && !preset.strand.shaped();
         // The demo presets' diffuse is an opaque 256 x 256 generator's, like their mask.
-        const bool demo = builtin.id == "leopard" || builtin.id == "cow" || builtin.id == "chick" ||
-                          builtin.id == "timber-wolf" || builtin.id == "moss";
-        if (demo) {
-            EXPECT_TRUE(anyPacked);
+        if (builtin.id == "leopard" || builtin.id == "cow" || builtin.id == "chick" ||
+            builtin.id == "timber-wolf" || builtin.id == "moss") {
+            EXPECT_TRUE(packs);
+        }
+        for (const bool uploadMipmapped : {false, true}) {
+            preset.textures.mipmaps = uploadMipmapped;
+            load(preset);
+            // Then switched: the packed texture's mipmaps follow.
+            for (const bool mipmaps : {uploadMipmapped, !uploadMipmapped}) {
+                preset.textures.mipmaps = mipmaps;
+                m_renderer->setPreset(preset);
+                for (const int view : {1, 2})
+                    for (const int shells : {0, 3, 40}) { // authored; fewer, grouped; more, corrected
+                        SCOPED_TRACE(std::string(fur::kReferenceViews[view].name) + " shells " +
+                                     std::to_string(shells) + (uploadMipmapped ? " uploaded mipmapped" : "") +
+                                     (mipmaps ? " mipmapped" : ""));
+                        const Pair p =
+                            renderBoth(fur::referenceViewFrame(fur::kReferenceViews[view], shells));
+                        EXPECT_EQ(packed(p.drawnVariant), packs) << p.drawnVariant;
+                        EXPECT_FALSE(packed(p.unpackedVariant)) << p.unpackedVariant;
+                        EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
+                    }
+            }
         }
     }
+}
+
+TEST_F(PackedTexels, FinsBesideThePackedShellsReadTheDiffuse)
+{
+    // The fin pass draws before the shells bind the packed texture: its
+    // diffuse is the diffuse.
+    fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    preset.fins.strength = 1.0;
+    load(preset);
+    for (const int view : {0, 1}) {
+        SCOPED_TRACE(view);
+        const Pair p = renderBoth(fur::referenceViewFrame(fur::kReferenceViews[view]));
+        EXPECT_TRUE(packed(p.drawnVariant)) << p.drawnVariant;
+        EXPECT_NE(p.drawnVariant.find("+fins"), std::string::npos) << p.drawnVariant;
+        EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
+    }
+}
+
+TEST_F(PackedTexels, DiffuseImagesOfOneToFourChannelsReadAsTheirOwnTexture)
+{
+    // GL reads a one-channel diffuse as grey (swizzled), two as (r, g, 0),
+    // three as (r, g, b), each with alpha 1; a four-channel mask's red is its
+    // first channel.
+    const fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    load(preset);
+    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+    const int w = textures.alpha.width, h = textures.alpha.height;
+    for (const int channels : {1, 2, 3}) {
+        SCOPED_TRACE(channels);
+        textures.diffuse = furtest::patternedImage(w, h, channels, 20u + unsigned(channels));
+        m_renderer->setTextures(textures);
+        const Pair p = renderBoth(f);
+        EXPECT_TRUE(packed(p.drawnVariant)) << p.drawnVariant;
+        EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
+    }
+    textures.alpha = furtest::patternedImage(w, h, 4, 30u);
+    m_renderer->setTextures(textures);
+    const Pair p = renderBoth(f);
+    EXPECT_TRUE(packed(p.drawnVariant)) << p.drawnVariant;
+    EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
 }
 
 TEST_F(PackedTexels, WhereAReadWouldChangeTheShellsReadTwoTextures)
@@ -139,14 +140,13 @@ TEST_F(PackedTexels, WhereAReadWouldChangeTheShellsReadTwoTextures)
     const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
     fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
     const fur::MaterialTextures original = textures;
-    ASSERT_TRUE(packed(renderBoth(f).drawnVariant));
-    // A diffuse translucent somewhere: two reads, the pixels of the probe's.
+    const fur::Image before = renderBoth(f).drawn;
+    // A diffuse translucent somewhere: two reads.
     ASSERT_EQ(textures.diffuse.channels, 4);
     textures.diffuse.at(10, 20, 3) = 0.5f;
     m_renderer->setTextures(textures);
     Pair p = renderBoth(f);
     EXPECT_FALSE(packed(p.drawnVariant)) << p.drawnVariant;
-    EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
     // A mask of another size likewise.
     textures = original;
     textures.alpha = furtest::patternedImage(128, 128, 1, 7u);
@@ -154,13 +154,14 @@ TEST_F(PackedTexels, WhereAReadWouldChangeTheShellsReadTwoTextures)
     p = renderBoth(f);
     EXPECT_FALSE(packed(p.drawnVariant)) << p.drawnVariant;
     // A new mask of the diffuse's size packs again, and the packed texture
-    // is the new one's: the same pixels as the two textures.
+    // is the new one's: the two reads' pixels, not the old mask's.
     textures.alpha = furtest::patternedImage(textures.diffuse.width, textures.diffuse.height, 1, 8u);
     m_renderer->setTextures(textures);
     p = renderBoth(f);
     EXPECT_TRUE(packed(p.drawnVariant)) << p.drawnVariant;
     EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
-    const fur::Image newMask = p.drawn;
+    EXPECT_NE(p.drawn.pixels, before.pixels);
+    // And the original pair again: its pixels.
     m_renderer->setTextures(original);
-    EXPECT_NE(renderBoth(f).drawn.pixels, newMask.pixels);
+    EXPECT_EQ(renderBoth(f).drawn.pixels, before.pixels);
 }

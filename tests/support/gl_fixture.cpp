@@ -162,15 +162,4 @@ double fractionInside(const fur::Image& single, double lo, double hi)
     return double(n) / double(single.pixels.size());
 }
 
-fur::Image patternedImage(int width, int height, int channels, unsigned seed)
-{
-    fur::Image image(width, height, channels);
-    unsigned h = seed;
-    for (float& v : image.pixels) {
-        h = h * 1664525u + 1013904223u;
-        v = float((h >> 24) % 256u) / 255.0f;
-    }
-    return image;
-}
-
 } // namespace furtest

@@ -35,4 +35,15 @@ void writeFile(const std::string& path, const std::string& content)
     std::ofstream(path, std::ios::binary) << content;
 }
 
+fur::Image patternedImage(int width, int height, int channels, unsigned seed)
+{
+    fur::Image image(width, height, channels);
+    unsigned h = seed;
+    for (float& v : image.pixels) {
+        h = h * 1664525u + 1013904223u;
+        v = float((h >> 24) % 256u) / 255.0f;
+    }
+    return image;
+}
+
 } // namespace furtest

@@ -1,15 +1,19 @@
 #include "render/packed_shell_texels.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace fur {
 
 namespace {
 
+// Every alpha uploads as 255 (gpu_texture.cpp rounds k/255 to the nearest).
 bool opaque(const Image& image)
 {
     if (image.channels < 4)
         return true; // GL reads alpha 1
     for (std::size_t i = 3; i < image.pixels.size(); i += std::size_t(image.channels))
-        if (image.pixels[i] != 1.0f)
+        if (std::lround(std::clamp(image.pixels[i], 0.0f, 1.0f) * 255.0f) != 255)
             return false;
     return true;
 }

@@ -1,6 +1,7 @@
 #pragma once
-// A plain shell's two reads as one: the diffuse's RGB with the strand
-// mask's red in alpha, one RGBA texture read where a shell would read two.
+// A shell's two reads as one (plain, lit and grouped shells): the diffuse's
+// RGB with the strand mask's red in alpha, one RGBA texture read where a
+// shell would read two.
 // Exact where it applies: an 8-bit opaque diffuse (every alpha 1, or fewer
 // than four channels) of the mask's size, both 8-bit. Bilinear, trilinear
 // and mipmap filtering work per channel over the same texel grid, so each

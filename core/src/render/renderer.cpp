@@ -836,7 +836,10 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     features.probeNoDiffuse = d.probe.noDiffuseRead && plainShells;
     features.probeNoMask = d.probe.noMaskRead && plainShells;
     // One read for the diffuse and the mask where they pack (the preset's
-    // own diffuse, the mask read as it is), unless a probe asks for the two.
+    // own diffuse), unless a probe asks for the two. Not for shaped strands:
+    // they read the mask again at their own UVs (curl, clumps) and its
+    // green, so packing would save no read (and their groups read the
+    // diffuse alone). Prefiltered shells read their layer instead.
     features.packedMask = d.packedTexels && !meshColour && !features.prefiltered && !features.strandShape &&
                           !features.probeNoDiffuse && !features.probeNoMask && !d.probe.unpackedReads;
     if (features.packedMask) {

@@ -64,10 +64,6 @@ struct PresetIdName {
 fur::FrameParams orbitFramed(const fur::Preset& preset, const fur::Bounds& meshBounds, const glm::dvec3& up,
                              double furScale, double yaw, double pitch, double aspect = 1.0);
 
-// A deterministic image of `channels` with values k/255 spread over [0, 1]
-// from `seed` (8-bit exact, so an upload keeps them).
-fur::Image patternedImage(int width, int height, int channels, unsigned seed);
-
 // Image measures used by the GL tests.
 double maxAbsDifference(const fur::Image& a, const fur::Image& b);
 double meanChannel(const fur::Image& image, int channel);

@@ -1,6 +1,8 @@
 #pragma once
 // Helpers shared by the core tests: a fresh temporary folder per test.
 
+#include <fur/image/image.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -22,5 +24,9 @@ private:
 
 std::string readFile(const std::string& path);
 void writeFile(const std::string& path, const std::string& content);
+
+// A deterministic image of `channels` with values k/255 spread over [0, 1]
+// from `seed` (8-bit exact, so an upload keeps them).
+fur::Image patternedImage(int width, int height, int channels, unsigned seed);
 
 } // namespace furtest

@@ -79,9 +79,12 @@ public:
 
     // Where a shell fragment's time goes (fur bench, docs/benchmarks.md):
     // each switch takes one part of the shell pass out, so the frame's time
-    // shows what that part costs. Diagnostics, not looks: all but
-    // cullBackFaces change the image everywhere. Off (the default) draws as
-    // always. The reads apply to plain shells (not grouped, lit or shaped).
+    // shows what that part costs. Diagnostics, not looks: noDiffuseRead,
+    // noMaskRead, noDepthTest and noVertexWind change the image everywhere,
+    // cullBackFaces past the outline, unpackedReads nowhere. Off (the
+    // default) draws as always. noDiffuseRead and noMaskRead apply to plain
+    // shells (not grouped, lit or shaped) and keep the two textures apart;
+    // unpackedReads applies wherever the packed read would.
     struct ShellPassProbe {
         bool noDiffuseRead = false; // the ramp's colour alone: no diffuse texture read
         bool noMaskRead = false;    // alpha x 0.5 for the mask's red: no strand mask read
@@ -122,8 +125,9 @@ public:
         // one per drawn count, made again only when the diffuse, the mask,
         // the ramp or the authored count change.
         int prefilteredLayers = 0;
-        // The diffuse and mask packed in one texture for plain shells'
-        // single read: made again when either changes, where they pack.
+        // The diffuse and mask packed in one texture for the shells' single
+        // read (plain, lit, grouped): made again when either changes, where
+        // they pack.
         int packedTexels = 0;
     };
     UploadCounts uploadCounts() const;
