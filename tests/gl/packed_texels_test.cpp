@@ -24,12 +24,14 @@ using furtest::GlTest;
 namespace {
 
 class PackedTexels : public GlTest {
-protected:
+public:
     // The frame twice: as drawn, and with the probe that keeps the two reads.
     struct Pair {
         fur::Image drawn, unpacked;
         std::string drawnVariant, unpackedVariant;
     };
+
+protected:
     Pair renderBoth(const fur::FrameParams& f, int size = 96)
     {
         Pair p;
@@ -45,11 +47,26 @@ protected:
         m_renderer->setShellPassProbe({});
         return p;
     }
+    // Leopard loaded; its textures as loaded, to change and hand over.
+    fur::MaterialTextures loadLeopard()
+    {
+        const fur::Preset preset = *fur::findBuiltinPreset("leopard");
+        load(preset);
+        return fur::loadMaterialTextures(preset.textures, "");
+    }
+    const fur::FrameParams m_turned = fur::referenceViewFrame(fur::kReferenceViews[1]);
 };
 
 bool packed(const std::string& variant)
 {
     return variant.find("+packed") != std::string::npos;
+}
+
+// Drawn with the packed read, and the two reads' pixels.
+void expectPackedAndExact(const PackedTexels::Pair& p)
+{
+    EXPECT_TRUE(packed(p.drawnVariant)) << p.drawnVariant;
+    EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
 }
 
 } // namespace
@@ -102,9 +119,8 @@ TEST_F(PackedTexels, FinsBesideThePackedShellsReadTheDiffuse)
     for (const int view : {0, 1}) {
         SCOPED_TRACE(view);
         const Pair p = renderBoth(fur::referenceViewFrame(fur::kReferenceViews[view]));
-        EXPECT_TRUE(packed(p.drawnVariant)) << p.drawnVariant;
         EXPECT_NE(p.drawnVariant.find("+fins"), std::string::npos) << p.drawnVariant;
-        EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
+        expectPackedAndExact(p);
     }
 }
 
@@ -113,55 +129,44 @@ TEST_F(PackedTexels, DiffuseImagesOfOneToFourChannelsReadAsTheirOwnTexture)
     // GL reads a one-channel diffuse as grey (swizzled), two as (r, g, 0),
     // three as (r, g, b), each with alpha 1; a four-channel mask's red is its
     // first channel.
-    const fur::Preset preset = *fur::findBuiltinPreset("leopard");
-    load(preset);
-    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
-    fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+    fur::MaterialTextures textures = loadLeopard();
     const int w = textures.alpha.width, h = textures.alpha.height;
     for (const int channels : {1, 2, 3}) {
         SCOPED_TRACE(channels);
         textures.diffuse = furtest::patternedImage(w, h, channels, 20u + unsigned(channels));
         m_renderer->setTextures(textures);
-        const Pair p = renderBoth(f);
-        EXPECT_TRUE(packed(p.drawnVariant)) << p.drawnVariant;
-        EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
+        expectPackedAndExact(renderBoth(m_turned));
     }
     textures.alpha = furtest::patternedImage(w, h, 4, 30u);
     m_renderer->setTextures(textures);
-    const Pair p = renderBoth(f);
-    EXPECT_TRUE(packed(p.drawnVariant)) << p.drawnVariant;
-    EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
+    expectPackedAndExact(renderBoth(m_turned));
 }
 
 TEST_F(PackedTexels, WhereAReadWouldChangeTheShellsReadTwoTextures)
 {
-    const fur::Preset preset = *fur::findBuiltinPreset("leopard");
-    load(preset);
-    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
-    fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+    fur::MaterialTextures textures = loadLeopard();
     const fur::MaterialTextures original = textures;
-    const fur::Image before = renderBoth(f).drawn;
+    const fur::Image before = renderBoth(m_turned).drawn;
     // A diffuse translucent somewhere: two reads.
     ASSERT_EQ(textures.diffuse.channels, 4);
     textures.diffuse.at(10, 20, 3) = 0.5f;
     m_renderer->setTextures(textures);
-    Pair p = renderBoth(f);
+    Pair p = renderBoth(m_turned);
     EXPECT_FALSE(packed(p.drawnVariant)) << p.drawnVariant;
     // A mask of another size likewise.
     textures = original;
     textures.alpha = furtest::patternedImage(128, 128, 1, 7u);
     m_renderer->setTextures(textures);
-    p = renderBoth(f);
+    p = renderBoth(m_turned);
     EXPECT_FALSE(packed(p.drawnVariant)) << p.drawnVariant;
     // A new mask of the diffuse's size packs again, and the packed texture
     // is the new one's: the two reads' pixels, not the old mask's.
     textures.alpha = furtest::patternedImage(textures.diffuse.width, textures.diffuse.height, 1, 8u);
     m_renderer->setTextures(textures);
-    p = renderBoth(f);
-    EXPECT_TRUE(packed(p.drawnVariant)) << p.drawnVariant;
-    EXPECT_EQ(p.drawn.pixels, p.unpacked.pixels);
+    p = renderBoth(m_turned);
+    expectPackedAndExact(p);
     EXPECT_NE(p.drawn.pixels, before.pixels);
     // And the original pair again: its pixels.
     m_renderer->setTextures(original);
-    EXPECT_EQ(renderBoth(f).drawn.pixels, before.pixels);
+    EXPECT_EQ(renderBoth(m_turned).drawn.pixels, before.pixels);
 }
