@@ -340,6 +340,19 @@ TEST(PresetJson, ErrorMessagesQuoteABoundedExcerpt)
     EXPECT_LT(e.size(), 300u);
     const std::string s = errorOf(withValue("/shells/layers", std::string(100000, 'x')));
     EXPECT_LT(s.size(), 300u);
+    // Cut where a character's bytes go on (here two-byte "é" at every odd
+    // offset, and the 61st byte continuing one): the excerpt ends before it,
+    // valid UTF-8, and the error is the preset's, not the JSON library's.
+    for (const int lead : {0, 1}) {
+        SCOPED_TRACE(lead);
+        std::string accents(std::size_t(lead), 'a');
+        for (int i = 0; i < 200; ++i)
+            accents += "\xc3\xa9";
+        const std::string u = errorOf(withValue("/shells/layers", accents));
+        EXPECT_THAT(u, AllOf(HasSubstr("/shells/layers"), HasSubstr("string \"")));
+        EXPECT_LT(u.size(), 300u);
+        EXPECT_NO_THROW((void)nlohmann::json(u).dump()) << "the message is valid UTF-8";
+    }
 }
 
 TEST(PresetJson, StrengthNeedsADirection)

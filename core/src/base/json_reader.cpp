@@ -35,6 +35,20 @@ std::string formatNumber(double v)
     return s.str();
 }
 
+// The first bytes of UTF-8 `text`, at most `limit`, cut before a
+// character's continuation bytes: a cut inside a character would leave
+// invalid UTF-8, which nlohmann's dump() refuses with an exception (the
+// fuzzer's find: a string whose 61st byte continued a two-byte character).
+std::string utf8Prefix(const std::string& text, std::size_t limit)
+{
+    if (text.size() <= limit)
+        return text;
+    std::size_t end = limit;
+    while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0u) == 0x80u)
+        --end;
+    return text.substr(0, end);
+}
+
 // Appends value to out until out holds `limit` characters. Each level adds
 // at least one character, so it recurses at most `limit` deep whatever the
 // value's depth, and reads no more of a huge array than it prints.
@@ -57,9 +71,10 @@ void appendExcerpt(const nlohmann::json& value, std::string& out, std::size_t li
         out += object ? '}' : ']';
         return;
     }
-    const std::string text = value.is_string() && value.get_ref<const std::string&>().size() > limit
-                                 ? nlohmann::json(value.get_ref<const std::string&>().substr(0, limit)).dump()
-                                 : value.dump();
+    const std::string text =
+        value.is_string() && value.get_ref<const std::string&>().size() > limit
+            ? nlohmann::json(utf8Prefix(value.get_ref<const std::string&>(), limit)).dump()
+            : value.dump();
     out += text;
 }
 
@@ -119,7 +134,7 @@ std::string describe(const nlohmann::json& value)
     std::string text;
     appendExcerpt(value, text, kExcerptLength + 1);
     if (text.size() > kExcerptLength)
-        text = text.substr(0, kExcerptLength - 3) + "...";
+        text = utf8Prefix(text, kExcerptLength - 3) + "...";
     return std::string(value.type_name()) + " " + text;
 }
 
