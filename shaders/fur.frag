@@ -374,14 +374,12 @@ vec4 shellGroup()
         vec2 uv = vUv - uvStep * float(vGroupEnd - 1 - j);
         // As one authored shell's fragment: diffuse * ramp, alpha times the
         // mask, each clamped only at the end.
-#ifdef FUR_STRAND_SHAPE
-        vec4 c = diffuseAt(uv) * uShellColour[j];
-#else
+        // (Shaped strands never pack: their strand below is shapedStrand's,
+        // and this one's read compiles away as in main().)
         vec4 texel;
         float strand;
         shellTexels(uv, texel, strand);
         vec4 c = texel * uShellColour[j];
-#endif
 #ifdef FUR_LIT
         // Each authored shell occluded at its own height j / N.
         float occlusion = 1.0 - uOcclusion * powNonNegative(1.0 - float(j) / float(uAuthored), uOcclusionCurve);

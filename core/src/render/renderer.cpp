@@ -45,7 +45,8 @@ struct Renderer::Impl {
     std::optional<gl::GpuFins> fins;
     gl::Texture diffuse, alpha, length, direction;
     // The diffuse's RGB and the mask's red in one texture where that is
-    // exact (render/packed_shell_texels.hpp): plain shells read it once.
+    // exact (render/packed_shell_texels.hpp): plain, lit and grouped shells
+    // read it once.
     // Empty (id 0) otherwise.
     gl::Texture packedTexels;
     // The mesh's material colours (MaterialTextures::baseColours), and for
