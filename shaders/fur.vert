@@ -27,6 +27,9 @@
 //   FUR_BARE           (base pass, with FUR_LIT) a part without fur: its
 //                      material's base colour (uDiffuse, FUR_MESH_COLOUR in
 //                      fur.frag), Lambert and ambient lit
+//   FUR_HIDDEN_SHELL_CULL (shells, not fins) clips the shells of surface
+//                      turned well away from the eye: hidden behind a
+//                      closed mesh (fur/render/hidden_shells.hpp)
 //   FUR_FINS           (with FUR_SHELLS, never FUR_SHELL_GROUPS) the fin
 //                      pass: vertices from uFinTipFirst on are copies standing
 //                      at a fin's tip (gl/gpu_fins.hpp), each corner placed
@@ -117,6 +120,14 @@ out vec2 vUv;
 out vec4 vColour;
 #if defined(FUR_SHELLS) && (defined(FUR_FINS) || (defined(FUR_STRAND_SHAPE) && !defined(FUR_SHELL_GROUPS)))
 FUR_PER_SHELL out float vHeight; // the shell's height, for the strand's shape (fur.frag)
+#endif
+#ifdef FUR_HIDDEN_SHELL_CULL
+#ifndef FUR_LIT
+uniform mat3 uModelLinear;   // as in the lit variant below: the view direction
+uniform mat3 uNormalMatrix;
+uniform vec3 uEyeFromOrigin;
+#endif
+uniform float uHiddenFacing; // kHiddenShellFacing
 #endif
 #ifdef FUR_FINS
 uniform int uFinTipFirst; // the first tip vertex: the mesh's vertex count
@@ -531,6 +542,19 @@ vec2 windowSpan(vec4 outer, vec4 inner)
 }
 #endif
 
+#ifdef FUR_HIDDEN_SHELL_CULL
+// Clipped where n.v < -uHiddenFacing: the base normal against the direction
+// from the base to the eye, so a shell's bend or height changes nothing.
+// The clip interpolates the distance linearly over the triangle, cutting
+// it along that line.
+void clipHiddenShell()
+{
+    vec3 n = safeNormalize(uNormalMatrix * gNormal, vec3(0.0, 0.0, 1.0));
+    vec3 v = safeNormalize(uEyeFromOrigin - uModelLinear * gPosition, n);
+    gl_ClipDistance[0] = dot(n, v) + uHiddenFacing;
+}
+#endif
+
 void main()
 {
     deform();
@@ -618,6 +642,9 @@ void main()
                                uShellCount * uShellSpacing * hairLength),
                  layerCoeff);
 #endif
+#endif
+#ifdef FUR_HIDDEN_SHELL_CULL
+    clipHiddenShell();
 #endif
 #else
 #ifdef FUR_BARE

@@ -235,7 +235,8 @@ std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& prese
         Probe probe;
         bool mipmaps = false; // the preset's textures mipmapped (trilinear reads)
     };
-    Probe unpacked, noDiffuse, noReads, noDepth, noWind, culled, bare;
+    Probe hidden, unpacked, noDiffuse, noReads, noDepth, noWind, culled, bare;
+    hidden.drawHiddenShells = true;
     unpacked.unpackedReads = true;
     noDiffuse.noDiffuseRead = true;
     noReads.noDiffuseRead = noReads.noMaskRead = true;
@@ -245,6 +246,7 @@ std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& prese
     bare = noReads;
     bare.noDepthTest = bare.noVertexWind = true;
     const Case cases[] = {{"as drawn", {}},
+                          {"hidden shells drawn", hidden},
                           {"two reads (unpacked)", unpacked},
                           {"no diffuse read", noDiffuse},
                           {"no texture reads", noReads},

@@ -445,7 +445,7 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     }
     EXPECT_EQ(finRows, 2 * 3);
     EXPECT_THAT(md, HasSubstr("## Fins in the silhouette band"));
-    // Where a shell fragment's time goes: nine probes per preset, the frame
+    // Where a shell fragment's time goes: ten probes per preset, the frame
     // as drawn first (its own image), each timed and counted.
     std::istringstream probeLines(furtest::readFile(dir.file("results/probes.csv")));
     std::getline(probeLines, header);
@@ -463,6 +463,9 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
         if (cells[1] == "as drawn") {
             EXPECT_EQ(cells[7], "inf") << line;
         }
+        if (cells[1] == "hidden shells drawn") {
+            EXPECT_GT(std::stod(cells[7]), 80.0) << "the clipped shells lay behind the box: " << line;
+        }
         if (cells[1] == "two reads (unpacked)") {
             EXPECT_EQ(cells[7], "inf") << "one packed read gives the two reads' pixels: " << line;
         }
@@ -470,7 +473,7 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
             EXPECT_LT(std::stod(cells[7]), 40.0) << "the reads are gone from the image: " << line;
         }
     }
-    EXPECT_EQ(probeRows, 2 * 9);
+    EXPECT_EQ(probeRows, 2 * 10);
     EXPECT_THAT(md, HasSubstr("## Where a shell fragment's time goes"));
     const fur::Image plot = fur::loadImage(dir.file("results/time-vs-error.png")).image;
     EXPECT_GT(plot.width, 100);

@@ -148,19 +148,22 @@ TEST_F(GlTest, ShaderVariantsAreCompiledOnceAndCached)
     load(p);
     fur::FrameStats a, b, c;
     render(frameOn(0.3), 32, 32, &a);
-    EXPECT_EQ(a.variant, "shells+packed")
-        << "no wind maths when the wind is off, no pow when M = N; the diffuse and mask in one read";
+    EXPECT_EQ(a.variant, "shells+packed+hidden-cull")
+        << "no wind maths when the wind is off, no pow when M = N; the diffuse and mask in one read; "
+           "the box is closed: its hidden shells clipped";
     p.wind.waveScale = 0.5;
     m_renderer->setPreset(p);
     fur::FrameParams f = frameOn(0.3);
     f.shellCount = 7;
     render(f, 32, 32, &b);
-    EXPECT_EQ(b.variant, "shells+wind+groups+packed") << "fewer shells than authored composite their groups";
+    EXPECT_EQ(b.variant, "shells+wind+groups+packed+hidden-cull")
+        << "fewer shells than authored composite their groups";
     render(f, 32, 32, &c);
     EXPECT_EQ(c.variant, b.variant);
     f.shellCount = 40;
     render(f, 32, 32, &c);
-    EXPECT_EQ(c.variant, "shells+wind+correction+packed") << "more shells than authored: the power alone";
+    EXPECT_EQ(c.variant, "shells+wind+correction+packed+hidden-cull")
+        << "more shells than authored: the power alone";
 }
 
 TEST_F(GlTest, ContextIsCoreProfile33OrNewer)

@@ -11,6 +11,7 @@
 #include <fur/base/error.hpp>
 #include <fur/material/base_colours.hpp>
 #include <fur/render/content_hash.hpp>
+#include <fur/render/hidden_shells.hpp>
 #include <fur/render/prefiltered_shells.hpp>
 #include <fur/render/renderer.hpp>
 #include <fur/render/shell_groups.hpp>
@@ -585,6 +586,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const bool mirrored = glm::determinant(glm::dmat3(params.model)) < 0.0;
 
     glBindVertexArray(d.mesh->vertexArray.id());
+    glDisable(GL_CLIP_DISTANCE0); // a caller's clip: only the shells write gl_ClipDistance
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, d.diffuse.id());
     glBindSampler(0, 0);
@@ -627,9 +629,16 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     if (mesh.arrangeParts(params.bareParts))
         ++d.uploads.partArrangements;
     const bool bare = !mesh.bareRanges.empty();
-    // The fins' fade needs the eye and the normal matrix, lit or not.
+    // The shells hidden behind a closed mesh's near side are clipped away
+    // (fur/render/hidden_shells.hpp), as every shell pass variant allows.
+    const bool clipHidden =
+        hiddenShellsClippable(mesh.closedOutward, plan.eyeOutsideFur, !d.probe.noDepthTest) &&
+        !d.probe.drawHiddenShells;
+    // The fins' fade and the hidden shells' clip need the eye and the
+    // normal matrix, lit or not.
     const std::optional<Impl::LightingUniforms> lighting =
-        lit || bare || preset.fins.on() ? std::optional(Impl::lightingUniforms(params, model)) : std::nullopt;
+        lit || bare || preset.fins.on() || clipHidden ? std::optional(Impl::lightingUniforms(params, model))
+                                                      : std::nullopt;
     // A diffuse slot of source "mesh": each run of one material's furred
     // triangles with that material's colour (its own draws, shells and
     // all); otherwise one run, the preset's diffuse.
@@ -700,7 +709,8 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
 
     // Shells: every one in one instanced draw, instance 0 innermost, blended
     // with the demo's glBlendFuncSeparate, culling off, depth LESS with
-    // depth write left on, no sorting.
+    // depth write left on, no sorting; on a closed mesh the surface turned
+    // well away clipped (clipHidden above).
     gl::ShellFeatures features;
     features.shells = true;
     features.meshColour = meshColour;
@@ -721,6 +731,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const bool combs = groom.combs() && d.uploadedSizes[3].width > 0;
     features.groom = combs || groom.hangs();
     features.strandShape = preset.strand.shaped();
+    features.hiddenShellCull = clipHidden;
     // Terms switched off (strength 0) and absent lights compile away.
     const ShadingSettings& shading = preset.shading;
     features.lobes =
@@ -806,7 +817,8 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         finFeatures.opacityCorrection = false;
         finFeatures.shellGroups = false;
         finFeatures.prefiltered = false;
-        finFeatures.packedMask = false; // unit 0 holds the diffuse alone here
+        finFeatures.packedMask = false;      // unit 0 holds the diffuse alone here
+        finFeatures.hiddenShellCull = false; // a fin stands on an edge: seen from the side
         const gl::ShellProgram& program = d.programs.get(finFeatures);
         setShellUniforms(program);
         glUniform1i(program.finTipFirst, fins.tipFirst);
@@ -856,6 +868,10 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         glUniform1f(shell.authoredSpacing, float(preset.shells.thickness));
         glUniform2f(shell.viewportHalf, float(target.width) * 0.5f, float(target.height) * 0.5f);
     }
+    if (features.hiddenShellCull) {
+        glUniform1f(shell.hiddenFacing, float(kHiddenShellFacing));
+        glEnable(GL_CLIP_DISTANCE0);
+    }
     if (features.prefiltered) {
         glUniform1f(shell.spanFilter, float(kPrefilterSpanFilter));
         glUniform1i(shell.footprintFilter, d.texturesMipmapped ? 1 : 0);
@@ -881,6 +897,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
             ++stats.instancedDrawCalls;
         }
     }
+    glDisable(GL_CLIP_DISTANCE0);
     if (d.countFragments) {
         glEndQuery(GL_SAMPLES_PASSED);
         GLuint64 samples = 0;

@@ -200,6 +200,8 @@ ShellPlan planShells(const Preset& preset, const FrameParams& params, const Boun
     const double furLength =
         preset.shells.thickness * authored * preset.length.scale * maxima.length * params.furScale * scale;
     plan.furDepthPixels = projectedFurDepthPixels(params.camera, world, furLength, viewportHeight);
+    plan.eyeOutsideFur =
+        !world.empty() && glm::clamp(params.camera.eye, world.min, world.max) != params.camera.eye;
     const bool canPrefilter = prefilterable(preset);
     if (params.shellCount > 0) {
         plan.drawn = std::clamp(params.shellCount, 1, limits::kMaxLayers);

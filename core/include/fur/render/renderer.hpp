@@ -81,7 +81,8 @@ public:
     // each switch takes one part of the shell pass out, so the frame's time
     // shows what that part costs. Diagnostics, not looks: noDiffuseRead,
     // noMaskRead, noDepthTest and noVertexWind change the image everywhere,
-    // cullBackFaces past the outline, unpackedReads nowhere. Off (the
+    // cullBackFaces past the outline, unpackedReads nowhere, drawHiddenShells
+    // by at most a few 1/255 steps at a few pixels. Off (the
     // default) draws as always. noDiffuseRead and noMaskRead apply to plain
     // shells (not grouped, lit or shaped) and keep the two textures apart;
     // unpackedReads applies wherever the packed read would.
@@ -94,6 +95,9 @@ public:
         // The diffuse and the mask read from their own textures even where
         // one packed texture holds both (render/packed_shell_texels.hpp).
         bool unpackedReads = false;
+        // The shells hidden behind a closed mesh drawn too, as before they
+        // were clipped (fur/render/hidden_shells.hpp).
+        bool drawHiddenShells = false;
         bool operator==(const ShellPassProbe&) const = default;
     };
     void setShellPassProbe(const ShellPassProbe& probe);

@@ -1,6 +1,7 @@
 #include "gpu_mesh.hpp"
 
 #include <fur/base/error.hpp>
+#include <fur/mesh/closed_surface.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
@@ -148,6 +149,7 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.bounds = mesh.bounds();
     g.origin = g.bounds.empty() ? glm::dvec3(0.0) : g.bounds.centre();
     g.up = glm::dvec3(mesh.up);
+    g.closedOutward = closedOutwardSurface(mesh);
     g.hasLengthFactors = mesh.hasLengthFactors();
     g.maxLengthFactor =
         g.hasLengthFactors ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end()) : 1.0f;

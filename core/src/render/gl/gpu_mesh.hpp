@@ -27,6 +27,9 @@ struct GpuMesh {
     glm::dvec3 origin{0.0};           // subtracted from every position before upload
     Bounds bounds;
     glm::dvec3 up{0.0, 0.0, 1.0}; // the mesh's up axis: gravity's default is against it
+    // Closed and facing out (fur/mesh/closed_surface.hpp): from outside,
+    // the shells of its faces turned well away lie behind its near side.
+    bool closedOutward = false;
     bool hasLengthFactors = false;
     float maxLengthFactor = 1.0f;
     // Deformation (fur/mesh/deformation.hpp): attributes 4-8 in their own

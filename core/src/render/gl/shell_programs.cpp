@@ -15,7 +15,7 @@ unsigned ShellFeatures::key() const
            unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18 |
            unsigned(groom) << 19 | unsigned(lengthMeshUv) << 20 | unsigned(strandShape) << 21 |
            unsigned(fins) << 22 | unsigned(probeNoDiffuse) << 23 | unsigned(probeNoMask) << 24 |
-           unsigned(prefiltered) << 25 | unsigned(packedMask) << 26;
+           unsigned(prefiltered) << 25 | unsigned(packedMask) << 26 | unsigned(hiddenShellCull) << 27;
 }
 
 std::string ShellFeatures::describe() const
@@ -65,6 +65,8 @@ std::string ShellFeatures::describe() const
         s += "+probe-no-mask";
     if (packedMask)
         s += "+packed";
+    if (hiddenShellCull)
+        s += "+hidden-cull";
     return s;
 }
 
@@ -123,6 +125,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_PROBE_NO_MASK");
     if (f.packedMask)
         defines.push_back("FUR_PACKED_MASK");
+    if (f.hiddenShellCull)
+        defines.push_back("FUR_HIDDEN_SHELL_CULL");
     if (f.meshColour || f.bare)
         defines.push_back("FUR_MESH_COLOUR");
 
@@ -164,6 +168,7 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.curl = loc("uCurl");
     p.clumping = loc("uClumping");
     p.clumps = loc("uClumps");
+    p.hiddenFacing = loc("uHiddenFacing");
     p.authored = loc("uAuthored");
     p.authoredSpacing = loc("uAuthoredSpacing");
     p.viewportHalf = loc("uViewportHalf");

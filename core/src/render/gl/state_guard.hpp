@@ -29,6 +29,7 @@ private:
     GLboolean m_cullFace = GL_FALSE;
     GLint m_cullFaceMode = 0;
     GLint m_frontFace = 0;
+    GLboolean m_clipDistance0 = GL_FALSE; // the hidden shells' clip (fur/render/hidden_shells.hpp)
     GLboolean m_scissorTest = GL_FALSE;
     GLint m_scissorBox[4] = {};
     GLint m_arrayBuffer = 0;

@@ -1,0 +1,202 @@
+// The shells hidden behind a closed mesh (fur/render/hidden_shells.hpp):
+// clipped where the surface turns well away from the eye, at almost no
+// change of any frame; never on an open mesh, with the eye inside the fur
+// or without the depth test; and the triangles it clips are the ones the
+// facing rule names, counted by the clipper's own statistics.
+
+#include <furtest/gl_fixture.hpp>
+#include <furtest/test_support.hpp>
+
+#include <fur/image/image_metrics.hpp>
+#include <fur/mesh/closed_surface.hpp>
+#include <fur/preset/builtin_presets.hpp>
+#include <fur/reference/reference_renderer.hpp>
+#include <fur/render/camera.hpp>
+#include <fur/render/hidden_shells.hpp>
+
+#include <epoxy/gl.h>
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <iostream>
+
+using furtest::GlTest;
+
+namespace {
+
+class HiddenShells : public GlTest {
+protected:
+    // The frame as drawn and with the hidden shells drawn too.
+    std::pair<fur::Image, fur::Image> both(const fur::FrameParams& f, int size, fur::FrameStats* clipped,
+                                           fur::FrameStats* drawnAll)
+    {
+        m_renderer->setShellPassProbe({});
+        fur::Image a = render(f, size, size, clipped);
+        fur::Renderer::ShellPassProbe probe;
+        probe.drawHiddenShells = true;
+        m_renderer->setShellPassProbe(probe);
+        fur::Image b = render(f, size, size, drawnAll);
+        m_renderer->setShellPassProbe({});
+        return {std::move(a), std::move(b)};
+    }
+};
+
+bool clips(const fur::FrameStats& s)
+{
+    return s.variant.find("+hidden-cull") != std::string::npos;
+}
+
+} // namespace
+
+TEST_F(HiddenShells, EveryBuiltInPresetKeepsItsFramesOnTheClosedShapes)
+{
+    // Every built-in preset on the box in the reference views and far
+    // away, on the sphere and the torus from two sides: what the clip takes
+    // out lay behind the mesh. Measured here: at most 1/255 at a few pixels
+    // (the clipper's new vertices interpolate a little differently), 90.0 dB
+    // the least; a clip of every back face (facing below 0, not -0.5) fails
+    // every one of these frames, 32.2 dB the least.
+    const int size = 160;
+    double least = 1e9, largest = 0.0;
+    const fur::Mesh box = fur::makeRoundedBox(), sphere = fur::makeUvSphere(), torus = fur::makeTorus();
+    for (const fur::BuiltinPreset& b : fur::builtinPresets()) {
+        const fur::Preset preset = *fur::findBuiltinPreset(b.id);
+        for (const fur::Mesh* mesh : {&box, &sphere, &torus}) {
+            load(preset, *mesh);
+            std::vector<fur::FrameParams> frames;
+            if (mesh == &box) {
+                for (const fur::ReferenceView& v : fur::kReferenceViews)
+                    frames.push_back(fur::referenceViewFrame(v));
+                fur::FrameParams far = fur::referenceViewFrame(fur::kReferenceViews[1]);
+                far.camera.eye *= 6.0; // fur bench's far view
+                fur::fitClipPlanes(far.camera, m_renderer->furBounds());
+                frames.push_back(far);
+            } else {
+                for (const auto& [yaw, pitch] : {std::pair{0.6, 0.5}, std::pair{2.5, -0.4}})
+                    frames.push_back(
+                        furtest::orbitFramed(preset, mesh->bounds(), glm::dvec3(mesh->up), 1.0, yaw, pitch));
+            }
+            for (std::size_t i = 0; i < frames.size(); ++i) {
+                SCOPED_TRACE(b.id +
+                             (mesh == &box      ? " box "
+                              : mesh == &sphere ? " sphere "
+                                                : " torus ") +
+                             std::to_string(i));
+                fur::FrameStats clipped, drawnAll;
+                const auto [cut, all] = both(frames[i], size, &clipped, &drawnAll);
+                EXPECT_TRUE(clips(clipped)) << clipped.variant;
+                EXPECT_FALSE(clips(drawnAll)) << drawnAll.variant;
+                const double psnr = fur::compareImages(cut, all).psnr;
+                const double worst = furtest::maxAbsDifference(cut, all);
+                EXPECT_GE(psnr, 80.0);
+                EXPECT_LE(worst, 2.5 / 255.0);
+                least = std::min(least, psnr);
+                largest = std::max(largest, worst);
+            }
+        }
+    }
+    std::cout << "[ hidden   ] least PSNR " << least << " dB, largest difference " << largest * 255.0
+              << "/255\n";
+}
+
+TEST_F(HiddenShells, NeverOnAnOpenMeshWithTheEyeInsideOrWithoutTheDepthTest)
+{
+    const fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    fur::FrameStats clipped, drawnAll;
+    // The plane is open: from below, its shells are all there is.
+    const fur::Mesh plane = fur::makePlane();
+    ASSERT_FALSE(fur::closedOutwardSurface(plane));
+    load(preset, plane);
+    for (const double pitch : {0.6, -0.6}) {
+        const auto [cut, all] =
+            both(furtest::orbitFramed(preset, plane.bounds(), glm::dvec3(plane.up), 1.0, 0.3, pitch), 96,
+                 &clipped, &drawnAll);
+        EXPECT_FALSE(clips(clipped)) << clipped.variant;
+        EXPECT_EQ(cut.pixels, all.pixels);
+    }
+    // The eye inside the box: the base culls what faces it, and the shells
+    // of the far side show through.
+    load(preset);
+    fur::FrameParams inside = fur::referenceViewFrame(fur::kReferenceViews[0]);
+    inside.camera.eye = {3.0, 2.0, 1.0};
+    inside.camera.target = {-10.0, -5.0, 0.0};
+    inside.camera.nearPlane = 0.1;
+    inside.camera.farPlane = 200.0;
+    auto [cut, all] = both(inside, 96, &clipped, &drawnAll);
+    EXPECT_FALSE(clips(clipped)) << clipped.variant;
+    EXPECT_EQ(cut.pixels, all.pixels);
+    EXPECT_GT(clipped.shellsDrawn, 0);
+    // Without the depth test (a probe) nothing is hidden.
+    fur::Renderer::ShellPassProbe probe;
+    probe.noDepthTest = true;
+    m_renderer->setShellPassProbe(probe);
+    render(fur::referenceViewFrame(fur::kReferenceViews[0]), 64, 64, &clipped);
+    EXPECT_FALSE(clips(clipped)) << clipped.variant;
+    m_renderer->setShellPassProbe({});
+    // Seen from outside, the box is clipped.
+    render(fur::referenceViewFrame(fur::kReferenceViews[0]), 64, 64, &clipped);
+    EXPECT_TRUE(clips(clipped)) << clipped.variant;
+}
+
+TEST_F(HiddenShells, TheClipperDropsTheTrianglesTurnedAwayByTheFacingRule)
+{
+    if (!epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query"))
+        GTEST_SKIP() << "no GL_ARB_pipeline_statistics_query: the clipper's output cannot be counted";
+    // The sphere framed from one side, wholly inside the frustum: each triangle's
+    // three corners' facing n.v (world normal, direction to the eye),
+    // worked here on the CPU. A triangle with all three below
+    // -kHiddenShellFacing leaves the clipper as nothing, one with all three
+    // above as itself, one across the line as one or two triangles.
+    const fur::Mesh sphere = fur::makeUvSphere();
+    const fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    load(preset, sphere);
+    const fur::FrameParams f =
+        furtest::orbitFramed(preset, sphere.bounds(), glm::dvec3(sphere.up), 1.0, 0.6, 0.5);
+    const glm::dmat3 linear(f.model);
+    const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
+    long long away = 0, towards = 0, across = 0;
+    for (std::size_t t = 0; t < sphere.indices.size(); t += 3) {
+        int below = 0;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = sphere.indices[t + std::size_t(k)];
+            const glm::dvec3 p = glm::dvec3(f.model * glm::dvec4(glm::dvec3(sphere.positions[v]), 1.0));
+            const glm::dvec3 n = glm::normalize(normalMatrix * glm::dvec3(sphere.normals[v]));
+            below += glm::dot(n, glm::normalize(f.camera.eye - p)) < -fur::kHiddenShellFacing ? 1 : 0;
+        }
+        (below == 3 ? away : below == 0 ? towards : across) += 1;
+    }
+    // A clip doing nothing would pass none of the bounds below.
+    ASSERT_GT(away, 2 * across) << "the rule should name a good part of the far side";
+    const long long triangles = (long long)sphere.indices.size() / 3;
+    const auto clipperOutput = [&](bool drawHidden, fur::FrameStats& stats) {
+        fur::Renderer::ShellPassProbe probe;
+        probe.drawHiddenShells = drawHidden;
+        m_renderer->setShellPassProbe(probe);
+        GLuint query = 0;
+        glGenQueries(1, &query);
+        glBeginQuery(GL_CLIPPING_OUTPUT_PRIMITIVES_ARB, query);
+        render(f, 128, 128, &stats);
+        glEndQuery(GL_CLIPPING_OUTPUT_PRIMITIVES_ARB);
+        GLuint64 count = 0;
+        glGetQueryObjectui64v(query, GL_QUERY_RESULT, &count);
+        glDeleteQueries(1, &query);
+        m_renderer->setShellPassProbe({});
+        return (long long)count;
+    };
+    fur::FrameStats all, clipped;
+    const long long everything = clipperOutput(true, all);
+    const long long kept = clipperOutput(false, clipped);
+    ASSERT_TRUE(clips(clipped));
+    const long long shells = clipped.shellsDrawn;
+    ASSERT_GT(shells, 0);
+    // The base and every shell, each triangle once, when nothing is clipped.
+    EXPECT_EQ(everything, triangles * (1 + shells));
+    // Each shell: the triangles turned towards the eye, and one or two of
+    // each across the line, or none where a clipped polygon is empty.
+    EXPECT_GE(kept, triangles + shells * towards);
+    EXPECT_LE(kept, triangles + shells * (towards + 2 * across));
+    std::cout << "[ hidden   ] of " << triangles << " triangles a shell, " << away << " turned away, "
+              << across << " across the line; the clipper passed " << kept << " of " << everything << "\n";
+}
