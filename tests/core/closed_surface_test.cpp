@@ -1,6 +1,8 @@
 // Closed surfaces (fur/mesh/closed_surface.hpp) by hand-built cases: what
 // lets the renderer skip the shells hidden behind a mesh's near side.
 
+#include <furtest/test_support.hpp>
+
 #include <fur/mesh/closed_surface.hpp>
 #include <fur/mesh/shapes.hpp>
 
@@ -11,37 +13,11 @@
 #include <algorithm>
 #include <cmath>
 
-namespace {
-
-// A unit cube as six faces of four vertices each (split at every corner,
-// as a mesh with per-face normals is), two counter-clockwise triangles a
-// face seen from outside, each vertex with its face's normal.
-fur::Mesh splitCube()
-{
-    fur::Mesh m;
-    const glm::vec3 corners[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                                  {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-    const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                             {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
-    for (const auto& face : faces) {
-        const auto first = std::uint32_t(m.positions.size());
-        const glm::vec3 normal = glm::normalize(
-            glm::cross(corners[face[1]] - corners[face[0]], corners[face[2]] - corners[face[0]]));
-        for (int k = 0; k < 4; ++k) {
-            m.positions.push_back(corners[face[k]]);
-            m.normals.push_back(normal);
-            m.uvs.emplace_back(0.0f);
-        }
-        m.indices.insert(m.indices.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
-    }
-    return m;
-}
-
-} // namespace
+using furtest::splitUnitCube;
 
 TEST(ClosedSurface, ACubeSplitAtItsCornersIsClosedAndEnclosesItsVolume)
 {
-    const fur::Mesh cube = splitCube();
+    const fur::Mesh cube = splitUnitCube();
     EXPECT_TRUE(fur::closedSurface(cube.positions, cube.indices));
     EXPECT_NEAR(fur::enclosedVolume(cube.positions, cube.indices), 1.0, 1e-12);
     EXPECT_TRUE(fur::closedOutwardSurface(cube));
@@ -49,15 +25,15 @@ TEST(ClosedSurface, ACubeSplitAtItsCornersIsClosedAndEnclosesItsVolume)
 
 TEST(ClosedSurface, AHoleAFlippedFaceOrAThirdTriangleOnAnEdgeOpensIt)
 {
-    fur::Mesh holed = splitCube();
+    fur::Mesh holed = splitUnitCube();
     holed.indices.resize(holed.indices.size() - 3); // the last triangle gone
     EXPECT_FALSE(fur::closedSurface(holed.positions, holed.indices));
 
-    fur::Mesh flipped = splitCube();
+    fur::Mesh flipped = splitUnitCube();
     std::swap(flipped.indices[1], flipped.indices[2]); // the first triangle wound the other way
     EXPECT_FALSE(fur::closedSurface(flipped.positions, flipped.indices));
 
-    fur::Mesh finned = splitCube(); // the first triangle twice: its edges have three
+    fur::Mesh finned = splitUnitCube(); // the first triangle twice: its edges have three
     finned.indices.insert(finned.indices.end(), {finned.indices[0], finned.indices[1], finned.indices[2]});
     EXPECT_FALSE(fur::closedSurface(finned.positions, finned.indices));
 
@@ -67,14 +43,14 @@ TEST(ClosedSurface, AHoleAFlippedFaceOrAThirdTriangleOnAnEdgeOpensIt)
 
 TEST(ClosedSurface, TrianglesWithoutAreaAndSecondComponentsKeepItClosed)
 {
-    fur::Mesh cube = splitCube();
+    fur::Mesh cube = splitUnitCube();
     cube.indices.insert(cube.indices.end(), {0, 0, 1}); // two corners alike: no area, no edge
     EXPECT_TRUE(fur::closedSurface(cube.positions, cube.indices));
     EXPECT_TRUE(fur::closedOutwardSurface(cube));
 
     // Two cubes apart: each closed, so together.
-    fur::Mesh two = splitCube();
-    const fur::Mesh other = splitCube();
+    fur::Mesh two = splitUnitCube();
+    const fur::Mesh other = splitUnitCube();
     const auto offset = std::uint32_t(two.positions.size());
     for (std::size_t i = 0; i < other.positions.size(); ++i) {
         two.positions.push_back(other.positions[i] + glm::vec3(3.0f, 0.0f, 0.0f));
@@ -89,14 +65,14 @@ TEST(ClosedSurface, TrianglesWithoutAreaAndSecondComponentsKeepItClosed)
 
 TEST(ClosedSurface, InsideOutOrWithNormalsInwardItIsNotOutward)
 {
-    fur::Mesh inverted = splitCube(); // every triangle wound the other way: closed, volume -1
+    fur::Mesh inverted = splitUnitCube(); // every triangle wound the other way: closed, volume -1
     for (std::size_t t = 0; t < inverted.indices.size(); t += 3)
         std::swap(inverted.indices[t + 1], inverted.indices[t + 2]);
     EXPECT_TRUE(fur::closedSurface(inverted.positions, inverted.indices));
     EXPECT_NEAR(fur::enclosedVolume(inverted.positions, inverted.indices), -1.0, 1e-12);
     EXPECT_FALSE(fur::closedOutwardSurface(inverted));
 
-    fur::Mesh inward = splitCube(); // wound outward, one vertex's normal turned in
+    fur::Mesh inward = splitUnitCube(); // wound outward, one vertex's normal turned in
     inward.normals[5] = -inward.normals[5];
     EXPECT_FALSE(fur::closedOutwardSurface(inward));
 }

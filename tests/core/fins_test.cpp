@@ -6,6 +6,8 @@
 #include "reference/reference_fins.hpp"
 #include "reference/reference_sampling.hpp"
 
+#include <furtest/test_support.hpp>
+
 #include <fur/base/error.hpp>
 #include <fur/mesh/mesh_edges.hpp>
 #include <fur/mesh/shapes.hpp>
@@ -26,24 +28,6 @@
 using testing::HasSubstr;
 
 namespace {
-
-// A unit cube as six faces of four vertices each (split at every corner,
-// as a mesh with per-face normals or UVs is), two triangles per face.
-fur::Mesh splitCube()
-{
-    fur::Mesh m;
-    const glm::vec3 corners[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                                  {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-    const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                             {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
-    for (const auto& face : faces) {
-        const auto first = std::uint32_t(m.positions.size());
-        for (int k = 0; k < 4; ++k)
-            m.positions.push_back(corners[face[k]]);
-        m.indices.insert(m.indices.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
-    }
-    return m;
-}
 
 // The mesh's distinct places (positions within 1e-5 of its largest side
 // are one, found by brute force) and its triangles with three of them.
@@ -104,7 +88,7 @@ TEST(Fins, AQuadHasFiveEdgesInItsFirstTrianglesWinding)
 
 TEST(Fins, ACubeSplitAtItsCornersHasTwelveEdgesAndSixDiagonals)
 {
-    const fur::Mesh cube = splitCube();
+    const fur::Mesh cube = furtest::splitUnitCube();
     const std::vector<fur::MeshEdge> edges = fur::meshEdges(cube.positions, cube.indices);
     EXPECT_EQ(edges.size(), 18u); // not 36: the split vertices share their edges
     std::vector<std::array<std::uint32_t, 2>> reference;

@@ -1,5 +1,6 @@
 #include <furtest/test_support.hpp>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -33,6 +34,27 @@ std::string readFile(const std::string& path)
 void writeFile(const std::string& path, const std::string& content)
 {
     std::ofstream(path, std::ios::binary) << content;
+}
+
+fur::Mesh splitUnitCube()
+{
+    fur::Mesh m;
+    const glm::vec3 corners[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                  {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+    const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                             {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+    for (const auto& face : faces) {
+        const auto first = std::uint32_t(m.positions.size());
+        const glm::vec3 normal = glm::normalize(
+            glm::cross(corners[face[1]] - corners[face[0]], corners[face[2]] - corners[face[0]]));
+        for (int k = 0; k < 4; ++k) {
+            m.positions.push_back(corners[face[k]]);
+            m.normals.push_back(normal);
+            m.uvs.emplace_back(0.0f);
+        }
+        m.indices.insert(m.indices.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
+    }
+    return m;
 }
 
 fur::Image patternedImage(int width, int height, int channels, unsigned seed)
