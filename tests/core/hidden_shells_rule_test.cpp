@@ -38,7 +38,6 @@ TEST(HiddenShellRule, EachConditionAloneSwitchesItOff)
     };
     EXPECT_FALSE(without([](auto& s) { s.closedOutwardMesh = false; }));
     EXPECT_FALSE(without([](auto& s) { s.posed = true; }));
-    EXPECT_FALSE(without([](auto& s) { s.bent = true; }));
     EXPECT_FALSE(without([](auto& s) { s.eyeOutsideFur = false; }));
     EXPECT_FALSE(without([](auto& s) { s.depthTested = false; }));
     // An uneven scale turns normals against their faces; a turn, a mirror

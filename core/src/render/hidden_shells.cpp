@@ -34,8 +34,8 @@ double hiddenShellClipFacing(double normalDeviation)
 
 bool hiddenShellsClippable(const HiddenShellScene& scene)
 {
-    return scene.closedOutwardMesh && !scene.posed && !scene.bent && conformal(scene.model) &&
-           scene.eyeOutsideFur && scene.depthTested;
+    return scene.closedOutwardMesh && !scene.posed && conformal(scene.model) && scene.eyeOutsideFur &&
+           scene.depthTested;
 }
 
 } // namespace fur

@@ -635,7 +635,6 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     hiddenScene.closedOutwardMesh =
         mesh.closedOutward && mesh.arrangedIndices.size() == mesh.storedIndices.size();
     hiddenScene.posed = posed;
-    hiddenScene.bent = preset.groom.combs() || preset.groom.hangs() || preset.wind.strength > 0.0;
     hiddenScene.model = glm::dmat3(model);
     hiddenScene.eyeOutsideFur = plan.eyeOutsideFur;
     hiddenScene.depthTested = !d.probe.noDepthTest;

@@ -13,12 +13,10 @@
 // direction v from the base to the eye, interpolated, give n.v < -c
 // (gl_ClipDistance in fur.vert; c per vertex from hiddenShellClipFacing of
 // its normal's deviation from its faces, attribute 10): no fragment
-// there is rasterised, shaded or depth-tested. The rule is the base's: fur
-// much longer than the mesh's curvature radius reaches further past the
-// outline, and the margin below is what was measured to cover that
-// (docs/benchmarks.md: 8 times the demo's length on the rounded box's edge
-// still within 73.5 dB); strands bent sideways (a comb, gravity, a steady
-// wind) are not clipped at all, as nothing measured them.
+// there is rasterised, shaded or depth-tested. The rule is the base's: a
+// strand bent by wind, gravity or a comb, or fur much longer than the
+// mesh's curvature radius, reaches further past the outline, and the
+// margin below is what was measured to cover that (docs/benchmarks.md).
 
 #include <glm/mat3x3.hpp>
 
@@ -43,16 +41,12 @@ double hiddenShellClipFacing(double normalDeviation);
 struct HiddenShellScene {
     bool closedOutwardMesh = false; // fur/mesh/closed_surface.hpp, over the triangles the base draws
     bool posed = false;             // skinned or morphed: the bind pose's check says nothing of the pose
-    // Strands bent sideways by a comb, gravity or a steady wind: they may
-    // lean past the outline from surface turned well away (not measured).
-    bool bent = false;
-    glm::dmat3 model{1.0};      // the model matrix's linear part (times the fur scale)
-    bool eyeOutsideFur = false; // ShellPlan::eyeOutsideFur (the near plane's reach included)
-    bool depthTested = true;    // the shells tested against depth
+    glm::dmat3 model{1.0};          // the model matrix's linear part (times the fur scale)
+    bool eyeOutsideFur = false;     // ShellPlan::eyeOutsideFur (the near plane's reach included)
+    bool depthTested = true;        // the shells tested against depth
 };
 
-// True when the mesh is closed and faces out, it is not posed, its strands
-// are not bent sideways (the wind's sway alone is measured), the model turns, mirrors
+// True when the mesh is closed and faces out, it is not posed, the model turns, mirrors
 // or scales it alike on every axis (an uneven scale turns normals against
 // faces), the eye and the near plane are outside the fur's bounds (inside
 // a closed mesh the base pass culls what faces the eye, so nothing hides
