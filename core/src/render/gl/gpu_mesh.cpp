@@ -2,7 +2,6 @@
 
 #include <fur/base/error.hpp>
 #include <fur/mesh/closed_surface.hpp>
-#include <fur/render/hidden_shells.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
@@ -22,7 +21,6 @@ struct Vertex {
     float normal[3];
     float uv[2];
     float length;
-    float hiddenFacing; // attribute 10: hiddenShellClipFacing of the normal's lean off its faces
 };
 
 // Attributes 4-8 of a deforming mesh.
@@ -61,7 +59,6 @@ void vertexAttributes(GLuint buffer)
     attribute(1, 3, offsetof(Vertex, normal));
     attribute(2, 2, offsetof(Vertex, uv));
     attribute(3, 1, offsetof(Vertex, length));
-    attribute(10, 1, offsetof(Vertex, hiddenFacing));
 }
 
 // Attributes 4-8 of the bound vertex array from `buffer` (DeformationVertex records).
@@ -153,7 +150,6 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.origin = g.bounds.empty() ? glm::dvec3(0.0) : g.bounds.centre();
     g.up = glm::dvec3(mesh.up);
     g.closedOutward = closedOutwardSurface(mesh);
-    const std::vector<double> deviations = vertexNormalDeviations(mesh);
     g.hasLengthFactors = mesh.hasLengthFactors();
     g.maxLengthFactor =
         g.hasLengthFactors ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end()) : 1.0f;
@@ -163,8 +159,7 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
         vertices[i] = {{p.x, p.y, p.z},
                        {mesh.normals[i].x, mesh.normals[i].y, mesh.normals[i].z},
                        {mesh.uvs[i].x, mesh.uvs[i].y},
-                       g.hasLengthFactors ? mesh.lengthFactors[i] : 1.0f,
-                       float(hiddenShellClipFacing(deviations[i]))};
+                       g.hasLengthFactors ? mesh.lengthFactors[i] : 1.0f};
     }
     g.vertexArray = createVertexArray();
     g.vertices = createBuffer();
