@@ -75,6 +75,17 @@ TEST(ClosedSurface, InsideOutOrWithNormalsInwardItIsNotOutward)
     fur::Mesh inward = splitUnitCube(); // wound outward, one vertex's normal turned in
     inward.normals[5] = -inward.normals[5];
     EXPECT_FALSE(fur::closedOutwardSurface(inward));
+
+    // One normal leaning 29 degrees off its face passes, 31 degrees does not:
+    // a clip by vertex normals would reach faces that face the eye.
+    for (const auto& [degrees, outward] : {std::pair{29.0, true}, std::pair{31.0, false}}) {
+        fur::Mesh leaning = splitUnitCube();
+        const double a = degrees * std::acos(-1.0) / 180.0;
+        const glm::vec3 n = leaning.normals[0];
+        const glm::vec3 side = glm::normalize(leaning.positions[1] - leaning.positions[0]);
+        leaning.normals[0] = glm::normalize(float(std::cos(a)) * n + float(std::sin(a)) * side);
+        EXPECT_EQ(fur::closedOutwardSurface(leaning), outward) << degrees;
+    }
 }
 
 TEST(ClosedSurface, TheBuiltInSolidsAreClosedAndOutwardThePlaneIsNot)

@@ -53,9 +53,14 @@ bool closedOutwardSurface(const Mesh& mesh)
         const glm::dvec3 face = glm::cross(b - a, c - a);
         if (glm::dot(face, face) == 0.0)
             continue; // no area: no side
-        for (const std::uint32_t i : v)
-            if (!(glm::dot(face, glm::dvec3(mesh.normals[i])) > 0.0))
+        // Within 30 degrees of the face: the clip at n.v < -0.5 (120
+        // degrees) then takes only faces turned past 90 degrees, away.
+        const double faceLength = glm::length(face);
+        for (const std::uint32_t i : v) {
+            const glm::dvec3 n(mesh.normals[i]);
+            if (!(glm::dot(face, n) >= kMaxNormalLean * faceLength * glm::length(n)))
                 return false;
+        }
     }
     return true;
 }

@@ -29,11 +29,17 @@ bool closedSurface(const std::vector<glm::vec3>& positions, std::span<const std:
 // triangles' tetrahedra from the origin; meaningful for a closed surface).
 double enclosedVolume(const std::vector<glm::vec3>& positions, std::span<const std::uint32_t> indices);
 
+// cos 30 degrees: how far a vertex normal may lean off the face of a
+// triangle using it in a closed outward surface (below).
+constexpr double kMaxNormalLean = 0.8660254037844386;
+
 // A closed surface (closedSurface) wound outward (enclosedVolume > 0)
-// whose vertex normals lie on their triangles' outer side (each a positive
-// dot product with the face normal of every triangle using it): its base
-// pass culls exactly the faces turned away from the eye, and from outside
-// every one of those lies behind a face turned towards it.
+// whose vertex normals lie within 30 degrees of the face normal of every
+// triangle using them (a smooth-shaded cube's corners, 54.7 degrees off,
+// do not): its base pass culls exactly the faces turned away from the eye,
+// from outside every one of those lies behind a face turned towards it,
+// and a clip by vertex normals at n.v < -0.5 (fur/render/hidden_shells.hpp)
+// takes only faces turned away.
 bool closedOutwardSurface(const Mesh& mesh);
 
 } // namespace fur
