@@ -127,7 +127,9 @@ uniform mat3 uModelLinear;   // as in the lit variant below: the view direction
 uniform mat3 uNormalMatrix;
 uniform vec3 uEyeFromOrigin;
 #endif
-uniform float uHiddenFacing; // kHiddenShellFacing
+// c of n.v < -c for this vertex: 0.5, more where its normal leans off its
+// faces (fur/render/hidden_shells.hpp, hiddenShellClipFacing)
+layout(location = 10) in float aHiddenFacing;
 #endif
 #ifdef FUR_FINS
 uniform int uFinTipFirst; // the first tip vertex: the mesh's vertex count
@@ -543,7 +545,7 @@ vec2 windowSpan(vec4 outer, vec4 inner)
 #endif
 
 #ifdef FUR_HIDDEN_SHELL_CULL
-// Clipped where n.v < -uHiddenFacing: the base normal against the direction
+// Clipped where n.v < -aHiddenFacing: the base normal against the direction
 // from the base to the eye, so a shell's bend or height changes nothing.
 // The clip interpolates the distance linearly over the triangle, cutting
 // it along that line.
@@ -551,7 +553,7 @@ void clipHiddenShell()
 {
     vec3 n = safeNormalize(uNormalMatrix * gNormal, vec3(0.0, 0.0, 1.0));
     vec3 v = safeNormalize(uEyeFromOrigin - uModelLinear * gPosition, n);
-    gl_ClipDistance[0] = dot(n, v) + uHiddenFacing;
+    gl_ClipDistance[0] = dot(n, v) + aHiddenFacing;
 }
 #endif
 

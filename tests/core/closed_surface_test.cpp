@@ -15,6 +15,53 @@
 
 using furtest::splitUnitCube;
 
+namespace {
+
+// A cube of side 2 about the origin as eight shared corners, each with the
+// normal from the centre through it (smooth shading), twelve triangles
+// wound outward.
+fur::Mesh smoothCube()
+{
+    fur::Mesh m;
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 p(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f);
+        m.positions.push_back(p);
+        m.normals.push_back(glm::normalize(p));
+        m.uvs.emplace_back(0.0f);
+    }
+    // Each face's corners counter-clockwise seen from outside.
+    const std::uint32_t faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                       {2, 6, 7, 3}, {1, 3, 7, 5}, {0, 4, 6, 2}};
+    for (const auto& f : faces)
+        m.indices.insert(m.indices.end(), {f[0], f[1], f[2], f[0], f[2], f[3]});
+    return m;
+}
+
+// `piece` appended to `m`, its positions moved by `offset`.
+void append(fur::Mesh& m, const fur::Mesh& piece, const glm::vec3& offset)
+{
+    const auto first = std::uint32_t(m.positions.size());
+    for (std::size_t i = 0; i < piece.positions.size(); ++i) {
+        m.positions.push_back(piece.positions[i] + offset);
+        m.normals.push_back(piece.normals[i]);
+        m.uvs.push_back(piece.uvs[i]);
+    }
+    for (const std::uint32_t i : piece.indices)
+        m.indices.push_back(i + first);
+}
+
+// Every triangle wound the other way and every normal turned in.
+fur::Mesh insideOut(fur::Mesh m)
+{
+    for (std::size_t t = 0; t < m.indices.size(); t += 3)
+        std::swap(m.indices[t + 1], m.indices[t + 2]);
+    for (glm::vec3& n : m.normals)
+        n = -n;
+    return m;
+}
+
+} // namespace
+
 TEST(ClosedSurface, ACubeSplitAtItsCornersIsClosedAndEnclosesItsVolume)
 {
     const fur::Mesh cube = splitUnitCube();
@@ -50,25 +97,19 @@ TEST(ClosedSurface, TrianglesWithoutAreaAndSecondComponentsKeepItClosed)
 
     // Two cubes apart: each closed, so together.
     fur::Mesh two = splitUnitCube();
-    const fur::Mesh other = splitUnitCube();
-    const auto offset = std::uint32_t(two.positions.size());
-    for (std::size_t i = 0; i < other.positions.size(); ++i) {
-        two.positions.push_back(other.positions[i] + glm::vec3(3.0f, 0.0f, 0.0f));
-        two.normals.push_back(other.normals[i]);
-        two.uvs.push_back(other.uvs[i]);
-    }
-    for (const std::uint32_t i : other.indices)
-        two.indices.push_back(i + offset);
+    append(two, splitUnitCube(), {3.0f, 0.0f, 0.0f});
     EXPECT_TRUE(fur::closedSurface(two.positions, two.indices));
     EXPECT_NEAR(fur::enclosedVolume(two.positions, two.indices), 2.0, 1e-12);
+    EXPECT_TRUE(fur::closedOutwardSurface(two));
 }
 
 TEST(ClosedSurface, InsideOutOrWithNormalsInwardItIsNotOutward)
 {
-    fur::Mesh inverted = splitUnitCube(); // every triangle wound the other way: closed, volume -1
-    for (std::size_t t = 0; t < inverted.indices.size(); t += 3)
-        std::swap(inverted.indices[t + 1], inverted.indices[t + 2]);
+    // Wound the other way with its normals turned in too: closed, its normals
+    // on its faces' sides, but volume -1.
+    const fur::Mesh inverted = insideOut(splitUnitCube());
     EXPECT_TRUE(fur::closedSurface(inverted.positions, inverted.indices));
+    EXPECT_EQ(fur::largestNormalDeviation(inverted), 0.0);
     EXPECT_NEAR(fur::enclosedVolume(inverted.positions, inverted.indices), -1.0, 1e-12);
     EXPECT_FALSE(fur::closedOutwardSurface(inverted));
 
@@ -76,9 +117,10 @@ TEST(ClosedSurface, InsideOutOrWithNormalsInwardItIsNotOutward)
     inward.normals[5] = -inward.normals[5];
     EXPECT_FALSE(fur::closedOutwardSurface(inward));
 
-    // One normal leaning 29 degrees off its face passes, 31 degrees does not:
-    // a clip by vertex normals would reach faces that face the eye.
-    for (const auto& [degrees, outward] : {std::pair{29.0, true}, std::pair{31.0, false}}) {
+    // One normal leaning 89 degrees off its face still points out of it and
+    // passes (the clip's facing allows for the lean per vertex); 91 degrees
+    // points in and does not.
+    for (const auto& [degrees, outward] : {std::pair{89.0, true}, std::pair{91.0, false}}) {
         fur::Mesh leaning = splitUnitCube();
         const double a = degrees * std::acos(-1.0) / 180.0;
         const glm::vec3 n = leaning.normals[0];
@@ -111,4 +153,50 @@ TEST(ClosedSurface, TheBuiltInSolidsAreClosedAndOutwardThePlaneIsNot)
     EXPECT_LT(fur::enclosedVolume(box.positions, box.indices), boxVolume);
     EXPECT_GT(fur::enclosedVolume(box.positions, box.indices), 0.99 * boxVolume);
     EXPECT_FALSE(fur::closedOutwardSurface(fur::makePlane()));
+}
+
+TEST(ClosedSurface, AnInsideOutPieceIsNotOutwardThoughTheWholeVolumeIs)
+{
+    // An outward cube of side 3 (volume 27) and apart from it an inside-out
+    // unit cube, wound and with normals inward (volume -1): the sum is 26,
+    // the second piece faces in.
+    fur::Mesh big;
+    append(big, splitUnitCube(), {});
+    for (glm::vec3& p : big.positions)
+        p *= 3.0f;
+    fur::Mesh both = big;
+    append(both, insideOut(splitUnitCube()), {10.0f, 0.0f, 0.0f});
+    EXPECT_TRUE(fur::closedSurface(both.positions, both.indices));
+    EXPECT_NEAR(fur::enclosedVolume(both.positions, both.indices), 26.0, 1e-9);
+    EXPECT_EQ(fur::largestNormalDeviation(both), 0.0) << "each face's normals on the face's side";
+    EXPECT_TRUE(fur::closedOutwardSurface(big));
+    EXPECT_FALSE(fur::closedOutwardSurface(both));
+}
+
+TEST(ClosedSurface, TheVolumeIsExactFarFromTheOrigin)
+{
+    // A unit cube 10^6 units out: its corners are exact in float (steps of
+    // 1/16 there), and the tetrahedra from its own corner sum to exactly 1;
+    // summed from the origin, terms of 10^18 would round by about 10^2.
+    fur::Mesh far;
+    append(far, splitUnitCube(), {1.0e6f, -1.0e6f, 1.0e6f});
+    EXPECT_EQ(fur::enclosedVolume(far.positions, far.indices), 1.0);
+    EXPECT_TRUE(fur::closedOutwardSurface(far));
+    EXPECT_FALSE(fur::closedOutwardSurface(insideOut(far)));
+}
+
+TEST(ClosedSurface, NormalDeviationIsTheLargestAngleToAFace)
+{
+    EXPECT_EQ(fur::largestNormalDeviation(splitUnitCube()), 0.0);
+    // A corner's normal (1, 1, 1) / sqrt(3) against a face's (0, 0, 1).
+    const fur::Mesh smooth = smoothCube();
+    EXPECT_NEAR(fur::largestNormalDeviation(smooth), std::acos(1.0 / std::sqrt(3.0)), 1e-7);
+    EXPECT_TRUE(fur::closedOutwardSurface(smooth)); // within 90 degrees
+    fur::Mesh tilted = splitUnitCube();             // one normal past 90 degrees off its face
+    tilted.normals[0] = glm::normalize(glm::vec3(0.0f, 0.3f, 1.0f));
+    EXPECT_GT(fur::largestNormalDeviation(tilted), std::acos(-1.0) / 2.0);
+    EXPECT_FALSE(fur::closedOutwardSurface(tilted));
+    fur::Mesh none = splitUnitCube();
+    none.normals.clear();
+    EXPECT_EQ(fur::largestNormalDeviation(none), std::acos(-1.0));
 }

@@ -16,6 +16,7 @@
 
 #include <epoxy/gl.h>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
@@ -54,12 +55,14 @@ TEST_F(HiddenShells, EveryBuiltInPresetKeepsItsFramesOnTheClosedShapes)
 {
     // Every built-in preset on the box in the reference views and far
     // away, on the sphere and the torus from two sides: what the clip takes
-    // out lay behind the mesh. Measured here: at most 1/255 at a few pixels
-    // (the clipper's new vertices interpolate a little differently), 90.0 dB
-    // the least; a clip of every back face (facing below 0, not -0.5) fails
-    // every one of these frames, 32.2 dB the least.
+    // out lay behind the mesh. Measured here: every frame identical (with
+    // one clip facing of 0.5 for every vertex, not allowing for the normals'
+    // lean off their faces, at most 1/255 at a few pixels, 90.0 dB the
+    // least); a clip of every back face (facing below 0) fails every one of
+    // these frames, 32.2 dB the least. The bounds leave room for the
+    // clipper's new vertices, which interpolate a little differently.
     const int size = 160;
-    double least = 1e9, largest = 0.0;
+    double least = 1e9, largest = 0.0; // 1e9: no frame differed
     const fur::Mesh box = fur::makeRoundedBox(), sphere = fur::makeUvSphere(), torus = fur::makeTorus();
     for (const fur::BuiltinPreset& b : fur::builtinPresets()) {
         const fur::Preset preset = *fur::findBuiltinPreset(b.id);
@@ -97,8 +100,9 @@ TEST_F(HiddenShells, EveryBuiltInPresetKeepsItsFramesOnTheClosedShapes)
             }
         }
     }
-    std::cout << "[ hidden   ] least PSNR " << least << " dB, largest difference " << largest * 255.0
-              << "/255\n";
+    std::cout << "[ hidden   ] least PSNR "
+              << (least >= 1e9 ? std::string("inf (every frame identical)") : std::to_string(least) + " dB")
+              << ", largest difference " << largest * 255.0 << "/255\n";
 }
 
 TEST_F(HiddenShells, NeverOnAnOpenMeshWithTheEyeInsideOrWithoutTheDepthTest)
@@ -135,20 +139,67 @@ TEST_F(HiddenShells, NeverOnAnOpenMeshWithTheEyeInsideOrWithoutTheDepthTest)
     render(fur::referenceViewFrame(fur::kReferenceViews[0]), 64, 64, &clipped);
     EXPECT_FALSE(clips(clipped)) << clipped.variant;
     m_renderer->setShellPassProbe({});
-    // Seen from outside, the box is clipped.
-    render(fur::referenceViewFrame(fur::kReferenceViews[0]), 64, 64, &clipped);
+    // Seen from outside, the box is clipped; scaled alike on every axis too,
+    // but not stretched along one (normals would turn against their faces).
+    fur::FrameParams outside = fur::referenceViewFrame(fur::kReferenceViews[0]);
+    render(outside, 64, 64, &clipped);
     EXPECT_TRUE(clips(clipped)) << clipped.variant;
+    outside.model = outside.model * glm::scale(glm::dmat4(1.0), glm::dvec3(1.2));
+    render(outside, 64, 64, &clipped);
+    EXPECT_TRUE(clips(clipped)) << clipped.variant;
+    outside.model = outside.model * glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, 1.0, 0.7));
+    render(outside, 64, 64, &clipped);
+    EXPECT_FALSE(clips(clipped)) << clipped.variant;
+}
+
+TEST_F(HiddenShells, SmoothShadedCornersKeepTheirFur)
+{
+    // A cube of eight shared corners, each normal pointing out through it:
+    // 54.7 degrees off each face. Seen along (-1, -1, 0.2), the top face
+    // faces the eye while its far corner's normal gives n.v = -0.73: a clip
+    // at n.v < -0.5 would cut the top face's fur at the outline. The clip
+    // allows for each vertex normal's lean (n.v < -cos(60 - 54.7 degrees)
+    // at every corner here), so the frame keeps its fur.
+    fur::Mesh cube;
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 p(i & 1 ? 25.0f : -25.0f, i & 2 ? 25.0f : -25.0f, i & 4 ? 25.0f : -25.0f);
+        cube.positions.push_back(p);
+        cube.normals.push_back(glm::normalize(p));
+        cube.uvs.emplace_back(p.x / 50.0f + 0.5f, p.y / 50.0f + p.z / 50.0f + 0.5f);
+    }
+    const std::uint32_t faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                       {2, 6, 7, 3}, {1, 3, 7, 5}, {0, 4, 6, 2}};
+    for (const auto& q : faces)
+        cube.indices.insert(cube.indices.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+    ASSERT_TRUE(fur::closedOutwardSurface(cube));
+    const fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    load(preset, cube);
+    fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[0]);
+    f.model = glm::dmat4(1.0);
+    f.camera.target = glm::dvec3(0.0);
+    f.camera.eye = 300.0 * glm::normalize(glm::dvec3(-1.0, -1.0, 0.2));
+    fur::fitClipPlanes(f.camera, m_renderer->furBounds());
+    fur::FrameStats clipped, drawnAll;
+    const auto [cut, all] = both(f, 192, &clipped, &drawnAll);
+    EXPECT_TRUE(clips(clipped)) << clipped.variant;
+    EXPECT_GE(fur::compareImages(cut, all).psnr, 80.0);
+    EXPECT_LE(furtest::maxAbsDifference(cut, all), 2.5 / 255.0);
 }
 
 TEST_F(HiddenShells, TheClipperDropsTheTrianglesTurnedAwayByTheFacingRule)
 {
     if (!epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query"))
         GTEST_SKIP() << "no GL_ARB_pipeline_statistics_query: the clipper's output cannot be counted";
+    // How a clipper counts split and guard-band triangles is the driver's
+    // own: the bounds below are worked for llvmpipe's (CI's and ours).
+    if (fur::Renderer::contextDescription().find("llvmpipe") == std::string::npos)
+        GTEST_SKIP() << "the clipper's counts are llvmpipe's: " << fur::Renderer::contextDescription();
     // The sphere framed from one side, wholly inside the frustum: each triangle's
     // three corners' facing n.v (world normal, direction to the eye),
     // worked here on the CPU. A triangle with all three below
-    // -kHiddenShellFacing leaves the clipper as nothing, one with all three
-    // above as itself, one across the line as one or two triangles.
+    // -c (hiddenShellClipFacing of that corner's normal deviation) leaves
+    // the clipper as nothing, one with all three above as itself, one
+    // across the line as one or two triangles.
     const fur::Mesh sphere = fur::makeUvSphere();
     const fur::Preset preset = *fur::findBuiltinPreset("leopard");
     load(preset, sphere);
@@ -156,6 +207,7 @@ TEST_F(HiddenShells, TheClipperDropsTheTrianglesTurnedAwayByTheFacingRule)
         furtest::orbitFramed(preset, sphere.bounds(), glm::dvec3(sphere.up), 1.0, 0.6, 0.5);
     const glm::dmat3 linear(f.model);
     const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
+    const std::vector<double> deviation = fur::vertexNormalDeviations(sphere);
     long long away = 0, towards = 0, across = 0;
     for (std::size_t t = 0; t < sphere.indices.size(); t += 3) {
         int below = 0;
@@ -163,7 +215,9 @@ TEST_F(HiddenShells, TheClipperDropsTheTrianglesTurnedAwayByTheFacingRule)
             const std::uint32_t v = sphere.indices[t + std::size_t(k)];
             const glm::dvec3 p = glm::dvec3(f.model * glm::dvec4(glm::dvec3(sphere.positions[v]), 1.0));
             const glm::dvec3 n = glm::normalize(normalMatrix * glm::dvec3(sphere.normals[v]));
-            below += glm::dot(n, glm::normalize(f.camera.eye - p)) < -fur::kHiddenShellFacing ? 1 : 0;
+            below += glm::dot(n, glm::normalize(f.camera.eye - p)) < -fur::hiddenShellClipFacing(deviation[v])
+                         ? 1
+                         : 0;
         }
         (below == 3 ? away : below == 0 ? towards : across) += 1;
     }

@@ -3,9 +3,40 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
 #include <unordered_map>
 
 namespace fur {
+
+namespace {
+
+// A triangle's welded corners, or false where two of them are one.
+bool weldedCorners(const std::vector<std::uint32_t>& welded, std::span<const std::uint32_t> indices,
+                   std::size_t t, std::uint32_t (&v)[3])
+{
+    for (int k = 0; k < 3; ++k)
+        v[k] = welded[indices[t + std::size_t(k)]];
+    return v[0] != v[1] && v[1] != v[2] && v[2] != v[0];
+}
+
+// Six times the signed volume of the tetrahedron (r, a, b, c).
+double tetrahedron6(const glm::dvec3& r, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
+{
+    return glm::dot(glm::dvec3(a) - r, glm::cross(glm::dvec3(b) - r, glm::dvec3(c) - r));
+}
+
+// Union-find root with path halving.
+std::uint32_t root(std::vector<std::uint32_t>& parent, std::uint32_t v)
+{
+    while (parent[v] != v)
+        v = parent[v] = parent[parent[v]];
+    return v;
+}
+
+} // namespace
 
 bool closedSurface(const std::vector<glm::vec3>& positions, std::span<const std::uint32_t> indices)
 {
@@ -14,8 +45,8 @@ bool closedSurface(const std::vector<glm::vec3>& positions, std::span<const std:
     std::unordered_map<std::uint64_t, int> runs;
     const auto key = [](std::uint32_t from, std::uint32_t to) { return std::uint64_t(from) << 32 | to; };
     for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-        const std::uint32_t v[3] = {welded[indices[t]], welded[indices[t + 1]], welded[indices[t + 2]]};
-        if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
+        std::uint32_t v[3];
+        if (!weldedCorners(welded, indices, t, v))
             continue;
         for (int k = 0; k < 3; ++k)
             ++runs[key(v[k], v[(k + 1) % 3])];
@@ -34,35 +65,80 @@ bool closedSurface(const std::vector<glm::vec3>& positions, std::span<const std:
 
 double enclosedVolume(const std::vector<glm::vec3>& positions, std::span<const std::uint32_t> indices)
 {
+    if (indices.empty())
+        return 0.0;
+    const glm::dvec3 r(positions[indices[0]]);
     double sixTimes = 0.0;
-    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-        const glm::dvec3 a(positions[indices[t]]), b(positions[indices[t + 1]]), c(positions[indices[t + 2]]);
-        sixTimes += glm::dot(a, glm::cross(b, c));
-    }
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
+        sixTimes +=
+            tetrahedron6(r, positions[indices[t]], positions[indices[t + 1]], positions[indices[t + 2]]);
     return sixTimes / 6.0;
+}
+
+std::vector<double> vertexNormalDeviations(const Mesh& mesh)
+{
+    if (mesh.normals.size() != mesh.positions.size())
+        return std::vector<double>(mesh.positions.size(), std::numbers::pi);
+    std::vector<double> deviation(mesh.positions.size(), 0.0);
+    const std::vector<std::uint32_t> welded = weldedVertices(mesh.positions);
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        std::uint32_t w[3];
+        if (!weldedCorners(welded, mesh.indices, t, w))
+            continue;
+        const std::uint32_t v[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+        const glm::dvec3 a(mesh.positions[v[0]]), b(mesh.positions[v[1]]), c(mesh.positions[v[2]]);
+        const glm::dvec3 face = glm::cross(b - a, c - a);
+        const double faceLength = glm::length(face);
+        if (!(faceLength > 0.0))
+            continue; // no area, no side
+        for (const std::uint32_t i : v) {
+            const glm::dvec3 n(mesh.normals[i]);
+            const double nLength = glm::length(n);
+            const double cosine =
+                nLength > 0.0 ? std::clamp(glm::dot(face, n) / (faceLength * nLength), -1.0, 1.0) : -1.0;
+            deviation[i] = std::max(deviation[i], std::acos(cosine));
+        }
+    }
+    return deviation;
+}
+
+double largestNormalDeviation(const Mesh& mesh)
+{
+    const std::vector<double> d = vertexNormalDeviations(mesh);
+    return d.empty() ? 0.0 : *std::max_element(d.begin(), d.end());
 }
 
 bool closedOutwardSurface(const Mesh& mesh)
 {
-    if (mesh.normals.size() != mesh.positions.size() || !closedSurface(mesh.positions, mesh.indices) ||
-        !(enclosedVolume(mesh.positions, mesh.indices) > 0.0))
+    if (!closedSurface(mesh.positions, mesh.indices) ||
+        !(largestNormalDeviation(mesh) < std::numbers::pi / 2.0))
         return false;
+    // The connected pieces (by welded corners) and each one's volume, taken
+    // about a vertex of its own.
+    const std::vector<std::uint32_t> welded = weldedVertices(mesh.positions);
+    std::vector<std::uint32_t> parent(mesh.positions.size());
+    std::iota(parent.begin(), parent.end(), 0u);
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const std::uint32_t v[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
-        const glm::dvec3 a(mesh.positions[v[0]]), b(mesh.positions[v[1]]), c(mesh.positions[v[2]]);
-        const glm::dvec3 face = glm::cross(b - a, c - a);
-        if (glm::dot(face, face) == 0.0)
-            continue; // no area: no side
-        // Within 30 degrees of the face: the clip at n.v < -0.5 (120
-        // degrees) then takes only faces turned past 90 degrees, away.
-        const double faceLength = glm::length(face);
-        for (const std::uint32_t i : v) {
-            const glm::dvec3 n(mesh.normals[i]);
-            if (!(glm::dot(face, n) >= kMaxNormalLean * faceLength * glm::length(n)))
-                return false;
+        std::uint32_t v[3];
+        if (!weldedCorners(welded, mesh.indices, t, v))
+            continue;
+        for (int k = 1; k < 3; ++k) {
+            const std::uint32_t a = root(parent, v[0]), b = root(parent, v[k]);
+            if (a != b)
+                parent[std::max(a, b)] = std::min(a, b);
         }
     }
-    return true;
+    std::unordered_map<std::uint32_t, double> volume; // six times, per piece's root
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        std::uint32_t v[3];
+        if (!weldedCorners(welded, mesh.indices, t, v))
+            continue;
+        const std::uint32_t piece = root(parent, v[0]);
+        volume[piece] +=
+            tetrahedron6(glm::dvec3(mesh.positions[piece]), mesh.positions[mesh.indices[t]],
+                         mesh.positions[mesh.indices[t + 1]], mesh.positions[mesh.indices[t + 2]]);
+    }
+    return std::all_of(volume.begin(), volume.end(), [](const auto& piece) { return piece.second > 0.0; });
 }
 
 } // namespace fur

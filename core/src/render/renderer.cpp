@@ -586,7 +586,6 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const bool mirrored = glm::determinant(glm::dmat3(params.model)) < 0.0;
 
     glBindVertexArray(d.mesh->vertexArray.id());
-    glDisable(GL_CLIP_DISTANCE0); // a caller's clip: only the shells write gl_ClipDistance
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, d.diffuse.id());
     glBindSampler(0, 0);
@@ -631,9 +630,16 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const bool bare = !mesh.bareRanges.empty();
     // The shells hidden behind a closed mesh's near side are clipped away
     // (fur/render/hidden_shells.hpp), as every shell pass variant allows.
-    const bool clipHidden =
-        hiddenShellsClippable(mesh.closedOutward, plan.eyeOutsideFur, !d.probe.noDepthTest) &&
-        !d.probe.drawHiddenShells;
+    HiddenShellScene hiddenScene;
+    // Parts may leave triangles out; with bare parts the base draws only theirs and the fur's.
+    hiddenScene.closedOutwardMesh =
+        mesh.closedOutward && mesh.arrangedIndices.size() == mesh.storedIndices.size();
+    hiddenScene.posed = posed;
+    hiddenScene.bent = preset.groom.combs() || preset.groom.hangs() || preset.wind.strength > 0.0;
+    hiddenScene.model = glm::dmat3(model);
+    hiddenScene.eyeOutsideFur = plan.eyeOutsideFur;
+    hiddenScene.depthTested = !d.probe.noDepthTest;
+    const bool clipHidden = hiddenShellsClippable(hiddenScene) && !d.probe.drawHiddenShells;
     // The fins' fade and the hidden shells' clip need the eye and the
     // normal matrix, lit or not.
     const std::optional<Impl::LightingUniforms> lighting =
@@ -868,10 +874,8 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         glUniform1f(shell.authoredSpacing, float(preset.shells.thickness));
         glUniform2f(shell.viewportHalf, float(target.width) * 0.5f, float(target.height) * 0.5f);
     }
-    if (features.hiddenShellCull) {
-        glUniform1f(shell.hiddenFacing, float(kHiddenShellFacing));
+    if (features.hiddenShellCull)
         glEnable(GL_CLIP_DISTANCE0);
-    }
     if (features.prefiltered) {
         glUniform1f(shell.spanFilter, float(kPrefilterSpanFilter));
         glUniform1i(shell.footprintFilter, d.texturesMipmapped ? 1 : 0);

@@ -200,8 +200,14 @@ ShellPlan planShells(const Preset& preset, const FrameParams& params, const Boun
     const double furLength =
         preset.shells.thickness * authored * preset.length.scale * maxima.length * params.furScale * scale;
     plan.furDepthPixels = projectedFurDepthPixels(params.camera, world, furLength, viewportHeight);
-    plan.eyeOutsideFur =
-        !world.empty() && glm::clamp(params.camera.eye, world.min, world.max) != params.camera.eye;
+    // Wholly in front of the near plane (its nearest corner's view depth, as
+    // depth is linear over the box): the eye is outside and the near plane
+    // cuts nothing open.
+    const glm::dmat4 view = params.camera.view();
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 8; ++i)
+        nearest = std::min(nearest, -(view * glm::dvec4(world.corner(i), 1.0)).z);
+    plan.eyeOutsideFur = !world.empty() && nearest > params.camera.nearPlane;
     const bool canPrefilter = prefilterable(preset);
     if (params.shellCount > 0) {
         plan.drawn = std::clamp(params.shellCount, 1, limits::kMaxLayers);

@@ -1,7 +1,7 @@
 #pragma once
 // Whether a mesh's triangles close around a volume, facing out: what lets
 // the renderer skip the shells hidden behind its near side
-// (docs/benchmarks.md, "Hidden shells").
+// (fur/render/hidden_shells.hpp, docs/benchmarks.md, "Hidden shells").
 
 #include <fur/mesh/mesh.hpp>
 
@@ -26,20 +26,26 @@ bool closedSurface(const std::vector<glm::vec3>& positions, std::span<const std:
 
 // The volume the triangles enclose, signed: positive when they wind
 // counter-clockwise seen from outside (the divergence theorem over the
-// triangles' tetrahedra from the origin; meaningful for a closed surface).
+// triangles' tetrahedra from the first vertex, which keeps the sum exact
+// enough far from the origin; meaningful for a closed surface).
 double enclosedVolume(const std::vector<glm::vec3>& positions, std::span<const std::uint32_t> indices);
 
-// cos 30 degrees: how far a vertex normal may lean off the face of a
-// triangle using it in a closed outward surface (below).
-constexpr double kMaxNormalLean = 0.8660254037844386;
+// Per vertex, the largest angle (radians) between its normal and the face
+// normal of a triangle using it, over the triangles closedSurface counts
+// (two corners welded together: none); 0 for a vertex no such triangle
+// uses, pi for a zero normal, every vertex pi when the mesh has no normals
+// for its positions. 0 on flat-shaded faces; a smooth-shaded cube's
+// corners are 54.7 degrees off each face.
+std::vector<double> vertexNormalDeviations(const Mesh& mesh);
+// The largest of them (0 for no vertex).
+double largestNormalDeviation(const Mesh& mesh);
 
-// A closed surface (closedSurface) wound outward (enclosedVolume > 0)
-// whose vertex normals lie within 30 degrees of the face normal of every
-// triangle using them (a smooth-shaded cube's corners, 54.7 degrees off,
-// do not): its base pass culls exactly the faces turned away from the eye,
-// from outside every one of those lies behind a face turned towards it,
-// and a clip by vertex normals at n.v < -0.5 (fur/render/hidden_shells.hpp)
-// takes only faces turned away.
+// A closed surface (closedSurface) each of whose connected pieces (welded)
+// encloses a positive volume (wound outward; an inside-out piece inside an
+// outward one does not pass), with every vertex normal within 90 degrees of
+// its triangles' faces (largestNormalDeviation): from outside, every face
+// turned away from the eye lies behind a face turned towards it, which the
+// base pass draws opaque.
 bool closedOutwardSurface(const Mesh& mesh);
 
 } // namespace fur

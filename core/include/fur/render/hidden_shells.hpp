@@ -10,25 +10,53 @@
 // every back face (ShellSettings::cullBackFaces) loses those that show
 // near the outline; clipping only the surface turned well away keeps them.
 // The shell pass clips each shell triangle where its base normal n and the
-// direction v from the base to the eye, interpolated, give
-// n.v < -kHiddenShellFacing (gl_ClipDistance in fur.vert): no fragment
-// there is rasterised, shaded or depth-tested.
+// direction v from the base to the eye, interpolated, give n.v < -c
+// (gl_ClipDistance in fur.vert; c per vertex from hiddenShellClipFacing of
+// its normal's deviation from its faces, attribute 10): no fragment
+// there is rasterised, shaded or depth-tested. The rule is the base's: fur
+// much longer than the mesh's curvature radius reaches further past the
+// outline, and the margin below is what was measured to cover that
+// (docs/benchmarks.md: 8 times the demo's length on the rounded box's edge
+// still within 73.5 dB); strands bent sideways (a comb, gravity, a steady
+// wind) are not clipped at all, as nothing measured them.
+
+#include <glm/mat3x3.hpp>
 
 namespace fur {
 
-// 0.5: surface turned more than 30 degrees past edge-on. In fur bench's
-// three views of the built-in presets on the rounded box, sphere and torus
-// the frames with and without the clip differ by at most a few 1/255
-// steps at a few pixels (tests/gl/hidden_shells_test.cpp).
+// The faces clipped: turned more than 30 degrees past edge-on (f.v < -0.5
+// for the face normal f and the direction v to the eye).
+// In fur bench's three views of the built-in presets on the rounded box,
+// sphere and torus the frames with and without the clip differ by at most
+// a few 1/255 steps at a few pixels (tests/gl/hidden_shells_test.cpp).
 constexpr double kHiddenShellFacing = 0.5;
 
-// Whether a frame may clip them: the mesh closed and facing out
-// (fur/mesh/closed_surface.hpp), the eye outside the fur's bounds (inside
+// The c of n.v < -c at a vertex whose normal leans up to `normalDeviation`
+// radians off the faces using it (fur/mesh/closed_surface.hpp,
+// vertexNormalDeviations): the clip keeps every face turned less than 30
+// degrees past edge-on whatever its vertex normals, so c = cos(60 degrees -
+// deviation); 0.5 for normals on their faces, 1 (never clipped there) from
+// a lean of 60 degrees on.
+double hiddenShellClipFacing(double normalDeviation);
+
+// What decides whether a frame may clip them.
+struct HiddenShellScene {
+    bool closedOutwardMesh = false; // fur/mesh/closed_surface.hpp, over the triangles the base draws
+    bool posed = false;             // skinned or morphed: the bind pose's check says nothing of the pose
+    // Strands bent sideways by a comb, gravity or a steady wind: they may
+    // lean past the outline from surface turned well away (not measured).
+    bool bent = false;
+    glm::dmat3 model{1.0};      // the model matrix's linear part (times the fur scale)
+    bool eyeOutsideFur = false; // ShellPlan::eyeOutsideFur (the near plane's reach included)
+    bool depthTested = true;    // the shells tested against depth
+};
+
+// True when the mesh is closed and faces out, it is not posed, its strands
+// are not bent sideways (the wind's sway alone is measured), the model turns, mirrors
+// or scales it alike on every axis (an uneven scale turns normals against
+// faces), the eye and the near plane are outside the fur's bounds (inside
 // a closed mesh the base pass culls what faces the eye, so nothing hides
-// the shells), and the shells depth-tested.
-constexpr bool hiddenShellsClippable(bool closedOutwardMesh, bool eyeOutsideFur, bool depthTested)
-{
-    return closedOutwardMesh && eyeOutsideFur && depthTested;
-}
+// the shells), and the shells are depth-tested.
+bool hiddenShellsClippable(const HiddenShellScene& scene);
 
 } // namespace fur

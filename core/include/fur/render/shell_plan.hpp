@@ -47,7 +47,9 @@ struct ShellPlan {
     bool adaptive = false;       // M came from the LOD rule
     bool prefiltered = false;    // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
     double furDepthPixels = 0.0; // the fur's length on screen at its nearest point
-    bool eyeOutsideFur = false;  // the eye outside the fur's world bounds (fur/render/hidden_shells.hpp)
+    // The fur's world bounds wholly beyond the near plane: the eye outside
+    // them, nothing cut open (fur/render/hidden_shells.hpp).
+    bool eyeOutsideFur = false;
 };
 
 // The mesh bounds grown by the furthest the fur can reach (shell length,

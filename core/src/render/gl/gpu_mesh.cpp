@@ -2,6 +2,7 @@
 
 #include <fur/base/error.hpp>
 #include <fur/mesh/closed_surface.hpp>
+#include <fur/render/hidden_shells.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
@@ -21,6 +22,7 @@ struct Vertex {
     float normal[3];
     float uv[2];
     float length;
+    float hiddenFacing; // attribute 10: hiddenShellClipFacing of the normal's lean off its faces
 };
 
 // Attributes 4-8 of a deforming mesh.
@@ -59,6 +61,7 @@ void vertexAttributes(GLuint buffer)
     attribute(1, 3, offsetof(Vertex, normal));
     attribute(2, 2, offsetof(Vertex, uv));
     attribute(3, 1, offsetof(Vertex, length));
+    attribute(10, 1, offsetof(Vertex, hiddenFacing));
 }
 
 // Attributes 4-8 of the bound vertex array from `buffer` (DeformationVertex records).
@@ -150,6 +153,7 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.origin = g.bounds.empty() ? glm::dvec3(0.0) : g.bounds.centre();
     g.up = glm::dvec3(mesh.up);
     g.closedOutward = closedOutwardSurface(mesh);
+    const std::vector<double> deviations = vertexNormalDeviations(mesh);
     g.hasLengthFactors = mesh.hasLengthFactors();
     g.maxLengthFactor =
         g.hasLengthFactors ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end()) : 1.0f;
@@ -159,7 +163,8 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
         vertices[i] = {{p.x, p.y, p.z},
                        {mesh.normals[i].x, mesh.normals[i].y, mesh.normals[i].z},
                        {mesh.uvs[i].x, mesh.uvs[i].y},
-                       g.hasLengthFactors ? mesh.lengthFactors[i] : 1.0f};
+                       g.hasLengthFactors ? mesh.lengthFactors[i] : 1.0f,
+                       float(hiddenShellClipFacing(deviations[i]))};
     }
     g.vertexArray = createVertexArray();
     g.vertices = createBuffer();

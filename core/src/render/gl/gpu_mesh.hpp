@@ -28,7 +28,8 @@ struct GpuMesh {
     Bounds bounds;
     glm::dvec3 up{0.0, 0.0, 1.0}; // the mesh's up axis: gravity's default is against it
     // Closed and facing out (fur/mesh/closed_surface.hpp): from outside,
-    // the shells of its faces turned well away lie behind its near side.
+    // the shells of its faces turned well away lie behind its near side
+    // (fur/render/hidden_shells.hpp; each vertex's clip facing is attribute 10).
     bool closedOutward = false;
     bool hasLengthFactors = false;
     float maxLengthFactor = 1.0f;

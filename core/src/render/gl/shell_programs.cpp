@@ -168,7 +168,6 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     p.curl = loc("uCurl");
     p.clumping = loc("uClumping");
     p.clumps = loc("uClumps");
-    p.hiddenFacing = loc("uHiddenFacing");
     p.authored = loc("uAuthored");
     p.authoredSpacing = loc("uAuthoredSpacing");
     p.viewportHalf = loc("uViewportHalf");

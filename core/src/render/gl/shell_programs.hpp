@@ -69,7 +69,7 @@ struct ShellProgram {
     GLint opacityExponent = -1;
     GLint groomAngle = -1, groomProfile = -1, gravity = -1, gravityStrength = -1;
     GLint strandDensity = -1, taper = -1, lengthVariation = -1, curl = -1, clumping = -1, clumps = -1;
-    GLint hiddenFacing = -1, authored = -1, authoredSpacing = -1, viewportHalf = -1;
+    GLint authored = -1, authoredSpacing = -1, viewportHalf = -1;
     GLint finTipFirst = -1, finStrength = -1, finFade = -1;
     GLint spanFilter = -1, footprintFilter = -1;
     // FUR_LIT

@@ -19,7 +19,10 @@ StateGuard::StateGuard()
     m_cullFace = glIsEnabled(GL_CULL_FACE);
     glGetIntegerv(GL_CULL_FACE_MODE, &m_cullFaceMode);
     glGetIntegerv(GL_FRONT_FACE, &m_frontFace);
-    m_clipDistance0 = glIsEnabled(GL_CLIP_DISTANCE0);
+    for (int i = 0; i < kClipDistances; ++i) {
+        m_clipDistances[i] = glIsEnabled(GLenum(GL_CLIP_DISTANCE0 + i));
+        glDisable(GLenum(GL_CLIP_DISTANCE0 + i));
+    }
     m_scissorTest = glIsEnabled(GL_SCISSOR_TEST);
     glGetIntegerv(GL_SCISSOR_BOX, m_scissorBox);
     glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &m_arrayBuffer);
@@ -91,7 +94,8 @@ StateGuard::~StateGuard()
     glClearDepth(m_clearDepth);
     glClearColor(m_clearColour[0], m_clearColour[1], m_clearColour[2], m_clearColour[3]);
     setEnabled(GL_SCISSOR_TEST, m_scissorTest);
-    setEnabled(GL_CLIP_DISTANCE0, m_clipDistance0);
+    for (int i = 0; i < kClipDistances; ++i)
+        setEnabled(GLenum(GL_CLIP_DISTANCE0 + i), m_clipDistances[i]);
     glScissor(m_scissorBox[0], m_scissorBox[1], m_scissorBox[2], m_scissorBox[3]);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, m_unpackRowLength);
     glPixelStorei(GL_UNPACK_ALIGNMENT, m_unpackAlignment);

@@ -1,7 +1,9 @@
 #pragma once
 // Saves the GL state the renderer touches and restores it on scope exit, so
 // drawing into a caller's framebuffer (Qt's, say) leaves the caller's state
-// as it was.
+// as it was. It also switches the caller's clip planes off: no program of
+// the renderer writes gl_ClipDistance but the hidden shells' clip
+// (fur/render/hidden_shells.hpp), which enables plane 0 around its draw.
 
 #include <epoxy/gl.h>
 
@@ -29,7 +31,8 @@ private:
     GLboolean m_cullFace = GL_FALSE;
     GLint m_cullFaceMode = 0;
     GLint m_frontFace = 0;
-    GLboolean m_clipDistance0 = GL_FALSE; // the hidden shells' clip (fur/render/hidden_shells.hpp)
+    static constexpr int kClipDistances = 8; // GL_MAX_CLIP_DISTANCES is at least 8
+    GLboolean m_clipDistances[kClipDistances] = {};
     GLboolean m_scissorTest = GL_FALSE;
     GLint m_scissorBox[4] = {};
     GLint m_arrayBuffer = 0;
