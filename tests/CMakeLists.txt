@@ -86,8 +86,9 @@ if(FUR_SANITIZE)
     add_executable(fur_leak_canary sanitizers/leak_canary.cpp)
     target_link_libraries(fur_leak_canary PRIVATE fur_core fur_warnings)
     add_test(NAME leak_canary COMMAND fur_leak_canary)
-    # Exactly the canary's 256 bytes: Mesa's leaks suppressed, the project's caught.
+    # Exactly the canary's 256 bytes: Mesa's leaks suppressed, the project's
+    # caught, under the leak options scripts/test runs every test with.
     set_tests_properties(leak_canary PROPERTIES LABELS sanitizers
         PASS_REGULAR_EXPRESSION "SUMMARY: AddressSanitizer: 256 byte\\(s\\) leaked in 1 allocation"
-        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
+        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:intercept_tls_get_addr=0;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
 endif()
