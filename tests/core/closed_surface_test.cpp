@@ -173,6 +173,52 @@ TEST(ClosedSurface, AnInsideOutPieceIsNotOutwardThoughTheWholeVolumeIs)
     EXPECT_FALSE(fur::closedOutwardSurface(both));
 }
 
+TEST(ClosedSurface, PiecesTouchingAtOneCornerAreTwoPieces)
+{
+    // The outward cube of side 3 on [0, 3]^3 and an inside-out unit cube on
+    // [3, 4]^3: one corner welded, no edge shared. Joined by that corner
+    // they would be one piece of volume 26 and pass.
+    fur::Mesh big;
+    append(big, splitUnitCube(), {});
+    for (glm::vec3& p : big.positions)
+        p *= 3.0f;
+    fur::Mesh both = big;
+    append(both, insideOut(splitUnitCube()), {3.0f, 3.0f, 3.0f});
+    EXPECT_TRUE(fur::closedSurface(both.positions, both.indices));
+    EXPECT_NEAR(fur::enclosedVolume(both.positions, both.indices), 26.0, 1e-9);
+    EXPECT_FALSE(fur::closedOutwardSurface(both));
+    fur::Mesh outward = big; // the same two, both outward: they pass
+    append(outward, splitUnitCube(), {3.0f, 3.0f, 3.0f});
+    EXPECT_TRUE(fur::closedOutwardSurface(outward));
+}
+
+TEST(ClosedSurface, TheCreaseAngleIsTheLargestTurnAcrossAnEdge)
+{
+    const double pi = std::acos(-1.0);
+    // A cube's edges turn 90 degrees whether its corners are split or
+    // shared (the crease is the faces', not the normals').
+    EXPECT_NEAR(fur::largestCreaseAngle(splitUnitCube()), pi / 2.0, 1e-12);
+    EXPECT_NEAR(fur::largestCreaseAngle(smoothCube()), pi / 2.0, 1e-12);
+    EXPECT_EQ(fur::largestCreaseAngle(fur::makePlane()), 0.0);
+    // Two triangles on the edge (0, 0, 0)-(1, 0, 0), one in the plane z = 0,
+    // the other folded up by 20 degrees about that edge.
+    fur::Mesh hinge;
+    const double a = 20.0 * pi / 180.0;
+    hinge.positions = {{0, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0.5f, float(std::cos(a)), float(std::sin(a))}};
+    hinge.normals.assign(4, glm::vec3(0, 0, 1));
+    hinge.uvs.assign(4, glm::vec2(0));
+    hinge.indices = {0, 2, 1, 0, 1, 3};
+    EXPECT_NEAR(fur::largestCreaseAngle(hinge), a, 1e-6);
+    // The built-in solids' sharpest creases: the rounded box's in its
+    // rounded band (grid lines at 0, 26.6 and 45 degrees of the round, split
+    // into triangles), 26.77 degrees as worked by an independent script of
+    // the same grid; all below the hidden-shell clip's 30.
+    const double box = fur::largestCreaseAngle(fur::makeRoundedBox());
+    EXPECT_NEAR(box * 180.0 / pi, 26.77, 0.05);
+    EXPECT_LT(fur::largestCreaseAngle(fur::makeUvSphere()), pi / 6.0);
+    EXPECT_LT(fur::largestCreaseAngle(fur::makeTorus()), pi / 6.0);
+}
+
 TEST(ClosedSurface, TheVolumeIsExactFarFromTheOrigin)
 {
     // A unit cube 10^6 units out: its corners are exact in float (steps of

@@ -28,7 +28,7 @@ TEST(HiddenShellRule, TheClipLeavesEveryFaceTurnedLessThan30DegreesPastEdgeOn)
 TEST(HiddenShellRule, EachConditionAloneSwitchesItOff)
 {
     fur::HiddenShellScene scene;
-    scene.closedOutwardMesh = true;
+    scene.clippableMesh = true;
     scene.eyeOutsideFur = true;
     ASSERT_TRUE(fur::hiddenShellsClippable(scene));
     const auto without = [&](auto change) {
@@ -36,7 +36,7 @@ TEST(HiddenShellRule, EachConditionAloneSwitchesItOff)
         change(s);
         return fur::hiddenShellsClippable(s);
     };
-    EXPECT_FALSE(without([](auto& s) { s.closedOutwardMesh = false; }));
+    EXPECT_FALSE(without([](auto& s) { s.clippableMesh = false; }));
     EXPECT_FALSE(without([](auto& s) { s.posed = true; }));
     EXPECT_FALSE(without([](auto& s) { s.bent = true; }));
     EXPECT_FALSE(without([](auto& s) { s.eyeOutsideFur = false; }));

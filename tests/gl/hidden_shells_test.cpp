@@ -21,6 +21,7 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 
 using furtest::GlTest;
@@ -152,28 +153,25 @@ TEST_F(HiddenShells, NeverOnAnOpenMeshWithTheEyeInsideOrWithoutTheDepthTest)
     EXPECT_FALSE(clips(clipped)) << clipped.variant;
 }
 
-TEST_F(HiddenShells, SmoothShadedCornersKeepTheirFur)
+TEST_F(HiddenShells, NormalsLeaningOffTheirFacesKeepTheFurAtTheOutline)
 {
-    // A cube of eight shared corners, each normal pointing out through it:
-    // 54.7 degrees off each face. Seen along (-1, -1, 0.2), the top face
-    // faces the eye while its far corner's normal gives n.v = -0.73: a clip
-    // at n.v < -0.5 would cut the top face's fur at the outline. The clip
-    // allows for each vertex normal's lean (n.v < -cos(60 - 54.7 degrees)
-    // at every corner here), so the frame keeps its fur.
-    fur::Mesh cube;
-    for (int i = 0; i < 8; ++i) {
-        const glm::vec3 p(i & 1 ? 25.0f : -25.0f, i & 2 ? 25.0f : -25.0f, i & 4 ? 25.0f : -25.0f);
-        cube.positions.push_back(p);
-        cube.normals.push_back(glm::normalize(p));
-        cube.uvs.emplace_back(p.x / 50.0f + 0.5f, p.y / 50.0f + p.z / 50.0f + 0.5f);
-    }
-    const std::uint32_t faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                       {2, 6, 7, 3}, {1, 3, 7, 5}, {0, 4, 6, 2}};
-    for (const auto& q : faces)
-        cube.indices.insert(cube.indices.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
-    ASSERT_TRUE(fur::closedOutwardSurface(cube));
+    // The rounded box with every normal turned 50 degrees about z (an
+    // artist's normals, leaning up to 68.6 degrees off their faces): seen
+    // along (-1, -1, 0.2), side faces near the outline still face the eye
+    // while their normals point more than 120 degrees away from it, so a
+    // clip at n.v < -0.5 would cut their fur there. The clip allows for each
+    // vertex normal's lean (n.v < -cos(60 degrees - lean), never from a lean
+    // of 60 on), so the frame keeps its fur (one facing of 0.5 for every
+    // vertex instead: 51.6 dB, 35/255).
+    fur::Mesh box = fur::makeRoundedBox();
+    const glm::mat3 turn =
+        glm::mat3(glm::rotate(glm::dmat4(1.0), glm::radians(50.0), glm::dvec3(0.0, 0.0, 1.0)));
+    for (glm::vec3& n : box.normals)
+        n = turn * n;
+    ASSERT_TRUE(fur::hiddenShellMesh(box));
+    ASSERT_GT(fur::largestNormalDeviation(box), glm::radians(60.0));
     const fur::Preset preset = *fur::findBuiltinPreset("leopard");
-    load(preset, cube);
+    load(preset, box);
     fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[0]);
     f.model = glm::dmat4(1.0);
     f.camera.target = glm::dvec3(0.0);
@@ -182,6 +180,36 @@ TEST_F(HiddenShells, SmoothShadedCornersKeepTheirFur)
     fur::FrameStats clipped, drawnAll;
     const auto [cut, all] = both(f, 192, &clipped, &drawnAll);
     EXPECT_TRUE(clips(clipped)) << clipped.variant;
+    EXPECT_GE(fur::compareImages(cut, all).psnr, 80.0);
+    EXPECT_LE(furtest::maxAbsDifference(cut, all), 2.5 / 255.0);
+}
+
+TEST_F(HiddenShells, SharpCreasesAreNeverClipped)
+{
+    // A cube of side 50, flat-shaded (its corners split): every crease 90
+    // degrees. Seen 35 degrees off the +x face in the x-y plane, the +y face
+    // is turned 125 degrees away, past the clip's 120, while its fur leans
+    // out past the outline they share to 0.82 of its length and the front
+    // face's only to 0.57: clipping it would lose the fur between (measured
+    // with the crease rule off: 58.8 dB, 10/255 here, 52.9 dB with the fur 4
+    // times as long). hiddenShellMesh refuses any crease over 30 degrees, as
+    // it does the smooth-shaded cube of eight shared corners, whose creases
+    // are the same.
+    fur::Mesh cube = furtest::splitUnitCube();
+    for (glm::vec3& p : cube.positions)
+        p = (p - glm::vec3(0.5f)) * 50.0f;
+    ASSERT_TRUE(fur::closedOutwardSurface(cube));
+    EXPECT_FALSE(fur::hiddenShellMesh(cube));
+    const fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    load(preset, cube);
+    fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[0]);
+    f.model = glm::dmat4(1.0);
+    f.camera.target = glm::dvec3(0.0);
+    f.camera.eye = 500.0 * glm::dvec3(std::cos(glm::radians(35.0)), -std::sin(glm::radians(35.0)), 0.0);
+    fur::fitClipPlanes(f.camera, m_renderer->furBounds());
+    fur::FrameStats clipped, drawnAll;
+    const auto [cut, all] = both(f, 256, &clipped, &drawnAll);
+    EXPECT_FALSE(clips(clipped)) << clipped.variant;
     EXPECT_GE(fur::compareImages(cut, all).psnr, 80.0);
     EXPECT_LE(furtest::maxAbsDifference(cut, all), 2.5 / 255.0);
 }

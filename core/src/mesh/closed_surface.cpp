@@ -8,6 +8,7 @@
 #include <numbers>
 #include <numeric>
 #include <unordered_map>
+#include <utility>
 
 namespace fur {
 
@@ -34,6 +35,43 @@ std::uint32_t root(std::vector<std::uint32_t>& parent, std::uint32_t v)
     while (parent[v] != v)
         v = parent[v] = parent[parent[v]];
     return v;
+}
+
+// The triangles closedSurface counts (three welded corners), by their
+// offset in the indices, and each pair of them that shares a welded edge
+// (on a closed surface every edge is one pair; elsewhere an edge's first
+// triangle with each later one).
+struct EdgeNeighbours {
+    std::vector<std::size_t> triangles;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs; // into `triangles`
+};
+
+EdgeNeighbours edgeNeighbours(const std::vector<std::uint32_t>& welded,
+                              std::span<const std::uint32_t> indices)
+{
+    EdgeNeighbours n;
+    std::unordered_map<std::uint64_t, std::uint32_t> firstOnEdge; // undirected welded edge -> triangle
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+        std::uint32_t v[3];
+        if (!weldedCorners(welded, indices, t, v))
+            continue;
+        const auto slot = std::uint32_t(n.triangles.size());
+        n.triangles.push_back(t);
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = std::min(v[k], v[(k + 1) % 3]), b = std::max(v[k], v[(k + 1) % 3]);
+            const auto [it, first] = firstOnEdge.try_emplace(std::uint64_t(a) << 32 | b, slot);
+            if (!first)
+                n.pairs.emplace_back(it->second, slot);
+        }
+    }
+    return n;
+}
+
+glm::dvec3 faceNormal(const Mesh& mesh, std::size_t t)
+{
+    const glm::dvec3 a(mesh.positions[mesh.indices[t]]), b(mesh.positions[mesh.indices[t + 1]]),
+        c(mesh.positions[mesh.indices[t + 2]]);
+    return glm::cross(b - a, c - a);
 }
 
 } // namespace
@@ -86,8 +124,7 @@ std::vector<double> vertexNormalDeviations(const Mesh& mesh)
         if (!weldedCorners(welded, mesh.indices, t, w))
             continue;
         const std::uint32_t v[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
-        const glm::dvec3 a(mesh.positions[v[0]]), b(mesh.positions[v[1]]), c(mesh.positions[v[2]]);
-        const glm::dvec3 face = glm::cross(b - a, c - a);
+        const glm::dvec3 face = faceNormal(mesh, t);
         const double faceLength = glm::length(face);
         if (!(faceLength > 0.0))
             continue; // no area, no side
@@ -108,35 +145,43 @@ double largestNormalDeviation(const Mesh& mesh)
     return d.empty() ? 0.0 : *std::max_element(d.begin(), d.end());
 }
 
+double largestCreaseAngle(const Mesh& mesh)
+{
+    const EdgeNeighbours n = edgeNeighbours(weldedVertices(mesh.positions), mesh.indices);
+    double largest = 0.0;
+    for (const auto& [first, second] : n.pairs) {
+        const glm::dvec3 f = faceNormal(mesh, n.triangles[first]), g = faceNormal(mesh, n.triangles[second]);
+        const double lengths = glm::length(f) * glm::length(g);
+        if (!(lengths > 0.0))
+            continue; // no area, no side
+        largest = std::max(largest, std::acos(std::clamp(glm::dot(f, g) / lengths, -1.0, 1.0)));
+    }
+    return largest;
+}
+
 bool closedOutwardSurface(const Mesh& mesh)
 {
     if (!closedSurface(mesh.positions, mesh.indices) ||
         !(largestNormalDeviation(mesh) < std::numbers::pi / 2.0))
         return false;
-    // The connected pieces (by welded corners) and each one's volume, taken
-    // about a vertex of its own.
-    const std::vector<std::uint32_t> welded = weldedVertices(mesh.positions);
-    std::vector<std::uint32_t> parent(mesh.positions.size());
+    // The connected pieces, triangles joined across shared edges (two pieces
+    // touching at one vertex stay two), and each one's volume, taken about
+    // a vertex of its own: its first triangle's first corner.
+    const EdgeNeighbours n = edgeNeighbours(weldedVertices(mesh.positions), mesh.indices);
+    std::vector<std::uint32_t> parent(n.triangles.size());
     std::iota(parent.begin(), parent.end(), 0u);
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        std::uint32_t v[3];
-        if (!weldedCorners(welded, mesh.indices, t, v))
-            continue;
-        for (int k = 1; k < 3; ++k) {
-            const std::uint32_t a = root(parent, v[0]), b = root(parent, v[k]);
-            if (a != b)
-                parent[std::max(a, b)] = std::min(a, b);
-        }
+    for (const auto& [first, second] : n.pairs) {
+        const std::uint32_t a = root(parent, first), b = root(parent, second);
+        if (a != b)
+            parent[std::max(a, b)] = std::min(a, b);
     }
-    std::unordered_map<std::uint32_t, double> volume; // six times, per piece's root
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        std::uint32_t v[3];
-        if (!weldedCorners(welded, mesh.indices, t, v))
-            continue;
-        const std::uint32_t piece = root(parent, v[0]);
-        volume[piece] +=
-            tetrahedron6(glm::dvec3(mesh.positions[piece]), mesh.positions[mesh.indices[t]],
-                         mesh.positions[mesh.indices[t + 1]], mesh.positions[mesh.indices[t + 2]]);
+    std::unordered_map<std::uint32_t, double> volume; // six times, per piece's root triangle
+    for (std::uint32_t slot = 0; slot < n.triangles.size(); ++slot) {
+        const std::uint32_t piece = root(parent, slot);
+        const std::size_t t = n.triangles[slot];
+        volume[piece] += tetrahedron6(glm::dvec3(mesh.positions[mesh.indices[n.triangles[piece]]]),
+                                      mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
+                                      mesh.positions[mesh.indices[t + 2]]);
     }
     return std::all_of(volume.begin(), volume.end(), [](const auto& piece) { return piece.second > 0.0; });
 }

@@ -1,5 +1,7 @@
 #include <fur/render/hidden_shells.hpp>
 
+#include <fur/mesh/closed_surface.hpp>
+
 #include <glm/matrix.hpp>
 
 #include <algorithm>
@@ -32,9 +34,14 @@ double hiddenShellClipFacing(double normalDeviation)
     return normalDeviation >= faceAngle ? 1.0 : std::cos(faceAngle - std::max(normalDeviation, 0.0));
 }
 
+bool hiddenShellMesh(const Mesh& mesh)
+{
+    return closedOutwardSurface(mesh) && largestCreaseAngle(mesh) <= kHiddenShellMaxCrease;
+}
+
 bool hiddenShellsClippable(const HiddenShellScene& scene)
 {
-    return scene.closedOutwardMesh && !scene.posed && !scene.bent && conformal(scene.model) &&
+    return scene.clippableMesh && !scene.posed && !scene.bent && conformal(scene.model) &&
            scene.eyeOutsideFur && scene.depthTested;
 }
 

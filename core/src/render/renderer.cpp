@@ -632,8 +632,8 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     // (fur/render/hidden_shells.hpp), as every shell pass variant allows.
     HiddenShellScene hiddenScene;
     // Parts may leave triangles out; with bare parts the base draws only theirs and the fur's.
-    hiddenScene.closedOutwardMesh =
-        mesh.closedOutward && mesh.arrangedIndices.size() == mesh.storedIndices.size();
+    hiddenScene.clippableMesh =
+        mesh.hiddenShellMesh && mesh.arrangedIndices.size() == mesh.storedIndices.size();
     hiddenScene.posed = posed;
     hiddenScene.bent = preset.groom.combs() || preset.groom.hangs() || preset.wind.strength > 0.0;
     hiddenScene.model = glm::dmat3(model);

@@ -40,9 +40,16 @@ std::vector<double> vertexNormalDeviations(const Mesh& mesh);
 // The largest of them (0 for no vertex).
 double largestNormalDeviation(const Mesh& mesh);
 
-// A closed surface (closedSurface) each of whose connected pieces (welded)
-// encloses a positive volume (wound outward; an inside-out piece inside an
-// outward one does not pass), with every vertex normal within 90 degrees of
+// The largest angle (radians) between the face normals of two triangles
+// sharing an edge (welded ends, as closedSurface counts them; triangles
+// without area left out): 0 for a plane, pi / 2 at a cube's edges, a
+// little over the step between two rings of a tessellated round.
+double largestCreaseAngle(const Mesh& mesh);
+
+// A closed surface (closedSurface) each of whose connected pieces
+// (triangles joined across shared edges, welded) encloses a positive
+// volume (wound outward; an inside-out piece inside an outward one, or
+// touching it at one corner, does not pass), with every vertex normal within 90 degrees of
 // its triangles' faces (largestNormalDeviation): from outside, every face
 // turned away from the eye lies behind a face turned towards it, which the
 // base pass draws opaque.

@@ -20,6 +20,8 @@
 // still within 73.5 dB); strands bent sideways (a comb, gravity, a steady
 // wind) are not clipped at all, as nothing measured them.
 
+#include <fur/mesh/mesh.hpp>
+
 #include <glm/mat3x3.hpp>
 
 namespace fur {
@@ -39,10 +41,26 @@ constexpr double kHiddenShellFacing = 0.5;
 // a lean of 60 degrees on.
 double hiddenShellClipFacing(double normalDeviation);
 
+// 30 degrees: the sharpest crease (largestCreaseAngle) a mesh may have for
+// its hidden shells to be clipped. A face sharing an edge with one turned
+// towards the eye is then turned at most 30 degrees past edge-on, which the
+// clip never takes: nothing is clipped at an outline. At a sharper crease
+// the face behind the outline is clipped whole while its fur leans out past
+// the outline further than the front face's does (a cube's 90 degrees seen
+// 35 degrees off one face: the fur of the face above out to 0.82 of its
+// length, the front face's to 0.57), and that fur would be lost.
+// The built-in rounded box's creases measure 26.8 degrees.
+constexpr double kHiddenShellMaxCrease = 0.5235987755982988;
+
+// Whether a mesh's hidden shells may be clipped at all: closed and facing
+// out (closedOutwardSurface) with no crease sharper than
+// kHiddenShellMaxCrease.
+bool hiddenShellMesh(const Mesh& mesh);
+
 // What decides whether a frame may clip them.
 struct HiddenShellScene {
-    bool closedOutwardMesh = false; // fur/mesh/closed_surface.hpp, over the triangles the base draws
-    bool posed = false;             // skinned or morphed: the bind pose's check says nothing of the pose
+    bool clippableMesh = false; // hiddenShellMesh, over the triangles the base draws
+    bool posed = false;         // skinned or morphed: the bind pose's check says nothing of the pose
     // Strands bent sideways by a comb, gravity or a steady wind: they may
     // lean past the outline from surface turned well away (not measured).
     bool bent = false;
@@ -51,7 +69,7 @@ struct HiddenShellScene {
     bool depthTested = true;    // the shells tested against depth
 };
 
-// True when the mesh is closed and faces out, it is not posed, its strands
+// True when the mesh may be clipped (hiddenShellMesh), it is not posed, its strands
 // are not bent sideways (the wind's sway alone is measured), the model turns, mirrors
 // or scales it alike on every axis (an uneven scale turns normals against
 // faces), the eye and the near plane are outside the fur's bounds (inside

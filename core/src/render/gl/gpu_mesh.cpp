@@ -48,7 +48,7 @@ void fillBufferTexture(Buffer& buffer, Texture& texture, const std::vector<float
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 
-// Attributes 0-3 of the bound vertex array from `buffer` (Vertex records).
+// Attributes 0-3 and 10 of the bound vertex array from `buffer` (Vertex records).
 void vertexAttributes(GLuint buffer)
 {
     glBindBuffer(GL_ARRAY_BUFFER, buffer);
@@ -152,7 +152,7 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.bounds = mesh.bounds();
     g.origin = g.bounds.empty() ? glm::dvec3(0.0) : g.bounds.centre();
     g.up = glm::dvec3(mesh.up);
-    g.closedOutward = closedOutwardSurface(mesh);
+    g.hiddenShellMesh = fur::hiddenShellMesh(mesh);
     const std::vector<double> deviations = vertexNormalDeviations(mesh);
     g.hasLengthFactors = mesh.hasLengthFactors();
     g.maxLengthFactor =

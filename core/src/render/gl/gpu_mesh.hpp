@@ -27,10 +27,11 @@ struct GpuMesh {
     glm::dvec3 origin{0.0};           // subtracted from every position before upload
     Bounds bounds;
     glm::dvec3 up{0.0, 0.0, 1.0}; // the mesh's up axis: gravity's default is against it
-    // Closed and facing out (fur/mesh/closed_surface.hpp): from outside,
-    // the shells of its faces turned well away lie behind its near side
-    // (fur/render/hidden_shells.hpp; each vertex's clip facing is attribute 10).
-    bool closedOutward = false;
+    // Closed, facing out and without sharp creases (hiddenShellMesh): from
+    // outside, the shells of its faces turned well away lie behind its near
+    // side (fur/render/hidden_shells.hpp; each vertex's clip facing is
+    // attribute 10).
+    bool hiddenShellMesh = false;
     bool hasLengthFactors = false;
     float maxLengthFactor = 1.0f;
     // Deformation (fur/mesh/deformation.hpp): attributes 4-8 in their own
