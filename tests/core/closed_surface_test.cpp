@@ -60,6 +60,18 @@ fur::Mesh insideOut(fur::Mesh m)
     return m;
 }
 
+// The outward cube of side 3 on [0, 3]^3, and beside it a unit cube moved
+// by `offset`, wound and with its normals inward when `unitInsideOut`.
+fur::Mesh bigAndUnitCube(const glm::vec3& offset, bool unitInsideOut)
+{
+    fur::Mesh m;
+    append(m, splitUnitCube(), {});
+    for (glm::vec3& p : m.positions)
+        p *= 3.0f;
+    append(m, unitInsideOut ? insideOut(splitUnitCube()) : splitUnitCube(), offset);
+    return m;
+}
+
 } // namespace
 
 TEST(ClosedSurface, ACubeSplitAtItsCornersIsClosedAndEnclosesItsVolume)
@@ -160,36 +172,24 @@ TEST(ClosedSurface, AnInsideOutPieceIsNotOutwardThoughTheWholeVolumeIs)
     // An outward cube of side 3 (volume 27) and apart from it an inside-out
     // unit cube, wound and with normals inward (volume -1): the sum is 26,
     // the second piece faces in.
-    fur::Mesh big;
-    append(big, splitUnitCube(), {});
-    for (glm::vec3& p : big.positions)
-        p *= 3.0f;
-    fur::Mesh both = big;
-    append(both, insideOut(splitUnitCube()), {10.0f, 0.0f, 0.0f});
+    const fur::Mesh both = bigAndUnitCube({10.0f, 0.0f, 0.0f}, true);
     EXPECT_TRUE(fur::closedSurface(both.positions, both.indices));
     EXPECT_NEAR(fur::enclosedVolume(both.positions, both.indices), 26.0, 1e-9);
     EXPECT_EQ(fur::largestNormalDeviation(both), 0.0) << "each face's normals on the face's side";
-    EXPECT_TRUE(fur::closedOutwardSurface(big));
+    EXPECT_TRUE(fur::closedOutwardSurface(bigAndUnitCube({10.0f, 0.0f, 0.0f}, false)));
     EXPECT_FALSE(fur::closedOutwardSurface(both));
 }
 
 TEST(ClosedSurface, PiecesTouchingAtOneCornerAreTwoPieces)
 {
-    // The outward cube of side 3 on [0, 3]^3 and an inside-out unit cube on
-    // [3, 4]^3: one corner welded, no edge shared. Joined by that corner
-    // they would be one piece of volume 26 and pass.
-    fur::Mesh big;
-    append(big, splitUnitCube(), {});
-    for (glm::vec3& p : big.positions)
-        p *= 3.0f;
-    fur::Mesh both = big;
-    append(both, insideOut(splitUnitCube()), {3.0f, 3.0f, 3.0f});
+    // The inside-out unit cube on [3, 4]^3: one corner welded to the big
+    // cube's, no edge shared. Joined by that corner they would be one piece
+    // of volume 26 and pass; both outward, they pass.
+    const fur::Mesh both = bigAndUnitCube({3.0f, 3.0f, 3.0f}, true);
     EXPECT_TRUE(fur::closedSurface(both.positions, both.indices));
     EXPECT_NEAR(fur::enclosedVolume(both.positions, both.indices), 26.0, 1e-9);
     EXPECT_FALSE(fur::closedOutwardSurface(both));
-    fur::Mesh outward = big; // the same two, both outward: they pass
-    append(outward, splitUnitCube(), {3.0f, 3.0f, 3.0f});
-    EXPECT_TRUE(fur::closedOutwardSurface(outward));
+    EXPECT_TRUE(fur::closedOutwardSurface(bigAndUnitCube({3.0f, 3.0f, 3.0f}, false)));
 }
 
 TEST(ClosedSurface, TheCreaseAngleIsTheLargestTurnAcrossAnEdge)
