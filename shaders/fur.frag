@@ -116,6 +116,47 @@ vec4 prefilteredLayer()
     float lod = width > 0.0 ? log2(width) : -1.0;
     return textureLod(uPrefiltered, vec3(vUv, vPrefilteredLayer), lod);
 }
+
+#ifdef FUR_PREFILTERED_STACK
+uniform int uAuthored;     // N
+uniform float uShellCount; // M: the layers
+// The first authored shell of layer k's group: ceil(k N / M) (shell_groups.hpp).
+int layerBegin(int k, int layers)
+{
+    return (k * uAuthored + layers - 1) / layers;
+}
+
+// All M layers composited inner first, as M prefiltered shells would blend
+// here, from the one drawn shell at the fur's mean height (N - 1) / 2: layer
+// k's texel is where the view ray meets its own mean height, that many
+// authored steps along the span (vGroupSpan: the whole fur, N - 1 steps;
+// back for the layers below the middle, forward above it), read filtered
+// over its own group's spread, as prefilteredLayer() reads it. (Drawn at
+// the outermost layer instead, the inner layers' steps back reach past
+// their own outline and thicken it: Chick far 3 layers 42.5 dB against the
+// converged fur, 44.8 from the middle.)
+vec4 prefilteredStack()
+{
+    int layers = int(uShellCount);
+    vec2 size = vec2(textureSize(uPrefiltered, 0).xy);
+    vec2 uvDx = dFdx(vUv);
+    vec2 uvDy = dFdy(vUv);
+    vec2 uvStep = (uvDx * vGroupSpan.x + uvDy * vGroupSpan.y) / float(max(uAuthored - 1, 1));
+    float stepTexels = length(uvStep * size) * uSpanFilter;
+    float footprint = uFootprintFilter ? max(length(uvDx * size), length(uvDy * size)) : 0.0;
+    float middle = 0.5 * float(uAuthored - 1);
+    vec4 premultiplied = vec4(0.0);
+    for (int k = 0; k < layers; ++k) {
+        int begin = layerBegin(k, layers);
+        int end = layerBegin(k + 1, layers);
+        vec2 uv = vUv - uvStep * (middle - 0.5 * float(begin + end - 1));
+        float width = max(stepTexels * float(end - 1 - begin), footprint);
+        vec4 layer = textureLod(uPrefiltered, vec3(uv, float(k)), width > 0.0 ? log2(width) : -1.0);
+        premultiplied = layer + premultiplied * (1.0 - layer.a);
+    }
+    return premultiplied;
+}
+#endif
 #endif
 
 out vec4 fragColour;
@@ -399,7 +440,10 @@ vec4 shellGroup()
 
 void main()
 {
-#if defined(FUR_PREFILTERED)
+#if defined(FUR_PREFILTERED_STACK)
+    vec4 layer = prefilteredStack();
+    vec4 colour = vec4(layer.a > 0.0 ? layer.rgb / layer.a : vec3(0.0), layer.a);
+#elif defined(FUR_PREFILTERED)
     vec4 layer = prefilteredLayer();
     vec4 colour = vec4(layer.a > 0.0 ? layer.rgb / layer.a : vec3(0.0), layer.a);
 #elif defined(FUR_SHELL_GROUPS)

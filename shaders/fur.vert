@@ -11,6 +11,9 @@
 //   FUR_PREFILTERED    M < N (instead of FUR_SHELL_GROUPS): each drawn shell
 //                      is its group's prefiltered layer, at the group's mean
 //                      height (fur/render/prefiltered_shells.hpp)
+//   FUR_PREFILTERED_STACK (with FUR_PREFILTERED) one drawn shell, at the
+//                      fur's mean height, reads all M layers along the
+//                      view ray: the triangles drawn once
 //   FUR_LIT            the hair shading model under the stage's lights
 //                      (docs/shading.md): diffuse, ambient, rim and the
 //                      lobes' cosines per vertex; FUR_LIGHTS the stage's
@@ -599,14 +602,25 @@ void main()
     // at the group's mean height, as its authored shells j at (j + 1)
     // spacings with the coefficient j / N average (the least parallax to
     // any of them).
+#ifdef FUR_PREFILTERED_STACK
+    // The one drawn shell stands at the whole fur's mean height, where one
+    // prefiltered shell would; the span is the whole fur's, its outermost
+    // authored shell to its innermost (fur.frag walks it to each layer and
+    // filters by each group's share).
+    int begin = 0;
+    int end = uAuthored;
+    vGroupSpan = windowSpan(uModelViewProjection * vec4(authoredShellPosition(float(uAuthored - 1), hairLength), 1.0),
+                            uModelViewProjection * vec4(authoredShellPosition(0.0, hairLength), 1.0));
+#else
     int begin = groupBegin(shellIndex);
     int end = groupBegin(shellIndex + 1);
-    float mean = 0.5 * float(begin + end - 1); // the mean j
-    gl_Position = uModelViewProjection * vec4(authoredShellPosition(mean, hairLength), 1.0);
     // The window span the group's authored shells cover (fur.frag reads
     // the layer filtered over it).
     vGroupSpan = windowSpan(uModelViewProjection * vec4(authoredShellPosition(float(end - 1), hairLength), 1.0),
                             uModelViewProjection * vec4(authoredShellPosition(float(begin), hairLength), 1.0));
+#endif
+    float mean = 0.5 * float(begin + end - 1); // the mean j
+    gl_Position = uModelViewProjection * vec4(authoredShellPosition(mean, hairLength), 1.0);
     vPrefilteredLayer = float(shellIndex);
     vColour = vec4(1.0);
 #elif defined(FUR_SHELL_GROUPS)

@@ -442,7 +442,10 @@ int bench(const BenchOptions& o)
         if (!preset)
             throw UsageError("no built-in preset '" + id + "'");
         // + adaptive row, two floor rows, lit
-        total += 3 * (countsFor(preset->shells.layers).size() + prefilteredFor(*preset).size() + 4);
+        const std::vector<int> prefiltered = prefilteredFor(*preset);
+        const auto stacks =
+            std::count_if(prefiltered.begin(), prefiltered.end(), [](int m) { return m > 1; });
+        total += 3 * (countsFor(preset->shells.layers).size() + prefiltered.size() + std::size_t(stacks) + 4);
     }
     std::size_t done = 0;
     for (const std::string& id : presets) {
@@ -503,20 +506,28 @@ int bench(const BenchOptions& o)
                 std::cerr << "[" << done << "/" << total << "] " << row.preset << " " << row.distance << " "
                           << count << " shells: " << row.medianMs << " ms, " << row.psnr << " dB\n";
             }
-            for (int count : prefilteredFor(*preset)) {
-                BenchRow row;
-                row.shells = count;
-                row.prefiltered = true;
-                fur::FrameParams prefiltered = frame;
-                prefiltered.shellCount = count;
-                prefiltered.prefiltered = true;
-                row.psnrAuthored = fur::compareImages(measured(prefiltered, row), authoredImage).psnr;
-                report.rows.push_back(row);
-                ++done;
-                std::cerr << "[" << done << "/" << total << "] " << row.preset << " " << row.distance << " "
-                          << count << " prefiltered: " << row.medianMs << " ms, " << row.psnr << " dB, "
-                          << row.psnrAuthored << " dB to the authored frame\n";
-            }
+            // Each count as M drawn shells, and (from 2) as one drawn shell
+            // reading the M layers (stacked).
+            for (int count : prefilteredFor(*preset))
+                for (const bool stacked : {false, true}) {
+                    if (stacked && count < 2)
+                        continue;
+                    BenchRow row;
+                    row.shells = count;
+                    row.prefiltered = true;
+                    row.stacked = stacked;
+                    fur::FrameParams prefiltered = frame;
+                    prefiltered.shellCount = count;
+                    prefiltered.prefiltered = true;
+                    prefiltered.prefilteredStack = stacked;
+                    row.psnrAuthored = fur::compareImages(measured(prefiltered, row), authoredImage).psnr;
+                    report.rows.push_back(row);
+                    ++done;
+                    std::cerr << "[" << done << "/" << total << "] " << row.preset << " " << row.distance
+                              << " " << count << (stacked ? " prefiltered stacked: " : " prefiltered: ")
+                              << row.medianMs << " ms, " << row.psnr << " dB, " << row.psnrAuthored
+                              << " dB to the authored frame\n";
+                }
             // The preset's LOD rule (as `fur render --shells auto`).
             {
                 fur::Preset adaptive = *preset;
@@ -528,6 +539,7 @@ int bench(const BenchOptions& o)
                 const fur::FrameStats stats = bench.render(frame);
                 row.shells = stats.shellCount;
                 row.prefiltered = stats.prefiltered;
+                row.stacked = stats.prefilteredStack;
                 row.psnrAuthored = fur::compareImages(measured(frame, row), authoredImage).psnr;
                 report.rows.push_back(row);
                 bench.renderer().setPreset(*preset);

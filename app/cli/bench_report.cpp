@@ -31,7 +31,7 @@ std::string csv(const BenchReport& r)
 {
     std::ostringstream s;
     s << "preset,distance,fur_depth_px,shells,authored,adaptive,median_ms,min_ms,max_ms,rmse,psnr_db,ssim,"
-         "psnr_cpu_db,psnr_float_db,prefiltered,psnr_authored_db\n";
+         "psnr_cpu_db,psnr_float_db,prefiltered,psnr_authored_db,stacked\n";
     for (const BenchRow& row : r.rows)
         s << row.preset << "," << row.distance << "," << number(row.furDepthPixels, 2) << "," << row.shells
           << "," << (row.authored ? 1 : 0) << "," << (row.adaptive ? 1 : 0) << "," << number(row.medianMs, 3)
@@ -40,7 +40,7 @@ std::string csv(const BenchReport& r)
           << (row.psnrCpu >= 0 ? number(row.psnrCpu, 2) : "") << ","
           << (row.adaptive || row.prefiltered ? "" : number(row.psnrFloat, 2)) << ","
           << (row.prefiltered ? 1 : 0) << "," << (row.psnrAuthored >= 0 ? number(row.psnrAuthored, 2) : "")
-          << "\n";
+          << "," << (row.stacked ? 1 : 0) << "\n";
     return s.str();
 }
 
@@ -60,7 +60,7 @@ std::string markdown(const BenchReport& r)
       << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRow& row : r.rows)
         s << "| " << row.preset << " | " << row.distance << " | " << number(row.furDepthPixels, 1) << " | "
-          << row.shells << (row.prefiltered ? " prefiltered" : "")
+          << row.shells << (row.prefiltered ? row.stacked ? " prefiltered stacked" : " prefiltered" : "")
           << (row.adaptive   ? " (auto)"
               : row.authored ? " (authored)"
                              : "")
@@ -94,7 +94,8 @@ std::string markdown(const BenchReport& r)
         const BenchRow* n = a.adaptive ? authoredOf(a) : nullptr;
         if (n)
             s << "| " << a.preset << " | " << a.distance << " | " << number(a.furDepthPixels, 1) << " | "
-              << a.shells << " of " << n->shells << (a.prefiltered ? " prefiltered" : "") << " | "
+              << a.shells << " of " << n->shells
+              << (a.prefiltered ? a.stacked ? " prefiltered stacked" : " prefiltered" : "") << " | "
               << number(n->medianMs / std::max(a.medianMs, 1e-9), 2) << "x | " << number(a.psnr, 2) << " | "
               << number(n->psnr - a.psnr, 2) << " | " << number(a.psnrAuthored, 2) << " | " << keepsTheLook(a)
               << " |\n";
@@ -111,9 +112,9 @@ std::string markdown(const BenchReport& r)
         const FrameFloor* f = n ? floorOf(a) : nullptr;
         if (n)
             s << "| " << a.preset << " | " << a.distance << " | " << number(a.furDepthPixels, 1) << " | "
-              << a.shells << " of " << n->shells << " | " << number(a.medianMs, 2) << " | "
-              << number(n->medianMs / std::max(a.medianMs, 1e-9), 2) << "x | "
-              << (f ? number(a.medianMs / std::max(f->oneShellMs, 1e-9), 2) + "x" : "") << " | "
+              << a.shells << " of " << n->shells << (a.stacked ? " stacked" : "") << " | "
+              << number(a.medianMs, 2) << " | " << number(n->medianMs / std::max(a.medianMs, 1e-9), 2)
+              << "x | " << (f ? number(a.medianMs / std::max(f->oneShellMs, 1e-9), 2) + "x" : "") << " | "
               << number(a.psnr, 2) << " | " << number(a.psnrAuthored, 2) << " | " << keepsTheLook(a)
               << " |\n";
     }
@@ -256,7 +257,8 @@ fur::Image plot(const BenchReport& r)
             panels.push_back({row.preset, {}});
         std::vector<PlotSeries>& series = panels[it->second].series;
         // Prefiltered shells: a line of their own per distance, darker.
-        const std::string name = row.distance + (row.prefiltered ? " prefiltered" : "");
+        const std::string name =
+            row.distance + (row.prefiltered ? row.stacked ? " prefiltered stacked" : " prefiltered" : "");
         auto s =
             std::find_if(series.begin(), series.end(), [&](const PlotSeries& x) { return x.name == name; });
         if (s == series.end()) {

@@ -19,6 +19,7 @@ struct BenchRow {
     bool authored = false;
     bool adaptive = false;    // the preset's LOD rule chose `shells`
     bool prefiltered = false; // prefiltered shells (fur/render/prefiltered_shells.hpp), forced or the rule's
+    bool stacked = false;     // ... their layers read by one drawn shell (FrameParams::prefilteredStack)
     double medianMs = 0.0, minMs = 0.0, maxMs = 0.0;
     double rmse = 0.0, psnr = 0.0, ssim = 0.0; // against the 256-shell render of the same view
     double psnrCpu = -1.0;                     // against the CPU reference; authored rows only, else < 0

@@ -42,6 +42,7 @@ struct RenderOptions {
     double orbitYaw = 0.6, orbitPitch = 0.5;
     std::string shells;
     bool prefiltered = false;
+    bool prefilteredStack = false;
     std::string diffuse, alpha;
     std::vector<double> background{0.3, 0.3, 0.3};
     int samples = 0;
@@ -132,8 +133,9 @@ void printStats(const fur::FrameStats& stats, const fur::Preset& preset, const R
     if (!o.reference)
         std::cout << "shells:     " << stats.shellsDrawn << " drawn / " << stats.shellsAuthored << " authored"
                   << " (sampled with " << stats.shellCount << (stats.adaptive ? ", adaptive" : "")
-                  << (stats.prefiltered ? ", prefiltered" : "") << "; " << stats.shellsTrimmed
-                  << " trimmed as invisible)\n"
+                  << (stats.prefiltered ? stats.prefilteredStack ? ", prefiltered, stacked" : ", prefiltered"
+                                        : "")
+                  << "; " << stats.shellsTrimmed << " trimmed as invisible)\n"
                   << "fur depth:  " << stats.furDepthPixels << " px on screen\n"
                   << "culled:     " << (stats.culled ? "yes, the fur is outside the view" : "no") << "\n"
                   << "triangles:  " << stats.triangles << "\n"
@@ -181,6 +183,7 @@ int run(RenderOptions& o)
     else if (!o.shells.empty())
         frame.shellCount = std::stoi(o.shells); // checked by the option
     frame.prefiltered = o.prefiltered;
+    frame.prefilteredStack = o.prefilteredStack;
 
     // The GL context first: its texture size limit decides how textures load.
     std::unique_ptr<fur::OffscreenContext> context;
@@ -326,6 +329,10 @@ Command addRenderCommand(CLI::App& fur)
                   "with --shells N below the authored count: prefiltered shells (one read each of its "
                   "group's composite) instead of the view-ray groups; unlit unshaped presets only")
         ->needs("--shells");
+    app->add_flag("--stacked", o->prefilteredStack,
+                  "with --prefiltered: one drawn shell reads every prefiltered layer along the view ray "
+                  "(the mesh's triangles drawn once)")
+        ->needs("--prefiltered");
     app->add_option("--diffuse", o->diffuse, "use this file for the diffuse slot")->type_name("IMAGE");
     app->add_option("--alpha", o->alpha, "use this file for the alpha (strand mask) slot")
         ->type_name("IMAGE");

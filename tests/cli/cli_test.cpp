@@ -336,16 +336,15 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     std::getline(lines, header);
     EXPECT_EQ(header,
               "preset,distance,fur_depth_px,shells,authored,adaptive,median_ms,min_ms,max_ms,rmse,psnr_db,"
-              "ssim,psnr_cpu_db,psnr_float_db,prefiltered,psnr_authored_db");
-    int rows = 0, authored = 0, adaptive = 0, floatBetterAt64 = 0, prefiltered = 0, adaptivePrefiltered = 0;
+              "ssim,psnr_cpu_db,psnr_float_db,prefiltered,psnr_authored_db,stacked");
+    int rows = 0, authored = 0, adaptive = 0, floatBetterAt64 = 0, prefiltered = 0, adaptivePrefiltered = 0,
+        stacked = 0;
     for (std::string line; std::getline(lines, line); ++rows) {
         std::vector<std::string> cells;
         std::stringstream s(line);
         for (std::string c; std::getline(s, c, ',');)
             cells.push_back(c);
-        if (cells.size() == 15)
-            cells.push_back(""); // an empty last column (rows other than prefiltered or adaptive ones)
-        ASSERT_EQ(cells.size(), 16u) << line;
+        ASSERT_EQ(cells.size(), 17u) << line;
         for (int i : {2, 6, 7, 8, 9, 10, 11}) {
             const double v = std::stod(cells[std::size_t(i)]);
             EXPECT_TRUE(std::isfinite(v)) << line;
@@ -358,6 +357,10 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
         adaptive += cells[5] == "1";
         prefiltered += cells[14] == "1";
         adaptivePrefiltered += cells[5] == "1" && cells[14] == "1";
+        if (cells[16] == "1") {
+            ++stacked;
+            EXPECT_EQ(cells[14], "1") << "stacked layers are prefiltered: " << line;
+        }
         if (cells[5] == "1" || cells[14] == "1") {
             // One prefiltered shell near is far from the look; the rule's choice keeps it.
             EXPECT_GT(std::stod(cells[15]), cells[5] == "1" ? 45.0 : 20.0)
@@ -372,11 +375,11 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     }
     EXPECT_EQ(floatBetterAt64, 2 * 3);
     // Leopard and Moss, three distances, shell counts 4/16/64, half the authored count, the
-    // authored count, 1 and 3 prefiltered shells and the adaptive one.
-    EXPECT_EQ(rows, 2 * 3 * 8);
+    // authored count, 1 and 3 prefiltered shells, the 3 stacked, and the adaptive one.
+    EXPECT_EQ(rows, 2 * 3 * 9);
     EXPECT_EQ(authored, 6);
     EXPECT_EQ(adaptive, 6);
-    EXPECT_EQ(prefiltered - adaptivePrefiltered, 2 * 3 * 2);
+    EXPECT_EQ(prefiltered - adaptivePrefiltered, 2 * 3 * 3);
     // At 640 x 360 the far view's fur is about 2 px deep: the rule prefilters it.
     EXPECT_GE(adaptivePrefiltered, 2);
     const std::string md = furtest::readFile(dir.file("results/results.md"));

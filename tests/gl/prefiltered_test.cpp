@@ -216,25 +216,54 @@ TEST_F(Prefiltered, EachMipLevelCompositesTheTexturesOwnLevel)
 TEST_F(Prefiltered, AFrameMatchesTheReference)
 {
     // Forced counts and views: the reference makes its own layers and
-    // places each drawn shell at its group's mean height by its own code.
+    // places each drawn shell at its group's mean height, or (stacked) the
+    // one drawn shell at the outermost group's and walks the view ray back
+    // to each layer, by its own code.
     for (const char* id : {"leopard", "moss", "timber-wolf"}) {
         const fur::Preset preset = *fur::findBuiltinPreset(id);
         load(preset);
         for (const int view : {0, 1, 2})
-            for (const int drawn : {1, 3}) {
-                SCOPED_TRACE(std::string(id) + " view " + std::to_string(view) + " " + std::to_string(drawn));
+            for (const auto& [drawn, stacked] :
+                 {std::pair{1, false}, std::pair{3, false}, std::pair{3, true}}) {
+                const std::string name = std::string(id) + "-" + std::to_string(view) + "-" +
+                                         std::to_string(drawn) + (stacked ? "-stacked" : "");
+                SCOPED_TRACE(name);
                 fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[view], drawn);
                 f.prefiltered = true;
+                f.prefilteredStack = stacked;
                 fur::FrameStats stats;
-                EXPECT_GE(compareWithReference(preset, fur::makeRoundedBox(), f,
-                                               std::string("prefiltered-") + id + "-" + std::to_string(view) +
-                                                   "-" + std::to_string(drawn),
-                                               &stats),
-                          fur::kReferenceMatchDb);
+                EXPECT_GE(
+                    compareWithReference(preset, fur::makeRoundedBox(), f, "prefiltered-" + name, &stats),
+                    fur::kReferenceMatchDb);
                 EXPECT_TRUE(stats.prefiltered);
-                EXPECT_NE(stats.variant.find("+prefiltered"), std::string::npos) << stats.variant;
+                EXPECT_EQ(stats.prefilteredStack, stacked);
+                EXPECT_EQ(stats.shellsDrawn, stacked ? 1 : drawn);
+                EXPECT_NE(stats.variant.find(stacked ? "+prefiltered-stack" : "+prefiltered"),
+                          std::string::npos)
+                    << stats.variant;
                 EXPECT_EQ(stats.variant.find("+groups"), std::string::npos) << stats.variant;
             }
+    }
+}
+
+TEST_F(Prefiltered, OneLayerStackedIsTheOnePrefilteredShell)
+{
+    // One layer: the stacked shell stands where the one prefiltered shell
+    // does, reads its layer at the same texel (no step back) filtered over
+    // the same span (the whole fur's): the same frame.
+    for (const char* id : {"leopard", "chick"}) {
+        SCOPED_TRACE(id);
+        load(*fur::findBuiltinPreset(id));
+        for (const int view : {0, 2}) {
+            fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[view], 1);
+            f.prefiltered = true;
+            const fur::Image one = render(f, 160, 160);
+            f.prefilteredStack = true;
+            fur::FrameStats stats;
+            const fur::Image stacked = render(f, 160, 160, &stats);
+            EXPECT_TRUE(stats.prefilteredStack);
+            EXPECT_LE(furtest::maxAbsDifference(one, stacked), 1.0 / 255.0);
+        }
     }
 }
 
@@ -339,5 +368,44 @@ TEST_F(Prefiltered, TheFarViewKeepsTheLook)
                   << " for the authored count), " << toAuthored << " dB to the authored frame\n";
         EXPECT_GE(toLimit, 45.0);
         EXPECT_GE(toAuthored, 45.0);
+    }
+}
+
+TEST_F(Prefiltered, StackedLayersStayCloseToTheSeparateShellsFarAway)
+{
+    // The far view of TheFarViewKeepsTheLook at 640 x 360 with 3 layers
+    // forced: one drawn shell reading the 3 layers against 3 prefiltered
+    // shells, both against the converged fur. What the stack gives up is the
+    // outline above its middle shell (measured here: Leopard 0.3 dB less
+    // than the separate shells, Timber Wolf 0.4, Chick's fluffy outline
+    // 1.3); it still keeps the look, against the converged fur and against
+    // the separate shells' frame.
+    for (const char* id : {"leopard", "chick", "timber-wolf"}) {
+        SCOPED_TRACE(id);
+        load(*fur::findBuiltinPreset(id));
+        fur::FrameParams f;
+        f.camera.eye *= 6.0;
+        fur::fitClipPlanes(f.camera, m_renderer->furBounds());
+        f.model = fur::turntable(0.5);
+        f.timeSeconds = 0.3;
+        fur::FrameParams converged = f;
+        converged.shellCount = 256;
+        const fur::Image limit = render(converged, 640, 360, nullptr, fur::ColourFormat::Rgba16F);
+        f.shellCount = 3;
+        f.prefiltered = true;
+        const fur::Image separate = render(f, 640, 360);
+        f.prefilteredStack = true;
+        fur::FrameStats stats;
+        const fur::Image stacked = render(f, 640, 360, &stats);
+        EXPECT_TRUE(stats.prefilteredStack);
+        EXPECT_EQ(stats.shellsDrawn, 1);
+        const double separateToLimit = fur::compareImages(separate, limit).psnr;
+        const double stackedToLimit = fur::compareImages(stacked, limit).psnr;
+        const double between = fur::compareImages(stacked, separate).psnr;
+        std::cout << "[ stacked  ] " << id << " far, 3 layers: " << stackedToLimit
+                  << " dB to the converged fur (3 prefiltered shells " << separateToLimit << "), " << between
+                  << " dB to their frame\n";
+        EXPECT_GE(stackedToLimit, 45.0);
+        EXPECT_GE(between, 45.0);
     }
 }

@@ -258,6 +258,22 @@ ClipVertex prefilteredShellVertex(const VertexInputs& in, std::size_t i, int she
     return v;
 }
 
+// fur.vert's FUR_PREFILTERED_STACK branch: the one drawn shell at the
+// whole fur's mean height, (N - 1) / 2, with the window span of the whole
+// fur, its outermost authored shell to its innermost.
+ClipVertex prefilteredStackVertex(const VertexInputs& in, std::size_t i, const reference::ShellSet& shells,
+                                  const reference::WindState& frameWind, const Preset& preset,
+                                  const glm::dmat4& mvp, const glm::dvec2& viewportHalf)
+{
+    const reference::WindState wind = vertexWind(in, i, frameWind);
+    const auto clipAt = [&](double j) {
+        return mvp * glm::dvec4(authoredShellPoint(in, i, j, shells, wind, preset), 1.0);
+    };
+    ClipVertex v{clipAt(0.5 * (shells.authored - 1)), in.uvs[i], glm::dvec4(1.0), glm::dvec2(0.0), {}};
+    v.span = windowSpan(clipAt(shells.authored - 1), clipAt(0.0), viewportHalf);
+    return v;
+}
+
 // The fragment stage plus the per-sample operations after it (depth test,
 // blending, the RGBA8 store) for one pass.
 struct PassState {
@@ -274,6 +290,10 @@ struct PassState {
     int groupLast = 0;
     // ... prefiltered: the drawn shell's layer (premultiplied) instead.
     const reference::MipmappedTexture* prefilteredLayer = nullptr;
+    // ... or every layer, read by one drawn shell along the view ray, with
+    // the groups they composite.
+    const std::vector<reference::MipmappedTexture>* prefilteredStack = nullptr;
+    const std::vector<std::pair<int, int>>* groups = nullptr;
     bool prefilterFootprint = false; // the preset's mipmaps on
     bool quantize = true;
     // Lit presets: the stage and shading for this frame, the drawn shell's
@@ -347,6 +367,42 @@ glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
     return {alpha > 0.0 ? premultiplied / alpha : glm::dvec3(0.0), alpha};
 }
 
+// A prefiltered layer read filtered over `spread` texels (the group's
+// parallax, times kPrefilterSpanFilter), and with mipmaps never finer than
+// the pixel's footprint; premultiplied.
+glm::dvec4 prefilteredRead(const PassState& pass, const reference::MipmappedTexture& t, const Fragment& f,
+                           const glm::dvec2& uv, double spread)
+{
+    const glm::dvec2 size(t.level(0).width(), t.level(0).height());
+    const double footprint =
+        pass.prefilterFootprint ? std::max(glm::length(f.uvDx * size), glm::length(f.uvDy * size)) : 0.0;
+    const double width = std::max(spread, footprint);
+    return t.sample(uv, width > 0.0 ? std::log2(width) : -1.0);
+}
+
+// Every layer composited inner first from the one drawn shell at the fur's
+// mean height: layer k shows the texel where the view ray meets its own
+// mean height, that many authored steps along the span (the whole fur's,
+// N - 1 steps), filtered over its group's own spread. Premultiplied.
+glm::dvec4 prefilteredStack(const PassState& pass, const Fragment& f)
+{
+    const std::vector<std::pair<int, int>>& groups = *pass.groups;
+    const double authored = double(groups.back().second + 1);
+    const glm::dvec2 step = (f.uvDx * f.span.x + f.uvDy * f.span.y) / std::max(authored - 1.0, 1.0);
+    const double middle = 0.5 * (authored - 1.0);
+    glm::dvec4 premultiplied(0.0);
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+        const reference::MipmappedTexture& t = (*pass.prefilteredStack)[k];
+        const glm::dvec2 size(t.level(0).width(), t.level(0).height());
+        const auto [first, last] = groups[k];
+        const glm::dvec2 uv = f.uv - step * (middle - 0.5 * (first + last));
+        const double spread = glm::length(step * size) * double(last - first) * kPrefilterSpanFilter;
+        const glm::dvec4 layer = prefilteredRead(pass, t, f, uv, spread);
+        premultiplied = layer + premultiplied * (1.0 - layer.a);
+    }
+    return premultiplied;
+}
+
 void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
 {
     // Depth clipping: GL clips at the far plane (and the near one, done
@@ -388,17 +444,18 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
         return;
     }
     glm::dvec4 c;
-    if (pass.prefilteredLayer) {
-        // Filtered over the group's spread in the layer's texels, and with
-        // mipmaps never finer than the pixel's footprint.
-        const reference::MipmappedTexture& t = *pass.prefilteredLayer;
-        const glm::dvec2 size(t.level(0).width(), t.level(0).height());
-        const double spread =
-            glm::length((f.uvDx * f.span.x + f.uvDy * f.span.y) * size) * kPrefilterSpanFilter;
-        const double footprint =
-            pass.prefilterFootprint ? std::max(glm::length(f.uvDx * size), glm::length(f.uvDy * size)) : 0.0;
-        const double width = std::max(spread, footprint);
-        const glm::dvec4 layer = t.sample(f.uv, width > 0.0 ? std::log2(width) : -1.0);
+    if (pass.prefilteredLayer || pass.prefilteredStack) {
+        glm::dvec4 layer;
+        if (pass.prefilteredStack) {
+            layer = prefilteredStack(pass, f);
+        } else {
+            // Filtered over the group's spread in the layer's texels.
+            const reference::MipmappedTexture& t = *pass.prefilteredLayer;
+            const glm::dvec2 size(t.level(0).width(), t.level(0).height());
+            layer = prefilteredRead(pass, t, f, f.uv,
+                                    glm::length((f.uvDx * f.span.x + f.uvDy * f.span.y) * size) *
+                                        kPrefilterSpanFilter);
+        }
         c = {layer.a > 0.0 ? glm::dvec3(layer) / layer.a : glm::dvec3(0.0), layer.a};
     } else if (pass.authoredColours) {
         c = shellGroup(pass, f);
@@ -521,16 +578,18 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                                           : preset.shells.layers;
     // Whether the groups are prefiltered is the same policy's choice
     // (fur/render/prefiltered_shells.hpp); the layers are the reference's own.
-    bool prefiltered = false;
+    bool prefiltered = false, stacked = false;
     if ((params.shellCount <= 0 && preset.shells.count <= 0 && preset.lod.enabled) ||
         (params.shellCount > 0 && params.prefiltered)) {
         const ShellPlan plan =
             planShells(preset, params, meshBounds, contentMaxima(preset, mesh, textures), width, height);
         drawn = plan.drawn;
         prefiltered = plan.prefiltered;
+        stacked = plan.prefilteredStack;
     }
     const reference::ShellSet shells = reference::shellSet(preset, drawn);
     prefiltered = prefiltered && shells.alpha == reference::ShellAlpha::Groups;
+    stacked = stacked && prefiltered;
     const reference::WindState wind = reference::windAt(preset.wind, params.timeSeconds);
     const bool lengthFromVertex = preset.length.source == LengthSource::Vertex && mesh.hasLengthFactors();
     const bool lengthFromTexture = preset.length.source == LengthSource::Texture && !textures.length.empty();
@@ -729,6 +788,21 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         prefiltered ? reference::prefilteredLayers(textures.diffuse, textures.alpha, shells, authoredColours)
                     : std::vector<reference::MipmappedTexture>{};
     const glm::dvec2 viewportHalf(width * 0.5, height * 0.5);
+    if (stacked) {
+        // One drawn shell for every layer.
+        pass.prefilteredStack = &layers;
+        pass.groups = &shells.groups;
+        parallelSlices(vertexCount, threads, [&](int, std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i)
+                clip[i] = prefilteredStackVertex(in, i, shells, wind, preset, mvp, viewportHalf);
+        });
+        for (const Run& run : runs) {
+            pass.diffuse = &diffuse;
+            drawTriangles(clip, run.indices, FaceCulling{preset.shells.cullBackFaces, mirrored}, pass, fb,
+                          threads);
+        }
+        return toImage(fb);
+    }
     for (const Run& run : runs)
         for (int shell = 0; shell < shells.drawn; ++shell) {
             const glm::dvec4 colour = preset.ramp.sample(shells.layerCoefficient(shell));

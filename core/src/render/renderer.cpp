@@ -559,12 +559,17 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     const ShellFrame frame = shellFrame(preset, params.timeSeconds, plan.drawn);
     stats.shellsAuthored = frame.authored;
     stats.shellCount = frame.drawn;
-    stats.shellsDrawn = plan.instances;
     stats.shellsTrimmed = plan.culled ? 0 : frame.drawn - plan.instances;
     stats.adaptive = plan.adaptive;
     // Planned only for a prefilterable preset, so always with fewer shells grouped.
     const bool prefiltered = plan.prefiltered && frame.grouped;
     stats.prefiltered = prefiltered;
+    // Stacked, the M layers are one drawn shell's reads: one instance.
+    const bool stacked = prefiltered && plan.prefilteredStack;
+    stats.prefilteredStack = stacked;
+    if (stacked)
+        plan.instances = std::min(plan.instances, 1);
+    stats.shellsDrawn = plan.instances;
     stats.culled = plan.culled;
     stats.furDepthPixels = plan.furDepthPixels;
     if (plan.culled)
@@ -727,6 +732,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     features.opacityCorrection = frame.powerCorrected();
     features.shellGroups = frame.grouped && !prefiltered;
     features.prefiltered = prefiltered;
+    features.prefilteredStack = stacked;
     features.lit = lit;
     features.lights = baseFeatures.lights;
     features.skin = skin;

@@ -176,7 +176,7 @@ LodChoice lodChoice(const Preset& preset, double furDepthPixels)
     if (prefilterable(preset) && lod.prefilterParallax > 0.0 && lod.prefilterDepth > 0.0) {
         const int prefiltered = prefilteredShellCount(lod, authored, furDepthPixels);
         if (prefiltered > 0)
-            return {prefiltered, true};
+            return {prefiltered, true, prefiltered >= kStackedFromLayers};
         // Deeper fur than the prefiltered shells serve: the view-ray rule,
         // never fewer than the most prefiltered shells drawn shallower.
         const double most = std::ceil(lod.prefilterDepth / lod.prefilterParallax);
@@ -212,12 +212,14 @@ ShellPlan planShells(const Preset& preset, const FrameParams& params, const Boun
     if (params.shellCount > 0) {
         plan.drawn = std::clamp(params.shellCount, 1, limits::kMaxLayers);
         plan.prefiltered = params.prefiltered && canPrefilter && plan.drawn < authored;
+        plan.prefilteredStack = plan.prefiltered && params.prefilteredStack;
     } else if (preset.shells.count > 0) {
         plan.drawn = std::clamp(preset.shells.count, 1, limits::kMaxLayers);
     } else if (preset.lod.enabled) {
         const LodChoice choice = lodChoice(preset, plan.furDepthPixels);
         plan.drawn = choice.drawn;
         plan.prefiltered = choice.prefiltered;
+        plan.prefilteredStack = choice.stacked;
         plan.adaptive = true;
     } else {
         plan.drawn = authored;

@@ -183,11 +183,11 @@ struct LodSettings {
     double shellsPerPixel =
         4.0; // shells per pixel of projected fur depth (chosen from fur bench, docs/benchmarks.md)
     // Far fur: where a plain preset's fur is at most prefilterDepth pixels
-    // deep on screen, prefiltered shells (fur/render/prefiltered_shells.hpp),
+    // deep on screen, prefiltered layers (fur/render/prefiltered_shells.hpp),
     // each standing for at most prefilterParallax pixels of that depth:
     // ceil(fur depth / prefilterParallax) of them, while that is fewer than
-    // authored. Either 0: never (the view-ray groups). Chosen from fur bench
-    // (docs/benchmarks.md).
+    // authored, read by one drawn shell (stacked). Either 0: never (the
+    // view-ray groups). Chosen from fur bench (docs/benchmarks.md).
     double prefilterDepth = 4.5;
     double prefilterParallax = 1.5;
 

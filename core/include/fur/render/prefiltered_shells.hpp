@@ -33,6 +33,18 @@
 // over the spread, the same view measures 47.0-47.4 dB at any size
 // (docs/benchmarks.md).
 //
+// Stacked (FrameParams::prefilteredStack; the LOD rule's choice from
+// kStackedFromLayers on), one drawn shell at the whole fur's mean height reads all M
+// layers, each where the view ray meets its own group's mean height (the
+// window span of the whole fur, taken into texels by the UV derivatives,
+// as the view-ray groups walk it) and filtered over its group's spread,
+// composited inner first in the shader. The M layers cost M reads of one
+// fragment instead of M shells' triangles and fragments: far away, where
+// a shell's cost is its triangles, that is most of what M shells cost over
+// one. What it gives up is the outline: beyond the middle shell's outline
+// the layers above it are not drawn (as with one prefiltered shell there),
+// while inside it every layer is (docs/benchmarks.md).
+//
 // Plain shells only: lit shells are shaded per fragment with the view,
 // shaped strands change with the height inside a group, and a mesh's own
 // colour is read with the mesh's UVs; those keep the view-ray groups.
@@ -44,6 +56,13 @@ namespace fur {
 // Whether prefiltered shells can stand for the preset's groups: opacity
 // correction on, unlit, strands not shaped, the preset's own diffuse.
 bool prefilterable(const Preset& preset);
+
+// The LOD rule stacks its prefiltered layers from this many on. In fur
+// bench's far view (1280 x 720) 3 stacked layers took 0.83x the time of 3
+// prefiltered shells (Leopard 2.59 against 3.12 ms) for 0.3 dB less against
+// the converged fur; 2 stacked 0.96x (2.20 against 2.30 ms), not worth
+// their 0.2 dB less (docs/benchmarks.md).
+inline constexpr int kStackedFromLayers = 3;
 
 // A layer's filter width per texel of its group's spread (see above): of
 // 0.25, 0.5, 1 and 2, 0.5 came closest to the converged fur in the far view

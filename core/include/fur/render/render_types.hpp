@@ -43,6 +43,10 @@ struct FrameParams {
     // (fur/render/prefiltered_shells.hpp): prefiltered shells instead of the
     // view-ray groups. The LOD rule chooses by itself.
     bool prefiltered = false;
+    // With `prefiltered`: one drawn shell reads all M layers along the view
+    // ray (fur/render/prefiltered_shells.hpp), the triangles drawn once
+    // instead of M times. The LOD rule chooses by itself.
+    bool prefilteredStack = false;
     glm::dvec4 background{0.3, 0.3, 0.3, 1.0};
     bool clear = true; // clear colour and depth first
     BlendPrecision precision = BlendPrecision::Target;
@@ -67,15 +71,16 @@ struct FrameParams {
 };
 
 struct FrameStats {
-    int shellsAuthored = 0;      // N
-    int shellCount = 0;          // M: the sampling of the fur (authored, overridden or adaptive)
-    int shellsDrawn = 0;         // instances drawn: M less the trimmed ones
-    int shellsTrimmed = 0;       // trailing shells that cannot show (alpha 0 everywhere)
-    bool adaptive = false;       // M came from the preset's LOD rule
-    bool prefiltered = false;    // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
-    bool culled = false;         // the fur was outside the view: nothing drawn
-    double furDepthPixels = 0.0; // the fur's length on screen at its nearest point
-    std::size_t triangles = 0;   // base + all shells + fins
+    int shellsAuthored = 0;        // N
+    int shellCount = 0;            // M: the sampling of the fur (authored, overridden or adaptive)
+    int shellsDrawn = 0;           // instances drawn: M less the trimmed ones
+    int shellsTrimmed = 0;         // trailing shells that cannot show (alpha 0 everywhere)
+    bool adaptive = false;         // M came from the preset's LOD rule
+    bool prefiltered = false;      // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
+    bool prefilteredStack = false; // ... their M layers read by one drawn shell
+    bool culled = false;           // the fur was outside the view: nothing drawn
+    double furDepthPixels = 0.0;   // the fur's length on screen at its nearest point
+    std::size_t triangles = 0;     // base + all shells + fins
     int drawCalls = 0;
     int instancedDrawCalls = 0;
     int finDrawCalls = 0;          // the fin pass's (FinSettings): one, or one per material run

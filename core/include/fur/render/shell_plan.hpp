@@ -41,12 +41,13 @@ ContentMaxima contentMaxima(const Preset& preset, const TextureMaxima& textures,
 ContentMaxima contentMaxima(const Preset& preset, const Mesh& mesh, const MaterialTextures& textures);
 
 struct ShellPlan {
-    int drawn = 0;               // M: the layer divisor and the shells' spacing follow it
-    int instances = 0;           // shells actually drawn: M less the trailing shells that cannot show
-    bool culled = false;         // the fur's bounds are outside the view: nothing is drawn
-    bool adaptive = false;       // M came from the LOD rule
-    bool prefiltered = false;    // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
-    double furDepthPixels = 0.0; // the fur's length on screen at its nearest point
+    int drawn = 0;                 // M: the layer divisor and the shells' spacing follow it
+    int instances = 0;             // shells actually drawn: M less the trailing shells that cannot show
+    bool culled = false;           // the fur's bounds are outside the view: nothing is drawn
+    bool adaptive = false;         // M came from the LOD rule
+    bool prefiltered = false;      // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
+    bool prefilteredStack = false; // ... read by one drawn shell, where the outermost layer lies
+    double furDepthPixels = 0.0;   // the fur's length on screen at its nearest point
     // The fur's world bounds wholly beyond the near plane: the eye outside
     // them, nothing cut open (fur/render/hidden_shells.hpp).
     bool eyeOutsideFur = false;
@@ -93,11 +94,14 @@ int prefilteredShellCount(const LodSettings& lod, int authored, double furDepthP
 int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxima);
 
 // The LOD rule's whole choice at a fur depth for an adaptive preset: the
-// prefiltered count where the preset can be prefiltered and that applies,
-// else the authored count (prefilterable presets) or adaptiveShellCount.
+// prefiltered count where the preset can be prefiltered and that applies
+// (its layers read by one drawn shell, stacked, from kStackedFromLayers on:
+// the mesh's triangles drawn once), else the authored count (prefilterable presets) or
+// adaptiveShellCount.
 struct LodChoice {
     int drawn = 0;
     bool prefiltered = false;
+    bool stacked = false;
     bool operator==(const LodChoice&) const = default;
 };
 LodChoice lodChoice(const Preset& preset, double furDepthPixels);

@@ -15,7 +15,8 @@ unsigned ShellFeatures::key() const
            unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18 |
            unsigned(groom) << 19 | unsigned(lengthMeshUv) << 20 | unsigned(strandShape) << 21 |
            unsigned(fins) << 22 | unsigned(probeNoDiffuse) << 23 | unsigned(probeNoMask) << 24 |
-           unsigned(prefiltered) << 25 | unsigned(packedMask) << 26 | unsigned(hiddenShellCull) << 27;
+           unsigned(prefiltered) << 25 | unsigned(packedMask) << 26 | unsigned(hiddenShellCull) << 27 |
+           unsigned(prefilteredStack) << 28;
 }
 
 std::string ShellFeatures::describe() const
@@ -32,7 +33,7 @@ std::string ShellFeatures::describe() const
     if (shellGroups)
         s += "+groups";
     if (prefiltered)
-        s += "+prefiltered";
+        s += prefilteredStack ? "+prefiltered-stack" : "+prefiltered";
     if (lit)
         s += "+lit" + std::to_string(lights);
     if (lobes)
@@ -93,6 +94,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_SHELL_GROUPS");
     if (f.prefiltered)
         defines.push_back("FUR_PREFILTERED");
+    if (f.prefiltered && f.prefilteredStack)
+        defines.push_back("FUR_PREFILTERED_STACK");
     if (f.lit) {
         defines.push_back("FUR_LIT");
         defines.push_back("FUR_LIGHTS " + std::to_string(f.lights));

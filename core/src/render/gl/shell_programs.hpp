@@ -30,6 +30,7 @@ struct ShellFeatures {
     bool opacityCorrection = false; // M > N: alpha^(N/M)
     bool shellGroups = false;       // M < N: each drawn shell composites its group of authored ones
     bool prefiltered = false;       // M < N instead: each drawn shell reads its group's prefiltered layer
+    bool prefilteredStack = false;  // ... all M layers read by one drawn shell, along the view ray
     bool lit = false;               // the hair model (shells) or Lambert (base) under the stage
     bool maskStrand = false;        // lit: the secondary lobe masked by the strand mask
     bool maskNoise = false;         // lit: ... or by value noise
