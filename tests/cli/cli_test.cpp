@@ -380,6 +380,8 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     EXPECT_EQ(authored, 6);
     EXPECT_EQ(adaptive, 6);
     EXPECT_EQ(prefiltered - adaptivePrefiltered, 2 * 3 * 3);
+    // The 3 stacked per view; the rule's choices at 640 x 360 are at most 2 layers, not stacked.
+    EXPECT_EQ(stacked, 2 * 3);
     // At 640 x 360 the far view's fur is about 2 px deep: the rule prefilters it.
     EXPECT_GE(adaptivePrefiltered, 2);
     const std::string md = furtest::readFile(dir.file("results/results.md"));

@@ -217,8 +217,8 @@ TEST_F(Prefiltered, AFrameMatchesTheReference)
 {
     // Forced counts and views: the reference makes its own layers and
     // places each drawn shell at its group's mean height, or (stacked) the
-    // one drawn shell at the outermost group's and walks the view ray back
-    // to each layer, by its own code.
+    // one drawn shell at the whole fur's and walks the view ray to each
+    // layer, by its own code.
     for (const char* id : {"leopard", "moss", "timber-wolf"}) {
         const fur::Preset preset = *fur::findBuiltinPreset(id);
         load(preset);

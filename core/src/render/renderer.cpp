@@ -829,6 +829,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         finFeatures.opacityCorrection = false;
         finFeatures.shellGroups = false;
         finFeatures.prefiltered = false;
+        finFeatures.prefilteredStack = false;
         finFeatures.packedMask = false;      // unit 0 holds the diffuse alone here
         finFeatures.hiddenShellCull = false; // a fin stands on an edge: seen from the side
         const gl::ShellProgram& program = d.programs.get(finFeatures);

@@ -58,10 +58,10 @@ namespace fur {
 bool prefilterable(const Preset& preset);
 
 // The LOD rule stacks its prefiltered layers from this many on. In fur
-// bench's far view (1280 x 720) 3 stacked layers took 0.83x the time of 3
-// prefiltered shells (Leopard 2.59 against 3.12 ms) for 0.3 dB less against
-// the converged fur; 2 stacked 0.96x (2.20 against 2.30 ms), not worth
-// their 0.2 dB less (docs/benchmarks.md).
+// bench's far view (1280 x 720) 3 stacked layers took 0.81-0.91x the time
+// of 3 prefiltered shells (Leopard 2.37 against 2.65 ms) for 0.3-1.3 dB
+// less against the converged fur; 2 stacked 0.89-1.04x (Leopard 2.05
+// against 1.97 ms), noise, for up to 0.9 dB less (docs/benchmarks.md).
 inline constexpr int kStackedFromLayers = 3;
 
 // A layer's filter width per texel of its group's spread (see above): of

@@ -73,7 +73,7 @@ struct FrameParams {
 struct FrameStats {
     int shellsAuthored = 0;        // N
     int shellCount = 0;            // M: the sampling of the fur (authored, overridden or adaptive)
-    int shellsDrawn = 0;           // instances drawn: M less the trimmed ones
+    int shellsDrawn = 0;           // instances drawn: M less the trimmed ones (1 for stacked layers)
     int shellsTrimmed = 0;         // trailing shells that cannot show (alpha 0 everywhere)
     bool adaptive = false;         // M came from the preset's LOD rule
     bool prefiltered = false;      // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)

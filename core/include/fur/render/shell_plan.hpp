@@ -46,7 +46,7 @@ struct ShellPlan {
     bool culled = false;           // the fur's bounds are outside the view: nothing is drawn
     bool adaptive = false;         // M came from the LOD rule
     bool prefiltered = false;      // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
-    bool prefilteredStack = false; // ... read by one drawn shell, where the outermost layer lies
+    bool prefilteredStack = false; // ... read by one drawn shell at the fur's mean height
     double furDepthPixels = 0.0;   // the fur's length on screen at its nearest point
     // The fur's world bounds wholly beyond the near plane: the eye outside
     // them, nothing cut open (fur/render/hidden_shells.hpp).
