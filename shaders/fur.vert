@@ -603,22 +603,19 @@ void main()
     // spacings with the coefficient j / N average (the least parallax to
     // any of them).
 #ifdef FUR_PREFILTERED_STACK
-    // The one drawn shell stands at the whole fur's mean height, where one
-    // prefiltered shell would; the span is the whole fur's, its outermost
-    // authored shell to its innermost (fur.frag walks it to each layer and
-    // filters by each group's share).
+    // The one drawn shell stands for the whole fur, at its mean height,
+    // where one prefiltered shell would (fur.frag walks the span to each
+    // layer and filters by each group's share).
     int begin = 0;
     int end = uAuthored;
-    vGroupSpan = windowSpan(uModelViewProjection * vec4(authoredShellPosition(float(uAuthored - 1), hairLength), 1.0),
-                            uModelViewProjection * vec4(authoredShellPosition(0.0, hairLength), 1.0));
 #else
     int begin = groupBegin(shellIndex);
     int end = groupBegin(shellIndex + 1);
+#endif
     // The window span the group's authored shells cover (fur.frag reads
     // the layer filtered over it).
     vGroupSpan = windowSpan(uModelViewProjection * vec4(authoredShellPosition(float(end - 1), hairLength), 1.0),
                             uModelViewProjection * vec4(authoredShellPosition(float(begin), hairLength), 1.0));
-#endif
     float mean = 0.5 * float(begin + end - 1); // the mean j
     gl_Position = uModelViewProjection * vec4(authoredShellPosition(mean, hairLength), 1.0);
     vPrefilteredLayer = float(shellIndex);

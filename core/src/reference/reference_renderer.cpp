@@ -240,37 +240,22 @@ ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell,
     return v;
 }
 
-// fur.vert's FUR_PREFILTERED branch: drawn shell `shell` at its group's
-// mean height, the authored shells' (j + 1) x thickness and j / N
-// averaged, with the window span from its outermost shell to its innermost.
-ClipVertex prefilteredShellVertex(const VertexInputs& in, std::size_t i, int shell,
+// fur.vert's FUR_PREFILTERED branch: the drawn shell standing for authored
+// shells [first, last] (a group, or with FUR_PREFILTERED_STACK the whole
+// fur) at their mean height, the authored shells' (j + 1) x thickness and
+// j / N averaged, with the window span from the outermost to the innermost.
+ClipVertex prefilteredShellVertex(const VertexInputs& in, std::size_t i, std::pair<int, int> authoredShells,
                                   const reference::ShellSet& shells, const reference::WindState& frameWind,
                                   const Preset& preset, const glm::dmat4& mvp, const glm::dvec2& viewportHalf)
 {
     const reference::WindState wind = vertexWind(in, i, frameWind);
-    const auto [first, last] = shells.groups[std::size_t(shell)];
+    const auto [first, last] = authoredShells;
     const auto clipAt = [&](double j) {
         return mvp * glm::dvec4(authoredShellPoint(in, i, j, shells, wind, preset), 1.0);
     };
     ClipVertex v{clipAt(0.5 * (first + last)), in.uvs[i], glm::dvec4(1.0), glm::dvec2(0.0), {}};
     // The group's spread on screen, outermost to innermost.
     v.span = windowSpan(clipAt(last), clipAt(first), viewportHalf);
-    return v;
-}
-
-// fur.vert's FUR_PREFILTERED_STACK branch: the one drawn shell at the
-// whole fur's mean height, (N - 1) / 2, with the window span of the whole
-// fur, its outermost authored shell to its innermost.
-ClipVertex prefilteredStackVertex(const VertexInputs& in, std::size_t i, const reference::ShellSet& shells,
-                                  const reference::WindState& frameWind, const Preset& preset,
-                                  const glm::dmat4& mvp, const glm::dvec2& viewportHalf)
-{
-    const reference::WindState wind = vertexWind(in, i, frameWind);
-    const auto clipAt = [&](double j) {
-        return mvp * glm::dvec4(authoredShellPoint(in, i, j, shells, wind, preset), 1.0);
-    };
-    ClipVertex v{clipAt(0.5 * (shells.authored - 1)), in.uvs[i], glm::dvec4(1.0), glm::dvec2(0.0), {}};
-    v.span = windowSpan(clipAt(shells.authored - 1), clipAt(0.0), viewportHalf);
     return v;
 }
 
@@ -794,7 +779,8 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         pass.groups = &shells.groups;
         parallelSlices(vertexCount, threads, [&](int, std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i)
-                clip[i] = prefilteredStackVertex(in, i, shells, wind, preset, mvp, viewportHalf);
+                clip[i] = prefilteredShellVertex(in, i, {0, shells.authored - 1}, shells, wind, preset, mvp,
+                                                 viewportHalf);
         });
         for (const Run& run : runs) {
             pass.diffuse = &diffuse;
@@ -812,10 +798,10 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
             pass.prefilteredLayer = prefiltered ? &layers[std::size_t(shell)] : nullptr;
             parallelSlices(vertexCount, threads, [&](int, std::size_t begin, std::size_t end) {
                 for (std::size_t i = begin; i < end; ++i)
-                    clip[i] =
-                        prefiltered
-                            ? prefilteredShellVertex(in, i, shell, shells, wind, preset, mvp, viewportHalf)
-                        : grouped ? groupedShellVertex(in, i, shell, shells, wind, preset, mvp, viewportHalf,
+                    clip[i] = prefiltered ? prefilteredShellVertex(in, i, shells.groups[std::size_t(shell)],
+                                                                   shells, wind, preset, mvp, viewportHalf)
+                              : grouped
+                                  ? groupedShellVertex(in, i, shell, shells, wind, preset, mvp, viewportHalf,
                                                        pass.lit)
                                   : shellVertex(in, i, shell, shells, wind, preset, colour, mvp, pass.lit);
             });
