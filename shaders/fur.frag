@@ -118,13 +118,12 @@ vec4 prefilteredLayer()
 }
 
 #ifdef FUR_PREFILTERED_STACK
-uniform int uAuthored;     // N
-uniform float uShellCount; // M: the layers
-// The first authored shell of layer k's group: ceil(k N / M) (shell_groups.hpp).
-int layerBegin(int k, int layers)
-{
-    return (k * uAuthored + layers - 1) / layers;
-}
+uniform int uAuthored; // N
+// FUR_PREFILTERED_STACK is M, the layers: a loop of constant length, which
+// the compiler unrolls (a uniform bound cost 8 % of the far frame here).
+
+// A filter width of 0: its logarithm a level far below 0, which reads level 0.
+const float kNoWidth = 1e-30;
 
 // All M layers composited inner first, as M prefiltered shells would blend
 // here, from the one drawn shell at the fur's mean height (N - 1) / 2: layer
@@ -137,22 +136,31 @@ int layerBegin(int k, int layers)
 // converged fur, 44.8 from the middle.)
 vec4 prefilteredStack()
 {
-    int layers = int(uShellCount);
+    const int layers = FUR_PREFILTERED_STACK;
     vec2 size = vec2(textureSize(uPrefiltered, 0).xy);
     vec2 uvDx = dFdx(vUv);
     vec2 uvDy = dFdy(vUv);
-    vec2 uvStep = (uvDx * vGroupSpan.x + uvDy * vGroupSpan.y) / float(max(uAuthored - 1, 1));
-    float stepTexels = length(uvStep * size) * uSpanFilter;
+    float authored = float(uAuthored);
+    vec2 uvStep = (uvDx * vGroupSpan.x + uvDy * vGroupSpan.y) / max(authored - 1.0, 1.0);
+    // Each layer's level is log2 of the larger of its spread (its group's
+    // steps times this) and the footprint: two logarithms per fragment, not
+    // one per layer. A width of 0 gives a level far below 0: level 0.
+    float logStep = log2(max(length(uvStep * size) * uSpanFilter, kNoWidth));
     float footprint = uFootprintFilter ? max(length(uvDx * size), length(uvDy * size)) : 0.0;
-    float middle = 0.5 * float(uAuthored - 1);
+    float logFootprint = log2(max(footprint, kNoWidth));
+    float middle = 0.5 * (authored - 1.0);
     vec4 premultiplied = vec4(0.0);
+    // Layer k's group is the authored shells [ceil(k N / M), ceil((k + 1) N / M))
+    // (shell_groups.hpp): ceil(a / M) as floor((a + M - 1/2) / M), half a
+    // step clear of the division's rounding either way.
+    float begin = 0.0;
     for (int k = 0; k < layers; ++k) {
-        int begin = layerBegin(k, layers);
-        int end = layerBegin(k + 1, layers);
-        vec2 uv = vUv - uvStep * (middle - 0.5 * float(begin + end - 1));
-        float width = max(stepTexels * float(end - 1 - begin), footprint);
-        vec4 layer = textureLod(uPrefiltered, vec3(uv, float(k)), width > 0.0 ? log2(width) : -1.0);
+        float end = floor((float(k + 1) * authored + float(layers) - 0.5) / float(layers));
+        vec2 uv = vUv - uvStep * (middle - 0.5 * (begin + end - 1.0));
+        float lod = max(logStep + log2(max(end - 1.0 - begin, kNoWidth)), logFootprint);
+        vec4 layer = textureLod(uPrefiltered, vec3(uv, float(k)), lod);
         premultiplied = layer + premultiplied * (1.0 - layer.a);
+        begin = end;
     }
     return premultiplied;
 }

@@ -11,7 +11,7 @@
 //   FUR_PREFILTERED    M < N (instead of FUR_SHELL_GROUPS): each drawn shell
 //                      is its group's prefiltered layer, at the group's mean
 //                      height (fur/render/prefiltered_shells.hpp)
-//   FUR_PREFILTERED_STACK (with FUR_PREFILTERED) one drawn shell, at the
+//   FUR_PREFILTERED_STACK M (with FUR_PREFILTERED) one drawn shell, at the
 //                      fur's mean height, reads all M layers along the
 //                      view ray: the triangles drawn once
 //   FUR_LIT            the hair shading model under the stage's lights

@@ -363,7 +363,8 @@ TEST_F(Prefiltered, TheFarViewKeepsTheLook)
         const double toLimit = fur::compareImages(far, limit).psnr;
         const double toAuthored = fur::compareImages(far, authored).psnr;
         std::cout << "[ prefilter] " << id << " far (" << stats.furDepthPixels << " px): " << stats.shellCount
-                  << " of " << preset.shells.layers << " prefiltered, " << toLimit
+                  << " of " << preset.shells.layers
+                  << (stats.prefilteredStack ? " prefiltered stacked, " : " prefiltered, ") << toLimit
                   << " dB to the converged fur (" << fur::compareImages(authored, limit).psnr
                   << " for the authored count), " << toAuthored << " dB to the authored frame\n";
         EXPECT_GE(toLimit, 45.0);

@@ -732,7 +732,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     features.opacityCorrection = frame.powerCorrected();
     features.shellGroups = frame.grouped && !prefiltered;
     features.prefiltered = prefiltered;
-    features.prefilteredStack = stacked;
+    features.stackedLayers = stacked ? frame.drawn : 0;
     features.lit = lit;
     features.lights = baseFeatures.lights;
     features.skin = skin;
@@ -829,7 +829,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         finFeatures.opacityCorrection = false;
         finFeatures.shellGroups = false;
         finFeatures.prefiltered = false;
-        finFeatures.prefilteredStack = false;
+        finFeatures.stackedLayers = 0;
         finFeatures.packedMask = false;      // unit 0 holds the diffuse alone here
         finFeatures.hiddenShellCull = false; // a fin stands on an edge: seen from the side
         const gl::ShellProgram& program = d.programs.get(finFeatures);

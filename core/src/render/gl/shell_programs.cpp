@@ -6,17 +6,19 @@
 
 namespace fur::gl {
 
-unsigned ShellFeatures::key() const
+std::uint64_t ShellFeatures::key() const
 {
-    return unsigned(shells) | unsigned(wind) << 1 | unsigned(lengthVertex) << 2 |
-           unsigned(lengthTexture) << 3 | unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5 |
-           unsigned(lit) << 6 | unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8 | unsigned(lights) << 9 |
-           unsigned(lobes) << 12 | unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15 |
-           unsigned(bare) << 16 | unsigned(motion) << 17 | unsigned(meshColour) << 18 |
-           unsigned(groom) << 19 | unsigned(lengthMeshUv) << 20 | unsigned(strandShape) << 21 |
-           unsigned(fins) << 22 | unsigned(probeNoDiffuse) << 23 | unsigned(probeNoMask) << 24 |
-           unsigned(prefiltered) << 25 | unsigned(packedMask) << 26 | unsigned(hiddenShellCull) << 27 |
-           unsigned(prefilteredStack) << 28;
+    const unsigned flags =
+        unsigned(shells) | unsigned(wind) << 1 | unsigned(lengthVertex) << 2 | unsigned(lengthTexture) << 3 |
+        unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5 | unsigned(lit) << 6 |
+        unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8 | unsigned(lights) << 9 | unsigned(lobes) << 12 |
+        unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15 | unsigned(bare) << 16 |
+        unsigned(motion) << 17 | unsigned(meshColour) << 18 | unsigned(groom) << 19 |
+        unsigned(lengthMeshUv) << 20 | unsigned(strandShape) << 21 | unsigned(fins) << 22 |
+        unsigned(probeNoDiffuse) << 23 | unsigned(probeNoMask) << 24 | unsigned(prefiltered) << 25 |
+        unsigned(packedMask) << 26 | unsigned(hiddenShellCull) << 27;
+    // M < N <= limits::kMaxLayers (256): 8 bits.
+    return std::uint64_t(flags) | std::uint64_t(stackedLayers) << 28;
 }
 
 std::string ShellFeatures::describe() const
@@ -33,7 +35,7 @@ std::string ShellFeatures::describe() const
     if (shellGroups)
         s += "+groups";
     if (prefiltered)
-        s += prefilteredStack ? "+prefiltered-stack" : "+prefiltered";
+        s += stackedLayers > 0 ? "+prefiltered-stack" + std::to_string(stackedLayers) : "+prefiltered";
     if (lit)
         s += "+lit" + std::to_string(lights);
     if (lobes)
@@ -94,8 +96,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
         defines.push_back("FUR_SHELL_GROUPS");
     if (f.prefiltered)
         defines.push_back("FUR_PREFILTERED");
-    if (f.prefiltered && f.prefilteredStack)
-        defines.push_back("FUR_PREFILTERED_STACK");
+    if (f.prefiltered && f.stackedLayers > 0)
+        defines.push_back("FUR_PREFILTERED_STACK " + std::to_string(f.stackedLayers));
     if (f.lit) {
         defines.push_back("FUR_LIT");
         defines.push_back("FUR_LIGHTS " + std::to_string(f.lights));

@@ -6,6 +6,7 @@
 
 #include "gl_handle.hpp"
 
+#include <cstdint>
 #include <map>
 #include <string>
 
@@ -30,7 +31,7 @@ struct ShellFeatures {
     bool opacityCorrection = false; // M > N: alpha^(N/M)
     bool shellGroups = false;       // M < N: each drawn shell composites its group of authored ones
     bool prefiltered = false;       // M < N instead: each drawn shell reads its group's prefiltered layer
-    bool prefilteredStack = false;  // ... all M layers read by one drawn shell, along the view ray
+    int stackedLayers = 0;          // ... or all M read by one drawn shell: M (a constant loop), else 0
     bool lit = false;               // the hair model (shells) or Lambert (base) under the stage
     bool maskStrand = false;        // lit: the secondary lobe masked by the strand mask
     bool maskNoise = false;         // lit: ... or by value noise
@@ -55,7 +56,7 @@ struct ShellFeatures {
     // clipped: hidden behind a closed mesh's near side (fur/render/hidden_shells.hpp).
     bool hiddenShellCull = false;
 
-    unsigned key() const;         // every field above, distinct per combination (lights: 3 bits)
+    std::uint64_t key() const;    // every field above, distinct per combination (lights: 3 bits)
     std::string describe() const; // e.g. "shells+wind+correction"
 };
 
@@ -89,7 +90,7 @@ public:
     std::size_t compiledCount() const { return m_programs.size(); }
 
 private:
-    std::map<unsigned, ShellProgram> m_programs;
+    std::map<std::uint64_t, ShellProgram> m_programs;
 };
 
 } // namespace fur::gl
