@@ -94,9 +94,37 @@ private:
     fur::OffscreenFramebuffer m_referenceFb;
 };
 
+// Two frames (each of its own preset) timed in turn, three rounds of each,
+// so that a slow spell of the machine does not fall on one side: each one's
+// median and last image.
+struct Alternated {
+    double firstMs = 0.0, secondMs = 0.0;
+    fur::Image first, second;
+};
+
+Alternated alternated(Bench& bench, const fur::Preset& first, const fur::FrameParams& firstFrame,
+                      const fur::Preset& second, const fur::FrameParams& secondFrame)
+{
+    BenchRow timing;
+    std::vector<double> firstMs, secondMs;
+    Alternated a;
+    for (int round = 0; round < 3; ++round) {
+        bench.renderer().setPreset(first);
+        a.first = bench.timed(firstFrame, timing);
+        firstMs.push_back(timing.medianMs);
+        bench.renderer().setPreset(second);
+        a.second = bench.timed(secondFrame, timing);
+        secondMs.push_back(timing.medianMs);
+    }
+    a.firstMs = median(firstMs);
+    a.secondMs = median(secondMs);
+    return a;
+}
+
 // The view's floor: the frame with every shell trimmed (a ramp that is
 // transparent everywhere: clear and base mesh only) and with one shell
-// without opacity correction, timed like the other rows.
+// without opacity correction, timed like the other rows; then the LOD
+// rule's choice and the one-shell frame in turn.
 FrameFloor frameFloor(Bench& bench, const fur::Preset& preset, const std::string& distance,
                       fur::FrameParams frame, const std::vector<BenchRow>& rows)
 {
@@ -118,37 +146,19 @@ FrameFloor frameFloor(Bench& bench, const fur::Preset& preset, const std::string
     fur::Preset plain = preset;
     plain.shells.opacityCorrection = false;
     bench.renderer().setPreset(plain);
-    frame.shellCount = 1;
-    bench.timed(frame, timing);
+    fur::FrameParams oneShell = frame;
+    oneShell.shellCount = 1;
+    bench.timed(oneShell, timing);
     floor.oneShellMs = timing.medianMs;
+    fur::Preset adaptive = preset;
+    adaptive.lod.enabled = true;
+    fur::FrameParams rule = frame;
+    rule.shellCount = 0;
+    const Alternated inTurn = alternated(bench, adaptive, rule, plain, oneShell);
+    floor.ruleMs = inTurn.firstMs;
+    floor.ruleOneShellMs = inTurn.secondMs;
     bench.renderer().setPreset(preset);
     return floor;
-}
-
-// Two presets timed in turn, three rounds of each, so that a slow spell of
-// the machine does not fall on one side: each one's median and last image.
-struct Alternated {
-    double firstMs = 0.0, secondMs = 0.0;
-    fur::Image first, second;
-};
-
-Alternated alternated(Bench& bench, const fur::FrameParams& frame, const fur::Preset& first,
-                      const fur::Preset& second)
-{
-    BenchRow timing;
-    std::vector<double> firstMs, secondMs;
-    Alternated a;
-    for (int round = 0; round < 3; ++round) {
-        bench.renderer().setPreset(first);
-        a.first = bench.timed(frame, timing);
-        firstMs.push_back(timing.medianMs);
-        bench.renderer().setPreset(second);
-        a.second = bench.timed(frame, timing);
-        secondMs.push_back(timing.medianMs);
-    }
-    a.firstMs = median(firstMs);
-    a.secondMs = median(secondMs);
-    return a;
 }
 
 // The preset lit and unlit at its authored count in one view under
@@ -170,7 +180,7 @@ LitComparison litComparison(Bench& bench, const fur::Preset& preset, const std::
     fur::Preset unlit = preset;
     unlit.shading.model = fur::ShadingModel::Unlit;
     frame.shellCount = 0;
-    const Alternated timed = alternated(bench, frame, unlit, lit);
+    const Alternated timed = alternated(bench, unlit, frame, lit, frame);
     c.unlitMs = timed.firstMs;
     c.litMs = timed.secondMs;
     const fur::Image& litImage = timed.second;
@@ -198,7 +208,7 @@ FinComparison finComparison(Bench& bench, const fur::Preset& preset, const std::
     c.strength = with.fins.strength;
     c.fade = with.fins.fade;
     frame.shellCount = 0;
-    const Alternated timed = alternated(bench, frame, without, with);
+    const Alternated timed = alternated(bench, without, frame, with, frame);
     c.withoutMs = timed.firstMs;
     c.withMs = timed.secondMs;
     const fur::Image& withoutImage = timed.first;

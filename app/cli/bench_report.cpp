@@ -121,13 +121,18 @@ std::string markdown(const BenchReport& r)
     s << "\n## The frame's floor: what any shell count could gain\n\n"
       << "The authored count's frame against the same frame without shells (clear and base mesh) and "
          "with one uncorrected shell (the cheapest frame that draws fur); authored / one shell is the "
-         "largest speed-up any shell count can give in that view.\n\n"
-      << "| preset | distance | authored ms | no shells ms | one shell ms | largest speed-up |\n"
-      << "|---|---|---|---|---|---|\n";
+         "largest speed-up any shell count can give in that view. Then the LOD rule's choice and the "
+         "one-shell frame timed in turn (three rounds each, the median of their medians): the rule's "
+         "frame against its floor.\n\n"
+      << "| preset | distance | authored ms | no shells ms | one shell ms | largest speed-up | "
+         "rule ms (in turn) | one shell ms (in turn) | rule / floor |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
     for (const FrameFloor& f : r.floors)
         s << "| " << f.preset << " | " << f.distance << " | " << number(f.authoredMs, 2) << " | "
           << number(f.noShellsMs, 2) << " | " << number(f.oneShellMs, 2) << " | "
-          << number(f.authoredMs / std::max(f.oneShellMs, 1e-9), 2) << "x |\n";
+          << number(f.authoredMs / std::max(f.oneShellMs, 1e-9), 2) << "x | " << number(f.ruleMs, 2) << " | "
+          << number(f.ruleOneShellMs, 2) << " | " << number(f.ruleMs / std::max(f.ruleOneShellMs, 1e-9), 2)
+          << "x |\n";
     s << "\n## Lit against unlit\n\n"
       << "The preset at its authored count under the default stage (key, fill and rim lights, a "
          "hemisphere; 3 lights), under its key light and hemisphere alone (1 light) and under the "
@@ -236,10 +241,11 @@ std::string probesCsv(const BenchReport& r)
 std::string floorsCsv(const BenchReport& r)
 {
     std::ostringstream s;
-    s << "preset,distance,authored_ms,no_shells_ms,one_shell_ms\n";
+    s << "preset,distance,authored_ms,no_shells_ms,one_shell_ms,rule_ms,rule_one_shell_ms\n";
     for (const FrameFloor& f : r.floors)
         s << f.preset << "," << f.distance << "," << number(f.authoredMs, 3) << "," << number(f.noShellsMs, 3)
-          << "," << number(f.oneShellMs, 3) << "\n";
+          << "," << number(f.oneShellMs, 3) << "," << number(f.ruleMs, 3) << ","
+          << number(f.ruleOneShellMs, 3) << "\n";
     return s.str();
 }
 

@@ -47,6 +47,11 @@ struct FrameFloor {
     double authoredMs = 0.0;
     double noShellsMs = 0.0;
     double oneShellMs = 0.0;
+    // The LOD rule's choice and the one-shell frame timed in turn (three
+    // rounds each, the median of their medians): their ratio is not at the
+    // mercy of the machine's pace between two rows measured minutes apart.
+    double ruleMs = 0.0;
+    double ruleOneShellMs = 0.0;
 };
 
 // The hair shading's cost: the preset at its authored count lit (its own

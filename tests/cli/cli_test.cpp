@@ -358,8 +358,9 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
         prefiltered += cells[14] == "1";
         adaptivePrefiltered += cells[5] == "1" && cells[14] == "1";
         if (cells[16] == "1") {
-            ++stacked;
+            stacked += cells[5] != "1";
             EXPECT_EQ(cells[14], "1") << "stacked layers are prefiltered: " << line;
+            EXPECT_GE(std::stoi(cells[3]), 2) << "one layer is not stacked: " << line;
         }
         if (cells[5] == "1" || cells[14] == "1") {
             // One prefiltered shell near is far from the look; the rule's choice keeps it.
@@ -380,7 +381,7 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     EXPECT_EQ(authored, 6);
     EXPECT_EQ(adaptive, 6);
     EXPECT_EQ(prefiltered - adaptivePrefiltered, 2 * 3 * 3);
-    // The 3 stacked per view; the rule's choices at 640 x 360 are at most 2 layers, not stacked.
+    // The 3 stacked per view (the rule's choices, stacked or not, are the adaptive rows).
     EXPECT_EQ(stacked, 2 * 3);
     // At 640 x 360 the far view's fur is about 2 px deep: the rule prefilters it.
     EXPECT_GE(adaptivePrefiltered, 2);
@@ -390,19 +391,21 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     EXPECT_THAT(md, HasSubstr("adaptive shell count against the authored count"));
     EXPECT_THAT(md, HasSubstr("## Prefiltered shells"));
     EXPECT_THAT(md, HasSubstr("| keeps the look |"));
-    EXPECT_THAT(md, HasSubstr("| largest speed-up |"));
-    // The frame's floor: one row per preset and distance, every time finite and positive.
+    EXPECT_THAT(
+        md, HasSubstr("| largest speed-up | rule ms (in turn) | one shell ms (in turn) | rule / floor |"));
+    // The frame's floor: one row per preset and distance, every time finite
+    // and positive; the rule's choice and one shell timed in turn among them.
     std::istringstream floorLines(furtest::readFile(dir.file("results/floors.csv")));
     std::getline(floorLines, header);
-    EXPECT_EQ(header, "preset,distance,authored_ms,no_shells_ms,one_shell_ms");
+    EXPECT_EQ(header, "preset,distance,authored_ms,no_shells_ms,one_shell_ms,rule_ms,rule_one_shell_ms");
     int floorRows = 0;
     for (std::string line; std::getline(floorLines, line); ++floorRows) {
         std::vector<std::string> cells;
         std::stringstream s(line);
         for (std::string c; std::getline(s, c, ',');)
             cells.push_back(c);
-        ASSERT_EQ(cells.size(), 5u) << line;
-        for (int i : {2, 3, 4}) {
+        ASSERT_EQ(cells.size(), 7u) << line;
+        for (int i : {2, 3, 4, 5, 6}) {
             const double v = std::stod(cells[std::size_t(i)]);
             EXPECT_TRUE(std::isfinite(v) && v > 0.0) << line;
         }
