@@ -259,10 +259,10 @@ TEST(ShellPlan, TheLodChoiceIsMonotoneInTheFurDepth)
     shallowRule.lod.minShells = 1;
     EXPECT_EQ(fur::lodChoice(shallowRule, 4.6), (fur::LodChoice{3, false}));
     EXPECT_EQ(fur::lodChoice(shallowRule, 4.5), (fur::LodChoice{3, true, true}));
-    // Stacked from kStackedFromLayers (3) layers on: ceil(3.1 / 1.5) = 3,
-    // ceil(3.0 / 1.5) = 2.
+    // Stacked from kStackedFromLayers (2) layers on: ceil(3.1 / 1.5) = 3,
+    // ceil(1.6 / 1.5) = 2, ceil(1.5 / 1.5) = 1 (one layer: nothing to stack).
     EXPECT_EQ(fur::lodChoice(shallowRule, 3.1), (fur::LodChoice{3, true, true}));
-    EXPECT_EQ(fur::lodChoice(shallowRule, 3.0), (fur::LodChoice{2, true, false}));
+    EXPECT_EQ(fur::lodChoice(shallowRule, 1.6), (fur::LodChoice{2, true, true}));
     EXPECT_EQ(fur::lodChoice(shallowRule, 1.5), (fur::LodChoice{1, true, false}));
 }
 

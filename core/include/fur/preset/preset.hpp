@@ -186,7 +186,7 @@ struct LodSettings {
     // deep on screen, prefiltered layers (fur/render/prefiltered_shells.hpp),
     // each standing for at most prefilterParallax pixels of that depth:
     // ceil(fur depth / prefilterParallax) of them, while that is fewer than
-    // authored, from 3 of them on read by one drawn shell (stacked,
+    // authored, from 2 of them on read by one drawn shell (stacked,
     // kStackedFromLayers). Either 0: never (the
     // view-ray groups). Chosen from fur bench (docs/benchmarks.md).
     double prefilterDepth = 4.5;

@@ -58,11 +58,13 @@ namespace fur {
 bool prefilterable(const Preset& preset);
 
 // The LOD rule stacks its prefiltered layers from this many on. In fur
-// bench's far view (1280 x 720) 3 stacked layers took 0.81-0.91x the time
-// of 3 prefiltered shells (Leopard 2.37 against 2.65 ms) for 0.3-1.3 dB
-// less against the converged fur; 2 stacked 0.89-1.04x (Leopard 2.05
-// against 1.97 ms), noise, for up to 0.9 dB less (docs/benchmarks.md).
-inline constexpr int kStackedFromLayers = 3;
+// bench's far view (1280 x 720) 2 stacked layers took 0.76-0.78x the time
+// of 2 prefiltered shells (Leopard 1.86 against 2.37 ms) for 0-1.3 dB less
+// against the converged fur (Chick 45.18 against 46.03 dB: still keeping
+// the look), 3 stacked 0.64-0.70x for 0.3-1.3 dB less (docs/benchmarks.md,
+// 2026-12-22, bench-24; with a loop of uniform length 2 stacked layers had
+// been no faster than 2 shells).
+inline constexpr int kStackedFromLayers = 2;
 
 // A layer's filter width per texel of its group's spread (see above): of
 // 0.25, 0.5, 1 and 2, 0.5 came closest to the converged fur in the far view
