@@ -1,11 +1,13 @@
-// CPU hot paths: glTF import of a large mesh, normal generation, preset
-// parsing. (Texture generation is in texture_generator_bench.cpp, which also
+// CPU hot paths: glTF import of a large mesh, normal generation, the hidden
+// shells' surface checks, preset parsing. (Texture generation is in texture_generator_bench.cpp, which also
 // holds main(); these register statically.)
 
 #include <fur/mesh/gltf_import.hpp>
 #include <fur/mesh/mesh.hpp>
+#include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/preset/preset_io.hpp>
+#include <fur/render/hidden_shells.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -104,6 +106,22 @@ void generateNormalsLarge(benchmark::State& state)
     state.SetLabel(state.range(0) == 0 ? "angle-weighted" : "area-weighted");
 }
 BENCHMARK(generateNormalsLarge)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// What a mesh upload asks for the hidden shells' clip (GpuMesh::upload):
+// whether the mesh may be clipped and each vertex's clip facing, on a
+// closed UV sphere of 998,000 triangles (every check runs to the end).
+void hiddenShellSurfaceLarge(benchmark::State& state)
+{
+    const fur::Mesh mesh = fur::makeUvSphere(25.0, 1000, 500);
+    for (auto _ : state) {
+        const fur::HiddenShellSurface s = fur::hiddenShellSurface(mesh);
+        benchmark::DoNotOptimize(s.clippable);
+        benchmark::DoNotOptimize(s.clipFacing.data());
+    }
+    state.counters["triangles"] = double(mesh.triangleCount());
+    state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangleCount()));
+}
+BENCHMARK(hiddenShellSurfaceLarge)->Unit(benchmark::kMillisecond);
 
 void parseBuiltinPreset(benchmark::State& state)
 {

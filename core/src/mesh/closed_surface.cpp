@@ -40,17 +40,31 @@ std::uint32_t root(std::vector<std::uint32_t>& parent, std::uint32_t v)
 // The triangles closedSurface counts (three welded corners), by their
 // offset in the indices, and each pair of them that shares a welded edge
 // (on a closed surface every edge is one pair; elsewhere an edge's first
-// triangle with each later one).
+// triangle with each later one); closed as closedSurface defines it: every
+// edge run by exactly two of them, in opposite directions.
 struct EdgeNeighbours {
     std::vector<std::size_t> triangles;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs; // into `triangles`
+    bool closed = false;
 };
 
 EdgeNeighbours edgeNeighbours(const std::vector<std::uint32_t>& welded,
                               std::span<const std::uint32_t> indices)
 {
+    // An undirected welded edge's first triangle, the way that one runs it
+    // (from its lower end or not), how many run it, and whether the second
+    // ran it the other way.
+    struct Edge {
+        std::uint32_t first;
+        std::uint32_t uses;
+        bool upward;
+        bool opposed;
+    };
     EdgeNeighbours n;
-    std::unordered_map<std::uint64_t, std::uint32_t> firstOnEdge; // undirected welded edge -> triangle
+    std::unordered_map<std::uint64_t, Edge> edges;
+    edges.reserve(indices.size() / 2); // 3 edges a triangle, each shared by two
+    n.triangles.reserve(indices.size() / 3);
+    n.pairs.reserve(indices.size() / 2);
     for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
         std::uint32_t v[3];
         if (!weldedCorners(welded, indices, t, v))
@@ -58,12 +72,23 @@ EdgeNeighbours edgeNeighbours(const std::vector<std::uint32_t>& welded,
         const auto slot = std::uint32_t(n.triangles.size());
         n.triangles.push_back(t);
         for (int k = 0; k < 3; ++k) {
-            const std::uint32_t a = std::min(v[k], v[(k + 1) % 3]), b = std::max(v[k], v[(k + 1) % 3]);
-            const auto [it, first] = firstOnEdge.try_emplace(std::uint64_t(a) << 32 | b, slot);
-            if (!first)
-                n.pairs.emplace_back(it->second, slot);
+            const std::uint32_t from = v[k], to = v[(k + 1) % 3];
+            const bool upward = from < to;
+            const std::uint64_t key = std::uint64_t(std::min(from, to)) << 32 | std::max(from, to);
+            const auto [it, first] = edges.try_emplace(key, Edge{slot, 1, upward, false});
+            if (first)
+                continue;
+            Edge& e = it->second;
+            if (++e.uses == 2)
+                e.opposed = e.upward != upward;
+            n.pairs.emplace_back(e.first, slot);
         }
     }
+    // A border (one triangle), a fin (three or more), two triangles wound
+    // alike (a flipped face), or no triangle at all: open.
+    n.closed = !edges.empty() && std::all_of(edges.begin(), edges.end(), [](const auto& e) {
+        return e.second.uses == 2 && e.second.opposed;
+    });
     return n;
 }
 
@@ -74,51 +99,11 @@ glm::dvec3 faceNormal(const Mesh& mesh, std::size_t t)
     return glm::cross(b - a, c - a);
 }
 
-} // namespace
-
-bool closedSurface(const std::vector<glm::vec3>& positions, std::span<const std::uint32_t> indices)
-{
-    const std::vector<std::uint32_t> welded = weldedVertices(positions);
-    // Each directed edge (welded ends) and how many triangles run it.
-    std::unordered_map<std::uint64_t, int> runs;
-    const auto key = [](std::uint32_t from, std::uint32_t to) { return std::uint64_t(from) << 32 | to; };
-    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-        std::uint32_t v[3];
-        if (!weldedCorners(welded, indices, t, v))
-            continue;
-        for (int k = 0; k < 3; ++k)
-            ++runs[key(v[k], v[(k + 1) % 3])];
-    }
-    if (runs.empty())
-        return false;
-    for (const auto& [edge, count] : runs) {
-        if (count != 1)
-            return false; // two triangles wound alike, or a fin of three or more
-        const auto back = runs.find(key(std::uint32_t(edge), std::uint32_t(edge >> 32)));
-        if (back == runs.end() || back->second != 1)
-            return false; // a border, or a non-manifold edge
-    }
-    return true;
-}
-
-double enclosedVolume(const std::vector<glm::vec3>& positions, std::span<const std::uint32_t> indices)
-{
-    if (indices.empty())
-        return 0.0;
-    const glm::dvec3 r(positions[indices[0]]);
-    double sixTimes = 0.0;
-    for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
-        sixTimes +=
-            tetrahedron6(r, positions[indices[t]], positions[indices[t + 1]], positions[indices[t + 2]]);
-    return sixTimes / 6.0;
-}
-
-std::vector<double> vertexNormalDeviations(const Mesh& mesh)
+std::vector<double> normalDeviationsWelded(const Mesh& mesh, const std::vector<std::uint32_t>& welded)
 {
     if (mesh.normals.size() != mesh.positions.size())
         return std::vector<double>(mesh.positions.size(), std::numbers::pi);
     std::vector<double> deviation(mesh.positions.size(), 0.0);
-    const std::vector<std::uint32_t> welded = weldedVertices(mesh.positions);
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         std::uint32_t w[3];
         if (!weldedCorners(welded, mesh.indices, t, w))
@@ -139,15 +124,8 @@ std::vector<double> vertexNormalDeviations(const Mesh& mesh)
     return deviation;
 }
 
-double largestNormalDeviation(const Mesh& mesh)
+double largestCreaseOf(const Mesh& mesh, const EdgeNeighbours& n)
 {
-    const std::vector<double> d = vertexNormalDeviations(mesh);
-    return d.empty() ? 0.0 : *std::max_element(d.begin(), d.end());
-}
-
-double largestCreaseAngle(const Mesh& mesh)
-{
-    const EdgeNeighbours n = edgeNeighbours(weldedVertices(mesh.positions), mesh.indices);
     double largest = 0.0;
     for (const auto& [first, second] : n.pairs) {
         const glm::dvec3 f = faceNormal(mesh, n.triangles[first]), g = faceNormal(mesh, n.triangles[second]);
@@ -159,15 +137,11 @@ double largestCreaseAngle(const Mesh& mesh)
     return largest;
 }
 
-bool closedOutwardSurface(const Mesh& mesh)
+// Whether every connected piece (triangles joined across shared edges; two
+// pieces touching at one vertex stay two) encloses a positive volume, each
+// taken about a vertex of its own: its first triangle's first corner.
+bool everyPiecePositive(const Mesh& mesh, const EdgeNeighbours& n)
 {
-    if (!closedSurface(mesh.positions, mesh.indices) ||
-        !(largestNormalDeviation(mesh) < std::numbers::pi / 2.0))
-        return false;
-    // The connected pieces, triangles joined across shared edges (two pieces
-    // touching at one vertex stay two), and each one's volume, taken about
-    // a vertex of its own: its first triangle's first corner.
-    const EdgeNeighbours n = edgeNeighbours(weldedVertices(mesh.positions), mesh.indices);
     std::vector<std::uint32_t> parent(n.triangles.size());
     std::iota(parent.begin(), parent.end(), 0u);
     for (const auto& [first, second] : n.pairs) {
@@ -184,6 +158,60 @@ bool closedOutwardSurface(const Mesh& mesh)
                                       mesh.positions[mesh.indices[t + 2]]);
     }
     return std::all_of(volume.begin(), volume.end(), [](const auto& piece) { return piece.second > 0.0; });
+}
+
+} // namespace
+
+bool closedSurface(const std::vector<glm::vec3>& positions, std::span<const std::uint32_t> indices)
+{
+    return edgeNeighbours(weldedVertices(positions), indices).closed;
+}
+
+double enclosedVolume(const std::vector<glm::vec3>& positions, std::span<const std::uint32_t> indices)
+{
+    if (indices.empty())
+        return 0.0;
+    const glm::dvec3 r(positions[indices[0]]);
+    double sixTimes = 0.0;
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
+        sixTimes +=
+            tetrahedron6(r, positions[indices[t]], positions[indices[t + 1]], positions[indices[t + 2]]);
+    return sixTimes / 6.0;
+}
+
+std::vector<double> vertexNormalDeviations(const Mesh& mesh)
+{
+    return normalDeviationsWelded(mesh, weldedVertices(mesh.positions));
+}
+
+double largestNormalDeviation(const Mesh& mesh)
+{
+    const std::vector<double> d = vertexNormalDeviations(mesh);
+    return d.empty() ? 0.0 : *std::max_element(d.begin(), d.end());
+}
+
+double largestCreaseAngle(const Mesh& mesh)
+{
+    return largestCreaseOf(mesh, edgeNeighbours(weldedVertices(mesh.positions), mesh.indices));
+}
+
+bool closedOutwardSurface(const Mesh& mesh)
+{
+    return surfaceShape(mesh).outward;
+}
+
+SurfaceShape surfaceShape(const Mesh& mesh)
+{
+    SurfaceShape shape;
+    const std::vector<std::uint32_t> welded = weldedVertices(mesh.positions);
+    shape.normalDeviations = normalDeviationsWelded(mesh, welded);
+    const EdgeNeighbours n = edgeNeighbours(welded, mesh.indices);
+    shape.closed = n.closed;
+    shape.largestCrease = largestCreaseOf(mesh, n);
+    const bool normalsOut = std::all_of(shape.normalDeviations.begin(), shape.normalDeviations.end(),
+                                        [](double d) { return d < std::numbers::pi / 2.0; });
+    shape.outward = shape.closed && normalsOut && everyPiecePositive(mesh, n);
+    return shape;
 }
 
 } // namespace fur

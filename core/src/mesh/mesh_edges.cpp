@@ -41,8 +41,15 @@ std::vector<std::uint32_t> weldedVertices(const std::vector<glm::vec3>& position
 {
     const double eps = weldTolerance(positions);
     // Representatives by grid cell of side eps: one within eps of a point
-    // lies in the point's cell or a neighbour.
-    std::unordered_map<Cell, std::vector<std::uint32_t>, CellHash> cells;
+    // lies in the point's cell or a neighbour. Two points in one cell are
+    // within eps on every axis but where the division rounds, so a cell
+    // holds one representative but for such a case: each cell keeps its
+    // first, and each representative the next in its cell (one map entry
+    // and no list allocated per cell).
+    constexpr std::uint32_t kNone = ~0u;
+    std::unordered_map<Cell, std::uint32_t, CellHash> firstInCell;
+    firstInCell.reserve(positions.size());
+    std::vector<std::uint32_t> nextInCell(positions.size(), kNone);
     const auto cellOf = [eps](const glm::dvec3& p) {
         return eps > 0.0 ? Cell{std::int64_t(std::floor(p.x / eps)), std::int64_t(std::floor(p.y / eps)),
                                 std::int64_t(std::floor(p.z / eps))}
@@ -56,18 +63,25 @@ std::vector<std::uint32_t> weldedVertices(const std::vector<glm::vec3>& position
         for (std::int64_t dz = -1; dz <= 1 && found == v; ++dz)
             for (std::int64_t dy = -1; dy <= 1 && found == v; ++dy)
                 for (std::int64_t dx = -1; dx <= 1 && found == v; ++dx) {
-                    const auto near = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
-                    if (near == cells.end())
+                    const auto near = firstInCell.find({c[0] + dx, c[1] + dy, c[2] + dz});
+                    if (near == firstInCell.end())
                         continue;
-                    for (const std::uint32_t r : near->second) {
+                    for (std::uint32_t r = near->second; r != kNone; r = nextInCell[r]) {
                         const glm::dvec3 d = glm::abs(glm::dvec3(positions[r]) - p);
                         // The first representative (by index) within eps.
                         if (d.x <= eps && d.y <= eps && d.z <= eps && (found == v || r < found))
                             found = r;
                     }
                 }
-        if (found == v)
-            cells[c].push_back(v);
+        if (found == v) {
+            // Put at the head: a cell's list runs newest first, which the
+            // lowest index taken above does not mind.
+            const auto [head, first] = firstInCell.try_emplace(c, v);
+            if (!first) {
+                nextInCell[v] = head->second;
+                head->second = v;
+            }
+        }
         welded[v] = found;
     }
     return welded;

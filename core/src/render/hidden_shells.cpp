@@ -34,9 +34,29 @@ double hiddenShellClipFacing(double normalDeviation)
     return normalDeviation >= faceAngle ? 1.0 : std::cos(faceAngle - std::max(normalDeviation, 0.0));
 }
 
+namespace {
+
+bool clippable(const SurfaceShape& shape)
+{
+    return shape.outward && shape.largestCrease <= kHiddenShellMaxCrease;
+}
+
+} // namespace
+
 bool hiddenShellMesh(const Mesh& mesh)
 {
-    return closedOutwardSurface(mesh) && largestCreaseAngle(mesh) <= kHiddenShellMaxCrease;
+    return clippable(surfaceShape(mesh));
+}
+
+HiddenShellSurface hiddenShellSurface(const Mesh& mesh)
+{
+    const SurfaceShape shape = surfaceShape(mesh);
+    HiddenShellSurface s;
+    s.clippable = clippable(shape);
+    s.clipFacing.reserve(shape.normalDeviations.size());
+    for (const double deviation : shape.normalDeviations)
+        s.clipFacing.push_back(float(hiddenShellClipFacing(deviation)));
+    return s;
 }
 
 bool hiddenShellsClippable(const HiddenShellScene& scene)

@@ -55,4 +55,14 @@ double largestCreaseAngle(const Mesh& mesh);
 // base pass draws opaque.
 bool closedOutwardSurface(const Mesh& mesh);
 
+// All of the above from one weld of the positions and one pass over the
+// edges (what a mesh upload asks; each function above welds on its own).
+struct SurfaceShape {
+    bool closed = false;                  // closedSurface
+    bool outward = false;                 // closedOutwardSurface
+    std::vector<double> normalDeviations; // vertexNormalDeviations
+    double largestCrease = 0.0;           // largestCreaseAngle
+};
+SurfaceShape surfaceShape(const Mesh& mesh);
+
 } // namespace fur

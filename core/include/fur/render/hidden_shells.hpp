@@ -24,6 +24,8 @@
 
 #include <glm/mat3x3.hpp>
 
+#include <vector>
+
 namespace fur {
 
 // The faces clipped: turned more than 30 degrees past edge-on (f.v < -0.5
@@ -56,6 +58,15 @@ constexpr double kHiddenShellMaxCrease = 0.5235987755982988;
 // out (closedOutwardSurface) with no crease sharper than
 // kHiddenShellMaxCrease.
 bool hiddenShellMesh(const Mesh& mesh);
+
+// What a mesh upload keeps for the clip, from one surfaceShape (one weld):
+// hiddenShellMesh, and each vertex's c (hiddenShellClipFacing of its
+// normal's deviation; fur.vert's attribute 10).
+struct HiddenShellSurface {
+    bool clippable = false;
+    std::vector<float> clipFacing; // per vertex
+};
+HiddenShellSurface hiddenShellSurface(const Mesh& mesh);
 
 // What decides whether a frame may clip them.
 struct HiddenShellScene {

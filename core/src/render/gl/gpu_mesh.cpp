@@ -1,7 +1,6 @@
 #include "gpu_mesh.hpp"
 
 #include <fur/base/error.hpp>
-#include <fur/mesh/closed_surface.hpp>
 #include <fur/render/hidden_shells.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -152,8 +151,8 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.bounds = mesh.bounds();
     g.origin = g.bounds.empty() ? glm::dvec3(0.0) : g.bounds.centre();
     g.up = glm::dvec3(mesh.up);
-    g.hiddenShellMesh = fur::hiddenShellMesh(mesh);
-    const std::vector<double> deviations = vertexNormalDeviations(mesh);
+    const HiddenShellSurface hidden = hiddenShellSurface(mesh);
+    g.hiddenShellMesh = hidden.clippable;
     g.hasLengthFactors = mesh.hasLengthFactors();
     g.maxLengthFactor =
         g.hasLengthFactors ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end()) : 1.0f;
@@ -164,7 +163,7 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
                        {mesh.normals[i].x, mesh.normals[i].y, mesh.normals[i].z},
                        {mesh.uvs[i].x, mesh.uvs[i].y},
                        g.hasLengthFactors ? mesh.lengthFactors[i] : 1.0f,
-                       float(hiddenShellClipFacing(deviations[i]))};
+                       hidden.clipFacing[i]};
     }
     g.vertexArray = createVertexArray();
     g.vertices = createBuffer();
