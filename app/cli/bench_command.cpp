@@ -121,8 +121,19 @@ Alternated alternated(Bench& bench, const fur::Preset& first, const fur::FramePa
     return a;
 }
 
-// The view's floor: the frame with every shell trimmed (a ramp that is
-// transparent everywhere: clear and base mesh only) and with one shell
+// The preset with every shell trimmed: a ramp transparent everywhere (the
+// base mesh keeps its colour), so the frame is the clear and the base pass.
+fur::Preset withoutShells(const fur::Preset& preset)
+{
+    fur::Preset bare = preset;
+    glm::dvec4 root = preset.ramp.sample(0.0);
+    root.a = 0.0;
+    bare.ramp.stops = {{0.0, root}};
+    return bare;
+}
+
+// The view's floor: the frame with every shell trimmed (withoutShells:
+// clear and base mesh only) and with one shell
 // without opacity correction, timed like the other rows; then the LOD
 // rule's choice and the one-shell frame in turn.
 FrameFloor frameFloor(Bench& bench, const fur::Preset& preset, const std::string& distance,
@@ -135,11 +146,7 @@ FrameFloor frameFloor(Bench& bench, const fur::Preset& preset, const std::string
         if (row.authored && !row.adaptive && row.preset == preset.name && row.distance == distance)
             floor.authoredMs = row.medianMs;
     BenchRow timing;
-    fur::Preset bare = preset;
-    glm::dvec4 root = preset.ramp.sample(0.0); // the base mesh keeps its colour
-    root.a = 0.0;
-    bare.ramp.stops = {{0.0, root}};
-    bench.renderer().setPreset(bare);
+    bench.renderer().setPreset(withoutShells(preset));
     frame.shellCount = 0;
     bench.timed(frame, timing);
     floor.noShellsMs = timing.medianMs;
@@ -605,6 +612,14 @@ int bench(const BenchOptions& o)
             fur::measureBlendedFill(bench.framebuffer(), width, height, fragments, frames);
         draws.fillNsPerFragment = fill.secondsPerFragment * 1e9;
         draws.frameNsPerFragment = instanced.medianMs * 1e6 / double(std::max(1LL, fragments));
+        {
+            // The clear and the base pass are not a shell fragment's: the
+            // frame without shells timed in turn with the frame as drawn.
+            const Alternated pass = alternated(bench, *preset, frame, withoutShells(*preset), frame);
+            draws.passNsPerFragment =
+                std::max(0.0, pass.firstMs - pass.secondMs) * 1e6 / double(std::max(1LL, fragments));
+            bench.renderer().setPreset(*preset);
+        }
         report.draws.push_back(draws);
         const std::vector<FragmentProbe> probes =
             fragmentProbes(bench, *preset, frame, draws.fillNsPerFragment);

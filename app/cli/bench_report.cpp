@@ -180,14 +180,20 @@ std::string markdown(const BenchReport& r)
           << " | " << p.fragments << " | " << number(p.nsPerFragment, 2) << " | " << number(p.fillRatio, 2)
           << " | " << number(p.psnrToDrawn, 2) << " |\n";
     s << "\n## One instanced draw against one draw per shell; fill-rate ceiling\n\n"
+      << "The frame per shell fragment, and the shell pass alone (the frame less the frame without "
+         "shells, timed in turn) per shell fragment, against a plain blended textured fill.\n\n"
       << "| preset | shells | instanced ms | separate draws ms | identical | shell fragments | frame "
-         "ns/fragment "
-         "| blended fill ns/fragment | ratio |\n|---|---|---|---|---|---|---|---|---|\n";
+         "ns/fragment | blended fill ns/fragment | ratio | shell pass ns/fragment | pass ratio |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    const auto toFill = [](const DrawComparison& d, double ns) {
+        return number(ns / std::max(d.fillNsPerFragment, 1e-12), 2);
+    };
     for (const DrawComparison& d : r.draws)
         s << "| " << d.preset << " | " << d.shells << " | " << number(d.instancedMs, 2) << " | "
           << number(d.separateMs, 2) << " | " << (d.identical ? "yes" : "NO") << " | " << d.shellFragments
           << " | " << number(d.frameNsPerFragment, 2) << " | " << number(d.fillNsPerFragment, 2) << " | "
-          << number(d.frameNsPerFragment / std::max(d.fillNsPerFragment, 1e-12), 2) << " |\n";
+          << toFill(d, d.frameNsPerFragment) << " | " << number(d.passNsPerFragment, 2) << " | "
+          << toFill(d, d.passNsPerFragment) << " |\n";
     return s.str();
 }
 

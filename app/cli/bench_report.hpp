@@ -35,7 +35,10 @@ struct DrawComparison {
     bool identical = false;
     long long shellFragments = 0;
     double frameNsPerFragment = 0.0; // whole frame time / shell fragments
-    double fillNsPerFragment = 0.0;  // plain blended textured fill
+    // The shell pass alone: the frame less the same frame without shells
+    // (clear and base pass), the two timed in turn, over the shell fragments.
+    double passNsPerFragment = 0.0;
+    double fillNsPerFragment = 0.0; // plain blended textured fill
 };
 
 // What no shell count can go below in one view: the frame without any

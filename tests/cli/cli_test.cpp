@@ -388,6 +388,7 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     const std::string md = furtest::readFile(dir.file("results/results.md"));
     EXPECT_THAT(md, HasSubstr("llvmpipe"));
     EXPECT_THAT(md, HasSubstr("| yes |")) << "one draw per shell gives the same image";
+    EXPECT_THAT(md, HasSubstr("| ratio | shell pass ns/fragment | pass ratio |"));
     EXPECT_THAT(md, HasSubstr("adaptive shell count against the authored count"));
     EXPECT_THAT(md, HasSubstr("## Prefiltered shells"));
     EXPECT_THAT(md, HasSubstr("| keeps the look |"));
