@@ -58,11 +58,11 @@ namespace fur {
 bool prefilterable(const Preset& preset);
 
 // The LOD rule stacks its prefiltered layers from this many on. In fur
-// bench's far view (1280 x 720) 2 stacked layers took 0.76-0.78x the time
-// of 2 prefiltered shells (Leopard 1.86 against 2.37 ms) for 0-1.3 dB less
+// bench's far view (1280 x 720) 2 stacked layers took 0.75-0.79x the time
+// of 2 prefiltered shells (Leopard 1.82 against 2.36 ms) for 0-0.9 dB less
 // against the converged fur (Chick 45.18 against 46.03 dB: still keeping
-// the look), 3 stacked 0.64-0.70x for 0.3-1.3 dB less (docs/benchmarks.md,
-// 2026-12-22, bench-24; with a loop of uniform length 2 stacked layers had
+// the look), 3 stacked 0.65-0.67x for 0.3-1.3 dB less (docs/benchmarks.md,
+// 2026-12-22, bench-25; with a loop of uniform length 2 stacked layers had
 // been no faster than 2 shells).
 inline constexpr int kStackedFromLayers = 2;
 
