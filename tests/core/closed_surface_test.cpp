@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <limits>
 
 using furtest::splitUnitCube;
 
@@ -217,6 +219,47 @@ TEST(ClosedSurface, TheCreaseAngleIsTheLargestTurnAcrossAnEdge)
     EXPECT_NEAR(box * 180.0 / pi, 26.77, 0.05);
     EXPECT_LT(fur::largestCreaseAngle(fur::makeUvSphere()), pi / 6.0);
     EXPECT_LT(fur::largestCreaseAngle(fur::makeTorus()), pi / 6.0);
+}
+
+TEST(ClosedSurface, TheTightestBendIsAboutTheSmallestRadius)
+{
+    const double pi = std::acos(-1.0);
+    // Two triangles whose normals turn 20 degrees along the edge from
+    // (0, 0, 0) to (2, 0, 0) only: its length over 20 degrees; the other
+    // edges' ends share a normal.
+    fur::Mesh fan;
+    const double a = 20.0 * pi / 180.0;
+    fan.positions = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}};
+    fan.normals = {{0, 0, 1}, {0, float(std::sin(a)), float(std::cos(a))}, {0, 0, 1}};
+    fan.uvs.assign(3, glm::vec2(0));
+    fan.indices = {0, 1, 2};
+    // 0 to 2 and 1 to 2: 2 / a and sqrt(5) / a; the smaller.
+    EXPECT_NEAR(fur::surfaceShape(fan).smallestBendRadius, 2.0 / a, 1e-6);
+    // Nothing turns on a plane or on flat-shaded faces (the cube split at its corners).
+    EXPECT_EQ(fur::surfaceShape(fur::makePlane()).smallestBendRadius,
+              std::numeric_limits<double>::infinity());
+    EXPECT_EQ(fur::surfaceShape(splitUnitCube()).smallestBendRadius, std::numeric_limits<double>::infinity());
+    // The smooth cube (2 wide, normals through its corners): along an edge
+    // acos(1/3) = 70.5 degrees over 2, across a face's diagonal acos(-1/3)
+    // = 109.5 degrees over 2 sqrt(2), the tighter: 1.48.
+    EXPECT_NEAR(fur::surfaceShape(smoothCube()).smallestBendRadius,
+                2.0 * std::sqrt(2.0) / std::acos(-1.0 / 3.0), 1e-6);
+    // Tessellated rounds, their normals the round's: a chord over its angle,
+    // a little under the radius.
+    const double sphere = fur::surfaceShape(fur::makeUvSphere(25.0)).smallestBendRadius;
+    const double torus = fur::surfaceShape(fur::makeTorus(20.0, 8.0)).smallestBendRadius;
+    const double thin = fur::surfaceShape(fur::makeTorus(20.0, 1.5, 96, 24)).smallestBendRadius;
+    const double box = fur::surfaceShape(fur::makeRoundedBox(25.0, 5.0)).smallestBendRadius;
+    std::cout << "[ bends    ] sphere 25: " << sphere << ", torus 20/8: " << torus
+              << ", torus 20/1.5: " << thin << ", rounded box (edges 5): " << box << "\n";
+    EXPECT_NEAR(sphere, 25.0, 0.25);
+    EXPECT_NEAR(torus, 8.0, 0.08);
+    EXPECT_NEAR(thin, 1.5, 0.015);
+    EXPECT_NEAR(box, 5.0, 0.1);
+    // No normals: nothing to measure, 0.
+    fur::Mesh bare = fan;
+    bare.normals.clear();
+    EXPECT_EQ(fur::surfaceShape(bare).smallestBendRadius, 0.0);
 }
 
 TEST(ClosedSurface, TheVolumeIsExactFarFromTheOrigin)

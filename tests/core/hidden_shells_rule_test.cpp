@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 TEST(HiddenShellRule, TheClipLeavesEveryFaceTurnedLessThan30DegreesPastEdgeOn)
 {
@@ -41,6 +42,12 @@ TEST(HiddenShellRule, EachConditionAloneSwitchesItOff)
     EXPECT_FALSE(without([](auto& s) { s.bent = true; }));
     EXPECT_FALSE(without([](auto& s) { s.eyeOutsideFur = false; }));
     EXPECT_FALSE(without([](auto& s) { s.depthTested = false; }));
+    // Fur up to 3 times the tightest bend's radius long; a NaN never clips.
+    EXPECT_TRUE(without([](auto& s) { s.bendRadius = 2.0, s.furLength = 6.0; }));
+    EXPECT_FALSE(without([](auto& s) { s.bendRadius = 2.0, s.furLength = 6.01; }));
+    EXPECT_FALSE(without([](auto& s) { s.bendRadius = 2.0, s.furLength = std::nan(""); }));
+    EXPECT_TRUE(
+        without([](auto& s) { s.bendRadius = std::numeric_limits<double>::infinity(), s.furLength = 1e9; }));
     // An uneven scale turns normals against their faces; a turn, a mirror
     // and one scale on every axis keep every angle.
     EXPECT_FALSE(without([](auto& s) { s.model = glm::dmat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 2.0); }));

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <unordered_map>
@@ -137,6 +138,31 @@ double largestCreaseOf(const Mesh& mesh, const EdgeNeighbours& n)
     return largest;
 }
 
+// The normals' tightest bend: over the edges of the triangles counted (two
+// ends apart), the edge's length over the angle between its ends' normals.
+// Strands grow along the normals, so this is how fast they fan out.
+double smallestBendRadiusOf(const Mesh& mesh, const EdgeNeighbours& n)
+{
+    if (mesh.normals.size() != mesh.positions.size())
+        return 0.0;
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const std::size_t t : n.triangles)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = mesh.indices[t + std::size_t(k)],
+                                b = mesh.indices[t + std::size_t((k + 1) % 3)];
+            const glm::dvec3 na(mesh.normals[a]), nb(mesh.normals[b]);
+            const double lengths = glm::length(na) * glm::length(nb);
+            if (!(lengths > 0.0))
+                return 0.0; // a zero normal: no fur direction to measure
+            const double angle = std::acos(std::clamp(glm::dot(na, nb) / lengths, -1.0, 1.0));
+            if (angle > 0.0)
+                smallest = std::min(
+                    smallest,
+                    glm::length(glm::dvec3(mesh.positions[a]) - glm::dvec3(mesh.positions[b])) / angle);
+        }
+    return smallest;
+}
+
 // Whether every connected piece (triangles joined across shared edges; two
 // pieces touching at one vertex stay two) encloses a positive volume, each
 // taken about a vertex of its own: its first triangle's first corner.
@@ -208,6 +234,7 @@ SurfaceShape surfaceShape(const Mesh& mesh)
     const EdgeNeighbours n = edgeNeighbours(welded, mesh.indices);
     shape.closed = n.closed;
     shape.largestCrease = largestCreaseOf(mesh, n);
+    shape.smallestBendRadius = smallestBendRadiusOf(mesh, n);
     const bool normalsOut = std::all_of(shape.normalDeviations.begin(), shape.normalDeviations.end(),
                                         [](double d) { return d < std::numbers::pi / 2.0; });
     shape.outward = shape.closed && normalsOut && everyPiecePositive(mesh, n);

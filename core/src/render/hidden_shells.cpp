@@ -53,6 +53,7 @@ HiddenShellSurface hiddenShellSurface(const Mesh& mesh)
     const SurfaceShape shape = surfaceShape(mesh);
     HiddenShellSurface s;
     s.clippable = clippable(shape);
+    s.bendRadius = shape.smallestBendRadius;
     s.clipFacing.reserve(shape.normalDeviations.size());
     for (const double deviation : shape.normalDeviations)
         s.clipFacing.push_back(float(hiddenShellClipFacing(deviation)));
@@ -61,7 +62,9 @@ HiddenShellSurface hiddenShellSurface(const Mesh& mesh)
 
 bool hiddenShellsClippable(const HiddenShellScene& scene)
 {
-    return scene.clippableMesh && !scene.posed && !scene.bent && conformal(scene.model) &&
+    // Written so that a NaN length or radius does not clip.
+    const bool shortFur = scene.furLength <= kHiddenShellMaxLengthPerBendRadius * scene.bendRadius;
+    return scene.clippableMesh && shortFur && !scene.posed && !scene.bent && conformal(scene.model) &&
            scene.eyeOutsideFur && scene.depthTested;
 }
 

@@ -639,6 +639,10 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     // Parts may leave triangles out; with bare parts the base draws only theirs and the fur's.
     hiddenScene.clippableMesh =
         mesh.hiddenShellMesh && mesh.arrangedIndices.size() == mesh.storedIndices.size();
+    hiddenScene.bendRadius = mesh.bendRadius;
+    // The longest strand in the mesh's units (the fur grows in preset units, furScale of the mesh's each).
+    hiddenScene.furLength = preset.shells.thickness * preset.shells.layers * preset.length.scale *
+                            d.maxima().length * params.furScale;
     hiddenScene.posed = posed;
     hiddenScene.bent = preset.groom.combs() || preset.groom.hangs() || preset.wind.strength > 0.0;
     hiddenScene.model = glm::dmat3(model);

@@ -62,6 +62,13 @@ struct SurfaceShape {
     bool outward = false;                 // closedOutwardSurface
     std::vector<double> normalDeviations; // vertexNormalDeviations
     double largestCrease = 0.0;           // largestCreaseAngle
+    // The vertex normals' tightest bend (the strands grow along them): over
+    // the edges of the triangles closedSurface counts, the edge's length
+    // over the angle between its two ends' normals; about a smooth sphere's
+    // radius, a torus's minor radius, a rounded edge's radius; infinity
+    // where no normal turns (a plane, flat-shaded faces); 0 without normals
+    // or with a zero normal.
+    double smallestBendRadius = 0.0;
 };
 SurfaceShape surfaceShape(const Mesh& mesh);
 

@@ -14,10 +14,11 @@
 // (gl_ClipDistance in fur.vert; c per vertex from hiddenShellClipFacing of
 // its normal's deviation from its faces, attribute 10): no fragment
 // there is rasterised, shaded or depth-tested. The rule is the base's: fur
-// much longer than the mesh's curvature radius reaches further past the
-// outline, and the margin below is what was measured to cover that
-// (docs/benchmarks.md: 8 times the demo's length on the rounded box's edge
-// still within 73.5 dB); strands bent sideways (a comb, gravity, a steady
+// much longer than the mesh's bends are tight reaches further past the
+// outline, so the clip is off under fur longer than
+// kHiddenShellMaxLengthPerBendRadius times the tightest bend, and the
+// facing margin below is what was measured to cover the rest
+// (docs/benchmarks.md); strands bent sideways (a comb, gravity, a steady
 // wind) are not clipped at all, as nothing measured them.
 
 #include <fur/mesh/mesh.hpp>
@@ -59,11 +60,24 @@ constexpr double kHiddenShellMaxCrease = 0.5235987755982988;
 // kHiddenShellMaxCrease.
 bool hiddenShellMesh(const Mesh& mesh);
 
+// 3: the longest strand a mesh's hidden shells may be clipped under, per
+// unit of its tightest bend (SurfaceShape::smallestBendRadius). Fur much
+// longer than a thin part is thick leans out past the outline from surface
+// turned well away. Measured during development (Leopard, eight views at
+// 400 x 400, the clipped frame against the unclipped one): on a torus of
+// minor radius 1.5 the fur 2, 4 and 8 times that long changed at most
+// 0/255, 1/255 and 27/255, 16 times 38/255; on minor radius 4 at 3 and 6
+// times 1/255 and 16/255; on an ellipsoid 25 x 25 x 3 (bend radius 0.36 at
+// its rim) at 8 and 17 times 0/255 and 12/255. The rounded box's edges
+// (radius 5) keep the demo presets' fur (at most 3 units) clipped.
+constexpr double kHiddenShellMaxLengthPerBendRadius = 3.0;
+
 // What a mesh upload keeps for the clip, from one surfaceShape (one weld):
-// hiddenShellMesh, and each vertex's c (hiddenShellClipFacing of its
-// normal's deviation; fur.vert's attribute 10).
+// hiddenShellMesh, the tightest bend, and each vertex's c
+// (hiddenShellClipFacing of its normal's deviation; fur.vert's attribute 10).
 struct HiddenShellSurface {
     bool clippable = false;
+    double bendRadius = 0.0;       // SurfaceShape::smallestBendRadius
     std::vector<float> clipFacing; // per vertex
 };
 HiddenShellSurface hiddenShellSurface(const Mesh& mesh);
@@ -71,6 +85,8 @@ HiddenShellSurface hiddenShellSurface(const Mesh& mesh);
 // What decides whether a frame may clip them.
 struct HiddenShellScene {
     bool clippableMesh = false; // hiddenShellMesh, over the triangles the base draws
+    double bendRadius = 0.0;    // its HiddenShellSurface::bendRadius, in the mesh's units
+    double furLength = 0.0;     // the longest strand, in the mesh's units
     bool posed = false;         // skinned or morphed: the bind pose's check says nothing of the pose
     // Strands bent sideways by a comb, gravity or a steady wind: they may
     // lean past the outline from surface turned well away (not measured).
@@ -80,7 +96,8 @@ struct HiddenShellScene {
     bool depthTested = true;    // the shells tested against depth
 };
 
-// True when the mesh may be clipped (hiddenShellMesh), it is not posed, its strands
+// True when the mesh may be clipped (hiddenShellMesh) under fur at most
+// kHiddenShellMaxLengthPerBendRadius times its tightest bend, it is not posed, its strands
 // are not bent sideways (the wind's sway alone is measured), the model turns, mirrors
 // or scales it alike on every axis (an uneven scale turns normals against
 // faces), the eye and the near plane are outside the fur's bounds (inside

@@ -153,6 +153,7 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.up = glm::dvec3(mesh.up);
     const HiddenShellSurface hidden = hiddenShellSurface(mesh);
     g.hiddenShellMesh = hidden.clippable;
+    g.bendRadius = hidden.bendRadius;
     g.hasLengthFactors = mesh.hasLengthFactors();
     g.maxLengthFactor =
         g.hasLengthFactors ? *std::max_element(mesh.lengthFactors.begin(), mesh.lengthFactors.end()) : 1.0f;

@@ -32,6 +32,7 @@ struct GpuMesh {
     // side (fur/render/hidden_shells.hpp; each vertex's clip facing is
     // attribute 10).
     bool hiddenShellMesh = false;
+    double bendRadius = 0.0; // its tightest bend (HiddenShellSurface): how long fur may be for the clip
     bool hasLengthFactors = false;
     float maxLengthFactor = 1.0f;
     // Deformation (fur/mesh/deformation.hpp): attributes 4-8 in their own
