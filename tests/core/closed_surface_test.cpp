@@ -224,21 +224,22 @@ TEST(ClosedSurface, TheCreaseAngleIsTheLargestTurnAcrossAnEdge)
 TEST(ClosedSurface, TheTightestBendIsAboutTheSmallestRadius)
 {
     const double pi = std::acos(-1.0);
-    // Two triangles whose normals turn 20 degrees along the edge from
-    // (0, 0, 0) to (2, 0, 0) only: its length over 20 degrees; the other
-    // edges' ends share a normal.
+    // One triangle whose normals turn 20 degrees from corner 1 to the other
+    // two: along 0 to 1 (length 2) and 1 to 2 (length sqrt 5), 2 / a and
+    // sqrt(5) / a; 0 to 2 does not turn.
     fur::Mesh fan;
     const double a = 20.0 * pi / 180.0;
     fan.positions = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}};
     fan.normals = {{0, 0, 1}, {0, float(std::sin(a)), float(std::cos(a))}, {0, 0, 1}};
     fan.uvs.assign(3, glm::vec2(0));
     fan.indices = {0, 1, 2};
-    // 0 to 2 and 1 to 2: 2 / a and sqrt(5) / a; the smaller.
     EXPECT_NEAR(fur::surfaceShape(fan).smallestBendRadius, 2.0 / a, 1e-6);
-    // Nothing turns on a plane or on flat-shaded faces (the cube split at its corners).
+    // Nothing turns on a plane.
     EXPECT_EQ(fur::surfaceShape(fur::makePlane()).smallestBendRadius,
               std::numeric_limits<double>::infinity());
-    EXPECT_EQ(fur::surfaceShape(splitUnitCube()).smallestBendRadius, std::numeric_limits<double>::infinity());
+    // Flat-shaded, the turn is across the hard edges: the unit cube split at
+    // its corners, each triangle 1 high above a cube edge, 90 degrees: 2 / pi.
+    EXPECT_NEAR(fur::surfaceShape(splitUnitCube()).smallestBendRadius, 2.0 / pi, 1e-6);
     // The smooth cube (2 wide, normals through its corners): along an edge
     // acos(1/3) = 70.5 degrees over 2, across a face's diagonal acos(-1/3)
     // = 109.5 degrees over 2 sqrt(2), the tighter: 1.48.
@@ -256,6 +257,12 @@ TEST(ClosedSurface, TheTightestBendIsAboutTheSmallestRadius)
     EXPECT_NEAR(torus, 8.0, 0.08);
     EXPECT_NEAR(thin, 1.5, 0.015);
     EXPECT_NEAR(box, 5.0, 0.1);
+    // The thin ring flat-shaded (18 minor segments, faces 20 degrees apart,
+    // each 2 x 1.5 sin 10 degrees = 0.521 wide): 0.521 / 0.349 = 1.49.
+    const fur::Mesh flatRing = furtest::flatShaded(fur::makeTorus(20.0, 1.5, 96, 18));
+    EXPECT_LT(fur::largestNormalDeviation(flatRing), 1e-6) << "each normal its face's";
+    EXPECT_NEAR(fur::surfaceShape(flatRing).smallestBendRadius, 2.0 * 1.5 * std::sin(pi / 18.0) / (pi / 9.0),
+                0.01);
     // No normals: nothing to measure, 0.
     fur::Mesh bare = fan;
     bare.normals.clear();

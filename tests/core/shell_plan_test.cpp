@@ -127,6 +127,23 @@ TEST(ShellPlan, TrailingInvisibleShellsAreTrimmed)
     EXPECT_EQ(fur::visibleShellCount(p, 20, maxima), 20);
 }
 
+TEST(ShellPlan, TheFursReachIsItsLengthAndSwayInTheMeshsUnits)
+{
+    // Leopard: 20 shells of 0.15 and a sway of 0.5 on each axis (no steady
+    // wind): 3 + sqrt(3) x 0.5 preset units; at length scale 2, the longest
+    // length factor 1.5 and 0.01 mesh units per preset unit, 0.116 units.
+    fur::Preset leopard = *fur::findBuiltinPreset("leopard");
+    ASSERT_EQ(leopard.shells.layers, 20);
+    ASSERT_EQ(leopard.shells.thickness, 0.15);
+    ASSERT_EQ(leopard.wind.waveScale, 0.5);
+    ASSERT_EQ(leopard.wind.strength, 0.0);
+    leopard.length.scale = 2.0;
+    const double reach = (20 * 0.15 + std::sqrt(3.0) * 0.5) * 2.0 * 1.5 * 0.01;
+    EXPECT_NEAR(fur::furReach(leopard, 1.5, 0.01), reach, 1e-12);
+    EXPECT_EQ(fur::furBounds(leopard, kBox, 1.5, 0.01).max,
+              kBox.max + glm::dvec3(fur::furReach(leopard, 1.5, 0.01)));
+}
+
 TEST(ShellPlan, MaximaFollowTheLengthSource)
 {
     fur::Image mask(2, 1, 1);

@@ -214,36 +214,41 @@ TEST_F(HiddenShells, SharpCreasesAreNeverClipped)
     EXPECT_LE(furtest::maxAbsDifference(cut, all), 2.5 / 255.0);
 }
 
-TEST_F(HiddenShells, FurLongerThanThreeTimesTheTightestBendIsNeverClipped)
+TEST_F(HiddenShells, FurReachingPastThreeTimesTheTightestBendIsNeverClipped)
 {
-    // A thin ring (torus of minor radius 1.5): Leopard's 3 units of fur are
-    // 2 times its tightest bend, clipped, and every view keeps its frame; 4
-    // times as long (8 times the bend) the fur leans out past the outline
-    // from surface turned well away (measured with the rule off during
-    // development: 27/255 over eight views, 1/255 at 2 times as long), and
-    // nothing is clipped.
-    const fur::Mesh ring = fur::makeTorus(20.0, 1.5, 96, 24);
-    ASSERT_TRUE(fur::hiddenShellMesh(ring));
-    ASSERT_NEAR(fur::surfaceShape(ring).smallestBendRadius, 1.5, 0.015);
+    // A thin ring (torus of minor radius 1.5), smooth-shaded and
+    // flat-shaded (its faces 20 degrees apart, hard edges): Leopard's fur
+    // reaches 3.87 units (3 of length, its sway), under 3 times the bend,
+    // clipped, and every view keeps its frame; 4 times as long the fur leans
+    // out past the outline from surface turned well away (measured with the
+    // rule off during development, smooth: 27/255 over eight views, 1/255 at
+    // 2 times as long), and nothing is clipped.
+    const fur::Mesh smooth = fur::makeTorus(20.0, 1.5, 96, 24);
+    const fur::Mesh flat = furtest::flatShaded(fur::makeTorus(20.0, 1.5, 96, 18));
     fur::Preset preset = *fur::findBuiltinPreset("leopard");
-    for (const double lengthScale : {1.0, 4.0}) {
-        SCOPED_TRACE(lengthScale);
-        preset.length.scale = lengthScale;
-        load(preset, ring);
-        for (int view = 0; view < 4; ++view) {
-            fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[0]);
-            f.model = glm::dmat4(1.0);
-            f.camera.target = glm::dvec3(0.0);
-            const double yaw = 0.785 * view, pitch = (view % 2 == 0 ? 0.3 : -0.5);
-            f.camera.eye = 90.0 * glm::dvec3(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch),
-                                             std::sin(pitch));
-            f.camera.up = glm::dvec3(0.0, 0.0, 1.0);
-            fur::fitClipPlanes(f.camera, m_renderer->furBounds());
-            fur::FrameStats clipped, drawnAll;
-            const auto [cut, all] = both(f, 256, &clipped, &drawnAll);
-            EXPECT_EQ(clips(clipped), lengthScale == 1.0) << clipped.variant;
-            EXPECT_GE(fur::compareImages(cut, all).psnr, 80.0);
-            EXPECT_LE(furtest::maxAbsDifference(cut, all), 2.5 / 255.0);
+    for (const fur::Mesh* ring : {&smooth, &flat}) {
+        SCOPED_TRACE(ring == &smooth ? "smooth" : "flat-shaded");
+        ASSERT_TRUE(fur::hiddenShellMesh(*ring));
+        ASSERT_NEAR(fur::surfaceShape(*ring).smallestBendRadius, 1.5, 0.015);
+        for (const double lengthScale : {1.0, 4.0}) {
+            SCOPED_TRACE(lengthScale);
+            preset.length.scale = lengthScale;
+            load(preset, *ring);
+            for (int view = 0; view < 4; ++view) {
+                fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[0]);
+                f.model = glm::dmat4(1.0);
+                f.camera.target = glm::dvec3(0.0);
+                const double yaw = 0.785 * view, pitch = (view % 2 == 0 ? 0.3 : -0.5);
+                f.camera.eye = 90.0 * glm::dvec3(std::cos(yaw) * std::cos(pitch),
+                                                 std::sin(yaw) * std::cos(pitch), std::sin(pitch));
+                f.camera.up = glm::dvec3(0.0, 0.0, 1.0);
+                fur::fitClipPlanes(f.camera, m_renderer->furBounds());
+                fur::FrameStats clipped, drawnAll;
+                const auto [cut, all] = both(f, 256, &clipped, &drawnAll);
+                EXPECT_EQ(clips(clipped), lengthScale == 1.0) << clipped.variant;
+                EXPECT_GE(fur::compareImages(cut, all).psnr, 80.0);
+                EXPECT_LE(furtest::maxAbsDifference(cut, all), 2.5 / 255.0);
+            }
         }
     }
 }

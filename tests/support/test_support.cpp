@@ -57,6 +57,24 @@ fur::Mesh splitUnitCube()
     return m;
 }
 
+fur::Mesh flatShaded(const fur::Mesh& mesh)
+{
+    fur::Mesh flat;
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const glm::vec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]],
+                        c = mesh.positions[mesh.indices[t + 2]];
+        const glm::vec3 normal = glm::normalize(glm::cross(b - a, c - a));
+        for (std::size_t k = 0; k < 3; ++k) {
+            flat.indices.push_back(std::uint32_t(flat.positions.size()));
+            flat.positions.push_back(mesh.positions[mesh.indices[t + k]]);
+            flat.normals.push_back(normal);
+            flat.uvs.push_back(mesh.uvs[mesh.indices[t + k]]);
+        }
+    }
+    flat.up = mesh.up;
+    return flat;
+}
+
 fur::Image patternedImage(int width, int height, int channels, unsigned seed)
 {
     fur::Image image(width, height, channels);

@@ -138,28 +138,70 @@ double largestCreaseOf(const Mesh& mesh, const EdgeNeighbours& n)
     return largest;
 }
 
-// The normals' tightest bend: over the edges of the triangles counted (two
-// ends apart), the edge's length over the angle between its ends' normals.
-// Strands grow along the normals, so this is how fast they fan out.
-double smallestBendRadiusOf(const Mesh& mesh, const EdgeNeighbours& n)
+// The normals' tightest bend (how fast the strands, which grow along them,
+// fan out): along each counted triangle's edges, the edge's length over the
+// angle between its ends' normals; across each shared edge whose two
+// triangles give one of its ends different normals (a hard edge, as flat
+// shading has everywhere: the strands either side follow their own
+// normals), the triangles' mean height above the edge over the angle
+// between their faces.
+// Two normals of one position further apart than this (radians, 0.06
+// degrees) make a hard edge; closer, they are a seam's copies.
+constexpr double kHardEdge = 1e-3;
+
+double smallestBendRadiusOf(const Mesh& mesh, const std::vector<std::uint32_t>& welded,
+                            const EdgeNeighbours& n)
 {
     if (mesh.normals.size() != mesh.positions.size())
         return 0.0;
+    const auto angleBetween = [](const glm::dvec3& u, const glm::dvec3& v) {
+        return std::acos(std::clamp(glm::dot(u, v) / (glm::length(u) * glm::length(v)), -1.0, 1.0));
+    };
     double smallest = std::numeric_limits<double>::infinity();
     for (const std::size_t t : n.triangles)
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t a = mesh.indices[t + std::size_t(k)],
                                 b = mesh.indices[t + std::size_t((k + 1) % 3)];
             const glm::dvec3 na(mesh.normals[a]), nb(mesh.normals[b]);
-            const double lengths = glm::length(na) * glm::length(nb);
-            if (!(lengths > 0.0))
+            if (!(glm::length(na) > 0.0 && glm::length(nb) > 0.0))
                 return 0.0; // a zero normal: no fur direction to measure
-            const double angle = std::acos(std::clamp(glm::dot(na, nb) / lengths, -1.0, 1.0));
+            const double angle = angleBetween(na, nb);
             if (angle > 0.0)
                 smallest = std::min(
                     smallest,
                     glm::length(glm::dvec3(mesh.positions[a]) - glm::dvec3(mesh.positions[b])) / angle);
         }
+    for (const auto& [first, second] : n.pairs) {
+        const std::size_t s = n.triangles[first], t = n.triangles[second];
+        // The shared edge's ends in s (welded to t's), and whether t gives one another normal.
+        std::uint32_t ends[2] = {0, 0};
+        int shared = 0;
+        bool hard = false;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                const std::uint32_t vs = mesh.indices[s + std::size_t(i)],
+                                    vt = mesh.indices[t + std::size_t(j)];
+                if (welded[vs] != welded[vt])
+                    continue;
+                if (shared < 2)
+                    ends[shared++] = vs;
+                // Copies a rounding apart (a seam's) are one normal; one vertex, one normal.
+                hard = hard ||
+                       (vs != vt && mesh.normals[vs] != mesh.normals[vt] &&
+                        angleBetween(glm::dvec3(mesh.normals[vs]), glm::dvec3(mesh.normals[vt])) > kHardEdge);
+            }
+        if (!hard || shared < 2)
+            continue;
+        const glm::dvec3 f = faceNormal(mesh, s), g = faceNormal(mesh, t);
+        const double edge =
+            glm::length(glm::dvec3(mesh.positions[ends[0]]) - glm::dvec3(mesh.positions[ends[1]]));
+        if (!(glm::length(f) > 0.0 && glm::length(g) > 0.0 && edge > 0.0))
+            continue; // no area, no side
+        const double angle = angleBetween(f, g);
+        // |f| is twice the triangle's area: its height above the edge is |f| / edge.
+        if (angle > 0.0)
+            smallest = std::min(smallest, 0.5 * (glm::length(f) + glm::length(g)) / edge / angle);
+    }
     return smallest;
 }
 
@@ -234,7 +276,7 @@ SurfaceShape surfaceShape(const Mesh& mesh)
     const EdgeNeighbours n = edgeNeighbours(welded, mesh.indices);
     shape.closed = n.closed;
     shape.largestCrease = largestCreaseOf(mesh, n);
-    shape.smallestBendRadius = smallestBendRadiusOf(mesh, n);
+    shape.smallestBendRadius = smallestBendRadiusOf(mesh, welded, n);
     const bool normalsOut = std::all_of(shape.normalDeviations.begin(), shape.normalDeviations.end(),
                                         [](double d) { return d < std::numbers::pi / 2.0; });
     shape.outward = shape.closed && normalsOut && everyPiecePositive(mesh, n);

@@ -640,9 +640,10 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     hiddenScene.clippableMesh =
         mesh.hiddenShellMesh && mesh.arrangedIndices.size() == mesh.storedIndices.size();
     hiddenScene.bendRadius = mesh.bendRadius;
-    // The longest strand in the mesh's units (the fur grows in preset units, furScale of the mesh's each).
-    hiddenScene.furLength = preset.shells.thickness * preset.shells.layers * preset.length.scale *
-                            d.maxima().length * params.furScale;
+    // The fur's reach (its longest strand and the wind's sway, as its bounds
+    // grow by) in the mesh's units: the fur grows in preset units, furScale
+    // of the mesh's each.
+    hiddenScene.furLength = furReach(preset, d.maxima().length, params.furScale);
     hiddenScene.posed = posed;
     hiddenScene.bent = preset.groom.combs() || preset.groom.hangs() || preset.wind.strength > 0.0;
     hiddenScene.model = glm::dmat3(model);

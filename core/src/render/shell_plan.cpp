@@ -61,10 +61,14 @@ ContentMaxima contentMaxima(const Preset& preset, const Mesh& mesh, const Materi
                          mesh.hasLengthFactors(), maxFactor);
 }
 
+double furReach(const Preset& preset, double maxLengthFactor, double furScale)
+{
+    return maxFurReach(preset) * preset.length.scale * std::max(maxLengthFactor, 0.0) * furScale;
+}
+
 Bounds furBounds(const Preset& preset, const Bounds& meshBounds, double maxLengthFactor, double furScale)
 {
-    return meshBounds.grown(maxFurReach(preset) * preset.length.scale * std::max(maxLengthFactor, 0.0) *
-                            furScale);
+    return meshBounds.grown(furReach(preset, maxLengthFactor, furScale));
 }
 
 namespace {

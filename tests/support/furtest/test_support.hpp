@@ -36,4 +36,8 @@ fur::Image patternedImage(int width, int height, int channels, unsigned seed);
 // normal and UV (0, 0).
 fur::Mesh splitUnitCube();
 
+// `mesh` flat-shaded: every triangle its own three vertices, each with the
+// triangle's face normal (UVs kept), as an exporter's hard edges give.
+fur::Mesh flatShaded(const fur::Mesh& mesh);
+
 } // namespace furtest

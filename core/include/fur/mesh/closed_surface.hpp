@@ -64,10 +64,12 @@ struct SurfaceShape {
     double largestCrease = 0.0;           // largestCreaseAngle
     // The vertex normals' tightest bend (the strands grow along them): over
     // the edges of the triangles closedSurface counts, the edge's length
-    // over the angle between its two ends' normals; about a smooth sphere's
-    // radius, a torus's minor radius, a rounded edge's radius; infinity
-    // where no normal turns (a plane, flat-shaded faces); 0 without normals
-    // or with a zero normal.
+    // over the angle between its two ends' normals, and across each hard
+    // edge (its two triangles give an end different normals, as flat
+    // shading does) their mean height above it over the angle between
+    // their faces; about a sphere's radius, a torus's minor radius, a
+    // rounded edge's radius, smooth or flat-shaded; infinity where nothing
+    // turns (a plane); 0 without normals or with a zero normal.
     double smallestBendRadius = 0.0;
 };
 SurfaceShape surfaceShape(const Mesh& mesh);

@@ -15,7 +15,7 @@
 // its normal's deviation from its faces, attribute 10): no fragment
 // there is rasterised, shaded or depth-tested. The rule is the base's: fur
 // much longer than the mesh's bends are tight reaches further past the
-// outline, so the clip is off under fur longer than
+// outline, so the clip is off under fur reaching further than
 // kHiddenShellMaxLengthPerBendRadius times the tightest bend, and the
 // facing margin below is what was measured to cover the rest
 // (docs/benchmarks.md); strands bent sideways (a comb, gravity, a steady
@@ -60,8 +60,9 @@ constexpr double kHiddenShellMaxCrease = 0.5235987755982988;
 // kHiddenShellMaxCrease.
 bool hiddenShellMesh(const Mesh& mesh);
 
-// 3: the longest strand a mesh's hidden shells may be clipped under, per
-// unit of its tightest bend (SurfaceShape::smallestBendRadius). Fur much
+// 3: the furthest reach of fur (furReach: the longest strand and the
+// wind's sway) a mesh's hidden shells may be clipped under, per unit of its
+// tightest bend (SurfaceShape::smallestBendRadius). Fur much
 // longer than a thin part is thick leans out past the outline from surface
 // turned well away. Measured during development (Leopard, eight views at
 // 400 x 400, the clipped frame against the unclipped one): on a torus of
@@ -86,7 +87,7 @@ HiddenShellSurface hiddenShellSurface(const Mesh& mesh);
 struct HiddenShellScene {
     bool clippableMesh = false; // hiddenShellMesh, over the triangles the base draws
     double bendRadius = 0.0;    // its HiddenShellSurface::bendRadius, in the mesh's units
-    double furLength = 0.0;     // the longest strand, in the mesh's units
+    double furLength = 0.0;     // the fur's reach (furReach), in the mesh's units
     bool posed = false;         // skinned or morphed: the bind pose's check says nothing of the pose
     // Strands bent sideways by a comb, gravity or a steady wind: they may
     // lean past the outline from surface turned well away (not measured).

@@ -53,8 +53,12 @@ struct ShellPlan {
     bool eyeOutsideFur = false;
 };
 
-// The mesh bounds grown by the furthest the fur can reach (shell length,
-// sway, bend, times `furScale`: FrameParams::furScale), in model space.
+// The furthest the fur can reach from the surface in the mesh's units
+// (maxFurReach: shell length, sway, bend; times the length scale, the
+// largest length factor and `furScale`: FrameParams::furScale).
+double furReach(const Preset& preset, double maxLengthFactor, double furScale = 1.0);
+
+// The mesh bounds grown by furReach, in model space.
 Bounds furBounds(const Preset& preset, const Bounds& meshBounds, double maxLengthFactor,
                  double furScale = 1.0);
 
