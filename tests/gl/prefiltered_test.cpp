@@ -24,12 +24,29 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <utility>
 
 using furtest::GlTest;
 
 namespace {
 
-class Prefiltered : public GlTest {};
+class Prefiltered : public GlTest {
+protected:
+    // `f` drawn as prefiltered shells, then as the same layers stacked
+    // (asserting the renderer stacked them): the two frames.
+    std::pair<fur::Image, fur::Image> separateAndStacked(fur::FrameParams f, int width, int height)
+    {
+        f.prefiltered = true;
+        f.prefilteredStack = false;
+        fur::Image separate = render(f, width, height);
+        f.prefilteredStack = true;
+        fur::FrameStats stats;
+        fur::Image stacked = render(f, width, height, &stats);
+        EXPECT_TRUE(stats.prefilteredStack);
+        EXPECT_EQ(stats.shellsDrawn, 1);
+        return {std::move(separate), std::move(stacked)};
+    }
+};
 
 // A ramp whose colour and alpha change over the fur's height.
 fur::ColourRamp changingRamp()
@@ -255,13 +272,8 @@ TEST_F(Prefiltered, OneLayerStackedIsTheOnePrefilteredShell)
         SCOPED_TRACE(id);
         load(*fur::findBuiltinPreset(id));
         for (const int view : {0, 2}) {
-            fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[view], 1);
-            f.prefiltered = true;
-            const fur::Image one = render(f, 160, 160);
-            f.prefilteredStack = true;
-            fur::FrameStats stats;
-            const fur::Image stacked = render(f, 160, 160, &stats);
-            EXPECT_TRUE(stats.prefilteredStack);
+            const auto [one, stacked] =
+                separateAndStacked(fur::referenceViewFrame(fur::kReferenceViews[view], 1), 160, 160);
             EXPECT_LE(furtest::maxAbsDifference(one, stacked), 1.0 / 255.0);
         }
     }
@@ -393,13 +405,7 @@ TEST_F(Prefiltered, StackedLayersStayCloseToTheSeparateShellsFarAway)
         converged.shellCount = 256;
         const fur::Image limit = render(converged, 640, 360, nullptr, fur::ColourFormat::Rgba16F);
         f.shellCount = 3;
-        f.prefiltered = true;
-        const fur::Image separate = render(f, 640, 360);
-        f.prefilteredStack = true;
-        fur::FrameStats stats;
-        const fur::Image stacked = render(f, 640, 360, &stats);
-        EXPECT_TRUE(stats.prefilteredStack);
-        EXPECT_EQ(stats.shellsDrawn, 1);
+        const auto [separate, stacked] = separateAndStacked(f, 640, 360);
         const double separateToLimit = fur::compareImages(separate, limit).psnr;
         const double stackedToLimit = fur::compareImages(stacked, limit).psnr;
         const double between = fur::compareImages(stacked, separate).psnr;

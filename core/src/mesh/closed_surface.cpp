@@ -125,54 +125,39 @@ std::vector<double> normalDeviationsWelded(const Mesh& mesh, const std::vector<s
     return deviation;
 }
 
-double largestCreaseOf(const Mesh& mesh, const EdgeNeighbours& n)
+// The angle between two vectors of nonzero length.
+double angleBetween(const glm::dvec3& u, const glm::dvec3& v)
 {
-    double largest = 0.0;
-    for (const auto& [first, second] : n.pairs) {
-        const glm::dvec3 f = faceNormal(mesh, n.triangles[first]), g = faceNormal(mesh, n.triangles[second]);
-        const double lengths = glm::length(f) * glm::length(g);
-        if (!(lengths > 0.0))
-            continue; // no area, no side
-        largest = std::max(largest, std::acos(std::clamp(glm::dot(f, g) / lengths, -1.0, 1.0)));
-    }
-    return largest;
+    return std::acos(std::clamp(glm::dot(u, v) / (glm::length(u) * glm::length(v)), -1.0, 1.0));
 }
 
-// The normals' tightest bend (how fast the strands, which grow along them,
-// fan out): along each counted triangle's edges, the edge's length over the
-// angle between its ends' normals; across each shared edge whose two
-// triangles give one of its ends different normals (a hard edge, as flat
-// shading has everywhere: the strands either side follow their own
-// normals), the triangles' mean height above the edge over the angle
-// between their faces.
 // Two normals of one position further apart than this (radians, 0.06
 // degrees) make a hard edge; closer, they are a seam's copies.
 constexpr double kHardEdge = 1e-3;
 
-double smallestBendRadiusOf(const Mesh& mesh, const std::vector<std::uint32_t>& welded,
-                            const EdgeNeighbours& n)
+// The turns across the shared edges, one pass: the largest angle between
+// two triangles' faces (the sharpest crease), and the tightest bend across
+// a hard edge (its two triangles give one of its ends different normals, as
+// flat shading has everywhere: the strands either side follow their own
+// normals), the triangles' mean height above the edge over that angle.
+struct EdgeTurns {
+    double largestCrease = 0.0;
+    double tightestHardBend = std::numeric_limits<double>::infinity();
+};
+
+EdgeTurns edgeTurns(const Mesh& mesh, const std::vector<std::uint32_t>& welded, const EdgeNeighbours& n)
 {
-    if (mesh.normals.size() != mesh.positions.size())
-        return 0.0;
-    const auto angleBetween = [](const glm::dvec3& u, const glm::dvec3& v) {
-        return std::acos(std::clamp(glm::dot(u, v) / (glm::length(u) * glm::length(v)), -1.0, 1.0));
-    };
-    double smallest = std::numeric_limits<double>::infinity();
-    for (const std::size_t t : n.triangles)
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t a = mesh.indices[t + std::size_t(k)],
-                                b = mesh.indices[t + std::size_t((k + 1) % 3)];
-            const glm::dvec3 na(mesh.normals[a]), nb(mesh.normals[b]);
-            if (!(glm::length(na) > 0.0 && glm::length(nb) > 0.0))
-                return 0.0; // a zero normal: no fur direction to measure
-            const double angle = angleBetween(na, nb);
-            if (angle > 0.0)
-                smallest = std::min(
-                    smallest,
-                    glm::length(glm::dvec3(mesh.positions[a]) - glm::dvec3(mesh.positions[b])) / angle);
-        }
+    const bool normals = mesh.normals.size() == mesh.positions.size();
+    EdgeTurns turns;
     for (const auto& [first, second] : n.pairs) {
         const std::size_t s = n.triangles[first], t = n.triangles[second];
+        const glm::dvec3 f = faceNormal(mesh, s), g = faceNormal(mesh, t);
+        if (!(glm::length(f) > 0.0 && glm::length(g) > 0.0))
+            continue; // no area, no side
+        const double angle = angleBetween(f, g);
+        turns.largestCrease = std::max(turns.largestCrease, angle);
+        if (!normals || !(angle > 0.0))
+            continue;
         // The shared edge's ends in s (welded to t's), and whether t gives one another normal.
         std::uint32_t ends[2] = {0, 0};
         int shared = 0;
@@ -190,18 +175,37 @@ double smallestBendRadiusOf(const Mesh& mesh, const std::vector<std::uint32_t>& 
                        (vs != vt && mesh.normals[vs] != mesh.normals[vt] &&
                         angleBetween(glm::dvec3(mesh.normals[vs]), glm::dvec3(mesh.normals[vt])) > kHardEdge);
             }
-        if (!hard || shared < 2)
-            continue;
-        const glm::dvec3 f = faceNormal(mesh, s), g = faceNormal(mesh, t);
         const double edge =
             glm::length(glm::dvec3(mesh.positions[ends[0]]) - glm::dvec3(mesh.positions[ends[1]]));
-        if (!(glm::length(f) > 0.0 && glm::length(g) > 0.0 && edge > 0.0))
-            continue; // no area, no side
-        const double angle = angleBetween(f, g);
         // |f| is twice the triangle's area: its height above the edge is |f| / edge.
-        if (angle > 0.0)
-            smallest = std::min(smallest, 0.5 * (glm::length(f) + glm::length(g)) / edge / angle);
+        if (hard && shared == 2 && edge > 0.0)
+            turns.tightestHardBend =
+                std::min(turns.tightestHardBend, 0.5 * (glm::length(f) + glm::length(g)) / edge / angle);
     }
+    return turns;
+}
+
+// The normals' tightest bend along the counted triangles' edges (how fast
+// the strands, which grow along them, fan out): the edge's length over the
+// angle between its ends' normals; 0 without normals or with a zero one.
+double tightestBendAlongEdges(const Mesh& mesh, const EdgeNeighbours& n)
+{
+    if (mesh.normals.size() != mesh.positions.size())
+        return 0.0;
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const std::size_t t : n.triangles)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = mesh.indices[t + std::size_t(k)],
+                                b = mesh.indices[t + std::size_t((k + 1) % 3)];
+            const glm::dvec3 na(mesh.normals[a]), nb(mesh.normals[b]);
+            if (!(glm::length(na) > 0.0 && glm::length(nb) > 0.0))
+                return 0.0; // a zero normal: no fur direction to measure
+            const double angle = angleBetween(na, nb);
+            if (angle > 0.0)
+                smallest = std::min(
+                    smallest,
+                    glm::length(glm::dvec3(mesh.positions[a]) - glm::dvec3(mesh.positions[b])) / angle);
+        }
     return smallest;
 }
 
@@ -260,7 +264,8 @@ double largestNormalDeviation(const Mesh& mesh)
 
 double largestCreaseAngle(const Mesh& mesh)
 {
-    return largestCreaseOf(mesh, edgeNeighbours(weldedVertices(mesh.positions), mesh.indices));
+    const std::vector<std::uint32_t> welded = weldedVertices(mesh.positions);
+    return edgeTurns(mesh, welded, edgeNeighbours(welded, mesh.indices)).largestCrease;
 }
 
 bool closedOutwardSurface(const Mesh& mesh)
@@ -275,8 +280,10 @@ SurfaceShape surfaceShape(const Mesh& mesh)
     shape.normalDeviations = normalDeviationsWelded(mesh, welded);
     const EdgeNeighbours n = edgeNeighbours(welded, mesh.indices);
     shape.closed = n.closed;
-    shape.largestCrease = largestCreaseOf(mesh, n);
-    shape.smallestBendRadius = smallestBendRadiusOf(mesh, welded, n);
+    const EdgeTurns turns = edgeTurns(mesh, welded, n);
+    shape.largestCrease = turns.largestCrease;
+    const double along = tightestBendAlongEdges(mesh, n);
+    shape.smallestBendRadius = along > 0.0 ? std::min(along, turns.tightestHardBend) : 0.0;
     const bool normalsOut = std::all_of(shape.normalDeviations.begin(), shape.normalDeviations.end(),
                                         [](double d) { return d < std::numbers::pi / 2.0; });
     shape.outward = shape.closed && normalsOut && everyPiecePositive(mesh, n);
