@@ -5,6 +5,7 @@
 #include <fur/image/image_io.hpp>
 #include <fur/material/preset_export.hpp>
 #include <fur/preset/builtin_presets.hpp>
+#include <fur/preset/preset_fields.hpp>
 #include <fur/preset/preset_io.hpp>
 #include <fur/sources/sources.hpp>
 
@@ -280,7 +281,7 @@ bool DocumentController::applyEdit(const fur::Preset& preset, const QString& des
     try {
         // The same rules as a preset file (ranges, choices, and the ones
         // across fields), so the editor can never save what it cannot load.
-        fur::parsePreset(fur::presetToJson(preset), m_document.displayName().toStdString());
+        fur::validatePreset(preset, m_document.displayName().toStdString());
         // The images must load too; a slider elsewhere in the preset keeps them.
         if (!sameTextureSources(preset.textures, m_document.preset().textures))
             loadDocumentTextures(preset);

@@ -1,14 +1,18 @@
 #pragma once
 // The parameter dock: a control for every preset value, grouped (Shells,
-// Colour, Textures, Wind, Length, Shading, Quality), ranges from fur::limits. Each
-// control reports a whole new preset; the window validates and applies it.
+// Colour, Textures, Wind, Length, Shading, Quality), each row made from the
+// preset field table (fur/preset/preset_fields.hpp: label, range, slider,
+// tooltip). Each control reports a whole new preset; the window validates
+// and applies it.
 #include <fur/material/material_textures.hpp>
 #include <fur/preset/preset.hpp>
+#include <fur/preset/preset_fields.hpp>
 
 #include <QScrollArea>
 #include <QString>
 #include <functional>
 #include <map>
+#include <string_view>
 #include <vector>
 
 class QCheckBox;
@@ -47,6 +51,8 @@ public:
     QCheckBox* animateBox() const { return m_animate; }
     QStringList numberKeys() const;
 
+    static QString text(std::string_view utf8);
+
 signals:
     void presetEdited(const fur::Preset& preset, const QString& description, const QString& key,
                       bool continuing);
@@ -67,7 +73,10 @@ private:
     void addColour(QFormLayout* form, const QString& key, const QString& label,
                    std::function<glm::dvec3(const fur::Preset&)> get,
                    std::function<void(fur::Preset&, const glm::dvec3&)> set);
-    void addShadingGroup();
+    void addFieldRow(QFormLayout* form, const fur::PresetField& field);
+    void addCustomRow(QFormLayout* form, const fur::PresetField& field);
+    void addStrandMaskView(QFormLayout* form);
+    void addShadingEnabling();
     void addSlot(QFormLayout* form, const QString& key, const QString& label, fur::TextureUse use,
                  fur::TextureSlot fur::TextureSettings::*member);
 

@@ -10,6 +10,7 @@
 #include "viewport.hpp"
 
 #include <fur/image/image_io.hpp>
+#include <fur/preset/preset_fields.hpp>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -337,6 +338,59 @@ private slots:
         };
         QVERIFY(offersStrand(alpha));
         QVERIFY(!offersStrand(panel().slotEditor("textures.length")));
+    }
+
+    void everyPresetFieldHasItsControl()
+    {
+        // The panel's rows are made from the preset field table: each field
+        // with a generated row has its control under its key, and moving a
+        // number moves that field (read through the table's own path).
+        for (const fur::PresetField& field : fur::presetFields()) {
+            if (field.editor.row != fur::EditorRow::Generated)
+                continue;
+            const QString key = furstudio::ParameterPanel::text(field.editor.key);
+            switch (field.type) {
+            case fur::FieldType::Bool:
+                QVERIFY2(panel().checkBox(key), qPrintable(key));
+                break;
+            case fur::FieldType::Choice:
+                QVERIFY2(panel().comboBox(key), qPrintable(key));
+                QCOMPARE(panel().comboBox(key)->count(), int(field.choices.size()));
+                break;
+            case fur::FieldType::Colour:
+                QVERIFY2(panel().colourButton(key), qPrintable(key));
+                break;
+            case fur::FieldType::Slot:
+                QVERIFY2(panel().slotEditor(key), qPrintable(key));
+                break;
+            case fur::FieldType::Integer:
+            case fur::FieldType::Number:
+            case fur::FieldType::Vector: {
+                for (int c = 0; c < field.components; ++c) {
+                    const QString componentKey =
+                        field.components == 1
+                            ? key
+                            : key + "." + QString("uvxyz").mid(field.components == 2 ? c : 2 + c, 1);
+                    furstudio::NumberControl* control = panel().number(componentKey);
+                    QVERIFY2(control, qPrintable(componentKey));
+                    // The spin box holds the field's own range: what it offers, a file can hold.
+                    QVERIFY2(qFuzzyCompare(1.0 + control->spinBox()->minimum(), 1.0 + field.range.min),
+                             qPrintable(componentKey));
+                    QVERIFY2(qFuzzyCompare(control->spinBox()->maximum(), field.range.max),
+                             qPrintable(componentKey));
+                    const double before = field.get(f.document().preset(), c);
+                    QDoubleSpinBox* spin = control->spinBox();
+                    spin->setValue(spin->value() == spin->maximum() ? spin->value() - spin->singleStep()
+                                                                    : spin->value() + spin->singleStep());
+                    QVERIFY2(field.get(f.document().preset(), c) != before, qPrintable(componentKey));
+                }
+                break;
+            }
+            case fur::FieldType::Text:
+            case fur::FieldType::Stops:
+                break;
+            }
+        }
     }
 
     void everyNumberControlReachesThePreset()

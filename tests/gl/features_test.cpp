@@ -76,6 +76,9 @@ TEST_F(LengthTest, LengthTextureScalesTheFur)
     std::fill(t.length.pixels.begin(), t.length.pixels.end(), 0.2f);
     m_renderer->setTextures(t);
     p.length.source = fur::LengthSource::Texture;
+    // A preset whose length comes from a texture names one (validatePreset);
+    // the image itself is the one set above.
+    p.textures.length = fur::TextureSlot::fromFile("length.png");
     m_renderer->setPreset(p);
     fur::FrameStats stats;
     render(frameOn(0.0), 32, 32, &stats);

@@ -27,6 +27,8 @@ std::string lineAndColumn(std::string_view text, std::size_t byte)
     return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
+} // namespace
+
 std::string formatNumber(double v)
 {
     std::ostringstream s;
@@ -34,6 +36,8 @@ std::string formatNumber(double v)
     s << v;
     return s.str();
 }
+
+namespace {
 
 // The first bytes of UTF-8 `text`, at most `limit`, cut before a
 // character's continuation bytes: a cut inside a character would leave
@@ -149,6 +153,11 @@ void Node::fail(std::string_view reason) const
 }
 
 void Node::expectObject(std::initializer_list<std::string_view> allowed) const
+{
+    expectObject(std::span<const std::string_view>(allowed.begin(), allowed.size()));
+}
+
+void Node::expectObject(std::span<const std::string_view> allowed) const
 {
     if (!m_value->is_object())
         fail("expected an object, got " + describe(*m_value));

@@ -38,11 +38,13 @@ public:
 
     const nlohmann::json& value() const { return *m_value; }
     const std::string& path() const { return m_path; }
+    std::string_view source() const { return m_source; }
     bool isNull() const { return m_value->is_null(); }
 
     // Object access. `allowed` lists every key the object may have; anything
     // else is reported (typos in hand-written presets must not pass silently).
     void expectObject(std::initializer_list<std::string_view> allowed) const;
+    void expectObject(std::span<const std::string_view> allowed) const;
     Node child(std::string_view key) const; // required key
     bool has(std::string_view key) const;
     Node element(std::size_t index) const;
@@ -70,5 +72,7 @@ private:
 inline constexpr std::size_t kExcerptLength = 60;
 std::string describe(const nlohmann::json& value);
 std::string formatRange(Range range);
+// A number as messages write it: up to 10 significant digits.
+std::string formatNumber(double v);
 
 } // namespace fur::json

@@ -10,6 +10,7 @@
 
 #include <fur/base/error.hpp>
 #include <fur/material/base_colours.hpp>
+#include <fur/preset/preset_fields.hpp>
 #include <fur/render/content_hash.hpp>
 #include <fur/render/hidden_shells.hpp>
 #include <fur/render/prefiltered_shells.hpp>
@@ -383,6 +384,9 @@ void Renderer::setPreset(const Preset& preset)
 {
     if (preset == m_impl->preset)
         return;
+    // What a file may not say may not be drawn either: uvScale 0 would make
+    // infinite coordinates, clumps 0 a division by zero in fur.frag.
+    validatePreset(preset, "preset \"" + preset.name + "\"");
     m_impl->preset = preset;
     ++m_impl->revision;
     if (preset.textures.mipmaps != m_impl->texturesMipmapped) {

@@ -212,7 +212,8 @@ struct Preset {
     bool operator==(const Preset&) const = default;
 };
 
-// Allowed ranges, shared by the JSON validator and the editor's controls.
+// Allowed ranges: the preset field table's (fur/preset/preset_fields.hpp),
+// which the reader, validatePreset and the editor's controls go by.
 namespace limits {
 constexpr int kMinLayers = 1;
 constexpr int kMaxLayers = 256;

@@ -44,6 +44,8 @@ public:
     // with setTextures then.
     bool updatePaintedMap(PaintableMap which, const Image& map, int x, int y, int width, int height);
     // Parameters only: no upload. Mipmaps follow preset.textures.mipmaps.
+    // A preset the file format would refuse (validatePreset) throws
+    // fur::Error naming the field's path, and the renderer keeps the last.
     void setPreset(const Preset& preset);
 
     const Preset& preset() const;
