@@ -144,6 +144,24 @@ TEST(ShellPlan, TheFursReachIsItsLengthAndSwayInTheMeshsUnits)
               kBox.max + glm::dvec3(fur::furReach(leopard, 1.5, 0.01)));
 }
 
+TEST(ShellPlan, TheFursReachHoldsTheLongestMotionBend)
+{
+    // Leopard's 3 + sqrt(3) x 0.5 with motion on: the tips lag up to maxBend
+    // (10 preset units by default, three times its fur) further, however
+    // fast the surface moves; with motion off (strength 0) nothing is added.
+    fur::Preset leopard = *fur::findBuiltinPreset("leopard");
+    const double still = 20 * 0.15 + std::sqrt(3.0) * 0.5;
+    EXPECT_NEAR(fur::furReach(leopard, 1.0), still, 1e-12);
+    leopard.motion.strength = 0.1;
+    ASSERT_EQ(leopard.motion.maxBend, 10.0);
+    EXPECT_NEAR(fur::furReach(leopard, 1.0), still + 10.0, 1e-12);
+    // In the mesh's units: the bend scales with the length factor and fur scale as the strand does.
+    leopard.motion.maxBend = 4.0;
+    EXPECT_NEAR(fur::furReach(leopard, 1.5, 0.01), (still + 4.0) * 1.5 * 0.01, 1e-12);
+    leopard.motion.maxBend = 0.0; // a bend of at most 0 is off
+    EXPECT_NEAR(fur::furReach(leopard, 1.0), still, 1e-12);
+}
+
 TEST(ShellPlan, MaximaFollowTheLengthSource)
 {
     fur::Image mask(2, 1, 1);

@@ -53,8 +53,12 @@ ShellFrame shellFrame(const Preset& preset, double timeSeconds, int shellCount)
 double maxFurReach(const Preset& preset)
 {
     const double length = preset.shells.thickness * preset.shells.layers;
-    // Each sway axis moves up to waveScale; all three together up to sqrt(3) of it.
-    return length + std::sqrt(3.0) * preset.wind.waveScale + preset.wind.strength;
+    // Each sway axis moves up to waveScale; all three together up to sqrt(3)
+    // of it. The motion bend moves the tips up to maxBend more (fur.vert
+    // limits its length, then weights it by height and the length factor),
+    // whatever the surface's speed: fast fur is neither culled nor clipped.
+    const double motion = preset.motion.on() ? preset.motion.maxBend : 0.0;
+    return length + std::sqrt(3.0) * preset.wind.waveScale + preset.wind.strength + motion;
 }
 
 } // namespace fur

@@ -41,7 +41,8 @@ double gustFactor(const WindSettings& wind, double timeSeconds);
 ShellFrame shellFrame(const Preset& preset, double timeSeconds, int shellCount);
 
 // The largest distance any shell vertex can move from its base vertex, for a
-// unit length factor: shell length plus sway and bend amplitude.
+// unit length factor: shell length plus sway, the wind's bend and the
+// motion bend's longest (motion.maxBend, when motion is on).
 double maxFurReach(const Preset& preset);
 
 } // namespace fur
