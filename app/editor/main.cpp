@@ -101,9 +101,14 @@ int main(int argc, char* argv[])
                        turntableOption});
     parser.process(app);
 
-    furstudio::DialogPrompter prompter;
+    // Unattended modes never wait for a person: errors go to stderr and the
+    // run ends with a non-zero status instead of opening a dialog.
+    const bool unattended =
+        parser.isSet(screenshotOption) || parser.isSet(measureOption) || parser.isSet(strokeOption);
+    furstudio::DialogPrompter dialogs;
+    furstudio::StderrPrompter toStderr;
+    furstudio::Prompter& prompter = unattended ? static_cast<furstudio::Prompter&>(toStderr) : dialogs;
     furstudio::MainWindow window(prompter, {});
-    const bool unattended = parser.isSet(screenshotOption) || parser.isSet(measureOption);
     const QString preset = parser.isSet(presetOption)               ? parser.value(presetOption)
                            : parser.positionalArguments().isEmpty() ? QString()
                                                                     : parser.positionalArguments().front();
@@ -196,5 +201,8 @@ int main(int argc, char* argv[])
         }
         measureFrames(window, frames, size);
     }
-    return app.exec();
+    if (toStderr.failed())
+        return 1;
+    const int status = app.exec();
+    return toStderr.failed() ? std::max(status, 1) : status;
 }

@@ -1,14 +1,23 @@
 #include "prompter.hpp"
 
 #include <QColorDialog>
+#include <QCoreApplication>
 #include <QFileDialog>
 #include <QMessageBox>
+#include <cstdio>
 
 namespace furstudio {
 
 void DialogPrompter::showError(QWidget* parent, const QString& title, const QString& message)
 {
     QMessageBox::critical(parent, title, message);
+}
+
+void StderrPrompter::showError(QWidget*, const QString& title, const QString& message)
+{
+    std::fprintf(stderr, "furstudio: %s: %s\n", qPrintable(title), qPrintable(message));
+    m_failed = true;
+    QCoreApplication::exit(1);
 }
 
 SaveChoice DialogPrompter::askToSave(QWidget* parent, const QString& documentName)

@@ -40,4 +40,24 @@ public:
     std::optional<QColor> chooseColour(QWidget* parent, const QColor& initial) override;
 };
 
+// Unattended runs (--screenshot, --measure-frames, --paint-stroke): nobody
+// is there to answer. An error goes to stderr and ends the run with exit
+// status 1 (at once when the event loop runs; before it, failed() tells
+// main); every question gets the answer that changes nothing.
+class StderrPrompter : public Prompter {
+public:
+    void showError(QWidget* parent, const QString& title, const QString& message) override;
+    SaveChoice askToSave(QWidget*, const QString&) override { return SaveChoice::Discard; }
+    bool askToRestore(QWidget*, const QString&) override { return false; }
+    QString openFile(QWidget*, const QString&, const QString&) override { return {}; }
+    QString saveFile(QWidget*, const QString&, const QString&, const QString&) override { return {}; }
+    QString chooseFolder(QWidget*, const QString&, const QString&) override { return {}; }
+    std::optional<QColor> chooseColour(QWidget*, const QColor&) override { return std::nullopt; }
+
+    bool failed() const { return m_failed; }
+
+private:
+    bool m_failed = false;
+};
+
 } // namespace furstudio

@@ -15,3 +15,10 @@ add_dependencies(furstudio_editor_tests fur)
 add_test(NAME editor_tests
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:furstudio_editor_tests>)
 set_tests_properties(editor_tests PROPERTIES LABELS editor ENVIRONMENT "QT_QPA_PLATFORM=xcb;QTEST_DISABLE_STACK_DUMP=1" TIMEOUT 900)
+
+# The unattended modes on bad input: stderr and a non-zero exit, never a dialog.
+add_test(NAME editor_unattended_errors
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/unattended_test.sh
+                 $<TARGET_FILE:furstudio>)
+set_tests_properties(editor_unattended_errors PROPERTIES LABELS editor ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+                                                         TIMEOUT 300)
