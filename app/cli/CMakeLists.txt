@@ -8,4 +8,4 @@ target_link_libraries(fur_plot PUBLIC fur_core PRIVATE fur_warnings PkgConfig::C
 
 add_executable(fur main.cpp cli_options.cpp render_command.cpp check_command.cpp file_commands.cpp diff_command.cpp
                    bench_command.cpp bench_report.cpp stage_options.cpp)
-target_link_libraries(fur PRIVATE fur_core fur_plot fur_warnings CLI11::CLI11)
+target_link_libraries(fur PRIVATE fur_core fur_reference fur_plot fur_warnings CLI11::CLI11)

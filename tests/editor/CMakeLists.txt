@@ -22,3 +22,9 @@ add_test(NAME editor_unattended_errors
                  $<TARGET_FILE:furstudio>)
 set_tests_properties(editor_unattended_errors PROPERTIES LABELS editor ENVIRONMENT "QT_QPA_PLATFORM=xcb"
                                                          TIMEOUT 300)
+
+# The editor links no oracle code (core/CMakeLists.txt: fur_reference is the
+# tests' and the CLI's): no fur::reference:: symbol in the program.
+add_test(NAME editor_links_no_reference
+         COMMAND sh -c "nm -C \"$0\" | grep -c 'fur::reference::' | grep -qx 0" $<TARGET_FILE:furstudio>)
+set_tests_properties(editor_links_no_reference PROPERTIES LABELS editor)
