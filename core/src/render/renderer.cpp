@@ -708,6 +708,7 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         gl::ShellFeatures bareFeatures = baseFeatures;
         bareFeatures.lit = true;
         bareFeatures.bare = true;
+        bareFeatures.meshColour = true; // its material's colour in uDiffuse
         bareFeatures.lights = std::min(int(params.stage.lights.size()), kMaxStageLights);
         const gl::ShellProgram& program = d.programs.get(bareFeatures);
         glUseProgram(program.program.id());

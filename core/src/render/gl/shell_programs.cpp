@@ -2,75 +2,146 @@
 
 #include "shader_program.hpp"
 
+#include <fur/base/error.hpp>
+#include <fur/lighting/stage.hpp>
+
 #include <vector>
 
 namespace fur::gl {
 
+namespace {
+
+enum class Show { Lead, Flag, Glued, Count, CountWithPrevious };
+
+// What one entry of FUR_SHELL_FEATURES shows: its name in describe() and
+// its #define, or nothing (the same rule for both).
+bool shown(Show show, int value, bool previousOn)
+{
+    switch (show) {
+    case Show::Lead:
+    case Show::Flag:
+    case Show::Glued:
+        return value != 0;
+    case Show::Count:
+        return value > 0;
+    case Show::CountWithPrevious:
+        return previousOn;
+    }
+    return false;
+}
+
+// The combinations the shaders do not support: each a rule the renderer
+// keeps when it picks a frame's features, checked again before a compile.
+struct Rule {
+    const char* what;
+    bool (*broken)(const ShellFeatures&);
+};
+
+constexpr Rule kRules[] = {
+    {"a shell feature in the base pass (wind, length, correction, groups, prefiltered, motion, groom, strand "
+     "shape, fins, probes, packed, hidden-cull need shells)",
+     [](const ShellFeatures& f) {
+         return !f.shells &&
+                (f.wind || f.lengthVertex || f.lengthTexture || f.opacityCorrection || f.shellGroups ||
+                 f.prefiltered || f.motion || f.groom || f.strandShape || f.fins || f.probeNoDiffuse ||
+                 f.probeNoMask || f.packedMask || f.hiddenShellCull);
+     }},
+    {"a bare part's pass is the base pass, lit, with its material's colour",
+     [](const ShellFeatures& f) { return f.bare && (f.shells || !f.lit || !f.meshColour); }},
+    {"mesh-uv without a length map",
+     [](const ShellFeatures& f) { return f.lengthMeshUv && !f.lengthTexture; }},
+    {"groups and prefiltered layers both",
+     [](const ShellFeatures& f) { return f.shellGroups && f.prefiltered; }},
+    {"stacked layers without prefiltered ones",
+     [](const ShellFeatures& f) { return f.stackedLayers > 0 && !f.prefiltered; }},
+    {"lights, lobes or rim unlit",
+     [](const ShellFeatures& f) { return !f.lit && (f.lights > 0 || f.lobes || f.rim); }},
+    {"more lights than the stage holds",
+     [](const ShellFeatures& f) { return f.lights < 0 || f.lights > kMaxStageLights; }},
+    {"a lobe mask without a lobe, or two masks",
+     [](const ShellFeatures& f) {
+         return (f.maskStrand || f.maskNoise) && (!f.lobes || (f.maskStrand && f.maskNoise));
+     }},
+    {"fins with correction, groups, prefiltered layers, the packed read or hidden-cull (a fin stands on an "
+     "edge, "
+     "seen from the side; fur.vert would declare uModelLinear twice with hidden-cull unlit)",
+     [](const ShellFeatures& f) {
+         return f.fins && (f.opacityCorrection || f.shellGroups || f.prefiltered || f.stackedLayers > 0 ||
+                           f.packedMask || f.hiddenShellCull);
+     }},
+    {"a probe on shells that are not plain (grouped, prefiltered, lit or shaped)",
+     [](const ShellFeatures& f) {
+         return (f.probeNoDiffuse || f.probeNoMask) &&
+                (f.shellGroups || f.prefiltered || f.lit || f.strandShape);
+     }},
+    {"the packed read with a mesh's colour, prefiltered layers, shaped strands or a probe",
+     [](const ShellFeatures& f) {
+         return f.packedMask &&
+                (f.meshColour || f.prefiltered || f.strandShape || f.probeNoDiffuse || f.probeNoMask);
+     }},
+};
+
+} // namespace
+
 std::uint64_t ShellFeatures::key() const
 {
-    const unsigned flags =
-        unsigned(shells) | unsigned(wind) << 1 | unsigned(lengthVertex) << 2 | unsigned(lengthTexture) << 3 |
-        unsigned(opacityCorrection) << 4 | unsigned(shellGroups) << 5 | unsigned(lit) << 6 |
-        unsigned(maskStrand) << 7 | unsigned(maskNoise) << 8 | unsigned(lights) << 9 | unsigned(lobes) << 12 |
-        unsigned(rim) << 13 | unsigned(skin) << 14 | unsigned(morph) << 15 | unsigned(bare) << 16 |
-        unsigned(motion) << 17 | unsigned(meshColour) << 18 | unsigned(groom) << 19 |
-        unsigned(lengthMeshUv) << 20 | unsigned(strandShape) << 21 | unsigned(fins) << 22 |
-        unsigned(probeNoDiffuse) << 23 | unsigned(probeNoMask) << 24 | unsigned(prefiltered) << 25 |
-        unsigned(packedMask) << 26 | unsigned(hiddenShellCull) << 27;
-    // M < N <= limits::kMaxLayers (256): 8 bits.
-    return std::uint64_t(flags) | std::uint64_t(stackedLayers) << 28;
+    std::uint64_t key = 0;
+    int shift = 0;
+#define FUR_SHELL_FEATURE_KEY(member, type, bits, name, define, show)                                        \
+    key |= (std::uint64_t(member) & ((std::uint64_t(1) << bits) - 1)) << shift;                              \
+    shift += bits;
+    FUR_SHELL_FEATURES(FUR_SHELL_FEATURE_KEY)
+#undef FUR_SHELL_FEATURE_KEY
+    return key;
 }
 
 std::string ShellFeatures::describe() const
 {
-    std::string s = shells ? "shells" : "base";
-    if (wind)
-        s += "+wind";
-    if (lengthVertex)
-        s += "+vertex-length";
-    if (lengthTexture)
-        s += lengthMeshUv ? "+length-map(mesh-uv)" : "+length-map";
-    if (opacityCorrection)
-        s += "+correction";
-    if (shellGroups)
-        s += "+groups";
-    if (prefiltered)
-        s += stackedLayers > 0 ? "+prefiltered-stack" + std::to_string(stackedLayers) : "+prefiltered";
-    if (lit)
-        s += "+lit" + std::to_string(lights);
-    if (lobes)
-        s += "+lobes";
-    if (rim)
-        s += "+rim";
-    if (maskStrand)
-        s += "+strand-mask";
-    if (maskNoise)
-        s += "+noise-mask";
-    if (skin)
-        s += "+skin";
-    if (morph)
-        s += "+morph";
-    if (bare)
-        s += "+bare";
-    if (motion)
-        s += "+motion";
-    if (meshColour)
-        s += "+mesh-colour";
-    if (groom)
-        s += "+groom";
-    if (strandShape)
-        s += "+strand-shape";
-    if (fins)
-        s += "+fins";
-    if (probeNoDiffuse)
-        s += "+probe-no-diffuse";
-    if (probeNoMask)
-        s += "+probe-no-mask";
-    if (packedMask)
-        s += "+packed";
-    if (hiddenShellCull)
-        s += "+hidden-cull";
+    std::string s;
+    bool previousOn = false;
+#define FUR_SHELL_FEATURE_NAME(member, type, bits, name, define, show)                                       \
+    if (Show::show == Show::Lead)                                                                            \
+        s = member ? name : "base";                                                                          \
+    else if (shown(Show::show, int(member), previousOn))                                                     \
+        s += (Show::show == Show::Flag ? "+" : "") + std::string(name) +                                     \
+             (Show::show == Show::Count || Show::show == Show::CountWithPrevious                             \
+                  ? std::to_string(int(member))                                                              \
+                  : "");                                                                                     \
+    previousOn = int(member) != 0;
+    FUR_SHELL_FEATURES(FUR_SHELL_FEATURE_NAME)
+#undef FUR_SHELL_FEATURE_NAME
     return s;
+}
+
+std::vector<std::string> ShellFeatures::defines() const
+{
+    std::vector<std::string> out;
+    bool previousOn = false;
+#define FUR_SHELL_FEATURE_DEFINE(member, type, bits, name, define, show)                                     \
+    if (shown(Show::show, int(member), previousOn))                                                          \
+        out.push_back(std::string(define) +                                                                  \
+                      (Show::show == Show::Count || Show::show == Show::CountWithPrevious                    \
+                           ? " " + std::to_string(int(member))                                               \
+                           : ""));                                                                           \
+    previousOn = int(member) != 0;
+    FUR_SHELL_FEATURES(FUR_SHELL_FEATURE_DEFINE)
+#undef FUR_SHELL_FEATURE_DEFINE
+    return out;
+}
+
+std::string ShellFeatures::invalidReason() const
+{
+    // A value wider than its key bits would alias another combination.
+#define FUR_SHELL_FEATURE_WIDTH(member, type, bits, name, define, show)                                      \
+    if (std::uint64_t(int(member)) >> bits)                                                                  \
+        return std::string(#member) + " " + std::to_string(int(member)) + " does not fit its " #bits " bits";
+    FUR_SHELL_FEATURES(FUR_SHELL_FEATURE_WIDTH)
+#undef FUR_SHELL_FEATURE_WIDTH
+    std::string reasons;
+    for (const Rule& rule : kRules)
+        if (rule.broken(*this))
+            reasons += (reasons.empty() ? "" : "; ") + std::string(rule.what);
+    return reasons;
 }
 
 const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
@@ -79,61 +150,9 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     if (found != m_programs.end())
         return found->second;
 
-    std::vector<std::string> defines;
-    if (f.shells)
-        defines.push_back("FUR_SHELLS");
-    if (f.wind)
-        defines.push_back("FUR_WIND");
-    if (f.lengthVertex)
-        defines.push_back("FUR_LENGTH_VERTEX");
-    if (f.lengthTexture)
-        defines.push_back("FUR_LENGTH_TEXTURE");
-    if (f.lengthTexture && f.lengthMeshUv)
-        defines.push_back("FUR_LENGTH_MESH_UV");
-    if (f.opacityCorrection)
-        defines.push_back("FUR_OPACITY_CORRECTION");
-    if (f.shellGroups)
-        defines.push_back("FUR_SHELL_GROUPS");
-    if (f.prefiltered)
-        defines.push_back("FUR_PREFILTERED");
-    if (f.prefiltered && f.stackedLayers > 0)
-        defines.push_back("FUR_PREFILTERED_STACK " + std::to_string(f.stackedLayers));
-    if (f.lit) {
-        defines.push_back("FUR_LIT");
-        defines.push_back("FUR_LIGHTS " + std::to_string(f.lights));
-    }
-    if (f.lobes)
-        defines.push_back("FUR_LOBES");
-    if (f.rim)
-        defines.push_back("FUR_RIM");
-    if (f.maskStrand)
-        defines.push_back("FUR_MASK_STRAND");
-    if (f.maskNoise)
-        defines.push_back("FUR_MASK_NOISE");
-    if (f.skin)
-        defines.push_back("FUR_SKIN");
-    if (f.morph)
-        defines.push_back("FUR_MORPH");
-    if (f.bare)
-        defines.push_back("FUR_BARE");
-    if (f.motion)
-        defines.push_back("FUR_MOTION");
-    if (f.groom)
-        defines.push_back("FUR_GROOM");
-    if (f.strandShape)
-        defines.push_back("FUR_STRAND_SHAPE");
-    if (f.fins)
-        defines.push_back("FUR_FINS");
-    if (f.probeNoDiffuse)
-        defines.push_back("FUR_PROBE_NO_DIFFUSE");
-    if (f.probeNoMask)
-        defines.push_back("FUR_PROBE_NO_MASK");
-    if (f.packedMask)
-        defines.push_back("FUR_PACKED_MASK");
-    if (f.hiddenShellCull)
-        defines.push_back("FUR_HIDDEN_SHELL_CULL");
-    if (f.meshColour || f.bare)
-        defines.push_back("FUR_MESH_COLOUR");
+    if (const std::string why = f.invalidReason(); !why.empty())
+        throw Error("fur shader [" + f.describe() + "]: not a combination the shaders build: " + why);
+    const std::vector<std::string> defines = f.defines();
 
     ShellProgram p;
     p.program = buildProgram("fur shader [" + f.describe() + "]", embeddedShaderSource("fur.vert"),

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace fur::gl {
 
@@ -22,42 +23,63 @@ constexpr GLuint kMorphWeightUnit = 6;
 // fur.frag's prefiltered shell layers (a 2D array; prefiltered_layers.hpp).
 constexpr GLuint kPrefilteredUnit = 7;
 
-struct ShellFeatures {
-    bool shells = false;
-    bool wind = false;
-    bool lengthVertex = false;
-    bool lengthTexture = false;
-    bool lengthMeshUv = false;      // lengthTexture: read with the mesh's own UVs (LengthMapSpace::Mesh)
-    bool opacityCorrection = false; // M > N: alpha^(N/M)
-    bool shellGroups = false;       // M < N: each drawn shell composites its group of authored ones
-    bool prefiltered = false;       // M < N instead: each drawn shell reads its group's prefiltered layer
-    int stackedLayers = 0;          // ... or all M read by one drawn shell: M (a constant loop), else 0
-    bool lit = false;               // the hair model (shells) or Lambert (base) under the stage
-    bool maskStrand = false;        // lit: the secondary lobe masked by the strand mask
-    bool maskNoise = false;         // lit: ... or by value noise
-    int lights = 0;                 // lit: the stage's directional lights, 0..4 (a loop of constant length)
-    bool lobes = false;             // lit shells: a specular lobe has a strength above 0
-    bool rim = false;               // lit shells: the rim has a strength above 0
-    bool skin = false;              // the pose's palette moves the vertices (fur/mesh/deformation.hpp)
-    bool morph = false;             // the pose's morph weights add target deltas
-    bool bare = false;              // base pass of a part without fur: its material's colour, lit
-    bool motion = false;            // shells of a posed mesh: the bend against the surface's motion
-    // uDiffuse is a material's base colour, read with the mesh's UVs (bare implies it).
-    bool meshColour = false;
-    bool groom = false;       // shells: the direction map and gravity bend the strand (length kept)
-    bool strandShape = false; // shells: taper, length variation, density, curl, clumping (StrandSettings)
-    bool fins = false; // (with shells) the fin pass: quads on the mesh's edges (FinSettings, gpu_fins.hpp)
-    // Renderer::ShellPassProbe's reads taken out (plain shells only).
-    bool probeNoDiffuse = false;
-    bool probeNoMask = false;
-    // uDiffuse holds the diffuse's RGB and the mask's red in alpha (one read; packed_shell_texels.hpp).
-    bool packedMask = false;
-    // (shells, not fins) the shells of surface turned well away from the eye
-    // clipped: hidden behind a closed mesh's near side (fur/render/hidden_shells.hpp).
-    bool hiddenShellCull = false;
+// Every feature of the fur shader, described once: X(member, type, key
+// bits, name in describe(), #define, how describe() and the define show it).
+// Show: Lead ("shells" or "base"), Flag ("+name" and the define when on),
+// Glued ("name" right after the feature before it, when on), Count ("name"
+// and the number, the define with the number, when above 0), CountWithPrevious
+// (the same whenever the feature before it is on, 0 included).
+#define FUR_SHELL_FEATURES(X)                                                                                \
+    X(shells, bool, 1, "shells", "FUR_SHELLS", Lead)                                                         \
+    X(wind, bool, 1, "wind", "FUR_WIND", Flag)                                                               \
+    X(lengthVertex, bool, 1, "vertex-length", "FUR_LENGTH_VERTEX", Flag)                                     \
+    X(lengthTexture, bool, 1, "length-map", "FUR_LENGTH_TEXTURE", Flag)                                      \
+    /* lengthTexture: read with the mesh's own UVs (LengthMapSpace::Mesh) */                                 \
+    X(lengthMeshUv, bool, 1, "(mesh-uv)", "FUR_LENGTH_MESH_UV", Glued)                                       \
+    /* M > N: alpha^(N/M) */                                                                                 \
+    X(opacityCorrection, bool, 1, "correction", "FUR_OPACITY_CORRECTION", Flag)                              \
+    /* M < N: each drawn shell composites its group of authored ones */                                      \
+    X(shellGroups, bool, 1, "groups", "FUR_SHELL_GROUPS", Flag)                                              \
+    /* M < N instead: each drawn shell reads its group's prefiltered layer */                                \
+    X(prefiltered, bool, 1, "prefiltered", "FUR_PREFILTERED", Flag)                                          \
+    /* ... or all M read by one drawn shell: M (a constant loop, M < N <= 256), else 0 */                    \
+    X(stackedLayers, int, 8, "-stack", "FUR_PREFILTERED_STACK", Count)                                       \
+    /* the hair model (shells) or Lambert (base) under the stage */                                          \
+    X(lit, bool, 1, "lit", "FUR_LIT", Flag)                                                                  \
+    /* lit: the stage's directional lights, 0..kMaxStageLights (a loop of constant length) */                \
+    X(lights, int, 3, "", "FUR_LIGHTS", CountWithPrevious)                                                   \
+    X(lobes, bool, 1, "lobes", "FUR_LOBES", Flag)                  /* lit shells: a specular lobe above 0 */ \
+    X(rim, bool, 1, "rim", "FUR_RIM", Flag)                        /* lit shells: the rim above 0 */         \
+    X(maskStrand, bool, 1, "strand-mask", "FUR_MASK_STRAND", Flag) /* the secondary lobe masked by ... */    \
+    X(maskNoise, bool, 1, "noise-mask", "FUR_MASK_NOISE", Flag)    /* ... or by value noise */               \
+    X(skin, bool, 1, "skin", "FUR_SKIN", Flag)       /* the pose's palette moves the vertices */             \
+    X(morph, bool, 1, "morph", "FUR_MORPH", Flag)    /* the pose's morph weights add target deltas */        \
+    X(bare, bool, 1, "bare", "FUR_BARE", Flag)       /* base pass of a part without fur: its colour, lit */  \
+    X(motion, bool, 1, "motion", "FUR_MOTION", Flag) /* posed shells: the bend against the motion */         \
+    /* uDiffuse is a material's base colour, read with the mesh's UVs (bare needs it) */                     \
+    X(meshColour, bool, 1, "mesh-colour", "FUR_MESH_COLOUR", Flag)                                           \
+    X(groom, bool, 1, "groom", "FUR_GROOM", Flag) /* the direction map and gravity bend the strand */        \
+    X(strandShape, bool, 1, "strand-shape", "FUR_STRAND_SHAPE", Flag) /* StrandSettings */                   \
+    X(fins, bool, 1, "fins", "FUR_FINS", Flag) /* the fin pass: quads on the edges (gpu_fins.hpp) */         \
+    /* Renderer::ShellPassProbe's reads taken out (plain shells only) */                                     \
+    X(probeNoDiffuse, bool, 1, "probe-no-diffuse", "FUR_PROBE_NO_DIFFUSE", Flag)                             \
+    X(probeNoMask, bool, 1, "probe-no-mask", "FUR_PROBE_NO_MASK", Flag)                                      \
+    /* uDiffuse holds the diffuse's RGB and the mask's red (one read; packed_shell_texels.hpp) */            \
+    X(packedMask, bool, 1, "packed", "FUR_PACKED_MASK", Flag)                                                \
+    /* (shells, not fins) the surface turned well away clipped (fur/render/hidden_shells.hpp) */             \
+    X(hiddenShellCull, bool, 1, "hidden-cull", "FUR_HIDDEN_SHELL_CULL", Flag)
 
-    std::uint64_t key() const;    // every field above, distinct per combination (lights: 3 bits)
+struct ShellFeatures {
+#define FUR_SHELL_FEATURE_MEMBER(member, type, bits, name, define, show) type member = {};
+    FUR_SHELL_FEATURES(FUR_SHELL_FEATURE_MEMBER)
+#undef FUR_SHELL_FEATURE_MEMBER
+
+    std::uint64_t key() const;    // every field above, distinct per combination
     std::string describe() const; // e.g. "shells+wind+correction"
+    std::vector<std::string> defines() const;
+    // Why the shaders cannot build this combination ("fins with hidden-cull:
+    // ..."), or empty. ShellPrograms::get refuses an invalid one.
+    std::string invalidReason() const;
 };
 
 struct ShellProgram {
