@@ -1,5 +1,5 @@
 #version 330 core
-// Shell fur vertex shader (the original WebGL 2 demo's maths, DESIGN.md §3).
+// Shell fur vertex shader (the original WebGL 2 demo's maths, docs/design.md, "The original demo").
 // Variant defines, inserted after #version by the renderer:
 //   FUR_SHELLS         the shell pass (otherwise the base mesh pass)
 //   FUR_WIND           the demo's sway and the directional bend

@@ -1,4 +1,5 @@
-// fur bench: run time against error for every built-in preset (DESIGN.md §6).
+// fur bench: run time against error for every built-in preset (docs/design.md, "Accuracy and speed are
+// measured").
 
 #include "bench_report.hpp"
 #include "commands.hpp"

@@ -104,7 +104,7 @@ fur::Camera cameraFor(const RenderOptions& o, const fur::Bounds& furBounds, doub
         if (fov)
             camera.fovYDegrees = o.fov;
         // The demo's near 20 / far 1000 suit its box; other meshes get planes
-        // from their own bounds (DESIGN.md §8).
+        // from their own bounds (docs/design.md, "Numerical stability").
         if (o.mesh != "box")
             fur::fitClipPlanes(camera, furBounds);
         return camera;

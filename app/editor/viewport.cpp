@@ -342,7 +342,7 @@ fur::FrameParams Viewport::frameParams() const
     if (m_mode == CameraMode::Demo) {
         params.camera = fur::demoCamera();
         // The demo's near 20 / far 1000 suit its box; other meshes get planes
-        // from their own bounds (DESIGN.md §8).
+        // from their own bounds (docs/design.md, "Numerical stability").
         if (!m_meshIsDemoBox)
             fur::fitClipPlanes(params.camera, worldFurBounds(params.model, params.pose));
     } else {

@@ -1,5 +1,5 @@
 // The reference's own shell derivation against numbers worked by hand from
-// the original demo's formulas (DESIGN.md §3), written here as literals.
+// the original demo's formulas (docs/design.md, "The original demo"), written here as literals.
 #include "reference/reference_shells.hpp"
 
 #include <fur/preset/builtin_presets.hpp>

@@ -84,7 +84,7 @@ TEST(ShellGroups, AuthoredColoursAreTheRampAtEachAuthoredHeight)
 
 TEST(ShellModel, DemoWindAtAGivenTimePinned)
 {
-    // Worked by hand from the original demo's formulas (DESIGN.md §3) for
+    // Worked by hand from the original demo's formulas (docs/design.md, "The original demo") for
     // t = 0.4 s: phase = 2 pi 0.4 / 1.5, gust = 0.4 + 0.6 (sin(2 pi 0.4 / 8.31) / 2 + 0.5).
     const fur::ShellFrame f = fur::shellFrame(*fur::findBuiltinPreset("leopard"), 0.4, 0);
     EXPECT_NEAR(f.phase, 1.67551608191456, 1e-12);

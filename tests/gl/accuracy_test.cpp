@@ -1,5 +1,5 @@
 // The GPU path against the CPU reference renderer, and convergence of the
-// shell sampling (DESIGN.md §6).
+// shell sampling (docs/design.md, "Accuracy and speed are measured").
 
 #include <furtest/gl_fixture.hpp>
 

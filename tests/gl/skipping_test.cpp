@@ -1,5 +1,5 @@
-// Work a scene does not need is skipped (DESIGN.md §7), and skipping never
-// changes the picture.
+// Work a scene does not need is skipped (docs/design.md, "Skip what a scene does not need"), and skipping
+// never changes the picture.
 
 #include <furtest/gl_fixture.hpp>
 

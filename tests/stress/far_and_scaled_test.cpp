@@ -1,6 +1,6 @@
 // Far from the origin and at extreme scales: the same fur, the same image.
 // Positions are uploaded relative to the mesh centre and the camera is
-// composed eye-relative in double (DESIGN.md §8); clip planes follow the
+// composed eye-relative in double (docs/design.md, "Numerical stability"); clip planes follow the
 // bounds, so 1e-3-unit and 1e4-unit meshes both render.
 #include <furtest/stress_support.hpp>
 

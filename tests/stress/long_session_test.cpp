@@ -1,6 +1,6 @@
 // Long sessions: the animation clock after an hour, a day, a year and 1e9 s
 // gives the frame of the same phase near t = 0. Time stays in double on the
-// CPU and is wrapped to phases before it reaches a shader (DESIGN.md §8).
+// CPU and is wrapped to phases before it reaches a shader (docs/design.md, "Numerical stability").
 #include <furtest/stress_support.hpp>
 
 #include <fur/reference/reference_renderer.hpp>

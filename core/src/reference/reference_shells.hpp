@@ -1,7 +1,8 @@
 #pragma once
 // Which shells the reference draws, where they lie and how their alpha is
-// corrected, derived from the preset by the reference's own code (DESIGN.md
-// §3-§4), not by the shell planning the GPU renderer uses: a mistake there
+// corrected, derived from the preset by the reference's own code
+// (docs/design.md, "The original demo" and "The fur model"), not by the
+// shell planning the GPU renderer uses: a mistake there
 // then shows as a difference between the two instead of passing both.
 
 #include <fur/image/image.hpp>

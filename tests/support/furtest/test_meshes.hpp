@@ -1,5 +1,5 @@
 #pragma once
-// glTF test scenes the tests write themselves (DESIGN.md: test meshes are
+// glTF test scenes the tests write themselves (docs/design.md, "Test meshes": test meshes are
 // written by the tests), with their layouts stated so that expectations can
 // be worked by hand. All are glTF's +Y up, in metres.
 

@@ -1,6 +1,6 @@
 #pragma once
 // A fur material: everything a preset file carries. The defaults reproduce
-// the original WebGL 2 demo's formulas (DESIGN.md §3); everything beyond it
+// the original WebGL 2 demo's formulas (docs/design.md, "The original demo"); everything beyond it
 // (§4) is neutral by default so parity holds.
 
 #include <fur/base/range.hpp>

@@ -1,11 +1,10 @@
 #pragma once
 // The CPU reference renderer: the oracle for the GPU path. It draws the
-// model fur::Renderer draws (DESIGN.md §3-§4) with plain, readable code in
-// double precision, deriving the shells, their heights, the wind and the
-// opacity correction from the preset by its own code; it shares with the
-// renderer only the LOD rule's choice of a shell count (a policy, tested on
-// its own) and the preset's colour ramp. It draws every shell: trimming and
-// frustum culling are the renderer's savings and must not change the image.
+// model fur::Renderer draws (docs/design.md, "The original demo" and "The fur model") with plain, readable
+// code in double precision, deriving the shells, their heights, the wind and the opacity correction from the
+// preset by its own code; it shares with the renderer only the LOD rule's choice of a shell count (a policy,
+// tested on its own) and the preset's colour ramp. It draws every shell: trimming and frustum culling are the
+// renderer's savings and must not change the image.
 
 #include <fur/material/material_textures.hpp>
 #include <fur/mesh/mesh.hpp>

@@ -1,6 +1,6 @@
 #pragma once
 // The machine's fill-rate ceiling: how long a plain blended, textured fill
-// takes per fragment, to compare the shell pass against (DESIGN.md §6).
+// takes per fragment, to compare the shell pass against (docs/design.md, "Accuracy and speed are measured").
 
 namespace fur {
 

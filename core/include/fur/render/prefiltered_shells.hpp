@@ -1,5 +1,5 @@
 #pragma once
-// Far fur at one texture read per drawn shell (DESIGN.md §4, docs/benchmarks.md).
+// Far fur at one texture read per drawn shell (docs/design.md, "The fur model", docs/benchmarks.md).
 // Where M < N shells are drawn for a preset authored with N (opacity
 // correction on), drawn shell k stands for the authored shells of its group
 // (fur/render/shell_groups.hpp). The view-ray groups read the diffuse and

@@ -1,5 +1,5 @@
 #pragma once
-// Fewer shells that keep the authored look (DESIGN.md §4: opacity correction
+// Fewer shells that keep the authored look (docs/design.md, "The fur model": opacity correction
 // carried to the ramp and the textures). When M < N shells are drawn for a
 // preset authored with N (ShellFrame::grouped), drawn shell k stands for the
 // authored shells j in

@@ -1,7 +1,7 @@
 #pragma once
-// The per-frame constants of the fur model (DESIGN.md §3-§4), computed once
-// on the CPU in double and shared by the GPU renderer and the tests, so both
-// follow one definition.
+// The per-frame constants of the fur model (docs/design.md, "The original demo" and "The fur model"),
+// computed once on the CPU in double and shared by the GPU renderer and the tests, so both follow one
+// definition.
 
 #include <fur/preset/preset.hpp>
 

@@ -1,8 +1,7 @@
 #pragma once
 // What a frame needs drawn, decided once for the GPU renderer and the CPU
-// reference alike (DESIGN.md §7): how many shells (authored, overridden or
-// adaptive), how many of them can show at all, and whether the fur is in
-// view.
+// reference alike (docs/design.md, "Skip what a scene does not need"): how many shells (authored, overridden
+// or adaptive), how many of them can show at all, and whether the fur is in view.
 
 #include <fur/image/image.hpp>
 #include <fur/material/material_textures.hpp>
