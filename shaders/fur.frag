@@ -488,7 +488,23 @@ void main()
     colour.a = 1.0 - pow(1.0 - a, uOpacityExponent);
 #endif
 #endif
+#ifdef FUR_INJECT_NAN
+    // A test's mutation (Renderer::ShaderChecks): a NaN made at run time,
+    // which FUR_CHECK_NONFINITE must see and the clamp below hides.
+    float zero = float(gl_FragCoord.x < 0.0);
+    colour.g += zero / zero;
+#endif
+#ifdef FUR_CHECK_NONFINITE
+    // A test's check (Renderer::ShaderChecks): only a colour that is not
+    // finite before the clamp shows, in magenta; any other fragment leaves
+    // the target as it was (alpha 0 under the shells' blending; the base
+    // pass, unblended, writes transparent black). By the bits, so no
+    // compiler's assumption that floats are finite can take the test out.
+    uvec4 exponent = floatBitsToUint(colour) & 0x7f800000u;
+    fragColour = any(equal(exponent, uvec4(0x7f800000u))) ? vec4(1.0, 0.0, 1.0, 1.0) : vec4(0.0);
+#else
     // What an 8-bit target does to blend inputs anyway; done here so a float
     // target (the benchmark's many-shell reference) blends the same values.
     fragColour = clamp(colour, 0.0, 1.0);
+#endif
 }

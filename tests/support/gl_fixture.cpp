@@ -26,10 +26,23 @@ void GlTest::SetUpTestSuite()
 
 void GlTest::TearDownTestSuite() {}
 
+bool GlTest::s_checkEveryRender = false;
+
+namespace {
+
+bool injectNaN()
+{
+    const char* v = std::getenv("FUR_TEST_INJECT_NAN");
+    return v && std::string(v) == "1";
+}
+
+} // namespace
+
 void GlTest::SetUp()
 {
     s_context->makeCurrent();
     m_renderer = std::make_unique<fur::Renderer>();
+    m_renderer->setShaderChecks({false, injectNaN()});
 }
 
 void GlTest::load(const fur::Preset& preset, const fur::Mesh& mesh)
@@ -46,7 +59,25 @@ fur::Image GlTest::render(const fur::FrameParams& params, int width, int height,
     const fur::FrameStats s = m_renderer->render(params, {fb.framebuffer(), 0, 0, width, height});
     if (stats)
         *stats = s;
-    return fb.read();
+    fur::Image image = fb.read();
+    if (s_checkEveryRender) {
+        EXPECT_EQ(nonFiniteFragments(params, width, height), 0)
+            << "fragments whose colour is not finite before the shader's clamp";
+    }
+    return image;
+}
+
+long long GlTest::nonFiniteFragments(const fur::FrameParams& params, int width, int height)
+{
+    m_renderer->setShaderChecks({true, injectNaN()});
+    fur::OffscreenFramebuffer fb(width, height, 0, fur::ColourFormat::Rgba8);
+    m_renderer->render(params, {fb.framebuffer(), 0, 0, width, height});
+    m_renderer->setShaderChecks({false, injectNaN()});
+    const fur::Image image = fb.read();
+    long long flagged = 0;
+    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += std::size_t(image.channels))
+        flagged += image.pixels[i] == 1.0f && image.pixels[i + 1] == 0.0f && image.pixels[i + 2] == 1.0f;
+    return flagged;
 }
 
 double GlTest::compareWithReference(const fur::Preset& preset, const fur::Mesh& mesh,

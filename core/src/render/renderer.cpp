@@ -82,6 +82,7 @@ struct Renderer::Impl {
     bool countFragments = false;
     bool skipInvisible = true;
     ShellPassProbe probe;
+    ShaderChecks checks;
     gl::Query fragmentQuery;
     UploadCounts uploads;
     // The authored shells' ramp colours for grouped frames (fewer shells
@@ -430,6 +431,14 @@ void Renderer::setSkipInvisible(bool skip)
     m_impl->skipInvisible = skip;
 }
 
+void Renderer::setShaderChecks(const ShaderChecks& checks)
+{
+    if (checks == m_impl->checks)
+        return;
+    m_impl->checks = checks;
+    ++m_impl->revision;
+}
+
 void Renderer::setShellPassProbe(const ShellPassProbe& probe)
 {
     if (probe == m_impl->probe)
@@ -678,6 +687,8 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
         return reinterpret_cast<const void*>(std::size_t(run.first) * sizeof(std::uint32_t));
     };
     gl::ShellFeatures baseFeatures;
+    baseFeatures.checkNonFinite = d.checks.flagNonFinite;
+    baseFeatures.injectNaN = d.checks.injectNaN;
     baseFeatures.meshColour = meshColour;
     baseFeatures.lit = lit;
     baseFeatures.lights = lit ? std::min(int(params.stage.lights.size()), kMaxStageLights) : 0;
@@ -733,6 +744,8 @@ FrameStats Renderer::renderInto(const FrameParams& params, const RenderTarget& t
     // depth write left on, no sorting; on a closed mesh the surface turned
     // well away clipped (clipHidden above).
     gl::ShellFeatures features;
+    features.checkNonFinite = d.checks.flagNonFinite;
+    features.injectNaN = d.checks.injectNaN;
     features.shells = true;
     features.meshColour = meshColour;
     features.wind = frame.wind && !d.probe.noVertexWind;

@@ -17,6 +17,13 @@
 namespace furtest {
 
 class GlTest : public ::testing::Test {
+public:
+    // Set by the stress tests' binary: every render() also counts the
+    // fragments nonFiniteFragments() finds and fails on any.
+    // FUR_TEST_INJECT_NAN=1 in the environment makes every frame's shader
+    // compute a NaN (the mutation the check must see).
+    static bool s_checkEveryRender;
+
 protected:
     static void SetUpTestSuite();
     static void TearDownTestSuite();
@@ -27,6 +34,11 @@ protected:
     // Renders one frame into a fresh w x h framebuffer and reads it back.
     fur::Image render(const fur::FrameParams& params, int width = 320, int height = 180,
                       fur::FrameStats* stats = nullptr, fur::ColourFormat format = fur::ColourFormat::Rgba8);
+
+    // The fragments of that frame whose colour is not finite before the fur
+    // shader's final clamp (Renderer::ShaderChecks), counted as the magenta
+    // pixels they leave; the rest of the frame does not show.
+    long long nonFiniteFragments(const fur::FrameParams& params, int width = 320, int height = 180);
 
     // One frame on the GPU (the renderer as loaded) and by the CPU reference
     // (`preset` on `mesh` with its textures), size x size; prints the PSNR

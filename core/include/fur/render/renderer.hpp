@@ -104,6 +104,21 @@ public:
     };
     void setShellPassProbe(const ShellPassProbe& probe);
 
+    // Checks of the fur shader for tests (tests/stress): with flagNonFinite
+    // the frame shows only the fragments whose colour is not finite before
+    // the final clamp (which hides a NaN from any image: GLSL leaves clamp
+    // of NaN undefined, llvmpipe returns a bound), in magenta (1, 0, 1); every
+    // other fragment leaves the target as it was, and the base pass writes
+    // transparent black. injectNaN is the mutation that shows the check sees
+    // one: a NaN made at run time in every fragment's green. Off (the
+    // default) draws as always; the user's frame is always clamped.
+    struct ShaderChecks {
+        bool flagNonFinite = false;
+        bool injectNaN = false;
+        bool operator==(const ShaderChecks&) const = default;
+    };
+    void setShaderChecks(const ShaderChecks& checks);
+
     // Counts the samples the shell pass writes (an occlusion query, read back
     // at the end of the frame, so it stalls the pipeline): FrameStats::shellFragments.
     void setCountShellFragments(bool count);

@@ -67,7 +67,10 @@ constexpr GLuint kPrefilteredUnit = 7;
     /* uDiffuse holds the diffuse's RGB and the mask's red (one read; packed_shell_texels.hpp) */            \
     X(packedMask, bool, 1, "packed", "FUR_PACKED_MASK", Flag)                                                \
     /* (shells, not fins) the surface turned well away clipped (fur/render/hidden_shells.hpp) */             \
-    X(hiddenShellCull, bool, 1, "hidden-cull", "FUR_HIDDEN_SHELL_CULL", Flag)
+    X(hiddenShellCull, bool, 1, "hidden-cull", "FUR_HIDDEN_SHELL_CULL", Flag)                                \
+    /* Renderer::ShaderChecks (tests): non-finite colours shown, and the NaN that proves it */               \
+    X(checkNonFinite, bool, 1, "check-nonfinite", "FUR_CHECK_NONFINITE", Flag)                               \
+    X(injectNaN, bool, 1, "inject-nan", "FUR_INJECT_NAN", Flag)
 
 struct ShellFeatures {
 #define FUR_SHELL_FEATURE_MEMBER(member, type, bits, name, define, show) type member = {};
