@@ -24,7 +24,8 @@ namespace {
 struct CheckOptions {
     std::string size = "256x256";
     std::vector<std::string> presets;
-    double threshold = fur::kReferenceMatchDb;
+    double threshold = fur::kReferenceFurMatchDb;
+    double p999 = fur::kReferenceFurMatchP999 * 255.0; // in 1/255 steps
 };
 
 int run(const CheckOptions& o)
@@ -48,7 +49,10 @@ int run(const CheckOptions& o)
     std::cout << "GPU: " << fur::Renderer::contextDescription() << "\n"
               << "Each preset on the rounded box and the sphere in " << std::size(fur::kReferenceViews)
               << " views at " << width << "x" << height
-              << ", GPU against the CPU reference; the lowest PSNR must reach " << o.threshold << " dB.\n\n";
+              << ", GPU against the CPU reference on the pixels either draws (fur and mesh, not the "
+                 "background): the lowest PSNR must reach "
+              << o.threshold << " dB and the 99.9th percentile of a pixel's difference stay within " << o.p999
+              << "/255.\n\n";
     int failed = 0;
     for (const fur::Preset& preset : presets) {
         const fur::MaterialTextures textures =
@@ -56,6 +60,7 @@ int run(const CheckOptions& o)
         renderer.setPreset(preset);
         renderer.setTextures(textures);
         double lowest = std::numeric_limits<double>::infinity();
+        double largest = 0.0;
         std::string where;
         for (const char* shape : {"box", "sphere"}) {
             const fur::Mesh mesh = *fur::makeBuiltinShape(shape);
@@ -63,21 +68,23 @@ int run(const CheckOptions& o)
             for (const fur::ReferenceView& v : fur::kReferenceViews) {
                 const fur::FrameParams f = fur::referenceViewFrame(v);
                 renderer.render(f, {framebuffer.framebuffer(), 0, 0, width, height});
-                const double psnr =
-                    fur::compareImages(framebuffer.read(),
-                                       fur::renderReference(preset, mesh, textures, f, width, height))
-                        .psnr;
-                if (psnr < lowest) {
-                    lowest = psnr;
+                const float background[3] = {float(f.background.r), float(f.background.g),
+                                             float(f.background.b)};
+                const fur::FurPixelDifference d = fur::compareFurPixels(
+                    framebuffer.read(), fur::renderReference(preset, mesh, textures, f, width, height),
+                    background);
+                if (d.within.psnr < lowest) {
+                    lowest = d.within.psnr;
                     where = std::string(shape) + ", " + v.name;
                 }
+                largest = std::max(largest, d.p999 * 255.0);
             }
         }
-        const bool ok = lowest >= o.threshold;
+        const bool ok = lowest >= o.threshold && largest <= o.p999 + 1e-6;
         failed += ok ? 0 : 1;
-        char line[160];
-        std::snprintf(line, sizeof line, "%-12s %6.2f dB (lowest: %s)  %s\n", preset.name.c_str(), lowest,
-                      where.c_str(), ok ? "ok" : "BELOW THE THRESHOLD");
+        char line[200];
+        std::snprintf(line, sizeof line, "%-12s %6.2f dB (lowest: %s), p99.9 %4.1f/255  %s\n",
+                      preset.name.c_str(), lowest, where.c_str(), largest, ok ? "ok" : "BELOW THE THRESHOLD");
         std::cout << line;
     }
     std::cout << "\n"
@@ -95,8 +102,9 @@ Command addCheckCommand(CLI::App& fur)
     CLI::App* app = fur.add_subcommand(
         "check", "check that this machine's GL draws the built-in presets as the reference");
     app->footer("Renders every built-in preset on the GPU and with the CPU reference renderer (the tests' "
-                "oracle) and prints the lowest PSNR per preset against the threshold the tests use. Exit "
-                "code 0 when every preset reaches it, 1 when one falls short.");
+                "oracle) and prints, over the pixels either draws, the lowest PSNR and the largest 99.9th "
+                "percentile of a pixel's difference per preset against the thresholds the tests use. Exit "
+                "code 0 when every preset meets both, 1 when one falls short.");
     app->add_option("--size", o->size, "image size")
         ->check(sizeCheck())
         ->type_name("WxH")
@@ -106,6 +114,9 @@ Command addCheckCommand(CLI::App& fur)
         ->type_name("LIST");
     app->add_option("--threshold", o->threshold, "lowest PSNR that passes, dB")
         ->check(CLI::Range(0.0, 200.0))
+        ->capture_default_str();
+    app->add_option("--p999", o->p999, "largest 99.9th percentile of a pixel's difference that passes, 1/255")
+        ->check(CLI::Range(0.0, 255.0))
         ->capture_default_str();
     return {app, [o] { return run(*o); }};
 }

@@ -15,8 +15,15 @@ using furtest::GlTest;
 
 namespace {
 
-// The threshold and why: fur/reference/reference_renderer.hpp.
-constexpr double kMinPsnrDb = fur::kReferenceMatchDb;
+// The thresholds and why: fur/reference/reference_renderer.hpp.
+constexpr double kMinFurPsnrDb = fur::kReferenceFurMatchDb;
+constexpr double kMaxFurP999 = fur::kReferenceFurMatchP999;
+// Grouped shells walk their authored shells' texels along the view ray by
+// UV derivatives, analytic in the reference and 2x2 differences on the
+// GPU: at the outline a few pixels' walks differ by a texel, so their
+// percentile is bounded more loosely (docs/measurements.md, "The oracle's
+// threshold").
+constexpr double kGroupedMaxFurP999 = 20.0 / 255.0;
 
 } // namespace
 
@@ -39,13 +46,19 @@ TEST_P(ReferenceMatch, GpuEqualsTheCpuReference)
         RecordProperty(std::string(v.name) + "_psnr", std::to_string(d.psnr));
         std::cout << "[ psnr     ] " << presetId << " " << shape << " " << v.name << ": " << d.psnr
                   << " dB, ssim " << d.ssim << "\n";
-        if (d.psnr < kMinPsnrDb) {
+        const float background[3] = {float(f.background.r), float(f.background.g), float(f.background.b)};
+        const fur::FurPixelDifference fd = fur::compareFurPixels(gpu, cpu, background);
+        std::cout << "[ fur-psnr ] " << presetId << " " << shape << " " << v.name << ": " << fd.within.psnr
+                  << " dB, p99.9 " << fd.p999 * 255.0 << "/255, " << fd.pixels << " px\n";
+        if (fd.within.psnr < kMinFurPsnrDb || fd.p999 > kMaxFurP999) {
             save(gpu, "ref-" + presetId + "-" + shape + "-" + v.name + "-gpu");
             save(cpu, "ref-" + presetId + "-" + shape + "-" + v.name + "-cpu");
             save(fur::differenceImage(gpu, cpu, 8.0),
                  "ref-" + presetId + "-" + shape + "-" + v.name + "-diff");
         }
-        EXPECT_GE(d.psnr, kMinPsnrDb);
+        EXPECT_GE(fd.within.psnr, kMinFurPsnrDb);
+        EXPECT_LE(fd.p999, kMaxFurP999);
+        EXPECT_GT(fd.pixels, 1000u) << "the frame shows fur";
     }
 }
 
@@ -72,10 +85,15 @@ TEST_F(GlTest, StrongWindSwaysAsTheReferenceSways)
         fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
         f.timeSeconds = t;
         const fur::Image gpu = render(f, 256, 256);
-        const fur::ImageDifference d =
-            fur::compareImages(gpu, fur::renderReference(preset, mesh, textures, f, 256, 256));
+        const fur::Image cpu = fur::renderReference(preset, mesh, textures, f, 256, 256);
+        const fur::ImageDifference d = fur::compareImages(gpu, cpu);
         std::cout << "[ psnr     ] strong wind at " << t << " s: " << d.psnr << " dB\n";
-        EXPECT_GE(d.psnr, kMinPsnrDb) << t;
+        const float background[3] = {float(f.background.r), float(f.background.g), float(f.background.b)};
+        const fur::FurPixelDifference fd = fur::compareFurPixels(gpu, cpu, background);
+        std::cout << "[ fur-psnr ] strong wind at " << t << ": " << fd.within.psnr << " dB, p99.9 "
+                  << fd.p999 * 255.0 << "/255, " << fd.pixels << " px\n";
+        EXPECT_GE(fd.within.psnr, kMinFurPsnrDb) << t;
+        EXPECT_LE(fd.p999, kMaxFurP999) << t;
     }
 }
 
@@ -138,7 +156,12 @@ TEST_P(GroupedReferenceMatch, GroupedShellsEqualTheCpuReference)
         const double psnr = fur::compareImages(gpu, cpu).psnr;
         std::cout << "[ psnr     ] " << presetId << " " << shells << " grouped shells " << v.name << ": "
                   << psnr << " dB\n";
-        EXPECT_GE(psnr, kMinPsnrDb);
+        const float background[3] = {float(f.background.r), float(f.background.g), float(f.background.b)};
+        const fur::FurPixelDifference fd = fur::compareFurPixels(gpu, cpu, background);
+        std::cout << "[ fur-psnr ] " << presetId << " " << shells << " grouped shells " << v.name << ": "
+                  << fd.within.psnr << " dB, p99.9 " << fd.p999 * 255.0 << "/255, " << fd.pixels << " px\n";
+        EXPECT_GE(fd.within.psnr, kMinFurPsnrDb);
+        EXPECT_LE(fd.p999, kGroupedMaxFurP999);
     }
 }
 
@@ -234,5 +257,5 @@ TEST_F(GlTest, GroupedShellsFollowTheParallax)
     const double cpu =
         fur::compareImages(grouped, fur::renderReference(p, plane, textures, f, 192, 192)).psnr;
     std::cout << "[ grouped  ] parallax: GPU against the CPU reference: " << cpu << " dB\n";
-    EXPECT_GE(cpu, kMinPsnrDb);
+    EXPECT_GE(cpu, fur::kReferenceMatchDb); // the whole frame: a plane filling it
 }

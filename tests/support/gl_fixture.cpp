@@ -89,6 +89,11 @@ double GlTest::compareWithReference(const fur::Preset& preset, const fur::Mesh& 
         fur::renderReference(preset, mesh, fur::loadMaterialTextures(preset.textures, ""), frame, size, size);
     const double psnr = fur::compareImages(gpu, cpu).psnr;
     std::cout << "[ psnr     ] " << name << ": " << psnr << " dB\n";
+    const float background[3] = {float(frame.background.r), float(frame.background.g),
+                                 float(frame.background.b)};
+    const fur::FurPixelDifference fd = fur::compareFurPixels(gpu, cpu, background);
+    std::cout << "[ fur-psnr ] " << name << ": " << fd.within.psnr << " dB, p99.9 " << fd.p999 * 255.0
+              << "/255, " << fd.pixels << " px\n";
     if (psnr < fur::kReferenceMatchDb || std::getenv("FUR_SAVE_TEST_IMAGES")) {
         save(gpu, name + "-gpu");
         save(cpu, name + "-cpu");

@@ -208,6 +208,39 @@ ImageDifference compareImagesWithin(const Image& a, const Image& b, const std::v
     return d;
 }
 
+FurPixelDifference compareFurPixels(const Image& a, const Image& b, const float background[3],
+                                    double threshold, int channels)
+{
+    checkComparable(a, b, "compareFurPixels");
+    const std::size_t count = std::size_t(a.width) * std::size_t(a.height);
+    std::vector<unsigned char> region(count, 0);
+    std::vector<double> largest;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            bool unlike = false;
+            double d = 0.0;
+            for (int c = 0; c < std::min(channels, 3); ++c) {
+                unlike = unlike || std::abs(double(a.at(x, y, c)) - background[c]) > threshold ||
+                         std::abs(double(b.at(x, y, c)) - background[c]) > threshold;
+                d = std::max(d, std::abs(double(a.at(x, y, c)) - double(b.at(x, y, c))));
+            }
+            if (unlike) {
+                region[std::size_t(y) * std::size_t(a.width) + std::size_t(x)] = 1;
+                largest.push_back(d);
+            }
+        }
+    FurPixelDifference out;
+    out.within = compareImagesWithin(a, b, region, channels);
+    out.pixels = largest.size();
+    if (!largest.empty()) {
+        // Nearest rank: the smallest value at or above 99.9 % of them.
+        const std::size_t rank = std::size_t(std::ceil(0.999 * double(largest.size()))) - 1;
+        std::nth_element(largest.begin(), largest.begin() + std::ptrdiff_t(rank), largest.end());
+        out.p999 = largest[rank];
+    }
+    return out;
+}
+
 Image differenceImage(const Image& a, const Image& b, double scale)
 {
     checkComparable(a, b, "differenceImage");

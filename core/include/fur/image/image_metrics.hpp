@@ -34,6 +34,21 @@ std::vector<unsigned char> differingPixels(const Image& a, const Image& b, doubl
 ImageDifference compareImagesWithin(const Image& a, const Image& b, const std::vector<unsigned char>& region,
                                     int channels = 3);
 
+// The oracle's measure (fur/reference/reference_renderer.hpp): two renders
+// compared over the pixels where either differs from `background` (any of
+// the first `channels` by more than `threshold`), so a frame that is mostly
+// background cannot hide an error in its fur. `within` is
+// compareImagesWithin over those pixels; `p999` the 99.9th percentile of a
+// pixel's largest channel difference there (nearest rank), so a few pixels
+// far off cannot hide behind many close ones either.
+struct FurPixelDifference {
+    ImageDifference within;
+    double p999 = 0.0;
+    std::size_t pixels = 0; // how many pixels were compared
+};
+FurPixelDifference compareFurPixels(const Image& a, const Image& b, const float background[3],
+                                    double threshold = 1.5 / 255.0, int channels = 3);
+
 // |a - b| * scale per RGB channel (clamped to [0,1]), alpha 1: for a person
 // to see where two renders differ.
 Image differenceImage(const Image& a, const Image& b, double scale = 1.0);

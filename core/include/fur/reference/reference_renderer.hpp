@@ -13,15 +13,27 @@
 
 namespace fur {
 
-// How close the GPU path must come to the reference, as tested (tests/gl,
-// accuracy_test.cpp) and checked by `fur check`: both draw the same
-// triangles at pixel centres, but the GPU rounds differently (llvmpipe rounds
-// source colour and alpha to 8 bits before blending and each product
+// How close the GPU path must come to the reference. Both draw the same
+// triangles at pixel centres, but the GPU rounds differently (llvmpipe
+// rounds source colour and alpha to 8 bits before blending and each product
 // separately, snaps vertices to sub-pixel fixed point, filters 8-bit
-// textures with 8-bit weights). Measured on llvmpipe (Mesa 22.3, 256x256):
-// 44.8 dB (leopard, box, close) to 56.6 dB (moss, sphere); a wrong formula
-// (ramp, phase, blend, shell offset) costs 15-30 dB. 42 dB keeps about 3 dB
-// of room for other drivers' rounding.
+// textures with 8-bit weights), so the two never agree exactly.
+//
+// The oracle's measure (compareFurPixels, fur/image/image_metrics.hpp):
+// over the pixels where either image differs from the background, a PSNR
+// of at least kReferenceFurMatchDb and a 99.9th percentile of a pixel's
+// largest channel difference of at most kReferenceFurMatchP999. The values
+// sit about 2 dB and 3/255 outside what the demo presets measure on
+// llvmpipe, and inside what a sway constant off by 3 % or the wind's phase
+// off by 0.1 rad costs (docs/measurements.md, "The oracle's threshold": the
+// mutations tried and their figures). The accuracy tests of the demo model
+// (tests/gl/accuracy_test.cpp) and `fur check` hold the GPU to it.
+inline constexpr double kReferenceFurMatchDb = 42.0;
+inline constexpr double kReferenceFurMatchP999 = 12.0 / 255.0;
+
+// The older measure, PSNR over the whole frame, which a frame that is
+// mostly background inflates: what the other GPU-against-reference tests
+// still hold the GPU to (docs/measurements.md, "The oracle's threshold").
 inline constexpr double kReferenceMatchDb = 42.0;
 
 // The views that threshold was measured in: the demo camera's direction at
