@@ -132,8 +132,8 @@ const float kNoWidth = 1e-30;
 // back for the layers below the middle, forward above it), read filtered
 // over its own group's spread, as prefilteredLayer() reads it. (Drawn at
 // the outermost layer instead, the inner layers' steps back reach past
-// their own outline and thicken it: Chick far 3 layers 42.5 dB against the
-// converged fur, 44.8 from the middle.)
+// their own outline and thicken it: docs/benchmarks.md, "Prefiltered
+// shells".)
 vec4 prefilteredStack()
 {
     const int layers = FUR_PREFILTERED_STACK;

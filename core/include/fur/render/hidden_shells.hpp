@@ -64,13 +64,11 @@ bool hiddenShellMesh(const Mesh& mesh);
 // wind's sway) a mesh's hidden shells may be clipped under, per unit of its
 // tightest bend (SurfaceShape::smallestBendRadius). Fur much
 // longer than a thin part is thick leans out past the outline from surface
-// turned well away. Measured during development (Leopard, eight views at
-// 400 x 400, the clipped frame against the unclipped one): on a torus of
-// minor radius 1.5 the fur 2, 4 and 8 times that long changed at most
-// 0/255, 1/255 and 27/255, 16 times 38/255; on minor radius 4 at 3 and 6
-// times 1/255 and 16/255; on an ellipsoid 25 x 25 x 3 (bend radius 0.36 at
-// its rim) at 8 and 17 times 0/255 and 12/255. The rounded box's edges
-// (radius 5) keep the demo presets' fur (at most 3 units) clipped.
+// turned well away: on thin tori and a flat ellipsoid, fur up to twice the
+// bend radius long changed nothing visible when clipped and fur 8 times
+// as long did (docs/benchmarks.md, "Hidden shells", has the figures), so 3
+// keeps a margin below the first visible change; the rounded box's edges
+// keep the demo presets' fur clipped.
 constexpr double kHiddenShellMaxLengthPerBendRadius = 3.0;
 
 // What a mesh upload keeps for the clip, from one surfaceShape (one weld):

@@ -26,12 +26,11 @@
 // reads its layer at the level whose texel is kPrefilterSpanFilter of that
 // spread (face-on: level 0, exact), and with the preset's mipmaps on never
 // finer than the pixel's footprint (what each shell reads then). Read at
-// level 0 instead, a group shows one texel's composite g times over (far
-// fur: 41.8-44.0 dB from the converged fur); at the pixel's footprint it is
-// smoother than shells that read texels on one line only, by more the
-// smaller the frame (Leopard far 45.6 dB at 1280 x 720, 42.2 at 320 x 180);
-// over the spread, the same view measures 47.0-47.4 dB at any size
-// (docs/benchmarks.md).
+// level 0 instead, a group shows one texel's composite g times over; at the
+// pixel's footprint it is smoother than shells that read texels on one line
+// only, by more the smaller the frame; over the spread it comes closest to
+// the converged fur at every frame size (docs/benchmarks.md, "Prefiltered
+// shells", has the figures).
 //
 // Stacked (FrameParams::prefilteredStack; the LOD rule's choice from
 // kStackedFromLayers on), one drawn shell at the whole fur's mean height reads all M
@@ -57,13 +56,11 @@ namespace fur {
 // correction on, unlit, strands not shaped, the preset's own diffuse.
 bool prefilterable(const Preset& preset);
 
-// The LOD rule stacks its prefiltered layers from this many on. In fur
-// bench's far view (1280 x 720) 2 stacked layers took 0.75-0.79x the time
-// of 2 prefiltered shells (Leopard 1.82 against 2.36 ms) for 0-0.9 dB less
-// against the converged fur (Chick 45.18 against 46.03 dB: still keeping
-// the look), 3 stacked 0.65-0.67x for 0.3-1.3 dB less (docs/benchmarks.md,
-// 2026-12-22, bench-25; with a loop of uniform length 2 stacked layers had
-// been no faster than 2 shells).
+// The LOD rule stacks its prefiltered layers from this many on: from 2
+// layers on, one stacked shell was faster than the separate shells in fur
+// bench's far view for every preset while still keeping the look (the
+// criterion of docs/benchmarks.md; its "Prefiltered shells" section has
+// the timings and figures).
 inline constexpr int kStackedFromLayers = 2;
 
 // A layer's filter width per texel of its group's spread (see above): of
