@@ -244,7 +244,7 @@ void BrushTool::release()
         m_controller.abandonPainting(stroke.map, stroke.presetChange);
         return emit strokeFinished(false);
     }
-    m_controller.document().undoStack()->push(command.release());
+    m_controller.document().push(std::move(command));
     emit strokeFinished(true);
 }
 

@@ -4,6 +4,8 @@
 
 #include <QFileInfo>
 #include <algorithm>
+#include <memory>
+#include <vector>
 
 namespace furstudio {
 
@@ -23,7 +25,66 @@ void Document::edit(const fur::Preset& next, const QString& description, const Q
 {
     if (next == m_preset && !continuing)
         return;
-    m_undo.push(new PresetEditCommand(*this, m_preset, next, description, key, continuing));
+    push(std::make_unique<PresetEditCommand>(*this, m_preset, next, description, key, continuing));
+}
+
+void Document::push(std::unique_ptr<HistoryStep> step)
+{
+    m_undo.push(step.release());
+    keepHistoryWithinBudget();
+}
+
+namespace {
+
+HistoryStep& stepAt(const QUndoStack& undo, int i)
+{
+    // Every step a Document pushes is a HistoryStep (edit, push).
+    return *dynamic_cast<HistoryStep*>(const_cast<QUndoCommand*>(undo.command(i)));
+}
+
+} // namespace
+
+std::size_t Document::historyBytes() const
+{
+    std::size_t total = 0;
+    for (int i = 0; i < m_undo.count(); ++i)
+        total += stepAt(m_undo, i).bytes();
+    return total;
+}
+
+// QUndoStack cannot drop its oldest command, so the steps kept are moved to
+// new steps that stand for them, already applied, and pushed onto the
+// emptied stack in order; the saved state's place moves with them, or, when
+// it was dropped, the document can no longer be undone back to clean.
+void Document::keepHistoryWithinBudget()
+{
+    const int count = m_undo.count();
+    std::vector<std::size_t> sizes(std::size_t(std::max(count, 0)));
+    std::size_t total = 0;
+    for (int i = 0; i < count; ++i)
+        total += sizes[std::size_t(i)] = stepAt(m_undo, i).bytes();
+    if (total <= m_historyBudget || count < 2)
+        return;
+    // A push leaves the index at the top: every step below is applied.
+    Q_ASSERT(m_undo.index() == count);
+    int first = 0;
+    while (first < count - 1 && total > m_historyBudget)
+        total -= sizes[std::size_t(first++)];
+    const int clean = m_undo.cleanIndex();
+    std::vector<std::unique_ptr<HistoryStep>> kept;
+    for (int i = first; i < count; ++i)
+        kept.push_back(stepAt(m_undo, i).takeApplied());
+    m_undo.clear();
+    for (std::size_t j = 0; j < kept.size(); ++j) {
+        if (clean - first == int(j))
+            m_undo.setClean();
+        m_undo.push(kept[j].release());
+    }
+    if (clean - first == int(kept.size()))
+        m_undo.setClean();
+    else if (clean < first)
+        m_undo.resetClean();
+    m_droppedSteps += first;
 }
 
 void Document::reset(const fur::Preset& preset, const QString& path, bool recovered,
@@ -31,6 +92,7 @@ void Document::reset(const fur::Preset& preset, const QString& path, bool recove
 {
     emit aboutToReset();
     m_undo.clear();
+    m_droppedSteps = 0;
     m_painted = std::move(keep);
     ++m_paintedRevision;
     m_preset = preset;

@@ -2,6 +2,7 @@
 // The open preset: its value, the file it belongs to, and its edit history.
 // Every change goes through here so undo, the modified mark and autosave
 // see the same thing.
+#include "history_step.hpp"
 #include "painted_map.hpp"
 
 #include <fur/preset/preset.hpp>
@@ -27,6 +28,17 @@ public:
     bool isModified() const { return m_recovered || !m_undo.isClean(); }
     // For the title bar: the file name, or "Untitled (<preset name>)" when unsaved.
     QString displayName() const;
+
+    // The history's budget: the bytes its steps may keep (history_step.hpp)
+    // before the oldest are dropped, never the newest.
+    static constexpr std::size_t kDefaultHistoryBudget = std::size_t(512) << 20;
+    void setHistoryBudget(std::size_t bytes) { m_historyBudget = bytes; }
+    std::size_t historyBytes() const;
+    // Steps dropped from the oldest end since the document was opened.
+    int droppedSteps() const { return m_droppedSteps; }
+    // Pushes a step (its first redo applies it, as QUndoStack::push does),
+    // then keeps the history within its budget.
+    void push(std::unique_ptr<HistoryStep> step);
 
     // One undo step. With `continuing`, joins the previous step of the same
     // `key` (the rest of a slider drag); an edit that changes nothing is dropped.
@@ -65,6 +77,7 @@ signals:
 
 private:
     void setRecovered(bool recovered);
+    void keepHistoryWithinBudget();
 
     fur::Preset m_preset;
     QString m_path;
@@ -72,6 +85,8 @@ private:
     std::vector<std::shared_ptr<PaintedMap>> m_painted;
     int m_paintedRevision = 0;
     bool m_recovered = false;
+    std::size_t m_historyBudget = kDefaultHistoryBudget;
+    int m_droppedSteps = 0;
 };
 
 } // namespace furstudio

@@ -8,7 +8,7 @@ namespace furstudio {
 
 PaintStrokeCommand::PaintStrokeCommand(Document& document, std::shared_ptr<PaintedMap> map,
                                        std::optional<PresetChange> presetChange, const QString& text)
-    : QUndoCommand(text), m_document(document), m_map(std::move(map)), m_presetChange(std::move(presetChange))
+    : HistoryStep(text), m_document(document), m_map(std::move(map)), m_presetChange(std::move(presetChange))
 {
 }
 
@@ -39,6 +39,25 @@ PaintStrokeCommand::fromStroke(Document& document, std::shared_ptr<PaintedMap> m
     if (command->m_texels.empty())
         return nullptr;
     return command;
+}
+
+std::size_t PaintStrokeCommand::bytes() const
+{
+    return sizeof(*this) + m_texels.capacity() * sizeof(std::uint32_t) +
+           (m_before.capacity() + m_after.capacity()) * sizeof(float) +
+           (m_presetChange ? 2 * sizeof(fur::Preset) : 0);
+}
+
+std::unique_ptr<HistoryStep> PaintStrokeCommand::takeApplied()
+{
+    std::unique_ptr<PaintStrokeCommand> step(
+        new PaintStrokeCommand(m_document, std::move(m_map), std::move(m_presetChange), text()));
+    step->m_texels = std::move(m_texels);
+    step->m_before = std::move(m_before);
+    step->m_after = std::move(m_after);
+    step->m_region = m_region;
+    step->m_applied = true; // its first redo (the push) changes nothing
+    return step;
 }
 
 void PaintStrokeCommand::write(const std::vector<float>& values)

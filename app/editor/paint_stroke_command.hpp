@@ -5,12 +5,12 @@
 // the map itself, which undo takes out of the document and redo puts back.
 // Only changed texels are kept: a stroke costs memory by what it painted,
 // not by the rectangle around it.
+#include "history_step.hpp"
 #include "painted_map.hpp"
 
 #include <fur/preset/preset.hpp>
 
 #include <QRect>
-#include <QUndoCommand>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -20,7 +20,7 @@ namespace furstudio {
 
 class Document;
 
-class PaintStrokeCommand : public QUndoCommand {
+class PaintStrokeCommand : public HistoryStep {
 public:
     struct PresetChange {
         fur::Preset before, after;
@@ -37,6 +37,8 @@ public:
     void undo() override;
     void redo() override;
     int texelCount() const { return int(m_texels.size()); }
+    std::size_t bytes() const override;
+    std::unique_ptr<HistoryStep> takeApplied() override;
 
 private:
     PaintStrokeCommand(Document& document, std::shared_ptr<PaintedMap> map,

@@ -1,16 +1,17 @@
 #pragma once
 // One undoable preset change: the value before and after. Consecutive steps
 // of one slider drag merge into a single command.
+#include "history_step.hpp"
+
 #include <fur/preset/preset.hpp>
 
 #include <QString>
-#include <QUndoCommand>
 
 namespace furstudio {
 
 class Document;
 
-class PresetEditCommand : public QUndoCommand {
+class PresetEditCommand : public HistoryStep {
 public:
     PresetEditCommand(Document& document, fur::Preset before, fur::Preset after, const QString& description,
                       const QString& key, bool continuing);
@@ -19,6 +20,8 @@ public:
     void redo() override;
     int id() const override { return m_id; }
     bool mergeWith(const QUndoCommand* other) override;
+    std::size_t bytes() const override;
+    std::unique_ptr<HistoryStep> takeApplied() override;
 
 private:
     Document& m_document;
@@ -27,6 +30,7 @@ private:
     QString m_key;
     bool m_continuing;
     int m_id;
+    bool m_applied = false; // a step taken over from another: its first redo changes nothing
 };
 
 } // namespace furstudio

@@ -209,6 +209,60 @@ private slots:
         QCOMPARE(f.frame(), inPlace);
     }
 
+    void theHistoryKeepsToItsBudgetDroppingTheOldestSteps()
+    {
+        // A budget of about two and a half first strokes' data: each stroke
+        // past it drops the oldest steps, never the newest; what is left
+        // undoes and redoes exactly, and the document stays modified once
+        // the saved state is gone from the history.
+        useBrush(BrushTool::Mode::Comb, 0.08, 1.0);
+        furstudio::Document& document = f.document();
+        QUndoStack& undo = *document.undoStack();
+        const QPointF c = centre();
+        // Across, down, back, up...: each stroke combs its texels anew.
+        const std::pair<QPointF, QPointF> strokes[] = {
+            {c + QPointF(-40, -20), c + QPointF(40, -20)}, {c + QPointF(-10, -40), c + QPointF(-10, 40)},
+            {c + QPointF(40, 10), c + QPointF(-40, 10)},   {c + QPointF(10, 40), c + QPointF(10, -40)},
+            {c + QPointF(-40, 0), c + QPointF(40, 0)},
+        };
+        std::vector<fur::Image> after{painted(PaintableMap::Direction)}; // after[k]: the map after k strokes
+        std::size_t budget = 0;
+        for (const auto& [from, to] : strokes) {
+            stroke(from, to);
+            after.push_back(painted(PaintableMap::Direction));
+            if (budget == 0) {
+                const std::size_t one = document.historyBytes();
+                QVERIFY2(one > 10000, qPrintable(QString::number(one))); // the texels, not only a preset
+                budget = one * 5 / 2;
+                document.setHistoryBudget(budget);
+            }
+            QVERIFY2(document.historyBytes() <= budget || undo.count() == 1,
+                     qPrintable(QString("%1 bytes of %2").arg(document.historyBytes()).arg(budget)));
+            QCOMPARE(undo.count() + document.droppedSteps(), int(after.size()) - 1);
+            QCOMPARE(undo.index(), undo.count());
+        }
+        const int dropped = document.droppedSteps();
+        QVERIFY2(dropped >= 2, qPrintable(QString::number(dropped)));
+        const QImage lastFrame = f.frame();
+        // Undo everything left: back to the strokes the history dropped,
+        // not to before them; and still modified.
+        while (undo.canUndo())
+            undo.undo();
+        QCOMPARE(changedTexels(painted(PaintableMap::Direction), after[std::size_t(dropped)]), 0);
+        QVERIFY(document.isModified());
+        QCOMPARE(document.preset().textures.direction.kind, fur::TextureSlot::Kind::File);
+        while (undo.canRedo())
+            undo.redo();
+        QCOMPARE(changedTexels(painted(PaintableMap::Direction), after.back()), 0);
+        QCOMPARE(f.frame(), lastFrame);
+        // A step larger than the budget alone stays: the newest is never dropped.
+        document.setHistoryBudget(1);
+        stroke(strokes[1].first, strokes[1].second);
+        QCOMPARE(undo.count(), 1);
+        undo.undo();
+        QCOMPARE(changedTexels(painted(PaintableMap::Direction), after.back()), 0);
+    }
+
     void theMouseInPaintModePaintsAndAltOrbits()
     {
         useBrush(BrushTool::Mode::Comb, 0.1, 0.8);
