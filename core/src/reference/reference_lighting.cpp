@@ -1,5 +1,7 @@
 #include "reference/reference_lighting.hpp"
 
+#include "reference/reference_camera.hpp"
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -113,7 +115,7 @@ LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Came
     LitFrame f;
     for (std::size_t i = 0; i < stage.lights.size() && i < std::size_t(kMaxStageLights); ++i) {
         const DirectionalLight& l = stage.lights[i];
-        f.lights.push_back({lightDirection(l, camera.eye, camera.target, camera.up), l.colour * l.intensity});
+        f.lights.push_back({towardsLight(l, camera), l.colour * l.intensity});
     }
     f.ambient = stage.ambient;
     f.shading = shading;

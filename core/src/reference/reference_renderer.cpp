@@ -6,10 +6,12 @@
 // draws every shell, so the GPU renderer's trimming and frustum culling are
 // checked by comparing the two rather than shared.
 
+#include "reference/reference_camera.hpp"
 #include "reference/reference_deformation.hpp"
 #include "reference/reference_fins.hpp"
 #include "reference/reference_lighting.hpp"
 #include "reference/reference_prefiltered.hpp"
+#include "reference/reference_ramp.hpp"
 #include "reference/reference_raster.hpp"
 #include "reference/reference_sampling.hpp"
 #include "reference/reference_shells.hpp"
@@ -588,8 +590,8 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                         std::to_string(furScale) + " is not a finite value > 0");
     const glm::dmat4 model = params.model * glm::translate(glm::dmat4(1.0), origin) *
                              glm::scale(glm::dmat4(1.0), glm::dvec3(furScale));
-    const glm::dmat4 mvp =
-        params.camera.projection(double(width) / double(height)) * params.camera.view() * model;
+    const glm::dmat4 mvp = reference::projectionMatrix(params.camera, double(width) / double(height)) *
+                           reference::viewMatrix(params.camera) * model;
     const bool mirrored = glm::determinant(glm::dmat3(params.model)) < 0.0;
     VertexInputs in = prepareVertices(preset, mesh, posedVertices ? &*posedVertices : nullptr, origin,
                                       furScale, lengthMap, lengthFromVertex, lengthFromTexture);
@@ -633,7 +635,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     pass.lit = lit ? &*lit : nullptr;
 
     // Base mesh: diffuse * ramp(0) (lit: by Lambert), blending off, back faces culled.
-    const glm::dvec4 baseColour = preset.ramp.sample(0.0);
+    const glm::dvec4 baseColour = reference::rampColour(preset.ramp, 0.0);
     for (std::size_t i = 0; i < vertexCount; ++i) {
         clip[i] = {mvp * glm::dvec4(in.positions[i], 1.0), in.uvs[i], baseColour, glm::dvec2(0.0), {}};
         if (lit)
@@ -728,7 +730,11 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                 const glm::dvec3 point = reference::shellPoint(root, in.normals[i], length, end * furLength,
                                                                h, vw, preset.wind.stiffness, in.shape(i));
                 ClipVertex& c = finClip[i + std::size_t(end) * vertexCount];
-                c = {mvp * glm::dvec4(point, 1.0), in.uvs[i], preset.ramp.sample(h), glm::dvec2(0.0), {}};
+                c = {mvp * glm::dvec4(point, 1.0),
+                     in.uvs[i],
+                     reference::rampColour(preset.ramp, h),
+                     glm::dvec2(0.0),
+                     {}};
                 c.fin = {h, fade, lit ? reference::occlusionAt(preset.shading, h) : 1.0};
                 if (lit)
                     c.lit = lit->strandVaryings(
@@ -764,7 +770,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     const bool grouped = shells.alpha == reference::ShellAlpha::Groups;
     if (grouped) {
         for (int j = 0; j < shells.authored; ++j)
-            authoredColours.push_back(preset.ramp.sample(double(j) / shells.authored));
+            authoredColours.push_back(reference::rampColour(preset.ramp, double(j) / shells.authored));
         pass.authoredColours = &authoredColours;
     }
     // One run's diffuse: a mesh-coloured preset is never prefiltered.
@@ -791,7 +797,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     }
     for (const Run& run : runs)
         for (int shell = 0; shell < shells.drawn; ++shell) {
-            const glm::dvec4 colour = preset.ramp.sample(shells.layerCoefficient(shell));
+            const glm::dvec4 colour = reference::rampColour(preset.ramp, shells.layerCoefficient(shell));
             if (grouped)
                 std::tie(pass.groupFirst, pass.groupLast) = shells.groups[std::size_t(shell)];
             pass.height = shells.layerCoefficient(shell);

@@ -1,10 +1,26 @@
 #pragma once
 // The CPU reference renderer: the oracle for the GPU path. It draws the
-// model fur::Renderer draws (docs/design.md, "The original demo" and "The fur model") with plain, readable
-// code in double precision, deriving the shells, their heights, the wind and the opacity correction from the
-// preset by its own code; it shares with the renderer only the LOD rule's choice of a shell count (a policy,
-// tested on its own) and the preset's colour ramp. It draws every shell: trimming and frustum culling are the
+// model fur::Renderer draws (docs/design.md, "The original demo" and "The
+// fur model") with plain, readable code in double precision, deriving from
+// the preset by its own code the shells, their heights, the wind, the
+// opacity correction, the colour ramp (reference_ramp.hpp), the camera's
+// view and projection and the lights' directions (reference_camera.hpp),
+// the hair shading, skinning and morphing, grooming, strand shape and fins.
+// It draws every shell: trimming, culling and the hidden-shell clip are the
 // renderer's savings and must not change the image.
+//
+// What it shares with the code it judges, and why:
+// - the inputs: the Preset as parsed (preset_io), the Mesh as loaded
+//   (gltf_import, shapes) with its tangent frames (tangentFrames: the
+//   mesh's own data, glTF's TANGENT or generated, as the GPU receives it),
+//   the images as loaded (material_textures, base_colours), the Stage with
+//   its environment's SH coefficients and their evaluation
+//   (SphericalHarmonics::evaluate: the ambient as the stage defines it);
+// - the LOD rule's count for adaptive frames (planShells, contentMaxima,
+//   DeformationBounds for its bounds; prefilterable): a policy, tested on
+//   its own, not a part of the image's maths;
+// - the reference views (referenceViewFrame below: demoCamera and
+//   turntable make the frame both are handed).
 
 #include <fur/material/material_textures.hpp>
 #include <fur/mesh/mesh.hpp>
