@@ -43,6 +43,11 @@ target_link_libraries(fur_data
     PRIVATE fur_embedded_presets PkgConfig::OIIO TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
             PkgConfig::XXHASH Threads::Threads)
 
+# MikkTSpace tangents are made at every upload of a mesh without them
+# (hash maps over every corner): optimised even in debug builds, or a
+# million-triangle mesh waits seconds for them.
+set_source_files_properties(${FUR_CORE_SRC}/mesh/mikktspace.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+
 fur_core_library(fur_rules ${FUR_RULES_SOURCES})
 target_link_libraries(fur_rules PUBLIC fur_data PRIVATE PkgConfig::XXHASH)
 

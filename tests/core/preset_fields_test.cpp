@@ -80,24 +80,25 @@ Json jsonAt(const std::string& text, std::string_view path)
     return doc.contains(pointer) ? doc.at(pointer) : Json();
 }
 
-std::string validationError(const fur::Preset& p)
+// The message fur::Error carries out of `f`, or "" when it throws none.
+template <class F> std::string errorFrom(F&& f)
 {
     try {
-        fur::validatePreset(p, "memory");
+        f();
     } catch (const fur::Error& e) {
         return e.what();
     }
     return {};
 }
 
+std::string validationError(const fur::Preset& p)
+{
+    return errorFrom([&] { fur::validatePreset(p, "memory"); });
+}
+
 std::string parseError(const std::string& text)
 {
-    try {
-        fur::parsePreset(text, "test.json");
-    } catch (const fur::Error& e) {
-        return e.what();
-    }
-    return {};
+    return errorFrom([&] { fur::parsePreset(text, "test.json"); });
 }
 
 std::string leopardWith(std::string_view path, const Json& value)

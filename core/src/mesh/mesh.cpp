@@ -1,4 +1,6 @@
+#include "mesh/vertex_copy.hpp"
 #include <fur/base/error.hpp>
+
 #include <fur/mesh/mesh.hpp>
 
 #include <glm/geometric.hpp>
@@ -84,64 +86,22 @@ void generateNormals(Mesh& mesh, NormalWeighting weighting)
     }
 }
 
-void generateTangents(Mesh& mesh, const std::vector<char>* known)
+std::uint32_t appendVertexCopy(Mesh& mesh, std::uint32_t v)
 {
-    const std::size_t n = mesh.positions.size();
-    std::vector<glm::dvec3> alongU(n, glm::dvec3(0.0)), alongV(n, glm::dvec3(0.0));
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const std::uint32_t idx[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
-        const glm::dvec3 p[3] = {mesh.positions[idx[0]], mesh.positions[idx[1]], mesh.positions[idx[2]]};
-        const glm::dvec2 uv[3] = {mesh.uvs[idx[0]], mesh.uvs[idx[1]], mesh.uvs[idx[2]]};
-        const glm::dvec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
-        const glm::dvec2 d1 = uv[1] - uv[0], d2 = uv[2] - uv[0];
-        const double det = d1.x * d2.y - d2.x * d1.y;
-        if (!(std::abs(det) > 1e-20) || !std::isfinite(det))
-            continue; // no UV area: no direction to contribute
-        // dp/du and dp/dv of the triangle's affine map from UV to space.
-        const glm::dvec3 du = (e1 * d2.y - e2 * d1.y) / det;
-        const glm::dvec3 dv = (e2 * d1.x - e1 * d2.x) / det;
-        if (!std::isfinite(glm::dot(du, du)) || !std::isfinite(glm::dot(dv, dv)))
-            continue;
-        for (int c = 0; c < 3; ++c) {
-            const double w = cornerAngle(p[c], p[(c + 1) % 3], p[(c + 2) % 3]);
-            alongU[idx[c]] += du * w;
-            alongV[idx[c]] += dv * w;
-        }
-    }
-    mesh.tangents.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        if (known && i < known->size() && (*known)[i])
-            continue;
-        const glm::dvec3 normal(mesh.normals[i]);
-        glm::dvec3 t = alongU[i] - normal * glm::dot(normal, alongU[i]);
-        double len = glm::length(t);
-        double handedness = 1.0;
-        if (len > 1e-12 * (glm::length(alongU[i]) + 1e-300) && std::isfinite(len)) {
-            t /= len;
-            handedness = glm::dot(glm::cross(normal, t), alongV[i]) < 0.0 ? -1.0 : 1.0;
-        } else {
-            // Any direction in the tangent plane: the axis least along the normal.
-            const glm::dvec3 a = glm::abs(normal);
-            const glm::dvec3 axis = a.x <= a.y && a.x <= a.z ? glm::dvec3(1, 0, 0)
-                                    : a.y <= a.z             ? glm::dvec3(0, 1, 0)
-                                                             : glm::dvec3(0, 0, 1);
-            t = glm::normalize(axis - normal * glm::dot(normal, axis));
-        }
-        mesh.tangents[i] = glm::vec4(glm::vec3(t), float(handedness));
-    }
-}
-
-std::vector<glm::vec4> tangentFrames(const Mesh& mesh)
-{
+    const auto n = std::uint32_t(mesh.positions.size());
+    mesh.positions.push_back(mesh.positions[v]);
+    mesh.normals.push_back(mesh.normals[v]);
+    mesh.uvs.push_back(mesh.uvs[v]);
     if (!mesh.tangents.empty())
-        return mesh.tangents;
-    Mesh copy;
-    copy.positions = mesh.positions;
-    copy.normals = mesh.normals;
-    copy.uvs = mesh.uvs;
-    copy.indices = mesh.indices;
-    generateTangents(copy);
-    return std::move(copy.tangents);
+        mesh.tangents.push_back(mesh.tangents[v]);
+    if (!mesh.lengthFactors.empty())
+        mesh.lengthFactors.push_back(mesh.lengthFactors[v]);
+    MeshDeformation& d = mesh.deformation;
+    if (!d.influences.empty())
+        d.influences.push_back(d.influences[v]);
+    if (!d.morphs.empty())
+        d.morphs.push_back(d.morphs[v]); // the same deltas
+    return n;
 }
 
 void generateBoxUvs(Mesh& mesh, const std::vector<char>* known)
@@ -162,22 +122,6 @@ void generateBoxUvs(Mesh& mesh, const std::vector<char>* known)
     constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
     std::vector<std::array<std::uint32_t, 3>> copies(stored, {kNone, kNone, kNone});
     std::vector<char> used(stored, 0);
-    MeshDeformation& d = mesh.deformation;
-    const auto copyOf = [&](std::uint32_t v) {
-        const auto n = std::uint32_t(mesh.positions.size());
-        mesh.positions.push_back(mesh.positions[v]);
-        mesh.normals.push_back(mesh.normals[v]);
-        mesh.uvs.push_back(mesh.uvs[v]);
-        if (!mesh.tangents.empty())
-            mesh.tangents.push_back(mesh.tangents[v]);
-        if (!mesh.lengthFactors.empty())
-            mesh.lengthFactors.push_back(mesh.lengthFactors[v]);
-        if (!d.influences.empty())
-            d.influences.push_back(d.influences[v]);
-        if (!d.morphs.empty())
-            d.morphs.push_back(d.morphs[v]); // the same deltas
-        return n;
-    };
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const std::uint32_t c[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
         if (known && (*known)[c[0]] && (*known)[c[1]] && (*known)[c[2]])
@@ -192,7 +136,7 @@ void generateBoxUvs(Mesh& mesh, const std::vector<char>* known)
             const std::uint32_t v = c[k];
             std::uint32_t& copy = copies[v][std::size_t(axis)];
             if (copy == kNone) {
-                copy = used[v] ? copyOf(v) : v;
+                copy = used[v] ? appendVertexCopy(mesh, v) : v;
                 used[v] = 1;
                 mesh.uvs[copy] = project(v, axis);
             }

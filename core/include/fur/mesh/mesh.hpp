@@ -104,16 +104,20 @@ void generateNormals(Mesh& mesh, NormalWeighting weighting = NormalWeighting::An
 // corners are all `known` keep their UVs.
 void generateBoxUvs(Mesh& mesh, const std::vector<char>* known = nullptr);
 
-// Per-vertex tangent frames from the UVs: each triangle's du direction
-// (dp/du) and dv direction, weighted by its corner angle, summed per vertex
-// (not across UV seams: a mirrored island keeps its own), the tangent made
-// orthogonal to the normal (Gram-Schmidt) and the handedness the sign of
-// dot(cross(normal, tangent), dp/dv). A vertex whose triangles have no UV
-// area gets a tangent perpendicular to its normal (the axis least along it,
-// made orthogonal) and handedness +1. Vertices with `known` set keep theirs.
-// Not MikkTSpace: the two agree inside UV islands, not always on seams.
+// Per-vertex tangent frames by MikkTSpace (Mikkelsen 2008), as glTF 2.0
+// asks for a primitive without TANGENT (core/src/mesh/mikktspace.cpp): corners
+// equal in position, normal and UV (within a part) are one vertex; at each
+// vertex the triangles of one UV orientation that reach each other across
+// edges form a group, whose tangent is the sum of their dp/du, each
+// projected into the normal's plane, made unit and weighted by the corner's
+// angle there, and whose handedness is that orientation (+1 where u, v and
+// the normal are right-handed). A vertex with two groups (a mirror seam's) is
+// split, every attribute copied. A triangle without UV area takes a group's
+// frame at its vertex, or a direction in the tangent plane and +1. Vertices
+// with `known` set keep theirs.
 void generateTangents(Mesh& mesh, const std::vector<char>* known = nullptr);
-// The mesh's tangents, or generated ones when it has none.
+// The mesh's tangents, or MikkTSpace's when it has none; a vertex with two
+// groups (which only generateTangents can split) takes its first one's.
 std::vector<glm::vec4> tangentFrames(const Mesh& mesh);
 
 // Throws fur::Error naming `source` when attribute sizes disagree, an index
