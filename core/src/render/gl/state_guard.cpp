@@ -5,6 +5,27 @@ namespace fur::gl {
 StateGuard::StateGuard()
 {
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &m_drawFramebuffer);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &m_readFramebuffer);
+    glGetIntegerv(GL_RENDERBUFFER_BINDING, &m_renderbuffer);
+    glGetBooleanv(GL_COLOR_WRITEMASK, m_colourMask);
+    m_stencilTest = glIsEnabled(GL_STENCIL_TEST);
+    m_framebufferSrgb = glIsEnabled(GL_FRAMEBUFFER_SRGB);
+    m_polygonOffsetFill = glIsEnabled(GL_POLYGON_OFFSET_FILL);
+    m_alphaToCoverage = glIsEnabled(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    m_colourLogicOp = glIsEnabled(GL_COLOR_LOGIC_OP);
+    m_rasterizerDiscard = glIsEnabled(GL_RASTERIZER_DISCARD);
+    glGetIntegerv(GL_POLYGON_MODE, m_polygonMode);
+    glGetDoublev(GL_DEPTH_RANGE, m_depthRange);
+    // What every draw expects, whatever the host left.
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glDisable(GL_COLOR_LOGIC_OP);
+    glDisable(GL_RASTERIZER_DISCARD);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDepthRange(0.0, 1.0);
     glGetIntegerv(GL_VIEWPORT, m_viewport);
     m_blend = glIsEnabled(GL_BLEND);
     glGetIntegerv(GL_BLEND_SRC_RGB, &m_blendSrcRgb);
@@ -110,6 +131,18 @@ StateGuard::~StateGuard()
                         GLenum(m_blendDstAlpha));
     setEnabled(GL_BLEND, m_blend);
     glViewport(m_viewport[0], m_viewport[1], m_viewport[2], m_viewport[3]);
+    glDepthRange(m_depthRange[0], m_depthRange[1]);
+    // Core profile: one mode for both faces (GL_POLYGON_MODE reports it twice).
+    glPolygonMode(GL_FRONT_AND_BACK, GLenum(m_polygonMode[0]));
+    setEnabled(GL_RASTERIZER_DISCARD, m_rasterizerDiscard);
+    setEnabled(GL_COLOR_LOGIC_OP, m_colourLogicOp);
+    setEnabled(GL_SAMPLE_ALPHA_TO_COVERAGE, m_alphaToCoverage);
+    setEnabled(GL_POLYGON_OFFSET_FILL, m_polygonOffsetFill);
+    setEnabled(GL_FRAMEBUFFER_SRGB, m_framebufferSrgb);
+    setEnabled(GL_STENCIL_TEST, m_stencilTest);
+    glColorMask(m_colourMask[0], m_colourMask[1], m_colourMask[2], m_colourMask[3]);
+    glBindRenderbuffer(GL_RENDERBUFFER, GLuint(m_renderbuffer));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(m_readFramebuffer));
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(m_drawFramebuffer));
 }
 

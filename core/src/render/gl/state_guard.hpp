@@ -1,9 +1,15 @@
 #pragma once
-// Saves the GL state the renderer touches and restores it on scope exit, so
-// drawing into a caller's framebuffer (Qt's, say) leaves the caller's state
-// as it was. It also switches the caller's clip planes off: no program of
-// the renderer writes gl_ClipDistance but the hidden shells' clip
-// (fur/render/hidden_shells.hpp), which enables plane 0 around its draw.
+// The renderer's contract with its host (docs/architecture.md, "The
+// renderer's GL contract"): the renderer draws into the framebuffer it is
+// handed whatever state the host left, and leaves the host's state as it
+// was. StateGuard saves every piece of state the renderer changes and
+// restores it on scope exit; on entry it also sets the state every draw
+// expects and the host may have changed: all colour channels written,
+// stencil, sRGB writes, polygon offset, alpha-to-coverage, logic ops and
+// rasterizer discard off, polygons filled, depth range [0, 1], and every
+// clip plane off (no program of the renderer writes gl_ClipDistance but the
+// hidden shells' clip, fur/render/hidden_shells.hpp, which enables plane 0
+// around its draw).
 
 #include <epoxy/gl.h>
 
@@ -21,6 +27,17 @@ public:
 
 private:
     GLint m_drawFramebuffer = 0;
+    GLint m_readFramebuffer = 0; // binding GL_FRAMEBUFFER (the float and offscreen targets) sets it too
+    GLint m_renderbuffer = 0;
+    GLboolean m_colourMask[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
+    GLboolean m_stencilTest = GL_FALSE;
+    GLboolean m_framebufferSrgb = GL_FALSE;
+    GLboolean m_polygonOffsetFill = GL_FALSE;
+    GLboolean m_alphaToCoverage = GL_FALSE;
+    GLboolean m_colourLogicOp = GL_FALSE;
+    GLboolean m_rasterizerDiscard = GL_FALSE;
+    GLint m_polygonMode[2] = {GL_FILL, GL_FILL};
+    GLdouble m_depthRange[2] = {0.0, 1.0};
     GLint m_viewport[4] = {};
     GLboolean m_blend = GL_FALSE;
     GLint m_blendSrcRgb = 0, m_blendDstRgb = 0, m_blendSrcAlpha = 0, m_blendDstAlpha = 0;
