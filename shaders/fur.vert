@@ -418,15 +418,20 @@ vec4 sampleRamp(float t)
 
 #ifdef FUR_SHELLS
 #ifdef FUR_WIND
-// The wind's displacement per unit of bend weight: the demo's sway and the
-// directional bend.
-vec3 windOffset()
+// The original demo's sway at the root's position, per unit of wave scale
+// (docs/design.md, "The original demo"): the one place its formula is written.
+vec3 sway()
 {
     vec3 p = gPosition;
     return vec3(sin(uPhase + (p.x + p.y + p.z) * 0.1376), cos(uPhase + (p.x - p.y + p.z) * 0.3726),
-                sin(uPhase + (p.x + p.y - p.z) * 0.2546)) *
-               uWaveScale +
-           uBend;
+                sin(uPhase + (p.x + p.y - p.z) * 0.2546));
+}
+
+// The wind's displacement per unit of bend weight: the sway and the
+// directional bend.
+vec3 windOffset()
+{
+    return sway() * uWaveScale + uBend;
 }
 #endif
 
@@ -474,11 +479,7 @@ vec3 shellPosition(float f, float layerCoeff, float hairLength, float furLength)
 #endif
 #ifdef FUR_WIND
     float weight = heightWeight(layerCoeff, uStiffness) * hairLength;
-    float waveFinal = uWaveScale * weight;
-    vec3 p = gPosition;
-    vertex.x += sin(uPhase + (p.x + p.y + p.z) * 0.1376) * waveFinal;
-    vertex.y += cos(uPhase + (p.x - p.y + p.z) * 0.3726) * waveFinal;
-    vertex.z += sin(uPhase + (p.x + p.y - p.z) * 0.2546) * waveFinal;
+    vertex += sway() * (uWaveScale * weight);
     vertex += uBend * weight;
 #endif
 #ifdef FUR_MOTION
