@@ -59,17 +59,14 @@ std::size_t Document::historyBytes() const
 void Document::keepHistoryWithinBudget()
 {
     const int count = m_undo.count();
-    std::vector<std::size_t> sizes(std::size_t(std::max(count, 0)));
-    std::size_t total = 0;
-    for (int i = 0; i < count; ++i)
-        total += sizes[std::size_t(i)] = stepAt(m_undo, i).bytes();
+    std::size_t total = historyBytes();
     if (total <= m_historyBudget || count < 2)
         return;
     // A push leaves the index at the top: every step below is applied.
     Q_ASSERT(m_undo.index() == count);
     int first = 0;
     while (first < count - 1 && total > m_historyBudget)
-        total -= sizes[std::size_t(first++)];
+        total -= stepAt(m_undo, first++).bytes();
     const int clean = m_undo.cleanIndex();
     std::vector<std::unique_ptr<HistoryStep>> kept;
     for (int i = first; i < count; ++i)

@@ -65,10 +65,7 @@ TEST_F(NonFiniteCheck, ANaNTheShaderMakesIsSeenThoughTheClampHidesIt)
     m_renderer->setShaderChecks({true, true});
     fur::OffscreenFramebuffer fb(320, 180, 0, fur::ColourFormat::Rgba8);
     m_renderer->render(f, {fb.framebuffer(), 0, 0, 320, 180});
-    const fur::Image flags = fb.read();
-    long long flagged = 0;
-    for (std::size_t i = 0; i < flags.pixels.size(); i += 4)
-        flagged += flags.pixels[i] == 1.0f && flags.pixels[i + 1] == 0.0f && flags.pixels[i + 2] == 1.0f;
+    const long long flagged = flaggedPixels(fb.read());
     std::cout << "[ nan      ] flagged fragments: " << flagged << " of " << 320 * 180 << " pixels\n";
     // The box and its fur cover about a third of the frame: far more than a few stray pixels.
     EXPECT_GT(flagged, 320 * 180 / 10);

@@ -73,9 +73,13 @@ long long GlTest::nonFiniteFragments(const fur::FrameParams& params, int width, 
     fur::OffscreenFramebuffer fb(width, height, 0, fur::ColourFormat::Rgba8);
     m_renderer->render(params, {fb.framebuffer(), 0, 0, width, height});
     m_renderer->setShaderChecks({false, injectNaN()});
-    const fur::Image image = fb.read();
+    return flaggedPixels(fb.read());
+}
+
+long long GlTest::flaggedPixels(const fur::Image& image)
+{
     long long flagged = 0;
-    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += std::size_t(image.channels))
+    for (std::size_t i = 0; i + 2 < image.pixels.size(); i += std::size_t(image.channels))
         flagged += image.pixels[i] == 1.0f && image.pixels[i + 1] == 0.0f && image.pixels[i + 2] == 1.0f;
     return flagged;
 }

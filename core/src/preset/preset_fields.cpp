@@ -16,12 +16,6 @@ using field_names::kChannels;
 
 namespace {
 
-bool startsWithSegment(std::string_view path, std::string_view prefix)
-{
-    return path.size() > prefix.size() && path.substr(0, prefix.size()) == prefix &&
-           path[prefix.size()] == '/';
-}
-
 std::string componentPath(const PresetField& field, int component)
 {
     return std::string(field.path) + "/" + std::to_string(component);
@@ -204,7 +198,25 @@ std::string presenceText(const PresetField& f)
     return "";
 }
 
+// The rules across fields: a zero wind direction that blows, a length
+// source with no length map.
+std::vector<PresetProblem> presetRuleProblems(const Preset& p)
+{
+    std::vector<PresetProblem> out;
+    if (p.wind.strength > 0.0 && p.wind.direction == glm::dvec3(0.0))
+        out.push_back({"/wind/direction", "a zero direction with strength > 0 has no direction to blow in"});
+    if (p.length.source == LengthSource::Texture && p.textures.length.kind == TextureSlot::Kind::None)
+        out.push_back({"/length/source", "\"texture\" needs a texture in /textures/length"});
+    return out;
+}
+
 } // namespace
+
+bool pathIsUnder(std::string_view path, std::string_view prefix)
+{
+    return path.size() > prefix.size() + 1 && path.substr(0, prefix.size()) == prefix &&
+           path[prefix.size()] == '/';
+}
 
 const PresetField* findPresetField(std::string_view path)
 {
@@ -217,7 +229,7 @@ const PresetField* findPresetField(std::string_view path)
 const PresetBlock* presetBlockOf(std::string_view path)
 {
     for (const PresetBlock& b : presetBlocks())
-        if (path == b.path || startsWithSegment(path, b.path))
+        if (path == b.path || pathIsUnder(path, b.path))
             return &b;
     return nullptr;
 }
@@ -251,16 +263,6 @@ bool fieldIsWritten(const PresetField& field, const Preset& preset)
             return false;
     }
     return field.presence != FieldPresence::WhenSet || !fieldIsDefault(field, preset);
-}
-
-std::vector<PresetProblem> presetRuleProblems(const Preset& p)
-{
-    std::vector<PresetProblem> out;
-    if (p.wind.strength > 0.0 && p.wind.direction == glm::dvec3(0.0))
-        out.push_back({"/wind/direction", "a zero direction with strength > 0 has no direction to blow in"});
-    if (p.length.source == LengthSource::Texture && p.textures.length.kind == TextureSlot::Kind::None)
-        out.push_back({"/length/source", "\"texture\" needs a texture in /textures/length"});
-    return out;
 }
 
 std::vector<PresetProblem> presetProblems(const Preset& preset)

@@ -78,19 +78,14 @@ TextureSlot readSlot(const Node& n, const PresetField& field)
         if (source.string() != "mesh")
             source.fail("expected \"mesh\" (the furred part's own base colour), got " +
                         json::describe(source.value()));
-        if (!field.meshSourceAllowed)
-            source.fail("\"mesh\" colours fur: only the diffuse slot can take it");
-        return TextureSlot::fromMesh();
+        return TextureSlot::fromMesh(); // only where the slot allows it: validatePreset's rule
     }
     if (n.has("file")) {
         n.expectObject({"file", "channel"});
+        // An empty path or a channel the slot refuses: validatePreset's rules.
         TextureSlot slot = TextureSlot::fromFile(n.child("file").string());
-        if (slot.file.empty())
-            n.child("file").fail("the file path is empty");
         if (n.has("channel"))
             slot.channel = static_cast<MaskChannel>(n.child("channel").choice(kChannels));
-        if (slot.channel == MaskChannel::Strand && !field.strandChannelAllowed)
-            n.child("channel").fail("\"strand\" is the alpha slot's: a length map is one channel");
         return slot;
     }
     if (n.has("generator")) {
@@ -164,8 +159,7 @@ std::vector<std::string_view> childKeys(std::string_view prefix)
 {
     std::vector<std::string_view> keys;
     for (const PresetField& f : presetFields()) {
-        if (f.path.size() <= prefix.size() + 1 || f.path.substr(0, prefix.size()) != prefix ||
-            f.path[prefix.size()] != '/')
+        if (!pathIsUnder(f.path, prefix))
             continue;
         std::string_view rest = f.path.substr(prefix.size() + 1);
         rest = rest.substr(0, rest.find('/'));
@@ -183,8 +177,7 @@ bool objectRequired(std::string_view path)
         if (b.path == path)
             return false;
     for (const PresetField& f : presetFields())
-        if (f.presence == FieldPresence::Required && f.path.size() > path.size() &&
-            f.path.substr(0, path.size()) == path && f.path[path.size()] == '/')
+        if (f.presence == FieldPresence::Required && pathIsUnder(f.path, path))
             return true;
     return false;
 }
@@ -250,8 +243,10 @@ Preset readPreset(const Node& root)
 
     Preset p;
     readObject(root, "", p, {"format", "version"});
-    for (const PresetProblem& rule : presetRuleProblems(p))
-        Node(root.value(), rule.path, root.source()).fail(rule.reason);
+    // The slots' rules and those across fields, by the validator's code:
+    // what a file may not say, a preset in memory may not either.
+    if (const std::vector<PresetProblem> problems = presetProblems(p); !problems.empty())
+        Node(root.value(), problems.front().path, root.source()).fail(problems.front().reason);
     return p;
 }
 

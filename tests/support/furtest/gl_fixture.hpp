@@ -39,6 +39,8 @@ protected:
     // shader's final clamp (Renderer::ShaderChecks), counted as the magenta
     // pixels they leave; the rest of the frame does not show.
     long long nonFiniteFragments(const fur::FrameParams& params, int width = 320, int height = 180);
+    // The magenta pixels a frame drawn with ShaderChecks::flagNonFinite shows.
+    static long long flaggedPixels(const fur::Image& image);
 
     // One frame on the GPU (the renderer as loaded) and by the CPU reference
     // (`preset` on `mesh` with its textures), size x size; prints the PSNR

@@ -91,6 +91,9 @@ struct PresetBlock {
 std::span<const PresetField> presetFields();
 std::span<const PresetBlock> presetBlocks();
 const PresetField* findPresetField(std::string_view path);
+// Whether a JSON pointer lies inside the object at `prefix` ("" for the
+// root): "/shading/wrap" under "/shading", not "/shadingX" nor "/shading".
+bool pathIsUnder(std::string_view path, std::string_view prefix);
 // The optional block a path lies in, or nullptr.
 const PresetBlock* presetBlockOf(std::string_view path);
 
@@ -105,11 +108,9 @@ struct PresetProblem {
     std::string reason;
 };
 // Every rule a preset file is read by, on a Preset in memory: each field's
-// type and range, the slots' own rules and the rules across fields.
+// type and range, the slots' own rules and the rules across fields. The
+// reader checks the slots' and the cross-field ones by this same code.
 std::vector<PresetProblem> presetProblems(const Preset& preset);
-// The rules across fields alone (a zero wind direction that blows, a length
-// source with no length map): the reader checks these after the fields.
-std::vector<PresetProblem> presetRuleProblems(const Preset& preset);
 // Throws fur::Error "source: /path: reason" for the first problem. The
 // renderer's setPreset and the editor's edits call it: a value the file
 // format refuses is refused everywhere.
