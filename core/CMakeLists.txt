@@ -24,7 +24,8 @@ set(FUR_RULES_SOURCES
     ${FUR_CORE_SRC}/render/packed_shell_texels.cpp ${FUR_CORE_SRC}/render/posed_frame.cpp
     ${FUR_CORE_SRC}/render/prefiltered_shells.cpp ${FUR_CORE_SRC}/render/shell_groups.cpp
     ${FUR_CORE_SRC}/render/shell_model.cpp ${FUR_CORE_SRC}/render/shell_plan.cpp)
-file(GLOB FUR_GL_SOURCES CONFIGURE_DEPENDS ${FUR_CORE_SRC}/render/*.cpp ${FUR_CORE_SRC}/render/gl/*.cpp)
+file(GLOB FUR_GL_SOURCES CONFIGURE_DEPENDS ${FUR_CORE_SRC}/render/*.cpp ${FUR_CORE_SRC}/render/gl/*.cpp
+     ${FUR_CORE_SRC}/render/passes/*.cpp)
 list(REMOVE_ITEM FUR_GL_SOURCES ${FUR_RULES_SOURCES})
 file(GLOB FUR_REFERENCE_SOURCES CONFIGURE_DEPENDS ${FUR_CORE_SRC}/reference/*.cpp)
 

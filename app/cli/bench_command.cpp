@@ -14,6 +14,7 @@
 #include <fur/render/offscreen.hpp>
 #include <fur/render/prefiltered_shells.hpp>
 #include <fur/render/renderer.hpp>
+#include <fur/render/renderer_diagnostics.hpp>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -247,7 +248,7 @@ FinComparison finComparison(Bench& bench, const fur::Preset& preset, const std::
 std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& preset, fur::FrameParams frame,
                                           double fillNs)
 {
-    using Probe = fur::Renderer::ShellPassProbe;
+    using Probe = fur::ShellPassProbe;
     struct Case {
         const char* name;
         Probe probe;
@@ -279,7 +280,7 @@ std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& prese
         fur::Preset p = preset;
         p.textures.mipmaps = p.textures.mipmaps || c.mipmaps;
         renderer.setPreset(p);
-        renderer.setShellPassProbe(c.probe);
+        fur::diagnostics(renderer).setShellPassProbe(c.probe);
     };
     set(cases[0]);
     BenchRow warm;
@@ -297,9 +298,9 @@ std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& prese
         row.preset = preset.name;
         row.probe = c.name;
         set(c);
-        renderer.setCountShellFragments(true);
+        fur::diagnostics(renderer).setCountShellFragments(true);
         row.fragments = bench.render(frame).shellFragments;
-        renderer.setCountShellFragments(false);
+        fur::diagnostics(renderer).setCountShellFragments(false);
         // Alternated with the frame as drawn, so a slow spell falls on both.
         std::vector<double> probeMs, drawnMs;
         fur::Image image;
@@ -321,7 +322,7 @@ std::vector<FragmentProbe> fragmentProbes(Bench& bench, const fur::Preset& prese
         std::cerr << "probe, " << preset.name << " " << c.name << ": " << row.ms << " ms (as drawn "
                   << row.drawnMs << "), " << row.fillRatio << "x the fill\n";
     }
-    renderer.setShellPassProbe({});
+    fur::diagnostics(renderer).setShellPassProbe({});
     renderer.setPreset(preset);
     return rows;
 }
@@ -594,9 +595,9 @@ int bench(const BenchOptions& o)
         draws.shells = preset->shells.layers;
         BenchRow instanced, separate;
         const fur::Image a = bench.timed(frame, instanced);
-        bench.renderer().setSeparateShellDraws(true);
+        fur::diagnostics(bench.renderer()).setSeparateShellDraws(true);
         const fur::Image b = bench.timed(frame, separate);
-        bench.renderer().setSeparateShellDraws(false);
+        fur::diagnostics(bench.renderer()).setSeparateShellDraws(false);
         draws.instancedMs = instanced.medianMs;
         draws.separateMs = separate.medianMs;
         draws.identical = a.pixels == b.pixels;
@@ -605,9 +606,9 @@ int bench(const BenchOptions& o)
                                  "one draw per shell gave a different image than one instanced draw");
 
         // The shell pass per fragment against the machine's blended fill.
-        bench.renderer().setCountShellFragments(true);
+        fur::diagnostics(bench.renderer()).setCountShellFragments(true);
         const long long fragments = bench.render(frame).shellFragments;
-        bench.renderer().setCountShellFragments(false);
+        fur::diagnostics(bench.renderer()).setCountShellFragments(false);
         draws.shellFragments = fragments;
         const fur::FillRate fill =
             fur::measureBlendedFill(bench.framebuffer(), width, height, fragments, frames);

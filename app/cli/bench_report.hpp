@@ -100,7 +100,7 @@ struct FinComparison {
 
 // Where a shell fragment's time goes: the preset's near frame at its
 // authored count with one part of the shell pass taken out
-// (Renderer::ShellPassProbe) or changed, timed in turn with the frame as
+// (ShellPassProbe) or changed, timed in turn with the frame as
 // drawn; per shell fragment (counted for that frame) against the plain
 // blended fill.
 struct FragmentProbe {

@@ -13,6 +13,7 @@
 #include <fur/render/offscreen.hpp>
 #include <fur/render/render_types.hpp>
 #include <fur/render/renderer.hpp>
+#include <fur/render/renderer_diagnostics.hpp>
 
 #include <QColor>
 #include <QElapsedTimer>
@@ -136,9 +137,9 @@ public:
 
     bool hasRenderer() const { return m_renderer.has_value(); }
     // What the viewport's renderer has uploaded so far (zeros before the GL exists).
-    fur::Renderer::UploadCounts uploadCounts() const
+    fur::UploadCounts uploadCounts() const
     {
-        return m_renderer ? m_renderer->uploadCounts() : fur::Renderer::UploadCounts{};
+        return m_renderer ? fur::uploadCounts(*m_renderer) : fur::UploadCounts{};
     }
     const fur::FrameStats& lastStats() const { return m_stats; }
     double lastFrameMilliseconds() const { return m_frameMs; }

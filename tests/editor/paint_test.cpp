@@ -181,7 +181,7 @@ private slots:
 
         // A second stroke on the same map: no preset change, the texels go
         // to the GPU in place, not the whole map.
-        const fur::Renderer::UploadCounts counts = viewport().uploadCounts();
+        const fur::UploadCounts counts = viewport().uploadCounts();
         stroke(centre() + QPointF(0, -30), centre() + QPointF(0, 30));
         QCOMPARE(undo.index(), 2);
         f.frame();

@@ -109,13 +109,13 @@ TEST_F(GlTest, MipmapsCanBeSwitchedWithoutReupload)
 {
     fur::Preset p = stillLeopard();
     load(p);
-    const auto uploads = m_renderer->uploadCounts();
+    const auto uploads = fur::uploadCounts(*m_renderer);
     const fur::Image plain = render(frameOn(0.3));
     p.textures.mipmaps = true;
     m_renderer->setPreset(p);
     const fur::Image mipmapped = render(frameOn(0.3));
     EXPECT_GT(furtest::maxAbsDifference(plain, mipmapped), 0.0) << "the minified cube samples smaller levels";
-    EXPECT_EQ(m_renderer->uploadCounts().textures, uploads.textures);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).textures, uploads.textures);
 }
 
 TEST_F(GlTest, MultisampledFramebufferResolves)

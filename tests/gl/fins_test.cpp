@@ -143,15 +143,15 @@ TEST_F(Fins, OnlyFurredPartsHaveThemEachMaterialInItsOwnDraw)
     EXPECT_EQ(stats.finDrawCalls, 1);
     // The fins are made once for the mesh and arranged once per choice of parts.
     render(f, 64, 64);
-    EXPECT_EQ(m_renderer->uploadCounts().finMeshes, 1);
-    EXPECT_EQ(m_renderer->uploadCounts().finArrangements, 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).finMeshes, 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).finArrangements, 1);
     render(base, 64, 64);
-    EXPECT_EQ(m_renderer->uploadCounts().finArrangements, 2);
-    EXPECT_EQ(m_renderer->uploadCounts().finMeshes, 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).finArrangements, 2);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).finMeshes, 1);
     // Another mesh: its own fins, made again.
     m_renderer->setMesh(fur::makeRoundedBox());
     render(fur::referenceViewFrame(fur::kReferenceViews[1]), 64, 64);
-    EXPECT_EQ(m_renderer->uploadCounts().finMeshes, 2);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).finMeshes, 2);
     // The fur coloured by each part's material: a fin draw per material.
     preset.textures.diffuse = fur::TextureSlot::fromMesh();
     textures = fur::loadMaterialTextures(preset.textures, "");
@@ -200,7 +200,7 @@ TEST_F(Fins, APresetWithoutThemPaysNothing)
         render(f, 128, 128, &stats);
         EXPECT_EQ(stats.finDrawCalls, 0) << id;
         EXPECT_EQ(stats.variant.find("fins"), std::string::npos) << stats.variant;
-        EXPECT_EQ(m_renderer->uploadCounts().finMeshes, 0) << id;
+        EXPECT_EQ(fur::uploadCounts(*m_renderer).finMeshes, 0) << id;
     }
     // Strength 0 is no fins: the same pixels as a preset that never had them.
     const fur::Preset leopard = *fur::findBuiltinPreset("leopard");

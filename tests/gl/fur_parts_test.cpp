@@ -85,8 +85,8 @@ TEST_F(FurParts, TheChoiceArrangesTheIndicesOnceAndNoPartMeansNoShells)
         f.timeSeconds = 0.1 * i;
         render(f, 64, 64);
     }
-    EXPECT_EQ(m_renderer->uploadCounts().partArrangements, 1);
-    EXPECT_EQ(m_renderer->uploadCounts().meshes, 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).partArrangements, 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).meshes, 1);
     // Everything bare: the base mesh in its materials, no shell drawn.
     f.bareParts = {0, 1};
     fur::FrameStats stats;
@@ -205,14 +205,14 @@ TEST_F(FurParts, TheMeshsColoursUploadOnceAndNotAgainPerFrame)
     preset.textures.diffuse = fur::TextureSlot::fromMesh();
     load(preset, im.mesh);
     const fur::MaterialTextures textures = withBaseColours(preset, im.mesh, {});
-    const int before = m_renderer->uploadCounts().textures;
+    const int before = fur::uploadCounts(*m_renderer).textures;
     m_renderer->setTextures(textures);
-    EXPECT_EQ(m_renderer->uploadCounts().textures, before + 2);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).textures, before + 2);
     fur::FrameParams f = view(preset, im.mesh);
     for (int i = 0; i < 3; ++i) {
         f.timeSeconds = 0.2 * i;
         m_renderer->setTextures(textures);
         render(f, 64, 64);
     }
-    EXPECT_EQ(m_renderer->uploadCounts().textures, before + 2);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).textures, before + 2);
 }

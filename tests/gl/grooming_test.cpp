@@ -193,18 +193,18 @@ TEST_F(Grooming, APaintedRectangleGoesUpAloneAndDrawsAsTheWholeMapWould)
             painted.at(x, y, 0) = 0.5f;
             painted.at(x, y, 1) = 0.95f;
         }
-    const fur::Renderer::UploadCounts counts = m_renderer->uploadCounts();
+    const fur::UploadCounts counts = fur::uploadCounts(*m_renderer);
     ASSERT_TRUE(
         m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Direction, painted, 20, 10, 32, 30));
-    EXPECT_EQ(m_renderer->uploadCounts().textures, counts.textures); // no whole upload
-    EXPECT_EQ(m_renderer->uploadCounts().regions, counts.regions + 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).textures, counts.textures); // no whole upload
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).regions, counts.regions + 1);
     const fur::Image afterRegion = render(f, 200, 150);
     EXPECT_GT(furtest::maxAbsDifference(afterRegion, before), 0.1);
     // The same map handed over whole: nothing more goes up, the same image.
     fur::MaterialTextures again = textures;
     again.direction = painted;
     m_renderer->setTextures(again);
-    EXPECT_EQ(m_renderer->uploadCounts().textures, counts.textures);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).textures, counts.textures);
     // A renderer given the painted map whole draws the same pixels.
     EXPECT_EQ(furtest::maxAbsDifference(drawnWhole(preset, again, f), afterRegion), 0.0);
     // A map of another size is not written in place.
@@ -265,10 +265,10 @@ TEST_F(Grooming, APaintedLengthRectangleGoesUpInPlaceAndMovesTheBound)
     for (int y = 0; y < 64; ++y)
         for (int x = 16; x < 48; ++x)
             painted.at(x, y, 0) = 1.0f; // lengthened to full
-    const fur::Renderer::UploadCounts counts = m_renderer->uploadCounts();
+    const fur::UploadCounts counts = fur::uploadCounts(*m_renderer);
     ASSERT_TRUE(m_renderer->updatePaintedMap(fur::Renderer::PaintableMap::Length, painted, 16, 0, 32, 64));
-    EXPECT_EQ(m_renderer->uploadCounts().textures, counts.textures);
-    EXPECT_EQ(m_renderer->uploadCounts().regions, counts.regions + 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).textures, counts.textures);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).regions, counts.regions + 1);
     const fur::Image afterRegion = render(f, 200, 150);
     EXPECT_GT(furtest::maxAbsDifference(afterRegion, before), 0.1);
     // The longer fur reaches further: the bound the shell plan culls with follows.

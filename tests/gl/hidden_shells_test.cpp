@@ -34,13 +34,13 @@ protected:
     std::pair<fur::Image, fur::Image> both(const fur::FrameParams& f, int size, fur::FrameStats* clipped,
                                            fur::FrameStats* drawnAll)
     {
-        m_renderer->setShellPassProbe({});
+        fur::diagnostics(*m_renderer).setShellPassProbe({});
         fur::Image a = render(f, size, size, clipped);
-        fur::Renderer::ShellPassProbe probe;
+        fur::ShellPassProbe probe;
         probe.drawHiddenShells = true;
-        m_renderer->setShellPassProbe(probe);
+        fur::diagnostics(*m_renderer).setShellPassProbe(probe);
         fur::Image b = render(f, size, size, drawnAll);
-        m_renderer->setShellPassProbe({});
+        fur::diagnostics(*m_renderer).setShellPassProbe({});
         return {std::move(a), std::move(b)};
     }
 };
@@ -134,12 +134,12 @@ TEST_F(HiddenShells, NeverOnAnOpenMeshWithTheEyeInsideOrWithoutTheDepthTest)
     EXPECT_EQ(cut.pixels, all.pixels);
     EXPECT_GT(clipped.shellsDrawn, 0);
     // Without the depth test (a probe) nothing is hidden.
-    fur::Renderer::ShellPassProbe probe;
+    fur::ShellPassProbe probe;
     probe.noDepthTest = true;
-    m_renderer->setShellPassProbe(probe);
+    fur::diagnostics(*m_renderer).setShellPassProbe(probe);
     render(fur::referenceViewFrame(fur::kReferenceViews[0]), 64, 64, &clipped);
     EXPECT_FALSE(clips(clipped)) << clipped.variant;
-    m_renderer->setShellPassProbe({});
+    fur::diagnostics(*m_renderer).setShellPassProbe({});
     // Seen from outside, the box is clipped; scaled alike on every axis too,
     // but not stretched along one (normals would turn against their faces).
     fur::FrameParams outside = fur::referenceViewFrame(fur::kReferenceViews[0]);
@@ -292,9 +292,9 @@ TEST_F(HiddenShells, TheClipperDropsTheTrianglesTurnedAwayByTheFacingRule)
     ASSERT_GT(away, 2 * across) << "the rule should name a good part of the far side";
     const long long triangles = (long long)sphere.indices.size() / 3;
     const auto clipperOutput = [&](bool drawHidden, fur::FrameStats& stats) {
-        fur::Renderer::ShellPassProbe probe;
+        fur::ShellPassProbe probe;
         probe.drawHiddenShells = drawHidden;
-        m_renderer->setShellPassProbe(probe);
+        fur::diagnostics(*m_renderer).setShellPassProbe(probe);
         GLuint query = 0;
         glGenQueries(1, &query);
         glBeginQuery(GL_CLIPPING_OUTPUT_PRIMITIVES_ARB, query);
@@ -303,7 +303,7 @@ TEST_F(HiddenShells, TheClipperDropsTheTrianglesTurnedAwayByTheFacingRule)
         GLuint64 count = 0;
         glGetQueryObjectui64v(query, GL_QUERY_RESULT, &count);
         glDeleteQueries(1, &query);
-        m_renderer->setShellPassProbe({});
+        fur::diagnostics(*m_renderer).setShellPassProbe({});
         return (long long)count;
     };
     fur::FrameStats all, clipped;

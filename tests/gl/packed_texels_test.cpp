@@ -36,15 +36,15 @@ protected:
     {
         Pair p;
         fur::FrameStats stats;
-        m_renderer->setShellPassProbe({});
+        fur::diagnostics(*m_renderer).setShellPassProbe({});
         p.drawn = render(f, size, size, &stats);
         p.drawnVariant = stats.variant;
-        fur::Renderer::ShellPassProbe probe;
+        fur::ShellPassProbe probe;
         probe.unpackedReads = true;
-        m_renderer->setShellPassProbe(probe);
+        fur::diagnostics(*m_renderer).setShellPassProbe(probe);
         p.unpacked = render(f, size, size, &stats);
         p.unpackedVariant = stats.variant;
-        m_renderer->setShellPassProbe({});
+        fur::diagnostics(*m_renderer).setShellPassProbe({});
         return p;
     }
     // Leopard loaded; its textures as loaded, to change and hand over.

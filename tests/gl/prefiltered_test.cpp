@@ -290,7 +290,7 @@ TEST_F(Prefiltered, PresetsThatCannotBePrefilteredKeepTheViewRayGroups)
         render(f, 64, 64, &stats);
         EXPECT_FALSE(stats.prefiltered);
         EXPECT_NE(stats.variant.find("+groups"), std::string::npos) << stats.variant;
-        EXPECT_EQ(m_renderer->uploadCounts().prefilteredLayers, 0);
+        EXPECT_EQ(fur::uploadCounts(*m_renderer).prefilteredLayers, 0);
     }
 }
 
@@ -300,7 +300,7 @@ TEST_F(Prefiltered, LayersAreMadeOncePerCountAndAgainOnlyWhenTheirContentChanges
     load(preset);
     fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1], 3);
     f.prefiltered = true;
-    const auto made = [&] { return m_renderer->uploadCounts().prefilteredLayers; };
+    const auto made = [&] { return fur::uploadCounts(*m_renderer).prefilteredLayers; };
     render(f, 64, 64);
     EXPECT_EQ(made(), 1);
     // The view, the time and the wind: nothing new.

@@ -137,7 +137,7 @@ TEST_F(GlTest, SeparateShellDrawsGiveTheSameImage)
 {
     load(fur::defaultPreset());
     const fur::Image instanced = render(demoFrame(0.7));
-    m_renderer->setSeparateShellDraws(true);
+    fur::diagnostics(*m_renderer).setSeparateShellDraws(true);
     fur::FrameStats stats;
     const fur::Image separate = render(demoFrame(0.7), 320, 180, &stats);
     EXPECT_EQ(stats.drawCalls, 21);
@@ -304,13 +304,13 @@ TEST_F(GlTest, RendersIntoASubViewportOnly)
 TEST_F(GlTest, ParameterChangesUploadNothing)
 {
     load(fur::defaultPreset());
-    const auto before = m_renderer->uploadCounts();
+    const auto before = fur::uploadCounts(*m_renderer);
     fur::Preset p = fur::defaultPreset();
     p.ramp.stops[0].rgba = {1.0, 0.0, 0.0, 1.0};
     p.shells.layers = 30;
     m_renderer->setPreset(p);
     render(demoFrame(), 32, 32);
-    const auto after = m_renderer->uploadCounts();
+    const auto after = fur::uploadCounts(*m_renderer);
     EXPECT_EQ(after.meshes, before.meshes);
     EXPECT_EQ(after.textures, before.textures);
     EXPECT_EQ(after.shellColours, before.shellColours) << "the authored count draws no groups";
@@ -323,12 +323,12 @@ TEST_F(GlTest, ParameterChangesUploadNothing)
     render(few, 32, 32);
     few.shellCount = 9;
     render(few, 32, 32);
-    EXPECT_EQ(m_renderer->uploadCounts().shellColours, after.shellColours + 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).shellColours, after.shellColours + 1);
     p.ramp.stops[1].rgba = {0.0, 1.0, 0.0, 0.0};
     m_renderer->setPreset(p);
     render(few, 32, 32);
-    EXPECT_EQ(m_renderer->uploadCounts().shellColours, after.shellColours + 2);
-    EXPECT_EQ(m_renderer->uploadCounts().textures, before.textures);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).shellColours, after.shellColours + 2);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).textures, before.textures);
 }
 
 TEST_F(GlTest, ImportedStyleMeshesFarFromTheOriginKeepTheirShape)

@@ -1,4 +1,4 @@
-// Renderer::ShellPassProbe, fur bench's account of a shell fragment's cost:
+// fur::ShellPassProbe, fur bench's account of a shell fragment's cost:
 // each switch takes out what it names (the variant says so), off draws the
 // pixels of before, and culling the shells of back-facing triangles on a
 // closed mesh changes only the outline's ring.
@@ -31,23 +31,23 @@ TEST_F(ShellProbe, EachSwitchTakesOutWhatItNamesAndOffDrawsAsBefore)
     fur::FrameStats stats;
     const fur::Image drawn = render(f, 128, 128, &stats);
     EXPECT_NE(stats.variant.find("+wind"), std::string::npos) << stats.variant;
-    fur::Renderer::ShellPassProbe probe;
+    fur::ShellPassProbe probe;
     probe.noDiffuseRead = true;
-    m_renderer->setShellPassProbe(probe);
+    fur::diagnostics(*m_renderer).setShellPassProbe(probe);
     const fur::Image noDiffuse = render(f, 128, 128, &stats);
     EXPECT_NE(stats.variant.find("+probe-no-diffuse"), std::string::npos) << stats.variant;
     EXPECT_LT(fur::compareImages(noDiffuse, drawn).psnr, 30.0);
     probe.noMaskRead = true;
     probe.noVertexWind = true;
-    m_renderer->setShellPassProbe(probe);
+    fur::diagnostics(*m_renderer).setShellPassProbe(probe);
     render(f, 128, 128, &stats);
     EXPECT_NE(stats.variant.find("+probe-no-mask"), std::string::npos) << stats.variant;
     EXPECT_EQ(stats.variant.find("+wind"), std::string::npos) << stats.variant;
     probe = {};
     probe.noDepthTest = true;
-    m_renderer->setShellPassProbe(probe);
+    fur::diagnostics(*m_renderer).setShellPassProbe(probe);
     EXPECT_NE(render(f, 128, 128).pixels, drawn.pixels); // shells behind the box show
-    m_renderer->setShellPassProbe({});
+    fur::diagnostics(*m_renderer).setShellPassProbe({});
     EXPECT_EQ(render(f, 128, 128, &stats).pixels, drawn.pixels);
     EXPECT_EQ(stats.variant.find("probe"), std::string::npos) << stats.variant;
 }
@@ -66,9 +66,9 @@ TEST_F(ShellProbe, ThePresetsCullingOfBackFacingShellsMatchesTheReference)
                   fur::kReferenceMatchDb);
         const fur::Image culled = render(f, 128, 128);
         load(*fur::findBuiltinPreset("leopard"));
-        fur::Renderer::ShellPassProbe probe;
+        fur::ShellPassProbe probe;
         probe.cullBackFaces = true;
-        m_renderer->setShellPassProbe(probe);
+        fur::diagnostics(*m_renderer).setShellPassProbe(probe);
         EXPECT_EQ(render(f, 128, 128).pixels, culled.pixels);
     }
     // Grouped shells are culled alike.
@@ -89,12 +89,12 @@ TEST_F(ShellProbe, CullingBackFacingShellsChangesOnlyTheOutlinesRing)
         furtest::orbitFramed(preset, sphere.bounds(), glm::dvec3(sphere.up), 1.0, 0.0, 0.0);
     const int size = 256;
     load(preset, sphere);
-    m_renderer->setCountShellFragments(true);
+    fur::diagnostics(*m_renderer).setCountShellFragments(true);
     fur::FrameStats all, culled;
     const fur::Image drawn = render(f, size, size, &all);
-    fur::Renderer::ShellPassProbe probe;
+    fur::ShellPassProbe probe;
     probe.cullBackFaces = true;
-    m_renderer->setShellPassProbe(probe);
+    fur::diagnostics(*m_renderer).setShellPassProbe(probe);
     const fur::Image cut = render(f, size, size, &culled);
     EXPECT_LT(culled.shellFragments, all.shellFragments);
     const auto [inside, total] =

@@ -138,10 +138,10 @@ TEST_F(Skinning, PosesUploadNoMeshAndMoveTheFur)
         f.pose = im.rig.pose(bend, 0.2 * i);
         render(f);
     }
-    EXPECT_EQ(m_renderer->uploadCounts().meshes, 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).meshes, 1);
     // The same mesh handed again (as the editor does each frame) uploads nothing.
     m_renderer->setMesh(im.mesh);
-    EXPECT_EQ(m_renderer->uploadCounts().meshes, 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).meshes, 1);
     fur::FrameParams bent = rest;
     bent.pose = im.rig.pose(bend, 1.0);
     const fur::Image bentImage = render(bent);

@@ -39,10 +39,10 @@ TEST_F(GlTest, TrimmedShellsChangeNothingInThePicture)
     EXPECT_EQ(trimmed.shellsDrawn, 10);
     EXPECT_EQ(trimmed.shellsTrimmed, 10);
     EXPECT_EQ(trimmed.triangles, 1200u * 11u);
-    m_renderer->setSkipInvisible(false);
+    fur::diagnostics(*m_renderer).setSkipInvisible(false);
     fur::FrameStats all;
     const fur::Image b = render(demoFrame(), 320, 180, &all);
-    m_renderer->setSkipInvisible(true);
+    fur::diagnostics(*m_renderer).setSkipInvisible(true);
     EXPECT_EQ(all.shellsDrawn, 20);
     const double psnr = fur::compareImages(a, b).psnr;
     EXPECT_GE(psnr, 60.0);
@@ -95,20 +95,20 @@ TEST_F(GlTest, UnchangedContentIsNotUploadedAgain)
 {
     const fur::Preset p = fur::defaultPreset();
     load(p);
-    const auto before = m_renderer->uploadCounts();
+    const auto before = fur::uploadCounts(*m_renderer);
     m_renderer->setMesh(fur::makeRoundedBox());
     m_renderer->setTextures(fur::loadMaterialTextures(p.textures, ""));
-    EXPECT_EQ(m_renderer->uploadCounts().meshes, before.meshes);
-    EXPECT_EQ(m_renderer->uploadCounts().textures, before.textures);
-    EXPECT_EQ(m_renderer->uploadCounts().packedTexels, before.packedTexels);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).meshes, before.meshes);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).textures, before.textures);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).packedTexels, before.packedTexels);
     // One changed slot uploads that slot only, and the mask the packed texels with it.
     fur::MaterialTextures t = fur::loadMaterialTextures(p.textures, "");
     t.alpha.pixels[0] = 1.0f - t.alpha.pixels[0];
     m_renderer->setTextures(t);
-    EXPECT_EQ(m_renderer->uploadCounts().textures, before.textures + 1);
-    EXPECT_EQ(m_renderer->uploadCounts().packedTexels, before.packedTexels + 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).textures, before.textures + 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).packedTexels, before.packedTexels + 1);
     m_renderer->setMesh(fur::makeUvSphere());
-    EXPECT_EQ(m_renderer->uploadCounts().meshes, before.meshes + 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).meshes, before.meshes + 1);
 }
 
 TEST_F(GlTest, FrameWouldChangeOnlyWhenSomethingDid)

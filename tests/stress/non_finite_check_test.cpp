@@ -2,7 +2,7 @@
 // images cannot show it: fur.frag clamps its output to [0, 1] and GLSL leaves
 // clamp of NaN undefined (llvmpipe returns a bound), so a NaN passes any
 // range or finiteness check of a frame. Every render() of this binary is
-// therefore drawn again with Renderer::ShaderChecks::flagNonFinite, which
+// therefore drawn again with fur::ShaderChecks::flagNonFinite, which
 // shows only the fragments not finite before the clamp; the tests here show
 // the check sees a NaN the shader makes.
 
@@ -50,7 +50,7 @@ TEST_F(NonFiniteCheck, ANaNTheShaderMakesIsSeenThoughTheClampHidesIt)
     fur::FrameParams f;
     f.model = fur::turntable(0.4);
     const fur::Image clean = render(f, 320, 180, nullptr, fur::ColourFormat::Rgba16F);
-    m_renderer->setShaderChecks({false, true});
+    fur::diagnostics(*m_renderer).setShaderChecks({false, true});
     const fur::Image mutated = render(f, 320, 180, nullptr, fur::ColourFormat::Rgba16F);
     std::cout
         << "[ nan      ] with a NaN in the shader: " << furtest::nonFinite(mutated)
@@ -62,7 +62,7 @@ TEST_F(NonFiniteCheck, ANaNTheShaderMakesIsSeenThoughTheClampHidesIt)
             return d;
         }()
         << "\n";
-    m_renderer->setShaderChecks({true, true});
+    fur::diagnostics(*m_renderer).setShaderChecks({true, true});
     fur::OffscreenFramebuffer fb(320, 180, 0, fur::ColourFormat::Rgba8);
     m_renderer->render(f, {fb.framebuffer(), 0, 0, 320, 180});
     const long long flagged = flaggedPixels(fb.read());

@@ -42,7 +42,7 @@ void GlTest::SetUp()
 {
     s_context->makeCurrent();
     m_renderer = std::make_unique<fur::Renderer>();
-    m_renderer->setShaderChecks({false, injectNaN()});
+    fur::diagnostics(*m_renderer).setShaderChecks({false, injectNaN()});
 }
 
 void GlTest::load(const fur::Preset& preset, const fur::Mesh& mesh)
@@ -69,10 +69,10 @@ fur::Image GlTest::render(const fur::FrameParams& params, int width, int height,
 
 long long GlTest::nonFiniteFragments(const fur::FrameParams& params, int width, int height)
 {
-    m_renderer->setShaderChecks({true, injectNaN()});
+    fur::diagnostics(*m_renderer).setShaderChecks({true, injectNaN()});
     fur::OffscreenFramebuffer fb(width, height, 0, fur::ColourFormat::Rgba8);
     m_renderer->render(params, {fb.framebuffer(), 0, 0, width, height});
-    m_renderer->setShaderChecks({false, injectNaN()});
+    fur::diagnostics(*m_renderer).setShaderChecks({false, injectNaN()});
     return flaggedPixels(fb.read());
 }
 

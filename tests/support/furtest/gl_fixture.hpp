@@ -8,6 +8,7 @@
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/render/offscreen.hpp>
 #include <fur/render/renderer.hpp>
+#include <fur/render/renderer_diagnostics.hpp>
 
 #include <gtest/gtest.h>
 
@@ -36,7 +37,7 @@ protected:
                       fur::FrameStats* stats = nullptr, fur::ColourFormat format = fur::ColourFormat::Rgba8);
 
     // The fragments of that frame whose colour is not finite before the fur
-    // shader's final clamp (Renderer::ShaderChecks), counted as the magenta
+    // shader's final clamp (fur::ShaderChecks), counted as the magenta
     // pixels they leave; the rest of the frame does not show.
     long long nonFiniteFragments(const fur::FrameParams& params, int width = 320, int height = 180);
     // The magenta pixels a frame drawn with ShaderChecks::flagNonFinite shows.

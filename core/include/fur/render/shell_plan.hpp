@@ -93,7 +93,7 @@ int prefilteredShellCount(const LodSettings& lod, int authored, double furDepthP
 // when fewer shells stand for the authored ones, or no diffuse alpha or mask
 // at all). Interior invisible shells are kept: they still write depth. Trailing
 // ones write depth too, which only matters to a caller that draws more into
-// the same depth buffer afterwards (Renderer::setSkipInvisible(false) then).
+// the same depth buffer afterwards (RendererDiagnostics::setSkipInvisible(false) then).
 int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxima);
 
 // The LOD rule's whole choice at a fur depth for an adaptive preset: the

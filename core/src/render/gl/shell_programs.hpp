@@ -61,14 +61,14 @@ constexpr GLuint kPrefilteredUnit = 7;
     X(groom, bool, 1, "groom", "FUR_GROOM", Flag) /* the direction map and gravity bend the strand */        \
     X(strandShape, bool, 1, "strand-shape", "FUR_STRAND_SHAPE", Flag) /* StrandSettings */                   \
     X(fins, bool, 1, "fins", "FUR_FINS", Flag) /* the fin pass: quads on the edges (gpu_fins.hpp) */         \
-    /* Renderer::ShellPassProbe's reads taken out (plain shells only) */                                     \
+    /* ShellPassProbe's reads taken out (plain shells only) */                                               \
     X(probeNoDiffuse, bool, 1, "probe-no-diffuse", "FUR_PROBE_NO_DIFFUSE", Flag)                             \
     X(probeNoMask, bool, 1, "probe-no-mask", "FUR_PROBE_NO_MASK", Flag)                                      \
     /* uDiffuse holds the diffuse's RGB and the mask's red (one read; packed_shell_texels.hpp) */            \
     X(packedMask, bool, 1, "packed", "FUR_PACKED_MASK", Flag)                                                \
     /* (shells, not fins) the surface turned well away clipped (fur/render/hidden_shells.hpp) */             \
     X(hiddenShellCull, bool, 1, "hidden-cull", "FUR_HIDDEN_SHELL_CULL", Flag)                                \
-    /* Renderer::ShaderChecks (tests): non-finite colours shown, and the NaN that proves it */               \
+    /* fur::ShaderChecks (tests): non-finite colours shown, and the NaN that proves it */                    \
     X(checkNonFinite, bool, 1, "check-nonfinite", "FUR_CHECK_NONFINITE", Flag)                               \
     X(injectNaN, bool, 1, "inject-nan", "FUR_INJECT_NAN", Flag)
 

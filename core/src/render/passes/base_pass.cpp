@@ -1,0 +1,70 @@
+#include "render/passes/base_pass.hpp"
+
+#include <algorithm>
+
+namespace fur {
+
+gl::ShellFeatures baseFeatures(const RendererState& state, const FrameSetup& frame)
+{
+    gl::ShellFeatures f;
+    f.checkNonFinite = state.checks.flagNonFinite;
+    f.injectNaN = state.checks.injectNaN;
+    f.meshColour = frame.meshColour;
+    f.lit = frame.lit;
+    f.lights = frame.lights;
+    f.skin = frame.skin;
+    f.morph = frame.morph;
+    return f;
+}
+
+void BasePass::draw(FrameStats& stats) const
+{
+    const gl::ShellProgram& base = m_state.programs.get(baseFeatures(m_state, m_frame));
+    glUseProgram(base.program.id());
+    setCommonUniforms(base, m_frame.mvp, m_state.preset);
+    glUniform1f(base.meshToFur, float(1.0 / m_frame.params.furScale));
+    if (m_frame.lit)
+        setLightingUniforms(base, *m_frame.lighting, m_state.preset.shading);
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(m_frame.mirrored ? GL_CW : GL_CCW);
+    for (const gl::GpuMesh::MaterialRange& run : m_frame.furRuns) {
+        m_frame.bindRun(m_state, run);
+        glDrawElements(GL_TRIANGLES, run.count, GL_UNSIGNED_INT, firstIndex(run));
+        ++stats.drawCalls;
+    }
+    stats.triangles = std::size_t(m_state.mesh->indexCount / 3);
+}
+
+void BarePartsPass::draw(FrameStats& stats) const
+{
+    // Lambert and ambient under the stage whatever the fur's shading; the
+    // root's occlusion is the fur's, not theirs.
+    gl::ShellFeatures features = baseFeatures(m_state, m_frame);
+    features.lit = true;
+    features.bare = true;
+    features.meshColour = true; // its material's colour in uDiffuse
+    features.lights = std::min(int(m_frame.params.stage.lights.size()), kMaxStageLights);
+    const gl::ShellProgram& program = m_state.programs.get(features);
+    glUseProgram(program.program.id());
+    setCommonUniforms(program, m_frame.mvp, m_state.preset);
+    glUniform1f(program.meshToFur, float(1.0 / m_frame.params.furScale));
+    setLightingUniforms(program, *m_frame.lighting, m_state.preset.shading);
+    glUniform1f(program.occlusion, 0.0f);
+    for (const gl::GpuMesh::MaterialRange& range : m_state.mesh->bareRanges) {
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, m_state.materialColour(range.material));
+        glDrawElements(GL_TRIANGLES, range.count, GL_UNSIGNED_INT, firstIndex(range));
+        ++stats.drawCalls;
+    }
+    if (!m_frame.meshColour) { // the shells read the preset's diffuse again
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, m_state.diffuse.id());
+    }
+}
+
+} // namespace fur

@@ -1,0 +1,72 @@
+#pragma once
+// A frame's set-up: what every pass of one frame draws from, worked out once
+// (the shell plan, the matrices, the pose, the parts, the hidden-shell rule,
+// the lighting), and the GL state they all start from (the target, the
+// mesh's vertex array, the textures on units 0-3, the pose's buffers).
+// The passes then draw in order: base (render/passes/base_pass.hpp), bare
+// parts, fins, shells.
+
+#include "render/passes/pass_uniforms.hpp"
+#include "render/renderer_state.hpp"
+
+#include <fur/render/render_types.hpp>
+#include <fur/render/shell_model.hpp>
+#include <fur/render/shell_plan.hpp>
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace fur {
+
+struct FrameSetup {
+    const FrameParams& params;
+    RenderTarget target;
+    ShellPlan plan{};
+    ShellFrame frame{};
+    bool prefiltered = false; // fewer shells than authored read prefiltered layers
+    bool stacked = false;     // ... all of them in one drawn shell
+    // Model, view and projection composed in double, the mesh's origin and
+    // the fur scale folded in (the fur grows in preset units).
+    glm::dmat4 model{1.0};
+    glm::mat4 mvp{1.0f};
+    bool mirrored = false; // the model turns the winding over
+    bool posed = false, skin = false, morph = false;
+    bool motion = false; // the pose a moment ago is there for the motion bend
+    bool lit = false;
+    int lights = 0;                           // the stage's lights a lit program loops over (0 unlit)
+    bool bare = false;                        // parts without fur are drawn
+    bool clipHidden = false;                  // the shells hidden behind a closed mesh are clipped
+    bool meshColour = false;                  // the diffuse slot reads each material's colour
+    std::optional<LightingUniforms> lighting{}; // lit, bare parts, fins or the hidden clip
+    // The furred triangles: one run per material with a mesh colour, else one.
+    std::vector<gl::GpuMesh::MaterialRange> furRuns{};
+
+    // Unit 0 gets the run's material colour where the diffuse is the mesh's.
+    void bindRun(const RendererState& state, const gl::GpuMesh::MaterialRange& run) const;
+};
+
+// What every pass draws from: the renderer's state and the frame's set-up.
+class Pass {
+protected:
+    Pass(RendererState& state, const FrameSetup& frame) : m_state(state), m_frame(frame) {}
+    RendererState& m_state;
+    const FrameSetup& m_frame;
+};
+
+// The byte offset of a range's first index, as glDrawElements takes it.
+const void* firstIndex(const gl::GpuMesh::MaterialRange& range);
+
+// Binds the target and clears it (depth too) where the frame asks.
+void beginTarget(const FrameParams& params, const RenderTarget& target);
+
+// Plans the frame into `stats` and, where anything of it is in view, binds
+// what the passes read and returns what they draw from; nullopt when nothing
+// is drawn (no mesh, an empty target, the fur outside the view). Throws
+// fur::Error for a pose that is not the mesh's or a fur scale that is not
+// finite and positive.
+std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& params,
+                                     const RenderTarget& target, FrameStats& stats);
+
+} // namespace fur
