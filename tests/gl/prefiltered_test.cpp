@@ -83,7 +83,7 @@ MadeLayers makeLayers(const fur::Image& diffuseImage, const fur::Image& maskImag
     glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.size() * sizeof(float)), block.data(), GL_STATIC_DRAW);
     glBindBufferBase(GL_UNIFORM_BUFFER, fur::gl::kShellColoursBinding, colours.id());
     bool made = false;
-    const fur::gl::Texture& layers = cache.get(content, drawn, diffuse.id(), mask.id(), made);
+    const fur::gl::Texture& layers = cache.get(content, drawn, diffuse.id(), mask.id(), mipmaps, made);
     EXPECT_TRUE(made);
     MadeLayers out;
     fur::gl::PrefilteredLayers::layerSize(content, drawn, out.width, out.height);

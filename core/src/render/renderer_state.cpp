@@ -110,7 +110,8 @@ void RendererState::bindPrefilteredLayers(int authored, int drawn)
     content.height = std::max({uploadedSizes[0].height, uploadedSizes[1].height, 1});
     content.colours = authoredColours; // the ramp at j / N, made by prepareShellColours
     bool made = false;
-    const gl::Texture& layers = prefilteredLayers.get(content, drawn, diffuse.id(), alpha.id(), made);
+    const gl::Texture& layers =
+        prefilteredLayers.get(content, drawn, diffuse.id(), alpha.id(), texturesMipmapped, made);
     if (made)
         ++uploads.prefilteredLayers;
     glActiveTexture(GL_TEXTURE0 + gl::kPrefilteredUnit);

@@ -48,7 +48,7 @@ std::size_t PrefilteredLayers::bytes() const
 }
 
 const Texture& PrefilteredLayers::get(const PrefilterContent& content, int drawn, GLuint diffuse, GLuint mask,
-                                      bool& made)
+                                      bool sourcesMipmapped, bool& made)
 {
     made = false;
     if (!(content == m_content)) {
@@ -64,7 +64,7 @@ const Texture& PrefilteredLayers::get(const PrefilterContent& content, int drawn
     Array fresh;
     fresh.drawn = drawn;
     fresh.lastUse = m_uses;
-    make(fresh, content, diffuse, mask);
+    make(fresh, content, diffuse, mask, sourcesMipmapped);
     made = true;
     // Drop the least recently used until the new one fits beside the rest.
     std::size_t total = bytes() + fresh.bytes;
@@ -79,7 +79,8 @@ const Texture& PrefilteredLayers::get(const PrefilterContent& content, int drawn
     return m_arrays.back().texture;
 }
 
-void PrefilteredLayers::make(Array& array, const PrefilterContent& content, GLuint diffuse, GLuint mask)
+void PrefilteredLayers::make(Array& array, const PrefilterContent& content, GLuint diffuse, GLuint mask,
+                             bool sourcesMipmapped)
 {
     if (!m_program) {
         m_program = buildProgram("prefiltered shell layers", embeddedShaderSource("viewport.vert"),
@@ -116,13 +117,15 @@ void PrefilteredLayers::make(Array& array, const PrefilterContent& content, GLui
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    // The sources' own levels (again, if the preset mipmaps them: the same
-    // levels), read through a trilinear sampler: their own filter stays.
+    // The sources' own levels, generated here only where the preset does
+    // not mipmap them (then the shells never read past level 0), read
+    // through a trilinear sampler: their own filter stays.
     const GLuint sources[2] = {diffuse, mask};
     for (GLuint unit = 0; unit < 2; ++unit) {
         glActiveTexture(GL_TEXTURE0 + unit);
         glBindTexture(GL_TEXTURE_2D, sources[unit]);
-        glGenerateMipmap(GL_TEXTURE_2D);
+        if (!sourcesMipmapped)
+            glGenerateMipmap(GL_TEXTURE_2D);
         glBindSampler(unit, m_mipmapped.id());
     }
     glActiveTexture(GL_TEXTURE0);

@@ -41,8 +41,12 @@ public:
     // shell colours' uniform block bound at kShellColoursBinding. Leaves
     // the draw framebuffer, viewport, program, vertex array and the
     // capabilities it used (blend, depth, cull, scissor off) for the caller
-    // to set again. `made` is set to whether it drew.
-    const Texture& get(const PrefilterContent& content, int drawn, GLuint diffuse, GLuint mask, bool& made);
+    // to set again. `made` is set to whether it drew. `sourcesMipmapped`:
+    // the two textures hold their levels already (the preset mipmaps them,
+    // and every upload and painted region regenerates them); otherwise
+    // their levels are generated first, as the trilinear reads need.
+    const Texture& get(const PrefilterContent& content, int drawn, GLuint diffuse, GLuint mask,
+                       bool sourcesMipmapped, bool& made);
 
     std::size_t bytes() const;
     std::size_t arrays() const { return m_arrays.size(); }
@@ -59,7 +63,8 @@ private:
         std::size_t bytes = 0;
         std::uint64_t lastUse = 0;
     };
-    void make(Array& array, const PrefilterContent& content, GLuint diffuse, GLuint mask);
+    void make(Array& array, const PrefilterContent& content, GLuint diffuse, GLuint mask,
+              bool sourcesMipmapped);
 
     PrefilterContent m_content;
     std::vector<Array> m_arrays;
