@@ -4,7 +4,7 @@
 // for a drawn shell standing for several authored ones, their composite.
 // Variant defines: FUR_SHELLS, FUR_OPACITY_CORRECTION, FUR_SHELL_GROUPS,
 // FUR_LIT (the hair model, docs/shading.md: the specular lobes per
-// fragment, the rest per vertex in fur.vert) with FUR_LIGHTS, FUR_LOBES,
+// fragment, the rest per vertex in modules/lighting.glsl) with FUR_LIGHTS, FUR_LOBES,
 // FUR_RIM and FUR_MASK_STRAND or FUR_MASK_NOISE for its secondary lobe's mask;
 // FUR_BARE for a part without fur (its material's colour, lit);
 // FUR_MESH_COLOUR when uDiffuse is a mesh material's base colour (the
@@ -21,7 +21,7 @@
 // alpha (core/src/render/packed_shell_texels.hpp): one read for both.
 
 #ifdef FUR_FINS
-#define FUR_PER_SHELL smooth // as in fur.vert
+#define FUR_PER_SHELL smooth // as in modules/vertex_common.glsl
 #else
 #define FUR_PER_SHELL flat
 #endif
@@ -306,7 +306,7 @@ uniform float uPrimaryExponent;
 uniform vec3 uSecondaryColour;
 uniform float uSecondaryExponent;
 #if defined(FUR_LOBES) && FUR_LIGHTS > 0
-in vec4 vLobeCosA; // per light, the two lobes' T'.H, interpolated (fur.vert)
+in vec4 vLobeCosA; // per light, the two lobes' T'.H, interpolated (modules/lighting.glsl)
 #if FUR_LIGHTS > 2
 in vec4 vLobeCosB;
 #endif

@@ -1,4 +1,4 @@
-// Fins on the GPU (fur.vert/fur.frag's FUR_FINS, gl/gpu_fins.cpp) against
+// Fins on the GPU (fins.vert/fur.frag's FUR_FINS, gl/gpu_fins.cpp) against
 // the CPU reference's own fins: on the box lit and unlit, groomed, on a
 // skinned mesh in a pose, on furred parts only and per material; where
 // they show (near the silhouette only); and what a preset without fins

@@ -1,4 +1,4 @@
-// Grooming on the GPU (fur.vert's FUR_GROOM: the direction map, gravity,
+// Grooming on the GPU (shaders/modules/groom.glsl's FUR_GROOM: the direction map, gravity,
 // the strand integrated so it keeps its length) against the CPU reference's
 // own strand geometry, with each part on its own and with the wind, the
 // hair shading, grouped shells and a skinned, animated mesh; and what a
@@ -123,7 +123,7 @@ TEST_F(Grooming, GravityHangsTheWolfsFurInTheWorldAsTheModelTurnsInTheWind)
 
 TEST_F(Grooming, ASkinnedAnimatedMeshCarriesItsCombAndHangsAsItMoves)
 {
-    // The bending tube: its tangents are skinned with it (fur.vert's
+    // The bending tube: its tangents are skinned with it (deformation.glsl's
     // palette rows), gravity is the world's down (-Y, glTF's up reversed).
     const fur::ImportedMesh im = fur::importGltf(furtest::writeBendingCylinder(m_dir.file("tube.gltf")));
     fur::Preset preset = *fur::findBuiltinPreset("leopard");

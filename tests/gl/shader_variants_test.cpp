@@ -89,8 +89,9 @@ TEST(ShaderVariants, ACombinationTheShadersCannotBuildIsNamed)
     fur::gl::ShellFeatures f;
     f.shells = f.fins = true;
     EXPECT_EQ(f.invalidReason(), "");
-    // The one renderer.cpp used to keep out by a single line: fur.vert
-    // declares uModelLinear twice with hidden-shell culling and fins, unlit.
+    // The one renderer.cpp used to keep out by a single line (the old
+    // fur.vert declared uModelLinear twice with it, unlit): a fin stands on
+    // an edge, seen from the side, and is never clipped as hidden.
     f.hiddenShellCull = true;
     EXPECT_THAT(f.invalidReason(), HasSubstr("fins with"));
     fur::gl::ShellFeatures lights;

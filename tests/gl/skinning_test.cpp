@@ -1,4 +1,4 @@
-// Skinned, morphed and animated glTF meshes on the GPU (fur.vert's FUR_SKIN
+// Skinned, morphed and animated glTF meshes on the GPU (shaders/modules/deformation.glsl's FUR_SKIN
 // and FUR_MORPH) against the CPU reference's own skinning in double, and
 // what a pose must not cost: no mesh upload, no skinning code for a static
 // mesh.

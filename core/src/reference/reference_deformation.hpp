@@ -1,5 +1,5 @@
 #pragma once
-// The CPU reference's own skinning and morphing, in double: what fur.vert's
+// The CPU reference's own skinning and morphing, in double: what deformation.glsl's
 // FUR_MORPH and FUR_SKIN do, written plainly from glTF's definitions
 // (§3.7.2.2 morph targets, §3.7.3 skins) so that a mistake in the shader
 // cannot hide behind a shared one.

@@ -39,7 +39,8 @@ struct LitFrame {
     glm::dvec3 ambientAt(const glm::dvec3& n) const;
     // The varyings of a shell vertex: `position` and `tangent` in model
     // space relative to the mesh origin, `normal` the mesh's. The diffuse,
-    // ambient and rim terms are evaluated here, per vertex, as fur.vert does.
+    // ambient and rim terms are evaluated here, per vertex, as the vertex
+    // shaders do (shaders/modules/lighting.glsl).
     LitVaryings strandVaryings(const glm::dvec3& position, const glm::dvec3& normal,
                                const glm::dvec3& tangent) const;
     // The base mesh's: Lambert plus ambient.

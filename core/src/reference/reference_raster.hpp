@@ -37,7 +37,7 @@ struct ClipVertex {
     glm::dvec4 colour;
     glm::dvec2 span{0.0}; // interpolated without perspective (GLSL noperspective)
     LitVaryings lit;
-    glm::dvec3 fin{0.0}; // a fin's height, fade and 1 - occlusion (perspective-correct: fur.vert's vHeight,
+    glm::dvec3 fin{0.0}; // a fin's height, fade and 1 - occlusion (perspective-correct: fins.vert's vHeight,
                          // vFinFade, vOcclusion)
 };
 

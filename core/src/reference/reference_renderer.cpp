@@ -1,5 +1,5 @@
 // The CPU reference renderer. It draws what the GPU renderer draws
-// (renderer.cpp, shaders/fur.vert, shaders/fur.frag, gl/gpu_mesh.cpp): the
+// (renderer.cpp, shaders/*.vert and modules, shaders/fur.frag, gl/gpu_mesh.cpp): the
 // same vertex maths, fragment maths, blending, depth test and face culling,
 // in double precision. Which shells exist, where they lie and how their
 // alpha is corrected it derives by its own code (reference_shells.hpp); it
@@ -175,7 +175,7 @@ reference::LitVaryings shellLighting(const reference::LitFrame& lit, const Verte
     return lit.strandVaryings(point, in.normals[i], tangent);
 }
 
-// fur.vert's shell branch: drawn shell `shell` of the set, vertex i.
+// shells.vert: drawn shell `shell` of the set, vertex i.
 ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const reference::ShellSet& shells,
                        const reference::WindState& frameWind, const Preset& preset, const glm::dvec4& colour,
                        const glm::dmat4& mvp, const reference::LitFrame* lit)
@@ -217,7 +217,7 @@ glm::dvec2 windowSpan(const glm::dvec4& outer, const glm::dvec4& inner, const gl
     return (glm::dvec2(inner) / inner.w - glm::dvec2(outer) / outer.w) * viewportHalf;
 }
 
-// fur.vert's FUR_SHELL_GROUPS branch: drawn shell `shell` where the
+// grouped.vert: drawn shell `shell` where the
 // outermost authored shell of its group lies, with the window-space span to
 // the innermost one. Authored shell j lies at (j + 1) x thickness with the
 // coefficient j / N, as in the demo.
@@ -242,7 +242,7 @@ ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell,
     return v;
 }
 
-// fur.vert's FUR_PREFILTERED branch: the drawn shell standing for authored
+// prefiltered.vert: the drawn shell standing for authored
 // shells [first, last] (a group, or with FUR_PREFILTERED_STACK the whole
 // fur) at their mean height, the authored shells' (j + 1) x thickness and
 // j / N averaged, with the window span from the outermost to the innermost.

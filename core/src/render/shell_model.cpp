@@ -54,7 +54,7 @@ double maxFurReach(const Preset& preset)
 {
     const double length = preset.shells.thickness * preset.shells.layers;
     // Each sway axis moves up to waveScale; all three together up to sqrt(3)
-    // of it. The motion bend moves the tips up to maxBend more (fur.vert
+    // of it. The motion bend moves the tips up to maxBend more (deformation.glsl
     // limits its length, then weights it by height and the length factor),
     // whatever the surface's speed: fast fur is neither culled nor clipped.
     const double motion = preset.motion.on() ? preset.motion.maxBend : 0.0;

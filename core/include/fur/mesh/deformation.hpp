@@ -1,7 +1,7 @@
 #pragma once
 // What a mesh carries to move with a Pose (fur/mesh/pose.hpp): per-vertex
 // skin influences into a palette of transforms, and morph target deltas.
-// The glTF importer fills it; both renderers apply it (the GPU in fur.vert,
+// The glTF importer fills it; both renderers apply it (the GPU in shaders/modules/deformation.glsl,
 // the CPU reference in double), so the mesh uploads once and only the pose
 // changes per frame.
 

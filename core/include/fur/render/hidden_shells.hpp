@@ -11,7 +11,7 @@
 // near the outline; clipping only the surface turned well away keeps them.
 // The shell pass clips each shell triangle where its base normal n and the
 // direction v from the base to the eye, interpolated, give n.v < -c
-// (gl_ClipDistance in fur.vert; c per vertex from hiddenShellClipFacing of
+// (gl_ClipDistance in shaders/modules/hidden_shells.glsl; c per vertex from hiddenShellClipFacing of
 // its normal's deviation from its faces, attribute 10): no fragment
 // there is rasterised, shaded or depth-tested. The rule is the base's: fur
 // much longer than the mesh's bends are tight reaches further past the
@@ -73,7 +73,7 @@ constexpr double kHiddenShellMaxLengthPerBendRadius = 3.0;
 
 // What a mesh upload keeps for the clip, from one surfaceShape (one weld):
 // hiddenShellMesh, the tightest bend, and each vertex's c
-// (hiddenShellClipFacing of its normal's deviation; fur.vert's attribute 10).
+// (hiddenShellClipFacing of its normal's deviation; hidden_shells.glsl's attribute 10).
 struct HiddenShellSurface {
     bool clippable = false;
     double bendRadius = 0.0;       // SurfaceShape::smallestBendRadius

@@ -63,12 +63,15 @@ constexpr Rule kRules[] = {
          return (f.maskStrand || f.maskNoise) && (!f.lobes || (f.maskStrand && f.maskNoise));
      }},
     {"fins with correction, groups, prefiltered layers, the packed read or hidden-cull (a fin stands on an "
-     "edge, "
-     "seen from the side; fur.vert would declare uModelLinear twice with hidden-cull unlit)",
+     "edge, seen from the side)",
      [](const ShellFeatures& f) {
          return f.fins && (f.opacityCorrection || f.shellGroups || f.prefiltered || f.stackedLayers > 0 ||
                            f.packedMask || f.hiddenShellCull);
      }},
+    {"prefiltered layers lit, shaped or in a mesh's colour (the layers hold the unlit plain shell's "
+     "composite "
+     "of the preset's diffuse)",
+     [](const ShellFeatures& f) { return f.prefiltered && (f.lit || f.strandShape || f.meshColour); }},
     {"a probe on shells that are not plain (grouped, prefiltered, lit or shaped)",
      [](const ShellFeatures& f) {
          return (f.probeNoDiffuse || f.probeNoMask) &&
@@ -144,6 +147,17 @@ std::string ShellFeatures::invalidReason() const
     return reasons;
 }
 
+std::string_view ShellFeatures::vertexEntry() const
+{
+    if (!shells)
+        return "base.vert";
+    if (fins)
+        return "fins.vert";
+    if (prefiltered)
+        return stackedLayers > 0 ? "stacked.vert" : "prefiltered.vert";
+    return shellGroups ? "grouped.vert" : "shells.vert";
+}
+
 const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
 {
     const auto found = m_programs.find(f.key());
@@ -155,8 +169,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     const std::vector<std::string> defines = f.defines();
 
     ShellProgram p;
-    p.program = buildProgram("fur shader [" + f.describe() + "]", embeddedShaderSource("fur.vert"),
-                             embeddedShaderSource("fur.frag"), defines);
+    p.program = buildProgram("fur shader [" + f.describe() + "]", assembleShader(f.vertexEntry()),
+                             assembleShader("fur.frag"), defines);
     const GLuint id = p.program.id();
     const auto loc = [id](const char* name) { return glGetUniformLocation(id, name); };
     p.modelViewProjection = loc("uModelViewProjection");

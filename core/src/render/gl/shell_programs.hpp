@@ -9,13 +9,14 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fur::gl {
 
 // The uniform block binding point of fur.frag's ShellColours block.
 constexpr GLuint kShellColoursBinding = 0;
-// Texture units of fur.vert's buffer textures (units 0-3: diffuse, strand
+// Texture units of the vertex shaders' buffer textures (units 0-3: diffuse, strand
 // mask, length map, direction map).
 constexpr GLuint kPaletteUnit = 4;
 constexpr GLuint kMorphDeltaUnit = 5;
@@ -80,6 +81,9 @@ struct ShellFeatures {
     std::uint64_t key() const;    // every field above, distinct per combination
     std::string describe() const; // e.g. "shells+wind+correction"
     std::vector<std::string> defines() const;
+    // The pass's entry vertex shader (shaders/*.vert: base, shells, grouped,
+    // prefiltered, stacked, fins), which includes the modules it needs.
+    std::string_view vertexEntry() const;
     // Why the shaders cannot build this combination ("fins with hidden-cull:
     // ..."), or empty. ShellPrograms::get refuses an invalid one.
     std::string invalidReason() const;

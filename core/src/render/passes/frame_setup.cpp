@@ -155,7 +155,7 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
 
     // The mesh's own origin is folded in here so the float matrix only
     // carries eye-relative values. The fur is grown in preset units: the
-    // mesh is taken there by 1 / furScale in fur.vert and brought back by
+    // mesh is taken there by 1 / furScale in the vertex shader (deform()) and brought back by
     // the model matrix.
     setup.model = params.model * glm::translate(glm::dmat4(1.0), mesh.origin) *
                   glm::scale(glm::dmat4(1.0), glm::dvec3(params.furScale));

@@ -35,10 +35,10 @@ struct FrameSetup {
     bool posed = false, skin = false, morph = false;
     bool motion = false; // the pose a moment ago is there for the motion bend
     bool lit = false;
-    int lights = 0;                           // the stage's lights a lit program loops over (0 unlit)
-    bool bare = false;                        // parts without fur are drawn
-    bool clipHidden = false;                  // the shells hidden behind a closed mesh are clipped
-    bool meshColour = false;                  // the diffuse slot reads each material's colour
+    int lights = 0;                             // the stage's lights a lit program loops over (0 unlit)
+    bool bare = false;                          // parts without fur are drawn
+    bool clipHidden = false;                    // the shells hidden behind a closed mesh are clipped
+    bool meshColour = false;                    // the diffuse slot reads each material's colour
     std::optional<LightingUniforms> lighting{}; // lit, bare parts, fins or the hidden clip
     // The furred triangles: one run per material with a mesh colour, else one.
     std::vector<gl::GpuMesh::MaterialRange> furRuns{};

@@ -1,0 +1,40 @@
+#version 330 core
+// The shell pass's vertex shader (the original WebGL 2 demo's maths,
+// docs/design.md, "The original demo"): shell i of the M drawn, (i + 1)
+// spacings out along the strand with the coefficient i / M, coloured by the
+// ramp there; every shell one instance. Variant defines: the modules' own
+// (shaders/modules/), FUR_STRAND_SHAPE (the shell's height for fur.frag's
+// strand shape) and FUR_HIDDEN_SHELL_CULL.
+
+#include "hidden_shells.glsl"
+#include "lighting.glsl"
+#include "ramp.glsl"
+#include "shell_position.glsl"
+
+#ifdef FUR_STRAND_SHAPE
+flat out float vHeight; // the shell's height, for the strand's shape (fur.frag)
+#endif
+
+void main()
+{
+    float hairLength = shellRoot();
+    int shellIndex = gl_InstanceID + uFirstShell;
+    float shell = float(shellIndex);
+    float f = (shell + 1.0) * uShellSpacing * hairLength;
+    float layerCoeff = shell / uShellCount;
+    vColour = sampleRamp(layerCoeff);
+#ifdef FUR_STRAND_SHAPE
+    vHeight = layerCoeff;
+#endif
+    vec3 vertex = shellPosition(f, layerCoeff, hairLength, uShellCount * uShellSpacing * hairLength);
+    gl_Position = uModelViewProjection * vec4(vertex, 1.0);
+#ifdef FUR_LIT
+    passLighting(vertex,
+                 strandTangent(layerCoeff, (shell + 1.0) / uShellCount, hairLength,
+                               uShellCount * uShellSpacing * hairLength),
+                 layerCoeff);
+#endif
+#ifdef FUR_HIDDEN_SHELL_CULL
+    clipHiddenShell();
+#endif
+}
