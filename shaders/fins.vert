@@ -7,10 +7,7 @@
 #include "lighting.glsl"
 #include "ramp.glsl"
 #include "shell_position.glsl"
-#include "view_frame.glsl"
 
-uniform int uFinTipFirst; // the first tip vertex: the mesh's vertex count
-uniform float uFinFade;   // the exponent on 1 - |N.V|
 out float vFinFade;
 smooth out float vHeight; // the corner's height, for the strand's shape (fur.frag)
 

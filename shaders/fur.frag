@@ -26,14 +26,13 @@
 #define FUR_PER_SHELL flat
 #endif
 
+#include "uniform_blocks.glsl"
+
 in vec2 vUv;
 in vec4 vColour;
 
 uniform sampler2D uDiffuse;
 #ifdef FUR_MESH_COLOUR
-// The preset's tiling undone: mesh UV = uv * uMeshUvScale + uMeshUvOffset.
-uniform vec2 uMeshUvScale;
-uniform vec2 uMeshUvOffset;
 vec4 diffuseAt(vec2 uv)
 {
     return texture(uDiffuse, uv * uMeshUvScale + uMeshUvOffset);
@@ -68,9 +67,6 @@ void shellTexels(vec2 uv, out vec4 diffuse, out float strand)
 #endif
 #endif
 }
-#ifdef FUR_OPACITY_CORRECTION
-uniform float uOpacityExponent; // N / M
-#endif
 #ifdef FUR_SHELL_GROUPS
 // M < N shells: this fragment composites the authored shells
 // [vGroupBegin, vGroupEnd) as the N shell draw would blend them here, each
@@ -84,9 +80,6 @@ layout(std140) uniform ShellColours {
 };
 flat in int vGroupBegin;
 flat in int vGroupEnd;
-#ifdef FUR_LIT
-uniform int uAuthored; // N: authored shell j lies at height j / N
-#endif
 noperspective in vec2 vGroupSpan;
 #endif
 #endif
@@ -96,8 +89,6 @@ noperspective in vec2 vGroupSpan;
 uniform sampler2DArray uPrefiltered;
 flat in float vPrefilteredLayer;
 noperspective in vec2 vGroupSpan; // window pixels the group's shells spread over
-uniform float uSpanFilter;        // the filter's width per texel of that spread
-uniform bool uFootprintFilter;    // mipmaps on: never finer than the pixel's footprint
 
 // The layer read filtered over what the group's N shells would have read
 // here: their texels spread along the view's parallax, the span in window
@@ -118,7 +109,6 @@ vec4 prefilteredLayer()
 }
 
 #ifdef FUR_PREFILTERED_STACK
-uniform int uAuthored; // N
 // FUR_PREFILTERED_STACK is M, the layers: a loop of constant length, which
 // the compiler unrolls (a uniform bound cost 8 % of the far frame here).
 
@@ -200,12 +190,6 @@ float valueNoise(vec2 p, uint seed)
 
 
 #if defined(FUR_SHELLS) && defined(FUR_STRAND_SHAPE)
-uniform float uStrandDensity;
-uniform vec2 uTaper; // thickness at the root, at the tip
-uniform float uLengthVariation;
-uniform vec2 uCurl; // radius in mask texels, turns over the fur's length
-uniform float uClumping;
-uniform float uClumps; // clumps across a tile of the mask
 
 // The strand mask's coverage at `uv` (the tiled UV) on a shell of height h;
 // `footprint` is how many mask texels a pixel spans there (the filter's
@@ -257,7 +241,6 @@ const int kFinDepth = 8; // mask texels through the fur beside the edge
 // draws nothing (alpha 0, not a discard: the reads' derivatives stay the
 // quad's): most of a mesh's fins face the view and fade to nothing.
 const float kFinCutoff = 1.0 / 1024.0;
-uniform float uFinStrength;
 in float vFinFade;
 
 // What a fin shows at vUv and its height: the strands on the mask within
@@ -299,12 +282,6 @@ in vec3 vDiffuse;
 FUR_PER_SHELL in float vOcclusion;
 
 #ifdef FUR_SHELLS
-const int kMaxLights = 4;
-uniform vec3 uLightRadiance[kMaxLights]; // colour x intensity
-uniform vec3 uPrimaryColour;              // colour x strength
-uniform float uPrimaryExponent;
-uniform vec3 uSecondaryColour;
-uniform float uSecondaryExponent;
 #if defined(FUR_LOBES) && FUR_LIGHTS > 0
 in vec4 vLobeCosA; // per light, the two lobes' T'.H, interpolated (modules/lighting.glsl)
 #if FUR_LIGHTS > 2
@@ -323,10 +300,6 @@ vec2 lobeCos(int light)
 #ifdef FUR_RIM
 in vec3 vRim;
 #endif
-#ifdef FUR_SHELL_GROUPS
-uniform float uOcclusion;
-uniform float uOcclusionCurve;
-#endif
 
 // x^e for x >= 0 with 0^0 = 1 (GLSL leaves pow(0, e) undefined).
 float powNonNegative(float x, float e)
@@ -335,8 +308,6 @@ float powNonNegative(float x, float e)
 }
 
 #ifdef FUR_MASK_NOISE
-uniform float uMaskScale;
-uniform uint uMaskSeed;
 
 float maskNoise(vec2 uv)
 {
@@ -396,9 +367,6 @@ vec3 litStrand(vec3 albedo, StrandLight light, float occlusion)
 #endif
 
 #ifdef FUR_SHELL_GROUPS
-#if defined(FUR_STRAND_SHAPE) && !defined(FUR_LIT)
-uniform int uAuthored; // N: authored shell j lies at height j / N
-#endif
 vec4 shellGroup()
 {
 #ifdef FUR_STRAND_SHAPE

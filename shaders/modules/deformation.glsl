@@ -24,10 +24,6 @@ uniform samplerBuffer uMorphDeltas;   // per delta two texels: position, normal
 uniform samplerBuffer uMorphWeights;
 #endif
 #ifdef FUR_MOTION
-uniform float uMotionScale;    // -strength / the sample interval: displacement to bend
-uniform float uMotionMaxBend;  // preset units
-uniform int uPaletteSize;      // the past pose's entries follow the current pose's
-uniform int uMorphWeightCount; // ... and its weights the current weights
 vec3 gMotionBend;              // the strand's lag behind the surface, preset units
 #endif
 

@@ -3,15 +3,10 @@
 // keep its length (attribute 9, uDirectionMap).
 
 #include "deformation.glsl"
-#include "shell_uniforms.glsl"
 
 #ifdef FUR_GROOM
 layout(location = 9) in vec4 aTangent; // xyz along +u, w the handedness
 uniform sampler2D uDirectionMap;       // red along +T, green along +B, 0.5 = none; the mesh's UVs
-uniform float uGroomAngle;             // strength x pi / 2: a full-length vector's turn at the tip
-uniform float uGroomProfile;           // the turn grows as h^profile
-uniform vec3 uGravity;                 // unit, the model's (mesh) space
-uniform float uGravityStrength;        // the fraction of the way to it at the tip
 const int kGroomSteps = 8;             // midpoint rule over the strand
 vec3 gTangent;                         // posed, orthogonal to gNormal
 vec3 gGroomDirection;                  // the map's direction in the tangent plane (unit)

@@ -2,7 +2,6 @@
 // shells only, not fins; fur/render/hidden_shells.hpp).
 
 #include "vertex_common.glsl"
-#include "view_frame.glsl"
 
 #ifdef FUR_HIDDEN_SHELL_CULL
 // c of n.v < -c for this vertex: 0.5, more where its normal leans off its

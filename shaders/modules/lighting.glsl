@@ -4,30 +4,16 @@
 // terms are on (a strength above 0). The base pass: Lambert and ambient.
 
 #include "vertex_common.glsl"
-#include "view_frame.glsl"
 
 #ifdef FUR_LIT
 #ifndef FUR_LIGHTS
 #define FUR_LIGHTS 0 // the stage's light count, a variant: no loop over absent lights
 #endif
-const int kMaxLights = 4;
-uniform vec3 uAmbientSH[9];  // irradiance / pi, bands 0-2 (fur/lighting/spherical_harmonics.hpp)
-uniform vec3 uLightDirection[kMaxLights]; // world space, unit, towards the light
-uniform vec3 uLightRadiance[kMaxLights];  // colour x intensity
-uniform float uOcclusion;
-uniform float uOcclusionCurve;
 // Light that multiplies the albedo: strands' diffuse (base: Lambert) plus
 // the ambient, per vertex (docs/shading.md, "Where each term is evaluated").
 out vec3 vDiffuse;
 FUR_PER_SHELL out float vOcclusion; // 1 - occlusion (1 - h)^curve for the drawn shell (base: h = 0)
 #ifdef FUR_SHELLS
-uniform float uNormalBlend;
-uniform float uWrap;
-uniform float uPrimaryShift;
-uniform float uSecondaryShift;
-uniform vec3 uRimColour; // colour x strength
-uniform float uRimPower;
-uniform float uRimFocus;
 #if defined(FUR_LOBES) && FUR_LIGHTS > 0
 // Per light, T'.H of the primary and the secondary lobe, T' = normalize(T
 // + shift N) and H = normalize(L + V): smooth across a triangle, so

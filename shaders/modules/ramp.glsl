@@ -1,10 +1,7 @@
 // The colour ramp: stops sorted by position on the CPU.
 
-const int kMaxStops = 16;
-uniform int uRampCount;
-uniform int uRampMode; // 0 linear, 1 constant, 2 smooth
-uniform float uRampPosition[kMaxStops];
-uniform vec4 uRampColour[kMaxStops];
+#include "uniform_blocks.glsl"
+
 
 vec4 sampleRamp(float t)
 {

@@ -4,9 +4,6 @@
 
 #include "shell_position.glsl"
 
-uniform int uAuthored;             // N
-uniform float uAuthoredSpacing;    // thickness: authored shell j lies (j + 1) x it out
-uniform vec2 uViewportHalf;        // viewport size / 2 in pixels
 noperspective out vec2 vGroupSpan; // window pixels from the group's outermost shell to its innermost
 
 // First authored shell of drawn shell k's group: ceil(k N / M) (shell_groups.hpp).

@@ -7,8 +7,11 @@
 
 #include "deformation.glsl"
 #include "groom.glsl"
-#include "shell_uniforms.glsl"
 #include "wind.glsl"
+
+#ifdef FUR_LENGTH_TEXTURE
+uniform sampler2D uLengthMap;
+#endif
 
 // The vertex posed (and its groom frame), its tiled UV, and its strand's
 // length factor: what every shell pass starts with.

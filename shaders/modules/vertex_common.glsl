@@ -9,6 +9,8 @@
 #define FUR_PER_SHELL flat
 #endif
 
+#include "uniform_blocks.glsl"
+
 layout(location = 0) in vec3 aPosition; // relative to the mesh's bounds centre
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv;
@@ -17,11 +19,6 @@ layout(location = 3) in float aLength;
 // The vertex in this pose (as stored without FUR_SKIN/FUR_MORPH).
 vec3 gPosition;
 vec3 gNormal;
-
-uniform mat4 uModelViewProjection; // composed in double, eye-relative, then rounded
-uniform float uMeshToFur;          // 1 / FrameParams::furScale: mesh units to preset units
-uniform vec2 uUvScale;
-uniform vec2 uUvOffset;
 
 out vec2 vUv;
 out vec4 vColour;

@@ -3,10 +3,6 @@
 #include "vertex_common.glsl"
 
 #ifdef FUR_WIND
-uniform float uPhase;     // 2 pi * wave time in [0,1), wrapped on the CPU in double
-uniform float uWaveScale; // wave scale with the gust applied
-uniform vec3 uBend;       // wind direction * strength * gust, model space
-
 // The original demo's sway at the root's position, per unit of wave scale
 // (docs/design.md, "The original demo"): the one place its formula is written.
 vec3 sway()

@@ -19,10 +19,16 @@ struct LeftState {
     GLboolean colourMask[4] = {}, stencil = 0, srgb = 0, offset = 0, coverage = 0, scissor = 0, blend = 0;
     GLint polygonMode[2] = {}, depthFunc = 0, blendSrc = 0, unpackAlignment = 0;
     GLdouble depthRange[2] = {};
+    GLint uniformBuffers[4] = {}; // bindings 0-3: the shell colours and the fur programs' blocks
+    GLint64 uniformStarts[4] = {};
 
     static LeftState read()
     {
         LeftState s;
+        for (GLuint i = 0; i < 4; ++i) {
+            glGetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, i, &s.uniformBuffers[i]);
+            glGetInteger64i_v(GL_UNIFORM_BUFFER_START, i, &s.uniformStarts[i]);
+        }
         glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &s.readFramebuffer);
         glGetIntegerv(GL_RENDERBUFFER_BINDING, &s.renderbuffer);
         glGetIntegerv(GL_ACTIVE_TEXTURE, &s.activeTexture);
@@ -68,6 +74,10 @@ void expectSame(const LeftState& a, const LeftState& b)
     EXPECT_EQ(a.unpackAlignment, b.unpackAlignment);
     EXPECT_EQ(a.depthRange[0], b.depthRange[0]);
     EXPECT_EQ(a.depthRange[1], b.depthRange[1]);
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(a.uniformBuffers[i], b.uniformBuffers[i]) << "uniform buffer binding " << i;
+        EXPECT_EQ(a.uniformStarts[i], b.uniformStarts[i]) << "uniform buffer binding " << i;
+    }
 }
 
 } // namespace
@@ -89,10 +99,17 @@ TEST_F(HostContract, UnusualHostStateChangesNeitherTheFrameNorItselfAfterwards)
         // renderbuffer, a texture on unit 2 with unit 5 active, two colour
         // channels masked, a stencil test that passes nothing, sRGB writes,
         // a polygon offset, alpha-to-coverage, a scissor box, odd blending
-        // and depth, wireframe polygons, a narrowed depth range.
+        // and depth, wireframe polygons, a narrowed depth range, buffers
+        // of its own on uniform bindings 1-3 (one as a range).
         fur::OffscreenFramebuffer other(8, 8);
         fur::OffscreenFramebuffer target(160, 90);
-        GLuint renderbuffer = 0, texture = 0;
+        GLuint renderbuffer = 0, texture = 0, uniforms = 0;
+        glGenBuffers(1, &uniforms);
+        glBindBuffer(GL_UNIFORM_BUFFER, uniforms);
+        glBufferData(GL_UNIFORM_BUFFER, 4096, nullptr, GL_STATIC_DRAW);
+        glBindBufferBase(GL_UNIFORM_BUFFER, 1, uniforms);
+        glBindBufferRange(GL_UNIFORM_BUFFER, 2, uniforms, 256, 1024);
+        glBindBufferBase(GL_UNIFORM_BUFFER, 3, uniforms);
         glGenRenderbuffers(1, &renderbuffer);
         glBindRenderbuffer(GL_RENDERBUFFER, renderbuffer);
         glGenTextures(1, &texture);
@@ -139,6 +156,7 @@ TEST_F(HostContract, UnusualHostStateChangesNeitherTheFrameNorItselfAfterwards)
         glBindRenderbuffer(GL_RENDERBUFFER, 0);
         glDeleteRenderbuffers(1, &renderbuffer);
         glDeleteTextures(1, &texture);
+        glDeleteBuffers(1, &uniforms);
         EXPECT_EQ(furtest::maxAbsDifference(target.read(), clean), 0.0);
     }
 }

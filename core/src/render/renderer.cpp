@@ -48,6 +48,8 @@ FrameStats renderInto(RendererState& state, const FrameParams& params, const Ren
     const std::optional<FrameSetup> frame = setUpFrame(state, params, target, stats);
     if (!frame)
         return stats;
+    state.blocks.bindFrame(frameBlock(state, *frame));
+    state.blocks.bindMaterial(materialBlock(state));
     BasePass(state, *frame).draw(stats);
     if (frame->bare)
         BarePartsPass(state, *frame).draw(stats);
@@ -261,7 +263,9 @@ void RendererDiagnostics::setSeparateShellDraws(bool separate)
 
 UploadCounts uploadCounts(const Renderer& renderer)
 {
-    return renderer.m_state->uploads;
+    UploadCounts counts = renderer.m_state->uploads;
+    counts.uniformBlockBytes = renderer.m_state->blocks.bytesWritten();
+    return counts;
 }
 
 } // namespace fur

@@ -9,6 +9,7 @@
 #include "render/gl/gpu_texture.hpp"
 #include "render/gl/prefiltered_layers.hpp"
 #include "render/gl/shell_programs.hpp"
+#include "render/gl/uniform_blocks.hpp"
 
 #include <fur/material/material_textures.hpp>
 #include <fur/preset/preset.hpp>
@@ -65,6 +66,9 @@ struct RendererState {
     TextureMaxima textureMax;
     bool texturesMipmapped = false;
     gl::ShellPrograms programs;
+    // The programs' FurFrame, FurMaterial and FurPass buffers, written when
+    // their bytes change.
+    gl::UniformBlockBuffers blocks;
     // The diagnostics' switches (fur/render/renderer_diagnostics.hpp).
     bool separateDraws = false;
     bool countFragments = false;

@@ -6,6 +6,8 @@
 
 #include <fur/render/renderer.hpp>
 
+#include <cstddef>
+
 namespace fur {
 
 // Where a shell fragment's time goes (fur bench, docs/benchmarks.md): each
@@ -71,6 +73,9 @@ struct UploadCounts {
     // read (plain, lit, grouped): made again when either changes, where
     // they pack.
     int packedTexels = 0;
+    // Bytes written to the programs' uniform blocks (FurFrame, FurMaterial,
+    // FurPass): a block is written only when its contents change.
+    std::size_t uniformBlockBytes = 0;
 };
 
 // The switches of one renderer; a handle, cheap to make where it is used:

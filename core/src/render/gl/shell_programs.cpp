@@ -1,6 +1,7 @@
 #include "shell_programs.hpp"
 
 #include "shader_program.hpp"
+#include "uniform_blocks.hpp"
 
 #include <fur/base/error.hpp>
 #include <fur/lighting/stage.hpp>
@@ -173,68 +174,6 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
                              assembleShader("fur.frag"), defines);
     const GLuint id = p.program.id();
     const auto loc = [id](const char* name) { return glGetUniformLocation(id, name); };
-    p.modelViewProjection = loc("uModelViewProjection");
-    p.uvScale = loc("uUvScale");
-    p.uvOffset = loc("uUvOffset");
-    p.meshToFur = loc("uMeshToFur");
-    p.meshUvScale = loc("uMeshUvScale");
-    p.meshUvOffset = loc("uMeshUvOffset");
-    p.rampCount = loc("uRampCount");
-    p.rampMode = loc("uRampMode");
-    p.rampPosition = loc("uRampPosition");
-    p.rampColour = loc("uRampColour");
-    p.shellSpacing = loc("uShellSpacing");
-    p.shellCount = loc("uShellCount");
-    p.firstShell = loc("uFirstShell");
-    p.lengthScale = loc("uLengthScale");
-    p.phase = loc("uPhase");
-    p.waveScale = loc("uWaveScale");
-    p.stiffness = loc("uStiffness");
-    p.bend = loc("uBend");
-    p.motionScale = loc("uMotionScale");
-    p.motionMaxBend = loc("uMotionMaxBend");
-    p.paletteSize = loc("uPaletteSize");
-    p.morphWeightCount = loc("uMorphWeightCount");
-    p.opacityExponent = loc("uOpacityExponent");
-    p.groomAngle = loc("uGroomAngle");
-    p.groomProfile = loc("uGroomProfile");
-    p.gravity = loc("uGravity");
-    p.gravityStrength = loc("uGravityStrength");
-    p.strandDensity = loc("uStrandDensity");
-    p.taper = loc("uTaper");
-    p.lengthVariation = loc("uLengthVariation");
-    p.curl = loc("uCurl");
-    p.clumping = loc("uClumping");
-    p.clumps = loc("uClumps");
-    p.authored = loc("uAuthored");
-    p.authoredSpacing = loc("uAuthoredSpacing");
-    p.viewportHalf = loc("uViewportHalf");
-    p.finTipFirst = loc("uFinTipFirst");
-    p.finStrength = loc("uFinStrength");
-    p.finFade = loc("uFinFade");
-    p.spanFilter = loc("uSpanFilter");
-    p.footprintFilter = loc("uFootprintFilter");
-    p.modelLinear = loc("uModelLinear");
-    p.normalMatrix = loc("uNormalMatrix");
-    p.eyeFromOrigin = loc("uEyeFromOrigin");
-    p.ambientSH = loc("uAmbientSH");
-    p.lightDirection = loc("uLightDirection");
-    p.lightRadiance = loc("uLightRadiance");
-    p.occlusion = loc("uOcclusion");
-    p.occlusionCurve = loc("uOcclusionCurve");
-    p.normalBlend = loc("uNormalBlend");
-    p.wrap = loc("uWrap");
-    p.primaryColour = loc("uPrimaryColour");
-    p.primaryExponent = loc("uPrimaryExponent");
-    p.primaryShift = loc("uPrimaryShift");
-    p.secondaryColour = loc("uSecondaryColour");
-    p.secondaryExponent = loc("uSecondaryExponent");
-    p.secondaryShift = loc("uSecondaryShift");
-    p.rimColour = loc("uRimColour");
-    p.rimPower = loc("uRimPower");
-    p.rimFocus = loc("uRimFocus");
-    p.maskScale = loc("uMaskScale");
-    p.maskSeed = loc("uMaskSeed");
     // Samplers never change units: set them once, leaving the caller's
     // program bound (this may run outside a frame, e.g. at construction).
     GLint previous = 0;
@@ -251,6 +190,7 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     const GLuint block = glGetUniformBlockIndex(id, "ShellColours");
     if (block != GL_INVALID_INDEX)
         glUniformBlockBinding(id, block, kShellColoursBinding);
+    bindUniformBlocks(id);
     glUseProgram(GLuint(previous));
     return m_programs.emplace(f.key(), std::move(p)).first->second;
 }

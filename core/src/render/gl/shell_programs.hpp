@@ -89,27 +89,11 @@ struct ShellFeatures {
     std::string invalidReason() const;
 };
 
+// A compiled variant. Its uniforms are the three blocks of
+// gl/uniform_blocks.hpp (bound at their binding points when it is made) and
+// its samplers (set to their units then); nothing is looked up per frame.
 struct ShellProgram {
     Program program;
-    GLint modelViewProjection = -1, uvScale = -1, uvOffset = -1, meshToFur = -1, meshUvScale = -1,
-          meshUvOffset = -1;
-    GLint rampCount = -1, rampMode = -1, rampPosition = -1, rampColour = -1;
-    GLint shellSpacing = -1, shellCount = -1, firstShell = -1, lengthScale = -1;
-    GLint phase = -1, waveScale = -1, stiffness = -1, bend = -1;
-    GLint motionScale = -1, motionMaxBend = -1, paletteSize = -1, morphWeightCount = -1;
-    GLint opacityExponent = -1;
-    GLint groomAngle = -1, groomProfile = -1, gravity = -1, gravityStrength = -1;
-    GLint strandDensity = -1, taper = -1, lengthVariation = -1, curl = -1, clumping = -1, clumps = -1;
-    GLint authored = -1, authoredSpacing = -1, viewportHalf = -1;
-    GLint finTipFirst = -1, finStrength = -1, finFade = -1;
-    GLint spanFilter = -1, footprintFilter = -1;
-    // FUR_LIT
-    GLint modelLinear = -1, normalMatrix = -1, eyeFromOrigin = -1, ambientSH = -1;
-    GLint lightDirection = -1, lightRadiance = -1, occlusion = -1, occlusionCurve = -1;
-    GLint normalBlend = -1, wrap = -1;
-    GLint primaryColour = -1, primaryExponent = -1, primaryShift = -1;
-    GLint secondaryColour = -1, secondaryExponent = -1, secondaryShift = -1;
-    GLint rimColour = -1, rimPower = -1, rimFocus = -1, maskScale = -1, maskSeed = -1;
 };
 
 class ShellPrograms {

@@ -48,9 +48,11 @@ StateGuard::StateGuard()
     glGetIntegerv(GL_SCISSOR_BOX, m_scissorBox);
     glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &m_arrayBuffer);
     glGetIntegerv(GL_UNIFORM_BUFFER_BINDING, &m_uniformBuffer);
-    glGetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, 0, &m_uniformBuffer0);
-    glGetInteger64i_v(GL_UNIFORM_BUFFER_START, 0, &m_uniformBuffer0Start);
-    glGetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, 0, &m_uniformBuffer0Size);
+    for (int i = 0; i < kUniformBindings; ++i) {
+        glGetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, GLuint(i), &m_uniformBuffers[i]);
+        glGetInteger64i_v(GL_UNIFORM_BUFFER_START, GLuint(i), &m_uniformBufferStarts[i]);
+        glGetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, GLuint(i), &m_uniformBufferSizes[i]);
+    }
     glGetIntegerv(GL_UNPACK_ALIGNMENT, &m_unpackAlignment);
     glGetIntegerv(GL_UNPACK_ROW_LENGTH, &m_unpackRowLength);
     glGetFloatv(GL_COLOR_CLEAR_VALUE, m_clearColour);
@@ -105,11 +107,13 @@ StateGuard::~StateGuard()
     glBindVertexArray(GLuint(m_vertexArray));
     glBindBuffer(GL_ARRAY_BUFFER, GLuint(m_arrayBuffer));
     // Size 0 means the whole buffer was bound (glBindBufferBase).
-    if (m_uniformBuffer0 != 0 && m_uniformBuffer0Size > 0)
-        glBindBufferRange(GL_UNIFORM_BUFFER, 0, GLuint(m_uniformBuffer0), GLintptr(m_uniformBuffer0Start),
-                          GLsizeiptr(m_uniformBuffer0Size));
-    else
-        glBindBufferBase(GL_UNIFORM_BUFFER, 0, GLuint(m_uniformBuffer0));
+    for (int i = 0; i < kUniformBindings; ++i) {
+        if (m_uniformBuffers[i] != 0 && m_uniformBufferSizes[i] > 0)
+            glBindBufferRange(GL_UNIFORM_BUFFER, GLuint(i), GLuint(m_uniformBuffers[i]),
+                              GLintptr(m_uniformBufferStarts[i]), GLsizeiptr(m_uniformBufferSizes[i]));
+        else
+            glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(i), GLuint(m_uniformBuffers[i]));
+    }
     glBindBuffer(GL_UNIFORM_BUFFER, GLuint(m_uniformBuffer));
     glUseProgram(GLuint(m_program));
     glClearDepth(m_clearDepth);

@@ -53,12 +53,14 @@ private:
     GLboolean m_scissorTest = GL_FALSE;
     GLint m_scissorBox[4] = {};
     GLint m_arrayBuffer = 0;
-    // Uniform block binding 0 (kShellColoursBinding, the shell colours) and
+    // Uniform block bindings 0-3 (kShellColoursBinding, the shell colours,
+    // and the frame, material and pass blocks, gl/uniform_blocks.hpp) and
     // the generic uniform buffer binding.
+    static constexpr int kUniformBindings = 4;
     GLint m_uniformBuffer = 0;
-    GLint m_uniformBuffer0 = 0;
-    GLint64 m_uniformBuffer0Start = 0;
-    GLint64 m_uniformBuffer0Size = 0;
+    GLint m_uniformBuffers[kUniformBindings] = {};
+    GLint64 m_uniformBufferStarts[kUniformBindings] = {};
+    GLint64 m_uniformBufferSizes[kUniformBindings] = {};
     GLint m_unpackAlignment = 4;
     GLint m_unpackRowLength = 0;
     GLfloat m_clearColour[4] = {};

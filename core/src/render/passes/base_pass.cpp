@@ -21,10 +21,7 @@ void BasePass::draw(FrameStats& stats) const
 {
     const gl::ShellProgram& base = m_state.programs.get(baseFeatures(m_state, m_frame));
     glUseProgram(base.program.id());
-    setCommonUniforms(base, m_frame.mvp, m_state.preset);
-    glUniform1f(base.meshToFur, float(1.0 / m_frame.params.furScale));
-    if (m_frame.lit)
-        setLightingUniforms(base, *m_frame.lighting, m_state.preset.shading);
+    m_state.blocks.bindPass(gl::PassKind::Base, passBlock(m_state, m_frame));
     glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -51,10 +48,9 @@ void BarePartsPass::draw(FrameStats& stats) const
     features.lights = std::min(int(m_frame.params.stage.lights.size()), kMaxStageLights);
     const gl::ShellProgram& program = m_state.programs.get(features);
     glUseProgram(program.program.id());
-    setCommonUniforms(program, m_frame.mvp, m_state.preset);
-    glUniform1f(program.meshToFur, float(1.0 / m_frame.params.furScale));
-    setLightingUniforms(program, *m_frame.lighting, m_state.preset.shading);
-    glUniform1f(program.occlusion, 0.0f);
+    gl::PassBlock pass = passBlock(m_state, m_frame);
+    pass.occlusion = 0.0f;
+    m_state.blocks.bindPass(gl::PassKind::Bare, pass);
     for (const gl::GpuMesh::MaterialRange& range : m_state.mesh->bareRanges) {
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, m_state.materialColour(range.material));

@@ -33,10 +33,10 @@ void FinPass::draw(FrameStats& stats) const
         ++m_state.uploads.finArrangements;
     glBindVertexArray(fins.doubled.vertexArray.id());
     const gl::ShellProgram& program = m_state.programs.get(m_features);
-    useShellProgram(program, m_features, m_state, m_frame);
-    glUniform1i(program.finTipFirst, fins.tipFirst);
-    glUniform1f(program.finStrength, float(m_state.preset.fins.strength));
-    glUniform1f(program.finFade, float(m_state.preset.fins.fade));
+    glUseProgram(program.program.id());
+    gl::PassBlock pass = passBlock(m_state, m_frame);
+    pass.finTipFirst = fins.tipFirst;
+    m_state.blocks.bindPass(gl::PassKind::Fins, pass);
     glDepthMask(GL_FALSE);
     std::vector<gl::GpuMesh::MaterialRange> runs;
     if (m_frame.meshColour)

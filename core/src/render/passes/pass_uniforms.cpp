@@ -1,12 +1,49 @@
 #include "render/passes/pass_uniforms.hpp"
 
+#include "render/passes/frame_setup.hpp"
+#include "render/renderer_state.hpp"
+
+#include <fur/render/prefiltered_shells.hpp>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <numbers>
 #include <vector>
 
 namespace fur {
+
+namespace {
+
+void put(float (&to)[3][4], const glm::mat3& m)
+{
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r)
+            to[c][r] = m[c][r];
+}
+
+template <std::size_t N> void putVec3s(float (&to)[N][4], const float* from, std::size_t count)
+{
+    for (std::size_t i = 0; i < std::min(count, N); ++i)
+        for (int c = 0; c < 3; ++c)
+            to[i][c] = from[i * 3 + std::size_t(c)];
+}
+
+void put(float (&to)[3], const glm::dvec3& v)
+{
+    for (int c = 0; c < 3; ++c)
+        to[c] = float(v[c]);
+}
+
+void put(float (&to)[2], const glm::dvec2& v)
+{
+    to[0] = float(v.x);
+    to[1] = float(v.y);
+}
+
+} // namespace
 
 LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& model)
 {
@@ -33,62 +70,118 @@ LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& m
     return u;
 }
 
-void setLightingUniforms(const gl::ShellProgram& p, const LightingUniforms& u, const ShadingSettings& s)
+gl::FrameBlock frameBlock(const RendererState& state, const FrameSetup& frame)
 {
-    glUniformMatrix3fv(p.modelLinear, 1, GL_FALSE, glm::value_ptr(u.linear));
-    glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(u.normalMatrix));
-    glUniform3f(p.eyeFromOrigin, u.eyeFromOrigin.x, u.eyeFromOrigin.y, u.eyeFromOrigin.z);
-    glUniform3fv(p.ambientSH, 9, u.ambient);
-    glUniform3fv(p.lightDirection, kMaxStageLights, u.directions);
-    glUniform3fv(p.lightRadiance, kMaxStageLights, u.radiance);
-    glUniform1f(p.occlusion, float(s.occlusion));
-    glUniform1f(p.occlusionCurve, float(s.occlusionCurve));
-    glUniform1f(p.normalBlend, float(s.normalBlend));
-    glUniform1f(p.wrap, float(s.wrap));
-    const auto lobe = [](GLint colour, GLint exponent, GLint shift, const SpecularLobe& l) {
-        const glm::vec3 c(l.colour * l.strength);
-        glUniform3f(colour, c.r, c.g, c.b);
-        glUniform1f(exponent, float(l.exponent));
-        glUniform1f(shift, float(l.shift));
-    };
-    lobe(p.primaryColour, p.primaryExponent, p.primaryShift, s.primary);
-    lobe(p.secondaryColour, p.secondaryExponent, p.secondaryShift, s.secondary);
-    const glm::vec3 rim(s.rimColour * s.rimStrength);
-    glUniform3f(p.rimColour, rim.r, rim.g, rim.b);
-    glUniform1f(p.rimPower, float(s.rimPower));
-    glUniform1f(p.rimFocus, float(s.rimFocus));
-    glUniform1f(p.maskScale, float(s.maskScale));
-    glUniform1ui(p.maskSeed, s.maskSeed);
+    gl::FrameBlock b;
+    std::memcpy(b.modelViewProjection, glm::value_ptr(frame.mvp), sizeof b.modelViewProjection);
+    b.meshToFur = float(1.0 / frame.params.furScale);
+    if (frame.lighting) {
+        const LightingUniforms& u = *frame.lighting;
+        put(b.modelLinear, u.linear);
+        put(b.normalMatrix, u.normalMatrix);
+        for (int c = 0; c < 3; ++c)
+            b.eyeFromOrigin[c] = u.eyeFromOrigin[c];
+        putVec3s(b.ambientSH, u.ambient, 9);
+        putVec3s(b.lightDirection, u.directions, kMaxStageLights);
+        putVec3s(b.lightRadiance, u.radiance, kMaxStageLights);
+    }
+    const ShellFrame& f = frame.frame;
+    put(b.bend, f.bend);
+    b.phase = float(f.phase);
+    b.waveScale = float(f.waveScaleNow);
+    // Gravity is a world direction (the mesh's down by default), taken into
+    // the mesh's space through the model matrix: fur hangs down as the
+    // model turns.
+    const GroomSettings& groom = state.preset.groom;
+    const glm::dvec3 world =
+        groom.gravityDirection == glm::dvec3(0.0) ? -state.mesh->up : glm::normalize(groom.gravityDirection);
+    const glm::dmat3 linear(frame.model);
+    put(b.gravity,
+        std::abs(glm::determinant(linear)) > 1e-300 ? glm::normalize(glm::inverse(linear) * world) : world);
+    b.viewportHalf[0] = float(frame.target.width) * 0.5f;
+    b.viewportHalf[1] = float(frame.target.height) * 0.5f;
+    return b;
 }
 
-void setCommonUniforms(const gl::ShellProgram& p, const glm::mat4& mvp, const Preset& preset)
+gl::MaterialBlock materialBlock(const RendererState& state)
 {
-    glUniformMatrix4fv(p.modelViewProjection, 1, GL_FALSE, glm::value_ptr(mvp));
-    glUniform2f(p.uvScale, float(preset.textures.uvScale.x), float(preset.textures.uvScale.y));
-    glUniform2f(p.uvOffset, float(preset.textures.uvOffset.x), float(preset.textures.uvOffset.y));
-    if (p.meshUvScale >= 0) {
-        // The tiling undone in double: mesh UV = (uv - offset) / scale.
-        const glm::dvec2 scale = 1.0 / preset.textures.uvScale;
-        const glm::dvec2 offset = -preset.textures.uvOffset * scale;
-        glUniform2f(p.meshUvScale, float(scale.x), float(scale.y));
-        glUniform2f(p.meshUvOffset, float(offset.x), float(offset.y));
-    }
+    const Preset& preset = state.preset;
+    gl::MaterialBlock b;
+    put(b.uvScale, preset.textures.uvScale);
+    put(b.uvOffset, preset.textures.uvOffset);
+    // The tiling undone in double: mesh UV = (uv - offset) / scale.
+    const glm::dvec2 scale = 1.0 / preset.textures.uvScale;
+    put(b.meshUvScale, scale);
+    put(b.meshUvOffset, -preset.textures.uvOffset * scale);
+
     const std::vector<ColourStop> stops = preset.ramp.sortedStops();
     const int count = std::clamp(int(stops.size()), 0, kMaxRampStops);
-    float positions[kMaxRampStops] = {};
-    float colours[kMaxRampStops * 4] = {};
     for (int i = 0; i < count; ++i) {
-        positions[i] = float(stops[std::size_t(i)].position);
+        b.rampPosition[i][0] = float(stops[std::size_t(i)].position);
         for (int c = 0; c < 4; ++c)
-            colours[i * 4 + c] = float(stops[std::size_t(i)].rgba[c]);
+            b.rampColour[i][c] = float(stops[std::size_t(i)].rgba[c]);
     }
-    if (count == 0) { // no stops: white, as ColourRamp::sample
-        std::fill(colours, colours + 4, 1.0f);
-    }
-    glUniform1i(p.rampCount, std::max(count, 1));
-    glUniform1i(p.rampMode, int(preset.ramp.interpolation));
-    glUniform1fv(p.rampPosition, kMaxRampStops, positions);
-    glUniform4fv(p.rampColour, kMaxRampStops, colours);
+    if (count == 0) // no stops: white, as ColourRamp::sample
+        std::fill(b.rampColour[0], b.rampColour[0] + 4, 1.0f);
+    b.rampCount = std::max(count, 1);
+    b.rampMode = int(preset.ramp.interpolation);
+
+    b.lengthScale = float(preset.length.scale);
+    b.stiffness = float(preset.wind.stiffness);
+    b.motionScale = float(-preset.motion.strength / kMotionSampleSeconds);
+    b.motionMaxBend = float(preset.motion.maxBend);
+
+    const GroomSettings& groom = preset.groom;
+    // Combing needs a direction map to comb by.
+    const bool combs = groom.combs() && state.uploadedSizes[kDirectionSlot].width > 0;
+    b.groomAngle = float(combs ? groom.strength * std::numbers::pi / 2.0 : 0.0);
+    b.groomProfile = float(groom.profile);
+    b.gravityStrength = float(groom.gravity);
+
+    const StrandSettings& s = preset.strand;
+    b.strandDensity = float(s.density);
+    put(b.taper, glm::dvec2(s.rootThickness, s.tipThickness));
+    b.lengthVariation = float(s.lengthVariation);
+    put(b.curl, glm::dvec2(s.curlRadius, s.curlTurns));
+    b.clumping = float(s.clumping);
+    b.clumps = float(s.clumps);
+
+    const ShadingSettings& shading = preset.shading;
+    b.occlusionCurve = float(shading.occlusionCurve);
+    b.normalBlend = float(shading.normalBlend);
+    b.wrap = float(shading.wrap);
+    put(b.primaryColour, shading.primary.colour * shading.primary.strength);
+    b.primaryExponent = float(shading.primary.exponent);
+    b.primaryShift = float(shading.primary.shift);
+    put(b.secondaryColour, shading.secondary.colour * shading.secondary.strength);
+    b.secondaryExponent = float(shading.secondary.exponent);
+    b.secondaryShift = float(shading.secondary.shift);
+    put(b.rimColour, shading.rimColour * shading.rimStrength);
+    b.rimPower = float(shading.rimPower);
+    b.rimFocus = float(shading.rimFocus);
+    b.maskScale = float(shading.maskScale);
+    b.maskSeed = shading.maskSeed;
+
+    b.finStrength = float(preset.fins.strength);
+    b.finFade = float(preset.fins.fade);
+    b.authoredSpacing = float(preset.shells.thickness);
+    b.spanFilter = float(kPrefilterSpanFilter);
+    b.footprintFilter = state.texturesMipmapped ? 1u : 0u;
+    return b;
+}
+
+gl::PassBlock passBlock(const RendererState& state, const FrameSetup& frame)
+{
+    gl::PassBlock b;
+    const ShellFrame& f = frame.frame;
+    b.shellSpacing = float(f.spacing);
+    b.shellCount = float(f.layerDivisor);
+    b.authored = f.authored;
+    b.opacityExponent = float(f.opacityExponent);
+    b.occlusion = float(state.preset.shading.occlusion);
+    b.paletteSize = GLint(state.mesh->paletteSize);
+    b.morphWeightCount = GLint(state.mesh->morphWeightCount);
+    return b;
 }
 
 } // namespace fur

@@ -1,22 +1,23 @@
 #pragma once
-// The uniforms every fur program takes (the matrix, the tiling, the ramp)
-// and a lit program's (the stage and the shading block), set the same way
-// by every pass.
+// The fur programs' uniform blocks' contents (render/gl/uniform_blocks.hpp):
+// FurFrame from the frame's set-up, FurMaterial from the preset, FurPass
+// from the shell plan, each pass adding its own.
 
-#include "render/gl/shell_programs.hpp"
+#include "render/gl/uniform_blocks.hpp"
 
 #include <fur/lighting/stage.hpp>
-#include <fur/preset/preset.hpp>
 #include <fur/render/render_types.hpp>
 
 #include <glm/glm.hpp>
 
 namespace fur {
 
-// The stage and the shading block as a lit program's uniform values:
-// light directions in world space for this camera, the model's linear
-// part and the eye relative to the mesh origin, composed in double once
-// a frame for the base and the shell programs.
+struct FrameSetup;
+struct RendererState;
+
+// The stage as a lit program reads it: light directions in world space for
+// this camera, the model's linear part and the eye relative to the mesh
+// origin, composed in double once a frame for every pass.
 struct LightingUniforms {
     glm::mat3 linear{1.0f}, normalMatrix{1.0f};
     glm::vec3 eyeFromOrigin{0.0f};
@@ -26,10 +27,11 @@ struct LightingUniforms {
 };
 
 LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& model);
-void setLightingUniforms(const gl::ShellProgram& program, const LightingUniforms& lighting,
-                         const ShadingSettings& shading);
-// The model-view-projection, the tiled slots' scale and offset (and their
-// inverse for mesh-UV reads) and the colour ramp's stops.
-void setCommonUniforms(const gl::ShellProgram& program, const glm::mat4& mvp, const Preset& preset);
+
+gl::FrameBlock frameBlock(const RendererState& state, const FrameSetup& frame);
+gl::MaterialBlock materialBlock(const RendererState& state);
+// The shell plan's spacing, count and opacity exponent, the root's
+// occlusion and the pose's sizes: what every pass starts its block from.
+gl::PassBlock passBlock(const RendererState& state, const FrameSetup& frame);
 
 } // namespace fur

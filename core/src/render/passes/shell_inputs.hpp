@@ -1,7 +1,7 @@
 #pragma once
 // What the shell pass and the fin pass share: the features that say where a
-// vertex goes at a height and how it is shaded, those features' uniforms,
-// and the blending both draw with (the demo's glBlendFuncSeparate).
+// vertex goes at a height and how it is shaded, and the blending both draw
+// with (the demo's glBlendFuncSeparate).
 
 #include "render/passes/frame_setup.hpp"
 
@@ -10,10 +10,6 @@ namespace fur {
 // The shells' features before the pass's own choices (the packed read and
 // the probes, render/passes/shell_pass.hpp).
 gl::ShellFeatures shellFeatures(const RendererState& state, const FrameSetup& frame);
-
-// Uses `program` and sets its uniforms for `features`.
-void useShellProgram(const gl::ShellProgram& program, const gl::ShellFeatures& features,
-                     const RendererState& state, const FrameSetup& frame);
 
 // Culling off, blended over what is there, depth as the base left it.
 void beginShellBlending();

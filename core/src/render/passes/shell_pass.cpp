@@ -2,8 +2,6 @@
 
 #include "render/passes/shell_inputs.hpp"
 
-#include <fur/render/prefiltered_shells.hpp>
-
 namespace fur {
 
 ShellPass::ShellPass(RendererState& state, const FrameSetup& frame, const gl::ShellFeatures& shells)
@@ -39,21 +37,11 @@ void ShellPass::draw(FrameStats& stats) const
         glBindTexture(GL_TEXTURE_2D, m_state.packedTexels.id());
     }
     const gl::ShellProgram& shell = m_state.programs.get(f);
-    useShellProgram(shell, f, m_state, m_frame);
-    if (f.opacityCorrection)
-        glUniform1f(shell.opacityExponent, float(frame.opacityExponent));
-    if (f.shellGroups || f.prefiltered) {
-        glUniform1i(shell.authored, frame.authored);
-        glUniform1f(shell.authoredSpacing, float(m_state.preset.shells.thickness));
-        glUniform2f(shell.viewportHalf, float(m_frame.target.width) * 0.5f,
-                    float(m_frame.target.height) * 0.5f);
-    }
+    glUseProgram(shell.program.id());
+    gl::PassBlock pass = passBlock(m_state, m_frame);
+    m_state.blocks.bindPass(gl::PassKind::Shells, pass);
     if (f.hiddenShellCull)
         glEnable(GL_CLIP_DISTANCE0);
-    if (f.prefiltered) {
-        glUniform1f(shell.spanFilter, float(kPrefilterSpanFilter));
-        glUniform1i(shell.footprintFilter, m_state.texturesMipmapped ? 1 : 0);
-    }
     const ShellPassProbe& probe = m_state.probe;
     if (m_state.preset.shells.cullBackFaces || probe.cullBackFaces)
         glEnable(GL_CULL_FACE); // glCullFace(GL_BACK) and the winding as for the base
@@ -67,7 +55,8 @@ void ShellPass::draw(FrameStats& stats) const
             m_frame.bindRun(m_state, run);
             if (m_state.separateDraws) {
                 for (int i = 0; i < plan.instances; ++i) {
-                    glUniform1i(shell.firstShell, i);
+                    pass.firstShell = i;
+                    m_state.blocks.bindPass(gl::PassKind::Shells, pass);
                     glDrawElements(GL_TRIANGLES, run.count, GL_UNSIGNED_INT, firstIndex(run));
                     ++stats.drawCalls;
                 }
