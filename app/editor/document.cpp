@@ -111,6 +111,23 @@ void Document::markSaved(const QString& path)
         emit pathChanged();
 }
 
+void Document::markSavedAs(const QString& path, const HistoryStep::PresetRewrite& rewrite,
+                           const std::vector<MapRename>& renames)
+{
+    for (int i = 0; i < m_undo.count(); ++i)
+        stepAt(m_undo, i).rewritePresets(rewrite);
+    const fur::Preset rewritten = rewrite(m_preset);
+    for (const MapRename& rename : renames)
+        rename.map->file = rename.file;
+    if (!renames.empty())
+        ++m_paintedRevision;
+    markSaved(path);
+    if (rewritten != m_preset) {
+        m_preset = rewritten;
+        emit presetChanged();
+    }
+}
+
 void Document::setFromHistory(const fur::Preset& preset)
 {
     m_preset = preset;

@@ -45,11 +45,22 @@ public:
     void edit(const fur::Preset& next, const QString& description, const QString& key, bool continuing);
     // A new document (New, Open): the history starts again. `recovered`
     // marks it modified although nothing was edited yet (crash recovery).
-    // The painted maps go, but for `keep` (Save As carries them over).
+    // The painted maps go, but for `keep` (crash recovery brings them back).
     void reset(const fur::Preset& preset, const QString& path, bool recovered = false,
                std::vector<std::shared_ptr<PaintedMap>> keep = {});
     // After the preset was written to `path`.
     void markSaved(const QString& path);
+    // After Save As wrote the preset to `path` with its files named anew:
+    // the current preset and every one the history keeps go through
+    // `rewrite` (relative paths as the new folder names the same files, the
+    // painted maps' new names), and each map of `renames` takes its new file
+    // name. The history stays; the document is saved at its present step.
+    struct MapRename {
+        std::shared_ptr<PaintedMap> map;
+        std::string file;
+    };
+    void markSavedAs(const QString& path, const HistoryStep::PresetRewrite& rewrite,
+                     const std::vector<MapRename>& renames);
 
     // Used by the undo commands only.
     void setFromHistory(const fur::Preset& preset);

@@ -12,6 +12,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QSettings>
+#include <algorithm>
 
 namespace furstudio {
 
@@ -228,22 +229,36 @@ bool DocumentController::saveAs(const QString& requested)
     path = QFileInfo(path).absoluteFilePath();
     QDir().mkpath(QFileInfo(path).absolutePath());
     // Relative texture paths must still name the same files from the new
-    // folder; painted maps go with the preset, named after it.
-    fur::Preset rebased =
-        fur::rebasePresetFiles(m_document.preset(), m_document.path().toStdString(), path.toStdString());
-    std::vector<std::shared_ptr<PaintedMap>> painted;
-    for (const std::shared_ptr<PaintedMap>& map : m_document.paintedMapsInUse()) {
-        auto moved = std::make_shared<PaintedMap>(*map);
-        moved->file = paintedFileName(path, rebased, map->which);
-        paintedSlot(rebased, map->which).file = moved->file;
-        painted.push_back(std::move(moved));
+    // folder; the painted maps in use go with the preset, named after it;
+    // a slot naming a painted map not in use keeps its name (the map is in
+    // memory, written when a save finds it in use). The same rewrite goes
+    // through every preset the history keeps, so saving never costs undo.
+    const std::string from = m_document.path().toStdString(), to = path.toStdString();
+    const fur::Preset current = m_document.preset();
+    const fur::Preset rebased = fur::rebasePresetFiles(current, from, to);
+    std::vector<Document::MapRename> renames;
+    for (const std::shared_ptr<PaintedMap>& map : m_document.paintedMapsInUse())
+        renames.push_back({map, paintedFileName(path, rebased, map->which)});
+    const std::vector<std::shared_ptr<PaintedMap>> maps = m_document.paintedMaps();
+    const auto rewrite = [from, to, renames, maps](const fur::Preset& preset) {
+        fur::Preset out = fur::rebasePresetFiles(preset, from, to);
+        for (const std::shared_ptr<PaintedMap>& map : maps)
+            if (paintedSlot(preset, map->which).file == map->file) {
+                const auto renamed = std::find_if(renames.begin(), renames.end(),
+                                                  [&](const Document::MapRename& r) { return r.map == map; });
+                paintedSlot(out, map->which).file = renamed != renames.end() ? renamed->file : map->file;
+            }
+        return out;
+    };
+    std::vector<std::shared_ptr<PaintedMap>> painted; // as written: the new names
+    for (const Document::MapRename& rename : renames) {
+        auto copy = std::make_shared<PaintedMap>(*rename.map);
+        copy->file = rename.file;
+        painted.push_back(std::move(copy));
     }
-    if (!writePreset(rebased, path, painted))
+    if (!writePreset(rewrite(current), path, painted))
         return false;
-    if (rebased == m_document.preset())
-        m_document.markSaved(path); // the same names: the maps and the history stay
-    else
-        m_document.reset(rebased, path, false, painted); // the history holds the old paths
+    m_document.markSavedAs(path, rewrite, renames);
     return true;
 }
 

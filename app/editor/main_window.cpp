@@ -9,6 +9,7 @@
 #include "prompter.hpp"
 #include "scene_bar.hpp"
 #include "viewport.hpp"
+#include "wheel_guard.hpp"
 
 #include <fur/lighting/stage_io.hpp>
 
@@ -48,6 +49,8 @@ MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
     : QMainWindow(parent), m_prompter(prompter), m_options(std::move(options))
 {
     setAcceptDrops(true);
+    // The wheel scrolls the docks; it edits a control only once it has focus.
+    WheelGuard::installOnApplication();
     m_controller = std::make_unique<DocumentController>(
         m_prompter, this, DocumentController::Options{m_options.recoveryFolder, m_options.autosaveSeconds},
         [this] { return m_library->userFolder(); });

@@ -39,6 +39,13 @@ public:
     int texelCount() const { return int(m_texels.size()); }
     std::size_t bytes() const override;
     std::unique_ptr<HistoryStep> takeApplied() override;
+    void rewritePresets(const PresetRewrite& rewrite) override
+    {
+        if (m_presetChange) {
+            m_presetChange->before = rewrite(m_presetChange->before);
+            m_presetChange->after = rewrite(m_presetChange->after);
+        }
+    }
 
 private:
     PaintStrokeCommand(Document& document, std::shared_ptr<PaintedMap> map,

@@ -22,6 +22,11 @@ public:
     bool mergeWith(const QUndoCommand* other) override;
     std::size_t bytes() const override;
     std::unique_ptr<HistoryStep> takeApplied() override;
+    void rewritePresets(const PresetRewrite& rewrite) override
+    {
+        m_before = rewrite(m_before);
+        m_after = rewrite(m_after);
+    }
 
 private:
     Document& m_document;

@@ -12,12 +12,15 @@
 #include <fur/image/image_io.hpp>
 #include <fur/preset/preset_fields.hpp>
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QScrollBar>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTest>
+#include <QWheelEvent>
 #include <functional>
 
 class ControlTest : public QObject {
@@ -338,6 +341,51 @@ private slots:
         };
         QVERIFY(offersStrand(alpha));
         QVERIFY(!offersStrand(panel().slotEditor("textures.length")));
+    }
+
+    // Sends the wheel turned one notch towards the user (scrolling down) at
+    // the middle of `widget`.
+    static void wheelDown(QWidget* widget)
+    {
+        const QPointF at(widget->width() / 2.0, widget->height() / 2.0);
+        QWheelEvent wheel(at, widget->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton,
+                          Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(widget, &wheel);
+    }
+
+    void theWheelScrollsThePanelAndEditsOnlyAFocusedControl()
+    {
+        // A window short enough that the parameters dock scrolls.
+        f.window().resize(1000, 420);
+        QTRY_VERIFY(panel().verticalScrollBar()->maximum() > 0);
+        f.window().activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&f.window()));
+        f.window().setFocus();
+        const fur::Preset before = f.document().preset();
+        const int steps = f.document().undoStack()->count();
+        QDoubleSpinBox* spin = panel().number("shells.layers")->spinBox();
+        QSlider* slider = panel().number("shells.layers")->slider();
+        QComboBox* combo = panel().comboBox("length.source");
+        QVERIFY(combo);
+        for (QWidget* control :
+             {static_cast<QWidget*>(spin), static_cast<QWidget*>(slider), static_cast<QWidget*>(combo)}) {
+            QVERIFY(!control->hasFocus());
+            QCOMPARE(control->focusPolicy() & Qt::WheelFocus, Qt::StrongFocus); // the wheel never focuses
+            panel().verticalScrollBar()->setValue(0);
+            wheelDown(control);
+            QVERIFY2(panel().verticalScrollBar()->value() > 0, "the panel scrolled");
+            QVERIFY(!control->hasFocus());
+        }
+        QVERIFY(f.document().preset() == before);
+        QCOMPARE(f.document().undoStack()->count(), steps);
+
+        // Focused (a click or Tab), the spin box takes the wheel: one step down.
+        spin->setFocus();
+        QTRY_VERIFY(spin->hasFocus());
+        const double layers = spin->value();
+        wheelDown(spin);
+        QCOMPARE(spin->value(), layers - spin->singleStep());
+        QCOMPARE(f.document().preset().shells.layers, int(layers - spin->singleStep()));
     }
 
     void everyPresetFieldHasItsControl()

@@ -387,6 +387,57 @@ private slots:
         QVERIFY2(psnr > 45.0, qPrintable(QString::number(psnr)));
     }
 
+    void saveAsOfAnUntitledDocumentWithStrokesKeepsTheHistory()
+    {
+        // Reported: nine steps, reproduced with one stroke on Cow; Save As
+        // emptied the undo history because the painted map's name changed.
+        QVERIFY(f.window().controller().newFromBuiltin("cow"));
+        f.freeze();
+        QVERIFY(f.document().path().isEmpty());
+        QCOMPARE(f.document().undoStack()->count(), 0);
+        const QImage untouched = f.frame();
+        useBrush(BrushTool::Mode::Cut, 0.15, 1.0);
+        stroke(centre() - QPointF(50, 0), centre() + QPointF(50, 0));
+        useBrush(BrushTool::Mode::Comb, 0.12, 1.0);
+        stroke(centre() + QPointF(0, -40), centre() + QPointF(0, 40));
+        QUndoStack& undo = *f.document().undoStack();
+        const int steps = undo.count();
+        QVERIFY(steps >= 2);
+        const QImage painted2 = f.frame();
+
+        const QString json = f.path("saved/cow-cut.json");
+        QVERIFY(f.window().controller().saveAs(json));
+        QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
+        QCOMPARE(undo.count(), steps);
+        QCOMPARE(undo.index(), steps);
+        QVERIFY(!f.document().isModified());
+        QCOMPARE(QString::fromStdString(f.document().preset().textures.length.file),
+                 QString("cow-cut-length.png"));
+        QCOMPARE(QString::fromStdString(f.document().preset().textures.direction.file),
+                 QString("cow-cut-direction.png"));
+        QCOMPARE(f.frame(), painted2); // saving changes nothing on screen
+
+        // Undo goes back through both strokes to the untouched Cow, redo
+        // forward to the saved state, which is clean again, with the names
+        // the files were saved under.
+        undo.undo();
+        QVERIFY(f.document().isModified());
+        undo.undo();
+        QVERIFY(undo.index() <= steps - 2);
+        while (undo.canUndo())
+            undo.undo();
+        QCOMPARE(f.frame(), untouched);
+        while (undo.canRedo())
+            undo.redo();
+        QVERIFY(!f.document().isModified());
+        QCOMPARE(f.frame(), painted2);
+        QCOMPARE(QString::fromStdString(f.document().preset().textures.length.file),
+                 QString("cow-cut-length.png"));
+        QVERIFY(f.window().controller().save());
+        QVERIFY(QFile::exists(f.path("saved/cow-cut-length.png")));
+        QVERIFY(QFile::exists(f.path("saved/cow-cut-direction.png")));
+    }
+
     void aCombedSwirlOnTheWolfHangingUnderGravityIsSavedReopenedExportedAndRenderedTheSame()
     {
         // The walk-through: Timber Wolf's long fur hung under
