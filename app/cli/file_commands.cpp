@@ -6,6 +6,7 @@
 #include <fur/base/error.hpp>
 #include <fur/image/image_io.hpp>
 #include <fur/material/preset_export.hpp>
+#include <fur/mesh/fur_parts.hpp>
 #include <fur/preset/preset_io.hpp>
 #include <fur/sources/sources.hpp>
 #include <fur/texture/texture_generator.hpp>
@@ -73,6 +74,19 @@ void printScene(const fur::ImportedMesh& m)
                 std::cout << "; skin " << part.skin;
             if (part.morphTargets > 0)
                 std::cout << "; " << part.morphTargets << " morph targets";
+            std::cout << "\n";
+        }
+        // Without --fur-on/--fur-off: the skinned parts where there are
+        // some and props beside them, else every part (fur/mesh/fur_parts.hpp).
+        const std::vector<std::uint32_t> bare = fur::defaultBareParts(m.mesh);
+        if (bare.empty()) {
+            std::cout << "  fur:        on every part by default\n";
+        } else {
+            std::cout << "  fur:        on the skinned parts by default; bare:";
+            for (const std::uint32_t i : bare) {
+                const fur::MeshPart& part = m.mesh.parts[i];
+                std::cout << " " << quoted(part.node.empty() ? part.mesh : part.node);
+            }
             std::cout << "\n";
         }
     }

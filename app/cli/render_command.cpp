@@ -66,6 +66,15 @@ fur::Bounds furBoundsOf(const fur::Preset& preset, const fur::Mesh& mesh, const 
                           fur::contentMaxima(preset, mesh, t).length, furScale);
 }
 
+// ... of the parts with fur alone: what the orbit camera frames, so a
+// character is framed, not the platform it stands on.
+fur::Bounds furredFurBoundsOf(const fur::Preset& preset, const fur::Mesh& mesh, const fur::FrameParams& frame,
+                              const fur::MaterialTextures& t)
+{
+    return fur::furBounds(preset, fur::furredBounds(mesh, frame.bareParts, frame.pose),
+                          fur::contentMaxima(preset, mesh, t).length, frame.furScale);
+}
+
 // The --animation clip's index (-1: none, the rest pose).
 int clipFor(const RenderOptions& o, const fur::ImportedMesh& mesh)
 {
@@ -84,8 +93,8 @@ int clipFor(const RenderOptions& o, const fur::ImportedMesh& mesh)
     return clip;
 }
 
-fur::Camera cameraFor(const RenderOptions& o, const fur::Bounds& furBounds, double aspect,
-                      const glm::dvec3& up)
+fur::Camera cameraFor(const RenderOptions& o, const fur::Bounds& furBounds, const fur::Bounds& framed,
+                      double aspect, const glm::dvec3& up)
 {
     const bool fov = o.fovOption->count() > 0;
     if (!o.eye.empty()) {
@@ -115,8 +124,8 @@ fur::Camera cameraFor(const RenderOptions& o, const fur::Bounds& furBounds, doub
     orbit.pitch = o.orbitPitch;
     if (fov)
         orbit.fovYDegrees = o.fov;
-    orbit.frame(furBounds, aspect);
-    return orbit.toCamera(furBounds);
+    orbit.frame(framed, aspect);
+    return orbit.toCamera(furBounds); // the clip planes hold everything there is
 }
 
 void printStats(const fur::FrameStats& stats, const fur::Preset& preset, const RenderOptions& o,
@@ -167,14 +176,15 @@ int run(RenderOptions& o)
     frame.model = fur::turntable(o.yaw, up);
     frame.timeSeconds = o.time;
     fur::poseFrame(frame, mesh.rig, clipFor(o, mesh), o.time, source.preset);
-    const fur::FurScale scale =
-        o.furScale.empty() ? fur::defaultFurScale(mesh.mesh) : *fur::parseFurScale(o.furScale);
-    frame.furScale = scale.resolve(mesh.mesh);
     try {
         frame.bareParts = fur::bareParts(mesh.mesh, o.furOn, o.furOff);
     } catch (const fur::Error& e) {
         throw UsageError(e.what());
     }
+    // Fitted to the parts with fur: a character's, not its props'.
+    const fur::FurScale scale =
+        o.furScale.empty() ? fur::defaultFurScale(mesh.mesh) : *fur::parseFurScale(o.furScale);
+    frame.furScale = scale.resolve(mesh.mesh, frame.bareParts);
     frame.background = {o.background[0], o.background[1], o.background[2], 1.0};
     frame.precision = floatBlend ? fur::BlendPrecision::Float : fur::BlendPrecision::Target;
     frame.stage = o.stage.build();
@@ -201,7 +211,9 @@ int run(RenderOptions& o)
     // The fur's reach (sway included) must stay inside the clip planes.
     const fur::Bounds furBounds =
         furBoundsOf(source.preset, mesh.mesh, frame.pose, frame.furScale, textures).transformed(frame.model);
-    frame.camera = cameraFor(o, furBounds, double(width) / height, up);
+    const fur::Bounds framed =
+        furredFurBoundsOf(source.preset, mesh.mesh, frame, textures).transformed(frame.model);
+    frame.camera = cameraFor(o, furBounds, framed, double(width) / height, up);
 
     const auto start = std::chrono::steady_clock::now();
     fur::Image image;

@@ -12,6 +12,7 @@
 #include "wheel_guard.hpp"
 
 #include <fur/lighting/stage_io.hpp>
+#include <fur/mesh/fur_parts.hpp>
 
 #include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
@@ -139,22 +140,26 @@ void MainWindow::connectController()
         m_viewport->setTextures(textures);
         m_panel->showTextures(textures);
     });
-    connect(
-        &c, &DocumentController::meshImported, this,
-        [this](const fur::ImportedMesh& mesh, const QString& source) {
-            m_viewport->setMesh(mesh, source == "box");
-            m_sceneBar->showMesh(m_controller->meshSource());
-            // The parts without fur remembered for this mesh, by index.
-            std::vector<std::uint32_t> bare;
-            for (const QVariant& v :
-                 QSettings().value(SceneBar::settingsKey("bareParts", m_controller->meshSource())).toList())
-                bare.push_back(std::uint32_t(v.toUInt()));
-            m_viewport->setBareParts(bare);
-            m_outline->showMesh(mesh.mesh, m_viewport->bareParts());
-            for (const std::string& shape : fur::builtinShapeNames())
-                m_actions["mesh." + QString::fromStdString(shape)]->setChecked(
-                    QString::fromStdString(shape) == source);
-        });
+    connect(&c, &DocumentController::meshImported, this,
+            [this](const fur::ImportedMesh& mesh, const QString& source) {
+                m_viewport->setMesh(mesh, source == "box");
+                m_sceneBar->showMesh(m_controller->meshSource());
+                // The parts without fur remembered for this mesh, by index; a
+                // mesh never set up gets the default (a character's skinned
+                // parts furred, its props bare: fur/mesh/fur_parts.hpp).
+                const QString key = SceneBar::settingsKey("bareParts", m_controller->meshSource());
+                std::vector<std::uint32_t> bare = fur::defaultBareParts(mesh.mesh);
+                if (QSettings().contains(key)) {
+                    bare.clear();
+                    for (const QVariant& v : QSettings().value(key).toList())
+                        bare.push_back(std::uint32_t(v.toUInt()));
+                }
+                m_viewport->setBareParts(bare);
+                m_outline->showMesh(mesh.mesh, m_viewport->bareParts());
+                for (const std::string& shape : fur::builtinShapeNames())
+                    m_actions["mesh." + QString::fromStdString(shape)]->setChecked(
+                        QString::fromStdString(shape) == source);
+            });
     // A stroke, its undo and redo: the texels it changed go to the GPU in
     // place; the slot's thumbnail follows once painting pauses.
     m_thumbnailRefresh = new QTimer(this);

@@ -5,6 +5,7 @@
 #include <fur/base/error.hpp>
 #include <fur/groom/comb_brush.hpp>
 #include <fur/material/base_colours.hpp>
+#include <fur/mesh/fur_parts.hpp>
 #include <fur/mesh/shapes.hpp>
 #include <fur/render/offscreen.hpp>
 #include <fur/render/posed_frame.hpp>
@@ -124,7 +125,7 @@ void Viewport::setMesh(const fur::ImportedMesh& mesh, bool demoBox)
     m_meshBounds = m_mesh.bounds();
     ++m_meshRevision;
     m_rig = mesh.rig;
-    m_bareParts.clear();
+    m_bareParts = fur::defaultBareParts(m_mesh); // the host may choose others (setBareParts)
     m_baseColoursInUse.reset();
     m_meshIsDemoBox = demoBox;
     m_meshDirty = true;
@@ -133,7 +134,7 @@ void Viewport::setMesh(const fur::ImportedMesh& mesh, bool demoBox)
     m_clipPlaying = false;
     m_clipBase = 0.0;
     m_furScale = fur::defaultFurScale(m_mesh);
-    m_furScaleValue = m_furScale.resolve(m_mesh);
+    m_furScaleValue = m_furScale.resolve(m_mesh, m_bareParts);
     updateTicking();
     if (demoBox)
         resetCamera();
@@ -151,13 +152,14 @@ void Viewport::setBareParts(const std::vector<std::uint32_t>& bare)
     std::sort(sorted.begin(), sorted.end());
     sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
     m_bareParts = std::move(sorted);
+    m_furScaleValue = m_furScale.resolve(m_mesh, m_bareParts); // fitted to the furred parts
     update();
 }
 
 void Viewport::setFurScale(const fur::FurScale& scale)
 {
     m_furScale = scale;
-    m_furScaleValue = scale.resolve(m_mesh);
+    m_furScaleValue = scale.resolve(m_mesh, m_bareParts);
     update();
 }
 

@@ -562,6 +562,37 @@ TEST(Cli, ExportCarriesTheShadingBlock)
     EXPECT_THAT(furtest::readFile(dir.file("bundle/velvet-plush.json")), HasSubstr("\"shading\""));
 }
 
+TEST(Cli, ACharacterOnItsPlatformGetsFurOnItsBodyAtTheBodysFittedScale)
+{
+    furtest::TempDir dir;
+    furtest::CylinderOptions withPlatform;
+    withPlatform.platform = true;
+    furtest::writeBendingCylinder(dir.file("tube.gltf"));
+    furtest::writeBendingCylinder(dir.file("stand.gltf"), withPlatform);
+    const CliRun alone = runFur("info tube.gltf", dir.path());
+    EXPECT_THAT(alone.output, HasSubstr("fur:        on every part by default"));
+    const CliRun info = runFur("info stand.gltf", dir.path());
+    ASSERT_EQ(info.exitCode, 0) << info.output;
+    EXPECT_THAT(info.output, HasSubstr("fur:        on the skinned parts by default; bare: 'Platform'"));
+
+    // The fitted scale is the tube's with or without the platform (its 40
+    // units would make the fur 20 times as long), and the platform is bare.
+    const auto scaleOf = [](const std::string& output) {
+        const std::size_t at = output.find("fur scale:  ");
+        return at == std::string::npos ? -1.0 : std::stod(output.substr(at + 12));
+    };
+    const CliRun tube = runFur("render --mesh tube.gltf --size 64x64 --stats --out a.png", dir.path());
+    const CliRun stand = runFur("render --mesh stand.gltf --size 64x64 --stats --out b.png", dir.path());
+    ASSERT_EQ(stand.exitCode, 0) << stand.output;
+    EXPECT_GT(scaleOf(tube.output), 0.0);
+    EXPECT_DOUBLE_EQ(scaleOf(stand.output), scaleOf(tube.output)) << stand.output;
+    EXPECT_THAT(stand.output, HasSubstr("parts:      1 of 2"));
+    // Fur on everything asked for by name: the file's own sphere again.
+    const CliRun both = runFur(
+        "render --mesh stand.gltf --size 64x64 --stats --fur-on Body,Platform --out c.png", dir.path());
+    EXPECT_GT(scaleOf(both.output), 10.0 * scaleOf(tube.output)) << both.output;
+}
+
 TEST(Cli, RendersAnyFrameOfAnAnimatedMeshAndListsItsRig)
 {
     furtest::TempDir dir;

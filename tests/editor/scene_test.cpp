@@ -141,6 +141,29 @@ private slots:
         QCOMPARE(viewport().furScale(), 0.02);
     }
 
+    void aCharactersPlatformIsBareByDefaultAndTheFitGoesByTheBody()
+    {
+        f.freeze();
+        const QString tube = f.path("tube.gltf"), stand = f.path("stand.gltf");
+        furtest::writeBendingCylinder(tube.toStdString());
+        furtest::CylinderOptions withPlatform;
+        withPlatform.platform = true;
+        furtest::writeBendingCylinder(stand.toStdString(), withPlatform);
+        QVERIFY(f.window().controller().importMesh(tube));
+        const double bodyFit = viewport().furScale();
+        QVERIFY(f.window().controller().importMesh(stand));
+        QTreeWidget* tree = f.window().outline()->tree();
+        QCOMPARE(tree->topLevelItemCount(), 2);
+        QCOMPARE(tree->topLevelItem(0)->checkState(0), Qt::Checked);   // the skinned body
+        QCOMPARE(tree->topLevelItem(1)->checkState(0), Qt::Unchecked); // the platform
+        QCOMPARE(viewport().bareParts(), (std::vector<std::uint32_t>{1}));
+        QCOMPARE(viewport().furScale(), bodyFit);
+        // Fur on the platform too, by the user: the fit takes it in.
+        tree->topLevelItem(1)->setCheckState(0, Qt::Checked);
+        QVERIFY(viewport().bareParts().empty());
+        QVERIFY(viewport().furScale() > 10.0 * bodyFit);
+    }
+
     void outlineSwitchesFurOffAPartAndRemembersIt()
     {
         f.freeze();
@@ -157,6 +180,9 @@ private slots:
         tree->topLevelItem(1)->setCheckState(0, Qt::Unchecked);
         QCOMPARE(viewport().bareParts(), (std::vector<std::uint32_t>{1}));
         QCOMPARE(viewport().frameParams().bareParts, (std::vector<std::uint32_t>{1}));
+        // The fitted fur scale goes by the furred parts: the tower alone now.
+        QCOMPARE(viewport().furScale(), fur::FurScale{}.resolve(viewport().mesh(), {1}));
+        viewport().frameMesh(); // framed as an import of the mesh with that choice frames it
         const QImage bare = f.frame();
         QVERIFY(bare != allFur);
         QVERIFY(!f.document().isModified()); // the preview's choice, not the preset's

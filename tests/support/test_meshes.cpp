@@ -162,8 +162,21 @@ std::string writeBendingCylinder(const std::string& path, const CylinderOptions&
     g.push("skins", {{"name", "Rig"},
                      {"joints", skinJoints},
                      {"inverseBindMatrices", g.floats(inverseBind, "MAT4", 16)}});
+    json sceneNodes = {0};
+    if (o.platform) {
+        const std::vector<float> square = {-20, -0.1f, -20, -20, -0.1f, 20, 20, -0.1f, 20, 20, -0.1f, -20};
+        const std::vector<float> up = {0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0};
+        const std::vector<float> squareUvs = {0, 0, 0, 1, 1, 1, 1, 0};
+        json base = {{"attributes",
+                      {{"POSITION", g.floats(square, "VEC3", 3)},
+                       {"NORMAL", g.floats(up, "VEC3", 3)},
+                       {"TEXCOORD_0", g.floats(squareUvs, "VEC2", 2)}}},
+                     {"indices", g.indices(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3}, kUShort)}};
+        const int baseMesh = g.push("meshes", {{"name", "Base"}, {"primitives", json::array({base})}});
+        sceneNodes.push_back(g.push("nodes", {{"name", "Platform"}, {"mesh", baseMesh}}));
+    }
     g.doc["scene"] = 0;
-    g.doc["scenes"] = json::array({{{"nodes", {0}}}});
+    g.doc["scenes"] = json::array({{{"nodes", sceneNodes}}});
 
     const float s45 = float(std::sin(kPi / 4)), c45 = float(std::cos(kPi / 4));
     const float s15 = float(std::sin(kPi / 12)), c15 = float(std::cos(kPi / 12));

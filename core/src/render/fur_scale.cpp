@@ -1,5 +1,6 @@
 #include <fur/render/fur_scale.hpp>
 
+#include <fur/mesh/fur_parts.hpp>
 #include <fur/mesh/mesh.hpp>
 
 #include <cmath>
@@ -8,11 +9,11 @@
 
 namespace fur {
 
-double FurScale::resolve(const Mesh& mesh) const
+double FurScale::resolve(const Mesh& mesh, const std::vector<std::uint32_t>& bareParts) const
 {
     switch (mode) {
     case Mode::Fit: {
-        const Bounds b = mesh.bounds();
+        const Bounds b = furredBounds(mesh, bareParts);
         const double r = b.empty() ? 0.0 : b.radius();
         return r > 0.0 && std::isfinite(r) ? r / kDemoBoxRadius : 1.0;
     }

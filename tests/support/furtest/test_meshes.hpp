@@ -30,6 +30,9 @@ struct CylinderOptions {
     int weightComponent = 5126; // WEIGHTS_0: float, or normalised unsigned byte / short
     bool secondSet = false;     // put joint 1's weight in JOINTS_1/WEIGHTS_1 instead
     int extraJoints = 0;        // unused joint nodes listed first in the skin (the real ones follow)
+    // An unskinned display base beside it: node "Platform", mesh "Base", a
+    // 40 x 40 square in y = -0.1 centred under the tube (a character's prop).
+    bool platform = false;
 };
 std::string writeBendingCylinder(const std::string& path, const CylinderOptions& options = {});
 

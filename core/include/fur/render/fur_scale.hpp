@@ -10,8 +10,10 @@
 
 #include <fur/mesh/bounds.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace fur {
 
@@ -24,15 +26,17 @@ inline constexpr double kDemoBoxRadius = 43.30127018922193;
 
 struct FurScale {
     enum class Mode {
-        Fit,      // sized as the preset's fur is on the demo box: by the mesh's bounding sphere
+        Fit,      // sized as the preset's fur is on the demo box: by the furred parts' bounding sphere
         RealSize, // by the mesh's unit (glTF: metres): real fur lengths on a real-sized model
         Value,    // `value` mesh units per preset unit
     };
     Mode mode = Mode::Fit;
     double value = 1.0;
 
-    // Mesh units per preset unit for `mesh` (its stored bounds for Fit).
-    double resolve(const Mesh& mesh) const;
+    // Mesh units per preset unit for `mesh`; Fit goes by the bounds of the
+    // parts with fur (`bareParts` sorted, fur/mesh/fur_parts.hpp's
+    // furredBounds), so the props a character stands on do not lengthen it.
+    double resolve(const Mesh& mesh, const std::vector<std::uint32_t>& bareParts = {}) const;
     bool operator==(const FurScale&) const = default;
 };
 
