@@ -5,6 +5,8 @@
 #include <fur/mesh/gltf_import.hpp>
 
 #include "furtest/gltf_writer.hpp"
+#include "furtest/test_meshes.hpp"
+#include "furtest/test_support.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -657,3 +659,29 @@ TEST_F(GltfImport, RejectsMismatchedAttributesAndUnsupportedData)
 }
 
 } // namespace
+
+TEST(GltfImportScenes, SaysWhichSceneIsDrawnAndThatItsCamerasAndLightsAreNot)
+{
+    furtest::TempDir dir;
+    const std::string path = furtest::writeTowerOnGround(dir.file("scene.gltf"));
+    EXPECT_TRUE(fur::importGltf(path).warnings.empty()) << "one scene, no camera, no light: nothing to say";
+    // Two scenes, the second the default (the ground alone), a camera and a
+    // punctual light.
+    nlohmann::json doc = nlohmann::json::parse(furtest::readFile(path));
+    doc["scenes"].push_back({{"name", "Ground only"}, {"nodes", {1}}});
+    doc["scene"] = 1;
+    doc["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"znear", 0.1}}}}};
+    doc["extensionsUsed"] = {"KHR_lights_punctual"};
+    doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "directional"}}};
+    {
+        std::ofstream out(path);
+        out << doc.dump();
+    }
+    const fur::ImportedMesh im = fur::importGltf(path);
+    ASSERT_EQ(im.mesh.parts.size(), 1u) << "the default scene's nodes only";
+    EXPECT_EQ(im.mesh.parts[0].node, "Ground");
+    const std::string all = testing::PrintToString(im.warnings);
+    EXPECT_THAT(all, HasSubstr("the file has 2 scenes: the default scene 1 'Ground only' is drawn"));
+    EXPECT_THAT(all, HasSubstr("1 camera(s) in the file are not used"));
+    EXPECT_THAT(all, HasSubstr("1 light(s) (KHR_lights_punctual) in the file are not used"));
+}

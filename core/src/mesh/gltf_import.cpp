@@ -96,12 +96,26 @@ public:
         m_rig.nodes = tree.nodes;
         m_rig.clips = gltf::readClips(model, tree, path, m_warnings);
         m_moving = gltf::movingNodes(tree, m_rig.clips);
+        noteWhatIsNotDrawn();
     }
 
     void addInstance(const Instance& instance);
     ImportedMesh finish();
 
 private:
+    // A file's other scenes, said once (its cameras and lights are said
+    // where the importer drops them, gltf_model.cpp's keepGeometry).
+    void noteWhatIsNotDrawn()
+    {
+        if (m_model.scenes.size() > 1) {
+            const int used = m_model.defaultScene != -1 ? m_model.defaultScene : 0;
+            const std::string& name = m_model.scenes[std::size_t(used)].name;
+            m_warnings.push_back("the file has " + std::to_string(m_model.scenes.size()) +
+                                 " scenes: the default scene " + std::to_string(used) +
+                                 (name.empty() ? "" : " '" + name + "'") + " is drawn, the others are not");
+        }
+    }
+
     void addPrimitive(const tinygltf::Primitive& primitive, const std::string& place, Placement placement);
     PrimitiveSkin readInfluences(const tinygltf::Primitive& primitive, const std::string& place,
                                  std::size_t count, const gltf::SkinPalette& skin);

@@ -164,6 +164,22 @@ std::vector<std::string> keepGeometry(nlohmann::json& doc, const std::string& pa
                                " is not supported: its uncompressed fallback is imported");
         }
     }
+    // What is dropped with the rest but a user may expect to see: the
+    // tool's own cameras and stage draw the fur.
+    if (const auto cameras = doc.find("cameras");
+        cameras != doc.end() && cameras->is_array() && !cameras->empty())
+        warnings.push_back(std::to_string(cameras->size()) +
+                           " camera(s) in the file are not used: the fur is framed by the tool's own camera "
+                           "(fur render --eye/--target to place one)");
+    if (const auto extensions = doc.find("extensions"); extensions != doc.end() && extensions->is_object())
+        if (const auto punctual = extensions->find("KHR_lights_punctual");
+            punctual != extensions->end() && punctual->is_object())
+            if (const auto lights = punctual->find("lights");
+                lights != punctual->end() && lights->is_array() && !lights->empty())
+                warnings.push_back(
+                    std::to_string(lights->size()) +
+                    " light(s) (KHR_lights_punctual) in the file are not used: the stage lights "
+                    "the fur (fur render --stage/--light, the editor's Lighting dock)");
     for (auto it = doc.begin(); it != doc.end();) {
         if (contains(kGeometryKeys, it.key()))
             ++it;
