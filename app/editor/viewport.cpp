@@ -514,8 +514,15 @@ void Viewport::paintGL()
         }
         const fur::RenderTarget target = renderTarget();
         if (m_frameOnNextPaint && target.height > 0) {
+            // The furred parts framed (a character, not the base it stands on).
             const fur::FrameParams framed = frameParams();
-            m_orbit.frame(worldFurBounds(framed.model, framed.pose), double(target.width) / target.height);
+            const fur::Bounds furred =
+                m_meshDirty ? worldFurBounds(framed.model, framed.pose)
+                            : m_renderer
+                                  ->furBoundsAround(fur::furredBounds(m_mesh, m_bareParts, framed.pose),
+                                                    m_furScaleValue)
+                                  .transformed(framed.model);
+            m_orbit.frame(furred, double(target.width) / target.height);
             m_frameOnNextPaint = false;
         }
         if (!m_multisampling && target.width > 0 && target.height > 0) {

@@ -151,7 +151,13 @@ private slots:
         furtest::writeBendingCylinder(stand.toStdString(), withPlatform);
         QVERIFY(f.window().controller().importMesh(tube));
         const double bodyFit = viewport().furScale();
+        f.frame();
+        const fur::OrbitCamera alone = viewport().orbitCamera();
         QVERIFY(f.window().controller().importMesh(stand));
+        f.frame();
+        // Framed on the body as without the platform (40 units across it).
+        QVERIFY(glm::distance(viewport().orbitCamera().target, alone.target) < 1e-6);
+        QCOMPARE(viewport().orbitCamera().distance, alone.distance);
         QTreeWidget* tree = f.window().outline()->tree();
         QCOMPARE(tree->topLevelItemCount(), 2);
         QCOMPARE(tree->topLevelItem(0)->checkState(0), Qt::Checked);   // the skinned body

@@ -167,6 +167,13 @@ Bounds Renderer::furBounds() const
     return furBounds({}, 1.0);
 }
 
+Bounds Renderer::furBoundsAround(const Bounds& surface, double furScale) const
+{
+    if (!m_state->mesh || surface.empty())
+        return surface;
+    return fur::furBounds(m_state->preset, surface, m_state->maxima().length, furScale);
+}
+
 Bounds Renderer::furBounds(const Pose& pose, double furScale) const
 {
     if (!m_state->mesh)

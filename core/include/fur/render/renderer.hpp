@@ -58,6 +58,9 @@ public:
     Bounds furBounds() const;
     // ... of the mesh in `pose` with the fur at `furScale` (FrameParams').
     Bounds furBounds(const Pose& pose, double furScale) const;
+    // `surface` (mesh space: some parts' bounds, fur/mesh/fur_parts.hpp's
+    // furredBounds) grown by the fur as furBounds grows the whole mesh's.
+    Bounds furBoundsAround(const Bounds& surface, double furScale) const;
 
     FrameStats render(const FrameParams& params, const RenderTarget& target);
 
