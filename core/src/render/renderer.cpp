@@ -234,22 +234,27 @@ void RendererDiagnostics::setSkipInvisible(bool skip)
     m_renderer.m_state->skipInvisible = skip;
 }
 
+namespace {
+
+// A switch that changes the image: the next frame must be drawn again.
+template <class T> void setImageSwitch(RendererState& state, T& field, const T& value)
+{
+    if (value == field)
+        return;
+    field = value;
+    ++state.revision;
+}
+
+} // namespace
+
 void RendererDiagnostics::setShaderChecks(const ShaderChecks& checks)
 {
-    RendererState& d = *m_renderer.m_state;
-    if (checks == d.checks)
-        return;
-    d.checks = checks;
-    ++d.revision;
+    setImageSwitch(*m_renderer.m_state, m_renderer.m_state->checks, checks);
 }
 
 void RendererDiagnostics::setShellPassProbe(const ShellPassProbe& probe)
 {
-    RendererState& d = *m_renderer.m_state;
-    if (probe == d.probe)
-        return;
-    d.probe = probe;
-    ++d.revision;
+    setImageSwitch(*m_renderer.m_state, m_renderer.m_state->probe, probe);
 }
 
 void RendererDiagnostics::setCountShellFragments(bool count)
