@@ -100,6 +100,8 @@ struct RendererState {
     // What unit 0 holds for a material's colour.
     GLuint materialColour(int material) const;
     ContentMaxima maxima() const;
+    // The preset combs and there is a direction map to comb by.
+    bool combsWithMap() const { return preset.groom.combs() && uploadedSizes[kDirectionSlot].width > 0; }
 };
 
 } // namespace fur

@@ -132,9 +132,7 @@ gl::MaterialBlock materialBlock(const RendererState& state)
     b.motionMaxBend = float(preset.motion.maxBend);
 
     const GroomSettings& groom = preset.groom;
-    // Combing needs a direction map to comb by.
-    const bool combs = groom.combs() && state.uploadedSizes[kDirectionSlot].width > 0;
-    b.groomAngle = float(combs ? groom.strength * std::numbers::pi / 2.0 : 0.0);
+    b.groomAngle = float(state.combsWithMap() ? groom.strength * std::numbers::pi / 2.0 : 0.0);
     b.groomProfile = float(groom.profile);
     b.gravityStrength = float(groom.gravity);
 

@@ -19,8 +19,7 @@ gl::ShellFeatures shellFeatures(const RendererState& state, const FrameSetup& fr
     features.stackedLayers = frame.stacked ? frame.frame.drawn : 0;
     features.motion = frame.motion;
     // Grooming: gravity, or the direction map's bend where there is a map.
-    features.groom =
-        (preset.groom.combs() && state.uploadedSizes[kDirectionSlot].width > 0) || preset.groom.hangs();
+    features.groom = state.combsWithMap() || preset.groom.hangs();
     features.strandShape = preset.strand.shaped();
     features.hiddenShellCull = frame.clipHidden;
     // Terms switched off (strength 0) and absent lights compile away.
