@@ -11,7 +11,7 @@
 void main()
 {
     deform();
-    vUv = aUv * uUvScale + uUvOffset;
+    vUv = tiledUv();
 #ifdef FUR_BARE
     vColour = vec4(1.0); // the material's colour is the texture (fur.frag)
 #else

@@ -9,7 +9,8 @@
 // FUR_BARE for a part without fur (its material's colour, lit);
 // FUR_MESH_COLOUR when uDiffuse is a mesh material's base colour (the
 // diffuse slot's source "mesh", and every bare part): read with the mesh's
-// own UVs, not the preset's tiling; FUR_STRAND_SHAPE for shaped strands
+// own UVs, not the preset's tiling; FUR_TILE_BY_SIZE when that tiling is
+// by each UV island's real size (modules/tiling.glsl); FUR_STRAND_SHAPE for shaped strands
 // (taper, length variation, density, curl, clumping: docs/strand-shape.md);
 // FUR_FINS for the fin pass: the strands beside a mesh edge seen from the
 // side, faded towards the surface's face-on views (docs/strand-shape.md);
@@ -32,7 +33,13 @@ in vec2 vUv;
 in vec4 vColour;
 
 uniform sampler2D uDiffuse;
-#ifdef FUR_MESH_COLOUR
+#if defined(FUR_MESH_COLOUR) && defined(FUR_TILE_BY_SIZE)
+in float vMeshUvPerTiled; // modules/tiling.glsl: the island's tiling undone
+vec4 diffuseAt(vec2 uv)
+{
+    return texture(uDiffuse, (uv - uUvOffset) * vMeshUvPerTiled);
+}
+#elif defined(FUR_MESH_COLOUR)
 vec4 diffuseAt(vec2 uv)
 {
     return texture(uDiffuse, uv * uMeshUvScale + uMeshUvOffset);

@@ -7,10 +7,13 @@
 #include <fur/image/image_io.hpp>
 #include <fur/material/preset_export.hpp>
 #include <fur/mesh/fur_parts.hpp>
+#include <fur/mesh/uv_islands.hpp>
 #include <fur/preset/preset_io.hpp>
+#include <fur/render/fur_scale.hpp>
 #include <fur/sources/sources.hpp>
 #include <fur/texture/texture_generator.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -126,6 +129,47 @@ void printScene(const fur::ImportedMesh& m)
     }
 }
 
+// Each part's UV islands and what tiling by real size scales them by
+// (docs/meshes.md, "Tiling by real size"): preset units on the surface per
+// UV unit at the mesh's default fur scale and fur assignment.
+void printUvIslands(const fur::Mesh& mesh)
+{
+    const fur::UvIslands found = fur::findUvIslands(mesh);
+    const std::vector<std::uint32_t> bare = fur::defaultBareParts(mesh);
+    const double furScale = fur::defaultFurScale(mesh).resolve(mesh, bare);
+    std::cout << "  uv islands: " << found.islands.size()
+              << " (tiling by real size: preset units per UV unit, at the default fur scale of " << furScale
+              << " mesh units per preset unit)\n";
+    const std::size_t parts = std::max<std::size_t>(mesh.parts.size(), 1);
+    constexpr std::size_t kShown = 8;
+    for (std::size_t p = 0; p < parts; ++p) {
+        std::vector<const fur::UvIsland*> mine;
+        for (const fur::UvIsland& island : found.islands)
+            if (island.part == p)
+                mine.push_back(&island);
+        if (mesh.parts.empty())
+            std::cout << "    mesh:";
+        else
+            std::cout << "    "
+                      << quoted(mesh.parts[p].node.empty() ? mesh.parts[p].mesh : mesh.parts[p].node) << ":";
+        std::cout << " " << mine.size() << (mine.size() == 1 ? " island" : " islands");
+        if (std::binary_search(bare.begin(), bare.end(), std::uint32_t(p)))
+            std::cout << " (bare by default)";
+        std::cout << ":";
+        for (std::size_t i = 0; i < mine.size() && i < kShown; ++i) {
+            const double perUv = mine[i]->unitsPerUv() / furScale;
+            std::cout << (i == 0 ? " " : ", ");
+            if (perUv > 0.0)
+                std::cout << perUv;
+            else
+                std::cout << "no UV area";
+        }
+        if (mine.size() > kShown)
+            std::cout << " and " << mine.size() - kShown << " more";
+        std::cout << "\n";
+    }
+}
+
 int info(const std::string& mesh)
 {
     const fur::ImportedMesh m = fur::loadMeshByNameOrFile(mesh);
@@ -144,6 +188,7 @@ int info(const std::string& mesh)
     const glm::vec3 up = m.mesh.up;
     std::cout << "  up axis:    " << (up.y > 0.5f ? "+Y" : up.z > 0.5f ? "+Z" : "other") << "\n";
     printScene(m);
+    printUvIslands(m.mesh);
     for (const std::string& w : m.warnings)
         std::cout << "  warning: " << w << "\n";
     return 0;

@@ -13,8 +13,11 @@
 #include <QLineEdit>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <fur/image/image.hpp>
+#include <fur/mesh/shapes.hpp>
+#include <fur/mesh/uv_islands.hpp>
 #include <fur/preset/preset_fields.hpp>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -285,6 +288,36 @@ void ParameterPanel::addCustomRow(QFormLayout* form, const fur::PresetField& fie
                 // All three at 0 is the mesh's down again.
                 [axis](fur::Preset& p, double v) { p.groom.gravityDirection[axis] = v; });
         return;
+    } else if (path == "/textures/tileSize") {
+        // The tiling's two modes: per UV (uvScale, the demo's) or by real
+        // size (docs/meshes.md, "Tiling by real size"). Switched on, the tile
+        // is what uvScale's U gives on the demo box (its faces' preset units
+        // per UV unit), so the look there is kept.
+        static const double kDemoBoxFace = fur::findUvIslands(fur::makeRoundedBox()).islands[0].unitsPerUv();
+        addChoice(
+            form, QStringLiteral("textures.tiling"), tr("Tiling"),
+            tr("Per UV: the tiled slots repeat uvScale times per UV unit. By real size: once per tile size "
+               "on the surface, each UV island by its own size"),
+            {{tr("per UV"), 0}, {tr("by real size (cm)"), 1}},
+            [](const fur::Preset& p) { return p.textures.tilesBySize() ? 1 : 0; },
+            [](fur::Preset& p, int bySize) {
+                if (!bySize)
+                    p.textures.tileSize = 0.0;
+                else if (!p.textures.tilesBySize())
+                    p.textures.tileSize =
+                        std::clamp(kDemoBoxFace / p.textures.uvScale.x, 0.01, fur::limits::kTileSize.max);
+            });
+        addNumber(
+            form, key, label, {0.01, spec.max, spec.sliderMin, spec.sliderMax, 2, true, spec.suffix},
+            [](const fur::Preset& p) { return p.textures.tileSize; },
+            [](fur::Preset& p, double v) { p.textures.tileSize = std::max(v, 0.01); });
+        // One mode's controls at a time: the other's are shown, disabled.
+        m_refreshers.push_back([this](const fur::Preset& p) {
+            const bool bySize = p.textures.tilesBySize();
+            m_numbers.at(QStringLiteral("textures.tileSize"))->setEnabled(bySize);
+            for (const char* component : {"textures.uvScale.u", "textures.uvScale.v"})
+                m_numbers.at(QLatin1String(component))->setEnabled(!bySize);
+        });
     } else {
         Q_ASSERT_X(false, "ParameterPanel", "a custom row the panel does not build");
         return;

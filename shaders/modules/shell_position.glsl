@@ -21,7 +21,7 @@ float shellRoot()
 #ifdef FUR_GROOM
     groomFrame();
 #endif
-    vUv = aUv * uUvScale + uUvOffset;
+    vUv = tiledUv();
     float hairLength = uLengthScale;
 #ifdef FUR_LENGTH_VERTEX
     hairLength *= aLength;

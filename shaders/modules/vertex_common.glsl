@@ -35,3 +35,5 @@ float heightWeight(float h, float s)
 {
     return s > 0.0 ? pow(h, s) : 1.0;
 }
+
+#include "tiling.glsl"

@@ -593,6 +593,26 @@ TEST(Cli, ACharacterOnItsPlatformGetsFurOnItsBodyAtTheBodysFittedScale)
     EXPECT_GT(scaleOf(both.output), 10.0 * scaleOf(tube.output)) << both.output;
 }
 
+TEST(Cli, InfoListsEachPartsUvIslandsByTheirSizeOnTheSurface)
+{
+    // The plane: 50 x 50 preset units over the unit square of UV, at the
+    // built-in shapes' fur scale of 1.
+    furtest::TempDir dir;
+    const CliRun plane = runFur("info plane", dir.path());
+    ASSERT_EQ(plane.exitCode, 0) << plane.output;
+    EXPECT_THAT(plane.output, HasSubstr("uv islands: 1 "));
+    EXPECT_THAT(plane.output, HasSubstr("    mesh: 1 island: 50\n"));
+    // A file's parts each on their own line, the bare one said to be.
+    furtest::CylinderOptions withPlatform;
+    withPlatform.platform = true;
+    furtest::writeBendingCylinder(dir.file("stand.gltf"), withPlatform);
+    const CliRun stand = runFur("info stand.gltf", dir.path());
+    ASSERT_EQ(stand.exitCode, 0) << stand.output;
+    EXPECT_THAT(stand.output, HasSubstr("uv islands: 2 "));
+    EXPECT_THAT(stand.output, HasSubstr("    'Body': 1 island: "));
+    EXPECT_THAT(stand.output, HasSubstr("    'Platform': 1 island (bare by default): "));
+}
+
 TEST(Cli, RendersAnyFrameOfAnAnimatedMeshAndListsItsRig)
 {
     furtest::TempDir dir;

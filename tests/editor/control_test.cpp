@@ -10,6 +10,8 @@
 #include "viewport.hpp"
 
 #include <fur/image/image_io.hpp>
+#include <fur/mesh/shapes.hpp>
+#include <fur/mesh/uv_islands.hpp>
 #include <fur/preset/preset_fields.hpp>
 
 #include <QApplication>
@@ -315,6 +317,53 @@ private slots:
         QCOMPARE(f.window().viewport()->lastStats().finDrawCalls, 1);
         checkUndoableChange([&] { panel().number("fins.fade")->spinBox()->setValue(2.0); },
                             [](const fur::Preset& p) { return p.fins.fade == 2.0; });
+    }
+
+    void theTilingChoiceSwitchesToRealSizeWithUndo()
+    {
+        // Per UV (the demo's) to by real size: the tile is what Leopard's
+        // uvScale gives on the demo box (a face's preset units per UV unit
+        // over it), the UV tiling rows are disabled and the tile size's
+        // enabled; undo goes back.
+        QComboBox* tiling = panel().comboBox("textures.tiling");
+        QVERIFY(tiling);
+        QCOMPARE(tiling->currentData().toInt(), 0);
+        QVERIFY(!panel().number("textures.tileSize")->isEnabled());
+        QVERIFY(panel().number("textures.uvScale.u")->isEnabled());
+        const double face = fur::findUvIslands(fur::makeRoundedBox()).islands[0].unitsPerUv();
+        const double expected = face / f.document().preset().textures.uvScale.x;
+        // On the box the look is kept: one repeat per face either way.
+        const fur::Preset before = f.document().preset();
+        const QImage perUv = f.frame();
+        const int steps = f.document().undoStack()->index();
+        tiling->setCurrentIndex(tiling->findData(1));
+        emit tiling->activated(tiling->currentIndex());
+        QCOMPARE(f.document().undoStack()->index(), steps + 1);
+        QVERIFY(std::abs(f.document().preset().textures.tileSize - expected) < 1e-9);
+        const QImage bySize = f.frame();
+        int changed = 0;
+        for (int y = 0; y < perUv.height(); ++y)
+            for (int x = 0; x < perUv.width(); ++x) {
+                const QColor a = perUv.pixelColor(x, y), b = bySize.pixelColor(x, y);
+                changed += std::max({std::abs(a.red() - b.red()), std::abs(a.green() - b.green()),
+                                     std::abs(a.blue() - b.blue())}) > 2;
+            }
+        QVERIFY2(changed < perUv.width() * perUv.height() / 100, qPrintable(QString::number(changed)));
+        f.document().undoStack()->undo();
+        QVERIFY(f.document().preset() == before);
+        QCOMPARE(tiling->currentData().toInt(), 0);
+        f.document().undoStack()->redo();
+        QCOMPARE(tiling->currentData().toInt(), 1);
+        QVERIFY(panel().number("textures.tileSize")->isEnabled());
+        QVERIFY(!panel().number("textures.uvScale.u")->isEnabled());
+        QVERIFY(!panel().number("textures.uvScale.v")->isEnabled());
+        // The tile size itself is a number with undo; back per UV, 0 again.
+        checkUndoableChange([&] { panel().number("textures.tileSize")->spinBox()->setValue(6.0); },
+                            [](const fur::Preset& p) { return p.textures.tileSize == 6.0; });
+        tiling->setCurrentIndex(tiling->findData(0));
+        emit tiling->activated(tiling->currentIndex());
+        QCOMPARE(f.document().preset().textures.tileSize, 0.0);
+        QVERIFY(panel().number("textures.uvScale.u")->isEnabled());
     }
 
     void theAlphaThumbnailShowsOneStrandChannelAtATime()

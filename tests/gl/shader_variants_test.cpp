@@ -127,7 +127,7 @@ TEST_F(ShaderVariantsGl, AnInvalidCombinationIsRefusedBeforeItCompiles)
 
 // Every built-in preset on each mesh kind (a closed static box, a skinned
 // tube with the motion bend, morph targets, a bare textured part with the
-// fur coloured by its material) under stages of 0, the default's and 4
+// fur coloured by its material and tiled by real size) under stages of 0, the default's and 4
 // lights, at the authored count, more (correction), fewer (groups),
 // prefiltered and stacked: each frame draws, each variant valid.
 TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
@@ -139,6 +139,7 @@ TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
         fur::Pose pose, pastPose;
         std::vector<std::string> furOff;
         bool meshColour = false;
+        double tileSize = 0.0; // tiling by real size
     };
     std::vector<MeshKind> kinds(4);
     kinds[0].name = "box";
@@ -155,6 +156,7 @@ TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
     kinds[3].im = fur::importGltf(furtest::writeTexturedTowerOnGround(dir.file("scene.glb")));
     kinds[3].furOff = {"Floor"};
     kinds[3].meshColour = true;
+    kinds[3].tileSize = 20.0; // the tower's islands of three densities, by real size
 
     fur::Stage dark = fur::defaultStage();
     dark.lights.clear();
@@ -172,6 +174,7 @@ TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
             p.motion.strength = kind.pose.palette.empty() ? 0.0 : 0.05;
             if (kind.meshColour)
                 p.textures.diffuse = fur::TextureSlot::fromMesh();
+            p.textures.tileSize = kind.tileSize;
             load(p, kind.im.mesh);
             for (const fur::Stage& stage : stages) {
                 if (!p.shading.lit() && &stage != &stages[0])
@@ -205,7 +208,7 @@ TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
     std::cout << "[ variants ] " << frames << " frames drew " << variants.size() << " shell variants\n";
     for (const char* feature :
          {"+skin", "+morph", "+motion", "+mesh-colour", "+lit0", "+lit4", "+groups", "+correction",
-          "+prefiltered", "-stack", "+fins", "+strand-shape", "+hidden-cull"})
+          "+prefiltered", "-stack", "+fins", "+strand-shape", "+hidden-cull", "+tile-by-size"})
         EXPECT_TRUE(std::any_of(variants.begin(), variants.end(),
                                 [&](const std::string& v) { return v.find(feature) != std::string::npos; }))
             << feature << " never drawn: the sweep misses a kind of frame";

@@ -105,6 +105,33 @@ double GlTest::compareWithReference(const fur::Preset& preset, const fur::Mesh& 
     return psnr;
 }
 
+::testing::AssertionResult GlTest::furMatchesReference(const fur::Preset& preset, const fur::Mesh& mesh,
+                                                       const fur::MaterialTextures& textures,
+                                                       const fur::FrameParams& frame, const std::string& name,
+                                                       fur::FrameStats* stats, int size)
+{
+    const fur::Image gpu = render(frame, size, size, stats);
+    const fur::Image cpu = fur::renderReference(preset, mesh, textures, frame, size, size);
+    const float background[3] = {float(frame.background.r), float(frame.background.g),
+                                 float(frame.background.b)};
+    const fur::FurPixelDifference fd = fur::compareFurPixels(gpu, cpu, background);
+    std::cout << "[ fur-psnr ] " << name << ": " << fd.within.psnr << " dB, p99.9 " << fd.p999 * 255.0
+              << "/255, " << fd.pixels << " px\n";
+    const bool match = fd.within.psnr >= fur::kReferenceFurMatchDb &&
+                       fd.p999 <= fur::kReferenceFurMatchP999 && fd.pixels > 500;
+    if (!match || std::getenv("FUR_SAVE_TEST_IMAGES")) {
+        save(gpu, name + "-gpu");
+        save(cpu, name + "-cpu");
+        save(fur::differenceImage(gpu, cpu, 8.0), name + "-diff");
+    }
+    if (match)
+        return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure()
+           << name << ": fur pixels at " << fd.within.psnr << " dB (at least " << fur::kReferenceFurMatchDb
+           << "), p99.9 " << fd.p999 * 255.0 << "/255 (at most " << fur::kReferenceFurMatchP999 * 255.0
+           << "), " << fd.pixels << " px (over 500)";
+}
+
 std::string GlTest::save(const fur::Image& image, const std::string& name)
 {
     const auto dir = std::filesystem::temp_directory_path() / "fur-gl-test-output";

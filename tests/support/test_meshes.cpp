@@ -317,6 +317,31 @@ fur::Mesh mirroredUvQuads()
     return m;
 }
 
+fur::Mesh twoDensityIslands(double rightDensity)
+{
+    fur::Mesh m;
+    constexpr int kQuads = 8;
+    const auto island = [&](float x0, float x1, double density, glm::dvec2 offset) {
+        const auto base = std::uint32_t(m.positions.size());
+        for (int j = 0; j <= kQuads; ++j)
+            for (int i = 0; i <= kQuads; ++i) {
+                const double x = x0 + (x1 - x0) * i / kQuads, y = -25.0 + 50.0 * j / kQuads;
+                m.positions.emplace_back(float(x), float(y), 0.0f);
+                m.normals.emplace_back(0.0f, 0.0f, 1.0f);
+                m.uvs.emplace_back(glm::dvec2(x, y) / 50.0 * density + offset);
+            }
+        for (int j = 0; j < kQuads; ++j)
+            for (int i = 0; i < kQuads; ++i) {
+                const std::uint32_t a = base + std::uint32_t(j * (kQuads + 1) + i), b = a + 1,
+                                    c = a + kQuads + 2, d = a + kQuads + 1;
+                m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
+            }
+    };
+    island(-25.0f, 0.0f, 1.0, {0.0, 0.0});
+    island(0.0f, 25.0f, rightDensity, {2.0, 0.0});
+    return m;
+}
+
 fur::Image coatTexture()
 {
     return checker(4, kCoatTexelA, kCoatTexelB);

@@ -159,6 +159,21 @@ const PresetField kFields[] = {
      .slot = &TextureSettings::length,
      .editor =
          {.group = "Textures", .label = "Length", .key = "textures.length", .slotUse = TextureUse::Mask}},
+    {.path = "/textures/tileSize",
+     .presence = FieldPresence::WhenSet,
+     .range = kTileSize,
+     .meaning =
+         "tiling by real size: preset units (cm) on the surface per repeat of the tiled slots, each UV "
+         "island by its own size (`uvScale` unused); 0: per UV",
+     FUR_SCALAR(textures.tileSize),
+     .editor = {.group = "Textures",
+                .label = "Tile size",
+                .key = "textures.tileSize",
+                .sliderMin = 0.1,
+                .sliderMax = 100.0,
+                .logarithmic = true,
+                .suffix = " cm",
+                .row = EditorRow::Custom}},
     {.path = "/textures/uvScale",
      .type = FieldType::Vector,
      .range = kUvScale,

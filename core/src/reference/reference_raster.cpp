@@ -29,6 +29,7 @@ ClipVertex intersectNear(const ClipVertex& inside, const ClipVertex& outside)
     v.span = inside.span + (outside.span - inside.span) * t;
     v.lit = inside.lit + (outside.lit - inside.lit) * t;
     v.fin = inside.fin + (outside.fin - inside.fin) * t;
+    v.tiling = inside.tiling; // the triangle's one value
     return v;
 }
 
@@ -85,8 +86,8 @@ bool finite(const Projected& p)
            std::isfinite(p.invW);
 }
 
-void emitTriangle(const Projected& a, const Projected& b, const Projected& c, int width, int height,
-                  const FaceCulling& culling, std::vector<ScreenTriangle>& out)
+void emitTriangle(const Projected& a, const Projected& b, const Projected& c, const glm::dvec2& tiling,
+                  int width, int height, const FaceCulling& culling, std::vector<ScreenTriangle>& out)
 {
     // Twice the signed area; positive when counter-clockwise in window space.
     const double area = edgeFunction(a.window, b.window, c.window);
@@ -101,6 +102,7 @@ void emitTriangle(const Projected& a, const Projected& b, const Projected& c, in
     if (!counterClockwise)
         std::swap(v[1], v[2]);
     ScreenTriangle t;
+    t.tiling = tiling;
     double minX = v[0]->window.x, maxX = minX, minY = v[0]->window.y, maxY = minY;
     for (int i = 0; i < 3; ++i) {
         t.window[i] = v[i]->window;
@@ -156,7 +158,7 @@ void setupTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c
     // The clipped polygon is convex: a fan from its first vertex keeps the
     // original winding in every piece.
     for (int i = 1; i + 1 < count; ++i)
-        emitTriangle(p[0], p[i], p[i + 1], width, height, culling, out);
+        emitTriangle(p[0], p[i], p[i + 1], a.tiling, width, height, culling, out);
 }
 
 } // namespace fur::reference

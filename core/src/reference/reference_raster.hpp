@@ -39,6 +39,10 @@ struct ClipVertex {
     LitVaryings lit;
     glm::dvec3 fin{0.0}; // a fin's height, fade and 1 - occlusion (perspective-correct: fins.vert's vHeight,
                          // vFinFade, vOcclusion)
+    // Tiled UV units per mesh UV unit: one value over a triangle (its UV
+    // island's), taken flat from its first corner. A mesh colour reads at
+    // (uv - uvOffset) / tiling.
+    glm::dvec2 tiling{1.0};
 };
 
 // A triangle after clipping, the perspective divide and the viewport
@@ -53,6 +57,7 @@ struct ScreenTriangle {
     glm::dvec2 span[3];
     LitVaryings litOverW[3];
     glm::dvec3 finOverW[3];
+    glm::dvec2 tiling{1.0};     // flat: the first corner's
     int xMin, xMax, yMin, yMax; // pixels whose centres the bounding box holds, inside the viewport
 };
 
@@ -101,8 +106,9 @@ struct Fragment {
     glm::dvec2 span;    // linear in window space
     glm::dvec2 uvDx;    // d uv / d x and d uv / d y at the pixel centre (GLSL dFdx, dFdy)
     glm::dvec2 uvDy;
-    LitVaryings lit; // perspective-correct
-    glm::dvec3 fin;  // perspective-correct
+    LitVaryings lit;        // perspective-correct
+    glm::dvec3 fin;         // perspective-correct
+    glm::dvec2 tiling{1.0}; // flat
 };
 
 // Calls shade(fragment) for every pixel centre (x + 0.5, y + 0.5) in rows
@@ -151,6 +157,7 @@ template <class Shade> void rasterize(const ScreenTriangle& t, int rowBegin, int
             f.span = l0 * t.span[0] + l1 * t.span[1] + l2 * t.span[2];
             f.lit = (t.litOverW[0] * l0 + t.litOverW[1] * l1 + t.litOverW[2] * l2) * (1.0 / invW);
             f.fin = (l0 * t.finOverW[0] + l1 * t.finOverW[1] + l2 * t.finOverW[2]) / invW;
+            f.tiling = t.tiling;
             f.uvDx = (uvwDx - f.uv * invWDx) / invW;
             f.uvDy = (uvwDy - f.uv * invWDy) / invW;
             shade(f);

@@ -9,6 +9,7 @@
 #include "reference/reference_camera.hpp"
 #include "reference/reference_deformation.hpp"
 #include "reference/reference_fins.hpp"
+#include "reference/reference_islands.hpp"
 #include "reference/reference_lighting.hpp"
 #include "reference/reference_prefiltered.hpp"
 #include "reference/reference_ramp.hpp"
@@ -113,7 +114,10 @@ struct Framebuffer {
 struct VertexInputs {
     std::vector<glm::dvec3> positions; // relative to the bounds centre
     std::vector<glm::dvec3> normals;
-    std::vector<glm::dvec2> uvs;    // tiled: uv * uvScale + uvOffset
+    std::vector<glm::dvec2> uvs; // tiled: uv * tiling + uvOffset
+    // Tiled UV units per mesh UV unit: uvScale, or by real size the vertex's
+    // island's preset units per UV unit over the tile size.
+    std::vector<glm::dvec2> tiling;
     std::vector<double> hairLength; // length scale * vertex factor * length map
     // The motion bend per vertex (preset units), empty when it is off.
     std::vector<glm::dvec3> motionBend;
@@ -144,12 +148,19 @@ VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const refer
     in.normals.resize(n);
     in.uvs.resize(n);
     in.hairLength.resize(n);
-    const glm::dvec2 scale = preset.textures.uvScale;
+    in.tiling.assign(n, preset.textures.uvScale);
+    if (preset.textures.tilesBySize()) {
+        const std::vector<double> unitsPerUv = reference::islandUnitsPerUv(mesh);
+        for (std::size_t i = 0; i < n; ++i)
+            in.tiling[i] =
+                glm::dvec2(unitsPerUv[i] > 0.0 ? unitsPerUv[i] / furScale / preset.textures.tileSize
+                                               : 1.0); // no UV area: one place whatever the factor
+    }
     const glm::dvec2 offset = preset.textures.uvOffset;
     for (std::size_t i = 0; i < n; ++i) {
         in.positions[i] = ((posed ? posed->positions[i] : glm::dvec3(mesh.positions[i])) - origin) / furScale;
         in.normals[i] = posed ? posed->normals[i] : glm::dvec3(mesh.normals[i]);
-        in.uvs[i] = glm::dvec2(mesh.uvs[i]) * scale + offset;
+        in.uvs[i] = glm::dvec2(mesh.uvs[i]) * in.tiling[i] + offset;
         double length = preset.length.scale;
         if (lengthFromVertex)
             length *= double(mesh.lengthFactors[i]);
@@ -187,6 +198,7 @@ ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const r
                                                shells.offset(shell, preset.shells.thickness) * length, h,
                                                wind, preset.wind.stiffness, in.shape(i));
     ClipVertex out{mvp * glm::dvec4(v, 1.0), in.uvs[i], colour, glm::dvec2(0.0), {}};
+    out.tiling = in.tiling[i];
     if (lit) {
         // Shell k lies at (k + 1) x the spacing: the offset at h = 0 is one
         // spacing, and it grows by drawn spacings over h in [0, 1].
@@ -230,6 +242,7 @@ ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell,
     const auto [first, last] = shells.groups[std::size_t(shell)];
     const glm::dvec3 outer = authoredShellPoint(in, i, last, shells, wind, preset);
     ClipVertex v{mvp * glm::dvec4(outer, 1.0), in.uvs[i], glm::dvec4(1.0), glm::dvec2(0.0), {}};
+    v.tiling = in.tiling[i];
     v.span =
         windowSpan(v.position, mvp * glm::dvec4(authoredShellPoint(in, i, first, shells, wind, preset), 1.0),
                    viewportHalf);
@@ -256,6 +269,7 @@ ClipVertex prefilteredShellVertex(const VertexInputs& in, std::size_t i, std::pa
         return mvp * glm::dvec4(authoredShellPoint(in, i, j, shells, wind, preset), 1.0);
     };
     ClipVertex v{clipAt(0.5 * (first + last)), in.uvs[i], glm::dvec4(1.0), glm::dvec2(0.0), {}};
+    v.tiling = in.tiling[i];
     // The group's spread on screen, outermost to innermost.
     v.span = windowSpan(clipAt(last), clipAt(first), viewportHalf);
     return v;
@@ -293,17 +307,16 @@ struct PassState {
     // `diffuse` is a material's colour, read at the mesh's own UV: the
     // fragment's tiled UV with the preset's tiling undone.
     bool meshColour = false;
-    glm::dvec2 uvScale{1.0};
-    glm::dvec2 uvOffset{0.0};
+    glm::dvec2 uvOffset{0.0}; // the tiling: (uv - uvOffset) / the fragment's tiling
     // The fin pass (FinSettings): depth tested, not written; the alpha the
     // strands beside the edge seen from the side, times strength and fade.
     bool fin = false;
     double finStrength = 0.0;
 };
 
-glm::dvec4 diffuseAt(const PassState& pass, const glm::dvec2& uv)
+glm::dvec4 diffuseAt(const PassState& pass, const Fragment& f, const glm::dvec2& uv)
 {
-    return pass.diffuse->sample(pass.meshColour ? (uv - pass.uvOffset) / pass.uvScale : uv);
+    return pass.diffuse->sample(pass.meshColour ? (uv - pass.uvOffset) / f.tiling : uv);
 }
 
 // The secondary lobe's mask at a fragment (docs/shading.md).
@@ -339,7 +352,7 @@ glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
         pass.strand ? reference::strandFootprint(*pass.strand, *pass.alpha, f.uvDx, f.uvDy) : 0.0;
     for (int j = pass.groupFirst; j <= pass.groupLast; ++j) {
         const glm::dvec2 uv = f.uv - step * double(pass.groupLast - j);
-        glm::dvec4 c = diffuseAt(pass, uv) * (*pass.authoredColours)[std::size_t(j)];
+        glm::dvec4 c = diffuseAt(pass, f, uv) * (*pass.authoredColours)[std::size_t(j)];
         if (pass.lit)
             c = glm::dvec4(reference::litStrand(glm::dvec3(c), light,
                                                 reference::occlusionAt(pass.lit->shading, j / authored)),
@@ -400,7 +413,7 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
     if (!(f.depth < fb.depth[at])) // GL_LESS
         return;
     if (pass.fin) {
-        glm::dvec4 c = diffuseAt(pass, f.uv) * f.colour;
+        glm::dvec4 c = diffuseAt(pass, f, f.uv) * f.colour;
         c.a *= pass.finStrength * f.fin.y;
         if (c.a < reference::kFinCutoff)
             return;
@@ -418,12 +431,12 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
     }
     fb.depth[at] = f.depth; // depth write is on in the other passes, whatever the alpha
     if (pass.bare) {
-        const glm::dvec4 c = diffuseAt(pass, f.uv);
+        const glm::dvec4 c = diffuseAt(pass, f, f.uv);
         fb.colour[at] = stored(glm::dvec4(glm::dvec3(c) * f.lit.diffuse, c.a), pass.quantize);
         return;
     }
     if (!pass.shell) {
-        glm::dvec4 c = diffuseAt(pass, f.uv) * f.colour;
+        glm::dvec4 c = diffuseAt(pass, f, f.uv) * f.colour;
         if (pass.lit)
             c = glm::dvec4(glm::dvec3(c) * f.lit.diffuse * reference::occlusionAt(pass.lit->shading, 0.0),
                            c.a);
@@ -447,7 +460,7 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
     } else if (pass.authoredColours) {
         c = shellGroup(pass, f);
     } else {
-        c = diffuseAt(pass, f.uv) * f.colour;
+        c = diffuseAt(pass, f, f.uv) * f.colour;
         c.a *= pass.strand ? reference::shapedStrand(
                                  *pass.strand, *pass.alpha, f.uv, pass.height,
                                  reference::strandFootprint(*pass.strand, *pass.alpha, f.uvDx, f.uvDy))
@@ -638,6 +651,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     const glm::dvec4 baseColour = reference::rampColour(preset.ramp, 0.0);
     for (std::size_t i = 0; i < vertexCount; ++i) {
         clip[i] = {mvp * glm::dvec4(in.positions[i], 1.0), in.uvs[i], baseColour, glm::dvec2(0.0), {}};
+        clip[i].tiling = in.tiling[i];
         if (lit)
             clip[i].lit = lit->baseVaryings(in.normals[i]);
     }
@@ -681,7 +695,6 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                              mesh.parts[p].indexCount);
     }
     pass.meshColour = meshColour;
-    pass.uvScale = preset.textures.uvScale;
     pass.uvOffset = preset.textures.uvOffset;
     for (const Run& run : runs) {
         pass.diffuse = meshColour ? colourOf(run.material) : &diffuse;
@@ -736,6 +749,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                      glm::dvec2(0.0),
                      {}};
                 c.fin = {h, fade, lit ? reference::occlusionAt(preset.shading, h) : 1.0};
+                c.tiling = in.tiling[i];
                 if (lit)
                     c.lit = lit->strandVaryings(
                         point, in.normals[i],

@@ -51,6 +51,17 @@ protected:
                                 const fur::FrameParams& frame, const std::string& name,
                                 fur::FrameStats* stats = nullptr, int size = 256);
 
+    // The oracle's measure (compareFurPixels) of one frame on the GPU against
+    // the reference with `textures`: success when the fur pixels' PSNR is at
+    // least kReferenceFurMatchDb and their 99.9th percentile at most
+    // kReferenceFurMatchP999, and the frame shows fur (over 500 pixels).
+    // Prints "[ fur-psnr ] name: ..." and saves the images (and their
+    // difference) on failure or when FUR_SAVE_TEST_IMAGES is set.
+    ::testing::AssertionResult furMatchesReference(const fur::Preset& preset, const fur::Mesh& mesh,
+                                                   const fur::MaterialTextures& textures,
+                                                   const fur::FrameParams& frame, const std::string& name,
+                                                   fur::FrameStats* stats = nullptr, int size = 256);
+
     // Saves the image to the test output folder for a person to look at
     // when a comparison fails; returns the path.
     static std::string save(const fur::Image& image, const std::string& name);

@@ -76,4 +76,12 @@ fur::Image coatTexture(); // the Coat's texture as written (RGB)
 fur::Mesh mirroredUvQuads();
 fur::Image floorTexture(); // the Floor's
 
+// A 50 x 50 square in z = 0 (normal +Z, x and y in [-25, 25], the built-in
+// shapes' preset units) in two UV islands of 8 x 8 quads each, split at
+// x = 0 (the seam's vertices twice): the left half at UV (x, y) / 50, the
+// right half at rightDensity x (x, y) / 50 + (2, 0): rightDensity times the
+// left's texels per unit on the surface. The left island is 25 x 50 units
+// over 0.5 x 1 of UV (50 units per UV unit), the right 50 / rightDensity.
+fur::Mesh twoDensityIslands(double rightDensity);
+
 } // namespace furtest

@@ -71,6 +71,12 @@ struct TextureSettings {
     TextureSlot direction;
     glm::dvec2 uvScale{1.0};
     glm::dvec2 uvOffset{0.0};
+    // Tiling by real size (docs/meshes.md, "Tiling by real size"): preset
+    // units (centimetres) on the surface per repeat of the tiled slots, each
+    // UV island scaled by its own size (fur/mesh/uv_islands.hpp), uvScale
+    // unused; 0: per UV, by uvScale (the original demo's). Written only when set.
+    double tileSize = 0.0;
+    bool tilesBySize() const { return tileSize > 0.0; }
     bool mipmaps = false; // the original demo: linear filtering, no mipmaps
 
     bool operator==(const TextureSettings&) const = default;
@@ -221,6 +227,7 @@ constexpr Range kThickness{1e-6, 1e4};
 constexpr Range kColourValue{-16.0, 16.0};
 constexpr Range kUvScale{1e-3, 1e3};
 constexpr Range kUvOffset{-1e3, 1e3};
+constexpr Range kTileSize{0.0, 1e4};
 constexpr Range kWaveScale{0.0, 1e4};
 constexpr Range kStiffness{0.0, 16.0};
 constexpr Range kPeriod{1e-3, 1e5};

@@ -1,6 +1,7 @@
 #include "gpu_mesh.hpp"
 
 #include <fur/base/error.hpp>
+#include <fur/mesh/uv_islands.hpp>
 #include <fur/render/hidden_shells.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -87,6 +88,15 @@ void tangentAttribute(GLuint buffer)
     glBindBuffer(GL_ARRAY_BUFFER, buffer);
     glEnableVertexAttribArray(9);
     glVertexAttribPointer(9, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+}
+
+// Attribute 11 of the bound vertex array from `buffer`: each vertex's UV
+// island's mesh units per UV unit (fur/mesh/uv_islands.hpp).
+void unitsPerUvAttribute(GLuint buffer)
+{
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glEnableVertexAttribArray(11);
+    glVertexAttribPointer(11, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
 }
 
 // A buffer holding `source`'s first `bytes` twice, one copy after the other.
@@ -186,6 +196,13 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(tangents.size() * sizeof(glm::vec4)), tangents.data(),
                  GL_STATIC_DRAW);
     tangentAttribute(g.tangents.id());
+    // The same for the islands' sizes (attribute 11): tiling by real size.
+    const std::vector<float> unitsPerUv = findUvIslands(mesh).vertexUnitsPerUv();
+    g.unitsPerUv = createBuffer();
+    glBindBuffer(GL_ARRAY_BUFFER, g.unitsPerUv.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(unitsPerUv.size() * sizeof(float)), unitsPerUv.data(),
+                 GL_STATIC_DRAW);
+    unitsPerUvAttribute(g.unitsPerUv.id());
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     g.indexCount = GLsizei(mesh.indices.size());
@@ -213,6 +230,8 @@ GpuMesh::Doubled GpuMesh::doubled() const
     }
     d.tangents = twice(tangents, GLsizeiptr(vertexCount) * GLsizeiptr(sizeof(glm::vec4)));
     tangentAttribute(d.tangents.id());
+    d.unitsPerUv = twice(unitsPerUv, GLsizeiptr(vertexCount) * GLsizeiptr(sizeof(float)));
+    unitsPerUvAttribute(d.unitsPerUv.id());
     d.indices = createBuffer();
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d.indices.id());
     glBindBuffer(GL_ARRAY_BUFFER, 0);

@@ -43,6 +43,8 @@ struct GpuMesh {
     std::size_t paletteSize = 0;
     std::size_t morphWeightCount = 0;
     Buffer tangents; // attribute 9: xyz and handedness (fur/mesh/mesh.hpp)
+    Buffer
+        unitsPerUv; // attribute 11: the vertex's UV island's mesh units per UV unit (fur/mesh/uv_islands.hpp)
     Buffer deformation;
     Buffer morphDeltas;
     Texture morphDeltaTexture;
@@ -89,7 +91,7 @@ struct GpuMesh {
     // their morph ranges are the originals'. Leaves its vertex array bound.
     struct Doubled {
         VertexArray vertexArray;
-        Buffer vertices, deformation, tangents, indices;
+        Buffer vertices, deformation, tangents, unitsPerUv, indices;
     };
     Doubled doubled() const;
 

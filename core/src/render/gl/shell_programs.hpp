@@ -57,6 +57,9 @@ constexpr GLuint kPrefilteredUnit = 7;
     X(morph, bool, 1, "morph", "FUR_MORPH", Flag)    /* the pose's morph weights add target deltas */        \
     X(bare, bool, 1, "bare", "FUR_BARE", Flag)       /* base pass of a part without fur: its colour, lit */  \
     X(motion, bool, 1, "motion", "FUR_MOTION", Flag) /* posed shells: the bend against the motion */         \
+    /* the tiled slots by real size: each UV island by its own size (attribute 11;                           \
+     * TextureSettings::tileSize) */                                                                         \
+    X(tileBySize, bool, 1, "tile-by-size", "FUR_TILE_BY_SIZE", Flag)                                         \
     /* uDiffuse is a material's base colour, read with the mesh's UVs (bare needs it) */                     \
     X(meshColour, bool, 1, "mesh-colour", "FUR_MESH_COLOUR", Flag)                                           \
     X(groom, bool, 1, "groom", "FUR_GROOM", Flag) /* the direction map and gravity bend the strand */        \

@@ -75,7 +75,8 @@ struct MaterialBlock {
     float finFade = 0.0f;
     float authoredSpacing = 0.0f;
     float spanFilter = 0.0f;
-    float padding[2] = {};          // the array below starts on 16 bytes
+    float tileScale = 0.0f;         // 1 / TextureSettings::tileSize; 0: per UV
+    float padding[1] = {};          // the array below starts on 16 bytes
     float rampPosition[16][4] = {}; // a float array: a vec4 stride
     float rampColour[16][4] = {};
 };

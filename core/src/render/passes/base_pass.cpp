@@ -10,6 +10,7 @@ gl::ShellFeatures baseFeatures(const RendererState& state, const FrameSetup& fra
     f.checkNonFinite = state.checks.flagNonFinite;
     f.injectNaN = state.checks.injectNaN;
     f.meshColour = frame.meshColour;
+    f.tileBySize = state.preset.textures.tilesBySize();
     f.lit = frame.lit;
     f.lights = frame.lights;
     f.skin = frame.skin;
@@ -44,7 +45,8 @@ void BarePartsPass::draw(FrameStats& stats) const
     gl::ShellFeatures features = baseFeatures(m_state, m_frame);
     features.lit = true;
     features.bare = true;
-    features.meshColour = true; // its material's colour in uDiffuse
+    features.tileBySize = false; // its colour is at the mesh's UV; nothing of it is tiled
+    features.meshColour = true;  // its material's colour in uDiffuse
     features.lights = std::min(int(m_frame.params.stage.lights.size()), kMaxStageLights);
     const gl::ShellProgram& program = m_state.programs.get(features);
     glUseProgram(program.program.id());
