@@ -198,6 +198,13 @@ float valueNoise(vec2 p, uint seed)
 
 #if defined(FUR_SHELLS) && defined(FUR_STRAND_SHAPE)
 
+// The centre of clump cell `cell` (in cells): a random place in it, from
+// the preset's seed (a Worley pattern: no lattice shows).
+vec2 clumpCentre(ivec2 cell)
+{
+    return vec2(cell) + vec2(latticeNoise(cell, uClumpSeed), latticeNoise(cell, uClumpSeed + 0x9e3779b9u));
+}
+
 // The strand mask's coverage at `uv` (the tiled UV) on a shell of height h;
 // `footprint` is how many mask texels a pixel spans there (the filter's
 // width). The same steps as reference_strands.cpp.
@@ -205,15 +212,38 @@ float shapedStrand(vec2 uv, float h, float footprint)
 {
     vec2 size = vec2(textureSize(uAlphaMap, 0));
     vec2 s = uv * uStrandDensity;
-    // Clumping: a strand rooted at p lies at centre + (p - centre)(1 - c h).
+    // Clumping: a strand rooted at p lies at C + (p - C)(1 - c h), C its
+    // clump's centre: the nearest to p of the centres jittered in their
+    // cells (clumpCentre), found among the 3 x 3 cells around s's.
     float squeeze = max(1.0 - uClumping * h, 0.05);
     if (uClumping > 0.0) {
-        vec2 centre = (floor(s * uClumps) + 0.5) / uClumps;
-        s = centre + (s - centre) / squeeze;
-        // A root outside the clump's cell is another clump's strand.
-        vec2 fromCentre = abs(s - centre) * uClumps;
-        if (max(fromCentre.x, fromCentre.y) > 0.5)
-            return 0.0;
+        vec2 q = s * uClumps; // in clump cells
+        ivec2 home = ivec2(floor(q));
+        ivec2 cell = home;
+        vec2 centre = clumpCentre(home);
+        float nearest = dot(q - centre, q - centre);
+        for (int k = 0; k < 9; ++k) {
+            ivec2 other = home + ivec2(k % 3 - 1, k / 3 - 1);
+            vec2 c = clumpCentre(other);
+            float d = dot(q - c, q - c);
+            if (d < nearest) {
+                nearest = d;
+                cell = other;
+                centre = c;
+            }
+        }
+        vec2 root = centre + (q - centre) / squeeze;
+        // A root nearer another centre (of the cells around the clump's)
+        // is another clump's strand.
+        float own = dot(root - centre, root - centre);
+        for (int k = 0; k < 9; ++k) {
+            if (k == 4)
+                continue;
+            vec2 c = clumpCentre(cell + ivec2(k % 3 - 1, k / 3 - 1));
+            if (dot(root - c, root - c) < own)
+                return 0.0;
+        }
+        s = root / uClumps;
     }
     // Curl: the cross-section goes round a circle from the root, each
     // lock at its own phase (smooth noise, 4 cells a tile).

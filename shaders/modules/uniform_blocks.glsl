@@ -66,6 +66,7 @@ layout(std140) uniform FurMaterial {
     float uAuthoredSpacing; // thickness: authored shell j lies (j + 1) x it out
     float uSpanFilter;     // the prefiltered read's width per texel of the group's spread
     float uTileScale;      // 1 / the tile size (preset units per repeat): tiling by real size
+    uint uClumpSeed;       // each clump's centre's place in its cell
     float uRampPosition[kMaxStops]; // the colour ramp's stops, sorted by position on the CPU
     vec4 uRampColour[kMaxStops];
 };

@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -141,24 +142,102 @@ TEST(StrandShape, DensityTilesTheMaskFinerAndCurlAndClumpingMoveTheStrand)
     EXPECT_NEAR(glm::length(peakOf(curl, mask, 0.25) - root), radius * std::sqrt(2.0), 1.5 / 256.0);
     EXPECT_NEAR(glm::length(peakOf(curl, mask, 0.5) - root), 2.0 * radius, 1.5 / 256.0);
     EXPECT_NEAR(glm::length(peakOf(curl, mask, 0.0) - root), 0.0, 1.0 / 256.0);
-    // Clumping 0.8 in clumps of a quarter tile: the root's clump is centred
-    // at (0.375, 0.625); at h = 0.5 the strand is 1 - 0.4 of the way out.
-    fur::StrandSettings clumped;
-    clumped.clumping = 0.8;
-    clumped.clumps = 4.0;
-    const glm::dvec2 centre(0.375, 0.625);
-    const glm::dvec2 expected = centre + (root - centre) * (1.0 - 0.8 * 0.5);
-    EXPECT_NEAR(glm::length(peakOf(clumped, mask, 0.5) - expected), 0.0, 1.5 / 256.0);
-    // A clump holds only its own strands: near its cell's edge, high up,
-    // nothing (the strands there have drawn in); at the root, the mask.
+    // Clumping in clumps of a quarter tile: at h = 0.5 the strand has gone
+    // c h of the way from its root to its clump's centre C. Two strengths
+    // give two points on one line through the root, and the C both imply
+    // is the centre of a cell next to the root's (jittered in it).
+    fur::StrandSettings strong, weak;
+    strong.clumping = 0.8;
+    weak.clumping = 0.4;
+    strong.clumps = weak.clumps = 4.0;
+    const glm::dvec2 fromStrong = (peakOf(strong, mask, 0.5) - 0.6 * root) / 0.4;
+    const glm::dvec2 fromWeak = (peakOf(weak, mask, 0.5) - 0.8 * root) / 0.2;
+    EXPECT_NEAR(glm::length(fromStrong - fromWeak), 0.0, 0.03);
+    const glm::dvec2 rootCell = glm::floor(root * 4.0);
+    bool atACentre = false;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const glm::dvec2 c =
+                fur::reference::clumpCentre(strong, glm::ivec2(rootCell) + glm::ivec2(dx, dy)) / 4.0;
+            atACentre = atACentre || glm::length(c - fromStrong) < 0.02;
+        }
+    EXPECT_TRUE(atACentre) << fromStrong.x << ", " << fromStrong.y;
+    // A clump holds only its own strands: high up, at its centre the mask,
+    // half-way to the next clump's centre nothing (the strands there have
+    // drawn in towards either); at the root, the mask everywhere.
     fur::StrandSettings full;
     full.clumping = 1.0;
     full.clumps = 4.0;
     const fur::reference::Texture covered(constantMask(0.7, 0.0));
-    const glm::dvec2 nearEdge(0.49, 0.3); // its cell is [0.25, 0.5) x [0.25, 0.5)
-    EXPECT_EQ(fur::reference::shapedStrand(full, covered, nearEdge, 0.9, 0.05), 0.0);
-    EXPECT_EQ(fur::reference::shapedStrand(full, covered, glm::dvec2(0.375, 0.375), 0.9, 0.05), double(0.7f));
-    EXPECT_EQ(fur::reference::shapedStrand(full, covered, nearEdge, 0.0, 0.05), double(0.7f));
+    const glm::dvec2 centre = fur::reference::clumpCentre(full, {1, 1}) / 4.0;
+    const glm::dvec2 between = (centre + fur::reference::clumpCentre(full, {2, 1}) / 4.0) / 2.0;
+    EXPECT_EQ(fur::reference::shapedStrand(full, covered, centre, 0.9, 0.05), double(0.7f));
+    EXPECT_EQ(fur::reference::shapedStrand(full, covered, between, 0.9, 0.05), 0.0);
+    EXPECT_EQ(fur::reference::shapedStrand(full, covered, between, 0.0, 0.05), double(0.7f));
+}
+
+// The normalised autocorrelation of a square image of side n along x (or
+// y) at a lag of `lag` samples, wrapping round.
+double autocorrelation(const std::vector<double>& image, int n, int lag, bool alongX)
+{
+    double mean = 0.0;
+    for (const double v : image)
+        mean += v;
+    mean /= double(image.size());
+    double variance = 0.0, sum = 0.0;
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const double a = image[std::size_t(y * n + x)] - mean;
+            const int x2 = alongX ? (x + lag) % n : x, y2 = alongX ? y : (y + lag) % n;
+            sum += a * (image[std::size_t(y2 * n + x2)] - mean);
+            variance += a * a;
+        }
+    return sum / variance;
+}
+
+TEST(StrandShape, ClumpsSitOnNoLatticeTheirCoverageHasNoPeakAtTheClumpSpacing)
+{
+    // 8 clumps across a tile sampled 256 x 256: the spacing is 32 samples.
+    // High up (h = 0.7, clumping 1) each clump is its cell shrunk towards
+    // its centre. On a lattice the coverage repeats every 32 samples (a
+    // square of each cell: the control, 1 there); jittered centres leave
+    // no secondary peak there along either axis.
+    constexpr int n = 256, spacing = 32;
+    std::vector<double> lattice(n * n);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x)
+            lattice[std::size_t(y * n + x)] =
+                (x % spacing >= 10 && x % spacing < 22 && y % spacing >= 10 && y % spacing < 22) ? 0.7 : 0.0;
+    EXPECT_GT(autocorrelation(lattice, n, spacing, true), 0.99);
+    EXPECT_GT(autocorrelation(lattice, n, spacing, false), 0.99);
+
+    const fur::reference::Texture covered(constantMask(0.7, 0.0));
+    for (const int seed : {1, 7}) {
+        SCOPED_TRACE(seed);
+        fur::StrandSettings clumped;
+        clumped.clumping = 1.0;
+        clumped.clumps = 8.0;
+        clumped.clumpSeed = seed;
+        std::vector<double> coverage(n * n);
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x)
+                coverage[std::size_t(y * n + x)] = fur::reference::shapedStrand(
+                    clumped, covered, glm::dvec2((x + 0.5) / n, (y + 0.5) / n), 0.7, 0.05);
+        for (const bool alongX : {true, false}) {
+            const double atSpacing = autocorrelation(coverage, n, spacing, alongX);
+            // The clumps themselves are ~10 samples wide: beyond that the
+            // pattern decorrelates and stays low, spacing included.
+            double around = 0.0;
+            for (int lag = spacing - 8; lag <= spacing + 8; ++lag)
+                if (lag != spacing)
+                    around = std::max(around, std::abs(autocorrelation(coverage, n, lag, alongX)));
+            std::cout << "[ measure  ] seed " << seed << (alongX ? " x" : " y")
+                      << ": autocorrelation at the spacing " << atSpacing
+                      << ", the largest within 8 samples of it " << around << "\n";
+            EXPECT_LT(atSpacing, 0.2);
+            EXPECT_LT(atSpacing, around + 0.1) << "no peak of its own at the spacing";
+        }
+    }
 }
 
 TEST(StrandShape, TheStrandsGeneratorGivesEachStrandItsOwnRandomValues)

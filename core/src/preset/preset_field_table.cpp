@@ -595,6 +595,17 @@ const PresetField kFields[] = {
                 .sliderMax = 64.0,
                 .decimals = 1,
                 .logarithmic = true}},
+    {.path = "/strand/clumpSeed",
+     .type = FieldType::Integer,
+     .presence = FieldPresence::WhenSet,
+     .range = kMaskSeed,
+     .meaning = "where each clump's centre lies in its cell (a random place per cell, from this seed)",
+     FUR_SCALAR(strand.clumpSeed),
+     .editor = {.group = "Strand shape",
+                .label = "Clump seed",
+                .key = "strand.clumpSeed",
+                .sliderMax = 100,
+                .decimals = 0}},
 
     // ---- fins (docs/strand-shape.md, "Fins")
     {.path = "/fins/strength",

@@ -40,6 +40,8 @@ double lobe(double th, double exponent)
     return smoothstep(-1.0, 0.0, th) * power(sine, exponent);
 }
 
+} // namespace
+
 std::uint32_t latticeHash(std::int32_t x, std::int32_t y, std::uint32_t seed)
 {
     std::uint32_t h = std::uint32_t(x) * 0x8da6b343u ^ std::uint32_t(y) * 0xd8163841u ^ seed * 0xcb1ab31fu;
@@ -55,8 +57,6 @@ double latticeValue(std::int32_t x, std::int32_t y, std::uint32_t seed)
 {
     return double(latticeHash(x, y, seed) >> 8) / 16777216.0;
 }
-
-} // namespace
 
 glm::dvec3 LitFrame::ambientAt(const glm::dvec3& n) const
 {

@@ -59,6 +59,11 @@ glm::dvec3 strandTangent(const glm::dvec3& p, const glm::dvec3& normal, double h
                          double offsetAtZero, double h, const WindState& wind, double stiffness,
                          const StrandShape* shape = nullptr);
 
+// A lattice point's hash, and its value in [0, 1) (its top 24 bits): what
+// fur.frag's latticeNoise gives, for the value noise and the clump centres.
+std::uint32_t latticeHash(std::int32_t x, std::int32_t y, std::uint32_t seed);
+double latticeValue(std::int32_t x, std::int32_t y, std::uint32_t seed);
+
 // The secondary lobe's mask from the noise, at a tiled UV.
 double noiseMask(const glm::dvec2& uv, double scale, unsigned seed);
 

@@ -22,6 +22,13 @@ double smoothstep(double edge0, double edge1, double x)
 
 } // namespace
 
+glm::dvec2 clumpCentre(const StrandSettings& shape, const glm::ivec2& cell)
+{
+    const auto seed = std::uint32_t(shape.clumpSeed);
+    return glm::dvec2(cell) +
+           glm::dvec2(latticeValue(cell.x, cell.y, seed), latticeValue(cell.x, cell.y, seed + 0x9e3779b9u));
+}
+
 double strandFootprint(const StrandSettings& shape, const Texture& mask, const glm::dvec2& uvDx,
                        const glm::dvec2& uvDy)
 {
@@ -36,13 +43,31 @@ double shapedStrand(const StrandSettings& shape, const Texture& mask, const glm:
     glm::dvec2 s = uv * shape.density;
     const double squeeze = std::max(1.0 - shape.clumping * h, 0.05);
     if (shape.clumping > 0.0) {
-        // The clump's centre; a root at p is at centre + (p - centre) squeeze.
-        const glm::dvec2 centre = (glm::floor(s * shape.clumps) + 0.5) / shape.clumps;
-        s = centre + (s - centre) / squeeze;
-        // A root outside the clump's cell belongs to another clump.
-        const glm::dvec2 fromCentre = glm::abs(s - centre) * shape.clumps;
-        if (std::max(fromCentre.x, fromCentre.y) > 0.5)
-            return 0.0;
+        // In clump cells: the clump is the centre nearest the fragment among
+        // the 3 x 3 cells around its own; a root at p is at C + (p - C) squeeze.
+        const glm::dvec2 q = s * shape.clumps;
+        const glm::ivec2 home(glm::floor(q));
+        glm::ivec2 cell = home;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const glm::ivec2 other = home + glm::ivec2(dx, dy);
+                const glm::dvec2 a = q - clumpCentre(shape, other), b = q - clumpCentre(shape, cell);
+                if (glm::dot(a, a) < glm::dot(b, b))
+                    cell = other;
+            }
+        const glm::dvec2 centre = clumpCentre(shape, cell);
+        const glm::dvec2 root = centre + (q - centre) / squeeze;
+        // A root nearer a neighbouring cell's centre belongs to that clump.
+        const double own = glm::dot(root - centre, root - centre);
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                if (dx == 0 && dy == 0)
+                    continue;
+                const glm::dvec2 d = root - clumpCentre(shape, cell + glm::ivec2(dx, dy));
+                if (glm::dot(d, d) < own)
+                    return 0.0;
+            }
+        s = root / shape.clumps;
     }
     if (shape.curlRadius > 0.0) {
         const double start = kTau * noiseMask(s, kCurlCells, kCurlSeed);

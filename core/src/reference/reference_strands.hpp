@@ -11,6 +11,11 @@
 
 namespace fur::reference {
 
+// Where clump cell `cell` (in cells of the clumps x clumps grid over a tile)
+// has its centre, in cells: a random place in the cell from the preset's
+// clump seed, by the lattice hash of the value noise (a Worley pattern).
+glm::dvec2 clumpCentre(const StrandSettings& shape, const glm::ivec2& cell);
+
 // Mask texels one pixel spans at a fragment whose UV changes by uvDx, uvDy
 // per pixel (the larger axis), at the shape's density.
 double strandFootprint(const StrandSettings& shape, const Texture& mask, const glm::dvec2& uvDx,

@@ -145,9 +145,18 @@ struct StrandSettings {
     double curlTurns = 0.0;       // ... this many times round over the fur's length
     double clumping = 0.0;        // strands drawn towards their clump's centre: 1 meets it at the tip
     double clumps = 8.0;          // clumps across one tile of the mask
+    // Each clump's centre lies at a random place in its cell of the
+    // clumps x clumps grid (a Worley pattern), drawn from this seed.
+    int clumpSeed = 1;
 
     bool operator==(const StrandSettings&) const = default;
-    bool shaped() const { return !(*this == StrandSettings{}); }
+    // Anything but the default shapes the strands (the seed alone does not).
+    bool shaped() const
+    {
+        StrandSettings s = *this;
+        s.clumpSeed = StrandSettings{}.clumpSeed;
+        return !(s == StrandSettings{});
+    }
 };
 
 // Fins (docs/strand-shape.md, "Fins"): a quad on each of the fur's mesh

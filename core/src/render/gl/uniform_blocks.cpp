@@ -71,6 +71,7 @@ constexpr BlockMember kMaterialMembers[] = {
     FUR_MEMBER(MaterialBlock, "uAuthoredSpacing", authoredSpacing),
     FUR_MEMBER(MaterialBlock, "uSpanFilter", spanFilter),
     FUR_MEMBER(MaterialBlock, "uTileScale", tileScale),
+    FUR_MEMBER(MaterialBlock, "uClumpSeed", clumpSeed),
     FUR_ARRAY(MaterialBlock, "uRampPosition[0]", rampPosition),
     FUR_ARRAY(MaterialBlock, "uRampColour[0]", rampColour),
 };

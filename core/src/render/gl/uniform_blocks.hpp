@@ -76,7 +76,7 @@ struct MaterialBlock {
     float authoredSpacing = 0.0f;
     float spanFilter = 0.0f;
     float tileScale = 0.0f;         // 1 / TextureSettings::tileSize; 0: per UV
-    float padding[1] = {};          // the array below starts on 16 bytes
+    std::uint32_t clumpSeed = 0;    // the array below starts on 16 bytes
     float rampPosition[16][4] = {}; // a float array: a vec4 stride
     float rampColour[16][4] = {};
 };

@@ -164,6 +164,7 @@ gl::MaterialBlock materialBlock(const RendererState& state)
     b.finFade = float(preset.fins.fade);
     b.authoredSpacing = float(preset.shells.thickness);
     b.spanFilter = float(kPrefilterSpanFilter);
+    b.clumpSeed = std::uint32_t(preset.strand.clumpSeed);
     b.tileScale = float(preset.textures.tilesBySize() ? 1.0 / preset.textures.tileSize : 0.0);
     b.footprintFilter = state.texturesMipmapped ? 1u : 0u;
     return b;
