@@ -33,6 +33,9 @@ namespace {
 // The converged fur every error is measured against: this many shells,
 // opacity corrected, blended in half float.
 constexpr int kReferenceShells = 256;
+// The close-up view: the demo camera at this fraction of its distance, nearer
+// than the near rows (0.6), where the close-up rule adds shells.
+constexpr double kCloseUpFactor = 0.15;
 
 struct Distance {
     const char* name;
@@ -239,6 +242,35 @@ FinComparison finComparison(Bench& bench, const fur::Preset& preset, const std::
     c.psnrCpu =
         fur::compareImages(withImage, fur::renderReference(with, mesh, textures, frame, width, height)).psnr;
     bench.renderer().setPreset(preset);
+    return c;
+}
+
+// The preset close up (CloseUpComparison): the authored count and the
+// close-up rule's, timed in turn, each against the converged frame.
+CloseUpComparison closeUpComparison(Bench& bench, const fur::Preset& preset, const fur::Bounds& furBounds)
+{
+    fur::FrameParams frame;
+    frame.camera = fur::demoCamera();
+    frame.camera.eye *= kCloseUpFactor;
+    fur::fitClipPlanes(frame.camera, furBounds);
+    frame.model = fur::turntable(0.5);
+    frame.timeSeconds = 0.3;
+    CloseUpComparison c;
+    c.preset = preset.name;
+    c.authored = preset.shells.layers;
+    fur::FrameParams authored = frame;
+    authored.shellCount = preset.shells.layers;
+    const fur::FrameStats stats = bench.render(frame);
+    c.furDepthPixels = stats.furDepthPixels;
+    c.ruleShells = stats.shellCount;
+    const Alternated timed = alternated(bench, preset, authored, preset, frame);
+    c.authoredMs = timed.firstMs;
+    c.ruleMs = timed.secondMs;
+    fur::FrameParams converged = frame;
+    converged.shellCount = kReferenceShells;
+    const fur::Image reference = bench.referenceImage(converged);
+    c.psnrAuthored = fur::compareImages(timed.first, reference).psnr;
+    c.psnrRule = fur::compareImages(timed.second, reference).psnr;
     return c;
 }
 
@@ -626,6 +658,11 @@ int bench(const BenchOptions& o)
         const std::vector<FragmentProbe> probes =
             fragmentProbes(bench, *preset, frame, draws.fillNsPerFragment);
         report.probes.insert(report.probes.end(), probes.begin(), probes.end());
+        report.closeUps.push_back(closeUpComparison(bench, *preset, furBounds));
+        std::cerr << "close-up, " << preset->name << ": " << report.closeUps.back().ruleShells
+                  << " shells at " << report.closeUps.back().furDepthPixels
+                  << " px: " << report.closeUps.back().psnrRule << " dB (authored "
+                  << report.closeUps.back().psnrAuthored << " dB)\n";
     }
     // Skinning's cost on the first preset, near.
     {
@@ -670,10 +707,12 @@ against unlit at its authored count under the default light stage, its key light
 its ambient alone (an unlit preset lit by Silky Fur's shading block); and the first
 preset on a 10k-triangle sphere skinned to two transforms against the same shape static;
 and each preset with and without fins (its own, or strength 0.5 fade 4) in the silhouette band
-(the pixels the fins change), against 256 shells without and with the same fins.
+(the pixels the fins change), against 256 shells without and with the same fins; and each
+preset close up (the demo camera at 0.15 of its distance) at its authored count
+against the close-up rule's added shells, both against 256 shells.
 
-Writes DIR/results.csv, DIR/floors.csv, DIR/lit.csv, DIR/skin.csv, DIR/fins.csv, DIR/results.md and
-DIR/time-vs-error.png.)");
+Writes DIR/results.csv, DIR/floors.csv, DIR/lit.csv, DIR/skin.csv, DIR/fins.csv, DIR/probes.csv,
+DIR/closeup.csv, DIR/results.md and DIR/time-vs-error.png.)");
     app->add_option("--out", o->out, "results folder")->required()->type_name("DIR");
     app->add_flag("--quick", o->quick, "Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames");
     app->add_option("--size", o->size, "image size (default 1280x720)")->check(sizeCheck())->type_name("WxH");

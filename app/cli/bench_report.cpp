@@ -169,6 +169,18 @@ std::string markdown(const BenchReport& r)
           << number(f.psnrWithToFins, 2) << " | " << number(f.withoutMs, 2) << " | " << number(f.withMs, 2)
           << " | " << number(f.withMs / std::max(f.withoutMs, 1e-9), 2) << "x | " << number(f.psnrCpu, 2)
           << " |\n";
+    s << "\n## Close-ups add shells\n\n"
+      << "Each preset in a close view (the demo camera at 0.15 of its distance): the authored count blended "
+         "in the 8-bit target against the close-up rule's count (lod.maxPixelsPerShell, blended in half "
+         "float); PSNR against the 256-shell frame.\n\n"
+      << "| preset | fur depth px | authored | rule's shells | authored ms | rule ms | rule / authored | "
+         "authored PSNR dB | rule PSNR dB | gain dB |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const CloseUpComparison& c : r.closeUps)
+        s << "| " << c.preset << " | " << number(c.furDepthPixels, 1) << " | " << c.authored << " | "
+          << c.ruleShells << " | " << number(c.authoredMs, 2) << " | " << number(c.ruleMs, 2) << " | "
+          << number(c.ruleMs / std::max(c.authoredMs, 1e-9), 2) << "x | " << number(c.psnrAuthored, 2)
+          << " | " << number(c.psnrRule, 2) << " | " << number(c.psnrRule - c.psnrAuthored, 2) << " |\n";
     s << "\n## Where a shell fragment's time goes\n\n"
       << "Each preset's near frame at its authored count with one part of the shell pass taken out or "
          "changed, timed in turn with the frame as drawn (its time beside it); per shell fragment written "
@@ -230,6 +242,18 @@ std::string finsCsv(const BenchReport& r)
           << number(f.psnrWith, 2) << "," << number(f.psnrWithToFins, 2) << "," << number(f.withoutMs, 3)
           << "," << number(f.withMs, 3) << "," << number(f.withMs / std::max(f.withoutMs, 1e-9), 3) << ","
           << number(f.psnrCpu, 2) << "\n";
+    return s.str();
+}
+
+std::string closeUpCsv(const BenchReport& r)
+{
+    std::ostringstream s;
+    s << "preset,fur_depth_px,authored,rule_shells,authored_ms,rule_ms,ratio,psnr_authored_db,psnr_rule_db\n";
+    for (const CloseUpComparison& c : r.closeUps)
+        s << c.preset << "," << number(c.furDepthPixels, 2) << "," << c.authored << "," << c.ruleShells << ","
+          << number(c.authoredMs, 3) << "," << number(c.ruleMs, 3) << ","
+          << number(c.ruleMs / std::max(c.authoredMs, 1e-9), 3) << "," << number(c.psnrAuthored, 2) << ","
+          << number(c.psnrRule, 2) << "\n";
     return s.str();
 }
 
@@ -324,9 +348,11 @@ std::vector<std::string> writeBenchReport(const BenchReport& report, const std::
     fur::writeFileAtomically(finsPath, finsCsv(report));
     const std::string probesPath = (std::filesystem::path(folder) / "probes.csv").string();
     fur::writeFileAtomically(probesPath, probesCsv(report));
+    const std::string closeUpPath = (std::filesystem::path(folder) / "closeup.csv").string();
+    fur::writeFileAtomically(closeUpPath, closeUpCsv(report));
     fur::writeFileAtomically(mdPath, markdown(report));
     fur::writePng(plot(report), pngPath);
-    return {csvPath, floorsPath, litPath, skinPath, finsPath, probesPath, mdPath, pngPath};
+    return {csvPath, floorsPath, litPath, skinPath, finsPath, probesPath, closeUpPath, mdPath, pngPath};
 }
 
 } // namespace furcli

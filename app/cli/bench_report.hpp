@@ -98,6 +98,18 @@ struct FinComparison {
     double psnrCpu = 0.0; // the frame with fins against the CPU reference
 };
 
+// Close-ups: the preset in a view nearer than the near one, at its
+// authored count (blended in the 8-bit target) and with the close-up
+// rule's added shells (blended in half float); each against the 256-shell
+// frame of the view.
+struct CloseUpComparison {
+    std::string preset;
+    double furDepthPixels = 0.0;
+    int authored = 0, ruleShells = 0;
+    double authoredMs = 0.0, ruleMs = 0.0;
+    double psnrAuthored = 0.0, psnrRule = 0.0;
+};
+
 // Where a shell fragment's time goes: the preset's near frame at its
 // authored count with one part of the shell pass taken out
 // (ShellPassProbe) or changed, timed in turn with the frame as
@@ -123,9 +135,11 @@ struct BenchReport {
     std::vector<SkinComparison> skins;
     std::vector<FinComparison> fins;
     std::vector<FragmentProbe> probes;
+    std::vector<CloseUpComparison> closeUps;
 };
 
-// Writes results.csv, floors.csv, lit.csv, skin.csv, fins.csv, probes.csv, results.md and time-vs-error.png
+// Writes results.csv, floors.csv, lit.csv, skin.csv, fins.csv, probes.csv, closeup.csv, results.md and
+// time-vs-error.png
 // into `folder` (created if needed); returns the paths written.
 std::vector<std::string> writeBenchReport(const BenchReport& report, const std::string& folder);
 

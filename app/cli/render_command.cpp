@@ -144,7 +144,10 @@ void printStats(const fur::FrameStats& stats, const fur::Preset& preset, const R
                   << " (sampled with " << stats.shellCount << (stats.adaptive ? ", adaptive" : "")
                   << (stats.prefiltered ? stats.prefilteredStack ? ", prefiltered, stacked" : ", prefiltered"
                                         : "")
-                  << "; " << stats.shellsTrimmed << " trimmed as invisible)\n"
+                  << (stats.addedShells ? ", close-up: shells added" : "") << "; " << stats.shellsTrimmed
+                  << " trimmed as invisible)\n"
+                  << "blending:   " << (stats.floatBlended ? "half float" : "in the 8-bit target")
+                  << (stats.addedShells ? " (the added shells need it)" : "") << "\n"
                   << "fur depth:  " << stats.furDepthPixels << " px on screen\n"
                   << "culled:     " << (stats.culled ? "yes, the fur is outside the view" : "no") << "\n"
                   << "triangles:  " << stats.triangles << "\n"

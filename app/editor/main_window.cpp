@@ -454,11 +454,14 @@ void MainWindow::updateStatus()
     m_frameLabel->setText(tr("%1 ms").arg(m_viewport->lastFrameMilliseconds(), 0, 'f', 1));
     QString shells =
         s.culled ? tr("off screen") : tr("shells %1 / %2").arg(s.shellsDrawn).arg(s.shellsAuthored);
-    if (s.adaptive)
+    if (s.addedShells)
+        shells += tr(" (close-up: shells added)");
+    else if (s.adaptive)
         shells += tr(" (adaptive)");
     if (s.shellsTrimmed > 0)
         shells += tr(", %1 trimmed").arg(s.shellsTrimmed);
     m_shellLabel->setText(shells);
+    m_panel->showDrawnShells(s);
     m_triangleLabel->setText(tr("%1 triangles").arg(QLocale().toString(qulonglong(s.triangles))));
     m_rendererLabel->setText(m_viewport->rendererDescription());
 }

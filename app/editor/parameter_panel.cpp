@@ -234,6 +234,12 @@ void ParameterPanel::addCustomRow(QFormLayout* form, const fur::PresetField& fie
                 const int count = int(std::lround(v));
                 p.shells.count = count == p.shells.layers ? 0 : count;
             });
+        m_drawnShells = new QLabel(this);
+        m_drawnShells->setObjectName(QStringLiteral("shells.drawnNow"));
+        m_drawnShells->setToolTip(
+            tr("The shells the last frame drew: at the value above, or automatic where it "
+               "is the authored count (the LOD rule, a close-up's added shells)"));
+        form->addRow(tr("Drawn now"), m_drawnShells);
     } else if (path == "/shells/layers") {
         addNumber(
             form, key, label, spec, [](const fur::Preset& p) { return p.shells.layers; },
@@ -444,6 +450,24 @@ void ParameterPanel::addSlot(QFormLayout* form, const QString& key, const QStrin
     m_refreshers.push_back([this, editor, key, member](const fur::Preset& p) {
         editor->setSlot(p.textures.*member, m_thumbnails[key], m_presetPath);
     });
+}
+
+void ParameterPanel::showDrawnShells(const fur::FrameStats& stats)
+{
+    QString text;
+    if (stats.culled)
+        text = tr("none (off screen)");
+    else if (stats.addedShells)
+        text = tr("auto: %1 (close-up: %2 added, blended in half float)")
+                   .arg(stats.shellCount)
+                   .arg(stats.shellCount - stats.shellsAuthored);
+    else if (stats.adaptive)
+        text = tr("auto: %1 (the adaptive shell count)").arg(stats.shellCount);
+    else if (stats.shellCount == stats.shellsAuthored)
+        text = tr("%1 (authored)").arg(stats.shellCount);
+    else
+        text = tr("%1").arg(stats.shellCount);
+    m_drawnShells->setText(text);
 }
 
 void ParameterPanel::showPreset(const fur::Preset& preset, const QString& presetPath)

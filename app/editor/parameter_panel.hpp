@@ -7,7 +7,9 @@
 #include <fur/material/material_textures.hpp>
 #include <fur/preset/preset.hpp>
 #include <fur/preset/preset_fields.hpp>
+#include <fur/render/render_types.hpp>
 
+#include <QLabel>
 #include <QScrollArea>
 #include <QString>
 #include <functional>
@@ -28,6 +30,7 @@ class ColourButton;
 class NumberControl;
 class Prompter;
 class RampEditor;
+
 class TextureSlotEditor;
 
 class ParameterPanel : public QScrollArea {
@@ -40,6 +43,10 @@ public:
     // The images the renderer got, for the texture thumbnails (only when they changed).
     void showTextures(const fur::MaterialTextures& textures);
     void setAnimating(bool on);
+    // What the last frame drew, beside "Shells drawn": the count and why
+    // (authored, asked, the LOD rule's, a close-up's added shells).
+    void showDrawnShells(const fur::FrameStats& stats);
+    QLabel* drawnShellsLabel() const { return m_drawnShells; }
 
     // Controls by key, e.g. "shells.layers", "textures.mipmaps" (tests drive them).
     NumberControl* number(const QString& key) const;
@@ -93,6 +100,7 @@ private:
     std::map<QString, TextureSlotEditor*> m_slots;
     std::map<QString, ColourButton*> m_colours;
     std::map<QString, fur::TextureSlot fur::TextureSettings::*> m_slotMembers;
+    QLabel* m_drawnShells = nullptr;
     RampEditor* m_ramp = nullptr;
     QCheckBox* m_animate = nullptr;
     QLineEdit* m_name = nullptr;

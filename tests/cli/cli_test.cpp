@@ -484,6 +484,34 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     }
     EXPECT_EQ(probeRows, 2 * 10);
     EXPECT_THAT(md, HasSubstr("## Where a shell fragment's time goes"));
+    // Close-ups: one row per preset; Leopard's fur in that view is more
+    // than 4 px deep for each of its 20 shells: the rule adds some, each
+    // frame timed, each image near the converged one.
+    std::istringstream closeLines(furtest::readFile(dir.file("results/closeup.csv")));
+    std::getline(closeLines, header);
+    EXPECT_EQ(
+        header,
+        "preset,fur_depth_px,authored,rule_shells,authored_ms,rule_ms,ratio,psnr_authored_db,psnr_rule_db");
+    int closeRows = 0;
+    for (std::string line; std::getline(closeLines, line); ++closeRows) {
+        std::vector<std::string> cells;
+        std::stringstream s(line);
+        for (std::string c; std::getline(s, c, ',');)
+            cells.push_back(c);
+        ASSERT_EQ(cells.size(), 9u) << line;
+        const int authoredShells = std::stoi(cells[2]), ruleShells = std::stoi(cells[3]);
+        EXPECT_GE(ruleShells, authoredShells) << line;
+        if (cells[0] == "Leopard") {
+            EXPECT_GT(std::stod(cells[1]), 4.0 * authoredShells) << line;
+            EXPECT_GT(ruleShells, authoredShells) << line;
+        }
+        for (int i : {4, 5, 6})
+            EXPECT_GT(std::stod(cells[std::size_t(i)]), 0.0) << line;
+        for (int i : {7, 8})
+            EXPECT_GT(std::stod(cells[std::size_t(i)]), 25.0) << line;
+    }
+    EXPECT_EQ(closeRows, 2);
+    EXPECT_THAT(md, HasSubstr("## Close-ups add shells"));
     const fur::Image plot = fur::loadImage(dir.file("results/time-vs-error.png")).image;
     EXPECT_GT(plot.width, 100);
 }

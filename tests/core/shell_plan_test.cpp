@@ -1,5 +1,6 @@
 #include <fur/material/material_textures.hpp>
 #include <fur/preset/builtin_presets.hpp>
+#include <fur/reference/reference_renderer.hpp>
 #include <fur/render/prefiltered_shells.hpp>
 #include <fur/render/shell_model.hpp>
 #include <fur/render/shell_plan.hpp>
@@ -324,4 +325,75 @@ TEST(ShellPlan, OnlyPlainCorrectedPresetsArePrefiltered)
     EXPECT_FALSE(fur::planShells(uncorrected, f, kBox, {}, 1280, 720).prefiltered);
     f.shellCount = leopard.shells.layers;
     EXPECT_FALSE(fur::planShells(leopard, f, kBox, {}, 1280, 720).prefiltered) << "not fewer than authored";
+}
+
+TEST(ShellPlan, CloseUpsAddShellsFromTheThresholdOnUpToTheCap)
+{
+    // Leopard's 20 shells at 4 px a shell: up to 80 px deep the authored
+    // count, then ceil(depth / 4), at most 4 x 20.
+    fur::Preset p = *fur::findBuiltinPreset("leopard");
+    EXPECT_EQ(fur::closeUpShellCount(p, 0.0), 20);
+    EXPECT_EQ(fur::closeUpShellCount(p, 80.0), 20);
+    EXPECT_EQ(fur::closeUpShellCount(p, 80.5), 21);
+    EXPECT_EQ(fur::closeUpShellCount(p, 200.0), 50);
+    EXPECT_EQ(fur::closeUpShellCount(p, 400.0), 80);
+    EXPECT_EQ(fur::closeUpShellCount(p, 1e6), 80) << "4 x authored";
+    EXPECT_EQ(fur::closeUpShellCount(p, std::nan("")), 20);
+    int previous = 0;
+    for (double depth = 0.0; depth < 1000.0; depth += 0.5) {
+        const int m = fur::closeUpShellCount(p, depth);
+        ASSERT_GE(m, previous) << depth;
+        previous = m;
+    }
+    fur::Preset capped = p;
+    capped.lod.maxShells = 32;
+    EXPECT_EQ(fur::closeUpShellCount(capped, 1e6), 32);
+    capped.lod.maxShells = 10;
+    EXPECT_EQ(fur::closeUpShellCount(capped, 1e6), 20) << "a cap below authored adds none";
+    fur::Preset many = p;
+    many.shells.layers = 64;
+    EXPECT_EQ(fur::closeUpShellCap(many.lod, 64), 128) << "4 x 64, at most 128";
+    fur::Preset off = p;
+    off.lod.maxPixelsPerShell = 0.0;
+    EXPECT_EQ(fur::closeUpShellCount(off, 1e6), 20);
+    fur::Preset uncorrected = p;
+    uncorrected.shells.opacityCorrection = false;
+    EXPECT_EQ(fur::closeUpShellCount(uncorrected, 1e6), 20) << "an added shell needs the correction";
+}
+
+TEST(ShellPlan, ACloseUpAddsShellsWithTheRuleOnOrOffButNeverOverAnAskedCount)
+{
+    const fur::Preset p = *fur::findBuiltinPreset("leopard");
+    const fur::ContentMaxima maxima;
+    // The demo's view and the reference views: no shell added.
+    const fur::ShellPlan demo = fur::planShells(p, demoAt(1.0), kBox, maxima, 1280, 720);
+    EXPECT_EQ(demo.drawn, 20);
+    EXPECT_FALSE(demo.added);
+    for (const fur::ReferenceView& v : fur::kReferenceViews) {
+        const fur::ShellPlan plan = fur::planShells(p, fur::referenceViewFrame(v), kBox, maxima, 256, 256);
+        EXPECT_EQ(plan.drawn, 20) << v.name;
+        EXPECT_FALSE(plan.added) << v.name;
+    }
+    // Close up: the rule's count, with the LOD rule off (the built-ins') or on.
+    const fur::FrameParams close = demoAt(0.2);
+    for (const bool lod : {false, true}) {
+        SCOPED_TRACE(lod);
+        fur::Preset q = p;
+        q.lod.enabled = lod;
+        const fur::ShellPlan plan = fur::planShells(q, close, kBox, maxima, 1280, 720);
+        ASSERT_GT(plan.furDepthPixels, 80.0);
+        EXPECT_EQ(plan.drawn, fur::closeUpShellCount(q, plan.furDepthPixels));
+        EXPECT_GT(plan.drawn, 20);
+        EXPECT_TRUE(plan.added);
+        EXPECT_TRUE(plan.adaptive);
+    }
+    // An asked count wins: --shells, and the preset's own shells.count.
+    fur::FrameParams asked = close;
+    asked.shellCount = 20;
+    const fur::ShellPlan exact = fur::planShells(p, asked, kBox, maxima, 1280, 720);
+    EXPECT_EQ(exact.drawn, 20);
+    EXPECT_FALSE(exact.added);
+    fur::Preset own = p;
+    own.shells.count = 12;
+    EXPECT_EQ(fur::planShells(own, close, kBox, maxima, 1280, 720).drawn, 12);
 }

@@ -84,6 +84,36 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(v->framesRendered() >= frames + 3, 20000);
     }
 
+    void aCloseUpAddsShellsAndTheShellsRowSaysSo()
+    {
+        // Zoomed in on the box until the fur is deeper than 4 px a shell:
+        // the frame draws more than Leopard's 20, the "Drawn now" row says
+        // auto and how many; back at the demo's view, the authored 20.
+        furstudio::Viewport* v = f.window().viewport();
+        f.freeze();
+        f.frame();
+        QLabel* drawn = f.window().panel()->drawnShellsLabel();
+        QVERIFY(drawn);
+        QCOMPARE(drawn->text(), QString("20 (authored)"));
+        const QPoint centre = v->rect().center();
+        f.window().action("frame")->trigger();
+        for (int step = 0; step < 40 && !v->lastStats().addedShells; ++step) {
+            QWheelEvent wheel(QPointF(centre), v->mapToGlobal(QPointF(centre)), QPoint(), QPoint(0, 120),
+                              Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(v, &wheel);
+            f.frame();
+        }
+        const fur::FrameStats& stats = v->lastStats();
+        QVERIFY2(stats.addedShells, qPrintable(QString::number(stats.furDepthPixels)));
+        QVERIFY(stats.shellCount > 20);
+        QVERIFY(stats.floatBlended);
+        QVERIFY2(drawn->text().startsWith(QString("auto: %1 (close-up").arg(stats.shellCount)),
+                 qPrintable(drawn->text()));
+        f.window().action("resetCamera")->trigger();
+        f.frame();
+        QCOMPARE(drawn->text(), QString("20 (authored)"));
+    }
+
     void mouseOrbitsZoomsAndKeysFrameAndReset()
     {
         furstudio::Viewport* v = f.window().viewport();

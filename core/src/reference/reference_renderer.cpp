@@ -547,11 +547,6 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     fb.width = width;
     fb.height = height;
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
-    // Without a clear the GPU keeps what the target held; a fresh reference
-    // target holds transparent black at the far depth.
-    fb.colour.assign(pixels,
-                     params.clear ? stored(params.background, options.quantizeFramebuffer) : glm::dvec4(0.0));
-    fb.depth.assign(pixels, 1.0);
 
     const Texture diffuse(textures.diffuse);
     const Texture alpha(textures.alpha);
@@ -578,15 +573,23 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                                           : preset.shells.layers;
     // Whether the groups are prefiltered is the same policy's choice
     // (fur/render/prefiltered_shells.hpp); the layers are the reference's own.
-    bool prefiltered = false, stacked = false;
-    if ((params.shellCount <= 0 && preset.shells.count <= 0 && preset.lod.enabled) ||
+    // So are a close-up's added shells, which blend unrounded as the GPU
+    // blends them in half float.
+    bool prefiltered = false, stacked = false, added = false;
+    if ((params.shellCount <= 0 && preset.shells.count <= 0) ||
         (params.shellCount > 0 && params.prefiltered)) {
         const ShellPlan plan =
             planShells(preset, params, meshBounds, contentMaxima(preset, mesh, textures), width, height);
         drawn = plan.drawn;
         prefiltered = plan.prefiltered;
         stacked = plan.prefilteredStack;
+        added = plan.added;
     }
+    const bool quantize = options.quantizeFramebuffer && !added;
+    // Without a clear the GPU keeps what the target held; a fresh reference
+    // target holds transparent black at the far depth.
+    fb.colour.assign(pixels, params.clear ? stored(params.background, quantize) : glm::dvec4(0.0));
+    fb.depth.assign(pixels, 1.0);
     const reference::ShellSet shells = reference::shellSet(preset, drawn);
     prefiltered = prefiltered && shells.alpha == reference::ShellAlpha::Groups;
     stacked = stacked && prefiltered;
@@ -641,7 +644,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     pass.alpha = &alpha;
     if (preset.strand.shaped())
         pass.strand = &preset.strand;
-    pass.quantize = options.quantizeFramebuffer;
+    pass.quantize = quantize;
     std::optional<reference::LitFrame> lit;
     if (preset.shading.lit())
         lit = reference::litFrame(params.stage, preset.shading, params.camera, model);

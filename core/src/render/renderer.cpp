@@ -221,11 +221,12 @@ bool Renderer::frameWouldChange(const FrameParams& params, const RenderTarget& t
 FrameStats Renderer::render(const FrameParams& params, const RenderTarget& target)
 {
     const gl::StateGuard guard;
-    if (params.precision == BlendPrecision::Target || target.width <= 0 || target.height <= 0)
+    if (!blendsInFloat(*m_state, params, target))
         return renderInto(*m_state, params, target, target);
     const RenderTarget blend = m_state->floatTarget.begin(target, !params.clear);
-    const FrameStats stats = renderInto(*m_state, params, blend, target);
+    FrameStats stats = renderInto(*m_state, params, blend, target);
     m_state->floatTarget.resolveInto(target);
+    stats.floatBlended = true;
     return stats;
 }
 

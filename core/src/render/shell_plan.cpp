@@ -16,6 +16,10 @@ namespace fur {
 
 namespace {
 
+// The close-up rule's default cap: 4 x authored, no more than this (each
+// added shell is another pass over the fur's pixels).
+constexpr int kCloseUpShellLimit = 128;
+
 double channelMax(const Image& image, int channel, double none)
 {
     if (image.empty() || channel >= image.channels)
@@ -171,6 +175,23 @@ int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxi
     return last + 1;
 }
 
+int closeUpShellCap(const LodSettings& lod, int authored)
+{
+    const int cap = lod.maxShells > 0 ? lod.maxShells : std::min(4 * authored, kCloseUpShellLimit);
+    return std::clamp(cap, authored, limits::kMaxLayers);
+}
+
+int closeUpShellCount(const Preset& preset, double furDepthPixels)
+{
+    const int authored = std::clamp(preset.shells.layers, limits::kMinLayers, limits::kMaxLayers);
+    const double perShell = preset.lod.maxPixelsPerShell;
+    if (!(perShell > 0.0) || !preset.shells.opacityCorrection || !std::isfinite(furDepthPixels) ||
+        !(furDepthPixels > perShell * authored))
+        return authored;
+    const double wanted = std::ceil(furDepthPixels / perShell);
+    return int(std::min(wanted, double(closeUpShellCap(preset.lod, authored))));
+}
+
 LodChoice lodChoice(const Preset& preset, double furDepthPixels)
 {
     const int authored = std::clamp(preset.shells.layers, limits::kMinLayers, limits::kMaxLayers);
@@ -225,9 +246,14 @@ ShellPlan planShells(const Preset& preset, const FrameParams& params, const Boun
         plan.prefiltered = choice.prefiltered;
         plan.prefilteredStack = choice.stacked;
         plan.adaptive = true;
+        // Where the rule keeps every authored shell, a close-up may add more.
+        if (!choice.prefiltered && choice.drawn >= authored)
+            plan.drawn = closeUpShellCount(preset, plan.furDepthPixels);
     } else {
-        plan.drawn = authored;
+        plan.drawn = closeUpShellCount(preset, plan.furDepthPixels);
+        plan.adaptive = plan.drawn > authored;
     }
+    plan.added = plan.drawn > authored && params.shellCount <= 0 && preset.shells.count <= 0;
     plan.instances = plan.culled ? 0 : visibleShellCount(preset, plan.drawn, maxima);
     return plan;
 }

@@ -206,6 +206,13 @@ struct LodSettings {
     // view-ray groups). Chosen from fur bench (docs/benchmarks.md).
     double prefilterDepth = 4.5;
     double prefilterParallax = 1.5;
+    // Close-ups (docs/preset-format.md, "Close-ups add shells"), with the
+    // rule on or off: where the fur's depth on screen is more than this many
+    // pixels per authored shell, ceil(depth / maxPixelsPerShell) shells,
+    // opacity corrected and blended in half float, at most maxShells (0: 4x
+    // authored, at most 128). 0: never more than authored.
+    double maxPixelsPerShell = 4.0;
+    int maxShells = 0;
 
     bool operator==(const LodSettings&) const = default;
 };
@@ -237,6 +244,8 @@ constexpr Range kColourValue{-16.0, 16.0};
 constexpr Range kUvScale{1e-3, 1e3};
 constexpr Range kUvOffset{-1e3, 1e3};
 constexpr Range kTileSize{0.0, 1e4};
+constexpr Range kMaxPixelsPerShell{0.0, 1024.0};
+constexpr Range kMaxShells{0.0, double(kMaxLayers)};
 constexpr Range kWaveScale{0.0, 1e4};
 constexpr Range kStiffness{0.0, 16.0};
 constexpr Range kPeriod{1e-3, 1e5};

@@ -76,6 +76,8 @@ struct FrameStats {
     int shellsDrawn = 0;           // instances drawn: M less the trimmed ones (1 for stacked layers)
     int shellsTrimmed = 0;         // trailing shells that cannot show (alpha 0 everywhere)
     bool adaptive = false;         // M came from the preset's LOD rule
+    bool addedShells = false;      // M > N from the close-up rule (docs/preset-format.md)
+    bool floatBlended = false;     // the shells blended in half float (asked for, or added shells)
     bool prefiltered = false;      // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
     bool prefilteredStack = false; // ... their M layers read by one drawn shell
     bool culled = false;           // the fur was outside the view: nothing drawn

@@ -46,6 +46,7 @@ struct ShellPlan {
     bool adaptive = false;         // M came from the LOD rule
     bool prefiltered = false;      // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
     bool prefilteredStack = false; // ... read by one drawn shell at the fur's mean height
+    bool added = false;            // M > N from the close-up rule: blended in half float
     double furDepthPixels = 0.0;   // the fur's length on screen at its nearest point
     // The fur's world bounds wholly beyond the near plane: the eye outside
     // them, nothing cut open (fur/render/hidden_shells.hpp).
@@ -95,6 +96,16 @@ int prefilteredShellCount(const LodSettings& lod, int authored, double furDepthP
 // ones write depth too, which only matters to a caller that draws more into
 // the same depth buffer afterwards (RendererDiagnostics::setSkipInvisible(false) then).
 int visibleShellCount(const Preset& preset, int drawn, const ContentMaxima& maxima);
+
+// The close-up rule (docs/preset-format.md, "Close-ups add shells"): where
+// the fur's depth on screen is more than lod.maxPixelsPerShell per authored
+// shell, ceil(depth / maxPixelsPerShell) shells, at most closeUpShellCap;
+// otherwise the authored count, as also without the opacity correction (an
+// added shell needs it to keep the look) or with maxPixelsPerShell 0.
+// Continuous at the threshold and monotone in the depth.
+int closeUpShellCount(const Preset& preset, double furDepthPixels);
+// lod.maxShells, or 4 x authored at most 128; never under authored.
+int closeUpShellCap(const LodSettings& lod, int authored);
 
 // The LOD rule's whole choice at a fur depth for an adaptive preset: the
 // prefiltered count where the preset can be prefiltered and that applies

@@ -110,6 +110,35 @@ bool hiddenShellsClipped(const RendererState& state, const FrameSetup& setup)
 
 } // namespace
 
+namespace {
+
+bool posedFrame(const gl::GpuMesh& mesh, const FrameParams& params)
+{
+    return !params.pose.empty() && (mesh.skinned || mesh.morphed);
+}
+
+// The frame's shell plan: the posed mesh's bounds decide culling and the
+// LOD's shell count.
+ShellPlan planFrame(const RendererState& state, const FrameParams& params, const RenderTarget& target)
+{
+    const gl::GpuMesh& mesh = *state.mesh;
+    const bool posed = posedFrame(mesh, params);
+    checkFrameInputs(mesh, params, posed);
+    const Bounds bounds = posed ? mesh.deformationBounds.at(params.pose) : mesh.bounds;
+    return planShells(state.preset, params, bounds, state.maxima(), target.width, target.height);
+}
+
+} // namespace
+
+bool blendsInFloat(const RendererState& state, const FrameParams& params, const RenderTarget& target)
+{
+    if (params.precision == BlendPrecision::Float)
+        return true;
+    if (!state.mesh || target.width <= 0 || target.height <= 0)
+        return false;
+    return planFrame(state, params, target).added;
+}
+
 std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& params,
                                      const RenderTarget& target, FrameStats& stats)
 {
@@ -118,13 +147,9 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
     const Preset& preset = state.preset;
     gl::GpuMesh& mesh = *state.mesh;
     FrameSetup setup{params, target};
-    setup.posed = !params.pose.empty() && (mesh.skinned || mesh.morphed);
-    checkFrameInputs(mesh, params, setup.posed);
-
-    // The posed mesh's bounds decide culling and the LOD's shell count.
-    const Bounds bounds = setup.posed ? mesh.deformationBounds.at(params.pose) : mesh.bounds;
+    setup.posed = posedFrame(mesh, params);
     ShellPlan& plan = setup.plan;
-    plan = planShells(preset, params, bounds, state.maxima(), target.width, target.height);
+    plan = planFrame(state, params, target);
     if (!state.skipInvisible) {
         plan.culled = false;
         plan.instances = plan.drawn;
@@ -134,6 +159,7 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
     stats.shellCount = frame.drawn;
     stats.shellsTrimmed = plan.culled ? 0 : frame.drawn - plan.instances;
     stats.adaptive = plan.adaptive;
+    stats.addedShells = plan.added;
     // Planned only for a prefilterable preset, so always with fewer shells grouped.
     setup.prefiltered = plan.prefiltered && frame.grouped;
     stats.prefiltered = setup.prefiltered;

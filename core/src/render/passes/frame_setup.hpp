@@ -61,6 +61,11 @@ const void* firstIndex(const gl::GpuMesh::MaterialRange& range);
 // Binds the target and clears it (depth too) where the frame asks.
 void beginTarget(const FrameParams& params, const RenderTarget& target);
 
+// Whether the frame's shells blend in half float: asked for, or a close-up
+// whose shell plan adds shells (each added one is fainter than 8 bits keep:
+// docs/preset-format.md, "Close-ups add shells"). Throws as setUpFrame.
+bool blendsInFloat(const RendererState& state, const FrameParams& params, const RenderTarget& target);
+
 // Plans the frame into `stats` and, where anything of it is in view, binds
 // what the passes read and returns what they draw from; nullopt when nothing
 // is drawn (no mesh, an empty target, the fur outside the view). Throws
