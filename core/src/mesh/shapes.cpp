@@ -1,3 +1,4 @@
+#include <fur/mesh/critter.hpp>
 #include <fur/mesh/shapes.hpp>
 
 #include <glm/geometric.hpp>
@@ -146,7 +147,7 @@ Mesh makePlane(double halfSize, int subdivisions)
 
 const std::vector<std::string>& builtinShapeNames()
 {
-    static const std::vector<std::string> names = {"box", "sphere", "torus", "plane"};
+    static const std::vector<std::string> names = {"box", "sphere", "torus", "plane", "critter"};
     return names;
 }
 
@@ -160,6 +161,8 @@ std::optional<Mesh> makeBuiltinShape(std::string_view name)
         return makeTorus();
     if (name == "plane")
         return makePlane();
+    if (name == "critter")
+        return makeCritter().mesh; // its rest pose: fur/sources's loadMeshByNameOrFile has its rig too
     return std::nullopt;
 }
 

@@ -1,4 +1,5 @@
 #include <fur/base/error.hpp>
+#include <fur/mesh/critter.hpp>
 #include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/preset/preset_io.hpp>
@@ -34,6 +35,8 @@ bool isBuiltinShapeName(const std::string& name)
 
 ImportedMesh loadMeshByNameOrFile(const std::string& nameOrPath)
 {
+    if (nameOrPath == "critter" && !std::filesystem::exists(nameOrPath))
+        return makeCritter();
     if (isBuiltinShapeName(nameOrPath) && !std::filesystem::exists(nameOrPath)) {
         ImportedMesh m;
         m.mesh = *makeBuiltinShape(nameOrPath);

@@ -22,7 +22,8 @@ Mesh makeTorus(double majorRadius = 20.0, double minorRadius = 8.0, int majorSeg
 // In the XY plane facing +Z, spanning -halfSize..halfSize.
 Mesh makePlane(double halfSize = 25.0, int subdivisions = 16);
 
-// "box", "sphere", "torus", "plane".
+// "box", "sphere", "torus", "plane", "critter" (fur/mesh/critter.hpp: here its
+// rest pose alone; loadMeshByNameOrFile gives it with its rig and walk).
 const std::vector<std::string>& builtinShapeNames();
 std::optional<Mesh> makeBuiltinShape(std::string_view name);
 
