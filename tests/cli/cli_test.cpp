@@ -26,6 +26,16 @@ using testing::Not;
 
 namespace {
 
+// A CSV line's cells (no quoting: the bench's files have none).
+std::vector<std::string> csvCells(const std::string& line)
+{
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');)
+        cells.push_back(c);
+    return cells;
+}
+
 struct CliRun {
     int exitCode = -1;
     std::string output; // stdout and stderr together
@@ -340,10 +350,7 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     int rows = 0, authored = 0, adaptive = 0, floatBetterAt64 = 0, prefiltered = 0, adaptivePrefiltered = 0,
         stacked = 0;
     for (std::string line; std::getline(lines, line); ++rows) {
-        std::vector<std::string> cells;
-        std::stringstream s(line);
-        for (std::string c; std::getline(s, c, ',');)
-            cells.push_back(c);
+        const std::vector<std::string> cells = csvCells(line);
         ASSERT_EQ(cells.size(), 17u) << line;
         for (int i : {2, 6, 7, 8, 9, 10, 11}) {
             const double v = std::stod(cells[std::size_t(i)]);
@@ -401,10 +408,7 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     EXPECT_EQ(header, "preset,distance,authored_ms,no_shells_ms,one_shell_ms,rule_ms,rule_one_shell_ms");
     int floorRows = 0;
     for (std::string line; std::getline(floorLines, line); ++floorRows) {
-        std::vector<std::string> cells;
-        std::stringstream s(line);
-        for (std::string c; std::getline(s, c, ',');)
-            cells.push_back(c);
+        const std::vector<std::string> cells = csvCells(line);
         ASSERT_EQ(cells.size(), 7u) << line;
         for (int i : {2, 3, 4, 5, 6}) {
             const double v = std::stod(cells[std::size_t(i)]);
@@ -418,10 +422,7 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     EXPECT_EQ(header, "preset,triangles,shells,static_ms,skinned_ms,ratio,psnr_cpu_db");
     std::string skinRow;
     ASSERT_TRUE(std::getline(skinLines, skinRow));
-    std::vector<std::string> skinCells;
-    std::stringstream skinCellStream(skinRow);
-    for (std::string c; std::getline(skinCellStream, c, ',');)
-        skinCells.push_back(c);
+    const std::vector<std::string> skinCells = csvCells(skinRow);
     ASSERT_EQ(skinCells.size(), 7u) << skinRow;
     EXPECT_GT(std::stoi(skinCells[1]), 9000) << skinRow;
     EXPECT_GT(std::stod(skinCells[3]), 0.0) << skinRow;
@@ -437,10 +438,7 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
                       "psnr_with_to_fins_db,without_ms,with_ms,ratio,psnr_cpu_db");
     int finRows = 0;
     for (std::string line; std::getline(finLines, line); ++finRows) {
-        std::vector<std::string> cells;
-        std::stringstream s(line);
-        for (std::string c; std::getline(s, c, ',');)
-            cells.push_back(c);
+        const std::vector<std::string> cells = csvCells(line);
         ASSERT_EQ(cells.size(), 13u) << line;
         EXPECT_EQ(std::stod(cells[3]), 0.5) << "the bench's fins for a demo preset: " << line;
         const double band = std::stod(cells[5]);
@@ -461,10 +459,7 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     EXPECT_EQ(header, "preset,probe,ms,drawn_ms,shell_fragments,ns_per_fragment,fill_ratio,psnr_to_drawn_db");
     int probeRows = 0;
     for (std::string line; std::getline(probeLines, line); ++probeRows) {
-        std::vector<std::string> cells;
-        std::stringstream s(line);
-        for (std::string c; std::getline(s, c, ',');)
-            cells.push_back(c);
+        const std::vector<std::string> cells = csvCells(line);
         ASSERT_EQ(cells.size(), 8u) << line;
         for (int i : {2, 3, 5, 6})
             EXPECT_GT(std::stod(cells[std::size_t(i)]), 0.0) << line;
@@ -494,10 +489,7 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
         "preset,fur_depth_px,authored,rule_shells,authored_ms,rule_ms,ratio,psnr_authored_db,psnr_rule_db");
     int closeRows = 0;
     for (std::string line; std::getline(closeLines, line); ++closeRows) {
-        std::vector<std::string> cells;
-        std::stringstream s(line);
-        for (std::string c; std::getline(s, c, ',');)
-            cells.push_back(c);
+        const std::vector<std::string> cells = csvCells(line);
         ASSERT_EQ(cells.size(), 9u) << line;
         const int authoredShells = std::stoi(cells[2]), ruleShells = std::stoi(cells[3]);
         EXPECT_GE(ruleShells, authoredShells) << line;

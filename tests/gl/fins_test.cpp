@@ -75,10 +75,7 @@ TEST_F(Fins, TheyFollowASkinnedMeshsPoseAsTheReferenceDoes)
     preset.shells.thickness *= 2.0 / 50.0; // a tube 2 tall, not the demo's box 50 wide
     preset.wind.waveScale *= 2.0 / 50.0;
     const fur::Pose pose = im.rig.pose(*im.rig.findClip("Bend"), 0.8);
-    fur::FrameParams f = furtest::orbitFramed(preset, fur::DeformationBounds(im.mesh).at(pose),
-                                              glm::dvec3(im.mesh.up), 1.0, 0.6, 0.35);
-    f.pose = pose;
-    f.timeSeconds = 0.8;
+    const fur::FrameParams f = furtest::posedOrbitFramed(preset, im.mesh, pose, 0.8, 0.6, 0.35);
     fur::FrameStats stats;
     EXPECT_GE(compare(preset, im.mesh, f, "skinned", &stats), fur::kReferenceMatchDb);
     EXPECT_EQ(stats.finDrawCalls, 1);

@@ -38,11 +38,7 @@ fur::Preset scaledPreset(const std::string& id, double size)
 fur::FrameParams framed(const fur::Preset& preset, const fur::ImportedMesh& im, const fur::Pose& pose,
                         double time, double yaw, double pitch = 0.35)
 {
-    fur::FrameParams f = furtest::orbitFramed(preset, fur::DeformationBounds(im.mesh).at(pose),
-                                              glm::dvec3(im.mesh.up), 1.0, yaw, pitch);
-    f.pose = pose;
-    f.timeSeconds = time;
-    return f;
+    return furtest::posedOrbitFramed(preset, im.mesh, pose, time, yaw, pitch);
 }
 
 class Skinning : public GlTest {

@@ -131,10 +131,7 @@ TEST_F(Tiling, OnASkinnedAnimatedMeshThePatternIsTheRestPosesAndMatchesTheRefere
     for (const double time : {0.0, 0.7}) {
         SCOPED_TRACE(time);
         const fur::Pose pose = im.rig.pose(0, time);
-        fur::FrameParams f = furtest::orbitFramed(preset, fur::DeformationBounds(im.mesh).at(pose),
-                                                  glm::dvec3(im.mesh.up), 1.0, 0.7, 0.3);
-        f.pose = pose;
-        f.timeSeconds = time;
+        const fur::FrameParams f = furtest::posedOrbitFramed(preset, im.mesh, pose, time, 0.7, 0.3);
         fur::FrameStats stats;
         EXPECT_TRUE(furMatchesReference(preset, im.mesh, textures, f,
                                         "tiling-skinned-" + std::to_string(int(time * 10)), &stats));

@@ -156,6 +156,16 @@ fur::FrameParams orbitFramed(const fur::Preset& preset, const fur::Bounds& meshB
     return f;
 }
 
+fur::FrameParams posedOrbitFramed(const fur::Preset& preset, const fur::Mesh& mesh, const fur::Pose& pose,
+                                  double time, double yaw, double pitch)
+{
+    fur::FrameParams f =
+        orbitFramed(preset, fur::DeformationBounds(mesh).at(pose), glm::dvec3(mesh.up), 1.0, yaw, pitch);
+    f.pose = pose;
+    f.timeSeconds = time;
+    return f;
+}
+
 std::string testNamePart(std::string id)
 {
     std::replace(id.begin(), id.end(), '-', '_');

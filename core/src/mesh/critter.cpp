@@ -123,47 +123,51 @@ std::array<float, kJoints> blend(Joint from, Joint to, double f)
     return a;
 }
 
+// A LINEAR channel of `node` keyed at 0, 1/8, ..., 1 s (the first and last
+// alike: the walk loops) with value(t) at each key.
+AnimationChannel keyedChannel(Joint node, AnimatedProperty property, int components,
+                              const std::function<std::vector<double>(double)>& value)
+{
+    constexpr int kKeys = 9;
+    AnimationChannel c;
+    c.node = node;
+    c.property = property;
+    c.interpolation = Interpolation::Linear;
+    c.components = components;
+    for (int k = 0; k < kKeys; ++k) {
+        const double t = double(k) / (kKeys - 1);
+        c.times.push_back(t);
+        const std::vector<double> v = value(t);
+        c.values.insert(c.values.end(), v.begin(), v.end());
+    }
+    return c;
+}
+
 // The walk's channels: each hip swings about +Y (the critter's side
 // axis), diagonal pairs together; the root bobs; the tail sways; the head nods.
 std::vector<AnimationChannel> walkChannels()
 {
-    constexpr int kKeys = 9; // 0, 1/8, ..., 1 s: the first and last alike
-    const auto rotationChannel = [](Joint node, glm::dvec3 axis, double amplitude, double phase) {
-        AnimationChannel c;
-        c.node = node;
-        c.property = AnimatedProperty::Rotation;
-        c.interpolation = Interpolation::Linear;
-        c.components = 4;
-        for (int k = 0; k < kKeys; ++k) {
-            const double t = double(k) / (kKeys - 1);
-            c.times.push_back(t);
+    const auto swinging = [](Joint node, glm::dvec3 axis, double amplitude, double phase) {
+        return keyedChannel(node, AnimatedProperty::Rotation, 4, [=](double t) {
             const glm::dquat q = glm::angleAxis(amplitude * std::sin(2.0 * kPi * t + phase), axis);
-            c.values.insert(c.values.end(), {q.x, q.y, q.z, q.w});
-        }
-        return c;
+            return std::vector<double>{q.x, q.y, q.z, q.w};
+        });
     };
     const double swing = 25.0 * kPi / 180.0;
-    std::vector<AnimationChannel> channels = {
-        rotationChannel(HipFrontLeft, {0, 1, 0}, swing, 0.0),
-        rotationChannel(HipBackRight, {0, 1, 0}, swing, 0.0),
-        rotationChannel(HipFrontRight, {0, 1, 0}, swing, kPi),
-        rotationChannel(HipBackLeft, {0, 1, 0}, swing, kPi),
-        rotationChannel(Tail, {0, 0, 1}, 20.0 * kPi / 180.0, 0.5 * kPi),
-        rotationChannel(Neck, {0, 1, 0}, 6.0 * kPi / 180.0, 0.0),
+    return {
+        swinging(HipFrontLeft, {0, 1, 0}, swing, 0.0),
+        swinging(HipBackRight, {0, 1, 0}, swing, 0.0),
+        swinging(HipFrontRight, {0, 1, 0}, swing, kPi),
+        swinging(HipBackLeft, {0, 1, 0}, swing, kPi),
+        swinging(Tail, {0, 0, 1}, 20.0 * kPi / 180.0, 0.5 * kPi),
+        swinging(Neck, {0, 1, 0}, 6.0 * kPi / 180.0, 0.0),
+        keyedChannel(Root, AnimatedProperty::Translation, 3,
+                     [](double t) {
+                         const glm::dvec3 at =
+                             kJointPlaces[Root].at + glm::dvec3(0.0, 0.0, 0.6 * std::cos(4.0 * kPi * t));
+                         return std::vector<double>{at.x, at.y, at.z};
+                     }),
     };
-    AnimationChannel bob;
-    bob.node = Root;
-    bob.property = AnimatedProperty::Translation;
-    bob.interpolation = Interpolation::Linear;
-    bob.components = 3;
-    for (int k = 0; k < kKeys; ++k) {
-        const double t = double(k) / (kKeys - 1);
-        bob.times.push_back(t);
-        const glm::dvec3 at = kJointPlaces[Root].at + glm::dvec3(0.0, 0.0, 0.6 * std::cos(4.0 * kPi * t));
-        bob.values.insert(bob.values.end(), {at.x, at.y, at.z});
-    }
-    channels.push_back(bob);
-    return channels;
 }
 
 } // namespace

@@ -89,6 +89,9 @@ struct PresetIdName {
 // carries that fur scale.
 fur::FrameParams orbitFramed(const fur::Preset& preset, const fur::Bounds& meshBounds, const glm::dvec3& up,
                              double furScale, double yaw, double pitch, double aspect = 1.0);
+// The same framing `mesh` posed (its fur at scale 1), the frame in that pose at `time`.
+fur::FrameParams posedOrbitFramed(const fur::Preset& preset, const fur::Mesh& mesh, const fur::Pose& pose,
+                                  double time, double yaw, double pitch = 0.35);
 
 // Image measures used by the GL tests.
 double maxAbsDifference(const fur::Image& a, const fur::Image& b);
