@@ -90,6 +90,10 @@ DocumentController::beginPainting(PaintableMap which, std::optional<PaintStrokeC
          ++n)
         map->file = base.substr(0, base.size() - 4) + "-" + std::to_string(n) + ".png";
     map->image = startingMap(preset, which, shown, m_maxTextureSize);
+    if (which == PaintableMap::Length && preset.length.source == fur::LengthSource::Texture &&
+        preset.length.mapSpace == fur::LengthMapSpace::Tiled && preset.textures.tilesBySize())
+        emit message(tr("The length map is tiled by real size: the painted map starts from full length"),
+                     10000);
     if (which == PaintableMap::Length && preset.length.source == fur::LengthSource::Vertex)
         emit message(tr("The painted length map replaces the mesh's per-vertex lengths (Length ▸ Source)"),
                      10000);

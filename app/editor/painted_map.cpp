@@ -100,6 +100,11 @@ fur::Image startingMap(const fur::Preset& preset, PaintableMap which, const fur:
         map.highDynamicRange = true;
         return map;
     }
+    // Tiled by real size each UV island repeats the map at its own rate, which
+    // only the mesh knows: the painted map starts at full length instead (the
+    // controller says so).
+    if (preset.textures.tilesBySize())
+        return filled(fresh, fresh, 1, 1.0f);
     // Tiled: each texel of the mesh's UV space takes the value the tiling
     // puts there, at the finer of the two resolutions.
     const glm::dvec2 scale = preset.textures.uvScale, offset = preset.textures.uvOffset;

@@ -50,7 +50,8 @@ fur::Preset withPaintedMap(const fur::Preset& preset, PaintableMap which, const 
 // the slot's image as loaded (empty when the slot is empty). A direction map
 // is taken as it is; a length map read with the mesh's UVs too; a tiled one
 // is resampled once over the mesh's UV space, and one the preset does not
-// use (another length source) gives way to full length. Without an image,
+// use (another length source) gives way to full length, as does a tiled one
+// tiled by real size (each UV island at its own rate). Without an image,
 // no bend (0.5, 0.5) or full length (1), kPaintedMapSize square.
 // Never larger than `maxSize` a side (the GL's texture limit).
 fur::Image startingMap(const fur::Preset& preset, PaintableMap which, const fur::Image& shown,

@@ -29,7 +29,7 @@ TEST(Critter, IsASkinnedBodyOnAnUnskinnedBaseWhichIsBareByDefault)
     EXPECT_GT(body.min.z, -0.5) << "the base lies below the feet";
     // Built-in units: centimetres, fur at its real size.
     EXPECT_EQ(fur::defaultFurScale(critter.mesh).mode, fur::FurScale::Mode::RealSize);
-    EXPECT_NEAR(body.size().x, 80.0, 10.0) << "nose to tail tip";
+    EXPECT_NEAR(body.size().x, 88.0, 1.0) << "nose (x = 40) to tail tip (x = -48)";
 }
 
 TEST(Critter, ItsPartsAreUvIslandsOfDifferentTexelDensities)

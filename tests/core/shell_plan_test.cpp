@@ -385,7 +385,7 @@ TEST(ShellPlan, ACloseUpAddsShellsWithTheRuleOnOrOffButNeverOverAnAskedCount)
         EXPECT_EQ(plan.drawn, fur::closeUpShellCount(q, plan.furDepthPixels));
         EXPECT_GT(plan.drawn, 20);
         EXPECT_TRUE(plan.added);
-        EXPECT_TRUE(plan.adaptive);
+        EXPECT_EQ(plan.adaptive, lod) << "the LOD rule's own choice only with the rule on";
     }
     // An asked count wins: --shells, and the preset's own shells.count.
     fur::FrameParams asked = close;

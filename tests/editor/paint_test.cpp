@@ -9,6 +9,7 @@
 #include "brush_bar.hpp"
 #include "brush_tool.hpp"
 #include "number_control.hpp"
+#include "painted_map.hpp"
 #include "parameter_panel.hpp"
 #include "scripted_stroke.hpp"
 #include "viewport.hpp"
@@ -604,6 +605,24 @@ private slots:
         QVERIFY(f.window().controller().openPreset(json));
         QVERIFY(!f.document().paintedMap(PaintableMap::Direction));
         QCOMPARE(f.frame(), saved);
+    }
+
+    void aLengthMapTiledByRealSizeStartsThePaintedMapAtFullLength()
+    {
+        // Per UV the tiled map is resampled over the mesh's UVs; by real size
+        // each island tiles at its own rate, which the map alone cannot
+        // know: the painted map starts at full length.
+        fur::Preset preset = f.document().preset();
+        preset.length.source = fur::LengthSource::Texture;
+        fur::Image shown(4, 4, 1);
+        for (std::size_t i = 0; i < shown.pixels.size(); ++i)
+            shown.pixels[i] = float(i) / 16.0f;
+        const fur::Image perUv = furstudio::startingMap(preset, PaintableMap::Length, shown);
+        QVERIFY(*std::min_element(perUv.pixels.begin(), perUv.pixels.end()) < 0.5f);
+        preset.textures.tileSize = 10.0;
+        const fur::Image bySize = furstudio::startingMap(preset, PaintableMap::Length, shown);
+        QVERIFY(!bySize.empty());
+        QVERIFY(std::all_of(bySize.pixels.begin(), bySize.pixels.end(), [](float v) { return v == 1.0f; }));
     }
 
     void theBrushBarRemembersItsSettings()

@@ -387,3 +387,17 @@ TEST_F(GlTest, MirroredModelStillShowsTheOutside)
             furtest::opacityFrom(render(onBackground(f, 0.0)), render(onBackground(f, 1.0))), 0.98, 1.0),
         0.1);
 }
+
+TEST_F(GlTest, AnEmptyTargetDrawsNothingInEitherPrecision)
+{
+    // A collapsed viewport: no frame, no float target allocated, no error.
+    load(*fur::findBuiltinPreset("leopard"));
+    for (const fur::BlendPrecision precision : {fur::BlendPrecision::Target, fur::BlendPrecision::Float}) {
+        fur::FrameParams f;
+        f.precision = precision;
+        fur::FrameStats stats;
+        EXPECT_NO_THROW(stats = m_renderer->render(f, {0, 0, 0, 0, 0}));
+        EXPECT_FALSE(stats.floatBlended);
+        EXPECT_EQ(stats.drawCalls, 0);
+    }
+}

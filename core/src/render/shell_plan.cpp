@@ -251,7 +251,6 @@ ShellPlan planShells(const Preset& preset, const FrameParams& params, const Boun
             plan.drawn = closeUpShellCount(preset, plan.furDepthPixels);
     } else {
         plan.drawn = closeUpShellCount(preset, plan.furDepthPixels);
-        plan.adaptive = plan.drawn > authored;
     }
     plan.added = plan.drawn > authored && params.shellCount <= 0 && preset.shells.count <= 0;
     plan.instances = plan.culled ? 0 : visibleShellCount(preset, plan.drawn, maxima);

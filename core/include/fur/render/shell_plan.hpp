@@ -43,7 +43,7 @@ struct ShellPlan {
     int drawn = 0;                 // M: the layer divisor and the shells' spacing follow it
     int instances = 0;             // shells actually drawn: M less the trailing shells that cannot show
     bool culled = false;           // the fur's bounds are outside the view: nothing is drawn
-    bool adaptive = false;         // M came from the LOD rule
+    bool adaptive = false;         // M came from the LOD rule (lod.enabled)
     bool prefiltered = false;      // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
     bool prefilteredStack = false; // ... read by one drawn shell at the fur's mean height
     bool added = false;            // M > N from the close-up rule: blended in half float

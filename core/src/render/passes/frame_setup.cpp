@@ -132,11 +132,11 @@ ShellPlan planFrame(const RendererState& state, const FrameParams& params, const
 
 bool blendsInFloat(const RendererState& state, const FrameParams& params, const RenderTarget& target)
 {
+    if (target.width <= 0 || target.height <= 0)
+        return false; // nothing to draw, nothing to allocate
     if (params.precision == BlendPrecision::Float)
         return true;
-    if (!state.mesh || target.width <= 0 || target.height <= 0)
-        return false;
-    return planFrame(state, params, target).added;
+    return state.mesh && planFrame(state, params, target).added;
 }
 
 std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& params,
