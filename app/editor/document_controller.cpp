@@ -132,7 +132,7 @@ void DocumentController::closed()
     m_recovery.remove();
 }
 
-bool DocumentController::openPreset(const QString& builtinOrPath)
+bool DocumentController::openPreset(const QString& builtinOrPath, Unsaved unsaved)
 {
     fur::PresetSource source;
     try {
@@ -143,7 +143,7 @@ bool DocumentController::openPreset(const QString& builtinOrPath)
         showError(tr("Cannot open preset"), QString::fromUtf8(e.what()));
         return false;
     }
-    if (!maybeSave())
+    if (unsaved == Unsaved::Ask && !maybeSave())
         return false;
     const QString path =
         source.path.empty() ? QString() : QFileInfo(QString::fromStdString(source.path)).absoluteFilePath();

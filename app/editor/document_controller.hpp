@@ -41,7 +41,11 @@ public:
 
     // Each returns false after showing an error (or when the user cancels),
     // with nothing changed.
-    bool openPreset(const QString& builtinOrPath); // a built-in's id or name, or a preset file
+    // Whether unsaved changes were already asked about (File > Open asks
+    // before its file dialog).
+    enum class Unsaved { Ask, AlreadyAsked };
+    // A built-in's id or name, or a preset file.
+    bool openPreset(const QString& builtinOrPath, Unsaved unsaved = Unsaved::Ask);
     bool newFromBuiltin(const QString& id);
     bool importMesh(const QString& shapeOrPath); // "box", "sphere", ... or a .gltf/.glb
     bool save();

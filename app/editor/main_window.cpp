@@ -206,13 +206,18 @@ void MainWindow::createActions()
     }
     m_actions["new.leopard"]->setShortcut(QKeySequence::New);
     connect(addAction("open", tr("&Open Preset…"), QKeySequence::Open), &QAction::triggered, this, [this] {
+        // Unsaved changes are asked about before the file dialog, not after it.
+        if (!m_controller->maybeSave())
+            return;
         const QString path = m_prompter.openFile(this, tr("Open Preset"), tr("Fur presets (*.json)"));
         if (!path.isEmpty())
-            m_controller->openPreset(path);
+            m_controller->openPreset(path, DocumentController::Unsaved::AlreadyAsked);
     });
     connect(addAction("save", tr("&Save"), QKeySequence::Save), &QAction::triggered, c, [c] { c->save(); });
     connect(addAction("saveAs", tr("Save &As…"), QKeySequence::SaveAs), &QAction::triggered, c,
             [c] { c->saveAs(); });
+    // Ctrl+Shift+S wherever the platform's Save As is another key (or none).
+    m_actions["saveAs"]->setShortcuts({QKeySequence::SaveAs, QKeySequence(tr("Ctrl+Shift+S"))});
     connect(addAction("export", tr("&Export Preset JSON…"), QKeySequence(tr("Ctrl+E"))), &QAction::triggered,
             c, [c] { c->exportBundle(); });
     connect(addAction("importMesh", tr("&Import Mesh…"), QKeySequence(tr("Ctrl+I"))), &QAction::triggered,
@@ -236,7 +241,8 @@ void MainWindow::createActions()
     undo->setShortcut(QKeySequence::Undo);
     m_actions["undo"] = undo;
     QAction* redo = c->document().undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    // The platform's redo (Ctrl+Shift+Z here) and Ctrl+Y, as Blender, Maya and Photoshop take it.
+    redo->setShortcuts({QKeySequence::Redo, QKeySequence(tr("Ctrl+Y"))});
     m_actions["redo"] = redo;
 
     QAction* animate = addAction("animate", tr("&Animate"), QKeySequence(tr("Ctrl+Space")));
@@ -418,7 +424,8 @@ void MainWindow::createDocks()
     });
     connect(m_library, &PresetLibrary::builtinRequested, m_controller.get(),
             &DocumentController::newFromBuiltin);
-    connect(m_library, &PresetLibrary::fileRequested, m_controller.get(), &DocumentController::openPreset);
+    connect(m_library, &PresetLibrary::fileRequested, m_controller.get(),
+            [this](const QString& path) { m_controller->openPreset(path); });
     connect(m_library, &PresetLibrary::chooseFolderRequested, this, [this] {
         const QString chosen = m_prompter.chooseFolder(this, tr("Preset folder"), m_library->userFolder());
         if (chosen.isEmpty())

@@ -122,11 +122,14 @@ private slots:
         QVERIFY(out.open(QIODevice::WriteOnly));
         out.write(fur::presetToJson(fur::defaultPreset()).replace(0, 1, "[").c_str());
         out.close();
+        // Asked about the unsaved edit before the file dialog (Discard lets
+        // the file replace it), the bad file then changes nothing.
+        f.prompter().saveChoices.enqueue(furstudio::SaveChoice::Discard);
         f.prompter().files.enqueue(bad);
         f.window().action("open")->trigger();
         QCOMPARE(f.prompter().errors.size(), 1);
         QVERIFY2(f.prompter().errors.front().contains("bad.json"), qPrintable(f.prompter().errors.front()));
-        QCOMPARE(f.prompter().saveQuestions, 0); // checked before asking anything
+        QCOMPARE(f.prompter().saveQuestions, 1);
         QVERIFY(f.document().preset() == before);
         QVERIFY(f.document().isModified());
         QCOMPARE(f.document().undoStack()->count(), 1);
@@ -185,6 +188,35 @@ private slots:
         QVERIFY(!f.window().close());
         QVERIFY(f.window().isVisible());
         QCOMPARE(f.prompter().saveQuestions, 3);
+    }
+
+    void openAsksAboutUnsavedChangesBeforeItsFileDialogAndOnce()
+    {
+        const QString other = f.path("other.json");
+        fur::savePresetFile(*fur::findBuiltinPreset("cow"), other.toStdString());
+        editLayers(25);
+        // Cancel: no file dialog comes (the scripted answer stays unread).
+        f.prompter().files.enqueue(other);
+        f.window().action("open")->trigger();
+        QCOMPARE(f.prompter().saveQuestions, 1);
+        QCOMPARE(f.prompter().files.size(), 1);
+        QCOMPARE(QString::fromStdString(f.document().preset().name), QString("Leopard"));
+        // Discard: the dialog, then the file opens without asking again.
+        f.prompter().saveChoices.enqueue(furstudio::SaveChoice::Discard);
+        f.window().action("open")->trigger();
+        QCOMPARE(f.prompter().saveQuestions, 2);
+        QVERIFY(f.prompter().files.isEmpty());
+        QCOMPARE(QString::fromStdString(f.document().preset().name), QString("Cow"));
+    }
+
+    void redoAndSaveAsHaveTheKeysArtistsExpect()
+    {
+        QVERIFY(f.window().action("redo")->shortcuts().contains(QKeySequence(QStringLiteral("Ctrl+Y"))));
+        QVERIFY(
+            f.window().action("saveAs")->shortcuts().contains(QKeySequence(QStringLiteral("Ctrl+Shift+S"))));
+        // The platform's own keys are kept beside them.
+        QVERIFY(f.window().action("redo")->shortcuts().contains(QKeySequence(QKeySequence::Redo)));
+        QVERIFY(f.window().action("saveAs")->shortcuts().contains(QKeySequence(QKeySequence::SaveAs)));
     }
 
     void libraryDoubleClickOpensAPresetWithThumbnails()
