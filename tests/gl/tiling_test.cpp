@@ -138,3 +138,32 @@ TEST_F(Tiling, OnASkinnedAnimatedMeshThePatternIsTheRestPosesAndMatchesTheRefere
         EXPECT_NE(stats.variant.find("+skin"), std::string::npos);
     }
 }
+
+TEST_F(Tiling, TheIslandsAreFoundOnceOnTheFirstFrameTiledByRealSizeAndNeverWithout)
+{
+    // Per UV no frame finds islands; the first one by real size does, once,
+    // and fins made before it are made again with the islands' sizes: the
+    // frame is the one a renderer tiling by size from the start draws.
+    fur::Preset preset = *fur::findBuiltinPreset("timber-wolf");
+    preset.fins.strength = 1.0;
+    const fur::Mesh sphere = fur::makeUvSphere();
+    load(preset, sphere);
+    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    fur::FrameStats stats;
+    render(f, 128, 128, &stats);
+    EXPECT_EQ(stats.finDrawCalls, 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).islandSizes, 0);
+    preset.textures.tileSize = 9.0;
+    m_renderer->setPreset(preset);
+    EXPECT_TRUE(furMatchesReference(preset, sphere, fur::loadMaterialTextures(preset.textures, ""), f,
+                                    "tiling-fins-after"));
+    const fur::Image switched = render(f, 128, 128);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).islandSizes, 1);
+    fur::Renderer fresh;
+    fresh.setPreset(preset);
+    fresh.setMesh(sphere);
+    fresh.setTextures(fur::loadMaterialTextures(preset.textures, ""));
+    fur::OffscreenFramebuffer target(128, 128);
+    fresh.render(f, {target.framebuffer(), 0, 0, 128, 128});
+    EXPECT_EQ(furtest::maxAbsDifference(switched, target.read()), 0.0);
+}

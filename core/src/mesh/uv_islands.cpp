@@ -7,7 +7,6 @@
 #include <bit>
 #include <cmath>
 #include <numeric>
-#include <tuple>
 #include <unordered_map>
 
 namespace fur {
@@ -82,20 +81,25 @@ std::vector<float> UvIslands::vertexUnitsPerUv() const
 
 UvIslands findUvIslands(const Mesh& mesh)
 {
-    const std::size_t triangles = mesh.triangleCount();
+    return findUvIslands(mesh.positions, mesh.uvs, mesh.indices, mesh.parts);
+}
+
+UvIslands findUvIslands(const std::vector<glm::vec3>& positions, const std::vector<glm::vec2>& uvs,
+                        const std::vector<std::uint32_t>& indices, const std::vector<MeshPart>& parts)
+{
+    const std::size_t triangles = indices.size() / 3;
     std::vector<std::uint32_t> partOf(triangles, 0);
-    for (std::size_t p = 0; p < mesh.parts.size(); ++p)
-        std::fill_n(partOf.begin() + mesh.parts[p].firstIndex / 3, mesh.parts[p].indexCount / 3,
-                    std::uint32_t(p));
+    for (std::size_t p = 0; p < parts.size(); ++p)
+        std::fill_n(partOf.begin() + parts[p].firstIndex / 3, parts[p].indexCount / 3, std::uint32_t(p));
 
     TriangleSets sets(triangles);
-    const std::vector<std::uint32_t> welded = weldedVertices(mesh.positions);
+    const std::vector<std::uint32_t> welded = weldedVertices(positions);
     constexpr std::uint32_t kNone = ~0u;
-    std::vector<std::uint32_t> firstTriangleOf(mesh.vertexCount(), kNone);
+    std::vector<std::uint32_t> firstTriangleOf(positions.size(), kNone);
     std::unordered_map<EdgeKey, std::uint32_t, EdgeKeyHash> firstTriangleOfEdge;
     firstTriangleOfEdge.reserve(triangles * 3);
     for (std::uint32_t t = 0; t < triangles; ++t) {
-        const std::uint32_t* corner = &mesh.indices[std::size_t(t) * 3];
+        const std::uint32_t* corner = &indices[std::size_t(t) * 3];
         for (int c = 0; c < 3; ++c) {
             std::uint32_t& first = firstTriangleOf[corner[c]];
             if (first == kNone)
@@ -107,7 +111,7 @@ UvIslands findUvIslands(const Mesh& mesh)
                 continue; // no edge: both ends at one place
             if (welded[a] > welded[b])
                 std::swap(a, b);
-            const glm::vec2 ua = mesh.uvs[a], ub = mesh.uvs[b];
+            const glm::vec2 ua = uvs[a], ub = uvs[b];
             const EdgeKey key{
                 welded[a], welded[b], {bitsOf(ua.x), bitsOf(ua.y), bitsOf(ub.x), bitsOf(ub.y)}, partOf[t]};
             const auto [it, inserted] = firstTriangleOfEdge.try_emplace(key, t);
@@ -118,17 +122,16 @@ UvIslands findUvIslands(const Mesh& mesh)
 
     UvIslands out;
     std::vector<std::uint32_t> islandOfRoot(triangles, kNone);
-    out.vertexIsland.assign(mesh.vertexCount(), UvIslands::kNoIsland);
+    out.vertexIsland.assign(positions.size(), UvIslands::kNoIsland);
     for (std::uint32_t t = 0; t < triangles; ++t) {
         std::uint32_t& island = islandOfRoot[sets.find(t)];
         if (island == kNone) {
             island = std::uint32_t(out.islands.size());
             out.islands.push_back({.part = partOf[t]});
         }
-        const std::uint32_t* corner = &mesh.indices[std::size_t(t) * 3];
-        const glm::dvec3 p0(mesh.positions[corner[0]]), p1(mesh.positions[corner[1]]),
-            p2(mesh.positions[corner[2]]);
-        const glm::dvec2 u0(mesh.uvs[corner[0]]), u1(mesh.uvs[corner[1]]), u2(mesh.uvs[corner[2]]);
+        const std::uint32_t* corner = &indices[std::size_t(t) * 3];
+        const glm::dvec3 p0(positions[corner[0]]), p1(positions[corner[1]]), p2(positions[corner[2]]);
+        const glm::dvec2 u0(uvs[corner[0]]), u1(uvs[corner[1]]), u2(uvs[corner[2]]);
         const glm::dvec2 du = u1 - u0, dv = u2 - u0;
         UvIsland& is = out.islands[island];
         ++is.triangles;

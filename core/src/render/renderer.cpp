@@ -26,8 +26,8 @@ static_assert(gl::kPrefilteredUnit == GLuint(gl::StateGuard::kArrayTextureUnit),
 
 // Draws the frame into `target` (the caller's, or the float blend target)
 // pass by pass; `callerTarget` is what the frame is remembered by.
-FrameStats renderInto(RendererState& state, const FrameParams& params, const RenderTarget& target,
-                      const RenderTarget& callerTarget)
+FrameStats renderInto(RendererState& state, const FrameParams& params, const std::optional<ShellPlan>& plan,
+                      const RenderTarget& target, const RenderTarget& callerTarget)
 {
     // Remember the frame only once it was drawn: after a throw (a shader
     // variant that fails to compile) the next frame must be tried again.
@@ -45,7 +45,7 @@ FrameStats renderInto(RendererState& state, const FrameParams& params, const Ren
 
     FrameStats stats;
     beginTarget(params, target);
-    const std::optional<FrameSetup> frame = setUpFrame(state, params, target, stats);
+    const std::optional<FrameSetup> frame = setUpFrame(state, params, target, plan, stats);
     if (!frame)
         return stats;
     state.blocks.bindFrame(frameBlock(state, *frame));
@@ -221,10 +221,14 @@ bool Renderer::frameWouldChange(const FrameParams& params, const RenderTarget& t
 FrameStats Renderer::render(const FrameParams& params, const RenderTarget& target)
 {
     const gl::StateGuard guard;
-    if (!blendsInFloat(*m_state, params, target))
-        return renderInto(*m_state, params, target, target);
+    const std::optional<ShellPlan> plan = planFrame(*m_state, params, target);
+    // Half float where asked or where a close-up adds shells; the float
+    // target is the caller's size, so the plan holds for it too.
+    const bool nonEmpty = target.width > 0 && target.height > 0;
+    if (!nonEmpty || (params.precision == BlendPrecision::Target && !(plan && plan->added)))
+        return renderInto(*m_state, params, plan, target, target);
     const RenderTarget blend = m_state->floatTarget.begin(target, !params.clear);
-    FrameStats stats = renderInto(*m_state, params, blend, target);
+    FrameStats stats = renderInto(*m_state, params, plan, blend, target);
     m_state->floatTarget.resolveInto(target);
     stats.floatBlended = true;
     return stats;

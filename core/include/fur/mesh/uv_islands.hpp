@@ -39,5 +39,8 @@ struct UvIslands {
 // or when they share a vertex (so every vertex is in one island). Parts
 // never share an island but through a shared vertex.
 UvIslands findUvIslands(const Mesh& mesh);
+// ... from a mesh's arrays (Mesh's fields of those names; no parts: one).
+UvIslands findUvIslands(const std::vector<glm::vec3>& positions, const std::vector<glm::vec2>& uvs,
+                        const std::vector<std::uint32_t>& indices, const std::vector<MeshPart>& parts);
 
 } // namespace fur

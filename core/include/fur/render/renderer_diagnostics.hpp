@@ -65,6 +65,9 @@ struct UploadCounts {
     // fins) and their triangles (once per arrangement of parts).
     int finMeshes = 0;
     int finArrangements = 0;
+    // The UV islands' sizes (attribute 11): once per mesh, on its first
+    // frame tiled by real size; never for a mesh no such preset draws.
+    int islandSizes = 0;
     // Prefiltered shells' arrays (fur/render/prefiltered_shells.hpp): one
     // per drawn count, made again only when the diffuse, the mask, the ramp
     // or the authored count change.

@@ -196,13 +196,6 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(tangents.size() * sizeof(glm::vec4)), tangents.data(),
                  GL_STATIC_DRAW);
     tangentAttribute(g.tangents.id());
-    // The same for the islands' sizes (attribute 11): tiling by real size.
-    const std::vector<float> unitsPerUv = findUvIslands(mesh).vertexUnitsPerUv();
-    g.unitsPerUv = createBuffer();
-    glBindBuffer(GL_ARRAY_BUFFER, g.unitsPerUv.id());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(unitsPerUv.size() * sizeof(float)), unitsPerUv.data(),
-                 GL_STATIC_DRAW);
-    unitsPerUvAttribute(g.unitsPerUv.id());
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     g.indexCount = GLsizei(mesh.indices.size());
@@ -210,6 +203,7 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.deformationBounds = DeformationBounds(mesh);
     g.storedIndices = mesh.indices;
     g.positions = mesh.positions;
+    g.uvs = mesh.uvs;
     g.vertexCount = GLsizei(mesh.vertexCount());
     g.parts = mesh.parts;
     g.materials = mesh.materials;
@@ -230,12 +224,29 @@ GpuMesh::Doubled GpuMesh::doubled() const
     }
     d.tangents = twice(tangents, GLsizeiptr(vertexCount) * GLsizeiptr(sizeof(glm::vec4)));
     tangentAttribute(d.tangents.id());
-    d.unitsPerUv = twice(unitsPerUv, GLsizeiptr(vertexCount) * GLsizeiptr(sizeof(float)));
-    unitsPerUvAttribute(d.unitsPerUv.id());
+    if (unitsPerUv) {
+        d.unitsPerUv = twice(unitsPerUv, GLsizeiptr(vertexCount) * GLsizeiptr(sizeof(float)));
+        unitsPerUvAttribute(d.unitsPerUv.id());
+    }
     d.indices = createBuffer();
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d.indices.id());
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     return d;
+}
+
+bool GpuMesh::ensureUnitsPerUv()
+{
+    glBindVertexArray(vertexArray.id());
+    if (unitsPerUv)
+        return false;
+    // Islands in the stored order of the triangles, which the parts' ranges index.
+    const std::vector<float> values = findUvIslands(positions, uvs, storedIndices, parts).vertexUnitsPerUv();
+    unitsPerUv = createBuffer();
+    glBindBuffer(GL_ARRAY_BUFFER, unitsPerUv.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(values.size() * sizeof(float)), values.data(), GL_STATIC_DRAW);
+    unitsPerUvAttribute(unitsPerUv.id());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    return true;
 }
 
 bool GpuMesh::arrangeParts(const std::vector<std::uint32_t>& bare)

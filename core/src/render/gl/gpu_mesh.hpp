@@ -43,8 +43,11 @@ struct GpuMesh {
     std::size_t paletteSize = 0;
     std::size_t morphWeightCount = 0;
     Buffer tangents; // attribute 9: xyz and handedness (fur/mesh/mesh.hpp)
-    Buffer
-        unitsPerUv; // attribute 11: the vertex's UV island's mesh units per UV unit (fur/mesh/uv_islands.hpp)
+    // Attribute 11, the vertex's UV island's mesh units per UV unit
+    // (fur/mesh/uv_islands.hpp): made on the first frame tiled by real size
+    // (ensureUnitsPerUv), from the mesh's UVs kept for it.
+    Buffer unitsPerUv;
+    std::vector<glm::vec2> uvs;
     Buffer deformation;
     Buffer morphDeltas;
     Texture morphDeltaTexture;
@@ -84,11 +87,17 @@ struct GpuMesh {
 
     static GpuMesh upload(const Mesh& mesh);
 
+    // Makes attribute 11 where it is not yet (the islands found once per
+    // mesh); returns whether it did, when a doubled() copy made before lacks
+    // it. Leaves the mesh's vertex array bound.
+    bool ensureUnitsPerUv();
+
     // The vertices twice in a vertex array of their own, vertex i + n a
     // copy of vertex i (n = vertexCount), copied on the GPU, with attributes
     // as this mesh's, and an empty index buffer bound to it (the fins':
     // gpu_fins.hpp). The pose's buffer textures serve the copies as well:
-    // their morph ranges are the originals'. Leaves its vertex array bound.
+    // their morph ranges are the originals'; attribute 11 where the mesh has
+    // it. Leaves its vertex array bound.
     struct Doubled {
         VertexArray vertexArray;
         Buffer vertices, deformation, tangents, unitsPerUv, indices;

@@ -117,39 +117,33 @@ bool posedFrame(const gl::GpuMesh& mesh, const FrameParams& params)
     return !params.pose.empty() && (mesh.skinned || mesh.morphed);
 }
 
-// The frame's shell plan: the posed mesh's bounds decide culling and the
-// LOD's shell count.
-ShellPlan planFrame(const RendererState& state, const FrameParams& params, const RenderTarget& target)
+} // namespace
+
+std::optional<ShellPlan> planFrame(const RendererState& state, const FrameParams& params,
+                                   const RenderTarget& target)
 {
+    if (!state.mesh || target.width <= 0 || target.height <= 0)
+        return std::nullopt;
     const gl::GpuMesh& mesh = *state.mesh;
     const bool posed = posedFrame(mesh, params);
     checkFrameInputs(mesh, params, posed);
+    // The posed mesh's bounds decide culling and the LOD's shell count.
     const Bounds bounds = posed ? mesh.deformationBounds.at(params.pose) : mesh.bounds;
     return planShells(state.preset, params, bounds, state.maxima(), target.width, target.height);
 }
 
-} // namespace
-
-bool blendsInFloat(const RendererState& state, const FrameParams& params, const RenderTarget& target)
-{
-    if (target.width <= 0 || target.height <= 0)
-        return false; // nothing to draw, nothing to allocate
-    if (params.precision == BlendPrecision::Float)
-        return true;
-    return state.mesh && planFrame(state, params, target).added;
-}
-
 std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& params,
-                                     const RenderTarget& target, FrameStats& stats)
+                                     const RenderTarget& target, const std::optional<ShellPlan>& planned,
+                                     FrameStats& stats)
 {
-    if (!state.mesh || target.width <= 0 || target.height <= 0)
+    if (!planned)
         return std::nullopt;
     const Preset& preset = state.preset;
     gl::GpuMesh& mesh = *state.mesh;
     FrameSetup setup{params, target};
     setup.posed = posedFrame(mesh, params);
     ShellPlan& plan = setup.plan;
-    plan = planFrame(state, params, target);
+    plan = *planned;
     if (!state.skipInvisible) {
         plan.culled = false;
         plan.instances = plan.drawn;
@@ -189,6 +183,12 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
     setup.mvp = glm::mat4(params.camera.projection(aspect) * params.camera.view() * setup.model);
     setup.mirrored = glm::determinant(glm::dmat3(params.model)) < 0.0;
 
+    // Tiled by real size: the islands' sizes, made once; fins doubled before
+    // they were are made again with them.
+    if (preset.textures.tilesBySize() && mesh.ensureUnitsPerUv()) {
+        ++state.uploads.islandSizes;
+        state.fins.reset();
+    }
     glBindVertexArray(mesh.vertexArray.id());
     bindSlotTextures(state);
     setup.skin = setup.posed && mesh.skinned;

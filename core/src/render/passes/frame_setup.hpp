@@ -61,17 +61,21 @@ const void* firstIndex(const gl::GpuMesh::MaterialRange& range);
 // Binds the target and clears it (depth too) where the frame asks.
 void beginTarget(const FrameParams& params, const RenderTarget& target);
 
-// Whether the frame's shells blend in half float: asked for, or a close-up
-// whose shell plan adds shells (each added one is fainter than 8 bits keep:
-// docs/preset-format.md, "Close-ups add shells"). Throws as setUpFrame.
-bool blendsInFloat(const RendererState& state, const FrameParams& params, const RenderTarget& target);
+// The frame's shell plan (fur/render/shell_plan.hpp), made once a frame:
+// it also decides the blending (a close-up's added shells blend in half
+// float: each is fainter than 8 bits keep, docs/preset-format.md, "Close-ups
+// add shells"). nullopt where nothing is drawn (no mesh, an empty target).
+// Throws fur::Error for a pose that is not the mesh's or a fur scale that
+// is not finite and positive.
+std::optional<ShellPlan> planFrame(const RendererState& state, const FrameParams& params,
+                                   const RenderTarget& target);
 
-// Plans the frame into `stats` and, where anything of it is in view, binds
-// what the passes read and returns what they draw from; nullopt when nothing
-// is drawn (no mesh, an empty target, the fur outside the view). Throws
-// fur::Error for a pose that is not the mesh's or a fur scale that is not
-// finite and positive.
+// Sets the frame up by `plan` (planFrame's for it) into `stats` and, where
+// anything of it is in view, binds what the passes read and returns what
+// they draw from; nullopt when nothing is drawn (no plan, the fur outside
+// the view).
 std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& params,
-                                     const RenderTarget& target, FrameStats& stats);
+                                     const RenderTarget& target, const std::optional<ShellPlan>& plan,
+                                     FrameStats& stats);
 
 } // namespace fur
