@@ -10,7 +10,9 @@
 // FUR_MESH_COLOUR when uDiffuse is a mesh material's base colour (the
 // diffuse slot's source "mesh", and every bare part): read with the mesh's
 // own UVs, not the preset's tiling; FUR_TILE_BY_SIZE when that tiling is
-// by each UV island's real size (modules/tiling.glsl); FUR_STRAND_SHAPE for shaped strands
+// by each UV island's real size (modules/tiling.glsl), FUR_TRIPLANAR when
+// it is on the rest pose's axis planes (modules/triplanar.glsl: this
+// fragment's colour made on each plane and blended); FUR_STRAND_SHAPE for shaped strands
 // (taper, length variation, density, curl, clumping: docs/strand-shape.md);
 // FUR_FINS for the fin pass: the strands beside a mesh edge seen from the
 // side, faded towards the surface's face-on views (docs/strand-shape.md);
@@ -32,12 +34,30 @@
 in vec2 vUv;
 in vec4 vColour;
 
+// The tiled slots' UV that this evaluation of the fragment reads at and
+// differentiates: vUv, or under FUR_TRIPLANAR one axis plane's
+// (triplanarColour). Every tiled read below goes through it.
+vec2 gUv;
+
+#ifdef FUR_TRIPLANAR
+#include "triplanar.glsl"
+in vec3 vTriplanarPoint;   // the rest-pose point in tiles (modules/tiling.glsl)
+in vec3 vTriplanarWeights; // each plane's share, per vertex, interpolated
+#endif
+
 uniform sampler2D uDiffuse;
 #if defined(FUR_MESH_COLOUR) && defined(FUR_TILE_BY_SIZE)
 in float vMeshUvPerTiled; // modules/tiling.glsl: the island's tiling undone
 vec4 diffuseAt(vec2 uv)
 {
     return texture(uDiffuse, (uv - uUvOffset) * vMeshUvPerTiled);
+}
+#elif defined(FUR_MESH_COLOUR) && defined(FUR_TRIPLANAR)
+// A plane's UV says nothing of the mesh's: its colour is read where the
+// fragment is, at vUv (the per-UV tiling) undone.
+vec4 diffuseAt(vec2 planeUv)
+{
+    return texture(uDiffuse, vUv * uMeshUvScale + uMeshUvOffset);
 }
 #elif defined(FUR_MESH_COLOUR)
 vec4 diffuseAt(vec2 uv)
@@ -106,13 +126,13 @@ noperspective in vec2 vGroupSpan; // window pixels the group's shells spread ove
 vec4 prefilteredLayer()
 {
     vec2 size = vec2(textureSize(uPrefiltered, 0).xy);
-    vec2 dx = dFdx(vUv) * size;
-    vec2 dy = dFdy(vUv) * size;
+    vec2 dx = dFdx(gUv) * size;
+    vec2 dy = dFdy(gUv) * size;
     float spread = length(dx * vGroupSpan.x + dy * vGroupSpan.y) * uSpanFilter;
     float footprint = uFootprintFilter ? max(length(dx), length(dy)) : 0.0;
     float width = max(spread, footprint);
     float lod = width > 0.0 ? log2(width) : -1.0;
-    return textureLod(uPrefiltered, vec3(vUv, vPrefilteredLayer), lod);
+    return textureLod(uPrefiltered, vec3(gUv, vPrefilteredLayer), lod);
 }
 
 #ifdef FUR_PREFILTERED_STACK
@@ -135,8 +155,8 @@ vec4 prefilteredStack()
 {
     const int layers = FUR_PREFILTERED_STACK;
     vec2 size = vec2(textureSize(uPrefiltered, 0).xy);
-    vec2 uvDx = dFdx(vUv);
-    vec2 uvDy = dFdy(vUv);
+    vec2 uvDx = dFdx(gUv);
+    vec2 uvDy = dFdy(gUv);
     float authored = float(uAuthored);
     vec2 uvStep = (uvDx * vGroupSpan.x + uvDy * vGroupSpan.y) / max(authored - 1.0, 1.0);
     // Each layer's level is log2 of the larger of its spread (its group's
@@ -153,7 +173,7 @@ vec4 prefilteredStack()
     float begin = 0.0;
     for (int k = 0; k < layers; ++k) {
         float end = floor((float(k + 1) * authored + float(layers) - 0.5) / float(layers));
-        vec2 uv = vUv - uvStep * (middle - 0.5 * (begin + end - 1.0));
+        vec2 uv = gUv - uvStep * (middle - 0.5 * (begin + end - 1.0));
         float lod = max(logStep + log2(max(end - 1.0 - begin, kNoWidth)), logFootprint);
         vec4 layer = textureLod(uPrefiltered, vec3(uv, float(k)), lod);
         premultiplied = layer + premultiplied * (1.0 - layer.a);
@@ -264,11 +284,11 @@ float shapedStrand(vec2 uv, float h, float footprint)
     return t.r * smoothstep(threshold - w, threshold + w, t.r);
 }
 
-// Mask texels a pixel spans at vUv (the larger of the two axes).
+// Mask texels a pixel spans at gUv (the larger of the two axes).
 float strandFootprint()
 {
     vec2 size = vec2(textureSize(uAlphaMap, 0)) * uStrandDensity;
-    return max(length(dFdx(vUv) * size), length(dFdy(vUv) * size));
+    return max(length(dFdx(gUv) * size), length(dFdy(gUv) * size));
 }
 #endif
 
@@ -280,7 +300,7 @@ const int kFinDepth = 8; // mask texels through the fur beside the edge
 const float kFinCutoff = 1.0 / 1024.0;
 in float vFinFade;
 
-// What a fin shows at vUv and its height: the strands on the mask within
+// What a fin shows at gUv and its height: the strands on the mask within
 // kFinDepth / 2 texels either side of the fin's edge, seen from the side,
 // as 1 - the light through them all. On a fin the UV changes only along
 // its edge, so the larger of its derivatives gives the edge's direction.
@@ -292,14 +312,14 @@ float finSideView()
 #else
     vec2 size = vec2(textureSize(uAlphaMap, 0));
 #endif
-    vec2 dx = dFdx(vUv) * size;
-    vec2 dy = dFdy(vUv) * size;
+    vec2 dx = dFdx(gUv) * size;
+    vec2 dy = dFdy(gUv) * size;
     vec2 along = dot(dx, dx) >= dot(dy, dy) ? dx : dy;
     float l = length(along);
     vec2 across = l > 0.0 ? vec2(-along.y, along.x) / (l * size) : vec2(1.0, 0.0) / size;
     float clear = 1.0;
     for (int k = 0; k < kFinDepth; ++k) {
-        vec2 uv = vUv + across * (float(k) - 0.5 * float(kFinDepth - 1));
+        vec2 uv = gUv + across * (float(k) - 0.5 * float(kFinDepth - 1));
 #ifdef FUR_STRAND_SHAPE
         float c = shapedStrand(uv, vHeight, footprint);
 #else
@@ -390,7 +410,7 @@ float secondaryMask(float strand)
 #if defined(FUR_MASK_STRAND)
     return strand;
 #elif defined(FUR_MASK_NOISE)
-    return maskNoise(vUv);
+    return maskNoise(gUv);
 #else
     return 1.0;
 #endif
@@ -409,15 +429,15 @@ vec4 shellGroup()
 #ifdef FUR_STRAND_SHAPE
     float footprint = strandFootprint();
 #endif
-    vec2 uvDx = dFdx(vUv);
-    vec2 uvDy = dFdy(vUv);
+    vec2 uvDx = dFdx(gUv);
+    vec2 uvDy = dFdy(gUv);
     vec2 uvStep = vec2(0.0);
     if (vGroupEnd - vGroupBegin > 1)
         uvStep = (uvDx * vGroupSpan.x + uvDy * vGroupSpan.y) / float(vGroupEnd - 1 - vGroupBegin);
     vec3 premultiplied = vec3(0.0);
     float alpha = 0.0;
 #ifdef FUR_LIT
-    StrandLight light = lightStrand(secondaryMask(texture(uAlphaMap, vUv).r));
+    StrandLight light = lightStrand(secondaryMask(texture(uAlphaMap, gUv).r));
 #endif
     // Inner first, as instances are drawn. Shell j lies (end - 1 - j) steps
     // in: what it shows here is the texel that many steps back along the span.
@@ -425,7 +445,7 @@ vec4 shellGroup()
     // every 2x2 quad: texture()'s implicit derivatives stay defined (and
     // cost less than textureGrad on llvmpipe).
     for (int j = vGroupBegin; j < vGroupEnd; ++j) {
-        vec2 uv = vUv - uvStep * float(vGroupEnd - 1 - j);
+        vec2 uv = gUv - uvStep * float(vGroupEnd - 1 - j);
         // As one authored shell's fragment: diffuse * ramp, alpha times the
         // mask, each clamped only at the end.
         // (Shaped strands never pack: their strand below is shapedStrand's,
@@ -451,47 +471,81 @@ vec4 shellGroup()
 }
 #endif
 
-void main()
+// What this fragment shows at gUv, before the opacity correction.
+vec4 furColour()
 {
 #if defined(FUR_PREFILTERED_STACK)
     vec4 layer = prefilteredStack();
-    vec4 colour = vec4(layer.a > 0.0 ? layer.rgb / layer.a : vec3(0.0), layer.a);
+    return vec4(layer.a > 0.0 ? layer.rgb / layer.a : vec3(0.0), layer.a);
 #elif defined(FUR_PREFILTERED)
     vec4 layer = prefilteredLayer();
-    vec4 colour = vec4(layer.a > 0.0 ? layer.rgb / layer.a : vec3(0.0), layer.a);
+    return vec4(layer.a > 0.0 ? layer.rgb / layer.a : vec3(0.0), layer.a);
 #elif defined(FUR_SHELL_GROUPS)
-    vec4 colour = shellGroup();
-#else
-#ifdef FUR_SHELLS
+    return shellGroup();
+#elif defined(FUR_SHELLS)
     vec4 texel;
     float strand;
-    shellTexels(vUv, texel, strand);
+    shellTexels(gUv, texel, strand);
     vec4 colour = texel * vColour;
 #if defined(FUR_FINS)
     colour.a *= uFinStrength * vFinFade;
     colour.a = colour.a < kFinCutoff ? 0.0 : colour.a * finSideView();
 #elif defined(FUR_STRAND_SHAPE)
-    colour.a *= shapedStrand(vUv, vHeight, strandFootprint());
+    colour.a *= shapedStrand(gUv, vHeight, strandFootprint());
 #else
     colour.a *= strand;
 #endif
 #ifdef FUR_LIT
     colour.rgb = litStrand(colour.rgb, lightStrand(secondaryMask(strand)), vOcclusion);
 #endif
+    return colour;
 #else
     // A bare part's vColour is white: its material's colour is uDiffuse.
-    vec4 colour = diffuseAt(vUv) * vColour;
+    vec4 colour = diffuseAt(gUv) * vColour;
 #ifdef FUR_LIT
     // The base mesh: Lambert of its own colour, occluded as the root.
     colour.rgb *= vOcclusion * vDiffuse;
 #endif
+    return colour;
 #endif
-#ifdef FUR_OPACITY_CORRECTION
+}
+
+#ifdef FUR_TRIPLANAR
+// The three planes' colours blended by their shares, premultiplied, each
+// clamped as the blend clamps it. A plane whose share is 0 all over the
+// primitive is skipped; the test gives all four pixels of a quad one answer
+// (a share that is not 0 somewhere on a triangle varies over it, so its
+// fwidth is not 0 there), so the reads' implicit derivatives stay defined.
+vec4 triplanarColour()
+{
+    vec4 sum = vec4(0.0);
+    for (int k = 0; k < 3; ++k) {
+        float w = vTriplanarWeights[k];
+        float spread = fwidth(w); // outside the branch: derivatives in uniform control flow
+        if (w > 0.0 || spread > 0.0) {
+            gUv = triplanarUv(vTriplanarPoint, k);
+            vec4 c = furColour();
+            float a = max(w, 0.0) * clamp(c.a, 0.0, 1.0);
+            sum += vec4(clamp(c.rgb, 0.0, 1.0) * a, a);
+        }
+    }
+    return vec4(sum.a > 0.0 ? sum.rgb / sum.a : vec3(0.0), sum.a);
+}
+#endif
+
+void main()
+{
+#ifdef FUR_TRIPLANAR
+    vec4 colour = triplanarColour();
+#else
+    gUv = vUv;
+    vec4 colour = furColour();
+#endif
+#if defined(FUR_OPACITY_CORRECTION) && !defined(FUR_SHELL_GROUPS) && !defined(FUR_PREFILTERED)
     // M shells drawn for N authored keep the look of N: 1 - (1 - a)^(N/M).
     // a is clamped first, so a = 1 gives pow(0, k > 0) = 0, never NaN.
     float a = clamp(colour.a, 0.0, 1.0);
     colour.a = 1.0 - pow(1.0 - a, uOpacityExponent);
-#endif
 #endif
 #ifdef FUR_INJECT_NAN
     // A test's mutation (Renderer::ShaderChecks): a NaN made at run time,

@@ -8,6 +8,7 @@
 #include <fur/image/image_metrics.hpp>
 #include <fur/material/material_textures.hpp>
 #include <fur/mesh/shapes.hpp>
+#include <fur/mesh/uv_islands.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/fill_rate.hpp>
@@ -271,6 +272,48 @@ CloseUpComparison closeUpComparison(Bench& bench, const fur::Preset& preset, con
     const fur::Image reference = bench.referenceImage(converged);
     c.psnrAuthored = fur::compareImages(timed.first, reference).psnr;
     c.psnrRule = fur::compareImages(timed.second, reference).psnr;
+    return c;
+}
+
+// The tiled slots per UV, by real size and triplanar on a sphere
+// (ProjectionComparison), with the frame without shells, timed in turn.
+ProjectionComparison projectionComparison(Bench& bench, const fur::Preset& preset, fur::FrameParams frame,
+                                          int width, int height)
+{
+    const fur::Mesh sphere = fur::makeUvSphere();
+    ProjectionComparison c;
+    c.preset = preset.name;
+    // The tile the editor starts from: a demo box face's preset units per
+    // UV unit over uvScale's U, so the strands are the size they are there.
+    c.tileSize =
+        fur::findUvIslands(fur::makeRoundedBox()).islands[0].unitsPerUv() / preset.textures.uvScale.x;
+    fur::Preset bySize = preset;
+    bySize.textures.tileSize = c.tileSize;
+    fur::Preset triplanar = bySize;
+    triplanar.textures.projection = fur::TextureProjection::Triplanar;
+    const fur::Preset layouts[] = {withoutShells(preset), preset, bySize, triplanar};
+    const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+    bench.renderer().setMesh(sphere);
+    bench.renderer().setTextures(textures);
+    frame.shellCount = 0;
+    std::vector<double> ms[4];
+    fur::Image triplanarImage;
+    for (int round = 0; round < 3; ++round)
+        for (int k = 0; k < 4; ++k) {
+            BenchRow timing;
+            bench.renderer().setPreset(layouts[k]);
+            const fur::Image image = bench.timed(frame, timing);
+            ms[k].push_back(timing.medianMs);
+            if (k == 3)
+                triplanarImage = image;
+        }
+    c.noShellsMs = median(ms[0]);
+    c.perUvMs = median(ms[1]);
+    c.bySizeMs = median(ms[2]);
+    c.triplanarMs = median(ms[3]);
+    c.psnrCpu = fur::compareImages(triplanarImage,
+                                   fur::renderReference(triplanar, sphere, textures, frame, width, height))
+                    .psnr;
     return c;
 }
 
@@ -674,6 +717,14 @@ int bench(const BenchOptions& o)
         frame.model = fur::turntable(0.5);
         frame.timeSeconds = 0.3;
         report.skins.push_back(skinComparison(bench, *preset, frame, width, height));
+        // Each preset's tiled slots per UV, by real size and triplanar.
+        for (const std::string& id : presets) {
+            report.projections.push_back(
+                projectionComparison(bench, *fur::findBuiltinPreset(id), frame, width, height));
+            const ProjectionComparison& c = report.projections.back();
+            std::cerr << "triplanar, " << c.preset << ": " << c.triplanarMs << " ms (by size " << c.bySizeMs
+                      << ", per UV " << c.perUvMs << ", no shells " << c.noShellsMs << ")\n";
+        }
         std::cerr << "skinned against static (" << report.skins.back().triangles
                   << " triangles): " << report.skins.back().skinnedMs << " / " << report.skins.back().staticMs
                   << " ms\n";
@@ -709,10 +760,12 @@ preset on a 10k-triangle sphere skinned to two transforms against the same shape
 and each preset with and without fins (its own, or strength 0.5 fade 4) in the silhouette band
 (the pixels the fins change), against 256 shells without and with the same fins; and each
 preset close up (the demo camera at 0.15 of its distance) at its authored count
-against the close-up rule's added shells, both against 256 shells.
+against the close-up rule's added shells, both against 256 shells; and each preset on a UV
+sphere with its tiled slots per UV, by real size and triplanar (the tile its uvScale gives
+on the demo box), each against the frame without shells.
 
 Writes DIR/results.csv, DIR/floors.csv, DIR/lit.csv, DIR/skin.csv, DIR/fins.csv, DIR/probes.csv,
-DIR/closeup.csv, DIR/results.md and DIR/time-vs-error.png.)");
+DIR/closeup.csv, DIR/projection.csv, DIR/results.md and DIR/time-vs-error.png.)");
     app->add_option("--out", o->out, "results folder")->required()->type_name("DIR");
     app->add_flag("--quick", o->quick, "Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames");
     app->add_option("--size", o->size, "image size (default 1280x720)")->check(sizeCheck())->type_name("WxH");

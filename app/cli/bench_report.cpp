@@ -181,6 +181,18 @@ std::string markdown(const BenchReport& r)
           << c.ruleShells << " | " << number(c.authoredMs, 2) << " | " << number(c.ruleMs, 2) << " | "
           << number(c.ruleMs / std::max(c.authoredMs, 1e-9), 2) << "x | " << number(c.psnrAuthored, 2)
           << " | " << number(c.psnrRule, 2) << " | " << number(c.psnrRule - c.psnrAuthored, 2) << " |\n";
+    s << "\n## Tiled slots per UV, by real size and triplanar\n\n"
+      << "Each preset on a UV sphere near, at its authored count: the tiled slots per UV (its uvScale), by "
+         "real size at the UVs and projected triplanar (tileSize: what its uvScale gives on the demo box), "
+         "timed in turn with the frame without shells; the shell pass is a frame less that one.\n\n"
+      << "| preset | tile cm | no shells ms | per UV ms | by size ms | triplanar ms | triplanar / by size "
+         "(shell pass) | triplanar / per UV (shell pass) | triplanar vs CPU dB |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
+    for (const ProjectionComparison& c : r.projections)
+        s << "| " << c.preset << " | " << number(c.tileSize, 2) << " | " << number(c.noShellsMs, 2) << " | "
+          << number(c.perUvMs, 2) << " | " << number(c.bySizeMs, 2) << " | " << number(c.triplanarMs, 2)
+          << " | " << number(c.passRatio(c.triplanarMs, c.bySizeMs), 2) << "x | "
+          << number(c.passRatio(c.triplanarMs, c.perUvMs), 2) << "x | " << number(c.psnrCpu, 2) << " |\n";
     s << "\n## Where a shell fragment's time goes\n\n"
       << "Each preset's near frame at its authored count with one part of the shell pass taken out or "
          "changed, timed in turn with the frame as drawn (its time beside it); per shell fragment written "
@@ -254,6 +266,19 @@ std::string closeUpCsv(const BenchReport& r)
           << number(c.authoredMs, 3) << "," << number(c.ruleMs, 3) << ","
           << number(c.ruleMs / std::max(c.authoredMs, 1e-9), 3) << "," << number(c.psnrAuthored, 2) << ","
           << number(c.psnrRule, 2) << "\n";
+    return s.str();
+}
+
+std::string projectionCsv(const BenchReport& r)
+{
+    std::ostringstream s;
+    s << "preset,tile_cm,no_shells_ms,per_uv_ms,by_size_ms,triplanar_ms,pass_ratio_to_by_size,"
+         "pass_ratio_to_per_uv,psnr_cpu_db\n";
+    for (const ProjectionComparison& c : r.projections)
+        s << c.preset << "," << number(c.tileSize, 3) << "," << number(c.noShellsMs, 3) << ","
+          << number(c.perUvMs, 3) << "," << number(c.bySizeMs, 3) << "," << number(c.triplanarMs, 3) << ","
+          << number(c.passRatio(c.triplanarMs, c.bySizeMs), 3) << ","
+          << number(c.passRatio(c.triplanarMs, c.perUvMs), 3) << "," << number(c.psnrCpu, 2) << "\n";
     return s.str();
 }
 
@@ -350,9 +375,12 @@ std::vector<std::string> writeBenchReport(const BenchReport& report, const std::
     fur::writeFileAtomically(probesPath, probesCsv(report));
     const std::string closeUpPath = (std::filesystem::path(folder) / "closeup.csv").string();
     fur::writeFileAtomically(closeUpPath, closeUpCsv(report));
+    const std::string projectionPath = (std::filesystem::path(folder) / "projection.csv").string();
+    fur::writeFileAtomically(projectionPath, projectionCsv(report));
     fur::writeFileAtomically(mdPath, markdown(report));
     fur::writePng(plot(report), pngPath);
-    return {csvPath, floorsPath, litPath, skinPath, finsPath, probesPath, closeUpPath, mdPath, pngPath};
+    return {csvPath,    floorsPath,  litPath,        skinPath, finsPath,
+            probesPath, closeUpPath, projectionPath, mdPath,   pngPath};
 }
 
 } // namespace furcli

@@ -1,6 +1,7 @@
 #pragma once
 // What fur bench measured, and how it is written: CSV, Markdown and a plot.
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -110,6 +111,21 @@ struct CloseUpComparison {
     double psnrAuthored = 0.0, psnrRule = 0.0;
 };
 
+// The tiled slots' three layouts on a sphere (every normal, so every
+// blend of the triplanar planes) near, at the authored count: per UV, by
+// real size at the UVs and triplanar, each timed in turn with the frame
+// without shells; the shell pass is a frame less that one.
+struct ProjectionComparison {
+    std::string preset;
+    double tileSize = 0.0; // cm a repeat: what the preset's uvScale gives on the demo box
+    double noShellsMs = 0.0, perUvMs = 0.0, bySizeMs = 0.0, triplanarMs = 0.0;
+    double psnrCpu = 0.0; // the triplanar frame against the CPU reference
+    double passRatio(double ms, double baseMs) const
+    {
+        return (ms - noShellsMs) / std::max(baseMs - noShellsMs, 1e-9);
+    }
+};
+
 // Where a shell fragment's time goes: the preset's near frame at its
 // authored count with one part of the shell pass taken out
 // (ShellPassProbe) or changed, timed in turn with the frame as
@@ -136,10 +152,11 @@ struct BenchReport {
     std::vector<FinComparison> fins;
     std::vector<FragmentProbe> probes;
     std::vector<CloseUpComparison> closeUps;
+    std::vector<ProjectionComparison> projections;
 };
 
-// Writes results.csv, floors.csv, lit.csv, skin.csv, fins.csv, probes.csv, closeup.csv, results.md and
-// time-vs-error.png
+// Writes results.csv, floors.csv, lit.csv, skin.csv, fins.csv, probes.csv, closeup.csv, projection.csv,
+// results.md and time-vs-error.png
 // into `folder` (created if needed); returns the paths written.
 std::vector<std::string> writeBenchReport(const BenchReport& report, const std::string& folder);
 

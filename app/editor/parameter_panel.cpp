@@ -295,19 +295,25 @@ void ParameterPanel::addCustomRow(QFormLayout* form, const fur::PresetField& fie
                 [axis](fur::Preset& p, double v) { p.groom.gravityDirection[axis] = v; });
         return;
     } else if (path == "/textures/tileSize") {
-        // The tiling's two modes: per UV (uvScale, the demo's) or by real
-        // size (docs/meshes.md, "Tiling by real size"). Switched on, the tile
-        // is what uvScale's U gives on the demo box (its faces' preset units
-        // per UV unit), so the look there is kept.
+        // The tiling's three modes: per UV (uvScale, the demo's), by real
+        // size at the UVs (docs/meshes.md, "Tiling by real size") or by real
+        // size on the axis planes ("Triplanar projection"). Switched to a
+        // real size, the tile is what uvScale's U gives on the demo box (its
+        // faces' preset units per UV unit), so the look there is kept.
         static const double kDemoBoxFace = fur::findUvIslands(fur::makeRoundedBox()).islands[0].unitsPerUv();
         addChoice(
             form, QStringLiteral("textures.tiling"), tr("Tiling"),
             tr("Per UV: the tiled slots repeat uvScale times per UV unit. By real size: once per tile size "
-               "on the surface, each UV island by its own size"),
-            {{tr("per UV"), 0}, {tr("by real size (cm)"), 1}},
-            [](const fur::Preset& p) { return p.textures.tilesBySize() ? 1 : 0; },
-            [](fur::Preset& p, int bySize) {
-                if (!bySize)
+               "on the surface, each UV island by its own size. Triplanar: once per tile size on the rest "
+               "pose's three axis planes, blended by the normal: no UVs, no seams"),
+            {{tr("per UV"), 0}, {tr("by real size (cm)"), 1}, {tr("triplanar (cm)"), 2}},
+            [](const fur::Preset& p) {
+                return p.textures.triplanar() ? 2 : p.textures.tilesBySize() ? 1 : 0;
+            },
+            [](fur::Preset& p, int mode) {
+                p.textures.projection =
+                    mode == 2 ? fur::TextureProjection::Triplanar : fur::TextureProjection::Uv;
+                if (mode == 0)
                     p.textures.tileSize = 0.0;
                 else if (!p.textures.tilesBySize())
                     p.textures.tileSize =
@@ -317,10 +323,11 @@ void ParameterPanel::addCustomRow(QFormLayout* form, const fur::PresetField& fie
             form, key, label, {0.01, spec.max, spec.sliderMin, spec.sliderMax, 2, true, spec.suffix},
             [](const fur::Preset& p) { return p.textures.tileSize; },
             [](fur::Preset& p, double v) { p.textures.tileSize = std::max(v, 0.01); });
-        // One mode's controls at a time: the other's are shown, disabled.
+        // One mode's controls at a time: the others' are shown, disabled.
         m_refreshers.push_back([this](const fur::Preset& p) {
             const bool bySize = p.textures.tilesBySize();
             m_numbers.at(QStringLiteral("textures.tileSize"))->setEnabled(bySize);
+            m_numbers.at(QStringLiteral("textures.triplanarSharpness"))->setEnabled(p.textures.triplanar());
             for (const char* component : {"textures.uvScale.u", "textures.uvScale.v"})
                 m_numbers.at(QLatin1String(component))->setEnabled(!bySize);
         });

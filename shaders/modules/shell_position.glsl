@@ -27,8 +27,14 @@ float shellRoot()
     hairLength *= aLength;
 #endif
 #ifdef FUR_LENGTH_TEXTURE
-#ifdef FUR_LENGTH_MESH_UV
+#if defined(FUR_LENGTH_MESH_UV)
     hairLength *= textureLod(uLengthMap, aUv, 0.0).r; // a painted map: one value per place
+#elif defined(FUR_TRIPLANAR)
+    // The planes' values by their shares, as fur.frag blends its reads.
+    float blended = 0.0;
+    for (int k = 0; k < 3; ++k)
+        blended += vTriplanarWeights[k] * textureLod(uLengthMap, triplanarUv(vTriplanarPoint, k), 0.0).r;
+    hairLength *= blended;
 #else
     hairLength *= textureLod(uLengthMap, vUv, 0.0).r;
 #endif

@@ -4,7 +4,11 @@
 // island's mesh units per UV unit), so strands are one size on the surface
 // whatever each island's texel density; plus uvOffset. With
 // FUR_MESH_COLOUR also what undoes it per island for fur.frag's
-// diffuseAt (the mesh UV is (uv - offset) x vMeshUvPerTiled).
+// diffuseAt (the mesh UV is (uv - offset) x vMeshUvPerTiled). With
+// FUR_TRIPLANAR the tiled slots read on the rest pose's axis planes
+// instead (modules/triplanar.glsl): the point in tiles and the planes'
+// shares go to fur.frag, and vUv stays the per-UV tiling, through which the
+// mesh's own colour is read.
 
 #ifdef FUR_TILE_BY_SIZE
 layout(location = 11) in float aUnitsPerUv;
@@ -13,8 +17,21 @@ out float vMeshUvPerTiled; // one value per island: the same at each corner of a
 #endif
 #endif
 
+#ifdef FUR_TRIPLANAR
+#include "triplanar.glsl"
+// The rest pose (attributes 0 and 1, whatever skins or morphs the vertex):
+// the pattern stays on the body as it moves, and every shell of a strand
+// reads one place, so strands stand straight through the shells.
+out vec3 vTriplanarPoint;   // aPosition in tiles: x uMeshToFur x uTileScale
+out vec3 vTriplanarWeights; // the three planes' shares, summing to 1
+#endif
+
 vec2 tiledUv()
 {
+#ifdef FUR_TRIPLANAR
+    vTriplanarPoint = aPosition * (uMeshToFur * uTileScale);
+    vTriplanarWeights = triplanarWeights(aNormal);
+#endif
 #ifdef FUR_TILE_BY_SIZE
     // Repeats per UV unit; an island without UV area (0) reads one place
     // whatever the factor: 1 keeps its mesh UV recoverable.

@@ -67,6 +67,7 @@ layout(std140) uniform FurMaterial {
     float uSpanFilter;     // the prefiltered read's width per texel of the group's spread
     float uTileScale;      // 1 / the tile size (preset units per repeat): tiling by real size
     uint uClumpSeed;       // each clump's centre's place in its cell
+    float uTriplanarSharpness; // the normal's components to this power: each axis plane's share
     float uRampPosition[kMaxStops]; // the colour ramp's stops, sorted by position on the CPU
     vec4 uRampColour[kMaxStops];
 };

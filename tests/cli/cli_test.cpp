@@ -504,6 +504,22 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     }
     EXPECT_EQ(closeRows, 2);
     EXPECT_THAT(md, HasSubstr("## Close-ups add shells"));
+    // The tiled slots' layouts: one row per preset, each frame timed above
+    // the frame without shells, the triplanar frame matching the reference.
+    std::istringstream projectionLines(furtest::readFile(dir.file("results/projection.csv")));
+    std::getline(projectionLines, header);
+    EXPECT_EQ(header, "preset,tile_cm,no_shells_ms,per_uv_ms,by_size_ms,triplanar_ms,pass_ratio_to_by_size,"
+                      "pass_ratio_to_per_uv,psnr_cpu_db");
+    int projectionRows = 0;
+    for (std::string line; std::getline(projectionLines, line); ++projectionRows) {
+        const std::vector<std::string> cells = csvCells(line);
+        ASSERT_EQ(cells.size(), 9u) << line;
+        for (int i : {1, 2, 3, 4, 5, 6, 7})
+            EXPECT_GT(std::stod(cells[std::size_t(i)]), 0.0) << line;
+        EXPECT_GT(std::stod(cells[8]), 35.0) << "triplanar on the GPU against the CPU reference: " << line;
+    }
+    EXPECT_EQ(projectionRows, 2);
+    EXPECT_THAT(md, HasSubstr("## Tiled slots per UV, by real size and triplanar"));
     const fur::Image plot = fur::loadImage(dir.file("results/time-vs-error.png")).image;
     EXPECT_GT(plot.width, 100);
 }

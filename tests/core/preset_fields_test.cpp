@@ -68,8 +68,11 @@ fur::Preset withOtherValue(const fur::PresetField& f)
         for (int c = 0; c < f.components; ++c)
             f.set(p, c, otherValue(f, f.get(p, c)));
     }
+    // The rules between fields (presetRuleProblems) kept.
     if (p.length.source == fur::LengthSource::Texture)
         p.textures.length = fur::TextureSlot::fromFile("length.png");
+    if (p.textures.projection == fur::TextureProjection::Triplanar)
+        p.textures.tileSize = 4.0;
     return p;
 }
 
@@ -259,6 +262,13 @@ TEST(PresetFields, SlotsAndTheRulesAcrossFieldsAreCheckedInMemoryAsInFiles)
     p.length.source = fur::LengthSource::Texture;
     EXPECT_THAT(validationError(p), HasSubstr("/length/source: \"texture\" needs a texture"));
     EXPECT_THAT(parseError(leopardWith("/length/source", "texture")), HasSubstr("/length/source:"));
+    p = fur::defaultPreset();
+    p.textures.projection = fur::TextureProjection::Triplanar;
+    EXPECT_THAT(validationError(p), HasSubstr("/textures/projection: \"triplanar\" needs a tile size"));
+    EXPECT_THAT(parseError(leopardWith("/textures/projection", "triplanar")),
+                HasSubstr("/textures/projection:"));
+    p.textures.tileSize = 4.0;
+    EXPECT_EQ(validationError(p), "");
     p = fur::defaultPreset();
     p.wind.strength = 1.0;
     p.wind.direction = glm::dvec3(0.0);

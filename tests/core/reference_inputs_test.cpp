@@ -1,9 +1,10 @@
 // What the reference derives from the frame by its own code (the camera's
-// matrices, the lights' directions, the colour ramp), on cases worked by
-// hand: not against the renderer's code, which it judges.
+// matrices, the lights' directions, the colour ramp, the triplanar shares),
+// on cases worked by hand: not against the renderer's code, which it judges.
 
 #include "reference/reference_camera.hpp"
 #include "reference/reference_ramp.hpp"
+#include "reference/reference_triplanar.hpp"
 
 #include <gtest/gtest.h>
 
@@ -93,4 +94,46 @@ TEST(ReferenceCamera, WorldAndCameraLightsPointWhereTheirAnglesSay)
     light.azimuthDegrees = 0.0;
     light.elevationDegrees = 90.0; // straight above in the view: its up, +Z
     EXPECT_NEAR(fur::reference::towardsLight(light, camera).z, 1.0, 1e-12);
+}
+
+TEST(ReferenceTriplanar, SharesWorkedByHand)
+{
+    using fur::reference::triplanarWeights;
+    // An axis normal: its own plane alone, whatever its length or sign.
+    const glm::dvec3 down = triplanarWeights({0.0, 0.0, -2.0}, 4.0);
+    EXPECT_DOUBLE_EQ(down.z, 1.0);
+    EXPECT_DOUBLE_EQ(down.x + down.y, 0.0);
+    // Halfway between x and y: half each, the cutoff taken from both alike.
+    const glm::dvec3 half = triplanarWeights({1.0, -1.0, 0.0}, 4.0);
+    EXPECT_NEAR(half.x, 0.5, 1e-15);
+    EXPECT_NEAR(half.y, 0.5, 1e-15);
+    EXPECT_EQ(half.z, 0.0);
+    // (3, 4, 0) / 5 at sharpness 1: 0.6 and 0.8 over 1.4 are 3/7 and 4/7;
+    // less 0.05 each, over 1 - 0.1: (3/7 - 0.05) / 0.9 and (4/7 - 0.05) / 0.9.
+    const glm::dvec3 linear = triplanarWeights({3.0, 4.0, 0.0}, 1.0);
+    EXPECT_NEAR(linear.x, (3.0 / 7.0 - 0.05) / 0.9, 1e-15);
+    EXPECT_NEAR(linear.y, (4.0 / 7.0 - 0.05) / 0.9, 1e-15);
+    // At sharpness 4: 0.1296 and 0.4096 over 0.5392, then as above.
+    const glm::dvec3 sharp = triplanarWeights({3.0, 4.0, 0.0}, 4.0);
+    EXPECT_NEAR(sharp.x, (0.1296 / 0.5392 - 0.05) / 0.9, 1e-15);
+    EXPECT_NEAR(sharp.y, (0.4096 / 0.5392 - 0.05) / 0.9, 1e-15);
+    // (1, 2, 6) / sqrt(41) at sharpness 2: 1, 4 and 36 over 41; x's 1/41
+    // is under the cutoff and gives way: y (4/41 - 0.05), z (36/41 - 0.05)
+    // over their sum 40/41 - 0.1.
+    const glm::dvec3 corner = triplanarWeights({1.0, 2.0, 6.0}, 2.0);
+    EXPECT_EQ(corner.x, 0.0);
+    EXPECT_NEAR(corner.y, (4.0 / 41.0 - 0.05) / (40.0 / 41.0 - 0.1), 1e-15);
+    EXPECT_NEAR(corner.z, (36.0 / 41.0 - 0.05) / (40.0 / 41.0 - 0.1), 1e-15);
+    // No normal: a third each.
+    const glm::dvec3 none = triplanarWeights(glm::dvec3(0.0), 4.0);
+    EXPECT_DOUBLE_EQ(none.x, 1.0 / 3.0);
+}
+
+TEST(ReferenceTriplanar, EachPlaneReadsTheTwoAxesAcrossIt)
+{
+    using fur::reference::planeCoordinates;
+    const glm::dvec3 p{1.0, 2.0, 3.0};
+    EXPECT_EQ(planeCoordinates(p, 0), glm::dvec2(2.0, 3.0));
+    EXPECT_EQ(planeCoordinates(p, 1), glm::dvec2(1.0, 3.0));
+    EXPECT_EQ(planeCoordinates(p, 2), glm::dvec2(1.0, 2.0));
 }

@@ -366,6 +366,38 @@ private slots:
         QVERIFY(panel().number("textures.uvScale.u")->isEnabled());
     }
 
+    void theTilingChoiceProjectsTriplanarWithUndo()
+    {
+        // Per UV to triplanar: a tile size as by real size, the projection
+        // set, the sharpness row enabled only then, a number with undo.
+        // Undo goes back to per UV; by real size from triplanar keeps the
+        // tile.
+        QComboBox* tiling = panel().comboBox("textures.tiling");
+        QVERIFY(!panel().number("textures.triplanarSharpness")->isEnabled());
+        const fur::Preset before = f.document().preset();
+        const int steps = f.document().undoStack()->index();
+        tiling->setCurrentIndex(tiling->findData(2));
+        emit tiling->activated(tiling->currentIndex());
+        QCOMPARE(f.document().undoStack()->index(), steps + 1);
+        const fur::Preset projected = f.document().preset();
+        QVERIFY(projected.textures.triplanar());
+        QVERIFY(projected.textures.tileSize > 0.0);
+        QVERIFY(panel().number("textures.triplanarSharpness")->isEnabled());
+        QVERIFY(!panel().number("textures.uvScale.u")->isEnabled());
+        f.document().undoStack()->undo();
+        QVERIFY(f.document().preset() == before);
+        QCOMPARE(tiling->currentData().toInt(), 0);
+        QVERIFY(!panel().number("textures.triplanarSharpness")->isEnabled());
+        f.document().undoStack()->redo();
+        QCOMPARE(tiling->currentData().toInt(), 2);
+        checkUndoableChange([&] { panel().number("textures.triplanarSharpness")->spinBox()->setValue(8.0); },
+                            [](const fur::Preset& p) { return p.textures.triplanarSharpness == 8.0; });
+        tiling->setCurrentIndex(tiling->findData(1));
+        emit tiling->activated(tiling->currentIndex());
+        QVERIFY(f.document().preset().textures.tilesByIsland());
+        QCOMPARE(f.document().preset().textures.tileSize, projected.textures.tileSize);
+    }
+
     void theAlphaThumbnailShowsOneStrandChannelAtATime()
     {
         // Leopard's strands mask: the profile, then each strand's random

@@ -126,7 +126,7 @@ TEST_F(ShaderVariantsGl, AnInvalidCombinationIsRefusedBeforeItCompiles)
 }
 
 // Every built-in preset on each mesh kind (a closed static box, a skinned
-// tube with the motion bend, morph targets, a bare textured part with the
+// tube with the motion bend projected triplanar, morph targets, a bare textured part with the
 // fur coloured by its material and tiled by real size) under stages of 0, the default's and 4
 // lights, at the authored count, more (correction), fewer (groups),
 // prefiltered and stacked: each frame draws, each variant valid.
@@ -140,6 +140,7 @@ TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
         std::vector<std::string> furOff;
         bool meshColour = false;
         double tileSize = 0.0; // tiling by real size
+        fur::TextureProjection projection = fur::TextureProjection::Uv;
     };
     std::vector<MeshKind> kinds(4);
     kinds[0].name = "box";
@@ -149,6 +150,8 @@ TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
     const int bend = *kinds[1].im.rig.findClip("Bend");
     kinds[1].pose = kinds[1].im.rig.pose(bend, 1.0);
     kinds[1].pastPose = kinds[1].im.rig.pose(bend, 1.0 - fur::kMotionSampleSeconds);
+    kinds[1].tileSize = 0.25; // mesh units at fur scale 1: the tube's 0.3 radius about 7 repeats around
+    kinds[1].projection = fur::TextureProjection::Triplanar;
     kinds[2].name = "plane";
     kinds[2].im = fur::importGltf(furtest::writeMorphingPlane(dir.file("plane.gltf")));
     kinds[2].pose = kinds[2].im.rig.pose(0, 0.4);
@@ -175,6 +178,7 @@ TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
             if (kind.meshColour)
                 p.textures.diffuse = fur::TextureSlot::fromMesh();
             p.textures.tileSize = kind.tileSize;
+            p.textures.projection = kind.projection;
             load(p, kind.im.mesh);
             for (const fur::Stage& stage : stages) {
                 if (!p.shading.lit() && &stage != &stages[0])
@@ -208,7 +212,7 @@ TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
     std::cout << "[ variants ] " << frames << " frames drew " << variants.size() << " shell variants\n";
     for (const char* feature :
          {"+skin", "+morph", "+motion", "+mesh-colour", "+lit0", "+lit4", "+groups", "+correction",
-          "+prefiltered", "-stack", "+fins", "+strand-shape", "+hidden-cull", "+tile-by-size"})
+          "+prefiltered", "-stack", "+fins", "+strand-shape", "+hidden-cull", "+tile-by-size", "+triplanar"})
         EXPECT_TRUE(std::any_of(variants.begin(), variants.end(),
                                 [&](const std::string& v) { return v.find(feature) != std::string::npos; }))
             << feature << " never drawn: the sweep misses a kind of frame";

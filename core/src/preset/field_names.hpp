@@ -14,6 +14,7 @@ inline constexpr std::array<std::string_view, 2> kLengthMapSpaces = {"tiled", "m
 inline constexpr std::array<std::string_view, 7> kChannels = {"auto",  "red",       "green", "blue",
                                                               "alpha", "luminance", "strand"};
 inline constexpr std::array<std::string_view, 2> kShadingModels = {"unlit", "hair"};
+inline constexpr std::array<std::string_view, 2> kProjections = {"uv", "triplanar"};
 inline constexpr std::array<std::string_view, 3> kSpecularMasks = {"none", "strand", "noise"};
 
 } // namespace fur::field_names

@@ -47,6 +47,7 @@ constexpr std::array<std::string_view, 3> kInterpolationLabels = {"Linear", "Con
 constexpr std::array<std::string_view, 3> kLengthSourceLabels = {"Uniform", "Mesh vertices",
                                                                  "Length texture"};
 constexpr std::array<std::string_view, 2> kLengthMapSpaceLabels = {"Tiled", "Mesh"};
+constexpr std::array<std::string_view, 2> kProjectionLabels = {"UV", "Triplanar"};
 constexpr std::array<std::string_view, 2> kShadingModelLabels = {"Unlit", "Hair"};
 constexpr std::array<std::string_view, 3> kSpecularMaskLabels = {"None", "Strand mask", "Noise"};
 
@@ -174,6 +175,29 @@ const PresetField kFields[] = {
                 .logarithmic = true,
                 .suffix = " cm",
                 .row = EditorRow::Custom}},
+    {.path = "/textures/projection",
+     .type = FieldType::Choice,
+     .presence = FieldPresence::WhenSet,
+     .choices = kProjections,
+     .meaning = "the tiled slots at the mesh's UVs, or `triplanar`: on the rest pose's three axis planes, "
+                "`tileSize` per repeat, blended by the normal (no UVs, no seams; needs `tileSize`)",
+     FUR_SCALAR(textures.projection),
+     .editor = {.group = "Textures",
+                .label = "Projection",
+                .key = "textures.projection",
+                .choiceLabels = kProjectionLabels,
+                .row = EditorRow::None}}, // the Tiling row's third mode
+    {.path = "/textures/triplanarSharpness",
+     .presence = FieldPresence::WhenSet,
+     .range = kTriplanarSharpness,
+     .meaning = "triplanar: each plane's share is the normal's component to this power (higher: narrower "
+                "blends between planes)",
+     FUR_SCALAR(textures.triplanarSharpness),
+     .editor = {.group = "Textures",
+                .label = "Triplanar sharpness",
+                .key = "textures.triplanarSharpness",
+                .sliderMin = 1.0,
+                .sliderMax = 16.0}},
     {.path = "/textures/uvScale",
      .type = FieldType::Vector,
      .range = kUvScale,

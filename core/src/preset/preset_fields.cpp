@@ -207,6 +207,8 @@ std::vector<PresetProblem> presetRuleProblems(const Preset& p)
         out.push_back({"/wind/direction", "a zero direction with strength > 0 has no direction to blow in"});
     if (p.length.source == LengthSource::Texture && p.textures.length.kind == TextureSlot::Kind::None)
         out.push_back({"/length/source", "\"texture\" needs a texture in /textures/length"});
+    if (p.textures.projection == TextureProjection::Triplanar && !p.textures.tilesBySize())
+        out.push_back({"/textures/projection", "\"triplanar\" needs a tile size in /textures/tileSize"});
     return out;
 }
 

@@ -30,6 +30,8 @@ ClipVertex intersectNear(const ClipVertex& inside, const ClipVertex& outside)
     v.lit = inside.lit + (outside.lit - inside.lit) * t;
     v.fin = inside.fin + (outside.fin - inside.fin) * t;
     v.tiling = inside.tiling; // the triangle's one value
+    v.triplanarPoint = inside.triplanarPoint + (outside.triplanarPoint - inside.triplanarPoint) * t;
+    v.triplanarWeights = inside.triplanarWeights + (outside.triplanarWeights - inside.triplanarWeights) * t;
     return v;
 }
 
@@ -62,6 +64,8 @@ struct Projected {
     glm::dvec2 span;
     LitVaryings litOverW;
     glm::dvec3 finOverW;
+    glm::dvec3 pointOverW;
+    glm::dvec3 weightsOverW;
 };
 
 Projected project(const ClipVertex& v, int width, int height)
@@ -77,6 +81,8 @@ Projected project(const ClipVertex& v, int width, int height)
     p.span = v.span;
     p.litOverW = v.lit * invW;
     p.finOverW = v.fin * invW;
+    p.pointOverW = v.triplanarPoint * invW;
+    p.weightsOverW = v.triplanarWeights * invW;
     return p;
 }
 
@@ -113,6 +119,8 @@ void emitTriangle(const Projected& a, const Projected& b, const Projected& c, co
         t.span[i] = v[i]->span;
         t.litOverW[i] = v[i]->litOverW;
         t.finOverW[i] = v[i]->finOverW;
+        t.pointOverW[i] = v[i]->pointOverW;
+        t.weightsOverW[i] = v[i]->weightsOverW;
         minX = std::min(minX, v[i]->window.x);
         maxX = std::max(maxX, v[i]->window.x);
         minY = std::min(minY, v[i]->window.y);

@@ -43,6 +43,11 @@ struct ClipVertex {
     // island's), taken flat from its first corner. A mesh colour reads at
     // (uv - uvOffset) / tiling.
     glm::dvec2 tiling{1.0};
+    // Triplanar (modules/tiling.glsl's vTriplanarPoint, vTriplanarWeights):
+    // the rest-pose point in tiles and the three planes' shares,
+    // perspective-correct like every smooth varying.
+    glm::dvec3 triplanarPoint{0.0};
+    glm::dvec3 triplanarWeights{0.0};
 };
 
 // A triangle after clipping, the perspective divide and the viewport
@@ -57,6 +62,8 @@ struct ScreenTriangle {
     glm::dvec2 span[3];
     LitVaryings litOverW[3];
     glm::dvec3 finOverW[3];
+    glm::dvec3 pointOverW[3]; // triplanar
+    glm::dvec3 weightsOverW[3];
     glm::dvec2 tiling{1.0};     // flat: the first corner's
     int xMin, xMax, yMin, yMax; // pixels whose centres the bounding box holds, inside the viewport
 };
@@ -109,6 +116,15 @@ struct Fragment {
     LitVaryings lit;        // perspective-correct
     glm::dvec3 fin;         // perspective-correct
     glm::dvec2 tiling{1.0}; // flat
+    // Triplanar: the point in tiles with its derivatives (each plane's UV
+    // and UV derivatives are two of their components), and the shares.
+    glm::dvec3 triplanarPoint{0.0};
+    glm::dvec3 pointDx{0.0};
+    glm::dvec3 pointDy{0.0};
+    glm::dvec3 triplanarWeights{0.0};
+    // A triplanar plane's copy of a fragment keeps the fragment's own tiled
+    // UV here, where a mesh's colour is read (the rasterizer leaves it).
+    glm::dvec2 meshColourUv{0.0};
 };
 
 // Calls shade(fragment) for every pixel centre (x + 0.5, y + 0.5) in rows
@@ -131,6 +147,8 @@ template <class Shade> void rasterize(const ScreenTriangle& t, int rowBegin, int
     const glm::dvec3 ldy = glm::dvec3(v2.x - v1.x, v0.x - v2.x, v1.x - v0.x) / area;
     const glm::dvec2 uvwDx = ldx.x * t.uvOverW[0] + ldx.y * t.uvOverW[1] + ldx.z * t.uvOverW[2];
     const glm::dvec2 uvwDy = ldy.x * t.uvOverW[0] + ldy.y * t.uvOverW[1] + ldy.z * t.uvOverW[2];
+    const glm::dvec3 pointwDx = ldx.x * t.pointOverW[0] + ldx.y * t.pointOverW[1] + ldx.z * t.pointOverW[2];
+    const glm::dvec3 pointwDy = ldy.x * t.pointOverW[0] + ldy.y * t.pointOverW[1] + ldy.z * t.pointOverW[2];
     const double invWDx = ldx.x * t.invW[0] + ldx.y * t.invW[1] + ldx.z * t.invW[2];
     const double invWDy = ldy.x * t.invW[0] + ldy.y * t.invW[1] + ldy.z * t.invW[2];
     const int y0 = std::max(t.yMin, rowBegin);
@@ -160,6 +178,11 @@ template <class Shade> void rasterize(const ScreenTriangle& t, int rowBegin, int
             f.tiling = t.tiling;
             f.uvDx = (uvwDx - f.uv * invWDx) / invW;
             f.uvDy = (uvwDy - f.uv * invWDy) / invW;
+            f.triplanarPoint = (l0 * t.pointOverW[0] + l1 * t.pointOverW[1] + l2 * t.pointOverW[2]) / invW;
+            f.pointDx = (pointwDx - f.triplanarPoint * invWDx) / invW;
+            f.pointDy = (pointwDy - f.triplanarPoint * invWDy) / invW;
+            f.triplanarWeights =
+                (l0 * t.weightsOverW[0] + l1 * t.weightsOverW[1] + l2 * t.weightsOverW[2]) / invW;
             shade(f);
         }
     }

@@ -17,6 +17,7 @@
 #include "reference/reference_sampling.hpp"
 #include "reference/reference_shells.hpp"
 #include "reference/reference_strands.hpp"
+#include "reference/reference_triplanar.hpp"
 
 #include <fur/base/error.hpp>
 #include <fur/material/base_colours.hpp>
@@ -118,6 +119,10 @@ struct VertexInputs {
     // Tiled UV units per mesh UV unit: uvScale, or by real size the vertex's
     // island's preset units per UV unit over the tile size.
     std::vector<glm::dvec2> tiling;
+    // Triplanar: each vertex's rest point in tiles and its planes' shares
+    // (empty when the projection is the UVs').
+    std::vector<glm::dvec3> triplanarPoints;
+    std::vector<glm::dvec3> triplanarWeights;
     std::vector<double> hairLength; // length scale * vertex factor * length map
     // The motion bend per vertex (preset units), empty when it is off.
     std::vector<glm::dvec3> motionBend;
@@ -149,7 +154,7 @@ VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const refer
     in.uvs.resize(n);
     in.hairLength.resize(n);
     in.tiling.assign(n, preset.textures.uvScale);
-    if (preset.textures.tilesBySize()) {
+    if (preset.textures.tilesByIsland()) {
         const std::vector<double> unitsPerUv = reference::islandUnitsPerUv(mesh);
         for (std::size_t i = 0; i < n; ++i)
             in.tiling[i] =
@@ -157,21 +162,56 @@ VertexInputs prepareVertices(const Preset& preset, const Mesh& mesh, const refer
                                                : 1.0); // no UV area: one place whatever the factor
     }
     const glm::dvec2 offset = preset.textures.uvOffset;
+    const bool triplanar = preset.textures.triplanar();
+    if (triplanar) {
+        in.triplanarPoints.resize(n);
+        in.triplanarWeights.resize(n);
+    }
     for (std::size_t i = 0; i < n; ++i) {
         in.positions[i] = ((posed ? posed->positions[i] : glm::dvec3(mesh.positions[i])) - origin) / furScale;
         in.normals[i] = posed ? posed->normals[i] : glm::dvec3(mesh.normals[i]);
         in.uvs[i] = glm::dvec2(mesh.uvs[i]) * in.tiling[i] + offset;
+        if (triplanar) {
+            // The stored (rest) pose whatever the frame's, in tiles.
+            in.triplanarPoints[i] =
+                (glm::dvec3(mesh.positions[i]) - origin) / furScale / preset.textures.tileSize;
+            in.triplanarWeights[i] =
+                reference::triplanarWeights(glm::dvec3(mesh.normals[i]), preset.textures.triplanarSharpness);
+        }
         double length = preset.length.scale;
         if (lengthFromVertex)
             length *= double(mesh.lengthFactors[i]);
-        if (lengthFromTexture)
-            length *= lengthMap
-                          .sample(preset.length.mapSpace == LengthMapSpace::Mesh ? glm::dvec2(mesh.uvs[i])
-                                                                                 : in.uvs[i])
-                          .r;
+        if (lengthFromTexture) {
+            if (preset.length.mapSpace == LengthMapSpace::Mesh) {
+                length *= lengthMap.sample(glm::dvec2(mesh.uvs[i])).r;
+            } else if (triplanar) {
+                double blended = 0.0;
+                for (int k = 0; k < 3; ++k)
+                    blended +=
+                        in.triplanarWeights[i][k] *
+                        lengthMap.sample(reference::planeCoordinates(in.triplanarPoints[i], k) + offset).r;
+                length *= blended;
+            } else {
+                length *= lengthMap.sample(in.uvs[i]).r;
+            }
+        }
         in.hairLength[i] = length;
     }
     return in;
+}
+
+// Vertex i's varyings that every pass hands on as stored (its tiled UV,
+// tiling and triplanar inputs) at clip position `position`, coloured `colour`.
+ClipVertex clipVertex(const VertexInputs& in, std::size_t i, const glm::dvec4& position,
+                      const glm::dvec4& colour)
+{
+    ClipVertex v{position, in.uvs[i], colour, glm::dvec2(0.0), {}};
+    v.tiling = in.tiling[i];
+    if (!in.triplanarPoints.empty()) {
+        v.triplanarPoint = in.triplanarPoints[i];
+        v.triplanarWeights = in.triplanarWeights[i];
+    }
+    return v;
 }
 
 // The lit varyings of a shell vertex at `point` whose strand is at layer
@@ -197,8 +237,7 @@ ClipVertex shellVertex(const VertexInputs& in, std::size_t i, int shell, const r
     const glm::dvec3 v = reference::shellPoint(in.positions[i], in.normals[i], length,
                                                shells.offset(shell, preset.shells.thickness) * length, h,
                                                wind, preset.wind.stiffness, in.shape(i));
-    ClipVertex out{mvp * glm::dvec4(v, 1.0), in.uvs[i], colour, glm::dvec2(0.0), {}};
-    out.tiling = in.tiling[i];
+    ClipVertex out = clipVertex(in, i, mvp * glm::dvec4(v, 1.0), colour);
     if (lit) {
         // Shell k lies at (k + 1) x the spacing: the offset at h = 0 is one
         // spacing, and it grows by drawn spacings over h in [0, 1].
@@ -241,8 +280,7 @@ ClipVertex groupedShellVertex(const VertexInputs& in, std::size_t i, int shell,
     const reference::WindState wind = vertexWind(in, i, frameWind);
     const auto [first, last] = shells.groups[std::size_t(shell)];
     const glm::dvec3 outer = authoredShellPoint(in, i, last, shells, wind, preset);
-    ClipVertex v{mvp * glm::dvec4(outer, 1.0), in.uvs[i], glm::dvec4(1.0), glm::dvec2(0.0), {}};
-    v.tiling = in.tiling[i];
+    ClipVertex v = clipVertex(in, i, mvp * glm::dvec4(outer, 1.0), glm::dvec4(1.0));
     v.span =
         windowSpan(v.position, mvp * glm::dvec4(authoredShellPoint(in, i, first, shells, wind, preset), 1.0),
                    viewportHalf);
@@ -268,8 +306,7 @@ ClipVertex prefilteredShellVertex(const VertexInputs& in, std::size_t i, std::pa
     const auto clipAt = [&](double j) {
         return mvp * glm::dvec4(authoredShellPoint(in, i, j, shells, wind, preset), 1.0);
     };
-    ClipVertex v{clipAt(0.5 * (first + last)), in.uvs[i], glm::dvec4(1.0), glm::dvec2(0.0), {}};
-    v.tiling = in.tiling[i];
+    ClipVertex v = clipVertex(in, i, clipAt(0.5 * (first + last)), glm::dvec4(1.0));
     // The group's spread on screen, outermost to innermost.
     v.span = windowSpan(clipAt(last), clipAt(first), viewportHalf);
     return v;
@@ -308,15 +345,23 @@ struct PassState {
     // fragment's tiled UV with the preset's tiling undone.
     bool meshColour = false;
     glm::dvec2 uvOffset{0.0}; // the tiling: (uv - uvOffset) / the fragment's tiling
+    // The tiled slots on the rest pose's axis planes: the colour made on
+    // each and blended (triplanarColour).
+    bool triplanar = false;
     // The fin pass (FinSettings): depth tested, not written; the alpha the
     // strands beside the edge seen from the side, times strength and fade.
     bool fin = false;
     double finStrength = 0.0;
 };
 
+// The diffuse at tiled UV `uv`; a mesh's colour at the mesh's own UV: the
+// tiled one with the tiling undone, under triplanar the fragment's own
+// (a plane's UV says nothing of the mesh's).
 glm::dvec4 diffuseAt(const PassState& pass, const Fragment& f, const glm::dvec2& uv)
 {
-    return pass.diffuse->sample(pass.meshColour ? (uv - pass.uvOffset) / f.tiling : uv);
+    if (!pass.meshColour)
+        return pass.diffuse->sample(uv);
+    return pass.diffuse->sample(((pass.triplanar ? f.meshColourUv : uv) - pass.uvOffset) / f.tiling);
 }
 
 // The secondary lobe's mask at a fragment (docs/shading.md).
@@ -403,47 +448,35 @@ glm::dvec4 prefilteredStack(const PassState& pass, const Fragment& f)
     return premultiplied;
 }
 
-void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
+// What a fragment of the pass shows at its (tiled) UV before blending, as
+// fur.frag's furColour(): a shell's before the opacity correction; a fin's
+// alpha 0 under the cutoff.
+glm::dvec4 fragmentColour(const PassState& pass, const Fragment& f)
 {
-    // Depth clipping: GL clips at the far plane (and the near one, done
-    // geometrically); dropping samples outside [0,1] covers the same pixels.
-    if (!(f.depth >= 0.0 && f.depth <= 1.0))
-        return;
-    const std::size_t at = fb.index(f.x, f.y);
-    if (!(f.depth < fb.depth[at])) // GL_LESS
-        return;
     if (pass.fin) {
         glm::dvec4 c = diffuseAt(pass, f, f.uv) * f.colour;
         c.a *= pass.finStrength * f.fin.y;
-        if (c.a < reference::kFinCutoff)
-            return;
-        c.a *= reference::finSideView(pass.strand, *pass.alpha, f.uv, f.uvDx, f.uvDy, f.fin.x);
+        c.a = c.a < reference::kFinCutoff
+                  ? 0.0
+                  : c.a * reference::finSideView(pass.strand, *pass.alpha, f.uv, f.uvDx, f.uvDy, f.fin.x);
         if (pass.lit)
             c = glm::dvec4(reference::litStrand(
                                glm::dvec3(c),
                                reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv)), f.fin.z),
                            c.a);
-        const double sa = std::clamp(c.a, 0.0, 1.0);
-        glm::dvec4& dst = fb.colour[at];
-        for (int k = 0; k < 3; ++k)
-            dst[k] = stored(std::clamp(c[k], 0.0, 1.0) * sa + dst[k] * (1.0 - sa), pass.quantize);
-        return; // no depth write
+        return c;
     }
-    fb.depth[at] = f.depth; // depth write is on in the other passes, whatever the alpha
     if (pass.bare) {
         const glm::dvec4 c = diffuseAt(pass, f, f.uv);
-        fb.colour[at] = stored(glm::dvec4(glm::dvec3(c) * f.lit.diffuse, c.a), pass.quantize);
-        return;
+        return glm::dvec4(glm::dvec3(c) * f.lit.diffuse, c.a);
     }
     if (!pass.shell) {
         glm::dvec4 c = diffuseAt(pass, f, f.uv) * f.colour;
         if (pass.lit)
             c = glm::dvec4(glm::dvec3(c) * f.lit.diffuse * reference::occlusionAt(pass.lit->shading, 0.0),
                            c.a);
-        fb.colour[at] = stored(c, pass.quantize); // blending off
-        return;
+        return c;
     }
-    glm::dvec4 c;
     if (pass.prefilteredLayer || pass.prefilteredStack) {
         glm::dvec4 layer;
         if (pass.prefilteredStack) {
@@ -456,30 +489,72 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
                                     glm::length((f.uvDx * f.span.x + f.uvDy * f.span.y) * size) *
                                         kPrefilterSpanFilter);
         }
-        c = {layer.a > 0.0 ? glm::dvec3(layer) / layer.a : glm::dvec3(0.0), layer.a};
-    } else if (pass.authoredColours) {
-        c = shellGroup(pass, f);
-    } else {
-        c = diffuseAt(pass, f, f.uv) * f.colour;
-        c.a *= pass.strand ? reference::shapedStrand(
-                                 *pass.strand, *pass.alpha, f.uv, pass.height,
-                                 reference::strandFootprint(*pass.strand, *pass.alpha, f.uvDx, f.uvDy))
-                           : pass.alpha->sample(f.uv).r;
-        if (pass.lit) {
-            const reference::StrandLight light =
-                reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv));
-            c = glm::dvec4(reference::litStrand(glm::dvec3(c), light,
-                                                reference::occlusionAt(pass.lit->shading, pass.height)),
-                           c.a);
-        }
+        return {layer.a > 0.0 ? glm::dvec3(layer) / layer.a : glm::dvec3(0.0), layer.a};
     }
-    if (pass.opacityCorrected) {
+    if (pass.authoredColours)
+        return shellGroup(pass, f);
+    glm::dvec4 c = diffuseAt(pass, f, f.uv) * f.colour;
+    c.a *=
+        pass.strand
+            ? reference::shapedStrand(*pass.strand, *pass.alpha, f.uv, pass.height,
+                                      reference::strandFootprint(*pass.strand, *pass.alpha, f.uvDx, f.uvDy))
+            : pass.alpha->sample(f.uv).r;
+    if (pass.lit) {
+        const reference::StrandLight light =
+            reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv));
+        c = glm::dvec4(reference::litStrand(glm::dvec3(c), light,
+                                            reference::occlusionAt(pass.lit->shading, pass.height)),
+                       c.a);
+    }
+    return c;
+}
+
+// Under triplanar: the colour made on each axis plane that has a share
+// here (the fragment with that plane's UV and UV derivatives, two of the
+// point's components) and blended by the shares, premultiplied, each
+// clamped as the blend clamps it (docs/meshes.md, "Triplanar projection").
+glm::dvec4 triplanarColour(const PassState& pass, const Fragment& f)
+{
+    glm::dvec4 sum(0.0);
+    for (int k = 0; k < 3; ++k) {
+        const double w = f.triplanarWeights[k];
+        if (!(w > 0.0))
+            continue;
+        Fragment plane = f;
+        plane.uv = reference::planeCoordinates(f.triplanarPoint, k) + pass.uvOffset;
+        plane.uvDx = reference::planeCoordinates(f.pointDx, k);
+        plane.uvDy = reference::planeCoordinates(f.pointDy, k);
+        plane.meshColourUv = f.uv;
+        const glm::dvec4 c = fragmentColour(pass, plane);
+        const double a = w * std::clamp(c.a, 0.0, 1.0);
+        sum += glm::dvec4(glm::clamp(glm::dvec3(c), 0.0, 1.0) * a, a);
+    }
+    return {sum.a > 0.0 ? glm::dvec3(sum) / sum.a : glm::dvec3(0.0), sum.a};
+}
+
+void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
+{
+    // Depth clipping: GL clips at the far plane (and the near one, done
+    // geometrically); dropping samples outside [0,1] covers the same pixels.
+    if (!(f.depth >= 0.0 && f.depth <= 1.0))
+        return;
+    const std::size_t at = fb.index(f.x, f.y);
+    if (!(f.depth < fb.depth[at])) // GL_LESS
+        return;
+    if (!pass.fin)
+        fb.depth[at] = f.depth; // depth write is on in the other passes, whatever the alpha
+    glm::dvec4 c = pass.triplanar ? triplanarColour(pass, f) : fragmentColour(pass, f);
+    if (!pass.fin && (!pass.shell || pass.bare)) {
+        fb.colour[at] = stored(c, pass.quantize); // blending off
+        return;
+    }
+    if (pass.opacityCorrected) { // M > N plain shells (never with groups or layers)
         const double a = std::clamp(c.a, 0.0, 1.0);
         c.a = 1.0 - std::pow(1.0 - a, pass.opacityExponent);
     }
     // glBlendFuncSeparate(SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ZERO, ONE) on a
     // fixed-point target: source and factors are clamped first, the
-    // destination alpha is kept.
+    // destination alpha is kept. (A fin's alpha 0 leaves the target as it was.)
     const double sa = std::clamp(c.a, 0.0, 1.0);
     glm::dvec4& dst = fb.colour[at];
     for (int k = 0; k < 3; ++k)
@@ -653,8 +728,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     // Base mesh: diffuse * ramp(0) (lit: by Lambert), blending off, back faces culled.
     const glm::dvec4 baseColour = reference::rampColour(preset.ramp, 0.0);
     for (std::size_t i = 0; i < vertexCount; ++i) {
-        clip[i] = {mvp * glm::dvec4(in.positions[i], 1.0), in.uvs[i], baseColour, glm::dvec2(0.0), {}};
-        clip[i].tiling = in.tiling[i];
+        clip[i] = clipVertex(in, i, mvp * glm::dvec4(in.positions[i], 1.0), baseColour);
         if (lit)
             clip[i].lit = lit->baseVaryings(in.normals[i]);
     }
@@ -699,6 +773,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     }
     pass.meshColour = meshColour;
     pass.uvOffset = preset.textures.uvOffset;
+    pass.triplanar = preset.textures.triplanar();
     for (const Run& run : runs) {
         pass.diffuse = meshColour ? colourOf(run.material) : &diffuse;
         drawTriangles(clip, run.indices, FaceCulling{true, mirrored}, pass, fb, threads);
@@ -709,6 +784,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         const reference::LitFrame stageLight = reference::litFrame(params.stage, matte, params.camera, model);
         PassState barePass = pass;
         barePass.bare = true;
+        barePass.triplanar = false; // nothing of its colour is tiled
         barePass.meshColour = true;
         std::vector<ClipVertex> bareClip = clip;
         for (const std::uint32_t p : params.bareParts) {
@@ -746,13 +822,8 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                 const glm::dvec3 point = reference::shellPoint(root, in.normals[i], length, end * furLength,
                                                                h, vw, preset.wind.stiffness, in.shape(i));
                 ClipVertex& c = finClip[i + std::size_t(end) * vertexCount];
-                c = {mvp * glm::dvec4(point, 1.0),
-                     in.uvs[i],
-                     reference::rampColour(preset.ramp, h),
-                     glm::dvec2(0.0),
-                     {}};
+                c = clipVertex(in, i, mvp * glm::dvec4(point, 1.0), reference::rampColour(preset.ramp, h));
                 c.fin = {h, fade, lit ? reference::occlusionAt(preset.shading, h) : 1.0};
-                c.tiling = in.tiling[i];
                 if (lit)
                     c.lit = lit->strandVaryings(
                         point, in.normals[i],

@@ -61,6 +61,11 @@ struct TextureSlot {
     static TextureSlot fromMesh() { return {Kind::Mesh, {}, {}, MaskChannel::Auto}; }
 };
 
+enum class TextureProjection {
+    Uv,        // at the mesh's UVs (the original demo's)
+    Triplanar, // on the axis planes of the rest-pose position, blended by the normal
+};
+
 struct TextureSettings {
     TextureSlot diffuse;
     TextureSlot alpha;  // strand mask
@@ -76,7 +81,17 @@ struct TextureSettings {
     // UV island scaled by its own size (fur/mesh/uv_islands.hpp), uvScale
     // unused; 0: per UV, by uvScale (the original demo's). Written only when set.
     double tileSize = 0.0;
+    // How the tiled slots are laid on the surface (docs/meshes.md,
+    // "Triplanar projection"): at the mesh's UVs (tiled as above), or on the
+    // three axis planes of the rest pose, tileSize per repeat, blended by
+    // the normal's components to the power triplanarSharpness: no UVs, no
+    // seams. Triplanar needs a tileSize. Both written only when set.
+    TextureProjection projection = TextureProjection::Uv;
+    double triplanarSharpness = 4.0;
     bool tilesBySize() const { return tileSize > 0.0; }
+    bool triplanar() const { return tilesBySize() && projection == TextureProjection::Triplanar; }
+    // By real size at the mesh's UVs: each UV island scaled by its own size.
+    bool tilesByIsland() const { return tilesBySize() && projection == TextureProjection::Uv; }
     bool mipmaps = false; // the original demo: linear filtering, no mipmaps
 
     bool operator==(const TextureSettings&) const = default;
@@ -244,6 +259,7 @@ constexpr Range kColourValue{-16.0, 16.0};
 constexpr Range kUvScale{1e-3, 1e3};
 constexpr Range kUvOffset{-1e3, 1e3};
 constexpr Range kTileSize{0.0, 1e4};
+constexpr Range kTriplanarSharpness{1.0, 64.0};
 constexpr Range kMaxPixelsPerShell{0.0, 1024.0};
 constexpr Range kMaxShells{0.0, double(kMaxLayers)};
 constexpr Range kWaveScale{0.0, 1e4};

@@ -51,6 +51,8 @@ constexpr Rule kRules[] = {
      [](const ShellFeatures& f) { return f.bare && (f.shells || !f.lit || !f.meshColour); }},
     {"mesh-uv without a length map",
      [](const ShellFeatures& f) { return f.lengthMeshUv && !f.lengthTexture; }},
+    {"triplanar with tile-by-size (one projection at a time) or on a bare part (nothing of it is tiled)",
+     [](const ShellFeatures& f) { return f.triplanar && (f.tileBySize || f.bare); }},
     {"groups and prefiltered layers both",
      [](const ShellFeatures& f) { return f.shellGroups && f.prefiltered; }},
     {"stacked layers without prefiltered ones",

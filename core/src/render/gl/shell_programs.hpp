@@ -60,6 +60,8 @@ constexpr GLuint kPrefilteredUnit = 7;
     /* the tiled slots by real size: each UV island by its own size (attribute 11;                           \
      * TextureSettings::tileSize) */                                                                         \
     X(tileBySize, bool, 1, "tile-by-size", "FUR_TILE_BY_SIZE", Flag)                                         \
+    /* ... or on the rest pose's axis planes, blended by the normal (TextureSettings::projection) */         \
+    X(triplanar, bool, 1, "triplanar", "FUR_TRIPLANAR", Flag)                                                \
     /* uDiffuse is a material's base colour, read with the mesh's UVs (bare needs it) */                     \
     X(meshColour, bool, 1, "mesh-colour", "FUR_MESH_COLOUR", Flag)                                           \
     X(groom, bool, 1, "groom", "FUR_GROOM", Flag) /* the direction map and gravity bend the strand */        \

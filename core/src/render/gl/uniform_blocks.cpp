@@ -72,6 +72,7 @@ constexpr BlockMember kMaterialMembers[] = {
     FUR_MEMBER(MaterialBlock, "uSpanFilter", spanFilter),
     FUR_MEMBER(MaterialBlock, "uTileScale", tileScale),
     FUR_MEMBER(MaterialBlock, "uClumpSeed", clumpSeed),
+    FUR_MEMBER(MaterialBlock, "uTriplanarSharpness", triplanarSharpness),
     FUR_ARRAY(MaterialBlock, "uRampPosition[0]", rampPosition),
     FUR_ARRAY(MaterialBlock, "uRampColour[0]", rampColour),
 };

@@ -75,9 +75,11 @@ struct MaterialBlock {
     float finFade = 0.0f;
     float authoredSpacing = 0.0f;
     float spanFilter = 0.0f;
-    float tileScale = 0.0f;         // 1 / TextureSettings::tileSize; 0: per UV
-    std::uint32_t clumpSeed = 0;    // the array below starts on 16 bytes
-    float rampPosition[16][4] = {}; // a float array: a vec4 stride
+    float tileScale = 0.0f; // 1 / TextureSettings::tileSize; 0: per UV
+    std::uint32_t clumpSeed = 0;
+    float triplanarSharpness = 0.0f; // the normal's components to this power: each plane's share
+    float padding[3] = {};           // the array below starts on 16 bytes
+    float rampPosition[16][4] = {};  // a float array: a vec4 stride
     float rampColour[16][4] = {};
 };
 
@@ -97,8 +99,8 @@ struct PassBlock {
 static_assert(offsetof(FrameBlock, meshToFur) == 172 && offsetof(FrameBlock, ambientSH) == 176 &&
                   offsetof(FrameBlock, viewportHalf) == 480 && sizeof(FrameBlock) == 496,
               "std140: FurFrame");
-static_assert(offsetof(MaterialBlock, rampCount) == 96 && offsetof(MaterialBlock, rampPosition) == 208 &&
-                  sizeof(MaterialBlock) == 720,
+static_assert(offsetof(MaterialBlock, rampCount) == 96 && offsetof(MaterialBlock, rampPosition) == 224 &&
+                  sizeof(MaterialBlock) == 736,
               "std140: FurMaterial");
 static_assert(sizeof(PassBlock) == 48, "std140: FurPass");
 

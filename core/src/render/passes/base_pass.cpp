@@ -10,7 +10,8 @@ gl::ShellFeatures baseFeatures(const RendererState& state, const FrameSetup& fra
     f.checkNonFinite = state.checks.flagNonFinite;
     f.injectNaN = state.checks.injectNaN;
     f.meshColour = frame.meshColour;
-    f.tileBySize = state.preset.textures.tilesBySize();
+    f.tileBySize = state.preset.textures.tilesByIsland();
+    f.triplanar = state.preset.textures.triplanar();
     f.lit = frame.lit;
     f.lights = frame.lights;
     f.skin = frame.skin;
@@ -46,7 +47,8 @@ void BarePartsPass::draw(FrameStats& stats) const
     features.lit = true;
     features.bare = true;
     features.tileBySize = false; // its colour is at the mesh's UV; nothing of it is tiled
-    features.meshColour = true;  // its material's colour in uDiffuse
+    features.triplanar = false;
+    features.meshColour = true; // its material's colour in uDiffuse
     features.lights = std::min(int(m_frame.params.stage.lights.size()), kMaxStageLights);
     const gl::ShellProgram& program = m_state.programs.get(features);
     glUseProgram(program.program.id());

@@ -185,7 +185,7 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
 
     // Tiled by real size: the islands' sizes, made once; fins doubled before
     // they were are made again with them.
-    if (preset.textures.tilesBySize() && mesh.ensureUnitsPerUv()) {
+    if (preset.textures.tilesByIsland() && mesh.ensureUnitsPerUv()) {
         ++state.uploads.islandSizes;
         state.fins.reset();
     }

@@ -166,6 +166,7 @@ gl::MaterialBlock materialBlock(const RendererState& state)
     b.spanFilter = float(kPrefilterSpanFilter);
     b.clumpSeed = std::uint32_t(preset.strand.clumpSeed);
     b.tileScale = float(preset.textures.tilesBySize() ? 1.0 / preset.textures.tileSize : 0.0);
+    b.triplanarSharpness = float(preset.textures.triplanarSharpness);
     b.footprintFilter = state.texturesMipmapped ? 1u : 0u;
     return b;
 }
