@@ -3,7 +3,7 @@
 # folder, so a new concept is one new .hpp/.cpp pair and nothing else to edit.
 #
 #   fur_data       base, image, texture, preset, mesh, groom, lighting,
-#                  material, sources: the data and its files (OpenImageIO,
+#                  material, sources, scene: the data and its files (OpenImageIO,
 #                  tinygltf, JSON)
 #   fur_rules      the GL-free rules of the render module: shell plan and
 #                  model, hidden-shell rule, fur scale, cameras, posed frames
@@ -16,7 +16,8 @@ set(FUR_CORE_SRC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 file(GLOB FUR_DATA_SOURCES CONFIGURE_DEPENDS
      ${FUR_CORE_SRC}/base/*.cpp ${FUR_CORE_SRC}/image/*.cpp ${FUR_CORE_SRC}/texture/*.cpp
      ${FUR_CORE_SRC}/preset/*.cpp ${FUR_CORE_SRC}/mesh/*.cpp ${FUR_CORE_SRC}/groom/*.cpp
-     ${FUR_CORE_SRC}/lighting/*.cpp ${FUR_CORE_SRC}/material/*.cpp ${FUR_CORE_SRC}/sources/*.cpp)
+     ${FUR_CORE_SRC}/lighting/*.cpp ${FUR_CORE_SRC}/material/*.cpp ${FUR_CORE_SRC}/sources/*.cpp
+     ${FUR_CORE_SRC}/scene/*.cpp)
 # The render module's files that draw nothing: no GL header in any of them.
 set(FUR_RULES_SOURCES
     ${FUR_CORE_SRC}/render/camera.cpp ${FUR_CORE_SRC}/render/content_hash.cpp

@@ -15,6 +15,7 @@
 #include <fur/render/posed_frame.hpp>
 #include <fur/render/renderer.hpp>
 #include <fur/render/shell_plan.hpp>
+#include <fur/scene/scene_file.hpp>
 #include <fur/sources/sources.hpp>
 
 #include <glm/geometric.hpp>
@@ -55,7 +56,56 @@ struct RenderOptions {
     std::string furScale;                   // fit, real or a number; empty: the mesh's default
     std::vector<std::string> furOn, furOff; // node, mesh or material names
     CLI::Option* fovOption = nullptr;
+    // --scene FILE: its fields where no flag gave them (applyScene).
+    std::string scene;
+    CLI::App* app = nullptr;
+    std::optional<fur::Preset> scenePreset; // the scene's embedded preset
+    std::optional<double> clipTime;         // the scene's clip time (else --time)
+    bool turntable = false;                 // the scene's turntable: the editor's turn at `time`
+    bool sceneFov = false;                  // the scene's camera gave the field of view
 };
+
+// The scene file's fields (docs/scene-format.md) where no flag gave them:
+// flags override the scene, field by field.
+void applyScene(RenderOptions& o)
+{
+    const fur::SceneFile scene = fur::loadSceneFile(o.scene);
+    const auto given = [&](const char* flag) { return o.app->count(flag) > 0; };
+    if (!given("--preset")) {
+        if (scene.embeddedPreset)
+            o.scenePreset = scene.embeddedPreset;
+        else
+            o.preset = scene.preset;
+    }
+    if (!given("--mesh"))
+        o.mesh = scene.mesh;
+    if (!given("--fur-on") && !given("--fur-off")) {
+        o.furOn = scene.furOn;
+        o.furOff = scene.furOff;
+    }
+    if (!given("--fur-scale"))
+        o.furScale = scene.furScale;
+    if (!given("--animation") && scene.animation) {
+        o.animation = scene.animation->clip;
+        if (!given("--time"))
+            o.clipTime = scene.animation->time;
+    }
+    if (!given("--time"))
+        o.time = scene.time;
+    o.turntable = scene.turntable && !given("--yaw");
+    if (scene.camera && !given("--eye") && !given("--camera")) {
+        o.eye = {scene.camera->eye.x, scene.camera->eye.y, scene.camera->eye.z};
+        o.target = {scene.camera->target.x, scene.camera->target.y, scene.camera->target.z};
+        if (!given("--fov")) {
+            o.fov = scene.camera->fovYDegrees;
+            o.sceneFov = true;
+        }
+    }
+    if (!given("--stage") && scene.stage)
+        o.stage.base = scene.stage;
+    if (!given("--background") && scene.background)
+        o.background = {scene.background->r, scene.background->g, scene.background->b};
+}
 
 // What the renderer's furBounds() gives, from the same public pieces, for
 // the mesh in `pose`, so that --reference frames it without a GL context.
@@ -96,7 +146,7 @@ int clipFor(const RenderOptions& o, const fur::ImportedMesh& mesh)
 fur::Camera cameraFor(const RenderOptions& o, const fur::Bounds& furBounds, const fur::Bounds& framed,
                       double aspect, const glm::dvec3& up)
 {
-    const bool fov = o.fovOption->count() > 0;
+    const bool fov = o.fovOption->count() > 0 || o.sceneFov;
     if (!o.eye.empty()) {
         fur::Camera camera;
         camera.eye = {o.eye[0], o.eye[1], o.eye[2]};
@@ -162,8 +212,11 @@ int run(RenderOptions& o)
     const bool floatBlend = o.precision == "float";
     if (o.reference && o.samples > 0)
         throw UsageError("--reference draws without multisampling: leave --samples at 0");
+    if (!o.scene.empty())
+        applyScene(o);
 
-    fur::PresetSource source = fur::loadPresetByNameOrFile(o.preset);
+    fur::PresetSource source =
+        o.scenePreset ? fur::PresetSource{*o.scenePreset, o.scene} : fur::loadPresetByNameOrFile(o.preset);
     if (!o.diffuse.empty())
         source.preset.textures.diffuse =
             fur::TextureSlot::fromFile(std::filesystem::absolute(o.diffuse).string());
@@ -176,9 +229,11 @@ int run(RenderOptions& o)
 
     fur::FrameParams frame;
     const glm::dvec3 up(mesh.mesh.up);
-    frame.model = fur::turntable(o.yaw, up);
+    frame.model = o.turntable
+                      ? fur::turntableAbout(o.time * fur::kDemoTurnRate, up, mesh.mesh.bounds().centre())
+                      : fur::turntable(o.yaw, up);
     frame.timeSeconds = o.time;
-    fur::poseFrame(frame, mesh.rig, clipFor(o, mesh), o.time, source.preset);
+    fur::poseFrame(frame, mesh.rig, clipFor(o, mesh), o.clipTime.value_or(o.time), source.preset);
     try {
         frame.bareParts = fur::bareParts(mesh.mesh, o.furOn, o.furOff);
     } catch (const fur::Error& e) {
@@ -257,6 +312,13 @@ Command addRenderCommand(CLI::App& fur)
     auto o = std::make_shared<RenderOptions>();
     CLI::App* app = fur.add_subcommand("render", "render a preset on a mesh to a PNG (the default command)");
     app->footer("Renders a preset on a mesh into a PNG, headless (EGL, no display needed).");
+    o->app = app;
+    app->add_option(
+           "--scene", o->scene,
+           "a scene file (.furscene: preset, mesh, fur parts and scale, clip, time, camera, stage, as "
+           "the editor saves it); the other flags override its fields")
+        ->type_name("FILE")
+        ->check(CLI::ExistingFile);
     app->add_option("--preset", o->preset, "preset file or built-in (leopard, cow, chick, timber-wolf, moss)")
         ->type_name("FILE|NAME")
         ->capture_default_str();

@@ -11,7 +11,9 @@ namespace furcli {
 fur::Stage StageOptions::build() const
 {
     std::vector<std::string> warnings;
-    fur::Stage stage = stageFile.empty() ? fur::defaultStage() : fur::loadStageFile(stageFile, &warnings);
+    fur::Stage stage = !stageFile.empty() ? fur::loadStageFile(stageFile, &warnings)
+                       : base             ? *base
+                                          : fur::defaultStage();
     if (!lights.empty()) {
         if (lights.size() > std::size_t(fur::kMaxStageLights))
             throw fur::Error::at("--light", "",

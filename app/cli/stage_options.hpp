@@ -7,6 +7,7 @@
 
 #include <fur/lighting/stage.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,9 @@ struct StageOptions {
     std::string stageFile;
     std::vector<std::string> lights;
     std::string environment;
+    std::optional<fur::Stage> base; // a scene's stage, in place of the default (--stage replaces it)
 
-    // The default stage with the flags applied; warnings go to stderr.
+    // The default stage (or `base`) with the flags applied; warnings go to stderr.
     // Throws fur::Error for a bad file or flag.
     fur::Stage build() const;
 };

@@ -167,6 +167,21 @@ bool DocumentController::newFromBuiltin(const QString& id)
     return true;
 }
 
+bool DocumentController::openUntitled(const fur::Preset& preset, const QString& source, Unsaved unsaved)
+{
+    try {
+        fur::validatePreset(preset, source.toStdString());
+        loadTextures(preset, QString());
+    } catch (const std::exception& e) {
+        showError(tr("Cannot open preset"), QString::fromUtf8(e.what()));
+        return false;
+    }
+    if (unsaved == Unsaved::Ask && !maybeSave())
+        return false;
+    m_document.reset(preset, QString());
+    return true;
+}
+
 bool DocumentController::importMesh(const QString& shapeOrPath)
 {
     fur::ImportedMesh imported;

@@ -47,6 +47,9 @@ public:
     // A built-in's id or name, or a preset file.
     bool openPreset(const QString& builtinOrPath, Unsaved unsaved = Unsaved::Ask);
     bool newFromBuiltin(const QString& id);
+    // An untitled document holding `preset` (a scene file's embedded one;
+    // its texture files absolute), named by `source` in messages.
+    bool openUntitled(const fur::Preset& preset, const QString& source, Unsaved unsaved = Unsaved::Ask);
     bool importMesh(const QString& shapeOrPath); // "box", "sphere", ... or a .gltf/.glb
     bool save();
     bool saveAs(const QString& path = {});
@@ -67,6 +70,7 @@ public:
     const QString& meshSource() const { return m_meshSource; }
     const fur::MaterialTextures& textures() const { return m_textures; }
     QStringList recentFiles() const;
+    void addRecentFile(const QString& path); // a preset or a scene file
     // A preset's textures through the cache, downscaled to what the GL takes.
     fur::MaterialTextures loadTextures(const fur::Preset& preset, const QString& presetPath);
     // ... a version of the document's preset (`preset`, e.g. an edit of it):
@@ -103,7 +107,6 @@ private:
     void reloadTextures();
     void textureFileChanged(const QString& path);
     void watchTextureFiles();
-    void addRecentFile(const QString& path);
     void showError(const QString& title, const QString& message);
 
     Prompter& m_prompter;

@@ -1,9 +1,8 @@
 // furstudio: the fur material editor.
-//   furstudio [PRESET | --preset PRESET] [--mesh MESH]
-// PRESET is a built-in preset's name or a preset file, MESH a built-in shape
-// or a .gltf/.glb file. --screenshot and --measure-frames run without user
-// input (docs/editor.md): they make the README's screenshot and the
-// measured frame times.
+//   furstudio [PRESET | SCENE | --preset PRESET | --scene SCENE] [--mesh MESH]
+// PRESET is a built-in preset's name or a preset file, SCENE a .furscene
+// (docs/scene-format.md), MESH a built-in shape or a .gltf/.glb file. --screenshot and --measure-frames run
+// without user input (docs/editor.md): they make the README's screenshot and the measured frame times.
 #include "brush_tool.hpp"
 #include "main_window.hpp"
 #include "outline_panel.hpp"
@@ -14,6 +13,7 @@
 #include "viewport.hpp"
 
 #include <fur/mesh/fur_parts.hpp>
+#include <fur/scene/scene_file.hpp>
 
 #include <QAction>
 #include <QApplication>
@@ -68,9 +68,14 @@ int main(int argc, char* argv[])
     parser.setApplicationDescription("Fur Studio: shell fur and moss material editor");
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument("preset", "A built-in preset (e.g. leopard) or a preset file.", "[preset]");
+    parser.addPositionalArgument(
+        "preset", "A built-in preset (e.g. leopard), a preset file or a scene file (.furscene).",
+        "[preset|scene]");
     // The same spelling as `fur render --preset`, so one command line serves both.
     const QCommandLineOption presetOption("preset", "The same as the positional PRESET.", "preset");
+    const QCommandLineOption sceneOption(
+        "scene", "A scene file (.furscene), as fur render --scene reads it; the other options override it.",
+        "scene");
     const QCommandLineOption meshOption(
         "mesh", "A built-in shape (box, sphere, torus, plane) or a .gltf/.glb file.", "mesh");
     const QCommandLineOption screenshotOption("screenshot", "Save a picture of the whole window and quit.",
@@ -96,9 +101,9 @@ int main(int argc, char* argv[])
         "fractions of the viewport). Repeat for more strokes.",
         "stroke");
     const QCommandLineOption turntableOption("no-turntable", "Start with the turntable off.");
-    parser.addOptions({presetOption, meshOption, screenshotOption, measureOption, sizeOption, pausedOption,
-                       multisampleOption, animationOption, timeOption, furOffOption, strokeOption,
-                       turntableOption});
+    parser.addOptions({presetOption, sceneOption, meshOption, screenshotOption, measureOption, sizeOption,
+                       pausedOption, multisampleOption, animationOption, timeOption, furOffOption,
+                       strokeOption, turntableOption});
     parser.process(app);
 
     // Unattended modes never wait for a person: errors go to stderr and the
@@ -112,7 +117,12 @@ int main(int argc, char* argv[])
     const QString preset = parser.isSet(presetOption)               ? parser.value(presetOption)
                            : parser.positionalArguments().isEmpty() ? QString()
                                                                     : parser.positionalArguments().front();
-    if (!preset.isEmpty() && !window.controller().openPreset(preset))
+    const QString scene = parser.isSet(sceneOption)                ? parser.value(sceneOption)
+                          : fur::isScenePath(preset.toStdString()) ? preset
+                                                                   : QString();
+    if (!scene.isEmpty() && !window.openScene(scene))
+        return 1;
+    if (!preset.isEmpty() && preset != scene && !window.controller().openPreset(preset))
         return 1;
     if (parser.isSet(meshOption) && !window.controller().importMesh(parser.value(meshOption)))
         return 1;

@@ -13,6 +13,7 @@
 
 #include <fur/lighting/stage_io.hpp>
 #include <fur/mesh/fur_parts.hpp>
+#include <fur/scene/scene_file.hpp>
 
 #include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
@@ -71,14 +72,16 @@ MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
     // No undo, redo or file action in the middle of a stroke: the stroke's
     // own step comes at its end, and must find the document it began on.
     connect(m_brush, &BrushTool::strokeStarted, this, [this] {
-        for (const char* name : {"undo", "redo", "open", "save", "saveAs", "export", "importMesh"})
+        for (const char* name : {"undo", "redo", "open", "save", "saveAs", "export", "importMesh", "newScene",
+                                 "openScene", "saveScene"})
             m_actions[name]->setEnabled(false);
     });
     connect(m_brush, &BrushTool::strokeFinished, this, [this] {
         QUndoStack* undo = m_controller->document().undoStack();
         m_actions["undo"]->setEnabled(undo->canUndo());
         m_actions["redo"]->setEnabled(undo->canRedo());
-        for (const char* name : {"open", "save", "saveAs", "export", "importMesh"})
+        for (const char* name :
+             {"open", "save", "saveAs", "export", "importMesh", "newScene", "openScene", "saveScene"})
             m_actions[name]->setEnabled(true);
     });
     createDocks();
@@ -213,6 +216,16 @@ void MainWindow::createActions()
         if (!path.isEmpty())
             m_controller->openPreset(path, DocumentController::Unsaved::AlreadyAsked);
     });
+    connect(addAction("newScene", tr("New Scen&e")), &QAction::triggered, this, [this] { newScene(); });
+    connect(addAction("openScene", tr("Open Sce&ne…")), &QAction::triggered, this, [this] {
+        if (!m_controller->maybeSave())
+            return;
+        const QString path = m_prompter.openFile(this, tr("Open Scene"), tr("Fur scenes (*.furscene)"));
+        if (!path.isEmpty())
+            openScene(path, false);
+    });
+    connect(addAction("saveScene", tr("Save Scene As…")), &QAction::triggered, this,
+            [this] { saveSceneAs(); });
     connect(addAction("save", tr("&Save"), QKeySequence::Save), &QAction::triggered, c, [c] { c->save(); });
     connect(addAction("saveAs", tr("Save &As…"), QKeySequence::SaveAs), &QAction::triggered, c,
             [c] { c->saveAs(); });
@@ -321,6 +334,10 @@ void MainWindow::createMenus()
     file->addAction(m_actions["saveAs"]);
     file->addAction(m_actions["export"]);
     file->addSeparator();
+    file->addAction(m_actions["newScene"]);
+    file->addAction(m_actions["openScene"]);
+    file->addAction(m_actions["saveScene"]);
+    file->addSeparator();
     file->addAction(m_actions["importMesh"]);
     QMenu* shapes = file->addMenu(tr("Built-in &Mesh"));
     for (const std::string& shape : fur::builtinShapeNames())
@@ -377,13 +394,7 @@ void MainWindow::createDocks()
     tabifyDockWidget(lighting, outline);
     parameters->raise();
     m_outline->showMesh(fur::makeRoundedBox(), {});
-    connect(m_outline, &OutlinePanel::barePartsChanged, this, [this](const std::vector<std::uint32_t>& bare) {
-        m_viewport->setBareParts(bare);
-        QVariantList list;
-        for (const std::uint32_t p : bare)
-            list << QVariant::fromValue(p);
-        QSettings().setValue(SceneBar::settingsKey("bareParts", m_controller->meshSource()), list);
-    });
+    connect(m_outline, &OutlinePanel::barePartsChanged, this, &MainWindow::applyBareParts);
     const QString savedStage = QSettings().value("viewport/stage").toString();
     if (!savedStage.isEmpty()) {
         try {
@@ -394,15 +405,11 @@ void MainWindow::createDocks()
         }
     }
     m_viewport->setStage(m_lighting->stage());
-    const auto stageEdited = [this](const fur::Stage& stage) {
+    connect(m_lighting, &LightingPanel::stageChanged, this, [this](const fur::Stage& stage) {
         m_viewport->setStage(stage);
         QSettings().setValue("viewport/stage", QString::fromStdString(fur::stageToJson(stage)));
-    };
-    connect(m_lighting, &LightingPanel::stageChanged, this, stageEdited);
-    connect(m_viewport, &Viewport::stageDragged, this, [this, stageEdited](const fur::Stage& stage) {
-        m_lighting->showStage(stage);
-        stageEdited(stage);
     });
+    connect(m_viewport, &Viewport::stageDragged, this, &MainWindow::applyStage);
     connect(m_lighting, &LightingPanel::loadFailed, this,
             [this](const QString& message) { m_prompter.showError(this, tr("Environment image"), message); });
 
@@ -473,13 +480,36 @@ void MainWindow::updateStatus()
     m_rendererLabel->setText(m_viewport->rendererDescription());
 }
 
+void MainWindow::applyStage(const fur::Stage& stage)
+{
+    m_lighting->showStage(stage);
+    m_viewport->setStage(stage);
+    QSettings().setValue("viewport/stage", QString::fromStdString(fur::stageToJson(stage)));
+}
+
+void MainWindow::applyBareParts(const std::vector<std::uint32_t>& bare)
+{
+    m_viewport->setBareParts(bare);
+    if (m_outline->bareParts() != bare)
+        m_outline->showMesh(m_viewport->mesh(), bare);
+    QVariantList list;
+    for (const std::uint32_t p : bare)
+        list << QVariant::fromValue(p);
+    QSettings().setValue(SceneBar::settingsKey("bareParts", m_controller->meshSource()), list);
+}
+
 void MainWindow::updateRecentMenu()
 {
     m_recentMenu->clear();
     const QStringList files = m_controller->recentFiles();
     for (const QString& file : files)
         connect(m_recentMenu->addAction(QFileInfo(file).fileName()), &QAction::triggered, m_controller.get(),
-                [this, file] { m_controller->openPreset(file); });
+                [this, file] {
+                    if (fur::isScenePath(file.toStdString()))
+                        openScene(file);
+                    else
+                        m_controller->openPreset(file);
+                });
     m_recentMenu->setEnabled(!files.isEmpty());
 }
 
@@ -522,7 +552,8 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event)
     if (urls.size() != 1 || !urls.front().isLocalFile())
         return;
     const QString path = urls.front().toLocalFile();
-    if (isMeshFile(path) || QFileInfo(path).suffix().toLower() == "json")
+    if (isMeshFile(path) || QFileInfo(path).suffix().toLower() == "json" ||
+        fur::isScenePath(path.toStdString()))
         event->acceptProposedAction();
 }
 
@@ -534,6 +565,8 @@ void MainWindow::dropEvent(QDropEvent* event)
     QTimer::singleShot(0, this, [this, path] {
         if (isMeshFile(path))
             m_controller->importMesh(path);
+        else if (fur::isScenePath(path.toStdString()))
+            openScene(path);
         else
             m_controller->openPreset(path);
     });

@@ -38,6 +38,12 @@ public:
     ~MainWindow() override;
 
     bool saveScreenshot(const QString& path = {});
+    // Scene files (docs/scene-format.md; scene_files.cpp): everything around
+    // the preset kept in one .furscene. Each returns false after showing an
+    // error (or when the user cancels), the window as it was.
+    bool openScene(const QString& path, bool askUnsaved = true);
+    bool saveSceneAs(const QString& path = {});
+    bool newScene();
 
     DocumentController& controller() { return *m_controller; }
     Viewport* viewport() const { return m_viewport; }
@@ -56,6 +62,10 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
+    // The stage and the parts without fur as the user set them: shown,
+    // drawn and remembered in the settings.
+    void applyStage(const fur::Stage& stage);
+    void applyBareParts(const std::vector<std::uint32_t>& bare);
     void createActions();
     void createMenus();
     void createDocks();

@@ -128,6 +128,12 @@ void SceneBar::showMesh(const QString& source)
     showScale();
 }
 
+void SceneBar::setFurScale(const fur::FurScale& scale)
+{
+    m_viewport.setFurScale(scale);
+    scaleEdited();
+}
+
 void SceneBar::showClip(int clip, double seconds)
 {
     m_clip->setCurrentIndex(clip + 1);

@@ -28,6 +28,8 @@ public:
 
     // Chooses clip `clip` (-1: the rest pose), paused at `seconds`.
     void showClip(int clip, double seconds);
+    // The preview's fur scale set (a scene file's), shown and remembered for the mesh.
+    void setFurScale(const fur::FurScale& scale);
 
     QComboBox* clipChooser() const { return m_clip; }
     QToolButton* playButton() const { return m_play; }

@@ -295,6 +295,14 @@ void Viewport::resetCamera()
     update();
 }
 
+void Viewport::setOrbitCamera(const fur::OrbitCamera& camera)
+{
+    m_orbit = camera;
+    m_mode = CameraMode::Orbit;
+    m_frameOnNextPaint = false;
+    update();
+}
+
 void Viewport::useOrbitCamera()
 {
     if (m_mode == CameraMode::Orbit)
@@ -323,10 +331,8 @@ glm::dmat4 Viewport::modelMatrix() const
 {
     if (!m_turntable)
         return glm::dmat4(1.0);
-    const glm::dvec3 c = m_meshBounds.centre();
-    return glm::translate(glm::dmat4(1.0), c) *
-           fur::turntable(timeSeconds() * fur::kDemoTurnRate, glm::dvec3(m_mesh.up)) *
-           glm::translate(glm::dmat4(1.0), -c);
+    return fur::turntableAbout(timeSeconds() * fur::kDemoTurnRate, glm::dvec3(m_mesh.up),
+                               m_meshBounds.centre());
 }
 
 fur::FrameParams Viewport::frameParams() const

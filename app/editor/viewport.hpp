@@ -104,6 +104,8 @@ public:
 
     void frameMesh();   // orbit camera around the fur's bounds
     void resetCamera(); // back to the demo camera
+    // This orbit camera, kept (a scene file's view: not framed again).
+    void setOrbitCamera(const fur::OrbitCamera& camera);
     CameraMode cameraMode() const { return m_mode; }
     const fur::OrbitCamera& orbitCamera() const { return m_orbit; }
     // What the next frame draws: camera, model, time, pose, fur scale.

@@ -184,12 +184,62 @@ TEST(Cli, HelpListsExactlyTheOptionsThatParse)
     for (const char* option :
          {"--preset",     "--mesh",    "--size",      "--time",        "--yaw",    "--camera",  "--eye",
           "--target",     "--fov",     "--orbit-yaw", "--orbit-pitch", "--shells", "--diffuse", "--alpha",
-          "--background", "--samples", "--precision", "--reference",   "--stats",  "--out"})
+          "--background", "--samples", "--precision", "--reference",   "--stats",  "--out",     "--scene"})
         EXPECT_THAT(help, HasSubstr(std::string(option) + " ")) << option;
     EXPECT_EQ(runFur("render --size 32x18 --precision float --samples 2 --out p.png", dir.path()).exitCode,
               0);
     EXPECT_THAT(help, Not(HasSubstr("--quick")));
     EXPECT_EQ(runFur("render --quick", dir.path()).exitCode, 2);
+}
+
+TEST(Cli, ASceneFileDrawsAsTheFlagsItStandsForAndFlagsOverrideIt)
+{
+    // The walking critter lit under a stage of its own, at a fur scale, a
+    // clip time, a camera and a background of its own: the scene's frame is
+    // the one the same flags draw, pixel for pixel.
+    furtest::TempDir dir;
+    const std::string stage = R"({"format": "fur-studio-stage", "version": 1, "lights": [{"azimuth": 30,
+        "elevation": 40, "colour": [1, 0.9, 0.8], "intensity": 2, "space": "world"}], "ambient": {"type":
+        "hemisphere", "sky": [0.3, 0.3, 0.35], "ground": [0.1, 0.1, 0.1], "intensity": 1}})";
+    furtest::writeFile(dir.file("stage.json"), stage);
+    furtest::writeFile(dir.file("walk.furscene"),
+                       R"({"format": "fur-studio-scene", "version": 1, "preset": "curly-wool",
+                           "mesh": "critter", "furScale": 1.5, "animation": {"clip": "Walk", "time": 0.3},
+                           "time": 0.3, "camera": {"eye": [60, -120, 70], "target": [0, 0, 20], "fov": 32},
+                           "background": [0.2, 0.25, 0.3], "stage": )" +
+                           stage + "}");
+    const std::string flags = "--mesh critter --fur-scale 1.5 --animation Walk --time 0.3 --eye 60,-120,70 "
+                              "--target 0,0,20 --fov 32 --background 0.2,0.25,0.3 --stage stage.json "
+                              "--size 160x120";
+    for (const char* preset : {"curly-wool", "cow"}) {
+        SCOPED_TRACE(preset);
+        const std::string own = std::string(preset) == "cow" ? " --preset cow" : "";
+        ASSERT_EQ(runFur("render --scene walk.furscene --size 160x120" + own + " --out scene.png", dir.path())
+                      .exitCode,
+                  0);
+        ASSERT_EQ(
+            runFur("render --preset " + std::string(preset) + " " + flags + " --out flags.png", dir.path())
+                .exitCode,
+            0);
+        const fur::Image scene = fur::loadImage(dir.file("scene.png")).image;
+        const fur::Image byFlags = fur::loadImage(dir.file("flags.png")).image;
+        EXPECT_EQ(scene.pixels, byFlags.pixels);
+        std::size_t furred = 0; // pixels off the scene's background
+        for (int y = 0; y < scene.height; ++y)
+            for (int x = 0; x < scene.width; ++x)
+                furred += std::abs(scene.at(x, y, 0) - 0.2f) + std::abs(scene.at(x, y, 2) - 0.3f) > 0.02f;
+        EXPECT_GT(double(furred) / (scene.width * scene.height), 0.05) << "the critter is in view";
+    }
+    // Without the scene's camera the orbit frames the furred parts: another picture.
+    ASSERT_EQ(runFur("render --scene walk.furscene --size 160x120 --camera orbit --out orbit.png", dir.path())
+                  .exitCode,
+              0);
+    EXPECT_NE(fur::loadImage(dir.file("orbit.png")).image.pixels,
+              fur::loadImage(dir.file("flags.png")).image.pixels);
+    furtest::writeFile(dir.file("bad.furscene"), R"({"format": "fur-studio-scene", "version": 1, "preset":
+        "leopard", "mesh": "critter", "animation": {"clip": "Run"}})");
+    expectFailure("render --scene bad.furscene --out x.png", dir.path(), 2, "Run");
+    expectFailure("render --scene missing.furscene", dir.path(), 2, "missing.furscene");
 }
 
 TEST(Cli, ReferenceRenderMatchesTheGpuRender)

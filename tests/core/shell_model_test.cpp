@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <string>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
 TEST(ShellModel, AuthoredCountIsTheDemo)
@@ -161,6 +162,26 @@ TEST(Camera, FramingKeepsTheBoundsInViewAtAnyScale)
         }
         EXPECT_LT(cam.farPlane / cam.nearPlane, 1e4 + 1);
     }
+}
+
+TEST(Camera, AnOrbitCameraLookingFromAnEyeGivesThatEyeBack)
+{
+    // Z up and glTF's Y up: toCamera puts the eye back where it was.
+    for (const glm::dvec3 up : {glm::dvec3(0, 0, 1), glm::dvec3(0, 1, 0)}) {
+        const glm::dvec3 eye{70.0, -110.0, 60.0}, target{1.0, 2.0, 22.0};
+        const fur::OrbitCamera o = fur::OrbitCamera::lookingAt(eye, target, up, 32.0);
+        const fur::Camera c = o.toCamera(fur::Bounds{target - 5.0, target + 5.0});
+        EXPECT_NEAR(glm::length(c.eye - eye), 0.0, 1e-9);
+        EXPECT_EQ(c.target, target);
+        EXPECT_EQ(c.fovYDegrees, 32.0);
+    }
+    // A quarter turn about a centre: the centre stays, a point a unit east
+    // of it goes a unit north (+Z up).
+    const glm::dmat4 turn = fur::turntableAbout(glm::half_pi<double>(), {0, 0, 1}, {5.0, 5.0, 0.0});
+    const glm::dvec4 centre = turn * glm::dvec4(5.0, 5.0, 0.0, 1.0);
+    const glm::dvec4 east = turn * glm::dvec4(6.0, 5.0, 0.0, 1.0);
+    EXPECT_NEAR(glm::length(glm::dvec3(centre) - glm::dvec3(5.0, 5.0, 0.0)), 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(glm::dvec3(east) - glm::dvec3(5.0, 6.0, 0.0)), 0.0, 1e-12);
 }
 
 TEST(Camera, OrbitPitchStaysBelowThePoles)

@@ -6,6 +6,8 @@
 
 #include "main_window.hpp"
 
+#include <fur/image/image.hpp>
+
 #include <QImage>
 #include <QTemporaryDir>
 #include <functional>
@@ -52,4 +54,7 @@ double coverage(const QImage& image, const QColor& background);
 QColor meanFurColour(const QImage& image, const QColor& background);
 // A two-triangle square facing +Z, `halfSize` around `centre`, with normals
 // and UVs, as a .gltf with an embedded buffer.
+// A frame as an opaque RGBA image, for fur::compareImages.
+fur::Image toImage(const QImage& q);
+
 void writeSquareGltf(const QString& path, const glm::dvec3& centre, double halfSize);

@@ -57,21 +57,6 @@ double largestDifference(const fur::Image& a, const fur::Image& b)
     return d;
 }
 
-fur::Image toImage(const QImage& q)
-{
-    const QImage rgba = q.convertToFormat(QImage::Format_RGBA8888);
-    fur::Image image(rgba.width(), rgba.height(), 4);
-    for (int y = 0; y < rgba.height(); ++y)
-        for (int x = 0; x < rgba.width(); ++x) {
-            const QRgb p = rgba.pixel(x, y);
-            image.at(x, y, 0) = float(qRed(p) / 255.0);
-            image.at(x, y, 1) = float(qGreen(p) / 255.0);
-            image.at(x, y, 2) = float(qBlue(p) / 255.0);
-            image.at(x, y, 3) = 1.0f;
-        }
-    return image;
-}
-
 } // namespace
 
 class PaintTest : public QObject {

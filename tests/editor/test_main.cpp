@@ -12,6 +12,7 @@ int runFileTests(int argc, char** argv);
 int runLightingTests(int argc, char** argv);
 int runSceneTests(int argc, char** argv);
 int runPaintTests(int argc, char** argv);
+int runSceneFileTests(int argc, char** argv);
 
 int main(int argc, char** argv)
 {
@@ -28,5 +29,6 @@ int main(int argc, char** argv)
     failures += runLightingTests(argc, argv);
     failures += runSceneTests(argc, argv);
     failures += runPaintTests(argc, argv);
+    failures += runSceneFileTests(argc, argv);
     return failures == 0 ? 0 : 1;
 }

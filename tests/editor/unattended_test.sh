@@ -11,6 +11,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 printf '{"format": "fur-studio-preset", "version": 1, "name": 3}\n' > "$tmp/bad.json"
 printf 'not a glTF file' > "$tmp/bad.glb"
+printf '{"format": "fur-studio-scene", "version": 1, "preset": "leopard", "camera": {"eye": [1, 2, 3], "target": [1, 2, 3]}}\n' > "$tmp/bad.furscene"
 passed=0
 failed=0
 
@@ -46,6 +47,8 @@ check "a bad mesh with --screenshot" "bad.glb" leopard --mesh "$tmp/bad.glb" --s
 check "a bad preset with --measure-frames" "bad.json: /name" "$tmp/bad.json" --measure-frames 3
 check "a bad preset with --paint-stroke" "bad.json: /name" --preset "$tmp/bad.json" \
     --paint-stroke "comb:10:0.4,0.5;0.6,0.5" --screenshot "$tmp/shot.png"
+check "a bad scene with --screenshot" "bad.furscene: /camera/target" "$tmp/bad.furscene" --screenshot "$tmp/shot.png"
+check "a bad scene given by --scene" "bad.furscene: /camera/target" --scene "$tmp/bad.furscene" --screenshot "$tmp/shot.png"
 check "a missing preset with --screenshot" "missing.json" "$tmp/missing.json" --screenshot "$tmp/shot.png"
 
 echo "$passed passed, $failed failed"

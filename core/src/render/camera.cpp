@@ -111,4 +111,27 @@ glm::dmat4 turntable(double yaw, const glm::dvec3& up)
     return glm::rotate(glm::dmat4(1.0), yaw, orbitBasis(up).up);
 }
 
+glm::dmat4 turntableAbout(double yaw, const glm::dvec3& up, const glm::dvec3& centre)
+{
+    return glm::translate(glm::dmat4(1.0), centre) * turntable(yaw, up) *
+           glm::translate(glm::dmat4(1.0), -centre);
+}
+
+OrbitCamera OrbitCamera::lookingAt(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up,
+                                   double fovYDegrees)
+{
+    OrbitCamera o;
+    o.up = up;
+    o.target = target;
+    o.fovYDegrees = fovYDegrees;
+    const glm::dvec3 d = eye - target;
+    o.distance = glm::length(d);
+    const OrbitBasis b = orbitBasis(up);
+    const glm::dvec3 dir = o.distance > 0.0 ? d / o.distance : b.forward;
+    // orbitDirection inverted: dir = (forward cos yaw + side sin yaw) cos pitch + up sin pitch.
+    o.pitch = std::asin(std::clamp(glm::dot(dir, b.up), -1.0, 1.0));
+    o.yaw = std::atan2(glm::dot(dir, b.side), glm::dot(dir, b.forward));
+    return o;
+}
+
 } // namespace fur

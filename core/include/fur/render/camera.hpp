@@ -60,11 +60,18 @@ struct OrbitCamera {
     void pan(double dx, double dy);
     // Multiplies the distance (factor > 0).
     void zoom(double factor);
+    // The orbit camera whose eye and target these are (eye != target), up
+    // the mesh's up axis: toCamera gives the eye back up to rounding.
+    static OrbitCamera lookingAt(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up,
+                                 double fovYDegrees);
 };
 
 // The model's turn: rotation about `up` (the mesh's up axis; the demo's +Z
 // by default) by `yaw` radians (the demo turns at 1/12 rad per second).
 glm::dmat4 turntable(double yaw, const glm::dvec3& up = {0.0, 0.0, 1.0});
+// ... about `centre` instead of the origin: the editor's turntable, which
+// turns a mesh where it stands (and a scene file's "turntable").
+glm::dmat4 turntableAbout(double yaw, const glm::dvec3& up, const glm::dvec3& centre);
 constexpr double kDemoTurnRate = 1.0 / 12.0;
 
 } // namespace fur
