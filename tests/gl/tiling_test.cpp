@@ -121,22 +121,10 @@ TEST_F(Tiling, OnASkinnedAnimatedMeshThePatternIsTheRestPosesAndMatchesTheRefere
 {
     // The bending tube: the islands' sizes come from the rest pose, so the
     // factors do not change as it bends; GPU and reference agree posed.
-    const fur::ImportedMesh im = fur::importGltf(furtest::writeBendingCylinder(m_dir.file("tube.gltf")));
     fur::Preset preset = *fur::findBuiltinPreset("leopard");
-    preset.shells.thickness *= 0.02;
-    preset.wind.waveScale *= 0.02;
     preset.textures.tileSize = 0.25; // at fur scale 1: mesh units, about 7 repeats around
-    const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
-    load(preset, im.mesh);
-    for (const double time : {0.0, 0.7}) {
-        SCOPED_TRACE(time);
-        const fur::Pose pose = im.rig.pose(0, time);
-        const fur::FrameParams f = furtest::posedOrbitFramed(preset, im.mesh, pose, time, 0.7, 0.3);
-        fur::FrameStats stats;
-        EXPECT_TRUE(furMatchesReference(preset, im.mesh, textures, f,
-                                        "tiling-skinned-" + std::to_string(int(time * 10)), &stats));
-        EXPECT_NE(stats.variant.find("+skin"), std::string::npos);
-    }
+    EXPECT_TRUE(bendingTubeMatchesReference(
+        preset, fur::importGltf(furtest::writeBendingCylinder(m_dir.file("tube.gltf"))), "tiling-skinned"));
 }
 
 TEST_F(Tiling, TheIslandsAreFoundOnceOnTheFirstFrameTiledByRealSizeAndNeverWithout)

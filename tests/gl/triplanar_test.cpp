@@ -3,8 +3,8 @@
 // tiling worked out by hand, a mesh's UVs do not matter to it, the pose
 // moves the fur but not the pattern, and the GPU matches the CPU reference
 // (its own weights, plane coordinates and blend) static, skinned, morphing,
-// lit, shaped, with fins, grouped and prefiltered shells and under a mesh's
-// own colour.
+// lit, shaped, with fins, grouped, prefiltered and stacked shells and under a
+// mesh's own colour.
 
 #include <furtest/gl_fixture.hpp>
 #include <furtest/test_meshes.hpp>
@@ -151,13 +151,15 @@ TEST_F(Triplanar, TheGpuMatchesTheReferenceStaticLitShapedWithFinsGroupsAndLayer
         const char* preset;
         int shells;
         bool prefiltered;
+        bool stacked;
         double fins;
         const char* feature;
     };
-    for (const Case& c : {Case{"plain", "timber-wolf", 0, false, 0.0, "+triplanar"},
-                          Case{"fins", "timber-wolf", 0, false, 1.0, "+fins"},
-                          Case{"groups", "timber-wolf", 6, false, 0.0, "+groups"},
-                          Case{"prefiltered", "leopard", 6, true, 0.0, "+prefiltered"}}) {
+    for (const Case& c : {Case{"plain", "timber-wolf", 0, false, false, 0.0, "+triplanar"},
+                          Case{"fins", "timber-wolf", 0, false, false, 1.0, "+fins"},
+                          Case{"groups", "timber-wolf", 6, false, false, 0.0, "+groups"},
+                          Case{"prefiltered", "leopard", 6, true, false, 0.0, "+prefiltered"},
+                          Case{"stacked", "leopard", 6, true, true, 0.0, "-stack"}}) {
         SCOPED_TRACE(c.name);
         fur::Preset preset = triplanar(c.preset, 9.0);
         preset.textures.uvOffset = {0.3, 0.1};
@@ -166,6 +168,7 @@ TEST_F(Triplanar, TheGpuMatchesTheReferenceStaticLitShapedWithFinsGroupsAndLayer
         load(preset, sphere);
         f.shellCount = c.shells;
         f.prefiltered = c.prefiltered;
+        f.prefilteredStack = c.stacked;
         fur::FrameStats stats;
         EXPECT_TRUE(furMatchesReference(preset, sphere, fur::loadMaterialTextures(preset.textures, ""), f,
                                         std::string("triplanar-sphere-") + c.name, &stats));
@@ -204,23 +207,9 @@ TEST_F(Triplanar, TheGpuMatchesTheReferenceStaticLitShapedWithFinsGroupsAndLayer
 
 TEST_F(Triplanar, TheGpuMatchesTheReferenceOnASkinnedClipAMorphAndUnderAMeshsOwnColour)
 {
-    {
-        const fur::ImportedMesh im = fur::importGltf(furtest::writeBendingCylinder(m_dir.file("tube.gltf")));
-        fur::Preset preset = triplanar("leopard", 0.25);
-        preset.shells.thickness *= 0.02;
-        preset.wind.waveScale *= 0.02;
-        const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
-        load(preset, im.mesh);
-        for (const double time : {0.0, 0.7}) {
-            SCOPED_TRACE(time);
-            const fur::Pose pose = im.rig.pose(0, time);
-            const fur::FrameParams f = furtest::posedOrbitFramed(preset, im.mesh, pose, time, 0.7, 0.3);
-            fur::FrameStats stats;
-            EXPECT_TRUE(furMatchesReference(preset, im.mesh, textures, f,
-                                            "triplanar-skinned-" + std::to_string(int(time * 10)), &stats));
-            EXPECT_TRUE(hasFeature(stats, "+skin")) << stats.variant;
-        }
-    }
+    EXPECT_TRUE(bendingTubeMatchesReference(
+        triplanar("leopard", 0.25), fur::importGltf(furtest::writeBendingCylinder(m_dir.file("tube.gltf"))),
+        "triplanar-skinned"));
     {
         const fur::ImportedMesh im = fur::importGltf(furtest::writeMorphingPlane(m_dir.file("plane.gltf")));
         fur::Preset preset = triplanar("timber-wolf", 0.2);

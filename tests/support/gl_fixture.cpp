@@ -132,6 +132,28 @@ double GlTest::compareWithReference(const fur::Preset& preset, const fur::Mesh& 
            << "), " << fd.pixels << " px (over 500)";
 }
 
+::testing::AssertionResult GlTest::bendingTubeMatchesReference(fur::Preset preset,
+                                                               const fur::ImportedMesh& tube,
+                                                               const std::string& name)
+{
+    preset.shells.thickness *= 0.02;
+    preset.wind.waveScale *= 0.02;
+    const fur::MaterialTextures textures = fur::loadMaterialTextures(preset.textures, "");
+    load(preset, tube.mesh);
+    for (const double time : {0.0, 0.7}) {
+        const fur::Pose pose = tube.rig.pose(0, time);
+        const fur::FrameParams f = posedOrbitFramed(preset, tube.mesh, pose, time, 0.7, 0.3);
+        fur::FrameStats stats;
+        const std::string frame = name + "-" + std::to_string(int(time * 10));
+        if (::testing::AssertionResult r = furMatchesReference(preset, tube.mesh, textures, f, frame, &stats);
+            !r)
+            return r;
+        if (stats.variant.find("+skin") == std::string::npos)
+            return ::testing::AssertionFailure() << frame << ": not skinned (" << stats.variant << ")";
+    }
+    return ::testing::AssertionSuccess();
+}
+
 std::string GlTest::save(const fur::Image& image, const std::string& name)
 {
     const auto dir = std::filesystem::temp_directory_path() / "fur-gl-test-output";

@@ -268,4 +268,15 @@ std::vector<double> Node::numbers(std::size_t count, Range range) const
     return out;
 }
 
+void expectFormat(const Node& root, std::string_view format, int version)
+{
+    if (root.child("format").string() != format)
+        root.child("format").fail("expected \"" + std::string(format) + "\", got " +
+                                  describe(root.child("format").value()));
+    if (root.child("version").integer(0, 1 << 30) != version)
+        root.child("version").fail("version " + root.child("version").value().dump() +
+                                   " is not supported (this build reads version " + std::to_string(version) +
+                                   "; a newer Fur Studio may read it)");
+}
+
 } // namespace fur::json

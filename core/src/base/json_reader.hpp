@@ -67,6 +67,11 @@ private:
     std::string_view m_source;
 };
 
+// A document's "format" tag and "version" (stage and scene files): the tag
+// exactly `format`, the version exactly `version`, else the place fails
+// naming what it holds (a newer version: "a newer Fur Studio may read it").
+void expectFormat(const Node& root, std::string_view format, int version);
+
 // Short form for messages: the type and at most kExcerptLength characters
 // of the value, written without visiting more of it than that.
 inline constexpr std::size_t kExcerptLength = 60;

@@ -36,13 +36,7 @@ Json writeColour(const glm::dvec3& c)
 Stage readStage(const Node& root, const std::string& baseDirectory, std::vector<std::string>* warnings)
 {
     root.expectObject({"format", "version", "lights", "ambient"});
-    if (root.child("format").string() != kStageFormat)
-        root.child("format").fail("expected \"" + std::string(kStageFormat) + "\", got " +
-                                  json::describe(root.child("format").value()));
-    if (root.child("version").integer(0, 1 << 30) != kStageVersion)
-        root.child("version").fail("version " + root.child("version").value().dump() +
-                                   " is not supported (this build reads version " +
-                                   std::to_string(kStageVersion) + ")");
+    json::expectFormat(root, kStageFormat, kStageVersion);
     Stage stage;
     const Node lights = root.child("lights");
     const std::size_t count = lights.arraySize();

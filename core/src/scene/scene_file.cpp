@@ -92,13 +92,7 @@ SceneFile readScene(const Node& root, std::string_view source, const std::string
 {
     root.expectObject({"format", "version", "preset", "mesh", "furOn", "furOff", "furScale", "animation",
                        "time", "turntable", "camera", "stage", "background"});
-    if (root.child("format").string() != kSceneFormat)
-        root.child("format").fail("expected \"" + std::string(kSceneFormat) + "\", got " +
-                                  json::describe(root.child("format").value()));
-    if (root.child("version").integer(0, 1 << 30) != kSceneVersion)
-        root.child("version").fail("version " + root.child("version").value().dump() +
-                                   " is not supported (this build reads version " +
-                                   std::to_string(kSceneVersion) + "; a newer Fur Studio may read it)");
+    json::expectFormat(root, kSceneFormat, kSceneVersion);
     SceneFile scene;
     const Node preset = root.child("preset");
     if (preset.value().is_object()) {

@@ -4,6 +4,7 @@
 
 #include <fur/image/image.hpp>
 #include <fur/material/material_textures.hpp>
+#include <fur/mesh/gltf_import.hpp>
 #include <fur/mesh/shapes.hpp>
 #include <fur/preset/builtin_presets.hpp>
 #include <fur/render/offscreen.hpp>
@@ -61,6 +62,13 @@ protected:
                                                    const fur::MaterialTextures& textures,
                                                    const fur::FrameParams& frame, const std::string& name,
                                                    fur::FrameStats* stats = nullptr, int size = 256);
+
+    // The bending tube (`tube`: an ImportedMesh from writeBendingCylinder)
+    // under its clip at 0 and 0.7 s, `preset` with its fur and sway made to
+    // the tube's size (x 0.02): furMatchesReference at both, each frame
+    // skinned, named name-0 and name-7.
+    ::testing::AssertionResult bendingTubeMatchesReference(fur::Preset preset, const fur::ImportedMesh& tube,
+                                                           const std::string& name);
 
     // Saves the image to the test output folder for a person to look at
     // when a comparison fails; returns the path.
