@@ -283,12 +283,20 @@ bool DocumentController::saveAs(const QString& requested)
 
 bool DocumentController::exportBundle(const QString& requested)
 {
-    QString folder = requested;
-    if (folder.isEmpty()) {
-        folder = m_prompter.chooseFolder(m_dialogParent, tr("Export preset bundle to"), QDir::homePath());
-        if (folder.isEmpty())
+    // A folder named after the document in the one chosen, the JSON named
+    // like the document: my-wolf.json exports my-wolf/my-wolf.json.
+    const QString name = m_document.path().isEmpty()
+                             ? QString::fromStdString(fur::fileSafeName(m_document.preset().name))
+                             : QFileInfo(m_document.path()).completeBaseName();
+    QString parent = requested;
+    if (parent.isEmpty()) {
+        parent =
+            m_prompter.chooseFolder(m_dialogParent, tr("Export Bundle: the folder to put %1/ in").arg(name),
+                                    QString()); // where the last dialog ended
+        if (parent.isEmpty())
             return false;
     }
+    const QString folder = QDir(parent).filePath(name);
     try {
         // Painted maps as they are now, saved or not.
         fur::UnsavedSlotImages unsaved;
@@ -296,11 +304,12 @@ bool DocumentController::exportBundle(const QString& requested)
             unsaved.length = &length->image;
         if (const auto direction = m_document.paintedMap(PaintableMap::Direction))
             unsaved.direction = &direction->image;
-        const fur::ExportResult result = fur::exportPresetBundle(
-            m_document.preset(), m_document.path().toStdString(), folder.toStdString(), unsaved);
-        emit message(tr("Exported %1 (%2 files)")
-                         .arg(QString::fromStdString(result.presetFile))
-                         .arg(result.files.size()),
+        const fur::ExportResult result =
+            fur::exportPresetBundle(m_document.preset(), m_document.path().toStdString(),
+                                    folder.toStdString(), unsaved, name.toStdString());
+        emit message(tr("Exported the bundle to %1: %2 and %3 texture files")
+                         .arg(folder, QFileInfo(QString::fromStdString(result.presetFile)).fileName())
+                         .arg(result.files.size() - 1),
                      10000);
     } catch (const std::exception& e) {
         showError(tr("Cannot export preset"), QString::fromUtf8(e.what()));

@@ -53,7 +53,10 @@ public:
     bool importMesh(const QString& shapeOrPath); // "box", "sphere", ... or a .gltf/.glb
     bool save();
     bool saveAs(const QString& path = {});
-    bool exportBundle(const QString& folder = {});
+    // The portable bundle (fur export's) in a folder named after the
+    // document inside `parent` (asked for when empty), its JSON named like
+    // the document.
+    bool exportBundle(const QString& parent = {});
     // The one way a parameter changes: validated like a preset file, its
     // textures loaded, then one undo step.
     bool applyEdit(const fur::Preset& preset, const QString& description, const QString& key,

@@ -33,6 +33,7 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoView>
 
 namespace furstudio {
@@ -147,6 +148,12 @@ void MainWindow::connectController()
             [this](const fur::ImportedMesh& mesh, const QString& source) {
                 m_viewport->setMesh(mesh, source == "box");
                 m_sceneBar->showMesh(m_controller->meshSource());
+                // A file with one clip opens with it chosen, playing while
+                // the animation runs (a scene or --animation may choose again).
+                if (mesh.rig.clips.size() == 1) {
+                    m_sceneBar->showClip(0, 0.0);
+                    m_sceneBar->playButton()->setChecked(m_actions["animate"]->isChecked());
+                }
                 // The parts without fur remembered for this mesh, by index; a
                 // mesh never set up gets the default (a character's skinned
                 // parts furred, its props bare: fur/mesh/fur_parts.hpp).
@@ -231,8 +238,8 @@ void MainWindow::createActions()
             [c] { c->saveAs(); });
     // Ctrl+Shift+S wherever the platform's Save As is another key (or none).
     m_actions["saveAs"]->setShortcuts({QKeySequence::SaveAs, QKeySequence(tr("Ctrl+Shift+S"))});
-    connect(addAction("export", tr("&Export Preset JSON…"), QKeySequence(tr("Ctrl+E"))), &QAction::triggered,
-            c, [c] { c->exportBundle(); });
+    connect(addAction("export", tr("&Export Bundle…"), QKeySequence(tr("Ctrl+E"))), &QAction::triggered, c,
+            [c] { c->exportBundle(); });
     connect(addAction("importMesh", tr("&Import Mesh…"), QKeySequence(tr("Ctrl+I"))), &QAction::triggered,
             this, [this] {
                 const QString path =

@@ -1,5 +1,7 @@
 #include "prompter.hpp"
 
+#include "dialog_folders.hpp"
+
 #include <QColorDialog>
 #include <QCoreApplication>
 #include <QFileDialog>
@@ -37,20 +39,27 @@ bool DialogPrompter::askToRestore(QWidget* parent, const QString& description)
                                  QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
 }
 
+// Each dialog starts where the last one ended (dialog_folders.hpp).
 QString DialogPrompter::openFile(QWidget* parent, const QString& caption, const QString& filter)
 {
-    return QFileDialog::getOpenFileName(parent, caption, QString(), filter);
+    const QString path = QFileDialog::getOpenFileName(parent, caption, dialogStart(), filter);
+    rememberDialogChoice(path, false);
+    return path;
 }
 
 QString DialogPrompter::saveFile(QWidget* parent, const QString& caption, const QString& suggestion,
                                  const QString& filter)
 {
-    return QFileDialog::getSaveFileName(parent, caption, suggestion, filter);
+    const QString path = QFileDialog::getSaveFileName(parent, caption, dialogStart(suggestion), filter);
+    rememberDialogChoice(path, false);
+    return path;
 }
 
 QString DialogPrompter::chooseFolder(QWidget* parent, const QString& caption, const QString& start)
 {
-    return QFileDialog::getExistingDirectory(parent, caption, start);
+    const QString folder = QFileDialog::getExistingDirectory(parent, caption, dialogStart(start));
+    rememberDialogChoice(folder, true);
+    return folder;
 }
 
 std::optional<QColor> DialogPrompter::chooseColour(QWidget* parent, const QColor& initial)

@@ -2,6 +2,8 @@
 // drops, the unsaved-changes prompt, bad files and crash recovery.
 #include "editor_fixture.hpp"
 
+#include "dialog_folders.hpp"
+
 #include "number_control.hpp"
 #include "parameter_panel.hpp"
 #include "preset_library.hpp"
@@ -12,11 +14,14 @@
 #include <fur/preset/preset_io.hpp>
 
 #include <QAction>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QDropEvent>
 #include <QFile>
+#include <QFileInfo>
 #include <QListWidget>
 #include <QMimeData>
+#include <QSettings>
 #include <QTest>
 #include <QUrl>
 
@@ -95,11 +100,13 @@ private slots:
 
     void exportWritesALoadableBundle()
     {
-        const QString folder = f.path("bundle");
-        f.prompter().files.enqueue(folder);
+        // Into a folder named after the (untitled) document in the one chosen.
+        const QString parent = f.path("bundles");
+        f.prompter().files.enqueue(parent);
         f.window().action("export")->trigger();
         QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
-        const QString json = folder + "/leopard.json";
+        QCOMPARE(f.window().action("export")->text(), QString("&Export Bundle…"));
+        const QString json = parent + "/leopard/leopard.json";
         QVERIFY(QFile::exists(json));
         const fur::Preset exported = fur::loadPresetFile(json.toStdString());
         QVERIFY(exported.textures.diffuse.kind == fur::TextureSlot::Kind::File);
@@ -110,6 +117,29 @@ private slots:
         const QImage builtin = f.frame();
         QVERIFY(f.window().controller().openPreset(json));
         QCOMPARE(f.frame(), builtin);
+        // A saved document: its file's name for the folder and the JSON.
+        QVERIFY(f.window().controller().saveAs(f.path("my wolf.json")));
+        QVERIFY(f.window().controller().exportBundle(parent));
+        QVERIFY(QFile::exists(parent + "/my wolf/my wolf.json"));
+    }
+
+    void dialogsStartWhereTheLastOneEnded()
+    {
+        // DialogPrompter's dialogs start from dialogStart and tell
+        // rememberDialogChoice what was chosen (dialog_folders.hpp).
+        QSettings().remove("dialogs/lastFolder");
+        QCOMPARE(furstudio::dialogStart(), QDir::homePath());
+        const QString presets = QFileInfo(f.path("wolf.json")).absolutePath();
+        furstudio::rememberDialogChoice(f.path("wolf.json"), false);
+        QCOMPARE(furstudio::dialogStart(), presets);
+        QCOMPARE(furstudio::dialogStart("Cow.json"), QDir(presets).filePath("Cow.json"));
+        QCOMPARE(furstudio::dialogStart("/elsewhere/Cow.json"), QString("/elsewhere/Cow.json"));
+        furstudio::rememberDialogChoice(QString(), false); // cancelled: unchanged
+        QCOMPARE(furstudio::dialogStart(), presets);
+        QDir().mkpath(f.path("bundles"));
+        furstudio::rememberDialogChoice(f.path("bundles"), true);
+        QCOMPARE(furstudio::dialogStart(), QFileInfo(f.path("bundles")).absoluteFilePath());
+        QSettings().remove("dialogs/lastFolder");
     }
 
     void badPresetIsReportedAndChangesNothing()

@@ -450,8 +450,8 @@ private slots:
         QVERIFY(QFile::exists(f.path("wolf/hanging-wolf-direction.png")));
         QVERIFY(f.window().controller().openPreset(json));
         QVERIFY2(fur::compareImages(toImage(f.frame()), toImage(shown)).psnr > 50.0, "reopened");
-        QVERIFY(f.window().controller().exportBundle(f.path("wolf-bundle")));
-        for (const QString& preset : {json, f.path("wolf-bundle/timber-wolf.json")}) {
+        QVERIFY(f.window().controller().exportBundle(f.path("bundles"))); // named after the document
+        for (const QString& preset : {json, f.path("bundles/hanging-wolf/hanging-wolf.json")}) {
             const double psnr = fur::compareImages(toImage(shown), renderedByCli(preset, shown.size())).psnr;
             QVERIFY2(psnr > 45.0, qPrintable(preset + ": " + QString::number(psnr)));
         }
@@ -465,9 +465,9 @@ private slots:
         stroke(centre(), centre() + QPointF(10, 0));
         QVERIFY(!f.document().paintedMap(PaintableMap::Length));
         QCOMPARE(f.document().undoStack()->index(), 1);
-        const QString folder = f.path("bundle");
-        QVERIFY(f.window().controller().exportBundle(folder)); // unsaved: the map is only in memory
-        const QString json = folder + "/leopard.json";
+        QVERIFY(
+            f.window().controller().exportBundle(f.path("bundles"))); // unsaved: the map is only in memory
+        const QString json = f.path("bundles/leopard/leopard.json");
         const fur::Preset exported = fur::loadPresetFile(json.toStdString());
         QCOMPARE(QString::fromStdString(exported.textures.direction.file), QString("direction.png"));
         const fur::MaterialTextures textures =

@@ -63,6 +63,27 @@ private slots:
                  qPrintable(QString::number(coverage(image, viewport().background()))));
     }
 
+    void aFileWithOneClipOpensWithItChosenAndPlaying()
+    {
+        // The critter has one clip, Walk: chosen and playing while the
+        // animation runs; with the animation paused, chosen at its start.
+        QVERIFY(f.window().controller().importMesh("critter"));
+        QCOMPARE(bar().clipChooser()->currentText(), QString("Walk"));
+        QCOMPARE(viewport().clip(), 0);
+        QVERIFY(viewport().clipPlaying());
+        QVERIFY(bar().playButton()->isChecked());
+        f.freeze();
+        QVERIFY(f.window().controller().importMesh("box"));
+        QCOMPARE(viewport().clip(), -1);
+        QVERIFY(f.window().controller().importMesh("critter"));
+        QCOMPARE(viewport().clip(), 0);
+        QVERIFY(!viewport().clipPlaying());
+        QCOMPARE(viewport().clipTime(), 0.0);
+        // The tube has three: it opens in the rest pose.
+        QVERIFY(!importTube().isEmpty());
+        QCOMPARE(viewport().clip(), -1);
+    }
+
     void scrubbingPosesTheMeshAndTheFurFollows()
     {
         f.freeze();

@@ -64,7 +64,8 @@ void exportSlot(TextureSlot& slot, TextureUse use, const std::string& role, cons
 } // namespace
 
 ExportResult exportPresetBundle(const Preset& preset, const std::string& presetPath,
-                                const std::string& outDir, const UnsavedSlotImages& unsaved)
+                                const std::string& outDir, const UnsavedSlotImages& unsaved,
+                                const std::string& jsonName)
 {
     ExportResult result;
     std::error_code ec;
@@ -78,7 +79,8 @@ ExportResult exportPresetBundle(const Preset& preset, const std::string& presetP
                unsaved.length);
     exportSlot(resolved.textures.direction, TextureUse::Direction, "direction", presetPath, outDir, result,
                unsaved.direction);
-    const fs::path json = fs::path(outDir) / (fileSafeName(preset.name) + ".json");
+    const fs::path json =
+        fs::path(outDir) / ((jsonName.empty() ? fileSafeName(preset.name) : jsonName) + ".json");
     savePresetFile(resolved, json.string());
     result.presetFile = json.string();
     result.files.push_back(json.string());

@@ -23,15 +23,15 @@ struct UnsavedSlotImages {
     const Image* direction = nullptr; // 2 channels
 };
 
-// Writes <outDir>/<file-safe name>.json and its textures: generated slots are
-// baked to PNG (diffuse.png, alpha.png, length.png), file slots are copied
-// with their own format, and a slot given in `unsaved` is written from that
-// image as a 16-bit PNG (length.png, direction.png); the JSON's slots then
-// name those files ({"source": "mesh"} stays: the mesh brings that colour).
-// Creates outDir if needed. `presetPath` resolves the preset's relative
-// file slots. Throws fur::Error naming the file that failed.
+// Writes <outDir>/<jsonName>.json (by default the preset's file-safe name) and its textures: generated slots
+// are baked to PNG (diffuse.png, alpha.png, length.png), file slots are copied with their own format, and a
+// slot given in `unsaved` is written from that image as a 16-bit PNG (length.png, direction.png); the JSON's
+// slots then name those files ({"source": "mesh"} stays: the mesh brings that colour). Creates outDir if
+// needed. `presetPath` resolves the preset's relative file slots. Throws fur::Error naming the file that
+// failed.
 ExportResult exportPresetBundle(const Preset& preset, const std::string& presetPath,
-                                const std::string& outDir, const UnsavedSlotImages& unsaved = {});
+                                const std::string& outDir, const UnsavedSlotImages& unsaved = {},
+                                const std::string& jsonName = {});
 
 // "Timber Wolf" -> "timber-wolf": lower case, runs of other characters as '-'.
 std::string fileSafeName(const std::string& name);
