@@ -253,6 +253,11 @@ void MainWindow::createActions()
         a->setCheckable(true);
         connect(a, &QAction::triggered, c, [c, name] { c->importMesh(name); });
     }
+    connect(addAction("frameSelected", tr("Frame &Selected"), QKeySequence(Qt::Key_Period)),
+            &QAction::triggered, m_viewport, &Viewport::frameSelected);
+    m_actions["frameSelected"]->setToolTip(
+        tr("The camera round the part selected in the Outline, or round the "
+           "fur with none"));
     connect(addAction("screenshot", tr("Save Scree&nshot…"), QKeySequence(tr("Ctrl+P"))), &QAction::triggered,
             this, [this] { saveScreenshot(); });
     connect(addAction("quit", tr("&Quit"), QKeySequence::Quit), &QAction::triggered, this, &QWidget::close);
@@ -360,6 +365,7 @@ void MainWindow::createMenus()
     edit->addAction(m_actions["redo"]);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->addAction(m_actions["frameSelected"]);
     view->addAction(m_actions["animate"]);
     view->addAction(m_actions["paint"]);
     view->addAction(m_actions["turntable"]);
@@ -402,6 +408,12 @@ void MainWindow::createDocks()
     parameters->raise();
     m_outline->showMesh(fur::makeRoundedBox(), {});
     connect(m_outline, &OutlinePanel::barePartsChanged, this, &MainWindow::applyBareParts);
+    // One selected part between the Outline and the viewport.
+    connect(m_outline, &OutlinePanel::selectedPartChanged, m_viewport, &Viewport::setSelectedPart);
+    connect(m_viewport, &Viewport::partClicked, this, [this](int part) {
+        m_outline->selectPart(part);
+        m_viewport->setSelectedPart(part);
+    });
     const QString savedStage = QSettings().value("viewport/stage").toString();
     if (!savedStage.isEmpty()) {
         try {

@@ -1,6 +1,8 @@
 #include "outline_panel.hpp"
 
+#include <QHBoxLayout>
 #include <QHeaderView>
+#include <QPushButton>
 #include <QSignalBlocker>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -28,7 +30,54 @@ OutlinePanel::OutlinePanel(QWidget* parent) : QWidget(parent)
     m_tree->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_tree->setToolTip(tr("Untick a part to take its fur off: it then shows its material's base colour"));
     layout->addWidget(m_tree);
+    auto* buttons = new QHBoxLayout;
+    m_all = new QPushButton(tr("All"), this);
+    m_all->setToolTip(tr("Fur on every part"));
+    m_none = new QPushButton(tr("None"), this);
+    m_none->setToolTip(tr("Fur on no part: each shows its material's base colour"));
+    buttons->addWidget(m_all);
+    buttons->addWidget(m_none);
+    buttons->addStretch(1);
+    layout->addLayout(buttons);
     connect(m_tree, &QTreeWidget::itemChanged, this, [this] { emit barePartsChanged(bareParts()); });
+    connect(m_tree, &QTreeWidget::itemSelectionChanged, this,
+            [this] { emit selectedPartChanged(selectedPart()); });
+    connect(m_all, &QPushButton::clicked, this, [this] { checkAll(true); });
+    connect(m_none, &QPushButton::clicked, this, [this] { checkAll(false); });
+}
+
+void OutlinePanel::checkAll(bool fur)
+{
+    {
+        const QSignalBlocker block(m_tree);
+        for (int i = 0; i < m_tree->topLevelItemCount(); ++i) {
+            QTreeWidgetItem* item = m_tree->topLevelItem(i);
+            if (item->flags() & Qt::ItemIsUserCheckable)
+                item->setCheckState(0, fur ? Qt::Checked : Qt::Unchecked);
+        }
+    }
+    emit barePartsChanged(bareParts()); // one change, not one per part
+}
+
+int OutlinePanel::selectedPart() const
+{
+    const QList<QTreeWidgetItem*> items = m_tree->selectedItems();
+    if (items.isEmpty() || !(items.front()->flags() & Qt::ItemIsUserCheckable))
+        return -1;
+    return items.front()->data(0, Qt::UserRole).toInt();
+}
+
+void OutlinePanel::selectPart(int part)
+{
+    const QSignalBlocker block(m_tree);
+    m_tree->clearSelection();
+    for (int i = 0; i < m_tree->topLevelItemCount(); ++i) {
+        QTreeWidgetItem* item = m_tree->topLevelItem(i);
+        if ((item->flags() & Qt::ItemIsUserCheckable) && item->data(0, Qt::UserRole).toInt() == part) {
+            item->setSelected(true);
+            m_tree->scrollToItem(item);
+        }
+    }
 }
 
 void OutlinePanel::showMesh(const fur::Mesh& mesh, const std::vector<std::uint32_t>& bare)

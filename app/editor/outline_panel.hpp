@@ -2,13 +2,17 @@
 // The Outline dock: the imported scene's parts (each primitive of each
 // node, with its mesh and material) with a check box for fur on each. A part
 // without fur shows its material's base colour. The choice belongs to the
-// preview, not the preset: it is remembered per mesh in the settings.
+// preview, not the preset: it is remembered per mesh in the settings. The
+// selected part is highlighted in the viewport (a click there selects one
+// too) and View > Frame Selected frames it; All and None put fur on every
+// part or on none.
 #include <fur/mesh/mesh.hpp>
 
 #include <QWidget>
 #include <cstdint>
 #include <vector>
 
+class QPushButton;
 class QTreeWidget;
 
 namespace furstudio {
@@ -23,12 +27,23 @@ public:
     void showMesh(const fur::Mesh& mesh, const std::vector<std::uint32_t>& bare);
     std::vector<std::uint32_t> bareParts() const;
     QTreeWidget* tree() const { return m_tree; }
+    // The selected part's index, -1 for none; selecting one by code emits
+    // nothing.
+    int selectedPart() const;
+    void selectPart(int part);
+    QPushButton* allButton() const { return m_all; }
+    QPushButton* noneButton() const { return m_none; }
 
 signals:
     void barePartsChanged(const std::vector<std::uint32_t>& bare);
+    void selectedPartChanged(int part); // by the user: -1 for none
 
 private:
+    void checkAll(bool fur);
+
     QTreeWidget* m_tree = nullptr;
+    QPushButton* m_all = nullptr;
+    QPushButton* m_none = nullptr;
 };
 
 } // namespace furstudio

@@ -6,6 +6,8 @@
 #include <fur/groom/comb_brush.hpp>
 #include <fur/material/base_colours.hpp>
 #include <fur/mesh/fur_parts.hpp>
+#include <fur/mesh/mesh_picker.hpp>
+#include <fur/mesh/pose.hpp>
 #include <fur/mesh/shapes.hpp>
 #include <fur/render/offscreen.hpp>
 #include <fur/render/posed_frame.hpp>
@@ -38,11 +40,19 @@ public:
 protected:
     void paintEvent(QPaintEvent*) override
     {
+        QPainter painter(this);
+        painter.setRenderHint(QPainter::Antialiasing);
+        // The selected part: a dashed box round it, dark under amber.
+        const QRectF selection = m_viewport->selectionRect();
+        if (!selection.isEmpty()) {
+            painter.setPen(QPen(QColor(0, 0, 0, 160), 3.0));
+            painter.drawRect(selection);
+            painter.setPen(QPen(QColor(255, 190, 40, 230), 1.5, Qt::DashLine));
+            painter.drawRect(selection);
+        }
         const QPolygonF& outline = m_viewport->brushOutline();
         if (outline.size() < 2)
             return;
-        QPainter painter(this);
-        painter.setRenderHint(QPainter::Antialiasing);
         // Dark under light: visible on pale and on dark fur.
         painter.setPen(QPen(QColor(0, 0, 0, 160), 3.0));
         painter.drawPolygon(outline);
@@ -124,6 +134,8 @@ void Viewport::setMesh(const fur::ImportedMesh& mesh, bool demoBox)
     m_mesh = mesh.mesh;
     m_meshBounds = m_mesh.bounds();
     ++m_meshRevision;
+    m_selectedPart = -1;
+    updateOverlay();
     m_rig = mesh.rig;
     m_bareParts = fur::defaultBareParts(m_mesh); // the host may choose others (setBareParts)
     m_baseColoursInUse.reset();
@@ -402,10 +414,90 @@ void Viewport::setBrushOutline(const QPolygonF& outline)
     if (outline == m_brushOutline)
         return;
     m_brushOutline = outline;
+    updateOverlay();
+}
+
+void Viewport::updateOverlay()
+{
     m_outlineOverlay->setGeometry(rect());
-    m_outlineOverlay->setVisible(!outline.isEmpty());
+    m_outlineOverlay->setVisible(!m_brushOutline.isEmpty() || m_selectedPart >= 0);
     m_outlineOverlay->raise();
     m_outlineOverlay->update();
+}
+
+void Viewport::setSelectedPart(int part)
+{
+    m_selectedPart = part >= 0 && std::size_t(part) < m_mesh.parts.size() ? part : -1;
+    updateOverlay();
+}
+
+QRectF Viewport::selectionRect() const
+{
+    if (m_selectedPart < 0 || std::size_t(m_selectedPart) >= m_mesh.parts.size())
+        return {};
+    std::vector<std::uint32_t> others;
+    for (std::uint32_t p = 0; p < m_mesh.parts.size(); ++p)
+        if (int(p) != m_selectedPart)
+            others.push_back(p);
+    const fur::Bounds b = fur::furredBounds(m_mesh, others, frameParams().pose);
+    if (b.empty())
+        return {};
+    // Every corner in front of the eye (QRectF::united ignores empty rectangles: by hand).
+    double left = 1e300, top = 1e300, right = -1e300, bottom = -1e300;
+    for (int i = 0; i < 8; ++i)
+        if (const std::optional<QPointF> p = widgetPoint(b.corner(i))) {
+            left = std::min(left, p->x());
+            right = std::max(right, p->x());
+            top = std::min(top, p->y());
+            bottom = std::max(bottom, p->y());
+        }
+    if (left > right)
+        return {};
+    return QRectF(QPointF(left, top), QPointF(right, bottom)).adjusted(-2.0, -2.0, 2.0, 2.0);
+}
+
+int Viewport::partAt(const QPointF& point) const
+{
+    if (m_mesh.parts.empty())
+        return -1;
+    const fur::FrameParams params = frameParams();
+    std::vector<glm::dvec3> positions;
+    if (params.pose.empty())
+        positions.assign(m_mesh.positions.begin(), m_mesh.positions.end());
+    else
+        positions = fur::poseSurface(m_mesh, params.pose).positions;
+    const fur::MeshPicker picker(std::move(positions), m_mesh.indices);
+    const Ray ray = meshRay(point);
+    const std::optional<fur::PickHit> hit = picker.pick(ray.origin, ray.direction);
+    if (!hit)
+        return -1;
+    const std::size_t index = std::size_t(hit->triangle) * 3;
+    for (std::size_t p = 0; p < m_mesh.parts.size(); ++p)
+        if (index >= m_mesh.parts[p].firstIndex &&
+            index < m_mesh.parts[p].firstIndex + m_mesh.parts[p].indexCount)
+            return int(p);
+    return -1;
+}
+
+void Viewport::frameSelected()
+{
+    const fur::FrameParams params = frameParams();
+    std::vector<std::uint32_t> bare = m_bareParts;
+    if (m_selectedPart >= 0) {
+        bare.clear();
+        for (std::uint32_t p = 0; p < m_mesh.parts.size(); ++p)
+            if (int(p) != m_selectedPart)
+                bare.push_back(p);
+    }
+    const fur::Bounds surface = fur::furredBounds(m_mesh, bare, params.pose);
+    const fur::Bounds around =
+        m_renderer && !m_meshDirty ? m_renderer->furBoundsAround(surface, m_furScaleValue) : surface;
+    useOrbitCamera();
+    const fur::RenderTarget target = renderTarget();
+    m_orbit.frame(around.transformed(params.model),
+                  target.height > 0 ? double(target.width) / target.height : 16.0 / 9.0);
+    m_frameOnNextPaint = false;
+    update();
 }
 
 void Viewport::updatePaintedRegion(fur::Renderer::PaintableMap which, const fur::Image& map,
@@ -551,6 +643,8 @@ void Viewport::paintGL()
         fur::Renderer::finish();
         m_frameMs = double(timer.nsecsElapsed()) * 1e-6;
         ++m_frames;
+        if (m_selectedPart >= 0)
+            m_outlineOverlay->update(); // the box follows the camera and the pose
         emit frameRendered();
     } catch (const std::exception& e) {
         reportError(QString::fromUtf8(e.what()));
@@ -657,6 +751,7 @@ void Viewport::mousePressEvent(QMouseEvent* event)
         return;
     }
     m_dragButton = event->button();
+    m_pressPoint = event->position();
     if (m_dragButton == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))
         m_dragButton = Qt::MiddleButton;
     else if (m_dragButton == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier))
@@ -710,6 +805,12 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event)
         event->accept();
         return;
     }
+    // A left click that did not drag (outside paint mode, no modifier):
+    // the part under it.
+    const QPointF moved = event->position() - m_pressPoint;
+    if (event->button() == Qt::LeftButton && m_dragButton == Qt::LeftButton &&
+        event->modifiers() == Qt::NoModifier && moved.manhattanLength() < 4.0)
+        emit partClicked(partAt(event->position()));
     m_dragButton = Qt::NoButton;
     event->accept();
 }

@@ -124,8 +124,18 @@ public:
     Ray meshRay(const QPointF& point) const;
     // Where a point of the mesh's space shows in the widget; none behind the eye.
     std::optional<QPointF> widgetPoint(const glm::dvec3& meshPoint) const;
+    // The part the Outline selected (-1: none), shown by a box round it in
+    // this pose, drawn over the frame; the part under a widget point (-1:
+    // none); View > Frame Selected: the orbit camera round the selected
+    // part, or round the furred parts with none.
+    void setSelectedPart(int part);
+    int selectedPart() const { return m_selectedPart; }
+    QRectF selectionRect() const; // widget coordinates; empty when nothing is selected
+    int partAt(const QPointF& point) const;
+    void frameSelected();
     // The brush's outline in widget coordinates, drawn over the frame (empty: none).
     void setBrushOutline(const QPolygonF& outline);
+    void updateOverlay();
     const QPolygonF& brushOutline() const { return m_brushOutline; }
     // `region` of a painted map changed: the renderer writes it in place
     // (Renderer::updatePaintedMap) at the next frame, not the whole map.
@@ -173,6 +183,8 @@ signals:
     void paintReleased();
     void pointerMoved(const QPointF& point);
     void pointerLeft();
+    // A left click without a drag outside paint mode, on this part (-1: none).
+    void partClicked(int part);
 
 protected:
     void initializeGL() override;
@@ -253,6 +265,8 @@ private:
     bool m_painting = false; // a stroke's button is down
     QPolygonF m_brushOutline;
     QWidget* m_outlineOverlay = nullptr;
+    int m_selectedPart = -1;
+    QPointF m_pressPoint; // where a left press that may be a click went down
     int m_meshRevision = 0;
     struct PaintedRegion {
         fur::Renderer::PaintableMap which;

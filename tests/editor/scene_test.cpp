@@ -13,12 +13,14 @@
 
 #include <furtest/test_meshes.hpp>
 
+#include <fur/mesh/fur_parts.hpp>
 #include <fur/mesh/gltf_import.hpp>
 #include <fur/render/fur_scale.hpp>
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QSlider>
 #include <QTest>
@@ -160,6 +162,54 @@ private slots:
         QCOMPARE(viewport().furScale(), 1.0);
         QVERIFY(f.window().controller().importMesh(file));
         QCOMPARE(viewport().furScale(), 0.02);
+    }
+
+    void theOutlineAndTheViewportShareTheSelectedPartAndFrameSelectedFramesIt()
+    {
+        f.freeze();
+        const QString stand = f.path("stand.gltf");
+        furtest::CylinderOptions withPlatform;
+        withPlatform.platform = true;
+        furtest::writeBendingCylinder(stand.toStdString(), withPlatform);
+        QVERIFY(f.window().controller().importMesh(stand));
+        f.frame();
+        const fur::Mesh& mesh = viewport().mesh();
+        QCOMPARE(mesh.parts.size(), std::size_t(2));
+        const int platform = mesh.parts[0].node == "Platform" ? 0 : 1, tube = 1 - platform;
+        furstudio::OutlinePanel& outline = *f.window().outline();
+        QVERIFY(viewport().selectionRect().isEmpty());
+        // Selected in the Outline: the viewport boxes it.
+        outline.tree()->topLevelItem(platform)->setSelected(true);
+        QCOMPARE(viewport().selectedPart(), platform);
+        QVERIFY(!viewport().selectionRect().isEmpty());
+        // Frame Selected: the orbit camera round the platform (the
+        // turntable is off: the model is the identity).
+        f.window().action("frameSelected")->trigger();
+        const fur::Bounds platformBounds = fur::furredBounds(mesh, {std::uint32_t(tube)});
+        QVERIFY(glm::length(viewport().orbitCamera().target - platformBounds.centre()) < 1e-9);
+        f.frame();
+        QVERIFY2(viewport().selectionRect().width() > 0.5 * viewport().width(),
+                 qPrintable(QString::number(viewport().selectionRect().width())));
+        // A click on the tube selects it in both; one on the background, none.
+        const fur::Bounds tubeBounds = fur::furredBounds(mesh, {std::uint32_t(platform)});
+        const std::optional<QPointF> onTube = viewport().widgetPoint(tubeBounds.centre());
+        QVERIFY(onTube);
+        QCOMPARE(viewport().partAt(*onTube), tube);
+        QTest::mouseClick(&viewport(), Qt::LeftButton, {}, onTube->toPoint());
+        QCOMPARE(viewport().selectedPart(), tube);
+        QCOMPARE(outline.selectedPart(), tube);
+        QTest::mouseClick(&viewport(), Qt::LeftButton, {}, QPoint(2, 2));
+        QCOMPARE(viewport().selectedPart(), -1);
+        QCOMPARE(outline.selectedPart(), -1);
+        // With nothing selected Frame Selected frames the fur: the tube's.
+        f.window().action("frameSelected")->trigger();
+        QVERIFY(glm::length(viewport().orbitCamera().target - tubeBounds.centre()) < 1e-9);
+        // None and All: fur on no part, then on every one.
+        QTest::mouseClick(outline.noneButton(), Qt::LeftButton);
+        QCOMPARE(viewport().bareParts().size(), std::size_t(2));
+        QTest::mouseClick(outline.allButton(), Qt::LeftButton);
+        QVERIFY(viewport().bareParts().empty());
+        QVERIFY(outline.bareParts().empty());
     }
 
     void aCharactersPlatformIsBareByDefaultAndTheFitGoesByTheBody()
