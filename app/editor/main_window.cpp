@@ -314,9 +314,11 @@ void MainWindow::createActions()
     connect(m_viewport, &Viewport::multisamplingDecided, this, [this, multisampling](bool on, double cost) {
         QSignalBlocker block(multisampling);
         multisampling->setChecked(on);
-        statusBar()->showMessage(tr("Multisampling %1: it costs %2x a frame on this GL")
-                                     .arg(on ? tr("on") : tr("off"))
-                                     .arg(cost, 0, 'f', 2),
+        // Plain words first, the figure after.
+        statusBar()->showMessage(on ? tr("Multisampling on (%1x a frame on this GPU)").arg(cost, 0, 'f', 2)
+                                    : tr("Multisampling off: slow on this GPU (%1x a frame; View ▸ "
+                                         "Multisampling turns it on)")
+                                          .arg(cost, 0, 'f', 2),
                                  10000);
     });
     connect(multisampling, &QAction::toggled, this, [this](bool on) {

@@ -6,7 +6,9 @@
 #include <QDir>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
+#include <QPainter>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -16,11 +18,37 @@ namespace {
 constexpr int kIconSize = 88;
 enum Role { KindRole = Qt::UserRole, SourceRole };
 enum Kind { Builtin, File };
+
+// The thumbnail with a badge in its corner: "lit" (amber) for the hair
+// model, "unlit" (grey) for the demo's shading.
+QImage withShadingBadge(QImage image, bool lit)
+{
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing);
+    QFont font = painter.font();
+    font.setPixelSize(std::max(9, image.height() / 8));
+    font.setBold(true);
+    painter.setFont(font);
+    const QString text = lit ? QObject::tr("lit") : QObject::tr("unlit");
+    const QRect box = painter.fontMetrics().boundingRect(text).adjusted(-3, -1, 3, 1);
+    const QRect at(image.width() - box.width() - 2, image.height() - box.height() - 2, box.width(),
+                   box.height());
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(lit ? QColor(235, 170, 40, 220) : QColor(90, 90, 90, 200));
+    painter.drawRoundedRect(at, 3, 3);
+    painter.setPen(lit ? QColor(40, 25, 0) : QColor(235, 235, 235));
+    painter.drawText(at, Qt::AlignCenter, text);
+    return image;
+}
 } // namespace
 
 PresetLibrary::PresetLibrary(QWidget* parent)
-    : QWidget(parent), m_list(new QListWidget(this)), m_folderLabel(new QLabel(this))
+    : QWidget(parent), m_list(new QListWidget(this)), m_filter(new QLineEdit(this)),
+      m_folderLabel(new QLabel(this))
 {
+    m_filter->setPlaceholderText(tr("Filter by name"));
+    m_filter->setClearButtonEnabled(true);
+    connect(m_filter, &QLineEdit::textChanged, this, &PresetLibrary::applyFilter);
     m_list->setViewMode(QListView::IconMode);
     m_list->setIconSize(QSize(kIconSize, kIconSize));
     m_list->setGridSize(QSize(kIconSize + 24, kIconSize + 34));
@@ -34,6 +62,7 @@ PresetLibrary::PresetLibrary(QWidget* parent)
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
+    layout->addWidget(m_filter);
     layout->addWidget(m_list, 1);
     auto* row = new QHBoxLayout;
     row->addWidget(m_folderLabel, 1);
@@ -98,8 +127,18 @@ void PresetLibrary::refresh()
             m_pending << item;
         }
     }
+    applyFilter();
     if (m_render)
         m_thumbnailTimer.start();
+}
+
+void PresetLibrary::applyFilter()
+{
+    const QString text = m_filter->text().trimmed();
+    for (int i = 0; i < m_list->count(); ++i) {
+        QListWidgetItem* item = m_list->item(i);
+        item->setHidden(!text.isEmpty() && !item->text().contains(text, Qt::CaseInsensitive));
+    }
 }
 
 void PresetLibrary::renderNextThumbnail()
@@ -110,13 +149,18 @@ void PresetLibrary::renderNextThumbnail()
     }
     QListWidgetItem* item = m_pending.front();
     QImage image;
+    bool lit = false;
     try {
         if (item->data(KindRole).toInt() == Builtin) {
-            if (const auto preset = fur::findBuiltinPreset(item->data(SourceRole).toString().toStdString()))
+            if (const auto preset = fur::findBuiltinPreset(item->data(SourceRole).toString().toStdString())) {
                 image = m_render(*preset, QString());
+                lit = preset->shading.lit();
+            }
         } else {
             const QString path = item->data(SourceRole).toString();
-            image = m_render(fur::loadPresetFile(path.toStdString()), path);
+            const fur::Preset preset = fur::loadPresetFile(path.toStdString());
+            image = m_render(preset, path);
+            lit = preset.shading.lit();
         }
     } catch (const std::exception& e) {
         // A broken file in the folder is listed, marked, and never opened silently.
@@ -127,7 +171,9 @@ void PresetLibrary::renderNextThumbnail()
     }
     if (image.isNull()) // the renderer is not ready yet: try again later
         return;
-    item->setIcon(QIcon(QPixmap::fromImage(image)));
+    item->setIcon(QIcon(QPixmap::fromImage(withShadingBadge(image, lit))));
+    item->setData(kLitRole, lit);
+    item->setToolTip(item->toolTip() + (lit ? tr(" · lit (the hair model)") : tr(" · unlit")));
     m_pending.pop_front();
     if (m_pending.isEmpty())
         m_thumbnailTimer.stop();

@@ -10,6 +10,7 @@
 #include <functional>
 
 class QLabel;
+class QLineEdit;
 class QListWidget;
 class QListWidgetItem;
 
@@ -28,6 +29,11 @@ public:
     void setUserFolder(const QString& folder);
     const QString& userFolder() const { return m_folder; }
     QListWidget* list() const { return m_list; }
+    // Shows only the presets whose name holds `text` (any case); empty: all.
+    QLineEdit* filter() const { return m_filter; }
+    // An item's preset is lit (the hair model; the thumbnail carries a
+    // "lit" or "unlit" badge); unknown until its thumbnail is made.
+    static constexpr int kLitRole = Qt::UserRole + 2;
     void refresh();
     // True once every listed preset has its thumbnail.
     bool thumbnailsDone() const { return m_pending.isEmpty(); }
@@ -40,7 +46,10 @@ signals:
 private:
     void renderNextThumbnail();
 
+    void applyFilter();
+
     QListWidget* m_list;
+    QLineEdit* m_filter;
     QLabel* m_folderLabel;
     QString m_folder;
     QFileSystemWatcher m_watcher;

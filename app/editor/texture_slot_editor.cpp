@@ -19,11 +19,27 @@
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <cctype>
 #include <climits>
 
 namespace furstudio {
 
 namespace {
+
+// A generator parameter's name in words: "rosetteSize" reads "Rosette size".
+QString parameterLabel(const std::string& name)
+{
+    QString words;
+    for (const char c : name) {
+        if (std::isupper(static_cast<unsigned char>(c)) && !words.isEmpty())
+            words += QLatin1Char(' ') + QChar(char(std::tolower(static_cast<unsigned char>(c))));
+        else
+            words += QChar(c);
+    }
+    if (!words.isEmpty())
+        words[0] = words[0].toUpper();
+    return words;
+}
 
 QString swatchStyle(const std::array<double, 3>& c)
 {
@@ -255,7 +271,7 @@ void TextureSlotEditor::rebuildParameters()
         m_colours.clear();
         m_parametersFor = info->name;
         for (const fur::GeneratorParam& param : info->params) {
-            const QString label = QString::fromStdString(param.name);
+            const QString label = parameterLabel(param.name);
             if (param.kind == fur::GeneratorParam::Kind::Number) {
                 NumberSpec spec{param.minValue, param.maxValue, param.minValue, param.maxValue, 3, false, {}};
                 auto* control = new NumberControl(spec, m_generatorPage);

@@ -18,6 +18,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QScrollBar>
 #include <QSlider>
 #include <QSpinBox>
@@ -211,6 +212,18 @@ private slots:
                 QTest::keyClick(bar, Qt::Key_Delete);
             },
             [&](const fur::Preset& p) { return int(p.ramp.stops.size()) == stops; });
+    }
+
+    void generatorParametersReadAsWords()
+    {
+        // Leopard's generator: its parameters by name in words, no JSON key.
+        furstudio::TextureSlotEditor* diffuse = panel().slotEditor("textures.diffuse");
+        QStringList labels;
+        for (const QLabel* label : diffuse->findChildren<QLabel*>())
+            labels << label->text();
+        QVERIFY2(labels.contains("Rosette size") && labels.contains("Ring width") && labels.contains("Scale"),
+                 qPrintable(labels.join(", ")));
+        QVERIFY(!labels.contains("rosetteSize"));
     }
 
     void textureGeneratorSeedAndKind()

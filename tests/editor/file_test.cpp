@@ -19,6 +19,7 @@
 #include <QDropEvent>
 #include <QFile>
 #include <QFileInfo>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMimeData>
 #include <QSettings>
@@ -256,6 +257,20 @@ private slots:
         QCOMPARE(list->count(), int(fur::builtinPresets().size()));
         for (int i = 0; i < list->count(); ++i)
             QVERIFY(!list->item(i)->icon().isNull());
+        // Lit and unlit marked; the filter shows the names holding its text.
+        const auto lit = [&](const char* name) {
+            return list->findItems(name, Qt::MatchExactly).front()->data(furstudio::PresetLibrary::kLitRole);
+        };
+        QCOMPARE(lit("Lit Moss").toBool(), true);
+        QCOMPARE(lit("Leopard").toBool(), false);
+        f.window().library()->filter()->setText("WOLF");
+        int shown = 0;
+        for (int i = 0; i < list->count(); ++i)
+            shown += !list->item(i)->isHidden();
+        QCOMPARE(shown, 1);
+        QVERIFY(!list->findItems("Timber Wolf", Qt::MatchExactly).front()->isHidden());
+        f.window().library()->filter()->clear();
+        QVERIFY(!list->findItems("Leopard", Qt::MatchExactly).front()->isHidden());
         const QList<QListWidgetItem*> moss = list->findItems("Moss", Qt::MatchExactly);
         QCOMPARE(moss.size(), 1);
         emit list->itemActivated(moss.front());
