@@ -255,10 +255,10 @@ void ParameterPanel::addCustomRow(QFormLayout* form, const fur::PresetField& fie
         m_ramp = new RampEditor(m_prompter, this);
         form->addRow(m_ramp);
         connect(m_ramp, &RampEditor::rampEdited, this,
-                [this, label, key](const fur::ColourRamp& ramp, bool continuing) {
+                [this, key](const fur::ColourRamp& ramp, bool continuing) {
                     fur::Preset p = m_preset;
                     p.ramp = ramp;
-                    emit presetEdited(p, label, key, continuing);
+                    emit presetEdited(p, RampEditor::describeEdit(m_preset.ramp, ramp), key, continuing);
                 });
         m_refreshers.push_back([this](const fur::Preset& p) { m_ramp->setRamp(p.ramp); });
         return;

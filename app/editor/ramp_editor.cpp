@@ -11,12 +11,30 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QKeyEvent>
+#include <QLabel>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 #include <algorithm>
 
 namespace furstudio {
+
+QString RampEditor::describeEdit(const fur::ColourRamp& before, const fur::ColourRamp& after)
+{
+    if (after.interpolation != before.interpolation)
+        return tr("Ramp interpolation");
+    if (after.stops.size() > before.stops.size())
+        return tr("Add ramp stop");
+    if (after.stops.size() < before.stops.size())
+        return tr("Remove ramp stop");
+    for (std::size_t i = 0; i < after.stops.size(); ++i) {
+        if (after.stops[i].position != before.stops[i].position)
+            return tr("Ramp stop %1 position").arg(i + 1);
+        if (after.stops[i].rgba != before.stops[i].rgba)
+            return tr("Ramp stop %1 colour").arg(i + 1);
+    }
+    return tr("Colour ramp");
+}
 
 RampEditor::RampEditor(Prompter& prompter, QWidget* parent)
     : QWidget(parent), m_prompter(prompter), m_bar(new RampBar(this)), m_interpolation(new QComboBox(this)),
@@ -26,6 +44,18 @@ RampEditor::RampEditor(Prompter& prompter, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_bar);
+    // Which end is which: the ramp runs from the strands' roots to their tips.
+    auto* ends = new QHBoxLayout;
+    auto* root = new QLabel(tr("◂ root"), this);
+    root->setObjectName("rampRoot");
+    root->setToolTip(tr("The left end: the colour at the strands' roots (the innermost shell)"));
+    auto* tip = new QLabel(tr("tip ▸"), this);
+    tip->setObjectName("rampTip");
+    tip->setToolTip(tr("The right end: the colour at the strands' tips (the outermost shell)"));
+    ends->addWidget(root);
+    ends->addStretch(1);
+    ends->addWidget(tip);
+    layout->addLayout(ends);
 
     auto* form = new QFormLayout;
     m_interpolation->addItem(tr("Linear"), int(fur::RampInterpolation::Linear));

@@ -27,6 +27,9 @@ public:
     QComboBox* interpolationBox() const { return m_interpolation; }
     QDoubleSpinBox* positionBox() const { return m_position; }
     QDoubleSpinBox* channelBox(int channel) const { return m_channels[std::size_t(channel)]; }
+    // What an edit did to the ramp, in words, for its undo step ("Ramp stop
+    // 2 colour"; stops counted from 1 as listed).
+    static QString describeEdit(const fur::ColourRamp& before, const fur::ColourRamp& after);
 
 signals:
     void rampEdited(const fur::ColourRamp& ramp, bool continuing);

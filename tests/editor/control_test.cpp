@@ -166,6 +166,7 @@ private slots:
         checkUndoableChange(
             [&] { box->setCurrentIndex(box->findText("Constant")); },
             [](const fur::Preset& p) { return p.ramp.interpolation == fur::RampInterpolation::Constant; });
+        QCOMPARE(f.document().undoStack()->undoText(), QString("Ramp interpolation"));
     }
 
     void rampStopValueAboveOne()
@@ -174,6 +175,10 @@ private slots:
         ramp->bar()->selectStop(0);
         checkUndoableChange([&] { ramp->channelBox(0)->setValue(2.5); },
                             [](const fur::Preset& p) { return p.ramp.stops[0].rgba.r == 2.5; });
+        // The step says what changed; the ends say which is root and which tip.
+        QCOMPARE(f.document().undoStack()->undoText(), QString("Ramp stop 1 colour"));
+        QVERIFY(ramp->findChild<QLabel*>("rampRoot") && ramp->findChild<QLabel*>("rampTip"));
+        QVERIFY(ramp->findChild<QLabel*>("rampRoot")->text().contains("root"));
     }
 
     void rampBarAddsDragsAndDeletesStops()
