@@ -137,6 +137,12 @@ void MainWindow::connectController()
     connect(&document, &Document::pathChanged, this, &MainWindow::updateTitle);
     connect(&document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_panel, &ParameterPanel::presetEdited, &c, &DocumentController::applyEdit);
+    // A slider dragged: the viewport may draw lighter frames until it stops.
+    connect(m_panel, &ParameterPanel::presetEdited, m_viewport,
+            [this](const fur::Preset&, const QString&, const QString&, bool continuing) {
+                if (continuing)
+                    m_viewport->noteInteraction();
+            });
     connect(&c, &DocumentController::editRefused, this, [this] {
         m_panel->showPreset(m_controller->document().preset(), m_controller->document().path());
     });
@@ -486,7 +492,10 @@ void MainWindow::updateTitle()
 void MainWindow::updateStatus()
 {
     const fur::FrameStats& s = m_viewport->lastStats();
-    m_frameLabel->setText(tr("%1 ms").arg(m_viewport->lastFrameMilliseconds(), 0, 'f', 1));
+    m_frameLabel->setText(
+        m_viewport->lastFrameWasPreview()
+            ? tr("%1 ms (half resolution while you move)").arg(m_viewport->lastFrameMilliseconds(), 0, 'f', 1)
+            : tr("%1 ms").arg(m_viewport->lastFrameMilliseconds(), 0, 'f', 1));
     QString shells =
         s.culled ? tr("off screen") : tr("shells %1 / %2").arg(s.shellsDrawn).arg(s.shellsAuthored);
     if (s.addedShells)

@@ -84,8 +84,11 @@ SceneBar::SceneBar(Viewport& viewport, QWidget* parent) : QWidget(parent), m_vie
         m_viewport.setClipPlaying(on);
         m_play->setIcon(style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
     });
-    connect(m_scrub, &QSlider::valueChanged, this,
-            [this](int v) { m_viewport.setClipTime(duration() * v / kScrubSteps); });
+    connect(m_scrub, &QSlider::valueChanged, this, [this](int v) {
+        if (m_scrub->isSliderDown())
+            m_viewport.noteInteraction(); // scrubbing: lighter frames until it stops
+        m_viewport.setClipTime(duration() * v / kScrubSteps);
+    });
     connect(m_speed, &QDoubleSpinBox::valueChanged, &m_viewport, &Viewport::setClipSpeed);
     connect(m_loop, &QCheckBox::toggled, &m_viewport, &Viewport::setClipLoop);
     connect(&m_viewport, &Viewport::clipTimeChanged, this, &SceneBar::showClipTime);

@@ -84,6 +84,14 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent)
     m_mesh = fur::makeRoundedBox();
     m_meshBounds = m_mesh.bounds();
     m_outlineOverlay = new OutlineOverlay(this);
+    // The input stopped: the full frame follows.
+    m_refineTimer.setSingleShot(true);
+    m_refineTimer.setInterval(kRefineMs);
+    connect(&m_refineTimer, &QTimer::timeout, this, [this] {
+        m_interacting = false;
+        if (m_previewShown)
+            update();
+    });
     m_outlineOverlay->hide();
     // Frames are paced by this timer only while something animates; each
     // tick asks the renderer whether the frame would differ before drawing.
@@ -305,6 +313,12 @@ void Viewport::resetCamera()
     m_mode = CameraMode::Demo;
     m_frameOnNextPaint = false;
     update();
+}
+
+void Viewport::noteInteraction()
+{
+    m_interacting = true;
+    m_refineTimer.start();
 }
 
 void Viewport::setOrbitCamera(const fur::OrbitCamera& camera)
@@ -634,14 +648,34 @@ void Viewport::paintGL()
             emit multisamplingDecided(*m_multisampling, cost);
             timer.restart();
         }
-        prepareMultisampling(target);
-        m_stats = m_renderer->render(frameParams(), drawTarget());
-        if (m_msaa)
-            m_msaa->resolveInto(target);
+        const bool preview =
+            m_interacting && m_fullFrameMs > m_interactiveFrameMs && target.width > 1 && target.height > 1;
+        if (preview) {
+            // Half the resolution while the user moves: drawn smaller, scaled up.
+            const int w = std::max(target.width / 2, 1), h = std::max(target.height / 2, 1);
+            if (!m_preview || m_preview->width() != w || m_preview->height() != h)
+                m_preview.emplace(w, h);
+            // A close-up's added shells too (the last full frame's): the authored count.
+            fur::FrameParams lighter = frameParams();
+            if (m_fullFrameAddedShells)
+                lighter.shellCount = std::clamp(m_preset.shells.layers, 1, fur::limits::kMaxLayers);
+            m_stats = m_renderer->render(lighter, {m_preview->framebuffer(), 0, 0, w, h});
+            m_preview->scaleInto(target);
+        } else {
+            prepareMultisampling(target);
+            m_stats = m_renderer->render(frameParams(), drawTarget());
+            if (m_msaa)
+                m_msaa->resolveInto(target);
+        }
+        m_previewShown = preview;
         // Waiting for the GPU makes the frame time honest (and costs little:
         // the compositor needs the finished image anyway).
         fur::Renderer::finish();
         m_frameMs = double(timer.nsecsElapsed()) * 1e-6;
+        if (!preview) {
+            m_fullFrameMs = m_frameMs;
+            m_fullFrameAddedShells = m_stats.addedShells;
+        }
         ++m_frames;
         if (m_selectedPart >= 0)
             m_outlineOverlay->update(); // the box follows the camera and the pose
@@ -784,6 +818,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event)
         key.azimuthDegrees = std::remainder(key.azimuthDegrees + delta.x() * 0.5, 360.0);
         key.elevationDegrees = std::clamp(key.elevationDegrees - delta.y() * 0.5, -90.0, 90.0);
         emit stageDragged(m_stage);
+        noteInteraction();
         update();
         return;
     }
@@ -794,6 +829,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event)
     else if (m_dragButton == Qt::MiddleButton)
         m_orbit.pan(-delta.x() / h, delta.y() / h);
     m_frameOnNextPaint = false;
+    noteInteraction();
     update();
 }
 
@@ -827,6 +863,7 @@ void Viewport::wheelEvent(QWheelEvent* event)
     useOrbitCamera();
     m_orbit.zoom(std::pow(0.85, event->angleDelta().y() / 120.0));
     m_frameOnNextPaint = false;
+    noteInteraction();
     update();
     event->accept();
 }

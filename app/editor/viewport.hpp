@@ -155,6 +155,17 @@ public:
     }
     const fur::FrameStats& lastStats() const { return m_stats; }
     double lastFrameMilliseconds() const { return m_frameMs; }
+    // Staying interactive (docs/editor.md): while the user orbits, pans,
+    // zooms, turns the light, drags a slider or scrubs (noteInteraction),
+    // and the last full frame took longer than the limit, frames draw at
+    // half the resolution, scaled up, and without a close-up's added shells
+    // (the authored count); kRefineMs after the last input the full frame
+    // follows.
+    static constexpr double kInteractiveFrameMs = 100.0;
+    static constexpr int kRefineMs = 250;
+    void noteInteraction();
+    bool lastFrameWasPreview() const { return m_previewShown; }
+    void setInteractiveFrameLimit(double ms) { m_interactiveFrameMs = ms; } // tests: 0 makes every frame slow
     long long framesRendered() const { return m_frames; }
     QString rendererDescription() const { return m_description; }
     int maxTextureSize() const { return m_maxTextureSize; }
@@ -276,6 +287,13 @@ private:
 
     fur::FrameStats m_stats;
     double m_frameMs = 0.0;
+    double m_fullFrameMs = 0.0; // the last frame drawn at full resolution
+    double m_interactiveFrameMs = kInteractiveFrameMs;
+    bool m_interacting = false;
+    bool m_previewShown = false;
+    bool m_fullFrameAddedShells = false;
+    QTimer m_refineTimer;
+    std::optional<fur::OffscreenFramebuffer> m_preview;
     long long m_frames = 0;
 };
 

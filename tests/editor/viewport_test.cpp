@@ -5,6 +5,7 @@
 #include "parameter_panel.hpp"
 #include "viewport.hpp"
 
+#include <fur/image/image_metrics.hpp>
 #include <fur/preset/preset.hpp>
 
 #include <QAction>
@@ -20,6 +21,51 @@ class ViewportTest : public QObject {
 private slots:
     void init() { QVERIFY(f.open()); }
     void cleanup() { f.close(); }
+
+    void aSlowFrameWhileTheUserOrbitsDrawsLighterThenRefines()
+    {
+        // The critter's shoulder up close (the close-up rule adds shells),
+        // every full frame counted as slow: an orbit drag draws at half the
+        // resolution with the authored shells, the status says so, and the
+        // full frame follows once the input pauses.
+        f.freeze();
+        furstudio::Viewport& v = *f.window().viewport();
+        v.setInteractiveFrameLimit(0.0);
+        QVERIFY(f.window().controller().importMesh("critter"));
+        v.setClipPlaying(false);
+        v.setOrbitCamera(
+            fur::OrbitCamera::lookingAt({34.0, -44.0, 52.0}, {22.0, 0.0, 36.0}, {0.0, 0.0, 1.0}, 24.0));
+        f.frame();
+        QVERIFY(!v.lastFrameWasPreview());
+        QVERIFY(v.lastStats().addedShells);
+        QTest::mousePress(&v, Qt::LeftButton, Qt::NoModifier, QPoint(100, 100));
+        QTest::mouseMove(&v, QPoint(104, 101));
+        const QImage moving = f.frame();
+        const double movingMs = v.lastFrameMilliseconds();
+        QVERIFY(v.lastFrameWasPreview());
+        QCOMPARE(v.lastStats().shellCount, f.document().preset().shells.layers);
+        const auto statusSays = [&](const QString& words) {
+            for (const QLabel* label : f.window().statusBar()->findChildren<QLabel*>())
+                if (label->text().contains(words))
+                    return true;
+            return false;
+        };
+        QVERIFY(statusSays("half resolution while you move"));
+        QTest::mouseRelease(&v, Qt::LeftButton, Qt::NoModifier, QPoint(104, 101));
+        QTest::qWait(furstudio::Viewport::kRefineMs + 200);
+        const QImage refined = f.frame();
+        QVERIFY(!v.lastFrameWasPreview());
+        QVERIFY(v.lastStats().addedShells);
+        QVERIFY(!statusSays("half resolution while you move"));
+        // The same view, softer: near the full frame, not equal to it.
+        QVERIFY(moving != refined);
+        const double psnr = fur::compareImages(toImage(moving), toImage(refined)).psnr;
+        qInfo("%dx%d: the lighter frame %.1f ms against the full frame's %.1f ms (%d shells), %.2f dB",
+              refined.width(), refined.height(), movingMs, v.lastFrameMilliseconds(),
+              v.lastStats().shellCount, psnr);
+        QVERIFY2(psnr > 25.0, qPrintable(QString::number(psnr)));
+        v.setInteractiveFrameLimit(furstudio::Viewport::kInteractiveFrameMs);
+    }
 
     void startsOnAnimatedLeopardFurWithTheDemoCamera()
     {

@@ -125,6 +125,17 @@ void OffscreenFramebuffer::resolveInto(const RenderTarget& target) const
         throw Error::at("offscreen framebuffer", std::to_string(d.width) + "x" + std::to_string(d.height),
                         "cannot resolve into a " + std::to_string(target.width) + "x" +
                             std::to_string(target.height) + " viewport");
+    blitInto(target, GL_NEAREST);
+}
+
+void OffscreenFramebuffer::scaleInto(const RenderTarget& target) const
+{
+    blitInto(target, GL_LINEAR); // GL refuses a scaled blit from a multisampled framebuffer itself
+}
+
+void OffscreenFramebuffer::blitInto(const RenderTarget& target, unsigned int filter) const
+{
+    const Impl& d = *m_impl;
     GLint previousRead = 0, previousDraw = 0;
     glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead);
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previousDraw);
@@ -133,7 +144,7 @@ void OffscreenFramebuffer::resolveInto(const RenderTarget& target) const
     glBindFramebuffer(GL_READ_FRAMEBUFFER, d.drawFbo.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
     glBlitFramebuffer(0, 0, d.width, d.height, target.x, target.y, target.x + target.width,
-                      target.y + target.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+                      target.y + target.height, GL_COLOR_BUFFER_BIT, GLenum(filter));
     if (scissor)
         glEnable(GL_SCISSOR_TEST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previousRead));

@@ -55,8 +55,13 @@ public:
     // samples of a multisampled framebuffer: how a window shows a frame drawn
     // here. The caller's framebuffer bindings are kept.
     void resolveInto(const RenderTarget& target) const;
+    // ... into a viewport of another size, filtered linearly (a single-sampled
+    // framebuffer only): a frame drawn smaller, shown at the window's size.
+    void scaleInto(const RenderTarget& target) const;
 
 private:
+    void blitInto(const RenderTarget& target, unsigned int filter) const;
+
     struct Impl;
     std::unique_ptr<Impl> m_impl;
 };
