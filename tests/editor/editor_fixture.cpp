@@ -8,6 +8,7 @@
 #include <QTest>
 #include <QUndoStack>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 void checkUndoableChange(EditorFixture& f, const std::function<void()>& change,
@@ -45,6 +46,10 @@ bool EditorFixture::open()
     options.userPresetFolder = path("presets");
     options.autosaveSeconds = 3600; // tests call autosaveNow() themselves
     m_window = std::make_unique<furstudio::MainWindow>(m_prompter, options);
+    // Every frame full: a frame the tests compare must not depend on how
+    // long the last one took on a busy machine (ViewportTest tests the
+    // lighter frames with a limit of its own).
+    m_window->viewport()->setInteractiveFrameLimit(std::numeric_limits<double>::infinity());
     m_window->resize(1200, 800);
     m_window->show();
     if (!QTest::qWaitForWindowExposed(m_window.get()))
@@ -65,6 +70,7 @@ std::unique_ptr<furstudio::MainWindow> EditorFixture::windowAfterCrash(ScriptedP
     options.recoveryFolder = path("recovery");
     options.userPresetFolder = path("presets");
     auto window = std::make_unique<furstudio::MainWindow>(prompter, options);
+    window->viewport()->setInteractiveFrameLimit(std::numeric_limits<double>::infinity());
     window->controller().offerRecovery();
     return window;
 }

@@ -64,7 +64,6 @@ private slots:
               refined.width(), refined.height(), movingMs, v.lastFrameMilliseconds(),
               v.lastStats().shellCount, psnr);
         QVERIFY2(psnr > 25.0, qPrintable(QString::number(psnr)));
-        v.setInteractiveFrameLimit(furstudio::Viewport::kInteractiveFrameMs);
     }
 
     void startsOnAnimatedLeopardFurWithTheDemoCamera()
