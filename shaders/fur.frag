@@ -5,7 +5,8 @@
 // Variant defines: FUR_SHELLS, FUR_OPACITY_CORRECTION, FUR_SHELL_GROUPS,
 // FUR_LIT (the hair model, docs/shading.md: the specular lobes per
 // fragment, the rest per vertex in modules/lighting.glsl) with FUR_LIGHTS, FUR_LOBES,
-// FUR_RIM and FUR_MASK_STRAND or FUR_MASK_NOISE for its secondary lobe's mask;
+// FUR_RIM and FUR_MASK_STRAND or FUR_MASK_NOISE for its secondary lobe's mask,
+// FUR_SELF_SHADOW for the light through the fur above (selfShadow());
 // FUR_BARE for a part without fur (its material's colour, lit);
 // FUR_MESH_COLOUR when uDiffuse is a mesh material's base colour (the
 // diffuse slot's source "mesh", and every bare part): read with the mesh's
@@ -379,6 +380,89 @@ float specularLobe(float th, float exponent)
     return smoothstep(-1.0, 0.0, th) * powNonNegative(max(1.0 - th * th, 0.0), 0.5 * exponent);
 }
 
+#ifdef FUR_SELF_SHADOW
+in vec4 vLightDiffuse; // per light, its diffuse term without the radiance (modules/lighting.glsl)
+in vec3 vShadowPoint;
+in vec3 vShadowNormal;
+in float vShadowLength;
+FUR_PER_SHELL in vec4 vShadowPathA; // the climb's halves (modules/lighting.glsl)
+FUR_PER_SHELL in vec3 vShadowPathB;
+// The mask's means along lines (core/src/render/coverage_lines.hpp): slice
+// direction x kLineLevels + level, level l the mean of 2^l texels.
+uniform sampler3D uCoverageLines;
+const int kLineDirections = 16; // CoverageLines::kDirections, over half a turn
+const int kLineLevels = 8;      // CoverageLines::kLevels
+
+// A light nearer the surface's horizon than this cosine crosses the fur as
+// if it were at it: the path's run and its 1 / cos stay bounded.
+const float kGrazingCos = 0.2;
+
+// Per light, the share of it that reaches this fragment through the fur
+// above (docs/shading.md, "Light through the fur"): 1 - strength (1 - T),
+// T = exp(-density x the coverage along the path / cos). The path leaves
+// the strand at height h towards the light and climbs to the tips; over the
+// climb it runs (1 - h) x the fur's length along the light, over cos, to
+// the side, taken into the tiled UV through the surface's UV per world
+// unit (the screen derivatives of the world point and the UV: a world step
+// d in the surface is the screen step s with B s = d, B the point's
+// derivatives, and that step's UV is A s). The coverage along each half of
+// the climb is the ramp's alpha's integral over it times the mask's mean
+// along the segment where that alpha lies: one read of the line means a
+// half, at the weight's mean place, the segment's length and the nearest
+// direction.
+vec4 selfShadow()
+{
+    vec3 px = dFdx(vShadowPoint);
+    vec3 py = dFdy(vShadowPoint);
+    vec2 ux = dFdx(gUv);
+    vec2 uy = dFdy(gUv);
+    float g11 = dot(px, px), g12 = dot(px, py), g22 = dot(py, py);
+    float det = g11 * g22 - g12 * g12;
+    // A triangle seen edge on has no sound inverse: its path is not moved.
+    float invDet = det > 1e-6 * g11 * g22 ? 1.0 / det : 0.0;
+    // The tiled UV of a world step d: the rows of A G^-1 B^T, G = B^T B.
+    vec3 screenX = (g22 * px - g12 * py) * invDet;
+    vec3 screenY = (g11 * py - g12 * px) * invDet;
+    vec3 uvPerWorldU = ux.x * screenX + uy.x * screenY;
+    vec3 uvPerWorldV = ux.y * screenX + uy.y * screenY;
+    float normalLength = dot(vShadowNormal, vShadowNormal);
+    vec3 n = normalLength > 1e-20 ? vShadowNormal * inversesqrt(normalLength) : vec3(0.0, 0.0, 1.0);
+#ifdef FUR_STRAND_SHAPE
+    float maskTiles = uStrandDensity; // the mask repeats this much finer
+#else
+    float maskTiles = 1.0;
+#endif
+    vec2 size = vec2(textureSize(uCoverageLines, 0).xy);
+    vec2 at = gUv * maskTiles;
+    float slices = float(kLineDirections * kLineLevels);
+    vec4 shade = vec4(1.0);
+    for (int i = 0; i < FUR_LIGHTS; ++i) {
+        vec3 l = uLightDirection[i];
+        float nl = dot(n, l);
+        float c = max(nl, kGrazingCos);
+        vec3 run = (l - n * nl) * (vShadowLength / c * vShadowPathA.w); // to the side over the climb
+        vec2 uvRun = vec2(dot(uvPerWorldU, run), dot(uvPerWorldV, run)) * maskTiles;
+        vec2 texels = uvRun * size;
+        float angle = atan(texels.y, texels.x); // (-pi, pi]: a line's direction is modulo pi
+        int direction = int(floor(angle * (float(kLineDirections) / 3.14159265) + 0.5));
+        if (direction < 0) // (GLSL's % is undefined for negative operands)
+            direction += kLineDirections;
+        if (direction >= kLineDirections)
+            direction -= kLineDirections;
+        // log2 of a half's texels; its segment's level adds log2 of its share.
+        float halfLevel = 0.5 * log2(max(dot(texels, texels), 1e-12)) - 1.0;
+        float first = float(direction * kLineLevels) + 0.5;
+        float levelA = clamp(halfLevel + vShadowPathA.z, 0.0, float(kLineLevels - 1));
+        float levelB = clamp(halfLevel + vShadowPathB.z, 0.0, float(kLineLevels - 1));
+        float a = textureLod(uCoverageLines, vec3(at + uvRun * (0.5 * vShadowPathA.y), (first + levelA) / slices), 0.0).r;
+        float b = textureLod(uCoverageLines, vec3(at + uvRun * (0.5 + 0.5 * vShadowPathB.y), (first + levelB) / slices), 0.0).r;
+        float depth = vShadowPathA.x * a + vShadowPathB.x * b;
+        shade[i] = 1.0 - uSelfShadow * (1.0 - exp(-uSelfShadowDensity * depth / c));
+    }
+    return shade;
+}
+#endif
+
 // What the stage's lights give a strand fragment, before the albedo and
 // the occlusion: colour = occlusion (albedo (diffuse + tinted) + specular).
 struct StrandLight {
@@ -389,19 +473,32 @@ struct StrandLight {
 
 StrandLight lightStrand(float mask)
 {
+    vec3 diffuse = vDiffuse;
+#ifdef FUR_SELF_SHADOW
+    // Each light's diffuse and lobes as much as reaches here; the ambient and
+    // the rim as they are.
+    vec4 shade = selfShadow();
+    for (int i = 0; i < FUR_LIGHTS; ++i)
+        diffuse += uLightRadiance[i] * (vLightDiffuse[i] * shade[i]);
+#endif
     vec3 primary = vec3(0.0), secondary = vec3(0.0);
 #if defined(FUR_LOBES) && FUR_LIGHTS > 0
     for (int i = 0; i < FUR_LIGHTS; ++i) {
         vec2 c = lobeCos(i);
-        primary += uLightRadiance[i] * specularLobe(c.x, uPrimaryExponent);
-        secondary += uLightRadiance[i] * specularLobe(c.y, uSecondaryExponent);
+#ifdef FUR_SELF_SHADOW
+        vec3 radiance = uLightRadiance[i] * shade[i];
+#else
+        vec3 radiance = uLightRadiance[i];
+#endif
+        primary += radiance * specularLobe(c.x, uPrimaryExponent);
+        secondary += radiance * specularLobe(c.y, uSecondaryExponent);
     }
 #endif
     vec3 specular = primary * uPrimaryColour;
 #ifdef FUR_RIM
     specular += vRim;
 #endif
-    return StrandLight(vDiffuse, secondary * uSecondaryColour * mask, specular);
+    return StrandLight(diffuse, secondary * uSecondaryColour * mask, specular);
 }
 
 // The secondary lobe's mask; `strand` is the strand mask already read here.

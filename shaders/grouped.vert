@@ -29,6 +29,9 @@ void main()
     float outerHeight = float(end - 1) / authored;
     passLighting(vertex, strandTangent(outerHeight, float(end) / authored, hairLength, authored * (uAuthoredSpacing * hairLength)),
                  outerHeight);
+#ifdef FUR_SELF_SHADOW
+    passSelfShadow(vertex, authored * (uAuthoredSpacing * hairLength), outerHeight);
+#endif
 #endif
 #ifdef FUR_HIDDEN_SHELL_CULL
     clipHiddenShell();

@@ -33,6 +33,9 @@ void main()
                  strandTangent(layerCoeff, (shell + 1.0) / uShellCount, hairLength,
                                uShellCount * uShellSpacing * hairLength),
                  layerCoeff);
+#ifdef FUR_SELF_SHADOW
+    passSelfShadow(vertex, uShellCount * uShellSpacing * hairLength, layerCoeff);
+#endif
 #endif
 #ifdef FUR_HIDDEN_SHELL_CULL
     clipHiddenShell();

@@ -204,6 +204,40 @@ LitComparison litComparison(Bench& bench, const fur::Preset& preset, const std::
     return c;
 }
 
+// The preset lit (as litComparison lights it) at its authored count in
+// one view without and with self-shadowing (SelfShadowComparison); under
+// one light, the self-shadowed frame against the CPU reference.
+SelfShadowComparison selfShadowComparison(Bench& bench, const fur::Preset& preset,
+                                          const std::string& distance, fur::FrameParams frame,
+                                          const fur::Mesh& mesh, int width, int height)
+{
+    SelfShadowComparison c;
+    c.preset = preset.name;
+    c.distance = distance;
+    c.lights = int(frame.stage.lights.size());
+    fur::Preset lit = preset;
+    if (!lit.shading.lit())
+        lit.shading = fur::findBuiltinPreset("silky-fur")->shading;
+    lit.shading.selfShadow = 0.0;
+    fur::Preset shadowed = lit;
+    shadowed.shading.selfShadow = 1.0;
+    shadowed.shading.selfShadowDensity = 4.0;
+    frame.shellCount = 0;
+    const Alternated timed = alternated(bench, lit, frame, shadowed, frame);
+    c.litMs = timed.firstMs;
+    c.shadowedMs = timed.secondMs;
+    // The reference traces each light's path in 64 steps: checked under one
+    // light only, which keeps the bench's time.
+    if (c.lights == 1) {
+        const fur::MaterialTextures textures = fur::loadMaterialTextures(shadowed.textures, "");
+        c.psnrCpu = fur::compareImages(timed.second,
+                                       fur::renderReference(shadowed, mesh, textures, frame, width, height))
+                        .psnr;
+    }
+    bench.renderer().setPreset(preset);
+    return c;
+}
+
 // The preset at its authored count with and without fins in one view
 // (FinComparison).
 FinComparison finComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
@@ -651,6 +685,18 @@ int bench(const BenchOptions& o)
             report.lit.push_back(litComparison(bench, *preset, d.name, fewer, mesh, width, height));
             fewer.stage.lights.clear();
             report.lit.push_back(litComparison(bench, *preset, d.name, fewer, mesh, width, height));
+            if (&d == &distances[0]) {
+                // Self-shadowing near, under the default stage and its key light alone.
+                report.selfShadows.push_back(
+                    selfShadowComparison(bench, *preset, d.name, frame, mesh, width, height));
+                fewer.stage.lights = frame.stage.lights;
+                fewer.stage.lights.resize(1);
+                report.selfShadows.push_back(
+                    selfShadowComparison(bench, *preset, d.name, fewer, mesh, width, height));
+                const SelfShadowComparison& s = report.selfShadows.back();
+                std::cerr << "self-shadow, " << preset->name << ": " << s.shadowedMs << " ms against "
+                          << s.litMs << " ms lit (1 light), " << s.psnrCpu << " dB\n";
+            }
             report.fins.push_back(finComparison(bench, *preset, d.name, frame, mesh, width, height));
             std::cerr << "fins, " << preset->name << " " << d.name << ": band "
                       << report.fins.back().bandShare * 100.0 << "%, " << report.fins.back().psnrWithout
@@ -755,7 +801,8 @@ with one uncorrected shell: the most any shell count can gain). Also: one instan
 against one draw per shell (the images must be identical) and the shell pass's time per
 fragment against a plain blended textured fill (the fill-rate ceiling); and each preset lit
 against unlit at its authored count under the default light stage, its key light alone and
-its ambient alone (an unlit preset lit by Silky Fur's shading block); and the first
+its ambient alone (an unlit preset lit by Silky Fur's shading block), and near under the
+default stage and its key light alone without and with self-shadowing; and the first
 preset on a 10k-triangle sphere skinned to two transforms against the same shape static;
 and each preset with and without fins (its own, or strength 0.5 fade 4) in the silhouette band
 (the pixels the fins change), against 256 shells without and with the same fins; and each
@@ -764,7 +811,7 @@ against the close-up rule's added shells, both against 256 shells; and each pres
 sphere with its tiled slots per UV, by real size and triplanar (the tile its uvScale gives
 on the demo box), each against the frame without shells.
 
-Writes DIR/results.csv, DIR/floors.csv, DIR/lit.csv, DIR/skin.csv, DIR/fins.csv, DIR/probes.csv,
+Writes DIR/results.csv, DIR/floors.csv, DIR/lit.csv, DIR/selfshadow.csv, DIR/skin.csv, DIR/fins.csv, DIR/probes.csv,
 DIR/closeup.csv, DIR/projection.csv, DIR/results.md and DIR/time-vs-error.png.)");
     app->add_option("--out", o->out, "results folder")->required()->type_name("DIR");
     app->add_flag("--quick", o->quick, "Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames");

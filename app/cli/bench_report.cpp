@@ -22,6 +22,8 @@ std::string number(double v, int precision)
 {
     if (std::isinf(v))
         return v > 0 ? "inf" : "-inf";
+    if (std::isnan(v))
+        return "nan"; // not measured
     std::ostringstream s;
     s << std::fixed << std::setprecision(precision) << v;
     return s.str();
@@ -145,6 +147,18 @@ std::string markdown(const BenchReport& r)
         s << "| " << l.preset << " | " << l.distance << " | " << l.shading << " | " << l.shells << " | "
           << l.lights << " | " << number(l.unlitMs, 2) << " | " << number(l.litMs, 2) << " | "
           << number(l.litMs / std::max(l.unlitMs, 1e-9), 2) << "x | " << number(l.psnrCpu, 2) << " |\n";
+    s << "\n## Self-shadowing\n\n"
+      << "Light through the fur (docs/shading.md): each preset lit as above, at its authored count, "
+         "near, under the default stage (3 lights) and its key light alone (1 light), without "
+         "self-shadowing and with it (strength 1, density 4), timed in turn. `cpu` is the self-shadowed "
+         "frame against the CPU reference's trace, under the key light alone (the trace's 64 steps a light "
+         "keep the bench's time).\n\n"
+      << "| preset | distance | lights | lit ms | self-shadowed ms | self-shadowed / lit | cpu PSNR dB |\n"
+      << "|---|---|---|---|---|---|---|\n";
+    for (const SelfShadowComparison& c : r.selfShadows)
+        s << "| " << c.preset << " | " << c.distance << " | " << c.lights << " | " << number(c.litMs, 2)
+          << " | " << number(c.shadowedMs, 2) << " | " << number(c.shadowedMs / std::max(c.litMs, 1e-9), 2)
+          << "x | " << number(c.psnrCpu, 2) << " |\n";
     s << "\n## Skinned against static\n\n"
       << "A sphere of about 10k triangles skinned to two transforms (its upper half turned 30 degrees) "
          "against the same shape stored static; `cpu` is the skinned frame against the CPU reference.\n\n"
@@ -229,6 +243,17 @@ std::string litCsv(const BenchReport& r)
         s << l.preset << "," << l.distance << "," << l.shading << "," << l.shells << "," << l.lights << ","
           << number(l.unlitMs, 3) << "," << number(l.litMs, 3) << ","
           << number(l.litMs / std::max(l.unlitMs, 1e-9), 3) << "," << number(l.psnrCpu, 2) << "\n";
+    return s.str();
+}
+
+std::string selfShadowCsv(const BenchReport& r)
+{
+    std::ostringstream s;
+    s << "preset,distance,lights,lit_ms,self_shadowed_ms,ratio,psnr_cpu_db\n";
+    for (const SelfShadowComparison& c : r.selfShadows)
+        s << c.preset << "," << c.distance << "," << c.lights << "," << number(c.litMs, 3) << ","
+          << number(c.shadowedMs, 3) << "," << number(c.shadowedMs / std::max(c.litMs, 1e-9), 3) << ","
+          << number(c.psnrCpu, 2) << "\n";
     return s.str();
 }
 
@@ -367,6 +392,8 @@ std::vector<std::string> writeBenchReport(const BenchReport& report, const std::
     fur::writeFileAtomically(csvPath, csv(report));
     fur::writeFileAtomically(floorsPath, floorsCsv(report));
     fur::writeFileAtomically(litPath, litCsv(report));
+    const std::string selfShadowPath = (std::filesystem::path(folder) / "selfshadow.csv").string();
+    fur::writeFileAtomically(selfShadowPath, selfShadowCsv(report));
     const std::string skinPath = (std::filesystem::path(folder) / "skin.csv").string();
     fur::writeFileAtomically(skinPath, skinCsv(report));
     const std::string finsPath = (std::filesystem::path(folder) / "fins.csv").string();
@@ -379,8 +406,8 @@ std::vector<std::string> writeBenchReport(const BenchReport& report, const std::
     fur::writeFileAtomically(projectionPath, projectionCsv(report));
     fur::writeFileAtomically(mdPath, markdown(report));
     fur::writePng(plot(report), pngPath);
-    return {csvPath,    floorsPath,  litPath,        skinPath, finsPath,
-            probesPath, closeUpPath, projectionPath, mdPath,   pngPath};
+    return {csvPath,    floorsPath,  litPath,        selfShadowPath, skinPath, finsPath,
+            probesPath, closeUpPath, projectionPath, mdPath,         pngPath};
 }
 
 } // namespace furcli

@@ -2,6 +2,7 @@
 // What fur bench measured, and how it is written: CSV, Markdown and a plot.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -69,6 +70,17 @@ struct LitComparison {
     int lights = 0;
     double unlitMs = 0.0, litMs = 0.0;
     double psnrCpu = 0.0; // the lit frame against the CPU reference
+};
+
+// Light through the fur's cost (ShadingSettings::selfShadow): the preset
+// lit as in LitComparison, at its authored count, without self-shadowing
+// and with it (strength 1, density 4), timed in turn.
+struct SelfShadowComparison {
+    std::string preset;
+    std::string distance;
+    int lights = 0;
+    double litMs = 0.0, shadowedMs = 0.0;
+    double psnrCpu = std::nan(""); // under one light: the self-shadowed frame against the CPU reference
 };
 
 // Skinning's cost: one preset at its authored count on a mesh of about
@@ -148,6 +160,7 @@ struct BenchReport {
     std::vector<DrawComparison> draws;
     std::vector<FrameFloor> floors;
     std::vector<LitComparison> lit;
+    std::vector<SelfShadowComparison> selfShadows;
     std::vector<SkinComparison> skins;
     std::vector<FinComparison> fins;
     std::vector<FragmentProbe> probes;
@@ -155,9 +168,9 @@ struct BenchReport {
     std::vector<ProjectionComparison> projections;
 };
 
-// Writes results.csv, floors.csv, lit.csv, skin.csv, fins.csv, probes.csv, closeup.csv, projection.csv,
-// results.md and time-vs-error.png
-// into `folder` (created if needed); returns the paths written.
+// Writes results.csv, floors.csv, lit.csv, selfshadow.csv, skin.csv, fins.csv, probes.csv, closeup.csv,
+// projection.csv, results.md and time-vs-error.png into `folder` (created if needed); returns the paths
+// written.
 std::vector<std::string> writeBenchReport(const BenchReport& report, const std::string& folder);
 
 } // namespace furcli

@@ -338,8 +338,9 @@ void ParameterPanel::addCustomRow(QFormLayout* form, const fur::PresetField& fie
     m_numbers.at(key)->setToolTip(toolTipOf(field));
 }
 
-// The hair terms mean nothing to an unlit preset: shown, but disabled. The
-// stage that lights it is the Lighting dock's (docs/shading.md).
+// The hair terms mean nothing to an unlit preset: shown, but disabled (the
+// shadow density also while self-shadowing is off). The stage that lights
+// it is the Lighting dock's (docs/shading.md).
 void ParameterPanel::addShadingEnabling()
 {
     m_refreshers.push_back([this](const fur::Preset& p) {
@@ -350,6 +351,8 @@ void ParameterPanel::addShadingEnabling()
             if (key.startsWith(QLatin1String("shading.")))
                 button->setEnabled(p.shading.lit());
         m_combos.at(QStringLiteral("shading.secondaryMask"))->setEnabled(p.shading.lit());
+        // The density is the self-shadowing's: nothing to set while it is off.
+        m_numbers.at(QStringLiteral("shading.selfShadowDensity"))->setEnabled(p.shading.selfShadowed());
     });
 }
 

@@ -1,9 +1,12 @@
 // The hair shading model's per-vertex part (FUR_LIT, docs/shading.md):
 // diffuse, ambient, rim and the lobes' cosines for the fragment shader;
 // FUR_LIGHTS the stage's light count, FUR_LOBES and FUR_RIM when those
-// terms are on (a strength above 0). The base pass: Lambert and ambient.
+// terms are on (a strength above 0), FUR_SELF_SHADOW when each light's
+// share is shadowed by the fur above (fur.frag's selfShadow()). The base
+// pass: Lambert and ambient.
 
 #include "vertex_common.glsl"
+#include "ramp.glsl" // (outside every #ifdef: an include is taken once, where it first appears)
 
 #ifdef FUR_LIT
 #ifndef FUR_LIGHTS
@@ -42,6 +45,68 @@ void setLobeCos(int light, vec2 c)
 #ifdef FUR_RIM
 out vec3 vRim; // the rim term, per vertex
 #endif
+#ifdef FUR_SELF_SHADOW
+// Light through the fur (docs/shading.md): vDiffuse holds the ambient alone
+// and each light's diffuse term waits here, without its radiance, for
+// fur.frag to multiply by the light that reaches the fragment.
+out vec4 vLightDiffuse;
+out vec3 vShadowPoint;   // world, from the mesh origin: with the UV, the surface's UV per world unit
+out vec3 vShadowNormal;  // world
+out float vShadowLength; // the fur's whole length here, world units
+// The climb from h to the tips in two halves, each weighted by the ramp's
+// alpha there: x the weight's integral over the half (in h), y its mean
+// place along the half (0 at its start, 1 at its end), z log2 of the length
+// of the even segment of the same spread (sqrt(12 variance), a share of
+// the half); vShadowPathA.w the climb 1 - h.
+FUR_PER_SHELL out vec4 vShadowPathA;
+FUR_PER_SHELL out vec3 vShadowPathB;
+
+void setLightDiffuse(int light, float d)
+{
+    if (light == 0)
+        vLightDiffuse.x = d;
+    else if (light == 1)
+        vLightDiffuse.y = d;
+    else if (light == 2)
+        vLightDiffuse.z = d;
+    else
+        vLightDiffuse.w = d;
+}
+
+// Steps of the ramp's moments along each half of the climb (midpoint rule).
+const int kShadowRampSteps = 4;
+
+// The ramp's alpha over [from, from + span] of height: its integral, mean
+// place (a share of the span) and log2 of its even segment's share.
+vec3 alphaMoments(float from, float span)
+{
+    float sum = 0.0, first = 0.0, second = 0.0;
+    for (int k = 0; k < kShadowRampSteps; ++k) {
+        float t = (float(k) + 0.5) / float(kShadowRampSteps);
+        float a = max(sampleRamp(from + span * t).a, 0.0);
+        sum += a;
+        first += a * t;
+        second += a * t * t;
+    }
+    float mean = sum > 0.0 ? first / sum : 0.5;
+    float variance = sum > 0.0 ? max(second / sum - mean * mean, 0.0) : 1.0 / 12.0;
+    return vec3(sum * span / float(kShadowRampSteps), mean, log2(max(sqrt(12.0 * variance), 1e-6)));
+}
+
+// What fur.frag's selfShadow() needs at a shell vertex at `position`
+// (model space, from the mesh origin) at height h, where the fur is
+// `furLength` long (model units, along the normal): the path towards a
+// light climbs from h to 1 through coverage weighted by the ramp's alpha.
+void passSelfShadow(vec3 position, float furLength, float height)
+{
+    vShadowPoint = uModelLinear * position;
+    vShadowNormal = uNormalMatrix * gNormal;
+    vShadowLength = furLength * length(uModelLinear * safeNormalize(gNormal, vec3(0.0, 0.0, 1.0)));
+    float climb = 1.0 - height;
+    vShadowPathA = vec4(alphaMoments(height, 0.5 * climb), climb);
+    vShadowPathB = alphaMoments(height + 0.5 * climb, 0.5 * climb);
+}
+#endif
 #endif
 
 // sum c_i Y_i(n): the real SH basis, bands 0-2.
@@ -69,6 +134,9 @@ void passLighting(vec3 position, vec3 tangent, float height)
     vec3 primaryT = safeNormalize(t + uPrimaryShift * n, t);
     vec3 secondaryT = safeNormalize(t + uSecondaryShift * n, t);
     vec3 rim = vec3(0.0);
+#ifdef FUR_SELF_SHADOW
+    vLightDiffuse = vec4(0.0);
+#endif
 #if defined(FUR_LOBES) && FUR_LIGHTS > 0
     vLobeCosA = vec4(0.0);
 #if FUR_LIGHTS > 2
@@ -80,7 +148,12 @@ void passLighting(vec3 position, vec3 tangent, float height)
         float tl = dot(t, l);
         float kajiyaKay = sqrt(max(1.0 - tl * tl, 0.0));
         float wrapped = clamp((dot(n, l) + uWrap) / (1.0 + uWrap), 0.0, 1.0);
-        light += uLightRadiance[i] * mix(kajiyaKay, wrapped, uNormalBlend);
+        float diffuse = mix(kajiyaKay, wrapped, uNormalBlend);
+#ifdef FUR_SELF_SHADOW
+        setLightDiffuse(i, diffuse); // fur.frag shadows it
+#else
+        light += uLightRadiance[i] * diffuse;
+#endif
 #ifdef FUR_RIM
         rim += uLightRadiance[i] * heightWeight(max(-dot(l, v), 0.0), uRimFocus);
 #endif

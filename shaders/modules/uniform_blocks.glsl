@@ -68,6 +68,8 @@ layout(std140) uniform FurMaterial {
     float uTileScale;      // 1 / the tile size (preset units per repeat): tiling by real size
     uint uClumpSeed;       // each clump's centre's place in its cell
     float uTriplanarSharpness; // the normal's components to this power: each axis plane's share
+    float uSelfShadow;         // light through the fur: its strength (FUR_SELF_SHADOW)
+    float uSelfShadowDensity;  // the optical depth of full coverage over the fur's length
     float uRampPosition[kMaxStops]; // the colour ramp's stops, sorted by position on the CPU
     vec4 uRampColour[kMaxStops];
 };

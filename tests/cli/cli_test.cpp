@@ -570,6 +570,29 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     }
     EXPECT_EQ(projectionRows, 2);
     EXPECT_THAT(md, HasSubstr("## Tiled slots per UV, by real size and triplanar"));
+    // Self-shadowing: two rows per preset (3 lights, then 1), near, each
+    // frame timed, the self-shadowed one under one light matching the
+    // reference's trace.
+    std::istringstream shadowLines(furtest::readFile(dir.file("results/selfshadow.csv")));
+    std::getline(shadowLines, header);
+    EXPECT_EQ(header, "preset,distance,lights,lit_ms,self_shadowed_ms,ratio,psnr_cpu_db");
+    int shadowRows = 0;
+    for (std::string line; std::getline(shadowLines, line); ++shadowRows) {
+        const std::vector<std::string> cells = csvCells(line);
+        ASSERT_EQ(cells.size(), 7u) << line;
+        EXPECT_EQ(cells[1], "near") << line;
+        EXPECT_EQ(cells[2], shadowRows % 2 == 0 ? "3" : "1") << line;
+        for (int i : {3, 4, 5})
+            EXPECT_GT(std::stod(cells[std::size_t(i)]), 0.0) << line;
+        if (cells[2] == "1") {
+            EXPECT_GT(std::stod(cells[6]), 35.0)
+                << "self-shadowed on the GPU against the CPU reference: " << line;
+        } else {
+            EXPECT_EQ(cells[6], "nan") << "the reference's trace is checked under one light: " << line;
+        }
+    }
+    EXPECT_EQ(shadowRows, 2 * 2);
+    EXPECT_THAT(md, HasSubstr("## Self-shadowing"));
     const fur::Image plot = fur::loadImage(dir.file("results/time-vs-error.png")).image;
     EXPECT_GT(plot.width, 100);
 }

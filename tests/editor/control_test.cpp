@@ -325,6 +325,23 @@ private slots:
                  f.window().viewport()->lastStats().variant.c_str());
     }
 
+    void selfShadowingIsAControlWithUndoThatEnablesItsDensity()
+    {
+        // Silky Fur lit: self-shadowing from 0 compiles its variant, and
+        // the density row is enabled only while it is on; each a step.
+        QVERIFY(f.window().controller().newFromBuiltin("silky-fur"));
+        f.frame();
+        QVERIFY(!panel().number("shading.selfShadowDensity")->isEnabled());
+        checkUndoableChange([&] { panel().number("shading.selfShadow")->spinBox()->setValue(0.75); },
+                            [](const fur::Preset& p) { return p.shading.selfShadow == 0.75; });
+        f.frame(); // redone: the variant draws
+        QVERIFY2(f.window().viewport()->lastStats().variant.find("self-shadow") != std::string::npos,
+                 f.window().viewport()->lastStats().variant.c_str());
+        QVERIFY(panel().number("shading.selfShadowDensity")->isEnabled());
+        checkUndoableChange([&] { panel().number("shading.selfShadowDensity")->spinBox()->setValue(9.0); },
+                            [](const fur::Preset& p) { return p.shading.selfShadowDensity == 9.0; });
+    }
+
     void finControlsChangeTheImageWithUndo()
     {
         // Fins on Leopard: the fin pass draws (one draw), undone exactly;

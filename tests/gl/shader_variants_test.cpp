@@ -127,7 +127,8 @@ TEST_F(ShaderVariantsGl, AnInvalidCombinationIsRefusedBeforeItCompiles)
 
 // Every built-in preset on each mesh kind (a closed static box, a skinned
 // tube with the motion bend projected triplanar, morph targets, a bare textured part with the
-// fur coloured by its material and tiled by real size) under stages of 0, the default's and 4
+// fur coloured by its material and tiled by real size; lit presets self-shadowed on the tube
+// and the tower) under stages of 0, the default's and 4
 // lights, at the authored count, more (correction), fewer (groups),
 // prefiltered and stacked: each frame draws, each variant valid.
 TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
@@ -179,6 +180,9 @@ TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
                 p.textures.diffuse = fur::TextureSlot::fromMesh();
             p.textures.tileSize = kind.tileSize;
             p.textures.projection = kind.projection;
+            // Light through the fur on the skinned triplanar tube and the tower by real size.
+            if (&kind == &kinds[1] || &kind == &kinds[3])
+                p.shading.selfShadow = 0.7;
             load(p, kind.im.mesh);
             for (const fur::Stage& stage : stages) {
                 if (!p.shading.lit() && &stage != &stages[0])
@@ -210,9 +214,9 @@ TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
         }
     }
     std::cout << "[ variants ] " << frames << " frames drew " << variants.size() << " shell variants\n";
-    for (const char* feature :
-         {"+skin", "+morph", "+motion", "+mesh-colour", "+lit0", "+lit4", "+groups", "+correction",
-          "+prefiltered", "-stack", "+fins", "+strand-shape", "+hidden-cull", "+tile-by-size", "+triplanar"})
+    for (const char* feature : {"+skin", "+morph", "+motion", "+mesh-colour", "+lit0", "+lit4", "+groups",
+                                "+correction", "+prefiltered", "-stack", "+fins", "+strand-shape",
+                                "+hidden-cull", "+tile-by-size", "+triplanar", "+self-shadow"})
         EXPECT_TRUE(std::any_of(variants.begin(), variants.end(),
                                 [&](const std::string& v) { return v.find(feature) != std::string::npos; }))
             << feature << " never drawn: the sweep misses a kind of frame";

@@ -551,6 +551,24 @@ const PresetField kFields[] = {
                 .sliderMax = 8.0,
                 .decimals = 2,
                 .logarithmic = true}},
+    {.path = "/shading/selfShadow/strength",
+     .presence = FieldPresence::WhenSet,
+     .range = kUnitInterval,
+     .meaning = "light through the fur: each light's diffuse and lobes times `1 − strength (1 − T)`, "
+                "T the transmittance towards it through the strands above; 0: off",
+     FUR_SCALAR(shading.selfShadow),
+     .editor = {.group = "Shading", .label = "Self-shadowing", .key = "shading.selfShadow"}},
+    {.path = "/shading/selfShadow/density",
+     .presence = FieldPresence::WhenSet,
+     .range = kSelfShadowDensity,
+     .meaning = "`T = exp(−density ∫ coverage dh / cos)`: the optical depth of full coverage over the "
+                "fur's length, straight down",
+     FUR_SCALAR(shading.selfShadowDensity),
+     .editor = {.group = "Shading",
+                .label = "Shadow density",
+                .key = "shading.selfShadowDensity",
+                .sliderMax = 16.0,
+                .decimals = 2}},
 
     // ---- motion (docs/meshes.md)
     {.path = "/motion/strength",

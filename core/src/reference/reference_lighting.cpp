@@ -72,7 +72,7 @@ glm::dvec3 LitFrame::ambientAt(const glm::dvec3& n) const
 }
 
 LitVaryings LitFrame::strandVaryings(const glm::dvec3& position, const glm::dvec3& normal,
-                                     const glm::dvec3& tangent) const
+                                     const glm::dvec3& tangent, double furLength, double height) const
 {
     const ShadingSettings& s = shading;
     const glm::dvec3 n = normalizedOr(normalMatrix * normal, kWorldUp);
@@ -88,13 +88,19 @@ LitVaryings LitFrame::strandVaryings(const glm::dvec3& position, const glm::dvec
         const double tl = glm::dot(t, l);
         const double kajiyaKay = std::sqrt(std::max(1.0 - tl * tl, 0.0));
         const double wrapped = std::clamp((glm::dot(n, l) + s.wrap) / (1.0 + s.wrap), 0.0, 1.0);
-        out.diffuse += light.radiance * (kajiyaKay + (wrapped - kajiyaKay) * s.normalBlend);
+        const double diffuse = kajiyaKay + (wrapped - kajiyaKay) * s.normalBlend;
+        out.lightDiffuse[int(i)] = diffuse;
+        out.diffuse += light.radiance * diffuse;
         rim += light.radiance * power(std::max(-glm::dot(l, view), 0.0), s.rimFocus);
         const glm::dvec3 h = normalizedOr(l + view, n);
         out.primaryCos[int(i)] = glm::dot(primaryT, h);
         out.secondaryCos[int(i)] = glm::dot(secondaryT, h);
     }
     out.diffuse += ambientAt(n);
+    out.point = linear * position;
+    out.normal = n;
+    out.furLength = furLength * glm::length(linear * normalizedOr(normal, kWorldUp));
+    out.height = height;
     out.rim = rim * s.rimColour * (s.rimStrength * power(1.0 - std::abs(glm::dot(n, view)), s.rimPower));
     return out;
 }
@@ -157,14 +163,17 @@ double noiseMask(const glm::dvec2& uv, double scale, unsigned seed)
     return glm::mix(a, b, f.y);
 }
 
-StrandLight lightStrand(const LitFrame& frame, const LitVaryings& v, double mask)
+StrandLight lightStrand(const LitFrame& frame, const LitVaryings& v, double mask, const glm::dvec4* shade)
 {
     const ShadingSettings& s = frame.shading;
     StrandLight out;
     out.diffuse = v.diffuse;
     out.specular = v.rim;
     for (std::size_t i = 0; i < frame.lights.size(); ++i) {
-        const glm::dvec3& radiance = frame.lights[i].radiance;
+        const double reaching = shade ? (*shade)[int(i)] : 1.0;
+        // The light's diffuse share less what the fur above holds back.
+        out.diffuse -= frame.lights[i].radiance * (v.lightDiffuse[int(i)] * (1.0 - reaching));
+        const glm::dvec3 radiance = frame.lights[i].radiance * reaching;
         out.specular += radiance * (s.primary.strength * lobe(v.primaryCos[int(i)], s.primary.exponent)) *
                         s.primary.colour;
         out.tinted += radiance *

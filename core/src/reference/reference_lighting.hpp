@@ -40,9 +40,11 @@ struct LitFrame {
     // The varyings of a shell vertex: `position` and `tangent` in model
     // space relative to the mesh origin, `normal` the mesh's. The diffuse,
     // ambient and rim terms are evaluated here, per vertex, as the vertex
-    // shaders do (shaders/modules/lighting.glsl).
+    // shaders do (shaders/modules/lighting.glsl); `furLength` (model units
+    // along the normal) and `height` where the light through the fur is
+    // traced from (reference_self_shadow.hpp).
     LitVaryings strandVaryings(const glm::dvec3& position, const glm::dvec3& normal,
-                               const glm::dvec3& tangent) const;
+                               const glm::dvec3& tangent, double furLength = 0.0, double height = 0.0) const;
     // The base mesh's: Lambert plus ambient.
     LitVaryings baseVaryings(const glm::dvec3& normal) const;
 };
@@ -74,7 +76,10 @@ struct StrandLight {
     glm::dvec3 tinted{0.0};
     glm::dvec3 specular{0.0};
 };
-StrandLight lightStrand(const LitFrame& frame, const LitVaryings& v, double mask);
+// `shade`: per light, the share that reaches the fragment through the fur
+// (lightThroughFur), multiplying its diffuse and lobes; null: all of it.
+StrandLight lightStrand(const LitFrame& frame, const LitVaryings& v, double mask,
+                        const glm::dvec4* shade = nullptr);
 
 double occlusionAt(const ShadingSettings& s, double h);
 

@@ -1,5 +1,6 @@
 #include "reference/reference_raster.hpp"
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include <cmath>
@@ -86,6 +87,27 @@ Projected project(const ClipVertex& v, int width, int height)
     return p;
 }
 
+// Rows u and v of the affine map from a world step in the plane of the
+// triangle to its UV step: a step d = a E1 + b E2 along its edges (the
+// least-squares a, b: d need not lie exactly in the plane) moves the UV by
+// a F1 + b F2.
+void uvPerWorld(const Projected& a, const Projected& b, const Projected& c, glm::dvec3 (&out)[2])
+{
+    const auto point = [](const Projected& p) { return p.litOverW.point / p.invW; };
+    const auto uv = [](const Projected& p) { return p.uvOverW / p.invW; };
+    const glm::dvec3 e1 = point(b) - point(a), e2 = point(c) - point(a);
+    const glm::dvec2 f1 = uv(b) - uv(a), f2 = uv(c) - uv(a);
+    const double g11 = glm::dot(e1, e1), g12 = glm::dot(e1, e2), g22 = glm::dot(e2, e2);
+    const double det = g11 * g22 - g12 * g12;
+    if (!(det > 1e-12 * g11 * g22) || !std::isfinite(det))
+        return;
+    // (a, b) = G^-1 (E1.d, E2.d): d's weights on E1 and E2 are rows of G^-1 [E1 E2]^T.
+    const glm::dvec3 onE1 = (g22 * e1 - g12 * e2) / det;
+    const glm::dvec3 onE2 = (g11 * e2 - g12 * e1) / det;
+    out[0] = f1.x * onE1 + f2.x * onE2;
+    out[1] = f1.y * onE1 + f2.y * onE2;
+}
+
 bool finite(const Projected& p)
 {
     return std::isfinite(p.window.x) && std::isfinite(p.window.y) && std::isfinite(p.depth) &&
@@ -109,6 +131,7 @@ void emitTriangle(const Projected& a, const Projected& b, const Projected& c, co
         std::swap(v[1], v[2]);
     ScreenTriangle t;
     t.tiling = tiling;
+    uvPerWorld(a, b, c, t.uvPerWorld);
     double minX = v[0]->window.x, maxX = minX, minY = v[0]->window.y, maxY = minY;
     for (int i = 0; i < 3; ++i) {
         t.window[i] = v[i]->window;

@@ -20,13 +20,34 @@ struct LitVaryings {
     glm::dvec4 secondaryCos{0.0};
     glm::dvec3 diffuse{0.0}; // diffuse (base: Lambert) plus ambient
     glm::dvec3 rim{0.0};
+    // Light through the fur (reference_self_shadow.hpp): each light's share
+    // of `diffuse` without its radiance, the point and normal in world space
+    // (the point from the mesh origin), the fur's whole length there (world
+    // units) and the height the strand is lit at.
+    glm::dvec4 lightDiffuse{0.0};
+    glm::dvec3 point{0.0};
+    glm::dvec3 normal{0.0};
+    double furLength = 0.0;
+    double height = 0.0;
 
     LitVaryings operator+(const LitVaryings& o) const
     {
-        return {primaryCos + o.primaryCos, secondaryCos + o.secondaryCos, diffuse + o.diffuse, rim + o.rim};
+        return {primaryCos + o.primaryCos,
+                secondaryCos + o.secondaryCos,
+                diffuse + o.diffuse,
+                rim + o.rim,
+                lightDiffuse + o.lightDiffuse,
+                point + o.point,
+                normal + o.normal,
+                furLength + o.furLength,
+                height + o.height};
     }
     LitVaryings operator-(const LitVaryings& o) const { return *this + o * -1.0; }
-    LitVaryings operator*(double k) const { return {primaryCos * k, secondaryCos * k, diffuse * k, rim * k}; }
+    LitVaryings operator*(double k) const
+    {
+        return {primaryCos * k, secondaryCos * k, diffuse * k,   rim * k,   lightDiffuse * k,
+                point * k,      normal * k,       furLength * k, height * k};
+    }
 };
 
 // What the vertex stage hands on: the clip-space position and the attributes
@@ -64,7 +85,11 @@ struct ScreenTriangle {
     glm::dvec3 finOverW[3];
     glm::dvec3 pointOverW[3]; // triplanar
     glm::dvec3 weightsOverW[3];
-    glm::dvec2 tiling{1.0};     // flat: the first corner's
+    glm::dvec2 tiling{1.0}; // flat: the first corner's
+    // The triangle's tiled UV per world step in its plane, a row for u and
+    // one for v (from its corners' lit points and UVs: exact on a flat
+    // triangle); zero where it has no area in world space.
+    glm::dvec3 uvPerWorld[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};
     int xMin, xMax, yMin, yMax; // pixels whose centres the bounding box holds, inside the viewport
 };
 
@@ -125,6 +150,7 @@ struct Fragment {
     // A triplanar plane's copy of a fragment keeps the fragment's own tiled
     // UV here, where a mesh's colour is read (the rasterizer leaves it).
     glm::dvec2 meshColourUv{0.0};
+    glm::dvec3 uvPerWorld[2] = {glm::dvec3(0.0), glm::dvec3(0.0)}; // flat: the triangle's
 };
 
 // Calls shade(fragment) for every pixel centre (x + 0.5, y + 0.5) in rows
@@ -176,6 +202,8 @@ template <class Shade> void rasterize(const ScreenTriangle& t, int rowBegin, int
             f.lit = (t.litOverW[0] * l0 + t.litOverW[1] * l1 + t.litOverW[2] * l2) * (1.0 / invW);
             f.fin = (l0 * t.finOverW[0] + l1 * t.finOverW[1] + l2 * t.finOverW[2]) / invW;
             f.tiling = t.tiling;
+            f.uvPerWorld[0] = t.uvPerWorld[0];
+            f.uvPerWorld[1] = t.uvPerWorld[1];
             f.uvDx = (uvwDx - f.uv * invWDx) / invW;
             f.uvDy = (uvwDy - f.uv * invWDy) / invW;
             f.triplanarPoint = (l0 * t.pointOverW[0] + l1 * t.pointOverW[1] + l2 * t.pointOverW[2]) / invW;

@@ -15,6 +15,7 @@
 #include "reference/reference_ramp.hpp"
 #include "reference/reference_raster.hpp"
 #include "reference/reference_sampling.hpp"
+#include "reference/reference_self_shadow.hpp"
 #include "reference/reference_shells.hpp"
 #include "reference/reference_strands.hpp"
 #include "reference/reference_triplanar.hpp"
@@ -223,7 +224,7 @@ reference::LitVaryings shellLighting(const reference::LitFrame& lit, const Verte
     const glm::dvec3 tangent =
         reference::strandTangent(in.positions[i], in.normals[i], in.hairLength[i], furLength, offsetAtZero, h,
                                  wind, preset.wind.stiffness, in.shape(i));
-    return lit.strandVaryings(point, in.normals[i], tangent);
+    return lit.strandVaryings(point, in.normals[i], tangent, furLength, h);
 }
 
 // shells.vert: drawn shell `shell` of the set, vertex i.
@@ -338,6 +339,7 @@ struct PassState {
     // layer coefficient (0 for the base mesh).
     const reference::LitFrame* lit = nullptr;
     double height = 0.0;
+    const ColourRamp* ramp = nullptr; // the shells' alpha by height: the light through the fur's coverage
     // A part without fur: its material's colour (`diffuse`, at the mesh's
     // UV) times the stage's Lambert and ambient, no occlusion.
     bool bare = false;
@@ -378,6 +380,29 @@ double secondaryMask(const PassState& pass, const glm::dvec2& uv)
     return 1.0;
 }
 
+// Per light, the share that reaches a lit shell fragment through the fur
+// above it (docs/shading.md, "Light through the fur"), through the shells'
+// own coverage: the strand (shaped or the mask's red) times the ramp's
+// alpha; empty without self-shadowing.
+std::optional<glm::dvec4> shellShade(const PassState& pass, const Fragment& f)
+{
+    if (!pass.lit || !pass.lit->shading.selfShadowed() || pass.fin)
+        return std::nullopt;
+    const reference::Coverage coverage = [&](const glm::dvec2& uv, double h) {
+        const double strand = pass.strand ? reference::shapedStrand(*pass.strand, *pass.alpha, uv, h, 0.0)
+                                          : pass.alpha->sample(uv).r;
+        return strand * reference::rampColour(*pass.ramp, h).a;
+    };
+    return reference::lightThroughFur(*pass.lit, f.lit, f.uv, f.uvPerWorld, coverage);
+}
+
+// What the lights give a lit shell fragment, its light through the fur included.
+reference::StrandLight shellLight(const PassState& pass, const Fragment& f)
+{
+    const std::optional<glm::dvec4> shade = shellShade(pass, f);
+    return reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv), shade ? &*shade : nullptr);
+}
+
 // fur.frag's shellGroup(): the group's shells composited inner first, each
 // read where the view ray meets it, as straight colour and alpha.
 glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
@@ -391,7 +416,7 @@ glm::dvec4 shellGroup(const PassState& pass, const Fragment& f)
     double alpha = 0.0;
     reference::StrandLight light;
     if (pass.lit)
-        light = reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv));
+        light = shellLight(pass, f);
     const double authored = double(pass.authoredColours->size());
     const double footprint =
         pass.strand ? reference::strandFootprint(*pass.strand, *pass.alpha, f.uvDx, f.uvDy) : 0.0;
@@ -500,8 +525,7 @@ glm::dvec4 fragmentColour(const PassState& pass, const Fragment& f)
                                       reference::strandFootprint(*pass.strand, *pass.alpha, f.uvDx, f.uvDy))
             : pass.alpha->sample(f.uv).r;
     if (pass.lit) {
-        const reference::StrandLight light =
-            reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv));
+        const reference::StrandLight light = shellLight(pass, f);
         c = glm::dvec4(reference::litStrand(glm::dvec3(c), light,
                                             reference::occlusionAt(pass.lit->shading, pass.height)),
                        c.a);
@@ -724,6 +748,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     if (preset.shading.lit())
         lit = reference::litFrame(params.stage, preset.shading, params.camera, model);
     pass.lit = lit ? &*lit : nullptr;
+    pass.ramp = &preset.ramp;
 
     // Base mesh: diffuse * ramp(0) (lit: by Lambert), blending off, back faces culled.
     const glm::dvec4 baseColour = reference::rampColour(preset.ramp, 0.0);

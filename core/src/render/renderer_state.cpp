@@ -1,5 +1,6 @@
 #include "render/renderer_state.hpp"
 
+#include "render/coverage_lines.hpp"
 #include "render/packed_shell_texels.hpp"
 
 #include <fur/render/content_hash.hpp>
@@ -53,6 +54,8 @@ void RendererState::uploadTextures(const MaterialTextures& t)
         if (packedTexels)
             ++uploads.packedTexels;
     }
+    if (fresh[kMaskSlot])
+        maskImage = t.alpha; // the light through the fur's lines are made from it when needed
     for (int i = 0; i < 4; ++i) {
         if (fresh[i]) {
             *slots[i] = std::move(*fresh[i]);
@@ -117,6 +120,21 @@ void RendererState::bindPrefilteredLayers(int authored, int drawn)
     glActiveTexture(GL_TEXTURE0 + gl::kPrefilteredUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, layers.id());
     glBindSampler(gl::kPrefilteredUnit, 0); // a host's sampler there would filter otherwise
+    glActiveTexture(GL_TEXTURE0);
+}
+
+void RendererState::bindCoverageLines()
+{
+    if (!coverageLines || coverageLinesHash != textureHashes[kMaskSlot]) {
+        const CoverageLines lines = fur::coverageLines(maskImage);
+        coverageLines = gl::uploadVolume(lines.texels.data(), lines.width, lines.height,
+                                         CoverageLines::kDirections * CoverageLines::kLevels);
+        coverageLinesHash = textureHashes[kMaskSlot];
+        ++uploads.coverageLines;
+    }
+    glActiveTexture(GL_TEXTURE0 + gl::kCoverageLinesUnit);
+    glBindTexture(GL_TEXTURE_3D, coverageLines.id());
+    glBindSampler(gl::kCoverageLinesUnit, 0); // a host's sampler there would filter otherwise
     glActiveTexture(GL_TEXTURE0);
 }
 

@@ -86,6 +86,12 @@ struct RendererState {
     // Far fur's layers (fur/render/prefiltered_shells.hpp), per drawn count.
     gl::PrefilteredLayers prefilteredLayers;
     FloatBlendTarget floatTarget; // BlendPrecision::Float frames blend here
+    // The light through the fur's line means of the mask (coverage_lines.hpp),
+    // a 3D texture made on the first self-shadowed frame after the mask
+    // changes, from the mask as last uploaded.
+    Image maskImage;
+    gl::Texture coverageLines;
+    std::uint64_t coverageLinesHash = 0;
 
     // Uploads the changed slots and material colours; a failure leaves the
     // previous set.
@@ -97,6 +103,8 @@ struct RendererState {
     // the textures or the ramp changed or the count is new. Leaves the draw
     // framebuffer and viewport unset when it made any.
     void bindPrefilteredLayers(int authored, int drawn);
+    // Binds the mask's line means on their unit, made first when the mask changed.
+    void bindCoverageLines();
     // What unit 0 holds for a material's colour.
     GLuint materialColour(int material) const;
     ContentMaxima maxima() const;

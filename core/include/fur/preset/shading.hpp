@@ -53,9 +53,17 @@ struct ShadingSettings {
     // Self-shadowing: direct and ambient light times 1 - occlusion (1 - h)^occlusionCurve.
     double occlusion = 0.5;
     double occlusionCurve = 1.5;
+    // Light through the fur (docs/shading.md, "Light through the fur"):
+    // each light's diffuse and lobes times 1 - selfShadow (1 - T), T the
+    // transmittance towards the light through the strands above the shaded
+    // point, exp(-density x the coverage the path crosses / cos). 0: off
+    // (no variant: the frame is as without it).
+    double selfShadow = 0.0;
+    double selfShadowDensity = 4.0; // optical depth of full coverage over the whole fur length
 
     bool operator==(const ShadingSettings&) const = default;
     bool lit() const { return model != ShadingModel::Unlit; }
+    bool selfShadowed() const { return lit() && selfShadow > 0.0; }
 };
 
 namespace limits {
@@ -67,6 +75,7 @@ constexpr Range kLobeShift{-1.0, 1.0};
 constexpr Range kMaskScale{1e-3, 1e3};
 constexpr Range kRimPower{0.0, 64.0};
 constexpr Range kOcclusionCurve{0.01, 16.0};
+constexpr Range kSelfShadowDensity{0.0, 64.0};
 } // namespace limits
 
 } // namespace fur

@@ -76,6 +76,9 @@ struct UploadCounts {
     // read (plain, lit, grouped): made again when either changes, where
     // they pack.
     int packedTexels = 0;
+    // The mask's line means for the light through the fur (docs/shading.md):
+    // made on the first self-shadowed frame after the mask changes.
+    int coverageLines = 0;
     // Bytes written to the programs' uniform blocks (FurFrame, FurMaterial,
     // FurPass): a block is written only when its contents change.
     std::size_t uniformBlockBytes = 0;

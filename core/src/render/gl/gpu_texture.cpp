@@ -61,6 +61,22 @@ void updateTextureRegion(const Texture& texture, const Image& image, int x, int 
         glGenerateMipmap(GL_TEXTURE_2D);
 }
 
+Texture uploadVolume(const std::uint8_t* texels, int width, int height, int depth)
+{
+    Texture texture = createTexture();
+    glBindTexture(GL_TEXTURE_3D, texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, width, height, depth, 0, GL_RED, GL_UNSIGNED_BYTE, texels);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    return texture;
+}
+
 Texture uploadTexture(const Image& image, bool mipmaps, const float fallback[4])
 {
     Texture texture = createTexture();

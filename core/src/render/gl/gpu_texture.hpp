@@ -7,6 +7,8 @@
 
 #include <fur/image/image.hpp>
 
+#include <cstdint>
+
 namespace fur::gl {
 
 // `fallback` is the colour of the 1x1 texture used for an empty image.
@@ -17,6 +19,10 @@ Texture uploadTexture(const Image& image, bool mipmaps, const float fallback[4])
 // the mipmaps when `mipmaps`.
 void updateTextureRegion(const Texture& texture, const Image& image, int x, int y, int width, int height,
                          bool mipmaps);
+// A 3D texture of one 8-bit channel, width x height x depth texels (x
+// fastest, then y, then the slice), linear in all three, repeating across
+// each slice and clamped from slice to slice.
+Texture uploadVolume(const std::uint8_t* texels, int width, int height, int depth);
 // Switches filtering of an uploaded texture between mipmapped and not.
 void setMipmapped(const Texture& texture, bool mipmaps);
 

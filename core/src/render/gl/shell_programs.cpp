@@ -59,6 +59,10 @@ constexpr Rule kRules[] = {
      [](const ShellFeatures& f) { return f.stackedLayers > 0 && !f.prefiltered; }},
     {"lights, lobes or rim unlit",
      [](const ShellFeatures& f) { return !f.lit && (f.lights > 0 || f.lobes || f.rim); }},
+    {"self-shadow without lit shells and a light, or on fins or prefiltered layers",
+     [](const ShellFeatures& f) {
+         return f.selfShadow && (!f.shells || !f.lit || f.lights == 0 || f.fins || f.prefiltered);
+     }},
     {"more lights than the stage holds",
      [](const ShellFeatures& f) { return f.lights < 0 || f.lights > kMaxStageLights; }},
     {"a lobe mask without a lobe, or two masks",
@@ -185,6 +189,7 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     glUniform1i(loc("uAlphaMap"), 1);
     glUniform1i(loc("uLengthMap"), 2);
     glUniform1i(loc("uDirectionMap"), 3);
+    glUniform1i(loc("uCoverageLines"), GLint(kCoverageLinesUnit));
     glUniform1i(loc("uPalette"), GLint(kPaletteUnit));
     glUniform1i(loc("uMorphDeltas"), GLint(kMorphDeltaUnit));
     glUniform1i(loc("uMorphWeights"), GLint(kMorphWeightUnit));

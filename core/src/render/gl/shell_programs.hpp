@@ -23,6 +23,8 @@ constexpr GLuint kMorphDeltaUnit = 5;
 constexpr GLuint kMorphWeightUnit = 6;
 // fur.frag's prefiltered shell layers (a 2D array; prefiltered_layers.hpp).
 constexpr GLuint kPrefilteredUnit = 7;
+// fur.frag's light through the fur: the mask's line means (a 3D texture; coverage_lines.hpp).
+constexpr GLuint kCoverageLinesUnit = 8;
 
 // Every feature of the fur shader, described once: X(member, type, key
 // bits, name in describe(), #define, how describe() and the define show it).
@@ -53,6 +55,8 @@ constexpr GLuint kPrefilteredUnit = 7;
     X(rim, bool, 1, "rim", "FUR_RIM", Flag)                        /* lit shells: the rim above 0 */         \
     X(maskStrand, bool, 1, "strand-mask", "FUR_MASK_STRAND", Flag) /* the secondary lobe masked by ... */    \
     X(maskNoise, bool, 1, "noise-mask", "FUR_MASK_NOISE", Flag)    /* ... or by value noise */               \
+    /* lit shells: each light's diffuse and lobes times the light through the fur above */                   \
+    X(selfShadow, bool, 1, "self-shadow", "FUR_SELF_SHADOW", Flag)                                           \
     X(skin, bool, 1, "skin", "FUR_SKIN", Flag)       /* the pose's palette moves the vertices */             \
     X(morph, bool, 1, "morph", "FUR_MORPH", Flag)    /* the pose's morph weights add target deltas */        \
     X(bare, bool, 1, "bare", "FUR_BARE", Flag)       /* base pass of a part without fur: its colour, lit */  \

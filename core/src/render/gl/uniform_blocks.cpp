@@ -73,6 +73,8 @@ constexpr BlockMember kMaterialMembers[] = {
     FUR_MEMBER(MaterialBlock, "uTileScale", tileScale),
     FUR_MEMBER(MaterialBlock, "uClumpSeed", clumpSeed),
     FUR_MEMBER(MaterialBlock, "uTriplanarSharpness", triplanarSharpness),
+    FUR_MEMBER(MaterialBlock, "uSelfShadow", selfShadow),
+    FUR_MEMBER(MaterialBlock, "uSelfShadowDensity", selfShadowDensity),
     FUR_ARRAY(MaterialBlock, "uRampPosition[0]", rampPosition),
     FUR_ARRAY(MaterialBlock, "uRampColour[0]", rampColour),
 };

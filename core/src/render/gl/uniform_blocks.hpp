@@ -78,8 +78,10 @@ struct MaterialBlock {
     float tileScale = 0.0f; // 1 / TextureSettings::tileSize; 0: per UV
     std::uint32_t clumpSeed = 0;
     float triplanarSharpness = 0.0f; // the normal's components to this power: each plane's share
-    float padding[3] = {};           // the array below starts on 16 bytes
-    float rampPosition[16][4] = {};  // a float array: a vec4 stride
+    float selfShadow = 0.0f;         // ShadingSettings::selfShadow (FUR_SELF_SHADOW)
+    float selfShadowDensity = 0.0f;
+    float padding[1] = {};          // the array below starts on 16 bytes
+    float rampPosition[16][4] = {}; // a float array: a vec4 stride
     float rampColour[16][4] = {};
 };
 

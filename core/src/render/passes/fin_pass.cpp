@@ -14,6 +14,9 @@ FinPass::FinPass(RendererState& state, const FrameSetup& frame, const gl::ShellF
     m_features.stackedLayers = 0;
     m_features.packedMask = false;      // unit 0 holds the diffuse alone here
     m_features.hiddenShellCull = false; // a fin stands on an edge: seen from the side
+    // A fin's UV changes only along its edge, so its derivatives cannot take
+    // a light's path into the UV: fins are lit unshadowed (docs/shading.md).
+    m_features.selfShadow = false;
 }
 
 bool FinPass::wanted() const

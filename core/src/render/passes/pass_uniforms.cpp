@@ -159,6 +159,8 @@ gl::MaterialBlock materialBlock(const RendererState& state)
     b.rimFocus = float(shading.rimFocus);
     b.maskScale = float(shading.maskScale);
     b.maskSeed = shading.maskSeed;
+    b.selfShadow = float(shading.selfShadow);
+    b.selfShadowDensity = float(shading.selfShadowDensity);
 
     b.finStrength = float(preset.fins.strength);
     b.finFade = float(preset.fins.fade);

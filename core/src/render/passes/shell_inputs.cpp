@@ -29,6 +29,7 @@ gl::ShellFeatures shellFeatures(const RendererState& state, const FrameSetup& fr
     features.rim = lights && shading.rimStrength > 0.0;
     features.maskStrand = features.lobes && shading.secondaryMask == SpecularMask::Strand;
     features.maskNoise = features.lobes && shading.secondaryMask == SpecularMask::Noise;
+    features.selfShadow = lights && shading.selfShadowed();
     return features;
 }
 

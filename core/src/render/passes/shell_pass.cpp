@@ -36,6 +36,8 @@ void ShellPass::draw(FrameStats& stats) const
         glActiveTexture(GL_TEXTURE0); // the fins and the base read the diffuse alone
         glBindTexture(GL_TEXTURE_2D, m_state.packedTexels.id());
     }
+    if (f.selfShadow)
+        m_state.bindCoverageLines();
     const gl::ShellProgram& shell = m_state.programs.get(f);
     glUseProgram(shell.program.id());
     gl::PassBlock pass = passBlock(m_state, m_frame);
