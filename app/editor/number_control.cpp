@@ -2,6 +2,7 @@
 
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
+#include <QMouseEvent>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <algorithm>
@@ -31,13 +32,39 @@ NumberControl::NumberControl(const NumberSpec& spec, QWidget* parent)
     if (m_spec.logarithmic && !(m_spec.sliderMin > 0.0))
         m_spec.logarithmic = false;
 
-    connect(m_slider, &QSlider::sliderPressed, this, [this] { m_dragStepSent = false; });
+    connect(m_slider, &QSlider::sliderPressed, this, [this] {
+        m_dragStepSent = false;
+        m_fineDrag = false;
+    });
+    m_slider->installEventFilter(this);
     connect(m_slider, &QSlider::valueChanged, this, &NumberControl::sliderMoved);
     connect(m_spin, &QDoubleSpinBox::valueChanged, this, [this](double v) {
         const QSignalBlocker block(m_slider);
         m_slider->setValue(toSlider(v));
         emit edited(v, false);
     });
+}
+
+bool NumberControl::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched != m_slider || event->type() != QEvent::MouseMove || !m_slider->isSliderDown())
+        return QWidget::eventFilter(watched, event);
+    auto* move = static_cast<QMouseEvent*>(event);
+    const bool fine = move->modifiers().testFlag(Qt::ShiftModifier);
+    if (!fine && !m_fineDrag)
+        return false; // QSlider's own drag
+    const int x = int(move->position().x());
+    if (!m_fineDrag || fine != m_fineHeld) {
+        // The rate changes here: the handle goes on from where it is, no jump.
+        m_fineDrag = true;
+        m_fineHeld = fine;
+        m_anchorX = x;
+        m_anchorPosition = m_slider->sliderPosition();
+    }
+    const double rate = (fine ? kFineRate : 1.0) * kSliderSteps / std::max(1, m_slider->width());
+    const double position = std::clamp(m_anchorPosition + (x - m_anchorX) * rate, 0.0, double(kSliderSteps));
+    m_slider->setSliderPosition(int(std::lround(position)));
+    return true;
 }
 
 double NumberControl::value() const

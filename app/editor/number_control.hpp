@@ -2,7 +2,9 @@
 // A slider paired with a spin box. The spin box takes the whole range the
 // preset validator allows; the slider covers the useful part of it
 // (logarithmic where the range spans decades). A slider drag reports its
-// steps as "continuing" so the undo history merges them into one.
+// steps as "continuing" so the undo history merges them into one; with
+// Shift held the handle follows the mouse ten times slower (fine control,
+// as in Blender), from wherever it is when Shift goes down or up.
 #include <QWidget>
 
 class QSlider;
@@ -31,8 +33,14 @@ public:
     QSlider* slider() const { return m_slider; }
     QDoubleSpinBox* spinBox() const { return m_spin; }
 
+    // How much slower the handle follows the mouse with Shift held.
+    static constexpr double kFineRate = 0.1;
+
 signals:
     void edited(double value, bool continuing);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     int toSlider(double value) const;
@@ -43,6 +51,12 @@ private:
     QSlider* m_slider;
     QDoubleSpinBox* m_spin;
     bool m_dragStepSent = false;
+    // The drag as this control follows it once Shift is involved: the mouse
+    // x and the handle's position where the current rate began.
+    bool m_fineDrag = false;
+    bool m_fineHeld = false;
+    int m_anchorX = 0;
+    double m_anchorPosition = 0.0;
 };
 
 } // namespace furstudio

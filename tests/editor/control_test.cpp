@@ -19,6 +19,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QScrollBar>
 #include <QSlider>
 #include <QSpinBox>
@@ -58,6 +59,45 @@ private slots:
             },
             [](const fur::Preset& p) { return p.shells.layers == 77; });
         QCOMPARE(panel().number("shells.layers")->spinBox()->value(), 77.0);
+    }
+
+    void shiftDragsASliderTenTimesFinerWithoutAJump()
+    {
+        // Wind strength: a linear slider over 0-20. A drag with Shift moves
+        // the handle a tenth of the mouse's travel; letting Shift go mid-drag
+        // leaves the value where it is, and the drag goes on at full rate.
+        // The whole drag is one undo step.
+        furstudio::NumberControl* control = panel().number("wind.strength");
+        QSlider* slider = control->slider();
+        const double perPixel = 20.0 / slider->width(); // value a pixel of travel at full rate
+        const int steps = f.document().undoStack()->index();
+        const auto move = [&](int x, Qt::KeyboardModifiers modifiers) {
+            QMouseEvent event(QEvent::MouseMove, QPointF(x, slider->height() / 2),
+                              slider->mapToGlobal(QPointF(x, 0)), Qt::NoButton, Qt::LeftButton, modifiers);
+            QCoreApplication::sendEvent(slider, &event);
+        };
+        slider->setSliderDown(true);
+        const double start = control->value();
+        move(20, Qt::ShiftModifier);
+        move(120, Qt::ShiftModifier);
+        const double fine = control->value();
+        QVERIFY2(std::abs((fine - start) - 100.0 * 0.1 * perPixel) <= 0.021,
+                 qPrintable(QString("fine: %1 for %2").arg(fine - start).arg(10.0 * perPixel)));
+        move(125, Qt::NoModifier); // Shift let go: no jump
+        QCOMPARE(control->value(), fine);
+        move(145, Qt::NoModifier);
+        QVERIFY2(std::abs((control->value() - fine) - 20.0 * perPixel) <= 0.021,
+                 qPrintable(QString("full: %1 for %2").arg(control->value() - fine).arg(20.0 * perPixel)));
+        slider->setSliderDown(false);
+        QCOMPARE(f.document().undoStack()->index(), steps + 1);
+        QCOMPARE(f.document().preset().wind.strength, control->value());
+    }
+
+    void everyLengthShowsItsUnit()
+    {
+        // Lengths are in preset units, centimetres (docs/meshes.md, "Units").
+        for (const char* key : {"shells.length", "wind.strength", "motion.maxBend"})
+            QCOMPARE(panel().number(key)->spinBox()->suffix(), QStringLiteral(" cm"));
     }
 
     void spinBoxEdit()

@@ -91,6 +91,7 @@ const PresetField kFields[] = {
                 .sliderMax = 40.0,
                 .decimals = 4,
                 .logarithmic = true,
+                .suffix = " cm",
                 .row = EditorRow::Custom}},
     {.path = "/shells/opacityCorrection",
      .type = FieldType::Bool,
@@ -282,7 +283,8 @@ const PresetField kFields[] = {
      .range = kWindStrength,
      .meaning = "the tips' bend along the direction, preset units; 0: off",
      FUR_SCALAR(wind.strength),
-     .editor = {.group = "Wind", .label = "Strength", .key = "wind.strength", .sliderMax = 20.0}},
+     .editor =
+         {.group = "Wind", .label = "Strength", .key = "wind.strength", .sliderMax = 20.0, .suffix = " cm"}},
     {.path = "/wind/speed",
      .range = kSpeed,
      .meaning = "the animation's speed multiplier",
@@ -582,7 +584,11 @@ const PresetField kFields[] = {
      .range = kMotionMaxBend,
      .meaning = "the motion bend's longest, preset units",
      FUR_SCALAR(motion.maxBend),
-     .editor = {.group = "Motion", .label = "Maximum bend", .key = "motion.maxBend", .sliderMax = 20.0}},
+     .editor = {.group = "Motion",
+                .label = "Maximum bend",
+                .key = "motion.maxBend",
+                .sliderMax = 20.0,
+                .suffix = " cm"}},
 
     // ---- strand (docs/strand-shape.md)
     {.path = "/strand/rootThickness",
