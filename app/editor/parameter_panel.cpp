@@ -11,7 +11,9 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLineEdit>
+#include <QSettings>
 #include <QSignalBlocker>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -25,6 +27,9 @@
 namespace furstudio {
 
 namespace {
+
+// The folded groups' titles (ParameterPanel::setGroupCollapsed).
+const QString kCollapsedKey = QStringLiteral("parameters/collapsed");
 
 // Wind direction as the user thinks of it: an azimuth about +Z and an
 // elevation above the XY plane, in degrees.
@@ -65,6 +70,12 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
     static constexpr std::string_view kGroups[] = {"Preset", "Shells",  "Colour",   "Textures",
                                                    "Wind",   "Motion",  "Grooming", "Strand shape",
                                                    "Length", "Shading", "Quality"};
+    m_filter = new QLineEdit(content);
+    m_filter->setObjectName("parameterFilter");
+    m_filter->setPlaceholderText(tr("Filter parameters"));
+    m_filter->setClearButtonEnabled(true);
+    m_layout->addWidget(m_filter);
+    connect(m_filter, &QLineEdit::textChanged, this, [this] { applyFolding(); });
     std::map<std::string_view, QFormLayout*> forms;
     for (std::string_view group : kGroups)
         forms[group] = addGroup(text(group));
@@ -92,6 +103,10 @@ ParameterPanel::ParameterPanel(Prompter& prompter, QWidget* parent)
     }
     addShadingEnabling();
     m_layout->addStretch();
+    const QStringList collapsed = QSettings().value(kCollapsedKey).toStringList();
+    for (Group& g : m_groups)
+        g.header->setChecked(!collapsed.contains(g.name));
+    applyFolding();
 }
 
 QString ParameterPanel::text(std::string_view s)
@@ -401,11 +416,116 @@ ColourButton* ParameterPanel::colourButton(const QString& key) const
 
 QFormLayout* ParameterPanel::addGroup(const QString& title)
 {
-    auto* box = new QGroupBox(title, widget());
+    // A title that folds the group (checked: open), over a frame with its rows.
+    auto* header = new QToolButton(widget());
+    header->setObjectName("group." + title);
+    header->setText(title);
+    header->setCheckable(true);
+    header->setChecked(true);
+    header->setAutoRaise(true);
+    header->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    header->setArrowType(Qt::DownArrow);
+    header->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    QFont bold = header->font();
+    bold.setBold(true);
+    header->setFont(bold);
+    auto* box = new QGroupBox(widget());
     auto* form = new QFormLayout(box);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    m_layout->addWidget(header);
     m_layout->addWidget(box);
+    m_groups.push_back({title, header, box, form});
+    connect(header, &QToolButton::toggled, this, [this] {
+        applyFolding();
+        QStringList collapsed;
+        for (const Group& g : m_groups)
+            if (!g.header->isChecked())
+                collapsed << g.name;
+        QSettings().setValue(kCollapsedKey, collapsed);
+    });
     return form;
+}
+
+const ParameterPanel::Group* ParameterPanel::findGroup(const QString& name) const
+{
+    for (const Group& g : m_groups)
+        if (g.name == name)
+            return &g;
+    return nullptr;
+}
+
+QStringList ParameterPanel::groupNames() const
+{
+    QStringList names;
+    for (const Group& g : m_groups)
+        names << g.name;
+    return names;
+}
+
+bool ParameterPanel::isGroupCollapsed(const QString& name) const
+{
+    const Group* g = findGroup(name);
+    return g && !g->header->isChecked();
+}
+
+void ParameterPanel::setGroupCollapsed(const QString& name, bool collapsed)
+{
+    if (const Group* g = findGroup(name))
+        g->header->setChecked(!collapsed);
+}
+
+QToolButton* ParameterPanel::groupHeader(const QString& name) const
+{
+    const Group* g = findGroup(name);
+    return g ? g->header : nullptr;
+}
+
+QString ParameterPanel::rowLabel(const QFormLayout* form, int row)
+{
+    if (const QLayoutItem* label = form->itemAt(row, QFormLayout::LabelRole))
+        if (const auto* l = qobject_cast<const QLabel*>(label->widget()))
+            return l->text();
+    for (QFormLayout::ItemRole role : {QFormLayout::SpanningRole, QFormLayout::FieldRole})
+        if (const QLayoutItem* item = form->itemAt(row, role))
+            if (item->widget())
+                return item->widget()->objectName();
+    return {};
+}
+
+// Folding and the filter together: a filter shows the matching rows of
+// every group and hides the groups without one; no filter, each group as
+// its title says.
+void ParameterPanel::applyFolding()
+{
+    const QString filter = m_filter->text().trimmed();
+    for (const Group& g : m_groups) {
+        g.header->setArrowType(g.header->isChecked() ? Qt::DownArrow : Qt::RightArrow);
+        int shown = 0;
+        for (int row = 0; row < g.form->rowCount(); ++row) {
+            const bool match =
+                filter.isEmpty() || rowLabel(g.form, row).contains(filter, Qt::CaseInsensitive);
+            g.form->setRowVisible(row, match);
+            shown += match ? 1 : 0;
+        }
+        const bool open = filter.isEmpty() ? g.header->isChecked() : shown > 0;
+        g.body->setVisible(open);
+        g.header->setVisible(filter.isEmpty() || shown > 0);
+    }
+}
+
+bool ParameterPanel::isRowShown(const QString& group, const QString& label) const
+{
+    const Group* g = findGroup(group);
+    if (!g || !g->body->isVisibleTo(const_cast<ParameterPanel*>(this)))
+        return false;
+    for (int row = 0; row < g->form->rowCount(); ++row)
+        if (rowLabel(g->form, row) == label) {
+            const QLayoutItem* item = g->form->itemAt(row, QFormLayout::FieldRole);
+            if (!item)
+                item = g->form->itemAt(row, QFormLayout::SpanningRole);
+            return item && item->widget() && item->widget()->isVisibleTo(g->body);
+        }
+    return false;
 }
 
 void ParameterPanel::addNumber(QFormLayout* form, const QString& key, const QString& label,

@@ -21,6 +21,7 @@ class QCheckBox;
 class QComboBox;
 class QFormLayout;
 class QLineEdit;
+class QToolButton;
 class QVBoxLayout;
 
 namespace furstudio {
@@ -58,6 +59,20 @@ public:
     QCheckBox* animateBox() const { return m_animate; }
     QStringList numberKeys() const;
 
+    // The groups fold: a click on a group's title hides its rows or shows
+    // them again, remembered between runs (QSettings "parameters/collapsed").
+    QStringList groupNames() const;
+    bool isGroupCollapsed(const QString& name) const;
+    void setGroupCollapsed(const QString& name, bool collapsed);
+    QToolButton* groupHeader(const QString& name) const;
+    // The filter box above the groups: only the rows whose label holds its
+    // text (any case) show, in every group with one, folded or not; empty,
+    // every row again and the groups as they were folded.
+    QLineEdit* filterBox() const { return m_filter; }
+    // Whether a row shows now: the rows of a folded group do not; the label
+    // is the row's, "Fur length" (a row spanning the group: its widget's key).
+    bool isRowShown(const QString& group, const QString& label) const;
+
     static QString text(std::string_view utf8);
 
 signals:
@@ -68,7 +83,17 @@ signals:
 private:
     using Getter = std::function<double(const fur::Preset&)>;
     using Setter = std::function<void(fur::Preset&, double)>;
+    struct Group {
+        QString name;
+        QToolButton* header = nullptr;
+        QWidget* body = nullptr;
+        QFormLayout* form = nullptr;
+    };
     QFormLayout* addGroup(const QString& title);
+    const Group* findGroup(const QString& name) const;
+    void applyFolding();
+    // A row's label as the filter matches it (a spanning row: its widget's object name).
+    static QString rowLabel(const QFormLayout* form, int row);
     void addNumber(QFormLayout* form, const QString& key, const QString& label, const NumberSpec& spec,
                    Getter get, Setter set);
     void addCheck(QFormLayout* form, const QString& key, const QString& label,
@@ -104,6 +129,8 @@ private:
     RampEditor* m_ramp = nullptr;
     QCheckBox* m_animate = nullptr;
     QLineEdit* m_name = nullptr;
+    QLineEdit* m_filter = nullptr;
+    std::vector<Group> m_groups;
 };
 
 } // namespace furstudio

@@ -19,11 +19,14 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMouseEvent>
 #include <QScrollBar>
+#include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTest>
+#include <QToolButton>
 #include <QWheelEvent>
 #include <functional>
 
@@ -91,6 +94,39 @@ private slots:
         slider->setSliderDown(false);
         QCOMPARE(f.document().undoStack()->index(), steps + 1);
         QCOMPARE(f.document().preset().wind.strength, control->value());
+    }
+
+    void theGroupsFoldRememberedAndTheFilterFindsRows()
+    {
+        // A click on a title folds the group; a new window (the next run)
+        // opens it folded. The filter shows the matching rows of every
+        // group, folded or not, and hides the groups with none; cleared,
+        // the groups are as they were folded.
+        QSettings().remove("parameters/collapsed");
+        QVERIFY(panel().groupNames().contains("Shading"));
+        QVERIFY(panel().isRowShown("Shading", "Occlusion"));
+        QTest::mouseClick(panel().groupHeader("Shading"), Qt::LeftButton);
+        QVERIFY(panel().isGroupCollapsed("Shading"));
+        QVERIFY(!panel().isRowShown("Shading", "Occlusion"));
+        QVERIFY(panel().isRowShown("Wind", "Strength"));
+        {
+            furstudio::ParameterPanel next(f.prompter());
+            QVERIFY(next.isGroupCollapsed("Shading"));
+            QVERIFY(!next.isGroupCollapsed("Wind"));
+        }
+        panel().filterBox()->setText("occl");
+        QVERIFY(panel().isRowShown("Shading", "Occlusion"));
+        QVERIFY(panel().isRowShown("Shading", "Occlusion curve"));
+        QVERIFY(!panel().isRowShown("Shading", "Rim power"));
+        QVERIFY(!panel().isRowShown("Wind", "Strength"));
+        QVERIFY(!panel().groupHeader("Wind")->isVisibleTo(&panel()));
+        panel().filterBox()->clear();
+        QVERIFY(!panel().isRowShown("Shading", "Occlusion"));
+        QVERIFY(panel().isRowShown("Wind", "Strength"));
+        QVERIFY(panel().groupHeader("Wind")->isVisibleTo(&panel()));
+        QTest::mouseClick(panel().groupHeader("Shading"), Qt::LeftButton);
+        QVERIFY(panel().isRowShown("Shading", "Occlusion"));
+        QVERIFY(QSettings().value("parameters/collapsed").toStringList().isEmpty());
     }
 
     void everyLengthShowsItsUnit()
