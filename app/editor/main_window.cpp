@@ -91,7 +91,10 @@ MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
     QToolBar* brush = new QToolBar(tr("Brush"), this);
     brush->setObjectName("brush");
     brush->addAction(m_actions["paint"]);
-    brush->addWidget(m_brushBar);
+    // The brush's settings show only while it paints; the Paint toggle always.
+    QAction* brushSettings = brush->addWidget(m_brushBar);
+    brushSettings->setVisible(false);
+    connect(m_actions["paint"], &QAction::toggled, brushSettings, &QAction::setVisible);
     addToolBar(Qt::TopToolBarArea, brush);
 
     m_frameLabel = new QLabel(this);
@@ -290,6 +293,9 @@ void MainWindow::createActions()
     // Paint mode: the left button paints with the brush. A turning model
     // would slide under it, so the turntable stops.
     QAction* paint = addAction("paint", tr("&Paint"), QKeySequence(Qt::Key_B));
+    // B from any of the editor's windows (a floating dock's too); a text
+    // field still takes the letter (it overrides a shortcut of a plain key).
+    paint->setShortcutContext(Qt::ApplicationShortcut);
     paint->setCheckable(true);
     paint->setToolTip(tr("Paint with the brush: drag on the mesh (Alt+drag orbits)"));
     connect(paint, &QAction::toggled, this, [this, turntable](bool on) {

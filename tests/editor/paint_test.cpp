@@ -610,6 +610,23 @@ private slots:
         QVERIFY(std::all_of(bySize.pixels.begin(), bySize.pixels.end(), [](float v) { return v == 1.0f; }));
     }
 
+    void theBrushSettingsShowOnlyWhilePaintingAndBWorksFromAnyWindow()
+    {
+        // Painting (init): the bar shows; paint off, it hides, the Paint
+        // toggle stays. B is the application's, not only the main window's.
+        // (A tool bar lays its widgets out on the next events.)
+        QCoreApplication::processEvents();
+        QVERIFY(f.window().brushBar()->isVisibleTo(&f.window()));
+        f.window().action("paint")->setChecked(false);
+        QCoreApplication::processEvents();
+        QVERIFY(!f.window().brushBar()->isVisibleTo(&f.window()));
+        QCOMPARE(f.window().action("paint")->shortcutContext(), Qt::ApplicationShortcut);
+        QCOMPARE(f.window().action("paint")->shortcut(), QKeySequence(Qt::Key_B));
+        f.window().action("paint")->setChecked(true);
+        QCoreApplication::processEvents();
+        QVERIFY(f.window().brushBar()->isVisibleTo(&f.window()));
+    }
+
     void theBrushBarRemembersItsSettings()
     {
         useBrush(BrushTool::Mode::SmoothLength, 0.07, 0.25, true);
