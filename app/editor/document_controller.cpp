@@ -1,5 +1,6 @@
 #include "document_controller.hpp"
 
+#include "plain_words.hpp"
 #include "prompter.hpp"
 
 #include <fur/image/image_io.hpp>
@@ -140,7 +141,8 @@ bool DocumentController::openPreset(const QString& builtinOrPath, Unsaved unsave
         source = fur::loadPresetByNameOrFile(builtinOrPath.toStdString());
         loadTextures(source.preset, QString::fromStdString(source.path));
     } catch (const std::exception& e) {
-        showError(tr("Cannot open preset"), QString::fromUtf8(e.what()));
+        const QString detail = QString::fromUtf8(e.what());
+        showError(tr("Cannot open preset"), inPlainWords(plainPresetProblem(detail), detail));
         return false;
     }
     if (unsaved == Unsaved::Ask && !maybeSave())
@@ -173,7 +175,8 @@ bool DocumentController::openUntitled(const fur::Preset& preset, const QString& 
         fur::validatePreset(preset, source.toStdString());
         loadTextures(preset, QString());
     } catch (const std::exception& e) {
-        showError(tr("Cannot open preset"), QString::fromUtf8(e.what()));
+        const QString detail = QString::fromUtf8(e.what());
+        showError(tr("Cannot open preset"), inPlainWords(plainPresetProblem(detail), detail));
         return false;
     }
     if (unsaved == Unsaved::Ask && !maybeSave())

@@ -1,6 +1,7 @@
 // Files through the window's actions: save, open, export, recent files,
 // drops, the unsaved-changes prompt, bad files and crash recovery.
 #include "editor_fixture.hpp"
+#include "plain_words.hpp"
 
 #include "dialog_folders.hpp"
 
@@ -141,6 +142,59 @@ private slots:
         furstudio::rememberDialogChoice(f.path("bundles"), true);
         QCOMPARE(furstudio::dialogStart(), QFileInfo(f.path("bundles")).absoluteFilePath());
         QSettings().remove("dialogs/lastFolder");
+    }
+
+    void aBadPresetIsToldInPlainWordsFirstTheDetailsAfter()
+    {
+        // Each kind of bad file: the first line a sentence a user reads, the
+        // core's message (file, place, reason) after "Details:".
+        const std::string good = fur::presetToJson(fur::defaultPreset());
+        const auto withText = [&](const std::string& from, const std::string& to) {
+            std::string text = good;
+            const auto at = text.find(from);
+            if (at == std::string::npos)
+                qFatal("%s is not in the default preset's text", from.c_str());
+            return text.replace(at, from.size(), to);
+        };
+        struct Case {
+            const char* file;
+            std::string text;
+            QString sentence;
+        };
+        const Case cases[] = {
+            {"unknown.json", withText("\"version\": 1,", "\"version\": 1, \"hello\": 2,"),
+             "This is not a Fur Studio preset (unknown key 'hello')."},
+            {"syntax.json", "{\"format\": ", "This file is not valid JSON (line 1, column 11)."},
+            {"format.json", withText("\"fur-studio-preset\"", "\"something-else\""),
+             "This is not a Fur Studio preset."},
+            {"array.json", "[1, 2]", "This is not a Fur Studio preset."},
+            {"range.json", withText("\"layers\": 20", "\"layers\": 9999"),
+             "A value in this preset is outside what it may be (/shells/layers)."},
+        };
+        for (const Case& c : cases) {
+            QFile out(f.path(c.file));
+            QVERIFY(out.open(QIODevice::WriteOnly));
+            out.write(c.text.c_str());
+            out.close();
+            f.prompter().errors.clear();
+            QVERIFY(!f.window().controller().openPreset(f.path(c.file)));
+            QCOMPARE(f.prompter().errors.size(), 1);
+            const QString message = f.prompter().errors.front();
+            QCOMPARE(message.section('\n', 0, 0), "Cannot open preset: " + c.sentence); // title: message
+            QVERIFY2(message.contains("Details: ") && message.contains(c.file), qPrintable(message));
+        }
+        // A texture file missing or not an image (the core's messages as it words them).
+        for (const char* detail :
+             {"wolf.json: /textures/alpha: strands.png: file does not exist",
+              "wolf.json: /textures/alpha: strands.png: cannot read image: Not a PNG file"})
+            QCOMPARE(furstudio::plainPresetProblem(detail),
+                     QStringLiteral("A texture the preset names cannot be read (/textures/alpha)."));
+        f.prompter().errors.clear();
+        QVERIFY(!f.window().controller().openPreset(f.path("not-there.json")));
+        QCOMPARE(
+            f.prompter().errors.front().section('\n', 0, 0),
+            QStringLiteral("Cannot open preset: The preset file cannot be read (it is missing, or not yours "
+                           "to read)."));
     }
 
     void badPresetIsReportedAndChangesNothing()
