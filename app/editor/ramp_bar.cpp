@@ -6,6 +6,7 @@
 #include <QPainterPath>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace furstudio {
 
@@ -33,6 +34,41 @@ void RampBar::setRamp(const fur::ColourRamp& ramp)
     if (m_selected >= int(m_ramp.stops.size()))
         selectStop(int(m_ramp.stops.size()) - 1);
     update();
+}
+
+fur::ColourRamp RampBar::tidied(const fur::ColourRamp& ramp, int& selected)
+{
+    const auto round6 = [](double v) { return std::round(v * 1e6) / 1e6; };
+    std::vector<std::size_t> order(ramp.stops.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+        order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return round6(ramp.stops[a].position) < round6(ramp.stops[b].position);
+    });
+    fur::ColourRamp out = ramp;
+    int newSelected = selected;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const fur::ColourStop& s = ramp.stops[order[i]];
+        out.stops[i].position = round6(s.position);
+        for (int c = 0; c < 4; ++c)
+            out.stops[i].rgba[c] = round6(s.rgba[c]);
+        if (int(order[i]) == selected)
+            newSelected = int(i);
+    }
+    selected = newSelected;
+    return out;
+}
+
+void RampBar::emitEdited(bool continuing)
+{
+    int selected = m_selected;
+    m_ramp = tidied(m_ramp, selected);
+    if (selected != m_selected) {
+        m_selected = selected;
+        emit selectionChanged(selected);
+    }
+    update();
+    emit rampEdited(m_ramp, continuing);
 }
 
 void RampBar::selectStop(int index)
@@ -124,7 +160,8 @@ void RampBar::mousePressEvent(QMouseEvent* event)
         m_ramp.stops.push_back({t, m_ramp.sample(t)});
         index = int(m_ramp.stops.size()) - 1;
         m_selected = index;
-        emit rampEdited(m_ramp, false);
+        emitEdited(false);
+        index = m_selected;
         emit selectionChanged(index);
         update();
     }
@@ -139,13 +176,15 @@ void RampBar::mouseMoveEvent(QMouseEvent* event)
 {
     if (!m_dragging || m_selected < 0)
         return;
-    const double t = positionAt(int(event->position().x()));
+    // As it will be kept: a move that rounds to the same place is no edit
+    // (an edit that changes nothing would open no undo step of its own).
+    const double t = std::round(positionAt(int(event->position().x())) * 1e6) / 1e6;
     fur::ColourStop& stop = m_ramp.stops[std::size_t(m_selected)];
     if (stop.position == t)
         return;
     stop.position = t;
     update();
-    emit rampEdited(m_ramp, m_dragStepSent);
+    emitEdited(m_dragStepSent);
     m_dragStepSent = true;
 }
 
@@ -171,7 +210,7 @@ void RampBar::keyPressEvent(QKeyEvent* event)
         const int next = std::min(m_selected, int(m_ramp.stops.size()) - 1);
         m_selected = -1;
         selectStop(next);
-        emit rampEdited(m_ramp, false);
+        emitEdited(false);
         return;
     }
     QWidget::keyPressEvent(event);

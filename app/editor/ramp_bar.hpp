@@ -17,6 +17,10 @@ public:
     const fur::ColourRamp& ramp() const { return m_ramp; }
     int selectedStop() const { return m_selected; } // index into ramp().stops, -1 for none
     void selectStop(int index);
+    // The ramp as the editor hands it on: its stops sorted by position
+    // (ties in their order) and every number rounded to six decimals, so a
+    // file holds what a user reads; `selected` follows its stop.
+    static fur::ColourRamp tidied(const fur::ColourRamp& ramp, int& selected);
     QSize sizeHint() const override { return {260, 46}; }
 
     // Where stop positions and bar x coordinates meet (for tests and painting).
@@ -44,6 +48,9 @@ private:
     int m_selected = -1;
     bool m_dragging = false;
     bool m_dragStepSent = false;
+
+    // Tidies the ramp (the selection following its stop) and reports it.
+    void emitEdited(bool continuing);
 };
 
 } // namespace furstudio

@@ -146,6 +146,10 @@ void RampEditor::editSelectedStop(const std::function<void(fur::ColourStop&)>& c
     if (index < 0 || index >= int(ramp.stops.size()))
         return;
     change(ramp.stops[std::size_t(index)]);
+    int selected = index;
+    ramp = RampBar::tidied(ramp, selected);
+    m_bar->setRamp(ramp);
+    m_bar->selectStop(selected);
     emit rampEdited(ramp, false);
 }
 

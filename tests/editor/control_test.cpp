@@ -265,9 +265,12 @@ private slots:
         checkUndoableChange(
             [&] { QTest::mouseClick(bar, Qt::LeftButton, Qt::NoModifier, QPoint(bar->xAt(0.5), y)); },
             [&](const fur::Preset& p) { return int(p.ramp.stops.size()) == stops + 1; });
+        // Stops are kept sorted: Leopard's two at the root and the tip, the
+        // new one between them.
+        QCOMPARE(stops, 2);
+        const int newStop = 1;
+        QCOMPARE(bar->selectedStop(), newStop);
         // Drag the new stop's handle: one step however many moves.
-        const int newStop = stops;
-        bar->selectStop(newStop);
         const int handleY = bar->height() - 4;
         checkUndoableChange(
             [&] {
@@ -293,6 +296,37 @@ private slots:
                 QTest::keyClick(bar, Qt::Key_Delete);
             },
             [&](const fur::Preset& p) { return int(p.ramp.stops.size()) == stops; });
+    }
+
+    void rampStopsStaySortedAndRoundedAndTheDraggedStopStaysSelected()
+    {
+        // Stops added at 0.3 and 0.6 (between the root's and the tip's), the
+        // one at 0.3 dragged past the other to 0.8: it is the third stop
+        // then, still the one selected; every number has at most six
+        // decimals, so the saved file holds what is shown.
+        furstudio::RampBar* bar = panel().rampEditor()->bar();
+        const int handleY = bar->height() - 4;
+        QTest::mouseClick(bar, Qt::LeftButton, Qt::NoModifier, QPoint(bar->xAt(0.3), bar->height() / 2));
+        QTest::mouseClick(bar, Qt::LeftButton, Qt::NoModifier, QPoint(bar->xAt(0.6), bar->height() / 2));
+        QCOMPARE(bar->selectedStop(), 2);
+        QTest::mousePress(bar, Qt::LeftButton, Qt::NoModifier, QPoint(bar->xAt(0.3), handleY));
+        QCOMPARE(bar->selectedStop(), 1);
+        const glm::dvec4 dragged = f.document().preset().ramp.stops[1].rgba;
+        for (int step = 0; step <= 10; ++step)
+            QTest::mouseMove(bar, QPoint(bar->xAt(0.3 + 0.05 * step), handleY));
+        QTest::mouseRelease(bar, Qt::LeftButton, Qt::NoModifier, QPoint(bar->xAt(0.8), handleY));
+        const fur::ColourRamp ramp = f.document().preset().ramp;
+        QCOMPARE(int(ramp.stops.size()), 4);
+        QCOMPARE(bar->selectedStop(), 2);
+        QCOMPARE(ramp.stops[2].rgba, dragged);
+        QVERIFY(std::abs(ramp.stops[2].position - 0.8) < 0.01);
+        for (std::size_t i = 0; i + 1 < ramp.stops.size(); ++i)
+            QVERIFY(ramp.stops[i].position <= ramp.stops[i + 1].position);
+        for (const fur::ColourStop& stop : ramp.stops) {
+            QCOMPARE(std::round(stop.position * 1e6) / 1e6, stop.position);
+            for (int c = 0; c < 4; ++c)
+                QCOMPARE(std::round(stop.rgba[c] * 1e6) / 1e6, stop.rgba[c]);
+        }
     }
 
     void generatorParametersReadAsWords()
