@@ -76,14 +76,27 @@ void setLightDiffuse(int light, float d)
 // Steps of the ramp's moments along each half of the climb (midpoint rule).
 const int kShadowRampSteps = 4;
 
-// The ramp's alpha over [from, from + span] of height: its integral, mean
-// place (a share of the span) and log2 of its even segment's share.
+// How a shaped strand's mean coverage changes with height, over its mean
+// (core/src/render/coverage_lines.hpp: 16 bands; all 1 unshaped): the line
+// means hold the mean over heights, so the climb is weighted by this too.
+uniform sampler2D uCoverageProfile;
+float coverageProfile(float h)
+{
+    float bands = float(textureSize(uCoverageProfile, 0).x);
+    float x = (clamp(h * bands - 0.5, 0.0, bands - 1.0) + 0.5) / bands; // texel centres: no wrap
+    return textureLod(uCoverageProfile, vec2(x, 0.5), 0.0).r;
+}
+
+// The ramp's alpha (times the coverage's height profile) over [from, from +
+// span] of height: its integral, mean place (a share of the span) and log2
+// of its even segment's share.
 vec3 alphaMoments(float from, float span)
 {
     float sum = 0.0, first = 0.0, second = 0.0;
     for (int k = 0; k < kShadowRampSteps; ++k) {
         float t = (float(k) + 0.5) / float(kShadowRampSteps);
-        float a = max(sampleRamp(from + span * t).a, 0.0);
+        float h = from + span * t;
+        float a = max(sampleRamp(h).a, 0.0) * coverageProfile(h);
         sum += a;
         first += a * t;
         second += a * t * t;

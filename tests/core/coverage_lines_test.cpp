@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace {
 
 using Lines = fur::CoverageLines;
@@ -72,4 +74,46 @@ TEST(CoverageLines, ALargeMaskIsHalvedToTheSizeKept)
     // Halved once, the period-4 stripes are period 2 (1, 0): along v still themselves.
     EXPECT_EQ(lines.at(Lines::kDirections / 2, 3, 0, 0), 255);
     EXPECT_EQ(lines.at(Lines::kDirections / 2, 3, 1, 0), 0);
+}
+
+TEST(CoverageLines, AShapedStrandIsItsCoverageOverTheFursHeight)
+{
+    // Every texel's strand ends at 1 - 0.5 x its green (1): covered below
+    // h = 0.5, so over the 16 heights half of them: 127.5 -> 128.
+    fur::Image mask(8, 8, 2);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) {
+            mask.at(x, y, 0) = 1.0f;
+            mask.at(x, y, 1) = 1.0f;
+        }
+    fur::StrandSettings shape;
+    shape.lengthVariation = 0.5;
+    const Lines lines = fur::coverageLines(mask, &shape);
+    for (std::uint8_t t : lines.texels)
+        ASSERT_EQ(t, 128);
+    // Its height profile: 2 where covered, 0 above (the mean is 1/2).
+    const std::vector<float> profile = fur::coverageHeightProfile(mask, &shape);
+    ASSERT_EQ(profile.size(), std::size_t(fur::kCoverageShapeHeights));
+    for (int k = 0; k < fur::kCoverageShapeHeights; ++k)
+        EXPECT_FLOAT_EQ(profile[std::size_t(k)], k < fur::kCoverageShapeHeights / 2 ? 2.0f : 0.0f) << k;
+}
+
+TEST(CoverageLines, ClumpsThinTheCoverageAsTheirSqueezeSquared)
+{
+    // Clumping 0.5: at height h a clump covers (1 - 0.5 h)^2 of its cell;
+    // the profile is that over its mean over the 16 heights, by hand.
+    fur::Image mask(4, 4, 1);
+    for (float& v : mask.pixels)
+        v = 1.0f;
+    fur::StrandSettings shape;
+    shape.clumping = 0.5;
+    const std::vector<float> profile = fur::coverageHeightProfile(mask, &shape);
+    double mean = 0.0;
+    for (int k = 0; k < 16; ++k)
+        mean += std::pow(1.0 - 0.5 * (k + 0.5) / 16.0, 2.0) / 16.0;
+    for (int k = 0; k < 16; ++k)
+        EXPECT_NEAR(profile[std::size_t(k)], std::pow(1.0 - 0.5 * (k + 0.5) / 16.0, 2.0) / mean, 1e-5) << k;
+    // Unshaped: 1 at every height.
+    for (float v : fur::coverageHeightProfile(mask, nullptr))
+        EXPECT_EQ(v, 1.0f);
 }

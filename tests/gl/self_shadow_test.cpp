@@ -179,3 +179,60 @@ TEST_F(SelfShadow, TheLineMeansAreMadeOnceAMaskAndOnlyWhenShadowed)
     render(f, 64, 64);
     EXPECT_EQ(fur::uploadCounts(*m_renderer).coverageLines, 2);
 }
+
+namespace {
+
+// The mean of the green channel over the pixels where either image is not
+// the background (by more than 3/255).
+std::pair<double, double> furMeans(const fur::Image& a, const fur::Image& b, const glm::dvec4& background)
+{
+    double sa = 0.0, sb = 0.0;
+    long long n = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const auto off = [&](const fur::Image& i) {
+                for (int c = 0; c < 3; ++c)
+                    if (std::abs(i.at(x, y, c) - background[c]) > 3.0 / 255.0)
+                        return true;
+                return false;
+            };
+            if (off(a) || off(b)) {
+                sa += a.at(x, y, 1);
+                sb += b.at(x, y, 1);
+                ++n;
+            }
+        }
+    return {sa / double(std::max(n, 1LL)), sb / double(std::max(n, 1LL))};
+}
+
+} // namespace
+
+TEST_F(SelfShadow, ShapedStrandsDarkenAsMuchAsTheTraceOnTheWhole)
+{
+    // Curly Wool (taper, length variation, curl, clumps): the line means
+    // hold each texel's shaped coverage over the fur's height (the clump's
+    // squeeze included), and the climb is weighted by how that coverage
+    // falls with height; where the curls and clumps put each strand is not
+    // in them, so pixel by pixel the frame is far from the trace (about
+    // 22 dB), but its fur as a whole is as dark: within 3 % of the trace's
+    // mean. (Without the height weighting 3.5-5.6 % darker; with the mask's
+    // profile alone 18-21 %.)
+    const fur::Preset wool = selfShadowed("curly-wool", 1.0, 3.0);
+    const fur::MaterialTextures textures = fur::loadMaterialTextures(wool.textures, "");
+    const std::pair<fur::Mesh, const fur::ReferenceView*> cases[] = {
+        {*fur::makeBuiltinShape("torus"), &fur::kReferenceViews[0]},
+        {fur::makeUvSphere(), &fur::kReferenceViews[1]}};
+    for (const auto& [mesh, view] : cases) {
+        load(wool, mesh);
+        const fur::FrameParams f = fur::referenceViewFrame(*view);
+        fur::FrameStats stats;
+        // 128 x 128: a mean needs no more, and the trace of shaped strands is slow.
+        const fur::Image gpu = render(f, 128, 128, &stats);
+        EXPECT_TRUE(hasFeature(stats, "+strand-shape") && hasFeature(stats, "+self-shadow")) << stats.variant;
+        const fur::Image cpu = fur::renderReference(wool, mesh, textures, f, 128, 128);
+        const auto [gpuMean, cpuMean] = furMeans(gpu, cpu, f.background);
+        std::cout << "[ measure  ] Curly Wool self-shadowed, " << view->name << ": mean " << gpuMean * 255.0
+                  << "/255 against the trace's " << cpuMean * 255.0 << "/255\n";
+        EXPECT_NEAR(gpuMean / cpuMean, 1.0, 0.03) << view->name;
+    }
+}

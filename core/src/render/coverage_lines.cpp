@@ -22,7 +22,37 @@ struct Plane {
     }
 };
 
-Plane maskRed(const Image& mask)
+// What a texel of red r and green g gives the fur's coverage at height h
+// (docs/strand-shape.md): fur.frag's shapedStrand at footprint 0, times the
+// share of the surface its clump still covers there. A clump's strands meet
+// towards its centre, its cross-section squeezed by 1 - clumping h on each
+// axis: the strands keep their coverage inside it, so over the surface the
+// mean falls as the squeeze squared (where a path crosses them is the
+// curl's and the clumps' place, which the lines' means blur over).
+float shapedCoverage(const StrandSettings& shape, float r, float g, double h)
+{
+    const double end = 1.0 - shape.lengthVariation * g;
+    if (h >= end)
+        return 0.0f;
+    const double squeeze = std::max(1.0 - shape.clumping * h, 0.05);
+    const double clumpShare = squeeze * squeeze;
+    const double thickness = shape.rootThickness + (shape.tipThickness - shape.rootThickness) * (h / end);
+    const double threshold = 1.0 - thickness;
+    if (threshold <= 0.0)
+        return float(r * clumpShare);
+    const double w = 1.0 / 64.0;
+    const double x = std::clamp((r - (threshold - w)) / (2.0 * w), 0.0, 1.0);
+    return float(r * x * x * (3.0 - 2.0 * x) * clumpShare);
+}
+
+float stored8(const Image& mask, int x, int y, int c)
+{
+    const float v = mask.at(x, y, std::min(c, mask.channels - 1));
+    return mask.highDynamicRange ? std::clamp(v, 0.0f, 1.0f)
+                                 : std::round(std::clamp(v, 0.0f, 1.0f) * 255.0f) / 255.0f;
+}
+
+Plane maskCoverage(const Image& mask, const StrandSettings* shape)
 {
     Plane p;
     if (mask.empty())
@@ -32,10 +62,17 @@ Plane maskRed(const Image& mask)
     p.values.resize(std::size_t(p.width) * std::size_t(p.height));
     for (int y = 0; y < p.height; ++y)
         for (int x = 0; x < p.width; ++x) {
-            const float v = mask.highDynamicRange
-                                ? mask.at(x, y, 0)
-                                : std::round(std::clamp(mask.at(x, y, 0), 0.0f, 1.0f) * 255.0f) / 255.0f;
-            p.values[std::size_t(y) * std::size_t(p.width) + std::size_t(x)] = std::clamp(v, 0.0f, 1.0f);
+            const float r = stored8(mask, x, y, 0);
+            float v = r;
+            if (shape) {
+                // A one-channel mask reads (r, r, r, 1), as the GPU's swizzle does.
+                const float g = stored8(mask, x, y, 1);
+                double sum = 0.0;
+                for (int k = 0; k < kCoverageShapeHeights; ++k)
+                    sum += shapedCoverage(*shape, r, g, (k + 0.5) / kCoverageShapeHeights);
+                v = float(sum / kCoverageShapeHeights);
+            }
+            p.values[std::size_t(y) * std::size_t(p.width) + std::size_t(x)] = v;
         }
     // Halved by 2 x 2 boxes (an odd side's last texel twice) to the largest size kept.
     while (p.width > CoverageLines::kMaxSize || p.height > CoverageLines::kMaxSize) {
@@ -112,9 +149,30 @@ void averagePair(const Plane& level, double ox, double oy, Plane& out)
 
 } // namespace
 
-CoverageLines coverageLines(const Image& mask)
+std::vector<float> coverageHeightProfile(const Image& mask, const StrandSettings* shape)
 {
-    const Plane red = maskRed(mask);
+    std::vector<float> profile(std::size_t(kCoverageShapeHeights), 1.0f);
+    if (!shape || mask.empty())
+        return profile;
+    std::vector<double> sums(std::size_t(kCoverageShapeHeights), 0.0);
+    for (int y = 0; y < mask.height; ++y)
+        for (int x = 0; x < mask.width; ++x) {
+            const float r = stored8(mask, x, y, 0), g = stored8(mask, x, y, 1);
+            for (int k = 0; k < kCoverageShapeHeights; ++k)
+                sums[std::size_t(k)] += shapedCoverage(*shape, r, g, (k + 0.5) / kCoverageShapeHeights);
+        }
+    double mean = 0.0;
+    for (double s : sums)
+        mean += s / kCoverageShapeHeights;
+    if (mean > 0.0)
+        for (int k = 0; k < kCoverageShapeHeights; ++k)
+            profile[std::size_t(k)] = float(sums[std::size_t(k)] / mean);
+    return profile;
+}
+
+CoverageLines coverageLines(const Image& mask, const StrandSettings* shape)
+{
+    const Plane red = maskCoverage(mask, shape);
     CoverageLines out;
     out.width = red.width;
     out.height = red.height;

@@ -9,6 +9,7 @@
 // the nearest direction, between the two lengths about the segment's.
 
 #include <fur/image/image.hpp>
+#include <fur/preset/preset.hpp>
 
 #include <cstdint>
 #include <vector>
@@ -35,10 +36,24 @@ struct CoverageLines {
     }
 };
 
-// From the mask's red as the GPU holds it (clamped, rounded to k/255; an
-// empty image is one white texel). Level l + 1 is level l read (bilinear,
-// wrapping as the mask repeats) 2^(l - 1) texels either side along the
-// direction, averaged: 2^(l + 1) taps from 2^l.
-CoverageLines coverageLines(const Image& mask);
+// From the mask as the GPU holds it (clamped, rounded to k/255; an empty
+// image is one white texel): its red, or with `shape` (shaped strands,
+// docs/strand-shape.md) each texel's shaped coverage averaged over the
+// fur's height (taper and length variation, from its red and green; the
+// curl's and clumps' moves are left out: the lines blur over more than
+// them). Level l + 1 is level l read (bilinear, wrapping as the mask
+// repeats) 2^(l - 1) texels either side along the direction, averaged:
+// 2^(l + 1) taps from 2^l.
+CoverageLines coverageLines(const Image& mask, const StrandSettings* shape = nullptr);
+
+// Heights the shaped coverage is averaged over (midpoints).
+constexpr int kCoverageShapeHeights = 16;
+
+// How the shaped coverage's mean over the mask changes with height: at the
+// midpoint of each of kCoverageShapeHeights bands, over its mean over all
+// of them (all 1 without a shape, or where nothing is covered). The lines
+// hold the height's mean, so the coverage at height h' is about a line's
+// mean times this at h' (modules/lighting.glsl weighs the climb by it).
+std::vector<float> coverageHeightProfile(const Image& mask, const StrandSettings* shape);
 
 } // namespace fur

@@ -125,8 +125,18 @@ void RendererState::bindPrefilteredLayers(int authored, int drawn)
 
 void RendererState::bindCoverageLines()
 {
-    if (!coverageLines || coverageLinesHash != textureHashes[kMaskSlot]) {
-        const CoverageLines lines = fur::coverageLines(maskImage);
+    std::optional<StrandSettings> shape;
+    if (preset.strand.shaped())
+        shape = preset.strand;
+    if (!coverageLines || coverageLinesHash != textureHashes[kMaskSlot] || coverageLinesShape != shape) {
+        // Uploading binds on the active unit: the profile's own, so no other binding is touched.
+        glActiveTexture(GL_TEXTURE0 + gl::kCoverageProfileUnit);
+        const CoverageLines lines = fur::coverageLines(maskImage, shape ? &*shape : nullptr);
+        coverageLinesShape = shape;
+        Image profile(kCoverageShapeHeights, 1, 1);
+        profile.highDynamicRange = true;
+        profile.pixels = coverageHeightProfile(maskImage, shape ? &*shape : nullptr);
+        coverageProfile = gl::uploadTexture(profile, false, kWhiteTexel);
         coverageLines = gl::uploadVolume(lines.texels.data(), lines.width, lines.height,
                                          CoverageLines::kDirections * CoverageLines::kLevels);
         coverageLinesHash = textureHashes[kMaskSlot];
@@ -135,6 +145,9 @@ void RendererState::bindCoverageLines()
     glActiveTexture(GL_TEXTURE0 + gl::kCoverageLinesUnit);
     glBindTexture(GL_TEXTURE_3D, coverageLines.id());
     glBindSampler(gl::kCoverageLinesUnit, 0); // a host's sampler there would filter otherwise
+    glActiveTexture(GL_TEXTURE0 + gl::kCoverageProfileUnit);
+    glBindTexture(GL_TEXTURE_2D, coverageProfile.id());
+    glBindSampler(gl::kCoverageProfileUnit, 0);
     glActiveTexture(GL_TEXTURE0);
 }
 

@@ -190,6 +190,7 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     glUniform1i(loc("uLengthMap"), 2);
     glUniform1i(loc("uDirectionMap"), 3);
     glUniform1i(loc("uCoverageLines"), GLint(kCoverageLinesUnit));
+    glUniform1i(loc("uCoverageProfile"), GLint(kCoverageProfileUnit));
     glUniform1i(loc("uPalette"), GLint(kPaletteUnit));
     glUniform1i(loc("uMorphDeltas"), GLint(kMorphDeltaUnit));
     glUniform1i(loc("uMorphWeights"), GLint(kMorphWeightUnit));

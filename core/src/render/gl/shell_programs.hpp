@@ -25,6 +25,8 @@ constexpr GLuint kMorphWeightUnit = 6;
 constexpr GLuint kPrefilteredUnit = 7;
 // fur.frag's light through the fur: the mask's line means (a 3D texture; coverage_lines.hpp).
 constexpr GLuint kCoverageLinesUnit = 8;
+// ... and the vertex shaders' height profile of a shaped strand's coverage.
+constexpr GLuint kCoverageProfileUnit = 9;
 
 // Every feature of the fur shader, described once: X(member, type, key
 // bits, name in describe(), #define, how describe() and the define show it).
