@@ -92,7 +92,7 @@ TEST(CoverageLines, AShapedStrandIsItsCoverageOverTheFursHeight)
     for (std::uint8_t t : lines.texels)
         ASSERT_EQ(t, 128);
     // Its height profile: 2 where covered, 0 above (the mean is 1/2).
-    const std::vector<float> profile = fur::coverageHeightProfile(mask, &shape);
+    const std::vector<float> profile = fur::coverageLines(mask, &shape).heightProfile;
     ASSERT_EQ(profile.size(), std::size_t(fur::kCoverageShapeHeights));
     for (int k = 0; k < fur::kCoverageShapeHeights; ++k)
         EXPECT_FLOAT_EQ(profile[std::size_t(k)], k < fur::kCoverageShapeHeights / 2 ? 2.0f : 0.0f) << k;
@@ -107,13 +107,13 @@ TEST(CoverageLines, ClumpsThinTheCoverageAsTheirSqueezeSquared)
         v = 1.0f;
     fur::StrandSettings shape;
     shape.clumping = 0.5;
-    const std::vector<float> profile = fur::coverageHeightProfile(mask, &shape);
+    const std::vector<float> profile = fur::coverageLines(mask, &shape).heightProfile;
     double mean = 0.0;
     for (int k = 0; k < 16; ++k)
         mean += std::pow(1.0 - 0.5 * (k + 0.5) / 16.0, 2.0) / 16.0;
     for (int k = 0; k < 16; ++k)
         EXPECT_NEAR(profile[std::size_t(k)], std::pow(1.0 - 0.5 * (k + 0.5) / 16.0, 2.0) / mean, 1e-5) << k;
     // Unshaped: 1 at every height.
-    for (float v : fur::coverageHeightProfile(mask, nullptr))
+    for (float v : fur::coverageLines(mask, nullptr).heightProfile)
         EXPECT_EQ(v, 1.0f);
 }

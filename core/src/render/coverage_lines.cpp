@@ -9,7 +9,8 @@ namespace fur {
 
 namespace {
 
-// A float plane of the mask's red, wrapping.
+// A float plane of what the lines average (the mask's red, or a shaped
+// strand's coverage over the height), wrapping.
 struct Plane {
     int width = 1, height = 1;
     std::vector<float> values{1.0f};
@@ -52,11 +53,14 @@ float stored8(const Image& mask, int x, int y, int c)
                                  : std::round(std::clamp(v, 0.0f, 1.0f) * 255.0f) / 255.0f;
 }
 
-Plane maskCoverage(const Image& mask, const StrandSettings* shape)
+// The plane the lines are made from, and in `profile` (kCoverageShapeHeights
+// values, all 1 to begin with) the shaped coverage's height profile.
+Plane maskCoverage(const Image& mask, const StrandSettings* shape, std::vector<float>& profile)
 {
     Plane p;
     if (mask.empty())
         return p;
+    std::vector<double> sums(std::size_t(kCoverageShapeHeights), 0.0);
     p.width = mask.width;
     p.height = mask.height;
     p.values.resize(std::size_t(p.width) * std::size_t(p.height));
@@ -68,12 +72,21 @@ Plane maskCoverage(const Image& mask, const StrandSettings* shape)
                 // A one-channel mask reads (r, r, r, 1), as the GPU's swizzle does.
                 const float g = stored8(mask, x, y, 1);
                 double sum = 0.0;
-                for (int k = 0; k < kCoverageShapeHeights; ++k)
-                    sum += shapedCoverage(*shape, r, g, (k + 0.5) / kCoverageShapeHeights);
+                for (int k = 0; k < kCoverageShapeHeights; ++k) {
+                    const double c = shapedCoverage(*shape, r, g, (k + 0.5) / kCoverageShapeHeights);
+                    sums[std::size_t(k)] += c;
+                    sum += c;
+                }
                 v = float(sum / kCoverageShapeHeights);
             }
             p.values[std::size_t(y) * std::size_t(p.width) + std::size_t(x)] = v;
         }
+    double mean = 0.0;
+    for (double s : sums)
+        mean += s / kCoverageShapeHeights;
+    if (shape && mean > 0.0)
+        for (int k = 0; k < kCoverageShapeHeights; ++k)
+            profile[std::size_t(k)] = float(sums[std::size_t(k)] / mean);
     // Halved by 2 x 2 boxes (an odd side's last texel twice) to the largest size kept.
     while (p.width > CoverageLines::kMaxSize || p.height > CoverageLines::kMaxSize) {
         Plane half;
@@ -149,31 +162,11 @@ void averagePair(const Plane& level, double ox, double oy, Plane& out)
 
 } // namespace
 
-std::vector<float> coverageHeightProfile(const Image& mask, const StrandSettings* shape)
-{
-    std::vector<float> profile(std::size_t(kCoverageShapeHeights), 1.0f);
-    if (!shape || mask.empty())
-        return profile;
-    std::vector<double> sums(std::size_t(kCoverageShapeHeights), 0.0);
-    for (int y = 0; y < mask.height; ++y)
-        for (int x = 0; x < mask.width; ++x) {
-            const float r = stored8(mask, x, y, 0), g = stored8(mask, x, y, 1);
-            for (int k = 0; k < kCoverageShapeHeights; ++k)
-                sums[std::size_t(k)] += shapedCoverage(*shape, r, g, (k + 0.5) / kCoverageShapeHeights);
-        }
-    double mean = 0.0;
-    for (double s : sums)
-        mean += s / kCoverageShapeHeights;
-    if (mean > 0.0)
-        for (int k = 0; k < kCoverageShapeHeights; ++k)
-            profile[std::size_t(k)] = float(sums[std::size_t(k)] / mean);
-    return profile;
-}
-
 CoverageLines coverageLines(const Image& mask, const StrandSettings* shape)
 {
-    const Plane red = maskCoverage(mask, shape);
     CoverageLines out;
+    out.heightProfile.assign(std::size_t(kCoverageShapeHeights), 1.0f);
+    const Plane red = maskCoverage(mask, shape, out.heightProfile);
     out.width = red.width;
     out.height = red.height;
     const std::size_t plane = std::size_t(out.width) * std::size_t(out.height);

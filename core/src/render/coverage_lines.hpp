@@ -16,6 +16,9 @@
 
 namespace fur {
 
+// Heights the shaped coverage is averaged over (midpoints).
+constexpr int kCoverageShapeHeights = 16;
+
 struct CoverageLines {
     static constexpr int kDirections = 16;
     static constexpr int kLevels = 8;    // level l: the mean of 2^l taps a texel apart (level 0 the mask)
@@ -26,6 +29,13 @@ struct CoverageLines {
     // 3D texture stores them. Direction d lies at d pi / kDirections from
     // +u towards +v.
     std::vector<std::uint8_t> texels;
+    // How the shaped coverage's mean over the mask changes with height: at
+    // the midpoint of each of kCoverageShapeHeights bands, over its mean
+    // over all of them (all 1 without a shape, or where nothing is
+    // covered). The lines hold the height's mean, so the coverage at height
+    // h' is about a line's mean times this at h' (modules/lighting.glsl
+    // weighs the climb by it).
+    std::vector<float> heightProfile;
 
     std::uint8_t at(int direction, int level, int x, int y) const
     {
@@ -41,19 +51,8 @@ struct CoverageLines {
 // docs/strand-shape.md) each texel's shaped coverage averaged over the
 // fur's height (taper and length variation, from its red and green; the
 // curl's and clumps' moves are left out: the lines blur over more than
-// them). Level l + 1 is level l read (bilinear, wrapping as the mask
-// repeats) 2^(l - 1) texels either side along the direction, averaged:
-// 2^(l + 1) taps from 2^l.
+// them), with its height profile from the same evaluations. Level l + 1 is level l read (bilinear, wrapping
+// as the mask repeats) 2^(l - 1) texels either side along the direction, averaged: 2^(l + 1) taps from 2^l.
 CoverageLines coverageLines(const Image& mask, const StrandSettings* shape = nullptr);
-
-// Heights the shaped coverage is averaged over (midpoints).
-constexpr int kCoverageShapeHeights = 16;
-
-// How the shaped coverage's mean over the mask changes with height: at the
-// midpoint of each of kCoverageShapeHeights bands, over its mean over all
-// of them (all 1 without a shape, or where nothing is covered). The lines
-// hold the height's mean, so the coverage at height h' is about a line's
-// mean times this at h' (modules/lighting.glsl weighs the climb by it).
-std::vector<float> coverageHeightProfile(const Image& mask, const StrandSettings* shape);
 
 } // namespace fur

@@ -135,7 +135,7 @@ void RendererState::bindCoverageLines()
         coverageLinesShape = shape;
         Image profile(kCoverageShapeHeights, 1, 1);
         profile.highDynamicRange = true;
-        profile.pixels = coverageHeightProfile(maskImage, shape ? &*shape : nullptr);
+        profile.pixels = lines.heightProfile;
         coverageProfile = gl::uploadTexture(profile, false, kWhiteTexel);
         coverageLines = gl::uploadVolume(lines.texels.data(), lines.width, lines.height,
                                          CoverageLines::kDirections * CoverageLines::kLevels);

@@ -91,7 +91,7 @@ struct RendererState {
     // changes, from the mask as last uploaded.
     Image maskImage;
     gl::Texture coverageLines;
-    gl::Texture coverageProfile; // coverageHeightProfile: 16 x 1, float
+    gl::Texture coverageProfile; // CoverageLines::heightProfile: 16 x 1, float
     std::uint64_t coverageLinesHash = 0;
     std::optional<StrandSettings> coverageLinesShape; // the shape they were made for (none: the mask's red)
 
