@@ -19,6 +19,12 @@ QColor displayColour(const glm::dvec4& c)
     auto unit = [](double v) { return std::clamp(std::isfinite(v) ? v : 0.0, 0.0, 1.0); };
     return QColor::fromRgbF(float(unit(c.r)), float(unit(c.g)), float(unit(c.b)), float(unit(c.a)));
 }
+
+// A ramp number as the editor keeps it: six decimals (RampBar::tidied).
+double kept(double v)
+{
+    return std::round(v * 1e6) / 1e6;
+}
 } // namespace
 
 RampBar::RampBar(QWidget* parent) : QWidget(parent)
@@ -38,20 +44,19 @@ void RampBar::setRamp(const fur::ColourRamp& ramp)
 
 fur::ColourRamp RampBar::tidied(const fur::ColourRamp& ramp, int& selected)
 {
-    const auto round6 = [](double v) { return std::round(v * 1e6) / 1e6; };
     std::vector<std::size_t> order(ramp.stops.size());
     for (std::size_t i = 0; i < order.size(); ++i)
         order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return round6(ramp.stops[a].position) < round6(ramp.stops[b].position);
+        return kept(ramp.stops[a].position) < kept(ramp.stops[b].position);
     });
     fur::ColourRamp out = ramp;
     int newSelected = selected;
     for (std::size_t i = 0; i < order.size(); ++i) {
         const fur::ColourStop& s = ramp.stops[order[i]];
-        out.stops[i].position = round6(s.position);
+        out.stops[i].position = kept(s.position);
         for (int c = 0; c < 4; ++c)
-            out.stops[i].rgba[c] = round6(s.rgba[c]);
+            out.stops[i].rgba[c] = kept(s.rgba[c]);
         if (int(order[i]) == selected)
             newSelected = int(i);
     }
@@ -178,7 +183,7 @@ void RampBar::mouseMoveEvent(QMouseEvent* event)
         return;
     // As it will be kept: a move that rounds to the same place is no edit
     // (an edit that changes nothing would open no undo step of its own).
-    const double t = std::round(positionAt(int(event->position().x())) * 1e6) / 1e6;
+    const double t = kept(positionAt(int(event->position().x())));
     fur::ColourStop& stop = m_ramp.stops[std::size_t(m_selected)];
     if (stop.position == t)
         return;
