@@ -74,6 +74,9 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
     buttons->addWidget(m_add);
     buttons->addWidget(m_remove);
     lightsLayout->addLayout(buttons);
+    m_lightCount = new QLabel(lights);
+    m_lightCount->setWordWrap(true);
+    lightsLayout->addWidget(m_lightCount);
     m_lightControls = new QWidget(lights);
     auto* form = new QFormLayout(m_lightControls);
     form->setContentsMargins(0, 0, 0, 0);
@@ -118,6 +121,20 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
     ambientForm->addRow(tr("Environment"), m_environmentButton);
     ambientForm->addRow(m_environmentThumbnail);
     layout->addWidget(ambient);
+
+    auto* files = new QGroupBox(tr("Stage"), this);
+    auto* filesLayout = new QHBoxLayout(files);
+    m_loadStage = new QPushButton(tr("Load…"), files);
+    m_saveStage = new QPushButton(tr("Save…"), files);
+    m_resetStage = new QPushButton(tr("Reset"), files);
+    m_loadStage->setToolTip(tr("Read a stage file (the format fur render --stage reads)"));
+    m_saveStage->setToolTip(tr("Write these lights and this ambient as a stage file for fur render --stage"));
+    m_resetStage->setToolTip(
+        tr("Back to the default stage: key, fill and rim lights under a soft hemisphere"));
+    filesLayout->addWidget(m_loadStage);
+    filesLayout->addWidget(m_saveStage);
+    filesLayout->addWidget(m_resetStage);
+    layout->addWidget(files);
     layout->addStretch();
 
     const auto editLight = [this](auto change) {
@@ -184,6 +201,9 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
     connect(m_ambientIntensity, &NumberControl::edited, this,
             [editAmbient](double v, bool) { editAmbient([v](fur::Ambient& a) { a.intensity = v; }); });
     connect(m_environmentButton, &QPushButton::clicked, this, &LightingPanel::chooseEnvironment);
+    connect(m_loadStage, &QPushButton::clicked, this, &LightingPanel::loadStage);
+    connect(m_saveStage, &QPushButton::clicked, this, &LightingPanel::saveStage);
+    connect(m_resetStage, &QPushButton::clicked, this, [this] { edited(fur::defaultStage()); });
 
     showStage(fur::defaultStage());
 }
@@ -208,7 +228,39 @@ void LightingPanel::chooseEnvironment()
         edited(s);
     } catch (const std::exception& e) {
         refresh();
-        emit loadFailed(QString::fromUtf8(e.what()));
+        emit fileFailed(tr("Environment image"), QString::fromUtf8(e.what()));
+    }
+}
+
+void LightingPanel::loadStage()
+{
+    const QString file =
+        m_prompter.openFile(this, tr("Load stage"), tr("Stage files (*.json);;All files (*)"));
+    if (file.isEmpty())
+        return;
+    try {
+        const std::string path = QFileInfo(file).absoluteFilePath().toStdString();
+        // Kept absolute in memory, as a chosen environment is: the stage
+        // lives on in the settings, away from the file's folder.
+        edited(fur::withEnvironmentAbsolute(fur::loadStageFile(path),
+                                            QFileInfo(file).absolutePath().toStdString()));
+    } catch (const std::exception& e) {
+        emit fileFailed(tr("Load stage"), QString::fromUtf8(e.what()));
+    }
+}
+
+void LightingPanel::saveStage()
+{
+    const QString file = m_prompter.saveFile(this, tr("Save stage"), QStringLiteral("stage.json"),
+                                             tr("Stage files (*.json);;All files (*)"));
+    if (file.isEmpty())
+        return;
+    try {
+        fur::saveStageFile(
+            fur::withEnvironmentRelative(m_stage, QFileInfo(file).absolutePath().toStdString()),
+            QFileInfo(file).absoluteFilePath().toStdString());
+    } catch (const std::exception& e) {
+        emit fileFailed(tr("Save stage"), QString::fromUtf8(e.what()));
     }
 }
 
@@ -270,7 +322,14 @@ void LightingPanel::refresh()
     const int i = selectedLight();
     m_lightControls->setEnabled(i >= 0);
     m_remove->setEnabled(i >= 0);
-    m_add->setEnabled(int(m_stage.lights.size()) < fur::kMaxStageLights);
+    const bool full = int(m_stage.lights.size()) >= fur::kMaxStageLights;
+    m_add->setEnabled(!full);
+    const QString limit = tr("A stage holds at most %1 lights: the fur's shaders light with up to %1.")
+                              .arg(fur::kMaxStageLights);
+    m_add->setToolTip(
+        full ? limit : tr("Add a light (%1 of %2)").arg(m_stage.lights.size() + 1).arg(fur::kMaxStageLights));
+    m_lightCount->setText(full ? limit : QString());
+    m_lightCount->setVisible(full);
     if (i >= 0) {
         const fur::DirectionalLight& l = m_stage.lights[std::size_t(i)];
         m_azimuth->setValue(l.azimuthDegrees);

@@ -1,9 +1,11 @@
 #pragma once
 // The Lighting dock: the preview's light stage (fur/lighting/stage.hpp),
 // not part of any preset. Lights (add, remove, azimuth, elevation, colour,
-// intensity, fixed to the world or the camera) and the ambient (none, a
-// hemisphere, an HDR environment with a thumbnail). Every change reports
-// the whole new stage; the window remembers it between runs.
+// intensity, fixed to the world or the camera), the ambient (none, a
+// hemisphere, an HDR environment with a thumbnail), and the whole stage
+// loaded from or saved to a stage file (the format `fur render --stage`
+// reads) or reset to the default. Every change reports the whole new
+// stage; the window remembers it between runs.
 #include <fur/lighting/stage.hpp>
 
 #include <QWidget>
@@ -35,6 +37,10 @@ public:
     QPushButton* addButton() const { return m_add; }
     QPushButton* removeButton() const { return m_remove; }
     QPushButton* environmentButton() const { return m_environmentButton; }
+    QPushButton* loadStageButton() const { return m_loadStage; }
+    QPushButton* saveStageButton() const { return m_saveStage; }
+    QPushButton* resetStageButton() const { return m_resetStage; }
+    QLabel* lightCountLabel() const { return m_lightCount; }
     QComboBox* ambientBox() const { return m_ambient; }
     QComboBox* spaceBox() const { return m_space; }
     QListWidget* lightList() const { return m_list; }
@@ -43,13 +49,16 @@ public:
 
 signals:
     void stageChanged(const fur::Stage& stage);
-    // An environment image could not be read (the stage is unchanged).
-    void loadFailed(const QString& message);
+    // An environment image or a stage file could not be read, or a stage
+    // file written (the stage is unchanged); `title` says which.
+    void fileFailed(const QString& title, const QString& message);
 
 private:
     void edited(const fur::Stage& stage);
     void refresh();
     void chooseEnvironment();
+    void loadStage();
+    void saveStage();
 
     Prompter& m_prompter;
     fur::Stage m_stage;
@@ -68,6 +77,10 @@ private:
     QPushButton* m_environmentButton = nullptr;
     QLabel* m_environmentThumbnail = nullptr;
     QWidget* m_lightControls = nullptr;
+    QLabel* m_lightCount = nullptr;
+    QPushButton* m_loadStage = nullptr;
+    QPushButton* m_saveStage = nullptr;
+    QPushButton* m_resetStage = nullptr;
 };
 
 } // namespace furstudio

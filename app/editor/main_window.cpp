@@ -443,8 +443,9 @@ void MainWindow::createDocks()
         QSettings().setValue("viewport/stage", QString::fromStdString(fur::stageToJson(stage)));
     });
     connect(m_viewport, &Viewport::stageDragged, this, &MainWindow::applyStage);
-    connect(m_lighting, &LightingPanel::loadFailed, this,
-            [this](const QString& message) { m_prompter.showError(this, tr("Environment image"), message); });
+    connect(
+        m_lighting, &LightingPanel::fileFailed, this,
+        [this](const QString& title, const QString& message) { m_prompter.showError(this, title, message); });
 
     m_library = new PresetLibrary(this);
     auto* library = new QDockWidget(tr("Presets"), this);

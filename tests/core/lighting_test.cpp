@@ -159,6 +159,25 @@ TEST(StageFile, AnEnvironmentIsReadRelativeToTheStageFile)
     EXPECT_THAT(fur::stageToJson(stage), HasSubstr("\"file\": \"sky.exr\""));
 }
 
+TEST(StageFile, AnEnvironmentGoesAbsoluteAndBackRelativeToAFolder)
+{
+    fur::Stage stage = fur::defaultStage();
+    stage.ambient.kind = fur::AmbientKind::Environment;
+    stage.ambient.environmentFile = "hdr/sky.exr";
+    const fur::Stage absolute = fur::withEnvironmentAbsolute(stage, "/looks/studio");
+    EXPECT_EQ(absolute.ambient.environmentFile, "/looks/studio/hdr/sky.exr");
+    EXPECT_EQ(absolute.lights, stage.lights);
+    // Written beside the image, below it, or above it: the shortest climb.
+    EXPECT_EQ(fur::withEnvironmentRelative(absolute, "/looks/studio").ambient.environmentFile, "hdr/sky.exr");
+    EXPECT_EQ(fur::withEnvironmentRelative(absolute, "/looks/studio/hdr").ambient.environmentFile, "sky.exr");
+    EXPECT_EQ(fur::withEnvironmentRelative(absolute, "/looks/other").ambient.environmentFile,
+              "../studio/hdr/sky.exr");
+    // Only an environment's file is a path: a hemisphere's stage is as it was.
+    fur::Stage hemisphere = fur::defaultStage();
+    hemisphere.ambient.environmentFile = "left/over.exr";
+    EXPECT_EQ(fur::withEnvironmentAbsolute(hemisphere, "/looks"), hemisphere);
+}
+
 TEST(StageFile, BadInputNamesTheFileAndThePlace)
 {
     const auto failure = [](const std::string& text) {

@@ -181,6 +181,65 @@ private slots:
         QCOMPARE(f.window().viewport()->stage(), withSky);
     }
 
+    void aStageIsSavedLoadedAndReset()
+    {
+        // A stage worth keeping: an environment beside the file, a fourth light.
+        fur::Image sky(64, 32, 3);
+        for (int y = 0; y < sky.height; ++y)
+            for (int x = 0; x < sky.width; ++x)
+                for (int c = 0; c < 3; ++c)
+                    sky.at(x, y, c) = y < 16 ? 1.5f : 0.2f;
+        fur::writeImage(sky, f.path("sky.exr").toStdString());
+        f.prompter().files.enqueue(f.path("sky.exr"));
+        lighting().environmentButton()->click();
+        QVERIFY(lighting().lightCountLabel()->isHidden());
+        lighting().addButton()->click();
+        // Full: Add is off and says why, in the dock and in its tooltip.
+        QVERIFY(!lighting().addButton()->isEnabled());
+        QVERIFY(!lighting().lightCountLabel()->isHidden());
+        QVERIFY2(lighting().lightCountLabel()->text().contains("at most 4 lights"),
+                 qPrintable(lighting().lightCountLabel()->text()));
+        QCOMPARE(lighting().addButton()->toolTip(), lighting().lightCountLabel()->text());
+        const fur::Stage kept = lighting().stage();
+        QCOMPARE(kept.lights.size(), 4u);
+
+        // Saved in the format fur render --stage reads, the environment
+        // relative to the file; the dock's stage is unchanged.
+        f.prompter().files.enqueue(f.path("look.json"));
+        lighting().saveStageButton()->click();
+        QVERIFY2(f.prompter().errors.isEmpty(), qPrintable(f.prompter().errors.join('\n')));
+        const fur::Stage onDisk = fur::loadStageFile(f.path("look.json").toStdString());
+        QCOMPARE(onDisk.ambient.environmentFile, std::string("sky.exr"));
+        QCOMPARE(onDisk.lights, kept.lights);
+        QCOMPARE(onDisk.ambient.environment, kept.ambient.environment);
+        QCOMPARE(lighting().stage(), kept);
+
+        // Reset: the default stage, in the dock and the viewport.
+        lighting().resetStageButton()->click();
+        QCOMPARE(lighting().stage(), fur::defaultStage());
+        QCOMPARE(f.window().viewport()->stage(), fur::defaultStage());
+        QVERIFY(lighting().addButton()->isEnabled());
+
+        // Loaded back: the same stage, its environment absolute again.
+        f.prompter().files.enqueue(f.path("look.json"));
+        lighting().loadStageButton()->click();
+        QCOMPARE(lighting().stage(), kept);
+        QCOMPARE(f.window().viewport()->stage(), kept);
+
+        // A bad stage file is refused naming it; nothing changes.
+        writeText(f.path("bad-stage.json"), R"({"format": "fur-studio-stage", "version": 1, "lights": 3})");
+        f.prompter().files.enqueue(f.path("bad-stage.json"));
+        lighting().loadStageButton()->click();
+        QCOMPARE(f.prompter().errors.size(), 1);
+        QVERIFY2(f.prompter().errors[0].contains("bad-stage.json"), qPrintable(f.prompter().errors[0]));
+        QCOMPARE(lighting().stage(), kept);
+        // Cancelled dialogs change nothing either.
+        lighting().loadStageButton()->click();
+        lighting().saveStageButton()->click();
+        QCOMPARE(lighting().stage(), kept);
+        QCOMPARE(f.prompter().errors.size(), 1);
+    }
+
 private:
     static void writeText(const QString& path, const QByteArray& text)
     {

@@ -11,4 +11,9 @@ namespace fur {
 // lexically normalised either way.
 std::string resolveRelativeTo(const std::string& file, const std::string& folder);
 
+// ... and back, for writing: an absolute `file` relative to `folder` (the
+// working directory when empty) where that needs no more than climbing out
+// of it; a relative one (or a built-in's name) as it is.
+std::string relativeTo(const std::string& file, const std::string& folder);
+
 } // namespace fur

@@ -152,6 +152,20 @@ void saveStageFile(const Stage& stage, const std::string& path)
     writeFileAtomically(path, stageToJson(stage));
 }
 
+Stage withEnvironmentAbsolute(Stage stage, const std::string& folder)
+{
+    if (stage.ambient.kind == AmbientKind::Environment)
+        stage.ambient.environmentFile = resolveRelativeTo(stage.ambient.environmentFile, folder);
+    return stage;
+}
+
+Stage withEnvironmentRelative(Stage stage, const std::string& folder)
+{
+    if (stage.ambient.kind == AmbientKind::Environment)
+        stage.ambient.environmentFile = relativeTo(stage.ambient.environmentFile, folder);
+    return stage;
+}
+
 DirectionalLight parseLightFlag(std::string_view text, std::string_view flag)
 {
     std::vector<double> values;

@@ -40,18 +40,6 @@ std::string fileOrName(const Node& n, const std::string& baseDirectory)
     return bare && !std::filesystem::exists(resolved, ec) ? written : resolved;
 }
 
-// ... and back: relative to the scene's folder where that needs no more
-// than climbing out of it; a built-in name as it is.
-std::string relativeTo(const std::string& fileOrBuiltin, const std::string& baseDirectory)
-{
-    const std::filesystem::path p(fileOrBuiltin);
-    if (!p.is_absolute())
-        return fileOrBuiltin;
-    const std::filesystem::path rel =
-        p.lexically_relative(std::filesystem::absolute(baseDirectory.empty() ? "." : baseDirectory));
-    return rel.empty() ? fileOrBuiltin : rel.generic_string();
-}
-
 std::vector<std::string> names(const Node& n)
 {
     std::vector<std::string> out;
@@ -150,10 +138,8 @@ SceneFile readScene(const Node& root, std::string_view source, const std::string
         const Node s = root.child("stage");
         if (!s.value().is_object())
             s.fail("expected a stage object (the stage file format), got " + json::describe(s.value()));
-        scene.stage = parseStage(s.value().dump(), std::string(source) + " (its stage)", baseDirectory);
-        if (scene.stage->ambient.kind == AmbientKind::Environment)
-            scene.stage->ambient.environmentFile =
-                resolveRelativeTo(scene.stage->ambient.environmentFile, baseDirectory);
+        scene.stage = withEnvironmentAbsolute(
+            parseStage(s.value().dump(), std::string(source) + " (its stage)", baseDirectory), baseDirectory);
     }
     return scene;
 }
@@ -200,9 +186,7 @@ std::string sceneToJson(const SceneFile& scene, const std::string& baseDirectory
     if (scene.background)
         doc["background"] = {scene.background->r, scene.background->g, scene.background->b};
     if (scene.stage) {
-        Stage stage = *scene.stage;
-        stage.ambient.environmentFile = relativeTo(stage.ambient.environmentFile, baseDirectory);
-        doc["stage"] = Json::parse(stageToJson(stage));
+        doc["stage"] = Json::parse(stageToJson(withEnvironmentRelative(*scene.stage, baseDirectory)));
     }
     return doc.dump(2) + "\n";
 }

@@ -34,9 +34,18 @@ LoadedEnvironment loadEnvironment(const std::string& path);
 // relative to `baseDirectory`. Environment files are read and projected here.
 Stage parseStage(std::string_view jsonText, std::string_view source, const std::string& baseDirectory,
                  std::vector<std::string>* warnings = nullptr);
+// The environment file stays as written (relative to the file's folder).
 Stage loadStageFile(const std::string& path, std::vector<std::string>* warnings = nullptr);
 std::string stageToJson(const Stage& stage);
-void saveStageFile(const Stage& stage, const std::string& path); // atomic
+// Atomic; the environment file as the stage has it (see below).
+void saveStageFile(const Stage& stage, const std::string& path);
+
+// The environment file (of an environment ambient; others are returned as
+// they are) taken from `folder` to absolute, or back, for writing into a
+// file in `folder`: relative where that needs no more than climbing out of
+// it. Scene files and the editor keep it absolute in memory.
+Stage withEnvironmentAbsolute(Stage stage, const std::string& folder);
+Stage withEnvironmentRelative(Stage stage, const std::string& folder);
 
 // "AZIMUTH,ELEVATION,INTENSITY[,R,G,B]", degrees, a world-fixed light (the
 // CLI's --light). Throws fur::Error naming `flag` and what is wrong.
