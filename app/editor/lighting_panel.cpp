@@ -145,7 +145,10 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
         change(s.lights[std::size_t(i)]);
         edited(s);
     };
-    connect(m_list, &QListWidget::currentRowChanged, this, [this] { refresh(); });
+    connect(m_list, &QListWidget::currentRowChanged, this, [this] {
+        refresh();
+        emit lightSelected(selectedLight());
+    });
     connect(m_add, &QPushButton::clicked, this, [this] {
         if (int(m_stage.lights.size()) >= fur::kMaxStageLights)
             return;
@@ -262,6 +265,12 @@ void LightingPanel::saveStage()
     } catch (const std::exception& e) {
         emit fileFailed(tr("Save stage"), QString::fromUtf8(e.what()));
     }
+}
+
+void LightingPanel::selectLight(int light)
+{
+    if (light >= 0 && light < int(m_stage.lights.size()))
+        m_list->setCurrentRow(light);
 }
 
 int LightingPanel::selectedLight() const

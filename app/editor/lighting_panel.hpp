@@ -30,6 +30,8 @@ public:
     // Shows `stage` without reporting it.
     void showStage(const fur::Stage& stage);
     int selectedLight() const;
+    // Selects light `light` in the list (a viewport gizmo picked it).
+    void selectLight(int light);
 
     // For the tests: the controls by name ("azimuth", "elevation",
     // "intensity", "ambientIntensity"), buttons and lists.
@@ -49,6 +51,8 @@ public:
 
 signals:
     void stageChanged(const fur::Stage& stage);
+    // The list's selection moved (-1: no light).
+    void lightSelected(int light);
     // An environment image or a stage file could not be read, or a stage
     // file written (the stage is unchanged); `title` says which.
     void fileFailed(const QString& title, const QString& message);

@@ -309,6 +309,16 @@ void MainWindow::createActions()
             &Viewport::frameMesh);
     connect(addAction("resetCamera", tr("&Demo Camera"), QKeySequence(Qt::Key_Home)), &QAction::triggered,
             m_viewport, &Viewport::resetCamera);
+    // Light gizmos over a lit preset's frame: on unless turned off (remembered).
+    QAction* gizmos = addAction("lightGizmos", tr("&Light Gizmos"));
+    gizmos->setCheckable(true);
+    gizmos->setChecked(QSettings().value("viewport/lightGizmos", true).toBool());
+    gizmos->setToolTip(tr("Show the stage's lights over the fur: drag a light's handle to turn it"));
+    m_viewport->setLightGizmosShown(gizmos->isChecked());
+    connect(gizmos, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue("viewport/lightGizmos", on);
+        m_viewport->setLightGizmosShown(on);
+    });
     connect(addAction("background", tr("&Background Colour…")), &QAction::triggered, this, [this] {
         if (const auto colour = m_prompter.chooseColour(this, m_viewport->background()))
             m_viewport->setBackground(*colour);
@@ -387,6 +397,7 @@ void MainWindow::createMenus()
     view->addAction(m_actions["frame"]);
     view->addAction(m_actions["resetCamera"]);
     view->addAction(m_actions["background"]);
+    view->addAction(m_actions["lightGizmos"]);
     view->addSeparator();
     view->addAction(m_actions["multisampling"]);
     view->addAction(m_actions["floatBlending"]);
@@ -440,9 +451,13 @@ void MainWindow::createDocks()
     m_viewport->setStage(m_lighting->stage());
     connect(m_lighting, &LightingPanel::stageChanged, this, [this](const fur::Stage& stage) {
         m_viewport->setStage(stage);
+        m_viewport->setSelectedLight(m_lighting->selectedLight());
         QSettings().setValue("viewport/stage", QString::fromStdString(fur::stageToJson(stage)));
     });
     connect(m_viewport, &Viewport::stageDragged, this, &MainWindow::applyStage);
+    // One selected light between the dock's list and the viewport's gizmos.
+    connect(m_lighting, &LightingPanel::lightSelected, m_viewport, &Viewport::setSelectedLight);
+    connect(m_viewport, &Viewport::lightPicked, m_lighting, &LightingPanel::selectLight);
     connect(
         m_lighting, &LightingPanel::fileFailed, this,
         [this](const QString& title, const QString& message) { m_prompter.showError(this, title, message); });

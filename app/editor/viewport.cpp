@@ -42,6 +42,7 @@ protected:
     {
         QPainter painter(this);
         painter.setRenderHint(QPainter::Antialiasing);
+        paintGizmos(painter);
         // The selected part: a dashed box round it, dark under amber.
         const QRectF selection = m_viewport->selectionRect();
         if (!selection.isEmpty()) {
@@ -61,6 +62,49 @@ protected:
     }
 
 private:
+    // The lights' gizmos, those behind the fur first and fainter; the
+    // selected light's handle ringed in amber, each numbered as in the dock.
+    void paintGizmos(QPainter& painter) const
+    {
+        const std::vector<LightGizmo>& gizmos = m_viewport->lightGizmos();
+        for (const bool behind : {true, false})
+            for (const LightGizmo& g : gizmos) {
+                if (g.behind != behind)
+                    continue;
+                const int alpha = behind ? 110 : 230;
+                const QPointF along = g.tip - g.handle;
+                const double length = std::hypot(along.x(), along.y());
+                if (length > kGizmoHandleRadius + 2.0) {
+                    const QPointF unit = along / length;
+                    const QPointF start = g.handle + unit * kGizmoHandleRadius;
+                    const QPointF side(-unit.y(), unit.x());
+                    const QPolygonF head{g.tip, g.tip - unit * 7.0 + side * 4.0,
+                                         g.tip - unit * 7.0 - side * 4.0};
+                    for (const auto& [colour, width] : {std::pair{QColor(0, 0, 0, alpha * 2 / 3), 3.5},
+                                                        std::pair{QColor(255, 230, 150, alpha), 1.5}}) {
+                        painter.setPen(QPen(colour, width, behind ? Qt::DashLine : Qt::SolidLine));
+                        painter.drawLine(start, g.tip);
+                        painter.setBrush(colour);
+                        painter.drawPolygon(head);
+                    }
+                }
+                QColor fill = g.colour;
+                fill.setAlpha(alpha);
+                painter.setPen(QPen(QColor(0, 0, 0, alpha), 1.5));
+                painter.setBrush(fill);
+                painter.drawEllipse(g.handle, kGizmoHandleRadius, kGizmoHandleRadius);
+                if (g.light == m_viewport->selectedLight()) {
+                    painter.setBrush(Qt::NoBrush);
+                    painter.setPen(QPen(QColor(255, 190, 40, alpha), 2.0));
+                    painter.drawEllipse(g.handle, kGizmoHandleRadius + 3.0, kGizmoHandleRadius + 3.0);
+                }
+                painter.setPen(QColor(255, 255, 255, alpha));
+                painter.drawText(g.handle + QPointF(kGizmoHandleRadius + 4.0, -kGizmoHandleRadius),
+                                 QString::number(g.light + 1));
+            }
+        painter.setBrush(Qt::NoBrush);
+    }
+
     Viewport* m_viewport;
 };
 
@@ -396,6 +440,7 @@ void Viewport::setPaintMode(bool on)
     setMouseTracking(on);
     if (!on)
         setBrushOutline({});
+    update(); // the light gizmos hide while painting
 }
 
 Viewport::Ray Viewport::meshRay(const QPointF& point) const
@@ -434,9 +479,43 @@ void Viewport::setBrushOutline(const QPolygonF& outline)
 void Viewport::updateOverlay()
 {
     m_outlineOverlay->setGeometry(rect());
-    m_outlineOverlay->setVisible(!m_brushOutline.isEmpty() || m_selectedPart >= 0);
+    m_outlineOverlay->setVisible(!m_brushOutline.isEmpty() || m_selectedPart >= 0 || !m_gizmos.empty());
     m_outlineOverlay->raise();
     m_outlineOverlay->update();
+}
+
+void Viewport::setLightGizmosShown(bool on)
+{
+    m_lightGizmosShown = on;
+    update(); // the next frame makes or drops them
+}
+
+bool Viewport::lightGizmosVisible() const
+{
+    return m_lightGizmosShown && !m_paintMode && m_preset.shading.lit() && !m_stage.lights.empty();
+}
+
+void Viewport::setSelectedLight(int light)
+{
+    if (light == m_selectedLight)
+        return;
+    m_selectedLight = light;
+    m_outlineOverlay->update();
+}
+
+void Viewport::updateGizmos(const fur::FrameParams& params)
+{
+    const bool had = !m_gizmos.empty();
+    m_gizmos.clear();
+    if (lightGizmosVisible()) {
+        const fur::Bounds b = worldFurBounds(params.model, params.pose);
+        if (!b.empty()) {
+            m_gizmoFrame = GizmoFrame::around(params.camera, QSizeF(size()), b.min, b.max);
+            m_gizmos = furstudio::lightGizmos(m_stage, m_gizmoFrame);
+        }
+    }
+    if (had || !m_gizmos.empty())
+        updateOverlay();
 }
 
 void Viewport::setSelectedPart(int part)
@@ -650,20 +729,21 @@ void Viewport::paintGL()
         }
         const bool preview =
             m_interacting && m_fullFrameMs > m_interactiveFrameMs && target.width > 1 && target.height > 1;
+        const fur::FrameParams params = frameParams();
         if (preview) {
             // Half the resolution while the user moves: drawn smaller, scaled up.
             const int w = std::max(target.width / 2, 1), h = std::max(target.height / 2, 1);
             if (!m_preview || m_preview->width() != w || m_preview->height() != h)
                 m_preview.emplace(w, h);
             // A close-up's added shells too (the last full frame's): the authored count.
-            fur::FrameParams lighter = frameParams();
+            fur::FrameParams lighter = params;
             if (m_fullFrameAddedShells)
                 lighter.shellCount = std::clamp(m_preset.shells.layers, 1, fur::limits::kMaxLayers);
             m_stats = m_renderer->render(lighter, {m_preview->framebuffer(), 0, 0, w, h});
             m_preview->scaleInto(target);
         } else {
             prepareMultisampling(target);
-            m_stats = m_renderer->render(frameParams(), drawTarget());
+            m_stats = m_renderer->render(params, drawTarget());
             if (m_msaa)
                 m_msaa->resolveInto(target);
         }
@@ -677,8 +757,9 @@ void Viewport::paintGL()
             m_fullFrameAddedShells = m_stats.addedShells;
         }
         ++m_frames;
-        if (m_selectedPart >= 0)
-            m_outlineOverlay->update(); // the box follows the camera and the pose
+        updateGizmos(params);
+        if (m_selectedPart >= 0 || !m_gizmos.empty())
+            m_outlineOverlay->update(); // the box and the gizmos follow the camera and the pose
         emit frameRendered();
     } catch (const std::exception& e) {
         reportError(QString::fromUtf8(e.what()));
@@ -784,6 +865,17 @@ void Viewport::mousePressEvent(QMouseEvent* event)
         event->accept();
         return;
     }
+    // A plain left press on a light's handle drags that light.
+    if (event->button() == Qt::LeftButton && event->modifiers() == Qt::NoModifier && lightGizmosVisible()) {
+        if (const int g = gizmoAt(m_gizmos, event->position()); g >= 0) {
+            m_draggedLight = m_gizmos[std::size_t(g)].light;
+            m_dragFront = !m_gizmos[std::size_t(g)].behind;
+            setSelectedLight(m_draggedLight);
+            emit lightPicked(m_draggedLight);
+            event->accept();
+            return;
+        }
+    }
     m_dragButton = event->button();
     m_pressPoint = event->position();
     if (m_dragButton == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))
@@ -802,6 +894,17 @@ void Viewport::mouseMoveEvent(QMouseEvent* event)
     }
     if (m_paintMode && m_dragButton == Qt::NoButton) {
         emit pointerMoved(event->position());
+        return;
+    }
+    if (m_draggedLight >= 0) {
+        if (std::size_t(m_draggedLight) >= m_stage.lights.size())
+            return;
+        // The handle follows the pointer over the sphere, for the camera the gizmos were drawn for.
+        fur::DirectionalLight& light = m_stage.lights[std::size_t(m_draggedLight)];
+        light = draggedLight(light, m_gizmoFrame, event->position(), m_dragFront);
+        emit stageDragged(m_stage);
+        noteInteraction();
+        update();
         return;
     }
     const QPoint pos = event->position().toPoint();
@@ -838,6 +941,11 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event)
     if (m_painting && event->button() == Qt::LeftButton) {
         m_painting = false;
         emit paintReleased();
+        event->accept();
+        return;
+    }
+    if (m_draggedLight >= 0 && event->button() == Qt::LeftButton) {
+        m_draggedLight = -1;
         event->accept();
         return;
     }

@@ -2,6 +2,8 @@
 // The live viewport: a QOpenGLWidget that hands its framebuffer to
 // fur::Renderer (the one render path) and owns nothing GL beyond that.
 // It redraws only when something changed or the scene animates.
+#include "light_gizmos.hpp"
+
 #include <fur/material/material_textures.hpp>
 #include <fur/material/texture_cache.hpp>
 #include <fur/mesh/gltf_import.hpp>
@@ -133,6 +135,18 @@ public:
     QRectF selectionRect() const; // widget coordinates; empty when nothing is selected
     int partAt(const QPointF& point) const;
     void frameSelected();
+    // Light gizmos (light_gizmos.hpp): over a lit preset's frame, outside
+    // paint mode, while shown (View > Light Gizmos). A plain left drag on a
+    // handle turns its light (stageDragged) and picks it (lightPicked); the
+    // selected light's handle is ringed.
+    void setLightGizmosShown(bool on);
+    bool lightGizmosShown() const { return m_lightGizmosShown; }
+    bool lightGizmosVisible() const;
+    void setSelectedLight(int light);
+    int selectedLight() const { return m_selectedLight; }
+    // As the last frame drew them (empty while hidden) and what for.
+    const std::vector<LightGizmo>& lightGizmos() const { return m_gizmos; }
+    const GizmoFrame& gizmoFrame() const { return m_gizmoFrame; }
     // The brush's outline in widget coordinates, drawn over the frame (empty: none).
     void setBrushOutline(const QPolygonF& outline);
     void updateOverlay();
@@ -180,8 +194,10 @@ signals:
     void clipTimeChanged(double seconds);
     // Playback stopped by itself at the end of a clip that does not loop.
     void clipPlayingChanged(bool playing);
-    // Ctrl-drag turned the first light (azimuth and elevation).
+    // Ctrl-drag turned the first light, or a gizmo drag its light (azimuth and elevation).
     void stageDragged(const fur::Stage& stage);
+    // A press on a light's gizmo.
+    void lightPicked(int light);
     // GL context or shader failure, mesh rejected by the renderer.
     void renderError(const QString& message);
     // Something the author should know that is not a failure (an image of
@@ -225,6 +241,8 @@ private:
     // The fur's bounds with the mesh in `pose`, carried by `model`.
     fur::Bounds worldFurBounds(const glm::dmat4& model, const fur::Pose& pose) const;
     void reportError(const QString& message);
+    // The gizmos for the frame just drawn with `params` (none while hidden).
+    void updateGizmos(const fur::FrameParams& params);
 
     std::optional<fur::Renderer> m_renderer;
     std::optional<fur::Renderer> m_thumbnailRenderer;
@@ -277,6 +295,12 @@ private:
     QPolygonF m_brushOutline;
     QWidget* m_outlineOverlay = nullptr;
     int m_selectedPart = -1;
+    bool m_lightGizmosShown = true;
+    int m_selectedLight = 0;
+    int m_draggedLight = -1; // a gizmo's drag: its light
+    bool m_dragFront = true; // ... on the sphere's near side
+    std::vector<LightGizmo> m_gizmos;
+    GizmoFrame m_gizmoFrame;
     QPointF m_pressPoint; // where a left press that may be a click went down
     int m_meshRevision = 0;
     struct PaintedRegion {

@@ -134,6 +134,39 @@ TEST(LightDirection, WorldAndCameraFramesAsDocumented)
     expectNear(dir(0, 90, LightSpace::Camera), glm::cross(back, right), 1e-12);
 }
 
+TEST(LightDirection, ADirectionGivesBackTheAnglesThatMakeIt)
+{
+    using fur::LightSpace;
+    const glm::dvec3 eye(3, -4, 2), target(0.5, 0.25, 0.0), up(0, 0, 1);
+    for (const LightSpace space : {LightSpace::World, LightSpace::Camera})
+        for (const double az : {-170.0, -40.0, 0.0, 60.0, 135.0})
+            for (const double el : {-80.0, -10.0, 0.0, 35.0, 89.0}) {
+                const fur::DirectionalLight light{az, el, glm::dvec3(0.5), 2.0, space};
+                const glm::dvec3 d = fur::lightDirection(light, eye, target, up);
+                // Any length: the direction counts, not its size.
+                const fur::DirectionalLight back = fur::lightFromDirection(
+                    {0.0, 0.0, glm::dvec3(0.5), 2.0, space}, 3.0 * d, eye, target, up);
+                EXPECT_NEAR(back.azimuthDegrees, az, 1e-9) << az << ", " << el;
+                EXPECT_NEAR(back.elevationDegrees, el, 1e-9) << az << ", " << el;
+                EXPECT_EQ(back.intensity, 2.0);
+                EXPECT_EQ(back.space, space);
+            }
+    // Worked by hand, world: from (1, 1, 0) is azimuth 45, elevation 0;
+    // from straight above, elevation 90 and the azimuth as it was.
+    const fur::DirectionalLight world{10.0, 20.0, glm::dvec3(1.0), 1.0, LightSpace::World};
+    EXPECT_NEAR(fur::lightFromDirection(world, {1, 1, 0}, eye, target, up).azimuthDegrees, 45.0, 1e-12);
+    EXPECT_NEAR(fur::lightFromDirection(world, {1, 1, 0}, eye, target, up).elevationDegrees, 0.0, 1e-12);
+    const fur::DirectionalLight above = fur::lightFromDirection(world, {0, 0, 2}, eye, target, up);
+    EXPECT_EQ(above.azimuthDegrees, 10.0);
+    EXPECT_NEAR(above.elevationDegrees, 90.0, 1e-12);
+    // Camera: from the eye is (0, 0); a zero direction changes nothing.
+    const fur::DirectionalLight camera{10.0, 20.0, glm::dvec3(1.0), 1.0, LightSpace::Camera};
+    const fur::DirectionalLight atEye = fur::lightFromDirection(camera, eye - target, eye, target, up);
+    EXPECT_NEAR(atEye.azimuthDegrees, 0.0, 1e-12);
+    EXPECT_NEAR(atEye.elevationDegrees, 0.0, 1e-12);
+    EXPECT_EQ(fur::lightFromDirection(camera, glm::dvec3(0.0), eye, target, up), camera);
+}
+
 TEST(StageFile, RoundTripsAndReadsTheDefault)
 {
     const fur::Stage stage = fur::defaultStage();

@@ -17,6 +17,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
+#include <QLineF>
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QPushButton>
@@ -152,6 +153,84 @@ private slots:
         // The camera did not move.
         QCOMPARE(viewport->orbitCamera().yaw, orbit.yaw);
         QCOMPARE(viewport->orbitCamera().pitch, orbit.pitch);
+    }
+
+    void aLightGizmoDragTurnsItsLightAndPicksIt()
+    {
+        QSettings().remove("viewport/lightGizmos");
+        furstudio::Viewport* viewport = f.window().viewport();
+        f.frame();
+        const std::vector<furstudio::LightGizmo> gizmos = viewport->lightGizmos();
+        QCOMPARE(gizmos.size(), 3u);
+        const furstudio::GizmoFrame frame = viewport->gizmoFrame();
+        QPointF centre;
+        QVERIFY(frame.project(frame.centre, centre));
+        // Where the default stage's camera lights come from: the key
+        // (-40°, 35°) upper left, the fill (60°, 10°) right and a little up,
+        // the rim (170°, 30°) behind the fur; each arrow points inwards.
+        const furstudio::LightGizmo &key = gizmos[0], &fill = gizmos[1], &rim = gizmos[2];
+        QVERIFY(key.handle.x() < centre.x() && key.handle.y() < centre.y() && !key.behind);
+        QVERIFY(fill.handle.x() > centre.x() && fill.handle.y() < centre.y() && !fill.behind);
+        QVERIFY(rim.behind);
+        for (const furstudio::LightGizmo& g : gizmos)
+            QVERIFY(QLineF(g.tip, centre).length() < QLineF(g.handle, centre).length());
+
+        // A click on the fill's handle picks it in the dock; nothing turns.
+        const fur::Stage before = viewport->stage();
+        const fur::OrbitCamera orbit = viewport->orbitCamera();
+        const QPoint fillHandle = fill.handle.toPoint();
+        QTest::mouseClick(viewport, Qt::LeftButton, Qt::NoModifier, fillHandle);
+        QCOMPARE(lighting().selectedLight(), 1);
+        QCOMPARE(viewport->selectedLight(), 1);
+        QCOMPARE(viewport->stage(), before);
+
+        // The key's handle dragged halfway to where the fill's was: the key
+        // now comes from the right of the eye and above, and its handle sits
+        // under the pointer in the next frame.
+        const QPoint from = key.handle.toPoint();
+        const QPoint to = ((centre + fill.handle) / 2.0).toPoint();
+        QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, from);
+        for (const QPoint at : {from + (to - from) / 2, to}) {
+            QMouseEvent move(QEvent::MouseMove, QPointF(at), viewport->mapToGlobal(QPointF(at)),
+                             Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(viewport, &move);
+        }
+        QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, to);
+        const fur::DirectionalLight turned = viewport->stage().lights[0];
+        QVERIFY2(turned.azimuthDegrees > 0.0 && turned.azimuthDegrees < 60.0,
+                 qPrintable(QString::number(turned.azimuthDegrees)));
+        QVERIFY2(turned.elevationDegrees > 0.0 && turned.elevationDegrees < 35.0,
+                 qPrintable(QString::number(turned.elevationDegrees)));
+        QCOMPARE(viewport->stage().lights[1], before.lights[1]);
+        QCOMPARE(lighting().stage(), viewport->stage());
+        QCOMPARE(lighting().selectedLight(), 0);
+        QCOMPARE(lighting().number("azimuth")->value(), turned.azimuthDegrees);
+        f.frame();
+        const QPointF landed = viewport->lightGizmos()[0].handle;
+        QVERIFY2(
+            QLineF(landed, QPointF(to)).length() < 1.0,
+            qPrintable(QString("%1,%2 for %3,%4").arg(landed.x()).arg(landed.y()).arg(to.x()).arg(to.y())));
+        // The camera stayed; the stage is the preview's: no undo step.
+        QCOMPARE(viewport->orbitCamera().yaw, orbit.yaw);
+        QCOMPARE(viewport->orbitCamera().pitch, orbit.pitch);
+        QCOMPARE(f.document().undoStack()->count(), 0);
+
+        // None while painting, when turned off (remembered), or for an unlit preset.
+        f.window().action("paint")->setChecked(true);
+        f.frame();
+        QVERIFY(viewport->lightGizmos().empty());
+        f.window().action("paint")->setChecked(false);
+        f.frame();
+        QCOMPARE(viewport->lightGizmos().size(), 3u);
+        f.window().action("lightGizmos")->setChecked(false);
+        f.frame();
+        QVERIFY(viewport->lightGizmos().empty());
+        QCOMPARE(QSettings().value("viewport/lightGizmos").toBool(), false);
+        f.window().action("lightGizmos")->setChecked(true);
+        QVERIFY(f.window().controller().newFromBuiltin("leopard"));
+        f.frame();
+        QVERIFY(viewport->lightGizmos().empty());
+        QSettings().remove("viewport/lightGizmos");
     }
 
     void anEnvironmentIsPickedAndABadOneChangesNothing()

@@ -2,6 +2,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -12,6 +13,29 @@ namespace {
 double radians(double degrees)
 {
     return degrees * std::numbers::pi / 180.0;
+}
+
+double degrees(double radians)
+{
+    return radians * 180.0 / std::numbers::pi;
+}
+
+// A camera light's frame: back towards the eye, right, and up orthogonalised.
+struct ViewFrame {
+    glm::dvec3 back, right, up;
+};
+
+ViewFrame viewFrame(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& viewUp)
+{
+    glm::dvec3 back = eye - target;
+    const double distance = glm::length(back);
+    back = distance > 0.0 ? back / distance : glm::dvec3(0.0, 0.0, 1.0);
+    glm::dvec3 right = glm::cross(viewUp, back);
+    if (glm::length(right) < 1e-12)
+        right =
+            glm::cross(glm::abs(back.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0), back);
+    right = glm::normalize(right);
+    return {back, right, glm::cross(back, right)};
 }
 
 } // namespace
@@ -49,17 +73,28 @@ glm::dvec3 lightDirection(const DirectionalLight& light, const glm::dvec3& eye, 
     const double el = radians(light.elevationDegrees);
     if (light.space == LightSpace::World)
         return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
-    // The view's frame: back towards the eye, right, and up orthogonalised.
-    glm::dvec3 back = eye - target;
-    const double distance = glm::length(back);
-    back = distance > 0.0 ? back / distance : glm::dvec3(0.0, 0.0, 1.0);
-    glm::dvec3 right = glm::cross(viewUp, back);
-    if (glm::length(right) < 1e-12)
-        right =
-            glm::cross(glm::abs(back.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0), back);
-    right = glm::normalize(right);
-    const glm::dvec3 up = glm::cross(back, right);
-    return glm::normalize(std::cos(el) * (std::cos(az) * back + std::sin(az) * right) + std::sin(el) * up);
+    const ViewFrame f = viewFrame(eye, target, viewUp);
+    return glm::normalize(std::cos(el) * (std::cos(az) * f.back + std::sin(az) * f.right) +
+                          std::sin(el) * f.up);
+}
+
+DirectionalLight lightFromDirection(DirectionalLight light, const glm::dvec3& direction,
+                                    const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& viewUp)
+{
+    const double length = glm::length(direction);
+    if (!(length > 0.0))
+        return light;
+    const glm::dvec3 d = direction / length;
+    // Components along the azimuth's zero, its quarter turn, and up.
+    glm::dvec3 c = d;
+    if (light.space == LightSpace::Camera) {
+        const ViewFrame f = viewFrame(eye, target, viewUp);
+        c = {glm::dot(d, f.back), glm::dot(d, f.right), glm::dot(d, f.up)};
+    }
+    light.elevationDegrees = degrees(std::asin(std::clamp(c.z, -1.0, 1.0)));
+    if (std::hypot(c.x, c.y) > 1e-9)
+        light.azimuthDegrees = degrees(std::atan2(c.y, c.x));
+    return light;
 }
 
 } // namespace fur

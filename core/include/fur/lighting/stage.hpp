@@ -69,6 +69,12 @@ Stage defaultStage();
 // towards `target` with `up` (a camera's; lighting sits below rendering).
 glm::dvec3 lightDirection(const DirectionalLight& light, const glm::dvec3& eye, const glm::dvec3& target,
                           const glm::dvec3& up);
+// The inverse: `light` turned (azimuth and elevation in its own space, the
+// rest as it was) so that it comes from `direction` (any length > 0), for
+// the same view. Straight up or down the view's (or the world's) up, where
+// every azimuth is the same light, the azimuth stays as it was.
+DirectionalLight lightFromDirection(DirectionalLight light, const glm::dvec3& direction,
+                                    const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up);
 
 namespace limits {
 constexpr Range kLightAngle{-360.0, 360.0};
