@@ -49,6 +49,10 @@ BrushBar::BrushBar(QWidget* parent) : QWidget(parent)
     m_mirror = new QCheckBox(tr("X mirror"), this);
     m_mirror->setObjectName("brush.mirrorX");
     m_mirror->setToolTip(tr("Paint the mirror image across the mesh's centre plane (x) too"));
+    m_direction = new QCheckBox(tr("Show direction"), this);
+    m_direction->setObjectName("brush.showDirection");
+    m_direction->setToolTip(tr("Draw the combed direction over the surface: a short stroke every few "
+                               "pixels along the direction map"));
     layout->addWidget(new QLabel(tr("Brush"), this));
     layout->addWidget(m_mode);
     layout->addWidget(new QLabel(tr("Radius"), this));
@@ -58,11 +62,13 @@ BrushBar::BrushBar(QWidget* parent) : QWidget(parent)
     layout->addWidget(new QLabel(tr("Falloff"), this));
     layout->addWidget(m_falloff);
     layout->addWidget(m_mirror);
+    layout->addWidget(m_direction);
     showSettings(savedSettings());
     connect(m_mode, &QComboBox::currentIndexChanged, this, &BrushBar::changed);
     for (QDoubleSpinBox* box : {m_radius, m_strength, m_falloff})
         connect(box, &QDoubleSpinBox::valueChanged, this, &BrushBar::changed);
     connect(m_mirror, &QCheckBox::toggled, this, &BrushBar::changed);
+    connect(m_direction, &QCheckBox::toggled, this, &BrushBar::changed);
 }
 
 BrushTool::Settings BrushBar::settings() const
@@ -73,19 +79,21 @@ BrushTool::Settings BrushBar::settings() const
     s.strength = m_strength->value() / 100.0;
     s.falloff = m_falloff->value() / 100.0;
     s.mirrorX = m_mirror->isChecked();
+    s.showDirection = m_direction->isChecked();
     return s;
 }
 
 void BrushBar::showSettings(const BrushTool::Settings& s)
 {
-    const QSignalBlocker blocks[] = {QSignalBlocker(m_mode), QSignalBlocker(m_radius),
+    const QSignalBlocker blocks[] = {QSignalBlocker(m_mode),     QSignalBlocker(m_radius),
                                      QSignalBlocker(m_strength), QSignalBlocker(m_falloff),
-                                     QSignalBlocker(m_mirror)};
+                                     QSignalBlocker(m_mirror),   QSignalBlocker(m_direction)};
     m_mode->setCurrentIndex(std::max(m_mode->findData(int(s.mode)), 0));
     m_radius->setValue(s.radius * 100.0);
     m_strength->setValue(s.strength * 100.0);
     m_falloff->setValue(s.falloff * 100.0);
     m_mirror->setChecked(s.mirrorX);
+    m_direction->setChecked(s.showDirection);
 }
 
 void BrushBar::changed()
@@ -107,6 +115,7 @@ BrushTool::Settings BrushBar::savedSettings()
     s.strength = settings.value("brush/strength", s.strength).toDouble();
     s.falloff = settings.value("brush/falloff", s.falloff).toDouble();
     s.mirrorX = settings.value("brush/mirrorX", s.mirrorX).toBool();
+    s.showDirection = settings.value("brush/showDirection", s.showDirection).toBool();
     return s;
 }
 
@@ -118,6 +127,7 @@ void BrushBar::saveSettings(const BrushTool::Settings& s)
     settings.setValue("brush/strength", s.strength);
     settings.setValue("brush/falloff", s.falloff);
     settings.setValue("brush/mirrorX", s.mirrorX);
+    settings.setValue("brush/showDirection", s.showDirection);
 }
 
 } // namespace furstudio

@@ -1,7 +1,7 @@
 #pragma once
 // The brush's tool bar: paint mode on or off, what the brush does, its
 // radius (a share of the mesh's size), strength and falloff, and the X
-// mirror. Tool settings, not the document's: remembered between runs,
+// mirror, and the direction overlay. Tool settings, not the document's: remembered between runs,
 // never saved into a preset, so they have no undo.
 #include "brush_tool.hpp"
 
@@ -27,6 +27,7 @@ public:
     QDoubleSpinBox* strengthBox() const { return m_strength; }
     QDoubleSpinBox* falloffBox() const { return m_falloff; }
     QCheckBox* mirrorBox() const { return m_mirror; }
+    QCheckBox* directionBox() const { return m_direction; }
 
     // The settings as remembered (QSettings "brush/..."), and remembering them.
     static BrushTool::Settings savedSettings();
@@ -43,6 +44,7 @@ private:
     QDoubleSpinBox* m_strength = nullptr;
     QDoubleSpinBox* m_falloff = nullptr;
     QCheckBox* m_mirror = nullptr;
+    QCheckBox* m_direction = nullptr;
 };
 
 } // namespace furstudio

@@ -1,5 +1,6 @@
 #include "brush_tool.hpp"
 
+#include "direction_overlay.hpp"
 #include "document_controller.hpp"
 #include "viewport.hpp"
 
@@ -94,6 +95,7 @@ BrushTool::BrushTool(DocumentController& controller, Viewport& viewport, QObject
     connect(&viewport, &Viewport::paintReleased, this, &BrushTool::release);
     connect(&viewport, &Viewport::pointerMoved, this, &BrushTool::hover);
     connect(&viewport, &Viewport::pointerLeft, this, &BrushTool::leave);
+    connect(&viewport, &Viewport::frameRendered, this, &BrushTool::refreshDirections);
     // A document replaced under a stroke (Open, New): the stroke was the old one's.
     connect(&controller.document(), &Document::aboutToReset, this, [this] {
         if (m_stroke) {
@@ -109,6 +111,26 @@ void BrushTool::setSettings(const Settings& settings)
     m_settings.radius = std::clamp(std::isfinite(settings.radius) ? settings.radius : 0.1, 1e-4, 1.0);
     m_settings.strength = std::clamp(std::isfinite(settings.strength) ? settings.strength : 0.5, 0.0, 1.0);
     m_settings.falloff = std::clamp(std::isfinite(settings.falloff) ? settings.falloff : 0.5, 0.0, 1.0);
+    m_viewport.update(); // the overlay comes or goes with the next frame
+}
+
+void BrushTool::refreshDirections()
+{
+    if (!m_settings.showDirection || !m_viewport.paintMode() || m_viewport.mesh().indices.empty()) {
+        if (m_directionsShown) {
+            m_directionsShown.reset();
+            m_viewport.setDirectionStrokes({});
+        }
+        return;
+    }
+    Surface& s = surface();
+    const DirectionsShown now{m_viewport.meshProjection(), m_surfaceBuilds, m_viewport.texturesRevision()};
+    if (m_directionsShown && m_directionsShown->projection == now.projection &&
+        m_directionsShown->surfaceBuild == now.surfaceBuild &&
+        m_directionsShown->texturesRevision == now.texturesRevision)
+        return;
+    m_directionsShown = now;
+    m_viewport.setDirectionStrokes(directionStrokes(*s.brush, m_viewport.directionMap(), now.projection));
 }
 
 BrushTool::Surface& BrushTool::surface()
@@ -125,6 +147,7 @@ BrushTool::Surface& BrushTool::surface()
                                        : std::make_unique<fur::BrushSurface>(mesh, pose);
         m_surface.meshRevision = m_viewport.meshRevision();
         m_surface.pose = pose;
+        ++m_surfaceBuilds;
         m_surface.bounds = fur::Bounds();
         for (const glm::dvec3& p : m_surface.brush->picker().positions())
             m_surface.bounds.extend(p);
@@ -271,10 +294,11 @@ void BrushTool::showOutline(const std::optional<Hit>& hit)
     const glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     const glm::dvec3 a = glm::normalize(glm::cross(n, helper)), b = glm::cross(n, a);
     const double r = radiusOn(surface(), m_stroke ? m_stroke->settings : m_settings);
+    const ScreenProjection projection = m_viewport.meshProjection();
     QPolygonF outline;
     for (int i = 0; i < kOutlinePoints; ++i) {
         const double t = 2.0 * glm::pi<double>() * i / kOutlinePoints;
-        if (const auto p = m_viewport.widgetPoint(hit->position + r * (std::cos(t) * a + std::sin(t) * b)))
+        if (const auto p = projection.project(hit->position + r * (std::cos(t) * a + std::sin(t) * b)))
             outline << *p;
     }
     m_viewport.setBrushOutline(outline);

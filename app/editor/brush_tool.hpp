@@ -9,6 +9,7 @@
 // under the cursor on the surface.
 #include "paint_stroke_command.hpp"
 #include "painted_map.hpp"
+#include "screen_projection.hpp"
 
 #include <fur/groom/comb_brush.hpp>
 #include <fur/mesh/bounds.hpp>
@@ -39,10 +40,11 @@ public:
 
     struct Settings {
         Mode mode = Mode::Comb;
-        double radius = 0.1;   // a fraction of the mesh's size (its bounds' diagonal)
-        double strength = 0.5; // [0, 1]: how far each dab goes towards its target
-        double falloff = 0.5;  // [0, 1]: 0 a hard edge, 1 fading from the centre
-        bool mirrorX = false;  // also paints the mirror image across the plane x = the mesh's centre
+        double radius = 0.1;        // a fraction of the mesh's size (its bounds' diagonal)
+        double strength = 0.5;      // [0, 1]: how far each dab goes towards its target
+        double falloff = 0.5;       // [0, 1]: 0 a hard edge, 1 fading from the centre
+        bool mirrorX = false;       // also paints the mirror image across the plane x = the mesh's centre
+        bool showDirection = false; // the direction overlay (direction_overlay.hpp) while painting
         bool operator==(const Settings&) const = default;
     };
 
@@ -91,6 +93,9 @@ private:
     };
 
     Surface& surface(); // the viewport's mesh in its current pose
+    // The direction overlay for the frame the viewport just drew: made again
+    // only when the view, the pose or the maps changed.
+    void refreshDirections();
     std::optional<Hit> pick(const Surface& surface, const QPointF& point) const;
     double radiusOn(const Surface& surface, const Settings& settings) const;
     // A dab at `hit` (and its mirror image), moved by `drag` since the
@@ -102,6 +107,13 @@ private:
     Viewport& m_viewport;
     Settings m_settings;
     Surface m_surface;
+    int m_surfaceBuilds = 0;
+    struct DirectionsShown {
+        ScreenProjection projection;
+        int surfaceBuild = -1;
+        long long texturesRevision = -1;
+    };
+    std::optional<DirectionsShown> m_directionsShown; // none: no overlay drawn
     std::optional<Stroke> m_stroke;
 };
 

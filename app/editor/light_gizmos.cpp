@@ -1,54 +1,22 @@
 #include "light_gizmos.hpp"
 
 #include <glm/geometric.hpp>
-#include <glm/mat4x4.hpp>
-#include <glm/vec4.hpp>
 
 #include <algorithm>
 #include <cmath>
 
 namespace furstudio {
 
-namespace {
-
-glm::dmat4 viewProjection(const GizmoFrame& frame)
-{
-    const double aspect = std::max(frame.size.width(), 1.0) / std::max(frame.size.height(), 1.0);
-    return frame.camera.projection(aspect) * frame.camera.view();
-}
-
-} // namespace
-
 GizmoFrame GizmoFrame::around(const fur::Camera& camera, const QSizeF& size, const glm::dvec3& boundsMin,
                               const glm::dvec3& boundsMax)
 {
     GizmoFrame f;
     f.camera = camera;
-    f.size = size;
+    const double aspect = std::max(size.width(), 1.0) / std::max(size.height(), 1.0);
+    f.projection = ScreenProjection(camera.projection(aspect) * camera.view(), size);
     f.centre = 0.5 * (boundsMin + boundsMax);
     f.radius = std::max(kSphereScale * 0.5 * glm::length(boundsMax - boundsMin), 1e-9);
     return f;
-}
-
-bool GizmoFrame::project(const glm::dvec3& world, QPointF& widget) const
-{
-    const glm::dvec4 clip = viewProjection(*this) * glm::dvec4(world, 1.0);
-    if (!(clip.w > 0.0))
-        return false;
-    widget =
-        QPointF((clip.x / clip.w + 1.0) * 0.5 * size.width(), (1.0 - clip.y / clip.w) * 0.5 * size.height());
-    return true;
-}
-
-void GizmoFrame::ray(const QPointF& widget, glm::dvec3& origin, glm::dvec3& direction) const
-{
-    const glm::dmat4 toWorld = glm::inverse(viewProjection(*this));
-    const double x = 2.0 * widget.x() / std::max(size.width(), 1.0) - 1.0;
-    const double y = 1.0 - 2.0 * widget.y() / std::max(size.height(), 1.0);
-    const glm::dvec4 n = toWorld * glm::dvec4(x, y, -1.0, 1.0);
-    const glm::dvec4 f = toWorld * glm::dvec4(x, y, 1.0, 1.0);
-    origin = glm::dvec3(n) / n.w;
-    direction = glm::normalize(glm::dvec3(f) / f.w - origin);
 }
 
 std::vector<LightGizmo> lightGizmos(const fur::Stage& stage, const GizmoFrame& frame)
@@ -63,8 +31,12 @@ std::vector<LightGizmo> lightGizmos(const fur::Stage& stage, const GizmoFrame& f
         g.direction = fur::lightDirection(l, c.eye, c.target, c.up);
         const glm::dvec3 handle = frame.centre + frame.radius * g.direction;
         const glm::dvec3 tip = frame.centre + (1.0 - kGizmoArrowLength) * frame.radius * g.direction;
-        if (!frame.project(handle, g.handle) || !frame.project(tip, g.tip))
+        const std::optional<QPointF> handleShown = frame.projection.project(handle);
+        const std::optional<QPointF> tipShown = frame.projection.project(tip);
+        if (!handleShown || !tipShown)
             continue;
+        g.handle = *handleShown;
+        g.tip = *tipShown;
         // Behind: the handle is farther from the eye than the sphere's rim.
         g.behind = glm::dot(g.direction, towardsEye) < 0.0;
         const glm::dvec3 shown = glm::clamp(l.colour * std::min(l.intensity, 1.0), 0.0, 1.0);
@@ -95,8 +67,8 @@ int gizmoAt(const std::vector<LightGizmo>& gizmos, const QPointF& point)
 
 glm::dvec3 dragDirection(const GizmoFrame& frame, const QPointF& point, bool front)
 {
-    glm::dvec3 origin, d;
-    frame.ray(point, origin, d);
+    const ScreenProjection::Ray ray = frame.projection.ray(point);
+    const glm::dvec3 origin = ray.origin, d = glm::normalize(ray.direction);
     // |origin + t d - centre| = radius: t² + 2 b t + c = 0.
     const glm::dvec3 o = origin - frame.centre;
     const double b = glm::dot(o, d);

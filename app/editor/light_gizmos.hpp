@@ -4,6 +4,8 @@
 // with an arrow towards the fur; a handle dragged over the sphere turns its
 // light (the handle stays under the pointer). Pure geometry: the viewport
 // draws the gizmos over its frame and hands them its mouse.
+#include "screen_projection.hpp"
+
 #include <fur/lighting/stage.hpp>
 #include <fur/render/camera.hpp>
 
@@ -19,7 +21,7 @@ namespace furstudio {
 // sphere the handles sit on (round the fur's bounds).
 struct GizmoFrame {
     fur::Camera camera;
-    QSizeF size{1.0, 1.0}; // the widget, in pixels
+    ScreenProjection projection; // the world's
     glm::dvec3 centre{0.0};
     double radius = 1.0;
 
@@ -27,11 +29,6 @@ struct GizmoFrame {
     static constexpr double kSphereScale = 0.75;
     static GizmoFrame around(const fur::Camera& camera, const QSizeF& size, const glm::dvec3& boundsMin,
                              const glm::dvec3& boundsMax);
-
-    // Where a world point shows in the widget (nothing behind the eye) and
-    // the ray from the eye through a widget point (unit direction).
-    bool project(const glm::dvec3& world, QPointF& widget) const;
-    void ray(const QPointF& widget, glm::dvec3& origin, glm::dvec3& direction) const;
 };
 
 struct LightGizmo {

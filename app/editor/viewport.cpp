@@ -43,6 +43,17 @@ protected:
         QPainter painter(this);
         painter.setRenderHint(QPainter::Antialiasing);
         paintGizmos(painter);
+        // The comb's directions: light strokes over a dark edge, a dot at the root.
+        const std::vector<QLineF>& strokes = m_viewport->directionStrokes();
+        if (!strokes.empty()) {
+            painter.setPen(QPen(QColor(0, 0, 0, 150), 3.0, Qt::SolidLine, Qt::RoundCap));
+            painter.drawLines(strokes.data(), int(strokes.size()));
+            painter.setPen(QPen(QColor(120, 230, 255, 235), 1.25, Qt::SolidLine, Qt::RoundCap));
+            painter.drawLines(strokes.data(), int(strokes.size()));
+            painter.setPen(QPen(QColor(120, 230, 255, 235), 3.0, Qt::SolidLine, Qt::RoundCap));
+            for (const QLineF& l : strokes)
+                painter.drawPoint(l.p1());
+        }
         // The selected part: a dashed box round it, dark under amber.
         const QRectF selection = m_viewport->selectionRect();
         if (!selection.isEmpty()) {
@@ -178,6 +189,7 @@ void Viewport::setTextures(const fur::MaterialTextures& textures)
 {
     m_textures = textures;
     m_texturesDirty = true;
+    ++m_texturesRevision;
     update();
 }
 
@@ -443,29 +455,20 @@ void Viewport::setPaintMode(bool on)
     update(); // the light gizmos hide while painting
 }
 
-Viewport::Ray Viewport::meshRay(const QPointF& point) const
+ScreenProjection Viewport::meshProjection() const
 {
     const fur::FrameParams params = frameParams();
     const double w = std::max(width(), 1), h = std::max(height(), 1);
-    const glm::dmat4 toMesh =
-        glm::inverse(params.camera.projection(w / h) * params.camera.view() * params.model);
-    // Through the pixel's centre, from the near plane to the far one.
-    const double x = 2.0 * point.x() / w - 1.0, y = 1.0 - 2.0 * point.y() / h;
-    const glm::dvec4 nearPoint = toMesh * glm::dvec4(x, y, -1.0, 1.0);
-    const glm::dvec4 farPoint = toMesh * glm::dvec4(x, y, 1.0, 1.0);
-    const glm::dvec3 a = glm::dvec3(nearPoint) / nearPoint.w, b = glm::dvec3(farPoint) / farPoint.w;
-    return {a, b - a};
+    return ScreenProjection(params.camera.projection(w / h) * params.camera.view() * params.model,
+                            QSizeF(w, h));
 }
 
-std::optional<QPointF> Viewport::widgetPoint(const glm::dvec3& meshPoint) const
+void Viewport::setDirectionStrokes(std::vector<QLineF> strokes)
 {
-    const fur::FrameParams params = frameParams();
-    const double w = std::max(width(), 1), h = std::max(height(), 1);
-    const glm::dvec4 clip =
-        params.camera.projection(w / h) * params.camera.view() * params.model * glm::dvec4(meshPoint, 1.0);
-    if (!(clip.w > 0.0))
-        return std::nullopt;
-    return QPointF((clip.x / clip.w + 1.0) * 0.5 * w, (1.0 - clip.y / clip.w) * 0.5 * h);
+    if (strokes.empty() && m_directionStrokes.empty())
+        return;
+    m_directionStrokes = std::move(strokes);
+    updateOverlay();
 }
 
 void Viewport::setBrushOutline(const QPolygonF& outline)
@@ -479,7 +482,8 @@ void Viewport::setBrushOutline(const QPolygonF& outline)
 void Viewport::updateOverlay()
 {
     m_outlineOverlay->setGeometry(rect());
-    m_outlineOverlay->setVisible(!m_brushOutline.isEmpty() || m_selectedPart >= 0 || !m_gizmos.empty());
+    m_outlineOverlay->setVisible(!m_brushOutline.isEmpty() || m_selectedPart >= 0 || !m_gizmos.empty() ||
+                                 !m_directionStrokes.empty());
     m_outlineOverlay->raise();
     m_outlineOverlay->update();
 }
@@ -536,9 +540,10 @@ QRectF Viewport::selectionRect() const
     if (b.empty())
         return {};
     // Every corner in front of the eye (QRectF::united ignores empty rectangles: by hand).
+    const ScreenProjection projection = meshProjection();
     double left = 1e300, top = 1e300, right = -1e300, bottom = -1e300;
     for (int i = 0; i < 8; ++i)
-        if (const std::optional<QPointF> p = widgetPoint(b.corner(i))) {
+        if (const std::optional<QPointF> p = projection.project(b.corner(i))) {
             left = std::min(left, p->x());
             right = std::max(right, p->x());
             top = std::min(top, p->y());
@@ -607,6 +612,7 @@ void Viewport::updatePaintedRegion(fur::Renderer::PaintableMap which, const fur:
         shown.highDynamicRange = map.highDynamicRange;
         m_paintedRegions.push_back({which, inside});
     }
+    ++m_texturesRevision;
     update();
 }
 

@@ -19,6 +19,7 @@
 
 #include <QColor>
 #include <QElapsedTimer>
+#include <QLineF>
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <QPolygonF>
@@ -118,14 +119,17 @@ public:
     // the light); the viewport reports where, the brush does the rest.
     void setPaintMode(bool on);
     bool paintMode() const { return m_paintMode; }
-    struct Ray {
-        glm::dvec3 origin{0.0}, direction{0.0, 0.0, -1.0};
-    };
-    // The ray from the eye through a point of the widget, in the mesh's own
-    // space (the model's turn undone): where the posed vertices are.
-    Ray meshRay(const QPointF& point) const;
+    using Ray = ScreenProjection::Ray;
+    // The next frame's projection of the mesh's own space (the model's turn
+    // folded in: where the posed vertices are) onto the widget.
+    ScreenProjection meshProjection() const;
+    // The ray from the eye through a point of the widget, in the mesh's own space.
+    Ray meshRay(const QPointF& point) const { return meshProjection().ray(point); }
     // Where a point of the mesh's space shows in the widget; none behind the eye.
-    std::optional<QPointF> widgetPoint(const glm::dvec3& meshPoint) const;
+    std::optional<QPointF> widgetPoint(const glm::dvec3& meshPoint) const
+    {
+        return meshProjection().project(meshPoint);
+    }
     // The part the Outline selected (-1: none), shown by a box round it in
     // this pose, drawn over the frame; the part under a widget point (-1:
     // none); View > Frame Selected: the orbit camera round the selected
@@ -147,6 +151,14 @@ public:
     // As the last frame drew them (empty while hidden) and what for.
     const std::vector<LightGizmo>& lightGizmos() const { return m_gizmos; }
     const GizmoFrame& gizmoFrame() const { return m_gizmoFrame; }
+    // Paint mode's direction overlay (direction_overlay.hpp): strokes in
+    // widget coordinates drawn over the frame (empty: none).
+    void setDirectionStrokes(std::vector<QLineF> strokes);
+    const std::vector<QLineF>& directionStrokes() const { return m_directionStrokes; }
+    // The direction map the frame shows (as painted so far), and a count
+    // bumped whenever the textures the renderer takes change.
+    const fur::Image& directionMap() const { return m_textures.direction; }
+    long long texturesRevision() const { return m_texturesRevision; }
     // The brush's outline in widget coordinates, drawn over the frame (empty: none).
     void setBrushOutline(const QPolygonF& outline);
     void updateOverlay();
@@ -293,6 +305,8 @@ private:
     bool m_paintMode = false;
     bool m_painting = false; // a stroke's button is down
     QPolygonF m_brushOutline;
+    std::vector<QLineF> m_directionStrokes;
+    long long m_texturesRevision = 0;
     QWidget* m_outlineOverlay = nullptr;
     int m_selectedPart = -1;
     bool m_lightGizmosShown = true;

@@ -163,8 +163,9 @@ private slots:
         const std::vector<furstudio::LightGizmo> gizmos = viewport->lightGizmos();
         QCOMPARE(gizmos.size(), 3u);
         const furstudio::GizmoFrame frame = viewport->gizmoFrame();
-        QPointF centre;
-        QVERIFY(frame.project(frame.centre, centre));
+        const std::optional<QPointF> shownCentre = frame.projection.project(frame.centre);
+        QVERIFY(shownCentre);
+        const QPointF centre = *shownCentre;
         // Where the default stage's camera lights come from: the key
         // (-40°, 35°) upper left, the fill (60°, 10°) right and a little up,
         // the rim (170°, 30°) behind the fur; each arrow points inwards.

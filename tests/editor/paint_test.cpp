@@ -8,6 +8,7 @@
 
 #include "brush_bar.hpp"
 #include "brush_tool.hpp"
+#include "direction_overlay.hpp"
 #include "number_control.hpp"
 #include "painted_map.hpp"
 #include "parameter_panel.hpp"
@@ -625,6 +626,58 @@ private slots:
         f.window().action("paint")->setChecked(true);
         QCoreApplication::processEvents();
         QVERIFY(f.window().brushBar()->isVisibleTo(&f.window()));
+    }
+
+    void theDirectionOverlayDrawsTheCombWhereItCombedAndToggles()
+    {
+        QVERIFY(f.window().controller().importMesh("sphere"));
+        f.frame();
+        QCheckBox* show = f.window().brushBar()->directionBox();
+        show->setChecked(true);
+        QVERIFY(brush().settings().showDirection);
+        f.frame();
+        // Leopard combs nothing: no direction map, no strokes.
+        QVERIFY(viewport().directionStrokes().empty());
+
+        // Combed to the right across the middle: under the stroke the overlay
+        // points right in the view; well above and below it, nothing bends.
+        useBrush(BrushTool::Mode::Comb, 0.12, 1.0);
+        stroke(centre() + QPointF(-60, 0), centre() + QPointF(60, 0));
+        f.frame();
+        const std::vector<QLineF> strokes = viewport().directionStrokes();
+        int under = 0;
+        for (const QLineF& l : strokes) {
+            const QPointF offset = l.p1() - centre();
+            if (std::abs(offset.x()) < 30 && std::abs(offset.y()) < 30) {
+                ++under;
+                QVERIFY2(l.dx() > 0.9 * l.length() && l.length() > 0.5 * furstudio::kDirectionLength,
+                         qPrintable(QString("%1,%2 %3").arg(l.dx()).arg(l.dy()).arg(l.length())));
+            }
+            QVERIFY2(std::abs(offset.y()) < 100, qPrintable(QString::number(offset.y())));
+        }
+        QVERIFY2(under >= 4, qPrintable(QString::number(under)));
+
+        // Undo takes the comb away, and the overlay with it.
+        f.document().undoStack()->undo();
+        f.frame();
+        for (const QLineF& l : viewport().directionStrokes())
+            QVERIFY(l.length() < furstudio::kDirectionShortest * 2);
+        f.document().undoStack()->redo();
+        f.frame();
+        QCOMPARE(viewport().directionStrokes().size(), strokes.size());
+
+        // Off, or out of paint mode: none; on again, back.
+        show->setChecked(false);
+        f.frame();
+        QVERIFY(viewport().directionStrokes().empty());
+        show->setChecked(true);
+        f.window().action("paint")->setChecked(false);
+        f.frame();
+        QVERIFY(viewport().directionStrokes().empty());
+        f.window().action("paint")->setChecked(true);
+        f.frame();
+        QCOMPARE(viewport().directionStrokes().size(), strokes.size());
+        show->setChecked(false); // the setting is remembered: leave it as found
     }
 
     void theBrushBarRemembersItsSettings()

@@ -69,6 +69,35 @@ BrushSurface::BrushSurface(const Mesh& mesh, std::vector<glm::dvec3> positions,
         throw Error::at("comb brush", "surface", "positions, normals, tangents and UVs differ in count");
 }
 
+std::optional<glm::dvec3> BrushSurface::tangentAt(const std::uint32_t* v, const glm::dvec3& b,
+                                                  const glm::dvec3& normal) const
+{
+    glm::dvec3 tangent(0.0);
+    for (int k = 0; k < 3; ++k)
+        tangent += b[k] * glm::dvec3(m_tangents[v[k]]);
+    tangent -= normal * glm::dot(normal, tangent);
+    const double length = glm::length(tangent);
+    if (!(length > 1e-12))
+        return std::nullopt;
+    return tangent / length;
+}
+
+BrushSurface::Frame BrushSurface::frameAt(const PickHit& hit) const
+{
+    const std::uint32_t* v = &m_picker.indices()[hit.triangle * 3];
+    Frame f;
+    for (int k = 0; k < 3; ++k)
+        f.uv += hit.barycentric[k] * glm::dvec2(m_uvs[v[k]]);
+    f.normal = normalAt(hit);
+    const std::optional<glm::dvec3> tangent = tangentAt(v, hit.barycentric, f.normal);
+    if (!tangent)
+        return f;
+    f.tangent = *tangent;
+    f.bitangent = glm::cross(f.normal, f.tangent) * (m_tangents[v[0]].w < 0.0f ? -1.0 : 1.0);
+    f.valid = true;
+    return f;
+}
+
 glm::dvec3 BrushSurface::normalAt(const PickHit& hit) const
 {
     const std::vector<std::uint32_t>& idx = m_picker.indices();
@@ -169,14 +198,10 @@ MapPatch CombBrush::dab(Image& map, const BrushSurface& surface, const glm::dvec
                 Touched texel{x, y, weight, {}, {}};
                 if (comb) {
                     normal = glm::normalize(normal);
-                    glm::dvec3 tangent(0.0);
-                    for (int k = 0; k < 3; ++k)
-                        tangent += (k == 0 ? b0 : k == 1 ? b1 : b2) * glm::dvec3(surface.m_tangents[v[k]]);
-                    tangent -= normal * glm::dot(normal, tangent);
-                    const double length = glm::length(tangent);
-                    if (!(length > 1e-12))
+                    const std::optional<glm::dvec3> tangent = surface.tangentAt(v, {b0, b1, b2}, normal);
+                    if (!tangent)
                         continue;
-                    texel.tangent = tangent / length;
+                    texel.tangent = *tangent;
                     texel.bitangent =
                         glm::cross(normal, texel.tangent) * (surface.m_tangents[v[0]].w < 0.0f ? -1.0 : 1.0);
                 }

@@ -11,9 +11,11 @@
 #include <fur/mesh/mesh_picker.hpp>
 #include <fur/mesh/pose.hpp>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <optional>
 #include <vector>
 
 namespace fur {
@@ -56,9 +58,24 @@ public:
     // The interpolated, unit normal of a picked point.
     glm::dvec3 normalAt(const PickHit& hit) const;
 
+    // A picked point's UV and tangent frame as the comb writes a direction
+    // in it: the unit normal interpolated, the tangent interpolated and made
+    // orthogonal to it, the bitangent cross(N, T) times the triangle's first
+    // corner's handedness. `valid` is false where the tangent vanishes.
+    struct Frame {
+        glm::dvec2 uv{0.0};
+        glm::dvec3 normal{0.0, 0.0, 1.0}, tangent{1.0, 0.0, 0.0}, bitangent{0.0, 1.0, 0.0};
+        bool valid = false;
+    };
+    Frame frameAt(const PickHit& hit) const;
+
 private:
     friend class CombBrush;
     BrushSurface(const Mesh& mesh, PosedSurface posed);
+    // The tangent at barycentric `b` of the triangle with vertices `v`, made
+    // orthogonal to the unit `normal` and unit; none where it vanishes.
+    std::optional<glm::dvec3> tangentAt(const std::uint32_t* v, const glm::dvec3& b,
+                                        const glm::dvec3& normal) const;
     std::vector<glm::vec2> m_uvs;
     std::vector<glm::dvec3> m_normals;
     std::vector<glm::vec4> m_tangents;
