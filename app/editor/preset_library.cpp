@@ -40,6 +40,16 @@ QImage withShadingBadge(QImage image, bool lit)
     painter.drawText(at, Qt::AlignCenter, text);
     return image;
 }
+
+// Shown until an item's thumbnail is drawn: every item has an icon of the
+// thumbnails' size from the start, so the grid is laid out once, evenly (an
+// item laid out by its name alone kept that place when its icon came).
+QIcon placeholderIcon()
+{
+    QPixmap pixmap(kIconSize, kIconSize);
+    pixmap.fill(QColor(70, 70, 70));
+    return QIcon(pixmap);
+}
 } // namespace
 
 PresetLibrary::PresetLibrary(QWidget* parent)
@@ -54,6 +64,7 @@ PresetLibrary::PresetLibrary(QWidget* parent)
     m_list->setGridSize(QSize(kIconSize + 24, kIconSize + 34));
     m_list->setResizeMode(QListView::Adjust);
     m_list->setMovement(QListView::Static);
+    m_list->setUniformItemSizes(true);
     m_list->setWordWrap(true);
     auto* folderButton = new QPushButton(tr("Folder…"), this);
     folderButton->setToolTip(tr("Choose the folder of your own presets"));
@@ -114,6 +125,7 @@ void PresetLibrary::refresh()
         item->setData(KindRole, Builtin);
         item->setData(SourceRole, QString::fromStdString(b.id));
         item->setToolTip(tr("Built-in preset %1").arg(QString::fromStdString(b.name)));
+        item->setIcon(placeholderIcon());
         m_pending << item;
     }
     m_folderLabel->setText(m_folder.isEmpty() ? tr("No user folder") : m_folder);
@@ -124,6 +136,7 @@ void PresetLibrary::refresh()
             item->setData(KindRole, File);
             item->setData(SourceRole, file.absoluteFilePath());
             item->setToolTip(file.absoluteFilePath());
+            item->setIcon(placeholderIcon());
             m_pending << item;
         }
     }

@@ -23,6 +23,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMimeData>
+#include <QSet>
 #include <QSettings>
 #include <QTest>
 #include <QUrl>
@@ -311,6 +312,19 @@ private slots:
         QCOMPARE(list->count(), int(fur::builtinPresets().size()));
         for (int i = 0; i < list->count(); ++i)
             QVERIFY(!list->item(i)->icon().isNull());
+        // An even grid: the items of a column share their left edge, those of
+        // a row their top, whatever the length of their names (an item laid
+        // out before its thumbnail came once kept a place of its name's width).
+        QCoreApplication::processEvents();
+        QSet<int> lefts, tops;
+        for (int i = 0; i < list->count(); ++i) {
+            const QRect r = list->visualItemRect(list->item(i));
+            lefts.insert(r.left());
+            tops.insert(r.top());
+        }
+        const int columns = int(lefts.size());
+        QVERIFY2(columns >= 1 && columns <= 3, qPrintable(QString::number(columns)));
+        QCOMPARE(int(tops.size()), (list->count() + columns - 1) / columns);
         // Lit and unlit marked; the filter shows the names holding its text.
         const auto lit = [&](const char* name) {
             return list->findItems(name, Qt::MatchExactly).front()->data(furstudio::PresetLibrary::kLitRole);
