@@ -52,6 +52,11 @@ SceneBar::SceneBar(Viewport& viewport, QWidget* parent) : QWidget(parent), m_vie
     m_loop = new QCheckBox(tr("Loop"), this);
     m_loop->setObjectName("loop");
     m_loop->setChecked(true);
+    m_follow = new QCheckBox(tr("Follow"), this);
+    m_follow->setObjectName("follow");
+    m_follow->setToolTip(tr("The camera follows the character as the clip moves it (remembered)"));
+    m_follow->setChecked(QSettings().value("viewport/cameraFollow", false).toBool());
+    m_viewport.setCameraFollow(m_follow->isChecked());
 
     m_scaleMode = new QComboBox(this);
     m_scaleMode->setObjectName("furScaleMode");
@@ -74,6 +79,7 @@ SceneBar::SceneBar(Viewport& viewport, QWidget* parent) : QWidget(parent), m_vie
     row->addWidget(m_time);
     row->addWidget(m_speed);
     row->addWidget(m_loop);
+    row->addWidget(m_follow);
     row->addSpacing(16);
     row->addWidget(new QLabel(tr("Fur scale"), this));
     row->addWidget(m_scaleMode);
@@ -91,6 +97,10 @@ SceneBar::SceneBar(Viewport& viewport, QWidget* parent) : QWidget(parent), m_vie
     });
     connect(m_speed, &QDoubleSpinBox::valueChanged, &m_viewport, &Viewport::setClipSpeed);
     connect(m_loop, &QCheckBox::toggled, &m_viewport, &Viewport::setClipLoop);
+    connect(m_follow, &QCheckBox::toggled, this, [this](bool on) {
+        QSettings().setValue("viewport/cameraFollow", on);
+        m_viewport.setCameraFollow(on);
+    });
     connect(&m_viewport, &Viewport::clipTimeChanged, this, &SceneBar::showClipTime);
     connect(&m_viewport, &Viewport::clipPlayingChanged, this, [this](bool playing) {
         QSignalBlocker block(m_play);
@@ -152,7 +162,7 @@ void SceneBar::clipChosen(int index)
         m_play->setChecked(false);
         m_play->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
     }
-    for (QWidget* w : std::initializer_list<QWidget*>{m_play, m_scrub, m_speed, m_loop})
+    for (QWidget* w : std::initializer_list<QWidget*>{m_play, m_scrub, m_speed, m_loop, m_follow})
         w->setEnabled(clip);
     showClipTime(0.0);
 }

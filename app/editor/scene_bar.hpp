@@ -1,6 +1,6 @@
 #pragma once
 // The preview scene's tool bar under the viewport: the animation timeline
-// (clip, play/pause, scrub, speed, loop) for an animated glTF mesh, and the
+// (clip, play/pause, scrub, speed, loop, camera follow) for an animated glTF mesh, and the
 // fur scale (fit, real size or a value: mesh units per preset unit). Both
 // belong to the preview, never to the preset: the fur scale is remembered
 // per mesh in the settings.
@@ -36,6 +36,7 @@ public:
     QSlider* scrubber() const { return m_scrub; }
     QDoubleSpinBox* speedBox() const { return m_speed; }
     QCheckBox* loopBox() const { return m_loop; }
+    QCheckBox* followBox() const { return m_follow; }
     QComboBox* furScaleMode() const { return m_scaleMode; }
     QDoubleSpinBox* furScaleValue() const { return m_scaleValue; }
 
@@ -59,6 +60,7 @@ private:
     QLabel* m_time = nullptr;
     QDoubleSpinBox* m_speed = nullptr;
     QCheckBox* m_loop = nullptr;
+    QCheckBox* m_follow = nullptr;
     QComboBox* m_scaleMode = nullptr;
     QDoubleSpinBox* m_scaleValue = nullptr;
 };

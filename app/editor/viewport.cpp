@@ -209,6 +209,7 @@ void Viewport::setMesh(const fur::ImportedMesh& mesh, bool demoBox)
     m_clip = -1;
     m_clipPlaying = false;
     m_clipBase = 0.0;
+    m_followAnchor.reset();
     m_furScale = fur::defaultFurScale(m_mesh);
     m_furScaleValue = m_furScale.resolve(m_mesh, m_bareParts);
     updateTicking();
@@ -239,8 +240,32 @@ void Viewport::setFurScale(const fur::FurScale& scale)
     update();
 }
 
+void Viewport::setCameraFollow(bool on)
+{
+    m_cameraFollow = on;
+    m_followAnchor.reset(); // following starts from where the camera is
+    update();
+}
+
+void Viewport::followClip()
+{
+    if (!m_cameraFollow || m_clip < 0 || m_mode != CameraMode::Orbit || m_frameOnNextPaint) {
+        m_followAnchor.reset();
+        return;
+    }
+    const fur::FrameParams params = frameParams();
+    const fur::Bounds furred = fur::furredBounds(m_mesh, m_bareParts, params.pose).transformed(params.model);
+    if (furred.empty())
+        return;
+    const glm::dvec3 centre = furred.centre();
+    if (m_followAnchor)
+        m_orbit.target += centre - *m_followAnchor;
+    m_followAnchor = centre;
+}
+
 void Viewport::setClip(int clip)
 {
+    m_followAnchor.reset();
     m_clip = clip >= 0 && std::size_t(clip) < m_rig.clips.size() ? clip : -1;
     m_clipBase = 0.0;
     m_clipClock.restart();
@@ -735,6 +760,7 @@ void Viewport::paintGL()
         }
         const bool preview =
             m_interacting && m_fullFrameMs > m_interactiveFrameMs && target.width > 1 && target.height > 1;
+        followClip();
         const fur::FrameParams params = frameParams();
         if (preview) {
             // Half the resolution while the user moves: drawn smaller, scaled up.

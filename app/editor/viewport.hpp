@@ -73,6 +73,13 @@ public:
     void setClipLoop(bool loop);
     bool clipLoop() const { return m_clipLoop; }
 
+    // Camera follow: while on and a clip poses the mesh, the orbit camera's
+    // target moves as the furred parts' posed bounds' centre moves, frame to
+    // frame (a clip that walks the character away keeps it in view); the
+    // user's orbit, pan and zoom stay, relative to it.
+    void setCameraFollow(bool on);
+    bool cameraFollow() const { return m_cameraFollow; }
+
     // The current mesh's parts without fur (FrameParams::bareParts), sorted.
     void setBareParts(const std::vector<std::uint32_t>& bare);
     const std::vector<std::uint32_t>& bareParts() const { return m_bareParts; }
@@ -253,6 +260,8 @@ private:
     // The fur's bounds with the mesh in `pose`, carried by `model`.
     fur::Bounds worldFurBounds(const glm::dmat4& model, const fur::Pose& pose) const;
     void reportError(const QString& message);
+    // Camera follow's step before a frame: the target moved with the fur.
+    void followClip();
     // The gizmos for the frame just drawn with `params` (none while hidden).
     void updateGizmos(const fur::FrameParams& params);
 
@@ -296,6 +305,8 @@ private:
     int m_clip = -1;
     bool m_clipPlaying = false;
     bool m_clipLoop = true;
+    bool m_cameraFollow = false;
+    std::optional<glm::dvec3> m_followAnchor; // the centre the target last moved with
     double m_clipSpeed = 1.0;
     double m_clipBase = 0.0; // clip seconds when its clock last (re)started
     QElapsedTimer m_clipClock;

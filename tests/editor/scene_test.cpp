@@ -104,6 +104,62 @@ private slots:
         QCOMPARE(f.frame(), rest);
     }
 
+    void cameraFollowKeepsAClipThatMovesTheCharacterInView()
+    {
+        QSettings().remove("viewport/cameraFollow");
+        f.freeze();
+        QVERIFY(!importTube().isEmpty());
+        bar().clipChooser()->setCurrentIndex(3); // Hop: up by 0.5 at half a second (a step)
+        QVERIFY(bar().followBox()->isEnabled());
+        // The fur's middle row in the image, as the centroid of its pixels.
+        const auto furRow = [&](const QImage& image) {
+            double sum = 0.0, count = 0.0;
+            const QRgb background = viewport().background().rgb();
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x)
+                    if (image.pixel(x, y) != background) {
+                        sum += y;
+                        count += 1.0;
+                    }
+            return count > 0.0 ? sum / count : -1.0;
+        };
+        const auto at = [&](double seconds) {
+            bar().scrubber()->setValue(int(std::lround(seconds * furstudio::SceneBar::kScrubSteps)));
+            return f.frame();
+        };
+        // Without follow the hop moves the fur up the image.
+        const double restRow = furRow(at(0.25));
+        QCOMPARE(viewport().clipTime(), 0.25); // the clip lasts 1 s
+        const double hopRow = furRow(at(0.75));
+        const double unfollowed = restRow - hopRow;
+        QVERIFY2(unfollowed > 10.0, qPrintable(QString::number(unfollowed)));
+
+        // With it the target moves as the furred parts' centre does, and the
+        // fur stays where it was in the image.
+        at(0.25);
+        bar().followBox()->setChecked(true);
+        QCOMPARE(QSettings().value("viewport/cameraFollow").toBool(), true);
+        f.frame();
+        const glm::dvec3 target = viewport().orbitCamera().target;
+        const auto centre = [&] {
+            const fur::FrameParams p = viewport().frameParams();
+            return fur::furredBounds(viewport().mesh(), viewport().bareParts(), p.pose)
+                .transformed(p.model)
+                .centre();
+        };
+        const glm::dvec3 before = centre();
+        const double followedRest = furRow(f.frame());
+        const double followedHop = furRow(at(0.75));
+        const glm::dvec3 moved = viewport().orbitCamera().target - target;
+        const glm::dvec3 expected = centre() - before;
+        QVERIFY2(expected.y > 0.1, qPrintable(QString::number(expected.y)));
+        QVERIFY(glm::length(moved - expected) < 1e-9);
+        QVERIFY2(std::abs(followedRest - followedHop) < 0.2 * unfollowed,
+                 qPrintable(QString("%1 against %2").arg(followedRest - followedHop).arg(unfollowed)));
+        bar().followBox()->setChecked(false);
+        QSettings().remove("viewport/cameraFollow");
+    }
+
     void playPausesAndLoopsOrHoldsAtTheEnd()
     {
         f.freeze();
