@@ -435,6 +435,7 @@ void MainWindow::createDocks()
     connect(m_outline, &OutlinePanel::barePartsChanged, this, &MainWindow::applyBareParts);
     // One selected part between the Outline and the viewport.
     connect(m_outline, &OutlinePanel::selectedPartChanged, m_viewport, &Viewport::setSelectedPart);
+    connect(m_outline, &OutlinePanel::isolateToggled, m_viewport, &Viewport::setIsolating);
     connect(m_viewport, &Viewport::partClicked, this, [this](int part) {
         m_outline->selectPart(part);
         m_viewport->setSelectedPart(part);

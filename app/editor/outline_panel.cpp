@@ -35,13 +35,19 @@ OutlinePanel::OutlinePanel(QWidget* parent) : QWidget(parent)
     m_all->setToolTip(tr("Fur on every part"));
     m_none = new QPushButton(tr("None"), this);
     m_none->setToolTip(tr("Fur on no part: each shows its material's base colour"));
+    m_isolate = new QPushButton(tr("Isolate"), this);
+    m_isolate->setCheckable(true);
+    m_isolate->setToolTip(
+        tr("Show the selected part alone in the viewport (every part while none is selected)"));
     buttons->addWidget(m_all);
     buttons->addWidget(m_none);
+    buttons->addWidget(m_isolate);
     buttons->addStretch(1);
     layout->addLayout(buttons);
     connect(m_tree, &QTreeWidget::itemChanged, this, [this] { emit barePartsChanged(bareParts()); });
     connect(m_tree, &QTreeWidget::itemSelectionChanged, this,
             [this] { emit selectedPartChanged(selectedPart()); });
+    connect(m_isolate, &QPushButton::toggled, this, &OutlinePanel::isolateToggled);
     connect(m_all, &QPushButton::clicked, this, [this] { checkAll(true); });
     connect(m_none, &QPushButton::clicked, this, [this] { checkAll(false); });
 }

@@ -4,8 +4,8 @@
 // without fur shows its material's base colour. The choice belongs to the
 // preview, not the preset: it is remembered per mesh in the settings. The
 // selected part is highlighted in the viewport (a click there selects one
-// too) and View > Frame Selected frames it; All and None put fur on every
-// part or on none.
+// too) and View > Frame Selected frames it; Isolate shows it alone in the
+// viewport; All and None put fur on every part or on none.
 #include <fur/mesh/mesh.hpp>
 
 #include <QWidget>
@@ -33,10 +33,12 @@ public:
     void selectPart(int part);
     QPushButton* allButton() const { return m_all; }
     QPushButton* noneButton() const { return m_none; }
+    QPushButton* isolateButton() const { return m_isolate; }
 
 signals:
     void barePartsChanged(const std::vector<std::uint32_t>& bare);
     void selectedPartChanged(int part); // by the user: -1 for none
+    void isolateToggled(bool on);
 
 private:
     void checkAll(bool fur);
@@ -44,6 +46,7 @@ private:
     QTreeWidget* m_tree = nullptr;
     QPushButton* m_all = nullptr;
     QPushButton* m_none = nullptr;
+    QPushButton* m_isolate = nullptr;
 };
 
 } // namespace furstudio

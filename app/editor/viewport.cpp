@@ -198,7 +198,7 @@ void Viewport::setMesh(const fur::ImportedMesh& mesh, bool demoBox)
     m_mesh = mesh.mesh;
     m_meshBounds = m_mesh.bounds();
     ++m_meshRevision;
-    m_selectedPart = -1;
+    m_selectedPart = -1; // and with it any isolation
     updateOverlay();
     m_rig = mesh.rig;
     m_bareParts = fur::defaultBareParts(m_mesh); // the host may choose others (setBareParts)
@@ -453,6 +453,7 @@ fur::FrameParams Viewport::frameParams() const
     fur::poseFrame(params, m_rig, m_clip, clipTime(), m_preset,
                    m_clipLoop ? fur::Rig::Playback::Loop : fur::Rig::Playback::Hold);
     params.bareParts = m_bareParts;
+    params.hiddenParts = hiddenParts();
     params.furScale = m_furScaleValue;
     if (m_mode == CameraMode::Demo) {
         params.camera = fur::demoCamera();
@@ -551,17 +552,35 @@ void Viewport::setSelectedPart(int part)
 {
     m_selectedPart = part >= 0 && std::size_t(part) < m_mesh.parts.size() ? part : -1;
     updateOverlay();
+    if (m_isolating)
+        update(); // another part shown alone
+}
+
+void Viewport::setIsolating(bool on)
+{
+    m_isolating = on;
+    update();
+}
+
+std::vector<std::uint32_t> Viewport::partsBut(int part) const
+{
+    std::vector<std::uint32_t> others;
+    for (std::uint32_t p = 0; p < m_mesh.parts.size(); ++p)
+        if (int(p) != part)
+            others.push_back(p);
+    return others;
+}
+
+std::vector<std::uint32_t> Viewport::hiddenParts() const
+{
+    return m_isolating && m_selectedPart >= 0 ? partsBut(m_selectedPart) : std::vector<std::uint32_t>{};
 }
 
 QRectF Viewport::selectionRect() const
 {
     if (m_selectedPart < 0 || std::size_t(m_selectedPart) >= m_mesh.parts.size())
         return {};
-    std::vector<std::uint32_t> others;
-    for (std::uint32_t p = 0; p < m_mesh.parts.size(); ++p)
-        if (int(p) != m_selectedPart)
-            others.push_back(p);
-    const fur::Bounds b = fur::furredBounds(m_mesh, others, frameParams().pose);
+    const fur::Bounds b = fur::furredBounds(m_mesh, partsBut(m_selectedPart), frameParams().pose);
     if (b.empty())
         return {};
     // Every corner in front of the eye (QRectF::united ignores empty rectangles: by hand).
@@ -589,29 +608,27 @@ int Viewport::partAt(const QPointF& point) const
         positions.assign(m_mesh.positions.begin(), m_mesh.positions.end());
     else
         positions = fur::poseSurface(m_mesh, params.pose).positions;
-    const fur::MeshPicker picker(std::move(positions), m_mesh.indices);
+    // The parts drawn, each triangle's part beside it (hidden ones are not there to click).
+    std::vector<std::uint32_t> indices;
+    std::vector<int> partOf;
+    for (std::size_t p = 0; p < m_mesh.parts.size(); ++p) {
+        if (std::binary_search(params.hiddenParts.begin(), params.hiddenParts.end(), std::uint32_t(p)))
+            continue;
+        const fur::MeshPart& part = m_mesh.parts[p];
+        indices.insert(indices.end(), m_mesh.indices.begin() + part.firstIndex,
+                       m_mesh.indices.begin() + part.firstIndex + part.indexCount);
+        partOf.insert(partOf.end(), part.indexCount / 3, int(p));
+    }
+    const fur::MeshPicker picker(std::move(positions), indices);
     const Ray ray = meshRay(point);
     const std::optional<fur::PickHit> hit = picker.pick(ray.origin, ray.direction);
-    if (!hit)
-        return -1;
-    const std::size_t index = std::size_t(hit->triangle) * 3;
-    for (std::size_t p = 0; p < m_mesh.parts.size(); ++p)
-        if (index >= m_mesh.parts[p].firstIndex &&
-            index < m_mesh.parts[p].firstIndex + m_mesh.parts[p].indexCount)
-            return int(p);
-    return -1;
+    return hit ? partOf[hit->triangle] : -1;
 }
 
 void Viewport::frameSelected()
 {
     const fur::FrameParams params = frameParams();
-    std::vector<std::uint32_t> bare = m_bareParts;
-    if (m_selectedPart >= 0) {
-        bare.clear();
-        for (std::uint32_t p = 0; p < m_mesh.parts.size(); ++p)
-            if (int(p) != m_selectedPart)
-                bare.push_back(p);
-    }
+    const std::vector<std::uint32_t> bare = m_selectedPart >= 0 ? partsBut(m_selectedPart) : m_bareParts;
     const fur::Bounds surface = fur::furredBounds(m_mesh, bare, params.pose);
     const fur::Bounds around =
         m_renderer && !m_meshDirty ? m_renderer->furBoundsAround(surface, m_furScaleValue) : surface;

@@ -144,6 +144,12 @@ public:
     void setSelectedPart(int part);
     int selectedPart() const { return m_selectedPart; }
     QRectF selectionRect() const; // widget coordinates; empty when nothing is selected
+    // Isolate (the Outline's): while on, only the selected part is drawn
+    // (FrameParams::hiddenParts holds the others; with none selected, all
+    // are drawn) and a click picks among the parts drawn.
+    void setIsolating(bool on);
+    bool isolating() const { return m_isolating; }
+    std::vector<std::uint32_t> hiddenParts() const;
     int partAt(const QPointF& point) const;
     void frameSelected();
     // Light gizmos (light_gizmos.hpp): over a lit preset's frame, outside
@@ -257,6 +263,8 @@ private:
     fur::RenderTarget drawTarget() const;   // where the renderer draws: renderTarget() or m_msaa
     void prepareMultisampling(const fur::RenderTarget& target);
     double measureMultisampleCost(const fur::RenderTarget& target);
+    // Every part of the mesh but `part`, sorted.
+    std::vector<std::uint32_t> partsBut(int part) const;
     // The fur's bounds with the mesh in `pose`, carried by `model`.
     fur::Bounds worldFurBounds(const glm::dmat4& model, const fur::Pose& pose) const;
     void reportError(const QString& message);
@@ -320,6 +328,7 @@ private:
     long long m_texturesRevision = 0;
     QWidget* m_outlineOverlay = nullptr;
     int m_selectedPart = -1;
+    bool m_isolating = false;
     bool m_lightGizmosShown = true;
     int m_selectedLight = 0;
     int m_draggedLight = -1; // a gizmo's drag: its light

@@ -268,6 +268,49 @@ private slots:
         QVERIFY(outline.bareParts().empty());
     }
 
+    void isolateShowsTheSelectedPartAloneAndClicksPickAmongTheShownParts()
+    {
+        f.freeze();
+        const QString stand = f.path("stand.gltf");
+        furtest::CylinderOptions withPlatform;
+        withPlatform.platform = true;
+        furtest::writeBendingCylinder(stand.toStdString(), withPlatform);
+        QVERIFY(f.window().controller().importMesh(stand));
+        const fur::Mesh& mesh = viewport().mesh();
+        const int platform = mesh.parts[0].node == "Platform" ? 0 : 1, tube = 1 - platform;
+        furstudio::OutlinePanel& outline = *f.window().outline();
+        const QImage both = f.frame();
+        const std::optional<QPointF> onTube =
+            viewport().widgetPoint(fur::furredBounds(mesh, {std::uint32_t(platform)}).centre());
+        QVERIFY(onTube);
+        QCOMPARE(viewport().partAt(*onTube), tube);
+
+        // The platform selected and isolated: the tube is hidden, in the
+        // frame and to the mouse.
+        outline.tree()->topLevelItem(platform)->setSelected(true);
+        outline.isolateButton()->click();
+        QVERIFY(viewport().isolating());
+        QCOMPARE(viewport().frameParams().hiddenParts, std::vector<std::uint32_t>{std::uint32_t(tube)});
+        const QImage platformAlone = f.frame();
+        QVERIFY(platformAlone != both);
+        QVERIFY(viewport().partAt(*onTube) != tube);
+        // The tube selected instead: it alone.
+        outline.tree()->setCurrentItem(outline.tree()->topLevelItem(tube));
+        QCOMPARE(viewport().frameParams().hiddenParts, std::vector<std::uint32_t>{std::uint32_t(platform)});
+        QCOMPARE(viewport().partAt(*onTube), tube);
+        const QImage tubeAlone = f.frame();
+        QVERIFY(tubeAlone != both && tubeAlone != platformAlone);
+        // Nothing selected, or isolate off: every part, the first image again.
+        QTest::mouseClick(&viewport(), Qt::LeftButton, {}, QPoint(2, 2));
+        QCOMPARE(viewport().selectedPart(), -1);
+        QVERIFY(viewport().frameParams().hiddenParts.empty());
+        QCOMPARE(f.frame(), both);
+        outline.tree()->topLevelItem(tube)->setSelected(true);
+        outline.isolateButton()->click();
+        QVERIFY(!viewport().isolating());
+        QVERIFY(viewport().frameParams().hiddenParts.empty());
+    }
+
     void aCharactersPlatformIsBareByDefaultAndTheFitGoesByTheBody()
     {
         f.freeze();

@@ -97,6 +97,45 @@ TEST_F(FurParts, TheChoiceArrangesTheIndicesOnceAndNoPartMeansNoShells)
     EXPECT_THROW(render(f, 64, 64), fur::Error);
 }
 
+TEST_F(FurParts, AHiddenPartIsNotDrawnAtAllAsInTheReference)
+{
+    const fur::ImportedMesh im = fur::importGltf(furtest::writeTowerOnGround(m_dir.file("scene.gltf")));
+    const fur::Preset preset = *fur::findBuiltinPreset("silky-fur");
+    load(preset, im.mesh);
+    fur::FrameParams f = view(preset, im.mesh);
+    f.bareParts = {1};
+    fur::FrameStats withFloor;
+    const fur::Image shown = render(f, 200, 200, &withFloor);
+    // The floor hidden: its corner is the background, the tower as the reference draws it.
+    f.hiddenParts = {1};
+    fur::FrameStats stats;
+    const fur::Image tower = render(f, 200, 200, &stats);
+    EXPECT_EQ(stats.triangles, withFloor.triangles - 2); // the floor's two, nothing else
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(tower.at(100, 155, c), f.background[c], 1.0 / 255.0) << c;
+    const fur::Image cpu =
+        fur::renderReference(preset, im.mesh, fur::loadMaterialTextures(preset.textures, ""), f, 200, 200);
+    const double psnr = fur::compareImages(tower, cpu).psnr;
+    std::cout << "[ psnr     ] the tower with its floor hidden: " << psnr << " dB\n";
+    EXPECT_GE(psnr, fur::kReferenceMatchDb);
+    // The tower hidden instead: the floor alone, no shells.
+    f.hiddenParts = {0};
+    render(f, 200, 200, &stats);
+    EXPECT_EQ(stats.triangles, 2u);
+    // Both: nothing but the background.
+    f.hiddenParts = {0, 1};
+    const fur::Image none = render(f, 200, 200, &stats);
+    EXPECT_EQ(stats.triangles, 0u);
+    for (int y = 0; y < none.height; y += 7)
+        for (int x = 0; x < none.width; x += 7)
+            EXPECT_NEAR(none.at(x, y, 1), f.background.g, 1.0 / 255.0);
+    // Shown again: the first image exactly; a part that does not exist is refused.
+    f.hiddenParts.clear();
+    EXPECT_EQ(furtest::maxAbsDifference(render(f, 200, 200), shown), 0.0);
+    f.hiddenParts = {2};
+    EXPECT_THROW(render(f, 64, 64), fur::Error);
+}
+
 namespace {
 
 // The preset's textures with the mesh's colours the frame shows.

@@ -78,11 +78,11 @@ void appendPart(std::vector<std::uint32_t>& out, const Mesh& mesh, const MeshPar
                mesh.indices.begin() + part.firstIndex + part.indexCount);
 }
 
-void validateBareParts(const Mesh& mesh, const std::vector<std::uint32_t>& bare)
+void validateParts(const Mesh& mesh, const std::vector<std::uint32_t>& bare, const char* what)
 {
     for (std::size_t i = 0; i < bare.size(); ++i)
         if (bare[i] >= mesh.parts.size() || (i > 0 && bare[i] <= bare[i - 1]))
-            throw Error::at("reference renderer", "bare parts",
+            throw Error::at("reference renderer", what,
                             "part " + std::to_string(bare[i]) +
                                 " is out of range or out of order (the mesh has " +
                                 std::to_string(mesh.parts.size()) + " parts)");
@@ -771,7 +771,12 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     // diffuse slot of source "mesh" it is drawn in runs of one material,
     // each run complete (base, then every shell) before the next, with that
     // material's colour; otherwise as one run with the preset's diffuse.
-    validateBareParts(mesh, params.bareParts);
+    // Hidden parts are not drawn at all.
+    validateParts(mesh, params.bareParts, "bare parts");
+    validateParts(mesh, params.hiddenParts, "hidden parts");
+    const auto listed = [](const std::vector<std::uint32_t>& parts, std::size_t p) {
+        return std::binary_search(parts.begin(), parts.end(), std::uint32_t(p));
+    };
     struct Run {
         int material = -1;
         std::vector<std::uint32_t> indices;
@@ -784,7 +789,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                                    mesh.indices.begin() + std::ptrdiff_t(first + count));
     };
     const bool meshColour = preset.textures.diffuse.kind == TextureSlot::Kind::Mesh;
-    if (params.bareParts.empty()) {
+    if (params.bareParts.empty() && params.hiddenParts.empty()) {
         std::vector<int> materialOf(mesh.triangleCount(), -1);
         for (const MeshPart& part : mesh.parts)
             std::fill_n(materialOf.begin() + part.firstIndex / 3, part.indexCount / 3, part.material);
@@ -792,7 +797,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
             addTriangles(meshColour ? materialOf[t] : -1, t * 3, 3);
     } else {
         for (std::size_t p = 0; p < mesh.parts.size(); ++p)
-            if (!std::binary_search(params.bareParts.begin(), params.bareParts.end(), std::uint32_t(p)))
+            if (!listed(params.bareParts, p) && !listed(params.hiddenParts, p))
                 addTriangles(meshColour ? mesh.parts[p].material : -1, mesh.parts[p].firstIndex,
                              mesh.parts[p].indexCount);
     }
@@ -813,6 +818,8 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         barePass.meshColour = true;
         std::vector<ClipVertex> bareClip = clip;
         for (const std::uint32_t p : params.bareParts) {
+            if (listed(params.hiddenParts, p))
+                continue;
             const MeshPart& part = mesh.parts[p];
             barePass.diffuse = colourOf(part.material);
             std::vector<std::uint32_t> triangles;

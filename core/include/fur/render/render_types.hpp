@@ -60,6 +60,9 @@ struct FrameParams {
     // The mesh's parts without fur (fur/mesh/fur_parts.hpp), sorted: drawn
     // in their material's base colour under the stage. Empty: fur on all.
     std::vector<std::uint32_t> bareParts;
+    // Parts not drawn at all, fur or base (the editor's isolate), sorted;
+    // a part both bare and hidden is hidden. Empty: every part drawn.
+    std::vector<std::uint32_t> hiddenParts;
     // A deforming mesh's skin palette and morph weights (Rig::pose); empty:
     // the mesh as stored. Must fit the mesh (fur/mesh/pose.hpp).
     Pose pose;

@@ -16,7 +16,7 @@ GpuFins GpuFins::upload(const GpuMesh& mesh)
 
 bool GpuFins::arrange(const GpuMesh& mesh)
 {
-    if (arranged && bareParts == mesh.bareParts)
+    if (arranged && bareParts == mesh.bareParts && hiddenParts == mesh.hiddenParts)
         return false;
     const std::span<const std::uint32_t> furred(mesh.arrangedIndices.data(), std::size_t(mesh.furIndexCount));
     const std::vector<MeshEdge> edges = meshEdges(mesh.positions, furred);
@@ -43,6 +43,7 @@ bool GpuFins::arrange(const GpuMesh& mesh)
                  GL_STATIC_DRAW);
     indexCount = GLsizei(indices.size());
     bareParts = mesh.bareParts;
+    hiddenParts = mesh.hiddenParts;
     arranged = true;
     return true;
 }

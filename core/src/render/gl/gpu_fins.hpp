@@ -24,6 +24,7 @@ struct GpuFins {
     // has it.
     std::vector<GpuMesh::MaterialRange> ranges;
     std::vector<std::uint32_t> bareParts; // the mesh's arrangement the fins were made for
+    std::vector<std::uint32_t> hiddenParts;
     bool arranged = false;
 
     static GpuFins upload(const GpuMesh& mesh);

@@ -207,7 +207,7 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.vertexCount = GLsizei(mesh.vertexCount());
     g.parts = mesh.parts;
     g.materials = mesh.materials;
-    g.arrangedIndices = g.arrangement({}); // the file's order, as uploaded: only the ranges are new
+    g.arrangedIndices = g.arrangement({}, {}); // the file's order, as uploaded: only the ranges are new
     return g;
 }
 
@@ -249,26 +249,29 @@ bool GpuMesh::ensureUnitsPerUv()
     return true;
 }
 
-bool GpuMesh::arrangeParts(const std::vector<std::uint32_t>& bare)
+bool GpuMesh::arrangeParts(const std::vector<std::uint32_t>& bare, const std::vector<std::uint32_t>& hidden)
 {
-    if (bare == bareParts)
+    if (bare == bareParts && hidden == hiddenParts)
         return false;
-    for (std::size_t i = 0; i < bare.size(); ++i)
-        if (bare[i] >= parts.size() || (i > 0 && bare[i] <= bare[i - 1]))
-            throw Error::at("renderer", "bare parts",
-                            "part " + std::to_string(bare[i]) +
-                                " is out of range or out of order (the mesh has " +
-                                std::to_string(parts.size()) + " parts)");
-    arrangedIndices = arrangement(bare);
+    for (const auto& [list, what] : {std::pair{&bare, "bare parts"}, std::pair{&hidden, "hidden parts"}})
+        for (std::size_t i = 0; i < list->size(); ++i)
+            if ((*list)[i] >= parts.size() || (i > 0 && (*list)[i] <= (*list)[i - 1]))
+                throw Error::at("renderer", what,
+                                "part " + std::to_string((*list)[i]) +
+                                    " is out of range or out of order (the mesh has " +
+                                    std::to_string(parts.size()) + " parts)");
+    arrangedIndices = arrangement(bare, hidden);
     glBindVertexArray(vertexArray.id());
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
     glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, GLsizeiptr(arrangedIndices.size() * sizeof(std::uint32_t)),
                     arrangedIndices.data());
     bareParts = bare;
+    hiddenParts = hidden;
     return true;
 }
 
-std::vector<std::uint32_t> GpuMesh::arrangement(const std::vector<std::uint32_t>& bare)
+std::vector<std::uint32_t> GpuMesh::arrangement(const std::vector<std::uint32_t>& bare,
+                                                const std::vector<std::uint32_t>& hidden)
 {
     std::vector<std::uint32_t> arranged;
     furRanges.clear();
@@ -293,7 +296,7 @@ std::vector<std::uint32_t> GpuMesh::arrangement(const std::vector<std::uint32_t>
         furIndexCount = indexCount;
         return arranged;
     }
-    if (bare.empty()) {
+    if (bare.empty() && hidden.empty()) {
         // The file's order: a frame as if parts did not exist; the furred
         // ranges say which material each run of it has.
         std::vector<int> materialOf(storedIndices.size() / 3, -1);
@@ -305,17 +308,20 @@ std::vector<std::uint32_t> GpuMesh::arrangement(const std::vector<std::uint32_t>
         furIndexCount = indexCount;
         return arranged;
     }
+    // 0 furred, 1 bare, 2 hidden (left out).
     std::vector<char> isBare(parts.size(), 0);
     for (const std::uint32_t p : bare)
         isBare[p] = 1;
+    for (const std::uint32_t p : hidden)
+        isBare[p] = 2;
     for (std::size_t p = 0; p < parts.size(); ++p)
-        if (!isBare[p])
+        if (isBare[p] == 0)
             append(furRanges, parts[p].firstIndex, parts[p].indexCount, parts[p].material);
     furIndexCount = GLsizei(arranged.size());
     // One draw per material among the bare parts (-1: glTF's default, white).
     for (int material = -1; material < int(materials.size()); ++material)
         for (std::size_t p = 0; p < parts.size(); ++p)
-            if (isBare[p] && parts[p].material == material)
+            if (isBare[p] == 1 && parts[p].material == material)
                 append(bareRanges, parts[p].firstIndex, parts[p].indexCount, material);
     return arranged;
 }

@@ -71,14 +71,15 @@ struct GpuMesh {
     std::vector<MeshPart> parts;
     std::vector<MeshMaterial> materials;
     std::vector<std::uint32_t> bareParts;       // as arranged now
+    std::vector<std::uint32_t> hiddenParts;     // ... left out of the index buffer
     std::vector<std::uint32_t> arrangedIndices; // the index buffer as arranged now (the fins' edges)
     GLsizei furIndexCount = 0;
     std::vector<MaterialRange> furRanges;
     std::vector<MaterialRange> bareRanges;
-    // Arranges the index buffer for `bare` (sorted part indices); returns
-    // whether it had to upload. Leaves the mesh's vertex array bound.
-    // Throws fur::Error for a part out of range.
-    bool arrangeParts(const std::vector<std::uint32_t>& bare);
+    // Arranges the index buffer for `bare` (sorted part indices), leaving
+    // out `hidden`'s triangles; returns whether it had to upload. Leaves the
+    // mesh's vertex array bound. Throws fur::Error for a part out of range.
+    bool arrangeParts(const std::vector<std::uint32_t>& bare, const std::vector<std::uint32_t>& hidden = {});
 
     // The pose into the palette and weight buffer textures (composed in
     // double relative to `origin`, then rounded), followed by `past` when
@@ -106,7 +107,8 @@ struct GpuMesh {
 
 private:
     // The indices in the order for `bare`, setting the ranges.
-    std::vector<std::uint32_t> arrangement(const std::vector<std::uint32_t>& bare);
+    std::vector<std::uint32_t> arrangement(const std::vector<std::uint32_t>& bare,
+                                           const std::vector<std::uint32_t>& hidden);
 };
 
 } // namespace fur::gl

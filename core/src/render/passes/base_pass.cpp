@@ -36,7 +36,7 @@ void BasePass::draw(FrameStats& stats) const
         glDrawElements(GL_TRIANGLES, run.count, GL_UNSIGNED_INT, firstIndex(run));
         ++stats.drawCalls;
     }
-    stats.triangles = std::size_t(m_state.mesh->indexCount / 3);
+    stats.triangles = m_state.mesh->arrangedIndices.size() / 3; // the furred and bare parts, not hidden ones
 }
 
 void BarePartsPass::draw(FrameStats& stats) const

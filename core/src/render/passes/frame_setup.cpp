@@ -203,8 +203,9 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
     setup.lit = preset.shading.lit();
     setup.lights = setup.lit ? std::min(int(params.stage.lights.size()), kMaxStageLights) : 0;
     // Parts without fur: the index buffer arranged with the furred
-    // triangles first (uploaded only when the choice changes).
-    if (mesh.arrangeParts(params.bareParts))
+    // triangles first, hidden parts left out (uploaded only when the choice
+    // changes).
+    if (mesh.arrangeParts(params.bareParts, params.hiddenParts))
         ++state.uploads.partArrangements;
     setup.bare = !mesh.bareRanges.empty();
     setup.clipHidden = hiddenShellsClipped(state, setup);
