@@ -41,7 +41,14 @@ BrushBar::BrushBar(QWidget* parent) : QWidget(parent)
                           "and smooth the fur's length (the length map)"));
     // Percentages on screen, fractions in the settings.
     m_radius = spinBox(this, "brush.radius", 0.1, 100.0, 1.0, tr(" %"),
-                       tr("The brush's radius, a share of the mesh's size"));
+                       tr("The brush's radius: pixels on screen, or a share of the mesh's size (F and drag "
+                          "sets it in the viewport)"));
+    m_unit = new QComboBox(this);
+    m_unit->setObjectName("brush.radiusUnit");
+    m_unit->addItem(tr("px"), int(BrushTool::RadiusUnit::Screen));
+    m_unit->addItem(tr("% of mesh"), int(BrushTool::RadiusUnit::Mesh));
+    m_unit->setToolTip(tr("Pixels: the brush stays one size on screen as the view zooms. Per cent: a share "
+                          "of the mesh's size, one size on the mesh"));
     m_strength = spinBox(this, "brush.strength", 0.0, 100.0, 5.0, tr(" %"),
                          tr("How far each dab goes towards its target"));
     m_falloff = spinBox(this, "brush.falloff", 0.0, 100.0, 5.0, tr(" %"),
@@ -57,6 +64,7 @@ BrushBar::BrushBar(QWidget* parent) : QWidget(parent)
     layout->addWidget(m_mode);
     layout->addWidget(new QLabel(tr("Radius"), this));
     layout->addWidget(m_radius);
+    layout->addWidget(m_unit);
     layout->addWidget(new QLabel(tr("Strength"), this));
     layout->addWidget(m_strength);
     layout->addWidget(new QLabel(tr("Falloff"), this));
@@ -65,6 +73,10 @@ BrushBar::BrushBar(QWidget* parent) : QWidget(parent)
     layout->addWidget(m_direction);
     showSettings(savedSettings());
     connect(m_mode, &QComboBox::currentIndexChanged, this, &BrushBar::changed);
+    connect(m_unit, &QComboBox::currentIndexChanged, this, [this] {
+        showSettings(settings()); // the box shows the other unit's radius, as it was left
+        changed();
+    });
     for (QDoubleSpinBox* box : {m_radius, m_strength, m_falloff})
         connect(box, &QDoubleSpinBox::valueChanged, this, &BrushBar::changed);
     connect(m_mirror, &QCheckBox::toggled, this, &BrushBar::changed);
@@ -73,9 +85,13 @@ BrushBar::BrushBar(QWidget* parent) : QWidget(parent)
 
 BrushTool::Settings BrushBar::settings() const
 {
-    BrushTool::Settings s;
+    BrushTool::Settings s = m_shown;
     s.mode = BrushTool::Mode(m_mode->currentData().toInt());
-    s.radius = m_radius->value() / 100.0;
+    if (m_shown.unit == BrushTool::RadiusUnit::Screen)
+        s.radiusPixels = m_radius->value();
+    else
+        s.radius = m_radius->value() / 100.0;
+    s.unit = BrushTool::RadiusUnit(m_unit->currentData().toInt());
     s.strength = m_strength->value() / 100.0;
     s.falloff = m_falloff->value() / 100.0;
     s.mirrorX = m_mirror->isChecked();
@@ -89,7 +105,13 @@ void BrushBar::showSettings(const BrushTool::Settings& s)
                                      QSignalBlocker(m_strength), QSignalBlocker(m_falloff),
                                      QSignalBlocker(m_mirror),   QSignalBlocker(m_direction)};
     m_mode->setCurrentIndex(std::max(m_mode->findData(int(s.mode)), 0));
-    m_radius->setValue(s.radius * 100.0);
+    m_unit->setCurrentIndex(std::max(m_unit->findData(int(s.unit)), 0));
+    const bool screen = s.unit == BrushTool::RadiusUnit::Screen;
+    m_radius->setDecimals(screen ? 0 : 1);
+    m_radius->setRange(screen ? 1.0 : 0.1, screen ? 2000.0 : 100.0);
+    m_radius->setSuffix(screen ? tr(" px") : tr(" %"));
+    m_radius->setValue(screen ? s.radiusPixels : s.radius * 100.0);
+    m_shown = s;
     m_strength->setValue(s.strength * 100.0);
     m_falloff->setValue(s.falloff * 100.0);
     m_mirror->setChecked(s.mirrorX);
@@ -111,6 +133,10 @@ BrushTool::Settings BrushBar::savedSettings()
     if (std::find(std::begin(BrushTool::kModes), std::end(BrushTool::kModes), s.mode) ==
         std::end(BrushTool::kModes))
         s.mode = BrushTool::Mode::Comb;
+    s.unit = settings.value("brush/radiusUnit", int(s.unit)).toInt() == int(BrushTool::RadiusUnit::Mesh)
+                 ? BrushTool::RadiusUnit::Mesh
+                 : BrushTool::RadiusUnit::Screen;
+    s.radiusPixels = settings.value("brush/radiusPixels", s.radiusPixels).toDouble();
     s.radius = settings.value("brush/radius", s.radius).toDouble();
     s.strength = settings.value("brush/strength", s.strength).toDouble();
     s.falloff = settings.value("brush/falloff", s.falloff).toDouble();
@@ -123,6 +149,8 @@ void BrushBar::saveSettings(const BrushTool::Settings& s)
 {
     QSettings settings;
     settings.setValue("brush/mode", int(s.mode));
+    settings.setValue("brush/radiusUnit", int(s.unit));
+    settings.setValue("brush/radiusPixels", s.radiusPixels);
     settings.setValue("brush/radius", s.radius);
     settings.setValue("brush/strength", s.strength);
     settings.setValue("brush/falloff", s.falloff);

@@ -1,6 +1,6 @@
 #pragma once
 // The brush's tool bar: paint mode on or off, what the brush does, its
-// radius (a share of the mesh's size), strength and falloff, and the X
+// radius (screen pixels or a share of the mesh's size), strength and falloff, and the X
 // mirror, and the direction overlay. Tool settings, not the document's: remembered between runs,
 // never saved into a preset, so they have no undo.
 #include "brush_tool.hpp"
@@ -24,6 +24,7 @@ public:
 
     QComboBox* modeBox() const { return m_mode; }
     QDoubleSpinBox* radiusBox() const { return m_radius; }
+    QComboBox* radiusUnitBox() const { return m_unit; }
     QDoubleSpinBox* strengthBox() const { return m_strength; }
     QDoubleSpinBox* falloffBox() const { return m_falloff; }
     QCheckBox* mirrorBox() const { return m_mirror; }
@@ -41,6 +42,10 @@ private:
 
     QComboBox* m_mode = nullptr;
     QDoubleSpinBox* m_radius = nullptr;
+    QComboBox* m_unit = nullptr;
+    // The settings last shown: the radius of the unit not shown is kept,
+    // and the box's value belongs to this one's unit.
+    BrushTool::Settings m_shown;
     QDoubleSpinBox* m_strength = nullptr;
     QDoubleSpinBox* m_falloff = nullptr;
     QCheckBox* m_mirror = nullptr;

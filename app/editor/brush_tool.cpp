@@ -4,6 +4,7 @@
 #include "document_controller.hpp"
 #include "viewport.hpp"
 
+#include <QLineF>
 #include <QPolygonF>
 #include <algorithm>
 #include <cmath>
@@ -109,6 +110,8 @@ void BrushTool::setSettings(const Settings& settings)
 {
     m_settings = settings;
     m_settings.radius = std::clamp(std::isfinite(settings.radius) ? settings.radius : 0.1, 1e-4, 1.0);
+    m_settings.radiusPixels =
+        std::clamp(std::isfinite(settings.radiusPixels) ? settings.radiusPixels : 40.0, 1.0, 2000.0);
     m_settings.strength = std::clamp(std::isfinite(settings.strength) ? settings.strength : 0.5, 0.0, 1.0);
     m_settings.falloff = std::clamp(std::isfinite(settings.falloff) ? settings.falloff : 0.5, 0.0, 1.0);
     m_viewport.update(); // the overlay comes or goes with the next frame
@@ -155,14 +158,84 @@ BrushTool::Surface& BrushTool::surface()
     return m_surface;
 }
 
-double BrushTool::radiusOn(const Surface& surface, const Settings& settings) const
+double BrushTool::radiusAt(const Surface& surface, const Settings& settings, const glm::dvec3& point) const
 {
-    return settings.radius * glm::length(surface.bounds.size());
+    const double meshShare = settings.radius * glm::length(surface.bounds.size());
+    if (settings.unit == RadiusUnit::Mesh)
+        return meshShare;
+    const double pixelsPerUnit = m_viewport.meshProjection().pixelsPerUnitAt(point);
+    return pixelsPerUnit > 0.0 ? settings.radiusPixels / pixelsPerUnit : meshShare;
 }
 
-double BrushTool::radiusInMeshUnits()
+double BrushTool::radiusPixelsAt(const QPointF& point)
 {
-    return radiusOn(surface(), m_settings);
+    if (m_settings.unit == RadiusUnit::Screen)
+        return m_settings.radiusPixels;
+    const Surface& s = surface();
+    const std::optional<Hit> hit = pick(s, point);
+    const glm::dvec3 at = hit ? hit->position : s.bounds.centre();
+    return std::max(radiusAt(s, m_settings, at) * m_viewport.meshProjection().pixelsPerUnitAt(at), 1.0);
+}
+
+void BrushTool::beginAdjusting(Adjust what, const QPointF& pointer)
+{
+    if (m_stroke)
+        return;
+    if (m_adjusting)
+        return finishAdjusting(true); // the key again keeps it
+    Adjusting a;
+    a.what = what;
+    a.before = m_settings;
+    a.start = pointer;
+    a.startPixels = radiusPixelsAt(pointer);
+    // The circle as it is now, its edge under the pointer.
+    a.centre = pointer - QPointF(a.startPixels, 0.0);
+    m_adjusting = a;
+    showAdjusting(pointer);
+}
+
+void BrushTool::finishAdjusting(bool keep)
+{
+    if (!m_adjusting)
+        return;
+    const Settings before = m_adjusting->before;
+    m_adjusting.reset();
+    m_viewport.setBrushOutline({});
+    if (!keep && !(before == m_settings)) {
+        setSettings(before);
+        emit settingsEdited(m_settings);
+    }
+}
+
+void BrushTool::showAdjusting(const QPointF& pointer)
+{
+    const Adjusting& a = *m_adjusting;
+    Settings s = m_settings;
+    double pixels = a.startPixels;
+    if (a.what == Adjust::Radius) {
+        pixels = std::max(QLineF(a.centre, pointer).length(), 1.0);
+        if (s.unit == RadiusUnit::Screen)
+            s.radiusPixels = std::round(pixels);
+        else
+            s.radius = a.before.radius * pixels / a.startPixels;
+    } else {
+        s.strength =
+            std::clamp(a.before.strength + (pointer.x() - a.start.x()) * kStrengthPerPixel, 0.0, 1.0);
+    }
+    if (!(s == m_settings)) {
+        setSettings(s);
+        emit settingsEdited(m_settings);
+    }
+    // The circle on screen, and the falloff's inner edge inside it.
+    const auto circle = [&](double r) {
+        QPolygonF c;
+        for (int i = 0; i < kOutlinePoints; ++i) {
+            const double t = 2.0 * glm::pi<double>() * i / kOutlinePoints;
+            c << a.centre + QPointF(r * std::cos(t), r * std::sin(t));
+        }
+        return c;
+    };
+    m_viewport.setBrushOutline(circle(pixels), circle(pixels * (1.0 - m_settings.falloff)));
 }
 
 std::optional<BrushTool::Hit> BrushTool::pick(const Surface& surface, const QPointF& point) const
@@ -176,6 +249,10 @@ std::optional<BrushTool::Hit> BrushTool::pick(const Surface& surface, const QPoi
 
 void BrushTool::press(const QPointF& point)
 {
+    if (m_adjusting) {
+        finishAdjusting(true); // the click keeps the change; it paints nothing (no stroke to drag)
+        return;
+    }
     if (m_stroke)
         release(); // one whose release never came (a dialog took it)
     m_stroke.emplace();
@@ -190,8 +267,9 @@ void BrushTool::drag(const QPointF& point)
     if (!m_stroke)
         return;
     const Surface& s = surface(); // one pose for the whole move
-    const double spacing = kSpacing * radiusOn(s, m_stroke->settings);
     const std::optional<Hit> target = pick(s, point);
+    const glm::dvec3 at = target ? target->position : m_stroke->lastDab.value_or(s.bounds.centre());
+    const double spacing = kSpacing * radiusAt(s, m_stroke->settings, at);
     // Steps along the pointer's path, so a fast drag leaves no gaps: by the
     // distance on the surface when both ends are on it, else by pixels.
     int steps = 1;
@@ -237,7 +315,7 @@ QRect BrushTool::dab(const Surface& s, const Hit& hit, const glm::dvec3& drag)
     }
     fur::BrushSettings brush;
     brush.mode = brushModeOf(stroke.settings.mode);
-    brush.radius = radiusOn(s, stroke.settings);
+    brush.radius = radiusAt(s, stroke.settings, hit.position);
     brush.strength = stroke.settings.strength;
     brush.falloff = stroke.settings.falloff;
     QRect written =
@@ -273,13 +351,15 @@ void BrushTool::release()
 
 void BrushTool::hover(const QPointF& point)
 {
-    if (!m_stroke)
+    if (m_adjusting)
+        showAdjusting(point);
+    else if (!m_stroke)
         showOutline(pick(surface(), point));
 }
 
 void BrushTool::leave()
 {
-    if (!m_stroke)
+    if (!m_stroke && !m_adjusting)
         m_viewport.setBrushOutline({});
 }
 
@@ -293,15 +373,22 @@ void BrushTool::showOutline(const std::optional<Hit>& hit)
     const glm::dvec3 n = glm::normalize(hit->normal);
     const glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     const glm::dvec3 a = glm::normalize(glm::cross(n, helper)), b = glm::cross(n, a);
-    const double r = radiusOn(surface(), m_stroke ? m_stroke->settings : m_settings);
+    const Settings& settings = m_stroke ? m_stroke->settings : m_settings;
+    const double r = radiusAt(surface(), settings, hit->position);
     const ScreenProjection projection = m_viewport.meshProjection();
-    QPolygonF outline;
-    for (int i = 0; i < kOutlinePoints; ++i) {
-        const double t = 2.0 * glm::pi<double>() * i / kOutlinePoints;
-        if (const auto p = projection.project(hit->position + r * (std::cos(t) * a + std::sin(t) * b)))
-            outline << *p;
-    }
-    m_viewport.setBrushOutline(outline);
+    // The radius, and inside it where the falloff begins.
+    const auto circle = [&](double radius) {
+        QPolygonF c;
+        for (int i = 0; i < kOutlinePoints; ++i) {
+            const double t = 2.0 * glm::pi<double>() * i / kOutlinePoints;
+            if (const auto p =
+                    projection.project(hit->position + radius * (std::cos(t) * a + std::sin(t) * b)))
+                c << *p;
+        }
+        return c;
+    };
+    m_viewport.setBrushOutline(circle(r),
+                               settings.falloff > 0.0 ? circle(r * (1.0 - settings.falloff)) : QPolygonF());
 }
 
 } // namespace furstudio

@@ -38,9 +38,14 @@ public:
     static QString nameOf(Mode mode); // "Comb", "Smooth direction", ... (translated)
     static QString keyOf(Mode mode);  // "comb", "smooth-direction", ... (for command lines)
 
+    // The radius in screen pixels (it stays the same size on screen as the
+    // view zooms, as in Blender and Substance) or as a share of the mesh.
+    enum class RadiusUnit { Screen, Mesh };
     struct Settings {
         Mode mode = Mode::Comb;
-        double radius = 0.1;        // a fraction of the mesh's size (its bounds' diagonal)
+        RadiusUnit unit = RadiusUnit::Screen;
+        double radiusPixels = 40.0; // Screen: pixels at the surface under the dab
+        double radius = 0.1;        // Mesh: a fraction of the mesh's size (its bounds' diagonal)
         double strength = 0.5;      // [0, 1]: how far each dab goes towards its target
         double falloff = 0.5;       // [0, 1]: 0 a hard edge, 1 fading from the centre
         bool mirrorX = false;       // also paints the mirror image across the plane x = the mesh's centre
@@ -52,8 +57,16 @@ public:
 
     void setSettings(const Settings& settings);
     const Settings& settings() const { return m_settings; }
-    // The radius in the mesh's units, for the mesh the viewport shows.
-    double radiusInMeshUnits();
+    // F / Shift+F in paint mode (docs/editor.md, "Brush"): the pointer's
+    // moves then set the radius (its distance from the circle's centre, the
+    // circle drawn on screen with the falloff's inner edge) or the strength
+    // (right raises it, 1/200 a pixel); a left press, or the key again,
+    // keeps the change, Esc takes it back.
+    enum class Adjust { Radius, Strength };
+    static constexpr double kStrengthPerPixel = 1.0 / 200.0;
+    void beginAdjusting(Adjust what, const QPointF& pointer);
+    void finishAdjusting(bool keep);
+    bool adjusting() const { return m_adjusting.has_value(); }
 
     // A stroke, at widget points of the viewport (its paint signals call these).
     void press(const QPointF& point);
@@ -65,6 +78,8 @@ public:
     void leave();
 
 signals:
+    // The settings changed here (F, Shift+F), not in the bar.
+    void settingsEdited(const Settings& settings);
     void strokeStarted();
     // A stroke ended; `changed`: it made an undo step.
     void strokeFinished(bool changed);
@@ -97,7 +112,12 @@ private:
     // only when the view, the pose or the maps changed.
     void refreshDirections();
     std::optional<Hit> pick(const Surface& surface, const QPointF& point) const;
-    double radiusOn(const Surface& surface, const Settings& settings) const;
+    // The radius in mesh units at a surface point (the screen unit's
+    // pixels are as many mesh units as they cover there).
+    double radiusAt(const Surface& surface, const Settings& settings, const glm::dvec3& point) const;
+    // The radius in pixels at a widget point (over the surface, else its middle).
+    double radiusPixelsAt(const QPointF& point);
+    void showAdjusting(const QPointF& pointer);
     // A dab at `hit` (and its mirror image), moved by `drag` since the
     // last; returns the texels' rectangle it wrote.
     QRect dab(const Surface& surface, const Hit& hit, const glm::dvec3& drag);
@@ -115,6 +135,14 @@ private:
     };
     std::optional<DirectionsShown> m_directionsShown; // none: no overlay drawn
     std::optional<Stroke> m_stroke;
+    struct Adjusting {
+        Adjust what = Adjust::Radius;
+        Settings before;
+        QPointF start;            // the pointer when it began
+        QPointF centre;           // the circle's, on screen
+        double startPixels = 1.0; // its radius then
+    };
+    std::optional<Adjusting> m_adjusting;
 };
 
 } // namespace furstudio

@@ -39,23 +39,14 @@ std::vector<QLineF> directionStrokes(const fur::BrushSurface& surface, const fur
             if (!frame.valid || glm::length(m) * kDirectionLength < kDirectionShortest)
                 continue;
             const glm::dvec3 along = m.x * frame.tangent + m.y * frame.bitangent;
-            // Pixels per mesh unit at the hit, across the view: a small step
-            // perpendicular to the ray, projected.
-            const glm::dvec3 view = glm::normalize(ray.direction);
-            glm::dvec3 across = glm::cross(view, frame.normal);
-            if (glm::length(across) < 1e-9)
-                across = glm::cross(view, std::abs(view.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0));
-            across = glm::normalize(across);
+            // A mesh unit across the view at the hit, in pixels.
+            const double pixelsPerUnit = projection.pixelsPerUnitAt(hit->position);
             const double step = 1e-3 * std::max(glm::length(hit->position - ray.origin), 1e-12);
             const std::optional<QPointF> root = projection.project(hit->position);
-            const std::optional<QPointF> side = projection.project(hit->position + step * across);
             const std::optional<QPointF> ahead = projection.project(hit->position + step * along);
-            if (!root || !side || !ahead)
+            if (!root || !ahead || !(pixelsPerUnit > 0.0))
                 continue;
-            const double pixelsPerStep = QLineF(*root, *side).length();
-            if (!(pixelsPerStep > 0.0))
-                continue;
-            const QPointF stroke = (*ahead - *root) * (kDirectionLength / pixelsPerStep);
+            const QPointF stroke = (*ahead - *root) * (kDirectionLength / (step * pixelsPerUnit));
             if (std::hypot(stroke.x(), stroke.y()) < kDirectionShortest)
                 continue;
             strokes.emplace_back(*root, *root + stroke);

@@ -20,6 +20,7 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QCursor>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -70,6 +71,10 @@ MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
     m_brushBar = new BrushBar(this);
     m_brush->setSettings(m_brushBar->settings());
     connect(m_brushBar, &BrushBar::settingsChanged, m_brush, &BrushTool::setSettings);
+    connect(m_brush, &BrushTool::settingsEdited, this, [this](const BrushTool::Settings& settings) {
+        m_brushBar->showSettings(settings);
+        BrushBar::saveSettings(settings);
+    });
     // No undo, redo or file action in the middle of a stroke: the stroke's
     // own step comes at its end, and must find the document it began on.
     connect(m_brush, &BrushTool::strokeStarted, this, [this] {
@@ -298,13 +303,34 @@ void MainWindow::createActions()
     paint->setShortcutContext(Qt::ApplicationShortcut);
     paint->setCheckable(true);
     paint->setToolTip(tr("Paint with the brush: drag on the mesh (Alt+drag orbits)"));
-    connect(paint, &QAction::toggled, this, [this, turntable](bool on) {
-        m_viewport->setPaintMode(on);
-        if (on && turntable->isChecked()) {
-            turntable->setChecked(false);
-            statusBar()->showMessage(tr("Paint mode: the turntable stopped"), 5000);
-        }
-    });
+    // F and Shift+F while painting: the brush's radius and strength by the
+    // pointer (Blender's keys); Frame Mesh keeps its F outside paint mode.
+    QAction* brushRadius = addAction("brushRadius", tr("Brush &Radius"));
+    QAction* brushStrength = addAction("brushStrength", tr("Brush S&trength"));
+    QAction* brushCancel = addAction("brushCancel", tr("Cancel Brush Change"), QKeySequence(Qt::Key_Escape));
+    for (QAction* a : {brushRadius, brushStrength, brushCancel})
+        a->setEnabled(false);
+    const auto adjust = [this](BrushTool::Adjust what) {
+        m_brush->beginAdjusting(what, m_viewport->mapFromGlobal(QCursor::pos()));
+    };
+    connect(brushRadius, &QAction::triggered, this, [adjust] { adjust(BrushTool::Adjust::Radius); });
+    connect(brushStrength, &QAction::triggered, this, [adjust] { adjust(BrushTool::Adjust::Strength); });
+    connect(brushCancel, &QAction::triggered, this, [this] { m_brush->finishAdjusting(false); });
+    connect(paint, &QAction::toggled, this,
+            [this, turntable, brushRadius, brushStrength, brushCancel](bool on) {
+                if (!on)
+                    m_brush->finishAdjusting(true);
+                m_actions["frame"]->setShortcut(on ? QKeySequence() : QKeySequence(Qt::Key_F));
+                brushRadius->setShortcut(on ? QKeySequence(Qt::Key_F) : QKeySequence());
+                brushStrength->setShortcut(on ? QKeySequence(Qt::SHIFT | Qt::Key_F) : QKeySequence());
+                for (QAction* a : {brushRadius, brushStrength, brushCancel})
+                    a->setEnabled(on);
+                m_viewport->setPaintMode(on);
+                if (on && turntable->isChecked()) {
+                    turntable->setChecked(false);
+                    statusBar()->showMessage(tr("Paint mode: the turntable stopped"), 5000);
+                }
+            });
     connect(addAction("frame", tr("&Frame Mesh"), QKeySequence(Qt::Key_F)), &QAction::triggered, m_viewport,
             &Viewport::frameMesh);
     connect(addAction("resetCamera", tr("&Demo Camera"), QKeySequence(Qt::Key_Home)), &QAction::triggered,
@@ -392,6 +418,9 @@ void MainWindow::createMenus()
     view->addAction(m_actions["frameSelected"]);
     view->addAction(m_actions["animate"]);
     view->addAction(m_actions["paint"]);
+    view->addAction(m_actions["brushRadius"]);
+    view->addAction(m_actions["brushStrength"]);
+    QWidget::addAction(m_actions["brushCancel"]); // Esc: a key, not a menu item
     view->addAction(m_actions["turntable"]);
     view->addSeparator();
     view->addAction(m_actions["frame"]);

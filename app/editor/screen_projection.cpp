@@ -1,8 +1,11 @@
 #include "screen_projection.hpp"
 
+#include <QLineF>
+#include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace furstudio {
 
@@ -29,6 +32,20 @@ ScreenProjection::Ray ScreenProjection::ray(const QPointF& widget) const
     const glm::dvec4 farPoint = m_fromClip * glm::dvec4(x, y, 1.0, 1.0);
     const glm::dvec3 a = glm::dvec3(nearPoint) / nearPoint.w, b = glm::dvec3(farPoint) / farPoint.w;
     return {a, b - a};
+}
+
+double ScreenProjection::pixelsPerUnitAt(const glm::dvec3& point) const
+{
+    const std::optional<QPointF> at = project(point);
+    if (!at)
+        return 0.0;
+    const Ray r = ray(*at);
+    const glm::dvec3 view = glm::normalize(r.direction);
+    const glm::dvec3 across =
+        glm::normalize(glm::cross(view, std::abs(view.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+    const double step = 1e-3 * std::max(glm::length(point - r.origin), 1e-12);
+    const std::optional<QPointF> side = project(point + step * across);
+    return side ? QLineF(*at, *side).length() / step : 0.0;
 }
 
 } // namespace furstudio

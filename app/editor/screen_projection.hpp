@@ -26,6 +26,9 @@ public:
     std::optional<QPointF> project(const glm::dvec3& point) const;
     // The ray from the eye through a widget point's centre.
     Ray ray(const QPointF& widget) const;
+    // Pixels per unit of the space at `point`, across the view (a short
+    // step perpendicular to the eye's ray, projected); 0 behind the eye.
+    double pixelsPerUnitAt(const glm::dvec3& point) const;
     const QSizeF& size() const { return m_size; }
     bool operator==(const ScreenProjection& o) const { return m_toClip == o.m_toClip && m_size == o.m_size; }
 

@@ -50,6 +50,7 @@ void playScriptedStroke(const ScriptedStroke& stroke, BrushTool& brush, const Vi
 {
     BrushTool::Settings settings = brush.settings();
     settings.mode = stroke.mode;
+    settings.unit = BrushTool::RadiusUnit::Mesh; // a written stroke's radius is a share of the mesh
     settings.radius = stroke.radius;
     brush.setSettings(settings);
     const QSizeF size(viewport.width(), viewport.height());

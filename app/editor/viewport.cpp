@@ -70,6 +70,12 @@ protected:
         painter.drawPolygon(outline);
         painter.setPen(QPen(QColor(255, 255, 255, 230), 1.25));
         painter.drawPolygon(outline);
+        // Where the falloff begins: dashed, fainter.
+        const QPolygonF& falloff = m_viewport->brushFalloffOutline();
+        if (falloff.size() >= 2) {
+            painter.setPen(QPen(QColor(255, 255, 255, 150), 1.0, Qt::DashLine));
+            painter.drawPolygon(falloff);
+        }
     }
 
 private:
@@ -497,11 +503,12 @@ void Viewport::setDirectionStrokes(std::vector<QLineF> strokes)
     updateOverlay();
 }
 
-void Viewport::setBrushOutline(const QPolygonF& outline)
+void Viewport::setBrushOutline(const QPolygonF& outline, const QPolygonF& falloff)
 {
-    if (outline == m_brushOutline)
+    if (outline == m_brushOutline && falloff == m_brushFalloff)
         return;
     m_brushOutline = outline;
+    m_brushFalloff = outline.isEmpty() ? QPolygonF() : falloff;
     updateOverlay();
 }
 

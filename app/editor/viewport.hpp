@@ -173,9 +173,11 @@ public:
     const fur::Image& directionMap() const { return m_textures.direction; }
     long long texturesRevision() const { return m_texturesRevision; }
     // The brush's outline in widget coordinates, drawn over the frame (empty: none).
-    void setBrushOutline(const QPolygonF& outline);
+    // `falloff`: where the falloff begins inside it (empty: none drawn).
+    void setBrushOutline(const QPolygonF& outline, const QPolygonF& falloff = {});
     void updateOverlay();
     const QPolygonF& brushOutline() const { return m_brushOutline; }
+    const QPolygonF& brushFalloffOutline() const { return m_brushFalloff; }
     // `region` of a painted map changed: the renderer writes it in place
     // (Renderer::updatePaintedMap) at the next frame, not the whole map.
     void updatePaintedRegion(fur::Renderer::PaintableMap which, const fur::Image& map, const QRect& region);
@@ -324,6 +326,7 @@ private:
     bool m_paintMode = false;
     bool m_painting = false; // a stroke's button is down
     QPolygonF m_brushOutline;
+    QPolygonF m_brushFalloff;
     std::vector<QLineF> m_directionStrokes;
     long long m_texturesRevision = 0;
     QWidget* m_outlineOverlay = nullptr;

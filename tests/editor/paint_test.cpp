@@ -29,6 +29,7 @@
 #include <QProcess>
 #include <QTest>
 #include <QUndoStack>
+#include <QWheelEvent>
 #include <cmath>
 
 using furstudio::BrushTool;
@@ -89,6 +90,8 @@ class PaintTest : public QObject {
     {
         furstudio::BrushBar& bar = *f.window().brushBar();
         bar.modeBox()->setCurrentIndex(bar.modeBox()->findData(int(mode)));
+        // A share of the mesh: strokes that paint the same texels at any view.
+        bar.radiusUnitBox()->setCurrentIndex(bar.radiusUnitBox()->findData(int(BrushTool::RadiusUnit::Mesh)));
         bar.radiusBox()->setValue(radius * 100.0);
         bar.strengthBox()->setValue(strength * 100.0);
         bar.falloffBox()->setValue(30.0);
@@ -678,6 +681,79 @@ private slots:
         f.frame();
         QCOMPARE(viewport().directionStrokes().size(), strokes.size());
         show->setChecked(false); // the setting is remembered: leave it as found
+    }
+
+    void aRadiusInPixelsStaysOnScreenAndFSetsItByThePointer()
+    {
+        QVERIFY(f.window().controller().importMesh("sphere"));
+        f.frame();
+        furstudio::BrushBar& bar = *f.window().brushBar();
+        bar.falloffBox()->setValue(50.0);
+        const auto width = [&] {
+            brush().hover(centre());
+            return viewport().brushOutline().boundingRect().width();
+        };
+        const auto zoomIn = [&] {
+            const QPointF at = centre();
+            QWheelEvent wheel(at, viewport().mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton,
+                              Qt::NoModifier, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(&viewport(), &wheel);
+            f.frame();
+        };
+        // A share of the mesh grows on screen as the view zooms in ...
+        bar.radiusUnitBox()->setCurrentIndex(bar.radiusUnitBox()->findData(int(BrushTool::RadiusUnit::Mesh)));
+        bar.radiusBox()->setValue(10.0);
+        const double meshBefore = width();
+        zoomIn();
+        QVERIFY2(width() > 1.1 * meshBefore, qPrintable(QString("%1 %2").arg(meshBefore).arg(width())));
+        // ... pixels do not: 40 px is a circle 80 px across at the sphere's middle, which faces the eye.
+        bar.radiusUnitBox()->setCurrentIndex(
+            bar.radiusUnitBox()->findData(int(BrushTool::RadiusUnit::Screen)));
+        bar.radiusBox()->setValue(40.0);
+        QCOMPARE(brush().settings().unit, BrushTool::RadiusUnit::Screen);
+        QCOMPARE(brush().settings().radiusPixels, 40.0);
+        QVERIFY(std::abs(brush().settings().radius - 0.1) < 1e-9); // the other unit's, kept
+        const double pixelsBefore = width();
+        QVERIFY2(std::abs(pixelsBefore - 80.0) < 4.0, qPrintable(QString::number(pixelsBefore)));
+        zoomIn();
+        QVERIFY2(std::abs(width() - 80.0) < 4.0, qPrintable(QString::number(width())));
+        // The falloff's inner edge is drawn inside, half as wide at 50 %.
+        const double inner = viewport().brushFalloffOutline().boundingRect().width();
+        QVERIFY2(std::abs(inner - 40.0) < 4.0, qPrintable(QString::number(inner)));
+
+        // F while painting: the brush's, not Frame Mesh's; Shift+F the strength's.
+        QCOMPARE(f.window().action("brushRadius")->shortcut(), QKeySequence(Qt::Key_F));
+        QCOMPARE(f.window().action("brushStrength")->shortcut(), QKeySequence(Qt::SHIFT | Qt::Key_F));
+        QVERIFY(f.window().action("frame")->shortcut().isEmpty());
+        // The radius follows the pointer's distance from the circle's centre
+        // (its edge starts under the pointer); a click keeps it, painting nothing.
+        brush().beginAdjusting(BrushTool::Adjust::Radius, centre());
+        QVERIFY(brush().adjusting());
+        brush().hover(centre() + QPointF(20.0, 0.0));
+        QCOMPARE(brush().settings().radiusPixels, 60.0);
+        QCOMPARE(bar.radiusBox()->value(), 60.0); // the bar follows
+        QVERIFY(std::abs(viewport().brushOutline().boundingRect().width() - 120.0) < 1.0);
+        brush().press(centre() + QPointF(20.0, 0.0));
+        brush().release();
+        QVERIFY(!brush().adjusting());
+        QCOMPARE(f.document().undoStack()->count(), 0);
+        QCOMPARE(furstudio::BrushBar::savedSettings().radiusPixels, 60.0);
+        // The strength: right raises it; Esc takes it back.
+        bar.strengthBox()->setValue(50.0);
+        const double strength = brush().settings().strength;
+        brush().beginAdjusting(BrushTool::Adjust::Strength, centre());
+        brush().hover(centre() + QPointF(40.0, 0.0));
+        QVERIFY(std::abs(brush().settings().strength - (strength + 40.0 * BrushTool::kStrengthPerPixel)) <
+                1e-9);
+        f.window().action("brushCancel")->trigger();
+        QVERIFY(!brush().adjusting());
+        QCOMPARE(brush().settings().strength, strength);
+        // Out of paint mode F frames the mesh again.
+        f.window().action("paint")->setChecked(false);
+        QCOMPARE(f.window().action("frame")->shortcut(), QKeySequence(Qt::Key_F));
+        QVERIFY(!f.window().action("brushRadius")->isEnabled());
+        f.window().action("paint")->setChecked(true);
+        bar.radiusUnitBox()->setCurrentIndex(bar.radiusUnitBox()->findData(int(BrushTool::RadiusUnit::Mesh)));
     }
 
     void theBrushBarRemembersItsSettings()
