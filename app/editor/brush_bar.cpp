@@ -39,7 +39,7 @@ BrushBar::BrushBar(QWidget* parent) : QWidget(parent)
         m_mode->addItem(BrushTool::nameOf(mode), int(mode));
     m_mode->setToolTip(tr("Comb along the drag (the direction map), smooth it, or lengthen, shorten, cut "
                           "and smooth the fur's length (the length map)"));
-    // Percentages on screen, fractions in the settings.
+    // Pixels, or percentages on screen and fractions in the settings.
     m_radius = spinBox(this, "brush.radius", 0.1, 100.0, 1.0, tr(" %"),
                        tr("The brush's radius: pixels on screen, or a share of the mesh's size (F and drag "
                           "sets it in the viewport)"));
@@ -103,7 +103,8 @@ void BrushBar::showSettings(const BrushTool::Settings& s)
 {
     const QSignalBlocker blocks[] = {QSignalBlocker(m_mode),     QSignalBlocker(m_radius),
                                      QSignalBlocker(m_strength), QSignalBlocker(m_falloff),
-                                     QSignalBlocker(m_mirror),   QSignalBlocker(m_direction)};
+                                     QSignalBlocker(m_mirror),   QSignalBlocker(m_direction),
+                                     QSignalBlocker(m_unit)};
     m_mode->setCurrentIndex(std::max(m_mode->findData(int(s.mode)), 0));
     m_unit->setCurrentIndex(std::max(m_unit->findData(int(s.unit)), 0));
     const bool screen = s.unit == BrushTool::RadiusUnit::Screen;
@@ -133,7 +134,9 @@ BrushTool::Settings BrushBar::savedSettings()
     if (std::find(std::begin(BrushTool::kModes), std::end(BrushTool::kModes), s.mode) ==
         std::end(BrushTool::kModes))
         s.mode = BrushTool::Mode::Comb;
-    s.unit = settings.value("brush/radiusUnit", int(s.unit)).toInt() == int(BrushTool::RadiusUnit::Mesh)
+    // A radius saved before there were units was a share of the mesh.
+    const int legacyUnit = int(settings.contains("brush/radius") ? BrushTool::RadiusUnit::Mesh : s.unit);
+    s.unit = settings.value("brush/radiusUnit", legacyUnit).toInt() == int(BrushTool::RadiusUnit::Mesh)
                  ? BrushTool::RadiusUnit::Mesh
                  : BrushTool::RadiusUnit::Screen;
     s.radiusPixels = settings.value("brush/radiusPixels", s.radiusPixels).toDouble();

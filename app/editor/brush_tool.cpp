@@ -108,13 +108,15 @@ BrushTool::BrushTool(DocumentController& controller, Viewport& viewport, QObject
 
 void BrushTool::setSettings(const Settings& settings)
 {
+    const bool showDirection = m_settings.showDirection;
     m_settings = settings;
     m_settings.radius = std::clamp(std::isfinite(settings.radius) ? settings.radius : 0.1, 1e-4, 1.0);
     m_settings.radiusPixels =
         std::clamp(std::isfinite(settings.radiusPixels) ? settings.radiusPixels : 40.0, 1.0, 2000.0);
     m_settings.strength = std::clamp(std::isfinite(settings.strength) ? settings.strength : 0.5, 0.0, 1.0);
     m_settings.falloff = std::clamp(std::isfinite(settings.falloff) ? settings.falloff : 0.5, 0.0, 1.0);
-    m_viewport.update(); // the overlay comes or goes with the next frame
+    if (m_settings.showDirection != showDirection)
+        m_viewport.update(); // the overlay comes or goes with the next frame
 }
 
 void BrushTool::refreshDirections()
@@ -140,16 +142,33 @@ BrushTool::Surface& BrushTool::surface()
 {
     // Built again only for another mesh or pose: a still mesh is picked on
     // one hierarchy for the whole session.
-    const fur::Pose pose = m_viewport.frameParams().pose;
+    const fur::FrameParams params = m_viewport.frameParams();
+    const fur::Pose& pose = params.pose;
     if (!m_surface.brush || m_surface.meshRevision != m_viewport.meshRevision() ||
-        !(m_surface.pose == pose)) {
-        const fur::Mesh& mesh = m_viewport.mesh();
+        !(m_surface.pose == pose) || m_surface.hidden != params.hiddenParts) {
+        const fur::Mesh& shown = m_viewport.mesh();
         if (m_surface.meshRevision != m_viewport.meshRevision())
-            m_surface.mirrorX = mesh.bounds().centre().x; // the rest pose's, whatever the pose
+            m_surface.mirrorX = shown.bounds().centre().x; // the rest pose's, whatever the pose
+        // Isolating: only the parts drawn are there to paint (and to hide
+        // what lies behind them); the vertices and UV space are the same.
+        fur::Mesh visible;
+        if (!params.hiddenParts.empty()) {
+            visible = shown;
+            visible.indices.clear();
+            visible.parts.clear(); // one part now: the triangles shown
+            for (std::size_t p = 0; p < shown.parts.size(); ++p)
+                if (!std::binary_search(params.hiddenParts.begin(), params.hiddenParts.end(),
+                                        std::uint32_t(p)))
+                    visible.indices.insert(
+                        visible.indices.end(), shown.indices.begin() + shown.parts[p].firstIndex,
+                        shown.indices.begin() + shown.parts[p].firstIndex + shown.parts[p].indexCount);
+        }
+        const fur::Mesh& mesh = params.hiddenParts.empty() ? shown : visible;
         m_surface.brush = pose.empty() ? std::make_unique<fur::BrushSurface>(mesh)
                                        : std::make_unique<fur::BrushSurface>(mesh, pose);
         m_surface.meshRevision = m_viewport.meshRevision();
         m_surface.pose = pose;
+        m_surface.hidden = params.hiddenParts;
         ++m_surfaceBuilds;
         m_surface.bounds = fur::Bounds();
         for (const glm::dvec3& p : m_surface.brush->picker().positions())
@@ -191,6 +210,7 @@ void BrushTool::beginAdjusting(Adjust what, const QPointF& pointer)
     // The circle as it is now, its edge under the pointer.
     a.centre = pointer - QPointF(a.startPixels, 0.0);
     m_adjusting = a;
+    emit adjustingChanged(true);
     showAdjusting(pointer);
 }
 
@@ -200,6 +220,7 @@ void BrushTool::finishAdjusting(bool keep)
         return;
     const Settings before = m_adjusting->before;
     m_adjusting.reset();
+    emit adjustingChanged(false);
     m_viewport.setBrushOutline({});
     if (!keep && !(before == m_settings)) {
         setSettings(before);

@@ -80,6 +80,8 @@ public:
 signals:
     // The settings changed here (F, Shift+F), not in the bar.
     void settingsEdited(const Settings& settings);
+    // F or Shift+F began (true) or ended adjusting.
+    void adjustingChanged(bool adjusting);
     void strokeStarted();
     // A stroke ended; `changed`: it made an undo step.
     void strokeFinished(bool changed);
@@ -88,8 +90,9 @@ private:
     struct Surface {
         int meshRevision = -1;
         fur::Pose pose;
-        fur::Bounds bounds;   // as posed: the radius's scale
-        double mirrorX = 0.0; // the rest pose's centre: the mirror plane
+        std::vector<std::uint32_t> hidden; // parts left out (isolate)
+        fur::Bounds bounds;                // as posed: the radius's scale
+        double mirrorX = 0.0;              // the rest pose's centre: the mirror plane
         std::unique_ptr<fur::BrushSurface> brush;
     };
     struct Hit {

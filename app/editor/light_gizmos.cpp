@@ -37,8 +37,9 @@ std::vector<LightGizmo> lightGizmos(const fur::Stage& stage, const GizmoFrame& f
             continue;
         g.handle = *handleShown;
         g.tip = *tipShown;
-        // Behind: the handle is farther from the eye than the sphere's rim.
-        g.behind = glm::dot(g.direction, towardsEye) < 0.0;
+        // Behind: the sphere hides the handle from the eye, n . (eye - centre) < r
+        // (in perspective more than the far half: the rim is nearer the eye).
+        g.behind = glm::dot(g.direction, towardsEye) < frame.radius;
         const glm::dvec3 shown = glm::clamp(l.colour * std::min(l.intensity, 1.0), 0.0, 1.0);
         g.colour = QColor::fromRgbF(float(shown.r), float(shown.g), float(shown.b));
         gizmos.push_back(g);
@@ -79,7 +80,8 @@ glm::dvec3 dragDirection(const GizmoFrame& frame, const QPointF& point, bool fro
         const double t = front ? -b - root : -b + root;
         return glm::normalize(o + t * d);
     }
-    // Off the sphere: towards the ray's nearest point, on the outline.
+    // Off the sphere: the sphere's point across from the ray's nearest
+    // approach to the centre (near the outline, perpendicular to the ray).
     return glm::normalize(o - b * d);
 }
 

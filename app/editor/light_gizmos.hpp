@@ -36,7 +36,7 @@ struct LightGizmo {
     glm::dvec3 direction{0.0}; // towards the light, world
     QPointF handle;            // where the light sits on the sphere
     QPointF tip;               // the arrow's tip, towards the fur
-    bool behind = false;       // the handle is on the sphere's far side
+    bool behind = false;       // the sphere hides the handle from the eye
     QColor colour;             // the light's colour, for the handle's fill
 };
 
@@ -57,7 +57,8 @@ int gizmoAt(const std::vector<LightGizmo>& gizmos, const QPointF& point);
 
 // The direction towards the light whose handle is dragged to `point`: where
 // the eye's ray through it meets the sphere on its near side (`front`) or
-// far side; a point off the sphere takes the sphere's outline nearest the ray.
+// far side; a point off the sphere takes the sphere's point towards the
+// ray's nearest approach to the centre, perpendicular to the ray.
 glm::dvec3 dragDirection(const GizmoFrame& frame, const QPointF& point, bool front);
 
 // `light` turned to come from where its handle is dragged to `point`, its

@@ -3,6 +3,7 @@
 // PRESET is a built-in preset's name or a preset file, SCENE a .furscene
 // (docs/scene-format.md), MESH a built-in shape or a .gltf/.glb file. --screenshot and --measure-frames run
 // without user input (docs/editor.md): they make the README's screenshot and the measured frame times.
+#include "brush_bar.hpp"
 #include "brush_tool.hpp"
 #include "main_window.hpp"
 #include "outline_panel.hpp"
@@ -188,6 +189,8 @@ int main(int argc, char* argv[])
             if (!strokes.empty() && window.viewport()->framesRendered() > 0) {
                 for (const furstudio::ScriptedStroke& stroke : strokes)
                     furstudio::playScriptedStroke(stroke, *window.brush(), *window.viewport());
+                // The bar shows what the strokes painted with (a share of the mesh).
+                window.brushBar()->showSettings(window.brush()->settings());
                 strokes.clear();
             }
             if (window.viewport()->framesRendered() < 10 || !window.library()->thumbnailsDone()) {

@@ -306,31 +306,36 @@ void MainWindow::createActions()
     // F and Shift+F while painting: the brush's radius and strength by the
     // pointer (Blender's keys); Frame Mesh keeps its F outside paint mode.
     QAction* brushRadius = addAction("brushRadius", tr("Brush &Radius"));
-    QAction* brushStrength = addAction("brushStrength", tr("Brush S&trength"));
+    QAction* brushStrength = addAction("brushStrength", tr("Brush Stre&ngth"));
     QAction* brushCancel = addAction("brushCancel", tr("Cancel Brush Change"), QKeySequence(Qt::Key_Escape));
     for (QAction* a : {brushRadius, brushStrength, brushCancel})
         a->setEnabled(false);
+    brushRadius->setAutoRepeat(false); // a held key begins once, not again and again
+    brushStrength->setAutoRepeat(false);
     const auto adjust = [this](BrushTool::Adjust what) {
-        m_brush->beginAdjusting(what, m_viewport->mapFromGlobal(QCursor::pos()));
+        // From the menu, or with the pointer off the viewport: from its middle.
+        const QPoint at = m_viewport->mapFromGlobal(QCursor::pos());
+        m_brush->beginAdjusting(what, m_viewport->rect().contains(at) ? at : m_viewport->rect().center());
     };
+    // Esc is the brush's only while it adjusts.
+    connect(m_brush, &BrushTool::adjustingChanged, brushCancel, &QAction::setEnabled);
     connect(brushRadius, &QAction::triggered, this, [adjust] { adjust(BrushTool::Adjust::Radius); });
     connect(brushStrength, &QAction::triggered, this, [adjust] { adjust(BrushTool::Adjust::Strength); });
     connect(brushCancel, &QAction::triggered, this, [this] { m_brush->finishAdjusting(false); });
-    connect(paint, &QAction::toggled, this,
-            [this, turntable, brushRadius, brushStrength, brushCancel](bool on) {
-                if (!on)
-                    m_brush->finishAdjusting(true);
-                m_actions["frame"]->setShortcut(on ? QKeySequence() : QKeySequence(Qt::Key_F));
-                brushRadius->setShortcut(on ? QKeySequence(Qt::Key_F) : QKeySequence());
-                brushStrength->setShortcut(on ? QKeySequence(Qt::SHIFT | Qt::Key_F) : QKeySequence());
-                for (QAction* a : {brushRadius, brushStrength, brushCancel})
-                    a->setEnabled(on);
-                m_viewport->setPaintMode(on);
-                if (on && turntable->isChecked()) {
-                    turntable->setChecked(false);
-                    statusBar()->showMessage(tr("Paint mode: the turntable stopped"), 5000);
-                }
-            });
+    connect(paint, &QAction::toggled, this, [this, turntable, brushRadius, brushStrength](bool on) {
+        if (!on)
+            m_brush->finishAdjusting(true);
+        m_actions["frame"]->setShortcut(on ? QKeySequence() : QKeySequence(Qt::Key_F));
+        brushRadius->setShortcut(on ? QKeySequence(Qt::Key_F) : QKeySequence());
+        brushStrength->setShortcut(on ? QKeySequence(Qt::SHIFT | Qt::Key_F) : QKeySequence());
+        for (QAction* a : {brushRadius, brushStrength})
+            a->setEnabled(on);
+        m_viewport->setPaintMode(on);
+        if (on && turntable->isChecked()) {
+            turntable->setChecked(false);
+            statusBar()->showMessage(tr("Paint mode: the turntable stopped"), 5000);
+        }
+    });
     connect(addAction("frame", tr("&Frame Mesh"), QKeySequence(Qt::Key_F)), &QAction::triggered, m_viewport,
             &Viewport::frameMesh);
     connect(addAction("resetCamera", tr("&Demo Camera"), QKeySequence(Qt::Key_Home)), &QAction::triggered,
@@ -566,6 +571,7 @@ void MainWindow::applyStage(const fur::Stage& stage)
 {
     m_lighting->showStage(stage);
     m_viewport->setStage(stage);
+    m_viewport->setSelectedLight(m_lighting->selectedLight()); // the list may have clamped its row
     QSettings().setValue("viewport/stage", QString::fromStdString(fur::stageToJson(stage)));
 }
 

@@ -26,7 +26,7 @@ std::optional<QPointF> ScreenProjection::project(const glm::dvec3& point) const
 
 ScreenProjection::Ray ScreenProjection::ray(const QPointF& widget) const
 {
-    // Through the pixel's centre, from the near plane to the far one.
+    // Through the widget point as project() maps it, from the near plane to the far one.
     const double x = 2.0 * widget.x() / m_size.width() - 1.0, y = 1.0 - 2.0 * widget.y() / m_size.height();
     const glm::dvec4 nearPoint = m_fromClip * glm::dvec4(x, y, -1.0, 1.0);
     const glm::dvec4 farPoint = m_fromClip * glm::dvec4(x, y, 1.0, 1.0);

@@ -24,7 +24,7 @@ public:
 
     // Where a point shows in the widget; none behind the eye.
     std::optional<QPointF> project(const glm::dvec3& point) const;
-    // The ray from the eye through a widget point's centre.
+    // The ray from the eye through a widget point (project()'s inverse).
     Ray ray(const QPointF& widget) const;
     // Pixels per unit of the space at `point`, across the view (a short
     // step perpendicular to the eye's ray, projected); 0 behind the eye.

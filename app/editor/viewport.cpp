@@ -204,7 +204,7 @@ void Viewport::setMesh(const fur::ImportedMesh& mesh, bool demoBox)
     m_mesh = mesh.mesh;
     m_meshBounds = m_mesh.bounds();
     ++m_meshRevision;
-    m_selectedPart = -1; // and with it any isolation
+    m_selectedPart = -1; // isolating shows every part until one is selected
     updateOverlay();
     m_rig = mesh.rig;
     m_bareParts = fur::defaultBareParts(m_mesh); // the host may choose others (setBareParts)
@@ -235,6 +235,7 @@ void Viewport::setBareParts(const std::vector<std::uint32_t>& bare)
     std::sort(sorted.begin(), sorted.end());
     sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
     m_bareParts = std::move(sorted);
+    m_followAnchor.reset(); // other parts' centre: following starts again from here
     m_furScaleValue = m_furScale.resolve(m_mesh, m_bareParts); // fitted to the furred parts
     update();
 }
@@ -260,13 +261,29 @@ void Viewport::followClip()
         return;
     }
     const fur::FrameParams params = frameParams();
-    const fur::Bounds furred = fur::furredBounds(m_mesh, m_bareParts, params.pose).transformed(params.model);
+    // Measured only when the pose moved, in the mesh's own space (the
+    // turntable's turn is not the character moving); the step carried into
+    // the world by the model's linear part.
+    if (m_followAnchor && params.pose == m_followPose)
+        return;
+    const fur::Bounds furred = fur::furredBounds(m_mesh, partsWithoutShownFur(), params.pose);
     if (furred.empty())
         return;
     const glm::dvec3 centre = furred.centre();
     if (m_followAnchor)
-        m_orbit.target += centre - *m_followAnchor;
+        m_orbit.target += glm::dmat3(params.model) * (centre - *m_followAnchor);
     m_followAnchor = centre;
+    m_followPose = params.pose;
+}
+
+std::vector<std::uint32_t> Viewport::partsWithoutShownFur() const
+{
+    std::vector<std::uint32_t> parts = m_bareParts;
+    const std::vector<std::uint32_t> hidden = hiddenParts();
+    parts.insert(parts.end(), hidden.begin(), hidden.end());
+    std::sort(parts.begin(), parts.end());
+    parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
+    return parts;
 }
 
 void Viewport::setClip(int clip)
@@ -355,6 +372,7 @@ void Viewport::setAnimating(bool on)
 void Viewport::setTurntable(bool on)
 {
     m_turntable = on;
+    m_followAnchor.reset();
     update();
 }
 
@@ -390,6 +408,7 @@ void Viewport::setTimeSeconds(double seconds)
 
 void Viewport::frameMesh()
 {
+    m_followAnchor.reset(); // the framing is where following starts
     m_mode = CameraMode::Orbit;
     m_frameOnNextPaint = true;
     update();
@@ -410,6 +429,7 @@ void Viewport::noteInteraction()
 
 void Viewport::setOrbitCamera(const fur::OrbitCamera& camera)
 {
+    m_followAnchor.reset();
     m_orbit = camera;
     m_mode = CameraMode::Orbit;
     m_frameOnNextPaint = false;
@@ -545,7 +565,18 @@ void Viewport::updateGizmos(const fur::FrameParams& params)
     const bool had = !m_gizmos.empty();
     m_gizmos.clear();
     if (lightGizmosVisible()) {
-        const fur::Bounds b = worldFurBounds(params.model, params.pose);
+        // Round the fur shown (not a bare base or hidden parts), else the
+        // whole; measured again only for another pose or other parts.
+        const std::vector<std::uint32_t> without = partsWithoutShownFur();
+        if (!m_gizmoBounds || m_gizmoBounds->revision != m_meshRevision ||
+            !(m_gizmoBounds->pose == params.pose) || m_gizmoBounds->without != without)
+            m_gizmoBounds = GizmoBounds{m_meshRevision, params.pose, without,
+                                        fur::furredBounds(m_mesh, without, params.pose)};
+        const fur::Bounds& furred = m_gizmoBounds->furred;
+        const fur::Bounds b =
+            !furred.empty() && m_renderer && !m_meshDirty
+                ? m_renderer->furBoundsAround(furred, m_furScaleValue).transformed(params.model)
+                : worldFurBounds(params.model, params.pose);
         if (!b.empty()) {
             m_gizmoFrame = GizmoFrame::around(params.camera, QSizeF(size()), b.min, b.max);
             m_gizmos = furstudio::lightGizmos(m_stage, m_gizmoFrame);
@@ -559,13 +590,16 @@ void Viewport::setSelectedPart(int part)
 {
     m_selectedPart = part >= 0 && std::size_t(part) < m_mesh.parts.size() ? part : -1;
     updateOverlay();
-    if (m_isolating)
+    if (m_isolating) {
+        m_followAnchor.reset();
         update(); // another part shown alone
+    }
 }
 
 void Viewport::setIsolating(bool on)
 {
     m_isolating = on;
+    m_followAnchor.reset();
     update();
 }
 
@@ -634,6 +668,7 @@ int Viewport::partAt(const QPointF& point) const
 
 void Viewport::frameSelected()
 {
+    m_followAnchor.reset();
     const fur::FrameParams params = frameParams();
     const std::vector<std::uint32_t> bare = m_selectedPart >= 0 ? partsBut(m_selectedPart) : m_bareParts;
     const fur::Bounds surface = fur::furredBounds(m_mesh, bare, params.pose);
@@ -818,6 +853,8 @@ void Viewport::paintGL()
             m_outlineOverlay->update(); // the box and the gizmos follow the camera and the pose
         emit frameRendered();
     } catch (const std::exception& e) {
+        m_gizmos.clear(); // nothing drawn for them to stand on
+        updateOverlay();
         reportError(QString::fromUtf8(e.what()));
     }
 }

@@ -272,6 +272,8 @@ private:
     void reportError(const QString& message);
     // Camera follow's step before a frame: the target moved with the fur.
     void followClip();
+    // The bare parts and the hidden ones, sorted: what shows no fur.
+    std::vector<std::uint32_t> partsWithoutShownFur() const;
     // The gizmos for the frame just drawn with `params` (none while hidden).
     void updateGizmos(const fur::FrameParams& params);
 
@@ -316,7 +318,8 @@ private:
     bool m_clipPlaying = false;
     bool m_clipLoop = true;
     bool m_cameraFollow = false;
-    std::optional<glm::dvec3> m_followAnchor; // the centre the target last moved with
+    std::optional<glm::dvec3> m_followAnchor; // the centre the target last moved with (mesh space)
+    fur::Pose m_followPose;                   // ... measured in this pose
     double m_clipSpeed = 1.0;
     double m_clipBase = 0.0; // clip seconds when its clock last (re)started
     QElapsedTimer m_clipClock;
@@ -338,6 +341,13 @@ private:
     bool m_dragFront = true; // ... on the sphere's near side
     std::vector<LightGizmo> m_gizmos;
     GizmoFrame m_gizmoFrame;
+    struct GizmoBounds {
+        int revision = -1;
+        fur::Pose pose;
+        std::vector<std::uint32_t> without;
+        fur::Bounds furred; // the mesh's own space
+    };
+    std::optional<GizmoBounds> m_gizmoBounds;
     QPointF m_pressPoint; // where a left press that may be a click went down
     int m_meshRevision = 0;
     struct PaintedRegion {

@@ -310,8 +310,9 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(f.window().library()->thumbnailsDone(), 30000);
         QListWidget* list = f.window().library()->list();
         QCOMPARE(list->count(), int(fur::builtinPresets().size()));
+        // Every item's thumbnail drawn (its lit or unlit mark comes with it).
         for (int i = 0; i < list->count(); ++i)
-            QVERIFY(!list->item(i)->icon().isNull());
+            QVERIFY(list->item(i)->data(furstudio::PresetLibrary::kLitRole).isValid());
         // An even grid: the items of a column share their left edge, those of
         // a row their top, whatever the length of their names (an item laid
         // out before its thumbnail came once kept a place of its name's width).

@@ -216,6 +216,38 @@ private slots:
         QCOMPARE(viewport->orbitCamera().pitch, orbit.pitch);
         QCOMPARE(f.document().undoStack()->count(), 0);
 
+        // A light from the view's side sits just behind the sphere's rim (in
+        // perspective the rim is nearer the eye than the sphere's middle): it
+        // is drawn as behind, and a small drag moves it a little, not over to
+        // the near side.
+        lighting().lightList()->setCurrentRow(1);
+        lighting().number("azimuth")->spinBox()->setValue(90.0);
+        lighting().number("elevation")->spinBox()->setValue(0.0);
+        f.frame();
+        const furstudio::LightGizmo side = viewport->lightGizmos()[1];
+        QVERIFY(side.behind);
+        QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, side.handle.toPoint());
+        const QPoint nudged = side.handle.toPoint() + QPoint(0, -3);
+        QMouseEvent nudge(QEvent::MouseMove, QPointF(nudged), viewport->mapToGlobal(QPointF(nudged)),
+                          Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport, &nudge);
+        QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, nudged);
+        QVERIFY2(std::abs(viewport->stage().lights[1].azimuthDegrees - 90.0) < 5.0,
+                 qPrintable(QString::number(viewport->stage().lights[1].azimuthDegrees)));
+        // A world light is dragged in the world's angles: its handle lands under the pointer too.
+        choose(lighting().spaceBox(), "World");
+        f.frame();
+        const furstudio::LightGizmo world = viewport->lightGizmos()[1];
+        const QPoint worldTo = ((centre + key.handle) / 2.0).toPoint();
+        QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, world.handle.toPoint());
+        QMouseEvent toward(QEvent::MouseMove, QPointF(worldTo), viewport->mapToGlobal(QPointF(worldTo)),
+                           Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport, &toward);
+        QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, worldTo);
+        QCOMPARE(viewport->stage().lights[1].space, fur::LightSpace::World);
+        f.frame();
+        QVERIFY(QLineF(viewport->lightGizmos()[1].handle, QPointF(worldTo)).length() < 1.0);
+
         // None while painting, when turned off (remembered), or for an unlit preset.
         f.window().action("paint")->setChecked(true);
         f.frame();

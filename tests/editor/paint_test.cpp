@@ -659,6 +659,20 @@ private slots:
             QVERIFY2(std::abs(offset.y()) < 100, qPrintable(QString::number(offset.y())));
         }
         QVERIFY2(under >= 4, qPrintable(QString::number(under)));
+        // A second comb, downwards on the left: there the overlay points down
+        // (the tangent frame's other axis, and its handedness).
+        stroke(centre() + QPointF(-90, -50), centre() + QPointF(-90, 50));
+        f.frame();
+        int down = 0;
+        for (const QLineF& l : viewport().directionStrokes()) {
+            const QPointF offset = l.p1() - (centre() + QPointF(-90, 0));
+            if (std::abs(offset.x()) < 20 && std::abs(offset.y()) < 30) {
+                ++down;
+                QVERIFY2(l.dy() > 0.9 * l.length(), qPrintable(QString("%1,%2").arg(l.dx()).arg(l.dy())));
+            }
+        }
+        QVERIFY2(down >= 2, qPrintable(QString::number(down)));
+        f.document().undoStack()->undo(); // back to the one comb
 
         // Undo takes the comb away, and the overlay with it.
         f.document().undoStack()->undo();
