@@ -60,6 +60,12 @@ BrushBar::BrushBar(QWidget* parent) : QWidget(parent)
     m_direction->setObjectName("brush.showDirection");
     m_direction->setToolTip(tr("Draw the combed direction over the surface: a short stroke every few "
                                "pixels along the direction map"));
+    m_map = new QComboBox(this);
+    m_map->setObjectName("brush.showMap");
+    m_map->addItem(tr("No map"), int(MapInset::None));
+    m_map->addItem(tr("Direction map"), int(MapInset::Direction));
+    m_map->addItem(tr("Length map"), int(MapInset::Length));
+    m_map->setToolTip(tr("Show a painted map in the viewport's corner, in the mesh's UV space"));
     layout->addWidget(new QLabel(tr("Brush"), this));
     layout->addWidget(m_mode);
     layout->addWidget(new QLabel(tr("Radius"), this));
@@ -71,6 +77,7 @@ BrushBar::BrushBar(QWidget* parent) : QWidget(parent)
     layout->addWidget(m_falloff);
     layout->addWidget(m_mirror);
     layout->addWidget(m_direction);
+    layout->addWidget(m_map);
     showSettings(savedSettings());
     connect(m_mode, &QComboBox::currentIndexChanged, this, &BrushBar::changed);
     connect(m_unit, &QComboBox::currentIndexChanged, this, [this] {
@@ -81,6 +88,7 @@ BrushBar::BrushBar(QWidget* parent) : QWidget(parent)
         connect(box, &QDoubleSpinBox::valueChanged, this, &BrushBar::changed);
     connect(m_mirror, &QCheckBox::toggled, this, &BrushBar::changed);
     connect(m_direction, &QCheckBox::toggled, this, &BrushBar::changed);
+    connect(m_map, &QComboBox::currentIndexChanged, this, &BrushBar::changed);
 }
 
 BrushTool::Settings BrushBar::settings() const
@@ -96,6 +104,7 @@ BrushTool::Settings BrushBar::settings() const
     s.falloff = m_falloff->value() / 100.0;
     s.mirrorX = m_mirror->isChecked();
     s.showDirection = m_direction->isChecked();
+    s.showMap = MapInset(m_map->currentData().toInt());
     return s;
 }
 
@@ -104,7 +113,7 @@ void BrushBar::showSettings(const BrushTool::Settings& s)
     const QSignalBlocker blocks[] = {QSignalBlocker(m_mode),     QSignalBlocker(m_radius),
                                      QSignalBlocker(m_strength), QSignalBlocker(m_falloff),
                                      QSignalBlocker(m_mirror),   QSignalBlocker(m_direction),
-                                     QSignalBlocker(m_unit)};
+                                     QSignalBlocker(m_unit),     QSignalBlocker(m_map)};
     m_mode->setCurrentIndex(std::max(m_mode->findData(int(s.mode)), 0));
     m_unit->setCurrentIndex(std::max(m_unit->findData(int(s.unit)), 0));
     const bool screen = s.unit == BrushTool::RadiusUnit::Screen;
@@ -117,6 +126,7 @@ void BrushBar::showSettings(const BrushTool::Settings& s)
     m_falloff->setValue(s.falloff * 100.0);
     m_mirror->setChecked(s.mirrorX);
     m_direction->setChecked(s.showDirection);
+    m_map->setCurrentIndex(std::max(m_map->findData(int(s.showMap)), 0));
 }
 
 void BrushBar::changed()
@@ -145,6 +155,10 @@ BrushTool::Settings BrushBar::savedSettings()
     s.falloff = settings.value("brush/falloff", s.falloff).toDouble();
     s.mirrorX = settings.value("brush/mirrorX", s.mirrorX).toBool();
     s.showDirection = settings.value("brush/showDirection", s.showDirection).toBool();
+    const int map = settings.value("brush/showMap", int(s.showMap)).toInt();
+    s.showMap = map == int(MapInset::Direction) ? MapInset::Direction
+                : map == int(MapInset::Length)  ? MapInset::Length
+                                                : MapInset::None;
     return s;
 }
 
@@ -159,6 +173,7 @@ void BrushBar::saveSettings(const BrushTool::Settings& s)
     settings.setValue("brush/falloff", s.falloff);
     settings.setValue("brush/mirrorX", s.mirrorX);
     settings.setValue("brush/showDirection", s.showDirection);
+    settings.setValue("brush/showMap", int(s.showMap));
 }
 
 } // namespace furstudio

@@ -29,6 +29,7 @@ public:
     QDoubleSpinBox* falloffBox() const { return m_falloff; }
     QCheckBox* mirrorBox() const { return m_mirror; }
     QCheckBox* directionBox() const { return m_direction; }
+    QComboBox* mapBox() const { return m_map; }
 
     // The settings as remembered (QSettings "brush/..."), and remembering them.
     static BrushTool::Settings savedSettings();
@@ -50,6 +51,7 @@ private:
     QDoubleSpinBox* m_falloff = nullptr;
     QCheckBox* m_mirror = nullptr;
     QCheckBox* m_direction = nullptr;
+    QComboBox* m_map = nullptr;
 };
 
 } // namespace furstudio

@@ -117,6 +117,7 @@ void BrushTool::setSettings(const Settings& settings)
     m_settings.falloff = std::clamp(std::isfinite(settings.falloff) ? settings.falloff : 0.5, 0.0, 1.0);
     if (m_settings.showDirection != showDirection)
         m_viewport.update(); // the overlay comes or goes with the next frame
+    m_viewport.setMapInset(m_settings.showMap);
 }
 
 void BrushTool::refreshDirections()

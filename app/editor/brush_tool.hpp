@@ -7,6 +7,7 @@
 // mesh's centre plane when asked, hands each changed rectangle to the
 // viewport (written in place, not the whole map) and keeps the outline
 // under the cursor on the surface.
+#include "map_inset.hpp"
 #include "paint_stroke_command.hpp"
 #include "painted_map.hpp"
 #include "screen_projection.hpp"
@@ -50,6 +51,7 @@ public:
         double falloff = 0.5;       // [0, 1]: 0 a hard edge, 1 fading from the centre
         bool mirrorX = false;       // also paints the mirror image across the plane x = the mesh's centre
         bool showDirection = false; // the direction overlay (direction_overlay.hpp) while painting
+        MapInset showMap = MapInset::None; // the map view (map_inset.hpp) while painting
         bool operator==(const Settings&) const = default;
     };
 

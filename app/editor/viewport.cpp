@@ -43,6 +43,7 @@ protected:
         QPainter painter(this);
         painter.setRenderHint(QPainter::Antialiasing);
         paintGizmos(painter);
+        paintMapInset(painter);
         // The comb's directions: light strokes over a dark edge, a dot at the root.
         const std::vector<QLineF>& strokes = m_viewport->directionStrokes();
         if (!strokes.empty()) {
@@ -122,6 +123,26 @@ private:
         painter.setBrush(Qt::NoBrush);
     }
 
+    // The map view in the bottom left corner, framed, named above it.
+    void paintMapInset(QPainter& painter) const
+    {
+        const QImage& picture = m_viewport->mapInsetPicture();
+        if (picture.isNull())
+            return;
+        const QRect at(8, height() - 8 - picture.height(), picture.width(), picture.height());
+        painter.drawImage(at, picture);
+        painter.setBrush(Qt::NoBrush);
+        painter.setPen(QPen(QColor(0, 0, 0, 200), 2.0));
+        painter.drawRect(at.adjusted(-1, -1, 1, 1));
+        const QString name = m_viewport->mapInset() == MapInset::Length ? tr("Length map (mesh UVs)")
+                                                                        : tr("Direction map (mesh UVs)");
+        const QRect caption(at.left(), at.top() - 20, at.width() + 80, 18);
+        painter.setPen(QColor(0, 0, 0, 200));
+        painter.drawText(caption.translated(1, 1), Qt::AlignLeft | Qt::AlignVCenter, name);
+        painter.setPen(QColor(255, 255, 255, 230));
+        painter.drawText(caption, Qt::AlignLeft | Qt::AlignVCenter, name);
+    }
+
     Viewport* m_viewport;
 };
 
@@ -196,6 +217,7 @@ void Viewport::setTextures(const fur::MaterialTextures& textures)
     m_textures = textures;
     m_texturesDirty = true;
     ++m_texturesRevision;
+    updateMapInset();
     update();
 }
 
@@ -504,6 +526,7 @@ void Viewport::setPaintMode(bool on)
     setMouseTracking(on);
     if (!on)
         setBrushOutline({});
+    updateMapInset();
     update(); // the light gizmos hide while painting
 }
 
@@ -513,6 +536,35 @@ ScreenProjection Viewport::meshProjection() const
     const double w = std::max(width(), 1), h = std::max(height(), 1);
     return ScreenProjection(params.camera.projection(w / h) * params.camera.view() * params.model,
                             QSizeF(w, h));
+}
+
+void Viewport::setMapInset(MapInset which)
+{
+    if (which == m_mapInset)
+        return;
+    m_mapInset = which;
+    updateMapInset();
+}
+
+void Viewport::updateMapInset()
+{
+    const bool shown = m_paintMode && m_mapInset != MapInset::None;
+    const bool had = !m_mapInsetPicture.isNull();
+    m_mapInsetPicture =
+        shown ? mapInsetImage(m_mapInset == MapInset::Length ? m_textures.length : m_textures.direction,
+                              m_mapInset)
+              : QImage();
+    if (shown && m_mapInsetPicture.isNull()) {
+        // Nothing painted or loaded in that slot yet: say so where the map would be.
+        m_mapInsetPicture = QImage(kMapInsetSize, kMapInsetSize / 3, QImage::Format_RGB32);
+        m_mapInsetPicture.fill(QColor(40, 40, 40));
+        QPainter p(&m_mapInsetPicture);
+        p.setPen(QColor(220, 220, 220));
+        p.drawText(m_mapInsetPicture.rect(), Qt::AlignCenter | Qt::TextWordWrap,
+                   tr("No map yet: paint to make one"));
+    }
+    if (had || !m_mapInsetPicture.isNull())
+        updateOverlay();
 }
 
 void Viewport::setDirectionStrokes(std::vector<QLineF> strokes)
@@ -536,7 +588,7 @@ void Viewport::updateOverlay()
 {
     m_outlineOverlay->setGeometry(rect());
     m_outlineOverlay->setVisible(!m_brushOutline.isEmpty() || m_selectedPart >= 0 || !m_gizmos.empty() ||
-                                 !m_directionStrokes.empty());
+                                 !m_directionStrokes.empty() || !m_mapInsetPicture.isNull());
     m_outlineOverlay->raise();
     m_outlineOverlay->update();
 }
@@ -697,6 +749,7 @@ void Viewport::updatePaintedRegion(fur::Renderer::PaintableMap which, const fur:
         m_paintedRegions.push_back({which, inside});
     }
     ++m_texturesRevision;
+    updateMapInset();
     update();
 }
 

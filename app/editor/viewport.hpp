@@ -3,6 +3,7 @@
 // fur::Renderer (the one render path) and owns nothing GL beyond that.
 // It redraws only when something changed or the scene animates.
 #include "light_gizmos.hpp"
+#include "map_inset.hpp"
 
 #include <fur/material/material_textures.hpp>
 #include <fur/material/texture_cache.hpp>
@@ -168,6 +169,12 @@ public:
     // widget coordinates drawn over the frame (empty: none).
     void setDirectionStrokes(std::vector<QLineF> strokes);
     const std::vector<QLineF>& directionStrokes() const { return m_directionStrokes; }
+    // Paint mode's map view (map_inset.hpp): the direction or length map
+    // as the frame shows it, drawn in the corner while painting; the
+    // picture as drawn (null while none shows).
+    void setMapInset(MapInset which);
+    MapInset mapInset() const { return m_mapInset; }
+    const QImage& mapInsetPicture() const { return m_mapInsetPicture; }
     // The direction map the frame shows (as painted so far), and a count
     // bumped whenever the textures the renderer takes change.
     const fur::Image& directionMap() const { return m_textures.direction; }
@@ -330,6 +337,9 @@ private:
     bool m_painting = false; // a stroke's button is down
     QPolygonF m_brushOutline;
     QPolygonF m_brushFalloff;
+    MapInset m_mapInset = MapInset::None;
+    QImage m_mapInsetPicture;
+    void updateMapInset(); // the picture made again from the maps as shown
     std::vector<QLineF> m_directionStrokes;
     long long m_texturesRevision = 0;
     QWidget* m_outlineOverlay = nullptr;

@@ -770,6 +770,59 @@ private slots:
         bar.radiusUnitBox()->setCurrentIndex(bar.radiusUnitBox()->findData(int(BrushTool::RadiusUnit::Mesh)));
     }
 
+    void theMapViewShowsThePaintedMapInUvSpaceAsItIsPainted()
+    {
+        QVERIFY(f.window().controller().importMesh("sphere"));
+        f.frame();
+        QComboBox* map = f.window().brushBar()->mapBox();
+        map->setCurrentIndex(map->findData(int(furstudio::MapInset::Length)));
+        QCOMPARE(brush().settings().showMap, furstudio::MapInset::Length);
+        // Nothing painted yet: the corner says so (a short picture, not a map).
+        QVERIFY(!viewport().mapInsetPicture().isNull());
+        QVERIFY(viewport().mapInsetPicture().height() < furstudio::kMapInsetSize);
+
+        // A cut: the picture is the length map, texel for texel at its pixels' centres.
+        useBrush(BrushTool::Mode::Cut, 0.1, 1.0);
+        stroke(centre() + QPointF(-40, 0), centre() + QPointF(40, 0));
+        const fur::Image& length = painted(PaintableMap::Length);
+        const QImage picture = viewport().mapInsetPicture();
+        QCOMPARE(picture.size(), QSize(furstudio::kMapInsetSize, furstudio::kMapInsetSize));
+        int cut = 0;
+        for (int y = 0; y < picture.height(); y += 3)
+            for (int x = 0; x < picture.width(); x += 3) {
+                const int tx = int((x + 0.5) * length.width / picture.width());
+                const int ty = int((y + 0.5) * length.height / picture.height());
+                const int expected = int(std::clamp(length.at(tx, ty, 0), 0.0f, 1.0f) * 255.0f + 0.5f);
+                QCOMPARE(qRed(picture.pixel(x, y)), expected);
+                cut += expected < 128;
+            }
+        QVERIFY2(cut > 10, qPrintable(QString::number(cut)));
+        // The direction map: red and green are the map's, over mid-grey.
+        map->setCurrentIndex(map->findData(int(furstudio::MapInset::Direction)));
+        useBrush(BrushTool::Mode::Comb, 0.1, 1.0);
+        stroke(centre() + QPointF(-40, 20), centre() + QPointF(40, 20));
+        const fur::Image& direction = painted(PaintableMap::Direction);
+        const QImage combed = viewport().mapInsetPicture();
+        int bent = 0;
+        for (int y = 0; y < combed.height(); y += 3)
+            for (int x = 0; x < combed.width(); x += 3) {
+                const int tx = int((x + 0.5) * direction.width / combed.width());
+                const int ty = int((y + 0.5) * direction.height / combed.height());
+                const QRgb p = combed.pixel(x, y);
+                QCOMPARE(qGreen(p), int(std::clamp(direction.at(tx, ty, 1), 0.0f, 1.0f) * 255.0f + 0.5f));
+                QCOMPARE(qBlue(p), 128);
+                bent += std::abs(qRed(p) - 128) > 20;
+            }
+        QVERIFY2(bent > 10, qPrintable(QString::number(bent)));
+        // Out of paint mode, or no map chosen: none.
+        f.window().action("paint")->setChecked(false);
+        QVERIFY(viewport().mapInsetPicture().isNull());
+        f.window().action("paint")->setChecked(true);
+        QVERIFY(!viewport().mapInsetPicture().isNull());
+        map->setCurrentIndex(map->findData(int(furstudio::MapInset::None)));
+        QVERIFY(viewport().mapInsetPicture().isNull());
+    }
+
     void theBrushBarRemembersItsSettings()
     {
         useBrush(BrushTool::Mode::SmoothLength, 0.07, 0.25, true);
