@@ -6,6 +6,10 @@
 // faint shell's contribution away.
 uniform sampler2D uFloatColour;
 uniform ivec2 uOrigin; // the viewport's corner in the target
+// A lit frame's look (fur/lighting/tone_mapping.hpp): the colour times the
+// exposure, then the filmic curve when asked; 1 and off leave it as blended.
+uniform float uExposure;
+uniform int uFilmic;
 out vec4 outColour;
 
 // The Bayer index of (x, y) in 0..63, built bit by bit (x and y interleaved,
@@ -23,6 +27,10 @@ float bayer8(ivec2 p)
 void main()
 {
     ivec2 pixel = ivec2(gl_FragCoord.xy) - uOrigin;
-    vec4 v = clamp(texelFetch(uFloatColour, pixel, 0), 0.0, 1.0);
+    vec4 v = texelFetch(uFloatColour, pixel, 0);
+    vec3 c = max(v.rgb * uExposure, vec3(0.0));
+    if (uFilmic != 0) // Narkowicz's ACES fit
+        c = c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14);
+    v = clamp(vec4(c, v.a), 0.0, 1.0);
     outColour = min(floor(v * 255.0 + bayer8(pixel)), vec4(255.0)) / 255.0;
 }

@@ -659,8 +659,14 @@ void main()
     uvec4 exponent = floatBitsToUint(colour) & 0x7f800000u;
     fragColour = any(equal(exponent, uvec4(0x7f800000u))) ? vec4(1.0, 0.0, 1.0, 1.0) : vec4(0.0);
 #else
+#ifdef FUR_GRADED
+    // A graded frame keeps light above 1 for the resolve's exposure and tone
+    // curve (a half float holds up to 65504); the alpha as always.
+    fragColour = vec4(clamp(colour.rgb, 0.0, 65504.0), clamp(colour.a, 0.0, 1.0));
+#else
     // What an 8-bit target does to blend inputs anyway; done here so a float
     // target (the benchmark's many-shell reference) blends the same values.
     fragColour = clamp(colour, 0.0, 1.0);
+#endif
 #endif
 }

@@ -31,6 +31,17 @@ fur::Stage StageOptions::build() const
         stage.ambient.environmentFile = std::filesystem::absolute(environment).string();
         stage.ambient.environment = env.irradiance;
     }
+    if (exposure) {
+        if (!(*exposure >= fur::limits::kExposure.min && *exposure <= fur::limits::kExposure.max))
+            throw fur::Error::at("--exposure", std::to_string(*exposure),
+                                 "expected stops from -8 to 8 (the frame times 2^exposure)");
+        stage.exposure = *exposure;
+    }
+    if (toneMapping) {
+        if (*toneMapping != "none" && *toneMapping != "filmic")
+            throw fur::Error::at("--tone-mapping", *toneMapping, "expected none or filmic");
+        stage.toneMapping = *toneMapping == "filmic" ? fur::ToneMapping::Filmic : fur::ToneMapping::None;
+    }
     for (const std::string& w : warnings)
         std::cerr << "warning: " << w << "\n";
     return stage;
@@ -52,6 +63,12 @@ void addStageOptions(CLI::App& app, StageOptions& o)
     app.add_option("--environment", o.environment,
                    "equirectangular HDR/EXR image as the ambient light (9 SH coefficients of its irradiance)")
         ->type_name("FILE.hdr");
+    app.add_option("--exposure", o.exposure,
+                   "lit presets: the frame brighter or darker in stops (times 2^EV), replacing the stage's")
+        ->type_name("EV");
+    app.add_option("--tone-mapping", o.toneMapping,
+                   "lit presets: none (clip at white) or filmic (the ACES film curve: bright fur rolls off)")
+        ->type_name("none|filmic");
 }
 
 } // namespace furcli

@@ -122,6 +122,22 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
     ambientForm->addRow(m_environmentThumbnail);
     layout->addWidget(ambient);
 
+    // The lit frame's look: exposure and tone curve (fur/lighting/tone_mapping.hpp).
+    auto* look = new QGroupBox(tr("Look (lit presets)"), this);
+    auto* lookForm = new QFormLayout(look);
+    m_exposure = new NumberControl(
+        {fur::limits::kExposure.min, fur::limits::kExposure.max, -4.0, 4.0, 1, false, QStringLiteral(" EV")},
+        look);
+    m_exposure->setToolTip(tr("Brighter or darker in stops: each one doubles or halves the lit frame"));
+    m_toneMapping = new QComboBox(look);
+    m_toneMapping->addItem(tr("None (clip)"), int(fur::ToneMapping::None));
+    m_toneMapping->addItem(tr("Filmic"), int(fur::ToneMapping::Filmic));
+    m_toneMapping->setToolTip(tr("Filmic rolls bright fur and bare parts off towards white instead of "
+                                 "clipping them (the ACES film curve)"));
+    lookForm->addRow(tr("Exposure"), m_exposure);
+    lookForm->addRow(tr("Tone mapping"), m_toneMapping);
+    layout->addWidget(look);
+
     auto* files = new QGroupBox(tr("Stage"), this);
     auto* filesLayout = new QHBoxLayout(files);
     m_loadStage = new QPushButton(tr("Load…"), files);
@@ -204,6 +220,16 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
     connect(m_ambientIntensity, &NumberControl::edited, this,
             [editAmbient](double v, bool) { editAmbient([v](fur::Ambient& a) { a.intensity = v; }); });
     connect(m_environmentButton, &QPushButton::clicked, this, &LightingPanel::chooseEnvironment);
+    connect(m_exposure, &NumberControl::edited, this, [this](double v, bool) {
+        fur::Stage s = m_stage;
+        s.exposure = v;
+        edited(s);
+    });
+    connect(m_toneMapping, &QComboBox::activated, this, [this] {
+        fur::Stage s = m_stage;
+        s.toneMapping = fur::ToneMapping(m_toneMapping->currentData().toInt());
+        edited(s);
+    });
     connect(m_loadStage, &QPushButton::clicked, this, &LightingPanel::loadStage);
     connect(m_saveStage, &QPushButton::clicked, this, &LightingPanel::saveStage);
     connect(m_resetStage, &QPushButton::clicked, this, [this] { edited(fur::defaultStage()); });
@@ -289,6 +315,8 @@ NumberControl* LightingPanel::number(const QString& key) const
         return m_intensity;
     if (key == QLatin1String("ambientIntensity"))
         return m_ambientIntensity;
+    if (key == QLatin1String("exposure"))
+        return m_exposure;
     return nullptr;
 }
 
@@ -358,6 +386,11 @@ void LightingPanel::refresh()
     m_sky->setEnabled(a.kind == fur::AmbientKind::Hemisphere);
     m_ground->setEnabled(a.kind == fur::AmbientKind::Hemisphere);
     m_ambientIntensity->setValue(a.intensity);
+    m_exposure->setValue(m_stage.exposure);
+    {
+        const QSignalBlocker block(m_toneMapping);
+        m_toneMapping->setCurrentIndex(m_toneMapping->findData(int(m_stage.toneMapping)));
+    }
     m_ambientIntensity->setEnabled(a.kind != fur::AmbientKind::None);
 }
 

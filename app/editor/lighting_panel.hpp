@@ -34,7 +34,7 @@ public:
     void selectLight(int light);
 
     // For the tests: the controls by name ("azimuth", "elevation",
-    // "intensity", "ambientIntensity"), buttons and lists.
+    // "intensity", "ambientIntensity", "exposure"), buttons and lists.
     NumberControl* number(const QString& key) const;
     QPushButton* addButton() const { return m_add; }
     QPushButton* removeButton() const { return m_remove; }
@@ -45,6 +45,7 @@ public:
     QLabel* lightCountLabel() const { return m_lightCount; }
     QComboBox* ambientBox() const { return m_ambient; }
     QComboBox* spaceBox() const { return m_space; }
+    QComboBox* toneMappingBox() const { return m_toneMapping; }
     QListWidget* lightList() const { return m_list; }
     ColourButton* lightColour() const { return m_lightColour; }
     QLabel* environmentThumbnail() const { return m_environmentThumbnail; }
@@ -78,6 +79,8 @@ private:
     ColourButton* m_sky = nullptr;
     ColourButton* m_ground = nullptr;
     NumberControl* m_ambientIntensity = nullptr;
+    NumberControl* m_exposure = nullptr;
+    QComboBox* m_toneMapping = nullptr;
     QPushButton* m_environmentButton = nullptr;
     QLabel* m_environmentThumbnail = nullptr;
     QWidget* m_lightControls = nullptr;

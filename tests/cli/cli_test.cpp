@@ -642,6 +642,16 @@ TEST(Cli, StageFlagsLightALitPresetAndBadOnesAreNamed)
         v = 3.0f;
     fur::writeImage(sky, dir.file("sky.exr"));
     EXPECT_NE(render("--stage stage.json --environment sky.exr", "env.png").pixels, front.pixels);
+    // The look: the flags grade the frame as the same fields of a stage file do.
+    const fur::Image graded = render("--stage stage.json --exposure 1 --tone-mapping filmic", "graded.png");
+    EXPECT_NE(graded.pixels, front.pixels);
+    furtest::writeFile(dir.file("graded.json"), R"({"format": "fur-studio-stage", "version": 1,
+        "lights": [{"azimuth": 0, "elevation": 20, "colour": [1, 1, 1], "intensity": 1.5, "space": "world"}],
+        "ambient": {"type": "hemisphere", "sky": [0.36, 0.4, 0.46], "ground": [0.2, 0.18, 0.16], "intensity": 1},
+        "exposure": 1, "toneMapping": "filmic"})");
+    EXPECT_EQ(render("--stage graded.json", "graded-file.png").pixels, graded.pixels);
+    expectFailure("render --exposure 9 --out x.png", dir.path(), 1, "--exposure");
+    expectFailure("render --tone-mapping aces --out x.png", dir.path(), 1, "--tone-mapping");
     // An unlit preset does not see the stage.
     ASSERT_EQ(runFur("render --preset moss --size 96x96 --out m1.png", dir.path()).exitCode, 0);
     ASSERT_EQ(runFur("render --preset moss --size 96x96 --light 180,20,3 --out m2.png", dir.path()).exitCode,

@@ -211,6 +211,34 @@ TEST(StageFile, AnEnvironmentGoesAbsoluteAndBackRelativeToAFolder)
     EXPECT_EQ(fur::withEnvironmentAbsolute(hemisphere, "/looks"), hemisphere);
 }
 
+TEST(StageFile, ExposureAndToneMappingAreWrittenOnlyWhenSet)
+{
+    fur::Stage stage = fur::defaultStage();
+    const std::string plain = fur::stageToJson(stage);
+    EXPECT_EQ(plain.find("exposure"), std::string::npos);
+    EXPECT_EQ(plain.find("toneMapping"), std::string::npos);
+    stage.exposure = -1.5;
+    stage.toneMapping = fur::ToneMapping::Filmic;
+    const std::string graded = fur::stageToJson(stage);
+    EXPECT_THAT(graded, HasSubstr("\"exposure\": -1.5"));
+    EXPECT_THAT(graded, HasSubstr("\"toneMapping\": \"filmic\""));
+    EXPECT_EQ(fur::parseStage(graded, "graded", ""), stage);
+    EXPECT_TRUE(stage.graded());
+    EXPECT_FALSE(fur::defaultStage().graded());
+    const auto failure = [](const std::string& text) {
+        try {
+            fur::parseStage(text, "look.json", "");
+        } catch (const fur::Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("(no error)");
+    };
+    const std::string head = R"({"format": "fur-studio-stage", "version": 1, "lights": [],
+                                 "ambient": {"type": "none", "sky": [0, 0, 0], "ground": [0, 0, 0]}, )";
+    EXPECT_THAT(failure(head + R"("exposure": 9})"), HasSubstr("/exposure"));
+    EXPECT_THAT(failure(head + R"("toneMapping": "aces"})"), HasSubstr("/toneMapping"));
+}
+
 TEST(StageFile, BadInputNamesTheFileAndThePlace)
 {
     const auto failure = [](const std::string& text) {

@@ -132,6 +132,30 @@ private slots:
         QCOMPARE(f.window().viewport()->stage(), edited);
     }
 
+    void exposureAndToneMappingGradeALitFrameOnly()
+    {
+        const QImage before = f.frame();
+        lighting().number("exposure")->spinBox()->setValue(1.0);
+        QCOMPARE(f.window().viewport()->stage().exposure, 1.0);
+        const QImage brighter = f.frame();
+        QVERIFY(brighter != before);
+        // Brighter on the whole: the mean fur colour rises.
+        QVERIFY(meanFurColour(brighter, f.window().viewport()->background()).lightness() >
+                meanFurColour(before, f.window().viewport()->background()).lightness());
+        choose(lighting().toneMappingBox(), "Filmic");
+        QCOMPARE(f.window().viewport()->stage().toneMapping, fur::ToneMapping::Filmic);
+        QVERIFY(f.frame() != brighter);
+        // The stage's, not the document's; remembered with the stage.
+        QCOMPARE(f.document().undoStack()->count(), 0);
+        QVERIFY(QSettings().value("viewport/stage").toString().contains("filmic"));
+        // An unlit preset ignores both.
+        QVERIFY(f.window().controller().newFromBuiltin("leopard"));
+        const QImage unlit = f.frame();
+        lighting().number("exposure")->spinBox()->setValue(0.0);
+        choose(lighting().toneMappingBox(), "None (clip)");
+        QCOMPARE(f.frame(), unlit);
+    }
+
     void ctrlDragTurnsTheKeyLight()
     {
         furstudio::Viewport* viewport = f.window().viewport();

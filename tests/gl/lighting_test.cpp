@@ -276,3 +276,86 @@ TEST_F(LitFeatures, OneRendererFollowsEveryChangeOfVariant)
     check(flat, "no lobes, no rim");
     check(lit, "lobes and rim again");
 }
+
+TEST_F(LitFeatures, ExposureAndTheFilmicCurveGradeTheLitFrameAsTheReferenceDoes)
+{
+    // A bright stage: the key light at 3, so the plain frame clips.
+    const fur::Preset silky = *fur::findBuiltinPreset("silky-fur");
+    const fur::Mesh sphere = fur::makeUvSphere();
+    fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    f.stage.lights[0].intensity = 3.0;
+    fur::FrameParams filmic = f;
+    filmic.stage.exposure = 0.5;
+    filmic.stage.toneMapping = fur::ToneMapping::Filmic;
+    EXPECT_GE(compare(silky, sphere, filmic, "graded-filmic"), fur::kReferenceMatchDb);
+    fur::FrameParams darker = f;
+    darker.stage.exposure = -1.5;
+    EXPECT_GE(compare(silky, sphere, darker, "graded-darker"), fur::kReferenceMatchDb);
+
+    // By definition, on the GPU alone, among graded frames (blended alike,
+    // above 1 kept): where the fur covers the body (no background shows
+    // through: the same value over a white background) a stop down halves
+    // every value the brighter frame holds unclipped, and the filmic curve
+    // maps those values v to f(v) (dithering: within 2.5/255); the
+    // background comes out as it was.
+    load(silky, sphere);
+    const fur::Image plain = render(f, 200, 200);
+    EXPECT_GT(
+        std::count_if(plain.pixels.begin(), plain.pixels.end(), [](float v) { return v >= 254.0f / 255.0f; }),
+        50); // the plain frame clips
+    fur::FrameParams oneDown = f, twoDown = f, curve = f;
+    oneDown.stage.exposure = -1.0;
+    twoDown.stage.exposure = -2.0;
+    curve.stage.exposure = -1.0;
+    curve.stage.toneMapping = fur::ToneMapping::Filmic;
+    const fur::Image a = render(oneDown, 200, 200), b = render(twoDown, 200, 200),
+                     c = render(curve, 200, 200);
+    fur::FrameParams overWhite = oneDown;
+    overWhite.background = {1.0, 1.0, 1.0, 1.0};
+    const fur::Image white = render(overWhite, 200, 200);
+    double worstHalf = 0.0, worstCurve = 0.0, worstBackground = 0.0;
+    int compared = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            bool background = true, covered = true;
+            for (int k = 0; k < 3; ++k) {
+                background = background && std::abs(a.at(x, y, k) - f.background[k]) < 1.5 / 255.0 &&
+                             std::abs(white.at(x, y, k) - 1.0) < 1.5 / 255.0;
+                covered = covered && std::abs(a.at(x, y, k) - white.at(x, y, k)) < 1.5 / 255.0;
+            }
+            for (int k = 0; k < 3; ++k) {
+                const double v = a.at(x, y, k);
+                if (background) {
+                    worstBackground =
+                        std::max({worstBackground, std::abs(b.at(x, y, k) - v), std::abs(c.at(x, y, k) - v)});
+                    continue;
+                }
+                if (!covered || v >= 254.0 / 255.0)
+                    continue; // the background shows through, or clipped: what lies above 1 is not here
+                ++compared;
+                worstHalf = std::max(worstHalf, std::abs(b.at(x, y, k) - v / 2.0));
+                worstCurve = std::max(worstCurve,
+                                      std::abs(c.at(x, y, k) - fur::toneMapped(v, fur::ToneMapping::Filmic)));
+            }
+        }
+    std::cout << "[ graded   ] " << compared << " values compared; worst " << worstHalf * 255.0 << ", "
+              << worstCurve * 255.0 << ", background " << worstBackground * 255.0 << " /255\n";
+    EXPECT_GT(compared, 1000);
+    EXPECT_LE(worstHalf, 2.5 / 255.0);
+    EXPECT_LE(worstCurve, 2.5 / 255.0);
+    EXPECT_LE(worstBackground, 1.0 / 255.0);
+}
+
+TEST_F(GlTest, AnUnlitPresetIgnoresTheExposureAndTheCurve)
+{
+    const fur::Preset leopard = *fur::findBuiltinPreset("leopard");
+    load(leopard, fur::makeUvSphere());
+    fur::FrameParams a = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    fur::FrameParams b = a;
+    b.stage.exposure = 2.0;
+    b.stage.toneMapping = fur::ToneMapping::Filmic;
+    fur::FrameStats stats;
+    const fur::Image graded = render(b, 160, 160, &stats);
+    EXPECT_FALSE(stats.floatBlended);
+    EXPECT_EQ(furtest::maxAbsDifference(render(a, 160, 160), graded), 0.0);
+}

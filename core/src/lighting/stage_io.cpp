@@ -21,6 +21,7 @@ namespace {
 
 constexpr std::array<std::string_view, 2> kSpaces = {"world", "camera"};
 constexpr std::array<std::string_view, 3> kAmbientKinds = {"none", "hemisphere", "environment"};
+constexpr std::array<std::string_view, 2> kToneMappings = {"none", "filmic"};
 
 glm::dvec3 readColour(const Node& n)
 {
@@ -35,9 +36,13 @@ Json writeColour(const glm::dvec3& c)
 
 Stage readStage(const Node& root, const std::string& baseDirectory, std::vector<std::string>* warnings)
 {
-    root.expectObject({"format", "version", "lights", "ambient"});
+    root.expectObject({"format", "version", "lights", "ambient", "exposure", "toneMapping"});
     json::expectFormat(root, kStageFormat, kStageVersion);
     Stage stage;
+    if (root.has("exposure"))
+        stage.exposure = root.child("exposure").number(limits::kExposure);
+    if (root.has("toneMapping"))
+        stage.toneMapping = static_cast<ToneMapping>(root.child("toneMapping").choice(kToneMappings));
     const Node lights = root.child("lights");
     const std::size_t count = lights.arraySize();
     if (count > std::size_t(kMaxStageLights))
@@ -142,8 +147,13 @@ std::string stageToJson(const Stage& stage)
     ambient["sky"] = writeColour(a.sky);
     ambient["ground"] = writeColour(a.ground);
     ambient["intensity"] = a.intensity;
-    const Json doc = {
+    Json doc = {
         {"format", kStageFormat}, {"version", kStageVersion}, {"lights", lights}, {"ambient", ambient}};
+    // Written only when set: a stage without them reads and writes as before.
+    if (stage.exposure != 0.0)
+        doc["exposure"] = stage.exposure;
+    if (stage.toneMapping != ToneMapping::None)
+        doc["toneMapping"] = kToneMappings.at(std::size_t(stage.toneMapping));
     return doc.dump(2) + "\n";
 }
 

@@ -96,6 +96,14 @@ double stored(double v, bool quantize)
     return quantize ? std::nearbyint(c * 255.0) / 255.0 : c;
 }
 
+// What a graded frame's shader writes into its half-float target: colour
+// in [0, 65504], alpha in [0, 1].
+glm::dvec4 halfFloatWritten(const glm::dvec4& c)
+{
+    return {std::clamp(c.r, 0.0, 65504.0), std::clamp(c.g, 0.0, 65504.0), std::clamp(c.b, 0.0, 65504.0),
+            std::clamp(c.a, 0.0, 1.0)};
+}
+
 glm::dvec4 stored(const glm::dvec4& v, bool quantize)
 {
     return {stored(v.r, quantize), stored(v.g, quantize), stored(v.b, quantize), stored(v.a, quantize)};
@@ -335,6 +343,9 @@ struct PassState {
     const std::vector<std::pair<int, int>>* groups = nullptr;
     bool prefilterFootprint = false; // the preset's mipmaps on
     bool quantize = true;
+    // A graded lit frame (Stage::graded): a half-float target's blending,
+    // nothing clamped or rounded until the resolve.
+    bool unclamped = false;
     // Lit presets: the stage and shading for this frame, the drawn shell's
     // layer coefficient (0 for the base mesh).
     const reference::LitFrame* lit = nullptr;
@@ -569,7 +580,7 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
         fb.depth[at] = f.depth; // depth write is on in the other passes, whatever the alpha
     glm::dvec4 c = pass.triplanar ? triplanarColour(pass, f) : fragmentColour(pass, f);
     if (!pass.fin && (!pass.shell || pass.bare)) {
-        fb.colour[at] = stored(c, pass.quantize); // blending off
+        fb.colour[at] = pass.unclamped ? halfFloatWritten(c) : stored(c, pass.quantize); // blending off
         return;
     }
     if (pass.opacityCorrected) { // M > N plain shells (never with groups or layers)
@@ -582,7 +593,9 @@ void shadeFragment(const PassState& pass, const Fragment& f, Framebuffer& fb)
     const double sa = std::clamp(c.a, 0.0, 1.0);
     glm::dvec4& dst = fb.colour[at];
     for (int k = 0; k < 3; ++k)
-        dst[k] = stored(std::clamp(c[k], 0.0, 1.0) * sa + dst[k] * (1.0 - sa), pass.quantize);
+        dst[k] = pass.unclamped
+                     ? halfFloatWritten(c)[k] * sa + dst[k] * (1.0 - sa)
+                     : stored(std::clamp(c[k], 0.0, 1.0) * sa + dst[k] * (1.0 - sa), pass.quantize);
 }
 
 // One draw call: triangles set up in parallel slices (kept in index order),
@@ -684,10 +697,28 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         stacked = plan.prefilteredStack;
         added = plan.added;
     }
-    const bool quantize = options.quantizeFramebuffer && !added;
+    // A lit frame's exposure and tone curve (docs/shading.md), as the GPU
+    // applies them: blended unclamped, cleared to the background's inverse,
+    // graded at the end (gradedImage).
+    const bool graded = params.clear && preset.shading.lit() && params.stage.graded();
+    const bool quantize = options.quantizeFramebuffer && !added && !graded;
     // Without a clear the GPU keeps what the target held; a fresh reference
     // target holds transparent black at the far depth.
-    fb.colour.assign(pixels, params.clear ? stored(params.background, quantize) : glm::dvec4(0.0));
+    glm::dvec4 cleared = params.clear ? stored(params.background, quantize) : glm::dvec4(0.0);
+    const double exposureScale = std::exp2(params.stage.exposure);
+    if (graded)
+        for (int c = 0; c < 3; ++c)
+            cleared[c] = toneMappedInverse(params.background[c], params.stage.toneMapping) / exposureScale;
+    fb.colour.assign(pixels, cleared);
+    // The frame as the caller's target receives it.
+    const auto finished = [&] {
+        if (graded)
+            for (glm::dvec4& c : fb.colour)
+                for (int k = 0; k < 3; ++k)
+                    c[k] = stored(toneMapped(c[k] * exposureScale, params.stage.toneMapping),
+                                  options.quantizeFramebuffer);
+        return toImage(fb);
+    };
     fb.depth.assign(pixels, 1.0);
     const reference::ShellSet shells = reference::shellSet(preset, drawn);
     prefiltered = prefiltered && shells.alpha == reference::ShellAlpha::Groups;
@@ -744,6 +775,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     if (preset.strand.shaped())
         pass.strand = &preset.strand;
     pass.quantize = quantize;
+    pass.unclamped = graded;
     std::optional<reference::LitFrame> lit;
     if (preset.shading.lit())
         lit = reference::litFrame(params.stage, preset.shading, params.camera, model);
@@ -913,7 +945,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
             drawTriangles(clip, run.indices, FaceCulling{preset.shells.cullBackFaces, mirrored}, pass, fb,
                           threads);
         }
-        return toImage(fb);
+        return finished();
     }
     for (const Run& run : runs)
         for (int shell = 0; shell < shells.drawn; ++shell) {
@@ -935,7 +967,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
             drawTriangles(clip, run.indices, FaceCulling{preset.shells.cullBackFaces, mirrored}, pass, fb,
                           threads);
         }
-    return toImage(fb);
+    return finished();
 }
 
 } // namespace fur

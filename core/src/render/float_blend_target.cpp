@@ -86,7 +86,7 @@ RenderTarget FloatBlendTarget::begin(const RenderTarget& target, bool copyColour
     return {draw, 0, 0, target.width, target.height};
 }
 
-void FloatBlendTarget::resolveInto(const RenderTarget& target)
+void FloatBlendTarget::resolveInto(const RenderTarget& target, double exposureScale, ToneMapping curve)
 {
     if (m_drawFbo) { // average the samples into the float texture first
         GLint read = 0;
@@ -110,6 +110,8 @@ void FloatBlendTarget::resolveInto(const RenderTarget& target)
     glUseProgram(m_dither.id());
     glUniform1i(glGetUniformLocation(m_dither.id(), "uFloatColour"), 0);
     glUniform2i(glGetUniformLocation(m_dither.id(), "uOrigin"), target.x, target.y);
+    glUniform1f(glGetUniformLocation(m_dither.id(), "uExposure"), float(exposureScale));
+    glUniform1i(glGetUniformLocation(m_dither.id(), "uFilmic"), curve == ToneMapping::Filmic ? 1 : 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, m_floatColour.id());
     glBindSampler(0, 0);

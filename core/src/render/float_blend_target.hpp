@@ -8,6 +8,7 @@
 
 #include "render/gl/gl_handle.hpp"
 
+#include <fur/lighting/tone_mapping.hpp>
 #include <fur/render/render_types.hpp>
 
 namespace fur {
@@ -20,9 +21,11 @@ public:
     // in and the depth cleared (a frame that does not clear blends over what
     // the target held; its depth is not copied).
     RenderTarget begin(const RenderTarget& target, bool copyColour);
-    // Resolves what was drawn into `target` (samples averaged, then
-    // dithered to 8 bits). Leaves `target` bound for drawing.
-    void resolveInto(const RenderTarget& target);
+    // Resolves what was drawn into `target` (samples averaged, times
+    // `exposureScale`, through `curve`, then dithered to 8 bits). Leaves
+    // `target` bound for drawing.
+    void resolveInto(const RenderTarget& target, double exposureScale = 1.0,
+                     ToneMapping curve = ToneMapping::None);
 
 private:
     void allocate(int width, int height, int samples);

@@ -15,6 +15,7 @@
 #include <fur/render/renderer_diagnostics.hpp>
 #include <fur/render/shell_plan.hpp>
 
+#include <cmath>
 #include <exception>
 
 namespace fur {
@@ -225,11 +226,26 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
     // Half float where asked or where a close-up adds shells; the float
     // target is the caller's size, so the plan holds for it too.
     const bool nonEmpty = target.width > 0 && target.height > 0;
-    if (!nonEmpty || (params.precision == BlendPrecision::Target && !(plan && plan->added)))
+    // A lit frame's exposure and tone curve (docs/shading.md) apply at the
+    // float target's resolve, to a frame it clears (one blended over what
+    // the target held would be graded twice): cleared to the background's
+    // inverse, so the background comes out as the user's colour.
+    const bool graded = nonEmpty && params.clear && m_state->preset.shading.lit() && params.stage.graded();
+    if (!nonEmpty || (!graded && params.precision == BlendPrecision::Target && !(plan && plan->added)))
         return renderInto(*m_state, params, plan, target, target);
     const RenderTarget blend = m_state->floatTarget.begin(target, !params.clear);
-    FrameStats stats = renderInto(*m_state, params, plan, blend, target);
-    m_state->floatTarget.resolveInto(target);
+    FrameStats stats;
+    if (graded) {
+        FrameParams cleared = params;
+        const double scale = std::exp2(params.stage.exposure);
+        for (int c = 0; c < 3; ++c)
+            cleared.background[c] = toneMappedInverse(params.background[c], params.stage.toneMapping) / scale;
+        stats = renderInto(*m_state, cleared, plan, blend, target);
+        m_state->floatTarget.resolveInto(target, scale, params.stage.toneMapping);
+    } else {
+        stats = renderInto(*m_state, params, plan, blend, target);
+        m_state->floatTarget.resolveInto(target);
+    }
     stats.floatBlended = true;
     return stats;
 }

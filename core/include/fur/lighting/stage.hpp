@@ -5,6 +5,7 @@
 
 #include <fur/base/range.hpp>
 #include <fur/lighting/spherical_harmonics.hpp>
+#include <fur/lighting/tone_mapping.hpp>
 
 #include <glm/vec3.hpp>
 
@@ -57,6 +58,11 @@ inline constexpr int kMaxStageLights = 4;
 struct Stage {
     std::vector<DirectionalLight> lights; // at most kMaxStageLights
     Ambient ambient;
+    // The lit frame's look (fur/lighting/tone_mapping.hpp): times 2^exposure,
+    // then the tone curve; the defaults leave every frame as it was.
+    double exposure = 0.0;
+    ToneMapping toneMapping = ToneMapping::None;
+    bool graded() const { return exposure != 0.0 || toneMapping != ToneMapping::None; }
 
     bool operator==(const Stage&) const = default;
 };

@@ -82,6 +82,8 @@ constexpr GLuint kCoverageProfileUnit = 9;
     X(hiddenShellCull, bool, 1, "hidden-cull", "FUR_HIDDEN_SHELL_CULL", Flag)                                \
     /* fur::ShaderChecks (tests): non-finite colours shown, and the NaN that proves it */                    \
     X(checkNonFinite, bool, 1, "check-nonfinite", "FUR_CHECK_NONFINITE", Flag)                               \
+    /* a graded lit frame (Stage::graded): colours above 1 kept for the resolve's exposure and curve */      \
+    X(graded, bool, 1, "graded", "FUR_GRADED", Flag)                                                         \
     X(injectNaN, bool, 1, "inject-nan", "FUR_INJECT_NAN", Flag)
 
 struct ShellFeatures {

@@ -13,6 +13,7 @@ gl::ShellFeatures baseFeatures(const RendererState& state, const FrameSetup& fra
     f.tileBySize = state.preset.textures.tilesByIsland();
     f.triplanar = state.preset.textures.triplanar();
     f.lit = frame.lit;
+    f.graded = frame.graded;
     f.lights = frame.lights;
     f.skin = frame.skin;
     f.morph = frame.morph;

@@ -201,6 +201,7 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
         bindPose(mesh, setup);
 
     setup.lit = preset.shading.lit();
+    setup.graded = setup.lit && params.clear && params.stage.graded();
     setup.lights = setup.lit ? std::min(int(params.stage.lights.size()), kMaxStageLights) : 0;
     // Parts without fur: the index buffer arranged with the furred
     // triangles first, hidden parts left out (uploaded only when the choice

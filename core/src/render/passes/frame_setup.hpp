@@ -35,6 +35,9 @@ struct FrameSetup {
     bool posed = false, skin = false, morph = false;
     bool motion = false; // the pose a moment ago is there for the motion bend
     bool lit = false;
+    // The frame is graded at the resolve (Stage::graded, a lit preset, a
+    // cleared frame): its colours are kept above 1.
+    bool graded = false;
     int lights = 0;                             // the stage's lights a lit program loops over (0 unlit)
     bool bare = false;                          // parts without fur are drawn
     bool clipHidden = false;                    // the shells hidden behind a closed mesh are clipped
