@@ -299,7 +299,10 @@ TEST_F(LitFeatures, ExposureAndTheFilmicCurveGradeTheLitFrameAsTheReferenceDoes)
     // maps those values v to f(v) (dithering: within 2.5/255); the
     // background comes out as it was.
     load(silky, sphere);
-    const fur::Image plain = render(f, 200, 200);
+    fur::FrameStats stats;
+    const fur::Image plain = render(f, 200, 200, &stats);
+    EXPECT_EQ(stats.variant.find("graded"), std::string::npos) << stats.variant; // ungraded: no variant
+    EXPECT_FALSE(stats.floatBlended);
     EXPECT_GT(
         std::count_if(plain.pixels.begin(), plain.pixels.end(), [](float v) { return v >= 254.0f / 255.0f; }),
         50); // the plain frame clips
@@ -308,8 +311,10 @@ TEST_F(LitFeatures, ExposureAndTheFilmicCurveGradeTheLitFrameAsTheReferenceDoes)
     twoDown.stage.exposure = -2.0;
     curve.stage.exposure = -1.0;
     curve.stage.toneMapping = fur::ToneMapping::Filmic;
-    const fur::Image a = render(oneDown, 200, 200), b = render(twoDown, 200, 200),
-                     c = render(curve, 200, 200);
+    const fur::Image a = render(oneDown, 200, 200, &stats);
+    EXPECT_NE(stats.variant.find("graded"), std::string::npos) << stats.variant;
+    EXPECT_TRUE(stats.floatBlended);
+    const fur::Image b = render(twoDown, 200, 200), c = render(curve, 200, 200);
     fur::FrameParams overWhite = oneDown;
     overWhite.background = {1.0, 1.0, 1.0, 1.0};
     const fur::Image white = render(overWhite, 200, 200);
