@@ -43,6 +43,16 @@ class SceneTest : public QObject {
         return file;
     }
 
+    // The bending tube standing on a platform: two parts.
+    bool importStand()
+    {
+        const QString stand = f.path("stand.gltf");
+        furtest::CylinderOptions withPlatform;
+        withPlatform.platform = true;
+        furtest::writeBendingCylinder(stand.toStdString(), withPlatform);
+        return f.window().controller().importMesh(stand);
+    }
+
 private slots:
     void init() { QVERIFY(f.open()); }
     void cleanup() { f.close(); }
@@ -223,11 +233,7 @@ private slots:
     void theOutlineAndTheViewportShareTheSelectedPartAndFrameSelectedFramesIt()
     {
         f.freeze();
-        const QString stand = f.path("stand.gltf");
-        furtest::CylinderOptions withPlatform;
-        withPlatform.platform = true;
-        furtest::writeBendingCylinder(stand.toStdString(), withPlatform);
-        QVERIFY(f.window().controller().importMesh(stand));
+        QVERIFY(importStand());
         f.frame();
         const fur::Mesh& mesh = viewport().mesh();
         QCOMPARE(mesh.parts.size(), std::size_t(2));
@@ -271,11 +277,7 @@ private slots:
     void isolateShowsTheSelectedPartAloneAndClicksPickAmongTheShownParts()
     {
         f.freeze();
-        const QString stand = f.path("stand.gltf");
-        furtest::CylinderOptions withPlatform;
-        withPlatform.platform = true;
-        furtest::writeBendingCylinder(stand.toStdString(), withPlatform);
-        QVERIFY(f.window().controller().importMesh(stand));
+        QVERIFY(importStand());
         const fur::Mesh& mesh = viewport().mesh();
         const int platform = mesh.parts[0].node == "Platform" ? 0 : 1, tube = 1 - platform;
         furstudio::OutlinePanel& outline = *f.window().outline();
