@@ -235,7 +235,7 @@ void BrushTool::showAdjusting(const QPointF& pointer)
     Settings s = m_settings;
     double pixels = a.startPixels;
     if (a.what == Adjust::Radius) {
-        pixels = std::max(QLineF(a.centre, pointer).length(), 1.0);
+        pixels = std::clamp(QLineF(a.centre, pointer).length(), 1.0, 2000.0); // the radius's own limits
         if (s.unit == RadiusUnit::Screen)
             s.radiusPixels = std::round(pixels);
         else
@@ -257,7 +257,8 @@ void BrushTool::showAdjusting(const QPointF& pointer)
         }
         return c;
     };
-    m_viewport.setBrushOutline(circle(pixels), circle(pixels * (1.0 - m_settings.falloff)));
+    m_viewport.setBrushOutline(
+        circle(pixels), m_settings.falloff > 0.0 ? circle(pixels * (1.0 - m_settings.falloff)) : QPolygonF());
 }
 
 std::optional<BrushTool::Hit> BrushTool::pick(const Surface& surface, const QPointF& point) const

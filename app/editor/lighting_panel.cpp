@@ -271,8 +271,11 @@ void LightingPanel::loadStage()
         const std::string path = QFileInfo(file).absoluteFilePath().toStdString();
         // Kept absolute in memory, as a chosen environment is: the stage
         // lives on in the settings, away from the file's folder.
-        edited(fur::withEnvironmentAbsolute(fur::loadStageFile(path),
+        std::vector<std::string> warnings;
+        edited(fur::withEnvironmentAbsolute(fur::loadStageFile(path, &warnings),
                                             QFileInfo(file).absolutePath().toStdString()));
+        for (const std::string& w : warnings)
+            emit notice(QString::fromStdString(w));
     } catch (const std::exception& e) {
         emit fileFailed(tr("Load stage"), QString::fromUtf8(e.what()));
     }

@@ -57,6 +57,9 @@ signals:
     // An environment image or a stage file could not be read, or a stage
     // file written (the stage is unchanged); `title` says which.
     void fileFailed(const QString& title, const QString& message);
+    // A stage file was read with something the user should know (an
+    // environment image's NaN texels replaced, downscaled).
+    void notice(const QString& message);
 
 private:
     void edited(const fur::Stage& stage);

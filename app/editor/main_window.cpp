@@ -493,6 +493,8 @@ void MainWindow::createDocks()
     // One selected light between the dock's list and the viewport's gizmos.
     connect(m_lighting, &LightingPanel::lightSelected, m_viewport, &Viewport::setSelectedLight);
     connect(m_viewport, &Viewport::lightPicked, m_lighting, &LightingPanel::selectLight);
+    connect(m_lighting, &LightingPanel::notice, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 10000); });
     connect(
         m_lighting, &LightingPanel::fileFailed, this,
         [this](const QString& title, const QString& message) { m_prompter.showError(this, title, message); });

@@ -88,6 +88,7 @@ void OutlinePanel::selectPart(int part)
 
 void OutlinePanel::showMesh(const fur::Mesh& mesh, const std::vector<std::uint32_t>& bare)
 {
+    m_isolate->setChecked(false); // another mesh: every part shows (reported, so the viewport hears it)
     const QSignalBlocker block(m_tree);
     m_tree->clear();
     for (std::size_t i = 0; i < mesh.parts.size(); ++i) {
