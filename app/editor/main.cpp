@@ -121,6 +121,10 @@ int main(int argc, char* argv[])
     const QString scene = parser.isSet(sceneOption)                ? parser.value(sceneOption)
                           : fur::isScenePath(preset.toStdString()) ? preset
                                                                    : QString();
+    // Paused before anything opens: a mesh with one clip then opens at its
+    // start instead of playing (a screenshot of it is the same every run).
+    if (parser.isSet(pausedOption))
+        window.action("animate")->setChecked(false);
     if (!scene.isEmpty() && !window.openScene(scene))
         return 1;
     if (!preset.isEmpty() && preset != scene && !window.controller().openPreset(preset))
@@ -160,8 +164,6 @@ int main(int argc, char* argv[])
         }
         window.viewport()->setMultisampling(v == "on"); // for this run; the View menu remembers a choice
     }
-    if (parser.isSet(pausedOption))
-        window.action("animate")->setChecked(false);
     if (parser.isSet(turntableOption))
         window.action("turntable")->setChecked(false);
     std::vector<furstudio::ScriptedStroke> strokes;
