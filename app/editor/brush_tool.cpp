@@ -2,6 +2,7 @@
 
 #include "direction_overlay.hpp"
 #include "document_controller.hpp"
+#include "shown_triangles.hpp"
 #include "viewport.hpp"
 
 #include <QLineF>
@@ -155,14 +156,8 @@ BrushTool::Surface& BrushTool::surface()
         fur::Mesh visible;
         if (!params.hiddenParts.empty()) {
             visible = shown;
-            visible.indices.clear();
+            visible.indices = shownTriangles(shown, params.hiddenParts).indices;
             visible.parts.clear(); // one part now: the triangles shown
-            for (std::size_t p = 0; p < shown.parts.size(); ++p)
-                if (!std::binary_search(params.hiddenParts.begin(), params.hiddenParts.end(),
-                                        std::uint32_t(p)))
-                    visible.indices.insert(
-                        visible.indices.end(), shown.indices.begin() + shown.parts[p].firstIndex,
-                        shown.indices.begin() + shown.parts[p].firstIndex + shown.parts[p].indexCount);
         }
         const fur::Mesh& mesh = params.hiddenParts.empty() ? shown : visible;
         m_surface.brush = pose.empty() ? std::make_unique<fur::BrushSurface>(mesh)

@@ -1,6 +1,7 @@
 #include "viewport.hpp"
 
 #include "qimage_conversion.hpp"
+#include "shown_triangles.hpp"
 
 #include <fur/base/error.hpp>
 #include <fur/groom/comb_brush.hpp>
@@ -288,7 +289,7 @@ void Viewport::followClip()
     // the world by the model's linear part.
     if (m_followAnchor && params.pose == m_followPose)
         return;
-    const fur::Bounds furred = fur::furredBounds(m_mesh, partsWithoutShownFur(), params.pose);
+    const fur::Bounds& furred = shownFurredBounds(params.pose);
     if (furred.empty())
         return;
     const glm::dvec3 centre = furred.centre();
@@ -296,6 +297,16 @@ void Viewport::followClip()
         m_orbit.target += glm::dmat3(params.model) * (centre - *m_followAnchor);
     m_followAnchor = centre;
     m_followPose = params.pose;
+}
+
+const fur::Bounds& Viewport::shownFurredBounds(const fur::Pose& pose)
+{
+    const std::vector<std::uint32_t> without = partsWithoutShownFur();
+    if (!m_shownFurBounds || m_shownFurBounds->revision != m_meshRevision ||
+        !(m_shownFurBounds->pose == pose) || m_shownFurBounds->without != without)
+        m_shownFurBounds =
+            ShownFurBounds{m_meshRevision, pose, without, fur::furredBounds(m_mesh, without, pose)};
+    return m_shownFurBounds->furred;
 }
 
 std::vector<std::uint32_t> Viewport::partsWithoutShownFur() const
@@ -617,14 +628,8 @@ void Viewport::updateGizmos(const fur::FrameParams& params)
     const bool had = !m_gizmos.empty();
     m_gizmos.clear();
     if (lightGizmosVisible()) {
-        // Round the fur shown (not a bare base or hidden parts), else the
-        // whole; measured again only for another pose or other parts.
-        const std::vector<std::uint32_t> without = partsWithoutShownFur();
-        if (!m_gizmoBounds || m_gizmoBounds->revision != m_meshRevision ||
-            !(m_gizmoBounds->pose == params.pose) || m_gizmoBounds->without != without)
-            m_gizmoBounds = GizmoBounds{m_meshRevision, params.pose, without,
-                                        fur::furredBounds(m_mesh, without, params.pose)};
-        const fur::Bounds& furred = m_gizmoBounds->furred;
+        // Round the fur shown (not a bare base or hidden parts), else the whole.
+        const fur::Bounds& furred = shownFurredBounds(params.pose);
         const fur::Bounds b =
             !furred.empty() && m_renderer && !m_meshDirty
                 ? m_renderer->furBoundsAround(furred, m_furScaleValue).transformed(params.model)
@@ -701,21 +706,12 @@ int Viewport::partAt(const QPointF& point) const
         positions.assign(m_mesh.positions.begin(), m_mesh.positions.end());
     else
         positions = fur::poseSurface(m_mesh, params.pose).positions;
-    // The parts drawn, each triangle's part beside it (hidden ones are not there to click).
-    std::vector<std::uint32_t> indices;
-    std::vector<int> partOf;
-    for (std::size_t p = 0; p < m_mesh.parts.size(); ++p) {
-        if (std::binary_search(params.hiddenParts.begin(), params.hiddenParts.end(), std::uint32_t(p)))
-            continue;
-        const fur::MeshPart& part = m_mesh.parts[p];
-        indices.insert(indices.end(), m_mesh.indices.begin() + part.firstIndex,
-                       m_mesh.indices.begin() + part.firstIndex + part.indexCount);
-        partOf.insert(partOf.end(), part.indexCount / 3, int(p));
-    }
-    const fur::MeshPicker picker(std::move(positions), indices);
+    // The parts drawn (hidden ones are not there to click).
+    const ShownTriangles shown = shownTriangles(m_mesh, params.hiddenParts);
+    const fur::MeshPicker picker(std::move(positions), shown.indices);
     const Ray ray = meshRay(point);
     const std::optional<fur::PickHit> hit = picker.pick(ray.origin, ray.direction);
-    return hit ? partOf[hit->triangle] : -1;
+    return hit ? shown.partOf[hit->triangle] : -1;
 }
 
 void Viewport::frameSelected()

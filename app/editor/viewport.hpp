@@ -281,6 +281,9 @@ private:
     void followClip();
     // The bare parts and the hidden ones, sorted: what shows no fur.
     std::vector<std::uint32_t> partsWithoutShownFur() const;
+    // The furred parts' bounds as shown, in `pose`, in the mesh's own
+    // space; measured again only for another mesh, pose or choice of parts.
+    const fur::Bounds& shownFurredBounds(const fur::Pose& pose);
     // The gizmos for the frame just drawn with `params` (none while hidden).
     void updateGizmos(const fur::FrameParams& params);
 
@@ -351,13 +354,14 @@ private:
     bool m_dragFront = true; // ... on the sphere's near side
     std::vector<LightGizmo> m_gizmos;
     GizmoFrame m_gizmoFrame;
-    struct GizmoBounds {
+    // shownFurredBounds' last measure, kept for the gizmos and camera follow.
+    struct ShownFurBounds {
         int revision = -1;
         fur::Pose pose;
         std::vector<std::uint32_t> without;
         fur::Bounds furred; // the mesh's own space
     };
-    std::optional<GizmoBounds> m_gizmoBounds;
+    std::optional<ShownFurBounds> m_shownFurBounds;
     QPointF m_pressPoint; // where a left press that may be a click went down
     int m_meshRevision = 0;
     struct PaintedRegion {
