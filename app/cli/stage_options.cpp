@@ -27,9 +27,30 @@ fur::Stage StageOptions::build() const
         fur::LoadedEnvironment env = fur::loadEnvironment(environment);
         warnings.insert(warnings.end(), env.warnings.begin(), env.warnings.end());
         stage.ambient = {};
-        stage.ambient.kind = fur::AmbientKind::Environment;
-        stage.ambient.environmentFile = std::filesystem::absolute(environment).string();
-        stage.ambient.environment = env.irradiance;
+        fur::useEnvironment(stage.ambient, std::filesystem::absolute(environment).string(), env);
+    }
+    if (environmentRotation) {
+        if (!(*environmentRotation >= fur::limits::kEnvironmentRotation.min &&
+              *environmentRotation <= fur::limits::kEnvironmentRotation.max))
+            throw fur::Error::at("--environment-rotation", std::to_string(*environmentRotation),
+                                 "expected degrees from -360 to 360 (about +Z, +X towards +Y)");
+        if (stage.ambient.kind != fur::AmbientKind::Environment)
+            throw fur::Error::at("--environment-rotation", std::to_string(*environmentRotation),
+                                 "turns an environment: give --environment or a --stage with one");
+        stage.ambient.rotationDegrees = *environmentRotation;
+    }
+    if (backdrop) {
+        if (*backdrop == "colour")
+            stage.backdrop = fur::Backdrop::Colour;
+        else if (*backdrop == "environment")
+            stage.backdrop = fur::Backdrop::Environment;
+        else if (*backdrop == "blurred")
+            stage.backdrop = fur::Backdrop::BlurredEnvironment;
+        else
+            throw fur::Error::at("--backdrop", *backdrop, "expected colour, environment or blurred");
+        if (stage.backdrop != fur::Backdrop::Colour && stage.ambient.kind != fur::AmbientKind::Environment)
+            throw fur::Error::at("--backdrop", *backdrop,
+                                 "shows an environment: give --environment or a --stage with one");
     }
     if (exposure) {
         if (!(*exposure >= fur::limits::kExposure.min && *exposure <= fur::limits::kExposure.max))
@@ -63,6 +84,12 @@ void addStageOptions(CLI::App& app, StageOptions& o)
     app.add_option("--environment", o.environment,
                    "equirectangular HDR/EXR image as the ambient light (9 SH coefficients of its irradiance)")
         ->type_name("FILE.hdr");
+    app.add_option("--environment-rotation", o.environmentRotation,
+                   "the environment (its light and its backdrop) turned about +Z, +X towards +Y")
+        ->type_name("DEGREES");
+    app.add_option("--backdrop", o.backdrop,
+                   "lit presets: behind the fur, the background colour, the environment image, or it blurred")
+        ->type_name("colour|environment|blurred");
     app.add_option("--exposure", o.exposure,
                    "lit presets: the frame brighter or darker in stops (times 2^EV), replacing the stage's")
         ->type_name("EV");

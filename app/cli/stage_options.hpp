@@ -1,8 +1,9 @@
 #pragma once
 // The light stage flags of `fur render`: --stage FILE, then
 // --light (repeatable: replaces the file's or the default lights) and
-// --environment (replaces the ambient), --exposure and --tone-mapping (the
-// lit frame's look). docs/cli.md, docs/shading.md.
+// --environment (replaces the ambient) and --environment-rotation,
+// --backdrop, --exposure and --tone-mapping (the lit frame's look).
+// docs/cli.md, docs/shading.md.
 
 #include <CLI/CLI.hpp>
 
@@ -18,9 +19,11 @@ struct StageOptions {
     std::string stageFile;
     std::vector<std::string> lights;
     std::string environment;
-    std::optional<double> exposure;         // stops
-    std::optional<std::string> toneMapping; // "none" or "filmic"
-    std::optional<fur::Stage> base;         // a scene's stage, in place of the default (--stage replaces it)
+    std::optional<double> environmentRotation; // degrees about +Z
+    std::optional<std::string> backdrop;       // "colour", "environment" or "blurred"
+    std::optional<double> exposure;            // stops
+    std::optional<std::string> toneMapping;    // "none" or "filmic"
+    std::optional<fur::Stage> base; // a scene's stage, in place of the default (--stage replaces it)
 
     // The default stage (or `base`) with the flags applied; warnings go to stderr.
     // Throws fur::Error for a bad file or flag.

@@ -8,10 +8,11 @@
 namespace furstudio {
 
 GizmoFrame GizmoFrame::around(const fur::Camera& camera, const QSizeF& size, const glm::dvec3& boundsMin,
-                              const glm::dvec3& boundsMax)
+                              const glm::dvec3& boundsMax, const glm::dvec3& sceneUp)
 {
     GizmoFrame f;
     f.camera = camera;
+    f.stageAxes = fur::stageFrame(sceneUp);
     const double aspect = std::max(size.width(), 1.0) / std::max(size.height(), 1.0);
     f.projection = ScreenProjection(camera.projection(aspect) * camera.view(), size);
     f.centre = 0.5 * (boundsMin + boundsMax);
@@ -28,7 +29,7 @@ std::vector<LightGizmo> lightGizmos(const fur::Stage& stage, const GizmoFrame& f
         const fur::DirectionalLight& l = stage.lights[i];
         LightGizmo g;
         g.light = int(i);
-        g.direction = fur::lightDirection(l, c.eye, c.target, c.up);
+        g.direction = fur::lightDirection(l, c.eye, c.target, c.up, frame.stageAxes);
         const glm::dvec3 handle = frame.centre + frame.radius * g.direction;
         const glm::dvec3 tip = frame.centre + (1.0 - kGizmoArrowLength) * frame.radius * g.direction;
         const std::optional<QPointF> handleShown = frame.projection.project(handle);
@@ -89,8 +90,8 @@ fur::DirectionalLight draggedLight(const fur::DirectionalLight& light, const Giz
                                    const QPointF& point, bool front)
 {
     const fur::Camera& c = frame.camera;
-    fur::DirectionalLight turned =
-        fur::lightFromDirection(light, dragDirection(frame, point, front), c.eye, c.target, c.up);
+    fur::DirectionalLight turned = fur::lightFromDirection(light, dragDirection(frame, point, front), c.eye,
+                                                           c.target, c.up, frame.stageAxes);
     const auto rounded = [](double degrees) {
         return std::round(degrees / kGizmoAngleStep) * kGizmoAngleStep;
     };

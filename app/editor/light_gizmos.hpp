@@ -24,11 +24,12 @@ struct GizmoFrame {
     ScreenProjection projection; // the world's
     glm::dvec3 centre{0.0};
     double radius = 1.0;
+    glm::dmat3 stageAxes{1.0}; // fur::stageFrame of the mesh's up: where world lights stand
 
     // The sphere for `bounds`: its centre, kSphereScale of its half diagonal.
     static constexpr double kSphereScale = 0.75;
     static GizmoFrame around(const fur::Camera& camera, const QSizeF& size, const glm::dvec3& boundsMin,
-                             const glm::dvec3& boundsMax);
+                             const glm::dvec3& boundsMax, const glm::dvec3& sceneUp);
 };
 
 struct LightGizmo {

@@ -114,12 +114,23 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
     m_environmentButton = new QPushButton(tr("Choose HDR…"), ambient);
     m_environmentThumbnail = new QLabel(ambient);
     m_environmentThumbnail->setMinimumHeight(64);
+    m_environmentRotation = new NumberControl(angleSpec(fur::limits::kEnvironmentRotation), ambient);
+    m_environmentRotation->setToolTip(
+        tr("The environment turned about the world's up: its light on the fur and its backdrop together"));
+    m_backdrop = new QComboBox(ambient);
+    m_backdrop->addItem(tr("Background colour"), int(fur::Backdrop::Colour));
+    m_backdrop->addItem(tr("Environment"), int(fur::Backdrop::Environment));
+    m_backdrop->addItem(tr("Environment, blurred"), int(fur::Backdrop::BlurredEnvironment));
+    m_backdrop->setToolTip(tr("Behind lit fur: the preset's background colour, or the environment image "
+                              "sharp or out of focus (through the exposure and tone curve)"));
     ambientForm->addRow(tr("Type"), m_ambient);
     ambientForm->addRow(tr("Sky"), m_sky);
     ambientForm->addRow(tr("Ground"), m_ground);
     ambientForm->addRow(tr("Intensity"), m_ambientIntensity);
     ambientForm->addRow(tr("Environment"), m_environmentButton);
     ambientForm->addRow(m_environmentThumbnail);
+    ambientForm->addRow(tr("Rotation"), m_environmentRotation);
+    ambientForm->addRow(tr("Backdrop"), m_backdrop);
     layout->addWidget(ambient);
 
     // The lit frame's look: exposure and tone curve (fur/lighting/tone_mapping.hpp).
@@ -220,6 +231,13 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
     connect(m_ambientIntensity, &NumberControl::edited, this,
             [editAmbient](double v, bool) { editAmbient([v](fur::Ambient& a) { a.intensity = v; }); });
     connect(m_environmentButton, &QPushButton::clicked, this, &LightingPanel::chooseEnvironment);
+    connect(m_environmentRotation, &NumberControl::edited, this,
+            [editAmbient](double v, bool) { editAmbient([v](fur::Ambient& a) { a.rotationDegrees = v; }); });
+    connect(m_backdrop, &QComboBox::activated, this, [this] {
+        fur::Stage s = m_stage;
+        s.backdrop = fur::Backdrop(m_backdrop->currentData().toInt());
+        edited(s);
+    });
     connect(m_exposure, &NumberControl::edited, this, [this](double v, bool) {
         fur::Stage s = m_stage;
         s.exposure = v;
@@ -249,9 +267,7 @@ void LightingPanel::chooseEnvironment()
         const std::string path = QFileInfo(file).absoluteFilePath().toStdString();
         const fur::LoadedEnvironment env = fur::loadEnvironment(path);
         fur::Stage s = m_stage;
-        s.ambient.kind = fur::AmbientKind::Environment;
-        s.ambient.environmentFile = path;
-        s.ambient.environment = env.irradiance;
+        fur::useEnvironment(s.ambient, path, env);
         m_environmentThumbnail->setPixmap(
             QPixmap::fromImage(environmentPreview(path)).scaledToWidth(200, Qt::SmoothTransformation));
         edited(s);
@@ -320,6 +336,8 @@ NumberControl* LightingPanel::number(const QString& key) const
         return m_ambientIntensity;
     if (key == QLatin1String("exposure"))
         return m_exposure;
+    if (key == QLatin1String("environmentRotation"))
+        return m_environmentRotation;
     return nullptr;
 }
 
@@ -395,6 +413,15 @@ void LightingPanel::refresh()
         m_toneMapping->setCurrentIndex(m_toneMapping->findData(int(m_stage.toneMapping)));
     }
     m_ambientIntensity->setEnabled(a.kind != fur::AmbientKind::None);
+    // Both belong to an environment; the choice is kept while another ambient is shown.
+    const bool environment = a.kind == fur::AmbientKind::Environment;
+    m_environmentRotation->setValue(a.rotationDegrees);
+    m_environmentRotation->setEnabled(environment);
+    {
+        const QSignalBlocker block(m_backdrop);
+        m_backdrop->setCurrentIndex(m_backdrop->findData(int(m_stage.backdrop)));
+    }
+    m_backdrop->setEnabled(environment);
 }
 
 } // namespace furstudio

@@ -2,7 +2,8 @@
 // The Lighting dock: the preview's light stage (fur/lighting/stage.hpp),
 // not part of any preset. Lights (add, remove, azimuth, elevation, colour,
 // intensity, fixed to the world or the camera), the ambient (none, a
-// hemisphere, an HDR environment with a thumbnail), and the whole stage
+// hemisphere, an HDR environment with a thumbnail, its rotation, shown or
+// not behind the fur), the look (exposure, tone curve), and the whole stage
 // loaded from or saved to a stage file (the format `fur render --stage`
 // reads) or reset to the default. Every change reports the whole new
 // stage; the window remembers it between runs.
@@ -34,7 +35,8 @@ public:
     void selectLight(int light);
 
     // For the tests: the controls by name ("azimuth", "elevation",
-    // "intensity", "ambientIntensity", "exposure"), buttons and lists.
+    // "intensity", "ambientIntensity", "environmentRotation", "exposure"),
+    // buttons and lists.
     NumberControl* number(const QString& key) const;
     QPushButton* addButton() const { return m_add; }
     QPushButton* removeButton() const { return m_remove; }
@@ -46,6 +48,7 @@ public:
     QComboBox* ambientBox() const { return m_ambient; }
     QComboBox* spaceBox() const { return m_space; }
     QComboBox* toneMappingBox() const { return m_toneMapping; }
+    QComboBox* backdropBox() const { return m_backdrop; }
     QListWidget* lightList() const { return m_list; }
     ColourButton* lightColour() const { return m_lightColour; }
     QLabel* environmentThumbnail() const { return m_environmentThumbnail; }
@@ -82,6 +85,8 @@ private:
     ColourButton* m_sky = nullptr;
     ColourButton* m_ground = nullptr;
     NumberControl* m_ambientIntensity = nullptr;
+    NumberControl* m_environmentRotation = nullptr;
+    QComboBox* m_backdrop = nullptr;
     NumberControl* m_exposure = nullptr;
     QComboBox* m_toneMapping = nullptr;
     QPushButton* m_environmentButton = nullptr;

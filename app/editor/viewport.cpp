@@ -635,7 +635,8 @@ void Viewport::updateGizmos(const fur::FrameParams& params)
                 ? m_renderer->furBoundsAround(furred, m_furScaleValue).transformed(params.model)
                 : worldFurBounds(params.model, params.pose);
         if (!b.empty()) {
-            m_gizmoFrame = GizmoFrame::around(params.camera, QSizeF(size()), b.min, b.max);
+            m_gizmoFrame =
+                GizmoFrame::around(params.camera, QSizeF(size()), b.min, b.max, glm::dvec3(m_mesh.up));
             m_gizmos = furstudio::lightGizmos(m_stage, m_gizmoFrame);
         }
     }

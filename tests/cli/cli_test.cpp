@@ -652,6 +652,30 @@ TEST(Cli, StageFlagsLightALitPresetAndBadOnesAreNamed)
     EXPECT_EQ(render("--stage graded.json", "graded-file.png").pixels, graded.pixels);
     expectFailure("render --exposure 9 --out x.png", dir.path(), 1, "--exposure");
     expectFailure("render --tone-mapping aces --out x.png", dir.path(), 1, "--tone-mapping");
+    // The environment behind the fur and turned: the flags as a stage file's fields.
+    fur::Image halves(32, 16, 3);
+    for (int y = 0; y < halves.height; ++y)
+        for (int x = 0; x < halves.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                halves.at(x, y, c) = x < 16 ? 0.8f : 0.1f;
+    fur::writeImage(halves, dir.file("halves.exr"));
+    const fur::Image shown = render("--environment halves.exr --backdrop environment", "shown.png");
+    const fur::Image turned =
+        render("--environment halves.exr --backdrop blurred --environment-rotation 90", "turned.png");
+    EXPECT_NE(shown.pixels, render("--environment halves.exr", "hidden.png").pixels);
+    EXPECT_NE(turned.pixels, shown.pixels);
+    furtest::writeFile(dir.file("turned.json"), R"({"format": "fur-studio-stage", "version": 1,
+        "lights": [{"azimuth": -40, "elevation": 35, "colour": [1, 0.96, 0.9], "intensity": 1, "space": "camera"},
+                   {"azimuth": 60, "elevation": 10, "colour": [0.85, 0.9, 1], "intensity": 0.35, "space": "camera"},
+                   {"azimuth": 170, "elevation": 30, "colour": [1, 1, 1], "intensity": 0.8, "space": "camera"}],
+        "ambient": {"type": "environment", "file": "halves.exr", "intensity": 1, "rotation": 90},
+        "backdrop": "blurred environment"})");
+    EXPECT_EQ(render("--stage turned.json", "turned-file.png").pixels, turned.pixels);
+    expectFailure("render --backdrop environment --out x.png", dir.path(), 1, "give --environment");
+    expectFailure("render --environment halves.exr --backdrop sky --out x.png", dir.path(), 1, "--backdrop");
+    expectFailure("render --environment halves.exr --environment-rotation 400 --out x.png", dir.path(), 1,
+                  "--environment-rotation");
+    expectFailure("render --environment-rotation 10 --out x.png", dir.path(), 1, "turns an environment");
     // An unlit preset does not see the stage.
     ASSERT_EQ(runFur("render --preset moss --size 96x96 --out m1.png", dir.path()).exitCode, 0);
     ASSERT_EQ(runFur("render --preset moss --size 96x96 --light 180,20,3 --out m2.png", dir.path()).exitCode,

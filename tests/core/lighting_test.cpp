@@ -105,7 +105,10 @@ TEST(SphericalHarmonics, TheHemisphereIsExactlyItsSkyGroundMix)
 TEST(SphericalHarmonics, TheEquirectangularMapIsZUpFromPlusX)
 {
     expectNear(fur::equirectangularDirection(0.0, 0.5), {1, 0, 0}, 1e-12);
-    expectNear(fur::equirectangularDirection(0.25, 0.5), {0, 1, 0}, 1e-12);
+    // Clockwise seen from above, as a panorama seen from inside: a quarter
+    // of the way along the image is -Y, three quarters +Y.
+    expectNear(fur::equirectangularDirection(0.25, 0.5), {0, -1, 0}, 1e-12);
+    expectNear(fur::equirectangularDirection(0.75, 0.5), {0, 1, 0}, 1e-12);
     expectNear(fur::equirectangularDirection(0.3, 0.0), {0, 0, 1}, 1e-12);
     expectNear(fur::equirectangularDirection(0.8, 1.0), {0, 0, -1}, 1e-12);
 }
@@ -116,7 +119,7 @@ TEST(LightDirection, WorldAndCameraFramesAsDocumented)
     using fur::LightSpace;
     const glm::dvec3 eye(190, 0, 270), target(0.0), up(0, 0, 1); // the demo camera
     const auto dir = [&](double az, double el, LightSpace space) {
-        return fur::lightDirection({az, el, glm::dvec3(1.0), 1.0, space}, eye, target, up);
+        return fur::lightDirection({az, el, glm::dvec3(1.0), 1.0, space}, eye, target, up, glm::dmat3(1.0));
     };
     expectNear(dir(0, 0, LightSpace::World), {1, 0, 0}, 1e-12);
     expectNear(dir(90, 0, LightSpace::World), {0, 1, 0}, 1e-12);
@@ -142,10 +145,10 @@ TEST(LightDirection, ADirectionGivesBackTheAnglesThatMakeIt)
         for (const double az : {-170.0, -40.0, 0.0, 60.0, 135.0})
             for (const double el : {-80.0, -10.0, 0.0, 35.0, 89.0}) {
                 const fur::DirectionalLight light{az, el, glm::dvec3(0.5), 2.0, space};
-                const glm::dvec3 d = fur::lightDirection(light, eye, target, up);
+                const glm::dvec3 d = fur::lightDirection(light, eye, target, up, glm::dmat3(1.0));
                 // Any length: the direction counts, not its size.
                 const fur::DirectionalLight back = fur::lightFromDirection(
-                    {0.0, 0.0, glm::dvec3(0.5), 2.0, space}, 3.0 * d, eye, target, up);
+                    {0.0, 0.0, glm::dvec3(0.5), 2.0, space}, 3.0 * d, eye, target, up, glm::dmat3(1.0));
                 EXPECT_NEAR(back.azimuthDegrees, az, 1e-9) << az << ", " << el;
                 EXPECT_NEAR(back.elevationDegrees, el, 1e-9) << az << ", " << el;
                 EXPECT_EQ(back.intensity, 2.0);
@@ -154,17 +157,21 @@ TEST(LightDirection, ADirectionGivesBackTheAnglesThatMakeIt)
     // Worked by hand, world: from (1, 1, 0) is azimuth 45, elevation 0;
     // from straight above, elevation 90 and the azimuth as it was.
     const fur::DirectionalLight world{10.0, 20.0, glm::dvec3(1.0), 1.0, LightSpace::World};
-    EXPECT_NEAR(fur::lightFromDirection(world, {1, 1, 0}, eye, target, up).azimuthDegrees, 45.0, 1e-12);
-    EXPECT_NEAR(fur::lightFromDirection(world, {1, 1, 0}, eye, target, up).elevationDegrees, 0.0, 1e-12);
-    const fur::DirectionalLight above = fur::lightFromDirection(world, {0, 0, 2}, eye, target, up);
+    EXPECT_NEAR(fur::lightFromDirection(world, {1, 1, 0}, eye, target, up, glm::dmat3(1.0)).azimuthDegrees,
+                45.0, 1e-12);
+    EXPECT_NEAR(fur::lightFromDirection(world, {1, 1, 0}, eye, target, up, glm::dmat3(1.0)).elevationDegrees,
+                0.0, 1e-12);
+    const fur::DirectionalLight above =
+        fur::lightFromDirection(world, {0, 0, 2}, eye, target, up, glm::dmat3(1.0));
     EXPECT_EQ(above.azimuthDegrees, 10.0);
     EXPECT_NEAR(above.elevationDegrees, 90.0, 1e-12);
     // Camera: from the eye is (0, 0); a zero direction changes nothing.
     const fur::DirectionalLight camera{10.0, 20.0, glm::dvec3(1.0), 1.0, LightSpace::Camera};
-    const fur::DirectionalLight atEye = fur::lightFromDirection(camera, eye - target, eye, target, up);
+    const fur::DirectionalLight atEye =
+        fur::lightFromDirection(camera, eye - target, eye, target, up, glm::dmat3(1.0));
     EXPECT_NEAR(atEye.azimuthDegrees, 0.0, 1e-12);
     EXPECT_NEAR(atEye.elevationDegrees, 0.0, 1e-12);
-    EXPECT_EQ(fur::lightFromDirection(camera, glm::dvec3(0.0), eye, target, up), camera);
+    EXPECT_EQ(fur::lightFromDirection(camera, glm::dvec3(0.0), eye, target, up, glm::dmat3(1.0)), camera);
 }
 
 TEST(StageFile, RoundTripsAndReadsTheDefault)
@@ -187,7 +194,7 @@ TEST(StageFile, AnEnvironmentIsReadRelativeToTheStageFile)
     const fur::Stage stage = fur::loadStageFile(dir.file("stage.json"));
     EXPECT_EQ(stage.ambient.kind, fur::AmbientKind::Environment);
     // The constant environment's value times the intensity (quadrature: see above).
-    expectNear(stage.ambient.irradiance().evaluate({0, 0, 1}), {1.0, 0.5, 4.0}, 4e-3);
+    expectNear(stage.ambient.irradiance(glm::dmat3(1.0)).evaluate({0, 0, 1}), {1.0, 0.5, 4.0}, 4e-3);
     // Writing it keeps the file as written (relative), not the coefficients.
     EXPECT_THAT(fur::stageToJson(stage), HasSubstr("\"file\": \"sky.exr\""));
 }
@@ -335,4 +342,204 @@ TEST(LightFlag, ParsesAndRefuses)
     EXPECT_THAT(failure("30,45,nan"), HasSubstr("not a number"));
     EXPECT_THAT(failure("30,45,1,1,1"), HasSubstr("got 5"));
     EXPECT_THAT(failure("30,45,-1"), HasSubstr("intensity"));
+}
+
+TEST(EnvironmentRotation, TurnedCoefficientsLightAsTheEnvironmentTurnedBack)
+{
+    // Every coefficient different in every channel: a pair mixed the wrong
+    // way, or a wrong m, shows at some direction.
+    fur::IrradianceSH sh;
+    for (int i = 0; i < 9; ++i)
+        sh.coefficients[std::size_t(i)] = {0.1 * (i + 1), -0.07 * i + 0.3, 0.05 * (i % 4) - 0.1};
+    for (const double degrees : {0.0, 30.0, 90.0, -145.0, 360.0}) {
+        const fur::IrradianceSH turned = sh.rotated(fur::turnAboutUp(degrees));
+        const double a = -degrees * std::numbers::pi / 180.0;
+        for (const glm::dvec3& n : testDirections()) {
+            const glm::dvec3 back{std::cos(a) * n.x - std::sin(a) * n.y,
+                                  std::sin(a) * n.x + std::cos(a) * n.y, n.z};
+            expectNear(turned.evaluate(n), sh.evaluate(back), 1e-12);
+        }
+    }
+    // And against a projection of the turned image: a sky bright towards
+    // +X seen turned by 90 degrees is bright towards +Y.
+    const fur::Image towardsX = equirectangular(
+        128, [](const glm::dvec3& d) { return glm::dvec3(1.0 + 0.8 * d.x + 0.5 * d.x * d.z); });
+    const fur::Image towardsY = equirectangular(
+        128, [](const glm::dvec3& d) { return glm::dvec3(1.0 + 0.8 * d.y + 0.5 * d.y * d.z); });
+    const fur::IrradianceSH turned =
+        fur::irradianceFromEquirectangular(towardsX).rotated(fur::turnAboutUp(90.0));
+    const fur::IrradianceSH direct = fur::irradianceFromEquirectangular(towardsY);
+    for (const glm::dvec3& n : testDirections())
+        expectNear(turned.evaluate(n), direct.evaluate(n), 2e-3);
+    // The ambient applies its rotation; a hemisphere is the same at any.
+    fur::Ambient ambient;
+    ambient.kind = fur::AmbientKind::Environment;
+    ambient.environment = sh;
+    ambient.rotationDegrees = 30.0;
+    expectNear(ambient.irradiance(glm::dmat3(1.0)).evaluate({0.6, 0.0, 0.8}),
+               sh.rotated(fur::turnAboutUp(30.0)).evaluate({0.6, 0.0, 0.8}), 1e-15);
+    fur::Ambient hemisphere = fur::defaultStage().ambient;
+    const glm::dvec3 before = hemisphere.irradiance(glm::dmat3(1.0)).evaluate({0.6, 0.0, 0.8});
+    hemisphere.rotationDegrees = 75.0;
+    expectNear(hemisphere.irradiance(glm::dmat3(1.0)).evaluate({0.6, 0.0, 0.8}), before, 1e-15);
+}
+
+TEST(EnvironmentBackdrop, CoordinatesInvertTheMapsDirections)
+{
+    for (const double u : {0.0, 0.125, 0.5, 0.74, 0.999})
+        for (const double v : {0.01, 0.3, 0.5, 0.9, 0.99}) {
+            const glm::dvec2 uv = fur::equirectangularCoordinates(fur::equirectangularDirection(u, v));
+            EXPECT_NEAR(uv.x, u, 1e-12) << u << " " << v;
+            EXPECT_NEAR(uv.y, v, 1e-12) << u << " " << v;
+        }
+    // Straight up and down: the top and bottom edges.
+    EXPECT_NEAR(fur::equirectangularCoordinates({0, 0, 1}).y, 0.0, 1e-15);
+    EXPECT_NEAR(fur::equirectangularCoordinates({0, 0, -1}).y, 1.0, 1e-15);
+    // A rotation by 90 degrees takes +X to +Y, and -90 back.
+    expectNear(fur::turnAboutUp(90.0) * glm::dvec3(1, 0, 0), {0, 1, 0}, 1e-15);
+    expectNear(fur::turnAboutUp(-90.0) * glm::dvec3(0, 1, 0.5), {1, 0, 0.5}, 1e-15);
+}
+
+TEST(EnvironmentBackdrop, TheBlurIsASphericalGaussianWithoutSeams)
+{
+    // A constant stays that constant (the weights are normalised).
+    const fur::Image grey = equirectangular(64, [](auto) { return glm::dvec3(0.5, 1.5, 3.0); });
+    const fur::Image blurredGrey = fur::blurredEquirectangular(grey, 64, 6.0);
+    ASSERT_EQ(blurredGrey.width, 64);
+    ASSERT_EQ(blurredGrey.height, 32);
+    for (float v : blurredGrey.pixels)
+        EXPECT_TRUE(std::abs(v - 0.5f) < 1e-5f || std::abs(v - 1.5f) < 1e-5f || std::abs(v - 3.0f) < 1e-5f);
+    // A narrow spot on the seam (u = 0) spreads by the Gaussian, evenly to
+    // both edges of the image: at the texels either side of it, and along
+    // its row as exp(-angle^2 / 2 sigma^2) of the angle (within a texel's
+    // quadrature: 2.8 degrees against sigma 6 degrees).
+    const glm::dvec3 spot = fur::equirectangularDirection(0.0, 0.5);
+    const fur::Image spotted = equirectangular(
+        128, [&](const glm::dvec3& d) { return glm::dvec3(glm::dot(d, spot) > 0.999 ? 1.0 : 0.0); });
+    const double sigma = 6.0 * std::numbers::pi / 180.0;
+    const fur::Image blurred = fur::blurredEquirectangular(spotted, 128, 6.0);
+    const int row = 32; // the texel row just below the equator
+    EXPECT_NEAR(blurred.at(0, row, 0), blurred.at(127, row, 0), 1e-6);
+    EXPECT_NEAR(blurred.at(3, row, 0), blurred.at(124, row, 0), 1e-6);
+    const auto angleTo = [&](int x) {
+        return std::acos(
+            glm::dot(spot, fur::equirectangularDirection((x + 0.5) / 128.0, (row + 0.5) / 64.0)));
+    };
+    const double centre = blurred.at(0, row, 0);
+    ASSERT_GT(centre, 0.0);
+    for (const int x : {1, 2, 3, 4, 5}) {
+        const double expected =
+            std::exp(-(angleTo(x) * angleTo(x) - angleTo(0) * angleTo(0)) / (2.0 * sigma * sigma));
+        EXPECT_NEAR(blurred.at(x, row, 0) / centre, expected, 0.06) << x;
+    }
+    // Nothing beyond the Gaussian's reach (4 sigma, 24 degrees).
+    EXPECT_EQ(blurred.at(64, row, 0), 0.0f);
+    // Round the pole: a spot straight up blurs into the top row evenly.
+    const fur::Image top =
+        equirectangular(128, [](const glm::dvec3& d) { return glm::dvec3(d.z > 0.999 ? 1.0 : 0.0); });
+    const fur::Image topBlurred = fur::blurredEquirectangular(top, 128, 6.0);
+    for (int x = 1; x < 128; ++x)
+        EXPECT_NEAR(topBlurred.at(x, 0, 0), topBlurred.at(0, 0, 0), 1e-6) << x;
+}
+
+TEST(StageFile, TheRotationAndTheBackdropAreWrittenOnlyWhenSetAndRead)
+{
+    furtest::TempDir dir;
+    fur::writeImage(
+        equirectangular(64, [](const glm::dvec3& d) { return glm::dvec3(0.5 + 0.4 * d.x, 0.5, 1.0); }),
+        dir.file("sky.exr"));
+    const std::string head = R"({"format": "fur-studio-stage", "version": 1, "lights": [],
+        "ambient": {"type": "environment", "file": "sky.exr", "intensity": 1)";
+    furtest::writeFile(dir.file("plain.json"), head + "}}");
+    const fur::Stage plain = fur::loadStageFile(dir.file("plain.json"));
+    EXPECT_EQ(plain.backdrop, fur::Backdrop::Colour);
+    EXPECT_EQ(plain.ambient.rotationDegrees, 0.0);
+    EXPECT_EQ(plain.backdropImage(), nullptr);
+    const std::string plainText = fur::stageToJson(plain);
+    EXPECT_EQ(plainText.find("rotation"), std::string::npos);
+    EXPECT_EQ(plainText.find("backdrop"), std::string::npos);
+    // The picture is the image as read (RGB, under the backdrop's width).
+    ASSERT_TRUE(plain.ambient.picture);
+    EXPECT_EQ(plain.ambient.picture->sharp.width, 64);
+    EXPECT_NEAR(plain.ambient.picture->sharp.at(0, 16, 0), 0.5 + 0.4 * std::cos(std::numbers::pi / 64.0),
+                2e-3);
+    EXPECT_EQ(plain.ambient.picture->blurred.width, fur::kBlurredBackdropWidth);
+
+    furtest::writeFile(dir.file("turned.json"),
+                       head + R"(, "rotation": -40}, "backdrop": "blurred environment"})");
+    const fur::Stage turned = fur::loadStageFile(dir.file("turned.json"));
+    EXPECT_EQ(turned.ambient.rotationDegrees, -40.0);
+    EXPECT_EQ(turned.backdrop, fur::Backdrop::BlurredEnvironment);
+    EXPECT_EQ(turned.backdropImage(), &turned.ambient.picture->blurred);
+    const std::string turnedText = fur::stageToJson(turned);
+    EXPECT_THAT(turnedText, HasSubstr("\"rotation\": -40"));
+    EXPECT_THAT(turnedText, HasSubstr("\"backdrop\": \"blurred environment\""));
+    // Two reads of one file are the same stage (the pictures compare by value).
+    EXPECT_EQ(fur::parseStage(turnedText, "again", dir.path().string()), turned);
+    // A backdrop without an environment is kept but shows the colour.
+    fur::Stage hemisphere = fur::defaultStage();
+    hemisphere.backdrop = fur::Backdrop::Environment;
+    EXPECT_EQ(hemisphere.backdropImage(), nullptr);
+    EXPECT_EQ(fur::parseStage(fur::stageToJson(hemisphere), "kept", ""), hemisphere);
+
+    const auto failure = [&](const std::string& text) {
+        try {
+            fur::parseStage(text, "look.json", dir.path().string());
+        } catch (const fur::Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("(no error)");
+    };
+    EXPECT_THAT(failure(head + R"(, "rotation": 400}})"), HasSubstr("/ambient/rotation"));
+    EXPECT_THAT(failure(head + R"(}, "backdrop": "sky"})"), HasSubstr("/backdrop"));
+}
+
+TEST(StageFrame, TheMeshsUpIsTheStagesZAndItsFrontItsX)
+{
+    // +Z up (the demo's shapes): the stage as it always was.
+    EXPECT_EQ(fur::stageFrame({0, 0, 1}), glm::dmat3(1.0));
+    // +Y up (glTF): Z to +Y, X to the model's front +Z, Y to +X.
+    const glm::dmat3 gltf = fur::stageFrame({0, 2, 0});
+    expectNear(gltf[0], {0, 0, 1}, 0.0);
+    expectNear(gltf[1], {1, 0, 0}, 0.0);
+    expectNear(gltf[2], {0, 1, 0}, 0.0);
+    // Any up: orthonormal and right-handed, Z along it.
+    for (const glm::dvec3& up : testDirections()) {
+        const glm::dmat3 f = fur::stageFrame(up);
+        EXPECT_NEAR(glm::determinant(f), 1.0, 1e-12);
+        expectNear(glm::transpose(f) * f * glm::dvec3(1, 2, 3), {1, 2, 3}, 1e-12);
+        expectNear(f[2], up, 1e-12);
+    }
+    // A world light straight up comes from the mesh's up; one at azimuth
+    // 0 on the horizon from the glTF model's front, where an orbit's yaw 0 looks from.
+    const glm::dvec3 eye{0, 0, 10}, target{0, 0, 0}, viewUp{0, 1, 0};
+    const fur::DirectionalLight zenith{0.0, 90.0, glm::dvec3(1.0), 1.0, fur::LightSpace::World};
+    const fur::DirectionalLight front{0.0, 0.0, glm::dvec3(1.0), 1.0, fur::LightSpace::World};
+    expectNear(fur::lightDirection(zenith, eye, target, viewUp, gltf), {0, 1, 0}, 1e-12);
+    expectNear(fur::lightDirection(front, eye, target, viewUp, gltf), {0, 0, 1}, 1e-12);
+    const fur::DirectionalLight back = fur::lightFromDirection(front, {1, 0, 0}, eye, target, viewUp, gltf);
+    EXPECT_NEAR(back.azimuthDegrees, 90.0, 1e-12);
+    EXPECT_NEAR(back.elevationDegrees, 0.0, 1e-12);
+    // The hemisphere's sky faces the mesh's up: a +Y-up scene's top gets the sky.
+    const fur::Ambient sky = fur::defaultStage().ambient;
+    expectNear(sky.irradiance(gltf).evaluate({0, 1, 0}), sky.sky, 1e-12);
+    expectNear(sky.irradiance(gltf).evaluate({0, 0, 1}), 0.5 * (sky.sky + sky.ground), 1e-12);
+}
+
+TEST(EnvironmentRotation, AnyRotationTurnsTheCoefficientsExactly)
+{
+    fur::IrradianceSH sh;
+    for (int i = 0; i < 9; ++i)
+        sh.coefficients[std::size_t(i)] = {0.1 * (i + 1), -0.07 * i + 0.3, 0.05 * (i % 4) - 0.1};
+    // A turn about an oblique axis and the glTF frame.
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(0.3, -0.5, 0.8));
+    const double a = 1.1;
+    const glm::dmat3 k(glm::dvec3(0, axis.z, -axis.y), glm::dvec3(-axis.z, 0, axis.x),
+                       glm::dvec3(axis.y, -axis.x, 0)); // cross-product matrix, columns
+    const glm::dmat3 oblique = glm::dmat3(1.0) + std::sin(a) * k + (1.0 - std::cos(a)) * (k * k);
+    for (const glm::dmat3& r : {oblique, fur::stageFrame({0, 1, 0})}) {
+        const fur::IrradianceSH turned = sh.rotated(r);
+        for (const glm::dvec3& n : testDirections())
+            expectNear(turned.evaluate(n), sh.evaluate(glm::transpose(r) * n), 1e-12);
+    }
 }

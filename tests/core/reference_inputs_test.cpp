@@ -81,19 +81,19 @@ TEST(ReferenceCamera, WorldAndCameraLightsPointWhereTheirAnglesSay)
     light.space = fur::LightSpace::World;
     light.azimuthDegrees = 90.0;
     light.elevationDegrees = 0.0;
-    const glm::dvec3 world = fur::reference::towardsLight(light, camera);
+    const glm::dvec3 world = fur::reference::towardsLight(light, camera, glm::dmat3(1.0));
     EXPECT_NEAR(world.x, 0.0, 1e-12);
     EXPECT_NEAR(world.y, 1.0, 1e-12);
     // A camera light at 0, 0 comes from the eye; at azimuth 90 from the view's right (+X here).
     light.space = fur::LightSpace::Camera;
     light.azimuthDegrees = 0.0;
-    const glm::dvec3 fromEye = fur::reference::towardsLight(light, camera);
+    const glm::dvec3 fromEye = fur::reference::towardsLight(light, camera, glm::dmat3(1.0));
     EXPECT_NEAR(fromEye.y, -1.0, 1e-12);
     light.azimuthDegrees = 90.0;
-    EXPECT_NEAR(fur::reference::towardsLight(light, camera).x, 1.0, 1e-12);
+    EXPECT_NEAR(fur::reference::towardsLight(light, camera, glm::dmat3(1.0)).x, 1.0, 1e-12);
     light.azimuthDegrees = 0.0;
     light.elevationDegrees = 90.0; // straight above in the view: its up, +Z
-    EXPECT_NEAR(fur::reference::towardsLight(light, camera).z, 1.0, 1e-12);
+    EXPECT_NEAR(fur::reference::towardsLight(light, camera, glm::dmat3(1.0)).z, 1.0, 1e-12);
 }
 
 TEST(ReferenceTriplanar, SharesWorkedByHand)

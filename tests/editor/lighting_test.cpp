@@ -317,6 +317,63 @@ private slots:
         QCOMPARE(f.window().viewport()->stage(), withSky);
     }
 
+    void theEnvironmentTurnsAndShowsBehindTheFur()
+    {
+        // Not an environment: nothing to turn or show, both off.
+        QVERIFY(!lighting().number("environmentRotation")->isEnabled());
+        QVERIFY(!lighting().backdropBox()->isEnabled());
+        // A sky above, and below a ground red on one side and green on the other.
+        fur::Image sky(64, 32, 3);
+        for (int y = 0; y < sky.height; ++y)
+            for (int x = 0; x < sky.width; ++x) {
+                const glm::vec3 c = y < 16   ? glm::vec3(0.2f, 0.4f, 0.9f)
+                                    : x < 32 ? glm::vec3(0.8f, 0.1f, 0.1f)
+                                             : glm::vec3(0.1f, 0.7f, 0.1f);
+                for (int k = 0; k < 3; ++k)
+                    sky.at(x, y, k) = c[k];
+            }
+        fur::writeImage(sky, f.path("sky.exr").toStdString());
+        f.prompter().files.enqueue(f.path("sky.exr"));
+        lighting().environmentButton()->click();
+        QVERIFY(lighting().number("environmentRotation")->isEnabled());
+        QVERIFY(lighting().backdropBox()->isEnabled());
+        const QImage colour = f.frame();
+        const QColor background = f.window().viewport()->background();
+        const auto isBackground = [&](const QImage& image) {
+            const QColor corner = image.pixelColor(2, 2);
+            return std::abs(corner.red() - background.red()) <= 1 &&
+                   std::abs(corner.green() - background.green()) <= 1 &&
+                   std::abs(corner.blue() - background.blue()) <= 1;
+        };
+        QVERIFY(isBackground(colour));
+
+        // Shown: the corner is the environment's, not the colour.
+        choose(lighting().backdropBox(), "Environment");
+        QCOMPARE(f.window().viewport()->stage().backdrop, fur::Backdrop::Environment);
+        const QImage sharp = f.frame();
+        QVERIFY(!isBackground(sharp));
+        choose(lighting().backdropBox(), "Environment, blurred");
+        QCOMPARE(f.window().viewport()->stage().backdrop, fur::Backdrop::BlurredEnvironment);
+        const QImage blurred = f.frame();
+        QVERIFY(blurred != sharp && !isBackground(blurred));
+
+        // Turned half round: its light and backdrop both change.
+        lighting().number("environmentRotation")->spinBox()->setValue(180.0);
+        QCOMPARE(f.window().viewport()->stage().ambient.rotationDegrees, 180.0);
+        QVERIFY(f.frame() != blurred);
+        // The stage's, not the document's; remembered with the stage.
+        QCOMPARE(f.document().undoStack()->count(), 0);
+        const QString remembered = QSettings().value("viewport/stage").toString();
+        QVERIFY2(remembered.contains("\"rotation\": 180") && remembered.contains("blurred environment"),
+                 qPrintable(remembered));
+
+        // Another ambient: both off, the choice kept, the colour behind the fur.
+        choose(lighting().ambientBox(), "Hemisphere");
+        QVERIFY(!lighting().backdropBox()->isEnabled());
+        QCOMPARE(lighting().stage().backdrop, fur::Backdrop::BlurredEnvironment);
+        QVERIFY(isBackground(f.frame()));
+    }
+
     void aStageIsSavedLoadedAndReset()
     {
         // A stage worth keeping: an environment beside the file, a fourth light.

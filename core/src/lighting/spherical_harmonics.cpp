@@ -41,9 +41,44 @@ glm::dvec3 IrradianceSH::evaluate(const glm::dvec3& n) const
     return sum;
 }
 
+IrradianceSH IrradianceSH::rotated(const glm::dmat3& r) const
+{
+    // Band 2 as a symmetric traceless M with sum c_i Y_i = n^T M n on the
+    // unit sphere (3z^2 - 1 = 2z^2 - x^2 - y^2 there): the basis' factors
+    // a (xy, yz, xz), b (3z^2 - 1) and d (x^2 - y^2) as in basis().
+    constexpr double a = 1.092548430592079, b = 0.315391565252520, d = 0.546274215296040;
+    const glm::dmat3 rt = glm::transpose(r);
+    IrradianceSH turned = *this;
+    for (int channel = 0; channel < 3; ++channel) {
+        const auto c = [&](int i) { return coefficients[std::size_t(i)][channel]; };
+        // Band 1: 0.4886 (c3 x + c1 y + c2 z) = v . n, so v turns to r v.
+        const glm::dvec3 v = r * glm::dvec3(c(3), c(1), c(2));
+        glm::dmat3 m(0.0);
+        m[0][1] = m[1][0] = 0.5 * a * c(4);
+        m[1][2] = m[2][1] = 0.5 * a * c(5);
+        m[0][2] = m[2][0] = 0.5 * a * c(7);
+        m[0][0] = -b * c(6) + d * c(8);
+        m[1][1] = -b * c(6) - d * c(8);
+        m[2][2] = 2.0 * b * c(6);
+        const glm::dmat3 t = r * m * rt;
+        const auto set = [&](int i, double value) { turned.coefficients[std::size_t(i)][channel] = value; };
+        set(1, v.y);
+        set(2, v.z);
+        set(3, v.x);
+        set(4, 2.0 * t[0][1] / a);
+        set(5, 2.0 * t[1][2] / a);
+        set(6, t[2][2] / (2.0 * b));
+        set(7, 2.0 * t[0][2] / a);
+        set(8, (t[0][0] - t[1][1]) / (2.0 * d));
+    }
+    return turned;
+}
+
 glm::dvec3 equirectangularDirection(double u, double v)
 {
-    const double phi = 2.0 * kPi * u;
+    // Clockwise seen from above as u grows: a panorama seen from its
+    // centre, where turning right runs along the image to the right.
+    const double phi = -2.0 * kPi * u;
     const double theta = kPi * v;
     return {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
 }

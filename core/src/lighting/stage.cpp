@@ -40,16 +40,48 @@ ViewFrame viewFrame(const glm::dvec3& eye, const glm::dvec3& target, const glm::
 
 } // namespace
 
-IrradianceSH Ambient::irradiance() const
+bool Ambient::operator==(const Ambient& o) const
+{
+    // The same picture is the common case (the stage's copies share it);
+    // two reads of one file compare their texels.
+    const bool samePicture = picture == o.picture || (picture && o.picture && *picture == *o.picture);
+    return kind == o.kind && sky == o.sky && ground == o.ground && environmentFile == o.environmentFile &&
+           environment == o.environment && samePicture && rotationDegrees == o.rotationDegrees &&
+           intensity == o.intensity;
+}
+
+IrradianceSH Ambient::irradiance(const glm::dmat3& frame) const
 {
     IrradianceSH sh;
     if (kind == AmbientKind::Hemisphere)
         sh = irradianceFromHemisphere(sky, ground);
     else if (kind == AmbientKind::Environment)
-        sh = environment;
+        sh = environment.rotated(turnAboutUp(rotationDegrees));
     for (glm::dvec3& c : sh.coefficients)
         c *= intensity;
-    return sh;
+    return frame == glm::dmat3(1.0) ? sh : sh.rotated(frame);
+}
+
+glm::dmat3 stageFrame(const glm::dvec3& sceneUp)
+{
+    const double len = glm::length(sceneUp);
+    const glm::dvec3 up = len > 1e-12 && std::isfinite(len) ? sceneUp / len : glm::dvec3(0.0, 0.0, 1.0);
+    if (std::abs(up.z) > 0.999)
+        return {{1.0, 0.0, 0.0}, {0.0, up.z > 0.0 ? 1.0 : -1.0, 0.0}, up};
+    if (std::abs(up.y) > 0.999)
+        return {{0.0, 0.0, up.y > 0.0 ? 1.0 : -1.0}, {1.0, 0.0, 0.0}, up};
+    // Any other axis: a side across it from whichever of X and Y it is
+    // further from (an up along X has no side across X).
+    const glm::dvec3 across = std::abs(up.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);
+    const glm::dvec3 side = glm::normalize(glm::cross(up, across));
+    return {glm::cross(side, up), side, up};
+}
+
+const Image* Stage::backdropImage() const
+{
+    if (backdrop == Backdrop::Colour || ambient.kind != AmbientKind::Environment || !ambient.picture)
+        return nullptr;
+    return backdrop == Backdrop::Environment ? &ambient.picture->sharp : &ambient.picture->blurred;
 }
 
 Stage defaultStage()
@@ -67,26 +99,27 @@ Stage defaultStage()
 }
 
 glm::dvec3 lightDirection(const DirectionalLight& light, const glm::dvec3& eye, const glm::dvec3& target,
-                          const glm::dvec3& viewUp)
+                          const glm::dvec3& viewUp, const glm::dmat3& frame)
 {
     const double az = radians(light.azimuthDegrees);
     const double el = radians(light.elevationDegrees);
     if (light.space == LightSpace::World)
-        return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+        return frame * glm::dvec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
     const ViewFrame f = viewFrame(eye, target, viewUp);
     return glm::normalize(std::cos(el) * (std::cos(az) * f.back + std::sin(az) * f.right) +
                           std::sin(el) * f.up);
 }
 
 DirectionalLight lightFromDirection(DirectionalLight light, const glm::dvec3& direction,
-                                    const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& viewUp)
+                                    const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& viewUp,
+                                    const glm::dmat3& frame)
 {
     const double length = glm::length(direction);
     if (!(length > 0.0))
         return light;
     const glm::dvec3 d = direction / length;
     // Components along the azimuth's zero, its quarter turn, and up.
-    glm::dvec3 c = d;
+    glm::dvec3 c = glm::transpose(frame) * d;
     if (light.space == LightSpace::Camera) {
         const ViewFrame f = viewFrame(eye, target, viewUp);
         c = {glm::dot(d, f.back), glm::dot(d, f.right), glm::dot(d, f.up)};

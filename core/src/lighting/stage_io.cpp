@@ -1,12 +1,14 @@
 #include "base/json_reader.hpp"
 #include "base/paths.hpp"
 #include "base/text_file.hpp"
+#include "image/area_downscale.hpp"
 
 #include <fur/base/atomic_file.hpp>
 #include <fur/base/error.hpp>
 #include <fur/image/image_io.hpp>
 #include <fur/lighting/stage_io.hpp>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -22,6 +24,7 @@ namespace {
 constexpr std::array<std::string_view, 2> kSpaces = {"world", "camera"};
 constexpr std::array<std::string_view, 3> kAmbientKinds = {"none", "hemisphere", "environment"};
 constexpr std::array<std::string_view, 2> kToneMappings = {"none", "filmic"};
+constexpr std::array<std::string_view, 3> kBackdrops = {"colour", "environment", "blurred environment"};
 
 glm::dvec3 readColour(const Node& n)
 {
@@ -36,13 +39,17 @@ Json writeColour(const glm::dvec3& c)
 
 Stage readStage(const Node& root, const std::string& baseDirectory, std::vector<std::string>* warnings)
 {
-    root.expectObject({"format", "version", "lights", "ambient", "exposure", "toneMapping"});
+    root.expectObject({"format", "version", "lights", "ambient", "exposure", "toneMapping", "backdrop"});
     json::expectFormat(root, kStageFormat, kStageVersion);
     Stage stage;
     if (root.has("exposure"))
         stage.exposure = root.child("exposure").number(limits::kExposure);
     if (root.has("toneMapping"))
         stage.toneMapping = static_cast<ToneMapping>(root.child("toneMapping").choice(kToneMappings));
+    // Kept with any ambient (the editor keeps the choice for when an
+    // environment is chosen again); shown only with an environment.
+    if (root.has("backdrop"))
+        stage.backdrop = static_cast<Backdrop>(root.child("backdrop").choice(kBackdrops));
     const Node lights = root.child("lights");
     const std::size_t count = lights.arraySize();
     if (count > std::size_t(kMaxStageLights))
@@ -66,7 +73,7 @@ Stage readStage(const Node& root, const std::string& baseDirectory, std::vector<
     const bool hemisphere = ambient.kind == AmbientKind::Hemisphere;
     const bool environment = ambient.kind == AmbientKind::Environment;
     if (environment)
-        a.expectObject({"type", "file", "intensity", "sky", "ground"});
+        a.expectObject({"type", "file", "intensity", "sky", "ground", "rotation"});
     else
         a.expectObject({"type", "sky", "ground", "intensity"});
     if (hemisphere || a.has("sky"))
@@ -79,8 +86,10 @@ Stage readStage(const Node& root, const std::string& baseDirectory, std::vector<
         ambient.environmentFile = a.child("file").string();
         if (ambient.environmentFile.empty())
             a.child("file").fail("the file path is empty");
+        if (a.has("rotation"))
+            ambient.rotationDegrees = a.child("rotation").number(limits::kEnvironmentRotation);
         LoadedEnvironment env = loadEnvironment(resolveRelativeTo(ambient.environmentFile, baseDirectory));
-        ambient.environment = env.irradiance;
+        useEnvironment(ambient, ambient.environmentFile, env);
         if (warnings)
             warnings->insert(warnings->end(), env.warnings.begin(), env.warnings.end());
     }
@@ -96,7 +105,7 @@ LoadedEnvironment loadEnvironment(const std::string& path)
     if (!std::filesystem::is_regular_file(path, ec))
         throw Error::at(path, "environment",
                         std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
-    LoadedImage loaded = loadImage(path, kEnvironmentProjectionSize);
+    LoadedImage loaded = loadImage(path, kBackdropMaxWidth);
     const Image& image = loaded.image;
     if (image.width != 2 * image.height && std::abs(image.width - 2 * image.height) > 1)
         throw Error::at(path, "environment",
@@ -114,8 +123,27 @@ LoadedEnvironment loadEnvironment(const std::string& path)
     env.warnings = std::move(loaded.warnings);
     if (negative > 0)
         env.warnings.push_back(path + ": " + std::to_string(negative) + " negative values set to 0");
-    env.irradiance = irradianceFromEquirectangular(radiance);
+    // The projection from at most kEnvironmentProjectionSize texels wide,
+    // the backdrop from the image as loaded.
+    if (radiance.width > kEnvironmentProjectionSize) {
+        const int height = std::max(1, radiance.height * kEnvironmentProjectionSize / radiance.width);
+        AreaDownscale downscale(radiance.width, radiance.height, radiance.channels,
+                                kEnvironmentProjectionSize, height);
+        downscale.addRows(radiance.pixels.data(), radiance.height);
+        env.irradiance = irradianceFromEquirectangular(downscale.finish());
+    } else {
+        env.irradiance = irradianceFromEquirectangular(radiance);
+    }
+    env.picture = std::make_shared<const EnvironmentPicture>(environmentPicture(radiance));
     return env;
+}
+
+void useEnvironment(Ambient& ambient, const std::string& file, const LoadedEnvironment& loaded)
+{
+    ambient.kind = AmbientKind::Environment;
+    ambient.environmentFile = file;
+    ambient.environment = loaded.irradiance;
+    ambient.picture = loaded.picture;
 }
 
 Stage parseStage(std::string_view jsonText, std::string_view source, const std::string& baseDirectory,
@@ -142,8 +170,11 @@ std::string stageToJson(const Stage& stage)
                           {"space", kSpaces.at(std::size_t(l.space))}});
     const Ambient& a = stage.ambient;
     Json ambient = {{"type", kAmbientKinds.at(std::size_t(a.kind))}};
-    if (a.kind == AmbientKind::Environment)
+    if (a.kind == AmbientKind::Environment) {
         ambient["file"] = a.environmentFile;
+        if (a.rotationDegrees != 0.0)
+            ambient["rotation"] = a.rotationDegrees;
+    }
     ambient["sky"] = writeColour(a.sky);
     ambient["ground"] = writeColour(a.ground);
     ambient["intensity"] = a.intensity;
@@ -154,6 +185,8 @@ std::string stageToJson(const Stage& stage)
         doc["exposure"] = stage.exposure;
     if (stage.toneMapping != ToneMapping::None)
         doc["toneMapping"] = kToneMappings.at(std::size_t(stage.toneMapping));
+    if (stage.backdrop != Backdrop::Colour)
+        doc["backdrop"] = kBackdrops.at(std::size_t(stage.backdrop));
     return doc.dump(2) + "\n";
 }
 

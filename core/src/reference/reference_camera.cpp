@@ -63,12 +63,13 @@ glm::dmat4 projectionMatrix(const Camera& camera, double aspect)
     return m;
 }
 
-glm::dvec3 towardsLight(const DirectionalLight& light, const Camera& camera)
+glm::dvec3 towardsLight(const DirectionalLight& light, const Camera& camera, const glm::dmat3& stage)
 {
     const double az = radians(light.azimuthDegrees);
     const double el = radians(light.elevationDegrees);
-    if (light.space == LightSpace::World)
-        return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+    if (light.space == LightSpace::World) // the stage's X, Y and Z as given
+        return std::cos(el) * std::cos(az) * stage[0] + std::cos(el) * std::sin(az) * stage[1] +
+               std::sin(el) * stage[2];
     // The view's frame, as viewMatrix builds it; the view's up is made
     // perpendicular to the way back when the two are parallel.
     const glm::dvec3 back = unit(camera.eye - camera.target, {0.0, 0.0, 1.0});

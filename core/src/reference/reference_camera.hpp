@@ -8,6 +8,7 @@
 #include <fur/lighting/stage.hpp>
 #include <fur/render/camera.hpp>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -24,6 +25,8 @@ glm::dmat4 projectionMatrix(const Camera& camera, double aspect);
 // Camera lights the same angles in the view's frame (azimuth from the
 // direction back towards the eye towards the view's right, elevation
 // towards its up).
-glm::dvec3 towardsLight(const DirectionalLight& light, const Camera& camera);
+// World lights' axes are the stage frame's columns (fur::stageFrame, a
+// convention of the scene, not computed here).
+glm::dvec3 towardsLight(const DirectionalLight& light, const Camera& camera, const glm::dmat3& stage);
 
 } // namespace fur::reference

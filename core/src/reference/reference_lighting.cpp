@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 
 namespace fur::reference {
 
@@ -64,9 +65,18 @@ glm::dvec3 LitFrame::ambientAt(const glm::dvec3& n) const
     case AmbientKind::None:
         return glm::dvec3(0.0);
     case AmbientKind::Hemisphere:
-        return glm::mix(ambient.ground, ambient.sky, (1.0 + glm::dot(n, kWorldUp)) * 0.5) * ambient.intensity;
-    case AmbientKind::Environment:
-        return ambient.environment.evaluate(n) * ambient.intensity;
+        return glm::mix(ambient.ground, ambient.sky, (1.0 + glm::dot(n, stageAxes[2])) * 0.5) *
+               ambient.intensity;
+    case AmbientKind::Environment: {
+        // n in the stage's axes; turned by its rotation about their up, the
+        // environment lights n as the unturned one lights n turned back
+        // (the GPU turns the coefficients instead).
+        const glm::dvec3 s{glm::dot(n, stageAxes[0]), glm::dot(n, stageAxes[1]), glm::dot(n, stageAxes[2])};
+        const double a = -ambient.rotationDegrees * std::numbers::pi / 180.0;
+        const glm::dvec3 back{std::cos(a) * s.x - std::sin(a) * s.y, std::sin(a) * s.x + std::cos(a) * s.y,
+                              s.z};
+        return ambient.environment.evaluate(back) * ambient.intensity;
+    }
     }
     return glm::dvec3(0.0);
 }
@@ -116,13 +126,14 @@ LitVaryings LitFrame::baseVaryings(const glm::dvec3& normal) const
 }
 
 LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Camera& camera,
-                  const glm::dmat4& model)
+                  const glm::dmat4& model, const glm::dmat3& stageAxes)
 {
     LitFrame f;
     for (std::size_t i = 0; i < stage.lights.size() && i < std::size_t(kMaxStageLights); ++i) {
         const DirectionalLight& l = stage.lights[i];
-        f.lights.push_back({towardsLight(l, camera), l.colour * l.intensity});
+        f.lights.push_back({towardsLight(l, camera, stageAxes), l.colour * l.intensity});
     }
+    f.stageAxes = stageAxes;
     f.ambient = stage.ambient;
     f.shading = shading;
     f.linear = glm::dmat3(model);

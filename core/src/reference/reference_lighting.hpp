@@ -33,6 +33,7 @@ struct LitFrame {
     glm::dmat3 linear{1.0};
     glm::dmat3 normalMatrix{1.0};
     glm::dvec3 eyeFromOrigin{0.0};
+    glm::dmat3 stageAxes{1.0}; // the stage's X, Y, Z in the world: Z the sky's, the environment's up
 
     // The ambient light (radiance reflected by a white Lambertian surface)
     // for a world-space unit normal.
@@ -49,8 +50,9 @@ struct LitFrame {
     LitVaryings baseVaryings(const glm::dvec3& normal) const;
 };
 
+// `stageAxes`: the stage frame of the scene (fur::stageFrame of the mesh's up).
 LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Camera& camera,
-                  const glm::dmat4& model);
+                  const glm::dmat4& model, const glm::dmat3& stageAxes);
 
 // The strand direction at layer coefficient h: the derivative of shellPoint
 // along the fur, by a central difference of width 1e-4 in h (one-sided at

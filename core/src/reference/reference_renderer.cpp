@@ -6,6 +6,7 @@
 // draws every shell, so the GPU renderer's trimming and frustum culling are
 // checked by comparing the two rather than shared.
 
+#include "reference/reference_backdrop.hpp"
 #include "reference/reference_camera.hpp"
 #include "reference/reference_deformation.hpp"
 #include "reference/reference_fins.hpp"
@@ -710,6 +711,20 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         for (int c = 0; c < 3; ++c)
             cleared[c] = toneMappedInverse(params.background[c], params.stage.toneMapping) / exposureScale;
     fb.colour.assign(pixels, cleared);
+    // The environment behind the lit fur, over the clear, at pixel centres;
+    // graded frames keep it above 1 as their half-float target does.
+    if (const Image* backdrop = params.stage.backdropImage();
+        params.clear && preset.shading.lit() && backdrop)
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                const glm::dvec2 ndc{(x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0};
+                const glm::dvec4 c(
+                    reference::backdropRadiance(*backdrop, params.stage.ambient.rotationDegrees,
+                                                params.stage.ambient.intensity, params.camera,
+                                                stageFrame(mesh.up), double(width) / double(height), ndc),
+                    1.0);
+                fb.colour[fb.index(x, y)] = graded ? halfFloatWritten(c) : stored(c, quantize);
+            }
     // The frame as the caller's target receives it.
     const auto finished = [&] {
         if (graded)
@@ -778,7 +793,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     pass.unclamped = graded;
     std::optional<reference::LitFrame> lit;
     if (preset.shading.lit())
-        lit = reference::litFrame(params.stage, preset.shading, params.camera, model);
+        lit = reference::litFrame(params.stage, preset.shading, params.camera, model, stageFrame(mesh.up));
     pass.lit = lit ? &*lit : nullptr;
     pass.ramp = &preset.ramp;
 
@@ -843,7 +858,8 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     if (!params.bareParts.empty()) {
         ShadingSettings matte;
         matte.occlusion = 0.0;
-        const reference::LitFrame stageLight = reference::litFrame(params.stage, matte, params.camera, model);
+        const reference::LitFrame stageLight =
+            reference::litFrame(params.stage, matte, params.camera, model, stageFrame(mesh.up));
         PassState barePass = pass;
         barePass.bare = true;
         barePass.triplanar = false; // nothing of its colour is tiled

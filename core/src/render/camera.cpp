@@ -1,3 +1,4 @@
+#include <fur/lighting/stage.hpp>
 #include <fur/render/camera.hpp>
 
 #include <glm/gtc/constants.hpp>
@@ -39,14 +40,9 @@ void fitClipPlanes(Camera& camera, const Bounds& bounds)
 
 OrbitBasis orbitBasis(const glm::dvec3& upAxis)
 {
-    const double len = glm::length(upAxis);
-    const glm::dvec3 up = len > 1e-12 && std::isfinite(len) ? upAxis / len : glm::dvec3(0.0, 0.0, 1.0);
-    if (std::abs(up.z) > 0.999)
-        return {{1.0, 0.0, 0.0}, {0.0, up.z > 0.0 ? 1.0 : -1.0, 0.0}, up};
-    if (std::abs(up.y) > 0.999)
-        return {{0.0, 0.0, up.y > 0.0 ? 1.0 : -1.0}, {1.0, 0.0, 0.0}, up};
-    const glm::dvec3 side = glm::normalize(glm::cross(up, glm::dvec3(1.0, 0.0, 0.0)));
-    return {glm::cross(side, up), side, up};
+    // The stage's frame: an orbit's yaw 0 looks from where a world light's azimuth 0 comes from.
+    const glm::dmat3 frame = stageFrame(upAxis);
+    return {frame[0], frame[1], frame[2]};
 }
 
 namespace {

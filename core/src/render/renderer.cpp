@@ -1,5 +1,6 @@
 #include "render/gl/driver_pin.hpp"
 #include "render/gl/state_guard.hpp"
+#include "render/passes/backdrop_pass.hpp"
 #include "render/passes/base_pass.hpp"
 #include "render/passes/fin_pass.hpp"
 #include "render/passes/frame_setup.hpp"
@@ -46,6 +47,9 @@ FrameStats renderInto(RendererState& state, const FrameParams& params, const std
 
     FrameStats stats;
     beginTarget(params, target);
+    // Behind everything, drawn even where the fur is out of view.
+    if (showsBackdrop(state.preset, params))
+        drawBackdrop(state, params, target, stats);
     const std::optional<FrameSetup> frame = setUpFrame(state, params, target, plan, stats);
     if (!frame)
         return stats;

@@ -18,6 +18,7 @@
 #include <fur/render/shell_plan.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -94,6 +95,17 @@ struct RendererState {
     gl::Texture coverageProfile; // CoverageLines::heightProfile: 16 x 1, float
     std::uint64_t coverageLinesHash = 0;
     std::optional<StrandSettings> coverageLinesShape; // the shape they were made for (none: the mask's red)
+    // The environment's backdrop (render/passes/backdrop_pass.hpp): the
+    // image on the GPU and the picture it is of (held, so the address
+    // stays its), made on the first frame that shows it.
+    struct BackdropImage {
+        std::shared_ptr<const EnvironmentPicture> picture;
+        const Image* image = nullptr;
+        gl::Texture texture;
+        gl::Program program;
+        gl::VertexArray emptyVertices;
+    };
+    BackdropImage backdrop;
 
     // Uploads the changed slots and material colours; a failure leaves the
     // previous set.

@@ -20,6 +20,7 @@ struct Image {
     Image() = default;
     Image(int w, int h, int c) : width(w), height(h), channels(c), pixels(std::size_t(w) * h * c, 0.0f) {}
 
+    bool operator==(const Image&) const = default;
     bool empty() const { return width <= 0 || height <= 0 || channels <= 0; }
     std::size_t index(int x, int y, int c = 0) const { return (std::size_t(y) * width + x) * channels + c; }
     float& at(int x, int y, int c = 0) { return pixels[index(x, y, c)]; }

@@ -5,6 +5,7 @@
 
 #include <fur/image/image.hpp>
 
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 #include <array>
@@ -23,6 +24,11 @@ struct IrradianceSH {
     bool operator==(const IrradianceSH&) const = default;
     // sum c_i Y_i(n) for a unit n.
     glm::dvec3 evaluate(const glm::dvec3& n) const;
+    // The irradiance of the environment turned by the rotation `r`
+    // (orthonormal, determinant 1): evaluate(n) of the result is this
+    // one's at r^T n. Exact: band 1 turns as a vector, band 2 as the
+    // quadratic form n^T M n it is (M to r M r^T).
+    IrradianceSH rotated(const glm::dmat3& r) const;
 };
 
 // The world's up axis, which the environment's top row and the hemisphere's
@@ -30,7 +36,8 @@ struct IrradianceSH {
 inline constexpr glm::dvec3 kWorldUp{0.0, 0.0, 1.0};
 
 // Direction of an equirectangular image's texel centre (u, v in [0,1], v = 0
-// the top row): azimuth phi = 2 pi u about +Z from +X towards +Y, polar angle
+// the top row): azimuth phi = -2 pi u about +Z from +X (towards -Y: the
+// image as seen from inside, the way panoramas are made), polar angle
 // theta = pi v from +Z.
 glm::dvec3 equirectangularDirection(double u, double v);
 

@@ -4,11 +4,14 @@
 // stage file, the CLI's flags), never to a preset (docs/shading.md).
 
 #include <fur/base/range.hpp>
+#include <fur/lighting/environment_backdrop.hpp>
 #include <fur/lighting/spherical_harmonics.hpp>
 #include <fur/lighting/tone_mapping.hpp>
 
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,12 +48,20 @@ struct Ambient {
     glm::dvec3 ground{0.0};
     std::string environmentFile; // as written in the stage file (relative to it) or absolute
     IrradianceSH environment;    // the file's irradiance (computed when it is read)
+    // The file's image for the backdrop (made when it is read; shared by
+    // the stage's copies, compared by value).
+    std::shared_ptr<const EnvironmentPicture> picture;
+    // The environment turned about the world's up (+Z, +X towards +Y), for
+    // its light and its backdrop alike; a hemisphere is the same at any.
+    double rotationDegrees = 0.0;
     double intensity = 1.0;
 
-    bool operator==(const Ambient&) const = default;
-    // The ambient as SH: the hemisphere converted exactly, the
-    // environment's coefficients, zero for none; times the intensity.
-    IrradianceSH irradiance() const;
+    bool operator==(const Ambient& other) const;
+    // The ambient as SH in the scene whose stage frame is `frame`
+    // (stageFrame): the hemisphere converted exactly, the environment's
+    // coefficients turned by the rotation, zero for none; times the
+    // intensity, then turned into the frame.
+    IrradianceSH irradiance(const glm::dmat3& frame) const;
 };
 
 inline constexpr int kMaxStageLights = 4;
@@ -63,6 +74,12 @@ struct Stage {
     double exposure = 0.0;
     ToneMapping toneMapping = ToneMapping::None;
     bool graded() const { return exposure != 0.0 || toneMapping != ToneMapping::None; }
+    // Behind the lit fur: the preset's colour, or the environment (only
+    // where the ambient is one; otherwise the colour).
+    Backdrop backdrop = Backdrop::Colour;
+    // The image the backdrop shows (the environment's, sharp or blurred),
+    // nullptr for the colour.
+    const Image* backdropImage() const;
 
     bool operator==(const Stage&) const = default;
 };
@@ -71,16 +88,26 @@ struct Stage {
 // behind, all fixed to the camera; a soft hemisphere.
 Stage defaultStage();
 
+// The stage's own axes in the scene (docs/shading.md, "The stage's frame"),
+// as the columns X, Y, Z: Z the mesh's up (`sceneUp`, any length > 0; +Z
+// otherwise), X the side an orbit's yaw 0 looks from (+X for the demo's +Z
+// up, +Z, a glTF model's front, for +Y up), Y completing a right-handed
+// frame. World lights, the hemisphere's sky and the environment are placed
+// in it, so they stand the same way round every mesh.
+glm::dmat3 stageFrame(const glm::dvec3& sceneUp);
+
 // The unit vector towards the light, in world space, for a view from `eye`
-// towards `target` with `up` (a camera's; lighting sits below rendering).
+// towards `target` with `up` (a camera's; lighting sits below rendering)
+// of a scene whose stage frame is `frame` (stageFrame).
 glm::dvec3 lightDirection(const DirectionalLight& light, const glm::dvec3& eye, const glm::dvec3& target,
-                          const glm::dvec3& up);
+                          const glm::dvec3& up, const glm::dmat3& frame);
 // The inverse: `light` turned (azimuth and elevation in its own space, the
 // rest as it was) so that it comes from `direction` (any length > 0), for
-// the same view. Straight up or down the view's (or the world's) up, where
+// the same view. Straight up or down the view's (or the stage's) up, where
 // every azimuth is the same light, the azimuth stays as it was.
 DirectionalLight lightFromDirection(DirectionalLight light, const glm::dvec3& direction,
-                                    const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up);
+                                    const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up,
+                                    const glm::dmat3& frame);
 
 namespace limits {
 constexpr Range kLightAngle{-360.0, 360.0};

@@ -6,6 +6,7 @@
 
 #include <fur/lighting/stage.hpp>
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,13 +23,18 @@ inline constexpr int kEnvironmentProjectionSize = 512;
 
 struct LoadedEnvironment {
     IrradianceSH irradiance;
-    std::vector<std::string> warnings; // NaN or infinite texels replaced, downscaled
+    std::shared_ptr<const EnvironmentPicture> picture; // for the backdrop
+    std::vector<std::string> warnings;                 // NaN or infinite texels replaced, downscaled
 };
 
 // An equirectangular image (HDR, EXR or anything OpenImageIO reads; twice as
-// wide as tall) reduced to irradiance. NaN texels become 0 and infinities
-// +-65504 (the float-texture rule of loadImage), then negative radiance 0.
+// wide as tall) reduced to irradiance and kept for the backdrop (at most
+// kBackdropMaxWidth wide). NaN texels become 0 and infinities +-65504 (the
+// float-texture rule of loadImage), then negative radiance 0.
 LoadedEnvironment loadEnvironment(const std::string& path);
+// `ambient` made the environment `file` (as the stage should hold its
+// path) that `loaded` read; its intensity and rotation kept.
+void useEnvironment(Ambient& ambient, const std::string& file, const LoadedEnvironment& loaded);
 
 // `source` names the text in messages; a relative environment file is read
 // relative to `baseDirectory`. Environment files are read and projected here.

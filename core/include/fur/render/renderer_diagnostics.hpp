@@ -79,6 +79,9 @@ struct UploadCounts {
     // The mask's line means for the light through the fur (docs/shading.md):
     // made on the first self-shadowed frame after the mask changes.
     int coverageLines = 0;
+    // The environment's image for the backdrop: once per image shown (the
+    // stage's environment, sharp or blurred), never for the colour.
+    int backdrops = 0;
     // Bytes written to the programs' uniform blocks (FurFrame, FurMaterial,
     // FurPass): a block is written only when its contents change.
     std::size_t uniformBlockBytes = 0;

@@ -213,7 +213,7 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
     // The fins' fade and the hidden shells' clip need the eye and the
     // normal matrix, lit or not.
     if (setup.lit || setup.bare || preset.fins.on() || setup.clipHidden)
-        setup.lighting = lightingUniforms(params, setup.model);
+        setup.lighting = lightingUniforms(params, setup.model, stageFrame(mesh.up));
     // A diffuse slot of source "mesh": each run of one material's furred
     // triangles with that material's colour (its own draws, shells and
     // all); otherwise one run, the preset's diffuse.

@@ -45,7 +45,7 @@ void put(float (&to)[2], const glm::dvec2& v)
 
 } // namespace
 
-LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& model)
+LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& model, const glm::dmat3& stage)
 {
     LightingUniforms u;
     const glm::dmat3 linear(model);
@@ -53,14 +53,15 @@ LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& m
     u.linear = glm::mat3(linear);
     u.normalMatrix = glm::mat3(std::abs(det) > 1e-300 ? glm::transpose(glm::inverse(linear)) : linear);
     u.eyeFromOrigin = glm::vec3(params.camera.eye - glm::dvec3(model[3]));
-    const IrradianceSH sh = params.stage.ambient.irradiance();
+    const IrradianceSH sh = params.stage.ambient.irradiance(stage);
     for (int i = 0; i < 9; ++i)
         for (int c = 0; c < 3; ++c)
             u.ambient[i * 3 + c] = float(sh.coefficients[std::size_t(i)][c]);
     const int lights = std::min(int(params.stage.lights.size()), kMaxStageLights);
     for (int i = 0; i < lights; ++i) {
         const DirectionalLight& light = params.stage.lights[std::size_t(i)];
-        const glm::dvec3 l = lightDirection(light, params.camera.eye, params.camera.target, params.camera.up);
+        const glm::dvec3 l =
+            lightDirection(light, params.camera.eye, params.camera.target, params.camera.up, stage);
         const glm::dvec3 e = light.colour * light.intensity;
         for (int c = 0; c < 3; ++c) {
             u.directions[i * 3 + c] = float(l[c]);

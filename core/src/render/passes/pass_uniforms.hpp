@@ -26,7 +26,9 @@ struct LightingUniforms {
     float radiance[kMaxStageLights * 3] = {};
 };
 
-LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& model);
+// `stage`: the scene's stage frame (fur::stageFrame of the mesh's up).
+LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& model,
+                                  const glm::dmat3& stage);
 
 gl::FrameBlock frameBlock(const RendererState& state, const FrameSetup& frame);
 gl::MaterialBlock materialBlock(const RendererState& state);
