@@ -131,7 +131,7 @@ void BrushTool::refreshDirections()
         return;
     }
     Surface& s = surface();
-    const DirectionsShown now{m_viewport.meshProjection(), m_surfaceBuilds, m_viewport.texturesRevision()};
+    const DirectionsShown now{s.projection, m_surfaceBuilds, m_viewport.texturesRevision()};
     if (m_directionsShown && m_directionsShown->projection == now.projection &&
         m_directionsShown->surfaceBuild == now.surfaceBuild &&
         m_directionsShown->texturesRevision == now.texturesRevision)
@@ -170,6 +170,7 @@ BrushTool::Surface& BrushTool::surface()
         for (const glm::dvec3& p : m_surface.brush->picker().positions())
             m_surface.bounds.extend(p);
     }
+    m_surface.projection = m_viewport.meshProjection(params);
     return m_surface;
 }
 
@@ -178,7 +179,7 @@ double BrushTool::radiusAt(const Surface& surface, const Settings& settings, con
     const double meshShare = settings.radius * glm::length(surface.bounds.size());
     if (settings.unit == RadiusUnit::Mesh)
         return meshShare;
-    const double pixelsPerUnit = m_viewport.meshProjection().pixelsPerUnitAt(point);
+    const double pixelsPerUnit = surface.projection.pixelsPerUnitAt(point);
     return pixelsPerUnit > 0.0 ? settings.radiusPixels / pixelsPerUnit : meshShare;
 }
 
@@ -189,7 +190,7 @@ double BrushTool::radiusPixelsAt(const QPointF& point)
     const Surface& s = surface();
     const std::optional<Hit> hit = pick(s, point);
     const glm::dvec3 at = hit ? hit->position : s.bounds.centre();
-    return std::max(radiusAt(s, m_settings, at) * m_viewport.meshProjection().pixelsPerUnitAt(at), 1.0);
+    return std::max(radiusAt(s, m_settings, at) * s.projection.pixelsPerUnitAt(at), 1.0);
 }
 
 void BrushTool::beginAdjusting(Adjust what, const QPointF& pointer)
@@ -258,7 +259,7 @@ void BrushTool::showAdjusting(const QPointF& pointer)
 
 std::optional<BrushTool::Hit> BrushTool::pick(const Surface& surface, const QPointF& point) const
 {
-    const Viewport::Ray ray = m_viewport.meshRay(point);
+    const ScreenProjection::Ray ray = surface.projection.ray(point);
     const std::optional<fur::PickHit> hit = surface.brush->picker().pick(ray.origin, ray.direction, 1.0);
     if (!hit)
         return std::nullopt;
@@ -392,8 +393,9 @@ void BrushTool::showOutline(const std::optional<Hit>& hit)
     const glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     const glm::dvec3 a = glm::normalize(glm::cross(n, helper)), b = glm::cross(n, a);
     const Settings& settings = m_stroke ? m_stroke->settings : m_settings;
-    const double r = radiusAt(surface(), settings, hit->position);
-    const ScreenProjection projection = m_viewport.meshProjection();
+    const Surface& s = surface();
+    const double r = radiusAt(s, settings, hit->position);
+    const ScreenProjection& projection = s.projection;
     // The radius, and inside it where the falloff begins.
     const auto circle = [&](double radius) {
         QPolygonF c;

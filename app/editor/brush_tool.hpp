@@ -96,6 +96,10 @@ private:
         fur::Bounds bounds;                // as posed: the radius's scale
         double mirrorX = 0.0;              // the rest pose's centre: the mirror plane
         std::unique_ptr<fur::BrushSurface> brush;
+        // The view's, as surface() last found it: one pose and camera for
+        // every pick and radius of a move (each of the viewport's would
+        // pose the rig again).
+        ScreenProjection projection;
     };
     struct Hit {
         glm::dvec3 position{0.0};

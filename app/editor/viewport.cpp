@@ -543,7 +543,11 @@ void Viewport::setPaintMode(bool on)
 
 ScreenProjection Viewport::meshProjection() const
 {
-    const fur::FrameParams params = frameParams();
+    return meshProjection(frameParams());
+}
+
+ScreenProjection Viewport::meshProjection(const fur::FrameParams& params) const
+{
     const double w = std::max(width(), 1), h = std::max(height(), 1);
     return ScreenProjection(params.camera.projection(w / h) * params.camera.view() * params.model,
                             QSizeF(w, h));

@@ -131,6 +131,8 @@ public:
     // The next frame's projection of the mesh's own space (the model's turn
     // folded in: where the posed vertices are) onto the widget.
     ScreenProjection meshProjection() const;
+    // ... for those frame parameters (frameParams()'s, made once by a caller that needs both).
+    ScreenProjection meshProjection(const fur::FrameParams& params) const;
     // The ray from the eye through a point of the widget, in the mesh's own space.
     Ray meshRay(const QPointF& point) const { return meshProjection().ray(point); }
     // Where a point of the mesh's space shows in the widget; none behind the eye.
