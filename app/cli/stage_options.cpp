@@ -33,7 +33,7 @@ fur::Stage StageOptions::build() const
         if (!(*environmentRotation >= fur::limits::kEnvironmentRotation.min &&
               *environmentRotation <= fur::limits::kEnvironmentRotation.max))
             throw fur::Error::at("--environment-rotation", std::to_string(*environmentRotation),
-                                 "expected degrees from -360 to 360 (about +Z, +X towards +Y)");
+                                 "expected degrees from -360 to 360 (about the mesh's up)");
         if (stage.ambient.kind != fur::AmbientKind::Environment)
             throw fur::Error::at("--environment-rotation", std::to_string(*environmentRotation),
                                  "turns an environment: give --environment or a --stage with one");
@@ -75,9 +75,11 @@ void addStageOptions(CLI::App& app, StageOptions& o)
            "light stage file (lights and ambient, docs/shading.md); default: key, fill and rim lights "
            "fixed to the camera under a soft hemisphere. Lights only presets with \"shading\": hair")
         ->type_name("FILE");
-    app.add_option("--light", o.lights,
-                   "a directional light fixed to the world, degrees: azimuth about +Z from +X, elevation; "
-                   "repeat for up to 4; replaces the stage's lights")
+    app.add_option(
+           "--light", o.lights,
+           "a directional light fixed to the world, degrees: azimuth about the mesh's up (+Z for the shapes, "
+           "+Y for glTF) from its front, elevation; "
+           "repeat for up to 4; replaces the stage's lights")
         ->type_name("AZ,EL,INTENSITY[,R,G,B]")
         ->take_all()
         ->allow_extra_args(false);
@@ -85,7 +87,7 @@ void addStageOptions(CLI::App& app, StageOptions& o)
                    "equirectangular HDR/EXR image as the ambient light (9 SH coefficients of its irradiance)")
         ->type_name("FILE.hdr");
     app.add_option("--environment-rotation", o.environmentRotation,
-                   "the environment (its light and its backdrop) turned about +Z, +X towards +Y")
+                   "the environment (its light and its backdrop) turned about the mesh's up")
         ->type_name("DEGREES");
     app.add_option("--backdrop", o.backdrop,
                    "lit presets: behind the fur, the background colour, the environment image, or it blurred")

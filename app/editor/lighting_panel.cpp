@@ -90,8 +90,9 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
     m_space->addItem(tr("Camera"), int(fur::LightSpace::Camera));
     m_space->addItem(tr("World"), int(fur::LightSpace::World));
     m_space->setToolTip(tr("Camera: the light orbits with the view. World: the model turns under it"));
-    m_azimuth->setToolTip(tr("Camera: from the eye towards the view's right. World: about +Z from +X. "
-                             "Ctrl-drag in the viewport turns the first light"));
+    m_azimuth->setToolTip(
+        tr("Camera: from the eye towards the view's right. World: about the mesh's up from its front. "
+           "Ctrl-drag in the viewport turns the first light"));
     form->addRow(tr("Azimuth"), m_azimuth);
     form->addRow(tr("Elevation"), m_elevation);
     form->addRow(tr("Intensity"), m_intensity);

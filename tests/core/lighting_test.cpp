@@ -407,8 +407,11 @@ TEST(EnvironmentBackdrop, TheBlurIsASphericalGaussianWithoutSeams)
     const fur::Image blurredGrey = fur::blurredEquirectangular(grey, 64, 6.0);
     ASSERT_EQ(blurredGrey.width, 64);
     ASSERT_EQ(blurredGrey.height, 32);
-    for (float v : blurredGrey.pixels)
-        EXPECT_TRUE(std::abs(v - 0.5f) < 1e-5f || std::abs(v - 1.5f) < 1e-5f || std::abs(v - 3.0f) < 1e-5f);
+    const float levels[3] = {0.5f, 1.5f, 3.0f};
+    for (int y = 0; y < blurredGrey.height; ++y)
+        for (int x = 0; x < blurredGrey.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                ASSERT_NEAR(blurredGrey.at(x, y, c), levels[c], 1e-5f) << x << " " << y << " " << c;
     // A narrow spot on the seam (u = 0) spreads by the Gaussian, evenly to
     // both edges of the image: at the texels either side of it, and along
     // its row as exp(-angle^2 / 2 sigma^2) of the angle (within a texel's
@@ -503,8 +506,11 @@ TEST(StageFrame, TheMeshsUpIsTheStagesZAndItsFrontItsX)
     expectNear(gltf[0], {0, 0, 1}, 0.0);
     expectNear(gltf[1], {1, 0, 0}, 0.0);
     expectNear(gltf[2], {0, 1, 0}, 0.0);
-    // Any up: orthonormal and right-handed, Z along it.
-    for (const glm::dvec3& up : testDirections()) {
+    // Any up, a little off an axis too: orthonormal and right-handed, Z along it.
+    std::vector<glm::dvec3> ups = testDirections();
+    ups.push_back(glm::normalize(glm::dvec3(0.01, 0.02, 1.0)));
+    ups.push_back(glm::normalize(glm::dvec3(0.02, -1.0, 0.01)));
+    for (const glm::dvec3& up : ups) {
         const glm::dmat3 f = fur::stageFrame(up);
         EXPECT_NEAR(glm::determinant(f), 1.0, 1e-12);
         expectNear(glm::transpose(f) * f * glm::dvec3(1, 2, 3), {1, 2, 3}, 1e-12);

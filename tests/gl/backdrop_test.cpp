@@ -168,6 +168,17 @@ TEST_F(GlTest, AFrameShowingTheColourDrawsAndUploadsNoBackdrop)
     backdrop.camera.eye *= 1.2;
     render(backdrop, 128, 128, &again);
     EXPECT_EQ(fur::uploadCounts(*m_renderer).backdrops, 1);
+    // Another image (sharp after blurred, then another picture): uploaded again.
+    backdrop.stage.backdrop = fur::Backdrop::Environment;
+    render(backdrop, 128, 128);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).backdrops, 2);
+    backdrop.stage = environmentStage(coordinateEnvironment(64), fur::Backdrop::Environment, 0.0);
+    render(backdrop, 128, 128);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).backdrops, 3);
+    // A collapsed viewport draws nothing, backdrop included.
+    fur::FrameStats empty;
+    EXPECT_NO_THROW(empty = m_renderer->render(backdrop, {0, 0, 0, 0, 0}));
+    EXPECT_EQ(empty.drawCalls, 0);
 
     const fur::Preset leopard = *fur::findBuiltinPreset("leopard");
     load(leopard, fur::makeUvSphere());
@@ -199,11 +210,20 @@ TEST_F(GlTest, OnAYUpMeshTheSkyIsAboveAndTheLightAsTheReferenceLightsIt)
     const fur::Image image = render(away, 64, 64);
     // Along +Z: the stage's +X, on the horizon (v = 0.5; azimuth 0 is where
     // the red ramp's ends meet, so only green is worked out).
-    double green = 0.0;
-    for (const int y : {31, 32})
-        for (const int x : {31, 32})
-            green += image.at(x, y, 1) / 4.0;
-    EXPECT_NEAR(green, 0.8 * 0.5, 2.0 / 255.0);
+    const auto centre = [](const fur::Image& im, int channel) {
+        double sum = 0.0;
+        for (const int y : {31, 32})
+            for (const int x : {31, 32})
+                sum += im.at(x, y, channel) / 4.0;
+        return sum;
+    };
+    EXPECT_NEAR(centre(image, 1), 0.8 * 0.5, 2.0 / 255.0);
+    // Along +X: the stage's +Y (the glTF frame's Y is the world's X),
+    // azimuth 90 degrees, a quarter turn clockwise from above: u = 0.75.
+    away.camera.target = away.camera.eye + glm::dvec3(300.0, 0.0, 0.0);
+    const fur::Image side = render(away, 64, 64);
+    EXPECT_NEAR(centre(side, 0), 0.8 * 0.75, 2.0 / 255.0);
+    EXPECT_NEAR(centre(side, 1), 0.8 * 0.5, 2.0 / 255.0);
 
     fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
     f.camera.up = {0.0, 1.0, 0.0};

@@ -66,10 +66,16 @@ glm::dmat3 stageFrame(const glm::dvec3& sceneUp)
 {
     const double len = glm::length(sceneUp);
     const glm::dvec3 up = len > 1e-12 && std::isfinite(len) ? sceneUp / len : glm::dvec3(0.0, 0.0, 1.0);
+    // Near +-Z the front is +X, near +-Y it is +-Z, made square to the up
+    // (an up a little off the axis keeps the frame orthonormal).
+    const auto square = [&](const glm::dvec3& front) {
+        const glm::dvec3 forward = glm::normalize(front - up * glm::dot(front, up));
+        return glm::dmat3(forward, glm::cross(up, forward), up);
+    };
     if (std::abs(up.z) > 0.999)
-        return {{1.0, 0.0, 0.0}, {0.0, up.z > 0.0 ? 1.0 : -1.0, 0.0}, up};
+        return square({1.0, 0.0, 0.0});
     if (std::abs(up.y) > 0.999)
-        return {{0.0, 0.0, up.y > 0.0 ? 1.0 : -1.0}, {1.0, 0.0, 0.0}, up};
+        return square({0.0, 0.0, up.y > 0.0 ? 1.0 : -1.0});
     // Any other axis: a side across it from whichever of X and Y it is
     // further from (an up along X has no side across X).
     const glm::dvec3 across = std::abs(up.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);

@@ -48,7 +48,7 @@ FrameStats renderInto(RendererState& state, const FrameParams& params, const std
     FrameStats stats;
     beginTarget(params, target);
     // Behind everything, drawn even where the fur is out of view.
-    if (showsBackdrop(state.preset, params))
+    if (showsBackdrop(state.preset, params, target, state.mesh.has_value()))
         drawBackdrop(state, params, target, stats);
     const std::optional<FrameSetup> frame = setUpFrame(state, params, target, plan, stats);
     if (!frame)

@@ -50,13 +50,13 @@ Image blurredEquirectangular(const Image& radiance, int width, double sigmaDegre
 // equirectangularDirection (fur/lighting/spherical_harmonics.hpp).
 glm::dvec2 equirectangularCoordinates(const glm::dvec3& direction);
 
-// The turn by `degrees` about the stage's up (+Z), +X towards +Y: it takes
+// The turn by `degrees` about the stage's up (its Z), X towards Y: it takes
 // a feature of the environment at d to where it lies once the environment
 // is rotated by `degrees`.
 glm::dmat3 turnAboutUp(double degrees);
 
 namespace limits {
-constexpr Range kEnvironmentRotation{-360.0, 360.0}; // degrees about +Z
+constexpr Range kEnvironmentRotation{-360.0, 360.0}; // degrees about the stage's up (the mesh's)
 } // namespace limits
 
 } // namespace fur

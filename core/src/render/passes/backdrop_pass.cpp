@@ -6,9 +6,10 @@
 
 namespace fur {
 
-bool showsBackdrop(const Preset& preset, const FrameParams& params)
+bool showsBackdrop(const Preset& preset, const FrameParams& params, const RenderTarget& target, bool hasMesh)
 {
-    return params.clear && preset.shading.lit() && params.stage.backdropImage() != nullptr;
+    return hasMesh && target.width > 0 && target.height > 0 && params.clear && preset.shading.lit() &&
+           params.stage.backdropImage() != nullptr;
 }
 
 void drawBackdrop(RendererState& state, const FrameParams& params, const RenderTarget& target,
@@ -37,7 +38,7 @@ void drawBackdrop(RendererState& state, const FrameParams& params, const RenderT
     const glm::mat4 rayFromClip(glm::inverse(params.camera.projection(aspect) * rotation));
     // The ray into the stage's frame (the mesh's up its +Z), then turned
     // back by the environment's rotation.
-    const glm::dmat3 frame = state.mesh ? stageFrame(state.mesh->up) : glm::dmat3(1.0);
+    const glm::dmat3 frame = stageFrame(state.mesh->up);
     const glm::mat3 stageFromWorld(turnAboutUp(-ambient.rotationDegrees) * glm::transpose(frame));
 
     glDisable(GL_BLEND);

@@ -10,8 +10,10 @@
 
 namespace fur {
 
-// Whether `params` show the environment behind the fur of `preset`.
-bool showsBackdrop(const Preset& preset, const FrameParams& params);
+// Whether `params` show the environment behind the fur of `preset` in
+// `target` (not empty) with a mesh loaded (`hasMesh`: the stage's frame
+// stands on its up axis).
+bool showsBackdrop(const Preset& preset, const FrameParams& params, const RenderTarget& target, bool hasMesh);
 
 // Draws the backdrop into `target` (bound, its viewport set, just cleared),
 // uploading the stage's image first when it is not the one on the GPU.
