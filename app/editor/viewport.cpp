@@ -1029,6 +1029,9 @@ void Viewport::mousePressEvent(QMouseEvent* event)
         m_dragButton = Qt::MiddleButton;
     else if (m_dragButton == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier))
         m_dragButton = Qt::RightButton; // turns the key light
+    // As Substance's Shift + right drag: the environment turns under the fur.
+    m_turningEnvironment = m_dragButton == Qt::RightButton && (event->modifiers() & Qt::ShiftModifier) &&
+                           m_stage.ambient.kind == fur::AmbientKind::Environment;
     m_lastMouse = event->position().toPoint();
     event->accept();
 }
@@ -1059,6 +1062,16 @@ void Viewport::mouseMoveEvent(QMouseEvent* event)
     m_lastMouse = pos;
     if (m_dragButton == Qt::NoButton || delta.isNull())
         return;
+    if (m_turningEnvironment) {
+        // Right adds to its rotation, half a degree a pixel, kept to a
+        // tenth of a degree as the dock shows it.
+        double& r = m_stage.ambient.rotationDegrees;
+        r = std::round(std::remainder(r + delta.x() * 0.5, 360.0) * 10.0) / 10.0;
+        emit stageDragged(m_stage);
+        noteInteraction();
+        update();
+        return;
+    }
     if (m_dragButton == Qt::RightButton) {
         // The first light follows the drag: right turns it right (camera
         // lights) or about +Z (world), up raises it; half a degree a pixel.
@@ -1103,6 +1116,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event)
         event->modifiers() == Qt::NoModifier && moved.manhattanLength() < 4.0)
         emit partClicked(partAt(event->position()));
     m_dragButton = Qt::NoButton;
+    m_turningEnvironment = false;
     event->accept();
 }
 

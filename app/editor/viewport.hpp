@@ -337,6 +337,7 @@ private:
     QElapsedTimer m_clipClock;
 
     Qt::MouseButton m_dragButton = Qt::NoButton;
+    bool m_turningEnvironment = false; // a Shift + right drag turns the environment, not the key light
     QPoint m_lastMouse;
     bool m_paintMode = false;
     bool m_painting = false; // a stroke's button is down

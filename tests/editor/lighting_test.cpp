@@ -361,6 +361,23 @@ private slots:
         lighting().number("environmentRotation")->spinBox()->setValue(180.0);
         QCOMPARE(f.window().viewport()->stage().ambient.rotationDegrees, 180.0);
         QVERIFY(f.frame() != blurred);
+        // Shift + right drag turns it in the viewport, half a degree a
+        // pixel (180 + 40 px: 200, i.e. -160), the key light left as it was.
+        {
+            furstudio::Viewport* viewport = f.window().viewport();
+            const fur::DirectionalLight key = viewport->stage().lights[0];
+            const QPoint start(200, 200), end = start + QPoint(40, -20);
+            QTest::mousePress(viewport, Qt::RightButton, Qt::ShiftModifier, start);
+            QMouseEvent move(QEvent::MouseMove, QPointF(end), viewport->mapToGlobal(QPointF(end)),
+                             Qt::RightButton, Qt::RightButton, Qt::ShiftModifier);
+            QApplication::sendEvent(viewport, &move);
+            QTest::mouseRelease(viewport, Qt::RightButton, Qt::ShiftModifier, end);
+            QCOMPARE(viewport->stage().ambient.rotationDegrees, -160.0);
+            QCOMPARE(viewport->stage().lights[0], key);
+            QCOMPARE(lighting().stage(), viewport->stage());
+            QCOMPARE(lighting().number("environmentRotation")->value(), -160.0);
+            lighting().number("environmentRotation")->spinBox()->setValue(180.0);
+        }
         // The stage's, not the document's; remembered with the stage.
         QCOMPARE(f.document().undoStack()->count(), 0);
         const QString remembered = QSettings().value("viewport/stage").toString();
