@@ -3,10 +3,23 @@
 #include <fur/base/error.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 
 namespace fur {
+
+Image downscaledToWidth(const Image& image, int width)
+{
+    if (image.width <= width)
+        return image;
+    const int height = std::max(1, int(std::lround(double(image.height) * width / image.width)));
+    AreaDownscale downscale(image.width, image.height, image.channels, width, height);
+    downscale.addRows(image.pixels.data(), image.height);
+    Image out = downscale.finish();
+    out.highDynamicRange = true;
+    return out;
+}
 
 AreaDownscale::AreaDownscale(int sourceWidth, int sourceHeight, int channels, int targetWidth,
                              int targetHeight)

@@ -15,6 +15,11 @@ namespace fur {
 // kept). The weights are exact integers. Rows arrive in order in bands of any
 // height, and besides the target only two target rows of sums are held, so a
 // load's memory follows the texture it makes, not the file's claimed size.
+// `image` area-downscaled to `width` (the height in proportion, at least 1),
+// or as it is when it is no wider; marked high dynamic range when scaled
+// (its averages are no longer k/255).
+Image downscaledToWidth(const Image& image, int width);
+
 class AreaDownscale {
 public:
     // targetWidth <= sourceWidth and targetHeight <= sourceHeight, all >= 1.

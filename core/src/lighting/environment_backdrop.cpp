@@ -27,18 +27,6 @@ Image rgb(const Image& image)
     return out;
 }
 
-Image downscaled(const Image& image, int width)
-{
-    if (image.width <= width)
-        return image;
-    const int height = std::max(1, int(std::lround(double(image.height) * width / image.width)));
-    AreaDownscale downscale(image.width, image.height, image.channels, width, height);
-    downscale.addRows(image.pixels.data(), image.height);
-    Image out = downscale.finish();
-    out.highDynamicRange = true;
-    return out;
-}
-
 } // namespace
 
 glm::dvec2 equirectangularCoordinates(const glm::dvec3& d)
@@ -63,7 +51,7 @@ Image blurredEquirectangular(const Image& radiance, int width, double sigmaDegre
     // The source taken to the target's size first: with texels a third of
     // the Gaussian's width, averaging them first changes the result by far
     // less than the blur itself, and the sum below stays small.
-    const Image source = downscaled(rgb(radiance), width);
+    const Image source = downscaledToWidth(rgb(radiance), width);
     const int sw = source.width, sh = source.height;
     const int height = std::max(1, width / 2);
     // Each source texel's direction and solid angle.
@@ -130,7 +118,7 @@ Image blurredEquirectangular(const Image& radiance, int width, double sigmaDegre
 EnvironmentPicture environmentPicture(const Image& radiance)
 {
     EnvironmentPicture picture;
-    picture.sharp = downscaled(rgb(radiance), kBackdropMaxWidth);
+    picture.sharp = downscaledToWidth(rgb(radiance), kBackdropMaxWidth);
     picture.blurred = blurredEquirectangular(picture.sharp, kBlurredBackdropWidth, kBackdropBlurDegrees);
     return picture;
 }

@@ -125,15 +125,7 @@ LoadedEnvironment loadEnvironment(const std::string& path)
         env.warnings.push_back(path + ": " + std::to_string(negative) + " negative values set to 0");
     // The projection from at most kEnvironmentProjectionSize texels wide,
     // the backdrop from the image as loaded.
-    if (radiance.width > kEnvironmentProjectionSize) {
-        const int height = std::max(1, radiance.height * kEnvironmentProjectionSize / radiance.width);
-        AreaDownscale downscale(radiance.width, radiance.height, radiance.channels,
-                                kEnvironmentProjectionSize, height);
-        downscale.addRows(radiance.pixels.data(), radiance.height);
-        env.irradiance = irradianceFromEquirectangular(downscale.finish());
-    } else {
-        env.irradiance = irradianceFromEquirectangular(radiance);
-    }
+    env.irradiance = irradianceFromEquirectangular(downscaledToWidth(radiance, kEnvironmentProjectionSize));
     env.picture = std::make_shared<const EnvironmentPicture>(environmentPicture(radiance));
     return env;
 }
