@@ -36,29 +36,36 @@ glm::dvec3 bilinear(const Image& image, double u, double v)
 
 } // namespace
 
-glm::dvec3 backdropRadiance(const Image& image, double rotationDegrees, double intensity,
-                            const Camera& camera, const glm::dmat3& stageAxes, double aspect,
-                            const glm::dvec2& ndc)
+BackdropView::BackdropView(const Image& image, double rotationDegrees, double intensity, const Camera& camera,
+                           const glm::dmat3& stageAxes, double aspect)
+    : m_image(image), m_intensity(intensity), m_stageAxes(stageAxes)
 {
     // The view matrix's rows are the view's right, up and back in world space.
     const glm::dmat3 view(viewMatrix(camera));
-    const glm::dvec3 right{view[0][0], view[1][0], view[2][0]};
-    const glm::dvec3 up{view[0][1], view[1][1], view[2][1]};
-    const glm::dvec3 back{view[0][2], view[1][2], view[2][2]};
-    const double halfHeight = std::tan(camera.fovYDegrees * kPi / 360.0);
+    m_right = {view[0][0], view[1][0], view[2][0]};
+    m_up = {view[0][1], view[1][1], view[2][1]};
+    m_back = {view[0][2], view[1][2], view[2][2]};
+    m_halfHeight = std::tan(camera.fovYDegrees * kPi / 360.0);
+    m_halfWidth = m_halfHeight * aspect;
+    const double a = -rotationDegrees * kPi / 180.0;
+    m_cos = std::cos(a);
+    m_sin = std::sin(a);
+}
+
+glm::dvec3 BackdropView::radiance(const glm::dvec2& ndc) const
+{
     const glm::dvec3 ray =
-        glm::normalize(right * (ndc.x * halfHeight * aspect) + up * (ndc.y * halfHeight) - back);
+        glm::normalize(m_right * (ndc.x * m_halfWidth) + m_up * (ndc.y * m_halfHeight) - m_back);
     // In the stage's axes, then where the unturned environment holds what
     // the turned one shows along it.
-    glm::dvec3 d{glm::dot(ray, stageAxes[0]), glm::dot(ray, stageAxes[1]), glm::dot(ray, stageAxes[2])};
-    const double a = -rotationDegrees * kPi / 180.0;
-    d = {std::cos(a) * d.x - std::sin(a) * d.y, std::sin(a) * d.x + std::cos(a) * d.y, d.z};
+    glm::dvec3 d{glm::dot(ray, m_stageAxes[0]), glm::dot(ray, m_stageAxes[1]), glm::dot(ray, m_stageAxes[2])};
+    d = {m_cos * d.x - m_sin * d.y, m_sin * d.x + m_cos * d.y, d.z};
     // u grows clockwise seen from above (docs/shading.md, "Environment images").
     double u = -std::atan2(d.y, d.x) / (2.0 * kPi);
     if (u < 0.0)
         u += 1.0;
     const double v = std::acos(std::clamp(d.z, -1.0, 1.0)) / kPi;
-    return bilinear(image, u, v) * intensity;
+    return bilinear(m_image, u, v) * m_intensity;
 }
 
 } // namespace fur::reference

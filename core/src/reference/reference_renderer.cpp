@@ -714,17 +714,17 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     // The environment behind the lit fur, over the clear, at pixel centres;
     // graded frames keep it above 1 as their half-float target does.
     if (const Image* backdrop = params.stage.backdropImage();
-        params.clear && preset.shading.lit() && backdrop)
+        params.clear && preset.shading.lit() && backdrop) {
+        const reference::BackdropView view(*backdrop, params.stage.ambient.rotationDegrees,
+                                           params.stage.ambient.intensity, params.camera, stageFrame(mesh.up),
+                                           double(width) / double(height));
         for (int y = 0; y < height; ++y)
             for (int x = 0; x < width; ++x) {
                 const glm::dvec2 ndc{(x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0};
-                const glm::dvec4 c(
-                    reference::backdropRadiance(*backdrop, params.stage.ambient.rotationDegrees,
-                                                params.stage.ambient.intensity, params.camera,
-                                                stageFrame(mesh.up), double(width) / double(height), ndc),
-                    1.0);
+                const glm::dvec4 c(view.radiance(ndc), 1.0);
                 fb.colour[fb.index(x, y)] = graded ? halfFloatWritten(c) : stored(c, quantize);
             }
+    }
     // The frame as the caller's target receives it.
     const auto finished = [&] {
         if (graded)
