@@ -32,5 +32,8 @@ void main()
     // The offset grows by furLength M / (M - 1) over the coefficient.
     passLighting(vertex, strandTangent(layer, height, hairLength, furLength * uShellCount / max(uShellCount - 1.0, 1.0)),
                  layer);
+#ifdef FUR_SHADOW_MAP
+    passShadowHeight(height * furLength);
+#endif
 #endif
 }

@@ -6,7 +6,8 @@
 // FUR_LIT (the hair model, docs/shading.md: the specular lobes per
 // fragment, the rest per vertex in modules/lighting.glsl) with FUR_LIGHTS, FUR_LOBES,
 // FUR_RIM and FUR_MASK_STRAND or FUR_MASK_NOISE for its secondary lobe's mask,
-// FUR_SELF_SHADOW for the light through the fur above (selfShadow());
+// FUR_SELF_SHADOW for the light through the fur above (selfShadow()),
+// FUR_SHADOW_MAP for the body's shadows (shadowMapShares());
 // FUR_BARE for a part without fur (its material's colour, lit);
 // FUR_MESH_COLOUR when uDiffuse is a mesh material's base colour (the
 // diffuse slot's source "mesh", and every bare part): read with the mesh's
@@ -338,6 +339,65 @@ float finSideView()
 #endif
 in vec3 vDiffuse;
 FUR_PER_SHELL in float vOcclusion;
+#ifdef FUR_LIGHT_SHARES
+in vec4 vLightDiffuse; // per light, its diffuse term without the radiance (modules/lighting.glsl)
+in vec3 vShadowPoint;  // world, from the mesh origin
+in vec3 vShadowNormal;
+vec4 lightShares(); // per light, the share of it that reaches this fragment (below)
+
+// The diffuse light: the ambient and each light's share of its term.
+vec3 sharedDiffuse(vec4 share)
+{
+    vec3 diffuse = vDiffuse;
+    for (int i = 0; i < FUR_LIGHTS; ++i)
+        diffuse += uLightRadiance[i] * (vLightDiffuse[i] * share[i]);
+    return diffuse;
+}
+
+vec3 surfaceNormal()
+{
+    float normalLength = dot(vShadowNormal, vShadowNormal);
+    return normalLength > 1e-20 ? vShadowNormal * inversesqrt(normalLength) : vec3(0.0, 0.0, 1.0);
+}
+#endif
+
+#ifdef FUR_SHADOW_MAP
+// Each shadowed light's map of the posed body's depth from it (one layer a
+// light; render/passes/shadow_pass.hpp), compared in hardware, filtered 2x2.
+uniform sampler2DArrayShadow uShadowMaps;
+
+in float vShadowHeight; // above its own surface, world units (modules/lighting.glsl)
+
+// Per light, the share of it the body leaves this fragment (docs/shading.md,
+// "Shadows cast by the body"): 1 for a light without a map, else its map
+// read at the point moved out along the normal so far that it stands the
+// filter's reach x sin(N, L) above its surface (what keeps a plane from
+// shadowing itself, derived there; a shell stands some or all of it
+// already), four 2x2 comparisons half a texel round it: 3x3 texels, tent
+// weighted.
+vec4 shadowMapShares()
+{
+    vec3 n = surfaceNormal();
+    vec2 texel = 1.0 / vec2(textureSize(uShadowMaps, 0).xy);
+    vec4 share = vec4(1.0);
+    for (int i = 0; i < FUR_LIGHTS; ++i) {
+        vec4 map = uShadowMap[i];
+        if (map.x < 0.0)
+            continue;
+        float nl = dot(n, uLightDirection[i]);
+        float sine = sqrt(max(1.0 - nl * nl, 0.0));
+        float offset = max(map.y * map.z * sine - vShadowHeight, 0.0);
+        vec3 s = (uShadowFromWorld[i] * vec4(vShadowPoint + n * offset, 1.0)).xyz;
+        float depth = clamp(s.z, 0.0, 1.0); // past the far side: behind every caster there
+        float lit = texture(uShadowMaps, vec4(s.xy + vec2(-0.5, -0.5) * texel, map.x, depth)) +
+                    texture(uShadowMaps, vec4(s.xy + vec2(0.5, -0.5) * texel, map.x, depth)) +
+                    texture(uShadowMaps, vec4(s.xy + vec2(-0.5, 0.5) * texel, map.x, depth)) +
+                    texture(uShadowMaps, vec4(s.xy + vec2(0.5, 0.5) * texel, map.x, depth));
+        share[i] = 0.25 * lit;
+    }
+    return share;
+}
+#endif
 
 #ifdef FUR_SHELLS
 #if defined(FUR_LOBES) && FUR_LIGHTS > 0
@@ -381,9 +441,6 @@ float specularLobe(float th, float exponent)
 }
 
 #ifdef FUR_SELF_SHADOW
-in vec4 vLightDiffuse; // per light, its diffuse term without the radiance (modules/lighting.glsl)
-in vec3 vShadowPoint;
-in vec3 vShadowNormal;
 in float vShadowLength;
 FUR_PER_SHELL in vec4 vShadowPathA; // the climb's halves (modules/lighting.glsl)
 FUR_PER_SHELL in vec3 vShadowPathB;
@@ -425,8 +482,7 @@ vec4 selfShadow()
     vec3 screenY = (g11 * py - g12 * px) * invDet;
     vec3 uvPerWorldU = ux.x * screenX + uy.x * screenY;
     vec3 uvPerWorldV = ux.y * screenX + uy.y * screenY;
-    float normalLength = dot(vShadowNormal, vShadowNormal);
-    vec3 n = normalLength > 1e-20 ? vShadowNormal * inversesqrt(normalLength) : vec3(0.0, 0.0, 1.0);
+    vec3 n = surfaceNormal();
 #ifdef FUR_STRAND_SHAPE
     float maskTiles = uStrandDensity; // the mask repeats this much finer
 #else
@@ -473,19 +529,19 @@ struct StrandLight {
 
 StrandLight lightStrand(float mask)
 {
-    vec3 diffuse = vDiffuse;
-#ifdef FUR_SELF_SHADOW
+#ifdef FUR_LIGHT_SHARES
     // Each light's diffuse and lobes as much as reaches here; the ambient and
     // the rim as they are.
-    vec4 shade = selfShadow();
-    for (int i = 0; i < FUR_LIGHTS; ++i)
-        diffuse += uLightRadiance[i] * (vLightDiffuse[i] * shade[i]);
+    vec4 shade = lightShares();
+    vec3 diffuse = sharedDiffuse(shade);
+#else
+    vec3 diffuse = vDiffuse;
 #endif
     vec3 primary = vec3(0.0), secondary = vec3(0.0);
 #if defined(FUR_LOBES) && FUR_LIGHTS > 0
     for (int i = 0; i < FUR_LIGHTS; ++i) {
         vec2 c = lobeCos(i);
-#ifdef FUR_SELF_SHADOW
+#ifdef FUR_LIGHT_SHARES
         vec3 radiance = uLightRadiance[i] * shade[i];
 #else
         vec3 radiance = uLightRadiance[i];
@@ -516,6 +572,20 @@ float secondaryMask(float strand)
 vec3 litStrand(vec3 albedo, StrandLight light, float occlusion)
 {
     return occlusion * (albedo * (light.diffuse + light.tinted) + light.specular);
+}
+#endif
+
+#ifdef FUR_LIGHT_SHARES
+vec4 lightShares()
+{
+    vec4 share = vec4(1.0);
+#ifdef FUR_SELF_SHADOW
+    share *= selfShadow();
+#endif
+#ifdef FUR_SHADOW_MAP
+    share *= shadowMapShares();
+#endif
+    return share;
 }
 #endif
 #endif
@@ -601,7 +671,11 @@ vec4 furColour()
     vec4 colour = diffuseAt(gUv) * vColour;
 #ifdef FUR_LIT
     // The base mesh: Lambert of its own colour, occluded as the root.
+#ifdef FUR_LIGHT_SHARES
+    colour.rgb *= vOcclusion * sharedDiffuse(lightShares());
+#else
     colour.rgb *= vOcclusion * vDiffuse;
+#endif
 #endif
     return colour;
 #endif

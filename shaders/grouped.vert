@@ -32,6 +32,9 @@ void main()
 #ifdef FUR_SELF_SHADOW
     passSelfShadow(vertex, authored * (uAuthoredSpacing * hairLength), outerHeight);
 #endif
+#ifdef FUR_SHADOW_MAP
+    passShadowHeight(float(end) * (uAuthoredSpacing * hairLength)); // authored shell end - 1 lies end spacings out
+#endif
 #endif
 #ifdef FUR_HIDDEN_SHELL_CULL
     clipHiddenShell();

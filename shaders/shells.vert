@@ -36,6 +36,9 @@ void main()
 #ifdef FUR_SELF_SHADOW
     passSelfShadow(vertex, uShellCount * uShellSpacing * hairLength, layerCoeff);
 #endif
+#ifdef FUR_SHADOW_MAP
+    passShadowHeight(f);
+#endif
 #endif
 #ifdef FUR_HIDDEN_SHELL_CULL
     clipHiddenShell();

@@ -2,8 +2,10 @@
 // diffuse, ambient, rim and the lobes' cosines for the fragment shader;
 // FUR_LIGHTS the stage's light count, FUR_LOBES and FUR_RIM when those
 // terms are on (a strength above 0), FUR_SELF_SHADOW when each light's
-// share is shadowed by the fur above (fur.frag's selfShadow()). The base
-// pass: Lambert and ambient.
+// share is shadowed by the fur above (fur.frag's selfShadow()),
+// FUR_SHADOW_MAP when the body's shadow maps say how much of a light
+// reaches (fur.frag's shadowMapShares()). The base pass: Lambert and
+// ambient.
 
 #include "vertex_common.glsl"
 #include "ramp.glsl" // (outside every #ifdef: an include is taken once, where it first appears)
@@ -16,6 +18,37 @@
 // the ambient, per vertex (docs/shading.md, "Where each term is evaluated").
 out vec3 vDiffuse;
 FUR_PER_SHELL out float vOcclusion; // 1 - occlusion (1 - h)^curve for the drawn shell (base: h = 0)
+#ifdef FUR_LIGHT_SHARES
+// vDiffuse holds the ambient alone and each light's diffuse term (base:
+// Lambert) waits here, without its radiance, for fur.frag to multiply by
+// the share of the light that reaches the fragment.
+out vec4 vLightDiffuse;
+out vec3 vShadowPoint;  // world, from the mesh origin
+out vec3 vShadowNormal; // world
+
+void setLightDiffuse(int light, float d)
+{
+    if (light == 0)
+        vLightDiffuse.x = d;
+    else if (light == 1)
+        vLightDiffuse.y = d;
+    else if (light == 2)
+        vLightDiffuse.z = d;
+    else
+        vLightDiffuse.w = d;
+}
+#endif
+#ifdef FUR_SHADOW_MAP
+// The point's height above its own surface, world units (0 on the base):
+// what of the shadow map's normal offset it already stands (fur.frag).
+out float vShadowHeight;
+
+// A shell's point `offset` model units out along the normal.
+void passShadowHeight(float offset)
+{
+    vShadowHeight = offset * length(uModelLinear * safeNormalize(gNormal, vec3(0.0, 0.0, 1.0)));
+}
+#endif
 #ifdef FUR_SHELLS
 #if defined(FUR_LOBES) && FUR_LIGHTS > 0
 // Per light, T'.H of the primary and the secondary lobe, T' = normalize(T
@@ -46,12 +79,8 @@ void setLobeCos(int light, vec2 c)
 out vec3 vRim; // the rim term, per vertex
 #endif
 #ifdef FUR_SELF_SHADOW
-// Light through the fur (docs/shading.md): vDiffuse holds the ambient alone
-// and each light's diffuse term waits here, without its radiance, for
-// fur.frag to multiply by the light that reaches the fragment.
-out vec4 vLightDiffuse;
-out vec3 vShadowPoint;   // world, from the mesh origin: with the UV, the surface's UV per world unit
-out vec3 vShadowNormal;  // world
+// Light through the fur (docs/shading.md): vShadowPoint with the UV gives
+// the surface's UV per world unit.
 out float vShadowLength; // the fur's whole length here, world units
 // The climb from h to the tips in two halves, each weighted by the ramp's
 // alpha there: x the weight's integral over the half (in h), y its mean
@@ -60,18 +89,6 @@ out float vShadowLength; // the fur's whole length here, world units
 // the half); vShadowPathA.w the climb 1 - h.
 FUR_PER_SHELL out vec4 vShadowPathA;
 FUR_PER_SHELL out vec3 vShadowPathB;
-
-void setLightDiffuse(int light, float d)
-{
-    if (light == 0)
-        vLightDiffuse.x = d;
-    else if (light == 1)
-        vLightDiffuse.y = d;
-    else if (light == 2)
-        vLightDiffuse.z = d;
-    else
-        vLightDiffuse.w = d;
-}
 
 // Steps of the ramp's moments along each half of the climb (midpoint rule).
 const int kShadowRampSteps = 4;
@@ -112,8 +129,6 @@ vec3 alphaMoments(float from, float span)
 // light climbs from h to 1 through coverage weighted by the ramp's alpha.
 void passSelfShadow(vec3 position, float furLength, float height)
 {
-    vShadowPoint = uModelLinear * position;
-    vShadowNormal = uNormalMatrix * gNormal;
     vShadowLength = furLength * length(uModelLinear * safeNormalize(gNormal, vec3(0.0, 0.0, 1.0)));
     float climb = 1.0 - height;
     vShadowPathA = vec4(alphaMoments(height, 0.5 * climb), climb);
@@ -141,15 +156,20 @@ void passLighting(vec3 position, vec3 tangent, float height)
     vec3 n = safeNormalize(uNormalMatrix * gNormal, vec3(0.0, 0.0, 1.0));
     vOcclusion = 1.0 - uOcclusion * heightWeight(1.0 - height, uOcclusionCurve);
     vec3 light = vec3(0.0);
+#ifdef FUR_LIGHT_SHARES
+    vLightDiffuse = vec4(0.0);
+    vShadowPoint = uModelLinear * position;
+    vShadowNormal = uNormalMatrix * gNormal;
+#endif
+#ifdef FUR_SHADOW_MAP
+    vShadowHeight = 0.0; // the shells' own vertex shaders raise it
+#endif
 #ifdef FUR_SHELLS
     vec3 t = safeNormalize(uModelLinear * tangent, n);
     vec3 v = safeNormalize(uEyeFromOrigin - uModelLinear * position, n);
     vec3 primaryT = safeNormalize(t + uPrimaryShift * n, t);
     vec3 secondaryT = safeNormalize(t + uSecondaryShift * n, t);
     vec3 rim = vec3(0.0);
-#ifdef FUR_SELF_SHADOW
-    vLightDiffuse = vec4(0.0);
-#endif
 #if defined(FUR_LOBES) && FUR_LIGHTS > 0
     vLobeCosA = vec4(0.0);
 #if FUR_LIGHTS > 2
@@ -162,7 +182,7 @@ void passLighting(vec3 position, vec3 tangent, float height)
         float kajiyaKay = sqrt(max(1.0 - tl * tl, 0.0));
         float wrapped = clamp((dot(n, l) + uWrap) / (1.0 + uWrap), 0.0, 1.0);
         float diffuse = mix(kajiyaKay, wrapped, uNormalBlend);
-#ifdef FUR_SELF_SHADOW
+#ifdef FUR_LIGHT_SHARES
         setLightDiffuse(i, diffuse); // fur.frag shadows it
 #else
         light += uLightRadiance[i] * diffuse;
@@ -179,8 +199,14 @@ void passLighting(vec3 position, vec3 tangent, float height)
     vRim = rim * uRimColour * heightWeight(max(1.0 - abs(dot(n, v)), 0.0), uRimPower);
 #endif
 #else
-    for (int i = 0; i < FUR_LIGHTS; ++i)
-        light += uLightRadiance[i] * max(dot(n, uLightDirection[i]), 0.0);
+    for (int i = 0; i < FUR_LIGHTS; ++i) {
+        float lambert = max(dot(n, uLightDirection[i]), 0.0);
+#ifdef FUR_LIGHT_SHARES
+        setLightDiffuse(i, lambert); // fur.frag shadows it
+#else
+        light += uLightRadiance[i] * lambert;
+#endif
+    }
 #endif
     vDiffuse = light + ambientAt(n);
 }

@@ -8,6 +8,13 @@
 // A member a variant does not use costs nothing in it.
 
 const int kMaxLights = 4; // kMaxStageLights
+
+// Each light's diffuse share waits in vLightDiffuse for the fragment to say
+// how much of the light reaches it: through the fur above (FUR_SELF_SHADOW)
+// or past the body (FUR_SHADOW_MAP). Here because both stages include this.
+#if defined(FUR_LIT) && (defined(FUR_SELF_SHADOW) || defined(FUR_SHADOW_MAP))
+#define FUR_LIGHT_SHARES
+#endif
 const int kMaxStops = 16; // kMaxRampStops
 
 layout(std140) uniform FurFrame {
@@ -24,6 +31,11 @@ layout(std140) uniform FurFrame {
     vec3 uGravity;               // unit, the model's (mesh) space: it turns with the model
     float uWaveScale;            // wave scale with the gust applied
     vec2 uViewportHalf;          // viewport size / 2 in pixels
+    // The shadow maps (FUR_SHADOW_MAP): per light, a point from the mesh
+    // origin (world) to its map's [0, 1]^3; x its layer (< 0: no shadow),
+    // y a texel's side (world units), z the normal offset's reach in texels.
+    mat4 uShadowFromWorld[kMaxLights];
+    vec4 uShadowMap[kMaxLights];
 };
 
 layout(std140) uniform FurMaterial {
@@ -84,4 +96,5 @@ layout(std140) uniform FurPass {
     int uFinTipFirst;       // the first tip vertex: the mesh's vertex count
     int uPaletteSize;       // the past pose's entries follow the current pose's
     int uMorphWeightCount;  // ... and its weights the current weights
+    int uShadowLight;       // the shadow pass (FUR_SHADOW_CASTER): the light whose map is drawn
 };

@@ -497,6 +497,53 @@ TEST(StageFile, TheRotationAndTheBackdropAreWrittenOnlyWhenSetAndRead)
     EXPECT_THAT(failure(head + R"(}, "backdrop": "sky"})"), HasSubstr("/backdrop"));
 }
 
+TEST(StageFile, ShadowsAndTheMapSizeAreWrittenOnlyWhenSetAndRead)
+{
+    // The default stage writes neither: a stage file from before reads and
+    // writes as it was.
+    const std::string plainText = fur::stageToJson(fur::defaultStage());
+    EXPECT_EQ(plainText.find("shadow"), std::string::npos);
+    EXPECT_FALSE(fur::defaultStage().anyShadows());
+    fur::Stage cast = fur::defaultStage();
+    cast.lights[1].shadows = true;
+    cast.shadowMapSize = 1024;
+    EXPECT_TRUE(cast.anyShadows());
+    const std::string text = fur::stageToJson(cast);
+    EXPECT_THAT(text, HasSubstr("\"shadows\": true"));
+    EXPECT_THAT(text, HasSubstr("\"shadowMapSize\": 1024"));
+    const fur::Stage read = fur::parseStage(text, "cast.json", "");
+    EXPECT_EQ(read, cast);
+    EXPECT_FALSE(read.lights[0].shadows);
+    EXPECT_TRUE(read.lights[1].shadows);
+    // A fifth light past the stage's four is never drawn, so never casts.
+    fur::Stage many = fur::defaultStage();
+    many.lights.resize(5);
+    many.lights[4].shadows = true;
+    EXPECT_FALSE(many.anyShadows());
+
+    const auto failure = [&](const std::string& file) {
+        try {
+            fur::parseStage(file, "cast.json", "");
+        } catch (const fur::Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("(no error)");
+    };
+    const std::string light = R"({"format": "fur-studio-stage", "version": 1,
+        "lights": [{"azimuth": 0, "elevation": 20, "colour": [1, 1, 1], "intensity": 1, "space": "world",
+                    "shadows": SHADOWS}], "ambient": {"type": "none"}, "shadowMapSize": SIZE})";
+    const auto with = [&](const std::string& shadows, const std::string& size) {
+        std::string t = light;
+        t.replace(t.find("SHADOWS"), 7, shadows);
+        t.replace(t.find("SIZE"), 4, size);
+        return t;
+    };
+    EXPECT_EQ(fur::parseStage(with("true", "512"), "ok.json", "").shadowMapSize, 512);
+    EXPECT_THAT(failure(with("1", "512")), HasSubstr("/lights/0/shadows"));
+    EXPECT_THAT(failure(with("true", "100")), HasSubstr("/shadowMapSize"));
+    EXPECT_THAT(failure(with("true", "1000.5")), HasSubstr("/shadowMapSize"));
+}
+
 TEST(StageFrame, TheMeshsUpIsTheStagesZAndItsFrontItsX)
 {
     // +Z up (the demo's shapes): the stage as it always was.

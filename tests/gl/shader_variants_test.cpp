@@ -167,6 +167,8 @@ TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
     fur::Stage bright = fur::defaultStage();
     while (int(bright.lights.size()) < fur::kMaxStageLights)
         bright.lights.push_back(bright.lights.front());
+    bright.lights[1].shadows = true; // the body's shadow map, with light through the fur where it is on
+    bright.shadowMapSize = 256;
     const fur::Stage stages[] = {fur::defaultStage(), dark, bright};
 
     std::set<std::string> variants;
@@ -216,7 +218,7 @@ TEST_F(ShaderVariantsGl, EveryCombinationTheBuiltInsDrawCompiles)
     std::cout << "[ variants ] " << frames << " frames drew " << variants.size() << " shell variants\n";
     for (const char* feature : {"+skin", "+morph", "+motion", "+mesh-colour", "+lit0", "+lit4", "+groups",
                                 "+correction", "+prefiltered", "-stack", "+fins", "+strand-shape",
-                                "+hidden-cull", "+tile-by-size", "+triplanar", "+self-shadow"})
+                                "+hidden-cull", "+tile-by-size", "+triplanar", "+self-shadow", "+shadow-map"})
         EXPECT_TRUE(std::any_of(variants.begin(), variants.end(),
                                 [&](const std::string& v) { return v.find(feature) != std::string::npos; }))
             << feature << " never drawn: the sweep misses a kind of frame";

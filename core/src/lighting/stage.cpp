@@ -90,6 +90,14 @@ const Image* Stage::backdropImage() const
     return backdrop == Backdrop::Environment ? &ambient.picture->sharp : &ambient.picture->blurred;
 }
 
+bool Stage::anyShadows() const
+{
+    for (std::size_t i = 0; i < lights.size() && i < std::size_t(kMaxStageLights); ++i)
+        if (lights[i].shadows)
+            return true;
+    return false;
+}
+
 Stage defaultStage()
 {
     Stage s;

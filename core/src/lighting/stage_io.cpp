@@ -39,7 +39,8 @@ Json writeColour(const glm::dvec3& c)
 
 Stage readStage(const Node& root, const std::string& baseDirectory, std::vector<std::string>* warnings)
 {
-    root.expectObject({"format", "version", "lights", "ambient", "exposure", "toneMapping", "backdrop"});
+    root.expectObject(
+        {"format", "version", "lights", "ambient", "exposure", "toneMapping", "backdrop", "shadowMapSize"});
     json::expectFormat(root, kStageFormat, kStageVersion);
     Stage stage;
     if (root.has("exposure"))
@@ -50,19 +51,24 @@ Stage readStage(const Node& root, const std::string& baseDirectory, std::vector<
     // environment is chosen again); shown only with an environment.
     if (root.has("backdrop"))
         stage.backdrop = static_cast<Backdrop>(root.child("backdrop").choice(kBackdrops));
+    if (root.has("shadowMapSize"))
+        stage.shadowMapSize =
+            root.child("shadowMapSize").integer(limits::kMinShadowMapSize, limits::kMaxShadowMapSize);
     const Node lights = root.child("lights");
     const std::size_t count = lights.arraySize();
     if (count > std::size_t(kMaxStageLights))
         lights.fail(std::to_string(count) + " lights; a stage has 0 to " + std::to_string(kMaxStageLights));
     for (std::size_t i = 0; i < count; ++i) {
         const Node l = lights.element(i);
-        l.expectObject({"azimuth", "elevation", "colour", "intensity", "space"});
+        l.expectObject({"azimuth", "elevation", "colour", "intensity", "space", "shadows"});
         DirectionalLight light;
         light.azimuthDegrees = l.child("azimuth").number(limits::kLightAngle);
         light.elevationDegrees = l.child("elevation").number(limits::kLightElevation);
         light.colour = readColour(l.child("colour"));
         light.intensity = l.child("intensity").number(limits::kLightIntensity);
         light.space = static_cast<LightSpace>(l.child("space").choice(kSpaces));
+        if (l.has("shadows"))
+            light.shadows = l.child("shadows").boolean();
         stage.lights.push_back(light);
     }
     const Node a = root.child("ambient");
@@ -154,12 +160,16 @@ Stage loadStageFile(const std::string& path, std::vector<std::string>* warnings)
 std::string stageToJson(const Stage& stage)
 {
     Json lights = Json::array();
-    for (const DirectionalLight& l : stage.lights)
-        lights.push_back({{"azimuth", l.azimuthDegrees},
-                          {"elevation", l.elevationDegrees},
-                          {"colour", writeColour(l.colour)},
-                          {"intensity", l.intensity},
-                          {"space", kSpaces.at(std::size_t(l.space))}});
+    for (const DirectionalLight& l : stage.lights) {
+        Json light = {{"azimuth", l.azimuthDegrees},
+                      {"elevation", l.elevationDegrees},
+                      {"colour", writeColour(l.colour)},
+                      {"intensity", l.intensity},
+                      {"space", kSpaces.at(std::size_t(l.space))}};
+        if (l.shadows) // written only when set, as the stage's own options below
+            light["shadows"] = true;
+        lights.push_back(light);
+    }
     const Ambient& a = stage.ambient;
     Json ambient = {{"type", kAmbientKinds.at(std::size_t(a.kind))}};
     if (a.kind == AmbientKind::Environment) {
@@ -179,6 +189,8 @@ std::string stageToJson(const Stage& stage)
         doc["toneMapping"] = kToneMappings.at(std::size_t(stage.toneMapping));
     if (stage.backdrop != Backdrop::Colour)
         doc["backdrop"] = kBackdrops.at(std::size_t(stage.backdrop));
+    if (stage.shadowMapSize != kDefaultShadowMapSize)
+        doc["shadowMapSize"] = stage.shadowMapSize;
     return doc.dump(2) + "\n";
 }
 

@@ -115,14 +115,30 @@ LitVaryings LitFrame::strandVaryings(const glm::dvec3& position, const glm::dvec
     return out;
 }
 
-LitVaryings LitFrame::baseVaryings(const glm::dvec3& normal) const
+LitVaryings LitFrame::baseVaryings(const glm::dvec3& position, const glm::dvec3& normal) const
 {
     const glm::dvec3 n = normalizedOr(normalMatrix * normal, kWorldUp);
     LitVaryings out;
-    for (const StageLight& light : lights)
-        out.diffuse += light.radiance * std::max(glm::dot(n, light.direction), 0.0);
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const double lambert = std::max(glm::dot(n, lights[i].direction), 0.0);
+        out.lightDiffuse[int(i)] = lambert;
+        out.diffuse += lights[i].radiance * lambert;
+    }
     out.diffuse += ambientAt(n);
+    out.point = linear * position;
+    out.normal = n;
     return out;
+}
+
+glm::dvec4 LitFrame::bodyShadow(const glm::dvec3& point) const
+{
+    glm::dvec4 share(1.0);
+    if (!occluder)
+        return share;
+    for (std::size_t i = 0; i < lights.size() && i < 4; ++i)
+        if (lights[i].shadows && occluder->blocked(point, lights[i].direction))
+            share[int(i)] = 0.0;
+    return share;
 }
 
 LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Camera& camera,
@@ -131,7 +147,7 @@ LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Came
     LitFrame f;
     for (std::size_t i = 0; i < stage.lights.size() && i < std::size_t(kMaxStageLights); ++i) {
         const DirectionalLight& l = stage.lights[i];
-        f.lights.push_back({towardsLight(l, camera, stageAxes), l.colour * l.intensity});
+        f.lights.push_back({towardsLight(l, camera, stageAxes), l.colour * l.intensity, l.shadows});
     }
     f.stageAxes = stageAxes;
     f.ambient = stage.ambient;

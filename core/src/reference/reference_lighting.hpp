@@ -5,6 +5,7 @@
 // tangent by a finite difference of the shell position (the GPU's is
 // analytic), the lobes, rim, occlusion and noise mask as the document states.
 
+#include "reference/reference_occluder.hpp"
 #include "reference/reference_raster.hpp"
 #include "reference/reference_shells.hpp"
 
@@ -22,6 +23,7 @@ namespace fur::reference {
 struct StageLight {
     glm::dvec3 direction; // world, unit, towards the light
     glm::dvec3 radiance;  // colour x intensity
+    bool shadows = false; // the body casts its shadow (occluder below)
 };
 
 // The stage resolved for one frame: lights in world space for the camera,
@@ -34,6 +36,14 @@ struct LitFrame {
     glm::dmat3 normalMatrix{1.0};
     glm::dvec3 eyeFromOrigin{0.0};
     glm::dmat3 stageAxes{1.0}; // the stage's X, Y, Z in the world: Z the sky's, the environment's up
+    // The posed mesh's shown triangles (world, from the mesh origin) for the
+    // shadowed lights; null: nothing casts.
+    const MeshOccluder* occluder = nullptr;
+
+    // Per light, 1 where the body leaves `point` (world, from the mesh
+    // origin) in its light, 0 where a triangle lies between (1 for a light
+    // without shadows).
+    glm::dvec4 bodyShadow(const glm::dvec3& point) const;
 
     // The ambient light (radiance reflected by a white Lambertian surface)
     // for a world-space unit normal.
@@ -46,8 +56,9 @@ struct LitFrame {
     // traced from (reference_self_shadow.hpp).
     LitVaryings strandVaryings(const glm::dvec3& position, const glm::dvec3& normal,
                                const glm::dvec3& tangent, double furLength = 0.0, double height = 0.0) const;
-    // The base mesh's: Lambert plus ambient.
-    LitVaryings baseVaryings(const glm::dvec3& normal) const;
+    // The base mesh's at `position` (model space, from the mesh origin):
+    // Lambert plus ambient, each light's Lambert kept for its shadow.
+    LitVaryings baseVaryings(const glm::dvec3& position, const glm::dvec3& normal) const;
 };
 
 // `stageAxes`: the stage frame of the scene (fur::stageFrame of the mesh's up).

@@ -12,6 +12,7 @@
 #include "reference/reference_fins.hpp"
 #include "reference/reference_islands.hpp"
 #include "reference/reference_lighting.hpp"
+#include "reference/reference_occluder.hpp"
 #include "reference/reference_prefiltered.hpp"
 #include "reference/reference_ramp.hpp"
 #include "reference/reference_raster.hpp"
@@ -398,14 +399,33 @@ double secondaryMask(const PassState& pass, const glm::dvec2& uv)
 // alpha; empty without self-shadowing.
 std::optional<glm::dvec4> shellShade(const PassState& pass, const Fragment& f)
 {
-    if (!pass.lit || !pass.lit->shading.selfShadowed() || pass.fin)
+    if (!pass.lit)
         return std::nullopt;
+    std::optional<glm::dvec4> shade;
+    if (pass.lit->occluder) // the body's shadow, at the strand's own point
+        shade = pass.lit->bodyShadow(f.lit.point);
+    if (!pass.lit->shading.selfShadowed() || pass.fin)
+        return shade;
     const reference::Coverage coverage = [&](const glm::dvec2& uv, double h) {
         const double strand = pass.strand ? reference::shapedStrand(*pass.strand, *pass.alpha, uv, h, 0.0)
                                           : pass.alpha->sample(uv).r;
         return strand * reference::rampColour(*pass.ramp, h).a;
     };
-    return reference::lightThroughFur(*pass.lit, f.lit, f.uv, f.uvPerWorld, coverage);
+    const glm::dvec4 through = reference::lightThroughFur(*pass.lit, f.lit, f.uv, f.uvPerWorld, coverage);
+    return shade ? *shade * through : through;
+}
+
+// A lit surface's colour (the base's, a bare part's): its Lambert less
+// what the body's shadow holds back of each light, plus the ambient.
+glm::dvec3 surfaceLight(const reference::LitFrame& lit, const reference::LitVaryings& v)
+{
+    glm::dvec3 light = v.diffuse;
+    if (!lit.occluder)
+        return light;
+    const glm::dvec4 shade = lit.bodyShadow(v.point);
+    for (std::size_t i = 0; i < lit.lights.size() && i < 4; ++i)
+        light -= lit.lights[i].radiance * (v.lightDiffuse[int(i)] * (1.0 - shade[int(i)]));
+    return light;
 }
 
 // What the lights give a lit shell fragment, its light through the fur included.
@@ -497,20 +517,18 @@ glm::dvec4 fragmentColour(const PassState& pass, const Fragment& f)
                   ? 0.0
                   : c.a * reference::finSideView(pass.strand, *pass.alpha, f.uv, f.uvDx, f.uvDy, f.fin.x);
         if (pass.lit)
-            c = glm::dvec4(reference::litStrand(
-                               glm::dvec3(c),
-                               reference::lightStrand(*pass.lit, f.lit, secondaryMask(pass, f.uv)), f.fin.z),
-                           c.a);
+            c = glm::dvec4(reference::litStrand(glm::dvec3(c), shellLight(pass, f), f.fin.z), c.a);
         return c;
     }
     if (pass.bare) {
         const glm::dvec4 c = diffuseAt(pass, f, f.uv);
-        return glm::dvec4(glm::dvec3(c) * f.lit.diffuse, c.a);
+        return glm::dvec4(glm::dvec3(c) * surfaceLight(*pass.lit, f.lit), c.a);
     }
     if (!pass.shell) {
         glm::dvec4 c = diffuseAt(pass, f, f.uv) * f.colour;
         if (pass.lit)
-            c = glm::dvec4(glm::dvec3(c) * f.lit.diffuse * reference::occlusionAt(pass.lit->shading, 0.0),
+            c = glm::dvec4(glm::dvec3(c) * surfaceLight(*pass.lit, f.lit) *
+                               reference::occlusionAt(pass.lit->shading, 0.0),
                            c.a);
         return c;
     }
@@ -802,7 +820,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     for (std::size_t i = 0; i < vertexCount; ++i) {
         clip[i] = clipVertex(in, i, mvp * glm::dvec4(in.positions[i], 1.0), baseColour);
         if (lit)
-            clip[i].lit = lit->baseVaryings(in.normals[i]);
+            clip[i].lit = lit->baseVaryings(in.positions[i], in.normals[i]);
     }
     // Each material's colour: MaterialTextures::baseColours, the factor
     // alone past their end, white for glTF's default material.
@@ -848,6 +866,28 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                 addTriangles(meshColour ? mesh.parts[p].material : -1, mesh.parts[p].firstIndex,
                              mesh.parts[p].indexCount);
     }
+    // The body's shadows: every shown triangle, posed, in the frame's world
+    // from the mesh origin (the lit varyings' points), for a lit preset.
+    std::optional<reference::MeshOccluder> occluder;
+    if (lit && params.stage.anyShadows()) {
+        std::vector<reference::MeshOccluder::Triangle> triangles;
+        const glm::dmat3 linear(model);
+        const auto add = [&](const std::vector<std::uint32_t>& indices) {
+            for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
+                triangles.push_back({linear * in.positions[indices[t]], linear * in.positions[indices[t + 1]],
+                                     linear * in.positions[indices[t + 2]]});
+        };
+        for (const Run& run : runs)
+            add(run.indices);
+        for (const std::uint32_t p : params.bareParts)
+            if (!listed(params.hiddenParts, p)) {
+                std::vector<std::uint32_t> part;
+                appendPart(part, mesh, mesh.parts[p]);
+                add(part);
+            }
+        occluder.emplace(std::move(triangles));
+        lit->occluder = &*occluder;
+    }
     pass.meshColour = meshColour;
     pass.uvOffset = preset.textures.uvOffset;
     pass.triplanar = preset.textures.triplanar();
@@ -858,9 +898,11 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     if (!params.bareParts.empty()) {
         ShadingSettings matte;
         matte.occlusion = 0.0;
-        const reference::LitFrame stageLight =
+        reference::LitFrame stageLight =
             reference::litFrame(params.stage, matte, params.camera, model, stageFrame(mesh.up));
+        stageLight.occluder = lit ? lit->occluder : nullptr; // shadows fall on lit presets' frames
         PassState barePass = pass;
+        barePass.lit = &stageLight;
         barePass.bare = true;
         barePass.triplanar = false; // nothing of its colour is tiled
         barePass.meshColour = true;
@@ -873,7 +915,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
             std::vector<std::uint32_t> triangles;
             appendPart(triangles, mesh, part);
             for (const std::uint32_t v : triangles)
-                bareClip[v].lit = stageLight.baseVaryings(in.normals[v]);
+                bareClip[v].lit = stageLight.baseVaryings(in.positions[v], in.normals[v]);
             drawTriangles(bareClip, triangles, FaceCulling{true, mirrored}, barePass, fb, threads);
         }
     }

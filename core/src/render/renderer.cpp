@@ -4,6 +4,7 @@
 #include "render/passes/base_pass.hpp"
 #include "render/passes/fin_pass.hpp"
 #include "render/passes/frame_setup.hpp"
+#include "render/passes/shadow_pass.hpp"
 #include "render/passes/shell_inputs.hpp"
 #include "render/passes/shell_pass.hpp"
 #include "render/renderer_state.hpp"
@@ -55,6 +56,7 @@ FrameStats renderInto(RendererState& state, const FrameParams& params, const std
         return stats;
     state.blocks.bindFrame(frameBlock(state, *frame));
     state.blocks.bindMaterial(materialBlock(state));
+    ShadowPass(state, *frame).draw(stats);
     BasePass(state, *frame).draw(stats);
     if (frame->bare)
         BarePartsPass(state, *frame).draw(stats);

@@ -106,6 +106,16 @@ struct RendererState {
         gl::VertexArray emptyVertices;
     };
     BackdropImage backdrop;
+    // The body's shadow maps (render/passes/shadow_pass.hpp): one depth
+    // layer per shadowed light and a framebuffer on each, made on the first
+    // frame that casts shadows.
+    struct ShadowMaps {
+        gl::Texture depth; // GL_TEXTURE_2D_ARRAY, 32-bit float depth
+        std::vector<gl::Framebuffer> layers;
+        int size = 0;
+        int count = 0;
+    };
+    ShadowMaps shadowMaps;
 
     // Uploads the changed slots and material colours; a failure leaves the
     // previous set.

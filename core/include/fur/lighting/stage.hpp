@@ -32,6 +32,9 @@ struct DirectionalLight {
     glm::dvec3 colour{1.0};
     double intensity = 1.0;
     LightSpace space = LightSpace::Camera;
+    // Casts the posed body's shadow onto lit fur and the parts below it (a
+    // shadow map from the light; docs/shading.md, "Shadows cast by the body").
+    bool shadows = false;
 
     bool operator==(const DirectionalLight&) const = default;
 };
@@ -65,6 +68,7 @@ struct Ambient {
 };
 
 inline constexpr int kMaxStageLights = 4;
+inline constexpr int kDefaultShadowMapSize = 2048;
 
 struct Stage {
     std::vector<DirectionalLight> lights; // at most kMaxStageLights
@@ -80,6 +84,9 @@ struct Stage {
     // The image the backdrop shows (the environment's, sharp or blurred),
     // nullptr for the colour.
     const Image* backdropImage() const;
+    // The side of each shadowed light's shadow map, in texels.
+    int shadowMapSize = kDefaultShadowMapSize;
+    bool anyShadows() const;
 
     bool operator==(const Stage&) const = default;
 };
@@ -114,6 +121,8 @@ constexpr Range kLightAngle{-360.0, 360.0};
 constexpr Range kLightElevation{-90.0, 90.0};
 constexpr Range kLightIntensity{0.0, 100.0};
 constexpr Range kLightColour{0.0, 16.0};
+constexpr int kMinShadowMapSize = 256;
+constexpr int kMaxShadowMapSize = 8192;
 } // namespace limits
 
 } // namespace fur

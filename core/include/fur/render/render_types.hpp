@@ -89,6 +89,7 @@ struct FrameStats {
     int drawCalls = 0;
     int instancedDrawCalls = 0;
     int finDrawCalls = 0;          // the fin pass's (FinSettings): one, or one per material run
+    int shadowMapDraws = 0;        // the body's shadow maps drawn: one per shadowed light of a lit frame
     std::string variant;           // shader features in use, e.g. "wind+correction"
     long long shellFragments = -1; // samples the shells wrote; -1 unless counting was asked for
 };

@@ -82,6 +82,9 @@ struct UploadCounts {
     // The environment's image for the backdrop: once per image shown (the
     // stage's environment, sharp or blurred), never for the colour.
     int backdrops = 0;
+    // The body's shadow maps (docs/shading.md): made on the first frame
+    // with a shadowed light, again only for a new size or more lights.
+    int shadowMaps = 0;
     // Bytes written to the programs' uniform blocks (FurFrame, FurMaterial,
     // FurPass): a block is written only when its contents change.
     std::size_t uniformBlockBytes = 0;

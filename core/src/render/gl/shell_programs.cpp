@@ -63,6 +63,16 @@ constexpr Rule kRules[] = {
      [](const ShellFeatures& f) {
          return f.selfShadow && (!f.shells || !f.lit || f.lights == 0 || f.fins || f.prefiltered);
      }},
+    {"shadow maps without a lit pass and a light",
+     [](const ShellFeatures& f) { return f.shadowMap && (!f.lit || f.lights == 0); }},
+    {"the shadow caster with anything but the pose (it draws depth alone)",
+     [](const ShellFeatures& f) {
+         ShellFeatures posed;
+         posed.shadowCaster = true;
+         posed.skin = f.skin;
+         posed.morph = f.morph;
+         return f.shadowCaster && f.key() != posed.key();
+     }},
     {"more lights than the stage holds",
      [](const ShellFeatures& f) { return f.lights < 0 || f.lights > kMaxStageLights; }},
     {"a lobe mask without a lobe, or two masks",
@@ -165,6 +175,11 @@ std::string_view ShellFeatures::vertexEntry() const
     return shellGroups ? "grouped.vert" : "shells.vert";
 }
 
+std::string_view ShellFeatures::fragmentEntry() const
+{
+    return shadowCaster ? "shadow.frag" : "fur.frag";
+}
+
 const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
 {
     const auto found = m_programs.find(f.key());
@@ -177,7 +192,7 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
 
     ShellProgram p;
     p.program = buildProgram("fur shader [" + f.describe() + "]", assembleShader(f.vertexEntry()),
-                             assembleShader("fur.frag"), defines);
+                             assembleShader(f.fragmentEntry()), defines);
     const GLuint id = p.program.id();
     const auto loc = [id](const char* name) { return glGetUniformLocation(id, name); };
     // Samplers never change units: set them once, leaving the caller's
@@ -195,6 +210,7 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     glUniform1i(loc("uMorphDeltas"), GLint(kMorphDeltaUnit));
     glUniform1i(loc("uMorphWeights"), GLint(kMorphWeightUnit));
     glUniform1i(loc("uPrefiltered"), GLint(kPrefilteredUnit));
+    glUniform1i(loc("uShadowMaps"), GLint(kShadowMapUnit));
     const GLuint block = glGetUniformBlockIndex(id, "ShellColours");
     if (block != GL_INVALID_INDEX)
         glUniformBlockBinding(id, block, kShellColoursBinding);

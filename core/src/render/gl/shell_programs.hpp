@@ -27,6 +27,8 @@ constexpr GLuint kPrefilteredUnit = 7;
 constexpr GLuint kCoverageLinesUnit = 8;
 // ... and the vertex shaders' height profile of a shaped strand's coverage.
 constexpr GLuint kCoverageProfileUnit = 9;
+// fur.frag's shadow maps (a 2D array of depths; render/passes/shadow_pass.hpp).
+constexpr GLuint kShadowMapUnit = 10;
 
 // Every feature of the fur shader, described once: X(member, type, key
 // bits, name in describe(), #define, how describe() and the define show it).
@@ -59,6 +61,10 @@ constexpr GLuint kCoverageProfileUnit = 9;
     X(maskNoise, bool, 1, "noise-mask", "FUR_MASK_NOISE", Flag)    /* ... or by value noise */               \
     /* lit shells: each light's diffuse and lobes times the light through the fur above */                   \
     X(selfShadow, bool, 1, "self-shadow", "FUR_SELF_SHADOW", Flag)                                           \
+    /* lit: each light with a shadow map (FrameSetup::shadows) reads it for the body's shadow */             \
+    X(shadowMap, bool, 1, "shadow-map", "FUR_SHADOW_MAP", Flag)                                              \
+    /* the shadow pass: the posed triangles' depth from a light, nothing shaded (shadow.frag) */             \
+    X(shadowCaster, bool, 1, "caster", "FUR_SHADOW_CASTER", Flag)                                            \
     X(skin, bool, 1, "skin", "FUR_SKIN", Flag)       /* the pose's palette moves the vertices */             \
     X(morph, bool, 1, "morph", "FUR_MORPH", Flag)    /* the pose's morph weights add target deltas */        \
     X(bare, bool, 1, "bare", "FUR_BARE", Flag)       /* base pass of a part without fur: its colour, lit */  \
@@ -97,6 +103,8 @@ struct ShellFeatures {
     // The pass's entry vertex shader (shaders/*.vert: base, shells, grouped,
     // prefiltered, stacked, fins), which includes the modules it needs.
     std::string_view vertexEntry() const;
+    // ... and its fragment shader: fur.frag, or shadow.frag for the caster.
+    std::string_view fragmentEntry() const;
     // Why the shaders cannot build this combination ("fins with hidden-cull:
     // ..."), or empty. ShellPrograms::get refuses an invalid one.
     std::string invalidReason() const;

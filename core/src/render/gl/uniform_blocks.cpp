@@ -29,6 +29,8 @@ constexpr BlockMember kFrameMembers[] = {
     FUR_MEMBER(FrameBlock, "uGravity", gravity),
     FUR_MEMBER(FrameBlock, "uWaveScale", waveScale),
     FUR_MEMBER(FrameBlock, "uViewportHalf", viewportHalf),
+    FUR_ARRAY(FrameBlock, "uShadowFromWorld[0]", shadowFromWorld),
+    FUR_ARRAY(FrameBlock, "uShadowMap[0]", shadowMap),
 };
 
 constexpr BlockMember kMaterialMembers[] = {
@@ -89,6 +91,7 @@ constexpr BlockMember kPassMembers[] = {
     FUR_MEMBER(PassBlock, "uFinTipFirst", finTipFirst),
     FUR_MEMBER(PassBlock, "uPaletteSize", paletteSize),
     FUR_MEMBER(PassBlock, "uMorphWeightCount", morphWeightCount),
+    FUR_MEMBER(PassBlock, "uShadowLight", shadowLight),
 };
 
 #undef FUR_MEMBER

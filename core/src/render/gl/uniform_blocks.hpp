@@ -9,6 +9,7 @@
 
 #include "gl_handle.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -34,6 +35,12 @@ struct FrameBlock {
     float waveScale = 0.0f;
     float viewportHalf[2] = {};
     float padding[2] = {};
+    // The shadow maps (FUR_SHADOW_MAP, render/passes/shadow_pass.hpp): per
+    // light, a point from the mesh origin (world) to its map's [0, 1]^3, and
+    // x its layer (-1: no shadow), y a texel's side in world units, z the
+    // normal offset's reach in texels.
+    float shadowFromWorld[4][16] = {};
+    float shadowMap[4][4] = {};
 };
 
 struct MaterialBlock {
@@ -95,11 +102,13 @@ struct PassBlock {
     std::int32_t finTipFirst = 0;
     std::int32_t paletteSize = 0;
     std::int32_t morphWeightCount = 0;
-    float padding[3] = {};
+    std::int32_t shadowLight = 0; // the shadow pass: the light whose map is drawn
+    float padding[2] = {};
 };
 
 static_assert(offsetof(FrameBlock, meshToFur) == 172 && offsetof(FrameBlock, ambientSH) == 176 &&
-                  offsetof(FrameBlock, viewportHalf) == 480 && sizeof(FrameBlock) == 496,
+                  offsetof(FrameBlock, viewportHalf) == 480 && offsetof(FrameBlock, shadowFromWorld) == 496 &&
+                  sizeof(FrameBlock) == 816,
               "std140: FurFrame");
 static_assert(offsetof(MaterialBlock, rampCount) == 96 && offsetof(MaterialBlock, rampPosition) == 224 &&
                   sizeof(MaterialBlock) == 736,
@@ -119,7 +128,7 @@ std::span<const BlockMember> passBlockMembers();
 
 // The passes' own FurPass buffers, so a frame's passes never rewrite one
 // buffer between draws.
-enum class PassKind { Base, Bare, Fins, Shells };
+enum class PassKind { Base, Bare, Fins, Shells, Shadow };
 
 class UniformBlockBuffers {
 public:
@@ -135,11 +144,11 @@ private:
     struct Cached {
         Buffer buffer;
         std::size_t size = 0;
-        unsigned char bytes[sizeof(MaterialBlock)] = {}; // the largest block
+        unsigned char bytes[std::max({sizeof(FrameBlock), sizeof(MaterialBlock), sizeof(PassBlock)})] = {};
     };
     void bind(Cached& cached, GLuint binding, const void* data, std::size_t size);
 
-    Cached m_frame, m_material, m_pass[4];
+    Cached m_frame, m_material, m_pass[5];
     std::size_t m_bytesWritten = 0;
 };
 

@@ -26,6 +26,10 @@ const void* firstIndex(const gl::GpuMesh::MaterialRange& range)
 
 void beginTarget(const FrameParams& params, const RenderTarget& target)
 {
+    // An empty target has nothing to clear (and its framebuffer may be none
+    // at all: 0 in a surfaceless context is incomplete).
+    if (target.width <= 0 || target.height <= 0)
+        return;
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
     glViewport(target.x, target.y, target.width, target.height);
     if (params.clear) {
@@ -214,6 +218,15 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
     // normal matrix, lit or not.
     if (setup.lit || setup.bare || preset.fins.on() || setup.clipHidden)
         setup.lighting = lightingUniforms(params, setup.model, stageFrame(mesh.up));
+    // The shadow maps span the posed mesh grown by the fur's reach, turned
+    // by the model about the mesh origin (the frame's world from it).
+    if (setup.lit && setup.lights > 0 && params.stage.anyShadows()) {
+        const Bounds posedBounds = setup.posed ? mesh.deformationBounds.at(params.pose) : mesh.bounds;
+        const Bounds grown = posedBounds.grown(furReach(preset, state.maxima().length, params.furScale));
+        const glm::dmat4 turn =
+            glm::dmat4(glm::dmat3(params.model)) * glm::translate(glm::dmat4(1.0), -mesh.origin);
+        setup.shadows = frameShadows(params, true, grown.transformed(turn), stageFrame(mesh.up));
+    }
     // A diffuse slot of source "mesh": each run of one material's furred
     // triangles with that material's colour (its own draws, shells and
     // all); otherwise one run, the preset's diffuse.

@@ -3,10 +3,12 @@
 // (the shell plan, the matrices, the pose, the parts, the hidden-shell rule,
 // the lighting), and the GL state they all start from (the target, the
 // mesh's vertex array, the textures on units 0-3, the pose's buffers).
-// The passes then draw in order: base (render/passes/base_pass.hpp), bare
-// parts, fins, shells.
+// The passes then draw in order: the shadow maps (render/passes/
+// shadow_pass.hpp), base (render/passes/base_pass.hpp), bare parts, fins,
+// shells.
 
 #include "render/passes/pass_uniforms.hpp"
+#include "render/passes/shadow_views.hpp"
 #include "render/renderer_state.hpp"
 
 #include <fur/render/render_types.hpp>
@@ -43,6 +45,7 @@ struct FrameSetup {
     bool clipHidden = false;                    // the shells hidden behind a closed mesh are clipped
     bool meshColour = false;                    // the diffuse slot reads each material's colour
     std::optional<LightingUniforms> lighting{}; // lit, bare parts, fins or the hidden clip
+    FrameShadows shadows{};                     // the shadowed lights' maps (lit frames only)
     // The furred triangles: one run per material with a mesh colour, else one.
     std::vector<gl::GpuMesh::MaterialRange> furRuns{};
 
@@ -61,7 +64,8 @@ protected:
 // The byte offset of a range's first index, as glDrawElements takes it.
 const void* firstIndex(const gl::GpuMesh::MaterialRange& range);
 
-// Binds the target and clears it (depth too) where the frame asks.
+// Binds the target and clears it (depth too) where the frame asks; an empty
+// target is left alone.
 void beginTarget(const FrameParams& params, const RenderTarget& target);
 
 // The frame's shell plan (fur/render/shell_plan.hpp), made once a frame:

@@ -99,6 +99,14 @@ gl::FrameBlock frameBlock(const RendererState& state, const FrameSetup& frame)
     const glm::dmat3 linear(frame.model);
     put(b.gravity,
         std::abs(glm::determinant(linear)) > 1e-300 ? glm::normalize(glm::inverse(linear) * world) : world);
+    for (std::size_t i = 0; i < frame.shadows.lights.size(); ++i) {
+        const ShadowView& view = frame.shadows.lights[i];
+        const glm::mat4 m(view.fromWorld);
+        std::memcpy(b.shadowFromWorld[i], glm::value_ptr(m), sizeof b.shadowFromWorld[i]);
+        b.shadowMap[i][0] = float(view.layer);
+        b.shadowMap[i][1] = float(view.texel);
+        b.shadowMap[i][2] = float(kShadowNormalOffsetTexels);
+    }
     b.viewportHalf[0] = float(frame.target.width) * 0.5f;
     b.viewportHalf[1] = float(frame.target.height) * 0.5f;
     return b;

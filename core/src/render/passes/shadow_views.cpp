@@ -1,0 +1,64 @@
+#include "render/passes/shadow_views.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fur {
+
+ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLight, int size)
+{
+    const glm::dvec3 l = glm::normalize(towardsLight);
+    // Any axis not along the light makes the map's u; v completes the frame.
+    const glm::dvec3 other = std::abs(l.z) < 0.9 ? glm::dvec3(0.0, 0.0, 1.0) : glm::dvec3(1.0, 0.0, 0.0);
+    const glm::dvec3 u = glm::normalize(glm::cross(other, l));
+    const glm::dvec3 v = glm::cross(l, u);
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (int i = 0; i < 8; ++i) {
+        const glm::dvec3 c = worldBounds.corner(i);
+        const glm::dvec3 s{glm::dot(c, u), glm::dot(c, v), glm::dot(c, l)};
+        lo = glm::min(lo, s);
+        hi = glm::max(hi, s);
+    }
+    // Square texels (the normal offset is one length), the filter's reach
+    // kept inside the map at the bounds' edge.
+    const double extent = std::max({hi.x - lo.x, hi.y - lo.y, 1e-9});
+    const double side = extent * double(size) / double(size - 2 * int(std::ceil(kShadowNormalOffsetTexels)));
+    const double depth = std::max(hi.z - lo.z, side * 1e-6);
+    const glm::dvec2 centre{(lo.x + hi.x) * 0.5, (lo.y + hi.y) * 0.5};
+    ShadowView view;
+    view.texel = side / double(size);
+    // Rows: u' = (u.p - centre) / side + 1/2, v' likewise, depth = (hi - l.p) / depth.
+    glm::dmat4 m(0.0);
+    for (int c = 0; c < 3; ++c) {
+        m[c][0] = u[c] / side;
+        m[c][1] = v[c] / side;
+        m[c][2] = -l[c] / depth;
+    }
+    m[3] = glm::dvec4(0.5 - centre.x / side, 0.5 - centre.y / side, hi.z / depth, 1.0);
+    view.fromWorld = m;
+    return view;
+}
+
+FrameShadows frameShadows(const FrameParams& params, bool lit, const Bounds& worldBounds,
+                          const glm::dmat3& stage)
+{
+    FrameShadows shadows;
+    if (!lit || worldBounds.empty())
+        return shadows;
+    shadows.size = params.stage.shadowMapSize;
+    const std::size_t lights = std::min(params.stage.lights.size(), std::size_t(kMaxStageLights));
+    for (std::size_t i = 0; i < lights; ++i) {
+        const DirectionalLight& light = params.stage.lights[i];
+        if (!light.shadows)
+            continue;
+        const glm::dvec3 l =
+            lightDirection(light, params.camera.eye, params.camera.target, params.camera.up, stage);
+        shadows.lights[i] = fitShadowView(worldBounds, l, shadows.size);
+        shadows.lights[i].layer = shadows.maps++;
+    }
+    return shadows;
+}
+
+} // namespace fur

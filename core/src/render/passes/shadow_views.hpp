@@ -1,0 +1,55 @@
+#pragma once
+// The body's shadow maps' views (docs/shading.md, "Shadows cast by the
+// body"): per shadowed light, an orthographic view from the light fitted
+// round the posed mesh and its fur's reach, and where a world point lies in
+// it. The shadow pass (render/passes/shadow_pass.hpp) draws them; the
+// frame block hands them to fur.frag.
+
+#include <fur/lighting/stage.hpp>
+#include <fur/mesh/bounds.hpp>
+#include <fur/render/render_types.hpp>
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <array>
+
+namespace fur {
+
+// One light's map: where a world point (from the mesh origin) lies in it.
+struct ShadowView {
+    int layer = -1;            // the light's layer, -1 for a light without shadows
+    glm::dmat4 fromWorld{1.0}; // to [0, 1]^3: the map's u, v, and depth (0 at the light's side)
+    double texel = 0.0;        // a texel's side, world units
+};
+
+// The filter's reach from the lookup in texels (four 2x2 comparisons half a
+// texel round it: the farthest texel centre read is 1.5 texels away) plus
+// half a texel for a texel's depth being its centre's: how far out along
+// the normal, times sin(N, L), a receiver is read so that a plane does not
+// shadow itself (docs/shading.md).
+inline constexpr double kShadowNormalOffsetTexels = 2.0;
+
+// The light's orthographic view round `worldBounds` (from the mesh origin,
+// not empty), towards the light along `towardsLight` (unit), on a square
+// map of `size` texels: its u and v span the bounds' shadow with a margin of
+// the filter's reach on each side, its depth the bounds' extent along the
+// light (points beyond either end are clamped: a caster nearer the light
+// still casts, a receiver beyond the far end is behind everything).
+ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLight, int size);
+
+struct FrameShadows {
+    std::array<ShadowView, kMaxStageLights> lights{};
+    int maps = 0; // layers drawn: 0, no shadow maps this frame
+    int size = 0; // texels on a side
+};
+
+// The frame's shadowed lights and their views: none unless `lit`, else
+// each of the stage's lights (at most kMaxStageLights) that casts shadows,
+// towards it as the lighting places it (the view of `params.camera`, the
+// stage frame `stage`), round `worldBounds` (from the mesh origin).
+FrameShadows frameShadows(const FrameParams& params, bool lit, const Bounds& worldBounds,
+                          const glm::dmat3& stage);
+
+} // namespace fur
