@@ -205,13 +205,12 @@ LitComparison litComparison(Bench& bench, const fur::Preset& preset, const std::
 }
 
 // The preset lit (as litComparison lights it) at its authored count in
-// one view without and with self-shadowing (SelfShadowComparison); under
+// one view without and with self-shadowing (ShadowComparison); under
 // one light, the self-shadowed frame against the CPU reference.
-SelfShadowComparison selfShadowComparison(Bench& bench, const fur::Preset& preset,
-                                          const std::string& distance, fur::FrameParams frame,
-                                          const fur::Mesh& mesh, int width, int height)
+ShadowComparison selfShadowComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
+                                      fur::FrameParams frame, const fur::Mesh& mesh, int width, int height)
 {
-    SelfShadowComparison c;
+    ShadowComparison c;
     c.preset = preset.name;
     c.distance = distance;
     c.lights = int(frame.stage.lights.size());
@@ -232,6 +231,37 @@ SelfShadowComparison selfShadowComparison(Bench& bench, const fur::Preset& prese
         const fur::MaterialTextures textures = fur::loadMaterialTextures(shadowed.textures, "");
         c.psnrCpu = fur::compareImages(timed.second,
                                        fur::renderReference(shadowed, mesh, textures, frame, width, height))
+                        .psnr;
+    }
+    bench.renderer().setPreset(preset);
+    return c;
+}
+
+// The preset lit (as litComparison lights it) at its authored count in one
+// view, the stage's key light casting no shadow and casting the body's
+// (ShadowComparison); under one light, the shadowed frame against the CPU
+// reference's ray trace.
+ShadowComparison bodyShadowComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
+                                      fur::FrameParams frame, const fur::Mesh& mesh, int width, int height)
+{
+    ShadowComparison c;
+    c.preset = preset.name;
+    c.distance = distance;
+    c.lights = int(frame.stage.lights.size());
+    fur::Preset lit = preset;
+    if (!lit.shading.lit())
+        lit.shading = fur::findBuiltinPreset("silky-fur")->shading;
+    frame.shellCount = 0;
+    frame.stage.lights[0].shadows = false;
+    fur::FrameParams shadowed = frame;
+    shadowed.stage.lights[0].shadows = true;
+    const Alternated timed = alternated(bench, lit, frame, lit, shadowed);
+    c.litMs = timed.firstMs;
+    c.shadowedMs = timed.secondMs;
+    if (c.lights == 1) {
+        const fur::MaterialTextures textures = fur::loadMaterialTextures(lit.textures, "");
+        c.psnrCpu = fur::compareImages(timed.second,
+                                       fur::renderReference(lit, mesh, textures, shadowed, width, height))
                         .psnr;
     }
     bench.renderer().setPreset(preset);
@@ -693,9 +723,17 @@ int bench(const BenchOptions& o)
                 fewer.stage.lights.resize(1);
                 report.selfShadows.push_back(
                     selfShadowComparison(bench, *preset, d.name, fewer, mesh, width, height));
-                const SelfShadowComparison& s = report.selfShadows.back();
+                const ShadowComparison& s = report.selfShadows.back();
                 std::cerr << "self-shadow, " << preset->name << ": " << s.shadowedMs << " ms against "
                           << s.litMs << " ms lit (1 light), " << s.psnrCpu << " dB\n";
+                // The key light's body shadow, under the default stage and the key light alone.
+                report.bodyShadows.push_back(
+                    bodyShadowComparison(bench, *preset, d.name, frame, mesh, width, height));
+                report.bodyShadows.push_back(
+                    bodyShadowComparison(bench, *preset, d.name, fewer, mesh, width, height));
+                const ShadowComparison& b = report.bodyShadows.back();
+                std::cerr << "body shadow, " << preset->name << ": " << b.shadowedMs << " ms against "
+                          << b.litMs << " ms lit (1 light), " << b.psnrCpu << " dB\n";
             }
             report.fins.push_back(finComparison(bench, *preset, d.name, frame, mesh, width, height));
             std::cerr << "fins, " << preset->name << " " << d.name << ": band "
@@ -802,7 +840,8 @@ against one draw per shell (the images must be identical) and the shell pass's t
 fragment against a plain blended textured fill (the fill-rate ceiling); and each preset lit
 against unlit at its authored count under the default light stage, its key light alone and
 its ambient alone (an unlit preset lit by Silky Fur's shading block), and near under the
-default stage and its key light alone without and with self-shadowing; and the first
+default stage and its key light alone without and with self-shadowing, and without and with the key
+light casting the body's shadow; and the first
 preset on a 10k-triangle sphere skinned to two transforms against the same shape static;
 and each preset with and without fins (its own, or strength 0.5 fade 4) in the silhouette band
 (the pixels the fins change), against 256 shells without and with the same fins; and each
@@ -811,7 +850,7 @@ against the close-up rule's added shells, both against 256 shells; and each pres
 sphere with its tiled slots per UV, by real size and triplanar (the tile its uvScale gives
 on the demo box), each against the frame without shells.
 
-Writes DIR/results.csv, DIR/floors.csv, DIR/lit.csv, DIR/selfshadow.csv, DIR/skin.csv, DIR/fins.csv, DIR/probes.csv,
+Writes DIR/results.csv, DIR/floors.csv, DIR/lit.csv, DIR/selfshadow.csv, DIR/shadowmap.csv, DIR/skin.csv, DIR/fins.csv, DIR/probes.csv,
 DIR/closeup.csv, DIR/projection.csv, DIR/results.md and DIR/time-vs-error.png.)");
     app->add_option("--out", o->out, "results folder")->required()->type_name("DIR");
     app->add_flag("--quick", o->quick, "Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames");

@@ -155,7 +155,18 @@ std::string markdown(const BenchReport& r)
          "keep the bench's time).\n\n"
       << "| preset | distance | lights | lit ms | self-shadowed ms | self-shadowed / lit | cpu PSNR dB |\n"
       << "|---|---|---|---|---|---|---|\n";
-    for (const SelfShadowComparison& c : r.selfShadows)
+    for (const ShadowComparison& c : r.selfShadows)
+        s << "| " << c.preset << " | " << c.distance << " | " << c.lights << " | " << number(c.litMs, 2)
+          << " | " << number(c.shadowedMs, 2) << " | " << number(c.shadowedMs / std::max(c.litMs, 1e-9), 2)
+          << "x | " << number(c.psnrCpu, 2) << " |\n";
+    s << "\n## Body shadows\n\n"
+      << "The body's shadow (docs/shading.md): each preset lit as above, at its authored count, near, "
+         "under the default stage (3 lights) and its key light alone (1 light), the key light casting no "
+         "shadow and casting one (a 2048-texel shadow map), timed in turn. `cpu` is the shadowed frame "
+         "against the CPU reference's ray trace through the mesh, under the key light alone.\n\n"
+      << "| preset | distance | lights | lit ms | shadowed ms | shadowed / lit | cpu PSNR dB |\n"
+      << "|---|---|---|---|---|---|---|\n";
+    for (const ShadowComparison& c : r.bodyShadows)
         s << "| " << c.preset << " | " << c.distance << " | " << c.lights << " | " << number(c.litMs, 2)
           << " | " << number(c.shadowedMs, 2) << " | " << number(c.shadowedMs / std::max(c.litMs, 1e-9), 2)
           << "x | " << number(c.psnrCpu, 2) << " |\n";
@@ -246,11 +257,11 @@ std::string litCsv(const BenchReport& r)
     return s.str();
 }
 
-std::string selfShadowCsv(const BenchReport& r)
+std::string shadowCsv(const std::vector<ShadowComparison>& rows, const char* shadowedColumn)
 {
     std::ostringstream s;
-    s << "preset,distance,lights,lit_ms,self_shadowed_ms,ratio,psnr_cpu_db\n";
-    for (const SelfShadowComparison& c : r.selfShadows)
+    s << "preset,distance,lights,lit_ms," << shadowedColumn << ",ratio,psnr_cpu_db\n";
+    for (const ShadowComparison& c : rows)
         s << c.preset << "," << c.distance << "," << c.lights << "," << number(c.litMs, 3) << ","
           << number(c.shadowedMs, 3) << "," << number(c.shadowedMs / std::max(c.litMs, 1e-9), 3) << ","
           << number(c.psnrCpu, 2) << "\n";
@@ -393,7 +404,9 @@ std::vector<std::string> writeBenchReport(const BenchReport& report, const std::
     fur::writeFileAtomically(floorsPath, floorsCsv(report));
     fur::writeFileAtomically(litPath, litCsv(report));
     const std::string selfShadowPath = (std::filesystem::path(folder) / "selfshadow.csv").string();
-    fur::writeFileAtomically(selfShadowPath, selfShadowCsv(report));
+    fur::writeFileAtomically(selfShadowPath, shadowCsv(report.selfShadows, "self_shadowed_ms"));
+    const std::string shadowMapPath = (std::filesystem::path(folder) / "shadowmap.csv").string();
+    fur::writeFileAtomically(shadowMapPath, shadowCsv(report.bodyShadows, "shadowed_ms"));
     const std::string skinPath = (std::filesystem::path(folder) / "skin.csv").string();
     fur::writeFileAtomically(skinPath, skinCsv(report));
     const std::string finsPath = (std::filesystem::path(folder) / "fins.csv").string();
@@ -406,8 +419,8 @@ std::vector<std::string> writeBenchReport(const BenchReport& report, const std::
     fur::writeFileAtomically(projectionPath, projectionCsv(report));
     fur::writeFileAtomically(mdPath, markdown(report));
     fur::writePng(plot(report), pngPath);
-    return {csvPath,    floorsPath,  litPath,        selfShadowPath, skinPath, finsPath,
-            probesPath, closeUpPath, projectionPath, mdPath,         pngPath};
+    return {csvPath,  floorsPath, litPath,     selfShadowPath, shadowMapPath, skinPath,
+            finsPath, probesPath, closeUpPath, projectionPath, mdPath,        pngPath};
 }
 
 } // namespace furcli

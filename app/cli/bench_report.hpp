@@ -72,15 +72,16 @@ struct LitComparison {
     double psnrCpu = 0.0; // the lit frame against the CPU reference
 };
 
-// Light through the fur's cost (ShadingSettings::selfShadow): the preset
-// lit as in LitComparison, at its authored count, without self-shadowing
-// and with it (strength 1, density 4), timed in turn.
-struct SelfShadowComparison {
+// A shadow's cost: the preset lit as in LitComparison, at its authored
+// count, without it and with it, timed in turn. Light through the fur
+// (ShadingSettings::selfShadow at strength 1, density 4), or the body's
+// shadow from the stage's key light (DirectionalLight::shadows).
+struct ShadowComparison {
     std::string preset;
     std::string distance;
     int lights = 0;
     double litMs = 0.0, shadowedMs = 0.0;
-    double psnrCpu = std::nan(""); // under one light: the self-shadowed frame against the CPU reference
+    double psnrCpu = std::nan(""); // under one light: the shadowed frame against the CPU reference
 };
 
 // Skinning's cost: one preset at its authored count on a mesh of about
@@ -160,7 +161,8 @@ struct BenchReport {
     std::vector<DrawComparison> draws;
     std::vector<FrameFloor> floors;
     std::vector<LitComparison> lit;
-    std::vector<SelfShadowComparison> selfShadows;
+    std::vector<ShadowComparison> selfShadows;
+    std::vector<ShadowComparison> bodyShadows;
     std::vector<SkinComparison> skins;
     std::vector<FinComparison> fins;
     std::vector<FragmentProbe> probes;
@@ -168,9 +170,9 @@ struct BenchReport {
     std::vector<ProjectionComparison> projections;
 };
 
-// Writes results.csv, floors.csv, lit.csv, selfshadow.csv, skin.csv, fins.csv, probes.csv, closeup.csv,
-// projection.csv, results.md and time-vs-error.png into `folder` (created if needed); returns the paths
-// written.
+// Writes results.csv, floors.csv, lit.csv, selfshadow.csv, shadowmap.csv, skin.csv, fins.csv, probes.csv,
+// closeup.csv, projection.csv, results.md and time-vs-error.png into `folder` (created if needed); returns
+// the paths written.
 std::vector<std::string> writeBenchReport(const BenchReport& report, const std::string& folder);
 
 } // namespace furcli

@@ -63,6 +63,20 @@ fur::Stage StageOptions::build() const
             throw fur::Error::at("--tone-mapping", *toneMapping, "expected none or filmic");
         stage.toneMapping = *toneMapping == "filmic" ? fur::ToneMapping::Filmic : fur::ToneMapping::None;
     }
+    if (shadows) {
+        if (*shadows != "on" && *shadows != "off")
+            throw fur::Error::at("--shadows", *shadows, "expected on or off (every light's shadows)");
+        for (fur::DirectionalLight& light : stage.lights)
+            light.shadows = *shadows == "on";
+    }
+    if (shadowMapSize) {
+        if (*shadowMapSize < fur::limits::kMinShadowMapSize ||
+            *shadowMapSize > fur::limits::kMaxShadowMapSize)
+            throw fur::Error::at("--shadow-map-size", std::to_string(*shadowMapSize),
+                                 "expected " + std::to_string(fur::limits::kMinShadowMapSize) + " to " +
+                                     std::to_string(fur::limits::kMaxShadowMapSize) + " texels on a side");
+        stage.shadowMapSize = *shadowMapSize;
+    }
     for (const std::string& w : warnings)
         std::cerr << "warning: " << w << "\n";
     return stage;
@@ -98,6 +112,14 @@ void addStageOptions(CLI::App& app, StageOptions& o)
     app.add_option("--tone-mapping", o.toneMapping,
                    "lit presets: none (clip at white) or filmic (the ACES film curve: bright fur rolls off)")
         ->type_name("none|filmic");
+    app.add_option(
+           "--shadows", o.shadows,
+           "lit presets: every light of the stage casts the body's shadow (a shadow map each), or none "
+           "does; replaces the stage's choice")
+        ->type_name("on|off");
+    app.add_option("--shadow-map-size", o.shadowMapSize,
+                   "each shadowed light's map, texels on a side (default 2048)")
+        ->type_name("N");
 }
 
 } // namespace furcli

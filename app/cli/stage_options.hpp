@@ -2,7 +2,8 @@
 // The light stage flags of `fur render`: --stage FILE, then
 // --light (repeatable: replaces the file's or the default lights) and
 // --environment (replaces the ambient) and --environment-rotation,
-// --backdrop, --exposure and --tone-mapping (the lit frame's look).
+// --backdrop, --exposure and --tone-mapping (the lit frame's look), and
+// --shadows and --shadow-map-size (the body's shadows).
 // docs/cli.md, docs/shading.md.
 
 #include <CLI/CLI.hpp>
@@ -23,6 +24,8 @@ struct StageOptions {
     std::optional<std::string> backdrop;       // "colour", "environment" or "blurred"
     std::optional<double> exposure;            // stops
     std::optional<std::string> toneMapping;    // "none" or "filmic"
+    std::optional<std::string> shadows;        // "on" or "off": every light's
+    std::optional<int> shadowMapSize;          // texels on a side
     std::optional<fur::Stage> base; // a scene's stage, in place of the default (--stage replaces it)
 
     // The default stage (or `base`) with the flags applied; warnings go to stderr.

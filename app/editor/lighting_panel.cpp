@@ -8,6 +8,7 @@
 #include <fur/image/image_io.hpp>
 #include <fur/lighting/stage_io.hpp>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -50,11 +51,12 @@ QImage environmentPreview(const std::string& path)
 QString lightLabel(const fur::DirectionalLight& l, int index)
 {
     return QObject::tr("Light %1: %2°, %3°, ×%4 (%5)")
-        .arg(index + 1)
-        .arg(l.azimuthDegrees, 0, 'f', 0)
-        .arg(l.elevationDegrees, 0, 'f', 0)
-        .arg(l.intensity, 0, 'g', 3)
-        .arg(l.space == fur::LightSpace::Camera ? QObject::tr("camera") : QObject::tr("world"));
+               .arg(index + 1)
+               .arg(l.azimuthDegrees, 0, 'f', 0)
+               .arg(l.elevationDegrees, 0, 'f', 0)
+               .arg(l.intensity, 0, 'g', 3)
+               .arg(l.space == fur::LightSpace::Camera ? QObject::tr("camera") : QObject::tr("world")) +
+           (l.shadows ? QObject::tr(", shadows") : QString());
 }
 
 } // namespace
@@ -97,8 +99,21 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
     form->addRow(tr("Elevation"), m_elevation);
     form->addRow(tr("Intensity"), m_intensity);
     form->addRow(tr("Colour"), m_lightColour);
+    m_shadows = new QCheckBox(tr("Casts shadows"), m_lightControls);
+    m_shadows->setToolTip(tr("Lit presets: the body hides the fur and the parts behind it from this light "
+                             "(a shadow map from the light, drawn every frame)"));
     form->addRow(tr("Fixed to"), m_space);
+    form->addRow(QString(), m_shadows);
     lightsLayout->addWidget(m_lightControls);
+    auto* mapForm = new QFormLayout;
+    mapForm->setContentsMargins(0, 0, 0, 0);
+    m_shadowMapSize = new QComboBox(lights);
+    for (const int size : {512, 1024, 2048, 4096, 8192})
+        m_shadowMapSize->addItem(tr("%1 × %1").arg(size), size);
+    m_shadowMapSize->setToolTip(tr("Texels on a side of each shadowed light's map, which spans the model and "
+                                   "its fur: larger is sharper and slower"));
+    mapForm->addRow(tr("Shadow map"), m_shadowMapSize);
+    lightsLayout->addLayout(mapForm);
     layout->addWidget(lights);
 
     auto* ambient = new QGroupBox(tr("Ambient"), this);
@@ -206,6 +221,13 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
     connect(m_space, &QComboBox::activated, this, [this, editLight] {
         const auto space = fur::LightSpace(m_space->currentData().toInt());
         editLight([space](fur::DirectionalLight& l) { l.space = space; });
+    });
+    connect(m_shadows, &QCheckBox::clicked, this,
+            [editLight](bool on) { editLight([on](fur::DirectionalLight& l) { l.shadows = on; }); });
+    connect(m_shadowMapSize, &QComboBox::activated, this, [this] {
+        fur::Stage s = m_stage;
+        s.shadowMapSize = m_shadowMapSize->currentData().toInt();
+        edited(s);
     });
     connect(m_ambient, &QComboBox::activated, this, [this] {
         const auto kind = fur::AmbientKind(m_ambient->currentData().toInt());
@@ -397,6 +419,18 @@ void LightingPanel::refresh()
         m_lightColour->setColour(l.colour);
         const QSignalBlocker block(m_space);
         m_space->setCurrentIndex(m_space->findData(int(l.space)));
+        const QSignalBlocker blockShadows(m_shadows);
+        m_shadows->setChecked(l.shadows);
+    }
+    {
+        // A stage file's size that is not one of the choices is shown as itself.
+        const QSignalBlocker block(m_shadowMapSize);
+        int at = m_shadowMapSize->findData(m_stage.shadowMapSize);
+        if (at < 0) {
+            m_shadowMapSize->addItem(tr("%1 × %1").arg(m_stage.shadowMapSize), m_stage.shadowMapSize);
+            at = m_shadowMapSize->count() - 1;
+        }
+        m_shadowMapSize->setCurrentIndex(at);
     }
     const fur::Ambient& a = m_stage.ambient;
     {

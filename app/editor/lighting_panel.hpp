@@ -1,7 +1,8 @@
 #pragma once
 // The Lighting dock: the preview's light stage (fur/lighting/stage.hpp),
 // not part of any preset. Lights (add, remove, azimuth, elevation, colour,
-// intensity, fixed to the world or the camera), the ambient (none, a
+// intensity, fixed to the world or the camera, casting the body's shadow
+// or not, and the shadow maps' size), the ambient (none, a
 // hemisphere, an HDR environment with a thumbnail, its rotation, shown or
 // not behind the fur), the look (exposure, tone curve), and the whole stage
 // loaded from or saved to a stage file (the format `fur render --stage`
@@ -11,6 +12,7 @@
 
 #include <QWidget>
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QListWidget;
@@ -49,6 +51,8 @@ public:
     QComboBox* spaceBox() const { return m_space; }
     QComboBox* toneMappingBox() const { return m_toneMapping; }
     QComboBox* backdropBox() const { return m_backdrop; }
+    QCheckBox* shadowsBox() const { return m_shadows; }
+    QComboBox* shadowMapSizeBox() const { return m_shadowMapSize; }
     QListWidget* lightList() const { return m_list; }
     ColourButton* lightColour() const { return m_lightColour; }
     QLabel* environmentThumbnail() const { return m_environmentThumbnail; }
@@ -81,6 +85,8 @@ private:
     NumberControl* m_intensity = nullptr;
     ColourButton* m_lightColour = nullptr;
     QComboBox* m_space = nullptr;
+    QCheckBox* m_shadows = nullptr;
+    QComboBox* m_shadowMapSize = nullptr;
     QComboBox* m_ambient = nullptr;
     ColourButton* m_sky = nullptr;
     ColourButton* m_ground = nullptr;

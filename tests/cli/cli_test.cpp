@@ -676,6 +676,20 @@ TEST(Cli, StageFlagsLightALitPresetAndBadOnesAreNamed)
     expectFailure("render --environment halves.exr --environment-rotation 400 --out x.png", dir.path(), 1,
                   "--environment-rotation");
     expectFailure("render --environment-rotation 10 --out x.png", dir.path(), 1, "turns an environment");
+    // The body's shadows: the flag as the lights' field in a stage file, and
+    // the map's size; the light behind and to the side leaves the near fur in shadow.
+    const fur::Image unshadowed = render("--light 120,10,2", "unshadowed.png");
+    const fur::Image shadowed = render("--light 120,10,2 --shadows on", "shadowed.png");
+    EXPECT_NE(shadowed.pixels, unshadowed.pixels);
+    EXPECT_EQ(render("--light 120,10,2 --shadows off", "off.png").pixels, unshadowed.pixels);
+    furtest::writeFile(dir.file("shadowed.json"), R"({"format": "fur-studio-stage", "version": 1,
+        "lights": [{"azimuth": 120, "elevation": 10, "colour": [1, 1, 1], "intensity": 2, "space": "world",
+                    "shadows": true}],
+        "ambient": {"type": "hemisphere", "sky": [0.36, 0.4, 0.46], "ground": [0.2, 0.18, 0.16], "intensity": 1}})");
+    EXPECT_EQ(render("--stage shadowed.json", "shadowed-file.png").pixels, shadowed.pixels);
+    EXPECT_NE(render("--stage shadowed.json --shadow-map-size 256", "coarse.png").pixels, shadowed.pixels);
+    expectFailure("render --shadows yes --out x.png", dir.path(), 1, "--shadows");
+    expectFailure("render --shadow-map-size 100 --out x.png", dir.path(), 1, "--shadow-map-size");
     // An unlit preset does not see the stage.
     ASSERT_EQ(runFur("render --preset moss --size 96x96 --out m1.png", dir.path()).exitCode, 0);
     ASSERT_EQ(runFur("render --preset moss --size 96x96 --light 180,20,3 --out m2.png", dir.path()).exitCode,

@@ -13,6 +13,7 @@
 #include <fur/lighting/stage_io.hpp>
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -130,6 +131,35 @@ private slots:
         QVERIFY(f.open());
         QCOMPARE(f.window().lighting()->stage(), edited);
         QCOMPARE(f.window().viewport()->stage(), edited);
+    }
+
+    void aLightCastsTheBodysShadowWhenAsked()
+    {
+        // The key light from behind and to the side: checked, the fur away
+        // from it darkens; the map's size is the stage's, remembered with it.
+        lighting().lightList()->setCurrentRow(0);
+        lighting().number("azimuth")->spinBox()->setValue(-120.0);
+        QVERIFY(!lighting().shadowsBox()->isChecked());
+        const QImage open = f.frame();
+        lighting().shadowsBox()->click();
+        QVERIFY(lighting().shadowsBox()->isChecked());
+        QVERIFY(f.window().viewport()->stage().lights[0].shadows);
+        QVERIFY(lighting().lightList()->item(0)->text().contains("shadows"));
+        const QImage shadowed = f.frame();
+        const QColor background = f.window().viewport()->background();
+        QVERIFY(meanFurColour(shadowed, background).lightness() <
+                meanFurColour(open, background).lightness());
+        choose(lighting().shadowMapSizeBox(), QString::fromUtf8("512 × 512"));
+        QCOMPARE(f.window().viewport()->stage().shadowMapSize, 512);
+        QVERIFY(f.frame() != shadowed);
+        // The stage's, not the document's; remembered with the stage.
+        QCOMPARE(f.document().undoStack()->count(), 0);
+        const QString remembered = QSettings().value("viewport/stage").toString();
+        QVERIFY2(remembered.contains("\"shadows\": true") && remembered.contains("\"shadowMapSize\": 512"),
+                 qPrintable(remembered));
+        // Another light shows its own choice.
+        lighting().lightList()->setCurrentRow(1);
+        QVERIFY(!lighting().shadowsBox()->isChecked());
     }
 
     void exposureAndToneMappingGradeALitFrameOnly()
