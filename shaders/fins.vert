@@ -33,7 +33,7 @@ void main()
     passLighting(vertex, strandTangent(layer, height, hairLength, furLength * uShellCount / max(uShellCount - 1.0, 1.0)),
                  layer);
 #ifdef FUR_SHADOW_MAP
-    passShadowHeight(height * furLength);
+    passShadowHeight(vertex);
 #endif
 #endif
 }

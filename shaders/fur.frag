@@ -363,38 +363,46 @@ vec3 surfaceNormal()
 
 #ifdef FUR_SHADOW_MAP
 // Each shadowed light's map of the posed body's depth from it (one layer a
-// light; render/passes/shadow_pass.hpp), compared in hardware, filtered 2x2.
+// light; render/passes/shadow_pass.hpp), compared in hardware: one read
+// compares the four texels round the point and weighs them bilinearly.
 uniform sampler2DArrayShadow uShadowMaps;
 
 in float vShadowHeight; // above its own surface, world units (modules/lighting.glsl)
 
-// Per light, the share of it the body leaves this fragment (docs/shading.md,
-// "Shadows cast by the body"): 1 for a light without a map, else its map
-// read at the point moved out along the normal so far that it stands the
-// filter's reach x sin(N, L) above its surface (what keeps a plane from
-// shadowing itself, derived there; a shell stands some or all of it
-// already), four 2x2 comparisons half a texel round it: 3x3 texels, tent
-// weighted.
+// Light i's share that the body leaves this fragment (docs/shading.md,
+// "Shadows cast by the body"): its map read at the point moved out along
+// the normal so far that it stands the filter's reach x sin(N, L) above its
+// surface (what keeps a plane from shadowing itself, derived there; a
+// shell stands some or all of it already), one 2x2 comparison: a penumbra
+// a texel wide.
+float shadowMapShare(int i, vec3 n)
+{
+    vec4 map = uShadowMap[i];
+    float nl = dot(n, uLightDirection[i]);
+    float sine = sqrt(max(1.0 - nl * nl, 0.0));
+    float offset = max(map.y * map.z * sine - vShadowHeight, 0.0);
+    vec3 s = (uShadowFromWorld[i] * vec4(vShadowPoint + n * offset, 1.0)).xyz;
+    float depth = clamp(s.z, 0.0, 1.0); // past the far side: behind every caster there
+    return texture(uShadowMaps, vec4(s.xy, map.x, depth));
+}
+
+// FUR_SHADOW_MAP's bit i: light i has a map (only those read one).
 vec4 shadowMapShares()
 {
     vec3 n = surfaceNormal();
-    vec2 texel = 1.0 / vec2(textureSize(uShadowMaps, 0).xy);
     vec4 share = vec4(1.0);
-    for (int i = 0; i < FUR_LIGHTS; ++i) {
-        vec4 map = uShadowMap[i];
-        if (map.x < 0.0)
-            continue;
-        float nl = dot(n, uLightDirection[i]);
-        float sine = sqrt(max(1.0 - nl * nl, 0.0));
-        float offset = max(map.y * map.z * sine - vShadowHeight, 0.0);
-        vec3 s = (uShadowFromWorld[i] * vec4(vShadowPoint + n * offset, 1.0)).xyz;
-        float depth = clamp(s.z, 0.0, 1.0); // past the far side: behind every caster there
-        float lit = texture(uShadowMaps, vec4(s.xy + vec2(-0.5, -0.5) * texel, map.x, depth)) +
-                    texture(uShadowMaps, vec4(s.xy + vec2(0.5, -0.5) * texel, map.x, depth)) +
-                    texture(uShadowMaps, vec4(s.xy + vec2(-0.5, 0.5) * texel, map.x, depth)) +
-                    texture(uShadowMaps, vec4(s.xy + vec2(0.5, 0.5) * texel, map.x, depth));
-        share[i] = 0.25 * lit;
-    }
+#if (FUR_SHADOW_MAP & 1) != 0
+    share.x = shadowMapShare(0, n);
+#endif
+#if (FUR_SHADOW_MAP & 2) != 0
+    share.y = shadowMapShare(1, n);
+#endif
+#if (FUR_SHADOW_MAP & 4) != 0
+    share.z = shadowMapShare(2, n);
+#endif
+#if (FUR_SHADOW_MAP & 8) != 0
+    share.w = shadowMapShare(3, n);
+#endif
     return share;
 }
 #endif

@@ -33,7 +33,7 @@ void main()
     passSelfShadow(vertex, authored * (uAuthoredSpacing * hairLength), outerHeight);
 #endif
 #ifdef FUR_SHADOW_MAP
-    passShadowHeight(float(end) * (uAuthoredSpacing * hairLength)); // authored shell end - 1 lies end spacings out
+    passShadowHeight(vertex);
 #endif
 #endif
 #ifdef FUR_HIDDEN_SHELL_CULL

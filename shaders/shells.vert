@@ -37,7 +37,7 @@ void main()
     passSelfShadow(vertex, uShellCount * uShellSpacing * hairLength, layerCoeff);
 #endif
 #ifdef FUR_SHADOW_MAP
-    passShadowHeight(f);
+    passShadowHeight(vertex);
 #endif
 #endif
 #ifdef FUR_HIDDEN_SHELL_CULL

@@ -108,7 +108,7 @@ LightingPanel::LightingPanel(Prompter& prompter, QWidget* parent) : QWidget(pare
     auto* mapForm = new QFormLayout;
     mapForm->setContentsMargins(0, 0, 0, 0);
     m_shadowMapSize = new QComboBox(lights);
-    for (const int size : {512, 1024, 2048, 4096, 8192})
+    for (const int size : {512, 1024, 2048, 4096})
         m_shadowMapSize->addItem(tr("%1 × %1").arg(size), size);
     m_shadowMapSize->setToolTip(tr("Texels on a side of each shadowed light's map, which spans the model and "
                                    "its fur: larger is sharper and slower"));

@@ -43,10 +43,13 @@ void setLightDiffuse(int light, float d)
 // what of the shadow map's normal offset it already stands (fur.frag).
 out float vShadowHeight;
 
-// A shell's point `offset` model units out along the normal.
-void passShadowHeight(float offset)
+// A shell's `vertex` (model space, from the mesh origin): its height over
+// the surface's plane here, world units, as the strand bends it (a combed or
+// windblown shell lies lower than its spacing).
+void passShadowHeight(vec3 vertex)
 {
-    vShadowHeight = offset * length(uModelLinear * safeNormalize(gNormal, vec3(0.0, 0.0, 1.0)));
+    vec3 n = safeNormalize(uNormalMatrix * gNormal, vec3(0.0, 0.0, 1.0));
+    vShadowHeight = max(dot(uModelLinear * (vertex - gPosition), n), 0.0);
 }
 #endif
 #ifdef FUR_SHELLS

@@ -68,7 +68,7 @@ protected:
     // The GPU against the reference on fur pixels (those off the background
     // in either): at least kReferenceFurMatchDb, and at most 0.5 % of them
     // off by more than 12/255. The reference's shadow is hard, the maps'
-    // filtered over 3 x 3 texels: a pixel whose centre lies that near an
+    // filtered over 2 x 2 texels: a pixel whose centre lies that near an
     // edge is partly lit on the GPU and wholly lit or dark in the reference,
     // so an edge's pixels may stand out (p99.9 elsewhere).
     ::testing::AssertionResult shadowedMatchesReference(const fur::Preset& preset, const fur::Mesh& mesh,
@@ -121,8 +121,15 @@ TEST_F(ShadowMaps, APlaneUnderAGrazingLightDoesNotShadowItself)
         const fur::Preset p = *fur::findBuiltinPreset(id);
         load(p, plane);
         fur::FrameParams f = furtest::orbitFramed(p, plane.bounds(), glm::dvec3(0, 0, 1), 1.0, 0.3, 0.5);
-        for (const double elevation : {1.0, 4.0, 15.0, 60.0}) {
-            f.stage = oneLight(30.0, elevation, false, 3.0);
+        // Azimuths put the plane's slope along the map's axes and its diagonals.
+        for (const auto& [azimuth, elevation] : {std::pair{30.0, 1.0},
+                                                 {30.0, 4.0},
+                                                 {45.0, 15.0},
+                                                 {0.0, 15.0},
+                                                 {-45.0, 30.0},
+                                                 {120.0, 60.0},
+                                                 {30.0, 60.0}}) {
+            f.stage = oneLight(azimuth, elevation, false, 3.0);
             const fur::Image plain = render(f, 160, 160);
             f.stage.lights[0].shadows = true;
             fur::FrameStats stats;
@@ -130,10 +137,11 @@ TEST_F(ShadowMaps, APlaneUnderAGrazingLightDoesNotShadowItself)
             EXPECT_TRUE(hasFeature(stats, "+shadow-map")) << stats.variant;
             EXPECT_EQ(stats.shadowMapDraws, 1);
             const double difference = furtest::maxAbsDifference(plain, shadowed);
-            std::cout << "[ measure  ] " << id << " plane at " << elevation
+            std::cout << "[ measure  ] " << id << " plane, light at " << azimuth << ", " << elevation
                       << " deg: shadowed against unshadowed, largest difference " << difference * 255.0
                       << "/255\n";
-            EXPECT_LE(difference, 1.0 / 255.0) << id << " at " << elevation << " deg";
+            // (1/255 where the shadowed variant's sum of the lights, per fragment, rounds the other way.)
+            EXPECT_LE(difference, 1.5 / 255.0) << id << " at " << azimuth << ", " << elevation << " deg";
         }
     }
 }
@@ -267,8 +275,8 @@ TEST_F(ShadowMaps, FramesWithoutAShadowedLightOrLitFurPayNothing)
 
 TEST(ShadowViews, TheViewHoldsTheBoundsWithTheFiltersMarginAndLooksAlongTheLight)
 {
-    // Every corner of the bounds inside [0, 1]^3 with 2 texels to spare in
-    // u and v, depth 0 at the light's end and 1 at the far one; a texel's
+    // Every corner of the bounds inside [0, 1]^3 with the normal offset's
+    // reach to spare in u and v (2 texels), depth 0 at the light's end and 1 at the far one; a texel's
     // side the bounds' widest shadow over the texels left; a step towards
     // the light lowers the depth alone.
     fur::Bounds b;
@@ -287,8 +295,9 @@ TEST(ShadowViews, TheViewHoldsTheBoundsWithTheFiltersMarginAndLooksAlongTheLight
             nearest = std::min(nearest, s.z);
             farthest = std::max(farthest, s.z);
         }
-        EXPECT_NEAR(lo, 2.0 / size, 1e-9) << "the widest side's margin";
-        EXPECT_LE(hi, 1.0 - 2.0 / size + 1e-9);
+        const double margin = std::ceil(fur::kShadowNormalOffsetTexels) / size;
+        EXPECT_NEAR(lo, margin, 1e-9) << "the widest side's margin";
+        EXPECT_LE(hi, 1.0 - margin + 1e-9);
         EXPECT_NEAR(nearest, 0.0, 1e-12);
         EXPECT_NEAR(farthest, 1.0, 1e-12);
         const glm::dvec3 a = glm::dvec3(v.fromWorld * glm::dvec4(0.5, 0.5, 0.5, 1.0));

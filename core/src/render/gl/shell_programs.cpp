@@ -63,8 +63,8 @@ constexpr Rule kRules[] = {
      [](const ShellFeatures& f) {
          return f.selfShadow && (!f.shells || !f.lit || f.lights == 0 || f.fins || f.prefiltered);
      }},
-    {"shadow maps without a lit pass and a light",
-     [](const ShellFeatures& f) { return f.shadowMap && (!f.lit || f.lights == 0); }},
+    {"shadow maps without a lit pass, or for a light it does not have",
+     [](const ShellFeatures& f) { return f.shadowMap != 0 && (!f.lit || (f.shadowMap >> f.lights) != 0); }},
     {"the shadow caster with anything but the pose (it draws depth alone)",
      [](const ShellFeatures& f) {
          ShellFeatures posed;

@@ -61,8 +61,9 @@ constexpr GLuint kShadowMapUnit = 10;
     X(maskNoise, bool, 1, "noise-mask", "FUR_MASK_NOISE", Flag)    /* ... or by value noise */               \
     /* lit shells: each light's diffuse and lobes times the light through the fur above */                   \
     X(selfShadow, bool, 1, "self-shadow", "FUR_SELF_SHADOW", Flag)                                           \
-    /* lit: each light with a shadow map (FrameSetup::shadows) reads it for the body's shadow */             \
-    X(shadowMap, bool, 1, "shadow-map", "FUR_SHADOW_MAP", Flag)                                              \
+    /* lit: the lights with a shadow map (FrameSetup::shadows), bit i light i: each reads its own; */        \
+    /* the others compile no read at all */                                                                  \
+    X(shadowMap, int, 4, "+shadow-map", "FUR_SHADOW_MAP", Count)                                             \
     /* the shadow pass: the posed triangles' depth from a light, nothing shaded (shadow.frag) */             \
     X(shadowCaster, bool, 1, "caster", "FUR_SHADOW_CASTER", Flag)                                            \
     X(skin, bool, 1, "skin", "FUR_SKIN", Flag)       /* the pose's palette moves the vertices */             \

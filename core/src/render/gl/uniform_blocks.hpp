@@ -128,7 +128,8 @@ std::span<const BlockMember> passBlockMembers();
 
 // The passes' own FurPass buffers, so a frame's passes never rewrite one
 // buffer between draws.
-enum class PassKind { Base, Bare, Fins, Shells, Shadow };
+// The shadow pass has one a light (render/passes/shadow_pass.hpp).
+enum class PassKind { Base, Bare, Fins, Shells, Shadow0, Shadow1, Shadow2, Shadow3 };
 
 class UniformBlockBuffers {
 public:
@@ -148,7 +149,7 @@ private:
     };
     void bind(Cached& cached, GLuint binding, const void* data, std::size_t size);
 
-    Cached m_frame, m_material, m_pass[5];
+    Cached m_frame, m_material, m_pass[8];
     std::size_t m_bytesWritten = 0;
 };
 

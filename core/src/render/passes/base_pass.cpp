@@ -15,7 +15,7 @@ gl::ShellFeatures baseFeatures(const RendererState& state, const FrameSetup& fra
     f.lit = frame.lit;
     f.graded = frame.graded;
     f.lights = frame.lights;
-    f.shadowMap = frame.shadows.maps > 0;
+    f.shadowMap = frame.shadows.casting;
     f.skin = frame.skin;
     f.morph = frame.morph;
     return f;

@@ -225,7 +225,10 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
         const Bounds grown = posedBounds.grown(furReach(preset, state.maxima().length, params.furScale));
         const glm::dmat4 turn =
             glm::dmat4(glm::dmat3(params.model)) * glm::translate(glm::dmat4(1.0), -mesh.origin);
-        setup.shadows = frameShadows(params, true, grown.transformed(turn), stageFrame(mesh.up));
+        GLint largest = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &largest);
+        setup.shadows =
+            frameShadows(params, true, grown.transformed(turn), stageFrame(mesh.up), int(largest));
     }
     // A diffuse slot of source "mesh": each run of one material's furred
     // triangles with that material's colour (its own draws, shells and

@@ -13,6 +13,8 @@ void allocateShadowMaps(RendererState::ShadowMaps& maps, int size, int count)
 {
     maps.layers.clear();
     maps.depth = gl::createTexture();
+    glActiveTexture(GL_TEXTURE0 +
+                    gl::kShadowMapUnit); // the unit it is read on: no other unit's binding moves
     glBindTexture(GL_TEXTURE_2D_ARRAY, maps.depth.id());
     glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_DEPTH_COMPONENT32F, size, size, count, 0, GL_DEPTH_COMPONENT,
                  GL_FLOAT, nullptr);
@@ -58,6 +60,11 @@ void ShadowPass::draw(FrameStats& stats) const
     glUseProgram(program.program.id());
     // Every shown triangle casts, from either side (a ground is one-sided);
     // casters nearer the light than the fitted depth are clamped, not cut.
+    // The host's scissor (a frame that does not clear keeps it) would cut
+    // the maps; its depth clamp is its own.
+    const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+    const GLboolean clamp = glIsEnabled(GL_DEPTH_CLAMP);
+    glDisable(GL_SCISSOR_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
     glEnable(GL_DEPTH_TEST);
@@ -75,12 +82,16 @@ void ShadowPass::draw(FrameStats& stats) const
         glClearDepth(1.0);
         glClear(GL_DEPTH_BUFFER_BIT);
         pass.shadowLight = light;
-        m_state.blocks.bindPass(gl::PassKind::Shadow, pass);
+        // A buffer a light: no buffer is rewritten between this frame's draws.
+        m_state.blocks.bindPass(gl::PassKind(int(gl::PassKind::Shadow0) + light), pass);
         glDrawElements(GL_TRIANGLES, indices, GL_UNSIGNED_INT, nullptr);
         ++stats.drawCalls;
         ++stats.shadowMapDraws;
     }
-    glDisable(GL_DEPTH_CLAMP);
+    if (!clamp)
+        glDisable(GL_DEPTH_CLAMP);
+    if (scissor)
+        glEnable(GL_SCISSOR_TEST);
     glActiveTexture(GL_TEXTURE0 + gl::kShadowMapUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, maps.depth.id());
     glActiveTexture(GL_TEXTURE0);

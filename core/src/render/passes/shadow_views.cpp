@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fur {
 
@@ -42,12 +43,16 @@ ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLig
 }
 
 FrameShadows frameShadows(const FrameParams& params, bool lit, const Bounds& worldBounds,
-                          const glm::dmat3& stage)
+                          const glm::dmat3& stage, int largestSize)
 {
     FrameShadows shadows;
     if (!lit || worldBounds.empty())
         return shadows;
-    shadows.size = params.stage.shadowMapSize;
+    // A Stage made in code is not checked as a file is: kept to what a file
+    // allows and the GPU holds.
+    shadows.size =
+        std::clamp(params.stage.shadowMapSize, limits::kMinShadowMapSize,
+                   std::max(std::min(limits::kMaxShadowMapSize, largestSize), limits::kMinShadowMapSize));
     const std::size_t lights = std::min(params.stage.lights.size(), std::size_t(kMaxStageLights));
     for (std::size_t i = 0; i < lights; ++i) {
         const DirectionalLight& light = params.stage.lights[i];
@@ -57,6 +62,7 @@ FrameShadows frameShadows(const FrameParams& params, bool lit, const Bounds& wor
             lightDirection(light, params.camera.eye, params.camera.target, params.camera.up, stage);
         shadows.lights[i] = fitShadowView(worldBounds, l, shadows.size);
         shadows.lights[i].layer = shadows.maps++;
+        shadows.casting |= 1 << i;
     }
     return shadows;
 }

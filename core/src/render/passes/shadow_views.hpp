@@ -24,12 +24,12 @@ struct ShadowView {
     double texel = 0.0;        // a texel's side, world units
 };
 
-// The filter's reach from the lookup in texels (four 2x2 comparisons half a
-// texel round it: the farthest texel centre read is 1.5 texels away) plus
-// half a texel for a texel's depth being its centre's: how far out along
-// the normal, times sin(N, L), a receiver is read so that a plane does not
-// shadow itself (docs/shading.md).
-inline constexpr double kShadowNormalOffsetTexels = 2.0;
+// How far out along the normal, times sin(N, L), in texels, a receiver is
+// read so that a plane does not shadow itself (docs/shading.md): the
+// filter (one 2x2 comparison) reads the four texel centres round the
+// lookup, up to 1 texel away along each axis, sqrt 2 = 1.41 along a
+// diagonal, and each holds its centre's depth.
+inline constexpr double kShadowNormalOffsetTexels = 1.5;
 
 // The light's orthographic view round `worldBounds` (from the mesh origin,
 // not empty), towards the light along `towardsLight` (unit), on a square
@@ -41,15 +41,18 @@ ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLig
 
 struct FrameShadows {
     std::array<ShadowView, kMaxStageLights> lights{};
-    int maps = 0; // layers drawn: 0, no shadow maps this frame
-    int size = 0; // texels on a side
+    int maps = 0;    // layers drawn: 0, no shadow maps this frame
+    int casting = 0; // bit i: light i has a map (the shaders' FUR_SHADOW_MAP)
+    int size = 0;    // texels on a side
 };
 
 // The frame's shadowed lights and their views: none unless `lit`, else
 // each of the stage's lights (at most kMaxStageLights) that casts shadows,
 // towards it as the lighting places it (the view of `params.camera`, the
-// stage frame `stage`), round `worldBounds` (from the mesh origin).
+// stage frame `stage`), round `worldBounds` (from the mesh origin), on maps
+// of the stage's size kept within its limits and `largestSize` (the GPU's
+// largest texture).
 FrameShadows frameShadows(const FrameParams& params, bool lit, const Bounds& worldBounds,
-                          const glm::dmat3& stage);
+                          const glm::dmat3& stage, int largestSize);
 
 } // namespace fur
