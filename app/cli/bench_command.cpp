@@ -179,6 +179,9 @@ FrameFloor frameFloor(Bench& bench, const fur::Preset& preset, const std::string
 LitComparison litComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
                             fur::FrameParams frame, const fur::Mesh& mesh, int width, int height)
 {
+    // The body's shadow off: this compares the shading alone (bodyShadowComparison times the shadow).
+    for (fur::DirectionalLight& light : frame.stage.lights)
+        light.shadows = false;
     LitComparison c;
     c.preset = preset.name;
     c.distance = distance;
@@ -210,6 +213,9 @@ LitComparison litComparison(Bench& bench, const fur::Preset& preset, const std::
 ShadowComparison selfShadowComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
                                       fur::FrameParams frame, const fur::Mesh& mesh, int width, int height)
 {
+    // The body's shadow off: this compares the shading alone (bodyShadowComparison times the shadow).
+    for (fur::DirectionalLight& light : frame.stage.lights)
+        light.shadows = false;
     ShadowComparison c;
     c.preset = preset.name;
     c.distance = distance;

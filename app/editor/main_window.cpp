@@ -350,6 +350,13 @@ void MainWindow::createActions()
         QSettings().setValue("viewport/lightGizmos", on);
         m_viewport->setLightGizmosShown(on);
     });
+    // The first casting light's shadow map in the corner, for finding out
+    // why a shadow falls where it does (not remembered: a debugging view).
+    QAction* shadowMap = addAction("shadowMap", tr("&Shadow Map"));
+    shadowMap->setCheckable(true);
+    shadowMap->setToolTip(tr("Show the first casting light's shadow map (the body's depth from the light) in "
+                             "the viewport's corner"));
+    connect(shadowMap, &QAction::toggled, m_viewport, &Viewport::setShadowMapShown);
     connect(addAction("background", tr("&Background Colour…")), &QAction::triggered, this, [this] {
         if (const auto colour = m_prompter.chooseColour(this, m_viewport->background()))
             m_viewport->setBackground(*colour);
@@ -432,6 +439,7 @@ void MainWindow::createMenus()
     view->addAction(m_actions["resetCamera"]);
     view->addAction(m_actions["background"]);
     view->addAction(m_actions["lightGizmos"]);
+    view->addAction(m_actions["shadowMap"]);
     view->addSeparator();
     view->addAction(m_actions["multisampling"]);
     view->addAction(m_actions["floatBlending"]);

@@ -12,6 +12,7 @@
 #include <fur/mesh/shapes.hpp>
 #include <fur/render/offscreen.hpp>
 #include <fur/render/posed_frame.hpp>
+#include <fur/render/renderer_diagnostics.hpp>
 
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -45,6 +46,7 @@ protected:
         painter.setRenderHint(QPainter::Antialiasing);
         paintGizmos(painter);
         paintMapInset(painter);
+        paintShadowMap(painter);
         // The comb's directions: light strokes over a dark edge, a dot at the root.
         const std::vector<QLineF>& strokes = m_viewport->directionStrokes();
         if (!strokes.empty()) {
@@ -138,6 +140,26 @@ private:
         const QString name = m_viewport->mapInset() == MapInset::Length ? tr("Length map (mesh UVs)")
                                                                         : tr("Direction map (mesh UVs)");
         const QRect caption(at.left(), at.top() - 20, at.width() + 80, 18);
+        painter.setPen(QColor(0, 0, 0, 200));
+        painter.drawText(caption.translated(1, 1), Qt::AlignLeft | Qt::AlignVCenter, name);
+        painter.setPen(QColor(255, 255, 255, 230));
+        painter.drawText(caption, Qt::AlignLeft | Qt::AlignVCenter, name);
+    }
+
+    // The shadow map view in the bottom right corner, framed, named above it.
+    void paintShadowMap(QPainter& painter) const
+    {
+        const QImage& picture = m_viewport->shadowMapPicture();
+        if (picture.isNull())
+            return;
+        const QRect at(width() - 8 - picture.width(), height() - 8 - picture.height(), picture.width(),
+                       picture.height());
+        painter.drawImage(at, picture);
+        painter.setBrush(Qt::NoBrush);
+        painter.setPen(QPen(QColor(0, 0, 0, 200), 2.0));
+        painter.drawRect(at.adjusted(-1, -1, 1, 1));
+        const QString name = tr("Shadow map, light %1").arg(m_viewport->shadowMapLight() + 1);
+        const QRect caption(at.left(), at.top() - 20, at.width(), 18);
         painter.setPen(QColor(0, 0, 0, 200));
         painter.drawText(caption.translated(1, 1), Qt::AlignLeft | Qt::AlignVCenter, name);
         painter.setPen(QColor(255, 255, 255, 230));
@@ -608,6 +630,42 @@ void Viewport::updateOverlay()
     m_outlineOverlay->update();
 }
 
+void Viewport::setShadowMapShown(bool on)
+{
+    m_shadowMapShown = on;
+    if (!on) {
+        m_shadowMapPicture = QImage();
+        m_shadowMapLight = -1;
+        m_outlineOverlay->update();
+    }
+    update(); // the next frame reads its map
+}
+
+void Viewport::updateShadowMapPicture()
+{
+    const bool had = !m_shadowMapPicture.isNull();
+    m_shadowMapPicture = QImage();
+    m_shadowMapLight = -1;
+    if (m_shadowMapShown && m_renderer)
+        for (int i = 0; i < int(std::min<std::size_t>(m_stage.lights.size(), fur::kMaxStageLights)); ++i) {
+            const fur::Image map = fur::diagnostics(*m_renderer).shadowMap(i, kMapInsetSize);
+            if (map.empty())
+                continue;
+            // Near the light white, far black: the casters stand out of the empty map.
+            QImage picture(map.width, map.height, QImage::Format_Grayscale8);
+            for (int y = 0; y < map.height; ++y) {
+                uchar* row = picture.scanLine(y);
+                for (int x = 0; x < map.width; ++x)
+                    row[x] = uchar(std::lround(255.0 * std::clamp(1.0 - double(map.at(x, y, 0)), 0.0, 1.0)));
+            }
+            m_shadowMapPicture = picture;
+            m_shadowMapLight = i;
+            break;
+        }
+    if (had || !m_shadowMapPicture.isNull())
+        m_outlineOverlay->update();
+}
+
 void Viewport::setLightGizmosShown(bool on)
 {
     m_lightGizmosShown = on;
@@ -902,6 +960,7 @@ void Viewport::paintGL()
             m_fullFrameAddedShells = m_stats.addedShells;
         }
         ++m_frames;
+        updateShadowMapPicture();
         updateGizmos(params);
         if (m_selectedPart >= 0 || !m_gizmos.empty())
             m_outlineOverlay->update(); // the box and the gizmos follow the camera and the pose

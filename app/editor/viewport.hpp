@@ -177,6 +177,14 @@ public:
     void setMapInset(MapInset which);
     MapInset mapInset() const { return m_mapInset; }
     const QImage& mapInsetPicture() const { return m_mapInsetPicture; }
+    // View > Shadow Map (docs/editor.md): the first casting light's shadow
+    // map as the last frame drew it, in the bottom right corner, near the
+    // light white, the far end and nothing black; the picture as drawn and
+    // the light it is of (null and -1 while off or no light casts).
+    void setShadowMapShown(bool on);
+    bool shadowMapShown() const { return m_shadowMapShown; }
+    const QImage& shadowMapPicture() const { return m_shadowMapPicture; }
+    int shadowMapLight() const { return m_shadowMapLight; }
     // The direction map the frame shows (as painted so far), and a count
     // bumped whenever the textures the renderer takes change.
     const fur::Image& directionMap() const { return m_textures.direction; }
@@ -345,7 +353,11 @@ private:
     QPolygonF m_brushFalloff;
     MapInset m_mapInset = MapInset::None;
     QImage m_mapInsetPicture;
-    void updateMapInset(); // the picture made again from the maps as shown
+    bool m_shadowMapShown = false;
+    QImage m_shadowMapPicture;
+    int m_shadowMapLight = -1;
+    void updateShadowMapPicture(); // after a frame: read its map back
+    void updateMapInset();         // the picture made again from the maps as shown
     std::vector<QLineF> m_directionStrokes;
     long long m_texturesRevision = 0;
     QWidget* m_outlineOverlay = nullptr;

@@ -665,7 +665,8 @@ TEST(Cli, StageFlagsLightALitPresetAndBadOnesAreNamed)
     EXPECT_NE(shown.pixels, render("--environment halves.exr", "hidden.png").pixels);
     EXPECT_NE(turned.pixels, shown.pixels);
     furtest::writeFile(dir.file("turned.json"), R"({"format": "fur-studio-stage", "version": 1,
-        "lights": [{"azimuth": -40, "elevation": 35, "colour": [1, 0.96, 0.9], "intensity": 1, "space": "camera"},
+        "lights": [{"azimuth": -40, "elevation": 35, "colour": [1, 0.96, 0.9], "intensity": 1, "space": "camera",
+                    "shadows": true},
                    {"azimuth": 60, "elevation": 10, "colour": [0.85, 0.9, 1], "intensity": 0.35, "space": "camera"},
                    {"azimuth": 170, "elevation": 30, "colour": [1, 1, 1], "intensity": 0.8, "space": "camera"}],
         "ambient": {"type": "environment", "file": "halves.exr", "intensity": 1, "rotation": 90},

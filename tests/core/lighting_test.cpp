@@ -499,12 +499,16 @@ TEST(StageFile, TheRotationAndTheBackdropAreWrittenOnlyWhenSetAndRead)
 
 TEST(StageFile, ShadowsAndTheMapSizeAreWrittenOnlyWhenSetAndRead)
 {
-    // The default stage writes neither: a stage file from before reads and
-    // writes as it was.
-    const std::string plainText = fur::stageToJson(fur::defaultStage());
-    EXPECT_EQ(plainText.find("shadow"), std::string::npos);
-    EXPECT_FALSE(fur::defaultStage().anyShadows());
-    fur::Stage cast = fur::defaultStage();
+    // A stage without a casting light at the default size writes neither:
+    // a stage file from before reads and writes as it was. The default
+    // stage's key light casts; its fill and rim do not.
+    fur::Stage open = fur::defaultStage();
+    EXPECT_TRUE(open.lights[0].shadows && !open.lights[1].shadows && !open.lights[2].shadows);
+    EXPECT_TRUE(open.anyShadows());
+    open.lights[0].shadows = false;
+    EXPECT_FALSE(open.anyShadows());
+    EXPECT_EQ(fur::stageToJson(open).find("shadow"), std::string::npos);
+    fur::Stage cast = open;
     cast.lights[1].shadows = true;
     cast.shadowMapSize = 1024;
     EXPECT_TRUE(cast.anyShadows());
@@ -516,7 +520,7 @@ TEST(StageFile, ShadowsAndTheMapSizeAreWrittenOnlyWhenSetAndRead)
     EXPECT_FALSE(read.lights[0].shadows);
     EXPECT_TRUE(read.lights[1].shadows);
     // A fifth light past the stage's four is never drawn, so never casts.
-    fur::Stage many = fur::defaultStage();
+    fur::Stage many = open;
     many.lights.resize(5);
     many.lights[4].shadows = true;
     EXPECT_FALSE(many.anyShadows());

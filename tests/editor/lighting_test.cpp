@@ -135,17 +135,23 @@ private slots:
 
     void aLightCastsTheBodysShadowWhenAsked()
     {
-        // The key light from behind and to the side: checked, the fur away
-        // from it darkens; the map's size is the stage's, remembered with it.
+        // The key light (casting by default) from behind and to the side:
+        // unchecked, the fur away from it brightens; checked again, it
+        // darkens as it was; the map's size is the stage's, remembered with it.
         lighting().lightList()->setCurrentRow(0);
         lighting().number("azimuth")->spinBox()->setValue(-120.0);
-        QVERIFY(!lighting().shadowsBox()->isChecked());
+        QVERIFY(lighting().shadowsBox()->isChecked());
+        QVERIFY(lighting().lightList()->item(0)->text().contains("shadows"));
+        const QImage cast = f.frame();
+        lighting().shadowsBox()->click();
+        QVERIFY(!f.window().viewport()->stage().lights[0].shadows);
+        QVERIFY(!lighting().lightList()->item(0)->text().contains("shadows"));
         const QImage open = f.frame();
         lighting().shadowsBox()->click();
         QVERIFY(lighting().shadowsBox()->isChecked());
         QVERIFY(f.window().viewport()->stage().lights[0].shadows);
-        QVERIFY(lighting().lightList()->item(0)->text().contains("shadows"));
         const QImage shadowed = f.frame();
+        QCOMPARE(shadowed, cast);
         const QColor background = f.window().viewport()->background();
         QVERIFY(meanFurColour(shadowed, background).lightness() <
                 meanFurColour(open, background).lightness());
@@ -160,6 +166,31 @@ private slots:
         // Another light shows its own choice.
         lighting().lightList()->setCurrentRow(1);
         QVERIFY(!lighting().shadowsBox()->isChecked());
+
+        // View > Shadow Map: the key light's map in the corner, the body
+        // standing out (near the light light) of the empty map (black).
+        furstudio::Viewport* viewport = f.window().viewport();
+        QVERIFY(viewport->shadowMapPicture().isNull());
+        f.window().action("shadowMap")->setChecked(true);
+        f.frame();
+        const QImage map = viewport->shadowMapPicture();
+        QVERIFY(!map.isNull());
+        QCOMPARE(viewport->shadowMapLight(), 0);
+        int empty = 0, body = 0;
+        for (int y = 0; y < map.height(); ++y)
+            for (int x = 0; x < map.width(); ++x)
+                (qGray(map.pixel(x, y)) == 0 ? empty : body) += 1;
+        QVERIFY2(empty > 0 && body > 0, qPrintable(QString("%1 empty, %2 body").arg(empty).arg(body)));
+        // No light casting: nothing to show; off: gone.
+        lighting().lightList()->setCurrentRow(0);
+        lighting().shadowsBox()->click();
+        f.frame();
+        QVERIFY(viewport->shadowMapPicture().isNull());
+        lighting().shadowsBox()->click();
+        f.frame();
+        QVERIFY(!viewport->shadowMapPicture().isNull());
+        f.window().action("shadowMap")->setChecked(false);
+        QVERIFY(viewport->shadowMapPicture().isNull());
     }
 
     void exposureAndToneMappingGradeALitFrameOnly()

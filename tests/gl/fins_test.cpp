@@ -108,6 +108,10 @@ TEST_F(Fins, TheyFollowMorphTargetsAndTheMotionBendAsTheReferenceDoes)
     EXPECT_NE(stats.variant.find("+morph"), std::string::npos) << stats.variant;
     EXPECT_NE(stats.variant.find("+motion"), std::string::npos) << stats.variant;
     // The fins are in that image: without them it is another.
+    // (Under the stage's light alone, no body shadow: the shadowed bumps'
+    // fins, darker, would hide how much of the image they are.)
+    for (fur::DirectionalLight& light : f.stage.lights)
+        light.shadows = false;
     const fur::Image finned = render(f, 256, 256);
     fur::Preset without = preset;
     without.fins = {};

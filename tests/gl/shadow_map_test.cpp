@@ -14,11 +14,13 @@
 #include <furtest/test_support.hpp>
 
 #include <fur/image/image_metrics.hpp>
+#include <fur/lighting/stage.hpp>
 #include <fur/mesh/fur_parts.hpp>
 #include <fur/mesh/gltf_import.hpp>
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/fur_scale.hpp>
 #include <fur/render/renderer_diagnostics.hpp>
+#include <fur/render/shell_plan.hpp>
 
 #include <glm/glm.hpp>
 
@@ -46,11 +48,20 @@ fur::Stage oneLight(double azimuth, double elevation, bool shadows, double inten
     return s;
 }
 
-// The default stage with its key light casting.
+// The default stage: its key light casts.
 fur::Stage keyShadowed()
 {
     fur::Stage s = fur::defaultStage();
-    s.lights[0].shadows = true;
+    EXPECT_TRUE(s.lights[0].shadows);
+    return s;
+}
+
+// The default stage, no light casting.
+fur::Stage noneCasting()
+{
+    fur::Stage s = fur::defaultStage();
+    for (fur::DirectionalLight& light : s.lights)
+        light.shadows = false;
     return s;
 }
 
@@ -194,6 +205,7 @@ TEST_F(ShadowMaps, TheSphereShadowsItsFarSideAsTheReferenceTraces)
     for (const char* id : {"silky-fur", "velvet-plush"}) {
         const fur::Preset p = *fur::findBuiltinPreset(id);
         load(p, sphere);
+        // The default stage's key light casts.
         fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
         f.stage = keyShadowed();
         // From the side and a little behind: much of the visible fur is beyond the terminator.
@@ -242,6 +254,7 @@ TEST_F(ShadowMaps, FramesWithoutAShadowedLightOrLitFurPayNothing)
     // under a casting stage: nothing of it at all.
     const fur::Mesh sphere = fur::makeUvSphere();
     fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[0]);
+    f.stage = noneCasting();
     load(*fur::findBuiltinPreset("silky-fur"), sphere);
     fur::FrameStats stats;
     const fur::Image lit = render(f, 96, 96, &stats);
@@ -252,7 +265,6 @@ TEST_F(ShadowMaps, FramesWithoutAShadowedLightOrLitFurPayNothing)
     EXPECT_EQ(fur::uploadCounts(*m_renderer).shadowMaps, 0);
 
     load(*fur::findBuiltinPreset("leopard"), sphere);
-    f.stage = fur::defaultStage();
     const fur::Image unlit = render(f, 96, 96);
     f.stage = keyShadowed();
     EXPECT_EQ(furtest::maxAbsDifference(unlit, render(f, 96, 96, &stats)), 0.0);
@@ -310,4 +322,35 @@ TEST(ShadowViews, TheViewHoldsTheBoundsWithTheFiltersMarginAndLooksAlongTheLight
         const glm::dvec3 d = glm::dvec3(v.fromWorld * glm::dvec4(glm::dvec3(0.5) + across, 1.0));
         EXPECT_NEAR(glm::length(glm::dvec2(d - a)) * size, 1.0 / v.texel, 1e-6);
     }
+}
+
+TEST_F(ShadowMaps, TheMapHoldsTheBodysDepthFromTheLight)
+{
+    // The sphere (radius 25, at the origin) under the default stage, the
+    // key light casting: its map's centre holds the depth of the sphere's
+    // point nearest the light, 25 L, in the view fitted round the sphere's
+    // bounds grown by the fur's reach; its corners nothing (1); the fill
+    // light, not casting, has no map.
+    const fur::Mesh sphere = fur::makeUvSphere();
+    const fur::Preset p = *fur::findBuiltinPreset("silky-fur");
+    load(p, sphere);
+    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[0]);
+    render(f, 96, 96);
+    const int size = 65; // an odd size: a texel at the very centre
+    const fur::Image map = fur::diagnostics(*m_renderer).shadowMap(0, size);
+    ASSERT_EQ(map.width, size);
+    EXPECT_TRUE(fur::diagnostics(*m_renderer).shadowMap(1, size).empty());
+    const glm::dvec3 l =
+        fur::lightDirection(f.stage.lights[0], f.camera.eye, f.camera.target, f.camera.up, glm::dmat3(1.0));
+    const fur::Bounds grown = sphere.bounds().grown(fur::furReach(p, 1.0, f.furScale));
+    const fur::ShadowView view =
+        fur::fitShadowView(grown.transformed(glm::dmat4(glm::dmat3(f.model))), l, fur::kDefaultShadowMapSize);
+    const glm::dvec3 nearest = glm::dvec3(view.fromWorld * glm::dvec4(25.0 * l, 1.0));
+    std::cout << "[ measure  ] the map's centre " << map.at(size / 2, size / 2, 0)
+              << ", the sphere's nearest point " << nearest.z << "\n";
+    // The map's centre is the view's; the nearest point lies there to a texel.
+    EXPECT_NEAR(nearest.x, 0.5, 1e-9);
+    EXPECT_NEAR(map.at(size / 2, size / 2, 0), nearest.z, 2e-3);
+    EXPECT_EQ(map.at(0, 0, 0), 1.0f);
+    EXPECT_EQ(map.at(size - 1, size - 1, 0), 1.0f);
 }

@@ -106,6 +106,7 @@ Stage defaultStage()
         {60.0, 10.0, {0.85, 0.9, 1.0}, 0.35, LightSpace::Camera}, // fill: right
         {170.0, 30.0, {1.0, 1.0, 1.0}, 0.8, LightSpace::Camera},  // rim: behind
     };
+    s.lights[0].shadows = true; // the key light casts the body's shadow; fill and rim do not
     s.ambient.kind = AmbientKind::Hemisphere;
     s.ambient.sky = {0.36, 0.4, 0.46};
     s.ambient.ground = {0.2, 0.18, 0.16};

@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <exception>
+#include <vector>
 
 namespace fur {
 
@@ -47,6 +48,7 @@ FrameStats renderInto(RendererState& state, const FrameParams& params, const std
     } record{state, params, callerTarget};
 
     FrameStats stats;
+    state.lastShadows = {}; // a frame drawing no shadow pass has none
     beginTarget(params, target);
     // Behind everything, drawn even where the fur is out of view.
     if (showsBackdrop(state.preset, params, target, state.mesh.has_value()))
@@ -298,6 +300,44 @@ void RendererDiagnostics::setCountShellFragments(bool count)
 void RendererDiagnostics::setSeparateShellDraws(bool separate)
 {
     m_renderer.m_state->separateDraws = separate;
+}
+
+Image RendererDiagnostics::shadowMap(int light, int size) const
+{
+    const RendererState& d = *m_renderer.m_state;
+    if (light < 0 || light >= kMaxStageLights || size <= 0)
+        return {};
+    const int layer = d.lastShadows.lights[std::size_t(light)].layer;
+    if (layer < 0 || layer >= d.shadowMaps.count || d.shadowMaps.size != d.lastShadows.size)
+        return {};
+    const gl::StateGuard guard;
+    // Blitted (nearest) into a depth texture of the asked size, then read.
+    glActiveTexture(GL_TEXTURE0);
+    const gl::Texture small = gl::createTexture();
+    glBindTexture(GL_TEXTURE_2D, small.id());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, size, size, 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+                 nullptr);
+    const gl::Framebuffer fbo = gl::createFramebuffer();
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo.id());
+    glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, small.id(), 0);
+    glDrawBuffer(GL_NONE);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, d.shadowMaps.layers[std::size_t(layer)].id());
+    glDisable(GL_SCISSOR_TEST);
+    const int full = d.shadowMaps.size;
+    glBlitFramebuffer(0, 0, full, full, 0, 0, size, size, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.id());
+    glReadBuffer(GL_NONE);
+    GLint pack = 4;
+    glGetIntegerv(GL_PACK_ALIGNMENT, &pack);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    std::vector<float> texels(std::size_t(size) * std::size_t(size));
+    glReadPixels(0, 0, size, size, GL_DEPTH_COMPONENT, GL_FLOAT, texels.data());
+    glPixelStorei(GL_PACK_ALIGNMENT, pack);
+    Image image(size, size, 1);
+    for (int y = 0; y < size; ++y) // GL's rows are bottom-up
+        for (int x = 0; x < size; ++x)
+            image.at(x, y, 0) = texels[std::size_t(size - 1 - y) * std::size_t(size) + std::size_t(x)];
+    return image;
 }
 
 UploadCounts uploadCounts(const Renderer& renderer)

@@ -10,6 +10,7 @@
 #include "render/gl/prefiltered_layers.hpp"
 #include "render/gl/shell_programs.hpp"
 #include "render/gl/uniform_blocks.hpp"
+#include "render/passes/shadow_views.hpp"
 
 #include <fur/material/material_textures.hpp>
 #include <fur/preset/preset.hpp>
@@ -116,6 +117,7 @@ struct RendererState {
         int count = 0;
     };
     ShadowMaps shadowMaps;
+    FrameShadows lastShadows; // the last frame's (RendererDiagnostics::shadowMap)
 
     // Uploads the changed slots and material colours; a failure leaves the
     // previous set.

@@ -91,8 +91,9 @@ struct Stage {
     bool operator==(const Stage&) const = default;
 };
 
-// Key light from the upper front left, fill from the right, rim from
-// behind, all fixed to the camera; a soft hemisphere.
+// Key light from the upper front left (casting the body's shadow), fill
+// from the right, rim from behind, all fixed to the camera; a soft
+// hemisphere.
 Stage defaultStage();
 
 // The stage's own axes in the scene (docs/shading.md, "The stage's frame"),

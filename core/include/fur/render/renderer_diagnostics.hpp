@@ -4,6 +4,7 @@
 // skipping saves, and the upload counters. Not for drawing: a host that only
 // shows fur needs fur/render/renderer.hpp alone.
 
+#include <fur/image/image.hpp>
 #include <fur/render/renderer.hpp>
 
 #include <cstddef>
@@ -109,6 +110,13 @@ public:
     // back at the end of the frame, so it stalls the pipeline):
     // FrameStats::shellFragments.
     void setCountShellFragments(bool count);
+    // The last frame's body shadow map of the stage's light `light`
+    // (docs/shading.md, "Shadows cast by the body"), for a person to look
+    // at: its depth from the light, 0 at the light's end of the map, 1 at
+    // the far end and where nothing casts; `size` texels square (each the
+    // map's texel nearest its centre), one channel, the first row the map's
+    // top. Empty where that light cast nothing in the last frame drawn.
+    Image shadowMap(int light, int size = 256) const;
 
 private:
     Renderer& m_renderer;

@@ -45,6 +45,7 @@ void allocateShadowMaps(RendererState::ShadowMaps& maps, int size, int count)
 void ShadowPass::draw(FrameStats& stats) const
 {
     const FrameShadows& shadows = m_frame.shadows;
+    m_state.lastShadows = shadows;
     if (shadows.maps == 0)
         return;
     RendererState::ShadowMaps& maps = m_state.shadowMaps;
