@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <memory>
 
@@ -207,13 +208,15 @@ LitComparison litComparison(Bench& bench, const fur::Preset& preset, const std::
     return c;
 }
 
-// The preset lit (as litComparison lights it) at its authored count in
-// one view without and with self-shadowing (ShadowComparison); under
-// one light, the self-shadowed frame against the CPU reference.
-ShadowComparison selfShadowComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
-                                      fur::FrameParams frame, const fur::Mesh& mesh, int width, int height)
+// The preset lit (as litComparison lights it, the body's shadow off) at its
+// authored count in one view, then as `shadow` shadows it, timed in turn
+// (ShadowComparison); under one light, the shadowed frame against the CPU
+// reference (light through the fur traced in 64 steps a light, the body's
+// shadow through the mesh: one light keeps the bench's time).
+ShadowComparison shadowComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
+                                  fur::FrameParams frame, const fur::Mesh& mesh, int width, int height,
+                                  const std::function<void(fur::Preset&, fur::FrameParams&)>& shadow)
 {
-    // The body's shadow off: this compares the shading alone (bodyShadowComparison times the shadow).
     for (fur::DirectionalLight& light : frame.stage.lights)
         light.shadows = false;
     ShadowComparison c;
@@ -224,54 +227,42 @@ ShadowComparison selfShadowComparison(Bench& bench, const fur::Preset& preset, c
     if (!lit.shading.lit())
         lit.shading = fur::findBuiltinPreset("silky-fur")->shading;
     lit.shading.selfShadow = 0.0;
-    fur::Preset shadowed = lit;
-    shadowed.shading.selfShadow = 1.0;
-    shadowed.shading.selfShadowDensity = 4.0;
     frame.shellCount = 0;
-    const Alternated timed = alternated(bench, lit, frame, shadowed, frame);
+    fur::Preset shadowed = lit;
+    fur::FrameParams shadowedFrame = frame;
+    shadow(shadowed, shadowedFrame);
+    const Alternated timed = alternated(bench, lit, frame, shadowed, shadowedFrame);
     c.litMs = timed.firstMs;
     c.shadowedMs = timed.secondMs;
-    // The reference traces each light's path in 64 steps: checked under one
-    // light only, which keeps the bench's time.
     if (c.lights == 1) {
         const fur::MaterialTextures textures = fur::loadMaterialTextures(shadowed.textures, "");
-        c.psnrCpu = fur::compareImages(timed.second,
-                                       fur::renderReference(shadowed, mesh, textures, frame, width, height))
+        c.psnrCpu = fur::compareImages(timed.second, fur::renderReference(shadowed, mesh, textures,
+                                                                          shadowedFrame, width, height))
                         .psnr;
     }
     bench.renderer().setPreset(preset);
     return c;
 }
 
-// The preset lit (as litComparison lights it) at its authored count in one
-// view, the stage's key light casting no shadow and casting the body's
-// (ShadowComparison); under one light, the shadowed frame against the CPU
-// reference's ray trace.
-ShadowComparison bodyShadowComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
-                                      fur::FrameParams frame, const fur::Mesh& mesh, int width, int height)
+// Light through the fur at strength 1, density 4.
+ShadowComparison selfShadowComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
+                                      const fur::FrameParams& frame, const fur::Mesh& mesh, int width,
+                                      int height)
 {
-    ShadowComparison c;
-    c.preset = preset.name;
-    c.distance = distance;
-    c.lights = int(frame.stage.lights.size());
-    fur::Preset lit = preset;
-    if (!lit.shading.lit())
-        lit.shading = fur::findBuiltinPreset("silky-fur")->shading;
-    frame.shellCount = 0;
-    frame.stage.lights[0].shadows = false;
-    fur::FrameParams shadowed = frame;
-    shadowed.stage.lights[0].shadows = true;
-    const Alternated timed = alternated(bench, lit, frame, lit, shadowed);
-    c.litMs = timed.firstMs;
-    c.shadowedMs = timed.secondMs;
-    if (c.lights == 1) {
-        const fur::MaterialTextures textures = fur::loadMaterialTextures(lit.textures, "");
-        c.psnrCpu = fur::compareImages(timed.second,
-                                       fur::renderReference(lit, mesh, textures, shadowed, width, height))
-                        .psnr;
-    }
-    bench.renderer().setPreset(preset);
-    return c;
+    return shadowComparison(bench, preset, distance, frame, mesh, width, height,
+                            [](fur::Preset& p, fur::FrameParams&) {
+                                p.shading.selfShadow = 1.0;
+                                p.shading.selfShadowDensity = 4.0;
+                            });
+}
+
+// The stage's key light casting the body's shadow.
+ShadowComparison bodyShadowComparison(Bench& bench, const fur::Preset& preset, const std::string& distance,
+                                      const fur::FrameParams& frame, const fur::Mesh& mesh, int width,
+                                      int height)
+{
+    return shadowComparison(bench, preset, distance, frame, mesh, width, height,
+                            [](fur::Preset&, fur::FrameParams& f) { f.stage.lights[0].shadows = true; });
 }
 
 // The preset at its authored count with and without fins in one view

@@ -105,11 +105,8 @@ protected:
         std::cout << "[ fur-psnr ] " << name << ": " << fd.within.psnr << " dB, p99.9 " << fd.p999 * 255.0
                   << "/255, " << share * 100.0 << " % over 12/255, " << fd.pixels << " px\n";
         const bool match = fd.within.psnr >= fur::kReferenceFurMatchDb && share <= 0.005 && fd.pixels > 500;
-        if (!match || std::getenv("FUR_SAVE_TEST_IMAGES")) {
-            save(gpu, name + "-gpu");
-            save(cpu, name + "-cpu");
-            save(fur::differenceImage(gpu, cpu, 8.0), name + "-diff");
-        }
+        if (!match || std::getenv("FUR_SAVE_TEST_IMAGES"))
+            saveComparison(gpu, cpu, name);
         if (match)
             return ::testing::AssertionSuccess();
         return ::testing::AssertionFailure()

@@ -119,11 +119,8 @@ double GlTest::compareWithReference(const fur::Preset& preset, const fur::Mesh& 
               << "/255, " << fd.pixels << " px\n";
     const bool match = fd.within.psnr >= fur::kReferenceFurMatchDb &&
                        fd.p999 <= fur::kReferenceFurMatchP999 && fd.pixels > 500;
-    if (!match || std::getenv("FUR_SAVE_TEST_IMAGES")) {
-        save(gpu, name + "-gpu");
-        save(cpu, name + "-cpu");
-        save(fur::differenceImage(gpu, cpu, 8.0), name + "-diff");
-    }
+    if (!match || std::getenv("FUR_SAVE_TEST_IMAGES"))
+        saveComparison(gpu, cpu, name);
     if (match)
         return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure()
@@ -152,6 +149,13 @@ double GlTest::compareWithReference(const fur::Preset& preset, const fur::Mesh& 
             return ::testing::AssertionFailure() << frame << ": not skinned (" << stats.variant << ")";
     }
     return ::testing::AssertionSuccess();
+}
+
+void GlTest::saveComparison(const fur::Image& gpu, const fur::Image& cpu, const std::string& name)
+{
+    save(gpu, name + "-gpu");
+    save(cpu, name + "-cpu");
+    save(fur::differenceImage(gpu, cpu, 8.0), name + "-diff");
 }
 
 std::string GlTest::save(const fur::Image& image, const std::string& name)

@@ -73,6 +73,9 @@ protected:
     // Saves the image to the test output folder for a person to look at
     // when a comparison fails; returns the path.
     static std::string save(const fur::Image& image, const std::string& name);
+    // The GPU's and the reference's frames and their difference (x 8),
+    // named name-gpu, name-cpu and name-diff.
+    static void saveComparison(const fur::Image& gpu, const fur::Image& cpu, const std::string& name);
 
     static std::unique_ptr<fur::OffscreenContext> s_context;
     std::unique_ptr<fur::Renderer> m_renderer;
