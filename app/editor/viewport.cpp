@@ -126,44 +126,44 @@ private:
         painter.setBrush(Qt::NoBrush);
     }
 
-    // The map view in the bottom left corner, framed, named above it.
-    void paintMapInset(QPainter& painter) const
+    // A picture framed at `at`, named above it: the map view, the shadow map.
+    static void paintFramed(QPainter& painter, const QImage& picture, const QRect& at, const QString& name,
+                            int captionWidth)
     {
-        const QImage& picture = m_viewport->mapInsetPicture();
-        if (picture.isNull())
-            return;
-        const QRect at(8, height() - 8 - picture.height(), picture.width(), picture.height());
         painter.drawImage(at, picture);
         painter.setBrush(Qt::NoBrush);
         painter.setPen(QPen(QColor(0, 0, 0, 200), 2.0));
         painter.drawRect(at.adjusted(-1, -1, 1, 1));
-        const QString name = m_viewport->mapInset() == MapInset::Length ? tr("Length map (mesh UVs)")
-                                                                        : tr("Direction map (mesh UVs)");
-        const QRect caption(at.left(), at.top() - 20, at.width() + 80, 18);
+        const QRect caption(at.left(), at.top() - 20, captionWidth, 18);
         painter.setPen(QColor(0, 0, 0, 200));
         painter.drawText(caption.translated(1, 1), Qt::AlignLeft | Qt::AlignVCenter, name);
         painter.setPen(QColor(255, 255, 255, 230));
         painter.drawText(caption, Qt::AlignLeft | Qt::AlignVCenter, name);
     }
 
-    // The shadow map view in the bottom right corner, framed, named above it.
+    // The map view in the bottom left corner.
+    void paintMapInset(QPainter& painter) const
+    {
+        const QImage& picture = m_viewport->mapInsetPicture();
+        if (picture.isNull())
+            return;
+        const QString name = m_viewport->mapInset() == MapInset::Length ? tr("Length map (mesh UVs)")
+                                                                        : tr("Direction map (mesh UVs)");
+        paintFramed(painter, picture,
+                    QRect(8, height() - 8 - picture.height(), picture.width(), picture.height()), name,
+                    picture.width() + 80);
+    }
+
+    // The shadow map view in the bottom right corner.
     void paintShadowMap(QPainter& painter) const
     {
         const QImage& picture = m_viewport->shadowMapPicture();
         if (picture.isNull())
             return;
-        const QRect at(width() - 8 - picture.width(), height() - 8 - picture.height(), picture.width(),
-                       picture.height());
-        painter.drawImage(at, picture);
-        painter.setBrush(Qt::NoBrush);
-        painter.setPen(QPen(QColor(0, 0, 0, 200), 2.0));
-        painter.drawRect(at.adjusted(-1, -1, 1, 1));
-        const QString name = tr("Shadow map, light %1").arg(m_viewport->shadowMapLight() + 1);
-        const QRect caption(at.left(), at.top() - 20, at.width(), 18);
-        painter.setPen(QColor(0, 0, 0, 200));
-        painter.drawText(caption.translated(1, 1), Qt::AlignLeft | Qt::AlignVCenter, name);
-        painter.setPen(QColor(255, 255, 255, 230));
-        painter.drawText(caption, Qt::AlignLeft | Qt::AlignVCenter, name);
+        paintFramed(painter, picture,
+                    QRect(width() - 8 - picture.width(), height() - 8 - picture.height(), picture.width(),
+                          picture.height()),
+                    tr("Shadow map, light %1").arg(m_viewport->shadowMapLight() + 1), picture.width());
     }
 
     Viewport* m_viewport;

@@ -2,6 +2,7 @@
 
 #include <fur/base/error.hpp>
 #include <fur/render/hidden_shells.hpp>
+#include <fur/render/renderer.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -225,10 +226,8 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
         const Bounds grown = posedBounds.grown(furReach(preset, state.maxima().length, params.furScale));
         const glm::dmat4 turn =
             glm::dmat4(glm::dmat3(params.model)) * glm::translate(glm::dmat4(1.0), -mesh.origin);
-        GLint largest = 0;
-        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &largest);
         setup.shadows =
-            frameShadows(params, true, grown.transformed(turn), stageFrame(mesh.up), int(largest));
+            frameShadows(params, grown.transformed(turn), stageFrame(mesh.up), Renderer::maxTextureSize());
     }
     // A diffuse slot of source "mesh": each run of one material's furred
     // triangles with that material's colour (its own draws, shells and

@@ -42,11 +42,11 @@ ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLig
     return view;
 }
 
-FrameShadows frameShadows(const FrameParams& params, bool lit, const Bounds& worldBounds,
-                          const glm::dmat3& stage, int largestSize)
+FrameShadows frameShadows(const FrameParams& params, const Bounds& worldBounds, const glm::dmat3& stage,
+                          int largestSize)
 {
     FrameShadows shadows;
-    if (!lit || worldBounds.empty())
+    if (worldBounds.empty())
         return shadows;
     // A Stage made in code is not checked as a file is: kept to what a file
     // allows and the GPU holds.

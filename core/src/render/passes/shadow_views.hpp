@@ -46,13 +46,13 @@ struct FrameShadows {
     int size = 0;    // texels on a side
 };
 
-// The frame's shadowed lights and their views: none unless `lit`, else
-// each of the stage's lights (at most kMaxStageLights) that casts shadows,
+// A lit frame's shadowed lights and their views: each of the stage's
+// lights (at most kMaxStageLights) that casts shadows,
 // towards it as the lighting places it (the view of `params.camera`, the
 // stage frame `stage`), round `worldBounds` (from the mesh origin), on maps
 // of the stage's size kept within its limits and `largestSize` (the GPU's
 // largest texture).
-FrameShadows frameShadows(const FrameParams& params, bool lit, const Bounds& worldBounds,
-                          const glm::dmat3& stage, int largestSize);
+FrameShadows frameShadows(const FrameParams& params, const Bounds& worldBounds, const glm::dmat3& stage,
+                          int largestSize);
 
 } // namespace fur
