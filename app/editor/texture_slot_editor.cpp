@@ -99,9 +99,27 @@ TextureSlotEditor::TextureSlotEditor(const QString& slotName, fur::TextureUse us
     auto* clear = new QPushButton(tr("Clear"), this);
 
     auto* top = new QGridLayout;
-    top->addWidget(m_thumbnail, 0, 0, 2, 1);
+    top->addWidget(m_thumbnail, 0, 0, 3, 1);
     top->addWidget(m_kind, 0, 1);
     top->addWidget(clear, 1, 1, Qt::AlignLeft);
+    if (use == fur::TextureUse::Diffuse) {
+        // What a lit preset decodes the colours from (docs/shading.md,
+        // "Linear light"); unlit presets show the values as they are.
+        m_colourSpace = new QComboBox(this);
+        m_colourSpace->setObjectName(QStringLiteral("colourSpace"));
+        m_colourSpace->addItem(tr("sRGB colours"), int(fur::ColourSpace::Srgb));
+        m_colourSpace->addItem(tr("Linear values"), int(fur::ColourSpace::Linear));
+        m_colourSpace->setToolTip(
+            tr("How a lit preset reads this image: as sRGB-encoded colours (painted "
+               "textures, photos) decoded to linear light, or as linear values. An HDR "
+               "image is linear either way; unlit presets use the values as they are."));
+        top->addWidget(m_colourSpace, 2, 1);
+        connect(m_colourSpace, &QComboBox::activated, this, [this] {
+            fur::TextureSlot s = m_slot;
+            s.colourSpace = fur::ColourSpace(m_colourSpace->currentData().toInt());
+            edit(s);
+        });
+    }
 
     // File page: path, browse, channel (masks).
     auto* fileLayout = new QFormLayout(m_filePage);
@@ -223,6 +241,8 @@ void TextureSlotEditor::chooseFile(const QString& path)
         s.file = fur::makePresetRelativePath(s.file, m_presetPath.toStdString());
     if (m_slot.kind == fur::TextureSlot::Kind::File)
         s.channel = m_slot.channel;
+    if (m_slot.kind == fur::TextureSlot::Kind::File || m_slot.kind == fur::TextureSlot::Kind::Generator)
+        s.colourSpace = m_slot.colourSpace; // another image of the same kind
     edit(s);
 }
 
@@ -244,6 +264,12 @@ void TextureSlotEditor::showSlot()
     {
         const QSignalBlocker block(m_channel);
         m_channel->setCurrentIndex(m_channel->findData(int(m_slot.channel)));
+    }
+    if (m_colourSpace) {
+        const QSignalBlocker block(m_colourSpace);
+        m_colourSpace->setCurrentIndex(m_colourSpace->findData(int(m_slot.colourSpace)));
+        m_colourSpace->setVisible(m_slot.kind == fur::TextureSlot::Kind::File ||
+                                  m_slot.kind == fur::TextureSlot::Kind::Generator);
     }
     if (m_slot.kind != fur::TextureSlot::Kind::Generator)
         return;

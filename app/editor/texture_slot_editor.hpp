@@ -3,7 +3,7 @@
 // renderer gets, the kind (none, file, generator; for the diffuse also the
 // mesh's own colour), a file picker with
 // drag-and-drop, the mask channel, and a generator with its seed, size and
-// parameters.
+// parameters; for the diffuse the colour space lit presets decode it from.
 #include <fur/preset/preset.hpp>
 
 #include <QWidget>
@@ -45,6 +45,7 @@ public:
     static bool isImageFile(const QString& path);
 
     QComboBox* kindBox() const { return m_kind; }
+    QComboBox* colourSpaceBox() const { return m_colourSpace; } // the diffuse's; null for data slots
     QComboBox* generatorBox() const { return m_generator; }
     QSpinBox* seedBox() const { return m_seed; }
     // Picks `path` as a file slot, exactly as the file dialog or a drop would.
@@ -71,6 +72,7 @@ private:
 
     QLabel* m_thumbnail;
     QComboBox* m_kind;
+    QComboBox* m_colourSpace = nullptr;
     QWidget* m_filePage;
     QLineEdit* m_file;
     QComboBox* m_channel;

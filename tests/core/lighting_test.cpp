@@ -194,7 +194,7 @@ TEST(StageFile, AnEnvironmentIsReadRelativeToTheStageFile)
     const fur::Stage stage = fur::loadStageFile(dir.file("stage.json"));
     EXPECT_EQ(stage.ambient.kind, fur::AmbientKind::Environment);
     // The constant environment's value times the intensity (quadrature: see above).
-    expectNear(stage.ambient.irradiance(glm::dmat3(1.0)).evaluate({0, 0, 1}), {1.0, 0.5, 4.0}, 4e-3);
+    expectNear(stage.ambient.irradiance(glm::dmat3(1.0), false).evaluate({0, 0, 1}), {1.0, 0.5, 4.0}, 4e-3);
     // Writing it keeps the file as written (relative), not the coefficients.
     EXPECT_THAT(fur::stageToJson(stage), HasSubstr("\"file\": \"sky.exr\""));
 }
@@ -376,12 +376,12 @@ TEST(EnvironmentRotation, TurnedCoefficientsLightAsTheEnvironmentTurnedBack)
     ambient.kind = fur::AmbientKind::Environment;
     ambient.environment = sh;
     ambient.rotationDegrees = 30.0;
-    expectNear(ambient.irradiance(glm::dmat3(1.0)).evaluate({0.6, 0.0, 0.8}),
+    expectNear(ambient.irradiance(glm::dmat3(1.0), false).evaluate({0.6, 0.0, 0.8}),
                sh.rotated(fur::turnAboutUp(30.0)).evaluate({0.6, 0.0, 0.8}), 1e-15);
     fur::Ambient hemisphere = fur::defaultStage().ambient;
-    const glm::dvec3 before = hemisphere.irradiance(glm::dmat3(1.0)).evaluate({0.6, 0.0, 0.8});
+    const glm::dvec3 before = hemisphere.irradiance(glm::dmat3(1.0), false).evaluate({0.6, 0.0, 0.8});
     hemisphere.rotationDegrees = 75.0;
-    expectNear(hemisphere.irradiance(glm::dmat3(1.0)).evaluate({0.6, 0.0, 0.8}), before, 1e-15);
+    expectNear(hemisphere.irradiance(glm::dmat3(1.0), false).evaluate({0.6, 0.0, 0.8}), before, 1e-15);
 }
 
 TEST(EnvironmentBackdrop, CoordinatesInvertTheMapsDirections)
@@ -579,8 +579,8 @@ TEST(StageFrame, TheMeshsUpIsTheStagesZAndItsFrontItsX)
     EXPECT_NEAR(back.elevationDegrees, 0.0, 1e-12);
     // The hemisphere's sky faces the mesh's up: a +Y-up scene's top gets the sky.
     const fur::Ambient sky = fur::defaultStage().ambient;
-    expectNear(sky.irradiance(gltf).evaluate({0, 1, 0}), sky.sky, 1e-12);
-    expectNear(sky.irradiance(gltf).evaluate({0, 0, 1}), 0.5 * (sky.sky + sky.ground), 1e-12);
+    expectNear(sky.irradiance(gltf, false).evaluate({0, 1, 0}), sky.sky, 1e-12);
+    expectNear(sky.irradiance(gltf, false).evaluate({0, 0, 1}), 0.5 * (sky.sky + sky.ground), 1e-12);
 }
 
 TEST(EnvironmentRotation, AnyRotationTurnsTheCoefficientsExactly)

@@ -531,6 +531,34 @@ TEST(PresetJson, TheDiffuseSlotCanTakeTheMeshsOwnColourAndOnlyIt)
                 HasSubstr("/textures/diffuse"));
 }
 
+TEST(PresetJson, TheDiffusesColourSpaceIsWrittenOnlyWhenLinearAndOnlyTheDiffuseHasOne)
+{
+    // The default, sRGB, is not written: files from before read and write alike.
+    const std::string plain = fur::builtinPresets().front().json;
+    EXPECT_EQ(plain.find("colourSpace"), std::string::npos);
+    const nlohmann::json linearFile = {{"file", "fur.exr"}, {"channel", "auto"}, {"colourSpace", "linear"}};
+    const fur::Preset p = fur::parsePreset(withValue("/textures/diffuse", linearFile), "linear.json");
+    EXPECT_EQ(p.textures.diffuse.colourSpace, fur::ColourSpace::Linear);
+    EXPECT_EQ(p.textures.diffuse.file, "fur.exr");
+    const std::string text = fur::presetToJson(p);
+    EXPECT_NE(text.find("\"colourSpace\": \"linear\""), std::string::npos);
+    EXPECT_EQ(fur::parsePreset(text, "again.json"), p);
+    const nlohmann::json generated = {
+        {"generator", "leopard"}, {"seed", 3}, {"size", 64}, {"colourSpace", "linear"}};
+    EXPECT_EQ(
+        fur::parsePreset(withValue("/textures/diffuse", generated), "g.json").textures.diffuse.colourSpace,
+        fur::ColourSpace::Linear);
+    // Saying sRGB is allowed and reads as the default.
+    const nlohmann::json srgb = {{"file", "fur.png"}, {"colourSpace", "srgb"}};
+    EXPECT_EQ(fur::parsePreset(withValue("/textures/diffuse", srgb), "s.json").textures.diffuse,
+              fur::TextureSlot::fromFile("fur.png"));
+    // Data slots are never decoded; an unknown space is named.
+    EXPECT_THAT(errorOf(withValue("/textures/alpha", linearFile)),
+                AllOf(HasSubstr("/textures/alpha/colourSpace"), HasSubstr("data slot")));
+    EXPECT_THAT(errorOf(withValue("/textures/diffuse", {{"file", "a.png"}, {"colourSpace", "adobe"}})),
+                AllOf(HasSubstr("/textures/diffuse/colourSpace"), HasSubstr("srgb")));
+}
+
 TEST(PresetJson, TheLengthMapSpaceIsWrittenOnlyWhenItIsTheMesh)
 {
     fur::Preset p = fur::defaultPreset();

@@ -1,6 +1,9 @@
 // The lit frame's tone curve (fur/lighting/tone_mapping.hpp) worked by hand,
-// and its inverse, which clears a graded frame to the user's background.
+// and its inverse, which clears a graded frame to the user's background;
+// the sRGB curve of linear light.
 
+#include <fur/image/colour_space.hpp>
+#include <fur/lighting/stage.hpp>
 #include <fur/lighting/tone_mapping.hpp>
 
 #include <gtest/gtest.h>
@@ -36,4 +39,44 @@ TEST(ToneMapping, TheInverseGivesBackEveryValueInZeroToOne)
             EXPECT_GE(x, 0.0);
             EXPECT_NEAR(fur::toneMapped(x, curve), y, 1e-12) << k;
         }
+}
+
+// The sRGB curve (fur/image/colour_space.hpp) that linear light decodes and
+// encodes by, at values worked by hand from IEC 61966-2-1.
+TEST(ColourSpace, TheSrgbCurveWorkedByHand)
+{
+    EXPECT_EQ(fur::srgbToLinear(0.0), 0.0);
+    EXPECT_NEAR(fur::srgbToLinear(1.0), 1.0, 1e-15);
+    // ((0.5 + 0.055) / 1.055)^2.4 = 0.526066^2.4 = exp(2.4 x -0.642326)
+    EXPECT_NEAR(fur::srgbToLinear(0.5), 0.214041, 1e-6);
+    // The linear segment: 0.02 / 12.92; the two pieces meet at the knee.
+    EXPECT_NEAR(fur::srgbToLinear(0.02), 0.02 / 12.92, 1e-15);
+    EXPECT_NEAR(fur::srgbToLinear(0.04045), 0.0031308, 1e-7);
+    EXPECT_NEAR(fur::linearToSrgb(0.0031308), 0.04045, 1e-6);
+    // Above 1 the curve goes on (a brightening ramp stop): (1.255 / 1.055)^2.4.
+    EXPECT_NEAR(fur::srgbToLinear(1.2), 1.516837, 1e-6);
+    EXPECT_EQ(fur::srgbToLinear(-0.5), 0.0);
+    // Encoding clamps to [0, 1] and undoes the decode.
+    EXPECT_NEAR(fur::linearToSrgb(2.0), 1.0, 1e-12);
+    EXPECT_EQ(fur::linearToSrgb(-1.0), 0.0);
+    for (int k = 0; k <= 255; ++k)
+        EXPECT_NEAR(fur::linearToSrgb(fur::srgbToLinear(k / 255.0)), k / 255.0, 1e-12) << k;
+    // Alpha is coverage, not colour.
+    EXPECT_EQ(fur::srgbToLinear(glm::dvec4(0.5, 0.5, 0.5, 0.5)).a, 0.5);
+}
+
+// A lit frame's hemisphere in linear light: its colours decoded (the SH of
+// a hemisphere gives the sky exactly straight up).
+TEST(ColourSpace, TheHemisphereIsDecodedForLinearLight)
+{
+    fur::Ambient a;
+    a.kind = fur::AmbientKind::Hemisphere;
+    a.sky = glm::dvec3(0.5, 1.0, 0.0);
+    a.ground = glm::dvec3(0.2);
+    const glm::dvec3 up = a.irradiance(glm::dmat3(1.0), true).evaluate({0.0, 0.0, 1.0});
+    EXPECT_NEAR(up.r, 0.214041, 1e-6);
+    EXPECT_NEAR(up.g, 1.0, 1e-9);
+    EXPECT_NEAR(up.b, 0.0, 1e-9);
+    const glm::dvec3 stored = a.irradiance(glm::dmat3(1.0), false).evaluate({0.0, 0.0, 1.0});
+    EXPECT_NEAR(stored.r, 0.5, 1e-9);
 }

@@ -356,6 +356,30 @@ private slots:
             [](const fur::Preset& p) { return p.textures.diffuse.kind == fur::TextureSlot::Kind::None; });
     }
 
+    void theDiffusesColourSpaceIsAControlWithUndo()
+    {
+        // Only the colour slot has one, shown for a file or a generator; a
+        // lit preset decodes by it (an unlit one draws the same either way).
+        QVERIFY(f.window().controller().newFromBuiltin("silky-fur"));
+        furstudio::TextureSlotEditor* diffuse = panel().slotEditor("textures.diffuse");
+        QVERIFY(panel().slotEditor("textures.alpha")->colourSpaceBox() == nullptr);
+        QComboBox* space = diffuse->colourSpaceBox();
+        QVERIFY(space != nullptr);
+        QCOMPARE(f.document().preset().textures.diffuse.kind, fur::TextureSlot::Kind::Generator);
+        QVERIFY(space->isVisibleTo(diffuse));
+        QCOMPARE(space->currentText(), QString("sRGB colours"));
+        checkUndoableChange(
+            [&] {
+                space->setCurrentIndex(space->findData(int(fur::ColourSpace::Linear)));
+                emit space->activated(space->currentIndex());
+            },
+            [](const fur::Preset& p) { return p.textures.diffuse.colourSpace == fur::ColourSpace::Linear; });
+        QComboBox* kind = diffuse->kindBox();
+        kind->setCurrentIndex(kind->findText("Mesh colour"));
+        emit kind->activated(kind->currentIndex());
+        QVERIFY(!space->isVisibleTo(diffuse)); // a mesh's colours follow glTF's rules
+    }
+
     void textureFilePickedAndReloadedWhenItChanges()
     {
         // A red 8x8 diffuse map, picked through the slot's file dialog.

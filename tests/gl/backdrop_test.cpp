@@ -5,6 +5,7 @@
 
 #include <furtest/gl_fixture.hpp>
 
+#include <fur/image/colour_space.hpp>
 #include <fur/image/image_metrics.hpp>
 #include <fur/lighting/stage.hpp>
 #include <fur/lighting/stage_io.hpp>
@@ -47,6 +48,7 @@ fur::Stage environmentStage(const fur::Image& env, fur::Backdrop backdrop, doubl
     s.ambient.kind = fur::AmbientKind::Environment;
     s.ambient.environmentFile = "made-by-the-test.exr";
     s.ambient.environment = fur::irradianceFromEquirectangular(env);
+    s.ambient.environmentLinear = s.ambient.environment; // radiance, linear already
     s.ambient.picture = std::make_shared<const fur::EnvironmentPicture>(fur::environmentPicture(env));
     s.ambient.rotationDegrees = rotation;
     s.ambient.intensity = 0.8;
@@ -88,9 +90,10 @@ TEST_F(GlTest, TheBackdropShowsWhereEachRayPointsTurnedByTheRotation)
                 green += image.at(x, y, 1) / 4.0;
                 blue += image.at(x, y, 2) / 4.0;
             }
-        EXPECT_NEAR(red, 0.8 * u, 2.0 / 255.0);
-        EXPECT_NEAR(green, 0.8 * v, 2.0 / 255.0);
-        EXPECT_NEAR(blue, 0.8 * 0.25, 1.0 / 255.0);
+        // Lit fur's frame is in linear light: the radiance shows encoded.
+        EXPECT_NEAR(red, fur::linearToSrgb(0.8 * u), 2.0 / 255.0);
+        EXPECT_NEAR(green, fur::linearToSrgb(0.8 * v), 2.0 / 255.0);
+        EXPECT_NEAR(blue, fur::linearToSrgb(0.8 * 0.25), 1.0 / 255.0);
     }
 }
 
@@ -217,13 +220,13 @@ TEST_F(GlTest, OnAYUpMeshTheSkyIsAboveAndTheLightAsTheReferenceLightsIt)
                 sum += im.at(x, y, channel) / 4.0;
         return sum;
     };
-    EXPECT_NEAR(centre(image, 1), 0.8 * 0.5, 2.0 / 255.0);
+    EXPECT_NEAR(centre(image, 1), fur::linearToSrgb(0.8 * 0.5), 2.0 / 255.0); // radiance, encoded
     // Along +X: the stage's +Y (the glTF frame's Y is the world's X),
     // azimuth 90 degrees, a quarter turn clockwise from above: u = 0.75.
     away.camera.target = away.camera.eye + glm::dvec3(300.0, 0.0, 0.0);
     const fur::Image side = render(away, 64, 64);
-    EXPECT_NEAR(centre(side, 0), 0.8 * 0.75, 2.0 / 255.0);
-    EXPECT_NEAR(centre(side, 1), 0.8 * 0.5, 2.0 / 255.0);
+    EXPECT_NEAR(centre(side, 0), fur::linearToSrgb(0.8 * 0.75), 2.0 / 255.0);
+    EXPECT_NEAR(centre(side, 1), fur::linearToSrgb(0.8 * 0.5), 2.0 / 255.0);
 
     fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
     f.camera.up = {0.0, 1.0, 0.0};

@@ -3,6 +3,7 @@
 
 #include <furtest/gl_fixture.hpp>
 
+#include <fur/image/colour_space.hpp>
 #include <fur/image/image_metrics.hpp>
 #include <fur/lighting/stage.hpp>
 #include <fur/reference/reference_renderer.hpp>
@@ -170,6 +171,7 @@ TEST_F(LitFeatures, AnEnvironmentsNineCoefficientsLightAsInTheReference)
     f.stage = fur::Stage{};
     f.stage.ambient.kind = fur::AmbientKind::Environment;
     f.stage.ambient.environment = fur::irradianceFromEquirectangular(env);
+    f.stage.ambient.environmentLinear = f.stage.ambient.environment; // radiance, linear already
     f.stage.ambient.intensity = 1.5;
     fur::Preset p = litLeopard();
     p.shading.occlusion = 0.2;
@@ -297,12 +299,13 @@ TEST_F(LitFeatures, ExposureAndTheFilmicCurveGradeTheLitFrameAsTheReferenceDoes)
     // through: the same value over a white background) a stop down halves
     // every value the brighter frame holds unclipped, and the filmic curve
     // maps those values v to f(v) (dithering: within 2.5/255); the
-    // background comes out as it was.
+    // background comes out as it was. The values are linear light's: each
+    // pixel decoded from sRGB, worked on, encoded again.
     load(silky, sphere);
     fur::FrameStats stats;
     const fur::Image plain = render(f, 200, 200, &stats);
     EXPECT_EQ(stats.variant.find("graded"), std::string::npos) << stats.variant; // ungraded: no variant
-    EXPECT_FALSE(stats.floatBlended);
+    EXPECT_TRUE(stats.floatBlended); // linear light blends in the float target, graded or not
     EXPECT_GT(
         std::count_if(plain.pixels.begin(), plain.pixels.end(), [](float v) { return v >= 254.0f / 255.0f; }),
         50); // the plain frame clips
@@ -338,9 +341,11 @@ TEST_F(LitFeatures, ExposureAndTheFilmicCurveGradeTheLitFrameAsTheReferenceDoes)
                 if (!covered || v >= 254.0 / 255.0)
                     continue; // the background shows through, or clipped: what lies above 1 is not here
                 ++compared;
-                worstHalf = std::max(worstHalf, std::abs(b.at(x, y, k) - v / 2.0));
-                worstCurve = std::max(worstCurve,
-                                      std::abs(c.at(x, y, k) - fur::toneMapped(v, fur::ToneMapping::Filmic)));
+                const double linear = fur::srgbToLinear(v);
+                worstHalf = std::max(worstHalf, std::abs(b.at(x, y, k) - fur::linearToSrgb(linear / 2.0)));
+                worstCurve =
+                    std::max(worstCurve, std::abs(c.at(x, y, k) - fur::linearToSrgb(fur::toneMapped(
+                                                                      linear, fur::ToneMapping::Filmic))));
             }
         }
     std::cout << "[ graded   ] " << compared << " values compared; worst " << worstHalf * 255.0 << ", "

@@ -9,6 +9,7 @@
 #include <furtest/test_meshes.hpp>
 #include <furtest/test_support.hpp>
 
+#include <fur/image/colour_space.hpp>
 #include <fur/mesh/gltf_import.hpp>
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/renderer_diagnostics.hpp>
@@ -56,7 +57,8 @@ TEST_F(SelfShadow, OnAnOpaquePlaneTheOuterShellShowsTheTransmittanceWorkedOutByH
     // the 8 shells shows, at h = 7/8, its path climbing 1/8 of the fur
     // through coverage 1. Wrapped Lambert alone (normalBlend 1, wrap 0), no
     // occlusion, lobes or rim: its colour is intensity x max(n.l, 0) x S,
-    // S = 1 - s (1 - exp(-density x 1/8 / max(n.l, 0.2))).
+    // S = 1 - s (1 - exp(-density x 1/8 / max(n.l, 0.2))), in linear light
+    // (white decodes to 1), shown encoded.
     fur::Preset p = *fur::findBuiltinPreset("lit-moss");
     p.textures.diffuse = fur::TextureSlot{};
     p.textures.alpha = fur::TextureSlot{};
@@ -85,7 +87,8 @@ TEST_F(SelfShadow, OnAnOpaquePlaneTheOuterShellShowsTheTransmittanceWorkedOutByH
         EXPECT_TRUE(hasFeature(stats, "+self-shadow")) << stats.variant;
         const double nl = std::sin(c.elevation * M_PI / 180.0);
         const double transmittance = std::exp(-c.density * 0.125 / std::max(nl, 0.2));
-        const double expected = c.intensity * nl * (1.0 - c.strength * (1.0 - transmittance));
+        const double expected =
+            fur::linearToSrgb(c.intensity * nl * (1.0 - c.strength * (1.0 - transmittance)));
         const double centre = got.at(32, 32, 0);
         std::cout << "[ measure  ] opaque plane, n.l " << nl << ", strength " << c.strength << ": "
                   << centre * 255.0 << "/255, by hand " << expected * 255.0 << "/255\n";

@@ -13,6 +13,7 @@
 #include <furtest/test_meshes.hpp>
 #include <furtest/test_support.hpp>
 
+#include <fur/image/colour_space.hpp>
 #include <fur/image/image_metrics.hpp>
 #include <fur/lighting/stage.hpp>
 #include <fur/mesh/fur_parts.hpp>
@@ -162,7 +163,8 @@ TEST_F(ShadowMaps, ATowersShadowFallsOnItsBareGroundWhereTheLightsRaySays)
     // light past the tower only if its ray, rising 1 in y for 1 in x, is
     // clear of it: from (-1.5, -1.5, 0) it meets the tower's side x = -0.5
     // at y = -0.5 (in shadow: black); from (-1.5, -1.5, 1.2) it passes in
-    // front of the tower (lit: the floor's green 0.5 x cos 45).
+    // front of the tower (lit: the floor's green 0.5 x cos 45, in linear
+    // light: the floor's colour is its glTF factor, linear; shown encoded).
     const fur::ImportedMesh im = fur::importGltf(furtest::writeTowerOnGround(m_dir.file("scene.gltf")));
     const fur::Preset p = *fur::findBuiltinPreset("silky-fur");
     load(p, im.mesh);
@@ -176,7 +178,7 @@ TEST_F(ShadowMaps, ATowersShadowFallsOnItsBareGroundWhereTheLightsRaySays)
     EXPECT_TRUE(hasFeature(stats, "+shadow-map")) << stats.variant;
     const glm::ivec2 shaded = pixelOf(f, {-1.5, -1.5, 0.0}, size, size);
     const glm::ivec2 lit = pixelOf(f, {-1.5, -1.5, 1.2}, size, size);
-    const double litGreen = 0.5 * std::sqrt(0.5);
+    const double litGreen = fur::linearToSrgb(0.5 * std::sqrt(0.5));
     std::cout << "[ measure  ] ground in the tower's shadow: " << gpu.at(shaded.x, shaded.y, 1) * 255.0
               << "/255 (by hand 0), beside it: " << gpu.at(lit.x, lit.y, 1) * 255.0 << "/255 (by hand "
               << litGreen * 255.0 << ")\n";

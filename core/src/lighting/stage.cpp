@@ -1,5 +1,7 @@
 #include <fur/lighting/stage.hpp>
 
+#include <fur/image/colour_space.hpp>
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -46,17 +48,18 @@ bool Ambient::operator==(const Ambient& o) const
     // two reads of one file compare their texels.
     const bool samePicture = picture == o.picture || (picture && o.picture && *picture == *o.picture);
     return kind == o.kind && sky == o.sky && ground == o.ground && environmentFile == o.environmentFile &&
-           environment == o.environment && samePicture && rotationDegrees == o.rotationDegrees &&
-           intensity == o.intensity;
+           environment == o.environment && environmentLinear == o.environmentLinear && samePicture &&
+           rotationDegrees == o.rotationDegrees && intensity == o.intensity;
 }
 
-IrradianceSH Ambient::irradiance(const glm::dmat3& frame) const
+IrradianceSH Ambient::irradiance(const glm::dmat3& frame, bool linear) const
 {
     IrradianceSH sh;
     if (kind == AmbientKind::Hemisphere)
-        sh = irradianceFromHemisphere(sky, ground);
+        sh = linear ? irradianceFromHemisphere(srgbToLinear(sky), srgbToLinear(ground))
+                    : irradianceFromHemisphere(sky, ground);
     else if (kind == AmbientKind::Environment)
-        sh = environment.rotated(turnAboutUp(rotationDegrees));
+        sh = (linear ? environmentLinear : environment).rotated(turnAboutUp(rotationDegrees));
     for (glm::dvec3& c : sh.coefficients)
         c *= intensity;
     return frame == glm::dmat3(1.0) ? sh : sh.rotated(frame);

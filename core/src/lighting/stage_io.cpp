@@ -8,6 +8,8 @@
 #include <fur/image/image_io.hpp>
 #include <fur/lighting/stage_io.hpp>
 
+#include <fur/image/colour_space.hpp>
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -130,9 +132,22 @@ LoadedEnvironment loadEnvironment(const std::string& path)
     if (negative > 0)
         env.warnings.push_back(path + ": " + std::to_string(negative) + " negative values set to 0");
     // The projection from at most kEnvironmentProjectionSize texels wide,
-    // the backdrop from the image as loaded.
+    // the backdrop from the image as loaded. An LDR image holds sRGB-encoded
+    // colours: lit frames (linear light) take it decoded, light and
+    // backdrop alike (the backdrop is only ever drawn behind lit fur); an
+    // unlit preset's bare parts are lit by its values as stored.
     env.irradiance = irradianceFromEquirectangular(downscaledToWidth(radiance, kEnvironmentProjectionSize));
-    env.picture = std::make_shared<const EnvironmentPicture>(environmentPicture(radiance));
+    Image linear = radiance;
+    if (!radiance.highDynamicRange) {
+        for (std::size_t i = 0; i < linear.pixels.size(); ++i)
+            if (linear.channels != 4 || i % 4 != 3)
+                linear.pixels[i] = float(srgbToLinear(double(linear.pixels[i])));
+        env.linearIrradiance =
+            irradianceFromEquirectangular(downscaledToWidth(linear, kEnvironmentProjectionSize));
+    } else {
+        env.linearIrradiance = env.irradiance;
+    }
+    env.picture = std::make_shared<const EnvironmentPicture>(environmentPicture(linear));
     return env;
 }
 
@@ -141,6 +156,7 @@ void useEnvironment(Ambient& ambient, const std::string& file, const LoadedEnvir
     ambient.kind = AmbientKind::Environment;
     ambient.environmentFile = file;
     ambient.environment = loaded.irradiance;
+    ambient.environmentLinear = loaded.linearIrradiance;
     ambient.picture = loaded.picture;
 }
 

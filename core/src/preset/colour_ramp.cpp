@@ -1,5 +1,7 @@
 #include <fur/preset/colour_ramp.hpp>
 
+#include <fur/image/colour_space.hpp>
+
 #include <algorithm>
 
 namespace fur {
@@ -45,6 +47,14 @@ glm::dvec4 ColourRamp::sample(double t) const
 ColourRamp ColourRamp::twoStop(const glm::dvec4& start, const glm::dvec4& end)
 {
     return ColourRamp{{ColourStop{0.0, start}, ColourStop{1.0, end}}, RampInterpolation::Linear};
+}
+
+ColourRamp linearRamp(const ColourRamp& ramp)
+{
+    ColourRamp linear = ramp;
+    for (ColourStop& stop : linear.stops)
+        stop.rgba = srgbToLinear(stop.rgba);
+    return linear;
 }
 
 } // namespace fur

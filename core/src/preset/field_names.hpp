@@ -15,6 +15,7 @@ inline constexpr std::array<std::string_view, 7> kChannels = {"auto",  "red",   
                                                               "alpha", "luminance", "strand"};
 inline constexpr std::array<std::string_view, 2> kShadingModels = {"unlit", "hair"};
 inline constexpr std::array<std::string_view, 2> kProjections = {"uv", "triplanar"};
+inline constexpr std::array<std::string_view, 2> kColourSpaces = {"srgb", "linear"};
 inline constexpr std::array<std::string_view, 3> kSpecularMasks = {"none", "strand", "noise"};
 
 } // namespace fur::field_names

@@ -142,9 +142,12 @@ const PresetField kFields[] = {
     // ---- textures
     {.path = "/textures/diffuse",
      .type = FieldType::Slot,
-     .meaning = "the fur's colour, times the ramp; may be `{\"source\": \"mesh\"}`",
+     .meaning =
+         "the fur's colour, times the ramp; may be `{\"source\": \"mesh\"}`; a file's or a generator's "
+         "`colourSpace`: `srgb` (the default) or `linear`",
      .slot = &TextureSettings::diffuse,
      .meshSourceAllowed = true,
+     .colourSpaceAllowed = true,
      .editor = {.group = "Textures",
                 .label = "Diffuse",
                 .key = "textures.diffuse",

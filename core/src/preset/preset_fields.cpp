@@ -33,6 +33,18 @@ void rangeProblem(std::vector<PresetProblem>& out, std::string path, double v, R
 void slotProblems(std::vector<PresetProblem>& out, const PresetField& field, const TextureSlot& slot)
 {
     const std::string path(field.path);
+    if (slot.colourSpace != ColourSpace::Srgb && slot.colourSpace != ColourSpace::Linear)
+        out.push_back({path + "/colourSpace",
+                       "colour space " + std::to_string(int(slot.colourSpace)) + " is not one of 2"});
+    else if (slot.colourSpace != ColourSpace::Srgb &&
+             (!field.colourSpaceAllowed || slot.kind == TextureSlot::Kind::Mesh ||
+              slot.kind == TextureSlot::Kind::None))
+        out.push_back(
+            {path + "/colourSpace",
+             field.colourSpaceAllowed
+                 ? "only a file's or a generator's colours have a colour space (a mesh's follow glTF)"
+                 : "a data slot (mask, length, direction) is never decoded: only the diffuse has a "
+                   "colour space"});
     switch (slot.kind) {
     case TextureSlot::Kind::None:
         return;

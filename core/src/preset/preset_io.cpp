@@ -80,17 +80,25 @@ TextureSlot readSlot(const Node& n, const PresetField& field)
                         json::describe(source.value()));
         return TextureSlot::fromMesh(); // only where the slot allows it: validatePreset's rule
     }
+    // An empty path, a channel or a colour space the slot refuses:
+    // validatePreset's rules.
+    const auto readColourSpace = [&](TextureSlot& slot) {
+        if (n.has("colourSpace"))
+            slot.colourSpace = static_cast<ColourSpace>(n.child("colourSpace").choice(kColourSpaces));
+    };
     if (n.has("file")) {
-        n.expectObject({"file", "channel"});
-        // An empty path or a channel the slot refuses: validatePreset's rules.
+        n.expectObject({"file", "channel", "colourSpace"});
         TextureSlot slot = TextureSlot::fromFile(n.child("file").string());
         if (n.has("channel"))
             slot.channel = static_cast<MaskChannel>(n.child("channel").choice(kChannels));
+        readColourSpace(slot);
         return slot;
     }
     if (n.has("generator")) {
-        n.expectObject({"generator", "seed", "size", "params"});
-        return TextureSlot::fromGenerator(readGenerator(n));
+        n.expectObject({"generator", "seed", "size", "params", "colourSpace"});
+        TextureSlot slot = TextureSlot::fromGenerator(readGenerator(n));
+        readColourSpace(slot);
+        return slot;
     }
     n.fail(std::string("expected null, {\"file\": ...}") +
            (field.meshSourceAllowed ? ", {\"generator\": ...} or {\"source\": \"mesh\"}"
@@ -252,6 +260,14 @@ Preset readPreset(const Node& root)
 
 // ---- writing -------------------------------------------------------------
 
+// The slot's colour space, written only when it is not the default sRGB.
+Json withColourSpace(Json slot, const TextureSlot& from)
+{
+    if (from.colourSpace != ColourSpace::Srgb)
+        slot["colourSpace"] = kColourSpaces.at(std::size_t(from.colourSpace));
+    return slot;
+}
+
 Json writeSlot(const TextureSlot& slot)
 {
     switch (slot.kind) {
@@ -260,17 +276,19 @@ Json writeSlot(const TextureSlot& slot)
     case TextureSlot::Kind::Mesh:
         return {{"source", "mesh"}};
     case TextureSlot::Kind::File:
-        return {{"file", slot.file}, {"channel", kChannels.at(std::size_t(slot.channel))}};
+        return withColourSpace({{"file", slot.file}, {"channel", kChannels.at(std::size_t(slot.channel))}},
+                               slot);
     case TextureSlot::Kind::Generator: {
         Json params = Json::object();
         for (const auto& [k, v] : slot.generator.numbers)
             params[k] = v;
         for (const auto& [k, c] : slot.generator.colours)
             params[k] = {c[0], c[1], c[2]};
-        return {{"generator", slot.generator.name},
-                {"seed", slot.generator.seed},
-                {"size", slot.generator.size},
-                {"params", params}};
+        return withColourSpace({{"generator", slot.generator.name},
+                                {"seed", slot.generator.seed},
+                                {"size", slot.generator.size},
+                                {"params", params}},
+                               slot);
     }
     }
     return nullptr;

@@ -1,5 +1,7 @@
 #include "reference/reference_lighting.hpp"
 
+#include "reference/reference_colour.hpp"
+
 #include "reference/reference_camera.hpp"
 
 #include <glm/geometric.hpp>
@@ -75,7 +77,8 @@ glm::dvec3 LitFrame::ambientAt(const glm::dvec3& n) const
         const double a = -ambient.rotationDegrees * std::numbers::pi / 180.0;
         const glm::dvec3 back{std::cos(a) * s.x - std::sin(a) * s.y, std::sin(a) * s.x + std::cos(a) * s.y,
                               s.z};
-        return ambient.environment.evaluate(back) * ambient.intensity;
+        return (linearLight ? ambient.environmentLinear : ambient.environment).evaluate(back) *
+               ambient.intensity;
     }
     }
     return glm::dvec3(0.0);
@@ -142,16 +145,23 @@ glm::dvec4 LitFrame::bodyShadow(const glm::dvec3& point) const
 }
 
 LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Camera& camera,
-                  const glm::dmat4& model, const glm::dmat3& stageAxes)
+                  const glm::dmat4& model, const glm::dmat3& stageAxes, bool linearLight)
 {
     LitFrame f;
+    const auto colour = [linearLight](const glm::dvec3& c) { return linearLight ? decodedSrgb(c) : c; };
     for (std::size_t i = 0; i < stage.lights.size() && i < std::size_t(kMaxStageLights); ++i) {
         const DirectionalLight& l = stage.lights[i];
-        f.lights.push_back({towardsLight(l, camera, stageAxes), l.colour * l.intensity, l.shadows});
+        f.lights.push_back({towardsLight(l, camera, stageAxes), colour(l.colour) * l.intensity, l.shadows});
     }
     f.stageAxes = stageAxes;
+    f.linearLight = linearLight;
     f.ambient = stage.ambient;
+    f.ambient.sky = colour(f.ambient.sky);
+    f.ambient.ground = colour(f.ambient.ground);
     f.shading = shading;
+    f.shading.primary.colour = colour(shading.primary.colour);
+    f.shading.secondary.colour = colour(shading.secondary.colour);
+    f.shading.rimColour = colour(shading.rimColour);
     f.linear = glm::dmat3(model);
     f.normalMatrix =
         std::abs(glm::determinant(f.linear)) > 1e-300 ? glm::inverseTranspose(f.linear) : f.linear;

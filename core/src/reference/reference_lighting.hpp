@@ -36,6 +36,10 @@ struct LitFrame {
     glm::dmat3 normalMatrix{1.0};
     glm::dvec3 eyeFromOrigin{0.0};
     glm::dmat3 stageAxes{1.0}; // the stage's X, Y, Z in the world: Z the sky's, the environment's up
+    // In linear light (a lit preset's frame): the lights', lobes', rim's
+    // and hemisphere's colours decoded from sRGB (made so by litFrame), the
+    // environment's linear coefficients.
+    bool linearLight = false;
     // The posed mesh's shown triangles (world, from the mesh origin) for the
     // shadowed lights; null: nothing casts.
     const MeshOccluder* occluder = nullptr;
@@ -62,8 +66,9 @@ struct LitFrame {
 };
 
 // `stageAxes`: the stage frame of the scene (fur::stageFrame of the mesh's up).
+// `linearLight`: a lit preset's frame (docs/shading.md, "Linear light").
 LitFrame litFrame(const Stage& stage, const ShadingSettings& shading, const Camera& camera,
-                  const glm::dmat4& model, const glm::dmat3& stageAxes);
+                  const glm::dmat4& model, const glm::dmat3& stageAxes, bool linearLight);
 
 // The strand direction at layer coefficient h: the derivative of shellPoint
 // along the fur, by a central difference of width 1e-4 in h (one-sided at

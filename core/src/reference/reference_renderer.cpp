@@ -8,6 +8,7 @@
 
 #include "reference/reference_backdrop.hpp"
 #include "reference/reference_camera.hpp"
+#include "reference/reference_colour.hpp"
 #include "reference/reference_deformation.hpp"
 #include "reference/reference_fins.hpp"
 #include "reference/reference_islands.hpp"
@@ -679,7 +680,12 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     fb.height = height;
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
 
-    const Texture diffuse(textures.diffuse);
+    // A lit preset is lit in linear light (docs/shading.md): its colour
+    // textures, ramp, lights and ambient decoded from sRGB where they enter,
+    // the frame blended unrounded and encoded at the end.
+    const bool linearLight = preset.shading.lit();
+    const Texture diffuse(textures.diffuse,
+                          linearLight && preset.textures.diffuse.colourSpace == ColourSpace::Srgb);
     const Texture alpha(textures.alpha);
     const Texture lengthMap(textures.length);
     validatePose(mesh, params.pose, "reference renderer");
@@ -717,17 +723,19 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         added = plan.added;
     }
     // A lit frame's exposure and tone curve (docs/shading.md), as the GPU
-    // applies them: blended unclamped, cleared to the background's inverse,
-    // graded at the end (gradedImage).
-    const bool graded = params.clear && preset.shading.lit() && params.stage.graded();
-    const bool quantize = options.quantizeFramebuffer && !added && !graded;
+    // applies them: blended unclamped, graded at the end (finished), then
+    // encoded. Cleared to the inverse of all that of the background.
+    const bool graded = params.clear && linearLight && params.stage.graded();
+    const bool quantize = options.quantizeFramebuffer && !added && !linearLight;
     // Without a clear the GPU keeps what the target held; a fresh reference
     // target holds transparent black at the far depth.
     glm::dvec4 cleared = params.clear ? stored(params.background, quantize) : glm::dvec4(0.0);
-    const double exposureScale = std::exp2(params.stage.exposure);
-    if (graded)
+    const double exposureScale = graded ? std::exp2(params.stage.exposure) : 1.0;
+    const ToneMapping curve = graded ? params.stage.toneMapping : ToneMapping::None;
+    if (linearLight && params.clear)
         for (int c = 0; c < 3; ++c)
-            cleared[c] = toneMappedInverse(params.background[c], params.stage.toneMapping) / exposureScale;
+            cleared[c] =
+                toneMappedInverse(reference::decodedSrgb(params.background[c]), curve) / exposureScale;
     fb.colour.assign(pixels, cleared);
     // The environment behind the lit fur, over the clear, at pixel centres;
     // graded frames keep it above 1 as their half-float target does.
@@ -745,10 +753,10 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     }
     // The frame as the caller's target receives it.
     const auto finished = [&] {
-        if (graded)
+        if (linearLight)
             for (glm::dvec4& c : fb.colour)
                 for (int k = 0; k < 3; ++k)
-                    c[k] = stored(toneMapped(c[k] * exposureScale, params.stage.toneMapping),
+                    c[k] = stored(reference::encodedSrgb(toneMapped(c[k] * exposureScale, curve)),
                                   options.quantizeFramebuffer);
         return toImage(fb);
     };
@@ -811,23 +819,28 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     pass.unclamped = graded;
     std::optional<reference::LitFrame> lit;
     if (preset.shading.lit())
-        lit = reference::litFrame(params.stage, preset.shading, params.camera, model, stageFrame(mesh.up));
+        lit = reference::litFrame(params.stage, preset.shading, params.camera, model, stageFrame(mesh.up),
+                                  true);
     pass.lit = lit ? &*lit : nullptr;
-    pass.ramp = &preset.ramp;
+    const ColourRamp ramp = linearLight ? reference::decodedRamp(preset.ramp) : preset.ramp;
+    pass.ramp = &ramp;
 
     // Base mesh: diffuse * ramp(0) (lit: by Lambert), blending off, back faces culled.
-    const glm::dvec4 baseColour = reference::rampColour(preset.ramp, 0.0);
+    const glm::dvec4 baseColour = reference::rampColour(ramp, 0.0);
     for (std::size_t i = 0; i < vertexCount; ++i) {
         clip[i] = clipVertex(in, i, mvp * glm::dvec4(in.positions[i], 1.0), baseColour);
         if (lit)
             clip[i].lit = lit->baseVaryings(in.positions[i], in.normals[i]);
     }
     // Each material's colour: MaterialTextures::baseColours, the factor
-    // alone past their end, white for glTF's default material.
+    // alone past their end, white for glTF's default material. In linear
+    // light a colour from a texture is decoded (glTF's base colour textures
+    // are sRGB); a factor alone is linear already (glTF's rule).
     std::vector<Texture> materialColours;
     for (std::size_t m = 0; m < mesh.materials.size(); ++m)
-        materialColours.emplace_back(m < textures.baseColours.size() ? textures.baseColours[m]
-                                                                     : baseColourTexel(mesh.materials[m]));
+        materialColours.emplace_back(
+            m < textures.baseColours.size() ? textures.baseColours[m] : baseColourTexel(mesh.materials[m]),
+            linearLight && m < textures.baseColours.size() && mesh.materials[m].baseColourImage >= 0);
     const Texture white{Image{}};
     const auto colourOf = [&](int material) {
         return material < 0 ? &white : &materialColours[std::size_t(material)];
@@ -899,7 +912,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         ShadingSettings matte;
         matte.occlusion = 0.0;
         reference::LitFrame stageLight =
-            reference::litFrame(params.stage, matte, params.camera, model, stageFrame(mesh.up));
+            reference::litFrame(params.stage, matte, params.camera, model, stageFrame(mesh.up), linearLight);
         stageLight.occluder = lit ? lit->occluder : nullptr; // shadows fall on lit presets' frames
         PassState barePass = pass;
         barePass.lit = &stageLight;
@@ -944,7 +957,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                 const glm::dvec3 point = reference::shellPoint(root, in.normals[i], length, end * furLength,
                                                                h, vw, preset.wind.stiffness, in.shape(i));
                 ClipVertex& c = finClip[i + std::size_t(end) * vertexCount];
-                c = clipVertex(in, i, mvp * glm::dvec4(point, 1.0), reference::rampColour(preset.ramp, h));
+                c = clipVertex(in, i, mvp * glm::dvec4(point, 1.0), reference::rampColour(ramp, h));
                 c.fin = {h, fade, lit ? reference::occlusionAt(preset.shading, h) : 1.0};
                 if (lit)
                     c.lit = lit->strandVaryings(
@@ -980,7 +993,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     const bool grouped = shells.alpha == reference::ShellAlpha::Groups;
     if (grouped) {
         for (int j = 0; j < shells.authored; ++j)
-            authoredColours.push_back(reference::rampColour(preset.ramp, double(j) / shells.authored));
+            authoredColours.push_back(reference::rampColour(ramp, double(j) / shells.authored));
         pass.authoredColours = &authoredColours;
     }
     // One run's diffuse: a mesh-coloured preset is never prefiltered.
@@ -1007,7 +1020,7 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     }
     for (const Run& run : runs)
         for (int shell = 0; shell < shells.drawn; ++shell) {
-            const glm::dvec4 colour = reference::rampColour(preset.ramp, shells.layerCoefficient(shell));
+            const glm::dvec4 colour = reference::rampColour(ramp, shells.layerCoefficient(shell));
             if (grouped)
                 std::tie(pass.groupFirst, pass.groupLast) = shells.groups[std::size_t(shell)];
             pass.height = shells.layerCoefficient(shell);

@@ -1,5 +1,7 @@
 #include "reference/reference_sampling.hpp"
 
+#include "reference/reference_colour.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -24,7 +26,7 @@ int wrapIndex(double i, int n)
 
 } // namespace
 
-Texture::Texture(const Image& image)
+Texture::Texture(const Image& image, bool decodeSrgb)
 {
     if (image.empty()) {
         m_texels.assign(1, glm::dvec4(1.0));
@@ -43,6 +45,9 @@ Texture::Texture(const Image& image)
             }
             if (channels == 1)
                 v[1] = v[2] = v[0];
+            if (decodeSrgb && !image.highDynamicRange)
+                for (int c = 0; c < 3; ++c)
+                    v[c] = decodedSrgb(v[c]);
             m_texels[std::size_t(y) * m_width + x] = glm::dvec4(v[0], v[1], v[2], v[3]);
         }
     }

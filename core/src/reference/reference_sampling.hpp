@@ -17,8 +17,11 @@ public:
     // The image as the GPU holds it after upload: 1 channel reads (r, r, r, 1)
     // (the mask swizzle), 2 channels (r, g, 0, 1), 3 channels (r, g, b, 1);
     // images that are not high dynamic range are clamped and rounded to k/255
-    // as the RGBA8 upload does; an empty image is one white texel.
-    explicit Texture(const Image& image);
+    // as the RGBA8 upload does; an empty image is one white texel. With
+    // `decodeSrgb` (a lit frame's colour texture, read from an sRGB copy)
+    // an 8-bit image's RGB is then decoded from sRGB (reference_colour.hpp),
+    // before any filtering; alpha and a high dynamic range image as they are.
+    explicit Texture(const Image& image, bool decodeSrgb = false);
 
     int width() const { return m_width; }
     int height() const { return m_height; }

@@ -64,20 +64,68 @@ void FloatBlendTarget::allocate(int width, int height, int samples)
     m_samples = samples;
 }
 
-RenderTarget FloatBlendTarget::begin(const RenderTarget& target, bool copyColour)
+void FloatBlendTarget::decodeHeldInto(const RenderTarget& target, GLuint draw)
+{
+    if (!m_heldFbo || m_heldWidth != target.width || m_heldHeight != target.height) {
+        m_heldColour = gl::createTexture();
+        glBindTexture(GL_TEXTURE_2D, m_heldColour.id());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, target.width, target.height, 0, GL_RGBA, GL_HALF_FLOAT,
+                     nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+        m_heldFbo = gl::createFramebuffer();
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_heldFbo.id());
+        glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_heldColour.id(),
+                               0);
+        gl::checkFramebufferComplete("float blend target", "held colour");
+        m_heldWidth = target.width;
+        m_heldHeight = target.height;
+    }
+    if (!m_decode) {
+        m_decode = gl::buildProgram("sRGB decode shader", gl::embeddedShaderSource("viewport.vert"),
+                                    gl::assembleShader("srgb_decode.frag"));
+        if (!m_empty)
+            m_empty = gl::createVertexArray();
+    }
+    // The held colour, its samples resolved, then each pixel decoded into
+    // every sample of the draw target.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_heldFbo.id());
+    glBlitFramebuffer(target.x, target.y, target.x + target.width, target.y + target.height, 0, 0,
+                      target.width, target.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw);
+    glViewport(0, 0, target.width, target.height);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glUseProgram(m_decode.id());
+    glUniform1i(glGetUniformLocation(m_decode.id(), "uHeld"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, m_heldColour.id());
+    glBindSampler(0, 0);
+    glBindVertexArray(m_empty.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+RenderTarget FloatBlendTarget::begin(const RenderTarget& target, bool copyColour, bool decodeCopied)
 {
     allocate(target.width, target.height, framebufferSamples(target.framebuffer));
     const GLuint draw = m_drawFbo ? m_drawFbo.id() : m_floatFbo.id();
     if (copyColour) {
         GLint read = 0;
         glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw);
         glDisable(GL_SCISSOR_TEST);
-        // A multisampled source into a multisampled target of the same count
-        // copies sample by sample; sizes match, so no filtering happens.
-        glBlitFramebuffer(target.x, target.y, target.x + target.width, target.y + target.height, 0, 0,
-                          target.width, target.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        if (decodeCopied) {
+            decodeHeldInto(target, draw);
+        } else {
+            glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw);
+            // A multisampled source into a multisampled target of the same
+            // count copies sample by sample; sizes match, so no filtering happens.
+            glBlitFramebuffer(target.x, target.y, target.x + target.width, target.y + target.height, 0, 0,
+                              target.width, target.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        }
         glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
         glDepthMask(GL_TRUE);
         glClearDepth(1.0);
@@ -86,7 +134,8 @@ RenderTarget FloatBlendTarget::begin(const RenderTarget& target, bool copyColour
     return {draw, 0, 0, target.width, target.height};
 }
 
-void FloatBlendTarget::resolveInto(const RenderTarget& target, double exposureScale, ToneMapping curve)
+void FloatBlendTarget::resolveInto(const RenderTarget& target, double exposureScale, ToneMapping curve,
+                                   bool encodeSrgb)
 {
     if (m_drawFbo) { // average the samples into the float texture first
         GLint read = 0;
@@ -98,7 +147,7 @@ void FloatBlendTarget::resolveInto(const RenderTarget& target, double exposureSc
     }
     if (!m_dither) {
         m_dither = gl::buildProgram("dither resolve shader", gl::embeddedShaderSource("viewport.vert"),
-                                    gl::embeddedShaderSource("dither.frag"));
+                                    gl::assembleShader("dither.frag"));
         m_empty = gl::createVertexArray();
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
@@ -112,6 +161,7 @@ void FloatBlendTarget::resolveInto(const RenderTarget& target, double exposureSc
     glUniform2i(glGetUniformLocation(m_dither.id(), "uOrigin"), target.x, target.y);
     glUniform1f(glGetUniformLocation(m_dither.id(), "uExposure"), float(exposureScale));
     glUniform1i(glGetUniformLocation(m_dither.id(), "uFilmic"), curve == ToneMapping::Filmic ? 1 : 0);
+    glUniform1i(glGetUniformLocation(m_dither.id(), "uEncodeSrgb"), encodeSrgb ? 1 : 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, m_floatColour.id());
     glBindSampler(0, 0);

@@ -10,6 +10,7 @@
 #include "render/renderer_state.hpp"
 
 #include <fur/base/error.hpp>
+#include <fur/image/colour_space.hpp>
 #include <fur/material/base_colours.hpp>
 #include <fur/preset/preset_fields.hpp>
 #include <fur/render/content_hash.hpp>
@@ -102,9 +103,13 @@ void Renderer::setMesh(const Mesh& mesh)
     m_state->mesh = gl::GpuMesh::upload(mesh);
     m_state->fins.reset();
     m_state->factorTexels.clear();
-    for (const MeshMaterial& material : mesh.materials)
+    m_state->materialTextured.clear();
+    for (const MeshMaterial& material : mesh.materials) {
         m_state->factorTexels.push_back(
             gl::uploadTexture(baseColourTexel(material), m_state->preset.textures.mipmaps, kWhiteTexel));
+        m_state->materialTextured.push_back(material.baseColourImage >= 0 ? 1 : 0);
+    }
+    m_state->linearColours = {};
     m_state->meshHash = hash;
     ++m_state->uploads.meshes;
     ++m_state->revision;
@@ -158,6 +163,7 @@ void Renderer::setPreset(const Preset& preset)
             for (const gl::Texture& t : *list)
                 gl::setMipmapped(t, preset.textures.mipmaps);
         m_state->texturesMipmapped = preset.textures.mipmaps;
+        m_state->linearColours = {}; // their mipmaps are the decoded values'
     }
 }
 
@@ -234,26 +240,27 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
     // Half float where asked or where a close-up adds shells; the float
     // target is the caller's size, so the plan holds for it too.
     const bool nonEmpty = target.width > 0 && target.height > 0;
-    // A lit frame's exposure and tone curve (docs/shading.md) apply at the
-    // float target's resolve, to a frame it clears (one blended over what
-    // the target held would be graded twice): cleared to the background's
-    // inverse, so the background comes out as the user's colour.
-    const bool graded = nonEmpty && params.clear && m_state->preset.shading.lit() && params.stage.graded();
-    if (!nonEmpty || (!graded && params.precision == BlendPrecision::Target && !(plan && plan->added)))
+    // A lit frame is lit in linear light (docs/shading.md, "Linear light"):
+    // blended in the float target and encoded to sRGB at its resolve, so
+    // the frame's shells never round to 8 bits in linear values. Its
+    // exposure and tone curve apply there too, to a frame it clears (one
+    // blended over what the target held would be graded twice). It is
+    // cleared to the background's inverse of all that, so the background
+    // comes out as the user's colour; what a frame that does not clear
+    // blends over is decoded first.
+    const bool linear = nonEmpty && m_state->preset.shading.lit();
+    const bool graded = linear && params.clear && params.stage.graded();
+    if (!nonEmpty || (!linear && params.precision == BlendPrecision::Target && !(plan && plan->added)))
         return renderInto(*m_state, params, plan, target, target);
-    const RenderTarget blend = m_state->floatTarget.begin(target, !params.clear);
-    FrameStats stats;
-    if (graded) {
-        FrameParams cleared = params;
-        const double scale = std::exp2(params.stage.exposure);
+    const RenderTarget blend = m_state->floatTarget.begin(target, !params.clear, linear);
+    FrameParams inner = params;
+    const double scale = graded ? std::exp2(params.stage.exposure) : 1.0;
+    const ToneMapping curve = graded ? params.stage.toneMapping : ToneMapping::None;
+    if (linear)
         for (int c = 0; c < 3; ++c)
-            cleared.background[c] = toneMappedInverse(params.background[c], params.stage.toneMapping) / scale;
-        stats = renderInto(*m_state, cleared, plan, blend, target);
-        m_state->floatTarget.resolveInto(target, scale, params.stage.toneMapping);
-    } else {
-        stats = renderInto(*m_state, params, plan, blend, target);
-        m_state->floatTarget.resolveInto(target);
-    }
+            inner.background[c] = toneMappedInverse(srgbToLinear(params.background[c]), curve) / scale;
+    FrameStats stats = renderInto(*m_state, inner, plan, blend, target);
+    m_state->floatTarget.resolveInto(target, scale, curve, linear);
     stats.floatBlended = true;
     return stats;
 }

@@ -14,17 +14,19 @@ static_assert(limits::kMaxLayers == 256, "fur.frag's ShellColours block holds ve
 
 void RendererState::prepareShellColours(int authored)
 {
-    if (shellColoursKey && shellColoursKey->first == preset.ramp && shellColoursKey->second == authored)
+    // A lit preset's ramp in linear light (docs/shading.md), as materialBlock's.
+    const ColourRamp ramp = preset.shading.lit() ? linearRamp(preset.ramp) : preset.ramp;
+    if (shellColoursKey && shellColoursKey->first == ramp && shellColoursKey->second == authored)
         return;
     // std140 vec4[kMaxLayers]: tightly packed RGBA floats, the rest zero.
-    authoredColours = authoredShellColours(preset.ramp, authored);
+    authoredColours = authoredShellColours(ramp, authored);
     std::vector<float> block = authoredColours;
     block.resize(std::size_t(limits::kMaxLayers) * 4, 0.0f);
     if (!shellColours)
         shellColours = gl::createBuffer();
     glBindBuffer(GL_UNIFORM_BUFFER, shellColours.id());
     glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.size() * sizeof(float)), block.data(), GL_DYNAMIC_DRAW);
-    shellColoursKey.emplace(preset.ramp, authored);
+    shellColoursKey.emplace(ramp, authored);
     ++uploads.shellColours;
 }
 
@@ -84,6 +86,8 @@ void RendererState::uploadTextures(const MaterialTextures& t)
     if (baseColourHashes.size() != colourHashes.size())
         changed = true;
     baseColourHashes = std::move(colourHashes);
+    if (changed || freshPacked)
+        linearColours = {}; // made again from what is now uploaded
     if (changed) {
         textureMax = textureMaxima(t.diffuse, t.alpha, t.length);
         ++revision;
@@ -92,12 +96,45 @@ void RendererState::uploadTextures(const MaterialTextures& t)
     texturesUploaded = true;
 }
 
-GLuint RendererState::materialColour(int material) const
+void RendererState::prepareLinearColours()
+{
+    if (linearColours.made)
+        return;
+    const bool mip = texturesMipmapped;
+    linearColours.diffuse = diffuse ? gl::srgbCopy(diffuse, mip) : gl::Texture();
+    linearColours.packed = packedTexels ? gl::srgbCopy(packedTexels, mip) : gl::Texture();
+    linearColours.materials.clear();
+    for (std::size_t i = 0; i < baseColours.size(); ++i)
+        linearColours.materials.push_back(i < materialTextured.size() && materialTextured[i]
+                                              ? gl::srgbCopy(baseColours[i], mip)
+                                              : gl::Texture());
+    linearColours.made = true;
+    ++uploads.linearColours;
+}
+
+GLuint RendererState::diffuseTexture(bool linear) const
+{
+    // A file or generator said to hold linear values is read as it is.
+    const bool decoded = linear && preset.textures.diffuse.colourSpace == ColourSpace::Srgb;
+    return decoded && linearColours.diffuse ? linearColours.diffuse.id() : diffuse.id();
+}
+
+GLuint RendererState::packedTexture(bool linear) const
+{
+    const bool decoded = linear && preset.textures.diffuse.colourSpace == ColourSpace::Srgb;
+    return decoded && linearColours.packed ? linearColours.packed.id() : packedTexels.id();
+}
+
+GLuint RendererState::materialColour(int material, bool linear) const
 {
     if (material < 0)
         return white.id();
-    if (std::size_t(material) < baseColours.size())
-        return baseColours[std::size_t(material)].id();
+    if (std::size_t(material) < baseColours.size()) {
+        const std::size_t m = std::size_t(material);
+        if (linear && m < linearColours.materials.size() && linearColours.materials[m])
+            return linearColours.materials[m].id();
+        return baseColours[m].id();
+    }
     return std::size_t(material) < factorTexels.size() ? factorTexels[std::size_t(material)].id()
                                                        : white.id();
 }

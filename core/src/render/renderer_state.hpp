@@ -46,6 +46,19 @@ struct RendererState {
     std::vector<gl::Texture> baseColours;
     std::vector<std::uint64_t> baseColourHashes;
     std::vector<gl::Texture> factorTexels;
+    // Per mesh material: its colour comes from a texture (sRGB-encoded, by
+    // glTF's rule), not from its factor alone (linear).
+    std::vector<char> materialTextured;
+    // What lit frames read instead (linear light, docs/shading.md): the
+    // sRGB-encoded colour textures as sRGB copies (gl::srgbCopy), decoded
+    // as they are read; made on the first lit frame after an upload. An
+    // empty texture where the original is read as it is (linear already).
+    struct LinearColours {
+        bool made = false;
+        gl::Texture diffuse, packed;
+        std::vector<gl::Texture> materials;
+    };
+    LinearColours linearColours;
     gl::Texture white; // glTF's default material
     std::uint64_t meshHash = 0;
     std::uint64_t textureHashes[4] = {0, 0, 0, 0};
@@ -131,8 +144,13 @@ struct RendererState {
     void bindPrefilteredLayers(int authored, int drawn);
     // Binds the mask's line means on their unit, made first when the mask changed.
     void bindCoverageLines();
-    // What unit 0 holds for a material's colour.
-    GLuint materialColour(int material) const;
+    // Makes linearColours unless they are made.
+    void prepareLinearColours();
+    // What unit 0 holds for a material's colour, the preset's diffuse and
+    // its packed texels; `linear`: in a lit frame (prepareLinearColours first).
+    GLuint materialColour(int material, bool linear) const;
+    GLuint diffuseTexture(bool linear) const;
+    GLuint packedTexture(bool linear) const;
     ContentMaxima maxima() const;
     // The preset combs and there is a direction map to comb by.
     bool combsWithMap() const { return preset.groom.combs() && uploadedSizes[kDirectionSlot].width > 0; }

@@ -50,7 +50,10 @@ struct Ambient {
     glm::dvec3 sky{0.0};
     glm::dvec3 ground{0.0};
     std::string environmentFile; // as written in the stage file (relative to it) or absolute
-    IrradianceSH environment;    // the file's irradiance (computed when it is read)
+    IrradianceSH environment;    // the file's irradiance, its values as stored (computed when it is read)
+    // The same in linear light: an LDR image's values decoded from sRGB
+    // first (an HDR image's are linear already: the same coefficients).
+    IrradianceSH environmentLinear;
     // The file's image for the backdrop (made when it is read; shared by
     // the stage's copies, compared by value).
     std::shared_ptr<const EnvironmentPicture> picture;
@@ -63,8 +66,12 @@ struct Ambient {
     // The ambient as SH in the scene whose stage frame is `frame`
     // (stageFrame): the hemisphere converted exactly, the environment's
     // coefficients turned by the rotation, zero for none; times the
-    // intensity, then turned into the frame.
-    IrradianceSH irradiance(const glm::dmat3& frame) const;
+    // intensity, then turned into the frame. `linear`: for a frame lit in
+    // linear light (a lit preset's, docs/shading.md "Linear light"): the
+    // hemisphere's colours decoded from sRGB, the environment's linear
+    // coefficients; otherwise the values as stored (an unlit preset's bare
+    // parts).
+    IrradianceSH irradiance(const glm::dmat3& frame, bool linear) const;
 };
 
 inline constexpr int kMaxStageLights = 4;

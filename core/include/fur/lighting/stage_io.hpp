@@ -22,7 +22,8 @@ constexpr int kStageVersion = 1;
 inline constexpr int kEnvironmentProjectionSize = 512;
 
 struct LoadedEnvironment {
-    IrradianceSH irradiance;
+    IrradianceSH irradiance;       // of the values as stored
+    IrradianceSH linearIrradiance; // of the values in linear light (an LDR image decoded from sRGB)
     std::shared_ptr<const EnvironmentPicture> picture; // for the backdrop
     std::vector<std::string> warnings;                 // NaN or infinite texels replaced, downscaled
 };

@@ -2,8 +2,9 @@
 // A mesh's material colours as the renderer and the reference draw them:
 // per Mesh::materials entry an RGBA image, the base colour factor times the
 // base colour texture (decoded as a diffuse map: the size and bad-file rules
-// of fur/image/image_io.hpp), or the factor alone as one texel. Values are
-// lit as stored, as every texture is (docs/shading.md): no sRGB decoding.
+// of fur/image/image_io.hpp), or the factor alone as one texel. Values as
+// stored: a lit frame decodes a textured material's colour from sRGB on the
+// GPU and in the reference, a factor's never (docs/shading.md, "Linear light").
 // Textures are decoded only for the materials a frame shows with them.
 
 #include <fur/image/image.hpp>

@@ -44,6 +44,11 @@ struct ColourRamp {
     static ColourRamp twoStop(const glm::dvec4& start, const glm::dvec4& end);
 };
 
+// The ramp a lit preset is lit with (linear light, docs/shading.md): every
+// stop's RGB decoded from sRGB, alpha as it is, interpolated between the
+// decoded stops.
+ColourRamp linearRamp(const ColourRamp& ramp);
+
 constexpr int kMaxRampStops = 16; // what the shader's uniform arrays hold
 
 } // namespace fur

@@ -4,6 +4,7 @@
 // (§4) is neutral by default so parity holds.
 
 #include <fur/base/range.hpp>
+#include <fur/image/colour_space.hpp>
 #include <fur/image/image_io.hpp>
 #include <fur/preset/colour_ramp.hpp>
 #include <fur/preset/shading.hpp>
@@ -48,6 +49,11 @@ struct TextureSlot {
     std::string file; // as written in the preset: relative to the preset's folder, or absolute
     GeneratorSpec generator;
     MaskChannel channel = MaskChannel::Auto; // for alpha and length maps read from files
+    // A colour slot's (the diffuse's) values from a file or a generator, as
+    // lit presets decode them (docs/shading.md, "Linear light"); an HDR
+    // image is linear whatever this says. Data slots (masks, length,
+    // direction) are never decoded. Written only when linear.
+    ColourSpace colourSpace = ColourSpace::Srgb;
 
     bool operator==(const TextureSlot&) const = default;
     static TextureSlot fromFile(std::string path)

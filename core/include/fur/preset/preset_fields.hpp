@@ -71,6 +71,7 @@ struct PresetField {
     TextureSlot TextureSettings::*slot = nullptr; // Slot
     bool meshSourceAllowed = false;               // Slot: may take {"source": "mesh"}
     bool strandChannelAllowed = false;            // Slot: may read a file's channel "strand"
+    bool colourSpaceAllowed = false;              // Slot: holds colour, may say its "colourSpace"
     bool nullIsMeshDown =
         false; // Vector: JSON null stands for (0, 0, 0), the mesh's down; a zero array is refused
     EditorControl editor;

@@ -86,6 +86,10 @@ struct UploadCounts {
     // The body's shadow maps (docs/shading.md): made on the first frame
     // with a shadowed light, again only for a new size or more lights.
     int shadowMaps = 0;
+    // The colour textures' sRGB copies that lit frames read (linear light,
+    // docs/shading.md): made on the first lit frame after the textures or
+    // the mesh change, or the mipmaps are switched.
+    int linearColours = 0;
     // Bytes written to the programs' uniform blocks (FurFrame, FurMaterial,
     // FurPass): a block is written only when its contents change.
     std::size_t uniformBlockBytes = 0;

@@ -25,5 +25,11 @@ void updateTextureRegion(const Texture& texture, const Image& image, int x, int 
 Texture uploadVolume(const std::uint8_t* texels, int width, int height, int depth);
 // Switches filtering of an uploaded texture between mipmapped and not.
 void setMipmapped(const Texture& texture, bool mipmaps);
+// For linear light (docs/shading.md): the 8-bit texels of `source` (an
+// uploadTexture of an image that is not high dynamic range) in an sRGB
+// format, so reads decode them before filtering (alpha stays linear), with
+// its swizzle, wrap and filtering; mipmaps made anew, of the decoded
+// values. An empty texture for a float one (linear already).
+Texture srgbCopy(const Texture& source, bool mipmaps);
 
 } // namespace fur::gl

@@ -59,13 +59,13 @@ void BarePartsPass::draw(FrameStats& stats) const
     m_state.blocks.bindPass(gl::PassKind::Bare, pass);
     for (const gl::GpuMesh::MaterialRange& range : m_state.mesh->bareRanges) {
         glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, m_state.materialColour(range.material));
+        glBindTexture(GL_TEXTURE_2D, m_state.materialColour(range.material, m_frame.lit));
         glDrawElements(GL_TRIANGLES, range.count, GL_UNSIGNED_INT, firstIndex(range));
         ++stats.drawCalls;
     }
     if (!m_frame.meshColour) { // the shells read the preset's diffuse again
         glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, m_state.diffuse.id());
+        glBindTexture(GL_TEXTURE_2D, m_state.diffuseTexture(m_frame.lit));
     }
 }
 

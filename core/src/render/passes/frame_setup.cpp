@@ -16,7 +16,7 @@ void FrameSetup::bindRun(const RendererState& state, const gl::GpuMesh::Material
 {
     if (meshColour) {
         glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, state.materialColour(run.material));
+        glBindTexture(GL_TEXTURE_2D, state.materialColour(run.material, lit));
     }
 }
 
@@ -62,14 +62,16 @@ void checkFrameInputs(const gl::GpuMesh& mesh, const FrameParams& params, bool p
                         std::to_string(params.furScale) + " is not a finite value > 0");
 }
 
-// Units 0-3: the preset's diffuse, strand mask, length and direction maps,
-// with no host sampler overriding their own filtering.
-void bindSlotTextures(const RendererState& state)
+// Units 0-3: the preset's diffuse (decoded in a lit frame), strand mask,
+// length and direction maps, with no host sampler overriding their own
+// filtering.
+void bindSlotTextures(const RendererState& state, bool lit)
 {
-    const gl::Texture* slots[4] = {&state.diffuse, &state.alpha, &state.length, &state.direction};
+    const GLuint slots[4] = {state.diffuseTexture(lit), state.alpha.id(), state.length.id(),
+                             state.direction.id()};
     for (int unit = 0; unit < 4; ++unit) {
         glActiveTexture(GL_TEXTURE0 + GLenum(unit));
-        glBindTexture(GL_TEXTURE_2D, slots[unit]->id());
+        glBindTexture(GL_TEXTURE_2D, slots[unit]);
         glBindSampler(GLuint(unit), 0);
     }
 }
@@ -195,7 +197,12 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
         state.fins.reset();
     }
     glBindVertexArray(mesh.vertexArray.id());
-    bindSlotTextures(state);
+    // A lit preset is lit in linear light (docs/shading.md): its colours
+    // decoded where they enter, the frame encoded at the resolve.
+    setup.lit = preset.shading.lit();
+    if (setup.lit)
+        state.prepareLinearColours();
+    bindSlotTextures(state, setup.lit);
     setup.skin = setup.posed && mesh.skinned;
     setup.morph = setup.posed && mesh.morphed;
     // The motion bend needs the pose a moment ago, of the same shape.
@@ -205,7 +212,6 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
     if (setup.posed)
         bindPose(mesh, setup);
 
-    setup.lit = preset.shading.lit();
     setup.graded = setup.lit && params.clear && params.stage.graded();
     setup.lights = setup.lit ? std::min(int(params.stage.lights.size()), kMaxStageLights) : 0;
     // Parts without fur: the index buffer arranged with the furred
@@ -218,7 +224,7 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
     // The fins' fade and the hidden shells' clip need the eye and the
     // normal matrix, lit or not.
     if (setup.lit || setup.bare || preset.fins.on() || setup.clipHidden)
-        setup.lighting = lightingUniforms(params, setup.model, stageFrame(mesh.up));
+        setup.lighting = lightingUniforms(params, setup.model, stageFrame(mesh.up), setup.lit);
     // The shadow maps span the posed mesh grown by the fur's reach, turned
     // by the model about the mesh origin (the frame's world from it).
     if (setup.lit && setup.lights > 0 && params.stage.anyShadows()) {

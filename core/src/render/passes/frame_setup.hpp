@@ -36,6 +36,8 @@ struct FrameSetup {
     bool mirrored = false; // the model turns the winding over
     bool posed = false, skin = false, morph = false;
     bool motion = false; // the pose a moment ago is there for the motion bend
+    // A lit preset's frame, lit in linear light (docs/shading.md): its
+    // colours decoded, blended in the float target, encoded at the resolve.
     bool lit = false;
     // The frame is graded at the resolve (Stage::graded, a lit preset, a
     // cleared frame): its colours are kept above 1.
@@ -50,7 +52,7 @@ struct FrameSetup {
     std::vector<gl::GpuMesh::MaterialRange> furRuns{};
 
     // Unit 0 gets the run's material colour where the diffuse is the mesh's.
-    void bindRun(const RendererState& state, const gl::GpuMesh::MaterialRange& run) const;
+    void bindRun(const RendererState& state, const gl::GpuMesh::MaterialRange& run) const; // its colour
 };
 
 // What every pass draws from: the renderer's state and the frame's set-up.

@@ -3,6 +3,7 @@
 #include "render/passes/frame_setup.hpp"
 #include "render/renderer_state.hpp"
 
+#include <fur/image/colour_space.hpp>
 #include <fur/render/prefiltered_shells.hpp>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -45,7 +46,8 @@ void put(float (&to)[2], const glm::dvec2& v)
 
 } // namespace
 
-LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& model, const glm::dmat3& stage)
+LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& model, const glm::dmat3& stage,
+                                  bool linearLight)
 {
     LightingUniforms u;
     const glm::dmat3 linear(model);
@@ -53,7 +55,7 @@ LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& m
     u.linear = glm::mat3(linear);
     u.normalMatrix = glm::mat3(std::abs(det) > 1e-300 ? glm::transpose(glm::inverse(linear)) : linear);
     u.eyeFromOrigin = glm::vec3(params.camera.eye - glm::dvec3(model[3]));
-    const IrradianceSH sh = params.stage.ambient.irradiance(stage);
+    const IrradianceSH sh = params.stage.ambient.irradiance(stage, linearLight);
     for (int i = 0; i < 9; ++i)
         for (int c = 0; c < 3; ++c)
             u.ambient[i * 3 + c] = float(sh.coefficients[std::size_t(i)][c]);
@@ -62,7 +64,7 @@ LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& m
         const DirectionalLight& light = params.stage.lights[std::size_t(i)];
         const glm::dvec3 l =
             lightDirection(light, params.camera.eye, params.camera.target, params.camera.up, stage);
-        const glm::dvec3 e = light.colour * light.intensity;
+        const glm::dvec3 e = (linearLight ? srgbToLinear(light.colour) : light.colour) * light.intensity;
         for (int c = 0; c < 3; ++c) {
             u.directions[i * 3 + c] = float(l[c]);
             u.radiance[i * 3 + c] = float(e[c]);
@@ -123,7 +125,11 @@ gl::MaterialBlock materialBlock(const RendererState& state)
     put(b.meshUvScale, scale);
     put(b.meshUvOffset, -preset.textures.uvOffset * scale);
 
-    const std::vector<ColourStop> stops = preset.ramp.sortedStops();
+    // A lit preset's colours in linear light (docs/shading.md): the ramp's
+    // stops and the lobes' and rim's colours decoded.
+    const bool linear = preset.shading.lit();
+    const auto colour = [linear](const glm::dvec3& c) { return linear ? srgbToLinear(c) : c; };
+    const std::vector<ColourStop> stops = (linear ? linearRamp(preset.ramp) : preset.ramp).sortedStops();
     const int count = std::clamp(int(stops.size()), 0, kMaxRampStops);
     for (int i = 0; i < count; ++i) {
         b.rampPosition[i][0] = float(stops[std::size_t(i)].position);
@@ -157,13 +163,13 @@ gl::MaterialBlock materialBlock(const RendererState& state)
     b.occlusionCurve = float(shading.occlusionCurve);
     b.normalBlend = float(shading.normalBlend);
     b.wrap = float(shading.wrap);
-    put(b.primaryColour, shading.primary.colour * shading.primary.strength);
+    put(b.primaryColour, colour(shading.primary.colour) * shading.primary.strength);
     b.primaryExponent = float(shading.primary.exponent);
     b.primaryShift = float(shading.primary.shift);
-    put(b.secondaryColour, shading.secondary.colour * shading.secondary.strength);
+    put(b.secondaryColour, colour(shading.secondary.colour) * shading.secondary.strength);
     b.secondaryExponent = float(shading.secondary.exponent);
     b.secondaryShift = float(shading.secondary.shift);
-    put(b.rimColour, shading.rimColour * shading.rimStrength);
+    put(b.rimColour, colour(shading.rimColour) * shading.rimStrength);
     b.rimPower = float(shading.rimPower);
     b.rimFocus = float(shading.rimFocus);
     b.maskScale = float(shading.maskScale);

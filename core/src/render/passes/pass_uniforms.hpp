@@ -27,8 +27,11 @@ struct LightingUniforms {
 };
 
 // `stage`: the scene's stage frame (fur::stageFrame of the mesh's up).
-LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& model,
-                                  const glm::dmat3& stage);
+// `linearLight`: a lit preset's frame, whose light colours and ambient are
+// decoded from sRGB (docs/shading.md, "Linear light"); an unlit preset's
+// bare parts are lit by the values as they are.
+LightingUniforms lightingUniforms(const FrameParams& params, const glm::dmat4& model, const glm::dmat3& stage,
+                                  bool linearLight);
 
 gl::FrameBlock frameBlock(const RendererState& state, const FrameSetup& frame);
 gl::MaterialBlock materialBlock(const RendererState& state);

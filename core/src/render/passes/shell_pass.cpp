@@ -34,7 +34,7 @@ void ShellPass::draw(FrameStats& stats) const
     }
     if (f.packedMask) {
         glActiveTexture(GL_TEXTURE0); // the fins and the base read the diffuse alone
-        glBindTexture(GL_TEXTURE_2D, m_state.packedTexels.id());
+        glBindTexture(GL_TEXTURE_2D, m_state.packedTexture(m_frame.lit));
     }
     if (f.selfShadow)
         m_state.bindCoverageLines();
