@@ -40,23 +40,6 @@ protected:
     }
 };
 
-// Mask, ramp and diffuse white and opaque (8 shells: only the outermost
-// shows), wrapped Lambert alone (normalBlend 1, wrap 0), no occlusion:
-// the plane shows diffuse x ramp x the light's colour x intensity x n.l.
-fur::Preset matteMoss()
-{
-    fur::Preset p = *fur::findBuiltinPreset("lit-moss");
-    p.textures.diffuse = fur::TextureSlot{};
-    p.textures.alpha = fur::TextureSlot{};
-    p.ramp.stops = {{0.0, {1.0, 1.0, 1.0, 1.0}}};
-    p.shells.layers = 8;
-    p.shells.opacityCorrection = false;
-    p.shading.normalBlend = 1.0;
-    p.shading.wrap = 0.0;
-    p.shading.occlusion = 0.0;
-    return p;
-}
-
 // One world light at 30 degrees above the plane (n.l = 1/2), no ambient.
 fur::Stage halfLight(const glm::dvec3& colour)
 {
@@ -77,7 +60,7 @@ glm::dvec3 centre(const fur::Image& image)
 TEST_F(LinearLight, AGreyAtHalfTheLightShowsItsDecodedLambertEncoded)
 {
     const fur::Mesh plane = fur::makePlane();
-    fur::Preset p = matteMoss();
+    fur::Preset p = furtest::matteLitMoss();
     const fur::FrameParams base = furtest::orbitFramed(p, plane.bounds(), glm::dvec3(0, 0, 1), 1.0, 0.3, 1.2);
 
     // The diffuse's grey 128/255 decodes to 0.2159; half of it, 0.1079,
@@ -106,7 +89,7 @@ TEST_F(LinearLight, AGreyAtHalfTheLightShowsItsDecodedLambertEncoded)
     // The ramp's colour and the light's are decoded alike: a ramp of
     // (0.5, 1, 1) under a light of (1, 0.5, 1) shows red and green at
     // encode(decode(0.5) / 2) = 0.3608 and blue at encode(1/2) = 0.7354.
-    p = matteMoss();
+    p = furtest::matteLitMoss();
     p.ramp.stops = {{0.0, {0.5, 1.0, 1.0, 1.0}}};
     f.stage = halfLight({1.0, 0.5, 1.0});
     load(p, plane);

@@ -59,15 +59,7 @@ TEST_F(SelfShadow, OnAnOpaquePlaneTheOuterShellShowsTheTransmittanceWorkedOutByH
     // occlusion, lobes or rim: its colour is intensity x max(n.l, 0) x S,
     // S = 1 - s (1 - exp(-density x 1/8 / max(n.l, 0.2))), in linear light
     // (white decodes to 1), shown encoded.
-    fur::Preset p = *fur::findBuiltinPreset("lit-moss");
-    p.textures.diffuse = fur::TextureSlot{};
-    p.textures.alpha = fur::TextureSlot{};
-    p.ramp.stops = {{0.0, {1.0, 1.0, 1.0, 1.0}}};
-    p.shells.layers = 8;
-    p.shells.opacityCorrection = false;
-    p.shading.normalBlend = 1.0;
-    p.shading.wrap = 0.0;
-    p.shading.occlusion = 0.0;
+    fur::Preset p = furtest::matteLitMoss();
     const fur::Mesh plane = fur::makePlane();
     fur::FrameParams f = furtest::orbitFramed(p, plane.bounds(), glm::dvec3(0, 0, 1), 1.0, 0.3, 1.2);
     f.shellCount = 8;

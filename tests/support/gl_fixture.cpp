@@ -167,6 +167,20 @@ std::string GlTest::save(const fur::Image& image, const std::string& name)
     return path;
 }
 
+fur::Preset matteLitMoss()
+{
+    fur::Preset p = *fur::findBuiltinPreset("lit-moss");
+    p.textures.diffuse = fur::TextureSlot{};
+    p.textures.alpha = fur::TextureSlot{};
+    p.ramp.stops = {{0.0, {1.0, 1.0, 1.0, 1.0}}};
+    p.shells.layers = 8;
+    p.shells.opacityCorrection = false;
+    p.shading.normalBlend = 1.0;
+    p.shading.wrap = 0.0;
+    p.shading.occlusion = 0.0;
+    return p;
+}
+
 fur::FrameParams orbitFramed(const fur::Preset& preset, const fur::Bounds& meshBounds, const glm::dvec3& up,
                              double furScale, double yaw, double pitch, double aspect)
 {

@@ -104,6 +104,12 @@ fur::FrameParams orbitFramed(const fur::Preset& preset, const fur::Bounds& meshB
 fur::FrameParams posedOrbitFramed(const fur::Preset& preset, const fur::Mesh& mesh, const fur::Pose& pose,
                                   double time, double yaw, double pitch = 0.35);
 
+// Lit Moss made a matte test surface: mask, ramp and diffuse white and
+// opaque, 8 shells (drawn all, only the outermost shows), wrapped Lambert
+// alone (normalBlend 1, wrap 0), no occlusion: a plane under one light
+// shows the light's colour x intensity x n.l (tests worked by hand).
+fur::Preset matteLitMoss();
+
 // Image measures used by the GL tests.
 double maxAbsDifference(const fur::Image& a, const fur::Image& b);
 double meanChannel(const fur::Image& image, int channel);

@@ -38,6 +38,16 @@ GLenum internalFormatFor(int channels, bool hdr)
     }
 }
 
+// The original demo's sampling: REPEAT both ways, linear magnification,
+// and minification with or without mipmaps (made here when asked).
+void setDemoSampling(const Texture& texture, bool mipmaps)
+{
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    setMipmapped(texture, mipmaps);
+}
+
 } // namespace
 
 void setMipmapped(const Texture& texture, bool mipmaps)
@@ -103,10 +113,7 @@ Texture srgbCopy(const Texture& source, bool mipmaps)
                  bytes.data());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    setMipmapped(copy, mipmaps);
+    setDemoSampling(copy, mipmaps);
     return copy;
 }
 
@@ -146,10 +153,7 @@ Texture uploadTexture(const Image& image, bool mipmaps, const float fallback[4])
             glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
         }
     }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    setMipmapped(texture, mipmaps);
+    setDemoSampling(texture, mipmaps);
     return texture;
 }
 
