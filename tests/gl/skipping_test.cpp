@@ -142,6 +142,25 @@ TEST_F(GlTest, FrameWouldChangeOnlyWhenSomethingDid)
     EXPECT_TRUE(m_renderer->frameWouldChange(f, target)) << "another mesh";
 }
 
+TEST_F(GlTest, ALitFrameDrawnOnceDoesNotChangeAgain)
+{
+    // A lit frame is drawn cleared to its background decoded (linear light),
+    // graded or not; what it is remembered by is the caller's frame.
+    fur::Preset silky = *fur::findBuiltinPreset("silky-fur");
+    silky.wind.waveScale = 0.0;
+    load(silky, fur::makeUvSphere());
+    fur::OffscreenFramebuffer fb(64, 64);
+    const fur::RenderTarget target{fb.framebuffer(), 0, 0, 64, 64};
+    fur::FrameParams f = demoFrame(1.0);
+    f.background = {0.3, 0.4, 0.5, 1.0};
+    m_renderer->render(f, target);
+    EXPECT_FALSE(m_renderer->frameWouldChange(f, target));
+    f.stage.exposure = -1.0;
+    EXPECT_TRUE(m_renderer->frameWouldChange(f, target)) << "the grade changed";
+    m_renderer->render(f, target);
+    EXPECT_FALSE(m_renderer->frameWouldChange(f, target));
+}
+
 TEST_F(GlTest, TrimmingAndCullingAgreeWithTheReference)
 {
     // The CPU reference makes the same decisions: a trimmed frame matches it

@@ -29,6 +29,7 @@ void FloatBlendTarget::allocate(int width, int height, int samples)
     GLint previous = 0;
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
     m_floatColour = gl::createTexture();
+    glActiveTexture(GL_TEXTURE0); // a unit the state guard restores
     glBindTexture(GL_TEXTURE_2D, m_floatColour.id());
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, width, height, 0, GL_RGBA, GL_HALF_FLOAT, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -68,6 +69,7 @@ void FloatBlendTarget::decodeHeldInto(const RenderTarget& target, GLuint draw)
 {
     if (!m_heldFbo || m_heldWidth != target.width || m_heldHeight != target.height) {
         m_heldColour = gl::createTexture();
+        glActiveTexture(GL_TEXTURE0); // a unit the state guard restores
         glBindTexture(GL_TEXTURE_2D, m_heldColour.id());
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, target.width, target.height, 0, GL_RGBA, GL_HALF_FLOAT,
                      nullptr);

@@ -30,9 +30,10 @@ static_assert(gl::kPrefilteredUnit == GLuint(gl::StateGuard::kArrayTextureUnit),
               "the state guard saves the unit the prefiltered layers are bound on");
 
 // Draws the frame into `target` (the caller's, or the float blend target)
-// pass by pass; `callerTarget` is what the frame is remembered by.
+// pass by pass; `callerTarget` and `asked` (the caller's parameters, whose
+// background `params` may hold decoded) are what the frame is remembered by.
 FrameStats renderInto(RendererState& state, const FrameParams& params, const std::optional<ShellPlan>& plan,
-                      const RenderTarget& target, const RenderTarget& callerTarget)
+                      const RenderTarget& target, const RenderTarget& callerTarget, const FrameParams& asked)
 {
     // Remember the frame only once it was drawn: after a throw (a shader
     // variant that fails to compile) the next frame must be tried again.
@@ -46,7 +47,7 @@ FrameStats renderInto(RendererState& state, const FrameParams& params, const std
             if (std::uncaught_exceptions() == exceptions)
                 state.lastFrame = RendererState::LastFrame{state.revision, params, target};
         }
-    } record{state, params, callerTarget};
+    } record{state, asked, callerTarget};
 
     FrameStats stats;
     state.lastShadows = {}; // a frame drawing no shadow pass has none
@@ -251,7 +252,7 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
     const bool linear = nonEmpty && m_state->preset.shading.lit();
     const bool graded = linear && params.clear && params.stage.graded();
     if (!nonEmpty || (!linear && params.precision == BlendPrecision::Target && !(plan && plan->added)))
-        return renderInto(*m_state, params, plan, target, target);
+        return renderInto(*m_state, params, plan, target, target, params);
     const RenderTarget blend = m_state->floatTarget.begin(target, !params.clear, linear);
     FrameParams inner = params;
     const double scale = graded ? std::exp2(params.stage.exposure) : 1.0;
@@ -259,7 +260,7 @@ FrameStats Renderer::render(const FrameParams& params, const RenderTarget& targe
     if (linear)
         for (int c = 0; c < 3; ++c)
             inner.background[c] = toneMappedInverse(srgbToLinear(params.background[c]), curve) / scale;
-    FrameStats stats = renderInto(*m_state, inner, plan, blend, target);
+    FrameStats stats = renderInto(*m_state, inner, plan, blend, target, params);
     m_state->floatTarget.resolveInto(target, scale, curve, linear);
     stats.floatBlended = true;
     return stats;

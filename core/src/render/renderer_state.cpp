@@ -86,7 +86,13 @@ void RendererState::uploadTextures(const MaterialTextures& t)
     if (baseColourHashes.size() != colourHashes.size())
         changed = true;
     baseColourHashes = std::move(colourHashes);
-    if (changed || freshPacked)
+    // The sRGB copies follow the colour textures only (the data maps are
+    // never decoded).
+    const bool coloursChanged =
+        fresh[kDiffuseSlot] || freshPacked ||
+        std::any_of(freshColours.begin(), freshColours.end(), [](const auto& c) { return c.has_value(); }) ||
+        baseColours.size() != linearColours.materials.size();
+    if (coloursChanged)
         linearColours = {}; // made again from what is now uploaded
     if (changed) {
         textureMax = textureMaxima(t.diffuse, t.alpha, t.length);
@@ -100,6 +106,7 @@ void RendererState::prepareLinearColours()
 {
     if (linearColours.made)
         return;
+    glActiveTexture(GL_TEXTURE0); // a unit the state guard restores
     const bool mip = texturesMipmapped;
     linearColours.diffuse = diffuse ? gl::srgbCopy(diffuse, mip) : gl::Texture();
     linearColours.packed = packedTexels ? gl::srgbCopy(packedTexels, mip) : gl::Texture();

@@ -31,7 +31,8 @@ struct RenderTarget {
 // original demo (an 8-bit target rounds each blend to 1/255, so the error
 // against the converged fur rises again above 16-64 shells). Float: in a
 // half-float target of the renderer's own, resolved into the caller's with
-// ordered dithering: the error falls with every shell added.
+// ordered dithering: the error falls with every shell added. A lit preset's
+// frame blends in float whatever this says (linear light, docs/shading.md).
 enum class BlendPrecision { Target, Float };
 
 struct FrameParams {
@@ -80,7 +81,7 @@ struct FrameStats {
     int shellsTrimmed = 0;         // trailing shells that cannot show (alpha 0 everywhere)
     bool adaptive = false;         // M came from the preset's LOD rule
     bool addedShells = false;      // M > N from the close-up rule (docs/preset-format.md)
-    bool floatBlended = false;     // the shells blended in half float (asked for, or added shells)
+    bool floatBlended = false;     // the shells blended in half float (asked for, added shells, or lit)
     bool prefiltered = false;      // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
     bool prefilteredStack = false; // ... their M layers read by one drawn shell
     bool culled = false;           // the fur was outside the view: nothing drawn

@@ -101,10 +101,11 @@ Texture srgbCopy(const Texture& source, bool mipmaps)
     // Read back as RGBA (a 1- or 2-channel texture gives 0 and 1 for the
     // rest, as it reads before its swizzle); the bytes go in unchanged.
     std::vector<std::uint8_t> bytes(std::size_t(width) * std::size_t(height) * 4);
+    // (Under gl::StateGuard: no pack buffer bound, no rows skipped; it
+    // restores the host's pack state.)
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glPixelStorei(GL_PACK_ROW_LENGTH, 0);
     glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
     Texture copy = createTexture();
     glBindTexture(GL_TEXTURE_2D, copy.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

@@ -55,6 +55,21 @@ StateGuard::StateGuard()
     }
     glGetIntegerv(GL_UNPACK_ALIGNMENT, &m_unpackAlignment);
     glGetIntegerv(GL_UNPACK_ROW_LENGTH, &m_unpackRowLength);
+    glGetIntegerv(GL_UNPACK_SKIP_ROWS, &m_unpackSkipRows);
+    glGetIntegerv(GL_UNPACK_SKIP_PIXELS, &m_unpackSkipPixels);
+    glGetIntegerv(GL_PACK_ALIGNMENT, &m_packAlignment);
+    glGetIntegerv(GL_PACK_ROW_LENGTH, &m_packRowLength);
+    glGetIntegerv(GL_PACK_SKIP_ROWS, &m_packSkipRows);
+    glGetIntegerv(GL_PACK_SKIP_PIXELS, &m_packSkipPixels);
+    glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &m_pixelPackBuffer);
+    glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &m_pixelUnpackBuffer);
+    // Texels go to and from client memory, rows as the renderer packs them.
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
     glGetFloatv(GL_COLOR_CLEAR_VALUE, m_clearColour);
     glGetFloatv(GL_DEPTH_CLEAR_VALUE, &m_clearDepth);
     glGetIntegerv(GL_CURRENT_PROGRAM, &m_program);
@@ -124,6 +139,14 @@ StateGuard::~StateGuard()
     glScissor(m_scissorBox[0], m_scissorBox[1], m_scissorBox[2], m_scissorBox[3]);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, m_unpackRowLength);
     glPixelStorei(GL_UNPACK_ALIGNMENT, m_unpackAlignment);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, m_unpackSkipRows);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, m_unpackSkipPixels);
+    glPixelStorei(GL_PACK_ALIGNMENT, m_packAlignment);
+    glPixelStorei(GL_PACK_ROW_LENGTH, m_packRowLength);
+    glPixelStorei(GL_PACK_SKIP_ROWS, m_packSkipRows);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, m_packSkipPixels);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, GLuint(m_pixelPackBuffer));
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, GLuint(m_pixelUnpackBuffer));
     glFrontFace(GLenum(m_frontFace));
     glCullFace(GLenum(m_cullFaceMode));
     setEnabled(GL_CULL_FACE, m_cullFace);

@@ -6,7 +6,8 @@
 // restores it on scope exit; on entry it also sets the state every draw
 // expects and the host may have changed: all colour channels written,
 // stencil, sRGB writes, polygon offset, alpha-to-coverage, logic ops and
-// rasterizer discard off, polygons filled, depth range [0, 1], and every
+// rasterizer discard off, polygons filled, depth range [0, 1], pixel
+// transfers to and from client memory with no skipped rows or pixels, and every
 // clip plane off (no program of the renderer writes gl_ClipDistance but the
 // hidden shells' clip, fur/render/hidden_shells.hpp, which enables plane 0
 // around its draw).
@@ -63,6 +64,12 @@ private:
     GLint64 m_uniformBufferSizes[kUniformBindings] = {};
     GLint m_unpackAlignment = 4;
     GLint m_unpackRowLength = 0;
+    // Reading texels back (the sRGB copies, gl/gpu_texture.hpp): the pack
+    // state and both pixel buffer bindings, set to tight rows from client
+    // memory on entry.
+    GLint m_packAlignment = 4, m_packRowLength = 0, m_packSkipRows = 0, m_packSkipPixels = 0;
+    GLint m_unpackSkipRows = 0, m_unpackSkipPixels = 0;
+    GLint m_pixelPackBuffer = 0, m_pixelUnpackBuffer = 0;
     GLfloat m_clearColour[4] = {};
     GLfloat m_clearDepth = 1.0f;
     GLint m_program = 0;
