@@ -195,6 +195,41 @@ TEST_F(ShadowMaps, ATowersShadowFallsOnItsBareGroundWhereTheLightsRaySays)
     EXPECT_TRUE(shadowedMatchesReference(p, im.mesh, f, "shadow-tower-ground"));
 }
 
+TEST_F(ShadowMaps, TheMapIsFittedToTheFurredPartsNotTheGroundTheyStandOn)
+{
+    // The tower's bare ground is far wider than the tower: the map spans the
+    // tower and its fur (what can shadow them), its texel that fit's, the
+    // same whether the ground is drawn bare or hidden, and finer than a fit
+    // round the whole mesh.
+    const fur::ImportedMesh im = fur::importGltf(furtest::writeTowerOnGround(m_dir.file("scene.gltf")));
+    const fur::Preset p = *fur::findBuiltinPreset("silky-fur");
+    load(p, im.mesh);
+    fur::FrameParams f = furtest::orbitFramed(p, im.mesh.bounds(), glm::dvec3(im.mesh.up),
+                                              fur::FurScale{}.resolve(im.mesh), 0.0, 0.6);
+    const std::vector<std::uint32_t> floor = fur::bareParts(im.mesh, {}, {"Floor"});
+    f.bareParts = floor;
+    f.stage = oneLight(90.0, 45.0, true, 1.0);
+    render(f, 96, 96);
+    const double bare = fur::diagnostics(*m_renderer).shadowMapTexel(0);
+    const glm::dvec3 l = fur::lightDirection(f.stage.lights[0], f.camera.eye, f.camera.target, f.camera.up,
+                                             fur::stageFrame(im.mesh.up));
+    const double reach = fur::furReach(p, 1.0, f.furScale);
+    const glm::dmat4 turn(glm::dmat3(f.model));
+    const fur::Bounds whole = im.mesh.bounds().grown(reach).transformed(turn);
+    const fur::Bounds tower = fur::furredBounds(im.mesh, floor).grown(reach).transformed(turn);
+    const double towerTexel = fur::fitShadowView(tower, l, fur::kDefaultShadowMapSize, whole).texel;
+    const double wholeTexel = fur::fitShadowView(whole, l, fur::kDefaultShadowMapSize).texel;
+    std::cout << "[ measure  ] the map's texel " << bare << " (the tower's fit " << towerTexel
+              << ", the whole mesh's " << wholeTexel << ")\n";
+    EXPECT_NEAR(bare, towerTexel, 1e-9 * towerTexel);
+    EXPECT_LT(bare, 0.75 * wholeTexel);
+    fur::FrameParams hidden = f;
+    hidden.bareParts.clear();
+    hidden.hiddenParts = floor;
+    render(hidden, 96, 96);
+    EXPECT_NEAR(fur::diagnostics(*m_renderer).shadowMapTexel(0), towerTexel, 1e-9 * towerTexel);
+}
+
 TEST_F(ShadowMaps, TheSphereShadowsItsFarSideAsTheReferenceTraces)
 {
     // The default stage's key light casting: the fur on the sphere's far

@@ -116,11 +116,19 @@ Bounds furredBounds(const Mesh& mesh, const std::vector<std::uint32_t>& bare, co
 {
     if (mesh.parts.empty() || bare.empty() || bare.size() >= mesh.parts.size())
         return DeformationBounds(mesh).at(pose);
-    // The furred parts' vertices alone, with their influences and morphs
-    // (the delta arrays as they are: each vertex's range still names its own).
-    std::vector<char> used(mesh.vertexCount(), 0);
+    std::vector<char> furred(mesh.parts.size(), 0);
     for (std::size_t i = 0; i < mesh.parts.size(); ++i)
-        if (!std::binary_search(bare.begin(), bare.end(), std::uint32_t(i))) {
+        furred[i] = std::binary_search(bare.begin(), bare.end(), std::uint32_t(i)) ? 0 : 1;
+    return partsDeformationBounds(mesh, furred).at(pose);
+}
+
+DeformationBounds partsDeformationBounds(const Mesh& mesh, const std::vector<char>& included)
+{
+    // The parts' vertices alone, with their influences and morphs (the
+    // delta arrays as they are: each vertex's range still names its own).
+    std::vector<char> used(mesh.vertexCount(), 0);
+    for (std::size_t i = 0; i < mesh.parts.size() && i < included.size(); ++i)
+        if (included[i]) {
             const MeshPart& p = mesh.parts[i];
             for (std::uint32_t k = p.firstIndex; k < p.firstIndex + p.indexCount; ++k)
                 used[mesh.indices[k]] = 1;
@@ -139,7 +147,7 @@ Bounds furredBounds(const Mesh& mesh, const std::vector<std::uint32_t>& bare, co
         if (mesh.deformation.morphed())
             furred.deformation.morphs.push_back(mesh.deformation.morphs[v]);
     }
-    return furred.positions.empty() ? DeformationBounds(mesh).at(pose) : DeformationBounds(furred).at(pose);
+    return furred.positions.empty() ? DeformationBounds(mesh) : DeformationBounds(furred);
 }
 
 } // namespace fur

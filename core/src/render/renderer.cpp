@@ -310,6 +310,14 @@ void RendererDiagnostics::setSeparateShellDraws(bool separate)
     m_renderer.m_state->separateDraws = separate;
 }
 
+double RendererDiagnostics::shadowMapTexel(int light) const
+{
+    const RendererState& d = *m_renderer.m_state;
+    if (light < 0 || light >= kMaxStageLights || d.lastShadows.lights[std::size_t(light)].layer < 0)
+        return 0.0;
+    return d.lastShadows.lights[std::size_t(light)].texel;
+}
+
 Image RendererDiagnostics::shadowMap(int light, int size) const
 {
     const RendererState& d = *m_renderer.m_state;

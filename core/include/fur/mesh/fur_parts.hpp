@@ -39,6 +39,11 @@ Bounds furredBounds(const Mesh& mesh, const std::vector<std::uint32_t>& bare);
 // ... in `pose` (DeformationBounds of the furred parts' vertices alone).
 Bounds furredBounds(const Mesh& mesh, const std::vector<std::uint32_t>& bare, const Pose& pose);
 
+// The bounds of the vertices of the parts `included` says (one flag per
+// part) in any pose: DeformationBounds of those vertices alone, with their
+// influences and morphs. The whole mesh's when it includes none.
+DeformationBounds partsDeformationBounds(const Mesh& mesh, const std::vector<char>& included);
+
 // Every name a part can be matched by (node, mesh and material names, each
 // once, in the order the parts first use them).
 std::vector<std::string> partNames(const Mesh& mesh);

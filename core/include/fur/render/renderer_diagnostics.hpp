@@ -121,6 +121,9 @@ public:
     // map's texel nearest its centre), one channel, the first row the map's
     // top. Empty where that light cast nothing in the last frame drawn.
     Image shadowMap(int light, int size = 256) const;
+    // The side of one texel of that map, in world units (0 where the light
+    // cast nothing in the last frame drawn): what the map was fitted to.
+    double shadowMapTexel(int light) const;
 
 private:
     Renderer& m_renderer;

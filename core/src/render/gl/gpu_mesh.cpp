@@ -1,6 +1,7 @@
 #include "gpu_mesh.hpp"
 
 #include <fur/base/error.hpp>
+#include <fur/mesh/fur_parts.hpp>
 #include <fur/mesh/uv_islands.hpp>
 #include <fur/render/hidden_shells.hpp>
 
@@ -201,6 +202,12 @@ GpuMesh GpuMesh::upload(const Mesh& mesh)
     g.indexCount = GLsizei(mesh.indices.size());
     g.furIndexCount = g.indexCount;
     g.deformationBounds = DeformationBounds(mesh);
+    if (mesh.parts.size() > 1)
+        for (std::size_t p = 0; p < mesh.parts.size(); ++p) {
+            std::vector<char> only(mesh.parts.size(), 0);
+            only[p] = 1;
+            g.partBounds.push_back(partsDeformationBounds(mesh, only));
+        }
     g.storedIndices = mesh.indices;
     g.positions = mesh.positions;
     g.uvs = mesh.uvs;
@@ -366,6 +373,20 @@ void GpuMesh::uploadPose(const Pose& pose, const Pose* past)
             weights.push_back(0.0f); // a buffer texture needs storage
         fillBufferTexture(morphWeights, morphWeightTexture, weights, GL_R32F);
     }
+}
+
+Bounds GpuMesh::furredBounds(const Pose* pose) const
+{
+    const auto listed = [](const std::vector<std::uint32_t>& list, std::size_t p) {
+        return std::binary_search(list.begin(), list.end(), std::uint32_t(p));
+    };
+    Bounds furred;
+    for (std::size_t p = 0; p < partBounds.size(); ++p)
+        if (!listed(bareParts, p) && !listed(hiddenParts, p))
+            furred.extend(pose ? partBounds[p].at(*pose) : partBounds[p].at(Pose{}));
+    if (!furred.empty())
+        return furred;
+    return pose ? deformationBounds.at(*pose) : bounds;
 }
 
 } // namespace fur::gl

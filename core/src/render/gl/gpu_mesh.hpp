@@ -56,6 +56,9 @@ struct GpuMesh {
     Buffer morphWeights;
     Texture morphWeightTexture;
     DeformationBounds deformationBounds;
+    // Each part's vertices' bounds in any pose (a mesh of several parts),
+    // for the shown furred parts' (furredBounds).
+    std::vector<DeformationBounds> partBounds;
 
     // Fur on some parts only: the index buffer reordered so the furred
     // triangles come first (the shells and the fur's base draw them), then
@@ -80,6 +83,10 @@ struct GpuMesh {
     // out `hidden`'s triangles; returns whether it had to upload. Leaves the
     // mesh's vertex array bound. Throws fur::Error for a part out of range.
     bool arrangeParts(const std::vector<std::uint32_t>& bare, const std::vector<std::uint32_t>& hidden = {});
+    // The bounds of the parts with fur as arranged now (neither bare nor
+    // hidden) in `pose` (null: at rest); the whole mesh's when there are no
+    // parts or none has fur.
+    Bounds furredBounds(const Pose* pose) const;
 
     // The pose into the palette and weight buffer textures (composed in
     // double relative to `origin`, then rounded), followed by `past` when

@@ -225,15 +225,19 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
     // normal matrix, lit or not.
     if (setup.lit || setup.bare || preset.fins.on() || setup.clipHidden)
         setup.lighting = lightingUniforms(params, setup.model, stageFrame(mesh.up), setup.lit);
-    // The shadow maps span the posed mesh grown by the fur's reach, turned
-    // by the model about the mesh origin (the frame's world from it).
+    // The shadow maps span the posed furred parts grown by the fur's reach
+    // (a character's, not the large ground it stands on), their depth the
+    // whole shown mesh, turned by the model about the mesh origin (the
+    // frame's world from it).
     if (setup.lit && setup.lights > 0 && params.stage.anyShadows()) {
+        const double reach = furReach(preset, state.maxima().length, params.furScale);
         const Bounds posedBounds = setup.posed ? mesh.deformationBounds.at(params.pose) : mesh.bounds;
-        const Bounds grown = posedBounds.grown(furReach(preset, state.maxima().length, params.furScale));
+        const Bounds furred = mesh.furredBounds(setup.posed ? &params.pose : nullptr);
         const glm::dmat4 turn =
             glm::dmat4(glm::dmat3(params.model)) * glm::translate(glm::dmat4(1.0), -mesh.origin);
-        setup.shadows =
-            frameShadows(params, grown.transformed(turn), stageFrame(mesh.up), Renderer::maxTextureSize());
+        setup.shadows = frameShadows(params, furred.grown(reach).transformed(turn),
+                                     posedBounds.grown(reach).transformed(turn), stageFrame(mesh.up),
+                                     Renderer::maxTextureSize());
     }
     // A diffuse slot of source "mesh": each run of one material's furred
     // triangles with that material's colour (its own draws, shells and

@@ -8,7 +8,8 @@
 
 namespace fur {
 
-ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLight, int size)
+ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLight, int size,
+                         const Bounds& depthBounds)
 {
     const glm::dvec3 l = glm::normalize(towardsLight);
     // Any axis not along the light makes the map's u; v completes the frame.
@@ -21,6 +22,15 @@ ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLig
         const glm::dvec3 s{glm::dot(c, u), glm::dot(c, v), glm::dot(c, l)};
         lo = glm::min(lo, s);
         hi = glm::max(hi, s);
+    }
+    if (!depthBounds.empty()) {
+        lo.z = std::numeric_limits<double>::infinity();
+        hi.z = -std::numeric_limits<double>::infinity();
+        for (int i = 0; i < 8; ++i) {
+            const double d = glm::dot(depthBounds.corner(i), l);
+            lo.z = std::min(lo.z, d);
+            hi.z = std::max(hi.z, d);
+        }
     }
     // Square texels (the normal offset is one length), the filter's reach
     // kept inside the map at the bounds' edge.
@@ -42,8 +52,8 @@ ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLig
     return view;
 }
 
-FrameShadows frameShadows(const FrameParams& params, const Bounds& worldBounds, const glm::dmat3& stage,
-                          int largestSize)
+FrameShadows frameShadows(const FrameParams& params, const Bounds& worldBounds, const Bounds& depthBounds,
+                          const glm::dmat3& stage, int largestSize)
 {
     FrameShadows shadows;
     if (worldBounds.empty())
@@ -60,7 +70,7 @@ FrameShadows frameShadows(const FrameParams& params, const Bounds& worldBounds, 
             continue;
         const glm::dvec3 l =
             lightDirection(light, params.camera.eye, params.camera.target, params.camera.up, stage);
-        shadows.lights[i] = fitShadowView(worldBounds, l, shadows.size);
+        shadows.lights[i] = fitShadowView(worldBounds, l, shadows.size, depthBounds);
         shadows.lights[i].layer = shadows.maps++;
         shadows.casting |= 1 << i;
     }

@@ -34,10 +34,12 @@ inline constexpr double kShadowNormalOffsetTexels = 1.5;
 // The light's orthographic view round `worldBounds` (from the mesh origin,
 // not empty), towards the light along `towardsLight` (unit), on a square
 // map of `size` texels: its u and v span the bounds' shadow with a margin of
-// the filter's reach on each side, its depth the bounds' extent along the
-// light (points beyond either end are clamped: a caster nearer the light
-// still casts, a receiver beyond the far end is behind everything).
-ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLight, int size);
+// the filter's reach on each side, its depth the extent along the light of
+// `depthBounds` (empty: `worldBounds`; points beyond either end are clamped:
+// a caster nearer the light still casts, a receiver beyond the far end is
+// behind everything).
+ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLight, int size,
+                         const Bounds& depthBounds = {});
 
 struct FrameShadows {
     std::array<ShadowView, kMaxStageLights> lights{};
@@ -49,10 +51,13 @@ struct FrameShadows {
 // A lit frame's shadowed lights and their views: each of the stage's
 // lights (at most kMaxStageLights) that casts shadows,
 // towards it as the lighting places it (the view of `params.camera`, the
-// stage frame `stage`), round `worldBounds` (from the mesh origin), on maps
-// of the stage's size kept within its limits and `largestSize` (the GPU's
-// largest texture).
-FrameShadows frameShadows(const FrameParams& params, const Bounds& worldBounds, const glm::dmat3& stage,
-                          int largestSize);
+// stage frame `stage`), round `worldBounds` (from the mesh origin: the
+// furred parts', so a large bare ground does not spread the texels; only
+// what lies over them from the light can shadow them, and a receiver
+// outside reads the map's border, lit), its depth over `depthBounds` (the
+// whole shown mesh's; empty: `worldBounds`), on maps of the stage's size
+// kept within its limits and `largestSize` (the GPU's largest texture).
+FrameShadows frameShadows(const FrameParams& params, const Bounds& worldBounds, const Bounds& depthBounds,
+                          const glm::dmat3& stage, int largestSize);
 
 } // namespace fur
