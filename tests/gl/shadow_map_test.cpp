@@ -115,6 +115,28 @@ protected:
                << share * 100.0 << " % of " << fd.pixels << " px over 12/255 (at most 0.5 %)";
     }
 
+    // The tower (1 x 3 x 1, y up, its foot at y = -1.5) on its 4 x 4
+    // ground, loaded with Silky Fur; the frame orbiting it with the ground
+    // bare and one casting light from the stage's azimuth 90 (+X for a y-up
+    // mesh) at 45 deg, no ambient.
+    struct Tower {
+        fur::ImportedMesh im;
+        fur::Preset preset;
+        fur::FrameParams frame;
+    };
+    Tower loadTower()
+    {
+        Tower t{fur::importGltf(furtest::writeTowerOnGround(m_dir.file("scene.gltf"))),
+                *fur::findBuiltinPreset("silky-fur"),
+                {}};
+        load(t.preset, t.im.mesh);
+        t.frame = furtest::orbitFramed(t.preset, t.im.mesh.bounds(), glm::dvec3(t.im.mesh.up),
+                                       fur::FurScale{}.resolve(t.im.mesh), 0.0, 0.6);
+        t.frame.bareParts = fur::bareParts(t.im.mesh, {}, {"Floor"});
+        t.frame.stage = oneLight(90.0, 45.0, true, 1.0);
+        return t;
+    }
+
     furtest::TempDir m_dir;
 };
 
@@ -157,21 +179,16 @@ TEST_F(ShadowMaps, APlaneUnderAGrazingLightDoesNotShadowItself)
 
 TEST_F(ShadowMaps, ATowersShadowFallsOnItsBareGroundWhereTheLightsRaySays)
 {
-    // The tower (1 x 3 x 1, y up, its foot at y = -1.5) on its ground, the
-    // ground bare, one light from the stage's azimuth 90 (+X for a y-up
-    // mesh) at 45 deg, no ambient. A ground point at x = -1.5 sees the
+    // The tower on its bare ground under one light (loadTower). A ground point at x = -1.5 sees the
     // light past the tower only if its ray, rising 1 in y for 1 in x, is
     // clear of it: from (-1.5, -1.5, 0) it meets the tower's side x = -0.5
     // at y = -0.5 (in shadow: black); from (-1.5, -1.5, 1.2) it passes in
     // front of the tower (lit: the floor's green 0.5 x cos 45, in linear
     // light: the floor's colour is its glTF factor, linear; shown encoded).
-    const fur::ImportedMesh im = fur::importGltf(furtest::writeTowerOnGround(m_dir.file("scene.gltf")));
-    const fur::Preset p = *fur::findBuiltinPreset("silky-fur");
-    load(p, im.mesh);
-    fur::FrameParams f = furtest::orbitFramed(p, im.mesh.bounds(), glm::dvec3(im.mesh.up),
-                                              fur::FurScale{}.resolve(im.mesh), 0.0, 0.6);
-    f.bareParts = fur::bareParts(im.mesh, {}, {"Floor"});
-    f.stage = oneLight(90.0, 45.0, true, 1.0);
+    Tower tower = loadTower();
+    const fur::ImportedMesh& im = tower.im;
+    const fur::Preset& p = tower.preset;
+    fur::FrameParams& f = tower.frame;
     fur::FrameStats stats;
     const int size = 240;
     const fur::Image gpu = render(f, size, size, &stats);
@@ -201,14 +218,11 @@ TEST_F(ShadowMaps, TheMapIsFittedToTheFurredPartsNotTheGroundTheyStandOn)
     // tower and its fur (what can shadow them), its texel that fit's, the
     // same whether the ground is drawn bare or hidden, and finer than a fit
     // round the whole mesh.
-    const fur::ImportedMesh im = fur::importGltf(furtest::writeTowerOnGround(m_dir.file("scene.gltf")));
-    const fur::Preset p = *fur::findBuiltinPreset("silky-fur");
-    load(p, im.mesh);
-    fur::FrameParams f = furtest::orbitFramed(p, im.mesh.bounds(), glm::dvec3(im.mesh.up),
-                                              fur::FurScale{}.resolve(im.mesh), 0.0, 0.6);
-    const std::vector<std::uint32_t> floor = fur::bareParts(im.mesh, {}, {"Floor"});
-    f.bareParts = floor;
-    f.stage = oneLight(90.0, 45.0, true, 1.0);
+    const Tower scene = loadTower();
+    const fur::ImportedMesh& im = scene.im;
+    const fur::Preset& p = scene.preset;
+    const fur::FrameParams& f = scene.frame;
+    const std::vector<std::uint32_t> floor = f.bareParts;
     render(f, 96, 96);
     const double bare = fur::diagnostics(*m_renderer).shadowMapTexel(0);
     const glm::dvec3 l = fur::lightDirection(f.stage.lights[0], f.camera.eye, f.camera.target, f.camera.up,
