@@ -20,6 +20,22 @@ int framebufferSamples(GLuint framebuffer)
     return samples > 1 ? samples : 0;
 }
 
+// A single-sample half-float colour texture, read texel by texel, and a
+// framebuffer drawing into it (left bound as GL_FRAMEBUFFER's).
+void makeHalfFloatTarget(int width, int height, gl::Texture& texture, gl::Framebuffer& framebuffer)
+{
+    texture = gl::createTexture();
+    glActiveTexture(GL_TEXTURE0); // a unit the state guard restores
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, width, height, 0, GL_RGBA, GL_HALF_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    framebuffer = gl::createFramebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.id());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture.id(), 0);
+}
+
 } // namespace
 
 void FloatBlendTarget::allocate(int width, int height, int samples)
@@ -28,16 +44,7 @@ void FloatBlendTarget::allocate(int width, int height, int samples)
         return;
     GLint previous = 0;
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
-    m_floatColour = gl::createTexture();
-    glActiveTexture(GL_TEXTURE0); // a unit the state guard restores
-    glBindTexture(GL_TEXTURE_2D, m_floatColour.id());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, width, height, 0, GL_RGBA, GL_HALF_FLOAT, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-    m_floatFbo = gl::createFramebuffer();
-    glBindFramebuffer(GL_FRAMEBUFFER, m_floatFbo.id());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_floatColour.id(), 0);
+    makeHalfFloatTarget(width, height, m_floatColour, m_floatFbo);
 
     m_depth = gl::createRenderbuffer();
     glBindRenderbuffer(GL_RENDERBUFFER, m_depth.id());
@@ -68,18 +75,7 @@ void FloatBlendTarget::allocate(int width, int height, int samples)
 void FloatBlendTarget::decodeHeldInto(const RenderTarget& target, GLuint draw)
 {
     if (!m_heldFbo || m_heldWidth != target.width || m_heldHeight != target.height) {
-        m_heldColour = gl::createTexture();
-        glActiveTexture(GL_TEXTURE0); // a unit the state guard restores
-        glBindTexture(GL_TEXTURE_2D, m_heldColour.id());
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, target.width, target.height, 0, GL_RGBA, GL_HALF_FLOAT,
-                     nullptr);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-        m_heldFbo = gl::createFramebuffer();
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_heldFbo.id());
-        glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_heldColour.id(),
-                               0);
+        makeHalfFloatTarget(target.width, target.height, m_heldColour, m_heldFbo);
         gl::checkFramebufferComplete("float blend target", "held colour");
         m_heldWidth = target.width;
         m_heldHeight = target.height;

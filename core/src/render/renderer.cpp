@@ -104,12 +104,9 @@ void Renderer::setMesh(const Mesh& mesh)
     m_state->mesh = gl::GpuMesh::upload(mesh);
     m_state->fins.reset();
     m_state->factorTexels.clear();
-    m_state->materialTextured.clear();
-    for (const MeshMaterial& material : mesh.materials) {
+    for (const MeshMaterial& material : mesh.materials)
         m_state->factorTexels.push_back(
             gl::uploadTexture(baseColourTexel(material), m_state->preset.textures.mipmaps, kWhiteTexel));
-        m_state->materialTextured.push_back(material.baseColourImage >= 0 ? 1 : 0);
-    }
     m_state->linearColours = {};
     m_state->meshHash = hash;
     ++m_state->uploads.meshes;

@@ -111,25 +111,36 @@ void RendererState::prepareLinearColours()
     linearColours.diffuse = diffuse ? gl::srgbCopy(diffuse, mip) : gl::Texture();
     linearColours.packed = packedTexels ? gl::srgbCopy(packedTexels, mip) : gl::Texture();
     linearColours.materials.clear();
-    for (std::size_t i = 0; i < baseColours.size(); ++i)
-        linearColours.materials.push_back(i < materialTextured.size() && materialTextured[i]
-                                              ? gl::srgbCopy(baseColours[i], mip)
-                                              : gl::Texture());
+    const std::vector<MeshMaterial>* materials = mesh ? &mesh->materials : nullptr;
+    for (std::size_t i = 0; i < baseColours.size(); ++i) {
+        const bool textured = materials && i < materials->size() && (*materials)[i].baseColourImage >= 0;
+        linearColours.materials.push_back(textured ? gl::srgbCopy(baseColours[i], mip) : gl::Texture());
+    }
     linearColours.made = true;
     ++uploads.linearColours;
 }
 
+namespace {
+
+// `original`, or in a lit frame its sRGB copy where there is one, unless
+// the preset's diffuse (a file or generator) is said to hold linear values.
+GLuint diffuseRead(const RendererState& state, bool linear, const gl::Texture& original,
+                   const gl::Texture& copy)
+{
+    const bool decoded = linear && state.preset.textures.diffuse.colourSpace == ColourSpace::Srgb;
+    return decoded && copy ? copy.id() : original.id();
+}
+
+} // namespace
+
 GLuint RendererState::diffuseTexture(bool linear) const
 {
-    // A file or generator said to hold linear values is read as it is.
-    const bool decoded = linear && preset.textures.diffuse.colourSpace == ColourSpace::Srgb;
-    return decoded && linearColours.diffuse ? linearColours.diffuse.id() : diffuse.id();
+    return diffuseRead(*this, linear, diffuse, linearColours.diffuse);
 }
 
 GLuint RendererState::packedTexture(bool linear) const
 {
-    const bool decoded = linear && preset.textures.diffuse.colourSpace == ColourSpace::Srgb;
-    return decoded && linearColours.packed ? linearColours.packed.id() : packedTexels.id();
+    return diffuseRead(*this, linear, packedTexels, linearColours.packed);
 }
 
 GLuint RendererState::materialColour(int material, bool linear) const

@@ -46,13 +46,11 @@ struct RendererState {
     std::vector<gl::Texture> baseColours;
     std::vector<std::uint64_t> baseColourHashes;
     std::vector<gl::Texture> factorTexels;
-    // Per mesh material: its colour comes from a texture (sRGB-encoded, by
-    // glTF's rule), not from its factor alone (linear).
-    std::vector<char> materialTextured;
     // What lit frames read instead (linear light, docs/shading.md): the
     // sRGB-encoded colour textures as sRGB copies (gl::srgbCopy), decoded
     // as they are read; made on the first lit frame after an upload. An
-    // empty texture where the original is read as it is (linear already).
+    // empty texture where the original is read as it is (linear already; a
+    // material's colour from its factor alone is linear by glTF's rule).
     struct LinearColours {
         bool made = false;
         gl::Texture diffuse, packed;

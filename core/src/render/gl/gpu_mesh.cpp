@@ -383,7 +383,7 @@ Bounds GpuMesh::furredBounds(const Pose* pose) const
     Bounds furred;
     for (std::size_t p = 0; p < partBounds.size(); ++p)
         if (!listed(bareParts, p) && !listed(hiddenParts, p))
-            furred.extend(pose ? partBounds[p].at(*pose) : partBounds[p].at(Pose{}));
+            furred.extend(partBounds[p].at(pose ? *pose : Pose{}));
     if (!furred.empty())
         return furred;
     return pose ? deformationBounds.at(*pose) : bounds;
