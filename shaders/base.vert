@@ -31,5 +31,10 @@ void main()
     gl_Position = uModelViewProjection * vec4(gPosition, 1.0);
 #ifdef FUR_LIT
     passLighting(gPosition, gNormal, 0.0);
+#if defined(FUR_SHADOW_MAP) && !defined(FUR_BARE)
+    // The furred base's coat: the fur's full length at the preset's length
+    // (the base pass reads no length factors).
+    passCoatAbove(uShellCount * uShellSpacing * uLengthScale);
+#endif
 #endif
 }

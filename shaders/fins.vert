@@ -33,7 +33,7 @@ void main()
     passLighting(vertex, strandTangent(layer, height, hairLength, furLength * uShellCount / max(uShellCount - 1.0, 1.0)),
                  layer);
 #ifdef FUR_SHADOW_MAP
-    passShadowHeight(vertex);
+    passShadowHeight(vertex, furLength * (1.0 - layer));
 #endif
 #endif
 }

@@ -188,6 +188,19 @@ vec4 prefilteredStack()
 
 out vec4 fragColour;
 
+// A light nearer the surface's horizon than this cosine crosses the fur as
+// if it were at it: the path's run and its 1 / cos stay bounded (the light
+// through the fur, the fur's shadow).
+const float kGrazingCos = 0.2;
+
+#if defined(FUR_SHADOW_MAP) || defined(FUR_FUR_CASTER)
+// The fur's shadow maps (render/passes/fur_shadow_pass.hpp): per shadowed
+// light a layer of the outermost shell's depth from it, and one of the four
+// opacity layers behind that depth.
+uniform sampler2DArray uFurNearest;
+uniform sampler2DArray uFurOpacity;
+#endif
+
 #if defined(FUR_SHELLS) && (defined(FUR_FINS) || (defined(FUR_STRAND_SHAPE) && !defined(FUR_SHELL_GROUPS)))
 FUR_PER_SHELL in float vHeight; // the drawn shell's height in [0, 1), a fin's in [0, 1]
 #endif
@@ -369,6 +382,29 @@ uniform sampler2DArrayShadow uShadowMaps;
 
 in float vShadowHeight; // above its own surface, world units (modules/lighting.glsl)
 
+in float vCoatAbove; // the fur above this point to its tips, world units (modules/lighting.glsl)
+
+// Light i's share that the fur leaves this fragment (docs/shading.md,
+// "Shadows cast by the fur"): exp(-density x the optical depth the opacity
+// layers hold where the light's ray leaves the point's own coat (its
+// light through the fur is the self-shadow's), between the layers' ends
+// linearly, from 0 where the fur begins).
+float furShadowShare(int i, vec3 n)
+{
+    vec4 fur = uFurShadow[i];
+    float layer = uShadowMap[i].x;
+    vec3 s = (uShadowFromWorld[i] * vec4(vShadowPoint, 1.0)).xyz;
+    float c = max(dot(n, uLightDirection[i]), kGrazingCos);
+    float start = texture(uFurNearest, vec3(s.xy, layer)).r;
+    float r = (s.z - vCoatAbove / c * fur.z - start) / max(fur.x, 1e-30); // in first layers
+    vec4 o = texture(uFurOpacity, vec3(s.xy, layer));
+    float depth = r < 1.0   ? o.x * max(r, 0.0)
+                  : r < 2.0 ? mix(o.x, o.y, r - 1.0)
+                  : r < 4.0 ? mix(o.y, o.z, (r - 2.0) * 0.5)
+                            : mix(o.z, o.w, min((r - 4.0) * 0.25, 1.0));
+    return exp(-fur.y * depth);
+}
+
 // Light i's share that the body leaves this fragment (docs/shading.md,
 // "Shadows cast by the body"): its map read at the point moved out along
 // the normal so far that it stands the filter's reach x sin(N, L) above its
@@ -383,7 +419,7 @@ float shadowMapShare(int i, vec3 n)
     float offset = max(map.y * map.z * sine - vShadowHeight, 0.0);
     vec3 s = (uShadowFromWorld[i] * vec4(vShadowPoint + n * offset, 1.0)).xyz;
     float depth = clamp(s.z, 0.0, 1.0); // past the far side: behind every caster there
-    return texture(uShadowMaps, vec4(s.xy, map.x, depth));
+    return texture(uShadowMaps, vec4(s.xy, map.x, depth)) * furShadowShare(i, n);
 }
 
 // FUR_SHADOW_MAP's bit i: light i has a map (only those read one).
@@ -457,10 +493,6 @@ FUR_PER_SHELL in vec3 vShadowPathB;
 uniform sampler3D uCoverageLines;
 const int kLineDirections = 16; // CoverageLines::kDirections, over half a turn
 const int kLineLevels = 8;      // CoverageLines::kLevels
-
-// A light nearer the surface's horizon than this cosine crosses the fur as
-// if it were at it: the path's run and its 1 / cos stay bounded.
-const float kGrazingCos = 0.2;
 
 // Per light, the share of it that reaches this fragment through the fur
 // above (docs/shading.md, "Light through the fur"): 1 - strength (1 - T),
@@ -662,6 +694,9 @@ vec4 furColour()
     float strand;
     shellTexels(gUv, texel, strand);
     vec4 colour = texel * vColour;
+#ifdef FUR_FUR_CASTER
+    colour.a = vColour.a; // the coverage a light meets: the ramp's alpha and the strand's
+#endif
 #if defined(FUR_FINS)
     colour.a *= uFinStrength * vFinFade;
     colour.a = colour.a < kFinCutoff ? 0.0 : colour.a * finSideView();
@@ -712,6 +747,28 @@ vec4 triplanarColour()
 }
 #endif
 
+#ifdef FUR_FUR_CASTER
+// The fur's shadow pass (FUR_FUR_CASTER 2): this shell's coverage a as
+// optical depth a / (M max(|N.L|, kGrazingCos)), the share of the fur's
+// length the light crosses in it, added to every opacity layer that ends
+// behind it (render/passes/fur_shadow_pass.hpp).
+in float vCasterCos;
+
+void main()
+{
+#ifdef FUR_TRIPLANAR
+    vec4 colour = triplanarColour();
+#else
+    gUv = vUv;
+    vec4 colour = furColour();
+#endif
+    float depth = clamp(colour.a, 0.0, 1.0) / (uShellCount * max(vCasterCos, kGrazingCos));
+    vec4 fur = uFurShadow[uShadowLight];
+    float start = texelFetch(uFurNearest, ivec3(gl_FragCoord.xy, int(uShadowMap[uShadowLight].x)), 0).r;
+    float r = (gl_FragCoord.z - start) / max(fur.x, 1e-30);
+    fragColour = depth * vec4(step(r, 1.0), step(r, 2.0), step(r, 4.0), step(r, 8.0));
+}
+#else
 void main()
 {
 #ifdef FUR_TRIPLANAR
@@ -752,3 +809,4 @@ void main()
 #endif
 #endif
 }
+#endif

@@ -33,7 +33,7 @@ void main()
     passSelfShadow(vertex, authored * (uAuthoredSpacing * hairLength), outerHeight);
 #endif
 #ifdef FUR_SHADOW_MAP
-    passShadowHeight(vertex);
+    passShadowHeight(vertex, authored * (uAuthoredSpacing * hairLength) * (1.0 - outerHeight));
 #endif
 #endif
 #ifdef FUR_HIDDEN_SHELL_CULL

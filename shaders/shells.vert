@@ -11,6 +11,9 @@
 #include "ramp.glsl"
 #include "shell_position.glsl"
 
+#ifdef FUR_FUR_CASTER
+out float vCasterCos; // |N.L| of the caster's light (fur.frag)
+#endif
 #ifdef FUR_STRAND_SHAPE
 flat out float vHeight; // the shell's height, for the strand's shape (fur.frag)
 #endif
@@ -37,8 +40,15 @@ void main()
     passSelfShadow(vertex, uShellCount * uShellSpacing * hairLength, layerCoeff);
 #endif
 #ifdef FUR_SHADOW_MAP
-    passShadowHeight(vertex);
+    passShadowHeight(vertex, uShellCount * uShellSpacing * hairLength * (1.0 - layerCoeff));
 #endif
+#endif
+#ifdef FUR_FUR_CASTER
+    // The fur's shadow pass: the map's [0, 1]^3 of the light uShadowLight
+    // (orthographic, as base.vert's caster), and how squarely it meets the shell.
+    vec3 s = (uShadowFromWorld[uShadowLight] * vec4(uModelLinear * vertex, 1.0)).xyz;
+    gl_Position = vec4(s * 2.0 - 1.0, 1.0);
+    vCasterCos = abs(dot(safeNormalize(uNormalMatrix * gNormal, vec3(0.0, 0.0, 1.0)), uLightDirection[uShadowLight]));
 #endif
 #ifdef FUR_HIDDEN_SHELL_CULL
     clipHiddenShell();

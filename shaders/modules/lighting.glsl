@@ -43,13 +43,26 @@ void setLightDiffuse(int light, float d)
 // what of the shadow map's normal offset it already stands (fur.frag).
 out float vShadowHeight;
 
+// The fur above the point along its normal, to the tips, world units: the
+// own coat that the fur's shadow leaves to the light through the fur (0 on
+// a bare part; fur.frag's furShadowShare()).
+out float vCoatAbove;
+
+// `coatAbove` (model units along the normal) in world units.
+void passCoatAbove(float coatAbove)
+{
+    vCoatAbove = coatAbove * length(uModelLinear * safeNormalize(gNormal, vec3(0.0, 0.0, 1.0)));
+}
+
 // A shell's `vertex` (model space, from the mesh origin): its height over
 // the surface's plane here, world units, as the strand bends it (a combed or
-// windblown shell lies lower than its spacing).
-void passShadowHeight(vec3 vertex)
+// windblown shell lies lower than its spacing); and the coat above it,
+// `coatAbove` model units along the normal.
+void passShadowHeight(vec3 vertex, float coatAbove)
 {
     vec3 n = safeNormalize(uNormalMatrix * gNormal, vec3(0.0, 0.0, 1.0));
     vShadowHeight = max(dot(uModelLinear * (vertex - gPosition), n), 0.0);
+    passCoatAbove(coatAbove);
 }
 #endif
 #ifdef FUR_SHELLS
@@ -166,6 +179,7 @@ void passLighting(vec3 position, vec3 tangent, float height)
 #endif
 #ifdef FUR_SHADOW_MAP
     vShadowHeight = 0.0; // the shells' own vertex shaders raise it
+    vCoatAbove = 0.0;    // ... and set the coat above them (the base's in base.vert)
 #endif
 #ifdef FUR_SHELLS
     vec3 t = safeNormalize(uModelLinear * tangent, n);

@@ -36,6 +36,11 @@ layout(std140) uniform FurFrame {
     // y a texel's side (world units), z the normal offset's reach in texels.
     mat4 uShadowFromWorld[kMaxLights];
     vec4 uShadowMap[kMaxLights];
+    // The fur's shadow maps (FUR_SHADOW_MAP reads them too): per light, x the
+    // first opacity layer's depth (of the map's [0, 1]; the others end at 2,
+    // 4 and 8 times it), y the optical depth of full coverage over the fur's
+    // length, z the map's depth per world unit.
+    vec4 uFurShadow[kMaxLights];
 };
 
 layout(std140) uniform FurMaterial {

@@ -387,7 +387,17 @@ TEST(Cli, TextureIsDeterministicForASeed)
 TEST(Cli, BenchQuickWritesTableCsvAndPlot)
 {
     furtest::TempDir dir;
+    // Under the sanitizers the bench runs at a quarter of --quick's pixels (its CPU
+    // reference frames are most of the time, three times slower there): every row
+    // and file as at 640 x 360, its memory checked. The LOD rule's look is a claim
+    // at 640 x 360 (docs/benchmarks.md) and is checked only there.
+#ifdef FUR_SANITIZED
+    const bool atQuickSize = false;
+    const CliRun r = runFur("bench --quick --frames 1 --size 320x180 --out results", dir.path());
+#else
+    const bool atQuickSize = true;
     const CliRun r = runFur("bench --quick --frames 1 --out results", dir.path());
+#endif
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_THAT(r.output, HasSubstr("[1/"));
     const std::string csv = furtest::readFile(dir.file("results/results.csv"));
@@ -421,8 +431,10 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
         }
         if (cells[5] == "1" || cells[14] == "1") {
             // One prefiltered shell near is far from the look; the rule's choice keeps it.
-            EXPECT_GT(std::stod(cells[15]), cells[5] == "1" ? 45.0 : 20.0)
-                << "against the authored frame: " << line;
+            if (atQuickSize || cells[5] != "1") {
+                EXPECT_GT(std::stod(cells[15]), cells[5] == "1" ? 45.0 : 20.0)
+                    << "against the authored frame: " << line;
+            }
             EXPECT_EQ(cells[13], "") << "no float blending row: " << line;
         } else {
             EXPECT_EQ(cells[15], "") << line;
@@ -440,7 +452,7 @@ TEST(Cli, BenchQuickWritesTableCsvAndPlot)
     EXPECT_EQ(prefiltered - adaptivePrefiltered, 2 * 3 * 3);
     // The 3 stacked per view (the rule's choices, stacked or not, are the adaptive rows).
     EXPECT_EQ(stacked, 2 * 3);
-    // At 640 x 360 the far view's fur is about 2 px deep: the rule prefilters it.
+    // At 640 x 360 the far view's fur is about 2 px deep (1 px at 320 x 180): the rule prefilters it.
     EXPECT_GE(adaptivePrefiltered, 2);
     const std::string md = furtest::readFile(dir.file("results/results.md"));
     EXPECT_THAT(md, HasSubstr("llvmpipe"));

@@ -36,6 +36,15 @@ fur::Preset selfShadowed(const char* builtin, double strength = 1.0, double dens
 
 // One world light at `elevation` degrees above the XY plane (the test
 // plane's: n.l = sin(elevation)), no ambient.
+// The frame with none of its lights casting: self-shadowing alone (the
+// fur's and the body's cast shadows are shadow_map_test.cpp's).
+fur::FrameParams alone(fur::FrameParams f)
+{
+    for (fur::DirectionalLight& light : f.stage.lights)
+        light.shadows = false;
+    return f;
+}
+
 fur::Stage oneLight(double elevationDegrees, double intensity)
 {
     fur::Stage s;
@@ -90,9 +99,13 @@ TEST_F(SelfShadow, OnAnOpaquePlaneTheOuterShellShowsTheTransmittanceWorkedOutByH
 
 TEST_F(SelfShadow, OffItCompilesNothingAndChangesNoPixel)
 {
-    // Strength 0 is the lit frame as before: no variant, whatever the density.
+    // Strength 0 is the lit frame as before: no variant, whatever the density
+    // (under lights that cast no shadow: the density is the fur's cast
+    // shadow's too, which darkens by design, docs/shading.md).
     const fur::Mesh sphere = fur::makeUvSphere();
-    const fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    fur::FrameParams f = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    for (fur::DirectionalLight& light : f.stage.lights)
+        light.shadows = false;
     load(*fur::findBuiltinPreset("silky-fur"), sphere);
     fur::FrameStats stats;
     const fur::Image plain = render(f, 128, 128, &stats);
@@ -120,11 +133,11 @@ TEST_F(SelfShadow, TheGpuEstimateMatchesTheReferenceTrace)
     fur::FrameStats stats;
     load(silky, sphere);
     EXPECT_TRUE(furMatchesReference(silky, sphere, fur::loadMaterialTextures(silky.textures, ""),
-                                    fur::referenceViewFrame(fur::kReferenceViews[0]), "self-shadow-sphere",
-                                    &stats));
+                                    alone(fur::referenceViewFrame(fur::kReferenceViews[0])),
+                                    "self-shadow-sphere", &stats));
     EXPECT_TRUE(hasFeature(stats, "+self-shadow")) << stats.variant;
     // A light low over the surface: long paths to the side.
-    fur::FrameParams grazing = fur::referenceViewFrame(fur::kReferenceViews[1]);
+    fur::FrameParams grazing = alone(fur::referenceViewFrame(fur::kReferenceViews[1]));
     grazing.stage.lights = {{60.0, 8.0, {1.0, 0.95, 0.9}, 2.0, fur::LightSpace::Camera}};
     EXPECT_TRUE(furMatchesReference(silky, sphere, fur::loadMaterialTextures(silky.textures, ""), grazing,
                                     "self-shadow-grazing"));
@@ -133,15 +146,16 @@ TEST_F(SelfShadow, TheGpuEstimateMatchesTheReferenceTrace)
     const fur::Preset velvet = selfShadowed("velvet-plush", 1.0, 3.0);
     load(velvet, sphere);
     EXPECT_TRUE(furMatchesReference(velvet, sphere, fur::loadMaterialTextures(velvet.textures, ""),
-                                    fur::referenceViewFrame(fur::kReferenceViews[2], 4), "self-shadow-groups",
-                                    &stats));
+                                    alone(fur::referenceViewFrame(fur::kReferenceViews[2], 4)),
+                                    "self-shadow-groups", &stats));
     EXPECT_TRUE(hasFeature(stats, "+groups")) << stats.variant;
     // Moss's broad clumps on a torus, strength 0.8.
     const fur::Mesh torus = *fur::makeBuiltinShape("torus");
     const fur::Preset moss = selfShadowed("lit-moss", 0.8, 6.0);
     load(moss, torus);
     EXPECT_TRUE(furMatchesReference(moss, torus, fur::loadMaterialTextures(moss.textures, ""),
-                                    fur::referenceViewFrame(fur::kReferenceViews[1]), "self-shadow-torus"));
+                                    alone(fur::referenceViewFrame(fur::kReferenceViews[1])),
+                                    "self-shadow-torus"));
 }
 
 TEST_F(SelfShadow, ASkinnedTubeUnderItsClipMatchesTheReference)

@@ -146,10 +146,13 @@ TEST_F(ShadowMaps, APlaneUnderAGrazingLightDoesNotShadowItself)
 {
     // A flat surface cannot hide itself from a light above it: with the
     // normal offset read, its shadowed frame is its unshadowed frame at
-    // every elevation, grazing ones included (acne would stripe it).
+    // every elevation, grazing ones included (acne would stripe it). Its fur
+    // made clear (density 0): the fur's own shadow along a grazing ray is
+    // real, and is the next test's.
     const fur::Mesh plane = fur::makePlane();
     for (const char* id : {"silky-fur", "lit-moss"}) {
-        const fur::Preset p = *fur::findBuiltinPreset(id);
+        fur::Preset p = *fur::findBuiltinPreset(id);
+        p.shading.selfShadowDensity = 0.0;
         load(p, plane);
         fur::FrameParams f = furtest::orbitFramed(p, plane.bounds(), glm::dvec3(0, 0, 1), 1.0, 0.3, 0.5);
         // Azimuths put the plane's slope along the map's axes and its diagonals.
@@ -175,6 +178,75 @@ TEST_F(ShadowMaps, APlaneUnderAGrazingLightDoesNotShadowItself)
             EXPECT_LE(difference, 1.5 / 255.0) << id << " at " << azimuth << ", " << elevation << " deg";
         }
     }
+}
+
+TEST_F(ShadowMaps, UnderAGrazingLightAPlanesFurShadowsItsFurAsTheReferenceTraces)
+{
+    // Low over a furred plane the light's ray crosses the strands ahead of
+    // each point for many fur lengths: the fur darkens itself, as the
+    // reference's ray through every shell says.
+    const fur::Mesh plane = fur::makePlane();
+    for (const char* id : {"silky-fur", "lit-moss"}) {
+        const fur::Preset p = *fur::findBuiltinPreset(id);
+        load(p, plane);
+        fur::FrameParams f = furtest::orbitFramed(p, plane.bounds(), glm::dvec3(0, 0, 1), 1.0, 0.3, 0.5);
+        for (const double elevation : {8.0, 15.0}) {
+            f.stage = oneLight(30.0, elevation, true, 3.0);
+            fur::FrameStats stats;
+            EXPECT_TRUE(shadowedMatchesReference(
+                p, plane, f, std::string("fur-shadow-plane-") + id + "-" + std::to_string(int(elevation)),
+                &stats, 160));
+            EXPECT_EQ(stats.furShadowMapDraws, 1);
+        }
+        // Shadowed against the same fur made clear: darker at 4 degrees (the
+        // map's texels across a plane seen so nearly edge on are too few to
+        // match the trace there: docs/shading.md gives the figures).
+        fur::Preset clear = p;
+        clear.shading.selfShadowDensity = 0.0;
+        f.stage = oneLight(30.0, 4.0, true, 3.0);
+        const double shadowed = furtest::meanChannel(render(f, 128, 128), 1);
+        load(clear, plane);
+        const double unshadowed = furtest::meanChannel(render(f, 128, 128), 1);
+        std::cout << "[ measure  ] " << id << " plane at 4 deg: mean green " << shadowed * 255.0
+                  << " with the fur's shadow, " << unshadowed * 255.0 << " its fur clear /255\n";
+        EXPECT_LT(shadowed, unshadowed - 0.25 / 255.0);
+    }
+}
+
+TEST_F(ShadowMaps, TheFursShadowFallsOnTheGroundBesideTheBodysAndNowhereElse)
+{
+    // The tower's fur reaches past its body: where the light's ray to the
+    // ground crosses it the ground is darker than with the same fur made
+    // clear (density 0), a band round the body's shadow; far from the tower
+    // the ground is the same to the pixel.
+    Tower tower = loadTower();
+    fur::FrameParams& f = tower.frame;
+    f.stage = keyShadowed();
+    f.stage.lights[0].space = fur::LightSpace::World;
+    f.stage.lights[0].azimuthDegrees = 120.0;
+    f.stage.lights[0].elevationDegrees = 40.0;
+    const int size = 200;
+    fur::FrameStats stats;
+    const fur::Image shadowed = render(f, size, size, &stats);
+    EXPECT_EQ(stats.furShadowMapDraws, 1);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).furShadowMaps, 1);
+    fur::Preset clear = tower.preset;
+    clear.shading.selfShadowDensity = 0.0;
+    load(clear, tower.im.mesh);
+    const fur::Image unshadowed = render(f, size, size);
+    int darker = 0, lighter = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const double d = shadowed.at(x, y, 1) - unshadowed.at(x, y, 1);
+            darker += d < -2.0 / 255.0;
+            lighter += d > 1.5 / 255.0;
+        }
+    const glm::ivec2 far = pixelOf(f, {-2.8, 2.8, 0.0}, size, size);
+    std::cout << "[ measure  ] the fur's shadow: " << darker << " px darker by over 2/255, " << lighter
+              << " lighter\n";
+    EXPECT_GT(darker, size * size / 100);
+    EXPECT_EQ(lighter, 0);
+    EXPECT_NEAR(shadowed.at(far.x, far.y, 1), unshadowed.at(far.x, far.y, 1), 1e-6);
 }
 
 TEST_F(ShadowMaps, ATowersShadowFallsOnItsBareGroundWhereTheLightsRaySays)
@@ -310,14 +382,18 @@ TEST_F(ShadowMaps, FramesWithoutAShadowedLightOrLitFurPayNothing)
     f.stage.shadowMapSize = 512;
     EXPECT_EQ(furtest::maxAbsDifference(lit, render(f, 96, 96, &stats)), 0.0);
     EXPECT_EQ(stats.shadowMapDraws, 0);
+    EXPECT_EQ(stats.furShadowMapDraws, 0);
     EXPECT_EQ(fur::uploadCounts(*m_renderer).shadowMaps, 0);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).furShadowMaps, 0);
 
     load(*fur::findBuiltinPreset("leopard"), sphere);
     const fur::Image unlit = render(f, 96, 96);
     f.stage = keyShadowed();
     EXPECT_EQ(furtest::maxAbsDifference(unlit, render(f, 96, 96, &stats)), 0.0);
     EXPECT_EQ(stats.shadowMapDraws, 0);
+    EXPECT_EQ(stats.furShadowMapDraws, 0);
     EXPECT_EQ(fur::uploadCounts(*m_renderer).shadowMaps, 0);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).furShadowMaps, 0);
 
     // Lit and casting: the maps are made once and kept while the size and
     // the count of casting lights hold.
@@ -330,7 +406,9 @@ TEST_F(ShadowMaps, FramesWithoutAShadowedLightOrLitFurPayNothing)
     f.stage.lights[2].shadows = true;
     render(f, 96, 96, &stats);
     EXPECT_EQ(stats.shadowMapDraws, 2);
+    EXPECT_EQ(stats.furShadowMapDraws, 2);
     EXPECT_EQ(fur::uploadCounts(*m_renderer).shadowMaps, 2);
+    EXPECT_EQ(fur::uploadCounts(*m_renderer).furShadowMaps, 2);
 }
 
 TEST(ShadowViews, TheViewHoldsTheBoundsWithTheFiltersMarginAndLooksAlongTheLight)

@@ -192,6 +192,29 @@ std::optional<PickHit> MeshPicker::pick(const glm::dvec3& origin, const glm::dve
     return best;
 }
 
+void MeshPicker::trianglesMet(const glm::dvec3& origin, const glm::dvec3& direction,
+                              std::vector<std::uint32_t>& out) const
+{
+    if (m_nodes.empty())
+        return;
+    const glm::dvec3 inverse = 1.0 / direction;
+    std::uint32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node& node = m_nodes[stack[--top]];
+        if (!rayMeetsBox(origin, inverse, node.min, node.max, std::numeric_limits<double>::infinity()))
+            continue;
+        if (node.count == 0) {
+            stack[top++] = node.first;
+            stack[top++] = std::uint32_t(&node - m_nodes.data()) + 1;
+            continue;
+        }
+        out.insert(out.end(), m_triangles.begin() + node.first,
+                   m_triangles.begin() + node.first + node.count);
+    }
+}
+
 void MeshPicker::trianglesNear(const glm::dvec3& centre, double radius, std::vector<std::uint32_t>& out) const
 {
     if (m_nodes.empty() || !(radius >= 0.0))

@@ -3,6 +3,7 @@
 #include "reference/reference_colour.hpp"
 
 #include "reference/reference_camera.hpp"
+#include "reference/reference_self_shadow.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -114,6 +115,7 @@ LitVaryings LitFrame::strandVaryings(const glm::dvec3& position, const glm::dvec
     out.normal = n;
     out.furLength = furLength * glm::length(linear * normalizedOr(normal, kWorldUp));
     out.height = height;
+    out.coatAbove = out.furLength * (1.0 - height);
     out.rim = rim * s.rimColour * (s.rimStrength * power(1.0 - std::abs(glm::dot(n, view)), s.rimPower));
     return out;
 }
@@ -141,6 +143,23 @@ glm::dvec4 LitFrame::bodyShadow(const glm::dvec3& point) const
     for (std::size_t i = 0; i < lights.size() && i < 4; ++i)
         if (lights[i].shadows && occluder->blocked(point, lights[i].direction))
             share[int(i)] = 0.0;
+    return share;
+}
+
+glm::dvec4 LitFrame::castShadow(const LitVaryings& v) const
+{
+    glm::dvec4 share = bodyShadow(v.point);
+    if (!furOccluder)
+        return share;
+    const glm::dvec3 n = normalizedOr(v.normal, kWorldUp);
+    for (std::size_t i = 0; i < lights.size() && i < 4; ++i) {
+        if (!lights[i].shadows || share[int(i)] == 0.0)
+            continue;
+        const glm::dvec3& l = lights[i].direction;
+        const double c = std::max(glm::dot(n, l), kGrazingCos);
+        const double depth = furOccluder->opticalDepth(v.point + l * (v.coatAbove / c), l);
+        share[int(i)] *= std::exp(-shading.selfShadowDensity * depth);
+    }
     return share;
 }
 

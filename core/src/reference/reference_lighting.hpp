@@ -5,6 +5,7 @@
 // tangent by a finite difference of the shell position (the GPU's is
 // analytic), the lobes, rim, occlusion and noise mask as the document states.
 
+#include "reference/reference_fur_occluder.hpp"
 #include "reference/reference_occluder.hpp"
 #include "reference/reference_raster.hpp"
 #include "reference/reference_shells.hpp"
@@ -48,6 +49,15 @@ struct LitFrame {
     // origin) in its light, 0 where a triangle lies between (1 for a light
     // without shadows).
     glm::dvec4 bodyShadow(const glm::dvec3& point) const;
+    // Every drawn shell of the fur (world, from the mesh origin) for the
+    // shadowed lights; null: the fur casts nothing.
+    const FurOccluder* furOccluder = nullptr;
+    // Per light, the share the body and the fur leave a lit point
+    // (docs/shading.md, "Shadows cast by the fur"): the body's, times
+    // exp(-density x the fur's optical depth along the light's ray from
+    // where it leaves the point's own coat, coatAbove / max(N.L, kGrazingCos)
+    // out; the density the preset's selfShadowDensity).
+    glm::dvec4 castShadow(const LitVaryings& v) const;
 
     // The ambient light (radiance reflected by a white Lambertian surface)
     // for a world-space unit normal.

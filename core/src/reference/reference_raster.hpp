@@ -29,6 +29,9 @@ struct LitVaryings {
     glm::dvec3 normal{0.0};
     double furLength = 0.0;
     double height = 0.0;
+    // The fur above the point to its tips, world units (0 on a bare part):
+    // the own coat the fur's shadow leaves to the light through the fur.
+    double coatAbove = 0.0;
 
     LitVaryings operator+(const LitVaryings& o) const
     {
@@ -40,13 +43,14 @@ struct LitVaryings {
                 point + o.point,
                 normal + o.normal,
                 furLength + o.furLength,
-                height + o.height};
+                height + o.height,
+                coatAbove + o.coatAbove};
     }
     LitVaryings operator-(const LitVaryings& o) const { return *this + o * -1.0; }
     LitVaryings operator*(double k) const
     {
-        return {primaryCos * k, secondaryCos * k, diffuse * k,   rim * k,   lightDiffuse * k,
-                point * k,      normal * k,       furLength * k, height * k};
+        return {primaryCos * k, secondaryCos * k, diffuse * k,   rim * k,    lightDiffuse * k,
+                point * k,      normal * k,       furLength * k, height * k, coatAbove * k};
     }
 };
 

@@ -11,6 +11,7 @@
 #include "reference/reference_colour.hpp"
 #include "reference/reference_deformation.hpp"
 #include "reference/reference_fins.hpp"
+#include "reference/reference_fur_occluder.hpp"
 #include "reference/reference_islands.hpp"
 #include "reference/reference_lighting.hpp"
 #include "reference/reference_occluder.hpp"
@@ -403,8 +404,8 @@ std::optional<glm::dvec4> shellShade(const PassState& pass, const Fragment& f)
     if (!pass.lit)
         return std::nullopt;
     std::optional<glm::dvec4> shade;
-    if (pass.lit->occluder) // the body's shadow, at the strand's own point
-        shade = pass.lit->bodyShadow(f.lit.point);
+    if (pass.lit->occluder) // the body's and the fur's shadow, at the strand's own point
+        shade = pass.lit->castShadow(f.lit);
     if (!pass.lit->shading.selfShadowed() || pass.fin)
         return shade;
     const reference::Coverage coverage = [&](const glm::dvec2& uv, double h) {
@@ -423,7 +424,7 @@ glm::dvec3 surfaceLight(const reference::LitFrame& lit, const reference::LitVary
     glm::dvec3 light = v.diffuse;
     if (!lit.occluder)
         return light;
-    const glm::dvec4 shade = lit.bodyShadow(v.point);
+    const glm::dvec4 shade = lit.castShadow(v);
     for (std::size_t i = 0; i < lit.lights.size() && i < 4; ++i)
         light -= lit.lights[i].radiance * (v.lightDiffuse[int(i)] * (1.0 - shade[int(i)]));
     return light;
@@ -829,8 +830,13 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     const glm::dvec4 baseColour = reference::rampColour(ramp, 0.0);
     for (std::size_t i = 0; i < vertexCount; ++i) {
         clip[i] = clipVertex(in, i, mvp * glm::dvec4(in.positions[i], 1.0), baseColour);
-        if (lit)
+        if (lit) {
             clip[i].lit = lit->baseVaryings(in.positions[i], in.normals[i]);
+            // The furred base's coat: the fur's full length at the preset's
+            // length (as the GPU's base pass, which reads no length factors).
+            clip[i].lit.coatAbove = preset.shells.thickness * shells.authored * preset.length.scale *
+                                    glm::length(glm::dmat3(model) * glm::normalize(in.normals[i]));
+        }
     }
     // Each material's colour: MaterialTextures::baseColours, the factor
     // alone past their end, white for glTF's default material. In linear
@@ -901,6 +907,51 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         occluder.emplace(std::move(triangles));
         lit->occluder = &*occluder;
     }
+    // The fur's shadow: every drawn shell of every run, placed as the shell
+    // pass places it (plain shells at their layer coefficients, whatever the
+    // frame draws them with), in the same world.
+    std::optional<reference::FurOccluder> furOccluder;
+    if (lit && params.stage.anyShadows()) {
+        const glm::dmat3 linear(model);
+        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
+        std::vector<reference::FurOccluder::Vertex> vertices;
+        std::vector<std::uint32_t> triangles;
+        std::vector<double> heights;
+        for (int k = 0; k < shells.drawn; ++k) {
+            const double h = shells.layerCoefficient(k);
+            const auto first = std::uint32_t(vertices.size());
+            for (std::size_t i = 0; i < vertexCount; ++i) {
+                const double length = in.hairLength[i];
+                const glm::dvec3 v =
+                    reference::shellPoint(in.positions[i], in.normals[i], length,
+                                          shells.offset(k, preset.shells.thickness) * length, h,
+                                          vertexWind(in, i, wind), preset.wind.stiffness, in.shape(i));
+                reference::FurOccluder::Vertex out;
+                out.position = linear * v;
+                out.normal = glm::normalize(normalMatrix * in.normals[i]);
+                out.uv = in.uvs[i];
+                if (!in.triplanarPoints.empty()) {
+                    out.triplanarPoint = in.triplanarPoints[i];
+                    out.triplanarWeights = in.triplanarWeights[i];
+                }
+                vertices.push_back(out);
+            }
+            for (const Run& run : runs) {
+                for (const std::uint32_t index : run.indices)
+                    triangles.push_back(first + index);
+                heights.insert(heights.end(), run.indices.size() / 3, h);
+            }
+        }
+        const reference::FurOccluder::Coverage coverage = [&](const glm::dvec2& uv, double h) {
+            const double strand = preset.strand.shaped()
+                                      ? reference::shapedStrand(preset.strand, alpha, uv, h, 0.0)
+                                      : alpha.sample(uv).r;
+            return strand * reference::rampColour(ramp, h).a;
+        };
+        furOccluder.emplace(std::move(vertices), triangles, std::move(heights), shells.drawn, coverage,
+                            preset.textures.triplanar(), preset.textures.uvOffset);
+        lit->furOccluder = &*furOccluder;
+    }
     pass.meshColour = meshColour;
     pass.uvOffset = preset.textures.uvOffset;
     pass.triplanar = preset.textures.triplanar();
@@ -911,9 +962,11 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     if (!params.bareParts.empty()) {
         ShadingSettings matte;
         matte.occlusion = 0.0;
+        matte.selfShadowDensity = preset.shading.selfShadowDensity; // the fur's, as it casts on them
         reference::LitFrame stageLight =
             reference::litFrame(params.stage, matte, params.camera, model, stageFrame(mesh.up), linearLight);
         stageLight.occluder = lit ? lit->occluder : nullptr; // shadows fall on lit presets' frames
+        stageLight.furOccluder = lit ? lit->furOccluder : nullptr;
         PassState barePass = pass;
         barePass.lit = &stageLight;
         barePass.bare = true;
@@ -964,7 +1017,8 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
                         point, in.normals[i],
                         reference::strandTangent(root, in.normals[i], length,
                                                  furLength * shells.drawn / std::max(shells.drawn - 1.0, 1.0),
-                                                 0.0, h, vw, preset.wind.stiffness, in.shape(i)));
+                                                 0.0, h, vw, preset.wind.stiffness, in.shape(i)),
+                        furLength, h);
             }
         }
         PassState finPass = pass;

@@ -4,6 +4,7 @@
 #include "render/passes/base_pass.hpp"
 #include "render/passes/fin_pass.hpp"
 #include "render/passes/frame_setup.hpp"
+#include "render/passes/fur_shadow_pass.hpp"
 #include "render/passes/shadow_pass.hpp"
 #include "render/passes/shell_inputs.hpp"
 #include "render/passes/shell_pass.hpp"
@@ -61,6 +62,7 @@ FrameStats renderInto(RendererState& state, const FrameParams& params, const std
     state.blocks.bindFrame(frameBlock(state, *frame));
     state.blocks.bindMaterial(materialBlock(state));
     ShadowPass(state, *frame).draw(stats);
+    FurShadowPass(state, *frame).draw(stats);
     BasePass(state, *frame).draw(stats);
     if (frame->bare)
         BarePartsPass(state, *frame).draw(stats);

@@ -128,6 +128,18 @@ struct RendererState {
         int count = 0;
     };
     ShadowMaps shadowMaps;
+    // The fur's shadow maps (render/passes/fur_shadow_pass.hpp): per
+    // shadowed light a layer of the outermost shell's depth and one of the
+    // opacity layers, a framebuffer on each, made with the body's.
+    struct FurShadowMaps {
+        gl::Texture nearest; // GL_TEXTURE_2D_ARRAY, 32-bit float depth
+        gl::Texture opacity; // GL_TEXTURE_2D_ARRAY, RGBA16F: the four layers
+        std::vector<gl::Framebuffer> nearestLayers;
+        std::vector<gl::Framebuffer> opacityLayers;
+        int size = 0;
+        int count = 0;
+    };
+    FurShadowMaps furShadowMaps;
     FrameShadows lastShadows; // the last frame's (RendererDiagnostics::shadowMap)
 
     // Uploads the changed slots and material colours; a failure leaves the

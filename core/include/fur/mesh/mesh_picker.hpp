@@ -33,6 +33,23 @@ public:
     std::optional<PickHit> pick(const glm::dvec3& origin, const glm::dvec3& direction,
                                 double maxDistance = std::numeric_limits<double>::infinity()) const;
 
+    // Every triangle the ray origin + t direction (t > 0) meets, both sides
+    // counted, each handed to `visit` once, in no particular order.
+    template <class Visit>
+    void forEachHit(const glm::dvec3& origin, const glm::dvec3& direction, Visit&& visit) const
+    {
+        std::vector<std::uint32_t> met;
+        trianglesMet(origin, direction, met);
+        for (const std::uint32_t t : met)
+            if (const std::optional<PickHit> hit =
+                    intersect(origin, direction, m_positions[m_indices[t * 3]],
+                              m_positions[m_indices[t * 3 + 1]], m_positions[m_indices[t * 3 + 2]])) {
+                PickHit h = *hit;
+                h.triangle = t;
+                visit(h);
+            }
+    }
+
     // Every triangle with a point within `radius` of `centre`, appended to `out`.
     void trianglesNear(const glm::dvec3& centre, double radius, std::vector<std::uint32_t>& out) const;
 
@@ -52,6 +69,9 @@ private:
         std::uint32_t count = 0; // triangles in a leaf, 0 for an inner node
     };
     std::uint32_t build(std::uint32_t first, std::uint32_t count, std::vector<glm::dvec3>& centroids);
+    // The triangles in the leaves whose boxes the ray meets (forEachHit tests each).
+    void trianglesMet(const glm::dvec3& origin, const glm::dvec3& direction,
+                      std::vector<std::uint32_t>& out) const;
 
     std::vector<glm::dvec3> m_positions;
     std::vector<std::uint32_t> m_indices;

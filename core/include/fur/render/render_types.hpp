@@ -91,6 +91,7 @@ struct FrameStats {
     int instancedDrawCalls = 0;
     int finDrawCalls = 0;          // the fin pass's (FinSettings): one, or one per material run
     int shadowMapDraws = 0;        // the body's shadow maps drawn: one per shadowed light of a lit frame
+    int furShadowMapDraws = 0;     // ... and the fur's (its depth and opacity layers): one per shadowed light
     std::string variant;           // shader features in use, e.g. "wind+correction"
     long long shellFragments = -1; // samples the shells wrote; -1 unless counting was asked for
 };

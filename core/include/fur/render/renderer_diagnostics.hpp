@@ -86,6 +86,8 @@ struct UploadCounts {
     // The body's shadow maps (docs/shading.md): made on the first frame
     // with a shadowed light, again only for a new size or more lights.
     int shadowMaps = 0;
+    // ... and the fur's (its depth and opacity layers), at the same times.
+    int furShadowMaps = 0;
     // The colour textures' sRGB copies that lit frames read (linear light,
     // docs/shading.md): made on the first lit frame after the textures or
     // the mesh change, or the mipmaps are switched.

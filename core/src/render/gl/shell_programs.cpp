@@ -73,6 +73,14 @@ constexpr Rule kRules[] = {
          posed.morph = f.morph;
          return f.shadowCaster && f.key() != posed.key();
      }},
+    {"the fur caster on anything but plain unlit shells, their pose, placement and strand (it draws their "
+     "depth or coverage from a light)",
+     [](const ShellFeatures& f) {
+         return f.furCaster != 0 &&
+                (f.furCaster > 2 || !f.shells || f.lit || f.opacityCorrection || f.shellGroups ||
+                 f.prefiltered || f.shadowCaster || f.bare || f.fins || f.probeNoDiffuse || f.probeNoMask ||
+                 f.packedMask || f.hiddenShellCull || f.checkNonFinite || f.graded || f.injectNaN);
+     }},
     {"more lights than the stage holds",
      [](const ShellFeatures& f) { return f.lights < 0 || f.lights > kMaxStageLights; }},
     {"a lobe mask without a lobe, or two masks",
@@ -177,7 +185,7 @@ std::string_view ShellFeatures::vertexEntry() const
 
 std::string_view ShellFeatures::fragmentEntry() const
 {
-    return shadowCaster ? "shadow.frag" : "fur.frag";
+    return shadowCaster || furCaster == 1 ? "shadow.frag" : "fur.frag";
 }
 
 const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
@@ -211,6 +219,8 @@ const ShellProgram& ShellPrograms::get(const ShellFeatures& f)
     glUniform1i(loc("uMorphWeights"), GLint(kMorphWeightUnit));
     glUniform1i(loc("uPrefiltered"), GLint(kPrefilteredUnit));
     glUniform1i(loc("uShadowMaps"), GLint(kShadowMapUnit));
+    glUniform1i(loc("uFurNearest"), GLint(kFurNearestUnit));
+    glUniform1i(loc("uFurOpacity"), GLint(kFurOpacityUnit));
     const GLuint block = glGetUniformBlockIndex(id, "ShellColours");
     if (block != GL_INVALID_INDEX)
         glUniformBlockBinding(id, block, kShellColoursBinding);

@@ -29,6 +29,10 @@ constexpr GLuint kCoverageLinesUnit = 8;
 constexpr GLuint kCoverageProfileUnit = 9;
 // fur.frag's shadow maps (a 2D array of depths; render/passes/shadow_pass.hpp).
 constexpr GLuint kShadowMapUnit = 10;
+// ... and the fur's shadow maps: its outermost shell's depth from each light
+// and the opacity layers behind it (render/passes/fur_shadow_pass.hpp).
+constexpr GLuint kFurNearestUnit = 11;
+constexpr GLuint kFurOpacityUnit = 12;
 
 // Every feature of the fur shader, described once: X(member, type, key
 // bits, name in describe(), #define, how describe() and the define show it).
@@ -66,6 +70,9 @@ constexpr GLuint kShadowMapUnit = 10;
     X(shadowMap, int, 4, "+shadow-map", "FUR_SHADOW_MAP", Count)                                             \
     /* the shadow pass: the posed triangles' depth from a light, nothing shaded (shadow.frag) */             \
     X(shadowCaster, bool, 1, "caster", "FUR_SHADOW_CASTER", Flag)                                            \
+    /* the fur's shadow pass (render/passes/fur_shadow_pass.hpp): plain unlit shells from a light, 1 */      \
+    /* the outermost's depth (shadow.frag), 2 their coverage into the opacity layers (fur.frag) */           \
+    X(furCaster, int, 2, "+fur-caster", "FUR_FUR_CASTER", Count)                                             \
     X(skin, bool, 1, "skin", "FUR_SKIN", Flag)       /* the pose's palette moves the vertices */             \
     X(morph, bool, 1, "morph", "FUR_MORPH", Flag)    /* the pose's morph weights add target deltas */        \
     X(bare, bool, 1, "bare", "FUR_BARE", Flag)       /* base pass of a part without fur: its colour, lit */  \

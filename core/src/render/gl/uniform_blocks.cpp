@@ -31,6 +31,7 @@ constexpr BlockMember kFrameMembers[] = {
     FUR_MEMBER(FrameBlock, "uViewportHalf", viewportHalf),
     FUR_ARRAY(FrameBlock, "uShadowFromWorld[0]", shadowFromWorld),
     FUR_ARRAY(FrameBlock, "uShadowMap[0]", shadowMap),
+    FUR_ARRAY(FrameBlock, "uFurShadow[0]", furShadow),
 };
 
 constexpr BlockMember kMaterialMembers[] = {

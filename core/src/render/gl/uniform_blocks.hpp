@@ -41,6 +41,11 @@ struct FrameBlock {
     // normal offset's reach in texels.
     float shadowFromWorld[4][16] = {};
     float shadowMap[4][4] = {};
+    // The fur's shadow maps (render/passes/fur_shadow_pass.hpp), per light:
+    // x the first opacity layer's depth (of the map's [0, 1]), y the optical
+    // depth of full coverage over the fur's length, z the map's depth units
+    // per world unit.
+    float furShadow[4][4] = {};
 };
 
 struct MaterialBlock {
@@ -108,7 +113,7 @@ struct PassBlock {
 
 static_assert(offsetof(FrameBlock, meshToFur) == 172 && offsetof(FrameBlock, ambientSH) == 176 &&
                   offsetof(FrameBlock, viewportHalf) == 480 && offsetof(FrameBlock, shadowFromWorld) == 496 &&
-                  sizeof(FrameBlock) == 816,
+                  sizeof(FrameBlock) == 880,
               "std140: FurFrame");
 static_assert(offsetof(MaterialBlock, rampCount) == 96 && offsetof(MaterialBlock, rampPosition) == 224 &&
                   sizeof(MaterialBlock) == 736,

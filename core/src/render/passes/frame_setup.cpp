@@ -238,6 +238,9 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
         setup.shadows = frameShadows(params, furred.grown(reach).transformed(turn),
                                      posedBounds.grown(reach).transformed(turn), stageFrame(mesh.up),
                                      Renderer::maxTextureSize());
+        // The model's scale (its linear part's volume factor) takes the
+        // reach into world units.
+        setup.shadows.furLayer = reach * std::cbrt(std::abs(glm::determinant(glm::dmat3(params.model))));
     }
     // A diffuse slot of source "mesh": each run of one material's furred
     // triangles with that material's colour (its own draws, shells and

@@ -108,6 +108,9 @@ gl::FrameBlock frameBlock(const RendererState& state, const FrameSetup& frame)
         b.shadowMap[i][0] = float(view.layer);
         b.shadowMap[i][1] = float(view.texel);
         b.shadowMap[i][2] = float(kShadowNormalOffsetTexels);
+        b.furShadow[i][0] = float(frame.shadows.furLayer * view.depthPerWorld);
+        b.furShadow[i][1] = float(state.preset.shading.selfShadowDensity);
+        b.furShadow[i][2] = float(view.depthPerWorld);
     }
     b.viewportHalf[0] = float(frame.target.width) * 0.5f;
     b.viewportHalf[1] = float(frame.target.height) * 0.5f;

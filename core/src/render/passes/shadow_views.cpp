@@ -40,6 +40,7 @@ ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLig
     const glm::dvec2 centre{(lo.x + hi.x) * 0.5, (lo.y + hi.y) * 0.5};
     ShadowView view;
     view.texel = side / double(size);
+    view.depthPerWorld = 1.0 / depth;
     // Rows: u' = (u.p - centre) / side + 1/2, v' likewise, depth = (hi - l.p) / depth.
     glm::dmat4 m(0.0);
     for (int c = 0; c < 3; ++c) {
@@ -50,6 +51,11 @@ ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLig
     m[3] = glm::dvec4(0.5 - centre.x / side, 0.5 - centre.y / side, hi.z / depth, 1.0);
     view.fromWorld = m;
     return view;
+}
+
+int furShadowSize(int bodyMapSize)
+{
+    return std::clamp(bodyMapSize / 2, 128, 1024);
 }
 
 FrameShadows frameShadows(const FrameParams& params, const Bounds& worldBounds, const Bounds& depthBounds,
@@ -63,6 +69,7 @@ FrameShadows frameShadows(const FrameParams& params, const Bounds& worldBounds, 
     shadows.size =
         std::clamp(params.stage.shadowMapSize, limits::kMinShadowMapSize,
                    std::max(std::min(limits::kMaxShadowMapSize, largestSize), limits::kMinShadowMapSize));
+    shadows.furSize = furShadowSize(shadows.size);
     const std::size_t lights = std::min(params.stage.lights.size(), std::size_t(kMaxStageLights));
     for (std::size_t i = 0; i < lights; ++i) {
         const DirectionalLight& light = params.stage.lights[i];

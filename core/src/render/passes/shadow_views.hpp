@@ -19,9 +19,10 @@ namespace fur {
 
 // One light's map: where a world point (from the mesh origin) lies in it.
 struct ShadowView {
-    int layer = -1;            // the light's layer, -1 for a light without shadows
-    glm::dmat4 fromWorld{1.0}; // to [0, 1]^3: the map's u, v, and depth (0 at the light's side)
-    double texel = 0.0;        // a texel's side, world units
+    int layer = -1;             // the light's layer, -1 for a light without shadows
+    glm::dmat4 fromWorld{1.0};  // to [0, 1]^3: the map's u, v, and depth (0 at the light's side)
+    double texel = 0.0;         // a texel's side, world units
+    double depthPerWorld = 0.0; // the map's depth per world unit along the light
 };
 
 // How far out along the normal, times sin(N, L), in texels, a receiver is
@@ -46,7 +47,17 @@ struct FrameShadows {
     int maps = 0;    // layers drawn: 0, no shadow maps this frame
     int casting = 0; // bit i: light i has a map (the shaders' FUR_SHADOW_MAP)
     int size = 0;    // texels on a side
+    // The fur's shadow maps (render/passes/fur_shadow_pass.hpp): texels on a
+    // side, and the first opacity layer's depth behind the outermost shell,
+    // world units (the fur's reach: the others end at 2, 4 and 8 times it).
+    int furSize = 0;
+    double furLayer = 0.0;
 };
+
+// The fur's maps are a quarter of the body's on a side, 128 to 512 texels:
+// the shadow fur casts is soft (its opacity accumulates over many strands),
+// and each is drawn with every shell, twice.
+int furShadowSize(int bodyMapSize);
 
 // A lit frame's shadowed lights and their views: each of the stage's
 // lights (at most kMaxStageLights) that casts shadows,
