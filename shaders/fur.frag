@@ -749,9 +749,10 @@ vec4 triplanarColour()
 
 #ifdef FUR_FUR_CASTER
 // The fur's shadow pass (FUR_FUR_CASTER 2): this shell's coverage a as
-// optical depth a / (M max(|N.L|, kGrazingCos)), the share of the fur's
-// length the light crosses in it, added to every opacity layer that ends
-// behind it (render/passes/fur_shadow_pass.hpp).
+// optical depth a / (K max(|N.L|, kGrazingCos)), the share of the fur's
+// length the light crosses in it (K the shells drawn into the map, each
+// standing for M / K of the frame's), added to every opacity layer that
+// ends behind it (render/passes/fur_shadow_pass.hpp).
 in float vCasterCos;
 
 void main()
@@ -762,8 +763,8 @@ void main()
     gUv = vUv;
     vec4 colour = furColour();
 #endif
-    float depth = clamp(colour.a, 0.0, 1.0) / (uShellCount * max(vCasterCos, kGrazingCos));
     vec4 fur = uFurShadow[uShadowLight];
+    float depth = clamp(colour.a, 0.0, 1.0) / (fur.w * max(vCasterCos, kGrazingCos));
     float start = texelFetch(uFurNearest, ivec3(gl_FragCoord.xy, int(uShadowMap[uShadowLight].x)), 0).r;
     float r = (gl_FragCoord.z - start) / max(fur.x, 1e-30);
     fragColour = depth * vec4(step(r, 1.0), step(r, 2.0), step(r, 4.0), step(r, 8.0));

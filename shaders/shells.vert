@@ -21,7 +21,13 @@ flat out float vHeight; // the shell's height, for the strand's shape (fur.frag)
 void main()
 {
     float hairLength = shellRoot();
+#ifdef FUR_FUR_CASTER
+    // The fur's shadow pass draws uFurShadow.w of the M shells, each the
+    // middle one of its share of them.
+    int shellIndex = int((float(gl_InstanceID) + 0.5) * uShellCount / uFurShadow[uShadowLight].w);
+#else
     int shellIndex = gl_InstanceID + uFirstShell;
+#endif
     float shell = float(shellIndex);
     float f = (shell + 1.0) * uShellSpacing * hairLength;
     float layerCoeff = shell / uShellCount;

@@ -39,7 +39,7 @@ layout(std140) uniform FurFrame {
     // The fur's shadow maps (FUR_SHADOW_MAP reads them too): per light, x the
     // first opacity layer's depth (of the map's [0, 1]; the others end at 2,
     // 4 and 8 times it), y the optical depth of full coverage over the fur's
-    // length, z the map's depth per world unit.
+    // length, z the map's depth per world unit, w the shells drawn into them.
     vec4 uFurShadow[kMaxLights];
 };
 

@@ -44,7 +44,7 @@ struct FrameBlock {
     // The fur's shadow maps (render/passes/fur_shadow_pass.hpp), per light:
     // x the first opacity layer's depth (of the map's [0, 1]), y the optical
     // depth of full coverage over the fur's length, z the map's depth units
-    // per world unit.
+    // per world unit, w the shells drawn into it (furCasterShells).
     float furShadow[4][4] = {};
 };
 

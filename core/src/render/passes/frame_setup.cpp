@@ -241,6 +241,7 @@ std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& pa
         // The model's scale (its linear part's volume factor) takes the
         // reach into world units.
         setup.shadows.furLayer = reach * std::cbrt(std::abs(glm::determinant(glm::dmat3(params.model))));
+        setup.shadows.furSize = furShadowSize(setup.shadows.size, std::max(target.width, target.height));
     }
     // A diffuse slot of source "mesh": each run of one material's furred
     // triangles with that material's colour (its own draws, shells and

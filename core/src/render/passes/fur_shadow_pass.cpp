@@ -100,11 +100,11 @@ void FurShadowPass::draw(FrameStats& stats) const
     const gl::ShellProgram& depthProgram = m_state.programs.get(furCasterFeatures(m_state, m_frame, 1));
     const gl::ShellProgram& coverageProgram = m_state.programs.get(furCasterFeatures(m_state, m_frame, 2));
     gl::PassBlock pass = passBlock(m_state, m_frame);
-    const int instances = m_frame.plan.instances;
-    const auto drawShells = [&] {
+    const int instances = furCasterShells(m_frame.plan.instances);
+    const auto drawShells = [&](int count) {
         if (instances > 0)
             for (const gl::GpuMesh::MaterialRange& run : m_frame.furRuns) {
-                glDrawElementsInstanced(GL_TRIANGLES, run.count, GL_UNSIGNED_INT, firstIndex(run), instances);
+                glDrawElementsInstanced(GL_TRIANGLES, run.count, GL_UNSIGNED_INT, firstIndex(run), count);
                 ++stats.drawCalls;
                 ++stats.instancedDrawCalls;
             }
@@ -116,7 +116,9 @@ void FurShadowPass::draw(FrameStats& stats) const
         pass.shadowLight = light;
         // The body's pass wrote this light's block with the same contents.
         m_state.blocks.bindPass(gl::PassKind(int(gl::PassKind::Shadow0) + light), pass);
-        // Where the fur begins along each ray: the outermost shell's depth.
+        // Where the fur begins along each ray: the nearest shell's depth
+        // (every one: on an open mesh, or at a hard edge whose shells part,
+        // an inner shell can be the first a ray meets).
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, maps.nearestLayers[std::size_t(layer)].id());
         glClearDepth(1.0);
         glClear(GL_DEPTH_BUFFER_BIT);
@@ -125,7 +127,7 @@ void FurShadowPass::draw(FrameStats& stats) const
         glDepthFunc(GL_LESS);
         glDepthMask(GL_TRUE);
         glUseProgram(depthProgram.program.id());
-        drawShells();
+        drawShells(instances);
         // Every shell's coverage summed into the layers behind it, read
         // against that depth (bound on its unit, not this target's).
         glActiveTexture(GL_TEXTURE0 + gl::kFurNearestUnit);
@@ -138,7 +140,7 @@ void FurShadowPass::draw(FrameStats& stats) const
         glBlendEquation(GL_FUNC_ADD);
         glBlendFunc(GL_ONE, GL_ONE);
         glUseProgram(coverageProgram.program.id());
-        drawShells();
+        drawShells(instances);
         ++stats.furShadowMapDraws;
     }
     glDisable(GL_BLEND);

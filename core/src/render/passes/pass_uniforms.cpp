@@ -111,6 +111,7 @@ gl::FrameBlock frameBlock(const RendererState& state, const FrameSetup& frame)
         b.furShadow[i][0] = float(frame.shadows.furLayer * view.depthPerWorld);
         b.furShadow[i][1] = float(state.preset.shading.selfShadowDensity);
         b.furShadow[i][2] = float(view.depthPerWorld);
+        b.furShadow[i][3] = float(furCasterShells(frame.plan.instances));
     }
     b.viewportHalf[0] = float(frame.target.width) * 0.5f;
     b.viewportHalf[1] = float(frame.target.height) * 0.5f;

@@ -53,9 +53,18 @@ ShadowView fitShadowView(const Bounds& worldBounds, const glm::dvec3& towardsLig
     return view;
 }
 
-int furShadowSize(int bodyMapSize)
+int furShadowSize(int bodyMapSize, int frameSide)
 {
-    return std::clamp(bodyMapSize / 2, 128, 1024);
+    const int largest = std::clamp(bodyMapSize / 2, 128, 1024);
+    int side = 128;
+    while (side < 4 * frameSide && side < largest)
+        side *= 2;
+    return std::min(side, largest);
+}
+
+int furCasterShells(int drawn)
+{
+    return std::clamp(drawn, 0, kMaxFurCasterShells);
 }
 
 FrameShadows frameShadows(const FrameParams& params, const Bounds& worldBounds, const Bounds& depthBounds,
@@ -69,7 +78,6 @@ FrameShadows frameShadows(const FrameParams& params, const Bounds& worldBounds, 
     shadows.size =
         std::clamp(params.stage.shadowMapSize, limits::kMinShadowMapSize,
                    std::max(std::min(limits::kMaxShadowMapSize, largestSize), limits::kMinShadowMapSize));
-    shadows.furSize = furShadowSize(shadows.size);
     const std::size_t lights = std::min(params.stage.lights.size(), std::size_t(kMaxStageLights));
     for (std::size_t i = 0; i < lights; ++i) {
         const DirectionalLight& light = params.stage.lights[i];

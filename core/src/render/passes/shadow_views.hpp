@@ -48,16 +48,28 @@ struct FrameShadows {
     int casting = 0; // bit i: light i has a map (the shaders' FUR_SHADOW_MAP)
     int size = 0;    // texels on a side
     // The fur's shadow maps (render/passes/fur_shadow_pass.hpp): texels on a
-    // side, and the first opacity layer's depth behind the outermost shell,
-    // world units (the fur's reach: the others end at 2, 4 and 8 times it).
+    // side (furShadowSize, set with the frame's size), and the first opacity
+    // layer's depth behind the outermost shell, world units (the fur's
+    // reach: the others end at 2, 4 and 8 times it).
     int furSize = 0;
     double furLayer = 0.0;
 };
 
-// The fur's maps are a quarter of the body's on a side, 128 to 512 texels:
-// the shadow fur casts is soft (its opacity accumulates over many strands),
-// and each is drawn with every shell, twice.
-int furShadowSize(int bodyMapSize);
+// The fur's maps' side for a frame whose larger side is `frameSide` pixels:
+// four times that, a power of two, at most half the body's map and 1024,
+// at least 128 (docs/shading.md, "Shadows cast by the fur", has the
+// figures: coarser maps miss the fur's outline as the light sees it). Its
+// shells are drawn into it twice, so a small frame (a thumbnail, a test)
+// does not pay for a full-size map.
+int furShadowSize(int bodyMapSize, int frameSide);
+
+// The shells drawn into the fur's maps: at most this many of the M drawn,
+// evenly spaced (shells.vert's FUR_FUR_CASTER), each standing for M / that
+// many; the optical depth is an integral over the fur's height, smooth
+// enough for fewer samples than the frame's shells, and each costs a draw
+// over the whole map.
+inline constexpr int kMaxFurCasterShells = 8;
+int furCasterShells(int drawn);
 
 // A lit frame's shadowed lights and their views: each of the stage's
 // lights (at most kMaxStageLights) that casts shadows,
