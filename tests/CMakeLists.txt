@@ -48,7 +48,8 @@ if(FUR_GL_TEST_SOURCES)
         PkgConfig::EPOXY)
     # White-box access to the GL layer (shader errors) for these tests only.
     target_include_directories(fur_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
-    fur_gtest(fur_gl_tests gl 4 SLOW "*Convergence*:ShaderVariantsGl.EveryCombination*")
+    # 8 shards: under asan 4 took up to 782 s each, near the 900 s a test may take.
+    fur_gtest(fur_gl_tests gl 8 SLOW "*Convergence*:ShaderVariantsGl.EveryCombination*")
 endif()
 
 add_subdirectory(bench)
