@@ -49,6 +49,10 @@ target_link_libraries(fur_data
 # (hash maps over every corner): optimised even in debug builds, or a
 # million-triangle mesh waits seconds for them.
 set_source_files_properties(${FUR_CORE_SRC}/mesh/mikktspace.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+# The picker's hierarchy is walked by every ray the reference traces to a
+# shadowing light through the body and every shell (reference_occluder,
+# reference_fur_occluder): optimised for the same reason as the reference.
+set_source_files_properties(${FUR_CORE_SRC}/mesh/mesh_picker.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 
 fur_core_library(fur_rules ${FUR_RULES_SOURCES})
 target_link_libraries(fur_rules PUBLIC fur_data PRIVATE PkgConfig::XXHASH)

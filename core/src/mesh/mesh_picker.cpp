@@ -158,42 +158,12 @@ std::optional<PickHit> MeshPicker::intersect(const glm::dvec3& origin, const glm
     return hit;
 }
 
-std::optional<PickHit> MeshPicker::pick(const glm::dvec3& origin, const glm::dvec3& direction,
-                                        double maxDistance) const
-{
-    std::optional<PickHit> best;
-    if (m_nodes.empty())
-        return best;
-    const glm::dvec3 inverse = 1.0 / direction;
-    std::uint32_t stack[128];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-        const Node& node = m_nodes[stack[--top]];
-        const double limit = best ? best->distance : maxDistance;
-        if (!rayMeetsBox(origin, inverse, node.min, node.max, limit))
-            continue;
-        if (node.count == 0) {
-            stack[top++] = node.first;                                // right
-            stack[top++] = std::uint32_t(&node - m_nodes.data()) + 1; // left, first
-            continue;
-        }
-        for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-            const std::uint32_t t = m_triangles[i];
-            const std::optional<PickHit> hit =
-                intersect(origin, direction, m_positions[m_indices[t * 3]], m_positions[m_indices[t * 3 + 1]],
-                          m_positions[m_indices[t * 3 + 2]]);
-            if (hit && hit->distance <= maxDistance && (!best || hit->distance < best->distance)) {
-                best = hit;
-                best->triangle = t;
-            }
-        }
-    }
-    return best;
-}
-
-void MeshPicker::trianglesMet(const glm::dvec3& origin, const glm::dvec3& direction,
-                              std::vector<std::uint32_t>& out) const
+// Walks the hierarchy down every box the ray meets within `limit()` (read
+// at each node, so a nearest hit can shrink it) and hands each leaf met to
+// `leaf(first, count)`, a run of m_triangles.
+template <class Limit, class Leaf>
+void MeshPicker::visitLeavesMet(const glm::dvec3& origin, const glm::dvec3& direction, Limit&& limit,
+                                Leaf&& leaf) const
 {
     if (m_nodes.empty())
         return;
@@ -203,16 +173,46 @@ void MeshPicker::trianglesMet(const glm::dvec3& origin, const glm::dvec3& direct
     stack[top++] = 0;
     while (top > 0) {
         const Node& node = m_nodes[stack[--top]];
-        if (!rayMeetsBox(origin, inverse, node.min, node.max, std::numeric_limits<double>::infinity()))
+        if (!rayMeetsBox(origin, inverse, node.min, node.max, limit()))
             continue;
         if (node.count == 0) {
-            stack[top++] = node.first;
-            stack[top++] = std::uint32_t(&node - m_nodes.data()) + 1;
+            stack[top++] = node.first;                                // right
+            stack[top++] = std::uint32_t(&node - m_nodes.data()) + 1; // left, first
             continue;
         }
-        out.insert(out.end(), m_triangles.begin() + node.first,
-                   m_triangles.begin() + node.first + node.count);
+        leaf(node.first, node.count);
     }
+}
+
+std::optional<PickHit> MeshPicker::pick(const glm::dvec3& origin, const glm::dvec3& direction,
+                                        double maxDistance) const
+{
+    std::optional<PickHit> best;
+    visitLeavesMet(
+        origin, direction, [&] { return best ? best->distance : maxDistance; },
+        [&](std::uint32_t first, std::uint32_t count) {
+            for (std::uint32_t i = first; i < first + count; ++i) {
+                const std::uint32_t t = m_triangles[i];
+                const std::optional<PickHit> hit =
+                    intersect(origin, direction, m_positions[m_indices[t * 3]],
+                              m_positions[m_indices[t * 3 + 1]], m_positions[m_indices[t * 3 + 2]]);
+                if (hit && hit->distance <= maxDistance && (!best || hit->distance < best->distance)) {
+                    best = hit;
+                    best->triangle = t;
+                }
+            }
+        });
+    return best;
+}
+
+void MeshPicker::trianglesMet(const glm::dvec3& origin, const glm::dvec3& direction,
+                              std::vector<std::uint32_t>& out) const
+{
+    visitLeavesMet(
+        origin, direction, [] { return std::numeric_limits<double>::infinity(); },
+        [&](std::uint32_t first, std::uint32_t count) {
+            out.insert(out.end(), m_triangles.begin() + first, m_triangles.begin() + first + count);
+        });
 }
 
 void MeshPicker::trianglesNear(const glm::dvec3& centre, double radius, std::vector<std::uint32_t>& out) const

@@ -69,6 +69,9 @@ private:
         std::uint32_t count = 0; // triangles in a leaf, 0 for an inner node
     };
     std::uint32_t build(std::uint32_t first, std::uint32_t count, std::vector<glm::dvec3>& centroids);
+    template <class Limit, class Leaf>
+    void visitLeavesMet(const glm::dvec3& origin, const glm::dvec3& direction, Limit&& limit,
+                        Leaf&& leaf) const;
     // The triangles in the leaves whose boxes the ray meets (forEachHit tests each).
     void trianglesMet(const glm::dvec3& origin, const glm::dvec3& direction,
                       std::vector<std::uint32_t>& out) const;
