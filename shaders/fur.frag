@@ -765,9 +765,16 @@ void main()
 #endif
     vec4 fur = uFurShadow[uShadowLight];
     float depth = clamp(colour.a, 0.0, 1.0) / (fur.w * max(vCasterCos, kGrazingCos));
-    float start = texelFetch(uFurNearest, ivec3(gl_FragCoord.xy, int(uShadowMap[uShadowLight].x)), 0).r;
-    float r = (gl_FragCoord.z - start) / max(fur.x, 1e-30);
-    fragColour = depth * vec4(step(r, 1.0), step(r, 2.0), step(r, 4.0), step(r, 8.0));
+    // This texel of the half-side layers spans 2 x 2 of the start's, and
+    // each of the four counts a quarter of the coverage against its own.
+    ivec3 at = ivec3(ivec2(gl_FragCoord.xy) * 2, int(uShadowMap[uShadowLight].x));
+    vec4 starts = vec4(texelFetch(uFurNearest, at, 0).r, texelFetch(uFurNearest, at + ivec3(1, 0, 0), 0).r,
+                       texelFetch(uFurNearest, at + ivec3(0, 1, 0), 0).r,
+                       texelFetch(uFurNearest, at + ivec3(1, 1, 0), 0).r);
+    vec4 r = (vec4(gl_FragCoord.z) - starts) / max(fur.x, 1e-30);
+    const vec4 quarter = vec4(0.25);
+    fragColour = depth * vec4(dot(step(r, vec4(1.0)), quarter), dot(step(r, vec4(2.0)), quarter),
+                              dot(step(r, vec4(4.0)), quarter), dot(step(r, vec4(8.0)), quarter));
 }
 #else
 void main()

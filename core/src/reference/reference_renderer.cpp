@@ -909,9 +909,10 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     }
     // The fur's shadow: every drawn shell of every run, placed as the shell
     // pass places it (plain shells at their layer coefficients, whatever the
-    // frame draws them with), in the same world.
+    // frame draws them with), in the same world. Clear fur (density 0)
+    // casts nothing: exp(0) = 1 whatever a ray meets, so no ray is traced.
     std::optional<reference::FurOccluder> furOccluder;
-    if (lit && params.stage.anyShadows()) {
+    if (lit && params.stage.anyShadows() && preset.shading.selfShadowDensity > 0.0) {
         const glm::dmat3 linear(model);
         const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
         std::vector<reference::FurOccluder::Vertex> vertices;

@@ -28,15 +28,16 @@ gl::Texture layeredTexture(GLuint unit, GLenum internalFormat, GLenum format, GL
 
 // The outermost shell's depth (read as a value, nearest: a depth between a
 // shell's and the empty map's far 1 is neither) and the opacity layers
-// (half float, filtered), one framebuffer each per layer.
+// (half float, filtered, half its side: furOpacitySize), one framebuffer
+// each per layer.
 void allocateFurShadowMaps(RendererState::FurShadowMaps& maps, int size, int count)
 {
     maps.nearestLayers.clear();
     maps.opacityLayers.clear();
     maps.nearest = layeredTexture(gl::kFurNearestUnit, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT,
                                   size, count, GL_NEAREST, 1.0f);
-    maps.opacity =
-        layeredTexture(gl::kFurOpacityUnit, GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT, size, count, GL_LINEAR, 0.0f);
+    maps.opacity = layeredTexture(gl::kFurOpacityUnit, GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT,
+                                  furOpacitySize(size), count, GL_LINEAR, 0.0f);
     for (int layer = 0; layer < count; ++layer) {
         gl::Framebuffer depth = gl::createFramebuffer();
         glBindFramebuffer(GL_FRAMEBUFFER, depth.id());
@@ -96,7 +97,6 @@ void FurShadowPass::draw(FrameStats& stats) const
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_CULL_FACE);
     glEnable(GL_DEPTH_CLAMP);
-    glViewport(0, 0, shadows.furSize, shadows.furSize);
     const gl::ShellProgram& depthProgram = m_state.programs.get(furCasterFeatures(m_state, m_frame, 1));
     const gl::ShellProgram& coverageProgram = m_state.programs.get(furCasterFeatures(m_state, m_frame, 2));
     gl::PassBlock pass = passBlock(m_state, m_frame);
@@ -120,6 +120,7 @@ void FurShadowPass::draw(FrameStats& stats) const
         // (every one: on an open mesh, or at a hard edge whose shells part,
         // an inner shell can be the first a ray meets).
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, maps.nearestLayers[std::size_t(layer)].id());
+        glViewport(0, 0, shadows.furSize, shadows.furSize);
         glClearDepth(1.0);
         glClear(GL_DEPTH_BUFFER_BIT);
         glDisable(GL_BLEND);
@@ -129,10 +130,12 @@ void FurShadowPass::draw(FrameStats& stats) const
         glUseProgram(depthProgram.program.id());
         drawShells(instances);
         // Every shell's coverage summed into the layers behind it, read
-        // against that depth (bound on its unit, not this target's).
+        // against that depth (bound on its unit, not this target's), at
+        // half its side: each coverage texel spans 2 x 2 of the depth's.
         glActiveTexture(GL_TEXTURE0 + gl::kFurNearestUnit);
         glBindTexture(GL_TEXTURE_2D_ARRAY, maps.nearest.id());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, maps.opacityLayers[std::size_t(layer)].id());
+        glViewport(0, 0, furOpacitySize(shadows.furSize), furOpacitySize(shadows.furSize));
         glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
         glClear(GL_COLOR_BUFFER_BIT);
         glDisable(GL_DEPTH_TEST);

@@ -4,9 +4,10 @@
 // 2008), drawn after the body's maps with the same views. First the
 // outermost shell's depth from the light (every shell drawn, depth only:
 // where the fur begins along each of the light's rays), then every shell's
-// coverage added into four opacity layers that follow it: layer k holds
-// the optical depth of the coverage met within (2^k) x the first layer's
-// depth behind that start. A receiver (fur.frag's furShadowShare()) reads
+// coverage added into four opacity layers that follow it (at half the
+// start's side: furOpacitySize): layer k holds the optical depth of the
+// coverage met within (2^k) x the first layer's depth behind that start.
+// A receiver (fur.frag's furShadowShare()) reads
 // the optical depth where the light's ray leaves its own coat, between the
 // layers linearly, and keeps exp(-that) of the light. Drawn only where the
 // body's maps are (lit presets, shadowed lights): other frames draw and

@@ -62,6 +62,11 @@ int furShadowSize(int bodyMapSize, int frameSide)
     return std::min(side, largest);
 }
 
+int furOpacitySize(int furSize)
+{
+    return std::max(furSize / 2, 1);
+}
+
 int furCasterShells(int drawn)
 {
     return std::clamp(drawn, 0, kMaxFurCasterShells);

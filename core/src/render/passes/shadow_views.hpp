@@ -62,6 +62,13 @@ struct FrameShadows {
 // shells are drawn into it twice, so a small frame (a thumbnail, a test)
 // does not pay for a full-size map.
 int furShadowSize(int bodyMapSize, int frameSide);
+// The opacity layers' side for fur maps of `furSize`: half of it. Each
+// coverage texel is one fragment of every caster shell (the maps' main
+// cost), and the layers are read filtered, so they hold the coverage's
+// average over 2 x 2 of the start's texels, each counted against its own
+// start (fur.frag's FUR_FUR_CASTER 2); the start, which jumps at the
+// fur's outline, keeps the full side.
+int furOpacitySize(int furSize);
 
 // The shells drawn into the fur's maps: at most this many of the M drawn,
 // evenly spaced (shells.vert's FUR_FUR_CASTER), each standing for M / that
