@@ -41,6 +41,7 @@ struct DiffOptions {
     std::string out;
     double scale = 1.0;
     bool alpha = false;
+    std::vector<double> background; // empty: no fur-pixel figures
 };
 
 int diff(const DiffOptions& o)
@@ -62,6 +63,15 @@ int diff(const DiffOptions& o)
               << "ssim: " << fixed(d.ssim, 6) << "\n"
               << "max: " << fixed(d.maxAbs, 6) << "\n"
               << "mean: " << fixed(d.meanAbs, 6) << "\n";
+    if (!o.background.empty()) {
+        // The oracle's measure: only where either image differs from the background.
+        const float background[3] = {float(o.background[0]), float(o.background[1]), float(o.background[2])};
+        const fur::FurPixelDifference f = fur::compareFurPixels(a, b, background, 1.5 / 255.0, alpha ? 4 : 3);
+        std::cout << "fur-pixels: " << f.pixels << "\n"
+                  << "fur-psnr: "
+                  << (std::isinf(f.within.psnr) ? std::string("inf") : fixed(f.within.psnr, 2)) << " dB\n"
+                  << "fur-p99.9: " << fixed(f.p999 * 255.0, 1) << "/255\n";
+    }
     if (!o.out.empty()) {
         fur::writePng(fur::differenceImage(a, b, o.scale), o.out);
         std::cout << "wrote " << o.out << "\n";
@@ -81,6 +91,10 @@ Command addDiffCommand(CLI::App& fur)
   ssim:  mean structural similarity of the luminance (1 = identical)
   max:   largest absolute channel difference
   mean:  mean absolute channel difference
+With --background R,G,B also, over the pixels where either image differs from that colour:
+  fur-pixels: how many pixels that is
+  fur-psnr:   PSNR over them
+  fur-p99.9:  the 99.9th percentile of a pixel's largest channel difference, in 1/255
 Only RGB is compared unless --alpha is given. Grey and RGB files count as opaque RGBA.
 Exit code 0 when the images were compared, whether or not they differ; 1 when a file
 cannot be read or the sizes differ.)");
@@ -92,6 +106,13 @@ cannot be read or the sizes differ.)");
         ->needs(out)
         ->capture_default_str();
     app->add_flag("--alpha", o->alpha, "compare alpha too");
+    app->add_option("--background", o->background,
+                    "also compare only the fur pixels: where either image differs from this colour (by over "
+                    "1.5/255 in a channel), as the accuracy tests do")
+        ->expected(3)
+        ->delimiter(',')
+        ->check(CLI::Range(0.0, 1.0))
+        ->type_name("R,G,B");
     return {app, [o] { return diff(*o); }};
 }
 

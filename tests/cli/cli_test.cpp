@@ -628,6 +628,38 @@ TEST(Cli, DiffPrintsTheMetrics)
     EXPECT_EQ(runFur("diff a.png missing.png", dir.path()).exitCode, 1);
 }
 
+TEST(Cli, DiffWithABackgroundMeasuresOnlyTheFurPixels)
+{
+    // 10 x 10 pixels of the background 0.2 (51/255, exact in 8 bits). Pixel
+    // (1, 0) is 0.6 in both images: fur, and equal. Pixel (2, 0) is 0.2 in
+    // the first and has red 0.4 in the second: fur, 0.2 apart in one channel.
+    // Over those 2 pixels' 6 channels the mean square is 0.04 / 6: PSNR
+    // 10 log10(150) = 21.76 dB; over the whole frame's 300, 10 log10(7500) =
+    // 38.75 dB. The largest channel difference of the two pixels: 0 and
+    // 51/255; the 99.9th percentile (nearest rank 2 of 2) is 51/255.
+    furtest::TempDir dir;
+    fur::Image a(10, 10, 4);
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+        a.pixels[i] = i % 4 == 3 ? 1.0f : 51.0f / 255.0f;
+    for (int c = 0; c < 3; ++c)
+        a.at(1, 0, c) = 153.0f / 255.0f;
+    fur::Image b = a;
+    b.at(2, 0, 0) = 102.0f / 255.0f;
+    fur::writePng(a, dir.file("a.png"));
+    fur::writePng(b, dir.file("b.png"));
+    const CliRun r = runFur("diff a.png b.png --background 0.2,0.2,0.2", dir.path());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("psnr: 38.75 dB"));
+    EXPECT_THAT(r.output, HasSubstr("fur-pixels: 2\n"));
+    EXPECT_THAT(r.output, HasSubstr("fur-psnr: 21.76 dB"));
+    EXPECT_THAT(r.output, HasSubstr("fur-p99.9: 51.0/255"));
+    // Without the flag, no fur-pixel figures; a colour past [0, 1], or not
+    // three values, is a usage error.
+    EXPECT_THAT(runFur("diff a.png b.png", dir.path()).output, Not(HasSubstr("fur-psnr")));
+    expectFailure("diff a.png b.png --background 0.2,2,0.2", dir.path(), 2, "--background");
+    expectFailure("diff a.png b.png --background 0.2,0.2", dir.path(), 2, "--background");
+}
+
 TEST(Cli, StageFlagsLightALitPresetAndBadOnesAreNamed)
 {
     furtest::TempDir dir;
