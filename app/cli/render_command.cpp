@@ -419,7 +419,9 @@ Command addRenderCommand(CLI::App& fur)
         ->check(finiteCheck())
         ->type_name("R,G,B")
         ->default_str("0.3,0.3,0.3");
-    app->add_option("--samples", o->samples, "multisampling (0: none, as the original demo's parity)")
+    app->add_option("--samples", o->samples,
+                    "multisampling (0: none; the original demo's canvas has 4, as its parity frames do: "
+                    "docs/parity.md)")
         ->check(CLI::Range(0, 64))
         ->capture_default_str();
     app->add_option("--precision", o->precision,
