@@ -7,7 +7,11 @@
 // drawing buffer is not yet presented, so toDataURL holds that frame).
 //
 //   node original_frames.mjs --url URL --out DIR [--window 1280x720] [--gl swiftshader|lavapipe]
-//                            [--prefix original]
+//                            [--prefix original] [--measure SECONDS]
+//
+// --measure: after each preset's frame, its frame time too: the intervals
+// between the page's requestAnimationFrame callbacks over SECONDS, after
+// 3 s for its name's overlay to fade (their median, in the JSON line).
 //
 // Writes DIR/<prefix>-<index>.png for the five presets and prints one JSON
 // line per preset (its name, the canvas's size and samples, the renderer).
@@ -93,11 +97,27 @@ try {
     }));
     const file = path.join(out, `${arg('prefix', 'original')}-${index}.png`);
     fs.writeFileSync(file, Buffer.from(png.split(',')[1], 'base64'));
+    let frameMs;
+    const seconds = Number(arg('measure', '0'));
+    if (seconds > 0) {
+      await page.waitForTimeout(3000);
+      const intervals = await page.evaluate(ms => new Promise(resolve => {
+        const times = [];
+        const tick = () => {
+          times.push(performance.now());
+          if (times[times.length - 1] - times[0] < ms) requestAnimationFrame(tick);
+          else resolve(times.slice(1).map((t, i) => t - times[i]));
+        };
+        requestAnimationFrame(tick);
+      }), seconds * 1000);
+      intervals.sort((a, b) => a - b);
+      frameMs = +intervals[Math.floor(intervals.length / 2)].toFixed(1);
+    }
     const size = await page.evaluate(() => [gl.canvas.width, gl.canvas.height]);
     const current = await page.evaluate(() => requirejs('FurPresets').current().name);
     if (current !== info.names[index]) throw new Error(`preset ${index}: the page shows ${current}`);
     console.log(JSON.stringify({ index, preset: current, canvas: size.join('x'), file,
-      renderer: info.renderer, antialias: info.antialias, samples: info.samples }));
+      renderer: info.renderer, antialias: info.antialias, samples: info.samples, frameMs }));
   }
   if (problems.length) {
     console.error('original_frames.mjs: the page reported errors:\n  ' + problems.join('\n  '));
