@@ -36,6 +36,12 @@ std::string fixed(double value, int decimals)
     return s.str();
 }
 
+// A PSNR as the command prints it: two decimals and "dB", "inf" for no difference.
+std::string decibels(double psnr)
+{
+    return (std::isinf(psnr) ? std::string("inf") : fixed(psnr, 2)) + " dB";
+}
+
 struct DiffOptions {
     std::vector<std::string> files;
     std::string out;
@@ -59,7 +65,7 @@ int diff(const DiffOptions& o)
 
     const fur::ImageDifference d = fur::compareImages(a, b, alpha ? 4 : 3);
     std::cout << "rmse: " << fixed(d.rmse, 6) << "\n"
-              << "psnr: " << (std::isinf(d.psnr) ? std::string("inf") : fixed(d.psnr, 2)) << " dB\n"
+              << "psnr: " << decibels(d.psnr) << "\n"
               << "ssim: " << fixed(d.ssim, 6) << "\n"
               << "max: " << fixed(d.maxAbs, 6) << "\n"
               << "mean: " << fixed(d.meanAbs, 6) << "\n";
@@ -68,8 +74,7 @@ int diff(const DiffOptions& o)
         const float background[3] = {float(o.background[0]), float(o.background[1]), float(o.background[2])};
         const fur::FurPixelDifference f = fur::compareFurPixels(a, b, background, 1.5 / 255.0, alpha ? 4 : 3);
         std::cout << "fur-pixels: " << f.pixels << "\n"
-                  << "fur-psnr: "
-                  << (std::isinf(f.within.psnr) ? std::string("inf") : fixed(f.within.psnr, 2)) << " dB\n"
+                  << "fur-psnr: " << decibels(f.within.psnr) << "\n"
                   << "fur-p99.9: " << fixed(f.p999 * 255.0, 1) << "/255\n";
     }
     if (!o.out.empty()) {
