@@ -61,6 +61,7 @@ if(FUR_FUZZ)
     add_subdirectory(tests/fuzz)
     return()
 endif()
+add_subdirectory(runtimes)
 add_subdirectory(app)
 
 if(FUR_BUILD_TESTS)

@@ -6,7 +6,8 @@
 #                  material, sources, scene: the data and its files (OpenImageIO,
 #                  tinygltf, JSON)
 #   fur_rules      the GL-free rules of the render module: shell plan and
-#                  model, hidden-shell rule, fur scale, cameras, posed frames
+#                  model, hidden-shell rule, fur scale, cameras, posed frames;
+#                  and exchange, the glTF fur export and import
 #   fur_gl         the renderer: GL wrappers, shader programs, offscreen EGL
 #   fur_reference  the CPU oracle: linked by the tests and the CLI's
 #                  `render --reference`, `check` and `bench`, never by the editor
@@ -25,6 +26,9 @@ set(FUR_RULES_SOURCES
     ${FUR_CORE_SRC}/render/packed_shell_texels.cpp ${FUR_CORE_SRC}/render/posed_frame.cpp
     ${FUR_CORE_SRC}/render/prefiltered_shells.cpp ${FUR_CORE_SRC}/render/shell_groups.cpp
     ${FUR_CORE_SRC}/render/shell_model.cpp ${FUR_CORE_SRC}/render/shell_plan.cpp)
+# The glTF fur export and import (docs/gltf-extension.md): the fur scale is the rules'.
+file(GLOB FUR_EXCHANGE_SOURCES CONFIGURE_DEPENDS ${FUR_CORE_SRC}/exchange/*.cpp)
+list(APPEND FUR_RULES_SOURCES ${FUR_EXCHANGE_SOURCES})
 file(GLOB FUR_GL_SOURCES CONFIGURE_DEPENDS ${FUR_CORE_SRC}/render/*.cpp ${FUR_CORE_SRC}/render/gl/*.cpp
      ${FUR_CORE_SRC}/render/passes/*.cpp)
 list(REMOVE_ITEM FUR_GL_SOURCES ${FUR_RULES_SOURCES})
@@ -55,7 +59,8 @@ set_source_files_properties(${FUR_CORE_SRC}/mesh/mikktspace.cpp PROPERTIES COMPI
 set_source_files_properties(${FUR_CORE_SRC}/mesh/mesh_picker.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 
 fur_core_library(fur_rules ${FUR_RULES_SOURCES})
-target_link_libraries(fur_rules PUBLIC fur_data PRIVATE PkgConfig::XXHASH)
+target_link_libraries(fur_rules PUBLIC fur_data PRIVATE PkgConfig::XXHASH TinyGLTF::TinyGLTF
+                                                        nlohmann_json::nlohmann_json)
 
 fur_core_library(fur_gl ${FUR_GL_SOURCES})
 target_link_libraries(fur_gl PUBLIC fur_rules PRIVATE fur_embedded_shaders PkgConfig::EPOXY PkgConfig::EGL)

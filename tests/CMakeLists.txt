@@ -59,6 +59,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
     add_subdirectory(cli)
 endif()
 
+# The three.js runtime's fast unit tests (node --test, no browser: the shader
+# assembly, the refusals, the wind; docs/web-runtime.md).
+add_test(NAME three_runtime_unit COMMAND node --test ${PROJECT_SOURCE_DIR}/runtimes/three/test/)
+set_tests_properties(three_runtime_unit PROPERTIES LABELS web)
+
 # Source formatting follows the committed .clang-format.
 add_test(NAME clang_format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
 set_tests_properties(clang_format_check PROPERTIES LABELS style)

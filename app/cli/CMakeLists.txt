@@ -9,3 +9,7 @@ target_link_libraries(fur_plot PUBLIC fur_core PRIVATE fur_warnings PkgConfig::C
 add_executable(fur main.cpp cli_options.cpp render_command.cpp check_command.cpp file_commands.cpp diff_command.cpp
                    bench_command.cpp bench_report.cpp stage_options.cpp)
 target_link_libraries(fur PRIVATE fur_core fur_reference fur_plot fur_warnings CLI11::CLI11)
+# fur export --web copies the web runtime the build assembles (runtimes/);
+# $FUR_WEB_RUNTIME names another copy of that folder.
+add_dependencies(fur fur_web_runtime)
+target_compile_definitions(fur PRIVATE FUR_WEB_RUNTIME_DIR="${FUR_WEB_RUNTIME_DIR}")

@@ -4,6 +4,7 @@
 #include "commands.hpp"
 
 #include <fur/base/error.hpp>
+#include <fur/exchange/gltf_fur.hpp>
 #include <fur/image/image_io.hpp>
 #include <fur/material/preset_export.hpp>
 #include <fur/mesh/fur_parts.hpp>
@@ -16,8 +17,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace furcli {
 
@@ -50,12 +54,85 @@ int validate(const std::vector<std::string>& files)
     return invalid == 0 ? 0 : 1;
 }
 
-int exportBundle(const std::string& preset, const std::string& out)
+struct ExportOptions {
+    std::string preset;
+    std::string out;  // a bundle folder, or
+    std::string gltf; // a .glb, or
+    std::string web;  // a web preview's folder
+    fur::GltfFurExport mesh;
+    std::string furScale;
+};
+
+// The web runtime the build assembled (runtimes/CMakeLists.txt), or the
+// copy $FUR_WEB_RUNTIME names.
+std::filesystem::path webRuntimeFolder()
 {
-    const fur::PresetSource source = fur::loadPresetByNameOrFile(preset);
-    const fur::ExportResult result = fur::exportPresetBundle(source.preset, source.path, out);
-    for (const std::string& f : result.files)
-        std::cout << "wrote " << f << "\n";
+    const char* set = std::getenv("FUR_WEB_RUNTIME");
+    const std::filesystem::path folder = set && *set ? set : FUR_WEB_RUNTIME_DIR;
+    if (!std::filesystem::exists(folder / "index.html") || !std::filesystem::exists(folder / "fur/index.js"))
+        throw fur::Error::at(
+            folder.string(), "export --web",
+            "not the web runtime (no index.html and fur/index.js): build the fur_web_runtime "
+            "target, or name its folder with $FUR_WEB_RUNTIME");
+    return folder;
+}
+
+// DIR as a self-contained web preview: the runtime, three.js and the page
+// copied in, the fur as DIR/fur.glb.
+void writeWebPreview(const std::string& dir)
+{
+    namespace fs = std::filesystem;
+    const fs::path from = webRuntimeFolder();
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (!ec)
+        fs::copy(from, dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+    if (ec)
+        throw fur::Error::at(dir, "export --web",
+                             "cannot copy the web runtime from " + from.string() + ": " + ec.message());
+}
+
+int exportPreset(const ExportOptions& o)
+{
+    if (int(!o.out.empty()) + int(!o.gltf.empty()) + int(!o.web.empty()) != 1)
+        throw UsageError(
+            "export: give --out DIR (a bundle), --gltf FILE.glb or --web DIR (a web preview), one of them");
+    const fur::PresetSource source = fur::loadPresetByNameOrFile(o.preset);
+    if (!o.out.empty()) {
+        if (o.mesh.mesh != "box" || !o.mesh.furOn.empty() || !o.mesh.furOff.empty() || !o.furScale.empty())
+            throw UsageError("export: --mesh, --fur-on, --fur-off and --fur-scale go with --gltf or --web");
+        const fur::ExportResult result = fur::exportPresetBundle(source.preset, source.path, o.out);
+        for (const std::string& f : result.files)
+            std::cout << "wrote " << f << "\n";
+        return 0;
+    }
+    fur::GltfFurExport options = o.mesh;
+    if (!o.furScale.empty()) {
+        options.furScale = fur::parseFurScale(o.furScale);
+        if (!options.furScale)
+            throw UsageError("--fur-scale " + o.furScale + ": fit, real or a number above 0");
+    }
+    if (!options.furOn.empty() || !options.furOff.empty()) {
+        // A name that matches no part is the command line's mistake.
+        try {
+            fur::bareParts(fur::loadMeshByNameOrFile(options.mesh).mesh, options.furOn, options.furOff);
+        } catch (const fur::Error& e) {
+            throw UsageError(e.what());
+        }
+    }
+    if (!o.web.empty())
+        writeWebPreview(o.web);
+    const std::string glb = o.web.empty() ? o.gltf : (std::filesystem::path(o.web) / "fur.glb").string();
+    const fur::GltfFurExportResult result = fur::exportFurGltf(source.preset, source.path, options, glb);
+    for (const std::string& w : result.warnings)
+        std::cerr << "warning: " << w << "\n";
+    if (!o.web.empty())
+        std::cout
+            << "wrote " << (std::filesystem::path(o.web) / "index.html").string()
+            << ": the web preview (open it through a web server; URL parameters in docs/web-runtime.md)\n";
+    std::cout << "wrote " << glb << " (" << result.bytes << " bytes): " << source.preset.name << " on "
+              << result.furredMaterials << " material(s) of " << o.mesh.mesh << ", fur scale "
+              << result.furScale << " mesh units per preset unit\n";
     return 0;
 }
 
@@ -65,7 +142,7 @@ std::string quoted(const std::string& name)
 }
 
 // Parts, skins, clips and morph targets of an imported scene.
-void printScene(const fur::ImportedMesh& m)
+void printScene(const fur::ImportedMesh& m, const std::optional<fur::EmbeddedFur>& embedded)
 {
     if (!m.parts.empty()) {
         std::cout << "  parts:      " << m.parts.size() << " (node / mesh / materials)\n";
@@ -79,13 +156,16 @@ void printScene(const fur::ImportedMesh& m)
                 std::cout << "; " << part.morphTargets << " morph targets";
             std::cout << "\n";
         }
-        // Without --fur-on/--fur-off: the skinned parts where there are
-        // some and props beside them, else every part (fur/mesh/fur_parts.hpp).
-        const std::vector<std::uint32_t> bare = fur::defaultBareParts(m.mesh);
+        // Without --fur-on/--fur-off: the embedded fur's parts, else the
+        // skinned parts where there are some and props beside them, else
+        // every part (fur/mesh/fur_parts.hpp).
+        const std::vector<std::uint32_t> bare =
+            embedded ? embedded->bareParts : fur::defaultBareParts(m.mesh);
         if (bare.empty()) {
             std::cout << "  fur:        on every part by default\n";
         } else {
-            std::cout << "  fur:        on the skinned parts by default; bare:";
+            std::cout << (embedded ? "  fur:        on the parts the embedded fur names; bare:"
+                                   : "  fur:        on the skinned parts by default; bare:");
             for (const std::uint32_t i : bare) {
                 const fur::MeshPart& part = m.mesh.parts[i];
                 std::cout << " " << quoted(part.node.empty() ? part.mesh : part.node);
@@ -98,6 +178,8 @@ void printScene(const fur::ImportedMesh& m)
         std::cout << "  material " << i << ": " << quoted(material.name) << ", base colour "
                   << material.baseColour.r << " " << material.baseColour.g << " " << material.baseColour.b
                   << " " << material.baseColour.a;
+        if (material.fur)
+            std::cout << ", fur";
         if (material.baseColourImage >= 0) {
             const fur::MeshImage& image = m.mesh.images[std::size_t(material.baseColourImage)];
             std::cout << " x texture "
@@ -187,7 +269,17 @@ int info(const std::string& mesh)
     std::cout << "\n  length:     " << (m.mesh.hasLengthFactors() ? "per-vertex factors" : "none") << "\n";
     const glm::vec3 up = m.mesh.up;
     std::cout << "  up axis:    " << (up.y > 0.5f ? "+Y" : up.z > 0.5f ? "+Z" : "other") << "\n";
-    printScene(m);
+    std::optional<fur::EmbeddedFur> embedded;
+    if (!fur::isBuiltinShapeName(mesh))
+        embedded = fur::readEmbeddedFur(m.mesh, mesh);
+    if (embedded) {
+        std::cout << "  embedded:   fur '" << embedded->preset.name << "' (" << fur::kFurExtensionName
+                  << "), fur scale " << embedded->furScale
+                  << " mesh units per preset unit: fur render draws it without --preset\n";
+        for (const std::string& w : embedded->warnings)
+            std::cout << "  warning: " << w << "\n";
+    }
+    printScene(m, embedded);
     printUvIslands(m.mesh);
     for (const std::string& w : m.warnings)
         std::cout << "  warning: " << w << "\n";
@@ -284,15 +376,37 @@ Command addValidateCommand(CLI::App& fur)
 
 Command addExportCommand(CLI::App& fur)
 {
-    auto preset = std::make_shared<std::string>();
-    auto out = std::make_shared<std::string>();
-    CLI::App* app = fur.add_subcommand("export", "write a preset as a portable bundle (JSON + textures)");
-    app->footer("Writes the preset (a file or a built-in name) as a portable bundle in DIR: the preset "
-                "JSON with every value resolved, generated textures baked to PNG and texture files "
-                "copied beside it.");
-    app->add_option("preset", *preset, "preset file or built-in name")->required()->type_name("PRESET");
-    app->add_option("--out", *out, "bundle folder")->required()->type_name("DIR");
-    return {app, [preset, out] { return exportBundle(*preset, *out); }};
+    auto o = std::make_shared<ExportOptions>();
+    CLI::App* app = fur.add_subcommand(
+        "export", "write a preset as a portable bundle (JSON + textures) or a glTF binary");
+    app->footer(
+        "--out DIR: the preset (a file or a built-in name) as a portable bundle: the preset JSON "
+        "with every value resolved, generated textures baked to PNG and texture files copied "
+        "beside it. --gltf FILE.glb: the mesh with the preset on its furred materials "
+        "(FURSTUDIO_shell_fur, every texture embedded, KHR_materials_sheen as the fallback; "
+        "docs/gltf-extension.md); `fur render --mesh FILE.glb` draws it without --preset. --web DIR: "
+        "that .glb as DIR/fur.glb with a page drawing it in any WebGL 2 browser, the three.js runtime "
+        "and three.js beside it, no network needed (docs/web-runtime.md).");
+    app->add_option("preset", o->preset, "preset file or built-in name")->required()->type_name("PRESET");
+    app->add_option("--out", o->out, "bundle folder")->type_name("DIR");
+    app->add_option("--gltf", o->gltf, "glTF binary to write")->type_name("FILE.glb");
+    app->add_option("--web", o->web,
+                    "web preview folder to write (index.html, fur.glb, the three.js runtime)")
+        ->type_name("DIR");
+    app->add_option("--mesh", o->mesh.mesh,
+                    "with --gltf or --web: .gltf/.glb file or box, sphere, torus, plane")
+        ->capture_default_str();
+    app->add_option("--fur-on", o->mesh.furOn,
+                    "with --gltf or --web: fur only on the parts with these node, mesh or "
+                    "material names")
+        ->type_name("NAME");
+    app->add_option("--fur-off", o->mesh.furOff, "with --gltf or --web: no fur on the parts with these names")
+        ->type_name("NAME");
+    app->add_option(
+           "--fur-scale", o->furScale,
+           "with --gltf or --web: mesh units per preset unit, fit, real or a number (default: as fur render)")
+        ->type_name("SCALE");
+    return {app, [o] { return exportPreset(*o); }};
 }
 
 Command addInfoCommand(CLI::App& fur)

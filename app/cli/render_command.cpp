@@ -5,6 +5,7 @@
 #include "stage_options.hpp"
 
 #include <fur/base/error.hpp>
+#include <fur/exchange/gltf_fur.hpp>
 #include <fur/image/image_io.hpp>
 #include <fur/material/base_colours.hpp>
 #include <fur/material/material_textures.hpp>
@@ -215,17 +216,28 @@ int run(RenderOptions& o)
     if (!o.scene.empty())
         applyScene(o);
 
-    fur::PresetSource source =
-        o.scenePreset ? fur::PresetSource{*o.scenePreset, o.scene} : fur::loadPresetByNameOrFile(o.preset);
+    const fur::ImportedMesh mesh = fur::loadMeshByNameOrFile(o.mesh);
+    for (const std::string& w : mesh.warnings)
+        std::cerr << "warning: " << o.mesh << ": " << w << "\n";
+    // Fur exported with the mesh (fur export --gltf) is drawn where no flag
+    // or scene names a preset; its parts and scale go with it.
+    const bool presetNamed = o.app->count("--preset") > 0 || !o.scene.empty();
+    std::optional<fur::EmbeddedFur> embedded;
+    if (!presetNamed && !fur::isBuiltinShapeName(o.mesh))
+        embedded = fur::readEmbeddedFur(mesh.mesh, o.mesh);
+    if (embedded)
+        for (const std::string& w : embedded->warnings)
+            std::cerr << "warning: " << o.mesh << ": " << w << "\n";
+
+    fur::PresetSource source = embedded        ? fur::PresetSource{embedded->preset, o.mesh}
+                               : o.scenePreset ? fur::PresetSource{*o.scenePreset, o.scene}
+                                               : fur::loadPresetByNameOrFile(o.preset);
     if (!o.diffuse.empty())
         source.preset.textures.diffuse =
             fur::TextureSlot::fromFile(std::filesystem::absolute(o.diffuse).string());
     if (!o.alpha.empty())
         source.preset.textures.alpha =
             fur::TextureSlot::fromFile(std::filesystem::absolute(o.alpha).string());
-    const fur::ImportedMesh mesh = fur::loadMeshByNameOrFile(o.mesh);
-    for (const std::string& w : mesh.warnings)
-        std::cerr << "warning: " << o.mesh << ": " << w << "\n";
 
     fur::FrameParams frame;
     const glm::dvec3 up(mesh.mesh.up);
@@ -235,13 +247,16 @@ int run(RenderOptions& o)
     frame.timeSeconds = o.time;
     fur::poseFrame(frame, mesh.rig, clipFor(o, mesh), o.clipTime.value_or(o.time), source.preset);
     try {
-        frame.bareParts = fur::bareParts(mesh.mesh, o.furOn, o.furOff);
+        frame.bareParts = embedded && o.furOn.empty() && o.furOff.empty()
+                              ? embedded->bareParts
+                              : fur::bareParts(mesh.mesh, o.furOn, o.furOff);
     } catch (const fur::Error& e) {
         throw UsageError(e.what());
     }
     // Fitted to the parts with fur: a character's, not its props'.
-    const fur::FurScale scale =
-        o.furScale.empty() ? fur::defaultFurScale(mesh.mesh) : *fur::parseFurScale(o.furScale);
+    const fur::FurScale scale = !o.furScale.empty() ? *fur::parseFurScale(o.furScale)
+                                : embedded ? fur::FurScale{fur::FurScale::Mode::Value, embedded->furScale}
+                                           : fur::defaultFurScale(mesh.mesh);
     frame.furScale = scale.resolve(mesh.mesh, frame.bareParts);
     frame.background = {o.background[0], o.background[1], o.background[2], 1.0};
     frame.precision = floatBlend ? fur::BlendPrecision::Float : fur::BlendPrecision::Target;
@@ -319,7 +334,9 @@ Command addRenderCommand(CLI::App& fur)
            "the editor saves it); the other flags override its fields")
         ->type_name("FILE")
         ->check(CLI::ExistingFile);
-    app->add_option("--preset", o->preset, "preset file or built-in (leopard, cow, chick, timber-wolf, moss)")
+    app->add_option("--preset", o->preset,
+                    "preset file or built-in (leopard, cow, chick, timber-wolf, moss); without it a mesh "
+                    "exported by fur export --gltf draws its own fur")
         ->type_name("FILE|NAME")
         ->capture_default_str();
     app->add_option("--mesh", o->mesh, ".gltf/.glb file or box, sphere, torus, plane")

@@ -1,4 +1,4 @@
-add_executable(fur_cli_tests cli_test.cpp)
+add_executable(fur_cli_tests cli_test.cpp gltf_export_test.cpp web_preview_test.cpp)
 target_link_libraries(fur_cli_tests PRIVATE fur_core fur_test_support fur_warnings GTest::gtest_main GTest::gmock)
 target_compile_definitions(fur_cli_tests PRIVATE FUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FUR_CLI="$<TARGET_FILE:fur>")
 if(FUR_SANITIZE)

@@ -1,5 +1,7 @@
 // The fur command-line tool, run as a user would run it.
 
+#include "cli_run.hpp"
+
 #include <furtest/test_meshes.hpp>
 #include <furtest/test_support.hpp>
 
@@ -26,6 +28,10 @@ using testing::Not;
 
 namespace {
 
+using furtest::CliRun;
+using furtest::expectFailure;
+using furtest::runFur;
+
 // A CSV line's cells (no quoting: the bench's files have none).
 std::vector<std::string> csvCells(const std::string& line)
 {
@@ -34,35 +40,6 @@ std::vector<std::string> csvCells(const std::string& line)
     for (std::string c; std::getline(s, c, ',');)
         cells.push_back(c);
     return cells;
-}
-
-struct CliRun {
-    int exitCode = -1;
-    std::string output; // stdout and stderr together
-};
-
-CliRun runFur(const std::string& arguments, const std::filesystem::path& workingDir)
-{
-    const std::string command = "cd '" + workingDir.string() + "' && '" FUR_CLI "' " + arguments + " 2>&1";
-    CliRun r;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe)
-        return r;
-    std::array<char, 4096> buffer{};
-    while (std::fgets(buffer.data(), int(buffer.size()), pipe))
-        r.output += buffer.data();
-    const int status = ::pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
-// Runs `arguments`, which must fail with `exitCode` and say `text`.
-void expectFailure(const std::string& arguments, const std::filesystem::path& dir, int exitCode,
-                   const std::string& text)
-{
-    const CliRun r = runFur(arguments, dir);
-    EXPECT_EQ(r.exitCode, exitCode) << arguments;
-    EXPECT_THAT(r.output, HasSubstr(text)) << arguments;
 }
 
 std::string presetFile(const char* id)

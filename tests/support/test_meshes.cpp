@@ -108,7 +108,8 @@ std::string writeBendingCylinder(const std::string& path, const CylinderOptions&
                 joints1.insert(joints1.end(), {elbow, 0, 0, 0});
                 weights1.insert(weights1.end(), {w1, 0.0, 0.0, 0.0});
             } else {
-                joints0.insert(joints0.end(), {root, elbow, 0, 0});
+                // A joint of weight 0 is joint 0, as glTF asks.
+                joints0.insert(joints0.end(), {w1 < 1.0 ? root : 0, w1 > 0.0 ? elbow : 0, 0, 0});
                 weights0.insert(weights0.end(), {1.0 - w1, w1, 0.0, 0.0});
             }
         }
@@ -135,18 +136,21 @@ std::string writeBendingCylinder(const std::string& path, const CylinderOptions&
     g.push("meshes", {{"name", "Tube"}, {"primitives", json::array({primitive})}});
 
     // Nodes: 0 Armature, 1 Root, 2 Elbow, 3 Body, then the spare joints.
-    json armatureChildren = {1, 3};
+    // Strict: the Body a root without a transform, as the glTF validator
+    // wants it; else a child of the Armature with the transform to ignore.
+    json armatureChildren = o.strict ? json{1} : json{1, 3};
     for (int e = 0; e < o.extraJoints; ++e)
         armatureChildren.push_back(4 + e);
     g.push("nodes", {{"name", "Armature"}, {"children", armatureChildren}});
     g.push("nodes", {{"name", "Root"}, {"children", {2}}});
     g.push("nodes", {{"name", "Elbow"}, {"translation", {0.0, 1.0, 0.0}}});
     const double h = std::sqrt(0.5);
-    g.push("nodes", {{"name", "Body"},
-                     {"mesh", 0},
-                     {"skin", 0},
-                     {"scale", {0.0254, 0.0254, 0.0254}},
-                     {"rotation", {h, 0.0, 0.0, h}}});
+    json body = {{"name", "Body"}, {"mesh", 0}, {"skin", 0}};
+    if (!o.strict) {
+        body["scale"] = {0.0254, 0.0254, 0.0254};
+        body["rotation"] = {h, 0.0, 0.0, h};
+    }
+    g.push("nodes", body);
     json skinJoints = json::array();
     std::vector<float> inverseBind;
     const std::vector<float> identity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
@@ -162,7 +166,7 @@ std::string writeBendingCylinder(const std::string& path, const CylinderOptions&
     g.push("skins", {{"name", "Rig"},
                      {"joints", skinJoints},
                      {"inverseBindMatrices", g.floats(inverseBind, "MAT4", 16)}});
-    json sceneNodes = {0};
+    json sceneNodes = o.strict ? json{0, 3} : json{0};
     if (o.platform) {
         const std::vector<float> square = {-20, -0.1f, -20, -20, -0.1f, 20, 20, -0.1f, 20, 20, -0.1f, -20};
         const std::vector<float> up = {0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0};

@@ -178,7 +178,8 @@ ImportedMesh makeCritter()
     Mesh& m = im.mesh;
     m.up = glm::vec3(0.0f, 0.0f, 1.0f);
     m.unitMetres = 0.01;
-    m.materials = {{"Coat", {0.55, 0.36, 0.2, 1.0}, -1}, {"Base", {0.32, 0.3, 0.28, 1.0}, -1}};
+    m.materials = {{"Coat", {0.55, 0.36, 0.2, 1.0}, -1, std::nullopt},
+                   {"Base", {0.32, 0.3, 0.28, 1.0}, -1, std::nullopt}};
 
     // The body along +X, its seam along the top of its back: 60 cm of
     // surface round and 52 along over a 0.5 x 0.5 island.

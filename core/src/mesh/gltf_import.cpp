@@ -258,6 +258,8 @@ void Builder::addInstance(const Instance& instance)
         meshPart.material = material >= 0 && std::size_t(material) < m_mesh.materials.size() ? material : -1;
         meshPart.node = node.name;
         meshPart.mesh = mesh.name;
+        meshPart.sourceNode = instance.node;
+        meshPart.sourcePrimitive = int(p);
         m_mesh.parts.push_back(std::move(meshPart));
     }
 }
@@ -657,6 +659,14 @@ ImportedMesh Builder::finish()
     }
     m_mesh.up = {0.0f, 1.0f, 0.0f}; // glTF is +Y up and in metres
     m_mesh.unitMetres = 1.0;
+    // Fur exported on a built-in shape keeps the shape's up, which its
+    // stage, gravity and turntable go by (docs/gltf-extension.md).
+    for (const MeshPart& part : m_mesh.parts)
+        if (part.material >= 0)
+            if (const auto& fur = m_mesh.materials[std::size_t(part.material)].fur; fur && fur->up) {
+                m_mesh.up = *fur->up;
+                break;
+            }
 
     validateMesh(m_mesh, m_path);
     out.mesh = std::move(m_mesh);

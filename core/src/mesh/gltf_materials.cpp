@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -38,7 +39,8 @@ int hexDigit(char c)
     return -1;
 }
 
-// glTF URIs are RFC 3986 references: "my%20skin.png" names "my skin.png".
+} // namespace
+
 std::string percentDecoded(const std::string& uri)
 {
     std::string out;
@@ -52,6 +54,8 @@ std::string percentDecoded(const std::string& uri)
     }
     return out;
 }
+
+namespace {
 
 bool hasScheme(const std::string& uri)
 {
@@ -113,6 +117,92 @@ ImageRead readImage(const nlohmann::json& doc, const nlohmann::json& index, cons
     return read;
 }
 
+// A texture reference ({"index": N, "texCoord": 0}) followed to its image,
+// read once however many references name it.
+struct TextureRead {
+    int image = -1; // into read.images
+    std::string problem;
+};
+
+TextureRead readTexture(const nlohmann::json& doc, const nlohmann::json& info, const std::string& path,
+                        MaterialsRead& read, std::map<std::string, std::size_t>& imageOf)
+{
+    TextureRead out;
+    if (!info.is_object() || !info.contains("index")) {
+        out.problem = "the texture reference has no index";
+        return out;
+    }
+    if (info.contains("texCoord") && !(info["texCoord"].is_number_integer() && info["texCoord"] == 0)) {
+        out.problem = "it reads TEXCOORD_" + info["texCoord"].dump() + ", only TEXCOORD_0 is imported";
+        return out;
+    }
+    const nlohmann::json* texture = arrayItem(doc, "textures", info["index"]);
+    if (!texture) {
+        out.problem = "texture " + info["index"].dump() + " is not in the file's texture list";
+        return out;
+    }
+    if (!texture->contains("source")) {
+        out.problem =
+            "the texture's image is only given by an extension (KTX2, WebP), which is not supported";
+        return out;
+    }
+    const nlohmann::json& source = (*texture)["source"];
+    const std::string key = source.dump();
+    if (const auto known = imageOf.find(key); known != imageOf.end()) {
+        out.image = int(known->second);
+        return out;
+    }
+    ImageRead image = readImage(doc, source, path);
+    if (!image.image) {
+        out.problem = image.problem;
+        return out;
+    }
+    imageOf[key] = read.images.size();
+    out.image = int(read.images.size());
+    if (image.bufferView >= 0)
+        read.pending.push_back({read.images.size(), image.bufferView});
+    read.images.push_back(std::move(*image.image));
+    return out;
+}
+
+// The fur extension kept as text for fur/exchange/gltf_fur.hpp to read,
+// with the images its slots' textures name ("texture": {"index": N}) and
+// the up axis it was authored with.
+MaterialFur readFur(const nlohmann::json& doc, const nlohmann::json& fur, const std::string& path,
+                    MaterialsRead& read, std::map<std::string, std::size_t>& imageOf,
+                    const std::string& which, std::vector<std::string>& warnings)
+{
+    MaterialFur out;
+    out.extension = fur.dump();
+    if (!fur.is_object())
+        return out; // the reader says what is wrong with it
+    if (const auto preset = fur.find("preset"); preset != fur.end() && preset->is_object())
+        if (const auto textures = preset->find("textures");
+            textures != preset->end() && textures->is_object())
+            for (const char* slot : {"diffuse", "alpha", "length", "direction"}) {
+                const auto s = textures->find(slot);
+                if (s == textures->end() || !s->is_object() || !s->contains("texture"))
+                    continue;
+                const TextureRead texture = readTexture(doc, (*s)["texture"], path, read, imageOf);
+                out.images.push_back({slot, texture.image, texture.problem});
+            }
+    if (const auto up = fur.find("up"); up != fur.end()) {
+        bool ok = up->is_array() && up->size() == 3;
+        glm::vec3 axis(0.0f);
+        for (std::size_t c = 0; ok && c < 3; ++c) {
+            ok = (*up)[c].is_number() && std::isfinite((*up)[c].get<double>());
+            if (ok)
+                axis[int(c)] = float((*up)[c].get<double>());
+        }
+        if (ok && std::abs(glm::length(axis) - 1.0f) < 1e-3f)
+            out.up = glm::normalize(axis);
+        else
+            warnings.push_back(which + ": " + std::string(kFurExtensionName) +
+                               "'s up is not a unit vector of three numbers: glTF's +Y is used");
+    }
+    return out;
+}
+
 } // namespace
 
 MaterialsRead readMaterials(const nlohmann::json& doc, const std::string& path,
@@ -132,6 +222,9 @@ MaterialsRead readMaterials(const nlohmann::json& doc, const std::string& path,
         material.name = stringOr(m, "name");
         const std::string which =
             "material " + std::to_string(i) + (material.name.empty() ? "" : " \"" + material.name + "\"");
+        if (const auto ext = m.find("extensions"); ext != m.end() && ext->is_object())
+            if (const auto fur = ext->find(std::string(kFurExtensionName)); fur != ext->end())
+                material.fur = readFur(doc, *fur, path, read, imageOf, which, warnings);
         const auto pbr = m.find("pbrMetallicRoughness");
         if (pbr == m.end() || !pbr->is_object())
             continue;
@@ -153,48 +246,16 @@ MaterialsRead readMaterials(const nlohmann::json& doc, const std::string& path,
         const auto info = pbr->find("baseColorTexture");
         if (info == pbr->end())
             continue;
-        const auto drop = [&](const std::string& why) {
-            warnings.push_back(which + ": its base colour texture is not used (" + why +
-                               "); the base colour factor alone colours it");
-        };
-        if (!info->is_object() || !info->contains("index")) {
-            drop("the texture reference has no index");
-            continue;
-        }
-        if (info->contains("texCoord") &&
-            !((*info)["texCoord"].is_number_integer() && (*info)["texCoord"] == 0)) {
-            drop("it reads TEXCOORD_" + (*info)["texCoord"].dump() + ", only TEXCOORD_0 is imported");
-            continue;
-        }
-        if (info->contains("extensions") && (*info)["extensions"].is_object() &&
+        if (info->is_object() && info->contains("extensions") && (*info)["extensions"].is_object() &&
             (*info)["extensions"].contains("KHR_texture_transform"))
             warnings.push_back(which +
                                ": KHR_texture_transform is not supported, the texture is read untransformed");
-        const nlohmann::json* texture = arrayItem(doc, "textures", (*info)["index"]);
-        if (!texture) {
-            drop("texture " + (*info)["index"].dump() + " is not in the file's texture list");
-            continue;
-        }
-        if (!texture->contains("source")) {
-            drop("the texture's image is only given by an extension (KTX2, WebP), which is not supported");
-            continue;
-        }
-        const nlohmann::json& source = (*texture)["source"];
-        const std::string key = source.dump();
-        if (const auto known = imageOf.find(key); known != imageOf.end()) {
-            material.baseColourImage = int(known->second);
-            continue;
-        }
-        ImageRead image = readImage(doc, source, path);
-        if (!image.image) {
-            drop(image.problem);
-            continue;
-        }
-        imageOf[key] = read.images.size();
-        material.baseColourImage = int(read.images.size());
-        if (image.bufferView >= 0)
-            read.pending.push_back({read.images.size(), image.bufferView});
-        read.images.push_back(std::move(*image.image));
+        const TextureRead texture = readTexture(doc, *info, path, read, imageOf);
+        if (texture.image >= 0)
+            material.baseColourImage = texture.image;
+        else
+            warnings.push_back(which + ": its base colour texture is not used (" + texture.problem +
+                               "); the base colour factor alone colours it");
     }
     return read;
 }
@@ -235,9 +296,17 @@ void attachBufferViewImages(MaterialsRead& read, const tinygltf::Model& model,
             kept.push_back(std::move(read.images[i]));
         }
     read.images = std::move(kept);
-    for (MeshMaterial& m : read.materials)
+    for (MeshMaterial& m : read.materials) {
         if (m.baseColourImage >= 0)
             m.baseColourImage = renumbered[std::size_t(m.baseColourImage)];
+        if (m.fur)
+            for (MaterialFur::SlotImage& slot : m.fur->images)
+                if (slot.image >= 0) {
+                    slot.image = renumbered[std::size_t(slot.image)];
+                    if (slot.image < 0)
+                        slot.problem = "its image's buffer view is not a run of bytes in a buffer";
+                }
+    }
 }
 
 } // namespace fur::gltf

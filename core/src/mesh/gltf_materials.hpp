@@ -38,6 +38,9 @@ struct MaterialsRead {
 MaterialsRead readMaterials(const nlohmann::json& doc, const std::string& path,
                             std::vector<std::string>& warnings);
 
+// glTF URIs are RFC 3986 references: "my%20skin.png" names "my skin.png".
+std::string percentDecoded(const std::string& uri);
+
 // The pending buffer-view images' bytes from tinygltf's loaded buffers; a
 // view out of range drops the texture with a warning.
 void attachBufferViewImages(MaterialsRead& read, const tinygltf::Model& model,

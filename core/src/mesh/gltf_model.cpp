@@ -47,6 +47,14 @@ constexpr std::string_view kUnsupportedGeometryExtensions[] = {
     throw Error::at(path, "", reason);
 }
 
+void appendU32(std::vector<unsigned char>& out, std::uint32_t v)
+{
+    for (int i = 0; i < 4; ++i)
+        out.push_back(static_cast<unsigned char>(v >> (8 * i)));
+}
+
+} // namespace
+
 std::vector<unsigned char> readFile(const std::string& path)
 {
     std::error_code ec;
@@ -71,20 +79,6 @@ std::vector<unsigned char> readFile(const std::string& path)
     return bytes;
 }
 
-void appendU32(std::vector<unsigned char>& out, std::uint32_t v)
-{
-    for (int i = 0; i < 4; ++i)
-        out.push_back(static_cast<unsigned char>(v >> (8 * i)));
-}
-
-struct Parts {
-    std::string_view json;
-    std::span<const unsigned char> bin;
-    bool binary = false;
-};
-
-// The GLB container checked by us, so a truncated or lying header gives a
-// precise message rather than tinygltf's "Invalid glTF binary.".
 Parts splitGlb(std::span<const unsigned char> bytes, const std::string& path)
 {
     const std::string have = std::to_string(bytes.size());
@@ -129,6 +123,8 @@ Parts splitGlb(std::span<const unsigned char> bytes, const std::string& path)
         parts.json.remove_suffix(1);
     return parts;
 }
+
+namespace {
 
 bool contains(std::span<const std::string_view> list, std::string_view s)
 {
@@ -189,8 +185,8 @@ std::vector<std::string> keepGeometry(nlohmann::json& doc, const std::string& pa
     return warnings;
 }
 
-// tinygltf only reads the BIN chunk out of a whole GLB, so the stripped JSON
-// goes back into one.
+} // namespace
+
 std::vector<unsigned char> buildGlb(const std::string& json, std::span<const unsigned char> bin)
 {
     const std::size_t jsonPadded = (json.size() + 3) / 4 * 4;
@@ -213,6 +209,8 @@ std::vector<unsigned char> buildGlb(const std::string& json, std::span<const uns
     }
     return glb;
 }
+
+namespace {
 
 // Images never reach tinygltf (keepGeometry drops them); should one ever get
 // through, it must still not be decoded.
@@ -243,14 +241,19 @@ std::string oneLine(std::string text)
 
 } // namespace
 
+Parts splitGltf(std::span<const unsigned char> bytes, const std::string& path)
+{
+    if (bytes.size() >= 4 && readU32(bytes.data()) == kGlbMagic)
+        return splitGlb(bytes, path);
+    Parts parts;
+    parts.json = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    return parts;
+}
+
 LoadedModel loadModel(const std::string& path)
 {
     const std::vector<unsigned char> bytes = readFile(path);
-    Parts parts;
-    if (bytes.size() >= 4 && readU32(bytes.data()) == kGlbMagic)
-        parts = splitGlb(bytes, path);
-    else
-        parts.json = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    const Parts parts = splitGltf(bytes, path);
 
     json::checkNesting(parts.json, path); // tinygltf recurses once per level
     nlohmann::json doc;

@@ -12,7 +12,9 @@
 
 #include <fur/mesh/mesh.hpp>
 
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fur::gltf {
@@ -25,6 +27,26 @@ struct LoadedModel {
     std::vector<MeshMaterial> materials;
     std::vector<MeshImage> images;
 };
+
+// The file's bytes; throws fur::Error naming `path` when it is missing, not
+// a regular file, unreadable or larger than glTF's 4 GiB.
+std::vector<unsigned char> readFile(const std::string& path);
+
+// A .gltf's JSON, or a .glb's JSON chunk and BIN chunk, viewing `bytes`.
+struct Parts {
+    std::string_view json;
+    std::span<const unsigned char> bin;
+    bool binary = false;
+};
+// The GLB container checked by us, so a truncated or lying header gives a
+// precise message rather than tinygltf's "Invalid glTF binary.".
+Parts splitGlb(std::span<const unsigned char> bytes, const std::string& path);
+// A GLB (by its magic) split by splitGlb, else the whole text as JSON.
+Parts splitGltf(std::span<const unsigned char> bytes, const std::string& path);
+// A GLB of `json` (padded with spaces) and `bin` (padded with zeros; no BIN
+// chunk when empty). tinygltf only reads the BIN chunk out of a whole GLB,
+// so the importer's stripped JSON goes back into one too.
+std::vector<unsigned char> buildGlb(const std::string& json, std::span<const unsigned char> bin);
 
 // Reads `path` (.gltf with embedded or external buffers, or .glb), checks the
 // container and JSON, removes images, textures, materials (their names,

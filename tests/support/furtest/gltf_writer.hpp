@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -54,9 +55,25 @@ struct Gltf {
             a["normalized"] = true;
         return push("accessors", a);
     }
+    // With the min and max glTF asks for on positions and animation inputs.
     int floats(const std::vector<float>& data, const char* type, std::size_t components)
     {
-        return accessor(view(data), kFloat, data.size() / components, type);
+        const int a = accessor(view(data), kFloat, data.size() / components, type);
+        if (data.empty())
+            return a;
+        json lo = json::array(), hi = json::array();
+        for (std::size_t c = 0; c < components; ++c) {
+            float mn = data[c], mx = data[c];
+            for (std::size_t i = c; i < data.size(); i += components) {
+                mn = std::min(mn, data[i]);
+                mx = std::max(mx, data[i]);
+            }
+            lo.push_back(mn);
+            hi.push_back(mx);
+        }
+        doc["accessors"][std::size_t(a)]["min"] = lo;
+        doc["accessors"][std::size_t(a)]["max"] = hi;
+        return a;
     }
     template <class T> int indices(const std::vector<T>& data, int componentType)
     {

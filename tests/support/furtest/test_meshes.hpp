@@ -33,6 +33,10 @@ struct CylinderOptions {
     // An unskinned display base beside it: node "Platform", mesh "Base", a
     // 40 x 40 square in y = -0.1 centred under the tube (a character's prop).
     bool platform = false;
+    // The Body a root node without a transform of its own, so that the
+    // Khronos validator has nothing to warn of (it warns of a skinned
+    // node's transform, which glTF ignores, and of its parent's).
+    bool strict = false;
 };
 std::string writeBendingCylinder(const std::string& path, const CylinderOptions& options = {});
 

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,6 +32,29 @@ struct MeshImage {
     bool operator==(const MeshImage& other) const;
 };
 
+// Fur Studio's own fur on a glTF material, the FURSTUDIO_shell_fur extension
+// (docs/gltf-extension.md) as the file holds it: read back into a preset by
+// fur/exchange/gltf_fur.hpp, which the mesh module does not know.
+inline constexpr std::string_view kFurExtensionName = "FURSTUDIO_shell_fur";
+
+struct MaterialFur {
+    std::string extension; // the extension's JSON object, as text
+    // Each texture slot the preset names ("diffuse", "alpha", "length",
+    // "direction") and its image (into Mesh::images), or -1 and why not.
+    struct SlotImage {
+        std::string slot;
+        int image = -1;
+        std::string problem;
+        bool operator==(const SlotImage&) const = default;
+    };
+    std::vector<SlotImage> images;
+    // The up axis the fur was authored with where it is not glTF's +Y (the
+    // built-in shapes' +Z): the importer makes it the mesh's up.
+    std::optional<glm::vec3> up;
+
+    bool operator==(const MaterialFur&) const = default;
+};
+
 // A glTF material as the preview draws it: its base colour (glTF's
 // baseColorFactor, RGBA) times its base colour texture where it has one
 // (an index into Mesh::images, read with TEXCOORD_0), lit by the stage, on
@@ -38,7 +62,8 @@ struct MeshImage {
 struct MeshMaterial {
     std::string name;
     glm::dvec4 baseColour{1.0};
-    int baseColourImage = -1; // into Mesh::images; -1: none
+    int baseColourImage = -1;       // into Mesh::images; -1: none
+    std::optional<MaterialFur> fur; // the fur exported on it, where there is some
 
     bool operator==(const MeshMaterial&) const = default;
 };
@@ -52,6 +77,11 @@ struct MeshPart {
     int material = -1; // into Mesh::materials; -1: glTF's default material (white)
     std::string node;
     std::string mesh;
+    // Where it came from in a glTF file: the node and the index of the
+    // primitive in its mesh (-1 for the built-in shapes), so an export can
+    // find it again (fur/exchange/gltf_fur.hpp).
+    int sourceNode = -1;
+    int sourcePrimitive = -1;
 
     bool operator==(const MeshPart&) const = default;
 };

@@ -1,0 +1,186 @@
+// The web preview `fur export --web` writes (docs/gltf-extension.md, "The
+// web preview"): fur.glb drawn by the three.js runtime, with orbit
+// controls and a time slider. URL parameters set the view as `fur
+// render`'s flags do:
+//   ?eye=X,Y,Z&target=X,Y,Z&fov=DEG  a camera (fov default 30, as fur render's)
+//   camera=demo                      the original demo's camera (the built-in box's default)
+//   time=S                           the fur's wind clock, seconds
+//   yaw=RAD                          the model turned about its up axis
+//   size=WxH                         the canvas (default: the window)
+//   paused=1                         hold the time
+//   samples=N                        multisampled (default: none)
+// Once the first frame at `time` is drawn the title becomes "ready"; a
+// failure (fur the runtime cannot draw among them) makes it "error: ...".
+
+import * as THREE from 'three';
+import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { registerFur } from './fur/index.js';
+
+const params = new URLSearchParams(location.search);
+const numbers = (name, count) => {
+    const text = params.get(name);
+    if (text === null)
+        return null;
+    const v = text.split(',').map(Number);
+    if (v.length !== count || v.some((x) => !Number.isFinite(x)))
+        throw new Error(`?${name}=${text}: ${count} numbers separated by commas`);
+    return v;
+};
+
+function fail(error) {
+    document.getElementById('error').textContent = String(error?.message ?? error);
+    document.title = `error: ${error?.message ?? error}`;
+    console.error(error);
+}
+
+// The mesh's up axis as fur render takes it: the extension's `up`
+// (a built-in shape's +Z), else glTF's +Y.
+function upAxis(gltf) {
+    for (const material of gltf.parser.json.materials ?? []) {
+        const up = material.extensions?.FURSTUDIO_shell_fur?.up;
+        if (up)
+            return new THREE.Vector3(...up).normalize();
+    }
+    return new THREE.Vector3(0, 1, 0);
+}
+
+// fur render's clip planes for a camera (fitClipPlanes): the far plane past
+// the fur's bounds, the near as far out as they allow, at least far / 1e4.
+function fitClipPlanes(camera, sphere) {
+    const d = camera.position.distanceTo(sphere.center);
+    const r = Math.max(sphere.radius, 1e-9);
+    camera.far = (d + r) * 1.05;
+    camera.near = Math.max((d - r) * 0.95, camera.far * 1e-4);
+}
+
+async function main() {
+    const size = params.get('size');
+    let width = window.innerWidth;
+    let height = window.innerHeight;
+    if (size !== null) {
+        const m = /^(\d+)x(\d+)$/.exec(size);
+        if (!m)
+            throw new Error(`?size=${size}: WIDTHxHEIGHT`);
+        [width, height] = [Number(m[1]), Number(m[2])];
+    }
+    const samples = Number(params.get('samples') ?? 0);
+    const paused = params.get('paused') === '1';
+    const startTime = Number(params.get('time') ?? 0);
+    const yaw = Number(params.get('yaw') ?? 0);
+
+    // Colours as the core writes them: no colour management anywhere.
+    THREE.ColorManagement.enabled = false;
+    const canvas = document.getElementById('view');
+    const renderer = new THREE.WebGLRenderer({
+        canvas, antialias: samples > 0, alpha: false, preserveDrawingBuffer: true,
+    });
+    renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
+    renderer.setPixelRatio(1);
+    renderer.setSize(width, height, false);
+    canvas.style.width = `${width}px`;
+    canvas.style.height = `${height}px`;
+    renderer.setClearColor(new THREE.Color(0.3, 0.3, 0.3), 1);
+
+    const loader = registerFur(new GLTFLoader());
+    const gltf = await loader.loadAsync('fur.glb');
+    const up = upAxis(gltf);
+    const turntable = new THREE.Group();
+    turntable.quaternion.setFromAxisAngle(up, yaw);
+    turntable.add(gltf.scene);
+    const scene = new THREE.Scene();
+    scene.add(turntable);
+    scene.add(new THREE.DirectionalLight(0xffffff, 1)); // the stage's key light, for lit fur to come
+    scene.updateMatrixWorld(true);
+
+    const bounds = new THREE.Box3().setFromObject(gltf.scene, true);
+    const sphere = bounds.getBoundingSphere(new THREE.Sphere());
+    // The fur reaches past the mesh by its length and sway (maxFurReach).
+    for (const fur of gltf.userData.furs ?? []) {
+        const p = fur.preset;
+        const reach = (p.shells?.thickness ?? 0.15) * (p.shells?.layers ?? 20) +
+            Math.sqrt(3) * (p.wind?.waveScale ?? 0.5) + (p.wind?.strength ?? 0);
+        sphere.radius = Math.max(sphere.radius, sphere.radius + reach * fur.furScale);
+    }
+
+    const camera = new THREE.PerspectiveCamera(30, width / height, 0.1, 1000);
+    const eye = numbers('eye', 3);
+    const target = numbers('target', 3);
+    if (params.get('camera') === 'demo' || (!eye && up.z > 0.999)) {
+        camera.fov = 15;
+        camera.position.set(190, 0, 270);
+        camera.up.set(0, 0, 1);
+        camera.lookAt(0, 0, 0);
+        camera.near = 20;
+        camera.far = 1000;
+    } else if (eye) {
+        camera.position.fromArray(eye);
+        camera.up.copy(up);
+        camera.lookAt(new THREE.Vector3().fromArray(target ?? [0, 0, 0]));
+        fitClipPlanes(camera, sphere);
+    } else {
+        // Framed from the front and a little above, the fur's bounds filling the view.
+        const distance = sphere.radius / Math.sin(THREE.MathUtils.degToRad(camera.fov) / 2);
+        const side = Math.abs(up.y) > 0.999 ? new THREE.Vector3(0, 0, 1) : new THREE.Vector3(1, 0, 0);
+        camera.position.copy(sphere.center).addScaledVector(side, distance * 0.88).addScaledVector(up, distance * 0.48);
+        camera.up.copy(up);
+        camera.lookAt(sphere.center);
+        fitClipPlanes(camera, sphere);
+    }
+    if (params.has('fov'))
+        camera.fov = Number(params.get('fov'));
+    camera.aspect = width / height;
+    camera.updateProjectionMatrix();
+
+    const controls = new OrbitControls(camera, canvas);
+    controls.target.copy(target ? new THREE.Vector3().fromArray(target) : params.get('camera') === 'demo' ||
+        (!eye && up.z > 0.999) ? new THREE.Vector3() : sphere.center);
+    controls.update();
+
+    const slider = document.getElementById('time');
+    const play = document.getElementById('play');
+    let time = startTime;
+    let running = !paused;
+    let last = performance.now();
+    slider.value = String(time);
+    play.textContent = running ? 'Pause' : 'Play';
+    slider.addEventListener('input', () => { time = Number(slider.value); });
+    play.addEventListener('click', () => {
+        running = !running;
+        play.textContent = running ? 'Pause' : 'Play';
+    });
+
+    // For timing (tests/gltf/web_frames.mjs --frames): n frames at the
+    // current time, each waited for (a pixel read back), in ms.
+    window.furBench = (n) => {
+        const gl = renderer.getContext();
+        const pixel = new Uint8Array(4);
+        const times = [];
+        for (let i = 0; i < n; ++i) {
+            const start = performance.now();
+            renderer.render(scene, camera);
+            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+            times.push(performance.now() - start);
+        }
+        return times;
+    };
+
+    let first = true;
+    renderer.setAnimationLoop((now) => {
+        if (running && !first)
+            time += (now - last) / 1000;
+        last = now;
+        for (const fur of gltf.userData.furs ?? [])
+            fur.setTime(time);
+        if (running)
+            slider.value = String(time % Number(slider.max));
+        document.getElementById('clock').textContent = `${time.toFixed(2)} s`;
+        renderer.render(scene, camera);
+        if (first) {
+            first = false;
+            document.title = 'ready';
+        }
+    });
+}
+
+main().catch(fail);

@@ -1,0 +1,70 @@
+// The core's shader entries assembled for WebGL 2 (GLSL ES 3.00), as the
+// core assembles them for OpenGL (core/src/render/gl/shader_program.cpp):
+// each `#include "name.glsl"` replaced by the module the first time, an
+// empty line after; the variant's #defines after the version line. What
+// differs is only what the language makes differ:
+//   - `#version 330 core` becomes `#version 300 es` with highp precision;
+//   - the std140 uniform blocks' members become plain uniforms: three.js
+//     fills blocks as floats only, and the blocks hold ints and uints.
+// No line of the core's GLSL is written twice.
+
+const kInclude = /^#include "([^"]+)"/;
+const kBlockStart = /^layout\(std140\) uniform (\w+) \{/;
+
+// What follows `#version 300 es` (three.js writes that line itself for a
+// RawShaderMaterial of glslVersion GLSL3, ahead of its own #defines).
+export const kWebGLPrecision = [
+    'precision highp float;',
+    'precision highp int;',
+    'precision highp sampler2D;',
+    'precision highp sampler2DArray;',
+].join('\n');
+
+function expand(name, sources, seen, out) {
+    const source = sources[name];
+    if (source === undefined)
+        throw new Error(`fur shaders: no shader module named '${name}' (shaders/modules/)`);
+    seen.add(name);
+    let block = null;
+    for (const line of source.split('\n')) {
+        const include = kInclude.exec(line);
+        if (include) {
+            if (!seen.has(include[1]))
+                expand(include[1], sources, seen, out);
+            else
+                out.push('');
+            continue;
+        }
+        const start = kBlockStart.exec(line);
+        if (start) {
+            block = start[1];
+            out.push(`// uniform block ${block}, as plain uniforms`);
+            continue;
+        }
+        if (block !== null) {
+            if (/^\};/.test(line)) {
+                block = null;
+                out.push('');
+                continue;
+            }
+            // A member: `    type name[...]; // comment`, or a comment line.
+            out.push(/^\s+\w/.test(line) ? line.replace(/^\s+/, 'uniform ') : line);
+            continue;
+        }
+        out.push(line);
+    }
+}
+
+// The entry `entry` (e.g. "shells.vert") with `defines` (["FUR_SHELLS",
+// "FUR_LIGHTS 2"]) from `sources` (file name -> text, src/shaders.js);
+// with `version` false, without the #version line.
+export function assembleShader(entry, sources, defines = [], { version = true } = {}) {
+    const out = [];
+    expand(entry, sources, new Set(), out);
+    if (!/^#version 330 core/.test(out[0] ?? ''))
+        throw new Error(`fur shaders: ${entry} does not start with #version 330 core`);
+    out[0] = (version ? '#version 300 es\n' : '') + kWebGLPrecision;
+    const defineLines = defines.map((d) => `#define ${d}`);
+    out.splice(1, 0, ...defineLines);
+    return out.join('\n');
+}

@@ -1,0 +1,68 @@
+// A GLTFLoader plugin for FURSTUDIO_shell_fur (docs/gltf-extension.md): each
+// mesh whose material carries the extension gets its fur (fur_mesh.js), the
+// slots' textures loaded from the file. Fur it cannot draw is refused by
+// name: the load fails with a FurUnsupportedError, never a silent fallback
+// (unless `onUnsupported` is given: then the mesh keeps its glTF material,
+// KHR_materials_sheen's fallback, and the callback hears why).
+
+import { FurMesh } from './fur_mesh.js';
+import { kExtensionName } from './fur_model.js';
+
+export class FurGLTFPlugin {
+    constructor(parser, { onUnsupported = null } = {}) {
+        this.parser = parser;
+        this.name = kExtensionName;
+        this.onUnsupported = onUnsupported;
+    }
+
+    async afterRoot(result) {
+        const parser = this.parser;
+        const json = parser.json;
+        const furs = [];
+        const meshes = [];
+        result.scene.traverse((object) => {
+            if (object.isMesh)
+                meshes.push(object);
+        });
+        for (const mesh of meshes) {
+            const association = parser.associations.get(mesh.material);
+            const index = association?.materials;
+            if (index === undefined)
+                continue;
+            const fur = json.materials?.[index]?.extensions?.[kExtensionName];
+            if (!fur)
+                continue;
+            const name = json.materials[index].name;
+            const where = `material ${index}${name ? ` "${name}"` : ''}`;
+            const textures = {};
+            for (const [slot, value] of Object.entries(fur.preset?.textures ?? {}))
+                if (value && typeof value === 'object' && value.texture)
+                    textures[slot] = await parser.getDependency('texture', value.texture.index);
+            let furMesh;
+            try {
+                furMesh = new FurMesh(mesh, fur, textures, { where });
+            } catch (error) {
+                if (this.onUnsupported && error.name === 'FurUnsupportedError') {
+                    this.onUnsupported(error);
+                    continue;
+                }
+                throw error;
+            }
+            // The fur's base draws the mesh's surface: its own material is
+            // kept (mesh.userData.furFallbackMaterial) but not drawn.
+            mesh.userData.furFallbackMaterial = mesh.material;
+            mesh.material = mesh.material.clone();
+            mesh.material.visible = false;
+            mesh.add(furMesh);
+            furs.push(furMesh);
+        }
+        result.userData.furs = furs;
+    }
+}
+
+// The plugin registered on `loader`, for loader.load / loader.parseAsync;
+// the fur objects are in `gltf.userData.furs` (setTime(t) moves their wind).
+export function registerFur(loader, options = {}) {
+    loader.register((parser) => new FurGLTFPlugin(parser, options));
+    return loader;
+}

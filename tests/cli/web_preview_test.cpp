@@ -1,0 +1,156 @@
+// fur export --web: the preview page in a real browser (Debian's chromium,
+// headless, driven by playwright-core: tests/gltf/web_frames.mjs) against
+// fur render with the same flags (docs/web-runtime.md). The browser cases
+// run where $FUR_WEB_TESTS is 1: scripts/web-check, which scripts/test
+// --full runs, sets it; elsewhere they say they skipped.
+
+#include "cli_run.hpp"
+
+#include <furtest/test_meshes.hpp>
+#include <furtest/test_support.hpp>
+
+#include <fur/image/image_io.hpp>
+#include <fur/image/image_metrics.hpp>
+#include <fur/preset/builtin_presets.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+
+using furtest::CliRun;
+using furtest::runFur;
+using testing::HasSubstr;
+
+namespace {
+
+constexpr double kUnlitFloorDb = 40.0; // two rasterisers running the original demo differ by 44-48 dB
+
+bool browserTests()
+{
+    const char* on = std::getenv("FUR_WEB_TESTS");
+    return on && std::string(on) == "1";
+}
+
+// The pages NAME=PATH under `root` in one browser: their canvases into
+// root/frames/NAME.png (or NAME.error), the script's output returned.
+CliRun framesOf(const std::filesystem::path& root, const std::vector<std::string>& pages,
+                const std::vector<std::string>& refused = {})
+{
+    std::string command =
+        "FUR_GLTF_NPM='" FUR_SOURCE_DIR "/build/npm/gltf-tests' node '" FUR_SOURCE_DIR
+        "/tests/gltf/web_frames.mjs' --gl \"${FUR_WEB_GL:-lavapipe}\" --root . --out frames";
+    for (const std::string& r : refused)
+        command += " --expect-error " + r;
+    for (const std::string& p : pages)
+        command += " '" + p + "'";
+    return furtest::runCommand(command, root);
+}
+
+struct Measured {
+    double psnr = 0.0;
+    double p999 = 0.0;
+    std::size_t pixels = 0;
+};
+
+Measured furPixels(const std::string& a, const std::string& b)
+{
+    const float grey[3] = {0.3f, 0.3f, 0.3f};
+    const fur::FurPixelDifference d =
+        fur::compareFurPixels(fur::loadImage(a).image, fur::loadImage(b).image, grey);
+    return {d.within.psnr, d.p999 * 255.0, d.pixels};
+}
+
+bool unlit(const fur::BuiltinPreset& p)
+{
+    return fur::findBuiltinPreset(p.id)->shading.model == fur::ShadingModel::Unlit;
+}
+
+} // namespace
+
+TEST(WebPreview, TheExportIsOneFolderWithThePageTheRuntimeAndThreeJs)
+{
+    furtest::TempDir dir;
+    const CliRun r = runFur("export leopard --web site", dir.path());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    for (const char* file :
+         {"index.html", "preview.js", "fur.glb", "fur/index.js", "fur/shaders.js", "fur/fur_mesh.js",
+          "three/three.module.js", "three/three.core.js", "three/addons/loaders/GLTFLoader.js",
+          "three/addons/controls/OrbitControls.js", "three/LICENSE"})
+        EXPECT_TRUE(std::filesystem::exists(dir.path() / "site" / file)) << file;
+    // The shaders are the core's own: the sway's constants as wind.glsl has them.
+    EXPECT_THAT(furtest::readFile(dir.file("site/fur/shaders.js")), HasSubstr("0.1376"));
+    // No address outside the folder: the import map points into it.
+    const std::string page = furtest::readFile(dir.file("site/index.html"));
+    EXPECT_THAT(page, HasSubstr("\"three\": \"./three/three.module.js\""));
+    EXPECT_THAT(page, testing::Not(HasSubstr("http")));
+    furtest::expectFailure("export leopard --web a --gltf b.glb", dir.path(), 2, "one of them");
+}
+
+TEST(WebPreview, EveryUnlitBuiltinPresetDrawsInChromiumAsFurRenderDoes)
+{
+    if (!browserTests())
+        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
+    furtest::TempDir dir;
+    // Every built-in on the box at the demo's camera; the unlit ones on the
+    // sphere too; the lit ones refused by name (the hair model is not in
+    // the runtime yet).
+    struct Case {
+        std::string name, preset, mesh;
+        bool lit;
+    };
+    std::vector<Case> cases;
+    for (const fur::BuiltinPreset& p : fur::builtinPresets()) {
+        cases.push_back({p.id + "-box", p.id, "box", !unlit(p)});
+        if (unlit(p))
+            cases.push_back({p.id + "-sphere", p.id, "sphere", false});
+    }
+    const std::string flags = "camera=demo&time=1.3&size=320x240&paused=1";
+    std::vector<std::string> pages, refused;
+    for (const Case& c : cases) {
+        const CliRun e = runFur("export " + c.preset + " --mesh " + c.mesh + " --web " + c.name, dir.path());
+        ASSERT_EQ(e.exitCode, 0) << e.output;
+        pages.push_back(c.name + "=" + c.name + "/index.html?" + flags);
+        if (c.lit)
+            refused.push_back(c.name);
+    }
+    const CliRun browser = framesOf(dir.path(), pages, refused);
+    std::cout << browser.output;
+    ASSERT_EQ(browser.exitCode, 0) << browser.output;
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        if (c.lit) {
+            EXPECT_THAT(furtest::readFile(dir.file("frames/" + c.name + ".error")),
+                        HasSubstr("/shading/model \"hair\""));
+            continue;
+        }
+        const CliRun ref =
+            runFur("render --preset " + c.preset + " --mesh " + c.mesh +
+                       " --camera demo --time 1.3 --size 320x240 --out frames/" + c.name + "-fur.png",
+                   dir.path());
+        ASSERT_EQ(ref.exitCode, 0) << ref.output;
+        const Measured m =
+            furPixels(dir.file("frames/" + c.name + "-fur.png"), dir.file("frames/" + c.name + ".png"));
+        std::cout << c.name << ": fur pixels " << m.pixels << ", " << m.psnr << " dB, p99.9 " << m.p999
+                  << "/255\n";
+        EXPECT_GT(m.pixels, 320u * 240u / 10u);
+        EXPECT_GE(m.psnr, kUnlitFloorDb);
+    }
+}
+
+TEST(WebPreview, ASkinnedCharacterIsRefusedByNameNotDrawnWrong)
+{
+    if (!browserTests())
+        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
+    furtest::TempDir dir;
+    furtest::CylinderOptions strict;
+    strict.strict = true;
+    furtest::writeBendingCylinder(dir.file("tube.gltf"), strict);
+    ASSERT_EQ(runFur("export leopard --mesh tube.gltf --web tube", dir.path()).exitCode, 0);
+    const CliRun browser =
+        framesOf(dir.path(), {"tube=tube/index.html?time=0.5&size=64x64&paused=1"}, {"tube"});
+    ASSERT_EQ(browser.exitCode, 0) << browser.output;
+    EXPECT_THAT(furtest::readFile(dir.file("frames/tube.error")), HasSubstr("a skinned mesh"));
+}
