@@ -129,7 +129,10 @@ int main(int argc, char* argv[])
         return 1;
     if (!preset.isEmpty() && preset != scene && !window.controller().openPreset(preset))
         return 1;
-    if (parser.isSet(meshOption) && !window.controller().importMesh(parser.value(meshOption)))
+    // A mesh exported with fur (fur export --gltf) opens with it where no
+    // preset or scene was named.
+    if (parser.isSet(meshOption) &&
+        !window.importMesh(parser.value(meshOption), preset.isEmpty() && scene.isEmpty()))
         return 1;
     if (parser.isSet(animationOption)) {
         const std::optional<int> clip =

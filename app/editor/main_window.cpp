@@ -78,16 +78,16 @@ MainWindow::MainWindow(Prompter& prompter, Options options, QWidget* parent)
     // No undo, redo or file action in the middle of a stroke: the stroke's
     // own step comes at its end, and must find the document it began on.
     connect(m_brush, &BrushTool::strokeStarted, this, [this] {
-        for (const char* name : {"undo", "redo", "open", "save", "saveAs", "export", "importMesh", "newScene",
-                                 "openScene", "saveScene"})
+        for (const char* name : {"undo", "redo", "open", "save", "saveAs", "export", "exportGltf",
+                                 "importMesh", "newScene", "openScene", "saveScene"})
             m_actions[name]->setEnabled(false);
     });
     connect(m_brush, &BrushTool::strokeFinished, this, [this] {
         QUndoStack* undo = m_controller->document().undoStack();
         m_actions["undo"]->setEnabled(undo->canUndo());
         m_actions["redo"]->setEnabled(undo->canRedo());
-        for (const char* name :
-             {"open", "save", "saveAs", "export", "importMesh", "newScene", "openScene", "saveScene"})
+        for (const char* name : {"open", "save", "saveAs", "export", "exportGltf", "importMesh", "newScene",
+                                 "openScene", "saveScene"})
             m_actions[name]->setEnabled(true);
     });
     createDocks();
@@ -254,12 +254,14 @@ void MainWindow::createActions()
     m_actions["saveAs"]->setShortcuts({QKeySequence::SaveAs, QKeySequence(tr("Ctrl+Shift+S"))});
     connect(addAction("export", tr("&Export Bundle…"), QKeySequence(tr("Ctrl+E"))), &QAction::triggered, c,
             [c] { c->exportBundle(); });
+    connect(addAction("exportGltf", tr("Export &glTF…"), QKeySequence(tr("Ctrl+Shift+E"))),
+            &QAction::triggered, this, [this] { exportGltf(); });
     connect(addAction("importMesh", tr("&Import Mesh…"), QKeySequence(tr("Ctrl+I"))), &QAction::triggered,
             this, [this] {
                 const QString path =
                     m_prompter.openFile(this, tr("Import Mesh"), tr("glTF 2.0 (*.gltf *.glb)"));
                 if (!path.isEmpty())
-                    m_controller->importMesh(path);
+                    importMesh(path);
             });
     for (const std::string& shape : fur::builtinShapeNames()) {
         const QString name = QString::fromStdString(shape);
@@ -407,6 +409,7 @@ void MainWindow::createMenus()
     file->addAction(m_actions["save"]);
     file->addAction(m_actions["saveAs"]);
     file->addAction(m_actions["export"]);
+    file->addAction(m_actions["exportGltf"]);
     file->addSeparator();
     file->addAction(m_actions["newScene"]);
     file->addAction(m_actions["openScene"]);
@@ -662,7 +665,7 @@ void MainWindow::dropEvent(QDropEvent* event)
     // Act after the drop returns: a dialog inside the drag loop misbehaves.
     QTimer::singleShot(0, this, [this, path] {
         if (isMeshFile(path))
-            m_controller->importMesh(path);
+            importMesh(path);
         else if (fur::isScenePath(path.toStdString()))
             openScene(path);
         else

@@ -44,6 +44,12 @@ public:
     bool openScene(const QString& path, bool askUnsaved = true);
     bool saveSceneAs(const QString& path = {});
     bool newScene();
+    // glTF (docs/gltf-extension.md; gltf_files.cpp): the preset on the mesh
+    // as shown, its fur parts and scale, as a .glb with FURSTUDIO_shell_fur;
+    // and a mesh imported with the fur it carries (its preset opened
+    // untitled, its parts and scale applied) unless `takeFur` is false.
+    bool exportGltf(const QString& path = {});
+    bool importMesh(const QString& shapeOrPath, bool takeFur = true);
 
     DocumentController& controller() { return *m_controller; }
     Viewport* viewport() const { return m_viewport; }

@@ -13,6 +13,7 @@ int runLightingTests(int argc, char** argv);
 int runSceneTests(int argc, char** argv);
 int runPaintTests(int argc, char** argv);
 int runSceneFileTests(int argc, char** argv);
+int runGltfFileTests(int argc, char** argv);
 
 int main(int argc, char** argv)
 {
@@ -30,5 +31,6 @@ int main(int argc, char** argv)
     failures += runSceneTests(argc, argv);
     failures += runPaintTests(argc, argv);
     failures += runSceneFileTests(argc, argv);
+    failures += runGltfFileTests(argc, argv);
     return failures == 0 ? 0 : 1;
 }

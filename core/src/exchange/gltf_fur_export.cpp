@@ -196,7 +196,8 @@ std::set<int> furredMaterials(gltf::Document& doc, const std::map<std::pair<int,
 } // namespace
 
 GltfFurExportResult exportFurGltf(const Preset& preset, const std::string& presetPath,
-                                  const GltfFurExport& options, const std::string& outGlb)
+                                  const GltfFurExport& options, const std::string& outGlb,
+                                  const UnsavedSlotImages& unsaved)
 {
     GltfFurExportResult result;
     const bool shape = isBuiltinShapeName(options.mesh);
@@ -208,12 +209,23 @@ GltfFurExportResult exportFurGltf(const Preset& preset, const std::string& prese
                             : "not a built-in shape (box, sphere, torus, plane) nor a .gltf/.glb file");
     const ImportedMesh imported = loadMeshByNameOrFile(options.mesh);
     const Mesh& mesh = imported.mesh;
-    const std::vector<std::uint32_t> bare = bareParts(mesh, options.furOn, options.furOff);
+    std::vector<std::uint32_t> bare;
+    if (options.bareParts) {
+        bare = *options.bareParts;
+        std::sort(bare.begin(), bare.end());
+        if (!bare.empty() && bare.back() >= mesh.parts.size())
+            throw Error::at(options.mesh, "export",
+                            "bare part " + std::to_string(bare.back()) + " of a mesh with " +
+                                std::to_string(mesh.parts.size()) + " parts");
+    } else {
+        bare = bareParts(mesh, options.furOn, options.furOff);
+    }
     result.furScale = options.furScale.value_or(defaultFurScale(mesh)).resolve(mesh, bare);
 
     // The bundle export resolves every slot to a file: generated ones baked.
     const TemporaryFolder scratch;
-    const ExportResult bundle = exportPresetBundle(preset, presetPath, (scratch.path() / "bundle").string());
+    const ExportResult bundle =
+        exportPresetBundle(preset, presetPath, (scratch.path() / "bundle").string(), unsaved);
     const Preset resolved = loadPresetFile(bundle.presetFile);
 
     gltf::Document doc = shape ? gltf::shapeDocument(mesh, options.mesh) : gltf::fileDocument(options.mesh);

@@ -4,6 +4,7 @@
 // with KHR_materials_sheen as what a viewer without it shows
 // (docs/gltf-extension.md).
 
+#include <fur/material/preset_export.hpp>
 #include <fur/mesh/mesh.hpp>
 #include <fur/preset/preset.hpp>
 #include <fur/render/fur_scale.hpp>
@@ -19,6 +20,9 @@ struct GltfFurExport {
     std::string mesh = "box"; // a built-in shape's name or a .gltf/.glb file
     // Which parts grow fur, as fur/mesh/fur_parts.hpp's bareParts takes them.
     std::vector<std::string> furOn, furOff;
+    // Or the parts without fur by index (sorted), as the editor's outline
+    // sets them: when given, furOn and furOff are not read.
+    std::optional<std::vector<std::uint32_t>> bareParts;
     std::optional<FurScale> furScale; // unset: the mesh's default
 };
 
@@ -40,8 +44,10 @@ struct GltfFurExportResult {
 // for a built-in shape, its up axis. Throws fur::Error naming the file and
 // the reason: a mesh or texture that cannot be read, a name that matches no
 // part, a mesh drawn by two nodes of which one has fur and one not.
+// `unsaved`: the editor's painted maps as they are now, saved or not.
 GltfFurExportResult exportFurGltf(const Preset& preset, const std::string& presetPath,
-                                  const GltfFurExport& options, const std::string& outGlb);
+                                  const GltfFurExport& options, const std::string& outGlb,
+                                  const UnsavedSlotImages& unsaved = {});
 
 // What an imported file's FURSTUDIO_shell_fur says.
 struct EmbeddedFur {
