@@ -372,6 +372,63 @@ TEST_F(Rig, NonFiniteWeightsAreAnErrorNamingTheAccessor)
     }
 }
 
+// A skinned mesh whose UVs mirror across a seam, as a character's two
+// halves share one half of the texture: MikkTSpace splits the seam's
+// vertices (two groups of opposite handedness), and each copy keeps the
+// skin of the vertex it was made from (a fox exported from Blender failed
+// to import: "6433 skin influences for 6688 positions").
+TEST_F(Rig, TangentSeamsSplitASkinnedMeshWithItsInfluences)
+{
+    furtest::Gltf g;
+    // Six vertices: x = -1, 0, 1 at y = 0 and 1, u = |x|, v = y, all facing +Z.
+    const std::vector<float> positions = {-1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 1, 0, 0, 1, 0, 1, 1, 0};
+    const std::vector<float> normals = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const std::vector<float> uvs = {1, 0, 0, 0, 1, 0, 1, 1, 0, 1, 1, 1};
+    // Joint 1's weight (x + 1) / 2, joint 0 the rest: 0.5 each on the seam.
+    std::vector<std::uint8_t> joints;
+    std::vector<float> weights;
+    for (int v = 0; v < 6; ++v) {
+        const float w = (positions[std::size_t(v) * 3] + 1.0f) / 2.0f;
+        joints.insert(joints.end(), {0, 1, 0, 0});
+        weights.insert(weights.end(), {1.0f - w, w, 0.0f, 0.0f});
+    }
+    g.meshNode({{"attributes",
+                 {{"POSITION", g.floats(positions, "VEC3", 3)},
+                  {"NORMAL", g.floats(normals, "VEC3", 3)},
+                  {"TEXCOORD_0", g.floats(uvs, "VEC2", 2)},
+                  {"JOINTS_0", g.accessor(g.view(joints), furtest::kUByte, 6, "VEC4")},
+                  {"WEIGHTS_0", g.floats(weights, "VEC4", 4)}}},
+                {"indices", g.indices(std::vector<std::uint16_t>{0, 1, 4, 0, 4, 3, 1, 2, 5, 1, 5, 4},
+                                      furtest::kUShort)}},
+               {{"skin", 0}});
+    g.push("nodes", {{"name", "Left"}});
+    g.push("nodes", {{"name", "Right"}});
+    g.doc["scenes"][0]["nodes"].push_back(1);
+    g.doc["scenes"][0]["nodes"].push_back(2);
+    g.push("skins", {{"joints", {1, 2}}});
+    const fur::ImportedMesh im = fur::importGltf(g.write(m_dir.file("seam.gltf")));
+    const fur::Mesh& m = im.mesh;
+    ASSERT_EQ(m.vertexCount(), 8u); // the seam's two vertices, once per side
+    ASSERT_EQ(m.deformation.influences.size(), m.vertexCount());
+    int onSeam = 0;
+    for (std::size_t i = 0; i < m.vertexCount(); ++i) {
+        const float w = (m.positions[i].x + 1.0f) / 2.0f;
+        EXPECT_NEAR(m.deformation.influences[i].weights[0] + m.deformation.influences[i].weights[1], 1.0f,
+                    1e-6f);
+        // Joint 1's weight where the vertex is, whichever side's copy it is
+        // (palette entry k is the skin's joint k).
+        for (int s = 0; s < fur::kMaxInfluences; ++s) {
+            const fur::SkinInfluences& in = m.deformation.influences[i];
+            const std::size_t k = std::size_t(s);
+            if (in.weights[k] > 0.0f) {
+                EXPECT_NEAR(in.weights[k], in.joints[k] == 1 ? w : 1.0f - w, 1e-6f) << i;
+            }
+        }
+        onSeam += m.positions[i].x == 0.0f;
+    }
+    EXPECT_EQ(onSeam, 4);
+}
+
 TEST_F(Rig, UnusableChannelsAreSkippedWithAWarning)
 {
     furtest::json doc =

@@ -608,7 +608,15 @@ ImportedMesh Builder::finish()
     // have), from the UVs as they are now; split vertices are new, and their
     // UVs generated, so theirs are made too.
     m_tangentKnown.resize(m_mesh.positions.size(), 0);
+    // A mirror seam's vertices are split too, and carry their skin and
+    // morphs with them: those travel with the mesh again while it is split.
+    m_mesh.deformation.influences = std::move(m_influences);
+    m_mesh.deformation.morphs = std::move(m_morphs);
     generateTangents(m_mesh, &m_tangentKnown);
+    m_influences = std::move(m_mesh.deformation.influences);
+    m_morphs = std::move(m_mesh.deformation.morphs);
+    m_mesh.deformation.influences.clear();
+    m_mesh.deformation.morphs.clear();
     if (m_withUvs == m_primitives)
         out.attributes.push_back("TEXCOORD_0");
     else if (m_withUvs == 0)
