@@ -8,6 +8,7 @@
 #include <furtest/test_support.hpp>
 
 #include <fur/image/image_io.hpp>
+#include <fur/image/image_metrics.hpp>
 #include <fur/preset/builtin_presets.hpp>
 
 #include <gmock/gmock.h>
@@ -63,15 +64,7 @@ nlohmann::json glbJson(const std::string& file)
 double largestDifference(const std::string& a, const std::string& b)
 {
     const fur::Image x = fur::loadImage(a).image;
-    const fur::Image y = fur::loadImage(b).image;
-    EXPECT_EQ(x.width, y.width);
-    EXPECT_EQ(x.height, y.height);
-    if (x.pixels.size() != y.pixels.size())
-        return 255.0;
-    double worst = 0.0;
-    for (std::size_t i = 0; i < x.pixels.size(); ++i)
-        worst = std::max(worst, std::abs(double(x.pixels[i]) - double(y.pixels[i])) * 255.0);
-    return worst;
+    return fur::compareImages(x, fur::loadImage(b).image, x.channels).maxAbs * 255.0;
 }
 
 // Pixels that differ from the render's background, grey 0.3, by more than 2/255.

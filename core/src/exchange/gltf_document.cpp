@@ -8,9 +8,6 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
-#include <limits>
-
-#include <glm/common.hpp>
 
 namespace fur::gltf {
 
@@ -209,15 +206,11 @@ Document shapeDocument(const Mesh& mesh, const std::string& name)
     };
     vertexAttribute("POSITION", bytesOf(mesh.positions), "VEC3");
     json& position = doc.root["accessors"][attributes["POSITION"].get<std::size_t>()];
-    // glTF's min and max are the float values themselves.
-    glm::vec3 lo(std::numeric_limits<float>::max());
-    glm::vec3 hi(std::numeric_limits<float>::lowest());
-    for (const glm::vec3& p : mesh.positions) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    position["min"] = {lo.x, lo.y, lo.z};
-    position["max"] = {hi.x, hi.y, hi.z};
+    // glTF's min and max are the float values themselves (the bounds hold
+    // them exactly, as doubles).
+    const Bounds bounds = mesh.bounds();
+    position["min"] = {float(bounds.min.x), float(bounds.min.y), float(bounds.min.z)};
+    position["max"] = {float(bounds.max.x), float(bounds.max.y), float(bounds.max.z)};
     vertexAttribute("NORMAL", bytesOf(mesh.normals), "VEC3");
     vertexAttribute("TEXCOORD_0", bytesOf(mesh.uvs), "VEC2");
     const std::vector<glm::vec4> tangents = tangentFrames(mesh);
