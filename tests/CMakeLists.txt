@@ -61,7 +61,8 @@ endif()
 
 # The three.js runtime's fast unit tests (node --test, no browser: the shader
 # assembly, the refusals, the wind; docs/web-runtime.md).
-add_test(NAME three_runtime_unit COMMAND node --test ${PROJECT_SOURCE_DIR}/runtimes/three/test/)
+add_test(NAME three_runtime_unit COMMAND node --import ${PROJECT_SOURCE_DIR}/runtimes/three/tools/three_path.mjs
+         --test ${PROJECT_SOURCE_DIR}/runtimes/three/test/)
 set_tests_properties(three_runtime_unit PROPERTIES LABELS web)
 
 # Source formatting follows the committed .clang-format.

@@ -2,9 +2,12 @@
 // without rendering.
 
 #include "commands.hpp"
+#include "stage_options.hpp"
 
+#include <fur/base/atomic_file.hpp>
 #include <fur/base/error.hpp>
 #include <fur/exchange/gltf_fur.hpp>
+#include <fur/exchange/web_stage.hpp>
 #include <fur/image/image_io.hpp>
 #include <fur/material/preset_export.hpp>
 #include <fur/mesh/fur_parts.hpp>
@@ -61,6 +64,7 @@ struct ExportOptions {
     std::string web;  // a web preview's folder
     fur::GltfFurExport mesh;
     std::string furScale;
+    StageOptions stage; // --web: the stage the page lights the fur with
 };
 
 // The web runtime the build assembled (runtimes/CMakeLists.txt), or the
@@ -106,6 +110,8 @@ int exportPreset(const ExportOptions& o)
             std::cout << "wrote " << f << "\n";
         return 0;
     }
+    if (o.web.empty() && o.stage.given())
+        throw UsageError("export: --stage, --light and the other stage flags go with --web");
     fur::GltfFurExport options = o.mesh;
     if (!o.furScale.empty()) {
         options.furScale = fur::parseFurScale(o.furScale);
@@ -120,12 +126,21 @@ int exportPreset(const ExportOptions& o)
             throw UsageError(e.what());
         }
     }
+    const fur::Stage stage = o.stage.build();
     if (!o.web.empty())
         writeWebPreview(o.web);
     const std::string glb = o.web.empty() ? o.gltf : (std::filesystem::path(o.web) / "fur.glb").string();
     const fur::GltfFurExportResult result = fur::exportFurGltf(source.preset, source.path, options, glb);
     for (const std::string& w : result.warnings)
         std::cerr << "warning: " << w << "\n";
+    if (!o.web.empty()) {
+        // The stage the page lights a lit preset with (docs/web-runtime.md, "The stage").
+        const fur::WebStage web = fur::webStageJson(stage, result.up);
+        if (source.preset.shading.lit())
+            for (const std::string& w : web.warnings)
+                std::cerr << "warning: " << w << "\n";
+        fur::writeFileAtomically((std::filesystem::path(o.web) / "stage.json").string(), web.json);
+    }
     if (!o.web.empty())
         std::cout
             << "wrote " << (std::filesystem::path(o.web) / "index.html").string()
@@ -406,6 +421,8 @@ Command addExportCommand(CLI::App& fur)
            "--fur-scale", o->furScale,
            "with --gltf or --web: mesh units per preset unit, fit, real or a number (default: as fur render)")
         ->type_name("SCALE");
+    // With --web: the stage the page's lights are made from, as fur render takes it.
+    addStageOptions(*app, o->stage);
     return {app, [o] { return exportPreset(*o); }};
 }
 

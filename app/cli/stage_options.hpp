@@ -28,6 +28,13 @@ struct StageOptions {
     std::optional<int> shadowMapSize;          // texels on a side
     std::optional<fur::Stage> base; // a scene's stage, in place of the default (--stage replaces it)
 
+    // Whether any of the flags was given.
+    bool given() const
+    {
+        return !stageFile.empty() || !lights.empty() || !environment.empty() || environmentRotation ||
+               backdrop || exposure || toneMapping || shadows || shadowMapSize;
+    }
+
     // The default stage (or `base`) with the flags applied; warnings go to stderr.
     // Throws fur::Error for a bad file or flag.
     fur::Stage build() const;

@@ -15,7 +15,9 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -27,6 +29,7 @@ using testing::HasSubstr;
 namespace {
 
 constexpr double kUnlitFloorDb = 40.0; // two rasterisers running the original demo differ by 44-48 dB
+constexpr double kLitFloorDb = 38.0;   // issue 34's figure for lit fur
 
 bool browserTests()
 {
@@ -89,55 +92,93 @@ TEST(WebPreview, TheExportIsOneFolderWithThePageTheRuntimeAndThreeJs)
     furtest::expectFailure("export leopard --web a --gltf b.glb", dir.path(), 2, "one of them");
 }
 
-TEST(WebPreview, EveryUnlitBuiltinPresetDrawsInChromiumAsFurRenderDoes)
+TEST(WebPreview, EveryBuiltinPresetDrawsInChromiumAsFurRenderDoes)
 {
     if (!browserTests())
         GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
     furtest::TempDir dir;
-    // Every built-in on the box at the demo's camera; the unlit ones on the
-    // sphere too; the lit ones refused by name (the hair model is not in
-    // the runtime yet).
+    // Every built-in on the box at the demo's camera and on the sphere; the
+    // lit ones under the default stage without its shadow (the page draws
+    // none): its three lights fixed to the camera, its hemisphere.
     struct Case {
         std::string name, preset, mesh;
         bool lit;
     };
     std::vector<Case> cases;
-    for (const fur::BuiltinPreset& p : fur::builtinPresets()) {
-        cases.push_back({p.id + "-box", p.id, "box", !unlit(p)});
-        if (unlit(p))
-            cases.push_back({p.id + "-sphere", p.id, "sphere", false});
-    }
+    for (const fur::BuiltinPreset& p : fur::builtinPresets())
+        for (const char* mesh : {"box", "sphere"})
+            cases.push_back({p.id + "-" + mesh, p.id, mesh, !unlit(p)});
     const std::string flags = "camera=demo&time=1.3&size=320x240&paused=1";
-    std::vector<std::string> pages, refused;
+    std::vector<std::string> pages;
     for (const Case& c : cases) {
-        const CliRun e = runFur("export " + c.preset + " --mesh " + c.mesh + " --web " + c.name, dir.path());
+        const CliRun e = runFur(
+            "export " + c.preset + " --mesh " + c.mesh + " --web " + c.name + " --shadows off", dir.path());
         ASSERT_EQ(e.exitCode, 0) << e.output;
         pages.push_back(c.name + "=" + c.name + "/index.html?" + flags);
-        if (c.lit)
-            refused.push_back(c.name);
     }
-    const CliRun browser = framesOf(dir.path(), pages, refused);
+    const CliRun browser = framesOf(dir.path(), pages);
     std::cout << browser.output;
     ASSERT_EQ(browser.exitCode, 0) << browser.output;
     for (const Case& c : cases) {
         SCOPED_TRACE(c.name);
-        if (c.lit) {
-            EXPECT_THAT(furtest::readFile(dir.file("frames/" + c.name + ".error")),
-                        HasSubstr("/shading/model \"hair\""));
-            continue;
-        }
-        const CliRun ref =
-            runFur("render --preset " + c.preset + " --mesh " + c.mesh +
-                       " --camera demo --time 1.3 --size 320x240 --out frames/" + c.name + "-fur.png",
-                   dir.path());
+        const CliRun ref = runFur("render --preset " + c.preset + " --mesh " + c.mesh +
+                                      " --camera demo --time 1.3 --size 320x240 --shadows off --out frames/" +
+                                      c.name + "-fur.png",
+                                  dir.path());
         ASSERT_EQ(ref.exitCode, 0) << ref.output;
         const Measured m =
             furPixels(dir.file("frames/" + c.name + "-fur.png"), dir.file("frames/" + c.name + ".png"));
-        std::cout << c.name << ": fur pixels " << m.pixels << ", " << m.psnr << " dB, p99.9 " << m.p999
-                  << "/255\n";
+        std::cout << c.name << (c.lit ? " (lit)" : "") << ": fur pixels " << m.pixels << ", " << m.psnr
+                  << " dB, p99.9 " << m.p999 << "/255\n";
         EXPECT_GT(m.pixels, 320u * 240u / 10u);
-        EXPECT_GE(m.psnr, kUnlitFloorDb);
+        EXPECT_GE(m.psnr, c.lit ? kLitFloorDb : kUnlitFloorDb);
     }
+}
+
+TEST(WebPreview, TheStageGoesBesideThePageAndWhatItCannotDrawIsSaid)
+{
+    furtest::TempDir dir;
+    // The default stage: its key light casts the body's shadow, which the
+    // page does not draw: said on export for a lit preset.
+    const CliRun lit = runFur("export silky-fur --web lit", dir.path());
+    ASSERT_EQ(lit.exitCode, 0) << lit.output;
+    EXPECT_THAT(lit.output,
+                HasSubstr("light 0 casts the body's shadow in fur render; the web preview draws none"));
+    const nlohmann::json stage = nlohmann::json::parse(furtest::readFile(dir.file("lit/stage.json")));
+    EXPECT_EQ(stage["format"], "fur-studio-web-stage");
+    ASSERT_EQ(stage["lights"].size(), 3u);
+    // The key light, azimuth -40 and elevation 35 fixed to the camera: in
+    // the camera's axes (x right, y up, z back to the eye)
+    // (cos 35 sin -40, sin 35, cos 35 cos -40) = (-0.52654, 0.57358, 0.62751).
+    const nlohmann::json& key = stage["lights"][0];
+    EXPECT_EQ(key["space"], "camera");
+    EXPECT_TRUE(key["shadows"].get<bool>());
+    EXPECT_NEAR(key["direction"][0].get<double>(), -0.52654, 1e-5);
+    EXPECT_NEAR(key["direction"][1].get<double>(), 0.57358, 1e-5);
+    EXPECT_NEAR(key["direction"][2].get<double>(), 0.62751, 1e-5);
+    // The hemisphere, sky (0.36, 0.4, 0.46) over ground (0.2, 0.18, 0.16)
+    // along the box's +Z, decoded: band 0 holds their mean over Y0, the
+    // z term (index 2) half their difference over Y1 (docs/shading.md).
+    const double sky = std::pow((0.36 + 0.055) / 1.055, 2.4), ground = std::pow((0.2 + 0.055) / 1.055, 2.4);
+    EXPECT_NEAR(stage["ambient"][0][0].get<double>(), (sky + ground) / 2.0 / 0.282094791773878, 1e-12);
+    EXPECT_NEAR(stage["ambient"][2][0].get<double>(), (sky - ground) / 2.0 / 0.48860251190292, 1e-12);
+    EXPECT_EQ(stage["ambient"][1][0].get<double>(), 0.0);
+    // An unlit preset: the stage written, nothing said about it.
+    const CliRun unlitExport = runFur("export leopard --web unlit", dir.path());
+    ASSERT_EQ(unlitExport.exitCode, 0);
+    EXPECT_THAT(unlitExport.output, testing::Not(HasSubstr("shadow")));
+    // A world light at azimuth 90, elevation 0: the stage's Y, for the
+    // box (+Z up) the world's +Y.
+    const CliRun world = runFur("export silky-fur --web world --light 90,0,2", dir.path());
+    ASSERT_EQ(world.exitCode, 0) << world.output;
+    const nlohmann::json w =
+        nlohmann::json::parse(furtest::readFile(dir.file("world/stage.json")))["lights"][0];
+    EXPECT_EQ(w["space"], "world");
+    EXPECT_EQ(w["intensity"].get<double>(), 2.0);
+    EXPECT_NEAR(w["direction"][0].get<double>(), 0.0, 1e-12);
+    EXPECT_NEAR(w["direction"][1].get<double>(), 1.0, 1e-12);
+    EXPECT_NEAR(w["direction"][2].get<double>(), 0.0, 1e-12);
+    furtest::expectFailure("export silky-fur --gltf a.glb --shadows off", dir.path(), 2, "go with --web");
 }
 
 TEST(WebPreview, ASkinnedCharacterIsRefusedByNameNotDrawnWrong)

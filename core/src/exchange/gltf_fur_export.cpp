@@ -220,6 +220,7 @@ GltfFurExportResult exportFurGltf(const Preset& preset, const std::string& prese
     } else {
         bare = bareParts(mesh, options.furOn, options.furOff);
     }
+    result.up = glm::dvec3(mesh.up);
     result.furScale = options.furScale.value_or(defaultFurScale(mesh)).resolve(mesh, bare);
 
     // The bundle export resolves every slot to a file: generated ones baked.

@@ -11,11 +11,14 @@
 //   samples=N                        multisampled (default: none)
 // Once the first frame at `time` is drawn the title becomes "ready"; a
 // failure (fur the runtime cannot draw among them) makes it "error: ...".
+// Lit fur is drawn under stage.json's lights (the stage fur export --web
+// was given, as fur render takes it) through a FurLinearFrame; what of it
+// the page cannot draw is listed at the top right.
 
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { registerFur } from './fur/index.js';
+import { FurLinearFrame, registerFur } from './fur/index.js';
 
 const params = new URLSearchParams(location.search);
 const numbers = (name, count) => {
@@ -54,6 +57,41 @@ function fitClipPlanes(camera, sphere) {
     camera.near = Math.max((d - r) * 0.95, camera.far * 1e-4);
 }
 
+// fur render's background (--background's default), as it comes out.
+const kBackground = [0.3, 0.3, 0.3];
+
+// stage.json (docs/web-runtime.md, "The stage") as three.js lights, which
+// the fur turns back into the core's stage (fur_lights.js: radiance =
+// colour x intensity / pi): a camera light a child of the camera, a world
+// light in the scene, the ambient a light probe. What the page cannot draw
+// is returned, one line each.
+function addStage(stage, scene, camera) {
+    const told = [];
+    stage.lights.forEach((l, i) => {
+        const light = new THREE.DirectionalLight(
+            new THREE.Color().setRGB(...l.colour, THREE.SRGBColorSpace), l.intensity * Math.PI);
+        light.name = `stage light ${i}`;
+        light.position.fromArray(l.direction);
+        const parent = l.space === 'camera' ? camera : scene;
+        parent.add(light);
+        parent.add(light.target); // at the parent's origin: the light comes along its direction
+        if (l.shadows)
+            told.push(`light ${i} casts the body's shadow in fur render; the web preview draws none`);
+    });
+    if (!camera.parent)
+        scene.add(camera);
+    // c_j (a white Lambertian surface's reflection) back to the radiance's
+    // projection three.js's probe holds: / (A_l / pi).
+    const probe = new THREE.LightProbe();
+    stage.ambient.forEach((c, j) => {
+        const band = j === 0 ? 1 : j < 4 ? 2 / 3 : 1 / 4;
+        probe.sh.coefficients[j].fromArray(c).multiplyScalar(1 / band);
+    });
+    probe.name = 'stage ambient';
+    scene.add(probe);
+    return told;
+}
+
 async function main() {
     const size = params.get('size');
     let width = window.innerWidth;
@@ -69,8 +107,13 @@ async function main() {
     const startTime = Number(params.get('time') ?? 0);
     const yaw = Number(params.get('yaw') ?? 0);
 
-    // Colours as the core writes them: no colour management anywhere.
-    THREE.ColorManagement.enabled = false;
+    const loader = registerFur(new GLTFLoader());
+    const gltf = await loader.loadAsync('fur.glb');
+    const furs = gltf.userData.furs ?? [];
+    const lit = furs.some((f) => f.lit);
+    // Unlit fur: colours as the core writes them, no colour management
+    // anywhere (the original demo's). Lit fur: three.js's linear workflow.
+    THREE.ColorManagement.enabled = lit;
     const canvas = document.getElementById('view');
     const renderer = new THREE.WebGLRenderer({
         canvas, antialias: samples > 0, alpha: false, preserveDrawingBuffer: true,
@@ -80,17 +123,16 @@ async function main() {
     renderer.setSize(width, height, false);
     canvas.style.width = `${width}px`;
     canvas.style.height = `${height}px`;
-    renderer.setClearColor(new THREE.Color(0.3, 0.3, 0.3), 1);
+    renderer.setClearColor(new THREE.Color().setRGB(...kBackground, THREE.SRGBColorSpace), 1);
+    let frame = null; // lit: the linear-light frame
+    const draw = () => (frame ? frame.render(scene, camera) : renderer.render(scene, camera));
 
-    const loader = registerFur(new GLTFLoader());
-    const gltf = await loader.loadAsync('fur.glb');
     const up = upAxis(gltf);
     const turntable = new THREE.Group();
     turntable.quaternion.setFromAxisAngle(up, yaw);
     turntable.add(gltf.scene);
     const scene = new THREE.Scene();
     scene.add(turntable);
-    scene.add(new THREE.DirectionalLight(0xffffff, 1)); // the stage's key light, for lit fur to come
     scene.updateMatrixWorld(true);
 
     const bounds = new THREE.Box3().setFromObject(gltf.scene, true);
@@ -132,6 +174,18 @@ async function main() {
     camera.aspect = width / height;
     camera.updateProjectionMatrix();
 
+    const warnings = [];
+    if (lit) {
+        const response = await fetch('stage.json');
+        if (!response.ok)
+            throw new Error(`stage.json: ${response.status} ${response.statusText}`);
+        const stage = await response.json();
+        warnings.push(...addStage(stage, scene, camera));
+        frame = new FurLinearFrame(renderer, {
+            exposure: stage.exposure, toneMapping: stage.toneMapping, samples, background: kBackground,
+        });
+    }
+
     const controls = new OrbitControls(camera, canvas);
     controls.target.copy(target ? new THREE.Vector3().fromArray(target) : params.get('camera') === 'demo' ||
         (!eye && up.z > 0.999) ? new THREE.Vector3() : sphere.center);
@@ -158,7 +212,7 @@ async function main() {
         const times = [];
         for (let i = 0; i < n; ++i) {
             const start = performance.now();
-            renderer.render(scene, camera);
+            draw();
             gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
             times.push(performance.now() - start);
         }
@@ -170,14 +224,18 @@ async function main() {
         if (running && !first)
             time += (now - last) / 1000;
         last = now;
-        for (const fur of gltf.userData.furs ?? [])
+        for (const fur of furs)
             fur.setTime(time);
         if (running)
             slider.value = String(time % Number(slider.max));
         document.getElementById('clock').textContent = `${time.toFixed(2)} s`;
-        renderer.render(scene, camera);
+        draw();
         if (first) {
             first = false;
+            // What the fur draws otherwise than fur render would (fur_lights.js).
+            for (const fur of furs)
+                warnings.push(...fur.warnings);
+            document.getElementById('warnings').textContent = [...new Set(warnings)].join('\n');
             document.title = 'ready';
         }
     });

@@ -7,7 +7,11 @@
 import * as THREE from 'three';
 
 import { assembleShader } from './assemble.js';
-import { rampUniforms, shellFrame, unsupportedFeatures, variantDefines, windOf } from './fur_model.js';
+import { finIndices } from './fins.js';
+import { emptyStage, stageFromScene } from './fur_lights.js';
+import {
+    isLit, kMaxLights, materialUniforms, rampUniforms, shellFrame, unsupportedFeatures, variantDefines, windOf,
+} from './fur_model.js';
 import shaderSources from './shaders.js';
 
 export class FurUnsupportedError extends Error {
@@ -18,14 +22,16 @@ export class FurUnsupportedError extends Error {
     }
 }
 
-// A preset's texture as the core samples it: the values as stored (no
-// colour conversion), repeating, linear, mipmapped only where the preset
-// says so, v = 0 at the image's top row (glTF's, flipY false).
-function furTexture(texture, mipmaps) {
+// A preset's texture as the core samples it: repeating, linear, mipmapped
+// only where the preset says so, v = 0 at the image's top row (glTF's,
+// flipY false); the values as stored, or with `srgb` decoded from sRGB as
+// they are read (a lit preset's colours: the GPU decodes an SRGB8_ALPHA8
+// texture before filtering, as the core's sRGB copy).
+function furTexture(texture, mipmaps, srgb = false) {
     const t = texture ?? null;
     if (!t)
         return null;
-    t.colorSpace = THREE.NoColorSpace;
+    t.colorSpace = srgb ? THREE.SRGBColorSpace : THREE.NoColorSpace;
     t.wrapS = t.wrapT = THREE.RepeatWrapping;
     t.magFilter = THREE.LinearFilter;
     t.minFilter = mipmaps ? THREE.LinearMipmapLinearFilter : THREE.LinearFilter;
@@ -33,6 +39,14 @@ function furTexture(texture, mipmaps) {
     t.flipY = false;
     t.needsUpdate = true;
     return t;
+}
+
+// The entry's vertex shader and fur.frag, for a variant's defines.
+function shaderText(entry, defines) {
+    return {
+        vertexShader: assembleShader(entry, shaderSources, defines, { version: false }),
+        fragmentShader: assembleShader('fur.frag', shaderSources, defines, { version: false }),
+    };
 }
 
 const kWhite = new THREE.DataTexture(new Uint8Array([255, 255, 255, 255]), 1, 1);
@@ -64,8 +78,19 @@ function uniformsFor(preset, furScale, textures) {
         uFirstShell: { value: 0 },
         uAuthored: { value: 1 },
         uOpacityExponent: { value: 1 },
+        uFinTipFirst: { value: 0 },
         uDiffuse: { value: textures.diffuse ?? kWhite },
         uAlphaMap: { value: textures.alpha ?? kWhite },
+        // The lit model's frame (set each frame from the scene's lights).
+        uModelLinear: { value: new THREE.Matrix3() },
+        uNormalMatrix: { value: new THREE.Matrix3() },
+        uEyeFromOrigin: { value: new THREE.Vector3() },
+        uAmbientSH: { value: emptyStage().sh },
+        uLightDirection: { value: emptyStage().directions },
+        uLightRadiance: { value: emptyStage().radiance },
+        ...Object.fromEntries(Object.entries(materialUniforms(preset)).map(([name, v]) => [name, {
+            value: Array.isArray(v) ? new (v.length === 2 ? THREE.Vector2 : THREE.Vector3)(...v) : v,
+        }])),
     };
 }
 
@@ -89,10 +114,15 @@ export class FurMesh extends THREE.Group {
         this.preset = preset;
         this.furScale = fur.furScale;
         this.timeSeconds = 0;
+        // Lit (the hair model): in linear light under the scene's lights;
+        // draw the scene through a FurLinearFrame (linear_frame.js).
+        this.lit = isLit(preset);
+        this.warnings = new Set();
 
         const mipmaps = !!preset.textures?.mipmaps;
+        const diffuseSlot = preset.textures?.diffuse ?? {};
         const tex = {
-            diffuse: furTexture(textures.diffuse, mipmaps),
+            diffuse: furTexture(textures.diffuse, mipmaps, this.lit && diffuseSlot.colourSpace !== 'linear'),
             alpha: furTexture(textures.alpha, mipmaps),
         };
         // The core stores positions from the bounds' centre: the fur's
@@ -117,15 +147,15 @@ export class FurMesh extends THREE.Group {
         geometry.boundingSphere = null;
 
         this.frame = shellFrame(preset, 0);
-        const defines = variantDefines(preset, this.frame);
+        this.lights = 0;
+        const defines = variantDefines(preset, this.frame, this.lights);
         this.uniforms = uniformsFor(preset, this.furScale, tex);
-        const material = (entry, variant, shells) => new THREE.RawShaderMaterial({
+        const material = (entry, variant, shells, depthWrite = true) => new THREE.RawShaderMaterial({
             glslVersion: THREE.GLSL3,
-            vertexShader: assembleShader(entry, shaderSources, variant, { version: false }),
-            fragmentShader: assembleShader('fur.frag', shaderSources, variant, { version: false }),
+            ...shaderText(entry, variant),
             uniforms: this.uniforms,
             depthTest: true,
-            depthWrite: true,
+            depthWrite,
             depthFunc: THREE.LessDepth,
             // The base culls back faces; the shells draw both, blended as
             // the core blends them (the target's alpha kept).
@@ -150,14 +180,40 @@ export class FurMesh extends THREE.Group {
         const shells = new THREE.Mesh(shellGeometry, material('shells.vert', defines.shells, true));
         base.name = 'fur base';
         shells.name = 'fur shells';
-        for (const m of [base, shells]) {
-            m.frustumCulled = false;
-            m.onBeforeRender = (renderer, scene, camera) => this.beforeRender(m, camera);
+        // Fins (docs/strand-shape.md): a quad on each edge over the mesh's
+        // vertices taken twice, drawn after the base and before the
+        // shells, depth-tested, writing no depth.
+        let fins = null;
+        if (defines.fins) {
+            const stored = new Float32Array(position.count * 3);
+            for (let i = 0; i < position.count; ++i)
+                stored.set([position.getX(i), position.getY(i), position.getZ(i)], i * 3);
+            const triangles = source.index ? Array.from(source.index.array)
+                : Array.from({ length: position.count }, (_, i) => i);
+            const finGeometry = new THREE.BufferGeometry();
+            for (const [name, size] of [['aPosition', 3], ['aNormal', 3], ['aUv', 2]]) {
+                const from = geometry.getAttribute(name);
+                const twice = new Float32Array(from.count * size * 2);
+                for (let i = 0; i < from.count; ++i)
+                    for (let c = 0; c < size; ++c)
+                        twice[i * size + c] = twice[(from.count + i) * size + c] = from.getComponent(i, c);
+                finGeometry.setAttribute(name, new THREE.BufferAttribute(twice, size));
+            }
+            finGeometry.setIndex(new THREE.BufferAttribute(finIndices(stored, triangles, position.count), 1));
+            this.uniforms.uFinTipFirst.value = position.count;
+            fins = new THREE.Mesh(finGeometry, material('fins.vert', defines.fins, true, false));
+            fins.name = 'fur fins';
         }
-        base.renderOrder = mesh.renderOrder;
-        shells.renderOrder = mesh.renderOrder + 1; // over the base, as the core draws them
-        this.add(base, shells);
+        this.passes = [[base, 'base.vert', 'base'], ...(fins ? [[fins, 'fins.vert', 'fins']] : []),
+            [shells, 'shells.vert', 'shells']];
+        this.passes.forEach(([m], i) => {
+            m.frustumCulled = false;
+            m.onBeforeRender = (renderer, scene, camera) => this.beforeRender(m, renderer, scene, camera);
+            m.renderOrder = mesh.renderOrder + i; // in the core's order: base, fins, shells
+            this.add(m);
+        });
         this.base = base;
+        this.fins = fins;
         this.shells = shells;
         this.mesh = mesh;
         this.setTime(0);
@@ -178,16 +234,49 @@ export class FurMesh extends THREE.Group {
         u.uOpacityExponent.value = f.opacityExponent;
     }
 
+    // What the fur draws otherwise than asked (fur_lights.js): said once each.
+    warn(text) {
+        if (this.warnings.has(text))
+            return;
+        this.warnings.add(text);
+        console.warn(`${this.name}: ${text}`);
+    }
+
     // The model-view-projection composed as the core composes it, in
     // double (JavaScript's numbers): projection x view x the mesh's world
     // x the bounds' centre x the fur scale (the shaders grow the fur in
-    // preset units, uMeshToFur taking the mesh there).
-    beforeRender(object, camera) {
+    // preset units, uMeshToFur taking the mesh there). Lit: the model's
+    // linear part and its normal matrix, the eye from the model's origin,
+    // and the stage from the scene's lights, the shader variant following
+    // their count.
+    beforeRender(object, renderer, scene, camera) {
         const model = new THREE.Matrix4()
             .multiplyMatrices(object.matrixWorld, new THREE.Matrix4().makeTranslation(this.centre))
             .multiply(new THREE.Matrix4().makeScale(this.furScale, this.furScale, this.furScale));
-        this.uniforms.uModelViewProjection.value
+        const u = this.uniforms;
+        u.uModelViewProjection.value
             .multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse)
             .multiply(model);
+        if (!this.lit)
+            return;
+        const origin = new THREE.Vector3().setFromMatrixPosition(model);
+        u.uModelLinear.value.setFromMatrix4(model);
+        const normal = u.uModelLinear.value.clone();
+        u.uNormalMatrix.value.copy(Math.abs(normal.determinant()) > 1e-300 ? normal.invert().transpose() : normal);
+        u.uEyeFromOrigin.value.setFromMatrixPosition(camera.matrixWorld).sub(origin);
+        const stage = stageFromScene(scene, origin, (text) => this.warn(text));
+        for (let i = 0; i < kMaxLights; ++i) {
+            u.uLightDirection.value[i].copy(stage.directions[i]);
+            u.uLightRadiance.value[i].copy(stage.radiance[i]);
+        }
+        stage.sh.forEach((c, j) => u.uAmbientSH.value[j].copy(c));
+        if (stage.count !== this.lights) {
+            this.lights = stage.count;
+            const defines = variantDefines(this.preset, this.frame, this.lights);
+            for (const [mesh, entry, pass] of this.passes) {
+                Object.assign(mesh.material, shaderText(entry, defines[pass]));
+                mesh.material.needsUpdate = true;
+            }
+        }
     }
 }

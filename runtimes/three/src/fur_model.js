@@ -9,27 +9,62 @@ export const kExtensionName = 'FURSTUDIO_shell_fur';
 export const kMinLayers = 1;
 export const kMaxLayers = 256;
 export const kMaxStops = 16;
+export const kMaxLights = 4; // kMaxStageLights
 
+// The strand block's defaults (docs/preset-format.md): a preset whose
+// strand differs from them in anything but the clump seed is shaped
+// (StrandSettings::shaped).
 const kDefaultStrand = {
-    density: 1, rootThickness: 1, tipThickness: 1, lengthVariation: 0, curlRadius: 0, clumping: 0,
+    rootThickness: 1, tipThickness: 1, lengthVariation: 0, density: 1, curlRadius: 0, curlTurns: 0,
+    clumping: 0, clumps: 8, clumpSeed: 1,
 };
+
+export function strandOf(preset) {
+    return { ...kDefaultStrand, ...(preset.strand ?? {}) };
+}
+
+export function shapedStrands(preset) {
+    const s = strandOf(preset);
+    return Object.keys(kDefaultStrand).some((key) => key !== 'clumpSeed' && s[key] !== kDefaultStrand[key]);
+}
+
+// The shading block's defaults (docs/preset-format.md), each sub-block
+// merged over its own.
+const kDefaultShading = {
+    model: 'unlit', normalBlend: 0.5, wrap: 0.5,
+    primary: { colour: [1, 1, 1], strength: 0.3, exponent: 96, shift: 0.1 },
+    secondary: { colour: [1, 1, 1], strength: 0.2, exponent: 24, shift: -0.1 },
+    secondaryMask: { source: 'strand', scale: 16, seed: 1 },
+    rim: { colour: [1, 1, 1], strength: 0, power: 3, focus: 2 },
+    occlusion: { amount: 0.5, curve: 1.5 },
+    selfShadow: { strength: 0, density: 4 },
+};
+
+export function shadingOf(preset) {
+    const given = preset.shading ?? {};
+    const out = { ...kDefaultShading, ...given };
+    for (const block of ['primary', 'secondary', 'secondaryMask', 'rim', 'occlusion', 'selfShadow'])
+        out[block] = { ...kDefaultShading[block], ...(given[block] ?? {}) };
+    return out;
+}
+
+// Lit by the stage's lights (the hair model, docs/shading.md), in linear light.
+export function isLit(preset) {
+    return shadingOf(preset).model === 'hair';
+}
 
 // What the preset asks for that this runtime does not draw yet: one line
 // each, naming the preset's field. Empty: it draws the preset as the core does.
 export function unsupportedFeatures(preset) {
     const out = [];
-    const shading = preset.shading ?? {};
-    if ((shading.model ?? 'unlit') !== 'unlit')
-        out.push(`/shading/model "${shading.model}": the hair model under lights`);
-    const strand = preset.strand ?? {};
-    for (const [key, value] of Object.entries(kDefaultStrand))
-        if (strand[key] !== undefined && strand[key] !== value)
-            out.push(`/strand/${key}: shaped strands`);
+    const shading = shadingOf(preset);
+    if (shading.model !== 'unlit' && shading.model !== 'hair')
+        out.push(`/shading/model "${shading.model}": a shading model this runtime does not know`);
+    if (shading.model === 'hair' && shading.selfShadow.strength > 0)
+        out.push('/shading/selfShadow/strength: the light through the fur (self-shadowing)');
     const groom = preset.groom ?? {};
     if ((groom.strength ?? 0) > 0 || (groom.gravity ?? 0) > 0)
         out.push('/groom: grooming (a direction map, gravity)');
-    if ((preset.fins?.strength ?? 0) > 0)
-        out.push('/fins/strength: fins');
     if ((preset.motion?.strength ?? 0) > 0)
         out.push('/motion/strength: the motion bend');
     const textures = preset.textures ?? {};
@@ -117,9 +152,17 @@ export function shellFrame(preset, timeSeconds) {
     return f;
 }
 
+// The sRGB curve (IEC 61966-2-1) as the core decodes: continued past 1, black below 0.
+export function srgbToLinear(c) {
+    const v = Math.max(c, 0);
+    return v <= 0.04045 ? v / 12.92 : Math.pow((v + 0.055) / 1.055, 2.4);
+}
+
 // The ramp's stops sorted by position, ties in list order (ColourRamp::
-// sortedStops), at most kMaxStops; no stops: white.
+// sortedStops), at most kMaxStops; no stops: white. A lit preset's stops in
+// linear light (their colours decoded, alpha as it is: docs/shading.md).
 export function rampUniforms(preset) {
+    const linear = isLit(preset);
     const stops = [...(preset.colour?.stops ?? [])]
         .map((s, i) => ({ ...s, i }))
         .sort((a, b) => a.position - b.position || a.i - b.i)
@@ -128,7 +171,8 @@ export function rampUniforms(preset) {
     const colours = new Float32Array(kMaxStops * 4);
     stops.forEach((s, i) => {
         positions[i] = s.position;
-        colours.set(s.rgba, i * 4);
+        const rgba = linear ? [...s.rgba.slice(0, 3).map(srgbToLinear), s.rgba[3]] : s.rgba;
+        colours.set(rgba, i * 4);
     });
     if (stops.length === 0)
         colours.set([1, 1, 1, 1], 0);
@@ -136,13 +180,76 @@ export function rampUniforms(preset) {
     return { count: Math.max(stops.length, 1), mode, positions, colours };
 }
 
-// The #defines of the shell pass and of the base pass.
-export function variantDefines(preset, frame) {
+// The hair model's and the strands' material uniforms (the core's
+// materialBlock, core/src/render/passes/pass_uniforms.cpp): colours decoded
+// from sRGB, times their strengths.
+export function materialUniforms(preset) {
+    const shading = shadingOf(preset);
+    const strand = strandOf(preset);
+    const tint = (c, k) => c.map((v) => srgbToLinear(v) * k);
+    return {
+        uOcclusion: shading.occlusion.amount,
+        uOcclusionCurve: shading.occlusion.curve,
+        uNormalBlend: shading.normalBlend,
+        uWrap: shading.wrap,
+        uPrimaryColour: tint(shading.primary.colour, shading.primary.strength),
+        uPrimaryExponent: shading.primary.exponent,
+        uPrimaryShift: shading.primary.shift,
+        uSecondaryColour: tint(shading.secondary.colour, shading.secondary.strength),
+        uSecondaryExponent: shading.secondary.exponent,
+        uSecondaryShift: shading.secondary.shift,
+        uRimColour: tint(shading.rim.colour, shading.rim.strength),
+        uRimPower: shading.rim.power,
+        uRimFocus: shading.rim.focus,
+        uMaskScale: shading.secondaryMask.scale,
+        uMaskSeed: shading.secondaryMask.seed >>> 0,
+        uStrandDensity: strand.density,
+        uTaper: [strand.rootThickness, strand.tipThickness],
+        uLengthVariation: strand.lengthVariation,
+        uCurl: [strand.curlRadius, strand.curlTurns],
+        uClumping: strand.clumping,
+        uClumps: strand.clumps,
+        uClumpSeed: strand.clumpSeed >>> 0,
+        uFinStrength: finsOf(preset).strength,
+        uFinFade: finsOf(preset).fade,
+    };
+}
+
+export function finsOf(preset) {
+    return { strength: 0, fade: 4, ...(preset.fins ?? {}) };
+}
+
+// The #defines of the shell pass, the base pass and, for a preset with
+// fins, the fin pass (the core's shellFeatures, baseFeatures and FinPass,
+// core/src/render/passes/; fins null without), for `lights` directional
+// lights on a lit preset (at most 4).
+export function variantDefines(preset, frame, lights = 0) {
     const shells = ['FUR_SHELLS'];
     const base = [];
     if (frame.wind)
         shells.push('FUR_WIND');
     if (frame.opacityCorrected)
         shells.push('FUR_OPACITY_CORRECTION');
-    return { shells, base };
+    if (shapedStrands(preset))
+        shells.push('FUR_STRAND_SHAPE');
+    if (isLit(preset)) {
+        const n = Math.min(Math.max(lights, 0), kMaxLights);
+        for (const list of [shells, base])
+            list.push('FUR_LIT', `FUR_LIGHTS ${n}`);
+        const shading = shadingOf(preset);
+        const lobes = n > 0 && (shading.primary.strength > 0 || shading.secondary.strength > 0);
+        if (lobes)
+            shells.push('FUR_LOBES');
+        if (n > 0 && shading.rim.strength > 0)
+            shells.push('FUR_RIM');
+        if (lobes && shading.secondaryMask.source === 'strand')
+            shells.push('FUR_MASK_STRAND');
+        if (lobes && shading.secondaryMask.source === 'noise')
+            shells.push('FUR_MASK_NOISE');
+    }
+    // The fins: the shells' program but for the opacity correction (a fin
+    // stands for no count of shells).
+    const fins = finsOf(preset).strength > 0
+        ? [...shells.filter((d) => d !== 'FUR_OPACITY_CORRECTION'), 'FUR_FINS'] : null;
+    return { shells, base, fins };
 }

@@ -1,6 +1,9 @@
 // Fur Studio's shell fur in three.js (README.md): the GLTFLoader plugin for
-// FURSTUDIO_shell_fur and the fur object it makes.
+// FURSTUDIO_shell_fur, the fur object it makes, and the linear-light frame
+// lit fur is drawn through.
 export { FurGLTFPlugin, registerFur } from './gltf_plugin.js';
 export { FurMesh, FurUnsupportedError } from './fur_mesh.js';
+export { FurLinearFrame } from './linear_frame.js';
+export { stageFromScene } from './fur_lights.js';
 export { assembleShader } from './assemble.js';
-export { kExtensionName, shellFrame, unsupportedFeatures } from './fur_model.js';
+export { isLit, kExtensionName, shellFrame, unsupportedFeatures } from './fur_model.js';

@@ -8,7 +8,13 @@ import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 import { assembleShader } from '../src/assemble.js';
-import { gustFactor, rampUniforms, shellFrame, unsupportedFeatures, wrappedPhase } from '../src/fur_model.js';
+import * as THREE from 'three';
+
+import { finIndices, meshEdges } from '../src/fins.js';
+import { stageFromScene } from '../src/fur_lights.js';
+import {
+    gustFactor, materialUniforms, rampUniforms, shellFrame, unsupportedFeatures, variantDefines, wrappedPhase,
+} from '../src/fur_model.js';
 
 const shaderDir = join(dirname(fileURLToPath(import.meta.url)), '../../../shaders');
 const sources = {};
@@ -18,8 +24,10 @@ for (const folder of [shaderDir, join(shaderDir, 'modules')])
             sources[name] = readFileSync(join(folder, name), 'utf8');
 const leopardFile = JSON.parse(readFileSync(join(shaderDir, '../presets/leopard.json'), 'utf8'));
 // As fur export --gltf writes it: the generated slots baked into textures.
-const leopard = { ...leopardFile, textures: { ...leopardFile.textures,
-    diffuse: { texture: { index: 0 }, channel: 'auto' }, alpha: { texture: { index: 1 }, channel: 'red' } } };
+const baked = (preset) => ({ ...preset, textures: { ...preset.textures,
+    diffuse: { texture: { index: 0 }, channel: 'auto' }, alpha: { texture: { index: 1 }, channel: 'red' } } });
+const leopard = baked(leopardFile);
+const builtin = (name) => baked(JSON.parse(readFileSync(join(shaderDir, `../presets/${name}.json`), 'utf8')));
 
 test('an entry is assembled for GLSL ES 3.00 with its defines after the version line', () => {
     const text = assembleShader('shells.vert', sources, ['FUR_SHELLS', 'FUR_WIND']);
@@ -53,14 +61,124 @@ test('a module that is not there is named', () => {
 
 test('the demo presets are drawn; what is not is refused by its field', () => {
     assert.deepEqual(unsupportedFeatures(leopard), []);
-    const lit = { ...leopard, shading: { model: 'hair' } };
-    assert.match(unsupportedFeatures(lit).join('\n'), /\/shading\/model "hair"/);
-    const shaped = { ...leopard, strand: { density: 0.5 } };
-    assert.match(unsupportedFeatures(shaped).join('\n'), /\/strand\/density/);
+    // Lit, shaped: drawn.
+    for (const name of ['silky-fur', 'velvet-plush', 'lit-moss', 'curly-wool'])
+        assert.deepEqual(unsupportedFeatures(builtin(name)), [], name);
+    const selfShadowed = { ...leopard, shading: { model: 'hair', selfShadow: { strength: 0.5 } } };
+    assert.match(unsupportedFeatures(selfShadowed).join('\n'), /\/shading\/selfShadow\/strength/);
+    assert.deepEqual(unsupportedFeatures(builtin('shaggy-fur')), []);
     const groups = { ...leopard, shells: { ...leopard.shells, count: 5 } };
     assert.match(unsupportedFeatures(groups).join('\n'), /\/shells\/count/);
     const generated = leopardFile;
     assert.match(unsupportedFeatures(generated).join('\n'), /\/textures\/diffuse: a generator/);
+});
+
+test('each term of the hair model is a variant, there only when it is on', () => {
+    const frame = { wind: true, opacityCorrected: false };
+    const silky = variantDefines(builtin('silky-fur'), frame, 3);
+    for (const d of ['FUR_LIT', 'FUR_LIGHTS 3', 'FUR_LOBES', 'FUR_RIM', 'FUR_MASK_STRAND', 'FUR_WIND'])
+        assert.ok(silky.shells.includes(d), d);
+    assert.deepEqual(silky.base, ['FUR_LIT', 'FUR_LIGHTS 3']);
+    // Lit Moss: no lobe, no rim.
+    const moss = variantDefines(builtin('lit-moss'), frame, 3);
+    assert.ok(moss.shells.includes('FUR_LIT'));
+    assert.ok(!moss.shells.some((d) => /LOBES|RIM|MASK/.test(d)), moss.shells.join(' '));
+    // No light: the lobes and the rim go; more than four lights are four.
+    assert.ok(!variantDefines(builtin('silky-fur'), frame, 0).shells.some((d) => /LOBES|RIM/.test(d)));
+    assert.ok(variantDefines(builtin('silky-fur'), frame, 9).shells.includes('FUR_LIGHTS 4'));
+    assert.ok(variantDefines(builtin('curly-wool'), frame, 1).shells.includes('FUR_STRAND_SHAPE'));
+    // Unlit presets stay the demo's program.
+    assert.deepEqual(variantDefines(leopard, frame, 3), { shells: ['FUR_SHELLS', 'FUR_WIND'], base: [], fins: null });
+    // Fins: the shells' program without the opacity correction.
+    assert.deepEqual(variantDefines({ ...leopard, fins: { strength: 0.5 } }, { wind: false, opacityCorrected: true }).fins,
+        ['FUR_SHELLS', 'FUR_FINS']);
+    // The clump seed alone shapes nothing.
+    assert.ok(!variantDefines({ ...leopard, strand: { clumpSeed: 7 } }, frame).shells.includes('FUR_STRAND_SHAPE'));
+});
+
+test('a lit preset\'s colours go to the shaders in linear light', () => {
+    // decode(0.5) = ((0.5 + 0.055) / 1.055)^2.4 = 0.2140411 (the sRGB curve's own table value).
+    const lit = { shading: { model: 'hair', primary: { colour: [0.5, 1, 0], strength: 2 } },
+        colour: { stops: [{ position: 0, rgba: [0.5, 0.02, 1, 0.5] }] } };
+    const r = rampUniforms(lit);
+    assert.ok(Math.abs(r.colours[0] - 0.2140411) < 1e-6);
+    assert.ok(Math.abs(r.colours[1] - 0.02 / 12.92) < 1e-9); // the linear toe
+    assert.equal(r.colours[2], 1);
+    assert.equal(r.colours[3], 0.5); // alpha is data
+    // Unlit: as stored.
+    assert.equal(rampUniforms({ colour: lit.colour }).colours[0], Math.fround(0.5));
+    const m = materialUniforms(lit);
+    assert.ok(Math.abs(m.uPrimaryColour[0] - 2 * 0.2140411) < 2e-6);
+    assert.equal(m.uPrimaryColour[1], 2);
+    // The defaults of docs/preset-format.md where the preset says nothing.
+    assert.equal(m.uSecondaryExponent, 24);
+    assert.equal(m.uOcclusion, 0.5);
+    assert.equal(m.uClumps, 8);
+    assert.deepEqual(m.uRimColour, [0, 0, 0]); // strength 0
+});
+
+// sum c_j Y_j(n), bands 0 and 1 (the stages below have no band 2).
+function ambientAt(sh, n) {
+    const k0 = 0.282094791773878, k1 = 0.48860251190292;
+    return sh[0].x * k0 + (sh[1].x * n[1] + sh[2].x * n[2] + sh[3].x * n[0]) * k1;
+}
+
+test('three.js lights become the core\'s stage: the radiance a white surface reflects', () => {
+    const scene = new THREE.Scene();
+    // A directional light of intensity pi reflects 1 from a white Lambertian surface facing it.
+    const sun = new THREE.DirectionalLight(0xffffff, Math.PI);
+    sun.position.set(0, 0, 10);
+    scene.add(sun);
+    // Sky white above, black ground, along +Y.
+    const hemi = new THREE.HemisphereLight(new THREE.Color(1, 1, 1), new THREE.Color(0, 0, 0), Math.PI);
+    hemi.position.set(0, 5, 0);
+    scene.add(hemi);
+    const warnings = [];
+    const s = stageFromScene(scene, new THREE.Vector3(), (w) => warnings.push(w));
+    assert.equal(s.count, 1);
+    assert.ok(s.directions[0].distanceTo(new THREE.Vector3(0, 0, 1)) < 1e-12);
+    assert.ok(Math.abs(s.radiance[0].x - 1) < 1e-12);
+    assert.ok(Math.abs(ambientAt(s.sh, [0, 1, 0]) - 1) < 1e-12);
+    assert.ok(Math.abs(ambientAt(s.sh, [0, -1, 0])) < 1e-12);
+    assert.ok(Math.abs(ambientAt(s.sh, [1, 0, 0]) - 0.5) < 1e-12);
+    assert.deepEqual(warnings, []);
+
+    // A constant environment of radiance 1: its projection's band 0 is
+    // 4 pi Y0; a white surface reflects 1 whichever way it faces.
+    const probe = new THREE.LightProbe();
+    probe.sh.coefficients[0].setScalar(4 * Math.PI * 0.282094791773878);
+    const ambient = new THREE.AmbientLight(new THREE.Color(0.5, 0.5, 0.5), Math.PI);
+    const lit = new THREE.Scene();
+    lit.add(probe, ambient);
+    assert.ok(Math.abs(ambientAt(stageFromScene(lit, new THREE.Vector3()).sh, [0, 0, 1]) - 1.5) < 1e-12);
+
+    // A point light 2 away, decay 2, intensity 4 pi: 1 at the fur's centre,
+    // said to be taken as directional; a hidden light is no light.
+    const room = new THREE.Scene();
+    const bulb = new THREE.PointLight(0xffffff, 4 * Math.PI, 0, 2);
+    bulb.position.set(3, 0, 0);
+    const off = new THREE.DirectionalLight(0xffffff, 1);
+    off.visible = false;
+    room.add(bulb, off);
+    const said = [];
+    const r = stageFromScene(room, new THREE.Vector3(1, 0, 0), (w) => said.push(w));
+    assert.equal(r.count, 1);
+    assert.ok(Math.abs(r.radiance[0].x - 1) < 1e-12);
+    assert.ok(r.directions[0].distanceTo(new THREE.Vector3(1, 0, 0)) < 1e-12);
+    assert.match(said.join('\n'), /PointLight: lit as a directional light from the fur's centre/);
+
+    // Five lights: the brightest four, said.
+    const many = new THREE.Scene();
+    for (let i = 1; i <= 5; ++i) {
+        const l = new THREE.DirectionalLight(0xffffff, i);
+        l.position.set(i, 1, 0);
+        many.add(l);
+    }
+    const told = [];
+    const m = stageFromScene(many, new THREE.Vector3(), (w) => told.push(w));
+    assert.equal(m.count, 4);
+    assert.ok(Math.abs(m.radiance[3].x - 2 / Math.PI) < 1e-12);
+    assert.match(told.join('\n'), /5 directional, point and spot lights: the fur takes the brightest 4/);
 });
 
 test('the shells and the wind at a time, worked by hand', () => {
@@ -95,4 +213,29 @@ test('the ramp goes to the shaders sorted, ties in their order', () => {
     const none = rampUniforms({ colour: { stops: [] } });
     assert.equal(none.count, 1);
     assert.deepEqual(Array.from(none.colours.slice(0, 4)), [1, 1, 1, 1]);
+});
+
+test('fins stand on each edge once, split vertices welded', () => {
+    // A quad of two triangles: its four sides and the diagonal, in the order
+    // of their first triangle and its winding.
+    const quad = new Float32Array([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0]);
+    assert.deepEqual(meshEdges(quad, [0, 1, 2, 0, 2, 3]), [[0, 1], [1, 2], [2, 0], [2, 3], [3, 0]]);
+    // Each edge a b b' and a b' a', the tips from vertex 4 on.
+    assert.deepEqual(Array.from(finIndices(quad, [0, 1, 2], 4).slice(0, 6)), [0, 1, 5, 0, 5, 4]);
+    // A cube split at its corners (each face its own 4 vertices, 24 in all):
+    // 12 sides and 6 diagonals.
+    const corners = [];
+    const faces = [[0, 1, 3, 2], [4, 6, 7, 5], [0, 4, 5, 1], [2, 3, 7, 6], [0, 2, 6, 4], [1, 5, 7, 3]];
+    const at = (c) => [c & 1, (c >> 1) & 1, (c >> 2) & 1];
+    const indices = [];
+    faces.forEach((f, i) => {
+        f.forEach((c) => corners.push(...at(c)));
+        indices.push(i * 4, i * 4 + 1, i * 4 + 2, i * 4, i * 4 + 2, i * 4 + 3);
+    });
+    assert.equal(meshEdges(new Float32Array(corners), indices).length, 18);
+    // Copies a hundredth of the tolerance apart are one vertex; ten times it apart, two.
+    const near = new Float32Array([...quad, 1 + 1e-7, 1, 0]);
+    assert.equal(meshEdges(near, [0, 1, 2, 0, 4, 3]).length, 5);
+    const far = new Float32Array([...quad, 1 + 1e-4, 1, 0]);
+    assert.equal(meshEdges(far, [0, 1, 2, 0, 4, 3]).length, 6);
 });

@@ -1,0 +1,110 @@
+// A frame lit in linear light, as the core draws a lit preset's
+// (docs/shading.md, "Linear light"): the scene drawn into a half-float
+// target, so no shell's linear colour rounds to 8 bits as the shells blend,
+// then resolved into the renderer's target by the core's own resolve
+// (shaders/dither.frag: the exposure, the tone curve, the sRGB encoding and
+// an 8 x 8 ordered dither, in that order). The background comes out as the
+// colour given: the target is cleared to its inverse through all that.
+
+import * as THREE from 'three';
+
+import { assembleShader } from './assemble.js';
+import { srgbToLinear } from './fur_model.js';
+import shaderSources from './shaders.js';
+
+// Narkowicz's ACES fit's constants (fur/lighting/tone_mapping.hpp).
+const kA = 2.51, kB = 0.03, kC = 2.43, kD = 0.59, kE = 0.14;
+
+// The tone curve's inverse at y in [0, 1] (the core's toneMappedInverse).
+export function toneMappedInverse(y, curve) {
+    const v = Math.min(Math.max(y, 0), 1);
+    if (curve !== 'filmic')
+        return v;
+    const qa = kA - kC * v, qb = kB - kD * v, qc = -kE * v;
+    return (-qb + Math.sqrt(qb * qb - 4 * qa * qc)) / (2 * qa);
+}
+
+export class FurLinearFrame {
+    // `exposure` in stops, `toneMapping` 'none' or 'filmic' (a stage's look,
+    // docs/shading.md); `samples` multisamples the linear target;
+    // `background` the sRGB colour the frame shows behind the scene.
+    constructor(renderer, { exposure = 0, toneMapping = 'none', samples = 0, background = [0.3, 0.3, 0.3] } = {}) {
+        if (toneMapping !== 'none' && toneMapping !== 'filmic')
+            throw new Error(`FurLinearFrame: toneMapping "${toneMapping}" is neither "none" nor "filmic"`);
+        this.renderer = renderer;
+        this.exposure = exposure;
+        this.toneMapping = toneMapping;
+        this.background = background;
+        this.target = new THREE.WebGLRenderTarget(1, 1, {
+            type: THREE.HalfFloatType,
+            format: THREE.RGBAFormat,
+            colorSpace: THREE.LinearSRGBColorSpace,
+            minFilter: THREE.NearestFilter,
+            magFilter: THREE.NearestFilter,
+            depthBuffer: true,
+            samples,
+        });
+        this.material = new THREE.RawShaderMaterial({
+            glslVersion: THREE.GLSL3,
+            vertexShader: assembleShader('viewport.vert', shaderSources, [], { version: false }),
+            fragmentShader: assembleShader('dither.frag', shaderSources, [], { version: false }),
+            uniforms: {
+                uFloatColour: { value: this.target.texture },
+                uOrigin: { value: [0, 0] },
+                uExposure: { value: 1 },
+                uFilmic: { value: 0 },
+                uEncodeSrgb: { value: 1 },
+            },
+            depthTest: false,
+            depthWrite: false,
+            blending: THREE.NoBlending,
+        });
+        // viewport.vert makes its one triangle from gl_VertexID: three
+        // vertices whose values it never reads.
+        const geometry = new THREE.BufferGeometry();
+        geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(9), 3));
+        this.triangle = new THREE.Mesh(geometry, this.material);
+        this.triangle.frustumCulled = false;
+        this.resolveScene = new THREE.Scene();
+        this.resolveScene.add(this.triangle);
+        this.resolveCamera = new THREE.OrthographicCamera();
+    }
+
+    // The linear value the target is cleared to, so that the resolve gives
+    // the background back.
+    clearValue() {
+        const scale = Math.pow(2, this.exposure);
+        return this.background.map((c) => toneMappedInverse(srgbToLinear(c), this.toneMapping) / scale);
+    }
+
+    // `scene` from `camera` into the linear target, then resolved into the
+    // renderer's current target (the canvas when none is set).
+    render(scene, camera) {
+        const renderer = this.renderer;
+        const size = renderer.getDrawingBufferSize(new THREE.Vector2());
+        if (this.target.width !== size.x || this.target.height !== size.y)
+            this.target.setSize(size.x, size.y);
+        const output = renderer.getRenderTarget();
+        const clearColour = renderer.getClearColor(new THREE.Color());
+        const clearAlpha = renderer.getClearAlpha();
+        renderer.setRenderTarget(this.target);
+        renderer.setClearColor(new THREE.Color().setRGB(...this.clearValue()), 1);
+        renderer.clear();
+        const autoClear = renderer.autoClear;
+        renderer.autoClear = false;
+        renderer.render(scene, camera);
+        renderer.autoClear = autoClear;
+        renderer.setRenderTarget(output);
+        renderer.setClearColor(clearColour, clearAlpha); // (three.js converts it for the target current now)
+        const u = this.material.uniforms;
+        u.uExposure.value = Math.pow(2, this.exposure);
+        u.uFilmic.value = this.toneMapping === 'filmic' ? 1 : 0;
+        renderer.render(this.resolveScene, this.resolveCamera);
+    }
+
+    dispose() {
+        this.target.dispose();
+        this.material.dispose();
+        this.triangle.geometry.dispose();
+    }
+}
