@@ -28,8 +28,8 @@ struct GltfFurExport {
 
 struct GltfFurExportResult {
     std::size_t furredMaterials = 0;
-    double furScale = 1.0; // mesh units per preset unit, as written
-    std::size_t bytes = 0; // the .glb's size
+    double furScale = 1.0;        // mesh units per preset unit, as written
+    std::size_t bytes = 0;        // the .glb's size
     glm::dvec3 up{0.0, 1.0, 0.0}; // the mesh's up axis (Mesh::up): the stage stands on it
     std::vector<std::string> warnings;
 };
