@@ -52,6 +52,28 @@ CliRun framesOf(const std::filesystem::path& root, const std::vector<std::string
     return furtest::runCommand(command, root);
 }
 
+// $FUR_WEB_KEEP names a folder that keeps a browser case's pages and
+// frames (its temporary folder copied there as it ends), to look at.
+class KeptOnRequest {
+public:
+    explicit KeptOnRequest(const furtest::TempDir& dir) : m_dir(dir) {}
+    KeptOnRequest(const KeptOnRequest&) = delete;
+    KeptOnRequest& operator=(const KeptOnRequest&) = delete;
+    ~KeptOnRequest()
+    {
+        const char* keep = std::getenv("FUR_WEB_KEEP");
+        if (!keep || !*keep)
+            return;
+        std::error_code ec;
+        std::filesystem::copy(
+            m_dir.path(), keep,
+            std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing, ec);
+    }
+
+private:
+    const furtest::TempDir& m_dir;
+};
+
 struct Measured {
     double psnr = 0.0;
     double p999 = 0.0;
@@ -97,6 +119,7 @@ TEST(WebPreview, EveryBuiltinPresetDrawsInChromiumAsFurRenderDoes)
     if (!browserTests())
         GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
     furtest::TempDir dir;
+    const KeptOnRequest kept(dir);
     // Every built-in on the box at the demo's camera and on the sphere; the
     // lit ones under the default stage without its shadow (the page draws
     // none): its three lights fixed to the camera, its hemisphere.
@@ -181,17 +204,63 @@ TEST(WebPreview, TheStageGoesBesideThePageAndWhatItCannotDrawIsSaid)
     furtest::expectFailure("export silky-fur --gltf a.glb --shadows off", dir.path(), 2, "go with --web");
 }
 
-TEST(WebPreview, ASkinnedCharacterIsRefusedByNameNotDrawnWrong)
+TEST(WebPreview, ASkinnedCharacterAMorphedPlaneAndACloseUpDrawAsFurRenderDrawsThem)
 {
     if (!browserTests())
         GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
     furtest::TempDir dir;
+    const KeptOnRequest kept(dir);
     furtest::CylinderOptions strict;
     strict.strict = true;
     furtest::writeBendingCylinder(dir.file("tube.gltf"), strict);
-    ASSERT_EQ(runFur("export leopard --mesh tube.gltf --web tube", dir.path()).exitCode, 0);
-    const CliRun browser =
-        framesOf(dir.path(), {"tube=tube/index.html?time=0.5&size=64x64&paused=1"}, {"tube"});
+    furtest::writeMorphingPlane(dir.file("plane.gltf"));
+    // Posed by three.js (its mixer, its skeleton, its morph weights) at two
+    // times of a clip, unlit and lit.
+    struct Case {
+        std::string name, preset, mesh, clip, time, eye, target;
+        bool lit;
+    };
+    std::vector<Case> cases;
+    for (const char* time : {"0.5", "1.25"})
+        for (const char* preset : {"leopard", "silky-fur"})
+            cases.push_back({std::string(preset) + "-tube-" + time, preset, "tube.gltf", "Bend", time,
+                             "2.5,1.5,2.5", "0,1,0", std::string(preset) != "leopard"});
+    for (const char* preset : {"moss", "velvet-plush"})
+        cases.push_back({std::string(preset) + "-plane", preset, "plane.gltf", "Ripple", "0.7", "0,2,2",
+                         "0,0,0", std::string(preset) != "moss"});
+    // Up close the core adds shells to Leopard's 20 (fur render --stats
+    // says so below), blended in half float: the page plans and blends them
+    // alike (shell_plan.js, FurLinearFrame).
+    cases.push_back({"leopard-close", "leopard", "box", "", "0", "25,0,35", "0,0,0", false});
+    std::vector<std::string> pages;
+    for (const Case& c : cases) {
+        const CliRun e = runFur(
+            "export " + c.preset + " --mesh " + c.mesh + " --web " + c.name + " --shadows off", dir.path());
+        ASSERT_EQ(e.exitCode, 0) << e.output;
+        pages.push_back(c.name + "=" + c.name + "/index.html?" +
+                        (c.clip.empty() ? "" : "animation=" + c.clip + "&") + "time=" + c.time +
+                        "&eye=" + c.eye + "&target=" + c.target + "&size=160x160&paused=1");
+    }
+    const CliRun browser = framesOf(dir.path(), pages);
+    std::cout << browser.output;
     ASSERT_EQ(browser.exitCode, 0) << browser.output;
-    EXPECT_THAT(furtest::readFile(dir.file("frames/tube.error")), HasSubstr("a skinned mesh"));
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        const CliRun ref =
+            runFur("render --preset " + c.preset + " --mesh " + c.mesh +
+                       (c.clip.empty() ? "" : " --animation " + c.clip) + " --time " + c.time + " --eye " +
+                       c.eye + " --target " + c.target +
+                       " --size 160x160 --shadows off --stats --out frames/" + c.name + "-fur.png",
+                   dir.path());
+        ASSERT_EQ(ref.exitCode, 0) << ref.output;
+        if (c.name == "leopard-close") {
+            EXPECT_THAT(ref.output, HasSubstr("close-up: shells added"));
+        }
+        const Measured m =
+            furPixels(dir.file("frames/" + c.name + "-fur.png"), dir.file("frames/" + c.name + ".png"));
+        std::cout << c.name << (c.lit ? " (lit)" : "") << ": fur pixels " << m.pixels << ", " << m.psnr
+                  << " dB, p99.9 " << m.p999 << "/255\n";
+        EXPECT_GT(m.pixels, 160u * 160u / 20u);
+        EXPECT_GE(m.psnr, c.lit ? kLitFloorDb : kUnlitFloorDb);
+    }
 }

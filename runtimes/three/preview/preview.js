@@ -4,7 +4,8 @@
 // render`'s flags do:
 //   ?eye=X,Y,Z&target=X,Y,Z&fov=DEG  a camera (fov default 30, as fur render's)
 //   camera=demo                      the original demo's camera (the built-in box's default)
-//   time=S                           the fur's wind clock, seconds
+//   time=S                           the fur's wind clock, seconds; with animation, the clip's too
+//   animation=NAME|INDEX             a clip of the file played (looped), as fur render --animation
 //   yaw=RAD                          the model turned about its up axis
 //   size=WxH                         the canvas (default: the window)
 //   paused=1                         hold the time
@@ -18,7 +19,7 @@
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { FurLinearFrame, registerFur } from './fur/index.js';
+import { FurLinearFrame, maxFurReach, registerFur } from './fur/index.js';
 
 const params = new URLSearchParams(location.search);
 const numbers = (name, count) => {
@@ -125,7 +126,17 @@ async function main() {
     canvas.style.height = `${height}px`;
     renderer.setClearColor(new THREE.Color().setRGB(...kBackground, THREE.SRGBColorSpace), 1);
     let frame = null; // lit: the linear-light frame
-    const draw = () => (frame ? frame.render(scene, camera) : renderer.render(scene, camera));
+    let closeUpFrame = null; // unlit with a close-up's shells added: a float frame
+    const draw = () => {
+        if (frame)
+            return frame.render(scene, camera);
+        const height = renderer.getDrawingBufferSize(new THREE.Vector2()).y;
+        if (furs.some((f) => f.planFrame(camera, height).added)) {
+            closeUpFrame ??= new FurLinearFrame(renderer, { linear: false, samples, background: kBackground });
+            return closeUpFrame.render(scene, camera);
+        }
+        return renderer.render(scene, camera);
+    };
 
     const up = upAxis(gltf);
     const turntable = new THREE.Group();
@@ -133,17 +144,43 @@ async function main() {
     turntable.add(gltf.scene);
     const scene = new THREE.Scene();
     scene.add(turntable);
+    // The clip, as fur render --animation names it: its name, else its index.
+    let mixer = null;
+    const clipName = params.get('animation');
+    if (clipName !== null) {
+        const clip = gltf.animations.find((a) => a.name === clipName) ??
+            (/^\d+$/.test(clipName) ? gltf.animations[Number(clipName)] : undefined);
+        if (!clip)
+            throw new Error(`?animation=${clipName}: the file's clips are ${
+                gltf.animations.map((a, i) => `${i} "${a.name}"`).join(', ') || 'none'}`);
+        mixer = new THREE.AnimationMixer(gltf.scene);
+        mixer.clipAction(clip).play();
+    }
+    const pose = (t) => {
+        if (mixer)
+            mixer.setTime(t);
+    };
+    pose(startTime);
     scene.updateMatrixWorld(true);
 
-    const bounds = new THREE.Box3().setFromObject(gltf.scene, true);
-    const sphere = bounds.getBoundingSphere(new THREE.Sphere());
-    // The fur reaches past the mesh by its length and sway (maxFurReach).
-    for (const fur of gltf.userData.furs ?? []) {
-        const p = fur.preset;
-        const reach = (p.shells?.thickness ?? 0.15) * (p.shells?.layers ?? 20) +
-            Math.sqrt(3) * (p.wind?.waveScale ?? 0.5) + (p.wind?.strength ?? 0);
-        sphere.radius = Math.max(sphere.radius, sphere.radius + reach * fur.furScale);
+    // The fur's bounds as fur render fits its clip planes to them: every
+    // mesh posed, grown by the fur's reach (the furred ones' own bounds,
+    // FurMesh.furBounds, as the core takes them).
+    const bounds = new THREE.Box3();
+    let reach = 0;
+    for (const fur of furs) {
+        bounds.union(fur.furBounds());
+        reach = Math.max(reach, maxFurReach(fur.preset) * (fur.preset.length?.scale ?? 1) * fur.furScale);
     }
+    gltf.scene.traverse((object) => {
+        if (object.isMesh && !object.userData.furFallbackMaterial && !object.parent?.isFurMesh)
+            bounds.union(new THREE.Box3().setFromObject(object, true).expandByScalar(reach));
+    });
+    const sphere = bounds.getBoundingSphere(new THREE.Sphere());
+    // The built-in box (a shape's up in the extension, its node "box") keeps
+    // the demo camera's planes, as fur render does.
+    const builtinBox = gltf.parser.json.materials?.some((m) => m.extensions?.FURSTUDIO_shell_fur?.up) &&
+        gltf.parser.json.nodes?.some((n) => n.name === 'box');
 
     const camera = new THREE.PerspectiveCamera(30, width / height, 0.1, 1000);
     const eye = numbers('eye', 3);
@@ -155,6 +192,8 @@ async function main() {
         camera.lookAt(0, 0, 0);
         camera.near = 20;
         camera.far = 1000;
+        if (!builtinBox)
+            fitClipPlanes(camera, sphere);
     } else if (eye) {
         camera.position.fromArray(eye);
         camera.up.copy(up);
@@ -224,6 +263,7 @@ async function main() {
         if (running && !first)
             time += (now - last) / 1000;
         last = now;
+        pose(time);
         for (const fur of furs)
             fur.setTime(time);
         if (running)

@@ -6,10 +6,25 @@
 //   - `#version 330 core` becomes `#version 300 es` with highp precision;
 //   - the std140 uniform blocks' members become plain uniforms: three.js
 //     fills blocks as floats only, and the blocks hold ints and uints.
+//   - a buffer texture (samplerBuffer, the core's skin palette and morph
+//     deltas), which GLSL ES 3.00 lacks, becomes a 2D float texture of
+//     kBufferWidth texels a row, read by furBufferFetch(sampler, index)
+//     (the runtime packs them so: fur_deform.js).
 // No line of the core's GLSL is written twice.
 
 const kInclude = /^#include "([^"]+)"/;
 const kBlockStart = /^layout\(std140\) uniform (\w+) \{/;
+const kBufferSampler = /^uniform samplerBuffer (\w+);/;
+
+// Texels a row of a 2D texture standing for a buffer texture.
+export const kBufferWidth = 1024;
+const kBufferFetch = [
+    `// A buffer texture's texel i, in rows of ${kBufferWidth} (assemble.js).`,
+    'vec4 furBufferFetch(highp sampler2D data, int i)',
+    '{',
+    `    return texelFetch(data, ivec2(i % ${kBufferWidth}, i / ${kBufferWidth}), 0);`,
+    '}',
+];
 
 // What follows `#version 300 es` (three.js writes that line itself for a
 // RawShaderMaterial of glslVersion GLSL3, ahead of its own #defines).
@@ -20,7 +35,7 @@ export const kWebGLPrecision = [
     'precision highp sampler2DArray;',
 ].join('\n');
 
-function expand(name, sources, seen, out) {
+function expand(name, sources, seen, out, buffers) {
     const source = sources[name];
     if (source === undefined)
         throw new Error(`fur shaders: no shader module named '${name}' (shaders/modules/)`);
@@ -30,9 +45,15 @@ function expand(name, sources, seen, out) {
         const include = kInclude.exec(line);
         if (include) {
             if (!seen.has(include[1]))
-                expand(include[1], sources, seen, out);
+                expand(include[1], sources, seen, out, buffers);
             else
                 out.push('');
+            continue;
+        }
+        const buffer = kBufferSampler.exec(line);
+        if (buffer) {
+            out.push(`uniform highp sampler2D ${buffer[1]}; // a samplerBuffer in the core`);
+            buffers.add(buffer[1]);
             continue;
         }
         const start = kBlockStart.exec(line);
@@ -51,7 +72,10 @@ function expand(name, sources, seen, out) {
             out.push(/^\s+\w/.test(line) ? line.replace(/^\s+/, 'uniform ') : line);
             continue;
         }
-        out.push(line);
+        let text = line;
+        for (const b of buffers)
+            text = text.split(`texelFetch(${b}, `).join(`furBufferFetch(${b}, `);
+        out.push(text);
     }
 }
 
@@ -60,11 +84,13 @@ function expand(name, sources, seen, out) {
 // with `version` false, without the #version line.
 export function assembleShader(entry, sources, defines = [], { version = true } = {}) {
     const out = [];
-    expand(entry, sources, new Set(), out);
+    const buffers = new Set();
+    expand(entry, sources, new Set(), out, buffers);
     if (!/^#version 330 core/.test(out[0] ?? ''))
         throw new Error(`fur shaders: ${entry} does not start with #version 330 core`);
     out[0] = (version ? '#version 300 es\n' : '') + kWebGLPrecision;
     const defineLines = defines.map((d) => `#define ${d}`);
-    out.splice(1, 0, ...defineLines);
+    // The buffer reads' helper before everything, outside every #ifdef.
+    out.splice(1, 0, ...defineLines, ...(buffers.size > 0 ? kBufferFetch : []));
     return out.join('\n');
 }

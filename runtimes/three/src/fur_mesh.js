@@ -8,7 +8,9 @@ import * as THREE from 'three';
 
 import { assembleShader } from './assemble.js';
 import { finIndices } from './fins.js';
+import { FurDeformation } from './fur_deform.js';
 import { emptyStage, stageFromScene } from './fur_lights.js';
+import { planShells, worldFurBounds } from './shell_plan.js';
 import {
     isLit, kMaxLights, materialUniforms, rampUniforms, shellFrame, unsupportedFeatures, variantDefines, windOf,
 } from './fur_model.js';
@@ -101,12 +103,9 @@ export class FurMesh extends THREE.Group {
     constructor(mesh, fur, textures = {}, { where = 'fur' } = {}) {
         super();
         this.name = `${mesh.name || 'mesh'} fur`;
+        this.isFurMesh = true;
         const preset = fur.preset;
         const refused = unsupportedFeatures(preset);
-        if (mesh.isSkinnedMesh)
-            refused.push('a skinned mesh');
-        if (mesh.morphTargetInfluences && mesh.morphTargetInfluences.length > 0)
-            refused.push('morph targets');
         if (refused.length > 0)
             throw new FurUnsupportedError(where, refused);
         if (!(fur.furScale > 0))
@@ -127,11 +126,12 @@ export class FurMesh extends THREE.Group {
         };
         // The core stores positions from the bounds' centre: the fur's
         // sway, a function of the position, is evaluated there.
+        // (The positions as stored: three.js's computeBoundingBox would take
+        // the morph targets in too.)
         const source = mesh.geometry;
-        source.computeBoundingBox();
-        this.centre = source.boundingBox.getCenter(new THREE.Vector3());
-        const geometry = new THREE.BufferGeometry();
         const position = source.getAttribute('position');
+        this.centre = new THREE.Box3().setFromBufferAttribute(position).getCenter(new THREE.Vector3());
+        const geometry = new THREE.BufferGeometry();
         const centred = new Float32Array(position.count * 3);
         for (let i = 0; i < position.count; ++i) {
             centred[i * 3] = position.getX(i) - this.centre.x;
@@ -142,14 +142,21 @@ export class FurMesh extends THREE.Group {
         geometry.setAttribute('aNormal', source.getAttribute('normal'));
         geometry.setAttribute('aUv', source.getAttribute('uv') ??
             new THREE.BufferAttribute(new Float32Array(position.count * 2), 2));
+        // A skinned or morphed mesh: its pose, three.js's (fur_deform.js).
+        this.deformation = new FurDeformation(mesh, this.centre);
+        for (const [name, attribute] of Object.entries(this.deformation.attributes))
+            geometry.setAttribute(name, attribute);
         if (source.index)
             geometry.setIndex(source.index);
         geometry.boundingSphere = null;
 
         this.frame = shellFrame(preset, 0);
         this.lights = 0;
-        const defines = variantDefines(preset, this.frame, this.lights);
-        this.uniforms = uniformsFor(preset, this.furScale, tex);
+        this.drawnShells = undefined; // the preset's count, until a close-up adds shells (planFrame)
+        this.added = false;
+        const defines = this.variant();
+        this.uniforms = { ...uniformsFor(preset, this.furScale, tex), ...this.deformation.uniforms };
+        this.poseFrame = -1;
         const material = (entry, variant, shells, depthWrite = true) => new THREE.RawShaderMaterial({
             glslVersion: THREE.GLSL3,
             ...shaderText(entry, variant),
@@ -173,10 +180,10 @@ export class FurMesh extends THREE.Group {
         const base = new THREE.Mesh(geometry, material('base.vert', defines.base, false));
         // Every shell one instance of the mesh's triangles.
         const shellGeometry = new THREE.InstancedBufferGeometry();
-        for (const name of ['aPosition', 'aNormal', 'aUv'])
-            shellGeometry.setAttribute(name, geometry.getAttribute(name));
+        for (const [name, attribute] of Object.entries(geometry.attributes))
+            shellGeometry.setAttribute(name, attribute);
         shellGeometry.setIndex(geometry.getIndex());
-        shellGeometry.instanceCount = this.frame.drawn;
+        shellGeometry.instanceCount = this.frame.drawn; // (setTime sets it per frame)
         const shells = new THREE.Mesh(shellGeometry, material('shells.vert', defines.shells, true));
         base.name = 'fur base';
         shells.name = 'fur shells';
@@ -191,13 +198,15 @@ export class FurMesh extends THREE.Group {
             const triangles = source.index ? Array.from(source.index.array)
                 : Array.from({ length: position.count }, (_, i) => i);
             const finGeometry = new THREE.BufferGeometry();
-            for (const [name, size] of [['aPosition', 3], ['aNormal', 3], ['aUv', 2]]) {
-                const from = geometry.getAttribute(name);
-                const twice = new Float32Array(from.count * size * 2);
+            for (const [name, from] of Object.entries(geometry.attributes)) {
+                const size = from.itemSize;
+                const twice = new from.array.constructor(from.count * size * 2);
                 for (let i = 0; i < from.count; ++i)
                     for (let c = 0; c < size; ++c)
                         twice[i * size + c] = twice[(from.count + i) * size + c] = from.getComponent(i, c);
-                finGeometry.setAttribute(name, new THREE.BufferAttribute(twice, size));
+                const attribute = new THREE.BufferAttribute(twice, size);
+                attribute.gpuType = from.gpuType;
+                finGeometry.setAttribute(name, attribute);
             }
             finGeometry.setIndex(new THREE.BufferAttribute(finIndices(stored, triangles, position.count), 1));
             this.uniforms.uFinTipFirst.value = position.count;
@@ -215,6 +224,7 @@ export class FurMesh extends THREE.Group {
         this.base = base;
         this.fins = fins;
         this.shells = shells;
+        this.variantKey = JSON.stringify(defines);
         this.mesh = mesh;
         this.setTime(0);
     }
@@ -222,8 +232,9 @@ export class FurMesh extends THREE.Group {
     // The wind at this time (seconds since the fur began).
     setTime(timeSeconds) {
         this.timeSeconds = timeSeconds;
-        const f = shellFrame(this.preset, timeSeconds);
+        const f = shellFrame(this.preset, timeSeconds, this.drawnShells);
         this.frame = f;
+        this.shells.geometry.instanceCount = f.drawn;
         const u = this.uniforms;
         u.uPhase.value = f.phase;
         u.uWaveScale.value = f.waveScale;
@@ -232,6 +243,17 @@ export class FurMesh extends THREE.Group {
         u.uShellCount.value = f.drawn;
         u.uAuthored.value = f.authored;
         u.uOpacityExponent.value = f.opacityExponent;
+    }
+
+    // Each pass's #defines: the preset's variant for the lights now, posed
+    // where the mesh is.
+    variant() {
+        const defines = variantDefines(this.preset, this.frame, this.lights);
+        const pose = this.deformation.defines();
+        for (const pass of ['base', 'shells', 'fins'])
+            if (defines[pass])
+                defines[pass].push(...pose);
+        return defines;
     }
 
     // What the fur draws otherwise than asked (fur_lights.js): said once each.
@@ -257,8 +279,16 @@ export class FurMesh extends THREE.Group {
         u.uModelViewProjection.value
             .multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse)
             .multiply(model);
-        if (!this.lit)
+        if (renderer.info.render.frame !== this.poseFrame) {
+            this.poseFrame = renderer.info.render.frame;
+            this.deformation.update();
+            const target = renderer.getRenderTarget();
+            this.planFrame(camera, target ? target.height : renderer.getDrawingBufferSize(new THREE.Vector2()).y);
+        }
+        if (!this.lit) {
+            this.refreshVariant();
             return;
+        }
         const origin = new THREE.Vector3().setFromMatrixPosition(model);
         u.uModelLinear.value.setFromMatrix4(model);
         const normal = u.uModelLinear.value.clone();
@@ -270,13 +300,48 @@ export class FurMesh extends THREE.Group {
             u.uLightRadiance.value[i].copy(stage.radiance[i]);
         }
         stage.sh.forEach((c, j) => u.uAmbientSH.value[j].copy(c));
-        if (stage.count !== this.lights) {
-            this.lights = stage.count;
-            const defines = variantDefines(this.preset, this.frame, this.lights);
-            for (const [mesh, entry, pass] of this.passes) {
-                Object.assign(mesh.material, shaderText(entry, defines[pass]));
-                mesh.material.needsUpdate = true;
-            }
+        this.lights = stage.count;
+        this.refreshVariant();
+    }
+
+    // The shells this frame draws from `camera` into a target `viewportHeight`
+    // px tall (shell_plan.js: a close-up adds shells), set for the draw;
+    // { drawn, added, pixels }. A page blends a frame with shells added in a
+    // float target (FurLinearFrame), as the core does.
+    planFrame(camera, viewportHeight) {
+        camera.updateMatrixWorld();
+        this.mesh.updateWorldMatrix(true, false);
+        const plan = planShells(this.preset, {
+            camera, meshBounds: this.deformation.posedBounds(), model: this.mesh.matrixWorld,
+            furScale: this.furScale, viewportHeight,
+        });
+        const drawn = plan.added ? plan.drawn : undefined;
+        if (drawn !== this.drawnShells) {
+            this.drawnShells = drawn;
+            this.setTime(this.timeSeconds);
+        }
+        this.added = plan.added;
+        return plan;
+    }
+
+    // The fur's bounds in the world now (the posed mesh grown by the fur's
+    // reach), as the core plans its shells and fits a camera's clip planes.
+    furBounds() {
+        this.mesh.updateWorldMatrix(true, false);
+        return worldFurBounds(this.preset, this.deformation.posedBounds(), this.mesh.matrixWorld, this.furScale);
+    }
+
+    // The programs for the variant now (the lights' count, the opacity
+    // correction of a close-up's shells): rebuilt where it changed.
+    refreshVariant() {
+        const defines = this.variant();
+        const key = JSON.stringify(defines);
+        if (key === this.variantKey)
+            return;
+        this.variantKey = key;
+        for (const [mesh, entry, pass] of this.passes) {
+            Object.assign(mesh.material, shaderText(entry, defines[pass]));
+            mesh.material.needsUpdate = true;
         }
     }
 }

@@ -122,11 +122,13 @@ export function windOf(preset) {
     return { ...kWindDefaults, ...(preset.wind ?? {}) };
 }
 
-// The shells drawn and the wind at `timeSeconds` (the core's shellFrame).
-export function shellFrame(preset, timeSeconds) {
+// The shells drawn and the wind at `timeSeconds` (the core's shellFrame),
+// `drawn` shells where given (a close-up's, shell_plan.js).
+export function shellFrame(preset, timeSeconds, drawnShells = undefined) {
     const shells = preset.shells ?? {};
     const authored = clampLayers(shells.layers);
-    const drawn = (shells.count ?? 0) > 0 ? Math.min(Math.max(shells.count, 1), kMaxLayers) : authored;
+    const drawn = drawnShells !== undefined ? Math.min(Math.max(drawnShells, 1), kMaxLayers)
+        : (shells.count ?? 0) > 0 ? Math.min(Math.max(shells.count, 1), kMaxLayers) : authored;
     const opacityCorrected = !!shells.opacityCorrection && drawn !== authored;
     const f = {
         authored,

@@ -5,5 +5,6 @@ export { FurGLTFPlugin, registerFur } from './gltf_plugin.js';
 export { FurMesh, FurUnsupportedError } from './fur_mesh.js';
 export { FurLinearFrame } from './linear_frame.js';
 export { stageFromScene } from './fur_lights.js';
+export { maxFurReach, planShells } from './shell_plan.js';
 export { assembleShader } from './assemble.js';
 export { isLit, kExtensionName, shellFrame, unsupportedFeatures } from './fur_model.js';

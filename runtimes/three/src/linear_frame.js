@@ -28,12 +28,18 @@ export class FurLinearFrame {
     // `exposure` in stops, `toneMapping` 'none' or 'filmic' (a stage's look,
     // docs/shading.md); `samples` multisamples the linear target;
     // `background` the sRGB colour the frame shows behind the scene.
-    constructor(renderer, { exposure = 0, toneMapping = 'none', samples = 0, background = [0.3, 0.3, 0.3] } = {}) {
+    // `linear` false: a float frame of unlit fur (a close-up's added
+    // shells blend in it, as the core's do), its values as blended, not
+    // encoded and not graded, only dithered.
+    constructor(renderer, {
+        exposure = 0, toneMapping = 'none', samples = 0, background = [0.3, 0.3, 0.3], linear = true,
+    } = {}) {
         if (toneMapping !== 'none' && toneMapping !== 'filmic')
             throw new Error(`FurLinearFrame: toneMapping "${toneMapping}" is neither "none" nor "filmic"`);
         this.renderer = renderer;
-        this.exposure = exposure;
-        this.toneMapping = toneMapping;
+        this.linear = linear;
+        this.exposure = linear ? exposure : 0;
+        this.toneMapping = linear ? toneMapping : 'none';
         this.background = background;
         this.target = new THREE.WebGLRenderTarget(1, 1, {
             type: THREE.HalfFloatType,
@@ -53,7 +59,7 @@ export class FurLinearFrame {
                 uOrigin: { value: [0, 0] },
                 uExposure: { value: 1 },
                 uFilmic: { value: 0 },
-                uEncodeSrgb: { value: 1 },
+                uEncodeSrgb: { value: linear ? 1 : 0 },
             },
             depthTest: false,
             depthWrite: false,
@@ -73,6 +79,8 @@ export class FurLinearFrame {
     // The linear value the target is cleared to, so that the resolve gives
     // the background back.
     clearValue() {
+        if (!this.linear)
+            return [...this.background];
         const scale = Math.pow(2, this.exposure);
         return this.background.map((c) => toneMappedInverse(srgbToLinear(c), this.toneMapping) / scale);
     }

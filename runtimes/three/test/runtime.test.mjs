@@ -12,6 +12,7 @@ import * as THREE from 'three';
 
 import { finIndices, meshEdges } from '../src/fins.js';
 import { stageFromScene } from '../src/fur_lights.js';
+import { closeUpShellCount, furDepthPixels } from '../src/shell_plan.js';
 import {
     gustFactor, materialUniforms, rampUniforms, shellFrame, unsupportedFeatures, variantDefines, wrappedPhase,
 } from '../src/fur_model.js';
@@ -238,4 +239,36 @@ test('fins stand on each edge once, split vertices welded', () => {
     assert.equal(meshEdges(near, [0, 1, 2, 0, 4, 3]).length, 5);
     const far = new Float32Array([...quad, 1 + 1e-4, 1, 0]);
     assert.equal(meshEdges(far, [0, 1, 2, 0, 4, 3]).length, 6);
+});
+
+test('the buffer textures the core skins with become rows of a 2D texture', () => {
+    const text = assembleShader('shells.vert', sources, ['FUR_SHELLS', 'FUR_SKIN', 'FUR_MORPH']);
+    assert.ok(!/uniform samplerBuffer/.test(text));
+    assert.ok(text.includes('uniform highp sampler2D uPalette;'));
+    assert.ok(!/texelFetch\(u(Palette|Morph\w+),/.test(text));
+    // The helper comes before every #ifdef, so each variant has it.
+    assert.ok(text.indexOf('vec4 furBufferFetch(') < text.indexOf('#ifdef'));
+});
+
+test('a close-up adds shells by the core\'s rule, worked by hand', () => {
+    // Leopard: 20 shells, opacity corrected; 4 px a shell, at most 4 x 20.
+    assert.equal(closeUpShellCount(leopard, 80), 20); // not deeper than 20 x 4
+    assert.equal(closeUpShellCount(leopard, 100), 25); // ceil(100 / 4)
+    assert.equal(closeUpShellCount(leopard, 1000), 80);
+    assert.equal(closeUpShellCount({ ...leopard, lod: { maxShells: 30 } }, 1000), 30);
+    assert.equal(closeUpShellCount({ ...leopard, lod: { maxPixelsPerShell: 0 } }, 1000), 20);
+    assert.equal(closeUpShellCount({ ...leopard, shells: { ...leopard.shells, opacityCorrection: false } }, 1000), 20);
+    // A 90 degree view from 10 away of the box [-1, 1]^3: its nearest corner
+    // 9 away, where the view is 2 x 9 x tan 45 = 18 tall: 1.8 long fur on
+    // 100 px is 10 px deep.
+    const camera = new THREE.PerspectiveCamera(90, 1, 0.5, 100);
+    camera.position.set(0, 0, 10);
+    camera.lookAt(0, 0, 0);
+    camera.updateMatrixWorld();
+    const box = new THREE.Box3(new THREE.Vector3(-1, -1, -1), new THREE.Vector3(1, 1, 1));
+    assert.ok(Math.abs(furDepthPixels(camera, box, 1.8, 100) - 10) < 1e-9);
+    // From inside, the near plane: 2 x 0.5 x tan 45 = 1 tall.
+    camera.position.set(0, 0, 0.5);
+    camera.updateMatrixWorld();
+    assert.ok(Math.abs(furDepthPixels(camera, box, 1.8, 100) - 180) < 1e-9);
 });
