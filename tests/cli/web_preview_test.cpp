@@ -12,6 +12,7 @@
 #include <fur/image/image_io.hpp>
 #include <fur/image/image_metrics.hpp>
 #include <fur/preset/builtin_presets.hpp>
+#include <fur/preset/preset_io.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -202,6 +203,63 @@ TEST(WebPreview, TheStageGoesBesideThePageAndWhatItCannotDrawIsSaid)
     EXPECT_NEAR(w["direction"][1].get<double>(), 1.0, 1e-12);
     EXPECT_NEAR(w["direction"][2].get<double>(), 0.0, 1e-12);
     furtest::expectFailure("export silky-fur --gltf a.glb --shadows off", dir.path(), 2, "go with --web");
+}
+
+TEST(WebPreview, GroomedFurHangsAndCombsAsFurRenderDrawsIt)
+{
+    if (!browserTests())
+        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
+    furtest::TempDir dir;
+    const KeptOnRequest kept(dir);
+    // A swirl to comb by: the direction turns once across u, 8-bit exact.
+    fur::Image swirl(64, 64, 4);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const double a = 2.0 * 3.14159265358979 * (x + 0.5) / 64.0;
+            float* p = &swirl.pixels[std::size_t(y * 64 + x) * 4];
+            p[0] = float(std::round((0.5 + 0.4 * std::cos(a)) * 255.0) / 255.0);
+            p[1] = float(std::round((0.5 + 0.4 * std::sin(a)) * 255.0) / 255.0);
+            p[3] = 1.0f;
+        }
+    fur::writePng(swirl, dir.file("swirl.png"));
+    std::vector<std::string> pages, names;
+    for (const char* id : {"leopard", "silky-fur"}) {
+        fur::Preset p = *fur::findBuiltinPreset(id);
+        p.groom.strength = 0.8;
+        p.groom.gravity = 0.5;
+        p.textures.direction = fur::TextureSlot::fromFile("swirl.png");
+        fur::savePresetFile(p, dir.file(std::string(id) + "-groomed.json"));
+        for (const char* mesh : {"box", "sphere"}) {
+            const std::string name = std::string(id) + "-" + mesh;
+            const CliRun e = runFur("export " + std::string(id) + "-groomed.json --mesh " + mesh + " --web " +
+                                        name + " --shadows off",
+                                    dir.path());
+            ASSERT_EQ(e.exitCode, 0) << e.output;
+            pages.push_back(name + "=" + name + "/index.html?camera=demo&time=1.3&size=200x150&paused=1");
+            names.push_back(name);
+        }
+    }
+    const CliRun browser = framesOf(dir.path(), pages);
+    std::cout << browser.output;
+    ASSERT_EQ(browser.exitCode, 0) << browser.output;
+    for (const std::string& name : names) {
+        SCOPED_TRACE(name);
+        const std::string id = name.substr(0, name.rfind('-'));
+        const std::string mesh = name.substr(name.rfind('-') + 1);
+        const CliRun ref =
+            runFur("render --preset " + id + "-groomed.json --mesh " + mesh +
+                       " --camera demo --time 1.3 --size 200x150 --shadows off --stats --out frames/" + name +
+                       "-fur.png",
+                   dir.path());
+        ASSERT_EQ(ref.exitCode, 0) << ref.output;
+        EXPECT_THAT(ref.output, HasSubstr("+groom")); // the variant drawn
+        const Measured m =
+            furPixels(dir.file("frames/" + name + "-fur.png"), dir.file("frames/" + name + ".png"));
+        std::cout << name << " (groomed): fur pixels " << m.pixels << ", " << m.psnr << " dB, p99.9 "
+                  << m.p999 << "/255\n";
+        EXPECT_GT(m.pixels, 200u * 150u / 10u);
+        EXPECT_GE(m.psnr, id == "leopard" ? kUnlitFloorDb : kLitFloorDb);
+    }
 }
 
 TEST(WebPreview, ASkinnedCharacterAMorphedPlaneAndACloseUpDrawAsFurRenderDrawsThem)

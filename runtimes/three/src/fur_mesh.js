@@ -12,7 +12,7 @@ import { FurDeformation } from './fur_deform.js';
 import { emptyStage, stageFromScene } from './fur_lights.js';
 import { planShells, worldFurBounds } from './shell_plan.js';
 import {
-    isLit, kMaxLights, materialUniforms, rampUniforms, shellFrame, unsupportedFeatures, variantDefines, windOf,
+    combsWithMap, groomOf, groomed, isLit, kMaxLights, materialUniforms, rampUniforms, shellFrame, unsupportedFeatures, variantDefines, windOf,
 } from './fur_model.js';
 import shaderSources from './shaders.js';
 
@@ -83,6 +83,8 @@ function uniformsFor(preset, furScale, textures) {
         uFinTipFirst: { value: 0 },
         uDiffuse: { value: textures.diffuse ?? kWhite },
         uAlphaMap: { value: textures.alpha ?? kWhite },
+        uDirectionMap: { value: textures.direction ?? kWhite },
+        uGravity: { value: new THREE.Vector3(0, 0, -1) },
         // The lit model's frame (set each frame from the scene's lights).
         uModelLinear: { value: new THREE.Matrix3() },
         uNormalMatrix: { value: new THREE.Matrix3() },
@@ -106,6 +108,8 @@ export class FurMesh extends THREE.Group {
         this.isFurMesh = true;
         const preset = fur.preset;
         const refused = unsupportedFeatures(preset);
+        if (combsWithMap(preset) && !mesh.geometry.getAttribute('tangent'))
+            refused.push('/textures/direction on a mesh without tangents (glTF TANGENT): combing by the map');
         if (refused.length > 0)
             throw new FurUnsupportedError(where, refused);
         if (!(fur.furScale > 0))
@@ -123,7 +127,11 @@ export class FurMesh extends THREE.Group {
         const tex = {
             diffuse: furTexture(textures.diffuse, mipmaps, this.lit && diffuseSlot.colourSpace !== 'linear'),
             alpha: furTexture(textures.alpha, mipmaps),
+            direction: furTexture(textures.direction, mipmaps),
         };
+        // The mesh's up (a built-in shape's +Z from the extension, glTF's
+        // +Y): gravity's default is its reverse.
+        this.up = new THREE.Vector3(...(fur.up ?? [0, 1, 0])).normalize();
         // The core stores positions from the bounds' centre: the fur's
         // sway, a function of the position, is evaluated there.
         // (The positions as stored: three.js's computeBoundingBox would take
@@ -142,6 +150,10 @@ export class FurMesh extends THREE.Group {
         geometry.setAttribute('aNormal', source.getAttribute('normal'));
         geometry.setAttribute('aUv', source.getAttribute('uv') ??
             new THREE.BufferAttribute(new Float32Array(position.count * 2), 2));
+        if (groomed(preset))
+            // Gravity alone needs no tangent: where none is, the shader's own fallback.
+            geometry.setAttribute('aTangent', source.getAttribute('tangent') ??
+                new THREE.BufferAttribute(new Float32Array(position.count * 4), 4));
         // A skinned or morphed mesh: its pose, three.js's (fur_deform.js).
         this.deformation = new FurDeformation(mesh, this.centre);
         for (const [name, attribute] of Object.entries(this.deformation.attributes))
@@ -282,6 +294,12 @@ export class FurMesh extends THREE.Group {
         if (renderer.info.render.frame !== this.poseFrame) {
             this.poseFrame = renderer.info.render.frame;
             this.deformation.update();
+            // Gravity, a world direction, in the mesh's space: fur hangs down as the model turns.
+            const g = groomOf(this.preset).gravityDirection;
+            const world = g ? new THREE.Vector3(...g).normalize() : this.up.clone().negate();
+            const linear = new THREE.Matrix3().setFromMatrix4(model);
+            u.uGravity.value.copy(Math.abs(linear.determinant()) > 1e-300
+                ? world.applyMatrix3(linear.invert()).normalize() : world);
             const target = renderer.getRenderTarget();
             this.planFrame(camera, target ? target.height : renderer.getDrawingBufferSize(new THREE.Vector2()).y);
         }

@@ -62,9 +62,6 @@ export function unsupportedFeatures(preset) {
         out.push(`/shading/model "${shading.model}": a shading model this runtime does not know`);
     if (shading.model === 'hair' && shading.selfShadow.strength > 0)
         out.push('/shading/selfShadow/strength: the light through the fur (self-shadowing)');
-    const groom = preset.groom ?? {};
-    if ((groom.strength ?? 0) > 0 || (groom.gravity ?? 0) > 0)
-        out.push('/groom: grooming (a direction map, gravity)');
     if ((preset.motion?.strength ?? 0) > 0)
         out.push('/motion/strength: the motion bend');
     const textures = preset.textures ?? {};
@@ -74,8 +71,6 @@ export function unsupportedFeatures(preset) {
         out.push(`/textures/projection "${textures.projection}": triplanar projection`);
     if (textures.diffuse && textures.diffuse.source === 'mesh')
         out.push('/textures/diffuse {"source": "mesh"}: the mesh\'s own colour under the fur');
-    if (textures.direction)
-        out.push('/textures/direction: a direction map');
     for (const slot of ['diffuse', 'alpha', 'length', 'direction'])
         if (textures[slot] && textures[slot].generator !== undefined)
             out.push(`/textures/${slot}: a generator (fur export --gltf bakes them)`);
@@ -212,9 +207,26 @@ export function materialUniforms(preset) {
         uClumping: strand.clumping,
         uClumps: strand.clumps,
         uClumpSeed: strand.clumpSeed >>> 0,
+        uGroomAngle: combsWithMap(preset) ? groomOf(preset).strength * Math.PI / 2 : 0,
+        uGroomProfile: groomOf(preset).profile,
+        uGravityStrength: groomOf(preset).gravity,
         uFinStrength: finsOf(preset).strength,
         uFinFade: finsOf(preset).fade,
     };
+}
+
+export function groomOf(preset) {
+    return { strength: 0, profile: 1, gravity: 0, gravityDirection: null, ...(preset.groom ?? {}) };
+}
+
+// Combed by a direction map (the slot holds one: an export's texture).
+export function combsWithMap(preset) {
+    return groomOf(preset).strength > 0 && !!preset.textures?.direction;
+}
+
+// Grooming's variant: the map's bend or gravity (docs/grooming.md).
+export function groomed(preset) {
+    return combsWithMap(preset) || groomOf(preset).gravity > 0;
 }
 
 export function finsOf(preset) {
@@ -234,6 +246,8 @@ export function variantDefines(preset, frame, lights = 0) {
         shells.push('FUR_OPACITY_CORRECTION');
     if (shapedStrands(preset))
         shells.push('FUR_STRAND_SHAPE');
+    if (groomed(preset))
+        shells.push('FUR_GROOM');
     if (isLit(preset)) {
         const n = Math.min(Math.max(lights, 0), kMaxLights);
         for (const list of [shells, base])

@@ -93,6 +93,15 @@ test('each term of the hair model is a variant, there only when it is on', () =>
     // Fins: the shells' program without the opacity correction.
     assert.deepEqual(variantDefines({ ...leopard, fins: { strength: 0.5 } }, { wind: false, opacityCorrected: true }).fins,
         ['FUR_SHELLS', 'FUR_FINS']);
+    // Grooming: gravity alone, or a direction map's comb; a strength without a map combs nothing.
+    const hanging = { ...leopard, groom: { gravity: 0.5 } };
+    assert.ok(variantDefines(hanging, frame).shells.includes('FUR_GROOM'));
+    assert.equal(materialUniforms(hanging).uGroomAngle, 0);
+    const noMap = { ...leopard, groom: { strength: 0.8 } };
+    assert.ok(!variantDefines(noMap, frame).shells.includes('FUR_GROOM'));
+    const combed = { ...noMap, textures: { ...leopard.textures, direction: { texture: { index: 2 } } } };
+    assert.ok(variantDefines(combed, frame).shells.includes('FUR_GROOM'));
+    assert.ok(Math.abs(materialUniforms(combed).uGroomAngle - 0.8 * Math.PI / 2) < 1e-15);
     // The clump seed alone shapes nothing.
     assert.ok(!variantDefines({ ...leopard, strand: { clumpSeed: 7 } }, frame).shells.includes('FUR_STRAND_SHAPE'));
 });
