@@ -262,6 +262,47 @@ TEST(WebPreview, GroomedFurHangsAndCombsAsFurRenderDrawsIt)
     }
 }
 
+TEST(WebPreview, FewerShellsThanAuthoredDrawAsTheCoreGroupsThem)
+{
+    if (!browserTests())
+        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
+    furtest::TempDir dir;
+    const KeptOnRequest kept(dir);
+    // shells.count below the layers, opacity corrected: each drawn shell
+    // its group of authored shells composited (FUR_SHELL_GROUPS).
+    std::vector<std::string> pages, names;
+    for (const auto& [id, count] :
+         std::vector<std::pair<std::string, int>>{{"leopard", 7}, {"silky-fur", 12}}) {
+        fur::Preset p = *fur::findBuiltinPreset(id);
+        p.shells.count = count;
+        fur::savePresetFile(p, dir.file(id + "-fewer.json"));
+        const CliRun e = runFur("export " + id + "-fewer.json --web " + id + " --shadows off", dir.path());
+        ASSERT_EQ(e.exitCode, 0) << e.output;
+        pages.push_back(id + "=" + id + "/index.html?camera=demo&time=1.3&size=200x150&paused=1");
+        names.push_back(id);
+    }
+    const CliRun browser = framesOf(dir.path(), pages);
+    std::cout << browser.output;
+    ASSERT_EQ(browser.exitCode, 0) << browser.output;
+    for (const std::string& id : names) {
+        SCOPED_TRACE(id);
+        const CliRun ref =
+            runFur("render --preset " + id +
+                       "-fewer.json --camera demo --time 1.3 --size 200x150 --shadows off --stats "
+                       "--out frames/" +
+                       id + "-fur.png",
+                   dir.path());
+        ASSERT_EQ(ref.exitCode, 0) << ref.output;
+        EXPECT_THAT(ref.output, HasSubstr("+groups")); // the variant drawn
+        const Measured m =
+            furPixels(dir.file("frames/" + id + "-fur.png"), dir.file("frames/" + id + ".png"));
+        std::cout << id << " (groups): fur pixels " << m.pixels << ", " << m.psnr << " dB, p99.9 " << m.p999
+                  << "/255\n";
+        EXPECT_GT(m.pixels, 200u * 150u / 10u);
+        EXPECT_GE(m.psnr, id == "leopard" ? kUnlitFloorDb : kLitFloorDb);
+    }
+}
+
 TEST(WebPreview, ASkinnedCharacterAMorphedPlaneAndACloseUpDrawAsFurRenderDrawsThem)
 {
     if (!browserTests())

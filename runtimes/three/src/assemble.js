@@ -6,6 +6,10 @@
 //   - `#version 330 core` becomes `#version 300 es` with highp precision;
 //   - the std140 uniform blocks' members become plain uniforms: three.js
 //     fills blocks as floats only, and the blocks hold ints and uints.
+//   - a `noperspective` varying (the shell groups' window span), which
+//     GLSL ES 3.00 lacks, becomes its value times w and w, interpolated
+//     perspective-correct, and divided back: the same line in the window
+//     (main renamed furMain, a main around it: noperspectiveVaryings);
 //   - a buffer texture (samplerBuffer, the core's skin palette and morph
 //     deltas), which GLSL ES 3.00 lacks, becomes a 2D float texture of
 //     kBufferWidth texels a row, read by furBufferFetch(sampler, index)
@@ -14,6 +18,8 @@
 
 const kInclude = /^#include "([^"]+)"/;
 const kBlockStart = /^layout\(std140\) uniform (\w+) \{/;
+// Blocks kept as blocks (floats only).
+const kKeptBlocks = new Set(['ShellColours']);
 const kBufferSampler = /^uniform samplerBuffer (\w+);/;
 
 // Texels a row of a 2D texture standing for a buffer texture.
@@ -57,6 +63,10 @@ function expand(name, sources, seen, out, buffers) {
             continue;
         }
         const start = kBlockStart.exec(line);
+        if (start && kKeptBlocks.has(start[1])) {
+            out.push(line);
+            continue;
+        }
         if (start) {
             block = start[1];
             out.push(`// uniform block ${block}, as plain uniforms`);
@@ -79,6 +89,43 @@ function expand(name, sources, seen, out, buffers) {
     }
 }
 
+const kNoPerspective = /^noperspective (out|in) (vec[234]|float) (\w+);/;
+
+// Each `noperspective` varying V as `smooth` V x w and w (vec3 for a vec2):
+// perspective-correct interpolation of both gives sum(b V) / sum(b / w)
+// and sum(b) / sum(b / w), whose quotient is V interpolated linearly in the
+// window, exactly as `noperspective` interpolates it. The vertex stage
+// writes V as before, into a plain variable, and a main around its own
+// (renamed furMain) writes the pair; the fragment stage reads V as a macro
+// of the pair, declared where V was (inside the same #ifdef).
+function noperspectiveVaryings(lines) {
+    const written = [];
+    const out = [];
+    for (const line of lines) {
+        const m = kNoPerspective.exec(line);
+        if (!m) {
+            out.push(line);
+            continue;
+        }
+        const [, direction, type, name] = m;
+        const size = type === 'float' ? 1 : Number(type.slice(3));
+        const pair = `vec${size + 1}`;
+        const value = ['x', 'xy', 'xyz'][size - 1];
+        const w = 'yzw'[size - 1];
+        out.push(`// noperspective ${type} ${name}: as (${name} w, w) (assemble.js)`);
+        if (direction === 'out') {
+            out.push(`out ${pair} ${name}W;`, `${type} ${name};`);
+            written.push(`    ${name}W = ${pair}(${name} * gl_Position.w, gl_Position.w);`);
+        } else {
+            out.push(`in ${pair} ${name}W;`, `#define ${name} (${name}W.${value} / ${name}W.${w})`);
+        }
+    }
+    if (written.length === 0)
+        return out;
+    return [...out.map((line) => line.replace(/^void main\(\)/, 'void furMain()')),
+        'void main()', '{', '    furMain();', ...written, '}'];
+}
+
 // The entry `entry` (e.g. "shells.vert") with `defines` (["FUR_SHELLS",
 // "FUR_LIGHTS 2"]) from `sources` (file name -> text, src/shaders.js);
 // with `version` false, without the #version line.
@@ -88,6 +135,7 @@ export function assembleShader(entry, sources, defines = [], { version = true } 
     expand(entry, sources, new Set(), out, buffers);
     if (!/^#version 330 core/.test(out[0] ?? ''))
         throw new Error(`fur shaders: ${entry} does not start with #version 330 core`);
+    out.splice(0, out.length, ...noperspectiveVaryings(out));
     out[0] = (version ? '#version 300 es\n' : '') + kWebGLPrecision;
     const defineLines = defines.map((d) => `#define ${d}`);
     // The buffer reads' helper before everything, outside every #ifdef.

@@ -12,7 +12,8 @@ import { FurDeformation } from './fur_deform.js';
 import { emptyStage, stageFromScene } from './fur_lights.js';
 import { planShells, worldFurBounds } from './shell_plan.js';
 import {
-    combsWithMap, groomOf, groomed, isLit, kMaxLights, materialUniforms, rampUniforms, shellFrame, unsupportedFeatures, variantDefines, windOf,
+    authoredShellColours, combsWithMap, groomOf, groomed, isLit, kMaxLights, materialUniforms, rampUniforms,
+    shellFrame, unsupportedFeatures, variantDefines, windOf,
 } from './fur_model.js';
 import shaderSources from './shaders.js';
 
@@ -85,6 +86,7 @@ function uniformsFor(preset, furScale, textures) {
         uAlphaMap: { value: textures.alpha ?? kWhite },
         uDirectionMap: { value: textures.direction ?? kWhite },
         uGravity: { value: new THREE.Vector3(0, 0, -1) },
+        uViewportHalf: { value: new THREE.Vector2(1, 1) },
         // The lit model's frame (set each frame from the scene's lights).
         uModelLinear: { value: new THREE.Matrix3() },
         uNormalMatrix: { value: new THREE.Matrix3() },
@@ -196,7 +198,14 @@ export class FurMesh extends THREE.Group {
             shellGeometry.setAttribute(name, attribute);
         shellGeometry.setIndex(geometry.getIndex());
         shellGeometry.instanceCount = this.frame.drawn; // (setTime sets it per frame)
-        const shells = new THREE.Mesh(shellGeometry, material('shells.vert', defines.shells, true));
+        const shells = new THREE.Mesh(shellGeometry, material(this.shellEntry(), defines.shells, true));
+        // Shell groups' colours: authored shell j's ramp colour, a uniform block.
+        const colours = authoredShellColours(preset);
+        const group = new THREE.UniformsGroup();
+        group.setName('ShellColours');
+        group.add(new THREE.Uniform(Array.from({ length: colours.length / 4 },
+            (_, j) => new THREE.Vector4().fromArray(colours, j * 4))));
+        shells.material.uniformsGroups = [group];
         base.name = 'fur base';
         shells.name = 'fur shells';
         // Fins (docs/strand-shape.md): a quad on each edge over the mesh's
@@ -225,8 +234,8 @@ export class FurMesh extends THREE.Group {
             fins = new THREE.Mesh(finGeometry, material('fins.vert', defines.fins, true, false));
             fins.name = 'fur fins';
         }
-        this.passes = [[base, 'base.vert', 'base'], ...(fins ? [[fins, 'fins.vert', 'fins']] : []),
-            [shells, 'shells.vert', 'shells']];
+        this.passes = [[base, () => 'base.vert', 'base'], ...(fins ? [[fins, () => 'fins.vert', 'fins']] : []),
+            [shells, () => this.shellEntry(), 'shells']];
         this.passes.forEach(([m], i) => {
             m.frustumCulled = false;
             m.onBeforeRender = (renderer, scene, camera) => this.beforeRender(m, renderer, scene, camera);
@@ -255,6 +264,13 @@ export class FurMesh extends THREE.Group {
         u.uShellCount.value = f.drawn;
         u.uAuthored.value = f.authored;
         u.uOpacityExponent.value = f.opacityExponent;
+    }
+
+    // The shell pass's vertex shader: each drawn shell its group's where
+    // fewer are drawn than authored (opacity corrected), else one shell.
+    shellEntry() {
+        const f = this.frame;
+        return f.opacityCorrected && f.drawn < f.authored ? 'grouped.vert' : 'shells.vert';
     }
 
     // Each pass's #defines: the preset's variant for the lights now, posed
@@ -291,6 +307,8 @@ export class FurMesh extends THREE.Group {
         u.uModelViewProjection.value
             .multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse)
             .multiply(model);
+        const viewport = renderer.getCurrentViewport(new THREE.Vector4());
+        u.uViewportHalf.value.set(viewport.z / 2, viewport.w / 2);
         if (renderer.info.render.frame !== this.poseFrame) {
             this.poseFrame = renderer.info.render.frame;
             this.deformation.update();
@@ -358,7 +376,7 @@ export class FurMesh extends THREE.Group {
             return;
         this.variantKey = key;
         for (const [mesh, entry, pass] of this.passes) {
-            Object.assign(mesh.material, shaderText(entry, defines[pass]));
+            Object.assign(mesh.material, shaderText(entry(), defines[pass]));
             mesh.material.needsUpdate = true;
         }
     }

@@ -77,10 +77,6 @@ export function unsupportedFeatures(preset) {
     const length = preset.length ?? {};
     if ((length.source ?? 'none') !== 'none')
         out.push(`/length/source "${length.source}": per-place fur length`);
-    const shells = preset.shells ?? {};
-    const layers = clampLayers(shells.layers);
-    if ((shells.count ?? 0) > 0 && shells.count < layers && shells.opacityCorrection)
-        out.push('/shells/count below /shells/layers: shell groups');
     if (preset.lod?.enabled)
         out.push('/lod/enabled: the adaptive shell count');
     return out;
@@ -177,6 +173,42 @@ export function rampUniforms(preset) {
     return { count: Math.max(stops.length, 1), mode, positions, colours };
 }
 
+// The ramp at t (ColourRamp::sample): every stop, sorted (ties in list
+// order: the last of tied stops begins the next interval); a lit preset's
+// colours decoded.
+export function sampleRamp(preset, t) {
+    const linear = isLit(preset);
+    const s = [...(preset.colour?.stops ?? [])]
+        .map((stop, i) => ({ position: stop.position, i,
+            rgba: linear ? [...stop.rgba.slice(0, 3).map(srgbToLinear), stop.rgba[3]] : [...stop.rgba] }))
+        .sort((a, b) => a.position - b.position || a.i - b.i);
+    if (s.length === 0)
+        return [1, 1, 1, 1];
+    if (!(t >= s[0].position))
+        return s[0].rgba;
+    if (t >= s[s.length - 1].position)
+        return s[s.length - 1].rgba;
+    const above = s.findIndex((stop) => t < stop.position);
+    const a = s[above - 1], b = s[above];
+    let f = (t - a.position) / (b.position - a.position);
+    const mode = preset.colour?.interpolation ?? 'linear';
+    if (mode === 'constant')
+        return a.rgba;
+    if (mode === 'smooth')
+        f = f * f * (3 - 2 * f);
+    return a.rgba.map((v, c) => v + (b.rgba[c] - v) * f);
+}
+
+// Authored shell j's colour, the ramp at j / N, for N shells (the
+// ShellColours block: vec4 x kMaxLayers, the rest zero).
+export function authoredShellColours(preset) {
+    const n = clampLayers(preset.shells?.layers);
+    const out = new Float32Array(kMaxLayers * 4);
+    for (let j = 0; j < n; ++j)
+        out.set(sampleRamp(preset, j / n), j * 4);
+    return out;
+}
+
 // The hair model's and the strands' material uniforms (the core's
 // materialBlock, core/src/render/passes/pass_uniforms.cpp): colours decoded
 // from sRGB, times their strengths.
@@ -210,6 +242,7 @@ export function materialUniforms(preset) {
         uGroomAngle: combsWithMap(preset) ? groomOf(preset).strength * Math.PI / 2 : 0,
         uGroomProfile: groomOf(preset).profile,
         uGravityStrength: groomOf(preset).gravity,
+        uAuthoredSpacing: preset.shells?.thickness ?? 0.15,
         uFinStrength: finsOf(preset).strength,
         uFinFade: finsOf(preset).fade,
     };
@@ -242,7 +275,12 @@ export function variantDefines(preset, frame, lights = 0) {
     const base = [];
     if (frame.wind)
         shells.push('FUR_WIND');
-    if (frame.opacityCorrected)
+    // Fewer shells than authored, corrected: each drawn shell its group's
+    // composite (FUR_SHELL_GROUPS, grouped.vert); else the power correction.
+    const grouped = frame.opacityCorrected && frame.drawn < frame.authored;
+    if (grouped)
+        shells.push('FUR_SHELL_GROUPS');
+    else if (frame.opacityCorrected)
         shells.push('FUR_OPACITY_CORRECTION');
     if (shapedStrands(preset))
         shells.push('FUR_STRAND_SHAPE');
@@ -266,6 +304,6 @@ export function variantDefines(preset, frame, lights = 0) {
     // The fins: the shells' program but for the opacity correction (a fin
     // stands for no count of shells).
     const fins = finsOf(preset).strength > 0
-        ? [...shells.filter((d) => d !== 'FUR_OPACITY_CORRECTION'), 'FUR_FINS'] : null;
+        ? [...shells.filter((d) => d !== 'FUR_OPACITY_CORRECTION' && d !== 'FUR_SHELL_GROUPS'), 'FUR_FINS'] : null;
     return { shells, base, fins };
 }

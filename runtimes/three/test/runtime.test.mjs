@@ -14,7 +14,8 @@ import { finIndices, meshEdges } from '../src/fins.js';
 import { stageFromScene } from '../src/fur_lights.js';
 import { closeUpShellCount, furDepthPixels } from '../src/shell_plan.js';
 import {
-    gustFactor, materialUniforms, rampUniforms, shellFrame, unsupportedFeatures, variantDefines, wrappedPhase,
+    authoredShellColours, gustFactor, materialUniforms, rampUniforms, sampleRamp, shellFrame, unsupportedFeatures,
+    variantDefines, wrappedPhase,
 } from '../src/fur_model.js';
 
 const shaderDir = join(dirname(fileURLToPath(import.meta.url)), '../../../shaders');
@@ -46,7 +47,7 @@ test('an entry is assembled for GLSL ES 3.00 with its defines after the version 
 
 test('the uniform blocks become plain uniforms, their members as written', () => {
     const text = assembleShader('fur.frag', sources, ['FUR_SHELLS']);
-    assert.ok(!/layout\(std140\)/.test(text));
+    assert.deepEqual(text.match(/layout\(std140\) uniform \w+/g), ['layout(std140) uniform ShellColours']);
     assert.ok(text.includes('uniform mat4 uModelViewProjection;'));
     assert.ok(text.includes('uniform int uRampCount;'));
     assert.ok(text.includes('uniform vec4 uRampColour[kMaxStops];'));
@@ -69,7 +70,8 @@ test('the demo presets are drawn; what is not is refused by its field', () => {
     assert.match(unsupportedFeatures(selfShadowed).join('\n'), /\/shading\/selfShadow\/strength/);
     assert.deepEqual(unsupportedFeatures(builtin('shaggy-fur')), []);
     const groups = { ...leopard, shells: { ...leopard.shells, count: 5 } };
-    assert.match(unsupportedFeatures(groups).join('\n'), /\/shells\/count/);
+    assert.deepEqual(unsupportedFeatures(groups), []);
+    assert.match(unsupportedFeatures({ ...leopard, lod: { enabled: true } }).join('\n'), /\/lod\/enabled/);
     const generated = leopardFile;
     assert.match(unsupportedFeatures(generated).join('\n'), /\/textures\/diffuse: a generator/);
 });
@@ -280,4 +282,37 @@ test('a close-up adds shells by the core\'s rule, worked by hand', () => {
     camera.position.set(0, 0, 0.5);
     camera.updateMatrixWorld();
     assert.ok(Math.abs(furDepthPixels(camera, box, 1.8, 100) - 180) < 1e-9);
+});
+
+test('shell groups: their variant, their colours, their window span', () => {
+    // Leopard's 20 shells drawn as 5: each drawn shell a group's composite.
+    const five = { ...leopard, shells: { ...leopard.shells, count: 5 } };
+    const f = shellFrame(five, 0);
+    assert.equal(f.drawn, 5);
+    const d = variantDefines(five, f);
+    assert.ok(d.shells.includes('FUR_SHELL_GROUPS'));
+    assert.ok(!d.shells.includes('FUR_OPACITY_CORRECTION'));
+    // Authored shell j's colour is the ramp at j / N: a ramp from black to
+    // white over [0, 1] gives j / 20 for the first 20, zero after.
+    const ramp = { shells: { layers: 20 }, colour: { stops: [
+        { position: 0, rgba: [0, 0, 0, 1] }, { position: 1, rgba: [1, 1, 1, 1] }] } };
+    const c = authoredShellColours(ramp);
+    assert.equal(c.length, 256 * 4);
+    assert.ok(Math.abs(c[7 * 4] - Math.fround(7 / 20)) < 1e-7);
+    assert.equal(c[20 * 4 + 3], 0);
+    // Tied stops: the last of them begins the next interval (ColourRamp::sample).
+    const tied = { colour: { interpolation: 'linear', stops: [
+        { position: 0, rgba: [0, 0, 0, 1] }, { position: 0.5, rgba: [1, 0, 0, 1] },
+        { position: 0.5, rgba: [0, 1, 0, 1] }, { position: 1, rgba: [0, 0, 1, 1] }] } };
+    assert.deepEqual(sampleRamp(tied, 0.5), [0, 1, 0, 1]);
+    assert.deepEqual(sampleRamp(tied, 0.75), [0, 0.5, 0.5, 1]);
+    // GLSL ES has no noperspective: the span goes as (span w, w), divided back.
+    const vert = assembleShader('grouped.vert', sources, ['FUR_SHELLS', 'FUR_SHELL_GROUPS']);
+    const frag = assembleShader('fur.frag', sources, ['FUR_SHELLS', 'FUR_SHELL_GROUPS']);
+    assert.ok(!/noperspective (in|out)/.test(vert + frag));
+    assert.ok(vert.includes('vGroupSpanW = vec3(vGroupSpan * gl_Position.w, gl_Position.w);'));
+    assert.ok(frag.includes('#define vGroupSpan (vGroupSpanW.xy / vGroupSpanW.z)'));
+    assert.equal(vert.split('\nvoid main()').length - 1, 1);
+    // The shell colours stay a uniform block (floats only).
+    assert.ok(frag.includes('layout(std140) uniform ShellColours {'));
 });
