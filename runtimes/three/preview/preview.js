@@ -19,7 +19,7 @@
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { FurLinearFrame, maxFurReach, registerFur } from './fur/index.js';
+import { FurFrame, maxFurReach, registerFur } from './fur/index.js';
 
 const params = new URLSearchParams(location.search);
 const numbers = (name, count) => {
@@ -125,18 +125,10 @@ async function main() {
     canvas.style.width = `${width}px`;
     canvas.style.height = `${height}px`;
     renderer.setClearColor(new THREE.Color().setRGB(...kBackground, THREE.SRGBColorSpace), 1);
-    let frame = null; // lit: the linear-light frame
-    let closeUpFrame = null; // unlit with a close-up's shells added: a float frame
-    const draw = () => {
-        if (frame)
-            return frame.render(scene, camera);
-        const height = renderer.getDrawingBufferSize(new THREE.Vector2()).y;
-        if (furs.some((f) => f.planFrame(camera, height).added)) {
-            closeUpFrame ??= new FurLinearFrame(renderer, { linear: false, samples, background: kBackground });
-            return closeUpFrame.render(scene, camera);
-        }
-        return renderer.render(scene, camera);
-    };
+    // The frame as the core draws it: lit fur in linear light, a close-up's
+    // added shells in a float frame, else straight into the canvas.
+    let frame = new FurFrame(renderer, furs, { samples, background: kBackground });
+    const draw = () => frame.render(scene, camera);
 
     const up = upAxis(gltf);
     const turntable = new THREE.Group();
@@ -220,7 +212,7 @@ async function main() {
             throw new Error(`stage.json: ${response.status} ${response.statusText}`);
         const stage = await response.json();
         warnings.push(...addStage(stage, scene, camera));
-        frame = new FurLinearFrame(renderer, {
+        frame = new FurFrame(renderer, furs, {
             exposure: stage.exposure, toneMapping: stage.toneMapping, samples, background: kBackground,
         });
     }

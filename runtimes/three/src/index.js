@@ -3,7 +3,7 @@
 // lit fur is drawn through.
 export { FurGLTFPlugin, registerFur } from './gltf_plugin.js';
 export { FurMesh, FurUnsupportedError } from './fur_mesh.js';
-export { FurLinearFrame } from './linear_frame.js';
+export { FurFrame, FurLinearFrame } from './linear_frame.js';
 export { stageFromScene } from './fur_lights.js';
 export { maxFurReach, planShells } from './shell_plan.js';
 export { assembleShader } from './assemble.js';

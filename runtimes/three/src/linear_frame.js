@@ -116,3 +116,51 @@ export class FurLinearFrame {
         this.triangle.geometry.dispose();
     }
 }
+
+// A frame of fur drawn as the core draws it, whatever the fur asks: lit fur
+// (the hair model) through a FurLinearFrame; unlit fur straight into the
+// renderer's target, its values as the core writes them (no colour
+// management: the original demo's), unless a close-up adds shells, which
+// then blend in a float frame as the core's do. `furs` the fur objects
+// (gltf.userData.furs); the other options as FurLinearFrame's, `background`
+// (sRGB) by default the renderer's clear colour.
+export class FurFrame {
+    constructor(renderer, furs, { exposure = 0, toneMapping = 'none', samples = 0, background = null } = {}) {
+        this.renderer = renderer;
+        this.furs = furs;
+        this.options = { exposure, toneMapping, samples };
+        this.background = background;
+        this.litFrame = null;
+        this.closeUpFrame = null;
+    }
+
+    // The background as it comes out, sRGB.
+    backgroundNow() {
+        if (this.background)
+            return this.background;
+        const c = this.renderer.getClearColor(new THREE.Color()).getRGB({ r: 0, g: 0, b: 0 }, THREE.SRGBColorSpace);
+        return [c.r, c.g, c.b];
+    }
+
+    render(scene, camera) {
+        const renderer = this.renderer;
+        if (this.furs.some((f) => f.lit)) {
+            this.litFrame ??= new FurLinearFrame(renderer, { ...this.options, background: this.backgroundNow() });
+            this.litFrame.background = this.backgroundNow();
+            return this.litFrame.render(scene, camera);
+        }
+        const target = renderer.getRenderTarget();
+        const height = target ? target.height : renderer.getDrawingBufferSize(new THREE.Vector2()).y;
+        if (this.furs.some((f) => f.planFrame(camera, height).added)) {
+            this.closeUpFrame ??= new FurLinearFrame(renderer, { ...this.options, linear: false });
+            this.closeUpFrame.background = this.backgroundNow();
+            return this.closeUpFrame.render(scene, camera);
+        }
+        return renderer.render(scene, camera);
+    }
+
+    dispose() {
+        this.litFrame?.dispose();
+        this.closeUpFrame?.dispose();
+    }
+}
