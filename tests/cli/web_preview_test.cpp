@@ -312,18 +312,28 @@ TEST(WebPreview, ASkinnedCharacterAMorphedPlaneAndACloseUpDrawAsFurRenderDrawsTh
     furtest::CylinderOptions strict;
     strict.strict = true;
     furtest::writeBendingCylinder(dir.file("tube.gltf"), strict);
+    furtest::CylinderOptions stand = strict;
+    stand.platform = true; // a bare prop: drawn as fur render draws it, lit by the stage
+    furtest::writeBendingCylinder(dir.file("stand.gltf"), stand);
     furtest::writeMorphingPlane(dir.file("plane.gltf"));
     // Posed by three.js (its mixer, its skeleton, its morph weights) at two
     // times of a clip, unlit and lit.
     struct Case {
         std::string name, preset, mesh, clip, time, eye, target;
         bool lit;
+        std::string fov = "30";
     };
     std::vector<Case> cases;
     for (const char* time : {"0.5", "1.25"})
         for (const char* preset : {"leopard", "silky-fur"})
             cases.push_back({std::string(preset) + "-tube-" + time, preset, "tube.gltf", "Bend", time,
                              "2.5,1.5,2.5", "0,1,0", std::string(preset) != "leopard"});
+    // From outside the prop's bounds (40 wide): nearer, the core's plan
+    // takes the eye to be inside the fur's bounds and draws 128 shells (the
+    // bounds count the prop).
+    for (const char* preset : {"leopard", "silky-fur"})
+        cases.push_back({std::string(preset) + "-stand", preset, "stand.gltf", "Bend", "0.5", "24,20,24",
+                         "0,0.8,0", std::string(preset) != "leopard", "6"});
     for (const char* preset : {"moss", "velvet-plush"})
         cases.push_back({std::string(preset) + "-plane", preset, "plane.gltf", "Ripple", "0.7", "0,2,2",
                          "0,0,0", std::string(preset) != "moss"});

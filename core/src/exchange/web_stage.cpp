@@ -33,9 +33,13 @@ WebStage webStageJson(const Stage& stage, const glm::dvec3& up)
             out.warnings.push_back("light " + std::to_string(i) +
                                    " casts the body's shadow in fur render; the web preview draws none");
     }
-    nlohmann::json ambient = nlohmann::json::array();
+    // Lit in linear light (a lit preset's frame), and as stored (an unlit
+    // preset's bare parts, docs/shading.md "Linear light").
+    nlohmann::json ambient = nlohmann::json::array(), asStored = nlohmann::json::array();
     for (const glm::dvec3& c : stage.ambient.irradiance(frame, true).coefficients)
         ambient.push_back(vec3Json(c));
+    for (const glm::dvec3& c : stage.ambient.irradiance(frame, false).coefficients)
+        asStored.push_back(vec3Json(c));
     if (stage.backdrop != Backdrop::Colour && stage.ambient.kind == AmbientKind::Environment)
         out.warnings.push_back(
             "the web preview shows the background colour, not the environment, behind the fur");
@@ -43,6 +47,7 @@ WebStage webStageJson(const Stage& stage, const glm::dvec3& up)
                               {"version", 1},
                               {"lights", lights},
                               {"ambient", ambient},
+                              {"ambientAsStored", asStored},
                               {"exposure", stage.exposure},
                               {"toneMapping", stage.toneMapping == ToneMapping::Filmic ? "filmic" : "none"}};
     out.json = j.dump(2) + "\n";

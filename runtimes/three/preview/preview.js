@@ -19,7 +19,7 @@
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { FurFrame, maxFurReach, registerFur } from './fur/index.js';
+import { FurFrame, registerFur } from './fur/index.js';
 
 const params = new URLSearchParams(location.search);
 const numbers = (name, count) => {
@@ -66,7 +66,7 @@ const kBackground = [0.3, 0.3, 0.3];
 // colour x intensity / pi): a camera light a child of the camera, a world
 // light in the scene, the ambient a light probe. What the page cannot draw
 // is returned, one line each.
-function addStage(stage, scene, camera) {
+function addStage(stage, scene, camera, lit) {
     const told = [];
     stage.lights.forEach((l, i) => {
         const light = new THREE.DirectionalLight(
@@ -76,7 +76,7 @@ function addStage(stage, scene, camera) {
         const parent = l.space === 'camera' ? camera : scene;
         parent.add(light);
         parent.add(light.target); // at the parent's origin: the light comes along its direction
-        if (l.shadows)
+        if (l.shadows && lit)
             told.push(`light ${i} casts the body's shadow in fur render; the web preview draws none`);
     });
     if (!camera.parent)
@@ -84,7 +84,8 @@ function addStage(stage, scene, camera) {
     // c_j (a white Lambertian surface's reflection) back to the radiance's
     // projection three.js's probe holds: / (A_l / pi).
     const probe = new THREE.LightProbe();
-    stage.ambient.forEach((c, j) => {
+    // A lit preset's frame in linear light; an unlit preset's bare parts under the colours as stored.
+    (lit ? stage.ambient : stage.ambientAsStored).forEach((c, j) => {
         const band = j === 0 ? 1 : j < 4 ? 2 / 3 : 1 / 4;
         probe.sh.coefficients[j].fromArray(c).multiplyScalar(1 / band);
     });
@@ -108,7 +109,8 @@ async function main() {
     const startTime = Number(params.get('time') ?? 0);
     const yaw = Number(params.get('yaw') ?? 0);
 
-    const loader = registerFur(new GLTFLoader());
+    // The parts without fur drawn as fur render draws them, lit by the stage.
+    const loader = registerFur(new GLTFLoader(), { bareParts: true });
     const gltf = await loader.loadAsync('fur.glb');
     const furs = gltf.userData.furs ?? [];
     const lit = furs.some((f) => f.lit);
@@ -156,18 +158,10 @@ async function main() {
     scene.updateMatrixWorld(true);
 
     // The fur's bounds as fur render fits its clip planes to them: every
-    // mesh posed, grown by the fur's reach (the furred ones' own bounds,
-    // FurMesh.furBounds, as the core takes them).
+    // mesh of the file posed, grown by the fur's reach (FurMesh.furBounds).
     const bounds = new THREE.Box3();
-    let reach = 0;
-    for (const fur of furs) {
+    for (const fur of furs)
         bounds.union(fur.furBounds());
-        reach = Math.max(reach, maxFurReach(fur.preset) * (fur.preset.length?.scale ?? 1) * fur.furScale);
-    }
-    gltf.scene.traverse((object) => {
-        if (object.isMesh && !object.userData.furFallbackMaterial && !object.parent?.isFurMesh)
-            bounds.union(new THREE.Box3().setFromObject(object, true).expandByScalar(reach));
-    });
     const sphere = bounds.getBoundingSphere(new THREE.Sphere());
     // The built-in box (a shape's up in the extension, its node "box") keeps
     // the demo camera's planes, as fur render does.
@@ -206,12 +200,12 @@ async function main() {
     camera.updateProjectionMatrix();
 
     const warnings = [];
-    if (lit) {
+    if (lit || (gltf.userData.bareParts ?? []).length > 0) {
         const response = await fetch('stage.json');
         if (!response.ok)
             throw new Error(`stage.json: ${response.status} ${response.statusText}`);
         const stage = await response.json();
-        warnings.push(...addStage(stage, scene, camera));
+        warnings.push(...addStage(stage, scene, camera, lit));
         frame = new FurFrame(renderer, furs, {
             exposure: stage.exposure, toneMapping: stage.toneMapping, samples, background: kBackground,
         });

@@ -86,7 +86,7 @@ export class FurDeformation {
         }
     }
 
-    // The posed mesh's bounds (mesh space), as the core takes them for its
+    // The posed mesh's bounds (in the space modelMatrix takes to the world), as the core takes them for its
     // shell plan (DeformationBounds::at, core/src/mesh/pose.cpp): each
     // joint's box of the vertices it moves, transformed by it; the rest's
     // box; every box grown by the most the morphs can move a vertex,
@@ -139,13 +139,17 @@ export class FurDeformation {
             b.perJoint.forEach((box, j) => {
                 if (box.isEmpty())
                     return;
-                m.multiplyMatrices(mesh.bindMatrixInverse, mesh.skeleton.bones[j].matrixWorld)
-                    .multiply(mesh.skeleton.boneInverses[j])
-                    .multiply(mesh.bindMatrix);
+                m.multiplyMatrices(mesh.skeleton.bones[j].matrixWorld, mesh.skeleton.boneInverses[j]);
                 out.union(box.clone().expandByScalar(grow).applyMatrix4(m));
             });
         }
         return out;
+    }
+
+    // The mesh's model matrix for its fur: its world matrix, or for a
+    // skinned mesh none (the palette takes it to the world, glTF's rule).
+    modelMatrix() {
+        return this.skinned ? new THREE.Matrix4() : this.mesh.matrixWorld.clone();
     }
 
     // The defines of the variant.
@@ -154,9 +158,13 @@ export class FurDeformation {
     }
 
     // The pose now: the palette from the skeleton, the weights from the
-    // mesh's influences. Each joint's transform of the stored vertex is
-    // three.js's own, bindMatrixInverse x bone.matrixWorld x boneInverse x
-    // bindMatrix, taken to and from the fur's origin (the bounds' centre).
+    // mesh's influences. Each joint's transform takes the stored vertex to
+    // the world as glTF skins it (§3.7.3), joint world x inverse bind
+    // matrix, the skinned mesh's own node transform ignored (three.js
+    // applies it once, as its bindMatrix; fur render does not); taken to and
+    // from the fur's origin (the bounds' centre). The fur of a skinned mesh
+    // is drawn in the world: its model matrix holds no node transform
+    // (modelMatrix).
     update() {
         if (this.skinned) {
             const mesh = this.mesh;
@@ -167,9 +175,7 @@ export class FurDeformation {
             const m = new THREE.Matrix4();
             const normal = new THREE.Matrix3();
             skeleton.bones.forEach((bone, j) => {
-                m.multiplyMatrices(mesh.bindMatrixInverse, bone.matrixWorld)
-                    .multiply(skeleton.boneInverses[j])
-                    .multiply(mesh.bindMatrix);
+                m.multiplyMatrices(bone.matrixWorld, skeleton.boneInverses[j]);
                 m.premultiply(fromCentre).multiply(toCentre);
                 const e = m.elements; // column-major
                 for (let r = 0; r < 3; ++r)

@@ -10,7 +10,7 @@ import { assembleShader } from './assemble.js';
 import { finIndices } from './fins.js';
 import { FurDeformation } from './fur_deform.js';
 import { emptyStage, stageFromScene } from './fur_lights.js';
-import { planShells, worldFurBounds } from './shell_plan.js';
+import { maxFurReach, planShells } from './shell_plan.js';
 import {
     authoredShellColours, combsWithMap, groomOf, groomed, isLit, kMaxLights, materialUniforms, rampUniforms,
     shellFrame, unsupportedFeatures, variantDefines, windOf,
@@ -40,6 +40,28 @@ function furTexture(texture, mipmaps, srgb = false) {
     t.minFilter = mipmaps ? THREE.LinearMipmapLinearFilter : THREE.LinearFilter;
     t.generateMipmaps = mipmaps;
     t.flipY = false;
+    t.needsUpdate = true;
+    return t;
+}
+
+// What a bare part is drawn with: lit (the stage's lights), no fur.
+function kBarePreset(mipmaps) {
+    return { shading: { model: 'hair' }, shells: { layers: 1 }, wind: { waveScale: 0 }, textures: { mipmaps } };
+}
+
+// A material's colour for the bare pass: its base colour texture (a copy:
+// the material keeps its own), or its colour factor as one texel (glTF's
+// factors are linear already).
+function bareColour(material) {
+    if (material?.map) {
+        const t = material.map.clone();
+        t.needsUpdate = true;
+        return t;
+    }
+    const c = material?.color ?? new THREE.Color(1, 1, 1);
+    // Half float: filterable everywhere (a float texture is not, without an extension).
+    const texel = [c.r, c.g, c.b, material?.opacity ?? 1].map((v) => THREE.DataUtils.toHalfFloat(v));
+    const t = new THREE.DataTexture(new Uint16Array(texel), 1, 1, THREE.RGBAFormat, THREE.HalfFloatType);
     t.needsUpdate = true;
     return t;
 }
@@ -104,10 +126,21 @@ function uniformsFor(preset, furScale, textures) {
 // mesh's own space). `fur` is the extension object ({preset, furScale}),
 // `textures` the slots' THREE.Textures by slot name.
 export class FurMesh extends THREE.Group {
-    constructor(mesh, fur, textures = {}, { where = 'fur' } = {}) {
+    // `bare` ({ linear, mipmaps }): instead of fur, a part without it drawn
+    // as the core draws one (its material's colour, Lambert and the ambient
+    // under the scene's lights; docs/shading.md, "The base mesh"): in a
+    // frame lit in linear light (a lit preset's) its colour texture decoded
+    // from sRGB, else its values as stored; `fur` then only gives the up.
+    constructor(mesh, fur, textures = {}, { where = 'fur', bare = null } = {}) {
         super();
-        this.name = `${mesh.name || 'mesh'} fur`;
+        this.name = `${mesh.name || 'mesh'} ${bare ? 'bare' : 'fur'}`;
         this.isFurMesh = true;
+        this.bare = bare;
+        this.companions = []; // the file's other meshes (furBounds)
+        if (bare) {
+            fur = { preset: kBarePreset(bare.mipmaps), furScale: 1, up: fur?.up };
+            textures = { diffuse: bareColour(mesh.material) };
+        }
         const preset = fur.preset;
         const refused = unsupportedFeatures(preset);
         if (combsWithMap(preset) && !mesh.geometry.getAttribute('tangent'))
@@ -126,8 +159,10 @@ export class FurMesh extends THREE.Group {
 
         const mipmaps = !!preset.textures?.mipmaps;
         const diffuseSlot = preset.textures?.diffuse ?? {};
+        const decode = bare ? bare.linear && !textures.diffuse?.isDataTexture
+            : this.lit && diffuseSlot.colourSpace !== 'linear';
         const tex = {
-            diffuse: furTexture(textures.diffuse, mipmaps, this.lit && diffuseSlot.colourSpace !== 'linear'),
+            diffuse: furTexture(textures.diffuse, mipmaps, decode),
             alpha: furTexture(textures.alpha, mipmaps),
             direction: furTexture(textures.direction, mipmaps),
         };
@@ -198,7 +233,8 @@ export class FurMesh extends THREE.Group {
             shellGeometry.setAttribute(name, attribute);
         shellGeometry.setIndex(geometry.getIndex());
         shellGeometry.instanceCount = this.frame.drawn; // (setTime sets it per frame)
-        const shells = new THREE.Mesh(shellGeometry, material(this.shellEntry(), defines.shells, true));
+        // (A bare part has no shell pass: its shells are made but never drawn.)
+        const shells = new THREE.Mesh(shellGeometry, material(this.shellEntry(), defines.shells ?? [], true));
         // Shell groups' colours: authored shell j's ramp colour, a uniform block.
         const colours = authoredShellColours(preset);
         const group = new THREE.UniformsGroup();
@@ -234,8 +270,11 @@ export class FurMesh extends THREE.Group {
             fins = new THREE.Mesh(finGeometry, material('fins.vert', defines.fins, true, false));
             fins.name = 'fur fins';
         }
-        this.passes = [[base, () => 'base.vert', 'base'], ...(fins ? [[fins, () => 'fins.vert', 'fins']] : []),
-            [shells, () => this.shellEntry(), 'shells']];
+        this.passes = bare ? [[base, () => 'base.vert', 'base']]
+            : [[base, () => 'base.vert', 'base'], ...(fins ? [[fins, () => 'fins.vert', 'fins']] : []),
+                [shells, () => this.shellEntry(), 'shells']];
+        if (bare)
+            this.uniforms.uOcclusion.value = 0; // the root's occlusion is the fur's, not a bare part's
         this.passes.forEach(([m], i) => {
             m.frustumCulled = false;
             m.onBeforeRender = (renderer, scene, camera) => this.beforeRender(m, renderer, scene, camera);
@@ -278,6 +317,8 @@ export class FurMesh extends THREE.Group {
     variant() {
         const defines = variantDefines(this.preset, this.frame, this.lights);
         const pose = this.deformation.defines();
+        if (this.bare)
+            return { base: [...defines.base, 'FUR_BARE', 'FUR_MESH_COLOUR', ...pose], shells: null, fins: null };
         for (const pass of ['base', 'shells', 'fins'])
             if (defines[pass])
                 defines[pass].push(...pose);
@@ -301,7 +342,7 @@ export class FurMesh extends THREE.Group {
     // their count.
     beforeRender(object, renderer, scene, camera) {
         const model = new THREE.Matrix4()
-            .multiplyMatrices(object.matrixWorld, new THREE.Matrix4().makeTranslation(this.centre))
+            .multiplyMatrices(this.deformation.modelMatrix(), new THREE.Matrix4().makeTranslation(this.centre))
             .multiply(new THREE.Matrix4().makeScale(this.furScale, this.furScale, this.furScale));
         const u = this.uniforms;
         u.uModelViewProjection.value
@@ -348,8 +389,8 @@ export class FurMesh extends THREE.Group {
         camera.updateMatrixWorld();
         this.mesh.updateWorldMatrix(true, false);
         const plan = planShells(this.preset, {
-            camera, meshBounds: this.deformation.posedBounds(), model: this.mesh.matrixWorld,
-            furScale: this.furScale, viewportHeight,
+            camera, worldBounds: this.furBounds(), model: this.deformation.modelMatrix(), furScale: this.furScale,
+            viewportHeight,
         });
         const drawn = plan.added ? plan.drawn : undefined;
         if (drawn !== this.drawnShells) {
@@ -360,11 +401,25 @@ export class FurMesh extends THREE.Group {
         return plan;
     }
 
-    // The fur's bounds in the world now (the posed mesh grown by the fur's
-    // reach), as the core plans its shells and fits a camera's clip planes.
-    furBounds() {
+    // The posed mesh's bounds in the world now (conservative, as the core's).
+    posedWorldBounds() {
         this.mesh.updateWorldMatrix(true, false);
-        return worldFurBounds(this.preset, this.deformation.posedBounds(), this.mesh.matrixWorld, this.furScale);
+        return this.deformation.posedBounds().applyMatrix4(this.deformation.modelMatrix());
+    }
+
+    // The fur's bounds in the world now, as the core plans its shells and
+    // fits a camera's clip planes to them: the whole file's meshes posed
+    // (this one and its `companions`, the plugin's: the file's other
+    // meshes, bare ones among them) grown by the fur's reach.
+    furBounds() {
+        const box = this.posedWorldBounds();
+        for (const other of this.companions) {
+            if (other.isFurMesh)
+                box.union(other.posedWorldBounds());
+            else
+                box.union(new THREE.Box3().setFromObject(other, true));
+        }
+        return box.expandByScalar(maxFurReach(this.preset) * (this.preset.length?.scale ?? 1) * this.furScale);
     }
 
     // The programs for the variant now (the lights' count, the opacity

@@ -9,10 +9,16 @@ import { FurMesh } from './fur_mesh.js';
 import { kExtensionName } from './fur_model.js';
 
 export class FurGLTFPlugin {
-    constructor(parser, { onUnsupported = null } = {}) {
+    // `bareParts`: the meshes without fur drawn as the core draws them
+    // (their colour, Lambert and the ambient under the scene's lights,
+    // FurMesh's `bare`) instead of by their own three.js materials; `linear`
+    // says whether the frame is lit in linear light (a lit preset's, through
+    // FurFrame), as it must be known before the textures are set up.
+    constructor(parser, { onUnsupported = null, bareParts = false } = {}) {
         this.parser = parser;
         this.name = kExtensionName;
         this.onUnsupported = onUnsupported;
+        this.bareParts = bareParts;
     }
 
     async afterRoot(result) {
@@ -57,6 +63,29 @@ export class FurGLTFPlugin {
             furs.push(furMesh);
         }
         result.userData.furs = furs;
+        result.userData.bareParts = [];
+        if (this.bareParts && furs.length > 0) {
+            // The frame is linear where any fur is lit; the fur's up and mipmaps are the first's.
+            const linear = furs.some((f) => f.lit);
+            const first = furs[0];
+            for (const mesh of meshes) {
+                if (mesh.userData.furFallbackMaterial)
+                    continue;
+                const bare = new FurMesh(mesh, { up: first.up.toArray() }, {}, {
+                    where: `mesh "${mesh.name}"`, bare: { linear, mipmaps: !!first.preset.textures?.mipmaps },
+                });
+                mesh.userData.bareMaterial = mesh.material;
+                mesh.material = mesh.material.clone();
+                mesh.material.visible = false;
+                mesh.add(bare);
+                result.userData.bareParts.push(bare);
+            }
+        }
+        // Each fur plans its shells over the whole file's bounds, as the core does.
+        const drawn = new Set([...furs, ...result.userData.bareParts].map((f) => f.mesh));
+        const others = meshes.filter((m) => !drawn.has(m));
+        for (const fur of furs)
+            fur.companions = [...furs, ...result.userData.bareParts].filter((f) => f !== fur).concat(others);
     }
 }
 

@@ -60,22 +60,14 @@ export function closeUpShellCount(preset, pixels) {
     return Math.min(Math.ceil(pixels / perShell), cap);
 }
 
-// The fur's bounds in the world (furBounds, transformed): the posed mesh's
-// `meshBounds` (mesh space) grown by the fur's reach, `furScale` mesh units
-// per preset unit, under `model` (the mesh's world matrix).
-export function worldFurBounds(preset, meshBounds, model, furScale) {
-    return meshBounds.clone()
-        .expandByScalar(maxFurReach(preset) * (preset.length?.scale ?? 1) * furScale)
-        .applyMatrix4(model);
-}
-
-// The frame's shells for a mesh whose posed bounds are `meshBounds` (mesh
-// space) under `model` (its world matrix), at `furScale` mesh units per
-// preset unit: { drawn, added, pixels } (planShells, the LOD rule aside:
-// the runtime refuses /lod/enabled).
-export function planShells(preset, { camera, meshBounds, model, furScale, viewportHeight }) {
+// The frame's shells for fur whose bounds in the world are `worldBounds`
+// (the posed mesh grown by the fur's reach: FurMesh.furBounds) under
+// `model` (the fur's model matrix: only its scale counts, for the fur's
+// length), at `furScale` mesh units per preset unit: { drawn, added,
+// pixels } (planShells, the LOD rule aside: the runtime refuses /lod/enabled).
+export function planShells(preset, { camera, worldBounds, model, furScale, viewportHeight }) {
     const authored = authoredOf(preset);
-    const world = worldFurBounds(preset, meshBounds, model, furScale);
+    const world = worldBounds;
     // The fur's length in world units: the model may scale.
     const e = model.elements;
     const scale = Math.max(Math.hypot(e[0], e[1], e[2]), Math.hypot(e[4], e[5], e[6]), Math.hypot(e[8], e[9], e[10]));

@@ -26,7 +26,8 @@ struct WebStage {
 // back towards the eye: a three.js camera's), for a world light in the
 // scene's; its colour as the stage holds it (sRGB-encoded) and its
 // intensity; the ambient as the nine SH coefficients a lit frame uses
-// (linear light, the scene's axes: Ambient::irradiance); the exposure and
+// (linear light, the scene's axes: Ambient::irradiance) and those an unlit
+// preset's bare parts are lit by (the colours as stored); the exposure and
 // the tone curve.
 WebStage webStageJson(const Stage& stage, const glm::dvec3& up);
 
