@@ -6,6 +6,7 @@
 
 #include "cli_run.hpp"
 
+#include <furtest/gltf_writer.hpp>
 #include <furtest/test_meshes.hpp>
 #include <furtest/test_support.hpp>
 
@@ -300,6 +301,108 @@ TEST(WebPreview, FewerShellsThanAuthoredDrawAsTheCoreGroupsThem)
                   << "/255\n";
         EXPECT_GT(m.pixels, 200u * 150u / 10u);
         EXPECT_GE(m.psnr, id == "leopard" ? kUnlitFloorDb : kLitFloorDb);
+    }
+}
+
+// A 2 x 2 plane in y = 0, 17 x 17 vertices, normal +Y, UVs across it,
+// _FURLENGTH 0.25 + 1.5 u: short fur at one side, long at the other.
+std::string writeLengthPlane(const std::string& path)
+{
+    furtest::Gltf g;
+    std::vector<float> positions, normals, uvs, lengths;
+    std::vector<std::uint16_t> indices;
+    const int n = 17;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const float u = float(i) / float(n - 1), v = float(j) / float(n - 1);
+            positions.insert(positions.end(), {2.0f * u - 1.0f, 0.0f, 2.0f * v - 1.0f});
+            normals.insert(normals.end(), {0.0f, 1.0f, 0.0f});
+            uvs.insert(uvs.end(), {u, v});
+            lengths.push_back(0.25f + 1.5f * u);
+        }
+    for (int j = 0; j + 1 < n; ++j)
+        for (int i = 0; i + 1 < n; ++i) {
+            const auto a = std::uint16_t(j * n + i), b = std::uint16_t(a + 1), c = std::uint16_t(a + n),
+                       d = std::uint16_t(a + n + 1);
+            indices.insert(indices.end(), {a, c, b, b, c, d}); // counter-clockwise seen from +Y
+        }
+    nlohmann::json p = {{"attributes",
+                         {{"POSITION", g.floats(positions, "VEC3", 3)},
+                          {"NORMAL", g.floats(normals, "VEC3", 3)},
+                          {"TEXCOORD_0", g.floats(uvs, "VEC2", 2)},
+                          {"_FURLENGTH", g.floats(lengths, "SCALAR", 1)}}},
+                        {"indices", g.indices(indices, furtest::kUShort)}};
+    g.meshNode(p);
+    return g.write(path, furtest::Storage::Glb);
+}
+
+TEST(WebPreview, PerPlaceLengthDrawsAsFurRenderDrawsIt)
+{
+    if (!browserTests())
+        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
+    furtest::TempDir dir;
+    const KeptOnRequest kept(dir);
+    writeLengthPlane(dir.file("plane.glb"));
+    // A length map: a ramp across u in its alpha (read by the channel the
+    // slot names), 8-bit exact.
+    fur::Image ramp(64, 64, 4);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            float* p = &ramp.pixels[std::size_t(y * 64 + x) * 4];
+            p[0] = p[1] = p[2] = 1.0f;
+            p[3] = float(std::round((0.2 + 0.8 * (x + 0.5) / 64.0) * 255.0) / 255.0);
+        }
+    fur::writePng(ramp, dir.file("ramp.png"));
+    struct Case {
+        std::string name, mesh, variant;
+    };
+    std::vector<Case> cases;
+    for (const char* id : {"leopard", "silky-fur"}) {
+        fur::Preset p = *fur::findBuiltinPreset(id);
+        p.length.source = fur::LengthSource::Vertex;
+        fur::savePresetFile(p, dir.file(std::string(id) + "-vertex.json"));
+        cases.push_back({std::string(id) + "-vertex", "plane.glb", "+vertex-length"});
+        p.length.source = fur::LengthSource::Texture;
+        p.textures.length = fur::TextureSlot::fromFile("ramp.png");
+        p.textures.length.channel = fur::MaskChannel::Alpha;
+        fur::savePresetFile(p, dir.file(std::string(id) + "-map.json"));
+        cases.push_back({std::string(id) + "-map", "box", "+length-map"});
+        // Once over the mesh's UVs while the rest tiles three times.
+        p.length.mapSpace = fur::LengthMapSpace::Mesh;
+        p.textures.uvScale = {3.0, 3.0};
+        fur::savePresetFile(p, dir.file(std::string(id) + "-mesh-map.json"));
+        cases.push_back({std::string(id) + "-mesh-map", "box", "+length-map(mesh-uv)"});
+    }
+    const std::string view = "eye=2.2,2.6,2.2&target=0,0,0&size=200x150&paused=1&time=1.3";
+    std::vector<std::string> pages;
+    for (const Case& c : cases) {
+        const CliRun e =
+            runFur("export " + c.name + ".json --mesh " + c.mesh + " --web " + c.name + " --shadows off",
+                   dir.path());
+        ASSERT_EQ(e.exitCode, 0) << e.output;
+        pages.push_back(c.name + "=" + c.name + "/index.html?" +
+                        (c.mesh == "box" ? std::string("camera=demo&time=1.3&size=200x150&paused=1") : view));
+    }
+    const CliRun browser = framesOf(dir.path(), pages);
+    std::cout << browser.output;
+    ASSERT_EQ(browser.exitCode, 0) << browser.output;
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        const std::string flags = c.mesh == "box"
+                                      ? " --camera demo --time 1.3 --size 200x150"
+                                      : " --eye 2.2,2.6,2.2 --target 0,0,0 --time 1.3 --size 200x150";
+        const CliRun ref = runFur("render --preset " + c.name + ".json --mesh " + c.mesh + flags +
+                                      " --shadows off --stats --out frames/" + c.name + "-fur.png",
+                                  dir.path());
+        ASSERT_EQ(ref.exitCode, 0) << ref.output;
+        EXPECT_THAT(ref.output, HasSubstr(c.variant)); // the variant drawn
+        const Measured m =
+            furPixels(dir.file("frames/" + c.name + "-fur.png"), dir.file("frames/" + c.name + ".png"));
+        const bool lit = c.name.rfind("silky-fur", 0) == 0;
+        std::cout << c.name << (lit ? " (lit)" : "") << ": fur pixels " << m.pixels << ", " << m.psnr
+                  << " dB, p99.9 " << m.p999 << "/255\n";
+        EXPECT_GT(m.pixels, 200u * 150u / 10u);
+        EXPECT_GE(m.psnr, lit ? kLitFloorDb : kUnlitFloorDb);
     }
 }
 

@@ -11,6 +11,7 @@ import { finIndices } from './fins.js';
 import { FurDeformation } from './fur_deform.js';
 import { emptyStage, stageFromScene } from './fur_lights.js';
 import { maxFurReach, planShells } from './shell_plan.js';
+import { maskTexture } from './slot_channels.js';
 import {
     authoredShellColours, combsWithMap, groomOf, groomed, isLit, kMaxLights, materialUniforms, rampUniforms,
     shellFrame, unsupportedFeatures, variantDefines, windOf,
@@ -107,6 +108,7 @@ function uniformsFor(preset, furScale, textures) {
         uDiffuse: { value: textures.diffuse ?? kWhite },
         uAlphaMap: { value: textures.alpha ?? kWhite },
         uDirectionMap: { value: textures.direction ?? kWhite },
+        uLengthMap: { value: textures.length ?? kWhite },
         uGravity: { value: new THREE.Vector3(0, 0, -1) },
         uViewportHalf: { value: new THREE.Vector2(1, 1) },
         // The lit model's frame (set each frame from the scene's lights).
@@ -161,11 +163,19 @@ export class FurMesh extends THREE.Group {
         const diffuseSlot = preset.textures?.diffuse ?? {};
         const decode = bare ? bare.linear && !textures.diffuse?.isDataTexture
             : this.lit && diffuseSlot.colourSpace !== 'linear';
+        // The masks' channels as the core reads them (slot_channels.js); the
+        // length map's largest value bounds the fur (its reach, the plan).
+        const slots = preset.textures ?? {};
+        const length = preset.length ?? {};
+        const lengthMap = length.source === 'texture' && textures.length
+            ? maskTexture(textures.length, slots.length?.channel) : null;
         const tex = {
             diffuse: furTexture(textures.diffuse, mipmaps, decode),
-            alpha: furTexture(textures.alpha, mipmaps),
+            alpha: furTexture(textures.alpha && maskTexture(textures.alpha, slots.alpha?.channel).texture, mipmaps),
             direction: furTexture(textures.direction, mipmaps),
+            length: lengthMap ? furTexture(lengthMap.texture, mipmaps) : null,
         };
+        this.maxLength = lengthMap ? lengthMap.max : 1;
         // The mesh's up (a built-in shape's +Z from the extension, glTF's
         // +Y): gravity's default is its reverse.
         this.up = new THREE.Vector3(...(fur.up ?? [0, 1, 0])).normalize();
@@ -187,6 +197,17 @@ export class FurMesh extends THREE.Group {
         geometry.setAttribute('aNormal', source.getAttribute('normal'));
         geometry.setAttribute('aUv', source.getAttribute('uv') ??
             new THREE.BufferAttribute(new Float32Array(position.count * 2), 2));
+        // Per-vertex length: _FURLENGTH, else COLOR_0's red (the core's
+        // importer's choice), never below 0.
+        const factors = source.getAttribute('_furlength') ?? source.getAttribute('color');
+        this.lengthVertex = length.source === 'vertex' && !!factors;
+        if (this.lengthVertex) {
+            const values = new Float32Array(position.count);
+            for (let i = 0; i < position.count; ++i)
+                values[i] = Math.max(factors.getX(i), 0);
+            geometry.setAttribute('aLength', new THREE.BufferAttribute(values, 1));
+            this.maxLength = values.reduce((a, b) => Math.max(a, b), 0);
+        }
         if (groomed(preset))
             // Gravity alone needs no tangent: where none is, the shader's own fallback.
             geometry.setAttribute('aTangent', source.getAttribute('tangent') ??
@@ -315,7 +336,7 @@ export class FurMesh extends THREE.Group {
     // Each pass's #defines: the preset's variant for the lights now, posed
     // where the mesh is.
     variant() {
-        const defines = variantDefines(this.preset, this.frame, this.lights);
+        const defines = variantDefines(this.preset, this.frame, this.lights, { lengthVertex: this.lengthVertex });
         const pose = this.deformation.defines();
         if (this.bare)
             return { base: [...defines.base, 'FUR_BARE', 'FUR_MESH_COLOUR', ...pose], shells: null, fins: null };
@@ -390,7 +411,7 @@ export class FurMesh extends THREE.Group {
         this.mesh.updateWorldMatrix(true, false);
         const plan = planShells(this.preset, {
             camera, worldBounds: this.furBounds(), model: this.deformation.modelMatrix(), furScale: this.furScale,
-            viewportHeight,
+            viewportHeight, maxLength: this.maxLength,
         });
         const drawn = plan.added ? plan.drawn : undefined;
         if (drawn !== this.drawnShells) {
@@ -419,7 +440,8 @@ export class FurMesh extends THREE.Group {
             else
                 box.union(new THREE.Box3().setFromObject(other, true));
         }
-        return box.expandByScalar(maxFurReach(this.preset) * (this.preset.length?.scale ?? 1) * this.furScale);
+        return box.expandByScalar(maxFurReach(this.preset) * (this.preset.length?.scale ?? 1) * this.maxLength *
+                                  this.furScale);
     }
 
     // The programs for the variant now (the lights' count, the opacity

@@ -74,9 +74,6 @@ export function unsupportedFeatures(preset) {
     for (const slot of ['diffuse', 'alpha', 'length', 'direction'])
         if (textures[slot] && textures[slot].generator !== undefined)
             out.push(`/textures/${slot}: a generator (fur export --gltf bakes them)`);
-    const length = preset.length ?? {};
-    if ((length.source ?? 'none') !== 'none')
-        out.push(`/length/source "${length.source}": per-place fur length`);
     if (preset.lod?.enabled)
         out.push('/lod/enabled: the adaptive shell count');
     return out;
@@ -270,7 +267,8 @@ export function finsOf(preset) {
 // fins, the fin pass (the core's shellFeatures, baseFeatures and FinPass,
 // core/src/render/passes/; fins null without), for `lights` directional
 // lights on a lit preset (at most 4).
-export function variantDefines(preset, frame, lights = 0) {
+// `lengthVertex`: the mesh has length factors (_FURLENGTH or COLOR_0).
+export function variantDefines(preset, frame, lights = 0, { lengthVertex = false } = {}) {
     const shells = ['FUR_SHELLS'];
     const base = [];
     if (frame.wind)
@@ -286,6 +284,16 @@ export function variantDefines(preset, frame, lights = 0) {
         shells.push('FUR_STRAND_SHAPE');
     if (groomed(preset))
         shells.push('FUR_GROOM');
+    // Per-place length: the mesh's factors, or the length map (tiled, or
+    // once over the mesh's UVs).
+    const length = preset.length ?? {};
+    if (length.source === 'vertex' && lengthVertex)
+        shells.push('FUR_LENGTH_VERTEX');
+    if (length.source === 'texture' && preset.textures?.length) {
+        shells.push('FUR_LENGTH_TEXTURE');
+        if (length.mapSpace === 'mesh')
+            shells.push('FUR_LENGTH_MESH_UV');
+    }
     if (isLit(preset)) {
         const n = Math.min(Math.max(lights, 0), kMaxLights);
         for (const list of [shells, base])

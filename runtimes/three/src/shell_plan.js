@@ -65,13 +65,15 @@ export function closeUpShellCount(preset, pixels) {
 // `model` (the fur's model matrix: only its scale counts, for the fur's
 // length), at `furScale` mesh units per preset unit: { drawn, added,
 // pixels } (planShells, the LOD rule aside: the runtime refuses /lod/enabled).
-export function planShells(preset, { camera, worldBounds, model, furScale, viewportHeight }) {
+// `maxLength` the largest length factor in use (the mesh's or the map's).
+export function planShells(preset, { camera, worldBounds, model, furScale, viewportHeight, maxLength = 1 }) {
     const authored = authoredOf(preset);
     const world = worldBounds;
     // The fur's length in world units: the model may scale.
     const e = model.elements;
     const scale = Math.max(Math.hypot(e[0], e[1], e[2]), Math.hypot(e[4], e[5], e[6]), Math.hypot(e[8], e[9], e[10]));
-    const furLength = (preset.shells?.thickness ?? 0.15) * authored * (preset.length?.scale ?? 1) * furScale * scale;
+    const furLength = (preset.shells?.thickness ?? 0.15) * authored * (preset.length?.scale ?? 1) * maxLength *
+        furScale * scale;
     const pixels = furDepthPixels(camera, world, furLength, viewportHeight);
     const count = preset.shells?.count ?? 0;
     const drawn = count > 0 ? Math.min(Math.max(count, 1), kMaxLayers) : closeUpShellCount(preset, pixels);

@@ -13,6 +13,7 @@ import * as THREE from 'three';
 import { finIndices, meshEdges } from '../src/fins.js';
 import { stageFromScene } from '../src/fur_lights.js';
 import { closeUpShellCount, furDepthPixels } from '../src/shell_plan.js';
+import { channelValues } from '../src/slot_channels.js';
 import {
     authoredShellColours, gustFactor, materialUniforms, rampUniforms, sampleRamp, shellFrame, unsupportedFeatures,
     variantDefines, wrappedPhase,
@@ -315,4 +316,30 @@ test('shell groups: their variant, their colours, their window span', () => {
     assert.equal(vert.split('\nvoid main()').length - 1, 1);
     // The shell colours stay a uniform block (floats only).
     assert.ok(frag.includes('layout(std140) uniform ShellColours {'));
+});
+
+test('a mask slot\'s channel is read as the core reads it', () => {
+    // Two texels, RGBA: (200, 100, 50, 255) and (10, 20, 30, 128).
+    const rgba = new Uint8Array([200, 100, 50, 255, 10, 20, 30, 128]);
+    assert.deepEqual(Array.from(channelValues(rgba, 'green').values), [100, 20]);
+    assert.deepEqual(Array.from(channelValues(rgba, 'alpha').values), [255, 128]);
+    // Rec. 709: 0.2126 r + 0.7152 g + 0.0722 b, rounded to a byte.
+    assert.deepEqual(Array.from(channelValues(rgba, 'luminance').values), [Math.round(42.52 + 71.52 + 3.61),
+        Math.round(2.126 + 14.304 + 2.166)]);
+    // auto: the alpha where it is not constant 1, else the red.
+    assert.equal(channelValues(rgba, 'auto').chosen, 'alpha');
+    assert.equal(channelValues(new Uint8Array([7, 8, 9, 255]), 'auto').chosen, 'red');
+    assert.equal(channelValues(rgba, 'red').max, 200 / 255);
+});
+
+test('per-place length: the mesh\'s factors or the map, each a variant', () => {
+    const frame = { wind: false, opacityCorrected: false };
+    const vertex = { ...leopard, length: { source: 'vertex' } };
+    assert.ok(variantDefines(vertex, frame, 0, { lengthVertex: true }).shells.includes('FUR_LENGTH_VERTEX'));
+    // A mesh without factors: the preset's length unscaled, as the core.
+    assert.ok(!variantDefines(vertex, frame, 0).shells.includes('FUR_LENGTH_VERTEX'));
+    const map = { ...leopard, length: { source: 'texture', mapSpace: 'mesh' },
+        textures: { ...leopard.textures, length: { texture: { index: 3 } } } };
+    const d = variantDefines(map, frame).shells;
+    assert.ok(d.includes('FUR_LENGTH_TEXTURE') && d.includes('FUR_LENGTH_MESH_UV'));
 });
