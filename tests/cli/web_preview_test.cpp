@@ -305,8 +305,9 @@ TEST(WebPreview, FewerShellsThanAuthoredDrawAsTheCoreGroupsThem)
 }
 
 // A 2 x 2 plane in y = 0, 17 x 17 vertices, normal +Y, UVs across it,
-// _FURLENGTH 0.25 + 1.5 u: short fur at one side, long at the other.
-std::string writeLengthPlane(const std::string& path)
+// _FURLENGTH 0.25 + 1.5 u: short fur at one side, long at the other; its
+// node's transform `node` (glTF's keys).
+std::string writeLengthPlane(const std::string& path, const nlohmann::json& node = nlohmann::json::object())
 {
     furtest::Gltf g;
     std::vector<float> positions, normals, uvs, lengths;
@@ -332,7 +333,7 @@ std::string writeLengthPlane(const std::string& path)
                           {"TEXCOORD_0", g.floats(uvs, "VEC2", 2)},
                           {"_FURLENGTH", g.floats(lengths, "SCALAR", 1)}}},
                         {"indices", g.indices(indices, furtest::kUShort)}};
-    g.meshNode(p);
+    g.meshNode(p, node);
     return g.write(path, furtest::Storage::Glb);
 }
 
@@ -403,6 +404,47 @@ TEST(WebPreview, PerPlaceLengthDrawsAsFurRenderDrawsIt)
                   << " dB, p99.9 " << m.p999 << "/255\n";
         EXPECT_GT(m.pixels, 200u * 150u / 10u);
         EXPECT_GE(m.psnr, lit ? kLitFloorDb : kUnlitFloorDb);
+    }
+}
+
+TEST(WebPreview, ANodeThatTurnsScalesOrMirrorsItsMeshSwaysAsFurRenderSwaysIt)
+{
+    if (!browserTests())
+        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
+    furtest::TempDir dir;
+    const KeptOnRequest kept(dir);
+    // The core bakes a static node's transform into its vertices and sways
+    // the fur there; the runtime does the same (placement.js).
+    const double s = std::sin(0.35), c = std::cos(0.35); // 40 degrees about +X, as a quaternion
+    writeLengthPlane(
+        dir.file("turned.glb"),
+        {{"rotation", {s, 0.0, 0.0, c}}, {"scale", {1.5, 0.8, 1.2}}, {"translation", {0.3, -0.2, 0.1}}});
+    writeLengthPlane(dir.file("mirrored.glb"), {{"scale", {-1.0, 1.0, 1.0}}});
+    std::vector<std::string> pages;
+    const std::string view = "eye=2.2,2.6,2.2&target=0,0,0&size=200x150&paused=1&time=1.3";
+    for (const char* mesh : {"turned", "mirrored"}) {
+        const CliRun e =
+            runFur("export leopard --mesh " + std::string(mesh) + ".glb --web " + mesh, dir.path());
+        ASSERT_EQ(e.exitCode, 0) << e.output;
+        pages.push_back(std::string(mesh) + "=" + mesh + "/index.html?" + view);
+    }
+    const CliRun browser = framesOf(dir.path(), pages);
+    std::cout << browser.output;
+    ASSERT_EQ(browser.exitCode, 0) << browser.output;
+    for (const char* mesh : {"turned", "mirrored"}) {
+        SCOPED_TRACE(mesh);
+        const CliRun ref =
+            runFur("render --preset leopard --mesh " + std::string(mesh) +
+                       ".glb --eye 2.2,2.6,2.2 --target 0,0,0 --time 1.3 --size 200x150 --out frames/" +
+                       mesh + "-fur.png",
+                   dir.path());
+        ASSERT_EQ(ref.exitCode, 0) << ref.output;
+        const Measured m = furPixels(dir.file(std::string("frames/") + mesh + "-fur.png"),
+                                     dir.file(std::string("frames/") + mesh + ".png"));
+        std::cout << mesh << ": fur pixels " << m.pixels << ", " << m.psnr << " dB, p99.9 " << m.p999
+                  << "/255\n";
+        EXPECT_GT(m.pixels, 200u * 150u / 10u);
+        EXPECT_GE(m.psnr, kUnlitFloorDb);
     }
 }
 

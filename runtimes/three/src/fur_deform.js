@@ -33,10 +33,18 @@ function unsignedAttribute(values, size) {
 
 export class FurDeformation {
     // `mesh` the three.js mesh, `centre` where the fur's positions are
-    // stored from (its bounds' centre, mesh space).
-    constructor(mesh, centre) {
+    // stored from; `positions` its vertices as the core stores them and
+    // `placement` how (placement.js), `loadWorldInverse` the inverse of a
+    // baked node's world at load, `bake` ({ linear, normalMatrix }) its
+    // morph deltas' transforms where baked.
+    constructor(mesh, centre, { positions = null, placement = 'rigid', loadWorldInverse = null, bake = null } = {}) {
         this.mesh = mesh;
         this.centre = centre.clone();
+        this.placement = placement;
+        this.loadWorldInverse = loadWorldInverse ?? new THREE.Matrix4();
+        const stored = mesh.geometry.getAttribute('position');
+        this.positions = positions ?? new Float32Array(Array.from({ length: stored.count * 3 },
+            (_, i) => stored.getComponent(Math.floor(i / 3), i % 3)));
         const geometry = mesh.geometry;
         const count = geometry.getAttribute('position').count;
         this.skinned = !!mesh.isSkinnedMesh && !!geometry.getAttribute('skinIndex');
@@ -72,9 +80,16 @@ export class FurDeformation {
             for (let v = 0; v < count; ++v)
                 for (let k = 0; k < n; ++k) {
                     const at = ((v * n + k) * 2) * 4;
-                    d.set([targets[k].getX(v), targets[k].getY(v), targets[k].getZ(v), 0], at);
-                    if (normals[k])
-                        d.set([normals[k].getX(v), normals[k].getY(v), normals[k].getZ(v), 0], at + 4);
+                    const dp = new THREE.Vector3().fromBufferAttribute(targets[k], v);
+                    if (bake)
+                        dp.applyMatrix3(bake.linear);
+                    d.set([dp.x, dp.y, dp.z, 0], at);
+                    if (normals[k]) {
+                        const dn = new THREE.Vector3().fromBufferAttribute(normals[k], v);
+                        if (bake)
+                            dn.applyMatrix3(bake.normalMatrix);
+                        d.set([dn.x, dn.y, dn.z, 0], at + 4);
+                    }
                 }
             const runs = new Uint32Array(count * 3);
             for (let v = 0; v < count; ++v)
@@ -94,16 +109,17 @@ export class FurDeformation {
     posedBounds() {
         if (!this.bounds) {
             const geometry = this.mesh.geometry;
-            const position = geometry.getAttribute('position');
+            const positions = this.positions;
+            const count = positions.length / 3;
             const p = new THREE.Vector3();
-            this.bounds = { stored: new THREE.Box3().setFromBufferAttribute(position), unskinned: new THREE.Box3(),
+            this.bounds = { stored: new THREE.Box3().setFromArray(positions), unskinned: new THREE.Box3(),
                 perJoint: [], maxDelta: [] };
             const b = this.bounds;
             if (this.skinned) {
                 b.perJoint = this.mesh.skeleton.bones.map(() => new THREE.Box3());
                 const joints = this.attributes.aJoints0.array, weights = this.attributes.aWeights0.array;
-                for (let v = 0; v < position.count; ++v) {
-                    p.fromBufferAttribute(position, v);
+                for (let v = 0; v < count; ++v) {
+                    p.fromArray(positions, v * 3);
                     let influenced = false;
                     for (let k = 0; k < 4; ++k)
                         if (weights[v * 4 + k] > 0 && b.perJoint[joints[v * 4 + k]]) {
@@ -116,13 +132,17 @@ export class FurDeformation {
             } else {
                 b.unskinned.copy(b.stored);
             }
-            if (this.morphed)
-                b.maxDelta = (geometry.morphAttributes.position ?? []).map((target) => {
+            if (this.morphed) {
+                // The deltas as stored (the shaders' texture holds them baked).
+                const d = this.deltas.image.data;
+                const n = geometry.morphAttributes.position.length;
+                b.maxDelta = Array.from({ length: n }, (_, k) => {
                     let most = 0;
-                    for (let v = 0; v < target.count; ++v)
-                        most = Math.max(most, p.fromBufferAttribute(target, v).length());
+                    for (let v = 0; v < count; ++v)
+                        most = Math.max(most, Math.hypot(...d.subarray(((v * n + k) * 2) * 4, ((v * n + k) * 2) * 4 + 3)));
                     return most;
                 });
+            }
         }
         const b = this.bounds;
         if (!this.skinned && !this.morphed)
@@ -146,10 +166,14 @@ export class FurDeformation {
         return out;
     }
 
-    // The mesh's model matrix for its fur: its world matrix, or for a
-    // skinned mesh none (the palette takes it to the world, glTF's rule).
+    // The mesh's model matrix for its fur: its world matrix (times the
+    // inverse of a baked node's world at load), or for a skinned mesh none
+    // (the palette takes it to the world, glTF's rule).
     modelMatrix() {
-        return this.skinned ? new THREE.Matrix4() : this.mesh.matrixWorld.clone();
+        if (this.skinned)
+            return new THREE.Matrix4();
+        // Baked: what the node has moved since the load; as stored: its world.
+        return this.mesh.matrixWorld.clone().multiply(this.loadWorldInverse);
     }
 
     // The defines of the variant.

@@ -11,6 +11,7 @@ import { finIndices } from './fins.js';
 import { FurDeformation } from './fur_deform.js';
 import { emptyStage, stageFromScene } from './fur_lights.js';
 import { maxFurReach, planShells } from './shell_plan.js';
+import { corePositions } from './placement.js';
 import { maskTexture } from './slot_channels.js';
 import {
     authoredShellColours, combsWithMap, groomOf, groomed, isLit, kMaxLights, materialUniforms, rampUniforms,
@@ -43,6 +44,38 @@ function furTexture(texture, mipmaps, srgb = false) {
     t.flipY = false;
     t.needsUpdate = true;
     return t;
+}
+
+// Normals baked by the node's normal matrix, unit length (the core's importer's).
+function bakedNormals(normals, normalMatrix) {
+    const out = new Float32Array(normals.count * 3);
+    const n = new THREE.Vector3();
+    for (let i = 0; i < normals.count; ++i) {
+        n.fromBufferAttribute(normals, i).applyMatrix3(normalMatrix);
+        const length = n.length();
+        (length > 1e-30 ? n.divideScalar(length) : n.set(0, 0, 1)).toArray(out, i * 3);
+    }
+    return new THREE.BufferAttribute(out, 3);
+}
+
+// Tangents baked by the node's linear part, kept orthogonal to the baked
+// normal, their handedness flipped by a mirroring transform (the core's).
+function bakedTangents(tangents, linear, normals, mirrored) {
+    const out = new Float32Array(tangents.count * 4);
+    const t = new THREE.Vector3();
+    const n = new THREE.Vector3();
+    for (let i = 0; i < tangents.count; ++i) {
+        t.set(tangents.getX(i), tangents.getY(i), tangents.getZ(i)).applyMatrix3(linear);
+        n.fromBufferAttribute(normals, i);
+        t.addScaledVector(n, -n.dot(t));
+        const length = t.length();
+        if (length > 1e-12)
+            t.divideScalar(length).toArray(out, i * 4);
+        else
+            out.set([1, 0, 0], i * 4);
+        out[i * 4 + 3] = (tangents.getW(i) < 0) !== mirrored ? -1 : 1;
+    }
+    return new THREE.BufferAttribute(out, 4);
 }
 
 // What a bare part is drawn with: lit (the stage's lights), no fur.
@@ -133,7 +166,10 @@ export class FurMesh extends THREE.Group {
     // under the scene's lights; docs/shading.md, "The base mesh"): in a
     // frame lit in linear light (a lit preset's) its colour texture decoded
     // from sRGB, else its values as stored; `fur` then only gives the up.
-    constructor(mesh, fur, textures = {}, { where = 'fur', bare = null } = {}) {
+    // `scene` ({ placement, origin }, the plugin's): where the core places
+    // this mesh's vertices and the file's origin (placement.js); without it
+    // the vertices as stored, from their own bounds' centre.
+    constructor(mesh, fur, textures = {}, { where = 'fur', bare = null, scene = null } = {}) {
         super();
         this.name = `${mesh.name || 'mesh'} ${bare ? 'bare' : 'fur'}`;
         this.isFurMesh = true;
@@ -179,22 +215,33 @@ export class FurMesh extends THREE.Group {
         // The mesh's up (a built-in shape's +Z from the extension, glTF's
         // +Y): gravity's default is its reverse.
         this.up = new THREE.Vector3(...(fur.up ?? [0, 1, 0])).normalize();
-        // The core stores positions from the bounds' centre: the fur's
-        // sway, a function of the position, is evaluated there.
-        // (The positions as stored: three.js's computeBoundingBox would take
-        // the morph targets in too.)
+        // The vertices where the core stores them (placement.js): baked into
+        // the scene at load for a static node, as stored for an animated
+        // one or a skinned mesh; from the file's origin (the plugin's), else
+        // from this mesh's own bounds' centre. The sway, a function of the
+        // position, is evaluated there, as fur render evaluates it.
         const source = mesh.geometry;
         const position = source.getAttribute('position');
-        this.centre = new THREE.Box3().setFromBufferAttribute(position).getCenter(new THREE.Vector3());
+        mesh.updateWorldMatrix(true, false);
+        this.placement = scene?.placement ?? (mesh.isSkinnedMesh ? 'skinned' : 'rigid');
+        const baked = this.placement === 'baked';
+        this.loadWorldInverse = baked ? mesh.matrixWorld.clone().invert() : new THREE.Matrix4();
+        const stored = corePositions(mesh, this.placement);
+        this.centre = scene?.origin?.clone() ??
+            new THREE.Box3().setFromArray(stored).getCenter(new THREE.Vector3());
         const geometry = new THREE.BufferGeometry();
-        const centred = new Float32Array(position.count * 3);
-        for (let i = 0; i < position.count; ++i) {
-            centred[i * 3] = position.getX(i) - this.centre.x;
-            centred[i * 3 + 1] = position.getY(i) - this.centre.y;
-            centred[i * 3 + 2] = position.getZ(i) - this.centre.z;
+        const centred = new Float32Array(stored.length);
+        for (let i = 0; i < stored.length; i += 3) {
+            centred[i] = stored[i] - this.centre.x;
+            centred[i + 1] = stored[i + 1] - this.centre.y;
+            centred[i + 2] = stored[i + 2] - this.centre.z;
         }
         geometry.setAttribute('aPosition', new THREE.BufferAttribute(centred, 3));
-        geometry.setAttribute('aNormal', source.getAttribute('normal'));
+        const linear = new THREE.Matrix3().setFromMatrix4(mesh.matrixWorld);
+        const mirrored = baked && linear.determinant() < 0;
+        const normalMatrix = linear.clone().invert().transpose();
+        const normals = source.getAttribute('normal');
+        geometry.setAttribute('aNormal', baked && normals ? bakedNormals(normals, normalMatrix) : normals);
         geometry.setAttribute('aUv', source.getAttribute('uv') ??
             new THREE.BufferAttribute(new Float32Array(position.count * 2), 2));
         // Per-vertex length: _FURLENGTH, else COLOR_0's red (the core's
@@ -208,16 +255,28 @@ export class FurMesh extends THREE.Group {
             geometry.setAttribute('aLength', new THREE.BufferAttribute(values, 1));
             this.maxLength = values.reduce((a, b) => Math.max(a, b), 0);
         }
-        if (groomed(preset))
+        if (groomed(preset)) {
             // Gravity alone needs no tangent: where none is, the shader's own fallback.
-            geometry.setAttribute('aTangent', source.getAttribute('tangent') ??
-                new THREE.BufferAttribute(new Float32Array(position.count * 4), 4));
+            const tangents = source.getAttribute('tangent');
+            geometry.setAttribute('aTangent', !tangents
+                ? new THREE.BufferAttribute(new Float32Array(position.count * 4), 4)
+                : baked ? bakedTangents(tangents, linear, geometry.getAttribute('aNormal'), mirrored) : tangents);
+        }
         // A skinned or morphed mesh: its pose, three.js's (fur_deform.js).
-        this.deformation = new FurDeformation(mesh, this.centre);
+        this.deformation = new FurDeformation(mesh, this.centre, {
+            positions: stored, placement: this.placement, loadWorldInverse: this.loadWorldInverse,
+            bake: baked ? { linear, normalMatrix } : null,
+        });
         for (const [name, attribute] of Object.entries(this.deformation.attributes))
             geometry.setAttribute(name, attribute);
-        if (source.index)
-            geometry.setIndex(source.index);
+        // Triangles: a mirroring bake turns them back, as the core's importer does.
+        const triangles = source.index ? Array.from(source.index.array)
+            : Array.from({ length: position.count }, (_, i) => i);
+        if (mirrored)
+            for (let t = 0; t + 2 < triangles.length; t += 3)
+                [triangles[t + 1], triangles[t + 2]] = [triangles[t + 2], triangles[t + 1]];
+        if (source.index || mirrored)
+            geometry.setIndex(triangles);
         geometry.boundingSphere = null;
 
         this.frame = shellFrame(preset, 0);
@@ -270,11 +329,6 @@ export class FurMesh extends THREE.Group {
         // shells, depth-tested, writing no depth.
         let fins = null;
         if (defines.fins) {
-            const stored = new Float32Array(position.count * 3);
-            for (let i = 0; i < position.count; ++i)
-                stored.set([position.getX(i), position.getY(i), position.getZ(i)], i * 3);
-            const triangles = source.index ? Array.from(source.index.array)
-                : Array.from({ length: position.count }, (_, i) => i);
             const finGeometry = new THREE.BufferGeometry();
             for (const [name, from] of Object.entries(geometry.attributes)) {
                 const size = from.itemSize;
@@ -369,6 +423,10 @@ export class FurMesh extends THREE.Group {
         u.uModelViewProjection.value
             .multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse)
             .multiply(model);
+        // The pass's world is the fur's model: three.js takes its front faces
+        // from its sign (a baked mirroring node's triangles are turned back
+        // already, placement.js), and sorts by it.
+        object.matrixWorld.copy(model);
         const viewport = renderer.getCurrentViewport(new THREE.Vector4());
         u.uViewportHalf.value.set(viewport.z / 2, viewport.w / 2);
         if (renderer.info.render.frame !== this.poseFrame) {

@@ -6,6 +6,7 @@
 // KHR_materials_sheen's fallback, and the callback hears why).
 
 import { FurMesh } from './fur_mesh.js';
+import { animatedNodeNames, placementOf, sceneOrigin } from './placement.js';
 import { kExtensionName } from './fur_model.js';
 
 export class FurGLTFPlugin {
@@ -30,6 +31,11 @@ export class FurGLTFPlugin {
             if (object.isMesh)
                 meshes.push(object);
         });
+        // Where the core puts each mesh's vertices, and the file's origin (placement.js).
+        result.scene.updateMatrixWorld(true);
+        const animated = animatedNodeNames(result.animations);
+        const origin = sceneOrigin(meshes, animated);
+        const scene = (mesh) => ({ placement: placementOf(mesh, animated), origin });
         for (const mesh of meshes) {
             const association = parser.associations.get(mesh.material);
             const index = association?.materials;
@@ -46,7 +52,7 @@ export class FurGLTFPlugin {
                     textures[slot] = await parser.getDependency('texture', value.texture.index);
             let furMesh;
             try {
-                furMesh = new FurMesh(mesh, fur, textures, { where });
+                furMesh = new FurMesh(mesh, fur, textures, { where, scene: scene(mesh) });
             } catch (error) {
                 if (this.onUnsupported && error.name === 'FurUnsupportedError') {
                     this.onUnsupported(error);
@@ -73,6 +79,7 @@ export class FurGLTFPlugin {
                     continue;
                 const bare = new FurMesh(mesh, { up: first.up.toArray() }, {}, {
                     where: `mesh "${mesh.name}"`, bare: { linear, mipmaps: !!first.preset.textures?.mipmaps },
+                    scene: scene(mesh),
                 });
                 mesh.userData.bareMaterial = mesh.material;
                 mesh.material = mesh.material.clone();
