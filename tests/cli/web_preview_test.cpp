@@ -90,9 +90,62 @@ Measured furPixels(const std::string& a, const std::string& b)
     return {d.within.psnr, d.p999 * 255.0, d.pixels};
 }
 
-bool unlit(const fur::BuiltinPreset& p)
+bool unlit(const std::string& id)
 {
-    return fur::findBuiltinPreset(p.id)->shading.model == fur::ShadingModel::Unlit;
+    return fur::findBuiltinPreset(id)->shading.model == fur::ShadingModel::Unlit;
+}
+
+// One page against fur render: `fur export EXPORT --web NAME --shadows off`
+// (the page draws no body shadow), the page at NAME/index.html?QUERY, and
+// `fur render RENDER --shadows off --stats`, whose --stats must say `stats`
+// where given (the variant the case is for); lit: the lit threshold.
+struct PageCase {
+    std::string name, exportArgs, query, renderArgs;
+    bool lit = false;
+    std::string stats;
+};
+
+// Every case's page in one browser against fur render, on fur pixels: at
+// least `minPixels` of them and the case's threshold; each case's figures
+// printed.
+void expectPagesDrawAsFurRender(const furtest::TempDir& dir, const std::vector<PageCase>& cases,
+                                std::size_t minPixels)
+{
+    std::vector<std::string> pages;
+    for (const PageCase& c : cases) {
+        const CliRun e = runFur("export " + c.exportArgs + " --web " + c.name + " --shadows off", dir.path());
+        ASSERT_EQ(e.exitCode, 0) << c.name << ": " << e.output;
+        pages.push_back(c.name + "=" + c.name + "/index.html?" + c.query);
+    }
+    const CliRun browser = framesOf(dir.path(), pages);
+    std::cout << browser.output;
+    ASSERT_EQ(browser.exitCode, 0) << browser.output;
+    for (const PageCase& c : cases) {
+        SCOPED_TRACE(c.name);
+        const std::string reference = "frames/" + c.name + "-fur.png";
+        const CliRun ref =
+            runFur("render " + c.renderArgs + " --shadows off --stats --out " + reference, dir.path());
+        ASSERT_EQ(ref.exitCode, 0) << ref.output;
+        if (!c.stats.empty()) {
+            EXPECT_THAT(ref.output, HasSubstr(c.stats));
+        }
+        const Measured m = furPixels(dir.file(reference), dir.file("frames/" + c.name + ".png"));
+        std::cout << c.name << (c.lit ? " (lit)" : "") << ": fur pixels " << m.pixels << ", " << m.psnr
+                  << " dB, p99.9 " << m.p999 << "/255\n";
+        EXPECT_GT(m.pixels, minPixels);
+        EXPECT_GE(m.psnr, c.lit ? kLitFloorDb : kUnlitFloorDb);
+    }
+}
+
+// A preset file in `dir`: built-in `id` changed by `change`, as NAME.json.
+template <class Change>
+std::string presetFile(const furtest::TempDir& dir, const std::string& id, const std::string& name,
+                       Change change)
+{
+    fur::Preset p = *fur::findBuiltinPreset(id);
+    change(p);
+    fur::savePresetFile(p, dir.file(name + ".json"));
+    return name + ".json";
 }
 
 } // namespace
@@ -123,41 +176,16 @@ TEST(WebPreview, EveryBuiltinPresetDrawsInChromiumAsFurRenderDoes)
     furtest::TempDir dir;
     const KeptOnRequest kept(dir);
     // Every built-in on the box at the demo's camera and on the sphere; the
-    // lit ones under the default stage without its shadow (the page draws
-    // none): its three lights fixed to the camera, its hemisphere.
-    struct Case {
-        std::string name, preset, mesh;
-        bool lit;
-    };
-    std::vector<Case> cases;
+    // lit ones under the default stage without its shadow: its three lights
+    // fixed to the camera, its hemisphere.
+    std::vector<PageCase> cases;
     for (const fur::BuiltinPreset& p : fur::builtinPresets())
-        for (const char* mesh : {"box", "sphere"})
-            cases.push_back({p.id + "-" + mesh, p.id, mesh, !unlit(p)});
-    const std::string flags = "camera=demo&time=1.3&size=320x240&paused=1";
-    std::vector<std::string> pages;
-    for (const Case& c : cases) {
-        const CliRun e = runFur(
-            "export " + c.preset + " --mesh " + c.mesh + " --web " + c.name + " --shadows off", dir.path());
-        ASSERT_EQ(e.exitCode, 0) << e.output;
-        pages.push_back(c.name + "=" + c.name + "/index.html?" + flags);
-    }
-    const CliRun browser = framesOf(dir.path(), pages);
-    std::cout << browser.output;
-    ASSERT_EQ(browser.exitCode, 0) << browser.output;
-    for (const Case& c : cases) {
-        SCOPED_TRACE(c.name);
-        const CliRun ref = runFur("render --preset " + c.preset + " --mesh " + c.mesh +
-                                      " --camera demo --time 1.3 --size 320x240 --shadows off --out frames/" +
-                                      c.name + "-fur.png",
-                                  dir.path());
-        ASSERT_EQ(ref.exitCode, 0) << ref.output;
-        const Measured m =
-            furPixels(dir.file("frames/" + c.name + "-fur.png"), dir.file("frames/" + c.name + ".png"));
-        std::cout << c.name << (c.lit ? " (lit)" : "") << ": fur pixels " << m.pixels << ", " << m.psnr
-                  << " dB, p99.9 " << m.p999 << "/255\n";
-        EXPECT_GT(m.pixels, 320u * 240u / 10u);
-        EXPECT_GE(m.psnr, c.lit ? kLitFloorDb : kUnlitFloorDb);
-    }
+        for (const std::string mesh : {"box", "sphere"})
+            cases.push_back(
+                {p.id + "-" + mesh, p.id + " --mesh " + mesh, "camera=demo&time=1.3&size=320x240&paused=1",
+                 "--preset " + p.id + " --mesh " + mesh + " --camera demo --time 1.3 --size 320x240",
+                 !unlit(p.id), ""});
+    expectPagesDrawAsFurRender(dir, cases, 320u * 240u / 10u);
 }
 
 TEST(WebPreview, TheStageGoesBesideThePageAndWhatItCannotDrawIsSaid)
@@ -206,6 +234,22 @@ TEST(WebPreview, TheStageGoesBesideThePageAndWhatItCannotDrawIsSaid)
     furtest::expectFailure("export silky-fur --gltf a.glb --shadows off", dir.path(), 2, "go with --web");
 }
 
+namespace {
+
+// The demo camera on the box and the sphere, 200 x 150, t = 1.3 s, for the
+// preset file NAME.json (presetFile).
+PageCase demoView(const std::string& name, const std::string& mesh, bool lit, const std::string& stats = "")
+{
+    return {name + "-" + mesh,
+            name + ".json --mesh " + mesh,
+            "camera=demo&time=1.3&size=200x150&paused=1",
+            "--preset " + name + ".json --mesh " + mesh + " --camera demo --time 1.3 --size 200x150",
+            lit,
+            stats};
+}
+
+} // namespace
+
 TEST(WebPreview, GroomedFurHangsAndCombsAsFurRenderDrawsIt)
 {
     if (!browserTests())
@@ -223,44 +267,17 @@ TEST(WebPreview, GroomedFurHangsAndCombsAsFurRenderDrawsIt)
             p[3] = 1.0f;
         }
     fur::writePng(swirl, dir.file("swirl.png"));
-    std::vector<std::string> pages, names;
-    for (const char* id : {"leopard", "silky-fur"}) {
-        fur::Preset p = *fur::findBuiltinPreset(id);
-        p.groom.strength = 0.8;
-        p.groom.gravity = 0.5;
-        p.textures.direction = fur::TextureSlot::fromFile("swirl.png");
-        fur::savePresetFile(p, dir.file(std::string(id) + "-groomed.json"));
-        for (const char* mesh : {"box", "sphere"}) {
-            const std::string name = std::string(id) + "-" + mesh;
-            const CliRun e = runFur("export " + std::string(id) + "-groomed.json --mesh " + mesh + " --web " +
-                                        name + " --shadows off",
-                                    dir.path());
-            ASSERT_EQ(e.exitCode, 0) << e.output;
-            pages.push_back(name + "=" + name + "/index.html?camera=demo&time=1.3&size=200x150&paused=1");
-            names.push_back(name);
-        }
+    std::vector<PageCase> cases;
+    for (const std::string id : {"leopard", "silky-fur"}) {
+        presetFile(dir, id, id + "-groomed", [](fur::Preset& p) {
+            p.groom.strength = 0.8;
+            p.groom.gravity = 0.5;
+            p.textures.direction = fur::TextureSlot::fromFile("swirl.png");
+        });
+        for (const char* mesh : {"box", "sphere"})
+            cases.push_back(demoView(id + "-groomed", mesh, !unlit(id), "+groom"));
     }
-    const CliRun browser = framesOf(dir.path(), pages);
-    std::cout << browser.output;
-    ASSERT_EQ(browser.exitCode, 0) << browser.output;
-    for (const std::string& name : names) {
-        SCOPED_TRACE(name);
-        const std::string id = name.substr(0, name.rfind('-'));
-        const std::string mesh = name.substr(name.rfind('-') + 1);
-        const CliRun ref =
-            runFur("render --preset " + id + "-groomed.json --mesh " + mesh +
-                       " --camera demo --time 1.3 --size 200x150 --shadows off --stats --out frames/" + name +
-                       "-fur.png",
-                   dir.path());
-        ASSERT_EQ(ref.exitCode, 0) << ref.output;
-        EXPECT_THAT(ref.output, HasSubstr("+groom")); // the variant drawn
-        const Measured m =
-            furPixels(dir.file("frames/" + name + "-fur.png"), dir.file("frames/" + name + ".png"));
-        std::cout << name << " (groomed): fur pixels " << m.pixels << ", " << m.psnr << " dB, p99.9 "
-                  << m.p999 << "/255\n";
-        EXPECT_GT(m.pixels, 200u * 150u / 10u);
-        EXPECT_GE(m.psnr, id == "leopard" ? kUnlitFloorDb : kLitFloorDb);
-    }
+    expectPagesDrawAsFurRender(dir, cases, 200u * 150u / 10u);
 }
 
 TEST(WebPreview, FewerShellsThanAuthoredDrawAsTheCoreGroupsThem)
@@ -271,38 +288,16 @@ TEST(WebPreview, FewerShellsThanAuthoredDrawAsTheCoreGroupsThem)
     const KeptOnRequest kept(dir);
     // shells.count below the layers, opacity corrected: each drawn shell
     // its group of authored shells composited (FUR_SHELL_GROUPS).
-    std::vector<std::string> pages, names;
+    std::vector<PageCase> cases;
     for (const auto& [id, count] :
          std::vector<std::pair<std::string, int>>{{"leopard", 7}, {"silky-fur", 12}}) {
-        fur::Preset p = *fur::findBuiltinPreset(id);
-        p.shells.count = count;
-        fur::savePresetFile(p, dir.file(id + "-fewer.json"));
-        const CliRun e = runFur("export " + id + "-fewer.json --web " + id + " --shadows off", dir.path());
-        ASSERT_EQ(e.exitCode, 0) << e.output;
-        pages.push_back(id + "=" + id + "/index.html?camera=demo&time=1.3&size=200x150&paused=1");
-        names.push_back(id);
+        presetFile(dir, id, id + "-fewer", [count = count](fur::Preset& p) { p.shells.count = count; });
+        cases.push_back(demoView(id + "-fewer", "box", !unlit(id), "+groups"));
     }
-    const CliRun browser = framesOf(dir.path(), pages);
-    std::cout << browser.output;
-    ASSERT_EQ(browser.exitCode, 0) << browser.output;
-    for (const std::string& id : names) {
-        SCOPED_TRACE(id);
-        const CliRun ref =
-            runFur("render --preset " + id +
-                       "-fewer.json --camera demo --time 1.3 --size 200x150 --shadows off --stats "
-                       "--out frames/" +
-                       id + "-fur.png",
-                   dir.path());
-        ASSERT_EQ(ref.exitCode, 0) << ref.output;
-        EXPECT_THAT(ref.output, HasSubstr("+groups")); // the variant drawn
-        const Measured m =
-            furPixels(dir.file("frames/" + id + "-fur.png"), dir.file("frames/" + id + ".png"));
-        std::cout << id << " (groups): fur pixels " << m.pixels << ", " << m.psnr << " dB, p99.9 " << m.p999
-                  << "/255\n";
-        EXPECT_GT(m.pixels, 200u * 150u / 10u);
-        EXPECT_GE(m.psnr, id == "leopard" ? kUnlitFloorDb : kLitFloorDb);
-    }
+    expectPagesDrawAsFurRender(dir, cases, 200u * 150u / 10u);
 }
+
+namespace {
 
 // A 2 x 2 plane in y = 0, 17 x 17 vertices, normal +Y, UVs across it,
 // _FURLENGTH 0.25 + 1.5 u: short fur at one side, long at the other; its
@@ -337,6 +332,8 @@ std::string writeLengthPlane(const std::string& path, const nlohmann::json& node
     return g.write(path, furtest::Storage::Glb);
 }
 
+} // namespace
+
 TEST(WebPreview, PerPlaceLengthDrawsAsFurRenderDrawsIt)
 {
     if (!browserTests())
@@ -354,57 +351,31 @@ TEST(WebPreview, PerPlaceLengthDrawsAsFurRenderDrawsIt)
             p[3] = float(std::round((0.2 + 0.8 * (x + 0.5) / 64.0) * 255.0) / 255.0);
         }
     fur::writePng(ramp, dir.file("ramp.png"));
-    struct Case {
-        std::string name, mesh, variant;
-    };
-    std::vector<Case> cases;
-    for (const char* id : {"leopard", "silky-fur"}) {
-        fur::Preset p = *fur::findBuiltinPreset(id);
-        p.length.source = fur::LengthSource::Vertex;
-        fur::savePresetFile(p, dir.file(std::string(id) + "-vertex.json"));
-        cases.push_back({std::string(id) + "-vertex", "plane.glb", "+vertex-length"});
-        p.length.source = fur::LengthSource::Texture;
-        p.textures.length = fur::TextureSlot::fromFile("ramp.png");
-        p.textures.length.channel = fur::MaskChannel::Alpha;
-        fur::savePresetFile(p, dir.file(std::string(id) + "-map.json"));
-        cases.push_back({std::string(id) + "-map", "box", "+length-map"});
+    const std::string view = "--eye 2.2,2.6,2.2 --target 0,0,0 --time 1.3 --size 200x150";
+    std::vector<PageCase> cases;
+    for (const std::string id : {"leopard", "silky-fur"}) {
+        const bool lit = !unlit(id);
+        const std::string vertex = presetFile(
+            dir, id, id + "-vertex", [](fur::Preset& p) { p.length.source = fur::LengthSource::Vertex; });
+        cases.push_back({id + "-vertex", vertex + " --mesh plane.glb",
+                         "eye=2.2,2.6,2.2&target=0,0,0&size=200x150&paused=1&time=1.3",
+                         "--preset " + vertex + " --mesh plane.glb " + view, lit, "+vertex-length"});
+        const auto map = [](fur::Preset& p) {
+            p.length.source = fur::LengthSource::Texture;
+            p.textures.length = fur::TextureSlot::fromFile("ramp.png");
+            p.textures.length.channel = fur::MaskChannel::Alpha;
+        };
+        presetFile(dir, id, id + "-map", map);
+        cases.push_back(demoView(id + "-map", "box", lit, "+length-map"));
         // Once over the mesh's UVs while the rest tiles three times.
-        p.length.mapSpace = fur::LengthMapSpace::Mesh;
-        p.textures.uvScale = {3.0, 3.0};
-        fur::savePresetFile(p, dir.file(std::string(id) + "-mesh-map.json"));
-        cases.push_back({std::string(id) + "-mesh-map", "box", "+length-map(mesh-uv)"});
+        presetFile(dir, id, id + "-mesh-map", [&map](fur::Preset& p) {
+            map(p);
+            p.length.mapSpace = fur::LengthMapSpace::Mesh;
+            p.textures.uvScale = {3.0, 3.0};
+        });
+        cases.push_back(demoView(id + "-mesh-map", "box", lit, "+length-map(mesh-uv)"));
     }
-    const std::string view = "eye=2.2,2.6,2.2&target=0,0,0&size=200x150&paused=1&time=1.3";
-    std::vector<std::string> pages;
-    for (const Case& c : cases) {
-        const CliRun e =
-            runFur("export " + c.name + ".json --mesh " + c.mesh + " --web " + c.name + " --shadows off",
-                   dir.path());
-        ASSERT_EQ(e.exitCode, 0) << e.output;
-        pages.push_back(c.name + "=" + c.name + "/index.html?" +
-                        (c.mesh == "box" ? std::string("camera=demo&time=1.3&size=200x150&paused=1") : view));
-    }
-    const CliRun browser = framesOf(dir.path(), pages);
-    std::cout << browser.output;
-    ASSERT_EQ(browser.exitCode, 0) << browser.output;
-    for (const Case& c : cases) {
-        SCOPED_TRACE(c.name);
-        const std::string flags = c.mesh == "box"
-                                      ? " --camera demo --time 1.3 --size 200x150"
-                                      : " --eye 2.2,2.6,2.2 --target 0,0,0 --time 1.3 --size 200x150";
-        const CliRun ref = runFur("render --preset " + c.name + ".json --mesh " + c.mesh + flags +
-                                      " --shadows off --stats --out frames/" + c.name + "-fur.png",
-                                  dir.path());
-        ASSERT_EQ(ref.exitCode, 0) << ref.output;
-        EXPECT_THAT(ref.output, HasSubstr(c.variant)); // the variant drawn
-        const Measured m =
-            furPixels(dir.file("frames/" + c.name + "-fur.png"), dir.file("frames/" + c.name + ".png"));
-        const bool lit = c.name.rfind("silky-fur", 0) == 0;
-        std::cout << c.name << (lit ? " (lit)" : "") << ": fur pixels " << m.pixels << ", " << m.psnr
-                  << " dB, p99.9 " << m.p999 << "/255\n";
-        EXPECT_GT(m.pixels, 200u * 150u / 10u);
-        EXPECT_GE(m.psnr, lit ? kLitFloorDb : kUnlitFloorDb);
-    }
+    expectPagesDrawAsFurRender(dir, cases, 200u * 150u / 10u);
 }
 
 TEST(WebPreview, ANodeThatTurnsScalesOrMirrorsItsMeshSwaysAsFurRenderSwaysIt)
@@ -420,32 +391,15 @@ TEST(WebPreview, ANodeThatTurnsScalesOrMirrorsItsMeshSwaysAsFurRenderSwaysIt)
         dir.file("turned.glb"),
         {{"rotation", {s, 0.0, 0.0, c}}, {"scale", {1.5, 0.8, 1.2}}, {"translation", {0.3, -0.2, 0.1}}});
     writeLengthPlane(dir.file("mirrored.glb"), {{"scale", {-1.0, 1.0, 1.0}}});
-    std::vector<std::string> pages;
-    const std::string view = "eye=2.2,2.6,2.2&target=0,0,0&size=200x150&paused=1&time=1.3";
-    for (const char* mesh : {"turned", "mirrored"}) {
-        const CliRun e =
-            runFur("export leopard --mesh " + std::string(mesh) + ".glb --web " + mesh, dir.path());
-        ASSERT_EQ(e.exitCode, 0) << e.output;
-        pages.push_back(std::string(mesh) + "=" + mesh + "/index.html?" + view);
-    }
-    const CliRun browser = framesOf(dir.path(), pages);
-    std::cout << browser.output;
-    ASSERT_EQ(browser.exitCode, 0) << browser.output;
-    for (const char* mesh : {"turned", "mirrored"}) {
-        SCOPED_TRACE(mesh);
-        const CliRun ref =
-            runFur("render --preset leopard --mesh " + std::string(mesh) +
-                       ".glb --eye 2.2,2.6,2.2 --target 0,0,0 --time 1.3 --size 200x150 --out frames/" +
-                       mesh + "-fur.png",
-                   dir.path());
-        ASSERT_EQ(ref.exitCode, 0) << ref.output;
-        const Measured m = furPixels(dir.file(std::string("frames/") + mesh + "-fur.png"),
-                                     dir.file(std::string("frames/") + mesh + ".png"));
-        std::cout << mesh << ": fur pixels " << m.pixels << ", " << m.psnr << " dB, p99.9 " << m.p999
-                  << "/255\n";
-        EXPECT_GT(m.pixels, 200u * 150u / 10u);
-        EXPECT_GE(m.psnr, kUnlitFloorDb);
-    }
+    std::vector<PageCase> cases;
+    for (const std::string mesh : {"turned", "mirrored"})
+        cases.push_back({mesh, "leopard --mesh " + mesh + ".glb",
+                         "eye=2.2,2.6,2.2&target=0,0,0&size=200x150&paused=1&time=1.3",
+                         "--preset leopard --mesh " + mesh +
+                             ".glb --eye 2.2,2.6,2.2 --target 0,0,0 --time 1.3 "
+                             "--size 200x150",
+                         false, ""});
+    expectPagesDrawAsFurRender(dir, cases, 200u * 150u / 10u);
 }
 
 TEST(WebPreview, ASkinnedCharacterAMorphedPlaneAndACloseUpDrawAsFurRenderDrawsThem)
@@ -461,60 +415,40 @@ TEST(WebPreview, ASkinnedCharacterAMorphedPlaneAndACloseUpDrawAsFurRenderDrawsTh
     stand.platform = true; // a bare prop: drawn as fur render draws it, lit by the stage
     furtest::writeBendingCylinder(dir.file("stand.gltf"), stand);
     furtest::writeMorphingPlane(dir.file("plane.gltf"));
-    // Posed by three.js (its mixer, its skeleton, its morph weights) at two
-    // times of a clip, unlit and lit.
-    struct Case {
-        std::string name, preset, mesh, clip, time, eye, target;
-        bool lit;
-        std::string fov = "30";
+    // Posed by three.js (its mixer, its skeleton, its morph weights) at the
+    // clip's time, unlit and lit.
+    const auto posed = [](const std::string& name, const std::string& preset, const std::string& mesh,
+                          const std::string& clip, const std::string& time, const std::string& eye,
+                          const std::string& target, const std::string& fov = "30") {
+        const std::string view =
+            "eye=" + eye + "&target=" + target + "&fov=" + fov + "&size=160x160&paused=1";
+        return PageCase{name,
+                        preset + " --mesh " + mesh,
+                        (clip.empty() ? "" : "animation=" + clip + "&") + "time=" + time + "&" + view,
+                        "--preset " + preset + " --mesh " + mesh +
+                            (clip.empty() ? "" : " --animation " + clip) + " --time " + time + " --eye " +
+                            eye + " --target " + target + " --fov " + fov + " --size 160x160",
+                        !unlit(preset),
+                        ""};
     };
-    std::vector<Case> cases;
-    for (const char* time : {"0.5", "1.25"})
-        for (const char* preset : {"leopard", "silky-fur"})
-            cases.push_back({std::string(preset) + "-tube-" + time, preset, "tube.gltf", "Bend", time,
-                             "2.5,1.5,2.5", "0,1,0", std::string(preset) != "leopard"});
+    std::vector<PageCase> cases;
+    for (const std::string time : {"0.5", "1.25"})
+        for (const std::string preset : {"leopard", "silky-fur"})
+            cases.push_back(
+                posed(preset + "-tube-" + time, preset, "tube.gltf", "Bend", time, "2.5,1.5,2.5", "0,1,0"));
     // From outside the prop's bounds (40 wide): nearer, the core's plan
     // takes the eye to be inside the fur's bounds and draws 128 shells (the
     // bounds count the prop).
-    for (const char* preset : {"leopard", "silky-fur"})
-        cases.push_back({std::string(preset) + "-stand", preset, "stand.gltf", "Bend", "0.5", "24,20,24",
-                         "0,0.8,0", std::string(preset) != "leopard", "6"});
-    for (const char* preset : {"moss", "velvet-plush"})
-        cases.push_back({std::string(preset) + "-plane", preset, "plane.gltf", "Ripple", "0.7", "0,2,2",
-                         "0,0,0", std::string(preset) != "moss"});
+    for (const std::string preset : {"leopard", "silky-fur"})
+        cases.push_back(
+            posed(preset + "-stand", preset, "stand.gltf", "Bend", "0.5", "24,20,24", "0,0.8,0", "6"));
+    for (const std::string preset : {"moss", "velvet-plush"})
+        cases.push_back(posed(preset + "-plane", preset, "plane.gltf", "Ripple", "0.7", "0,2,2", "0,0,0"));
     // Up close the core adds shells to Leopard's 20 (fur render --stats
-    // says so below), blended in half float: the page plans and blends them
-    // alike (shell_plan.js, FurLinearFrame).
-    cases.push_back({"leopard-close", "leopard", "box", "", "0", "25,0,35", "0,0,0", false});
-    std::vector<std::string> pages;
-    for (const Case& c : cases) {
-        const CliRun e = runFur(
-            "export " + c.preset + " --mesh " + c.mesh + " --web " + c.name + " --shadows off", dir.path());
-        ASSERT_EQ(e.exitCode, 0) << e.output;
-        pages.push_back(c.name + "=" + c.name + "/index.html?" +
-                        (c.clip.empty() ? "" : "animation=" + c.clip + "&") + "time=" + c.time +
-                        "&eye=" + c.eye + "&target=" + c.target + "&size=160x160&paused=1");
-    }
-    const CliRun browser = framesOf(dir.path(), pages);
-    std::cout << browser.output;
-    ASSERT_EQ(browser.exitCode, 0) << browser.output;
-    for (const Case& c : cases) {
-        SCOPED_TRACE(c.name);
-        const CliRun ref =
-            runFur("render --preset " + c.preset + " --mesh " + c.mesh +
-                       (c.clip.empty() ? "" : " --animation " + c.clip) + " --time " + c.time + " --eye " +
-                       c.eye + " --target " + c.target +
-                       " --size 160x160 --shadows off --stats --out frames/" + c.name + "-fur.png",
-                   dir.path());
-        ASSERT_EQ(ref.exitCode, 0) << ref.output;
-        if (c.name == "leopard-close") {
-            EXPECT_THAT(ref.output, HasSubstr("close-up: shells added"));
-        }
-        const Measured m =
-            furPixels(dir.file("frames/" + c.name + "-fur.png"), dir.file("frames/" + c.name + ".png"));
-        std::cout << c.name << (c.lit ? " (lit)" : "") << ": fur pixels " << m.pixels << ", " << m.psnr
-                  << " dB, p99.9 " << m.p999 << "/255\n";
-        EXPECT_GT(m.pixels, 160u * 160u / 20u);
-        EXPECT_GE(m.psnr, c.lit ? kLitFloorDb : kUnlitFloorDb);
-    }
+    // says so), blended in half float: the page plans and blends them alike
+    // (shell_plan.js, FurLinearFrame).
+    PageCase close = posed("leopard-close", "leopard", "box", "", "0", "25,0,35", "0,0,0");
+    close.stats = "close-up: shells added";
+    cases.push_back(close);
+    expectPagesDrawAsFurRender(dir, cases, 160u * 160u / 20u);
 }
