@@ -101,6 +101,8 @@ int exportPreset(const ExportOptions& o)
     if (int(!o.out.empty()) + int(!o.gltf.empty()) + int(!o.web.empty()) != 1)
         throw UsageError(
             "export: give --out DIR (a bundle), --gltf FILE.glb or --web DIR (a web preview), one of them");
+    if (o.web.empty() && o.stage.given())
+        throw UsageError("export: --stage, --light and the other stage flags go with --web");
     const fur::PresetSource source = fur::loadPresetByNameOrFile(o.preset);
     if (!o.out.empty()) {
         if (o.mesh.mesh != "box" || !o.mesh.furOn.empty() || !o.mesh.furOff.empty() || !o.furScale.empty())
@@ -110,8 +112,6 @@ int exportPreset(const ExportOptions& o)
             std::cout << "wrote " << f << "\n";
         return 0;
     }
-    if (o.web.empty() && o.stage.given())
-        throw UsageError("export: --stage, --light and the other stage flags go with --web");
     fur::GltfFurExport options = o.mesh;
     if (!o.furScale.empty()) {
         options.furScale = fur::parseFurScale(o.furScale);

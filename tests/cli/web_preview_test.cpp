@@ -90,9 +90,11 @@ Measured furPixels(const std::string& a, const std::string& b)
     return {d.within.psnr, d.p999 * 255.0, d.pixels};
 }
 
+// A built-in preset's shading (a preset file's name: unlit, the case says otherwise).
 bool unlit(const std::string& id)
 {
-    return fur::findBuiltinPreset(id)->shading.model == fur::ShadingModel::Unlit;
+    const auto preset = fur::findBuiltinPreset(id);
+    return !preset || preset->shading.model == fur::ShadingModel::Unlit;
 }
 
 // One page against fur render: `fur export EXPORT --web NAME --shadows off`
@@ -232,6 +234,7 @@ TEST(WebPreview, TheStageGoesBesideThePageAndWhatItCannotDrawIsSaid)
     EXPECT_NEAR(w["direction"][1].get<double>(), 1.0, 1e-12);
     EXPECT_NEAR(w["direction"][2].get<double>(), 0.0, 1e-12);
     furtest::expectFailure("export silky-fur --gltf a.glb --shadows off", dir.path(), 2, "go with --web");
+    furtest::expectFailure("export silky-fur --out bundle --light 0,30,1", dir.path(), 2, "go with --web");
 }
 
 namespace {
@@ -392,6 +395,12 @@ TEST(WebPreview, ANodeThatTurnsScalesOrMirrorsItsMeshSwaysAsFurRenderSwaysIt)
         {{"rotation", {s, 0.0, 0.0, c}}, {"scale", {1.5, 0.8, 1.2}}, {"translation", {0.3, -0.2, 0.1}}});
     writeLengthPlane(dir.file("mirrored.glb"), {{"scale", {-1.0, 1.0, 1.0}}});
     std::vector<PageCase> cases;
+    cases.push_back(
+        {"turned-yaw", "leopard --mesh turned.glb",
+         "eye=2.2,2.6,2.2&target=0,0,0&size=200x150&paused=1&time=1.3&yaw=-0.8",
+         "--preset leopard --mesh turned.glb --eye 2.2,2.6,2.2 --target 0,0,0 --time 1.3 --size 200x150 "
+         "--yaw -0.8",
+         false, ""});
     for (const std::string mesh : {"turned", "mirrored"})
         cases.push_back({mesh, "leopard --mesh " + mesh + ".glb",
                          "eye=2.2,2.6,2.2&target=0,0,0&size=200x150&paused=1&time=1.3",
@@ -399,6 +408,57 @@ TEST(WebPreview, ANodeThatTurnsScalesOrMirrorsItsMeshSwaysAsFurRenderSwaysIt)
                              ".glb --eye 2.2,2.6,2.2 --target 0,0,0 --time 1.3 "
                              "--size 200x150",
                          false, ""});
+    expectPagesDrawAsFurRender(dir, cases, 200u * 150u / 10u);
+}
+
+TEST(WebPreview, TheMeshsColourTriplanarAndTexturedBarePartsDrawAsFurRenderDrawsThem)
+{
+    if (!browserTests())
+        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
+    furtest::TempDir dir;
+    const KeptOnRequest kept(dir);
+    // The textured tower (its Coat a checker texture) on a textured floor
+    // (its Floor texture times a factor of (0.5, 1, 1, 1)).
+    furtest::writeTexturedTowerOnGround(dir.file("tower.glb"));
+    const std::string view = "eye=5,3,5&target=0,0,0&size=200x150&paused=1&time=1.3";
+    const std::string render = " --eye 5,3,5 --target 0,0,0 --time 1.3 --size 200x150";
+    std::vector<PageCase> cases;
+    // Fur on the tower, the floor bare (drawn as fur render draws it).
+    for (const std::string id : {"leopard", "silky-fur"})
+        cases.push_back({id + "-tower", id + " --mesh tower.glb --fur-on Tower", view,
+                         "--preset " + id + " --mesh tower.glb --fur-on Tower" + render, !unlit(id), ""});
+    // The mesh's own colour under the fur, everywhere.
+    for (const std::string id : {"leopard", "silky-fur"}) {
+        const std::string file = presetFile(dir, id, id + "-mesh-colour", [](fur::Preset& p) {
+            p.textures.diffuse = fur::TextureSlot::fromMesh();
+        });
+        cases.push_back({id + "-mesh-colour", file + " --mesh tower.glb", view,
+                         "--preset " + file + " --mesh tower.glb" + render, !unlit(id), "+mesh-colour"});
+    }
+    // By real size, 30 cm a repeat: each UV island by its own size; and
+    // triplanar: the tiled slots on the rest pose's axis planes. Mipmapped:
+    // at this size unfiltered strands alias, a pixel's texel left to where
+    // each rasteriser samples it.
+    for (const std::string id : {"leopard", "silky-fur"}) {
+        const std::string bySize = presetFile(dir, id, id + "-by-size", [](fur::Preset& p) {
+            p.textures.tileSize = 30.0;
+            p.textures.mipmaps = true;
+        });
+        // (Fur on the tower alone: where two parts' fur overlaps, the core
+        // blends their shells interleaved, one instanced draw for both,
+        // and the page part by part; docs/web-runtime.md.)
+        cases.push_back({id + "-by-size", bySize + " --mesh tower.glb --fur-on Tower", view,
+                         "--preset " + bySize + " --mesh tower.glb --fur-on Tower" + render, !unlit(id),
+                         "+tile-by-size"});
+        const std::string file = presetFile(dir, id, id + "-triplanar", [](fur::Preset& p) {
+            p.textures.tileSize = 30.0;
+            p.textures.mipmaps = true;
+            p.textures.projection = fur::TextureProjection::Triplanar;
+        });
+        cases.push_back({id + "-triplanar", file + " --mesh tower.glb --fur-on Tower", view,
+                         "--preset " + file + " --mesh tower.glb --fur-on Tower" + render, !unlit(id),
+                         "+triplanar"});
+    }
     expectPagesDrawAsFurRender(dir, cases, 200u * 150u / 10u);
 }
 
@@ -447,6 +507,25 @@ TEST(WebPreview, ASkinnedCharacterAMorphedPlaneAndACloseUpDrawAsFurRenderDrawsTh
     // Up close the core adds shells to Leopard's 20 (fur render --stats
     // says so), blended in half float: the page plans and blends them alike
     // (shell_plan.js, FurLinearFrame).
+    // The motion bend: the strands lag behind the surface (the page takes
+    // the pose 1/30 s before from the mixer, as the core from the clip).
+    for (const std::string id : {"leopard", "silky-fur"}) {
+        const std::string file = presetFile(dir, id, id + "-motion", [](fur::Preset& p) {
+            p.motion.strength = 0.4;
+            p.motion.maxBend = 6.0;
+        });
+        PageCase moving = posed(id + "-motion", file, "tube.gltf", "Bend", "0.5", "2.5,1.5,2.5", "0,1,0");
+        moving.lit = !unlit(id);
+        moving.stats = "+motion";
+        cases.push_back(moving);
+    }
+    // Turned on the turntable (the core's model; the page's parent of the
+    // file's scene): the sway still in the file's space.
+    PageCase turned =
+        posed("leopard-tube-yaw", "leopard", "tube.gltf", "Bend", "0.5", "2.5,1.5,2.5", "0,1,0");
+    turned.query += "&yaw=0.6";
+    turned.renderArgs += " --yaw 0.6";
+    cases.push_back(turned);
     PageCase close = posed("leopard-close", "leopard", "box", "", "0", "25,0,35", "0,0,0");
     close.stats = "close-up: shells added";
     cases.push_back(close);

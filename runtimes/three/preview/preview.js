@@ -130,7 +130,18 @@ async function main() {
     // The frame as the core draws it: lit fur in linear light, a close-up's
     // added shells in a float frame, else straight into the canvas.
     let frame = new FurFrame(renderer, furs, { samples, background: kBackground });
-    const draw = () => frame.render(scene, camera);
+    // fur render fits the clip planes to each frame's posed fur (but for the
+    // demo camera on the built-in box): so does the page, as the clip moves
+    // the mesh and the orbit moves the eye.
+    let fitsPlanes = false;
+    const draw = () => {
+        if (fitsPlanes) {
+            scene.updateMatrixWorld();
+            fitClipPlanes(camera, furSphere());
+            camera.updateProjectionMatrix();
+        }
+        frame.render(scene, camera);
+    };
 
     const up = upAxis(gltf);
     const turntable = new THREE.Group();
@@ -159,10 +170,13 @@ async function main() {
 
     // The fur's bounds as fur render fits its clip planes to them: every
     // mesh of the file posed, grown by the fur's reach (FurMesh.furBounds).
-    const bounds = new THREE.Box3();
-    for (const fur of furs)
-        bounds.union(fur.furBounds());
-    const sphere = bounds.getBoundingSphere(new THREE.Sphere());
+    const furSphere = () => {
+        const bounds = new THREE.Box3();
+        for (const fur of furs)
+            bounds.union(fur.furBounds());
+        return bounds.getBoundingSphere(new THREE.Sphere());
+    };
+    const sphere = furSphere();
     // The built-in box (a shape's up in the extension, its node "box") keeps
     // the demo camera's planes, as fur render does.
     const builtinBox = gltf.parser.json.materials?.some((m) => m.extensions?.FURSTUDIO_shell_fur?.up) &&
@@ -171,7 +185,8 @@ async function main() {
     const camera = new THREE.PerspectiveCamera(30, width / height, 0.1, 1000);
     const eye = numbers('eye', 3);
     const target = numbers('target', 3);
-    if (params.get('camera') === 'demo' || (!eye && up.z > 0.999)) {
+    const demo = params.get('camera') === 'demo' || (!eye && up.z > 0.999);
+    if (demo) {
         camera.fov = 15;
         camera.position.set(190, 0, 270);
         camera.up.set(0, 0, 1);
@@ -198,6 +213,7 @@ async function main() {
         camera.fov = Number(params.get('fov'));
     camera.aspect = width / height;
     camera.updateProjectionMatrix();
+    fitsPlanes = !(demo && builtinBox);
 
     const warnings = [];
     if (lit || (gltf.userData.bareParts ?? []).length > 0) {
@@ -251,7 +267,7 @@ async function main() {
         last = now;
         pose(time);
         for (const fur of furs)
-            fur.setTime(time);
+            fur.setTime(time, mixer); // (the mixer: the pose a moment ago, for the motion bend)
         if (running)
             slider.value = String(time % Number(slider.max));
         document.getElementById('clock').textContent = `${time.toFixed(2)} s`;

@@ -34,36 +34,46 @@ function unsignedAttribute(values, size) {
 export class FurDeformation {
     // `mesh` the three.js mesh, `centre` where the fur's positions are
     // stored from; `positions` its vertices as the core stores them and
-    // `placement` how (placement.js), `loadWorldInverse` the inverse of a
-    // baked node's world at load, `bake` ({ linear, normalMatrix }) its
-    // morph deltas' transforms where baked.
-    constructor(mesh, centre, { positions = null, placement = 'rigid', loadWorldInverse = null, bake = null } = {}) {
+    // `placement` how (placement.js), `root` the file's scene (its local
+    // space the file's: the core's model space; null: the world), `bake`
+    // ({ linear, normalMatrix, loadModel }) a baked node's transforms: its
+    // morph deltas', and the model matrix that keeps its baked vertices
+    // where it is (its world at load, inverse, by the root's at load).
+    // `motion`: the preset bends its strands against the motion (FUR_MOTION):
+    // the pose a moment ago follows the pose now in the palette and weights.
+    constructor(mesh, centre, { positions = null, placement = 'rigid', root = null, bake = null, motion = false } = {}) {
         this.mesh = mesh;
         this.centre = centre.clone();
         this.placement = placement;
-        this.loadWorldInverse = loadWorldInverse ?? new THREE.Matrix4();
+        this.root = root;
+        this.loadModel = bake?.loadModel ?? null;
         const stored = mesh.geometry.getAttribute('position');
         this.positions = positions ?? new Float32Array(Array.from({ length: stored.count * 3 },
             (_, i) => stored.getComponent(Math.floor(i / 3), i % 3)));
         const geometry = mesh.geometry;
         const count = geometry.getAttribute('position').count;
+        // Skinned, or animated (rigid): the core's palette moves it, an
+        // animated node's part its one entry (the node's world: gltf_import.cpp).
         this.skinned = !!mesh.isSkinnedMesh && !!geometry.getAttribute('skinIndex');
+        this.rigid = !this.skinned && placement === 'rigid';
+        this.jointed = this.skinned || this.rigid;
         this.attributes = {};
         this.uniforms = {};
-        if (this.skinned) {
+        if (this.jointed) {
             const joints = geometry.getAttribute('skinIndex');
             const weights = geometry.getAttribute('skinWeight');
             const j0 = new Uint32Array(count * 4), w0 = new Float32Array(count * 4);
             for (let i = 0; i < count; ++i)
                 for (let c = 0; c < 4; ++c) {
-                    j0[i * 4 + c] = joints.getComponent(i, c);
-                    w0[i * 4 + c] = weights.getComponent(i, c);
+                    j0[i * 4 + c] = this.skinned ? joints.getComponent(i, c) : 0;
+                    w0[i * 4 + c] = this.skinned ? weights.getComponent(i, c) : c === 0 ? 1 : 0;
                 }
             this.attributes.aJoints0 = unsignedAttribute(j0, 4);
             this.attributes.aJoints1 = unsignedAttribute(new Uint32Array(count * 4), 4);
             this.attributes.aWeights0 = new THREE.BufferAttribute(w0, 4);
             this.attributes.aWeights1 = new THREE.BufferAttribute(new Float32Array(count * 4), 4);
-            this.palette = bufferTexture(mesh.skeleton.bones.length * 6);
+            this.entries = this.jointMatrices().length;
+            this.palette = bufferTexture(this.entries * 6 * (motion ? 2 : 1));
             this.uniforms.uPalette = { value: this.palette };
         }
         const targets = geometry.morphAttributes.position ?? [];
@@ -95,14 +105,20 @@ export class FurDeformation {
             for (let v = 0; v < count; ++v)
                 runs.set([v * n, 0, n], v * 3);
             this.attributes.aMorph = unsignedAttribute(runs, 3);
-            this.weights = bufferTexture(n);
+            this.weightCount = n;
+            this.weights = bufferTexture(n * (motion ? 2 : 1));
             this.uniforms.uMorphDeltas = { value: this.deltas };
             this.uniforms.uMorphWeights = { value: this.weights };
         }
+        // The past pose's palette entries and weights follow the current ones.
+        this.motion = motion && (this.jointed || this.morphed);
+        this.past = null;
+        this.uniforms.uPaletteSize = { value: this.entries ?? 0 };
+        this.uniforms.uMorphWeightCount = { value: this.weightCount ?? 0 };
     }
 
-    // The posed mesh's bounds (in the space modelMatrix takes to the world), as the core takes them for its
-    // shell plan (DeformationBounds::at, core/src/mesh/pose.cpp): each
+    // The posed mesh's bounds (in the space modelMatrix takes to the
+    // world), as the core takes them for its shell plan (DeformationBounds::at, core/src/mesh/pose.cpp): each
     // joint's box of the vertices it moves, transformed by it; the rest's
     // box; every box grown by the most the morphs can move a vertex,
     // sum |w_k| max |delta_k|.
@@ -115,8 +131,8 @@ export class FurDeformation {
             this.bounds = { stored: new THREE.Box3().setFromArray(positions), unskinned: new THREE.Box3(),
                 perJoint: [], maxDelta: [] };
             const b = this.bounds;
-            if (this.skinned) {
-                b.perJoint = this.mesh.skeleton.bones.map(() => new THREE.Box3());
+            if (this.jointed) {
+                b.perJoint = this.jointMatrices().map(() => new THREE.Box3());
                 const joints = this.attributes.aJoints0.array, weights = this.attributes.aWeights0.array;
                 for (let v = 0; v < count; ++v) {
                     p.fromArray(positions, v * 3);
@@ -145,7 +161,7 @@ export class FurDeformation {
             }
         }
         const b = this.bounds;
-        if (!this.skinned && !this.morphed)
+        if (!this.jointed && !this.morphed)
             return b.stored.clone();
         let grow = 0;
         if (this.morphed)
@@ -153,54 +169,88 @@ export class FurDeformation {
         const out = new THREE.Box3();
         if (!b.unskinned.isEmpty())
             out.union(b.unskinned.clone().expandByScalar(grow));
-        if (this.skinned) {
-            const mesh = this.mesh;
-            const m = new THREE.Matrix4();
+        if (this.jointed) {
+            const joints = this.jointMatrices();
             b.perJoint.forEach((box, j) => {
-                if (box.isEmpty())
-                    return;
-                m.multiplyMatrices(mesh.skeleton.bones[j].matrixWorld, mesh.skeleton.boneInverses[j]);
-                out.union(box.clone().expandByScalar(grow).applyMatrix4(m));
+                if (!box.isEmpty())
+                    out.union(box.clone().expandByScalar(grow).applyMatrix4(joints[j]));
             });
         }
         return out;
     }
 
-    // The mesh's model matrix for its fur: its world matrix (times the
-    // inverse of a baked node's world at load), or for a skinned mesh none
-    // (the palette takes it to the world, glTF's rule).
-    modelMatrix() {
-        if (this.skinned)
+    // The root's world now (the file's space to the world): identity without one.
+    rootWorld() {
+        if (!this.root)
             return new THREE.Matrix4();
-        // Baked: what the node has moved since the load; as stored: its world.
-        return this.mesh.matrixWorld.clone().multiply(this.loadWorldInverse);
+        this.root.updateWorldMatrix(true, false);
+        return this.root.matrixWorld.clone();
+    }
+
+    // Each palette entry's transform now, the file's space to the file's
+    // space (the core's pose.palette): a skinned mesh's joints, joint world x
+    // inverse bind matrix, as glTF skins it (§3.7.3; three.js's
+    // AttachedBindMode with GLTFLoader's identity bind matrix is the same);
+    // an animated node's part, the node's world. (GLTFLoader binds with an
+    // identity bind matrix in AttachedBindMode: three.js skins the same.)
+    jointMatrices() {
+        const rootInverse = this.rootWorld().invert();
+        if (this.skinned) {
+            const skeleton = this.mesh.skeleton;
+            return skeleton.bones.map((bone, j) =>
+                rootInverse.clone().multiply(bone.matrixWorld).multiply(skeleton.boneInverses[j]));
+        }
+        if (this.rigid) {
+            this.mesh.updateWorldMatrix(true, false);
+            return [rootInverse.multiply(this.mesh.matrixWorld)];
+        }
+        return [];
+    }
+
+    // The fur's model matrix: the file's space to the world (the root's
+    // world, the core's model), and for a baked node what it has moved
+    // since the load: its world now x its world at load, inverse, x the
+    // root's at load.
+    modelMatrix() {
+        if (this.loadModel) {
+            this.mesh.updateWorldMatrix(true, false);
+            return this.mesh.matrixWorld.clone().multiply(this.loadModel);
+        }
+        return this.rootWorld();
+    }
+
+    // Frees the pose's textures.
+    dispose() {
+        for (const t of [this.palette, this.deltas, this.weights])
+            t?.dispose();
     }
 
     // The defines of the variant.
     defines() {
-        return [...(this.skinned ? ['FUR_SKIN'] : []), ...(this.morphed ? ['FUR_MORPH'] : [])];
+        return [...(this.jointed ? ['FUR_SKIN'] : []), ...(this.morphed ? ['FUR_MORPH'] : [])];
     }
 
-    // The pose now: the palette from the skeleton, the weights from the
-    // mesh's influences. Each joint's transform takes the stored vertex to
-    // the world as glTF skins it (§3.7.3), joint world x inverse bind
-    // matrix, the skinned mesh's own node transform ignored (three.js
-    // applies it once, as its bindMatrix; fur render does not); taken to and
-    // from the fur's origin (the bounds' centre). The fur of a skinned mesh
-    // is drawn in the world: its model matrix holds no node transform
-    // (modelMatrix).
+    // The pose now, taken as the pose a moment ago (the motion bend's: the
+    // caller poses the mesh there first, FurMesh.setTime).
+    capturePast() {
+        this.past = {
+            joints: this.jointed ? this.jointMatrices() : [],
+            weights: this.morphed ? [...this.mesh.morphTargetInfluences] : [],
+        };
+    }
+
+    // The pose now: the palette from the joints (jointMatrices), taken to
+    // and from the fur's origin (the bounds' centre); the weights from the
+    // mesh's influences; with the motion bend, the pose a moment ago after
+    // them (capturePast; the pose now where none was captured: no bend).
     update() {
-        if (this.skinned) {
-            const mesh = this.mesh;
-            const skeleton = mesh.skeleton;
+        if (this.jointed) {
             const toCentre = new THREE.Matrix4().makeTranslation(this.centre);
             const fromCentre = new THREE.Matrix4().makeTranslation(this.centre.clone().negate());
             const data = this.palette.image.data;
-            const m = new THREE.Matrix4();
             const normal = new THREE.Matrix3();
-            skeleton.bones.forEach((bone, j) => {
-                m.multiplyMatrices(bone.matrixWorld, skeleton.boneInverses[j]);
-                m.premultiply(fromCentre).multiply(toCentre);
+            const write = (m, j) => {
+                m = m.clone().premultiply(fromCentre).multiply(toCentre);
                 const e = m.elements; // column-major
                 for (let r = 0; r < 3; ++r)
                     data.set([e[r], e[4 + r], e[8 + r], e[12 + r]], (j * 6 + r) * 4);
@@ -210,12 +260,19 @@ export class FurDeformation {
                 const n = normal.elements;
                 for (let r = 0; r < 3; ++r)
                     data.set([n[r], n[3 + r], n[6 + r], 0], (j * 6 + 3 + r) * 4);
-            });
+            };
+            const now = this.jointMatrices();
+            now.forEach(write);
+            if (this.motion)
+                (this.past?.joints ?? now).forEach((m, j) => write(m, this.entries + j));
             this.palette.needsUpdate = true;
         }
         if (this.morphed) {
             const data = this.weights.image.data;
-            this.mesh.morphTargetInfluences.forEach((w, k) => { data[k * 4] = w; });
+            const now = this.mesh.morphTargetInfluences;
+            now.forEach((w, k) => { data[k * 4] = w; });
+            if (this.motion)
+                (this.past?.weights ?? now).forEach((w, k) => { data[(this.weightCount + k) * 4] = w; });
             this.weights.needsUpdate = true;
         }
     }

@@ -11,11 +11,12 @@ import { finIndices } from './fins.js';
 import { FurDeformation } from './fur_deform.js';
 import { emptyStage, stageFromScene } from './fur_lights.js';
 import { maxFurReach, planShells } from './shell_plan.js';
-import { corePositions } from './placement.js';
-import { maskTexture } from './slot_channels.js';
+import { corePositions, fileWorld } from './placement.js';
+import { imagePixels, maskTexture } from './slot_channels.js';
+import { vertexUnitsPerUv } from './uv_islands.js';
 import {
     authoredShellColours, combsWithMap, groomOf, groomed, isLit, kMaxLights, materialUniforms, rampUniforms,
-    shellFrame, unsupportedFeatures, variantDefines, windOf,
+    kMotionSampleSeconds, motionOf, shellFrame, tilesByIsland, unsupportedFeatures, variantDefines, windOf,
 } from './fur_model.js';
 import shaderSources from './shaders.js';
 
@@ -83,21 +84,40 @@ function kBarePreset(mipmaps) {
     return { shading: { model: 'hair' }, shells: { layers: 1 }, wind: { waveScale: 0 }, textures: { mipmaps } };
 }
 
-// A material's colour for the bare pass: its base colour texture (a copy:
-// the material keeps its own), or its colour factor as one texel (glTF's
-// factors are linear already).
+// A material's colour for the bare pass, as the core uploads it (core/src/
+// material/base_colours.cpp): its base colour texture times its colour
+// factor (and opacity) on every channel, or the factor alone as one 8-bit
+// texel (glTF's factors are linear already). A copy: the material keeps
+// its own.
 function bareColour(material) {
-    if (material?.map) {
-        const t = material.map.clone();
+    const c = material?.color ?? new THREE.Color(1, 1, 1);
+    const factor = [c.r, c.g, c.b, material?.opacity ?? 1];
+    const map = material?.map;
+    if (map && factor.every((f) => f === 1)) {
+        const t = map.clone();
         t.needsUpdate = true;
         return t;
     }
-    const c = material?.color ?? new THREE.Color(1, 1, 1);
-    // Half float: filterable everywhere (a float texture is not, without an extension).
-    const texel = [c.r, c.g, c.b, material?.opacity ?? 1].map((v) => THREE.DataUtils.toHalfFloat(v));
-    const t = new THREE.DataTexture(new Uint16Array(texel), 1, 1, THREE.RGBAFormat, THREE.HalfFloatType);
+    const byte = (v) => Math.min(Math.max(Math.round(v * 255), 0), 255);
+    if (map?.image) {
+        const pixels = map.image.data ?? imagePixels(map.image);
+        const out = new Uint8Array(pixels.length);
+        for (let i = 0; i < pixels.length; ++i)
+            out[i] = byte(pixels[i] / 255 * factor[i % 4]);
+        const t = new THREE.DataTexture(out, map.image.width, map.image.height);
+        t.needsUpdate = true;
+        return t;
+    }
+    const t = new THREE.DataTexture(new Uint8Array(factor.map(byte)), 1, 1);
+    t.userData.factorOnly = true; // linear already: not decoded in a linear frame
     t.needsUpdate = true;
     return t;
+}
+
+function topAncestor(object) {
+    while (object.parent)
+        object = object.parent;
+    return object;
 }
 
 // The entry's vertex shader and fur.frag, for a variant's defines.
@@ -157,18 +177,21 @@ function uniformsFor(preset, furScale, textures) {
     };
 }
 
-// The fur of one three.js mesh (static: its geometry as stored, in the
-// mesh's own space). `fur` is the extension object ({preset, furScale}),
-// `textures` the slots' THREE.Textures by slot name.
+// The fur of one three.js mesh, its vertices placed as the core places
+// them (placement.js) and posed as three.js poses the mesh (fur_deform.js).
+// `fur` is the extension object ({preset, furScale, up}), `textures` the
+// slots' THREE.Textures by slot name. dispose() frees what it made.
 export class FurMesh extends THREE.Group {
     // `bare` ({ linear, mipmaps }): instead of fur, a part without it drawn
     // as the core draws one (its material's colour, Lambert and the ambient
     // under the scene's lights; docs/shading.md, "The base mesh"): in a
     // frame lit in linear light (a lit preset's) its colour texture decoded
     // from sRGB, else its values as stored; `fur` then only gives the up.
-    // `scene` ({ placement, origin }, the plugin's): where the core places
-    // this mesh's vertices and the file's origin (placement.js); without it
-    // the vertices as stored, from their own bounds' centre.
+    // `scene` ({ placement, origin, root }, the plugin's): where the core
+    // places this mesh's vertices, the file's origin and its root (the
+    // glTF scene: its space the core's model space; placement.js); without
+    // it the vertices as stored and moved by their world, from their own
+    // bounds' centre, the world the file's space.
     constructor(mesh, fur, textures = {}, { where = 'fur', bare = null, scene = null } = {}) {
         super();
         this.name = `${mesh.name || 'mesh'} ${bare ? 'bare' : 'fur'}`;
@@ -180,6 +203,9 @@ export class FurMesh extends THREE.Group {
             textures = { diffuse: bareColour(mesh.material) };
         }
         const preset = fur.preset;
+        // The mesh's own colour under the fur: its material's, as a bare part's.
+        if (!bare && preset.textures?.diffuse?.source === 'mesh')
+            textures = { ...textures, diffuse: bareColour(mesh.material) };
         const refused = unsupportedFeatures(preset);
         if (combsWithMap(preset) && !mesh.geometry.getAttribute('tangent'))
             refused.push('/textures/direction on a mesh without tangents (glTF TANGENT): combing by the map');
@@ -197,7 +223,8 @@ export class FurMesh extends THREE.Group {
 
         const mipmaps = !!preset.textures?.mipmaps;
         const diffuseSlot = preset.textures?.diffuse ?? {};
-        const decode = bare ? bare.linear && !textures.diffuse?.isDataTexture
+        const meshColour = !!bare || diffuseSlot.source === 'mesh';
+        const decode = meshColour ? (bare ? bare.linear : this.lit) && !textures.diffuse?.userData.factorOnly
             : this.lit && diffuseSlot.colourSpace !== 'linear';
         // The masks' channels as the core reads them (slot_channels.js); the
         // length map's largest value bounds the fur (its reach, the plan).
@@ -212,6 +239,9 @@ export class FurMesh extends THREE.Group {
             length: lengthMap ? furTexture(lengthMap.texture, mipmaps) : null,
         };
         this.maxLength = lengthMap ? lengthMap.max : 1;
+        // The textures made here, not the loader's (dispose).
+        this.ownTextures = [tex.diffuse, tex.alpha, tex.length].filter((t) => t?.isDataTexture ||
+            (t && meshColour && t === tex.diffuse));
         // The mesh's up (a built-in shape's +Z from the extension, glTF's
         // +Y): gravity's default is its reverse.
         this.up = new THREE.Vector3(...(fur.up ?? [0, 1, 0])).normalize();
@@ -222,11 +252,10 @@ export class FurMesh extends THREE.Group {
         // position, is evaluated there, as fur render evaluates it.
         const source = mesh.geometry;
         const position = source.getAttribute('position');
-        mesh.updateWorldMatrix(true, false);
+        const root = scene?.root ?? null;
         this.placement = scene?.placement ?? (mesh.isSkinnedMesh ? 'skinned' : 'rigid');
         const baked = this.placement === 'baked';
-        this.loadWorldInverse = baked ? mesh.matrixWorld.clone().invert() : new THREE.Matrix4();
-        const stored = corePositions(mesh, this.placement);
+        const stored = corePositions(mesh, this.placement, root);
         this.centre = scene?.origin?.clone() ??
             new THREE.Box3().setFromArray(stored).getCenter(new THREE.Vector3());
         const geometry = new THREE.BufferGeometry();
@@ -237,7 +266,9 @@ export class FurMesh extends THREE.Group {
             centred[i + 2] = stored[i + 2] - this.centre.z;
         }
         geometry.setAttribute('aPosition', new THREE.BufferAttribute(centred, 3));
-        const linear = new THREE.Matrix3().setFromMatrix4(mesh.matrixWorld);
+        // A baked node's transform in the file at load: its normals',
+        // tangents' and morph deltas' too.
+        const linear = new THREE.Matrix3().setFromMatrix4(fileWorld(mesh, root));
         const mirrored = baked && linear.determinant() < 0;
         const normalMatrix = linear.clone().invert().transpose();
         const normals = source.getAttribute('normal');
@@ -263,9 +294,13 @@ export class FurMesh extends THREE.Group {
                 : baked ? bakedTangents(tangents, linear, geometry.getAttribute('aNormal'), mirrored) : tangents);
         }
         // A skinned or morphed mesh: its pose, three.js's (fur_deform.js).
+        // Where baked, the model keeps the baked vertices where the node is:
+        // its world now x (its world at load)^-1 x the root's at load.
+        const loadModel = baked
+            ? mesh.matrixWorld.clone().invert().multiply(root ? root.matrixWorld : new THREE.Matrix4()) : null;
         this.deformation = new FurDeformation(mesh, this.centre, {
-            positions: stored, placement: this.placement, loadWorldInverse: this.loadWorldInverse,
-            bake: baked ? { linear, normalMatrix } : null,
+            positions: stored, placement: this.placement, root,
+            bake: baked ? { linear, normalMatrix, loadModel } : null, motion: !bare && motionOf(preset).on,
         });
         for (const [name, attribute] of Object.entries(this.deformation.attributes))
             geometry.setAttribute(name, attribute);
@@ -275,8 +310,12 @@ export class FurMesh extends THREE.Group {
         if (mirrored)
             for (let t = 0; t + 2 < triangles.length; t += 3)
                 [triangles[t + 1], triangles[t + 2]] = [triangles[t + 2], triangles[t + 1]];
-        if (source.index || mirrored)
-            geometry.setIndex(triangles);
+        geometry.setIndex(triangles); // (a non-indexed primitive too: the draw takes its count from it)
+        // Tiling by real size: each vertex its UV island's mesh units per UV unit.
+        if (tilesByIsland(preset))
+            geometry.setAttribute('aUnitsPerUv', new THREE.BufferAttribute(vertexUnitsPerUv(stored,
+                Float32Array.from({ length: position.count * 2 },
+                    (_, i) => geometry.getAttribute('aUv').getComponent(i >> 1, i & 1)), triangles), 1));
         geometry.boundingSphere = null;
 
         this.frame = shellFrame(preset, 0);
@@ -321,7 +360,8 @@ export class FurMesh extends THREE.Group {
         group.setName('ShellColours');
         group.add(new THREE.Uniform(Array.from({ length: colours.length / 4 },
             (_, j) => new THREE.Vector4().fromArray(colours, j * 4))));
-        shells.material.uniformsGroups = [group];
+        this.shellColours = group; // attached where the variant declares the block (refreshVariant)
+        shells.material.uniformsGroups = this.shellEntry() === 'grouped.vert' ? [group] : [];
         base.name = 'fur base';
         shells.name = 'fur shells';
         // Fins (docs/strand-shape.md): a quad on each edge over the mesh's
@@ -332,7 +372,9 @@ export class FurMesh extends THREE.Group {
             const finGeometry = new THREE.BufferGeometry();
             for (const [name, from] of Object.entries(geometry.attributes)) {
                 const size = from.itemSize;
-                const twice = new from.array.constructor(from.count * size * 2);
+                // (Values as read, denormalized: floats, but integers stay integers.)
+                const twice = from.gpuType === THREE.IntType ? new from.array.constructor(from.count * size * 2)
+                    : new Float32Array(from.count * size * 2);
                 for (let i = 0; i < from.count; ++i)
                     for (let c = 0; c < size; ++c)
                         twice[i * size + c] = twice[(from.count + i) * size + c] = from.getComponent(i, c);
@@ -364,8 +406,19 @@ export class FurMesh extends THREE.Group {
         this.setTime(0);
     }
 
-    // The wind at this time (seconds since the fur began).
-    setTime(timeSeconds) {
+    // The wind at this time (seconds since the fur began). With `mixer`
+    // (the THREE.AnimationMixer posing the mesh) and a preset with the
+    // motion bend, the pose kMotionSampleSeconds before is taken too, as the
+    // core takes it (the mixer left at `timeSeconds`).
+    setTime(timeSeconds, mixer = null) {
+        if (mixer && this.deformation?.motion) {
+            const root = this.deformation.root ?? topAncestor(this.mesh);
+            mixer.setTime(timeSeconds - kMotionSampleSeconds);
+            root.updateMatrixWorld(true);
+            this.deformation.capturePast();
+            mixer.setTime(timeSeconds);
+            root.updateMatrixWorld(true);
+        }
         this.timeSeconds = timeSeconds;
         const f = shellFrame(this.preset, timeSeconds, this.drawnShells);
         this.frame = f;
@@ -394,10 +447,30 @@ export class FurMesh extends THREE.Group {
         const pose = this.deformation.defines();
         if (this.bare)
             return { base: [...defines.base, 'FUR_BARE', 'FUR_MESH_COLOUR', ...pose], shells: null, fins: null };
+        // The motion bend where the pose a moment ago is known (setTime's mixer).
+        const motion = this.deformation.motion && this.deformation.past ? ['FUR_MOTION'] : [];
+        for (const pass of ['shells', 'fins'])
+            if (defines[pass])
+                defines[pass].push(...motion);
         for (const pass of ['base', 'shells', 'fins'])
             if (defines[pass])
                 defines[pass].push(...pose);
         return defines;
+    }
+
+    // Frees the fur's geometries, programs, uniform block and the textures
+    // it made (the file's own textures are the loader's).
+    dispose() {
+        const geometries = new Set(this.passes.map(([m]) => m.geometry));
+        geometries.add(this.shells.geometry);
+        for (const g of geometries)
+            g.dispose();
+        for (const m of new Set([...this.passes.map(([mesh]) => mesh.material), this.shells.material]))
+            m.dispose();
+        this.shellColours.dispose();
+        for (const t of this.ownTextures)
+            t.dispose();
+        this.deformation.dispose();
     }
 
     // What the fur draws otherwise than asked (fur_lights.js): said once each.
@@ -425,7 +498,7 @@ export class FurMesh extends THREE.Group {
             .multiply(model);
         // The pass's world is the fur's model: three.js takes its front faces
         // from its sign (a baked mirroring node's triangles are turned back
-        // already, placement.js), and sorts by it.
+        // already, placement.js).
         object.matrixWorld.copy(model);
         const viewport = renderer.getCurrentViewport(new THREE.Vector4());
         u.uViewportHalf.value.set(viewport.z / 2, viewport.w / 2);
@@ -441,15 +514,17 @@ export class FurMesh extends THREE.Group {
             const target = renderer.getRenderTarget();
             this.planFrame(camera, target ? target.height : renderer.getDrawingBufferSize(new THREE.Vector2()).y);
         }
-        if (!this.lit) {
-            this.refreshVariant();
-            return;
-        }
+        // The model's linear part, its normal matrix and the eye from its
+        // origin: the lighting's, and the fins' fade whether lit or not.
         const origin = new THREE.Vector3().setFromMatrixPosition(model);
         u.uModelLinear.value.setFromMatrix4(model);
         const normal = u.uModelLinear.value.clone();
         u.uNormalMatrix.value.copy(Math.abs(normal.determinant()) > 1e-300 ? normal.invert().transpose() : normal);
         u.uEyeFromOrigin.value.setFromMatrixPosition(camera.matrixWorld).sub(origin);
+        if (!this.lit) {
+            this.refreshVariant();
+            return;
+        }
         const stage = stageFromScene(scene, origin, (text) => this.warn(text));
         for (let i = 0; i < kMaxLights; ++i) {
             u.uLightDirection.value[i].copy(stage.directions[i]);
@@ -468,8 +543,8 @@ export class FurMesh extends THREE.Group {
         camera.updateMatrixWorld();
         this.mesh.updateWorldMatrix(true, false);
         const plan = planShells(this.preset, {
-            camera, worldBounds: this.furBounds(), model: this.deformation.modelMatrix(), furScale: this.furScale,
-            viewportHeight, maxLength: this.maxLength,
+            camera, worldBounds: this.furBounds(), model: this.deformation.rootWorld(), furScale: this.furScale,
+            viewportHeight, maxLength: this.planMaxLength ?? this.maxLength,
         });
         const drawn = plan.added ? plan.drawn : undefined;
         if (drawn !== this.drawnShells) {
@@ -480,26 +555,33 @@ export class FurMesh extends THREE.Group {
         return plan;
     }
 
-    // The posed mesh's bounds in the world now (conservative, as the core's).
-    posedWorldBounds() {
+    // The posed mesh's bounds in the file's space now (conservative, as the
+    // core's: its model space).
+    posedFileBounds() {
         this.mesh.updateWorldMatrix(true, false);
-        return this.deformation.posedBounds().applyMatrix4(this.deformation.modelMatrix());
+        const toFile = this.deformation.rootWorld().invert().multiply(this.deformation.modelMatrix());
+        return this.deformation.posedBounds().applyMatrix4(toFile);
     }
 
     // The fur's bounds in the world now, as the core plans its shells and
-    // fits a camera's clip planes to them: the whole file's meshes posed
-    // (this one and its `companions`, the plugin's: the file's other
-    // meshes, bare ones among them) grown by the fur's reach.
+    // fits a camera's clip planes to them (furBounds, then the model): the
+    // whole file's meshes posed (this one and its `companions`, the
+    // plugin's: the file's other meshes, bare ones among them), in the
+    // file's space grown by the fur's reach at the file's longest length
+    // factor (`planMaxLength`, the plugin's; else this mesh's own), then
+    // taken into the world.
     furBounds() {
-        const box = this.posedWorldBounds();
+        const box = this.posedFileBounds();
+        const fromWorld = this.deformation.rootWorld().invert();
         for (const other of this.companions) {
             if (other.isFurMesh)
-                box.union(other.posedWorldBounds());
+                box.union(other.posedFileBounds());
             else
-                box.union(new THREE.Box3().setFromObject(other, true));
+                box.union(new THREE.Box3().setFromObject(other, true).applyMatrix4(fromWorld));
         }
-        return box.expandByScalar(maxFurReach(this.preset) * (this.preset.length?.scale ?? 1) * this.maxLength *
-                                  this.furScale);
+        return box.expandByScalar(maxFurReach(this.preset) * (this.preset.length?.scale ?? 1) *
+                                  (this.planMaxLength ?? this.maxLength) * this.furScale)
+            .applyMatrix4(this.deformation.rootWorld());
     }
 
     // The programs for the variant now (the lights' count, the opacity
@@ -514,5 +596,6 @@ export class FurMesh extends THREE.Group {
             Object.assign(mesh.material, shaderText(entry(), defines[pass]));
             mesh.material.needsUpdate = true;
         }
+        this.shells.material.uniformsGroups = this.shellEntry() === 'grouped.vert' ? [this.shellColours] : [];
     }
 }

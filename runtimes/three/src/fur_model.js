@@ -62,15 +62,9 @@ export function unsupportedFeatures(preset) {
         out.push(`/shading/model "${shading.model}": a shading model this runtime does not know`);
     if (shading.model === 'hair' && shading.selfShadow.strength > 0)
         out.push('/shading/selfShadow/strength: the light through the fur (self-shadowing)');
-    if ((preset.motion?.strength ?? 0) > 0)
-        out.push('/motion/strength: the motion bend');
     const textures = preset.textures ?? {};
-    if ((textures.tileSize ?? 0) > 0)
-        out.push('/textures/tileSize: tiling by real size');
-    if ((textures.projection ?? 'uv') !== 'uv')
-        out.push(`/textures/projection "${textures.projection}": triplanar projection`);
-    if (textures.diffuse && textures.diffuse.source === 'mesh')
-        out.push('/textures/diffuse {"source": "mesh"}: the mesh\'s own colour under the fur');
+    if ((textures.projection ?? 'uv') === 'triplanar' && !((textures.tileSize ?? 0) > 0))
+        out.push('/textures/projection "triplanar" without /textures/tileSize');
     for (const slot of ['diffuse', 'alpha', 'length', 'direction'])
         if (textures[slot] && textures[slot].generator !== undefined)
             out.push(`/textures/${slot}: a generator (fur export --gltf bakes them)`);
@@ -213,7 +207,13 @@ export function materialUniforms(preset) {
     const shading = shadingOf(preset);
     const strand = strandOf(preset);
     const tint = (c, k) => c.map((v) => srgbToLinear(v) * k);
+    const uvScale = preset.textures?.uvScale ?? [1, 1];
+    const uvOffset = preset.textures?.uvOffset ?? [0, 0];
     return {
+        // The tiling undone (the mesh's own UV = uv x this + that): a mesh
+        // colour's read, a bare part's.
+        uMeshUvScale: uvScale.map((v) => 1 / v),
+        uMeshUvOffset: uvOffset.map((v, i) => -v / uvScale[i]),
         uOcclusion: shading.occlusion.amount,
         uOcclusionCurve: shading.occlusion.curve,
         uNormalBlend: shading.normalBlend,
@@ -240,6 +240,10 @@ export function materialUniforms(preset) {
         uGroomProfile: groomOf(preset).profile,
         uGravityStrength: groomOf(preset).gravity,
         uAuthoredSpacing: preset.shells?.thickness ?? 0.15,
+        uMotionScale: -motionOf(preset).strength / kMotionSampleSeconds,
+        uMotionMaxBend: motionOf(preset).maxBend,
+        uTileScale: (preset.textures?.tileSize ?? 0) > 0 ? 1 / preset.textures.tileSize : 0,
+        uTriplanarSharpness: preset.textures?.triplanarSharpness ?? 4,
         uFinStrength: finsOf(preset).strength,
         uFinFade: finsOf(preset).fade,
     };
@@ -257,6 +261,28 @@ export function combsWithMap(preset) {
 // Grooming's variant: the map's bend or gravity (docs/grooming.md).
 export function groomed(preset) {
     return combsWithMap(preset) || groomOf(preset).gravity > 0;
+}
+
+// The tiled slots by real size at the mesh's UVs, each island by its own
+// size (TextureSettings::tilesByIsland).
+export function tilesByIsland(preset) {
+    const t = preset.textures ?? {};
+    return (t.tileSize ?? 0) > 0 && (t.projection ?? 'uv') === 'uv';
+}
+
+// The tiled slots on the axis planes, `tileSize` per repeat (TextureSettings::triplanar).
+export function triplanar(preset) {
+    const t = preset.textures ?? {};
+    return (t.tileSize ?? 0) > 0 && t.projection === 'triplanar';
+}
+
+// The motion bend (docs/meshes.md): strands lag behind the surface's own
+// motion, over kMotionSampleSeconds.
+export const kMotionSampleSeconds = 1 / 30;
+
+export function motionOf(preset) {
+    const m = { strength: 0, maxBend: 10, ...(preset.motion ?? {}) };
+    return { ...m, on: m.strength > 0 && m.maxBend > 0 };
 }
 
 export function finsOf(preset) {
@@ -282,6 +308,18 @@ export function variantDefines(preset, frame, lights = 0, { lengthVertex = false
         shells.push('FUR_OPACITY_CORRECTION');
     if (shapedStrands(preset))
         shells.push('FUR_STRAND_SHAPE');
+    // Tiling by real size: each UV island by its own size (uv_islands.js).
+    if (tilesByIsland(preset))
+        for (const list of [shells, base])
+            list.push('FUR_TILE_BY_SIZE');
+    // Triplanar: the tiled slots on the rest pose's axis planes (every pass).
+    if (triplanar(preset))
+        for (const list of [shells, base])
+            list.push('FUR_TRIPLANAR');
+    // The mesh's own colour under the fur (the diffuse slot's source "mesh").
+    if (preset.textures?.diffuse?.source === 'mesh')
+        for (const list of [shells, base])
+            list.push('FUR_MESH_COLOUR');
     if (groomed(preset))
         shells.push('FUR_GROOM');
     // Per-place length: the mesh's factors, or the length map (tiled, or

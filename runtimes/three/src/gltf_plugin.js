@@ -6,15 +6,15 @@
 // KHR_materials_sheen's fallback, and the callback hears why).
 
 import { FurMesh } from './fur_mesh.js';
-import { animatedNodeNames, placementOf, sceneOrigin } from './placement.js';
+import { animatedNodeNames, hiddenBySingularTransform, placementOf, sceneOrigin } from './placement.js';
 import { kExtensionName } from './fur_model.js';
 
 export class FurGLTFPlugin {
     // `bareParts`: the meshes without fur drawn as the core draws them
     // (their colour, Lambert and the ambient under the scene's lights,
-    // FurMesh's `bare`) instead of by their own three.js materials; `linear`
-    // says whether the frame is lit in linear light (a lit preset's, through
-    // FurFrame), as it must be known before the textures are set up.
+    // FurMesh's `bare`, in linear light where any fur is lit) instead of by
+    // their own three.js materials; a mesh whose fur was refused keeps its
+    // glTF material.
     constructor(parser, { onUnsupported = null, bareParts = false } = {}) {
         this.parser = parser;
         this.name = kExtensionName;
@@ -33,10 +33,13 @@ export class FurGLTFPlugin {
         });
         // Where the core puts each mesh's vertices, and the file's origin (placement.js).
         result.scene.updateMatrixWorld(true);
+        const root = result.scene;
         const animated = animatedNodeNames(result.animations);
-        const origin = sceneOrigin(meshes, animated);
-        const scene = (mesh) => ({ placement: placementOf(mesh, animated), origin });
+        const origin = sceneOrigin(meshes, animated, root);
+        const scene = (mesh) => ({ placement: placementOf(mesh, animated), origin, root });
         for (const mesh of meshes) {
+            if (hiddenBySingularTransform(mesh, root))
+                continue; // the core's importer skips it
             const association = parser.associations.get(mesh.material);
             const index = association?.materials;
             if (index === undefined)
@@ -56,6 +59,7 @@ export class FurGLTFPlugin {
             } catch (error) {
                 if (this.onUnsupported && error.name === 'FurUnsupportedError') {
                     this.onUnsupported(error);
+                    mesh.userData.furRefused = true; // it keeps its glTF material
                     continue;
                 }
                 throw error;
@@ -75,7 +79,8 @@ export class FurGLTFPlugin {
             const linear = furs.some((f) => f.lit);
             const first = furs[0];
             for (const mesh of meshes) {
-                if (mesh.userData.furFallbackMaterial)
+                if (mesh.userData.furFallbackMaterial || mesh.userData.furRefused || Array.isArray(mesh.material) ||
+                    hiddenBySingularTransform(mesh, root))
                     continue;
                 const bare = new FurMesh(mesh, { up: first.up.toArray() }, {}, {
                     where: `mesh "${mesh.name}"`, bare: { linear, mipmaps: !!first.preset.textures?.mipmaps },
@@ -91,8 +96,12 @@ export class FurGLTFPlugin {
         // Each fur plans its shells over the whole file's bounds, as the core does.
         const drawn = new Set([...furs, ...result.userData.bareParts].map((f) => f.mesh));
         const others = meshes.filter((m) => !drawn.has(m));
-        for (const fur of furs)
+        // ... at the file's longest length factor (the core's content maxima are the whole mesh's).
+        const planMaxLength = Math.max(1e-30, ...furs.map((f) => f.maxLength));
+        for (const fur of furs) {
             fur.companions = [...furs, ...result.userData.bareParts].filter((f) => f !== fur).concat(others);
+            fur.planMaxLength = planMaxLength;
+        }
     }
 }
 

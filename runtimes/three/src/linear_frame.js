@@ -151,6 +151,8 @@ export class FurFrame {
         }
         const target = renderer.getRenderTarget();
         const height = target ? target.height : renderer.getDrawingBufferSize(new THREE.Vector2()).y;
+        // The pose now (the bones' worlds), as the draw will see it.
+        scene.updateMatrixWorld();
         if (this.furs.some((f) => f.planFrame(camera, height).added)) {
             this.closeUpFrame ??= new FurLinearFrame(renderer, { ...this.options, linear: false });
             this.closeUpFrame.background = this.backgroundNow();

@@ -8,7 +8,7 @@
 
 import * as THREE from 'three';
 
-import { kMaxLayers, kMinLayers } from './fur_model.js';
+import { kMaxLayers, kMinLayers, motionOf } from './fur_model.js';
 
 const kCloseUpShellLimit = 128;
 
@@ -17,12 +17,14 @@ function authoredOf(preset) {
 }
 
 // How far the fur reaches past the mesh, preset units (maxFurReach): its
-// length and each sway axis's wave, with the wind's bend.
+// length and each sway axis's wave, with the wind's bend and the motion
+// bend's longest.
 export function maxFurReach(preset) {
     const shells = preset.shells ?? {};
     const wind = preset.wind ?? {};
+    const motion = motionOf(preset);
     return (shells.thickness ?? 0.15) * (shells.layers ?? 20) + Math.sqrt(3) * (wind.waveScale ?? 0.5) +
-        (wind.strength ?? 0);
+        (wind.strength ?? 0) + (motion.on ? motion.maxBend : 0);
 }
 
 // The fur's depth in window pixels (projectedFurDepthPixels): `furLength`

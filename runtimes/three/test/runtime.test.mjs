@@ -14,6 +14,7 @@ import { finIndices, meshEdges } from '../src/fins.js';
 import { stageFromScene } from '../src/fur_lights.js';
 import { closeUpShellCount, furDepthPixels } from '../src/shell_plan.js';
 import { channelValues } from '../src/slot_channels.js';
+import { vertexUnitsPerUv } from '../src/uv_islands.js';
 import {
     authoredShellColours, gustFactor, materialUniforms, rampUniforms, sampleRamp, shellFrame, unsupportedFeatures,
     variantDefines, wrappedPhase,
@@ -105,6 +106,20 @@ test('each term of the hair model is a variant, there only when it is on', () =>
     const combed = { ...noMap, textures: { ...leopard.textures, direction: { texture: { index: 2 } } } };
     assert.ok(variantDefines(combed, frame).shells.includes('FUR_GROOM'));
     assert.ok(Math.abs(materialUniforms(combed).uGroomAngle - 0.8 * Math.PI / 2) < 1e-15);
+    // Triplanar needs a tile size; by size without it, each UV island by its own size.
+    const planes = { ...leopard, textures: { ...leopard.textures, tileSize: 20, projection: 'triplanar' } };
+    assert.ok(variantDefines(planes, frame).shells.includes('FUR_TRIPLANAR'));
+    assert.ok(variantDefines(planes, frame).base.includes('FUR_TRIPLANAR'));
+    assert.equal(materialUniforms(planes).uTileScale, 1 / 20);
+    assert.deepEqual(unsupportedFeatures(planes), []);
+    const bySize = { ...planes, textures: { ...planes.textures, projection: 'uv' } };
+    assert.deepEqual(unsupportedFeatures(bySize), []);
+    assert.ok(variantDefines(bySize, frame).base.includes('FUR_TILE_BY_SIZE'));
+    // The motion bend: its uniforms as the core's (-strength / the 1/30 s sample).
+    const moving = { ...leopard, motion: { strength: 0.2, maxBend: 3 } };
+    assert.deepEqual(unsupportedFeatures(moving), []);
+    assert.ok(Math.abs(materialUniforms(moving).uMotionScale + 0.2 * 30) < 1e-12);
+    assert.equal(materialUniforms(moving).uMotionMaxBend, 3);
     // The clump seed alone shapes nothing.
     assert.ok(!variantDefines({ ...leopard, strand: { clumpSeed: 7 } }, frame).shells.includes('FUR_STRAND_SHAPE'));
 });
@@ -342,4 +357,22 @@ test('per-place length: the mesh\'s factors or the map, each a variant', () => {
         textures: { ...leopard.textures, length: { texture: { index: 3 } } } };
     const d = variantDefines(map, frame).shells;
     assert.ok(d.includes('FUR_LENGTH_TEXTURE') && d.includes('FUR_LENGTH_MESH_UV'));
+});
+
+test('UV islands: each its mesh units per UV unit, worked by hand', () => {
+    // Two quads side by side, not sharing UVs along their common edge (two
+    // islands): the first 1 x 1 with UVs over [0, 0.5]^2 (2 units per UV
+    // unit), the second 2 x 1 over [0.5, 1] x [0, 0.25] (2 / 0.5 = 4 along,
+    // 1 / 0.25 = 4 across: 4).
+    const positions = new Float32Array([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 1, 0, 0, 3, 0, 0, 3, 1, 0, 1, 1, 0]);
+    const uvs = new Float32Array([0, 0, 0.5, 0, 0.5, 0.5, 0, 0.5, 0.5, 0, 1, 0, 1, 0.25, 0.5, 0.25]);
+    const indices = [0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7];
+    const units = vertexUnitsPerUv(positions, uvs, indices);
+    assert.ok(Math.abs(units[0] - 2) < 1e-6);
+    assert.ok(Math.abs(units[5] - 4) < 1e-6);
+    // The same UVs along the shared edge join them: one island, sqrt(3 / 0.5).
+    const shared = new Float32Array([0, 0, 0.5, 0, 0.5, 0.5, 0, 0.5, 0.5, 0, 1, 0, 1, 0.5, 0.5, 0.5]);
+    const one = vertexUnitsPerUv(positions, shared, indices);
+    assert.ok(Math.abs(one[0] - Math.sqrt(3 / 0.5)) < 1e-6);
+    assert.equal(one[0], one[5]);
 });
