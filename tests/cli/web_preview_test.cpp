@@ -152,9 +152,17 @@ std::string presetFile(const furtest::TempDir& dir, const std::string& id, const
 
 } // namespace
 
-TEST(WebPreview, TheExportIsOneFolderWithThePageTheRuntimeAndThreeJs)
-{
+// Each case's temporary folder, kept where $FUR_WEB_KEEP says.
+class WebPreview : public testing::Test {
+protected:
+    static constexpr const char* kBrowserCasesOnly =
+        "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
     furtest::TempDir dir;
+    const KeptOnRequest kept{dir};
+};
+
+TEST_F(WebPreview, TheExportIsOneFolderWithThePageTheRuntimeAndThreeJs)
+{
     const CliRun r = runFur("export leopard --web site", dir.path());
     ASSERT_EQ(r.exitCode, 0) << r.output;
     for (const char* file :
@@ -171,12 +179,10 @@ TEST(WebPreview, TheExportIsOneFolderWithThePageTheRuntimeAndThreeJs)
     furtest::expectFailure("export leopard --web a --gltf b.glb", dir.path(), 2, "one of them");
 }
 
-TEST(WebPreview, EveryBuiltinPresetDrawsInChromiumAsFurRenderDoes)
+TEST_F(WebPreview, EveryBuiltinPresetDrawsInChromiumAsFurRenderDoes)
 {
     if (!browserTests())
-        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
-    furtest::TempDir dir;
-    const KeptOnRequest kept(dir);
+        GTEST_SKIP() << kBrowserCasesOnly;
     // Every built-in on the box at the demo's camera and on the sphere; the
     // lit ones under the default stage without its shadow: its three lights
     // fixed to the camera, its hemisphere.
@@ -190,9 +196,8 @@ TEST(WebPreview, EveryBuiltinPresetDrawsInChromiumAsFurRenderDoes)
     expectPagesDrawAsFurRender(dir, cases, 320u * 240u / 10u);
 }
 
-TEST(WebPreview, TheStageGoesBesideThePageAndWhatItCannotDrawIsSaid)
+TEST_F(WebPreview, TheStageGoesBesideThePageAndWhatItCannotDrawIsSaid)
 {
-    furtest::TempDir dir;
     // The default stage: its key light casts the body's shadow, which the
     // page does not draw: said on export for a lit preset.
     const CliRun lit = runFur("export silky-fur --web lit", dir.path());
@@ -253,12 +258,10 @@ PageCase demoView(const std::string& name, const std::string& mesh, bool lit, co
 
 } // namespace
 
-TEST(WebPreview, GroomedFurHangsAndCombsAsFurRenderDrawsIt)
+TEST_F(WebPreview, GroomedFurHangsAndCombsAsFurRenderDrawsIt)
 {
     if (!browserTests())
-        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
-    furtest::TempDir dir;
-    const KeptOnRequest kept(dir);
+        GTEST_SKIP() << kBrowserCasesOnly;
     // A swirl to comb by: the direction turns once across u, 8-bit exact.
     fur::Image swirl(64, 64, 4);
     for (int y = 0; y < 64; ++y)
@@ -283,12 +286,10 @@ TEST(WebPreview, GroomedFurHangsAndCombsAsFurRenderDrawsIt)
     expectPagesDrawAsFurRender(dir, cases, 200u * 150u / 10u);
 }
 
-TEST(WebPreview, FewerShellsThanAuthoredDrawAsTheCoreGroupsThem)
+TEST_F(WebPreview, FewerShellsThanAuthoredDrawAsTheCoreGroupsThem)
 {
     if (!browserTests())
-        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
-    furtest::TempDir dir;
-    const KeptOnRequest kept(dir);
+        GTEST_SKIP() << kBrowserCasesOnly;
     // shells.count below the layers, opacity corrected: each drawn shell
     // its group of authored shells composited (FUR_SHELL_GROUPS).
     std::vector<PageCase> cases;
@@ -337,12 +338,10 @@ std::string writeLengthPlane(const std::string& path, const nlohmann::json& node
 
 } // namespace
 
-TEST(WebPreview, PerPlaceLengthDrawsAsFurRenderDrawsIt)
+TEST_F(WebPreview, PerPlaceLengthDrawsAsFurRenderDrawsIt)
 {
     if (!browserTests())
-        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
-    furtest::TempDir dir;
-    const KeptOnRequest kept(dir);
+        GTEST_SKIP() << kBrowserCasesOnly;
     writeLengthPlane(dir.file("plane.glb"));
     // A length map: a ramp across u in its alpha (read by the channel the
     // slot names), 8-bit exact.
@@ -381,12 +380,10 @@ TEST(WebPreview, PerPlaceLengthDrawsAsFurRenderDrawsIt)
     expectPagesDrawAsFurRender(dir, cases, 200u * 150u / 10u);
 }
 
-TEST(WebPreview, ANodeThatTurnsScalesOrMirrorsItsMeshSwaysAsFurRenderSwaysIt)
+TEST_F(WebPreview, ANodeThatTurnsScalesOrMirrorsItsMeshSwaysAsFurRenderSwaysIt)
 {
     if (!browserTests())
-        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
-    furtest::TempDir dir;
-    const KeptOnRequest kept(dir);
+        GTEST_SKIP() << kBrowserCasesOnly;
     // The core bakes a static node's transform into its vertices and sways
     // the fur there; the runtime does the same (placement.js).
     const double s = std::sin(0.35), c = std::cos(0.35); // 40 degrees about +X, as a quaternion
@@ -411,12 +408,10 @@ TEST(WebPreview, ANodeThatTurnsScalesOrMirrorsItsMeshSwaysAsFurRenderSwaysIt)
     expectPagesDrawAsFurRender(dir, cases, 200u * 150u / 10u);
 }
 
-TEST(WebPreview, TheMeshsColourTriplanarAndTexturedBarePartsDrawAsFurRenderDrawsThem)
+TEST_F(WebPreview, TheMeshsColourTriplanarAndTexturedBarePartsDrawAsFurRenderDrawsThem)
 {
     if (!browserTests())
-        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
-    furtest::TempDir dir;
-    const KeptOnRequest kept(dir);
+        GTEST_SKIP() << kBrowserCasesOnly;
     // The textured tower (its Coat a checker texture) on a textured floor
     // (its Floor texture times a factor of (0.5, 1, 1, 1)).
     furtest::writeTexturedTowerOnGround(dir.file("tower.glb"));
@@ -462,12 +457,10 @@ TEST(WebPreview, TheMeshsColourTriplanarAndTexturedBarePartsDrawAsFurRenderDraws
     expectPagesDrawAsFurRender(dir, cases, 200u * 150u / 10u);
 }
 
-TEST(WebPreview, ASkinnedCharacterAMorphedPlaneAndACloseUpDrawAsFurRenderDrawsThem)
+TEST_F(WebPreview, ASkinnedCharacterAMorphedPlaneAndACloseUpDrawAsFurRenderDrawsThem)
 {
     if (!browserTests())
-        GTEST_SKIP() << "the browser cases run under scripts/web-check (FUR_WEB_TESTS=1)";
-    furtest::TempDir dir;
-    const KeptOnRequest kept(dir);
+        GTEST_SKIP() << kBrowserCasesOnly;
     furtest::CylinderOptions strict;
     strict.strict = true;
     furtest::writeBendingCylinder(dir.file("tube.gltf"), strict);

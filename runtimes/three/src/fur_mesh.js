@@ -80,7 +80,7 @@ function bakedTangents(tangents, linear, normals, mirrored) {
 }
 
 // What a bare part is drawn with: lit (the stage's lights), no fur.
-function kBarePreset(mipmaps) {
+function barePreset(mipmaps) {
     return { shading: { model: 'hair' }, shells: { layers: 1 }, wind: { waveScale: 0 }, textures: { mipmaps } };
 }
 
@@ -132,6 +132,7 @@ const kWhite = new THREE.DataTexture(new Uint8Array([255, 255, 255, 255]), 1, 1)
 kWhite.needsUpdate = true;
 
 function uniformsFor(preset, furScale, textures) {
+    const stage = emptyStage();
     const ramp = rampUniforms(preset);
     const t = preset.textures ?? {};
     const wind = windOf(preset);
@@ -168,9 +169,9 @@ function uniformsFor(preset, furScale, textures) {
         uModelLinear: { value: new THREE.Matrix3() },
         uNormalMatrix: { value: new THREE.Matrix3() },
         uEyeFromOrigin: { value: new THREE.Vector3() },
-        uAmbientSH: { value: emptyStage().sh },
-        uLightDirection: { value: emptyStage().directions },
-        uLightRadiance: { value: emptyStage().radiance },
+        uAmbientSH: { value: stage.sh },
+        uLightDirection: { value: stage.directions },
+        uLightRadiance: { value: stage.radiance },
         ...Object.fromEntries(Object.entries(materialUniforms(preset)).map(([name, v]) => [name, {
             value: Array.isArray(v) ? new (v.length === 2 ? THREE.Vector2 : THREE.Vector3)(...v) : v,
         }])),
@@ -199,7 +200,7 @@ export class FurMesh extends THREE.Group {
         this.bare = bare;
         this.companions = []; // the file's other meshes (furBounds)
         if (bare) {
-            fur = { preset: kBarePreset(bare.mipmaps), furScale: 1, up: fur?.up };
+            fur = { preset: barePreset(bare.mipmaps), furScale: 1, up: fur?.up };
             textures = { diffuse: bareColour(mesh.material) };
         }
         const preset = fur.preset;
