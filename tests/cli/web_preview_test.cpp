@@ -489,9 +489,13 @@ TEST_F(WebPreview, ASkinnedCharacterAMorphedPlaneAndACloseUpDrawAsFurRenderDraws
         for (const std::string preset : {"leopard", "silky-fur"})
             cases.push_back(
                 posed(preset + "-tube-" + time, preset, "tube.gltf", "Bend", time, "2.5,1.5,2.5", "0,1,0"));
-    // From outside the prop's bounds (40 wide): nearer, the core's plan
-    // takes the eye to be inside the fur's bounds and draws 128 shells (the
-    // bounds count the prop).
+    // From outside the prop's bounds (40 wide). Inside them both plan the
+    // shells from the furred tube's bounds alone (nothing added; the core's
+    // CloseUp.ABarePropAroundTheEyeAddsNoShells), but there the page and
+    // fur render part at the tube's silhouettes over the white prop (35.6 dB
+    // from 2.5,1.5,2.5, where the tube alone measures 63.5; the clip planes,
+    // fitted to every part, put the near plane at far / 1e4 there: not
+    // traced further).
     for (const std::string preset : {"leopard", "silky-fur"})
         cases.push_back(
             posed(preset + "-stand", preset, "stand.gltf", "Bend", "0.5", "24,20,24", "0,0.8,0", "6"));

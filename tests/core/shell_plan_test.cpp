@@ -67,7 +67,7 @@ TEST(ShellPlan, FewerShellsFartherAwayAndOnSmallerViewports)
     const fur::ContentMaxima maxima;
     int previous = 1 << 30;
     for (double f : {0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 128.0}) {
-        const fur::ShellPlan plan = fur::planShells(p, demoAt(f), kBox, maxima, 1280, 720);
+        const fur::ShellPlan plan = fur::planShells(p, demoAt(f), kBox, kBox, maxima, 1280, 720);
         EXPECT_TRUE(plan.adaptive);
         EXPECT_LE(plan.drawn, previous) << f;
         previous = plan.drawn;
@@ -75,11 +75,11 @@ TEST(ShellPlan, FewerShellsFartherAwayAndOnSmallerViewports)
     EXPECT_EQ(previous, 1) << "far enough away, one prefiltered shell";
     fur::Preset viewRay = p;
     viewRay.lod.prefilterDepth = 0.0; // the view-ray groups' rule alone
-    EXPECT_EQ(fur::planShells(viewRay, demoAt(128.0), kBox, maxima, 1280, 720).drawn, p.lod.minShells)
+    EXPECT_EQ(fur::planShells(viewRay, demoAt(128.0), kBox, kBox, maxima, 1280, 720).drawn, p.lod.minShells)
         << "far enough away, the minimum";
     previous = 1 << 30;
     for (int h : {2160, 720, 240, 60, 16}) {
-        const fur::ShellPlan plan = fur::planShells(p, demoAt(4.0), kBox, maxima, h * 16 / 9, h);
+        const fur::ShellPlan plan = fur::planShells(p, demoAt(4.0), kBox, kBox, maxima, h * 16 / 9, h);
         EXPECT_LE(plan.drawn, previous) << h;
         previous = plan.drawn;
     }
@@ -91,10 +91,10 @@ TEST(ShellPlan, LodOffOrAnOverrideGiveExactCounts)
     ASSERT_FALSE(p.lod.enabled) << "built-in presets keep the demo's exact count";
     const fur::ContentMaxima maxima;
     for (double f : {0.5, 8.0, 64.0})
-        EXPECT_EQ(fur::planShells(p, demoAt(f), kBox, maxima, 320, 180).drawn, 20);
+        EXPECT_EQ(fur::planShells(p, demoAt(f), kBox, kBox, maxima, 320, 180).drawn, 20);
     fur::FrameParams params = demoAt(64.0);
     params.shellCount = 33;
-    EXPECT_EQ(fur::planShells(withLod(p), params, kBox, maxima, 320, 180).drawn, 33);
+    EXPECT_EQ(fur::planShells(withLod(p), params, kBox, kBox, maxima, 320, 180).drawn, 33);
 }
 
 TEST(ShellPlan, TrailingInvisibleShellsAreTrimmed)
@@ -180,24 +180,50 @@ TEST(ShellPlan, MaximaFollowTheLengthSource)
     EXPECT_EQ(fur::contentMaxima(p, t, true, 3.0).length, 0.0);
 }
 
+TEST(ShellPlan, ABarePropAroundTheEyeNeitherAddsShellsNorPutsTheEyeInTheFur)
+{
+    // The demo box furred, standing in a bare room 1000 wide: the eye at the
+    // demo's distance is inside the room's bounds, outside the fur's.
+    const fur::Preset p = fur::defaultPreset();
+    const fur::ContentMaxima maxima;
+    const fur::Bounds room{glm::dvec3(-500.0), glm::dvec3(500.0)};
+    const fur::ShellPlan alone = fur::planShells(p, demoAt(1.0), kBox, kBox, maxima, 1280, 720);
+    const fur::ShellPlan inRoom = fur::planShells(p, demoAt(1.0), room, kBox, maxima, 1280, 720);
+    EXPECT_TRUE(inRoom.eyeOutsideFur);
+    EXPECT_EQ(inRoom.furDepthPixels, alone.furDepthPixels) << "the fur's depth is the furred box's";
+    EXPECT_EQ(inRoom.drawn, 20);
+    EXPECT_FALSE(inRoom.added);
+    // Were the room furred, the eye would be in its fur: the depth at the
+    // near plane, shells added (the close-up rule's cap, 4 x 20).
+    const fur::ShellPlan furredRoom = fur::planShells(p, demoAt(1.0), room, room, maxima, 1280, 720);
+    EXPECT_FALSE(furredRoom.eyeOutsideFur);
+    EXPECT_EQ(furredRoom.drawn, fur::closeUpShellCap(p.lod, 20));
+    // Culling follows every drawn part: looking away from the box into the
+    // room draws the room, so nothing is culled; without the room the fur is.
+    fur::FrameParams away = demoAt(1.0);
+    away.camera.target = away.camera.eye * 2.0;
+    EXPECT_FALSE(fur::planShells(p, away, room, kBox, maxima, 1280, 720).culled);
+    EXPECT_TRUE(fur::planShells(p, away, kBox, kBox, maxima, 1280, 720).culled);
+}
+
 TEST(ShellPlan, FurBehindOrBesideTheCameraIsCulled)
 {
     const fur::Preset p = fur::defaultPreset();
     const fur::ContentMaxima maxima;
-    EXPECT_FALSE(fur::planShells(p, demoAt(1.0), kBox, maxima, 320, 180).culled);
+    EXPECT_FALSE(fur::planShells(p, demoAt(1.0), kBox, kBox, maxima, 320, 180).culled);
     fur::FrameParams behind = demoAt(1.0);
     behind.camera.target = behind.camera.eye * 2.0; // looking away from the box
-    const fur::ShellPlan plan = fur::planShells(p, behind, kBox, maxima, 320, 180);
+    const fur::ShellPlan plan = fur::planShells(p, behind, kBox, kBox, maxima, 320, 180);
     EXPECT_TRUE(plan.culled);
     EXPECT_EQ(plan.instances, 0);
     fur::FrameParams beside = demoAt(1.0);
     beside.model = glm::translate(glm::dmat4(1.0), glm::dvec3(0.0, 400.0, 0.0));
-    EXPECT_TRUE(fur::planShells(p, beside, kBox, maxima, 320, 180).culled);
+    EXPECT_TRUE(fur::planShells(p, beside, kBox, kBox, maxima, 320, 180).culled);
     // The eye inside the fur's bounds is never culled.
     fur::FrameParams inside = demoAt(1.0);
     inside.camera.eye = glm::dvec3(0.0, 0.0, 26.0);
     inside.camera.nearPlane = 0.1;
-    EXPECT_FALSE(fur::planShells(p, inside, kBox, maxima, 320, 180).culled);
+    EXPECT_FALSE(fur::planShells(p, inside, kBox, kBox, maxima, 320, 180).culled);
 }
 
 TEST(ShellPlan, FurDepthFollowsViewDepthAndModelScale)
@@ -209,11 +235,11 @@ TEST(ShellPlan, FurDepthFollowsViewDepthAndModelScale)
     fur::Preset p = fur::defaultPreset();
     p.lod.enabled = true;
     fur::FrameParams f = demoAt(8.0);
-    const fur::ShellPlan plain = fur::planShells(p, f, kBox, {}, 1280, 720);
+    const fur::ShellPlan plain = fur::planShells(p, f, kBox, kBox, {}, 1280, 720);
     // Scaling the model by 2 about the box centre doubles the fur's length on screen
     // (the box grows too, so it also comes nearer: at least double).
     f.model = glm::scale(glm::dmat4(1.0), glm::dvec3(2.0));
-    const fur::ShellPlan scaled = fur::planShells(p, f, kBox, {}, 1280, 720);
+    const fur::ShellPlan scaled = fur::planShells(p, f, kBox, kBox, {}, 1280, 720);
     EXPECT_GE(scaled.furDepthPixels, 2.0 * plain.furDepthPixels);
 }
 
@@ -224,10 +250,10 @@ TEST(ShellPlan, ThePresetsDrawnCountSamplesTheSameFur)
     const fur::ContentMaxima maxima;
     // The preset's count, over the LOD rule; an override over both.
     p.lod.enabled = true;
-    EXPECT_EQ(fur::planShells(p, demoAt(1.0), kBox, maxima, 320, 180).drawn, 64);
+    EXPECT_EQ(fur::planShells(p, demoAt(1.0), kBox, kBox, maxima, 320, 180).drawn, 64);
     fur::FrameParams overridden = demoAt(1.0);
     overridden.shellCount = 8;
-    EXPECT_EQ(fur::planShells(p, overridden, kBox, maxima, 320, 180).drawn, 8);
+    EXPECT_EQ(fur::planShells(p, overridden, kBox, kBox, maxima, 320, 180).drawn, 8);
     // The fur's length is the authored one whatever is drawn.
     const fur::ShellFrame drawn64 = fur::shellFrame(p, 0.0, 64);
     EXPECT_NEAR(drawn64.spacing * 64, p.shells.length(), 1e-12);
@@ -321,10 +347,11 @@ TEST(ShellPlan, OnlyPlainCorrectedPresetsArePrefiltered)
     fur::FrameParams f = demoAt(6.0);
     f.shellCount = 3;
     f.prefiltered = true;
-    EXPECT_TRUE(fur::planShells(leopard, f, kBox, {}, 1280, 720).prefiltered);
-    EXPECT_FALSE(fur::planShells(uncorrected, f, kBox, {}, 1280, 720).prefiltered);
+    EXPECT_TRUE(fur::planShells(leopard, f, kBox, kBox, {}, 1280, 720).prefiltered);
+    EXPECT_FALSE(fur::planShells(uncorrected, f, kBox, kBox, {}, 1280, 720).prefiltered);
     f.shellCount = leopard.shells.layers;
-    EXPECT_FALSE(fur::planShells(leopard, f, kBox, {}, 1280, 720).prefiltered) << "not fewer than authored";
+    EXPECT_FALSE(fur::planShells(leopard, f, kBox, kBox, {}, 1280, 720).prefiltered)
+        << "not fewer than authored";
 }
 
 TEST(ShellPlan, CloseUpsAddShellsFromTheThresholdOnUpToTheCap)
@@ -366,11 +393,12 @@ TEST(ShellPlan, ACloseUpAddsShellsWithTheRuleOnOrOffButNeverOverAnAskedCount)
     const fur::Preset p = *fur::findBuiltinPreset("leopard");
     const fur::ContentMaxima maxima;
     // The demo's view and the reference views: no shell added.
-    const fur::ShellPlan demo = fur::planShells(p, demoAt(1.0), kBox, maxima, 1280, 720);
+    const fur::ShellPlan demo = fur::planShells(p, demoAt(1.0), kBox, kBox, maxima, 1280, 720);
     EXPECT_EQ(demo.drawn, 20);
     EXPECT_FALSE(demo.added);
     for (const fur::ReferenceView& v : fur::kReferenceViews) {
-        const fur::ShellPlan plan = fur::planShells(p, fur::referenceViewFrame(v), kBox, maxima, 256, 256);
+        const fur::ShellPlan plan =
+            fur::planShells(p, fur::referenceViewFrame(v), kBox, kBox, maxima, 256, 256);
         EXPECT_EQ(plan.drawn, 20) << v.name;
         EXPECT_FALSE(plan.added) << v.name;
     }
@@ -380,7 +408,7 @@ TEST(ShellPlan, ACloseUpAddsShellsWithTheRuleOnOrOffButNeverOverAnAskedCount)
         SCOPED_TRACE(lod);
         fur::Preset q = p;
         q.lod.enabled = lod;
-        const fur::ShellPlan plan = fur::planShells(q, close, kBox, maxima, 1280, 720);
+        const fur::ShellPlan plan = fur::planShells(q, close, kBox, kBox, maxima, 1280, 720);
         ASSERT_GT(plan.furDepthPixels, 80.0);
         EXPECT_EQ(plan.drawn, fur::closeUpShellCount(q, plan.furDepthPixels));
         EXPECT_GT(plan.drawn, 20);
@@ -390,10 +418,10 @@ TEST(ShellPlan, ACloseUpAddsShellsWithTheRuleOnOrOffButNeverOverAnAskedCount)
     // An asked count wins: --shells, and the preset's own shells.count.
     fur::FrameParams asked = close;
     asked.shellCount = 20;
-    const fur::ShellPlan exact = fur::planShells(p, asked, kBox, maxima, 1280, 720);
+    const fur::ShellPlan exact = fur::planShells(p, asked, kBox, kBox, maxima, 1280, 720);
     EXPECT_EQ(exact.drawn, 20);
     EXPECT_FALSE(exact.added);
     fur::Preset own = p;
     own.shells.count = 12;
-    EXPECT_EQ(fur::planShells(own, close, kBox, maxima, 1280, 720).drawn, 12);
+    EXPECT_EQ(fur::planShells(own, close, kBox, kBox, maxima, 1280, 720).drawn, 12);
 }

@@ -9,6 +9,7 @@
 #include <furtest/test_support.hpp>
 
 #include <fur/image/image_metrics.hpp>
+#include <fur/mesh/fur_parts.hpp>
 #include <fur/mesh/gltf_import.hpp>
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/shell_plan.hpp>
@@ -90,6 +91,40 @@ TEST_F(CloseUp, OnASkinnedMeshTheRulesShellsComeCloserToTheConvergedFurByAtLeast
     EXPECT_GE(g.ruleDb, g.authoredDb + 3.0);
     EXPECT_TRUE(furMatchesReference(preset, im.mesh, fur::loadMaterialTextures(preset.textures, ""), f,
                                     "close-up-skinned", nullptr, kSize));
+}
+
+TEST_F(CloseUp, ABarePropAroundTheEyeAddsNoShells)
+{
+    // The tube standing on its 40 x 40 platform, bare: the eye 3.4 units
+    // from the tube is inside the platform's bounds grown by the fur, far
+    // outside the tube's fur. The fur there is about 8 px deep: no close-up.
+    furtest::CylinderOptions withPlatform;
+    withPlatform.platform = true;
+    const fur::ImportedMesh im =
+        fur::importGltf(furtest::writeBendingCylinder(m_dir.file("stand.gltf"), withPlatform));
+    fur::Preset preset = *fur::findBuiltinPreset("leopard");
+    preset.shells.thickness *= 0.02; // the demo's fur on a 2 m tube
+    preset.wind.waveScale *= 0.02;
+    load(preset, im.mesh);
+    fur::FrameParams f;
+    f.bareParts = fur::bareParts(im.mesh, {}, {"Platform"});
+    ASSERT_EQ(f.bareParts.size(), 1u);
+    f.camera = fur::Camera{{2.5, 1.5, 2.5}, {0.0, 1.0, 0.0}, {0.0, 1.0, 0.0}, 30.0, 0.05, 100.0};
+    f.timeSeconds = 0.3;
+    fur::FrameStats stats;
+    render(f, kSize, kSize, &stats);
+    EXPECT_LT(stats.furDepthPixels, 20.0);
+    EXPECT_EQ(stats.shellCount, 20);
+    EXPECT_FALSE(stats.addedShells);
+    // Furred, the platform's fur is around the eye: the rule adds shells.
+    fur::FrameParams furredPlatform = f;
+    furredPlatform.bareParts.clear();
+    fur::FrameStats furred;
+    render(furredPlatform, kSize, kSize, &furred);
+    EXPECT_TRUE(furred.addedShells);
+    // The reference plans the same shells from the furred parts' bounds.
+    EXPECT_TRUE(furMatchesReference(preset, im.mesh, fur::loadMaterialTextures(preset.textures, ""), f,
+                                    "close-up-bare-prop", nullptr, kSize));
 }
 
 TEST_F(CloseUp, TheDemosViewsDrawTheAuthoredCountPixelForPixel)

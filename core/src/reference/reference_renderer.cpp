@@ -26,6 +26,7 @@
 
 #include <fur/base/error.hpp>
 #include <fur/material/base_colours.hpp>
+#include <fur/mesh/fur_parts.hpp>
 #include <fur/reference/reference_renderer.hpp>
 #include <fur/render/prefiltered_shells.hpp>
 #include <fur/render/shell_plan.hpp>
@@ -36,6 +37,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <numbers>
 #include <optional>
 #include <thread>
@@ -701,6 +703,12 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
         posedVertices = reference::poseVertices(mesh, params.pose, preset.groom.on() ? &tangents : nullptr);
     const Bounds storedBounds = mesh.bounds();
     const Bounds meshBounds = posed ? DeformationBounds(mesh).at(params.pose) : storedBounds;
+    // The furred parts' (neither bare nor hidden) for the fur's depth on screen.
+    std::vector<std::uint32_t> withoutFur;
+    std::set_union(params.bareParts.begin(), params.bareParts.end(), params.hiddenParts.begin(),
+                   params.hiddenParts.end(), std::back_inserter(withoutFur));
+    const Bounds furredMeshBounds =
+        posed ? furredBounds(mesh, withoutFur, params.pose) : furredBounds(mesh, withoutFur);
     // The shell count: an override, the authored count, or the LOD rule's
     // (a sampling policy the renderer and the reference share; its rule is
     // tested against hand-worked counts in shell_plan_test.cpp).
@@ -716,8 +724,8 @@ Image renderReference(const Preset& preset, const Mesh& mesh, const MaterialText
     bool prefiltered = false, stacked = false, added = false;
     if ((params.shellCount <= 0 && preset.shells.count <= 0) ||
         (params.shellCount > 0 && params.prefiltered)) {
-        const ShellPlan plan =
-            planShells(preset, params, meshBounds, contentMaxima(preset, mesh, textures), width, height);
+        const ShellPlan plan = planShells(preset, params, meshBounds, furredMeshBounds,
+                                          contentMaxima(preset, mesh, textures), width, height);
         drawn = plan.drawn;
         prefiltered = plan.prefiltered;
         stacked = plan.prefilteredStack;

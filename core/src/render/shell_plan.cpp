@@ -211,14 +211,18 @@ LodChoice lodChoice(const Preset& preset, double furDepthPixels)
 }
 
 ShellPlan planShells(const Preset& preset, const FrameParams& params, const Bounds& meshBounds,
-                     const ContentMaxima& maxima, int viewportWidth, int viewportHeight)
+                     const Bounds& furredBounds, const ContentMaxima& maxima, int viewportWidth,
+                     int viewportHeight)
 {
     ShellPlan plan;
     const int authored = std::clamp(preset.shells.layers, limits::kMinLayers, limits::kMaxLayers);
-    const Bounds world =
-        furBounds(preset, meshBounds, maxima.length, params.furScale).transformed(params.model);
+    const auto grown = [&](const Bounds& b) {
+        return furBounds(preset, b, maxima.length, params.furScale).transformed(params.model);
+    };
     const double aspect = viewportHeight > 0 ? double(viewportWidth) / viewportHeight : 1.0;
-    plan.culled = outsideFrustum(world, params.camera.projection(aspect) * params.camera.view());
+    plan.culled = outsideFrustum(grown(meshBounds), params.camera.projection(aspect) * params.camera.view());
+    // The fur's own: what a bare part reaches says nothing of the fur.
+    const Bounds world = grown(furredBounds.empty() ? meshBounds : furredBounds);
     // Fur length in world units: the model matrix may scale.
     const glm::dmat3 linear(params.model);
     const double scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});

@@ -544,7 +544,8 @@ export class FurMesh extends THREE.Group {
         camera.updateMatrixWorld();
         this.mesh.updateWorldMatrix(true, false);
         const plan = planShells(this.preset, {
-            camera, worldBounds: this.furBounds(), model: this.deformation.rootWorld(), furScale: this.furScale,
+            camera, worldBounds: this.furBounds({ furredOnly: true }), model: this.deformation.rootWorld(),
+            furScale: this.furScale,
             viewportHeight, maxLength: this.planMaxLength ?? this.maxLength,
         });
         const drawn = plan.added ? plan.drawn : undefined;
@@ -564,20 +565,21 @@ export class FurMesh extends THREE.Group {
         return this.deformation.posedBounds().applyMatrix4(toFile);
     }
 
-    // The fur's bounds in the world now, as the core plans its shells and
-    // fits a camera's clip planes to them (furBounds, then the model): the
-    // whole file's meshes posed (this one and its `companions`, the
-    // plugin's: the file's other meshes, bare ones among them), in the
-    // file's space grown by the fur's reach at the file's longest length
-    // factor (`planMaxLength`, the plugin's; else this mesh's own), then
-    // taken into the world.
-    furBounds() {
+    // The fur's bounds in the world now, as the core fits a camera's clip
+    // planes to them (furBounds, then the model): the whole file's meshes
+    // posed (this one and its `companions`, the plugin's: the file's other
+    // meshes, bare ones among them), in the file's space grown by the fur's
+    // reach at the file's longest length factor (`planMaxLength`, the
+    // plugin's; else this mesh's own), then taken into the world. With
+    // `furredOnly`, the furred meshes' alone, as the core plans its shells
+    // (planShells' furred bounds: a bare prop around the eye adds no shells).
+    furBounds({ furredOnly = false } = {}) {
         const box = this.posedFileBounds();
         const fromWorld = this.deformation.rootWorld().invert();
         for (const other of this.companions) {
             if (other.isFurMesh)
                 box.union(other.posedFileBounds());
-            else
+            else if (!furredOnly)
                 box.union(new THREE.Box3().setFromObject(other, true).applyMatrix4(fromWorld));
         }
         return box.expandByScalar(maxFurReach(this.preset) * (this.preset.length?.scale ?? 1) *

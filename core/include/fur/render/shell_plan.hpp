@@ -42,14 +42,14 @@ ContentMaxima contentMaxima(const Preset& preset, const Mesh& mesh, const Materi
 struct ShellPlan {
     int drawn = 0;                 // M: the layer divisor and the shells' spacing follow it
     int instances = 0;             // shells actually drawn: M less the trailing shells that cannot show
-    bool culled = false;           // the fur's bounds are outside the view: nothing is drawn
+    bool culled = false;           // the drawn mesh's fur bounds are outside the view: nothing is drawn
     bool adaptive = false;         // M came from the LOD rule (lod.enabled)
     bool prefiltered = false;      // M < N prefiltered shells (fur/render/prefiltered_shells.hpp)
     bool prefilteredStack = false; // ... read by one drawn shell at the fur's mean height
     bool added = false;            // M > N from the close-up rule: blended in half float
-    double furDepthPixels = 0.0;   // the fur's length on screen at its nearest point
-    // The fur's world bounds wholly beyond the near plane: the eye outside
-    // them, nothing cut open (fur/render/hidden_shells.hpp).
+    double furDepthPixels = 0.0;   // the fur's length on screen at its nearest point (furred parts)
+    // The furred parts' fur bounds in the world wholly beyond the near
+    // plane: the eye outside them, nothing cut open (fur/render/hidden_shells.hpp).
     bool eyeOutsideFur = false;
 };
 
@@ -120,7 +120,15 @@ struct LodChoice {
 };
 LodChoice lodChoice(const Preset& preset, double furDepthPixels);
 
+// The frame's shells. `meshBounds` (model space, posed) is every drawn
+// part's, and decides culling: a bare part in view is drawn though the fur
+// is not. `furredBounds` is the furred parts' alone (fur/mesh/fur_parts.hpp's
+// furredBounds), and decides the fur's depth on screen (the close-up rule,
+// the LOD rule) and whether the eye is outside the fur: a large bare prop
+// (a ground, a room) around the eye adds no shells and keeps the hidden
+// shells' clip. Grown by the fur's reach here.
 ShellPlan planShells(const Preset& preset, const FrameParams& params, const Bounds& meshBounds,
-                     const ContentMaxima& maxima, int viewportWidth, int viewportHeight);
+                     const Bounds& furredBounds, const ContentMaxima& maxima, int viewportWidth,
+                     int viewportHeight);
 
 } // namespace fur

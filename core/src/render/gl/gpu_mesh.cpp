@@ -377,12 +377,18 @@ void GpuMesh::uploadPose(const Pose& pose, const Pose* past)
 
 Bounds GpuMesh::furredBounds(const Pose* pose) const
 {
+    return furredBounds(bareParts, hiddenParts, pose);
+}
+
+Bounds GpuMesh::furredBounds(const std::vector<std::uint32_t>& bare, const std::vector<std::uint32_t>& hidden,
+                             const Pose* pose) const
+{
     const auto listed = [](const std::vector<std::uint32_t>& list, std::size_t p) {
         return std::binary_search(list.begin(), list.end(), std::uint32_t(p));
     };
     Bounds furred;
     for (std::size_t p = 0; p < partBounds.size(); ++p)
-        if (!listed(bareParts, p) && !listed(hiddenParts, p))
+        if (!listed(bare, p) && !listed(hidden, p))
             furred.extend(partBounds[p].at(pose ? *pose : Pose{}));
     if (!furred.empty())
         return furred;

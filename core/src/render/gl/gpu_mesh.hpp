@@ -87,6 +87,10 @@ struct GpuMesh {
     // hidden) in `pose` (null: at rest); the whole mesh's when there are no
     // parts or none has fur.
     Bounds furredBounds(const Pose* pose) const;
+    // ... of the parts neither in `bare` nor in `hidden` (sorted), whatever
+    // the arrangement.
+    Bounds furredBounds(const std::vector<std::uint32_t>& bare, const std::vector<std::uint32_t>& hidden,
+                        const Pose* pose) const;
 
     // The pose into the palette and weight buffer textures (composed in
     // double relative to `origin`, then rounded), followed by `past` when

@@ -134,9 +134,12 @@ std::optional<ShellPlan> planFrame(const RendererState& state, const FrameParams
     const gl::GpuMesh& mesh = *state.mesh;
     const bool posed = posedFrame(mesh, params);
     checkFrameInputs(mesh, params, posed);
-    // The posed mesh's bounds decide culling and the LOD's shell count.
+    // The posed mesh's bounds decide culling, the posed furred parts' the
+    // fur's depth on screen (the shell count) and whether the eye is outside it.
     const Bounds bounds = posed ? mesh.deformationBounds.at(params.pose) : mesh.bounds;
-    return planShells(state.preset, params, bounds, state.maxima(), target.width, target.height);
+    const Bounds furred =
+        mesh.furredBounds(params.bareParts, params.hiddenParts, posed ? &params.pose : nullptr);
+    return planShells(state.preset, params, bounds, furred, state.maxima(), target.width, target.height);
 }
 
 std::optional<FrameSetup> setUpFrame(RendererState& state, const FrameParams& params,
