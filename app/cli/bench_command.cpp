@@ -3,6 +3,7 @@
 
 #include "bench_report.hpp"
 #include "commands.hpp"
+#include "frame_breakdown.hpp"
 
 #include <fur/base/error.hpp>
 #include <fur/image/image_metrics.hpp>
@@ -469,6 +470,7 @@ struct BenchOptions {
     std::string size; // default by --quick
     int frames = 0;   // default by --quick
     std::vector<std::string> presets;
+    bool breakdown = false; // only where the demo frame goes (frame_breakdown.hpp)
 };
 
 // A UV sphere of about 10k triangles skinned to two palette entries: weight
@@ -544,6 +546,18 @@ SkinComparison skinComparison(Bench& bench, const fur::Preset& preset, const fur
 int bench(const BenchOptions& o)
 {
     const bool quick = o.quick;
+    keepFreedHeapForTiming();
+    if (o.breakdown) {
+        // The editor's side-by-side size (docs/benchmarks.md, "Against the original demo").
+        const auto [w, h] = parseSize(o.size.empty() ? "1240x680" : o.size, "--size");
+        return frameBreakdown(
+            {o.out, w, h,
+             o.frames > 0 ? o.frames
+             : quick      ? 3
+                          : 9,
+             o.presets.empty() ? std::vector<std::string>{"leopard", "cow", "chick", "timber-wolf", "moss"}
+                               : o.presets});
+    }
     const auto [width, height] = parseSize(!o.size.empty() ? o.size
                                            : quick         ? "640x360"
                                                            : "1280x720",
@@ -853,6 +867,13 @@ DIR/closeup.csv, DIR/projection.csv, DIR/results.md and DIR/time-vs-error.png.)"
     app->add_flag("--quick", o->quick, "Leopard and Moss, 640x360, shell counts 4/16/64, 3 frames");
     app->add_option("--size", o->size, "image size (default 1280x720)")->check(sizeCheck())->type_name("WxH");
     app->add_option("--frames", o->frames, "timed frames per row (default 9)")->check(CLI::Range(1, 1000));
+    app->add_flag(
+        "--breakdown", o->breakdown,
+        "only where the demo frame goes: each demo preset (or --presets) on the box under the demo "
+        "camera at 1240x680 (or --size), as drawn, with back faces culled, hidden shells drawn, no "
+        "texture reads, no depth test, and on the box of 4 and 20 segments; each with its time, the "
+        "CPU the calling thread and all threads spent per frame, its shell fragments and its PSNR to "
+        "the frame as drawn; writes DIR/breakdown.csv and DIR/breakdown.md");
     app->add_option("--presets", o->presets, "built-in ids (default all eight)")
         ->delimiter(',')
         ->type_name("LIST");

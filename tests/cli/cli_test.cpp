@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <sys/wait.h>
 #include <utility>
@@ -359,6 +360,46 @@ TEST(Cli, TextureIsDeterministicForASeed)
     EXPECT_NE(a.pixels, fur::loadImage(dir.file("c.png")).image.pixels);
     EXPECT_EQ(runFur("texture zebra --out z.png", dir.path()).exitCode, 2);
     EXPECT_THAT(runFur("texture --list", dir.path()).output, HasSubstr("strands"));
+}
+
+TEST(Cli, BenchBreakdownTimesEachVariationOfTheDemoFrameAndCountsWhatItDraws)
+{
+    furtest::TempDir dir;
+    const CliRun r =
+        runFur("bench --breakdown --frames 1 --presets moss --size 320x180 --out results", dir.path());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    std::istringstream lines(furtest::readFile(dir.file("results/breakdown.csv")));
+    std::string header;
+    std::getline(lines, header);
+    EXPECT_EQ(header,
+              "preset,variation,median_ms,main_cpu_ms,all_cpu_ms,shell_fragments,triangles,psnr_to_drawn");
+    std::map<std::string, std::vector<std::string>> rows;
+    for (std::string line; std::getline(lines, line);) {
+        const std::vector<std::string> cells = csvCells(line);
+        ASSERT_EQ(cells.size(), 8u) << line;
+        EXPECT_EQ(cells[0], "Moss") << line;
+        for (int i : {2, 3, 4})
+            EXPECT_GT(std::stod(cells[std::size_t(i)]), 0.0) << line;
+        EXPECT_LE(std::stod(cells[3]), std::stod(cells[4])) << "the calling thread is one of all: " << line;
+        rows[cells[1]] = cells;
+    }
+    ASSERT_EQ(rows.size(), 7u);
+    const auto fragments = [&](const char* row) { return std::stoll(rows[row][5]); };
+    const auto triangles = [&](const char* row) { return std::stoll(rows[row][6]); };
+    EXPECT_EQ(rows["as drawn"][7], "inf");
+    // Clipping the hidden shells changes no pixel and no fragment written.
+    EXPECT_EQ(rows["hidden shells drawn"][7], "inf");
+    EXPECT_EQ(fragments("hidden shells drawn"), fragments("as drawn"));
+    EXPECT_LE(fragments("back faces culled"), fragments("as drawn"));
+    EXPECT_GT(fragments("no depth test"), fragments("as drawn")) << "the box hides some shell fragments";
+    EXPECT_LT(std::stod(rows["no texture reads"][7]), 30.0) << "the ramp's colour alone is another image";
+    // The box has 6 faces of n x n quads, drawn once as the base and once per
+    // shell (Moss: 7).
+    for (const auto& [row, n] :
+         {std::pair{"as drawn", 10LL}, {"box of 4 segments", 4LL}, {"box of 20 segments", 20LL}})
+        EXPECT_EQ(triangles(row), 6 * 2 * n * n * 8) << row;
+    EXPECT_THAT(furtest::readFile(dir.file("results/breakdown.md")),
+                HasSubstr("| Moss | back faces culled |"));
 }
 
 TEST(Cli, BenchQuickWritesTableCsvAndPlot)
