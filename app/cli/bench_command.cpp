@@ -871,7 +871,8 @@ DIR/closeup.csv, DIR/projection.csv, DIR/results.md and DIR/time-vs-error.png.)"
         "--breakdown", o->breakdown,
         "only where the demo frame goes: each demo preset (or --presets) on the box under the demo "
         "camera at 1240x680 (or --size), as drawn, with back faces culled, hidden shells drawn, no "
-        "texture reads, no depth test, and on the box of 4 and 20 segments; each with its time, the "
+        "texture reads, no depth test, and on the box of 4 and 20 segments (a lit preset also without "
+        "its shadows and without each of the fur's shadow passes); each with its time, the "
         "CPU the calling thread and all threads spent per frame, its shell fragments and its PSNR to "
         "the frame as drawn; writes DIR/breakdown.csv and DIR/breakdown.md");
     app->add_option("--presets", o->presets, "built-in ids (default all eight)")

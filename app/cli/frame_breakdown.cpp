@@ -27,15 +27,17 @@ namespace furcli {
 
 namespace {
 
-// One way of drawing the frame: a probe of the shell pass, or the box
-// tessellated with this many segments a side (the built-in box has 10).
+// One way of drawing the frame: a probe of the shell pass, the box
+// tessellated with this many segments a side (the built-in box has 10), or
+// a lit preset's stage without its shadows.
 struct Variation {
     const char* name;
     fur::ShellPassProbe probe;
     int boxSegments = 10;
+    bool shadows = true;
 };
 
-std::vector<Variation> variations()
+std::vector<Variation> variations(bool lit)
 {
     fur::ShellPassProbe culled, hidden, noReads, noDepth;
     culled.cullBackFaces = true;
@@ -43,13 +45,25 @@ std::vector<Variation> variations()
     noReads.noDiffuseRead = true;
     noReads.noMaskRead = true;
     noDepth.noDepthTest = true;
-    return {{"as drawn", {}},
-            {"back faces culled", culled},
-            {"hidden shells drawn", hidden},
-            {"no texture reads", noReads},
-            {"no depth test", noDepth},
-            {"box of 4 segments", {}, 4},
-            {"box of 20 segments", {}, 20}};
+    std::vector<Variation> all = {{"as drawn", {}},
+                                  {"back faces culled", culled},
+                                  {"hidden shells drawn", hidden},
+                                  {"no texture reads", noReads},
+                                  {"no depth test", noDepth},
+                                  {"box of 4 segments", {}, 4},
+                                  {"box of 20 segments", {}, 20}};
+    if (lit) {
+        // The default stage's key light casts: the body's map, the fur's two
+        // passes and every receiver's reads, then without each fur pass.
+        fur::ShellPassProbe noStart, noCoverage, neither;
+        noStart.noFurShadowStart = neither.noFurShadowStart = true;
+        noCoverage.noFurShadowCoverage = neither.noFurShadowCoverage = true;
+        all.push_back({"no shadows", {}, 10, false});
+        all.push_back({"no fur shadow start", noStart});
+        all.push_back({"no fur shadow coverage", noCoverage});
+        all.push_back({"neither fur shadow pass", neither});
+    }
+    return all;
 }
 
 double cpuMilliseconds(clockid_t clock)
@@ -79,6 +93,10 @@ std::string fixed(double v, int digits)
 void keepFreedHeapForTiming()
 {
 #if defined(__GLIBC__)
+    // Setting one threshold stops glibc moving the other with the sizes it
+    // sees: large blocks (from 128 KiB) would go to mmap and back every
+    // frame. Both at what the dynamic rule would reach (32 MiB for mmap).
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
 #endif
 }
@@ -101,10 +119,13 @@ int frameBreakdown(const BreakdownOptions& o)
         renderer.setPreset(*preset);
         renderer.setTextures(fur::loadMaterialTextures(preset->textures, ""));
         fur::Image drawn;
-        for (const Variation& v : variations()) {
+        for (const Variation& v : variations(preset->shading.lit())) {
             renderer.setMesh(fur::makeRoundedBox(25.0, 5.0, v.boxSegments));
             fur::diagnostics(renderer).setShellPassProbe(v.probe);
-            fur::FrameParams frame; // the demo camera, the authored count
+            fur::FrameParams frame; // the demo camera, the authored count, the default stage
+            if (!v.shadows)
+                for (fur::DirectionalLight& light : frame.stage.lights)
+                    light.shadows = false;
             // The fragments first, in a frame of their own (the query waits).
             fur::diagnostics(renderer).setCountShellFragments(true);
             const fur::FrameStats counted = renderer.render(frame, target);

@@ -24,7 +24,8 @@ struct BreakdownOptions {
 int frameBreakdown(const BreakdownOptions& options);
 
 // Keeps the heap's freed top in the process (glibc's trim threshold raised
-// to 256 MB) for the rest of its life, so timed frames are the editor's:
+// to 256 MiB, its mmap threshold held at 32 MiB) for the rest of its life,
+// so timed frames are the editor's:
 // llvmpipe builds each frame's bins in heap blocks it frees when the frame
 // is done, and with the default threshold glibc hands that memory back and
 // the next frame faults it in again. Measured on Leopard's demo frame

@@ -365,25 +365,32 @@ TEST(Cli, TextureIsDeterministicForASeed)
 TEST(Cli, BenchBreakdownTimesEachVariationOfTheDemoFrameAndCountsWhatItDraws)
 {
     furtest::TempDir dir;
-    const CliRun r =
-        runFur("bench --breakdown --frames 1 --presets moss --size 320x180 --out results", dir.path());
+    const CliRun r = runFur(
+        "bench --breakdown --frames 1 --presets moss,lit-moss --size 320x180 --out results", dir.path());
     ASSERT_EQ(r.exitCode, 0) << r.output;
     std::istringstream lines(furtest::readFile(dir.file("results/breakdown.csv")));
     std::string header;
     std::getline(lines, header);
     EXPECT_EQ(header,
               "preset,variation,median_ms,main_cpu_ms,all_cpu_ms,shell_fragments,triangles,psnr_to_drawn");
-    std::map<std::string, std::vector<std::string>> rows;
+    std::map<std::string, std::vector<std::string>> rows, lit;
     for (std::string line; std::getline(lines, line);) {
         const std::vector<std::string> cells = csvCells(line);
         ASSERT_EQ(cells.size(), 8u) << line;
-        EXPECT_EQ(cells[0], "Moss") << line;
         for (int i : {2, 3, 4})
             EXPECT_GT(std::stod(cells[std::size_t(i)]), 0.0) << line;
         EXPECT_LE(std::stod(cells[3]), std::stod(cells[4])) << "the calling thread is one of all: " << line;
-        rows[cells[1]] = cells;
+        (cells[0] == "Moss" ? rows : lit)[cells[1]] = cells;
     }
     ASSERT_EQ(rows.size(), 7u);
+    // A lit preset also without its key light's shadow and without each of
+    // the fur's shadow passes: the shells write the same fragments, and the
+    // shadow shows in the frame as drawn.
+    ASSERT_EQ(lit.size(), 11u);
+    for (const char* row :
+         {"no shadows", "no fur shadow start", "no fur shadow coverage", "neither fur shadow pass"})
+        EXPECT_EQ(lit[row][5], lit["as drawn"][5]) << row;
+    EXPECT_LT(std::stod(lit["no shadows"][7]), 60.0);
     const auto fragments = [&](const char* row) { return std::stoll(rows[row][5]); };
     const auto triangles = [&](const char* row) { return std::stoll(rows[row][6]); };
     EXPECT_EQ(rows["as drawn"][7], "inf");

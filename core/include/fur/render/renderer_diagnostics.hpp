@@ -32,6 +32,11 @@ struct ShellPassProbe {
     // The shells hidden behind a closed mesh drawn too, as before they were
     // clipped (fur/render/hidden_shells.hpp).
     bool drawHiddenShells = false;
+    // The fur's shadow pass (render/passes/fur_shadow_pass.hpp) without its
+    // caster shells' depth (the start), or without their coverage: each map
+    // only cleared.
+    bool noFurShadowStart = false;
+    bool noFurShadowCoverage = false;
     bool operator==(const ShellPassProbe&) const = default;
 };
 

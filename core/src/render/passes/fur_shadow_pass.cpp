@@ -128,7 +128,8 @@ void FurShadowPass::draw(FrameStats& stats) const
         glDepthFunc(GL_LESS);
         glDepthMask(GL_TRUE);
         glUseProgram(depthProgram.program.id());
-        drawShells(instances);
+        if (!m_state.probe.noFurShadowStart)
+            drawShells(instances);
         // Every shell's coverage summed into the layers behind it, read
         // against that depth (bound on its unit, not this target's), at
         // half its side: each coverage texel spans 2 x 2 of the depth's.
@@ -143,7 +144,8 @@ void FurShadowPass::draw(FrameStats& stats) const
         glBlendEquation(GL_FUNC_ADD);
         glBlendFunc(GL_ONE, GL_ONE);
         glUseProgram(coverageProgram.program.id());
-        drawShells(instances);
+        if (!m_state.probe.noFurShadowCoverage)
+            drawShells(instances);
         ++stats.furShadowMapDraws;
     }
     glDisable(GL_BLEND);
