@@ -503,6 +503,19 @@ TEST_F(ImageIoTest, AbsurdDimensionsAreRejectedBeforeReading)
     negative.replace(18, 4, std::string("\xfb\xff\xff\xff", 4)); // width -5
     writeBytes(path("negative.bmp"), negative);
     EXPECT_THAT(loadError(path("negative.bmp")), HasSubstr("invalid image size -5x30000 in the BMP header"));
+
+    // What the image fuzzer found next: an 8x8 BMP of 32 bits a pixel named
+    // RLE8, whose decoding in OIIO 2.4 wrote past its rows. RLE8 is for 8
+    // bits a pixel, RLE4 for 4: both mismatches are refused by the header.
+    std::string mismatched("BM\x36\x01\0\0\0\0\0\0\x36\0\0\0\x28\0\0\0", 18);
+    mismatched += std::string("\x08\0\0\0\x08\0\0\0\x01\0\x20\0\x01\0\0\0", 16); // 8x8, 32 bits, RLE8
+    mismatched += std::string(20, '\0') + std::string(256, '\x2b');
+    writeBytes(path("rle32.bmp"), mismatched);
+    EXPECT_THAT(loadError(path("rle32.bmp")), HasSubstr("run-length compression RLE8 with 32 bits a pixel"));
+    mismatched.replace(28, 2, std::string("\x08\0", 2));     // 8 bits: RLE8's own
+    mismatched.replace(30, 4, std::string("\x02\0\0\0", 4)); // RLE4
+    writeBytes(path("rle4.bmp"), mismatched);
+    EXPECT_THAT(loadError(path("rle4.bmp")), HasSubstr("run-length compression RLE4 with 8 bits a pixel"));
 }
 
 TEST_F(ImageIoTest, TilesLargerThanTheLimitAreRejectedBeforeReading)

@@ -203,14 +203,26 @@ std::vector<float> remapChannels(const Image& image, int targetChannels)
 // (width x height bytes) while it opens the file, before its size reaches
 // us; and OIIO picks a reader by content when the name's reader refuses the
 // file. So any file that starts like a BMP has its header checked first, by
-// the rule checkDimensions applies to every other image after opening.
+// the rule checkDimensions applies to every other image after opening. Its
+// run-length decoding also assumes the bit depth its compression names
+// (RLE8: 8 bits a pixel, RLE4: 4): an RLE8 image of 32 bits a pixel made it
+// write past its rows (the image fuzzer), so a BMP whose compression and bit
+// depth disagree is refused, as the BMP format itself has them go together.
 void checkBmpHeaderBeforeOpening(const std::string& path)
 {
-    unsigned char header[30] = {};
+    unsigned char header[34] = {};
     std::ifstream file(path, std::ios::binary);
-    if (!file.read(reinterpret_cast<char*>(header), sizeof header) || header[0] != 'B' || header[1] != 'M')
+    if (!file.read(reinterpret_cast<char*>(header), 30) || header[0] != 'B' || header[1] != 'M')
         return; // not a BMP, or too short to be one: OIIO says what is wrong
     const std::uint32_t infoSize = readU32(header + 14);
+    if (infoSize >= 40 && file.read(reinterpret_cast<char*>(header + 30), 4)) {
+        const std::uint32_t compression = readU32(header + 30);
+        const std::uint32_t bits = readU16(header + 28);
+        if ((compression == 1 && bits != 8) || (compression == 2 && bits != 4))
+            fail(path, "BMP header: run-length compression " +
+                           std::string(compression == 1 ? "RLE8" : "RLE4") + " with " + std::to_string(bits) +
+                           " bits a pixel (it needs " + (compression == 1 ? "8" : "4") + ")");
+    }
     std::int64_t width = 0, height = 0;
     std::uint32_t bitsPerPixel = 0;
     if (infoSize == 12) { // OS/2 1.x: 16-bit sizes
