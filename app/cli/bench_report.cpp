@@ -16,8 +16,6 @@
 
 namespace furcli {
 
-namespace {
-
 std::string number(double v, int precision)
 {
     if (std::isinf(v))
@@ -28,6 +26,8 @@ std::string number(double v, int precision)
     s << std::fixed << std::setprecision(precision) << v;
     return s.str();
 }
+
+namespace {
 
 std::string csv(const BenchReport& r)
 {

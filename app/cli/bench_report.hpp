@@ -175,4 +175,7 @@ struct BenchReport {
 // the paths written.
 std::vector<std::string> writeBenchReport(const BenchReport& report, const std::string& folder);
 
+// `v` with `precision` decimals, as the tables write it ("inf", "-inf"; "nan": not measured).
+std::string number(double v, int precision);
+
 } // namespace furcli

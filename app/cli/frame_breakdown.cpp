@@ -1,5 +1,7 @@
 #include "frame_breakdown.hpp"
 
+#include "bench_report.hpp"
+
 #include <fur/base/atomic_file.hpp>
 #include <fur/base/error.hpp>
 #include <fur/image/image_metrics.hpp>
@@ -12,10 +14,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <ctime>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -80,13 +80,6 @@ struct Row {
     std::size_t triangles = 0;
     double psnrToDrawn = 0.0; // infinity: the same image
 };
-
-std::string fixed(double v, int digits)
-{
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(digits) << v;
-    return s.str();
-}
 
 } // namespace
 
@@ -170,12 +163,12 @@ int frameBreakdown(const BreakdownOptions& o)
     md << "| preset | variation | ms | main thread CPU ms | all threads CPU ms | shell fragments | triangles "
           "| PSNR to drawn dB |\n|---|---|---|---|---|---|---|---|\n";
     for (const Row& r : rows) {
-        const std::string psnr = std::isinf(r.psnrToDrawn) ? "inf" : fixed(r.psnrToDrawn, 2);
-        csv << r.preset << ',' << r.variation << ',' << fixed(r.medianMs, 3) << ',' << fixed(r.mainCpuMs, 3)
-            << ',' << fixed(r.allCpuMs, 3) << ',' << r.shellFragments << ',' << r.triangles << ',' << psnr
+        const std::string psnr = number(r.psnrToDrawn, 2);
+        csv << r.preset << ',' << r.variation << ',' << number(r.medianMs, 3) << ',' << number(r.mainCpuMs, 3)
+            << ',' << number(r.allCpuMs, 3) << ',' << r.shellFragments << ',' << r.triangles << ',' << psnr
             << '\n';
-        md << "| " << r.preset << " | " << r.variation << " | " << fixed(r.medianMs, 2) << " | "
-           << fixed(r.mainCpuMs, 2) << " | " << fixed(r.allCpuMs, 2) << " | " << r.shellFragments << " | "
+        md << "| " << r.preset << " | " << r.variation << " | " << number(r.medianMs, 2) << " | "
+           << number(r.mainCpuMs, 2) << " | " << number(r.allCpuMs, 2) << " | " << r.shellFragments << " | "
            << r.triangles << " | " << psnr << " |\n";
     }
     fur::writeFileAtomically((std::filesystem::path(o.out) / "breakdown.csv").string(), csv.str());
